@@ -1,0 +1,48 @@
+"""rotorbeam: exact rotordynamics of multi-step Timoshenko rotors.
+
+The method of Kandouci, Adjal, Hamdi Cherif and Tayeb (J. Vibration and Control,
+2024): every uniform shaft segment is solved exactly, disks, bearings and section
+changes are joined by one station rule, and the whole rotor is solved either by
+the paper's chain of coefficient transfer matrices or by a stable banded
+assembly. No mesh.
+
+Pipeline: model (:mod:`rotorbeam.model`, :mod:`rotorbeam.io`) -> layout of
+stations and fields (:mod:`rotorbeam.layout`) -> exact field solution
+(:mod:`rotorbeam.field`) -> station rule (:mod:`rotorbeam.station`) -> solvers
+(:mod:`rotorbeam.solvers`) -> analyses (:mod:`rotorbeam.analysis`) -> results
+(:mod:`rotorbeam.results`) -> plots, report and command line.
+
+>>> import rotorbeam as rb
+>>> rotor = rb.load_model("examples/kandouci2024.toml")  # doctest: +SKIP
+>>> response = rb.unbalance_response(rotor, [100.0, 437.0], at=[0.1])  # doctest: +SKIP
+"""
+
+from rotorbeam.analysis import shaft_response, shaft_stresses, unbalance_response
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning
+from rotorbeam.io import dump_model, load_model, parse_model
+from rotorbeam.layout import Layout, layout
+from rotorbeam.model import Analysis, Bearing, Disk, Material, Rotor, Segment
+from rotorbeam.results import ShaftResponse, StressDistribution
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "Analysis",
+    "Bearing",
+    "Disk",
+    "Layout",
+    "Material",
+    "Rotor",
+    "RotorbeamError",
+    "RotorbeamWarning",
+    "Segment",
+    "ShaftResponse",
+    "StressDistribution",
+    "dump_model",
+    "layout",
+    "load_model",
+    "parse_model",
+    "shaft_response",
+    "shaft_stresses",
+    "unbalance_response",
+]

@@ -1,0 +1,292 @@
+"""Unbalance (forced synchronous) response, at stations and along the whole shaft.
+
+The unbalance of the disks drives the rotor at its spin speed: the force at each
+station is ``F = Omega^2 sum m e exp(j phase)`` and the whirl is synchronous
+forward, ``omega = +Omega``. The paper also plots the response of the backward
+whirl ``omega = -Omega`` to the same load pattern (its Figs. 5-7), available with
+``direction="backward"``. All speeds are solved in one batch.
+"""
+
+from __future__ import annotations
+
+import warnings
+from typing import Literal
+
+import numpy as np
+
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning
+from rotorbeam.field import basis_states, state_scale
+from rotorbeam.layout import Layout, layout
+from rotorbeam.model import POSITION_TOLERANCE, Rotor
+from rotorbeam.results import ShaftResponse
+from rotorbeam.solvers import Solution, SolverName, solve
+
+__all__ = [
+    "Direction",
+    "unbalance_response",
+    "shaft_response",
+    "shaft_positions",
+    "station_positions",
+]
+
+Direction = Literal["forward", "backward"]
+
+#: Condition number of the chain's 4x4 system above which its answer has fewer
+#: than about 8 correct digits: reported to the user.
+CHAIN_CONDITION_LIMIT = 1e8
+#: Condition number beyond which a forced solve is at an undamped resonance to
+#: within round-off (the response there is bounded only by rounding).
+RESONANCE_CONDITION_LIMIT = 1e13
+
+
+def _speeds(speeds: object, name: str = "speeds") -> np.ndarray:
+    array = np.atleast_1d(np.asarray(speeds, dtype=float))
+    if array.ndim != 1 or array.size == 0:
+        raise RotorbeamError(f"{name}: give a non-empty 1-D array of spin speeds in rad/s")
+    bad = ~np.isfinite(array) | (array < 0.0)
+    if bad.any():
+        raise RotorbeamError(
+            f"{name}: spin speeds must be finite and >= 0 rad/s; got {array[bad][0]!r}"
+        )
+    return array
+
+
+def _direction_sign(direction: str) -> float:
+    if direction == "forward":
+        return 1.0
+    if direction == "backward":
+        return -1.0
+    raise RotorbeamError(f"direction = {direction!r}: must be 'forward' or 'backward'")
+
+
+def station_positions(layout: Layout) -> tuple[np.ndarray, np.ndarray]:
+    """Every station, twice (left and right side) where a quantity may jump.
+
+    Returns
+    -------
+    x : ndarray
+        Positions, m.
+    side : ndarray of int
+        -1 (left side), +1 (right side); 0 where the station is a bare joint or an end.
+    """
+    x, side = [], []
+    bare = layout.bare
+    last = layout.n_stations - 1
+    for j, position in enumerate(layout.x):
+        if j in (0, last) or bare[j]:
+            x.append(position)
+            side.append(0)
+        else:
+            x += [position, position]
+            side += [-1, 1]
+    return np.array(x), np.array(side)
+
+
+def shaft_positions(layout: Layout, *, resolution: int = 400) -> tuple[np.ndarray, np.ndarray]:
+    """Positions along the whole shaft, both sides of every station where a quantity jumps.
+
+    Parameters
+    ----------
+    layout : Layout
+        Stations and fields.
+    resolution : int
+        About how many points along the whole shaft (each field gets at least 3).
+
+    Returns
+    -------
+    x, side : ndarray
+        As in :func:`station_positions`; points inside fields have side 0.
+    """
+    total = layout.x[-1] - layout.x[0]
+    bare = layout.bare
+    x, side = [], []
+    for i, length in enumerate(layout.length):
+        count = max(3, int(np.ceil(resolution * length / total)) + 1)
+        points = np.linspace(layout.x[i], layout.x[i + 1], count)
+        sides = np.zeros(count, dtype=int)
+        if i > 0 and bare[i]:
+            points, sides = points[1:], sides[1:]  # the previous field has it
+        elif i > 0:
+            sides[0] = 1
+        if i < layout.n_fields - 1 and not bare[i + 1]:
+            sides[-1] = -1
+        x.append(points)
+        side.append(sides)
+    return np.concatenate(x), np.concatenate(side)
+
+
+def _locate(layout: Layout, x: np.ndarray, side: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Field index and local coordinate ``x / L`` of each position."""
+    tolerance = POSITION_TOLERANCE * (layout.x[-1] - layout.x[0])
+    if np.any(x < layout.x[0] - tolerance) or np.any(x > layout.x[-1] + tolerance):
+        bad = x[(x < layout.x[0] - tolerance) | (x > layout.x[-1] + tolerance)][0]
+        raise RotorbeamError(
+            f"position x = {bad!r} m is off the shaft, which runs from 0 to {layout.x[-1]:g} m"
+        )
+    x = np.clip(x, layout.x[0], layout.x[-1])
+    # Snap positions within the tolerance of a station onto it.
+    nearest = np.abs(x[:, None] - layout.x[None, :]).argmin(axis=1)
+    x = np.where(np.abs(x - layout.x[nearest]) <= tolerance, layout.x[nearest], x)
+    fields = layout.field_at(x, side=np.where(side < 0, -1, 1))
+    xi = (x - layout.x[fields]) / layout.length[fields]
+    return fields, np.clip(xi, 0.0, 1.0)
+
+
+def states_at(solution: Solution, x: np.ndarray, side: np.ndarray) -> np.ndarray:
+    """Physical states ``[W, Psi, Q, M]`` of a solution at positions: (N, P, 4)."""
+    fields, xi = _locate(solution.layout, np.asarray(x, float), np.asarray(side))
+    X = basis_states(solution.field, xi, fields)
+    a = solution.coefficients[:, fields]
+    dimensionless = np.einsum("npij,npj->npi", X, a)
+    return dimensionless * state_scale(solution.layout, solution.field.length_scale)[:, None, :]
+
+
+def diagnose(solution: Solution, what: str) -> tuple[str, ...]:
+    """Plain-words warnings about a solution's numerics; also issued as RotorbeamWarning."""
+    notes = []
+    condition = solution.condition
+    speeds = solution.field.spin
+    if solution.solver == "chain":
+        bad = ~np.isfinite(condition) | (condition > CHAIN_CONDITION_LIMIT)
+        if bad.any():
+            worst = int(np.argmax(np.where(np.isfinite(condition), condition, np.inf)))
+            digits = (
+                max(0.0, 16.0 - np.log10(condition[worst]))
+                if np.isfinite(condition[worst])
+                else 0.0
+            )
+            notes.append(
+                f"{what}: the chain (transfer-matrix) method is ill-conditioned at "
+                f"{int(bad.sum())} of {bad.size} speeds (worst at {speeds[worst]:.6g} rad/s, "
+                f"condition {condition[worst]:.2g}, about {digits:.0f} correct digits); "
+                "use the assembled solver"
+            )
+    else:
+        bad = condition > RESONANCE_CONDITION_LIMIT
+        if bad.any():
+            worst = int(np.argmax(condition))
+            notes.append(
+                f"{what}: {int(bad.sum())} speed(s) lie within round-off of an undamped "
+                f"resonance (worst at {speeds[worst]:.9g} rad/s): the response there is "
+                "limited only by rounding"
+            )
+    for note in notes:
+        warnings.warn(note, RotorbeamWarning, stacklevel=3)
+    return tuple(notes)
+
+
+def _forced(
+    rotor: Rotor, speeds: np.ndarray, direction: str, solver: SolverName
+) -> tuple[Layout, Solution]:
+    sign = _direction_sign(direction)
+    lay = layout(rotor)
+    force = lay.unbalance[None, :] * speeds[:, None] ** 2
+    solution = solve(lay, sign * speeds, speeds, force, solver=solver)
+    if not np.all(np.isfinite(solution.coefficients)):
+        bad = speeds[~np.all(np.isfinite(solution.coefficients), axis=(1, 2))]
+        raise RotorbeamError(
+            f"the {solver} solver overflowed at {bad.size} speed(s), first {bad[0]:.6g} rad/s "
+            "(the chain method's exponentials exceed floating point there); use the "
+            "assembled solver"
+        )
+    return lay, solution
+
+
+def unbalance_response(
+    rotor: Rotor,
+    speeds: object,
+    *,
+    at: object = None,
+    direction: Direction = "forward",
+    solver: SolverName = "assembled",
+) -> ShaftResponse:
+    """Unbalance response over an array of spin speeds.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor; its disks' eccentricities and phases are the unbalance.
+    speeds : array_like, shape (N,)
+        Spin speeds, rad/s.
+    at : array_like, optional
+        Axial positions, m, where to give the response; by default every station
+        (both sides where the shear force or moment jumps). A position on a
+        station gives its right side.
+    direction : {"forward", "backward"}
+        Synchronous forward whirl ``omega = +Omega`` (the physical unbalance
+        response) or the paper's backward ``omega = -Omega`` under the same loads.
+    solver : {"assembled", "chain"}
+        The stable assembly (default) or the paper's chain.
+
+    Returns
+    -------
+    ShaftResponse
+    """
+    speeds = _speeds(speeds)
+    lay, solution = _forced(rotor, speeds, direction, solver)
+    if at is None:
+        x, side = station_positions(lay)
+    else:
+        x = np.atleast_1d(np.asarray(at, dtype=float))
+        side = np.zeros(x.shape, dtype=int)
+    states = states_at(solution, x, side)
+    return ShaftResponse(
+        speed=speeds,
+        x=x,
+        side=side,
+        W=states[..., 0],
+        Psi=states[..., 1],
+        Q=states[..., 2],
+        M=states[..., 3],
+        direction=direction,
+        solver=solver,
+        condition=solution.condition,
+        warnings=diagnose(solution, "unbalance response"),
+    )
+
+
+def shaft_response(
+    rotor: Rotor,
+    speed: float,
+    *,
+    resolution: int = 400,
+    direction: Direction = "forward",
+    solver: SolverName = "assembled",
+) -> ShaftResponse:
+    """The global response along the whole shaft at one spin speed (the paper's Figs. 8-11).
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor.
+    speed : float
+        Spin speed, rad/s.
+    resolution : int
+        About how many positions along the shaft.
+    direction, solver
+        As in :func:`unbalance_response`.
+
+    Returns
+    -------
+    ShaftResponse
+        With one speed; positions from :func:`shaft_positions`.
+    """
+    speeds = _speeds(speed, "speed")
+    if speeds.size != 1:
+        raise RotorbeamError("speed: give one spin speed in rad/s")
+    lay, solution = _forced(rotor, speeds, direction, solver)
+    x, side = shaft_positions(lay, resolution=resolution)
+    states = states_at(solution, x, side)
+    return ShaftResponse(
+        speed=speeds,
+        x=x,
+        side=side,
+        W=states[..., 0],
+        Psi=states[..., 1],
+        Q=states[..., 2],
+        M=states[..., 3],
+        direction=direction,
+        solver=solver,
+        condition=solution.condition,
+        warnings=diagnose(solution, "shaft response"),
+    )

@@ -1,0 +1,350 @@
+"""The ``rotorbeam`` command: a thin layer over the API.
+
+Each sub-command reads a model file, runs one analysis and prints a table for
+people or, with ``--json``, one JSON object for programs. Speeds are rad/s unless
+``--rpm`` is given, which changes only how input speeds are read (JSON output
+stays in rad/s); every JSON document carries a ``"units"`` object.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import warnings
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import numpy as np
+
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning
+
+__all__ = ["main"]
+
+RPM = 2.0 * math.pi / 60.0  # rad/s per rpm
+
+
+def _parse_speeds(text: str, rpm: bool) -> np.ndarray:
+    """``START:STOP:N`` (N equally spaced, both ends included) or ``a,b,c``."""
+    try:
+        if ":" in text:
+            parts = text.split(":")
+            if len(parts) != 3:
+                raise ValueError
+            start, stop, count = float(parts[0]), float(parts[1]), int(parts[2])
+            if count < 1:
+                raise ValueError
+            values = np.linspace(start, stop, count)
+        else:
+            values = np.array([float(v) for v in text.split(",") if v.strip()])
+    except ValueError:
+        raise RotorbeamError(
+            f"--speeds {text!r}: give START:STOP:N (N >= 1 equally spaced speeds) or a "
+            "comma-separated list"
+        ) from None
+    return values * RPM if rpm else values
+
+
+def _parse_speed(text: str, rpm: bool) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise RotorbeamError(f"--speed {text!r}: give one spin speed") from None
+    return value * RPM if rpm else value
+
+
+def _load(args: argparse.Namespace):
+    from rotorbeam.io import load_model
+
+    rotor = load_model(args.model)
+    if getattr(args, "no_shaft_gyroscopic", False):
+        rotor = rotor.with_options(shaft_gyroscopic=False)
+    return rotor
+
+
+def _table(headers: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:
+    def cell(value: Any) -> str:
+        if isinstance(value, float):
+            return f"{value:.6g}"
+        return str(value)
+
+    cells = [[cell(v) for v in row] for row in rows]
+    widths = [max([len(h)] + [len(r[i]) for r in cells]) for i, h in enumerate(headers)]
+    lines = ["  ".join(h.rjust(w) for h, w in zip(headers, widths, strict=True))]
+    lines.append("  ".join("-" * w for w in widths))
+    lines += ["  ".join(c.rjust(w) for c, w in zip(r, widths, strict=True)) for r in cells]
+    return "\n".join(lines)
+
+
+def _emit(args: argparse.Namespace, document: dict[str, Any], table: Callable[[], str]) -> None:
+    if args.json:
+        json.dump(document, sys.stdout, indent=None if args.compact else 1, allow_nan=False)
+        sys.stdout.write("\n")
+    else:
+        print(table())
+
+
+def _floats(values: np.ndarray) -> list[float]:
+    return [float(v) for v in np.asarray(values).ravel()]
+
+
+# --- show -------------------------------------------------------------------
+
+
+def _cmd_show(args: argparse.Namespace) -> None:
+    from rotorbeam.layout import layout
+
+    rotor = _load(args)
+    lay = layout(rotor)
+    print(f"model: {rotor.name or args.model}")
+    print(f"beam: {rotor.beam}; shaft gyroscopic moment: {rotor.shaft_gyroscopic}")
+    print(
+        f"length: {rotor.length:.6g} m; mass: {rotor.mass:.6g} kg "
+        f"(shaft {rotor.shaft_mass:.6g} kg, disks {rotor.mass - rotor.shaft_mass:.6g} kg)"
+    )
+    print()
+    print("segments")
+    rows = []
+    for i, s in enumerate(rotor.segments):
+        rows.append(
+            [
+                i,
+                s.length,
+                s.diameter * 1e3,
+                s.inner_diameter * 1e3,
+                s.material.name,
+                s.material.E / 1e9,
+                s.material.G / 1e9,
+                s.material.rho,
+                s.kappa,
+                s.area,
+                s.inertia,
+                s.mass,
+            ]
+        )
+    print(
+        _table(
+            [
+                "#",
+                "length [m]",
+                "d [mm]",
+                "d_in [mm]",
+                "material",
+                "E [GPa]",
+                "G [GPa]",
+                "rho [kg/m3]",
+                "shear coef [-]",
+                "S [m2]",
+                "I [m4]",
+                "mass [kg]",
+            ],
+            rows,
+        )
+    )
+    print()
+    print("stations (as the solver sees them)")
+    rows = []
+    for j, x in enumerate(lay.x):
+        what = []
+        if lay.segment_ends[j]:
+            what.append("segment end" if j not in (0, lay.n_stations - 1) else "shaft end")
+        what += [f"disk {i}" for i in lay.disks[j]]
+        what += [f"bearing {i}" for i in lay.bearings[j]]
+        rows.append(
+            [
+                j,
+                float(x),
+                float(lay.k[j]),
+                float(lay.c[j]),
+                float(lay.mass[j]),
+                float(lay.Jd[j]),
+                float(lay.Jp[j]),
+                abs(complex(lay.unbalance[j])),
+                ", ".join(what) or "-",
+            ]
+        )
+    print(
+        _table(
+            [
+                "#",
+                "x [m]",
+                "k [N/m]",
+                "c [N s/m]",
+                "mass [kg]",
+                "Jd [kg m2]",
+                "Jp [kg m2]",
+                "m e [kg m]",
+                "what",
+            ],
+            rows,
+        )
+    )
+    print()
+    print(f"fields: {lay.n_fields} (uniform pieces between stations, each solved exactly)")
+
+
+# --- response and stress ----------------------------------------------------
+
+
+def _cmd_response(args: argparse.Namespace) -> None:
+    from rotorbeam.analysis.response import unbalance_response
+
+    rotor = _load(args)
+    speeds = _parse_speeds(args.speeds, args.rpm)
+    result = unbalance_response(
+        rotor, speeds, at=[args.at], direction=args.direction, solver=args.solver
+    )
+    amplitude = result.amplitude[:, 0]
+    phase = result.phase[:, 0]
+    document = {
+        "speed": _floats(result.speed),
+        "x": float(args.at),
+        "amplitude": _floats(amplitude),
+        "phase": _floats(phase),
+        "direction": args.direction,
+        "solver": args.solver,
+        "units": {"speed": "rad/s", "x": "m", "amplitude": "m", "phase": "rad"},
+    }
+
+    def table() -> str:
+        rows = [
+            [float(s), float(s / RPM), float(a), float(p)]
+            for s, a, p in zip(result.speed, amplitude, phase, strict=True)
+        ]
+        head = f"unbalance response ({args.direction} whirl) at x = {args.at:g} m\n"
+        return head + _table(["speed [rad/s]", "speed [rpm]", "|W| [m]", "phase [rad]"], rows)
+
+    _emit(args, document, table)
+
+
+def _cmd_stress(args: argparse.Namespace) -> None:
+    from rotorbeam.analysis.stress import shaft_stresses
+
+    rotor = _load(args)
+    speed = _parse_speed(args.speed, args.rpm)
+    result = shaft_stresses(rotor, speed, direction=args.direction, solver=args.solver)
+    document = {
+        "speed": result.speed,
+        "x": _floats(result.x),
+        "deflection": _floats(result.deflection),
+        "moment": _floats(result.moment),
+        "shear": _floats(result.shear),
+        "sigma": _floats(result.sigma),
+        "tau": _floats(result.tau),
+        "reduced": _floats(result.reduced),
+        "max_reduced": result.max_reduced,
+        "x_max": result.x_max,
+        "direction": args.direction,
+        "solver": args.solver,
+        "units": {
+            "speed": "rad/s",
+            "x": "m",
+            "deflection": "m",
+            "moment": "N m",
+            "shear": "N",
+            "sigma": "Pa",
+            "tau": "Pa",
+            "reduced": "Pa",
+            "max_reduced": "Pa",
+            "x_max": "m",
+        },
+    }
+
+    def table() -> str:
+        step = max(1, len(result.x) // 40)
+        keep = sorted(set(range(0, len(result.x), step)) | {int(np.argmax(result.reduced))})
+        rows = [
+            [
+                float(result.x[i]),
+                float(result.deflection[i]),
+                float(result.moment[i]),
+                float(result.shear[i]),
+                float(result.sigma[i] / 1e6),
+                float(result.tau[i] / 1e6),
+                float(result.reduced[i] / 1e6),
+            ]
+            for i in keep
+        ]
+        head = (
+            f"stress amplitudes along the shaft at {result.speed:.6g} rad/s "
+            f"({result.speed / RPM:.6g} rpm), {args.direction} whirl\n"
+        )
+        tail = (
+            f"\nmaximum reduced stress {result.max_reduced / 1e6:.6g} MPa at x = "
+            f"{result.x_max:.6g} m"
+        )
+        headers = ["x [m]", "|W| [m]", "|M| [N m]", "|Q| [N]", "sigma [MPa]", "tau [MPa]"]
+        return head + _table(headers + ["reduced [MPa]"], rows) + tail
+
+    _emit(args, document, table)
+
+
+# --- parser -----------------------------------------------------------------
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="rotorbeam",
+        description="Exact rotordynamics of multi-step Timoshenko rotors (no mesh).",
+    )
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    def command(name: str, run: Callable[[argparse.Namespace], None], help: str):
+        p = sub.add_parser(name, help=help, description=help)
+        p.add_argument("model", help="model file (TOML, SI units)")
+        p.set_defaults(run=run)
+        return p
+
+    def outputs(p: argparse.ArgumentParser) -> None:
+        p.add_argument("--json", action="store_true", help="print one JSON object")
+        p.add_argument("--compact", action="store_true", help="JSON on one line")
+
+    def solver(p: argparse.ArgumentParser) -> None:
+        p.add_argument(
+            "--solver",
+            choices=["assembled", "chain"],
+            default="assembled",
+            help="stable assembly (default) or the paper's chain",
+        )
+
+    def rpm(p: argparse.ArgumentParser) -> None:
+        p.add_argument("--rpm", action="store_true", help="input speeds are in rpm")
+
+    command("show", _cmd_show, "validate a model and print it as the solver sees it")
+
+    p = command("response", _cmd_response, "synchronous unbalance response at one position")
+    p.add_argument("--speeds", required=True, help="START:STOP:N or a,b,c (rad/s)")
+    p.add_argument("--at", required=True, type=float, help="axial position, m")
+    p.add_argument("--direction", choices=["forward", "backward"], default="forward")
+    rpm(p)
+    solver(p)
+    outputs(p)
+
+    p = command("stress", _cmd_stress, "stress amplitudes along the shaft at one speed")
+    p.add_argument("--speed", required=True, help="spin speed (rad/s)")
+    p.add_argument("--direction", choices=["forward", "backward"], default="forward")
+    rpm(p)
+    solver(p)
+    outputs(p)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; returns the exit status."""
+    parser = _parser()
+    args = parser.parse_args(argv)
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", RotorbeamWarning)
+            args.run(args)
+        for warning in caught:
+            print(f"warning: {warning.message}", file=sys.stderr)
+    except RotorbeamError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,65 @@
+"""The one error type of rotorbeam, and the warning it gives for numerical trouble."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from contextlib import contextmanager
+
+__all__ = ["RotorbeamError", "RotorbeamWarning", "field_error", "field_path"]
+
+_UNSET = object()
+
+
+class RotorbeamError(ValueError):
+    """Bad input or an analysis that cannot give a trustworthy answer.
+
+    When the error is about one field of the model, ``path`` names it the way the
+    model file does (``segments[3].diameter``), ``value`` is what was given and
+    ``allowed`` says what is accepted.
+    """
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        path: str | None = None,
+        value: object = _UNSET,
+        allowed: str | None = None,
+    ) -> None:
+        super().__init__(message)
+        self.path = path
+        self.value = value
+        self.allowed = allowed
+
+    def with_prefix(self, prefix: str) -> RotorbeamError:
+        """The same error with ``prefix`` put in front of its field path."""
+        if self.path is None:
+            return RotorbeamError(f"{prefix}: {self}")
+        path = f"{prefix}.{self.path}" if not self.path.startswith("[") else prefix + self.path
+        return field_error(path, self.allowed or "", value=self.value)
+
+
+class RotorbeamWarning(UserWarning):
+    """Numerical trouble that did not stop the analysis: read the message."""
+
+
+def _show(value: object) -> str:
+    if value is _UNSET:
+        return ""
+    return f" = {value!r}"
+
+
+def field_error(path: str, allowed: str, *, value: object = _UNSET) -> RotorbeamError:
+    """Build the error for one field: ``path = value: allowed`` (no value: missing)."""
+    return RotorbeamError(
+        f"{path}{_show(value)}: {allowed}", path=path, value=value, allowed=allowed
+    )
+
+
+@contextmanager
+def field_path(prefix: str) -> Iterator[None]:
+    """Put ``prefix`` in front of the path of any field error raised inside."""
+    try:
+        yield
+    except RotorbeamError as error:
+        raise error.with_prefix(prefix) from None

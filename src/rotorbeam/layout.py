@@ -1,0 +1,232 @@
+"""The rotor as the solvers see it: stations and the uniform fields between them.
+
+A station is placed at every segment end and at every disk and bearing; items
+at one position add up. Between two neighbouring stations lies one *field*: a
+uniform piece of one segment, solved exactly. Station ``j`` joins field ``j - 1``
+(on its left) and field ``j`` (on its right); station 0 is the left end and
+station ``n`` the right end of the shaft.
+
+All arrays are plain numpy arrays, one entry per field or per station, so that
+the physics can be evaluated for all fields and all frequencies at once.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from rotorbeam.model import POSITION_TOLERANCE, Rotor
+
+__all__ = ["Layout", "layout"]
+
+
+@dataclass(frozen=True)
+class Layout:
+    """Stations and fields of a rotor, as arrays.
+
+    Attributes
+    ----------
+    x : ndarray, shape (n + 1,)
+        Station positions, m.
+    segment : ndarray of int, shape (n,)
+        Index of the model segment each field belongs to.
+    length, E, G, rho : ndarray, shape (n,)
+        Field length (m), Young's and shear moduli (Pa), density (kg/m^3).
+    diameter, inner_diameter : ndarray, shape (n,)
+        Outer and inner diameter, m.
+    area, inertia : ndarray, shape (n,)
+        Section area (m^2) and second moment of area (m^4).
+    rotary : ndarray, shape (n,)
+        Second moment of area that carries rotary inertia, m^4 (0 for
+        Euler-Bernoulli).
+    polar : ndarray, shape (n,)
+        Polar second moment that carries the shaft gyroscopic moment, m^4 (0 when
+        the shaft gyroscopic moment is neglected).
+    shear_stiffness : ndarray, shape (n,)
+        ``k G S``, N; ``inf`` for the Rayleigh and Euler-Bernoulli beams.
+    k, c : ndarray, shape (n + 1,)
+        Summed bearing stiffness (N/m, may be ``inf``) and damping (N s/m).
+    mass, Jd, Jp : ndarray, shape (n + 1,)
+        Summed disk mass (kg) and moments of inertia (kg m^2).
+    unbalance : ndarray of complex, shape (n + 1,)
+        Summed ``m e exp(j phase)``, kg m.
+    disks, bearings : tuple of tuple of int
+        Indices of the model's disks and bearings at each station.
+    segment_ends : tuple of bool
+        Whether each station is a segment end.
+    length_scale, stiffness_scale : float
+        Reference length (m) and bending stiffness (N m^2) that make the state
+        vectors dimensionless inside the solvers.
+    """
+
+    x: np.ndarray
+    segment: np.ndarray
+    length: np.ndarray
+    E: np.ndarray
+    G: np.ndarray
+    rho: np.ndarray
+    diameter: np.ndarray
+    inner_diameter: np.ndarray
+    area: np.ndarray
+    inertia: np.ndarray
+    rotary: np.ndarray
+    polar: np.ndarray
+    shear_stiffness: np.ndarray
+    k: np.ndarray
+    c: np.ndarray
+    mass: np.ndarray
+    Jd: np.ndarray
+    Jp: np.ndarray
+    unbalance: np.ndarray
+    disks: tuple[tuple[int, ...], ...]
+    bearings: tuple[tuple[int, ...], ...]
+    segment_ends: tuple[bool, ...]
+    length_scale: float
+    stiffness_scale: float
+
+    @property
+    def n_fields(self) -> int:
+        """Number of fields ``n``."""
+        return len(self.length)
+
+    @property
+    def n_stations(self) -> int:
+        """Number of stations ``n + 1``."""
+        return len(self.x)
+
+    @property
+    def bending_stiffness(self) -> np.ndarray:
+        """``E I`` of each field, N m^2."""
+        return self.E * self.inertia
+
+    @property
+    def section_modulus(self) -> np.ndarray:
+        """Bending section modulus ``W_b = 2 I / d`` of each field, m^3."""
+        return 2.0 * self.inertia / self.diameter
+
+    @property
+    def bare(self) -> np.ndarray:
+        """Stations where no quantity jumps: no item and the same section on both sides."""
+        items = (self.k != 0) | (self.c != 0) | (self.mass != 0) | (self.Jd != 0) | (self.Jp != 0)
+        same = np.zeros(self.n_stations, dtype=bool)
+        names = ("E", "G", "rho", "diameter", "inner_diameter", "shear_stiffness")
+        same[1:-1] = np.all([getattr(self, a)[:-1] == getattr(self, a)[1:] for a in names], axis=0)
+        return same & ~items & (self.unbalance == 0)
+
+    @property
+    def rigid(self) -> np.ndarray:
+        """Stations with an infinitely stiff support."""
+        return np.isinf(self.k)
+
+    def field_at(self, x: np.ndarray, *, side: np.ndarray | int = 1) -> np.ndarray:
+        """Index of the field holding each position.
+
+        Parameters
+        ----------
+        x : array_like
+            Axial positions, m, on the shaft.
+        side : array_like of {-1, +1}
+            At a station, take the field on its left (-1) or right (+1); at the
+            ends the one field there is taken.
+        """
+        x = np.asarray(x, dtype=float)
+        side = np.broadcast_to(np.asarray(side), x.shape)
+        left = np.searchsorted(self.x, x, side="left") - 1
+        right = np.searchsorted(self.x, x, side="right") - 1
+        index = np.where(side < 0, left, right)
+        return np.clip(index, 0, self.n_fields - 1)
+
+
+def _cluster(positions: list[float], tolerance: float) -> list[float]:
+    """Merge positions closer than ``tolerance``; keep the first of each group."""
+    merged: list[float] = []
+    for x in sorted(positions):
+        if not merged or x - merged[-1] > tolerance:
+            merged.append(x)
+    return merged
+
+
+def layout(rotor: Rotor) -> Layout:
+    """Place the stations of ``rotor`` and describe its fields as arrays."""
+    total = rotor.length
+    tolerance = POSITION_TOLERANCE * total
+    ends = list(rotor.segment_ends)
+    items = [d.x for d in rotor.disks] + [b.x for b in rotor.bearings]
+    # Segment ends win over items within the tolerance, so that x = 0.6 and a
+    # cumulative sum of 0.6000000000000001 are one station.
+    stations = _cluster(ends + [min(max(x, 0.0), total) for x in items], tolerance)
+    for i, x in enumerate(stations):
+        near = [e for e in ends if abs(e - x) <= tolerance]
+        if near:
+            stations[i] = near[0]
+    x = np.array(stations)
+
+    def station_of(position: float) -> int:
+        return int(np.argmin(np.abs(x - position)))
+
+    n = len(x) - 1
+    seg_index = np.searchsorted(np.array(ends), 0.5 * (x[:-1] + x[1:])) - 1
+    seg_index = np.clip(seg_index, 0, len(rotor.segments) - 1)
+    segments = [rotor.segments[i] for i in seg_index]
+    length = np.diff(x)
+
+    inertia = np.array([s.inertia for s in segments])
+    timoshenko = rotor.beam == "timoshenko"
+    shear = np.array(
+        [s.kappa * s.material.G * s.area if timoshenko else math.inf for s in segments]
+    )
+    rotary = inertia if rotor.beam != "euler-bernoulli" else np.zeros(n)
+    polar = 2.0 * inertia if rotor.shaft_gyroscopic else np.zeros(n)
+
+    k, c, mass, Jd, Jp = (np.zeros(n + 1) for _ in range(5))
+    unbalance = np.zeros(n + 1, dtype=complex)
+    disks: list[list[int]] = [[] for _ in range(n + 1)]
+    bearings: list[list[int]] = [[] for _ in range(n + 1)]
+    for i, disk in enumerate(rotor.disks):
+        j = station_of(disk.x)
+        mass[j] += disk.mass
+        Jd[j] += disk.Jd
+        Jp[j] += disk.Jp
+        unbalance[j] += disk.unbalance
+        disks[j].append(i)
+    for i, bearing in enumerate(rotor.bearings):
+        j = station_of(bearing.x)
+        k[j] += bearing.k
+        c[j] += bearing.c
+        bearings[j].append(i)
+
+    E = np.array([s.material.E for s in segments])
+    stiffness = E * inertia
+    arrays = dict(
+        x=x,
+        segment=seg_index,
+        length=length,
+        E=E,
+        G=np.array([s.material.G for s in segments]),
+        rho=np.array([s.material.rho for s in segments]),
+        diameter=np.array([s.diameter for s in segments]),
+        inner_diameter=np.array([s.inner_diameter for s in segments]),
+        area=np.array([s.area for s in segments]),
+        inertia=inertia,
+        rotary=rotary,
+        polar=polar,
+        shear_stiffness=shear,
+        k=k,
+        c=c,
+        mass=mass,
+        Jd=Jd,
+        Jp=Jp,
+        unbalance=unbalance,
+    )
+    for array in arrays.values():
+        array.setflags(write=False)
+    return Layout(
+        **arrays,
+        disks=tuple(tuple(d) for d in disks),
+        bearings=tuple(tuple(b) for b in bearings),
+        segment_ends=tuple(any(abs(e - xj) <= tolerance for e in ends) for xj in x),
+        length_scale=total / n,
+        stiffness_scale=float(np.exp(np.mean(np.log(stiffness)))),
+    )

@@ -1,0 +1,141 @@
+"""Results: plain immutable objects holding numpy arrays and their grid.
+
+Every array is in SI units (m, rad, N, N m, Pa, rad/s); the attribute docs say
+which. Results compute nothing but simple derived quantities (magnitudes,
+phases, decibels); the physics lives in :mod:`rotorbeam.analysis`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["ShaftResponse", "StressDistribution"]
+
+
+@dataclass(frozen=True)
+class ShaftResponse:
+    """Complex harmonic response at positions along the shaft, over spin speeds.
+
+    Attributes
+    ----------
+    speed : ndarray, shape (N,)
+        Spin speeds ``Omega``, rad/s.
+    x : ndarray, shape (P,)
+        Axial positions, m. A station where the shear force or bending moment
+        jumps appears twice, first with ``side = -1`` (just left of it), then
+        with ``side = +1`` (just right of it).
+    side : ndarray of int, shape (P,)
+        -1, 0 or +1: left of a station, inside a field, right of a station.
+    W : ndarray of complex, shape (N, P)
+        Lateral displacement ``w_y + j w_z``, m.
+    Psi : ndarray of complex, shape (N, P)
+        Slope (bending rotation) ``psi_z + j psi_y``, rad.
+    Q : ndarray of complex, shape (N, P)
+        Shear force, N.
+    M : ndarray of complex, shape (N, P)
+        Bending moment, N m.
+    direction : str
+        ``"forward"`` (whirl ``omega = +Omega``, the unbalance response) or
+        ``"backward"`` (``omega = -Omega`` under the same load pattern).
+    solver : str
+        ``"assembled"`` or ``"chain"``.
+    condition : ndarray, shape (N,)
+        Condition number of the solver's final 4x4 system at each speed.
+    warnings : tuple of str
+        Numerical trouble met, in plain words.
+    """
+
+    speed: np.ndarray
+    x: np.ndarray
+    side: np.ndarray
+    W: np.ndarray
+    Psi: np.ndarray
+    Q: np.ndarray
+    M: np.ndarray
+    direction: str
+    solver: str
+    condition: np.ndarray
+    warnings: tuple[str, ...] = ()
+
+    @property
+    def amplitude(self) -> np.ndarray:
+        """``|W|``, m, shape (N, P)."""
+        return np.abs(self.W)
+
+    @property
+    def phase(self) -> np.ndarray:
+        """``arg W``, rad in (-pi, pi], shape (N, P)."""
+        return np.angle(self.W)
+
+    @property
+    def amplitude_db(self) -> np.ndarray:
+        """The paper's ``20 log10(|W| / max |W|)``, dB, the maximum over the speeds
+        at each position, shape (N, P)."""
+        amplitude = self.amplitude
+        peak = amplitude.max(axis=0, keepdims=True)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return 20.0 * np.log10(amplitude / peak)
+
+    def index(self, x: float, *, side: int = 1) -> int:
+        """Column of position ``x`` (m); at a station, ``side`` picks -1 left or +1 right."""
+        matches = np.flatnonzero(np.isclose(self.x, x, rtol=0.0, atol=1e-12 * max(1.0, abs(x))))
+        if matches.size == 0:
+            raise KeyError(f"x = {x!r} m is not among the response's positions")
+        if matches.size == 1:
+            return int(matches[0])
+        pick = matches[self.side[matches] == side]
+        return int(pick[0] if pick.size else matches[0])
+
+
+@dataclass(frozen=True)
+class StressDistribution:
+    """Stress amplitudes along the shaft at one spin speed (the paper's eq. 19).
+
+    Attributes
+    ----------
+    speed : float
+        Spin speed, rad/s.
+    x, side : ndarray, shape (P,)
+        Positions (m) and sides as in :class:`ShaftResponse`.
+    deflection : ndarray, shape (P,)
+        ``|W|``, m.
+    moment : ndarray, shape (P,)
+        ``|M|``, N m.
+    shear : ndarray, shape (P,)
+        ``|Q|``, N.
+    sigma : ndarray, shape (P,)
+        Bending stress amplitude ``|M| / W_b``, Pa.
+    tau : ndarray, shape (P,)
+        Average shear stress amplitude ``|Q| / S``, Pa.
+    reduced : ndarray, shape (P,)
+        Reduced (von Mises) stress amplitude ``sqrt(sigma^2 + 3 tau^2)``, Pa.
+    direction, solver : str
+        As in :class:`ShaftResponse`.
+    warnings : tuple of str
+        Numerical trouble met.
+    """
+
+    speed: float
+    x: np.ndarray
+    side: np.ndarray
+    deflection: np.ndarray
+    moment: np.ndarray
+    shear: np.ndarray
+    sigma: np.ndarray
+    tau: np.ndarray
+    reduced: np.ndarray
+    direction: str
+    solver: str
+    warnings: tuple[str, ...] = ()
+
+    @property
+    def max_reduced(self) -> float:
+        """Largest reduced stress amplitude, Pa."""
+        return float(self.reduced.max())
+
+    @property
+    def x_max(self) -> float:
+        """Where the largest reduced stress occurs, m."""
+        return float(self.x[int(np.argmax(self.reduced))])

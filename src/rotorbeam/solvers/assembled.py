@@ -1,0 +1,115 @@
+"""The stable solver: every field's coefficients are unknowns of one banded system.
+
+With ``a_i`` the coefficient vector of field ``i`` (``S_i(x) = X_i(x) a_i`` in the
+bounded basis of :mod:`rotorbeam.field`), the station rule gives 2 rows at each
+end and 4 at each inner station:
+
+    left end:   E_0 X_0(0) a_0                          = f_0
+    station j:  R_j X_j(0) a_j - J_j X_{j-1}(L) a_{j-1} = f_j,   j = 1 .. n-1
+    right end:  E_n X_{n-1}(L) a_{n-1}                  = f_n
+
+a block-bidiagonal matrix of size 4n whose entries never exceed a few units,
+whatever the rotor's length or the frequency (METHOD.md section 5). It is solved
+by one sweep of orthogonal (QR) eliminations from left to right, each on a 6x8
+block and batched over all frequency points, then back-substitution: the cost
+and memory grow linearly with the number of stations, and no entry grows.
+
+The determinant of the system gives the characteristic function ``Delta``: the
+product of the triangular factors' diagonals, the final 4x4 determinant and the
+unit determinants of the orthogonal factors, divided by the basis determinants
+``det X_i(0)`` so that ``Delta`` does not depend on the basis (it is then the
+determinant of the system written for the left-end states of the fields, an
+entire function of ``omega``), and by ``exp(sum Re lambda L)`` so that it stays
+finite.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from rotorbeam.field import basis_states, field_solution
+from rotorbeam.layout import Layout
+from rotorbeam.solvers.common import Solution, condition_number, null_vector, slog_product
+from rotorbeam.station import dimensionless_force, station_rule
+
+__all__ = ["solve"]
+
+
+def solve(
+    layout: Layout,
+    omega: np.ndarray,
+    spin: np.ndarray,
+    force: np.ndarray | None,
+    *,
+    coefficients: bool = True,
+    null: bool = False,
+) -> Solution:
+    """Solve the assembled system; see :func:`rotorbeam.solvers.solve`."""
+    n = layout.n_fields
+    n_points = omega.shape[0]
+    fields = np.arange(n)
+    basis = field_solution(layout, omega, spin, kind="bounded")
+    start = basis_states(basis, np.zeros(n), fields)  # X_i(0): (N, n, 4, 4)
+    end = basis_states(basis, np.ones(n), fields)  # X_i(L)
+    rule = station_rule(layout, omega, spin, basis.length_scale)
+    rhs = rule.rhs(
+        None if force is None else dimensionless_force(layout, force, basis.length_scale), n_points
+    )
+    if null:
+        rhs = np.zeros_like(rhs)
+
+    log_abs = np.zeros(n_points)
+    phase = np.ones(n_points, dtype=complex)
+
+    carry = rule.left_end_rows() @ start[:, 0]  # (N, 2, 4) rows on a_0
+    carry_rhs = rhs[:, 0, 2:4]
+    upper = np.empty((n_points, max(n - 1, 0), 4, 4), dtype=complex)
+    coupling = np.empty_like(upper)
+    upper_rhs = np.empty((n_points, max(n - 1, 0), 4), dtype=complex)
+    zeros = np.zeros((n_points, 2, 4), dtype=complex)
+    for j in range(1, n):
+        left_block = np.concatenate([carry, -rule.jump[:, j] @ end[:, j - 1]], axis=1)
+        right_block = np.concatenate([zeros, rule.right[:, j, :, None] * start[:, j]], axis=1)
+        block_rhs = np.concatenate([carry_rhs, rhs[:, j]], axis=1)
+        q, r = np.linalg.qr(left_block, mode="complete")  # (N, 6, 6), (N, 6, 4)
+        qh = np.conj(np.swapaxes(q, -1, -2))
+        moved = qh @ np.concatenate([right_block, block_rhs[..., None]], axis=2)
+        upper[:, j - 1] = r[:, :4, :]
+        coupling[:, j - 1] = moved[:, :4, :4]
+        upper_rhs[:, j - 1] = moved[:, :4, 4]
+        carry = moved[:, 4:, :4]
+        carry_rhs = moved[:, 4:, 4]
+        step_log, step_phase = slog_product(np.diagonal(r[:, :4, :], axis1=-2, axis2=-1))
+        q_sign, _ = np.linalg.slogdet(q)
+        log_abs += step_log
+        phase *= step_phase * q_sign
+
+    final = np.concatenate([carry, rule.right_end_rows() @ end[:, n - 1]], axis=1)
+    final_rhs = np.concatenate([carry_rhs, rhs[:, n, 2:4]], axis=1)
+    final_sign, final_log = np.linalg.slogdet(final)
+    log_abs += final_log
+    phase *= final_sign
+    basis_sign, basis_log = np.linalg.slogdet(start)
+    log_abs -= basis_log.sum(axis=1) + basis.growth.sum(axis=1)
+    phase /= np.prod(basis_sign, axis=1)
+    condition = condition_number(final)
+
+    coeffs = None
+    if coefficients:
+        coeffs = np.empty((n_points, n, 4), dtype=complex)
+        if null:
+            coeffs[:, n - 1] = null_vector(final)
+        else:
+            coeffs[:, n - 1] = np.linalg.solve(final, final_rhs[..., None])[..., 0]
+        for j in range(n - 1, 0, -1):
+            known = upper_rhs[:, j - 1] - (coupling[:, j - 1] @ coeffs[:, j, :, None])[..., 0]
+            coeffs[:, j - 1] = np.linalg.solve(upper[:, j - 1], known[..., None])[..., 0]
+    return Solution(
+        layout=layout,
+        field=basis,
+        coefficients=coeffs,
+        log_abs_delta=log_abs,
+        delta_phase=phase,
+        condition=condition,
+        solver="assembled",
+    )

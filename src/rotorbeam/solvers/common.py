@@ -1,0 +1,132 @@
+"""What both solvers return, and the one entry point that picks a solver."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal, get_args
+
+import numpy as np
+
+from rotorbeam.errors import RotorbeamError
+from rotorbeam.field import FieldSolution
+from rotorbeam.layout import Layout
+
+__all__ = ["SOLVERS", "Solution", "SolverName", "solve"]
+
+SolverName = Literal["assembled", "chain"]
+SOLVERS: tuple[str, ...] = get_args(SolverName)
+
+
+@dataclass(frozen=True)
+class Solution:
+    """Solution of the rotor equations at a batch of frequency points.
+
+    Attributes
+    ----------
+    layout : Layout
+        Stations and fields solved (the chain solver merges identical fields).
+    field : FieldSolution
+        The exact field solutions used.
+    coefficients : ndarray of complex, shape (N, n, 4) or None
+        Coefficient vector of each field (``None`` when only ``Delta`` was asked).
+    log_abs_delta : ndarray, shape (N,)
+        ``ln |Delta|`` of the scaled characteristic determinant (see
+        :func:`rotorbeam.analysis.characteristic.characteristic`).
+    delta_phase : ndarray of complex, shape (N,)
+        ``Delta / |Delta|``.
+    condition : ndarray, shape (N,)
+        Condition number of the final 4x4 system (``inf`` when singular).
+    solver : str
+        ``"assembled"`` or ``"chain"``.
+    """
+
+    layout: Layout
+    field: FieldSolution
+    coefficients: np.ndarray | None
+    log_abs_delta: np.ndarray
+    delta_phase: np.ndarray
+    condition: np.ndarray
+    solver: str
+
+
+def solve(
+    layout: Layout,
+    omega: np.ndarray,
+    spin: np.ndarray,
+    force: np.ndarray | None = None,
+    *,
+    solver: SolverName = "assembled",
+    coefficients: bool = True,
+    null: bool = False,
+) -> Solution:
+    """Solve the rotor equations at a batch of frequency points.
+
+    Parameters
+    ----------
+    layout : Layout
+        Stations and fields.
+    omega : array_like, shape (N,)
+        Signed whirl frequency, rad/s; may be complex.
+    spin : array_like, shape (N,)
+        Spin speed, rad/s.
+    force : array_like of complex, shape (N, n + 1), optional
+        Force at each station, N (the unbalance force ``m e Omega^2 exp(j phase)``).
+    solver : {"assembled", "chain"}
+        The stable block-banded assembly (default) or the paper's chain of
+        coefficient transfer matrices.
+    coefficients : bool
+        Also return the coefficient vectors (else only ``Delta``).
+    null : bool
+        Return a null vector of the homogeneous system instead of the forced
+        solution (for mode shapes at a root of ``Delta``).
+
+    Returns
+    -------
+    Solution
+    """
+    from rotorbeam.solvers import assembled, chain
+
+    if solver == "assembled":
+        run = assembled.solve
+    elif solver == "chain":
+        run = chain.solve
+    else:
+        allowed = ", ".join(repr(s) for s in SOLVERS)
+        raise RotorbeamError(f"solver = {solver!r}: must be one of {allowed}")
+    omega = np.atleast_1d(np.asarray(omega, dtype=complex))
+    spin = np.broadcast_to(np.asarray(spin, dtype=float), omega.shape)
+    if not (np.all(np.isfinite(omega)) and np.all(np.isfinite(spin))):
+        raise RotorbeamError("whirl frequencies and spin speeds must be finite numbers")
+    return run(layout, omega, spin, force, coefficients=coefficients, null=null)
+
+
+def slog_product(values: np.ndarray, axis: int = -1) -> tuple[np.ndarray, np.ndarray]:
+    """``ln |prod|`` and ``prod / |prod|`` of complex values along ``axis``."""
+    magnitude = np.abs(values)
+    with np.errstate(divide="ignore"):
+        log_abs = np.log(magnitude).sum(axis=axis)
+    phase = np.where(magnitude > 0, values / np.where(magnitude > 0, magnitude, 1.0), 1.0)
+    return log_abs, np.prod(phase, axis=axis)
+
+
+def null_vector(matrix: np.ndarray) -> np.ndarray:
+    """Right singular vector of the smallest singular value, for each matrix (..., 4, 4)."""
+    _, _, vh = np.linalg.svd(matrix)
+    return np.conj(vh[..., -1, :])
+
+
+def condition_number(matrix: np.ndarray) -> np.ndarray:
+    """1-norm condition number of each matrix (..., m, m); ``inf`` where singular."""
+    out = np.full(matrix.shape[:-2], np.inf)
+    finite = np.all(np.isfinite(matrix), axis=(-2, -1))
+    if finite.any():
+        good = matrix[finite]
+        sign, _ = np.linalg.slogdet(good)
+        ok = sign != 0
+        norm = np.abs(good).sum(axis=-2).max(axis=-1)
+        values = np.full(good.shape[:-2], np.inf)
+        if ok.any():
+            inverse = np.linalg.inv(good[ok])
+            values[ok] = norm[ok] * np.abs(inverse).sum(axis=-2).max(axis=-1)
+        out[finite] = values
+    return out

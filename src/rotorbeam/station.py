@@ -1,0 +1,114 @@
+"""The station rule (METHOD.md section 4): one rule for disks, bearings and joints.
+
+Across station ``j`` the displacement ``W`` and slope ``Psi`` are continuous and
+
+    Q+ = Q- + (k + j omega c - m omega^2) W - F
+    M+ = M- - (J_d omega^2 - J_p Omega omega) Psi
+
+with the unbalance force ``F = m e Omega^2 exp(j phase)``. In the solvers'
+dimensionless state (see :func:`rotorbeam.field.state_scale`) the rule is written
+as four equations
+
+    R S+ - J S- = f,      R = diag(1, 1, alpha, 1),
+                          J = [[1, 0, 0, 0], [0, 1, 0, 0],
+                               [alpha kd, 0, alpha, 0], [0, -jd, 0, 1]],
+                          f = [0, 0, -alpha F, 0],
+
+where ``kd`` and ``jd`` are the dimensionless bracketed terms above and the shear
+row is divided by ``1 + k`` (``alpha = 1 / (1 + k)``), so that an infinitely stiff
+support (``alpha = 0``) becomes the condition ``W = 0`` with its reaction free.
+At the left end ``S- = [W+, Psi+, 0, 0]`` and at the right end ``S+ = [W-, Psi-, 0, 0]``:
+the free-end conditions. A bare joint between two different segments is the
+identity rule.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from rotorbeam.layout import Layout
+
+__all__ = ["StationRule", "station_rule"]
+
+#: Projector on (W, Psi): the state of a free end next to a station.
+END = np.diag([1.0, 1.0, 0.0, 0.0])
+
+
+@dataclass(frozen=True)
+class StationRule:
+    """The station rule at every station and frequency point.
+
+    Attributes
+    ----------
+    right : ndarray, shape (N, n + 1, 4)
+        Diagonal of ``R`` (acts on the state right of the station).
+    jump : ndarray of complex, shape (N, n + 1, 4, 4)
+        ``J`` (acts on the state left of the station).
+    force_row : ndarray, shape (N, n + 1)
+        ``-alpha``: the shear row's right-hand side per unit of dimensionless force.
+    """
+
+    right: np.ndarray
+    jump: np.ndarray
+    force_row: np.ndarray
+
+    def rhs(self, force: np.ndarray | None, n_points: int) -> np.ndarray:
+        """Right-hand sides ``f``, shape (N, n + 1, 4), for dimensionless forces (N, n + 1)."""
+        f = np.zeros((n_points, self.right.shape[1], 4), dtype=complex)
+        if force is not None:
+            f[..., 2] = self.force_row * force
+        return f
+
+    def left_end_rows(self) -> np.ndarray:
+        """Rows ``(R - J END)[2:4]`` of the left end, acting on the state right of it: (N, 2, 4)."""
+        right = self.right[:, 0, :, None] * np.eye(4)
+        return (right - self.jump[:, 0] @ END)[:, 2:4]
+
+    def right_end_rows(self) -> np.ndarray:
+        """Rows ``(R END - J)[2:4]`` of the right end, acting on the state left of it: (N, 2, 4)."""
+        right = self.right[:, -1, :, None] * END
+        return (right - self.jump[:, -1])[:, 2:4]
+
+
+def dimensionless_force(layout: Layout, force: np.ndarray, length_scale: np.ndarray) -> np.ndarray:
+    """Forces (N, n + 1) in N at the stations in the solvers' dimensionless unit."""
+    return np.asarray(force) * (np.asarray(length_scale)[:, None] ** 2 / layout.stiffness_scale)
+
+
+def station_rule(
+    layout: Layout, omega: np.ndarray, spin: np.ndarray, length_scale: np.ndarray
+) -> StationRule:
+    """Build the station rule of every station.
+
+    Parameters
+    ----------
+    layout : Layout
+        Stations and fields.
+    omega, spin : ndarray, shape (N,)
+        Whirl frequency and spin speed, rad/s.
+    length_scale : ndarray, shape (N,)
+        The solvers' length scale at each point (see :mod:`rotorbeam.field`), m.
+    """
+    omega = np.asarray(omega, dtype=complex).reshape(-1, 1)
+    spin = np.asarray(spin, dtype=float).reshape(-1, 1)
+    ell = np.asarray(length_scale, dtype=float).reshape(-1, 1)
+    ei0 = layout.stiffness_scale
+    rigid = layout.rigid
+    k = np.where(rigid, 0.0, layout.k) * ell**3 / ei0
+    alpha = np.where(rigid, 0.0, 1.0 / (1.0 + k))
+    dynamic = (1j * omega * layout.c - omega**2 * layout.mass) * ell**3 / ei0
+    alpha_kd = np.where(rigid, 1.0, alpha * (k + dynamic))
+    jd = (layout.Jd * omega**2 - layout.Jp * spin * omega) * ell / ei0
+    n_points, n_stations = alpha_kd.shape
+    jump = np.zeros((n_points, n_stations, 4, 4), dtype=complex)
+    jump[..., 0, 0] = 1.0
+    jump[..., 1, 1] = 1.0
+    jump[..., 2, 0] = alpha_kd
+    jump[..., 2, 2] = alpha
+    jump[..., 3, 1] = -jd
+    jump[..., 3, 3] = 1.0
+    right = np.ones((n_points, n_stations, 4))
+    right[..., 2] = alpha
+    return StationRule(right=right, jump=jump, force_row=-alpha)

@@ -1,0 +1,54 @@
+"""Shared fixtures: the example rotors and small builders."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+import rotorbeam as rb
+
+ROOT = Path(__file__).resolve().parents[1]
+EXAMPLES = ROOT / "examples"
+
+
+def steel(E: float = 210e9, nu: float = 0.3, rho: float = 7900.0) -> rb.Material:
+    return rb.Material.from_constants(E=E, nu=nu, rho=rho, name="steel")
+
+
+def uniform_shaft(
+    *,
+    length: float = 1.0,
+    diameter: float = 0.05,
+    material: rb.Material | None = None,
+    shear_coefficient: float | None = 0.75,
+    pieces: int = 1,
+    disks: tuple[rb.Disk, ...] = (),
+    bearings: tuple[rb.Bearing, ...] | None = None,
+    beam: str = "timoshenko",
+    shaft_gyroscopic: bool = True,
+) -> rb.Rotor:
+    """A uniform shaft in ``pieces`` equal segments, pinned (rigid supports) at both ends."""
+    material = material or rb.Material.from_constants(E=211e9, nu=0.3, rho=7810.0)
+    segment = rb.Segment(
+        length=length / pieces,
+        diameter=diameter,
+        material=material,
+        shear_coefficient=shear_coefficient,
+    )
+    if bearings is None:
+        bearings = (rb.Bearing(0.0, math.inf), rb.Bearing(length, math.inf))
+    return rb.Rotor(
+        segments=(segment,) * pieces,
+        disks=disks,
+        bearings=bearings,
+        beam=beam,
+        shaft_gyroscopic=shaft_gyroscopic,
+    )
+
+
+@pytest.fixture(scope="session")
+def paper_rotor() -> rb.Rotor:
+    """The paper's validation rotor, k = 1e8 N/m, c = 10000 N s/m (examples/kandouci2024.toml)."""
+    return rb.load_model(EXAMPLES / "kandouci2024.toml")
