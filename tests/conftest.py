@@ -3,6 +3,11 @@
 from __future__ import annotations
 
 import math
+import os
+
+# The tests' dense eigen-solves are small: BLAS threads only fight over the two cores.
+for _name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_name, "1")
 from pathlib import Path
 
 import pytest

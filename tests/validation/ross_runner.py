@@ -1,0 +1,486 @@
+"""Drive ROSS (ross-rotordynamics 3.1) from a JSON request: ``python ross_runner.py IN OUT``.
+
+This script runs INSIDE the ROSS virtual environment (Python >= 3.13) and must not
+import rotorbeam. ``tests/validation/ross_bridge.py`` writes the request, runs this
+script in a subprocess and reads the result. Everything is SI: m, kg, kg m^2, N/m,
+N s/m, Pa, rad, rad/s.
+
+Request
+-------
+::
+
+    {
+      "rotor": {
+        "segments": [{"length", "diameter", "inner_diameter", "E", "G", "rho",
+                      "shear_coefficient"}],   # null: ROSS's default (Cowper)
+        "disks": [{"x", "mass", "Jd", "Jp", "eccentricity", "phase"}],
+        "bearings": [{"x", "k", "c"}],         # k null: rigid (see rigid_stiffness)
+        "beam": "timoshenko" | "rayleigh" | "euler-bernoulli",
+        "shaft_gyroscopic": true | false
+      },
+      "elements_per_segment": 8,
+      "tasks": [
+        {"kind": "modal", "speeds": [...], "modes": 6, "sparse": true, "repeat": 0},
+        {"kind": "unbalance", "speeds": [...], "positions": [...], "repeat": 0},
+        {"kind": "critical_speeds", "count": 3, "undamped": true, "rtol": 1e-10}
+      ],
+      "options": {"disable_jit": false, "rigid_stiffness": null}
+    }
+
+Mesh
+----
+Each segment is cut at every disk, bearing and response position strictly inside it;
+its ``elements_per_segment`` elements are shared out among the pieces in proportion
+to their lengths (largest remainder, at least one per piece), and each piece is cut
+into equal elements. So a segment has exactly ``elements_per_segment`` elements
+unless it has more pieces than that. Response positions of every unbalance task are
+mesh nodes (the mesh is built once for all tasks and reported).
+
+Model mapping
+-------------
+``timoshenko``: ``shear_effects = rotary_inertia = True``; ``rayleigh``: shear off,
+rotary inertia on; ``euler-bernoulli``: both off; ``gyroscopic = shaft_gyroscopic``.
+ROSS computes the shear coefficient itself (``shear_method_calc="cowper"``, Cowper
+1966, the same formula as ``rotorbeam.model.cowper_shear_coefficient``) and has no
+argument for a given one: a given ``shear_coefficient`` is imposed after
+construction by setting the element's ``kappa`` and ``phi = 12 E I / (G kappa A L^2)``
+(every matrix of the element is a property computed from ``phi``). Bearings are
+``BearingElement(kxx = kyy = k, cxx = cyy = c)``; ROSS has no rigid support, so a
+rigid one gets ``rigid_stiffness`` (default 1e6 times the largest element bending
+stiffness ``12 E I / Le^3``).
+
+Conventions
+-----------
+ROSS's coordinates are x (horizontal), y (vertical), z (axial), spin about +z; a
+phasor ``X`` means ``x(t) = Re(X exp(j w t))``. The unbalance force is
+``F_x + j F_y = m e Omega^2 exp(j (Omega t + phase))`` and ROSS's forward whirl turns
+from x towards y. Mapping ROSS (x, y, z) to rotorbeam (y, z, x) keeps both frames
+right-handed, so rotorbeam's ``w = w_y + j w_z = W_f exp(+j Omega t) + W_b
+exp(-j Omega t)`` has ``W_f = (X + j Y) / 2`` and ``W_b = (conj X + j conj Y) / 2``
+(``W_b = 0`` and ``W_f = X`` for an isotropic rotor).
+
+Results (one entry in "tasks" per request task, in order; floats null when NaN)
+-------------------------------------------------------------------------------
+modal: per speed, the first ``modes`` lateral modes sorted by damped frequency, each
+``{"wn": |lambda|, "wd": Im lambda, "log_dec", "damping_ratio", "whirl":
+"forward"|"backward"|"mixed", "eigenvalue": [Re, Im]}``; ROSS's torsional and axial
+modes in that band are listed apart under "other_modes". Note ROSS's ``wn`` is the
+modulus of the damped eigenvalue, not the frequency of the system with c = 0.
+unbalance: per position, its node, and per speed ``W_forward``/``W_backward``
+``[Re, Im]`` (m), ``amplitude`` = ``|W_forward|`` and ``phase`` = ``arg W_forward``,
+plus ROSS's raw ``x``/``y`` phasors.
+critical_speeds: ROSS's ``run_critical_speed`` (Newton iteration of ``speed =
+wd_i(speed)`` on the i-th mode) on the rotor (without bearing damping when
+``undamped``); the first ``count`` forward and ``count`` backward lateral ones.
+
+Timing: ``"repeat": R`` runs a task R more times after the first call and reports
+``timing = {"first_call_s", "times_s": [...]}``; the top level has
+``timing = {"import_s", "build_s"}``. ROSS caches ``run_modal`` and the frequency
+response per rotor (``methodtools.lru_cache``, up to 128 calls each); the runner clears
+those caches before every task call (and between unbalance chunks) so that repeats
+measure real work and memory stays bounded. The first call that
+builds mode shapes includes numba's compilation of ROSS's orbit routine (about 7 s),
+unless ``options.disable_jit`` sets ``NUMBA_DISABLE_JIT=1`` before ROSS is imported.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import platform
+import sys
+import time
+import traceback
+import warnings
+
+RUNNER_VERSION = 1
+POSITION_TOLERANCE = 1e-9  # fraction of the shaft length: positions closer are one node
+
+
+def _float(value):
+    value = float(value)
+    return value if math.isfinite(value) else None
+
+
+def _complex_pair(value):
+    return [_float(value.real), _float(value.imag)]
+
+
+# --------------------------------------------------------------------------- mesh
+
+
+def _allocate(total, lengths):
+    """Split ``total`` elements among pieces in proportion to ``lengths``."""
+    length = math.fsum(lengths)
+    shares = [total * piece / length for piece in lengths]
+    counts = [max(1, math.floor(share)) for share in shares]
+    spare = total - sum(counts)
+    if spare > 0:
+        order = sorted(range(len(lengths)), key=lambda i: (-(shares[i] - counts[i]), i))
+        for i in order[:spare]:
+            counts[i] += 1
+    return counts
+
+
+def build_mesh(rotor, elements_per_segment, extra_positions=()):
+    """Node positions and per-element (segment index, length) of the FE mesh."""
+    segments = rotor["segments"]
+    ends = [0.0]
+    for segment in segments:
+        ends.append(ends[-1] + float(segment["length"]))
+    total_length = ends[-1]
+    tol = POSITION_TOLERANCE * total_length
+    points = sorted(
+        [float(d["x"]) for d in rotor.get("disks", [])]
+        + [float(b["x"]) for b in rotor.get("bearings", [])]
+        + [float(x) for x in extra_positions]
+    )
+    nodes = [0.0]
+    elements = []
+    for index, (a, b) in enumerate(zip(ends[:-1], ends[1:], strict=True)):
+        cuts = []
+        for p in points:
+            if a + tol < p < b - tol and (not cuts or p - cuts[-1] > tol):
+                cuts.append(p)
+        bounds = [a, *cuts, b]
+        lengths = [right - left for left, right in zip(bounds[:-1], bounds[1:], strict=True)]
+        for left, piece, count in zip(
+            bounds[:-1], lengths, _allocate(elements_per_segment, lengths), strict=True
+        ):
+            for k in range(count):
+                elements.append((index, piece / count))
+                nodes.append(left + piece * (k + 1) / count)
+        nodes[-1] = b
+    return nodes, elements, tol
+
+
+def node_at(nodes, x, tol):
+    best = min(range(len(nodes)), key=lambda i: abs(nodes[i] - x))
+    if abs(nodes[best] - x) > max(tol, 1e-12):
+        raise ValueError(f"position {x} m is not a mesh node (nearest {nodes[best]} m)")
+    return best
+
+
+# -------------------------------------------------------------------------- model
+
+
+def build_rotor(rs, rotor, nodes, elements, tol, *, rigid_stiffness=None, undamped=False):
+    beam = rotor.get("beam", "timoshenko")
+    if beam not in ("timoshenko", "rayleigh", "euler-bernoulli"):
+        raise ValueError(f"unknown beam model {beam!r}")
+    shear = beam == "timoshenko"
+    rotary = beam != "euler-bernoulli"
+    gyroscopic = bool(rotor.get("shaft_gyroscopic", True))
+    materials = {}
+    shaft = []
+    kappas = []
+    bending = 0.0
+    for index, length in elements:
+        segment = rotor["segments"][index]
+        key = (float(segment["E"]), float(segment["G"]), float(segment["rho"]))
+        if key not in materials:
+            materials[key] = rs.Material(
+                name=f"rotorbeam_material_{len(materials)}", rho=key[2], E=key[0], G_s=key[1]
+            )
+        element = rs.ShaftElement(
+            L=length,
+            idl=float(segment.get("inner_diameter", 0.0) or 0.0),
+            odl=float(segment["diameter"]),
+            material=materials[key],
+            shear_effects=shear,
+            rotary_inertia=rotary,
+            gyroscopic=gyroscopic,
+        )
+        given = segment.get("shear_coefficient")
+        if shear and given is not None:
+            element.kappa = float(given)
+            element.phi = (
+                12.0
+                * element.material.E
+                * element.Ie
+                / (element.material.G_s * element.kappa * element.A * element.L**2)
+            )
+        kappas.append(float(element.kappa) if shear else None)
+        bending = max(bending, 12.0 * element.material.E * element.Ie / element.L**3)
+        shaft.append(element)
+
+    if rigid_stiffness is None:
+        rigid_stiffness = 1e6 * bending
+    disks = []
+    disk_nodes = []
+    for disk in rotor.get("disks", []):
+        n = node_at(nodes, float(disk["x"]), tol)
+        disk_nodes.append(n)
+        disks.append(
+            rs.DiskElement(
+                n=n,
+                m=float(disk["mass"]),
+                Id=float(disk.get("Jd", 0.0)),
+                Ip=float(disk.get("Jp", 0.0)),
+            )
+        )
+    supports = {}
+    bearing_nodes = []
+    for bearing in rotor.get("bearings", []):
+        n = node_at(nodes, float(bearing["x"]), tol)
+        bearing_nodes.append(n)
+        k = bearing.get("k")
+        k = rigid_stiffness if k is None or math.isinf(float(k)) else float(k)
+        c = 0.0 if undamped else float(bearing.get("c", 0.0) or 0.0)
+        old_k, old_c = supports.get(n, (0.0, 0.0))
+        supports[n] = (old_k + k, old_c + c)
+    bearings = [
+        rs.BearingElement(n=n, kxx=k, kyy=k, cxx=c, cyy=c)
+        for n, (k, c) in sorted(supports.items())
+        if k > 0.0 or c > 0.0
+    ]
+    model = rs.Rotor(shaft, disks, bearings)
+    mesh = {
+        "nodes_x": nodes,
+        "n_elements": len(shaft),
+        "element_lengths": [length for _, length in elements],
+        "element_segment": [index for index, _ in elements],
+        "kappa": kappas,
+        "disk_nodes": disk_nodes,
+        "bearing_nodes": bearing_nodes,
+        "rigid_stiffness": rigid_stiffness,
+        "ndof": int(model.ndof),
+        "dof_per_node": int(model.number_dof),
+    }
+    return model, mesh
+
+
+# -------------------------------------------------------------------------- tasks
+
+
+def _whirl(shape):
+    return None if shape.whirl is None else str(shape.whirl).lower()
+
+
+def clear_caches(model):
+    """Empty ROSS's per-instance caches (``methodtools.lru_cache`` on ``run_modal`` and
+    ``_run_freq_response``); the class-level ``cache_clear`` does not reach them."""
+    model.run_modal.cache_clear()
+    model._run_freq_response.cache_clear()
+
+
+def modal_at(model, speed, modes, sparse):
+    limit = 2 * model.ndof - 4
+    num = min(limit, 2 * (modes + 4))
+    while True:
+        result = model.run_modal(speed, num_modes=num, sparse=sparse)
+        lateral = [i for i, shape in enumerate(result.shapes) if shape.mode_type == "Lateral"]
+        if len(lateral) >= modes or num >= limit:
+            break
+        num = min(limit, 2 * num)
+    chosen = lateral[:modes]
+    top = result.wd[chosen[-1]] if chosen else math.inf
+    records = []
+    for i in chosen:
+        records.append(
+            {
+                "wn": _float(result.wn[i]),
+                "wd": _float(result.wd[i]),
+                "log_dec": _float(result.log_dec[i]),
+                "damping_ratio": _float(result.damping_ratio[i]),
+                "whirl": _whirl(result.shapes[i]),
+                "eigenvalue": _complex_pair(complex(result.evalues[i])),
+            }
+        )
+    others = [
+        {"wd": _float(result.wd[i]), "type": result.shapes[i].mode_type.lower()}
+        for i, shape in enumerate(result.shapes)
+        if shape.mode_type != "Lateral" and result.wd[i] <= top
+    ]
+    return {"speed": float(speed), "modes": records, "other_modes": others}
+
+
+def run_modal_task(rs, model, mesh, task):
+    modes = int(task.get("modes", 6))
+    sparse = bool(task.get("sparse", True))
+    clear_caches(model)
+    return {"speeds": [modal_at(model, float(s), modes, sparse) for s in task["speeds"]]}
+
+
+def run_unbalance_task(rs, model, mesh, task, rotor, tol):
+    import numpy as np
+
+    speeds = np.asarray([float(s) for s in task["speeds"]], dtype=float)
+    nodes = mesh["nodes_x"]
+    targets = [node_at(nodes, float(x), tol) for x in task["positions"]]
+    unbalanced = [
+        (n, float(d["mass"]) * float(d.get("eccentricity", 0.0)), float(d.get("phase", 0.0)))
+        for n, d in zip(mesh["disk_nodes"], rotor.get("disks", []), strict=True)
+        if float(d["mass"]) * float(d.get("eccentricity", 0.0)) != 0.0
+    ]
+    dof = model.number_dof
+    X = np.zeros((len(speeds), len(targets)), dtype=complex)
+    Y = np.zeros_like(X)
+    if unbalanced and len(speeds):
+        # ROSS keeps the full ndof x ndof x n_speeds FRF three times over: chunk it.
+        chunk = max(1, int(2e8 // (48 * model.ndof**2)))
+        node_list = [u[0] for u in unbalanced]
+        magnitudes = [u[1] for u in unbalanced]
+        phases = [u[2] for u in unbalanced]
+        for start in range(0, len(speeds), chunk):
+            part = speeds[start : start + chunk]
+            clear_caches(model)
+            response = model.run_unbalance_response(
+                node=node_list,
+                unbalance_magnitude=magnitudes,
+                unbalance_phase=phases,
+                speed_range=part,
+            )
+            resp = response.forced_resp  # (ndof, n_speeds)
+            for j, n in enumerate(targets):
+                X[start : start + len(part), j] = resp[dof * n + 0, :]
+                Y[start : start + len(part), j] = resp[dof * n + 1, :]
+            del response, resp
+            clear_caches(model)
+    forward = (X + 1j * Y) / 2.0
+    backward = (np.conj(X) + 1j * np.conj(Y)) / 2.0
+    positions = []
+    for j, (x, n) in enumerate(zip(task["positions"], targets, strict=True)):
+        positions.append(
+            {
+                "x": float(x),
+                "node": n,
+                "node_x": nodes[n],
+                "W_forward": [_complex_pair(v) for v in forward[:, j]],
+                "W_backward": [_complex_pair(v) for v in backward[:, j]],
+                "amplitude": [_float(v) for v in np.abs(forward[:, j])],
+                "phase": [_float(v) for v in np.angle(forward[:, j])],
+                "x_phasor": [_complex_pair(v) for v in X[:, j]],
+                "y_phasor": [_complex_pair(v) for v in Y[:, j]],
+            }
+        )
+    return {"speeds": [float(s) for s in speeds], "positions": positions}
+
+
+def run_critical_task(rs, model, mesh, task, rotor, nodes, elements, tol, rigid):
+    count = int(task.get("count", 3))
+    undamped = bool(task.get("undamped", True))
+    rtol = float(task.get("rtol", 1e-10))
+    if undamped and any(float(b.get("c", 0.0) or 0.0) > 0.0 for b in rotor.get("bearings", [])):
+        model, _ = build_rotor(
+            rs, rotor, nodes, elements, tol, rigid_stiffness=rigid, undamped=True
+        )
+    num_modes = min(2 * model.ndof - 4, 2 * (2 * count + 4))
+    clear_caches(model)
+    result = model.run_critical_speed(num_modes=num_modes, rtol=rtol)
+    wn, wd = result.wn(), result.wd()
+    found = []
+    for i in range(len(wd)):
+        whirl = result.whirl_direction[i]
+        whirl = None if whirl is None or str(whirl) == "None" else str(whirl).lower()
+        found.append(
+            {
+                "wn": _float(wn[i]),
+                "wd": _float(wd[i]),
+                "log_dec": _float(result.log_dec[i]),
+                "damping_ratio": _float(result.damping_ratio[i]),
+                "whirl": whirl,
+            }
+        )
+    lateral = [f for f in found if f["whirl"] is not None]
+    lateral.sort(key=lambda f: math.inf if f["wd"] is None else f["wd"])
+    return {
+        "undamped": undamped,
+        "forward": [f for f in lateral if f["whirl"] == "forward"][:count],
+        "backward": [f for f in lateral if f["whirl"] == "backward"][:count],
+        "all": found,
+    }
+
+
+# --------------------------------------------------------------------------- main
+
+
+def run(request):
+    options = request.get("options") or {}
+    if options.get("disable_jit"):
+        os.environ["NUMBA_DISABLE_JIT"] = "1"
+    start = time.perf_counter()
+    import numpy as np
+    import ross as rs
+
+    import_s = time.perf_counter() - start
+
+    rotor = request["rotor"]
+    tasks = request.get("tasks", [])
+    extra = [x for t in tasks if t.get("kind") == "unbalance" for x in t.get("positions", [])]
+    nodes, elements, tol = build_mesh(rotor, int(request["elements_per_segment"]), extra)
+    start = time.perf_counter()
+    model, mesh = build_rotor(
+        rs, rotor, nodes, elements, tol, rigid_stiffness=options.get("rigid_stiffness")
+    )
+    build_s = time.perf_counter() - start
+    rigid = mesh["rigid_stiffness"]
+
+    results = []
+    for task in tasks:
+        kind = task.get("kind")
+        if kind == "modal":
+            call = lambda task=task: run_modal_task(rs, model, mesh, task)  # noqa: E731
+        elif kind == "unbalance":
+            call = lambda task=task: run_unbalance_task(rs, model, mesh, task, rotor, tol)  # noqa: E731
+        elif kind == "critical_speeds":
+            call = lambda task=task: run_critical_task(  # noqa: E731
+                rs, model, mesh, task, rotor, nodes, elements, tol, rigid
+            )
+        else:
+            results.append({"kind": kind, "error": f"unknown task kind {kind!r}"})
+            continue
+        caught = []
+        try:
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                t0 = time.perf_counter()
+                entry = call()
+                first = time.perf_counter() - t0
+                times = []
+                for _ in range(int(task.get("repeat", 0) or 0)):
+                    t0 = time.perf_counter()
+                    call()
+                    times.append(time.perf_counter() - t0)
+            entry["timing"] = {"first_call_s": first, "times_s": times}
+        except Exception as error:  # one task failing should not hide the others
+            entry = {
+                "error": f"{type(error).__name__}: {error}",
+                "traceback": traceback.format_exc(),
+            }
+        entry["kind"] = kind
+        entry["warnings"] = sorted({str(w.message) for w in caught})
+        results.append(entry)
+
+    return {
+        "runner_version": RUNNER_VERSION,
+        "ross_version": rs.__version__,
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "jit_disabled": os.environ.get("NUMBA_DISABLE_JIT") == "1",
+        "timing": {"import_s": import_s, "build_s": build_s},
+        "mesh": mesh,
+        "tasks": results,
+    }
+
+
+def main(argv):
+    if len(argv) != 3:
+        print("usage: ross_runner.py REQUEST.json RESULT.json", file=sys.stderr)
+        return 2
+    with open(argv[1], encoding="utf-8") as handle:
+        request = json.load(handle)
+    try:
+        result = run(request)
+        code = 0
+    except Exception as error:
+        result = {"error": f"{type(error).__name__}: {error}", "traceback": traceback.format_exc()}
+        code = 1
+    with open(argv[2], "w", encoding="utf-8") as handle:
+        json.dump(result, handle, allow_nan=False)
+    return code
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
