@@ -154,7 +154,7 @@ def simply_supported_fourier(
 
     with ``p_n = 2 F sin(k_n a) / L`` and ``J = I omega^2 - I_p Omega omega``. For the
     Rayleigh and Euler-Bernoulli beams (``shear_coefficient=None``) the shear
-    stiffness is infinite: ``B = k A`` and ``(rho S omega^2 - rho J k^2 - EI k^4) A = -p_n``.
+    stiffness is infinite: ``B = k A`` and ``(rho S omega^2 + rho J k^2 - EI k^4) A = -p_n``.
     ``A_n`` falls like ``n^-4``, so ``terms`` terms leave a relative error near ``terms^-3``.
     """
     n = np.arange(1, terms + 1)
@@ -164,7 +164,7 @@ def simply_supported_fourier(
         2 * inertia * spin * omega if gyroscopic else 0.0
     )
     if shear_coefficient is None:
-        A = -p / (rho * area * omega**2 - rho * J * k**2 - E * inertia * k**4)
+        A = -p / (rho * area * omega**2 + rho * J * k**2 - E * inertia * k**4)
         B = k * A
     else:
         kgs = shear_coefficient * G * area

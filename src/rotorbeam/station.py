@@ -48,11 +48,16 @@ class StationRule:
         ``J`` (acts on the state left of the station).
     force_row : ndarray, shape (N, n + 1)
         ``-alpha``: the shear row's right-hand side per unit of dimensionless force.
+    log_row_scale : ndarray, shape (N, n + 1)
+        ``ln`` of the factor by which the station's rows (4 inside, 2 at the ends)
+        were scaled from the physical equations (state jumps in SI units, ``-W = 0``
+        for a rigid support): the solvers use it to give ``Delta`` in physical units.
     """
 
     right: np.ndarray
     jump: np.ndarray
     force_row: np.ndarray
+    log_row_scale: np.ndarray
 
     def rhs(self, force: np.ndarray | None, n_points: int) -> np.ndarray:
         """Right-hand sides ``f``, shape (N, n + 1, 4), for dimensionless forces (N, n + 1)."""
@@ -111,4 +116,12 @@ def station_rule(
     jump[..., 3, 3] = 1.0
     right = np.ones((n_points, n_stations, 4))
     right[..., 2] = alpha
-    return StationRule(right=right, jump=jump, force_row=-alpha)
+    # Rows are diag(1, 1, alpha, 1) D^-1 times the physical jump equations, with
+    # D = diag(l, 1, EI0 / l^2, EI0 / l); a rigid support's shear row is -W / l.
+    with np.errstate(divide="ignore"):
+        log_alpha = np.log(alpha)
+    inner = np.where(rigid, -np.log(ell * ei0), log_alpha + np.log(ell**2 / ei0**2))
+    ends = np.where(rigid, -np.log(ei0), log_alpha + np.log(ell**3 / ei0**2))
+    log_row_scale = inner.copy()
+    log_row_scale[:, [0, -1]] = ends[:, [0, -1]]
+    return StationRule(right=right, jump=jump, force_row=-alpha, log_row_scale=log_row_scale)

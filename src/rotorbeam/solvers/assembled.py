@@ -29,7 +29,13 @@ import numpy as np
 
 from rotorbeam.field import basis_states, field_solution
 from rotorbeam.layout import Layout
-from rotorbeam.solvers.common import Solution, condition_number, null_vector, slog_product
+from rotorbeam.solvers.common import (
+    Solution,
+    condition_number,
+    delta_scale,
+    null_vector,
+    slog_product,
+)
 from rotorbeam.station import dimensionless_force, station_rule
 
 __all__ = ["solve"]
@@ -110,6 +116,7 @@ def solve(
         coefficients=coeffs,
         log_abs_delta=log_abs,
         delta_phase=phase,
+        log_delta_scale=delta_scale(basis, rule, layout),
         condition=condition,
         solver="assembled",
     )

@@ -27,7 +27,7 @@ import numpy as np
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.field import basis_states, field_solution
 from rotorbeam.layout import Layout
-from rotorbeam.solvers.common import Solution, condition_number, null_vector
+from rotorbeam.solvers.common import Solution, condition_number, delta_scale, null_vector
 from rotorbeam.station import dimensionless_force, station_rule
 
 __all__ = ["solve", "merged"]
@@ -147,6 +147,7 @@ def solve(
         coefficients=coeffs,
         log_abs_delta=log_abs,
         delta_phase=phase,
+        log_delta_scale=delta_scale(basis, rule, chain_layout),
         condition=condition,
         solver="chain",
     )

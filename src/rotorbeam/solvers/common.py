@@ -34,6 +34,11 @@ class Solution:
         :func:`rotorbeam.analysis.characteristic.characteristic`).
     delta_phase : ndarray of complex, shape (N,)
         ``Delta / |Delta|``.
+    log_delta_scale : ndarray, shape (N,)
+        ``ln |Delta_SI| - ln |Delta|``: adding it gives the determinant of the system
+        written in SI units for the left-end states of the fields, an entire
+        function of ``omega`` (for root finding in the complex plane), whose phase is
+        ``delta_phase`` too.
     condition : ndarray, shape (N,)
         Condition number of the final 4x4 system (``inf`` when singular).
     solver : str
@@ -45,6 +50,7 @@ class Solution:
     coefficients: np.ndarray | None
     log_abs_delta: np.ndarray
     delta_phase: np.ndarray
+    log_delta_scale: np.ndarray
     condition: np.ndarray
     solver: str
 
@@ -130,3 +136,14 @@ def condition_number(matrix: np.ndarray) -> np.ndarray:
             values[ok] = norm[ok] * np.abs(inverse).sum(axis=-2).max(axis=-1)
         out[finite] = values
     return out
+
+
+def delta_scale(field, rule, layout) -> np.ndarray:
+    """``ln |Delta_SI| - ln |Delta|`` (see :class:`Solution`), shape (N,).
+
+    ``Delta`` is divided by ``exp(sum Re lambda L)`` and written for dimensionless
+    states ``s = D^-1 S`` with dimensionless rows; undo both.
+    """
+    ell = field.length_scale
+    log_det_d = np.log(layout.stiffness_scale**2 / ell**2)  # ln det D per field
+    return field.growth.sum(axis=1) - rule.log_row_scale.sum(axis=1) - layout.n_fields * log_det_d

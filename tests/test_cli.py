@@ -1,0 +1,117 @@
+"""The command line: the JSON contracts, tables for people, errors with a non-zero exit."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+import rotorbeam as rb
+from rotorbeam.cli import main
+
+from conftest import EXAMPLES
+
+MODEL = str(EXAMPLES / "kandouci2024.toml")
+
+
+def run(capsys, *args) -> tuple[int, str, str]:
+    status = main(list(args))
+    out, err = capsys.readouterr()
+    return status, out, err
+
+
+def test_response_json_contract(capsys, paper_rotor):
+    status, out, _ = run(
+        capsys, "response", MODEL, "--speeds", "100:500:5", "--at", "0.1", "--json"
+    )
+    assert status == 0
+    document = json.loads(out)
+    assert {"speed", "x", "amplitude", "phase"} <= document.keys()
+    assert document["units"]["speed"] == "rad/s"
+    np.testing.assert_allclose(document["speed"], [100, 200, 300, 400, 500])
+    assert document["x"] == 0.1
+    expected = rb.unbalance_response(paper_rotor, document["speed"], at=[0.1])
+    np.testing.assert_allclose(document["amplitude"], expected.amplitude[:, 0], rtol=1e-15)
+    np.testing.assert_allclose(document["phase"], expected.phase[:, 0], rtol=1e-15)
+
+
+def test_response_speed_list_and_rpm(capsys, paper_rotor):
+    status, out, _ = run(
+        capsys, "response", MODEL, "--speeds", "1000,3000", "--rpm", "--at", "0.6", "--json"
+    )
+    assert status == 0
+    document = json.loads(out)
+    np.testing.assert_allclose(document["speed"], np.array([1000, 3000]) * math.pi / 30)
+
+
+def test_response_chain_solver_and_table(capsys):
+    status, out, _ = run(
+        capsys, "response", MODEL, "--speeds", "400:480:3", "--at", "0.1", "--solver", "chain"
+    )
+    assert status == 0
+    assert "speed [rad/s]" in out and "|W| [m]" in out and "phase [rad]" in out
+    assert len(out.strip().splitlines()) == 3 + 3
+
+
+def test_stress_json_contract(capsys, paper_rotor):
+    status, out, _ = run(capsys, "stress", MODEL, "--speed", "437.165", "--json")
+    assert status == 0
+    document = json.loads(out)
+    keys = {
+        "speed",
+        "x",
+        "deflection",
+        "moment",
+        "shear",
+        "sigma",
+        "tau",
+        "reduced",
+        "max_reduced",
+        "x_max",
+    }
+    assert keys <= document.keys()
+    expected = rb.shaft_stresses(paper_rotor, 437.165)
+    np.testing.assert_allclose(document["reduced"], expected.reduced, rtol=1e-15)
+    assert document["max_reduced"] == expected.max_reduced
+    assert document["x_max"] == expected.x_max
+    # Both sides of each station where something jumps: 0.1 m carries a disk.
+    assert document["x"].count(0.1) == 2
+
+
+def test_show_prints_stations_and_totals(capsys):
+    status, out, _ = run(capsys, "show", MODEL)
+    assert status == 0
+    assert "length: 1.2 m" in out
+    assert "disk 0" in out and "bearing 2" in out
+    assert "fields: 6" in out
+
+
+def test_bad_model_prints_error_and_fails(capsys, tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text((EXAMPLES / "kandouci2024.toml").read_text().replace("rho = 7900", "rho = -1"))
+    status, out, err = run(capsys, "show", str(bad))
+    assert status == 2
+    assert err.strip() == "error: materials.steel.rho = -1: must be positive and finite (in kg/m^3)"
+    assert out == ""
+
+
+def test_bad_speeds_fail(capsys):
+    status, _, err = run(capsys, "response", MODEL, "--speeds", "0:10", "--at", "0.1")
+    assert status == 2
+    assert "START:STOP:N" in err
+
+
+def test_chain_warning_reaches_stderr(capsys):
+    status, _, err = run(
+        capsys, "response", MODEL, "--speeds", "20000", "--at", "0.1", "--solver", "chain"
+    )
+    assert status in (0, 2)
+    assert "chain" in err
+
+
+def test_missing_arguments_exit_nonzero(capsys):
+    with pytest.raises(SystemExit) as caught:
+        main(["response", MODEL])
+    assert caught.value.code != 0
