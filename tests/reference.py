@@ -179,3 +179,55 @@ def simply_supported_fourier(
     W = (A[::-1, None] * np.sin(np.outer(k[::-1], x))).sum(axis=0)
     Psi = (B[::-1, None] * np.cos(np.outer(k[::-1], x))).sum(axis=0)
     return W, Psi
+
+
+def simply_supported_whirl(
+    n: int,
+    spin: float,
+    *,
+    length: float,
+    E: float,
+    G: float,
+    rho: float,
+    area: float,
+    inertia: float,
+    shear_coefficient: float | None,
+    gyroscopic: bool = True,
+    synchronous: str | None = None,
+) -> tuple[float, float]:
+    """Forward and backward whirl frequency (both positive, rad/s) of mode ``n`` of a
+    pinned-pinned uniform spinning shaft, from the closed forms of closed_forms.md.
+
+    Timoshenko: (kGS k^2 - rho S w^2)(EI k^2 + kGS - rho I w^2 + 2 rho I Omega w) - (kGS k)^2 = 0;
+    Rayleigh (``shear_coefficient=None``): (rho S + rho I k^2) w^2 - 2 rho I k^2 Omega w
+    - EI k^4 = 0, with k = n pi / L and signed w. With ``synchronous="forward"`` or
+    ``"backward"`` the spin is tied to the whirl (Omega = w or -w) and the result is
+    the critical speed (``spin`` is ignored).
+    """
+    k = n * math.pi / length
+    g = 2.0 * rho * inertia if gyroscopic else 0.0  # rho I_p
+    if shear_coefficient is None:
+        # (rho S + rho I k^2) w^2 - g k^2 Omega w - EI k^4 = 0
+        a2, a0 = rho * area + rho * inertia * k**2, -E * inertia * k**4
+        if synchronous is None:
+            roots = np.roots([a2, -g * k**2 * spin, a0])
+        else:
+            tie = 1.0 if synchronous == "forward" else -1.0
+            roots = np.roots([a2 - tie * g * k**2, 0.0, a0])
+    else:
+        kgs = shear_coefficient * G * area
+        a, b = kgs * k**2, rho * area
+        c, d = E * inertia * k**2 + kgs, rho * inertia
+        # (a - b w^2)(c - d w^2 + e w) - (kgs k)^2, e = g Omega (or +-g w when tied)
+        if synchronous is None:
+            e = g * spin
+            coefficients = [b * d, -b * e, -(a * d + b * c), a * e, a * c - (kgs * k) ** 2]
+        else:
+            tie = 1.0 if synchronous == "forward" else -1.0
+            d_eff = d - tie * g  # c - (d - tie g) w^2
+            coefficients = [b * d_eff, 0.0, -(a * d_eff + b * c), 0.0, a * c - (kgs * k) ** 2]
+        roots = np.roots(coefficients)
+    roots = roots[np.abs(roots.imag) < 1e-9 * np.abs(roots)].real
+    forward = roots[roots > 0].min()
+    backward = -roots[roots < 0].max()
+    return float(forward), float(backward)

@@ -115,3 +115,72 @@ def test_missing_arguments_exit_nonzero(capsys):
     with pytest.raises(SystemExit) as caught:
         main(["response", MODEL])
     assert caught.value.code != 0
+
+
+def test_critical_speeds_json_contract(capsys, paper_rotor):
+    status, out, _ = run(capsys, "critical-speeds", MODEL, "--count", "3", "--json")
+    assert status == 0
+    document = json.loads(out)
+    assert document["units"] == "rad/s"
+    expected = rb.critical_speeds(paper_rotor, count=3)
+    np.testing.assert_allclose(document["forward"], expected.forward, rtol=1e-12)
+    np.testing.assert_allclose(document["backward"], expected.backward, rtol=1e-12)
+    np.testing.assert_allclose(document["forward_log_dec"], expected.forward_log_dec, rtol=1e-9)
+    assert len(document["backward_log_dec"]) == 3
+    assert document["forward"] == sorted(document["forward"])
+
+
+def test_critical_speeds_max_and_no_gyroscopic(capsys, paper_rotor):
+    status, out, _ = run(
+        capsys,
+        "critical-speeds",
+        str(EXAMPLES / "kandouci2024_k1e7.toml"),
+        "--max",
+        "1100",
+        "--no-shaft-gyroscopic",
+        "--json",
+    )
+    assert status == 0
+    document = json.loads(out)
+    assert document["shaft_gyroscopic"] is False
+    assert "forward_log_dec" not in document  # undamped
+    assert all(v <= 1100 for v in document["forward"] + document["backward"])
+    undamped = rb.load_model(EXAMPLES / "kandouci2024_k1e7.toml").with_options(
+        shaft_gyroscopic=False
+    )
+    expected = rb.critical_speeds(undamped, max_speed=1100.0)
+    np.testing.assert_allclose(document["forward"], expected.forward, rtol=1e-12)
+
+
+def test_whirl_json_contract(capsys):
+    model = str(EXAMPLES / "friswell_5_9_5.toml")
+    status, out, _ = run(
+        capsys, "whirl", model, "--speed", "4000", "--rpm", "--count", "2", "--json"
+    )
+    assert status == 0
+    document = json.loads(out)
+    assert document["speed"] == pytest.approx(4000 * math.pi / 30)
+    for name in ("forward", "backward"):
+        assert set(document[name]) == {"frequency", "log_dec", "damping_ratio"}
+        assert len(document[name]["frequency"]) == 2
+        assert all(f > 0 for f in document[name]["frequency"])
+    expected = rb.whirl_frequencies(rb.load_model(model), 4000 * math.pi / 30, count=2)
+    np.testing.assert_allclose(document["forward"]["frequency"], expected.forward.frequency)
+    np.testing.assert_allclose(document["backward"]["log_dec"], expected.backward.log_dec)
+
+
+def test_campbell_and_modes_json(capsys):
+    model = str(EXAMPLES / "friswell_5_9_1.toml")
+    status, out, _ = run(capsys, "campbell", model, "--speeds", "0:600:7", "--count", "2", "--json")
+    assert status == 0
+    document = json.loads(out)
+    assert len(document["speed"]) == 7 and len(document["branches"]) == 4
+    assert {b["direction"] for b in document["branches"]} == {"forward", "backward"}
+    assert document["crossings"]
+    status, out, _ = run(capsys, "modes", model, "--count", "2", "--json")
+    assert status == 0
+    modes = json.loads(out)["modes"]
+    assert [m["direction"] for m in modes] == ["forward", "forward", "backward", "backward"]
+    for mode in modes:
+        amplitude = np.hypot(mode["W_real"], mode["W_imag"])
+        assert amplitude.max() == pytest.approx(1.0)

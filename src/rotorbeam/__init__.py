@@ -17,7 +17,17 @@ stations and fields (:mod:`rotorbeam.layout`) -> exact field solution
 >>> response = rb.unbalance_response(rotor, [100.0, 437.0], at=[0.1])  # doctest: +SKIP
 """
 
-from rotorbeam.analysis import shaft_response, shaft_stresses, unbalance_response
+from rotorbeam.analysis import (
+    campbell,
+    characteristic,
+    critical_mode_shapes,
+    critical_speeds,
+    mode_shape,
+    shaft_response,
+    shaft_stresses,
+    unbalance_response,
+    whirl_frequencies,
+)
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.io import dump_model, load_model, parse_model
 from rotorbeam.layout import Layout, layout
@@ -28,6 +38,12 @@ __version__ = "0.1.0"
 
 __all__ = [
     "Analysis",
+    "campbell",
+    "characteristic",
+    "critical_mode_shapes",
+    "critical_speeds",
+    "mode_shape",
+    "whirl_frequencies",
     "Bearing",
     "Disk",
     "Layout",

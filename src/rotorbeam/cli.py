@@ -280,6 +280,196 @@ def _cmd_stress(args: argparse.Namespace) -> None:
     _emit(args, document, table)
 
 
+# --- critical speeds, whirl, Campbell, modes -----------------------------------
+
+
+def _list(values) -> list[float | None]:
+    return [None if not np.isfinite(v) else float(v) for v in np.asarray(values, float)]
+
+
+def _cmd_critical_speeds(args: argparse.Namespace) -> None:
+    from rotorbeam.analysis.critical import critical_speeds
+
+    rotor = _load(args)
+    limit = None if args.max is None else args.max * (RPM if args.rpm else 1.0)
+    count = None if limit is not None else args.count
+    result = critical_speeds(
+        rotor, count=count, max_speed=limit, method=args.method, at=args.at, solver=args.solver
+    )
+    document: dict[str, Any] = {
+        "units": "rad/s",
+        "forward": _list(result.forward),
+        "backward": _list(result.backward),
+        "method": result.method,
+        "shaft_gyroscopic": result.shaft_gyroscopic,
+    }
+    if result.forward_log_dec is not None:
+        document["forward_log_dec"] = _list(result.forward_log_dec)
+        document["backward_log_dec"] = _list(result.backward_log_dec)
+
+    def table() -> str:
+        rows = []
+        for name in ("forward", "backward"):
+            speeds = result.direction(name)
+            decs = result.log_dec(name)
+            for k, speed in enumerate(speeds):
+                row = [name, k + 1, float(speed), float(speed / RPM)]
+                if decs is not None:
+                    row.append(float(decs[k]))
+                rows.append(row)
+        headers = ["direction", "mode", "speed [rad/s]", "speed [rpm]"]
+        if result.forward_log_dec is not None:
+            headers.append("log dec [-]")
+        gyro = "included" if result.shaft_gyroscopic else "neglected"
+        head = f"critical speeds ({result.method}; shaft gyroscopic moment {gyro})\n"
+        return head + _table(headers, rows)
+
+    _emit(args, document, table)
+
+
+def _whirl_document(whirl) -> dict[str, Any]:
+    return {
+        name: {
+            "frequency": _floats(whirl.direction(name).frequency),
+            "log_dec": _floats(whirl.direction(name).log_dec),
+            "damping_ratio": _floats(whirl.direction(name).damping_ratio),
+        }
+        for name in ("forward", "backward")
+    }
+
+
+def _cmd_whirl(args: argparse.Namespace) -> None:
+    from rotorbeam.analysis.whirl import whirl_frequencies
+
+    rotor = _load(args)
+    speed = _parse_speed(args.speed, args.rpm)
+    whirl = whirl_frequencies(rotor, speed, count=args.count, solver=args.solver)
+    document = {"speed": speed, **_whirl_document(whirl)}
+    document["overdamped_decay_rate"] = _floats(whirl.overdamped)
+    document["units"] = {
+        "speed": "rad/s",
+        "frequency": "rad/s",
+        "log_dec": "1",
+        "damping_ratio": "1",
+        "overdamped_decay_rate": "1/s",
+    }
+
+    def table() -> str:
+        rows = []
+        for name in ("forward", "backward"):
+            roots = whirl.direction(name)
+            for k in range(roots.eigenvalue.size):
+                rows.append(
+                    [
+                        name,
+                        k + 1,
+                        float(roots.frequency[k]),
+                        float(roots.frequency[k] / (2 * math.pi)),
+                        float(roots.log_dec[k]),
+                        float(roots.damping_ratio[k]),
+                    ]
+                )
+        head = f"whirl at spin {speed:.6g} rad/s ({speed / RPM:.6g} rpm)\n"
+        headers = ["direction", "mode", "frequency [rad/s]", "frequency [Hz]", "log dec [-]"]
+        body = _table(headers + ["damping ratio [-]"], rows)
+        if whirl.overdamped.size:
+            body += "\noverdamped (non-oscillating) roots, decay rate [1/s]: " + ", ".join(
+                f"{v:.6g}" for v in whirl.overdamped
+            )
+        return head + body
+
+    _emit(args, document, table)
+
+
+def _cmd_campbell(args: argparse.Namespace) -> None:
+    from rotorbeam.analysis.campbell import campbell
+
+    rotor = _load(args)
+    speeds = _parse_speeds(args.speeds, args.rpm)
+    result = campbell(rotor, speeds, count=args.count, solver=args.solver)
+    document = {
+        "speed": _floats(result.speed),
+        "branches": [
+            {
+                "direction": result.direction[b],
+                "frequency": _list(result.frequency[:, b]),
+                "log_dec": _list(result.log_dec[:, b]),
+            }
+            for b in range(len(result.direction))
+        ],
+        "crossings": [
+            {"direction": c.direction, "branch": c.branch, "speed": c.speed, "log_dec": c.log_dec}
+            for c in result.crossings
+        ],
+        "units": {"speed": "rad/s", "frequency": "rad/s", "log_dec": "1"},
+    }
+
+    def table() -> str:
+        headers = ["speed [rad/s]"] + [
+            f"{d[0].upper()}{sum(1 for x in result.direction[: b + 1] if x == d)} [rad/s]"
+            for b, d in enumerate(result.direction)
+        ]
+        rows = [
+            [float(result.speed[k])] + [float(v) for v in result.frequency[k]]
+            for k in range(result.speed.size)
+        ]
+        crossings = "\n".join(
+            f"  {c.direction} branch {c.branch}: critical speed {c.speed:.6g} rad/s, "
+            f"log dec {c.log_dec:.4g}"
+            for c in result.crossings
+        )
+        return (
+            "Campbell diagram: damped natural frequencies (F forward, B backward)\n"
+            + _table(headers, rows)
+            + "\ncrossings with the 1X line:\n"
+            + (crossings or "  none in this speed range")
+        )
+
+    _emit(args, document, table)
+
+
+def _cmd_modes(args: argparse.Namespace) -> None:
+    from rotorbeam.analysis.modes import critical_mode_shapes
+
+    rotor = _load(args)
+    shapes = critical_mode_shapes(rotor, count=args.count, method=args.method)
+    document = {
+        "modes": [
+            {
+                "direction": m.direction,
+                "speed": m.speed,
+                "whirl_frequency": float(abs(m.eigenvalue.real)),
+                "log_dec": m.log_dec,
+                "x": _floats(m.x),
+                "W_real": _floats(m.W.real),
+                "W_imag": _floats(m.W.imag),
+            }
+            for m in shapes
+        ],
+        "method": args.method,
+        "units": {"speed": "rad/s", "whirl_frequency": "rad/s", "x": "m", "W": "1 (max |W| = 1)"},
+    }
+
+    def table() -> str:
+        rows = []
+        for m in shapes:
+            nodes = np.flatnonzero(np.diff(np.sign(m.W.real)) != 0)
+            rows.append(
+                [
+                    m.direction,
+                    m.speed,
+                    float(m.speed / RPM),
+                    m.log_dec,
+                    len(nodes),
+                    float(m.x[int(np.argmax(np.abs(m.W)))]),
+                ]
+            )
+        headers = ["direction", "speed [rad/s]", "speed [rpm]", "log dec [-]", "nodes [-]"]
+        return "mode shapes at the critical speeds\n" + _table(headers + ["max |W| at [m]"], rows)
+
+    _emit(args, document, table)
+
+
 # --- parser -----------------------------------------------------------------
 
 
@@ -319,6 +509,50 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--direction", choices=["forward", "backward"], default="forward")
     rpm(p)
     solver(p)
+    outputs(p)
+
+    def gyro(p: argparse.ArgumentParser) -> None:
+        p.add_argument(
+            "--no-shaft-gyroscopic",
+            action="store_true",
+            help="neglect the shaft's gyroscopic moment (the disks keep theirs)",
+        )
+
+    p = command("critical-speeds", _cmd_critical_speeds, "forward and backward critical speeds")
+    p.add_argument("--count", type=int, default=4, help="how many of each direction")
+    p.add_argument("--max", type=float, default=None, help="all up to this speed instead")
+    p.add_argument(
+        "--method",
+        choices=["auto", "undamped", "damped", "peak", "min-delta"],
+        default="auto",
+        help="damped rotors: rigorous (damped), response peak, or min |Delta|",
+    )
+    p.add_argument("--at", type=float, default=None, help="position of the peak reading, m")
+    gyro(p)
+    rpm(p)
+    solver(p)
+    outputs(p)
+
+    p = command("whirl", _cmd_whirl, "whirl frequencies and log decrements at one spin speed")
+    p.add_argument("--speed", required=True, help="spin speed (rad/s)")
+    p.add_argument("--count", type=int, default=4, help="how many of each direction")
+    gyro(p)
+    rpm(p)
+    solver(p)
+    outputs(p)
+
+    p = command("campbell", _cmd_campbell, "Campbell diagram data over a speed range")
+    p.add_argument("--speeds", required=True, help="START:STOP:N or a,b,c (rad/s)")
+    p.add_argument("--count", type=int, default=4, help="branches of each direction")
+    gyro(p)
+    rpm(p)
+    solver(p)
+    outputs(p)
+
+    p = command("modes", _cmd_modes, "mode shapes at the critical speeds")
+    p.add_argument("--count", type=int, default=4, help="how many of each direction")
+    p.add_argument("--method", choices=["svd", "natanson"], default="svd")
+    gyro(p)
     outputs(p)
 
     p = command("stress", _cmd_stress, "stress amplitudes along the shaft at one speed")

@@ -66,7 +66,7 @@ BasisKind = Literal["bounded", "paper"]
 SMALL_ROOT = 1.0
 #: The power series is used when every entry of the block matrices stays below this.
 SERIES_LIMIT = 4.0
-#: Terms of the power series; enough for 1e-17 while the blocks stay below SERIES_LIMIT.
+#: Most terms of the power series: enough for 1e-17 while the blocks stay below SERIES_LIMIT.
 SERIES_TERMS = 16
 
 
@@ -101,6 +101,9 @@ class FieldSolution:
         Diagonal that takes a field's local dimensionless state to the global one.
     column_scale : ndarray of complex, shape (N, n, 4)
         Factor that makes each basis column of unit size.
+    start, end : ndarray of complex, shape (N, n, 4, 4)
+        The basis states at both ends of every field (``basis_states`` at
+        ``xi = 0`` and ``xi = 1``), which is all the solvers need.
     """
 
     omega: np.ndarray
@@ -116,6 +119,8 @@ class FieldSolution:
     length_scale: np.ndarray
     to_global: np.ndarray
     column_scale: np.ndarray
+    start: np.ndarray
+    end: np.ndarray
 
     @property
     def growth(self) -> np.ndarray:
@@ -208,6 +213,8 @@ def field_solution(
         np.broadcast_arrays(L / e, 1.0, (ei / L**2) / (ei0 / e**2), (ei / L) / (ei0 / e)),
         axis=-1,
     )
+    n_points, n = P.shape[:2]
+    ones = np.ones((n_points, n, 4), dtype=complex)
     solution = FieldSolution(
         omega=omega,
         spin=np.asarray(spin, dtype=float),
@@ -221,15 +228,29 @@ def field_solution(
         exponential=exponential,
         length_scale=ell,
         to_global=to_global,
-        column_scale=np.ones(P.shape[:2] + (4,), dtype=complex),
+        column_scale=ones,
+        start=np.empty((0,)),
+        end=np.empty((0,)),
     )
-    # Scale each column to unit size: at xi = 0 for the cosh/sinh and series
-    # forms, by its amplitude vector for the bounded exponentials.
-    fields = np.arange(layout.n_fields)
-    raw = _global_states(solution, np.zeros(layout.n_fields), fields, reference=True)
-    size = np.linalg.norm(raw, axis=-2)
-    size = np.where(size > 0.0, size, 1.0)
-    return replace(solution, column_scale=1.0 / size)
+    # Both ends of every field in one evaluation. Each column is scaled to unit
+    # size where its form peaks: at xi = 0 for the cosh/sinh and series forms and
+    # for exp(-lambda xi), at xi = 1 for exp(lambda (xi - 1)).
+    fields = np.arange(n)
+    both = _global_states(solution, np.repeat([0.0, 1.0], n), np.concatenate([fields, fields]))
+    start, end = both[:, :n], both[:, n:]
+    size_start = np.linalg.norm(start, axis=-2)
+    size_end = np.linalg.norm(end, axis=-2)
+    at_end = np.zeros((n_points, n, 4), dtype=bool)
+    at_end[..., 1] = exponential[..., 0]
+    at_end[..., 3] = exponential[..., 1]
+    size = np.where(at_end, size_end, size_start)
+    scale = 1.0 / np.where(size > 0.0, size, 1.0)
+    return replace(
+        solution,
+        column_scale=scale,
+        start=start * scale[..., None, :],
+        end=end * scale[..., None, :],
+    )
 
 
 def _shc(z: np.ndarray) -> np.ndarray:
@@ -250,12 +271,10 @@ def _pair_columns(
     shear: np.ndarray,
     xi: np.ndarray,
     exponential: np.ndarray,
-    reference: bool,
 ) -> np.ndarray:
     """The two local states of one root pair at ``xi``: shape (..., 4, 2).
 
-    ``shear`` is ``gamma * phi``. With ``reference`` the bounded exponentials
-    return their amplitude vectors instead of their values (for scaling).
+    ``shear`` is ``gamma * phi``.
     """
     g = P + shear
     # cosh/sinh form: "c" has W = cosh(lam xi), "s" has W = lam sinh(lam xi).
@@ -267,10 +286,9 @@ def _pair_columns(
     # Bounded exponentials: v(lambda) = [lambda, g, -gamma, lambda g].
     minus = np.stack([-lam, g, -gamma, -lam * g], axis=-1)
     plus = np.stack([lam, g, -gamma, lam * g], axis=-1)
-    if not reference:
-        with np.errstate(over="ignore", invalid="ignore"):
-            minus = minus * np.exp(-lam * xi)[..., None]
-            plus = plus * np.exp(lam * (xi - 1.0))[..., None]
+    with np.errstate(over="ignore", invalid="ignore"):
+        minus = minus * np.exp(-lam * xi)[..., None]
+        plus = plus * np.exp(lam * (xi - 1.0))[..., None]
     use = exponential[..., None]
     first = np.where(use, minus, c_type)
     second = np.where(use, plus, s_type)
@@ -297,26 +315,29 @@ def _series_states(
     z21 = np.stack([gamma, -gamma], axis=-1) * x2[..., None]
     z22 = np.stack([-delta, -shear], axis=-1) * x2[..., None]
 
-    def series(first: int) -> tuple[np.ndarray, ...]:
-        # Horner: T = I + Z T / ((2k + first - 1)(2k + first)), k = K .. 1.
+    # Enough terms for the largest block in this batch: |Z|^K / (2K)! < 1e-17.
+    size = 2.0 * max(float(np.abs(z).max()) for z in (z11, z12, z21, z22)) if z11.size else 0.0
+    terms, bound = 1, size / 2.0
+    while bound > 1e-17 and terms < SERIES_TERMS:
+        terms += 1
+        bound *= size / ((2 * terms - 1) * (2 * terms))
+    # Horner for both series at once, on a leading axis (cosh, sinh):
+    # T = I + Z T / ((2k + first - 1)(2k + first)), first = 0 (cosh) or 1 (sinh).
+    shape = (2,) + z11.shape
+    t11, t12 = np.ones(shape, dtype=complex), np.zeros(shape, dtype=complex)
+    t21, t22 = np.zeros(shape, dtype=complex), np.ones(shape, dtype=complex)
+    extra = (1,) * z11.ndim
+    for k in range(terms, 0, -1):
+        f = np.array([1.0 / ((2 * k - 1) * (2 * k)), 1.0 / ((2 * k) * (2 * k + 1))])
+        f = f.reshape((2,) + extra)
         t11, t12, t21, t22 = (
-            np.ones_like(z11),
-            np.zeros_like(z11),
-            np.zeros_like(z11),
-            np.ones_like(z11),
+            1.0 + f * (z11 * t11 + z12 * t21),
+            f * (z11 * t12 + z12 * t22),
+            f * (z21 * t11 + z22 * t21),
+            1.0 + f * (z21 * t12 + z22 * t22),
         )
-        for k in range(SERIES_TERMS, 0, -1):
-            f = 1.0 / ((2 * k + first - 1) * (2 * k + first))
-            t11, t12, t21, t22 = (
-                1.0 + f * (z11 * t11 + z12 * t21),
-                f * (z11 * t12 + z12 * t22),
-                f * (z21 * t11 + z22 * t21),
-                1.0 + f * (z21 * t12 + z22 * t22),
-            )
-        return t11, t12, t21, t22
-
-    c11, c12, c21, c22 = series(0)
-    s11, s12, s21, s22 = series(1)
+    c11, c12, c21, c22 = t11[0], t12[0], t21[0], t22[0]
+    s11, s12, s21, s22 = t11[1], t12[1], t21[1], t22[1]
     out = np.zeros(gamma.shape + (4, 4), dtype=complex)
     # cosh part: (W, M) block on indices (0, 3), (Psi, Q) block on (1, 2).
     out[..., 0, 0], out[..., 0, 3] = c11[..., 0], c12[..., 0]
@@ -336,13 +357,7 @@ def _series_states(
     return out
 
 
-def _local_states(
-    solution: FieldSolution,
-    xi: np.ndarray,
-    fields: np.ndarray,
-    *,
-    reference: bool = False,
-) -> np.ndarray:
+def _local_states(solution: FieldSolution, xi: np.ndarray, fields: np.ndarray) -> np.ndarray:
     """Basis states in each field's local variables: shape (N, len(fields), 4, 4)."""
     lam = solution.lam[:, fields]
     P = solution.P[:, fields]
@@ -360,7 +375,6 @@ def _local_states(
             shear,
             xi_b,
             exponential[..., q],
-            reference,
         )
         for q in range(2)
     ]
@@ -375,15 +389,9 @@ def _local_states(
     return states
 
 
-def _global_states(
-    solution: FieldSolution,
-    xi: np.ndarray,
-    fields: np.ndarray,
-    *,
-    reference: bool = False,
-) -> np.ndarray:
+def _global_states(solution: FieldSolution, xi: np.ndarray, fields: np.ndarray) -> np.ndarray:
     """Basis states in the global dimensionless variables, before column scaling."""
-    local = _local_states(solution, xi, fields, reference=reference)
+    local = _local_states(solution, xi, fields)
     to_global = solution.to_global[:, fields]
     scaled = local * to_global[..., None]
     # Series columns are the local state at xi = 0: make them the global one.

@@ -1,6 +1,27 @@
 """Analyses built on the exact solvers: response, stresses, critical speeds, whirl, modes."""
 
+from rotorbeam.analysis.campbell import Campbell, campbell
+from rotorbeam.analysis.characteristic import Characteristic, characteristic
+from rotorbeam.analysis.critical import CriticalSpeeds, critical_speeds
+from rotorbeam.analysis.modes import ModeShape, critical_mode_shapes, mode_shape
 from rotorbeam.analysis.response import shaft_response, unbalance_response
 from rotorbeam.analysis.stress import shaft_stresses
+from rotorbeam.analysis.whirl import Whirl, WhirlSet, whirl_frequencies
 
-__all__ = ["unbalance_response", "shaft_response", "shaft_stresses"]
+__all__ = [
+    "Campbell",
+    "Characteristic",
+    "CriticalSpeeds",
+    "ModeShape",
+    "Whirl",
+    "WhirlSet",
+    "campbell",
+    "characteristic",
+    "critical_mode_shapes",
+    "critical_speeds",
+    "mode_shape",
+    "shaft_response",
+    "shaft_stresses",
+    "unbalance_response",
+    "whirl_frequencies",
+]

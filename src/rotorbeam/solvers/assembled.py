@@ -27,7 +27,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from rotorbeam.field import basis_states, field_solution
+from rotorbeam.errors import RotorbeamError
+from rotorbeam.field import field_solution
 from rotorbeam.layout import Layout
 from rotorbeam.solvers.common import (
     Solution,
@@ -48,15 +49,15 @@ def solve(
     force: np.ndarray | None,
     *,
     coefficients: bool = True,
-    null: bool = False,
+    null: bool | str = False,
 ) -> Solution:
     """Solve the assembled system; see :func:`rotorbeam.solvers.solve`."""
+    if null == "natanson":
+        raise RotorbeamError("Natanson's algebraic complements need the chain solver's 4x4 P")
     n = layout.n_fields
     n_points = omega.shape[0]
-    fields = np.arange(n)
     basis = field_solution(layout, omega, spin, kind="bounded")
-    start = basis_states(basis, np.zeros(n), fields)  # X_i(0): (N, n, 4, 4)
-    end = basis_states(basis, np.ones(n), fields)  # X_i(L)
+    start, end = basis.start, basis.end  # X_i(0), X_i(L): (N, n, 4, 4)
     rule = station_rule(layout, omega, spin, basis.length_scale)
     rhs = rule.rhs(
         None if force is None else dimensionless_force(layout, force, basis.length_scale), n_points

@@ -25,9 +25,15 @@ from dataclasses import replace
 import numpy as np
 
 from rotorbeam.errors import RotorbeamError
-from rotorbeam.field import basis_states, field_solution
+from rotorbeam.field import field_solution
 from rotorbeam.layout import Layout
-from rotorbeam.solvers.common import Solution, condition_number, delta_scale, null_vector
+from rotorbeam.solvers.common import (
+    Solution,
+    algebraic_complements,
+    condition_number,
+    delta_scale,
+    null_vector,
+)
 from rotorbeam.station import dimensionless_force, station_rule
 
 __all__ = ["solve", "merged"]
@@ -73,7 +79,7 @@ def solve(
     force: np.ndarray | None,
     *,
     coefficients: bool = True,
-    null: bool = False,
+    null: bool | str = False,
 ) -> Solution:
     """Solve by the chain of transfer matrices; see :func:`rotorbeam.solvers.solve`."""
     if np.any(layout.rigid):
@@ -88,10 +94,8 @@ def solve(
         force = force[:, station_map >= 0]
     n = chain_layout.n_fields
     n_points = omega.shape[0]
-    fields = np.arange(n)
     basis = field_solution(chain_layout, omega, spin, kind="paper")
-    start = basis_states(basis, np.zeros(n), fields)
-    end = basis_states(basis, np.ones(n), fields)
+    start, end = basis.start, basis.end
     rule = station_rule(chain_layout, omega, spin, basis.length_scale)
     rhs = rule.rhs(
         None if force is None else dimensionless_force(chain_layout, force, basis.length_scale),
@@ -134,7 +138,9 @@ def solve(
         if coefficients:
             first = np.full((n_points, 4), np.nan, dtype=complex)
             if finite.any():
-                if null:
+                if null == "natanson":
+                    first[finite] = algebraic_complements(system[finite])
+                elif null:
                     first[finite] = null_vector(system[finite])
                 else:
                     first[finite] = np.linalg.solve(system[finite], system_rhs[finite][..., None])[

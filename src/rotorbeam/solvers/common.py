@@ -63,7 +63,7 @@ def solve(
     *,
     solver: SolverName = "assembled",
     coefficients: bool = True,
-    null: bool = False,
+    null: bool | str = False,
 ) -> Solution:
     """Solve the rotor equations at a batch of frequency points.
 
@@ -82,9 +82,12 @@ def solve(
         coefficient transfer matrices.
     coefficients : bool
         Also return the coefficient vectors (else only ``Delta``).
-    null : bool
+    null : bool or {"svd", "natanson"}
         Return a null vector of the homogeneous system instead of the forced
-        solution (for mode shapes at a root of ``Delta``).
+        solution (for mode shapes at a root of ``Delta``): the smallest singular
+        vector of the final 4x4 system (``True`` or ``"svd"``), or, with the chain
+        solver, the paper's algebraic complements of the first row of ``P``
+        (``"natanson"``, eq. 51).
 
     Returns
     -------
@@ -119,6 +122,20 @@ def null_vector(matrix: np.ndarray) -> np.ndarray:
     """Right singular vector of the smallest singular value, for each matrix (..., 4, 4)."""
     _, _, vh = np.linalg.svd(matrix)
     return np.conj(vh[..., -1, :])
+
+
+def algebraic_complements(matrix: np.ndarray) -> np.ndarray:
+    """Cofactors of the first row of each matrix (..., 4, 4): Natanson's null vector.
+
+    At a singular matrix of rank 3 they solve ``matrix @ h = 0`` (the paper's eq. 51).
+    """
+    n = matrix.shape[-1]
+    rows = matrix[..., 1:, :]
+    cofactors = []
+    for column in range(n):
+        minor = np.delete(rows, column, axis=-1)
+        cofactors.append((-1) ** column * np.linalg.det(minor))
+    return np.stack(cofactors, axis=-1)
 
 
 def condition_number(matrix: np.ndarray) -> np.ndarray:

@@ -1,0 +1,226 @@
+"""Campbell diagram: whirl frequencies over spin speed, each branch followed.
+
+The branches found at the first speed (by :func:`whirl_frequencies`, with its
+root count) are followed speed by speed: the roots at the previous speeds
+predict the next ones (linear extrapolation) and Newton's method on the exact
+``Delta`` corrects all branches at once. A step that would let a branch jump to
+another one, or fail to converge, is cut in half. Branches are labelled forward
+or backward by the sign of ``Re omega``. The crossings of each branch with the
+synchronous line (``Re omega = +Omega`` forward, ``-Omega`` backward) are the
+critical speeds; they are refined on ``Delta`` as in
+:func:`rotorbeam.analysis.critical.critical_speeds` (``method="damped"``).
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+
+from rotorbeam.analysis.critical import SIGN, _newton_2d
+from rotorbeam.analysis.whirl import refine_whirl, whirl_frequencies
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning
+from rotorbeam.layout import layout
+from rotorbeam.model import Rotor
+from rotorbeam.solvers import SolverName
+
+__all__ = ["Campbell", "Crossing", "campbell"]
+
+#: Deepest halving of a speed step before a branch is given up.
+MAX_HALVINGS = 8
+
+
+@dataclass(frozen=True)
+class Crossing:
+    """A crossing of a branch with the synchronous line: a critical speed.
+
+    Attributes
+    ----------
+    branch : int
+        Column of the branch in :attr:`Campbell.eigenvalue`.
+    direction : str
+        ``"forward"`` or ``"backward"``.
+    speed : float
+        The critical speed, rad/s (``Re omega = +-Omega`` there).
+    log_dec : float
+        Logarithmic decrement of the whirl there.
+    """
+
+    branch: int
+    direction: str
+    speed: float
+    log_dec: float
+
+
+@dataclass(frozen=True)
+class Campbell:
+    """Whirl roots over spin speed.
+
+    Attributes
+    ----------
+    speed : ndarray, shape (S,)
+        Spin speeds, rad/s.
+    eigenvalue : ndarray of complex, shape (S, B)
+        Root ``omega`` of each branch at each speed, rad/s (``NaN`` where a branch
+        could not be followed; a warning says so).
+    direction : tuple of str, length B
+        ``"forward"`` or ``"backward"`` for each branch.
+    crossings : tuple of Crossing
+        Critical speeds where branches cross the synchronous line, ascending.
+    warnings : tuple of str
+        Numerical trouble, in plain words.
+    """
+
+    speed: np.ndarray
+    eigenvalue: np.ndarray
+    direction: tuple[str, ...]
+    crossings: tuple[Crossing, ...]
+    warnings: tuple[str, ...] = ()
+
+    @property
+    def frequency(self) -> np.ndarray:
+        """Damped natural frequency ``|Re omega|``, rad/s, shape (S, B)."""
+        return np.abs(self.eigenvalue.real)
+
+    @property
+    def log_dec(self) -> np.ndarray:
+        """Logarithmic decrement ``2 pi Im omega / |Re omega|``, shape (S, B)."""
+        return 2 * np.pi * self.eigenvalue.imag / np.abs(self.eigenvalue.real)
+
+    @property
+    def damping_ratio(self) -> np.ndarray:
+        """``Im omega / |omega|``, shape (S, B)."""
+        return self.eigenvalue.imag / np.abs(self.eigenvalue)
+
+
+def _speeds(speeds: object) -> np.ndarray:
+    array = np.atleast_1d(np.asarray(speeds, dtype=float))
+    if array.ndim != 1 or array.size < 2:
+        raise RotorbeamError("speeds: give at least two spin speeds in rad/s")
+    if np.any(~np.isfinite(array)) or np.any(array < 0) or np.any(np.diff(array) <= 0):
+        raise RotorbeamError("speeds: spin speeds must be finite, >= 0 rad/s and increasing")
+    return array
+
+
+def _step(lay, solver, previous: np.ndarray, guess: np.ndarray, spin: float):
+    """Correct all branches at one speed; ok only if each stays near its guess."""
+    roots, converged = refine_whirl(lay, spin, guess, solver=solver)
+    spacing = np.abs(previous[:, None] - previous[None, :]) + np.diag(
+        np.full(previous.size, np.inf)
+    )
+    nearest = spacing.min(axis=1)
+    moved = np.abs(roots - guess)
+    ok = converged & (moved < 0.25 * nearest) & np.isfinite(roots)
+    return roots, ok
+
+
+def campbell(
+    rotor: Rotor,
+    speeds: object,
+    *,
+    count: int = 4,
+    solver: SolverName = "assembled",
+) -> Campbell:
+    """Campbell diagram data: the lowest ``count`` forward and backward branches.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor.
+    speeds : array_like, shape (S,)
+        Increasing spin speeds, rad/s.
+    count : int
+        Branches of each direction, the lowest at the first speed.
+    solver : {"assembled", "chain"}
+        Which solver evaluates ``Delta``.
+
+    Returns
+    -------
+    Campbell
+    """
+    speeds = _speeds(speeds)
+    notes: list[str] = []
+    lay = layout(rotor)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", RotorbeamWarning)
+        start = whirl_frequencies(rotor, speeds[0], count=count, solver=solver)
+    notes += [str(w.message) for w in caught]
+    roots = np.concatenate([start.forward.eigenvalue, start.backward.eigenvalue])
+    direction = ("forward",) * start.forward.eigenvalue.size + (
+        "backward",
+    ) * start.backward.eigenvalue.size
+    table = np.full((speeds.size, roots.size), np.nan + 0j)
+    table[0] = roots
+    alive = np.ones(roots.size, dtype=bool)
+    history = [(speeds[0], roots.copy())]
+    for k in range(1, speeds.size):
+        target = speeds[k]
+        current_speed, current = history[-1]
+        step = target - current_speed
+        halvings = 0
+        while current_speed < target:
+            spin = min(target, current_speed + step)
+            if len(history) >= 2:
+                (s0, r0), (s1, r1) = history[-2], history[-1]
+                guess = r1 + (r1 - r0) * (spin - s1) / (s1 - s0)
+            else:
+                guess = current.copy()
+            guess = np.where(alive, guess, current)
+            new, ok = _step(lay, solver, current, guess, spin)
+            ok |= ~alive
+            if ok.all() or halvings >= MAX_HALVINGS:
+                if not ok.all():
+                    lost = np.flatnonzero(~ok)
+                    notes.append(
+                        f"campbell: branch(es) {list(lost)} could not be followed past "
+                        f"{current_speed:.6g} rad/s"
+                    )
+                    alive &= ok
+                current = np.where(alive, new, current)
+                current_speed = spin
+                history.append((spin, current.copy()))
+                history = history[-2:]
+                step = min(2 * step, target - current_speed) if current_speed < target else step
+                halvings = 0
+            else:
+                step *= 0.5
+                halvings += 1
+        table[k] = np.where(alive, current, np.nan)
+    crossings = _crossings(rotor, speeds, table, direction, solver, notes)
+    for note in notes:
+        warnings.warn(note, RotorbeamWarning, stacklevel=2)
+    return Campbell(
+        speed=speeds,
+        eigenvalue=table,
+        direction=direction,
+        crossings=crossings,
+        warnings=tuple(notes),
+    )
+
+
+def _crossings(rotor, speeds, table, direction, solver, notes) -> tuple[Crossing, ...]:
+    """Refine every sign change of ``|Re omega| - Omega`` along each branch."""
+    seeds = {"forward": [], "backward": []}
+    for b, name in enumerate(direction):
+        gap = np.abs(table[:, b].real) - speeds
+        for k in np.flatnonzero(np.sign(gap[:-1]) * np.sign(gap[1:]) < 0):
+            t = gap[k] / (gap[k] - gap[k + 1])
+            speed = speeds[k] + t * (speeds[k + 1] - speeds[k])
+            eta = table[k, b].imag + t * (table[k + 1, b].imag - table[k, b].imag)
+            seeds[name].append((b, speed, eta))
+    found = []
+    lay = layout(rotor)
+    for name, items in seeds.items():
+        if not items:
+            continue
+        branch = np.array([i[0] for i in items])
+        speed = np.array([i[1] for i in items])
+        eta = np.array([i[2] for i in items])
+        speed, eta, ok = _newton_2d(lay, SIGN[name], speed, eta, solver, 1e-12)
+        for b, s, e, good in zip(branch, speed, eta, ok, strict=True):
+            if good:
+                found.append(Crossing(int(b), name, float(s), float(2 * np.pi * e / s)))
+            else:
+                notes.append(f"campbell: the {name} crossing near {s:.6g} rad/s did not converge")
+    return tuple(sorted(found, key=lambda c: (c.direction != "forward", c.speed)))

@@ -1,0 +1,106 @@
+"""The characteristic function ``Delta(omega, Omega)``: the paper's ``|P|`` (eq. 50).
+
+``Delta`` is the determinant of the rotor's homogeneous equations at whirl
+frequency ``omega`` and spin ``Omega``; it vanishes exactly at the free whirl
+frequencies. Both solvers give the same function (the chain's 4x4 ``|P|`` and the
+assembled banded determinant, normalized so that the choice of basis drops out).
+
+Two scalings are returned:
+
+* ``value``: ``Delta`` in dimensionless variables divided by its exponential
+  growth ``exp(sum Re lambda L)``, finite and smooth over any range, real for an
+  undamped rotor on the synchronous lines ``omega = +-Omega`` (its sign changes
+  mark the undamped critical speeds);
+* ``log_si``: the complex logarithm of ``Delta`` written in SI units for the
+  left-end states of the fields, an entire function of ``omega`` (no poles), used
+  for root finding and root counting in the complex plane.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from rotorbeam.layout import Layout, layout
+from rotorbeam.model import Rotor
+from rotorbeam.solvers import SolverName, solve
+
+__all__ = ["Characteristic", "characteristic"]
+
+
+@dataclass(frozen=True)
+class Characteristic:
+    """Values of ``Delta`` at a batch of points.
+
+    Attributes
+    ----------
+    omega : ndarray of complex, shape (N,)
+        Whirl frequencies, rad/s.
+    spin : ndarray, shape (N,)
+        Spin speeds, rad/s.
+    log_abs : ndarray, shape (N,)
+        ``ln |Delta|`` of the finite, scaled ``Delta``.
+    phase : ndarray of complex, shape (N,)
+        ``Delta / |Delta|`` (the same for both scalings).
+    log_scale : ndarray, shape (N,)
+        Add to ``log_abs`` for ``ln |Delta_SI|``.
+    condition : ndarray, shape (N,)
+        Condition number of the solver's final 4x4 system.
+    """
+
+    omega: np.ndarray
+    spin: np.ndarray
+    log_abs: np.ndarray
+    phase: np.ndarray
+    log_scale: np.ndarray
+    condition: np.ndarray
+
+    @property
+    def value(self) -> np.ndarray:
+        """The finite, scaled ``Delta`` (dimensionless)."""
+        with np.errstate(under="ignore"):
+            return self.phase * np.exp(self.log_abs)
+
+    @property
+    def log_si(self) -> np.ndarray:
+        """``ln Delta_SI`` with its imaginary part the phase angle in (-pi, pi]."""
+        return self.log_abs + self.log_scale + 1j * np.angle(self.phase)
+
+
+def characteristic(
+    rotor: Rotor | Layout,
+    omega: object,
+    spin: object,
+    *,
+    solver: SolverName = "assembled",
+) -> Characteristic:
+    """Evaluate ``Delta(omega, Omega)`` at a batch of points.
+
+    Parameters
+    ----------
+    rotor : Rotor or Layout
+        The rotor (or its layout).
+    omega : array_like of complex, shape (N,)
+        Signed whirl frequencies, rad/s (``> 0`` forward, ``< 0`` backward).
+    spin : array_like, shape (N,)
+        Spin speeds, rad/s.
+    solver : {"assembled", "chain"}
+        Which solver's determinant.
+
+    Returns
+    -------
+    Characteristic
+    """
+    lay = rotor if isinstance(rotor, Layout) else layout(rotor)
+    omega = np.atleast_1d(np.asarray(omega, dtype=complex))
+    spin = np.broadcast_to(np.asarray(spin, dtype=float), omega.shape)
+    solution = solve(lay, omega, spin, solver=solver, coefficients=False)
+    return Characteristic(
+        omega=omega,
+        spin=np.array(spin),
+        log_abs=solution.log_abs_delta,
+        phase=solution.delta_phase,
+        log_scale=solution.log_delta_scale,
+        condition=solution.condition,
+    )

@@ -1,0 +1,485 @@
+"""Critical speeds: where the whirl is synchronous with the spin (the paper's section 3.2).
+
+Undamped (``method="undamped"``): the real roots of ``Delta(+-Omega, Omega)``, the
+paper's ``|P| = 0`` (eq. 50), forward (``omega = +Omega``) and backward
+(``omega = -Omega``). ``Delta`` is entire and real on these lines for an undamped
+rotor, so every simple root is a sign change. To be sure that none is missed, a
+finite-element model fine enough for the speed range gives seeds and, more
+importantly, a count (Sylvester's law of inertia): the exact search must find as
+many roots as the finite-element model has in the same interval, and searches
+more finely around any seed it has not matched. Each root is then refined on
+``Delta`` itself to full precision.
+
+Damped rotors have no real roots. Three readings are offered:
+
+* ``"damped"`` (the rigorous one): the spin speed ``Omega`` at which a damped whirl
+  frequency has ``Re omega = +-Omega``: a root ``(Omega, eta)`` of
+  ``Delta(+-Omega + j eta, Omega) = 0``, followed from the undamped root as the
+  damping is switched on; the log decrement there is ``2 pi eta / Omega``;
+* ``"peak"``: the resonance peaks of the unbalance response at a station (the
+  paper's "RP" column);
+* ``"min-delta"``: the minima of ``|Delta(+-Omega, Omega)|`` on the real speed axis
+  (the paper's "Eq. (50)" column for damped bearings).
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from rotorbeam.analysis.characteristic import characteristic
+from rotorbeam.analysis.roots import refine_brackets, sign_change_brackets, zoom_maximum
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning
+from rotorbeam.field import field_solution
+from rotorbeam.layout import Layout, layout
+from rotorbeam.model import Rotor
+from rotorbeam.solvers import SolverName
+
+__all__ = ["CriticalSpeeds", "Method", "critical_speeds", "damped_synchronous_roots"]
+
+Method = Literal["auto", "undamped", "damped", "peak", "min-delta"]
+DIRECTIONS = ("forward", "backward")
+SIGN = {"forward": 1.0, "backward": -1.0}
+
+#: Element length of the seeding finite-element model times the largest
+#: wavenumber at the top of the range: about 1e-4 relative error on the roots.
+SEED_ELEMENT_WAVENUMBER = 0.5
+#: Relative offsets around each finite-element seed where Delta is sampled.
+SEED_OFFSETS = np.array([1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 1e-1])
+
+
+@dataclass(frozen=True)
+class CriticalSpeeds:
+    """Critical speeds of a rotor, forward and backward.
+
+    Attributes
+    ----------
+    forward, backward : ndarray
+        Critical speeds, rad/s, ascending (``NaN`` only for a ``"peak"`` reading
+        whose mode shows no peak at the chosen station; a warning says so).
+    forward_log_dec, backward_log_dec : ndarray or None
+        Logarithmic decrements of the damped critical speeds (``method="damped"``).
+    method : str
+        The reading used: ``"undamped"``, ``"damped"``, ``"peak"`` or ``"min-delta"``.
+    shaft_gyroscopic : bool
+        Whether the shaft's gyroscopic moment was included.
+    checked : dict
+        For each direction, ``(found, expected)``: roots found by the exact search
+        and the finite-element count for the same interval.
+    warnings : tuple of str
+        Anything that needs the user's attention, in plain words.
+    """
+
+    forward: np.ndarray
+    backward: np.ndarray
+    forward_log_dec: np.ndarray | None
+    backward_log_dec: np.ndarray | None
+    method: str
+    shaft_gyroscopic: bool
+    checked: dict
+    warnings: tuple[str, ...] = ()
+
+    def direction(self, name: str) -> np.ndarray:
+        """The critical speeds of one direction, ``"forward"`` or ``"backward"``."""
+        return self.forward if name == "forward" else self.backward
+
+    def log_dec(self, name: str) -> np.ndarray | None:
+        """The log decrements of one direction (None unless damped)."""
+        return self.forward_log_dec if name == "forward" else self.backward_log_dec
+
+
+def _synchronous_values(lay: Layout, solver: SolverName):
+    """``f(speeds, signs)``: the real ``Delta(sign Omega, Omega)`` of an undamped rotor."""
+
+    def f(speeds: np.ndarray, signs: np.ndarray) -> np.ndarray:
+        speeds = np.asarray(speeds, dtype=float)
+        return characteristic(lay, signs * speeds, speeds, solver=solver).value.real
+
+    return f
+
+
+def _wavenumber(rotor: Rotor, top: float) -> float:
+    """Largest wavenumber (1/m) of any field for whirl up to ``top`` rad/s."""
+    lay = layout(rotor)
+    field = field_solution(lay, np.array([top, -top]), np.array([top, top]))
+    return float((np.abs(field.lam) / lay.length[None, :, None]).max())
+
+
+def _seeds(rotor: Rotor, count: int | None, max_speed: float | None):
+    """Finite-element seeds and the end of the search interval for each direction.
+
+    The end lies in a gap of the finite-element spectrum, so that its count of
+    roots below the end cannot be upset by a root that sits on the end.
+    """
+    from rotorbeam.fem import fe_model, synchronous_critical_speeds
+
+    tops: dict[str, float] = {}
+    if max_speed is not None:
+        tops = dict.fromkeys(DIRECTIONS, float(max_speed))
+    else:
+        for elements in (4, 16):
+            rough = fe_model(rotor, elements_per_field=elements)
+            found = {d: synchronous_critical_speeds(rough, direction=d) for d in DIRECTIONS}
+            if all(found[d].size >= count for d in DIRECTIONS):
+                break
+        for d in DIRECTIONS:
+            if found[d].size < count:
+                raise RotorbeamError(
+                    f"the rotor has only {found[d].size} {d} critical speeds that a fine "
+                    f"finite-element model resolves; asked for {count}"
+                )
+            tops[d] = 1.3 * found[d][count - 1]
+    reach = 1.5 * max(tops.values())
+    model = fe_model(
+        rotor,
+        elements_per_field=2,
+        max_element_length=SEED_ELEMENT_WAVENUMBER / max(_wavenumber(rotor, reach), 1e-12),
+    )
+    seeds = {d: synchronous_critical_speeds(model, direction=d) for d in DIRECTIONS}
+    for d in DIRECTIONS:
+        top, found = tops[d], seeds[d]
+        if count is not None and found.size > count:
+            top = max(top, 0.5 * (found[count - 1] + found[count]))
+        near = found[np.abs(found - top) < 0.03 * top]
+        if near.size:
+            above = found[found > near.max()]
+            top = 0.5 * (near.max() + above[0]) if above.size else 1.05 * near.max()
+        tops[d] = top
+    return tops, seeds
+
+
+def _undamped_roots(
+    rotor: Rotor,
+    *,
+    count: int | None,
+    max_speed: float | None,
+    solver: SolverName,
+) -> tuple[dict[str, np.ndarray], dict[str, tuple[int, int]], list[str]]:
+    """Undamped critical speeds of both directions, checked against the FE count."""
+    notes: list[str] = []
+    undamped = rotor.without_damping()
+    f = _synchronous_values(layout(undamped), solver)
+    tops, seeds = _seeds(undamped, count, max_speed)
+    inside = {d: seeds[d][seeds[d] <= tops[d]] for d in DIRECTIONS}
+
+    def grid(d: str) -> np.ndarray:
+        top, near = tops[d], inside[d]
+        points = [np.linspace(0.0, top, 64)[1:], near]
+        for offset in SEED_OFFSETS:
+            points += [near * (1 - offset), near * (1 + offset)]
+        return np.unique(np.clip(np.concatenate(points), top * 1e-6, top))
+
+    def search(grids: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        # One evaluation of Delta for both directions, then all brackets at once.
+        x = np.concatenate([grids[d] for d in DIRECTIONS])
+        signs = np.concatenate([np.full(grids[d].size, SIGN[d]) for d in DIRECTIONS])
+        values = f(x, signs)
+        lower, upper, which = [], [], []
+        dips_lower, dips_upper, dips_sign, dips_side = [], [], [], []
+        start = 0
+        for d in DIRECTIONS:
+            xs, fs = x[start : start + grids[d].size], values[start : start + grids[d].size]
+            start += grids[d].size
+            lo, hi = sign_change_brackets(xs, fs)
+            lower.append(lo)
+            upper.append(hi)
+            which.append(np.full(lo.size, SIGN[d]))
+            # Two close roots between neighbouring samples leave no sign change, only
+            # a dip of |Delta|: look for the opposite sign inside every such dip.
+            a = np.abs(fs)
+            dip = np.flatnonzero((a[1:-1] < a[:-2]) & (a[1:-1] < a[2:])) + 1
+            dip = dip[
+                (np.sign(fs[dip - 1]) == np.sign(fs[dip]))
+                & (np.sign(fs[dip]) == np.sign(fs[dip + 1]))
+            ]
+            dips_lower.append(xs[dip - 1])
+            dips_upper.append(xs[dip + 1])
+            dips_sign.append(np.full(dip.size, SIGN[d]))
+            dips_side.append(np.sign(fs[dip]))
+        dip_sign = np.concatenate(dips_sign)
+        if dip_sign.size:
+            dip_side = np.concatenate(dips_side)
+            a, b = np.concatenate(dips_lower), np.concatenate(dips_upper)
+            count_dips = dip_sign.size
+
+            def opposite(points: np.ndarray) -> np.ndarray:
+                k = np.repeat(np.arange(count_dips), points.size // count_dips)
+                return -dip_side[k] * f(points, dip_sign[k])
+
+            middle, _ = zoom_maximum(opposite, a, b, tolerance=1e-13)
+            flipped = np.sign(f(middle, dip_sign)) == -dip_side
+            lower += [a[flipped], middle[flipped]]
+            upper += [middle[flipped], b[flipped]]
+            which += [dip_sign[flipped], dip_sign[flipped]]
+        bracket_signs = np.concatenate(which)
+        roots = refine_brackets(
+            lambda points, index: f(points, bracket_signs[index]),
+            np.concatenate(lower),
+            np.concatenate(upper),
+        )
+        return {d: np.unique(roots[bracket_signs == SIGN[d]]) for d in DIRECTIONS}
+
+    grids = {d: grid(d) for d in DIRECTIONS}
+    roots = search(grids)
+    # Roots missing against the finite-element count: search densely near the
+    # seeds that no root is close to (two close roots can hide between samples).
+    for _ in range(3):
+        short = [d for d in DIRECTIONS if roots[d].size < inside[d].size]
+        if not short:
+            break
+        for d in short:
+            found, near = roots[d], inside[d]
+            distance = np.array(
+                [np.min(np.abs(found - s)) / s if found.size else np.inf for s in near]
+            )
+            lonely = near[np.argsort(-distance)[: near.size - found.size]]
+            extra = [np.linspace(0.9 * s, min(1.1 * s, tops[d]), 400) for s in lonely]
+            grids[d] = np.unique(np.concatenate([grids[d]] + extra))
+        roots = search(grids)
+    checked = {}
+    for d in DIRECTIONS:
+        if roots[d].size != inside[d].size:
+            notes.append(
+                f"{d} critical speeds: the exact search found {roots[d].size} roots below "
+                f"{tops[d]:.6g} rad/s where the finite-element check counts "
+                f"{inside[d].size}; close or double roots may be merged or missed"
+            )
+        checked[d] = (int(roots[d].size), int(inside[d].size))
+        if max_speed is not None:
+            roots[d] = roots[d][roots[d] <= max_speed]
+        else:
+            roots[d] = roots[d][:count]
+    return roots, checked, notes
+
+
+def damped_synchronous_roots(
+    rotor: Rotor,
+    direction: str,
+    undamped_roots: np.ndarray,
+    *,
+    solver: SolverName = "assembled",
+    tolerance: float = 1e-12,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Damped critical speeds: ``(Omega, eta)`` with ``Delta(+-Omega + j eta, Omega) = 0``.
+
+    Followed from the undamped roots as the bearing damping is scaled from 0 to
+    its value (halving the damping step where Newton's method struggles).
+
+    Returns
+    -------
+    speed : ndarray
+        ``Omega``, rad/s.
+    eta : ndarray
+        ``Im omega``, rad/s (the decay rate of the whirl).
+    converged : ndarray of bool
+    """
+    sign = SIGN[direction]
+    speed = np.array(undamped_roots, dtype=float)
+    eta = np.zeros_like(speed)
+    converged = np.ones(speed.shape, dtype=bool)
+    if speed.size == 0 or not rotor.damped:
+        return speed, eta, converged
+    t, step = 0.0, 0.25
+    while t < 1.0:
+        target = min(1.0, t + step)
+        lay = layout(rotor.scaled_damping(target))
+        new_speed, new_eta, ok = _newton_2d(lay, sign, speed, eta, solver, tolerance)
+        jump = np.abs(new_speed - speed) > 0.2 * speed
+        if np.all(ok & ~jump) or step < 1e-3:
+            speed, eta, converged = new_speed, new_eta, ok & ~jump
+            t = target
+            step = min(0.5, 2 * step)
+        else:
+            step *= 0.5
+    return speed, eta, converged
+
+
+def _newton_2d(lay, sign, speed, eta, solver, tolerance, max_iterations=50):
+    """Newton's method on (Omega, eta) for G = Delta(sign Omega + j eta, Omega) = 0.
+
+    The Jacobian comes from central differences of G made relative to G itself
+    (see :func:`rotorbeam.analysis.roots.newton_log`), accurate even across the root.
+    """
+    from rotorbeam.analysis.roots import _converged
+
+    speed = speed.copy()
+    eta = eta.copy()
+    done = np.zeros(speed.shape, dtype=bool)
+    previous = np.full(speed.shape, np.inf)
+    for _ in range(max_iterations):
+        active = np.flatnonzero(~done)
+        if active.size == 0:
+            break
+        om, et = speed[active], eta[active]
+        h = 1e-6 * om
+        spins = np.concatenate([om, om + h, om - h, om, om])
+        etas = np.concatenate([et, et, et, et + h, et - h])
+        logs = characteristic(lay, sign * spins + 1j * etas, spins, solver=solver).log_si
+        m = om.size
+        base, sp, sm, ep, em = (logs[i * m : (i + 1) * m] for i in range(5))
+        with np.errstate(over="ignore", invalid="ignore"):
+            d_speed = (np.exp(sp - base) - np.exp(sm - base)) / (2 * h)
+            d_eta = (np.exp(ep - base) - np.exp(em - base)) / (2 * h)
+        # G + J d = 0, divided by G: [dG/dOmega, dG/deta] / G . d = -1 (2 real equations).
+        a11, a12 = d_speed.real, d_eta.real
+        a21, a22 = d_speed.imag, d_eta.imag
+        det = a11 * a22 - a12 * a21
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step_speed = -a22 / det
+            step_eta = a21 / det
+        bad = ~np.isfinite(step_speed) | ~np.isfinite(step_eta)
+        step_speed = np.where(bad, 0.0, step_speed)
+        step_eta = np.where(bad, 0.0, step_eta)
+        limit = 0.05 * om
+        size = np.hypot(step_speed, step_eta)
+        shrink = np.where(size > limit, limit / np.maximum(size, 1e-300), 1.0)
+        speed[active] = om + shrink * step_speed
+        eta[active] = et + shrink * step_eta
+        finished = _converged(shrink * size, previous[active], om, tolerance) & ~bad
+        previous[active] = shrink * size
+        done[active[finished]] = True
+    return speed, eta, done
+
+
+def _peaks(rotor, direction, centres, widths, at, solver):
+    from rotorbeam.analysis.response import unbalance_response
+
+    def amplitude(speeds):
+        return unbalance_response(
+            rotor, speeds, at=[at], direction=direction, solver=solver
+        ).amplitude[:, 0]
+
+    return zoom_maximum(amplitude, centres - widths, centres + widths)
+
+
+def _min_delta(rotor, direction, centres, widths, solver):
+    lay = layout(rotor)
+    sign = SIGN[direction]
+
+    def closeness(speeds):
+        return -characteristic(lay, sign * speeds, speeds, solver=solver).log_abs
+
+    return zoom_maximum(closeness, centres - widths, centres + widths)
+
+
+def critical_speeds(
+    rotor: Rotor,
+    *,
+    count: int | None = None,
+    max_speed: float | None = None,
+    method: Method = "auto",
+    at: float | None = None,
+    solver: SolverName = "assembled",
+) -> CriticalSpeeds:
+    """Forward and backward critical speeds.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor (use ``rotor.with_options(shaft_gyroscopic=False)`` to neglect the
+        shaft's gyroscopic moment, as in the paper's tables).
+    count : int, optional
+        How many of each direction, the lowest first (default 4 when ``max_speed``
+        is not given).
+    max_speed : float, optional
+        Find all critical speeds up to this spin speed, rad/s, instead of ``count``.
+    method : {"auto", "undamped", "damped", "peak", "min-delta"}
+        Reading (see the module docstring); ``"auto"`` is ``"damped"`` for a rotor
+        with damped bearings and ``"undamped"`` otherwise.
+    at : float, optional
+        Position of the response for ``method="peak"``, m (default: the first disk).
+    solver : {"assembled", "chain"}
+        Which solver evaluates ``Delta`` and the response.
+
+    Returns
+    -------
+    CriticalSpeeds
+    """
+    if count is not None and max_speed is not None:
+        raise RotorbeamError("give either count or max_speed, not both")
+    if max_speed is None:
+        count = 4 if count is None else count
+        if isinstance(count, bool) or not isinstance(count, int | np.integer) or count < 1:
+            raise RotorbeamError(f"count = {count!r}: must be an integer >= 1")
+    elif not (np.isfinite(max_speed) and max_speed > 0):
+        raise RotorbeamError(f"max_speed = {max_speed!r}: must be a positive speed in rad/s")
+    allowed = ("auto", "undamped", "damped", "peak", "min-delta")
+    if method not in allowed:
+        raise RotorbeamError(f"method = {method!r}: must be one of {', '.join(map(repr, allowed))}")
+    if method == "auto":
+        method = "damped" if rotor.damped else "undamped"
+    if at is None:
+        at = rotor.disks[0].x if rotor.disks else rotor.bearings[0].x
+
+    # For a damped rotor searched up to max_speed, search the undamped rotor a little
+    # higher: damping moves critical speeds.
+    top = None if max_speed is None else max_speed * (1.2 if rotor.damped else 1.0)
+    undamped, checked, notes = _undamped_roots(rotor, count=count, max_speed=top, solver=solver)
+    speeds: dict[str, np.ndarray] = {}
+    log_decs: dict[str, np.ndarray | None] = {}
+    for direction in DIRECTIONS:
+        roots = undamped[direction]
+        log_decs[direction] = None
+        if method == "undamped" or not rotor.damped:
+            result = roots
+        else:
+            speed, eta, ok = damped_synchronous_roots(rotor, direction, roots, solver=solver)
+            if not ok.all():
+                notes.append(
+                    f"{direction} damped critical speeds: Newton's method did not converge "
+                    f"from the undamped roots {roots[~ok]} rad/s; these are left out"
+                )
+            speed, eta = speed[ok], eta[ok]
+            log_dec = 2 * np.pi * eta / speed
+            if method == "damped":
+                result = speed
+                log_decs[direction] = log_dec
+            else:
+                # Search each peak within a few half-power widths (2 zeta Omega) of its
+                # damped critical speed, and never past half-way to a neighbour.
+                zeta = log_dec / (2 * np.pi)
+                widths = np.maximum(4 * zeta, 1e-4) * speed
+                order_ = np.argsort(speed)
+                gaps = np.full(speed.size, np.inf)
+                if speed.size > 1:
+                    spacing = np.diff(speed[order_])
+                    gaps[order_] = np.minimum(
+                        np.concatenate([[np.inf], spacing]), np.concatenate([spacing, [np.inf]])
+                    )
+                widths = np.minimum(widths, 0.45 * gaps)
+                if method == "peak":
+                    result, interior = _peaks(rotor, direction, speed, widths, at, solver)
+                    if not interior.all():
+                        notes.append(
+                            f"{direction} resonance peaks: no peak of the response at x = "
+                            f"{at:g} m near {speed[~interior]} rad/s (the mode has a node "
+                            "there, or is too damped): reported as NaN"
+                        )
+                        result = np.where(interior, result, np.nan)
+                else:
+                    result, interior = _min_delta(rotor, direction, speed, widths, solver)
+            order = np.argsort(speed)
+            result = result[order]
+            if log_decs[direction] is not None:
+                log_decs[direction] = log_decs[direction][order]
+        if max_speed is not None:
+            keep = ~(result > max_speed)
+            result = result[keep]
+            if log_decs[direction] is not None:
+                log_decs[direction] = log_decs[direction][keep]
+        speeds[direction] = result
+    for note in notes:
+        warnings.warn(note, RotorbeamWarning, stacklevel=2)
+    return CriticalSpeeds(
+        forward=speeds["forward"],
+        backward=speeds["backward"],
+        forward_log_dec=log_decs["forward"],
+        backward_log_dec=log_decs["backward"],
+        method=method,
+        shaft_gyroscopic=rotor.shaft_gyroscopic,
+        checked=checked,
+        warnings=tuple(notes),
+    )

@@ -1,0 +1,162 @@
+"""Whirling mode shapes (the paper's eqs. 51-53, Figs. 14-15).
+
+At a root of ``Delta`` the homotopic equations have a non-trivial solution, the
+mode shape. Two ways to get it:
+
+* ``"svd"`` (default, robust): the null vector of the assembled solver's final
+  4x4 system (its smallest right singular vector), carried back through the
+  stored orthogonal eliminations to every field;
+* ``"natanson"`` (the paper's): the algebraic complements (cofactors) of the
+  first row of the chain's 4x4 matrix ``P`` give the first field's coefficient
+  vector (eq. 51), and the chain carries it to the others (eq. 53).
+
+Shapes are normalized so that the largest ``|W|`` along the shaft is 1, with
+``W`` real and positive there.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from rotorbeam.analysis.critical import DIRECTIONS, SIGN, critical_speeds
+from rotorbeam.analysis.response import shaft_positions, states_at
+from rotorbeam.errors import RotorbeamError
+from rotorbeam.layout import layout
+from rotorbeam.model import Rotor
+from rotorbeam.solvers import solve
+
+__all__ = ["ModeShape", "mode_shape", "critical_mode_shapes"]
+
+NullMethod = Literal["svd", "natanson"]
+
+
+@dataclass(frozen=True)
+class ModeShape:
+    """A whirling mode shape along the shaft.
+
+    Attributes
+    ----------
+    direction : str
+        ``"forward"`` or ``"backward"``.
+    speed : float
+        Spin speed, rad/s.
+    eigenvalue : complex
+        The whirl root ``omega``, rad/s.
+    x, side : ndarray, shape (P,)
+        Positions along the shaft (m) and sides, as in
+        :class:`~rotorbeam.results.ShaftResponse`.
+    W, Psi, Q, M : ndarray of complex, shape (P,)
+        The shape: displacement (max ``|W|`` = 1), slope (1/m), shear force and
+        bending moment (per unit of the largest displacement: N/m, N m/m).
+    method : str
+        ``"svd"`` or ``"natanson"``.
+    residual : float
+        Smallest singular value of the final 4x4 system over its largest (how
+        singular the system is at ``eigenvalue``; round-off at an exact root).
+    """
+
+    direction: str
+    speed: float
+    eigenvalue: complex
+    x: np.ndarray
+    side: np.ndarray
+    W: np.ndarray
+    Psi: np.ndarray
+    Q: np.ndarray
+    M: np.ndarray
+    method: str
+    residual: float
+
+    @property
+    def log_dec(self) -> float:
+        """Logarithmic decrement ``2 pi Im omega / |Re omega|``."""
+        return float(2 * np.pi * self.eigenvalue.imag / abs(self.eigenvalue.real))
+
+
+def mode_shape(
+    rotor: Rotor,
+    omega: complex,
+    spin: float,
+    *,
+    method: NullMethod = "svd",
+    resolution: int = 400,
+) -> ModeShape:
+    """The mode shape at a root ``omega`` of ``Delta(omega, spin)``.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor.
+    omega : complex
+        A whirl root, rad/s (forward for ``Re omega > 0``).
+    spin : float
+        Spin speed, rad/s.
+    method : {"svd", "natanson"}
+        Null vector of the assembled system, or the paper's algebraic complements.
+    resolution : int
+        About how many positions along the shaft.
+
+    Returns
+    -------
+    ModeShape
+    """
+    if method not in ("svd", "natanson"):
+        raise RotorbeamError(f"method = {method!r}: must be 'svd' or 'natanson'")
+    lay = layout(rotor)
+    solver = "assembled" if method == "svd" else "chain"
+    solution = solve(lay, np.array([omega]), np.array([spin]), solver=solver, null=method)
+    x, side = shaft_positions(lay, resolution=resolution)
+    states = states_at(solution, x, side)[0]
+    peak = int(np.argmax(np.abs(states[:, 0])))
+    scale = states[peak, 0]
+    if scale == 0:
+        raise RotorbeamError(f"the mode at omega = {omega} rad/s has no displacement")
+    states = states / scale
+    return ModeShape(
+        direction="forward" if np.real(omega) > 0 else "backward",
+        speed=float(spin),
+        eigenvalue=complex(omega),
+        x=x,
+        side=side,
+        W=states[:, 0],
+        Psi=states[:, 1],
+        Q=states[:, 2],
+        M=states[:, 3],
+        method=method,
+        residual=float(1.0 / solution.condition[0]),
+    )
+
+
+def critical_mode_shapes(
+    rotor: Rotor,
+    *,
+    count: int = 4,
+    method: NullMethod = "svd",
+    resolution: int = 400,
+) -> tuple[ModeShape, ...]:
+    """Mode shapes at the lowest ``count`` forward and backward critical speeds.
+
+    For a damped rotor these are the damped critical speeds: the whirl root
+    ``omega = +-Omega + j eta`` at spin ``Omega``.
+
+    Returns
+    -------
+    tuple of ModeShape
+        Forward modes first, each direction ascending.
+    """
+    from rotorbeam.analysis.critical import damped_synchronous_roots
+
+    critical = critical_speeds(rotor, count=count, method="undamped")
+    shapes = []
+    for direction in DIRECTIONS:
+        speed, eta, _ = damped_synchronous_roots(rotor, direction, critical.direction(direction))
+        for s, e in zip(speed, eta, strict=True):
+            shapes.append(
+                mode_shape(
+                    rotor, SIGN[direction] * s + 1j * e, s, method=method, resolution=resolution
+                )
+            )
+    return tuple(shapes)

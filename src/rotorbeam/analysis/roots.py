@@ -1,0 +1,252 @@
+"""Batched root finding: brackets, complex Newton, root counting, peak search.
+
+Every routine works on many roots at once: each iteration is one call of the
+function on an array of points, so the cost is a few batched evaluations, not a
+Python loop per root or per frequency point.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+__all__ = [
+    "refine_brackets",
+    "sign_change_brackets",
+    "newton_log",
+    "winding_number",
+    "zoom_maximum",
+]
+
+#: Relative tolerance of refined real roots: a few units in the last place.
+REAL_TOLERANCE = 4e-16
+
+
+def sign_change_brackets(x: np.ndarray, f: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Intervals ``[x_i, x_{i+1}]`` of a sorted grid where ``f`` changes sign.
+
+    An exact zero on the grid gives a degenerate bracket ``[x_i, x_i]``.
+    """
+    sign = np.sign(f)
+    zero = np.flatnonzero(sign == 0)
+    change = np.flatnonzero(sign[:-1] * sign[1:] < 0)
+    lower = np.concatenate([x[change], x[zero]])
+    upper = np.concatenate([x[change + 1], x[zero]])
+    order = np.argsort(lower)
+    return lower[order], upper[order]
+
+
+def refine_brackets(
+    function: Callable[[np.ndarray, np.ndarray], np.ndarray],
+    lower: np.ndarray,
+    upper: np.ndarray,
+    *,
+    max_iterations: int = 200,
+) -> np.ndarray:
+    """Roots of real continuous functions in sign-change brackets, all at once.
+
+    The Illinois variant of regula falsi (superlinear), with a bisection whenever
+    one end of a bracket has stayed put four times in a row, so that every
+    bracket shrinks. Stops when each bracket is a few ulps wide.
+
+    Parameters
+    ----------
+    function : callable
+        ``function(x, index)`` gives the real function values at points ``x`` for
+        the brackets ``index`` (so that one call can serve several functions).
+    lower, upper : ndarray
+        Brackets with ``f(lower) f(upper) <= 0``.
+    """
+    a = np.array(lower, dtype=float)
+    b = np.array(upper, dtype=float)
+    if a.size == 0:
+        return a
+    everything = np.arange(a.size)
+    values = function(np.concatenate([a, b]), np.concatenate([everything, everything]))
+    fa, fb = values[: a.size], values[a.size :]
+    done = (fa == 0) | (fb == 0) | (a == b)
+    root = np.where(fa == 0, a, np.where(fb == 0, b, 0.5 * (a + b)))
+    stay_a = np.zeros(a.shape, dtype=int)  # how many times in a row a did not move
+    stay_b = np.zeros(a.shape, dtype=int)
+    for _ in range(max_iterations):
+        active = ~done & (np.abs(b - a) > REAL_TOLERANCE * np.maximum(np.abs(a), np.abs(b)))
+        if not active.any():
+            break
+        with np.errstate(invalid="ignore", divide="ignore"):
+            c = (a * fb - b * fa) / (fb - fa)
+        bisect = ~np.isfinite(c) | (c <= np.minimum(a, b)) | (c >= np.maximum(a, b))
+        bisect |= (stay_a >= 4) | (stay_b >= 4)
+        c = np.where(bisect, 0.5 * (a + b), c)
+        index = np.flatnonzero(active)
+        fc = np.zeros_like(c)
+        fc[index] = function(c[index], index)
+        exact = active & (fc == 0)
+        root = np.where(exact, c, root)
+        done |= exact
+        move_b = active & ~exact & (np.sign(fc) == np.sign(fb))
+        move_a = active & ~exact & ~move_b
+        stay_a = np.where(move_b, stay_a + 1, np.where(move_a, 0, stay_a))
+        stay_b = np.where(move_a, stay_b + 1, np.where(move_b, 0, stay_b))
+        # Illinois: halve the value at an end kept twice in a row, so that it moves.
+        fa = np.where(move_b & (stay_a >= 2), 0.5 * fa, fa)
+        fb = np.where(move_a & (stay_b >= 2), 0.5 * fb, fb)
+        reset = bisect & active
+        stay_a = np.where(reset, 0, stay_a)
+        stay_b = np.where(reset, 0, stay_b)
+        b, fb = np.where(move_b, c, b), np.where(move_b, fc, fb)
+        a, fa = np.where(move_a, c, a), np.where(move_a, fc, fa)
+    return np.where(done, root, np.where(np.abs(fa) < np.abs(fb), a, b))
+
+
+def _converged(step: np.ndarray, previous: np.ndarray, scale: np.ndarray, tolerance: float):
+    """Converged: the step is below the tolerance, or it is small and has stopped
+    shrinking (the rounding floor of the function has been reached)."""
+    floor = (step <= 1e-9 * scale) & (step > 0.5 * previous)
+    return (step <= tolerance * scale) | floor
+
+
+def newton_log(
+    log_function: Callable[[np.ndarray], np.ndarray],
+    start: np.ndarray,
+    *,
+    tolerance: float = 1e-13,
+    max_iterations: int = 60,
+    max_step: np.ndarray | float | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Complex roots of an analytic function given through its logarithm, all at once.
+
+    Newton's method with the derivative from a central difference of ``f`` itself,
+    made relative to ``f(z)``: ``f'(z) / f(z) = (e^(ln f(z+h) - ln f(z)) - e^(ln f(z-h) -
+    ln f(z))) / 2h``. Unlike a difference of ``ln f``, it stays accurate when the root
+    lies between ``z - h`` and ``z + h``. The step is limited to ``max_step`` to keep
+    each start in its basin.
+
+    Returns
+    -------
+    roots : ndarray of complex
+    converged : ndarray of bool
+    """
+    z = np.array(start, dtype=complex)
+    converged = np.zeros(z.shape, dtype=bool)
+    if z.size == 0:
+        return z, converged
+    limit = np.broadcast_to(np.asarray(np.inf if max_step is None else max_step, float), z.shape)
+    previous = np.full(z.shape, np.inf)
+    for _ in range(max_iterations):
+        active = np.flatnonzero(~converged)
+        if active.size == 0:
+            break
+        za = z[active]
+        scale = np.maximum(np.abs(za), 1e-300)
+        h = 1e-6 * scale
+        logs = log_function(np.concatenate([za, za + h, za - h]))
+        m = za.size
+        base, plus, minus = logs[:m], logs[m : 2 * m], logs[2 * m :]
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            ratio = (np.exp(plus - base) - np.exp(minus - base)) / (2 * h)
+            step = -1.0 / ratio
+        bad = ~np.isfinite(step)
+        step = np.where(bad, 0.0, step)
+        size = np.abs(step)
+        cap = limit[active]
+        step = np.where(size > cap, step * (cap / np.maximum(size, 1e-300)), step)
+        z[active] = za + step
+        done = _converged(np.abs(step), previous[active], scale, tolerance) & ~bad
+        previous[active] = np.abs(step)
+        converged[active[done]] = True
+    return z, converged
+
+
+def winding_number(
+    log_function: Callable[[np.ndarray], np.ndarray],
+    corners: tuple[complex, complex],
+    *,
+    points: int = 400,
+    max_points: int = 200_000,
+) -> tuple[int, bool]:
+    """Number of zeros of an entire function inside a rectangle (argument principle).
+
+    The phase of ``f`` is followed along the rectangle's boundary, counter-clockwise,
+    with segments split until the phase turns by less than ``pi / 4`` across each.
+
+    Parameters
+    ----------
+    log_function : callable
+        Maps an array of complex points to ``ln f`` there (imaginary part: the phase).
+    corners : (complex, complex)
+        Lower-left and upper-right corners.
+
+    Returns
+    -------
+    count : int
+        The winding number of ``f`` along the boundary.
+    resolved : bool
+        Whether every segment was resolved before ``max_points`` were used.
+    """
+    low, high = corners
+    path = np.array([low, complex(high.real, low.imag), high, complex(low.real, high.imag), low])
+    sides = np.abs(np.diff(path))
+    per_side = np.maximum(2, np.round(points * sides / sides.sum()).astype(int))
+    nodes = np.concatenate(
+        [np.linspace(path[i], path[i + 1], per_side[i], endpoint=False) for i in range(4)]
+        + [path[-1:]]
+    )
+    phase = log_function(nodes).imag
+    for _ in range(60):
+        turn = np.angle(np.exp(1j * np.diff(phase)))
+        coarse = np.flatnonzero(np.abs(turn) > np.pi / 4)
+        if coarse.size == 0:
+            return int(np.rint(turn.sum() / (2 * np.pi))), True
+        if nodes.size + coarse.size > max_points:
+            break
+        middle = 0.5 * (nodes[coarse] + nodes[coarse + 1])
+        new_phase = log_function(middle).imag
+        nodes = np.insert(nodes, coarse + 1, middle)
+        phase = np.insert(phase, coarse + 1, new_phase)
+    turn = np.angle(np.exp(1j * np.diff(phase)))
+    return int(np.rint(turn.sum() / (2 * np.pi))), False
+
+
+def zoom_maximum(
+    function: Callable[[np.ndarray], np.ndarray],
+    lower: np.ndarray,
+    upper: np.ndarray,
+    *,
+    points: int = 41,
+    tolerance: float = 1e-12,
+    max_iterations: int = 40,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Maximum of a smooth real function in each of several windows, all at once.
+
+    Each window is sampled on ``points`` points and shrunk around its best sample
+    until it is ``tolerance`` (relative) wide; a maximum on the edge of the first
+    window is reported as not interior.
+
+    Returns
+    -------
+    x : ndarray
+        Where each maximum is.
+    interior : ndarray of bool
+        False where the best point stayed on the window's edge (no peak inside).
+    """
+    a = np.array(lower, dtype=float)
+    b = np.array(upper, dtype=float)
+    if a.size == 0:
+        return a, np.zeros(0, dtype=bool)
+    t = np.linspace(0.0, 1.0, points)
+    interior = np.ones(a.shape, dtype=bool)
+    best = 0.5 * (a + b)
+    for iteration in range(max_iterations):
+        grid = a[:, None] + (b - a)[:, None] * t[None, :]
+        values = function(grid.ravel()).reshape(grid.shape)
+        k = np.argmax(values, axis=1)
+        best = grid[np.arange(a.size), k]
+        if iteration == 0:
+            interior = (k > 0) & (k < points - 1)
+        step = (b - a) / (points - 1)
+        a = np.maximum(a, best - 2 * step)
+        b = np.minimum(b, best + 2 * step)
+        if np.all(b - a <= tolerance * np.abs(best)):
+            break
+    return best, interior

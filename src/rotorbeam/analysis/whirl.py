@@ -1,0 +1,253 @@
+"""Free whirl at a given spin speed: the complex roots of ``Delta(omega, Omega)`` in ``omega``.
+
+At a fixed spin ``Omega`` the free motions are ``exp(j omega t)`` with complex
+``omega`` (``s = j omega``): forward whirl for ``Re omega > 0``, backward for
+``Re omega < 0``, decaying for ``Im omega > 0``. Each root gives the damped
+natural frequency ``|Re omega|``, the damping ratio ``-Re(s) / |s|`` and the
+logarithmic decrement ``-2 pi Re(s) / |Im(s)|``. A root with a damping ratio of
+0.99 or more decays by a factor of more than 1e19 in one of its "cycles": it is an
+overdamped, non-oscillating motion (a real ``s`` without spin; gyroscopic coupling
+tilts it slightly off the real axis) and is reported as such, with its decay rate,
+not as a frequency.
+
+The roots are seeded from a finite-element model fine enough for the frequency
+range and refined by Newton's method on the exact, entire ``Delta``; the
+argument principle then counts the roots of ``Delta`` inside a rectangle around
+them, and the count must equal the number of roots found.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+
+from rotorbeam.analysis.characteristic import characteristic
+from rotorbeam.analysis.roots import newton_log, winding_number
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning
+from rotorbeam.layout import Layout, layout
+from rotorbeam.model import Rotor
+from rotorbeam.solvers import SolverName
+
+__all__ = ["WhirlSet", "Whirl", "whirl_frequencies", "refine_whirl", "split_whirl"]
+
+#: A root with a damping ratio Im(omega) / |omega| at least this is overdamped.
+OVERDAMPED = 0.99
+#: Roots closer than this (relative) are one root.
+SAME_ROOT = 1e-8
+
+
+@dataclass(frozen=True)
+class WhirlSet:
+    """Whirl roots of one direction, by ascending damped natural frequency.
+
+    Attributes
+    ----------
+    eigenvalue : ndarray of complex
+        The roots ``omega`` (signed real part), rad/s.
+    """
+
+    eigenvalue: np.ndarray
+
+    @property
+    def frequency(self) -> np.ndarray:
+        """Damped natural frequency ``|Re omega|``, rad/s (positive)."""
+        return np.abs(self.eigenvalue.real)
+
+    @property
+    def s(self) -> np.ndarray:
+        """Eigenvalue ``s = j omega``, 1/s."""
+        return 1j * self.eigenvalue
+
+    @property
+    def damping_ratio(self) -> np.ndarray:
+        """``-Re(s) / |s| = Im(omega) / |omega|``."""
+        return self.eigenvalue.imag / np.abs(self.eigenvalue)
+
+    @property
+    def log_dec(self) -> np.ndarray:
+        """Logarithmic decrement ``-2 pi Re(s) / |Im(s)| = 2 pi Im(omega) / |Re(omega)|``."""
+        return 2 * np.pi * self.eigenvalue.imag / np.abs(self.eigenvalue.real)
+
+    @property
+    def undamped_natural_frequency(self) -> np.ndarray:
+        """``|s| = |omega|``, rad/s."""
+        return np.abs(self.eigenvalue)
+
+
+@dataclass(frozen=True)
+class Whirl:
+    """Free whirl of a rotor at one spin speed.
+
+    Attributes
+    ----------
+    spin : float
+        Spin speed, rad/s.
+    forward, backward : WhirlSet
+        The lowest roots of each direction.
+    overdamped : ndarray
+        Decay rates ``Re s = -Im omega`` (1/s, negative) of the overdamped roots found.
+    counted : tuple of int
+        ``(found, counted)``: roots found inside the checked rectangle and the
+        argument principle's count there.
+    warnings : tuple of str
+        Numerical trouble, in plain words.
+    """
+
+    spin: float
+    forward: WhirlSet
+    backward: WhirlSet
+    overdamped: np.ndarray
+    counted: tuple[int, int]
+    warnings: tuple[str, ...] = ()
+
+    def direction(self, name: str) -> WhirlSet:
+        """The roots of one direction, ``"forward"`` or ``"backward"``."""
+        return self.forward if name == "forward" else self.backward
+
+
+def _log_delta(lay: Layout, spin: float, solver: SolverName):
+    def log_function(z: np.ndarray) -> np.ndarray:
+        return characteristic(lay, z, np.full(z.shape, spin), solver=solver).log_si
+
+    return log_function
+
+
+def _fe_seeds(rotor: Rotor, spin: float, top: float) -> np.ndarray:
+    """Finite-element whirl roots ``omega`` up to ``|Re omega| <= top``."""
+    from rotorbeam.analysis.critical import SEED_ELEMENT_WAVENUMBER, _wavenumber
+    from rotorbeam.fem import fe_model, whirl_eigenvalues
+
+    longest = SEED_ELEMENT_WAVENUMBER / max(_wavenumber(rotor, top), 1e-12)
+    model = fe_model(rotor, elements_per_field=2, max_element_length=longest)
+    return whirl_eigenvalues(model, spin).omega
+
+
+def refine_whirl(
+    lay: Layout, spin: float, seeds: np.ndarray, *, solver: SolverName = "assembled"
+) -> tuple[np.ndarray, np.ndarray]:
+    """Refine approximate whirl roots on the exact ``Delta``; returns roots and convergence."""
+    seeds = np.asarray(seeds, dtype=complex)
+    if seeds.size == 0:
+        return seeds, np.zeros(0, dtype=bool)
+    # Keep each start in its basin: steps below a third of the distance to the
+    # nearest other seed (and to the real axis' mirror for heavily damped roots).
+    distance = np.abs(seeds[:, None] - seeds[None, :]) + np.diag(np.full(seeds.size, np.inf))
+    max_step = np.maximum(distance.min(axis=1) / 3, 1e-9 * np.abs(seeds))
+    return newton_log(_log_delta(lay, spin, solver), seeds, max_step=max_step)
+
+
+def split_whirl(roots: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Forward (ascending), backward (ascending ``|Re omega|``) and overdamped roots."""
+    roots = np.asarray(roots, dtype=complex)
+    over = roots.imag >= OVERDAMPED * np.abs(roots)
+    forward = roots[(roots.real > 0) & ~over]
+    backward = roots[(roots.real <= 0) & ~over]
+    return forward[np.argsort(forward.real)], backward[np.argsort(-backward.real)], roots[over]
+
+
+def _distinct(roots: np.ndarray) -> np.ndarray:
+    keep = []
+    for i, root in enumerate(roots):
+        if all(abs(root - roots[j]) > SAME_ROOT * max(abs(root), 1.0) for j in keep):
+            keep.append(i)
+    return roots[keep]
+
+
+def whirl_frequencies(
+    rotor: Rotor,
+    spin: float,
+    *,
+    count: int = 4,
+    solver: SolverName = "assembled",
+    check: bool = True,
+) -> Whirl:
+    """The lowest free whirl roots at one spin speed, forward and backward.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor.
+    spin : float
+        Spin speed ``Omega``, rad/s.
+    count : int
+        Number of forward and of backward roots wanted.
+    solver : {"assembled", "chain"}
+        Which solver evaluates ``Delta``.
+    check : bool
+        Count the roots by the argument principle (a few hundred more evaluations).
+
+    Returns
+    -------
+    Whirl
+    """
+    if isinstance(count, bool) or not isinstance(count, int | np.integer) or count < 1:
+        raise RotorbeamError(f"count = {count!r}: must be an integer >= 1")
+    spin = float(spin)
+    if not np.isfinite(spin) or spin < 0:
+        raise RotorbeamError(f"spin = {spin!r}: must be a finite spin speed >= 0 rad/s")
+    notes: list[str] = []
+    lay = layout(rotor)
+    from rotorbeam.fem import fe_model, whirl_eigenvalues
+
+    # A rough finite-element model tells how high the count-th root of each
+    # direction lies; a finer one up there gives the seeds.
+    rough = whirl_eigenvalues(fe_model(rotor, elements_per_field=4), spin).omega
+    tops = []
+    sides = split_whirl(rough[np.isfinite(rough)])[:2]
+    for name, side in zip(("forward", "backward"), sides, strict=True):
+        if side.size < count:
+            raise RotorbeamError(
+                f"the finite-element model resolves only {side.size} {name} whirl "
+                f"roots; asked for {count}"
+            )
+        tops.append(abs(side[count - 1].real))
+    top = 1.3 * max(tops)
+    seeds = _fe_seeds(rotor, spin, 1.5 * top)
+    # The region of interest: whirl up to 1.6 top and damping up to Im omega = 1.6 top.
+    seeds = seeds[np.isfinite(seeds) & (np.abs(seeds.real) <= 1.6 * top)]
+    seeds = seeds[seeds.imag <= 1.6 * top]
+    roots, converged = refine_whirl(lay, spin, seeds, solver=solver)
+    if not converged.all():
+        notes.append(
+            f"whirl at {spin:.6g} rad/s: Newton's method did not converge from "
+            f"{int((~converged).sum())} finite-element seed(s); those are left out"
+        )
+    roots = _distinct(roots[converged])
+    forward, backward, over = split_whirl(roots)
+    forward, backward = forward[:count], backward[:count]
+    if forward.size < count or backward.size < count:
+        notes.append(
+            f"whirl at {spin:.6g} rad/s: found {forward.size} forward and {backward.size} "
+            f"backward roots, fewer than the {count} asked for"
+        )
+    counted = (-1, -1)
+    if check and roots.size:
+        # A rectangle reaching a little past the highest root reported, its top edge
+        # at a damping ratio of about 0.7, its bottom edge just below the real axis.
+        reach = max(np.abs(forward.real).max(initial=0.0), np.abs(backward.real).max(initial=0.0))
+        reach = max(reach, 1e-6)
+        beyond = np.sort(np.abs(roots.real[np.abs(roots.real) > reach * (1 + 1e-9)]))
+        edge = 0.5 * (reach + beyond[0]) if beyond.size else 1.05 * reach
+        edge = min(edge, 1.05 * reach)
+        low, high = complex(-edge, -1e-3 * edge), complex(edge, edge)
+        inside = (np.abs(roots.real) < edge) & (roots.imag > low.imag) & (roots.imag < high.imag)
+        number, resolved = winding_number(_log_delta(lay, spin, solver), (low, high))
+        counted = (int(inside.sum()), number)
+        if not resolved or number != inside.sum():
+            notes.append(
+                f"whirl at {spin:.6g} rad/s: {int(inside.sum())} roots found where the "
+                f"argument principle counts {number} in |Re omega| < {edge:.6g}, "
+                f"0 <= Im omega < {edge:.6g} rad/s: a root may be missing"
+            )
+    for note in notes:
+        warnings.warn(note, RotorbeamWarning, stacklevel=2)
+    return Whirl(
+        spin=spin,
+        forward=WhirlSet(forward),
+        backward=WhirlSet(backward),
+        overdamped=-over.imag,
+        counted=counted,
+        warnings=tuple(notes),
+    )

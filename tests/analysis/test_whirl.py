@@ -1,0 +1,205 @@
+"""Whirl frequencies, Campbell diagram and mode shapes."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import rotorbeam as rb
+from rotorbeam.analysis.campbell import campbell
+from rotorbeam.analysis.critical import critical_speeds
+from rotorbeam.analysis.modes import critical_mode_shapes, mode_shape
+from rotorbeam.analysis.response import station_positions
+from rotorbeam.analysis.whirl import whirl_frequencies
+from rotorbeam.fem import fe_model, whirl_eigenvalues
+
+from conftest import EXAMPLES, uniform_shaft
+from reference import simply_supported_whirl
+
+MATERIAL = rb.Material.from_constants(E=211e9, nu=0.3, rho=7810.0)
+RPM = math.pi / 30
+
+
+@pytest.mark.parametrize("beam", ["timoshenko", "rayleigh"])
+@pytest.mark.parametrize("spin", [0.0, 1000.0, 5000.0])
+def test_simply_supported_whirl_matches_closed_form(beam, spin):
+    # closed_forms.md: the worked instance (L = 1 m, d = 50 mm), modes 1-3, forward
+    # and backward. Tolerance 1e-9 relative (roots refined to ~1e-13 on Delta).
+    rotor = uniform_shaft(material=MATERIAL, beam=beam)
+    segment = rotor.segments[0]
+    whirl = whirl_frequencies(rotor, spin, count=3)
+    expected = [
+        simply_supported_whirl(
+            n,
+            spin,
+            length=1.0,
+            E=MATERIAL.E,
+            G=MATERIAL.G,
+            rho=MATERIAL.rho,
+            area=segment.area,
+            inertia=segment.inertia,
+            shear_coefficient=segment.kappa if beam == "timoshenko" else None,
+        )
+        for n in (1, 2, 3)
+    ]
+    np.testing.assert_allclose(whirl.forward.frequency, [e[0] for e in expected], rtol=1e-9)
+    np.testing.assert_allclose(whirl.backward.frequency, [e[1] for e in expected], rtol=1e-9)
+    np.testing.assert_allclose(whirl.forward.log_dec, 0.0, atol=1e-9)
+    assert whirl.counted[0] == whirl.counted[1]
+
+
+FRISWELL = {
+    "friswell_5_9_1": {
+        0: [86.66, 86.66, 274.31, 274.31, 716.79, 716.79],
+        4000: [85.39, 87.80, 251.78, 294.71, 600.18, 827.08],
+    },
+    "friswell_5_9_9": {
+        0: [90.14, 90.14, 630.73, 630.73, 830.43, 830.43],
+        4000: [76.19, 103.91, 565.99, 634.23, 647.75, 1174.2],
+    },
+}
+
+
+@pytest.mark.parametrize("name", sorted(FRISWELL))
+@pytest.mark.parametrize("rpm", [0, 4000])
+def test_friswell_examples_converged_fe_approaches_exact(name, rpm):
+    # Friswell et al. 2010, examples 5.9.1 and 5.9.9 (friswell_examples.md). The book's
+    # six-element values differ from the exact answer by up to 0.05 %: asserted to
+    # 6e-4 relative. A converged FE model approaches ours as 1/h^2 (Timoshenko): the
+    # error shrinks by about 4 per mesh doubling and is below 1e-5 on 32 elements/field.
+    rotor = rb.load_model(EXAMPLES / f"{name}.toml")
+    spin = rpm * RPM
+    whirl = whirl_frequencies(rotor, spin, count=3)
+    ours = np.sort(np.concatenate([whirl.forward.frequency, whirl.backward.frequency]))
+    np.testing.assert_allclose(ours, FRISWELL[name][rpm], rtol=6e-4)
+    errors = []
+    for elements in (4, 8, 16, 32):
+        fe = whirl_eigenvalues(fe_model(rotor, elements_per_field=elements), spin)
+        frequencies = np.sort(fe.natural_frequency[~fe.overdamped])[:6]
+        errors.append(np.abs(frequencies - ours) / ours)
+    errors = np.array(errors)
+    assert np.all(errors[1:] < errors[:-1] / 2.5)
+    assert errors[-1].max() < 1e-5
+
+
+def test_friswell_damped_example_against_fe():
+    # 5.9.5: damped frequencies and log decrements. ROSS 3.1 (six elements) gives log
+    # decrements 0.298, 0.337, 1.765, 1.556, 3.862, 6.315 at 4000 rpm; a 32-element
+    # FE model converges to ours to 1e-4 (log dec) and 1e-5 (frequency).
+    rotor = rb.load_model(EXAMPLES / "friswell_5_9_5.toml")
+    spin = 4000 * RPM
+    whirl = whirl_frequencies(rotor, spin, count=3)
+    fe = whirl_eigenvalues(fe_model(rotor, elements_per_field=32), spin)
+    fe_forward = fe.forward()
+    fe_backward = fe.backward()
+    np.testing.assert_allclose(whirl.forward.frequency, fe_forward.natural_frequency[:3], rtol=1e-5)
+    np.testing.assert_allclose(
+        whirl.backward.frequency, fe_backward.natural_frequency[:3], rtol=1e-5
+    )
+    np.testing.assert_allclose(whirl.forward.log_dec, fe_forward.log_decrement[:3], rtol=1e-4)
+    np.testing.assert_allclose(whirl.backward.log_dec, fe_backward.log_decrement[:3], rtol=1e-4)
+    ross = {"backward": [0.298, 1.765, 3.862], "forward": [0.337, 1.556, 6.315]}
+    np.testing.assert_allclose(whirl.backward.log_dec, ross["backward"], rtol=0.02)
+    np.testing.assert_allclose(whirl.forward.log_dec, ross["forward"], rtol=0.02)
+
+
+def test_forward_and_backward_coincide_at_zero_spin(paper_rotor):
+    whirl = whirl_frequencies(paper_rotor, 0.0, count=4)
+    np.testing.assert_allclose(
+        whirl.forward.eigenvalue.real, -whirl.backward.eigenvalue.real, rtol=1e-11
+    )
+    np.testing.assert_allclose(
+        whirl.forward.eigenvalue.imag, whirl.backward.eigenvalue.imag, rtol=1e-9
+    )
+
+
+def test_overdamped_roots_are_reported_as_such(paper_rotor):
+    # The k = 1e8, c = 1e4 bearings give two non-oscillating roots near s = -k/c.
+    whirl = whirl_frequencies(paper_rotor, 0.0, count=4)
+    assert np.all(whirl.overdamped < 0)
+    assert np.all(whirl.forward.damping_ratio < 0.99)
+
+
+def test_campbell_branches_and_crossings():
+    # The two lower forward branches rise and backward ones fall with spin (gyroscopic
+    # stiffening; the third pair is heavily damped, zeta ~ 0.6, and need not); the
+    # branches' crossings with the 1X line are the critical speeds (1e-10).
+    rotor = rb.load_model(EXAMPLES / "friswell_5_9_5.toml")
+    speeds = np.linspace(0.0, 800.0, 17)
+    diagram = campbell(rotor, speeds, count=3)
+    assert diagram.direction == ("forward",) * 3 + ("backward",) * 3
+    frequency = diagram.frequency
+    assert np.all(np.diff(frequency[:, :2], axis=0) > 0)
+    assert np.all(np.diff(frequency[:, 3:5], axis=0) < 0)
+    np.testing.assert_allclose(frequency[0, :3], frequency[0, 3:], rtol=1e-10)
+    # Each branch stays the same whirl root: compare with whirl_frequencies at each speed.
+    for k in (4, 12, 16):
+        whirl = whirl_frequencies(rotor, speeds[k], count=3, check=False)
+        np.testing.assert_allclose(frequency[k, :3], whirl.forward.frequency, rtol=1e-10)
+        np.testing.assert_allclose(frequency[k, 3:], whirl.backward.frequency, rtol=1e-10)
+    critical = critical_speeds(rotor, max_speed=800.0)
+    forward = sorted(c.speed for c in diagram.crossings if c.direction == "forward")
+    backward = sorted(c.speed for c in diagram.crossings if c.direction == "backward")
+    np.testing.assert_allclose(forward, critical.forward, rtol=1e-10)
+    np.testing.assert_allclose(backward, critical.backward, rtol=1e-10)
+    decs = [c.log_dec for c in diagram.crossings if c.direction == "forward"]
+    np.testing.assert_allclose(decs, critical.forward_log_dec, rtol=1e-8)
+
+
+def test_mode_shape_satisfies_every_station_rule(paper_rotor):
+    # At a damped critical speed the mode shape is a free solution: W and Psi are
+    # continuous, Q and M jump by the station rule without any force, and the ends are
+    # free. Tolerance 1e-10 relative to the largest Q and M of the shape.
+    lay = rb.layout(paper_rotor)
+    for shape in critical_mode_shapes(paper_rotor, count=2):
+        omega, spin = shape.eigenvalue, shape.speed
+        for j in range(1, lay.n_stations - 1):
+            left = np.flatnonzero(np.isclose(shape.x, lay.x[j]) & (shape.side == -1))[0]
+            right = np.flatnonzero(np.isclose(shape.x, lay.x[j]) & (shape.side == 1))[0]
+            kd = lay.k[j] + 1j * omega * lay.c[j] - omega**2 * lay.mass[j]
+            jd = lay.Jd[j] * omega**2 - lay.Jp[j] * spin * omega
+            for name in ("W", "Psi"):
+                values = getattr(shape, name)
+                assert abs(values[right] - values[left]) <= 1e-10 * np.abs(values).max()
+            dq = shape.Q[right] - shape.Q[left] - kd * shape.W[left]
+            dm = shape.M[right] - shape.M[left] + jd * shape.Psi[left]
+            assert abs(dq) <= 1e-10 * np.abs(shape.Q).max()
+            assert abs(dm) <= 1e-10 * np.abs(shape.M).max()
+        # Left end: Q+ = kd W, M+ = -jd Psi; right end: Q- = -kd W, M- = jd Psi.
+        for j, index, sign in ((0, 0, 1), (lay.n_stations - 1, -1, -1)):
+            kd = lay.k[j] + 1j * omega * lay.c[j] - omega**2 * lay.mass[j]
+            jd = lay.Jd[j] * omega**2 - lay.Jp[j] * spin * omega
+            assert abs(shape.Q[index] - sign * kd * shape.W[index]) <= 1e-10 * np.abs(shape.Q).max()
+            assert (
+                abs(shape.M[index] + sign * jd * shape.Psi[index]) <= 1e-10 * np.abs(shape.M).max()
+            )
+        assert shape.residual < 1e-12
+        assert np.abs(shape.W).max() == pytest.approx(1.0)
+
+
+def test_natanson_and_svd_give_the_same_shape(paper_rotor):
+    # The paper's algebraic complements and the SVD null vector: the same shape to the
+    # chain's accuracy on this rotor (its condition number reaches ~1e7): 1e-7.
+    svd = critical_mode_shapes(paper_rotor, count=3)
+    natanson = critical_mode_shapes(paper_rotor, count=3, method="natanson")
+    for a, b in zip(svd, natanson, strict=True):
+        assert np.abs(a.W - b.W).max() < 1e-7
+
+
+def test_first_forward_and_backward_modes_look_alike(paper_rotor):
+    # The paper (section 4): the first backward mode closely resembles the first
+    # forward one; higher ones separate.
+    shapes = critical_mode_shapes(paper_rotor, count=2)
+    forward = [s for s in shapes if s.direction == "forward"]
+    backward = [s for s in shapes if s.direction == "backward"]
+    first = np.abs(np.abs(forward[0].W) - np.abs(backward[0].W)).max()
+    second = np.abs(np.abs(forward[1].W) - np.abs(backward[1].W)).max()
+    assert first < 0.1 and first < second
+
+
+def test_mode_shape_positions_include_station_sides(paper_rotor):
+    shape = mode_shape(paper_rotor, 440.3 + 0.16j, 440.3)
+    x, _ = station_positions(rb.layout(paper_rotor))
+    assert set(np.round(x, 12)) <= set(np.round(shape.x, 12))
