@@ -60,6 +60,7 @@ from typing import Literal, get_args
 import numpy as np
 import scipy.linalg
 
+from rotorbeam._threads import single_blas_thread
 from rotorbeam.errors import RotorbeamError, field_error
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
@@ -572,6 +573,7 @@ def _station_unbalance(model: FEModel, unbalance: Rotor | Layout | np.ndarray) -
     return values
 
 
+@single_blas_thread
 def unbalance_response(
     model: FEModel,
     unbalance: Rotor | Layout | np.ndarray,
@@ -639,6 +641,7 @@ def _effective_mass(model: FEModel, direction: str) -> np.ndarray:
     return model.M - model.Gp if direction == "forward" else model.M + model.Gp
 
 
+@single_blas_thread
 def synchronous_critical_speeds(model: FEModel, *, direction: Direction = "forward") -> np.ndarray:
     """Synchronous critical speeds of the undamped model.
 
@@ -673,6 +676,7 @@ def synchronous_critical_speeds(model: FEModel, *, direction: Direction = "forwa
     return np.sort(1.0 / np.sqrt(nu[keep]))
 
 
+@single_blas_thread
 def count_critical_speeds_below(
     model: FEModel, speed: float, *, direction: Direction = "forward"
 ) -> int:
@@ -703,6 +707,7 @@ def count_critical_speeds_below(
     return int(np.sum(np.linalg.eigvalsh(d) < 0.0))
 
 
+@single_blas_thread
 def whirl_eigenvalues(model: FEModel, spin: float) -> WhirlEigenvalues:
     """Complex whirl eigenvalues at one spin speed, from a companion linearization.
 

@@ -232,14 +232,12 @@ def field_solution(
         start=np.empty((0,)),
         end=np.empty((0,)),
     )
-    # Both ends of every field in one evaluation. Each column is scaled to unit
-    # size where its form peaks: at xi = 0 for the cosh/sinh and series forms and
-    # for exp(-lambda xi), at xi = 1 for exp(lambda (xi - 1)).
-    fields = np.arange(n)
-    both = _global_states(solution, np.repeat([0.0, 1.0], n), np.concatenate([fields, fields]))
-    start, end = both[:, :n], both[:, n:]
-    size_start = np.linalg.norm(start, axis=-2)
-    size_end = np.linalg.norm(end, axis=-2)
+    # Each column is scaled to unit size where its form peaks: at xi = 0 for the
+    # cosh/sinh and series forms and for exp(-lambda xi), at xi = 1 for
+    # exp(lambda (xi - 1)).
+    start, end = _end_states(solution)
+    size_start = np.sqrt((start.real**2 + start.imag**2).sum(axis=-2))
+    size_end = np.sqrt((end.real**2 + end.imag**2).sum(axis=-2))
     at_end = np.zeros((n_points, n, 4), dtype=bool)
     at_end[..., 1] = exponential[..., 0]
     at_end[..., 3] = exponential[..., 1]
@@ -251,6 +249,60 @@ def field_solution(
         start=start * scale[..., None, :],
         end=end * scale[..., None, :],
     )
+
+
+def _end_states(solution: FieldSolution) -> tuple[np.ndarray, np.ndarray]:
+    """Basis states at ``xi = 0`` and ``xi = 1`` of every field, before column scaling.
+
+    The same functions as :func:`_local_states`, written out at the two ends where
+    they simplify (``cosh 0 = 1``, ``exp(-lambda) `` shared by both exponentials), since
+    the solvers need nothing else: this is the hot path of every analysis.
+    """
+    gamma = solution.gamma
+    shape = gamma.shape
+    start = np.empty(shape + (4, 4), dtype=complex)
+    end = np.empty(shape + (4, 4), dtype=complex)
+    zero = np.zeros(shape, dtype=complex)
+    one = np.ones(shape, dtype=complex)
+    shear = gamma * solution.phi
+    with np.errstate(over="ignore", invalid="ignore"):
+        for q in range(2):
+            lam = solution.lam[..., q]
+            P = solution.P[..., q]
+            g = P + shear
+            use = solution.exponential[..., q][..., None]
+            decay = np.exp(-lam)
+            cosh = np.cosh(lam)
+            shc = _shc(lam)
+            # cosh/sinh pair: "c" has W = cosh(lam xi), "s" has W = lam sinh(lam xi).
+            c0 = np.stack([one, zero, zero, g], axis=-1)
+            s0 = np.stack([zero, g, -gamma, zero], axis=-1)
+            c1 = np.stack([cosh, g * shc, -gamma * shc, g * cosh], axis=-1)
+            s1 = np.stack([P * shc, g * cosh, -gamma * cosh, g * P * shc], axis=-1)
+            # Bounded exponentials with v(lambda) = [lambda, g, -gamma, lambda g].
+            minus = np.stack([-lam, g, -gamma, -lam * g], axis=-1)
+            plus = np.stack([lam, g, -gamma, lam * g], axis=-1)
+            e = decay[..., None]
+            start[..., 2 * q] = np.where(use, minus, c0)
+            start[..., 2 * q + 1] = np.where(use, plus * e, s0)
+            end[..., 2 * q] = np.where(use, minus * e, c1)
+            end[..., 2 * q + 1] = np.where(use, plus, s1)
+    series = solution.series
+    to_global = solution.to_global
+    if series.any():
+        rows, cols = np.nonzero(series)
+        start[rows, cols] = np.eye(4)
+        end[rows, cols] = _series_states(
+            gamma[rows, cols],
+            np.broadcast_to(solution.phi, shape)[rows, cols],
+            solution.delta[rows, cols],
+            np.ones(rows.size),
+        )
+    start = start * to_global[..., None]
+    end = end * to_global[..., None]
+    # Series columns are the local state at xi = 0: make them the global one.
+    back = np.where(series[..., None], 1.0 / to_global, 1.0)[..., None, :]
+    return start * back, end * back
 
 
 def _shc(z: np.ndarray) -> np.ndarray:

@@ -11,6 +11,7 @@ import rotorbeam as rb
 from rotorbeam.analysis.characteristic import characteristic
 from rotorbeam.analysis.critical import critical_speeds
 from rotorbeam.fem import fe_model, synchronous_critical_speeds
+from rotorbeam.solvers import solve
 
 from conftest import steel, uniform_shaft
 from reference import simply_supported_whirl
@@ -148,7 +149,9 @@ def test_long_rotor_assembled_finds_all_roots_chain_does_not():
     chain_changes = np.count_nonzero(np.diff(np.sign(chain_values)) != 0)
     assert changes == 12
     assert chain_changes != 12 or not np.all(np.isfinite(chain_values))
-    assert chain.condition.max() > 1e20
+    with np.errstate(all="ignore"):
+        condition = solve(lay, grid, grid, solver="chain").condition
+    assert condition.max() > 1e20
 
 
 def test_damping_switched_off_continuously(paper_rotor):

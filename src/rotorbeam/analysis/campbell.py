@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.critical import SIGN, _newton_2d
 from rotorbeam.analysis.whirl import refine_whirl, whirl_frequencies
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
@@ -115,6 +116,7 @@ def _step(lay, solver, previous: np.ndarray, guess: np.ndarray, spin: float):
     return roots, ok
 
 
+@single_blas_thread
 def campbell(
     rotor: Rotor,
     speeds: object,

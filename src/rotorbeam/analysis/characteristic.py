@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotorbeam._threads import single_blas_thread
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName, solve
@@ -45,8 +46,6 @@ class Characteristic:
         ``Delta / |Delta|`` (the same for both scalings).
     log_scale : ndarray, shape (N,)
         Add to ``log_abs`` for ``ln |Delta_SI|``.
-    condition : ndarray, shape (N,)
-        Condition number of the solver's final 4x4 system.
     """
 
     omega: np.ndarray
@@ -54,7 +53,6 @@ class Characteristic:
     log_abs: np.ndarray
     phase: np.ndarray
     log_scale: np.ndarray
-    condition: np.ndarray
 
     @property
     def value(self) -> np.ndarray:
@@ -68,6 +66,7 @@ class Characteristic:
         return self.log_abs + self.log_scale + 1j * np.angle(self.phase)
 
 
+@single_blas_thread
 def characteristic(
     rotor: Rotor | Layout,
     omega: object,
@@ -102,5 +101,4 @@ def characteristic(
         log_abs=solution.log_abs_delta,
         phase=solution.delta_phase,
         log_scale=solution.log_delta_scale,
-        condition=solution.condition,
     )

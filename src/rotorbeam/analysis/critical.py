@@ -30,6 +30,7 @@ from typing import Literal
 
 import numpy as np
 
+from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.characteristic import characteristic
 from rotorbeam.analysis.roots import refine_brackets, sign_change_brackets, zoom_maximum
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
@@ -365,6 +366,7 @@ def _min_delta(rotor, direction, centres, widths, solver):
     return zoom_maximum(closeness, centres - widths, centres + widths)
 
 
+@single_blas_thread
 def critical_speeds(
     rotor: Rotor,
     *,

@@ -21,6 +21,7 @@ from typing import Literal
 
 import numpy as np
 
+from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.critical import DIRECTIONS, SIGN, critical_speeds
 from rotorbeam.analysis.response import shaft_positions, states_at
 from rotorbeam.errors import RotorbeamError
@@ -76,6 +77,7 @@ class ModeShape:
         return float(2 * np.pi * self.eigenvalue.imag / abs(self.eigenvalue.real))
 
 
+@single_blas_thread
 def mode_shape(
     rotor: Rotor,
     omega: complex,
@@ -130,6 +132,7 @@ def mode_shape(
     )
 
 
+@single_blas_thread
 def critical_mode_shapes(
     rotor: Rotor,
     *,

@@ -14,6 +14,7 @@ from typing import Literal
 
 import numpy as np
 
+from rotorbeam._threads import single_blas_thread
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.field import basis_states, state_scale
 from rotorbeam.layout import Layout, layout
@@ -135,7 +136,15 @@ def _locate(layout: Layout, x: np.ndarray, side: np.ndarray) -> tuple[np.ndarray
 def states_at(solution: Solution, x: np.ndarray, side: np.ndarray) -> np.ndarray:
     """Physical states ``[W, Psi, Q, M]`` of a solution at positions: (N, P, 4)."""
     fields, xi = _locate(solution.layout, np.asarray(x, float), np.asarray(side))
-    X = basis_states(solution.field, xi, fields)
+    field = solution.field
+    # Station positions are field ends, where the solver's basis states are at hand.
+    at_start, at_end = xi == 0.0, xi == 1.0
+    inside = ~(at_start | at_end)
+    X = np.empty((field.omega.size, xi.size, 4, 4), dtype=complex)
+    X[:, at_start] = field.start[:, fields[at_start]]
+    X[:, at_end] = field.end[:, fields[at_end]]
+    if inside.any():
+        X[:, inside] = basis_states(field, xi[inside], fields[inside])
     a = solution.coefficients[:, fields]
     dimensionless = np.einsum("npij,npj->npi", X, a)
     return dimensionless * state_scale(solution.layout, solution.field.length_scale)[:, None, :]
@@ -181,7 +190,7 @@ def _forced(
     sign = _direction_sign(direction)
     lay = layout(rotor)
     force = lay.unbalance[None, :] * speeds[:, None] ** 2
-    solution = solve(lay, sign * speeds, speeds, force, solver=solver)
+    solution = solve(lay, sign * speeds, speeds, force, solver=solver, determinant=False)
     if not np.all(np.isfinite(solution.coefficients)):
         bad = speeds[~np.all(np.isfinite(solution.coefficients), axis=(1, 2))]
         raise RotorbeamError(
@@ -192,6 +201,7 @@ def _forced(
     return lay, solution
 
 
+@single_blas_thread
 def unbalance_response(
     rotor: Rotor,
     speeds: object,
@@ -245,6 +255,7 @@ def unbalance_response(
     )
 
 
+@single_blas_thread
 def shaft_response(
     rotor: Rotor,
     speed: float,

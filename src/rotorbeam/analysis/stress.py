@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.response import Direction, _locate, shaft_response
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
@@ -20,6 +21,7 @@ from rotorbeam.solvers import SolverName
 __all__ = ["shaft_stresses"]
 
 
+@single_blas_thread
 def shaft_stresses(
     rotor: Rotor,
     speed: float,

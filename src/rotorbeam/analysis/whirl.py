@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.characteristic import characteristic
 from rotorbeam.analysis.roots import newton_log, winding_number
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
@@ -155,6 +156,7 @@ def _distinct(roots: np.ndarray) -> np.ndarray:
     return roots[keep]
 
 
+@single_blas_thread
 def whirl_frequencies(
     rotor: Rotor,
     spin: float,

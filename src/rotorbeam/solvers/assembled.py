@@ -41,6 +41,56 @@ from rotorbeam.station import dimensionless_force, station_rule
 
 __all__ = ["solve"]
 
+#: Small batches on rotors with at most this many fields are solved as one dense
+#: 4n x 4n system per frequency point (one batched LU call: the fewest Python-level
+#: steps, which is what small batches of root finding pay for); everything else by
+#: the banded QR sweep, whose cost grows linearly with n.
+DENSE_FIELDS = 10
+DENSE_POINTS = 64
+
+
+def _end_rows(rule, start, end):
+    """Left-end rows on a_0 and right-end rows on a_{n-1}: (N, 2, 4) each."""
+    return rule.left_end_rows() @ start[:, 0], rule.right_end_rows() @ end[:, -1]
+
+
+def _dense(layout, basis, rule, rhs, *, coefficients, determinant, null):
+    """The whole system as one dense matrix per point, factored in one batched call."""
+    n = layout.n_fields
+    n_points = rhs.shape[0]
+    start, end = basis.start, basis.end
+    size = 4 * n
+    matrix = np.zeros((n_points, size, size), dtype=complex)
+    vector = np.zeros((n_points, size), dtype=complex)
+    left_rows, right_rows = _end_rows(rule, start, end)
+    matrix[:, 0:2, 0:4] = left_rows
+    vector[:, 0:2] = rhs[:, 0, 2:4]
+    if n > 1:
+        across = -(rule.jump[:, 1:n] @ end[:, : n - 1])  # (N, n - 1, 4, 4) on a_{j-1}
+        into = rule.right[:, 1:n, :, None] * start[:, 1:n]  # on a_j
+        view = matrix[:, 2 : size - 2].reshape(n_points, n - 1, 4, n, 4)
+        j = np.arange(n - 1)
+        view[:, j, :, j, :] = np.moveaxis(across, 1, 0)
+        view[:, j, :, j + 1, :] = np.moveaxis(into, 1, 0)
+        vector[:, 2 : size - 2] = rhs[:, 1:n].reshape(n_points, -1)
+    matrix[:, size - 2 :, size - 4 :] = right_rows
+    vector[:, size - 2 :] = rhs[:, n, 2:4]
+    log_abs = phase = None
+    if determinant:
+        sign, log_abs = np.linalg.slogdet(matrix)
+        basis_sign, basis_log = np.linalg.slogdet(start)
+        log_abs = log_abs - basis_log.sum(axis=1) - basis.growth.sum(axis=1)
+        phase = sign / np.prod(basis_sign, axis=1)
+    condition = condition_number(matrix) if coefficients else None
+    coeffs = None
+    if coefficients:
+        if null:
+            solution = null_vector(matrix)
+        else:
+            solution = np.linalg.solve(matrix, vector[..., None])[..., 0]
+        coeffs = solution.reshape(n_points, n, 4)
+    return coeffs, log_abs, phase, condition
+
 
 def solve(
     layout: Layout,
@@ -49,6 +99,7 @@ def solve(
     force: np.ndarray | None,
     *,
     coefficients: bool = True,
+    determinant: bool = True,
     null: bool | str = False,
 ) -> Solution:
     """Solve the assembled system; see :func:`rotorbeam.solvers.solve`."""
@@ -59,47 +110,65 @@ def solve(
     basis = field_solution(layout, omega, spin, kind="bounded")
     start, end = basis.start, basis.end  # X_i(0), X_i(L): (N, n, 4, 4)
     rule = station_rule(layout, omega, spin, basis.length_scale)
+    forced = force is not None and not null
     rhs = rule.rhs(
-        None if force is None else dimensionless_force(layout, force, basis.length_scale), n_points
+        dimensionless_force(layout, force, basis.length_scale) if forced else None, n_points
     )
-    if null:
-        rhs = np.zeros_like(rhs)
+    if n <= DENSE_FIELDS and n_points <= DENSE_POINTS:
+        coeffs, log_abs, phase, condition = _dense(
+            layout, basis, rule, rhs, coefficients=coefficients, determinant=determinant, null=null
+        )
+        return Solution(
+            layout=layout,
+            field=basis,
+            coefficients=coeffs,
+            log_abs_delta=log_abs,
+            delta_phase=phase,
+            log_delta_scale=delta_scale(basis, rule, layout) if determinant else None,
+            condition=condition,
+            solver="assembled",
+        )
 
     log_abs = np.zeros(n_points)
     phase = np.ones(n_points, dtype=complex)
-
     carry = rule.left_end_rows() @ start[:, 0]  # (N, 2, 4) rows on a_0
     carry_rhs = rhs[:, 0, 2:4]
-    upper = np.empty((n_points, max(n - 1, 0), 4, 4), dtype=complex)
-    coupling = np.empty_like(upper)
-    upper_rhs = np.empty((n_points, max(n - 1, 0), 4), dtype=complex)
-    zeros = np.zeros((n_points, 2, 4), dtype=complex)
+    if coefficients:
+        upper = np.empty((n_points, max(n - 1, 0), 4, 4), dtype=complex)
+        coupling = np.empty_like(upper)
+        upper_rhs = np.empty((n_points, max(n - 1, 0), 4), dtype=complex)
+    block = np.zeros((n_points, 6, 9), dtype=complex)  # [a_{j-1} | a_j | rhs] of 6 rows
     for j in range(1, n):
-        left_block = np.concatenate([carry, -rule.jump[:, j] @ end[:, j - 1]], axis=1)
-        right_block = np.concatenate([zeros, rule.right[:, j, :, None] * start[:, j]], axis=1)
-        block_rhs = np.concatenate([carry_rhs, rhs[:, j]], axis=1)
-        q, r = np.linalg.qr(left_block, mode="complete")  # (N, 6, 6), (N, 6, 4)
-        qh = np.conj(np.swapaxes(q, -1, -2))
-        moved = qh @ np.concatenate([right_block, block_rhs[..., None]], axis=2)
-        upper[:, j - 1] = r[:, :4, :]
-        coupling[:, j - 1] = moved[:, :4, :4]
-        upper_rhs[:, j - 1] = moved[:, :4, 4]
+        block[:, :2, :4] = carry
+        block[:, :2, 4:8] = 0.0
+        block[:, :2, 8] = carry_rhs
+        block[:, 2:, :4] = -(rule.jump[:, j] @ end[:, j - 1])
+        block[:, 2:, 4:8] = rule.right[:, j, :, None] * start[:, j]
+        block[:, 2:, 8] = rhs[:, j]
+        q, r = np.linalg.qr(block[:, :, :4], mode="complete")  # (N, 6, 6), (N, 6, 4)
+        moved = np.conj(np.swapaxes(q, -1, -2)) @ block[:, :, 4:]  # (N, 6, 5)
+        if coefficients:
+            upper[:, j - 1] = r[:, :4, :]
+            coupling[:, j - 1] = moved[:, :4, :4]
+            upper_rhs[:, j - 1] = moved[:, :4, 4]
         carry = moved[:, 4:, :4]
         carry_rhs = moved[:, 4:, 4]
-        step_log, step_phase = slog_product(np.diagonal(r[:, :4, :], axis1=-2, axis2=-1))
-        q_sign, _ = np.linalg.slogdet(q)
-        log_abs += step_log
-        phase *= step_phase * q_sign
+        if determinant:
+            step_log, step_phase = slog_product(np.diagonal(r[:, :4, :], axis1=-2, axis2=-1))
+            q_sign, _ = np.linalg.slogdet(q)
+            log_abs += step_log
+            phase *= step_phase * q_sign
 
     final = np.concatenate([carry, rule.right_end_rows() @ end[:, n - 1]], axis=1)
     final_rhs = np.concatenate([carry_rhs, rhs[:, n, 2:4]], axis=1)
-    final_sign, final_log = np.linalg.slogdet(final)
-    log_abs += final_log
-    phase *= final_sign
-    basis_sign, basis_log = np.linalg.slogdet(start)
-    log_abs -= basis_log.sum(axis=1) + basis.growth.sum(axis=1)
-    phase /= np.prod(basis_sign, axis=1)
-    condition = condition_number(final)
+    if determinant:
+        final_sign, final_log = np.linalg.slogdet(final)
+        basis_sign, basis_log = np.linalg.slogdet(start)
+        log_abs += final_log - basis_log.sum(axis=1) - basis.growth.sum(axis=1)
+        phase *= final_sign / np.prod(basis_sign, axis=1)
+    else:
+        log_abs = phase = None
+    condition = condition_number(final) if coefficients else None
 
     coeffs = None
     if coefficients:
@@ -117,7 +186,7 @@ def solve(
         coefficients=coeffs,
         log_abs_delta=log_abs,
         delta_phase=phase,
-        log_delta_scale=delta_scale(basis, rule, layout),
+        log_delta_scale=delta_scale(basis, rule, layout) if determinant else None,
         condition=condition,
         solver="assembled",
     )

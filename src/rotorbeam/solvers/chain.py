@@ -72,6 +72,21 @@ def merged(layout: Layout) -> tuple[Layout, np.ndarray]:
     return replace(layout, **changes), station_map
 
 
+def _solve_each(matrices: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """Batched solve; where a matrix is singular to working precision, NaN (the
+    caller reports it, with the condition number, instead of returning it)."""
+    try:
+        return np.linalg.solve(matrices, rhs[..., None])[..., 0]
+    except np.linalg.LinAlgError:
+        out = np.full(rhs.shape, np.nan, dtype=complex)
+        for i in range(matrices.shape[0]):
+            try:
+                out[i] = np.linalg.solve(matrices[i], rhs[i])
+            except np.linalg.LinAlgError:
+                pass
+        return out
+
+
 def solve(
     layout: Layout,
     omega: np.ndarray,
@@ -79,6 +94,7 @@ def solve(
     force: np.ndarray | None,
     *,
     coefficients: bool = True,
+    determinant: bool = True,
     null: bool | str = False,
 ) -> Solution:
     """Solve by the chain of transfer matrices; see :func:`rotorbeam.solvers.solve`."""
@@ -143,9 +159,7 @@ def solve(
                 elif null:
                     first[finite] = null_vector(system[finite])
                 else:
-                    first[finite] = np.linalg.solve(system[finite], system_rhs[finite][..., None])[
-                        ..., 0
-                    ]
+                    first[finite] = _solve_each(system[finite], system_rhs[finite])
             coeffs = (transfer @ first[:, None, :, None])[..., 0] + offset
     return Solution(
         layout=chain_layout,

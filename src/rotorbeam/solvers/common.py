@@ -29,7 +29,7 @@ class Solution:
         The exact field solutions used.
     coefficients : ndarray of complex, shape (N, n, 4) or None
         Coefficient vector of each field (``None`` when only ``Delta`` was asked).
-    log_abs_delta : ndarray, shape (N,)
+    log_abs_delta : ndarray, shape (N,) or None
         ``ln |Delta|`` of the scaled characteristic determinant (see
         :func:`rotorbeam.analysis.characteristic.characteristic`).
     delta_phase : ndarray of complex, shape (N,)
@@ -39,8 +39,10 @@ class Solution:
         written in SI units for the left-end states of the fields, an entire
         function of ``omega`` (for root finding in the complex plane), whose phase is
         ``delta_phase`` too.
-    condition : ndarray, shape (N,)
-        Condition number of the final 4x4 system (``inf`` when singular).
+    condition : ndarray, shape (N,) or None
+        Condition number of the final system (``inf`` when singular): the 4x4 system
+        left after the banded sweep, or the whole system when it is solved dense.
+        Computed only with the coefficients.
     solver : str
         ``"assembled"`` or ``"chain"``.
     """
@@ -48,10 +50,10 @@ class Solution:
     layout: Layout
     field: FieldSolution
     coefficients: np.ndarray | None
-    log_abs_delta: np.ndarray
-    delta_phase: np.ndarray
-    log_delta_scale: np.ndarray
-    condition: np.ndarray
+    log_abs_delta: np.ndarray | None
+    delta_phase: np.ndarray | None
+    log_delta_scale: np.ndarray | None
+    condition: np.ndarray | None
     solver: str
 
 
@@ -63,6 +65,7 @@ def solve(
     *,
     solver: SolverName = "assembled",
     coefficients: bool = True,
+    determinant: bool = True,
     null: bool | str = False,
 ) -> Solution:
     """Solve the rotor equations at a batch of frequency points.
@@ -82,6 +85,9 @@ def solve(
         coefficient transfer matrices.
     coefficients : bool
         Also return the coefficient vectors (else only ``Delta``).
+    determinant : bool
+        Also compute ``Delta`` (else ``log_abs_delta``, ``delta_phase`` and
+        ``log_delta_scale`` are None: a forced response does not need them).
     null : bool or {"svd", "natanson"}
         Return a null vector of the homogeneous system instead of the forced
         solution (for mode shapes at a root of ``Delta``): the smallest singular
@@ -106,7 +112,15 @@ def solve(
     spin = np.broadcast_to(np.asarray(spin, dtype=float), omega.shape)
     if not (np.all(np.isfinite(omega)) and np.all(np.isfinite(spin))):
         raise RotorbeamError("whirl frequencies and spin speeds must be finite numbers")
-    return run(layout, omega, spin, force, coefficients=coefficients, null=null)
+    return run(
+        layout,
+        omega,
+        spin,
+        force,
+        coefficients=coefficients,
+        determinant=determinant,
+        null=null,
+    )
 
 
 def slog_product(values: np.ndarray, axis: int = -1) -> tuple[np.ndarray, np.ndarray]:
@@ -119,7 +133,7 @@ def slog_product(values: np.ndarray, axis: int = -1) -> tuple[np.ndarray, np.nda
 
 
 def null_vector(matrix: np.ndarray) -> np.ndarray:
-    """Right singular vector of the smallest singular value, for each matrix (..., 4, 4)."""
+    """Right singular vector of the smallest singular value, for each matrix (..., m, m)."""
     _, _, vh = np.linalg.svd(matrix)
     return np.conj(vh[..., -1, :])
 
@@ -142,16 +156,22 @@ def condition_number(matrix: np.ndarray) -> np.ndarray:
     """1-norm condition number of each matrix (..., m, m); ``inf`` where singular."""
     out = np.full(matrix.shape[:-2], np.inf)
     finite = np.all(np.isfinite(matrix), axis=(-2, -1))
-    if finite.any():
-        good = matrix[finite]
-        sign, _ = np.linalg.slogdet(good)
-        ok = sign != 0
-        norm = np.abs(good).sum(axis=-2).max(axis=-1)
+    good = matrix if finite.all() else matrix[finite]
+    if good.size == 0:
+        return out
+    norm = np.abs(good).sum(axis=-2).max(axis=-1)
+    try:
+        inverse = np.linalg.inv(good)
+    except np.linalg.LinAlgError:  # some exactly singular: one by one
         values = np.full(good.shape[:-2], np.inf)
-        if ok.any():
-            inverse = np.linalg.inv(good[ok])
-            values[ok] = norm[ok] * np.abs(inverse).sum(axis=-2).max(axis=-1)
-        out[finite] = values
+        for index in np.ndindex(good.shape[:-2]):
+            try:
+                values[index] = norm[index] * np.abs(np.linalg.inv(good[index])).sum(0).max()
+            except np.linalg.LinAlgError:
+                pass
+    else:
+        values = norm * np.abs(inverse).sum(axis=-2).max(axis=-1)
+    out[finite] = values
     return out
 
 
