@@ -27,8 +27,9 @@ Four solutions span the field; three forms of them are used, each exact:
 
 * **series**: the columns of ``expm(xi L A)``, from the power series of ``cosh``
   and ``sinh`` of the 2x2 blocks. Used when both root pairs are small
-  (``|sqrt(P)| <= 1``), which covers the static limit ``omega -> 0`` where the
-  exponential solutions degenerate;
+  (``|sqrt(P)| <= 1``) and close to each other (``|P_a - P_b| < 0.5``), which
+  covers the static limit ``omega -> 0`` and double roots, where the other forms
+  degenerate;
 * **cosh/sinh pair** of a small root pair, regular at ``P = 0`` (the Timoshenko
   cut-off frequency) and bounded because the pair is small; these are the
   paper's ``sin, cos, sinh, cosh`` functions up to a constant factor;
@@ -64,10 +65,10 @@ BasisKind = Literal["bounded", "paper"]
 
 #: A root pair with |sqrt(P)| up to this is "small": its cosh/sinh pair stays bounded.
 SMALL_ROOT = 1.0
-#: The power series is used when every entry of the block matrices stays below this.
-SERIES_LIMIT = 4.0
-#: Most terms of the power series: enough for 1e-17 while the blocks stay below SERIES_LIMIT.
-SERIES_TERMS = 16
+#: Two small root pairs closer than this (|P_a - P_b|) are solved by the power series.
+SEPARATION = 0.5
+#: Most terms of the power series (the number used is chosen for 1e-17 accuracy).
+SERIES_TERMS = 40
 
 
 @dataclass(frozen=True)
@@ -199,10 +200,9 @@ def field_solution(
     P = _roots(gamma, phi, delta)
     lam = np.sqrt(P)
     small = np.abs(lam) <= SMALL_ROOT
-    bounded_series = (np.abs(gamma) <= SERIES_LIMIT) & (
-        np.abs(gamma * phi) + np.abs(delta) <= SERIES_LIMIT
-    )
-    series = small.all(axis=-1) & bounded_series
+    # Two small pairs in cosh/sinh form differ by P_a - P_b: when that is small too
+    # (the static limit, a double root) the form degenerates and the series takes over.
+    series = small.all(axis=-1) & (np.abs(P[..., 0] - P[..., 1]) < SEPARATION)
     exponential = ~small if kind == "bounded" else np.zeros_like(small)
 
     wavenumber = (np.abs(lam) / L[:, None]).max(axis=(1, 2))  # 1/m, shape (N,)

@@ -48,6 +48,8 @@ SIGN = {"forward": 1.0, "backward": -1.0}
 #: Element length of the seeding finite-element model times the largest
 #: wavenumber at the top of the range: about 1e-4 relative error on the roots.
 SEED_ELEMENT_WAVENUMBER = 0.5
+#: Largest move of a root in one step of the damping homotopy (relative).
+MAX_MOVE = 0.1
 #: Relative offsets around each finite-element seed where Delta is sampled.
 SEED_OFFSETS = np.array([1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 1e-1])
 
@@ -258,39 +260,85 @@ def _undamped_roots(
 
 def damped_synchronous_roots(
     rotor: Rotor,
-    direction: str,
-    undamped_roots: np.ndarray,
+    undamped_roots: dict[str, np.ndarray],
     *,
     solver: SolverName = "assembled",
     tolerance: float = 1e-12,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+) -> dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """Damped critical speeds: ``(Omega, eta)`` with ``Delta(+-Omega + j eta, Omega) = 0``.
 
-    Followed from the undamped roots as the bearing damping is scaled from 0 to
-    its value (halving the damping step where Newton's method struggles).
+    Newton's method from the undamped roots of both directions at once. Lightly
+    damped roots move little when the damping is switched on, so the full damping
+    is tried first; where that fails, or moves a root far, the damping is switched
+    on gradually (from zero, halving the step where Newton's method struggles).
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The damped rotor.
+    undamped_roots : dict
+        ``{"forward": speeds, "backward": speeds}``, rad/s, of the undamped rotor.
 
     Returns
     -------
-    speed : ndarray
-        ``Omega``, rad/s.
-    eta : ndarray
-        ``Im omega``, rad/s (the decay rate of the whirl).
-    converged : ndarray of bool
+    dict
+        For each direction ``(speed, eta, converged)``: ``Omega`` (rad/s), ``Im omega``
+        (rad/s, the whirl's decay rate) and whether Newton's method converged.
     """
-    sign = SIGN[direction]
-    speed = np.array(undamped_roots, dtype=float)
-    eta = np.zeros_like(speed)
-    converged = np.ones(speed.shape, dtype=bool)
-    if speed.size == 0 or not rotor.damped:
-        return speed, eta, converged
+    names = [d for d in DIRECTIONS if d in undamped_roots]
+    start = np.concatenate([np.asarray(undamped_roots[d], dtype=float) for d in names])
+    signs = np.concatenate([np.full(len(undamped_roots[d]), SIGN[d]) for d in names])
+    speed, eta = start.copy(), np.zeros_like(start)
+    converged = np.ones(start.shape, dtype=bool)
+    if start.size and rotor.damped:
+        full = layout(rotor)
+        speed, eta, converged = _newton_2d(full, signs, start, eta, solver, tolerance)
+        light = converged & (np.abs(speed - start) < 0.05 * start) & (np.abs(eta) < 0.3 * speed)
+        # Two starts that reached the same root: at least one of them jumped.
+        same = np.abs(speed[:, None] - speed[None, :]) < 1e-8 * speed[:, None]
+        same &= signs[:, None] == signs[None, :]
+        light &= same.sum(axis=1) == 1
+        if not light.all():
+            redo = ~light
+            speed[redo], eta[redo], converged[redo] = _homotopy(
+                rotor, signs[redo], start[redo], solver, tolerance
+            )
+    out, offset = {}, 0
+    for d in names:
+        size = len(undamped_roots[d])
+        part = slice(offset, offset + size)
+        out[d] = (speed[part], eta[part], converged[part])
+        offset += size
+    return out
+
+
+def _homotopy(rotor, signs, start, solver, tolerance):
+    """Follow roots as the damping is scaled from 0 to 1.
+
+    Each step corrects the roots of the last damping by Newton's method at the next
+    damping; the step halves where that fails or moves a root by more than
+    :data:`MAX_MOVE`. A
+    root that cannot be followed even in steps of 1/64 of the damping (two roots of
+    the synchronous problem meet and leave it as the damping grows) is marked not
+    converged.
+    """
+    speed, eta = start.copy(), np.zeros_like(start)
+    converged = np.ones(start.shape, dtype=bool)
     t, step = 0.0, 0.25
-    while t < 1.0:
+    while t < 1.0 and converged.any():
         target = min(1.0, t + step)
+        live = np.flatnonzero(converged)
         lay = layout(rotor.scaled_damping(target))
-        new_speed, new_eta, ok = _newton_2d(lay, sign, speed, eta, solver, tolerance)
-        jump = np.abs(new_speed - speed) > 0.2 * speed
-        if np.all(ok & ~jump) or step < 1e-3:
-            speed, eta, converged = new_speed, new_eta, ok & ~jump
+        new_speed, new_eta, ok = _newton_2d(
+            lay, signs[live], speed[live], eta[live], solver, tolerance
+        )
+        ok &= np.hypot(new_speed - speed[live], new_eta - eta[live]) <= MAX_MOVE * speed[live]
+        same = np.abs(new_speed[:, None] - new_speed[None, :]) < 1e-8 * new_speed[:, None]
+        same &= signs[live][:, None] == signs[live][None, :]
+        ok &= same.sum(axis=1) == 1
+        if ok.all() or step <= 1 / 64:
+            speed[live], eta[live] = new_speed, new_eta
+            converged[live[~ok]] = False
             t = target
             step = min(0.5, 2 * step)
         else:
@@ -301,24 +349,37 @@ def damped_synchronous_roots(
 def _newton_2d(lay, sign, speed, eta, solver, tolerance, max_iterations=50):
     """Newton's method on (Omega, eta) for G = Delta(sign Omega + j eta, Omega) = 0.
 
-    The Jacobian comes from central differences of G made relative to G itself
-    (see :func:`rotorbeam.analysis.roots.newton_log`), accurate even across the root.
+    ``sign`` is +1 (forward) or -1 (backward) for each root. The Jacobian comes from
+    central differences of G made relative to G itself (see
+    :func:`rotorbeam.analysis.roots.newton_log`), accurate even across the root.
     """
     from rotorbeam.analysis.roots import _converged
 
     speed = speed.copy()
     eta = eta.copy()
+    sign = np.broadcast_to(np.asarray(sign, dtype=float), speed.shape)
+    # Keep each start in its basin: steps below a third of the distance to the
+    # nearest other start of the same direction.
+    apart = np.abs(speed[:, None] - speed[None, :]) + np.where(
+        sign[:, None] == sign[None, :], 0.0, np.inf
+    )
+    np.fill_diagonal(apart, np.inf)
+    reach = np.maximum(apart.min(axis=1, initial=np.inf) / 3, 1e-9 * speed)
+    reach = np.minimum(reach, 0.05 * speed)
+    origin, origin_eta = speed.copy(), eta.copy()
+    failed = np.zeros(speed.shape, dtype=bool)
     done = np.zeros(speed.shape, dtype=bool)
     previous = np.full(speed.shape, np.inf)
     for _ in range(max_iterations):
         active = np.flatnonzero(~done)
         if active.size == 0:
             break
-        om, et = speed[active], eta[active]
+        om, et, sg = speed[active], eta[active], sign[active]
         h = 1e-6 * om
         spins = np.concatenate([om, om + h, om - h, om, om])
         etas = np.concatenate([et, et, et, et + h, et - h])
-        logs = characteristic(lay, sign * spins + 1j * etas, spins, solver=solver).log_si
+        signs = np.tile(sg, 5)
+        logs = characteristic(lay, signs * spins + 1j * etas, spins, solver=solver).log_si
         m = om.size
         base, sp, sm, ep, em = (logs[i * m : (i + 1) * m] for i in range(5))
         with np.errstate(over="ignore", invalid="ignore"):
@@ -334,15 +395,20 @@ def _newton_2d(lay, sign, speed, eta, solver, tolerance, max_iterations=50):
         bad = ~np.isfinite(step_speed) | ~np.isfinite(step_eta)
         step_speed = np.where(bad, 0.0, step_speed)
         step_eta = np.where(bad, 0.0, step_eta)
-        limit = 0.05 * om
+        limit = reach[active]
         size = np.hypot(step_speed, step_eta)
         shrink = np.where(size > limit, limit / np.maximum(size, 1e-300), 1.0)
         speed[active] = om + shrink * step_speed
         eta[active] = et + shrink * step_eta
-        finished = _converged(shrink * size, previous[active], om, tolerance) & ~bad
+        # A root that wanders further than the reach from its start has left its
+        # basin: stop it there (not converged) rather than let it find a neighbour.
+        lost = np.hypot(speed[active] - origin[active], eta[active] - origin_eta[active])
+        lost = lost > 3 * reach[active]
+        failed[active[lost]] = True
+        finished = (_converged(shrink * size, previous[active], om, tolerance) & ~bad) | lost
         previous[active] = shrink * size
         done[active[finished]] = True
-    return speed, eta, done
+    return speed, eta, done & ~failed
 
 
 def _peaks(rotor, direction, centres, widths, at, solver):
@@ -422,17 +488,20 @@ def critical_speeds(
     undamped, checked, notes = _undamped_roots(rotor, count=count, max_speed=top, solver=solver)
     speeds: dict[str, np.ndarray] = {}
     log_decs: dict[str, np.ndarray | None] = {}
+    damped = damped_synchronous_roots(rotor, undamped, solver=solver)
     for direction in DIRECTIONS:
         roots = undamped[direction]
         log_decs[direction] = None
+        speed, eta, ok = damped[direction]
         if method == "undamped" or not rotor.damped:
             result = roots
         else:
-            speed, eta, ok = damped_synchronous_roots(rotor, direction, roots, solver=solver)
             if not ok.all():
                 notes.append(
-                    f"{direction} damped critical speeds: Newton's method did not converge "
-                    f"from the undamped roots {roots[~ok]} rad/s; these are left out"
+                    f"{direction} damped critical speeds: the roots that start from the "
+                    f"undamped critical speeds {np.round(roots[~ok], 3)} rad/s could not be "
+                    "followed as the damping is switched on (they meet another root and "
+                    "leave the synchronous line, or are overdamped): left out"
                 )
             speed, eta = speed[ok], eta[ok]
             log_dec = 2 * np.pi * eta / speed

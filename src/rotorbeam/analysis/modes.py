@@ -153,9 +153,10 @@ def critical_mode_shapes(
     from rotorbeam.analysis.critical import damped_synchronous_roots
 
     critical = critical_speeds(rotor, count=count, method="undamped")
+    damped = damped_synchronous_roots(rotor, {d: critical.direction(d) for d in DIRECTIONS})
     shapes = []
     for direction in DIRECTIONS:
-        speed, eta, _ = damped_synchronous_roots(rotor, direction, critical.direction(direction))
+        speed, eta, _ = damped[direction]
         for s, e in zip(speed, eta, strict=True):
             shapes.append(
                 mode_shape(

@@ -21,6 +21,8 @@ __all__ = [
 
 #: Relative tolerance of refined real roots: a few units in the last place.
 REAL_TOLERANCE = 4e-16
+#: Two successive regula falsi estimates this close (relative) end the refinement.
+STEP_TOLERANCE = 1e-14
 
 
 def sign_change_brackets(x: np.ndarray, f: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -42,13 +44,16 @@ def refine_brackets(
     lower: np.ndarray,
     upper: np.ndarray,
     *,
-    max_iterations: int = 200,
+    values: tuple[np.ndarray, np.ndarray] | None = None,
+    max_iterations: int = 100,
 ) -> np.ndarray:
-    """Roots of real continuous functions in sign-change brackets, all at once.
+    """Roots of smooth real functions in sign-change brackets, all at once.
 
-    The Illinois variant of regula falsi (superlinear), with a bisection whenever
-    one end of a bracket has stayed put four times in a row, so that every
-    bracket shrinks. Stops when each bracket is a few ulps wide.
+    Safeguarded Newton's method: the derivative from a central difference (the
+    function is smooth), a bisection wherever the Newton point leaves the
+    bracket or the bracket fails to halve, and the bracket kept around the root
+    throughout, so that it always converges. Stops when two successive estimates
+    agree to :data:`STEP_TOLERANCE` (relative) or the bracket is a few ulps wide.
 
     Parameters
     ----------
@@ -57,46 +62,57 @@ def refine_brackets(
         the brackets ``index`` (so that one call can serve several functions).
     lower, upper : ndarray
         Brackets with ``f(lower) f(upper) <= 0``.
+    values : (ndarray, ndarray), optional
+        ``f(lower)`` and ``f(upper)`` if already known.
     """
     a = np.array(lower, dtype=float)
     b = np.array(upper, dtype=float)
     if a.size == 0:
         return a
     everything = np.arange(a.size)
-    values = function(np.concatenate([a, b]), np.concatenate([everything, everything]))
-    fa, fb = values[: a.size], values[a.size :]
+    if values is None:
+        both = function(np.concatenate([a, b]), np.concatenate([everything, everything]))
+        fa, fb = both[: a.size], both[a.size :]
+    else:
+        fa, fb = (np.array(v, dtype=float) for v in values)
     done = (fa == 0) | (fb == 0) | (a == b)
     root = np.where(fa == 0, a, np.where(fb == 0, b, 0.5 * (a + b)))
-    stay_a = np.zeros(a.shape, dtype=int)  # how many times in a row a did not move
-    stay_b = np.zeros(a.shape, dtype=int)
+    # First estimate: the secant through the bracket's ends.
+    with np.errstate(invalid="ignore", divide="ignore"):
+        c = (a * fb - b * fa) / (fb - fa)
+    c = np.where(np.isfinite(c) & (c > np.minimum(a, b)) & (c < np.maximum(a, b)), c, 0.5 * (a + b))
+    width = np.abs(b - a)
     for _ in range(max_iterations):
-        active = ~done & (np.abs(b - a) > REAL_TOLERANCE * np.maximum(np.abs(a), np.abs(b)))
-        if not active.any():
+        active = np.flatnonzero(~done)
+        if active.size == 0:
             break
+        ca = c[active]
+        h = 1e-7 * np.maximum(np.abs(ca), 1e-300)
+        f = function(np.concatenate([ca, ca + h, ca - h]), np.tile(active, 3))
+        m = ca.size
+        fc, slope = f[:m], (f[m : 2 * m] - f[2 * m :]) / (2 * h)
+        # Keep the root bracketed.
+        aa, bb, fa_, fb_ = a[active], b[active], fa[active], fb[active]
+        left = np.sign(fc) == np.sign(fa_)
+        aa, fa_ = np.where(left, ca, aa), np.where(left, fc, fa_)
+        bb, fb_ = np.where(left, bb, ca), np.where(left, fb_, fc)
         with np.errstate(invalid="ignore", divide="ignore"):
-            c = (a * fb - b * fa) / (fb - fa)
-        bisect = ~np.isfinite(c) | (c <= np.minimum(a, b)) | (c >= np.maximum(a, b))
-        bisect |= (stay_a >= 4) | (stay_b >= 4)
-        c = np.where(bisect, 0.5 * (a + b), c)
-        index = np.flatnonzero(active)
-        fc = np.zeros_like(c)
-        fc[index] = function(c[index], index)
-        exact = active & (fc == 0)
-        root = np.where(exact, c, root)
-        done |= exact
-        move_b = active & ~exact & (np.sign(fc) == np.sign(fb))
-        move_a = active & ~exact & ~move_b
-        stay_a = np.where(move_b, stay_a + 1, np.where(move_a, 0, stay_a))
-        stay_b = np.where(move_a, stay_b + 1, np.where(move_b, 0, stay_b))
-        # Illinois: halve the value at an end kept twice in a row, so that it moves.
-        fa = np.where(move_b & (stay_a >= 2), 0.5 * fa, fa)
-        fb = np.where(move_a & (stay_b >= 2), 0.5 * fb, fb)
-        reset = bisect & active
-        stay_a = np.where(reset, 0, stay_a)
-        stay_b = np.where(reset, 0, stay_b)
-        b, fb = np.where(move_b, c, b), np.where(move_b, fc, fb)
-        a, fa = np.where(move_a, c, a), np.where(move_a, fc, fa)
-    return np.where(done, root, np.where(np.abs(fa) < np.abs(fb), a, b))
+            newton = ca - fc / slope
+        inside = np.isfinite(newton)
+        inside &= (newton >= np.minimum(aa, bb)) & (newton <= np.maximum(aa, bb))
+        # A Newton step this small means the root is found (checked before any bisection).
+        tiny = inside & (np.abs(newton - ca) <= STEP_TOLERANCE * np.abs(ca))
+        halved = np.abs(bb - aa) <= 0.5 * width[active]
+        use = inside & (halved | (np.abs(newton - ca) < 0.25 * np.abs(bb - aa)))
+        step = np.where(use, newton, 0.5 * (aa + bb))
+        settled = (fc == 0) | tiny
+        settled |= np.abs(bb - aa) <= REAL_TOLERANCE * np.maximum(np.abs(aa), np.abs(bb))
+        a[active], b[active], fa[active], fb[active] = aa, bb, fa_, fb_
+        width[active] = np.abs(bb - aa)
+        root[active] = np.where(fc == 0, ca, step)
+        c[active] = step
+        done[active[settled]] = True
+    return root
 
 
 def _converged(step: np.ndarray, previous: np.ndarray, scale: np.ndarray, tolerance: float):
