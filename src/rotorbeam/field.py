@@ -270,23 +270,33 @@ def _end_states(solution: FieldSolution) -> tuple[np.ndarray, np.ndarray]:
             lam = solution.lam[..., q]
             P = solution.P[..., q]
             g = P + shear
-            use = solution.exponential[..., q][..., None]
-            decay = np.exp(-lam)
-            cosh = np.cosh(lam)
-            shc = _shc(lam)
-            # cosh/sinh pair: "c" has W = cosh(lam xi), "s" has W = lam sinh(lam xi).
-            c0 = np.stack([one, zero, zero, g], axis=-1)
-            s0 = np.stack([zero, g, -gamma, zero], axis=-1)
-            c1 = np.stack([cosh, g * shc, -gamma * shc, g * cosh], axis=-1)
-            s1 = np.stack([P * shc, g * cosh, -gamma * cosh, g * P * shc], axis=-1)
-            # Bounded exponentials with v(lambda) = [lambda, g, -gamma, lambda g].
-            minus = np.stack([-lam, g, -gamma, -lam * g], axis=-1)
-            plus = np.stack([lam, g, -gamma, lam * g], axis=-1)
-            e = decay[..., None]
-            start[..., 2 * q] = np.where(use, minus, c0)
-            start[..., 2 * q + 1] = np.where(use, plus * e, s0)
-            end[..., 2 * q] = np.where(use, minus * e, c1)
-            end[..., 2 * q + 1] = np.where(use, plus, s1)
+            exponential = solution.exponential[..., q]
+            every, none = exponential.all(), not exponential.any()
+            if not every:
+                # cosh/sinh pair: "c" has W = cosh(lam xi), "s" has W = lam sinh(lam xi).
+                cosh = np.cosh(lam)
+                shc = _shc(lam)
+                cs = (
+                    np.stack([one, zero, zero, g], axis=-1),
+                    np.stack([zero, g, -gamma, zero], axis=-1),
+                    np.stack([cosh, g * shc, -gamma * shc, g * cosh], axis=-1),
+                    np.stack([P * shc, g * cosh, -gamma * cosh, g * P * shc], axis=-1),
+                )
+            if not none:
+                # Bounded exponentials with v(lambda) = [lambda, g, -gamma, lambda g].
+                e = np.exp(-lam)[..., None]
+                minus = np.stack([-lam, g, -gamma, -lam * g], axis=-1)
+                plus = np.stack([lam, g, -gamma, lam * g], axis=-1)
+                ex = (minus, plus * e, minus * e, plus)
+            if every:
+                forms = ex
+            elif none:
+                forms = cs
+            else:
+                use = exponential[..., None]
+                forms = tuple(np.where(use, a, b) for a, b in zip(ex, cs, strict=True))
+            start[..., 2 * q], start[..., 2 * q + 1] = forms[0], forms[1]
+            end[..., 2 * q], end[..., 2 * q + 1] = forms[2], forms[3]
     series = solution.series
     to_global = solution.to_global
     if series.any():

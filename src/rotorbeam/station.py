@@ -32,9 +32,6 @@ from rotorbeam.layout import Layout
 
 __all__ = ["StationRule", "station_rule"]
 
-#: Projector on (W, Psi): the state of a free end next to a station.
-END = np.diag([1.0, 1.0, 0.0, 0.0])
-
 
 @dataclass(frozen=True)
 class StationRule:
@@ -67,14 +64,19 @@ class StationRule:
         return f
 
     def left_end_rows(self) -> np.ndarray:
-        """Rows ``(R - J END)[2:4]`` of the left end, acting on the state right of it: (N, 2, 4)."""
-        right = self.right[:, 0, :, None] * np.eye(4)
-        return (right - self.jump[:, 0] @ END)[:, 2:4]
+        """Rows ``(R - J E)[2:4]`` of the left end, on the state right of it: (N, 2, 4).
+
+        ``E = diag(1, 1, 0, 0)`` (the free end's state beyond it).
+        """
+        # R has (0, 0, alpha, 0) and (0, 0, 0, 1) there; J END keeps J's first two columns.
+        rows = self.jump[:, 0, 2:4].copy()
+        rows[..., :2] *= -1.0
+        return rows
 
     def right_end_rows(self) -> np.ndarray:
-        """Rows ``(R END - J)[2:4]`` of the right end, acting on the state left of it: (N, 2, 4)."""
-        right = self.right[:, -1, :, None] * END
-        return (right - self.jump[:, -1])[:, 2:4]
+        """Rows ``(R E - J)[2:4]`` of the right end, on the state left of it: (N, 2, 4)."""
+        # R END has zero rows there.
+        return -self.jump[:, -1, 2:4]
 
 
 def dimensionless_force(layout: Layout, force: np.ndarray, length_scale: np.ndarray) -> np.ndarray:

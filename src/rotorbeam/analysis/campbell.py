@@ -1,10 +1,12 @@
 """Campbell diagram: whirl frequencies over spin speed, each branch followed.
 
 The branches found at the first speed (by :func:`whirl_frequencies`, with its
-root count) are followed speed by speed: the roots at the previous speeds
-predict the next ones (linear extrapolation) and Newton's method on the exact
-``Delta`` corrects all branches at once. A step that would let a branch jump to
-another one, or fail to converge, is cut in half. Branches are labelled forward
+root count) are followed over the speeds: the last accepted roots predict a block
+of speeds ahead (quadratic extrapolation) and Newton's method on the exact
+``Delta`` corrects all branches at all speeds of the block at once. A root that
+does not converge, or lands nearer another branch than a quarter of their
+spacing, shortens the block; a single speed step that fails is crossed in halving
+sub-steps. Branches are labelled forward
 or backward by the sign of ``Re omega``. The crossings of each branch with the
 synchronous line (``Re omega = +Omega`` forward, ``-Omega`` backward) are the
 critical speeds; they are refined on ``Delta`` as in
@@ -30,6 +32,8 @@ __all__ = ["Campbell", "Crossing", "campbell"]
 
 #: Deepest halving of a speed step before a branch is given up.
 MAX_HALVINGS = 8
+#: Most speeds predicted and corrected together.
+MAX_BLOCK = 16
 
 
 @dataclass(frozen=True)
@@ -104,16 +108,61 @@ def _speeds(speeds: object) -> np.ndarray:
     return array
 
 
-def _step(lay, solver, previous: np.ndarray, guess: np.ndarray, spin: float):
-    """Correct all branches at one speed; ok only if each stays near its guess."""
-    roots, converged = refine_whirl(lay, spin, guess, solver=solver)
-    spacing = np.abs(previous[:, None] - previous[None, :]) + np.diag(
-        np.full(previous.size, np.inf)
-    )
-    nearest = spacing.min(axis=1)
-    moved = np.abs(roots - guess)
-    ok = converged & (moved < 0.25 * nearest) & np.isfinite(roots)
-    return roots, ok
+def _extrapolate(history: list[tuple[float, np.ndarray]], speeds: np.ndarray) -> np.ndarray:
+    """Predict the roots at ``speeds`` from the last accepted ones (polynomial in speed)."""
+    x = np.array([p[0] for p in history[-3:]])
+    y = np.array([p[1] for p in history[-3:]])  # (k, B)
+    # Lagrange interpolation through the last (up to) three points.
+    weights = np.ones((speeds.size, x.size))
+    for j in range(x.size):
+        for m in range(x.size):
+            if m != j:
+                weights[:, j] *= (speeds - x[m]) / (x[j] - x[m])
+    return weights @ y
+
+
+def _correct(lay, solver, speeds: np.ndarray, guess: np.ndarray, alive: np.ndarray):
+    """Newton on all branches at all ``speeds`` at once; ok where each stays near its guess."""
+    m, b = guess.shape
+    roots, converged = refine_whirl(lay, np.repeat(speeds, b), guess.reshape(-1), solver=solver)
+    roots = roots.reshape(m, b)
+    converged = converged.reshape(m, b)
+    spacing = np.abs(guess[:, :, None] - guess[:, None, :])
+    spacing[:, np.arange(b), np.arange(b)] = np.inf
+    nearest = spacing.min(axis=2)
+    ok = converged & (np.abs(roots - guess) < 0.25 * nearest) & np.isfinite(roots)
+    return roots, ok | ~alive[None, :]
+
+
+def _substeps(lay, solver, history, target, alive, notes):
+    """Reach ``target`` from the last accepted speed in halving steps; ``alive`` is
+    updated in place for branches that cannot be followed."""
+    speed, roots = history[-1]
+    local = list(history)
+    step = target - speed
+    halvings = 0
+    while speed < target:
+        spin = min(target, speed + step)
+        guess = _extrapolate(local, np.array([spin]))
+        guess[:, ~alive] = roots[~alive]
+        new, ok = _correct(lay, solver, np.array([spin]), guess, alive)
+        ok = ok[0]
+        if ok.all() or halvings >= MAX_HALVINGS:
+            if not ok.all():
+                lost = np.flatnonzero(~ok)
+                notes.append(
+                    f"campbell: branch(es) {list(lost)} could not be followed past "
+                    f"{speed:.6g} rad/s"
+                )
+                alive &= ok
+            roots = np.where(alive, new[0], roots)
+            speed = spin
+            local = (local + [(spin, roots.copy())])[-3:]
+            step, halvings = (min(2 * step, target - speed) if speed < target else step), 0
+        else:
+            step *= 0.5
+            halvings += 1
+    return roots
 
 
 @single_blas_thread
@@ -156,39 +205,32 @@ def campbell(
     table[0] = roots
     alive = np.ones(roots.size, dtype=bool)
     history = [(speeds[0], roots.copy())]
-    for k in range(1, speeds.size):
-        target = speeds[k]
-        current_speed, current = history[-1]
-        step = target - current_speed
-        halvings = 0
-        while current_speed < target:
-            spin = min(target, current_speed + step)
-            if len(history) >= 2:
-                (s0, r0), (s1, r1) = history[-2], history[-1]
-                guess = r1 + (r1 - r0) * (spin - s1) / (s1 - s0)
-            else:
-                guess = current.copy()
-            guess = np.where(alive, guess, current)
-            new, ok = _step(lay, solver, current, guess, spin)
-            ok |= ~alive
-            if ok.all() or halvings >= MAX_HALVINGS:
-                if not ok.all():
-                    lost = np.flatnonzero(~ok)
-                    notes.append(
-                        f"campbell: branch(es) {list(lost)} could not be followed past "
-                        f"{current_speed:.6g} rad/s"
-                    )
-                    alive &= ok
-                current = np.where(alive, new, current)
-                current_speed = spin
-                history.append((spin, current.copy()))
-                history = history[-2:]
-                step = min(2 * step, target - current_speed) if current_speed < target else step
-                halvings = 0
-            else:
-                step *= 0.5
-                halvings += 1
-        table[k] = np.where(alive, current, np.nan)
+    k, block = 0, 4
+    while k < speeds.size - 1:
+        # Predict a block of speeds ahead and correct them all in one go; on a failure
+        # keep the speeds before it and retry with a smaller block.
+        stop = min(speeds.size - 1, k + block)
+        targets = speeds[k + 1 : stop + 1]
+        guess = _extrapolate(history, targets)
+        guess[:, ~alive] = history[-1][1][~alive]
+        new, ok = _correct(lay, solver, targets, guess, alive)
+        good = ok.all(axis=1)
+        accepted = targets.size if good.all() else int(np.argmin(good))
+        for i in range(accepted):
+            kept = np.where(alive, new[i], history[-1][1])
+            table[k + 1 + i] = np.where(alive, new[i], np.nan)
+            history = (history + [(targets[i], kept)])[-3:]
+        k += accepted
+        if accepted == targets.size:
+            block = min(2 * block, MAX_BLOCK)
+        elif block > 1:
+            block = max(1, block // 2)
+        else:
+            # One speed step is too long for some branch: cross it in smaller steps.
+            current = _substeps(lay, solver, history, speeds[k + 1], alive, notes)
+            k += 1
+            table[k] = np.where(alive, current, np.nan)
+            history = (history + [(speeds[k], current)])[-3:]
     crossings = _crossings(rotor, speeds, table, direction, solver, notes)
     for note in notes:
         warnings.warn(note, RotorbeamWarning, stacklevel=2)

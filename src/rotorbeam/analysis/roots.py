@@ -123,7 +123,7 @@ def _converged(step: np.ndarray, previous: np.ndarray, scale: np.ndarray, tolera
 
 
 def newton_log(
-    log_function: Callable[[np.ndarray], np.ndarray],
+    log_function: Callable[[np.ndarray, np.ndarray], np.ndarray],
     start: np.ndarray,
     *,
     tolerance: float = 1e-13,
@@ -136,7 +136,8 @@ def newton_log(
     made relative to ``f(z)``: ``f'(z) / f(z) = (e^(ln f(z+h) - ln f(z)) - e^(ln f(z-h) -
     ln f(z))) / 2h``. Unlike a difference of ``ln f``, it stays accurate when the root
     lies between ``z - h`` and ``z + h``. The step is limited to ``max_step`` to keep
-    each start in its basin.
+    each start in its basin. ``log_function(z, index)`` gives ``ln f`` at points ``z``
+    for the starts ``index`` (so that one call can serve several functions).
 
     Returns
     -------
@@ -156,7 +157,7 @@ def newton_log(
         za = z[active]
         scale = np.maximum(np.abs(za), 1e-300)
         h = 1e-6 * scale
-        logs = log_function(np.concatenate([za, za + h, za - h]))
+        logs = log_function(np.concatenate([za, za + h, za - h]), np.tile(active, 3))
         m = za.size
         base, plus, minus = logs[:m], logs[m : 2 * m], logs[2 * m :]
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"):

@@ -35,6 +35,10 @@ __all__ = ["WhirlSet", "Whirl", "whirl_frequencies", "refine_whirl", "split_whir
 
 #: A root with a damping ratio Im(omega) / |omega| at least this is overdamped.
 OVERDAMPED = 0.99
+#: Element length of the seeding finite-element model times the largest wavenumber:
+#: seeds within about 1 % (Newton's method and the root count do the rest), at a
+#: quarter of the cost of a mesh twice as fine (complex eigen-solves grow as n^3).
+WHIRL_ELEMENT_WAVENUMBER = 1.0
 #: Roots closer than this (relative) are one root.
 SAME_ROOT = 1e-8
 
@@ -109,6 +113,8 @@ class Whirl:
 
 
 def _log_delta(lay: Layout, spin: float, solver: SolverName):
+    """``ln Delta_SI`` at one spin speed, as ``f(z)``."""
+
     def log_function(z: np.ndarray) -> np.ndarray:
         return characteristic(lay, z, np.full(z.shape, spin), solver=solver).log_si
 
@@ -117,26 +123,47 @@ def _log_delta(lay: Layout, spin: float, solver: SolverName):
 
 def _fe_seeds(rotor: Rotor, spin: float, top: float) -> np.ndarray:
     """Finite-element whirl roots ``omega`` up to ``|Re omega| <= top``."""
-    from rotorbeam.analysis.critical import SEED_ELEMENT_WAVENUMBER, _wavenumber
+    from rotorbeam.analysis.critical import _wavenumber
     from rotorbeam.fem import fe_model, whirl_eigenvalues
 
-    longest = SEED_ELEMENT_WAVENUMBER / max(_wavenumber(rotor, top), 1e-12)
+    longest = WHIRL_ELEMENT_WAVENUMBER / max(_wavenumber(rotor, top), 1e-12)
     model = fe_model(rotor, elements_per_field=2, max_element_length=longest)
     return whirl_eigenvalues(model, spin).omega
 
 
 def refine_whirl(
-    lay: Layout, spin: float, seeds: np.ndarray, *, solver: SolverName = "assembled"
+    lay: Layout, spin: float | np.ndarray, seeds: np.ndarray, *, solver: SolverName = "assembled"
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Refine approximate whirl roots on the exact ``Delta``; returns roots and convergence."""
+    """Refine approximate whirl roots on the exact ``Delta``, all at once.
+
+    Parameters
+    ----------
+    lay : Layout
+    spin : float or ndarray
+        Spin speed of all seeds, or of each seed, rad/s.
+    seeds : ndarray of complex
+        Approximate roots ``omega``, rad/s.
+
+    Returns
+    -------
+    roots : ndarray of complex
+    converged : ndarray of bool
+    """
     seeds = np.asarray(seeds, dtype=complex)
+    spins = np.broadcast_to(np.asarray(spin, dtype=float), seeds.shape)
     if seeds.size == 0:
         return seeds, np.zeros(0, dtype=bool)
     # Keep each start in its basin: steps below a third of the distance to the
-    # nearest other seed (and to the real axis' mirror for heavily damped roots).
-    distance = np.abs(seeds[:, None] - seeds[None, :]) + np.diag(np.full(seeds.size, np.inf))
+    # nearest other seed at the same spin.
+    distance = np.abs(seeds[:, None] - seeds[None, :])
+    distance[spins[:, None] != spins[None, :]] = np.inf
+    np.fill_diagonal(distance, np.inf)
     max_step = np.maximum(distance.min(axis=1) / 3, 1e-9 * np.abs(seeds))
-    return newton_log(_log_delta(lay, spin, solver), seeds, max_step=max_step)
+
+    def log_function(z: np.ndarray, index: np.ndarray) -> np.ndarray:
+        return characteristic(lay, z, spins[index], solver=solver).log_si
+
+    return newton_log(log_function, seeds, max_step=max_step)
 
 
 def split_whirl(roots: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
