@@ -33,7 +33,7 @@ __all__ = ["Campbell", "Crossing", "campbell"]
 #: Deepest halving of a speed step before a branch is given up.
 MAX_HALVINGS = 8
 #: Most speeds predicted and corrected together.
-MAX_BLOCK = 16
+MAX_BLOCK = 64
 
 
 @dataclass(frozen=True)
@@ -205,7 +205,7 @@ def campbell(
     table[0] = roots
     alive = np.ones(roots.size, dtype=bool)
     history = [(speeds[0], roots.copy())]
-    k, block = 0, 4
+    k, block = 0, 2
     while k < speeds.size - 1:
         # Predict a block of speeds ahead and correct them all in one go; on a failure
         # keep the speeds before it and retry with a smaller block.

@@ -132,12 +132,14 @@ def newton_log(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Complex roots of an analytic function given through its logarithm, all at once.
 
-    Newton's method with the derivative from a central difference of ``f`` itself,
-    made relative to ``f(z)``: ``f'(z) / f(z) = (e^(ln f(z+h) - ln f(z)) - e^(ln f(z-h) -
-    ln f(z))) / 2h``. Unlike a difference of ``ln f``, it stays accurate when the root
-    lies between ``z - h`` and ``z + h``. The step is limited to ``max_step`` to keep
-    each start in its basin. ``log_function(z, index)`` gives ``ln f`` at points ``z``
-    for the starts ``index`` (so that one call can serve several functions).
+    Newton's method with the derivative from a forward difference of ``f`` itself,
+    made relative to ``f(z)``: ``f'(z) / f(z) = (e^(ln f(z+h) - ln f(z)) - 1) / h`` with
+    ``h = 1e-7 |z|``. Unlike a difference of ``ln f`` it stays accurate when the root
+    lies between ``z`` and ``z + h``; its error of order ``h`` only makes the
+    convergence linear with a factor of about 1e-7 per step once close. The step is
+    limited to ``max_step`` to keep each start in its basin. ``log_function(z,
+    index)`` gives ``ln f`` at points ``z`` for the starts ``index`` (so that one call
+    can serve several functions).
 
     Returns
     -------
@@ -156,12 +158,12 @@ def newton_log(
             break
         za = z[active]
         scale = np.maximum(np.abs(za), 1e-300)
-        h = 1e-6 * scale
-        logs = log_function(np.concatenate([za, za + h, za - h]), np.tile(active, 3))
+        h = 1e-7 * scale
+        logs = log_function(np.concatenate([za, za + h]), np.tile(active, 2))
         m = za.size
-        base, plus, minus = logs[:m], logs[m : 2 * m], logs[2 * m :]
+        base, plus = logs[:m], logs[m:]
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-            ratio = (np.exp(plus - base) - np.exp(minus - base)) / (2 * h)
+            ratio = np.expm1(plus - base) / h
             step = -1.0 / ratio
         bad = ~np.isfinite(step)
         step = np.where(bad, 0.0, step)

@@ -39,6 +39,9 @@ OVERDAMPED = 0.99
 #: seeds within about 1 % (Newton's method and the root count do the rest), at a
 #: quarter of the cost of a mesh twice as fine (complex eigen-solves grow as n^3).
 WHIRL_ELEMENT_WAVENUMBER = 1.0
+#: Newton's method stops when a step is this small (relative): quadratic convergence
+#: leaves an error of about its square, far below round-off.
+NEWTON_TOLERANCE = 1e-11
 #: Roots closer than this (relative) are one root.
 SAME_ROOT = 1e-8
 
@@ -163,7 +166,7 @@ def refine_whirl(
     def log_function(z: np.ndarray, index: np.ndarray) -> np.ndarray:
         return characteristic(lay, z, spins[index], solver=solver).log_si
 
-    return newton_log(log_function, seeds, max_step=max_step)
+    return newton_log(log_function, seeds, max_step=max_step, tolerance=NEWTON_TOLERANCE)
 
 
 def split_whirl(roots: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -41,12 +41,14 @@ from rotorbeam.station import dimensionless_force, station_rule
 
 __all__ = ["solve"]
 
-#: Small batches on rotors with at most this many fields are solved as one dense
-#: 4n x 4n system per frequency point (one batched LU call: the fewest Python-level
-#: steps, which is what small batches of root finding pay for); everything else by
-#: the banded QR sweep, whose cost grows linearly with n.
+#: For the determinant (root finding) and null vectors (mode shapes), batches of up
+#: to DENSE_POINTS points on rotors of at most DENSE_FIELDS fields are solved as one
+#: dense 4n x 4n system per point (one batched LU call: fewer Python-level steps,
+#: measured faster up to ~500 points on a 6-field rotor); forced responses and
+#: everything else by the banded QR sweep, whose cost grows linearly with n and
+#: which gives the cheap 4x4 condition number the response warnings use.
 DENSE_FIELDS = 10
-DENSE_POINTS = 64
+DENSE_POINTS = 512
 
 
 def _end_rows(rule, start, end):
@@ -114,7 +116,7 @@ def solve(
     rhs = rule.rhs(
         dimensionless_force(layout, force, basis.length_scale) if forced else None, n_points
     )
-    if n <= DENSE_FIELDS and n_points <= DENSE_POINTS:
+    if n <= DENSE_FIELDS and n_points <= DENSE_POINTS and not forced:
         coeffs, log_abs, phase, condition = _dense(
             layout, basis, rule, rhs, coefficients=coefficients, determinant=determinant, null=null
         )

@@ -1,0 +1,142 @@
+"""The benchmark's workloads in ROSS: ``python ross_workloads.py IN.json OUT.json``.
+
+Runs INSIDE the ROSS virtual environment (see tests/validation/ross_bridge.py), in
+one process for all models, and must not import rotorbeam. The models are built by
+tests/validation/ross_runner.py's ``build_mesh``/``build_rotor`` (the same mapping as
+the validation suite); each workload calls ROSS's own public analysis the way a user
+would:
+
+- ``unbalance``: ``Rotor.run_unbalance_response`` for all unbalanced disks over the
+  speeds (chunked so that ROSS's per-speed full inverses fit in memory), amplitudes
+  of the forward response at every disk;
+- ``campbell``: ``Rotor.run_campbell(speeds, frequencies=N)`` (damped frequencies);
+- ``critical``: ``Rotor.run_critical_speed(num_modes=..., rtol=...)``.
+
+Each workload is called once (the first call: numba compilation and caches) and then
+``repeat`` times, clearing ROSS's per-instance caches before each call so that every
+repeat does the work. When ``limit`` is given for a workload, only that many speeds
+are computed and the time is reported for them (the caller scales it).
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "validation"))
+
+import ross_runner  # noqa: E402  (the validation suite's model mapping)
+
+
+def _timed(call, repeat, model):
+    ross_runner.clear_caches(model)
+    start = time.perf_counter()
+    result = call()
+    first = time.perf_counter() - start
+    times = []
+    for _ in range(repeat):
+        ross_runner.clear_caches(model)
+        start = time.perf_counter()
+        call()
+        times.append(time.perf_counter() - start)
+    return result, first, times
+
+
+def unbalance(model, mesh, rotor, speeds):
+    import numpy as np
+
+    dof = model.number_dof
+    disks = [
+        (n, float(d["mass"]) * float(d.get("eccentricity", 0.0)), float(d.get("phase", 0.0)))
+        for n, d in zip(mesh["disk_nodes"], rotor["disks"], strict=True)
+    ]
+    unbalanced = [u for u in disks if u[1] != 0.0]
+    X = np.zeros((len(speeds), len(disks)), dtype=complex)
+    Y = np.zeros_like(X)
+    chunk = max(1, int(2e8 // (48 * model.ndof**2)))
+    for start in range(0, len(speeds), chunk):
+        part = np.asarray(speeds[start : start + chunk])
+        ross_runner.clear_caches(model)
+        response = model.run_unbalance_response(
+            node=[u[0] for u in unbalanced],
+            unbalance_magnitude=[u[1] for u in unbalanced],
+            unbalance_phase=[u[2] for u in unbalanced],
+            speed_range=part,
+        )
+        resp = response.forced_resp
+        for j, (n, _, _) in enumerate(disks):
+            X[start : start + len(part), j] = resp[dof * n + 0, :]
+            Y[start : start + len(part), j] = resp[dof * n + 1, :]
+    forward = (X + 1j * Y) / 2.0
+    return np.abs(forward).tolist()
+
+
+def campbell(model, speeds, frequencies):
+    import numpy as np
+
+    result = model.run_campbell(np.asarray(speeds), frequencies=frequencies)
+    wd = np.asarray(result.wd)  # (speeds, frequencies)
+    whirl = np.asarray(result.whirl_values)
+    return {"wd": wd.tolist(), "whirl": whirl.tolist()}
+
+
+def critical(model, count, rtol):
+    result = model.run_critical_speed(num_modes=4 * count + 8, rtol=rtol)
+    wd = [float(v) for v in result.wd()]
+    whirl = [str(w) for w in result.whirl_direction]
+    return {"wd": wd, "whirl": whirl}
+
+
+def _workload(name, task, model, mesh, rotor):
+    """The call that runs one workload, and how many speeds it covers."""
+    if name == "unbalance":
+        speeds = task["speeds"][: task.get("limit") or None]
+        return (lambda: unbalance(model, mesh, rotor, speeds)), len(speeds)
+    if name == "campbell":
+        speeds = task["speeds"][: task.get("limit") or None]
+        return (lambda: campbell(model, speeds, task["frequencies"])), len(speeds)
+    if name == "critical":
+        return (lambda: critical(model, task["count"], task.get("rtol", 1e-6))), None
+    raise ValueError(f"unknown workload {name!r}")
+
+
+def main(argv):
+    request = json.loads(Path(argv[1]).read_text())
+    start = time.perf_counter()
+    import numpy  # noqa: F401
+    import ross as rs
+
+    import_s = time.perf_counter() - start
+    out = {"ross_version": rs.__version__, "import_s": import_s, "models": []}
+    for spec in request["models"]:
+        rotor = spec["rotor"]
+        nodes, elements, tol = ross_runner.build_mesh(rotor, int(spec["elements_per_segment"]))
+        start = time.perf_counter()
+        model, mesh = ross_runner.build_rotor(rs, rotor, nodes, elements, tol)
+        entry = {
+            "label": spec["label"],
+            "build_s": time.perf_counter() - start,
+            "ndof": mesh["ndof"],
+            "n_elements": mesh["n_elements"],
+            "workloads": {},
+        }
+        for name, task in spec["workloads"].items():
+            try:
+                call, done = _workload(name, task, model, mesh, rotor)
+                result, first, times = _timed(call, int(task.get("repeat", 2)), model)
+                entry["workloads"][name] = {
+                    "result": result,
+                    "first_s": first,
+                    "times_s": times,
+                    "points": done,
+                }
+            except Exception as error:  # report, keep going
+                entry["workloads"][name] = {"error": f"{type(error).__name__}: {error}"}
+        out["models"].append(entry)
+    Path(argv[2]).write_text(json.dumps(out, allow_nan=True))
+
+
+if __name__ == "__main__":
+    main(sys.argv)

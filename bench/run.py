@@ -1,0 +1,480 @@
+"""Benchmarks: rotorbeam against ROSS 3.1 on the same models, side by side.
+
+    python bench/run.py              # everything (ROSS included: ~10-20 minutes)
+    python bench/run.py --no-ross    # rotorbeam only
+    python bench/run.py --quick      # fewer repeats, smaller scaling sweep
+
+Each tool runs in one process on this machine: rotorbeam in this one (its import
+time measured apart in a fresh interpreter), ROSS in its own Python 3.13 virtual
+environment (tests/validation/ross_bridge.py creates it) through
+``bench/ross_workloads.py``, with a mesh of 8 elements per segment. Times are the
+median of several warm repeats, after a first call that pays for imports, caches
+and numba compilation (reported apart). Beside each time: the largest relative
+difference between the two tools on that workload. Results go to
+``bench/results.json`` and the scaling plot to ``bench/scaling.png``.
+
+Workloads (the issue's): unbalance response at 1000 speeds (amplitudes at every
+disk); Campbell diagram at 50 speeds with 8 whirl frequencies each (4 forward and 4
+backward for rotorbeam, ROSS's 8 lowest); the lowest 8 forward and 8 backward
+critical speeds. Models: the paper's rotor (examples/kandouci2024.toml), Friswell
+5.9.1 (examples/friswell_5_9_1.toml) and a long rotor of 100 segments, 10 disks and
+4 bearings (built below). Where ROSS would take many minutes on the long rotor, it
+runs a stated subset of the speeds and its time is scaled up linearly (its cost per
+speed is constant); the table says so.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+import tracemalloc
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests" / "validation"))
+
+import rotorbeam as rb  # noqa: E402
+
+ELEMENTS_PER_SEGMENT = 8
+
+
+# --------------------------------------------------------------------- models
+
+
+def long_rotor(segments: int = 100, *, disks: int = 10, seed: int = 7) -> rb.Rotor:
+    """A long shafting line: ``segments`` stepped segments, ``disks`` disks, 4 bearings."""
+    rng = np.random.default_rng(seed)
+    steel = rb.Material.from_constants(E=210e9, nu=0.3, rho=7850.0, name="steel")
+    pieces = [
+        rb.Segment(
+            float(rng.uniform(0.08, 0.14)),
+            float(rng.choice([0.06, 0.07, 0.08, 0.09])),
+            steel,
+            inner_diameter=float(rng.choice([0.0, 0.0, 0.02])),
+        )
+        for _ in range(segments)
+    ]
+    ends = np.cumsum([0.0] + [p.length for p in pieces])
+    length = float(ends[-1])
+    every = max(1, segments // disks)
+    items = [
+        rb.Disk(
+            float(ends[every * i + every // 2]),
+            20.0 + 5 * (i % 3),
+            0.15,
+            0.28,
+            eccentricity=2e-5,
+            phase=0.7 * i,
+        )
+        for i in range(disks)
+    ]
+    bearings = [rb.Bearing(length * f, 2e8, 800.0) for f in (0.0, 1 / 3, 2 / 3, 1.0)]
+    return rb.Rotor(segments=pieces, disks=items, bearings=bearings, name=f"long {segments}")
+
+
+def models() -> dict[str, rb.Rotor]:
+    return {
+        "kandouci2024": rb.load_model(ROOT / "examples" / "kandouci2024.toml"),
+        "friswell_5_9_1": rb.load_model(ROOT / "examples" / "friswell_5_9_1.toml"),
+        "long_100": long_rotor(),
+    }
+
+
+def top_speed(rotor: rb.Rotor) -> float:
+    if rotor.analysis.speed_range is not None:
+        return rotor.analysis.speed_range[1]
+    return 1.2 * float(rb.critical_speeds(rotor.without_damping(), count=4).forward[-1])
+
+
+# ----------------------------------------------------------------- rotorbeam
+
+
+def _median_time(call, repeat: int) -> tuple[float, float, object]:
+    start = time.perf_counter()
+    result = call()
+    first = time.perf_counter() - start
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        call()
+        times.append(time.perf_counter() - start)
+    return first, statistics.median(times), result
+
+
+def ours(rotor: rb.Rotor, top: float, repeat: int) -> dict:
+    speeds = np.linspace(0.0, top, 1000)
+    disks = [d.x for d in rotor.disks]
+    campbell_speeds = np.linspace(0.0, top, 50)
+    out = {}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rb.RotorbeamWarning)
+        first, median, result = _median_time(
+            lambda: rb.unbalance_response(rotor, speeds, at=disks), repeat
+        )
+        out["unbalance"] = {
+            "first_s": first,
+            "median_s": median,
+            "result": result.amplitude.tolist(),
+            "speeds": speeds.tolist(),
+        }
+        first, median, result = _median_time(
+            lambda: rb.campbell(rotor, campbell_speeds, count=4), repeat
+        )
+        out["campbell"] = {
+            "first_s": first,
+            "median_s": median,
+            "result": result.frequency.tolist(),
+            "direction": list(result.direction),
+            "speeds": campbell_speeds.tolist(),
+        }
+        first, median, result = _median_time(lambda: rb.critical_speeds(rotor, count=8), repeat)
+        out["critical"] = {
+            "first_s": first,
+            "median_s": median,
+            "forward": result.forward.tolist(),
+            "backward": result.backward.tolist(),
+        }
+    return out
+
+
+def import_time() -> float:
+    code = "import time; t = time.perf_counter(); import rotorbeam; print(time.perf_counter() - t)"
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    return float(done.stdout.strip())
+
+
+# ---------------------------------------------------------------------- ROSS
+
+
+def ross(models_: dict[str, rb.Rotor], tops: dict[str, float], repeat: int, quick: bool):
+    from ross_bridge import ensure_ross, rotor_request
+
+    python, reason = ensure_ross(install=True)
+    if python is None:
+        return None, reason
+    specs = []
+    for label, rotor in models_.items():
+        top = tops[label]
+        long = label.startswith("long")
+        specs.append(
+            {
+                "label": label,
+                "rotor": rotor_request(rotor, elements_per_segment=ELEMENTS_PER_SEGMENT)["rotor"],
+                "elements_per_segment": ELEMENTS_PER_SEGMENT,
+                "workloads": {
+                    "unbalance": {
+                        "speeds": np.linspace(0.0, top, 1000).tolist(),
+                        "limit": 20 if long else (200 if quick else None),
+                        "repeat": 1 if long else repeat,
+                    },
+                    "campbell": {
+                        "speeds": np.linspace(0.0, top, 50).tolist(),
+                        "frequencies": 8,
+                        "limit": 5 if long else None,
+                        "repeat": 1 if long else repeat,
+                    },
+                    "critical": {"count": 8, "rtol": 1e-6, "repeat": 0 if long else 1},
+                },
+            }
+        )
+    with tempfile.TemporaryDirectory() as tmp:
+        request = Path(tmp) / "in.json"
+        result = Path(tmp) / "out.json"
+        request.write_text(json.dumps({"models": specs}))
+        env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
+        start = time.perf_counter()
+        subprocess.run(
+            [str(python), str(ROOT / "bench" / "ross_workloads.py"), str(request), str(result)],
+            env=env,
+            capture_output=True,
+            text=True,
+            check=True,
+            timeout=7200,
+        )
+        data = json.loads(result.read_text())
+        data["wall_s"] = time.perf_counter() - start
+    return data, ""
+
+
+# ------------------------------------------------------------------ accuracy
+
+
+def unbalance_difference(ours_: dict, theirs: list, limit: int | None) -> float:
+    """Largest |A_ross - A_ours| over speeds and disks, relative to each disk's peak."""
+    a = np.array(ours_["result"])[: limit or None]
+    b = np.array(theirs)
+    peak = np.abs(np.array(ours_["result"])).max(axis=0)
+    return float((np.abs(a - b) / peak).max())
+
+
+def nearest_difference(values: list[float], reference: list[float]) -> float:
+    """Largest relative distance from each of ``values`` to the nearest of ``reference``."""
+    reference = np.asarray([r for r in reference if r and np.isfinite(r)])
+    if reference.size == 0 or not values:
+        return float("nan")
+    return float(max(np.min(np.abs(reference - v)) / v for v in values if v > 0))
+
+
+def campbell_difference(ours_: dict, theirs: dict, limit: int | None) -> float:
+    ours_f = np.array(ours_["result"])[: limit or None]
+    wd = np.array(theirs["wd"])
+    worst = 0.0
+    for k in range(ours_f.shape[0]):
+        values = [v for v in ours_f[k] if np.isfinite(v) and v > 1e-6]
+        worst = max(worst, nearest_difference(values, list(wd[k])))
+    return worst
+
+
+# ------------------------------------------------------------------- scaling
+
+
+def scaling(quick: bool) -> dict:
+    counts = [10, 20, 50, 100, 200] if quick else [10, 20, 50, 100, 200, 400]
+    speeds = np.linspace(1.0, 2000.0, 200)
+    per_point = []
+    for n in counts:
+        rotor = long_rotor(n, disks=max(1, n // 10))
+        rb.unbalance_response(rotor, speeds[:10])
+        times = []
+        for _ in range(3):
+            start = time.perf_counter()
+            rb.unbalance_response(rotor, speeds, at=[d.x for d in rotor.disks])
+            times.append(time.perf_counter() - start)
+        per_point.append(statistics.median(times) / speeds.size)
+    slope, intercept = np.polyfit(counts, per_point, 1)
+    fitted = slope * np.array(counts) + intercept
+    r2 = 1 - np.sum((np.array(per_point) - fitted) ** 2) / np.sum(
+        (np.array(per_point) - np.mean(per_point)) ** 2
+    )
+    log_slope = float(np.polyfit(np.log(counts[2:]), np.log(per_point[2:]), 1)[0])
+    memory = []
+    for n in (50, 200):
+        rotor = long_rotor(n, disks=max(1, n // 10))
+        for size in (200, 1000):
+            grid = np.linspace(1.0, 2000.0, size)
+            tracemalloc.start()
+            rb.unbalance_response(rotor, grid, at=[d.x for d in rotor.disks])
+            peak = tracemalloc.get_traced_memory()[1]
+            tracemalloc.stop()
+            memory.append(
+                {
+                    "segments": n,
+                    "speeds": size,
+                    "peak_bytes": peak,
+                    "bytes_per_segment_speed": peak / (n * size),
+                }
+            )
+    return {
+        "segments": counts,
+        "time_per_point_s": per_point,
+        "fit_slope_s": slope,
+        "fit_intercept_s": intercept,
+        "r2": float(r2),
+        "log_log_slope": log_slope,
+        "memory": memory,
+    }
+
+
+def ross_scaling(quick: bool) -> dict | None:
+    from ross_bridge import ensure_ross, rotor_request
+
+    python, _ = ensure_ross(install=False)
+    if python is None:
+        return None
+    counts = [10, 20, 50] if quick else [10, 20, 50, 100]
+    speeds = np.linspace(1.0, 2000.0, 10).tolist()
+    specs = [
+        {
+            "label": f"long_{n}",
+            "rotor": rotor_request(
+                long_rotor(n, disks=max(1, n // 10)), elements_per_segment=ELEMENTS_PER_SEGMENT
+            )["rotor"],
+            "elements_per_segment": ELEMENTS_PER_SEGMENT,
+            "workloads": {"unbalance": {"speeds": speeds, "repeat": 1}},
+        }
+        for n in counts
+    ]
+    with tempfile.TemporaryDirectory() as tmp:
+        request, result = Path(tmp) / "in.json", Path(tmp) / "out.json"
+        request.write_text(json.dumps({"models": specs}))
+        env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
+        subprocess.run(
+            [str(python), str(ROOT / "bench" / "ross_workloads.py"), str(request), str(result)],
+            env=env,
+            capture_output=True,
+            text=True,
+            check=True,
+            timeout=7200,
+        )
+        data = json.loads(result.read_text())
+    per_point = []
+    for entry in data["models"]:
+        work = entry["workloads"]["unbalance"]
+        per_point.append(statistics.median(work["times_s"] or [work["first_s"]]) / len(speeds))
+    return {"segments": counts, "time_per_point_s": per_point}
+
+
+def plot(scale: dict, ross_scale: dict | None, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.2), constrained_layout=True)
+    ax.loglog(
+        scale["segments"],
+        np.array(scale["time_per_point_s"]) * 1e6,
+        "o-",
+        label="rotorbeam (exact, no mesh)",
+    )
+    if ross_scale:
+        ax.loglog(
+            ross_scale["segments"],
+            np.array(ross_scale["time_per_point_s"]) * 1e6,
+            "s-",
+            label=f"ROSS 3.1 ({ELEMENTS_PER_SEGMENT} elements per segment)",
+        )
+    n = np.array(scale["segments"], dtype=float)
+    ax.loglog(
+        n,
+        (scale["fit_slope_s"] * n + scale["fit_intercept_s"]) * 1e6,
+        "k:",
+        lw=1,
+        label=f"linear fit (R$^2$ = {scale['r2']:.4f})",
+    )
+    ax.set_xlabel("segments [-]")
+    ax.set_ylabel("time per speed point [µs]")
+    ax.set_title("Unbalance response: cost per speed point")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    fig.savefig(path, dpi=150)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------------- main
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--no-ross", action="store_true", help="rotorbeam only")
+    parser.add_argument("--quick", action="store_true", help="fewer repeats and sizes")
+    parser.add_argument("--output", default=str(ROOT / "bench" / "results.json"))
+    args = parser.parse_args(argv)
+    repeat = 3 if args.quick else 7
+    models_ = models()
+    tops = {label: top_speed(rotor) for label, rotor in models_.items()}
+    results: dict = {
+        "machine": {
+            "python": platform.python_version(),
+            "cpus": os.cpu_count(),
+            "platform": platform.platform(),
+        },
+        "rotorbeam": {"version": rb.__version__, "import_s": import_time(), "models": {}},
+    }
+    for label, rotor in models_.items():
+        results["rotorbeam"]["models"][label] = ours(rotor, tops[label], repeat)
+        results["rotorbeam"]["models"][label]["top_speed"] = tops[label]
+    if not args.no_ross:
+        data, reason = ross(models_, tops, max(1, repeat // 2), args.quick)
+        results["ross"] = data if data is not None else {"unavailable": reason}
+    results["scaling"] = {"rotorbeam": scaling(args.quick)}
+    if not args.no_ross and "unavailable" not in results.get("ross", {}):
+        results["scaling"]["ross"] = ross_scaling(args.quick)
+    plot(
+        results["scaling"]["rotorbeam"],
+        results["scaling"].get("ross"),
+        ROOT / "bench" / "scaling.png",
+    )
+
+    rows = table(results)
+    results["table"] = rows
+    Path(args.output).write_text(json.dumps(results, indent=1, default=float))
+    print(render(rows, results))
+    return 0
+
+
+def table(results: dict) -> list[dict]:
+    rows = []
+    ross_models = {m["label"]: m for m in results.get("ross", {}).get("models", [])}
+    for label, mine in results["rotorbeam"]["models"].items():
+        for work in ("unbalance", "campbell", "critical"):
+            row = {
+                "model": label,
+                "workload": work,
+                "rotorbeam_s": mine[work]["median_s"],
+                "rotorbeam_first_s": mine[work]["first_s"],
+            }
+            theirs = ross_models.get(label, {}).get("workloads", {}).get(work)
+            if theirs and "error" not in theirs:
+                measured = statistics.median(theirs["times_s"] or [theirs["first_s"]])
+                full = {"unbalance": 1000, "campbell": 50}.get(work)
+                scale = full / theirs["points"] if full and theirs["points"] else 1.0
+                row.update(
+                    ross_s=measured * scale,
+                    ross_first_s=theirs["first_s"],
+                    ross_extrapolated=scale != 1.0,
+                    ross_points=theirs["points"],
+                )
+                row["speedup"] = row["ross_s"] / row["rotorbeam_s"]
+                if work == "unbalance":
+                    row["difference"] = unbalance_difference(
+                        mine[work], theirs["result"], theirs["points"]
+                    )
+                elif work == "campbell":
+                    row["difference"] = campbell_difference(
+                        mine[work], theirs["result"], theirs["points"]
+                    )
+                else:
+                    ours_all = mine[work]["forward"] + mine[work]["backward"]
+                    row["difference"] = nearest_difference(ours_all, theirs["result"]["wd"])
+            elif theirs:
+                row["ross_error"] = theirs["error"]
+            rows.append(row)
+    return rows
+
+
+def render(rows: list[dict], results: dict) -> str:
+    lines = [
+        f"{'model':<16} {'workload':<10} {'rotorbeam':>11} {'ROSS':>12} {'speed-up':>9} "
+        f"{'max rel diff':>13}",
+        "-" * 76,
+    ]
+    for row in rows:
+        ross_time = row.get("ross_s")
+        mark = "*" if row.get("ross_extrapolated") else " "
+        lines.append(
+            f"{row['model']:<16} {row['workload']:<10} {row['rotorbeam_s'] * 1e3:>8.2f} ms "
+            + (f"{ross_time:>10.3f} s{mark}" if ross_time is not None else f"{'-':>12}")
+            + (f" {row['speedup']:>8.0f}x" if "speedup" in row else f" {'-':>9}")
+            + (f" {row['difference']:>13.2e}" if "difference" in row else "")
+        )
+    lines.append("* ROSS ran a subset of the speeds; its time is scaled to the full workload.")
+    mine = results["rotorbeam"]
+    lines.append(
+        f"rotorbeam import: {mine['import_s']:.2f} s; first calls (caches, imports) in results.json"
+    )
+    if "ross" in results and "import_s" in results["ross"]:
+        lines.append(
+            f"ROSS import: {results['ross']['import_s']:.1f} s; first calls include "
+            "numba compilation"
+        )
+    scale = results["scaling"]["rotorbeam"]
+    lines.append(
+        f"rotorbeam cost per speed point vs segments {scale['segments']}: linear fit "
+        f"R^2 = {scale['r2']:.4f}, log-log slope {scale['log_log_slope']:.2f} (50+ segments)"
+    )
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
