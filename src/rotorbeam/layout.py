@@ -139,6 +139,12 @@ class Layout:
         return np.clip(index, 0, self.n_fields - 1)
 
 
+def _near_any(x: np.ndarray, points: np.ndarray, tolerance: float) -> np.ndarray:
+    """Whether each of ``x`` lies within ``tolerance`` of one of the sorted ``points``."""
+    index = np.clip(np.searchsorted(points, x), 1, len(points) - 1)
+    return np.minimum(np.abs(x - points[index - 1]), np.abs(x - points[index])) <= tolerance
+
+
 def _cluster(positions: list[float], tolerance: float) -> list[float]:
     """Merge positions closer than ``tolerance``; keep the first of each group."""
     merged: list[float] = []
@@ -157,10 +163,11 @@ def layout(rotor: Rotor) -> Layout:
     # Segment ends win over items within the tolerance, so that x = 0.6 and a
     # cumulative sum of 0.6000000000000001 are one station.
     stations = _cluster(ends + [min(max(x, 0.0), total) for x in items], tolerance)
+    end_array = np.array(ends)
     for i, x in enumerate(stations):
-        near = [e for e in ends if abs(e - x) <= tolerance]
-        if near:
-            stations[i] = near[0]
+        k = int(np.argmin(np.abs(end_array - x)))
+        if abs(end_array[k] - x) <= tolerance:
+            stations[i] = ends[k]
     x = np.array(stations)
 
     def station_of(position: float) -> int:
@@ -226,7 +233,7 @@ def layout(rotor: Rotor) -> Layout:
         **arrays,
         disks=tuple(tuple(d) for d in disks),
         bearings=tuple(tuple(b) for b in bearings),
-        segment_ends=tuple(any(abs(e - xj) <= tolerance for e in ends) for xj in x),
+        segment_ends=tuple(bool(v) for v in _near_any(x, np.array(ends), tolerance)),
         length_scale=total / n,
         stiffness_scale=float(np.exp(np.mean(np.log(stiffness)))),
     )

@@ -135,24 +135,29 @@ def solve(
     phase = np.ones(n_points, dtype=complex)
     carry = rule.left_end_rows() @ start[:, 0]  # (N, 2, 4) rows on a_0
     carry_rhs = rhs[:, 0, 2:4]
+    # Station-major copies, so that each step of the sweep reads and writes
+    # contiguous memory (the cost then stays linear in the number of stations).
+    into = np.ascontiguousarray(np.moveaxis(rule.right[:, 1:n, :, None] * start[:, 1:n], 1, 0))
+    across = np.ascontiguousarray(np.moveaxis(-(rule.jump[:, 1:n] @ end[:, : n - 1]), 1, 0))
+    station_rhs = np.ascontiguousarray(np.moveaxis(rhs[:, 1:n], 1, 0))
     if coefficients:
-        upper = np.empty((n_points, max(n - 1, 0), 4, 4), dtype=complex)
+        upper = np.empty((max(n - 1, 0), n_points, 4, 4), dtype=complex)
         coupling = np.empty_like(upper)
-        upper_rhs = np.empty((n_points, max(n - 1, 0), 4), dtype=complex)
+        upper_rhs = np.empty((max(n - 1, 0), n_points, 4), dtype=complex)
     block = np.zeros((n_points, 6, 9), dtype=complex)  # [a_{j-1} | a_j | rhs] of 6 rows
     for j in range(1, n):
         block[:, :2, :4] = carry
         block[:, :2, 4:8] = 0.0
         block[:, :2, 8] = carry_rhs
-        block[:, 2:, :4] = -(rule.jump[:, j] @ end[:, j - 1])
-        block[:, 2:, 4:8] = rule.right[:, j, :, None] * start[:, j]
-        block[:, 2:, 8] = rhs[:, j]
+        block[:, 2:, :4] = across[j - 1]
+        block[:, 2:, 4:8] = into[j - 1]
+        block[:, 2:, 8] = station_rhs[j - 1]
         q, r = np.linalg.qr(block[:, :, :4], mode="complete")  # (N, 6, 6), (N, 6, 4)
         moved = np.conj(np.swapaxes(q, -1, -2)) @ block[:, :, 4:]  # (N, 6, 5)
         if coefficients:
-            upper[:, j - 1] = r[:, :4, :]
-            coupling[:, j - 1] = moved[:, :4, :4]
-            upper_rhs[:, j - 1] = moved[:, :4, 4]
+            upper[j - 1] = r[:, :4, :]
+            coupling[j - 1] = moved[:, :4, :4]
+            upper_rhs[j - 1] = moved[:, :4, 4]
         carry = moved[:, 4:, :4]
         carry_rhs = moved[:, 4:, 4]
         if determinant:
@@ -180,8 +185,8 @@ def solve(
         else:
             coeffs[:, n - 1] = np.linalg.solve(final, final_rhs[..., None])[..., 0]
         for j in range(n - 1, 0, -1):
-            known = upper_rhs[:, j - 1] - (coupling[:, j - 1] @ coeffs[:, j, :, None])[..., 0]
-            coeffs[:, j - 1] = np.linalg.solve(upper[:, j - 1], known[..., None])[..., 0]
+            known = upper_rhs[j - 1] - (coupling[j - 1] @ coeffs[:, j, :, None])[..., 0]
+            coeffs[:, j - 1] = np.linalg.solve(upper[j - 1], known[..., None])[..., 0]
     return Solution(
         layout=layout,
         field=basis,
