@@ -91,6 +91,9 @@ PSI_DOF = "Psi"
 NU_TOLERANCE = 64.0 * np.finfo(float).eps
 #: A whirl eigenvalue with ``|Im s| <= OVERDAMPED_TOLERANCE |s|`` is real (overdamped).
 OVERDAMPED_TOLERANCE = 1e-9
+#: Models with more free unknowns than this use sparse eigen-solvers for the lowest
+#: eigenvalues when only those are asked for (dense ones cost n^3).
+SPARSE_DOF = 300
 #: Entries of the dynamic matrices built at once by :func:`unbalance_response`.
 SOLVE_CHUNK = 2**22
 
@@ -641,8 +644,20 @@ def _effective_mass(model: FEModel, direction: str) -> np.ndarray:
     return model.M - model.Gp if direction == "forward" else model.M + model.Gp
 
 
+def _sparse(matrix: np.ndarray):
+    from scipy.sparse import csc_matrix
+
+    return csc_matrix(matrix)
+
+
 @single_blas_thread
-def synchronous_critical_speeds(model: FEModel, *, direction: Direction = "forward") -> np.ndarray:
+def synchronous_critical_speeds(
+    model: FEModel,
+    *,
+    direction: Direction = "forward",
+    up_to: float | None = None,
+    count: int | None = None,
+) -> np.ndarray:
     """Synchronous critical speeds of the undamped model.
 
     Forward (``omega = +Omega``): ``det(K - Omega^2 (M - Gp)) = 0``; backward
@@ -658,14 +673,37 @@ def synchronous_critical_speeds(model: FEModel, *, direction: Direction = "forwa
         The finite-element model.
     direction : {"forward", "backward"}
         Synchronous whirl direction.
+    up_to : float, optional
+        Only the critical speeds up to this one are needed, rad/s: a model of more
+        than :data:`SPARSE_DOF` unknowns then uses a sparse (ARPACK) solver for the
+        lowest eigenvalues, whose cost grows linearly with the model's size.
+    count : int, optional
+        Likewise, only the lowest ``count`` are needed.
 
     Returns
     -------
     ndarray, shape (n,)
-        Critical speeds ``Omega``, rad/s, ascending. Eigenvalues ``nu`` below
+        Critical speeds ``Omega``, rad/s, ascending (all of them, or at least all
+        up to ``up_to`` or the lowest ``count``). Eigenvalues ``nu`` below
         :data:`NU_TOLERANCE` times the largest ``|nu|`` are round-off and dropped.
     """
     m_eff = _effective_mass(model, _direction(direction))
+    if (up_to is not None or count is not None) and model.n_dof > SPARSE_DOF:
+        from scipy.sparse.linalg import eigsh
+
+        a, b = _sparse(m_eff), _sparse(model.K)
+        k = 16 if count is None else 2 * count + 8
+        while True:
+            k = min(k, model.n_dof - 2)
+            nu = eigsh(a, k=k, M=b, which="LA", return_eigenvectors=False)
+            speeds = np.sort(1.0 / np.sqrt(nu[nu > 0]))
+            enough = speeds.size and (
+                (up_to is not None and speeds[-1] > up_to)
+                or (up_to is None and count is not None and speeds.size > count)
+            )
+            if k >= model.n_dof - 2 or enough:
+                return speeds
+            k *= 2
     try:
         nu = scipy.linalg.eigh(m_eff, model.K, eigvals_only=True)
     except np.linalg.LinAlgError:
@@ -708,7 +746,9 @@ def count_critical_speeds_below(
 
 
 @single_blas_thread
-def whirl_eigenvalues(model: FEModel, spin: float) -> WhirlEigenvalues:
+def whirl_eigenvalues(
+    model: FEModel, spin: float, *, up_to: float | None = None, count: int | None = None
+) -> WhirlEigenvalues:
     """Complex whirl eigenvalues at one spin speed, from a companion linearization.
 
     Solves ``(K + s (C - j Omega Gp) + s^2 M) u = 0`` (``D(omega, Omega)`` with
@@ -722,16 +762,25 @@ def whirl_eigenvalues(model: FEModel, spin: float) -> WhirlEigenvalues:
         The finite-element model.
     spin : float
         Spin speed ``Omega``, rad/s.
+    up_to : float, optional
+        Only the eigenvalues with ``|s|`` up to this are needed, 1/s: a model of more
+        than :data:`SPARSE_DOF` unknowns then uses a sparse shift-invert (ARPACK)
+        solver around ``s = 0``, whose cost grows linearly with the model's size.
+    count : int, optional
+        Likewise, only about the ``count`` lowest of each direction are needed.
 
     Returns
     -------
     WhirlEigenvalues
-        All ``2 ndof`` eigenvalues, sorted (see :class:`WhirlEigenvalues`).
+        All ``2 ndof`` eigenvalues (or at least all with ``|s| <= up_to``), sorted
+        (see :class:`WhirlEigenvalues`).
     """
     spin = float(spin)
     if not math.isfinite(spin):
         raise field_error("spin", "must be a finite number (in rad/s)", value=spin)
     n = model.n_dof
+    if (up_to is not None or count is not None) and n > SPARSE_DOF:
+        return _sparse_whirl(model, spin, up_to, count)
     # K = R^T R; with u = R^-1 q and mu = 1 / s the problem becomes
     # (mu^2 I + mu Ct + Mt) q = 0, Ct = R^-T (C - j Omega Gp) R^-1, Mt = R^-T M R^-1,
     # whose largest |mu| (the lowest modes) come out to full relative accuracy.
@@ -748,6 +797,34 @@ def whirl_eigenvalues(model: FEModel, spin: float) -> WhirlEigenvalues:
     mu = scipy.linalg.eigvals(A)
     with np.errstate(divide="ignore", invalid="ignore"):
         s = 1.0 / mu
+    result = WhirlEigenvalues(spin=spin, s=s)
+    over = result.overdamped
+    order = np.lexsort(
+        (result.omega.real, np.where(over, np.abs(s), result.natural_frequency), over)
+    )
+    return WhirlEigenvalues(spin=spin, s=s[order])
+
+
+def _sparse_whirl(
+    model: FEModel, spin: float, up_to: float | None, count: int | None
+) -> WhirlEigenvalues:
+    """The whirl eigenvalues nearest ``s = 0`` by shift-invert ARPACK: all up to
+    ``|s| = up_to``, or some ``4 count + 8`` of them."""
+    from scipy.sparse import bmat, identity
+    from scipy.sparse.linalg import eigs
+
+    n = model.n_dof
+    eye = identity(n, format="csc")
+    damping = _sparse(model.C - 1j * spin * model.Gp)
+    A = bmat([[None, eye], [-_sparse(model.K), -damping]], format="csc")
+    B = bmat([[eye, None], [None, _sparse(model.M)]], format="csc")
+    k = 24 if up_to is not None else 4 * count + 8
+    while True:
+        k = min(k, 2 * n - 2)
+        s = eigs(A, k=k, M=B, sigma=0.0, return_eigenvectors=False)
+        if k >= 2 * n - 2 or up_to is None or np.abs(s).max() > up_to:
+            break
+        k *= 2
     result = WhirlEigenvalues(spin=spin, s=s)
     over = result.overdamped
     order = np.lexsort(

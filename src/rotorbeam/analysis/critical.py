@@ -124,8 +124,14 @@ def _seeds(rotor: Rotor, count: int | None, max_speed: float | None):
         tops = dict.fromkeys(DIRECTIONS, float(max_speed))
     else:
         for elements in (4, 16):
-            rough = fe_model(rotor, elements_per_field=elements)
-            found = {d: synchronous_critical_speeds(rough, direction=d) for d in DIRECTIONS}
+            rough = fe_model(
+                rotor,
+                elements_per_field=elements if len(rotor.segments) < 30 else 1,
+                max_element_length=rotor.length / (15 * elements),
+            )
+            found = {
+                d: synchronous_critical_speeds(rough, direction=d, count=count) for d in DIRECTIONS
+            }
             if all(found[d].size >= count for d in DIRECTIONS):
                 break
         for d in DIRECTIONS:
@@ -141,7 +147,7 @@ def _seeds(rotor: Rotor, count: int | None, max_speed: float | None):
         elements_per_field=2,
         max_element_length=SEED_ELEMENT_WAVENUMBER / max(_wavenumber(rotor, reach), 1e-12),
     )
-    seeds = {d: synchronous_critical_speeds(model, direction=d) for d in DIRECTIONS}
+    seeds = {d: synchronous_critical_speeds(model, direction=d, up_to=reach) for d in DIRECTIONS}
     for d in DIRECTIONS:
         top, found = tops[d], seeds[d]
         if count is not None and found.size > count:

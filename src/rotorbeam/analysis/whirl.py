@@ -131,7 +131,7 @@ def _fe_seeds(rotor: Rotor, spin: float, top: float) -> np.ndarray:
 
     longest = WHIRL_ELEMENT_WAVENUMBER / max(_wavenumber(rotor, top), 1e-12)
     model = fe_model(rotor, elements_per_field=2, max_element_length=longest)
-    return whirl_eigenvalues(model, spin).omega
+    return whirl_eigenvalues(model, spin, up_to=2.3 * top).omega
 
 
 def refine_whirl(
@@ -225,7 +225,12 @@ def whirl_frequencies(
 
     # A rough finite-element model tells how high the count-th root of each
     # direction lies; a finer one up there gives the seeds.
-    rough = whirl_eigenvalues(fe_model(rotor, elements_per_field=4), spin).omega
+    coarse = fe_model(
+        rotor,
+        elements_per_field=4 if len(rotor.segments) < 30 else 1,
+        max_element_length=rotor.length / 60,
+    )
+    rough = whirl_eigenvalues(coarse, spin, count=count).omega
     tops = []
     sides = split_whirl(rough[np.isfinite(rough)])[:2]
     for name, side in zip(("forward", "backward"), sides, strict=True):
