@@ -27,7 +27,7 @@ Four solutions span the field; three forms of them are used, each exact:
 
 * **series**: the columns of ``expm(xi L A)``, from the power series of ``cosh``
   and ``sinh`` of the 2x2 blocks. Used when both root pairs are small
-  (``|sqrt(P)| <= 1``) and close to each other (``|P_a - P_b| < 0.5``), which
+  (``|sqrt(P)| <= 1``) and close to each other (``|P_a - P_b| < 0.05``), which
   covers the static limit ``omega -> 0`` and double roots, where the other forms
   degenerate;
 * **cosh/sinh pair** of a small root pair, regular at ``P = 0`` (the Timoshenko
@@ -66,7 +66,7 @@ BasisKind = Literal["bounded", "paper"]
 #: A root pair with |sqrt(P)| up to this is "small": its cosh/sinh pair stays bounded.
 SMALL_ROOT = 1.0
 #: Two small root pairs closer than this (|P_a - P_b|) are solved by the power series.
-SEPARATION = 0.5
+SEPARATION = 0.05
 #: Most terms of the power series (the number used is chosen for 1e-17 accuracy).
 SERIES_TERMS = 40
 

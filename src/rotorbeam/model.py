@@ -372,6 +372,9 @@ class Rotor:
         inertia, no shear) or Euler-Bernoulli (neither).
     shaft_gyroscopic : bool
         Include the gyroscopic moment of the shaft (the disks always keep theirs).
+        It is independent of ``beam``, as in ROSS: an Euler-Bernoulli shaft has no
+        rotary inertia but keeps its gyroscopic moment unless this is false (set it
+        false for the classical non-gyroscopic Euler-Bernoulli shaft).
     name : str
         Label used in reports.
     analysis : Analysis

@@ -322,8 +322,8 @@ def _homotopy(rotor, signs, start, solver, tolerance):
     """Follow roots as the damping is scaled from 0 to 1.
 
     Each step corrects the roots of the last damping by Newton's method at the next
-    damping; the step halves where that fails or moves a root by more than
-    :data:`MAX_MOVE`. A
+    damping; the step halves where that fails or moves a root's speed by more
+    than :data:`MAX_MOVE`. A
     root that cannot be followed even in steps of 1/64 of the damping (two roots of
     the synchronous problem meet and leave it as the damping grows) is marked not
     converged.
@@ -338,7 +338,7 @@ def _homotopy(rotor, signs, start, solver, tolerance):
         new_speed, new_eta, ok = _newton_2d(
             lay, signs[live], speed[live], eta[live], solver, tolerance
         )
-        ok &= np.hypot(new_speed - speed[live], new_eta - eta[live]) <= MAX_MOVE * speed[live]
+        ok &= np.abs(new_speed - speed[live]) <= MAX_MOVE * speed[live]
         same = np.abs(new_speed[:, None] - new_speed[None, :]) < 1e-8 * new_speed[:, None]
         same &= signs[live][:, None] == signs[live][None, :]
         ok &= same.sum(axis=1) == 1
