@@ -56,6 +56,20 @@ class StationRule:
     force_row: np.ndarray
     log_row_scale: np.ndarray
 
+    def jump_times(self, states: np.ndarray, stations: slice) -> np.ndarray:
+        """``J @ X`` for the stations ``stations`` and states ``X`` (N, k, 4, m).
+
+        ``J`` is the identity but for two rows, so the product is written out:
+        ``[X_W, X_Psi, alpha kd X_W + alpha X_Q, -jd X_Psi + X_M]``.
+        """
+        jump = self.jump[:, stations]
+        out = states.copy()
+        out[..., 2, :] = (
+            jump[..., 2, 0, None] * states[..., 0, :] + jump[..., 2, 2, None] * states[..., 2, :]
+        )
+        out[..., 3, :] = jump[..., 3, 1, None] * states[..., 1, :] + states[..., 3, :]
+        return out
+
     def rhs(self, force: np.ndarray | None, n_points: int) -> np.ndarray:
         """Right-hand sides ``f``, shape (N, n + 1, 4), for dimensionless forces (N, n + 1)."""
         f = np.zeros((n_points, self.right.shape[1], 4), dtype=complex)

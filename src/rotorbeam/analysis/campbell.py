@@ -1,8 +1,10 @@
 """Campbell diagram: whirl frequencies over spin speed, each branch followed.
 
 The branches found at the first speed (by :func:`whirl_frequencies`, with its
-root count) are followed over the speeds: the last accepted roots predict a block
-of speeds ahead (quadratic extrapolation) and Newton's method on the exact
+root count) are followed over the speeds: the last two accepted roots of each
+branch and their slopes ``d omega / d Omega`` (from implicit differentiation of
+``Delta``, at the cost of one more evaluation per Newton step) predict a block of
+speeds ahead by cubic Hermite extrapolation, and Newton's method on the exact
 ``Delta`` corrects all branches at all speeds of the block at once. A root that
 does not converge, or lands nearer another branch than a quarter of their
 spacing, shortens the block; a single speed step that fails is crossed in halving
@@ -21,8 +23,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from rotorbeam._threads import single_blas_thread
+from rotorbeam.analysis.characteristic import characteristic
 from rotorbeam.analysis.critical import SIGN, _newton_2d
-from rotorbeam.analysis.whirl import refine_whirl, whirl_frequencies
+from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
@@ -108,44 +111,99 @@ def _speeds(speeds: object) -> np.ndarray:
     return array
 
 
-def _extrapolate(history: list[tuple[float, np.ndarray]], speeds: np.ndarray) -> np.ndarray:
-    """Predict the roots at ``speeds`` from the last accepted ones (polynomial in speed)."""
-    x = np.array([p[0] for p in history[-3:]])
-    y = np.array([p[1] for p in history[-3:]])  # (k, B)
-    # Lagrange interpolation through the last (up to) three points.
-    weights = np.ones((speeds.size, x.size))
-    for j in range(x.size):
-        for m in range(x.size):
-            if m != j:
-                weights[:, j] *= (speeds - x[m]) / (x[j] - x[m])
-    return weights @ y
+def _track(lay, solver, spins, guess, max_step, tolerance=1e-11, max_iterations=40):
+    """Newton on whirl roots at their spins, all at once, and the slope d omega / d Omega.
+
+    Each iteration evaluates ``Delta`` at ``(z, Omega)``, ``(z + h, Omega)`` and
+    ``(z, Omega + h_s)``: the first two give the Newton step (a forward difference of
+    ``Delta`` relative to itself, see :func:`rotorbeam.analysis.roots.newton_log`),
+    the third the slope of the branch through implicit differentiation,
+    ``d omega / d Omega = -Delta_Omega / Delta_omega``, for the next prediction.
+    """
+    from rotorbeam.analysis.roots import _converged
+
+    z = np.array(guess, dtype=complex)
+    spins = np.asarray(spins, dtype=float)
+    slope = np.zeros(z.shape, dtype=complex)
+    converged = np.zeros(z.shape, dtype=bool)
+    previous = np.full(z.shape, np.inf)
+    for _ in range(max_iterations):
+        active = np.flatnonzero(~converged)
+        if active.size == 0:
+            break
+        za, sa = z[active], spins[active]
+        scale = np.maximum(np.abs(za), 1e-300)
+        h = 1e-7 * scale
+        hs = 1e-7 * np.maximum(sa, scale)
+        logs = characteristic(
+            lay, np.concatenate([za, za + h, za]), np.concatenate([sa, sa, sa + hs]), solver=solver
+        ).log_si
+        m = za.size
+        l0, l1, l2 = logs[:m], logs[m : 2 * m], logs[2 * m :]
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            step = -h / np.expm1(l1 - l0)
+            # Relative to Delta(z + h), which stays away from zero at the root.
+            d_spin = np.exp(l2 - l1) - np.exp(l0 - l1)
+            d_omega = -np.expm1(l0 - l1)
+            slope[active] = -(h / hs) * d_spin / d_omega
+        bad = ~np.isfinite(step)
+        step = np.where(bad, 0.0, step)
+        size = np.abs(step)
+        cap = max_step[active]
+        step = np.where(size > cap, step * (cap / np.maximum(size, 1e-300)), step)
+        z[active] = za + step
+        done = _converged(np.abs(step), previous[active], scale, tolerance) & ~bad
+        previous[active] = np.abs(step)
+        converged[active[done]] = True
+    return z, converged, slope
+
+
+def _predict(history, speeds: np.ndarray) -> np.ndarray:
+    """Roots at ``speeds`` from the last accepted ones: cubic Hermite in speed through the
+    last two (roots and slopes), or the tangent line through the only one."""
+    s1, z1, d1 = history[-1]
+    t1 = speeds[:, None] - s1
+    if len(history) < 2:
+        return z1 + d1 * t1
+    s0, z0, d0 = history[-2]
+    span = s1 - s0
+    t = (speeds[:, None] - s0) / span
+    h00 = 2 * t**3 - 3 * t**2 + 1
+    h10 = t**3 - 2 * t**2 + t
+    h01 = -2 * t**3 + 3 * t**2
+    h11 = t**3 - t**2
+    return h00 * z0 + h10 * span * d0 + h01 * z1 + h11 * span * d1
 
 
 def _correct(lay, solver, speeds: np.ndarray, guess: np.ndarray, alive: np.ndarray):
-    """Newton on all branches at all ``speeds`` at once; ok where each stays near its guess."""
+    """Newton on all branches at all ``speeds`` at once; ok where each stays near its guess.
+
+    Returns the roots, their slopes and whether each is accepted.
+    """
     m, b = guess.shape
-    roots, converged = refine_whirl(lay, np.repeat(speeds, b), guess.reshape(-1), solver=solver)
-    roots = roots.reshape(m, b)
-    converged = converged.reshape(m, b)
     spacing = np.abs(guess[:, :, None] - guess[:, None, :])
     spacing[:, np.arange(b), np.arange(b)] = np.inf
     nearest = spacing.min(axis=2)
+    max_step = np.maximum(nearest / 3, 1e-9 * np.abs(guess)).reshape(-1)
+    roots, converged, slope = _track(lay, solver, np.repeat(speeds, b), guess.reshape(-1), max_step)
+    roots = roots.reshape(m, b)
+    converged = converged.reshape(m, b)
     ok = converged & (np.abs(roots - guess) < 0.25 * nearest) & np.isfinite(roots)
-    return roots, ok | ~alive[None, :]
+    return roots, slope.reshape(m, b), ok | ~alive[None, :]
 
 
 def _substeps(lay, solver, history, target, alive, notes):
     """Reach ``target`` from the last accepted speed in halving steps; ``alive`` is
-    updated in place for branches that cannot be followed."""
-    speed, roots = history[-1]
+    updated in place for branches that cannot be followed. Returns the new entry."""
+    speed, roots, slopes = history[-1]
     local = list(history)
     step = target - speed
     halvings = 0
     while speed < target:
         spin = min(target, speed + step)
-        guess = _extrapolate(local, np.array([spin]))
+        guess = _predict(local, np.array([spin]))
         guess[:, ~alive] = roots[~alive]
-        new, ok = _correct(lay, solver, np.array([spin]), guess, alive)
+        new, new_slope, ok = _correct(lay, solver, np.array([spin]), guess, alive)
         ok = ok[0]
         if ok.all() or halvings >= MAX_HALVINGS:
             if not ok.all():
@@ -156,13 +214,14 @@ def _substeps(lay, solver, history, target, alive, notes):
                 )
                 alive &= ok
             roots = np.where(alive, new[0], roots)
+            slopes = np.where(alive, new_slope[0], slopes)
             speed = spin
-            local = (local + [(spin, roots.copy())])[-3:]
+            local = (local + [(spin, roots.copy(), slopes.copy())])[-2:]
             step, halvings = (min(2 * step, target - speed) if speed < target else step), 0
         else:
             step *= 0.5
             halvings += 1
-    return roots
+    return speed, roots, slopes
 
 
 @single_blas_thread
@@ -202,24 +261,31 @@ def campbell(
         "backward",
     ) * start.backward.eigenvalue.size
     table = np.full((speeds.size, roots.size), np.nan + 0j)
-    table[0] = roots
     alive = np.ones(roots.size, dtype=bool)
-    history = [(speeds[0], roots.copy())]
-    k, block = 0, 2
+    # The first speed's roots again, for their slopes (one Newton step from a root).
+    first, first_slope, ok = _correct(lay, solver, speeds[:1], roots[None, :], alive)
+    roots = np.where(ok[0], first[0], roots)
+    table[0] = roots
+    history = [(speeds[0], roots.copy(), first_slope[0])]
+    k, block = 0, 4
     while k < speeds.size - 1:
         # Predict a block of speeds ahead and correct them all in one go; on a failure
         # keep the speeds before it and retry with a smaller block.
         stop = min(speeds.size - 1, k + block)
         targets = speeds[k + 1 : stop + 1]
-        guess = _extrapolate(history, targets)
+        guess = _predict(history, targets)
         guess[:, ~alive] = history[-1][1][~alive]
-        new, ok = _correct(lay, solver, targets, guess, alive)
+        new, slope, ok = _correct(lay, solver, targets, guess, alive)
         good = ok.all(axis=1)
         accepted = targets.size if good.all() else int(np.argmin(good))
         for i in range(accepted):
-            kept = np.where(alive, new[i], history[-1][1])
+            entry = (
+                targets[i],
+                np.where(alive, new[i], history[-1][1]),
+                np.where(alive, slope[i], history[-1][2]),
+            )
             table[k + 1 + i] = np.where(alive, new[i], np.nan)
-            history = (history + [(targets[i], kept)])[-3:]
+            history = (history + [entry])[-2:]
         k += accepted
         if accepted == targets.size:
             block = min(2 * block, MAX_BLOCK)
@@ -227,10 +293,10 @@ def campbell(
             block = max(1, block // 2)
         else:
             # One speed step is too long for some branch: cross it in smaller steps.
-            current = _substeps(lay, solver, history, speeds[k + 1], alive, notes)
+            entry = _substeps(lay, solver, history, speeds[k + 1], alive, notes)
             k += 1
-            table[k] = np.where(alive, current, np.nan)
-            history = (history + [(speeds[k], current)])[-3:]
+            table[k] = np.where(alive, entry[1], np.nan)
+            history = (history + [entry])[-2:]
     crossings = _crossings(rotor, speeds, table, direction, solver, notes)
     for note in notes:
         warnings.warn(note, RotorbeamWarning, stacklevel=2)

@@ -68,12 +68,12 @@ def _dense(layout, basis, rule, rhs, *, coefficients, determinant, null):
     matrix[:, 0:2, 0:4] = left_rows
     vector[:, 0:2] = rhs[:, 0, 2:4]
     if n > 1:
-        across = -(rule.jump[:, 1:n] @ end[:, : n - 1])  # (N, n - 1, 4, 4) on a_{j-1}
+        across = rule.jump_times(end[:, : n - 1], slice(1, n))  # on a_{j-1}, with a minus
         into = rule.right[:, 1:n, :, None] * start[:, 1:n]  # on a_j
-        view = matrix[:, 2 : size - 2].reshape(n_points, n - 1, 4, n, 4)
-        j = np.arange(n - 1)
-        view[:, j, :, j, :] = np.moveaxis(across, 1, 0)
-        view[:, j, :, j + 1, :] = np.moveaxis(into, 1, 0)
+        for j in range(1, n):
+            rows = slice(2 + 4 * (j - 1), 2 + 4 * j)
+            matrix[:, rows, 4 * (j - 1) : 4 * j] = -across[:, j - 1]
+            matrix[:, rows, 4 * j : 4 * (j + 1)] = into[:, j - 1]
         vector[:, 2 : size - 2] = rhs[:, 1:n].reshape(n_points, -1)
     matrix[:, size - 2 :, size - 4 :] = right_rows
     vector[:, size - 2 :] = rhs[:, n, 2:4]
@@ -138,7 +138,7 @@ def solve(
     # Station-major copies, so that each step of the sweep reads and writes
     # contiguous memory (the cost then stays linear in the number of stations).
     into = np.ascontiguousarray(np.moveaxis(rule.right[:, 1:n, :, None] * start[:, 1:n], 1, 0))
-    across = np.ascontiguousarray(np.moveaxis(-(rule.jump[:, 1:n] @ end[:, : n - 1]), 1, 0))
+    across = np.ascontiguousarray(np.moveaxis(-rule.jump_times(end[:, : n - 1], slice(1, n)), 1, 0))
     station_rhs = np.ascontiguousarray(np.moveaxis(rhs[:, 1:n], 1, 0))
     if coefficients:
         upper = np.empty((max(n - 1, 0), n_points, 4, 4), dtype=complex)
