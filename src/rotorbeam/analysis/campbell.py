@@ -25,6 +25,7 @@ import numpy as np
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.characteristic import characteristic
 from rotorbeam.analysis.critical import SIGN, _newton_2d
+from rotorbeam.analysis.roots import newton_log
 from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.layout import layout
@@ -111,51 +112,38 @@ def _speeds(speeds: object) -> np.ndarray:
     return array
 
 
-def _track(lay, solver, spins, guess, max_step, tolerance=1e-11, max_iterations=40):
+def _track(lay, solver, spins, guess, max_step, tolerance=1e-11):
     """Newton on whirl roots at their spins, all at once, and the slope d omega / d Omega.
 
-    Each iteration evaluates ``Delta`` at ``(z, Omega)``, ``(z + h, Omega)`` and
-    ``(z, Omega + h_s)``: the first two give the Newton step (a forward difference of
-    ``Delta`` relative to itself, see :func:`rotorbeam.analysis.roots.newton_log`),
-    the third the slope of the branch through implicit differentiation,
+    Newton's method as in :func:`rotorbeam.analysis.roots.newton_log`; each of its
+    evaluations of ``Delta`` at ``z`` also gets one at ``(z, Omega + h_s)``, from
+    which the slope of the branch follows by implicit differentiation,
     ``d omega / d Omega = -Delta_Omega / Delta_omega``, for the next prediction.
     """
-    from rotorbeam.analysis.roots import _converged
-
-    z = np.array(guess, dtype=complex)
     spins = np.asarray(spins, dtype=float)
-    slope = np.zeros(z.shape, dtype=complex)
-    converged = np.zeros(z.shape, dtype=bool)
-    previous = np.full(z.shape, np.inf)
-    for _ in range(max_iterations):
-        active = np.flatnonzero(~converged)
-        if active.size == 0:
-            break
-        za, sa = z[active], spins[active]
-        scale = np.maximum(np.abs(za), 1e-300)
-        h = 1e-7 * scale
-        hs = 1e-7 * np.maximum(sa, scale)
+    slope = np.zeros(np.shape(guess), dtype=complex)
+
+    def log_function(points: np.ndarray, index: np.ndarray) -> np.ndarray:
+        m = points.size // 2  # newton_log asks for z and z + h
+        z, which = points[:m], index[:m]
+        h = points[m:] - z
+        hs = 1e-7 * np.maximum(spins[which], np.abs(z))
         logs = characteristic(
-            lay, np.concatenate([za, za + h, za]), np.concatenate([sa, sa, sa + hs]), solver=solver
+            lay,
+            np.concatenate([points, z]),
+            np.concatenate([spins[index], spins[which] + hs]),
+            solver=solver,
         ).log_si
-        m = za.size
         l0, l1, l2 = logs[:m], logs[m : 2 * m], logs[2 * m :]
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-            step = -h / np.expm1(l1 - l0)
             # Relative to Delta(z + h), which stays away from zero at the root.
             d_spin = np.exp(l2 - l1) - np.exp(l0 - l1)
             d_omega = -np.expm1(l0 - l1)
-            slope[active] = -(h / hs) * d_spin / d_omega
-        bad = ~np.isfinite(step)
-        step = np.where(bad, 0.0, step)
-        size = np.abs(step)
-        cap = max_step[active]
-        step = np.where(size > cap, step * (cap / np.maximum(size, 1e-300)), step)
-        z[active] = za + step
-        done = _converged(np.abs(step), previous[active], scale, tolerance) & ~bad
-        previous[active] = np.abs(step)
-        converged[active[done]] = True
-    return z, converged, slope
+            slope[which] = -(h / hs) * d_spin / d_omega
+        return logs[: 2 * m]
+
+    roots, converged = newton_log(log_function, guess, tolerance=tolerance, max_step=max_step)
+    return roots, converged, slope
 
 
 def _predict(history, speeds: np.ndarray) -> np.ndarray:

@@ -110,26 +110,37 @@ def solve(
     n = layout.n_fields
     n_points = omega.shape[0]
     basis = field_solution(layout, omega, spin, kind="bounded")
-    start, end = basis.start, basis.end  # X_i(0), X_i(L): (N, n, 4, 4)
     rule = station_rule(layout, omega, spin, basis.length_scale)
     forced = force is not None and not null
     rhs = rule.rhs(
         dimensionless_force(layout, force, basis.length_scale) if forced else None, n_points
     )
     if n <= DENSE_FIELDS and n_points <= DENSE_POINTS and not forced:
-        coeffs, log_abs, phase, condition = _dense(
+        parts = _dense(
             layout, basis, rule, rhs, coefficients=coefficients, determinant=determinant, null=null
         )
-        return Solution(
-            layout=layout,
-            field=basis,
-            coefficients=coeffs,
-            log_abs_delta=log_abs,
-            delta_phase=phase,
-            log_delta_scale=delta_scale(basis, rule, layout) if determinant else None,
-            condition=condition,
-            solver="assembled",
+    else:
+        parts = _sweep(
+            layout, basis, rule, rhs, coefficients=coefficients, determinant=determinant, null=null
         )
+    coeffs, log_abs, phase, condition = parts
+    return Solution(
+        layout=layout,
+        field=basis,
+        coefficients=coeffs,
+        log_abs_delta=log_abs,
+        delta_phase=phase,
+        log_delta_scale=delta_scale(basis, rule, layout) if determinant else None,
+        condition=condition,
+        solver="assembled",
+    )
+
+
+def _sweep(layout, basis, rule, rhs, *, coefficients, determinant, null):
+    """The banded QR sweep from left to right, then back-substitution."""
+    n = layout.n_fields
+    n_points = rhs.shape[0]
+    start, end = basis.start, basis.end
 
     log_abs = np.zeros(n_points)
     phase = np.ones(n_points, dtype=complex)
@@ -187,13 +198,4 @@ def solve(
         for j in range(n - 1, 0, -1):
             known = upper_rhs[j - 1] - (coupling[j - 1] @ coeffs[:, j, :, None])[..., 0]
             coeffs[:, j - 1] = np.linalg.solve(upper[j - 1], known[..., None])[..., 0]
-    return Solution(
-        layout=layout,
-        field=basis,
-        coefficients=coeffs,
-        log_abs_delta=log_abs,
-        delta_phase=phase,
-        log_delta_scale=delta_scale(basis, rule, layout) if determinant else None,
-        condition=condition,
-        solver="assembled",
-    )
+    return coeffs, log_abs, phase, condition
