@@ -187,3 +187,25 @@ def test_analysis_does_not_change_the_model(paper_rotor):
     second = rb.unbalance_response(paper_rotor, [437.0, 1067.0])
     assert rb.dump_model(paper_rotor) == before
     np.testing.assert_array_equal(first.W, second.W)
+
+
+def test_finite_element_response_converges_to_the_exact_one(paper_rotor):
+    # The project's FE model (Timoshenko elements, rotorbeam.fem) of the paper's rotor,
+    # meshed 2, 4, 8, 16 elements per field: its unbalance response at the disks,
+    # at speeds between the resonances, approaches ours with the FE's h^2 rate (each
+    # doubling cuts the error by about 4; asserted > 3) and is within 1e-4 on the
+    # finest mesh.
+    from rotorbeam.fem import fe_model
+    from rotorbeam.fem import unbalance_response as fe_response
+
+    speeds = np.array([300.0, 800.0, 2000.0])
+    exact = rb.unbalance_response(paper_rotor, speeds, at=[d.x for d in paper_rotor.disks])
+    errors = []
+    for elements in (2, 4, 8, 16):
+        model = fe_model(paper_rotor, elements_per_field=elements)
+        fe = fe_response(model, paper_rotor, speeds)
+        nodes = [int(np.argmin(np.abs(model.x - d.x))) for d in paper_rotor.disks]
+        errors.append(np.abs(fe.W[:, nodes] - exact.W).max() / np.abs(exact.W).max())
+    errors = np.array(errors)
+    assert np.all(errors[1:] < errors[:-1] / 3)
+    assert errors[-1] < 1e-4
