@@ -12,6 +12,7 @@ import argparse
 import json
 import math
 import sys
+import time
 import warnings
 from collections.abc import Callable, Sequence
 from typing import Any
@@ -470,6 +471,103 @@ def _cmd_modes(args: argparse.Namespace) -> None:
     _emit(args, document, table)
 
 
+# --- report -----------------------------------------------------------------
+
+
+class _ProgressBar:
+    """A one-line progress bar on a terminal: ``progress(label, fraction)``.
+
+    Silent when the stream is not a terminal, and for work done within ``delay`` s.
+    """
+
+    def __init__(self, stream=None, *, delay: float = 0.4, width: int = 28) -> None:
+        self.stream = sys.stderr if stream is None else stream
+        self.enabled = bool(getattr(self.stream, "isatty", lambda: False)())
+        self.start = time.monotonic()
+        self.delay = delay
+        self.width = width
+        self.shown = False
+
+    def __call__(self, label: str, fraction: float) -> None:
+        if not self.enabled or time.monotonic() - self.start < self.delay:
+            return
+        fraction = min(max(fraction, 0.0), 1.0)
+        filled = round(self.width * fraction)
+        bar = "#" * filled + "." * (self.width - filled)
+        self.stream.write(f"\r[{bar}] {100 * fraction:3.0f}%  {label[:44]:<44}")
+        self.stream.flush()
+        self.shown = True
+
+    def close(self) -> None:
+        """Erase the bar."""
+        if self.shown:
+            self.stream.write("\r" + " " * (self.width + 53) + "\r")
+            self.stream.flush()
+            self.shown = False
+
+
+def _report_summary(data, index) -> str:
+    """One screen: critical speeds, peak responses, largest stress, where the report is."""
+    from rotorbeam.report import highlights
+
+    rotor = data.rotor
+    lines = [
+        f"{rotor.name or data.source}: {len(rotor.segments)} segments, {len(rotor.disks)} "
+        f"disks, {len(rotor.bearings)} bearings, {rotor.mass:.4g} kg, {rotor.length:.4g} m",
+        "",
+    ]
+    critical = data.critical
+    rows = []
+    for k in range(max(critical.forward.size, critical.backward.size)):
+        row: list[Any] = [k + 1]
+        for name in ("forward", "backward"):
+            speeds, decs = critical.direction(name), critical.log_dec(name)
+            row.append(float(speeds[k]) if k < speeds.size else "-")
+            if decs is not None:
+                row.append(float(decs[k]) if k < decs.size else "-")
+        rows.append(row)
+    headers = ["mode", "forward [rad/s]"]
+    if data.damped:
+        headers.append("log dec")
+    headers.append("backward [rad/s]")
+    if data.damped:
+        headers.append("log dec")
+    lines += ["critical speeds", _table(headers, rows), ""]
+    if data.has_unbalance:
+        rows = []
+        for p, position in enumerate(data.positions):
+            peaks = [q for q in data.peaks_at(p) if q.found]
+            if peaks:
+                top = max(peaks, key=lambda q: q.amplitude)
+                rows.append([position.label, float(position.x), top.amplitude, top.speed])
+        if rows:
+            lines += [
+                "largest resonance peak at each disk and bearing (forward whirl)",
+                _table(["position", "x [m]", "|W| [m]", "at [rad/s]"], rows),
+                "",
+            ]
+    for what, value, _ in highlights(data):
+        if what in ("largest reduced stress", "operating range", "warnings"):
+            lines.append(f"{what}: {value}")
+    lines.append(f"report: {index}")
+    return "\n".join(lines)
+
+
+def _cmd_report(args: argparse.Namespace) -> None:
+    from rotorbeam.report import build_report
+    from rotorbeam.report.collect import with_analysis
+
+    rotor = with_analysis(_load(args), speed_points=args.speed_points, modes=args.modes)
+    bar = _ProgressBar()
+    try:
+        data, index = build_report(
+            rotor, args.output, source=args.model, progress=bar, parallel=True
+        )
+    finally:
+        bar.close()
+    print(_report_summary(data, index))
+
+
 # --- parser -----------------------------------------------------------------
 
 
@@ -554,6 +652,25 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--method", choices=["svd", "natanson"], default="svd")
     gyro(p)
     outputs(p)
+
+    p = command(
+        "report",
+        _cmd_report,
+        "all analyses in one engineering report: OUTDIR/index.html, figures/ and data/",
+    )
+    p.add_argument("-o", "--output", default="report", help="report folder (default: report)")
+    p.add_argument(
+        "--speed-points",
+        type=int,
+        default=None,
+        help="uniform speeds of the sweeps (default: the model's [analysis], else 2000)",
+    )
+    p.add_argument(
+        "--modes",
+        type=int,
+        default=None,
+        help="critical speeds of each direction (default: the model's [analysis], else 4)",
+    )
 
     p = command("stress", _cmd_stress, "stress amplitudes along the shaft at one speed")
     p.add_argument("--speed", required=True, help="spin speed (rad/s)")

@@ -1,0 +1,201 @@
+"""Write the report folder: ``index.html``, ``figures/`` and ``data/``.
+
+Drawing the figures takes about as long as the analyses. On a machine with more
+than one core :func:`build_report` starts one helper process before the
+analyses run (it imports matplotlib meanwhile) and shares the figures with it.
+"""
+
+from __future__ import annotations
+
+import os
+import warnings
+from collections.abc import Sequence
+from concurrent.futures import Executor, ProcessPoolExecutor
+from pathlib import Path
+
+from rotorbeam.model import Rotor
+from rotorbeam.report.collect import Progress, ReportData, collect
+from rotorbeam.report.data import write_data
+from rotorbeam.report.figures import figure_specs, render
+from rotorbeam.report.html import render_html
+
+__all__ = ["FORMATS", "build_report", "write_report"]
+
+FORMATS = ("png", "svg")
+#: Every figure key the report can have (stale files of these are removed).
+_ALL_FIGURES = (
+    "rotor",
+    "campbell",
+    "bode_disks",
+    "bode_bearings",
+    "response_db",
+    "polar",
+    "shaft_response",
+    "mode_shapes",
+    "stresses",
+)
+_OPTIONAL_DATA = ("operating_response.csv", "disks.csv")
+
+
+def _draw(data: ReportData, keys: Sequence[str], folder: Path, formats: Sequence[str]):
+    """Draw some figures (in the helper process); returns the files and the warnings."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        paths = [path for key in keys for path in render(data, key, folder, formats)]
+    return paths, [(w.category, str(w.message)) for w in caught]
+
+
+def _warm() -> None:
+    """Import what drawing needs, while the parent runs the analyses."""
+    import matplotlib.backends.backend_agg  # noqa: F401
+    import matplotlib.backends.backend_svg  # noqa: F401
+
+    import rotorbeam.plotting  # noqa: F401
+
+
+def _lanes(specs, helper: bool) -> tuple[list[str], list[str]]:
+    """Share the figures between this process and the helper, largest first."""
+    if not helper:
+        return [s.key for s in specs], []
+    local: list[str] = []
+    remote: list[str] = []
+    load = [0.4, 0.0]  # this process also writes the data files and the page
+    for spec in sorted(specs, key=lambda s: -s.cost):
+        lane = 0 if load[0] <= load[1] else 1
+        (local if lane == 0 else remote).append(spec.key)
+        load[lane] += spec.cost
+    order = {s.key: i for i, s in enumerate(specs)}
+    return sorted(local, key=order.get), sorted(remote, key=order.get)
+
+
+def write_report(
+    data: ReportData,
+    folder: str | Path,
+    *,
+    formats: Sequence[str] = FORMATS,
+    progress: Progress | None = None,
+    executor: Executor | None = None,
+    progress_start: float = 0.0,
+) -> Path:
+    """Write the report of ``data`` into ``folder``.
+
+    Parameters
+    ----------
+    data : ReportData
+        From :func:`rotorbeam.report.collect`.
+    folder : str or Path
+        Created if needed; the report's own files in it are replaced.
+    formats : sequence of str
+        Figure formats; the page shows the PNG.
+    progress : callable, optional
+        ``progress(label, fraction)``, from ``progress_start`` to 1.
+    executor : Executor, optional
+        A process pool to draw some of the figures in.
+
+    Returns
+    -------
+    Path
+        ``folder/index.html``.
+    """
+    folder = Path(folder)
+    figures = folder / "figures"
+    figures.mkdir(parents=True, exist_ok=True)
+    specs = figure_specs(data)
+    local, remote = _lanes(specs, executor is not None)
+    pending = executor.submit(_draw, data, remote, figures, formats) if remote else None
+    steps = len(local) + 2 + (1 if pending else 0)
+    done = 0
+
+    def advance(label: str) -> None:
+        nonlocal done
+        done += 1
+        if progress is not None:
+            progress(label, progress_start + (1 - progress_start) * done / steps)
+
+    written = set(write_data(data, folder / "data"))
+    advance("data files")
+    for key in local:
+        render(data, key, figures, formats)
+        advance(f"figure {key}")
+    if pending is not None:
+        _, caught = pending.result()
+        for category, message in caught:  # the helper's warnings, issued here
+            warnings.warn(message, category, stacklevel=2)
+        advance("figures")
+    index = folder / "index.html"
+    index.write_text(render_html(data, specs), encoding="utf-8")
+    drawn = {s.key for s in specs}
+    for key in _ALL_FIGURES:
+        if key not in drawn:
+            for fmt in formats:
+                (figures / f"{key}.{fmt}").unlink(missing_ok=True)
+    for name in _OPTIONAL_DATA:
+        if name not in written:
+            (folder / "data" / name).unlink(missing_ok=True)
+    advance("page")
+    return index
+
+
+def _helper() -> Executor | None:
+    """One helper process for drawing, started now, or None on a single core."""
+    if (os.cpu_count() or 1) < 2:
+        return None
+    try:
+        import multiprocessing
+
+        executor = ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("spawn"))
+        executor.submit(_warm)
+    except (OSError, NotImplementedError, ImportError):  # pragma: no cover - platform
+        return None
+    return executor
+
+
+def build_report(
+    rotor: Rotor,
+    folder: str | Path,
+    *,
+    source: str = "",
+    formats: Sequence[str] = FORMATS,
+    progress: Progress | None = None,
+    parallel: bool = False,
+) -> tuple[ReportData, Path]:
+    """Analyse ``rotor`` and write its report: the one call behind ``rotorbeam report``.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor; ``rotor.analysis`` holds the report's options.
+    folder : str or Path
+        Where to write ``index.html``, ``figures/`` and ``data/``.
+    source : str
+        The model file, for the title.
+    formats : sequence of str
+        Figure formats.
+    progress : callable, optional
+        ``progress(label, fraction)``.
+    parallel : bool
+        Draw figures in a helper process too (when the machine has two cores), which
+        overlaps its start with the analyses. The helper is started with
+        :mod:`multiprocessing`'s "spawn" method: a script that asks for it must guard
+        its main code with ``if __name__ == "__main__":``. ``rotorbeam report`` does.
+
+    Returns
+    -------
+    (ReportData, Path)
+        The results and the page.
+    """
+    executor = _helper() if parallel else None
+    try:
+        data = collect(rotor, source=source, progress=progress, progress_end=0.55)
+        index = write_report(
+            data,
+            folder,
+            formats=formats,
+            progress=progress,
+            executor=executor,
+            progress_start=0.55,
+        )
+    finally:
+        if executor is not None:
+            executor.shutdown(wait=True, cancel_futures=True)
+    return data, index

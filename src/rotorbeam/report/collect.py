@@ -1,0 +1,661 @@
+"""Run every analysis the report shows and keep the results in one frozen value.
+
+:func:`collect` only calls the public analyses of :mod:`rotorbeam` and arranges
+what they return; it computes no physics of its own. The one thing it adds is
+the sweep grid: lightly damped resonances are far narrower than any uniform grid
+resolves (a half-power width ``2 zeta Omega`` of about 1 rad/s at 440 rad/s on the
+paper's rotor), so the grid is the uniform one plus dense clusters around each
+critical speed, and the resonance peaks are read off the clusters.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+import warnings
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from rotorbeam.analysis import (
+    Campbell,
+    CriticalSpeeds,
+    ModeShape,
+    campbell,
+    critical_speeds,
+    mode_shape,
+    shaft_response,
+    shaft_stresses,
+    unbalance_response,
+)
+from rotorbeam.errors import RotorbeamWarning
+from rotorbeam.layout import Layout, layout
+from rotorbeam.model import Rotor
+from rotorbeam.results import ShaftResponse, StressDistribution
+
+__all__ = [
+    "Options",
+    "Position",
+    "Peak",
+    "NearCritical",
+    "ReportData",
+    "collect",
+    "sweep_speeds",
+    "Progress",
+]
+
+#: ``progress(label, fraction)``: what is being done and how much of the work is done.
+Progress = Callable[[str, float], None]
+
+#: Default top of the speed range: this much above the highest critical speed found.
+RANGE_MARGIN = 1.25
+#: Cluster of the sweep around each critical speed: points within +-CLUSTER_SPAN
+#: half-power widths, and a sparser skirt out to +-SKIRT_SPAN widths, or to
+#: +-SKIRT_RELATIVE of the critical speed if that is wider.
+CLUSTER_POINTS = 201
+CLUSTER_SPAN = 4.0
+SKIRT_POINTS = 40
+SKIRT_SPAN = 40.0
+SKIRT_RELATIVE = 0.02
+#: Smallest relative half-power width used for a cluster (a mode all but undamped).
+MIN_RELATIVE_WIDTH = 1e-7
+#: Undamped rotors: closest approach of the sweep to a critical speed (relative);
+#: the response at the critical speed itself is unbounded.
+UNDAMPED_CLOSEST = 1e-4
+#: Undamped rotors: the global response and stresses "near" a critical speed are
+#: evaluated at this fraction of it.
+UNDAMPED_NEAR = 0.99
+#: Branches drawn in the Campbell diagram are followed on this many spin speeds.
+CAMPBELL_POINTS = 41
+#: Two critical speeds of one direction closer than this (relative) are "close".
+CLOSE_MODES = 0.01
+
+
+@dataclass(frozen=True)
+class Options:
+    """The analysis options the report used (the model's ``[analysis]`` table, completed).
+
+    Attributes
+    ----------
+    speed_range : (float, float)
+        Spin-speed range of the sweeps, rad/s.
+    speed_range_given : bool
+        Whether the model file gave it (otherwise chosen from the critical speeds).
+    speed_points : int
+        Speeds of the uniform part of the sweep.
+    modes : int
+        Critical speeds and modes of each direction.
+    operating_range : (float, float) or None
+        Operating spin-speed range, rad/s.
+    allowable_stress : float or None
+        Allowable reduced stress amplitude, Pa.
+    """
+
+    speed_range: tuple[float, float]
+    speed_range_given: bool
+    speed_points: int
+    modes: int
+    operating_range: tuple[float, float] | None
+    allowable_stress: float | None
+
+
+@dataclass(frozen=True)
+class Position:
+    """A place where the report shows the unbalance response: a disk or a bearing.
+
+    Attributes
+    ----------
+    kind : str
+        ``"disk"`` or ``"bearing"``.
+    index : int
+        Index in ``rotor.disks`` or ``rotor.bearings`` (0-based).
+    x : float
+        Axial position, m.
+    """
+
+    kind: str
+    index: int
+    x: float
+
+    @property
+    def label(self) -> str:
+        """``"disk 1"``, ``"bearing 2"``: numbered from 1, like the paper's disk (1)."""
+        return f"{self.kind} {self.index + 1}"
+
+
+@dataclass(frozen=True)
+class Peak:
+    """A resonance peak of the response at one position, next to one critical speed.
+
+    Attributes
+    ----------
+    position : int
+        Index into :attr:`ReportData.positions`.
+    direction : str
+        ``"forward"`` (the unbalance response) or ``"backward"``.
+    mode : int
+        Which critical speed of that direction, from 1.
+    critical_speed : float
+        That critical speed, rad/s.
+    speed : float
+        Spin speed of the peak, rad/s (``NaN`` if the response has no peak there:
+        a node of the mode, or too much damping).
+    amplitude : float
+        ``|W|`` at the peak, m (``inf`` for an undamped rotor, ``NaN`` if no peak).
+    """
+
+    position: int
+    direction: str
+    mode: int
+    critical_speed: float
+    speed: float
+    amplitude: float
+
+    @property
+    def found(self) -> bool:
+        """Whether the response has a peak there."""
+        return bool(np.isfinite(self.speed))
+
+
+@dataclass(frozen=True)
+class NearCritical:
+    """The response and stresses along the shaft near one forward critical speed.
+
+    Attributes
+    ----------
+    mode : int
+        Which forward critical speed, from 1.
+    critical_speed : float
+        The critical speed, rad/s.
+    speed : float
+        Where the response was evaluated, rad/s: the critical speed itself for a
+        damped rotor, :data:`UNDAMPED_NEAR` times it for an undamped one.
+    response : ShaftResponse
+        :func:`rotorbeam.shaft_response` at ``speed``.
+    stress : StressDistribution
+        :func:`rotorbeam.shaft_stresses` at ``speed``.
+    """
+
+    mode: int
+    critical_speed: float
+    speed: float
+    response: ShaftResponse
+    stress: StressDistribution
+
+
+@dataclass(frozen=True)
+class ReportData:
+    """Everything the report shows, as the analyses returned it.
+
+    Attributes
+    ----------
+    rotor : Rotor
+        The rotor analysed.
+    source : str
+        Where it came from (the model file), for the report's title.
+    options : Options
+        The analysis options used.
+    layout : Layout
+        Stations and fields.
+    critical : CriticalSpeeds
+        :func:`rotorbeam.critical_speeds` of the rotor as given (``method="auto"``:
+        damped with log decrements for damped bearings).
+    critical_no_gyroscopic : CriticalSpeeds
+        The same with the shaft's gyroscopic moment neglected (the paper's "GM
+        neglected" rows).
+    campbell : Campbell
+        Whirl branches over the speed range.
+    positions : tuple of Position
+        Disks, then bearings.
+    forward, backward : ShaftResponse
+        Unbalance response at the positions over the sweep grid, forward (the
+        physical response) and backward whirl (the paper's Figs. 5-6 a).
+    peaks : tuple of Peak
+        Resonance peaks of both responses at every position, near every critical
+        speed inside the speed range.
+    near : tuple of NearCritical
+        Response and stresses along the shaft near each forward critical speed.
+    modes : tuple of ModeShape
+        :func:`rotorbeam.mode_shape` at each critical speed of :attr:`critical`
+        (what :func:`rotorbeam.critical_mode_shapes` gives), forward first.
+    warnings : tuple of str
+        Numerical trouble the analyses reported, each once.
+    notes : tuple of str
+        Findings about the results the reader should not miss (critical speeds in
+        the operating range, stresses over the allowable, ...).
+    timings : tuple of (str, float)
+        Seconds spent on each step.
+    """
+
+    rotor: Rotor
+    source: str
+    options: Options
+    layout: Layout
+    critical: CriticalSpeeds
+    critical_no_gyroscopic: CriticalSpeeds
+    campbell: Campbell
+    positions: tuple[Position, ...]
+    forward: ShaftResponse
+    backward: ShaftResponse
+    peaks: tuple[Peak, ...]
+    near: tuple[NearCritical, ...]
+    modes: tuple[ModeShape, ...]
+    warnings: tuple[str, ...]
+    notes: tuple[str, ...]
+    timings: tuple[tuple[str, float], ...]
+
+    @property
+    def damped(self) -> bool:
+        """Whether the bearings have damping (the critical speeds carry log decrements)."""
+        return self.critical.forward_log_dec is not None
+
+    @property
+    def has_unbalance(self) -> bool:
+        """Whether any disk is unbalanced (otherwise the response is zero)."""
+        return bool(np.any(self.layout.unbalance != 0))
+
+    def response(self, direction: str) -> ShaftResponse:
+        """The sweep of one direction."""
+        return self.forward if direction == "forward" else self.backward
+
+    def peaks_at(self, position: int, direction: str = "forward") -> tuple[Peak, ...]:
+        """The peaks of one position and direction, by mode."""
+        return tuple(p for p in self.peaks if p.position == position and p.direction == direction)
+
+
+def _widths(critical: CriticalSpeeds, direction: str) -> np.ndarray:
+    """Half-power widths ``2 zeta Omega`` of the critical speeds (rad/s), with a floor."""
+    speeds = critical.direction(direction)
+    log_dec = critical.log_dec(direction)
+    zeta = np.zeros(speeds.shape) if log_dec is None else np.asarray(log_dec) / (2 * np.pi)
+    return np.maximum(2 * zeta, MIN_RELATIVE_WIDTH) * speeds
+
+
+def sweep_speeds(
+    speed_range: tuple[float, float],
+    points: int,
+    centres: np.ndarray,
+    widths: np.ndarray,
+    *,
+    damped: bool,
+) -> np.ndarray:
+    """The sweep grid: ``points`` uniform speeds plus a dense cluster at each centre.
+
+    Parameters
+    ----------
+    speed_range : (float, float)
+        Lowest and highest spin speed, rad/s (0 itself is left out: the response
+        at rest is zero).
+    points : int
+        Uniform speeds.
+    centres, widths : ndarray
+        Critical speeds and their half-power widths ``2 zeta Omega``, rad/s.
+    damped : bool
+        For an undamped rotor the clusters approach each centre geometrically, to
+        :data:`UNDAMPED_CLOSEST` of it, and never reach it.
+
+    Returns
+    -------
+    ndarray
+        Sorted distinct speeds, rad/s.
+    """
+    low, high = speed_range
+    grid = [np.linspace(low, high, points)]
+    for centre, width in zip(centres, widths, strict=True):
+        reach = max(SKIRT_SPAN * width, SKIRT_RELATIVE * centre)
+        if damped:
+            core = np.linspace(-CLUSTER_SPAN, CLUSTER_SPAN, CLUSTER_POINTS) * width
+            skirt = np.geomspace(
+                CLUSTER_SPAN * width, max(reach, 1.01 * CLUSTER_SPAN * width), SKIRT_POINTS
+            )
+            offsets = np.concatenate([-skirt[::-1], core, skirt])
+        else:
+            near = np.geomspace(UNDAMPED_CLOSEST * centre, reach, CLUSTER_POINTS)
+            offsets = np.concatenate([-near[::-1], near])
+        grid.append(centre + offsets)
+    speeds = np.unique(np.concatenate(grid))
+    keep = (speeds >= low) & (speeds <= high) & (speeds > 0)
+    if not damped and centres.size:
+        # Never at (or within rounding of) an undamped critical speed.
+        distance = np.abs(speeds[:, None] - centres[None, :]) / centres[None, :]
+        keep &= distance.min(axis=1) >= UNDAMPED_CLOSEST * (1 - 1e-9)
+    return speeds[keep]
+
+
+def _peak_windows(centres: np.ndarray, widths: np.ndarray) -> np.ndarray:
+    """Half-width of the window searched for each peak: two half-power widths, and
+    never past half-way to a neighbouring critical speed."""
+    half = 2.0 * widths
+    if centres.size > 1:
+        order = np.argsort(centres)
+        spacing = np.diff(centres[order])
+        gaps = np.minimum(np.r_[np.inf, spacing], np.r_[spacing, np.inf])
+        half[order] = np.minimum(half[order], 0.45 * gaps)
+    return half
+
+
+def _parabola_vertex(x: np.ndarray, y: np.ndarray) -> tuple[float, float]:
+    """Vertex of the parabola through three points (non-uniform spacing)."""
+    (x0, x1, x2), (y0, y1, y2) = x, y
+    d0, d2 = x0 - x1, x2 - x1
+    s0, s2 = (y0 - y1) / d0, (y2 - y1) / d2
+    curvature = (s2 - s0) / (d2 - d0)
+    if not curvature < 0:
+        return float(x1), float(y1)
+    slope = s0 - curvature * d0
+    shift = -slope / (2 * curvature)
+    return float(x1 + shift), float(y1 + slope * shift / 2)
+
+
+def _peaks(
+    rotor: Rotor,
+    response: ShaftResponse,
+    centres: np.ndarray,
+    widths: np.ndarray,
+    damped: bool,
+) -> list[Peak]:
+    """Resonance peaks of ``response`` near each centre, at every position.
+
+    The sweep's best sample in each window is refined by the parabola through it and
+    its neighbours; the amplitude given is the response computed at that speed.
+    """
+    direction = response.direction
+    positions = response.x.size
+    if not damped:
+        return [
+            Peak(p, direction, mode, float(c), float(c), math.inf)
+            for mode, c in enumerate(centres, start=1)
+            for p in range(positions)
+        ]
+    half = _peak_windows(centres, widths)
+    speed = response.speed
+    amplitude = response.amplitude
+    found: list[tuple[int, int, float, float]] = []  # (mode, position, centre, speed)
+    for mode, (centre, window) in enumerate(zip(centres, half, strict=True), start=1):
+        inside = np.flatnonzero(np.abs(speed - centre) <= window)
+        for p in range(positions):
+            k = inside[int(np.argmax(amplitude[inside, p]))] if inside.size else -1
+            if inside.size < 3 or k in (inside[0], inside[-1]):
+                found.append((mode, p, float(centre), math.nan))
+            else:
+                vertex, _ = _parabola_vertex(speed[k - 1 : k + 2], amplitude[k - 1 : k + 2, p])
+                found.append((mode, p, float(centre), vertex))
+    at = np.array([f[3] for f in found])
+    exact = np.full(at.size, math.nan)
+    good = np.isfinite(at)
+    if good.any():
+        refined = unbalance_response(rotor, at[good], at=response.x, direction=direction)
+        columns = np.array([f[1] for f in found])[good]
+        exact[good] = refined.amplitude[np.arange(columns.size), columns]
+    return [
+        Peak(p, direction, mode, centre, float(s), float(a))
+        for (mode, p, centre, s), a in zip(found, exact, strict=True)
+    ]
+
+
+class _Steps:
+    """Timings of the steps and the progress callback, in one place."""
+
+    # Rough relative cost of each step, for the progress fraction.
+    WEIGHTS = {
+        "critical speeds": 3.0,
+        "critical speeds, shaft gyroscopic moment neglected": 3.0,
+        "Campbell diagram": 8.0,
+        "unbalance response": 2.0,
+        "response along the shaft": 1.0,
+        "mode shapes": 2.0,
+    }
+
+    def __init__(self, progress: Progress | None, end: float) -> None:
+        self.progress = progress
+        self.total = sum(self.WEIGHTS.values()) / end
+        self.done = 0.0
+        self.timings: list[tuple[str, float]] = []
+
+    def run(self, label: str, function: Callable[[], object]):
+        if self.progress is not None:
+            self.progress(label, self.done / self.total)
+        start = time.perf_counter()
+        value = function()
+        self.timings.append((label, time.perf_counter() - start))
+        self.done += self.WEIGHTS[label]
+        if self.progress is not None:
+            self.progress(label, self.done / self.total)
+        return value
+
+
+def _mode_shapes(rotor: Rotor, critical: CriticalSpeeds) -> tuple[ModeShape, ...]:
+    """The mode shape at each critical speed: the whirl root ``+-Omega + j eta``."""
+    shapes = []
+    for direction, sign in (("forward", 1.0), ("backward", -1.0)):
+        speeds = critical.direction(direction)
+        log_dec = critical.log_dec(direction)
+        eta = np.zeros(speeds.shape) if log_dec is None else log_dec * speeds / (2 * np.pi)
+        for speed, decay in zip(speeds, eta, strict=True):
+            if np.isfinite(speed):
+                shapes.append(mode_shape(rotor, sign * speed + 1j * decay, float(speed)))
+    return tuple(shapes)
+
+
+def _options(rotor: Rotor, critical: CriticalSpeeds) -> Options:
+    analysis = rotor.analysis
+    given = analysis.speed_range is not None
+    if given:
+        speed_range = analysis.speed_range
+    else:
+        speeds = np.concatenate([critical.forward, critical.backward])
+        top = float(np.nanmax(speeds)) if speeds.size else 0.0
+        if analysis.operating_range is not None:
+            top = max(top, analysis.operating_range[1])
+        speed_range = (0.0, RANGE_MARGIN * top)
+    return Options(
+        speed_range=speed_range,
+        speed_range_given=given,
+        speed_points=analysis.speed_points,
+        modes=analysis.modes,
+        operating_range=analysis.operating_range,
+        allowable_stress=analysis.allowable_stress,
+    )
+
+
+def _positions(rotor: Rotor) -> tuple[Position, ...]:
+    disks = [Position("disk", i, d.x) for i, d in enumerate(rotor.disks)]
+    bearings = [Position("bearing", i, b.x) for i, b in enumerate(rotor.bearings)]
+    return tuple(disks + bearings)
+
+
+def _notes(
+    rotor: Rotor, options: Options, critical: CriticalSpeeds, near: tuple[NearCritical, ...]
+) -> list[str]:
+    """Findings the reader should not miss, in plain words."""
+    notes = []
+    low, high = options.speed_range
+    for direction in ("forward", "backward"):
+        speeds = critical.direction(direction)
+        outside = speeds[(speeds < low) | (speeds > high)]
+        if outside.size:
+            listed = ", ".join(f"{s:.6g}" for s in outside)
+            notes.append(
+                f"{direction} critical speed(s) {listed} rad/s lie outside the speed range "
+                f"{low:.6g}-{high:.6g} rad/s: they are in the tables but not in the sweeps."
+            )
+        ordered = np.sort(speeds)
+        for a, b in zip(ordered[:-1], ordered[1:], strict=True):
+            if b - a < CLOSE_MODES * b:
+                notes.append(
+                    f"two {direction} critical speeds lie close together ({a:.6g} and "
+                    f"{b:.6g} rad/s): their response peaks merge, and each reading of them "
+                    "is less certain than usual."
+                )
+    if options.operating_range is not None:
+        op_low, op_high = options.operating_range
+        for direction in ("forward", "backward"):
+            for k, speed in enumerate(critical.direction(direction), start=1):
+                if op_low <= speed <= op_high:
+                    notes.append(
+                        f"the {direction} critical speed {k} ({speed:.6g} rad/s) lies inside "
+                        f"the operating range {op_low:.6g}-{op_high:.6g} rad/s."
+                    )
+    if not rotor.damped:
+        notes.append(
+            "the bearings have no damping: the response at a critical speed is unbounded. "
+            "The sweep stops short of each critical speed, and the response and stresses "
+            f"'near' a critical speed are shown at {UNDAMPED_NEAR:g} times it; their size "
+            "depends on that choice. Give the bearings damping (c) for realistic amplitudes."
+        )
+    if not np.any(layout(rotor).unbalance != 0):
+        notes.append(
+            "no disk has an eccentricity: the unbalance response and the stresses are zero. "
+            "Give a disk an eccentricity (and phase) to see them."
+        )
+    allowable = options.allowable_stress
+    if allowable is not None:
+        for item in near:
+            if item.stress.max_reduced > allowable:
+                notes.append(
+                    f"near the forward critical speed {item.mode} ({item.speed:.6g} rad/s) the "
+                    f"reduced stress reaches {item.stress.max_reduced / 1e6:.4g} MPa at x = "
+                    f"{item.stress.x_max:.4g} m, above the allowable "
+                    f"{allowable / 1e6:.4g} MPa."
+                )
+    return notes
+
+
+def collect(
+    rotor: Rotor,
+    *,
+    source: str = "",
+    progress: Progress | None = None,
+    campbell_points: int = CAMPBELL_POINTS,
+    progress_end: float = 1.0,
+) -> ReportData:
+    """Run the report's analyses on ``rotor``.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor; ``rotor.analysis`` holds the options (speed range, points,
+        modes, operating range, allowable stress).
+    source : str
+        Where the model came from, for the title.
+    progress : callable, optional
+        Called as ``progress(label, fraction)`` before and after each step.
+    campbell_points : int
+        Spin speeds on which the Campbell branches are followed.
+    progress_end : float
+        The fraction reported when the analyses are done (the rest is left for
+        drawing and writing the report).
+
+    Returns
+    -------
+    ReportData
+
+    Warns
+    -----
+    RotorbeamWarning
+        Each numerical warning of the analyses, once, after all of them ran.
+    """
+    steps = _Steps(progress, progress_end)
+    modes = rotor.analysis.modes
+    lay = layout(rotor)
+    positions = _positions(rotor)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        critical = steps.run("critical speeds", lambda: critical_speeds(rotor, count=modes))
+        options = _options(rotor, critical)
+        no_gyro = steps.run(
+            "critical speeds, shaft gyroscopic moment neglected",
+            lambda: critical_speeds(rotor.with_options(shaft_gyroscopic=False), count=modes),
+        )
+        low, high = options.speed_range
+        diagram = steps.run(
+            "Campbell diagram",
+            lambda: campbell(rotor, np.linspace(low, high, campbell_points), count=modes),
+        )
+
+        damped = critical.forward_log_dec is not None
+        centres = {d: critical.direction(d) for d in ("forward", "backward")}
+        widths = {d: _widths(critical, d) for d in ("forward", "backward")}
+        in_range = {d: (centres[d] >= low) & (centres[d] <= high) for d in centres}
+        speeds = sweep_speeds(
+            options.speed_range,
+            options.speed_points,
+            np.concatenate([centres[d][in_range[d]] for d in centres]),
+            np.concatenate([widths[d][in_range[d]] for d in centres]),
+            damped=damped,
+        )
+        at = [p.x for p in positions]
+
+        def sweeps():
+            return tuple(
+                unbalance_response(rotor, speeds, at=at, direction=d)
+                for d in ("forward", "backward")
+            )
+
+        forward, backward = steps.run("unbalance response", sweeps)
+        peaks: list[Peak] = []
+        for direction, response in (("forward", forward), ("backward", backward)):
+            keep = in_range[direction]
+            peaks += _peaks(
+                rotor, response, centres[direction][keep], widths[direction][keep], damped
+            )
+
+        def along():
+            items = []
+            for k, speed in enumerate(critical.forward, start=1):
+                if not np.isfinite(speed):
+                    continue
+                at_speed = float(speed if damped else UNDAMPED_NEAR * speed)
+                items.append(
+                    NearCritical(
+                        mode=k,
+                        critical_speed=float(speed),
+                        speed=at_speed,
+                        response=shaft_response(rotor, at_speed),
+                        stress=shaft_stresses(rotor, at_speed),
+                    )
+                )
+            return tuple(items)
+
+        near = steps.run("response along the shaft", along)
+        shapes = steps.run("mode shapes", lambda: _mode_shapes(rotor, critical))
+
+    numerical: list[str] = []
+    for warning in caught:
+        if issubclass(warning.category, RotorbeamWarning):
+            message = str(warning.message)
+            if message not in numerical:
+                numerical.append(message)
+        else:
+            warnings.warn_explicit(
+                warning.message, warning.category, warning.filename, warning.lineno
+            )
+    for message in numerical:
+        warnings.warn(message, RotorbeamWarning, stacklevel=2)
+    return ReportData(
+        rotor=rotor,
+        source=source,
+        options=options,
+        layout=lay,
+        critical=critical,
+        critical_no_gyroscopic=no_gyro,
+        campbell=diagram,
+        positions=positions,
+        forward=forward,
+        backward=backward,
+        peaks=tuple(peaks),
+        near=near,
+        modes=shapes,
+        warnings=tuple(numerical),
+        notes=tuple(_notes(rotor, options, critical, near)),
+        timings=tuple(steps.timings),
+    )
+
+
+def with_analysis(rotor: Rotor, **changes: object) -> Rotor:
+    """A copy of ``rotor`` with some analysis options changed (``None`` values ignored)."""
+    changes = {k: v for k, v in changes.items() if v is not None}
+    if not changes:
+        return rotor
+    return replace(rotor, analysis=replace(rotor.analysis, **changes))

@@ -1,0 +1,274 @@
+"""The data behind every table and figure, as CSV and JSON files in ``data/``.
+
+Numbers are written with ``repr``: the shortest text that reads back as the same
+float, so a program reading a file gets exactly what the analyses returned.
+Empty CSV cells (JSON ``null``) mean "no value" (e.g. no resonance peak there);
+``inf`` is an unbounded value (the response of an undamped rotor at a critical
+speed). Every CSV header carries its unit.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+
+import numpy as np
+
+from rotorbeam.io import dump_model
+from rotorbeam.report.collect import ReportData
+from rotorbeam.report.tables import Table, tables
+
+__all__ = ["DATA_FILES", "cell_text", "write_csv", "write_data"]
+
+
+def cell_text(value: object) -> str:
+    """A value as a CSV cell: floats exactly (``repr``), None as an empty cell."""
+    if value is None:
+        return ""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float | np.floating):
+        value = float(value)
+        if math.isnan(value):
+            return ""
+        return repr(value)
+    return str(value)
+
+
+def write_csv(path: Path, columns: Sequence[str], rows: Iterable[Sequence[object]]) -> Path:
+    """Write one CSV file with a header row."""
+    with path.open("w", newline="", encoding="utf-8") as handle:
+        writer = csv.writer(handle, lineterminator="\n")
+        writer.writerow(columns)
+        for row in rows:
+            writer.writerow([cell_text(v) for v in row])
+    return path
+
+
+def _json_value(value: object) -> object:
+    if isinstance(value, float | np.floating):
+        value = float(value)
+        if math.isnan(value):
+            return None
+        if math.isinf(value):
+            return "inf" if value > 0 else "-inf"
+        return value
+    if isinstance(value, np.integer):
+        return int(value)
+    return value
+
+
+def _table_json(table: Table) -> dict[str, object]:
+    return {
+        "title": table.title,
+        "columns": list(table.columns),
+        "rows": [[_json_value(v) for v in row] for row in table.rows],
+        "note": table.note,
+    }
+
+
+def _sweep_rows(data: ReportData, direction: str):
+    response = data.response(direction)
+    amplitude, phase, db = response.amplitude, response.phase, response.amplitude_db
+    for k, speed in enumerate(response.speed):
+        row: list[object] = [float(speed)]
+        for p in range(len(data.positions)):
+            row += [float(amplitude[k, p]), float(phase[k, p]), float(db[k, p])]
+        yield row
+
+
+def _sweep_columns(data: ReportData) -> list[str]:
+    columns = ["speed [rad/s]"]
+    for position in data.positions:
+        name = position.label
+        columns += [f"{name} |W| [m]", f"{name} phase [rad]", f"{name} amplitude [dB]"]
+    return columns
+
+
+def _campbell(data: ReportData):
+    diagram = data.campbell
+    labels = []
+    counts = {"forward": 0, "backward": 0}
+    for d in diagram.direction:
+        counts[d] += 1
+        labels.append(f"{d[0].upper()}{counts[d]}")
+    columns = ["spin speed [rad/s]"]
+    for label in labels:
+        columns += [f"{label} frequency [rad/s]", f"{label} log decrement [-]"]
+    rows = []
+    for k, speed in enumerate(diagram.speed):
+        row: list[object] = [float(speed)]
+        for b in range(len(labels)):
+            row += [float(diagram.frequency[k, b]), float(diagram.log_dec[k, b])]
+        rows.append(row)
+    crossings = [(c.direction, labels[c.branch], c.speed, c.log_dec) for c in diagram.crossings]
+    return columns, rows, crossings
+
+
+def _along_rows(data: ReportData):
+    for item in data.near:
+        W = item.response.W[0]
+        for i, x in enumerate(item.response.x):
+            yield (
+                item.mode,
+                item.speed,
+                float(x),
+                int(item.response.side[i]),
+                float(abs(W[i])),
+                float(W[i].real),
+                float(W[i].imag),
+            )
+
+
+def _stress_rows(data: ReportData):
+    for item in data.near:
+        s = item.stress
+        for i, x in enumerate(s.x):
+            yield (
+                item.mode,
+                s.speed,
+                float(x),
+                int(s.side[i]),
+                float(s.deflection[i]),
+                float(s.moment[i]),
+                float(s.shear[i]),
+                float(s.sigma[i]),
+                float(s.tau[i]),
+                float(s.reduced[i]),
+            )
+
+
+def _mode_rows(data: ReportData):
+    counts = {"forward": 0, "backward": 0}
+    for mode in data.modes:
+        counts[mode.direction] += 1
+        for i, x in enumerate(mode.x):
+            yield (
+                mode.direction,
+                counts[mode.direction],
+                mode.speed,
+                mode.log_dec,
+                float(x),
+                int(mode.side[i]),
+                float(mode.W[i].real),
+                float(mode.W[i].imag),
+            )
+
+
+def _stations(data: ReportData):
+    lay = data.layout
+    for j, x in enumerate(lay.x):
+        items = [f"disk {i + 1}" for i in lay.disks[j]]
+        items += [f"bearing {i + 1}" for i in lay.bearings[j]]
+        if lay.segment_ends[j]:
+            items.append("segment end")
+        yield (j, float(x), "; ".join(items))
+
+
+#: Files written besides the tables' CSVs: name -> what it holds.
+DATA_FILES = {
+    "model.toml": "the model as analysed (rotorbeam reads it back)",
+    "stations.csv": "stations of the solver: position and what sits there",
+    "campbell.csv": "Campbell diagram: whirl frequency and log decrement of each branch",
+    "campbell_crossings.csv": "crossings of the branches with the 1X line",
+    "response_forward.csv": "unbalance response sweep (forward whirl) at every disk and bearing",
+    "response_backward.csv": "backward-whirl response sweep (the paper's Figs. 5-6 a)",
+    "shaft_response.csv": "response along the shaft near each forward critical speed",
+    "stresses.csv": "stress amplitudes along the shaft near each forward critical speed",
+    "mode_shapes.csv": "mode shapes at the critical speeds",
+    "report.json": "every table, the options, warnings and notes",
+}
+
+
+def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
+    """Write every data file into ``folder``; returns them by file name."""
+    folder.mkdir(parents=True, exist_ok=True)
+    written: dict[str, Path] = {}
+    all_tables = tables(data)
+    for key, table in all_tables.items():
+        written[f"{key}.csv"] = write_csv(folder / f"{key}.csv", table.columns, table.rows)
+    path = folder / "model.toml"
+    path.write_text(dump_model(data.rotor), encoding="utf-8")
+    written["model.toml"] = path
+    written["stations.csv"] = write_csv(
+        folder / "stations.csv", ("station", "x [m]", "what"), _stations(data)
+    )
+    columns, rows, crossings = _campbell(data)
+    written["campbell.csv"] = write_csv(folder / "campbell.csv", columns, rows)
+    written["campbell_crossings.csv"] = write_csv(
+        folder / "campbell_crossings.csv",
+        ("whirl", "branch", "critical speed [rad/s]", "log decrement [-]"),
+        crossings,
+    )
+    for direction in ("forward", "backward"):
+        name = f"response_{direction}.csv"
+        written[name] = write_csv(folder / name, _sweep_columns(data), _sweep_rows(data, direction))
+    written["shaft_response.csv"] = write_csv(
+        folder / "shaft_response.csv",
+        ("mode", "speed [rad/s]", "x [m]", "side", "|W| [m]", "Re W [m]", "Im W [m]"),
+        _along_rows(data),
+    )
+    written["stresses.csv"] = write_csv(
+        folder / "stresses.csv",
+        (
+            "mode",
+            "speed [rad/s]",
+            "x [m]",
+            "side",
+            "deflection [m]",
+            "moment [N m]",
+            "shear [N]",
+            "sigma [Pa]",
+            "tau [Pa]",
+            "reduced [Pa]",
+        ),
+        _stress_rows(data),
+    )
+    written["mode_shapes.csv"] = write_csv(
+        folder / "mode_shapes.csv",
+        (
+            "whirl",
+            "mode",
+            "speed [rad/s]",
+            "log decrement [-]",
+            "x [m]",
+            "side",
+            "Re W [-]",
+            "Im W [-]",
+        ),
+        _mode_rows(data),
+    )
+    document = {
+        "model": data.rotor.name,
+        "source": data.source,
+        "options": {
+            "speed_range": list(data.options.speed_range),
+            "speed_range_given": data.options.speed_range_given,
+            "speed_points": data.options.speed_points,
+            "modes": data.options.modes,
+            "operating_range": None
+            if data.options.operating_range is None
+            else list(data.options.operating_range),
+            "allowable_stress": data.options.allowable_stress,
+        },
+        "tables": {key: _table_json(table) for key, table in all_tables.items()},
+        "warnings": list(data.warnings),
+        "notes": list(data.notes),
+        "timings": {label: seconds for label, seconds in data.timings},
+        "files": {**{f"{k}.csv": t.title for k, t in all_tables.items()}, **DATA_FILES},
+        "units": {
+            "speed": "rad/s",
+            "x": "m",
+            "amplitude": "m",
+            "phase": "rad",
+            "stress": "Pa in stresses.csv, MPa in tables (see each header)",
+            "side": "-1 left of a station, +1 right of it, 0 inside a field",
+        },
+    }
+    path = folder / "report.json"
+    path.write_text(json.dumps(document, indent=1, allow_nan=False) + "\n", encoding="utf-8")
+    written["report.json"] = path
+    return written

@@ -1,0 +1,215 @@
+"""The report's figures: which ones, what each shows, its data files, and drawing them.
+
+Each figure is drawn by :mod:`rotorbeam.plotting` from the :class:`ReportData`
+and written as PNG and SVG into ``figures/``. :func:`render` draws one figure by
+key, so figures can be drawn in another process.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from rotorbeam.report.collect import ReportData
+
+__all__ = ["FigureSpec", "figure_specs", "render"]
+
+
+@dataclass(frozen=True)
+class FigureSpec:
+    """One figure of the report.
+
+    Attributes
+    ----------
+    key : str
+        File stem in ``figures/`` (``<key>.png``, ``<key>.svg``).
+    section : str
+        HTML id of the section that shows it.
+    caption : str
+        What it shows.
+    data : tuple of str
+        Files in ``data/`` with the numbers drawn.
+    cost : float
+        Rough drawing time, s (to share figures between processes).
+    """
+
+    key: str
+    section: str
+    caption: str
+    data: tuple[str, ...]
+    cost: float
+
+
+def _peaks(data: ReportData, position: int, direction: str = "forward"):
+    return [(p.speed, p.amplitude) for p in data.peaks_at(position, direction)]
+
+
+def _columns(data: ReportData, kind: str) -> list[int]:
+    return [i for i, p in enumerate(data.positions) if p.kind == kind]
+
+
+def _bode(data: ReportData, kind: str):
+    from rotorbeam import plotting
+
+    columns = _columns(data, kind)
+    return plotting.bode_figure(
+        data.forward,
+        [data.positions[i].label for i in columns],
+        columns=columns,
+        peaks=[_peaks(data, i) for i in columns],
+        critical_speeds=data.critical.forward,
+        operating_range=data.options.operating_range,
+        title=f"unbalance response at the {kind}s (forward whirl); dotted: critical speeds",
+    )
+
+
+def _titles(data: ReportData) -> list[str]:
+    damped = data.damped
+    titles = []
+    for item in data.near:
+        where = "at" if damped else f"{item.speed / item.critical_speed:g} x"
+        titles.append(
+            f"F{item.mode}: {where} the critical speed {item.critical_speed:.6g} rad/s"
+            if damped
+            else f"F{item.mode}: {item.speed:.6g} rad/s ({where} {item.critical_speed:.6g})"
+        )
+    return titles
+
+
+def _build(key: str) -> Callable[[ReportData], object]:
+    from rotorbeam import plotting
+
+    labels = lambda d: [p.label for p in d.positions]  # noqa: E731
+    builders: dict[str, Callable[[ReportData], object]] = {
+        "rotor": lambda d: plotting.rotor_figure(d.rotor),
+        "campbell": lambda d: plotting.campbell_figure(
+            d.campbell, operating_range=d.options.operating_range
+        ),
+        "bode_disks": lambda d: _bode(d, "disk"),
+        "bode_bearings": lambda d: _bode(d, "bearing"),
+        "response_db": lambda d: plotting.response_db_figure(
+            d.forward,
+            d.backward,
+            labels(d),
+            peaks=[
+                {"forward": _peaks(d, i), "backward": _peaks(d, i, "backward")}
+                for i in range(len(d.positions))
+            ],
+            operating_range=d.options.operating_range,
+        ),
+        "polar": lambda d: plotting.polar_figure(
+            d.forward, labels(d), peaks=[_peaks(d, i) for i in range(len(d.positions))]
+        ),
+        "shaft_response": lambda d: plotting.shaft_response_figure(
+            [n.response for n in d.near], _titles(d), d.rotor
+        ),
+        "mode_shapes": lambda d: plotting.mode_shapes_figure(d.modes, d.rotor),
+        "stresses": lambda d: plotting.stress_figure(
+            [n.stress for n in d.near],
+            _titles(d),
+            d.rotor,
+            allowable=d.options.allowable_stress,
+        ),
+    }
+    return builders[key]
+
+
+def figure_specs(data: ReportData) -> list[FigureSpec]:
+    """The figures this report has, in reading order."""
+    specs = [
+        FigureSpec(
+            "rotor",
+            "model",
+            "The rotor drawn to scale: shaft segments, disks (D), bearings (B) and the "
+            "solver's stations. Disks are drawn as uniform disks with their mass and "
+            "polar moment of inertia.",
+            ("segments.csv", "disks.csv", "bearings.csv", "stations.csv", "model.toml"),
+            0.3,
+        ),
+        FigureSpec(
+            "campbell",
+            "campbell",
+            "Campbell diagram: whirl frequencies of the forward (F) and backward (B) branches "
+            "over spin speed, the synchronous 1X line and the critical speeds where they "
+            "cross it; below, the logarithmic decrement of each branch.",
+            ("campbell.csv", "campbell_crossings.csv"),
+            0.6,
+        ),
+    ]
+    if data.has_unbalance and data.near:
+        if _columns(data, "disk"):
+            specs.append(
+                FigureSpec(
+                    "bode_disks",
+                    "response",
+                    "Bode plot of the unbalance response at the disks: amplitude |W| and "
+                    "phase over spin speed, resonance peaks marked.",
+                    ("response_forward.csv", "peaks.csv"),
+                    1.1,
+                )
+            )
+        specs += [
+            FigureSpec(
+                "bode_bearings",
+                "response",
+                "Bode plot of the unbalance response at the bearings.",
+                ("response_forward.csv", "peaks.csv"),
+                1.1,
+            ),
+            FigureSpec(
+                "response_db",
+                "response",
+                "The response in the paper's decibels, 20 log10(|W| / max |W|), at every disk "
+                "and bearing: forward whirl (the unbalance response) and backward whirl under "
+                "the same loads (the paper's Figs. 5-6).",
+                ("response_forward.csv", "response_backward.csv", "peaks.csv"),
+                0.9,
+            ),
+            FigureSpec(
+                "polar",
+                "response",
+                "Polar plot of the unbalance response W at every disk and bearing: each loop "
+                "is a resonance, traced as the speed rises.",
+                ("response_forward.csv", "peaks.csv"),
+                1.5,
+            ),
+            FigureSpec(
+                "shaft_response",
+                "shaft",
+                "Deflection along the shaft near each forward critical speed (the paper's "
+                "Figs. 8-11): the orbit radius |W| and its two components.",
+                ("shaft_response.csv",),
+                0.85,
+            ),
+        ]
+    specs.append(
+        FigureSpec(
+            "mode_shapes",
+            "shaft",
+            "Whirling mode shapes at the critical speeds (the paper's Figs. 14-15), forward "
+            "and backward mode of each order together.",
+            ("mode_shapes.csv",),
+            0.6,
+        )
+    )
+    if data.has_unbalance and data.near:
+        specs.append(
+            FigureSpec(
+                "stresses",
+                "stresses",
+                "Stress amplitudes along the shaft near each forward critical speed (the "
+                "paper's Figs. 12-13): reduced (von Mises), bending and shear.",
+                ("stresses.csv", "max_stress.csv"),
+                0.6,
+            )
+        )
+    return specs
+
+
+def render(data: ReportData, key: str, folder: Path, formats: Sequence[str]) -> list[Path]:
+    """Draw the figure ``key`` and write it into ``folder``; returns the files."""
+    from rotorbeam import plotting
+
+    figure = _build(key)(data)
+    return plotting.save_figure(figure, folder / key, formats)

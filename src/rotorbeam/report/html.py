@@ -1,0 +1,404 @@
+"""The report page: one HTML file, standard library only (string templates).
+
+The page needs no network and no script: its figures are PNG files beside it in
+``figures/`` (with SVG copies for print), its numbers are in ``data/``. Every
+number in a table cell carries its exact value in a ``data-value`` attribute.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from html import escape
+from string import Template
+
+import numpy as np
+
+from rotorbeam import __version__
+from rotorbeam.report.collect import ReportData
+from rotorbeam.report.data import DATA_FILES, cell_text
+from rotorbeam.report.figures import FigureSpec
+from rotorbeam.report.tables import RPM, Table, tables
+
+__all__ = ["SECTIONS", "highlights", "render_html", "format_value"]
+
+#: Sections of the page: (id, heading), in reading order.
+SECTIONS = (
+    ("summary", "At a glance"),
+    ("model", "Model"),
+    ("critical-speeds", "Critical speeds"),
+    ("campbell", "Campbell diagram"),
+    ("response", "Unbalance response"),
+    ("shaft", "Response along the shaft and mode shapes"),
+    ("stresses", "Stresses"),
+    ("warnings", "Warnings and notes"),
+)
+
+PAGE = Template(
+    """<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<meta name="generator" content="rotorbeam $version">
+<title>$title</title>
+<style>
+$css
+</style>
+</head>
+<body>
+<header>
+<h1>$heading</h1>
+<p class="source">$source</p>
+<nav><ol>
+$nav
+</ol></nav>
+</header>
+<main>
+$body
+</main>
+<footer>
+<p>Made by rotorbeam $version, an exact (mesh-free) rotordynamics library. All speeds are in
+rad/s (rpm where it says so), lengths in m. The numbers behind every table and figure are in
+<a href="data/report.json">data/</a>.</p>
+</footer>
+</body>
+</html>
+"""
+)
+
+CSS = """
+:root { --ink: #1b1f24; --muted: #5b6570; --rule: #d6dbe0; --band: #f4f6f8; --accent: #1f77b4;
+        --bad: #b3261e; --good: #2e7d32; }
+* { box-sizing: border-box; }
+body { margin: 0; color: var(--ink); background: #fff;
+       font: 15px/1.5 "DejaVu Sans", "Segoe UI", Helvetica, Arial, sans-serif; }
+header, main, footer { max-width: 1160px; margin: 0 auto; padding: 0 24px; }
+header { padding-top: 20px; border-bottom: 1px solid var(--rule); }
+h1 { font-size: 26px; margin: 0 0 4px; }
+h2 { font-size: 21px; margin: 36px 0 8px; padding-top: 8px; border-top: 2px solid var(--ink); }
+h3 { font-size: 16px; margin: 22px 0 6px; }
+.source { color: var(--muted); margin: 0 0 10px; }
+nav ol { display: flex; flex-wrap: wrap; gap: 4px 18px; padding: 0; margin: 0 0 12px;
+         list-style: none; counter-reset: s; }
+nav li { counter-increment: s; }
+nav li::before { content: counter(s) ". "; color: var(--muted); }
+a { color: var(--accent); }
+p.lead { color: #333; max-width: 900px; }
+.glance { display: grid; grid-template-columns: repeat(auto-fit, minmax(240px, 1fr)); gap: 10px;
+          margin: 12px 0; }
+.glance div { background: var(--band); border-left: 4px solid var(--accent); padding: 8px 12px; }
+.glance div.bad { border-left-color: var(--bad); }
+.glance div.good { border-left-color: var(--good); }
+.glance b { display: block; font-size: 12px; text-transform: uppercase; letter-spacing: .04em;
+            color: var(--muted); }
+.glance span { font-size: 17px; }
+.tablewrap { overflow-x: auto; margin: 8px 0 4px; }
+table { border-collapse: collapse; font-size: 13px; }
+caption { text-align: left; font-weight: bold; padding: 4px 0; }
+th, td { padding: 3px 10px; border-bottom: 1px solid var(--rule); white-space: nowrap; }
+th { background: var(--band); text-align: right; font-weight: 600; }
+th:first-child, td.text { text-align: left; }
+td.num { text-align: right; font-variant-numeric: tabular-nums; }
+td.bad { color: var(--bad); font-weight: bold; }
+tbody tr:nth-child(even) { background: #fafbfc; }
+p.note { font-size: 13px; color: var(--muted); margin: 2px 0 14px; max-width: 960px; }
+figure { margin: 14px 0 22px; }
+figure img { display: block; width: 100%; max-width: 1125px; height: auto;
+             border: 1px solid var(--rule); }
+figcaption { font-size: 13px; color: #333; margin-top: 4px; max-width: 960px; }
+figcaption .files { color: var(--muted); }
+ul.warnings li { margin: 4px 0; }
+ul.warnings li.numerical { color: var(--bad); }
+footer { color: var(--muted); font-size: 13px; border-top: 1px solid var(--rule);
+         margin-top: 40px; padding-bottom: 30px; }
+@media print { body { font-size: 11px; } h2 { break-before: page; }
+               figure { break-inside: avoid; } }
+""".strip()
+
+
+def format_value(value: object) -> str:
+    """How a table value is shown: six significant digits, "inf" unbounded, "–" none."""
+    if value is None:
+        return "–"
+    if isinstance(value, float | np.floating):
+        value = float(value)
+        if math.isnan(value):
+            return "–"
+        if math.isinf(value):
+            return "inf" if value > 0 else "-inf"
+        return f"{value:.6g}"
+    return str(value)
+
+
+def _table(table: Table) -> str:
+    head = "".join(f"<th>{escape(c)}</th>" for c in table.columns)
+    body = []
+    for row in table.rows:
+        cells = []
+        for value in row:
+            if isinstance(value, float | int | np.number) and not isinstance(value, bool):
+                exact = escape(cell_text(float(value)) or "nan")
+                cells.append(
+                    f'<td class="num" data-value="{exact}">{escape(format_value(value))}</td>'
+                )
+            elif value is None:
+                cells.append('<td class="num">–</td>')
+            else:
+                css = "text bad" if value == "exceeds" else "text"
+                cells.append(f'<td class="{css}">{escape(str(value))}</td>')
+        body.append("<tr>" + "".join(cells) + "</tr>")
+    note = f'<p class="note">{escape(table.note)}</p>' if table.note else ""
+    return (
+        f'<div class="tablewrap"><table id="table-{table.key}">'
+        f"<caption>{escape(table.title)} "
+        f'<a class="csv" href="data/{table.key}.csv">CSV</a></caption>'
+        f"<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table></div>{note}"
+    )
+
+
+def _figure(spec: FigureSpec) -> str:
+    files = [
+        f'<a href="figures/{spec.key}.svg">SVG</a>',
+        f'<a href="figures/{spec.key}.png">PNG</a>',
+    ]
+    files += [f'<a href="data/{escape(name)}">{escape(name)}</a>' for name in spec.data]
+    return (
+        f'<figure id="figure-{spec.key}"><img src="figures/{spec.key}.png" '
+        f'alt="{escape(spec.caption)}" loading="eager">'
+        f'<figcaption>{escape(spec.caption)} <span class="files">Files: '
+        f"{' · '.join(files)}</span></figcaption></figure>"
+    )
+
+
+def highlights(data: ReportData) -> list[tuple[str, str, str]]:
+    """The few numbers an engineer looks at first: ``(what, value, state)``.
+
+    ``state`` is ``"bad"``, ``"good"`` or ``""``; used on the page and the terminal.
+    """
+    items: list[tuple[str, str, str]] = []
+    forward = data.critical.forward
+    if forward.size:
+        first = float(forward[0])
+        text = f"{first:.6g} rad/s ({first / RPM:.5g} rpm)"
+        if data.damped:
+            text += f", log dec {float(data.critical.forward_log_dec[0]):.3g}"
+        items.append(("first forward critical speed", text, ""))
+    operating = data.options.operating_range
+    if operating is not None:
+        speeds = np.concatenate([data.critical.forward, data.critical.backward])
+        inside = speeds[(speeds >= operating[0]) & (speeds <= operating[1])]
+        if inside.size:
+            text = f"critical speed(s) {', '.join(f'{s:.5g}' for s in inside)} rad/s inside"
+            items.append(("operating range", text, "bad"))
+        else:
+            margins = [abs(s - operating[0]) / operating[0] for s in speeds if s < operating[0]]
+            margins += [abs(s - operating[1]) / operating[1] for s in speeds if s > operating[1]]
+            text = f"no critical speed inside; nearest {100 * min(margins):.3g} % away"
+            items.append(("operating range", text, "good"))
+    found = [p for p in data.peaks if p.found and p.direction == "forward"]
+    if data.has_unbalance and found:
+        top = max(found, key=lambda p: p.amplitude)
+        where = data.positions[top.position].label
+        if math.isinf(top.amplitude):
+            text = f"unbounded (undamped) at the critical speeds; {where}"
+        else:
+            text = f"{top.amplitude:.4g} m at {where}, {top.speed:.6g} rad/s"
+        items.append(("largest resonance peak", text, ""))
+    if data.has_unbalance and data.near:
+        worst = max(data.near, key=lambda n: n.stress.max_reduced)
+        stress = worst.stress
+        text = (
+            f"{stress.max_reduced / 1e6:.4g} MPa at x = {stress.x_max:.4g} m "
+            f"(near F{worst.mode}, {worst.speed:.6g} rad/s)"
+        )
+        state = ""
+        allowable = data.options.allowable_stress
+        if allowable is not None:
+            ratio = stress.max_reduced / allowable
+            text += f"; {100 * ratio:.3g} % of the allowable"
+            state = "bad" if ratio > 1 else "good"
+        items.append(("largest reduced stress", text, state))
+    count = len(data.warnings)
+    items.append(
+        (
+            "warnings",
+            f"{count} numerical, {len(data.notes)} notes" if count or data.notes else "none",
+            "bad" if count else "",
+        )
+    )
+    return items
+
+
+def _glance(data: ReportData) -> str:
+    cells = "".join(
+        f'<div class="{state}"><b>{escape(what)}</b><span>{escape(value)}</span></div>'
+        for what, value, state in highlights(data)
+    )
+    return f'<div class="glance">{cells}</div>'
+
+
+def _section(key: str, heading: str, parts: Sequence[str]) -> str:
+    return f'<section id="{key}">\n<h2>{escape(heading)}</h2>\n' + "\n".join(parts) + "\n</section>"
+
+
+def _p(text: str) -> str:
+    return f'<p class="lead">{escape(text)}</p>'
+
+
+def _warnings(data: ReportData) -> list[str]:
+    parts = []
+    if data.warnings:
+        items = "".join(f'<li class="numerical">{escape(w)}</li>' for w in data.warnings)
+        parts += [
+            _p(
+                "Numerical trouble the analyses met (near-singular points, roots close "
+                "together, an ill-conditioned chain method, a root count that did not match). "
+                "The results around them deserve a second look."
+            ),
+            f'<ul class="warnings" id="numerical-warnings">{items}</ul>',
+        ]
+    else:
+        parts.append(
+            '<p class="lead" id="numerical-warnings">The analyses raised no numerical warning.</p>'
+        )
+    if data.notes:
+        items = "".join(f"<li>{escape(n)}</li>" for n in data.notes)
+        parts += [
+            "<h3>Notes on the results</h3>",
+            f'<ul class="warnings" id="notes">{items}</ul>',
+        ]
+    return parts
+
+
+def render_html(data: ReportData, specs: Sequence[FigureSpec]) -> str:
+    """The page, as text."""
+    all_tables = tables(data)
+    by_section: dict[str, list[str]] = {}
+    for spec in specs:
+        by_section.setdefault(spec.section, []).append(_figure(spec))
+    rotor = data.rotor
+    name = rotor.name or data.source or "rotor"
+    low, high = data.options.speed_range
+    sections = []
+    sections.append(
+        _section(
+            "summary",
+            "At a glance",
+            [_glance(data)],
+        )
+    )
+    model = [
+        _p(
+            f"{len(rotor.segments)} shaft segments, {len(rotor.disks)} disks and "
+            f"{len(rotor.bearings)} bearings; total mass {rotor.mass:.6g} kg, shaft length "
+            f"{rotor.length:.6g} m. {rotor.beam.capitalize()} beam theory, shaft gyroscopic "
+            f"moment {'included' if rotor.shaft_gyroscopic else 'neglected'}."
+        ),
+        *by_section.get("model", []),
+        _table(all_tables["model"]),
+        _table(all_tables["segments"]),
+    ]
+    if rotor.disks:
+        model.append(_table(all_tables["disks"]))
+    model += [_table(all_tables["bearings"]), "<h3>Analysis options</h3>"]
+    model.append(_table(all_tables["options"]))
+    sections.append(_section("model", "Model", model))
+    reading = (
+        "damped critical speeds: the spin speeds at which a damped whirl frequency equals "
+        "the spin speed, with the logarithmic decrement of that whirl"
+        if data.damped
+        else "undamped critical speeds: the spin speeds at which a natural whirl frequency "
+        "equals the spin speed"
+    )
+    sections.append(
+        _section(
+            "critical-speeds",
+            "Critical speeds",
+            [
+                _p(
+                    f"The lowest {data.options.modes} forward and backward {reading}, with "
+                    "and without the shaft's own gyroscopic moment (GM), as in the paper's "
+                    "Tables 2-3."
+                ),
+                _table(all_tables["critical_speeds"]),
+            ],
+        )
+    )
+    sections.append(
+        _section(
+            "campbell",
+            "Campbell diagram",
+            [
+                _p(
+                    f"Whirl frequencies from {low:.6g} to {high:.6g} rad/s; a critical "
+                    "speed is where a branch crosses the 1X line."
+                ),
+                *by_section.get("campbell", []),
+            ],
+        )
+    )
+    response = [
+        _p(
+            f"Synchronous response to the disks' unbalance at every disk and bearing, "
+            f"{data.forward.speed.size} speeds from {low:.6g} to {high:.6g} rad/s, dense "
+            "around each critical speed so that the sharp resonances are resolved."
+        )
+        if data.has_unbalance
+        else _p("No disk is unbalanced: the unbalance response is zero.")
+    ]
+    response += by_section.get("response", [])
+    if data.has_unbalance:
+        response.append(_table(all_tables["peaks"]))
+        if "operating_response" in all_tables:
+            response.append(_table(all_tables["operating_response"]))
+    sections.append(_section("response", "Unbalance response", response))
+    sections.append(
+        _section(
+            "shaft",
+            "Response along the shaft and mode shapes",
+            [
+                _p(
+                    "The deflected shaft near each forward critical speed, and the whirling "
+                    "mode shapes at the critical speeds (largest |W| = 1)."
+                ),
+                *by_section.get("shaft", []),
+            ],
+        )
+    )
+    stresses = [
+        _p(
+            "Stress amplitudes along the shaft near each forward critical speed and their "
+            "maxima (the paper's Table 4)"
+            + (
+                f", compared with the allowable {data.options.allowable_stress / 1e6:.4g} MPa."
+                if data.options.allowable_stress is not None
+                else "; the model gives no allowable stress ([analysis] allowable_stress)."
+            )
+        ),
+        *by_section.get("stresses", []),
+    ]
+    if data.has_unbalance and data.near:
+        stresses.append(_table(all_tables["max_stress"]))
+    sections.append(_section("stresses", "Stresses", stresses))
+    sections.append(_section("warnings", "Warnings and notes", _warnings(data)))
+    files = "".join(
+        f'<li><a href="data/{escape(n)}">{escape(n)}</a>: {escape(d)}</li>'
+        for n, d in DATA_FILES.items()
+    )
+    sections.append(
+        '<section id="files"><h3>Data files</h3><ul>'
+        + files
+        + "<li>one CSV per table, linked from its caption</li></ul></section>"
+    )
+    nav = "\n".join(f'<li><a href="#{key}">{escape(title)}</a></li>' for key, title in SECTIONS)
+    source = f"model file {data.source}" if data.source else "model built in Python"
+    return PAGE.substitute(
+        version=escape(__version__),
+        title=escape(f"rotorbeam report: {name}"),
+        heading=escape(name),
+        source=escape(source),
+        nav=nav,
+        css=CSS,
+        body="\n".join(sections),
+    )

@@ -1,0 +1,396 @@
+"""The report's tables, built once from :class:`ReportData` and written as HTML and CSV.
+
+A :class:`Table` holds plain values (float, int, str or None) under headers that
+carry their units; the HTML page and the CSV file show the same values, so the
+numbers a reader sees are the numbers a program reads.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from rotorbeam.report.collect import RANGE_MARGIN, ReportData
+
+__all__ = ["Table", "tables", "critical_rows", "peak_table", "stress_table"]
+
+RPM = 2.0 * math.pi / 60.0  # rad/s per rpm
+
+
+@dataclass(frozen=True)
+class Table:
+    """A table of the report.
+
+    Attributes
+    ----------
+    key : str
+        Name of its CSV file (``data/<key>.csv``) and its HTML id.
+    title : str
+        Caption.
+    columns : tuple of str
+        Headers, each with its unit in brackets.
+    rows : tuple of tuple
+        Values: float, int, str or None (nothing to show).
+    note : str
+        A sentence under the table.
+    """
+
+    key: str
+    title: str
+    columns: tuple[str, ...]
+    rows: tuple[tuple[object, ...], ...]
+    note: str = ""
+
+    def column(self, name: str) -> list[object]:
+        """The values of one column."""
+        k = self.columns.index(name)
+        return [row[k] for row in self.rows]
+
+
+def segments_table(data: ReportData) -> Table:
+    rotor = data.rotor
+    ends = rotor.segment_ends
+    rows = []
+    for i, s in enumerate(rotor.segments):
+        rows.append(
+            (
+                i + 1,
+                ends[i],
+                ends[i + 1],
+                s.length,
+                s.diameter * 1e3,
+                s.inner_diameter * 1e3,
+                s.material.name,
+                s.material.E / 1e9,
+                s.material.G / 1e9,
+                s.material.rho,
+                s.kappa,
+                s.mass,
+            )
+        )
+    columns = (
+        "#",
+        "from x [m]",
+        "to x [m]",
+        "length [m]",
+        "d [mm]",
+        "d_in [mm]",
+        "material",
+        "E [GPa]",
+        "G [GPa]",
+        "rho [kg/m^3]",
+        "shear coefficient [-]",
+        "mass [kg]",
+    )
+    return Table("segments", "Shaft segments", columns, tuple(rows))
+
+
+def _station_of(data: ReportData, x: float) -> int:
+    return int(np.argmin(np.abs(data.layout.x - x)))
+
+
+def disks_table(data: ReportData) -> Table:
+    rows = []
+    for i, d in enumerate(data.rotor.disks):
+        rows.append(
+            (
+                i + 1,
+                d.x,
+                _station_of(data, d.x),
+                d.mass,
+                d.Jd,
+                d.Jp,
+                d.eccentricity * 1e6,
+                math.degrees(d.phase),
+                d.mass * d.eccentricity * 1e6,
+            )
+        )
+    columns = (
+        "#",
+        "x [m]",
+        "station",
+        "mass [kg]",
+        "Jd [kg m^2]",
+        "Jp [kg m^2]",
+        "eccentricity [um]",
+        "phase [deg]",
+        "unbalance m e [g mm]",
+    )
+    return Table("disks", "Disks", columns, tuple(rows))
+
+
+def bearings_table(data: ReportData) -> Table:
+    rows = []
+    for i, b in enumerate(data.rotor.bearings):
+        rows.append((i + 1, b.x, _station_of(data, b.x), b.k, b.c))
+    columns = ("#", "x [m]", "station", "k [N/m]", "c [N s/m]")
+    note = "k = inf is a rigid support." if any(b.rigid for b in data.rotor.bearings) else ""
+    return Table("bearings", "Bearings (isotropic)", columns, tuple(rows), note)
+
+
+def model_table(data: ReportData) -> Table:
+    rotor = data.rotor
+    lay = data.layout
+    disks = rotor.mass - rotor.shaft_mass
+    rows = (
+        ("shaft length", rotor.length, "m"),
+        ("shaft mass", rotor.shaft_mass, "kg"),
+        ("disk mass", disks, "kg"),
+        ("total mass", rotor.mass, "kg"),
+        ("segments", len(rotor.segments), ""),
+        ("disks", len(rotor.disks), ""),
+        ("bearings", len(rotor.bearings), ""),
+        ("stations (solver)", lay.n_stations, ""),
+        ("fields (uniform pieces, each solved exactly)", lay.n_fields, ""),
+        ("beam theory", rotor.beam, ""),
+        ("shaft gyroscopic moment", "included" if rotor.shaft_gyroscopic else "neglected", ""),
+    )
+    return Table("model", "Model", ("quantity", "value", "unit"), rows)
+
+
+def options_table(data: ReportData) -> Table:
+    o = data.options
+    low, high = o.speed_range
+    clusters = data.forward.speed.size - o.speed_points
+    rows = [
+        (
+            "speed range",
+            f"{low:.6g} to {high:.6g}",
+            "rad/s",
+            "model file"
+            if o.speed_range_given
+            else f"default: 0 to {RANGE_MARGIN:g} x the highest critical speed found",
+        ),
+        (
+            "sweep points",
+            data.forward.speed.size,
+            "",
+            f"{o.speed_points} uniform + {max(clusters, 0)} clustered at the critical speeds",
+        ),
+        ("modes of each direction", o.modes, "", ""),
+        ("Campbell diagram points", data.campbell.speed.size, "", ""),
+        (
+            "operating range",
+            "none"
+            if o.operating_range is None
+            else f"{o.operating_range[0]:.6g} to {o.operating_range[1]:.6g}",
+            "rad/s" if o.operating_range is not None else "",
+            "",
+        ),
+        (
+            "allowable stress",
+            "none" if o.allowable_stress is None else o.allowable_stress / 1e6,
+            "MPa" if o.allowable_stress is not None else "",
+            "reduced (von Mises) stress amplitude",
+        ),
+    ]
+    return Table(
+        "options", "Analysis options", ("option", "value", "unit", "where from"), tuple(rows)
+    )
+
+
+def _margin(speed: float, operating_range: tuple[float, float] | None) -> float | None:
+    """Separation of a critical speed from the operating range, % of the nearest edge."""
+    if operating_range is None or not np.isfinite(speed):
+        return None
+    low, high = operating_range
+    if speed < low:
+        return 100.0 * (low - speed) / low
+    if speed > high:
+        return 100.0 * (speed - high) / high
+    return 0.0
+
+
+def critical_rows(data: ReportData) -> Table:
+    """Critical speeds, forward and backward, with and without the shaft's gyroscopic
+    moment (the paper's Tables 2-3), log decrements where damped."""
+    main = data.critical
+    bare = data.critical_no_gyroscopic
+    damped = data.damped
+    disk = data.positions[0] if data.positions and data.positions[0].kind == "disk" else None
+    peak = disk is not None and damped
+    operating = data.options.operating_range
+    columns = ["whirl", "mode", "critical speed [rad/s]", "critical speed [rpm]"]
+    if damped:
+        columns.append("log decrement [-]")
+    if peak:
+        columns.append("resonance peak at disk 1 [rad/s]")
+        readings = {
+            d: {p.mode: p.speed if p.found else None for p in data.peaks_at(0, d)}
+            for d in ("forward", "backward")
+        }
+    columns.append("shaft GM neglected [rad/s]")
+    if damped:
+        columns.append("log decrement, GM neglected [-]")
+    columns.append("shaft GM effect [%]")
+    if operating is not None:
+        columns.append("separation margin [%]")
+    rows = []
+    for direction in ("forward", "backward"):
+        speeds = main.direction(direction)
+        others = bare.direction(direction)
+        for k, speed in enumerate(speeds):
+            row: list[object] = [direction, k + 1, float(speed), float(speed / RPM)]
+            if damped:
+                row.append(float(main.log_dec(direction)[k]))
+            if peak:
+                row.append(readings[direction].get(k + 1))
+            other = float(others[k]) if k < others.size else None
+            row.append(other)
+            if damped:
+                decs = bare.log_dec(direction)
+                row.append(float(decs[k]) if decs is not None and k < decs.size else None)
+            row.append(None if other is None else 100.0 * (float(speed) - other) / other)
+            if operating is not None:
+                row.append(_margin(float(speed), operating))
+            rows.append(tuple(row))
+    reading = "damped (roots of the characteristic function)" if damped else "undamped"
+    note = (
+        f"Critical speeds: {reading}, shaft gyroscopic moment (GM) "
+        f"{'included' if data.rotor.shaft_gyroscopic else 'neglected'} in the model as given."
+    )
+    if peak:
+        note += (
+            " The resonance peak reading is the peak of the unbalance response at disk 1 "
+            "(the paper's RP column; backward: the backward-whirl response); none for a "
+            "critical speed outside the speed range or without a peak there."
+        )
+    if operating is not None:
+        note += " Separation margin: distance to the nearest edge of the operating range."
+    return Table("critical_speeds", "Critical speeds", tuple(columns), tuple(rows), note)
+
+
+def peak_table(data: ReportData) -> Table:
+    """Resonance peaks at every disk and bearing, both whirl directions."""
+    rows = []
+    tops = {
+        d: data.response(d).amplitude.max(axis=0) if data.response(d).speed.size else None
+        for d in ("forward", "backward")
+    }
+    for peak in data.peaks:
+        position = data.positions[peak.position]
+        top = tops[peak.direction][peak.position]
+        amplitude = peak.amplitude if peak.found else None
+        if amplitude is not None and math.isinf(amplitude):
+            db = None
+        elif amplitude is not None and top > 0:
+            db = 20 * math.log10(amplitude / top)
+        else:
+            db = None
+        rows.append(
+            (
+                position.label,
+                position.x,
+                peak.direction,
+                peak.mode,
+                peak.critical_speed,
+                peak.speed if peak.found else None,
+                amplitude,
+                db,
+            )
+        )
+    columns = (
+        "position",
+        "x [m]",
+        "whirl",
+        "mode",
+        "critical speed [rad/s]",
+        "peak speed [rad/s]",
+        "peak amplitude [m]",
+        "peak [dB]",
+    )
+    note = (
+        "Peaks are read off dense clusters of the sweep around each critical speed "
+        "(a few hundred speeds within a few half-power widths 2 zeta Omega). No value: the "
+        "response has no peak there (a node of the mode, or too much damping)."
+    )
+    if not data.damped:
+        note = "Undamped rotor: the response at a critical speed is unbounded (inf)."
+    return Table("peaks", "Resonance peaks of the unbalance response", columns, tuple(rows), note)
+
+
+def operating_table(data: ReportData) -> Table | None:
+    """Largest response at each position inside the operating range."""
+    if data.options.operating_range is None or not data.has_unbalance:
+        return None
+    low, high = data.options.operating_range
+    speed = data.forward.speed
+    inside = (speed >= low) & (speed <= high)
+    if not inside.any():
+        return None
+    rows = []
+    for p, position in enumerate(data.positions):
+        amplitude = data.forward.amplitude[inside, p]
+        k = int(np.argmax(amplitude))
+        rows.append((position.label, position.x, float(amplitude[k]), float(speed[inside][k])))
+    columns = ("position", "x [m]", "largest amplitude [m]", "at speed [rad/s]")
+    return Table(
+        "operating_response",
+        f"Unbalance response in the operating range {low:.6g}-{high:.6g} rad/s",
+        columns,
+        tuple(rows),
+    )
+
+
+def stress_table(data: ReportData) -> Table:
+    """Largest reduced stress along the shaft near each forward critical speed (Table 4)."""
+    allowable = data.options.allowable_stress
+    columns = [
+        "mode",
+        "critical speed [rad/s]",
+        "evaluated at [rad/s]",
+        "max reduced stress [MPa]",
+        "at x [m]",
+        "max bending stress [MPa]",
+        "max shear stress [MPa]",
+    ]
+    if allowable is not None:
+        columns += ["allowable [MPa]", "utilisation [%]", "verdict"]
+    rows = []
+    for item in data.near:
+        s = item.stress
+        row: list[object] = [
+            item.mode,
+            item.critical_speed,
+            item.speed,
+            s.max_reduced / 1e6,
+            s.x_max,
+            float(s.sigma.max()) / 1e6,
+            float(s.tau.max()) / 1e6,
+        ]
+        if allowable is not None:
+            ratio = s.max_reduced / allowable
+            row += [allowable / 1e6, 100.0 * ratio, "exceeds" if ratio > 1 else "ok"]
+        rows.append(tuple(row))
+    note = (
+        "Stress amplitudes of the paper's eq. (19): bending |M| / W_b at the outer fibre, "
+        "average shear |Q| / S and the reduced (von Mises) sqrt(sigma^2 + 3 tau^2); axial "
+        "and torsional loads neglected."
+    )
+    if not data.damped:
+        note += " Undamped rotor: evaluated just below each critical speed, where they are finite."
+    return Table(
+        "max_stress",
+        "Maximum reduced stress near each forward critical speed",
+        tuple(columns),
+        tuple(rows),
+        note,
+    )
+
+
+def tables(data: ReportData) -> dict[str, Table]:
+    """Every table of the report, by key, in reading order."""
+    items = [
+        model_table(data),
+        options_table(data),
+        segments_table(data),
+        disks_table(data),
+        bearings_table(data),
+        critical_rows(data),
+        peak_table(data),
+        operating_table(data),
+        stress_table(data),
+    ]
+    return {t.key: t for t in items if t is not None}

@@ -1,0 +1,447 @@
+"""The report: every example rendered, its page and files checked against the API."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import multiprocessing
+import warnings
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, replace
+from html.parser import HTMLParser
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import rotorbeam as rb
+from rotorbeam.cli import _ProgressBar, main
+from rotorbeam.report import build_report, collect, sweep_speeds, write_report
+from rotorbeam.report.collect import UNDAMPED_CLOSEST, with_analysis
+from rotorbeam.report.data import DATA_FILES
+from rotorbeam.report.html import SECTIONS, format_value
+
+from conftest import EXAMPLES
+
+NAMES = sorted(p.stem for p in EXAMPLES.glob("*.toml"))
+#: Fewer uniform speeds than the examples ask for: the peaks come from the clusters.
+SPEED_POINTS = 240
+
+
+class Page(HTMLParser):
+    """What the tests read off a page: sections, images, links, table cells."""
+
+    def __init__(self, text: str) -> None:
+        super().__init__()
+        self.sections: list[str] = []
+        self.images: list[str] = []
+        self.links: list[str] = []
+        self.tables: dict[str, list[list[tuple[str, str | None]]]] = {}
+        self._table: str | None = None
+        self._cell: list[str] | None = None
+        self._value: str | None = None
+        self.feed(text)
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        if tag == "section":
+            self.sections.append(a.get("id", ""))
+        elif tag == "img":
+            self.images.append(a["src"])
+        elif tag == "a" and "href" in a:
+            self.links.append(a["href"])
+        elif tag == "table":
+            self._table = a["id"].removeprefix("table-")
+            self.tables[self._table] = []
+        elif tag == "tr" and self._table is not None:
+            self.tables[self._table].append([])
+        elif tag in ("td", "th") and self._table is not None:
+            self._cell, self._value = [], a.get("data-value")
+
+    def handle_endtag(self, tag):
+        if tag in ("td", "th") and self._cell is not None:
+            self.tables[self._table][-1].append(("".join(self._cell).strip(), self._value))
+            self._cell = None
+        elif tag == "table":
+            self._table = None
+
+    def handle_data(self, data):
+        if self._cell is not None:
+            self._cell.append(data)
+
+    def table(self, key: str) -> tuple[list[str], list[list[tuple[str, str | None]]]]:
+        rows = self.tables[key]
+        return [text for text, _ in rows[0]], rows[1:]
+
+    def column(self, key: str, name: str) -> list[float | None]:
+        headers, rows = self.table(key)
+        k = headers.index(name)
+        return [None if row[k][1] is None else float(row[k][1]) for row in rows]
+
+
+@dataclass(frozen=True)
+class Built:
+    rotor: rb.Rotor
+    data: rb.report.ReportData
+    folder: Path
+    page: Page
+    html: str
+    warned: tuple[str, ...]
+
+
+def _build(name: str, folder: Path):
+    """Render one example's report (in a worker process); returns its data and warnings."""
+    rotor = with_analysis(rb.load_model(EXAMPLES / f"{name}.toml"), speed_points=SPEED_POINTS)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        data, _ = build_report(rotor, folder, source=f"examples/{name}.toml")
+    return data, tuple(f"{w.category.__name__}: {w.message}" for w in caught)
+
+
+@pytest.fixture(scope="module")
+def reports(tmp_path_factory) -> dict[str, Built]:
+    """Every example's report, rendered two at a time (the slowest first)."""
+    folders = {name: tmp_path_factory.mktemp(name) for name in NAMES}
+    order = sorted(NAMES, key=lambda n: n != "compressor_6stage")
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(2, mp_context=context) as pool:
+        futures = {name: pool.submit(_build, name, folders[name]) for name in order}
+        results = {name: future.result() for name, future in futures.items()}
+    built = {}
+    for name in NAMES:
+        data, warned = results[name]
+        html = (folders[name] / "index.html").read_text(encoding="utf-8")
+        built[name] = Built(data.rotor, data, folders[name], Page(html), html, warned)
+    return built
+
+
+@pytest.fixture(params=NAMES)
+def report(request, reports) -> Built:
+    return reports[request.param]
+
+
+def test_the_realistic_machine_is_not_a_toy():
+    rotor = rb.load_model(EXAMPLES / "compressor_6stage.toml")
+    assert len(rotor.segments) >= 20 and len(rotor.disks) >= 6
+    assert any(s.inner_diameter > 0 for s in rotor.segments)
+    assert rotor.analysis.operating_range is not None
+
+
+def test_every_section_in_reading_order(report):
+    assert report.page.sections[: len(SECTIONS)] == [key for key, _ in SECTIONS]
+    for _, heading in SECTIONS:
+        assert f"<h2>{heading}</h2>" in report.html
+
+
+def test_every_figure_is_a_non_empty_file_referenced_from_the_page(report):
+    figures = report.folder / "figures"
+    files = sorted(p.name for p in figures.iterdir())
+    assert files, "no figures"
+    for name in files:
+        path = figures / name
+        assert path.stat().st_size > 1000, name
+        assert f"figures/{name}" in report.page.images + report.page.links, name
+        head = path.read_bytes()[:64]
+        assert (
+            head.startswith(b"\x89PNG")
+            if name.endswith(".png")
+            else b"<svg" in head or (head.startswith(b"<?xml"))
+        )
+    for src in report.page.images:
+        assert (report.folder / src).is_file(), src
+        assert src.endswith(".png") and (report.folder / src).with_suffix(".svg").is_file()
+    keys = {Path(src).stem for src in report.page.images}
+    expected = {"rotor", "campbell", "mode_shapes"}
+    if report.data.has_unbalance:
+        expected |= {"bode_disks", "bode_bearings", "response_db", "polar"}
+        expected |= {"shaft_response", "stresses"}
+    assert keys == expected
+
+
+def test_every_data_file_is_written_and_linked(report):
+    data = report.folder / "data"
+    names = {p.name for p in data.iterdir()}
+    tables = {f"{k}.csv" for k in json.loads((data / "report.json").read_text())["tables"]}
+    assert names == set(DATA_FILES) | tables
+    for name in names:
+        assert (data / name).stat().st_size > 0
+        assert f"data/{name}" in report.page.links, name
+    for href in report.page.links:
+        assert not href.startswith(("http:", "https:", "//")), href
+        if not href.startswith("#"):
+            assert (report.folder / href).is_file(), href
+    for name in names - {"report.json", "model.toml"}:
+        rows = list(csv.reader(io.StringIO((data / name).read_text())))
+        assert len(rows) >= 2 and all(len(r) == len(rows[0]) for r in rows), name
+
+
+def test_model_summary_matches_the_model(report):
+    rotor, page = report.rotor, report.page
+    _, rows = page.table("model")
+    values = {row[0][0]: row[1] for row in rows}
+    assert float(values["total mass"][1]) == rotor.mass
+    assert float(values["shaft length"][1]) == rotor.length
+    assert page.column("segments", "length [m]") == [s.length for s in rotor.segments]
+    assert page.column("bearings", "k [N/m]") == [b.k for b in rotor.bearings]
+    if rotor.disks:
+        assert page.column("disks", "mass [kg]") == [d.mass for d in rotor.disks]
+    assert rb.load_model(report.folder / "data" / "model.toml") == rotor
+
+
+def test_table_text_shows_the_exact_values_rounded(report):
+    for key in report.page.tables:
+        _, rows = report.page.table(key)
+        for row in rows:
+            for text, value in row:
+                if value is not None:
+                    assert text == format_value(float(value)), (key, text, value)
+
+
+def test_critical_speeds_equal_the_api(report):
+    rotor, page, data = report.rotor, report.page, report.data
+    modes = rotor.analysis.modes
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rb.RotorbeamWarning)
+        api = rb.critical_speeds(rotor, count=modes)
+        bare = rb.critical_speeds(rotor.with_options(shaft_gyroscopic=False), count=modes)
+    expected = np.concatenate([api.forward, api.backward])
+    np.testing.assert_allclose(
+        page.column("critical_speeds", "critical speed [rad/s]"), expected, rtol=1e-12
+    )
+    np.testing.assert_allclose(
+        page.column("critical_speeds", "shaft GM neglected [rad/s]"),
+        np.concatenate([bare.forward, bare.backward]),
+        rtol=1e-12,
+    )
+    headers, _ = page.table("critical_speeds")
+    if rotor.damped:
+        np.testing.assert_allclose(
+            page.column("critical_speeds", "log decrement [-]"),
+            np.concatenate([api.forward_log_dec, api.backward_log_dec]),
+            rtol=1e-10,
+        )
+    else:
+        assert "log decrement [-]" not in headers
+    # The Campbell diagram's crossings are the same critical speeds.
+    for crossing in data.campbell.crossings:
+        speeds = api.direction(crossing.direction)
+        assert np.min(np.abs(speeds - crossing.speed)) < 1e-8 * crossing.speed
+    # The mode shapes are taken at them.
+    assert len(data.modes) == expected.size
+    for mode in data.modes:
+        assert np.min(np.abs(api.direction(mode.direction) - mode.speed)) < 1e-8 * mode.speed
+
+
+def test_mode_shapes_equal_the_api(reports):
+    data = reports["kandouci2024"].data
+    api = rb.critical_mode_shapes(data.rotor, count=data.options.modes)
+    assert [m.direction for m in api] == [m.direction for m in data.modes]
+    for mine, theirs in zip(data.modes, api, strict=True):
+        assert abs(mine.eigenvalue - theirs.eigenvalue) < 1e-12 * abs(theirs.eigenvalue)
+        np.testing.assert_allclose(mine.W, theirs.W, atol=1e-9)
+
+
+def test_resonance_peaks_equal_the_api_peak_reading(report):
+    rotor, data, page = report.rotor, report.data, report.page
+    if not rotor.damped:
+        assert all(math.isinf(p.amplitude) for p in data.peaks)
+        return
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rb.RotorbeamWarning)  # a mode without a peak there
+        reading = rb.critical_speeds(
+            rotor, count=rotor.analysis.modes, method="peak", at=rotor.disks[0].x
+        )
+    for direction in ("forward", "backward"):
+        mine = np.array([p.speed for p in data.peaks_at(0, direction)])
+        critical = data.critical.direction(direction)
+        low, high = data.options.speed_range
+        inside = (critical >= low) & (critical <= high)
+        api = reading.direction(direction)[inside]
+        # Within a thousandth of the half-power width 2 zeta Omega of each peak.
+        width = critical[inside] * data.critical.log_dec(direction)[inside] / np.pi
+        assert np.array_equal(np.isnan(mine), np.isnan(api))
+        assert np.all(np.abs(mine - api)[~np.isnan(api)] < 1e-3 * width[~np.isnan(api)])
+    found = [p for p in data.peaks if p.found]
+    speeds = np.array([p.speed for p in found])
+    positions = [data.positions[p.position].x for p in found]
+    for direction in ("forward", "backward"):
+        pick = [i for i, p in enumerate(found) if p.direction == direction]
+        response = rb.unbalance_response(rotor, speeds[pick], at=positions, direction=direction)
+        exact = response.amplitude[np.arange(len(pick)), [found[i].position for i in pick]]
+        np.testing.assert_array_equal([found[i].amplitude for i in pick], exact)
+    assert data.positions[0].x == rotor.disks[0].x
+    shown = page.column("peaks", "peak speed [rad/s]")
+    assert shown == [p.speed if p.found else None for p in data.peaks]
+    rp = page.column("critical_speeds", "resonance peak at disk 1 [rad/s]")
+    assert [v for v in rp if v is not None] == [
+        p.speed for d in ("forward", "backward") for p in data.peaks_at(0, d) if p.found
+    ]
+
+
+def test_response_files_equal_the_api(report):
+    rotor, data = report.rotor, report.data
+    if not data.has_unbalance:
+        return
+    with (report.folder / "data" / "response_forward.csv").open() as handle:
+        rows = list(csv.reader(handle))
+    header, body = rows[0], rows[1:]
+    pick = body[:: max(1, len(body) // 7)]
+    speeds = np.array([float(r[0]) for r in pick])
+    response = rb.unbalance_response(rotor, speeds, at=[p.x for p in data.positions])
+    for p, position in enumerate(data.positions):
+        k = header.index(f"{position.label} |W| [m]")
+        np.testing.assert_array_equal([float(r[k]) for r in pick], response.amplitude[:, p])
+        np.testing.assert_array_equal([float(r[k + 1]) for r in pick], response.phase[:, p])
+    # The uniform grid is in the sweep, and the sweep is dense at each critical speed.
+    low, high = data.options.speed_range
+    uniform = np.linspace(low, high, SPEED_POINTS)
+    uniform = uniform[uniform > 0]
+    if not rotor.damped:  # except where an undamped critical speed would be hit
+        critical = np.concatenate([data.critical.forward, data.critical.backward])
+        gap = np.abs(uniform[:, None] / critical[None, :] - 1).min(axis=1)
+        uniform = uniform[gap >= UNDAMPED_CLOSEST]
+    assert np.isin(uniform, data.forward.speed).all()
+    if rotor.damped:
+        widths = data.critical.forward * data.critical.forward_log_dec / np.pi  # 2 zeta Omega
+        for speed, width in zip(data.critical.forward, widths, strict=True):
+            if low <= speed <= high:
+                assert (np.abs(data.forward.speed - speed) <= 4 * width).sum() >= 190
+
+
+def test_stress_table_equals_the_api(report):
+    rotor, data, page = report.rotor, report.data, report.page
+    if not data.has_unbalance:
+        return
+    at = page.column("max_stress", "evaluated at [rad/s]")
+    stress = page.column("max_stress", "max reduced stress [MPa]")
+    where = page.column("max_stress", "at x [m]")
+    assert len(at) == data.critical.forward.size
+    for speed, value, x in zip(at, stress, where, strict=True):
+        exact = rb.shaft_stresses(rotor, speed)
+        assert value == exact.max_reduced / 1e6 and x == exact.x_max
+    expected = data.critical.forward if rotor.damped else 0.99 * data.critical.forward
+    np.testing.assert_allclose(at, expected, rtol=1e-15)
+    allowable = rotor.analysis.allowable_stress
+    headers, rows = page.table("max_stress")
+    if allowable is None:
+        assert "verdict" not in headers
+    else:
+        verdicts = [row[headers.index("verdict")][0] for row in rows]
+        assert verdicts == ["exceeds" if v > allowable / 1e6 else "ok" for v in stress]
+
+
+def test_warnings_are_on_the_page_and_issued_once(report):
+    data = report.data
+    assert list(report.warned) == [f"RotorbeamWarning: {w}" for w in data.warnings], (
+        "each numerical warning is issued once, and no other warning"
+    )
+    for text in data.warnings + data.notes:
+        assert text.replace("'", "&#x27;").replace('"', "&quot;") in report.html
+    if not data.warnings:
+        assert "The analyses raised no numerical" in report.html
+
+
+def test_design_notes():
+    """Examples whose results an engineer must be told about."""
+    # c = 2000 N s/m: the paper's rotor goes past its allowable stress at its first two
+    # critical speeds; undamped rotors get the "unbounded" note.
+    rotor = with_analysis(
+        rb.load_model(EXAMPLES / "kandouci2024_c2000.toml"),
+        speed_points=50,
+        operating_range=(1000.0, 1100.0),
+    )
+    data = collect(rotor)
+    notes = " ".join(data.notes)
+    assert "above the allowable" in notes
+    assert "inside the operating range" in notes
+    assert data.options.speed_range == (0.0, 4000.0) and data.options.speed_range_given
+
+
+def test_default_speed_range_covers_the_critical_speeds():
+    rotor = rb.load_model(EXAMPLES / "friswell_5_9_9.toml")
+    rotor = replace(rotor, analysis=replace(rotor.analysis, speed_range=None, speed_points=30))
+    data = collect(rotor)
+    top = max(data.critical.forward.max(), data.critical.backward.max())
+    assert data.options.speed_range == (0.0, 1.25 * top)
+    assert not data.options.speed_range_given
+    assert not any("outside the speed range" in n for n in data.notes)
+    assert "bearings have no damping" in " ".join(data.notes)
+
+
+def test_sweep_grid_clusters():
+    centres, widths = np.array([100.0, 400.0]), np.array([0.2, 1.0])
+    speeds = sweep_speeds((0.0, 500.0), 11, centres, widths, damped=True)
+    assert speeds[0] > 0 and speeds[-1] == 500.0 and np.all(np.diff(speeds) > 0)
+    assert np.isin(np.linspace(50, 500, 10), speeds).all()
+    for c, w in zip(centres, widths, strict=True):
+        assert (np.abs(speeds - c) <= 4 * w).sum() >= 200
+    undamped = sweep_speeds((0.0, 500.0), 11, centres, widths, damped=False)
+    for c in centres:
+        assert np.min(np.abs(undamped - c)) >= UNDAMPED_CLOSEST * c * (1 - 1e-12)
+        assert (np.abs(undamped - c) < 0.01 * c).sum() >= 100
+
+
+def test_a_rotor_without_unbalance(tmp_path):
+    rotor = rb.load_model(EXAMPLES / "friswell_5_9_1.toml")
+    rotor = replace(
+        rotor,
+        disks=tuple(replace(d, eccentricity=0.0) for d in rotor.disks),
+        analysis=replace(rotor.analysis, speed_points=20, modes=1),
+    )
+    data = collect(rotor, campbell_points=5)
+    index = write_report(data, tmp_path, formats=("png",))
+    html = index.read_text()
+    assert "No disk is unbalanced" in html and "no disk has an eccentricity" in html
+    assert sorted(p.name for p in (tmp_path / "figures").iterdir()) == [
+        "campbell.png",
+        "mode_shapes.png",
+        "rotor.png",
+    ]
+
+
+def test_command_line(tmp_path, capsys):
+    folder = tmp_path / "out"
+    model = str(EXAMPLES / "friswell_5_9_9.toml")
+    status = main(["report", model, "-o", str(folder), "--speed-points", "40", "--modes", "1"])
+    out, err = capsys.readouterr()
+    assert status == 0, err
+    assert (folder / "index.html").is_file()
+    assert f"report: {folder / 'index.html'}" in out
+    assert "critical speeds" in out and "largest reduced stress" in out
+    assert len(out.splitlines()) < 30, "one screen"
+    assert err == "", "no progress bar when stderr is not a terminal"
+    document = json.loads((folder / "data" / "report.json").read_text())
+    assert document["options"]["speed_points"] == 40 and document["options"]["modes"] == 1
+
+
+def test_command_line_errors(tmp_path, capsys):
+    status = main(["report", str(tmp_path / "missing.toml"), "-o", str(tmp_path)])
+    assert status == 2 and "cannot read the model file" in capsys.readouterr().err
+    model = str(EXAMPLES / "friswell_5_9_9.toml")
+    status = main(["report", model, "-o", str(tmp_path), "--speed-points", "3"])
+    assert status == 2 and "speed_points" in capsys.readouterr().err
+
+
+class _Terminal(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+def test_progress_bar_only_on_a_terminal():
+    terminal = _Terminal()
+    bar = _ProgressBar(terminal, delay=0.0, width=10)
+    bar("critical speeds", 0.5)
+    assert "[#####.....]  50%  critical speeds" in terminal.getvalue()
+    bar.close()
+    assert terminal.getvalue().endswith("\r")
+    pipe = io.StringIO()
+    bar = _ProgressBar(pipe, delay=0.0)
+    bar("critical speeds", 0.5)
+    bar.close()
+    assert pipe.getvalue() == ""
+    quick = _Terminal()
+    bar = _ProgressBar(quick, delay=60.0)
+    bar("critical speeds", 0.5)
+    assert quick.getvalue() == "", "nothing for work done in a moment"
