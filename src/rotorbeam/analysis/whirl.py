@@ -124,12 +124,16 @@ def _log_delta(lay: Layout, spin: float, solver: SolverName):
     return log_function
 
 
-def _fe_seeds(rotor: Rotor, spin: float, top: float) -> np.ndarray:
-    """Finite-element whirl roots ``omega`` up to ``|Re omega| <= top``."""
+def _fe_seeds(rotor: Rotor, spin: float, top: float, coarse, coarse_roots) -> np.ndarray:
+    """Finite-element whirl roots ``omega`` up to ``|Re omega| <= top``: those of the
+    coarse model when its elements are already short enough, else a finer model's."""
     from rotorbeam.analysis.critical import _wavenumber
     from rotorbeam.fem import fe_model, whirl_eigenvalues
 
     longest = WHIRL_ELEMENT_WAVENUMBER / max(_wavenumber(rotor, top), 1e-12)
+    covered = np.abs(coarse_roots).max(initial=0.0) >= 2.3 * top
+    if np.diff(coarse.x).max() <= longest and covered:
+        return coarse_roots
     model = fe_model(rotor, elements_per_field=2, max_element_length=longest)
     return whirl_eigenvalues(model, spin, up_to=2.3 * top).omega
 
@@ -241,7 +245,7 @@ def whirl_frequencies(
             )
         tops.append(abs(side[count - 1].real))
     top = 1.3 * max(tops)
-    seeds = _fe_seeds(rotor, spin, 1.5 * top)
+    seeds = _fe_seeds(rotor, spin, 1.5 * top, coarse, rough[np.isfinite(rough)])
     # The region of interest: whirl up to 1.6 top and damping up to Im omega = 1.6 top.
     seeds = seeds[np.isfinite(seeds) & (np.abs(seeds.real) <= 1.6 * top)]
     seeds = seeds[seeds.imag <= 1.6 * top]
