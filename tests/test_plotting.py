@@ -91,8 +91,9 @@ def test_files_are_written_as_png_and_svg(results, tmp_path):
     width = int.from_bytes(png[16:20], "big")
     assert width == round(plotting.WIDTH * plotting.STYLE["savefig.dpi"])
     assert b"<svg" in svg[:400] and len(svg) > 10_000
-    again = plotting.save_figure(figure, tmp_path / "again")
-    assert again[1].read_bytes() == svg, "SVG files are reproducible"
+    again = plotting.campbell_figure(results["campbell"], operating_range=(300.0, 350.0))
+    paths = plotting.save_figure(again, tmp_path / "again")
+    assert paths[1].read_bytes() == svg, "the same figure gives the same SVG file"
 
 
 def test_drawing_changes_no_global_state(results, tmp_path):

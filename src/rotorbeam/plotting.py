@@ -204,8 +204,7 @@ def rotor_figure(rotor: Rotor, *, stations: bool = True) -> Figure:
             radius = max(radius, g[0] / 2)
     length = rotor.length
     support = 0.35 * radius + 0.02 * length
-    height = WIDTH * (2 * radius + support + 0.12 * length) / (1.1 * length)
-    figure = _figure(min(max(height, 1.8), 4.5))
+    figure = _figure(3.0)
     ax = figure.subplots()
     ax.set_aspect("equal")
     ax.grid(False)
@@ -265,10 +264,12 @@ def rotor_figure(rotor: Rotor, *, stations: bool = True) -> Figure:
             va="bottom",
             fontsize=7.5,
         )
+    bearing_apex = []
     for n, bearing in enumerate(rotor.bearings, start=1):
         r = max(seg.diameter for seg in _segments_at(rotor, bearing.x)) / 2
         size = support
         apex = -r
+        bearing_apex.append(apex)
         ax.add_patch(
             Polygon(
                 [
@@ -299,23 +300,32 @@ def rotor_figure(rotor: Rotor, *, stations: bool = True) -> Figure:
             va="top",
             fontsize=7.5,
         )
-    low = -radius - support - 0.1 * length
+    bottom = min([-radius] + [b - support for b in bearing_apex])
+    low = bottom - (0.09 if stations else 0.05) * length
     if stations:
-        line = low + 0.035 * length
+        line = bottom - 0.035 * length
+        last = -math.inf
+        row = 0
         for j, x in enumerate(lay.x):
+            # Labels closer than about two characters go on a second row.
+            row = 1 - row if x - last < 0.022 * length and row == 0 else 0
+            last = x
             ax.plot([x, x], [line, line + 0.012 * length], color="0.35", linewidth=0.6)
             ax.annotate(
                 str(j),
                 (x, line),
-                xytext=(0, -1),
+                xytext=(0, -1 - 7 * row),
                 textcoords="offset points",
                 ha="center",
                 va="top",
                 fontsize=6,
                 color="0.35",
             )
+    high = radius + 0.06 * length
     ax.set_xlim(-0.03 * length, 1.03 * length)
-    ax.set_ylim(low, radius + 0.06 * length)
+    ax.set_ylim(low, high)
+    # Equal scales: the height follows from the rotor's proportions (plus labels).
+    figure.set_size_inches(WIDTH, min(max(0.85 * WIDTH * (high - low) / length + 0.9, 1.8), 5.0))
     ax.set_xlabel("axial position x [m]")
     ax.set_ylabel("radius [m]")
     title = "rotor to scale (stations numbered below)" if stations else "rotor to scale"
@@ -385,11 +395,14 @@ def campbell_figure(
             markeredgecolor="k",
             zorder=5,
         )
+        forward = crossing.direction == "forward"
         ax.annotate(
             f"{crossing.speed:.4g}",
             (crossing.speed, crossing.speed),
-            xytext=(4, -9),
+            xytext=(-6, 3) if forward else (6, -3),
             textcoords="offset points",
+            ha="right" if forward else "left",
+            va="bottom" if forward else "top",
             fontsize=7,
         )
     ax.plot(
@@ -403,7 +416,7 @@ def campbell_figure(
     ax.set_ylim(0, top)
     ax.set_ylabel("whirl frequency ω [rad/s]")
     ax.set_title("Campbell diagram (F forward, solid; B backward, dashed)", loc="left")
-    ax.legend(loc="upper left", ncols=2)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     _rpm_axis(ax)
     last = bx if bx is not None else ax
     if bx is not None:
@@ -484,7 +497,7 @@ def bode_figure(
         ax.set_ylim(max(positive.min(), positive.max() * 1e-6) / 2, positive.max() * 3)
     ax.set_ylabel("amplitude |W| [m]")
     ax.set_title(title or "unbalance response (forward whirl)", loc="left")
-    ax.legend(loc="best", ncols=2)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     _rpm_axis(ax)
     bx.set_ylim(-180, 180)
     bx.set_yticks([-180, -90, 0, 90, 180])

@@ -53,21 +53,6 @@ def _warm() -> None:
     import rotorbeam.plotting  # noqa: F401
 
 
-def _lanes(specs, helper: bool) -> tuple[list[str], list[str]]:
-    """Share the figures between this process and the helper, largest first."""
-    if not helper:
-        return [s.key for s in specs], []
-    local: list[str] = []
-    remote: list[str] = []
-    load = [0.4, 0.0]  # this process also writes the data files and the page
-    for spec in sorted(specs, key=lambda s: -s.cost):
-        lane = 0 if load[0] <= load[1] else 1
-        (local if lane == 0 else remote).append(spec.key)
-        load[lane] += spec.cost
-    order = {s.key: i for i, s in enumerate(specs)}
-    return sorted(local, key=order.get), sorted(remote, key=order.get)
-
-
 def write_report(
     data: ReportData,
     folder: str | Path,
@@ -90,7 +75,7 @@ def write_report(
     progress : callable, optional
         ``progress(label, fraction)``, from ``progress_start`` to 1.
     executor : Executor, optional
-        A process pool to draw some of the figures in.
+        A process pool that draws figures too (those it gets to first).
 
     Returns
     -------
@@ -101,10 +86,15 @@ def write_report(
     figures = folder / "figures"
     figures.mkdir(parents=True, exist_ok=True)
     specs = figure_specs(data)
-    local, remote = _lanes(specs, executor is not None)
-    pending = executor.submit(_draw, data, remote, figures, formats) if remote else None
-    steps = len(local) + 2 + (1 if pending else 0)
-    done = 0
+    # The helper takes figures from the front of the queue (largest first), this
+    # process from the back, each figure by whoever gets to it first.
+    queue = sorted(specs, key=lambda spec: -spec.cost)
+    futures = {}
+    if executor is not None:
+        futures = {
+            spec.key: executor.submit(_draw, data, [spec.key], figures, formats) for spec in queue
+        }
+    steps, done = len(specs) + 2, 0
 
     def advance(label: str) -> None:
         nonlocal done
@@ -114,14 +104,17 @@ def write_report(
 
     written = set(write_data(data, folder / "data"))
     advance("data files")
-    for key in local:
-        render(data, key, figures, formats)
-        advance(f"figure {key}")
-    if pending is not None:
-        _, caught = pending.result()
-        for category, message in caught:  # the helper's warnings, issued here
-            warnings.warn(message, category, stacklevel=2)
-        advance("figures")
+    for spec in reversed(queue):
+        future = futures.get(spec.key)
+        if future is None or future.cancel():
+            render(data, spec.key, figures, formats)
+            advance(f"figure {spec.key}")
+    for key, future in futures.items():
+        if not future.cancelled():
+            _, caught = future.result()
+            for category, message in caught:  # the helper's warnings, issued here
+                warnings.warn(message, category, stacklevel=2)
+            advance(f"figure {key}")
     index = folder / "index.html"
     index.write_text(render_html(data, specs), encoding="utf-8")
     drawn = {s.key for s in specs}

@@ -96,8 +96,9 @@ p.lead { color: #333; max-width: 900px; }
 .tablewrap { overflow-x: auto; margin: 8px 0 4px; }
 table { border-collapse: collapse; font-size: 13px; }
 caption { text-align: left; font-weight: bold; padding: 4px 0; }
-th, td { padding: 3px 10px; border-bottom: 1px solid var(--rule); white-space: nowrap; }
-th { background: var(--band); text-align: right; font-weight: 600; }
+th, td { padding: 3px 9px; border-bottom: 1px solid var(--rule); white-space: nowrap; }
+th { background: var(--band); text-align: right; font-weight: 600; white-space: normal;
+     vertical-align: bottom; min-width: 4em; max-width: 10em; }
 th:first-child, td.text { text-align: left; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; }
 td.bad { color: var(--bad); font-weight: bold; }
