@@ -19,7 +19,7 @@ import pytest
 import rotorbeam as rb
 from rotorbeam.cli import _ProgressBar, main
 from rotorbeam.report import build_report, collect, sweep_speeds, write_report
-from rotorbeam.report.collect import UNDAMPED_CLOSEST, with_analysis
+from rotorbeam.report.analyses import UNDAMPED_CLOSEST, with_analysis
 from rotorbeam.report.data import DATA_FILES
 from rotorbeam.report.html import SECTIONS, format_value
 
@@ -445,3 +445,29 @@ def test_progress_bar_only_on_a_terminal():
     bar = _ProgressBar(quick, delay=60.0)
     bar("critical speeds", 0.5)
     assert quick.getvalue() == "", "nothing for work done in a moment"
+
+
+def test_numerical_warnings_are_collected_once_and_shown(monkeypatch, tmp_path):
+    import rotorbeam.report.analyses as analyses
+
+    real = analyses.shaft_stresses
+
+    def troubled(rotor, speed, **kwargs):
+        warnings.warn("chain method ill-conditioned (a test)", rb.RotorbeamWarning, stacklevel=2)
+        warnings.warn("something else", UserWarning, stacklevel=2)
+        return real(rotor, speed, **kwargs)
+
+    monkeypatch.setattr(analyses, "shaft_stresses", troubled)
+    rotor = rb.load_model(EXAMPLES / "friswell_5_9_9.toml")
+    rotor = with_analysis(rotor, speed_points=20, modes=2)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        data = collect(rotor)
+    messages = [(w.category, str(w.message)) for w in caught]
+    assert messages.count((rb.RotorbeamWarning, "chain method ill-conditioned (a test)")) == 1
+    assert messages.count((UserWarning, "something else")) == 2, "other warnings pass through"
+    assert data.warnings == ("chain method ill-conditioned (a test)",)
+    monkeypatch.setattr(analyses, "shaft_stresses", real)
+    html = write_report(data, tmp_path, formats=("png",)).read_text()
+    assert '<li class="numerical">chain method ill-conditioned (a test)</li>' in html
+    assert "1 numerical warning" in html

@@ -17,7 +17,7 @@ import pytest
 
 import rotorbeam as rb
 from rotorbeam.report import build_report
-from rotorbeam.report.collect import with_analysis
+from rotorbeam.report.analyses import with_analysis
 
 from conftest import EXAMPLES
 

@@ -533,7 +533,9 @@ def _report_summary(data, index) -> str:
     if data.damped:
         headers.append("log dec")
     lines += ["critical speeds", _table(headers, rows), ""]
-    if data.has_unbalance:
+    if data.has_unbalance and not data.damped:
+        lines += ["resonance peaks: unbounded at every critical speed (undamped bearings)", ""]
+    elif data.has_unbalance:
         rows = []
         for p, position in enumerate(data.positions):
             peaks = [q for q in data.peaks_at(p) if q.found]
@@ -555,7 +557,7 @@ def _report_summary(data, index) -> str:
 
 def _cmd_report(args: argparse.Namespace) -> None:
     from rotorbeam.report import build_report
-    from rotorbeam.report.collect import with_analysis
+    from rotorbeam.report.analyses import with_analysis
 
     rotor = with_analysis(_load(args), speed_points=args.speed_points, modes=args.modes)
     bar = _ProgressBar()

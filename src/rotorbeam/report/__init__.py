@@ -1,6 +1,6 @@
 """The engineering report: one call from a rotor to a folder an engineer reads.
 
-Stages, one module each: :mod:`~rotorbeam.report.collect` runs the analyses and
+Stages, one module each: :mod:`~rotorbeam.report.analyses` runs the analyses and
 returns a frozen :class:`ReportData`; :mod:`~rotorbeam.report.tables` turns it
 into tables; :mod:`~rotorbeam.report.figures` draws it (with
 :mod:`rotorbeam.plotting`); :mod:`~rotorbeam.report.data` writes the numbers as
@@ -13,8 +13,7 @@ CSV and JSON; :mod:`~rotorbeam.report.html` writes the page;
 >>> data, index = build_report(rotor, "report")  # report/index.html  # doctest: +SKIP
 """
 
-from rotorbeam.report.build import build_report, write_report
-from rotorbeam.report.collect import (
+from rotorbeam.report.analyses import (
     NearCritical,
     Options,
     Peak,
@@ -23,6 +22,7 @@ from rotorbeam.report.collect import (
     collect,
     sweep_speeds,
 )
+from rotorbeam.report.build import build_report, write_report
 from rotorbeam.report.html import highlights
 from rotorbeam.report.tables import Table, tables
 

@@ -14,7 +14,7 @@ from concurrent.futures import Executor, ProcessPoolExecutor
 from pathlib import Path
 
 from rotorbeam.model import Rotor
-from rotorbeam.report.collect import Progress, ReportData, collect
+from rotorbeam.report.analyses import Progress, ReportData, collect
 from rotorbeam.report.data import write_data
 from rotorbeam.report.figures import figure_specs, render
 from rotorbeam.report.html import render_html

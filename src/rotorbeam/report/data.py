@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from rotorbeam.io import dump_model
-from rotorbeam.report.collect import ReportData
+from rotorbeam.report.analyses import ReportData
 from rotorbeam.report.tables import Table, tables
 
 __all__ = ["DATA_FILES", "cell_text", "write_csv", "write_data"]

@@ -11,7 +11,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from rotorbeam.report.collect import ReportData
+from rotorbeam.report.analyses import ReportData
 
 __all__ = ["FigureSpec", "figure_specs", "render"]
 

@@ -15,7 +15,7 @@ from string import Template
 import numpy as np
 
 from rotorbeam import __version__
-from rotorbeam.report.collect import ReportData
+from rotorbeam.report.analyses import ReportData
 from rotorbeam.report.data import DATA_FILES, cell_text
 from rotorbeam.report.figures import FigureSpec
 from rotorbeam.report.tables import RPM, Table, tables
@@ -202,17 +202,21 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
         top = max(found, key=lambda p: p.amplitude)
         where = data.positions[top.position].label
         if math.isinf(top.amplitude):
-            text = f"unbounded (undamped) at the critical speeds; {where}"
+            text = "unbounded at the critical speeds (undamped bearings)"
         else:
             text = f"{top.amplitude:.4g} m at {where}, {top.speed:.6g} rad/s"
         items.append(("largest resonance peak", text, ""))
     if data.has_unbalance and data.near:
         worst = max(data.near, key=lambda n: n.stress.max_reduced)
         stress = worst.stress
-        text = (
-            f"{stress.max_reduced / 1e6:.4g} MPa at x = {stress.x_max:.4g} m "
-            f"(near F{worst.mode}, {worst.speed:.6g} rad/s)"
-        )
+        if data.damped:
+            where = f"near F{worst.mode}, {worst.speed:.6g} rad/s"
+        else:
+            where = (
+                f"at {worst.speed / worst.critical_speed:g} x F{worst.mode}: undamped, "
+                "it depends on that choice"
+            )
+        text = f"{stress.max_reduced / 1e6:.4g} MPa at x = {stress.x_max:.4g} m ({where})"
         state = ""
         allowable = data.options.allowable_stress
         if allowable is not None:
@@ -220,14 +224,10 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
             text += f"; {100 * ratio:.3g} % of the allowable"
             state = "bad" if ratio > 1 else "good"
         items.append(("largest reduced stress", text, state))
-    count = len(data.warnings)
-    items.append(
-        (
-            "warnings",
-            f"{count} numerical, {len(data.notes)} notes" if count or data.notes else "none",
-            "bad" if count else "",
-        )
-    )
+    count, notes = len(data.warnings), len(data.notes)
+    parts = [f"{count} numerical warning{'s' * (count != 1)}"] if count else []
+    parts += [f"{notes} note{'s' * (notes != 1)} on the results"] if notes else []
+    items.append(("warnings", "; ".join(parts) or "none", "bad" if count else ""))
     return items
 
 

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rotorbeam.report.collect import RANGE_MARGIN, ReportData
+from rotorbeam.report.analyses import RANGE_MARGIN, ReportData
 
 __all__ = ["Table", "tables", "critical_rows", "peak_table", "stress_table"]
 
