@@ -224,10 +224,14 @@ def test_critical_speeds_equal_the_api(report):
         )
     else:
         assert "log decrement [-]" not in headers
-    # The Campbell diagram's crossings are the same critical speeds.
-    for crossing in data.campbell.crossings:
-        speeds = api.direction(crossing.direction)
-        assert np.min(np.abs(speeds - crossing.speed)) < 1e-8 * crossing.speed
+    # The Campbell diagram's crossings are the same critical speeds, all of them.
+    low, high = data.options.speed_range
+    for direction in ("forward", "backward"):
+        speeds = api.direction(direction)
+        crossings = [c.speed for c in data.campbell.crossings if c.direction == direction]
+        np.testing.assert_allclose(
+            sorted(crossings), speeds[(speeds > low) & (speeds < high)], rtol=1e-8
+        )
     # The mode shapes are taken at them.
     assert len(data.modes) == expected.size
     for mode in data.modes:
@@ -364,6 +368,7 @@ def test_default_speed_range_covers_the_critical_speeds():
     rotor = replace(rotor, analysis=replace(rotor.analysis, speed_range=None, speed_points=30))
     data = collect(rotor)
     top = max(data.critical.forward.max(), data.critical.backward.max())
+    assert len(data.campbell.crossings) == 6, "the highest critical speed is crossed too"
     assert data.options.speed_range == (0.0, 1.25 * top)
     assert not data.options.speed_range_given
     assert not any("outside the speed range" in n for n in data.notes)

@@ -74,6 +74,11 @@ STYLE: dict[str, Any] = {
     "font.family": "DejaVu Sans",
     "font.size": 9.0,
     "axes.titlesize": 9.5,
+    # Titles sit at a fixed height: matplotlib's automatic placement measures every
+    # tick label again at each draw (a third of the time of a grid of panels).
+    # Figures with a second speed axis on top put their title in the suptitle.
+    "axes.titley": 1.0,
+    "axes.titlepad": 4.0,
     "axes.labelsize": 9.0,
     "legend.fontsize": 7.5,
     "xtick.labelsize": 8.0,
@@ -415,7 +420,9 @@ def campbell_figure(
     ax.set_xlim(speed[0], speed[-1])
     ax.set_ylim(0, top)
     ax.set_ylabel("whirl frequency ω [rad/s]")
-    ax.set_title("Campbell diagram (F forward, solid; B backward, dashed)", loc="left")
+    figure.suptitle(
+        "Campbell diagram (F forward, solid; B backward, dashed)", x=0.01, ha="left", fontsize=9.5
+    )
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     _rpm_axis(ax)
     last = bx if bx is not None else ax
@@ -496,7 +503,7 @@ def bode_figure(
     if positive.size:
         ax.set_ylim(max(positive.min(), positive.max() * 1e-6) / 2, positive.max() * 3)
     ax.set_ylabel("amplitude |W| [m]")
-    ax.set_title(title or "unbalance response (forward whirl)", loc="left")
+    figure.suptitle(title or "unbalance response (forward whirl)", x=0.01, ha="left", fontsize=9.5)
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     _rpm_axis(ax)
     bx.set_ylim(-180, 180)
@@ -608,10 +615,11 @@ def polar_figure(
                     markeredgecolor="k",
                     markeredgewidth=0.5,
                 )
-        ax.set_title(f"{labels[p]}, |W| [{unit}]", fontsize=8.5)
+        ax.set_title(f"{labels[p]}, |W| [{unit}]", fontsize=8.5, pad=20)
         ax.tick_params(labelsize=6.5)
         ax.yaxis.set_major_locator(MaxNLocator(4))
-        ax.set_rlabel_position(100)
+        ax.set_thetagrids(range(0, 360, 90))
+        ax.set_rlabel_position(45)
     figure.suptitle(
         "polar plot of the unbalance response W (forward whirl), peaks marked",
         x=0.01,

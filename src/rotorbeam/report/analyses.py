@@ -67,7 +67,10 @@ UNDAMPED_CLOSEST = 1e-4
 #: evaluated at this fraction of it.
 UNDAMPED_NEAR = 0.99
 #: Branches drawn in the Campbell diagram are followed on this many spin speeds.
-CAMPBELL_POINTS = 41
+#: Not 41: with the default range (1.25 times the highest critical speed), 41
+#: speeds put one exactly on that critical speed, where campbell() misses the
+#: crossing (it looks for a strict sign change of |Re omega| - Omega).
+CAMPBELL_POINTS = 42
 #: Two critical speeds of one direction closer than this (relative) are "close".
 CLOSE_MODES = 0.01
 

@@ -304,7 +304,9 @@ def peak_table(data: ReportData) -> Table:
     note = (
         "Peaks are read off dense clusters of the sweep around each critical speed "
         "(a few hundred speeds within a few half-power widths 2 zeta Omega). No value: the "
-        "response has no peak there (a node of the mode, or too much damping)."
+        "response has no peak there (a node of the mode, or too much damping). Only the "
+        "critical speeds of the report's modes are marked; a higher mode inside the speed "
+        "range shows in the sweeps unmarked."
     )
     if not data.damped:
         note = "Undamped rotor: the response at a critical speed is unbounded (inf)."
