@@ -47,6 +47,7 @@ __all__ = [
     "RossUnavailable",
     "base_python",
     "ensure_ross",
+    "ross_batch_request",
     "ross_python",
     "ross_request",
     "ross_venv",
@@ -140,6 +141,29 @@ def ross_request(
     request["tasks"] = [dict(task) for task in tasks]
     request["options"] = {"disable_jit": disable_jit, "rigid_stiffness": rigid_stiffness}
     return request
+
+
+def ross_batch_request(
+    runs: Sequence[tuple[str, Rotor, int, Sequence[dict[str, Any]]]],
+    *,
+    disable_jit: bool = False,
+    rigid_stiffness: float | None = None,
+) -> dict[str, Any]:
+    """One runner request for several models or meshes: ROSS is imported only once.
+
+    ``runs`` holds ``(label, rotor, elements_per_segment, tasks)``; the result has
+    one entry per run under ``"runs"``, in order (see ``ross_runner.py``).
+    """
+    specs = []
+    for label, rotor, elements, tasks in runs:
+        spec = rotor_request(rotor, elements_per_segment=elements)
+        spec["label"] = str(label)
+        spec["tasks"] = [dict(task) for task in tasks]
+        specs.append(spec)
+    return {
+        "runs": specs,
+        "options": {"disable_jit": disable_jit, "rigid_stiffness": rigid_stiffness},
+    }
 
 
 # -------------------------------------------------------------- the environment
@@ -368,6 +392,10 @@ def _clean_env() -> dict[str, str]:
     }
     env["PYTHONNOUSERSITE"] = "1"
     env.setdefault("MPLBACKEND", "Agg")
+    # ROSS's eigen-solves are small and dense: threaded BLAS only fights over the
+    # cores (ten times slower on a loaded two-core machine).
+    for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        env.setdefault(name, "1")
     return env
 
 
@@ -409,11 +437,15 @@ def run_ross(
                 f"the ROSS runner failed (exit {done.returncode}): {detail}\n"
                 f"stderr:\n{_tail(done.stderr, 30)}"
             )
-        failed = [t for t in result.get("tasks", []) if "error" in t]
+        tasks = list(result.get("tasks", []))
+        for run in result.get("runs", []):
+            tasks += [dict(t, label=run.get("label", "")) for t in run.get("tasks", [])]
+        failed = [t for t in tasks if "error" in t]
         if failed:
             first = failed[0]
+            where = f" (run {first['label']!r})" if first.get("label") else ""
             raise RossError(
-                f"ROSS task {first.get('kind')!r} failed: {first['error']}\n"
+                f"ROSS task {first.get('kind')!r}{where} failed: {first['error']}\n"
                 f"{first.get('traceback', '')}"
             )
         return result

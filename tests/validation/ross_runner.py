@@ -22,10 +22,20 @@ Request
       "tasks": [
         {"kind": "modal", "speeds": [...], "modes": 6, "sparse": true, "repeat": 0},
         {"kind": "unbalance", "speeds": [...], "positions": [...], "repeat": 0},
-        {"kind": "critical_speeds", "count": 3, "undamped": true, "rtol": 1e-10}
+        {"kind": "critical_speeds", "count": 3, "undamped": true, "rtol": 1e-10},
+        {"kind": "synchronous", "count": 4, "rouch": true}
       ],
       "options": {"disable_jit": false, "rigid_stiffness": null}
     }
+
+Several models (or meshes) in one call, so that ROSS is imported once::
+
+    {"runs": [{"label": "...", "rotor": {...}, "elements_per_segment": 8,
+               "tasks": [...]}, ...],
+     "options": {...}}
+
+gives ``{"runs": [{"label", "elements_per_segment", "mesh", "timing", "tasks"}, ...]}``
+with the same top-level fields (versions, ``timing.import_s``) as a single run.
 
 Mesh
 ----
@@ -72,6 +82,20 @@ plus ROSS's raw ``x``/``y`` phasors.
 critical_speeds: ROSS's ``run_critical_speed`` (Newton iteration of ``speed =
 wd_i(speed)`` on the i-th mode) on the rotor (without bearing damping when
 ``undamped``); the first ``count`` forward and ``count`` backward lateral ones.
+synchronous: the undamped critical speeds of ROSS's finite-element model solved
+directly: ROSS's equation of motion ``M q'' + (C + Omega G) q' + K q = F`` with
+``q = u exp(j Omega t)`` and no damping gives ``(K - Omega^2 (M - j G)) u = 0`` on the
+lateral degrees of freedom (x, y, alpha, beta of every node: ROSS's axial and
+torsional ones are uncoupled from them), a Hermitian pencil whose positive
+eigenvalues ``Omega^2`` are the critical speeds; each is forward or backward by the
+whirl of its mode (``|X + j Y|`` against ``|X - j Y|`` over the translations).
+``run_critical_speed`` reaches the same values by a Newton iteration over
+``run_modal`` (tens of eigen-solves per mode: minutes on a fine mesh); with
+``"rouch": true`` ROSS's own synchronous modal analysis (``run_modal(0,
+synchronous=True)``, Rouch's formulation, forward only) is reported beside it as
+``rouch_forward``. Result: ``forward``/``backward`` lists of speeds (rad/s),
+ascending, the first ``count`` of each, and ``whirl_purity`` (the smaller of the two
+whirl norms over the larger, per speed; 0 for a perfectly circular whirl).
 
 Timing: ``"repeat": R`` runs a task R more times after the first call and reports
 ``timing = {"first_call_s", "times_s": [...]}``; the top level has
@@ -94,7 +118,7 @@ import time
 import traceback
 import warnings
 
-RUNNER_VERSION = 1
+RUNNER_VERSION = 2
 POSITION_TOLERANCE = 1e-9  # fraction of the shaft length: positions closer are one node
 
 
@@ -393,23 +417,75 @@ def run_critical_task(rs, model, mesh, task, rotor, nodes, elements, tol, rigid)
     }
 
 
+LATERAL_DOFS = (0, 1, 3, 4)  # x, y, alpha, beta of each node (ROSS's dof_mapping)
+
+
+def run_synchronous_task(rs, model, mesh, task, rotor, nodes, elements, tol, rigid):
+    import numpy as np
+    import scipy.linalg
+
+    count = int(task.get("count", 4))
+    if any(float(b.get("c", 0.0) or 0.0) > 0.0 for b in rotor.get("bearings", [])):
+        model, _ = build_rotor(
+            rs, rotor, nodes, elements, tol, rigid_stiffness=rigid, undamped=True
+        )
+    per_node = model.number_dof
+    n_nodes = model.ndof // per_node
+    lateral = np.array([per_node * n + d for n in range(n_nodes) for d in LATERAL_DOFS])
+    full_K = np.asarray(model.K(0.0))
+    other = np.setdiff1d(np.arange(model.ndof), lateral)
+    coupling = float(np.abs(full_K[np.ix_(lateral, other)]).max(initial=0.0))
+    K = full_K[np.ix_(lateral, lateral)]
+    M = np.asarray(model.M(0.0))[np.ix_(lateral, lateral)]
+    G = np.asarray(model.G())[np.ix_(lateral, lateral)]
+    K = 0.5 * (K + K.T)
+    M = 0.5 * (M + M.T)
+    G = 0.5 * (G - G.T)
+    # (K - Omega^2 (M - j G)) u = 0  <=>  (M - j G) u = nu K u, nu = 1 / Omega^2.
+    wanted = min(K.shape[0], 4 * count + 8)
+    nu, vectors = scipy.linalg.eigh(
+        M - 1j * G, K, subset_by_index=[K.shape[0] - wanted, K.shape[0] - 1]
+    )
+    keep = nu > 64.0 * np.finfo(float).eps * np.abs(nu).max()
+    speeds = 1.0 / np.sqrt(nu[keep])
+    vectors = vectors[:, keep]
+    x = vectors[0::4, :]
+    y = vectors[1::4, :]
+    plus = np.linalg.norm(x + 1j * y, axis=0)
+    minus = np.linalg.norm(x - 1j * y, axis=0)
+    forward = plus > minus
+    order = np.argsort(speeds)
+    result = {
+        "forward": [float(v) for v in speeds[order][forward[order]][:count]],
+        "backward": [float(v) for v in speeds[order][~forward[order]][:count]],
+        "whirl_purity": float((np.minimum(plus, minus) / np.maximum(plus, minus)).max()),
+        "lateral_coupling": coupling,
+    }
+    if task.get("rouch"):
+        clear_caches(model)
+        modes = min(model.ndof - 2, 2 * (2 * count + 6))
+        modal = model.run_modal(0.0, num_modes=modes, synchronous=True)
+        found = sorted(
+            float(modal.wd[i])
+            for i, shape in enumerate(modal.shapes)
+            if shape.mode_type == "Lateral" and modal.wd[i] > 0
+        )
+        # ROSS reports each isotropic critical speed twice (x and y): keep one of each.
+        distinct = []
+        for value in found:
+            if not distinct or value > distinct[-1] * (1.0 + 1e-7):
+                distinct.append(value)
+        result["rouch_forward"] = distinct[:count]
+        clear_caches(model)
+    return result
+
+
 # --------------------------------------------------------------------------- main
 
 
-def run(request):
-    options = request.get("options") or {}
-    if options.get("disable_jit"):
-        os.environ["NUMBA_DISABLE_JIT"] = "1"
-    start = time.perf_counter()
-    import numpy as np
-    import ross as rs
-
-    import_s = time.perf_counter() - start
-
-    rotor = request["rotor"]
-    tasks = request.get("tasks", [])
+def _run_one(rs, np, rotor, elements_per_segment, tasks, options):
     extra = [x for t in tasks if t.get("kind") == "unbalance" for x in t.get("positions", [])]
-    nodes, elements, tol = build_mesh(rotor, int(request["elements_per_segment"]), extra)
+    nodes, elements, tol = build_mesh(rotor, int(elements_per_segment), extra)
     start = time.perf_counter()
     model, mesh = build_rotor(
         rs, rotor, nodes, elements, tol, rigid_stiffness=options.get("rigid_stiffness")
@@ -426,6 +502,10 @@ def run(request):
             call = lambda task=task: run_unbalance_task(rs, model, mesh, task, rotor, tol)  # noqa: E731
         elif kind == "critical_speeds":
             call = lambda task=task: run_critical_task(  # noqa: E731
+                rs, model, mesh, task, rotor, nodes, elements, tol, rigid
+            )
+        elif kind == "synchronous":
+            call = lambda task=task: run_synchronous_task(  # noqa: E731
                 rs, model, mesh, task, rotor, nodes, elements, tol, rigid
             )
         else:
@@ -452,16 +532,45 @@ def run(request):
         entry["kind"] = kind
         entry["warnings"] = sorted({str(w.message) for w in caught})
         results.append(entry)
+    return {"mesh": mesh, "timing": {"build_s": build_s}, "tasks": results}
 
-    return {
+
+def run(request):
+    options = request.get("options") or {}
+    if options.get("disable_jit"):
+        os.environ["NUMBA_DISABLE_JIT"] = "1"
+    start = time.perf_counter()
+    import numpy as np
+    import ross as rs
+
+    import_s = time.perf_counter() - start
+    header = {
         "runner_version": RUNNER_VERSION,
         "ross_version": rs.__version__,
         "python": platform.python_version(),
         "numpy": np.__version__,
         "jit_disabled": os.environ.get("NUMBA_DISABLE_JIT") == "1",
-        "timing": {"import_s": import_s, "build_s": build_s},
-        "mesh": mesh,
-        "tasks": results,
+    }
+    if "runs" in request:
+        runs = []
+        for spec in request["runs"]:
+            start = time.perf_counter()
+            one = _run_one(
+                rs, np, spec["rotor"], spec["elements_per_segment"], spec.get("tasks", []), options
+            )
+            one["timing"]["total_s"] = time.perf_counter() - start
+            one["label"] = spec.get("label", "")
+            one["elements_per_segment"] = int(spec["elements_per_segment"])
+            runs.append(one)
+        return {**header, "timing": {"import_s": import_s}, "runs": runs}
+    one = _run_one(
+        rs, np, request["rotor"], request["elements_per_segment"], request.get("tasks", []), options
+    )
+    return {
+        **header,
+        "timing": {"import_s": import_s, "build_s": one["timing"]["build_s"]},
+        "mesh": one["mesh"],
+        "tasks": one["tasks"],
     }
 
 
