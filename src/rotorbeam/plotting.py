@@ -35,6 +35,7 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = [
     "STYLE",
     "FORMATS",
+    "branch_labels",
     "rotor_figure",
     "campbell_figure",
     "bode_figure",
@@ -341,7 +342,8 @@ def rotor_figure(rotor: Rotor, *, stations: bool = True) -> Figure:
 # --- Campbell diagram -------------------------------------------------------------
 
 
-def _branch_labels(directions: Sequence[str]) -> list[str]:
+def branch_labels(directions: Sequence[str]) -> list[str]:
+    """Names of Campbell branches: ``F1, F2, ..., B1, ...`` by direction and order."""
     counts = {"forward": 0, "backward": 0}
     labels = []
     for d in directions:
@@ -379,7 +381,7 @@ def campbell_figure(
         ax, bx = figure.subplots(2, 1, sharex=True, height_ratios=[2.2, 1])
     else:
         ax, bx = figure.subplots(), None
-    labels = _branch_labels(diagram.direction)
+    labels = branch_labels(diagram.direction)
     for b, direction in enumerate(diagram.direction):
         order = int(labels[b][1:]) - 1
         color = COLORS[order % len(COLORS)]

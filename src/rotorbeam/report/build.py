@@ -14,14 +14,13 @@ from concurrent.futures import Executor, ProcessPoolExecutor
 from pathlib import Path
 
 from rotorbeam.model import Rotor
+from rotorbeam.plotting import FORMATS
 from rotorbeam.report.analyses import Progress, ReportData, collect
 from rotorbeam.report.data import write_data
 from rotorbeam.report.figures import figure_specs, render
 from rotorbeam.report.html import render_html
 
-__all__ = ["FORMATS", "build_report", "write_report"]
-
-FORMATS = ("png", "svg")
+__all__ = ["build_report", "write_report"]
 #: Every figure key the report can have (stale files of these are removed).
 _ALL_FIGURES = (
     "rotor",

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from rotorbeam.io import dump_model
+from rotorbeam.plotting import branch_labels
 from rotorbeam.report.analyses import ReportData
 from rotorbeam.report.tables import Table, tables
 
@@ -90,11 +91,7 @@ def _sweep_columns(data: ReportData) -> list[str]:
 
 def _campbell(data: ReportData):
     diagram = data.campbell
-    labels = []
-    counts = {"forward": 0, "backward": 0}
-    for d in diagram.direction:
-        counts[d] += 1
-        labels.append(f"{d[0].upper()}{counts[d]}")
+    labels = branch_labels(diagram.direction)
     columns = ["spin speed [rad/s]"]
     for label in labels:
         columns += [f"{label} frequency [rad/s]", f"{label} log decrement [-]"]

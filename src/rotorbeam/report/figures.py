@@ -65,16 +65,13 @@ def _bode(data: ReportData, kind: str):
 
 
 def _titles(data: ReportData) -> list[str]:
-    damped = data.damped
-    titles = []
-    for item in data.near:
-        where = "at" if damped else f"{item.speed / item.critical_speed:g} x"
-        titles.append(
-            f"F{item.mode}: {where} the critical speed {item.critical_speed:.6g} rad/s"
-            if damped
-            else f"F{item.mode}: {item.speed:.6g} rad/s ({where} {item.critical_speed:.6g})"
-        )
-    return titles
+    """Panel titles: ``F1: at the critical speed 440.297 rad/s`` (undamped: the speed used)."""
+    if data.damped:
+        return [f"F{n.mode}: at the critical speed {n.speed:.6g} rad/s" for n in data.near]
+    return [
+        f"F{n.mode}: {n.speed:.6g} rad/s ({n.speed / n.critical_speed:g} x {n.critical_speed:.6g})"
+        for n in data.near
+    ]
 
 
 def _build(key: str) -> Callable[[ReportData], object]:

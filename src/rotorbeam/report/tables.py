@@ -43,11 +43,6 @@ class Table:
     rows: tuple[tuple[object, ...], ...]
     note: str = ""
 
-    def column(self, name: str) -> list[object]:
-        """The values of one column."""
-        k = self.columns.index(name)
-        return [row[k] for row in self.rows]
-
 
 def segments_table(data: ReportData) -> Table:
     rotor = data.rotor
