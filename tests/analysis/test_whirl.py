@@ -203,3 +203,14 @@ def test_mode_shape_positions_include_station_sides(paper_rotor):
     shape = mode_shape(paper_rotor, 440.3 + 0.16j, 440.3)
     x, _ = station_positions(rb.layout(paper_rotor))
     assert set(np.round(x, 12)) <= set(np.round(shape.x, 12))
+
+
+def test_campbell_crossing_on_a_grid_speed_is_kept():
+    # A grid speed that is a critical speed to round-off gives a gap |Re omega| - Omega of
+    # exactly 0 there, with no sign change between neighbours: it is still a crossing.
+    rotor = rb.load_model(EXAMPLES / "friswell_5_9_9.toml")
+    critical = critical_speeds(rotor, count=3)
+    top = 1.25 * critical.forward[-1]
+    diagram = campbell(rotor, np.linspace(0.0, top, 41), count=3)  # 0.8 top is F3
+    forward = sorted(c.speed for c in diagram.crossings if c.direction == "forward")
+    np.testing.assert_allclose(forward, critical.forward, rtol=1e-10)

@@ -307,6 +307,9 @@ def _crossings(rotor, speeds, table, direction, solver, notes) -> tuple[Crossing
             speed = speeds[k] + t * (speeds[k + 1] - speeds[k])
             eta = table[k, b].imag + t * (table[k + 1, b].imag - table[k, b].imag)
             seeds[name].append((b, speed, eta))
+        # A speed of the grid that is a crossing to round-off (a gap of exactly 0).
+        for k in np.flatnonzero(gap == 0.0):
+            seeds[name].append((b, speeds[k], table[k, b].imag))
     found = []
     lay = layout(rotor)
     for name, items in seeds.items():
