@@ -93,7 +93,9 @@ whirl of its mode (``|X + j Y|`` against ``|X - j Y|`` over the translations).
 ``run_modal`` (tens of eigen-solves per mode: minutes on a fine mesh); with
 ``"rouch": true`` ROSS's own synchronous modal analysis (``run_modal(0,
 synchronous=True)``, Rouch's formulation, forward only) is reported beside it as
-``rouch_forward``. Result: ``forward``/``backward`` lists of speeds (rad/s),
+``rouch_forward`` (without the near-zero roots its dense eig sometimes keeps, below
+1 % of the lowest critical speed, listed in ``rouch_dropped``). Result:
+``forward``/``backward`` lists of speeds (rad/s),
 ascending, the first ``count`` of each, and ``whirl_purity`` (the smaller of the two
 whirl norms over the larger, per speed; 0 for a perfectly circular whirl).
 
@@ -470,9 +472,13 @@ def run_synchronous_task(rs, model, mesh, task, rotor, nodes, elements, tol, rig
             for i, shape in enumerate(modal.shapes)
             if shape.mode_type == "Lateral" and modal.wd[i] > 0
         )
+        # Its dense eig sometimes keeps a near-zero lateral root (round-off of the
+        # rigid-body motions): drop what is far below the lowest critical speed.
+        floor = 1e-2 * float(speeds.min()) if speeds.size else 0.0
+        result["rouch_dropped"] = [v for v in found if v <= floor]
         # ROSS reports each isotropic critical speed twice (x and y): keep one of each.
         distinct = []
-        for value in found:
+        for value in (v for v in found if v > floor):
             if not distinct or value > distinct[-1] * (1.0 + 1e-7):
                 distinct.append(value)
         result["rouch_forward"] = distinct[:count]

@@ -184,8 +184,9 @@ def task(run: dict, kind: str) -> dict:
     return next(t for t in run["tasks"] if t["kind"] == kind)
 
 
-def ross_whirl(entry: dict, count: int) -> list[tuple[float, float, str]]:
-    """ROSS's lateral modes without the overdamped ones: (wd, log_dec, whirl)."""
+def ross_whirl(entry: dict, count: int, lowest: float) -> list[tuple[float, float, str]]:
+    """ROSS's lateral modes, (wd, log_dec, whirl), without the overdamped ones and
+    without near-zero round-off roots (below 1 % of ``lowest``, our lowest frequency)."""
     modes = [
         (m["wd"], m["log_dec"], m["whirl"])
         for m in entry["modes"]
@@ -193,7 +194,7 @@ def ross_whirl(entry: dict, count: int) -> list[tuple[float, float, str]]:
         and m["log_dec"] is not None
         and m["damping_ratio"] is not None
         and m["damping_ratio"] < 0.99
-        and m["wd"] > 1e-3
+        and m["wd"] > 1e-2 * lowest
     ]
     return sorted(modes)[:count]
 
@@ -271,8 +272,8 @@ def test_whirl_frequencies_and_log_decrements(ross, record):
         coarse_run, fine_run = (runs[f"{name}/{n}"] for n in meshes)
         for i, spin in enumerate(spins):
             ours = our_whirl(rotor, spin, count)
-            coarse = ross_whirl(task(coarse_run, "modal")["speeds"][i], count)
-            fine = ross_whirl(task(fine_run, "modal")["speeds"][i], count)
+            coarse = ross_whirl(task(coarse_run, "modal")["speeds"][i], count, ours[0][0])
+            fine = ross_whirl(task(fine_run, "modal")["speeds"][i], count, ours[0][0])
             assert len(coarse) == len(fine) == len(ours) == count
             for mode, (o, c, f) in enumerate(zip(ours, coarse, fine, strict=True), start=1):
                 if spin > 0:
@@ -334,6 +335,7 @@ def test_critical_speeds(ross, record):
         assert fine["whirl_purity"] < 1e-6 and fine["lateral_coupling"] == 0.0
     # ROSS's own synchronous analysis against the pencil on ROSS's matrices.
     fine = task(runs[f"paper/{ROUCH_MESH}"], "synchronous")
+    record.extra["rouch_dropped"] = fine.get("rouch_dropped", [])
     for mode, (rouch, pencil) in enumerate(
         zip(fine["rouch_forward"], fine["forward"], strict=False), start=1
     ):
@@ -404,7 +406,7 @@ def test_error_falls_at_the_expected_rate(ross, record):
         run = runs[f"paper/{n}"]
         sync = task(run, "synchronous")
         modal = next(s for s in task(run, "modal")["speeds"] if s["speed"] == SERIES_SPIN)
-        ross_modes = ross_whirl(modal, WHIRL_MODES)
+        ross_modes = ross_whirl(modal, WHIRL_MODES, whirl[0][0])
         for direction in ("forward", "backward"):
             for mode in range(CRITICAL_COUNT + 1):
                 key = f"critical {direction} {mode + 1}"
