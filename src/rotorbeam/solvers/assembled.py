@@ -163,19 +163,27 @@ def _sweep(layout, basis, rule, rhs, *, coefficients, determinant, null):
         block[:, 2:, :4] = across[j - 1]
         block[:, 2:, 4:8] = into[j - 1]
         block[:, 2:, 8] = station_rhs[j - 1]
-        q, r = np.linalg.qr(block[:, :, :4], mode="complete")  # (N, 6, 6), (N, 6, 4)
-        moved = np.conj(np.swapaxes(q, -1, -2)) @ block[:, :, 4:]  # (N, 6, 5)
+        if determinant:
+            # Q itself is needed, for the phase of its determinant.
+            q, r = np.linalg.qr(block[:, :, :4], mode="complete")  # (N, 6, 6), (N, 6, 4)
+            moved = np.conj(np.swapaxes(q, -1, -2)) @ block[:, :, 4:]  # (N, 6, 5)
+            triangle = r[:, :4, :]
+            step_log, step_phase = slog_product(np.diagonal(triangle, axis1=-2, axis2=-1))
+            q_sign, _ = np.linalg.slogdet(q)
+            log_abs += step_log
+            phase *= step_phase * q_sign
+        else:
+            # The R factor of the whole 6x9 block is Q^H times the block: the same
+            # elimination without forming Q. (Its last two columns' further
+            # triangularization only recombines the two carry rows, which is harmless.)
+            whole = np.linalg.qr(block, mode="r")  # (N, 6, 9)
+            triangle, moved = whole[:, :4, :4], whole[:, :, 4:]
         if coefficients:
-            upper[j - 1] = r[:, :4, :]
+            upper[j - 1] = triangle
             coupling[j - 1] = moved[:, :4, :4]
             upper_rhs[j - 1] = moved[:, :4, 4]
         carry = moved[:, 4:, :4]
         carry_rhs = moved[:, 4:, 4]
-        if determinant:
-            step_log, step_phase = slog_product(np.diagonal(r[:, :4, :], axis1=-2, axis2=-1))
-            q_sign, _ = np.linalg.slogdet(q)
-            log_abs += step_log
-            phase *= step_phase * q_sign
 
     final = np.concatenate([carry, rule.right_end_rows() @ end[:, n - 1]], axis=1)
     final_rhs = np.concatenate([carry_rhs, rhs[:, n, 2:4]], axis=1)
