@@ -92,8 +92,12 @@ NU_TOLERANCE = 64.0 * np.finfo(float).eps
 #: A whirl eigenvalue with ``|Im s| <= OVERDAMPED_TOLERANCE |s|`` is real (overdamped).
 OVERDAMPED_TOLERANCE = 1e-9
 #: Models with more free unknowns than this use sparse eigen-solvers for the lowest
-#: eigenvalues when only those are asked for (dense ones cost n^3).
+#: whirl eigenvalues when only those are asked for (dense complex ones cost (2n)^3).
 SPARSE_DOF = 300
+#: Likewise for the synchronous critical speeds (a real symmetric pencil, whose dense
+#: solution is cheap up to here; ARPACK on the indefinite pencil can fail to converge
+#: and is then replaced by the dense solution).
+SPARSE_SYMMETRIC_DOF = 1500
 #: Entries of the dynamic matrices built at once by :func:`unbalance_response`.
 SOLVE_CHUNK = 2**22
 
@@ -257,11 +261,13 @@ class WhirlEigenvalues:
     @property
     def log_decrement(self) -> np.ndarray:
         """Logarithmic decrement ``-2 pi Re(s) / |Im(s)|`` (``+-inf`` when overdamped)."""
-        im = np.abs(self.s.imag)
         over = self.overdamped
-        safe = np.where(over, 1.0, im)
-        sign = np.sign(-self.s.real)
-        return np.where(over, sign * np.inf, -2.0 * np.pi * self.s.real / safe)
+        out = np.empty(self.s.shape)
+        s = self.s[~over]
+        out[~over] = -2.0 * np.pi * s.real / np.abs(s.imag)
+        decaying = self.s[over].real < 0
+        out[over] = np.where(decaying, np.inf, np.where(self.s[over].real > 0, -np.inf, 0.0))
+        return out
 
     @property
     def is_forward(self) -> np.ndarray:
@@ -688,22 +694,10 @@ def synchronous_critical_speeds(
         :data:`NU_TOLERANCE` times the largest ``|nu|`` are round-off and dropped.
     """
     m_eff = _effective_mass(model, _direction(direction))
-    if (up_to is not None or count is not None) and model.n_dof > SPARSE_DOF:
-        from scipy.sparse.linalg import eigsh
-
-        a, b = _sparse(m_eff), _sparse(model.K)
-        k = 16 if count is None else 2 * count + 8
-        while True:
-            k = min(k, model.n_dof - 2)
-            nu = eigsh(a, k=k, M=b, which="LA", return_eigenvectors=False)
-            speeds = np.sort(1.0 / np.sqrt(nu[nu > 0]))
-            enough = speeds.size and (
-                (up_to is not None and speeds[-1] > up_to)
-                or (up_to is None and count is not None and speeds.size > count)
-            )
-            if k >= model.n_dof - 2 or enough:
-                return speeds
-            k *= 2
+    if (up_to is not None or count is not None) and model.n_dof > SPARSE_SYMMETRIC_DOF:
+        speeds = _sparse_critical_speeds(model, m_eff, up_to, count)
+        if speeds is not None:
+            return speeds
     try:
         nu = scipy.linalg.eigh(m_eff, model.K, eigvals_only=True)
     except np.linalg.LinAlgError:
@@ -831,3 +825,43 @@ def _sparse_whirl(
         (result.omega.real, np.where(over, np.abs(s), result.natural_frequency), over)
     )
     return WhirlEigenvalues(spin=spin, s=s[order])
+
+
+def _sparse_critical_speeds(model, m_eff, up_to, count):
+    """The lowest synchronous critical speeds by ARPACK, or None where it is not sure.
+
+    ``eigsh(M_eff, M=K, which="LA")`` (the largest ``nu = 1 / Omega^2``). Its answer is
+    only taken when it converged and every eigenvalue asked for came back: otherwise
+    the caller falls back to the dense solution.
+    """
+    from scipy.sparse.linalg import ArpackError, ArpackNoConvergence, eigsh
+
+    a, b = _sparse(m_eff), _sparse(model.K)
+    k = 16 if count is None else 2 * count + 8
+    while True:
+        k = min(k, model.n_dof - 2)
+        try:
+            nu = eigsh(
+                a,
+                k=k,
+                M=b,
+                which="LA",
+                ncv=min(model.n_dof - 1, 2 * k + 1),
+                tol=1e-13,
+                return_eigenvectors=False,
+            )
+        except (ArpackNoConvergence, ArpackError):
+            return None
+        if nu.size < k or not np.all(np.isfinite(nu)):
+            return None
+        speeds = np.sort(1.0 / np.sqrt(nu[nu > 0]))
+        enough = speeds.size < k and speeds.size > 0  # past the last positive nu
+        if up_to is not None:
+            enough |= bool(speeds.size) and speeds[-1] > up_to
+        elif count is not None:
+            enough |= speeds.size > count
+        if enough:
+            return speeds
+        if k >= model.n_dof - 2:
+            return None
+        k *= 2

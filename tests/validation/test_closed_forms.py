@@ -296,26 +296,10 @@ def test_jeffcott_rotor_matches_closed_form(jeffcott_record, case):
     jeffcott_record.check(rows)
 
 
-PEAK_BUG = (
-    "rotorbeam bug: critical_speeds(method='peak') searches the peak within 4 zeta Omega "
-    "of the damped critical speed, which reaches below 0 rad/s for zeta > 0.25, and the "
-    "response then rejects the negative speeds (RotorbeamError)"
-)
-
-
-@pytest.mark.parametrize(
-    "case",
-    [
-        pytest.param(
-            c, marks=pytest.mark.xfail(strict=True, raises=rb.RotorbeamError, reason=PEAK_BUG)
-        )
-        if float(c["zeta"]) > 0.25
-        else c
-        for c in JEFFCOTT
-    ],
-    ids=[c["case"] for c in JEFFCOTT],
-)
+@pytest.mark.parametrize("case", JEFFCOTT, ids=[c["case"] for c in JEFFCOTT])
 def test_jeffcott_resonance_peak(jeffcott_record, case):
+    # Heavy damping (zeta = 0.3) widens the peak search window past zero speed; it is
+    # kept above zero (this found a bug: the window went below 0 rad/s).
     rotor, p = jeffcott(case)
     zeta = p["zeta"]
     reference = p["wn"] / math.sqrt(1 - 2 * zeta**2)
@@ -327,8 +311,6 @@ def test_jeffcott_resonance_peak(jeffcott_record, case):
         math.nan,
         JEFFCOTT_TOLERANCE,
         unit="rad/s",
-        expected="not met" if zeta > 0.25 else "met",
-        reason=PEAK_BUG + " (test_jeffcott_resonance_peak[heavy])" if zeta > 0.25 else "",
     )
     peak = rb.critical_speeds(rotor, count=1, method="peak", at=rotor.disks[0].x)
     row.ours = float(peak.forward[0])

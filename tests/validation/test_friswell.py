@@ -169,25 +169,20 @@ def test_friswell_example(record, case):
     record.check(rows)
 
 
-FE_LOG_DEC_BUG = (
-    "rotorbeam.fem bug: WhirlEigenvalues.log_decrement computes sign(-Re s) * inf for "
-    "every root inside np.where, and 0 * inf = NaN warns when Re s is exactly 0 (any "
-    "undamped model): RuntimeWarning, an error under filterwarnings=error"
-)
-
-
-@pytest.mark.xfail(strict=True, raises=RuntimeWarning, reason=FE_LOG_DEC_BUG)
 def test_fe_log_decrement_of_an_undamped_model_does_not_warn(record):
-    record.add(
-        "known bug",
+    # The FE reference's log decrements of an undamped model are zero to the round-off
+    # of its eigen-solve (1e-9: the eigenvalues' real parts are ~1e-12 of their size)
+    # and give no warning (this found a bug: 0 * inf inside np.where warned).
+    row = record.add(
+        "FE reference",
         "rotorbeam.fem.WhirlEigenvalues.log_decrement, example 5.9.1 (undamped)",
-        "log decrement of an undamped FE model, without a warning",
+        "largest |log decrement| of an undamped FE model, without a warning",
         0.0,
         math.nan,
-        0.0,
-        expected="not met",
-        reason=FE_LOG_DEC_BUG + " (test_fe_log_decrement_of_an_undamped_model_does_not_warn)",
+        1e-9,
     )
     rotor = friswell_model("5.9.1")
     roots = whirl_eigenvalues(fe_model(rotor, elements_per_field=8), 0.0)
-    assert np.all(roots.log_decrement[~roots.overdamped] == 0.0)
+    row.ours = float(np.abs(roots.log_decrement[~roots.overdamped]).max())
+    row.error = row.ours
+    record.check([row])

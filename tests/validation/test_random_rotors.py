@@ -34,6 +34,7 @@ from __future__ import annotations
 import math
 import os
 import traceback
+import warnings
 
 import numpy as np
 import pytest
@@ -283,33 +284,25 @@ def test_generator_is_reproducible_and_covers_the_ranges():
     assert {r.beam for r in rotors} == {"timoshenko", "rayleigh", "euler-bernoulli"}
 
 
-ARPACK_BUG = (
-    "rotorbeam bug (since a46ca97): the sparse path of fem.synchronous_critical_speeds, "
-    "eigsh(M_eff, k, M=K, which='LA') without shift-invert, fails on some rotors (3 of 600 "
-    "random models: seeds 325, 429, 529), from run to run in one of two ways: "
-    "ArpackNoConvergence escapes critical_speeds, or ARPACK returns too few eigenvalues and "
-    "critical_speeds silently returns 4 of the 8 forward critical speeds asked for, its "
-    "finite-element count check fooled by the same incomplete result"
-)
-
-
-@pytest.mark.xfail(strict=True, reason=ARPACK_BUG)
-@pytest.mark.parametrize("seed", [529])
-def test_critical_speeds_of_a_model_arpack_fails_on(record, seed):
-    record.add(
-        "known bug",
-        f"seed {seed}: {summary(random_rotor(seed))}",
-        f"the lowest {COUNT} forward and backward critical speeds",
-        0.0,
-        math.nan,
-        0.0,
-        expected="not met",
-        reason=ARPACK_BUG + " (test_critical_speeds_of_a_model_arpack_fails_on)",
-        extra={"seed": seed},
-    )
+@pytest.mark.parametrize("seed", [325, 429, 529])
+def test_critical_speeds_of_the_models_arpack_failed_on(seed):
+    # These rotors made the sparse ARPACK path of the finite-element seeds fail (no
+    # convergence, or too few eigenvalues and a count check fooled by them): dense
+    # eigen-solves below 1500 unknowns, and ARPACK's answer only when complete.
+    # Some of them (Rayleigh shafts) have fewer than COUNT forward critical speeds in
+    # all: then both the FE model and rotorbeam (with a warning saying so) give the same
+    # shorter list.
     rotor = random_rotor(seed).without_damping()
-    exact = rb.critical_speeds(rotor, count=COUNT, method="undamped")
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", rb.RotorbeamWarning)
+        exact = rb.critical_speeds(rotor, count=COUNT, method="undamped")
     k_top = max_wavenumber(rotor, 1.1 * max(exact.forward[-1], exact.backward[-1]))
     for direction in ("forward", "backward"):
-        fe, _, _ = fe_critical_speeds(rotor, FINE / k_top, direction)
-        np.testing.assert_allclose(exact.direction(direction), fe, rtol=1e-4)
+        # The FE's own round-off bound matters here: seed 325's first mode rides on a
+        # soft bearing under a shaft 1e3 times stiffer, cond(K) ~ 1e15 on this mesh.
+        fe, bound, _ = fe_critical_speeds(rotor, FINE / k_top, direction)
+        ours = exact.direction(direction)
+        assert ours.size == fe.size
+        assert np.all(np.abs(ours - fe) <= (1e-4 + bound) * ours)
+        if fe.size < COUNT:
+            assert any(f"only {fe.size}" in str(w.message) for w in caught)

@@ -111,7 +111,7 @@ def _wavenumber(rotor: Rotor, top: float) -> float:
     return float((np.abs(field.lam) / lay.length[None, :, None]).max())
 
 
-def _seeds(rotor: Rotor, count: int | None, max_speed: float | None):
+def _seeds(rotor: Rotor, count: int | None, max_speed: float | None, notes: list[str]):
     """Finite-element seeds and the end of the search interval for each direction.
 
     The end lies in a gap of the finite-element spectrum, so that its count of
@@ -135,12 +135,17 @@ def _seeds(rotor: Rotor, count: int | None, max_speed: float | None):
             if all(found[d].size >= count for d in DIRECTIONS):
                 break
         for d in DIRECTIONS:
+            if found[d].size == 0:
+                raise RotorbeamError(f"the rotor has no {d} critical speed")
             if found[d].size < count:
-                raise RotorbeamError(
-                    f"the rotor has only {found[d].size} {d} critical speeds that a fine "
-                    f"finite-element model resolves; asked for {count}"
+                # Forward synchronous whirl can have finitely many critical speeds (a
+                # Rayleigh shaft's stop at k = sqrt(S / I), disks with J_p > J_d have
+                # no conical one): search past the last the FE model has, report them.
+                notes.append(
+                    f"{d} critical speeds: the rotor has only {found[d].size} (a fine "
+                    f"finite-element model finds no more); {count} were asked for"
                 )
-            tops[d] = 1.3 * found[d][count - 1]
+            tops[d] = 1.3 * found[d][min(count, found[d].size) - 1]
     reach = 1.5 * max(tops.values())
     model = fe_model(
         rotor,
@@ -171,7 +176,7 @@ def _undamped_roots(
     notes: list[str] = []
     undamped = rotor.without_damping()
     f = _synchronous_values(layout(undamped), solver)
-    tops, seeds = _seeds(undamped, count, max_speed)
+    tops, seeds = _seeds(undamped, count, max_speed, notes)
     inside = {d: seeds[d][seeds[d] <= tops[d]] for d in DIRECTIONS}
 
     def grid(d: str) -> np.ndarray:
@@ -425,7 +430,8 @@ def _peaks(rotor, direction, centres, widths, at, solver):
             rotor, speeds, at=[at], direction=direction, solver=solver
         ).amplitude[:, 0]
 
-    return zoom_maximum(amplitude, centres - widths, centres + widths)
+    # Heavy damping (zeta > 0.25) widens the window past zero speed: keep it above.
+    return zoom_maximum(amplitude, np.maximum(centres - widths, 1e-3 * centres), centres + widths)
 
 
 def _min_delta(rotor, direction, centres, widths, solver):
@@ -435,7 +441,7 @@ def _min_delta(rotor, direction, centres, widths, solver):
     def closeness(speeds):
         return -characteristic(lay, sign * speeds, speeds, solver=solver).log_abs
 
-    return zoom_maximum(closeness, centres - widths, centres + widths)
+    return zoom_maximum(closeness, np.maximum(centres - widths, 1e-3 * centres), centres + widths)
 
 
 @single_blas_thread
