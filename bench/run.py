@@ -398,9 +398,22 @@ def main(argv: list[str] | None = None) -> int:
 
     rows = table(results)
     results["table"] = rows
-    Path(args.output).write_text(json.dumps(results, indent=1, default=float))
+    Path(args.output).write_text(json.dumps(compact(results), indent=1, default=float))
     print(render(rows, results))
     return 0
+
+
+def compact(results: dict) -> dict:
+    """``results`` without the raw result arrays (they served the comparison only)."""
+
+    def strip(node):
+        if isinstance(node, dict):
+            return {k: strip(v) for k, v in node.items() if k not in ("result", "speeds")}
+        if isinstance(node, list):
+            return [strip(v) for v in node]
+        return node
+
+    return strip(results)
 
 
 def table(results: dict) -> list[dict]:
