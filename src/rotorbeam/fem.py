@@ -92,8 +92,9 @@ NU_TOLERANCE = 64.0 * np.finfo(float).eps
 #: A whirl eigenvalue with ``|Im s| <= OVERDAMPED_TOLERANCE |s|`` is real (overdamped).
 OVERDAMPED_TOLERANCE = 1e-9
 #: Models with more free unknowns than this use sparse eigen-solvers for the lowest
-#: whirl eigenvalues when only those are asked for (dense complex ones cost (2n)^3).
-SPARSE_DOF = 300
+#: whirl eigenvalues when only those are asked for (dense complex ones cost (2n)^3:
+#: measured 32 ms dense against 10 ms sparse at 122 unknowns, even near 80).
+SPARSE_DOF = 80
 #: Likewise for the synchronous critical speeds (a real symmetric pencil, whose dense
 #: solution is cheap up to here; ARPACK on the indefinite pencil can fail to converge
 #: and is then replaced by the dense solution).
@@ -774,7 +775,9 @@ def whirl_eigenvalues(
         raise field_error("spin", "must be a finite number (in rad/s)", value=spin)
     n = model.n_dof
     if (up_to is not None or count is not None) and n > SPARSE_DOF:
-        return _sparse_whirl(model, spin, up_to, count)
+        sparse = _sparse_whirl(model, spin, up_to, count)
+        if sparse is not None:
+            return sparse
     # K = R^T R; with u = R^-1 q and mu = 1 / s the problem becomes
     # (mu^2 I + mu Ct + Mt) q = 0, Ct = R^-T (C - j Omega Gp) R^-1, Mt = R^-T M R^-1,
     # whose largest |mu| (the lowest modes) come out to full relative accuracy.
@@ -799,13 +802,20 @@ def whirl_eigenvalues(
     return WhirlEigenvalues(spin=spin, s=s[order])
 
 
+def _start_vector(size: int) -> np.ndarray:
+    """A fixed start for ARPACK (its default is random): the same model always gives
+    the same eigenvalues, to the last digit."""
+    return np.random.default_rng(2024).standard_normal(size) + 0.5
+
+
 def _sparse_whirl(
     model: FEModel, spin: float, up_to: float | None, count: int | None
-) -> WhirlEigenvalues:
+) -> WhirlEigenvalues | None:
     """The whirl eigenvalues nearest ``s = 0`` by shift-invert ARPACK: all up to
-    ``|s| = up_to``, or some ``4 count + 8`` of them."""
+    ``|s| = up_to``, or enough for ``count`` oscillating roots of each direction.
+    None where ARPACK fails (the caller then takes the dense solution)."""
     from scipy.sparse import bmat, identity
-    from scipy.sparse.linalg import eigs
+    from scipy.sparse.linalg import ArpackError, ArpackNoConvergence, eigs
 
     n = model.n_dof
     eye = identity(n, format="csc")
@@ -815,11 +825,24 @@ def _sparse_whirl(
     k = 24 if up_to is not None else 4 * count + 8
     while True:
         k = min(k, 2 * n - 2)
-        s = eigs(A, k=k, M=B, sigma=0.0, return_eigenvectors=False)
-        if k >= 2 * n - 2 or up_to is None or np.abs(s).max() > up_to:
+        try:
+            s = eigs(A, k=k, M=B, sigma=0.0, v0=_start_vector(2 * n), return_eigenvectors=False)
+        except (ArpackNoConvergence, ArpackError):
+            return None
+        if not np.all(np.isfinite(s)):
+            return None
+        result = WhirlEigenvalues(spin=spin, s=s)
+        if k >= 2 * n - 2:
             break
+        if up_to is not None:
+            if np.abs(s).max() > up_to:
+                break
+        else:
+            oscillating = result.omega[~result.overdamped]
+            sides = (oscillating.real > 0).sum(), (oscillating.real <= 0).sum()
+            if min(sides) > count:
+                break
         k *= 2
-    result = WhirlEigenvalues(spin=spin, s=s)
     over = result.overdamped
     order = np.lexsort(
         (result.omega.real, np.where(over, np.abs(s), result.natural_frequency), over)
@@ -848,6 +871,7 @@ def _sparse_critical_speeds(model, m_eff, up_to, count):
                 which="LA",
                 ncv=min(model.n_dof - 1, 2 * k + 1),
                 tol=1e-13,
+                v0=_start_vector(model.n_dof),
                 return_eigenvectors=False,
             )
         except (ArpackNoConvergence, ArpackError):

@@ -1,16 +1,15 @@
 """Campbell diagram: whirl frequencies over spin speed, each branch followed.
 
 The branches found at the first speed (by :func:`whirl_frequencies`, with its
-root count) are followed over the speeds: the last two accepted roots of each
-branch and their slopes ``d omega / d Omega`` (from implicit differentiation of
-``Delta``, at the cost of one more evaluation per Newton step) predict a block of
-speeds ahead by cubic Hermite extrapolation, and Newton's method on the exact
-``Delta`` corrects all branches at all speeds of the block at once. A root that
-does not converge, or lands nearer another branch than a quarter of their
-spacing, shortens the block; a single speed step that fails is crossed in halving
-sub-steps. Branches are labelled forward
-or backward by the sign of ``Re omega``. The crossings of each branch with the
-synchronous line (``Re omega = +Omega`` forward, ``-Omega`` backward) are the
+root count) are followed over the speeds: a polynomial in speed through the last
+(up to :data:`HISTORY`) accepted roots of each branch predicts a block of speeds
+ahead, and Newton's method on the exact ``Delta`` corrects all branches at all
+speeds of the block at once. A root that does not converge, or lands nearer
+another branch than a quarter of their spacing, shortens the block; a single
+speed step that fails is crossed in halving sub-steps. Branches are labelled
+forward or backward by the sign of ``Re omega``. The crossings of each branch
+with the synchronous line (``Re omega = +Omega`` forward, ``-Omega`` backward) are
+the
 critical speeds; they are refined on ``Delta`` as in
 :func:`rotorbeam.analysis.critical.critical_speeds` (``method="damped"``).
 """
@@ -38,6 +37,8 @@ __all__ = ["Campbell", "Crossing", "campbell"]
 MAX_HALVINGS = 8
 #: Most speeds predicted and corrected together.
 MAX_BLOCK = 64
+#: Accepted speeds the prediction goes through (a cubic at most).
+HISTORY = 3
 
 
 @dataclass(frozen=True)
@@ -113,85 +114,60 @@ def _speeds(speeds: object) -> np.ndarray:
 
 
 def _track(lay, solver, spins, guess, max_step, tolerance=1e-11):
-    """Newton on whirl roots at their spins, all at once, and the slope d omega / d Omega.
-
-    Newton's method as in :func:`rotorbeam.analysis.roots.newton_log`; each of its
-    evaluations of ``Delta`` at ``z`` also gets one at ``(z, Omega + h_s)``, from
-    which the slope of the branch follows by implicit differentiation,
-    ``d omega / d Omega = -Delta_Omega / Delta_omega``, for the next prediction.
-    """
+    """Newton's method on whirl roots at their spins, all at once
+    (:func:`rotorbeam.analysis.roots.newton_log`)."""
     spins = np.asarray(spins, dtype=float)
-    slope = np.zeros(np.shape(guess), dtype=complex)
 
     def log_function(points: np.ndarray, index: np.ndarray) -> np.ndarray:
-        m = points.size // 2  # newton_log asks for z and z + h
-        z, which = points[:m], index[:m]
-        h = points[m:] - z
-        hs = 1e-7 * np.maximum(spins[which], np.abs(z))
-        logs = characteristic(
-            lay,
-            np.concatenate([points, z]),
-            np.concatenate([spins[index], spins[which] + hs]),
-            solver=solver,
-        ).log_si
-        l0, l1, l2 = logs[:m], logs[m : 2 * m], logs[2 * m :]
-        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-            # Relative to Delta(z + h), which stays away from zero at the root.
-            d_spin = np.exp(l2 - l1) - np.exp(l0 - l1)
-            d_omega = -np.expm1(l0 - l1)
-            slope[which] = -(h / hs) * d_spin / d_omega
-        return logs[: 2 * m]
+        return characteristic(lay, points, spins[index], solver=solver).log_si
 
-    roots, converged = newton_log(log_function, guess, tolerance=tolerance, max_step=max_step)
-    return roots, converged, slope
+    return newton_log(log_function, guess, tolerance=tolerance, max_step=max_step)
 
 
 def _predict(history, speeds: np.ndarray) -> np.ndarray:
-    """Roots at ``speeds`` from the last accepted ones: cubic Hermite in speed through the
-    last two (roots and slopes), or the tangent line through the only one."""
-    s1, z1, d1 = history[-1]
-    t1 = speeds[:, None] - s1
-    if len(history) < 2:
-        return z1 + d1 * t1
-    s0, z0, d0 = history[-2]
-    span = s1 - s0
-    t = (speeds[:, None] - s0) / span
-    h00 = 2 * t**3 - 3 * t**2 + 1
-    h10 = t**3 - 2 * t**2 + t
-    h01 = -2 * t**3 + 3 * t**2
-    h11 = t**3 - t**2
-    return h00 * z0 + h10 * span * d0 + h01 * z1 + h11 * span * d1
+    """Roots at ``speeds`` from the last accepted ones: the polynomial in speed through
+    them (Lagrange's form; a constant through one)."""
+    known = np.array([entry[0] for entry in history])
+    roots = np.array([entry[1] for entry in history])  # (H, B)
+    guess = np.zeros((speeds.size, roots.shape[1]), dtype=complex)
+    for i, node in enumerate(known):
+        others = np.delete(known, i)
+        weight = np.prod((speeds[:, None] - others[None, :]) / (node - others[None, :]), axis=1)
+        guess += weight[:, None] * roots[i][None, :]
+    return guess
 
 
 def _correct(lay, solver, speeds: np.ndarray, guess: np.ndarray, alive: np.ndarray):
     """Newton on all branches at all ``speeds`` at once; ok where each stays near its guess.
 
-    Returns the roots, their slopes and whether each is accepted.
+    Returns the roots and whether each is accepted.
     """
     m, b = guess.shape
     spacing = np.abs(guess[:, :, None] - guess[:, None, :])
     spacing[:, np.arange(b), np.arange(b)] = np.inf
     nearest = spacing.min(axis=2)
     max_step = np.maximum(nearest / 3, 1e-9 * np.abs(guess)).reshape(-1)
-    roots, converged, slope = _track(lay, solver, np.repeat(speeds, b), guess.reshape(-1), max_step)
+    roots, converged = _track(lay, solver, np.repeat(speeds, b), guess.reshape(-1), max_step)
     roots = roots.reshape(m, b)
     converged = converged.reshape(m, b)
     ok = converged & (np.abs(roots - guess) < 0.25 * nearest) & np.isfinite(roots)
-    return roots, slope.reshape(m, b), ok | ~alive[None, :]
+    return roots, ok | ~alive[None, :]
 
 
 def _substeps(lay, solver, history, target, alive, notes):
     """Reach ``target`` from the last accepted speed in halving steps; ``alive`` is
-    updated in place for branches that cannot be followed. Returns the new entry."""
-    speed, roots, slopes = history[-1]
+    updated in place for branches that cannot be followed. Returns the history
+    with the new entries."""
+    speed, roots = history[-1]
     local = list(history)
     step = target - speed
     halvings = 0
     while speed < target:
         spin = min(target, speed + step)
-        guess = _predict(local, np.array([spin]))
+        # Near the last speed only: the older entries may lie a long step behind.
+        guess = _predict(local[-2:], np.array([spin]))
         guess[:, ~alive] = roots[~alive]
-        new, new_slope, ok = _correct(lay, solver, np.array([spin]), guess, alive)
+        new, ok = _correct(lay, solver, np.array([spin]), guess, alive)
         ok = ok[0]
         if ok.all() or halvings >= MAX_HALVINGS:
             if not ok.all():
@@ -202,14 +178,13 @@ def _substeps(lay, solver, history, target, alive, notes):
                 )
                 alive &= ok
             roots = np.where(alive, new[0], roots)
-            slopes = np.where(alive, new_slope[0], slopes)
             speed = spin
-            local = (local + [(spin, roots.copy(), slopes.copy())])[-2:]
+            local = (local + [(spin, roots.copy())])[-HISTORY:]
             step, halvings = (min(2 * step, target - speed) if speed < target else step), 0
         else:
             step *= 0.5
             halvings += 1
-    return speed, roots, slopes
+    return local
 
 
 @single_blas_thread
@@ -250,11 +225,8 @@ def campbell(
     ) * start.backward.eigenvalue.size
     table = np.full((speeds.size, roots.size), np.nan + 0j)
     alive = np.ones(roots.size, dtype=bool)
-    # The first speed's roots again, for their slopes (one Newton step from a root).
-    first, first_slope, ok = _correct(lay, solver, speeds[:1], roots[None, :], alive)
-    roots = np.where(ok[0], first[0], roots)
     table[0] = roots
-    history = [(speeds[0], roots.copy(), first_slope[0])]
+    history = [(speeds[0], roots.copy())]
     k, block = 0, 4
     while k < speeds.size - 1:
         # Predict a block of speeds ahead and correct them all in one go; on a failure
@@ -263,17 +235,13 @@ def campbell(
         targets = speeds[k + 1 : stop + 1]
         guess = _predict(history, targets)
         guess[:, ~alive] = history[-1][1][~alive]
-        new, slope, ok = _correct(lay, solver, targets, guess, alive)
+        new, ok = _correct(lay, solver, targets, guess, alive)
         good = ok.all(axis=1)
         accepted = targets.size if good.all() else int(np.argmin(good))
         for i in range(accepted):
-            entry = (
-                targets[i],
-                np.where(alive, new[i], history[-1][1]),
-                np.where(alive, slope[i], history[-1][2]),
-            )
+            entry = (targets[i], np.where(alive, new[i], history[-1][1]))
             table[k + 1 + i] = np.where(alive, new[i], np.nan)
-            history = (history + [entry])[-2:]
+            history = (history + [entry])[-HISTORY:]
         k += accepted
         if accepted == targets.size:
             block = min(2 * block, MAX_BLOCK)
@@ -281,10 +249,11 @@ def campbell(
             block = max(1, block // 2)
         else:
             # One speed step is too long for some branch: cross it in smaller steps.
-            entry = _substeps(lay, solver, history, speeds[k + 1], alive, notes)
+            local = _substeps(lay, solver, history, speeds[k + 1], alive, notes)
             k += 1
-            table[k] = np.where(alive, entry[1], np.nan)
-            history = (history + [entry])[-2:]
+            table[k] = np.where(alive, local[-1][1], np.nan)
+            # Keep the history on the grid's spacing, for the next block's prediction.
+            history = (history + [local[-1]])[-HISTORY:]
     crossings = _crossings(rotor, speeds, table, direction, solver, notes)
     for note in notes:
         warnings.warn(note, RotorbeamWarning, stacklevel=2)

@@ -46,12 +46,14 @@ DIRECTIONS = ("forward", "backward")
 SIGN = {"forward": 1.0, "backward": -1.0}
 
 #: Element length of the seeding finite-element model times the largest
-#: wavenumber at the top of the range: about 1e-4 relative error on the roots.
-SEED_ELEMENT_WAVENUMBER = 0.5
+#: wavenumber at the top of the range: about 1e-3 relative error on the roots
+#: (measured on the paper's rotor: 1e-3 at 1.0, 3e-4 at 0.5).
+SEED_ELEMENT_WAVENUMBER = 1.0
 #: Largest move of a root in one step of the damping homotopy (relative).
 MAX_MOVE = 0.1
-#: Relative offsets around each finite-element seed where Delta is sampled.
-SEED_OFFSETS = np.array([1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 1e-1])
+#: Relative offsets around each finite-element seed where Delta is sampled: they
+#: bracket a root the seed is within 1e-2 of, and separate two close roots.
+SEED_OFFSETS = np.array([3e-4, 3e-3, 3e-2])
 
 
 @dataclass(frozen=True)
@@ -120,6 +122,7 @@ def _seeds(rotor: Rotor, count: int | None, max_speed: float | None, notes: list
     from rotorbeam.fem import fe_model, synchronous_critical_speeds
 
     tops: dict[str, float] = {}
+    rough = None
     if max_speed is not None:
         tops = dict.fromkeys(DIRECTIONS, float(max_speed))
     else:
@@ -147,11 +150,11 @@ def _seeds(rotor: Rotor, count: int | None, max_speed: float | None, notes: list
                 )
             tops[d] = 1.3 * found[d][min(count, found[d].size) - 1]
     reach = 1.5 * max(tops.values())
-    model = fe_model(
-        rotor,
-        elements_per_field=2,
-        max_element_length=SEED_ELEMENT_WAVENUMBER / max(_wavenumber(rotor, reach), 1e-12),
-    )
+    longest = SEED_ELEMENT_WAVENUMBER / max(_wavenumber(rotor, reach), 1e-12)
+    if rough is not None and np.diff(rough.x).max() <= longest:
+        model = rough  # already fine enough for the seeds
+    else:
+        model = fe_model(rotor, elements_per_field=2, max_element_length=longest)
     seeds = {d: synchronous_critical_speeds(model, direction=d, up_to=reach) for d in DIRECTIONS}
     for d in DIRECTIONS:
         top, found = tops[d], seeds[d]
@@ -181,7 +184,7 @@ def _undamped_roots(
 
     def grid(d: str) -> np.ndarray:
         top, near = tops[d], inside[d]
-        points = [np.linspace(0.0, top, 64)[1:], near]
+        points = [np.linspace(0.0, top, 32)[1:], near]
         for offset in SEED_OFFSETS:
             points += [near * (1 - offset), near * (1 + offset)]
         return np.unique(np.clip(np.concatenate(points), top * 1e-6, top))
@@ -191,15 +194,17 @@ def _undamped_roots(
         x = np.concatenate([grids[d] for d in DIRECTIONS])
         signs = np.concatenate([np.full(grids[d].size, SIGN[d]) for d in DIRECTIONS])
         values = f(x, signs)
-        lower, upper, which = [], [], []
-        dips_lower, dips_upper, dips_sign, dips_side = [], [], [], []
+        lower, upper, which, f_lower, f_upper = [], [], [], [], []
+        dips_lower, dips_upper, dips_sign, dips_side, dips_values = [], [], [], [], []
         start = 0
         for d in DIRECTIONS:
             xs, fs = x[start : start + grids[d].size], values[start : start + grids[d].size]
             start += grids[d].size
-            lo, hi = sign_change_brackets(xs, fs)
+            lo, hi, f_lo, f_hi = sign_change_brackets(xs, fs)
             lower.append(lo)
             upper.append(hi)
+            f_lower.append(f_lo)
+            f_upper.append(f_hi)
             which.append(np.full(lo.size, SIGN[d]))
             # Two close roots between neighbouring samples leave no sign change, only
             # a dip of |Delta|: look for the opposite sign inside every such dip.
@@ -213,6 +218,7 @@ def _undamped_roots(
             dips_upper.append(xs[dip + 1])
             dips_sign.append(np.full(dip.size, SIGN[d]))
             dips_side.append(np.sign(fs[dip]))
+            dips_values.append((fs[dip - 1], fs[dip + 1]))
         dip_sign = np.concatenate(dips_sign)
         if dip_sign.size:
             dip_side = np.concatenate(dips_side)
@@ -224,15 +230,21 @@ def _undamped_roots(
                 return -dip_side[k] * f(points, dip_sign[k])
 
             middle, _ = zoom_maximum(opposite, a, b, tolerance=1e-13)
-            flipped = np.sign(f(middle, dip_sign)) == -dip_side
+            f_middle = f(middle, dip_sign)
+            flipped = np.sign(f_middle) == -dip_side
+            f_a = np.concatenate([v[0] for v in dips_values])
+            f_b = np.concatenate([v[1] for v in dips_values])
             lower += [a[flipped], middle[flipped]]
             upper += [middle[flipped], b[flipped]]
+            f_lower += [f_a[flipped], f_middle[flipped]]
+            f_upper += [f_middle[flipped], f_b[flipped]]
             which += [dip_sign[flipped], dip_sign[flipped]]
         bracket_signs = np.concatenate(which)
         roots = refine_brackets(
             lambda points, index: f(points, bracket_signs[index]),
             np.concatenate(lower),
             np.concatenate(upper),
+            values=(np.concatenate(f_lower), np.concatenate(f_upper)),
         )
         return {d: np.unique(roots[bracket_signs == SIGN[d]]) for d in DIRECTIONS}
 
@@ -312,7 +324,13 @@ def damped_synchronous_roots(
         if not light.all():
             redo = ~light
             speed[redo], eta[redo], converged[redo] = _homotopy(
-                rotor, signs[redo], start[redo], solver, tolerance
+                rotor,
+                signs[redo],
+                start[redo],
+                solver,
+                tolerance,
+                # The others where they are: damped if found, else undamped.
+                (signs, np.where(light, speed, start), np.flatnonzero(redo)),
             )
     out, offset = {}, 0
     for d in names:
@@ -323,25 +341,40 @@ def damped_synchronous_roots(
     return out
 
 
-def _homotopy(rotor, signs, start, solver, tolerance):
+def _homotopy(rotor, signs, start, solver, tolerance, neighbours):
     """Follow roots as the damping is scaled from 0 to 1.
 
     Each step corrects the roots of the last damping by Newton's method at the next
-    damping; the step halves where that fails or moves a root's speed by more
-    than :data:`MAX_MOVE`. A
-    root that cannot be followed even in steps of 1/64 of the damping (two roots of
-    the synchronous problem meet and leave it as the damping grows) is marked not
-    converged.
+    damping (to a loose tolerance on the way, to ``tolerance`` at the full
+    damping); the step halves where that fails or moves a root's speed by more
+    than :data:`MAX_MOVE`. A root that cannot be followed even in steps of 1/64 of
+    the damping (two roots of the synchronous problem meet and leave it as the
+    damping grows) is marked not converged. ``neighbours`` (signs, speeds, own)
+    are all the roots, which no root may wander to, and each root's own place
+    among them (see :func:`_newton_2d`); the followed ones are kept where they
+    have got to.
+
+    (Extrapolating the path in the damping, to start each step nearer, was tried:
+    on strongly damped modes, whose path in speed turns back, it jumps to another
+    root.)
     """
     speed, eta = start.copy(), np.zeros_like(start)
     converged = np.ones(start.shape, dtype=bool)
-    t, step = 0.0, 0.25
+    other_signs, others, own = neighbours[0], neighbours[1].copy(), neighbours[2]
+    t, step = 0.0, 0.5
     while t < 1.0 and converged.any():
         target = min(1.0, t + step)
         live = np.flatnonzero(converged)
         lay = layout(rotor.scaled_damping(target))
+        # On the way, a root is only a start for the next step: a loose tolerance will do.
         new_speed, new_eta, ok = _newton_2d(
-            lay, signs[live], speed[live], eta[live], solver, tolerance
+            lay,
+            signs[live],
+            speed[live],
+            eta[live],
+            solver,
+            tolerance if target == 1.0 else 1e-6,
+            neighbours=(other_signs, others, own[live]),
         )
         ok &= np.abs(new_speed - speed[live]) <= MAX_MOVE * speed[live]
         same = np.abs(new_speed[:, None] - new_speed[None, :]) < 1e-8 * new_speed[:, None]
@@ -349,6 +382,7 @@ def _homotopy(rotor, signs, start, solver, tolerance):
         ok &= same.sum(axis=1) == 1
         if ok.all() or step <= 1 / 64:
             speed[live], eta[live] = new_speed, new_eta
+            others[own[live]] = new_speed  # where the followed roots are now
             converged[live[~ok]] = False
             t = target
             step = min(0.5, 2 * step)
@@ -357,12 +391,17 @@ def _homotopy(rotor, signs, start, solver, tolerance):
     return speed, eta, converged
 
 
-def _newton_2d(lay, sign, speed, eta, solver, tolerance, max_iterations=50):
+def _newton_2d(lay, sign, speed, eta, solver, tolerance, max_iterations=50, neighbours=None):
     """Newton's method on (Omega, eta) for G = Delta(sign Omega + j eta, Omega) = 0.
 
-    ``sign`` is +1 (forward) or -1 (backward) for each root. The Jacobian comes from
-    central differences of G made relative to G itself (see
+    ``sign`` is +1 (forward) or -1 (backward) for each root. ``Delta`` is analytic in
+    ``omega``, so ``dG/deta = j dDelta/domega`` and ``dG/dOmega = sign dDelta/domega +
+    dDelta/dOmega``: the Jacobian needs two forward differences, in ``omega`` and in
+    the spin, made relative to ``G`` itself (see
     :func:`rotorbeam.analysis.roots.newton_log`), accurate even across the root.
+    ``neighbours`` (signs, speeds, own), if given, are the roots that each start
+    must keep away from, ``own[i]`` being start ``i``'s own place among them (by
+    default, the other starts).
     """
     from rotorbeam.analysis.roots import _converged
 
@@ -370,11 +409,14 @@ def _newton_2d(lay, sign, speed, eta, solver, tolerance, max_iterations=50):
     eta = eta.copy()
     sign = np.broadcast_to(np.asarray(sign, dtype=float), speed.shape)
     # Keep each start in its basin: steps below a third of the distance to the
-    # nearest other start of the same direction.
-    apart = np.abs(speed[:, None] - speed[None, :]) + np.where(
-        sign[:, None] == sign[None, :], 0.0, np.inf
+    # nearest other root of the same direction.
+    if neighbours is None:
+        neighbours = (sign, speed, np.arange(speed.size))
+    other_sign, other, own = neighbours
+    apart = np.abs(speed[:, None] - other[None, :]) + np.where(
+        sign[:, None] == other_sign[None, :], 0.0, np.inf
     )
-    np.fill_diagonal(apart, np.inf)
+    apart[np.arange(speed.size), own] = np.inf
     reach = np.maximum(apart.min(axis=1, initial=np.inf) / 3, 1e-9 * speed)
     reach = np.minimum(reach, 0.05 * speed)
     origin, origin_eta = speed.copy(), eta.copy()
@@ -386,16 +428,18 @@ def _newton_2d(lay, sign, speed, eta, solver, tolerance, max_iterations=50):
         if active.size == 0:
             break
         om, et, sg = speed[active], eta[active], sign[active]
-        h = 1e-6 * om
-        spins = np.concatenate([om, om + h, om - h, om, om])
-        etas = np.concatenate([et, et, et, et + h, et - h])
-        signs = np.tile(sg, 5)
-        logs = characteristic(lay, signs * spins + 1j * etas, spins, solver=solver).log_si
+        h = 1e-7 * om
+        z = sg * om + 1j * et
+        logs = characteristic(
+            lay, np.concatenate([z, z + h, z]), np.concatenate([om, om, om + h]), solver=solver
+        ).log_si
         m = om.size
-        base, sp, sm, ep, em = (logs[i * m : (i + 1) * m] for i in range(5))
+        base, w_plus, s_plus = logs[:m], logs[m : 2 * m], logs[2 * m :]
         with np.errstate(over="ignore", invalid="ignore"):
-            d_speed = (np.exp(sp - base) - np.exp(sm - base)) / (2 * h)
-            d_eta = (np.exp(ep - base) - np.exp(em - base)) / (2 * h)
+            d_omega = np.expm1(w_plus - base) / h  # (dDelta/domega) / Delta
+            d_spin = np.expm1(s_plus - base) / h  # (dDelta/dOmega) / Delta
+        d_speed = sg * d_omega + d_spin
+        d_eta = 1j * d_omega
         # G + J d = 0, divided by G: [dG/dOmega, dG/deta] / G . d = -1 (2 real equations).
         a11, a12 = d_speed.real, d_eta.real
         a21, a22 = d_speed.imag, d_eta.imag
@@ -404,8 +448,11 @@ def _newton_2d(lay, sign, speed, eta, solver, tolerance, max_iterations=50):
             step_speed = -a22 / det
             step_eta = a21 / det
         bad = ~np.isfinite(step_speed) | ~np.isfinite(step_eta)
-        step_speed = np.where(bad, 0.0, step_speed)
-        step_eta = np.where(bad, 0.0, step_eta)
+        # Delta exactly 0 (a zero pivot): the point is a root.
+        exact = np.isneginf(base.real)
+        bad &= ~exact
+        step_speed = np.where(bad | exact, 0.0, step_speed)
+        step_eta = np.where(bad | exact, 0.0, step_eta)
         limit = reach[active]
         size = np.hypot(step_speed, step_eta)
         shrink = np.where(size > limit, limit / np.maximum(size, 1e-300), 1.0)
@@ -417,6 +464,7 @@ def _newton_2d(lay, sign, speed, eta, solver, tolerance, max_iterations=50):
         lost = lost > 3 * reach[active]
         failed[active[lost]] = True
         finished = (_converged(shrink * size, previous[active], om, tolerance) & ~bad) | lost
+        finished |= exact
         previous[active] = shrink * size
         done[active[finished]] = True
     return speed, eta, done & ~failed

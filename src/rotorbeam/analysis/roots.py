@@ -25,18 +25,28 @@ REAL_TOLERANCE = 4e-16
 STEP_TOLERANCE = 1e-14
 
 
-def sign_change_brackets(x: np.ndarray, f: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def sign_change_brackets(
+    x: np.ndarray, f: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Intervals ``[x_i, x_{i+1}]`` of a sorted grid where ``f`` changes sign.
 
     An exact zero on the grid gives a degenerate bracket ``[x_i, x_i]``.
+
+    Returns
+    -------
+    lower, upper : ndarray
+        The brackets' ends, ascending.
+    f_lower, f_upper : ndarray
+        ``f`` there.
     """
     sign = np.sign(f)
     zero = np.flatnonzero(sign == 0)
     change = np.flatnonzero(sign[:-1] * sign[1:] < 0)
-    lower = np.concatenate([x[change], x[zero]])
-    upper = np.concatenate([x[change + 1], x[zero]])
-    order = np.argsort(lower)
-    return lower[order], upper[order]
+    low = np.concatenate([change, zero])
+    high = np.concatenate([change + 1, zero])
+    order = np.argsort(x[low])
+    low, high = low[order], high[order]
+    return x[low], x[high], f[low], f[high]
 
 
 def refine_brackets(
@@ -165,13 +175,15 @@ def newton_log(
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
             ratio = np.expm1(plus - base) / h
             step = -1.0 / ratio
-        bad = ~np.isfinite(step)
-        step = np.where(bad, 0.0, step)
+        # ln f = -inf: f is exactly 0 there (a zero pivot), the point is a root.
+        exact = np.isneginf(base.real)
+        bad = ~np.isfinite(step) & ~exact
+        step = np.where(bad | exact, 0.0, step)
         size = np.abs(step)
         cap = limit[active]
         step = np.where(size > cap, step * (cap / np.maximum(size, 1e-300)), step)
         z[active] = za + step
-        done = _converged(np.abs(step), previous[active], scale, tolerance) & ~bad
+        done = (_converged(np.abs(step), previous[active], scale, tolerance) & ~bad) | exact
         previous[active] = np.abs(step)
         converged[active[done]] = True
     return z, converged
