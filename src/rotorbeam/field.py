@@ -235,19 +235,21 @@ def field_solution(
     # Each column is scaled to unit size where its form peaks: at xi = 0 for the
     # cosh/sinh and series forms and for exp(-lambda xi), at xi = 1 for
     # exp(lambda (xi - 1)).
-    start, end = _end_states(solution)
-    size_start = np.sqrt((start.real**2 + start.imag**2).sum(axis=-2))
-    size_end = np.sqrt((end.real**2 + end.imag**2).sum(axis=-2))
-    at_end = np.zeros((n_points, n, 4), dtype=bool)
-    at_end[..., 1] = exponential[..., 0]
-    at_end[..., 3] = exponential[..., 1]
+    start, end = _end_states(solution)  # (row, column, point, field)
+    size_start = np.sqrt((start.real**2 + start.imag**2).sum(axis=0))  # (column, N, n)
+    size_end = np.sqrt((end.real**2 + end.imag**2).sum(axis=0))
+    at_end = np.zeros((4, n_points, n), dtype=bool)
+    at_end[1] = exponential[..., 0]
+    at_end[3] = exponential[..., 1]
     size = np.where(at_end, size_end, size_start)
     scale = 1.0 / np.where(size > 0.0, size, 1.0)
+    start *= scale[None]
+    end *= scale[None]
     return replace(
         solution,
-        column_scale=scale,
-        start=start * scale[..., None, :],
-        end=end * scale[..., None, :],
+        column_scale=np.moveaxis(scale, 0, -1),
+        start=np.ascontiguousarray(start.transpose(2, 3, 0, 1)),
+        end=np.ascontiguousarray(end.transpose(2, 3, 0, 1)),
     )
 
 
@@ -256,63 +258,67 @@ def _end_states(solution: FieldSolution) -> tuple[np.ndarray, np.ndarray]:
 
     The same functions as :func:`_local_states`, written out at the two ends where
     they simplify (``cosh 0 = 1``, ``exp(-lambda) `` shared by both exponentials), since
-    the solvers need nothing else: this is the hot path of every analysis.
+    the solvers need nothing else: this is the hot path of every analysis. The
+    exponential forms are written everywhere and the cosh/sinh forms over them only
+    where they are used (small ``|lambda|``), into arrays laid out (row, column,
+    point, field) so that every write is contiguous.
+
+    Returns
+    -------
+    start, end : ndarray of complex, shape (4, 4, N, n)
+        Row, column, frequency point, field.
     """
     gamma = solution.gamma
     shape = gamma.shape
-    start = np.empty(shape + (4, 4), dtype=complex)
-    end = np.empty(shape + (4, 4), dtype=complex)
-    zero = np.zeros(shape, dtype=complex)
-    one = np.ones(shape, dtype=complex)
-    shear = gamma * solution.phi
+    start = np.empty((4, 4) + shape, dtype=complex)
+    end = np.empty((4, 4) + shape, dtype=complex)
+    phi = np.broadcast_to(solution.phi, shape)
     with np.errstate(over="ignore", invalid="ignore"):
         for q in range(2):
             lam = solution.lam[..., q]
             P = solution.P[..., q]
-            g = P + shear
-            exponential = solution.exponential[..., q]
-            every, none = exponential.all(), not exponential.any()
-            if not every:
+            g = P + gamma * phi
+            # Bounded exponentials with v(lambda) = [lambda, g, -gamma, lambda g]:
+            # exp(-lambda xi) v(-lambda) and exp(lambda (xi - 1)) v(lambda).
+            e = np.exp(-lam)
+            lg = lam * g
+            minus = np.stack((-lam, g, -gamma, -lg))
+            plus = np.stack((lam, g, -gamma, lg))
+            start[:, 2 * q] = minus
+            np.multiply(plus, e, out=start[:, 2 * q + 1])
+            np.multiply(minus, e, out=end[:, 2 * q])
+            end[:, 2 * q + 1] = plus
+            trig = ~solution.exponential[..., q]
+            if trig.any():
                 # cosh/sinh pair: "c" has W = cosh(lam xi), "s" has W = lam sinh(lam xi).
-                cosh = np.cosh(lam)
-                shc = _shc(lam)
-                cs = (
-                    np.stack([one, zero, zero, g], axis=-1),
-                    np.stack([zero, g, -gamma, zero], axis=-1),
-                    np.stack([cosh, g * shc, -gamma * shc, g * cosh], axis=-1),
-                    np.stack([P * shc, g * cosh, -gamma * cosh, g * P * shc], axis=-1),
+                at = np.nonzero(trig)
+                lam_, P_, g_, gamma_ = lam[at], P[at], g[at], gamma[at]
+                cosh, shc = np.cosh(lam_), _shc(lam_)
+                one, zero = np.ones_like(lam_), np.zeros_like(lam_)
+                forms = (
+                    (start, 2 * q, (one, zero, zero, g_)),
+                    (start, 2 * q + 1, (zero, g_, -gamma_, zero)),
+                    (end, 2 * q, (cosh, g_ * shc, -gamma_ * shc, g_ * cosh)),
+                    (end, 2 * q + 1, (P_ * shc, g_ * cosh, -gamma_ * cosh, g_ * P_ * shc)),
                 )
-            if not none:
-                # Bounded exponentials with v(lambda) = [lambda, g, -gamma, lambda g].
-                e = np.exp(-lam)[..., None]
-                minus = np.stack([-lam, g, -gamma, -lam * g], axis=-1)
-                plus = np.stack([lam, g, -gamma, lam * g], axis=-1)
-                ex = (minus, plus * e, minus * e, plus)
-            if every:
-                forms = ex
-            elif none:
-                forms = cs
-            else:
-                use = exponential[..., None]
-                forms = tuple(np.where(use, a, b) for a, b in zip(ex, cs, strict=True))
-            start[..., 2 * q], start[..., 2 * q + 1] = forms[0], forms[1]
-            end[..., 2 * q], end[..., 2 * q + 1] = forms[2], forms[3]
+                for target, column, rows in forms:
+                    target[(slice(None), column) + at] = np.stack(rows)
+    to_global = np.moveaxis(solution.to_global, -1, 0)[:, None]  # on the rows
+    start *= to_global
+    end *= to_global
     series = solution.series
-    to_global = solution.to_global
     if series.any():
+        # Series columns are the local state at xi = 0 made global: the identity at
+        # xi = 0, D S D^-1 at xi = 1 with D the local-to-global diagonal.
         rows, cols = np.nonzero(series)
-        start[rows, cols] = np.eye(4)
-        end[rows, cols] = _series_states(
-            gamma[rows, cols],
-            np.broadcast_to(solution.phi, shape)[rows, cols],
-            solution.delta[rows, cols],
-            np.ones(rows.size),
+        scale = solution.to_global[rows, cols]
+        start[(slice(None), slice(None), rows, cols)] = np.eye(4)[..., None]
+        states = _series_states(
+            gamma[rows, cols], phi[rows, cols], solution.delta[rows, cols], np.ones(rows.size)
         )
-    start = start * to_global[..., None]
-    end = end * to_global[..., None]
-    # Series columns are the local state at xi = 0: make them the global one.
-    back = np.where(series[..., None], 1.0 / to_global, 1.0)[..., None, :]
-    return start * back, end * back
+        states = states * scale[:, :, None] / scale[:, None, :]
+        end[(slice(None), slice(None), rows, cols)] = np.moveaxis(states, 0, -1)
+    return start, end
 
 
 def _shc(z: np.ndarray) -> np.ndarray:
