@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotorbeam._parallel import CACHE_FIELD_POINTS, over_points
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
@@ -94,11 +95,18 @@ def characteristic(
     lay = rotor if isinstance(rotor, Layout) else layout(rotor)
     omega = np.atleast_1d(np.asarray(omega, dtype=complex))
     spin = np.broadcast_to(np.asarray(spin, dtype=float), omega.shape)
-    solution = solve(lay, omega, spin, solver=solver, coefficients=False)
+
+    def chunk(part: slice) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        solution = solve(lay, omega[part], spin[part], solver=solver, coefficients=False)
+        return solution.log_abs_delta, solution.delta_phase, solution.log_delta_scale
+
+    # The points split over the cores, in chunks small enough for the cache.
+    parts = over_points(chunk, omega.size, max_chunk=CACHE_FIELD_POINTS // lay.n_fields)
+    log_abs, phase, log_scale = (np.concatenate(values) for values in zip(*parts, strict=True))
     return Characteristic(
         omega=omega,
         spin=np.array(spin),
-        log_abs=solution.log_abs_delta,
-        phase=solution.delta_phase,
-        log_scale=solution.log_delta_scale,
+        log_abs=log_abs,
+        phase=phase,
+        log_scale=log_scale,
     )

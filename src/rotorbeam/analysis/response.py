@@ -14,6 +14,7 @@ from typing import Literal
 
 import numpy as np
 
+from rotorbeam._parallel import CACHE_FIELD_POINTS, over_points
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.field import basis_states, state_scale
@@ -150,12 +151,13 @@ def states_at(solution: Solution, x: np.ndarray, side: np.ndarray) -> np.ndarray
     return dimensionless * state_scale(solution.layout, solution.field.length_scale)[:, None, :]
 
 
-def diagnose(solution: Solution, what: str) -> tuple[str, ...]:
-    """Plain-words warnings about a solution's numerics; also issued as RotorbeamWarning."""
+def diagnose(
+    condition: np.ndarray, speeds: np.ndarray, solver: SolverName, what: str
+) -> tuple[str, ...]:
+    """Plain-words warnings about a forced solution's numerics (its condition numbers
+    at the spin speeds, rad/s); also issued as RotorbeamWarning."""
     notes = []
-    condition = solution.condition
-    speeds = solution.field.spin
-    if solution.solver == "chain":
+    if solver == "chain":
         bad = ~np.isfinite(condition) | (condition > CHAIN_CONDITION_LIMIT)
         if bad.any():
             worst = int(np.argmax(np.where(np.isfinite(condition), condition, np.inf)))
@@ -184,11 +186,8 @@ def diagnose(solution: Solution, what: str) -> tuple[str, ...]:
     return tuple(notes)
 
 
-def _forced(
-    rotor: Rotor, speeds: np.ndarray, direction: str, solver: SolverName
-) -> tuple[Layout, Solution]:
+def _forced(lay: Layout, speeds: np.ndarray, direction: str, solver: SolverName) -> Solution:
     sign = _direction_sign(direction)
-    lay = layout(rotor)
     force = lay.unbalance[None, :] * speeds[:, None] ** 2
     solution = solve(lay, sign * speeds, speeds, force, solver=solver, determinant=False)
     if not np.all(np.isfinite(solution.coefficients)):
@@ -198,7 +197,7 @@ def _forced(
             "(the chain method's exponentials exceed floating point there); use the "
             "assembled solver"
         )
-    return lay, solution
+    return solution
 
 
 @single_blas_thread
@@ -233,13 +232,22 @@ def unbalance_response(
     ShaftResponse
     """
     speeds = _speeds(speeds)
-    lay, solution = _forced(rotor, speeds, direction, solver)
+    _direction_sign(direction)
+    lay = layout(rotor)
     if at is None:
         x, side = station_positions(lay)
     else:
         x = np.atleast_1d(np.asarray(at, dtype=float))
         side = np.zeros(x.shape, dtype=int)
-    states = states_at(solution, x, side)
+
+    def chunk(part: slice) -> tuple[np.ndarray, np.ndarray]:
+        solution = _forced(lay, speeds[part], direction, solver)
+        return states_at(solution, x, side), solution.condition
+
+    # The speeds split over the cores, in chunks small enough for the cache.
+    parts = over_points(chunk, speeds.size, max_chunk=CACHE_FIELD_POINTS // lay.n_fields)
+    states = np.concatenate([p[0] for p in parts])
+    condition = np.concatenate([p[1] for p in parts])
     return ShaftResponse(
         speed=speeds,
         x=x,
@@ -250,8 +258,8 @@ def unbalance_response(
         M=states[..., 3],
         direction=direction,
         solver=solver,
-        condition=solution.condition,
-        warnings=diagnose(solution, "unbalance response"),
+        condition=condition,
+        warnings=diagnose(condition, speeds, solver, "unbalance response"),
     )
 
 
@@ -285,7 +293,8 @@ def shaft_response(
     speeds = _speeds(speed, "speed")
     if speeds.size != 1:
         raise RotorbeamError("speed: give one spin speed in rad/s")
-    lay, solution = _forced(rotor, speeds, direction, solver)
+    lay = layout(rotor)
+    solution = _forced(lay, speeds, direction, solver)
     x, side = shaft_positions(lay, resolution=resolution)
     states = states_at(solution, x, side)
     return ShaftResponse(
@@ -299,5 +308,5 @@ def shaft_response(
         direction=direction,
         solver=solver,
         condition=solution.condition,
-        warnings=diagnose(solution, "shaft response"),
+        warnings=diagnose(solution.condition, speeds, solver, "shaft response"),
     )
