@@ -13,9 +13,11 @@ would:
 - ``critical``: ``Rotor.run_critical_speed(num_modes=..., rtol=...)``.
 
 Each workload is called once (the first call: numba compilation and caches) and then
-``repeat`` times, clearing ROSS's per-instance caches before each call so that every
-repeat does the work. When ``limit`` is given for a workload, only that many speeds
-are computed and the time is reported for them (the caller scales it).
+``repeat`` times (0: the first call is the only one), clearing ROSS's per-instance
+caches before each call so that every repeat does the work. When ``limit`` is given
+for a workload, only that many speeds are computed and the time is reported for them
+(the caller scales it). The output is rewritten after every workload, so that a run
+cut short keeps what it finished.
 """
 
 from __future__ import annotations
@@ -122,6 +124,7 @@ def main(argv):
             "n_elements": mesh["n_elements"],
             "workloads": {},
         }
+        out["models"].append(entry)
         for name, task in spec["workloads"].items():
             try:
                 call, done = _workload(name, task, model, mesh, rotor)
@@ -134,8 +137,13 @@ def main(argv):
                 }
             except Exception as error:  # report, keep going
                 entry["workloads"][name] = {"error": f"{type(error).__name__}: {error}"}
-        out["models"].append(entry)
-    Path(argv[2]).write_text(json.dumps(out, allow_nan=True))
+            _write(out, Path(argv[2]))  # after every workload: a timeout keeps what is done
+
+
+def _write(out, path):
+    partial = path.with_suffix(".part")
+    partial.write_text(json.dumps(out, allow_nan=True))
+    partial.replace(path)
 
 
 if __name__ == "__main__":

@@ -16,11 +16,15 @@ difference between the two tools on that workload. Results go to
 Workloads (the issue's): unbalance response at 1000 speeds (amplitudes at every
 disk); Campbell diagram at 50 speeds with 8 whirl frequencies each (4 forward and 4
 backward for rotorbeam, ROSS's 8 lowest); the lowest 8 forward and 8 backward
-critical speeds. Models: the paper's rotor (examples/kandouci2024.toml), Friswell
+critical speeds (and, for rotorbeam alone, the 4 + 4 of the paper's tables:
+``critical_4``). Models: the paper's rotor (examples/kandouci2024.toml), Friswell
 5.9.1 (examples/friswell_5_9_1.toml) and a long rotor of 100 segments, 10 disks and
 4 bearings (built below). Where ROSS would take many minutes on the long rotor, it
-runs a stated subset of the speeds and its time is scaled up linearly (its cost per
-speed is constant); the table says so.
+runs a stated subset of the speeds once and its time is scaled up linearly (its cost
+per speed is constant); the table says so. ROSS's critical speeds of the long rotor
+are not run (one modal analysis of its 3204 unknowns takes about 110 s here, and
+``run_critical_speed`` needs many). A ROSS run longer than ``ROSS_TIMEOUT`` is cut
+short and keeps the workloads it finished.
 """
 
 from __future__ import annotations
@@ -46,6 +50,8 @@ sys.path.insert(0, str(ROOT / "tests" / "validation"))
 import rotorbeam as rb  # noqa: E402
 
 ELEMENTS_PER_SEGMENT = 8
+#: Longest ROSS run, s (what it finished by then is kept).
+ROSS_TIMEOUT = 3600
 
 
 # --------------------------------------------------------------------- models
@@ -137,13 +143,16 @@ def ours(rotor: rb.Rotor, top: float, repeat: int) -> dict:
             "direction": list(result.direction),
             "speeds": campbell_speeds.tolist(),
         }
-        first, median, result = _median_time(lambda: rb.critical_speeds(rotor, count=8), repeat)
-        out["critical"] = {
-            "first_s": first,
-            "median_s": median,
-            "forward": result.forward.tolist(),
-            "backward": result.backward.tolist(),
-        }
+        for work, count in (("critical", 8), ("critical_4", 4)):
+            first, median, result = _median_time(
+                lambda count=count: rb.critical_speeds(rotor, count=count), repeat
+            )
+            out[work] = {
+                "first_s": first,
+                "median_s": median,
+                "forward": result.forward.tolist(),
+                "backward": result.backward.tolist(),
+            }
     return out
 
 
@@ -181,28 +190,39 @@ def ross(models_: dict[str, rb.Rotor], tops: dict[str, float], repeat: int, quic
                         "speeds": np.linspace(0.0, top, 50).tolist(),
                         "frequencies": 8,
                         "limit": 5 if long else None,
-                        "repeat": 1 if long else repeat,
+                        "repeat": 0 if long else repeat,
                     },
-                    "critical": {"count": 8, "rtol": 1e-6, "repeat": 0 if long else 1},
                 },
             }
         )
+        if not long:
+            # On the long rotor (3204 unknowns) one ROSS modal analysis takes about
+            # 110 s here, and run_critical_speed needs many: not run.
+            specs[-1]["workloads"]["critical"] = {"count": 8, "rtol": 1e-6, "repeat": 1}
     with tempfile.TemporaryDirectory() as tmp:
         request = Path(tmp) / "in.json"
         result = Path(tmp) / "out.json"
         request.write_text(json.dumps({"models": specs}))
         env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
         start = time.perf_counter()
-        subprocess.run(
-            [str(python), str(ROOT / "bench" / "ross_workloads.py"), str(request), str(result)],
-            env=env,
-            capture_output=True,
-            text=True,
-            check=True,
-            timeout=7200,
-        )
+        try:
+            subprocess.run(
+                [str(python), str(ROOT / "bench" / "ross_workloads.py"), str(request), str(result)],
+                env=env,
+                capture_output=True,
+                text=True,
+                check=True,
+                timeout=ROSS_TIMEOUT,
+            )
+            cut = False
+        except subprocess.TimeoutExpired:
+            cut = True  # keep the workloads it finished
+        if not result.exists():
+            return None, f"ROSS finished no workload in {ROSS_TIMEOUT} s"
         data = json.loads(result.read_text())
         data["wall_s"] = time.perf_counter() - start
+        if cut:
+            data["cut_short"] = f"stopped after {ROSS_TIMEOUT} s; later workloads missing"
     return data, ""
 
 
@@ -218,11 +238,21 @@ def unbalance_difference(ours_: dict, theirs: list, limit: int | None) -> float:
 
 
 def nearest_difference(values: list[float], reference: list[float]) -> float:
-    """Largest relative distance from each of ``values`` to the nearest of ``reference``."""
+    """Largest relative distance from each of ``values`` to the nearest of ``reference``.
+
+    Only the values within the reference's range are compared: the two tools' sets of
+    "lowest" frequencies differ at the top (ours are the lowest 4 of each direction,
+    ROSS's the lowest 8 of both together), and a value above all of ROSS's has no
+    counterpart to compare with.
+    """
     reference = np.asarray([r for r in reference if r and np.isfinite(r)])
     if reference.size == 0 or not values:
         return float("nan")
-    return float(max(np.min(np.abs(reference - v)) / v for v in values if v > 0))
+    top = reference.max() * (1 + 1e-3)
+    common = [v for v in values if 0 < v <= top]
+    if not common:
+        return float("nan")
+    return float(max(np.min(np.abs(reference - v)) / v for v in common))
 
 
 def campbell_difference(ours_: dict, theirs: dict, limit: int | None) -> float:
@@ -300,7 +330,8 @@ def ross_scaling(quick: bool) -> dict | None:
                 long_rotor(n, disks=max(1, n // 10)), elements_per_segment=ELEMENTS_PER_SEGMENT
             )["rotor"],
             "elements_per_segment": ELEMENTS_PER_SEGMENT,
-            "workloads": {"unbalance": {"speeds": speeds, "repeat": 1}},
+            # The first call of the first model pays for numba's compilation: repeat those.
+            "workloads": {"unbalance": {"speeds": speeds, "repeat": 1 if n < 100 else 0}},
         }
         for n in counts
     ]
@@ -308,18 +339,26 @@ def ross_scaling(quick: bool) -> dict | None:
         request, result = Path(tmp) / "in.json", Path(tmp) / "out.json"
         request.write_text(json.dumps({"models": specs}))
         env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
-        subprocess.run(
-            [str(python), str(ROOT / "bench" / "ross_workloads.py"), str(request), str(result)],
-            env=env,
-            capture_output=True,
-            text=True,
-            check=True,
-            timeout=7200,
-        )
+        try:
+            subprocess.run(
+                [str(python), str(ROOT / "bench" / "ross_workloads.py"), str(request), str(result)],
+                env=env,
+                capture_output=True,
+                text=True,
+                check=True,
+                timeout=ROSS_TIMEOUT,
+            )
+        except subprocess.TimeoutExpired:
+            pass  # keep the sizes it finished
+        if not result.exists():
+            return None
         data = json.loads(result.read_text())
-    per_point = []
+    per_point, counts = [], []
     for entry in data["models"]:
-        work = entry["workloads"]["unbalance"]
+        work = entry["workloads"].get("unbalance")
+        if not work or "error" in work:
+            continue
+        counts.append(int(entry["label"].split("_")[1]))
         per_point.append(statistics.median(work["times_s"] or [work["first_s"]]) / len(speeds))
     return {"segments": counts, "time_per_point_s": per_point}
 
@@ -420,7 +459,8 @@ def table(results: dict) -> list[dict]:
     rows = []
     ross_models = {m["label"]: m for m in results.get("ross", {}).get("models", [])}
     for label, mine in results["rotorbeam"]["models"].items():
-        for work in ("unbalance", "campbell", "critical"):
+        # critical_4: the 4 + 4 of the paper's tables, timed for rotorbeam only.
+        for work in ("unbalance", "campbell", "critical", "critical_4"):
             row = {
                 "model": label,
                 "workload": work,
@@ -475,6 +515,11 @@ def render(rows: list[dict], results: dict) -> str:
     mine = results["rotorbeam"]
     lines.append(
         f"rotorbeam import: {mine['import_s']:.2f} s; first calls (caches, imports) in results.json"
+    )
+    if results.get("ross", {}).get("cut_short"):
+        lines.append(f"ROSS run {results['ross']['cut_short']}")
+    lines.append(
+        "rotorbeam runs on one BLAS thread; ROSS on its default (all cores), as a user runs it"
     )
     if "ross" in results and "import_s" in results["ross"]:
         lines.append(
