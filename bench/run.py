@@ -22,7 +22,7 @@ critical speeds (and, for rotorbeam alone, the 4 + 4 of the paper's tables:
 4 bearings (built below). Where ROSS would take many minutes on the long rotor, it
 runs a stated subset of the speeds once and its time is scaled up linearly (its cost
 per speed is constant); the table says so. ROSS's critical speeds of the long rotor
-are not run (one modal analysis of its 3204 unknowns takes about 110 s here, and
+are not run (one modal analysis of its 4806 unknowns takes about 110 s here, and
 ``run_critical_speed`` needs many). A ROSS run longer than ``ROSS_TIMEOUT`` is cut
 short and keeps the workloads it finished.
 """
@@ -196,12 +196,26 @@ def ross(models_: dict[str, rb.Rotor], tops: dict[str, float], repeat: int, quic
             }
         )
         if not long:
-            # On the long rotor (3204 unknowns) one ROSS modal analysis takes about
-            # 110 s here, and run_critical_speed needs many: not run.
+            # On the long rotor (4806 unknowns in ROSS) one ROSS modal analysis takes
+            # about 110 s here, and run_critical_speed needs many: not run.
             specs[-1]["workloads"]["critical"] = {"count": 8, "rtol": 1e-6, "repeat": 1}
+    data, cut, wall = run_ross(python, specs)
+    if data is None:
+        return None, f"ROSS finished no workload in {ROSS_TIMEOUT} s"
+    data["wall_s"] = wall
+    if cut:
+        data["cut_short"] = f"stopped after {ROSS_TIMEOUT} s; later workloads missing"
+    return data, ""
+
+
+def run_ross(python: Path, specs: list[dict]) -> tuple[dict | None, bool, float]:
+    """Run ``bench/ross_workloads.py`` on ``specs`` in ROSS's environment.
+
+    Returns its output (None if it finished nothing), whether it was cut short at
+    :data:`ROSS_TIMEOUT` (it keeps what it finished), and the wall time, s.
+    """
     with tempfile.TemporaryDirectory() as tmp:
-        request = Path(tmp) / "in.json"
-        result = Path(tmp) / "out.json"
+        request, result = Path(tmp) / "in.json", Path(tmp) / "out.json"
         request.write_text(json.dumps({"models": specs}))
         env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
         start = time.perf_counter()
@@ -216,14 +230,10 @@ def ross(models_: dict[str, rb.Rotor], tops: dict[str, float], repeat: int, quic
             )
             cut = False
         except subprocess.TimeoutExpired:
-            cut = True  # keep the workloads it finished
-        if not result.exists():
-            return None, f"ROSS finished no workload in {ROSS_TIMEOUT} s"
-        data = json.loads(result.read_text())
-        data["wall_s"] = time.perf_counter() - start
-        if cut:
-            data["cut_short"] = f"stopped after {ROSS_TIMEOUT} s; later workloads missing"
-    return data, ""
+            cut = True
+        wall = time.perf_counter() - start
+        data = json.loads(result.read_text()) if result.exists() else None
+    return data, cut, wall
 
 
 # ------------------------------------------------------------------ accuracy
@@ -335,24 +345,9 @@ def ross_scaling(quick: bool) -> dict | None:
         }
         for n in counts
     ]
-    with tempfile.TemporaryDirectory() as tmp:
-        request, result = Path(tmp) / "in.json", Path(tmp) / "out.json"
-        request.write_text(json.dumps({"models": specs}))
-        env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
-        try:
-            subprocess.run(
-                [str(python), str(ROOT / "bench" / "ross_workloads.py"), str(request), str(result)],
-                env=env,
-                capture_output=True,
-                text=True,
-                check=True,
-                timeout=ROSS_TIMEOUT,
-            )
-        except subprocess.TimeoutExpired:
-            pass  # keep the sizes it finished
-        if not result.exists():
-            return None
-        data = json.loads(result.read_text())
+    data, _, _ = run_ross(python, specs)  # cut short: keep the sizes it finished
+    if data is None:
+        return None
     per_point, counts = [], []
     for entry in data["models"]:
         work = entry["workloads"].get("unbalance")
