@@ -548,14 +548,15 @@ def critical_speeds(
     undamped, checked, notes = _undamped_roots(rotor, count=count, max_speed=top, solver=solver)
     speeds: dict[str, np.ndarray] = {}
     log_decs: dict[str, np.ndarray | None] = {}
-    damped = damped_synchronous_roots(rotor, undamped, solver=solver)
+    undamped_only = method == "undamped" or not rotor.damped
+    damped = {} if undamped_only else damped_synchronous_roots(rotor, undamped, solver=solver)
     for direction in DIRECTIONS:
         roots = undamped[direction]
         log_decs[direction] = None
-        speed, eta, ok = damped[direction]
-        if method == "undamped" or not rotor.damped:
+        if undamped_only:
             result = roots
         else:
+            speed, eta, ok = damped[direction]
             if not ok.all():
                 notes.append(
                     f"{direction} damped critical speeds: the roots that start from the "

@@ -22,14 +22,14 @@ from typing import Literal
 import numpy as np
 
 from rotorbeam._threads import single_blas_thread
-from rotorbeam.analysis.critical import DIRECTIONS, SIGN, critical_speeds
+from rotorbeam.analysis.critical import DIRECTIONS, SIGN, CriticalSpeeds, critical_speeds
 from rotorbeam.analysis.response import shaft_positions, states_at
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import solve
 
-__all__ = ["ModeShape", "mode_shape", "critical_mode_shapes"]
+__all__ = ["ModeShape", "mode_shape", "shapes_at", "critical_mode_shapes"]
 
 NullMethod = Literal["svd", "natanson"]
 
@@ -77,6 +77,49 @@ class ModeShape:
         return float(2 * np.pi * self.eigenvalue.imag / abs(self.eigenvalue.real))
 
 
+def _shapes(
+    rotor: Rotor,
+    omega: np.ndarray,
+    spin: np.ndarray,
+    method: NullMethod,
+    resolution: int,
+) -> tuple[ModeShape, ...]:
+    """Mode shapes at whirl roots ``omega`` (spins ``spin``), all in one batched solve."""
+    if method not in ("svd", "natanson"):
+        raise RotorbeamError(f"method = {method!r}: must be 'svd' or 'natanson'")
+    lay = layout(rotor)
+    solver = "assembled" if method == "svd" else "chain"
+    omega = np.asarray(omega, dtype=complex)
+    spin = np.asarray(spin, dtype=float)
+    if omega.size == 0:
+        return ()
+    solution = solve(lay, omega, spin, solver=solver, null=method)
+    x, side = shaft_positions(lay, resolution=resolution)
+    states = states_at(solution, x, side)  # (modes, positions, 4)
+    peak = np.argmax(np.abs(states[..., 0]), axis=1)
+    scale = states[np.arange(omega.size), peak, 0]
+    if np.any(scale == 0):
+        bad = omega[np.flatnonzero(scale == 0)[0]]
+        raise RotorbeamError(f"the mode at omega = {bad} rad/s has no displacement")
+    states = states / scale[:, None, None]
+    return tuple(
+        ModeShape(
+            direction="forward" if omega[k].real > 0 else "backward",
+            speed=float(spin[k]),
+            eigenvalue=complex(omega[k]),
+            x=x,
+            side=side,
+            W=states[k, :, 0],
+            Psi=states[k, :, 1],
+            Q=states[k, :, 2],
+            M=states[k, :, 3],
+            method=method,
+            residual=float(1.0 / solution.condition[k]),
+        )
+        for k in range(omega.size)
+    )
+
+
 @single_blas_thread
 def mode_shape(
     rotor: Rotor,
@@ -105,31 +148,37 @@ def mode_shape(
     -------
     ModeShape
     """
-    if method not in ("svd", "natanson"):
-        raise RotorbeamError(f"method = {method!r}: must be 'svd' or 'natanson'")
-    lay = layout(rotor)
-    solver = "assembled" if method == "svd" else "chain"
-    solution = solve(lay, np.array([omega]), np.array([spin]), solver=solver, null=method)
-    x, side = shaft_positions(lay, resolution=resolution)
-    states = states_at(solution, x, side)[0]
-    peak = int(np.argmax(np.abs(states[:, 0])))
-    scale = states[peak, 0]
-    if scale == 0:
-        raise RotorbeamError(f"the mode at omega = {omega} rad/s has no displacement")
-    states = states / scale
-    return ModeShape(
-        direction="forward" if np.real(omega) > 0 else "backward",
-        speed=float(spin),
-        eigenvalue=complex(omega),
-        x=x,
-        side=side,
-        W=states[:, 0],
-        Psi=states[:, 1],
-        Q=states[:, 2],
-        M=states[:, 3],
-        method=method,
-        residual=float(1.0 / solution.condition[0]),
-    )
+    return _shapes(rotor, np.array([omega]), np.array([spin]), method, resolution)[0]
+
+
+@single_blas_thread
+def shapes_at(
+    rotor: Rotor,
+    critical: CriticalSpeeds,
+    *,
+    method: NullMethod = "svd",
+    resolution: int = 400,
+) -> tuple[ModeShape, ...]:
+    """Mode shapes at given critical speeds, all in one batched solve.
+
+    At a damped critical speed ``Omega`` the whirl root is ``+-Omega + j eta`` with
+    ``eta = log_dec Omega / (2 pi)``; an undamped reading has ``eta = 0``. Speeds
+    reported as NaN (a ``"peak"`` reading without a peak) are skipped.
+
+    Returns
+    -------
+    tuple of ModeShape
+        Forward modes first, each direction in the order of ``critical``.
+    """
+    omega, spin = [], []
+    for direction in DIRECTIONS:
+        speeds = critical.direction(direction)
+        log_dec = critical.log_dec(direction)
+        eta = np.zeros(speeds.shape) if log_dec is None else log_dec * speeds / (2 * np.pi)
+        keep = np.isfinite(speeds)
+        omega.append(SIGN[direction] * speeds[keep] + 1j * eta[keep])
+        spin.append(speeds[keep])
+    return _shapes(rotor, np.concatenate(omega), np.concatenate(spin), method, resolution)
 
 
 @single_blas_thread
@@ -143,24 +192,13 @@ def critical_mode_shapes(
     """Mode shapes at the lowest ``count`` forward and backward critical speeds.
 
     For a damped rotor these are the damped critical speeds: the whirl root
-    ``omega = +-Omega + j eta`` at spin ``Omega``.
+    ``omega = +-Omega + j eta`` at spin ``Omega`` (those that
+    :func:`rotorbeam.critical_speeds` finds, which warns about any it cannot).
 
     Returns
     -------
     tuple of ModeShape
         Forward modes first, each direction ascending.
     """
-    from rotorbeam.analysis.critical import damped_synchronous_roots
-
-    critical = critical_speeds(rotor, count=count, method="undamped")
-    damped = damped_synchronous_roots(rotor, {d: critical.direction(d) for d in DIRECTIONS})
-    shapes = []
-    for direction in DIRECTIONS:
-        speed, eta, _ = damped[direction]
-        for s, e in zip(speed, eta, strict=True):
-            shapes.append(
-                mode_shape(
-                    rotor, SIGN[direction] * s + 1j * e, s, method=method, resolution=resolution
-                )
-            )
-    return tuple(shapes)
+    critical = critical_speeds(rotor, count=count)
+    return shapes_at(rotor, critical, method=method, resolution=resolution)

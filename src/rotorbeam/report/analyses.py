@@ -24,11 +24,11 @@ from rotorbeam.analysis import (
     ModeShape,
     campbell,
     critical_speeds,
-    mode_shape,
     shaft_response,
     shaft_stresses,
     unbalance_response,
 )
+from rotorbeam.analysis.modes import shapes_at
 from rotorbeam.errors import RotorbeamWarning
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
@@ -220,8 +220,9 @@ class ReportData:
     near : tuple of NearCritical
         Response and stresses along the shaft near each forward critical speed.
     modes : tuple of ModeShape
-        :func:`rotorbeam.mode_shape` at each critical speed of :attr:`critical`
-        (what :func:`rotorbeam.critical_mode_shapes` gives), forward first.
+        The mode shape at each critical speed of :attr:`critical`
+        (:func:`rotorbeam.analysis.modes.shapes_at`, as
+        :func:`rotorbeam.critical_mode_shapes` gives them), forward first.
     warnings : tuple of str
         Numerical trouble the analyses reported, each once.
     notes : tuple of str
@@ -428,19 +429,6 @@ class _Steps:
         return value
 
 
-def _mode_shapes(rotor: Rotor, critical: CriticalSpeeds) -> tuple[ModeShape, ...]:
-    """The mode shape at each critical speed: the whirl root ``+-Omega + j eta``."""
-    shapes = []
-    for direction, sign in (("forward", 1.0), ("backward", -1.0)):
-        speeds = critical.direction(direction)
-        log_dec = critical.log_dec(direction)
-        eta = np.zeros(speeds.shape) if log_dec is None else log_dec * speeds / (2 * np.pi)
-        for speed, decay in zip(speeds, eta, strict=True):
-            if np.isfinite(speed):
-                shapes.append(mode_shape(rotor, sign * speed + 1j * decay, float(speed)))
-    return tuple(shapes)
-
-
 def _options(rotor: Rotor, critical: CriticalSpeeds) -> Options:
     analysis = rotor.analysis
     given = analysis.speed_range is not None
@@ -622,7 +610,7 @@ def collect(
             return tuple(items)
 
         near = steps.run("response along the shaft", along)
-        shapes = steps.run("mode shapes", lambda: _mode_shapes(rotor, critical))
+        shapes = steps.run("mode shapes", lambda: shapes_at(rotor, critical))
 
     numerical: list[str] = []
     for warning in caught:
