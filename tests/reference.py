@@ -83,11 +83,12 @@ def shooting_states(
             for i in range(4):
                 add((unknown(e, k + 1), np.eye(4)[i]), (unknown(e, k), -step[i]))
 
+    terms = lay.support_terms(np.array([spin]))
+
     def station_terms(j: int) -> tuple[complex, complex, bool]:
-        kd = (0.0 if math.isinf(lay.k[j]) else lay.k[j]) + 1j * omega * lay.c[j]
-        kd -= omega**2 * lay.mass[j]
+        kd = complex(terms.direct(omega)[0, j]) - omega**2 * lay.mass[j]
         jd = lay.Jd[j] * omega**2 - lay.Jp[j] * spin * omega
-        return kd, jd, bool(math.isinf(lay.k[j]))
+        return kd, jd, bool(lay.rigid[j])
 
     e_w, e_psi, e_q, e_m = np.eye(4)
     for j in range(n + 1):

@@ -37,7 +37,8 @@ def test_stations_at_segment_ends_and_items():
 def test_items_at_one_position_add_up():
     lay = rb.layout(rotor())
     assert lay.mass[3] == 3.0 and lay.Jd[3] == 0.01 and lay.Jp[3] == 0.02
-    assert lay.k[4] == 3e7 and lay.c[4] == 5.0
+    terms = lay.support_terms(np.zeros(1))
+    assert terms.kd[0, 4] == 3e7 and terms.cd[0, 4] == 5.0 and terms.kc[0, 4] == 0
     assert lay.disks[3] == (0, 1) and lay.bearings[4] == (1, 2)
     assert lay.unbalance[3] == pytest.approx(2e-6)
 

@@ -146,6 +146,7 @@ def _cmd_show(args: argparse.Namespace) -> None:
     print()
     print("stations (as the solver sees them)")
     rows = []
+    terms = lay.support_terms(np.zeros(1))
     for j, x in enumerate(lay.x):
         what = []
         if lay.segment_ends[j]:
@@ -156,8 +157,8 @@ def _cmd_show(args: argparse.Namespace) -> None:
             [
                 j,
                 float(x),
-                float(lay.k[j]),
-                float(lay.c[j]),
+                math.inf if lay.rigid[j] else float(terms.kd[0, j].real),
+                float(terms.cd[0, j].real),
                 float(lay.mass[j]),
                 float(lay.Jd[j]),
                 float(lay.Jp[j]),

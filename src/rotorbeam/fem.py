@@ -482,8 +482,9 @@ def fe_model(
     w = 2 * station_node
     psi = w + 1
     rigid = lay.rigid
-    K[w[~rigid], w[~rigid]] += lay.k[~rigid]
-    C[w, w] += lay.c
+    terms = lay.support_terms(np.zeros(1))
+    K[w, w] += terms.kd[0].real
+    C[w, w] += terms.cd[0].real
     M[w, w] += lay.mass
     M[psi, psi] += lay.Jd
     Gp[psi, psi] += lay.Jp

@@ -17,7 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rotorbeam.model import POSITION_TOLERANCE, Rotor
+from rotorbeam.model import POSITION_TOLERANCE, Bearing, Rotor
+from rotorbeam.supports import SupportTerms, support_terms
 
 __all__ = ["Layout", "layout"]
 
@@ -46,8 +47,11 @@ class Layout:
         the shaft gyroscopic moment is neglected).
     shear_stiffness : ndarray, shape (n,)
         ``k G S``, N; ``inf`` for the Rayleigh and Euler-Bernoulli beams.
-    k, c : ndarray, shape (n + 1,)
-        Summed bearing stiffness (N/m, may be ``inf``) and damping (N s/m).
+    rigid : ndarray of bool, shape (n + 1,)
+        Stations with an infinitely stiff (pinned) support.
+    supports : tuple of (int, int, Bearing)
+        Every bearing with its station and its index in the model; their
+        coefficients at a spin speed come from :meth:`support_terms`.
     mass, Jd, Jp : ndarray, shape (n + 1,)
         Summed disk mass (kg) and moments of inertia (kg m^2).
     unbalance : ndarray of complex, shape (n + 1,)
@@ -74,8 +78,8 @@ class Layout:
     rotary: np.ndarray
     polar: np.ndarray
     shear_stiffness: np.ndarray
-    k: np.ndarray
-    c: np.ndarray
+    rigid: np.ndarray
+    supports: tuple[tuple[int, int, Bearing], ...]
     mass: np.ndarray
     Jd: np.ndarray
     Jp: np.ndarray
@@ -107,18 +111,29 @@ class Layout:
         return 2.0 * self.inertia / self.diameter
 
     @property
+    def isotropic(self) -> bool:
+        """True if every support is isotropic: four unknowns per field suffice."""
+        return all(b.isotropic for _, _, b in self.supports)
+
+    @property
+    def tabulated(self) -> bool:
+        """True if some support's coefficients depend on the spin speed."""
+        return any(b.tabulated for _, _, b in self.supports)
+
+    def support_terms(self, spin: np.ndarray) -> SupportTerms:
+        """Support coefficients at every station at the spin speeds ``spin`` (rad/s)."""
+        return support_terms(self.supports, self.n_stations, spin)
+
+    @property
     def bare(self) -> np.ndarray:
         """Stations where no quantity jumps: no item and the same section on both sides."""
-        items = (self.k != 0) | (self.c != 0) | (self.mass != 0) | (self.Jd != 0) | (self.Jp != 0)
+        supported = np.zeros(self.n_stations, dtype=bool)
+        supported[[station for station, _, _ in self.supports]] = True
+        items = supported | (self.mass != 0) | (self.Jd != 0) | (self.Jp != 0)
         same = np.zeros(self.n_stations, dtype=bool)
         names = ("E", "G", "rho", "diameter", "inner_diameter", "shear_stiffness")
         same[1:-1] = np.all([getattr(self, a)[:-1] == getattr(self, a)[1:] for a in names], axis=0)
         return same & ~items & (self.unbalance == 0)
-
-    @property
-    def rigid(self) -> np.ndarray:
-        """Stations with an infinitely stiff support."""
-        return np.isinf(self.k)
 
     def field_at(self, x: np.ndarray, *, side: np.ndarray | int = 1) -> np.ndarray:
         """Index of the field holding each position.
@@ -187,7 +202,9 @@ def layout(rotor: Rotor) -> Layout:
     rotary = inertia if rotor.beam != "euler-bernoulli" else np.zeros(n)
     polar = 2.0 * inertia if rotor.shaft_gyroscopic else np.zeros(n)
 
-    k, c, mass, Jd, Jp = (np.zeros(n + 1) for _ in range(5))
+    mass, Jd, Jp = (np.zeros(n + 1) for _ in range(3))
+    rigid = np.zeros(n + 1, dtype=bool)
+    supports = []
     unbalance = np.zeros(n + 1, dtype=complex)
     disks: list[list[int]] = [[] for _ in range(n + 1)]
     bearings: list[list[int]] = [[] for _ in range(n + 1)]
@@ -200,8 +217,8 @@ def layout(rotor: Rotor) -> Layout:
         disks[j].append(i)
     for i, bearing in enumerate(rotor.bearings):
         j = station_of(bearing.x)
-        k[j] += bearing.k
-        c[j] += bearing.c
+        rigid[j] |= bearing.rigid
+        supports.append((j, i, bearing))
         bearings[j].append(i)
 
     E = np.array([s.material.E for s in segments])
@@ -220,8 +237,7 @@ def layout(rotor: Rotor) -> Layout:
         rotary=rotary,
         polar=polar,
         shear_stiffness=shear,
-        k=k,
-        c=c,
+        rigid=rigid,
         mass=mass,
         Jd=Jd,
         Jp=Jp,
@@ -231,6 +247,7 @@ def layout(rotor: Rotor) -> Layout:
         array.setflags(write=False)
     return Layout(
         **arrays,
+        supports=tuple(supports),
         disks=tuple(tuple(d) for d in disks),
         bearings=tuple(tuple(b) for b in bearings),
         segment_ends=tuple(bool(v) for v in _near_any(x, np.array(ends), tolerance)),

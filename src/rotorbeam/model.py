@@ -1,8 +1,8 @@
 """The rotor model: immutable values, SI units, validated when built.
 
 A :class:`Rotor` is a shaft of uniform :class:`Segment` s laid end to end from
-``x = 0``, carrying rigid :class:`Disk` s and resting on isotropic viscoelastic
-:class:`Bearing` s at any axial positions. Every object checks itself when it is
+``x = 0``, carrying rigid :class:`Disk` s and resting on viscoelastic
+:class:`Bearing` s (isotropic, anisotropic, cross-coupled or speed-dependent) at any axial positions. Every object checks itself when it is
 built and raises :class:`~rotorbeam.errors.RotorbeamError` naming the field, the
 value and what is allowed. Nothing here is ever modified after construction:
 ``dataclasses.replace`` or :meth:`Rotor.with_options` give changed copies.
@@ -13,6 +13,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, replace
 from typing import Literal, get_args
+
+import numpy as np
 
 from rotorbeam.errors import RotorbeamError, field_error
 
@@ -280,33 +282,244 @@ class Disk:
         return self.mass * self.eccentricity * complex(math.cos(self.phase), math.sin(self.phase))
 
 
+#: The coefficients of a support, in the order of the model file: stiffness (N/m),
+#: damping (N s/m) and added mass (kg), each a 2x2 matrix in the lateral axes y, z.
+STIFFNESS_KEYS = ("kyy", "kyz", "kzy", "kzz")
+DAMPING_KEYS = ("cyy", "cyz", "czy", "czz")
+MASS_KEYS = ("myy", "myz", "mzy", "mzz")
+COEFFICIENT_KEYS = STIFFNESS_KEYS + DAMPING_KEYS + MASS_KEYS
+COEFFICIENT_UNITS = dict.fromkeys(STIFFNESS_KEYS, "N/m") | dict.fromkeys(DAMPING_KEYS, "N s/m")
+COEFFICIENT_UNITS |= dict.fromkeys(MASS_KEYS, "kg")
+#: Direct (diagonal) coefficients: negative only with ``allow_negative``.
+DIRECT_KEYS = ("kyy", "kzz", "cyy", "czz", "myy", "mzz")
+
+
 @dataclass(frozen=True)
 class Bearing:
-    """An isotropic viscoelastic support.
+    """A support: isotropic, anisotropic, cross-coupled, possibly speed-dependent.
+
+    The force on the shaft is ``-K [w_y, w_z] - C [w_y', w_z'] - M [w_y'', w_z'']``
+    with 2x2 matrices in the lateral axes ``y``, ``z`` (docs/theory.md section 8).
+    Give either the isotropic shorthand ``k``, ``c`` or any of the matrix entries
+    (a missing entry is 0), not both.
 
     Parameters
     ----------
     x : float
         Axial position, m.
-    k : float
-        Stiffness, N/m; ``math.inf`` for a rigid (pinned) support.
-    c : float
-        Viscous damping, N s/m.
+    k : float or None
+        Isotropic stiffness, N/m (``kyy = kzz = k``); ``math.inf`` for a rigid
+        (pinned) support.
+    c : float or None
+        Isotropic viscous damping, N s/m (``cyy = czz = c``).
+    kyy, kyz, kzy, kzz : float or sequence of float
+        Stiffness matrix, N/m; a sequence (one value per entry of ``speeds``) for a
+        speed-dependent support.
+    cyy, cyz, czy, czz : float or sequence of float
+        Damping matrix, N s/m.
+    myy, myz, mzy, mzz : float or sequence of float
+        Added mass matrix, kg (seals, squeeze-film dampers).
+    speeds : sequence of float or None
+        Spin speeds of a coefficient table, rad/s, strictly increasing, at least two.
+        Between them the coefficients are interpolated by monotone piecewise-cubic
+        Hermite interpolation (PCHIP); outside, the end rows are held (with a warning).
+    allow_negative : bool
+        Accept negative direct coefficients (magnetic bearings, some seals).
+    name : str
+        Label in tables and warnings (default ``B<number>``).
     """
 
     x: float
-    k: float
-    c: float = 0.0
+    k: float | None = None
+    c: float | None = None
+    kyy: float | tuple[float, ...] = 0.0
+    kyz: float | tuple[float, ...] = 0.0
+    kzy: float | tuple[float, ...] = 0.0
+    kzz: float | tuple[float, ...] = 0.0
+    cyy: float | tuple[float, ...] = 0.0
+    cyz: float | tuple[float, ...] = 0.0
+    czy: float | tuple[float, ...] = 0.0
+    czz: float | tuple[float, ...] = 0.0
+    myy: float | tuple[float, ...] = 0.0
+    myz: float | tuple[float, ...] = 0.0
+    mzy: float | tuple[float, ...] = 0.0
+    mzz: float | tuple[float, ...] = 0.0
+    speeds: tuple[float, ...] | None = None
+    allow_negative: bool = False
+    name: str = ""
+    #: The coefficients as a table, (12, P): COEFFICIENT_KEYS by table row.
+    _values: tuple[tuple[float, ...], ...] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "x", _finite("x", self.x, "m"))
-        object.__setattr__(self, "k", _non_negative("k", self.k, "N/m", allow_inf=True))
-        object.__setattr__(self, "c", _non_negative("c", self.c, "N s/m"))
+        if not isinstance(self.allow_negative, bool):
+            raise field_error("allow_negative", "must be true or false", value=self.allow_negative)
+        if not isinstance(self.name, str):
+            raise field_error("name", "must be a string", value=self.name)
+        given = [key for key in COEFFICIENT_KEYS if _given(getattr(self, key))]
+        if self.k is not None or self.c is not None:
+            self._isotropic_shorthand(given)
+            return
+        speeds = self._speeds()
+        rows = 1 if speeds is None else len(speeds)
+        values = []
+        for key in COEFFICIENT_KEYS:
+            column = self._coefficient(key, getattr(self, key), speeds, rows)
+            value = getattr(self, key)
+            object.__setattr__(self, key, column if isinstance(value, list | tuple) else column[0])
+            values.append(column)
+        object.__setattr__(self, "_values", tuple(values))
+
+    def _isotropic_shorthand(self, given: list[str]) -> None:
+        shorthand = [name for name in ("k", "c") if getattr(self, name) is not None]
+        if given:
+            raise field_error(
+                shorthand[0],
+                f"the isotropic {' and '.join(shorthand)} cannot be combined with the "
+                f"matrix entries {', '.join(given)}: give one form",
+                value=getattr(self, shorthand[0]),
+            )
+        if self.speeds is not None:
+            raise field_error(
+                "speeds",
+                "a speed table needs the matrix entries (kyy, kzz, ...) as lists, not k and c",
+                value=self.speeds,
+            )
+        k = 0.0 if self.k is None else self.k
+        c = 0.0 if self.c is None else self.c
+        if self.allow_negative:
+            k = _finite_or_inf("k", k, "N/m")
+            c = _finite("c", c, "N s/m")
+        else:
+            k = _non_negative("k", k, "N/m", allow_inf=True)
+            c = _non_negative("c", c, "N s/m")
+        object.__setattr__(self, "k", k)
+        object.__setattr__(self, "c", c)
+        stiffness = 0.0 if math.isinf(k) else k
+        direct = {"kyy": stiffness, "kzz": stiffness, "cyy": c, "czz": c}
+        object.__setattr__(
+            self, "_values", tuple((direct.get(key, 0.0),) for key in COEFFICIENT_KEYS)
+        )
+
+    def _speeds(self) -> tuple[float, ...] | None:
+        if self.speeds is None:
+            return None
+        value = self.speeds
+        if isinstance(value, str | bytes) or not hasattr(value, "__len__"):
+            raise field_error("speeds", "must be a list of spin speeds in rad/s", value=value)
+        speeds = tuple(_non_negative(f"speeds[{i + 1}]", v, "rad/s") for i, v in enumerate(value))
+        if len(speeds) < 2:
+            raise field_error("speeds", "a speed table needs at least 2 speeds", value=list(value))
+        for i in range(1, len(speeds)):
+            if not speeds[i] > speeds[i - 1]:
+                raise field_error(
+                    "speeds",
+                    f"must be strictly increasing (speeds[{i + 1}] = {speeds[i]:g} follows "
+                    f"{speeds[i - 1]:g} rad/s)",
+                    value=list(value),
+                )
+        object.__setattr__(self, "speeds", speeds)
+        return speeds
+
+    def _coefficient(
+        self, key: str, value: object, speeds: tuple[float, ...] | None, rows: int
+    ) -> tuple[float, ...]:
+        unit = COEFFICIENT_UNITS[key]
+        if speeds is None:
+            if isinstance(value, list | tuple):
+                raise field_error(
+                    key, f"a list of values needs a speed table (speeds = [...], rad/s)", value=value
+                )
+            values: tuple[object, ...] = (value,)
+        elif isinstance(value, list | tuple):
+            if len(value) != rows:
+                raise field_error(
+                    key,
+                    f"has {len(value)} values but speeds has {rows}: give one per speed",
+                    value=list(value),
+                )
+            values = tuple(value)
+        else:
+            values = (value,) * rows  # a constant entry of a table
+        out = []
+        for i, v in enumerate(values):
+            name = key if speeds is None else f"{key}[{i + 1}]"
+            number = _finite(name, v, unit)
+            if key in DIRECT_KEYS and number < 0 and not self.allow_negative:
+                raise field_error(
+                    name,
+                    f"a direct coefficient must be zero or positive (in {unit}); set "
+                    "allow_negative = true for a support that really has negative ones",
+                    value=v,
+                )
+            out.append(number)
+        return tuple(out)
 
     @property
     def rigid(self) -> bool:
         """True for an infinitely stiff support."""
         return self.k == math.inf
+
+    @property
+    def tabulated(self) -> bool:
+        """True if the coefficients depend on the spin speed."""
+        return self.speeds is not None
+
+    @property
+    def isotropic(self) -> bool:
+        """True if no coefficient couples ``w`` to its conjugate at any speed.
+
+        That is ``kyy = kzz`` and ``kyz = -kzy`` (and the same for damping and
+        mass): an isotropic support, possibly with skew-symmetric cross-coupling.
+        """
+        for group in range(3):
+            yy, yz, zy, zz = self._values[4 * group : 4 * group + 4]
+            for a, b, c, d in zip(yy, yz, zy, zz, strict=True):
+                if a != d or b != -c:
+                    return False
+        return True
+
+    @property
+    def damped(self) -> bool:
+        """True if any damping coefficient is non-zero."""
+        return any(v != 0.0 for column in self._values[4:8] for v in column)
+
+    @property
+    def holds(self) -> bool:
+        """True if the support has stiffness (it can hold the shaft)."""
+        return self.rigid or any(v != 0.0 for i in (0, 3) for v in self._values[i])
+
+    def table(self) -> tuple[np.ndarray, np.ndarray]:
+        """The coefficient table: speeds (P,) (``[0]`` if constant), rad/s, and
+        the matrices (P, 3, 2, 2): stiffness (N/m), damping (N s/m), added mass (kg)."""
+        speeds = np.array(self.speeds if self.speeds is not None else (0.0,))
+        values = np.array(self._values)  # (12, P)
+        return speeds, values.T.reshape(-1, 3, 2, 2)
+
+    def with_damping(self, factor: float) -> Bearing:
+        """A copy with every damping coefficient multiplied by ``factor``."""
+        if self.k is not None:
+            return replace(self, c=self.c * factor)
+        changes: dict[str, object] = {}
+        for key in DAMPING_KEYS:
+            value = getattr(self, key)
+            scaled = tuple(v * factor for v in value) if isinstance(value, tuple) else value * factor
+            changes[key] = scaled
+        return replace(self, **changes)
+
+
+def _given(value: object) -> bool:
+    """Whether a matrix entry was given (a default 0 counts as not given)."""
+    if isinstance(value, list | tuple):
+        return True
+    return not (isinstance(value, int | float) and not isinstance(value, bool) and value == 0.0)
+
+
+def _finite_or_inf(name: str, value: object, unit: str) -> float:
+    number = _number(name, value, unit=unit)
+    if number == -math.inf:
+        raise field_error(name, f"must be finite or inf (rigid){_in(unit)}", value=value)
+    return number
 
 
 @dataclass(frozen=True)
@@ -420,7 +633,7 @@ class Rotor:
                         f"is off the shaft, which runs from 0 to {length:g} m",
                         value=item.x,
                     )
-        supports = sorted(b.x for b in self.bearings if b.k > 0.0)
+        supports = sorted(b.x for b in self.bearings if b.holds)
         positions = sum(
             1 for i, x in enumerate(supports) if i == 0 or x - supports[i - 1] > tolerance
         )
@@ -458,7 +671,12 @@ class Rotor:
     @property
     def damped(self) -> bool:
         """True if any bearing has damping."""
-        return any(b.c > 0.0 for b in self.bearings)
+        return any(b.damped for b in self.bearings)
+
+    @property
+    def isotropic(self) -> bool:
+        """True if every bearing is isotropic (see :attr:`Bearing.isotropic`)."""
+        return all(b.isotropic for b in self.bearings)
 
     def with_options(
         self,
@@ -476,8 +694,8 @@ class Rotor:
 
     def without_damping(self) -> Rotor:
         """A copy with every bearing's damping set to zero."""
-        return replace(self, bearings=tuple(replace(b, c=0.0) for b in self.bearings))
+        return self.scaled_damping(0.0)
 
     def scaled_damping(self, factor: float) -> Rotor:
         """A copy with every bearing's damping multiplied by ``factor``."""
-        return replace(self, bearings=tuple(replace(b, c=b.c * factor) for b in self.bearings))
+        return replace(self, bearings=tuple(b.with_damping(factor) for b in self.bearings))

@@ -1,8 +1,8 @@
-"""The station rule (METHOD.md section 4): one rule for disks, bearings and joints.
+"""The station rule (docs/theory.md section 4): one rule for disks, bearings and joints.
 
 Across station ``j`` the displacement ``W`` and slope ``Psi`` are continuous and
 
-    Q+ = Q- + (k + j omega c - m omega^2) W - F
+    Q+ = Q- + (K_d + j omega C_d - omega^2 M_d - m omega^2) W - F
     M+ = M- - (J_d omega^2 - J_p Omega omega) Psi
 
 with the unbalance force ``F = m e Omega^2 exp(j phase)``. In the solvers'
@@ -15,7 +15,7 @@ as four equations
                           f = [0, 0, -alpha F, 0],
 
 where ``kd`` and ``jd`` are the dimensionless bracketed terms above and the shear
-row is divided by ``1 + k`` (``alpha = 1 / (1 + k)``), so that an infinitely stiff
+row is divided by ``1 + |k|`` (``alpha = 1 / (1 + |k|)``), so that an infinitely stiff
 support (``alpha = 0``) becomes the condition ``W = 0`` with its reaction free.
 At the left end ``S- = [W+, Psi+, 0, 0]`` and at the right end ``S+ = [W-, Psi-, 0, 0]``:
 the free-end conditions. A bare joint between two different segments is the
@@ -29,6 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rotorbeam.layout import Layout
+from rotorbeam.supports import SupportTerms
 
 __all__ = ["StationRule", "station_rule"]
 
@@ -99,7 +100,12 @@ def dimensionless_force(layout: Layout, force: np.ndarray, length_scale: np.ndar
 
 
 def station_rule(
-    layout: Layout, omega: np.ndarray, spin: np.ndarray, length_scale: np.ndarray
+    layout: Layout,
+    omega: np.ndarray,
+    spin: np.ndarray,
+    length_scale: np.ndarray,
+    *,
+    supports: SupportTerms | None = None,
 ) -> StationRule:
     """Build the station rule of every station.
 
@@ -111,17 +117,26 @@ def station_rule(
         Whirl frequency and spin speed, rad/s.
     length_scale : ndarray, shape (N,)
         The solvers' length scale at each point (see :mod:`rotorbeam.field`), m.
+    supports : SupportTerms, optional
+        The support coefficients at the points' spin speeds (default: the layout's
+        at ``spin``). Only their direct parts enter: the conjugate parts couple the
+        doubled state (:func:`coupling_rows`).
     """
     omega = np.asarray(omega, dtype=complex).reshape(-1, 1)
     spin = np.asarray(spin, dtype=float).reshape(-1, 1)
     ell = np.asarray(length_scale, dtype=float).reshape(-1, 1)
     ei0 = layout.stiffness_scale
     rigid = layout.rigid
-    k = np.where(rigid, 0.0, layout.k) * ell**3 / ei0
-    alpha = np.where(rigid, 0.0, 1.0 / (1.0 + k))
-    dynamic = (1j * omega * layout.c - omega**2 * layout.mass) * ell**3 / ei0
+    if supports is None:
+        supports = layout.support_terms(spin[:, 0])
+    k = supports.kd * ell**3 / ei0
+    # The row scale 1 / (1 + |k|) keeps the shear row of a stiff support O(1); any
+    # positive scale would do (a negative or complex k must not make it vanish).
+    alpha = np.where(rigid, 0.0, 1.0 / (1.0 + np.abs(k)))
+    dynamic = (supports.direct(omega) - supports.kd - omega**2 * layout.mass) * ell**3 / ei0
     alpha_kd = np.where(rigid, 1.0, alpha * (k + dynamic))
     jd = (layout.Jd * omega**2 - layout.Jp * spin * omega) * ell / ei0
+    alpha = np.broadcast_to(alpha, alpha_kd.shape)
     n_points, n_stations = alpha_kd.shape
     jump = np.zeros((n_points, n_stations, 4, 4), dtype=complex)
     jump[..., 0, 0] = 1.0

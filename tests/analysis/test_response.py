@@ -142,7 +142,10 @@ def test_continuity_and_jumps_at_stations(paper_rotor, solver, direction):
             assert np.abs(values[:, right] - values[:, left]).max() <= 1e-10 * np.abs(values).max()
         W, Psi = response.W[:, left], response.Psi[:, left]
         force = lay.unbalance[j] * speeds**2
-        kd = lay.k[j] + 1j * omega * lay.c[j] - omega**2 * lay.mass[j]
+        bearings = [paper_rotor.bearings[i] for i in lay.bearings[j]]
+        k = sum(b.k for b in bearings)
+        c = sum(b.c for b in bearings)
+        kd = k + 1j * omega * c - omega**2 * lay.mass[j]
         jd = lay.Jd[j] * omega**2 - lay.Jp[j] * speeds * omega
         dQ = response.Q[:, right] - response.Q[:, left]
         dM = response.M[:, right] - response.M[:, left]

@@ -153,12 +153,13 @@ def test_mode_shape_satisfies_every_station_rule(paper_rotor):
     # continuous, Q and M jump by the station rule without any force, and the ends are
     # free. Tolerance 1e-10 relative to the largest Q and M of the shape.
     lay = rb.layout(paper_rotor)
+    terms = lay.support_terms(np.zeros(1))
     for shape in critical_mode_shapes(paper_rotor, count=2):
         omega, spin = shape.eigenvalue, shape.speed
         for j in range(1, lay.n_stations - 1):
             left = np.flatnonzero(np.isclose(shape.x, lay.x[j]) & (shape.side == -1))[0]
             right = np.flatnonzero(np.isclose(shape.x, lay.x[j]) & (shape.side == 1))[0]
-            kd = lay.k[j] + 1j * omega * lay.c[j] - omega**2 * lay.mass[j]
+            kd = complex(terms.direct(omega)[0, j]) - omega**2 * lay.mass[j]
             jd = lay.Jd[j] * omega**2 - lay.Jp[j] * spin * omega
             for name in ("W", "Psi"):
                 values = getattr(shape, name)
@@ -169,7 +170,7 @@ def test_mode_shape_satisfies_every_station_rule(paper_rotor):
             assert abs(dm) <= 1e-10 * np.abs(shape.M).max()
         # Left end: Q+ = kd W, M+ = -jd Psi; right end: Q- = -kd W, M- = jd Psi.
         for j, index, sign in ((0, 0, 1), (lay.n_stations - 1, -1, -1)):
-            kd = lay.k[j] + 1j * omega * lay.c[j] - omega**2 * lay.mass[j]
+            kd = complex(terms.direct(omega)[0, j]) - omega**2 * lay.mass[j]
             jd = lay.Jd[j] * omega**2 - lay.Jp[j] * spin * omega
             assert abs(shape.Q[index] - sign * kd * shape.W[index]) <= 1e-10 * np.abs(shape.Q).max()
             assert (

@@ -57,7 +57,7 @@ def merged(layout: Layout) -> tuple[Layout, np.ndarray]:
     station_map[keep_stations] = np.arange(len(keep_stations))
     field_arrays = ("E", "G", "rho", "diameter", "inner_diameter", "area", "inertia")
     field_arrays += ("rotary", "polar", "shear_stiffness", "segment")
-    station_arrays = ("k", "c", "mass", "Jd", "Jp", "unbalance")
+    station_arrays = ("rigid", "mass", "Jd", "Jp", "unbalance")
     changes: dict[str, object] = {
         name: getattr(layout, name)[first_fields] for name in field_arrays
     }
@@ -67,6 +67,7 @@ def merged(layout: Layout) -> tuple[Layout, np.ndarray]:
         length=np.diff(x),
         disks=tuple(layout.disks[j] for j in keep_stations),
         bearings=tuple(layout.bearings[j] for j in keep_stations),
+        supports=tuple((int(station_map[j]), i, b) for j, i, b in layout.supports),
         segment_ends=tuple(layout.segment_ends[j] for j in keep_stations),
     )
     return replace(layout, **changes), station_map
@@ -98,6 +99,11 @@ def solve(
     null: bool | str = False,
 ) -> Solution:
     """Solve by the chain of transfer matrices; see :func:`rotorbeam.solvers.solve`."""
+    if not layout.isotropic:
+        raise RotorbeamError(
+            "the chain solver (the paper's method) handles isotropic supports only; this "
+            "rotor has anisotropic or cross-coupled ones: use solver='assembled'"
+        )
     if np.any(layout.rigid):
         raise RotorbeamError(
             "the chain solver needs finite bearing stiffness (a rigid support has an "
