@@ -29,13 +29,18 @@ class ShaftResponse:
     side : ndarray of int, shape (P,)
         -1, 0 or +1: left of a station, inside a field, right of a station.
     W : ndarray of complex, shape (N, P)
-        Lateral displacement ``w_y + j w_z``, m.
+        Lateral displacement ``w_y + j w_z`` of the forward whirl component ``A``,
+        m: the whole motion for isotropic supports, ``w(t) = W exp(j Omega t)``.
     Psi : ndarray of complex, shape (N, P)
-        Slope (bending rotation) ``psi_z + j psi_y``, rad.
+        Slope (bending rotation) ``psi_z + j psi_y`` of ``A``, rad.
     Q : ndarray of complex, shape (N, P)
-        Shear force, N.
+        Shear force of ``A``, N.
     M : ndarray of complex, shape (N, P)
-        Bending moment, N m.
+        Bending moment of ``A``, N m.
+    W_backward, Psi_backward, Q_backward, M_backward : ndarray of complex, shape (N, P)
+        The same of the backward whirl component ``B`` (zero for isotropic
+        supports): ``w(t) = W exp(j Omega t) + conj(W_backward) exp(-j Omega t)``,
+        an ellipse (docs/theory.md section 8).
     direction : str
         ``"forward"`` (whirl ``omega = +Omega``, the unbalance response) or
         ``"backward"`` (``omega = -Omega`` under the same load pattern).
@@ -54,20 +59,69 @@ class ShaftResponse:
     Psi: np.ndarray
     Q: np.ndarray
     M: np.ndarray
+    W_backward: np.ndarray
+    Psi_backward: np.ndarray
+    Q_backward: np.ndarray
+    M_backward: np.ndarray
     direction: str
     solver: str
     condition: np.ndarray
     warnings: tuple[str, ...] = ()
 
     @property
-    def amplitude(self) -> np.ndarray:
-        """``|W|``, m, shape (N, P)."""
+    def forward_amplitude(self) -> np.ndarray:
+        """``|A|``: radius of the forward circular component, m, shape (N, P)."""
         return np.abs(self.W)
 
     @property
+    def backward_amplitude(self) -> np.ndarray:
+        """``|B|``: radius of the backward circular component, m (0 if isotropic)."""
+        return np.abs(self.W_backward)
+
+    @property
+    def major(self) -> np.ndarray:
+        """Semi-major axis of the orbit ``|A| + |B|``, m, shape (N, P)."""
+        return self.forward_amplitude + self.backward_amplitude
+
+    @property
+    def minor(self) -> np.ndarray:
+        """Semi-minor axis of the orbit ``||A| - |B||``, m, shape (N, P)."""
+        return np.abs(self.forward_amplitude - self.backward_amplitude)
+
+    @property
+    def amplitude(self) -> np.ndarray:
+        """Largest displacement over a revolution: the semi-major axis, m (``|W|``
+        for isotropic supports), shape (N, P)."""
+        return self.major
+
+    @property
+    def whirl(self) -> np.ndarray:
+        """Direction of the orbit: +1 forward (``|A| > |B|``), -1 backward, 0 a line."""
+        return np.sign(self.forward_amplitude - self.backward_amplitude).astype(int)
+
+    @property
     def phase(self) -> np.ndarray:
-        """``arg W``, rad in (-pi, pi], shape (N, P)."""
+        """``arg W`` of the forward component, rad in (-pi, pi], shape (N, P)."""
         return np.angle(self.W)
+
+    @property
+    def y(self) -> np.ndarray:
+        """Phasor of ``w_y(t) = Re(Y exp(j Omega t))``: ``Y = A + B``, m."""
+        return self.W + self.W_backward
+
+    @property
+    def z(self) -> np.ndarray:
+        """Phasor of ``w_z(t) = Re(Z exp(j Omega t))``: ``Z = -j (A - B)``, m."""
+        return -1j * (self.W - self.W_backward)
+
+    @property
+    def major_angle(self) -> np.ndarray:
+        """Angle of the orbit's major axis from ``y`` towards ``z``, rad.
+
+        The major axis lies where ``A exp(j Omega t)`` and ``conj(B) exp(-j Omega t)``
+        align: at ``(arg A - arg B) / 2``.
+        """
+        return 0.5 * (np.angle(self.W) - np.angle(self.W_backward))
 
     @property
     def amplitude_db(self) -> np.ndarray:
@@ -100,17 +154,19 @@ class StressDistribution:
     x, side : ndarray, shape (P,)
         Positions (m) and sides as in :class:`ShaftResponse`.
     deflection : ndarray, shape (P,)
-        ``|W|``, m.
+        Largest deflection over a revolution (the orbit's semi-major axis), m.
     moment : ndarray, shape (P,)
-        ``|M|``, N m.
+        Largest bending moment over a revolution, N m (``|M|`` if isotropic).
     shear : ndarray, shape (P,)
-        ``|Q|``, N.
+        Largest shear force over a revolution, N (``|Q|`` if isotropic).
     sigma : ndarray, shape (P,)
-        Bending stress amplitude ``|M| / W_b``, Pa.
+        Largest bending stress ``moment / W_b``, Pa.
     tau : ndarray, shape (P,)
-        Average shear stress amplitude ``|Q| / S``, Pa.
+        Largest average shear stress ``shear / S``, Pa.
     reduced : ndarray, shape (P,)
-        Reduced (von Mises) stress amplitude ``sqrt(sigma^2 + 3 tau^2)``, Pa.
+        Largest reduced (von Mises) stress over a revolution,
+        ``max_t sqrt(sigma(t)^2 + 3 tau(t)^2)``, Pa (see
+        :mod:`rotorbeam.analysis.stress`).
     direction, solver : str
         As in :class:`ShaftResponse`.
     warnings : tuple of str

@@ -156,3 +156,106 @@ def station_rule(
     log_row_scale = inner.copy()
     log_row_scale[:, [0, -1]] = ends[:, [0, -1]]
     return StationRule(right=right, jump=jump, force_row=-alpha, log_row_scale=log_row_scale)
+
+
+#: Rows of the station equations that remain at a free end (shear and moment), for
+#: the single (4 unknowns) and the doubled (8 unknowns) state.
+END_ROWS = {4: np.array([2, 3]), 8: np.array([2, 3, 6, 7])}
+
+
+@dataclass(frozen=True)
+class DoubledRule:
+    """The station rule of the doubled state (docs/theory.md section 8).
+
+    The state is ``[S_A, S_B]``: the forward circular component ``A`` at
+    ``(omega, +Omega)`` and the backward one ``B`` at ``(omega, -Omega)``, each in
+    the dimensionless variables of its own field solution. The rule is
+    ``R S+ - J S- = f`` with ``R = diag(R_A, R_B)`` and ``J`` the two halves' jumps
+    plus the conjugate support terms coupling the shear rows::
+
+        J[2, 4] = alpha_A (K_c + j omega C_c - omega^2 M_c) l_A^2 l_B / EI0
+        J[6, 0] = alpha_B (conj K_c + j omega conj C_c - omega^2 conj M_c) l_B^2 l_A / EI0
+
+    Attributes are those of :class:`StationRule`, with 8 in place of 4.
+    """
+
+    right: np.ndarray
+    jump: np.ndarray
+    force_row: np.ndarray
+    log_row_scale: np.ndarray
+
+    def jump_times(self, states: np.ndarray, stations: slice) -> np.ndarray:
+        """``J @ X`` for the stations ``stations`` and states ``X`` (N, k, 8, m)."""
+        return self.jump[:, stations] @ states
+
+    def rhs(self, force: np.ndarray | None, n_points: int) -> np.ndarray:
+        """Right-hand sides ``f``, shape (N, n + 1, 8); the unbalance drives ``A`` alone."""
+        f = np.zeros((n_points, self.right.shape[1], 8), dtype=complex)
+        if force is not None:
+            f[..., 2] = self.force_row * force
+        return f
+
+    def left_end_rows(self) -> np.ndarray:
+        """Rows ``(R - J E)[END_ROWS]`` of the left end, on the state right of it: (N, 4, 8)."""
+        keep = END_ROWS[8]
+        ends = np.zeros(8)
+        ends[[0, 1, 4, 5]] = 1.0
+        rows = -self.jump[:, 0][:, keep] * ends
+        rows[:, np.arange(4), keep] += self.right[:, 0][:, keep]
+        return rows
+
+    def right_end_rows(self) -> np.ndarray:
+        """Rows ``(R E - J)[END_ROWS]`` of the right end, on the state left of it: (N, 4, 8)."""
+        return -self.jump[:, -1][:, END_ROWS[8]]
+
+
+def doubled_station_rule(
+    layout: Layout,
+    omega: np.ndarray,
+    spin: np.ndarray,
+    length_scale: tuple[np.ndarray, np.ndarray],
+) -> DoubledRule:
+    """Build the doubled station rule of every station (anisotropic supports).
+
+    Parameters
+    ----------
+    layout : Layout
+        Stations and fields.
+    omega, spin : ndarray, shape (N,)
+        Whirl frequency and spin speed, rad/s.
+    length_scale : (ndarray, ndarray), each shape (N,)
+        The length scales of the forward (``+Omega``) and backward (``-Omega``)
+        field solutions, m.
+    """
+    ell_a, ell_b = (np.asarray(e, dtype=float) for e in length_scale)
+    spin = np.asarray(spin, dtype=float)
+    terms = layout.support_terms(spin)
+    mirrored = SupportTerms(
+        kd=np.conj(terms.kd),
+        kc=np.conj(terms.kc),
+        cd=np.conj(terms.cd),
+        cc=np.conj(terms.cc),
+        md=np.conj(terms.md),
+        mc=np.conj(terms.mc),
+    )
+    forward = station_rule(layout, omega, spin, ell_a, supports=terms)
+    backward = station_rule(layout, omega, -spin, ell_b, supports=mirrored)
+    n_points, n_stations = forward.right.shape[:2]
+    w = np.asarray(omega, dtype=complex).reshape(-1, 1)
+    ei0 = layout.stiffness_scale
+    free = ~layout.rigid
+    a, b = ell_a.reshape(-1, 1), ell_b.reshape(-1, 1)
+    jump = np.zeros((n_points, n_stations, 8, 8), dtype=complex)
+    jump[..., :4, :4] = forward.jump
+    jump[..., 4:, 4:] = backward.jump
+    jump[..., 2, 4] = np.where(free, forward.right[..., 2] * terms.conjugate(w) * a**2 * b / ei0, 0)
+    jump[..., 6, 0] = np.where(
+        free, backward.right[..., 2] * mirrored.conjugate(w) * b**2 * a / ei0, 0
+    )
+    right = np.concatenate([forward.right, backward.right], axis=-1)
+    return DoubledRule(
+        right=right,
+        jump=jump,
+        force_row=forward.force_row,
+        log_row_scale=forward.log_row_scale + backward.log_row_scale,
+    )

@@ -2,7 +2,9 @@
 
 The unbalance of the disks drives the rotor at its spin speed: the force at each
 station is ``F = Omega^2 sum m e exp(j phase)`` and the whirl is synchronous
-forward, ``omega = +Omega``. The paper also plots the response of the backward
+forward, ``omega = +Omega``. With anisotropic supports the motion is an ellipse,
+``w(t) = A exp(j Omega t) + conj(B) exp(-j Omega t)``: the forward circular
+component ``A`` and the backward one ``B`` (docs/theory.md section 8). The paper also plots the response of the backward
 whirl ``omega = -Omega`` to the same load pattern (its Figs. 5-7), available with
 ``direction="backward"``. All speeds are solved in one batch.
 """
@@ -135,9 +137,25 @@ def _locate(layout: Layout, x: np.ndarray, side: np.ndarray) -> tuple[np.ndarray
 
 
 def states_at(solution: Solution, x: np.ndarray, side: np.ndarray) -> np.ndarray:
-    """Physical states ``[W, Psi, Q, M]`` of a solution at positions: (N, P, 4)."""
+    """Physical states ``[W, Psi, Q, M]`` of a solution at positions: (N, P, 4).
+
+    For the doubled state (anisotropic supports) the states of the forward
+    component ``A``; :func:`backward_states_at` gives those of ``B``.
+    """
+    return _states(solution, solution.field, slice(0, 4), x, side)
+
+
+def backward_states_at(solution: Solution, x: np.ndarray, side: np.ndarray) -> np.ndarray:
+    """States ``[W, Psi, Q, M]`` of the backward component ``B``: (N, P, 4); zero
+    for isotropic supports (docs/theory.md section 8)."""
+    if not solution.doubled:
+        n_points = solution.coefficients.shape[0]
+        return np.zeros((n_points, np.size(x), 4), dtype=complex)
+    return _states(solution, solution.backward_field, slice(4, 8), x, side)
+
+
+def _states(solution, field, part, x, side) -> np.ndarray:
     fields, xi = _locate(solution.layout, np.asarray(x, float), np.asarray(side))
-    field = solution.field
     # Station positions are field ends, where the solver's basis states are at hand.
     at_start, at_end = xi == 0.0, xi == 1.0
     inside = ~(at_start | at_end)
@@ -146,9 +164,9 @@ def states_at(solution: Solution, x: np.ndarray, side: np.ndarray) -> np.ndarray
     X[:, at_end] = field.end[:, fields[at_end]]
     if inside.any():
         X[:, inside] = basis_states(field, xi[inside], fields[inside])
-    a = solution.coefficients[:, fields]
+    a = solution.coefficients[:, fields, part]
     dimensionless = np.einsum("npij,npj->npi", X, a)
-    return dimensionless * state_scale(solution.layout, solution.field.length_scale)[:, None, :]
+    return dimensionless * state_scale(solution.layout, field.length_scale)[:, None, :]
 
 
 def diagnose(
@@ -188,6 +206,12 @@ def diagnose(
 
 def _forced(lay: Layout, speeds: np.ndarray, direction: str, solver: SolverName) -> Solution:
     sign = _direction_sign(direction)
+    if sign < 0 and not lay.isotropic:
+        raise RotorbeamError(
+            "direction = 'backward': the paper's backward response (omega = -Omega under "
+            "the unbalance loads) is defined for isotropic supports only; with anisotropic "
+            "ones the forward response already carries the backward whirl component"
+        )
     force = lay.unbalance[None, :] * speeds[:, None] ** 2
     solution = solve(lay, sign * speeds, speeds, force, solver=solver, determinant=False)
     if not np.all(np.isfinite(solution.coefficients)):
@@ -240,14 +264,23 @@ def unbalance_response(
         x = np.atleast_1d(np.asarray(at, dtype=float))
         side = np.zeros(x.shape, dtype=int)
 
-    def chunk(part: slice) -> tuple[np.ndarray, np.ndarray]:
+    def chunk(part: slice) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         solution = _forced(lay, speeds[part], direction, solver)
-        return states_at(solution, x, side), solution.condition
+        forward = states_at(solution, x, side)
+        return forward, backward_states_at(solution, x, side), solution.condition
 
     # The speeds split over the cores, in chunks small enough for the cache.
-    parts = over_points(chunk, speeds.size, max_chunk=CACHE_FIELD_POINTS // lay.n_fields)
+    size = CACHE_FIELD_POINTS // (lay.n_fields * (1 if lay.isotropic else 4))
+    parts = over_points(chunk, speeds.size, max_chunk=max(size, 1))
     states = np.concatenate([p[0] for p in parts])
-    condition = np.concatenate([p[1] for p in parts])
+    backward = np.concatenate([p[1] for p in parts])
+    condition = np.concatenate([p[2] for p in parts])
+    return _result(
+        speeds, x, side, states, backward, direction, solver, condition, "unbalance response"
+    )
+
+
+def _result(speeds, x, side, states, backward, direction, solver, condition, what):
     return ShaftResponse(
         speed=speeds,
         x=x,
@@ -256,10 +289,14 @@ def unbalance_response(
         Psi=states[..., 1],
         Q=states[..., 2],
         M=states[..., 3],
+        W_backward=backward[..., 0],
+        Psi_backward=backward[..., 1],
+        Q_backward=backward[..., 2],
+        M_backward=backward[..., 3],
         direction=direction,
         solver=solver,
         condition=condition,
-        warnings=diagnose(condition, speeds, solver, "unbalance response"),
+        warnings=diagnose(condition, speeds, solver, what),
     )
 
 
@@ -297,16 +334,7 @@ def shaft_response(
     solution = _forced(lay, speeds, direction, solver)
     x, side = shaft_positions(lay, resolution=resolution)
     states = states_at(solution, x, side)
-    return ShaftResponse(
-        speed=speeds,
-        x=x,
-        side=side,
-        W=states[..., 0],
-        Psi=states[..., 1],
-        Q=states[..., 2],
-        M=states[..., 3],
-        direction=direction,
-        solver=solver,
-        condition=solution.condition,
-        warnings=diagnose(solution.condition, speeds, solver, "shaft response"),
+    backward = backward_states_at(solution, x, side)
+    return _result(
+        speeds, x, side, states, backward, direction, solver, solution.condition, "shaft response"
     )

@@ -5,6 +5,20 @@ Axial and torsional loads neglected, as in the paper: bending stress amplitude
 average shear stress amplitude ``tau = |Q| / S`` and the reduced (von Mises)
 amplitude ``sqrt(sigma^2 + 3 tau^2)``. In an isotropic rotor the whirl orbit is a
 circle, so these amplitudes are also the largest values over a revolution.
+
+With anisotropic supports the moment and shear describe ellipses,
+``M(t) = M_A exp(j Omega t) + conj(M_B) exp(-j Omega t)`` (docs/theory.md section 8),
+and the reduced stress is its largest value over one revolution: with
+``|M(t)|^2 = |M_A|^2 + |M_B|^2 + 2 Re(M_A M_B exp(2 j Omega t))`` and the same for
+``Q``,
+
+    max_t (sigma(t)^2 + 3 tau(t)^2) = a + |c|,
+    a = (|M_A|^2 + |M_B|^2) / W_b^2 + 3 (|Q_A|^2 + |Q_B|^2) / S^2,
+    c = 2 M_A M_B / W_b^2 + 6 Q_A Q_B / S^2.
+
+``sigma`` and ``tau`` are then the largest bending and shear stresses over the
+revolution (``|M_A| + |M_B|``, ``|Q_A| + |Q_B|``), which need not occur at the same
+instant as the largest reduced stress.
 """
 
 from __future__ import annotations
@@ -53,20 +67,26 @@ def shaft_stresses(
     )
     lay = layout(rotor)
     fields, _ = _locate(lay, response.x, response.side)
-    moment = np.abs(response.M[0])
-    shear = np.abs(response.Q[0])
-    sigma = moment / lay.section_modulus[fields]
-    tau = shear / lay.area[fields]
+    modulus, area = lay.section_modulus[fields], lay.area[fields]
+    m_a, m_b = response.M[0], response.M_backward[0]
+    q_a, q_b = response.Q[0], response.Q_backward[0]
+    moment = np.abs(m_a) + np.abs(m_b)
+    shear = np.abs(q_a) + np.abs(q_b)
+    sigma = moment / modulus
+    tau = shear / area
+    mean = (np.abs(m_a) ** 2 + np.abs(m_b) ** 2) / modulus**2
+    mean += 3.0 * (np.abs(q_a) ** 2 + np.abs(q_b) ** 2) / area**2
+    swing = np.abs(2.0 * m_a * m_b / modulus**2 + 6.0 * q_a * q_b / area**2)
     return StressDistribution(
         speed=float(response.speed[0]),
         x=response.x,
         side=response.side,
-        deflection=np.abs(response.W[0]),
+        deflection=response.major[0],
         moment=moment,
         shear=shear,
         sigma=sigma,
         tau=tau,
-        reduced=np.sqrt(sigma**2 + 3.0 * tau**2),
+        reduced=np.sqrt(mean + swing),
         direction=direction,
         solver=solver,
         warnings=response.warnings,

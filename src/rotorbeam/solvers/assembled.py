@@ -28,7 +28,9 @@ from __future__ import annotations
 import numpy as np
 
 from rotorbeam.errors import RotorbeamError
-from rotorbeam.field import field_solution
+from dataclasses import replace
+
+from rotorbeam.field import FieldSolution, field_solution
 from rotorbeam.layout import Layout
 from rotorbeam.solvers.common import (
     Solution,
@@ -37,7 +39,12 @@ from rotorbeam.solvers.common import (
     null_vector,
     slog_product,
 )
-from rotorbeam.station import dimensionless_force, station_rule
+from rotorbeam.station import (
+    END_ROWS,
+    dimensionless_force,
+    doubled_station_rule,
+    station_rule,
+)
 
 __all__ = ["solve"]
 
@@ -63,7 +70,10 @@ def _dense(layout, basis, rule, rhs, *, coefficients, determinant, null):
     n = layout.n_fields
     n_points = rhs.shape[0]
     start, end = basis.start, basis.end
-    size = 4 * n
+    width = start.shape[-1]  # 4 unknowns per field, 8 for the doubled state
+    half = width // 2
+    ends = END_ROWS[width]
+    size = width * n
     left_rows, right_rows = _end_rows(rule, start, end)
     if n > 1:
         across = rule.jump_times(end[:, : n - 1], slice(1, n))  # on a_{j-1}, with a minus
@@ -71,21 +81,21 @@ def _dense(layout, basis, rule, rhs, *, coefficients, determinant, null):
     log_abs = np.empty(n_points) if determinant else None
     sign = np.empty(n_points, dtype=complex) if determinant else None
     condition = np.empty(n_points) if coefficients else None
-    coeffs = np.empty((n_points, n, 4), dtype=complex) if coefficients else None
+    coeffs = np.empty((n_points, n, width), dtype=complex) if coefficients else None
     for first in range(0, n_points, DENSE_CHUNK):
         part = slice(first, min(first + DENSE_CHUNK, n_points))
         m = part.stop - part.start
         matrix = np.zeros((m, size, size), dtype=complex)
         vector = np.zeros((m, size), dtype=complex)
-        matrix[:, 0:2, 0:4] = left_rows[part]
-        vector[:, 0:2] = rhs[part, 0, 2:4]
+        matrix[:, 0:half, 0:width] = left_rows[part]
+        vector[:, 0:half] = rhs[part, 0, ends]
         for j in range(1, n):
-            rows = slice(2 + 4 * (j - 1), 2 + 4 * j)
-            matrix[:, rows, 4 * (j - 1) : 4 * j] = -across[part, j - 1]
-            matrix[:, rows, 4 * j : 4 * (j + 1)] = into[part, j - 1]
-        vector[:, 2 : size - 2] = rhs[part, 1:n].reshape(m, -1)
-        matrix[:, size - 2 :, size - 4 :] = right_rows[part]
-        vector[:, size - 2 :] = rhs[part, n, 2:4]
+            rows = slice(half + width * (j - 1), half + width * j)
+            matrix[:, rows, width * (j - 1) : width * j] = -across[part, j - 1]
+            matrix[:, rows, width * j : width * (j + 1)] = into[part, j - 1]
+        vector[:, half : size - half] = rhs[part, 1:n].reshape(m, -1)
+        matrix[:, size - half :, size - width :] = right_rows[part]
+        vector[:, size - half :] = rhs[part, n, ends]
         if determinant:
             sign[part], log_abs[part] = np.linalg.slogdet(matrix)
         if coefficients:
@@ -94,7 +104,7 @@ def _dense(layout, basis, rule, rhs, *, coefficients, determinant, null):
                 solution = null_vector(matrix)
             else:
                 solution = np.linalg.solve(matrix, vector[..., None])[..., 0]
-            coeffs[part] = solution.reshape(m, n, 4)
+            coeffs[part] = solution.reshape(m, n, width)
     phase = None
     if determinant:
         basis_sign, basis_log = np.linalg.slogdet(start)
@@ -112,37 +122,94 @@ def solve(
     coefficients: bool = True,
     determinant: bool = True,
     null: bool | str = False,
+    doubled: bool | None = None,
 ) -> Solution:
     """Solve the assembled system; see :func:`rotorbeam.solvers.solve`."""
     if null == "natanson":
         raise RotorbeamError("Natanson's algebraic complements need the chain solver's 4x4 P")
     n = layout.n_fields
     n_points = omega.shape[0]
-    basis = field_solution(layout, omega, spin, kind="bounded")
-    rule = station_rule(layout, omega, spin, basis.length_scale)
+    if doubled is None:
+        doubled = not layout.isotropic
+    if not doubled:
+        basis = field_solution(layout, omega, spin, kind="bounded")
+        rule = station_rule(layout, omega, spin, basis.length_scale)
+        backward = None
+    else:
+        basis, backward = doubled_field_solution(layout, omega, spin)
+        rule = doubled_station_rule(
+            layout, omega, spin, (basis.length_scale, backward.length_scale)
+        )
     forced = force is not None and not null
     rhs = rule.rhs(
         dimensionless_force(layout, force, basis.length_scale) if forced else None, n_points
     )
-    if n <= DENSE_FIELDS and not forced:
-        parts = _dense(
-            layout, basis, rule, rhs, coefficients=coefficients, determinant=determinant, null=null
-        )
+    if backward is not None:
+        # The doubled system's matrices: block-diagonal bases of the two halves.
+        blocks = _DoubledBasis(basis, backward)
     else:
-        parts = _sweep(
-            layout, basis, rule, rhs, coefficients=coefficients, determinant=determinant, null=null
-        )
+        blocks = basis
+    run = _dense if n <= DENSE_FIELDS and not forced else _sweep
+    parts = run(
+        layout, blocks, rule, rhs, coefficients=coefficients, determinant=determinant, null=null
+    )
     coeffs, log_abs, phase, condition = parts
+    log_scale = None
+    if determinant:
+        log_scale = delta_scale(basis, rule, layout)
+        if backward is not None:
+            # The second half's basis growth and state scales (its rows are in rule).
+            log_scale = log_scale + delta_scale(backward, None, layout)
     return Solution(
         layout=layout,
         field=basis,
         coefficients=coeffs,
         log_abs_delta=log_abs,
         delta_phase=phase,
-        log_delta_scale=delta_scale(basis, rule, layout) if determinant else None,
+        log_delta_scale=log_scale,
         condition=condition,
         solver="assembled",
+        backward_field=backward,
     )
+
+
+class _DoubledBasis:
+    """The two halves' basis states as block-diagonal 8x8 matrices (start, end, growth)."""
+
+    def __init__(self, forward: FieldSolution, backward: FieldSolution) -> None:
+        self.start = _block_diagonal(forward.start, backward.start)
+        self.end = _block_diagonal(forward.end, backward.end)
+        self.growth = forward.growth + backward.growth
+
+
+def _block_diagonal(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    out = np.zeros(a.shape[:-2] + (8, 8), dtype=complex)
+    out[..., :4, :4] = a
+    out[..., 4:, 4:] = b
+    return out
+
+
+def doubled_field_solution(
+    layout: Layout, omega: np.ndarray, spin: np.ndarray
+) -> tuple[FieldSolution, FieldSolution]:
+    """The field solutions of the doubled state: at ``(omega, +Omega)`` for the forward
+    component ``A`` and ``(omega, -Omega)`` for the backward one ``B``, in one call."""
+    n_points = omega.shape[0]
+    both = field_solution(
+        layout, np.concatenate([omega, omega]), np.concatenate([spin, -spin]), kind="bounded"
+    )
+    return _half(both, slice(0, n_points)), _half(both, slice(n_points, 2 * n_points))
+
+
+def _half(solution: FieldSolution, part: slice) -> FieldSolution:
+    changes = {
+        name: getattr(solution, name)[part]
+        for name in (
+            "omega", "spin", "gamma", "delta", "P", "lam", "series", "exponential",
+            "length_scale", "to_global", "column_scale", "start", "end",
+        )
+    }
+    return replace(solution, **changes)
 
 
 def _sweep(layout, basis, rule, rhs, *, coefficients, determinant, null):
@@ -150,33 +217,37 @@ def _sweep(layout, basis, rule, rhs, *, coefficients, determinant, null):
     n = layout.n_fields
     n_points = rhs.shape[0]
     start, end = basis.start, basis.end
+    w = start.shape[-1]  # 4 unknowns per field, 8 for the doubled state
+    h = w // 2
+    ends = END_ROWS[w]
 
     log_abs = np.zeros(n_points)
     phase = np.ones(n_points, dtype=complex)
     carry = rule.left_end_rows() @ start[:, 0]  # (N, 2, 4) rows on a_0
-    carry_rhs = rhs[:, 0, 2:4]
+    carry_rhs = rhs[:, 0, ends]
     # Station-major copies, so that each step of the sweep reads and writes
     # contiguous memory (the cost then stays linear in the number of stations).
     into = np.ascontiguousarray(np.moveaxis(rule.right[:, 1:n, :, None] * start[:, 1:n], 1, 0))
     across = np.ascontiguousarray(np.moveaxis(-rule.jump_times(end[:, : n - 1], slice(1, n)), 1, 0))
     station_rhs = np.ascontiguousarray(np.moveaxis(rhs[:, 1:n], 1, 0))
     if coefficients:
-        upper = np.empty((max(n - 1, 0), n_points, 4, 4), dtype=complex)
+        upper = np.empty((max(n - 1, 0), n_points, w, w), dtype=complex)
         coupling = np.empty_like(upper)
-        upper_rhs = np.empty((max(n - 1, 0), n_points, 4), dtype=complex)
-    block = np.zeros((n_points, 6, 9), dtype=complex)  # [a_{j-1} | a_j | rhs] of 6 rows
+        upper_rhs = np.empty((max(n - 1, 0), n_points, w), dtype=complex)
+    # [a_{j-1} | a_j | rhs] of h + w rows (6 x 9 for 4 unknowns per field)
+    block = np.zeros((n_points, h + w, 2 * w + 1), dtype=complex)
     for j in range(1, n):
-        block[:, :2, :4] = carry
-        block[:, :2, 4:8] = 0.0
-        block[:, :2, 8] = carry_rhs
-        block[:, 2:, :4] = across[j - 1]
-        block[:, 2:, 4:8] = into[j - 1]
-        block[:, 2:, 8] = station_rhs[j - 1]
+        block[:, :h, :w] = carry
+        block[:, :h, w : 2 * w] = 0.0
+        block[:, :h, 2 * w] = carry_rhs
+        block[:, h:, :w] = across[j - 1]
+        block[:, h:, w : 2 * w] = into[j - 1]
+        block[:, h:, 2 * w] = station_rhs[j - 1]
         if determinant:
             # Q itself is needed, for the phase of its determinant.
-            q, r = np.linalg.qr(block[:, :, :4], mode="complete")  # (N, 6, 6), (N, 6, 4)
-            moved = np.conj(np.swapaxes(q, -1, -2)) @ block[:, :, 4:]  # (N, 6, 5)
-            triangle = r[:, :4, :]
+            q, r = np.linalg.qr(block[:, :, :w], mode="complete")  # (N, 6, 6), (N, 6, 4)
+            moved = np.conj(np.swapaxes(q, -1, -2)) @ block[:, :, w:]  # (N, 6, 5)
+            triangle = r[:, :w, :]
             step_log, step_phase = slog_product(np.diagonal(triangle, axis1=-2, axis2=-1))
             q_sign, _ = np.linalg.slogdet(q)
             log_abs += step_log
@@ -186,16 +257,16 @@ def _sweep(layout, basis, rule, rhs, *, coefficients, determinant, null):
             # elimination without forming Q. (Its last two columns' further
             # triangularization only recombines the two carry rows, which is harmless.)
             whole = np.linalg.qr(block, mode="r")  # (N, 6, 9)
-            triangle, moved = whole[:, :4, :4], whole[:, :, 4:]
+            triangle, moved = whole[:, :w, :w], whole[:, :, w:]
         if coefficients:
             upper[j - 1] = triangle
-            coupling[j - 1] = moved[:, :4, :4]
-            upper_rhs[j - 1] = moved[:, :4, 4]
-        carry = moved[:, 4:, :4]
-        carry_rhs = moved[:, 4:, 4]
+            coupling[j - 1] = moved[:, :w, :w]
+            upper_rhs[j - 1] = moved[:, :w, w]
+        carry = moved[:, w:, :w]
+        carry_rhs = moved[:, w:, w]
 
     final = np.concatenate([carry, rule.right_end_rows() @ end[:, n - 1]], axis=1)
-    final_rhs = np.concatenate([carry_rhs, rhs[:, n, 2:4]], axis=1)
+    final_rhs = np.concatenate([carry_rhs, rhs[:, n, ends]], axis=1)
     if determinant:
         final_sign, final_log = np.linalg.slogdet(final)
         basis_sign, basis_log = np.linalg.slogdet(start)
@@ -207,7 +278,7 @@ def _sweep(layout, basis, rule, rhs, *, coefficients, determinant, null):
 
     coeffs = None
     if coefficients:
-        coeffs = np.empty((n_points, n, 4), dtype=complex)
+        coeffs = np.empty((n_points, n, w), dtype=complex)
         if null:
             coeffs[:, n - 1] = null_vector(final)
         else:

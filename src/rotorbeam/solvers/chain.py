@@ -97,9 +97,10 @@ def solve(
     coefficients: bool = True,
     determinant: bool = True,
     null: bool | str = False,
+    doubled: bool | None = None,
 ) -> Solution:
     """Solve by the chain of transfer matrices; see :func:`rotorbeam.solvers.solve`."""
-    if not layout.isotropic:
+    if doubled or not layout.isotropic:
         raise RotorbeamError(
             "the chain solver (the paper's method) handles isotropic supports only; this "
             "rotor has anisotropic or cross-coupled ones: use solver='assembled'"

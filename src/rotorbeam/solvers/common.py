@@ -26,9 +26,11 @@ class Solution:
     layout : Layout
         Stations and fields solved (the chain solver merges identical fields).
     field : FieldSolution
-        The exact field solutions used.
-    coefficients : ndarray of complex, shape (N, n, 4) or None
-        Coefficient vector of each field (``None`` when only ``Delta`` was asked).
+        The exact field solutions used (of the forward component ``A`` for the
+        doubled state).
+    coefficients : ndarray of complex, shape (N, n, 4) or (N, n, 8), or None
+        Coefficient vector of each field (``None`` when only ``Delta`` was asked);
+        8 per field for the doubled state (see :attr:`doubled`).
     log_abs_delta : ndarray, shape (N,) or None
         ``ln |Delta|`` of the scaled characteristic determinant (see
         :func:`rotorbeam.analysis.characteristic.characteristic`).
@@ -45,6 +47,9 @@ class Solution:
         Computed only with the coefficients.
     solver : str
         ``"assembled"`` or ``"chain"``.
+    backward_field : FieldSolution or None
+        The field solutions at ``(omega, -Omega)`` of the backward component ``B``
+        of the doubled state; None for isotropic supports.
     """
 
     layout: Layout
@@ -55,6 +60,14 @@ class Solution:
     log_delta_scale: np.ndarray | None
     condition: np.ndarray | None
     solver: str
+    backward_field: FieldSolution | None = None
+
+    @property
+    def doubled(self) -> bool:
+        """True for the doubled state (anisotropic supports): the coefficients are
+        (N, n, 8), the forward component ``A`` (first four, solved with
+        :attr:`field`) and the backward one ``B`` (last four, :attr:`backward_field`)."""
+        return self.backward_field is not None
 
 
 def solve(
@@ -67,6 +80,7 @@ def solve(
     coefficients: bool = True,
     determinant: bool = True,
     null: bool | str = False,
+    doubled: bool | None = None,
 ) -> Solution:
     """Solve the rotor equations at a batch of frequency points.
 
@@ -94,6 +108,11 @@ def solve(
         vector of the final 4x4 system (``True`` or ``"svd"``), or, with the chain
         solver, the paper's algebraic complements of the first row of ``P``
         (``"natanson"``, eq. 51).
+    doubled : bool or None
+        Carry the doubled state (8 unknowns per field, docs/theory.md section 8):
+        ``None`` (default) when some support is anisotropic, i.e. has a conjugate
+        part ``K_c != 0``; ``True`` forces it on an isotropic rotor too (its answer
+        is then the 4-unknown one, a check of the doubled path).
 
     Returns
     -------
@@ -120,6 +139,7 @@ def solve(
         coefficients=coefficients,
         determinant=determinant,
         null=null,
+        doubled=doubled,
     )
 
 
@@ -183,4 +203,5 @@ def delta_scale(field, rule, layout) -> np.ndarray:
     """
     ell = field.length_scale
     log_det_d = np.log(layout.stiffness_scale**2 / ell**2)  # ln det D per field
-    return field.growth.sum(axis=1) - rule.log_row_scale.sum(axis=1) - layout.n_fields * log_det_d
+    rows = 0.0 if rule is None else rule.log_row_scale.sum(axis=1)
+    return field.growth.sum(axis=1) - rows - layout.n_fields * log_det_d
