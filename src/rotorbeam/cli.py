@@ -199,14 +199,40 @@ def _cmd_response(args: argparse.Namespace) -> None:
     )
     amplitude = result.amplitude[:, 0]
     phase = result.phase[:, 0]
+    y, z = result.y[:, 0], result.z[:, 0]
+    whirl = {1: "forward", -1: "backward", 0: "straight"}
     document = {
         "speed": _floats(result.speed),
         "x": float(args.at),
         "amplitude": _floats(amplitude),
         "phase": _floats(phase),
+        "forward_amplitude": _floats(result.forward_amplitude[:, 0]),
+        "backward_amplitude": _floats(result.backward_amplitude[:, 0]),
+        "major": _floats(result.major[:, 0]),
+        "minor": _floats(result.minor[:, 0]),
+        "major_angle": _floats(result.major_angle[:, 0]),
+        "whirl": [whirl[int(v)] for v in result.whirl[:, 0]],
+        "y_amplitude": _floats(np.abs(y)),
+        "y_phase": _floats(np.angle(y)),
+        "z_amplitude": _floats(np.abs(z)),
+        "z_phase": _floats(np.angle(z)),
         "direction": args.direction,
         "solver": args.solver,
-        "units": {"speed": "rad/s", "x": "m", "amplitude": "m", "phase": "rad"},
+        "units": {
+            "speed": "rad/s",
+            "x": "m",
+            "amplitude": "m (semi-major axis of the orbit, 0-peak)",
+            "phase": "rad (of the forward component)",
+            "forward_amplitude": "m",
+            "backward_amplitude": "m",
+            "major": "m",
+            "minor": "m",
+            "major_angle": "rad (from y towards z)",
+            "y_amplitude": "m",
+            "y_phase": "rad",
+            "z_amplitude": "m",
+            "z_phase": "rad",
+        },
     }
 
     def table() -> str:
@@ -330,14 +356,18 @@ def _cmd_critical_speeds(args: argparse.Namespace) -> None:
 
 
 def _whirl_document(whirl) -> dict[str, Any]:
-    return {
-        name: {
-            "frequency": _floats(whirl.direction(name).frequency),
-            "log_dec": _floats(whirl.direction(name).log_dec),
-            "damping_ratio": _floats(whirl.direction(name).damping_ratio),
+    names = ("forward", "backward") + (("mixed",) if whirl.mixed.eigenvalue.size else ())
+    document: dict[str, Any] = {}
+    for name in names:
+        roots = whirl.mixed if name == "mixed" else whirl.direction(name)
+        document[name] = {
+            "frequency": _floats(roots.frequency),
+            "log_dec": _floats(roots.log_dec),
+            "damping_ratio": _floats(roots.damping_ratio),
         }
-        for name in ("forward", "backward")
-    }
+        if roots.forward_share is not None:
+            document[name]["forward_energy_share"] = _floats(roots.forward_share)
+    return document
 
 
 def _cmd_whirl(args: argparse.Namespace) -> None:
@@ -354,12 +384,13 @@ def _cmd_whirl(args: argparse.Namespace) -> None:
         "log_dec": "1",
         "damping_ratio": "1",
         "overdamped_decay_rate": "1/s",
+        "forward_energy_share": "1 (forward share of the shaft's kinetic energy)",
     }
 
     def table() -> str:
         rows = []
-        for name in ("forward", "backward"):
-            roots = whirl.direction(name)
+        for name in ("forward", "backward", "mixed"):
+            roots = whirl.mixed if name == "mixed" else whirl.direction(name)
             for k in range(roots.eigenvalue.size):
                 rows.append(
                     [

@@ -539,6 +539,8 @@ def critical_speeds(
         raise RotorbeamError(f"method = {method!r}: must be one of {', '.join(map(repr, allowed))}")
     if method == "auto":
         method = "damped" if rotor.damped else "undamped"
+    if not rotor.isotropic:
+        return _anisotropic_critical_speeds(rotor, count, max_speed, method, solver)
     if at is None:
         at = rotor.disks[0].x if rotor.disks else rotor.bearings[0].x
 
@@ -611,6 +613,97 @@ def critical_speeds(
         forward_log_dec=log_decs["forward"],
         backward_log_dec=log_decs["backward"],
         method=method,
+        shaft_gyroscopic=rotor.shaft_gyroscopic,
+        checked=checked,
+        warnings=tuple(notes),
+    )
+
+
+def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> CriticalSpeeds:
+    """Critical speeds on anisotropic supports (see :mod:`rotorbeam.analysis.anisotropic`)."""
+    from rotorbeam.analysis.anisotropic import _seed_speeds, mode_directions, synchronous_roots
+
+    if method in ("peak", "min-delta"):
+        raise RotorbeamError(
+            f"method = {method!r} is not available for anisotropic supports yet: use "
+            "'damped' (roots of the doubled characteristic function) or 'undamped'"
+        )
+    notes: list[str] = []
+    undamped = rotor.without_damping()
+    lay_undamped = layout(undamped)
+    if max_speed is not None:
+        top = float(max_speed) * (1.2 if rotor.damped else 1.0)
+    else:
+        rough = _seed_speeds(undamped, None, count=2 * count + 2)
+        top = 1.3 * float(rough[min(2 * count, rough.size) - 1]) if rough.size else 1e3
+    for _ in range(6):
+        seeds = _seed_speeds(undamped, 1.5 * top)
+        # End the search in a gap of the seeds, so that the count is unambiguous.
+        near = seeds[np.abs(seeds - top) < 0.03 * top]
+        if near.size:
+            above = seeds[seeds > near.max()]
+            top = 0.5 * (near.max() + above[0]) if above.size else 1.05 * near.max()
+        roots = synchronous_roots(undamped, top, seeds, solver=solver)
+        directions, share = mode_directions(lay_undamped, roots, roots)
+        backward = (directions == "backward") | ((directions == "mixed") & (share < 0.5))
+        if max_speed is not None or min(np.sum(~backward), np.sum(backward)) >= count:
+            break
+        top *= 1.6
+    expected = int(np.sum(seeds <= top))
+    checked = {"all": (int(roots.size), expected)}
+    if roots.size != expected:
+        notes.append(
+            f"critical speeds: the exact search found {roots.size} synchronous roots below "
+            f"{top:.6g} rad/s where the finite-element check counts {expected}; close or "
+            "double roots may be merged or missed"
+        )
+    speed, log_dec = roots, None
+    if method == "damped" and rotor.damped:
+        damped = damped_synchronous_roots(rotor, {"forward": roots}, solver=solver)
+        speed, eta, ok = damped["forward"]
+        if not ok.all():
+            notes.append(
+                "damped critical speeds: the roots that start from the undamped critical "
+                f"speeds {', '.join(f'{v:.6g}' for v in roots[~ok])} rad/s could not be "
+                "followed as the damping is switched on: left out"
+            )
+        speed, eta = speed[ok], eta[ok]
+        log_dec = 2 * np.pi * eta / speed
+        directions, share = mode_directions(layout(rotor), speed + 1j * eta, speed)
+        backward = (directions == "backward") | ((directions == "mixed") & (share < 0.5))
+    for value, direction, part in zip(speed, directions, share, strict=True):
+        if direction == "mixed":
+            notes.append(
+                f"the critical speed at {value:.6g} rad/s is a mixed mode (its orbits change "
+                f"direction along the shaft; {100 * part:.0f} % of its kinetic energy whirls "
+                "forward): listed with the direction that dominates"
+            )
+    out: dict[str, np.ndarray] = {}
+    decs: dict[str, np.ndarray | None] = {}
+    for name, mask in (("forward", ~backward), ("backward", backward)):
+        order = np.argsort(speed[mask])
+        values = speed[mask][order]
+        dec = None if log_dec is None else log_dec[mask][order]
+        keep = np.ones(values.size, dtype=bool)
+        if max_speed is not None:
+            keep = values <= max_speed
+        else:
+            keep[count:] = False
+        out[name] = values[keep]
+        decs[name] = None if dec is None else dec[keep]
+        if max_speed is None and values.size < count:
+            notes.append(
+                f"{name} critical speeds: found {values.size} below {top:.6g} rad/s, fewer "
+                f"than the {count} asked for"
+            )
+    for note in notes:
+        warnings.warn(note, RotorbeamWarning, stacklevel=3)
+    return CriticalSpeeds(
+        forward=out["forward"],
+        backward=out["backward"],
+        forward_log_dec=decs["forward"],
+        backward_log_dec=decs["backward"],
+        method=method if rotor.damped else "undamped",
         shaft_gyroscopic=rotor.shaft_gyroscopic,
         checked=checked,
         warnings=tuple(notes),

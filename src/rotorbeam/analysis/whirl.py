@@ -42,6 +42,9 @@ WHIRL_ELEMENT_WAVENUMBER = 1.0
 #: Newton's method stops when a step is this small (relative): quadratic convergence
 #: leaves an error of about its square, far below round-off.
 NEWTON_TOLERANCE = 1e-11
+#: A root with ``Im omega < -UNSTABLE |omega|`` grows: an unstable mode (smaller
+#: negative parts are the round-off of an undamped root, whose Im omega is 0).
+UNSTABLE = 1e-9
 #: Roots closer than this (relative) are one root.
 SAME_ROOT = 1e-8
 
@@ -54,9 +57,15 @@ class WhirlSet:
     ----------
     eigenvalue : ndarray of complex
         The roots ``omega`` (signed real part), rad/s.
+    forward_share : ndarray or None
+        Anisotropic supports: the forward component's share of each mode's shaft
+        kinetic energy (1 purely forward, 0 purely backward; see
+        :mod:`rotorbeam.analysis.direction`); None for isotropic supports, where
+        every mode is purely forward or purely backward.
     """
 
     eigenvalue: np.ndarray
+    forward_share: np.ndarray | None = None
 
     @property
     def frequency(self) -> np.ndarray:
@@ -93,12 +102,20 @@ class Whirl:
     spin : float
         Spin speed, rad/s.
     forward, backward : WhirlSet
-        The lowest roots of each direction.
+        The lowest roots of each direction. With anisotropic supports a mode is
+        classified by its orbits (:mod:`rotorbeam.analysis.direction`) and reported
+        once: forward modes with ``Re omega > 0``, backward ones with
+        ``Re omega < 0`` (the mirror root ``-conj(omega)`` of the same motion), as
+        for isotropic supports.
     overdamped : ndarray
         Decay rates ``Re s = -Im omega`` (1/s, negative) of the overdamped roots found.
     counted : tuple of int
         ``(found, counted)``: roots found inside the checked rectangle and the
-        argument principle's count there.
+        argument principle's count there (for anisotropic supports both roots of
+        every mirror pair ``omega``, ``-conj(omega)`` count).
+    mixed : WhirlSet
+        Anisotropic supports: modes whose orbits change direction along the shaft
+        (``Re omega > 0``); empty otherwise.
     warnings : tuple of str
         Numerical trouble, in plain words.
     """
@@ -109,6 +126,7 @@ class Whirl:
     overdamped: np.ndarray
     counted: tuple[int, int]
     warnings: tuple[str, ...] = ()
+    mixed: WhirlSet = WhirlSet(np.zeros(0, dtype=complex))
 
     def direction(self, name: str) -> WhirlSet:
         """The roots of one direction, ``"forward"`` or ``"backward"``."""
@@ -256,8 +274,23 @@ def whirl_frequencies(
             f"{int((~converged).sum())} finite-element seed(s); those are left out"
         )
     roots = _distinct(roots[converged])
-    forward, backward, over = split_whirl(roots)
+    mixed = np.zeros(0, dtype=complex)
+    shares: dict[str, np.ndarray | None] = {"forward": None, "backward": None, "mixed": None}
+    if lay.isotropic:
+        forward, backward, over = split_whirl(roots)
+    else:
+        roots, forward, backward, mixed, over, shares = _classify(lay, spin, roots)
     forward, backward = forward[:count], backward[:count]
+    if shares["forward"] is not None:
+        shares["forward"] = shares["forward"][:count]
+        shares["backward"] = shares["backward"][:count]
+    reach_mixed = max(
+        np.abs(forward.real).max(initial=0.0), np.abs(backward.real).max(initial=0.0)
+    )
+    keep_mixed = np.abs(mixed.real) <= reach_mixed * (1 + 1e-9)
+    mixed = mixed[keep_mixed]
+    if shares["mixed"] is not None:
+        shares["mixed"] = shares["mixed"][keep_mixed]
     if forward.size < count or backward.size < count:
         notes.append(
             f"whirl at {spin:.6g} rad/s: found {forward.size} forward and {backward.size} "
@@ -265,6 +298,7 @@ def whirl_frequencies(
         )
     counted = (-1, -1)
     if check and roots.size:
+        # (For anisotropic supports ``roots`` holds both roots of every mirror pair.)
         # A rectangle reaching a little past the highest root reported, its top edge
         # at a damping ratio of about 0.7, its bottom edge just below the real axis.
         reach = max(np.abs(forward.real).max(initial=0.0), np.abs(backward.real).max(initial=0.0))
@@ -282,13 +316,64 @@ def whirl_frequencies(
                 f"argument principle counts {number} in |Re omega| < {edge:.6g}, "
                 f"0 <= Im omega < {edge:.6g} rad/s: a root may be missing"
             )
+    unstable = [
+        (name, w) for name, ws in (("forward", forward), ("backward", backward), ("mixed", mixed))
+        for w in ws
+        if w.imag < -UNSTABLE * abs(w)
+    ]
+    for name, w in unstable:
+        notes.append(
+            f"whirl at {spin:.6g} rad/s: the {name} mode at {abs(w.real):.6g} rad/s is "
+            f"UNSTABLE (log decrement {2 * np.pi * w.imag / abs(w.real):.4g} < 0): its "
+            "vibration grows"
+        )
     for note in notes:
         warnings.warn(note, RotorbeamWarning, stacklevel=2)
     return Whirl(
         spin=spin,
-        forward=WhirlSet(forward),
-        backward=WhirlSet(backward),
+        forward=WhirlSet(forward, shares["forward"]),
+        backward=WhirlSet(backward, shares["backward"]),
         overdamped=-over.imag,
         counted=counted,
         warnings=tuple(notes),
+        mixed=WhirlSet(mixed, shares["mixed"]),
+    )
+
+
+def _classify(lay: Layout, spin: float, roots: np.ndarray):
+    """Anisotropic supports: each mode once, classified by its orbits.
+
+    The roots come in mirror pairs ``omega``, ``-conj(omega)`` (one motion); the one
+    with ``Re omega > 0`` is classified, and a backward mode is reported as its
+    mirror (``Re omega < 0``). Returns all roots (both of each pair, for the count),
+    the forward, backward and mixed roots with their forward energy shares, and the
+    overdamped ones.
+    """
+    from rotorbeam.analysis.anisotropic import mode_directions
+
+    over = roots.imag >= OVERDAMPED * np.abs(roots)
+    positive = roots[(roots.real > 0) & ~over]
+    negative = roots[(roots.real <= 0) & ~over]
+    # Each mode once: the positive roots, and any negative root whose mirror was missed.
+    mirrored = -np.conj(negative)
+    missed = [w for w in mirrored if np.all(np.abs(positive - w) > SAME_ROOT * abs(w))]
+    modes = np.concatenate([positive, np.array(missed, dtype=complex)])
+    modes = modes[np.argsort(modes.real)]
+    direction, share = mode_directions(lay, modes, np.full(modes.size, spin))
+    every = np.concatenate([modes, -np.conj(modes), roots[over]])
+    pick = {d: direction == d for d in ("forward", "backward", "mixed")}
+    backward = -np.conj(modes[pick["backward"]])
+    order = np.argsort(-backward.real)
+    shares = {
+        "forward": share[pick["forward"]],
+        "backward": share[pick["backward"]][order],
+        "mixed": share[pick["mixed"]],
+    }
+    return (
+        every,
+        modes[pick["forward"]],
+        backward[order],
+        modes[pick["mixed"]],
+        roots[over],
+        shares,
     )
