@@ -75,7 +75,16 @@ class Campbell:
         Root ``omega`` of each branch at each speed, rad/s (``NaN`` where a branch
         could not be followed; a warning says so).
     direction : tuple of str, length B
-        ``"forward"`` or ``"backward"`` for each branch.
+        ``"forward"``, ``"backward"`` or ``"mixed"`` for each branch, at the first
+        speed.
+    whirl : ndarray of str, shape (S, B)
+        The direction of each branch at each speed: for anisotropic supports from
+        its orbits (:mod:`rotorbeam.analysis.direction`; a branch may change
+        direction with speed), else from the sign of ``Re omega``; ``""`` where the
+        branch was lost.
+    forward_share : ndarray, shape (S, B)
+        The forward component's share of the shaft's kinetic energy (1 or 0 for
+        isotropic supports; NaN where the branch was lost).
     crossings : tuple of Crossing
         Critical speeds where branches cross the synchronous line, ascending.
     warnings : tuple of str
@@ -87,6 +96,14 @@ class Campbell:
     direction: tuple[str, ...]
     crossings: tuple[Crossing, ...]
     warnings: tuple[str, ...] = ()
+    whirl: np.ndarray | None = None
+    forward_share: np.ndarray | None = None
+
+    @property
+    def unstable(self) -> np.ndarray:
+        """Where a branch has a negative log decrement (it grows), shape (S, B)."""
+        with np.errstate(invalid="ignore"):
+            return self.eigenvalue.imag < -1e-9 * np.abs(self.eigenvalue)
 
     @property
     def frequency(self) -> np.ndarray:
@@ -219,10 +236,14 @@ def campbell(
         warnings.simplefilter("always", RotorbeamWarning)
         start = whirl_frequencies(rotor, speeds[0], count=count, solver=solver)
     notes += [str(w.message) for w in caught]
-    roots = np.concatenate([start.forward.eigenvalue, start.backward.eigenvalue])
-    direction = ("forward",) * start.forward.eigenvalue.size + (
-        "backward",
-    ) * start.backward.eigenvalue.size
+    roots = np.concatenate(
+        [start.forward.eigenvalue, start.backward.eigenvalue, start.mixed.eigenvalue]
+    )
+    direction = (
+        ("forward",) * start.forward.eigenvalue.size
+        + ("backward",) * start.backward.eigenvalue.size
+        + ("mixed",) * start.mixed.eigenvalue.size
+    )
     table = np.full((speeds.size, roots.size), np.nan + 0j)
     alive = np.ones(roots.size, dtype=bool)
     table[0] = roots
@@ -254,7 +275,16 @@ def campbell(
             table[k] = np.where(alive, local[-1][1], np.nan)
             # Keep the history on the grid's spacing, for the next block's prediction.
             history = (history + [local[-1]])[-HISTORY:]
+    whirl, share = _directions(lay, speeds, table)
     crossings = _crossings(rotor, speeds, table, direction, solver, notes)
+    with np.errstate(invalid="ignore"):
+        unstable = table.imag < -1e-9 * np.abs(table)
+    for b in np.flatnonzero(unstable.any(axis=0)):
+        where = speeds[unstable[:, b]]
+        notes.append(
+            f"campbell: branch {b + 1} ({direction[b]}) is UNSTABLE (negative log decrement) "
+            f"from {where.min():.6g} to {where.max():.6g} rad/s"
+        )
     for note in notes:
         warnings.warn(note, RotorbeamWarning, stacklevel=2)
     return Campbell(
@@ -263,11 +293,39 @@ def campbell(
         direction=direction,
         crossings=crossings,
         warnings=tuple(notes),
+        whirl=whirl,
+        forward_share=share,
     )
+
+
+def _directions(lay, speeds: np.ndarray, table: np.ndarray):
+    """Direction and forward energy share of every branch at every speed."""
+    found = np.isfinite(table)
+    whirl = np.full(table.shape, "", dtype="<U8")
+    share = np.full(table.shape, np.nan)
+    if lay.isotropic:
+        whirl[found] = np.where(table[found].real > 0, "forward", "backward")
+        share[found] = (table[found].real > 0).astype(float)
+        return whirl, share
+    from rotorbeam.analysis.anisotropic import mode_directions
+
+    # Classify the representative with Re omega > 0 of each mirror pair.
+    spins = np.broadcast_to(speeds[:, None], table.shape)[found]
+    roots = table[found]
+    positive = np.where(roots.real < 0, -np.conj(roots), roots)
+    names, parts = mode_directions(lay, positive, spins)
+    whirl[found], share[found] = names, parts
+    return whirl, share
 
 
 def _crossings(rotor, speeds, table, direction, solver, notes) -> tuple[Crossing, ...]:
     """Refine every sign change of ``|Re omega| - Omega`` along each branch."""
+    lay = layout(rotor)
+    if not lay.isotropic:
+        # The doubled Delta holds every mode on the line omega = +Omega (its mirror on
+        # -Omega): follow each branch's representative with Re omega > 0 there.
+        table = np.where(table.real < 0, -np.conj(table), table)
+        direction = ("forward",) * len(direction)
     seeds = {"forward": [], "backward": []}
     for b, name in enumerate(direction):
         gap = np.abs(table[:, b].real) - speeds
@@ -280,7 +338,6 @@ def _crossings(rotor, speeds, table, direction, solver, notes) -> tuple[Crossing
         for k in np.flatnonzero(gap == 0.0):
             seeds[name].append((b, speeds[k], table[k, b].imag))
     found = []
-    lay = layout(rotor)
     for name, items in seeds.items():
         if not items:
             continue
@@ -288,9 +345,14 @@ def _crossings(rotor, speeds, table, direction, solver, notes) -> tuple[Crossing
         speed = np.array([i[1] for i in items])
         eta = np.array([i[2] for i in items])
         speed, eta, ok = _newton_2d(lay, SIGN[name], speed, eta, solver, 1e-12)
-        for b, s, e, good in zip(branch, speed, eta, ok, strict=True):
+        labels = [name] * speed.size
+        if not lay.isotropic and speed.size:
+            from rotorbeam.analysis.anisotropic import mode_directions
+
+            labels = list(mode_directions(lay, speed + 1j * eta, speed)[0])
+        for b, s, e, good, label in zip(branch, speed, eta, ok, labels, strict=True):
             if good:
-                found.append(Crossing(int(b), name, float(s), float(2 * np.pi * e / s)))
+                found.append(Crossing(int(b), str(label), float(s), float(2 * np.pi * e / s)))
             else:
                 notes.append(f"campbell: the {name} crossing near {s:.6g} rad/s did not converge")
     return tuple(sorted(found, key=lambda c: (c.direction != "forward", c.speed)))
