@@ -23,7 +23,8 @@ import numpy as np
 
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.critical import DIRECTIONS, SIGN, CriticalSpeeds, critical_speeds
-from rotorbeam.analysis.response import shaft_positions, states_at
+from rotorbeam.analysis.direction import shaft_weights, whirl_direction
+from rotorbeam.analysis.response import backward_states_at, shaft_positions, states_at
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
@@ -54,6 +55,13 @@ class ModeShape:
         bending moment (per unit of the largest displacement: N/m, N m/m).
     method : str
         ``"svd"`` or ``"natanson"``.
+    W_backward, Psi_backward, Q_backward, M_backward : ndarray of complex, shape (P,)
+        The backward whirl component ``B`` of the shape (zero for isotropic
+        supports), on the same scale: the orbit at each position is the ellipse
+        ``W exp(j omega t) + conj(W_backward) exp(-j conj(omega) t)``.
+    forward_share : float
+        The forward component's share of the shaft's kinetic energy (1 or 0 for
+        isotropic supports).
     residual : float
         Smallest singular value of the final 4x4 system over its largest (how
         singular the system is at ``eigenvalue``; round-off at an exact root).
@@ -70,6 +78,23 @@ class ModeShape:
     M: np.ndarray
     method: str
     residual: float
+    W_backward: np.ndarray | None = None
+    Psi_backward: np.ndarray | None = None
+    Q_backward: np.ndarray | None = None
+    M_backward: np.ndarray | None = None
+    forward_share: float = 1.0
+
+    @property
+    def major(self) -> np.ndarray:
+        """Semi-major axis of the orbit at each position (same scale as ``W``)."""
+        backward = 0.0 if self.W_backward is None else np.abs(self.W_backward)
+        return np.abs(self.W) + backward
+
+    @property
+    def minor(self) -> np.ndarray:
+        """Semi-minor axis of the orbit at each position."""
+        backward = 0.0 if self.W_backward is None else np.abs(self.W_backward)
+        return np.abs(np.abs(self.W) - backward)
 
     @property
     def log_dec(self) -> float:
@@ -96,15 +121,30 @@ def _shapes(
     solution = solve(lay, omega, spin, solver=solver, null=method)
     x, side = shaft_positions(lay, resolution=resolution)
     states = states_at(solution, x, side)  # (modes, positions, 4)
-    peak = np.argmax(np.abs(states[..., 0]), axis=1)
+    backward = backward_states_at(solution, x, side)
+    # Scale: the largest orbit (semi-major axis) is 1, with W real and positive there.
+    major = np.abs(states[..., 0]) + np.abs(backward[..., 0])
+    peak = np.argmax(major, axis=1)
     scale = states[np.arange(omega.size), peak, 0]
+    scale = np.where(np.abs(scale) > 0, scale / np.abs(scale), 1.0) * major[
+        np.arange(omega.size), peak
+    ]
     if np.any(scale == 0):
         bad = omega[np.flatnonzero(scale == 0)[0]]
         raise RotorbeamError(f"the mode at omega = {bad} rad/s has no displacement")
     states = states / scale[:, None, None]
+    backward = backward / np.conj(scale)[:, None, None]
+    if lay.isotropic:
+        directions = np.where(omega.real > 0, "forward", "backward")
+        shares = (omega.real > 0).astype(float)
+    else:
+        inside = side == 0
+        directions, shares = whirl_direction(
+            states[:, inside, 0], backward[:, inside, 0], shaft_weights(lay, x[inside])
+        )
     return tuple(
         ModeShape(
-            direction="forward" if omega[k].real > 0 else "backward",
+            direction=str(directions[k]),
             speed=float(spin[k]),
             eigenvalue=complex(omega[k]),
             x=x,
@@ -115,6 +155,11 @@ def _shapes(
             M=states[k, :, 3],
             method=method,
             residual=float(1.0 / solution.condition[k]),
+            W_backward=backward[k, :, 0],
+            Psi_backward=backward[k, :, 1],
+            Q_backward=backward[k, :, 2],
+            M_backward=backward[k, :, 3],
+            forward_share=float(shares[k]),
         )
         for k in range(omega.size)
     )
@@ -171,12 +216,14 @@ def shapes_at(
         Forward modes first, each direction in the order of ``critical``.
     """
     omega, spin = [], []
+    # Anisotropic supports: every critical speed is a root on omega = +Omega.
+    signs = SIGN if rotor.isotropic else dict.fromkeys(DIRECTIONS, 1.0)
     for direction in DIRECTIONS:
         speeds = critical.direction(direction)
         log_dec = critical.log_dec(direction)
         eta = np.zeros(speeds.shape) if log_dec is None else log_dec * speeds / (2 * np.pi)
         keep = np.isfinite(speeds)
-        omega.append(SIGN[direction] * speeds[keep] + 1j * eta[keep])
+        omega.append(signs[direction] * speeds[keep] + 1j * eta[keep])
         spin.append(speeds[keep])
     return _shapes(rotor, np.concatenate(omega), np.concatenate(spin), method, resolution)
 

@@ -488,6 +488,16 @@ def _notes(
                         f"the {direction} critical speed {k} ({speed:.6g} rad/s) lies inside "
                         f"the operating range {op_low:.6g}-{op_high:.6g} rad/s."
                     )
+    if not rotor.isotropic:
+        names = ", ".join(
+            f"B{i}" for i, b in enumerate(rotor.bearings, start=1) if not b.isotropic
+        )
+        notes.append(
+            f"anisotropic supports ({names}): the orbits are ellipses, forward and backward "
+            "whirl couple, and the unbalance excites the backward modes too. The response "
+            "shown is the orbit's semi-major axis; the 'backward' response plots show the "
+            "same (physical) response, read at the backward critical speeds."
+        )
     if not rotor.damped:
         notes.append(
             "the bearings have no damping: the response at a critical speed is unbounded. "
@@ -579,6 +589,11 @@ def collect(
         at = [p.x for p in positions]
 
         def sweeps():
+            if not rotor.isotropic:
+                # One response: its orbits carry both whirl components, and the
+                # unbalance excites the backward modes too (docs/theory.md section 8).
+                response = unbalance_response(rotor, speeds, at=at)
+                return response, response
             return tuple(
                 unbalance_response(rotor, speeds, at=at, direction=d)
                 for d in ("forward", "backward")
