@@ -41,10 +41,14 @@ def test_characteristic_does_not_depend_on_the_threads(rotor, monkeypatch):
 def test_chunks_cover_the_axis_in_order(monkeypatch):
     monkeypatch.setenv("ROTORBEAM_THREADS", "4")
     parts = _parallel.over_points(lambda part: np.arange(1100)[part], 1100)
-    assert len(parts) == 4
+    # Chunks of a fixed size, whatever the thread count: 4 full ones and the rest.
+    assert [p.size for p in parts] == [_parallel.MIN_CHUNK] * 4 + [1100 - 4 * _parallel.MIN_CHUNK]
     np.testing.assert_array_equal(np.concatenate(parts), np.arange(1100))
-    # Below two chunks' worth of points: one call, in this thread.
-    assert len(_parallel.over_points(lambda part: part, 2 * _parallel.MIN_CHUNK - 1)) == 1
+    monkeypatch.setenv("ROTORBEAM_THREADS", "1")
+    again = _parallel.over_points(lambda part: np.arange(1100)[part], 1100)
+    assert [p.size for p in again] == [p.size for p in parts]
+    # Up to one chunk's worth of points: one call, in this thread.
+    assert len(_parallel.over_points(lambda part: part, _parallel.MIN_CHUNK)) == 1
 
 
 @pytest.mark.parametrize("value", ["0", "-2", "two"])
@@ -52,3 +56,36 @@ def test_a_bad_thread_count_is_refused(monkeypatch, value):
     monkeypatch.setenv("ROTORBEAM_THREADS", value)
     with pytest.raises(rb.RotorbeamError, match="ROTORBEAM_THREADS"):
         _parallel.thread_count()
+
+
+def test_campbell_of_the_compressor_does_not_depend_on_the_threads(monkeypatch):
+    # The case reported in issue 12: it differed by about 2e-12 between 1 and 2
+    # threads when the chunks followed the thread count.
+    rotor = rb.load_model(EXAMPLES / "compressor_6stage.toml")
+    # 8 branches over blocks of up to 64 speeds: 512 points a call, two chunks.
+    speeds = np.linspace(0.0, 1748.78, 300)
+    one = _with_threads(monkeypatch, 1, lambda: rb.campbell(rotor, speeds, count=4))
+    two = _with_threads(monkeypatch, 2, lambda: rb.campbell(rotor, speeds, count=4))
+    np.testing.assert_array_equal(two.eigenvalue, one.eigenvalue)
+
+
+@pytest.mark.parametrize("name", sorted(p.name for p in EXAMPLES.glob("*.toml")))
+def test_every_workload_of_every_example_does_not_depend_on_the_threads(name, monkeypatch):
+    rotor = rb.load_model(EXAMPLES / name)
+    speeds = np.linspace(1.0, 2000.0, 700)
+
+    def work():
+        critical = rb.critical_speeds(rotor, count=2)
+        speed = float(critical.forward[0]) * 0.97
+        return (
+            rb.unbalance_response(rotor, speeds).W,
+            critical.forward,
+            critical.backward,
+            rb.whirl_frequencies(rotor, speed, count=2).forward.eigenvalue,
+            rb.shaft_stresses(rotor, speed).reduced,
+        )
+
+    one = _with_threads(monkeypatch, 1, work)
+    two = _with_threads(monkeypatch, 2, work)
+    for a, b in zip(one, two, strict=True):
+        np.testing.assert_array_equal(b, a)

@@ -3,9 +3,10 @@
 Every frequency point is solved independently, so a large batch is cut into
 contiguous chunks solved at once in threads: numpy's array operations and batched
 LAPACK calls release the GIL, and each thread runs single-threaded BLAS (the caller
-holds :func:`rotorbeam._threads.single_blas_thread`'s limit). The chunks are the
-same computation as one batch, point by point, so the results do not depend on how
-many threads ran (tests/test_parallel.py checks it to the last bit).
+holds :func:`rotorbeam._threads.single_blas_thread`'s limit). The chunks have a fixed
+size (:data:`MIN_CHUNK` points, fewer for long rotors), whatever the number of
+threads, so the results do not depend on how many threads ran, nor on the order
+in which they finish (tests/test_parallel.py checks it to the last bit).
 
 The number of threads is the cores this process may use, or the environment
 variable ``ROTORBEAM_THREADS`` (``1`` turns threading off).
@@ -28,8 +29,8 @@ T = TypeVar("T")
 #: 4x4 complex blocks then stay within a few MB (in cache), and the cost per point
 #: stays linear in the number of fields instead of growing once they spill to memory.
 CACHE_FIELD_POINTS = 32768
-#: Fewest points a thread gets: below this the work per array operation is too
-#: small for threads to pay off.
+#: Points in one chunk (a thread's unit of work): below this the work per array
+#: operation is too small for threads to pay off.
 MIN_CHUNK = 256
 
 
@@ -69,16 +70,19 @@ def over_points(
     Returns
     -------
     list
-        The results of the chunks, in order (one chunk, in this thread, when the
-        batch is small and no ``max_chunk`` cuts it, or one thread is set).
+        The results of the chunks, in order (computed in this thread when there is
+        one chunk or one thread is set).
     """
     threads = thread_count()
-    chunks = max(1, min(threads, n_points // MIN_CHUNK))
-    if max_chunk is not None:
-        chunks = max(chunks, -(-n_points // max(1, max_chunk)))
-    chunks = min(chunks, max(1, n_points))
-    bounds = [round(k * n_points / chunks) for k in range(chunks + 1)]
+    # The chunks do not depend on the number of threads: numpy's vectorised loops
+    # may round differently (by an ulp) for different batch sizes, so a split that
+    # followed the thread count would make the results depend on it.
+    size = MIN_CHUNK if max_chunk is None else max(1, min(MIN_CHUNK, max_chunk))
+    bounds = list(range(0, n_points, size)) + [n_points]
+    if n_points == 0:
+        bounds = [0, 0]
     parts = [slice(a, b) for a, b in zip(bounds[:-1], bounds[1:], strict=True)]
+    chunks = len(parts)
     workers = min(threads, chunks)
     if workers <= 1:
         return [function(part) for part in parts]
