@@ -1,0 +1,75 @@
+"""Tests of rotorbeam.fem: the mesh, the degree-of-freedom bookkeeping and input checks.
+
+The convergence theory and the closed forms are in fem_cases.py.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from rotorbeam.errors import RotorbeamError
+from rotorbeam.fem import (
+    FEModel,
+    dynamic_matrix,
+    fe_model,
+    synchronous_critical_speeds,
+    unbalance_response,
+)
+from rotorbeam.layout import layout
+
+from fem_cases import (
+    paper_rotor,
+    simply_supported,
+)
+
+
+def test_mesh_and_dof_bookkeeping():
+    """Stations are nodes, fields are cut evenly, rigid supports lose their W (exact)."""
+    rotor = paper_rotor()
+    lay = layout(rotor)
+    model = fe_model(rotor, elements_per_field=3, max_element_length=0.05)
+    assert isinstance(model, FEModel)
+    np.testing.assert_array_equal(model.x[model.station_node], lay.x)
+    counts = np.diff(model.station_node)
+    np.testing.assert_array_equal(counts, np.maximum(3, np.ceil(lay.length / 0.05 - 1e-9)))
+    assert np.all(np.diff(model.x) <= 0.05 * (1 + 1e-12))
+    assert model.n_dof == 2 * model.n_nodes  # no rigid support
+    ss = fe_model(simply_supported(), elements_per_field=4)
+    assert ss.n_dof == 2 * ss.n_nodes - 2
+    assert ss.w_dof[0] == ss.w_dof[-1] == -1
+    assert list(ss.dof_kind[:2]) == ["Psi", "W"]
+    assert np.all(ss.dof_node[ss.w_dof[1:-1]] == np.arange(1, ss.n_nodes - 1))
+    for matrix in (ss.K, ss.M, ss.Gp, ss.C):
+        np.testing.assert_array_equal(matrix, matrix.T)
+    # Total translational mass: rigid translation of the free model gives shaft + disks.
+    free = fe_model(rotor, elements_per_field=2)
+    translation = np.zeros(free.n_dof)
+    translation[free.w_dof] = 1.0
+    assert translation @ free.M @ translation == pytest.approx(rotor.mass, rel=1e-13)
+
+
+def test_bad_input_raises_rotorbeam_error():
+    """Options and arguments are checked."""
+    rotor = simply_supported()
+    for options in (
+        {"elements_per_field": 0},
+        {"elements_per_field": 2.0},
+        {"max_element_length": 0.0},
+        {"max_element_length": math.inf},
+    ):
+        with pytest.raises(RotorbeamError):
+            fe_model(rotor, **options)
+    model = fe_model(rotor, elements_per_field=2)
+    with pytest.raises(RotorbeamError):
+        synchronous_critical_speeds(model, direction="sideways")
+    with pytest.raises(RotorbeamError):
+        unbalance_response(model, np.zeros(5), [100.0])
+    with pytest.raises(RotorbeamError):
+        unbalance_response(model, paper_rotor(), [100.0])
+    with pytest.raises(RotorbeamError):
+        dynamic_matrix(model, [math.nan], [0.0])
+    with pytest.raises(RotorbeamError):
+        unbalance_response(model, rotor, [100.0], direction="sideways")
