@@ -96,7 +96,7 @@ def max_wavenumber(rotor: rb.Rotor, omega: float) -> float:
 def fe_critical_speeds(rotor: rb.Rotor, element: float, direction: str):
     """Lowest critical speeds of the FE model and their round-off bounds (relative)."""
     model = fe_model(rotor, elements_per_field=1, max_element_length=element)
-    K = model.K
+    K = model.matrices(0.0)[0][0].real  # shaft and (isotropic, real) bearing stiffness
     M = model.M - model.Gp if direction == "forward" else model.M + model.Gp
     n = K.shape[0]
     wanted = min(n, 2 * COUNT + 8)

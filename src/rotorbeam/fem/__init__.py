@@ -42,6 +42,33 @@ Element matrices, DOFs ``[W1, Psi1, W2, Psi2]``, ``Phi = 12 E I / (k G S L^2)``
     m5 = 8 + 14 Phi + 7 Phi^2         m6 = 6 + 14 Phi + 7 Phi^2
     m7 = 3 - 15 Phi                   m8 = 4 + 5 Phi + 10 Phi^2     m9 = -1 - 5 Phi + 5 Phi^2
 
+General supports (docs/theory.md section 8)
+-------------------------------------------
+The supports come from :meth:`~rotorbeam.layout.Layout.support_terms` at the spin
+speed of each call (tabulated bearings change with spin): per station the complex
+direct parts ``K_d, C_d, M_d`` (on ``w``) and conjugate parts ``K_c, C_c, M_c`` (on
+``conj(w)``). With every ``K_c = C_c = M_c = 0`` (isotropic, possibly with
+skew-symmetric cross-coupling ``kyz = -kzy = q``, ``K_d = k - j q``: ``K`` is then
+complex and not symmetric) the ``ndof`` unknowns above suffice. Otherwise forward
+and backward whirl couple: the motion at one signed whirl frequency is
+``w = A exp(j omega t) + conj(B exp(j omega t))``; ``A`` obeys the equations at
+``(omega, +Omega)`` with the direct supports, ``B`` those at ``(omega, -Omega)``
+with their conjugates, and the supports couple them::
+
+    D2 = [[D(omega, +Omega) + S_d,  S_c], [conj(S_c),  D(omega, -Omega) + conj(S_d)]]
+
+``S_d = K_d + j omega C_d - omega^2 M_d``, ``S_c = K_c + j omega C_c - omega^2 M_c`` on
+the supported ``W``. This package implements this *doubled complex form* (it reuses
+the shaft matrices unchanged). It is unitarily equivalent to the real-coordinate
+form with 4 DOF per node (``q = [w_y, psi_y, w_z, psi_z]``): per DOF pair
+``[A, B] = T [y, z]`` with ``T = [[1, j], [1, -j]] / sqrt(2)`` (``y = (A + B) /
+sqrt(2)``, ``z = -j (A - B) / sqrt(2)`` up to the common factor), and
+``T D_real T^H = D2``, so both have the same eigenvalues, and a forced response maps
+one to one. The roots of a real rotor come in pairs ``omega``, ``-conj(omega)`` that
+are the same motion; each is reported once (``Re omega > 0``) and classified
+forward, backward, mixed or planar from its eigenvector. ``tests/fem`` checks the
+equivalence against a real-coordinate model built independently.
+
 The element is exact for static nodal loads. Frequencies converge like ``h^4``
 for the Rayleigh and Euler-Bernoulli beams (``Phi = 0``: the Hermite cubic
 element). For the Timoshenko beam the static shape functions make the shear
@@ -53,7 +80,10 @@ spin): at mode 1 of a 1 m, 50 mm steel shaft 5e-7 on 64 elements.
 
 from rotorbeam.fem.assembly import Direction, FEModel, dynamic_matrix, fe_model
 from rotorbeam.fem.eigen import (
+    CriticalSpeeds,
     WhirlEigenvalues,
+    classified_critical_speeds,
+    classify,
     count_critical_speeds_below,
     synchronous_critical_speeds,
     whirl_eigenvalues,
@@ -62,10 +92,13 @@ from rotorbeam.fem.elements import element_matrices
 from rotorbeam.fem.response import NodalResponse, unbalance_response
 
 __all__ = [
+    "CriticalSpeeds",
     "Direction",
     "FEModel",
     "NodalResponse",
     "WhirlEigenvalues",
+    "classified_critical_speeds",
+    "classify",
     "count_critical_speeds_below",
     "dynamic_matrix",
     "element_matrices",

@@ -1,20 +1,28 @@
 """Assembly of the finite-element model: mesh, matrices, dynamic matrix.
 
-See :mod:`rotorbeam.fem` for the model.
+The shaft and disk matrices do not depend on the spin speed and are kept in
+:class:`FEModel`; the supports are added at each call, at its spin speed (a
+tabulated bearing changes with spin), from
+:meth:`~rotorbeam.layout.Layout.support_terms`. An isotropic model (every
+``K_c = C_c = M_c = 0``, possibly with skew-symmetric cross-coupling, a complex
+``K_d``) has ``ndof`` complex unknowns; an anisotropic one the doubled
+``[u_A, u_B]`` of ``2 ndof`` (docs/theory.md section 8; see :mod:`rotorbeam.fem`).
 """
 
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 from typing import Literal, get_args
 
 import numpy as np
 
-from rotorbeam.errors import RotorbeamError, field_error
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error
 from rotorbeam.fem.elements import element_matrices
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
+from rotorbeam.supports import SupportTerms
 
 __all__ = ["Direction", "FEModel", "dynamic_matrix", "fe_model"]
 
@@ -30,22 +38,23 @@ PSI_DOF = "Psi"
 class FEModel:
     """Finite-element matrices of a rotor over its free degrees of freedom.
 
+    The shaft and disk matrices are stored; the supports are evaluated at the
+    spin speed of each call (:meth:`support_terms`, :meth:`matrices`).
+
     Attributes
     ----------
     x : ndarray, shape (n_nodes,)
         Node positions, m, ascending from the left end.
     K : ndarray, shape (ndof, ndof)
-        Stiffness matrix (shaft and finite bearing stiffness), N/m on ``W``,
-        N m/rad on ``Psi``.
+        Stiffness matrix of the shaft alone (real symmetric), N/m on ``W``,
+        N m/rad on ``Psi``; the supports come from :meth:`matrices`.
     M : ndarray, shape (ndof, ndof)
         Mass matrix: shaft translational and rotary inertia, disk mass on ``W``
-        (kg) and diametral inertia ``J_d`` on ``Psi`` (kg m^2).
+        (kg) and diametral inertia ``J_d`` on ``Psi`` (kg m^2); no support added mass.
     Gp : ndarray, shape (ndof, ndof)
         Polar ("gyroscopic") matrix: the rotary-inertia matrix of the shaft with
         ``rho I_p`` in place of ``rho I``, plus the disks' ``J_p`` on ``Psi``;
         it enters as ``Omega omega Gp``.
-    C : ndarray, shape (ndof, ndof)
-        Damping matrix: bearing damping on ``W``, N s/m.
     dof_node : ndarray of int, shape (ndof,)
         Node of each free degree of freedom.
     dof_kind : ndarray of str, shape (ndof,)
@@ -56,18 +65,26 @@ class FEModel:
     w_dof, psi_dof : ndarray of int, shape (n_nodes,)
         Index of each node's ``W`` and ``Psi`` among the free degrees of freedom;
         ``-1`` for the ``W`` of a node on a rigid support.
+    layout : Layout
+        The rotor's layout, whose supports are evaluated at each spin speed.
+    support_station : ndarray of int, shape (n_supports,)
+        Stations with a finite support and a free ``W``.
+    support_dof : ndarray of int, shape (n_supports,)
+        The free degree of freedom (``W``) of each of them.
     """
 
     x: np.ndarray
     K: np.ndarray
     M: np.ndarray
     Gp: np.ndarray
-    C: np.ndarray
     dof_node: np.ndarray
     dof_kind: np.ndarray
     station_node: np.ndarray
     w_dof: np.ndarray
     psi_dof: np.ndarray
+    layout: Layout
+    support_station: np.ndarray
+    support_dof: np.ndarray
 
     @property
     def n_nodes(self) -> int:
@@ -76,7 +93,7 @@ class FEModel:
 
     @property
     def n_dof(self) -> int:
-        """Number of free degrees of freedom."""
+        """Number of free (complex) degrees of freedom of one whirl component."""
         return len(self.dof_node)
 
     @property
@@ -85,9 +102,105 @@ class FEModel:
         return len(self.x) - 1
 
     @property
+    def isotropic(self) -> bool:
+        """True if every support is isotropic (``K_c = C_c = M_c = 0``): ``ndof``
+        unknowns suffice; otherwise the doubled form of ``2 ndof`` is used."""
+        return self.layout.isotropic
+
+    @property
+    def tabulated(self) -> bool:
+        """True if some support's coefficients depend on the spin speed."""
+        return self.layout.tabulated
+
+    @property
+    def n_unknowns(self) -> int:
+        """Size of the dynamic matrix: ``ndof`` (isotropic) or ``2 ndof`` (doubled)."""
+        return self.n_dof if self.isotropic else 2 * self.n_dof
+
+    @property
+    def C(self) -> np.ndarray:
+        """Damping matrix of the shaft: zero, N s/m (the bearings' damping comes with
+        the supports, :meth:`matrices`)."""
+        out = np.zeros_like(self.K)
+        out.setflags(write=False)
+        return out
+
+    @property
     def damped(self) -> bool:
-        """True if any damping acts on a free degree of freedom."""
-        return bool(np.any(self.C != 0.0))
+        """True if any damping acts on a free degree of freedom (at any spin speed)."""
+        free = set(self.support_station.tolist())
+        return any(
+            b.damped for station, _, b in self.layout.supports if station in free and not b.rigid
+        )
+
+    def support_terms(self, spin: np.ndarray | float) -> SupportTerms:
+        """Summed support coefficients at the supported free ``W`` (:attr:`support_dof`).
+
+        Parameters
+        ----------
+        spin : float or array_like, shape (N,)
+            Spin speeds, rad/s.
+
+        Returns
+        -------
+        SupportTerms
+            Arrays of shape (P, n_supports), ``P = N`` for tabulated supports, else 1:
+            ``kd, kc`` (N/m), ``cd, cc`` (N s/m), ``md, mc`` (kg).
+        """
+        terms = self.layout.support_terms(np.atleast_1d(np.asarray(spin, dtype=float)))
+        pick = self.support_station
+        return SupportTerms(
+            **{name: getattr(terms, name)[:, pick] for name in ("kd", "kc", "cd", "cc", "md", "mc")}
+        )
+
+    def matrices(
+        self, spin: np.ndarray | float, *, doubled: bool | None = None
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Stiffness, damping, mass and polar matrices with the supports at ``spin``.
+
+        ``D(omega, Omega) = K + j omega C - omega^2 M + Omega omega G``.
+
+        Parameters
+        ----------
+        spin : float or array_like, shape (N,)
+            Spin speeds at which the supports are evaluated, rad/s.
+        doubled : bool or None
+            The doubled form over ``[u_A, u_B]`` (``2 ndof`` unknowns); ``None`` for
+            the doubled form exactly when the model is anisotropic.
+
+        Returns
+        -------
+        K, C, M, G : ndarray, shape (P, n, n)
+            ``P = N`` for tabulated supports, else 1; ``n = ndof`` or ``2 ndof``.
+            Isotropic: ``K = K_shaft + K_d``, ``C = C_d``, ``M = M + M_d`` on the
+            supported ``W``, ``G = Gp``. Doubled: ``K = [[K_shaft + K_d, K_c],
+            [conj(K_c), K_shaft + conj(K_d)]]`` (likewise ``C``, ``M``) and
+            ``G = [[Gp, 0], [0, -Gp]]``. Units N/m, N s/m, kg, kg (per DOF products).
+        """
+        doubled = (not self.isotropic) if doubled is None else bool(doubled)
+        terms = self.support_terms(spin)
+        P = terms.kd.shape[0]
+        n, d = self.n_dof, self.support_dof
+        size = 2 * n if doubled else n
+        out = []
+        for base, direct, conjugate, sign in (
+            (self.K, terms.kd, terms.kc, 1.0),
+            (self.C, terms.cd, terms.cc, 1.0),
+            (self.M, terms.md, terms.mc, 1.0),
+            (self.Gp, None, None, -1.0),
+        ):
+            A = np.zeros((P, size, size), dtype=complex)
+            A[:, :n, :n] = base
+            if doubled:
+                A[:, n:, n:] = sign * base
+            if direct is not None:
+                A[:, d, d] += direct
+                if doubled:
+                    A[:, n + d, n + d] += direct.conj()
+                    A[:, d, n + d] += conjugate
+                    A[:, n + d, d] += conjugate.conj()
+            out.append(A)
+        return tuple(out)
 
     def nodal(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Nodal ``W`` and ``Psi`` from vectors over the free degrees of freedom.
@@ -95,7 +208,8 @@ class FEModel:
         Parameters
         ----------
         u : array_like, shape (..., ndof)
-            Values of the free degrees of freedom (m and rad).
+            Values of the free degrees of freedom (m and rad) of one whirl component
+            (for the doubled form, ``u[..., :ndof]`` and ``u[..., ndof:]`` separately).
 
         Returns
         -------
@@ -149,7 +263,8 @@ def fe_model(
     Every field of the rotor's layout (the uniform piece between two neighbouring
     stations) is cut into equal elements: ``elements_per_field`` of them, or more
     if that is needed to keep every element no longer than ``max_element_length``.
-    Every station is a node.
+    Every station is a node. The supports are kept as the layout's bearings and
+    evaluated at the spin speed of each later call.
 
     Parameters
     ----------
@@ -167,8 +282,9 @@ def fe_model(
     Raises
     ------
     RotorbeamError
-        For bad options, or a rotor whose stiffness matrix is not positive
-        definite (not held by its supports).
+        For bad options, or a rotor that its supports do not hold: the stiffness
+        with the symmetric part of every support's stiffness matrix at zero spin
+        (the first row of a table) is not positive definite.
     """
     _check_options(elements_per_field, max_element_length)
     if isinstance(rotor, Rotor):
@@ -211,7 +327,7 @@ def fe_model(
     index = 2 * np.arange(len(field))[:, None] + np.arange(4)[None, :]
     rows = np.broadcast_to(index[:, :, None], Ke.shape)
     cols = np.broadcast_to(index[:, None, :], Ke.shape)
-    K, M, Gp, C = (np.zeros((n_full, n_full)) for _ in range(4))
+    K, M, Gp = (np.zeros((n_full, n_full)) for _ in range(3))
     np.add.at(K, (rows, cols), Ke)
     np.add.at(M, (rows, cols), Mt + Mr)
     np.add.at(Gp, (rows, cols), Gr)
@@ -219,9 +335,6 @@ def fe_model(
     w = 2 * station_node
     psi = w + 1
     rigid = lay.rigid
-    terms = lay.support_terms(np.zeros(1))
-    K[w, w] += terms.kd[0].real
-    C[w, w] += terms.cd[0].real
     M[w, w] += lay.mass
     M[psi, psi] += lay.Jd
     Gp[psi, psi] += lay.Jp
@@ -234,18 +347,14 @@ def fe_model(
 
     def reduce(matrix: np.ndarray) -> np.ndarray:
         out = matrix[np.ix_(dofs, dofs)]
-        out = 0.5 * (out + out.T)
+        out = 0.5 * (out + out.T)  # the shaft and disk matrices only: real symmetric
         out.setflags(write=False)
         return out
 
-    K, M, Gp, C = (reduce(m) for m in (K, M, Gp, C))
-    try:
-        np.linalg.cholesky(K)
-    except np.linalg.LinAlgError:
-        raise RotorbeamError(
-            "the stiffness matrix is not positive definite: the rotor is not held by its "
-            "supports (it needs support stiffness k > 0 at two or more positions)"
-        ) from None
+    K, M, Gp = (reduce(m) for m in (K, M, Gp))
+    finite = sorted({station for station, _, b in lay.supports if not b.rigid})
+    support_station = np.array([s for s in finite if not rigid[s]], dtype=int)
+    support_dof = new_index[2 * station_node[support_station]]
     arrays = dict(
         x=x,
         dof_node=dofs // 2,
@@ -253,14 +362,61 @@ def fe_model(
         station_node=station_node,
         w_dof=new_index[0::2],
         psi_dof=new_index[1::2],
+        support_station=support_station,
+        support_dof=support_dof,
     )
     for array in arrays.values():
         array.setflags(write=False)
-    return FEModel(K=K, M=M, Gp=Gp, C=C, **arrays)
+    model = FEModel(K=K, M=M, Gp=Gp, layout=lay, **arrays)
+    _check_held(model)
+    return model
 
 
-def dynamic_matrix(model: FEModel, omega: np.ndarray, spin: np.ndarray) -> np.ndarray:
-    """Dynamic matrix ``D = K + j omega C - omega^2 M + Omega omega Gp`` for a batch.
+def _check_held(model: FEModel) -> None:
+    """Raise unless the shaft with the symmetric part of the support stiffness (at
+    zero spin, the first row of a table) is positive definite."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RotorbeamWarning)
+        terms = model.support_terms(0.0)
+    n, d = model.n_dof, model.support_dof
+    # The symmetric part of [[kyy, kyz], [kzy, kzz]] has the direct part Re K_d and
+    # the conjugate part K_c: the doubled Hermitian stiffness.
+    K = np.zeros((2 * n, 2 * n), dtype=complex)
+    K[:n, :n] = K[n:, n:] = model.K
+    K[d, d] += terms.kd[0].real
+    K[n + d, n + d] += terms.kd[0].real
+    K[d, n + d] += terms.kc[0]
+    K[n + d, d] += terms.kc[0].conj()
+    try:
+        np.linalg.cholesky(K if not model.isotropic else K[:n, :n].real)
+    except np.linalg.LinAlgError:
+        raise RotorbeamError(
+            "the stiffness matrix is not positive definite: the rotor is not held by its "
+            "supports (it needs support stiffness k > 0 at two or more positions, in both "
+            "lateral directions)"
+        ) from None
+
+
+def dynamic_matrix(
+    model: FEModel,
+    omega: np.ndarray | complex,
+    spin: np.ndarray | float,
+    *,
+    doubled: bool | None = None,
+) -> np.ndarray:
+    """Dynamic matrix ``D = K + j omega C - omega^2 M + Omega omega G`` for a batch.
+
+    The supports are evaluated at each spin speed. For an isotropic model
+    ``D`` acts on the ``ndof`` amplitudes ``u``; for an anisotropic one (or with
+    ``doubled=True``) it is the doubled matrix over ``[u_A, u_B]`` (docs/theory.md
+    section 8)::
+
+        D2 = [[D(omega, +Omega) + S_d,  S_c],
+              [conj(S_c),  D(omega, -Omega) + conj(S_d)]]
+
+    with the shaft's ``D``, the direct supports ``S_d = K_d + j omega C_d - omega^2 M_d``
+    and the coupling ``S_c = K_c + j omega C_c - omega^2 M_c`` on the supported ``W``
+    (``conj`` of the coefficients only, not of ``omega``).
 
     Parameters
     ----------
@@ -270,12 +426,22 @@ def dynamic_matrix(model: FEModel, omega: np.ndarray, spin: np.ndarray) -> np.nd
         Signed whirl frequency, rad/s (``> 0`` forward, ``< 0`` backward); may be complex.
     spin : array_like, shape (N,)
         Spin speed ``Omega``, rad/s; broadcast against ``omega``.
+    doubled : bool or None, keyword-only
+        Force the doubled form (``True``) or the single form (``False``: only for an
+        isotropic model); ``None`` picks the doubled form exactly for anisotropic models.
 
     Returns
     -------
-    ndarray of complex, shape (N, ndof, ndof)
-        ``D`` at each ``(omega, Omega)`` pair; ``D u = F`` with the nodal forces ``F``
-        (N on ``W``, N m on ``Psi``) and amplitudes ``u`` (m, rad).
+    ndarray of complex, shape (N, n, n)
+        ``n = ndof`` (single form) or ``2 ndof`` (doubled, unknowns ``[u_A, u_B]``).
+        ``D u = F`` with the nodal forces ``F`` (N on ``W``, N m on ``Psi``) and
+        amplitudes ``u`` (m, rad); in the doubled form an excitation
+        ``F exp(j omega t)`` acts on the ``A`` half only.
+
+    Raises
+    ------
+    RotorbeamError
+        For non-finite input, or ``doubled=False`` on an anisotropic model.
     """
     omega, spin = np.broadcast_arrays(
         np.atleast_1d(np.asarray(omega, dtype=complex)),
@@ -285,8 +451,35 @@ def dynamic_matrix(model: FEModel, omega: np.ndarray, spin: np.ndarray) -> np.nd
         raise RotorbeamError("omega and spin must be scalars or one-dimensional arrays")
     if not (np.all(np.isfinite(omega)) and np.all(np.isfinite(spin))):
         raise RotorbeamError("whirl frequencies and spin speeds must be finite numbers")
+    if doubled is None:
+        doubled = not model.isotropic
+    elif not doubled and not model.isotropic:
+        raise RotorbeamError(
+            "an anisotropic model couples forward and backward whirl: it has only the "
+            "doubled dynamic matrix (doubled=True or None)"
+        )
     w = omega[:, None, None]
-    return model.K + 1j * w * model.C - w**2 * model.M + (spin[:, None, None] * w) * model.Gp
+    W = omega[:, None]
+    n, d = model.n_dof, model.support_dof
+    shaft = model.K - w**2 * model.M
+    gyro = (spin[:, None, None] * w) * model.Gp
+    terms = model.support_terms(spin)
+    direct = terms.kd + 1j * W * terms.cd - W**2 * terms.md
+    if not doubled:
+        D = shaft + gyro
+        D[:, d, d] += direct
+        return D
+    direct_b = terms.kd.conj() + 1j * W * terms.cd.conj() - W**2 * terms.md.conj()
+    coupling = terms.kc + 1j * W * terms.cc - W**2 * terms.mc
+    coupling_b = terms.kc.conj() + 1j * W * terms.cc.conj() - W**2 * terms.mc.conj()
+    D = np.zeros((len(omega), 2 * n, 2 * n), dtype=complex)
+    D[:, :n, :n] = shaft + gyro
+    D[:, n:, n:] = shaft - gyro
+    D[:, d, d] += direct
+    D[:, n + d, n + d] += direct_b
+    D[:, d, n + d] += coupling
+    D[:, n + d, d] += coupling_b
+    return D
 
 
 def _direction(direction: object) -> str:

@@ -37,6 +37,17 @@ class NodalResponse:
         Lateral displacement amplitude, m (zero on rigid supports).
     Psi : ndarray of complex, shape (N, n_nodes)
         Rotation amplitude, rad.
+    W_backward, Psi_backward : ndarray of complex, shape (N, n_nodes)
+        The backward component ``B`` of an anisotropic model (zeros for an isotropic
+        one), m and rad: the motion is ``W exp(j omega t) + conj(W_backward
+        exp(j omega t))`` (docs/theory.md section 8), so the orbit of a node is the
+        ellipse ``w_y + j w_z`` with semi-axes ``|W| + |W_backward|`` and
+        ``||W| - |W_backward||``.
+
+    Notes
+    -----
+    For a real-coordinate amplitude ``w_y = Re(Y exp(j omega t))``,
+    ``w_z = Re(Z exp(j omega t))``: ``Y = W + W_backward``, ``Z = -j (W - W_backward)``.
     """
 
     spin: np.ndarray
@@ -44,6 +55,14 @@ class NodalResponse:
     x: np.ndarray
     W: np.ndarray
     Psi: np.ndarray
+    W_backward: np.ndarray
+    Psi_backward: np.ndarray
+
+    @property
+    def orbit(self) -> tuple[np.ndarray, np.ndarray]:
+        """Semi-major and semi-minor axes of each node's orbit, m, shape (N, n_nodes)."""
+        a, b = np.abs(self.W), np.abs(self.W_backward)
+        return a + b, np.abs(a - b)
 
 
 def _station_unbalance(model: FEModel, unbalance: Rotor | Layout | np.ndarray) -> np.ndarray:
@@ -83,8 +102,10 @@ def unbalance_response(
 
     Solves ``D(omega, Omega) u = F`` with ``F = U Omega^2`` on the ``W`` of each
     station's node (``U = m e exp(j phase)``), at ``omega = +Omega`` (forward) or
-    ``omega = -Omega`` (backward, same ``F``). A force on a rigid support goes
-    into its reaction.
+    ``omega = -Omega`` (backward, same ``F``), the supports at ``Omega``. A force on
+    a rigid support goes into its reaction. An anisotropic model is solved in the
+    doubled form ``D2 [u_A, u_B] = [F, 0]`` (docs/theory.md section 8): the
+    unbalance drives the forward component, the supports couple in the backward one.
 
     Parameters
     ----------
@@ -119,8 +140,11 @@ def unbalance_response(
     held = dof >= 0
     np.add.at(per_dof, dof[held], station_u[held])
     F = per_dof[None, :] * (spin**2)[:, None]
-    u = np.empty((len(spin), model.n_dof), dtype=complex)
-    chunk = max(1, SOLVE_CHUNK // max(model.n_dof**2, 1))
+    size = model.n_unknowns
+    if size != model.n_dof:  # doubled: the force acts on the forward (A) half only
+        F = np.concatenate([F, np.zeros_like(F)], axis=1)
+    u = np.empty((len(spin), size), dtype=complex)
+    chunk = max(1, SOLVE_CHUNK // max(size**2, 1))
     for start in range(0, len(spin), chunk):
         part = slice(start, start + chunk)
         D = dynamic_matrix(model, omega[part], spin[part])
@@ -131,5 +155,12 @@ def unbalance_response(
                 "the dynamic matrix is singular at one of the spin speeds (an undamped "
                 "critical speed): move the speed or add damping"
             ) from None
-    W, Psi = model.nodal(u)
-    return NodalResponse(spin=spin, omega=omega, x=model.x, W=W, Psi=Psi)
+    n = model.n_dof
+    W, Psi = model.nodal(u[:, :n])
+    if size == n:
+        W_b, Psi_b = np.zeros_like(W), np.zeros_like(Psi)
+    else:
+        W_b, Psi_b = model.nodal(u[:, n:])
+    return NodalResponse(
+        spin=spin, omega=omega, x=model.x, W=W, Psi=Psi, W_backward=W_b, Psi_backward=Psi_b
+    )
