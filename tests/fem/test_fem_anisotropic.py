@@ -378,7 +378,7 @@ def test_forced_response_matches_the_real_coordinate_model():
     spin = np.linspace(10.0, 900.0, 40)
     response = unbalance_response(model, rotor, spin)
     K, C, M, G, iy, iz = real_coordinate_model(rotor, 3)
-    U = 51.5253 * 0.0 + rotor.disks[1].unbalance
+    U = rotor.disks[1].unbalance
     disk = model.station_node[2]
     F = np.zeros((len(spin), K.shape[0]), dtype=complex)
     F[:, iy[disk]] = U * spin**2
