@@ -585,7 +585,8 @@ def whirl_eigenvalues(
     up_to : float, optional
         Only the eigenvalues with ``|s|`` up to this are needed, 1/s: a model of more
         than :data:`SPARSE_DOF` unknowns then uses a sparse shift-invert (ARPACK)
-        solver around ``s = 0``, whose cost grows linearly with the model's size.
+        solver around ``s = 0``, whose cost grows linearly with the model's size
+        (single form only: the doubled form is always solved dense).
     count : int, optional
         Likewise, only about the ``count`` lowest of each direction are needed.
     doubled : bool or None
@@ -620,7 +621,9 @@ def whirl_eigenvalues(
         G = G.real
     damping = C - 1j * spin * G
     n = K.shape[0]
-    if (up_to is not None or count is not None) and n > SPARSE_DOF:
+    # The sparse path is for the single form only: on the doubled form it was seen
+    # to return wrong roots (not investigated yet), so that is always dense.
+    if (up_to is not None or count is not None) and n > SPARSE_DOF and not doubled:
         sparse = _sparse_whirl(model, spin, K, damping, M, up_to, count, doubled)
         if sparse is not None:
             return sparse
