@@ -1,0 +1,489 @@
+"""Assembly of the finite-element model: mesh, matrices, dynamic matrix.
+
+The shaft and disk matrices do not depend on the spin speed and are kept in
+:class:`FEModel`; the supports are added at each call, at its spin speed (a
+tabulated bearing changes with spin), from
+:meth:`~rotorbeam.layout.Layout.support_terms`. An isotropic model (every
+``K_c = C_c = M_c = 0``, possibly with skew-symmetric cross-coupling, a complex
+``K_d``) has ``ndof`` complex unknowns; an anisotropic one the doubled
+``[u_A, u_B]`` of ``2 ndof`` (docs/theory.md section 8; see :mod:`rotorbeam.fem`).
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+from typing import Literal, get_args
+
+import numpy as np
+
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error
+from rotorbeam.fem.elements import element_matrices
+from rotorbeam.layout import Layout, layout
+from rotorbeam.model import Rotor
+from rotorbeam.supports import SupportTerms
+
+__all__ = ["Direction", "FEModel", "dynamic_matrix", "fe_model"]
+
+Direction = Literal["forward", "backward"]
+DIRECTIONS: tuple[str, ...] = get_args(Direction)
+
+#: Kind of each degree of freedom, as stored in :attr:`FEModel.dof_kind`.
+W_DOF = "W"
+PSI_DOF = "Psi"
+
+
+@dataclass(frozen=True)
+class FEModel:
+    """Finite-element matrices of a rotor over its free degrees of freedom.
+
+    The shaft and disk matrices are stored; the supports are evaluated at the
+    spin speed of each call (:meth:`support_terms`, :meth:`matrices`).
+
+    Attributes
+    ----------
+    x : ndarray, shape (n_nodes,)
+        Node positions, m, ascending from the left end.
+    K : ndarray, shape (ndof, ndof)
+        Stiffness matrix of the shaft alone (real symmetric), N/m on ``W``,
+        N m/rad on ``Psi``; the supports come from :meth:`matrices`.
+    M : ndarray, shape (ndof, ndof)
+        Mass matrix: shaft translational and rotary inertia, disk mass on ``W``
+        (kg) and diametral inertia ``J_d`` on ``Psi`` (kg m^2); no support added mass.
+    Gp : ndarray, shape (ndof, ndof)
+        Polar ("gyroscopic") matrix: the rotary-inertia matrix of the shaft with
+        ``rho I_p`` in place of ``rho I``, plus the disks' ``J_p`` on ``Psi``;
+        it enters as ``Omega omega Gp``.
+    dof_node : ndarray of int, shape (ndof,)
+        Node of each free degree of freedom.
+    dof_kind : ndarray of str, shape (ndof,)
+        ``"W"`` (displacement, m) or ``"Psi"`` (rotation, rad) for each free
+        degree of freedom.
+    station_node : ndarray of int, shape (n_stations,)
+        Node of each station of the rotor's layout.
+    w_dof, psi_dof : ndarray of int, shape (n_nodes,)
+        Index of each node's ``W`` and ``Psi`` among the free degrees of freedom;
+        ``-1`` for the ``W`` of a node on a rigid support.
+    layout : Layout
+        The rotor's layout, whose supports are evaluated at each spin speed.
+    support_station : ndarray of int, shape (n_supports,)
+        Stations with a finite support and a free ``W``.
+    support_dof : ndarray of int, shape (n_supports,)
+        The free degree of freedom (``W``) of each of them.
+    """
+
+    x: np.ndarray
+    K: np.ndarray
+    M: np.ndarray
+    Gp: np.ndarray
+    dof_node: np.ndarray
+    dof_kind: np.ndarray
+    station_node: np.ndarray
+    w_dof: np.ndarray
+    psi_dof: np.ndarray
+    layout: Layout
+    support_station: np.ndarray
+    support_dof: np.ndarray
+
+    @property
+    def n_nodes(self) -> int:
+        """Number of nodes."""
+        return len(self.x)
+
+    @property
+    def n_dof(self) -> int:
+        """Number of free (complex) degrees of freedom of one whirl component."""
+        return len(self.dof_node)
+
+    @property
+    def n_elements(self) -> int:
+        """Number of beam elements."""
+        return len(self.x) - 1
+
+    @property
+    def isotropic(self) -> bool:
+        """True if every support is isotropic (``K_c = C_c = M_c = 0``): ``ndof``
+        unknowns suffice; otherwise the doubled form of ``2 ndof`` is used."""
+        return self.layout.isotropic
+
+    @property
+    def tabulated(self) -> bool:
+        """True if some support's coefficients depend on the spin speed."""
+        return self.layout.tabulated
+
+    @property
+    def n_unknowns(self) -> int:
+        """Size of the dynamic matrix: ``ndof`` (isotropic) or ``2 ndof`` (doubled)."""
+        return self.n_dof if self.isotropic else 2 * self.n_dof
+
+    @property
+    def C(self) -> np.ndarray:
+        """Damping matrix of the shaft: zero, N s/m (the bearings' damping comes with
+        the supports, :meth:`matrices`)."""
+        out = np.zeros_like(self.K)
+        out.setflags(write=False)
+        return out
+
+    @property
+    def damped(self) -> bool:
+        """True if any damping acts on a free degree of freedom (at any spin speed)."""
+        free = set(self.support_station.tolist())
+        return any(
+            b.damped for station, _, b in self.layout.supports if station in free and not b.rigid
+        )
+
+    def support_terms(self, spin: np.ndarray | float) -> SupportTerms:
+        """Summed support coefficients at the supported free ``W`` (:attr:`support_dof`).
+
+        Parameters
+        ----------
+        spin : float or array_like, shape (N,)
+            Spin speeds, rad/s.
+
+        Returns
+        -------
+        SupportTerms
+            Arrays of shape (P, n_supports), ``P = N`` for tabulated supports, else 1:
+            ``kd, kc`` (N/m), ``cd, cc`` (N s/m), ``md, mc`` (kg).
+        """
+        terms = self.layout.support_terms(np.atleast_1d(np.asarray(spin, dtype=float)))
+        pick = self.support_station
+        return SupportTerms(
+            **{name: getattr(terms, name)[:, pick] for name in ("kd", "kc", "cd", "cc", "md", "mc")}
+        )
+
+    def matrices(
+        self, spin: np.ndarray | float, *, doubled: bool | None = None
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Stiffness, damping, mass and polar matrices with the supports at ``spin``.
+
+        ``D(omega, Omega) = K + j omega C - omega^2 M + Omega omega G``.
+
+        Parameters
+        ----------
+        spin : float or array_like, shape (N,)
+            Spin speeds at which the supports are evaluated, rad/s.
+        doubled : bool or None
+            The doubled form over ``[u_A, u_B]`` (``2 ndof`` unknowns); ``None`` for
+            the doubled form exactly when the model is anisotropic.
+
+        Returns
+        -------
+        K, C, M, G : ndarray, shape (P, n, n)
+            ``P = N`` for tabulated supports, else 1; ``n = ndof`` or ``2 ndof``.
+            Isotropic: ``K = K_shaft + K_d``, ``C = C_d``, ``M = M + M_d`` on the
+            supported ``W``, ``G = Gp``. Doubled: ``K = [[K_shaft + K_d, K_c],
+            [conj(K_c), K_shaft + conj(K_d)]]`` (likewise ``C``, ``M``) and
+            ``G = [[Gp, 0], [0, -Gp]]``. Units N/m, N s/m, kg, kg (per DOF products).
+        """
+        doubled = (not self.isotropic) if doubled is None else bool(doubled)
+        terms = self.support_terms(spin)
+        P = terms.kd.shape[0]
+        n, d = self.n_dof, self.support_dof
+        size = 2 * n if doubled else n
+        out = []
+        for base, direct, conjugate, sign in (
+            (self.K, terms.kd, terms.kc, 1.0),
+            (self.C, terms.cd, terms.cc, 1.0),
+            (self.M, terms.md, terms.mc, 1.0),
+            (self.Gp, None, None, -1.0),
+        ):
+            A = np.zeros((P, size, size), dtype=complex)
+            A[:, :n, :n] = base
+            if doubled:
+                A[:, n:, n:] = sign * base
+            if direct is not None:
+                A[:, d, d] += direct
+                if doubled:
+                    A[:, n + d, n + d] += direct.conj()
+                    A[:, d, n + d] += conjugate
+                    A[:, n + d, d] += conjugate.conj()
+            out.append(A)
+        return tuple(out)
+
+    def nodal(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Nodal ``W`` and ``Psi`` from vectors over the free degrees of freedom.
+
+        Parameters
+        ----------
+        u : array_like, shape (..., ndof)
+            Values of the free degrees of freedom (m and rad) of one whirl component
+            (for the doubled form, ``u[..., :ndof]`` and ``u[..., ndof:]`` separately).
+
+        Returns
+        -------
+        W, Psi : ndarray, shape (..., n_nodes)
+            Displacement (m, zero on rigid supports) and rotation (rad) at every node.
+        """
+        u = np.asarray(u)
+        if u.shape[-1] != self.n_dof:
+            raise RotorbeamError(
+                f"a vector over the free DOFs needs {self.n_dof} entries, not {u.shape[-1]}"
+            )
+        W = np.zeros(u.shape[:-1] + (self.n_nodes,), dtype=u.dtype)
+        free = self.w_dof >= 0
+        W[..., free] = u[..., self.w_dof[free]]
+        Psi = u[..., self.psi_dof]
+        return W, Psi
+
+
+def _check_options(elements_per_field: object, max_element_length: object) -> None:
+    if (
+        isinstance(elements_per_field, bool)
+        or not isinstance(elements_per_field, int | np.integer)
+        or elements_per_field < 1
+    ):
+        raise field_error("elements_per_field", "must be an integer >= 1", value=elements_per_field)
+    if max_element_length is not None:
+        if isinstance(max_element_length, bool) or not isinstance(
+            max_element_length, int | float | np.floating
+        ):
+            raise field_error(
+                "max_element_length",
+                "must be a positive length in m or None",
+                value=max_element_length,
+            )
+        if not 0.0 < float(max_element_length) < math.inf:
+            raise field_error(
+                "max_element_length",
+                "must be positive and finite (in m)",
+                value=max_element_length,
+            )
+
+
+def fe_model(
+    rotor: Rotor | Layout,
+    *,
+    elements_per_field: int = 4,
+    max_element_length: float | None = None,
+) -> FEModel:
+    """Build the finite-element model of a rotor.
+
+    Every field of the rotor's layout (the uniform piece between two neighbouring
+    stations) is cut into equal elements: ``elements_per_field`` of them, or more
+    if that is needed to keep every element no longer than ``max_element_length``.
+    Every station is a node. The supports are kept as the layout's bearings and
+    evaluated at the spin speed of each later call.
+
+    Parameters
+    ----------
+    rotor : Rotor or Layout
+        The rotor, or its :func:`~rotorbeam.layout.layout`.
+    elements_per_field : int
+        Least number of elements in each field (>= 1).
+    max_element_length : float or None
+        Longest element allowed, m; ``None`` for no limit.
+
+    Returns
+    -------
+    FEModel
+
+    Raises
+    ------
+    RotorbeamError
+        For bad options, or a rotor that its supports do not hold: the stiffness
+        with the symmetric part of every support's stiffness matrix at zero spin
+        (the first row of a table) is not positive definite.
+    """
+    _check_options(elements_per_field, max_element_length)
+    if isinstance(rotor, Rotor):
+        lay = layout(rotor)
+    elif isinstance(rotor, Layout):
+        lay = rotor
+    else:
+        raise RotorbeamError(f"fe_model needs a Rotor or a Layout, not {type(rotor).__name__}")
+
+    counts = np.full(lay.n_fields, int(elements_per_field))
+    if max_element_length is not None:
+        needed = np.ceil(lay.length / float(max_element_length) * (1.0 - 1e-12)).astype(int)
+        counts = np.maximum(counts, needed)
+    # Nodes: the stations, and equally spaced points inside each field.
+    pieces = [
+        lay.x[i] + lay.length[i] * np.arange(counts[i]) / counts[i] for i in range(lay.n_fields)
+    ]
+    x = np.concatenate(pieces + [lay.x[-1:]])
+    station_node = np.concatenate([[0], np.cumsum(counts)]).astype(int)
+    x[station_node] = lay.x  # exact station positions
+    field = np.repeat(np.arange(lay.n_fields), counts)
+
+    element_length = np.diff(x)
+    Ke, Mt, Mr = element_matrices(
+        element_length,
+        lay.bending_stiffness[field],
+        lay.shear_stiffness[field],
+        (lay.rho * lay.area)[field],
+        (lay.rho * lay.rotary)[field],
+    )
+    _, _, Gr = element_matrices(
+        element_length,
+        lay.bending_stiffness[field],
+        lay.shear_stiffness[field],
+        np.zeros(len(field)),
+        (lay.rho * lay.polar)[field],
+    )
+    n_nodes = len(x)
+    n_full = 2 * n_nodes
+    index = 2 * np.arange(len(field))[:, None] + np.arange(4)[None, :]
+    rows = np.broadcast_to(index[:, :, None], Ke.shape)
+    cols = np.broadcast_to(index[:, None, :], Ke.shape)
+    K, M, Gp = (np.zeros((n_full, n_full)) for _ in range(3))
+    np.add.at(K, (rows, cols), Ke)
+    np.add.at(M, (rows, cols), Mt + Mr)
+    np.add.at(Gp, (rows, cols), Gr)
+
+    w = 2 * station_node
+    psi = w + 1
+    rigid = lay.rigid
+    M[w, w] += lay.mass
+    M[psi, psi] += lay.Jd
+    Gp[psi, psi] += lay.Jp
+
+    free = np.ones(n_full, dtype=bool)
+    free[w[rigid]] = False
+    dofs = np.flatnonzero(free)
+    new_index = np.full(n_full, -1)
+    new_index[dofs] = np.arange(len(dofs))
+
+    def reduce(matrix: np.ndarray) -> np.ndarray:
+        out = matrix[np.ix_(dofs, dofs)]
+        out = 0.5 * (out + out.T)  # the shaft and disk matrices only: real symmetric
+        out.setflags(write=False)
+        return out
+
+    K, M, Gp = (reduce(m) for m in (K, M, Gp))
+    finite = sorted({station for station, _, b in lay.supports if not b.rigid})
+    support_station = np.array([s for s in finite if not rigid[s]], dtype=int)
+    support_dof = new_index[2 * station_node[support_station]]
+    arrays = dict(
+        x=x,
+        dof_node=dofs // 2,
+        dof_kind=np.where(dofs % 2 == 0, W_DOF, PSI_DOF),
+        station_node=station_node,
+        w_dof=new_index[0::2],
+        psi_dof=new_index[1::2],
+        support_station=support_station,
+        support_dof=support_dof,
+    )
+    for array in arrays.values():
+        array.setflags(write=False)
+    model = FEModel(K=K, M=M, Gp=Gp, layout=lay, **arrays)
+    _check_held(model)
+    return model
+
+
+def _check_held(model: FEModel) -> None:
+    """Raise unless the shaft with the symmetric part of the support stiffness (at
+    zero spin, the first row of a table) is positive definite."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RotorbeamWarning)
+        terms = model.support_terms(0.0)
+    n, d = model.n_dof, model.support_dof
+    # The symmetric part of [[kyy, kyz], [kzy, kzz]] has the direct part Re K_d and
+    # the conjugate part K_c: the doubled Hermitian stiffness.
+    K = np.zeros((2 * n, 2 * n), dtype=complex)
+    K[:n, :n] = K[n:, n:] = model.K
+    K[d, d] += terms.kd[0].real
+    K[n + d, n + d] += terms.kd[0].real
+    K[d, n + d] += terms.kc[0]
+    K[n + d, d] += terms.kc[0].conj()
+    try:
+        np.linalg.cholesky(K if not model.isotropic else K[:n, :n].real)
+    except np.linalg.LinAlgError:
+        raise RotorbeamError(
+            "the stiffness matrix is not positive definite: the rotor is not held by its "
+            "supports (it needs support stiffness k > 0 at two or more positions, in both "
+            "lateral directions)"
+        ) from None
+
+
+def dynamic_matrix(
+    model: FEModel,
+    omega: np.ndarray | complex,
+    spin: np.ndarray | float,
+    *,
+    doubled: bool | None = None,
+) -> np.ndarray:
+    """Dynamic matrix ``D = K + j omega C - omega^2 M + Omega omega G`` for a batch.
+
+    The supports are evaluated at each spin speed. For an isotropic model
+    ``D`` acts on the ``ndof`` amplitudes ``u``; for an anisotropic one (or with
+    ``doubled=True``) it is the doubled matrix over ``[u_A, u_B]`` (docs/theory.md
+    section 8)::
+
+        D2 = [[D(omega, +Omega) + S_d,  S_c],
+              [conj(S_c),  D(omega, -Omega) + conj(S_d)]]
+
+    with the shaft's ``D``, the direct supports ``S_d = K_d + j omega C_d - omega^2 M_d``
+    and the coupling ``S_c = K_c + j omega C_c - omega^2 M_c`` on the supported ``W``
+    (``conj`` of the coefficients only, not of ``omega``).
+
+    Parameters
+    ----------
+    model : FEModel
+        The finite-element model.
+    omega : array_like, shape (N,)
+        Signed whirl frequency, rad/s (``> 0`` forward, ``< 0`` backward); may be complex.
+    spin : array_like, shape (N,)
+        Spin speed ``Omega``, rad/s; broadcast against ``omega``.
+    doubled : bool or None, keyword-only
+        Force the doubled form (``True``) or the single form (``False``: only for an
+        isotropic model); ``None`` picks the doubled form exactly for anisotropic models.
+
+    Returns
+    -------
+    ndarray of complex, shape (N, n, n)
+        ``n = ndof`` (single form) or ``2 ndof`` (doubled, unknowns ``[u_A, u_B]``).
+        ``D u = F`` with the nodal forces ``F`` (N on ``W``, N m on ``Psi``) and
+        amplitudes ``u`` (m, rad); in the doubled form an excitation
+        ``F exp(j omega t)`` acts on the ``A`` half only.
+
+    Raises
+    ------
+    RotorbeamError
+        For non-finite input, or ``doubled=False`` on an anisotropic model.
+    """
+    omega, spin = np.broadcast_arrays(
+        np.atleast_1d(np.asarray(omega, dtype=complex)),
+        np.atleast_1d(np.asarray(spin, dtype=float)),
+    )
+    if omega.ndim != 1:
+        raise RotorbeamError("omega and spin must be scalars or one-dimensional arrays")
+    if not (np.all(np.isfinite(omega)) and np.all(np.isfinite(spin))):
+        raise RotorbeamError("whirl frequencies and spin speeds must be finite numbers")
+    if doubled is None:
+        doubled = not model.isotropic
+    elif not doubled and not model.isotropic:
+        raise RotorbeamError(
+            "an anisotropic model couples forward and backward whirl: it has only the "
+            "doubled dynamic matrix (doubled=True or None)"
+        )
+    w = omega[:, None, None]
+    W = omega[:, None]
+    n, d = model.n_dof, model.support_dof
+    shaft = model.K - w**2 * model.M
+    gyro = (spin[:, None, None] * w) * model.Gp
+    terms = model.support_terms(spin)
+    direct = terms.kd + 1j * W * terms.cd - W**2 * terms.md
+    if not doubled:
+        D = shaft + gyro
+        D[:, d, d] += direct
+        return D
+    direct_b = terms.kd.conj() + 1j * W * terms.cd.conj() - W**2 * terms.md.conj()
+    coupling = terms.kc + 1j * W * terms.cc - W**2 * terms.mc
+    coupling_b = terms.kc.conj() + 1j * W * terms.cc.conj() - W**2 * terms.mc.conj()
+    D = np.zeros((len(omega), 2 * n, 2 * n), dtype=complex)
+    D[:, :n, :n] = shaft + gyro
+    D[:, n:, n:] = shaft - gyro
+    D[:, d, d] += direct
+    D[:, n + d, n + d] += direct_b
+    D[:, d, n + d] += coupling
+    D[:, n + d, d] += coupling_b
+    return D
+
+
+def _direction(direction: object) -> str:
+    if direction not in DIRECTIONS:
+        allowed = ", ".join(repr(d) for d in DIRECTIONS)
+        raise field_error("direction", f"must be one of {allowed}", value=direction)
+    return str(direction)
