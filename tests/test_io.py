@@ -86,7 +86,11 @@ def test_base_model_loads():
             "material, shear_coefficient",
         ),
         ("Jp = 0.02\n", "", "disks[0].Jp: missing; this key is required"),
-        ("k = 1e7\nc = 100", "c = 100", "bearings[0].k: missing; this key is required"),
+        (
+            "k = 1e7\nc = 100",
+            "",
+            "bearings[0]: a bearing needs coefficients: k (and c), matrix entries",
+        ),
         ('beam = "timoshenko"', 'beam = "timoshenko"\nsolver = 1', "model.solver: unknown key"),
         ("[materials.steel]", "[material.steel]", "material: unknown key"),
         # non-positive lengths, diameters, densities, moduli
@@ -310,3 +314,362 @@ def test_round_trip_keeps_everything():
     rotor = load(BASE.replace("k = 1e7\nc = 100", "k = inf"))
     again = rb.parse_model(tomllib.loads(rb.dump_model(rotor)))
     assert again == rotor
+
+
+# --- bearings: matrices, speed tables, CSV tables --------------------------------
+
+HEAD = BASE.rsplit("[[bearings]]", 1)[0]  # the model with only the first bearing
+
+
+def with_bearing(text: str) -> str:
+    """The base model whose second bearing (at x = 1) is ``text``."""
+    return HEAD + "[[bearings]]\nx = 1.0\n" + text
+
+
+INLINE_TABLE = """name = "NDE journal"
+speeds = [100.0, 200.0, 400.0]
+kyy = [1e7, 2e7, 3e7]
+kyz = [4e6, 5e6, 6e6]
+kzy = [-4e6, -5e6, -7e6]
+kzz = [2e7, 3e7, 4e7]
+cyy = 1e4
+czz = [2e4, 1.5e4, 1e4]
+myy = 0.5
+"""
+
+
+def test_matrix_bearing_loads():
+    rotor = load(with_bearing("kyy = 2e7\nkyz = 1e6\nkzy = -1e6\nkzz = 3e7\ncyy = 100\nmyy = 2"))
+    bearing = rotor.bearings[1]
+    assert (bearing.kyy, bearing.kyz, bearing.kzy, bearing.kzz) == (2e7, 1e6, -1e6, 3e7)
+    assert (bearing.cyy, bearing.czz, bearing.myy) == (100.0, 0.0, 2.0)
+    assert bearing.k is None and not bearing.isotropic
+    assert not rotor.isotropic
+
+
+def test_inline_speed_table_loads():
+    bearing = load(with_bearing(INLINE_TABLE)).bearings[1]
+    assert bearing.tabulated and bearing.name == "NDE journal"
+    speeds, matrices = bearing.table()
+    assert speeds.tolist() == [100.0, 200.0, 400.0]
+    assert matrices[2, 0].tolist() == [[3e7, 6e6], [-7e6, 4e7]]
+    assert matrices[:, 1, 0, 0].tolist() == [1e4, 1e4, 1e4]  # a constant entry of a table
+    assert matrices[0, 2].tolist() == [[0.5, 0.0], [0.0, 0.0]]
+
+
+def test_allow_negative_loads():
+    rotor = load(with_bearing("kyy = 2e7\nkzz = 3e7\ncyy = -100\nallow_negative = true"))
+    assert rotor.bearings[1].cyy == -100.0 and rotor.bearings[1].allow_negative
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        (
+            "kzz = 2e7\nkyy = 2e7\nk = 1e7\n",
+            "bearings[1].k = 10000000.0: the isotropic k cannot be combined with the matrix "
+            "entries kyy, kzz: give one form",
+        ),
+        (
+            "kyy = 2e7\ncyy = -1.0\n",
+            "bearings[1].cyy = -1.0: a direct coefficient must be zero or positive (in N s/m); "
+            "set allow_negative = true",
+        ),
+        (
+            "kyy = 2e7\nkxx = 1.0\n",
+            "bearings[1].kxx: unknown key; allowed here: allow_negative, c,",
+        ),
+        ("name = 'NDE'\n", "bearings[1]: a bearing needs coefficients"),
+        (
+            "speeds = [1.0, 2.0]\nkyy = [1e7, 2e7, 3e7]\n",
+            "bearings[1].kyy = [10000000.0, 20000000.0, 30000000.0]: has 3 values but speeds has 2",
+        ),
+        (
+            "speeds = [2.0, 1.0]\nkyy = [1e7, 2e7]\n",
+            "bearings[1].speeds = [2.0, 1.0]: must be strictly increasing",
+        ),
+        (
+            "kyy = 2e7\nallow_negative = 1\n",
+            "bearings[1].allow_negative = 1: must be true or false",
+        ),
+        (
+            'table = "t.csv"\nspeeds = [1.0, 2.0]\n',
+            "bearings[1].table = 't.csv': cannot be combined with speeds: give the coefficients "
+            "either in the CSV table or in the model file",
+        ),
+        (
+            'table = "t.csv"\nkyy = 1e7\nk = 1e7\n',
+            "bearings[1].table = 't.csv': cannot be combined with kyy, k:",
+        ),
+        (
+            "table = 3\n",
+            "bearings[1].table = 3: must be the name of a CSV file, relative to the model file's "
+            "folder",
+        ),
+    ],
+)
+def test_bearing_rule_rejects_bad_input(text, message):
+    # The first bearing is bearings[0], as in every other message of the loader.
+    with pytest.raises(rb.RotorbeamError) as caught:
+        load(with_bearing(text))
+    assert str(caught.value).startswith(message), str(caught.value)
+
+
+CSV = """# short-bearing coefficients (a comment line)
+speed [rpm], kyy [N/m], kyz [N/m], kzy [N/m], kzz [N/m], cyy [N s/m], czz [N s/m]
+
+3000,  1.0e7, 2.0e6, -3.0e6, 1.5e7, 1.0e4, 1.2e4
+ 6000, 1.2e7, 3.0e6, -4.0e6, 1.6e7, 0.8e4, 1.0e4
+"""
+
+
+def csv_model(tmp_path, csv: str, extra: str = "") -> rb.Rotor:
+    (tmp_path / "journal.csv").write_text(csv)
+    path = tmp_path / "model.toml"
+    path.write_text(with_bearing('table = "journal.csv"\n' + extra))
+    return rb.load_model(path)
+
+
+def csv_error(tmp_path, csv: str) -> str:
+    with pytest.raises(rb.RotorbeamError) as caught:
+        csv_model(tmp_path, csv)
+    return str(caught.value)
+
+
+def test_csv_table_loads_relative_to_the_model_file(tmp_path):
+    bearing = csv_model(tmp_path, CSV, 'name = "NDE"\n').bearings[1]
+    speeds, matrices = bearing.table()
+    # 3000 rpm = 3000 * 2 pi / 60 rad/s = 100 pi rad/s.
+    assert speeds == pytest.approx([100 * math.pi, 200 * math.pi], rel=1e-15)
+    assert matrices[1, 0].tolist() == [[1.2e7, 3.0e6], [-4.0e6, 1.6e7]]
+    assert matrices[:, 1].tolist() == [[[1e4, 0], [0, 1.2e4]], [[0.8e4, 0], [0, 1e4]]]
+    assert not matrices[:, 2].any()  # missing columns (cyz, czy, all masses) are 0
+    assert bearing.name == "NDE" and bearing.myy == 0.0
+
+
+def test_csv_table_with_parse_model_base(tmp_path):
+    (tmp_path / "journal.csv").write_text(CSV)
+    data = tomllib.loads(with_bearing('table = "journal.csv"\n'))
+    rotor = rb.parse_model(data, base=tmp_path)
+    assert rotor.bearings[1].tabulated
+    assert data["bearings"][1] == {"x": 1.0, "table": "journal.csv"}  # input not modified
+
+
+@pytest.mark.parametrize(
+    ("header", "cell", "si"),
+    [
+        # 1 lbf/in = 4.4482216152605 N / 0.0254 m = 175.1268352464763779... N/m.
+        ("kyy [lbf/in]", "1", 175.12683524647638),
+        ("kyy (lbf/in)", "2", 2 * 175.12683524647638),
+        ("kyy [N/mm]", "3.5", 3500.0),
+        ("kyy [MN/m]", "120", 1.2e8),
+        ("kyy [N/m]", "7", 7.0),
+        ("cyy [N s/m]", "10", 10.0),
+        ("cyy [N*s/m]", "10", 10.0),
+        ("cyy [Ns/m]", "10", 10.0),
+        ("cyy [N s/mm]", "2.5", 2500.0),
+        # 1 lbf s/in = 4.4482216152605 N s / 0.0254 m = 175.1268352464763779... N s/m.
+        ("cyy [lbf s/in]", "1", 175.12683524647638),
+        ("myy [kg]", "1.5", 1.5),
+        ("myy [lb]", "1", 0.45359237),  # 1 lb = 0.45359237 kg exactly
+    ],
+)
+def test_csv_units_are_converted_to_si(tmp_path, header, cell, si):
+    csv = f"speed [rad/s], kzz [N/m], {header}\n10, 1e7, {cell}\n20, 1e7, {cell}\n"
+    bearing = csv_model(tmp_path, csv).bearings[1]
+    key = header.split()[0]
+    assert getattr(bearing, key) == pytest.approx((si, si), rel=1e-15, abs=0)
+
+
+@pytest.mark.parametrize(
+    ("unit", "factor"),
+    [("rad/s", 1.0), ("rpm", math.pi / 30), ("Hz", 2 * math.pi)],
+)
+def test_csv_speed_units(tmp_path, unit, factor):
+    csv = f"speed ({unit}), kyy [N/m]\n 1 , 1e7\n\n# a comment\n 2 , 2e7 \n"
+    bearing = csv_model(tmp_path, csv).bearings[1]
+    assert bearing.speeds == pytest.approx((factor, 2 * factor), rel=1e-15)
+
+
+def test_csv_bad_unit(tmp_path):
+    message = csv_error(tmp_path, "speed [rpm], kyy [lbf/ft]\n1, 1\n2, 2\n")
+    path = tmp_path / "journal.csv"
+    assert message == (
+        f"bearings[1].table = 'journal.csv': {path}, line 1, column 2 ('kyy [lbf/ft]'): unit "
+        "'lbf/ft' is not accepted for stiffness; allowed: N/m, N/mm, MN/m, lbf/in"
+    )
+
+
+@pytest.mark.parametrize(
+    ("csv", "where", "what"),
+    [
+        ("speed [rpm], kyy\n1, 1\n2, 2\n", "line 1, column 2 ('kyy')", "missing unit;"),
+        ("speed [rpm], kyy []\n1, 1\n2, 2\n", "line 1, column 2 ('kyy []')", "missing unit;"),
+        ("speed, kyy [N/m]\n1, 1\n2, 2\n", "line 1, column 1 ('speed')", "missing unit;"),
+        (
+            "speed [rpm], cyy [N/m]\n1, 1\n2, 2\n",
+            "line 1, column 2 ('cyy [N/m]')",
+            "unit 'N/m' is not accepted for damping; allowed: N s/m (also N*s/m, Ns/m), "
+            "N s/mm, lbf s/in",
+        ),
+        (
+            "speed [rpm/s], kyy [N/m]\n1, 1\n2, 2\n",
+            "line 1, column 1 ('speed [rpm/s]')",
+            "unit 'rpm/s' is not accepted for speed; allowed: rad/s, rpm, Hz",
+        ),
+        (
+            "speed [rpm], myy [g]\n1, 1\n2, 2\n",
+            "line 1, column 2 ('myy [g]')",
+            "unit 'g' is not accepted for mass; allowed: kg, lb",
+        ),
+        (
+            "speed [rpm], kxx [N/m]\n1, 1\n2, 2\n",
+            "line 1, column 2 ('kxx [N/m]')",
+            "unknown column; allowed: speed, kyy, kyz, kzy, kzz, cyy, cyz, czy, czz, myy, myz, "
+            "mzy, mzz",
+        ),
+        (
+            "speed [rpm], kyy [N/m], kyy [N/mm]\n1, 1, 1\n2, 2, 2\n",
+            "line 1, column 3 ('kyy [N/mm]')",
+            "column kyy is given twice",
+        ),
+        ("kyy [N/m], kzz [N/m]\n1, 1\n2, 2\n", "line 1", "no speed column"),
+        ("speed [rpm]\n1\n2\n", "line 1", "no coefficient column"),
+        (
+            "speed [rpm], kyy [N/m]\n1, 1\n2, 1e7x\n",
+            "line 3, column 2 (kyy [N/m])",
+            "'1e7x' is not a number; give a finite number",
+        ),
+        (
+            "speed [rpm], kyy [N/m]\n1, 1\n2, \n",
+            "line 3, column 2 (kyy [N/m])",
+            "empty cell; give a finite number (0 for none)",
+        ),
+        (
+            "speed [rpm], kyy [N/m]\n1, 1\n2\n",
+            "line 3",
+            "has 1 cells but the header has 2 columns",
+        ),
+        (
+            "speed [rpm], kyy [N/m]\n1, nan\n2, 1\n",
+            "line 2, column 2 (kyy [N/m])",
+            "'nan' is not finite",
+        ),
+        (
+            "speed [rpm], kyy [N/m]\n1, 1\n2, -inf\n",
+            "line 3, column 2 (kyy [N/m])",
+            "'-inf' is not finite",
+        ),
+        (
+            "speed [rpm], kyy [N/m]\n1, 1\n2, 1, 3\n",
+            "line 3",
+            "has 3 cells but the header has 2 columns (speed [rpm], kyy [N/m]); give one value "
+            "per column",
+        ),
+        ("# only one row\nspeed [rpm], kyy [N/m]\n1, 1\n", "", "has 1 data row(s); a coefficient"),
+        ("", "", "empty; a bearing table needs a header row"),
+        (
+            "speed [rad/s], kyy [N/m]\n1, 1\n\n2, 1\n2, 1\n",
+            "line 5, column 1 (speed [rad/s])",
+            "speeds must be strictly increasing (2 rad/s follows 2 rad/s on line 4)",
+        ),
+        (
+            "speed [rad/s], kyy [N/m]\n-1, 1\n2, 1\n",
+            "line 2, column 1 (speed [rad/s])",
+            "speed -1 rad/s must be zero or positive",
+        ),
+        (
+            "speed [rad/s], kyy [N/mm]\n1, 1\n2, -1\n",
+            "line 3, column 2 (kyy [N/mm])",
+            "a direct coefficient must be zero or positive (in N/m); set allow_negative = true "
+            "for a support that really has negative ones (the value is -1000.0 in SI)",
+        ),
+    ],
+)
+def test_csv_errors_name_file_line_and_column(tmp_path, csv, where, what):
+    message = csv_error(tmp_path, csv)
+    path = tmp_path / "journal.csv"
+    prefix = f"bearings[1].table = 'journal.csv': {path}"
+    expected = f"{prefix}, {where}: {what}" if where else f"{prefix}: {what}"
+    assert message.startswith(expected), message
+
+
+def test_csv_negative_direct_coefficient_with_allow_negative(tmp_path):
+    csv = "speed [rad/s], kyy [N/m], cyy [N s/m]\n1, 1e7, -1\n2, 1e7, -2\n"
+    bearing = csv_model(tmp_path, csv, "allow_negative = true\n").bearings[1]
+    assert bearing.cyy == (-1.0, -2.0)
+
+
+def test_csv_option_error_names_the_bearing(tmp_path):
+    with pytest.raises(rb.RotorbeamError) as caught:
+        csv_model(tmp_path, CSV, "name = 3\n")
+    assert str(caught.value) == "bearings[1].name = 3: must be a string"
+
+
+def test_csv_missing_file(tmp_path):
+    path = tmp_path / "model.toml"
+    path.write_text(with_bearing('table = "nowhere.csv"\n'))
+    with pytest.raises(rb.RotorbeamError) as caught:
+        rb.load_model(path)
+    assert str(caught.value).startswith(
+        f"bearings[1].table = 'nowhere.csv': {tmp_path / 'nowhere.csv'}: cannot read the "
+        "bearing table"
+    )
+
+
+def test_errors_leave_the_input_alone(tmp_path):
+    (tmp_path / "journal.csv").write_text("speed [rpm], kyy [N/m]\n1, 1\n2, oops\n")
+    data = tomllib.loads(with_bearing('table = "journal.csv"\nname = "NDE"\n'))
+    before = repr(data)
+    with pytest.raises(rb.RotorbeamError):
+        rb.parse_model(data, base=tmp_path)
+    assert repr(data) == before
+    # and the same document with a good table then loads
+    (tmp_path / "journal.csv").write_text(CSV)
+    assert rb.parse_model(data, base=tmp_path).bearings[1].name == "NDE"
+
+
+def round_trip(rotor: rb.Rotor) -> rb.Rotor:
+    return rb.parse_model(tomllib.loads(rb.dump_model(rotor)))
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "k = 2e7\nc = 50\n",  # isotropic
+        "kyy = 2e7\nkzz = 3e7\ncyy = 10\nczz = 20\n",  # anisotropic
+        "kyy = 2e7\nkyz = 1e6\nkzy = -1e6\nkzz = 2e7\ncyz = 5.0\nczy = -5.0\n",  # cross-coupled
+        "kyy = 2e7\nkzz = 2e7\nmyy = 1.5\nmzz = 1.5\nmyz = 0.1\nmzy = 0.1\n",  # added mass
+        INLINE_TABLE,  # tabulated
+        "speeds = [1.0, 2.0]\nkyy = [0.0, 0.0]\nkzz = 1e7\n",  # a given list of zeros
+        'kyy = 2e7\ncyy = -3.0\nallow_negative = true\nname = "magnetic"\n',
+    ],
+)
+def test_bearing_round_trip(text):
+    rotor = load(with_bearing(text))
+    assert round_trip(rotor) == rotor
+
+
+def test_round_trip_writes_only_given_entries():
+    rotor = load(with_bearing("kyy = 2e7\nkzz = 3e7\nkyz = 0.0\n"))
+    bearing_text = rb.dump_model(rotor).rsplit("[[bearings]]", 1)[1]
+    assert bearing_text.split() == ["x", "=", "1.0", "kyy", "=", "20000000.0"] + [
+        "kzz",
+        "=",
+        "30000000.0",
+    ]
+
+
+def test_bearing_without_coefficients_round_trips():
+    rotor = rb.Rotor(
+        segments=load(BASE).segments,
+        bearings=(rb.Bearing(x=0.0, k=1e7), rb.Bearing(x=1.0, k=1e7), rb.Bearing(x=0.5)),
+    )
+    assert round_trip(rotor) == rotor
+
+
+def test_csv_bearing_dumps_inline(tmp_path):
+    rotor = csv_model(tmp_path, CSV)
+    text = rb.dump_model(rotor)
+    assert "table" not in text and "speeds = [314.159" in text
+    assert round_trip(rotor) == rotor

@@ -32,6 +32,33 @@ The schema (a contract: extend it, don't change it)::
     k = 1e8                       # N/m (inf: rigid)
     c = 2000                      # optional, N s/m
 
+    [[bearings]]                  # or 2x2 matrices (a missing entry is 0)
+    x = 1.0                       # m
+    name = "NDE journal"          # optional label
+    kyy = 2e8                     # N/m: kyy, kyz, kzy, kzz
+    kyz = 5e7
+    kzy = -5e7
+    kzz = 3e8
+    cyy = 2e4                     # N s/m: cyy, cyz, czy, czz
+    czz = 3e4
+    myy = 1.5                     # kg, added mass: myy, myz, mzy, mzz
+    allow_negative = false        # optional: accept negative direct coefficients
+
+    [[bearings]]                  # speed-dependent: one value per speed
+    x = 1.0
+    speeds = [300.0, 600.0, 900.0]    # rad/s, strictly increasing, >= 2
+    kyy = [1.0e8, 1.2e8, 1.3e8]       # a single number is constant over the table
+    kzz = [1.5e8, 1.6e8, 1.7e8]
+    cyy = 2e4
+
+    [[bearings]]                  # or the table from a CSV file (module bearing_table)
+    x = 1.0
+    table = "journal.csv"         # relative to the model file's folder
+
+A bearing needs ``x`` and coefficients: ``k``/``c``, matrix entries or a ``table``
+(one of these forms only). Between the speeds of a table the coefficients are
+interpolated by PCHIP; outside they are held at the end rows, with a warning.
+
     [analysis]                    # optional: what the report analyses
     speed_range = [0.0, 4000.0]   # rad/s
     speed_points = 2000
@@ -46,12 +73,14 @@ the value and what is allowed.
 from __future__ import annotations
 
 import math
+import re
 import tomllib
 from pathlib import Path
 from typing import Any
 
+from rotorbeam.bearing_table import BearingTable, read_bearing_table
 from rotorbeam.errors import RotorbeamError, field_error, field_path
-from rotorbeam.model import Analysis, Bearing, Disk, Material, Rotor, Segment
+from rotorbeam.model import COEFFICIENT_KEYS, Analysis, Bearing, Disk, Material, Rotor, Segment
 
 __all__ = ["load_model", "parse_model", "dump_model"]
 
@@ -62,8 +91,10 @@ _SEGMENT_REQUIRED = {"length", "diameter", "material"}
 _SEGMENT = _SEGMENT_REQUIRED | {"inner_diameter", "shear_coefficient"}
 _DISK_REQUIRED = {"x", "mass", "Jd", "Jp"}
 _DISK = _DISK_REQUIRED | {"eccentricity", "phase"}
-_BEARING_REQUIRED = {"x", "k"}
-_BEARING = _BEARING_REQUIRED | {"c"}
+_BEARING_REQUIRED = {"x"}
+#: The keys that give a bearing's coefficients; ``table`` excludes the others.
+_BEARING_COEFFICIENTS = {"k", "c", "table", *COEFFICIENT_KEYS}
+_BEARING = _BEARING_REQUIRED | _BEARING_COEFFICIENTS | {"speeds", "allow_negative", "name"}
 _ANALYSIS = {"speed_range", "speed_points", "modes", "operating_range", "allowable_stress"}
 
 
@@ -93,7 +124,7 @@ def load_model(path: str | Path) -> Rotor:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
         raise RotorbeamError(f"{path}: not valid TOML: {error}") from None
-    return parse_model(data)
+    return parse_model(data, base=path.parent)
 
 
 def _table(data: Any, path: str) -> dict[str, Any]:
@@ -123,13 +154,16 @@ def _array_of_tables(data: dict[str, Any], name: str) -> list[dict[str, Any]]:
     return items
 
 
-def parse_model(data: dict[str, Any]) -> Rotor:
+def parse_model(data: dict[str, Any], *, base: str | Path | None = None) -> Rotor:
     """Build a :class:`Rotor` from the parsed contents of a model file.
 
     Parameters
     ----------
     data : dict
-        The TOML document as a dictionary (see :func:`load_model`).
+        The TOML document as a dictionary (see :func:`load_model`); it is not modified.
+    base : str or Path or None
+        The folder that relative bearing ``table`` files are read from (the model
+        file's folder in :func:`load_model`); ``None`` is the current directory.
 
     Returns
     -------
@@ -187,12 +221,10 @@ def parse_model(data: dict[str, Any]) -> Rotor:
         with field_path(path):
             disks.append(Disk(**entry))
 
-    bearings = []
-    for index, entry in enumerate(_array_of_tables(data, "bearings")):
-        path = f"bearings[{index}]"
-        _check_keys(entry, path, _BEARING, _BEARING_REQUIRED)
-        with field_path(path):
-            bearings.append(Bearing(**entry))
+    bearings = [
+        _bearing(entry, f"bearings[{index}]", base)
+        for index, entry in enumerate(_array_of_tables(data, "bearings"))
+    ]
 
     analysis_table = _table(data.get("analysis", {}), "analysis")
     _check_keys(analysis_table, "analysis", _ANALYSIS, set())
@@ -221,6 +253,63 @@ def parse_model(data: dict[str, Any]) -> Rotor:
         raise
 
 
+def _bearing(entry: dict[str, Any], path: str, base: str | Path | None) -> Bearing:
+    """One ``[[bearings]]`` table: ``k``/``c``, matrix entries, or a CSV ``table``."""
+    _check_keys(entry, path, _BEARING, _BEARING_REQUIRED)
+    if not _BEARING_COEFFICIENTS & entry.keys():
+        raise field_error(
+            path,
+            "a bearing needs coefficients: k (and c), matrix entries (kyy, kyz, kzy, kzz, "
+            'cyy, ..., mzz) or table = "file.csv"',
+        )
+    if "table" in entry:
+        return _table_bearing(entry, path, base)
+    with field_path(path):
+        return Bearing(**entry)
+
+
+def _table_bearing(entry: dict[str, Any], path: str, base: str | Path | None) -> Bearing:
+    """A bearing whose coefficients come from a CSV file (:mod:`rotorbeam.bearing_table`)."""
+    name = entry["table"]
+    clash = [key for key in entry if key in (_BEARING_COEFFICIENTS | {"speeds"}) - {"table"}]
+    if clash:
+        raise field_error(
+            f"{path}.table",
+            f"cannot be combined with {', '.join(clash)}: give the coefficients either in "
+            "the CSV table or in the model file",
+            value=name,
+        )
+    if not isinstance(name, str) or not name.strip():
+        raise field_error(
+            f"{path}.table",
+            "must be the name of a CSV file, relative to the model file's folder",
+            value=name,
+        )
+    file = Path(name) if base is None else Path(base) / name
+    try:
+        table = read_bearing_table(file)
+    except RotorbeamError as error:
+        raise field_error(f"{path}.table", str(error), value=name) from None
+    options = {key: value for key, value in entry.items() if key != "table"}
+    try:
+        return Bearing(speeds=table.speeds, **table.columns, **options)
+    except RotorbeamError as error:
+        raise _cell_error(error, table, f"{path}.table", name) from None
+
+
+def _cell_error(error: RotorbeamError, table: BearingTable, path: str, name: str) -> RotorbeamError:
+    """Point an error about one table entry (``kyy[3]``) at its line and column."""
+    match = re.fullmatch(r"(\w+)\[(\d+)\]", error.path or "")
+    if match is None or match.group(1) not in table.columns:
+        return error.with_prefix(path.removesuffix(".table"))
+    key, row = match.group(1), int(match.group(2)) - 1
+    return field_error(
+        path,
+        f"{table.where(key, row)}: {error.allowed} (the value is {error.value!r} in SI)",
+        value=name,
+    )
+
+
 def _toml_value(value: Any) -> str:
     if isinstance(value, bool):
         return "true" if value else "false"
@@ -235,6 +324,31 @@ def _toml_value(value: Any) -> str:
     if isinstance(value, tuple | list):
         return "[" + ", ".join(_toml_value(v) for v in value) + "]"
     raise TypeError(f"cannot write {value!r} to TOML")
+
+
+def _bearing_lines(bearing: Bearing) -> list[str]:
+    """The keys of one ``[[bearings]]`` table: matrix entries only where given and non-zero.
+
+    A list (a table entry, from the model file or a CSV table) is always written, so
+    the bearing reads back equal; a CSV table is written inline with its ``speeds``.
+    """
+    values: dict[str, Any] = {"x": bearing.x}
+    if bearing.name:
+        values["name"] = bearing.name
+    if bearing.k is not None:
+        values |= {"k": bearing.k, "c": bearing.c}
+    else:
+        if bearing.speeds is not None:
+            values["speeds"] = bearing.speeds
+        for key in COEFFICIENT_KEYS:
+            value = getattr(bearing, key)
+            if isinstance(value, tuple) or value != 0.0:
+                values[key] = value
+        if len(values) == 1 + bool(bearing.name):
+            values["kyy"] = 0.0  # a support with no coefficients at all
+    if bearing.allow_negative:
+        values["allow_negative"] = True
+    return [f"{key} = {_toml_value(value)}" for key, value in values.items()]
 
 
 def dump_model(rotor: Rotor) -> str:
@@ -274,9 +388,7 @@ def dump_model(rotor: Rotor) -> str:
         for key in ("x", "mass", "Jd", "Jp", "eccentricity", "phase"):
             lines.append(f"{key} = {_toml_value(getattr(disk, key))}")
     for bearing in rotor.bearings:
-        lines += ["", "[[bearings]]"]
-        for key in ("x", "k", "c"):
-            lines.append(f"{key} = {_toml_value(getattr(bearing, key))}")
+        lines += ["", "[[bearings]]"] + _bearing_lines(bearing)
     analysis = rotor.analysis
     defaults = Analysis()
     extra = [
