@@ -3,9 +3,11 @@ field, the value and what is allowed; good files round-trip."""
 
 from __future__ import annotations
 
+import importlib.util
 import math
 import tomllib
 
+import numpy as np
 import pytest
 
 import rotorbeam as rb
@@ -673,3 +675,42 @@ def test_csv_bearing_dumps_inline(tmp_path):
     text = rb.dump_model(rotor)
     assert "table" not in text and "speeds = [314.159" in text
     assert round_trip(rotor) == rotor
+
+
+def _short_bearing_tool():
+    spec = importlib.util.spec_from_file_location(
+        "short_bearing_table", EXAMPLES.parent / "tools" / "short_bearing_table.py"
+    )
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_journal_bearing_example_loads():
+    rotor = rb.load_model(EXAMPLES / "journal_bearing_compressor.toml")
+    assert not rotor.isotropic
+    inline, from_csv = rotor.bearings
+    assert inline.tabulated and from_csv.tabulated
+    assert (inline.name, from_csv.name) == ("DE journal", "NDE journal")
+    for bearing in rotor.bearings:
+        speeds, matrices = bearing.table()
+        assert speeds[0] == pytest.approx(2000 * math.pi / 30, rel=1e-8)
+        k = matrices[:, 0]
+        assert np.all((1e7 < k[:, 0, 0]) & (k[:, 0, 0] < 1e8))  # kyy
+        assert np.all((1e7 < k[:, 1, 1]) & (k[:, 1, 1] < 1e8))  # kzz
+        assert np.all(k[:, 0, 1] > 0) and np.all(k[:, 1, 0] < 0)  # kyz > 0, kzy < 0
+        assert np.all((1e4 < matrices[:, 1, 0, 0]) & (matrices[:, 1, 0, 0] < 1e6))
+
+
+def test_journal_bearing_example_is_reproducible():
+    """The CSV and the inline table are what tools/short_bearing_table.py computes."""
+    tool = _short_bearing_tool()
+    drive_end, non_drive_end = tool.bearing_loads(rb.load_model(tool.MODEL))
+    assert tool.CSV.read_text() == tool.csv_text(non_drive_end)
+    rotor = rb.load_model(EXAMPLES / "journal_bearing_compressor.toml")
+    for key in tool.KEYS:
+        expected = [row[key] for row in tool.rows(drive_end)]
+        assert getattr(rotor.bearings[0], key) == pytest.approx(expected, rel=1e-4)
+    # Short-bearing theory at a fixed load: the journal lifts towards the centre.
+    eccentricity = [row["eccentricity"] for row in tool.rows(drive_end)]
+    assert 0.1 < eccentricity[-1] < eccentricity[0] < 0.6

@@ -25,7 +25,10 @@ from rotorbeam.report.html import SECTIONS, format_value
 
 from conftest import EXAMPLES
 
-NAMES = sorted(p.stem for p in EXAMPLES.glob("*.toml"))
+#: Examples the report cannot build yet: with anisotropic supports its backward
+#: unbalance response raises RotorbeamError (isotropic only). Remove when it can.
+NO_REPORT_YET = {"journal_bearing_compressor"}
+NAMES = sorted(p.stem for p in EXAMPLES.glob("*.toml") if p.stem not in NO_REPORT_YET)
 #: Fewer uniform speeds than the examples ask for: the peaks come from the clusters.
 SPEED_POINTS = 240
 
