@@ -88,6 +88,68 @@ def test_show_prints_stations_and_totals(capsys):
     assert "fields: 6" in out
 
 
+def test_show_prints_isotropic_bearings(capsys):
+    status, out, err = run(capsys, "show", MODEL)
+    assert status == 0 and err == ""
+    section = out.split("\nbearings\n")[1].split("\n\nstations")[0].splitlines()
+    rotor = rb.load_model(MODEL)
+    k, c = rotor.bearings[0].k, rotor.bearings[0].c
+    assert section[0] == "bearing 0 at x = 0 m: isotropic"
+    assert section[1].split() == ["K", "[N/m]", f"{k:.5g}", "0"]
+    assert section[2].split() == ["0", f"{k:.5g}"]
+    assert section[3].split() == ["C", "[N", "s/m]", f"{c:.5g}", "0"]
+    assert "anisotropic (K_c, C_c or M_c != 0: kyy != kzz or kyz != -kzy" in section[-2]
+    assert section[-2].endswith(": none") and section[-1].endswith(": none")
+    assert "see bearings" not in out
+
+
+def test_show_prints_matrices_and_added_mass(capsys, tmp_path):
+    text = (EXAMPLES / "kandouci2024.toml").read_text()
+    head, first, *rest = text.split("[[bearings]]")
+    assert "k = " in first
+    anisotropic = "\nx = 0.0\nkyy = 2e7\nkyz = 1e6\nkzy = -3e6\nkzz = 3e7\ncyy = 10\nmzz = 0.5\n\n"
+    path = tmp_path / "anisotropic.toml"
+    path.write_text("[[bearings]]".join([head, anisotropic, *rest]))
+    status, out, err = run(capsys, "show", str(path))
+    assert status == 0 and err == ""
+    lines = out.splitlines()
+    start = lines.index("bearing 0 at x = 0 m: anisotropic, cross-coupled")
+    assert [line.split() for line in lines[start + 1 : start + 7]] == [
+        ["K", "[N/m]", "2e+07", "1e+06"],
+        ["-3e+06", "3e+07"],
+        ["C", "[N", "s/m]", "10", "0"],
+        ["0", "0"],
+        ["M", "[kg]", "0", "0"],
+        ["0", "0.5"],
+    ]
+    assert "cross-coupled (kyz, kzy, cyz, czy, myz or mzy != 0): bearing 0" in out
+    assert "kyz != -kzy, and the same for c, m): bearing 0\n" in out
+    station = next(line for line in lines if line.endswith("bearing 0") and "see" in line)
+    assert station.split()[2:6] == ["see", "bearings", "see", "bearings"]
+    assert "see bearings: an anisotropic, cross-coupled, added-mass or speed-dependent" in out
+
+
+def test_show_prints_speed_tables(capsys):
+    model = EXAMPLES / "journal_bearing_compressor.toml"
+    status, out, err = run(capsys, "show", str(model))
+    assert status == 0
+    assert err == ""  # no evaluation outside the tables
+    rotor = rb.load_model(model)
+    speeds, matrices = rotor.bearings[1].table()
+    head = (
+        f'bearing 1 "NDE journal" at x = 1.495 m: anisotropic, cross-coupled; speed table of '
+        f"{speeds.size} rows, {speeds[0]:.6g} rad/s (2000 rpm) to {speeds[-1]:.6g} rad/s "
+        "(14000 rpm) (PCHIP between rows, end rows held outside)"
+    )
+    lines = out.splitlines()
+    start = lines.index(head)
+    assert lines[start + 1] == f"  at {speeds[0]:.6g} rad/s (2000 rpm):"
+    assert lines[start + 2].split()[2:] == [f"{v:.5g}" for v in matrices[0, 0, 0]]
+    assert lines[start + 6] == f"  at {speeds[-1]:.6g} rad/s (14000 rpm):"
+    assert lines[start + 8].split() == [f"{v:.5g}" for v in matrices[-1, 0, 1]]
+    assert "cross-coupled (kyz, kzy, cyz, czy, myz or mzy != 0): bearing 0, bearing 1" in out
+
+
 def test_bad_model_prints_error_and_fails(capsys, tmp_path):
     bad = tmp_path / "bad.toml"
     bad.write_text((EXAMPLES / "kandouci2024.toml").read_text().replace("rho = 7900", "rho = -1"))

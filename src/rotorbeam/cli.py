@@ -15,11 +15,14 @@ import sys
 import time
 import warnings
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
+
+if TYPE_CHECKING:
+    from rotorbeam.model import Bearing, Rotor
 
 __all__ = ["main"]
 
@@ -144,21 +147,25 @@ def _cmd_show(args: argparse.Namespace) -> None:
         )
     )
     print()
+    print("bearings")
+    for line in _bearings_section(rotor):
+        print(line)
+    print()
     print("stations (as the solver sees them)")
     rows = []
-    terms = lay.support_terms(np.zeros(1))
     for j, x in enumerate(lay.x):
         what = []
         if lay.segment_ends[j]:
             what.append("segment end" if j not in (0, lay.n_stations - 1) else "shaft end")
         what += [f"disk {i}" for i in lay.disks[j]]
         what += [f"bearing {i}" for i in lay.bearings[j]]
+        k, c = _station_support([rotor.bearings[i] for i in lay.bearings[j]])
         rows.append(
             [
                 j,
                 float(x),
-                math.inf if lay.rigid[j] else float(terms.kd[0, j].real),
-                float(terms.cd[0, j].real),
+                math.inf if lay.rigid[j] else k,
+                c,
                 float(lay.mass[j]),
                 float(lay.Jd[j]),
                 float(lay.Jp[j]),
@@ -182,8 +189,104 @@ def _cmd_show(args: argparse.Namespace) -> None:
             rows,
         )
     )
+    if any(_SEE_BEARINGS in row for row in rows):
+        print(
+            f"{_SEE_BEARINGS}: an anisotropic, cross-coupled, added-mass or speed-dependent "
+            "support; its matrices are listed under bearings"
+        )
     print()
     print(f"fields: {lay.n_fields} (uniform pieces between stations, each solved exactly)")
+
+
+_SEE_BEARINGS = "see bearings"
+
+
+def _cross_coupled(bearing: Bearing) -> bool:
+    """True if an off-diagonal entry (kyz, kzy, cyz, czy, myz, mzy) is non-zero."""
+    _, matrices = bearing.table()
+    return bool(np.any(matrices[:, :, 0, 1] != 0) or np.any(matrices[:, :, 1, 0] != 0))
+
+
+def _has_mass(bearing: Bearing) -> bool:
+    return bool(np.any(bearing.table()[1][:, 2] != 0))
+
+
+def _plain(bearing: Bearing) -> bool:
+    """A constant isotropic support without cross-coupling or added mass: one k, one c."""
+    return (
+        not bearing.tabulated
+        and bearing.isotropic
+        and not _cross_coupled(bearing)
+        and not _has_mass(bearing)
+    )
+
+
+def _station_support(bearings: list[Bearing]) -> tuple[float | str, float | str]:
+    """The station table's k (N/m) and c (N s/m), or "see bearings" when one number
+    would not tell the truth."""
+    if not all(_plain(b) for b in bearings):
+        return _SEE_BEARINGS, _SEE_BEARINGS
+    matrices = [b.table()[1][0] for b in bearings]
+    return math.fsum(m[0, 0, 0] for m in matrices), math.fsum(m[1, 0, 0] for m in matrices)
+
+
+def _matrix_lines(label: str, matrix: np.ndarray, indent: str) -> list[str]:
+    """A 2x2 matrix (rows y, z) in two aligned lines after its label."""
+    rows = [f"{matrix[r, 0]:>12.5g} {matrix[r, 1]:>12.5g}" for r in range(2)]
+    return [f"{indent}{label:<12}{rows[0]}", f"{indent}{'':<12}{rows[1]}"]
+
+
+def _matrices_lines(bearing: Bearing, matrices: np.ndarray, indent: str) -> list[str]:
+    """K, C and (if non-zero) M of one table row (3, 2, 2)."""
+    if bearing.rigid:
+        lines = [f"{indent}{'K [N/m]':<12}rigid (pinned: W = 0 there)"]
+    else:
+        lines = _matrix_lines("K [N/m]", matrices[0], indent)
+    lines += _matrix_lines("C [N s/m]", matrices[1], indent)
+    if np.any(matrices[2] != 0):
+        lines += _matrix_lines("M [kg]", matrices[2], indent)
+    return lines
+
+
+def _speed(value: float) -> str:
+    return f"{value:.6g} rad/s ({value / RPM:.6g} rpm)"
+
+
+def _bearing_lines(index: int, bearing: Bearing) -> list[str]:
+    """One bearing of ``show``: where, what kind, its matrices (a table: first and last row)."""
+    name = f' "{bearing.name}"' if bearing.name else ""
+    head = f"bearing {index}{name} at x = {bearing.x:.6g} m"
+    speeds, matrices = bearing.table()
+    kind = "isotropic" if bearing.isotropic else "anisotropic"
+    if _cross_coupled(bearing):
+        kind += ", cross-coupled"
+    if not bearing.tabulated:
+        return [f"{head}: {kind}"] + _matrices_lines(bearing, matrices[0], "    ")
+    lines = [
+        f"{head}: {kind}; speed table of {speeds.size} rows, {_speed(speeds[0])} to "
+        f"{_speed(speeds[-1])} (PCHIP between rows, end rows held outside)",
+    ]
+    for row in (0, speeds.size - 1):
+        lines.append(f"  at {_speed(speeds[row])}:")
+        lines += _matrices_lines(bearing, matrices[row], "    ")
+    return lines
+
+
+def _bearings_section(rotor: Rotor) -> list[str]:
+    """Every bearing's matrices, then which supports are anisotropic and cross-coupled."""
+    lines: list[str] = []
+    for index, bearing in enumerate(rotor.bearings):
+        lines += _bearing_lines(index, bearing)
+    anisotropic = [f"bearing {i}" for i, b in enumerate(rotor.bearings) if not b.isotropic]
+    coupled = [f"bearing {i}" for i, b in enumerate(rotor.bearings) if _cross_coupled(b)]
+    lines.append(
+        "anisotropic (K_c, C_c or M_c != 0: kyy != kzz or kyz != -kzy, and the same for c, m): "
+        + (", ".join(anisotropic) or "none")
+    )
+    lines.append(
+        "cross-coupled (kyz, kzy, cyz, czy, myz or mzy != 0): " + (", ".join(coupled) or "none")
+    )
+    return lines
 
 
 # --- response and stress ----------------------------------------------------
