@@ -1,5 +1,7 @@
 """The frequency axis split over threads gives the same numbers, to the last bit."""
 
+import warnings
+
 import numpy as np
 import pytest
 
@@ -75,6 +77,7 @@ def test_every_workload_of_every_example_does_not_depend_on_the_threads(name, mo
     speeds = np.linspace(1.0, 2000.0, 700)
 
     def work():
+        warnings.simplefilter("ignore", rb.RotorbeamWarning)  # (tables held past their ends)
         critical = rb.critical_speeds(rotor, count=2)
         speed = float(critical.forward[0]) * 0.97
         return (
@@ -85,7 +88,8 @@ def test_every_workload_of_every_example_does_not_depend_on_the_threads(name, mo
             rb.shaft_stresses(rotor, speed).reduced,
         )
 
-    one = _with_threads(monkeypatch, 1, work)
-    two = _with_threads(monkeypatch, 2, work)
+    with warnings.catch_warnings():
+        one = _with_threads(monkeypatch, 1, work)
+        two = _with_threads(monkeypatch, 2, work)
     for a, b in zip(one, two, strict=True):
         np.testing.assert_array_equal(b, a)

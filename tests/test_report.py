@@ -27,7 +27,7 @@ from conftest import EXAMPLES
 
 #: Examples the report cannot build yet: with anisotropic supports its backward
 #: unbalance response raises RotorbeamError (isotropic only). Remove when it can.
-NO_REPORT_YET = {"journal_bearing_compressor"}
+NO_REPORT_YET: set[str] = set()
 NAMES = sorted(p.stem for p in EXAMPLES.glob("*.toml") if p.stem not in NO_REPORT_YET)
 #: Fewer uniform speeds than the examples ask for: the peaks come from the clusters.
 SPEED_POINTS = 240

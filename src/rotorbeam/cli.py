@@ -459,10 +459,11 @@ def _cmd_critical_speeds(args: argparse.Namespace) -> None:
 
 
 def _whirl_document(whirl) -> dict[str, Any]:
-    names = ("forward", "backward") + (("mixed",) if whirl.mixed.eigenvalue.size else ())
+    names = ("forward", "backward")
+    names += tuple(n for n in ("mixed", "planar") if getattr(whirl, n).eigenvalue.size)
     document: dict[str, Any] = {}
     for name in names:
-        roots = whirl.mixed if name == "mixed" else whirl.direction(name)
+        roots = getattr(whirl, name)
         document[name] = {
             "frequency": _floats(roots.frequency),
             "log_dec": _floats(roots.log_dec),
@@ -492,8 +493,8 @@ def _cmd_whirl(args: argparse.Namespace) -> None:
 
     def table() -> str:
         rows = []
-        for name in ("forward", "backward", "mixed"):
-            roots = whirl.mixed if name == "mixed" else whirl.direction(name)
+        for name in ("forward", "backward", "mixed", "planar"):
+            roots = getattr(whirl, name)
             for k in range(roots.eigenvalue.size):
                 rows.append(
                     [

@@ -344,10 +344,10 @@ def rotor_figure(rotor: Rotor, *, stations: bool = True) -> Figure:
 
 def branch_labels(directions: Sequence[str]) -> list[str]:
     """Names of Campbell branches: ``F1, F2, ..., B1, ...`` by direction and order."""
-    counts = {"forward": 0, "backward": 0}
+    counts: dict[str, int] = {}
     labels = []
     for d in directions:
-        counts[d] += 1
+        counts[d] = counts.get(d, 0) + 1
         labels.append(f"{d[0].upper()}{counts[d]}")
     return labels
 
@@ -703,8 +703,10 @@ def mode_shapes_figure(modes: Sequence[ModeShape], rotor: Rotor) -> Figure:
     orders: dict[int, dict[str, ModeShape]] = {}
     counts = {"forward": 0, "backward": 0}
     for mode in modes:
-        counts[mode.direction] += 1
-        orders.setdefault(counts[mode.direction], {})[mode.direction] = mode
+        # (Anisotropic supports: a mixed or planar mode takes the forward slot.)
+        name = mode.direction if mode.direction == "backward" else "forward"
+        counts[name] += 1
+        orders.setdefault(counts[name], {})[name] = mode
     count = len(orders)
     rows, _ = _grid(count)
     figure = _figure(2.1 * rows + 0.5)

@@ -31,7 +31,11 @@ from scipy.interpolate import PchipInterpolator
 from rotorbeam.errors import RotorbeamWarning
 from rotorbeam.model import Bearing
 
-__all__ = ["SupportTerms", "bearing_matrices", "split", "support_terms"]
+__all__ = ["TABLE_RANGE_WARNING", "SupportTerms", "bearing_matrices", "split", "support_terms"]
+
+#: The start of the warning given where spin speeds leave a bearing's table (a
+#: regular expression for :func:`warnings.filterwarnings`).
+TABLE_RANGE_WARNING = ".*lie outside its coefficient table"
 
 
 def bearing_matrices(bearing: Bearing, spin: np.ndarray, *, label: str = "") -> np.ndarray:

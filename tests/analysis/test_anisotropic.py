@@ -173,3 +173,74 @@ def test_anisotropic_critical_speeds_split_and_are_roots_of_the_doubled_delta():
     for speed in every:
         values = rb.characteristic(lay, [speed * (1 - 1e-9), speed * (1 + 1e-9)], speed).value
         assert values[0].real * values[1].real <= 0
+
+
+def _all_modes(whirl) -> np.ndarray:
+    """Every mode's damped natural frequency (rad/s), ascending."""
+    sets = (whirl.forward, whirl.backward, whirl.mixed, whirl.planar)
+    return np.sort(np.concatenate([s.frequency for s in sets]))
+
+
+def test_friswell_5_9_3_whirl_at_4000_rpm():
+    # kyy = 1 MN/m, kzz = 0.2 MN/m; the book's six-element values (Hz). Our finite-
+    # element model on the book's mesh reproduces them to the printed rounding
+    # (tests/fem), so the difference to the exact answer here is the book's mesh
+    # error: 6e-4 relative allows the mesh error of these modes (at most 5e-4 on the
+    # 5.9.1 rotor's sixth) and the 4-digit rounding (6e-4 on 8.545).
+    whirl = rb.whirl_frequencies(_friswell(kyy=1e6, kzz=0.2e6), SPIN_4000_RPM, count=4)
+    found = _all_modes(whirl)[:6] / (2 * math.pi)
+    book = np.array([8.545, 13.77, 22.35, 44.06, 78.76, 120.4])
+    np.testing.assert_allclose(found, book, rtol=6e-4)
+    assert whirl.counted[0] == whirl.counted[1]
+
+
+@pytest.mark.parametrize(
+    ("rpm", "book"),
+    [
+        (0.0, [11.663, 14.801, 33.970, 49.192, 97.944, 126.568]),
+        (4000.0, [11.652, 14.788, 33.155, 49.686, 89.401, 133.721]),
+    ],
+)
+def test_friswell_5_9_4_cross_coupled_supports(rpm, book):
+    # kyy = kzz = 1 MN/m, kyz = kzy = 0.5 MN/m; the book's values come from 48
+    # elements: mesh error below 1e-5, so 3e-5 covers it and the 5-digit rounding
+    # (4e-5 on 11.663 is half a unit: use 5e-5).
+    whirl = rb.whirl_frequencies(
+        _friswell(kyy=1e6, kzz=1e6, kyz=0.5e6, kzy=0.5e6), rpm * math.pi / 30, count=6
+    )
+    found = _all_modes(whirl)[:6] / (2 * math.pi)
+    np.testing.assert_allclose(found, book, rtol=5e-5)
+
+
+def test_zero_spin_decouples_into_two_isotropic_rotors_and_principal_axes_do_not_matter():
+    # At zero spin with kyz = kzy = 0 the y and z planes are independent: the modes are
+    # those of the isotropic rotors with k = kyy and k = kzz (round-off of two root
+    # searches: 1e-9). Rotating the supports' principal axes by 45 degrees
+    # (kyy = kzz = 1 MN/m, kyz = kzy = 0.5 MN/m, principal 1.5 and 0.5 MN/m) changes
+    # nothing either.
+    split = rb.whirl_frequencies(_friswell(kyy=1.5e6, kzz=0.5e6), 0.0, count=6)
+    rotated = rb.whirl_frequencies(_friswell(kyy=1e6, kzz=1e6, kyz=0.5e6, kzy=0.5e6), 0.0, count=6)
+    stiff = rb.whirl_frequencies(_friswell(k=1.5e6), 0.0, count=3).forward.frequency
+    soft = rb.whirl_frequencies(_friswell(k=0.5e6), 0.0, count=3).forward.frequency
+    union = np.sort(np.concatenate([stiff, soft]))
+    assert split.planar.eigenvalue.size == 6  # at zero spin every orbit is a line
+    np.testing.assert_allclose(_all_modes(split)[:6], union, rtol=1e-9)
+    np.testing.assert_allclose(_all_modes(rotated)[:6], union, rtol=1e-9)
+
+
+def test_whirl_modes_are_each_found_once_and_counted():
+    # The doubled Delta has every mode twice (omega and -conj(omega)); the argument
+    # principle counts both, the search reports each mode once.
+    rotor = _friswell(kyy=1e6, kzz=0.6e6, kyz=1e5, kzy=1e5, cyy=400.0, czz=900.0)
+    whirl = rb.whirl_frequencies(rotor, 300.0, count=3)
+    found, counted = whirl.counted
+    assert found == counted > 0
+    modes = _all_modes(whirl)
+    assert np.all(np.diff(modes) > 1e-6 * modes[1:])
+    # Each reported root is a root of the doubled Delta (|Delta| falls by 1e6 from a
+    # point 1 % away).
+    lay = rb.layout(rotor)
+    for ws in (whirl.forward, whirl.backward, whirl.mixed, whirl.planar):
+        for w in ws.eigenvalue:
+            near = rb.characteristic(lay, [w, w * 1.01], 300.0).log_si.real
+            assert near[0] < near[1] - math.log(1e6)

@@ -20,16 +20,19 @@ most of its kinetic energy, with a note.
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 
 from rotorbeam.analysis.characteristic import characteristic
 from rotorbeam.analysis.direction import shaft_weights, whirl_direction
 from rotorbeam.analysis.response import backward_states_at, shaft_positions, states_at
 from rotorbeam.analysis.roots import refine_brackets, sign_change_brackets
-from rotorbeam.errors import RotorbeamError
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import solve
+from rotorbeam.supports import TABLE_RANGE_WARNING
 
 __all__ = ["mode_directions", "synchronous_roots"]
 
@@ -57,17 +60,55 @@ def mode_directions(
 
 
 def _seed_speeds(rotor: Rotor, top: float | None, *, count: int | None = None) -> np.ndarray:
-    """Finite-element synchronous critical speeds of the undamped rotor, all directions:
+    """Finite-element synchronous critical speeds of the undamped rotor, every
+    direction (the doubled form, :func:`rotorbeam.fem.classified_critical_speeds`):
     those up to ``top`` (rad/s), or the lowest ``count``."""
-    from rotorbeam.fem import fe_model, synchronous_critical_speeds
+    from rotorbeam.fem import classified_critical_speeds, fe_model
 
     model = fe_model(rotor, elements_per_field=4, max_element_length=rotor.length / 60)
-    found = [
-        synchronous_critical_speeds(model, direction=d, up_to=top, count=count)
-        for d in ("forward", "backward")
-    ]
-    speeds = np.sort(np.concatenate(found))
+    with warnings.catch_warnings():
+        # Seeds only: the supports are probed beyond their tables on purpose; the exact
+        # analysis warns where the user's speeds leave a table.
+        warnings.filterwarnings("ignore", TABLE_RANGE_WARNING, RotorbeamWarning)
+        if model.tabulated:
+            speeds = _fixed_points(model, classified_critical_speeds, top, count)
+        else:
+            speeds = np.sort(classified_critical_speeds(model).speed)
+    if top is not None:
+        speeds = speeds[speeds <= top]
     return speeds if count is None else speeds[:count]
+
+
+#: Support speeds at which a model with speed tables is solved for its seeds.
+TABLE_SPEEDS = 24
+
+
+def _fixed_points(model, solve_at, top: float | None, count: int | None = None) -> np.ndarray:
+    """Critical speeds of a model whose supports depend on speed: the speeds ``N``
+    where the ``k``-th critical speed with the supports frozen at ``s``, ``N_k(s)``,
+    equals ``s`` (sign changes of ``N_k(s) - s`` on a grid of ``s``, interpolated).
+
+    Without ``top``, the grid ends a little above the ``count``-th critical speed
+    with the supports frozen at either end of their tables."""
+    if top is not None:
+        end = top
+    else:
+        ends = [b.speeds[i] for _, _, b in model.layout.supports if b.tabulated for i in (0, -1)]
+        frozen = [np.sort(solve_at(model, support_spin=float(s)).speed) for s in ends]
+        k = (count or 1) - 1
+        end = 1.3 * max(f[min(k, f.size - 1)] for f in frozen if f.size)
+    grid = np.linspace(0.0, 1.2 * end, TABLE_SPEEDS)
+    curves = [np.sort(solve_at(model, support_spin=float(s)).speed) for s in grid]
+    size = min(c.size for c in curves)
+    table = np.array([c[:size] for c in curves])  # (speeds, branch)
+    gap = table - grid[:, None]
+    found = []
+    for k in range(size):
+        change = np.flatnonzero(np.sign(gap[:-1, k]) != np.sign(gap[1:, k]))
+        for i in change:
+            t = gap[i, k] / (gap[i, k] - gap[i + 1, k])
+            found.append(grid[i] + t * (grid[i + 1] - grid[i]))
+    return np.sort(np.array(found))
 
 
 def synchronous_roots(

@@ -636,7 +636,10 @@ def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> Cri
     else:
         rough = _seed_speeds(undamped, None, count=2 * count + 2)
         top = 1.3 * float(rough[min(2 * count, rough.size) - 1]) if rough.size else 1e3
-    for _ in range(6):
+    # The modes split between the directions only once classified: the search grows
+    # once (to 1.6 times) if a direction is short, no further: backward critical
+    # speeds can be few or absent on fluid-film bearings (a note then says so).
+    for _ in range(2):
         seeds = _seed_speeds(undamped, 1.5 * top)
         # End the search in a gap of the seeds, so that the count is unambiguous.
         near = seeds[np.abs(seeds - top) < 0.03 * top]
@@ -645,7 +648,7 @@ def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> Cri
             top = 0.5 * (near.max() + above[0]) if above.size else 1.05 * near.max()
         roots = synchronous_roots(undamped, top, seeds, solver=solver)
         directions, share = mode_directions(lay_undamped, roots, roots)
-        backward = (directions == "backward") | ((directions == "mixed") & (share < 0.5))
+        backward = _listed_backward(directions, share)
         if max_speed is not None or min(np.sum(~backward), np.sum(backward)) >= count:
             break
         top *= 1.6
@@ -668,9 +671,28 @@ def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> Cri
                 "followed as the damping is switched on: left out"
             )
         speed, eta = speed[ok], eta[ok]
+        # Two undamped roots may lead to one damped root: keep it once.
+        order = np.argsort(speed)
+        speed, eta = speed[order], eta[order]
+        same = np.concatenate([[False], np.diff(speed) <= 1e-8 * speed[1:]])
+        if same.any():
+            notes.append(
+                "damped critical speeds: "
+                + ", ".join(f"{v:.6g}" for v in speed[same])
+                + " rad/s were reached from two undamped critical speeds each: listed once"
+            )
+        speed, eta = speed[~same], eta[~same]
         log_dec = 2 * np.pi * eta / speed
         directions, share = mode_directions(layout(rotor), speed + 1j * eta, speed)
-        backward = (directions == "backward") | ((directions == "mixed") & (share < 0.5))
+        backward = _listed_backward(directions, share)
+    planar = speed[directions == "planar"]
+    if planar.size:
+        notes.append(
+            "critical speed(s) "
+            + ", ".join(f"{v:.6g}" for v in planar)
+            + " rad/s: planar modes (straight-line orbits, the forward and backward "
+            "components equal): listed as forward, since the unbalance excites them"
+        )
     for value, direction, part in zip(speed, directions, share, strict=True):
         if direction == "mixed":
             notes.append(
@@ -708,3 +730,9 @@ def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> Cri
         checked=checked,
         warnings=tuple(notes),
     )
+
+
+def _listed_backward(directions: np.ndarray, share: np.ndarray) -> np.ndarray:
+    """Which anisotropic critical speeds go in the backward list: backward modes and
+    mixed ones whose kinetic energy is mostly backward (planar ones are forward)."""
+    return (directions == "backward") | ((directions == "mixed") & (share < 0.5))

@@ -7,7 +7,10 @@ a mode whirls: every free motion is an ellipse at each position,
 is
 
 * ``"forward"`` or ``"backward"`` when every position that moves turns that way,
-* ``"mixed"`` when its orbits change direction along the shaft.
+* ``"mixed"`` when its orbits change direction along the shaft,
+* ``"planar"`` when every orbit that moves is (all but) a straight line: the mode
+  is a vibration in a plane, e.g. every mode of a rotor on anisotropic supports at
+  zero spin, whose forward and backward components are equal.
 
 Positions whose orbit is smaller than :data:`MOVING` of the largest, or within
 :data:`STRAIGHT` of a straight line (``||A| - |B|| <= STRAIGHT (|A| + |B|)``), do
@@ -57,7 +60,7 @@ def whirl_direction(
     Returns
     -------
     direction : ndarray of str, shape (K,)
-        ``"forward"``, ``"backward"`` or ``"mixed"``.
+        ``"forward"``, ``"backward"``, ``"mixed"`` or ``"planar"``.
     forward_share : ndarray, shape (K,)
         Forward share of the shaft's kinetic energy, in [0, 1].
     """
@@ -75,6 +78,6 @@ def whirl_direction(
     direction = np.where(
         turns_forward & turns_backward,
         "mixed",
-        np.where(turns_backward, "backward", "forward"),
+        np.where(turns_backward, "backward", np.where(turns_forward, "forward", "planar")),
     )
     return direction, share

@@ -116,6 +116,10 @@ class Whirl:
     mixed : WhirlSet
         Anisotropic supports: modes whose orbits change direction along the shaft
         (``Re omega > 0``); empty otherwise.
+    planar : WhirlSet
+        Anisotropic supports: modes whose orbits are straight lines (forward and
+        backward components equal: every mode at zero spin), ``Re omega > 0``; they
+        count towards both directions' ``count``.
     warnings : tuple of str
         Numerical trouble, in plain words.
     """
@@ -127,6 +131,7 @@ class Whirl:
     counted: tuple[int, int]
     warnings: tuple[str, ...] = ()
     mixed: WhirlSet = WhirlSet(np.zeros(0, dtype=complex))
+    planar: WhirlSet = WhirlSet(np.zeros(0, dtype=complex))
 
     def direction(self, name: str) -> WhirlSet:
         """The roots of one direction, ``"forward"`` or ``"backward"``."""
@@ -153,7 +158,15 @@ def _fe_seeds(rotor: Rotor, spin: float, top: float, coarse, coarse_roots) -> np
     if np.diff(coarse.x).max() <= longest and covered:
         return coarse_roots
     model = fe_model(rotor, elements_per_field=2, max_element_length=longest)
-    return whirl_eigenvalues(model, spin, up_to=2.3 * top).omega
+    return _both_mirrors(whirl_eigenvalues(model, spin, up_to=2.3 * top).omega)
+
+
+def _both_mirrors(roots: np.ndarray) -> np.ndarray:
+    """The doubled form's roots come once per mode (``Re omega > 0``): add the mirror
+    roots ``-conj(omega)``, which the exact doubled ``Delta`` has too."""
+    roots = np.asarray(roots, dtype=complex)
+    positive = roots[roots.real > 0]
+    return np.concatenate([roots, -np.conj(positive)])
 
 
 def refine_whirl(
@@ -252,46 +265,67 @@ def whirl_frequencies(
         elements_per_field=4 if len(rotor.segments) < 30 else 1,
         max_element_length=rotor.length / 60,
     )
-    rough = whirl_eigenvalues(coarse, spin, count=count).omega
+    # (Anisotropic supports: each mode once, so the count-th of each direction lies
+    # below the 2 count-th mode.)
+    wanted = count if lay.isotropic else 2 * count
+    # (The doubled form is solved dense: all its roots come at once.)
+    rough = whirl_eigenvalues(coarse, spin, count=count if lay.isotropic else None).omega
+    if not lay.isotropic:
+        rough = _both_mirrors(rough)
     tops = []
     sides = split_whirl(rough[np.isfinite(rough)])[:2]
     for name, side in zip(("forward", "backward"), sides, strict=True):
-        if side.size < count:
+        if side.size < wanted:
             raise RotorbeamError(
                 f"the finite-element model resolves only {side.size} {name} whirl "
                 f"roots; asked for {count}"
             )
-        tops.append(abs(side[count - 1].real))
+        tops.append(abs(side[wanted - 1].real))
     top = 1.3 * max(tops)
-    seeds = _fe_seeds(rotor, spin, 1.5 * top, coarse, rough[np.isfinite(rough)])
-    # The region of interest: whirl up to 1.6 top and damping up to Im omega = 1.6 top.
-    seeds = seeds[np.isfinite(seeds) & (np.abs(seeds.real) <= 1.6 * top)]
-    seeds = seeds[seeds.imag <= 1.6 * top]
-    roots, converged = refine_whirl(lay, spin, seeds, solver=solver)
+    # Anisotropic supports: the modes split between the directions only once they are
+    # classified, so the region grows until it holds count of each (or 4 tries).
+    for _ in range(1 if lay.isotropic else 4):
+        seeds = _fe_seeds(rotor, spin, 1.5 * top, coarse, rough[np.isfinite(rough)])
+        # The region of interest: whirl up to 1.6 top and damping up to Im omega = 1.6 top.
+        seeds = seeds[np.isfinite(seeds) & (np.abs(seeds.real) <= 1.6 * top)]
+        seeds = seeds[seeds.imag <= 1.6 * top]
+        roots, converged = refine_whirl(lay, spin, seeds, solver=solver)
+        roots = _distinct(roots[converged])
+        empty = np.zeros(0, dtype=complex)
+        sets = {"mixed": empty, "planar": empty}
+        shares: dict[str, np.ndarray | None] = dict.fromkeys(_DIRECTIONS)
+        if lay.isotropic:
+            forward, backward, over = split_whirl(roots)
+            break
+        roots, found, over, shares = _classify(lay, spin, roots)
+        forward, backward = found["forward"], found["backward"]
+        sets = {"mixed": found["mixed"], "planar": found["planar"]}
+        planar = sets["planar"].size
+        if min(forward.size, backward.size) + planar >= count:
+            break
+        top *= 1.5
     if not converged.all():
         notes.append(
             f"whirl at {spin:.6g} rad/s: Newton's method did not converge from "
             f"{int((~converged).sum())} finite-element seed(s); those are left out"
         )
-    roots = _distinct(roots[converged])
-    mixed = np.zeros(0, dtype=complex)
-    shares: dict[str, np.ndarray | None] = {"forward": None, "backward": None, "mixed": None}
-    if lay.isotropic:
-        forward, backward, over = split_whirl(roots)
-    else:
-        roots, forward, backward, mixed, over, shares = _classify(lay, spin, roots)
-    forward, backward = forward[:count], backward[:count]
+    # The lowest count of each direction; planar modes count for both, and mixed
+    # and planar modes are kept up to the highest root reported.
+    planar_count = _below_count(sets["planar"], forward, backward, count)
+    forward, backward = forward[: count - planar_count], backward[: count - planar_count]
     if shares["forward"] is not None:
-        shares["forward"] = shares["forward"][:count]
-        shares["backward"] = shares["backward"][:count]
-    reach_mixed = max(
-        np.abs(forward.real).max(initial=0.0), np.abs(backward.real).max(initial=0.0)
-    )
-    keep_mixed = np.abs(mixed.real) <= reach_mixed * (1 + 1e-9)
-    mixed = mixed[keep_mixed]
-    if shares["mixed"] is not None:
-        shares["mixed"] = shares["mixed"][keep_mixed]
-    if forward.size < count or backward.size < count:
+        shares["forward"] = shares["forward"][: forward.size]
+        shares["backward"] = shares["backward"][: backward.size]
+    reach = max(np.abs(forward.real).max(initial=0.0), np.abs(backward.real).max(initial=0.0))
+    for name in ("mixed", "planar"):
+        keep = np.abs(sets[name].real) <= reach * (1 + 1e-9)
+        if name == "planar" or not reach:
+            keep = np.arange(sets[name].size) < max(planar_count, keep.sum())
+        sets[name] = sets[name][keep]
+        if shares[name] is not None:
+            shares[name] = shares[name][keep]
+    mixed, planar = sets["mixed"], sets["planar"]
+    if forward.size + planar.size < count or backward.size + planar.size < count:
         notes.append(
             f"whirl at {spin:.6g} rad/s: found {forward.size} forward and {backward.size} "
             f"backward roots, fewer than the {count} asked for"
@@ -301,14 +335,21 @@ def whirl_frequencies(
         # (For anisotropic supports ``roots`` holds both roots of every mirror pair.)
         # A rectangle reaching a little past the highest root reported, its top edge
         # at a damping ratio of about 0.7, its bottom edge just below the real axis.
-        reach = max(np.abs(forward.real).max(initial=0.0), np.abs(backward.real).max(initial=0.0))
-        reach = max(reach, 1e-6)
+        reported = np.concatenate([forward, backward, mixed, planar])
+        reach = max(np.abs(reported.real).max(initial=0.0), 1e-6)
         beyond = np.sort(np.abs(roots.real[np.abs(roots.real) > reach * (1 + 1e-9)]))
         edge = 0.5 * (reach + beyond[0]) if beyond.size else 1.05 * reach
         edge = min(edge, 1.05 * reach)
         low, high = complex(-edge, -1e-3 * edge), complex(edge, edge)
         inside = (np.abs(roots.real) < edge) & (roots.imag > low.imag) & (roots.imag < high.imag)
-        number, resolved = winding_number(_log_delta(lay, spin, solver), (low, high))
+        # Sample the boundary finer than the distance to the nearest known root, so that
+        # the phase cannot turn by a whole 2 pi unseen between two samples.
+        gap = _distance_to_boundary(roots, low, high)
+        perimeter = 2 * ((high - low).real + (high - low).imag)
+        points = int(min(MAX_BOUNDARY_POINTS, max(400, 4 * perimeter / max(gap, 1e-12))))
+        number, resolved = winding_number(
+            _log_delta(lay, spin, solver), (low, high), points=points
+        )
         counted = (int(inside.sum()), number)
         if not resolved or number != inside.sum():
             notes.append(
@@ -317,7 +358,13 @@ def whirl_frequencies(
                 f"0 <= Im omega < {edge:.6g} rad/s: a root may be missing"
             )
     unstable = [
-        (name, w) for name, ws in (("forward", forward), ("backward", backward), ("mixed", mixed))
+        (name, w)
+        for name, ws in (
+            ("forward", forward),
+            ("backward", backward),
+            ("mixed", mixed),
+            ("planar", planar),
+        )
         for w in ws
         if w.imag < -UNSTABLE * abs(w)
     ]
@@ -337,7 +384,43 @@ def whirl_frequencies(
         counted=counted,
         warnings=tuple(notes),
         mixed=WhirlSet(mixed, shares["mixed"]),
+        planar=WhirlSet(planar, shares["planar"]),
     )
+
+
+_DIRECTIONS = ("forward", "backward", "mixed", "planar")
+
+
+def _below_count(planar: np.ndarray, forward: np.ndarray, backward: np.ndarray, count: int):
+    """How many planar modes are among the ``count`` lowest of each direction."""
+    if planar.size == 0:
+        return 0
+    below = 0
+    for w in np.sort(np.abs(planar.real)):
+        others = np.sort(np.concatenate([np.abs(forward.real), np.abs(backward.real)]))
+        if below < count and (others.size < count or w <= others[min(count, others.size) - 1]):
+            below += 1
+    return min(below, count)
+
+
+#: Most samples of the argument principle's first pass along the rectangle.
+MAX_BOUNDARY_POINTS = 20000
+
+
+def _distance_to_boundary(roots: np.ndarray, low: complex, high: complex) -> float:
+    """Shortest distance from any of ``roots`` to the rectangle's sides and top, rad/s.
+
+    The bottom edge runs just below the real axis on purpose (undamped roots sit on
+    it); one root near an edge turns the phase by at most pi there, which the
+    adaptive refinement sees. It takes several roots close to a side to turn it by a
+    whole 2 pi between two samples, and those lie near the ends of the whirl range.
+    """
+    if roots.size == 0:
+        return np.inf
+    x, y = roots.real, roots.imag
+    sides = np.minimum(np.abs(x - low.real), np.abs(x - high.real))
+    top = np.abs(y - high.imag)
+    return float(np.minimum(sides, top).min())
 
 
 def _classify(lay: Layout, spin: float, roots: np.ndarray):
@@ -346,8 +429,8 @@ def _classify(lay: Layout, spin: float, roots: np.ndarray):
     The roots come in mirror pairs ``omega``, ``-conj(omega)`` (one motion); the one
     with ``Re omega > 0`` is classified, and a backward mode is reported as its
     mirror (``Re omega < 0``). Returns all roots (both of each pair, for the count),
-    the forward, backward and mixed roots with their forward energy shares, and the
-    overdamped ones.
+    the roots of each direction (:data:`_DIRECTIONS`), the overdamped ones, and the
+    forward energy shares.
     """
     from rotorbeam.analysis.anisotropic import mode_directions
 
@@ -361,19 +444,11 @@ def _classify(lay: Layout, spin: float, roots: np.ndarray):
     modes = modes[np.argsort(modes.real)]
     direction, share = mode_directions(lay, modes, np.full(modes.size, spin))
     every = np.concatenate([modes, -np.conj(modes), roots[over]])
-    pick = {d: direction == d for d in ("forward", "backward", "mixed")}
-    backward = -np.conj(modes[pick["backward"]])
-    order = np.argsort(-backward.real)
-    shares = {
-        "forward": share[pick["forward"]],
-        "backward": share[pick["backward"]][order],
-        "mixed": share[pick["mixed"]],
-    }
-    return (
-        every,
-        modes[pick["forward"]],
-        backward[order],
-        modes[pick["mixed"]],
-        roots[over],
-        shares,
-    )
+    found, shares = {}, {}
+    for name in _DIRECTIONS:
+        pick = direction == name
+        found[name], shares[name] = modes[pick], share[pick]
+    order = np.argsort(modes[direction == "backward"].real)
+    found["backward"] = -np.conj(found["backward"][order])
+    shares["backward"] = shares["backward"][order]
+    return every, found, roots[over], shares
