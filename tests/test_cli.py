@@ -184,3 +184,126 @@ def test_campbell_and_modes_json(capsys):
     for mode in modes:
         amplitude = np.hypot(mode["W_real"], mode["W_imag"])
         assert amplitude.max() == pytest.approx(1.0)
+
+
+# --- the one rule at the boundary: one `error:` line, no traceback -------------------
+
+
+def error_lines(err: str) -> list[str]:
+    return [line for line in err.splitlines() if line.startswith("error:")]
+
+
+def test_version(capsys):
+    with pytest.raises(SystemExit) as caught:
+        main(["--version"])
+    assert caught.value.code == 0
+    out = capsys.readouterr().out
+    assert out.strip() == f"rotorbeam {rb.__version__}"
+
+
+def test_unexpected_failure_is_one_line_and_debug_shows_traceback(capsys, monkeypatch):
+    import rotorbeam.io
+
+    def broken(path):
+        raise ZeroDivisionError("float division by zero")
+
+    monkeypatch.setattr(rotorbeam.io, "load_model", broken)
+    status, out, err = run(capsys, "show", MODEL)
+    assert status == 1 and out == ""
+    assert len(err.splitlines()) == 1
+    assert err.startswith("error: internal error (ZeroDivisionError: float division by zero)")
+    assert "--debug" in err and "Traceback" not in err
+    for args in (["--debug", "show", MODEL], ["show", MODEL, "--debug"]):
+        status, _, err = run(capsys, *args)
+        assert status == 1
+        assert "Traceback" in err and "ZeroDivisionError" in err
+        assert len(error_lines(err)) == 1
+
+
+def test_usage_error_is_one_line(capsys):
+    with pytest.raises(SystemExit) as caught:
+        main(["response", MODEL, "--speeds", "0:1:2"])
+    assert caught.value.code == 2
+    err = capsys.readouterr().err
+    assert err.splitlines() == [
+        "error: rotorbeam response: the following arguments are required: --at "
+        "(see rotorbeam response --help)"
+    ]
+
+
+def test_os_error_is_one_line(capsys, monkeypatch):
+    import rotorbeam.io
+
+    def denied(path):
+        raise PermissionError(13, "Permission denied", str(path))
+
+    monkeypatch.setattr(rotorbeam.io, "load_model", denied)
+    status, _, err = run(capsys, "show", MODEL)
+    assert status == 1
+    assert err.splitlines() == [f"error: {MODEL}: Permission denied"]
+
+
+def test_report_into_a_file_is_refused(capsys, tmp_path):
+    existing = tmp_path / "report.html"
+    existing.write_text("not a folder")
+    status, out, err = run(capsys, "report", MODEL, "-o", str(existing))
+    assert status == 2 and out == ""
+    assert err.splitlines() == [
+        f"error: -o {existing}: is a file, not a folder; give a folder for the report"
+    ]
+    status, _, err = run(capsys, "report", MODEL, "-o", str(existing / "sub"))
+    assert status == 2
+    assert err.splitlines() == [
+        f"error: -o {existing / 'sub'}: {existing} is a file, not a folder; give a folder "
+        "for the report"
+    ]
+
+
+def test_position_off_the_shaft_prints_a_plain_number(capsys):
+    status, _, err = run(capsys, "response", MODEL, "--speeds", "100", "--at", "5.0")
+    assert status == 2
+    assert err.splitlines() == [
+        "error: position x = 5.0 m is off the shaft, which runs from 0 to 1.2 m"
+    ]
+
+
+def test_numpy_values_are_shown_plain():
+    with pytest.raises(rb.RotorbeamError) as caught:
+        rb.Disk(x=np.float64(0.1), mass=np.float64(-1.0))
+    assert str(caught.value) == "mass = -1.0: must be zero or positive and finite (in kg)"
+    with pytest.raises(rb.RotorbeamError, match=r"^count = -1:"):
+        rb.critical_speeds(rb.load_model(MODEL), count=np.int64(-1))
+
+
+class _ClosedPipe:
+    """A stdout whose reader has gone away."""
+
+    def write(self, text: str) -> int:
+        raise BrokenPipeError(32, "Broken pipe")
+
+    def flush(self) -> None:
+        raise BrokenPipeError(32, "Broken pipe")
+
+
+def test_broken_pipe_ends_quietly(capsys, monkeypatch):
+    monkeypatch.setattr("sys.stdout", _ClosedPipe())
+    status = main(["show", MODEL])
+    assert status == 141
+    assert capsys.readouterr().err == ""
+
+
+def test_piped_into_head_subprocess():
+    import subprocess
+    import sys
+
+    command = [sys.executable, "-m", "rotorbeam.cli", "response", MODEL]
+    command += ["--speeds", "0:4000:4000", "--at", "0.1"]
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    first = process.stdout.readline()
+    process.stdout.close()  # what `| head -1` does
+    err = process.stderr.read().decode()
+    process.stderr.close()
+    status = process.wait(timeout=120)
+    assert first.startswith(b"unbalance response")
+    assert "Traceback" not in err and "BrokenPipeError" not in err
+    assert status in (0, 141)

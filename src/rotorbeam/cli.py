@@ -11,11 +11,13 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 import time
+import traceback
 import warnings
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import Any, NoReturn
 
 import numpy as np
 
@@ -555,10 +557,24 @@ def _report_summary(data, index) -> str:
     return "\n".join(lines)
 
 
+def _check_folder(output: str) -> None:
+    """Refuse an output folder that cannot be one, before any work is done."""
+    from pathlib import Path
+
+    path = Path(output)
+    for place in (path, *path.parents):
+        if place.exists() and not place.is_dir():
+            what = "is a file" if place == path else f"{place} is a file"
+            raise RotorbeamError(f"-o {output}: {what}, not a folder; give a folder for the report")
+        if place.exists():
+            return
+
+
 def _cmd_report(args: argparse.Namespace) -> None:
     from rotorbeam.report import build_report
     from rotorbeam.report.analyses import with_analysis
 
+    _check_folder(args.output)
     rotor = with_analysis(_load(args), speed_points=args.speed_points, modes=args.modes)
     bar = _ProgressBar()
     try:
@@ -573,16 +589,47 @@ def _cmd_report(args: argparse.Namespace) -> None:
 # --- parser -----------------------------------------------------------------
 
 
+def _version() -> str:
+    """The installed distribution's version, else the package's ``__version__``."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("rotorbeam")
+    except PackageNotFoundError:
+        from rotorbeam import __version__
+
+        return __version__
+
+
+class _Parser(argparse.ArgumentParser):
+    """Usage errors as one ``error:`` line too, pointing at ``--help``."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"error: {self.prog}: {_one_line(message)} (see {self.prog} --help)\n")
+
+
+def _debug(p: argparse.ArgumentParser, default: object) -> None:
+    p.add_argument(
+        "--debug",
+        action="store_true",
+        default=default,
+        help="show the traceback of a failure",
+    )
+
+
 def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="rotorbeam",
         description="Exact rotordynamics of multi-step Timoshenko rotors (no mesh).",
     )
+    parser.add_argument("--version", action="version", version=f"rotorbeam {_version()}")
+    _debug(parser, False)
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     def command(name: str, run: Callable[[argparse.Namespace], None], help: str):
         p = sub.add_parser(name, help=help, description=help)
         p.add_argument("model", help="model file (TOML, SI units)")
+        _debug(p, argparse.SUPPRESS)  # after the command too, without undoing one before it
         p.set_defaults(run=run)
         return p
 
@@ -683,19 +730,76 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _one_line(text: str) -> str:
+    """``text`` on one line: its lines joined, blank ones dropped."""
+    return " ".join(line.strip() for line in str(text).splitlines() if line.strip())
+
+
+def _describe(error: BaseException) -> tuple[str, int]:
+    """The ``error:`` line and exit status for an exception that ended a command."""
+    if isinstance(error, RotorbeamError):
+        return str(error), 2
+    if isinstance(error, OSError):
+        where = f"{error.filename}: " if error.filename else ""
+        return f"{where}{error.strerror or error}", 1
+    if isinstance(error, MemoryError):
+        return "out of memory: try fewer speeds or a smaller model", 1
+    name = type(error).__name__
+    return (
+        f"internal error ({name}: {error}); please report it with the model file "
+        "(rerun with --debug for the traceback)",
+        1,
+    )
+
+
+def _quiet_stdout() -> None:
+    """Point stdout at devnull after a broken pipe, so that exiting does not fail again."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):  # no file descriptor (captured output)
+        pass
+
+
+def _print_warnings(caught: list[warnings.WarningMessage]) -> None:
+    seen: set[str] = set()
+    for warning in caught:
+        text = _one_line(str(warning.message))
+        if text not in seen:
+            seen.add(text)
+            print(f"warning: {text}", file=sys.stderr)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; returns the exit status."""
+    """Run the command line; returns the exit status.
+
+    Every failure ends as one line ``error: ...`` on stderr and a non-zero status
+    (2 for bad input, 1 for anything else; ``--debug`` adds the traceback); every
+    warning is one line ``warning: ...``. Output piped into a program that stops
+    reading (``| head``) ends quietly.
+    """
     parser = _parser()
     args = parser.parse_args(argv)
     try:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", RotorbeamWarning)
-            args.run(args)
-        for warning in caught:
-            print(f"warning: {warning.message}", file=sys.stderr)
-    except RotorbeamError as error:
-        print(f"error: {error}", file=sys.stderr)
-        return 2
+            try:
+                args.run(args)
+                sys.stdout.flush()
+            finally:
+                _print_warnings(caught)
+    except BrokenPipeError:
+        _quiet_stdout()
+        return 141  # 128 + SIGPIPE, as the shell reports a command killed by a broken pipe
+    except KeyboardInterrupt:
+        print("error: interrupted", file=sys.stderr)
+        return 130
+    except Exception as error:  # the one rule at the boundary: no traceback unless asked
+        if getattr(args, "debug", False):
+            traceback.print_exc()
+        message, status = _describe(error)
+        print(f"error: {_one_line(message)}", file=sys.stderr)
+        return status
     return 0
 
 

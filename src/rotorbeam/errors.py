@@ -2,12 +2,18 @@
 
 from __future__ import annotations
 
+import reprlib
 from collections.abc import Iterator
 from contextlib import contextmanager
 
-__all__ = ["RotorbeamError", "RotorbeamWarning", "field_error", "field_path"]
+__all__ = ["RotorbeamError", "RotorbeamWarning", "field_error", "field_path", "plain"]
 
 _UNSET = object()
+
+#: Values in messages: short, and safe for deeply nested or huge ones.
+_REPR = reprlib.Repr()
+_REPR.maxlevel, _REPR.maxlist, _REPR.maxdict = 3, 6, 4
+_REPR.maxstring = _REPR.maxother = 60
 
 
 class RotorbeamError(ValueError):
@@ -43,10 +49,28 @@ class RotorbeamWarning(UserWarning):
     """Numerical trouble that did not stop the analysis: read the message."""
 
 
+def plain(value: object) -> object:
+    """``value`` with numpy scalars and arrays made plain Python numbers and lists.
+
+    Messages show values with ``repr``; a numpy scalar's is ``np.float64(5.0)``, so
+    every value shown to a person goes through this first.
+    """
+    if type(value).__module__ == "numpy":
+        tolist = getattr(value, "tolist", None)
+        if tolist is not None:
+            return tolist()
+    if isinstance(value, tuple | list):
+        return type(value)(plain(v) for v in value)
+    return value
+
+
 def _show(value: object) -> str:
     if value is _UNSET:
         return ""
-    return f" = {value!r}"
+    value = plain(value)
+    if isinstance(value, int) and not -(10**20) < value < 10**20:
+        return f" = an integer of {len(str(abs(value)))} digits"
+    return f" = {_REPR.repr(value)}"
 
 
 def field_error(path: str, allowed: str, *, value: object = _UNSET) -> RotorbeamError:

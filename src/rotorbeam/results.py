@@ -11,6 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotorbeam.errors import plain
+
 __all__ = ["ShaftResponse", "StressDistribution"]
 
 
@@ -82,7 +84,7 @@ class ShaftResponse:
         """Column of position ``x`` (m); at a station, ``side`` picks -1 left or +1 right."""
         matches = np.flatnonzero(np.isclose(self.x, x, rtol=0.0, atol=1e-12 * max(1.0, abs(x))))
         if matches.size == 0:
-            raise KeyError(f"x = {x!r} m is not among the response's positions")
+            raise KeyError(f"x = {plain(x)!r} m is not among the response's positions")
         if matches.size == 1:
             return int(matches[0])
         pick = matches[self.side[matches] == side]

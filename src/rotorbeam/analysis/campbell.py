@@ -173,7 +173,7 @@ def _substeps(lay, solver, history, target, alive, notes):
             if not ok.all():
                 lost = np.flatnonzero(~ok)
                 notes.append(
-                    f"campbell: branch(es) {list(lost)} could not be followed past "
+                    f"campbell: branch(es) {[int(b) + 1 for b in lost]} could not be followed past "
                     f"{speed:.6g} rad/s"
                 )
                 alive &= ok

@@ -33,7 +33,7 @@ import numpy as np
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.characteristic import characteristic
 from rotorbeam.analysis.roots import refine_brackets, sign_change_brackets, zoom_maximum
-from rotorbeam.errors import RotorbeamError, RotorbeamWarning
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning, plain
 from rotorbeam.field import field_solution
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
@@ -531,9 +531,9 @@ def critical_speeds(
     if max_speed is None:
         count = 4 if count is None else count
         if isinstance(count, bool) or not isinstance(count, int | np.integer) or count < 1:
-            raise RotorbeamError(f"count = {count!r}: must be an integer >= 1")
+            raise RotorbeamError(f"count = {plain(count)!r}: must be an integer >= 1")
     elif not (np.isfinite(max_speed) and max_speed > 0):
-        raise RotorbeamError(f"max_speed = {max_speed!r}: must be a positive speed in rad/s")
+        raise RotorbeamError(f"max_speed = {plain(max_speed)!r}: must be a positive speed in rad/s")
     allowed = ("auto", "undamped", "damped", "peak", "min-delta")
     if method not in allowed:
         raise RotorbeamError(f"method = {method!r}: must be one of {', '.join(map(repr, allowed))}")
@@ -585,10 +585,11 @@ def critical_speeds(
                 if method == "peak":
                     result, interior = _peaks(rotor, direction, speed, widths, at, solver)
                     if not interior.all():
+                        near = ", ".join(f"{s:.6g}" for s in speed[~interior])
                         notes.append(
                             f"{direction} resonance peaks: no peak of the response at x = "
-                            f"{at:g} m near {speed[~interior]} rad/s (the mode has a node "
-                            "there, or is too damped): reported as NaN"
+                            f"{at:g} m near {near} rad/s (the mode has a node there, or is "
+                            "too damped): reported as NaN"
                         )
                         result = np.where(interior, result, np.nan)
                 else:

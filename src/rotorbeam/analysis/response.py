@@ -48,7 +48,7 @@ def _speeds(speeds: object, name: str = "speeds") -> np.ndarray:
     bad = ~np.isfinite(array) | (array < 0.0)
     if bad.any():
         raise RotorbeamError(
-            f"{name}: spin speeds must be finite and >= 0 rad/s; got {array[bad][0]!r}"
+            f"{name}: spin speeds must be finite and >= 0 rad/s; got {float(array[bad][0])!r}"
         )
     return array
 
@@ -123,7 +123,8 @@ def _locate(layout: Layout, x: np.ndarray, side: np.ndarray) -> tuple[np.ndarray
     if np.any(x < layout.x[0] - tolerance) or np.any(x > layout.x[-1] + tolerance):
         bad = x[(x < layout.x[0] - tolerance) | (x > layout.x[-1] + tolerance)][0]
         raise RotorbeamError(
-            f"position x = {bad!r} m is off the shaft, which runs from 0 to {layout.x[-1]:g} m"
+            f"position x = {float(bad)!r} m is off the shaft, which runs from 0 to "
+            f"{layout.x[-1]:g} m"
         )
     x = np.clip(x, layout.x[0], layout.x[-1])
     # Snap positions within the tolerance of a station onto it.

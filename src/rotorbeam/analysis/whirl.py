@@ -26,7 +26,7 @@ import numpy as np
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.characteristic import characteristic
 from rotorbeam.analysis.roots import newton_log, winding_number
-from rotorbeam.errors import RotorbeamError, RotorbeamWarning
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning, plain
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName
@@ -219,7 +219,7 @@ def whirl_frequencies(
     Whirl
     """
     if isinstance(count, bool) or not isinstance(count, int | np.integer) or count < 1:
-        raise RotorbeamError(f"count = {count!r}: must be an integer >= 1")
+        raise RotorbeamError(f"count = {plain(count)!r}: must be an integer >= 1")
     spin = float(spin)
     if not np.isfinite(spin) or spin < 0:
         raise RotorbeamError(f"spin = {spin!r}: must be a finite spin speed >= 0 rad/s")
