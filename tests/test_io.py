@@ -3,6 +3,7 @@ field, the value and what is allowed; good files round-trip."""
 
 from __future__ import annotations
 
+import codecs
 import math
 import tomllib
 
@@ -284,6 +285,66 @@ def test_missing_file(tmp_path):
     with pytest.raises(rb.RotorbeamError) as caught:
         rb.load_model(tmp_path / "nowhere.toml")
     assert "cannot read the model file" in str(caught.value)
+
+
+@pytest.mark.parametrize(
+    ("raw", "offset"),
+    [
+        (BASE.replace("test rotor", "caf\u00e9").encode("latin-1"), BASE.index("test rotor") + 3),
+        (BASE.encode("utf-16"), 0),
+        (b"\xff" + BASE.encode(), 0),
+        (BASE.encode()[:40] + b"\xff" + BASE.encode()[40:], 40),
+        (codecs.BOM_UTF8 + b"[model]\nname = 'a\xe9'\n", 3 + 17),
+    ],
+    ids=["latin-1", "utf-16", "leading-ff", "stray-ff", "bom-then-latin-1"],
+)
+def test_not_utf8_names_file_and_byte(tmp_path, raw, offset):
+    path = tmp_path / "model.toml"
+    path.write_bytes(raw)
+    with pytest.raises(rb.RotorbeamError) as caught:
+        rb.load_model(path)
+    message = str(caught.value)
+    assert message.startswith(f"{path}: not UTF-8 text at byte {offset} (")
+    assert message.endswith("save the model file as UTF-8")
+
+
+def test_utf8_byte_order_mark_is_accepted(tmp_path):
+    path = tmp_path / "model.toml"
+    path.write_bytes(codecs.BOM_UTF8 + BASE.encode())
+    assert rb.load_model(path).name == "test rotor"
+
+
+@pytest.mark.parametrize("nested", ["[" * 5000 + "]" * 5000, "{a = " * 5000 + "1" + "}" * 5000])
+def test_nested_too_deeply(tmp_path, nested):
+    path = tmp_path / "deep.toml"
+    path.write_text(BASE + f"\n[extra]\nvalue = {nested}\n")
+    with pytest.raises(rb.RotorbeamError) as caught:
+        rb.load_model(path)
+    assert str(caught.value) == f"{path}: arrays or inline tables nested too deeply"
+
+
+def test_integer_with_too_many_digits(tmp_path):
+    path = tmp_path / "digits.toml"
+    path.write_text(BASE.replace("length = 0.5", "length = 1" + "0" * 5000, 1))
+    with pytest.raises(rb.RotorbeamError) as caught:
+        rb.load_model(path)
+    assert str(caught.value).startswith(f"{path}: not a usable TOML file:")
+
+
+def test_integer_too_large_for_a_float():
+    with pytest.raises(rb.RotorbeamError) as caught:
+        load(BASE.replace("length = 0.5", "length = 1" + "0" * 400, 1))
+    assert str(caught.value) == (
+        "segments[0].length = an integer of 401 digits: too large to be a number (in m)"
+    )
+    assert caught.value.path == "segments[0].length"
+
+
+def test_odd_keys_are_quoted_on_one_line():
+    with pytest.raises(rb.RotorbeamError) as caught:
+        load(BASE.replace("[model]\n", '[model]\n"a\\nb" = 1\n'))
+    assert str(caught.value).startswith('model."a\\nb": unknown key;')
+    assert "\n" not in str(caught.value)
 
 
 def test_rigid_bearing_written_as_inf():

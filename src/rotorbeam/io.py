@@ -45,7 +45,10 @@ the value and what is allowed.
 
 from __future__ import annotations
 
+import codecs
+import json
 import math
+import re
 import tomllib
 from pathlib import Path
 from typing import Any
@@ -64,6 +67,7 @@ _DISK_REQUIRED = {"x", "mass", "Jd", "Jp"}
 _DISK = _DISK_REQUIRED | {"eccentricity", "phase"}
 _BEARING_REQUIRED = {"x", "k"}
 _BEARING = _BEARING_REQUIRED | {"c"}
+_BARE_KEY = re.compile(r"[A-Za-z0-9_-]{1,60}")
 _ANALYSIS = {"speed_range", "speed_points", "modes", "operating_range", "allowable_stress"}
 
 
@@ -86,14 +90,33 @@ def load_model(path: str | Path) -> Rotor:
     """
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        raw = path.read_bytes()
     except OSError as error:
         raise RotorbeamError(f"{path}: cannot read the model file ({error.strerror})") from None
+    return parse_model(_parse_toml(_decode(raw, path), path))
+
+
+def _decode(raw: bytes, path: Path) -> str:
+    """The text of a model file: UTF-8, with or without a byte-order mark."""
+    start = len(codecs.BOM_UTF8) if raw.startswith(codecs.BOM_UTF8) else 0
     try:
-        data = tomllib.loads(text)
+        return raw[start:].decode("utf-8")
+    except UnicodeDecodeError as error:
+        raise RotorbeamError(
+            f"{path}: not UTF-8 text at byte {start + error.start} "
+            f"({raw[start + error.start : start + error.end]!r}); save the model file as UTF-8"
+        ) from None
+
+
+def _parse_toml(text: str, path: Path) -> dict[str, Any]:
+    try:
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
         raise RotorbeamError(f"{path}: not valid TOML: {error}") from None
-    return parse_model(data)
+    except RecursionError:
+        raise RotorbeamError(f"{path}: arrays or inline tables nested too deeply") from None
+    except ValueError as error:  # an integer beyond Python's limit of digits
+        raise RotorbeamError(f"{path}: not a usable TOML file: {error}") from None
 
 
 def _table(data: Any, path: str) -> dict[str, Any]:
@@ -102,12 +125,17 @@ def _table(data: Any, path: str) -> dict[str, Any]:
     return data
 
 
+def _key(key: str) -> str:
+    """A key as a path shows it: bare if TOML allows it bare, else quoted (one line)."""
+    return key if _BARE_KEY.fullmatch(key) else json.dumps(key)
+
+
 def _check_keys(table: dict[str, Any], path: str, allowed: set[str], required: set[str]) -> None:
     prefix = f"{path}." if path else ""
     for key in table:
         if key not in allowed:
             raise field_error(
-                f"{prefix}{key}", f"unknown key; allowed here: {', '.join(sorted(allowed))}"
+                f"{prefix}{_key(key)}", f"unknown key; allowed here: {', '.join(sorted(allowed))}"
             )
     for key in sorted(required):
         if key not in table:
@@ -149,7 +177,7 @@ def parse_model(data: dict[str, Any]) -> Rotor:
         raise field_error("materials", "define at least one material")
     materials: dict[str, Material] = {}
     for key, entry in materials_table.items():
-        path = f"materials.{key}"
+        path = f"materials.{_key(key)}"
         entry = _table(entry, path)
         _check_keys(entry, path, _MATERIAL, {"rho"})
         with field_path(path):

@@ -37,7 +37,10 @@ POSITION_TOLERANCE = 1e-9
 def _number(name: str, value: object, *, unit: str = "") -> float:
     if isinstance(value, bool) or not isinstance(value, int | float):
         raise field_error(name, f"must be a number{_in(unit)}", value=value)
-    number = float(value)
+    try:
+        number = float(value)
+    except OverflowError:  # an integer beyond any float
+        raise field_error(name, f"too large to be a number{_in(unit)}", value=value) from None
     if math.isnan(number):
         raise field_error(name, f"must be a number{_in(unit)}, not NaN", value=value)
     return number
