@@ -93,7 +93,7 @@ def test_bad_model_prints_error_and_fails(capsys, tmp_path):
     bad.write_text((EXAMPLES / "kandouci2024.toml").read_text().replace("rho = 7900", "rho = -1"))
     status, out, err = run(capsys, "show", str(bad))
     assert status == 2
-    assert err.strip() == "error: materials.steel.rho = -1: must be positive and finite (in kg/m^3)"
+    assert err.strip() == "error: materials.steel.rho = -1: must lie in [1e-12, 1e+06] (in kg/m^3)"
     assert out == ""
 
 
@@ -270,7 +270,7 @@ def test_position_off_the_shaft_prints_a_plain_number(capsys):
 def test_numpy_values_are_shown_plain():
     with pytest.raises(rb.RotorbeamError) as caught:
         rb.Disk(x=np.float64(0.1), mass=np.float64(-1.0))
-    assert str(caught.value) == "mass = -1.0: must be zero or positive and finite (in kg)"
+    assert str(caught.value) == "mass = -1.0: must lie in [0, 1e+09] (in kg)"
     with pytest.raises(rb.RotorbeamError, match=r"^count = -1:"):
         rb.critical_speeds(rb.load_model(MODEL), count=np.int64(-1))
 

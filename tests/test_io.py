@@ -94,19 +94,23 @@ def test_base_model_loads():
         (
             "length = 0.5\ndiameter = 0.04",
             "length = 0.0\ndiameter = 0.04",
-            "segments[0].length = 0.0: must be positive and finite (in m)",
+            "segments[0].length = 0.0: must lie in [1e-06, 10000] (in m)",
         ),
         (
             "diameter = 0.04",
             "diameter = -0.04",
-            "segments[0].diameter = -0.04: must be positive and finite (in m)",
+            "segments[0].diameter = -0.04: must lie in [1e-06, 10000] (in m)",
         ),
         (
             "rho = 7900",
             "rho = 0",
-            "materials.steel.rho = 0: must be positive and finite (in kg/m^3)",
+            "materials.steel.rho = 0: must lie in [1e-12, 1e+06] (in kg/m^3)",
         ),
-        ("E = 210e9", "E = -210e9", "materials.steel.E = -210000000000.0: must be positive"),
+        (
+            "E = 210e9",
+            "E = -210e9",
+            "materials.steel.E = -210000000000.0: must lie in [1000, 1e+18] (in Pa)",
+        ),
         (
             "rho = 7900",
             'rho = "7900"',
@@ -126,7 +130,7 @@ def test_base_model_loads():
         (
             "inner_diameter = 0.01",
             "inner_diameter = -0.01",
-            "segments[1].inner_diameter = -0.01: must be zero or positive and finite (in m)",
+            "segments[1].inner_diameter = -0.01: must lie in [0, 10000] (in m)",
         ),
         # items off the shaft
         ("x = 0.5\n", "x = 1.2\n", "disks[0].x = 1.2: is off the shaft, which runs from 0 to 1 m"),
@@ -164,38 +168,38 @@ def test_base_model_loads():
         (
             "k = 1e7\nc = 100",
             "k = -1e7\nc = 100",
-            "bearings[0].k = -10000000.0: must be zero or positive (in N/m)",
+            "bearings[0].k = -10000000.0: must lie in [0, 1e+15] (in N/m) or be inf (rigid)",
         ),
         (
             "c = 100",
             "c = -100",
-            "bearings[0].c = -100: must be zero or positive and finite (in N s/m)",
+            "bearings[0].c = -100: must lie in [0, 1e+12] (in N s/m)",
         ),
         (
             "mass = 5.0",
             "mass = -5.0",
-            "disks[0].mass = -5.0: must be zero or positive and finite (in kg)",
+            "disks[0].mass = -5.0: must lie in [0, 1e+09] (in kg)",
         ),
         (
             "Jd = 0.01",
             "Jd = -0.01",
-            "disks[0].Jd = -0.01: must be zero or positive and finite (in kg m^2)",
+            "disks[0].Jd = -0.01: must lie in [0, 1e+09] (in kg m^2)",
         ),
         (
             "Jp = 0.02",
             "Jp = -0.02",
-            "disks[0].Jp = -0.02: must be zero or positive and finite (in kg m^2)",
+            "disks[0].Jp = -0.02: must lie in [0, 1e+09] (in kg m^2)",
         ),
         (
             "eccentricity = 1e-5",
             "eccentricity = -1e-5",
-            "disks[0].eccentricity = -1e-05: must be zero or positive and finite (in m)",
+            "disks[0].eccentricity = -1e-05: must lie in [0, 1e+12] (in m)",
         ),
         # the shear coefficient
         (
             "shear_coefficient = 0.75",
             "shear_coefficient = 1.5",
-            "segments[1].shear_coefficient = 1.5: must lie in (0, 1]",
+            "segments[1].shear_coefficient = 1.5: must lie in [0.001, 1]",
         ),
         # model options
         ('beam = "timoshenko"', 'beam = "bernoulli"', "model.beam = 'bernoulli': must be one of"),
@@ -208,7 +212,7 @@ def test_base_model_loads():
         (
             "[[bearings]]\nx = 0.0",
             "[analysis]\nmodes = 0\n\n[[bearings]]\nx = 0.0",
-            "analysis.modes = 0: must be an integer >= 1",
+            "analysis.modes = 0: must be an integer from 1 to 100",
         ),
         (
             "[[bearings]]\nx = 0.0",
@@ -218,7 +222,7 @@ def test_base_model_loads():
         (
             "[[bearings]]\nx = 0.0",
             "[analysis]\nallowable_stress = -1.0\n\n[[bearings]]\nx = 0.0",
-            "analysis.allowable_stress = -1.0: must be positive and finite (in Pa)",
+            "analysis.allowable_stress = -1.0: must lie in [1000, 1e+15] (in Pa)",
         ),
         # booleans are not numbers
         ("mass = 5.0", "mass = true", "disks[0].mass = True: must be a number (in kg)"),
@@ -268,7 +272,7 @@ def test_error_carries_path_value_and_allowed():
     error = caught.value
     assert error.path == "segments[0].diameter"
     assert error.value == -0.04
-    assert error.allowed == "must be positive and finite (in m)"
+    assert error.allowed == "must lie in [1e-06, 10000] (in m)"
     assert isinstance(error, ValueError)
 
 

@@ -33,6 +33,37 @@ BEAM_MODELS: tuple[str, ...] = get_args(BeamModel)
 #: Two axial positions closer than this fraction of the shaft length are one station.
 POSITION_TOLERANCE = 1e-9
 
+# The validity range of the inputs, SI units: wide enough for any real machine from a
+# dental drill to a turbine-generator set, narrow enough that no product the solvers
+# form (d^4, rho S L, k L^3 / (E I), ...) can overflow or underflow. Values outside are
+# refused, naming the field, the value and the range (README: "Valid inputs and warnings").
+
+#: Segment lengths and diameters and the wall (d - d_in) / 2 of a hollow one, m.
+LENGTH_RANGE = (1e-6, 1e4)
+#: Young's and shear moduli, Pa (up to 1e18: a shaft made "rigid" on purpose).
+MODULUS_RANGE = (1e3, 1e18)
+#: Densities, kg/m^3 (down to 1e-12: a shaft made "massless" on purpose).
+DENSITY_RANGE = (1e-12, 1e6)
+#: Timoshenko shear coefficients (the given one; Cowper's lies in [0.5, 0.9]).
+SHEAR_COEFFICIENT_RANGE = (1e-3, 1.0)
+#: Disk masses, kg.
+MAX_MASS = 1e9
+#: Disk moments of inertia, kg m^2.
+MAX_INERTIA = 1e9
+#: Disk eccentricities, m (a large one on a tiny mass is a point force ``m e Omega^2``).
+MAX_ECCENTRICITY = 1e12
+#: Bearing stiffnesses, N/m (``inf`` beyond: a rigid support).
+MAX_STIFFNESS = 1e15
+#: Bearing damping, N s/m.
+MAX_DAMPING = 1e12
+#: Spin speeds of the analysis options, rad/s.
+MAX_SPEED = 1e7
+#: Allowable stresses, Pa.
+STRESS_RANGE = (1e3, 1e15)
+#: Report options: uniform speeds of a sweep, and critical speeds of each direction.
+MAX_SPEED_POINTS = 1_000_000
+MAX_MODES = 100
+
 
 def _number(name: str, value: object, *, unit: str = "") -> float:
     if isinstance(value, bool) or not isinstance(value, int | float):
@@ -50,18 +81,26 @@ def _in(unit: str) -> str:
     return f" (in {unit})" if unit else ""
 
 
-def _positive(name: str, value: object, unit: str) -> float:
-    number = _number(name, value, unit=unit)
-    if not (0.0 < number < math.inf):
-        raise field_error(name, f"must be positive and finite{_in(unit)}", value=value)
-    return number
+def _bounded(
+    name: str,
+    value: object,
+    unit: str,
+    low: float,
+    high: float,
+    *,
+    allow_inf: bool = False,
+) -> float:
+    """``value`` as a float in ``[low, high]`` (or ``inf`` if ``allow_inf``), else an error.
 
-
-def _non_negative(name: str, value: object, unit: str, *, allow_inf: bool = False) -> float:
+    The error names the field, the value and the range: ``k = -1.0: must lie in
+    [0, 1e+15] (in N/m) or be inf (rigid)``.
+    """
     number = _number(name, value, unit=unit)
-    upper = "" if allow_inf else " and finite"
-    if number < 0.0 or (number == math.inf and not allow_inf):
-        raise field_error(name, f"must be zero or positive{upper}{_in(unit)}", value=value)
+    if allow_inf and number == math.inf:
+        return number
+    if not low <= number <= high:
+        rigid = " or be inf (rigid)" if allow_inf else ""
+        raise field_error(name, f"must lie in [{low:g}, {high:g}]{_in(unit)}{rigid}", value=value)
     return number
 
 
@@ -117,9 +156,9 @@ class Material:
     name: str = ""
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "E", _positive("E", self.E, "Pa"))
-        object.__setattr__(self, "G", _positive("G", self.G, "Pa"))
-        object.__setattr__(self, "rho", _positive("rho", self.rho, "kg/m^3"))
+        object.__setattr__(self, "E", _bounded("E", self.E, "Pa", *MODULUS_RANGE))
+        object.__setattr__(self, "G", _bounded("G", self.G, "Pa", *MODULUS_RANGE))
+        object.__setattr__(self, "rho", _bounded("rho", self.rho, "kg/m^3", *DENSITY_RANGE))
         nu = self.nu
         if not -1.0 < nu < 0.5:
             raise field_error(
@@ -156,12 +195,24 @@ class Material:
             if not -1.0 < nu < 0.5:
                 raise field_error("nu", "Poisson's ratio must lie in (-1, 0.5)", value=nu)
         if E is None:
-            G = _positive("G", G, "Pa")
-            E = 2.0 * G * (1.0 + nu)
+            G = _bounded("G", G, "Pa", *MODULUS_RANGE)
+            E = _derived("E", 2.0 * G * (1.0 + nu), "2 G (1 + nu)")
         elif G is None:
-            E = _positive("E", E, "Pa")
-            G = E / (2.0 * (1.0 + nu))
+            E = _bounded("E", E, "Pa", *MODULUS_RANGE)
+            G = _derived("G", E / (2.0 * (1.0 + nu)), "E / (2 (1 + nu))")
         return cls(E=E, G=G, rho=rho, name=name)
+
+
+def _derived(name: str, value: float, formula: str) -> float:
+    """A modulus computed from the two given constants, in :data:`MODULUS_RANGE`."""
+    low, high = MODULUS_RANGE
+    if not low <= value <= high:
+        raise field_error(
+            name,
+            f"{formula} from the given constants must lie in [{low:g}, {high:g}] (in Pa)",
+            value=value,
+        )
+    return value
 
 
 @dataclass(frozen=True)
@@ -190,22 +241,28 @@ class Segment:
     shear_coefficient: float | None = None
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "length", _positive("length", self.length, "m"))
-        object.__setattr__(self, "diameter", _positive("diameter", self.diameter, "m"))
-        inner = _non_negative("inner_diameter", self.inner_diameter, "m")
-        if inner >= self.diameter:
+        object.__setattr__(self, "length", _bounded("length", self.length, "m", *LENGTH_RANGE))
+        diameter = _bounded("diameter", self.diameter, "m", *LENGTH_RANGE)
+        object.__setattr__(self, "diameter", diameter)
+        inner = _bounded("inner_diameter", self.inner_diameter, "m", 0.0, LENGTH_RANGE[1])
+        if inner >= diameter:
             raise field_error(
                 "inner_diameter",
-                f"must be smaller than the outer diameter {self.diameter:g} m",
+                f"must be smaller than the outer diameter {diameter:g} m",
+                value=self.inner_diameter,
+            )
+        if inner > 0.0 and (diameter - inner) / 2.0 < LENGTH_RANGE[0]:
+            raise field_error(
+                "inner_diameter",
+                f"leaves a wall thinner than {LENGTH_RANGE[0]:g} m in the outer diameter "
+                f"{diameter:g} m",
                 value=self.inner_diameter,
             )
         object.__setattr__(self, "inner_diameter", inner)
         if not isinstance(self.material, Material):
             raise field_error("material", "must be a Material", value=self.material)
         if self.shear_coefficient is not None:
-            k = _number("shear_coefficient", self.shear_coefficient)
-            if not 0.0 < k <= 1.0:
-                raise field_error("shear_coefficient", "must lie in (0, 1]", value=k)
+            k = _bounded("shear_coefficient", self.shear_coefficient, "", *SHEAR_COEFFICIENT_RANGE)
             object.__setattr__(self, "shear_coefficient", k)
 
     @property
@@ -270,10 +327,10 @@ class Disk:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "x", _finite("x", self.x, "m"))
-        object.__setattr__(self, "mass", _non_negative("mass", self.mass, "kg"))
-        object.__setattr__(self, "Jd", _non_negative("Jd", self.Jd, "kg m^2"))
-        object.__setattr__(self, "Jp", _non_negative("Jp", self.Jp, "kg m^2"))
-        e = _non_negative("eccentricity", self.eccentricity, "m")
+        object.__setattr__(self, "mass", _bounded("mass", self.mass, "kg", 0.0, MAX_MASS))
+        object.__setattr__(self, "Jd", _bounded("Jd", self.Jd, "kg m^2", 0.0, MAX_INERTIA))
+        object.__setattr__(self, "Jp", _bounded("Jp", self.Jp, "kg m^2", 0.0, MAX_INERTIA))
+        e = _bounded("eccentricity", self.eccentricity, "m", 0.0, MAX_ECCENTRICITY)
         object.__setattr__(self, "eccentricity", e)
         object.__setattr__(self, "phase", _finite("phase", self.phase, "rad"))
 
@@ -303,8 +360,10 @@ class Bearing:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "x", _finite("x", self.x, "m"))
-        object.__setattr__(self, "k", _non_negative("k", self.k, "N/m", allow_inf=True))
-        object.__setattr__(self, "c", _non_negative("c", self.c, "N s/m"))
+        object.__setattr__(
+            self, "k", _bounded("k", self.k, "N/m", 0, MAX_STIFFNESS, allow_inf=True)
+        )
+        object.__setattr__(self, "c", _bounded("c", self.c, "N s/m", 0.0, MAX_DAMPING))
 
     @property
     def rigid(self) -> bool:
@@ -344,17 +403,17 @@ class Analysis:
                 continue
             if isinstance(value, str) or not hasattr(value, "__len__") or len(value) != 2:
                 raise field_error(name, "must be [min, max] in rad/s", value=value)
-            low = _non_negative(f"{name}[0]", value[0], "rad/s")
-            high = _positive(f"{name}[1]", value[1], "rad/s")
+            low = _bounded(f"{name}[0]", value[0], "rad/s", 0.0, MAX_SPEED)
+            high = _bounded(f"{name}[1]", value[1], "rad/s", 0.0, MAX_SPEED)
             if not low < high:
                 raise field_error(name, "needs min < max (rad/s)", value=list(value))
             object.__setattr__(self, name, (low, high))
-        for name, low in (("speed_points", 10), ("modes", 1)):
+        for name, low, high in (("speed_points", 10, MAX_SPEED_POINTS), ("modes", 1, MAX_MODES)):
             value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int) or value < low:
-                raise field_error(name, f"must be an integer >= {low}", value=value)
+            if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
+                raise field_error(name, f"must be an integer from {low} to {high}", value=value)
         if self.allowable_stress is not None:
-            stress = _positive("allowable_stress", self.allowable_stress, "Pa")
+            stress = _bounded("allowable_stress", self.allowable_stress, "Pa", *STRESS_RANGE)
             object.__setattr__(self, "allowable_stress", stress)
 
 
