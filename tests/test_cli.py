@@ -84,7 +84,7 @@ def test_show_prints_stations_and_totals(capsys):
     status, out, _ = run(capsys, "show", MODEL)
     assert status == 0
     assert "length: 1.2 m" in out
-    assert "disk 0" in out and "bearing 2" in out
+    assert "disk 1" in out and "bearing 3" in out and "disk 0" not in out
     assert "fields: 6" in out
 
 

@@ -78,28 +78,28 @@ def test_base_model_loads():
         (
             "length = 0.5\ndiameter = 0.04\n",
             "diameter = 0.04\n",
-            "segments[0].length: missing; this key is required",
+            "segments[1].length: missing; this key is required",
         ),
         (
             "length = 0.5\ndiameter = 0.04\n",
             "lenght = 0.5\ndiameter = 0.04\n",
-            "segments[0].lenght: unknown key; allowed here: diameter, inner_diameter, length, "
+            "segments[1].lenght: unknown key; allowed here: diameter, inner_diameter, length, "
             "material, shear_coefficient",
         ),
-        ("Jp = 0.02\n", "", "disks[0].Jp: missing; this key is required"),
-        ("k = 1e7\nc = 100", "c = 100", "bearings[0].k: missing; this key is required"),
+        ("Jp = 0.02\n", "", "disks[1].Jp: missing; this key is required"),
+        ("k = 1e7\nc = 100", "c = 100", "bearings[1].k: missing; this key is required"),
         ('beam = "timoshenko"', 'beam = "timoshenko"\nsolver = 1', "model.solver: unknown key"),
         ("[materials.steel]", "[material.steel]", "material: unknown key"),
         # non-positive lengths, diameters, densities, moduli
         (
             "length = 0.5\ndiameter = 0.04",
             "length = 0.0\ndiameter = 0.04",
-            "segments[0].length = 0.0: must lie in [1e-06, 10000] (in m)",
+            "segments[1].length = 0.0: must lie in [1e-06, 10000] (in m)",
         ),
         (
             "diameter = 0.04",
             "diameter = -0.04",
-            "segments[0].diameter = -0.04: must lie in [1e-06, 10000] (in m)",
+            "segments[1].diameter = -0.04: must lie in [1e-06, 10000] (in m)",
         ),
         (
             "rho = 7900",
@@ -125,25 +125,25 @@ def test_base_model_loads():
         (
             "inner_diameter = 0.01",
             "inner_diameter = 0.03",
-            "segments[1].inner_diameter = 0.03: must be smaller than the outer diameter 0.03 m",
+            "segments[2].inner_diameter = 0.03: must be smaller than the outer diameter 0.03 m",
         ),
         (
             "inner_diameter = 0.01",
             "inner_diameter = -0.01",
-            "segments[1].inner_diameter = -0.01: must lie in [0, 10000] (in m)",
+            "segments[2].inner_diameter = -0.01: must lie in [0, 10000] (in m)",
         ),
         # items off the shaft
-        ("x = 0.5\n", "x = 1.2\n", "disks[0].x = 1.2: is off the shaft, which runs from 0 to 1 m"),
+        ("x = 0.5\n", "x = 1.2\n", "disks[1].x = 1.2: is off the shaft, which runs from 0 to 1 m"),
         (
             "x = 0.0\n",
             "x = -0.1\n",
-            "bearings[0].x = -0.1: is off the shaft, which runs from 0 to 1 m",
+            "bearings[1].x = -0.1: is off the shaft, which runs from 0 to 1 m",
         ),
         # unknown material
         (
             'material = "steel"\nshear',
             'material = "titanium"\nshear',
-            "segments[1].material = 'titanium': unknown material; defined: 'steel'",
+            "segments[2].material = 'titanium': unknown material; defined: 'steel'",
         ),
         # materials need exactly two of E, G, nu, and a Poisson ratio in (-1, 0.5)
         ("nu = 0.3\n", "", "materials.steel: give exactly two of E, G, nu (got E)"),
@@ -168,38 +168,38 @@ def test_base_model_loads():
         (
             "k = 1e7\nc = 100",
             "k = -1e7\nc = 100",
-            "bearings[0].k = -10000000.0: must lie in [0, 1e+15] (in N/m) or be inf (rigid)",
+            "bearings[1].k = -10000000.0: must lie in [0, 1e+15] (in N/m) or be inf (rigid)",
         ),
         (
             "c = 100",
             "c = -100",
-            "bearings[0].c = -100: must lie in [0, 1e+12] (in N s/m)",
+            "bearings[1].c = -100: must lie in [0, 1e+12] (in N s/m)",
         ),
         (
             "mass = 5.0",
             "mass = -5.0",
-            "disks[0].mass = -5.0: must lie in [0, 1e+09] (in kg)",
+            "disks[1].mass = -5.0: must lie in [0, 1e+09] (in kg)",
         ),
         (
             "Jd = 0.01",
             "Jd = -0.01",
-            "disks[0].Jd = -0.01: must lie in [0, 1e+09] (in kg m^2)",
+            "disks[1].Jd = -0.01: must lie in [0, 1e+09] (in kg m^2)",
         ),
         (
             "Jp = 0.02",
             "Jp = -0.02",
-            "disks[0].Jp = -0.02: must lie in [0, 1e+09] (in kg m^2)",
+            "disks[1].Jp = -0.02: must lie in [0, 1e+09] (in kg m^2)",
         ),
         (
             "eccentricity = 1e-5",
             "eccentricity = -1e-5",
-            "disks[0].eccentricity = -1e-05: must lie in [0, 1e+12] (in m)",
+            "disks[1].eccentricity = -1e-05: must lie in [0, 1e+12] (in m)",
         ),
         # the shear coefficient
         (
             "shear_coefficient = 0.75",
             "shear_coefficient = 1.5",
-            "segments[1].shear_coefficient = 1.5: must lie in [0.001, 1]",
+            "segments[2].shear_coefficient = 1.5: must lie in [0.001, 1]",
         ),
         # model options
         ('beam = "timoshenko"', 'beam = "bernoulli"', "model.beam = 'bernoulli': must be one of"),
@@ -225,7 +225,7 @@ def test_base_model_loads():
             "analysis.allowable_stress = -1.0: must lie in [1000, 1e+15] (in Pa)",
         ),
         # booleans are not numbers
-        ("mass = 5.0", "mass = true", "disks[0].mass = True: must be a number (in kg)"),
+        ("mass = 5.0", "mass = true", "disks[1].mass = True: must be a number (in kg)"),
     ],
 )
 def test_rule_rejects_bad_input(old, new, message):
@@ -270,7 +270,7 @@ def test_error_carries_path_value_and_allowed():
     with pytest.raises(rb.RotorbeamError) as caught:
         load(BASE.replace("diameter = 0.04", "diameter = -0.04", 1))
     error = caught.value
-    assert error.path == "segments[0].diameter"
+    assert error.path == "segments[1].diameter"
     assert error.value == -0.04
     assert error.allowed == "must lie in [1e-06, 10000] (in m)"
     assert isinstance(error, ValueError)
@@ -339,9 +339,9 @@ def test_integer_too_large_for_a_float():
     with pytest.raises(rb.RotorbeamError) as caught:
         load(BASE.replace("length = 0.5", "length = 1" + "0" * 400, 1))
     assert str(caught.value) == (
-        "segments[0].length = an integer of 401 digits: too large to be a number (in m)"
+        "segments[1].length = an integer of 401 digits: too large to be a number (in m)"
     )
-    assert caught.value.path == "segments[0].length"
+    assert caught.value.path == "segments[1].length"
 
 
 def test_odd_keys_are_quoted_on_one_line():

@@ -72,7 +72,7 @@ def segment(**changes) -> rb.Segment:
         ),
         (
             lambda: rb.Analysis(speed_range=(0.0, 1e308)),
-            "speed_range[1] = 1e+308: must lie in [0, 1e+07] (in rad/s)",
+            "speed_range[2] = 1e+308: must lie in [0, 1e+07] (in rad/s)",
         ),
         (lambda: rb.Analysis(modes=10**9), "modes = 1000000000: must be an integer from 1 to 100"),
         (

@@ -109,7 +109,7 @@ def _cmd_show(args: argparse.Namespace) -> None:
     print()
     print("segments")
     rows = []
-    for i, s in enumerate(rotor.segments):
+    for i, s in enumerate(rotor.segments, start=1):
         rows.append(
             [
                 i,
@@ -152,11 +152,11 @@ def _cmd_show(args: argparse.Namespace) -> None:
         what = []
         if lay.segment_ends[j]:
             what.append("segment end" if j not in (0, lay.n_stations - 1) else "shaft end")
-        what += [f"disk {i}" for i in lay.disks[j]]
-        what += [f"bearing {i}" for i in lay.bearings[j]]
+        what += [f"disk {i + 1}" for i in lay.disks[j]]
+        what += [f"bearing {i + 1}" for i in lay.bearings[j]]
         rows.append(
             [
-                j,
+                j + 1,
                 float(x),
                 float(lay.k[j]),
                 float(lay.c[j]),
@@ -408,16 +408,17 @@ def _cmd_campbell(args: argparse.Namespace) -> None:
     }
 
     def table() -> str:
-        headers = ["speed [rad/s]"] + [
-            f"{d[0].upper()}{sum(1 for x in result.direction[: b + 1] if x == d)} [rad/s]"
+        labels = [
+            f"{d[0].upper()}{sum(1 for x in result.direction[: b + 1] if x == d)}"
             for b, d in enumerate(result.direction)
         ]
+        headers = ["speed [rad/s]"] + [f"{label} [rad/s]" for label in labels]
         rows = [
             [float(result.speed[k])] + [float(v) for v in result.frequency[k]]
             for k in range(result.speed.size)
         ]
         crossings = "\n".join(
-            f"  {c.direction} branch {c.branch}: critical speed {c.speed:.6g} rad/s, "
+            f"  branch {labels[c.branch]}: critical speed {c.speed:.6g} rad/s, "
             f"log dec {c.log_dec:.4g}"
             for c in result.crossings
         )

@@ -40,7 +40,8 @@ The schema (a contract: extend it, don't change it)::
     allowable_stress = 410e6      # Pa
 
 Every error names the field the way the file does (``segments[3].diameter``),
-the value and what is allowed.
+the value and what is allowed. Tables and array items are numbered from 1, as a person
+counts them: ``segments[1]`` is the first ``[[segments]]`` table.
 """
 
 from __future__ import annotations
@@ -146,8 +147,8 @@ def _array_of_tables(data: dict[str, Any], name: str) -> list[dict[str, Any]]:
     items = data.get(name, [])
     if not isinstance(items, list):
         raise field_error(name, f"must be an array of tables ([[{name}]])", value=items)
-    for index, item in enumerate(items):
-        _table(item, f"{name}[{index}]")
+    for number, item in enumerate(items, start=1):
+        _table(item, f"{name}[{number}]")
     return items
 
 
@@ -186,8 +187,8 @@ def parse_model(data: dict[str, Any]) -> Rotor:
             )
 
     segments = []
-    for index, entry in enumerate(_array_of_tables(data, "segments")):
-        path = f"segments[{index}]"
+    for number, entry in enumerate(_array_of_tables(data, "segments"), start=1):
+        path = f"segments[{number}]"
         _check_keys(entry, path, _SEGMENT, _SEGMENT_REQUIRED)
         material = entry["material"]
         if not isinstance(material, str) or material not in materials:
@@ -209,15 +210,15 @@ def parse_model(data: dict[str, Any]) -> Rotor:
         raise field_error("segments", "the shaft needs at least one [[segments]] table")
 
     disks = []
-    for index, entry in enumerate(_array_of_tables(data, "disks")):
-        path = f"disks[{index}]"
+    for number, entry in enumerate(_array_of_tables(data, "disks"), start=1):
+        path = f"disks[{number}]"
         _check_keys(entry, path, _DISK, _DISK_REQUIRED)
         with field_path(path):
             disks.append(Disk(**entry))
 
     bearings = []
-    for index, entry in enumerate(_array_of_tables(data, "bearings")):
-        path = f"bearings[{index}]"
+    for number, entry in enumerate(_array_of_tables(data, "bearings"), start=1):
+        path = f"bearings[{number}]"
         _check_keys(entry, path, _BEARING, _BEARING_REQUIRED)
         with field_path(path):
             bearings.append(Bearing(**entry))

@@ -4,8 +4,9 @@ A :class:`Rotor` is a shaft of uniform :class:`Segment` s laid end to end from
 ``x = 0``, carrying rigid :class:`Disk` s and resting on isotropic viscoelastic
 :class:`Bearing` s at any axial positions. Every object checks itself when it is
 built and raises :class:`~rotorbeam.errors.RotorbeamError` naming the field, the
-value and what is allowed. Nothing here is ever modified after construction:
-``dataclasses.replace`` or :meth:`Rotor.with_options` give changed copies.
+value and what is allowed; items are numbered from 1 (``disks[1]`` is the first
+disk). Nothing here is ever modified after construction: ``dataclasses.replace``
+or :meth:`Rotor.with_options` give changed copies.
 """
 
 from __future__ import annotations
@@ -403,8 +404,8 @@ class Analysis:
                 continue
             if isinstance(value, str) or not hasattr(value, "__len__") or len(value) != 2:
                 raise field_error(name, "must be [min, max] in rad/s", value=value)
-            low = _bounded(f"{name}[0]", value[0], "rad/s", 0.0, MAX_SPEED)
-            high = _bounded(f"{name}[1]", value[1], "rad/s", 0.0, MAX_SPEED)
+            low = _bounded(f"{name}[1]", value[0], "rad/s", 0.0, MAX_SPEED)
+            high = _bounded(f"{name}[2]", value[1], "rad/s", 0.0, MAX_SPEED)
             if not low < high:
                 raise field_error(name, "needs min < max (rad/s)", value=list(value))
             object.__setattr__(self, name, (low, high))
@@ -460,9 +461,9 @@ class Rotor:
         if not self.segments:
             raise field_error("segments", "the shaft needs at least one segment")
         for name, kind in (("segments", Segment), ("disks", Disk), ("bearings", Bearing)):
-            for index, item in enumerate(getattr(self, name)):
+            for number, item in enumerate(getattr(self, name), start=1):
                 if not isinstance(item, kind):
-                    raise field_error(f"{name}[{index}]", f"must be a {kind.__name__}", value=item)
+                    raise field_error(f"{name}[{number}]", f"must be a {kind.__name__}", value=item)
         if self.beam not in BEAM_MODELS:
             allowed = ", ".join(repr(b) for b in BEAM_MODELS)
             raise field_error("beam", f"must be one of {allowed}", value=self.beam)
@@ -475,10 +476,10 @@ class Rotor:
         length = self.length
         tolerance = POSITION_TOLERANCE * length
         for name in ("disks", "bearings"):
-            for index, item in enumerate(getattr(self, name)):
+            for number, item in enumerate(getattr(self, name), start=1):
                 if not -tolerance <= item.x <= length + tolerance:
                     raise field_error(
-                        f"{name}[{index}].x",
+                        f"{name}[{number}].x",
                         f"is off the shaft, which runs from 0 to {length:g} m",
                         value=item.x,
                     )
