@@ -1,8 +1,8 @@
 """The benchmark's workloads in ROSS: ``python ross_workloads.py IN.json OUT.json``.
 
-Runs INSIDE the ROSS virtual environment (see tests/validation/ross_bridge.py), in
+Runs INSIDE the ROSS virtual environment (see tools/ross_bridge.py), in
 one process for all models, and must not import rotorbeam. The models are built by
-tests/validation/ross_runner.py's ``build_mesh``/``build_rotor`` (the same mapping as
+tools/ross_runner.py's ``build_mesh``/``build_rotor`` (the same mapping as
 the validation suite); each workload calls ROSS's own public analysis the way a user
 would:
 
@@ -27,9 +27,9 @@ import sys
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "validation"))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))
 
-import ross_runner  # noqa: E402  (the validation suite's model mapping)
+import ross_runner  # noqa: E402  (the validation suite's model mapping, in tools/)
 
 
 def _timed(call, repeat, model):

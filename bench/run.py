@@ -6,7 +6,7 @@
 
 Each tool runs in one process on this machine: rotorbeam in this one (its import
 time measured apart in a fresh interpreter), ROSS in its own Python 3.13 virtual
-environment (tests/validation/ross_bridge.py creates it) through
+environment (tools/ross_bridge.py creates it) through
 ``bench/ross_workloads.py``, with a mesh of 8 elements per segment. Times are the
 median of several warm repeats, after a first call that pays for imports, caches
 and numba compilation (reported apart). Beside each time: the largest relative
@@ -45,7 +45,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests" / "validation"))
+sys.path.insert(0, str(ROOT / "tools"))
 
 import rotorbeam as rb  # noqa: E402
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import os
+import sys
 
 # The tests' dense eigen-solves are small: BLAS threads only fight over the two cores.
 for _name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
@@ -16,6 +17,8 @@ import rotorbeam as rb
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples"
+# Tooling that is not a test (the ROSS bridge, the validation report) lives in tools/.
+sys.path.insert(0, str(ROOT / "tools"))
 
 
 def steel(E: float = 210e9, nu: float = 0.3, rho: float = 7900.0) -> rb.Material:

@@ -26,8 +26,9 @@ Critical speeds come from ROSS's assembled matrices (``K - Omega^2 (M - j G)``, 
 are checked against ROSS's own synchronous modal analysis (Rouch's formulation).
 
 Everything ROSS does runs in one call of the runner (one import of ROSS, numba's
-JIT off) from a module fixture. Skipped, with the reason, where ROSS cannot be
-installed (see ross_bridge.py).
+JIT off) from a module fixture. Marked ``ross``: left out of the default run,
+``python -m pytest -m ross`` runs it (building ROSS's environment if need be), and
+skipped, with the reason, where ROSS cannot be installed (see tools/ross_bridge.py).
 """
 
 from __future__ import annotations
@@ -40,12 +41,14 @@ import pytest
 
 import rotorbeam as rb
 
+from ross_bridge import ensure_ross, ross_batch_request, run_ross  # tools/, see conftest
+
 try:
-    from ross_bridge import ensure_ross, ross_batch_request, run_ross
     from validation_tools import RPM, Record, friswell_model, paper_rotor, with_cowper
 except ImportError:  # tests/validation imported as a package
-    from .ross_bridge import ensure_ross, ross_batch_request, run_ross
     from .validation_tools import RPM, Record, friswell_model, paper_rotor, with_cowper
+
+pytestmark = pytest.mark.ross
 
 ROUND_OFF = 1e-9
 #: ROSS's modal eigenvalues (shift-invert ARPACK on a state matrix built with M^-1 K)
@@ -137,7 +140,7 @@ def record():
         "ross",
         "ROSS 3.1 cross-check",
         "ROSS (ross-rotordynamics 3.1) finite-element models of the same rotors, refined "
-        "meshes, run by tests/validation/ross_runner.py",
+        "meshes, run by tools/ross_runner.py",
         notes=[
             "Tolerance = |ROSS(n) - ROSS(2n)| / |ours| + 1e-9: ROSS's own discretisation "
             "error estimated from its two meshes (an h^2 error is a third of the difference "

@@ -3,7 +3,8 @@
 Friswell, Penny, Garvey & Lees, "Dynamics of Rotating Machines" (2010), example 5.9.1
 (data in shared/validation/friswell_examples.md): the book's numbers come from a
 six-element model, nodes every 0.25 m, so ROSS on the same mesh must print the same
-digits. Skipped, with the reason, when ROSS cannot be had here (see ross_bridge.py).
+digits. Marked ``ross`` (``python -m pytest -m ross`` runs it; the default run leaves it
+out) and skipped, with the reason, when ROSS cannot be had here (see tools/ross_bridge.py).
 
 One runner call does everything; numba's JIT is turned off in it, which only saves
 ROSS's ~7 s compile of its whirl-orbit routine and changes no number.
@@ -18,10 +19,9 @@ import pytest
 
 from rotorbeam.model import Bearing, Disk, Material, Rotor, Segment
 
-try:
-    from ross_bridge import ensure_ross, ross_request, run_ross
-except ImportError:  # tests/validation imported as a package
-    from .ross_bridge import ensure_ross, ross_request, run_ross
+from ross_bridge import ensure_ross, ross_request, run_ross  # tools/, see conftest
+
+pytestmark = pytest.mark.ross
 
 RPM = math.pi / 30.0
 SPEEDS = (0.0, 4000.0 * RPM)

@@ -4,7 +4,7 @@ Every validation case compares one number of ours with one reference number and
 records a row: the reference value, ours, the relative error, the tolerance and
 whether the case is met. Each test module keeps a :class:`Record` (module-scoped
 fixture) that it writes, when the module ends, to
-``tests/artifacts/validation/<table>.json``; ``make_report.py`` turns those files
+``tests/artifacts/validation/<table>.json``; ``tools/make_report.py`` turns those files
 into ``docs/validation.md``. A case that is expected not to be met (a published
 value we do not reproduce, for a reason we can state) is recorded with
 ``expected="not met"`` and that reason: it stays in the table, marked, and the test

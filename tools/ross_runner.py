@@ -1,7 +1,7 @@
 """Drive ROSS (ross-rotordynamics 3.1) from a JSON request: ``python ross_runner.py IN OUT``.
 
 This script runs INSIDE the ROSS virtual environment (Python >= 3.13) and must not
-import rotorbeam. ``tests/validation/ross_bridge.py`` writes the request, runs this
+import rotorbeam. ``tools/ross_bridge.py`` writes the request, runs this
 script in a subprocess and reads the result. Everything is SI: m, kg, kg m^2, N/m,
 N s/m, Pa, rad, rad/s.
 

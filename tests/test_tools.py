@@ -1,0 +1,56 @@
+"""The test setup itself: the default run is offline, the ROSS cross-checks are opt-in,
+and the tooling that is not a test lives in tools/ and still imports."""
+
+from __future__ import annotations
+
+import tomllib
+
+import pytest
+
+from conftest import ROOT
+
+
+def test_ross_tests_are_marked_and_deselected_by_default():
+    options = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
+    pytest_options = options["tool"]["pytest"]["ini_options"]
+    assert "-m 'not ross'" in pytest_options["addopts"]
+    assert any(marker.startswith("ross:") for marker in pytest_options["markers"])
+    users = [
+        path
+        for path in (ROOT / "tests").rglob("test_*.py")
+        if "ensure_ross" in path.read_text(encoding="utf-8")
+    ]
+    assert users, "no ROSS test found"
+    for path in users:
+        assert "pytestmark = pytest.mark.ross" in path.read_text(encoding="utf-8"), path
+
+
+def test_tools_live_outside_tests_and_import():
+    for name in ("make_report.py", "ross_bridge.py", "ross_runner.py"):
+        assert (ROOT / "tools" / name).is_file()
+        assert not (ROOT / "tests" / "validation" / name).exists()
+    import make_report
+    import ross_bridge
+
+    assert ross_bridge.RUNNER == ROOT / "tools" / "ross_runner.py"
+    assert make_report.ROOT == ROOT
+
+
+def test_make_report_without_records_says_what_to_run(tmp_path, monkeypatch, capsys):
+    import make_report
+
+    monkeypatch.setattr(make_report, "ARTIFACTS", tmp_path)
+    assert make_report.main(["--output", str(tmp_path / "validation.md")]) == 2
+    assert 'python -m pytest tests/validation -m ""' in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("folder", ["README.md", "docs", "bench", "tools", "tests"])
+def test_no_reference_to_the_old_places(folder):
+    root = ROOT / folder
+    paths = [root] if root.is_file() else [p for p in root.rglob("*") if p.suffix in {".py", ".md"}]
+    for path in paths:
+        if "artifacts" in path.parts or path.name == "test_tools.py":
+            continue
+        text = path.read_text(encoding="utf-8")
+        for old in ("tests/validation/make_report", "tests/validation/ross_"):
+            assert old not in text, (path, old)
