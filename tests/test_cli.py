@@ -307,3 +307,27 @@ def test_piped_into_head_subprocess():
     assert first.startswith(b"unbalance response")
     assert "Traceback" not in err and "BrokenPipeError" not in err
     assert status in (0, 141)
+
+
+def test_warnings_are_one_line_each(capsys, tmp_path):
+    from test_io import BASE, millimetres
+
+    path = tmp_path / "mm.toml"
+    path.write_text(millimetres(BASE))
+    status, out, err = run(capsys, "show", str(path))
+    assert status == 0 and "segments" in out
+    lines = err.splitlines()
+    assert len(lines) == 3 and all(line.startswith("warning: ") for line in lines)
+    assert lines[0] == (
+        "warning: the shaft is 1000 m long (over 100 m): lengths are in m; were they given in mm?"
+    )
+
+
+def test_response_without_unbalance_warns(capsys, tmp_path):
+    path = tmp_path / "balanced.toml"
+    path.write_text((EXAMPLES / "kandouci2024.toml").read_text().replace("eccentricity", "# e"))
+    status, out, err = run(capsys, "response", str(path), "--speeds", "100", "--at", "0.1")
+    assert status == 0 and out
+    assert err.splitlines() == [
+        "warning: no disk has an eccentricity: the response is zero everywhere"
+    ]

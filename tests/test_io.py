@@ -6,6 +6,7 @@ from __future__ import annotations
 import codecs
 import math
 import tomllib
+import warnings
 
 import pytest
 
@@ -375,3 +376,42 @@ def test_round_trip_keeps_everything():
     rotor = load(BASE.replace("k = 1e7\nc = 100", "k = inf"))
     again = rb.parse_model(tomllib.loads(rb.dump_model(rotor)))
     assert again == rotor
+
+
+# --- plausibility: legal values that are almost certainly a unit slip --------------------
+
+
+@pytest.mark.parametrize("path", sorted(EXAMPLES.glob("*.toml")), ids=lambda p: p.name)
+def test_examples_load_without_warnings(path):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        rb.load_model(path)
+
+
+def millimetres(text: str) -> str:
+    """BASE with every length written in mm by mistake."""
+    for key in ("length", "diameter", "inner_diameter", "x"):
+        for value in ("0.5", "0.04", "0.03", "0.01", "0.0", "1.0"):
+            text = text.replace(f"\n{key} = {value}\n", f"\n{key} = {float(value) * 1000:g}\n")
+    return text
+
+
+def test_a_model_in_millimetres_warns_of_each_slip():
+    with pytest.warns(rb.RotorbeamWarning) as caught:
+        rotor = load(millimetres(BASE))
+    assert rotor.length == 1000.0
+    messages = [str(w.message) for w in caught]
+    assert messages == [
+        "the shaft is 1000 m long (over 100 m): lengths are in m; were they given in mm?",
+        "segments[1].diameter = 40 m (and 1 more segments) is over 10 m: diameters are in m; "
+        "were they given in mm?",
+        f"the rotor's mass is {rotor.mass:g} kg (over 1e+06 kg): masses are in kg, densities "
+        "in kg/m^3 and lengths in m; was one given in other units?",
+    ]
+
+
+def test_a_heavy_disk_warns_of_the_mass():
+    with pytest.warns(
+        rb.RotorbeamWarning, match=r"^the rotor's mass is 2.00001e\+06 kg \(over 1e\+06 kg\)"
+    ):
+        load(BASE.replace("mass = 5.0", "mass = 2e6"))

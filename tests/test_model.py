@@ -125,6 +125,9 @@ def test_bounds_are_documented_in_the_readme():
         "STRESS_RANGE",
         "MAX_SPEED_POINTS",
         "MAX_MODES",
+        "PLAUSIBLE_LENGTH",
+        "PLAUSIBLE_DIAMETER",
+        "PLAUSIBLE_MASS",
     ):
         value = getattr(model, name)
         shown = [f"{v:g}" for v in value] if isinstance(value, tuple) else [f"{value:g}"]

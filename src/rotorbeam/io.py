@@ -51,11 +51,12 @@ import json
 import math
 import re
 import tomllib
+import warnings
 from pathlib import Path
 from typing import Any
 
-from rotorbeam.errors import RotorbeamError, field_error, field_path
-from rotorbeam.model import Analysis, Bearing, Disk, Material, Rotor, Segment
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error, field_path
+from rotorbeam.model import Analysis, Bearing, Disk, Material, Rotor, Segment, implausible
 
 __all__ = ["load_model", "parse_model", "dump_model"]
 
@@ -163,6 +164,12 @@ def parse_model(data: dict[str, Any]) -> Rotor:
     Returns
     -------
     Rotor
+
+    Warns
+    -----
+    RotorbeamWarning
+        For a legal value that is almost certainly a unit slip
+        (:func:`rotorbeam.model.implausible`).
     """
     data = _table(data, "model file")
     _check_keys(data, "", _TOP, {"materials", "segments"})
@@ -234,7 +241,7 @@ def parse_model(data: dict[str, Any]) -> Rotor:
     if "shaft_gyroscopic" in model:
         options["shaft_gyroscopic"] = model["shaft_gyroscopic"]
     try:
-        return Rotor(
+        rotor = Rotor(
             segments=segments,
             disks=disks,
             bearings=bearings,
@@ -248,6 +255,9 @@ def parse_model(data: dict[str, Any]) -> Rotor:
         if error.path in ("beam", "shaft_gyroscopic"):
             raise error.with_prefix("model") from None
         raise
+    for note in implausible(rotor):
+        warnings.warn(note, RotorbeamWarning, stacklevel=2)
+    return rotor
 
 
 def _toml_value(value: Any) -> str:

@@ -18,6 +18,7 @@ from typing import Literal, get_args
 from rotorbeam.errors import RotorbeamError, field_error
 
 __all__ = [
+    "implausible",
     "BeamModel",
     "Material",
     "Segment",
@@ -64,6 +65,15 @@ STRESS_RANGE = (1e3, 1e15)
 #: Report options: uniform speeds of a sweep, and critical speeds of each direction.
 MAX_SPEED_POINTS = 1_000_000
 MAX_MODES = 100
+
+# Legal, but almost certainly a unit slip (mm for m, g/cm^3 for kg/m^3): warned about.
+
+#: Whole shafts longer than this, m.
+PLAUSIBLE_LENGTH = 100.0
+#: Segment diameters larger than this, m.
+PLAUSIBLE_DIAMETER = 10.0
+#: Rotors (shaft and disks) heavier than this, kg.
+PLAUSIBLE_MASS = 1e6
 
 
 def _number(name: str, value: object, *, unit: str = "") -> float:
@@ -544,3 +554,33 @@ class Rotor:
     def scaled_damping(self, factor: float) -> Rotor:
         """A copy with every bearing's damping multiplied by ``factor``."""
         return replace(self, bearings=tuple(replace(b, c=b.c * factor) for b in self.bearings))
+
+
+def implausible(rotor: Rotor) -> list[str]:
+    """What is legal in ``rotor`` but almost certainly a unit slip, in plain words.
+
+    A shaft longer than :data:`PLAUSIBLE_LENGTH`, a segment wider than
+    :data:`PLAUSIBLE_DIAMETER` or a rotor heavier than :data:`PLAUSIBLE_MASS`: each
+    note says what it saw and the unit expected. :func:`rotorbeam.io.parse_model`
+    gives them as :class:`~rotorbeam.errors.RotorbeamWarning`.
+    """
+    notes = []
+    if rotor.length > PLAUSIBLE_LENGTH:
+        notes.append(
+            f"the shaft is {rotor.length:g} m long (over {PLAUSIBLE_LENGTH:g} m): lengths are "
+            "in m; were they given in mm?"
+        )
+    wide = [n for n, s in enumerate(rotor.segments, start=1) if s.diameter > PLAUSIBLE_DIAMETER]
+    if wide:
+        more = f" (and {len(wide) - 1} more segments)" if len(wide) > 1 else ""
+        diameter = rotor.segments[wide[0] - 1].diameter
+        notes.append(
+            f"segments[{wide[0]}].diameter = {diameter:g} m{more} is over "
+            f"{PLAUSIBLE_DIAMETER:g} m: diameters are in m; were they given in mm?"
+        )
+    if rotor.mass > PLAUSIBLE_MASS:
+        notes.append(
+            f"the rotor's mass is {rotor.mass:g} kg (over {PLAUSIBLE_MASS:g} kg): masses are "
+            "in kg, densities in kg/m^3 and lengths in m; was one given in other units?"
+        )
+    return notes

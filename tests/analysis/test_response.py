@@ -105,7 +105,11 @@ def test_zero_unbalance_gives_zero_response(paper_rotor):
     balanced = replace(
         paper_rotor, disks=tuple(replace(d, eccentricity=0.0) for d in paper_rotor.disks)
     )
-    response = rb.unbalance_response(balanced, np.linspace(0, 4000, 50))
+    with pytest.warns(rb.RotorbeamWarning) as caught:
+        response = rb.unbalance_response(balanced, np.linspace(0, 4000, 50))
+    assert [str(w.message) for w in caught] == [
+        "no disk has an eccentricity: the response is zero everywhere"
+    ]
     for name in ("W", "Psi", "Q", "M"):
         assert np.all(getattr(response, name) == 0.0)
 

@@ -144,6 +144,7 @@ def test_chain_breaks_down_on_a_long_rotor_and_says_so():
             raise AssertionError("expected a warning, not an overflow, at 2000 rad/s") from None
 
 
+@pytest.mark.filterwarnings("ignore:no disk has an eccentricity")  # the shaft is balanced
 def test_chain_refuses_rigid_supports():
     rotor = uniform_shaft()
     with pytest.raises(rb.RotorbeamError, match="chain solver needs finite bearing stiffness"):

@@ -471,10 +471,10 @@ def _newton_2d(lay, sign, speed, eta, solver, tolerance, max_iterations=50, neig
 
 
 def _peaks(rotor, direction, centres, widths, at, solver):
-    from rotorbeam.analysis.response import unbalance_response
+    from rotorbeam.analysis.response import response_to_unbalance
 
     def amplitude(speeds):
-        return unbalance_response(
+        return response_to_unbalance(
             rotor, speeds, at=[at], direction=direction, solver=solver
         ).amplitude[:, 0]
 

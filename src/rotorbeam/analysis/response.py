@@ -201,7 +201,6 @@ def _forced(lay: Layout, speeds: np.ndarray, direction: str, solver: SolverName)
     return solution
 
 
-@single_blas_thread
 def unbalance_response(
     rotor: Rotor,
     speeds: object,
@@ -211,6 +210,9 @@ def unbalance_response(
     solver: SolverName = "assembled",
 ) -> ShaftResponse:
     """Unbalance response over an array of spin speeds.
+
+    Warns (:class:`~rotorbeam.errors.RotorbeamWarning`) when no disk carries an
+    unbalance: the response is then zero everywhere.
 
     Parameters
     ----------
@@ -232,6 +234,25 @@ def unbalance_response(
     -------
     ShaftResponse
     """
+    if not any(disk.unbalance != 0 for disk in rotor.disks):
+        warnings.warn(
+            "no disk has an eccentricity: the response is zero everywhere",
+            RotorbeamWarning,
+            stacklevel=2,
+        )
+    return response_to_unbalance(rotor, speeds, at=at, direction=direction, solver=solver)
+
+
+@single_blas_thread
+def response_to_unbalance(
+    rotor: Rotor,
+    speeds: object,
+    *,
+    at: object = None,
+    direction: Direction = "forward",
+    solver: SolverName = "assembled",
+) -> ShaftResponse:
+    """:func:`unbalance_response` without its warning, for the package's own sweeps."""
     speeds = _speeds(speeds)
     _direction_sign(direction)
     lay = layout(rotor)

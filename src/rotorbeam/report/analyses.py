@@ -26,9 +26,11 @@ from rotorbeam.analysis import (
     critical_speeds,
     shaft_response,
     shaft_stresses,
-    unbalance_response,
 )
 from rotorbeam.analysis.modes import shapes_at
+
+# Without the public function's "no unbalance" warning: a report says so in its own words.
+from rotorbeam.analysis.response import response_to_unbalance as unbalance_response
 from rotorbeam.errors import RotorbeamWarning
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
