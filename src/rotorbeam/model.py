@@ -115,6 +115,21 @@ def _bounded(
     return number
 
 
+def _positive(name: str, value: object, unit: str) -> float:
+    number = _number(name, value, unit=unit)
+    if not (0.0 < number < math.inf):
+        raise field_error(name, f"must be positive and finite{_in(unit)}", value=value)
+    return number
+
+
+def _non_negative(name: str, value: object, unit: str, *, allow_inf: bool = False) -> float:
+    number = _number(name, value, unit=unit)
+    upper = "" if allow_inf else " and finite"
+    if number < 0.0 or (number == math.inf and not allow_inf):
+        raise field_error(name, f"must be zero or positive{upper}{_in(unit)}", value=value)
+    return number
+
+
 def _finite(name: str, value: object, unit: str) -> float:
     number = _number(name, value, unit=unit)
     if not math.isfinite(number):
