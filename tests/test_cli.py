@@ -84,7 +84,7 @@ def test_show_prints_stations_and_totals(capsys):
     status, out, _ = run(capsys, "show", MODEL)
     assert status == 0
     assert "length: 1.2 m" in out
-    assert "disk 0" in out and "bearing 2" in out
+    assert "disk 1" in out and "bearing 3" in out and "disk 0" not in out
     assert "fields: 6" in out
 
 
@@ -94,7 +94,7 @@ def test_show_prints_isotropic_bearings(capsys):
     section = out.split("\nbearings\n")[1].split("\n\nstations")[0].splitlines()
     rotor = rb.load_model(MODEL)
     k, c = rotor.bearings[0].k, rotor.bearings[0].c
-    assert section[0] == "bearing 0 at x = 0 m: isotropic"
+    assert section[0] == "bearing 1 at x = 0 m: isotropic"
     assert section[1].split() == ["K", "[N/m]", f"{k:.5g}", "0"]
     assert section[2].split() == ["0", f"{k:.5g}"]
     assert section[3].split() == ["C", "[N", "s/m]", f"{c:.5g}", "0"]
@@ -113,7 +113,7 @@ def test_show_prints_matrices_and_added_mass(capsys, tmp_path):
     status, out, err = run(capsys, "show", str(path))
     assert status == 0 and err == ""
     lines = out.splitlines()
-    start = lines.index("bearing 0 at x = 0 m: anisotropic, cross-coupled")
+    start = lines.index("bearing 1 at x = 0 m: anisotropic, cross-coupled")
     assert [line.split() for line in lines[start + 1 : start + 7]] == [
         ["K", "[N/m]", "2e+07", "1e+06"],
         ["-3e+06", "3e+07"],
@@ -122,9 +122,9 @@ def test_show_prints_matrices_and_added_mass(capsys, tmp_path):
         ["M", "[kg]", "0", "0"],
         ["0", "0.5"],
     ]
-    assert "cross-coupled (kyz, kzy, cyz, czy, myz or mzy != 0): bearing 0" in out
-    assert "kyz != -kzy, and the same for c, m): bearing 0\n" in out
-    station = next(line for line in lines if line.endswith("bearing 0") and "see" in line)
+    assert "cross-coupled (kyz, kzy, cyz, czy, myz or mzy != 0): bearing 1" in out
+    assert "kyz != -kzy, and the same for c, m): bearing 1\n" in out
+    station = next(line for line in lines if line.endswith("bearing 1") and "see" in line)
     assert station.split()[2:6] == ["see", "bearings", "see", "bearings"]
     assert "see bearings: an anisotropic, cross-coupled, added-mass or speed-dependent" in out
 
@@ -137,7 +137,7 @@ def test_show_prints_speed_tables(capsys):
     rotor = rb.load_model(model)
     speeds, matrices = rotor.bearings[1].table()
     head = (
-        f'bearing 1 "NDE journal" at x = 1.495 m: anisotropic, cross-coupled; speed table of '
+        f'bearing 2 "NDE journal" at x = 1.495 m: anisotropic, cross-coupled; speed table of '
         f"{speeds.size} rows, {speeds[0]:.6g} rad/s (2000 rpm) to {speeds[-1]:.6g} rad/s "
         "(14000 rpm) (PCHIP between rows, end rows held outside)"
     )
@@ -147,7 +147,7 @@ def test_show_prints_speed_tables(capsys):
     assert lines[start + 2].split()[2:] == [f"{v:.5g}" for v in matrices[0, 0, 0]]
     assert lines[start + 6] == f"  at {speeds[-1]:.6g} rad/s (14000 rpm):"
     assert lines[start + 8].split() == [f"{v:.5g}" for v in matrices[-1, 0, 1]]
-    assert "cross-coupled (kyz, kzy, cyz, czy, myz or mzy != 0): bearing 0, bearing 1" in out
+    assert "cross-coupled (kyz, kzy, cyz, czy, myz or mzy != 0): bearing 1, bearing 2" in out
 
 
 def test_bad_model_prints_error_and_fails(capsys, tmp_path):
@@ -155,7 +155,7 @@ def test_bad_model_prints_error_and_fails(capsys, tmp_path):
     bad.write_text((EXAMPLES / "kandouci2024.toml").read_text().replace("rho = 7900", "rho = -1"))
     status, out, err = run(capsys, "show", str(bad))
     assert status == 2
-    assert err.strip() == "error: materials.steel.rho = -1: must be positive and finite (in kg/m^3)"
+    assert err.strip() == "error: materials.steel.rho = -1: must lie in [1e-12, 1e+06] (in kg/m^3)"
     assert out == ""
 
 
@@ -246,3 +246,150 @@ def test_campbell_and_modes_json(capsys):
     for mode in modes:
         amplitude = np.hypot(mode["W_real"], mode["W_imag"])
         assert amplitude.max() == pytest.approx(1.0)
+
+
+# --- the one rule at the boundary: one `error:` line, no traceback -------------------
+
+
+def error_lines(err: str) -> list[str]:
+    return [line for line in err.splitlines() if line.startswith("error:")]
+
+
+def test_version(capsys):
+    with pytest.raises(SystemExit) as caught:
+        main(["--version"])
+    assert caught.value.code == 0
+    out = capsys.readouterr().out
+    assert out.strip() == f"rotorbeam {rb.__version__}"
+
+
+def test_unexpected_failure_is_one_line_and_debug_shows_traceback(capsys, monkeypatch):
+    import rotorbeam.io
+
+    def broken(path):
+        raise ZeroDivisionError("float division by zero")
+
+    monkeypatch.setattr(rotorbeam.io, "load_model", broken)
+    status, out, err = run(capsys, "show", MODEL)
+    assert status == 1 and out == ""
+    assert len(err.splitlines()) == 1
+    assert err.startswith("error: internal error (ZeroDivisionError: float division by zero)")
+    assert "--debug" in err and "Traceback" not in err
+    for args in (["--debug", "show", MODEL], ["show", MODEL, "--debug"]):
+        status, _, err = run(capsys, *args)
+        assert status == 1
+        assert "Traceback" in err and "ZeroDivisionError" in err
+        assert len(error_lines(err)) == 1
+
+
+def test_usage_error_is_one_line(capsys):
+    with pytest.raises(SystemExit) as caught:
+        main(["response", MODEL, "--speeds", "0:1:2"])
+    assert caught.value.code == 2
+    err = capsys.readouterr().err
+    assert err.splitlines() == [
+        "error: rotorbeam response: the following arguments are required: --at "
+        "(see rotorbeam response --help)"
+    ]
+
+
+def test_os_error_is_one_line(capsys, monkeypatch):
+    import rotorbeam.io
+
+    def denied(path):
+        raise PermissionError(13, "Permission denied", str(path))
+
+    monkeypatch.setattr(rotorbeam.io, "load_model", denied)
+    status, _, err = run(capsys, "show", MODEL)
+    assert status == 1
+    assert err.splitlines() == [f"error: {MODEL}: Permission denied"]
+
+
+def test_report_into_a_file_is_refused(capsys, tmp_path):
+    existing = tmp_path / "report.html"
+    existing.write_text("not a folder")
+    status, out, err = run(capsys, "report", MODEL, "-o", str(existing))
+    assert status == 2 and out == ""
+    assert err.splitlines() == [
+        f"error: -o {existing}: is a file, not a folder; give a folder for the report"
+    ]
+    status, _, err = run(capsys, "report", MODEL, "-o", str(existing / "sub"))
+    assert status == 2
+    assert err.splitlines() == [
+        f"error: -o {existing / 'sub'}: {existing} is a file, not a folder; give a folder "
+        "for the report"
+    ]
+
+
+def test_position_off_the_shaft_prints_a_plain_number(capsys):
+    status, _, err = run(capsys, "response", MODEL, "--speeds", "100", "--at", "5.0")
+    assert status == 2
+    assert err.splitlines() == [
+        "error: position x = 5.0 m is off the shaft, which runs from 0 to 1.2 m"
+    ]
+
+
+def test_numpy_values_are_shown_plain():
+    with pytest.raises(rb.RotorbeamError) as caught:
+        rb.Disk(x=np.float64(0.1), mass=np.float64(-1.0))
+    assert str(caught.value) == "mass = -1.0: must lie in [0, 1e+09] (in kg)"
+    with pytest.raises(rb.RotorbeamError, match=r"^count = -1:"):
+        rb.critical_speeds(rb.load_model(MODEL), count=np.int64(-1))
+
+
+class _ClosedPipe:
+    """A stdout whose reader has gone away."""
+
+    def write(self, text: str) -> int:
+        raise BrokenPipeError(32, "Broken pipe")
+
+    def flush(self) -> None:
+        raise BrokenPipeError(32, "Broken pipe")
+
+
+def test_broken_pipe_ends_quietly(capsys, monkeypatch):
+    monkeypatch.setattr("sys.stdout", _ClosedPipe())
+    status = main(["show", MODEL])
+    assert status == 141
+    assert capsys.readouterr().err == ""
+
+
+def test_piped_into_head_subprocess():
+    import subprocess
+    import sys
+
+    command = [sys.executable, "-m", "rotorbeam.cli", "response", MODEL]
+    command += ["--speeds", "0:4000:4000", "--at", "0.1"]
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    first = process.stdout.readline()
+    process.stdout.close()  # what `| head -1` does
+    err = process.stderr.read().decode()
+    process.stderr.close()
+    status = process.wait(timeout=120)
+    assert first.startswith(b"unbalance response")
+    assert "Traceback" not in err and "BrokenPipeError" not in err
+    assert status in (0, 141)
+
+
+def test_warnings_are_one_line_each(capsys, tmp_path):
+    from test_io import BASE, millimetres
+
+    path = tmp_path / "mm.toml"
+    path.write_text(millimetres(BASE))
+    status, out, err = run(capsys, "show", str(path))
+    assert status == 0 and "segments" in out
+    lines = err.splitlines()
+    assert len(lines) == 3 and all(line.startswith("warning: ") for line in lines)
+    assert lines[0] == (
+        "warning: the shaft is 1000 m long (over 100 m): lengths are in m; were they given in mm?"
+    )
+
+
+def test_response_without_unbalance_warns(capsys, tmp_path):
+    path = tmp_path / "balanced.toml"
+    path.write_text((EXAMPLES / "kandouci2024.toml").read_text().replace("eccentricity", "# e"))
+    status, out, err = run(capsys, "response", str(path), "--speeds", "100", "--at", "0.1")
+    assert status == 0 and out
+    assert err.splitlines() == [
+        "warning: no disk has an eccentricity: the response is zero everywhere"
+    ]

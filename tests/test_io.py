@@ -3,9 +3,11 @@ field, the value and what is allowed; good files round-trip."""
 
 from __future__ import annotations
 
+import codecs
 import importlib.util
 import math
 import tomllib
+import warnings
 
 import numpy as np
 import pytest
@@ -79,19 +81,19 @@ def test_base_model_loads():
         (
             "length = 0.5\ndiameter = 0.04\n",
             "diameter = 0.04\n",
-            "segments[0].length: missing; this key is required",
+            "segments[1].length: missing; this key is required",
         ),
         (
             "length = 0.5\ndiameter = 0.04\n",
             "lenght = 0.5\ndiameter = 0.04\n",
-            "segments[0].lenght: unknown key; allowed here: diameter, inner_diameter, length, "
+            "segments[1].lenght: unknown key; allowed here: diameter, inner_diameter, length, "
             "material, shear_coefficient",
         ),
-        ("Jp = 0.02\n", "", "disks[0].Jp: missing; this key is required"),
+        ("Jp = 0.02\n", "", "disks[1].Jp: missing; this key is required"),
         (
             "k = 1e7\nc = 100",
             "",
-            "bearings[0]: a bearing needs coefficients: k (and c), matrix entries",
+            "bearings[1]: a bearing needs coefficients: k (and c), matrix entries",
         ),
         ('beam = "timoshenko"', 'beam = "timoshenko"\nsolver = 1', "model.solver: unknown key"),
         ("[materials.steel]", "[material.steel]", "material: unknown key"),
@@ -99,19 +101,23 @@ def test_base_model_loads():
         (
             "length = 0.5\ndiameter = 0.04",
             "length = 0.0\ndiameter = 0.04",
-            "segments[0].length = 0.0: must be positive and finite (in m)",
+            "segments[1].length = 0.0: must lie in [1e-06, 10000] (in m)",
         ),
         (
             "diameter = 0.04",
             "diameter = -0.04",
-            "segments[0].diameter = -0.04: must be positive and finite (in m)",
+            "segments[1].diameter = -0.04: must lie in [1e-06, 10000] (in m)",
         ),
         (
             "rho = 7900",
             "rho = 0",
-            "materials.steel.rho = 0: must be positive and finite (in kg/m^3)",
+            "materials.steel.rho = 0: must lie in [1e-12, 1e+06] (in kg/m^3)",
         ),
-        ("E = 210e9", "E = -210e9", "materials.steel.E = -210000000000.0: must be positive"),
+        (
+            "E = 210e9",
+            "E = -210e9",
+            "materials.steel.E = -210000000000.0: must lie in [1000, 1e+18] (in Pa)",
+        ),
         (
             "rho = 7900",
             'rho = "7900"',
@@ -126,25 +132,25 @@ def test_base_model_loads():
         (
             "inner_diameter = 0.01",
             "inner_diameter = 0.03",
-            "segments[1].inner_diameter = 0.03: must be smaller than the outer diameter 0.03 m",
+            "segments[2].inner_diameter = 0.03: must be smaller than the outer diameter 0.03 m",
         ),
         (
             "inner_diameter = 0.01",
             "inner_diameter = -0.01",
-            "segments[1].inner_diameter = -0.01: must be zero or positive and finite (in m)",
+            "segments[2].inner_diameter = -0.01: must lie in [0, 10000] (in m)",
         ),
         # items off the shaft
-        ("x = 0.5\n", "x = 1.2\n", "disks[0].x = 1.2: is off the shaft, which runs from 0 to 1 m"),
+        ("x = 0.5\n", "x = 1.2\n", "disks[1].x = 1.2: is off the shaft, which runs from 0 to 1 m"),
         (
             "x = 0.0\n",
             "x = -0.1\n",
-            "bearings[0].x = -0.1: is off the shaft, which runs from 0 to 1 m",
+            "bearings[1].x = -0.1: is off the shaft, which runs from 0 to 1 m",
         ),
         # unknown material
         (
             'material = "steel"\nshear',
             'material = "titanium"\nshear',
-            "segments[1].material = 'titanium': unknown material; defined: 'steel'",
+            "segments[2].material = 'titanium': unknown material; defined: 'steel'",
         ),
         # materials need exactly two of E, G, nu, and a Poisson ratio in (-1, 0.5)
         ("nu = 0.3\n", "", "materials.steel: give exactly two of E, G, nu (got E)"),
@@ -169,38 +175,38 @@ def test_base_model_loads():
         (
             "k = 1e7\nc = 100",
             "k = -1e7\nc = 100",
-            "bearings[0].k = -10000000.0: must be zero or positive (in N/m)",
+            "bearings[1].k = -10000000.0: must lie in [0, 1e+15] (in N/m) or be inf (rigid)",
         ),
         (
             "c = 100",
             "c = -100",
-            "bearings[0].c = -100: must be zero or positive and finite (in N s/m)",
+            "bearings[1].c = -100: must lie in [0, 1e+12] (in N s/m)",
         ),
         (
             "mass = 5.0",
             "mass = -5.0",
-            "disks[0].mass = -5.0: must be zero or positive and finite (in kg)",
+            "disks[1].mass = -5.0: must lie in [0, 1e+09] (in kg)",
         ),
         (
             "Jd = 0.01",
             "Jd = -0.01",
-            "disks[0].Jd = -0.01: must be zero or positive and finite (in kg m^2)",
+            "disks[1].Jd = -0.01: must lie in [0, 1e+09] (in kg m^2)",
         ),
         (
             "Jp = 0.02",
             "Jp = -0.02",
-            "disks[0].Jp = -0.02: must be zero or positive and finite (in kg m^2)",
+            "disks[1].Jp = -0.02: must lie in [0, 1e+09] (in kg m^2)",
         ),
         (
             "eccentricity = 1e-5",
             "eccentricity = -1e-5",
-            "disks[0].eccentricity = -1e-05: must be zero or positive and finite (in m)",
+            "disks[1].eccentricity = -1e-05: must lie in [0, 1e+12] (in m)",
         ),
         # the shear coefficient
         (
             "shear_coefficient = 0.75",
             "shear_coefficient = 1.5",
-            "segments[1].shear_coefficient = 1.5: must lie in (0, 1]",
+            "segments[2].shear_coefficient = 1.5: must lie in [0.001, 1]",
         ),
         # model options
         ('beam = "timoshenko"', 'beam = "bernoulli"', "model.beam = 'bernoulli': must be one of"),
@@ -213,7 +219,7 @@ def test_base_model_loads():
         (
             "[[bearings]]\nx = 0.0",
             "[analysis]\nmodes = 0\n\n[[bearings]]\nx = 0.0",
-            "analysis.modes = 0: must be an integer >= 1",
+            "analysis.modes = 0: must be an integer from 1 to 100",
         ),
         (
             "[[bearings]]\nx = 0.0",
@@ -223,10 +229,10 @@ def test_base_model_loads():
         (
             "[[bearings]]\nx = 0.0",
             "[analysis]\nallowable_stress = -1.0\n\n[[bearings]]\nx = 0.0",
-            "analysis.allowable_stress = -1.0: must be positive and finite (in Pa)",
+            "analysis.allowable_stress = -1.0: must lie in [1000, 1e+15] (in Pa)",
         ),
         # booleans are not numbers
-        ("mass = 5.0", "mass = true", "disks[0].mass = True: must be a number (in kg)"),
+        ("mass = 5.0", "mass = true", "disks[1].mass = True: must be a number (in kg)"),
     ],
 )
 def test_rule_rejects_bad_input(old, new, message):
@@ -271,9 +277,9 @@ def test_error_carries_path_value_and_allowed():
     with pytest.raises(rb.RotorbeamError) as caught:
         load(BASE.replace("diameter = 0.04", "diameter = -0.04", 1))
     error = caught.value
-    assert error.path == "segments[0].diameter"
+    assert error.path == "segments[1].diameter"
     assert error.value == -0.04
-    assert error.allowed == "must be positive and finite (in m)"
+    assert error.allowed == "must lie in [1e-06, 10000] (in m)"
     assert isinstance(error, ValueError)
 
 
@@ -290,6 +296,66 @@ def test_missing_file(tmp_path):
     with pytest.raises(rb.RotorbeamError) as caught:
         rb.load_model(tmp_path / "nowhere.toml")
     assert "cannot read the model file" in str(caught.value)
+
+
+@pytest.mark.parametrize(
+    ("raw", "offset"),
+    [
+        (BASE.replace("test rotor", "caf\u00e9").encode("latin-1"), BASE.index("test rotor") + 3),
+        (BASE.encode("utf-16"), 0),
+        (b"\xff" + BASE.encode(), 0),
+        (BASE.encode()[:40] + b"\xff" + BASE.encode()[40:], 40),
+        (codecs.BOM_UTF8 + b"[model]\nname = 'a\xe9'\n", 3 + 17),
+    ],
+    ids=["latin-1", "utf-16", "leading-ff", "stray-ff", "bom-then-latin-1"],
+)
+def test_not_utf8_names_file_and_byte(tmp_path, raw, offset):
+    path = tmp_path / "model.toml"
+    path.write_bytes(raw)
+    with pytest.raises(rb.RotorbeamError) as caught:
+        rb.load_model(path)
+    message = str(caught.value)
+    assert message.startswith(f"{path}: not UTF-8 text at byte {offset} (")
+    assert message.endswith("save the model file as UTF-8")
+
+
+def test_utf8_byte_order_mark_is_accepted(tmp_path):
+    path = tmp_path / "model.toml"
+    path.write_bytes(codecs.BOM_UTF8 + BASE.encode())
+    assert rb.load_model(path).name == "test rotor"
+
+
+@pytest.mark.parametrize("nested", ["[" * 5000 + "]" * 5000, "{a = " * 5000 + "1" + "}" * 5000])
+def test_nested_too_deeply(tmp_path, nested):
+    path = tmp_path / "deep.toml"
+    path.write_text(BASE + f"\n[extra]\nvalue = {nested}\n")
+    with pytest.raises(rb.RotorbeamError) as caught:
+        rb.load_model(path)
+    assert str(caught.value) == f"{path}: arrays or inline tables nested too deeply"
+
+
+def test_integer_with_too_many_digits(tmp_path):
+    path = tmp_path / "digits.toml"
+    path.write_text(BASE.replace("length = 0.5", "length = 1" + "0" * 5000, 1))
+    with pytest.raises(rb.RotorbeamError) as caught:
+        rb.load_model(path)
+    assert str(caught.value).startswith(f"{path}: not a usable TOML file:")
+
+
+def test_integer_too_large_for_a_float():
+    with pytest.raises(rb.RotorbeamError) as caught:
+        load(BASE.replace("length = 0.5", "length = 1" + "0" * 400, 1))
+    assert str(caught.value) == (
+        "segments[1].length = an integer of 401 digits: too large to be a number (in m)"
+    )
+    assert caught.value.path == "segments[1].length"
+
+
+def test_odd_keys_are_quoted_on_one_line():
+    with pytest.raises(rb.RotorbeamError) as caught:
+        load(BASE.replace("[model]\n", '[model]\n"a\\nb" = 1\n'))
+    assert str(caught.value).startswith('model."a\\nb": unknown key;')
+    assert "\n" not in str(caught.value)
 
 
 def test_rigid_bearing_written_as_inf():
@@ -369,49 +435,49 @@ def test_allow_negative_loads():
     [
         (
             "kzz = 2e7\nkyy = 2e7\nk = 1e7\n",
-            "bearings[1].k = 10000000.0: the isotropic k cannot be combined with the matrix "
+            "bearings[2].k = 10000000.0: the isotropic k cannot be combined with the matrix "
             "entries kyy, kzz: give one form",
         ),
         (
             "kyy = 2e7\ncyy = -1.0\n",
-            "bearings[1].cyy = -1.0: a direct coefficient must be zero or positive (in N s/m); "
+            "bearings[2].cyy = -1.0: a direct coefficient must be zero or positive (in N s/m); "
             "set allow_negative = true",
         ),
         (
             "kyy = 2e7\nkxx = 1.0\n",
-            "bearings[1].kxx: unknown key; allowed here: allow_negative, c,",
+            "bearings[2].kxx: unknown key; allowed here: allow_negative, c,",
         ),
-        ("name = 'NDE'\n", "bearings[1]: a bearing needs coefficients"),
+        ("name = 'NDE'\n", "bearings[2]: a bearing needs coefficients"),
         (
             "speeds = [1.0, 2.0]\nkyy = [1e7, 2e7, 3e7]\n",
-            "bearings[1].kyy = [10000000.0, 20000000.0, 30000000.0]: has 3 values but speeds has 2",
+            "bearings[2].kyy = [10000000.0, 20000000.0, 30000000.0]: has 3 values but speeds has 2",
         ),
         (
             "speeds = [2.0, 1.0]\nkyy = [1e7, 2e7]\n",
-            "bearings[1].speeds = [2.0, 1.0]: must be strictly increasing",
+            "bearings[2].speeds = [2.0, 1.0]: must be strictly increasing",
         ),
         (
             "kyy = 2e7\nallow_negative = 1\n",
-            "bearings[1].allow_negative = 1: must be true or false",
+            "bearings[2].allow_negative = 1: must be true or false",
         ),
         (
             'table = "t.csv"\nspeeds = [1.0, 2.0]\n',
-            "bearings[1].table = 't.csv': cannot be combined with speeds: give the coefficients "
+            "bearings[2].table = 't.csv': cannot be combined with speeds: give the coefficients "
             "either in the CSV table or in the model file",
         ),
         (
             'table = "t.csv"\nkyy = 1e7\nk = 1e7\n',
-            "bearings[1].table = 't.csv': cannot be combined with kyy, k:",
+            "bearings[2].table = 't.csv': cannot be combined with kyy, k:",
         ),
         (
             "table = 3\n",
-            "bearings[1].table = 3: must be the name of a CSV file, relative to the model file's "
+            "bearings[2].table = 3: must be the name of a CSV file, relative to the model file's "
             "folder",
         ),
     ],
 )
 def test_bearing_rule_rejects_bad_input(text, message):
-    # The first bearing is bearings[0], as in every other message of the loader.
+    # The second bearing is bearings[2]: numbered from 1, as everywhere a person reads them.
     with pytest.raises(rb.RotorbeamError) as caught:
         load(with_bearing(text))
     assert str(caught.value).startswith(message), str(caught.value)
@@ -497,7 +563,7 @@ def test_csv_bad_unit(tmp_path):
     message = csv_error(tmp_path, "speed [rpm], kyy [lbf/ft]\n1, 1\n2, 2\n")
     path = tmp_path / "journal.csv"
     assert message == (
-        f"bearings[1].table = 'journal.csv': {path}, line 1, column 2 ('kyy [lbf/ft]'): unit "
+        f"bearings[2].table = 'journal.csv': {path}, line 1, column 2 ('kyy [lbf/ft]'): unit "
         "'lbf/ft' is not accepted for stiffness; allowed: N/m, N/mm, MN/m, lbf/in"
     )
 
@@ -591,7 +657,7 @@ def test_csv_bad_unit(tmp_path):
 def test_csv_errors_name_file_line_and_column(tmp_path, csv, where, what):
     message = csv_error(tmp_path, csv)
     path = tmp_path / "journal.csv"
-    prefix = f"bearings[1].table = 'journal.csv': {path}"
+    prefix = f"bearings[2].table = 'journal.csv': {path}"
     expected = f"{prefix}, {where}: {what}" if where else f"{prefix}: {what}"
     assert message.startswith(expected), message
 
@@ -605,7 +671,7 @@ def test_csv_negative_direct_coefficient_with_allow_negative(tmp_path):
 def test_csv_option_error_names_the_bearing(tmp_path):
     with pytest.raises(rb.RotorbeamError) as caught:
         csv_model(tmp_path, CSV, "name = 3\n")
-    assert str(caught.value) == "bearings[1].name = 3: must be a string"
+    assert str(caught.value) == "bearings[2].name = 3: must be a string"
 
 
 def test_csv_missing_file(tmp_path):
@@ -614,7 +680,7 @@ def test_csv_missing_file(tmp_path):
     with pytest.raises(rb.RotorbeamError) as caught:
         rb.load_model(path)
     assert str(caught.value).startswith(
-        f"bearings[1].table = 'nowhere.csv': {tmp_path / 'nowhere.csv'}: cannot read the "
+        f"bearings[2].table = 'nowhere.csv': {tmp_path / 'nowhere.csv'}: cannot read the "
         "bearing table"
     )
 
@@ -714,3 +780,42 @@ def test_journal_bearing_example_is_reproducible():
     # Short-bearing theory at a fixed load: the journal lifts towards the centre.
     eccentricity = [row["eccentricity"] for row in tool.rows(drive_end)]
     assert 0.1 < eccentricity[-1] < eccentricity[0] < 0.6
+
+
+# --- plausibility: legal values that are almost certainly a unit slip --------------------
+
+
+@pytest.mark.parametrize("path", sorted(EXAMPLES.glob("*.toml")), ids=lambda p: p.name)
+def test_examples_load_without_warnings(path):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        rb.load_model(path)
+
+
+def millimetres(text: str) -> str:
+    """BASE with every length written in mm by mistake."""
+    for key in ("length", "diameter", "inner_diameter", "x"):
+        for value in ("0.5", "0.04", "0.03", "0.01", "0.0", "1.0"):
+            text = text.replace(f"\n{key} = {value}\n", f"\n{key} = {float(value) * 1000:g}\n")
+    return text
+
+
+def test_a_model_in_millimetres_warns_of_each_slip():
+    with pytest.warns(rb.RotorbeamWarning) as caught:
+        rotor = load(millimetres(BASE))
+    assert rotor.length == 1000.0
+    messages = [str(w.message) for w in caught]
+    assert messages == [
+        "the shaft is 1000 m long (over 100 m): lengths are in m; were they given in mm?",
+        "segments[1].diameter = 40 m (and 1 more segments) is over 10 m: diameters are in m; "
+        "were they given in mm?",
+        f"the rotor's mass is {rotor.mass:g} kg (over 1e+06 kg): masses are in kg, densities "
+        "in kg/m^3 and lengths in m; was one given in other units?",
+    ]
+
+
+def test_a_heavy_disk_warns_of_the_mass():
+    with pytest.warns(
+        rb.RotorbeamWarning, match=r"^the rotor's mass is 2.00001e\+06 kg \(over 1e\+06 kg\)"
+    ):
+        load(BASE.replace("mass = 5.0", "mass = 2e6"))

@@ -11,11 +11,13 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 import time
+import traceback
 import warnings
 from collections.abc import Callable, Sequence
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NoReturn
 
 import numpy as np
 
@@ -110,7 +112,7 @@ def _cmd_show(args: argparse.Namespace) -> None:
     print()
     print("segments")
     rows = []
-    for i, s in enumerate(rotor.segments):
+    for i, s in enumerate(rotor.segments, start=1):
         rows.append(
             [
                 i,
@@ -157,12 +159,12 @@ def _cmd_show(args: argparse.Namespace) -> None:
         what = []
         if lay.segment_ends[j]:
             what.append("segment end" if j not in (0, lay.n_stations - 1) else "shaft end")
-        what += [f"disk {i}" for i in lay.disks[j]]
-        what += [f"bearing {i}" for i in lay.bearings[j]]
+        what += [f"disk {i + 1}" for i in lay.disks[j]]
+        what += [f"bearing {i + 1}" for i in lay.bearings[j]]
         k, c = _station_support([rotor.bearings[i] for i in lay.bearings[j]])
         rows.append(
             [
-                j,
+                j + 1,
                 float(x),
                 math.inf if lay.rigid[j] else k,
                 c,
@@ -252,10 +254,11 @@ def _speed(value: float) -> str:
     return f"{value:.6g} rad/s ({value / RPM:.6g} rpm)"
 
 
-def _bearing_lines(index: int, bearing: Bearing) -> list[str]:
-    """One bearing of ``show``: where, what kind, its matrices (a table: first and last row)."""
+def _bearing_lines(number: int, bearing: Bearing) -> list[str]:
+    """One bearing of ``show`` (numbered from 1): where, what kind, its matrices (a
+    table: first and last row)."""
     name = f' "{bearing.name}"' if bearing.name else ""
-    head = f"bearing {index}{name} at x = {bearing.x:.6g} m"
+    head = f"bearing {number}{name} at x = {bearing.x:.6g} m"
     speeds, matrices = bearing.table()
     kind = "isotropic" if bearing.isotropic else "anisotropic"
     if _cross_coupled(bearing):
@@ -275,10 +278,11 @@ def _bearing_lines(index: int, bearing: Bearing) -> list[str]:
 def _bearings_section(rotor: Rotor) -> list[str]:
     """Every bearing's matrices, then which supports are anisotropic and cross-coupled."""
     lines: list[str] = []
-    for index, bearing in enumerate(rotor.bearings):
-        lines += _bearing_lines(index, bearing)
-    anisotropic = [f"bearing {i}" for i, b in enumerate(rotor.bearings) if not b.isotropic]
-    coupled = [f"bearing {i}" for i, b in enumerate(rotor.bearings) if _cross_coupled(b)]
+    for number, bearing in enumerate(rotor.bearings, start=1):
+        lines += _bearing_lines(number, bearing)
+    numbered = list(enumerate(rotor.bearings, start=1))
+    anisotropic = [f"bearing {i}" for i, b in numbered if not b.isotropic]
+    coupled = [f"bearing {i}" for i, b in numbered if _cross_coupled(b)]
     lines.append(
         "anisotropic (K_c, C_c or M_c != 0: kyy != kzz or kyz != -kzy, and the same for c, m): "
         + (", ".join(anisotropic) or "none")
@@ -542,16 +546,17 @@ def _cmd_campbell(args: argparse.Namespace) -> None:
     }
 
     def table() -> str:
-        headers = ["speed [rad/s]"] + [
-            f"{d[0].upper()}{sum(1 for x in result.direction[: b + 1] if x == d)} [rad/s]"
+        labels = [
+            f"{d[0].upper()}{sum(1 for x in result.direction[: b + 1] if x == d)}"
             for b, d in enumerate(result.direction)
         ]
+        headers = ["speed [rad/s]"] + [f"{label} [rad/s]" for label in labels]
         rows = [
             [float(result.speed[k])] + [float(v) for v in result.frequency[k]]
             for k in range(result.speed.size)
         ]
         crossings = "\n".join(
-            f"  {c.direction} branch {c.branch}: critical speed {c.speed:.6g} rad/s, "
+            f"  branch {labels[c.branch]}: critical speed {c.speed:.6g} rad/s, "
             f"log dec {c.log_dec:.4g}"
             for c in result.crossings
         )
@@ -691,10 +696,24 @@ def _report_summary(data, index) -> str:
     return "\n".join(lines)
 
 
+def _check_folder(output: str) -> None:
+    """Refuse an output folder that cannot be one, before any work is done."""
+    from pathlib import Path
+
+    path = Path(output)
+    for place in (path, *path.parents):
+        if place.exists() and not place.is_dir():
+            what = "is a file" if place == path else f"{place} is a file"
+            raise RotorbeamError(f"-o {output}: {what}, not a folder; give a folder for the report")
+        if place.exists():
+            return
+
+
 def _cmd_report(args: argparse.Namespace) -> None:
     from rotorbeam.report import build_report
     from rotorbeam.report.analyses import with_analysis
 
+    _check_folder(args.output)
     rotor = with_analysis(_load(args), speed_points=args.speed_points, modes=args.modes)
     bar = _ProgressBar()
     try:
@@ -709,16 +728,47 @@ def _cmd_report(args: argparse.Namespace) -> None:
 # --- parser -----------------------------------------------------------------
 
 
+def _version() -> str:
+    """The installed distribution's version, else the package's ``__version__``."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("rotorbeam")
+    except PackageNotFoundError:
+        from rotorbeam import __version__
+
+        return __version__
+
+
+class _Parser(argparse.ArgumentParser):
+    """Usage errors as one ``error:`` line too, pointing at ``--help``."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"error: {self.prog}: {_one_line(message)} (see {self.prog} --help)\n")
+
+
+def _debug(p: argparse.ArgumentParser, default: object) -> None:
+    p.add_argument(
+        "--debug",
+        action="store_true",
+        default=default,
+        help="show the traceback of a failure",
+    )
+
+
 def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="rotorbeam",
         description="Exact rotordynamics of multi-step Timoshenko rotors (no mesh).",
     )
+    parser.add_argument("--version", action="version", version=f"rotorbeam {_version()}")
+    _debug(parser, False)
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     def command(name: str, run: Callable[[argparse.Namespace], None], help: str):
         p = sub.add_parser(name, help=help, description=help)
         p.add_argument("model", help="model file (TOML, SI units)")
+        _debug(p, argparse.SUPPRESS)  # after the command too, without undoing one before it
         p.set_defaults(run=run)
         return p
 
@@ -819,19 +869,76 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _one_line(text: str) -> str:
+    """``text`` on one line: its lines joined, blank ones dropped."""
+    return " ".join(line.strip() for line in str(text).splitlines() if line.strip())
+
+
+def _describe(error: BaseException) -> tuple[str, int]:
+    """The ``error:`` line and exit status for an exception that ended a command."""
+    if isinstance(error, RotorbeamError):
+        return str(error), 2
+    if isinstance(error, OSError):
+        where = f"{error.filename}: " if error.filename else ""
+        return f"{where}{error.strerror or error}", 1
+    if isinstance(error, MemoryError):
+        return "out of memory: try fewer speeds or a smaller model", 1
+    name = type(error).__name__
+    return (
+        f"internal error ({name}: {error}); please report it with the model file "
+        "(rerun with --debug for the traceback)",
+        1,
+    )
+
+
+def _quiet_stdout() -> None:
+    """Point stdout at devnull after a broken pipe, so that exiting does not fail again."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):  # no file descriptor (captured output)
+        pass
+
+
+def _print_warnings(caught: list[warnings.WarningMessage]) -> None:
+    seen: set[str] = set()
+    for warning in caught:
+        text = _one_line(str(warning.message))
+        if text not in seen:
+            seen.add(text)
+            print(f"warning: {text}", file=sys.stderr)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; returns the exit status."""
+    """Run the command line; returns the exit status.
+
+    Every failure ends as one line ``error: ...`` on stderr and a non-zero status
+    (2 for bad input, 1 for anything else; ``--debug`` adds the traceback); every
+    warning is one line ``warning: ...``. Output piped into a program that stops
+    reading (``| head``) ends quietly.
+    """
     parser = _parser()
     args = parser.parse_args(argv)
     try:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", RotorbeamWarning)
-            args.run(args)
-        for warning in caught:
-            print(f"warning: {warning.message}", file=sys.stderr)
-    except RotorbeamError as error:
-        print(f"error: {error}", file=sys.stderr)
-        return 2
+            try:
+                args.run(args)
+                sys.stdout.flush()
+            finally:
+                _print_warnings(caught)
+    except BrokenPipeError:
+        _quiet_stdout()
+        return 141  # 128 + SIGPIPE, as the shell reports a command killed by a broken pipe
+    except KeyboardInterrupt:
+        print("error: interrupted", file=sys.stderr)
+        return 130
+    except Exception as error:  # the one rule at the boundary: no traceback unless asked
+        if getattr(args, "debug", False):
+            traceback.print_exc()
+        message, status = _describe(error)
+        print(f"error: {_one_line(message)}", file=sys.stderr)
+        return status
     return 0
 
 

@@ -67,20 +67,33 @@ interpolated by PCHIP; outside they are held at the end rows, with a warning.
     allowable_stress = 410e6      # Pa
 
 Every error names the field the way the file does (``segments[3].diameter``),
-the value and what is allowed.
+the value and what is allowed. Tables and array items are numbered from 1, as a person
+counts them: ``segments[1]`` is the first ``[[segments]]`` table.
 """
 
 from __future__ import annotations
 
+import codecs
+import json
 import math
 import re
 import tomllib
+import warnings
 from pathlib import Path
 from typing import Any
 
 from rotorbeam.bearing_table import BearingTable, read_bearing_table
-from rotorbeam.errors import RotorbeamError, field_error, field_path
-from rotorbeam.model import COEFFICIENT_KEYS, Analysis, Bearing, Disk, Material, Rotor, Segment
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error, field_path
+from rotorbeam.model import (
+    COEFFICIENT_KEYS,
+    Analysis,
+    Bearing,
+    Disk,
+    Material,
+    Rotor,
+    Segment,
+    implausible,
+)
 
 __all__ = ["load_model", "parse_model", "dump_model"]
 
@@ -95,6 +108,7 @@ _BEARING_REQUIRED = {"x"}
 #: The keys that give a bearing's coefficients; ``table`` excludes the others.
 _BEARING_COEFFICIENTS = {"k", "c", "table", *COEFFICIENT_KEYS}
 _BEARING = _BEARING_REQUIRED | _BEARING_COEFFICIENTS | {"speeds", "allow_negative", "name"}
+_BARE_KEY = re.compile(r"[A-Za-z0-9_-]{1,60}")
 _ANALYSIS = {"speed_range", "speed_points", "modes", "operating_range", "allowable_stress"}
 
 
@@ -117,14 +131,33 @@ def load_model(path: str | Path) -> Rotor:
     """
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        raw = path.read_bytes()
     except OSError as error:
         raise RotorbeamError(f"{path}: cannot read the model file ({error.strerror})") from None
+    return parse_model(_parse_toml(_decode(raw, path), path), base=path.parent)
+
+
+def _decode(raw: bytes, path: Path) -> str:
+    """The text of a model file: UTF-8, with or without a byte-order mark."""
+    start = len(codecs.BOM_UTF8) if raw.startswith(codecs.BOM_UTF8) else 0
     try:
-        data = tomllib.loads(text)
+        return raw[start:].decode("utf-8")
+    except UnicodeDecodeError as error:
+        raise RotorbeamError(
+            f"{path}: not UTF-8 text at byte {start + error.start} "
+            f"({raw[start + error.start : start + error.end]!r}); save the model file as UTF-8"
+        ) from None
+
+
+def _parse_toml(text: str, path: Path) -> dict[str, Any]:
+    try:
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
         raise RotorbeamError(f"{path}: not valid TOML: {error}") from None
-    return parse_model(data, base=path.parent)
+    except RecursionError:
+        raise RotorbeamError(f"{path}: arrays or inline tables nested too deeply") from None
+    except ValueError as error:  # an integer beyond Python's limit of digits
+        raise RotorbeamError(f"{path}: not a usable TOML file: {error}") from None
 
 
 def _table(data: Any, path: str) -> dict[str, Any]:
@@ -133,12 +166,17 @@ def _table(data: Any, path: str) -> dict[str, Any]:
     return data
 
 
+def _key(key: str) -> str:
+    """A key as a path shows it: bare if TOML allows it bare, else quoted (one line)."""
+    return key if _BARE_KEY.fullmatch(key) else json.dumps(key)
+
+
 def _check_keys(table: dict[str, Any], path: str, allowed: set[str], required: set[str]) -> None:
     prefix = f"{path}." if path else ""
     for key in table:
         if key not in allowed:
             raise field_error(
-                f"{prefix}{key}", f"unknown key; allowed here: {', '.join(sorted(allowed))}"
+                f"{prefix}{_key(key)}", f"unknown key; allowed here: {', '.join(sorted(allowed))}"
             )
     for key in sorted(required):
         if key not in table:
@@ -149,8 +187,8 @@ def _array_of_tables(data: dict[str, Any], name: str) -> list[dict[str, Any]]:
     items = data.get(name, [])
     if not isinstance(items, list):
         raise field_error(name, f"must be an array of tables ([[{name}]])", value=items)
-    for index, item in enumerate(items):
-        _table(item, f"{name}[{index}]")
+    for number, item in enumerate(items, start=1):
+        _table(item, f"{name}[{number}]")
     return items
 
 
@@ -168,6 +206,12 @@ def parse_model(data: dict[str, Any], *, base: str | Path | None = None) -> Roto
     Returns
     -------
     Rotor
+
+    Warns
+    -----
+    RotorbeamWarning
+        For a legal value that is almost certainly a unit slip
+        (:func:`rotorbeam.model.implausible`).
     """
     data = _table(data, "model file")
     _check_keys(data, "", _TOP, {"materials", "segments"})
@@ -183,7 +227,7 @@ def parse_model(data: dict[str, Any], *, base: str | Path | None = None) -> Roto
         raise field_error("materials", "define at least one material")
     materials: dict[str, Material] = {}
     for key, entry in materials_table.items():
-        path = f"materials.{key}"
+        path = f"materials.{_key(key)}"
         entry = _table(entry, path)
         _check_keys(entry, path, _MATERIAL, {"rho"})
         with field_path(path):
@@ -192,8 +236,8 @@ def parse_model(data: dict[str, Any], *, base: str | Path | None = None) -> Roto
             )
 
     segments = []
-    for index, entry in enumerate(_array_of_tables(data, "segments")):
-        path = f"segments[{index}]"
+    for number, entry in enumerate(_array_of_tables(data, "segments"), start=1):
+        path = f"segments[{number}]"
         _check_keys(entry, path, _SEGMENT, _SEGMENT_REQUIRED)
         material = entry["material"]
         if not isinstance(material, str) or material not in materials:
@@ -215,15 +259,15 @@ def parse_model(data: dict[str, Any], *, base: str | Path | None = None) -> Roto
         raise field_error("segments", "the shaft needs at least one [[segments]] table")
 
     disks = []
-    for index, entry in enumerate(_array_of_tables(data, "disks")):
-        path = f"disks[{index}]"
+    for number, entry in enumerate(_array_of_tables(data, "disks"), start=1):
+        path = f"disks[{number}]"
         _check_keys(entry, path, _DISK, _DISK_REQUIRED)
         with field_path(path):
             disks.append(Disk(**entry))
 
     bearings = [
-        _bearing(entry, f"bearings[{index}]", base)
-        for index, entry in enumerate(_array_of_tables(data, "bearings"))
+        _bearing(entry, f"bearings[{number}]", base)
+        for number, entry in enumerate(_array_of_tables(data, "bearings"), start=1)
     ]
 
     analysis_table = _table(data.get("analysis", {}), "analysis")
@@ -237,7 +281,7 @@ def parse_model(data: dict[str, Any], *, base: str | Path | None = None) -> Roto
     if "shaft_gyroscopic" in model:
         options["shaft_gyroscopic"] = model["shaft_gyroscopic"]
     try:
-        return Rotor(
+        rotor = Rotor(
             segments=segments,
             disks=disks,
             bearings=bearings,
@@ -251,6 +295,9 @@ def parse_model(data: dict[str, Any], *, base: str | Path | None = None) -> Roto
         if error.path in ("beam", "shaft_gyroscopic"):
             raise error.with_prefix("model") from None
         raise
+    for note in implausible(rotor):
+        warnings.warn(note, RotorbeamWarning, stacklevel=2)
+    return rotor
 
 
 def _bearing(entry: dict[str, Any], path: str, base: str | Path | None) -> Bearing:

@@ -4,8 +4,9 @@ A :class:`Rotor` is a shaft of uniform :class:`Segment` s laid end to end from
 ``x = 0``, carrying rigid :class:`Disk` s and resting on viscoelastic
 :class:`Bearing` s (isotropic, anisotropic, cross-coupled or speed-dependent) at any axial positions. Every object checks itself when it is
 built and raises :class:`~rotorbeam.errors.RotorbeamError` naming the field, the
-value and what is allowed. Nothing here is ever modified after construction:
-``dataclasses.replace`` or :meth:`Rotor.with_options` give changed copies.
+value and what is allowed; items are numbered from 1 (``disks[1]`` is the first
+disk). Nothing here is ever modified after construction: ``dataclasses.replace``
+or :meth:`Rotor.with_options` give changed copies.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ import numpy as np
 from rotorbeam.errors import RotorbeamError, field_error
 
 __all__ = [
+    "implausible",
     "BeamModel",
     "Material",
     "Segment",
@@ -35,11 +37,54 @@ BEAM_MODELS: tuple[str, ...] = get_args(BeamModel)
 #: Two axial positions closer than this fraction of the shaft length are one station.
 POSITION_TOLERANCE = 1e-9
 
+# The validity range of the inputs, SI units: wide enough for any real machine from a
+# dental drill to a turbine-generator set, narrow enough that no product the solvers
+# form (d^4, rho S L, k L^3 / (E I), ...) can overflow or underflow. Values outside are
+# refused, naming the field, the value and the range (README: "Valid inputs and warnings").
+
+#: Segment lengths and diameters and the wall (d - d_in) / 2 of a hollow one, m.
+LENGTH_RANGE = (1e-6, 1e4)
+#: Young's and shear moduli, Pa (up to 1e18: a shaft made "rigid" on purpose).
+MODULUS_RANGE = (1e3, 1e18)
+#: Densities, kg/m^3 (down to 1e-12: a shaft made "massless" on purpose).
+DENSITY_RANGE = (1e-12, 1e6)
+#: Timoshenko shear coefficients (the given one; Cowper's lies in [0.5, 0.9]).
+SHEAR_COEFFICIENT_RANGE = (1e-3, 1.0)
+#: Disk masses, kg.
+MAX_MASS = 1e9
+#: Disk moments of inertia, kg m^2.
+MAX_INERTIA = 1e9
+#: Disk eccentricities, m (a large one on a tiny mass is a point force ``m e Omega^2``).
+MAX_ECCENTRICITY = 1e12
+#: Bearing stiffnesses, N/m (``inf`` beyond: a rigid support).
+MAX_STIFFNESS = 1e15
+#: Bearing damping, N s/m.
+MAX_DAMPING = 1e12
+#: Spin speeds of the analysis options, rad/s.
+MAX_SPEED = 1e7
+#: Allowable stresses, Pa.
+STRESS_RANGE = (1e3, 1e15)
+#: Report options: uniform speeds of a sweep, and critical speeds of each direction.
+MAX_SPEED_POINTS = 1_000_000
+MAX_MODES = 100
+
+# Legal, but almost certainly a unit slip (mm for m, g/cm^3 for kg/m^3): warned about.
+
+#: Whole shafts longer than this, m.
+PLAUSIBLE_LENGTH = 100.0
+#: Segment diameters larger than this, m.
+PLAUSIBLE_DIAMETER = 10.0
+#: Rotors (shaft and disks) heavier than this, kg.
+PLAUSIBLE_MASS = 1e6
+
 
 def _number(name: str, value: object, *, unit: str = "") -> float:
     if isinstance(value, bool) or not isinstance(value, int | float):
         raise field_error(name, f"must be a number{_in(unit)}", value=value)
-    number = float(value)
+    try:
+        number = float(value)
+    except OverflowError:  # an integer beyond any float
+        raise field_error(name, f"too large to be a number{_in(unit)}", value=value) from None
     if math.isnan(number):
         raise field_error(name, f"must be a number{_in(unit)}, not NaN", value=value)
     return number
@@ -47,6 +92,29 @@ def _number(name: str, value: object, *, unit: str = "") -> float:
 
 def _in(unit: str) -> str:
     return f" (in {unit})" if unit else ""
+
+
+def _bounded(
+    name: str,
+    value: object,
+    unit: str,
+    low: float,
+    high: float,
+    *,
+    allow_inf: bool = False,
+) -> float:
+    """``value`` as a float in ``[low, high]`` (or ``inf`` if ``allow_inf``), else an error.
+
+    The error names the field, the value and the range: ``k = -1.0: must lie in
+    [0, 1e+15] (in N/m) or be inf (rigid)``.
+    """
+    number = _number(name, value, unit=unit)
+    if allow_inf and number == math.inf:
+        return number
+    if not low <= number <= high:
+        rigid = " or be inf (rigid)" if allow_inf else ""
+        raise field_error(name, f"must lie in [{low:g}, {high:g}]{_in(unit)}{rigid}", value=value)
+    return number
 
 
 def _positive(name: str, value: object, unit: str) -> float:
@@ -116,9 +184,9 @@ class Material:
     name: str = ""
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "E", _positive("E", self.E, "Pa"))
-        object.__setattr__(self, "G", _positive("G", self.G, "Pa"))
-        object.__setattr__(self, "rho", _positive("rho", self.rho, "kg/m^3"))
+        object.__setattr__(self, "E", _bounded("E", self.E, "Pa", *MODULUS_RANGE))
+        object.__setattr__(self, "G", _bounded("G", self.G, "Pa", *MODULUS_RANGE))
+        object.__setattr__(self, "rho", _bounded("rho", self.rho, "kg/m^3", *DENSITY_RANGE))
         nu = self.nu
         if not -1.0 < nu < 0.5:
             raise field_error(
@@ -155,12 +223,24 @@ class Material:
             if not -1.0 < nu < 0.5:
                 raise field_error("nu", "Poisson's ratio must lie in (-1, 0.5)", value=nu)
         if E is None:
-            G = _positive("G", G, "Pa")
-            E = 2.0 * G * (1.0 + nu)
+            G = _bounded("G", G, "Pa", *MODULUS_RANGE)
+            E = _derived("E", 2.0 * G * (1.0 + nu), "2 G (1 + nu)")
         elif G is None:
-            E = _positive("E", E, "Pa")
-            G = E / (2.0 * (1.0 + nu))
+            E = _bounded("E", E, "Pa", *MODULUS_RANGE)
+            G = _derived("G", E / (2.0 * (1.0 + nu)), "E / (2 (1 + nu))")
         return cls(E=E, G=G, rho=rho, name=name)
+
+
+def _derived(name: str, value: float, formula: str) -> float:
+    """A modulus computed from the two given constants, in :data:`MODULUS_RANGE`."""
+    low, high = MODULUS_RANGE
+    if not low <= value <= high:
+        raise field_error(
+            name,
+            f"{formula} from the given constants must lie in [{low:g}, {high:g}] (in Pa)",
+            value=value,
+        )
+    return value
 
 
 @dataclass(frozen=True)
@@ -189,22 +269,28 @@ class Segment:
     shear_coefficient: float | None = None
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "length", _positive("length", self.length, "m"))
-        object.__setattr__(self, "diameter", _positive("diameter", self.diameter, "m"))
-        inner = _non_negative("inner_diameter", self.inner_diameter, "m")
-        if inner >= self.diameter:
+        object.__setattr__(self, "length", _bounded("length", self.length, "m", *LENGTH_RANGE))
+        diameter = _bounded("diameter", self.diameter, "m", *LENGTH_RANGE)
+        object.__setattr__(self, "diameter", diameter)
+        inner = _bounded("inner_diameter", self.inner_diameter, "m", 0.0, LENGTH_RANGE[1])
+        if inner >= diameter:
             raise field_error(
                 "inner_diameter",
-                f"must be smaller than the outer diameter {self.diameter:g} m",
+                f"must be smaller than the outer diameter {diameter:g} m",
+                value=self.inner_diameter,
+            )
+        if inner > 0.0 and (diameter - inner) / 2.0 < LENGTH_RANGE[0]:
+            raise field_error(
+                "inner_diameter",
+                f"leaves a wall thinner than {LENGTH_RANGE[0]:g} m in the outer diameter "
+                f"{diameter:g} m",
                 value=self.inner_diameter,
             )
         object.__setattr__(self, "inner_diameter", inner)
         if not isinstance(self.material, Material):
             raise field_error("material", "must be a Material", value=self.material)
         if self.shear_coefficient is not None:
-            k = _number("shear_coefficient", self.shear_coefficient)
-            if not 0.0 < k <= 1.0:
-                raise field_error("shear_coefficient", "must lie in (0, 1]", value=k)
+            k = _bounded("shear_coefficient", self.shear_coefficient, "", *SHEAR_COEFFICIENT_RANGE)
             object.__setattr__(self, "shear_coefficient", k)
 
     @property
@@ -269,10 +355,10 @@ class Disk:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "x", _finite("x", self.x, "m"))
-        object.__setattr__(self, "mass", _non_negative("mass", self.mass, "kg"))
-        object.__setattr__(self, "Jd", _non_negative("Jd", self.Jd, "kg m^2"))
-        object.__setattr__(self, "Jp", _non_negative("Jp", self.Jp, "kg m^2"))
-        e = _non_negative("eccentricity", self.eccentricity, "m")
+        object.__setattr__(self, "mass", _bounded("mass", self.mass, "kg", 0.0, MAX_MASS))
+        object.__setattr__(self, "Jd", _bounded("Jd", self.Jd, "kg m^2", 0.0, MAX_INERTIA))
+        object.__setattr__(self, "Jp", _bounded("Jp", self.Jp, "kg m^2", 0.0, MAX_INERTIA))
+        e = _bounded("eccentricity", self.eccentricity, "m", 0.0, MAX_ECCENTRICITY)
         object.__setattr__(self, "eccentricity", e)
         object.__setattr__(self, "phase", _finite("phase", self.phase, "rad"))
 
@@ -290,6 +376,12 @@ MASS_KEYS = ("myy", "myz", "mzy", "mzz")
 COEFFICIENT_KEYS = STIFFNESS_KEYS + DAMPING_KEYS + MASS_KEYS
 COEFFICIENT_UNITS = dict.fromkeys(STIFFNESS_KEYS, "N/m") | dict.fromkeys(DAMPING_KEYS, "N s/m")
 COEFFICIENT_UNITS |= dict.fromkeys(MASS_KEYS, "kg")
+#: Largest magnitude of each coefficient (see the bounds above).
+COEFFICIENT_BOUNDS = (
+    dict.fromkeys(STIFFNESS_KEYS, MAX_STIFFNESS)
+    | dict.fromkeys(DAMPING_KEYS, MAX_DAMPING)
+    | dict.fromkeys(MASS_KEYS, MAX_MASS)
+)
 #: Direct (diagonal) coefficients: negative only with ``allow_negative``.
 DIRECT_KEYS = ("kyy", "kzz", "cyy", "czz", "myy", "mzz")
 
@@ -387,12 +479,9 @@ class Bearing:
             )
         k = 0.0 if self.k is None else self.k
         c = 0.0 if self.c is None else self.c
-        if self.allow_negative:
-            k = _finite_or_inf("k", k, "N/m")
-            c = _finite("c", c, "N s/m")
-        else:
-            k = _non_negative("k", k, "N/m", allow_inf=True)
-            c = _non_negative("c", c, "N s/m")
+        low = -1.0 if self.allow_negative else 0.0
+        k = _bounded("k", k, "N/m", low * MAX_STIFFNESS, MAX_STIFFNESS, allow_inf=True)
+        c = _bounded("c", c, "N s/m", low * MAX_DAMPING, MAX_DAMPING)
         object.__setattr__(self, "k", k)
         object.__setattr__(self, "c", c)
         stiffness = 0.0 if math.isinf(k) else k
@@ -407,7 +496,9 @@ class Bearing:
         value = self.speeds
         if isinstance(value, str | bytes) or not hasattr(value, "__len__"):
             raise field_error("speeds", "must be a list of spin speeds in rad/s", value=value)
-        speeds = tuple(_non_negative(f"speeds[{i + 1}]", v, "rad/s") for i, v in enumerate(value))
+        speeds = tuple(
+            _bounded(f"speeds[{i + 1}]", v, "rad/s", 0.0, MAX_SPEED) for i, v in enumerate(value)
+        )
         if len(speeds) < 2:
             raise field_error("speeds", "a speed table needs at least 2 speeds", value=list(value))
         for i in range(1, len(speeds)):
@@ -444,7 +535,7 @@ class Bearing:
         out = []
         for i, v in enumerate(values):
             name = key if speeds is None else f"{key}[{i + 1}]"
-            number = _finite(name, v, unit)
+            number = _bounded(name, v, unit, -COEFFICIENT_BOUNDS[key], COEFFICIENT_BOUNDS[key])
             if key in DIRECT_KEYS and number < 0 and not self.allow_negative:
                 raise field_error(
                     name,
@@ -554,17 +645,17 @@ class Analysis:
                 continue
             if isinstance(value, str) or not hasattr(value, "__len__") or len(value) != 2:
                 raise field_error(name, "must be [min, max] in rad/s", value=value)
-            low = _non_negative(f"{name}[0]", value[0], "rad/s")
-            high = _positive(f"{name}[1]", value[1], "rad/s")
+            low = _bounded(f"{name}[1]", value[0], "rad/s", 0.0, MAX_SPEED)
+            high = _bounded(f"{name}[2]", value[1], "rad/s", 0.0, MAX_SPEED)
             if not low < high:
                 raise field_error(name, "needs min < max (rad/s)", value=list(value))
             object.__setattr__(self, name, (low, high))
-        for name, low in (("speed_points", 10), ("modes", 1)):
+        for name, low, high in (("speed_points", 10, MAX_SPEED_POINTS), ("modes", 1, MAX_MODES)):
             value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int) or value < low:
-                raise field_error(name, f"must be an integer >= {low}", value=value)
+            if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
+                raise field_error(name, f"must be an integer from {low} to {high}", value=value)
         if self.allowable_stress is not None:
-            stress = _positive("allowable_stress", self.allowable_stress, "Pa")
+            stress = _bounded("allowable_stress", self.allowable_stress, "Pa", *STRESS_RANGE)
             object.__setattr__(self, "allowable_stress", stress)
 
 
@@ -611,9 +702,9 @@ class Rotor:
         if not self.segments:
             raise field_error("segments", "the shaft needs at least one segment")
         for name, kind in (("segments", Segment), ("disks", Disk), ("bearings", Bearing)):
-            for index, item in enumerate(getattr(self, name)):
+            for number, item in enumerate(getattr(self, name), start=1):
                 if not isinstance(item, kind):
-                    raise field_error(f"{name}[{index}]", f"must be a {kind.__name__}", value=item)
+                    raise field_error(f"{name}[{number}]", f"must be a {kind.__name__}", value=item)
         if self.beam not in BEAM_MODELS:
             allowed = ", ".join(repr(b) for b in BEAM_MODELS)
             raise field_error("beam", f"must be one of {allowed}", value=self.beam)
@@ -626,10 +717,10 @@ class Rotor:
         length = self.length
         tolerance = POSITION_TOLERANCE * length
         for name in ("disks", "bearings"):
-            for index, item in enumerate(getattr(self, name)):
+            for number, item in enumerate(getattr(self, name), start=1):
                 if not -tolerance <= item.x <= length + tolerance:
                     raise field_error(
-                        f"{name}[{index}].x",
+                        f"{name}[{number}].x",
                         f"is off the shaft, which runs from 0 to {length:g} m",
                         value=item.x,
                     )
@@ -699,3 +790,33 @@ class Rotor:
     def scaled_damping(self, factor: float) -> Rotor:
         """A copy with every bearing's damping multiplied by ``factor``."""
         return replace(self, bearings=tuple(b.with_damping(factor) for b in self.bearings))
+
+
+def implausible(rotor: Rotor) -> list[str]:
+    """What is legal in ``rotor`` but almost certainly a unit slip, in plain words.
+
+    A shaft longer than :data:`PLAUSIBLE_LENGTH`, a segment wider than
+    :data:`PLAUSIBLE_DIAMETER` or a rotor heavier than :data:`PLAUSIBLE_MASS`: each
+    note says what it saw and the unit expected. :func:`rotorbeam.io.parse_model`
+    gives them as :class:`~rotorbeam.errors.RotorbeamWarning`.
+    """
+    notes = []
+    if rotor.length > PLAUSIBLE_LENGTH:
+        notes.append(
+            f"the shaft is {rotor.length:g} m long (over {PLAUSIBLE_LENGTH:g} m): lengths are "
+            "in m; were they given in mm?"
+        )
+    wide = [n for n, s in enumerate(rotor.segments, start=1) if s.diameter > PLAUSIBLE_DIAMETER]
+    if wide:
+        more = f" (and {len(wide) - 1} more segments)" if len(wide) > 1 else ""
+        diameter = rotor.segments[wide[0] - 1].diameter
+        notes.append(
+            f"segments[{wide[0]}].diameter = {diameter:g} m{more} is over "
+            f"{PLAUSIBLE_DIAMETER:g} m: diameters are in m; were they given in mm?"
+        )
+    if rotor.mass > PLAUSIBLE_MASS:
+        notes.append(
+            f"the rotor's mass is {rotor.mass:g} kg (over {PLAUSIBLE_MASS:g} kg): masses are "
+            "in kg, densities in kg/m^3 and lengths in m; was one given in other units?"
+        )
+    return notes

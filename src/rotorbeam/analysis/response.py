@@ -50,7 +50,7 @@ def _speeds(speeds: object, name: str = "speeds") -> np.ndarray:
     bad = ~np.isfinite(array) | (array < 0.0)
     if bad.any():
         raise RotorbeamError(
-            f"{name}: spin speeds must be finite and >= 0 rad/s; got {array[bad][0]!r}"
+            f"{name}: spin speeds must be finite and >= 0 rad/s; got {float(array[bad][0])!r}"
         )
     return array
 
@@ -125,7 +125,8 @@ def _locate(layout: Layout, x: np.ndarray, side: np.ndarray) -> tuple[np.ndarray
     if np.any(x < layout.x[0] - tolerance) or np.any(x > layout.x[-1] + tolerance):
         bad = x[(x < layout.x[0] - tolerance) | (x > layout.x[-1] + tolerance)][0]
         raise RotorbeamError(
-            f"position x = {bad!r} m is off the shaft, which runs from 0 to {layout.x[-1]:g} m"
+            f"position x = {float(bad)!r} m is off the shaft, which runs from 0 to "
+            f"{layout.x[-1]:g} m"
         )
     x = np.clip(x, layout.x[0], layout.x[-1])
     # Snap positions within the tolerance of a station onto it.
@@ -224,7 +225,6 @@ def _forced(lay: Layout, speeds: np.ndarray, direction: str, solver: SolverName)
     return solution
 
 
-@single_blas_thread
 def unbalance_response(
     rotor: Rotor,
     speeds: object,
@@ -234,6 +234,9 @@ def unbalance_response(
     solver: SolverName = "assembled",
 ) -> ShaftResponse:
     """Unbalance response over an array of spin speeds.
+
+    Warns (:class:`~rotorbeam.errors.RotorbeamWarning`) when no disk carries an
+    unbalance: the response is then zero everywhere.
 
     Parameters
     ----------
@@ -255,6 +258,25 @@ def unbalance_response(
     -------
     ShaftResponse
     """
+    if not any(disk.unbalance != 0 for disk in rotor.disks):
+        warnings.warn(
+            "no disk has an eccentricity: the response is zero everywhere",
+            RotorbeamWarning,
+            stacklevel=2,
+        )
+    return response_to_unbalance(rotor, speeds, at=at, direction=direction, solver=solver)
+
+
+@single_blas_thread
+def response_to_unbalance(
+    rotor: Rotor,
+    speeds: object,
+    *,
+    at: object = None,
+    direction: Direction = "forward",
+    solver: SolverName = "assembled",
+) -> ShaftResponse:
+    """:func:`unbalance_response` without its warning, for the package's own sweeps."""
     speeds = _speeds(speeds)
     _direction_sign(direction)
     lay = layout(rotor)
