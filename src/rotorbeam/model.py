@@ -587,6 +587,39 @@ class Bearing:
         values = np.array(self._values)  # (12, P)
         return speeds, values.T.reshape(-1, 3, 2, 2)
 
+    @property
+    def circulatory(self) -> bool:
+        """True if the stiffness (or added mass) has a skew-symmetric part, ``kyz != kzy``:
+        the cross-coupling of fluid-film bearings and seals that feeds energy into
+        forward whirl (it makes ``K_d`` complex)."""
+        pairs = ((1, 2), (9, 10))  # (kyz, kzy), (myz, mzy)
+        return any(a != b for i, j in pairs for a, b in zip(self._values[i], self._values[j]))
+
+    def with_nonconservative(self, factor: float) -> Bearing:
+        """A copy with the damping and the skew-symmetric (circulatory) part of the
+        stiffness and added mass multiplied by ``factor``.
+
+        ``factor = 0`` leaves the conservative support (symmetric stiffness, no
+        damping), whose synchronous roots are real: the start of the damped
+        critical-speed search (:mod:`rotorbeam.analysis.critical`).
+        """
+        damped = self.with_damping(factor)
+        if not self.circulatory:
+            return damped
+        changes: dict[str, object] = {}
+        for yz, zy in (("kyz", "kzy"), ("myz", "mzy")):
+            a, b = getattr(self, yz), getattr(self, zy)
+            pair = []
+            for u, v in ((a, b), (b, a)):
+                if isinstance(u, tuple) or isinstance(v, tuple):
+                    us = u if isinstance(u, tuple) else (u,) * len(self.speeds)
+                    vs = v if isinstance(v, tuple) else (v,) * len(self.speeds)
+                    pair.append(tuple(0.5 * (p + q) + 0.5 * factor * (p - q) for p, q in zip(us, vs)))
+                else:
+                    pair.append(0.5 * (u + v) + 0.5 * factor * (u - v))
+            changes[yz], changes[zy] = pair
+        return replace(damped, **changes)
+
     def with_damping(self, factor: float) -> Bearing:
         """A copy with every damping coefficient multiplied by ``factor``."""
         if self.k is not None:
@@ -782,6 +815,18 @@ class Rotor:
         if shaft_gyroscopic is not None:
             changes["shaft_gyroscopic"] = shaft_gyroscopic
         return replace(self, **changes)
+
+    @property
+    def nonconservative(self) -> bool:
+        """True if some bearing has damping or circulatory (skew) stiffness."""
+        return any(b.damped or b.circulatory for b in self.bearings)
+
+    def scaled_nonconservative(self, factor: float) -> Rotor:
+        """A copy with every bearing's damping and circulatory stiffness scaled by
+        ``factor`` (:meth:`Bearing.with_nonconservative`); 0 gives the conservative rotor."""
+        return replace(
+            self, bearings=tuple(b.with_nonconservative(factor) for b in self.bearings)
+        )
 
     def without_damping(self) -> Rotor:
         """A copy with every bearing's damping set to zero."""

@@ -35,7 +35,7 @@ __all__ = ["TABLE_RANGE_WARNING", "SupportTerms", "bearing_matrices", "split", "
 
 #: The start of the warning given where spin speeds leave a bearing's table (a
 #: regular expression for :func:`warnings.filterwarnings`).
-TABLE_RANGE_WARNING = ".*lie outside its coefficient table"
+TABLE_RANGE_WARNING = ".*spin speeds outside its coefficient table"
 
 
 def bearing_matrices(bearing: Bearing, spin: np.ndarray, *, label: str = "") -> np.ndarray:
@@ -63,10 +63,11 @@ def bearing_matrices(bearing: Bearing, spin: np.ndarray, *, label: str = "") -> 
     outside = (spin < low) | (spin > high)
     if np.any(outside):
         name = bearing.name or label or "a bearing"
+        # One message per bearing and table (Python shows it once): the speeds that
+        # left the table vary from call to call, so they are not in it.
         warnings.warn(
-            f"{name}: spin speeds from {spin[outside].min():.6g} to {spin[outside].max():.6g} "
-            f"rad/s lie outside its coefficient table ({low:.6g} to {high:.6g} rad/s); the "
-            "end rows are held there",
+            f"{name}: spin speeds outside its coefficient table ({low:.6g} to {high:.6g} "
+            "rad/s) were used; the end rows are held there",
             RotorbeamWarning,
             stacklevel=4,
         )

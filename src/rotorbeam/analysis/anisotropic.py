@@ -125,7 +125,7 @@ def synchronous_roots(
     seeds : ndarray
         Approximate roots (finite-element critical speeds), rad/s.
     """
-    lay = layout(rotor.without_damping())
+    lay = layout(rotor.scaled_nonconservative(0.0))
     if solver != "assembled":
         raise RotorbeamError(
             "anisotropic supports need solver='assembled' (the paper's chain handles "

@@ -177,7 +177,7 @@ def _undamped_roots(
 ) -> tuple[dict[str, np.ndarray], dict[str, tuple[int, int]], list[str]]:
     """Undamped critical speeds of both directions, checked against the FE count."""
     notes: list[str] = []
-    undamped = rotor.without_damping()
+    undamped = rotor.scaled_nonconservative(0.0)
     f = _synchronous_values(layout(undamped), solver)
     tops, seeds = _seeds(undamped, count, max_speed, notes)
     inside = {d: seeds[d][seeds[d] <= tops[d]] for d in DIRECTIONS}
@@ -313,7 +313,7 @@ def damped_synchronous_roots(
     signs = np.concatenate([np.full(len(undamped_roots[d]), SIGN[d]) for d in names])
     speed, eta = start.copy(), np.zeros_like(start)
     converged = np.ones(start.shape, dtype=bool)
-    if start.size and rotor.damped:
+    if start.size and rotor.nonconservative:
         full = layout(rotor)
         speed, eta, converged = _newton_2d(full, signs, start, eta, solver, tolerance)
         light = converged & (np.abs(speed - start) < 0.05 * start) & (np.abs(eta) < 0.3 * speed)
@@ -365,7 +365,7 @@ def _homotopy(rotor, signs, start, solver, tolerance, neighbours):
     while t < 1.0 and converged.any():
         target = min(1.0, t + step)
         live = np.flatnonzero(converged)
-        lay = layout(rotor.scaled_damping(target))
+        lay = layout(rotor.scaled_nonconservative(target))
         # On the way, a root is only a start for the next step: a loose tolerance will do.
         new_speed, new_eta, ok = _newton_2d(
             lay,
@@ -538,7 +538,7 @@ def critical_speeds(
     if method not in allowed:
         raise RotorbeamError(f"method = {method!r}: must be one of {', '.join(map(repr, allowed))}")
     if method == "auto":
-        method = "damped" if rotor.damped else "undamped"
+        method = "damped" if rotor.nonconservative else "undamped"
     if not rotor.isotropic:
         return _anisotropic_critical_speeds(rotor, count, max_speed, method, solver)
     if at is None:
@@ -546,11 +546,11 @@ def critical_speeds(
 
     # For a damped rotor searched up to max_speed, search the undamped rotor a little
     # higher: damping moves critical speeds.
-    top = None if max_speed is None else max_speed * (1.2 if rotor.damped else 1.0)
+    top = None if max_speed is None else max_speed * (1.2 if rotor.nonconservative else 1.0)
     undamped, checked, notes = _undamped_roots(rotor, count=count, max_speed=top, solver=solver)
     speeds: dict[str, np.ndarray] = {}
     log_decs: dict[str, np.ndarray | None] = {}
-    undamped_only = method == "undamped" or not rotor.damped
+    undamped_only = method == "undamped" or not rotor.nonconservative
     damped = {} if undamped_only else damped_synchronous_roots(rotor, undamped, solver=solver)
     for direction in DIRECTIONS:
         roots = undamped[direction]
@@ -630,10 +630,10 @@ def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> Cri
             "'damped' (roots of the doubled characteristic function) or 'undamped'"
         )
     notes: list[str] = []
-    undamped = rotor.without_damping()
+    undamped = rotor.scaled_nonconservative(0.0)
     lay_undamped = layout(undamped)
     if max_speed is not None:
-        top = float(max_speed) * (1.2 if rotor.damped else 1.0)
+        top = float(max_speed) * (1.2 if rotor.nonconservative else 1.0)
     else:
         rough = _seed_speeds(undamped, None, count=2 * count + 2)
         top = 1.3 * float(rough[min(2 * count, rough.size) - 1]) if rough.size else 1e3
@@ -662,7 +662,7 @@ def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> Cri
             "double roots may be merged or missed"
         )
     speed, log_dec = roots, None
-    if method == "damped" and rotor.damped:
+    if method == "damped" and rotor.nonconservative:
         damped = damped_synchronous_roots(rotor, {"forward": roots}, solver=solver)
         speed, eta, ok = damped["forward"]
         if not ok.all():
@@ -726,7 +726,7 @@ def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> Cri
         backward=out["backward"],
         forward_log_dec=decs["forward"],
         backward_log_dec=decs["backward"],
-        method=method if rotor.damped else "undamped",
+        method=method if rotor.nonconservative else "undamped",
         shaft_gyroscopic=rotor.shaft_gyroscopic,
         checked=checked,
         warnings=tuple(notes),
