@@ -18,11 +18,19 @@ stations and fields (:mod:`rotorbeam.layout`) -> exact field solution
 """
 
 from rotorbeam.analysis import (
+    Machine,
+    Stage,
+    anticipated_cross_coupling,
     campbell,
     characteristic,
     critical_mode_shapes,
+    critical_speed_map,
     critical_speeds,
+    level1_stability,
+    machine_from_table,
     mode_shape,
+    resonance_peaks,
+    separation_margins,
     shaft_response,
     shaft_stresses,
     unbalance_response,
@@ -37,6 +45,14 @@ from rotorbeam.results import ShaftResponse, StressDistribution
 __version__ = "0.1.0"
 
 __all__ = [
+    "Machine",
+    "Stage",
+    "anticipated_cross_coupling",
+    "critical_speed_map",
+    "level1_stability",
+    "machine_from_table",
+    "resonance_peaks",
+    "separation_margins",
     "Analysis",
     "campbell",
     "characteristic",

@@ -471,15 +471,10 @@ def _newton_2d(lay, sign, speed, eta, solver, tolerance, max_iterations=50, neig
 
 
 def _peaks(rotor, direction, centres, widths, at, solver):
-    from rotorbeam.analysis.response import unbalance_response
+    # The one peak reader of rotorbeam (rotorbeam.analysis.peaks).
+    from rotorbeam.analysis.peaks import peak_speeds
 
-    def amplitude(speeds):
-        return unbalance_response(
-            rotor, speeds, at=[at], direction=direction, solver=solver
-        ).amplitude[:, 0]
-
-    # Heavy damping (zeta > 0.25) widens the window past zero speed: keep it above.
-    return zoom_maximum(amplitude, np.maximum(centres - widths, 1e-3 * centres), centres + widths)
+    return peak_speeds(rotor, centres, widths, at=at, direction=direction, solver=solver)
 
 
 def _min_delta(rotor, direction, centres, widths, solver):

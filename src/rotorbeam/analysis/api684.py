@@ -1,0 +1,585 @@
+"""API 684 / API 617 lateral analysis checks: machine data, separation margins, unbalance, q_A.
+
+The formulas are those of ``shared/spec/API684.md`` (API 684 2nd ed. section 2, API 617
+8th/9th ed. 6.8, as restated from the standards' public summaries and ROSS). The
+standards are not quoted here: every limit is a keyword parameter whose default is
+the value below, and a user's own edition wins. The standards write speeds in rpm
+and amplitudes in micrometres; these functions take and give SI (rad/s, m, kg m,
+N/m) and convert inside.
+
+* Separation margin (API 684 2.8, API 617 6.8.2.10): no margin for ``AF < 2.5``;
+  below the minimum operating speed ``SM = min(16, 17 (1 - 1/(AF - 1.5)))`` %, above
+  the maximum continuous speed (MCS) ``SM = min(26, 10 + 17 (1 - 1/(AF - 1.5)))`` %.
+* Unbalance (API 617 6.8.2.7): ``U = 6350 W / N`` g mm, ``N`` the MCS in rpm capped at
+  25 000 rpm; vibration limit ``A_vl = min(25.4, 25.4 sqrt(12000 / N))`` um
+  peak-to-peak; scale factor ``S_cc = A_vl / A_max`` limited to [0.5, 6].
+* Anticipated cross-coupling (API 617 6.8.5): ``q_A = P B_c C (rho_d / rho_s) /
+  (D_c H_c N)`` per stage, in the dimensionally consistent SI form used here: ``P``
+  in W, ``D_c`` and ``H_c`` in m, ``N`` in rpm, ``C = 9.55`` (``60 / (2 pi)``, so that
+  ``C P / N`` is the stage torque in N m), ``q_A`` in N/m. It equals the US form
+  (hp, in, rpm, ``C = 63``, klbf/in) to the rounding of the two constants (0.05 %).
+  Note: the reading "P in kW, D_c and H_c in mm, q_A in kN/mm" of the same formula
+  with ``C = 9.55`` gives 1000 times less than the US form; it is not used.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from rotorbeam.errors import RotorbeamError, field_error
+
+__all__ = [
+    "CLAUSES",
+    "Clearance",
+    "Machine",
+    "SeparationMargins",
+    "Stage",
+    "anticipated_cross_coupling",
+    "machine_from_table",
+    "required_separation_margin",
+    "separation_margins",
+    "unbalance_amount",
+    "unbalance_scale_factor",
+    "vibration_limit",
+]
+
+RPM = 2.0 * math.pi / 60.0  # rad/s per rpm
+
+#: Where each check comes from (the clauses of API 684 2nd ed. and API 617 8th ed.).
+CLAUSES = {
+    "amplification factor": "API 684 2.8.1, API 617 6.8.2.10",
+    "separation margin": "API 684 2.8.2, API 617 6.8.2.10",
+    "unbalance": "API 617 6.8.2.7",
+    "vibration limit": "API 617 6.8.2.8",
+    "clearance": "API 617 6.8.2.11",
+    "level I stability": "API 617 6.8.5, API 684 3.x",
+    "undamped critical speed map": "API 684 2.2",
+}
+
+#: Machine kinds and their stage factor ``B_c`` of the anticipated cross-coupling.
+STAGE_FACTOR = {"centrifugal": 3.0, "axial": 1.5, "turbine": 1.5}
+#: Kinds of machine: the stage kinds, and a pump (API 610; no q_A).
+KINDS = ("centrifugal", "axial", "turbine", "pump")
+
+
+def _positive(path: str, value: object, unit: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
+        raise field_error(path, f"must be a number in {unit}", value=value)
+    number = float(value)
+    if not (math.isfinite(number) and number > 0):
+        raise field_error(path, f"must be a finite number > 0 {unit}", value=value)
+    return number
+
+
+@dataclass(frozen=True)
+class Stage:
+    """One impeller or blade row, for the anticipated cross-coupling ``q_A``.
+
+    Parameters
+    ----------
+    x : float
+        Axial position, m (where its cross-coupling is applied).
+    power : float
+        Rated power of the stage, W.
+    diameter : float
+        Impeller (or blade) diameter ``D_c``, m.
+    height : float
+        Smallest flow-path height ``H_c`` at the diffuser or impeller exit, m.
+    density_ratio : float
+        Discharge-to-suction gas density ratio ``rho_d / rho_s`` (>= 1; only
+        centrifugal stages use it).
+    kind : str or None
+        ``"centrifugal"``, ``"axial"`` or ``"turbine"``; ``None`` takes the machine's.
+    """
+
+    x: float
+    power: float
+    diameter: float
+    height: float
+    density_ratio: float = 1.0
+    kind: str | None = None
+
+    def __post_init__(self) -> None:
+        if isinstance(self.x, bool) or not isinstance(self.x, int | float | np.number):
+            raise field_error("x", "must be an axial position in m", value=self.x)
+        if not math.isfinite(float(self.x)):
+            raise field_error("x", "must be a finite axial position in m", value=self.x)
+        object.__setattr__(self, "x", float(self.x))
+        object.__setattr__(self, "power", _positive("power", self.power, "W"))
+        object.__setattr__(self, "diameter", _positive("diameter", self.diameter, "m"))
+        object.__setattr__(self, "height", _positive("height", self.height, "m"))
+        ratio = _positive("density_ratio", self.density_ratio, "(dimensionless)")
+        if ratio < 1.0:
+            raise field_error(
+                "density_ratio", "must be >= 1 (discharge over suction density)", value=ratio
+            )
+        object.__setattr__(self, "density_ratio", ratio)
+        if self.kind is not None and self.kind not in STAGE_FACTOR:
+            raise field_error(
+                "kind", f"must be one of {', '.join(map(repr, STAGE_FACTOR))}", value=self.kind
+            )
+
+
+@dataclass(frozen=True)
+class Clearance:
+    """A close clearance (seal, impeller eye) for the clearance check.
+
+    Parameters
+    ----------
+    x : float
+        Axial position, m.
+    diametral : float
+        Minimum diametral clearance there, m.
+    name : str
+        Label in tables.
+    """
+
+    x: float
+    diametral: float
+    name: str = ""
+
+    def __post_init__(self) -> None:
+        if isinstance(self.x, bool) or not isinstance(self.x, int | float | np.number):
+            raise field_error("x", "must be an axial position in m", value=self.x)
+        object.__setattr__(self, "x", float(self.x))
+        object.__setattr__(self, "diametral", _positive("diametral", self.diametral, "m"))
+        if not isinstance(self.name, str):
+            raise field_error("name", "must be a string", value=self.name)
+
+
+@dataclass(frozen=True)
+class Machine:
+    """The operating data of the machine that the API checks need.
+
+    Parameters
+    ----------
+    min_speed : float
+        Minimum operating speed, rad/s.
+    mcs : float
+        Maximum continuous speed, rad/s (``>= min_speed``).
+    trip : float or None
+        Trip speed, rad/s (``>= mcs``); ``None`` if not given.
+    kind : str
+        ``"centrifugal"`` (compressor), ``"axial"`` (compressor), ``"turbine"`` or
+        ``"pump"``.
+    probes : tuple of float
+        Axial positions of the vibration probes, m.
+    clearances : tuple of Clearance
+        Close clearances.
+    stages : tuple of Stage
+        Stages, for the anticipated cross-coupling.
+    """
+
+    min_speed: float
+    mcs: float
+    trip: float | None = None
+    kind: str = "centrifugal"
+    probes: tuple[float, ...] = ()
+    clearances: tuple[Clearance, ...] = ()
+    stages: tuple[Stage, ...] = ()
+
+    def __post_init__(self) -> None:
+        min_speed = _positive("min_speed", self.min_speed, "rad/s")
+        mcs = _positive("mcs", self.mcs, "rad/s")
+        if mcs < min_speed:
+            raise field_error("mcs", f"must be >= min_speed = {min_speed:g} rad/s", value=self.mcs)
+        object.__setattr__(self, "min_speed", min_speed)
+        object.__setattr__(self, "mcs", mcs)
+        if self.trip is not None:
+            trip = _positive("trip", self.trip, "rad/s")
+            if trip < mcs:
+                raise field_error("trip", f"must be >= mcs = {mcs:g} rad/s", value=self.trip)
+            object.__setattr__(self, "trip", trip)
+        if self.kind not in KINDS:
+            raise field_error(
+                "kind", f"must be one of {', '.join(map(repr, KINDS))}", value=self.kind
+            )
+        probes = []
+        for i, p in enumerate(self.probes):
+            if (
+                isinstance(p, bool)
+                or not isinstance(p, int | float | np.number)
+                or not math.isfinite(p)
+            ):
+                raise field_error(f"probes[{i + 1}]", "must be an axial position in m", value=p)
+            probes.append(float(p))
+        object.__setattr__(self, "probes", tuple(probes))
+        for name, kind in (("clearances", Clearance), ("stages", Stage)):
+            items = tuple(getattr(self, name))
+            for i, item in enumerate(items):
+                if not isinstance(item, kind):
+                    raise field_error(f"{name}[{i + 1}]", f"must be a {kind.__name__}", value=item)
+            object.__setattr__(self, name, items)
+        if self.kind == "pump" and self.stages:
+            raise field_error(
+                "stages",
+                "a pump has no anticipated cross-coupling (API 610): give no stages",
+                value=len(self.stages),
+            )
+
+    def stage_kind(self, stage: Stage) -> str:
+        """The kind of a stage: its own, else the machine's."""
+        return stage.kind or self.kind
+
+
+_MACHINE_KEYS = ("min_speed", "mcs", "trip", "kind", "probes", "clearances", "stages")
+_STAGE_KEYS = ("x", "power", "diameter", "height", "density_ratio", "kind")
+_CLEARANCE_KEYS = ("x", "diametral", "name")
+
+
+def _unknown(path: str, table: Mapping, allowed: Sequence[str]) -> None:
+    extra = [k for k in table if k not in allowed]
+    if extra:
+        raise field_error(
+            f"{path}.{extra[0]}",
+            f"unknown key; allowed: {', '.join(allowed)}",
+            value=table[extra[0]],
+        )
+
+
+def _records(path: str, value: object, kind, keys: Sequence[str]) -> tuple:
+    if not isinstance(value, list | tuple):
+        raise field_error(path, "must be an array of tables", value=value)
+    out = []
+    for i, entry in enumerate(value):
+        where = f"{path}[{i + 1}]"
+        if not isinstance(entry, Mapping):
+            raise field_error(where, "must be a table", value=entry)
+        _unknown(where, entry, keys)
+        try:
+            out.append(kind(**entry))
+        except RotorbeamError as error:
+            raise error.with_prefix(where) from None
+        except TypeError:
+            missing = [k for k in keys[:2] if k not in entry]
+            raise field_error(f"{where}.{missing[0] if missing else keys[0]}", "missing") from None
+    return tuple(out)
+
+
+def machine_from_table(data: Mapping) -> Machine:
+    """The :class:`Machine` of a model file's ``[machine]`` table (speeds in rad/s, SI).
+
+    Parameters
+    ----------
+    data : mapping
+        The table's contents: ``min_speed``, ``mcs`` (rad/s, required), ``trip``
+        (rad/s), ``kind``, ``probes`` (m), ``clearances`` (an array of tables ``x``,
+        ``diametral`` m, ``name``) and ``stages`` (an array of tables ``x`` m,
+        ``power`` W, ``diameter`` m, ``height`` m, ``density_ratio``, ``kind``).
+
+    Returns
+    -------
+    Machine
+
+    Raises
+    ------
+    RotorbeamError
+        Naming the field as ``machine.<key>`` (``machine.stages[2].power``).
+    """
+    if not isinstance(data, Mapping):
+        raise field_error("machine", "must be a table", value=data)
+    _unknown("machine", data, _MACHINE_KEYS)
+    for key in ("min_speed", "mcs"):
+        if key not in data:
+            raise field_error(f"machine.{key}", "missing: the speed in rad/s is required")
+    try:
+        stages = _records("stages", data.get("stages", ()), Stage, _STAGE_KEYS)
+        clearances = _records("clearances", data.get("clearances", ()), Clearance, _CLEARANCE_KEYS)
+        probes = data.get("probes", ())
+        if not isinstance(probes, list | tuple):
+            raise field_error("probes", "must be an array of axial positions in m", value=probes)
+        return Machine(
+            min_speed=data["min_speed"],
+            mcs=data["mcs"],
+            trip=data.get("trip"),
+            kind=data.get("kind", "centrifugal"),
+            probes=tuple(probes),
+            clearances=clearances,
+            stages=stages,
+        )
+    except RotorbeamError as error:
+        raise error.with_prefix("machine") from None
+
+
+# --- separation margins -----------------------------------------------------------
+
+
+def required_separation_margin(
+    amplification_factor: object,
+    *,
+    above: object,
+    af_threshold: float = 2.5,
+    below_cap: float = 16.0,
+    above_cap: float = 26.0,
+    above_offset: float = 10.0,
+    slope: float = 17.0,
+    af_offset: float = 1.5,
+) -> np.ndarray:
+    """Required separation margin of resonance peaks, percent.
+
+    Parameters
+    ----------
+    amplification_factor : array_like
+        ``AF`` of each peak (dimensionless).
+    above : array_like of bool
+        True for a peak above the MCS, False for one below the minimum operating speed.
+    af_threshold : float
+        Below this ``AF`` the mode is critically damped: no margin (0 %).
+    below_cap, above_cap, above_offset, slope, af_offset : float
+        ``min(below_cap, slope (1 - 1/(AF - af_offset)))`` below,
+        ``min(above_cap, above_offset + slope (1 - 1/(AF - af_offset)))`` above, %.
+
+    Returns
+    -------
+    ndarray
+        Percent; ``NaN`` where ``AF`` is ``NaN``.
+    """
+    af = np.asarray(amplification_factor, dtype=float)
+    above = np.broadcast_to(np.asarray(above, dtype=bool), af.shape)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        term = slope * (1.0 - 1.0 / (af - af_offset))
+    required = np.where(
+        above, np.minimum(above_cap, above_offset + term), np.minimum(below_cap, term)
+    )
+    required = np.where(af < af_threshold, 0.0, required)
+    return np.where(np.isnan(af), np.nan, required)
+
+
+@dataclass(frozen=True)
+class SeparationMargins:
+    """Separation margins of resonance peaks from the operating range.
+
+    Attributes
+    ----------
+    speed : ndarray
+        Peak speeds ``N_c``, rad/s.
+    amplification_factor : ndarray
+        ``AF`` of each peak.
+    location : tuple of str
+        ``"below"`` the minimum operating speed, ``"above"`` the MCS, or ``"inside"``
+        the operating range.
+    required : ndarray
+        Required margin, %; 0 for ``AF`` below the threshold (no margin required).
+    actual : ndarray
+        ``max(100 (N_min - N_c)/N_c, 100 (N_c - MCS)/MCS)``, %: the margin below or
+        above (negative inside the operating range).
+    status : tuple of str
+        ``"pass"``, ``"fail"`` or ``"not checked"`` (no ``AF``: a half-power speed is missing).
+    min_speed, mcs : float
+        The operating range, rad/s.
+    clause : str
+    """
+
+    speed: np.ndarray
+    amplification_factor: np.ndarray
+    location: tuple[str, ...]
+    required: np.ndarray
+    actual: np.ndarray
+    status: tuple[str, ...]
+    min_speed: float
+    mcs: float
+    clause: str = CLAUSES["separation margin"]
+
+
+def separation_margins(
+    speed: object,
+    amplification_factor: object,
+    *,
+    min_speed: float,
+    mcs: float,
+    af_threshold: float = 2.5,
+    below_cap: float = 16.0,
+    above_cap: float = 26.0,
+    above_offset: float = 10.0,
+    slope: float = 17.0,
+    af_offset: float = 1.5,
+) -> SeparationMargins:
+    """Required and actual separation margins of resonance peaks, and pass/fail.
+
+    A peak with ``AF < af_threshold`` needs no margin and passes wherever it lies; a
+    peak with a larger ``AF`` inside the operating range fails.
+
+    Parameters
+    ----------
+    speed : array_like
+        Peak speeds ``N_c``, rad/s (e.g. :attr:`ResonancePeaks.speed`).
+    amplification_factor : array_like
+        Their ``AF`` (e.g. :attr:`ResonancePeaks.amplification_factor`).
+    min_speed, mcs : float
+        Minimum operating speed and maximum continuous speed, rad/s.
+    af_threshold, below_cap, above_cap, above_offset, slope, af_offset : float
+        The limits, see :func:`required_separation_margin`.
+
+    Returns
+    -------
+    SeparationMargins
+    """
+    n_c = np.atleast_1d(np.asarray(speed, dtype=float))
+    af = np.broadcast_to(np.asarray(amplification_factor, dtype=float), n_c.shape)
+    min_speed = _positive("min_speed", min_speed, "rad/s")
+    mcs = _positive("mcs", mcs, "rad/s")
+    if mcs < min_speed:
+        raise field_error("mcs", f"must be >= min_speed = {min_speed:g} rad/s", value=mcs)
+    below_margin = 100.0 * (min_speed - n_c) / n_c
+    above_margin = 100.0 * (n_c - mcs) / mcs
+    actual = np.maximum(below_margin, above_margin)
+    location = tuple("below" if s < min_speed else "above" if s > mcs else "inside" for s in n_c)
+    # Inside the range, the nearer side's formula gives the (unmet) requirement.
+    above = above_margin >= below_margin
+    required = required_separation_margin(
+        af,
+        above=above,
+        af_threshold=af_threshold,
+        below_cap=below_cap,
+        above_cap=above_cap,
+        above_offset=above_offset,
+        slope=slope,
+        af_offset=af_offset,
+    )
+    status = []
+    for a, need, have, where in zip(af, required, actual, location, strict=True):
+        if np.isnan(a):
+            status.append("not checked")
+        elif a < af_threshold:
+            status.append("pass")
+        elif where == "inside":
+            status.append("fail")
+        else:
+            status.append("pass" if have >= need else "fail")
+    return SeparationMargins(
+        speed=n_c,
+        amplification_factor=np.array(af),
+        location=location,
+        required=required,
+        actual=actual,
+        status=tuple(status),
+        min_speed=min_speed,
+        mcs=mcs,
+    )
+
+
+# --- unbalance and vibration limit --------------------------------------------------
+
+
+def unbalance_amount(
+    weight: float, mcs: float, *, coefficient: float = 6350.0, speed_cap: float = 25000.0 * RPM
+) -> float:
+    """API 617 unbalance ``U = 6350 W / N`` (g mm, ``W`` kg, ``N`` rpm), in kg m.
+
+    Parameters
+    ----------
+    weight : float
+        ``W``: the journal static load (or the overhung mass), kg.
+    mcs : float
+        Maximum continuous speed, rad/s (capped at ``speed_cap``).
+    coefficient : float
+        The 6350 of ``U = 6350 W / N`` (g mm rpm / kg).
+    speed_cap : float
+        Speed above which ``N`` is held, rad/s (25 000 rpm, as ROSS does).
+
+    Returns
+    -------
+    float
+        ``U``, kg m (applied as ``2 U`` at one antinode, or ``U`` at each of two).
+    """
+    weight = _positive("weight", weight, "kg")
+    n = min(_positive("mcs", mcs, "rad/s"), speed_cap) / RPM
+    return coefficient * weight / n * 1e-6  # g mm -> kg m
+
+
+def vibration_limit(
+    mcs: float, *, base: float = 25.4e-6, reference_speed: float = 12000.0 * RPM
+) -> float:
+    """API 617 vibration limit ``A_vl = min(25.4, 25.4 sqrt(12000 / N))`` um, in m.
+
+    Parameters
+    ----------
+    mcs : float
+        Maximum continuous speed, rad/s.
+    base : float
+        The 25.4 um, m (peak-to-peak).
+    reference_speed : float
+        The 12 000 rpm, rad/s.
+
+    Returns
+    -------
+    float
+        Peak-to-peak limit, m.
+    """
+    mcs = _positive("mcs", mcs, "rad/s")
+    return min(base, base * math.sqrt(reference_speed / mcs))
+
+
+def unbalance_scale_factor(
+    limit: float, amplitude: float, *, max_factor: float = 6.0, min_factor: float = 0.5
+) -> float:
+    """Scale factor ``S_cc = A_vl / A_max``, limited to ``[min_factor, max_factor]``.
+
+    Parameters
+    ----------
+    limit : float
+        ``A_vl``, m peak-to-peak.
+    amplitude : float
+        ``A_max``, the largest peak-to-peak amplitude at a probe in the operating range, m.
+    max_factor, min_factor : float
+        The limits (6, and ROSS's floor 0.5).
+    """
+    ratio = _positive("limit", limit, "m") / _positive("amplitude", amplitude, "m")
+    return float(min(max_factor, max(min_factor, ratio)))
+
+
+# --- anticipated cross-coupling -----------------------------------------------------
+
+
+def anticipated_cross_coupling(
+    stages: Sequence[Stage],
+    speed: float,
+    *,
+    kind: str = "centrifugal",
+    constant: float = 9.55,
+    factors: Mapping[str, float] | None = None,
+) -> np.ndarray:
+    """Anticipated cross-coupled stiffness ``q_A`` of each stage, N/m (API 617 6.8.5).
+
+    ``q_A = P B_c C (rho_d / rho_s) / (D_c H_c N)`` with ``P`` in W, ``D_c`` and ``H_c``
+    in m, ``N`` in rpm and ``C = 9.55`` (``C P / N`` is the stage torque, N m), so that
+    ``q_A`` is in N/m; ``B_c = 3`` for centrifugal stages, 1.5 for axial compressors
+    and turbines, which drop the density ratio. ``Q_A`` is the sum.
+
+    Parameters
+    ----------
+    stages : sequence of Stage
+    speed : float
+        Operating speed (the MCS), rad/s.
+    kind : str
+        The machine's kind, for stages that give none.
+    constant : float
+        ``C`` (9.55 for this SI form).
+    factors : mapping, optional
+        ``B_c`` by kind (default ``{"centrifugal": 3, "axial": 1.5, "turbine": 1.5}``).
+
+    Returns
+    -------
+    ndarray
+        ``q_A`` of each stage, N/m.
+    """
+    factors = dict(STAGE_FACTOR if factors is None else factors)
+    n = _positive("speed", speed, "rad/s") / RPM
+    out = []
+    for i, stage in enumerate(stages):
+        name = stage.kind or kind
+        if name not in factors:
+            raise field_error(
+                f"stages[{i + 1}].kind",
+                f"must be one of {', '.join(map(repr, factors))}",
+                value=name,
+            )
+        ratio = stage.density_ratio if name == "centrifugal" else 1.0
+        out.append(
+            stage.power * factors[name] * constant * ratio / (stage.diameter * stage.height * n)
+        )
+    return np.array(out, dtype=float)

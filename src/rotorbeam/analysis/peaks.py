@@ -1,0 +1,348 @@
+"""Resonance peaks of the unbalance response: peak speed, half-power speeds, amplification.
+
+The one peak reader of rotorbeam (API 684 2.8, API 617 6.8.2.10). At one axial
+position the amplitude ``A(Omega)`` is the orbit's semi-major axis
+(:attr:`rotorbeam.results.ShaftResponse.amplitude`). Candidate peaks come from a
+sampled sweep (its interior local maxima) and from the damped critical speeds
+(:func:`rotorbeam.analysis.critical.critical_speeds`), so that a peak narrower than
+the sweep's spacing is not missed. Each peak is then found by maximising the exact
+response (:func:`rotorbeam.analysis.roots.zoom_maximum`), and its half-power speeds
+``N1 < N2``, where ``A = A_peak / sqrt(2)``, by root-finding on the exact response
+(:func:`rotorbeam.analysis.roots.refine_brackets`), bracketed by the sweep's samples.
+The amplification factor is ``AF = N_c / (N2 - N1)``; for light damping
+``AF ~ pi / delta`` (``delta`` the log decrement of the mode).
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+
+from rotorbeam.analysis.roots import refine_brackets, zoom_maximum
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning
+from rotorbeam.model import Rotor
+from rotorbeam.solvers import SolverName
+
+__all__ = ["ResonancePeaks", "peak_speeds", "resonance_peaks"]
+
+#: Two refined peaks closer than this (relative) are one peak.
+SAME_PEAK = 1e-6
+#: Samples of the default sweep.
+DEFAULT_POINTS = 2001
+#: The default sweep runs from 0 to this multiple of the highest critical speed found.
+DEFAULT_REACH = 1.25
+
+
+@dataclass(frozen=True)
+class ResonancePeaks:
+    """Resonance peaks of the unbalance response at one position, ascending in speed.
+
+    Attributes
+    ----------
+    x : float
+        Axial position of the response, m.
+    speed : ndarray, shape (n,)
+        Peak speeds ``N_c``, rad/s.
+    amplitude : ndarray, shape (n,)
+        Peak amplitudes (semi-major axis of the orbit, 0-peak), m.
+    half_power : ndarray, shape (n, 2)
+        Half-power speeds ``N1 < N2``, rad/s, where the amplitude is
+        ``peak / sqrt(2)``; ``NaN`` where the response does not fall that low
+        before the sweep ends or a neighbouring peak rises.
+    amplification_factor : ndarray, shape (n,)
+        ``AF = N_c / (N2 - N1)``, dimensionless; ``NaN`` where a half-power speed
+        is missing.
+    critical_speed : ndarray, shape (n,)
+        The damped critical speed each peak belongs to, rad/s (``NaN`` for a peak
+        found only on the sweep).
+    log_dec : ndarray, shape (n,)
+        The log decrement of that damped critical speed (``NaN`` likewise).
+    speed_range : (float, float)
+        The swept speed range, rad/s.
+    direction : str
+        ``"forward"`` (the physical response) or ``"backward"``.
+    warnings : tuple of str
+        Anything that needs attention, in plain words.
+    """
+
+    x: float
+    speed: np.ndarray
+    amplitude: np.ndarray
+    half_power: np.ndarray
+    amplification_factor: np.ndarray
+    critical_speed: np.ndarray
+    log_dec: np.ndarray
+    speed_range: tuple[float, float]
+    direction: str = "forward"
+    warnings: tuple[str, ...] = ()
+
+    def __len__(self) -> int:
+        return int(self.speed.size)
+
+
+def _amplitude_function(rotor: Rotor, at: float, direction: str, solver: SolverName):
+    from rotorbeam.analysis.response import unbalance_response
+
+    def amplitude(speeds: np.ndarray) -> np.ndarray:
+        speeds = np.asarray(speeds, dtype=float)
+        return unbalance_response(
+            rotor, speeds, at=[at], direction=direction, solver=solver
+        ).amplitude[:, 0]
+
+    return amplitude
+
+
+def peak_speeds(
+    rotor: Rotor,
+    centres: np.ndarray,
+    widths: np.ndarray,
+    *,
+    at: float,
+    direction: str = "forward",
+    solver: SolverName = "assembled",
+) -> tuple[np.ndarray, np.ndarray]:
+    """Speeds of the largest exact response in windows ``centre +- width``, all at once.
+
+    Parameters
+    ----------
+    rotor : Rotor
+    centres, widths : ndarray
+        Window centres and half-widths, rad/s (kept above ``1e-3 centre``).
+    at : float
+        Axial position of the response, m.
+    direction : {"forward", "backward"}
+    solver : {"assembled", "chain"}
+
+    Returns
+    -------
+    speed : ndarray
+        Where the amplitude is largest in each window, rad/s.
+    interior : ndarray of bool
+        False where the largest sample stayed on the window's edge (no peak inside).
+    """
+    centres = np.asarray(centres, dtype=float)
+    widths = np.asarray(widths, dtype=float)
+    amplitude = _amplitude_function(rotor, at, direction, solver)
+    # Heavy damping (zeta > 0.25) widens the window past zero speed: keep it above.
+    return zoom_maximum(amplitude, np.maximum(centres - widths, 1e-3 * centres), centres + widths)
+
+
+def _sweep(speeds: object, rotor: Rotor, count: int) -> tuple[np.ndarray, object]:
+    from rotorbeam.analysis.critical import critical_speeds
+
+    critical = critical_speeds(rotor, count=count, method="damped")
+    if speeds is None:
+        found = np.concatenate([critical.forward, critical.backward])
+        found = found[np.isfinite(found)]
+        if found.size == 0:
+            raise RotorbeamError("speeds: no critical speed found to set a default sweep; give one")
+        top = DEFAULT_REACH * float(found.max() if not rotor.isotropic else critical.forward.max())
+        return np.linspace(0.0, top, DEFAULT_POINTS), critical
+    array = np.atleast_1d(np.asarray(speeds, dtype=float))
+    if array.ndim != 1 or array.size < 3:
+        raise RotorbeamError(
+            f"speeds: give at least 3 spin speeds in rad/s for the sweep; got {array.size}"
+        )
+    if not np.all(np.isfinite(array)) or np.any(array < 0):
+        raise RotorbeamError("speeds: spin speeds must be finite and >= 0 rad/s")
+    return np.unique(array), critical
+
+
+def _windows(critical, isotropic: bool, direction: str):
+    """Windows around the damped critical speeds that can show in the response."""
+    names = ("forward",) if isotropic else ("forward", "backward")
+    if direction == "backward":
+        names = ("backward",)
+    speed = np.concatenate([critical.direction(n) for n in names])
+    decs = [critical.log_dec(n) for n in names]
+    log_dec = np.concatenate(
+        [
+            d if d is not None else np.zeros(critical.direction(n).size)
+            for d, n in zip(decs, names, strict=True)
+        ]
+    )
+    good = np.isfinite(speed) & (speed > 0)
+    speed, log_dec = speed[good], log_dec[good]
+    order = np.argsort(speed)
+    speed, log_dec = speed[order], log_dec[order]
+    zeta = np.abs(log_dec) / (2 * np.pi)
+    widths = np.maximum(4 * zeta, 1e-4) * speed
+    if speed.size > 1:
+        spacing = np.diff(speed)
+        gaps = np.minimum(np.concatenate([[np.inf], spacing]), np.concatenate([spacing, [np.inf]]))
+        widths = np.minimum(widths, 0.45 * gaps)
+    return speed, log_dec, widths
+
+
+def _half_power_brackets(grid, values, peak, threshold, side):
+    """The sweep's bracket of the crossing of ``threshold`` on one side of a peak.
+
+    Walks from the peak outward over the samples (those up to the neighbouring
+    peaks); no bracket if none falls below ``threshold``.
+    """
+    if side < 0:
+        index = np.flatnonzero(grid < peak)[::-1]
+    else:
+        index = np.flatnonzero(grid > peak)
+    inner = peak
+    for k in index:
+        if values[k] < threshold:
+            return (grid[k], inner) if side < 0 else (inner, grid[k])
+        inner = grid[k]
+    return None
+
+
+def resonance_peaks(
+    rotor: Rotor,
+    *,
+    at: float,
+    speeds: object = None,
+    count: int = 4,
+    direction: str = "forward",
+    solver: SolverName = "assembled",
+) -> ResonancePeaks:
+    """Every resonance peak of the unbalance response at one position in a speed range.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        A damped rotor (an undamped one has infinite peaks); its disks'
+        eccentricities are the unbalance.
+    at : float
+        Axial position of the response, m.
+    speeds : array_like, optional
+        The sampled sweep, rad/s (at least 3 speeds; its range is the range
+        searched). By default 2001 speeds from 0 to 1.25 times the highest of the
+        ``count`` damped critical speeds.
+    count : int
+        How many damped critical speeds of each direction seed the search.
+    direction : {"forward", "backward"}
+        The physical forward response (default) or the paper's backward one.
+    solver : {"assembled", "chain"}
+
+    Returns
+    -------
+    ResonancePeaks
+
+    Raises
+    ------
+    RotorbeamError
+        For an undamped rotor, or a bad option.
+    """
+    if not rotor.damped:
+        raise RotorbeamError(
+            "resonance peaks: the rotor has no damping, so its response peaks are infinite "
+            "(use critical_speeds(..., method='undamped') instead)"
+        )
+    if isinstance(count, bool) or not isinstance(count, int | np.integer) or count < 1:
+        raise RotorbeamError(f"count = {count!r}: must be an integer >= 1")
+    if direction not in ("forward", "backward"):
+        raise RotorbeamError(f"direction = {direction!r}: must be 'forward' or 'backward'")
+    at = float(at)
+    grid, critical = _sweep(speeds, rotor, count)
+    notes: list[str] = list(critical.warnings)
+    amplitude = _amplitude_function(rotor, at, direction, solver)
+    values = amplitude(grid)
+    low, high = float(grid[0]), float(grid[-1])
+
+    # Candidates: the damped critical speeds in range, and the sweep's local maxima.
+    c_speed, c_dec, c_width = _windows(critical, rotor.isotropic, direction)
+    keep = (c_speed + c_width > low) & (c_speed - c_width < high)
+    c_speed, c_dec, c_width = c_speed[keep], c_dec[keep], c_width[keep]
+    k = np.flatnonzero((values[1:-1] > values[:-2]) & (values[1:-1] >= values[2:])) + 1
+    lower = np.concatenate([np.maximum(c_speed - c_width, 1e-3 * c_speed), grid[k - 1]])
+    upper = np.concatenate([c_speed + c_width, grid[k + 1]])
+    lower, upper = np.maximum(lower, low), np.minimum(upper, high)
+    found, interior = zoom_maximum(amplitude, lower, upper)
+    seeded = np.arange(found.size) < c_speed.size
+    good = interior & (found > low) & (found < high)
+    found, seeded_from = found[good], np.flatnonzero(good)
+    order = np.argsort(found)
+    found, seeded_from = found[order], seeded_from[order]
+    distinct: list[int] = []
+    for i, value in enumerate(found):
+        if distinct and abs(value - found[distinct[-1]]) <= SAME_PEAK * value:
+            # One peak twice: keep the one seeded from a critical speed, if any.
+            if seeded[seeded_from[i]] and not seeded[seeded_from[distinct[-1]]]:
+                distinct[-1] = i
+            continue
+        distinct.append(i)
+    peak = found[distinct]
+    source = seeded_from[distinct]
+    crit = np.full(peak.size, np.nan)
+    dec = np.full(peak.size, np.nan)
+    from_critical = seeded[source]
+    crit[from_critical] = c_speed[source[from_critical]]
+    dec[from_critical] = c_dec[source[from_critical]]
+    # A sweep maximum at a critical speed's peak: name that critical speed too.
+    for i in np.flatnonzero(~np.isfinite(crit)):
+        near = np.flatnonzero(np.abs(c_speed - peak[i]) <= c_width)
+        if near.size:
+            j = near[np.argmin(np.abs(c_speed[near] - peak[i]))]
+            crit[i], dec[i] = c_speed[j], c_dec[j]
+    missed = [s for s in c_speed if np.all(np.abs(peak - s) > np.interp(s, c_speed, c_width))]
+    if missed:
+        notes.append(
+            f"resonance peaks at x = {at:g} m: no peak of the response near the damped "
+            f"critical speed(s) {', '.join(f'{s:.6g}' for s in missed)} rad/s (the mode "
+            "has a node there, is too damped, or lies at the edge of the sweep)"
+        )
+    height = amplitude(peak) if peak.size else np.zeros(0)
+
+    # Half-power speeds: brackets from the sweep (plus the peaks), roots on the exact response.
+    samples = np.concatenate([grid, peak])
+    sample_values = np.concatenate([values, height])
+    order = np.argsort(samples)
+    samples, sample_values = samples[order], sample_values[order]
+    threshold = height / np.sqrt(2.0)
+    half = np.full((peak.size, 2), np.nan)
+    a, b, which, column = [], [], [], []
+    for i in range(peak.size):
+        # Stop at a neighbouring peak: only the samples between the neighbours count.
+        left = peak[i - 1] if i > 0 else -np.inf
+        right = peak[i + 1] if i + 1 < peak.size else np.inf
+        inside = (samples >= left) & (samples <= right)
+        for c, side in ((0, -1), (1, 1)):
+            bracket = _half_power_brackets(
+                samples[inside], sample_values[inside], peak[i], threshold[i], side
+            )
+            if bracket is None:
+                continue
+            a.append(bracket[0])
+            b.append(bracket[1])
+            which.append(i)
+            column.append(c)
+    if a:
+        which_ = np.array(which)
+
+        def excess(x: np.ndarray, index: np.ndarray) -> np.ndarray:
+            return amplitude(x) - threshold[which_[index]]
+
+        roots = refine_brackets(excess, np.array(a), np.array(b))
+        half[which_, np.array(column)] = roots
+    with np.errstate(invalid="ignore"):
+        factor = peak / (half[:, 1] - half[:, 0])
+    lacking = ~np.isfinite(factor)
+    if lacking.any():
+        notes.append(
+            f"resonance peaks at x = {at:g} m: the response does not fall to "
+            f"peak/sqrt(2) on both sides of the peak(s) at "
+            f"{', '.join(f'{s:.6g}' for s in peak[lacking])} rad/s within the sweep or "
+            "before a neighbouring peak: no amplification factor (NaN)"
+        )
+    for note in notes[len(critical.warnings) :]:
+        warnings.warn(note, RotorbeamWarning, stacklevel=2)
+    return ResonancePeaks(
+        x=at,
+        speed=peak,
+        amplitude=height,
+        half_power=half,
+        amplification_factor=factor,
+        critical_speed=crit,
+        log_dec=dec,
+        speed_range=(low, high),
+        direction=direction,
+        warnings=tuple(notes),
+    )

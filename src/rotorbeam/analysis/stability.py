@@ -1,0 +1,270 @@
+"""API 617 Level I stability: the log decrement of the first forward mode against ``Q``.
+
+A destabilising cross-coupled stiffness ``Q`` is added at given positions as a
+zero-stiffness support with ``k_yz = +Q``, ``k_zy = -Q`` (``K_d = -j Q``: it stays
+isotropic and runs on the fast path; destabilising for forward whirl in METHOD.md
+section 8's convention). ``Q`` is swept from 0 (to ``10 Q_A`` by default); at each
+``Q`` the log decrement of the lowest forward whirl root at the operating speed comes
+from :func:`rotorbeam.analysis.whirl.whirl_frequencies`, which treats the complex
+``K_d`` exactly. ``Q_0``, where the log decrement reaches 0, is found by Brent's
+method on the exact log decrement, bracketed by the sweep. The acceptance criteria
+(API 617 6.8.5) are ``Q_0 / Q_A >= 2`` and ``delta(Q_A) >= 0.1``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import warnings
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.optimize
+
+from rotorbeam.analysis.whirl import whirl_frequencies
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning
+from rotorbeam.model import Bearing, Rotor
+from rotorbeam.solvers import SolverName
+
+__all__ = ["Level1Stability", "level1_stability", "with_cross_coupling"]
+
+#: Relative tolerance of Q_0 (Brent's method on the exact log decrement).
+Q0_TOLERANCE = 1e-9
+
+
+@dataclass(frozen=True)
+class Level1Stability:
+    """Log decrement of the first forward mode against the added cross-coupling.
+
+    Attributes
+    ----------
+    speed : float
+        Spin speed of the analysis (the MCS), rad/s.
+    x : ndarray
+        Positions where the cross-coupling acts, m.
+    weights : ndarray
+        Share of ``Q`` at each position (sum 1).
+    q : ndarray
+        Total cross-coupled stiffness of the sweep, N/m.
+    log_dec : ndarray
+        Log decrement of the first forward mode at each ``q``.
+    frequency : ndarray
+        Its damped natural frequency, rad/s.
+    q_0 : float
+        ``Q`` where the log decrement is 0, N/m; ``NaN`` if it stays positive over the
+        sweep (``Q_0 > q.max()``), 0 if the rotor is unstable already at ``Q = 0``.
+    frequency_at_q_0 : float
+        The mode's frequency at ``q_0``, rad/s (``NaN`` likewise).
+    q_a : float or None
+        The anticipated cross-coupling ``Q_A``, N/m, if given.
+    log_dec_at_q_a : float or None
+        ``delta(Q_A)``.
+    ratio : float or None
+        ``Q_0 / Q_A`` (``inf`` when ``Q_0`` lies beyond the sweep: at least ``q.max() / Q_A``).
+    status : dict
+        ``"Q_0/Q_A"`` and ``"delta_A"``: ``"pass"``, ``"fail"`` or ``"not checked"`` (no ``Q_A``).
+    min_ratio, min_log_dec : float
+        The criteria used.
+    warnings : tuple of str
+    """
+
+    speed: float
+    x: np.ndarray
+    weights: np.ndarray
+    q: np.ndarray
+    log_dec: np.ndarray
+    frequency: np.ndarray
+    q_0: float
+    frequency_at_q_0: float
+    q_a: float | None = None
+    log_dec_at_q_a: float | None = None
+    ratio: float | None = None
+    status: dict = dataclasses.field(default_factory=dict)
+    min_ratio: float = 2.0
+    min_log_dec: float = 0.1
+    warnings: tuple[str, ...] = ()
+
+
+def with_cross_coupling(rotor: Rotor, q: float, x: Sequence[float], weights: Sequence[float]):
+    """The rotor with ``k_yz = +w Q``, ``k_zy = -w Q`` supports added at positions ``x``.
+
+    Parameters
+    ----------
+    rotor : Rotor
+    q : float
+        Total cross-coupled stiffness ``Q``, N/m.
+    x : sequence of float
+        Positions, m.
+    weights : sequence of float
+        Share of ``Q`` at each position.
+    """
+    added = tuple(
+        Bearing(float(p), kyz=float(w * q), kzy=float(-w * q), name=f"Q{i + 1}")
+        for i, (p, w) in enumerate(zip(x, weights, strict=True))
+    )
+    return dataclasses.replace(rotor, bearings=tuple(rotor.bearings) + added)
+
+
+def level1_stability(
+    rotor: Rotor,
+    *,
+    speed: float,
+    at: float | Sequence[float],
+    q_a: float | None = None,
+    q_max: float | None = None,
+    weights: Sequence[float] | None = None,
+    points: int = 21,
+    count: int = 2,
+    min_ratio: float = 2.0,
+    min_log_dec: float = 0.1,
+    solver: SolverName = "assembled",
+) -> Level1Stability:
+    """API 617 Level I stability sweep of the cross-coupled stiffness ``Q``.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor on its bearings (their damping at ``speed`` is what stabilises it).
+    speed : float
+        Spin speed, rad/s (the MCS).
+    at : float or sequence of float
+        Position(s) of the cross-coupling, m (stages, or midspan).
+    q_a : float, optional
+        Anticipated cross-coupling ``Q_A``, N/m (e.g. the sum of
+        :func:`~rotorbeam.analysis.api684.anticipated_cross_coupling`).
+    q_max : float, optional
+        End of the sweep, N/m (default ``10 q_a``; one of them is required).
+    weights : sequence of float, optional
+        Share of ``Q`` at each position (normalised to sum 1; default equal shares).
+    points : int
+        Values of ``Q`` in the sweep, equally spaced from 0 (>= 2).
+    count : int
+        Forward and backward roots asked of the whirl finder (the first forward
+        one is used).
+    min_ratio, min_log_dec : float
+        Acceptance: ``Q_0 / Q_A >= min_ratio`` and ``delta(Q_A) >= min_log_dec``.
+    solver : {"assembled", "chain"}
+
+    Returns
+    -------
+    Level1Stability
+    """
+    x = np.atleast_1d(np.asarray(at, dtype=float))
+    if x.ndim != 1 or x.size == 0 or not np.all(np.isfinite(x)):
+        raise RotorbeamError(f"at = {at!r}: give one or more axial positions in m")
+    if not (x.min() >= 0.0 and x.max() <= rotor.length * (1 + 1e-12)):
+        raise RotorbeamError(
+            f"at = {at!r}: positions must lie on the shaft (0 to {rotor.length:g} m)"
+        )
+    w = np.full(x.size, 1.0 / x.size) if weights is None else np.asarray(weights, dtype=float)
+    if w.shape != x.shape or np.any(~np.isfinite(w)) or np.any(w < 0) or w.sum() <= 0:
+        raise RotorbeamError(
+            f"weights = {weights!r}: give one share >= 0 per position of at ({x.size}), not all 0"
+        )
+    w = w / w.sum()
+    if q_a is not None and not (np.isfinite(q_a) and q_a > 0):
+        raise RotorbeamError(f"q_a = {q_a!r}: must be a cross-coupled stiffness > 0 N/m")
+    if q_max is None:
+        if q_a is None:
+            raise RotorbeamError(
+                "q_max: give the end of the sweep (N/m) or q_a (the sweep is 0 to 10 q_a)"
+            )
+        q_max = 10.0 * float(q_a)
+    if not (np.isfinite(q_max) and q_max > 0):
+        raise RotorbeamError(f"q_max = {q_max!r}: must be a cross-coupled stiffness > 0 N/m")
+    if isinstance(points, bool) or not isinstance(points, int | np.integer) or points < 2:
+        raise RotorbeamError(f"points = {points!r}: must be an integer >= 2")
+    speed = float(speed)
+    if not (np.isfinite(speed) and speed >= 0):
+        raise RotorbeamError(f"speed = {speed!r}: must be a spin speed >= 0 rad/s")
+
+    notes: list[str] = []
+
+    def first_forward(q: float) -> tuple[float, float]:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", RotorbeamWarning)
+            whirl = whirl_frequencies(
+                with_cross_coupling(rotor, q, x, w), speed, count=count, solver=solver
+            )
+        root = whirl.forward
+        if root.eigenvalue.size == 0:
+            raise RotorbeamError(
+                f"Level I stability: no forward whirl root found at Q = {q:.6g} N/m"
+            )
+        log_dec = float(root.log_dec[0])
+        if log_dec >= 0:
+            # Unstable roots lie outside the whirl finder's counting rectangle, and its
+            # UNSTABLE notes are the point of the sweep: keep the others, while stable.
+            for item in caught:
+                text = str(item.message)
+                if "UNSTABLE" not in text and text not in notes:
+                    notes.append(text)
+        return log_dec, float(root.frequency[0])
+
+    q = np.linspace(0.0, float(q_max), points)
+    sweep = np.array([first_forward(float(v)) for v in q])
+    log_dec, frequency = sweep[:, 0], sweep[:, 1]
+    crossing = np.flatnonzero((log_dec[:-1] > 0) & (log_dec[1:] <= 0))
+    if log_dec[0] <= 0:
+        q_0, f_0 = 0.0, float(frequency[0])
+        notes.append(
+            f"Level I stability: the first forward mode is unstable already at Q = 0 "
+            f"(log decrement {log_dec[0]:.4g} at {speed:.6g} rad/s)"
+        )
+    elif crossing.size == 0:
+        q_0, f_0 = float("nan"), float("nan")
+        notes.append(
+            f"Level I stability: the log decrement stays above 0 up to Q = {q_max:.6g} N/m "
+            f"(Q_0 is larger; {log_dec[-1]:.4g} there)"
+        )
+    else:
+        k = int(crossing[0])
+        if log_dec[k + 1] == 0:
+            q_0 = float(q[k + 1])
+        else:
+            q_0 = float(
+                scipy.optimize.brentq(
+                    lambda v: first_forward(v)[0],
+                    q[k],
+                    q[k + 1],
+                    xtol=Q0_TOLERANCE * q[k + 1],
+                    rtol=Q0_TOLERANCE,
+                )
+            )
+        f_0 = first_forward(q_0)[1]
+    status = {"Q_0/Q_A": "not checked", "delta_A": "not checked"}
+    log_dec_a = ratio = None
+    if q_a is not None:
+        log_dec_a = first_forward(float(q_a))[0]
+        if np.isnan(q_0):
+            ratio = float("inf")
+            bound = q_max / q_a
+            status["Q_0/Q_A"] = "pass" if bound >= min_ratio else "not checked"
+            if bound < min_ratio:
+                notes.append(
+                    f"Level I stability: Q_0 lies beyond the sweep's end {q_max:.6g} N/m, which "
+                    f"is only {bound:.3g} Q_A: sweep further to check Q_0/Q_A >= {min_ratio:g}"
+                )
+        else:
+            ratio = q_0 / float(q_a)
+            status["Q_0/Q_A"] = "pass" if ratio >= min_ratio else "fail"
+        status["delta_A"] = "pass" if log_dec_a >= min_log_dec else "fail"
+    for note in notes:
+        warnings.warn(note, RotorbeamWarning, stacklevel=2)
+    return Level1Stability(
+        speed=speed,
+        x=x,
+        weights=w,
+        q=q,
+        log_dec=log_dec,
+        frequency=frequency,
+        q_0=q_0,
+        frequency_at_q_0=float(f_0),
+        q_a=None if q_a is None else float(q_a),
+        log_dec_at_q_a=log_dec_a,
+        ratio=ratio,
+        status=status,
+        min_ratio=min_ratio,
+        min_log_dec=min_log_dec,
+        warnings=tuple(notes),
+    )

@@ -1,0 +1,214 @@
+"""Undamped critical speed map (API 684 2.2): critical speeds against support stiffness.
+
+Every bearing is replaced by an isotropic, undamped support of the same stiffness
+``k`` (no cross-coupling, damping or added mass), and the forward synchronous
+undamped critical speeds are found for each ``k`` of a (log-spaced) list by
+:func:`rotorbeam.analysis.critical.critical_speeds` (``method="undamped"``). Low ``k``
+tends to the free-free rotor (two rigid-body modes, then the free-free bending
+modes), high ``k`` to the rotor on rigid supports (``k = inf`` is allowed).
+
+Where the model's bearings carry speed tables, their direct stiffnesses ``kyy(N)``
+and ``kzz(N)`` (:func:`rotorbeam.supports.bearing_matrices`) drawn on the same axes
+cross the critical-speed curves ``N_c(k)``: the speeds where
+``k = k_bearing(N_c(k))``, found by Brent's method in ``log k`` on the exact
+``N_c(k)``, bracketed by the map, are the expected critical speeds.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.optimize
+
+from rotorbeam.analysis.critical import critical_speeds
+from rotorbeam.errors import RotorbeamError
+from rotorbeam.model import Bearing, Rotor
+from rotorbeam.solvers import SolverName
+from rotorbeam.supports import bearing_matrices
+
+__all__ = ["CriticalSpeedMap", "MapIntersection", "critical_speed_map", "on_stiffness"]
+
+#: Relative tolerance of an intersection's stiffness (Brent's method in log k).
+INTERSECTION_TOLERANCE = 1e-10
+
+
+@dataclass(frozen=True)
+class MapIntersection:
+    """Where a critical-speed curve meets a bearing's stiffness curve.
+
+    Attributes
+    ----------
+    mode : int
+        Which forward critical speed (1 the lowest).
+    bearing : str
+        The bearing's name (``B<number>`` if it has none).
+    axis : str
+        ``"kyy"`` or ``"kzz"``.
+    speed : float
+        The critical speed there, rad/s.
+    stiffness : float
+        The stiffness there, N/m.
+    extrapolated : bool
+        True if the speed lies outside the bearing's table (its end row is held).
+    """
+
+    mode: int
+    bearing: str
+    axis: str
+    speed: float
+    stiffness: float
+    extrapolated: bool
+
+
+@dataclass(frozen=True)
+class CriticalSpeedMap:
+    """Undamped critical speed map.
+
+    Attributes
+    ----------
+    stiffness : ndarray, shape (n,)
+        Support stiffness applied to every bearing, N/m.
+    forward : ndarray, shape (n, count)
+        Forward undamped critical speeds at each stiffness, rad/s, ascending
+        (``NaN`` where fewer were found).
+    intersections : tuple of MapIntersection
+        With the tabulated bearings' ``kyy`` and ``kzz`` curves (empty if none is
+        tabulated).
+    warnings : tuple of str
+    """
+
+    stiffness: np.ndarray
+    forward: np.ndarray
+    intersections: tuple[MapIntersection, ...] = ()
+    warnings: tuple[str, ...] = ()
+
+
+def on_stiffness(rotor: Rotor, k: float) -> Rotor:
+    """The rotor with every bearing replaced by an isotropic undamped support ``k`` (N/m)."""
+    bearings = tuple(
+        Bearing(b.x, k=float(k), name=b.name or f"B{i + 1}") for i, b in enumerate(rotor.bearings)
+    )
+    return dataclasses.replace(rotor, bearings=bearings)
+
+
+def _forward(rotor: Rotor, k: float, count: int, solver: SolverName, notes: list[str]):
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        result = critical_speeds(
+            on_stiffness(rotor, k), count=count, method="undamped", solver=solver
+        )
+    for item in caught:
+        text = f"k = {k:.4g} N/m: {item.message}"
+        if text not in notes:
+            notes.append(text)
+    out = np.full(count, np.nan)
+    out[: min(count, result.forward.size)] = result.forward[:count]
+    return out
+
+
+def critical_speed_map(
+    rotor: Rotor,
+    stiffness: object,
+    *,
+    count: int = 4,
+    solver: SolverName = "assembled",
+) -> CriticalSpeedMap:
+    """Forward undamped critical speeds against a support stiffness on every bearing.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor; its bearings give the positions (and, if tabulated, the
+        stiffness curves to intersect).
+    stiffness : array_like
+        Support stiffnesses, N/m, > 0 (``inf`` for rigid supports); typically
+        ``np.logspace(5, 10, 11)``.
+    count : int
+        How many forward critical speeds at each stiffness.
+    solver : {"assembled", "chain"}
+
+    Returns
+    -------
+    CriticalSpeedMap
+    """
+    k = np.atleast_1d(np.asarray(stiffness, dtype=float))
+    if k.ndim != 1 or k.size == 0 or np.any(np.isnan(k)) or np.any(k <= 0):
+        raise RotorbeamError(
+            f"stiffness = {stiffness!r}: give one or more support stiffnesses > 0 N/m (inf: rigid)"
+        )
+    if isinstance(count, bool) or not isinstance(count, int | np.integer) or count < 1:
+        raise RotorbeamError(f"count = {count!r}: must be an integer >= 1")
+    if not rotor.bearings:
+        raise RotorbeamError(
+            "critical speed map: the rotor has no bearings to set the stiffness of"
+        )
+    k = np.sort(k)
+    notes: list[str] = []
+    forward = np.array([_forward(rotor, float(v), count, solver, notes) for v in k])
+    crossings = _intersections(rotor, k, forward, count, solver, notes)
+    return CriticalSpeedMap(
+        stiffness=k, forward=forward, intersections=tuple(crossings), warnings=tuple(notes)
+    )
+
+
+def _bearing_stiffness(bearing: Bearing, axis: int, speed) -> np.ndarray:
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return bearing_matrices(bearing, np.atleast_1d(speed))[:, 0, axis, axis]
+
+
+def _intersections(rotor, k, forward, count, solver, notes) -> list[MapIntersection]:
+    finite = np.isfinite(k)
+    k, forward = k[finite], forward[finite]
+    if k.size < 2:
+        return []
+    out: list[MapIntersection] = []
+    done: dict[tuple, list[tuple[int, float, float]]] = {}
+    log_k = np.log(k)
+    for i, bearing in enumerate(rotor.bearings):
+        if bearing.speeds is None:
+            continue
+        name = bearing.name or f"B{i + 1}"
+        for axis, label in ((0, "kyy"), (1, "kzz")):
+            speeds, table = bearing.table()
+            key = (speeds.tobytes(), table[:, 0, axis, axis].tobytes())
+            if key not in done:
+                done[key] = []
+                for mode in range(count):
+                    n_c = forward[:, mode]
+                    good = np.isfinite(n_c)
+                    kb = np.full(k.size, np.nan)
+                    kb[good] = _bearing_stiffness(bearing, axis, n_c[good])
+                    with np.errstate(invalid="ignore", divide="ignore"):
+                        gap = log_k - np.log(kb)
+                    change = np.flatnonzero(np.isfinite(gap[:-1]) & np.isfinite(gap[1:]))
+                    change = change[np.sign(gap[change]) != np.sign(gap[change + 1])]
+                    for j in change:
+
+                        def h(t, mode=mode, bearing=bearing, axis=axis):
+                            n = _forward(rotor, float(np.exp(t)), mode + 1, solver, notes)[mode]
+                            return t - np.log(_bearing_stiffness(bearing, axis, n)[0])
+
+                        t = scipy.optimize.brentq(
+                            h, log_k[j], log_k[j + 1], xtol=INTERSECTION_TOLERANCE
+                        )
+                        stiff = float(np.exp(t))
+                        if any(
+                            m == mode + 1 and abs(v - stiff) <= 1e-8 * stiff
+                            for m, _, v in done[key]
+                        ):
+                            continue  # the same crossing, found from both sides of a grid point
+                        speed = float(_forward(rotor, stiff, mode + 1, solver, notes)[mode])
+                        done[key].append((mode + 1, speed, stiff))
+            for mode, speed, stiff in done[key]:
+                outside = not (speeds[0] <= speed <= speeds[-1])
+                out.append(MapIntersection(mode, name, label, speed, stiff, outside))
+    if any(c.extrapolated for c in out):
+        notes.append(
+            "critical speed map: some intersections lie outside their bearing's coefficient "
+            "table (its end row is held there)"
+        )
+    return out
