@@ -1,4 +1,4 @@
-"""Resonance peaks: amplification factor against pi/delta, half-power speeds against a dense sweep."""
+"""Resonance peaks: AF against pi/delta, half-power speeds against a dense exact sweep."""
 
 from __future__ import annotations
 
@@ -80,7 +80,9 @@ def test_paper_rotor_peaks_and_the_critical_speed_peak_reading(paper_rotor):
     peaks = resonance_peaks(paper_rotor, at=0.6, count=4)
     assert len(peaks) == 4
     assert np.all(np.isfinite(peaks.amplification_factor))
-    assert np.all(peaks.half_power[:, 0] < peaks.speed) and np.all(peaks.speed < peaks.half_power[:, 1])
+    assert np.all(peaks.half_power[:, 0] < peaks.speed) and np.all(
+        peaks.speed < peaks.half_power[:, 1]
+    )
     around = np.concatenate([peaks.speed * (1 - 1e-6), peaks.speed * (1 + 1e-6)])
     side = rb.unbalance_response(paper_rotor, around, at=[0.6]).amplitude[:, 0]
     assert np.all(side[:4] < peaks.amplitude) and np.all(side[4:] < peaks.amplitude)
