@@ -602,6 +602,311 @@ def _cmd_report(args: argparse.Namespace) -> None:
     print(_report_summary(data, index))
 
 
+# --- API 684 / 617 ------------------------------------------------------------
+
+
+def _none(value) -> float | None:
+    return None if value is None or not np.isfinite(value) else float(value)
+
+
+def _cmd_peaks(args: argparse.Namespace) -> None:
+    from rotorbeam.analysis.peaks import resonance_peaks
+
+    rotor, _ = _load_machine(args)
+    speeds = None if args.speeds is None else _parse_speeds(args.speeds, args.rpm)
+    result = resonance_peaks(rotor, at=args.at, speeds=speeds, count=args.count, solver=args.solver)
+    rows = [
+        {
+            "speed": float(s),
+            "amplitude": float(a),
+            "half_power": [_none(h[0]), _none(h[1])],
+            "amplification_factor": _none(af),
+        }
+        for s, a, h, af in zip(
+            result.speed,
+            result.amplitude,
+            result.half_power,
+            result.amplification_factor,
+            strict=True,
+        )
+    ]
+    document = {
+        "x": result.x,
+        "speed_range": list(result.speed_range),
+        "peaks": rows,
+        "units": {
+            "speed": "rad/s",
+            "amplitude": "m (semi-major axis of the orbit, 0-peak)",
+            "half_power": "rad/s",
+            "amplification_factor": "-",
+            "x": "m",
+        },
+    }
+
+    def table() -> str:
+        body = [
+            [
+                k + 1,
+                r["speed"],
+                r["speed"] / RPM,
+                r["amplitude"],
+                *(["-", "-"] if None in r["half_power"] else r["half_power"]),
+                "-" if r["amplification_factor"] is None else r["amplification_factor"],
+            ]
+            for k, r in enumerate(rows)
+        ]
+        head = f"resonance peaks of the unbalance response at x = {result.x:g} m\n"
+        return head + _table(
+            [
+                "peak",
+                "speed [rad/s]",
+                "speed [rpm]",
+                "amplitude [m]",
+                "N1 [rad/s]",
+                "N2 [rad/s]",
+                "AF [-]",
+            ],
+            body,
+        )
+
+    _emit(args, document, table)
+
+
+def _load_machine(args: argparse.Namespace):
+    """The rotor and the ``[machine]`` table's Machine (None if absent).
+
+    Until io.py reads ``[machine]`` itself, the table is read here with tomllib and
+    taken out before the rest of the file goes to :func:`rotorbeam.io.parse_model`.
+    """
+    import tomllib
+
+    from rotorbeam.analysis.api684 import machine_from_table
+    from rotorbeam.io import parse_model
+
+    try:
+        with open(args.model, "rb") as stream:
+            data = tomllib.load(stream)
+    except (OSError, tomllib.TOMLDecodeError):
+        return _load(args), None  # load_model words the error
+    if "machine" not in data:
+        return _load(args), None
+    machine = machine_from_table(data.pop("machine"))
+    try:
+        rotor = parse_model(data)
+    except RotorbeamError as error:
+        raise RotorbeamError(f"{args.model}: {error}") from None
+    if getattr(args, "no_shaft_gyroscopic", False):
+        rotor = rotor.with_options(shaft_gyroscopic=False)
+    return rotor, machine
+
+
+def _cmd_stability(args: argparse.Namespace) -> None:
+    from rotorbeam.analysis.api684 import anticipated_cross_coupling
+    from rotorbeam.analysis.stability import level1_stability
+
+    rotor, machine = _load_machine(args)
+    speed = _parse_speed(args.speed, args.rpm)
+    try:
+        at = [float(v) for v in args.at.split(",")]
+    except ValueError:
+        raise RotorbeamError(f"--at {args.at!r}: give positions in m, a or a,b,c") from None
+    q_a = weights = None
+    if machine is not None and machine.stages:
+        q = anticipated_cross_coupling(machine.stages, speed, kind=machine.kind)
+        q_a = float(q.sum())
+    result = level1_stability(
+        rotor,
+        speed=speed,
+        at=at,
+        q_a=q_a,
+        q_max=args.q_max,
+        weights=weights,
+        points=args.points,
+        solver=args.solver,
+    )
+    document = {
+        "speed": result.speed,
+        "x": _floats(result.x),
+        "q": _floats(result.q),
+        "log_dec": _floats(result.log_dec),
+        "frequency": _floats(result.frequency),
+        "q_0": _none(result.q_0),
+        "frequency_at_q_0": _none(result.frequency_at_q_0),
+        "q_a": result.q_a,
+        "log_dec_at_q_a": result.log_dec_at_q_a,
+        "status": result.status,
+        "units": {
+            "q": "N/m",
+            "q_0": "N/m",
+            "q_a": "N/m",
+            "speed": "rad/s",
+            "frequency": "rad/s",
+            "frequency_at_q_0": "rad/s",
+            "x": "m",
+            "log_dec": "-",
+        },
+    }
+
+    def table() -> str:
+        body = [
+            [float(q), float(d), float(f)]
+            for q, d, f in zip(result.q, result.log_dec, result.frequency, strict=True)
+        ]
+        head = (
+            f"Level I stability at {result.speed:.6g} rad/s, cross-coupling at x = "
+            f"{', '.join(f'{v:g}' for v in result.x)} m\n"
+        )
+        tail = f"\nQ_0 = {result.q_0:.6g} N/m, frequency there {result.frequency_at_q_0:.6g} rad/s"
+        if result.q_a is not None:
+            tail += (
+                f"\nQ_A = {result.q_a:.6g} N/m: Q_0/Q_A = {result.ratio:.4g} "
+                f"({result.status['Q_0/Q_A']}), log dec at Q_A = {result.log_dec_at_q_a:.4g} "
+                f"({result.status['delta_A']})"
+            )
+        return head + _table(["Q [N/m]", "log dec [-]", "frequency [rad/s]"], body) + tail
+
+    _emit(args, document, table)
+
+
+def _parse_stiffness(text: str) -> np.ndarray:
+    """``START:STOP:N`` (N log-spaced, both ends included) or ``a,b,c``, N/m."""
+    try:
+        if ":" in text:
+            start, stop, count = text.split(":")
+            start_, stop_, n = float(start), float(stop), int(count)
+            if not (0 < start_ < stop_ and n >= 1):
+                raise ValueError
+            return np.logspace(np.log10(start_), np.log10(stop_), n)
+        return np.array([float(v) for v in text.split(",") if v.strip()])
+    except ValueError:
+        raise RotorbeamError(
+            f"--stiffness {text!r}: give START:STOP:N (N log-spaced stiffnesses, 0 < START "
+            "< STOP, N/m) or a comma-separated list"
+        ) from None
+
+
+def _cmd_ucs(args: argparse.Namespace) -> None:
+    from rotorbeam.analysis.ucs import critical_speed_map
+
+    rotor, _ = _load_machine(args)
+    result = critical_speed_map(
+        rotor, _parse_stiffness(args.stiffness), count=args.count, solver=args.solver
+    )
+    document = {
+        "stiffness": _list(result.stiffness),
+        "forward": [_list(row) for row in result.forward],
+        "intersections": [
+            {
+                "mode": c.mode,
+                "bearing": c.bearing,
+                "axis": c.axis,
+                "speed": c.speed,
+                "stiffness": c.stiffness,
+                "extrapolated": c.extrapolated,
+            }
+            for c in result.intersections
+        ],
+        "units": {"stiffness": "N/m (null: rigid)", "forward": "rad/s", "speed": "rad/s"},
+    }
+
+    def table() -> str:
+        headers = ["k [N/m]"] + [f"mode {i + 1} [rad/s]" for i in range(args.count)]
+        body = [
+            [float(k), *map(float, row)]
+            for k, row in zip(result.stiffness, result.forward, strict=True)
+        ]
+        text = "undamped critical speed map (forward)\n" + _table(headers, body)
+        if result.intersections:
+            text += "\n\nintersections with the bearings' stiffness\n" + _table(
+                ["mode", "bearing", "axis", "speed [rad/s]", "speed [rpm]", "k [N/m]"],
+                [
+                    [c.mode, c.bearing, c.axis, c.speed, c.speed / RPM, c.stiffness]
+                    for c in result.intersections
+                ],
+            )
+        return text
+
+    _emit(args, document, table)
+
+
+def _cmd_api684(args: argparse.Namespace) -> None:
+    from rotorbeam.analysis.api684 import api684_checks
+
+    rotor, machine = _load_machine(args)
+    if machine is None:
+        raise RotorbeamError(
+            "machine: the model file has no [machine] table (min_speed, mcs in rad/s, ...): "
+            "the API checks need the operating range"
+        )
+    modes, notes = api684_checks(rotor, machine, count=args.count)
+    document = {
+        "machine": {
+            "min_speed": machine.min_speed,
+            "mcs": machine.mcs,
+            "trip": machine.trip,
+            "kind": machine.kind,
+        },
+        "modes": [
+            {
+                "mode": m.mode,
+                "speed": m.speed,
+                "probe": m.probe,
+                "checks": [
+                    {
+                        "number": c.number,
+                        "name": c.name,
+                        "value": _none(c.value),
+                        "limit": _none(c.limit),
+                        "unit": c.unit,
+                        "clause": c.clause,
+                        "status": c.status,
+                        "note": c.note,
+                    }
+                    for c in m.checks
+                ],
+            }
+            for m in modes
+        ],
+        "not_checked": list(notes),
+        "units": {
+            "speed": "rad/s",
+            "probe": "m",
+            "min_speed": "rad/s",
+            "mcs": "rad/s",
+            "trip": "rad/s",
+        },
+    }
+
+    def table() -> str:
+        parts = []
+        for m in modes:
+            head = (
+                f"mode {m.mode}: peak at {m.speed:.6g} rad/s ({m.speed / RPM:.6g} rpm), "
+                f"read at x = {m.probe:g} m"
+            )
+            body = [
+                [
+                    c.number,
+                    c.name,
+                    "-" if c.value is None else float(c.value),
+                    "-" if c.limit is None else float(c.limit),
+                    c.unit,
+                    c.clause,
+                    c.status,
+                ]
+                for c in m.checks
+            ]
+            parts.append(
+                head
+                + "\n"
+                + _table(["#", "check", "value", "limit", "unit", "clause", "result"], body)
+            )
+        parts += [f"note: {n}" for n in notes]
+        return "\n\n".join(parts)
+
+    _emit(args, document, table)
+
+
 # --- parser -----------------------------------------------------------------
 
 
@@ -711,6 +1016,37 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--direction", choices=["forward", "backward"], default="forward")
     rpm(p)
     solver(p)
+    outputs(p)
+
+    p = command("peaks", _cmd_peaks, "resonance peaks, half-power speeds and amplification factors")
+    p.add_argument("--at", required=True, type=float, help="axial position, m")
+    p.add_argument("--speeds", default=None, help="sweep START:STOP:N or a,b,c (rad/s)")
+    p.add_argument("--count", type=int, default=4, help="damped critical speeds seeding it")
+    gyro(p)
+    rpm(p)
+    solver(p)
+    outputs(p)
+
+    p = command("stability", _cmd_stability, "API 617 Level I stability: log dec against Q")
+    p.add_argument("--speed", required=True, help="spin speed (rad/s), the MCS")
+    p.add_argument("--at", required=True, help="position(s) of the cross-coupling, m (a,b,..)")
+    p.add_argument("--q-max", type=float, default=None, help="end of the sweep, N/m")
+    p.add_argument("--points", type=int, default=21, help="values of Q in the sweep")
+    gyro(p)
+    rpm(p)
+    solver(p)
+    outputs(p)
+
+    p = command("ucs", _cmd_ucs, "undamped critical speed map against support stiffness")
+    p.add_argument("--stiffness", default="1e5:1e10:11", help="START:STOP:N log-spaced, N/m")
+    p.add_argument("--count", type=int, default=4, help="forward critical speeds per stiffness")
+    gyro(p)
+    solver(p)
+    outputs(p)
+
+    p = command("api684", _cmd_api684, "API 684 / 617 lateral checks from the [machine] table")
+    p.add_argument("--count", type=int, default=4, help="damped critical speeds seeding peaks")
+    gyro(p)
     outputs(p)
     return parser
 

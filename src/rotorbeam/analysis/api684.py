@@ -34,11 +34,14 @@ from rotorbeam.errors import RotorbeamError, field_error
 
 __all__ = [
     "CLAUSES",
+    "Check",
     "Clearance",
     "Machine",
+    "ModeChecks",
     "SeparationMargins",
     "Stage",
     "anticipated_cross_coupling",
+    "api684_checks",
     "machine_from_table",
     "required_separation_margin",
     "separation_margins",
@@ -583,3 +586,213 @@ def anticipated_cross_coupling(
             stage.power * factors[name] * constant * ratio / (stage.diameter * stage.height * n)
         )
     return np.array(out, dtype=float)
+
+
+# --- the checks, per mode ---------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Check:
+    """One API check of one mode.
+
+    Attributes
+    ----------
+    number : int
+        Its number in the mode's table.
+    name : str
+    value : float or None
+        The computed value (``None`` if not checked).
+    limit : float or None
+        The limit it is compared with.
+    unit : str
+    clause : str
+        Where the check comes from.
+    status : str
+        ``"pass"``, ``"fail"``, ``"info"`` (a value with no limit) or ``"not checked"``.
+    note : str
+        Why not checked, or what the limit means.
+    """
+
+    number: int
+    name: str
+    value: float | None
+    limit: float | None
+    unit: str
+    clause: str
+    status: str
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class ModeChecks:
+    """The checks of one resonance (forward critical speed), rad/s.
+
+    Attributes
+    ----------
+    mode : int
+        1 for the lowest resonance.
+    speed : float
+        Peak speed, rad/s.
+    probe : float
+        Position of the response the peak was read at, m.
+    checks : tuple of Check
+    """
+
+    mode: int
+    speed: float
+    probe: float
+    checks: tuple[Check, ...]
+
+
+def api684_checks(
+    rotor,
+    machine: Machine,
+    *,
+    count: int = 4,
+    top: float | None = None,
+    stability_points: int = 21,
+) -> tuple[tuple[ModeChecks, ...], tuple[str, ...]]:
+    """The API 684 / 617 lateral checks that the data allow, one table per mode.
+
+    Resonance peaks are read at every probe (at the first disk, with a note, if the
+    machine has no probes) from 0 to ``top`` (default 1.25 trip, or 1.25 MCS);
+    each mode's peak is the probe's with the largest amplitude. Checks: the
+    amplification factor, the separation margin, and (mode 1) Level I stability
+    with ``Q_A`` from the stages at the MCS. What cannot be checked is listed as
+    such: the standard unbalance response, the vibration limit at the probes and the
+    clearance check are not implemented yet.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        A damped rotor.
+    machine : Machine
+    count : int
+        Damped critical speeds of each direction seeding the peak search.
+    top : float, optional
+        End of the speed range searched, rad/s.
+    stability_points : int
+        ``Q`` values of the Level I sweep.
+
+    Returns
+    -------
+    modes : tuple of ModeChecks
+    notes : tuple of str
+        Anything not checked for the whole machine, and the analyses' warnings.
+    """
+    from rotorbeam.analysis.peaks import resonance_peaks
+    from rotorbeam.analysis.stability import level1_stability
+
+    notes: list[str] = []
+    probes = machine.probes
+    if not probes:
+        first = rotor.disks[0].x if rotor.disks else rotor.length / 2
+        probes = (first,)
+        notes.append(f"machine.probes: none given; the resonance peaks are read at x = {first:g} m")
+    top = 1.25 * (machine.trip or machine.mcs) if top is None else float(top)
+    speeds = np.linspace(0.0, top, 2001)
+    readings = [resonance_peaks(rotor, at=p, speeds=speeds, count=count) for p in probes]
+    for r in readings:
+        notes += [w for w in r.warnings if w not in notes]
+    # Each resonance once: by the damped critical speed it belongs to, else its speed.
+    best: dict[float, tuple[float, float, float, float]] = {}
+    for probe, r in zip(probes, readings, strict=True):
+        for s, a, af, c in zip(
+            r.speed, r.amplitude, r.amplification_factor, r.critical_speed, strict=True
+        ):
+            key = round(float(c if np.isfinite(c) else s), 6)
+            if key not in best or a > best[key][1]:
+                best[key] = (float(s), float(a), float(af), float(probe))
+    peaks = sorted(best.values())
+    margins = (
+        separation_margins(
+            [p[0] for p in peaks],
+            [p[2] for p in peaks],
+            min_speed=machine.min_speed,
+            mcs=machine.mcs,
+        )
+        if peaks
+        else None
+    )
+    stability = None
+    if machine.stages:
+        q = anticipated_cross_coupling(machine.stages, machine.mcs, kind=machine.kind)
+        stability = level1_stability(
+            rotor,
+            speed=machine.mcs,
+            at=[s.x for s in machine.stages],
+            weights=q / q.sum(),
+            q_a=float(q.sum()),
+            points=stability_points,
+        )
+        notes += [w for w in stability.warnings if w not in notes]
+    out = []
+    for i, (speed, _, af, probe) in enumerate(peaks):
+        checks = [
+            Check(
+                1,
+                "amplification factor",
+                None if np.isnan(af) else af,
+                2.5,
+                "-",
+                CLAUSES["amplification factor"],
+                "not checked" if np.isnan(af) else "info",
+                "a separation margin is required for AF >= 2.5",
+            ),
+            Check(
+                2,
+                f"separation margin ({margins.location[i]} the operating range)",
+                float(margins.actual[i]),
+                None if np.isnan(margins.required[i]) else float(margins.required[i]),
+                "%",
+                CLAUSES["separation margin"],
+                margins.status[i],
+                "actual >= required" if margins.status[i] != "not checked" else "no AF",
+            ),
+        ]
+        if i == 0:
+            if stability is None:
+                checks.append(
+                    Check(
+                        3,
+                        "Level I stability",
+                        None,
+                        None,
+                        "-",
+                        CLAUSES["level I stability"],
+                        "not checked",
+                        "no machine.stages to give Q_A",
+                    )
+                )
+            else:
+                checks.append(
+                    Check(
+                        3,
+                        "Q_0 / Q_A",
+                        stability.ratio,
+                        stability.min_ratio,
+                        "-",
+                        CLAUSES["level I stability"],
+                        stability.status["Q_0/Q_A"],
+                        f"Q_A = {stability.q_a:.6g} N/m, Q_0 = {stability.q_0:.6g} N/m",
+                    )
+                )
+                checks.append(
+                    Check(
+                        4,
+                        "log decrement at Q_A",
+                        stability.log_dec_at_q_a,
+                        stability.min_log_dec,
+                        "-",
+                        CLAUSES["level I stability"],
+                        stability.status["delta_A"],
+                        "first forward mode at the MCS",
+                    )
+                )
+        out.append(ModeChecks(i + 1, speed, probe, tuple(checks)))
+    notes.append(
+        "not checked (not implemented yet): the standard unbalance response runs "
+        f"({CLAUSES['unbalance']}), the vibration limit at the probes "
+        f"({CLAUSES['vibration limit']}) and the clearance check ({CLAUSES['clearance']})"
+    )
+    return tuple(out), tuple(notes)

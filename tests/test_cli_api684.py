@@ -1,0 +1,134 @@
+"""The API 684 / 617 commands: peaks, stability, ucs, api684 (JSON contracts, tables, errors)."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+
+import rotorbeam as rb
+from rotorbeam.analysis.peaks import resonance_peaks
+from rotorbeam.cli import main
+
+from conftest import EXAMPLES
+
+MODEL = str(EXAMPLES / "kandouci2024_c2000.toml")
+MACHINE = """
+
+[machine]
+min_speed = 600.0
+mcs = 900.0
+trip = 945.0
+kind = "centrifugal"
+probes = [0.1, 0.6]
+
+[[machine.stages]]
+x = 0.6
+power = 2000.0
+diameter = 0.2
+height = 0.01
+density_ratio = 1.3
+"""
+
+
+def run(capsys, *args) -> tuple[int, str, str]:
+    status = main(list(args))
+    out, err = capsys.readouterr()
+    return status, out, err
+
+
+def machine_model(tmp_path) -> str:
+    path = tmp_path / "machine.toml"
+    path.write_text((EXAMPLES / "kandouci2024_c2000.toml").read_text() + MACHINE)
+    return str(path)
+
+
+def test_peaks_json_contract(capsys):
+    status, out, _ = run(capsys, "peaks", MODEL, "--at", "0.6", "--speeds", "0:2000:401", "--json")
+    assert status == 0
+    document = json.loads(out)
+    assert document["units"]["speed"] == "rad/s" and document["units"]["amplitude"].startswith("m")
+    expected = resonance_peaks(rb.load_model(MODEL), at=0.6, speeds=np.linspace(0, 2000, 401))
+    assert len(document["peaks"]) == len(expected) == 3
+    for row, s, h, af in zip(
+        document["peaks"],
+        expected.speed,
+        expected.half_power,
+        expected.amplification_factor,
+        strict=True,
+    ):
+        assert set(row) == {"speed", "amplitude", "half_power", "amplification_factor"}
+        assert (
+            row["speed"] == s and row["half_power"] == list(h) and row["amplification_factor"] == af
+        )
+    status, out, _ = run(capsys, "peaks", MODEL, "--at", "0.6", "--speeds", "0:2000:401")
+    assert status == 0 and "AF [-]" in out and "speed [rpm]" in out
+
+
+def test_stability_json_contract(capsys):
+    status, out, _ = run(
+        capsys,
+        "stability",
+        MODEL,
+        "--speed",
+        "2000",
+        "--at",
+        "0.6",
+        "--q-max",
+        "2e4",
+        "--points",
+        "5",
+        "--json",
+    )
+    assert status == 0
+    document = json.loads(out)
+    assert {"q", "log_dec", "q_0", "frequency_at_q_0", "units"} <= document.keys()
+    assert document["units"]["q"] == "N/m" and document["units"]["frequency_at_q_0"] == "rad/s"
+    np.testing.assert_allclose(document["q"], np.linspace(0, 2e4, 5))
+    # The paper rotor at 2000 rad/s, Q at the middle disk: Q_0 = 2031.26 N/m (between
+    # the sweep's 0 and 5000 N/m, where the log decrement changes sign).
+    assert document["log_dec"][0] > 0 > document["log_dec"][1]
+    assert abs(document["q_0"] - 2031.2566) < 1e-2
+    assert document["q_a"] is None
+
+
+def test_ucs_json_contract(capsys):
+    status, out, _ = run(
+        capsys, "ucs", MODEL, "--stiffness", "1e5:1e10:3", "--count", "2", "--json"
+    )
+    assert status == 0
+    document = json.loads(out)
+    np.testing.assert_allclose(document["stiffness"], [1e5, 10**7.5, 1e10])
+    assert len(document["forward"]) == 3 and all(len(row) == 2 for row in document["forward"])
+    assert document["intersections"] == []  # constant bearings: nothing to intersect
+    assert document["units"]["forward"] == "rad/s"
+
+
+def test_api684_tables_and_json(capsys, tmp_path):
+    path = machine_model(tmp_path)
+    status, out, _ = run(capsys, "api684", path, "--json")
+    assert status == 0
+    document = json.loads(out)
+    assert document["machine"]["mcs"] == 900.0
+    first = document["modes"][0]
+    names = [c["name"] for c in first["checks"]]
+    assert names[0] == "amplification factor" and names[2] == "Q_0 / Q_A"
+    assert all(c["clause"].startswith("API") for c in first["checks"])
+    assert all(c["status"] in ("pass", "fail", "info", "not checked") for c in first["checks"])
+    assert any("clearance" in note for note in document["not_checked"])
+    status, out, _ = run(capsys, "api684", path)
+    assert status == 0 and "mode 1" in out and "API 684 2.8.2" in out
+
+
+def test_api684_errors(capsys, tmp_path):
+    status, _, err = run(capsys, "api684", MODEL)
+    assert status == 2 and "[machine]" in err
+    bad = tmp_path / "bad.toml"
+    bad.write_text(
+        (EXAMPLES / "kandouci2024_c2000.toml").read_text()
+        + "\n[machine]\nmin_speed = 900.0\nmcs = 600.0\n"
+    )
+    status, _, err = run(capsys, "api684", str(bad))
+    assert status == 2 and "machine.mcs" in err
+    status, _, err = run(capsys, "ucs", MODEL, "--stiffness", "1e5:1e3:3")
+    assert status == 2 and "--stiffness" in err
