@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import dataclasses
 import subprocess
 import sys
+import warnings
 
 import numpy as np
 import pytest
@@ -32,6 +34,55 @@ def results():
     }
 
 
+def anisotropic_rotor(name: str = "kandouci2024_c2000.toml") -> rb.Rotor:
+    """The paper's rotor on anisotropic, cross-coupled supports (unstable above ~100 rad/s)."""
+    rotor = rb.load_model(EXAMPLES / name)
+    bearings = tuple(
+        rb.Bearing(b.x, kyy=b.k, kzz=0.5 * b.k, kyz=0.2 * b.k, kzy=-0.3 * b.k, cyy=b.c, czz=b.c)
+        for b in rotor.bearings
+    )
+    return dataclasses.replace(rotor, bearings=bearings, name="anisotropic")
+
+
+def tabulated_rotor(name: str = "kandouci2024_c2000.toml") -> rb.Rotor:
+    """The paper's rotor on bearings whose coefficients are tabulated against speed."""
+    rotor = rb.load_model(EXAMPLES / name)
+    bearings = tuple(
+        rb.Bearing(
+            b.x,
+            speeds=[0, 2000, 4000],
+            kyy=[b.k, 1.5 * b.k, 2 * b.k],
+            kzz=[0.5 * b.k, 0.8 * b.k, 1.2 * b.k],
+            kyz=[0, 0.1 * b.k, 0.3 * b.k],
+            kzy=[0, -0.2 * b.k, -0.4 * b.k],
+            cyy=b.c,
+            czz=b.c,
+        )
+        for b in rotor.bearings
+    )
+    return dataclasses.replace(rotor, bearings=bearings, name="tabulated")
+
+
+def _positions(rotor):
+    return [(f"disk {i + 1}", d.x) for i, d in enumerate(rotor.disks)] + [
+        (f"bearing {i + 1}", b.x) for i, b in enumerate(rotor.bearings)
+    ]
+
+
+@pytest.fixture(scope="module")
+def anisotropic():
+    rotor = anisotropic_rotor()
+    at = [x for _, x in _positions(rotor)]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rb.RotorbeamWarning)  # unstable branches, root counts
+        return {
+            "rotor": rotor,
+            "campbell": rb.campbell(rotor, np.linspace(0.0, 4000.0, 21), count=4),
+            "forward": rb.unbalance_response(rotor, np.linspace(10.0, 3500.0, 150), at=at),
+            "along": [rb.shaft_response(rotor, s) for s in (438.9, 1408.6, 3322.3)],
+        }
+
+
 def _figures(r):
     labels = ["disk 1", "disk 2", "disk 3", "bearing 1", "bearing 2", "bearing 3"]
     peaks = [[(440.3, 1e-4)] for _ in labels]
@@ -48,6 +99,8 @@ def _figures(r):
         "along": plotting.shaft_response_figure(r["along"], ["F1", "F2"], r["rotor"]),
         "modes": plotting.mode_shapes_figure(r["modes"], r["rotor"]),
         "stress": plotting.stress_figure(r["stresses"], ["F1", "F2"], r["rotor"], allowable=410e6),
+        "orbits": plotting.orbit_figure(r["along"], ["F1", "F2"], _positions(r["rotor"])),
+        "stability": plotting.stability_figure(r["campbell"], operating_range=(300.0, 350.0)),
     }
 
 
@@ -66,7 +119,7 @@ def test_every_axis_is_labelled_with_its_unit(results):
 
 def test_legends_where_curves_need_names(results):
     figures = _figures(results)
-    for name in ("campbell", "bode", "db", "along", "modes", "stress"):
+    for name in ("campbell", "bode", "db", "along", "modes", "stress", "stability"):
         assert any(ax.get_legend() is not None for ax in figures[name].axes), name
     campbell = figures["campbell"].axes[0]
     texts = [t.get_text() for t in campbell.get_legend().get_texts()]
@@ -118,3 +171,197 @@ def test_importing_rotorbeam_imports_no_matplotlib():
         "assert 'matplotlib.pyplot' not in sys.modules, 'pyplot imported'\n"
     )
     subprocess.run([sys.executable, "-c", code, str(EXAMPLES / "kandouci2024.toml")], check=True)
+
+
+# --- anisotropic supports: orbits, the forward/backward split, stability, bearings ---
+
+
+def _semi_axes(line) -> tuple[float, float]:
+    """Semi-axes of the ellipse through a drawn orbit: its points are evenly spaced over
+    one revolution (the first repeated at the end), so their second moments are exactly
+    those of the ellipse, ``a^2 / 2`` and ``b^2 / 2`` along its axes."""
+    points = line.get_xydata()[:-1]
+    moments = np.linalg.eigvalsh(points.T @ points / len(points))
+    return float(np.sqrt(2 * moments[1])), float(np.sqrt(max(2 * moments[0], 0.0)))
+
+
+def _cross(a, b) -> float:
+    return float(a[0] * b[1] - a[1] * b[0])
+
+
+def _by_gid(ax, gid):
+    return [line for line in ax.get_lines() if line.get_gid() == gid]
+
+
+@pytest.mark.parametrize("case", ["isotropic", "anisotropic"])
+def test_orbits_are_the_ellipses_of_the_response(case, results, anisotropic):
+    r = results if case == "isotropic" else anisotropic
+    positions = _positions(r["rotor"])
+    responses = r["along"]
+    figure = plotting.orbit_figure(responses, [f"at {s.speed[0]:g}" for s in responses], positions)
+    axes = figure.axes
+    assert len(axes) == len(responses) * len(positions), "one panel per speed and position"
+    backward = 0
+    for k, response in enumerate(responses):
+        for n, (label, x) in enumerate(positions):
+            ax = axes[k * len(positions) + n]
+            p = response.index(x)
+            major, minor = response.major[0, p] * 1e6, response.minor[0, p] * 1e6
+            (orbit,) = _by_gid(ax, "orbit")
+            a, b = _semi_axes(orbit)
+            assert abs(a - major) <= 1e-9 * major and abs(b - minor) <= 1e-9 * major
+            if case == "isotropic":
+                assert abs(a - b) <= 1e-9 * a, "isotropic supports: circles"
+            # t = 0 is (Re Y, Re Z); the major axis has the orbit's angle and length.
+            (start,) = _by_gid(ax, "t = 0")
+            np.testing.assert_allclose(
+                start.get_xydata()[0],
+                [response.y[0, p].real * 1e6, response.z[0, p].real * 1e6],
+                rtol=1e-12,
+                atol=1e-12 * major,
+            )
+            (axis,) = _by_gid(ax, "major axis")
+            ends = axis.get_xydata()
+            assert abs(np.hypot(*ends[1]) - major) <= 1e-9 * major
+            angle = response.major_angle[0, p]
+            assert abs(_cross(ends[1] / major, [np.cos(angle), np.sin(angle)])) < 1e-12
+            # The direction of motion: the arrow turns the way the orbit whirls.
+            (arrow,) = [c for c in ax.texts if c.arrow_patch is not None]
+            tail, head = np.array(arrow.xyann), np.array(arrow.xy)
+            turn = np.sign(_cross(tail, head - tail))
+            assert turn == response.whirl[0, p]
+            color = orbit.get_color()
+            assert color == (plotting.FORWARD if turn > 0 else plotting.BACKWARD)["color"]
+            backward += turn < 0
+            assert ax.get_aspect() == 1.0
+            assert ax.get_xlabel() == "w_y [µm]" and ax.get_ylabel() == "w_z [µm]"
+            assert ax.get_title(loc="left").startswith(label)
+    texts = {t.get_text() for t in figure.legends[0].get_texts()}
+    assert {"forward whirl", "t = 0", "direction of motion", "major axis"} <= texts
+    assert ("backward whirl" in texts) == (backward > 0)
+    if case == "anisotropic":
+        assert backward > 0, "the example has backward orbits at 3322 rad/s"
+
+
+def test_bode_splits_the_orbit_into_its_circular_components(results, anisotropic):
+    labels = ["disk 1", "disk 2", "disk 3"]
+    for r, split in ((results, False), (anisotropic, True)):
+        response = r["forward"]
+        figure = plotting.bode_figure(response, labels, columns=[0, 1, 2])
+        ax = figure.axes[0]
+        assert ax.get_yscale() == "log"
+        texts = [t.get_text() for t in ax.get_legend().get_texts()]
+        assert ("forward component |A|" in texts) == split
+        assert ("backward component |B|" in texts) == split
+        lines = [line for line in ax.get_lines() if len(line.get_xdata())]
+        curves = [line for line in lines if line.get_marker() in ("None", "", None)]
+        assert len(curves) == 3 * (3 if split else 1)
+        for n in range(3):
+            drawn = [np.asarray(c.get_ydata()) for c in curves]
+            wanted = [response.major[:, n]]
+            if split:
+                wanted += [response.forward_amplitude[:, n], response.backward_amplitude[:, n]]
+            for values in wanted:
+                assert any(np.array_equal(d, values) for d in drawn)
+        thin = [c for c in curves if c.get_linewidth() < 1.0]
+        assert len(thin) == (6 if split else 0)
+        assert ax.get_ylabel() == ("semi-major axis [m]" if split else "amplitude |W| [m]")
+
+
+def test_campbell_styles_each_speed_by_its_whirl_and_marks_instability(results, anisotropic):
+    for r, unstable in ((results, False), (anisotropic, True)):
+        diagram = r["campbell"]
+        assert bool(diagram.unstable.any()) == unstable
+        figure = plotting.campbell_figure(diagram)
+        ax = figure.axes[0]
+        segments = [line for line in ax.get_lines() if str(line.get_gid()).startswith("branch")]
+        assert segments
+        for line in segments:
+            _, b, name = line.get_gid().split()
+            assert line.get_linestyle() == plotting.WHIRL_STYLES[name]
+            k = np.searchsorted(diagram.speed, np.asarray(line.get_xdata())[:-1])
+            assert set(diagram.whirl[k, int(b)]) <= {name, ""} or len(k) == 0
+        texts = [t.get_text() for t in ax.get_legend().get_texts()]
+        assert ("unstable (log dec < 0)" in texts) == unstable
+        red = [line for line in ax.get_lines() if line.get_color() == plotting.UNSTABLE["color"]]
+        drawn = sum(len(line.get_xdata()) for line in red)
+        assert drawn == int(diagram.unstable.sum())
+    directions = set(anisotropic["campbell"].whirl.ravel()) - {""}
+    texts = [t.get_text() for t in ax.get_legend().get_texts()]
+    for name in directions:
+        assert f"{name} whirl" in texts
+
+
+def test_stability_plot_draws_zero_and_the_api_minimum(results, anisotropic):
+    for r in (results, anisotropic):
+        diagram = r["campbell"]
+        figure = plotting.stability_figure(diagram)
+        (ax,) = [a for a in figure.axes if a.get_ylabel()]
+        assert ax.get_ylabel() == "log decrement δ [-]"
+        assert ax.get_xlabel() == "spin speed Ω [rad/s]"
+        levels = [
+            float(line.get_ydata()[0])
+            for line in ax.get_lines()
+            if len(line.get_ydata()) == 2 and list(line.get_xdata()) == [0, 1]
+        ]
+        assert 0.0 in levels and 0.1 in levels
+        low, high = ax.get_ylim()
+        assert low < 0.0 and high > 0.1
+        texts = [t.get_text() for t in ax.get_legend().get_texts()]
+        assert {"0: unstable below", "0.1: API 684 minimum"} <= set(texts)
+        unstable = diagram.unstable
+        assert ("unstable (log dec < 0)" in texts) == bool(unstable.any())
+        red = [line for line in ax.get_lines() if line.get_color() == plotting.UNSTABLE["color"]]
+        points = np.concatenate([line.get_xydata() for line in red]) if red else np.zeros((0, 2))
+        assert len(points) == int(unstable.sum())
+        assert np.all(points[:, 1] < 0)
+        segments = [line for line in ax.get_lines() if str(line.get_gid()).startswith("branch")]
+        for b in range(diagram.eigenvalue.shape[1]):
+            mine = [line for line in segments if line.get_gid().split()[1] == str(b)]
+            y = np.concatenate([np.asarray(line.get_ydata()) for line in mine])
+            assert np.all(np.isin(diagram.log_dec[:, b][np.isfinite(diagram.log_dec[:, b])], y))
+
+
+def test_bearing_coefficients_figure_draws_the_table_and_its_interpolation(tmp_path):
+    from rotorbeam.supports import bearing_matrices
+
+    rotor = tabulated_rotor()
+    figure = plotting.bearing_coefficients_figure(rotor.bearings, speed_range=(0.0, 4500.0))
+    axes = figure.axes
+    assert len(axes) == 2 * len(rotor.bearings), "stiffness and damping of every bearing"
+    for r, bearing in enumerate(rotor.bearings):
+        speeds, table = bearing.table()
+        for g, ax in enumerate(axes[2 * r : 2 * r + 2]):
+            assert ax.get_xlabel() in ("", "spin speed Ω [rad/s]")
+            scale = {"stiffness [MN/m]": 1e-6, "damping [kN s/m]": 1e-3}[ax.get_ylabel()]
+            lines = {line.get_label(): line for line in ax.get_lines()}
+            for name, (i, j) in {"yy": (0, 0), "yz": (0, 1), "zy": (1, 0), "zz": (1, 1)}.items():
+                curve = lines["kc"[g] + name]
+                x = np.asarray(curve.get_xdata())
+                expected = bearing_matrices(bearing, x)[:, g, i, j] * scale
+                np.testing.assert_allclose(curve.get_ydata(), expected, rtol=1e-12)
+                markers = [
+                    line
+                    for line in ax.get_lines()
+                    if line.get_marker() == "o" and line.get_color() == curve.get_color()
+                ]
+                np.testing.assert_array_equal(markers[0].get_xdata(), speeds)
+                np.testing.assert_allclose(
+                    markers[0].get_ydata(), table[:, g, i, j] * scale, rtol=1e-15
+                )
+    texts = [t.get_text() for t in axes[0].get_legend().get_texts()]
+    assert texts == ["kyy", "kyz", "kzy", "kzz"]
+    paths = plotting.save_figure(figure, tmp_path / "bearings")
+    assert all(p.stat().st_size > 1000 for p in paths)
+    with pytest.raises(ValueError, match="coefficient table"):
+        plotting.bearing_coefficients_figure(anisotropic_rotor().bearings)
+
+
+def test_branch_labels_count_mixed_branches():
+    assert plotting.branch_labels(["forward", "mixed", "backward", "forward", "mixed"]) == [
+        "F1",
+        "M1",
+        "B1",
+        "F2",
+        "M2",
+    ]

@@ -29,7 +29,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.figure import Figure
 
     from rotorbeam.analysis import Campbell, ModeShape
-    from rotorbeam.model import Rotor
+    from rotorbeam.model import Bearing, Rotor
     from rotorbeam.results import ShaftResponse, StressDistribution
 
 __all__ = [
@@ -41,6 +41,9 @@ __all__ = [
     "bode_figure",
     "response_db_figure",
     "polar_figure",
+    "orbit_figure",
+    "stability_figure",
+    "bearing_coefficients_figure",
     "shaft_response_figure",
     "mode_shapes_figure",
     "stress_figure",
@@ -65,10 +68,16 @@ COLORS = (
 )
 FORWARD = dict(color="#1f77b4", linestyle="-")
 BACKWARD = dict(color="#d62728", linestyle="--")
+MIXED_MODE = dict(color="#9467bd", linestyle=":")
 SHAFT = "#b8c4d0"
 DISK = "#5a6b7d"
 BEARING = "#2ca02c"
 BAND = dict(color="#f0c040", alpha=0.18, linewidth=0)
+#: The forward and backward circular components of an elliptic orbit in the Bode plot.
+SPLIT = {
+    "forward": dict(linewidth=0.7, linestyle="-."),
+    "backward": dict(linewidth=0.7, linestyle=":"),
+}
 
 #: The local matplotlib style of every figure (applied with ``rc_context``).
 STYLE: dict[str, Any] = {
@@ -343,13 +352,92 @@ def rotor_figure(rotor: Rotor, *, stations: bool = True) -> Figure:
 
 
 def branch_labels(directions: Sequence[str]) -> list[str]:
-    """Names of Campbell branches: ``F1, F2, ..., B1, ...`` by direction and order."""
-    counts = {"forward": 0, "backward": 0}
+    """Names of Campbell branches: ``F1, F2, ..., B1, ..., M1, ...`` by direction
+    (forward, backward, mixed) and order."""
+    counts: dict[str, int] = {}
     labels = []
     for d in directions:
-        counts[d] += 1
+        counts[d] = counts.get(d, 0) + 1
         labels.append(f"{d[0].upper()}{counts[d]}")
     return labels
+
+
+#: Line style of a whirl direction in the Campbell and stability plots.
+WHIRL_STYLES = {"forward": "-", "backward": "--", "mixed": ":"}
+UNSTABLE = dict(
+    color="#d62728",
+    marker="o",
+    markersize=3.5,
+    markeredgecolor="#7a1010",
+    markeredgewidth=0.4,
+    linestyle="none",
+    zorder=7,
+)
+
+
+def _branch_runs(whirl: np.ndarray, directions: Sequence[str]):
+    """Runs of equal direction along each branch: ``(branch, direction, slice)``.
+
+    A run ends on the first speed of the next one, so the line stays unbroken.
+    ``whirl`` is ``Campbell.whirl`` (or None: each branch's own direction)."""
+    for b, first in enumerate(directions):
+        if whirl is None:
+            yield b, first, slice(None)
+            continue
+        names = [str(w) or first for w in whirl[:, b]]
+        start = 0
+        for k in range(1, len(names) + 1):
+            if k == len(names) or names[k] != names[start]:
+                yield b, names[start], slice(start, min(k + 1, len(names)))
+                start = k
+
+
+#: Branch colours: the palette without its red, which marks unstable points.
+BRANCH_COLORS = tuple(c for c in COLORS if c != UNSTABLE["color"])
+
+
+def _branch_colors(directions: Sequence[str]) -> list[str]:
+    """One colour per branch, by its order within its direction."""
+    labels = branch_labels(directions)
+    return [BRANCH_COLORS[(int(label[1:]) - 1) % len(BRANCH_COLORS)] for label in labels]
+
+
+MIXED = dict(marker="D", markersize=3.0, markerfacecolor="white", linestyle="none", zorder=6)
+
+
+def _mixed_points(ax: Axes, diagram: Campbell, values: np.ndarray, colors: Sequence[str]) -> None:
+    """Open diamonds where a branch is mixed (its orbits change direction along the shaft)."""
+    if diagram.whirl is None:
+        return
+    for b in range(values.shape[1]):
+        mixed = diagram.whirl[:, b] == "mixed"
+        if mixed.any():
+            ax.plot(diagram.speed[mixed], values[mixed, b], color=colors[b], **MIXED)
+
+
+def _whirl_legend(ax: Axes, present: set[str]) -> None:
+    """Legend entries of the line styles (black) for the directions drawn."""
+    for name in ("forward", "backward", "mixed"):
+        if name in present:
+            extra = MIXED if name == "mixed" else {}
+            ax.plot(
+                [],
+                [],
+                WHIRL_STYLES[name],
+                color="k",
+                linewidth=0.9,
+                label=f"{name} whirl",
+                **{k: v for k, v in extra.items() if k != "linestyle"},
+            )
+
+
+def _unstable_points(ax: Axes, speed: np.ndarray, values: np.ndarray, unstable: np.ndarray):
+    """Red dots where a branch is unstable; returns whether there were any."""
+    if not unstable.any():
+        return False
+    rows, columns = np.nonzero(unstable)
+    ax.plot(speed[rows], values[rows, columns], **UNSTABLE)
+    return True
 
 
 @_styled
@@ -361,6 +449,10 @@ def campbell_figure(
 ) -> Figure:
     """Campbell diagram: whirl frequency of each branch over spin speed, the 1X line
     and the critical speeds (its crossings); below it the log decrements.
+
+    Each branch keeps its colour; its line style gives its whirl direction at every
+    speed (``Campbell.whirl``: solid forward, dashed backward, dotted mixed), and red
+    dots mark the speeds where it is unstable (negative log decrement).
 
     Parameters
     ----------
@@ -374,6 +466,7 @@ def campbell_figure(
     speed = diagram.speed
     frequency = diagram.frequency
     decrement = diagram.log_dec
+    unstable = diagram.unstable
     if log_dec is None:
         log_dec = bool(np.nanmax(np.abs(decrement), initial=0.0) > 1e-9)
     figure = _figure(5.6 if log_dec else 3.8)
@@ -382,13 +475,21 @@ def campbell_figure(
     else:
         ax, bx = figure.subplots(), None
     labels = branch_labels(diagram.direction)
-    for b, direction in enumerate(diagram.direction):
-        order = int(labels[b][1:]) - 1
-        color = COLORS[order % len(COLORS)]
-        style = "-" if direction == "forward" else "--"
-        ax.plot(speed, frequency[:, b], style, color=color, label=labels[b])
+    colors = _branch_colors(diagram.direction)
+    present: set[str] = set()
+    labelled: set[int] = set()
+    for b, name, part in _branch_runs(diagram.whirl, diagram.direction):
+        present.add(name)
+        style = WHIRL_STYLES.get(name, "-")
+        label = labels[b] if b not in labelled else None
+        labelled.add(b)
+        gid = f"branch {b} {name}"
+        ax.plot(speed[part], frequency[part, b], style, color=colors[b], label=label, gid=gid)
         if bx is not None:
-            bx.plot(speed, decrement[:, b], style, color=color)
+            bx.plot(speed[part], decrement[part, b], style, color=colors[b], gid=gid)
+    _mixed_points(ax, diagram, frequency, colors)
+    if bx is not None:
+        _mixed_points(bx, diagram, decrement, colors)
     top = float(np.nanmax(frequency, initial=speed[-1]))
     top = min(top, 1.6 * speed[-1]) * 1.05
     ax.plot([0, speed[-1]], [0, speed[-1]], color="k", linewidth=0.9, label="1X (synchronous)")
@@ -418,21 +519,114 @@ def campbell_figure(
     ax.plot(
         [], [], "s", markerfacecolor="white", markeredgecolor="k", label="critical speed, backward"
     )
+    if len(present) > 1 or "forward" not in present:
+        _whirl_legend(ax, present)
+    if _unstable_points(ax, speed, frequency, unstable):
+        ax.plot([], [], label="unstable (log dec < 0)", **UNSTABLE)
     _band(ax, operating_range)
     ax.set_xlim(speed[0], speed[-1])
     ax.set_ylim(0, top)
     ax.set_ylabel("whirl frequency ω [rad/s]")
     figure.suptitle(
-        "Campbell diagram (F forward, solid; B backward, dashed)", x=0.01, ha="left", fontsize=9.5
+        "Campbell diagram (line style: whirl direction at each speed; red dots: unstable)"
+        if unstable.any() or "mixed" in present
+        else "Campbell diagram (F forward, solid; B backward, dashed)",
+        x=0.01,
+        ha="left",
+        fontsize=9.5,
     )
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     _rpm_axis(ax)
     last = bx if bx is not None else ax
     if bx is not None:
         _band(bx, operating_range, label=False)
+        _unstable_points(bx, speed, decrement, unstable)
         bx.set_ylabel("log decrement [-]")
         bx.axhline(0.0, color="k", linewidth=0.6)
     last.set_xlabel("spin speed Ω [rad/s]")
+    return figure
+
+
+#: API 684's minimum logarithmic decrement of a mode (its stability level I).
+API_MINIMUM_LOG_DEC = 0.1
+
+
+@_styled
+def stability_figure(
+    diagram: Campbell,
+    *,
+    operating_range: tuple[float, float] | None = None,
+    minimum: float = API_MINIMUM_LOG_DEC,
+) -> Figure:
+    """Stability: the logarithmic decrement of each Campbell branch over spin speed.
+
+    Horizontal lines at 0 (below it a branch grows: unstable) and at ``minimum``
+    (API 684's 0.1); unstable points are red dots over a red band below 0. Branch
+    colours and line styles as in :func:`campbell_figure`.
+
+    Parameters
+    ----------
+    diagram : Campbell
+        From :func:`rotorbeam.campbell`.
+    operating_range : (float, float), optional
+        Shaded, rad/s.
+    minimum : float
+        The smallest acceptable log decrement drawn.
+    """
+    speed = diagram.speed
+    decrement = diagram.log_dec
+    unstable = diagram.unstable
+    figure = _figure(3.6)
+    ax = figure.subplots()
+    labels = branch_labels(diagram.direction)
+    colors = _branch_colors(diagram.direction)
+    present: set[str] = set()
+    labelled: set[int] = set()
+    for b, name, part in _branch_runs(diagram.whirl, diagram.direction):
+        present.add(name)
+        label = labels[b] if b not in labelled else None
+        labelled.add(b)
+        ax.plot(
+            speed[part],
+            decrement[part, b],
+            WHIRL_STYLES.get(name, "-"),
+            color=colors[b],
+            label=label,
+            gid=f"branch {b} {name}",
+        )
+    _mixed_points(ax, diagram, decrement, colors)
+    finite = decrement[np.isfinite(decrement)]
+    low = min(0.0, float(finite.min())) if finite.size else 0.0
+    high = max(minimum, float(finite.max())) if finite.size else minimum
+    pad = 0.08 * (high - low)
+    ax.axhline(0.0, color="k", linewidth=0.9, label="0: unstable below")
+    ax.axhline(
+        minimum,
+        color="#ff7f0e",
+        linewidth=1.0,
+        linestyle="-.",
+        label=f"{minimum:g}: API 684 minimum",
+    )
+    ax.axhspan(low - pad, 0.0, color="#d62728", alpha=0.08, linewidth=0)
+    if len(present) > 1 or "forward" not in present:
+        _whirl_legend(ax, present)
+    if _unstable_points(ax, speed, decrement, unstable):
+        ax.plot([], [], label="unstable (log dec < 0)", **UNSTABLE)
+    _band(ax, operating_range)
+    ax.set_xlim(speed[0], speed[-1])
+    ax.set_ylim(low - pad, high + pad)
+    ax.set_ylabel("log decrement δ [-]")
+    ax.set_xlabel("spin speed Ω [rad/s]")
+    count = int(unstable.any(axis=0).sum())
+    verdict = f"{count} branch(es) unstable" if count else "no branch unstable"
+    figure.suptitle(
+        f"stability: log decrement of each branch over spin speed ({verdict})",
+        x=0.01,
+        ha="left",
+        fontsize=9.5,
+    )
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+    _rpm_axis(ax)
     return figure
 
 
@@ -458,7 +652,13 @@ def bode_figure(
     operating_range: tuple[float, float] | None = None,
     title: str = "",
 ) -> Figure:
-    """Bode plot: amplitude ``|W|`` (m, log scale) and phase over spin speed.
+    """Bode plot: amplitude (m, log scale) and phase over spin speed.
+
+    The amplitude is the orbit's semi-major axis :attr:`ShaftResponse.major`
+    (``|W|`` for isotropic supports). When the response has a backward component
+    (anisotropic supports) its forward and backward circular components ``|A|``
+    (dash-dotted) and ``|B|`` (dotted) are drawn as thinner lines of the same colour,
+    and the phase is that of ``A``.
 
     Parameters
     ----------
@@ -479,10 +679,14 @@ def bode_figure(
     figure = _figure(5.0)
     ax, bx = figure.subplots(2, 1, sharex=True, height_ratios=[1.6, 1])
     speed = response.speed
+    split = bool(np.any(response.W_backward[:, columns] != 0))
+    major = response.major
     for n, column in enumerate(columns):
         color = COLORS[n % len(COLORS)]
-        amplitude = response.amplitude[:, column]
-        ax.plot(speed, amplitude, color=color, label=labels[n])
+        ax.plot(speed, major[:, column], color=color, label=labels[n])
+        if split:
+            ax.plot(speed, response.forward_amplitude[:, column], color=color, **SPLIT["forward"])
+            ax.plot(speed, response.backward_amplitude[:, column], color=color, **SPLIT["backward"])
         bx.plot(speed, np.degrees(response.phase[:, column]), color=color, linewidth=0.9)
         if peaks is not None:
             _peak_markers(ax, peaks[n], color)
@@ -496,21 +700,30 @@ def bode_figure(
             markeredgewidth=0.5,
             label="resonance peak",
         )
+    if split:
+        ax.plot([], [], color="0.3", label="semi-major axis |A| + |B|")
+        ax.plot([], [], color="0.3", label="forward component |A|", **SPLIT["forward"])
+        ax.plot([], [], color="0.3", label="backward component |B|", **SPLIT["backward"])
     for axes in (ax, bx):
         _critical_lines(axes, critical_speeds)
         _band(axes, operating_range, label=axes is ax)
     ax.set_yscale("log")
-    positive = response.amplitude[:, columns]
+    positive = major[:, columns]
     positive = positive[positive > 0]
     if positive.size:
         ax.set_ylim(max(positive.min(), positive.max() * 1e-6) / 2, positive.max() * 3)
-    ax.set_ylabel("amplitude |W| [m]")
-    figure.suptitle(title or "unbalance response (forward whirl)", x=0.01, ha="left", fontsize=9.5)
+    ax.set_ylabel("semi-major axis [m]" if split else "amplitude |W| [m]")
+    default = (
+        "unbalance response (semi-major axis of the orbits)"
+        if split
+        else ("unbalance response (forward whirl)")
+    )
+    figure.suptitle(title or default, x=0.01, ha="left", fontsize=9.5)
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     _rpm_axis(ax)
     bx.set_ylim(-180, 180)
     bx.set_yticks([-180, -90, 0, 90, 180])
-    bx.set_ylabel("phase of W [deg]")
+    bx.set_ylabel("phase of A [deg]" if split else "phase of W [deg]")
     bx.set_xlabel("spin speed Ω [rad/s]")
     bx.set_xlim(0 if speed[0] < 0.05 * speed[-1] else speed[0], speed[-1])
     return figure
@@ -631,6 +844,190 @@ def polar_figure(
     return figure
 
 
+# --- orbits ------------------------------------------------------------------------
+
+
+#: Points of a drawn orbit over one revolution (the first, at t = 0, repeated at the end).
+ORBIT_POINTS = 96
+#: Where the arrow of the direction of motion starts and ends, fraction of a revolution.
+ORBIT_ARROW = (0.06, 0.11)
+WHIRL_COLORS = {1: FORWARD["color"], -1: BACKWARD["color"], 0: "0.35"}
+WHIRL_NAMES = {1: "forward", -1: "backward", 0: "straight line"}
+
+
+def _orbit_points(y: complex, z: complex, turns: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``w_y(t) = Re(Y exp(j Omega t))``, ``w_z(t) = Re(Z exp(j Omega t))`` at ``Omega t =
+    2 pi turns``."""
+    phase = np.exp(2j * np.pi * turns)
+    return (y * phase).real, (z * phase).real
+
+
+@_styled
+def orbit_figure(
+    responses: Sequence[ShaftResponse],
+    titles: Sequence[str],
+    positions: Sequence[tuple[str, float]],
+    *,
+    row: int = 0,
+) -> Figure:
+    """Orbits of the shaft's centre at some positions and spin speeds, small multiples.
+
+    Each panel is the ellipse ``(w_y(t), w_z(t))`` of one position at one speed, in
+    µm, on equal axes (each panel its own scale): ``w_y = Re(Y exp(j Omega t))``,
+    ``w_z = Re(Z exp(j Omega t))`` from :attr:`ShaftResponse.y` and
+    :attr:`ShaftResponse.z`. A dot marks the position at ``t = 0`` and an arrow the
+    direction of motion a little later; the dashed line is the major axis
+    (:attr:`ShaftResponse.major_angle`). Colour: forward whirl blue, backward red
+    (:attr:`ShaftResponse.whirl`). For isotropic supports the orbits are circles.
+
+    The orbit line of a panel holds :data:`ORBIT_POINTS` + 1 points evenly spaced over
+    one revolution from ``t = 0`` (the first repeated at the end).
+
+    Parameters
+    ----------
+    responses : sequence of ShaftResponse
+        One per speed (one row of panels each): from :func:`rotorbeam.shaft_response`
+        or :func:`rotorbeam.unbalance_response`, holding the positions.
+    titles : sequence of str
+        One per response (the speed it is at).
+    positions : sequence of (str, float)
+        Label and axial position (m) of each panel of a row; a position at a station
+        is read on its right side (the deflection is continuous).
+    row : int
+        The speed of each response drawn (its row).
+    """
+    from matplotlib.figure import Figure
+    from matplotlib.ticker import MaxNLocator
+
+    count = len(positions)
+    columns = count if count <= 6 else math.ceil(count / math.ceil(count / 6))
+    rows_each = math.ceil(count / columns)
+    # A fixed layout (inches): the constrained layout engine would take longer than
+    # drawing the panels. Each cell holds a square panel, its two-line title above,
+    # its tick labels and axis labels.
+    cell = WIDTH / columns
+    header, top, bottom = 0.24, 0.34, 0.34
+    left, right, above, below = 0.44, 0.06, 0.3, 0.34
+    side = min(cell - left - right, cell - above - below + 0.1)
+    block = header + rows_each * (side + above + below)
+    height = top + len(responses) * block + bottom
+    figure = Figure(figsize=(WIDTH, height))
+    turns = np.arange(ORBIT_POINTS + 1) / ORBIT_POINTS
+    present: set[int] = set()
+    for r, (response, title) in enumerate(zip(responses, titles, strict=True)):
+        y0 = height - top - r * block
+        figure.text(0.01, (y0 - header / 2) / height, title, fontsize=8.5, va="center")
+        for n, (label, x) in enumerate(positions):
+            row_in, column = divmod(n, columns)
+            ax = figure.add_axes(
+                (
+                    (column * cell + left) / WIDTH,
+                    (y0 - header - (row_in + 1) * (side + above + below) + below) / height,
+                    side / WIDTH,
+                    side / height,
+                )
+            )
+            p = response.index(x)
+            Y, Z = response.y[row, p] * 1e6, response.z[row, p] * 1e6
+            major = float(response.major[row, p]) * 1e6
+            minor = float(response.minor[row, p]) * 1e6
+            whirl = int(response.whirl[row, p])
+            present.add(whirl)
+            color = WHIRL_COLORS[whirl]
+            wy, wz = _orbit_points(Y, Z, turns)
+            ax.plot(wy, wz, color=color, linewidth=1.0, gid="orbit")
+            angle = float(response.major_angle[row, p])
+            ends = np.array([-1.0, 1.0]) * major
+            ax.plot(
+                ends * math.cos(angle),
+                ends * math.sin(angle),
+                color="0.45",
+                linewidth=0.6,
+                linestyle="--",
+                gid="major axis",
+            )
+            ax.plot(wy[:1], wz[:1], "o", color=color, markersize=3.5, gid="t = 0")
+            if major > 0:
+                ay, az = _orbit_points(Y, Z, np.array(ORBIT_ARROW))
+                ax.annotate(
+                    "",
+                    xy=(ay[1], az[1]),
+                    xytext=(ay[0], az[0]),
+                    arrowprops=dict(
+                        arrowstyle="-|>",
+                        color=color,
+                        linewidth=1.0,
+                        mutation_scale=9,
+                        shrinkA=0,
+                        shrinkB=0,
+                    ),
+                )
+            reach = 1.2 * major if major > 0 else 1.0
+            ax.set_xlim(-reach, reach)
+            ax.set_ylim(-reach, reach)
+            ax.set_aspect("equal", adjustable="box")
+            ax.xaxis.set_major_locator(MaxNLocator(3, symmetric=True))
+            ax.yaxis.set_major_locator(MaxNLocator(3, symmetric=True))
+            ax.tick_params(labelsize=6.5, pad=1.5)
+            ax.axhline(0.0, color="0.6", linewidth=0.4)
+            ax.axvline(0.0, color="0.6", linewidth=0.4)
+            ax.set_title(
+                f"{label}\n{_axes_text(major, minor)}",
+                loc="left",
+                fontsize=7,
+                linespacing=1.1,
+            )
+            ax.set_xlabel("w_y [µm]", fontsize=7, labelpad=1)
+            ax.set_ylabel("w_z [µm]", fontsize=7, labelpad=0)
+    handles = [
+        _proxy(color=WHIRL_COLORS[w], label=f"{WHIRL_NAMES[w]} whirl")
+        for w in (1, -1, 0)
+        if w in present
+    ]
+    handles += [
+        _proxy(color="k", marker="o", linestyle="none", markersize=3.5, label="t = 0"),
+        _proxy(
+            color="k",
+            marker=r"$\rightarrow$",
+            linestyle="none",
+            markersize=8,
+            label="direction of motion",
+        ),
+        _proxy(color="0.45", linestyle="--", linewidth=0.6, label="major axis"),
+    ]
+    figure.legend(
+        handles=handles,
+        loc="lower center",
+        bbox_to_anchor=(0.5, 0.0),
+        ncols=len(handles),
+        borderaxespad=0.2,
+    )
+    figure.text(
+        0.01,
+        1 - 0.5 * top / height,
+        "orbits of the shaft's centre in µm (semi-major × semi-minor axis under each "
+        "position; each panel its own scale)",
+        fontsize=9.5,
+        va="center",
+    )
+    return figure
+
+
+def _axes_text(major: float, minor: float) -> str:
+    """``"82.2 × 78.6 µm"``: two lengths given in µm, in the unit of the larger."""
+    if major >= 1000:
+        return f"{major / 1000:.3g} × {minor / 1000:.3g} mm"
+    if major >= 1 or major == 0:
+        return f"{major:.3g} × {minor:.3g} µm"
+    return f"{major * 1000:.3g} × {minor * 1000:.3g} nm"
+
+
+def _proxy(**style):
+    from matplotlib.lines import Line2D
+
+    return Line2D([], [], **style)
+
+
 # --- along the shaft ---------------------------------------------------------------
 
 
@@ -701,9 +1098,9 @@ def mode_shapes_figure(modes: Sequence[ModeShape], rotor: Rotor) -> Figure:
     """Whirling mode shapes (the paper's Figs. 14-15): forward and backward mode ``k``
     in one panel, ``Re W`` with the largest ``|W|`` = 1."""
     orders: dict[int, dict[str, ModeShape]] = {}
-    counts = {"forward": 0, "backward": 0}
+    counts: dict[str, int] = {}
     for mode in modes:
-        counts[mode.direction] += 1
+        counts[mode.direction] = counts.get(mode.direction, 0) + 1
         orders.setdefault(counts[mode.direction], {})[mode.direction] = mode
     count = len(orders)
     rows, _ = _grid(count)
@@ -711,7 +1108,7 @@ def mode_shapes_figure(modes: Sequence[ModeShape], rotor: Rotor) -> Figure:
     axes = _subplots(figure, count)
     for ax, (k, pair) in zip(axes, sorted(orders.items()), strict=True):
         parts = []
-        for name, style in (("forward", FORWARD), ("backward", BACKWARD)):
+        for name, style in (("forward", FORWARD), ("backward", BACKWARD), ("mixed", MIXED_MODE)):
             mode = pair.get(name)
             if mode is None:
                 continue
@@ -780,6 +1177,104 @@ def stress_figure(
         ax.set_xlabel("axial position x [m]")
     axes[0].legend(loc="upper right", fontsize=7)
     figure.suptitle("stress amplitudes along the shaft", x=0.01, ha="left", fontsize=9.5)
+    return figure
+
+
+# --- bearings ------------------------------------------------------------------------
+
+#: Colours of the matrix entries yy, yz, zy, zz.
+ENTRY_COLORS = {"yy": "#1f77b4", "yz": "#2ca02c", "zy": "#9467bd", "zz": "#d62728"}
+ENTRY_STYLES = {"yy": "-", "yz": "--", "zy": "-.", "zz": "-"}
+#: (group index in Bearing.table(), letter, quantity, SI unit)
+COEFFICIENT_GROUPS = (
+    (0, "k", "stiffness", "N/m"),
+    (1, "c", "damping", "N s/m"),
+    (2, "m", "added mass", "kg"),
+)
+
+
+def _prefixed(values: np.ndarray, unit: str) -> tuple[float, str]:
+    """Scale and unit with an SI prefix for values of this size (``1e-6, "MN/m"``)."""
+    top = float(np.nanmax(np.abs(values), initial=0.0))
+    for factor, prefix in ((1e9, "G"), (1e6, "M"), (1e3, "k")):
+        if top >= factor:
+            return 1 / factor, prefix + unit
+    return 1.0, unit
+
+
+@_styled
+def bearing_coefficients_figure(
+    bearings: Sequence[Bearing],
+    *,
+    labels: Sequence[str] | None = None,
+    speed_range: tuple[float, float] | None = None,
+    points: int = 200,
+) -> Figure:
+    """Coefficients of speed-dependent bearings over spin speed.
+
+    One row of panels per tabulated bearing (the others are left out): stiffness
+    ``kyy, kyz, kzy, kzz`` and damping ``cyy .. czz`` (and the added mass when a
+    bearing has one). The table's rows are markers, the curve between them is the
+    monotone cubic (PCHIP) interpolation the analyses use
+    (:func:`rotorbeam.supports.bearing_matrices`); outside the table, up to the ends
+    of ``speed_range``, the end rows are held (dotted).
+
+    Parameters
+    ----------
+    bearings : sequence of Bearing
+    labels : sequence of str, optional
+        One per bearing (default ``B1, B2, ...`` or the bearing's name).
+    speed_range : (float, float), optional
+        The analyses' speed range, rad/s.
+    points : int
+        Speeds of each curve.
+    """
+    from rotorbeam.supports import bearing_matrices
+
+    if labels is None:
+        labels = [b.name or f"B{i}" for i, b in enumerate(bearings, start=1)]
+    chosen = [(label, b) for label, b in zip(labels, bearings, strict=True) if b.tabulated]
+    if not chosen:
+        raise ValueError("no bearing has a coefficient table (speeds = [...])")
+    groups = [
+        g
+        for g in COEFFICIENT_GROUPS
+        if g[0] < 2 or any(np.any(b.table()[1][:, 2] != 0) for _, b in chosen)
+    ]
+    figure = _figure(2.3 * len(chosen) + 0.6)
+    axes = figure.subplots(len(chosen), len(groups), squeeze=False, sharex=True)
+    for r, (label, bearing) in enumerate(chosen):
+        speeds, table = bearing.table()
+        grid = np.linspace(speeds[0], speeds[-1], points)
+        curves = bearing_matrices(bearing, grid, label=label)
+        low, high = speeds[0], speeds[-1]
+        if speed_range is not None:
+            low, high = min(low, speed_range[0]), max(high, speed_range[1])
+        for ax, (g, letter, quantity, unit) in zip(axes[r], groups, strict=True):
+            scale, shown = _prefixed(table[:, g], unit)
+            for name, (i, j) in {"yy": (0, 0), "yz": (0, 1), "zy": (1, 0), "zz": (1, 1)}.items():
+                color, style = ENTRY_COLORS[name], ENTRY_STYLES[name]
+                ax.plot(grid, curves[:, g, i, j] * scale, style, color=color, label=letter + name)
+                ax.plot(speeds, table[:, g, i, j] * scale, "o", color=color, markersize=3.5)
+                if low < speeds[0]:
+                    ax.plot([low, speeds[0]], [table[0, g, i, j] * scale] * 2, ":", color=color)
+                if high > speeds[-1]:
+                    ax.plot([speeds[-1], high], [table[-1, g, i, j] * scale] * 2, ":", color=color)
+            ax.axhline(0.0, color="k", linewidth=0.5)
+            ax.set_xlim(low, high)
+            ax.set_title(f"{label}: {quantity}", loc="left")
+            ax.set_ylabel(f"{quantity} [{shown}]")
+            if r == 0:
+                ax.legend(loc="best", fontsize=7, ncols=2)
+    for ax in axes[-1]:
+        ax.set_xlabel("spin speed Ω [rad/s]")
+    figure.suptitle(
+        "bearing coefficients over spin speed (markers: table rows; lines: PCHIP "
+        "interpolation; dotted: end rows held)",
+        x=0.01,
+        ha="left",
+        fontsize=9.5,
+    )
     return figure
 
 

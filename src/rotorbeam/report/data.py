@@ -139,9 +139,9 @@ def _stress_rows(data: ReportData):
 
 
 def _mode_rows(data: ReportData):
-    counts = {"forward": 0, "backward": 0}
+    counts: dict[str, int] = {}
     for mode in data.modes:
-        counts[mode.direction] += 1
+        counts[mode.direction] = counts.get(mode.direction, 0) + 1
         for i, x in enumerate(mode.x):
             yield (
                 mode.direction,
