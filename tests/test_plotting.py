@@ -201,7 +201,7 @@ def test_orbits_are_the_ellipses_of_the_response(case, results, anisotropic):
     figure = plotting.orbit_figure(responses, [f"at {s.speed[0]:g}" for s in responses], positions)
     axes = figure.axes
     assert len(axes) == len(responses) * len(positions), "one panel per speed and position"
-    backward = 0
+    backward = ellipses = 0
     for k, response in enumerate(responses):
         for n, (label, x) in enumerate(positions):
             ax = axes[k * len(positions) + n]
@@ -220,11 +220,16 @@ def test_orbits_are_the_ellipses_of_the_response(case, results, anisotropic):
                 rtol=1e-12,
                 atol=1e-12 * major,
             )
-            (axis,) = _by_gid(ax, "major axis")
-            ends = axis.get_xydata()
-            assert abs(np.hypot(*ends[1]) - major) <= 1e-9 * major
-            angle = response.major_angle[0, p]
-            assert abs(_cross(ends[1] / major, [np.cos(angle), np.sin(angle)])) < 1e-12
+            lines = _by_gid(ax, "major axis")
+            if minor > (1 - 1e-6) * major:
+                assert not lines, "a circle has no major axis"
+            else:
+                (axis,) = lines
+                ends = axis.get_xydata()
+                assert abs(np.hypot(*ends[1]) - major) <= 1e-9 * major
+                angle = response.major_angle[0, p]
+                assert abs(_cross(ends[1] / major, [np.cos(angle), np.sin(angle)])) < 1e-12
+                ellipses += 1
             # The direction of motion: the arrow turns the way the orbit whirls.
             (arrow,) = [c for c in ax.texts if c.arrow_patch is not None]
             tail, head = np.array(arrow.xyann), np.array(arrow.xy)
@@ -237,10 +242,14 @@ def test_orbits_are_the_ellipses_of_the_response(case, results, anisotropic):
             assert ax.get_xlabel() == "w_y [µm]" and ax.get_ylabel() == "w_z [µm]"
             assert ax.get_title(loc="left").startswith(label)
     texts = {t.get_text() for t in figure.legends[0].get_texts()}
-    assert {"forward whirl", "t = 0", "direction of motion", "major axis"} <= texts
+    assert {"forward whirl", "t = 0", "direction of motion"} <= texts
     assert ("backward whirl" in texts) == (backward > 0)
+    assert ("major axis" in texts) == (ellipses > 0)
     if case == "anisotropic":
         assert backward > 0, "the example has backward orbits at 3322 rad/s"
+        assert ellipses == len(axes)
+    else:
+        assert ellipses == 0
 
 
 def test_bode_splits_the_orbit_into_its_circular_components(results, anisotropic):

@@ -10,6 +10,7 @@ import multiprocessing
 import warnings
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, replace
+from html import escape
 from html.parser import HTMLParser
 from pathlib import Path
 
@@ -153,9 +154,9 @@ def test_every_figure_is_a_non_empty_file_referenced_from_the_page(report):
         assert (report.folder / src).is_file(), src
         assert src.endswith(".png") and (report.folder / src).with_suffix(".svg").is_file()
     keys = {Path(src).stem for src in report.page.images}
-    expected = {"rotor", "campbell", "mode_shapes"}
+    expected = {"rotor", "campbell", "stability", "mode_shapes"}
     if report.data.has_unbalance:
-        expected |= {"bode_disks", "bode_bearings", "response_db", "polar"}
+        expected |= {"bode_disks", "bode_bearings", "response_db", "polar", "orbits"}
         expected |= {"shaft_response", "stresses"}
     assert keys == expected
 
@@ -403,6 +404,7 @@ def test_a_rotor_without_unbalance(tmp_path):
         "campbell.png",
         "mode_shapes.png",
         "rotor.png",
+        "stability.png",
     ]
 
 
@@ -476,3 +478,125 @@ def test_numerical_warnings_are_collected_once_and_shown(monkeypatch, tmp_path):
     html = write_report(data, tmp_path, formats=("png",)).read_text()
     assert '<li class="numerical">chain method ill-conditioned (a test)</li>' in html
     assert "1 numerical warning" in html
+
+
+def _csv_rows(path: Path) -> list[dict[str, str]]:
+    with path.open(encoding="utf-8") as handle:
+        return list(csv.DictReader(handle))
+
+
+def test_orbit_file_equals_the_api(report):
+    """orbits.csv holds the ellipses drawn: near each forward critical speed and at the
+    ends of the operating range."""
+    data = report.data
+    path = report.folder / "data" / "orbits.csv"
+    if not data.has_unbalance:
+        return
+    rows = _csv_rows(path)
+    ends = data.rotor.analysis.operating_range
+    speeds = len(data.near) + (0 if ends is None else sum(s > 0 for s in ends))
+    assert len(rows) == speeds * len(data.positions)
+    at = [p.x for p in data.positions]
+    for row in rows[:: max(1, len(rows) // 9)]:
+        response = rb.unbalance_response(data.rotor, [float(row["speed [rad/s]"])], at=at)
+        p = [q.label for q in data.positions].index(row["position"])
+        assert float(row["Re Y [m]"]) == pytest.approx(response.y[0, p].real, rel=1e-9, abs=1e-18)
+        assert float(row["semi-major axis [m]"]) == pytest.approx(response.major[0, p], rel=1e-9)
+        assert float(row["semi-minor axis [m]"]) == pytest.approx(response.minor[0, p], rel=1e-9)
+        assert row["whirl"] == "forward", "isotropic supports whirl forward"
+
+
+# --- anisotropic and speed-dependent supports -----------------------------------------
+
+
+def _supported(kind: str) -> rb.Rotor:
+    from test_plotting import anisotropic_rotor, tabulated_rotor
+
+    rotor = (anisotropic_rotor if kind == "anisotropic" else tabulated_rotor)()
+    return with_analysis(rotor, speed_points=60, modes=2, operating_range=(1000.0, 1100.0))
+
+
+@pytest.fixture(scope="module", params=["anisotropic", "tabulated"])
+def supported(request, tmp_path_factory):
+    """The report of the paper's rotor on anisotropic, cross-coupled (and tabulated)
+    bearings. ``dump_model`` cannot write such bearings yet: data/model.toml is a stub."""
+    import rotorbeam.report.data as report_data
+
+    rotor = _supported(request.param)
+    folder = tmp_path_factory.mktemp(request.param)
+    with warnings.catch_warnings(record=True):
+        warnings.simplefilter("always")
+        data = collect(rotor, campbell_points=21)
+    real = report_data.dump_model
+    report_data.dump_model = lambda rotor: "# not written yet\n"
+    try:
+        index = write_report(data, folder, formats=("png", "svg"))
+    finally:
+        report_data.dump_model = real
+    html = index.read_text(encoding="utf-8")
+    return request.param, data, folder, Page(html), html
+
+
+def test_anisotropic_report_has_every_figure(supported):
+    kind, data, folder, page, _ = supported
+    keys = {Path(src).stem for src in page.images}
+    expected = {"rotor", "campbell", "stability", "mode_shapes", "orbits", "shaft_response"}
+    expected |= {"bode_disks", "bode_bearings", "response_db", "polar", "stresses"}
+    if kind == "tabulated":
+        expected.add("bearing_coefficients")
+    assert keys == expected
+    for key in keys:
+        for fmt in ("png", "svg"):
+            assert (folder / "figures" / f"{key}.{fmt}").stat().st_size > 1000, key
+    rows = _csv_rows(folder / "data" / "orbits.csv")
+    assert len(rows) == (len(data.near) + 2) * len(data.positions)
+    assert {"forward", "backward"} & {r["whirl"] for r in rows}
+    header = list(_csv_rows(folder / "data" / "response_forward.csv")[0])
+    assert "disk 1 |A| forward [m]" in header and "disk 1 |B| backward [m]" in header
+    header = list(_csv_rows(folder / "data" / "campbell.csv")[0])
+    assert "F1 whirl" in header and "F1 unstable" in header
+
+
+def test_anisotropic_orbit_figure_in_the_report(supported):
+    from rotorbeam.report.figures import _build
+
+    _, data, *_ = supported
+    figure = _build("orbits")(data)
+    assert len(figure.axes) == (len(data.near) + 2) * len(data.positions)
+    texts = {t.get_text() for t in figure.legends[0].get_texts()}
+    assert {"forward whirl", "t = 0", "direction of motion", "major axis"} <= texts
+    bode = _build("bode_disks")(data)
+    labels = [t.get_text() for t in bode.axes[0].get_legend().get_texts()]
+    assert {"forward component |A|", "backward component |B|"} <= set(labels)
+
+
+def test_anisotropic_bearing_table_shows_the_matrices(supported):
+    kind, data, _, page, _ = supported
+    headers, rows = page.table("bearings")
+    for name in ("kyy [N/m]", "kyz [N/m]", "kzy [N/m]", "kzz [N/m]", "cyy [N s/m]", "czz [N s/m]"):
+        assert name in headers
+    support = [row[headers.index("support")][0] for row in rows]
+    assert all(s.startswith("anisotropic") for s in support if s)
+    kyz = page.column("bearings", "kyz [N/m]")
+    if kind == "anisotropic":
+        assert kyz == [0.2 * b.kyy for b in data.rotor.bearings]
+        assert len(rows) == len(data.rotor.bearings)
+    else:
+        assert len(rows) == 3 * len(data.rotor.bearings), "a row per table speed"
+        assert "table: 3 speeds from 0 to 4000 rad/s" in support[0]
+        speeds = page.column("bearings", "speed [rad/s]")
+        assert speeds == [0.0, 2000.0, 4000.0] * len(data.rotor.bearings)
+        assert kyz == [v for b in data.rotor.bearings for v in b.kyz]
+    assert "Bearings (anisotropic: B1, B2, B3)" in supported[4]
+
+
+def test_unstable_branches_are_named_on_the_page(supported):
+    _, data, _, _, html = supported
+    assert data.campbell.unstable.any()
+    assert any("UNSTABLE" in w for w in data.warnings), "Campbell's warnings reach the report"
+    notes = [n for n in data.notes if n.startswith("UNSTABLE: the whirl branch")]
+    assert notes and "must not run there" in notes[0]
+    for text in data.warnings + data.notes:
+        assert escape(text) in html
+    assert '<li class="numerical">campbell: branch 1 (forward) is UNSTABLE' in html
+    assert "UNSTABLE: F1" in html, "at a glance"

@@ -852,6 +852,8 @@ ORBIT_POINTS = 96
 #: Where the arrow of the direction of motion starts and ends, fraction of a revolution.
 ORBIT_ARROW = (0.06, 0.11)
 WHIRL_COLORS = {1: FORWARD["color"], -1: BACKWARD["color"], 0: "0.35"}
+#: An orbit whose semi-axes differ by less than this (relative) is a circle.
+CIRCLE = 1e-6
 WHIRL_NAMES = {1: "forward", -1: "backward", 0: "straight line"}
 
 
@@ -868,7 +870,7 @@ def orbit_figure(
     titles: Sequence[str],
     positions: Sequence[tuple[str, float]],
     *,
-    row: int = 0,
+    rows: Sequence[int] | None = None,
 ) -> Figure:
     """Orbits of the shaft's centre at some positions and spin speeds, small multiples.
 
@@ -877,7 +879,7 @@ def orbit_figure(
     ``w_z = Re(Z exp(j Omega t))`` from :attr:`ShaftResponse.y` and
     :attr:`ShaftResponse.z`. A dot marks the position at ``t = 0`` and an arrow the
     direction of motion a little later; the dashed line is the major axis
-    (:attr:`ShaftResponse.major_angle`). Colour: forward whirl blue, backward red
+    (:attr:`ShaftResponse.major_angle`; none for a circle). Colour: forward whirl blue, backward red
     (:attr:`ShaftResponse.whirl`). For isotropic supports the orbits are circles.
 
     The orbit line of a panel holds :data:`ORBIT_POINTS` + 1 points evenly spaced over
@@ -893,8 +895,8 @@ def orbit_figure(
     positions : sequence of (str, float)
         Label and axial position (m) of each panel of a row; a position at a station
         is read on its right side (the deflection is continuous).
-    row : int
-        The speed of each response drawn (its row).
+    rows : sequence of int, optional
+        The speed (row) of each response drawn (default: the first of each).
     """
     from matplotlib.figure import Figure
     from matplotlib.ticker import MaxNLocator
@@ -907,14 +909,16 @@ def orbit_figure(
     # its tick labels and axis labels.
     cell = WIDTH / columns
     header, top, bottom = 0.24, 0.34, 0.34
-    left, right, above, below = 0.44, 0.06, 0.3, 0.34
+    left, right, above, below = 0.52, 0.04, 0.3, 0.34
     side = min(cell - left - right, cell - above - below + 0.1)
     block = header + rows_each * (side + above + below)
     height = top + len(responses) * block + bottom
     figure = Figure(figsize=(WIDTH, height))
     turns = np.arange(ORBIT_POINTS + 1) / ORBIT_POINTS
     present: set[int] = set()
-    for r, (response, title) in enumerate(zip(responses, titles, strict=True)):
+    axes_drawn = False
+    rows = [0] * len(responses) if rows is None else list(rows)
+    for r, (response, title, row) in enumerate(zip(responses, titles, rows, strict=True)):
         y0 = height - top - r * block
         figure.text(0.01, (y0 - header / 2) / height, title, fontsize=8.5, va="center")
         for n, (label, x) in enumerate(positions):
@@ -936,16 +940,18 @@ def orbit_figure(
             color = WHIRL_COLORS[whirl]
             wy, wz = _orbit_points(Y, Z, turns)
             ax.plot(wy, wz, color=color, linewidth=1.0, gid="orbit")
-            angle = float(response.major_angle[row, p])
-            ends = np.array([-1.0, 1.0]) * major
-            ax.plot(
-                ends * math.cos(angle),
-                ends * math.sin(angle),
-                color="0.45",
-                linewidth=0.6,
-                linestyle="--",
-                gid="major axis",
-            )
+            if minor < (1 - CIRCLE) * major:  # a circle has no major axis
+                angle = float(response.major_angle[row, p])
+                ends = np.array([-1.0, 1.0]) * major
+                ax.plot(
+                    ends * math.cos(angle),
+                    ends * math.sin(angle),
+                    color="0.45",
+                    linewidth=0.6,
+                    linestyle="--",
+                    gid="major axis",
+                )
+                axes_drawn = True
             ax.plot(wy[:1], wz[:1], "o", color=color, markersize=3.5, gid="t = 0")
             if major > 0:
                 ay, az = _orbit_points(Y, Z, np.array(ORBIT_ARROW))
@@ -993,8 +999,9 @@ def orbit_figure(
             markersize=8,
             label="direction of motion",
         ),
-        _proxy(color="0.45", linestyle="--", linewidth=0.6, label="major axis"),
     ]
+    if axes_drawn:
+        handles.append(_proxy(color="0.45", linestyle="--", linewidth=0.6, label="major axis"))
     figure.legend(
         handles=handles,
         loc="lower center",

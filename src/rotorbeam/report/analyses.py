@@ -42,6 +42,7 @@ __all__ = [
     "ReportData",
     "collect",
     "sweep_speeds",
+    "unstable_branches",
     "Progress",
 ]
 
@@ -230,6 +231,9 @@ class ReportData:
         the operating range, stresses over the allowable, ...).
     timings : tuple of (str, float)
         Seconds spent on each step.
+    operating : ShaftResponse or None
+        The unbalance response at the positions at the two ends of the operating
+        range (the orbits there), None without an operating range.
     """
 
     rotor: Rotor
@@ -248,6 +252,7 @@ class ReportData:
     warnings: tuple[str, ...]
     notes: tuple[str, ...]
     timings: tuple[tuple[str, float], ...]
+    operating: ShaftResponse | None = None
 
     @property
     def damped(self) -> bool:
@@ -456,11 +461,49 @@ def _positions(rotor: Rotor) -> tuple[Position, ...]:
     return tuple(disks + bearings)
 
 
+def unstable_branches(diagram: Campbell) -> list[tuple[str, float, float, float, float]]:
+    """The Campbell branches that are unstable somewhere: ``(label, from, to, least log
+    decrement, at speed)``, speeds in rad/s, in branch order."""
+    from rotorbeam.plotting import branch_labels  # names only: no matplotlib
+
+    labels = branch_labels(diagram.direction)
+    unstable = diagram.unstable
+    found = []
+    for b in np.flatnonzero(unstable.any(axis=0)):
+        where = diagram.speed[unstable[:, b]]
+        decrement = np.where(unstable[:, b], diagram.log_dec[:, b], np.inf)
+        k = int(np.argmin(decrement))
+        found.append(
+            (
+                labels[b],
+                float(where.min()),
+                float(where.max()),
+                float(decrement[k]),
+                float(diagram.speed[k]),
+            )
+        )
+    return found
+
+
 def _notes(
-    rotor: Rotor, options: Options, critical: CriticalSpeeds, near: tuple[NearCritical, ...]
+    rotor: Rotor,
+    options: Options,
+    critical: CriticalSpeeds,
+    near: tuple[NearCritical, ...],
+    diagram: Campbell | None = None,
 ) -> list[str]:
     """Findings the reader should not miss, in plain words."""
     notes = []
+    if diagram is not None:
+        for label, start, stop, least, at in unstable_branches(diagram):
+            notes.append(
+                f"UNSTABLE: the whirl branch {label} of the Campbell diagram has a negative "
+                f"logarithmic decrement from {start:.6g} to {stop:.6g} rad/s (down to "
+                f"{least:.3g} at {at:.6g} rad/s): a vibration in that mode grows instead of "
+                "dying out, and the rotor must not run there. Cross-coupled support "
+                "stiffness (kyz != kzy) usually drives it; more damping or less "
+                "cross-coupling is the cure."
+            )
     low, high = options.speed_range
     for direction in ("forward", "backward"):
         speeds = critical.direction(direction)
@@ -489,9 +532,7 @@ def _notes(
                         f"the operating range {op_low:.6g}-{op_high:.6g} rad/s."
                     )
     if not rotor.isotropic:
-        names = ", ".join(
-            f"B{i}" for i, b in enumerate(rotor.bearings, start=1) if not b.isotropic
-        )
+        names = ", ".join(f"B{i}" for i, b in enumerate(rotor.bearings, start=1) if not b.isotropic)
         notes.append(
             f"anisotropic supports ({names}): the orbits are ellipses, forward and backward "
             "whirl couple, and the unbalance excites the backward modes too. The response "
@@ -625,6 +666,11 @@ def collect(
             return tuple(items)
 
         near = steps.run("response along the shaft", along)
+        operating = None
+        if options.operating_range is not None:
+            ends = sorted({s for s in options.operating_range if s > 0})
+            if ends:
+                operating = unbalance_response(rotor, ends, at=at)
         shapes = steps.run("mode shapes", lambda: shapes_at(rotor, critical))
 
     numerical: list[str] = []
@@ -654,8 +700,9 @@ def collect(
         near=near,
         modes=shapes,
         warnings=tuple(numerical),
-        notes=tuple(_notes(rotor, options, critical, near)),
+        notes=tuple(_notes(rotor, options, critical, near, diagram)),
         timings=tuple(steps.timings),
+        operating=operating,
     )
 
 

@@ -24,16 +24,19 @@ __all__ = ["build_report", "write_report"]
 #: Every figure key the report can have (stale files of these are removed).
 _ALL_FIGURES = (
     "rotor",
+    "bearing_coefficients",
     "campbell",
+    "stability",
     "bode_disks",
     "bode_bearings",
     "response_db",
     "polar",
+    "orbits",
     "shaft_response",
     "mode_shapes",
     "stresses",
 )
-_OPTIONAL_DATA = ("operating_response.csv", "disks.csv")
+_OPTIONAL_DATA = ("operating_response.csv", "disks.csv", "orbits.csv")
 
 
 def _draw(data: ReportData, keys: Sequence[str], folder: Path, formats: Sequence[str]):

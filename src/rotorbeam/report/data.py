@@ -74,19 +74,55 @@ def _table_json(table: Table) -> dict[str, object]:
 def _sweep_rows(data: ReportData, direction: str):
     response = data.response(direction)
     amplitude, phase, db = response.amplitude, response.phase, response.amplitude_db
+    split = not data.rotor.isotropic
+    forward, backward = response.forward_amplitude, response.backward_amplitude
     for k, speed in enumerate(response.speed):
         row: list[object] = [float(speed)]
         for p in range(len(data.positions)):
             row += [float(amplitude[k, p]), float(phase[k, p]), float(db[k, p])]
+        if split:
+            for p in range(len(data.positions)):
+                row += [float(forward[k, p]), float(backward[k, p])]
         yield row
 
 
 def _sweep_columns(data: ReportData) -> list[str]:
+    """``|W|`` is the orbit's semi-major axis; anisotropic supports add the circular
+    components ``|A|``, ``|B|`` of every position at the end."""
     columns = ["speed [rad/s]"]
     for position in data.positions:
         name = position.label
         columns += [f"{name} |W| [m]", f"{name} phase [rad]", f"{name} amplitude [dB]"]
+    if not data.rotor.isotropic:
+        for position in data.positions:
+            name = position.label
+            columns += [f"{name} |A| forward [m]", f"{name} |B| backward [m]"]
     return columns
+
+
+def _orbits(data: ReportData):
+    """The orbits drawn: phasors ``Y``, ``Z`` and the ellipse at every position."""
+    items = [(f"F{n.mode}", n.response, 0) for n in data.near]
+    if data.operating is not None:
+        items += [("operating", data.operating, k) for k in range(data.operating.speed.size)]
+    for what, response, row in items:
+        for position in data.positions:
+            p = response.index(position.x)
+            Y, Z = response.y[row, p], response.z[row, p]
+            yield (
+                what,
+                float(response.speed[row]),
+                position.label,
+                position.x,
+                float(Y.real),
+                float(Y.imag),
+                float(Z.real),
+                float(Z.imag),
+                float(response.major[row, p]),
+                float(response.minor[row, p]),
+                float(response.major_angle[row, p]),
+                {1: "forward", -1: "backward", 0: "line"}[int(response.whirl[row, p])],
+            )
 
 
 def _campbell(data: ReportData):
@@ -94,12 +130,24 @@ def _campbell(data: ReportData):
     labels = branch_labels(diagram.direction)
     columns = ["spin speed [rad/s]"]
     for label in labels:
-        columns += [f"{label} frequency [rad/s]", f"{label} log decrement [-]"]
+        columns += [
+            f"{label} frequency [rad/s]",
+            f"{label} log decrement [-]",
+            f"{label} whirl",
+            f"{label} unstable",
+        ]
+    whirl = diagram.whirl
+    unstable = diagram.unstable
     rows = []
     for k, speed in enumerate(diagram.speed):
         row: list[object] = [float(speed)]
         for b in range(len(labels)):
-            row += [float(diagram.frequency[k, b]), float(diagram.log_dec[k, b])]
+            row += [
+                float(diagram.frequency[k, b]),
+                float(diagram.log_dec[k, b]),
+                diagram.direction[b] if whirl is None else str(whirl[k, b]),
+                bool(unstable[k, b]),
+            ]
         rows.append(row)
     crossings = [(c.direction, labels[c.branch], c.speed, c.log_dec) for c in diagram.crossings]
     return columns, rows, crossings
@@ -169,11 +217,13 @@ def _stations(data: ReportData):
 DATA_FILES = {
     "model.toml": "the model as analysed (rotorbeam reads it back)",
     "stations.csv": "stations of the solver: position and what sits there",
-    "campbell.csv": "Campbell diagram: whirl frequency and log decrement of each branch",
+    "campbell.csv": "Campbell diagram: whirl frequency, log decrement, whirl direction and "
+    "stability of each branch at each speed",
     "campbell_crossings.csv": "crossings of the branches with the 1X line",
     "response_forward.csv": "unbalance response sweep (forward whirl) at every disk and bearing",
     "response_backward.csv": "backward-whirl response sweep (the paper's Figs. 5-6 a)",
     "shaft_response.csv": "response along the shaft near each forward critical speed",
+    "orbits.csv": "orbits at every disk and bearing (w_y = Re(Y exp(j Omega t)), w_z alike)",
     "stresses.csv": "stress amplitudes along the shaft near each forward critical speed",
     "mode_shapes.csv": "mode shapes at the critical speeds",
     "report.json": "every table, the options, warnings and notes",
@@ -208,6 +258,26 @@ def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
         ("mode", "speed [rad/s]", "x [m]", "side", "|W| [m]", "Re W [m]", "Im W [m]"),
         _along_rows(data),
     )
+    orbits = list(_orbits(data))
+    if orbits:
+        written["orbits.csv"] = write_csv(
+            folder / "orbits.csv",
+            (
+                "at",
+                "speed [rad/s]",
+                "position",
+                "x [m]",
+                "Re Y [m]",
+                "Im Y [m]",
+                "Re Z [m]",
+                "Im Z [m]",
+                "semi-major axis [m]",
+                "semi-minor axis [m]",
+                "major axis angle [rad]",
+                "whirl",
+            ),
+            orbits,
+        )
     written["stresses.csv"] = write_csv(
         folder / "stresses.csv",
         (

@@ -60,7 +60,9 @@ def _bode(data: ReportData, kind: str):
         peaks=[_peaks(data, i) for i in columns],
         critical_speeds=data.critical.forward,
         operating_range=data.options.operating_range,
-        title=f"unbalance response at the {kind}s (forward whirl); dotted: critical speeds",
+        title=f"unbalance response at the {kind}s ("
+        + ("forward whirl" if data.rotor.isotropic else "semi-major axis of the orbits")
+        + "); dotted: critical speeds",
     )
 
 
@@ -74,15 +76,41 @@ def _titles(data: ReportData) -> list[str]:
     ]
 
 
+def _orbits(data: ReportData):
+    """Orbits at every disk and bearing near each forward critical speed and at the ends
+    of the operating range."""
+    from rotorbeam import plotting
+
+    responses = [n.response for n in data.near]
+    titles = _titles(data)
+    rows = [0] * len(responses)
+    if data.operating is not None:
+        for k, speed in enumerate(data.operating.speed):
+            responses.append(data.operating)
+            titles.append(f"operating range: {speed:.6g} rad/s")
+            rows.append(k)
+    return plotting.orbit_figure(
+        responses, titles, [(p.label, p.x) for p in data.positions], rows=rows
+    )
+
+
 def _build(key: str) -> Callable[[ReportData], object]:
     from rotorbeam import plotting
 
     labels = lambda d: [p.label for p in d.positions]  # noqa: E731
     builders: dict[str, Callable[[ReportData], object]] = {
         "rotor": lambda d: plotting.rotor_figure(d.rotor),
+        # The log decrements are in the stability plot.
         "campbell": lambda d: plotting.campbell_figure(
+            d.campbell, operating_range=d.options.operating_range, log_dec=False
+        ),
+        "stability": lambda d: plotting.stability_figure(
             d.campbell, operating_range=d.options.operating_range
         ),
+        "bearing_coefficients": lambda d: plotting.bearing_coefficients_figure(
+            d.rotor.bearings, speed_range=d.options.speed_range
+        ),
+        "orbits": _orbits,
         "bode_disks": lambda d: _bode(d, "disk"),
         "bode_bearings": lambda d: _bode(d, "bearing"),
         "response_db": lambda d: plotting.response_db_figure(
@@ -124,14 +152,40 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
             ("segments.csv", "disks.csv", "bearings.csv", "stations.csv", "model.toml"),
             0.3,
         ),
+    ]
+    if any(b.tabulated for b in data.rotor.bearings):
+        specs.append(
+            FigureSpec(
+                "bearing_coefficients",
+                "model",
+                "Coefficients of the speed-dependent bearings: stiffness and damping matrix "
+                "entries over spin speed, the table's rows as markers and the monotone cubic "
+                "(PCHIP) interpolation the analyses use between them; outside the table the "
+                "end rows are held.",
+                ("bearings.csv",),
+                0.7,
+            )
+        )
+    specs += [
         FigureSpec(
             "campbell",
             "campbell",
             "Campbell diagram: whirl frequencies of the forward (F) and backward (B) branches "
             "over spin speed, the synchronous 1X line and the critical speeds where they "
-            "cross it; below, the logarithmic decrement of each branch.",
+            "cross it. The line style gives each branch's whirl direction at every speed "
+            "(solid forward, dashed backward, dotted with diamonds mixed); red dots mark "
+            "speeds where a branch is unstable.",
             ("campbell.csv", "campbell_crossings.csv"),
-            0.6,
+            0.45,
+        ),
+        FigureSpec(
+            "stability",
+            "campbell",
+            "Stability: the logarithmic decrement of each branch over spin speed. Below 0 "
+            "(red band) a branch grows: unstable, red dots. The dash-dotted line is API 684's "
+            "minimum log decrement 0.1.",
+            ("campbell.csv",),
+            0.4,
         ),
     ]
     if data.has_unbalance and data.near:
@@ -170,6 +224,19 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
                 "is a resonance, traced as the speed rises.",
                 ("response_forward.csv", "peaks.csv"),
                 1.5,
+            ),
+            FigureSpec(
+                "orbits",
+                "response",
+                "Orbits of the shaft's centre at every disk and bearing near each forward "
+                "critical speed"
+                + (" and at the ends of the operating range" if data.operating else "")
+                + ": the ellipse traced over one revolution, in µm on equal axes (each panel "
+                "its own scale). The dot is the position at t = 0, the arrow the direction of "
+                "motion (blue forward whirl, red backward), the dashed line the major axis. "
+                "Isotropic supports give circles.",
+                ("orbits.csv",),
+                1.0,
             ),
             FigureSpec(
                 "shaft_response",

@@ -15,7 +15,8 @@ from string import Template
 import numpy as np
 
 from rotorbeam import __version__
-from rotorbeam.report.analyses import ReportData
+from rotorbeam.plotting import API_MINIMUM_LOG_DEC, branch_labels
+from rotorbeam.report.analyses import ReportData, unstable_branches
 from rotorbeam.report.data import DATA_FILES, cell_text
 from rotorbeam.report.figures import FigureSpec
 from rotorbeam.report.tables import RPM, Table, tables
@@ -224,6 +225,27 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
             text += f"; {100 * ratio:.3g} % of the allowable"
             state = "bad" if ratio > 1 else "good"
         items.append(("largest reduced stress", text, state))
+    diagram = data.campbell
+    unstable = unstable_branches(diagram)
+    if unstable:
+        names = ", ".join(u[0] for u in unstable)
+        start = min(u[1] for u in unstable)
+        items.append(
+            (
+                "stability",
+                f"UNSTABLE: {names} (negative log decrement from {start:.6g} rad/s)",
+                "bad",
+            )
+        )
+    elif data.damped and np.isfinite(diagram.log_dec).any():
+        decrement = np.where(np.isfinite(diagram.log_dec), diagram.log_dec, np.inf)
+        k, b = np.unravel_index(int(np.argmin(decrement)), decrement.shape)
+        least = float(decrement[k, b])
+        label = branch_labels(diagram.direction)[b]
+        text = f"stable; least log decrement {least:.3g} ({label} at {diagram.speed[k]:.6g} rad/s)"
+        ok = least >= API_MINIMUM_LOG_DEC
+        text += "" if ok else f", below API 684's {API_MINIMUM_LOG_DEC:g}"
+        items.append(("stability", text, "good" if ok else ""))
     count, notes = len(data.warnings), len(data.notes)
     parts = [f"{count} numerical warning{'s' * (count != 1)}"] if count else []
     parts += [f"{notes} note{'s' * (notes != 1)} on the results"] if notes else []
@@ -277,7 +299,9 @@ def render_html(data: ReportData, specs: Sequence[FigureSpec]) -> str:
     all_tables = tables(data)
     by_section: dict[str, list[str]] = {}
     for spec in specs:
-        by_section.setdefault(spec.section, []).append(_figure(spec))
+        if spec.key != "bearing_coefficients":  # shown under the bearing table
+            by_section.setdefault(spec.section, []).append(_figure(spec))
+    coefficients = [_figure(s) for s in specs if s.key == "bearing_coefficients"]
     rotor = data.rotor
     name = rotor.name or data.source or "rotor"
     low, high = data.options.speed_range
@@ -302,7 +326,7 @@ def render_html(data: ReportData, specs: Sequence[FigureSpec]) -> str:
     ]
     if rotor.disks:
         model.append(_table(all_tables["disks"]))
-    model += [_table(all_tables["bearings"]), "<h3>Analysis options</h3>"]
+    model += [_table(all_tables["bearings"]), *coefficients, "<h3>Analysis options</h3>"]
     model.append(_table(all_tables["options"]))
     sections.append(_section("model", "Model", model))
     reading = (
@@ -333,7 +357,13 @@ def render_html(data: ReportData, specs: Sequence[FigureSpec]) -> str:
             [
                 _p(
                     f"Whirl frequencies from {low:.6g} to {high:.6g} rad/s; a critical "
-                    "speed is where a branch crosses the 1X line."
+                    "speed is where a branch crosses the 1X line. Below, the stability of "
+                    "each branch: its logarithmic decrement."
+                    + (
+                        " Some branches are UNSTABLE (negative log decrement): see the notes."
+                        if data.campbell.unstable.any()
+                        else ""
+                    )
                 ),
                 *by_section.get("campbell", []),
             ],

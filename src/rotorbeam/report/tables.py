@@ -116,13 +116,72 @@ def disks_table(data: ReportData) -> Table:
     return Table("disks", "Disks", columns, tuple(rows))
 
 
+ENTRIES = ("yy", "yz", "zy", "zz")
+
+
+def _support_kind(bearing) -> str:
+    """``"isotropic"``, ``"anisotropic"``, ``"rigid"``; speed-dependent ones say so."""
+    if bearing.rigid:
+        return "rigid"
+    kind = "isotropic" if bearing.isotropic else "anisotropic"
+    if bearing.tabulated:
+        speeds = bearing.speeds
+        kind += f", table: {len(speeds)} speeds from {speeds[0]:.6g} to {speeds[-1]:.6g} rad/s"
+    return kind
+
+
 def bearings_table(data: ReportData) -> Table:
+    """The supports: ``k``, ``c`` for isotropic ones given so, else their matrices (one
+    row per table speed for a speed-dependent bearing)."""
+    bearings = data.rotor.bearings
+    rigid = "k = inf is a rigid support." if any(b.rigid for b in bearings) else ""
+    if all(b.k is not None for b in bearings):
+        rows = [(i + 1, b.x, _station_of(data, b.x), b.k, b.c) for i, b in enumerate(bearings)]
+        columns = ("#", "x [m]", "station", "k [N/m]", "c [N s/m]")
+        return Table("bearings", "Bearings (isotropic)", columns, tuple(rows), rigid)
+    masses = any(np.any(b.table()[1][:, 2] != 0) for b in bearings)
+    groups = [("k", "N/m", 0), ("c", "N s/m", 1)] + ([("m", "kg", 2)] if masses else [])
+    columns = ["#", "x [m]", "station", "support", "speed [rad/s]"]
+    columns += [f"{letter}{e} [{unit}]" for letter, unit, _ in groups for e in ENTRIES]
     rows = []
-    for i, b in enumerate(data.rotor.bearings):
-        rows.append((i + 1, b.x, _station_of(data, b.x), b.k, b.c))
-    columns = ("#", "x [m]", "station", "k [N/m]", "c [N s/m]")
-    note = "k = inf is a rigid support." if any(b.rigid for b in data.rotor.bearings) else ""
-    return Table("bearings", "Bearings (isotropic)", columns, tuple(rows), note)
+    for i, b in enumerate(bearings):
+        speeds, table = b.table()
+        for r in range(len(speeds)):
+            first = r == 0
+            row: list[object] = [
+                i + 1,
+                b.x,
+                _station_of(data, b.x),
+                _support_kind(b) if first else "",
+                float(speeds[r]) if b.tabulated else None,
+            ]
+            for _, _, g in groups:
+                values = [float(v) for v in table[r, g].ravel()]
+                if b.rigid and g == 0:
+                    values = [math.inf, 0.0, 0.0, math.inf]
+                row += values
+            rows.append(tuple(row))
+    anisotropic = [f"B{i}" for i, b in enumerate(bearings, start=1) if not b.isotropic]
+    tabulated = [f"B{i}" for i, b in enumerate(bearings, start=1) if b.tabulated]
+    note = (
+        "Force on the shaft -K [w_y, w_z] - C [w_y', w_z']"
+        + (" - M [w_y'', w_z'']" if masses else "")
+        + ", with K = [[kyy, kyz], [kzy, kzz]] and C, M alike."
+    )
+    if anisotropic:
+        note += (
+            f" Anisotropic (kyy != kzz or kyz != -kzy, the same for c, m): "
+            f"{', '.join(anisotropic)}; their orbits are ellipses."
+        )
+    if tabulated:
+        note += (
+            f" Speed-dependent: {', '.join(tabulated)}, one row per table speed; between "
+            "them the coefficients are interpolated (PCHIP), outside the end rows are held."
+        )
+    if rigid:
+        note += " " + rigid
+    title = "Bearings" + (" (anisotropic: " + ", ".join(anisotropic) + ")" if anisotropic else "")
+    return Table("bearings", title, tuple(columns), tuple(rows), note)
 
 
 def model_table(data: ReportData) -> Table:
