@@ -602,7 +602,7 @@ def stability_figure(
     ax.axhline(0.0, color="k", linewidth=0.9, label="0: unstable below")
     ax.axhline(
         minimum,
-        color="#ff7f0e",
+        color="0.3",
         linewidth=1.0,
         linestyle="-.",
         label=f"{minimum:g}: API 684 minimum",
@@ -975,8 +975,6 @@ def orbit_figure(
             ax.xaxis.set_major_locator(MaxNLocator(3, symmetric=True))
             ax.yaxis.set_major_locator(MaxNLocator(3, symmetric=True))
             ax.tick_params(labelsize=6.5, pad=1.5)
-            ax.axhline(0.0, color="0.6", linewidth=0.4)
-            ax.axvline(0.0, color="0.6", linewidth=0.4)
             ax.set_title(
                 f"{label}\n{_axes_text(major, minor)}",
                 loc="left",
