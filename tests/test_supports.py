@@ -69,7 +69,8 @@ def test_a_table_with_one_value_everywhere_equals_the_constant_bearing():
     # the same numbers (bit for bit: the rows are used exactly where they apply).
     rotor = rb.load_model(EXAMPLES / "kandouci2024_c2000.toml")
     constant = dataclasses.replace(
-        rotor, bearings=tuple(rb.Bearing(b.x, kyy=b.k, kzz=0.7 * b.k, cyy=b.c) for b in rotor.bearings)
+        rotor,
+        bearings=tuple(rb.Bearing(b.x, kyy=b.k, kzz=0.7 * b.k, cyy=b.c) for b in rotor.bearings),
     )
     tabulated = dataclasses.replace(
         rotor,
@@ -110,8 +111,12 @@ def test_speed_dependent_stiffness_enters_the_response_at_each_speed():
             frozen.append(
                 rb.Bearing(
                     b.x,
-                    kyy=k[0, 0], kyz=k[0, 1], kzy=k[1, 0], kzz=k[1, 1],
-                    cyy=c[0, 0], czz=c[1, 1],
+                    kyy=k[0, 0],
+                    kyz=k[0, 1],
+                    kzy=k[1, 0],
+                    kzz=k[1, 1],
+                    cyy=c[0, 0],
+                    czz=c[1, 1],
                 )
             )
         constant = dataclasses.replace(rotor, bearings=tuple(frozen))

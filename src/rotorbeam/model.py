@@ -2,11 +2,12 @@
 
 A :class:`Rotor` is a shaft of uniform :class:`Segment` s laid end to end from
 ``x = 0``, carrying rigid :class:`Disk` s and resting on viscoelastic
-:class:`Bearing` s (isotropic, anisotropic, cross-coupled or speed-dependent) at any axial positions. Every object checks itself when it is
-built and raises :class:`~rotorbeam.errors.RotorbeamError` naming the field, the
-value and what is allowed; items are numbered from 1 (``disks[1]`` is the first
-disk). Nothing here is ever modified after construction: ``dataclasses.replace``
-or :meth:`Rotor.with_options` give changed copies.
+:class:`Bearing` s (isotropic, anisotropic, cross-coupled or speed-dependent) at
+any axial positions. Every object checks itself when it is built and raises
+:class:`~rotorbeam.errors.RotorbeamError` naming the field, the value and what is
+allowed; items are numbered from 1 (``disks[1]`` is the first disk). Nothing here
+is ever modified after construction: ``dataclasses.replace`` or
+:meth:`Rotor.with_options` give changed copies.
 """
 
 from __future__ import annotations
@@ -519,7 +520,9 @@ class Bearing:
         if speeds is None:
             if isinstance(value, list | tuple):
                 raise field_error(
-                    key, f"a list of values needs a speed table (speeds = [...], rad/s)", value=value
+                    key,
+                    "a list of values needs a speed table (speeds = [...], rad/s)",
+                    value=value,
                 )
             values: tuple[object, ...] = (value,)
         elif isinstance(value, list | tuple):
@@ -593,7 +596,9 @@ class Bearing:
         the cross-coupling of fluid-film bearings and seals that feeds energy into
         forward whirl (it makes ``K_d`` complex)."""
         pairs = ((1, 2), (9, 10))  # (kyz, kzy), (myz, mzy)
-        return any(a != b for i, j in pairs for a, b in zip(self._values[i], self._values[j]))
+        return any(
+            a != b for i, j in pairs for a, b in zip(self._values[i], self._values[j], strict=True)
+        )
 
     def with_nonconservative(self, factor: float) -> Bearing:
         """A copy with the damping and the skew-symmetric (circulatory) part of the
@@ -614,7 +619,12 @@ class Bearing:
                 if isinstance(u, tuple) or isinstance(v, tuple):
                     us = u if isinstance(u, tuple) else (u,) * len(self.speeds)
                     vs = v if isinstance(v, tuple) else (v,) * len(self.speeds)
-                    pair.append(tuple(0.5 * (p + q) + 0.5 * factor * (p - q) for p, q in zip(us, vs)))
+                    pair.append(
+                        tuple(
+                            0.5 * (p + q) + 0.5 * factor * (p - q)
+                            for p, q in zip(us, vs, strict=True)
+                        )
+                    )
                 else:
                     pair.append(0.5 * (u + v) + 0.5 * factor * (u - v))
             changes[yz], changes[zy] = pair
@@ -627,7 +637,9 @@ class Bearing:
         changes: dict[str, object] = {}
         for key in DAMPING_KEYS:
             value = getattr(self, key)
-            scaled = tuple(v * factor for v in value) if isinstance(value, tuple) else value * factor
+            scaled = (
+                tuple(v * factor for v in value) if isinstance(value, tuple) else value * factor
+            )
             changes[key] = scaled
         return replace(self, **changes)
 
@@ -824,9 +836,7 @@ class Rotor:
     def scaled_nonconservative(self, factor: float) -> Rotor:
         """A copy with every bearing's damping and circulatory stiffness scaled by
         ``factor`` (:meth:`Bearing.with_nonconservative`); 0 gives the conservative rotor."""
-        return replace(
-            self, bearings=tuple(b.with_nonconservative(factor) for b in self.bearings)
-        )
+        return replace(self, bearings=tuple(b.with_nonconservative(factor) for b in self.bearings))
 
     def without_damping(self) -> Rotor:
         """A copy with every bearing's damping set to zero."""

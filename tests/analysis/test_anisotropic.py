@@ -122,10 +122,14 @@ def test_largest_reduced_stress_over_a_revolution():
     brute = np.sqrt(sigma**2 + 3 * tau**2).max(axis=0)
     np.testing.assert_allclose(stresses.reduced, brute, rtol=1e-6)
     np.testing.assert_allclose(stresses.sigma, sigma.max(axis=0), rtol=1e-6)
-    assert stresses.reduced.max() > 1.01 * np.sqrt(
-        (np.abs(response.M[0]) / lay.section_modulus[fields]) ** 2
-        + 3 * (np.abs(response.Q[0]) / lay.area[fields]) ** 2
-    ).max()
+    assert (
+        stresses.reduced.max()
+        > 1.01
+        * np.sqrt(
+            (np.abs(response.M[0]) / lay.section_modulus[fields]) ** 2
+            + 3 * (np.abs(response.Q[0]) / lay.area[fields]) ** 2
+        ).max()
+    )
 
 
 def test_skew_symmetric_cross_coupling_at_zero_spin_gives_plus_minus_pairs():

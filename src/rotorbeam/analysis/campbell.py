@@ -75,8 +75,8 @@ class Campbell:
         Root ``omega`` of each branch at each speed, rad/s (``NaN`` where a branch
         could not be followed; a warning says so).
     direction : tuple of str, length B
-        ``"forward"``, ``"backward"`` or ``"mixed"`` for each branch, at the first
-        speed.
+        ``"forward"``, ``"backward"``, ``"mixed"`` or ``"planar"`` for each branch,
+        at the first speed.
     whirl : ndarray of str, shape (S, B)
         The direction of each branch at each speed: for anisotropic supports from
         its orbits (:mod:`rotorbeam.analysis.direction`; a branch may change
@@ -236,14 +236,9 @@ def campbell(
         warnings.simplefilter("always", RotorbeamWarning)
         start = whirl_frequencies(rotor, speeds[0], count=count, solver=solver)
     notes += [str(w.message) for w in caught]
-    roots = np.concatenate(
-        [start.forward.eigenvalue, start.backward.eigenvalue, start.mixed.eigenvalue]
-    )
-    direction = (
-        ("forward",) * start.forward.eigenvalue.size
-        + ("backward",) * start.backward.eigenvalue.size
-        + ("mixed",) * start.mixed.eigenvalue.size
-    )
+    sets = [(name, getattr(start, name)) for name in ("forward", "backward", "mixed", "planar")]
+    roots = np.concatenate([ws.eigenvalue for _, ws in sets])
+    direction = tuple(name for name, ws in sets for _ in range(ws.eigenvalue.size))
     table = np.full((speeds.size, roots.size), np.nan + 0j)
     alive = np.ones(roots.size, dtype=bool)
     table[0] = roots

@@ -126,9 +126,9 @@ def _shapes(
     major = np.abs(states[..., 0]) + np.abs(backward[..., 0])
     peak = np.argmax(major, axis=1)
     scale = states[np.arange(omega.size), peak, 0]
-    scale = np.where(np.abs(scale) > 0, scale / np.abs(scale), 1.0) * major[
-        np.arange(omega.size), peak
-    ]
+    scale = (
+        np.where(np.abs(scale) > 0, scale / np.abs(scale), 1.0) * major[np.arange(omega.size), peak]
+    )
     if np.any(scale == 0):
         bad = omega[np.flatnonzero(scale == 0)[0]]
         raise RotorbeamError(f"the mode at omega = {bad} rad/s has no displacement")

@@ -4,9 +4,10 @@ The unbalance of the disks drives the rotor at its spin speed: the force at each
 station is ``F = Omega^2 sum m e exp(j phase)`` and the whirl is synchronous
 forward, ``omega = +Omega``. With anisotropic supports the motion is an ellipse,
 ``w(t) = A exp(j Omega t) + conj(B) exp(-j Omega t)``: the forward circular
-component ``A`` and the backward one ``B`` (docs/theory.md section 8). The paper also plots the response of the backward
-whirl ``omega = -Omega`` to the same load pattern (its Figs. 5-7), available with
-``direction="backward"``. All speeds are solved in one batch.
+component ``A`` and the backward one ``B`` (docs/theory.md section 8). The paper
+also plots the response of the backward whirl ``omega = -Omega`` to the same load
+pattern (its Figs. 5-7), available with ``direction="backward"`` (isotropic
+supports only). All speeds are solved in one batch.
 """
 
 from __future__ import annotations

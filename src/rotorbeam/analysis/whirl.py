@@ -347,9 +347,7 @@ def whirl_frequencies(
         gap = _distance_to_boundary(roots, low, high)
         perimeter = 2 * ((high - low).real + (high - low).imag)
         points = int(min(MAX_BOUNDARY_POINTS, max(400, 4 * perimeter / max(gap, 1e-12))))
-        number, resolved = winding_number(
-            _log_delta(lay, spin, solver), (low, high), points=points
-        )
+        number, resolved = winding_number(_log_delta(lay, spin, solver), (low, high), points=points)
         counted = (int(inside.sum()), number)
         if not resolved or number != inside.sum():
             notes.append(

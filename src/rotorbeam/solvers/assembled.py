@@ -25,11 +25,11 @@ finite.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from rotorbeam.errors import RotorbeamError
-from dataclasses import replace
-
 from rotorbeam.field import FieldSolution, field_solution
 from rotorbeam.layout import Layout
 from rotorbeam.solvers.common import (
@@ -205,8 +205,19 @@ def _half(solution: FieldSolution, part: slice) -> FieldSolution:
     changes = {
         name: getattr(solution, name)[part]
         for name in (
-            "omega", "spin", "gamma", "delta", "P", "lam", "series", "exponential",
-            "length_scale", "to_global", "column_scale", "start", "end",
+            "omega",
+            "spin",
+            "gamma",
+            "delta",
+            "P",
+            "lam",
+            "series",
+            "exponential",
+            "length_scale",
+            "to_global",
+            "column_scale",
+            "start",
+            "end",
         )
     }
     return replace(solution, **changes)
