@@ -2,8 +2,8 @@
 
 ``shooting_states`` solves the rotor equations without rotorbeam's field basis,
 station rule or solvers: every field is cut into short steps, each bridged by the
-exact propagator ``expm(A h)`` of METHOD.md section 3 (well conditioned because
-the step is short), and the station rule of METHOD.md section 4 is written out
+exact propagator ``expm(A h)`` of docs/theory.md section 3 (well conditioned because
+the step is short), and the station rule of docs/theory.md section 4 is written out
 again here in physical units. All steps and stations form one dense linear
 system (the "multiple shooting" method). It is exact up to round-off for any
 whirl frequency, real or complex, and is slow, which is fine for tests.
@@ -20,7 +20,7 @@ import rotorbeam as rb
 
 
 def state_matrix(lay: rb.Layout, field: int, omega: complex, spin: float) -> np.ndarray:
-    """``A`` of dS/dx = A S for S = [W, Psi, Q, M] in physical units (METHOD.md section 3)."""
+    """``A`` of dS/dx = A S for S = [W, Psi, Q, M] in physical units (docs/theory.md section 3)."""
     a = 1.0 / lay.shear_stiffness[field]  # 0 for Rayleigh / Euler-Bernoulli
     b = 1.0 / (lay.E[field] * lay.inertia[field])
     c = lay.rho[field] * lay.area[field] * omega**2

@@ -37,7 +37,7 @@ def stepped_rotor(beam: str = "timoshenko") -> rb.Rotor:
 def state_matrix(
     lay: rb.Layout, field: int, omega: complex, spin: float, length_scale: float
 ) -> np.ndarray:
-    """dS/dx = A S written out from METHOD.md section 3, in the solvers' dimensionless state."""
+    """dS/dx = A S from docs/theory.md section 3, in the solvers' dimensionless state."""
     a = 1.0 / lay.shear_stiffness[field]
     b = 1.0 / lay.bending_stiffness[field]
     c = lay.rho[field] * lay.area[field] * omega**2

@@ -7,6 +7,7 @@ import io
 import json
 import math
 import multiprocessing
+import re
 import warnings
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, replace
@@ -30,6 +31,11 @@ from conftest import EXAMPLES
 #: unbalance response raises RotorbeamError (isotropic only). Remove when it can.
 NO_REPORT_YET: set[str] = set()
 NAMES = sorted(p.stem for p in EXAMPLES.glob("*.toml") if p.stem not in NO_REPORT_YET)
+#: The journal-bearing example's sweeps start below its bearings' tables (held there,
+#: with a warning that the report shows): the API values the tests recompute warn too.
+pytestmark = pytest.mark.filterwarnings(
+    "ignore:.*spin speeds outside its coefficient table:rotorbeam.errors.RotorbeamWarning"
+)
 #: Fewer uniform speeds than the examples ask for: the peaks come from the clusters.
 SPEED_POINTS = 240
 
@@ -158,6 +164,8 @@ def test_every_figure_is_a_non_empty_file_referenced_from_the_page(report):
         assert src.endswith(".png") and (report.folder / src).with_suffix(".svg").is_file()
     keys = {Path(src).stem for src in report.page.images}
     expected = {"rotor", "campbell", "stability", "mode_shapes"}
+    if any(b.tabulated for b in report.rotor.bearings):
+        expected.add("bearing_coefficients")
     if report.data.has_unbalance:
         expected |= {"bode_disks", "bode_bearings", "response_db", "polar", "orbits"}
         expected |= {"shaft_response", "stresses"}
@@ -188,7 +196,8 @@ def test_model_summary_matches_the_model(report):
     assert float(values["total mass"][1]) == rotor.mass
     assert float(values["shaft length"][1]) == rotor.length
     assert page.column("segments", "length [m]") == [s.length for s in rotor.segments]
-    assert page.column("bearings", "k [N/m]") == [b.k for b in rotor.bearings]
+    if all(b.k is not None for b in rotor.bearings):  # (matrices are checked apart)
+        assert page.column("bearings", "k [N/m]") == [b.k for b in rotor.bearings]
     if rotor.disks:
         assert page.column("disks", "mass [kg]") == [d.mass for d in rotor.disks]
     assert rb.load_model(report.folder / "data" / "model.toml") == rotor
@@ -232,7 +241,11 @@ def test_critical_speeds_equal_the_api(report):
     low, high = data.options.speed_range
     for direction in ("forward", "backward"):
         speeds = api.direction(direction)
-        crossings = [c.speed for c in data.campbell.crossings if c.direction == direction]
+        # (Up to the highest of the count asked for: the range may hold more.)
+        top = speeds.max(initial=0.0) * (1 + 1e-9)
+        crossings = [
+            c.speed for c in data.campbell.crossings if c.direction == direction and c.speed <= top
+        ]
         np.testing.assert_allclose(
             sorted(crossings), speeds[(speeds > low) & (speeds < high)], rtol=1e-8
         )
@@ -253,6 +266,8 @@ def test_mode_shapes_equal_the_api(reports):
 
 def test_resonance_peaks_equal_the_api_peak_reading(report):
     rotor, data, page = report.rotor, report.data, report.page
+    if not rotor.isotropic:
+        pytest.skip("the peak reading of critical_speeds is for isotropic supports")
     if not rotor.damped:
         assert all(math.isinf(p.amplitude) for p in data.peaks)
         return
@@ -601,5 +616,5 @@ def test_unstable_branches_are_named_on_the_page(supported):
     assert notes and "must not run there" in notes[0]
     for text in data.warnings + data.notes:
         assert escape(text) in html
-    assert '<li class="numerical">campbell: branch 1 (forward) is UNSTABLE' in html
-    assert "UNSTABLE: F1" in html, "at a glance"
+    assert re.search(r'<li class="numerical">campbell: branch \d+ \(forward\) is UNSTABLE', html)
+    assert re.search(r"UNSTABLE: F\d", html), "at a glance"

@@ -281,7 +281,7 @@ def kandouci_section(data: dict) -> str:
         + "), that is, as the shaft rather than the bearings comes to carry the mode's "
         "strain energy, and it is about the same forward and backward, with and without "
         "the shaft's gyroscopic moment and for both damping values: the signature of a "
-        "small difference in the shaft (the inferred diameters of METHOD.md section 7; "
+        "small difference in the shaft (the inferred diameters of docs/theory.md section 7; "
         "the paper's Figure 4 is not in the text), not of a root-finding error, which "
         "would not repeat across readings and cases. Nothing is tuned to remove it.\n\n"
     )
@@ -446,7 +446,7 @@ def tan_section(data: dict) -> str:
         )
         + f"\nOur Rayleigh beam is above Tan's values by {pct(mean)} on average (worst "
         f"{worst['error']:.2%}, {worst['case']}, {worst['quantity']}): Tan's model "
-        "behaves like a Rayleigh beam about 2 % softer (E ~ 206 GPa), as METHOD.md "
+        "behaves like a Rayleigh beam about 2 % softer (E ~ 206 GPa), as docs/theory.md "
         "section 7 found; nothing is tuned to remove that. Shear deformation, which Tan's "
         "Rayleigh elements leave out, lowers our critical speeds by up to "
         f"{pct(min(shear[largest]))} ({largest}, Timoshenko against Rayleigh), so against "

@@ -343,12 +343,30 @@ def _cmd_response(args: argparse.Namespace) -> None:
     }
 
     def table() -> str:
-        rows = [
-            [float(s), float(s / RPM), float(a), float(p)]
-            for s, a, p in zip(result.speed, amplitude, phase, strict=True)
-        ]
         head = f"unbalance response ({args.direction} whirl) at x = {args.at:g} m\n"
-        return head + _table(["speed [rad/s]", "speed [rpm]", "|W| [m]", "phase [rad]"], rows)
+        if rotor.isotropic:
+            rows = [
+                [float(s), float(s / RPM), float(a), float(p)]
+                for s, a, p in zip(result.speed, amplitude, phase, strict=True)
+            ]
+            headers = ["speed [rad/s]", "speed [rpm]", "|W| [m]", "phase [rad]"]
+            return head + _table(headers, rows)
+        # Anisotropic supports: the orbit is an ellipse (0-peak semi-axes).
+        rows = [
+            [float(s), float(s / RPM), float(a), float(b), float(f), float(k), whirl[int(w)]]
+            for s, a, b, f, k, w in zip(
+                result.speed,
+                result.major[:, 0],
+                result.minor[:, 0],
+                result.forward_amplitude[:, 0],
+                result.backward_amplitude[:, 0],
+                result.whirl[:, 0],
+                strict=True,
+            )
+        ]
+        headers = ["speed [rad/s]", "speed [rpm]", "major [m]", "minor [m]", "|A| [m]"]
+        head += "orbit semi-axes (0-peak); |A|, |B|: forward and backward circular components\n"
+        return head + _table(headers + ["|B| [m]", "whirl"], rows)
 
     _emit(args, document, table)
 

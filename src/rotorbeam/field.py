@@ -1,4 +1,4 @@
-"""Exact solution of the field equations in one uniform field (METHOD.md section 3).
+"""Exact solution of the field equations in one uniform field (docs/theory.md section 3).
 
 In a uniform field the state ``S = [W, Psi, Q, M]`` obeys ``dS/dx = A S`` with
 
@@ -8,7 +8,7 @@ In a uniform field the state ``S = [W, Psi, Q, M]`` obeys ``dS/dx = A S`` with
          [0,  -d, -1,     0   ]],   c = rho S omega^2,
                                     d = rho (I omega^2 - I_p Omega omega),
 
-which is METHOD.md's pair of equations written as a first-order system. ``A^2``
+which is docs/theory.md's pair of equations written as a first-order system. ``A^2``
 splits into two 2x2 blocks, on ``(W, M)`` and on ``(Psi, Q)``, whose common
 eigenvalues ``p`` solve ``p^2 + (r1 + r2) p + (r1 r2 - r3) = 0``; the four
 characteristic roots are ``+-sqrt(p)`` for the two roots ``p``.

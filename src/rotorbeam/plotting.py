@@ -363,7 +363,7 @@ def branch_labels(directions: Sequence[str]) -> list[str]:
 
 
 #: Line style of a whirl direction in the Campbell and stability plots.
-WHIRL_STYLES = {"forward": "-", "backward": "--", "mixed": ":"}
+WHIRL_STYLES = {"forward": "-", "backward": "--", "mixed": ":", "planar": "-."}
 UNSTABLE = dict(
     color="#d62728",
     marker="o",
@@ -417,7 +417,7 @@ def _mixed_points(ax: Axes, diagram: Campbell, values: np.ndarray, colors: Seque
 
 def _whirl_legend(ax: Axes, present: set[str]) -> None:
     """Legend entries of the line styles (black) for the directions drawn."""
-    for name in ("forward", "backward", "mixed"):
+    for name in ("forward", "backward", "mixed", "planar"):
         if name in present:
             extra = MIXED if name == "mixed" else {}
             ax.plot(

@@ -24,8 +24,7 @@ from rotorbeam.analysis.api684 import (
 )
 from rotorbeam.analysis.stability import level1_stability, with_cross_coupling
 from rotorbeam.analysis.ucs import critical_speed_map
-from rotorbeam.fem import fe_model
-from rotorbeam.layout import layout
+from rotorbeam.fem import fe_model, whirl_eigenvalues
 
 from conftest import uniform_shaft
 
@@ -195,26 +194,13 @@ def test_critical_speed_map_intersections_with_tabulated_bearings():
 # --- Level I stability: Q_0 against a finite-element model --------------------------
 
 
-def _fe_log_dec(rotor: rb.Rotor, x: float, spin: float, q: float, model, station: int) -> float:
-    """Log decrement of the lowest forward FE whirl root with ``K_d = -j q`` at ``x``.
-
-    The FE model drops the imaginary part of K_d (it takes ``kd.real``), so the
-    cross-coupling is added here by hand: ``-j q`` on the W DOF of the station's node
-    (the sign is the exact solver's own K_d of a ``kyz = +1, kzy = -1`` support), and the
-    quadratic problem ``(K + s (C - j Omega Gp) + s^2 M) u = 0`` is solved as a companion
-    generalized eigenproblem.
-    """
-    lay = layout(with_cross_coupling(rotor, 1.0, [x], [1.0]))
-    unit = lay.support_terms(np.zeros(1)).kd[0, station]
-    assert unit == pytest.approx(-1j)
-    n = model.n_dof
-    K = model.K.astype(complex)
-    dof = model.w_dof[model.station_node[station]]
-    K[dof, dof] += q * unit
-    A = np.block([[np.zeros((n, n)), np.eye(n)], [-K, -(model.C - 1j * spin * model.Gp)]])
-    B = np.block([[np.eye(n), np.zeros((n, n))], [np.zeros((n, n)), model.M]])
-    omega = -1j * scipy.linalg.eigvals(A, B)
-    forward = omega[(omega.real > 1.0) & (omega.imag < 0.99 * np.abs(omega))]
+def _fe_log_dec(rotor: rb.Rotor, x: float, spin: float, q: float) -> float:
+    """Log decrement of the lowest forward finite-element whirl root with the Level I
+    cross-coupling ``k_yz = +q, k_zy = -q`` at ``x`` (the FE model takes the complex
+    ``K_d = k - j q`` of such a support on its own, from the same Bearing)."""
+    model = fe_model(with_cross_coupling(rotor, q, [x], [1.0]), elements_per_field=10)
+    roots = whirl_eigenvalues(model, spin).omega
+    forward = roots[(roots.real > 1.0) & (roots.imag < 0.99 * np.abs(roots))]
     root = forward[np.argmin(forward.real)]
     return 2 * np.pi * root.imag / abs(root.real)
 
@@ -233,15 +219,10 @@ def test_q0_matches_finite_element_model():
     result = level1_stability(rotor, speed=spin, at=0.5, q_max=2e6, points=11)
     assert result.log_dec[0] > 0 and np.all(np.diff(result.log_dec) < 0)
     assert 0 < result.q_0 < 2e6
-    coupled = with_cross_coupling(rotor, 1.0, [0.5], [1.0])
-    model = fe_model(coupled, elements_per_field=10)
-    station = int(np.argmin(np.abs(layout(coupled).x - 0.5)))
-    assert _fe_log_dec(rotor, 0.5, spin, 0.0, model, station) == pytest.approx(
-        result.log_dec[0], rel=1e-4
-    )
+    assert _fe_log_dec(rotor, 0.5, spin, 0.0) == pytest.approx(result.log_dec[0], rel=1e-4)
     k = int(np.flatnonzero(result.log_dec <= 0)[0])
     fe_q0 = scipy.optimize.brentq(
-        lambda q: _fe_log_dec(rotor, 0.5, spin, q, model, station),
+        lambda q: _fe_log_dec(rotor, 0.5, spin, q),
         result.q[k - 1],
         result.q[k],
         xtol=1e-6,

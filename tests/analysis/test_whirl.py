@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 import pytest
@@ -215,3 +216,25 @@ def test_campbell_crossing_on_a_grid_speed_is_kept():
     diagram = campbell(rotor, np.linspace(0.0, top, 41), count=3)  # 0.8 top is F3
     forward = sorted(c.speed for c in diagram.crossings if c.direction == "forward")
     np.testing.assert_allclose(forward, critical.forward, rtol=1e-10)
+
+
+def test_a_root_no_seed_leads_to_is_found_where_the_count_says_it_is():
+    # Issue 12's case: a uniform pinned-pinned Timoshenko steel shaft (1.5 m, d = 0.15 m)
+    # at 20000 rad/s. Two finite-element seeds fail and the 13th backward bending root,
+    # 66882.85 rad/s (the closed-form quartic of a pinned-pinned shaft and a sign scan of
+    # Delta agree; 7 printed digits: 1e-7), was missed while the count agreed. The
+    # count now samples its boundary finer than the nearest root, and a part of the
+    # rectangle whose count exceeds its known roots is searched until the count closes.
+    steel = rb.Material.from_constants(E=210e9, nu=0.3, rho=7850)
+    rotor = rb.Rotor(
+        segments=[rb.Segment(1.5, 0.15, steel)],
+        bearings=[rb.Bearing(0.0, math.inf), rb.Bearing(1.5, math.inf)],
+    )
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", rb.RotorbeamWarning)
+        whirl = rb.whirl_frequencies(rotor, 20000.0, count=16)
+    assert any("found by searching" in str(w.message) for w in caught)
+    assert not any("may be missing" in str(w.message) for w in caught)
+    found, counted = whirl.counted
+    assert found == counted
+    assert np.min(np.abs(whirl.backward.frequency - 66882.85)) < 1e-7 * 66882.85

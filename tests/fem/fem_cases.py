@@ -186,7 +186,7 @@ def _slope(h: np.ndarray, error: np.ndarray) -> float:
 
 
 def paper_rotor(*, k: float = 1e7, c: float = 2000.0) -> Rotor:
-    """METHOD.md section 7's rotor: three disks with J_p = 2 J_d, three bearings."""
+    """docs/theory.md section 7's rotor: three disks with J_p = 2 J_d, three bearings."""
     steel = Material.from_constants(E=210e9, nu=0.3, rho=7900.0)
     lengths = (0.10, 0.10, 0.40, 0.20, 0.20, 0.20)
     diameters = (0.020, 0.020, 0.040, 0.040, 0.030, 0.030)

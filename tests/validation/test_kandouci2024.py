@@ -2,7 +2,7 @@
 
 Reference data: ``data/kandouci2024_tables.csv`` (Tables 2 and 3 as printed, with
 Tan et al. 2021's values as the paper quotes them) and ``data/kandouci2024_table4.csv``
-(Table 4). The rotor is METHOD.md section 7's (``examples/kandouci2024.toml``): its
+(Table 4). The rotor is docs/theory.md section 7's (``examples/kandouci2024.toml``): its
 diameters are inferred, not printed, and fit the paper's Table 2 to ~0.5 % RMS.
 
 Readings, as the paper's: "RP" = the resonance peak of the unbalance response at
@@ -12,7 +12,7 @@ axis (``method="min-delta"``). Tan et al.'s values are from a Rayleigh-beam fini
 element model (the paper says so) of the damped rotor: compared with our Rayleigh
 beam and the rigorous damped critical speed (``method="damped"``).
 
-Tolerances. The paper's values: 1 % (METHOD.md section 7: the inferred diameters
+Tolerances. The paper's values: 1 % (docs/theory.md section 7: the inferred diameters
 and the paper's own root search; nothing is tuned). Tan et al.'s: 1.5 %, the same
 1 % plus Tan's apparent stiffness (his values behave like a Rayleigh beam with
 E ~ 206 GPa instead of 210, about -1 % on frequencies). Table 4 (stresses): no
@@ -56,9 +56,9 @@ def tables_record():
         "Kandouci et al. (2024), Tables 2 and 3: whirling (critical) speeds",
         "Kandouci, Adjal, Hamdi Cherif & Tayeb, J. Vibration and Control 30 (2024) "
         "3659-3676, Tables 2 and 3 as printed (data/kandouci2024_tables.csv); rotor of "
-        "METHOD.md section 7 (examples/kandouci2024.toml, inferred diameters)",
+        "docs/theory.md section 7 (examples/kandouci2024.toml, inferred diameters)",
         notes=[
-            "Tolerance 1 %: the rotor's diameters are inferred (METHOD.md section 7) and the "
+            "Tolerance 1 %: the rotor's diameters are inferred (docs/theory.md section 7) and the "
             "paper's numbers carry its own root search; nothing is tuned.",
             "RP = resonance peak of the response at disk 1 (method='peak'; the undamped "
             "roots for Table 3); Eq50 = minimum of |Delta| on the real speed axis "
@@ -75,7 +75,7 @@ def tan_record():
         "tan2021",
         "Tan et al. (2021) finite-element values, as quoted by Kandouci et al. (2024)",
         "Tan et al. 2021 (FE, Rayleigh beam) as quoted in Kandouci et al. (2024) Tables 2 "
-        "and 3 (data/kandouci2024_tables.csv); rotor of METHOD.md section 7",
+        "and 3 (data/kandouci2024_tables.csv); rotor of docs/theory.md section 7",
         notes=[
             "Compared with our Rayleigh beam (Tan's model), damped critical speeds "
             "(method='damped') for the damped bearings, undamped roots otherwise.",

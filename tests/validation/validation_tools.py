@@ -221,7 +221,7 @@ def with_cowper(rotor: rb.Rotor) -> rb.Rotor:
 
 
 def paper_rotor(k: float = 1e8, c: float = 1e4) -> rb.Rotor:
-    """The rotor of METHOD.md section 7 (examples/kandouci2024.toml) on bearings (k, c)."""
+    """The rotor of docs/theory.md section 7 (examples/kandouci2024.toml) on bearings (k, c)."""
     return with_bearings(rb.load_model(EXAMPLES / "kandouci2024.toml"), k, c)
 
 

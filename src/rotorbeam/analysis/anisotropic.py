@@ -61,53 +61,56 @@ def mode_directions(
 
 def _seed_speeds(rotor: Rotor, top: float | None, *, count: int | None = None) -> np.ndarray:
     """Finite-element synchronous critical speeds of the undamped rotor, every
-    direction (the doubled form, :func:`rotorbeam.fem.classified_critical_speeds`):
-    those up to ``top`` (rad/s), or the lowest ``count``."""
-    from rotorbeam.fem import classified_critical_speeds, fe_model
+    direction (the doubled form, :func:`rotorbeam.fem.all_critical_speeds`): those up
+    to ``top`` (rad/s), or the lowest ``count``."""
+    from rotorbeam.fem import all_critical_speeds, fe_model
 
-    model = fe_model(rotor, elements_per_field=4, max_element_length=rotor.length / 60)
+    lay = layout(rotor)
+    # (As for the isotropic seeds: one element per field is enough on long rotors.)
+    per_field = 4 if lay.n_fields < 12 else 2 if lay.n_fields < 30 else 1
+    model = fe_model(lay, elements_per_field=per_field, max_element_length=rotor.length / 60)
     with warnings.catch_warnings():
         # Seeds only: the supports are probed beyond their tables on purpose; the exact
         # analysis warns where the user's speeds leave a table.
         warnings.filterwarnings("ignore", TABLE_RANGE_WARNING, RotorbeamWarning)
         if model.tabulated:
-            speeds = _fixed_points(model, classified_critical_speeds, top, count)
+            speeds = _fixed_points(model, all_critical_speeds)
         else:
-            speeds = np.sort(classified_critical_speeds(model).speed)
+            speeds = all_critical_speeds(model)
     if top is not None:
         speeds = speeds[speeds <= top]
     return speeds if count is None else speeds[:count]
 
 
-#: Support speeds at which a model with speed tables is solved for its seeds.
-TABLE_SPEEDS = 24
+#: Support speeds inside the tables at which a model with speed tables is solved.
+TABLE_SPEEDS = 12
 
 
-def _fixed_points(model, solve_at, top: float | None, count: int | None = None) -> np.ndarray:
+def _fixed_points(model, solve_at) -> np.ndarray:
     """Critical speeds of a model whose supports depend on speed: the speeds ``N``
     where the ``k``-th critical speed with the supports frozen at ``s``, ``N_k(s)``,
-    equals ``s`` (sign changes of ``N_k(s) - s`` on a grid of ``s``, interpolated).
+    equals ``s``.
 
-    Without ``top``, the grid ends a little above the ``count``-th critical speed
-    with the supports frozen at either end of their tables."""
-    if top is not None:
-        end = top
-    else:
-        ends = [b.speeds[i] for _, _, b in model.layout.supports if b.tabulated for i in (0, -1)]
-        frozen = [np.sort(solve_at(model, support_spin=float(s)).speed) for s in ends]
-        k = (count or 1) - 1
-        end = 1.3 * max(f[min(k, f.size - 1)] for f in frozen if f.size)
-    grid = np.linspace(0.0, 1.2 * end, TABLE_SPEEDS)
-    curves = [np.sort(solve_at(model, support_spin=float(s)).speed) for s in grid]
+    The supports change only inside their tables' range ``[s_0, s_1]`` and are held
+    outside it, so ``N_k(s)`` is solved on a grid of that range only: a fixed point
+    inside is a sign change of ``N_k(s) - s`` (interpolated), one below the range is
+    ``N_k(s_0) < s_0`` and one above it ``N_k(s_1) > s_1``."""
+    tables = [b.speeds for _, _, b in model.layout.supports if b.tabulated]
+    low, high = min(t[0] for t in tables), max(t[-1] for t in tables)
+    grid = np.linspace(low, high, TABLE_SPEEDS)
+    curves = [solve_at(model, support_spin=float(s)) for s in grid]
     size = min(c.size for c in curves)
     table = np.array([c[:size] for c in curves])  # (speeds, branch)
     gap = table - grid[:, None]
-    found = []
+    found = list(table[0][table[0] < low]) + list(table[-1][table[-1] > high])
     for k in range(size):
         change = np.flatnonzero(np.sign(gap[:-1, k]) != np.sign(gap[1:, k]))
         for i in change:
             t = gap[i, k] / (gap[i, k] - gap[i + 1, k])
             found.append(grid[i] + t * (grid[i + 1] - grid[i]))
+    # The frozen solutions beyond the last branch that all grid speeds share.
+    longest = max(curves, key=lambda c: c.size)
+    found += list(longest[size:][longest[size:] > high])
     return np.sort(np.array(found))
 
 

@@ -37,6 +37,8 @@ __all__ = ["Campbell", "Crossing", "campbell"]
 MAX_HALVINGS = 8
 #: Most speeds predicted and corrected together.
 MAX_BLOCK = 64
+#: A corrected root that moved less than this (relative) is on its branch.
+SMALL_MOVE = 2e-3
 #: Accepted speeds the prediction goes through (a cubic at most).
 HISTORY = 3
 
@@ -75,8 +77,9 @@ class Campbell:
         Root ``omega`` of each branch at each speed, rad/s (``NaN`` where a branch
         could not be followed; a warning says so).
     direction : tuple of str, length B
-        ``"forward"``, ``"backward"``, ``"mixed"`` or ``"planar"`` for each branch,
-        at the first speed.
+        ``"forward"``, ``"backward"``, ``"mixed"`` or ``"planar"`` for each branch:
+        for anisotropic supports the direction it whirls in at most speeds (planar
+        orbits aside), else its sign at the first speed.
     whirl : ndarray of str, shape (S, B)
         The direction of each branch at each speed: for anisotropic supports from
         its orbits (:mod:`rotorbeam.analysis.direction`; a branch may change
@@ -167,7 +170,16 @@ def _correct(lay, solver, speeds: np.ndarray, guess: np.ndarray, alive: np.ndarr
     roots, converged = _track(lay, solver, np.repeat(speeds, b), guess.reshape(-1), max_step)
     roots = roots.reshape(m, b)
     converged = converged.reshape(m, b)
-    ok = converged & (np.abs(roots - guess) < 0.25 * nearest) & np.isfinite(roots)
+    # A root stays on its branch if it moved little against the spacing of the branches,
+    # or little against its own size (a nearly degenerate pair, e.g. the two planar
+    # modes of anisotropic supports at zero spin, splits faster than its spacing), and
+    # no two branches reached the same root.
+    moved = np.abs(roots - guess)
+    near = (moved < 0.25 * nearest) | (moved < SMALL_MOVE * np.abs(guess))
+    gaps = np.abs(roots[:, :, None] - roots[:, None, :])
+    gaps[:, np.arange(b), np.arange(b)] = np.inf
+    distinct = ~np.any(gaps <= 1e-8 * np.abs(roots)[:, :, None], axis=2)
+    ok = converged & near & distinct & np.isfinite(roots)
     return roots, ok | ~alive[None, :]
 
 
@@ -234,11 +246,18 @@ def campbell(
     lay = layout(rotor)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", RotorbeamWarning)
-        start = whirl_frequencies(rotor, speeds[0], count=count, solver=solver)
+        # (Anisotropic supports: each mode once, planar ones counting for both
+        # directions; 2 count modes give the branches of count of each.)
+        wanted = count if lay.isotropic else 2 * count
+        start = whirl_frequencies(rotor, speeds[0], count=wanted, solver=solver)
     notes += [str(w.message) for w in caught]
     sets = [(name, getattr(start, name)) for name in ("forward", "backward", "mixed", "planar")]
     roots = np.concatenate([ws.eigenvalue for _, ws in sets])
     direction = tuple(name for name, ws in sets for _ in range(ws.eigenvalue.size))
+    if not lay.isotropic:
+        lowest = np.argsort(np.abs(roots.real), kind="stable")[: 2 * count]
+        roots = roots[lowest]
+        direction = tuple(direction[i] for i in lowest)
     table = np.full((speeds.size, roots.size), np.nan + 0j)
     alive = np.ones(roots.size, dtype=bool)
     table[0] = roots
@@ -271,6 +290,11 @@ def campbell(
             # Keep the history on the grid's spacing, for the next block's prediction.
             history = (history + [local[-1]])[-HISTORY:]
     whirl, share = _directions(lay, speeds, table)
+    if not lay.isotropic:
+        # A branch is named by the direction it whirls in at most speeds (planar
+        # orbits, e.g. at zero spin, do not vote): at zero spin every mode on
+        # anisotropic supports is planar, which says nothing of its branch.
+        direction = tuple(_prevailing(whirl[:, b], direction[b]) for b in range(table.shape[1]))
     crossings = _crossings(rotor, speeds, table, direction, solver, notes)
     with np.errstate(invalid="ignore"):
         unstable = table.imag < -1e-9 * np.abs(table)
@@ -291,6 +315,12 @@ def campbell(
         whirl=whirl,
         forward_share=share,
     )
+
+
+def _prevailing(whirl: np.ndarray, start: str) -> str:
+    """The direction a branch whirls in at most of its speeds, planar ones aside."""
+    names, counts = np.unique(whirl[(whirl != "") & (whirl != "planar")], return_counts=True)
+    return str(names[np.argmax(counts)]) if names.size else start
 
 
 def _directions(lay, speeds: np.ndarray, table: np.ndarray):
@@ -344,7 +374,11 @@ def _crossings(rotor, speeds, table, direction, solver, notes) -> tuple[Crossing
         if not lay.isotropic and speed.size:
             from rotorbeam.analysis.anisotropic import mode_directions
 
-            labels = list(mode_directions(lay, speed + 1j * eta, speed)[0])
+            # Named as the critical speeds name them (planar ones forward, mixed ones by
+            # where most of their kinetic energy whirls).
+            names, shares = mode_directions(lay, speed + 1j * eta, speed)
+            backward = (names == "backward") | ((names == "mixed") & (shares < 0.5))
+            labels = list(np.where(backward, "backward", "forward"))
         for b, s, e, good, label in zip(branch, speed, eta, ok, labels, strict=True):
             if good:
                 found.append(Crossing(int(b), str(label), float(s), float(2 * np.pi * e / s)))

@@ -627,16 +627,17 @@ def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> Cri
     notes: list[str] = []
     undamped = rotor.scaled_nonconservative(0.0)
     lay_undamped = layout(undamped)
+    every = _seed_speeds(undamped, None)  # the finite-element model's, once
     if max_speed is not None:
         top = float(max_speed) * (1.2 if rotor.nonconservative else 1.0)
     else:
-        rough = _seed_speeds(undamped, None, count=2 * count + 2)
+        rough = every[: 2 * count + 2]
         top = 1.3 * float(rough[min(2 * count, rough.size) - 1]) if rough.size else 1e3
     # The modes split between the directions only once classified: the search grows
     # once (to 1.6 times) if a direction is short, no further: backward critical
     # speeds can be few or absent on fluid-film bearings (a note then says so).
     for _ in range(2):
-        seeds = _seed_speeds(undamped, 1.5 * top)
+        seeds = every[every <= 1.5 * top]
         # End the search in a gap of the seeds, so that the count is unambiguous.
         near = seeds[np.abs(seeds - top) < 0.03 * top]
         if near.size:
@@ -660,13 +661,25 @@ def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> Cri
     if method == "damped" and rotor.nonconservative:
         damped = damped_synchronous_roots(rotor, {"forward": roots}, solver=solver)
         speed, eta, ok = damped["forward"]
+        speed, eta = speed[ok], eta[ok]
         if not ok.all():
+            # Strongly damped modes leave the homotopy's path (fluid-film bearings):
+            # follow the whirl branches over speed instead (a Campbell diagram) and
+            # take their crossings with the synchronous line.
+            extra_speed, extra_eta = _crossing_roots(rotor, top, count, solver)
+            new = np.array(
+                [i for i, v in enumerate(extra_speed) if np.all(np.abs(speed - v) > 1e-6 * v)],
+                dtype=int,
+            )
+            speed = np.concatenate([speed, extra_speed[new]])
+            eta = np.concatenate([eta, extra_eta[new]])
             notes.append(
                 "damped critical speeds: the roots that start from the undamped critical "
                 f"speeds {', '.join(f'{v:.6g}' for v in roots[~ok])} rad/s could not be "
-                "followed as the damping is switched on: left out"
+                "followed as the damping and cross-coupling are switched on; the whirl "
+                f"branches' crossings with the 1X line add {new.size} "
+                f"(of {extra_speed.size} crossings)"
             )
-        speed, eta = speed[ok], eta[ok]
         # Two undamped roots may lead to one damped root: keep it once.
         order = np.argsort(speed)
         speed, eta = speed[order], eta[order]
@@ -732,3 +745,17 @@ def _listed_backward(directions: np.ndarray, share: np.ndarray) -> np.ndarray:
     """Which anisotropic critical speeds go in the backward list: backward modes and
     mixed ones whose kinetic energy is mostly backward (planar ones are forward)."""
     return (directions == "backward") | ((directions == "mixed") & (share < 0.5))
+
+
+def _crossing_roots(rotor, top: float, count: int | None, solver):
+    """Damped critical speeds as the crossings of the whirl branches with the 1X line
+    (a Campbell diagram from 0 to ``top``): ``(speed, eta)`` arrays, rad/s."""
+    from rotorbeam.analysis.campbell import campbell
+
+    branches = 2 * (count or 4)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RotorbeamWarning)  # reported by the caller
+        diagram = campbell(rotor, np.linspace(0.0, top, 33), count=branches, solver=solver)
+    speed = np.array([c.speed for c in diagram.crossings])
+    eta = np.array([c.log_dec * c.speed / (2 * np.pi) for c in diagram.crossings])
+    return speed, eta

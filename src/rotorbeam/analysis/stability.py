@@ -2,7 +2,7 @@
 
 A destabilising cross-coupled stiffness ``Q`` is added at given positions as a
 zero-stiffness support with ``k_yz = +Q``, ``k_zy = -Q`` (``K_d = -j Q``: it stays
-isotropic and runs on the fast path; destabilising for forward whirl in METHOD.md
+isotropic and runs on the fast path; destabilising for forward whirl in docs/theory.md
 section 8's convention). ``Q`` is swept from 0 (to ``10 Q_A`` by default); at each
 ``Q`` the log decrement of the lowest forward whirl root at the operating speed comes
 from :func:`rotorbeam.analysis.whirl.whirl_frequencies`, which treats the complex

@@ -260,11 +260,13 @@ def whirl_frequencies(
 
     # A rough finite-element model tells how high the count-th root of each
     # direction lies; a finer one up there gives the seeds.
-    coarse = fe_model(
-        rotor,
-        elements_per_field=4 if len(rotor.segments) < 30 else 1,
-        max_element_length=rotor.length / 60,
-    )
+    # (The doubled form of anisotropic supports is solved dense, at twice the size:
+    # fewer elements per field there.)
+    if lay.isotropic:
+        per_field = 4 if len(rotor.segments) < 30 else 1
+    else:
+        per_field = 4 if lay.n_fields < 12 else 2 if lay.n_fields < 30 else 1
+    coarse = fe_model(rotor, elements_per_field=per_field, max_element_length=rotor.length / 60)
     # (Anisotropic supports: each mode once, so the count-th of each direction lies
     # below the 2 count-th mode.)
     wanted = count if lay.isotropic else 2 * count
@@ -290,71 +292,49 @@ def whirl_frequencies(
         seeds = seeds[np.isfinite(seeds) & (np.abs(seeds.real) <= 1.6 * top)]
         seeds = seeds[seeds.imag <= 1.6 * top]
         roots, converged = refine_whirl(lay, spin, seeds, solver=solver)
-        roots = _distinct(roots[converged])
-        empty = np.zeros(0, dtype=complex)
-        sets = {"mixed": empty, "planar": empty}
-        shares: dict[str, np.ndarray | None] = dict.fromkeys(_DIRECTIONS)
-        if lay.isotropic:
-            forward, backward, over = split_whirl(roots)
-            break
-        roots, found, over, shares = _classify(lay, spin, roots)
-        forward, backward = found["forward"], found["backward"]
-        sets = {"mixed": found["mixed"], "planar": found["planar"]}
-        planar = sets["planar"].size
-        if min(forward.size, backward.size) + planar >= count:
+        roots, found, over, shares = _directions_of(lay, spin, _distinct(roots[converged]))
+        if lay.isotropic or _enough(found, count):
             break
         top *= 1.5
     if not converged.all():
         notes.append(
             f"whirl at {spin:.6g} rad/s: Newton's method did not converge from "
-            f"{int((~converged).sum())} finite-element seed(s); those are left out"
+            f"{int((~converged).sum())} finite-element seed(s); their neighbourhoods are "
+            "searched if the root count says a root is missing"
         )
-    # The lowest count of each direction; planar modes count for both, and mixed
-    # and planar modes are kept up to the highest root reported.
-    planar_count = _below_count(sets["planar"], forward, backward, count)
-    forward, backward = forward[: count - planar_count], backward[: count - planar_count]
-    if shares["forward"] is not None:
-        shares["forward"] = shares["forward"][: forward.size]
-        shares["backward"] = shares["backward"][: backward.size]
-    reach = max(np.abs(forward.real).max(initial=0.0), np.abs(backward.real).max(initial=0.0))
-    for name in ("mixed", "planar"):
-        keep = np.abs(sets[name].real) <= reach * (1 + 1e-9)
-        if name == "planar" or not reach:
-            keep = np.arange(sets[name].size) < max(planar_count, keep.sum())
-        sets[name] = sets[name][keep]
-        if shares[name] is not None:
-            shares[name] = shares[name][keep]
+    sets, shares = _lowest(found, shares, count)
+    counted = (-1, -1)
+    if check and roots.size:
+        counted, missing, region = _count(lay, spin, roots, sets, solver)
+        if missing > 0:
+            # A root the seeds missed: search the rectangle's parts whose count exceeds
+            # the roots known there, until the count closes.
+            extra = _recover(lay, spin, roots, region, solver)
+            if extra.size:
+                notes.append(
+                    f"whirl at {spin:.6g} rad/s: {extra.size} root(s) that no finite-element "
+                    "seed led to were found by searching where the argument principle counted "
+                    "them"
+                )
+                roots, found, over, shares = _directions_of(
+                    lay, spin, _distinct(np.concatenate([roots, extra]))
+                )
+                sets, shares = _lowest(found, shares, count)
+                counted, missing, region = _count(lay, spin, roots, sets, solver)
+        if missing != 0:
+            low, high = region
+            notes.append(
+                f"whirl at {spin:.6g} rad/s: {counted[0]} roots found where the argument "
+                f"principle counts {counted[1]} in |Re omega| < {high.real:.6g}, "
+                f"0 <= Im omega < {high.imag:.6g} rad/s: a root may be missing"
+            )
+    forward, backward = sets["forward"], sets["backward"]
     mixed, planar = sets["mixed"], sets["planar"]
     if forward.size + planar.size < count or backward.size + planar.size < count:
         notes.append(
             f"whirl at {spin:.6g} rad/s: found {forward.size} forward and {backward.size} "
             f"backward roots, fewer than the {count} asked for"
         )
-    counted = (-1, -1)
-    if check and roots.size:
-        # (For anisotropic supports ``roots`` holds both roots of every mirror pair.)
-        # A rectangle reaching a little past the highest root reported, its top edge
-        # at a damping ratio of about 0.7, its bottom edge just below the real axis.
-        reported = np.concatenate([forward, backward, mixed, planar])
-        reach = max(np.abs(reported.real).max(initial=0.0), 1e-6)
-        beyond = np.sort(np.abs(roots.real[np.abs(roots.real) > reach * (1 + 1e-9)]))
-        edge = 0.5 * (reach + beyond[0]) if beyond.size else 1.05 * reach
-        edge = min(edge, 1.05 * reach)
-        low, high = complex(-edge, -1e-3 * edge), complex(edge, edge)
-        inside = (np.abs(roots.real) < edge) & (roots.imag > low.imag) & (roots.imag < high.imag)
-        # Sample the boundary finer than the distance to the nearest known root, so that
-        # the phase cannot turn by a whole 2 pi unseen between two samples.
-        gap = _distance_to_boundary(roots, low, high)
-        perimeter = 2 * ((high - low).real + (high - low).imag)
-        points = int(min(MAX_BOUNDARY_POINTS, max(400, 4 * perimeter / max(gap, 1e-12))))
-        number, resolved = winding_number(_log_delta(lay, spin, solver), (low, high), points=points)
-        counted = (int(inside.sum()), number)
-        if not resolved or number != inside.sum():
-            notes.append(
-                f"whirl at {spin:.6g} rad/s: {int(inside.sum())} roots found where the "
-                f"argument principle counts {number} in |Re omega| < {edge:.6g}, "
-                f"0 <= Im omega < {edge:.6g} rad/s: a root may be missing"
-            )
     unstable = [
         (name, w)
         for name, ws in (
@@ -389,16 +369,136 @@ def whirl_frequencies(
 _DIRECTIONS = ("forward", "backward", "mixed", "planar")
 
 
-def _below_count(planar: np.ndarray, forward: np.ndarray, backward: np.ndarray, count: int):
-    """How many planar modes are among the ``count`` lowest of each direction."""
-    if planar.size == 0:
-        return 0
-    below = 0
-    for w in np.sort(np.abs(planar.real)):
-        others = np.sort(np.concatenate([np.abs(forward.real), np.abs(backward.real)]))
-        if below < count and (others.size < count or w <= others[min(count, others.size) - 1]):
-            below += 1
-    return min(below, count)
+def _directions_of(lay: Layout, spin: float, roots: np.ndarray):
+    """All roots (for the count), the roots of each direction, the overdamped ones and
+    the forward energy shares (None for isotropic supports)."""
+    if lay.isotropic:
+        forward, backward, over = split_whirl(roots)
+        empty = np.zeros(0, dtype=complex)
+        found = {"forward": forward, "backward": backward, "mixed": empty, "planar": empty}
+        return roots, found, over, dict.fromkeys(_DIRECTIONS)
+    return _classify(lay, spin, roots)
+
+
+def _enough(found: dict, count: int) -> bool:
+    return min(found["forward"].size, found["backward"].size) + found["planar"].size >= count
+
+
+def _lowest(found: dict, shares: dict, count: int):
+    """The lowest ``count`` of each direction, planar modes counting for both (each
+    side's candidates are its own modes and the planar ones); mixed modes are kept up
+    to the highest root reported."""
+    sets, shares = dict(found), dict(shares)
+    keep_planar = np.zeros(sets["planar"].size, dtype=bool)
+    for name in ("forward", "backward"):
+        own, planar = np.abs(sets[name].real), np.abs(sets["planar"].real)
+        candidates = np.concatenate([own, planar])
+        chosen = np.argsort(candidates, kind="stable")[:count]
+        mine = np.sort(chosen[chosen < own.size])
+        keep_planar[chosen[chosen >= own.size] - own.size] = True
+        sets[name] = sets[name][mine]
+        if shares[name] is not None:
+            shares[name] = shares[name][mine]
+    sets["planar"] = sets["planar"][keep_planar]
+    if shares["planar"] is not None:
+        shares["planar"] = shares["planar"][keep_planar]
+    reported = np.concatenate([sets[n] for n in ("forward", "backward", "planar")])
+    reach = np.abs(reported.real).max(initial=0.0)
+    keep = np.abs(sets["mixed"].real) <= reach * (1 + 1e-9)
+    sets["mixed"] = sets["mixed"][keep]
+    if shares["mixed"] is not None:
+        shares["mixed"] = shares["mixed"][keep]
+    return sets, shares
+
+
+def _count(lay: Layout, spin: float, roots: np.ndarray, sets: dict, solver: SolverName):
+    """The argument principle's count in a rectangle just past the highest root reported.
+
+    Returns ``(found, counted)``, ``counted - found`` (NaN-free: unresolved counts as a
+    mismatch of 1) and the rectangle's corners.
+    """
+    # (For anisotropic supports ``roots`` holds both roots of every mirror pair.)
+    # A rectangle reaching a little past the highest root reported, its top edge at a
+    # damping ratio of about 0.7, its bottom edge just below the real axis.
+    reported = np.concatenate([sets[name] for name in _DIRECTIONS])
+    reach = max(np.abs(reported.real).max(initial=0.0), 1e-6)
+    beyond = np.sort(np.abs(roots.real[np.abs(roots.real) > reach * (1 + 1e-9)]))
+    edge = 0.5 * (reach + beyond[0]) if beyond.size else 1.05 * reach
+    edge = min(edge, 1.05 * reach)
+    low, high = complex(-edge, -1e-3 * edge), complex(edge, edge)
+    inside = _inside(roots, low, high)
+    number, resolved = _winding(lay, spin, roots, low, high, solver)
+    found = int(inside.sum())
+    missing = number - found if resolved else max(1, number - found)
+    return (found, number), missing, (low, high)
+
+
+def _inside(roots: np.ndarray, low: complex, high: complex) -> np.ndarray:
+    return (
+        (roots.real > low.real)
+        & (roots.real < high.real)
+        & (roots.imag > low.imag)
+        & (roots.imag < high.imag)
+    )
+
+
+def _winding(lay, spin, roots, low, high, solver) -> tuple[int, bool]:
+    """The argument principle on a rectangle, its boundary sampled finer than the
+    distance from any known root to its sides (so that the phase cannot turn by a whole
+    2 pi unseen between two samples)."""
+    gap = _distance_to_boundary(roots, low, high)
+    perimeter = 2 * ((high - low).real + (high - low).imag)
+    points = int(min(MAX_BOUNDARY_POINTS, max(400, 4 * perimeter / max(gap, 1e-12))))
+    return winding_number(_log_delta(lay, spin, solver), (low, high), points=points)
+
+
+#: Deepest halving of the counting rectangle when a root is searched for.
+MAX_SPLITS = 12
+
+
+def _recover(lay, spin, roots, region, solver) -> np.ndarray:
+    """Roots inside ``region`` that ``roots`` lacks: halve the rectangle (along its
+    longer side, cutting between known roots) while a part counts more zeros than it
+    holds known roots, then start Newton's method from a grid of points in it."""
+    found: list[complex] = []
+    parts = [region]
+    for _ in range(MAX_SPLITS):
+        if not parts:
+            break
+        nxt = []
+        for low, high in parts:
+            known = np.concatenate([roots, np.array(found, dtype=complex)])
+            number, _ = _winding(lay, spin, known, low, high, solver)
+            if number <= int(_inside(known, low, high).sum()):
+                continue
+            width, height = (high - low).real, (high - low).imag
+            starts = (
+                low.real
+                + width * np.linspace(0.1, 0.9, 5)[:, None]
+                + 1j * (low.imag + height * np.linspace(0.05, 0.6, 4)[None, :])
+            ).ravel()
+            new, ok = refine_whirl(lay, spin, starts, solver=solver)
+            new = new[ok & _inside(new, low, high)]
+            new = [
+                w
+                for w in _distinct(new)
+                if np.all(np.abs(known - w) > SAME_ROOT * max(abs(w), 1.0))
+            ]
+            if new:
+                found += new
+                # (A mirror root belongs to the same motion: the exact Delta has it.)
+                if not lay.isotropic:
+                    found += [-np.conj(w) for w in new if abs(w.real) > 0]
+                continue
+            # Halve along the longer side.
+            if width >= height:
+                middle = low.real + 0.5 * width
+                nxt += [(low, complex(middle, high.imag)), (complex(middle, low.imag), high)]
+            else:
+                middle = low.imag + 0.5 * height
+                nxt += [(low, complex(high.real, middle)), (complex(low.real, middle), high)]
+        parts = nxt
+    return _distinct(np.array(found, dtype=complex))
 
 
 #: Most samples of the argument principle's first pass along the rectangle.

@@ -6,7 +6,7 @@ classical check on them. Each uniform field of the rotor's
 interdependent (shear-locking-free) cubic interpolation (Przemieniecki 1968;
 Friswell et al. 2010, *Dynamics of Rotating Machines*, section 5.4). Two complex
 degrees of freedom per node, in the complex coordinates and sign convention of
-METHOD.md: the lateral displacement ``W`` (m) and the rotation ``Psi`` (rad,
+docs/theory.md: the lateral displacement ``W`` (m) and the rotation ``Psi`` (rad,
 ``Psi = dW/dx`` for Euler-Bernoulli), with harmonic motion ``exp(j omega t)`` at
 the signed whirl frequency ``omega`` (``> 0`` forward, ``< 0`` backward) and spin
 speed ``Omega``. The dynamic matrix is
@@ -24,7 +24,7 @@ equations
     k G S (W'' - Psi') + rho S omega^2 W = 0
     E I Psi'' + k G S (W' - Psi) + rho (I omega^2 - I_p Omega omega) Psi = 0
 
-and the station rule of METHOD.md section 4; ``D u = F`` with the unbalance
+and the station rule of docs/theory.md section 4; ``D u = F`` with the unbalance
 force ``F = m e Omega^2 exp(j phase)`` on the ``W`` of the disk's node.
 
 Element matrices, DOFs ``[W1, Psi1, W2, Psi2]``, ``Phi = 12 E I / (k G S L^2)``
@@ -82,6 +82,7 @@ from rotorbeam.fem.assembly import Direction, FEModel, dynamic_matrix, fe_model
 from rotorbeam.fem.eigen import (
     CriticalSpeeds,
     WhirlEigenvalues,
+    all_critical_speeds,
     classified_critical_speeds,
     classify,
     count_critical_speeds_below,
@@ -92,6 +93,7 @@ from rotorbeam.fem.elements import element_matrices
 from rotorbeam.fem.response import NodalResponse, unbalance_response
 
 __all__ = [
+    "all_critical_speeds",
     "CriticalSpeeds",
     "Direction",
     "FEModel",

@@ -358,6 +358,21 @@ def classified_critical_speeds(model: FEModel, *, support_spin: float = 0.0) -> 
 
 
 @single_blas_thread
+def all_critical_speeds(model: FEModel, *, support_spin: float = 0.0) -> np.ndarray:
+    """Every synchronous critical speed of the undamped model, ascending, rad/s,
+    without their directions (cheaper than :func:`classified_critical_speeds`: no
+    eigenvectors; for seeds and counts)."""
+    spin = _support_spin(support_spin)
+    if model.isotropic:
+        parts = [
+            _pencil_speeds(*_synchronous_pencil(model, d, spin), vectors=False)[0]
+            for d in DIRECTIONS
+        ]
+        return np.sort(np.concatenate(parts))
+    return np.sort(_pencil_speeds(*_synchronous_pencil(model, None, spin), vectors=False)[0])
+
+
+@single_blas_thread
 def synchronous_critical_speeds(
     model: FEModel,
     *,

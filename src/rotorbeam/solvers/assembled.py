@@ -9,7 +9,7 @@ end and 4 at each inner station:
     right end:  E_n X_{n-1}(L) a_{n-1}                  = f_n
 
 a block-bidiagonal matrix of size 4n whose entries never exceed a few units,
-whatever the rotor's length or the frequency (METHOD.md section 5). It is solved
+whatever the rotor's length or the frequency (docs/theory.md section 5). It is solved
 by one sweep of orthogonal (QR) eliminations from left to right, each on a 6x8
 block and batched over all frequency points, then back-substitution: the cost
 and memory grow linearly with the number of stations, and no entry grows.
