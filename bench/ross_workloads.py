@@ -3,12 +3,13 @@
 Runs INSIDE the ROSS virtual environment (see tools/ross_bridge.py), in
 one process for all models, and must not import rotorbeam. The models are built by
 tools/ross_runner.py's ``build_mesh``/``build_rotor`` (the same mapping as
-the validation suite); each workload calls ROSS's own public analysis the way a user
-would:
+the validation suite, bearings isotropic or full 2x2 matrices, possibly over speed);
+each workload calls ROSS's own public analysis the way a user would:
 
 - ``unbalance``: ``Rotor.run_unbalance_response`` for all unbalanced disks over the
-  speeds (chunked so that ROSS's per-speed full inverses fit in memory), amplitudes
-  of the forward response at every disk;
+  speeds (chunked so that ROSS's per-speed full inverses fit in memory), at every
+  disk: the forward and backward whirl amplitudes ``|A|``, ``|B|``, the orbit's major
+  semi-axis ``|A| + |B|`` and the amplitudes of our ``y`` and ``z`` (ROSS's x, y);
 - ``campbell``: ``Rotor.run_campbell(speeds, frequencies=N)`` (damped frequencies);
 - ``critical``: ``Rotor.run_critical_speed(num_modes=..., rtol=...)``.
 
@@ -71,8 +72,16 @@ def unbalance(model, mesh, rotor, speeds):
         for j, (n, _, _) in enumerate(disks):
             X[start : start + len(part), j] = resp[dof * n + 0, :]
             Y[start : start + len(part), j] = resp[dof * n + 1, :]
-    forward = (X + 1j * Y) / 2.0
-    return np.abs(forward).tolist()
+    # Our y, z are ROSS's x, y: w_y + j w_z = A e^{j Omega t} + B e^{-j Omega t}.
+    forward = np.abs((X + 1j * Y) / 2.0)
+    backward = np.abs((np.conj(X) + 1j * np.conj(Y)) / 2.0)
+    return {
+        "forward": forward.tolist(),
+        "backward": backward.tolist(),
+        "major": (forward + backward).tolist(),
+        "y": np.abs(X).tolist(),
+        "z": np.abs(Y).tolist(),
+    }
 
 
 def campbell(model, speeds, frequencies):

@@ -46,6 +46,7 @@ __all__ = [
     "RossError",
     "RossUnavailable",
     "base_python",
+    "bearing_request",
     "ensure_ross",
     "ross_batch_request",
     "ross_python",
@@ -118,14 +119,36 @@ def rotor_request(rotor: Rotor, *, elements_per_segment: int) -> dict[str, Any]:
                 }
                 for d in rotor.disks
             ],
-            "bearings": [
-                {"x": b.x, "k": None if math.isinf(b.k) else b.k, "c": b.c} for b in rotor.bearings
-            ],
+            "bearings": [bearing_request(b) for b in rotor.bearings],
             "beam": rotor.beam,
             "shaft_gyroscopic": rotor.shaft_gyroscopic,
         },
         "elements_per_segment": elements_per_segment,
     }
+
+
+#: The matrix entries of a :class:`rotorbeam.model.Bearing` that a request carries.
+BEARING_KEYS = (
+    "kyy", "kyz", "kzy", "kzz", "cyy", "cyz", "czy", "czz", "myy", "myz", "mzy", "mzz",
+)  # fmt: skip
+
+
+def bearing_request(bearing: Any) -> dict[str, Any]:
+    """One bearing of the request: ``{"x", "k", "c"}`` for the isotropic shorthand
+    (``"k": null`` when rigid), else the matrix entries (lists over ``"speeds"`` for
+    a speed table; see ``ross_runner.py``)."""
+    if bearing.k is not None:
+        return {
+            "x": bearing.x,
+            "k": None if math.isinf(bearing.k) else bearing.k,
+            "c": bearing.c,
+        }
+    out: dict[str, Any] = {"x": bearing.x}
+    for key in BEARING_KEYS:
+        value = getattr(bearing, key)
+        out[key] = [float(v) for v in value] if isinstance(value, tuple) else float(value)
+    out["speeds"] = None if bearing.speeds is None else [float(v) for v in bearing.speeds]
+    return out
 
 
 def ross_request(

@@ -14,7 +14,11 @@ Request
         "segments": [{"length", "diameter", "inner_diameter", "E", "G", "rho",
                       "shear_coefficient"}],   # null: ROSS's default (Cowper)
         "disks": [{"x", "mass", "Jd", "Jp", "eccentricity", "phase"}],
-        "bearings": [{"x", "k", "c"}],         # k null: rigid (see rigid_stiffness)
+        "bearings": [{"x", "k", "c"}           # isotropic; k null: rigid (rigid_stiffness)
+                     | {"x", "kyy", "kyz", "kzy", "kzz", "cyy", "cyz", "czy", "czz",
+                        "myy", "myz", "mzy", "mzz",  # any of them; missing: 0
+                        "speeds"}],            # optional: spin speeds of a table, and
+                                               # then lists of one value per speed
         "beam": "timoshenko" | "rayleigh" | "euler-bernoulli",
         "shaft_gyroscopic": true | false
       },
@@ -55,7 +59,13 @@ ROSS computes the shear coefficient itself (``shear_method_calc="cowper"``, Cowp
 argument for a given one: a given ``shear_coefficient`` is imposed after
 construction by setting the element's ``kappa`` and ``phi = 12 E I / (G kappa A L^2)``
 (every matrix of the element is a property computed from ``phi``). Bearings are
-``BearingElement(kxx = kyy = k, cxx = cyy = c)``; ROSS has no rigid support, so a
+``BearingElement(kxx = kyy = k, cxx = cyy = c)``, or in the matrix form our
+``kyy, kyz, kzy, kzz`` (lateral axes y, z) become ROSS's ``kxx, kxy, kyx, kyy`` (its
+x, y; the same for ``c`` and ``m``), and a table over spin speed ``speeds`` becomes
+ROSS's ``speed=`` axis (the rotor speed; ROSS 3.1's ``frequency=`` is the whirl
+frequency axis), PCHIP-interpolated on both sides (scipy's ``PchipInterpolator``;
+outside the table ROSS extrapolates linearly, rotorbeam holds the end rows: keep
+analyses inside the table); ROSS has no rigid support, so a
 rigid one gets ``rigid_stiffness`` (default 1e6 times the largest element bending
 stiffness ``12 E I / Le^3``).
 
@@ -77,8 +87,9 @@ modal: per speed, the first ``modes`` lateral modes sorted by damped frequency, 
 modes in that band are listed apart under "other_modes". Note ROSS's ``wn`` is the
 modulus of the damped eigenvalue, not the frequency of the system with c = 0.
 unbalance: per position, its node, and per speed ``W_forward``/``W_backward``
-``[Re, Im]`` (m), ``amplitude`` = ``|W_forward|`` and ``phase`` = ``arg W_forward``,
-plus ROSS's raw ``x``/``y`` phasors.
+``[Re, Im]`` (m), ``amplitude`` = ``|W_forward|`` and ``phase`` = ``arg W_forward``, the orbit's
+semi-axes ``major`` = ``|W_f| + |W_b|`` and ``minor`` = ``||W_f| - |W_b||``,
+plus ROSS's raw ``x``/``y`` phasors (our ``y``/``z``).
 critical_speeds: ROSS's ``run_critical_speed`` (Newton iteration of ``speed =
 wd_i(speed)`` on the i-th mode) on the rotor (without bearing damping when
 ``undamped``); the first ``count`` forward and ``count`` backward lateral ones.
@@ -120,7 +131,7 @@ import time
 import traceback
 import warnings
 
-RUNNER_VERSION = 2
+RUNNER_VERSION = 3
 POSITION_TOLERANCE = 1e-9  # fraction of the shaft length: positions closer are one node
 
 
@@ -188,6 +199,74 @@ def node_at(nodes, x, tol):
     return best
 
 
+#: Our bearing coefficient names (lateral axes y, z) -> ROSS's (x, y).
+ROSS_COEFFICIENTS = {
+    "kyy": "kxx", "kyz": "kxy", "kzy": "kyx", "kzz": "kyy",
+    "cyy": "cxx", "cyz": "cxy", "czy": "cyx", "czz": "cyy",
+    "myy": "mxx", "myz": "mxy", "mzy": "myx", "mzz": "myy",
+}  # fmt: skip
+DAMPING_COEFFICIENTS = ("cyy", "cyz", "czy", "czz")
+
+
+def _add(a, b):
+    if isinstance(a, list) or isinstance(b, list):
+        size = len(a) if isinstance(a, list) else len(b)
+        a = a if isinstance(a, list) else [a] * size
+        b = b if isinstance(b, list) else [b] * size
+        return [u + v for u, v in zip(a, b, strict=True)]
+    return a + b
+
+
+def _nonzero(value):
+    return any(v != 0.0 for v in value) if isinstance(value, list) else value != 0.0
+
+
+def bearing_entries(bearing, rigid_stiffness, *, undamped=False):
+    """``(speeds, {our coefficient name: value})`` of one request bearing.
+
+    The isotropic form ``{"x", "k", "c"}`` (``k`` null or infinite: rigid, given
+    ``rigid_stiffness``) or the matrix form with any of ``kyy, kyz, kzy, kzz, cyy,
+    cyz, czy, czz, myy, myz, mzy, mzz`` (missing: 0), each a number or, with
+    ``"speeds"`` (rad/s, the spin speeds of a coefficient table), a list of one value
+    per speed. ``undamped`` sets the damping to zero.
+    """
+    matrix = [key for key in ROSS_COEFFICIENTS if key in bearing]
+    if "k" in bearing or "c" in bearing:
+        if matrix or bearing.get("speeds") is not None:
+            raise ValueError("a bearing has either k and c or the matrix entries, not both")
+        k = bearing.get("k")
+        k = rigid_stiffness if k is None or math.isinf(float(k)) else float(k)
+        c = float(bearing.get("c", 0.0) or 0.0)
+        entries = dict.fromkeys(ROSS_COEFFICIENTS, 0.0)
+        entries.update(kyy=k, kzz=k, cyy=c, czz=c)
+        speeds = None
+    else:
+        speeds = bearing.get("speeds")
+        speeds = None if speeds is None else [float(v) for v in speeds]
+        entries = {}
+        for key in ROSS_COEFFICIENTS:
+            value = bearing.get(key, 0.0)
+            if isinstance(value, list):
+                if speeds is None or len(value) != len(speeds):
+                    raise ValueError(f"bearing {key}: a list needs one value per speed")
+                entries[key] = [float(v) for v in value]
+            else:
+                entries[key] = float(value or 0.0)
+    if undamped:
+        entries.update(dict.fromkeys(DAMPING_COEFFICIENTS, 0.0))
+    return speeds, entries
+
+
+def bearing_damped(bearing):
+    """True if a request bearing has any damping coefficient."""
+    _, entries = bearing_entries(bearing, 1.0)
+    return any(_nonzero(entries[key]) for key in DAMPING_COEFFICIENTS)
+
+
+def _ross_coefficients(entries):
+    return {ROSS_COEFFICIENTS[key]: value for key, value in entries.items()}
+
+
 # -------------------------------------------------------------------------- model
 
 
@@ -251,15 +330,19 @@ def build_rotor(rs, rotor, nodes, elements, tol, *, rigid_stiffness=None, undamp
     for bearing in rotor.get("bearings", []):
         n = node_at(nodes, float(bearing["x"]), tol)
         bearing_nodes.append(n)
-        k = bearing.get("k")
-        k = rigid_stiffness if k is None or math.isinf(float(k)) else float(k)
-        c = 0.0 if undamped else float(bearing.get("c", 0.0) or 0.0)
-        old_k, old_c = supports.get(n, (0.0, 0.0))
-        supports[n] = (old_k + k, old_c + c)
+        speeds, entries = bearing_entries(bearing, rigid_stiffness, undamped=undamped)
+        if n in supports:  # two supports on one node: add their coefficients
+            old_speeds, old = supports[n]
+            if old_speeds != speeds:
+                raise ValueError(
+                    f"two bearings at node {n} with different speed tables cannot be added"
+                )
+            entries = {key: _add(old[key], entries[key]) for key in entries}
+        supports[n] = (speeds, entries)
     bearings = [
-        rs.BearingElement(n=n, kxx=k, kyy=k, cxx=c, cyy=c)
-        for n, (k, c) in sorted(supports.items())
-        if k > 0.0 or c > 0.0
+        rs.BearingElement(n=n, **_ross_coefficients(entries), speed=speeds)
+        for n, (speeds, entries) in sorted(supports.items())
+        if any(_nonzero(v) for v in entries.values())
     ]
     model = rs.Rotor(shaft, disks, bearings)
     mesh = {
@@ -377,6 +460,10 @@ def run_unbalance_task(rs, model, mesh, task, rotor, tol):
                 "W_backward": [_complex_pair(v) for v in backward[:, j]],
                 "amplitude": [_float(v) for v in np.abs(forward[:, j])],
                 "phase": [_float(v) for v in np.angle(forward[:, j])],
+                "major": [_float(v) for v in np.abs(forward[:, j]) + np.abs(backward[:, j])],
+                "minor": [
+                    _float(v) for v in np.abs(np.abs(forward[:, j]) - np.abs(backward[:, j]))
+                ],
                 "x_phasor": [_complex_pair(v) for v in X[:, j]],
                 "y_phasor": [_complex_pair(v) for v in Y[:, j]],
             }
@@ -388,7 +475,7 @@ def run_critical_task(rs, model, mesh, task, rotor, nodes, elements, tol, rigid)
     count = int(task.get("count", 3))
     undamped = bool(task.get("undamped", True))
     rtol = float(task.get("rtol", 1e-10))
-    if undamped and any(float(b.get("c", 0.0) or 0.0) > 0.0 for b in rotor.get("bearings", [])):
+    if undamped and any(bearing_damped(b) for b in rotor.get("bearings", [])):
         model, _ = build_rotor(
             rs, rotor, nodes, elements, tol, rigid_stiffness=rigid, undamped=True
         )
@@ -427,7 +514,7 @@ def run_synchronous_task(rs, model, mesh, task, rotor, nodes, elements, tol, rig
     import scipy.linalg
 
     count = int(task.get("count", 4))
-    if any(float(b.get("c", 0.0) or 0.0) > 0.0 for b in rotor.get("bearings", [])):
+    if any(bearing_damped(b) for b in rotor.get("bearings", [])):
         model, _ = build_rotor(
             rs, rotor, nodes, elements, tol, rigid_stiffness=rigid, undamped=True
         )
