@@ -30,6 +30,7 @@ short and keeps the workloads it finished.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import os
 import platform
@@ -88,11 +89,56 @@ def long_rotor(segments: int = 100, *, disks: int = 10, seed: int = 7) -> rb.Rot
     return rb.Rotor(segments=pieces, disks=items, bearings=bearings, name=f"long {segments}")
 
 
+#: The anisotropic cross-coupled bearings of the anisotropic workloads, as multiples
+#: of the isotropic k, c of examples/kandouci2024_c2000.toml. The skew-symmetric
+#: (circulatory) part of the stiffness, (kyz - kzy) / 2 = 0.005 k, is small: with
+#: kzy = -0.1 k (0.125 k) this lightly damped rotor (c = 2000 N s/m) has unstable
+#: forward modes at every speed above about 80 rad/s (log decrement down to -0.06
+#: at 4000 rad/s), and an unstable rotor has no meaningful unbalance response.
+ANISOTROPIC = {"kyy": 1.0, "kzz": 0.6, "kyz": 0.15, "kzy": 0.14, "cyy": 1.0, "czz": 1.3}
+
+
+def anisotropic(rotor: rb.Rotor) -> rb.Rotor:
+    """``rotor`` with every isotropic bearing (k, c) made :data:`ANISOTROPIC`."""
+    bearings = tuple(
+        rb.Bearing(
+            b.x,
+            **{key: f * (b.k if key.startswith("k") else b.c) for key, f in ANISOTROPIC.items()},
+        )
+        for b in rotor.bearings
+    )
+    return dataclasses.replace(rotor, bearings=bearings, name=f"{rotor.name}, anisotropic")
+
+
 def models() -> dict[str, rb.Rotor]:
     return {
         "kandouci2024": rb.load_model(ROOT / "examples" / "kandouci2024.toml"),
         "friswell_5_9_1": rb.load_model(ROOT / "examples" / "friswell_5_9_1.toml"),
         "long_100": long_rotor(),
+        **anisotropic_models(),
+    }
+
+
+def anisotropic_models() -> dict[str, rb.Rotor]:
+    """The paper's rotor (c = 2000 N s/m) on its isotropic bearings and on
+    :data:`ANISOTROPIC` ones: the doubled (8-unknown) path against the isotropic one."""
+    base = rb.load_model(ROOT / "examples" / "kandouci2024_c2000.toml")
+    return {"c2000_isotropic": base, "c2000_anisotropic": anisotropic(base)}
+
+
+def stability(rotor: rb.Rotor, top: float) -> dict:
+    """The least log decrement of the rotor's whirl roots at ``top`` (all directions)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rb.RotorbeamWarning)
+        whirl = rb.whirl_frequencies(rotor, top, count=8)
+    sets = [getattr(whirl, name) for name in ("forward", "backward", "mixed", "planar")]
+    log_dec = np.concatenate([ws.log_dec for ws in sets])
+    frequency = np.concatenate([ws.frequency for ws in sets])
+    return {
+        "speed": top,
+        "min_log_dec": float(log_dec.min()),
+        "at_frequency": float(frequency[np.argmin(log_dec)]),
+        "unstable": int((log_dec < 0).sum()),
     }
 
 
@@ -117,7 +163,7 @@ def _median_time(call, repeat: int) -> tuple[float, float, object]:
     return first, statistics.median(times), result
 
 
-def ours(rotor: rb.Rotor, top: float, repeat: int) -> dict:
+def ours(rotor: rb.Rotor, top: float, repeat: int, *, critical: bool = True) -> dict:
     speeds = np.linspace(0.0, top, 1000)
     disks = [d.x for d in rotor.disks]
     campbell_speeds = np.linspace(0.0, top, 50)
@@ -130,11 +176,15 @@ def ours(rotor: rb.Rotor, top: float, repeat: int) -> dict:
         out["unbalance"] = {
             "first_s": first,
             "median_s": median,
-            "result": result.amplitude.tolist(),
+            "result": result.forward_amplitude.tolist(),
+            "major": result.major.tolist(),
             "speeds": speeds.tolist(),
         }
+        # 8 branches: 4 forward + 4 backward on isotropic supports; on anisotropic
+        # ones count is per root set and the low roots are one set: count = 8.
+        count = 4 if isotropic(rotor) else 8
         first, median, result = _median_time(
-            lambda: rb.campbell(rotor, campbell_speeds, count=4), repeat
+            lambda: rb.campbell(rotor, campbell_speeds, count=count), repeat
         )
         out["campbell"] = {
             "first_s": first,
@@ -143,7 +193,7 @@ def ours(rotor: rb.Rotor, top: float, repeat: int) -> dict:
             "direction": list(result.direction),
             "speeds": campbell_speeds.tolist(),
         }
-        for work, count in (("critical", 8), ("critical_4", 4)):
+        for work, count in (("critical", 8), ("critical_4", 4)) if critical else ():
             first, median, result = _median_time(
                 lambda count=count: rb.critical_speeds(rotor, count=count), repeat
             )
@@ -154,6 +204,10 @@ def ours(rotor: rb.Rotor, top: float, repeat: int) -> dict:
                 "backward": result.backward.tolist(),
             }
     return out
+
+
+def isotropic(rotor: rb.Rotor) -> bool:
+    return all(b.isotropic for b in rotor.bearings)
 
 
 def import_time() -> float:
@@ -195,7 +249,8 @@ def ross(models_: dict[str, rb.Rotor], tops: dict[str, float], repeat: int, quic
                 },
             }
         )
-        if not long:
+        if not long and not label.startswith("c2000"):
+            # The anisotropic workloads (c2000_*) are unbalance and Campbell only.
             # On the long rotor (4806 unknowns in ROSS) one ROSS modal analysis takes
             # about 110 s here, and run_critical_speed needs many: not run.
             specs[-1]["workloads"]["critical"] = {"count": 8, "rtol": 1e-6, "repeat": 1}
@@ -239,11 +294,17 @@ def run_ross(python: Path, specs: list[dict]) -> tuple[dict | None, bool, float]
 # ------------------------------------------------------------------ accuracy
 
 
-def unbalance_difference(ours_: dict, theirs: list, limit: int | None) -> float:
-    """Largest |A_ross - A_ours| over speeds and disks, relative to each disk's peak."""
-    a = np.array(ours_["result"])[: limit or None]
-    b = np.array(theirs)
-    peak = np.abs(np.array(ours_["result"])).max(axis=0)
+def unbalance_difference(
+    ours_: dict, theirs: dict | list, limit: int | None, key: str = "forward"
+) -> float:
+    """Largest |A_ross - A_ours| over speeds and disks, relative to each disk's peak.
+
+    ``key``: ``"forward"`` compares the forward whirl amplitudes |A|, ``"major"`` the
+    orbits' major semi-axes |A| + |B| (anisotropic supports)."""
+    mine = ours_["result"] if key == "forward" else ours_[key]
+    a = np.array(mine)[: limit or None]
+    b = np.array(theirs[key] if isinstance(theirs, dict) else theirs)
+    peak = np.abs(np.array(mine)).max(axis=0)
     return float((np.abs(a - b) / peak).max())
 
 
@@ -402,39 +463,102 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--no-ross", action="store_true", help="rotorbeam only")
     parser.add_argument("--quick", action="store_true", help="fewer repeats and sizes")
+    parser.add_argument(
+        "--only",
+        choices=["anisotropic"],
+        help="run only these workloads and merge them into the existing --output "
+        "(the other models' rows and the scaling study are kept from it)",
+    )
     parser.add_argument("--output", default=str(ROOT / "bench" / "results.json"))
     args = parser.parse_args(argv)
     repeat = 3 if args.quick else 7
-    models_ = models()
+    models_ = anisotropic_models() if args.only else models()
     tops = {label: top_speed(rotor) for label, rotor in models_.items()}
     results: dict = {
         "machine": {
             "python": platform.python_version(),
             "cpus": os.cpu_count(),
             "platform": platform.platform(),
+            "load_average_before": os.getloadavg()[0],
         },
         "rotorbeam": {"version": rb.__version__, "import_s": import_time(), "models": {}},
     }
     for label, rotor in models_.items():
-        results["rotorbeam"]["models"][label] = ours(rotor, tops[label], repeat)
+        results["rotorbeam"]["models"][label] = ours(
+            rotor, tops[label], repeat, critical=not label.startswith("c2000")
+        )
         results["rotorbeam"]["models"][label]["top_speed"] = tops[label]
     if not args.no_ross:
         data, reason = ross(models_, tops, max(1, repeat // 2), args.quick)
         results["ross"] = data if data is not None else {"unavailable": reason}
-    results["scaling"] = {"rotorbeam": scaling(args.quick)}
-    if not args.no_ross and "unavailable" not in results.get("ross", {}):
-        results["scaling"]["ross"] = ross_scaling(args.quick)
-    plot(
-        results["scaling"]["rotorbeam"],
-        results["scaling"].get("ross"),
-        ROOT / "bench" / "scaling.png",
-    )
-
+    results["machine"]["load_average_after"] = os.getloadavg()[0]
+    results["anisotropic"] = anisotropic_summary(results, models_, tops)
     rows = table(results)
+    if args.only:
+        results, rows = merge(Path(args.output), results, rows)
+    else:
+        results["scaling"] = {"rotorbeam": scaling(args.quick)}
+        if not args.no_ross and "unavailable" not in results.get("ross", {}):
+            results["scaling"]["ross"] = ross_scaling(args.quick)
+        plot(
+            results["scaling"]["rotorbeam"],
+            results["scaling"].get("ross"),
+            ROOT / "bench" / "scaling.png",
+        )
     results["table"] = rows
     Path(args.output).write_text(json.dumps(compact(results), indent=1, default=float))
     print(render(rows, results))
     return 0
+
+
+def anisotropic_summary(results: dict, models_: dict[str, rb.Rotor], tops: dict) -> dict | None:
+    """The doubled path against the isotropic one on the same rotor, per speed point,
+    and the anisotropic rotor's stability at the top speed."""
+    mine = results["rotorbeam"]["models"]
+    if "c2000_anisotropic" not in mine or "c2000_isotropic" not in mine:
+        return None
+    out: dict = {
+        "bearings": {"multiples_of_k_c": ANISOTROPIC},
+        "stability_at_top": stability(models_["c2000_anisotropic"], tops["c2000_anisotropic"]),
+        "per_point": {},
+    }
+    for work, points in (("unbalance", 1000), ("campbell", 50)):
+        iso = mine["c2000_isotropic"][work]["median_s"] / points
+        aniso = mine["c2000_anisotropic"][work]["median_s"] / points
+        out["per_point"][work] = {
+            "isotropic_s": iso,
+            "anisotropic_s": aniso,
+            "ratio": aniso / iso,
+            "target_ratio": 3.0,
+        }
+    return out
+
+
+def merge(path: Path, new: dict, rows: list[dict]) -> tuple[dict, list[dict]]:
+    """``new`` (a partial run) merged into the results in ``path``: its models replace
+    theirs, everything else (other models, rows, the scaling study) is kept."""
+    if not path.exists():
+        return new, rows
+    old = json.loads(path.read_text())
+    labels = set(new["rotorbeam"]["models"])
+    merged = dict(old)
+    merged["rotorbeam"] = dict(old.get("rotorbeam", {}))
+    merged["rotorbeam"]["models"] = {
+        **{k: v for k, v in old.get("rotorbeam", {}).get("models", {}).items() if k not in labels},
+        **new["rotorbeam"]["models"],
+    }
+    if "ross" in new:
+        merged_ross = dict(old.get("ross", {}))
+        kept = [m for m in merged_ross.get("models", []) if m["label"] not in labels]
+        merged_ross["models"] = kept + new["ross"].get("models", [])
+        merged_ross["partial_runs"] = merged_ross.get("partial_runs", []) + [
+            {k: v for k, v in new["ross"].items() if k != "models"}
+        ]
+        merged["ross"] = merged_ross
+    merged["anisotropic"] = new["anisotropic"]
+    merged.setdefault("partial_machine", []).append(new["machine"])
+    kept_rows = [r for r in old.get("table", []) if r["model"] not in labels]
+    return merged, kept_rows + rows
 
 
 def compact(results: dict) -> dict:
@@ -456,6 +580,8 @@ def table(results: dict) -> list[dict]:
     for label, mine in results["rotorbeam"]["models"].items():
         # critical_4: the 4 + 4 of the paper's tables, timed for rotorbeam only.
         for work in ("unbalance", "campbell", "critical", "critical_4"):
+            if work not in mine:
+                continue
             row = {
                 "model": label,
                 "workload": work,
@@ -475,9 +601,11 @@ def table(results: dict) -> list[dict]:
                 )
                 row["speedup"] = row["ross_s"] / row["rotorbeam_s"]
                 if work == "unbalance":
+                    key = "major" if label.endswith("anisotropic") else "forward"
                     row["difference"] = unbalance_difference(
-                        mine[work], theirs["result"], theirs["points"]
+                        mine[work], theirs["result"], theirs["points"], key
                     )
+                    row["compared"] = key
                 elif work == "campbell":
                     row["difference"] = campbell_difference(
                         mine[work], theirs["result"], theirs["points"]
@@ -520,6 +648,19 @@ def render(rows: list[dict], results: dict) -> str:
         lines.append(
             f"ROSS import: {results['ross']['import_s']:.1f} s; first calls include "
             "numba compilation"
+        )
+    aniso = results.get("anisotropic")
+    if aniso:
+        for work, entry in aniso["per_point"].items():
+            lines.append(
+                f"doubled (anisotropic) vs isotropic path, {work}, per speed point: "
+                f"{entry['anisotropic_s'] * 1e6:.0f} us vs {entry['isotropic_s'] * 1e6:.0f} us "
+                f"= {entry['ratio']:.2f}x (target <= 3x)"
+            )
+        st = aniso["stability_at_top"]
+        lines.append(
+            f"anisotropic rotor at {st['speed']:g} rad/s: least log decrement "
+            f"{st['min_log_dec']:.3g} ({st['unstable']} unstable roots)"
         )
     scale = results["scaling"]["rotorbeam"]
     lines.append(
