@@ -38,6 +38,7 @@ TABLES = (
     "tan2021",
     "kandouci2024_table4",
     "ross",
+    "ross_aniso",
     "random_rotors",
 )
 #: Tables longer than this are summarised by (group, case), all rows in a <details> block.
@@ -648,6 +649,43 @@ def ross_section(data: dict) -> str:
     return out
 
 
+def ross_aniso_section(data: dict) -> str:
+    """Anisotropic cross-coupled supports over speed: ROSS on 8, 16, 32 elements."""
+    out = header_block(data)
+    if data.get("skipped"):
+        return out
+    runner = data["extra"].get("runner", {})
+    out += (
+        f"ROSS {runner.get('ross_version', '?')}, all meshes in one call of the runner: "
+        f"{runner.get('elapsed_s', float('nan')):.0f} s.\n\n"
+    )
+    cells = []
+    for r in data["rows"]:
+        extra = r["extra"]
+        orders = extra.get("orders", [])
+        cells.append(
+            [
+                r["group"],
+                r["case"],
+                r["quantity"],
+                g(r["ours"], 9),
+                *[e(v) for v in extra.get("errors", [])],
+                " / ".join("—" if v is None else f"{v:.2f}" for v in orders),
+                e(extra.get("richardson_error")),
+                e(r["tolerance"]),
+                r["status"],
+            ]
+        )
+    meshes = data["rows"][0]["extra"].get("meshes", []) if data["rows"] else []
+    out += table(
+        ["group", "case", "quantity", "ours"]
+        + [f"error n = {n}" for n in meshes]
+        + ["orders", "Richardson error", "tolerance", "status"],
+        cells,
+    )
+    return out
+
+
 def plot_series(data: dict, path: Path) -> bool:
     series = (data or {}).get("extra", {}).get("series")
     if not series:
@@ -812,6 +850,7 @@ def write(results: dict[str, dict]) -> str:
         ("tan2021", tan_section),
         ("kandouci2024_table4", table4_section),
         ("ross", "ross"),
+        ("ross_aniso", "ross_aniso"),
         ("random_rotors", "random"),
     ]
     for name, special in sections:
@@ -825,6 +864,9 @@ def write(results: dict[str, dict]) -> str:
             continue
         if special == "random":
             out.append(random_section(data))
+            continue
+        if special == "ross_aniso":
+            out.append(ross_aniso_section(data))
             continue
         out.append(header_block(data))
         if special is not None:
