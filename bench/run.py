@@ -3,6 +3,8 @@
     python bench/run.py              # everything (ROSS included: ~10-20 minutes)
     python bench/run.py --no-ross    # rotorbeam only
     python bench/run.py --quick      # fewer repeats, smaller scaling sweep
+    python bench/run.py --only anisotropic   # the anisotropic workloads alone, merged
+                                             # into the existing results.json
 
 Each tool runs in one process on this machine: rotorbeam in this one (its import
 time measured apart in a fresh interpreter), ROSS in its own Python 3.13 virtual
@@ -25,6 +27,14 @@ per speed is constant); the table says so. ROSS's critical speeds of the long ro
 are not run (one modal analysis of its 4806 unknowns takes about 110 s here, and
 ``run_critical_speed`` needs many). A ROSS run longer than ``ROSS_TIMEOUT`` is cut
 short and keeps the workloads it finished.
+
+Anisotropic workloads (``c2000_*``): the paper's rotor with c = 2000 N s/m
+(examples/kandouci2024_c2000.toml) on its isotropic bearings and on anisotropic
+cross-coupled ones (:data:`ANISOTROPIC`), unbalance response at 1000 speeds (the
+orbit's major semi-axis |A| + |B| at every disk, compared with ROSS's from its x, y
+phasors) and Campbell 50 speeds x 8 roots, both tools; ``results["anisotropic"]``
+has the doubled (8-unknown) path's cost per speed point against the isotropic one
+and the anisotropic rotor's least log decrement at the top speed.
 """
 
 from __future__ import annotations
