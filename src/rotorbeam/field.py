@@ -348,9 +348,11 @@ def _pair_columns(
     # cosh/sinh form: "c" has W = cosh(lam xi), "s" has W = lam sinh(lam xi).
     with np.errstate(over="ignore", invalid="ignore"):
         ch = np.cosh(lam * xi)
-    sh = xi * _shc(lam * xi)
-    c_type = np.stack([ch, g * sh, -gamma * sh, g * ch], axis=-1)
-    s_type = np.stack([P * sh, g * ch, -gamma * ch, g * P * sh], axis=-1)
+    # (Where the bounded exponentials are used, this form may overflow: it is not taken.)
+    with np.errstate(over="ignore", invalid="ignore"):
+        sh = xi * _shc(lam * xi)
+        c_type = np.stack([ch, g * sh, -gamma * sh, g * ch], axis=-1)
+        s_type = np.stack([P * sh, g * ch, -gamma * ch, g * P * sh], axis=-1)
     # Bounded exponentials: v(lambda) = [lambda, g, -gamma, lambda g].
     minus = np.stack([-lam, g, -gamma, -lam * g], axis=-1)
     plus = np.stack([lam, g, -gamma, lam * g], axis=-1)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import replace
 
 import numpy as np
@@ -216,3 +217,17 @@ def test_finite_element_response_converges_to_the_exact_one(paper_rotor):
     errors = np.array(errors)
     assert np.all(errors[1:] < errors[:-1] / 3)
     assert errors[-1] < 1e-4
+
+
+def test_speeds_beyond_the_analysed_range_are_refused_and_high_ones_give_no_numpy_noise(
+    paper_rotor,
+):
+    # Issue 12: `stress --speed 1e9` printed numpy's "invalid value" warnings and a
+    # 418742 MPa stress. Speeds above MAX_SPEED are refused naming the limit; up to it the
+    # unused cosh/sinh form may overflow unseen (it is not taken) and nothing warns.
+    with pytest.raises(rb.RotorbeamError, match="up to 1e\\+07 rad/s"):
+        rb.shaft_stresses(paper_rotor, 1e9)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        stress = rb.shaft_stresses(paper_rotor, 9e6)
+    assert np.all(np.isfinite(stress.reduced))

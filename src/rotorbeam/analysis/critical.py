@@ -557,7 +557,8 @@ def critical_speeds(
             if not ok.all():
                 notes.append(
                     f"{direction} damped critical speeds: the roots that start from the "
-                    f"undamped critical speeds {np.round(roots[~ok], 3)} rad/s could not be "
+                    f"undamped critical speeds {', '.join(f'{v:.6g}' for v in roots[~ok])} "
+                    "rad/s could not be "
                     "followed as the damping is switched on (they meet another root and "
                     "leave the synchronous line, or are overdamped): left out"
                 )

@@ -22,7 +22,7 @@ from rotorbeam._threads import single_blas_thread
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.field import basis_states, state_scale
 from rotorbeam.layout import Layout, layout
-from rotorbeam.model import POSITION_TOLERANCE, Rotor
+from rotorbeam.model import MAX_SPEED, POSITION_TOLERANCE, Rotor
 from rotorbeam.results import ShaftResponse
 from rotorbeam.solvers import Solution, SolverName, solve
 
@@ -49,6 +49,12 @@ def _speeds(speeds: object, name: str = "speeds") -> np.ndarray:
     if array.ndim != 1 or array.size == 0:
         raise RotorbeamError(f"{name}: give a non-empty 1-D array of spin speeds in rad/s")
     bad = ~np.isfinite(array) | (array < 0.0)
+    too_fast = array > MAX_SPEED
+    if too_fast.any() and not bad.any():
+        raise RotorbeamError(
+            f"{name}: spin speeds up to {MAX_SPEED:g} rad/s are analysed; got "
+            f"{array[too_fast][0]:g} rad/s (were rpm meant? then give --rpm)"
+        )
     if bad.any():
         raise RotorbeamError(
             f"{name}: spin speeds must be finite and >= 0 rad/s; got {float(array[bad][0])!r}"
@@ -167,8 +173,18 @@ def _states(solution, field, part, x, side) -> np.ndarray:
     if inside.any():
         X[:, inside] = basis_states(field, xi[inside], fields[inside])
     a = solution.coefficients[:, fields, part]
-    dimensionless = np.einsum("npij,npj->npi", X, a)
-    return dimensionless * state_scale(solution.layout, field.length_scale)[:, None, :]
+    with np.errstate(all="ignore"):
+        dimensionless = np.einsum("npij,npj->npi", X, a)
+        states = dimensionless * state_scale(solution.layout, field.length_scale)[:, None, :]
+    if not np.all(np.isfinite(states)):
+        bad = np.flatnonzero(~np.all(np.isfinite(states), axis=(1, 2)))
+        raise RotorbeamError(
+            f"the response at {bad.size} frequency point(s), first at whirl "
+            f"{field.omega[bad[0]].real:.6g} rad/s, is not a finite number: the field "
+            "solutions overflow there (a speed far beyond the rotor's modes?); use "
+            "lower speeds"
+        )
+    return states
 
 
 def diagnose(
