@@ -4,6 +4,7 @@ the value and the range; everything inside gives finite section properties."""
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 import pytest
@@ -135,15 +136,13 @@ def test_bounds_are_documented_in_the_readme():
             assert text in section, (name, text)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="known solver limit, left to the solver work: the assembled solver's basis "
-    "determinant underflows when one field has lambda L > ~745 (here 1000 m of 40 mm shaft "
-    "at 100 rad/s), giving a non-finite Delta for an input inside the validity range",
-)
 def test_long_field_gives_finite_characteristic():
+    # One field with lambda L > ~745 (1000 m of 40 mm shaft at 100 rad/s) underflowed the
+    # basis determinant (a non-finite Delta inside the validity range). The bounded
+    # column is now taken at the field's end, exp(-lambda) added to the logarithm.
     shaft = rb.Segment(length=1000.0, diameter=0.04, material=STEEL)
     rotor = rb.Rotor(segments=(shaft,), bearings=(rb.Bearing(0.0, 1e7), rb.Bearing(1000.0, 1e7)))
-    with np.errstate(all="ignore"):
-        delta = rb.characteristic(rotor, [100.0], [0.0])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        delta = rb.characteristic(rotor, [100.0, 100.0 + 1j], [0.0, 0.0])
     assert np.isfinite(delta.value).all() and np.isfinite(delta.log_si).all()

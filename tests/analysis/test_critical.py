@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 import pytest
@@ -218,3 +219,20 @@ def test_bad_options_are_rejected(paper_rotor):
         critical_speeds(paper_rotor, count=2, max_speed=100.0)
     with pytest.raises(rb.RotorbeamError, match="method = 'exact'"):
         critical_speeds(paper_rotor, method="exact")
+
+
+def test_roots_far_up_the_spectrum_are_searched_at_bounded_cost():
+    # Issue 12: an Euler-Bernoulli shaft keeping its gyroscopic moment has a 9th forward
+    # critical speed near 2.6e6 rad/s; its finite-element check grew to a model whose
+    # eigen-solution took 88 s. The check is now capped (MAX_SEED_ELEMENTS) and says so.
+    steel = rb.Material.from_constants(E=210e9, nu=0.3, rho=7850)
+    rotor = rb.Rotor(
+        segments=[rb.Segment(1.5, 0.15, steel)],
+        bearings=[rb.Bearing(0.0, math.inf), rb.Bearing(1.5, math.inf)],
+        beam="euler-bernoulli",
+    )
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", rb.RotorbeamWarning)
+        critical = rb.critical_speeds(rotor, count=9)
+    assert any("limited to" in str(w.message) for w in caught)
+    assert critical.backward.size == 9 and np.all(np.diff(critical.backward) > 0)

@@ -49,6 +49,9 @@ SIGN = {"forward": 1.0, "backward": -1.0}
 #: wavenumber at the top of the range: about 1e-3 relative error on the roots
 #: (measured on the paper's rotor: 1e-3 at 1.0, 3e-4 at 0.5).
 SEED_ELEMENT_WAVENUMBER = 1.0
+#: Most elements of the seeding finite-element model (its eigen-solution stays within
+#: seconds); beyond, the check is coarser and a note says so.
+MAX_SEED_ELEMENTS = 600
 #: Largest move of a root in one step of the damping homotopy (relative).
 MAX_MOVE = 0.1
 #: Relative offsets around each finite-element seed where Delta is sampled: they
@@ -151,6 +154,16 @@ def _seeds(rotor: Rotor, count: int | None, max_speed: float | None, notes: list
             tops[d] = 1.3 * found[d][min(count, found[d].size) - 1]
     reach = 1.5 * max(tops.values())
     longest = SEED_ELEMENT_WAVENUMBER / max(_wavenumber(rotor, reach), 1e-12)
+    if rotor.length / longest > MAX_SEED_ELEMENTS:
+        # A root far up the spectrum (an Euler-Bernoulli shaft with its gyroscopic
+        # moment has forward critical speeds at millions of rad/s) would need a model
+        # whose eigen-solution takes minutes: the cost is bounded instead, and said.
+        longest = rotor.length / MAX_SEED_ELEMENTS
+        notes.append(
+            f"critical speeds: the finite-element check is limited to {MAX_SEED_ELEMENTS} "
+            f"elements, too coarse for roots up to {reach:.6g} rad/s: the highest critical "
+            "speeds found are less certain (ask for fewer, or give max_speed)"
+        )
     if rough is not None and np.diff(rough.x).max() <= longest:
         model = rough  # already fine enough for the seeds
     else:

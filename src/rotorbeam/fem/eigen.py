@@ -709,6 +709,12 @@ def _sparse_whirl(
     return _sorted(result)
 
 
+#: Most ARPACK iterations on the indefinite critical-speed pencil (then: dense).
+MAX_ARPACK_ITERATIONS = 3000
+#: Most eigenvalues asked of ARPACK before the dense solution is used instead.
+MAX_SPARSE_EIGENVALUES = 128
+
+
 def _sparse_critical_speeds(model, m_eff, K, up_to, count):
     """The lowest synchronous critical speeds by ARPACK, or None where it is not sure.
 
@@ -731,6 +737,7 @@ def _sparse_critical_speeds(model, m_eff, K, up_to, count):
                 ncv=min(model.n_dof - 1, 2 * k + 1),
                 tol=1e-13,
                 v0=_start_vector(model.n_dof),
+                maxiter=MAX_ARPACK_ITERATIONS,
                 return_eigenvectors=False,
             )
         except (ArpackNoConvergence, ArpackError):
@@ -745,6 +752,8 @@ def _sparse_critical_speeds(model, m_eff, K, up_to, count):
             enough |= speeds.size > count
         if enough:
             return speeds
-        if k >= model.n_dof - 2:
+        if k >= model.n_dof - 2 or k >= MAX_SPARSE_EIGENVALUES:
+            # Many eigenvalues of an indefinite pencil: ARPACK's cost grows without
+            # bound there (issue 12: minutes); the dense solution is bounded.
             return None
         k *= 2

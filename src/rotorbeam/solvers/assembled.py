@@ -107,7 +107,7 @@ def _dense(layout, basis, rule, rhs, *, coefficients, determinant, null):
             coeffs[part] = solution.reshape(m, n, width)
     phase = None
     if determinant:
-        basis_sign, basis_log = np.linalg.slogdet(start)
+        basis_sign, basis_log = basis_determinant(basis)
         log_abs = log_abs - basis_log.sum(axis=1) - basis.growth.sum(axis=1)
         phase = sign / np.prod(basis_sign, axis=1)
     return coeffs, log_abs, phase, condition
@@ -180,6 +180,31 @@ class _DoubledBasis:
         self.start = _block_diagonal(forward.start, backward.start)
         self.end = _block_diagonal(forward.end, backward.end)
         self.growth = forward.growth + backward.growth
+        self.halves = (forward, backward)
+
+
+def basis_determinant(basis) -> tuple[np.ndarray, np.ndarray]:
+    """``det X_i(0)`` of every field as (phase, ln |det|), shape (N, n), without underflow.
+
+    A bounded column ``exp(lambda (xi - 1))`` is ``exp(-lambda)`` times its value at
+    ``xi = 1`` at the field's start: past ``Re lambda ~ 745`` that start value underflows
+    to 0 and the determinant with it. So the column is taken at ``xi = 1`` and the
+    factor ``exp(-lambda)`` added to the logarithm and the phase (docs/theory.md section 5).
+    """
+    if isinstance(basis, _DoubledBasis):
+        parts = [basis_determinant(half) for half in basis.halves]
+        return parts[0][0] * parts[1][0], parts[0][1] + parts[1][1]
+    start = basis.start.copy()
+    log_factor = np.zeros(start.shape[:2])
+    phase_factor = np.ones(start.shape[:2], dtype=complex)
+    for pair, column in ((0, 1), (1, 3)):
+        plus = basis.exponential[..., pair]
+        start[..., column] = np.where(plus[..., None], basis.end[..., column], start[..., column])
+        lam = basis.lam[..., pair]
+        log_factor -= np.where(plus, lam.real, 0.0)
+        phase_factor *= np.where(plus, np.exp(-1j * lam.imag), 1.0)
+    sign, log_abs = np.linalg.slogdet(start)
+    return sign * phase_factor, log_abs + log_factor
 
 
 def _block_diagonal(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -280,7 +305,7 @@ def _sweep(layout, basis, rule, rhs, *, coefficients, determinant, null):
     final_rhs = np.concatenate([carry_rhs, rhs[:, n, ends]], axis=1)
     if determinant:
         final_sign, final_log = np.linalg.slogdet(final)
-        basis_sign, basis_log = np.linalg.slogdet(start)
+        basis_sign, basis_log = basis_determinant(basis)
         log_abs += final_log - basis_log.sum(axis=1) - basis.growth.sum(axis=1)
         phase *= final_sign / np.prod(basis_sign, axis=1)
     else:
