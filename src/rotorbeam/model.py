@@ -125,14 +125,6 @@ def _positive(name: str, value: object, unit: str) -> float:
     return number
 
 
-def _non_negative(name: str, value: object, unit: str, *, allow_inf: bool = False) -> float:
-    number = _number(name, value, unit=unit)
-    upper = "" if allow_inf else " and finite"
-    if number < 0.0 or (number == math.inf and not allow_inf):
-        raise field_error(name, f"must be zero or positive{upper}{_in(unit)}", value=value)
-    return number
-
-
 def _finite(name: str, value: object, unit: str) -> float:
     number = _number(name, value, unit=unit)
     if not math.isfinite(number):
@@ -649,13 +641,6 @@ def _given(value: object) -> bool:
     if isinstance(value, list | tuple):
         return True
     return not (isinstance(value, int | float) and not isinstance(value, bool) and value == 0.0)
-
-
-def _finite_or_inf(name: str, value: object, unit: str) -> float:
-    number = _number(name, value, unit=unit)
-    if number == -math.inf:
-        raise field_error(name, f"must be finite or inf (rigid){_in(unit)}", value=value)
-    return number
 
 
 @dataclass(frozen=True)

@@ -34,7 +34,7 @@ from rotorbeam.model import Rotor
 from rotorbeam.solvers import solve
 from rotorbeam.supports import TABLE_RANGE_WARNING
 
-__all__ = ["mode_directions", "synchronous_roots"]
+__all__ = ["mode_directions", "seed_speeds", "synchronous_roots"]
 
 #: Relative offsets around each seed where Delta is sampled (as for isotropic rotors).
 SEED_OFFSETS = np.array([3e-4, 3e-3, 3e-2])
@@ -59,7 +59,7 @@ def mode_directions(
     return whirl_direction(forward, backward, shaft_weights(lay, x[inside]))
 
 
-def _seed_speeds(rotor: Rotor, top: float | None, *, count: int | None = None) -> np.ndarray:
+def seed_speeds(rotor: Rotor, top: float | None, *, count: int | None = None) -> np.ndarray:
     """Finite-element synchronous critical speeds of the undamped rotor, every
     direction (the doubled form, :func:`rotorbeam.fem.all_critical_speeds`): those up
     to ``top`` (rad/s), or the lowest ``count``."""

@@ -373,12 +373,12 @@ def _crossings(rotor, speeds, table, direction, solver, notes) -> tuple[Crossing
         labels = [name] * speed.size
         if not lay.isotropic and speed.size:
             from rotorbeam.analysis.anisotropic import mode_directions
+            from rotorbeam.analysis.direction import listed_backward
 
             # Named as the critical speeds name them (planar ones forward, mixed ones by
             # where most of their kinetic energy whirls).
             names, shares = mode_directions(lay, speed + 1j * eta, speed)
-            backward = (names == "backward") | ((names == "mixed") & (shares < 0.5))
-            labels = list(np.where(backward, "backward", "forward"))
+            labels = list(np.where(listed_backward(names, shares), "backward", "forward"))
         for b, s, e, good, label in zip(branch, speed, eta, ok, labels, strict=True):
             if good:
                 found.append(Crossing(int(b), str(label), float(s), float(2 * np.pi * e / s)))

@@ -631,7 +631,8 @@ def critical_speeds(
 
 def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> CriticalSpeeds:
     """Critical speeds on anisotropic supports (see :mod:`rotorbeam.analysis.anisotropic`)."""
-    from rotorbeam.analysis.anisotropic import _seed_speeds, mode_directions, synchronous_roots
+    from rotorbeam.analysis.anisotropic import mode_directions, seed_speeds, synchronous_roots
+    from rotorbeam.analysis.direction import listed_backward
 
     if method in ("peak", "min-delta"):
         raise RotorbeamError(
@@ -641,7 +642,7 @@ def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> Cri
     notes: list[str] = []
     undamped = rotor.scaled_nonconservative(0.0)
     lay_undamped = layout(undamped)
-    every = _seed_speeds(undamped, None)  # the finite-element model's, once
+    every = seed_speeds(undamped, None)  # the finite-element model's, once
     if max_speed is not None:
         top = float(max_speed) * (1.2 if rotor.nonconservative else 1.0)
     else:
@@ -659,7 +660,7 @@ def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> Cri
             top = 0.5 * (near.max() + above[0]) if above.size else 1.05 * near.max()
         roots = synchronous_roots(undamped, top, seeds, solver=solver)
         directions, share = mode_directions(lay_undamped, roots, roots)
-        backward = _listed_backward(directions, share)
+        backward = listed_backward(directions, share)
         if max_speed is not None or min(np.sum(~backward), np.sum(backward)) >= count:
             break
         top *= 1.6
@@ -707,7 +708,7 @@ def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> Cri
         speed, eta = speed[~same], eta[~same]
         log_dec = 2 * np.pi * eta / speed
         directions, share = mode_directions(layout(rotor), speed + 1j * eta, speed)
-        backward = _listed_backward(directions, share)
+        backward = listed_backward(directions, share)
     planar = speed[directions == "planar"]
     if planar.size:
         notes.append(
@@ -753,12 +754,6 @@ def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> Cri
         checked=checked,
         warnings=tuple(notes),
     )
-
-
-def _listed_backward(directions: np.ndarray, share: np.ndarray) -> np.ndarray:
-    """Which anisotropic critical speeds go in the backward list: backward modes and
-    mixed ones whose kinetic energy is mostly backward (planar ones are forward)."""
-    return (directions == "backward") | ((directions == "mixed") & (share < 0.5))
 
 
 def _crossing_roots(rotor, top: float, count: int | None, solver):

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["whirl_direction", "shaft_weights"]
+__all__ = ["listed_backward", "shaft_weights", "whirl_direction"]
 
 #: Orbits smaller than this fraction of the largest one do not vote (near a node the
 #: direction of a tiny orbit says nothing about the mode).
@@ -81,3 +81,10 @@ def whirl_direction(
         np.where(turns_backward, "backward", np.where(turns_forward, "forward", "planar")),
     )
     return direction, share
+
+
+def listed_backward(direction: np.ndarray, forward_share: np.ndarray) -> np.ndarray:
+    """Which modes a forward/backward list (critical speeds, 1X crossings) files as
+    backward: backward ones, and mixed ones whose kinetic energy is mostly backward;
+    planar ones go with the forward (the unbalance excites them)."""
+    return (direction == "backward") | ((direction == "mixed") & (forward_share < 0.5))
