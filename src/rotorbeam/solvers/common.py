@@ -1,4 +1,4 @@
-"""What both solvers return, and the one entry point that picks a solver."""
+"""What both solvers return, and the helpers they share (no solver imported here)."""
 
 from __future__ import annotations
 
@@ -7,11 +7,10 @@ from typing import Literal, get_args
 
 import numpy as np
 
-from rotorbeam.errors import RotorbeamError
 from rotorbeam.field import FieldSolution
 from rotorbeam.layout import Layout
 
-__all__ = ["SOLVERS", "Solution", "SolverName", "solve"]
+__all__ = ["SOLVERS", "Solution", "SolverName"]
 
 SolverName = Literal["assembled", "chain"]
 SOLVERS: tuple[str, ...] = get_args(SolverName)
@@ -68,79 +67,6 @@ class Solution:
         (N, n, 8), the forward component ``A`` (first four, solved with
         :attr:`field`) and the backward one ``B`` (last four, :attr:`backward_field`)."""
         return self.backward_field is not None
-
-
-def solve(
-    layout: Layout,
-    omega: np.ndarray,
-    spin: np.ndarray,
-    force: np.ndarray | None = None,
-    *,
-    solver: SolverName = "assembled",
-    coefficients: bool = True,
-    determinant: bool = True,
-    null: bool | str = False,
-    doubled: bool | None = None,
-) -> Solution:
-    """Solve the rotor equations at a batch of frequency points.
-
-    Parameters
-    ----------
-    layout : Layout
-        Stations and fields.
-    omega : array_like, shape (N,)
-        Signed whirl frequency, rad/s; may be complex.
-    spin : array_like, shape (N,)
-        Spin speed, rad/s.
-    force : array_like of complex, shape (N, n + 1), optional
-        Force at each station, N (the unbalance force ``m e Omega^2 exp(j phase)``).
-    solver : {"assembled", "chain"}
-        The stable block-banded assembly (default) or the paper's chain of
-        coefficient transfer matrices.
-    coefficients : bool
-        Also return the coefficient vectors (else only ``Delta``).
-    determinant : bool
-        Also compute ``Delta`` (else ``log_abs_delta``, ``delta_phase`` and
-        ``log_delta_scale`` are None: a forced response does not need them).
-    null : bool or {"svd", "natanson"}
-        Return a null vector of the homogeneous system instead of the forced
-        solution (for mode shapes at a root of ``Delta``): the smallest singular
-        vector of the final 4x4 system (``True`` or ``"svd"``), or, with the chain
-        solver, the paper's algebraic complements of the first row of ``P``
-        (``"natanson"``, eq. 51).
-    doubled : bool or None
-        Carry the doubled state (8 unknowns per field, docs/theory.md section 8):
-        ``None`` (default) when some support is anisotropic, i.e. has a conjugate
-        part ``K_c != 0``; ``True`` forces it on an isotropic rotor too (its answer
-        is then the 4-unknown one, a check of the doubled path).
-
-    Returns
-    -------
-    Solution
-    """
-    from rotorbeam.solvers import assembled, chain
-
-    if solver == "assembled":
-        run = assembled.solve
-    elif solver == "chain":
-        run = chain.solve
-    else:
-        allowed = ", ".join(repr(s) for s in SOLVERS)
-        raise RotorbeamError(f"solver = {solver!r}: must be one of {allowed}")
-    omega = np.atleast_1d(np.asarray(omega, dtype=complex))
-    spin = np.broadcast_to(np.asarray(spin, dtype=float), omega.shape)
-    if not (np.all(np.isfinite(omega)) and np.all(np.isfinite(spin))):
-        raise RotorbeamError("whirl frequencies and spin speeds must be finite numbers")
-    return run(
-        layout,
-        omega,
-        spin,
-        force,
-        coefficients=coefficients,
-        determinant=determinant,
-        null=null,
-        doubled=doubled,
-    )
 
 
 def slog_product(values: np.ndarray, axis: int = -1) -> tuple[np.ndarray, np.ndarray]:
