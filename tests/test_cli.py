@@ -393,3 +393,37 @@ def test_response_without_unbalance_warns(capsys, tmp_path):
     assert err.splitlines() == [
         "warning: no disk has an eccentricity: the response is zero everywhere"
     ]
+
+
+def test_timeout_stops_a_command_with_one_error_line(capsys, monkeypatch):
+    import time
+
+    import rotorbeam.io
+
+    def slow(path):  # stands for a search that runs too long
+        time.sleep(5.0)
+        raise AssertionError("the time limit did not stop the command")
+
+    monkeypatch.setattr(rotorbeam.io, "load_model", slow)
+    started = time.perf_counter()
+    for args in (["--timeout", "0.2", "show", MODEL], ["show", MODEL, "--timeout", "0.2"]):
+        status, out, err = run(capsys, *args)
+        assert status == 124 and out == ""
+        assert err.splitlines() == [
+            "error: show did not finish within 0.2 s (--timeout): ask for fewer speeds, "
+            "modes or samples, or a longer --timeout"
+        ]
+    assert time.perf_counter() - started < 4.0  # both stopped long before the sleep ended
+
+
+def test_timeout_must_be_a_number_of_seconds(capsys):
+    for value in ("-1", "nan", "soon"):
+        with pytest.raises(SystemExit) as caught:
+            main(["show", MODEL, "--timeout", value])
+        assert caught.value.code == 2
+        assert "give a number of seconds >= 0" in capsys.readouterr().err
+
+
+def test_timeout_zero_means_no_limit(capsys):
+    status, out, _ = run(capsys, "show", MODEL, "--timeout", "0")
+    assert status == 0 and out

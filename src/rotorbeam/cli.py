@@ -9,10 +9,13 @@ stays in rad/s); every JSON document carries a ``"units"`` object.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import math
 import os
+import signal
 import sys
+import threading
 import time
 import traceback
 import warnings
@@ -1077,6 +1080,62 @@ def _debug(p: argparse.ArgumentParser, default: object) -> None:
         default=default,
         help="show the traceback of a failure",
     )
+    p.add_argument(
+        "--timeout",
+        type=_seconds,
+        default=default if default is argparse.SUPPRESS else DEFAULT_TIMEOUT,
+        metavar="SECONDS",
+        help=f"stop with an error after this long (default {DEFAULT_TIMEOUT:g} s; 0: no limit)",
+    )
+
+
+#: Wall-clock limit of one command, s: every search is bounded on its own (capped model
+#: sizes, iterations and eigenvalue counts), and this stops whatever still runs too long.
+DEFAULT_TIMEOUT = 1800.0
+
+
+class _Timeout(Exception):
+    """Raised in the main thread when the command's wall-clock limit has passed."""
+
+
+def _seconds(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not (math.isfinite(value) and value >= 0.0):
+        raise argparse.ArgumentTypeError(
+            f"--timeout {text!r}: give a number of seconds >= 0 (0: no limit)"
+        )
+    return value
+
+
+@contextlib.contextmanager
+def _time_limit(seconds: float):
+    """Raise :class:`_Timeout` after ``seconds`` of wall-clock time (0: no limit).
+
+    Uses the interval timer of Unix; where there is none (Windows) or outside the
+    main thread, the command runs without a limit.
+    """
+    usable = (
+        seconds > 0.0
+        and hasattr(signal, "setitimer")
+        and threading.current_thread() is threading.main_thread()
+    )
+    if not usable:
+        yield
+        return
+
+    def expire(signum, frame):
+        raise _Timeout
+
+    previous = signal.signal(signal.SIGALRM, expire)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0.0)
+        signal.signal(signal.SIGALRM, previous)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -1277,10 +1336,18 @@ def main(argv: Sequence[str] | None = None) -> int:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", RotorbeamWarning)
             try:
-                args.run(args)
+                with _time_limit(args.timeout):
+                    args.run(args)
                 sys.stdout.flush()
             finally:
                 _print_warnings(caught)
+    except _Timeout:
+        print(
+            f"error: {args.command} did not finish within {args.timeout:g} s (--timeout): "
+            "ask for fewer speeds, modes or samples, or a longer --timeout",
+            file=sys.stderr,
+        )
+        return 124  # as timeout(1) reports it
     except BrokenPipeError:
         _quiet_stdout()
         return 141  # 128 + SIGPIPE, as the shell reports a command killed by a broken pipe
