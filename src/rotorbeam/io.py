@@ -65,6 +65,7 @@ interpolated by PCHIP; outside they are held at the end rows, with a warning.
     modes = 4
     operating_range = [300.0, 350.0]  # rad/s
     allowable_stress = 410e6      # Pa
+    units = "rpm,um,pk-pk"        # tables for people: see rotorbeam.display
 
 Every error names the field the way the file does (``segments[3].diameter``),
 the value and what is allowed. Tables and array items are numbered from 1, as a person
@@ -109,7 +110,14 @@ _BEARING_REQUIRED = {"x"}
 _BEARING_COEFFICIENTS = {"k", "c", "table", *COEFFICIENT_KEYS}
 _BEARING = _BEARING_REQUIRED | _BEARING_COEFFICIENTS | {"speeds", "allow_negative", "name"}
 _BARE_KEY = re.compile(r"[A-Za-z0-9_-]{1,60}")
-_ANALYSIS = {"speed_range", "speed_points", "modes", "operating_range", "allowable_stress"}
+_ANALYSIS = {
+    "speed_range",
+    "speed_points",
+    "modes",
+    "operating_range",
+    "allowable_stress",
+    "units",
+}
 
 
 def load_model(path: str | Path) -> Rotor:
@@ -443,6 +451,8 @@ def dump_model(rotor: Rotor) -> str:
         for key in ("speed_range", "speed_points", "modes", "operating_range", "allowable_stress")
         if getattr(analysis, key) is not None and getattr(analysis, key) != getattr(defaults, key)
     ]
+    if analysis.units != defaults.units:
+        extra.append(f"units = {_toml_value(analysis.units.spec)}")
     if extra:
         lines += ["", "[analysis]"] + extra
     return "\n".join(lines) + "\n"

@@ -18,6 +18,7 @@ from typing import Literal, get_args
 
 import numpy as np
 
+from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, field_error
 
 __all__ = [
@@ -660,6 +661,10 @@ class Analysis:
         Operating spin-speed range, rad/s, for the separation margins.
     allowable_stress : float or None
         Allowable reduced (von Mises) stress amplitude, Pa.
+    units : DisplayUnits or str
+        Units of the report's tables for people (speeds, amplitudes, 0-peak or
+        peak-to-peak, phases), e.g. ``"rpm,um,pk-pk"``: see
+        :mod:`rotorbeam.display`. The numbers stay SI everywhere else.
     """
 
     speed_range: tuple[float, float] | None = None
@@ -667,8 +672,10 @@ class Analysis:
     modes: int = 4
     operating_range: tuple[float, float] | None = None
     allowable_stress: float | None = None
+    units: DisplayUnits = field(default_factory=DisplayUnits)
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "units", parse_units(self.units, field="units"))
         for name in ("speed_range", "operating_range"):
             value = getattr(self, name)
             if value is None:

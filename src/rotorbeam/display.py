@@ -1,0 +1,179 @@
+"""Units for people: the speeds, amplitudes and phases of tables and reports.
+
+Everything inside rotorbeam is SI (rad/s, m, rad) and so is every JSON document;
+only what a person reads is converted, here and nowhere else. A choice is written
+as comma-separated words, one per quantity, in any order (the same text on the
+command line, ``--units rpm,um,pk-pk``, and in a model's ``[analysis]`` table,
+``units = "rpm,um,pk-pk"``):
+
+- speeds and frequencies: ``rad/s`` (default), ``rpm`` or ``Hz``;
+- amplitudes: ``m`` (default), ``mm``, ``um`` (also ``µm``) or ``mil`` (1/1000 in);
+- how an amplitude is measured: ``0-pk`` (default: the orbit's semi-major axis, or
+  the radius of a circular orbit) or ``pk-pk`` (twice that: the peak-to-peak
+  reading of a probe along the major axis);
+- phases: ``deg`` (default) or ``rad``.
+
+>>> units = parse_units("rpm,um,pk-pk")
+>>> units.speed_label("speed")
+'speed [rpm]'
+>>> round(float(units.amplitude(1e-6)), 12)
+2.0
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from rotorbeam.errors import field_error
+
+__all__ = [
+    "AMPLITUDE_UNITS",
+    "DisplayUnits",
+    "MEASURES",
+    "PHASE_UNITS",
+    "SPEED_UNITS",
+    "parse_units",
+]
+
+SpeedUnit = Literal["rad/s", "rpm", "Hz"]
+AmplitudeUnit = Literal["m", "mm", "um", "mil"]
+Measure = Literal["0-pk", "pk-pk"]
+PhaseUnit = Literal["deg", "rad"]
+
+#: SI value of one unit of speed or frequency, rad/s.
+SPEED_UNITS: dict[str, float] = {"rad/s": 1.0, "rpm": 2.0 * math.pi / 60.0, "Hz": 2.0 * math.pi}
+#: SI value of one unit of amplitude, m (1 mil = 0.001 in = 25.4 um, exactly).
+AMPLITUDE_UNITS: dict[str, float] = {"m": 1.0, "mm": 1e-3, "um": 1e-6, "mil": 25.4e-6}
+#: Reading of a 0-peak amplitude: 0-peak itself, or peak-to-peak (twice it).
+MEASURES: dict[str, float] = {"0-pk": 1.0, "pk-pk": 2.0}
+#: SI value of one unit of phase, rad.
+PHASE_UNITS: dict[str, float] = {"deg": math.pi / 180.0, "rad": 1.0}
+
+_SPELLINGS: dict[str, tuple[str, str]] = {
+    **{name.lower(): ("speed", name) for name in SPEED_UNITS},
+    "rad/sec": ("speed", "rad/s"),
+    **{name: ("amplitude", name) for name in AMPLITUDE_UNITS},
+    "µm": ("amplitude", "um"),
+    "μm": ("amplitude", "um"),
+    "mils": ("amplitude", "mil"),
+    "0-pk": ("measure", "0-pk"),
+    "0-peak": ("measure", "0-pk"),
+    "pk": ("measure", "0-pk"),
+    "pk-pk": ("measure", "pk-pk"),
+    "peak-to-peak": ("measure", "pk-pk"),
+    "pp": ("measure", "pk-pk"),
+    "deg": ("phase", "deg"),
+    "degrees": ("phase", "deg"),
+    "rad": ("phase", "rad"),
+}
+_ALLOWED = "rad/s, rpm or Hz; m, mm, um or mil; 0-pk or pk-pk; deg or rad"
+
+
+@dataclass(frozen=True)
+class DisplayUnits:
+    """The units a person reads speeds, amplitudes and phases in.
+
+    Parameters
+    ----------
+    speed : {"rad/s", "rpm", "Hz"}
+        Unit of spin speeds and whirl frequencies.
+    amplitude : {"m", "mm", "um", "mil"}
+        Unit of displacement amplitudes.
+    measure : {"0-pk", "pk-pk"}
+        0-peak (the orbit's semi-major axis) or peak-to-peak (twice it).
+    phase : {"deg", "rad"}
+        Unit of phase angles.
+    """
+
+    speed: SpeedUnit = "rad/s"
+    amplitude: AmplitudeUnit = "m"
+    measure: Measure = "0-pk"
+    phase: PhaseUnit = "deg"
+
+    def __post_init__(self) -> None:
+        for name, table in (
+            ("speed", SPEED_UNITS),
+            ("amplitude", AMPLITUDE_UNITS),
+            ("measure", MEASURES),
+            ("phase", PHASE_UNITS),
+        ):
+            value = getattr(self, name)
+            if value not in table:
+                raise field_error(
+                    f"units.{name}", f"must be one of {', '.join(table)}", value=value
+                )
+
+    # --- conversions: SI value in, displayed value out -----------------------
+
+    def speed_value(self, values: object) -> np.ndarray:
+        """Speeds or frequencies, rad/s, in :attr:`speed` units."""
+        return np.asarray(values, dtype=float) / SPEED_UNITS[self.speed]
+
+    def amplitude_value(self, values: object) -> np.ndarray:
+        """0-peak amplitudes, m, in :attr:`amplitude` units as :attr:`measure`."""
+        return np.asarray(values, dtype=float) * (
+            MEASURES[self.measure] / AMPLITUDE_UNITS[self.amplitude]
+        )
+
+    def phase_value(self, values: object) -> np.ndarray:
+        """Phase angles, rad, in :attr:`phase` units."""
+        return np.asarray(values, dtype=float) / PHASE_UNITS[self.phase]
+
+    # --- headers -------------------------------------------------------------
+
+    @property
+    def amplitude_unit(self) -> str:
+        """The amplitude unit and measure, as a header shows them: ``um pk-pk``."""
+        return f"{self.amplitude} {self.measure}"
+
+    def speed_label(self, name: str) -> str:
+        """``name [unit]`` for a speed or frequency column."""
+        return f"{name} [{self.speed}]"
+
+    def amplitude_label(self, name: str) -> str:
+        """``name [unit measure]`` for an amplitude column."""
+        return f"{name} [{self.amplitude_unit}]"
+
+    def phase_label(self, name: str) -> str:
+        """``name [unit]`` for a phase column."""
+        return f"{name} [{self.phase}]"
+
+    @property
+    def spec(self) -> str:
+        """The choice written back as :func:`parse_units` reads it."""
+        return f"{self.speed},{self.amplitude},{self.measure},{self.phase}"
+
+    @property
+    def is_default(self) -> bool:
+        """True for rad/s, m, 0-pk and deg."""
+        return self == DisplayUnits()
+
+
+def parse_units(text: object, *, field: str = "units") -> DisplayUnits:
+    """Read a choice of display units: ``"rpm,um,pk-pk"`` (see the module's doc).
+
+    A quantity not named keeps its default. An unknown word or a quantity named
+    twice is a :class:`~rotorbeam.errors.RotorbeamError` naming ``field``.
+    """
+    if isinstance(text, DisplayUnits):
+        return text
+    if not isinstance(text, str):
+        raise field_error(field, f"must be a string of units ({_ALLOWED})", value=text)
+    chosen: dict[str, str] = {}
+    for word in (w.strip() for w in text.split(",")):
+        if not word:
+            continue
+        key = word if word in ("µm", "μm") else word.lower()
+        if key not in _SPELLINGS:
+            raise field_error(field, f"unknown unit {word!r}; allowed: {_ALLOWED}", value=text)
+        quantity, unit = _SPELLINGS[key]
+        if quantity in chosen and chosen[quantity] != unit:
+            raise field_error(
+                field, f"gives the {quantity} twice ({chosen[quantity]}, {unit})", value=text
+            )
+        chosen[quantity] = unit
+    return DisplayUnits(**chosen)
