@@ -16,7 +16,7 @@ command line, ``--units rpm,um,pk-pk``, and in a model's ``[analysis]`` table,
 >>> units = parse_units("rpm,um,pk-pk")
 >>> units.speed_label("speed")
 'speed [rpm]'
->>> round(float(units.amplitude(1e-6)), 12)
+>>> round(float(units.amplitude_value(1e-6)), 12)
 2.0
 """
 
