@@ -18,8 +18,18 @@ stations and fields (:mod:`rotorbeam.layout`) -> exact field solution
 """
 
 from rotorbeam.analysis import (
+    Campbell,
+    Characteristic,
+    CriticalSpeedMap,
+    CriticalSpeeds,
+    Level1Stability,
     Machine,
+    ModeShape,
+    ResonancePeaks,
+    SeparationMargins,
     Stage,
+    Whirl,
+    WhirlSet,
     anticipated_cross_coupling,
     campbell,
     characteristic,
@@ -36,15 +46,38 @@ from rotorbeam.analysis import (
     unbalance_response,
     whirl_frequencies,
 )
+from rotorbeam.analysis.api684 import Check, ModeChecks
+from rotorbeam.analysis.campbell import Crossing
+from rotorbeam.analysis.ucs import MapIntersection
+from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.io import dump_model, load_model, parse_model
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Analysis, Bearing, Disk, Material, Rotor, Segment
-from rotorbeam.results import ShaftResponse, StressDistribution
+from rotorbeam.results import RootCount, ShaftResponse, StressDistribution
 
 __version__ = "0.1.0"
 
 __all__ = [
+    # results (rotorbeam.results and the analyses' result types)
+    "Campbell",
+    "Characteristic",
+    "Check",
+    "CriticalSpeedMap",
+    "CriticalSpeeds",
+    "Crossing",
+    "Level1Stability",
+    "MapIntersection",
+    "ModeChecks",
+    "ModeShape",
+    "ResonancePeaks",
+    "RootCount",
+    "SeparationMargins",
+    "Whirl",
+    "WhirlSet",
+    # output units
+    "DisplayUnits",
+    "parse_units",
     "Machine",
     "Stage",
     "anticipated_cross_coupling",
@@ -78,3 +111,7 @@ __all__ = [
     "shaft_stresses",
     "unbalance_response",
 ]
+
+from rotorbeam import aliases as _aliases  # noqa: E402  (after every result type exists)
+
+_aliases.install()

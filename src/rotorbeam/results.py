@@ -2,22 +2,52 @@
 
 Every array is in SI units (m, rad, N, N m, Pa, rad/s); the attribute docs say
 which. Results compute nothing but simple derived quantities (magnitudes,
-phases, decibels); the physics lives in :mod:`rotorbeam.analysis`.
+phases, decibels); the physics lives in :mod:`rotorbeam.analysis`. Each is
+also data (:mod:`rotorbeam.tabular`): ``to_dataframe()``, ``to_xarray()``,
+``save(path)`` and a short ``repr``.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
 from rotorbeam.errors import plain
+from rotorbeam.tabular import DataSpec, Tabular, Variable
 
-__all__ = ["ShaftResponse", "StressDistribution"]
+__all__ = ["RootCount", "ShaftResponse", "StressDistribution"]
 
 
-@dataclass(frozen=True)
-class ShaftResponse:
+class RootCount(NamedTuple):
+    """How complete a root search is: roots ``found`` against the ``expected`` count.
+
+    ``expected`` comes from an independent count over the same region (the argument
+    principle, or the finite-element model's count); ``(-1, -1)`` when not checked.
+    A tuple, so ``found, expected = result.root_count`` works.
+    """
+
+    found: int
+    expected: int
+
+    @property
+    def complete(self) -> bool:
+        """True if every root expected was found."""
+        return self.found == self.expected
+
+
+def _positions(x: np.ndarray, side: np.ndarray) -> dict[str, Variable]:
+    """The ``position`` dimension (numbered from 1) with its ``x`` and ``side``."""
+    return {
+        "position": Variable(("position",), np.arange(1, x.size + 1), "1", "position number"),
+        "x": Variable(("position",), x, "m", "axial position"),
+        "side": Variable(("position",), side, "1", "-1 left of a station, +1 right, 0 inside"),
+    }
+
+
+@dataclass(frozen=True, repr=False)
+class ShaftResponse(Tabular):
     """Complex harmonic response at positions along the shaft, over spin speeds.
 
     Attributes
@@ -134,6 +164,48 @@ class ShaftResponse:
         with np.errstate(divide="ignore", invalid="ignore"):
             return 20.0 * np.log10(amplitude / peak)
 
+    def _data(self) -> DataSpec:
+        both = ("speed", "position")
+        data = {
+            "amplitude": Variable(both, self.amplitude, "m", "semi-major axis of the orbit, 0-pk"),
+            "phase": Variable(both, self.phase, "rad", "arg W of the forward component"),
+        }
+        for name, unit, what in (
+            ("W", "m", "displacement"),
+            ("Psi", "rad", "slope"),
+            ("Q", "N", "shear force"),
+            ("M", "N m", "bending moment"),
+        ):
+            data[name] = Variable(both, self.W if name == "W" else getattr(self, name), unit, what)
+            data[f"{name}_backward"] = Variable(
+                both, getattr(self, f"{name}_backward"), unit, f"{what}, backward component"
+            )
+        data["condition"] = Variable(("speed",), self.condition, "1", "condition number")
+        headline = ""
+        if self.amplitude.size:
+            k, p = np.unravel_index(int(np.argmax(self.amplitude)), self.amplitude.shape)
+            headline = (
+                f"largest amplitude {self.amplitude[k, p]:.4g} m at {self.speed[k]:.6g} rad/s, "
+                f"x = {self.x[p]:.4g} m"
+            )
+        return DataSpec(
+            title=f"unbalance response ({self.direction} whirl)",
+            dims=both,
+            coords={"speed": Variable(("speed",), self.speed, "rad/s", "spin speed")}
+            | _positions(self.x, self.side),
+            data=data,
+            attrs={"direction": self.direction, "solver": self.solver},
+            headline=headline,
+        )
+
+    def plot(self, labels: object = None, **options: object):
+        """Bode plot of every position (:func:`rotorbeam.plotting.bode_figure`)."""
+        from rotorbeam.plotting import bode_figure
+
+        if labels is None:
+            labels = [f"x = {x:.4g} m" for x in self.x]
+        return bode_figure(self, labels, **options)
+
     def index(self, x: float, *, side: int = 1) -> int:
         """Column of position ``x`` (m); at a station, ``side`` picks -1 left or +1 right."""
         matches = np.flatnonzero(np.isclose(self.x, x, rtol=0.0, atol=1e-12 * max(1.0, abs(x))))
@@ -145,8 +217,8 @@ class ShaftResponse:
         return int(pick[0] if pick.size else matches[0])
 
 
-@dataclass(frozen=True)
-class StressDistribution:
+@dataclass(frozen=True, repr=False)
+class StressDistribution(Tabular):
     """Stress amplitudes along the shaft at one spin speed (the paper's eq. 19).
 
     Attributes
@@ -197,3 +269,33 @@ class StressDistribution:
     def x_max(self) -> float:
         """Where the largest reduced stress occurs, m."""
         return float(self.x[int(np.argmax(self.reduced))])
+
+    def _data(self) -> DataSpec:
+        along = ("position",)
+        data = {
+            name: Variable(along, getattr(self, name), unit, what)
+            for name, unit, what in (
+                ("deflection", "m", "largest deflection"),
+                ("moment", "N m", "largest bending moment"),
+                ("shear", "N", "largest shear force"),
+                ("sigma", "Pa", "largest bending stress"),
+                ("tau", "Pa", "largest average shear stress"),
+                ("reduced", "Pa", "largest reduced (von Mises) stress"),
+            )
+        }
+        return DataSpec(
+            title=f"stress amplitudes at {self.speed:.6g} rad/s ({self.direction} whirl)",
+            dims=along,
+            coords=_positions(self.x, self.side),
+            data=data,
+            attrs={"speed": self.speed, "direction": self.direction, "solver": self.solver},
+            headline=(
+                f"largest reduced stress {self.max_reduced / 1e6:.4g} MPa at x = {self.x_max:.4g} m"
+            ),
+        )
+
+    def plot(self, rotor, *, title: str = "", **options: object):
+        """Stresses along the shaft (:func:`rotorbeam.plotting.stress_figure`)."""
+        from rotorbeam.plotting import stress_figure
+
+        return stress_figure([self], [title or f"{self.speed:.6g} rad/s"], rotor, **options)

@@ -31,6 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rotorbeam.errors import RotorbeamError, field_error
+from rotorbeam.tabular import DataSpec, Tabular, Variable
 
 __all__ = [
     "CLAUSES",
@@ -352,8 +353,8 @@ def required_separation_margin(
     return np.where(np.isnan(af), np.nan, required)
 
 
-@dataclass(frozen=True)
-class SeparationMargins:
+@dataclass(frozen=True, repr=False)
+class SeparationMargins(Tabular):
     """Separation margins of resonance peaks from the operating range.
 
     Attributes
@@ -386,6 +387,25 @@ class SeparationMargins:
     min_speed: float
     mcs: float
     clause: str = CLAUSES["separation margin"]
+
+    def _data(self) -> DataSpec:
+        along = ("peak",)
+        fails = sum(1 for s in self.status if s == "fail")
+        return DataSpec(
+            title="API 684 separation margins",
+            dims=along,
+            coords={"peak": Variable(along, np.arange(1, self.speed.size + 1), "1", "peak")},
+            data={
+                "speed": Variable(along, self.speed, "rad/s", "peak speed N_c"),
+                "amplification_factor": Variable(along, self.amplification_factor, "1", "AF"),
+                "location": Variable(along, np.array(self.location, dtype=str), "", "where"),
+                "required": Variable(along, self.required, "%", "required margin"),
+                "actual": Variable(along, self.actual, "%", "actual margin"),
+                "status": Variable(along, np.array(self.status, dtype=str), "", "result"),
+            },
+            attrs={"min_speed": self.min_speed, "mcs": self.mcs, "clause": self.clause},
+            headline=f"{self.speed.size} peak(s), {fails} failing",
+        )
 
 
 def separation_margins(
@@ -623,8 +643,8 @@ class Check:
     note: str = ""
 
 
-@dataclass(frozen=True)
-class ModeChecks:
+@dataclass(frozen=True, repr=False)
+class ModeChecks(Tabular):
     """The checks of one resonance (forward critical speed), rad/s.
 
     Attributes
@@ -642,6 +662,34 @@ class ModeChecks:
     speed: float
     probe: float
     checks: tuple[Check, ...]
+
+    def _data(self) -> DataSpec:
+        along = ("check",)
+        checks = self.checks
+
+        def column(name: str, dtype) -> np.ndarray:
+            values = [getattr(c, name) for c in checks]
+            if dtype is float:
+                values = [np.nan if v is None else v for v in values]
+            return np.array(values, dtype=dtype)
+
+        fails = sum(1 for c in checks if c.status == "fail")
+        return DataSpec(
+            title=f"API checks of mode {self.mode} ({self.speed:.6g} rad/s)",
+            dims=along,
+            coords={"check": Variable(along, column("number", int), "1", "check number")},
+            data={
+                "name": Variable(along, column("name", str), "", "check"),
+                "value": Variable(along, column("value", float), "", "value (unit column)"),
+                "limit": Variable(along, column("limit", float), "", "limit (unit column)"),
+                "unit": Variable(along, column("unit", str), "", "unit of value and limit"),
+                "clause": Variable(along, column("clause", str), "", "where it comes from"),
+                "status": Variable(along, column("status", str), "", "result"),
+                "note": Variable(along, column("note", str), "", "note"),
+            },
+            attrs={"mode": self.mode, "speed": self.speed, "probe": self.probe},
+            headline=f"{len(checks)} checks, {fails} failing",
+        )
 
 
 def api684_checks(

@@ -30,6 +30,7 @@ from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName
+from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 
 __all__ = ["Campbell", "Crossing", "campbell"]
 
@@ -65,8 +66,8 @@ class Crossing:
     log_dec: float
 
 
-@dataclass(frozen=True)
-class Campbell:
+@dataclass(frozen=True, repr=False)
+class Campbell(Tabular):
     """Whirl roots over spin speed.
 
     Attributes
@@ -122,6 +123,61 @@ class Campbell:
     def damping_ratio(self) -> np.ndarray:
         """``Im omega / |omega|``, shape (S, B)."""
         return self.eigenvalue.imag / np.abs(self.eigenvalue)
+
+    def _data(self) -> DataSpec:
+        grid = ("speed", "branch")
+        branches = len(self.direction)
+        data = {
+            "eigenvalue": Variable(grid, self.eigenvalue, "rad/s", "whirl root omega"),
+            "frequency": Variable(grid, self.frequency, "rad/s", "damped natural frequency"),
+            "log_dec": Variable(grid, self.log_dec, "1", "logarithmic decrement"),
+            "damping_ratio": Variable(grid, self.damping_ratio, "1", "damping ratio"),
+            "unstable": Variable(grid, self.unstable, "1", "negative log decrement"),
+        }
+        if self.whirl is not None:
+            data["whirl"] = Variable(grid, np.asarray(self.whirl, dtype=str), "", "whirl there")
+        if self.forward_share is not None:
+            data["forward_share"] = Variable(
+                grid, self.forward_share, "1", "forward share of the shaft's kinetic energy"
+            )
+        along = ("crossing",)
+        c = self.crossings
+        data["crossing_branch"] = Variable(
+            along, np.array([x.branch + 1 for x in c], dtype=int), "1", "branch number"
+        )
+        data["crossing_direction"] = Variable(
+            along, np.array([x.direction for x in c], dtype=str), "", "whirl direction"
+        )
+        data["crossing_speed"] = Variable(
+            along, np.array([x.speed for x in c], dtype=float), "rad/s", "critical speed"
+        )
+        data["crossing_log_dec"] = Variable(
+            along, np.array([x.log_dec for x in c], dtype=float), "1", "log decrement there"
+        )
+        unstable = int(np.count_nonzero(self.unstable))
+        return DataSpec(
+            title="Campbell diagram",
+            dims=grid,
+            coords={
+                "speed": Variable(("speed",), self.speed, "rad/s", "spin speed"),
+                "branch": Variable(("branch",), np.arange(1, branches + 1), "1", "branch number"),
+                "direction": Variable(
+                    ("branch",), np.array(self.direction, dtype=str), "", "branch direction"
+                ),
+                "crossing": Variable(along, np.arange(1, len(c) + 1), "1", "crossing number"),
+            },
+            data=data,
+            headline=(
+                f"{branches} branches; 1X crossings at {listing([x.speed for x in c], 'rad/s')}"
+                + (f"; {unstable} unstable point(s)" if unstable else "")
+            ),
+        )
+
+    def plot(self, **options: object):
+        """The Campbell diagram (:func:`rotorbeam.plotting.campbell_figure`)."""
+        from rotorbeam.plotting import campbell_figure
+
+        return campbell_figure(self, **options)
 
 
 def _speeds(speeds: object) -> np.ndarray:

@@ -27,19 +27,20 @@ from rotorbeam._threads import single_blas_thread
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName, solve
+from rotorbeam.tabular import DataSpec, Tabular, Variable
 
 __all__ = ["Characteristic", "characteristic"]
 
 
-@dataclass(frozen=True)
-class Characteristic:
+@dataclass(frozen=True, repr=False)
+class Characteristic(Tabular):
     """Values of ``Delta`` at a batch of points.
 
     Attributes
     ----------
     omega : ndarray of complex, shape (N,)
         Whirl frequencies, rad/s.
-    spin : ndarray, shape (N,)
+    speed : ndarray, shape (N,)
         Spin speeds, rad/s.
     log_abs : ndarray, shape (N,)
         ``ln |Delta|`` of the finite, scaled ``Delta``.
@@ -50,7 +51,7 @@ class Characteristic:
     """
 
     omega: np.ndarray
-    spin: np.ndarray
+    speed: np.ndarray
     log_abs: np.ndarray
     phase: np.ndarray
     log_scale: np.ndarray
@@ -65,6 +66,22 @@ class Characteristic:
     def log_si(self) -> np.ndarray:
         """``ln Delta_SI`` with its imaginary part the phase angle in (-pi, pi]."""
         return self.log_abs + self.log_scale + 1j * np.angle(self.phase)
+
+    def _data(self) -> DataSpec:
+        point = ("point",)
+        return DataSpec(
+            title="characteristic determinant Delta",
+            dims=point,
+            coords={"point": Variable(point, np.arange(1, self.omega.size + 1), "1", "point")},
+            data={
+                "omega": Variable(point, self.omega, "rad/s", "whirl frequency"),
+                "speed": Variable(point, self.speed, "rad/s", "spin speed"),
+                "log_abs": Variable(point, self.log_abs, "1", "ln |Delta|, scaled"),
+                "phase": Variable(point, self.phase, "1", "Delta / |Delta|"),
+                "log_scale": Variable(point, self.log_scale, "1", "ln of the SI scale"),
+            },
+            headline=f"smallest ln |Delta| {np.min(self.log_abs):.6g}" if self.omega.size else "",
+        )
 
 
 @single_blas_thread
@@ -105,7 +122,7 @@ def characteristic(
     log_abs, phase, log_scale = (np.concatenate(values) for values in zip(*parts, strict=True))
     return Characteristic(
         omega=omega,
-        spin=np.array(spin),
+        speed=np.array(spin),
         log_abs=log_abs,
         phase=phase,
         log_scale=log_scale,

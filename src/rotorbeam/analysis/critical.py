@@ -37,7 +37,9 @@ from rotorbeam.errors import RotorbeamError, RotorbeamWarning, plain
 from rotorbeam.field import field_solution
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
+from rotorbeam.results import RootCount
 from rotorbeam.solvers import SolverName
+from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 
 __all__ = ["CriticalSpeeds", "Method", "critical_speeds", "damped_synchronous_roots"]
 
@@ -59,8 +61,8 @@ MAX_MOVE = 0.1
 SEED_OFFSETS = np.array([3e-4, 3e-3, 3e-2])
 
 
-@dataclass(frozen=True)
-class CriticalSpeeds:
+@dataclass(frozen=True, repr=False)
+class CriticalSpeeds(Tabular):
     """Critical speeds of a rotor, forward and backward.
 
     Attributes
@@ -74,9 +76,10 @@ class CriticalSpeeds:
         The reading used: ``"undamped"``, ``"damped"``, ``"peak"`` or ``"min-delta"``.
     shaft_gyroscopic : bool
         Whether the shaft's gyroscopic moment was included.
-    checked : dict
-        For each direction, ``(found, expected)``: roots found by the exact search
-        and the finite-element count for the same interval.
+    root_count : dict of str to RootCount
+        For each direction (``"all"`` for anisotropic supports), ``(found,
+        expected)``: roots found by the exact search and the finite-element count
+        for the same interval.
     warnings : tuple of str
         Anything that needs the user's attention, in plain words.
     """
@@ -87,7 +90,7 @@ class CriticalSpeeds:
     backward_log_dec: np.ndarray | None
     method: str
     shaft_gyroscopic: bool
-    checked: dict
+    root_count: dict
     warnings: tuple[str, ...] = ()
 
     def direction(self, name: str) -> np.ndarray:
@@ -97,6 +100,53 @@ class CriticalSpeeds:
     def log_dec(self, name: str) -> np.ndarray | None:
         """The log decrements of one direction (None unless damped)."""
         return self.forward_log_dec if name == "forward" else self.backward_log_dec
+
+    def _data(self) -> DataSpec:
+        names = ("forward", "backward")
+        sizes = np.array([self.forward.size, self.backward.size])
+        size = int(sizes.max())
+        keep = np.arange(size)[None, :] < sizes[:, None]
+
+        def padded(rows) -> np.ndarray:
+            out = np.full((2, size), np.nan)
+            for k, row in enumerate(rows):
+                out[k, : row.size] = row
+            return out
+
+        both = ("direction", "mode")
+        data = {
+            "critical_speed": Variable(
+                both, padded([self.forward, self.backward]), "rad/s", "critical speed"
+            )
+        }
+        if self.forward_log_dec is not None:
+            data["log_dec"] = Variable(
+                both,
+                padded([self.forward_log_dec, self.backward_log_dec]),
+                "1",
+                "logarithmic decrement",
+            )
+        gyro = "included" if self.shaft_gyroscopic else "neglected"
+        return DataSpec(
+            title=f"critical speeds ({self.method}; shaft gyroscopic moment {gyro})",
+            dims=both,
+            coords={
+                "direction": Variable(("direction",), np.array(names), "", "whirl direction"),
+                "mode": Variable(("mode",), np.arange(1, size + 1), "1", "mode number"),
+            },
+            data=data,
+            attrs={
+                "method": self.method,
+                "shaft_gyroscopic": self.shaft_gyroscopic,
+                **{f"roots_found_{d}": count.found for d, count in self.root_count.items()},
+                **{f"roots_expected_{d}": count.expected for d, count in self.root_count.items()},
+            },
+            headline=(
+                f"forward {listing(self.forward, 'rad/s')}; "
+                f"backward {listing(self.backward, 'rad/s')}"
+            ),
+            keep=keep,
+        )
 
 
 def _synchronous_values(lay: Layout, solver: SolverName):
@@ -624,7 +674,7 @@ def critical_speeds(
         backward_log_dec=log_decs["backward"],
         method=method,
         shaft_gyroscopic=rotor.shaft_gyroscopic,
-        checked=checked,
+        root_count={d: RootCount(*pair) for d, pair in checked.items()},
         warnings=tuple(notes),
     )
 
@@ -751,7 +801,7 @@ def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> Cri
         backward_log_dec=decs["backward"],
         method=method if rotor.nonconservative else "undamped",
         shaft_gyroscopic=rotor.shaft_gyroscopic,
-        checked=checked,
+        root_count={d: RootCount(*pair) for d, pair in checked.items()},
         warnings=tuple(notes),
     )
 

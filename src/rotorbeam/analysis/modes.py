@@ -28,15 +28,17 @@ from rotorbeam.analysis.response import backward_states_at, shaft_positions, sta
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
+from rotorbeam.results import _positions
 from rotorbeam.solvers import solve
+from rotorbeam.tabular import DataSpec, Tabular, Variable
 
 __all__ = ["ModeShape", "mode_shape", "shapes_at", "critical_mode_shapes"]
 
 NullMethod = Literal["svd", "natanson"]
 
 
-@dataclass(frozen=True)
-class ModeShape:
+@dataclass(frozen=True, repr=False)
+class ModeShape(Tabular):
     """A whirling mode shape along the shaft.
 
     Attributes
@@ -100,6 +102,52 @@ class ModeShape:
     def log_dec(self) -> float:
         """Logarithmic decrement ``2 pi Im omega / |Re omega|``."""
         return float(2 * np.pi * self.eigenvalue.imag / abs(self.eigenvalue.real))
+
+    @property
+    def frequency(self) -> float:
+        """Damped natural frequency ``|Re omega|``, rad/s."""
+        return float(abs(self.eigenvalue.real))
+
+    def _data(self) -> DataSpec:
+        along = ("position",)
+        data = {}
+        for name, unit, what in (
+            ("W", "1", "displacement, largest |W| = 1"),
+            ("Psi", "1/m", "slope per unit displacement"),
+            ("Q", "N/m", "shear force per unit displacement"),
+            ("M", "N m/m", "bending moment per unit displacement"),
+        ):
+            data[name] = Variable(along, getattr(self, name), unit, what)
+            backward = getattr(self, f"{name}_backward")
+            if backward is not None:
+                data[f"{name}_backward"] = Variable(along, backward, unit, f"{what}, backward")
+        return DataSpec(
+            title=f"{self.direction} mode shape at {self.speed:.6g} rad/s",
+            dims=along,
+            coords=_positions(self.x, self.side),
+            data=data,
+            attrs={
+                "direction": self.direction,
+                "speed": self.speed,
+                "eigenvalue_real": float(self.eigenvalue.real),
+                "eigenvalue_imag": float(self.eigenvalue.imag),
+                "frequency": self.frequency,
+                "log_dec": self.log_dec,
+                "method": self.method,
+                "residual": self.residual,
+                "forward_share": self.forward_share,
+            },
+            headline=(
+                f"whirl {self.frequency:.6g} rad/s, log dec {self.log_dec:.4g}, "
+                f"residual {self.residual:.2g}"
+            ),
+        )
+
+    def plot(self, rotor, **options: object):
+        """The shape along the shaft (:func:`rotorbeam.plotting.mode_shapes_figure`)."""
+        from rotorbeam.plotting import mode_shapes_figure
+
+        return mode_shapes_figure([self], rotor, **options)
 
 
 def _shapes(

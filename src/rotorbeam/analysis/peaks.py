@@ -24,6 +24,7 @@ from rotorbeam.analysis.roots import refine_brackets, zoom_maximum
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName
+from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 
 __all__ = ["ResonancePeaks", "peak_speeds", "resonance_peaks"]
 
@@ -35,8 +36,8 @@ DEFAULT_POINTS = 2001
 DEFAULT_REACH = 1.25
 
 
-@dataclass(frozen=True)
-class ResonancePeaks:
+@dataclass(frozen=True, repr=False)
+class ResonancePeaks(Tabular):
     """Resonance peaks of the unbalance response at one position, ascending in speed.
 
     Attributes
@@ -80,6 +81,37 @@ class ResonancePeaks:
 
     def __len__(self) -> int:
         return int(self.speed.size)
+
+    def _data(self) -> DataSpec:
+        along = ("peak",)
+        half = np.asarray(self.half_power, dtype=float).reshape(-1, 2)
+        return DataSpec(
+            title=f"resonance peaks at x = {self.x:.6g} m ({self.direction} whirl)",
+            dims=along,
+            coords={"peak": Variable(along, np.arange(1, len(self) + 1), "1", "peak number")},
+            data={
+                "speed": Variable(along, self.speed, "rad/s", "peak speed N_c"),
+                "amplitude": Variable(along, self.amplitude, "m", "peak amplitude, 0-pk"),
+                "half_power_low": Variable(along, half[:, 0], "rad/s", "half-power speed N1"),
+                "half_power_high": Variable(along, half[:, 1], "rad/s", "half-power speed N2"),
+                "amplification_factor": Variable(
+                    along, self.amplification_factor, "1", "AF = N_c / (N2 - N1)"
+                ),
+                "critical_speed": Variable(
+                    along, self.critical_speed, "rad/s", "damped critical speed"
+                ),
+                "log_dec": Variable(along, self.log_dec, "1", "its log decrement"),
+            },
+            attrs={
+                "x": self.x,
+                "speed_range": np.asarray(self.speed_range, dtype=float),
+                "direction": self.direction,
+            },
+            headline=(
+                f"peaks at {listing(self.speed, 'rad/s')}; "
+                f"AF {listing(self.amplification_factor, '')}"
+            ),
+        )
 
 
 def _amplitude_function(rotor: Rotor, at: float, direction: str, solver: SolverName):

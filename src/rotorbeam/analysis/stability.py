@@ -25,6 +25,7 @@ from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.model import Bearing, Rotor
 from rotorbeam.solvers import SolverName
+from rotorbeam.tabular import DataSpec, Tabular, Variable
 
 __all__ = ["Level1Stability", "level1_stability", "with_cross_coupling"]
 
@@ -32,8 +33,8 @@ __all__ = ["Level1Stability", "level1_stability", "with_cross_coupling"]
 Q0_TOLERANCE = 1e-9
 
 
-@dataclass(frozen=True)
-class Level1Stability:
+@dataclass(frozen=True, repr=False)
+class Level1Stability(Tabular):
     """Log decrement of the first forward mode against the added cross-coupling.
 
     Attributes
@@ -83,6 +84,40 @@ class Level1Stability:
     min_ratio: float = 2.0
     min_log_dec: float = 0.1
     warnings: tuple[str, ...] = ()
+
+    def _data(self) -> DataSpec:
+        sweep, where = ("q",), ("position",)
+        attrs: dict[str, object] = {
+            "speed": self.speed,
+            "q_0": self.q_0,
+            "frequency_at_q_0": self.frequency_at_q_0,
+            "q_a": self.q_a,
+            "log_dec_at_q_a": self.log_dec_at_q_a,
+            "ratio": self.ratio,
+            "min_ratio": self.min_ratio,
+            "min_log_dec": self.min_log_dec,
+        }
+        names = {"Q_0/Q_A": "status_ratio", "delta_A": "status_log_dec_at_q_a"}
+        attrs.update({names.get(k, f"status_{k}"): v for k, v in self.status.items()})
+        headline = f"Q_0 = {self.q_0:.6g} N/m"
+        if self.q_a is not None:
+            headline += f", Q_A = {self.q_a:.6g} N/m, Q_0/Q_A = {self.ratio:.4g}"
+        return DataSpec(
+            title=f"API 617 Level I stability at {self.speed:.6g} rad/s",
+            dims=sweep,
+            coords={
+                "q": Variable(sweep, self.q, "N/m", "total cross-coupled stiffness"),
+                "position": Variable(where, np.arange(1, self.x.size + 1), "1", "position"),
+                "x": Variable(where, self.x, "m", "where the cross-coupling acts"),
+            },
+            data={
+                "log_dec": Variable(sweep, self.log_dec, "1", "first forward mode's log dec"),
+                "frequency": Variable(sweep, self.frequency, "rad/s", "its damped frequency"),
+                "weights": Variable(where, self.weights, "1", "share of Q at each position"),
+            },
+            attrs=attrs,
+            headline=headline,
+        )
 
 
 def with_cross_coupling(rotor: Rotor, q: float, x: Sequence[float], weights: Sequence[float]):

@@ -28,6 +28,7 @@ from rotorbeam.errors import RotorbeamError
 from rotorbeam.model import Bearing, Rotor
 from rotorbeam.solvers import SolverName
 from rotorbeam.supports import bearing_matrices
+from rotorbeam.tabular import DataSpec, Tabular, Variable
 
 __all__ = ["CriticalSpeedMap", "MapIntersection", "critical_speed_map", "on_stiffness"]
 
@@ -63,8 +64,8 @@ class MapIntersection:
     extrapolated: bool
 
 
-@dataclass(frozen=True)
-class CriticalSpeedMap:
+@dataclass(frozen=True, repr=False)
+class CriticalSpeedMap(Tabular):
     """Undamped critical speed map.
 
     Attributes
@@ -84,6 +85,45 @@ class CriticalSpeedMap:
     forward: np.ndarray
     intersections: tuple[MapIntersection, ...] = ()
     warnings: tuple[str, ...] = ()
+
+    def _data(self) -> DataSpec:
+        grid, along = ("stiffness", "mode"), ("intersection",)
+        cuts = self.intersections
+
+        def column(name: str, dtype) -> np.ndarray:
+            return np.array([getattr(c, name) for c in cuts], dtype=dtype)
+
+        lowest = self.forward[:, 0] if self.forward.size else np.zeros(0)
+        return DataSpec(
+            title="undamped critical speed map (forward)",
+            dims=grid,
+            coords={
+                "stiffness": Variable(("stiffness",), self.stiffness, "N/m", "support stiffness"),
+                "mode": Variable(
+                    ("mode",), np.arange(1, self.forward.shape[1] + 1), "1", "mode number"
+                ),
+                "intersection": Variable(along, np.arange(1, len(cuts) + 1), "1", "number"),
+            },
+            data={
+                "forward": Variable(grid, self.forward, "rad/s", "forward critical speed"),
+                "intersection_mode": Variable(along, column("mode", int), "1", "mode number"),
+                "intersection_bearing": Variable(along, column("bearing", str), "", "bearing"),
+                "intersection_axis": Variable(along, column("axis", str), "", "kyy or kzz"),
+                "intersection_speed": Variable(along, column("speed", float), "rad/s", "speed"),
+                "intersection_stiffness": Variable(
+                    along, column("stiffness", float), "N/m", "stiffness there"
+                ),
+                "intersection_extrapolated": Variable(
+                    along, column("extrapolated", bool), "1", "outside the bearing's table"
+                ),
+            },
+            headline=(
+                f"mode 1 from {np.nanmin(lowest):.6g} to {np.nanmax(lowest):.6g} rad/s"
+                if np.isfinite(lowest).any()
+                else "no critical speed found"
+            )
+            + (f"; {len(cuts)} intersection(s)" if cuts else ""),
+        )
 
 
 def on_stiffness(rotor: Rotor, k: float) -> Rotor:

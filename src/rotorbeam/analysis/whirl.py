@@ -29,7 +29,9 @@ from rotorbeam.analysis.roots import newton_log, winding_number
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, plain
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
+from rotorbeam.results import RootCount
 from rotorbeam.solvers import SolverName
+from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 
 __all__ = ["WhirlSet", "Whirl", "whirl_frequencies", "refine_whirl", "split_whirl"]
 
@@ -49,8 +51,49 @@ UNSTABLE = 1e-9
 SAME_ROOT = 1e-8
 
 
-@dataclass(frozen=True)
-class WhirlSet:
+def _set_variables(dims: tuple[str, ...], sets: list[WhirlSet]) -> dict[str, Variable]:
+    """The roots of several sets, one row each, padded with NaN to the longest."""
+    size = max([w.eigenvalue.size for w in sets] + [0])
+
+    def padded(values, dtype=float) -> np.ndarray:
+        out = np.full((len(sets), size), np.nan, dtype=dtype)
+        for row, v in enumerate(values):
+            out[row, : np.size(v)] = v
+        return out if len(dims) == 2 else out[0]
+
+    shares = [
+        np.full(w.eigenvalue.shape, np.nan) if w.forward_share is None else w.forward_share
+        for w in sets
+    ]
+    return {
+        "eigenvalue": Variable(
+            dims, padded([w.eigenvalue for w in sets], complex), "rad/s", "whirl root omega"
+        ),
+        "frequency": Variable(
+            dims,
+            padded([w.frequency for w in sets]),
+            "rad/s",
+            "damped natural frequency |Re omega|",
+        ),
+        "log_dec": Variable(dims, padded([w.log_dec for w in sets]), "1", "logarithmic decrement"),
+        "damping_ratio": Variable(
+            dims, padded([w.damping_ratio for w in sets]), "1", "damping ratio"
+        ),
+        "forward_share": Variable(
+            dims,
+            padded(shares),
+            "1",
+            "forward share of the shaft's kinetic energy (NaN: isotropic)",
+        ),
+    }
+
+
+def _modes(size: int) -> Variable:
+    return Variable(("mode",), np.arange(1, size + 1), "1", "mode number, lowest first")
+
+
+@dataclass(frozen=True, repr=False)
+class WhirlSet(Tabular):
     """Whirl roots of one direction, by ascending damped natural frequency.
 
     Attributes
@@ -92,14 +135,23 @@ class WhirlSet:
         """``|s| = |omega|``, rad/s."""
         return np.abs(self.eigenvalue)
 
+    def _data(self) -> DataSpec:
+        return DataSpec(
+            title="whirl roots",
+            dims=("mode",),
+            coords={"mode": _modes(self.eigenvalue.size)},
+            data=_set_variables(("mode",), [self]),
+            headline="frequency " + listing(self.frequency, "rad/s"),
+        )
 
-@dataclass(frozen=True)
-class Whirl:
+
+@dataclass(frozen=True, repr=False)
+class Whirl(Tabular):
     """Free whirl of a rotor at one spin speed.
 
     Attributes
     ----------
-    spin : float
+    speed : float
         Spin speed, rad/s.
     forward, backward : WhirlSet
         The lowest roots of each direction. With anisotropic supports a mode is
@@ -107,12 +159,13 @@ class Whirl:
         once: forward modes with ``Re omega > 0``, backward ones with
         ``Re omega < 0`` (the mirror root ``-conj(omega)`` of the same motion), as
         for isotropic supports.
-    overdamped : ndarray
+    overdamped_decay_rate : ndarray
         Decay rates ``Re s = -Im omega`` (1/s, negative) of the overdamped roots found.
-    counted : tuple of int
-        ``(found, counted)``: roots found inside the checked rectangle and the
-        argument principle's count there (for anisotropic supports both roots of
-        every mirror pair ``omega``, ``-conj(omega)`` count).
+    root_count : RootCount
+        ``(found, expected)``: roots found inside the checked rectangle and the
+        argument principle's count there (``(-1, -1)`` when not checked; for
+        anisotropic supports both roots of every mirror pair ``omega``,
+        ``-conj(omega)`` count).
     mixed : WhirlSet
         Anisotropic supports: modes whose orbits change direction along the shaft
         (``Re omega > 0``); empty otherwise.
@@ -124,11 +177,11 @@ class Whirl:
         Numerical trouble, in plain words.
     """
 
-    spin: float
+    speed: float
     forward: WhirlSet
     backward: WhirlSet
-    overdamped: np.ndarray
-    counted: tuple[int, int]
+    overdamped_decay_rate: np.ndarray
+    root_count: RootCount
     warnings: tuple[str, ...] = ()
     mixed: WhirlSet = WhirlSet(np.zeros(0, dtype=complex))
     planar: WhirlSet = WhirlSet(np.zeros(0, dtype=complex))
@@ -136,6 +189,43 @@ class Whirl:
     def direction(self, name: str) -> WhirlSet:
         """The roots of one direction, ``"forward"`` or ``"backward"``."""
         return self.forward if name == "forward" else self.backward
+
+    def _data(self) -> DataSpec:
+        names = ["forward", "backward"] + [
+            n for n in ("mixed", "planar") if getattr(self, n).eigenvalue.size
+        ]
+        sets = [getattr(self, n) for n in names]
+        size = max(w.eigenvalue.size for w in sets)
+        keep = np.arange(size)[None, :] < np.array([w.eigenvalue.size for w in sets])[:, None]
+        data = _set_variables(("direction", "mode"), sets)
+        data["overdamped_decay_rate"] = Variable(
+            ("overdamped_root",), self.overdamped_decay_rate, "1/s", "Re s of an overdamped root"
+        )
+        return DataSpec(
+            title=f"free whirl at {self.speed:.6g} rad/s",
+            dims=("direction", "mode"),
+            coords={
+                "direction": Variable(("direction",), np.array(names), "", "whirl direction"),
+                "mode": _modes(size),
+                "overdamped_root": Variable(
+                    ("overdamped_root",),
+                    np.arange(1, self.overdamped_decay_rate.size + 1),
+                    "1",
+                    "overdamped root number",
+                ),
+            },
+            data=data,
+            attrs={
+                "speed": self.speed,
+                "roots_found": self.root_count.found,
+                "roots_expected": self.root_count.expected,
+            },
+            headline=(
+                f"forward {listing(self.forward.frequency, 'rad/s')}, "
+                f"backward {listing(self.backward.frequency, 'rad/s')}"
+            ),
+            keep=keep,
+        )
 
 
 def _log_delta(lay: Layout, spin: float, solver: SolverName):
@@ -355,11 +445,11 @@ def whirl_frequencies(
     for note in notes:
         warnings.warn(note, RotorbeamWarning, stacklevel=2)
     return Whirl(
-        spin=spin,
+        speed=spin,
         forward=WhirlSet(forward, shares["forward"]),
         backward=WhirlSet(backward, shares["backward"]),
-        overdamped=-over.imag,
-        counted=counted,
+        overdamped_decay_rate=-over.imag,
+        root_count=RootCount(*counted),
         warnings=tuple(notes),
         mixed=WhirlSet(mixed, shares["mixed"]),
         planar=WhirlSet(planar, shares["planar"]),

@@ -124,7 +124,7 @@ class WhirlEigenvalues:
 
     Attributes
     ----------
-    spin : float
+    speed : float
         Spin speed ``Omega``, rad/s.
     s : ndarray of complex, shape (n,)
         Eigenvalues, rad/s.
@@ -139,7 +139,7 @@ class WhirlEigenvalues:
         True if the roots are those of the doubled form.
     """
 
-    spin: float
+    speed: float
     s: np.ndarray
     direction: np.ndarray = field(default=None)  # type: ignore[assignment]
     forward_share: np.ndarray = field(default=None)  # type: ignore[assignment]
@@ -170,7 +170,7 @@ class WhirlEigenvalues:
         return np.abs(self.s.imag) <= OVERDAMPED_TOLERANCE * np.abs(self.s)
 
     @property
-    def natural_frequency(self) -> np.ndarray:
+    def frequency(self) -> np.ndarray:
         """Damped natural frequency ``|Re omega| = |Im s|``, rad/s (0 when overdamped)."""
         return np.where(self.overdamped, 0.0, np.abs(self.s.imag))
 
@@ -182,7 +182,7 @@ class WhirlEigenvalues:
         return np.where(size > 0.0, -self.s.real / safe, 0.0)
 
     @property
-    def log_decrement(self) -> np.ndarray:
+    def log_dec(self) -> np.ndarray:
         """Logarithmic decrement ``-2 pi Re(s) / |Im(s)|`` (``+-inf`` when overdamped)."""
         over = self.overdamped
         out = np.empty(self.s.shape)
@@ -207,7 +207,7 @@ class WhirlEigenvalues:
     def select(self, keep: np.ndarray) -> WhirlEigenvalues:
         """The eigenvalues where ``keep`` (bool or index array), in that order."""
         return WhirlEigenvalues(
-            spin=self.spin,
+            speed=self.speed,
             s=self.s[keep],
             direction=self.direction[keep],
             forward_share=self.forward_share[keep],
@@ -554,7 +554,7 @@ def _companion_roots(
 def _sorted(result: WhirlEigenvalues) -> WhirlEigenvalues:
     over = result.overdamped
     order = np.lexsort(
-        (result.omega.real, np.where(over, np.abs(result.s), result.natural_frequency), over)
+        (result.omega.real, np.where(over, np.abs(result.s), result.frequency), over)
     )
     return result.select(order)
 
@@ -567,7 +567,7 @@ def _doubled_result(model: FEModel, spin: float, s: np.ndarray, u: np.ndarray) -
     s, u = s[keep], u[:, keep]
     direction, share = classify(model, u.T)
     return _sorted(
-        WhirlEigenvalues(spin=spin, s=s, direction=direction, forward_share=share, doubled=True)
+        WhirlEigenvalues(speed=spin, s=s, direction=direction, forward_share=share, doubled=True)
     )
 
 
@@ -645,7 +645,7 @@ def whirl_eigenvalues(
     s, u = _companion_roots(K, damping, M, vectors=doubled)
     if doubled:
         return _doubled_result(model, spin, s, u)
-    return _sorted(WhirlEigenvalues(spin=spin, s=s))
+    return _sorted(WhirlEigenvalues(speed=spin, s=s))
 
 
 def _start_vector(size: int) -> np.ndarray:
@@ -689,7 +689,7 @@ def _sparse_whirl(
         if doubled:
             result = _doubled_result(model, spin, s, z[:n])
         else:
-            result = WhirlEigenvalues(spin=spin, s=s)
+            result = WhirlEigenvalues(speed=spin, s=s)
         if k >= 2 * n - 2:
             break
         if up_to is not None:
