@@ -51,7 +51,8 @@ def test_response_chain_solver_and_table(capsys):
         capsys, "response", MODEL, "--speeds", "400:480:3", "--at", "0.1", "--solver", "chain"
     )
     assert status == 0
-    assert "speed [rad/s]" in out and "|W| [m]" in out and "phase [rad]" in out
+    # Phase in degrees for people; the amplitude says it is 0-peak.
+    assert "speed [rad/s]" in out and "|W| [m 0-pk]" in out and "phase [deg]" in out
     assert len(out.strip().splitlines()) == 3 + 3
 
 

@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 import rotorbeam as rb
-from rotorbeam.cli import _ProgressBar, main
+from rotorbeam.cli import main
 from rotorbeam.report import build_report, collect, sweep_speeds, write_report
 from rotorbeam.report.analyses import UNDAMPED_CLOSEST, with_analysis
 from rotorbeam.report.data import DATA_FILES
@@ -447,29 +447,6 @@ def test_command_line_errors(tmp_path, capsys):
     model = str(EXAMPLES / "friswell_5_9_9.toml")
     status = main(["report", model, "-o", str(tmp_path), "--speed-points", "3"])
     assert status == 2 and "speed_points" in capsys.readouterr().err
-
-
-class _Terminal(io.StringIO):
-    def isatty(self) -> bool:
-        return True
-
-
-def test_progress_bar_only_on_a_terminal():
-    terminal = _Terminal()
-    bar = _ProgressBar(terminal, delay=0.0, width=10)
-    bar("critical speeds", 0.5)
-    assert "[#####.....]  50%  critical speeds" in terminal.getvalue()
-    bar.close()
-    assert terminal.getvalue().endswith("\r")
-    pipe = io.StringIO()
-    bar = _ProgressBar(pipe, delay=0.0)
-    bar("critical speeds", 0.5)
-    bar.close()
-    assert pipe.getvalue() == ""
-    quick = _Terminal()
-    bar = _ProgressBar(quick, delay=60.0)
-    bar("critical speeds", 0.5)
-    assert quick.getvalue() == "", "nothing for work done in a moment"
 
 
 def test_numerical_warnings_are_collected_once_and_shown(monkeypatch, tmp_path):

@@ -3,7 +3,10 @@
 Each sub-command reads a model file, runs one analysis and prints a table for
 people or, with ``--json``, one JSON object for programs. Speeds are rad/s unless
 ``--rpm`` is given, which changes only how input speeds are read (JSON output
-stays in rad/s); every JSON document carries a ``"units"`` object.
+stays in rad/s); every JSON document carries a ``"units"`` object. ``--units``
+(default: the model's ``[analysis] units``, else rad/s, m, 0-pk, deg) chooses the
+units of the tables only (:mod:`rotorbeam.display`); JSON stays SI. Long commands
+draw a progress line on stderr when it is a terminal, unless ``--quiet``.
 """
 
 from __future__ import annotations
@@ -13,7 +16,6 @@ import json
 import math
 import os
 import sys
-import time
 import traceback
 import warnings
 from collections.abc import Callable, Sequence
@@ -24,6 +26,7 @@ import numpy as np
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 
 if TYPE_CHECKING:
+    from rotorbeam.display import DisplayUnits
     from rotorbeam.model import Bearing, Rotor
 
 __all__ = ["main"]
@@ -93,6 +96,58 @@ def _emit(args: argparse.Namespace, document: dict[str, Any], table: Callable[[]
 
 def _floats(values: np.ndarray) -> list[float]:
     return [float(v) for v in np.asarray(values).ravel()]
+
+
+# --- output units and progress ------------------------------------------------
+
+
+def _units(args: argparse.Namespace, rotor: Rotor) -> DisplayUnits:
+    """The tables' units: ``--units``, else the model's ``[analysis] units``."""
+    from rotorbeam.display import parse_units
+
+    text = getattr(args, "units", None)
+    return rotor.analysis.units if text is None else parse_units(text, field="--units")
+
+
+def _speed_headers(units: DisplayUnits, name: str = "speed") -> list[str]:
+    """Speed columns: the chosen unit, and rpm beside rad/s as before."""
+    headers = [units.speed_label(name)]
+    return headers + [f"{name} [rpm]"] if units.speed == "rad/s" else headers
+
+
+def _speed_cells(units: DisplayUnits, value: float) -> list[float]:
+    """The cells under :func:`_speed_headers` for one speed, rad/s."""
+    cells = [float(units.speed_value(value))]
+    return cells + [float(value / RPM)] if units.speed == "rad/s" else cells
+
+
+def _speed_text(units: DisplayUnits, value: float) -> str:
+    """One speed (rad/s) in a sentence: ``437.2 rad/s (4175 rpm)`` or ``4175 rpm``."""
+    shown = f"{float(units.speed_value(value)):.6g} {units.speed}"
+    return shown + (f" ({value / RPM:.6g} rpm)" if units.speed == "rad/s" else "")
+
+
+class _Line:
+    """``progress(label, fraction)`` drawn by :class:`rotorbeam.progress.Progress`
+    on stderr (only when it is a terminal; never with ``--quiet``), in percent."""
+
+    def __init__(self, args: argparse.Namespace, label: str, *, stream=None) -> None:
+        from rotorbeam.progress import Progress
+
+        enabled = False if getattr(args, "quiet", False) else None
+        self.label = label
+        self.line = Progress(100, label, stream=stream, enabled=enabled)
+
+    def __enter__(self) -> _Line:
+        self.line.__enter__()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.line.close()
+
+    def __call__(self, label: str, fraction: float) -> None:
+        done = round(100 * min(max(fraction, 0.0), 1.0))
+        self.line.advance(max(0, done - self.line.done), label=f"{self.label}: {label}")
 
 
 # --- show -------------------------------------------------------------------
@@ -342,18 +397,24 @@ def _cmd_response(args: argparse.Namespace) -> None:
         },
     }
 
+    units = _units(args, rotor)
+
     def table() -> str:
         head = f"unbalance response ({args.direction} whirl) at x = {args.at:g} m\n"
+        a_ = units.amplitude_value
         if rotor.isotropic:
             rows = [
-                [float(s), float(s / RPM), float(a), float(p)]
+                [*_speed_cells(units, s), float(a_(a)), float(units.phase_value(p))]
                 for s, a, p in zip(result.speed, amplitude, phase, strict=True)
             ]
-            headers = ["speed [rad/s]", "speed [rpm]", "|W| [m]", "phase [rad]"]
+            headers = _speed_headers(units) + [
+                units.amplitude_label("|W|"),
+                units.phase_label("phase"),
+            ]
             return head + _table(headers, rows)
-        # Anisotropic supports: the orbit is an ellipse (0-peak semi-axes).
+        # Anisotropic supports: the orbit is an ellipse (semi-axes; pk-pk: the axes).
         rows = [
-            [float(s), float(s / RPM), float(a), float(b), float(f), float(k), whirl[int(w)]]
+            [*_speed_cells(units, s), *(float(a_(v)) for v in (a, b, f, k)), whirl[int(w)]]
             for s, a, b, f, k, w in zip(
                 result.speed,
                 result.major[:, 0],
@@ -364,9 +425,11 @@ def _cmd_response(args: argparse.Namespace) -> None:
                 strict=True,
             )
         ]
-        headers = ["speed [rad/s]", "speed [rpm]", "major [m]", "minor [m]", "|A| [m]"]
-        head += "orbit semi-axes (0-peak); |A|, |B|: forward and backward circular components\n"
-        return head + _table(headers + ["|B| [m]", "whirl"], rows)
+        headers = _speed_headers(units) + [
+            units.amplitude_label(name) for name in ("major", "minor", "|A|", "|B|")
+        ]
+        head += "orbit axes; |A|, |B|: forward and backward circular components\n"
+        return head + _table(headers + ["whirl"], rows)
 
     _emit(args, document, table)
 
@@ -404,13 +467,15 @@ def _cmd_stress(args: argparse.Namespace) -> None:
         },
     }
 
+    units = _units(args, rotor)
+
     def table() -> str:
         step = max(1, len(result.x) // 40)
         keep = sorted(set(range(0, len(result.x), step)) | {int(np.argmax(result.reduced))})
         rows = [
             [
                 float(result.x[i]),
-                float(result.deflection[i]),
+                float(units.amplitude_value(result.deflection[i])),
                 float(result.moment[i]),
                 float(result.shear[i]),
                 float(result.sigma[i] / 1e6),
@@ -420,14 +485,15 @@ def _cmd_stress(args: argparse.Namespace) -> None:
             for i in keep
         ]
         head = (
-            f"stress amplitudes along the shaft at {result.speed:.6g} rad/s "
-            f"({result.speed / RPM:.6g} rpm), {args.direction} whirl\n"
+            f"stress amplitudes along the shaft at {_speed_text(units, result.speed)}, "
+            f"{args.direction} whirl\n"
         )
         tail = (
             f"\nmaximum reduced stress {result.max_reduced / 1e6:.6g} MPa at x = "
             f"{result.x_max:.6g} m"
         )
-        headers = ["x [m]", "|W| [m]", "|M| [N m]", "|Q| [N]", "sigma [MPa]", "tau [MPa]"]
+        headers = ["x [m]", units.amplitude_label("|W|"), "|M| [N m]", "|Q| [N]"]
+        headers += ["sigma [MPa]", "tau [MPa]"]
         return head + _table(headers + ["reduced [MPa]"], rows) + tail
 
     _emit(args, document, table)
@@ -459,6 +525,7 @@ def _cmd_critical_speeds(args: argparse.Namespace) -> None:
     if result.forward_log_dec is not None:
         document["forward_log_dec"] = _list(result.forward_log_dec)
         document["backward_log_dec"] = _list(result.backward_log_dec)
+    units = _units(args, rotor)
 
     def table() -> str:
         rows = []
@@ -466,11 +533,11 @@ def _cmd_critical_speeds(args: argparse.Namespace) -> None:
             speeds = result.direction(name)
             decs = result.log_dec(name)
             for k, speed in enumerate(speeds):
-                row = [name, k + 1, float(speed), float(speed / RPM)]
+                row = [name, k + 1, *_speed_cells(units, speed)]
                 if decs is not None:
                     row.append(float(decs[k]))
                 rows.append(row)
-        headers = ["direction", "mode", "speed [rad/s]", "speed [rpm]"]
+        headers = ["direction", "mode", *_speed_headers(units)]
         if result.forward_log_dec is not None:
             headers.append("log dec [-]")
         gyro = "included" if result.shaft_gyroscopic else "neglected"
@@ -496,6 +563,17 @@ def _whirl_document(whirl) -> dict[str, Any]:
     return document
 
 
+def _frequency_headers(units: DisplayUnits) -> list[str]:
+    """Whirl frequency columns: the chosen unit, and Hz beside rad/s as before."""
+    headers = [units.speed_label("frequency")]
+    return headers + ["frequency [Hz]"] if units.speed == "rad/s" else headers
+
+
+def _frequency_cells(units: DisplayUnits, value: float) -> list[float]:
+    cells = [float(units.speed_value(value))]
+    return cells + [float(value / (2 * math.pi))] if units.speed == "rad/s" else cells
+
+
 def _cmd_whirl(args: argparse.Namespace) -> None:
     from rotorbeam.analysis.whirl import whirl_frequencies
 
@@ -512,6 +590,7 @@ def _cmd_whirl(args: argparse.Namespace) -> None:
         "overdamped_decay_rate": "1/s",
         "forward_energy_share": "1 (forward share of the shaft's kinetic energy)",
     }
+    units = _units(args, rotor)
 
     def table() -> str:
         rows = []
@@ -522,14 +601,13 @@ def _cmd_whirl(args: argparse.Namespace) -> None:
                     [
                         name,
                         k + 1,
-                        float(roots.frequency[k]),
-                        float(roots.frequency[k] / (2 * math.pi)),
+                        *_frequency_cells(units, roots.frequency[k]),
                         float(roots.log_dec[k]),
                         float(roots.damping_ratio[k]),
                     ]
                 )
-        head = f"whirl at spin {speed:.6g} rad/s ({speed / RPM:.6g} rpm)\n"
-        headers = ["direction", "mode", "frequency [rad/s]", "frequency [Hz]", "log dec [-]"]
+        head = f"whirl at spin {_speed_text(units, speed)}\n"
+        headers = ["direction", "mode", *_frequency_headers(units), "log dec [-]"]
         body = _table(headers + ["damping ratio [-]"], rows)
         if whirl.overdamped.size:
             body += "\noverdamped (non-oscillating) roots, decay rate [1/s]: " + ", ".join(
@@ -545,7 +623,9 @@ def _cmd_campbell(args: argparse.Namespace) -> None:
 
     rotor = _load(args)
     speeds = _parse_speeds(args.speeds, args.rpm)
-    result = campbell(rotor, speeds, count=args.count, solver=args.solver)
+    with _Line(args, "Campbell diagram") as line:
+        result = campbell(rotor, speeds, count=args.count, solver=args.solver, progress=line)
+    units = _units(args, rotor)
     document = {
         "speed": _floats(result.speed),
         "branches": [
@@ -568,13 +648,14 @@ def _cmd_campbell(args: argparse.Namespace) -> None:
             f"{d[0].upper()}{sum(1 for x in result.direction[: b + 1] if x == d)}"
             for b, d in enumerate(result.direction)
         ]
-        headers = ["speed [rad/s]"] + [f"{label} [rad/s]" for label in labels]
+        headers = [units.speed_label("speed")] + [units.speed_label(label) for label in labels]
         rows = [
-            [float(result.speed[k])] + [float(v) for v in result.frequency[k]]
+            [float(units.speed_value(result.speed[k]))]
+            + [float(v) for v in units.speed_value(result.frequency[k])]
             for k in range(result.speed.size)
         ]
         crossings = "\n".join(
-            f"  branch {labels[c.branch]}: critical speed {c.speed:.6g} rad/s, "
+            f"  branch {labels[c.branch]}: critical speed {_speed_text(units, c.speed)}, "
             f"log dec {c.log_dec:.4g}"
             for c in result.crossings
         )
@@ -610,6 +691,8 @@ def _cmd_modes(args: argparse.Namespace) -> None:
         "units": {"speed": "rad/s", "whirl_frequency": "rad/s", "x": "m", "W": "1 (max |W| = 1)"},
     }
 
+    units = _units(args, rotor)
+
     def table() -> str:
         rows = []
         for m in shapes:
@@ -617,52 +700,19 @@ def _cmd_modes(args: argparse.Namespace) -> None:
             rows.append(
                 [
                     m.direction,
-                    m.speed,
-                    float(m.speed / RPM),
+                    *_speed_cells(units, m.speed),
                     m.log_dec,
                     len(nodes),
                     float(m.x[int(np.argmax(np.abs(m.W)))]),
                 ]
             )
-        headers = ["direction", "speed [rad/s]", "speed [rpm]", "log dec [-]", "nodes [-]"]
+        headers = ["direction", *_speed_headers(units), "log dec [-]", "nodes [-]"]
         return "mode shapes at the critical speeds\n" + _table(headers + ["max |W| at [m]"], rows)
 
     _emit(args, document, table)
 
 
 # --- report -----------------------------------------------------------------
-
-
-class _ProgressBar:
-    """A one-line progress bar on a terminal: ``progress(label, fraction)``.
-
-    Silent when the stream is not a terminal, and for work done within ``delay`` s.
-    """
-
-    def __init__(self, stream=None, *, delay: float = 0.4, width: int = 28) -> None:
-        self.stream = sys.stderr if stream is None else stream
-        self.enabled = bool(getattr(self.stream, "isatty", lambda: False)())
-        self.start = time.monotonic()
-        self.delay = delay
-        self.width = width
-        self.shown = False
-
-    def __call__(self, label: str, fraction: float) -> None:
-        if not self.enabled or time.monotonic() - self.start < self.delay:
-            return
-        fraction = min(max(fraction, 0.0), 1.0)
-        filled = round(self.width * fraction)
-        bar = "#" * filled + "." * (self.width - filled)
-        self.stream.write(f"\r[{bar}] {100 * fraction:3.0f}%  {label[:44]:<44}")
-        self.stream.flush()
-        self.shown = True
-
-    def close(self) -> None:
-        """Erase the bar."""
-        if self.shown:
-            self.stream.write("\r" + " " * (self.width + 53) + "\r")
-            self.stream.flush()
-            self.shown = False
 
 
 def _report_summary(data, index) -> str:
@@ -733,13 +783,12 @@ def _cmd_report(args: argparse.Namespace) -> None:
 
     _check_folder(args.output)
     rotor = with_analysis(_load(args), speed_points=args.speed_points, modes=args.modes)
-    bar = _ProgressBar()
-    try:
+    if getattr(args, "units", None) is not None:
+        rotor = with_analysis(rotor, units=_units(args, rotor))
+    with _Line(args, "report") as line:
         data, index = build_report(
-            rotor, args.output, source=args.model, progress=bar, parallel=True
+            rotor, args.output, source=args.model, progress=line, parallel=True
         )
-    finally:
-        bar.close()
     print(_report_summary(data, index))
 
 
@@ -784,14 +833,19 @@ def _cmd_peaks(args: argparse.Namespace) -> None:
         },
     }
 
+    units = _units(args, rotor)
+
     def table() -> str:
         body = [
             [
                 k + 1,
-                r["speed"],
-                r["speed"] / RPM,
-                r["amplitude"],
-                *(["-", "-"] if None in r["half_power"] else r["half_power"]),
+                *_speed_cells(units, r["speed"]),
+                float(units.amplitude_value(r["amplitude"])),
+                *(
+                    ["-", "-"]
+                    if None in r["half_power"]
+                    else [float(units.speed_value(h)) for h in r["half_power"]]
+                ),
                 "-" if r["amplification_factor"] is None else r["amplification_factor"],
             ]
             for k, r in enumerate(rows)
@@ -800,11 +854,10 @@ def _cmd_peaks(args: argparse.Namespace) -> None:
         return head + _table(
             [
                 "peak",
-                "speed [rad/s]",
-                "speed [rpm]",
-                "amplitude [m]",
-                "N1 [rad/s]",
-                "N2 [rad/s]",
+                *_speed_headers(units),
+                units.amplitude_label("amplitude"),
+                units.speed_label("N1"),
+                units.speed_label("N2"),
                 "AF [-]",
             ],
             body,
@@ -855,16 +908,19 @@ def _cmd_stability(args: argparse.Namespace) -> None:
     if machine is not None and machine.stages:
         q = anticipated_cross_coupling(machine.stages, speed, kind=machine.kind)
         q_a = float(q.sum())
-    result = level1_stability(
-        rotor,
-        speed=speed,
-        at=at,
-        q_a=q_a,
-        q_max=args.q_max,
-        weights=weights,
-        points=args.points,
-        solver=args.solver,
-    )
+    with _Line(args, "Level I stability") as line:
+        result = level1_stability(
+            rotor,
+            speed=speed,
+            at=at,
+            q_a=q_a,
+            q_max=args.q_max,
+            weights=weights,
+            points=args.points,
+            solver=args.solver,
+            progress=line,
+        )
+    units = _units(args, rotor)
     document = {
         "speed": result.speed,
         "x": _floats(result.x),
@@ -890,21 +946,23 @@ def _cmd_stability(args: argparse.Namespace) -> None:
 
     def table() -> str:
         body = [
-            [float(q), float(d), float(f)]
+            [float(q), float(d), float(units.speed_value(f))]
             for q, d, f in zip(result.q, result.log_dec, result.frequency, strict=True)
         ]
         head = (
-            f"Level I stability at {result.speed:.6g} rad/s, cross-coupling at x = "
+            f"Level I stability at {_speed_text(units, result.speed)}, cross-coupling at x = "
             f"{', '.join(f'{v:g}' for v in result.x)} m\n"
         )
-        tail = f"\nQ_0 = {result.q_0:.6g} N/m, frequency there {result.frequency_at_q_0:.6g} rad/s"
+        there = float(units.speed_value(result.frequency_at_q_0))
+        tail = f"\nQ_0 = {result.q_0:.6g} N/m, frequency there {there:.6g} {units.speed}"
         if result.q_a is not None:
             tail += (
                 f"\nQ_A = {result.q_a:.6g} N/m: Q_0/Q_A = {result.ratio:.4g} "
                 f"({result.status['Q_0/Q_A']}), log dec at Q_A = {result.log_dec_at_q_a:.4g} "
                 f"({result.status['delta_A']})"
             )
-        return head + _table(["Q [N/m]", "log dec [-]", "frequency [rad/s]"], body) + tail
+        headers = ["Q [N/m]", "log dec [-]", units.speed_label("frequency")]
+        return head + _table(headers, body) + tail
 
     _emit(args, document, table)
 
@@ -930,9 +988,12 @@ def _cmd_ucs(args: argparse.Namespace) -> None:
     from rotorbeam.analysis.ucs import critical_speed_map
 
     rotor, _ = _load_machine(args)
-    result = critical_speed_map(
-        rotor, _parse_stiffness(args.stiffness), count=args.count, solver=args.solver
-    )
+    stiffness = _parse_stiffness(args.stiffness)
+    with _Line(args, "critical speed map") as line:
+        result = critical_speed_map(
+            rotor, stiffness, count=args.count, solver=args.solver, progress=line
+        )
+    units = _units(args, rotor)
     document = {
         "stiffness": _list(result.stiffness),
         "forward": [_list(row) for row in result.forward],
@@ -951,17 +1012,17 @@ def _cmd_ucs(args: argparse.Namespace) -> None:
     }
 
     def table() -> str:
-        headers = ["k [N/m]"] + [f"mode {i + 1} [rad/s]" for i in range(args.count)]
+        headers = ["k [N/m]"] + [units.speed_label(f"mode {i + 1}") for i in range(args.count)]
         body = [
-            [float(k), *map(float, row)]
+            [float(k), *map(float, units.speed_value(row))]
             for k, row in zip(result.stiffness, result.forward, strict=True)
         ]
         text = "undamped critical speed map (forward)\n" + _table(headers, body)
         if result.intersections:
             text += "\n\nintersections with the bearings' stiffness\n" + _table(
-                ["mode", "bearing", "axis", "speed [rad/s]", "speed [rpm]", "k [N/m]"],
+                ["mode", "bearing", "axis", *_speed_headers(units), "k [N/m]"],
                 [
-                    [c.mode, c.bearing, c.axis, c.speed, c.speed / RPM, c.stiffness]
+                    [c.mode, c.bearing, c.axis, *_speed_cells(units, c.speed), c.stiffness]
                     for c in result.intersections
                 ],
             )
@@ -1110,6 +1171,21 @@ def _parser() -> argparse.ArgumentParser:
     def rpm(p: argparse.ArgumentParser) -> None:
         p.add_argument("--rpm", action="store_true", help="input speeds are in rpm")
 
+    def units(p: argparse.ArgumentParser) -> None:
+        p.add_argument(
+            "--units",
+            default=None,
+            metavar="LIST",
+            help="units of the table, e.g. rpm,um,pk-pk (speed rad/s|rpm|Hz, amplitude "
+            "m|mm|um|mil, 0-pk|pk-pk, phase deg|rad; default: the model's [analysis] "
+            "units, else rad/s,m,0-pk,deg); JSON stays SI",
+        )
+
+    def quiet(p: argparse.ArgumentParser) -> None:
+        p.add_argument(
+            "--quiet", action="store_true", help="no progress line on stderr (a terminal only)"
+        )
+
     command("show", _cmd_show, "validate a model and print it as the solver sees it")
 
     p = command("response", _cmd_response, "synchronous unbalance response at one position")
@@ -1118,6 +1194,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--direction", choices=["forward", "backward"], default="forward")
     rpm(p)
     solver(p)
+    units(p)
     outputs(p)
 
     def gyro(p: argparse.ArgumentParser) -> None:
@@ -1140,6 +1217,7 @@ def _parser() -> argparse.ArgumentParser:
     gyro(p)
     rpm(p)
     solver(p)
+    units(p)
     outputs(p)
 
     p = command("whirl", _cmd_whirl, "whirl frequencies and log decrements at one spin speed")
@@ -1148,6 +1226,7 @@ def _parser() -> argparse.ArgumentParser:
     gyro(p)
     rpm(p)
     solver(p)
+    units(p)
     outputs(p)
 
     p = command("campbell", _cmd_campbell, "Campbell diagram data over a speed range")
@@ -1156,12 +1235,15 @@ def _parser() -> argparse.ArgumentParser:
     gyro(p)
     rpm(p)
     solver(p)
+    units(p)
+    quiet(p)
     outputs(p)
 
     p = command("modes", _cmd_modes, "mode shapes at the critical speeds")
     p.add_argument("--count", type=int, default=4, help="how many of each direction")
     p.add_argument("--method", choices=["svd", "natanson"], default="svd")
     gyro(p)
+    units(p)
     outputs(p)
 
     p = command(
@@ -1182,12 +1264,15 @@ def _parser() -> argparse.ArgumentParser:
         default=None,
         help="critical speeds of each direction (default: the model's [analysis], else 4)",
     )
+    units(p)
+    quiet(p)
 
     p = command("stress", _cmd_stress, "stress amplitudes along the shaft at one speed")
     p.add_argument("--speed", required=True, help="spin speed (rad/s)")
     p.add_argument("--direction", choices=["forward", "backward"], default="forward")
     rpm(p)
     solver(p)
+    units(p)
     outputs(p)
 
     p = command("peaks", _cmd_peaks, "resonance peaks, half-power speeds and amplification factors")
@@ -1197,6 +1282,7 @@ def _parser() -> argparse.ArgumentParser:
     gyro(p)
     rpm(p)
     solver(p)
+    units(p)
     outputs(p)
 
     p = command("stability", _cmd_stability, "API 617 Level I stability: log dec against Q")
@@ -1207,6 +1293,8 @@ def _parser() -> argparse.ArgumentParser:
     gyro(p)
     rpm(p)
     solver(p)
+    units(p)
+    quiet(p)
     outputs(p)
 
     p = command("ucs", _cmd_ucs, "undamped critical speed map against support stiffness")
@@ -1214,6 +1302,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--count", type=int, default=4, help="forward critical speeds per stiffness")
     gyro(p)
     solver(p)
+    units(p)
+    quiet(p)
     outputs(p)
 
     p = command("api684", _cmd_api684, "API 684 / 617 lateral checks from the [machine] table")

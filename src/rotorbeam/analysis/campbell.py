@@ -17,6 +17,7 @@ critical speeds; they are refined on ``Delta`` as in
 from __future__ import annotations
 
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -279,6 +280,7 @@ def campbell(
     *,
     count: int = 4,
     solver: SolverName = "assembled",
+    progress: Callable[[str, float], None] | None = None,
 ) -> Campbell:
     """Campbell diagram data: the lowest ``count`` forward and backward branches.
 
@@ -292,6 +294,9 @@ def campbell(
         Branches of each direction, the lowest at the first speed.
     solver : {"assembled", "chain"}
         Which solver evaluates ``Delta``.
+    progress : callable, optional
+        Called as ``progress(label, fraction)`` as the work goes on (fraction from
+        0 to 1), e.g. to draw a progress line; it never changes the result.
 
     Returns
     -------
@@ -334,6 +339,8 @@ def campbell(
             table[k + 1 + i] = np.where(alive, new[i], np.nan)
             history = (history + [entry])[-HISTORY:]
         k += accepted
+        if progress is not None:
+            progress("Campbell diagram", k / (speeds.size - 1))
         if accepted == targets.size:
             block = min(2 * block, MAX_BLOCK)
         elif block > 1:
@@ -345,6 +352,8 @@ def campbell(
             table[k] = np.where(alive, local[-1][1], np.nan)
             # Keep the history on the grid's spacing, for the next block's prediction.
             history = (history + [local[-1]])[-HISTORY:]
+            if progress is not None:
+                progress("Campbell diagram", k / (speeds.size - 1))
     whirl, share = _directions(lay, speeds, table)
     if not lay.isotropic:
         # A branch is named by the direction it whirls in at most speeds (planar

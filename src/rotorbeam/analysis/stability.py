@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import warnings
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -153,6 +153,7 @@ def level1_stability(
     min_ratio: float = 2.0,
     min_log_dec: float = 0.1,
     solver: SolverName = "assembled",
+    progress: Callable[[str, float], None] | None = None,
 ) -> Level1Stability:
     """API 617 Level I stability sweep of the cross-coupled stiffness ``Q``.
 
@@ -179,6 +180,9 @@ def level1_stability(
     min_ratio, min_log_dec : float
         Acceptance: ``Q_0 / Q_A >= min_ratio`` and ``delta(Q_A) >= min_log_dec``.
     solver : {"assembled", "chain"}
+    progress : callable, optional
+        Called as ``progress(label, fraction)`` as the work goes on (fraction from
+        0 to 1), e.g. to draw a progress line; it never changes the result.
 
     Returns
     -------
@@ -237,7 +241,12 @@ def level1_stability(
         return log_dec, float(root.frequency[0])
 
     q = np.linspace(0.0, float(q_max), points)
-    sweep = np.array([first_forward(float(v)) for v in q])
+    rows = []
+    for i, v in enumerate(q):  # one whole whirl search per value of Q
+        rows.append(first_forward(float(v)))
+        if progress is not None:
+            progress("Level I stability", (i + 1) / q.size)
+    sweep = np.array(rows)
     log_dec, frequency = sweep[:, 0], sweep[:, 1]
     crossing = np.flatnonzero((log_dec[:-1] > 0) & (log_dec[1:] <= 0))
     if log_dec[0] <= 0:

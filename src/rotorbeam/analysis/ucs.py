@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import dataclasses
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -155,6 +156,7 @@ def critical_speed_map(
     *,
     count: int = 4,
     solver: SolverName = "assembled",
+    progress: Callable[[str, float], None] | None = None,
 ) -> CriticalSpeedMap:
     """Forward undamped critical speeds against a support stiffness on every bearing.
 
@@ -169,6 +171,9 @@ def critical_speed_map(
     count : int
         How many forward critical speeds at each stiffness.
     solver : {"assembled", "chain"}
+    progress : callable, optional
+        Called as ``progress(label, fraction)`` as the work goes on (fraction from
+        0 to 1), e.g. to draw a progress line; it never changes the result.
 
     Returns
     -------
@@ -187,8 +192,15 @@ def critical_speed_map(
         )
     k = np.sort(k)
     notes: list[str] = []
-    forward = np.array([_forward(rotor, float(v), count, solver, notes) for v in k])
+    rows = []
+    for i, v in enumerate(k):  # one whole critical-speed search per stiffness
+        rows.append(_forward(rotor, float(v), count, solver, notes))
+        if progress is not None:
+            progress("critical speed map", (i + 1) / (k.size + 1))
+    forward = np.array(rows)
     crossings = _intersections(rotor, k, forward, count, solver, notes)
+    if progress is not None:
+        progress("critical speed map", 1.0)
     return CriticalSpeedMap(
         stiffness=k, forward=forward, intersections=tuple(crossings), warnings=tuple(notes)
     )

@@ -1,0 +1,157 @@
+"""``--units``: tables in the chosen units, values equal to the SI JSON times the factor;
+JSON unchanged; progress lines only on a terminal and never with ``--quiet``."""
+
+from __future__ import annotations
+
+import io
+import json
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+import rotorbeam as rb
+from rotorbeam.cli import _Line, main
+
+from conftest import EXAMPLES
+
+MODEL = str(EXAMPLES / "kandouci2024.toml")
+SMALL = str(EXAMPLES / "friswell_5_9_1.toml")
+# Tables print 6 significant digits ("%.6g"): a printed value is within half a unit
+# of the 6th digit, 5e-6 relative, of the converted SI value.
+PRINTED = 5e-6
+RPM = 2 * math.pi / 60  # rad/s per rpm, by hand
+
+
+def run(capsys, *args) -> tuple[int, str, str]:
+    status = main(list(args))
+    out, err = capsys.readouterr()
+    return status, out, err
+
+
+def columns(out: str, title_lines: int = 1) -> dict[str, list[str]]:
+    """The table under ``title_lines`` lines of ``out``, by header (cut at the dashes)."""
+    lines = out.splitlines()[title_lines:]
+    header, dashes, body = lines[0], lines[1], []
+    for line in lines[2:]:
+        if len(line) != len(dashes):  # every row is as wide as the dashes
+            break
+        body.append(line)
+    spans, start = [], 0
+    for dash in dashes.split("  "):
+        spans.append((start, start + len(dash)))
+        start += len(dash) + 2
+    return {header[a:b].strip(): [row[a:b].strip() for row in body] for a, b in spans}
+
+
+def test_response_table_in_rpm_um_peak_to_peak_degrees(capsys):
+    base = ["response", MODEL, "--speeds", "300:500:5", "--at", "0.1"]
+    _, out, _ = run(capsys, *base, "--json")
+    document = json.loads(out)
+    status, out, _ = run(capsys, *base, "--units", "rpm,um,pk-pk")
+    assert status == 0
+    table = columns(out)
+    assert list(table) == ["speed [rpm]", "|W| [um pk-pk]", "phase [deg]"]
+    # Hand factors: 1 rpm = 2 pi / 60 rad/s, 1 um = 1e-6 m, pk-pk = 2 x 0-pk, 1 deg = pi/180.
+    expected = {
+        "speed [rpm]": np.array(document["speed"]) / RPM,
+        "|W| [um pk-pk]": 2 * np.array(document["amplitude"]) / 1e-6,
+        "phase [deg]": np.array(document["phase"]) * 180 / math.pi,
+    }
+    for header, values in expected.items():
+        shown = np.array([float(v) for v in table[header]])
+        np.testing.assert_allclose(shown, values, rtol=PRINTED, atol=1e-9)
+
+
+def test_units_change_no_json(capsys):
+    base = ["response", MODEL, "--speeds", "300:500:3", "--at", "0.1", "--json"]
+    _, plain, _ = run(capsys, *base)
+    _, chosen, _ = run(capsys, *base, "--units", "Hz,mil,pk-pk,rad")
+    assert chosen == plain
+    assert json.loads(chosen)["units"]["amplitude"].startswith("m (")
+
+
+def test_critical_speeds_in_hz(capsys):
+    _, out, _ = run(capsys, "critical-speeds", MODEL, "--count", "2", "--json")
+    document = json.loads(out)
+    _, out, _ = run(capsys, "critical-speeds", MODEL, "--count", "2", "--units", "Hz")
+    table = columns(out)
+    assert "speed [Hz]" in table and "speed [rad/s]" not in table
+    shown = np.array([float(v) for v in table["speed [Hz]"]])
+    si = np.array(document["forward"] + document["backward"])
+    np.testing.assert_allclose(shown, si / (2 * math.pi), rtol=PRINTED)
+
+
+def test_peaks_amplitude_in_mil(capsys):
+    base = ["peaks", MODEL, "--at", "0.2", "--count", "1"]
+    _, out, _ = run(capsys, *base, "--json")
+    document = json.loads(out)
+    _, out, _ = run(capsys, *base, "--units", "mil,rpm")
+    table = columns(out)
+    assert "amplitude [mil 0-pk]" in table and "N1 [rpm]" in table
+    shown = np.array([float(v) for v in table["amplitude [mil 0-pk]"]])
+    si = np.array([p["amplitude"] for p in document["peaks"]])
+    np.testing.assert_allclose(shown, si / 25.4e-6, rtol=PRINTED)
+
+
+def test_campbell_in_rpm_and_the_model_default(capsys, tmp_path):
+    base = ["campbell", SMALL, "--speeds", "0:800:3", "--count", "1"]
+    _, out, _ = run(capsys, *base, "--json")
+    document = json.loads(out)
+    _, out, _ = run(capsys, *base, "--units", "rpm")
+    table = columns(out)
+    assert list(table)[:2] == ["speed [rpm]", "F1 [rpm]"]
+    shown = np.array([float(v) for v in table["F1 [rpm]"]])
+    forward = next(b for b in document["branches"] if b["direction"] == "forward")
+    np.testing.assert_allclose(shown, np.array(forward["frequency"]) / RPM, rtol=PRINTED)
+    # The model's [analysis] units are the default of the tables.
+    rotor = rb.load_model(SMALL)
+    rotor = replace(rotor, analysis=replace(rotor.analysis, units="rpm"))
+    model = tmp_path / "model.toml"
+    model.write_text(rb.dump_model(rotor))
+    status, out, _ = run(capsys, "campbell", str(model), "--speeds", "0:800:3", "--count", "1")
+    assert status == 0
+    assert out == run(capsys, *base, "--units", "rpm")[1]
+
+
+def test_bad_units_are_one_error_line(capsys):
+    status, out, err = run(capsys, "critical-speeds", MODEL, "--units", "rpm,inch")
+    assert status == 2 and out == ""
+    assert err.startswith("error: --units = 'rpm,inch': unknown unit 'inch'; allowed:")
+
+
+class _Terminal(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+class _Args:
+    quiet = False
+
+
+def test_progress_line_on_a_terminal_only_and_never_quiet(monkeypatch):
+    monkeypatch.setattr("rotorbeam.progress.REDRAW_INTERVAL", 0.0)  # draw every step
+    terminal = _Terminal()
+    with _Line(_Args(), "report", stream=terminal) as line:
+        line("critical speeds", 0.25)
+        assert line.line.text().startswith("report: critical speeds: 25/100 (25%)")
+    assert "report: critical speeds: 25/100" in terminal.getvalue()
+    assert terminal.getvalue().endswith("\r")  # the line is cleared
+    pipe = io.StringIO()
+    with _Line(_Args(), "report", stream=pipe) as line:
+        line("critical speeds", 0.5)
+    assert pipe.getvalue() == ""
+    quiet = _Args()
+    quiet.quiet = True
+    terminal = _Terminal()
+    with _Line(quiet, "report", stream=terminal) as line:
+        line("critical speeds", 0.5)
+    assert terminal.getvalue() == ""
+
+
+@pytest.mark.parametrize("command", ["campbell", "ucs", "stability", "report"])
+def test_long_commands_take_quiet(command, capsys):
+    with pytest.raises(SystemExit):
+        main([command, "--help"])
+    assert "--quiet" in capsys.readouterr().out
