@@ -109,24 +109,6 @@ def _units(args: argparse.Namespace, rotor: Rotor) -> DisplayUnits:
     return rotor.analysis.units if text is None else parse_units(text, field="--units")
 
 
-def _speed_headers(units: DisplayUnits, name: str = "speed") -> list[str]:
-    """Speed columns: the chosen unit, and rpm beside rad/s as before."""
-    headers = [units.speed_label(name)]
-    return headers + [f"{name} [rpm]"] if units.speed == "rad/s" else headers
-
-
-def _speed_cells(units: DisplayUnits, value: float) -> list[float]:
-    """The cells under :func:`_speed_headers` for one speed, rad/s."""
-    cells = [float(units.speed_value(value))]
-    return cells + [float(value / RPM)] if units.speed == "rad/s" else cells
-
-
-def _speed_text(units: DisplayUnits, value: float) -> str:
-    """One speed (rad/s) in a sentence: ``437.2 rad/s (4175 rpm)`` or ``4175 rpm``."""
-    shown = f"{float(units.speed_value(value)):.6g} {units.speed}"
-    return shown + (f" ({value / RPM:.6g} rpm)" if units.speed == "rad/s" else "")
-
-
 class _Line:
     """``progress(label, fraction)`` drawn by :class:`rotorbeam.progress.Progress`
     on stderr (only when it is a terminal; never with ``--quiet``), in percent."""
@@ -404,17 +386,17 @@ def _cmd_response(args: argparse.Namespace) -> None:
         a_ = units.amplitude_value
         if rotor.isotropic:
             rows = [
-                [*_speed_cells(units, s), float(a_(a)), float(units.phase_value(p))]
+                [*units.speed_cells(s), float(a_(a)), float(units.phase_value(p))]
                 for s, a, p in zip(result.speed, amplitude, phase, strict=True)
             ]
-            headers = _speed_headers(units) + [
+            headers = units.speed_columns("speed") + [
                 units.amplitude_label("|W|"),
                 units.phase_label("phase"),
             ]
             return head + _table(headers, rows)
         # Anisotropic supports: the orbit is an ellipse (semi-axes; pk-pk: the axes).
         rows = [
-            [*_speed_cells(units, s), *(float(a_(v)) for v in (a, b, f, k)), whirl[int(w)]]
+            [*units.speed_cells(s), *(float(a_(v)) for v in (a, b, f, k)), whirl[int(w)]]
             for s, a, b, f, k, w in zip(
                 result.speed,
                 result.major[:, 0],
@@ -425,7 +407,7 @@ def _cmd_response(args: argparse.Namespace) -> None:
                 strict=True,
             )
         ]
-        headers = _speed_headers(units) + [
+        headers = units.speed_columns("speed") + [
             units.amplitude_label(name) for name in ("major", "minor", "|A|", "|B|")
         ]
         head += "orbit axes; |A|, |B|: forward and backward circular components\n"
@@ -485,7 +467,7 @@ def _cmd_stress(args: argparse.Namespace) -> None:
             for i in keep
         ]
         head = (
-            f"stress amplitudes along the shaft at {_speed_text(units, result.speed)}, "
+            f"stress amplitudes along the shaft at {units.speed_text(result.speed)}, "
             f"{args.direction} whirl\n"
         )
         tail = (
@@ -533,11 +515,11 @@ def _cmd_critical_speeds(args: argparse.Namespace) -> None:
             speeds = result.direction(name)
             decs = result.log_dec(name)
             for k, speed in enumerate(speeds):
-                row = [name, k + 1, *_speed_cells(units, speed)]
+                row = [name, k + 1, *units.speed_cells(speed)]
                 if decs is not None:
                     row.append(float(decs[k]))
                 rows.append(row)
-        headers = ["direction", "mode", *_speed_headers(units)]
+        headers = ["direction", "mode", *units.speed_columns("speed")]
         if result.forward_log_dec is not None:
             headers.append("log dec [-]")
         gyro = "included" if result.shaft_gyroscopic else "neglected"
@@ -606,7 +588,7 @@ def _cmd_whirl(args: argparse.Namespace) -> None:
                         float(roots.damping_ratio[k]),
                     ]
                 )
-        head = f"whirl at spin {_speed_text(units, speed)}\n"
+        head = f"whirl at spin {units.speed_text(speed)}\n"
         headers = ["direction", "mode", *_frequency_headers(units), "log dec [-]"]
         body = _table(headers + ["damping ratio [-]"], rows)
         if whirl.overdamped.size:
@@ -655,7 +637,7 @@ def _cmd_campbell(args: argparse.Namespace) -> None:
             for k in range(result.speed.size)
         ]
         crossings = "\n".join(
-            f"  branch {labels[c.branch]}: critical speed {_speed_text(units, c.speed)}, "
+            f"  branch {labels[c.branch]}: critical speed {units.speed_text(c.speed)}, "
             f"log dec {c.log_dec:.4g}"
             for c in result.crossings
         )
@@ -700,13 +682,13 @@ def _cmd_modes(args: argparse.Namespace) -> None:
             rows.append(
                 [
                     m.direction,
-                    *_speed_cells(units, m.speed),
+                    *units.speed_cells(m.speed),
                     m.log_dec,
                     len(nodes),
                     float(m.x[int(np.argmax(np.abs(m.W)))]),
                 ]
             )
-        headers = ["direction", *_speed_headers(units), "log dec [-]", "nodes [-]"]
+        headers = ["direction", *units.speed_columns("speed"), "log dec [-]", "nodes [-]"]
         return "mode shapes at the critical speeds\n" + _table(headers + ["max |W| at [m]"], rows)
 
     _emit(args, document, table)
@@ -839,7 +821,7 @@ def _cmd_peaks(args: argparse.Namespace) -> None:
         body = [
             [
                 k + 1,
-                *_speed_cells(units, r["speed"]),
+                *units.speed_cells(r["speed"]),
                 float(units.amplitude_value(r["amplitude"])),
                 *(
                     ["-", "-"]
@@ -854,7 +836,7 @@ def _cmd_peaks(args: argparse.Namespace) -> None:
         return head + _table(
             [
                 "peak",
-                *_speed_headers(units),
+                *units.speed_columns("speed"),
                 units.amplitude_label("amplitude"),
                 units.speed_label("N1"),
                 units.speed_label("N2"),
@@ -950,7 +932,7 @@ def _cmd_stability(args: argparse.Namespace) -> None:
             for q, d, f in zip(result.q, result.log_dec, result.frequency, strict=True)
         ]
         head = (
-            f"Level I stability at {_speed_text(units, result.speed)}, cross-coupling at x = "
+            f"Level I stability at {units.speed_text(result.speed)}, cross-coupling at x = "
             f"{', '.join(f'{v:g}' for v in result.x)} m\n"
         )
         there = float(units.speed_value(result.frequency_at_q_0))
@@ -1020,9 +1002,9 @@ def _cmd_ucs(args: argparse.Namespace) -> None:
         text = "undamped critical speed map (forward)\n" + _table(headers, body)
         if result.intersections:
             text += "\n\nintersections with the bearings' stiffness\n" + _table(
-                ["mode", "bearing", "axis", *_speed_headers(units), "k [N/m]"],
+                ["mode", "bearing", "axis", *units.speed_columns("speed"), "k [N/m]"],
                 [
-                    [c.mode, c.bearing, c.axis, *_speed_cells(units, c.speed), c.stiffness]
+                    [c.mode, c.bearing, c.axis, *units.speed_cells(c.speed), c.stiffness]
                     for c in result.intersections
                 ],
             )

@@ -142,6 +142,25 @@ class DisplayUnits:
         """``name [unit]`` for a phase column."""
         return f"{name} [{self.phase}]"
 
+    def speed_columns(self, name: str) -> list[str]:
+        """Headers of a speed: in :attr:`speed` units, with rpm beside rad/s."""
+        headers = [self.speed_label(name)]
+        return headers + [f"{name} [rpm]"] if self.speed == "rad/s" else headers
+
+    def speed_cells(self, value: float | None) -> list[float | None]:
+        """The cells under :meth:`speed_columns` of one speed, rad/s (None: none)."""
+        if value is None:
+            return [None] * (2 if self.speed == "rad/s" else 1)
+        cells = [float(self.speed_value(value))]
+        rpm = float(value) / SPEED_UNITS["rpm"]
+        return cells + [rpm] if self.speed == "rad/s" else cells
+
+    def speed_text(self, value: float) -> str:
+        """A speed (rad/s) in a sentence: ``437 rad/s (4173 rpm)`` or ``4173 rpm``."""
+        shown = f"{float(self.speed_value(value)):.6g} {self.speed}"
+        rpm = float(value) / SPEED_UNITS["rpm"]
+        return shown + (f" ({rpm:.6g} rpm)" if self.speed == "rad/s" else "")
+
     @property
     def spec(self) -> str:
         """The choice written back as :func:`parse_units` reads it."""

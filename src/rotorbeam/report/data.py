@@ -13,13 +13,15 @@ import csv
 import json
 import math
 from collections.abc import Iterable, Sequence
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
+from rotorbeam.display import DisplayUnits
 from rotorbeam.io import dump_model
 from rotorbeam.plotting import branch_labels
-from rotorbeam.report.analyses import ReportData
+from rotorbeam.report.analyses import ReportData, with_analysis
 from rotorbeam.report.tables import Table, tables
 
 __all__ = ["DATA_FILES", "cell_text", "write_csv", "write_data"]
@@ -230,6 +232,14 @@ DATA_FILES = {
 }
 
 
+def _si_tables(data: ReportData) -> dict[str, Table]:
+    """The tables in SI units (rad/s, m 0-pk) for report.json, whatever the model's
+    ``[analysis] units`` chose for people."""
+    if data.rotor.analysis.units.is_default:
+        return tables(data)
+    return tables(replace(data, rotor=with_analysis(data.rotor, units=DisplayUnits())))
+
+
 def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
     """Write every data file into ``folder``; returns them by file name."""
     folder.mkdir(parents=True, exist_ok=True)
@@ -321,7 +331,7 @@ def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
             else list(data.options.operating_range),
             "allowable_stress": data.options.allowable_stress,
         },
-        "tables": {key: _table_json(table) for key, table in all_tables.items()},
+        "tables": {key: _table_json(table) for key, table in _si_tables(data).items()},
         "warnings": list(data.warnings),
         "notes": list(data.notes),
         "timings": {label: seconds for label, seconds in data.timings},

@@ -239,6 +239,12 @@ def options_table(data: ReportData) -> Table:
             "MPa" if o.allowable_stress is not None else "",
             "reduced (von Mises) stress amplitude",
         ),
+        (
+            "units of the tables",
+            data.rotor.analysis.units.spec,
+            "",
+            "speed, amplitude, 0-pk or pk-pk, phase; data/report.json stays SI",
+        ),
     ]
     return Table(
         "options", "Analysis options", ("option", "value", "unit", "where from"), tuple(rows)
@@ -266,16 +272,17 @@ def critical_rows(data: ReportData) -> Table:
     disk = data.positions[0] if data.positions and data.positions[0].kind == "disk" else None
     peak = disk is not None and damped
     operating = data.options.operating_range
-    columns = ["whirl", "mode", "critical speed [rad/s]", "critical speed [rpm]"]
+    units = data.rotor.analysis.units
+    columns = ["whirl", "mode", *units.speed_columns("critical speed")]
     if damped:
         columns.append("log decrement [-]")
     if peak:
-        columns.append("resonance peak at disk 1 [rad/s]")
+        columns.append(units.speed_label("resonance peak at disk 1"))
         readings = {
             d: {p.mode: p.speed if p.found else None for p in data.peaks_at(0, d)}
             for d in ("forward", "backward")
         }
-    columns.append("shaft GM neglected [rad/s]")
+    columns.append(units.speed_label("shaft GM neglected"))
     if damped:
         columns.append("log decrement, GM neglected [-]")
     columns.append("shaft GM effect [%]")
@@ -286,13 +293,13 @@ def critical_rows(data: ReportData) -> Table:
         speeds = main.direction(direction)
         others = bare.direction(direction)
         for k, speed in enumerate(speeds):
-            row: list[object] = [direction, k + 1, float(speed), float(speed / RPM)]
+            row: list[object] = [direction, k + 1, *units.speed_cells(speed)]
             if damped:
                 row.append(float(main.log_dec(direction)[k]))
             if peak:
-                row.append(readings[direction].get(k + 1))
+                row.append(_shown(units.speed_value, readings[direction].get(k + 1)))
             other = float(others[k]) if k < others.size else None
-            row.append(other)
+            row.append(_shown(units.speed_value, other))
             if damped:
                 decs = bare.log_dec(direction)
                 row.append(float(decs[k]) if decs is not None and k < decs.size else None)
@@ -316,8 +323,14 @@ def critical_rows(data: ReportData) -> Table:
     return Table("critical_speeds", "Critical speeds", tuple(columns), tuple(rows), note)
 
 
+def _shown(convert, value: float | None) -> float | None:
+    """``value`` (SI) in the report's units for people (None stays None)."""
+    return None if value is None else float(convert(value))
+
+
 def peak_table(data: ReportData) -> Table:
     """Resonance peaks at every disk and bearing, both whirl directions."""
+    units = data.rotor.analysis.units
     rows = []
     tops = {
         d: data.response(d).amplitude.max(axis=0) if data.response(d).speed.size else None
@@ -339,9 +352,9 @@ def peak_table(data: ReportData) -> Table:
                 position.x,
                 peak.direction,
                 peak.mode,
-                peak.critical_speed,
-                peak.speed if peak.found else None,
-                amplitude,
+                _shown(units.speed_value, peak.critical_speed),
+                _shown(units.speed_value, peak.speed if peak.found else None),
+                _shown(units.amplitude_value, amplitude),
                 db,
             )
         )
@@ -350,9 +363,9 @@ def peak_table(data: ReportData) -> Table:
         "x [m]",
         "whirl",
         "mode",
-        "critical speed [rad/s]",
-        "peak speed [rad/s]",
-        "peak amplitude [m]",
+        units.speed_label("critical speed"),
+        units.speed_label("peak speed"),
+        units.amplitude_label("peak amplitude"),
         "peak [dB]",
     )
     note = (
@@ -376,15 +389,29 @@ def operating_table(data: ReportData) -> Table | None:
     inside = (speed >= low) & (speed <= high)
     if not inside.any():
         return None
+    units = data.rotor.analysis.units
     rows = []
     for p, position in enumerate(data.positions):
         amplitude = data.forward.amplitude[inside, p]
         k = int(np.argmax(amplitude))
-        rows.append((position.label, position.x, float(amplitude[k]), float(speed[inside][k])))
-    columns = ("position", "x [m]", "largest amplitude [m]", "at speed [rad/s]")
+        rows.append(
+            (
+                position.label,
+                position.x,
+                float(units.amplitude_value(amplitude[k])),
+                float(units.speed_value(speed[inside][k])),
+            )
+        )
+    columns = (
+        "position",
+        "x [m]",
+        units.amplitude_label("largest amplitude"),
+        units.speed_label("at speed"),
+    )
+    shown = units.speed_value([low, high])
     return Table(
         "operating_response",
-        f"Unbalance response in the operating range {low:.6g}-{high:.6g} rad/s",
+        f"Unbalance response in the operating range {shown[0]:.6g}-{shown[1]:.6g} {units.speed}",
         columns,
         tuple(rows),
     )
@@ -393,10 +420,11 @@ def operating_table(data: ReportData) -> Table | None:
 def stress_table(data: ReportData) -> Table:
     """Largest reduced stress along the shaft near each forward critical speed (Table 4)."""
     allowable = data.options.allowable_stress
+    units = data.rotor.analysis.units
     columns = [
         "mode",
-        "critical speed [rad/s]",
-        "evaluated at [rad/s]",
+        units.speed_label("critical speed"),
+        units.speed_label("evaluated at"),
         "max reduced stress [MPa]",
         "at x [m]",
         "max bending stress [MPa]",
@@ -409,8 +437,8 @@ def stress_table(data: ReportData) -> Table:
         s = item.stress
         row: list[object] = [
             item.mode,
-            item.critical_speed,
-            item.speed,
+            float(units.speed_value(item.critical_speed)),
+            float(units.speed_value(item.speed)),
             s.max_reduced / 1e6,
             s.x_max,
             float(s.sigma.max()) / 1e6,

@@ -1,0 +1,68 @@
+"""The report's tables in the model's ``[analysis] units``; report.json stays SI."""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+import rotorbeam as rb
+from rotorbeam.report import collect, tables
+from rotorbeam.report.analyses import with_analysis
+from rotorbeam.report.data import write_data
+
+from conftest import EXAMPLES
+
+# Table values are the SI values times one factor each: round-off of one product.
+RTOL = 1e-14
+
+
+@pytest.fixture(scope="module")
+def data():
+    rotor = rb.load_model(EXAMPLES / "kandouci2024.toml")
+    rotor = with_analysis(rotor, speed_points=40, modes=1, speed_range=(0.0, 1500.0))
+    return collect(rotor, campbell_points=5)
+
+
+def _column(table, name):
+    k = table.columns.index(name)
+    return np.array([np.nan if row[k] is None else row[k] for row in table.rows], dtype=float)
+
+
+def test_tables_in_rpm_um_peak_to_peak(data):
+    si = tables(data)
+    chosen = tables(
+        type(data)(**{**data.__dict__, "rotor": with_analysis(data.rotor, units="rpm,um,pk-pk")})
+    )
+    rpm = 2 * math.pi / 60  # rad/s per rpm, by hand
+    pairs = [
+        ("critical_speeds", "critical speed [rad/s]", "critical speed [rpm]", 1 / rpm),
+        ("peaks", "peak speed [rad/s]", "peak speed [rpm]", 1 / rpm),
+        ("peaks", "peak amplitude [m 0-pk]", "peak amplitude [um pk-pk]", 2e6),
+        ("max_stress", "evaluated at [rad/s]", "evaluated at [rpm]", 1 / rpm),
+    ]
+    for key, si_name, chosen_name, factor in pairs:
+        np.testing.assert_allclose(
+            _column(chosen[key], chosen_name), _column(si[key], si_name) * factor, rtol=RTOL
+        )
+        assert si_name not in chosen[key].columns
+    # Every speed and amplitude header of those tables says its unit.
+    for key in ("critical_speeds", "peaks", "max_stress"):
+        for header in chosen[key].columns:
+            assert "[rad/s]" not in header and "[m 0-pk]" not in header, header
+    options = {row[0]: row[1] for row in chosen["options"].rows}
+    assert options["units of the tables"] == "rpm,um,pk-pk,deg"
+
+
+def test_report_json_stays_si(data, tmp_path):
+    rotor = with_analysis(data.rotor, units="Hz,mil,pk-pk")
+    written = write_data(replace(data, rotor=rotor), tmp_path)
+    document = json.loads(written["report.json"].read_text())
+    table = document["tables"]["critical_speeds"]
+    assert "critical speed [rad/s]" in table["columns"]
+    # The CSV of a table is what the page shows: in the chosen units.
+    header = (tmp_path / "critical_speeds.csv").read_text().splitlines()[0]
+    assert "critical speed [Hz]" in header
