@@ -221,6 +221,12 @@ def test_plot_is_a_thin_call_into_plotting(results, paper_rotor):
     figure = results["stress"].plot(paper_rotor)
     assert figure.axes
     plt.close(figure)
+    figure = results["response"].plot()
+    assert figure.axes
+    plt.close(figure)
+    figure = results["mode"].plot(paper_rotor)
+    assert figure.axes
+    plt.close(figure)
 
 
 def test_importing_rotorbeam_does_not_import_plotting_or_pandas():
