@@ -563,7 +563,7 @@ def _cmd_whirl(args: argparse.Namespace) -> None:
     speed = _parse_speed(args.speed, args.rpm)
     whirl = whirl_frequencies(rotor, speed, count=args.count, solver=args.solver)
     document = {"speed": speed, **_whirl_document(whirl)}
-    document["overdamped_decay_rate"] = _floats(whirl.overdamped)
+    document["overdamped_decay_rate"] = _floats(whirl.overdamped_decay_rate)
     document["units"] = {
         "speed": "rad/s",
         "frequency": "rad/s",
@@ -591,9 +591,9 @@ def _cmd_whirl(args: argparse.Namespace) -> None:
         head = f"whirl at spin {units.speed_text(speed)}\n"
         headers = ["direction", "mode", *_frequency_headers(units), "log dec [-]"]
         body = _table(headers + ["damping ratio [-]"], rows)
-        if whirl.overdamped.size:
+        if whirl.overdamped_decay_rate.size:
             body += "\noverdamped (non-oscillating) roots, decay rate [1/s]: " + ", ".join(
-                f"{v:.6g}" for v in whirl.overdamped
+                f"{v:.6g}" for v in whirl.overdamped_decay_rate
             )
         return head + body
 

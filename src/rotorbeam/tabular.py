@@ -116,7 +116,7 @@ def _require(name: str) -> ModuleType:
 
 
 def _grid_text(spec: DataSpec) -> str:
-    """``speed: 41 from 0 to 4000 rad/s, position: 3 from 0.1 to 0.9 m``."""
+    """``speed: 41 from 0 to 4000 rad/s, position: 3 (x from 0.1 to 0.9 m)``."""
     parts = []
     for dim in spec.dims:
         coord = spec.coords[dim]
