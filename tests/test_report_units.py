@@ -66,3 +66,14 @@ def test_report_json_stays_si(data, tmp_path):
     # The CSV of a table is what the page shows: in the chosen units.
     header = (tmp_path / "critical_speeds.csv").read_text().splitlines()[0]
     assert "critical speed [Hz]" in header
+
+
+def test_command_line_summary_in_the_chosen_units(data):
+    from rotorbeam.cli import _report_summary
+
+    rotor = with_analysis(data.rotor, units="rpm,um")
+    text = _report_summary(replace(data, rotor=rotor), "report/index.html")
+    assert "forward [rpm]" in text and "backward [rpm]" in text
+    assert "|W| [um 0-pk]" in text and "at [rpm]" in text
+    first = f"{data.critical.forward[0] / (2 * math.pi / 60):.6g}"
+    assert first in text

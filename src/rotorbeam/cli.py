@@ -702,6 +702,7 @@ def _report_summary(data, index) -> str:
     from rotorbeam.report import highlights
 
     rotor = data.rotor
+    units = rotor.analysis.units
     lines = [
         f"{rotor.name or data.source}: {len(rotor.segments)} segments, {len(rotor.disks)} "
         f"disks, {len(rotor.bearings)} bearings, {rotor.mass:.4g} kg, {rotor.length:.4g} m",
@@ -713,14 +714,14 @@ def _report_summary(data, index) -> str:
         row: list[Any] = [k + 1]
         for name in ("forward", "backward"):
             speeds, decs = critical.direction(name), critical.log_dec(name)
-            row.append(float(speeds[k]) if k < speeds.size else "-")
+            row.append(float(units.speed_value(speeds[k])) if k < speeds.size else "-")
             if decs is not None:
                 row.append(float(decs[k]) if k < decs.size else "-")
         rows.append(row)
-    headers = ["mode", "forward [rad/s]"]
+    headers = ["mode", units.speed_label("forward")]
     if data.damped:
         headers.append("log dec")
-    headers.append("backward [rad/s]")
+    headers.append(units.speed_label("backward"))
     if data.damped:
         headers.append("log dec")
     lines += ["critical speeds", _table(headers, rows), ""]
@@ -732,11 +733,26 @@ def _report_summary(data, index) -> str:
             peaks = [q for q in data.peaks_at(p) if q.found]
             if peaks:
                 top = max(peaks, key=lambda q: q.amplitude)
-                rows.append([position.label, float(position.x), top.amplitude, top.speed])
+                rows.append(
+                    [
+                        position.label,
+                        float(position.x),
+                        float(units.amplitude_value(top.amplitude)),
+                        float(units.speed_value(top.speed)),
+                    ]
+                )
         if rows:
             lines += [
                 "largest resonance peak at each disk and bearing (forward whirl)",
-                _table(["position", "x [m]", "|W| [m]", "at [rad/s]"], rows),
+                _table(
+                    [
+                        "position",
+                        "x [m]",
+                        units.amplitude_label("|W|"),
+                        units.speed_label("at"),
+                    ],
+                    rows,
+                ),
                 "",
             ]
     for what, value, _ in highlights(data):
