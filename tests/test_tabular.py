@@ -27,11 +27,10 @@ MAX_REPR = 300
 @pytest.fixture(scope="module")
 def results(paper_rotor):
     rotor = paper_rotor
-    return {
+    items = {
         "response": rb.unbalance_response(rotor, np.linspace(0.0, 4000.0, 11), at=[0.1, 0.5]),
         "stress": rb.shaft_stresses(rotor, 437.0, resolution=40),
         "critical": rb.critical_speeds(rotor, count=3),
-        "whirl": rb.whirl_frequencies(rotor, 400.0, count=3),
         "campbell": rb.campbell(rotor, np.linspace(0.0, 1000.0, 6), count=2),
         "mode": rb.critical_mode_shapes(rotor, count=1, resolution=40)[0],
         "peaks": rb.resonance_peaks(rotor, at=0.2, count=2),
@@ -40,7 +39,22 @@ def results(paper_rotor):
             rotor, np.array([100.0 + 1j, 200.0]), np.array([0.0, 10.0])
         ),
         "level1": rb.level1_stability(rotor, speed=400.0, at=0.4, points=5, count=1, q_max=1e7),
+        "margins": rb.separation_margins(
+            np.array([300.0, 900.0]), np.array([8.0, np.nan]), min_speed=400.0, mcs=800.0
+        ),
+        "checks": rb.ModeChecks(
+            mode=1,
+            speed=440.0,
+            probe=0.2,
+            checks=(
+                rb.Check(1, "amplification factor", 8.0, 2.5, "-", "API 684", "fail"),
+                rb.Check(2, "margin", None, None, "%", "API 684", "not checked", "no AF"),
+            ),
+        ),
     }
+    whirl = rb.whirl_frequencies(rotor, 400.0, count=3)
+    items["whirl"], items["whirl_set"] = whirl, whirl.forward
+    return items
 
 
 def test_every_result_type_is_exported_and_tabular():
@@ -237,3 +251,20 @@ def test_importing_rotorbeam_does_not_import_plotting_or_pandas():
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+def test_records_of_text_save_and_read_back(results, tmp_path):
+    margins = results["margins"]
+    frame = margins.to_dataframe()
+    assert list(frame["location"]) == list(margins.location)
+    assert np.array_equal(frame["actual"].to_numpy(), margins.actual)
+    with xr.open_dataset(margins.save(tmp_path / "margins.nc")) as dataset:
+        assert list(dataset["status"].values) == list(margins.status)
+        assert dataset.attrs["mcs"] == margins.mcs
+    checks = results["checks"]
+    back = pd.read_csv(checks.save(tmp_path / "checks.csv"))
+    assert list(back["status"]) == ["fail", "not checked"]
+    assert back["value"].iloc[0] == 8.0 and np.isnan(back["value"].iloc[1])  # None: no value
+    # "mode" is a name SciPy's writer keeps for itself: the attribute is "mode_".
+    with xr.open_dataset(checks.save(tmp_path / "checks.nc")) as dataset:
+        assert dataset.attrs["mode_"] == 1 and dataset.attrs["probe"] == 0.2

@@ -266,7 +266,9 @@ class Tabular:
         CSV: the frame of :meth:`to_dataframe`, its index as the first columns,
         each header ``name [unit]``. netCDF (version 3, SciPy's writer): the dataset
         of :meth:`to_xarray`. A complex variable ``v`` becomes ``v_real`` and
-        ``v_imag``. The file is written whole or not at all.
+        ``v_imag``; netCDF attribute names are words (``Q_0/Q_A`` becomes
+        ``Q_0_Q_A``) and a few the writer keeps for itself take a trailing ``_``
+        (``mode_``). The file is written whole or not at all.
 
         Returns
         -------
@@ -345,10 +347,20 @@ def _netcdf_dataset(dataset):
             out[name] = out[name].astype(np.int8)
         elif values.dtype == object:
             out[name] = out[name].astype(str)
-    out.attrs = {
-        re.sub(r"\W", "_", k): _attribute(v) for k, v in out.attrs.items() if v is not None
-    }
+    out.attrs = {_attribute_name(k): _attribute(v) for k, v in out.attrs.items() if v is not None}
     return out
+
+
+#: Names SciPy's netCDF3 writer keeps on its file object: a global attribute of the
+#: same name would overwrite them (``mode`` breaks the writer).
+_WRITER_NAMES = {"fp", "filename", "use_mmap", "mode", "version_byte", "maskandscale"}
+_WRITER_NAMES |= {"dimensions", "variables"}
+
+
+def _attribute_name(key: str) -> str:
+    """A valid netCDF attribute name for ``key`` that the writer does not use itself."""
+    name = re.sub(r"\W", "_", key)
+    return f"{name}_" if name in _WRITER_NAMES or name.startswith("_") else name
 
 
 def _attribute(value: object) -> object:
