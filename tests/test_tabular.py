@@ -268,3 +268,13 @@ def test_records_of_text_save_and_read_back(results, tmp_path):
     # "mode" is a name SciPy's writer keeps for itself: the attribute is "mode_".
     with xr.open_dataset(checks.save(tmp_path / "checks.nc")) as dataset:
         assert dataset.attrs["mode_"] == 1 and dataset.attrs["probe"] == 0.2
+
+
+def test_frames_and_datasets_are_copies(results):
+    stress = results["stress"]
+    before = stress.reduced.copy()
+    dataset = stress.to_xarray()
+    dataset["reduced"].values[:] = 0.0
+    frame = stress.to_dataframe()
+    frame.loc[:, "reduced"] = 0.0
+    assert np.array_equal(stress.reduced, before)

@@ -217,7 +217,7 @@ class Tabular:
             if name in dims or not set(var.dims) <= set(dims):
                 continue
             grid = _on_grid(var.values, var.dims, dims)
-            columns[name] = np.broadcast_to(grid, sizes).reshape(-1)
+            columns[name] = np.broadcast_to(grid, sizes).reshape(-1).copy()
             units[name] = var.unit
         frame = pd.DataFrame(columns, index=index)
         if spec.keep is not None:
@@ -237,6 +237,7 @@ class Tabular:
         xarray.Dataset
             Every coordinate and variable with ``attrs["units"]`` (and
             ``long_name``); the scalars and ``title`` in the dataset's attributes.
+            The arrays are copies: changing them leaves the result as it was.
 
         Raises
         ------
@@ -250,7 +251,7 @@ class Tabular:
             attrs = {"units": var.unit}
             if var.description:
                 attrs["long_name"] = var.description
-            return (var.dims, np.asarray(var.values), attrs)
+            return (var.dims, np.array(var.values, copy=True), attrs)  # not a view
 
         return xr.Dataset(
             {name: entry(var) for name, var in spec.data.items()},
