@@ -110,14 +110,8 @@ _BEARING_REQUIRED = {"x"}
 _BEARING_COEFFICIENTS = {"k", "c", "table", *COEFFICIENT_KEYS}
 _BEARING = _BEARING_REQUIRED | _BEARING_COEFFICIENTS | {"speeds", "allow_negative", "name"}
 _BARE_KEY = re.compile(r"[A-Za-z0-9_-]{1,60}")
-_ANALYSIS = {
-    "speed_range",
-    "speed_points",
-    "modes",
-    "operating_range",
-    "allowable_stress",
-    "units",
-}
+_ANALYSIS = {"speed_range", "speed_points", "modes", "operating_range", "allowable_stress"}
+_ANALYSIS |= {"units"}  # output units for people (rotorbeam.display)
 
 
 def load_model(path: str | Path) -> Rotor:
