@@ -17,6 +17,7 @@ critical speeds; they are refined on ``Delta`` as in
 from __future__ import annotations
 
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -30,6 +31,7 @@ from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName
+from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 
 __all__ = ["Campbell", "Crossing", "campbell"]
 
@@ -65,8 +67,8 @@ class Crossing:
     log_dec: float
 
 
-@dataclass(frozen=True)
-class Campbell:
+@dataclass(frozen=True, repr=False)
+class Campbell(Tabular):
     """Whirl roots over spin speed.
 
     Attributes
@@ -122,6 +124,61 @@ class Campbell:
     def damping_ratio(self) -> np.ndarray:
         """``Im omega / |omega|``, shape (S, B)."""
         return self.eigenvalue.imag / np.abs(self.eigenvalue)
+
+    def _data(self) -> DataSpec:
+        grid = ("speed", "branch")
+        branches = len(self.direction)
+        data = {
+            "eigenvalue": Variable(grid, self.eigenvalue, "rad/s", "whirl root omega"),
+            "frequency": Variable(grid, self.frequency, "rad/s", "damped natural frequency"),
+            "log_dec": Variable(grid, self.log_dec, "1", "logarithmic decrement"),
+            "damping_ratio": Variable(grid, self.damping_ratio, "1", "damping ratio"),
+            "unstable": Variable(grid, self.unstable, "1", "negative log decrement"),
+        }
+        if self.whirl is not None:
+            data["whirl"] = Variable(grid, np.asarray(self.whirl, dtype=str), "", "whirl there")
+        if self.forward_share is not None:
+            data["forward_share"] = Variable(
+                grid, self.forward_share, "1", "forward share of the shaft's kinetic energy"
+            )
+        along = ("crossing",)
+        c = self.crossings
+        data["crossing_branch"] = Variable(
+            along, np.array([x.branch + 1 for x in c], dtype=int), "1", "branch number"
+        )
+        data["crossing_direction"] = Variable(
+            along, np.array([x.direction for x in c], dtype=str), "", "whirl direction"
+        )
+        data["crossing_speed"] = Variable(
+            along, np.array([x.speed for x in c], dtype=float), "rad/s", "critical speed"
+        )
+        data["crossing_log_dec"] = Variable(
+            along, np.array([x.log_dec for x in c], dtype=float), "1", "log decrement there"
+        )
+        unstable = int(np.count_nonzero(self.unstable))
+        return DataSpec(
+            title="Campbell diagram",
+            dims=grid,
+            coords={
+                "speed": Variable(("speed",), self.speed, "rad/s", "spin speed"),
+                "branch": Variable(("branch",), np.arange(1, branches + 1), "1", "branch number"),
+                "direction": Variable(
+                    ("branch",), np.array(self.direction, dtype=str), "", "branch direction"
+                ),
+                "crossing": Variable(along, np.arange(1, len(c) + 1), "1", "crossing number"),
+            },
+            data=data,
+            headline=(
+                f"{branches} branches; 1X crossings at {listing([x.speed for x in c], 'rad/s')}"
+                + (f"; {unstable} unstable point(s)" if unstable else "")
+            ),
+        )
+
+    def plot(self, **options: object):
+        """The Campbell diagram (:func:`rotorbeam.plotting.campbell_figure`)."""
+        from rotorbeam.plotting import campbell_figure
+
+        return campbell_figure(self, **options)
 
 
 def _speeds(speeds: object) -> np.ndarray:
@@ -223,6 +280,7 @@ def campbell(
     *,
     count: int = 4,
     solver: SolverName = "assembled",
+    progress: Callable[[str, float], None] | None = None,
 ) -> Campbell:
     """Campbell diagram data: the lowest ``count`` forward and backward branches.
 
@@ -236,6 +294,9 @@ def campbell(
         Branches of each direction, the lowest at the first speed.
     solver : {"assembled", "chain"}
         Which solver evaluates ``Delta``.
+    progress : callable, optional
+        Called as ``progress(label, fraction)`` as the work goes on (fraction from
+        0 to 1), e.g. to draw a progress line; it never changes the result.
 
     Returns
     -------
@@ -278,6 +339,8 @@ def campbell(
             table[k + 1 + i] = np.where(alive, new[i], np.nan)
             history = (history + [entry])[-HISTORY:]
         k += accepted
+        if progress is not None:
+            progress("Campbell diagram", k / (speeds.size - 1))
         if accepted == targets.size:
             block = min(2 * block, MAX_BLOCK)
         elif block > 1:
@@ -289,6 +352,8 @@ def campbell(
             table[k] = np.where(alive, local[-1][1], np.nan)
             # Keep the history on the grid's spacing, for the next block's prediction.
             history = (history + [local[-1]])[-HISTORY:]
+            if progress is not None:
+                progress("Campbell diagram", k / (speeds.size - 1))
     whirl, share = _directions(lay, speeds, table)
     if not lay.isotropic:
         # A branch is named by the direction it whirls in at most speeds (planar

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import warnings
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -25,6 +25,7 @@ from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.model import Bearing, Rotor
 from rotorbeam.solvers import SolverName
+from rotorbeam.tabular import DataSpec, Tabular, Variable
 
 __all__ = ["Level1Stability", "level1_stability", "with_cross_coupling"]
 
@@ -32,8 +33,8 @@ __all__ = ["Level1Stability", "level1_stability", "with_cross_coupling"]
 Q0_TOLERANCE = 1e-9
 
 
-@dataclass(frozen=True)
-class Level1Stability:
+@dataclass(frozen=True, repr=False)
+class Level1Stability(Tabular):
     """Log decrement of the first forward mode against the added cross-coupling.
 
     Attributes
@@ -84,6 +85,40 @@ class Level1Stability:
     min_log_dec: float = 0.1
     warnings: tuple[str, ...] = ()
 
+    def _data(self) -> DataSpec:
+        sweep, where = ("q",), ("position",)
+        attrs: dict[str, object] = {
+            "speed": self.speed,
+            "q_0": self.q_0,
+            "frequency_at_q_0": self.frequency_at_q_0,
+            "q_a": self.q_a,
+            "log_dec_at_q_a": self.log_dec_at_q_a,
+            "ratio": self.ratio,
+            "min_ratio": self.min_ratio,
+            "min_log_dec": self.min_log_dec,
+        }
+        names = {"Q_0/Q_A": "status_ratio", "delta_A": "status_log_dec_at_q_a"}
+        attrs.update({names.get(k, f"status_{k}"): v for k, v in self.status.items()})
+        headline = f"Q_0 = {self.q_0:.6g} N/m"
+        if self.q_a is not None:
+            headline += f", Q_A = {self.q_a:.6g} N/m, Q_0/Q_A = {self.ratio:.4g}"
+        return DataSpec(
+            title=f"API 617 Level I stability at {self.speed:.6g} rad/s",
+            dims=sweep,
+            coords={
+                "q": Variable(sweep, self.q, "N/m", "total cross-coupled stiffness"),
+                "position": Variable(where, np.arange(1, self.x.size + 1), "1", "position"),
+                "x": Variable(where, self.x, "m", "where the cross-coupling acts"),
+            },
+            data={
+                "log_dec": Variable(sweep, self.log_dec, "1", "first forward mode's log dec"),
+                "frequency": Variable(sweep, self.frequency, "rad/s", "its damped frequency"),
+                "weights": Variable(where, self.weights, "1", "share of Q at each position"),
+            },
+            attrs=attrs,
+            headline=headline,
+        )
+
 
 def with_cross_coupling(rotor: Rotor, q: float, x: Sequence[float], weights: Sequence[float]):
     """The rotor with ``k_yz = +w Q``, ``k_zy = -w Q`` supports added at positions ``x``.
@@ -118,6 +153,7 @@ def level1_stability(
     min_ratio: float = 2.0,
     min_log_dec: float = 0.1,
     solver: SolverName = "assembled",
+    progress: Callable[[str, float], None] | None = None,
 ) -> Level1Stability:
     """API 617 Level I stability sweep of the cross-coupled stiffness ``Q``.
 
@@ -144,6 +180,9 @@ def level1_stability(
     min_ratio, min_log_dec : float
         Acceptance: ``Q_0 / Q_A >= min_ratio`` and ``delta(Q_A) >= min_log_dec``.
     solver : {"assembled", "chain"}
+    progress : callable, optional
+        Called as ``progress(label, fraction)`` as the work goes on (fraction from
+        0 to 1), e.g. to draw a progress line; it never changes the result.
 
     Returns
     -------
@@ -202,7 +241,12 @@ def level1_stability(
         return log_dec, float(root.frequency[0])
 
     q = np.linspace(0.0, float(q_max), points)
-    sweep = np.array([first_forward(float(v)) for v in q])
+    rows = []
+    for i, v in enumerate(q):  # one whole whirl search per value of Q
+        rows.append(first_forward(float(v)))
+        if progress is not None:
+            progress("Level I stability", (i + 1) / q.size)
+    sweep = np.array(rows)
     log_dec, frequency = sweep[:, 0], sweep[:, 1]
     crossing = np.flatnonzero((log_dec[:-1] > 0) & (log_dec[1:] <= 0))
     if log_dec[0] <= 0:
