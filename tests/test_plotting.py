@@ -374,3 +374,83 @@ def test_branch_labels_count_mixed_branches():
         "F2",
         "M2",
     ]
+
+
+# --- the phase, unwrapped ---------------------------------------------------------------
+
+#: A Jeffcott rotor (as tests/fem/fem_cases.py builds it): a light shaft 100 times as
+#: stiff as steel, 1e-5 times as dense, a 50 kg disk at mid-span, soft damped bearings.
+#: The unbalance's phase is chosen so that the wrapped phase crosses +-180 deg.
+JEFFCOTT = dict(mass=50.0, stiffness=1e5, zeta=0.01, phase=-2.5, length=0.4, diameter=0.1)
+
+
+def _jeffcott() -> tuple[rb.Rotor, float, float]:
+    j = JEFFCOTT
+    link = rb.Material.from_constants(E=210e11, nu=0.3, rho=7900e-5)
+    shaft = rb.Segment(j["length"], j["diameter"], link, shear_coefficient=0.75)
+    disk = rb.Disk(j["length"] / 2, j["mass"], Jd=0.5, Jp=1.0, eccentricity=1e-4, phase=j["phase"])
+    damping = 2 * j["zeta"] * np.sqrt(j["stiffness"] * j["mass"])
+    bearings = tuple(rb.Bearing(x, j["stiffness"] / 2, damping / 2) for x in (0.0, j["length"]))
+    return rb.Rotor(segments=(shaft,), disks=(disk,), bearings=bearings), damping, link
+
+
+def test_unwrapped_phase_through_a_resonance_is_the_jeffcott_closed_form():
+    """The Bode plot's phase through the resonance of a Jeffcott rotor.
+
+    Closed form: ``W = m e Omega^2 exp(j phi0) / (k - m Omega^2 + j c Omega)``, whose
+    continuous phase ``phi0 - atan2(c Omega, k - m Omega^2)`` falls by 180 deg through
+    the resonance. The beam model differs from the Jeffcott impedance by the shaft's
+    mass and flexibility, ``|dZ| <= m_s Omega^2 + |k + j c Omega|^2 / k_s``, which moves
+    the phase by at most ``|dZ| / |Z|`` rad; twice that is the tolerance (as in
+    tests/fem/test_fem_eigen.py), at most 0.04 deg here.
+
+    The steps: ``|dphi/dOmega| = |d/dOmega atan2(2 zeta r, 1 - r^2)| <= 1 / (zeta omega_n)``
+    (its maximum, at ``r = 1`` up to O(zeta^2)), so no step between two speeds ``h`` apart
+    exceeds ``h / (zeta omega_n)`` rad; 1 % more covers the O(zeta^2) shift of the
+    maximum and the beam's deviation. In the grid's cluster (``h = 0.16 zeta omega_n``)
+    that is 9.3 deg, where a wrapped curve jumps by 360.
+    """
+    rotor, damping, link = _jeffcott()
+    j = JEFFCOTT
+    k, m = j["stiffness"], j["mass"]
+    wn = np.sqrt(k / m)
+    cluster = wn + np.linspace(-4, 4, 101) * 2 * j["zeta"] * wn
+    speed = np.unique(np.concatenate([np.linspace(0.2, 3.0, 200) * wn, cluster]))
+    response = rb.unbalance_response(rotor, speed, at=[j["length"] / 2])
+    unwrapped = plotting.unwrapped_phase(response.phase, response.major)[:, 0]
+
+    exact = np.degrees(j["phase"] - np.arctan2(damping * speed, k - m * speed**2))
+    segment = rotor.segments[0]
+    flexibility = j["length"] ** 3 / (48 * link.E * segment.inertia) + j["length"] / (
+        4 * segment.kappa * link.G * segment.area
+    )
+    dz = rotor.shaft_mass * speed**2 + np.abs(k + 1j * damping * speed) ** 2 * flexibility
+    tolerance = np.degrees(2 * dz / np.abs(k - m * speed**2 + 1j * damping * speed))
+    assert tolerance.max() < 0.05
+    assert np.all(np.abs(unwrapped - exact) <= tolerance)
+
+    wrapped = np.degrees(response.phase[:, 0])
+    assert np.abs(np.diff(wrapped)).max() > 300, "the case crosses +-180 deg"
+    turns = (unwrapped - wrapped) / 360
+    np.testing.assert_allclose(turns, np.round(turns), atol=1e-12)  # mod 360, to round-off
+    bound = np.degrees(1.01 * np.diff(speed) / (j["zeta"] * wn))
+    assert np.all(np.abs(np.diff(unwrapped)) <= bound)
+    assert np.abs(np.diff(unwrapped)).max() < 9.3
+
+    figure = plotting.bode_figure(response, ["disk 1"])
+    drawn = figure.axes[1].get_lines()[0].get_ydata()
+    np.testing.assert_array_equal(drawn, unwrapped)  # the figure draws it
+    assert figure.axes[1].get_ylim()[0] < exact.min() and figure.axes[1].get_ylim()[1] > exact.max()
+
+
+def test_unwrapped_phase_steps_over_undefined_points():
+    """Round-off amplitudes and NaN leave gaps; the unwrapping steps over them."""
+    phase = np.array([0.1, 3.0, -3.0, -2.0, np.nan, 2.0])
+    amplitude = np.array([1.0, 1e-12, 1.0, 1.0, 1.0, 1.0])
+    degrees = plotting.unwrapped_phase(phase, amplitude)
+    assert np.isnan(degrees[[1, 4]]).all()
+    # -3.0 follows 0.1 (the last defined), -2.0 follows it, 2.0 is 4 rad above: -2 pi.
+    np.testing.assert_allclose(
+        degrees[[0, 2, 3, 5]], np.degrees([0.1, -3.0, -2.0, 2.0 - 2 * np.pi]), rtol=1e-15
+    )
+    assert plotting.unwrapped_phase(phase[:, None]).shape == (6, 1)

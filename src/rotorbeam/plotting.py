@@ -41,6 +41,7 @@ __all__ = [
     "bode_figure",
     "response_db_figure",
     "polar_figure",
+    "unwrapped_phase",
     "orbit_figure",
     "stability_figure",
     "bearing_coefficients_figure",
@@ -633,6 +634,69 @@ def stability_figure(
 # --- unbalance response -------------------------------------------------------
 
 
+#: Below this fraction of the largest amplitude of a sweep a phase is round-off, not a
+#: phase (a rigid support's |W| ~ 1e-22 m): :func:`unwrapped_phase` leaves it out.
+PHASE_FLOOR = 1e-10
+
+
+def unwrapped_phase(
+    phase: np.ndarray, amplitude: np.ndarray | None = None, *, floor: float = PHASE_FLOOR
+) -> np.ndarray:
+    """The phase of a sweep in degrees, unwrapped along the speed axis (axis 0).
+
+    ``np.unwrap`` adds to each phase the multiple of 2 pi that makes its step from the
+    previous speed at most pi, then the result is converted to degrees: the curve has
+    no jumps of 360 deg at +-180 deg (its steps are the sweep's own, which the report's
+    dense clusters keep small through each resonance: docs/figures.md), it
+    starts at the first speed's wrapped phase and equals the wrapped phase modulo 360.
+
+    Parameters
+    ----------
+    phase : ndarray
+        Wrapped phase, rad, shape (N,) or (N, P), speeds along axis 0 (e.g.
+        :attr:`ShaftResponse.phase`).
+    amplitude : ndarray, optional
+        The amplitudes of the same points, m. Where an amplitude is below ``floor``
+        times the largest finite one, or not finite, the phase is undefined (round-off)
+        and NaN; the unwrapping steps over it.
+    floor : float
+        Relative amplitude below which a phase is undefined.
+
+    Returns
+    -------
+    ndarray
+        Unwrapped phase, deg, the shape of ``phase``; NaN where it is undefined.
+    """
+    phase = np.asarray(phase, dtype=float)
+    shape = phase.shape
+    values = phase.reshape(shape[0], -1) if phase.ndim else phase.reshape(1, 1)
+    defined = np.isfinite(values)
+    if amplitude is not None:
+        size = np.abs(np.asarray(amplitude, dtype=float)).reshape(values.shape)
+        finite = np.isfinite(size)
+        top = float(size[finite].max(initial=0.0))
+        defined &= finite & (size > floor * top)
+    # Each undefined point takes the last defined phase before it (0 before the first),
+    # so that unwrapping steps over it.
+    rows = np.where(defined, np.arange(values.shape[0])[:, None], 0)
+    np.maximum.accumulate(rows, axis=0, out=rows)
+    filled = np.take_along_axis(values, rows, axis=0)
+    filled[~np.take_along_axis(defined, rows, axis=0)] = 0.0
+    unwrapped = np.degrees(np.unwrap(filled, axis=0))
+    unwrapped[~defined] = np.nan
+    return unwrapped.reshape(shape)
+
+
+def _phase_ticks(ax: Axes, degrees: np.ndarray) -> None:
+    """Phase ticks at multiples of 90 deg (180 or 360 when the range is wide)."""
+    from matplotlib.ticker import MultipleLocator
+
+    finite = degrees[np.isfinite(degrees)]
+    span = float(finite.max() - finite.min()) if finite.size else 0.0
+    step = 90.0 if span <= 540.0 else (180.0 if span <= 1080.0 else 360.0)
+    ax.yaxis.set_major_locator(MultipleLocator(step))
+
+
 def _peak_markers(ax, peaks, color, y=None):
     """Mark peaks ``(speed, value)``; ``y`` maps a peak to its y value."""
     xs = [p[0] for p in peaks if np.isfinite(p[0]) and np.isfinite(p[1])]
@@ -652,7 +716,8 @@ def bode_figure(
     operating_range: tuple[float, float] | None = None,
     title: str = "",
 ) -> Figure:
-    """Bode plot: amplitude (m, log scale) and phase over spin speed.
+    """Bode plot: amplitude (m, log scale) and phase (deg, unwrapped along the speed axis:
+    :func:`unwrapped_phase`) over spin speed.
 
     The amplitude is the orbit's semi-major axis :attr:`ShaftResponse.major`
     (``|W|`` for isotropic supports). When the response has a backward component
@@ -681,13 +746,14 @@ def bode_figure(
     speed = response.speed
     split = bool(np.any(response.W_backward[:, columns] != 0))
     major = response.major
+    degrees = unwrapped_phase(response.phase, major)[:, columns]
     for n, column in enumerate(columns):
         color = COLORS[n % len(COLORS)]
         ax.plot(speed, major[:, column], color=color, label=labels[n])
         if split:
             ax.plot(speed, response.forward_amplitude[:, column], color=color, **SPLIT["forward"])
             ax.plot(speed, response.backward_amplitude[:, column], color=color, **SPLIT["backward"])
-        bx.plot(speed, np.degrees(response.phase[:, column]), color=color, linewidth=0.9)
+        bx.plot(speed, degrees[:, n], color=color, linewidth=0.9)
         if peaks is not None:
             _peak_markers(ax, peaks[n], color)
     if peaks is not None and any(len(p) for p in peaks):
@@ -721,8 +787,7 @@ def bode_figure(
     figure.suptitle(title or default, x=0.01, ha="left", fontsize=9.5)
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     _rpm_axis(ax)
-    bx.set_ylim(-180, 180)
-    bx.set_yticks([-180, -90, 0, 90, 180])
+    _phase_ticks(bx, degrees)
     bx.set_ylabel("phase of A [deg]" if split else "phase of W [deg]")
     bx.set_xlabel("spin speed Ω [rad/s]")
     bx.set_xlim(0 if speed[0] < 0.05 * speed[-1] else speed[0], speed[-1])
