@@ -1,8 +1,11 @@
 """The report page: one HTML file, standard library only (string templates).
 
-The page needs no network and no script: its figures are PNG files beside it in
-``figures/`` (with SVG copies for print), its numbers are in ``data/``. Every
-number in a table cell carries its exact value in a ``data-value`` attribute.
+The page needs no network: its figures are PNG files beside it in ``figures/``
+(with SVG copies for print), its numbers are in ``data/``. One script of the
+package's own, inlined, makes most figures interactive on screen from the numbers
+embedded in the page (:mod:`rotorbeam.report.interactive`); without script, and in
+print, the page shows the PNG. Every number in a table cell carries its exact value
+in a ``data-value`` attribute.
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ import numpy as np
 
 from rotorbeam import __version__
 from rotorbeam.plotting import API_MINIMUM_LOG_DEC, branch_labels
+from rotorbeam.report import interactive
 from rotorbeam.report.analyses import ReportData, unstable_branches
 from rotorbeam.report.data import DATA_FILES, cell_text
 from rotorbeam.report.figures import FigureSpec
@@ -61,8 +65,9 @@ $body
 <footer>
 <p>Made by rotorbeam $version, an exact (mesh-free) rotordynamics library. All speeds are in
 rad/s (rpm where it says so), lengths in m. The numbers behind every table and figure are in
-<a href="data/report.json">data/</a>.</p>
+<a href="data/report.json">data/</a>.$interactive</p>
 </footer>
+$script
 </body>
 </html>
 """
@@ -159,15 +164,24 @@ def _table(table: Table) -> str:
     )
 
 
-def _figure(spec: FigureSpec) -> str:
+#: What the footer says about the page's script.
+INTERACTIVE_NOTE = (
+    " The page has one script of its own (no network): on screen the Bode, "
+    "Campbell, stability, orbit, shaft-response, mode-shape and stress figures zoom (wheel), "
+    "pan (drag), reset (double-click) and read out the nearest point (hover); without "
+    "script, and in print, the page shows the static figures."
+)
+
+
+def _figure(spec: FigureSpec, plot: str = "") -> str:
     files = [
         f'<a href="figures/{spec.key}.svg">SVG</a>',
         f'<a href="figures/{spec.key}.png">PNG</a>',
     ]
     files += [f'<a href="data/{escape(name)}">{escape(name)}</a>' for name in spec.data]
     return (
-        f'<figure id="figure-{spec.key}"><img src="figures/{spec.key}.png" '
-        f'alt="{escape(spec.caption)}" loading="eager">'
+        f'<figure id="figure-{spec.key}">{plot}<img class="rb-static" '
+        f'src="figures/{spec.key}.png" alt="{escape(spec.caption)}" loading="eager">'
         f'<figcaption>{escape(spec.caption)} <span class="files">Files: '
         f"{' · '.join(files)}</span></figcaption></figure>"
     )
@@ -300,7 +314,8 @@ def render_html(data: ReportData, specs: Sequence[FigureSpec]) -> str:
     by_section: dict[str, list[str]] = {}
     for spec in specs:
         if spec.key != "bearing_coefficients":  # shown under the bearing table
-            by_section.setdefault(spec.section, []).append(_figure(spec))
+            plot = interactive.figure_html(data, spec.key)
+            by_section.setdefault(spec.section, []).append(_figure(spec, plot))
     coefficients = [_figure(s) for s in specs if s.key == "bearing_coefficients"]
     rotor = data.rotor
     name = rotor.name or data.source or "rotor"
@@ -430,6 +445,8 @@ def render_html(data: ReportData, specs: Sequence[FigureSpec]) -> str:
         heading=escape(name),
         source=escape(source),
         nav=nav,
-        css=CSS,
+        css=CSS + "\n" + interactive.CSS,
         body="\n".join(sections),
+        interactive=escape(INTERACTIVE_NOTE),
+        script=interactive.script_html(),
     )

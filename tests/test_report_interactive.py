@@ -1,0 +1,240 @@
+"""The report's interactive figures: the data embedded in the page are the arrays.
+
+The page is rendered without drawing the static figures (``render_html`` on the
+analyses' data), and the CSV files are written beside it: what the page embeds is
+compared with the :class:`ReportData` arrays and with the CSV files, exactly where
+both are written with ``repr`` (the same floats), to the rounding of one operation
+where the figure scales a column (MPa, µm). The browser test
+(tests/test_report_browser.py) checks that the script draws and reads them.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import re
+import tomllib
+from importlib import resources
+
+import numpy as np
+import pytest
+
+import rotorbeam as rb
+from rotorbeam import plotting
+from rotorbeam.report import collect
+from rotorbeam.report.analyses import CLUSTER_POINTS, CLUSTER_SPAN, with_analysis
+from rotorbeam.report.data import write_data
+from rotorbeam.report.figures import figure_specs
+from rotorbeam.report.html import INTERACTIVE_NOTE, render_html
+from rotorbeam.report.interactive import KEYS
+
+from conftest import EXAMPLES, ROOT
+
+EMBEDDED = re.compile(
+    r'<script type="application/json" class="rb-plot-data" data-key="(\w+)">(.*?)</script>',
+    re.S,
+)
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    rotor = with_analysis(rb.load_model(EXAMPLES / "kandouci2024.toml"), speed_points=120)
+    data = collect(rotor, source="examples/kandouci2024.toml")
+    specs = figure_specs(data)
+    html = render_html(data, specs)
+    folder = tmp_path_factory.mktemp("interactive")
+    write_data(data, folder)
+    plots = {key: json.loads(text) for key, text in EMBEDDED.findall(html)}
+    return data, specs, html, folder, plots
+
+
+def _csv(path) -> dict[str, list[str]]:
+    with path.open(encoding="utf-8") as handle:
+        rows = list(csv.reader(handle))
+    return {name: [row[i] for row in rows[1:]] for i, name in enumerate(rows[0])}
+
+
+def _floats(cells) -> list[float | None]:
+    return [float(c) if c not in ("", "inf", "-inf") else None for c in cells]
+
+
+def _arrays(plot) -> dict[str, list]:
+    return plot["arrays"]
+
+
+def test_each_interactive_figure_sits_with_its_static_image(report):
+    data, specs, html, _, plots = report
+    keys = [s.key for s in specs if s.key in KEYS]
+    assert set(plots) == set(keys) and len(keys) >= 8
+    for key in keys:
+        figure = re.search(rf'<figure id="figure-{key}">(.*?)</figure>', html, re.S).group(1)
+        assert figure.startswith(f'<div class="rb-plot" id="plot-{key}" hidden></div>')
+        assert f'<img class="rb-static" src="figures/{key}.png"' in figure
+    for key in {s.key for s in specs} - set(KEYS):  # static only: no data, no place
+        assert f'id="plot-{key}"' not in html
+
+
+def test_the_page_is_offline_and_says_it_has_a_script(report):
+    _, _, html, _, _ = report
+    assert not re.search(r"https?:", html), "no URL of any network in the page"
+    source = resources.files("rotorbeam.report").joinpath("interactive.js").read_text("utf-8")
+    assert html.count(source) == 1, "the script is inlined once"
+    assert html.count("<script>") == 1
+    assert INTERACTIVE_NOTE.strip() in html
+    package = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]
+    assert "report/interactive.js" in package["package-data"]["rotorbeam"]
+
+
+def test_every_axis_and_readout_has_its_unit(report):
+    *_, plots = report
+    for key, plot in plots.items():
+        for panel in plot["panels"]:
+            for label in (panel["xlabel"], panel["ylabel"]):
+                assert re.search(r"\[[^\]]+\]$", label), (key, label)
+            assert panel["xunit"] in panel["xlabel"] and panel["yunit"] in panel["ylabel"]
+            for series in panel["series"]:
+                arrays = _arrays(plot)
+                assert len(arrays[series["x"]]) == len(arrays[series["y"]]), (key, series)
+                for extra in series["extra"]:
+                    assert len(arrays[extra["values"]]) == len(arrays[series["x"]])
+
+
+def test_bode_draws_the_sweep_and_the_csv_numbers(report):
+    data, _, _, folder, plots = report
+    sweep = _csv(folder / "response_forward.csv")
+    response = data.forward
+    degrees = plotting.unwrapped_phase(response.phase, response.major)
+    for kind in ("disk", "bearing"):
+        plot = plots[f"bode_{kind}s"]
+        arrays = _arrays(plot)
+        # The non-uniform grid as it is: every speed, the clusters included.
+        assert arrays["speed"] == response.speed.tolist()
+        assert arrays["speed"] == _floats(sweep["speed [rad/s]"])
+        assert plot["linkx"] and [p["yscale"] for p in plot["panels"]] == ["log", "linear"]
+        for column, position in enumerate(data.positions):
+            if position.kind != kind:
+                continue
+            label = position.label
+            assert arrays[f"amplitude {label}"] == response.major[:, column].tolist()
+            assert arrays[f"amplitude {label}"] == _floats(sweep[f"{label} |W| [m]"])
+            phase = np.array(arrays[f"phase {label}"], dtype=float)
+            np.testing.assert_array_equal(phase, degrees[:, column])
+            # The CSV's wrapped phase (rad) modulo 360 deg, to the rounding of degrees().
+            turns = (phase - np.degrees(_floats(sweep[f"{label} phase [rad]"]))) / 360
+            np.testing.assert_allclose(turns, np.round(turns), atol=1e-12)
+            peaks = [p for p in data.peaks_at(column) if p.found]
+            assert arrays[f"peak speed {label}"] == [p.speed for p in peaks]
+
+
+def test_bode_phase_through_each_resonance_steps_within_the_bound(report):
+    """The report's sweep through each forward critical speed (docs/figures.md).
+
+    Near an isolated lightly damped mode, ``|dphi/dOmega| <= 1 / (zeta Omega_c)``
+    (single degree of freedom, ``zeta = delta / (2 pi)`` from the critical speed's log
+    decrement), so a step ``h`` moves the phase by at most ``h / (zeta Omega_c)``. The
+    other modes add a background that varies on the scale of the mode spacing; 25 %
+    more covers it (the paper's rotor reaches 1.01). In the clusters that is at most
+    1.25 * 4.6 = 5.7 deg per step, where the wrapped phase jumps by 360.
+    """
+    data, _, _, _, plots = report
+    speed = data.forward.speed
+    widths = 2 * data.critical.forward_log_dec / (2 * np.pi) * data.critical.forward
+    for kind in ("disk", "bearing"):
+        arrays = _arrays(plots[f"bode_{kind}s"])
+        for name in [n for n in arrays if n.startswith("phase ")]:
+            phase = np.array(arrays[name], dtype=float)
+            for centre, width, delta in zip(
+                data.critical.forward, widths, data.critical.forward_log_dec, strict=True
+            ):
+                inside = np.abs(speed - centre) <= CLUSTER_SPAN * width * (1 + 1e-9)
+                k = np.flatnonzero(inside)
+                assert k.size >= CLUSTER_POINTS - 2, "the cluster is in the sweep"
+                steps = np.abs(np.diff(phase[k]))
+                bound = np.degrees(1.25 * np.diff(speed[k]) / (delta / (2 * np.pi) * centre))
+                assert np.all(steps <= bound), (name, centre, (steps / bound).max())
+                assert steps.max() <= 5.8
+
+
+def test_campbell_and_stability_draw_the_csv_numbers(report):
+    data, _, _, folder, plots = report
+    table = _csv(folder / "campbell.csv")
+    labels = plotting.branch_labels(data.campbell.direction)
+    for key, prefix, column in (
+        ("campbell", "frequency", "frequency [rad/s]"),
+        ("stability", "log dec", "log decrement [-]"),
+    ):
+        arrays = _arrays(plots[key])
+        assert arrays["speed"] == _floats(table["spin speed [rad/s]"])
+        for label in labels:
+            assert arrays[f"{prefix} {label}"] == _floats(table[f"{label} {column}"])
+            assert arrays[f"whirl {label}"] == table[f"{label} whirl"]
+    crossings = _csv(folder / "campbell_crossings.csv")
+    forward = [
+        float(s)
+        for s, w in zip(crossings["critical speed [rad/s]"], crossings["whirl"], strict=True)
+        if w == "forward"
+    ]
+    assert _arrays(plots["campbell"])["critical forward"] == forward
+
+
+def test_mode_shapes_stresses_and_shaft_response_draw_the_csv_numbers(report):
+    data, _, _, folder, plots = report
+    modes = _csv(folder / "mode_shapes.csv")
+    arrays = _arrays(plots["mode_shapes"])
+    for whirl in ("forward", "backward"):
+        for k in range(1, data.options.modes + 1):
+            rows = [
+                i
+                for i, (w, m) in enumerate(zip(modes["whirl"], modes["mode"], strict=True))
+                if w == whirl and int(m) == k
+            ]
+            assert arrays[f"x {whirl} {k}"] == [float(modes["x [m]"][i]) for i in rows]
+            assert arrays[f"Re W {whirl} {k}"] == [float(modes["Re W [-]"][i]) for i in rows]
+    stresses = _csv(folder / "stresses.csv")
+    arrays = _arrays(plots["stresses"])
+    for k, item in enumerate(data.near):
+        rows = [i for i, m in enumerate(stresses["mode"]) if int(m) == item.mode]
+        assert arrays[f"x {k}"] == [float(stresses["x [m]"][i]) for i in rows]
+        for name, column in (("reduced (von Mises)", "reduced"), ("bending σ", "sigma")):
+            # One division by 1e6 from the same floats: the same rounding.
+            assert arrays[f"{name} {k}"] == [
+                float(stresses[f"{column} [Pa]"][i]) / 1e6 for i in rows
+            ]
+        assert arrays[f"max {k}"] == [item.stress.max_reduced / 1e6]
+    along = _csv(folder / "shaft_response.csv")
+    arrays = _arrays(plots["shaft_response"])
+    for k, item in enumerate(data.near):
+        rows = [i for i, m in enumerate(along["mode"]) if int(m) == item.mode]
+        unit = plots["shaft_response"]["panels"][k]["yunit"]
+        scale = {"mm": 1e3, "µm": 1e6, "nm": 1e9}[unit]
+        radius = np.array([float(along["|W| [m]"][i]) for i in rows]) * scale
+        # |W| is taken by numpy's vectorised hypot for the figure and its scalar one for
+        # the file: they may differ in the last bit, and the scaling rounds once more.
+        np.testing.assert_allclose(arrays[f"|W| {k}"], radius, rtol=5e-16, atol=0)
+
+
+def test_orbits_are_the_ellipses_of_the_csv_phasors(report):
+    """``w_y = Re(Y exp(j theta))``, ``w_z = Re(Z exp(j theta))`` from orbits.csv, µm.
+
+    Written out here with cos and sin (independent of the plotting helper): equal to
+    1e-12 of the semi-major axis (a few roundings of numbers of that size).
+    """
+    data, _, _, folder, plots = report
+    table = _csv(folder / "orbits.csv")
+    arrays = _arrays(plots["orbits"])
+    theta = np.radians(arrays["angle"])
+    assert theta[0] == 0 and theta[-1] == 2 * math.pi and len(theta) == plotting.ORBIT_POINTS + 1
+    count = len(data.positions)
+    for r in range(len(table["at"]) // count):
+        for n, position in enumerate(data.positions):
+            i = r * count + n
+            assert table["position"][i] == position.label
+            Y = complex(float(table["Re Y [m]"][i]), float(table["Im Y [m]"][i])) * 1e6
+            Z = complex(float(table["Re Z [m]"][i]), float(table["Im Z [m]"][i])) * 1e6
+            major = float(table["semi-major axis [m]"][i]) * 1e6
+            name = f"{r} {position.label}"
+            wy = Y.real * np.cos(theta) - Y.imag * np.sin(theta)
+            wz = Z.real * np.cos(theta) - Z.imag * np.sin(theta)
+            np.testing.assert_allclose(arrays[f"w_y {name}"], wy, rtol=0, atol=1e-12 * major)
+            np.testing.assert_allclose(arrays[f"w_z {name}"], wz, rtol=0, atol=1e-12 * major)
