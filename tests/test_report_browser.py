@@ -192,6 +192,15 @@ window.addEventListener("load", function () {
     var bode = figures[target.key], panel = bode.panels[0], phase = bode.panels[1];
     out.before = range(panel.x);
     out.plotWidth = panel.x.b - panel.x.a;
+    // Before a click the wheel scrolls the page: the event is not taken.
+    var at = panel.toClient(target.speed, target.amplitude);
+    var wheel = new WheelEvent("wheel", {
+      clientX: at.x, clientY: at.y, deltaY: -100, bubbles: true, cancelable: true });
+    panel.canvas.dispatchEvent(wheel);
+    out.wheelBeforeClick = { taken: wheel.defaultPrevented, range: range(panel.x) };
+    panel.canvas.dispatchEvent(new MouseEvent("mousedown", {
+      clientX: at.x, clientY: at.y, button: 0, bubbles: true }));
+    window.dispatchEvent(new MouseEvent("mouseup", { clientX: at.x, clientY: at.y }));
     // Aimed at the target again every 10 notches, as a hand would: events carry whole
     // pixels, and one pixel of the whole axis is 4 rad/s.
     for (var i = 0; i < target.notches; i++) {
@@ -314,6 +323,7 @@ def test_the_interactive_figures_draw_zoom_pan_and_read_out(built, tmp_path):
             assert panel["ink"] > 50, (key, panel)  # pixels the series drew
 
     (lo, hi), (zlo, zhi) = out["before"], out["zoomed"]
+    assert out["wheelBeforeClick"] == {"taken": False, "range": out["before"]}
     assert zhi - zlo < (hi - lo) / 1000, "zooming narrows the speed axis"
     assert zlo < speed < zhi and out["zoomedPhase"] == out["zoomed"], "the phase follows"
     # Resolved: the half-power band spans many pixels and the cluster's points are drawn.
@@ -335,3 +345,19 @@ def test_the_interactive_figures_draw_zoom_pan_and_read_out(built, tmp_path):
         shift, rel=1e-6
     )
     assert out["reset"] == out["before"], "double-click resets"
+
+
+def test_print_shows_the_static_figures_not_the_canvases(page, tmp_path):
+    """Printed (to PDF), the page holds one image per static figure and no canvas.
+
+    Chromium's PDF writes each distinct picture once as an image object: a printed
+    canvas would be one more each (the page has about 60 panels).
+    """
+    html = page.read_text(encoding="utf-8")
+    pdf = tmp_path / "report.pdf"
+    result = _browser(
+        tmp_path, "--virtual-time-budget=10000", f"--print-to-pdf={pdf}", page.as_uri()
+    )
+    assert result.returncode == 0, result.stderr[-2000:]
+    images = len(re.findall(rb"/Subtype\s*/Image", pdf.read_bytes()))
+    assert images == html.count('<img class="rb-static"') >= 9

@@ -2,8 +2,9 @@
  *
  * Draws the line plots whose data the page embeds as JSON (in script elements of
  * type application/json and class rb-plot-data, written by
- * rotorbeam/report/interactive.py) on canvases: linear and log axes,
- * wheel zoom about the cursor (shift + wheel: vertical only), drag to pan,
+ * rotorbeam/report/interactive.py) on canvases: linear and log axes, wheel zoom
+ * about the cursor once the plot is clicked (until then the wheel scrolls the page;
+ * shift + wheel: vertical only), drag to pan,
  * double-click to reset, a readout of the nearest point with its units, a legend
  * whose entries show and hide their series. Plain JavaScript, no library, no
  * network. The data are drawn as given: every point of a non-uniform speed grid.
@@ -185,6 +186,7 @@
     host.appendChild(this.box);
     this.hover = null;
     this.drag = null;
+    this.active = false; // clicked since the pointer came: the wheel zooms
     this.yManual = false;
     this.drawn = 0;
 
@@ -196,6 +198,11 @@
     canvas.addEventListener(
       "wheel",
       function (e) {
+        if (!self.active) {
+          self.readout.className = "rb-readout rb-cursor";
+          self.readout.textContent = "Click the plot to zoom it with the wheel.";
+          return; // the page scrolls
+        }
         e.preventDefault();
         var p = local(e);
         var unit = e.deltaMode === 1 ? 33 : e.deltaMode === 2 ? 400 : 1;
@@ -206,6 +213,7 @@
     canvas.addEventListener("mousedown", function (e) {
       if (e.button !== 0) return;
       e.preventDefault();
+      self.active = true;
       self.drag = { x: e.clientX, y: e.clientY };
     });
     window.addEventListener("mousemove", function (e) {
@@ -224,6 +232,7 @@
       self.point(p.x, p.y);
     });
     canvas.addEventListener("mouseleave", function () {
+      self.active = false;
       self.hover = null;
       self.readout.textContent = "\u00a0";
       self.draw();
@@ -579,8 +588,9 @@
       element(
         "div",
         "rb-help",
-        "Interactive: wheel to zoom (shift + wheel: vertical only), drag to pan, " +
-          "double-click to reset, hover to read values; click a legend entry to hide it."
+        "Interactive: hover to read values; click a plot, then the wheel zooms it " +
+          "(shift + wheel: vertical only); drag to pan, double-click to reset; click a " +
+          "legend entry to hide or show it."
       )
     );
     this.legend = element("div", "rb-legend");

@@ -1,7 +1,7 @@
 """Interactive figures of the report: the numbers each figure draws, as JSON in the page.
 
 On screen the report's Bode, Campbell, stability, orbit, response-along-the-shaft,
-mode-shape and stress figures can be zoomed (mouse wheel), panned (drag) and read
+mode-shape and stress figures can be zoomed (click, then the mouse wheel), panned (drag) and read
 (hover: the nearest point's values with their units); double-click resets. A small
 script of the package's own, ``interactive.js`` (plain JavaScript, no library, no
 network), draws them on a ``<canvas>`` from the JSON embedded in the page; it is
