@@ -223,6 +223,15 @@ window.addEventListener("load", function () {
     panel.canvas.dispatchEvent(new MouseEvent("dblclick", {
       clientX: at.x, clientY: at.y, bubbles: true }));
     out.reset = range(panel.x);
+    // Readouts of other figures: a point of a named series of a panel, hovered.
+    out.hovers = target.hovers.map(function (h) {
+      var p = figures[h.key].panels[h.panel];
+      var s = p.series.filter(function (s) { return s.name === h.series; })[0];
+      var at = p.toClient(s.x[h.index], s.y[h.index]);
+      p.canvas.dispatchEvent(new MouseEvent("mousemove", {
+        clientX: at.x, clientY: at.y, bubbles: true }));
+      return p.readout.textContent;
+    });
   } catch (error) {
     failed.push("check: " + error.message);
   }
@@ -292,7 +301,21 @@ def test_the_interactive_figures_draw_zoom_pan_and_read_out(built, tmp_path):
     k = int(np.searchsorted(response.speed, response.speed[peak] + width / 2))
     speed, amplitude = float(response.speed[k]), float(response.major[k, 0])
     phase = float(plotting.unwrapped_phase(response.phase, response.major)[k, 0])
-    target = {"key": "bode_disks", "speed": speed, "amplitude": amplitude, "notches": 40}
+    # The Campbell diagram's and stability plot's F1 at the last speed but one, where
+    # no other branch is near.
+    campbell = data.campbell
+    branch = plotting.branch_labels(campbell.direction).index("F1")
+    row = campbell.speed.size - 2
+    hovers = [
+        {"key": key, "panel": 0, "series": "F1", "index": row} for key in ("campbell", "stability")
+    ]
+    target = {
+        "key": "bode_disks",
+        "speed": speed,
+        "amplitude": amplitude,
+        "notches": 40,
+        "hovers": hovers,
+    }
     check = index.with_name("_interactive_check.html")
     script = INTERACTIVE_CHECK.replace("TARGET", json.dumps(target))
     page = html.replace("<head>", "<head>" + SPY, 1).replace("</body>", script + "</body>")
@@ -338,6 +361,15 @@ def test_the_interactive_figures_draw_zoom_pan_and_read_out(built, tmp_path):
     assert values["phase"] == pytest.approx(phase, rel=5e-6, abs=5e-6)
     assert re.search(r"rad/s \(\S+ rpm\)", readout) and " m, phase = " in readout
     assert readout.endswith(" deg")
+
+    for text in out["hovers"]:
+        print(f"readout: {text}")
+        values = _numbers(text)
+        assert text.startswith("F1: ") and text.endswith("whirl: forward"), text
+        assert values["Ω"] == pytest.approx(campbell.speed[row], rel=5e-6)
+        decrement = values.get("log dec", values.get("δ"))  # Campbell's extra, stability's y
+        assert decrement == pytest.approx(campbell.log_dec[row, branch], rel=5e-6)
+        assert values["ω"] == pytest.approx(campbell.frequency[row, branch], rel=5e-6)
 
     (plo, phi) = out["panned"]
     shift = 100 / out["plotWidth"] * (zhi - zlo)
