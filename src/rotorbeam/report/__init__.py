@@ -4,7 +4,9 @@ Stages, one module each: :mod:`~rotorbeam.report.analyses` runs the analyses and
 returns a frozen :class:`ReportData`; :mod:`~rotorbeam.report.tables` turns it
 into tables; :mod:`~rotorbeam.report.figures` draws it (with
 :mod:`rotorbeam.plotting`); :mod:`~rotorbeam.report.data` writes the numbers as
-CSV and JSON; :mod:`~rotorbeam.report.html` writes the page;
+CSV and JSON; :mod:`~rotorbeam.report.interactive` embeds the figures' numbers in
+the page for its own script (zoom, pan, readout); :mod:`~rotorbeam.report.html`
+writes the page;
 :mod:`~rotorbeam.report.build` puts the folder together.
 
 >>> import rotorbeam as rb

@@ -707,8 +707,7 @@
     });
   }
 
-  window.rotorbeamFigures = figures;
-  window.rotorbeamFormat = fmt;
+  window.rotorbeamFigures = figures; // by key: for tests and tools (panels, axes, readouts)
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);
   else start();
 })();

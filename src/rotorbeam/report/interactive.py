@@ -57,7 +57,6 @@ __all__ = ["CSS", "KEYS", "figure_html", "plot_data", "script_html"]
 
 #: Grey of reference lines (critical speeds), as in the static figures.
 _REFERENCE = "#8c8c8c"
-_BAND = "rgba(240, 192, 64, 0.18)"
 _DASHED = [6, 3]
 _DOTTED = [1.5, 2.5]
 _DASH_DOT = [6, 2, 1.5, 2]
@@ -68,7 +67,7 @@ CSS = """
 .rb-plot .rb-grid { display: grid; gap: 6px 12px; }
 .rb-plot .rb-panel { position: relative; min-width: 0; }
 .rb-plot .rb-panel-title { font-size: 12px; color: #333; margin: 2px 0 0 4px; }
-.rb-plot canvas { display: block; width: 100%; cursor: crosshair; touch-action: none;
+.rb-plot canvas { display: block; width: 100%; cursor: crosshair;
                   border: 1px solid var(--rule, #d6dbe0); }
 .rb-plot .rb-readout { font-size: 12px; min-height: 1.5em; color: #1b1f24;
                        font-variant-numeric: tabular-nums; padding: 1px 4px; }
@@ -80,7 +79,6 @@ CSS = """
 .rb-plot .rb-legend i { display: inline-block; width: 22px; margin: 0 5px 3px 0;
                         vertical-align: middle; border-top: 2px solid; }
 .rb-plot .rb-help { font-size: 12px; color: #5b6570; margin: 2px 0; }
-.rb-plot .rb-heading { font-size: 13px; font-weight: 600; margin: 4px 0 2px; }
 @media screen { figure.rb-live > img.rb-static { display: none; } }
 @media print { .rb-plot { display: none !important; }
                figure.rb-live > img.rb-static { display: block !important; } }
