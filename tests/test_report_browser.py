@@ -309,6 +309,12 @@ def test_the_interactive_figures_draw_zoom_pan_and_read_out(built, tmp_path):
     hovers = [
         {"key": key, "panel": 0, "series": "F1", "index": row} for key in ("campbell", "stability")
     ]
+    # The first orbit (disk 1 at F1) a quarter of a revolution after t = 0.
+    embedded = re.search(r'data-key="orbits">(.*?)</script>', html, re.S).group(1)
+    orbits = json.loads(embedded)
+    orbit = orbits["panels"][0]["series"][0]
+    quarter = plotting.ORBIT_POINTS // 4
+    hovers.append({"key": "orbits", "panel": 0, "series": orbit["name"], "index": quarter})
     target = {
         "key": "bode_disks",
         "speed": speed,
@@ -362,6 +368,13 @@ def test_the_interactive_figures_draw_zoom_pan_and_read_out(built, tmp_path):
     assert re.search(r"rad/s \(\S+ rpm\)", readout) and " m, phase = " in readout
     assert readout.endswith(" deg")
 
+    text = out["hovers"].pop()
+    print(f"readout: {text}")
+    values = _numbers(text)
+    assert text.startswith("forward whirl: w_y = ") and text.endswith(" Ω t = 90 deg"), text
+    for name, axis in (("w_y", "x"), ("w_z", "y")):
+        expected = orbits["arrays"][orbit[axis]][quarter]
+        assert values[name] == pytest.approx(expected, rel=5e-6, abs=1e-9)
     for text in out["hovers"]:
         print(f"readout: {text}")
         values = _numbers(text)
