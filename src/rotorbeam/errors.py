@@ -2,11 +2,20 @@
 
 from __future__ import annotations
 
+import json
+import re
 import reprlib
 from collections.abc import Iterator
 from contextlib import contextmanager
 
-__all__ = ["RotorbeamError", "RotorbeamWarning", "field_error", "field_path", "plain"]
+__all__ = [
+    "RotorbeamError",
+    "RotorbeamWarning",
+    "field_error",
+    "field_path",
+    "plain",
+    "toml_key",
+]
 
 _UNSET = object()
 
@@ -87,3 +96,11 @@ def field_path(prefix: str) -> Iterator[None]:
         yield
     except RotorbeamError as error:
         raise error.with_prefix(prefix) from None
+
+
+_BARE_KEY = re.compile(r"[A-Za-z0-9_-]{1,60}")
+
+
+def toml_key(key: str) -> str:
+    """A key as a field path shows it: bare if TOML allows it bare, else quoted (one line)."""
+    return key if _BARE_KEY.fullmatch(key) else json.dumps(key)

@@ -74,18 +74,21 @@ counts them: ``segments[1]`` is the first ``[[segments]]`` table.
 from __future__ import annotations
 
 import codecs
-import json
 import math
 import re
 import tomllib
 import warnings
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from rotorbeam.bearing_table import BearingTable, read_bearing_table
+from rotorbeam.disks import grade_eccentricity, hollow_cylinder, parse_grade
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error, field_path
+from rotorbeam.errors import toml_key as _key
 from rotorbeam.model import (
     COEFFICIENT_KEYS,
+    POSITION_TOLERANCE,
     Analysis,
     Bearing,
     Disk,
@@ -94,22 +97,68 @@ from rotorbeam.model import (
     Segment,
     implausible,
 )
+from rotorbeam.units import Written, to_si
 
-__all__ = ["load_model", "parse_model", "dump_model"]
+__all__ = ["load_model", "parse_model", "dump_model", "read_model", "ModelFile", "Derived"]
 
 _TOP = {"model", "materials", "segments", "disks", "bearings", "analysis"}
 _MODEL = {"name", "beam", "shaft_gyroscopic"}
 _MATERIAL = {"E", "G", "nu", "rho"}
 _SEGMENT_REQUIRED = {"length", "diameter", "material"}
 _SEGMENT = _SEGMENT_REQUIRED | {"inner_diameter", "shear_coefficient"}
-_DISK_REQUIRED = {"x", "mass", "Jd", "Jp"}
-_DISK = _DISK_REQUIRED | {"eccentricity", "phase"}
+#: A disk: its position, then mass and inertias or the geometry (module disks), then
+#: at most one unbalance form and its phase.
+_DISK_INERTIA = {"mass", "Jd", "Jp"}
+_DISK_GEOMETRY = {"outer_diameter", "inner_diameter", "width", "material", "rho"}
+_DISK_UNBALANCE = {"eccentricity", "unbalance", "grade"}
+_DISK = {"x", "phase", "grade_speed"} | _DISK_INERTIA | _DISK_GEOMETRY | _DISK_UNBALANCE
 _BEARING_REQUIRED = {"x"}
 #: The keys that give a bearing's coefficients; ``table`` excludes the others.
 _BEARING_COEFFICIENTS = {"k", "c", "table", *COEFFICIENT_KEYS}
 _BEARING = _BEARING_REQUIRED | _BEARING_COEFFICIENTS | {"speeds", "allow_negative", "name"}
-_BARE_KEY = re.compile(r"[A-Za-z0-9_-]{1,60}")
 _ANALYSIS = {"speed_range", "speed_points", "modes", "operating_range", "allowable_stress"}
+
+
+@dataclass(frozen=True)
+class Derived:
+    """A disk value the loader worked out from another input form.
+
+    Attributes
+    ----------
+    path : str
+        The disk's field it fills: ``disks[2].Jd``, ``disks[1].eccentricity``.
+    value : float
+        In SI.
+    unit : str
+        The SI unit of ``value``.
+    source : str
+        What it was worked out from, in words with the formula.
+    """
+
+    path: str
+    value: float
+    unit: str
+    source: str
+
+
+@dataclass(frozen=True)
+class ModelFile:
+    """A model file as read: the rotor, and how its numbers were written.
+
+    Attributes
+    ----------
+    rotor : Rotor
+        The model, SI units.
+    written : tuple of Written
+        Every field written with a unit, as written and in SI (:mod:`rotorbeam.units`).
+    derived : tuple of Derived
+        Disk masses and inertias from a geometry, eccentricities from an unbalance or a
+        balance grade (:mod:`rotorbeam.disks`).
+    """
+
+    rotor: Rotor
+    written: tuple[Written, ...] = ()
+    derived: tuple[Derived, ...] = ()
 
 
 def load_model(path: str | Path) -> Rotor:
@@ -118,11 +167,33 @@ def load_model(path: str | Path) -> Rotor:
     Parameters
     ----------
     path : str or Path
-        A TOML model file in SI units (schema in this module's docstring).
+        A TOML model file (schema in this module's docstring): bare numbers in SI units,
+        or strings with their units (:mod:`rotorbeam.units`).
 
     Returns
     -------
     Rotor
+
+    Raises
+    ------
+    RotorbeamError
+        If the file cannot be read, is not valid TOML, or breaks a rule of the schema.
+    """
+    return read_model(path).rotor
+
+
+def read_model(path: str | Path) -> ModelFile:
+    """Read a model file, keeping how its numbers were written (``rotorbeam show``).
+
+    Parameters
+    ----------
+    path : str or Path
+        A TOML model file (see :func:`load_model`).
+
+    Returns
+    -------
+    ModelFile
+        The rotor, the fields written with units and the disk values derived.
 
     Raises
     ------
@@ -134,7 +205,7 @@ def load_model(path: str | Path) -> Rotor:
         raw = path.read_bytes()
     except OSError as error:
         raise RotorbeamError(f"{path}: cannot read the model file ({error.strerror})") from None
-    return parse_model(_parse_toml(_decode(raw, path), path), base=path.parent)
+    return _parse(_parse_toml(_decode(raw, path), path), base=path.parent)
 
 
 def _decode(raw: bytes, path: Path) -> str:
@@ -164,11 +235,6 @@ def _table(data: Any, path: str) -> dict[str, Any]:
     if not isinstance(data, dict):
         raise field_error(path, "must be a table", value=data)
     return data
-
-
-def _key(key: str) -> str:
-    """A key as a path shows it: bare if TOML allows it bare, else quoted (one line)."""
-    return key if _BARE_KEY.fullmatch(key) else json.dumps(key)
 
 
 def _check_keys(table: dict[str, Any], path: str, allowed: set[str], required: set[str]) -> None:
@@ -213,7 +279,13 @@ def parse_model(data: dict[str, Any], *, base: str | Path | None = None) -> Roto
         For a legal value that is almost certainly a unit slip
         (:func:`rotorbeam.model.implausible`).
     """
+    return _parse(data, base=base).rotor
+
+
+def _parse(data: dict[str, Any], *, base: str | Path | None) -> ModelFile:
+    """:func:`parse_model`, keeping what was written with units and what was derived."""
     data = _table(data, "model file")
+    data, written = to_si(data)
     _check_keys(data, "", _TOP, {"materials", "segments"})
 
     model = _table(data.get("model", {}), "model")
@@ -259,11 +331,11 @@ def parse_model(data: dict[str, Any], *, base: str | Path | None = None) -> Roto
         raise field_error("segments", "the shaft needs at least one [[segments]] table")
 
     disks = []
+    derived: list[Derived] = []
     for number, entry in enumerate(_array_of_tables(data, "disks"), start=1):
-        path = f"disks[{number}]"
-        _check_keys(entry, path, _DISK, _DISK_REQUIRED)
-        with field_path(path):
-            disks.append(Disk(**entry))
+        disk, notes = _disk(entry, f"disks[{number}]", segments, materials)
+        disks.append(disk)
+        derived += notes
 
     bearings = [
         _bearing(entry, f"bearings[{number}]", base)
@@ -296,8 +368,166 @@ def parse_model(data: dict[str, Any], *, base: str | Path | None = None) -> Roto
             raise error.with_prefix("model") from None
         raise
     for note in implausible(rotor):
-        warnings.warn(note, RotorbeamWarning, stacklevel=2)
-    return rotor
+        warnings.warn(note, RotorbeamWarning, stacklevel=3)
+    return ModelFile(rotor=rotor, written=written, derived=tuple(derived))
+
+
+def _disk(
+    entry: dict[str, Any],
+    path: str,
+    segments: list[Segment],
+    materials: dict[str, Material],
+) -> tuple[Disk, list[Derived]]:
+    """One ``[[disks]]`` table: mass and inertias or a geometry; at most one unbalance."""
+    _check_keys(entry, path, _DISK, {"x"})
+    inertia = sorted(_DISK_INERTIA & entry.keys())
+    geometry = sorted(_DISK_GEOMETRY & entry.keys())
+    if inertia and geometry:
+        raise field_error(
+            path,
+            f"give either mass, Jd, Jp or the geometry outer_diameter, width, material "
+            f"(or rho), not both (got {', '.join(inertia + geometry)})",
+        )
+    values = {key: entry[key] for key in ("x", "phase") if key in entry}
+    derived: list[Derived] = []
+    if geometry:
+        with field_path(path):
+            values |= _disk_geometry(entry, path, segments, materials, derived)
+    elif not inertia:
+        raise field_error(
+            path,
+            "a disk needs mass, Jd and Jp, or its geometry: outer_diameter, width and "
+            "material (or rho), inner_diameter optional",
+        )
+    else:
+        _check_keys(entry, path, _DISK, {"x"} | _DISK_INERTIA)
+        values |= {key: entry[key] for key in _DISK_INERTIA}
+    with field_path(path):
+        values |= _disk_unbalance(entry, path, values["mass"], derived)
+        return Disk(**values), derived
+
+
+def _disk_geometry(
+    entry: dict[str, Any],
+    path: str,
+    segments: list[Segment],
+    materials: dict[str, Material],
+    derived: list[Derived],
+) -> dict[str, Any]:
+    """Mass, Jd, Jp of a disk given as a hollow cylinder (module disks)."""
+    missing = [key for key in ("outer_diameter", "width") if key not in entry]
+    if "material" not in entry and "rho" not in entry:
+        missing.append("material (or rho)")
+    if missing:
+        also = f" (and {', '.join(missing[1:])})" if len(missing) > 1 else ""
+        raise field_error(
+            missing[0].split()[0],
+            f"missing{also}; a disk from its geometry needs outer_diameter, width and material "
+            "(a name from [materials]) or rho (kg/m^3); inner_diameter is optional (default: "
+            "the shaft's diameter at x)",
+        )
+    if "material" in entry and "rho" in entry:
+        raise field_error("rho", "give material or rho, not both", value=entry["rho"])
+    if "material" in entry:
+        name = entry["material"]
+        if not isinstance(name, str) or name not in materials:
+            defined = ", ".join(repr(m) for m in materials)
+            raise field_error("material", f"unknown material; defined: {defined}", value=name)
+        rho, density = materials[name].rho, f"material {name} (rho = {materials[name].rho:g} "
+        density += "kg/m^3)"
+    else:
+        rho = entry["rho"]
+        density = f"rho = {rho!r} kg/m^3"
+    if "inner_diameter" in entry:
+        inner, bore = entry["inner_diameter"], f"Di = {entry['inner_diameter']!r} m"
+    else:
+        inner = _shaft_diameter(segments, entry["x"])
+        bore = f"Di = {inner:g} m (the shaft's diameter at x)"
+    disk = hollow_cylinder(
+        outer_diameter=entry["outer_diameter"], inner_diameter=inner, width=entry["width"], rho=rho
+    )
+    source = (
+        f"hollow cylinder Do = {entry['outer_diameter']!r} m, {bore}, "
+        f"w = {entry['width']!r} m, {density}"
+    )
+    formulas = {
+        "mass": ("kg", "m = rho pi (Do^2 - Di^2) w / 4"),
+        "Jd": ("kg m^2", "Jd = Jp / 2 + m w^2 / 12"),
+        "Jp": ("kg m^2", "Jp = m (Do^2 + Di^2) / 8"),
+    }
+    for key, (unit, formula) in formulas.items():
+        value = getattr(disk, key)
+        derived.append(Derived(f"{path}.{key}", value, unit, f"{formula}: {source}"))
+    return {"mass": disk.mass, "Jd": disk.Jd, "Jp": disk.Jp}
+
+
+def _shaft_diameter(segments: list[Segment], x: object) -> float:
+    """The shaft's outer diameter at ``x``, m; an error for ``x`` at a step or off the shaft."""
+    if isinstance(x, bool) or not isinstance(x, int | float) or not math.isfinite(x):
+        raise field_error("x", "must be a finite number (in m)", value=x)
+    ends = [0.0]
+    for segment in segments:
+        ends.append(ends[-1] + segment.length)
+    tolerance = POSITION_TOLERANCE * ends[-1]
+    under = [
+        s
+        for s, a, b in zip(segments, ends, ends[1:], strict=False)
+        if a - tolerance <= x <= b + tolerance
+    ]
+    if not under:
+        raise field_error("x", f"is off the shaft, which runs from 0 to {ends[-1]:g} m", value=x)
+    diameters = sorted({s.diameter for s in under})
+    if len(diameters) > 1:
+        raise field_error(
+            "inner_diameter",
+            f"missing; x = {x!r} m is at a step of the shaft (diameters "
+            f"{', '.join(f'{d:g}' for d in diameters)} m): give the disk's bore",
+        )
+    return diameters[0]
+
+
+def _disk_unbalance(
+    entry: dict[str, Any], path: str, mass: object, derived: list[Derived]
+) -> dict[str, Any]:
+    """The eccentricity of at most one of ``eccentricity``, ``unbalance`` or ``grade``."""
+    forms = [key for key in ("eccentricity", "unbalance", "grade") if key in entry]
+    if len(forms) > 1:
+        raise field_error(
+            forms[1],
+            f"give one unbalance form: eccentricity (m), unbalance (kg m, e.g. '12 g mm') or "
+            f"grade (e.g. 'G2.5', with grade_speed), not {' and '.join(forms)}",
+            value=entry[forms[1]],
+        )
+    if "grade_speed" in entry and forms != ["grade"]:
+        raise field_error(
+            "grade_speed",
+            "is the speed of a balance grade: give it with grade (e.g. 'G2.5')",
+            value=entry["grade_speed"],
+        )
+    if forms == ["unbalance"]:
+        unbalance = entry["unbalance"]
+        if isinstance(unbalance, bool) or not isinstance(unbalance, int | float):
+            raise field_error("unbalance", "must be a number (in kg m)", value=unbalance)
+        if not 0.0 <= unbalance < math.inf:
+            raise field_error(
+                "unbalance", "must be zero or positive and finite (in kg m)", value=unbalance
+            )
+        if not (isinstance(mass, int | float) and mass > 0.0):
+            raise field_error(
+                "unbalance", f"needs a disk mass > 0 (the mass is {mass!r} kg)", value=unbalance
+            )
+        e = unbalance / mass
+        source = f"e = U / m = {unbalance!r} kg m / {mass!r} kg"
+    elif forms == ["grade"]:
+        if "grade_speed" not in entry:
+            raise field_error("grade_speed", "missing; a balance grade needs its speed (rad/s)")
+        grade = parse_grade(entry["grade"])
+        e = grade_eccentricity(grade, entry["grade_speed"])
+        source = f"ISO 21940-11 e = G / Omega = {grade:g} mm/s / {entry['grade_speed']!r} rad/s"
+    else:
+        return {key: entry[key] for key in forms}
+    derived.append(Derived(f"{path}.eccentricity", e, "m", source))
+    return {"eccentricity": e}
 
 
 def _bearing(entry: dict[str, Any], path: str, base: str | Path | None) -> Bearing:
