@@ -137,17 +137,22 @@ class Written:
 def _wrong(path: str, text: str, kind: Kind, what: str) -> RotorbeamError:
     return field_error(
         path,
-        f"{what}; give a {kind.name} with its unit, e.g. '{kind.example}', or a bare "
+        f"{what}; give {_a(kind.name)} with its unit, e.g. '{kind.example}', or a bare "
         f"number in {kind.si}",
         value=text,
     )
+
+
+def _a(name: str) -> str:
+    """``name`` with its indefinite article."""
+    return f"{'an' if name[0] in 'aeiou' else 'a'} {name}"
 
 
 def _dimension_name(dimension: dict[str, int]) -> str:
     """What a unit measures: a kind's name, else its base dimensions."""
     for kind in KINDS:
         if kind.dimension == dimension:
-            return f"a {kind.name}"
+            return _a(kind.name)
     if not dimension:
         return "dimensionless"
     up = [f"{d}^{p}" if p != 1 else d for d, p in dimension.items() if p > 0]
@@ -196,7 +201,7 @@ def si_factor(unit: str, kind: Kind, *, path: str, text: str | None = None) -> F
     if dimension != kind.dimension:
         raise field_error(
             path,
-            f"the unit {unit!r} is {_dimension_name(dimension)}, but a {kind.name} is "
+            f"the unit {unit!r} is {_dimension_name(dimension)}, but {_a(kind.name)} is "
             f"expected (in {kind.si}, e.g. '{kind.example}')",
             value=shown,
         )
