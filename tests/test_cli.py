@@ -88,6 +88,20 @@ def test_show_prints_stations_and_totals(capsys):
     assert "fields: 6" in out
 
 
+def test_show_prints_what_was_written_and_derived(capsys):
+    status, out, _ = run(capsys, "show", str(EXAMPLES / "kandouci2024_units.toml"))
+    assert status == 0
+    disk = rb.load_model(EXAMPLES / "kandouci2024_units.toml").disks[0]
+    # The disks in SI, then what the geometry and the g mm gave, then each field as written.
+    assert f"disks[1]: mass = {disk.mass:.6g} kg, Jd = {disk.Jd:.6g} kg m^2, Jp = " in out
+    assert "from hollow cylinder Do = 0.2 m, Di = 0.02 m (the shaft's diameter at x)" in out
+    assert f"disks[1]: eccentricity = {disk.eccentricity:.6g} m, from unbalance U = 4.91e-06" in out
+    assert "  segments[1].length         '100 mm' = 0.1 m\n" in out
+    assert "  analysis.speed_range[2]    '38200 rpm' = 4000.294646 rad/s\n" in out  # 38200 pi/30
+    status, out, _ = run(capsys, "show", MODEL)
+    assert "written with units" not in out and "disks[1]:" not in out  # all SI
+
+
 def test_show_prints_isotropic_bearings(capsys):
     status, out, err = run(capsys, "show", MODEL)
     assert status == 0 and err == ""
@@ -270,6 +284,7 @@ def test_unexpected_failure_is_one_line_and_debug_shows_traceback(capsys, monkey
         raise ZeroDivisionError("float division by zero")
 
     monkeypatch.setattr(rotorbeam.io, "load_model", broken)
+    monkeypatch.setattr(rotorbeam.io, "read_model", broken)  # what show reads with
     status, out, err = run(capsys, "show", MODEL)
     assert status == 1 and out == ""
     assert len(err.splitlines()) == 1
@@ -300,6 +315,7 @@ def test_os_error_is_one_line(capsys, monkeypatch):
         raise PermissionError(13, "Permission denied", str(path))
 
     monkeypatch.setattr(rotorbeam.io, "load_model", denied)
+    monkeypatch.setattr(rotorbeam.io, "read_model", denied)  # what show reads with
     status, _, err = run(capsys, "show", MODEL)
     assert status == 1
     assert err.splitlines() == [f"error: {MODEL}: Permission denied"]

@@ -99,9 +99,11 @@ def _floats(values: np.ndarray) -> list[float]:
 
 
 def _cmd_show(args: argparse.Namespace) -> None:
+    from rotorbeam.io import read_model
     from rotorbeam.layout import layout
 
-    rotor = _load(args)
+    model = read_model(args.model)
+    rotor = model.rotor
     lay = layout(rotor)
     print(f"model: {rotor.name or args.model}")
     print(f"beam: {rotor.beam}; shaft gyroscopic moment: {rotor.shaft_gyroscopic}")
@@ -148,6 +150,11 @@ def _cmd_show(args: argparse.Namespace) -> None:
             rows,
         )
     )
+    if rotor.disks:
+        print()
+        print("disks")
+        for line in _disks_section(rotor, model.derived):
+            print(line)
     print()
     print("bearings")
     for line in _bearings_section(rotor):
@@ -198,6 +205,30 @@ def _cmd_show(args: argparse.Namespace) -> None:
         )
     print()
     print(f"fields: {lay.n_fields} (uniform pieces between stations, each solved exactly)")
+    if model.written:
+        print()
+        print("written with units (converted to SI on load)")
+        width = max(len(w.path) for w in model.written)
+        for w in model.written:
+            print(f"  {w.path:<{width}}  {w.text!r} = {w.value:.10g} {w.unit}")
+
+
+def _disks_section(rotor: Rotor, derived: Sequence[Any]) -> list[str]:
+    """The disks as read (SI), then the values derived from a geometry or a grade."""
+    rows = [
+        [i, d.x, d.mass, d.Jd, d.Jp, d.eccentricity, d.phase, abs(d.unbalance)]
+        for i, d in enumerate(rotor.disks, start=1)
+    ]
+    headers = ["#", "x [m]", "mass [kg]", "Jd [kg m2]", "Jp [kg m2]", "e [m]", "phase [rad]"]
+    lines = _table(headers + ["m e [kg m]"], rows).splitlines()
+    groups: dict[tuple[str, str], list[Any]] = {}
+    for item in derived:  # one line per disk and input form: mass, Jd, Jp share theirs
+        groups.setdefault((item.path.split(".")[0], item.source), []).append(item)
+    for (disk, source), items in groups.items():
+        values = ", ".join(f"{i.path.split('.')[1]} = {i.value:.6g} {i.unit}" for i in items)
+        formulas = "; ".join(i.formula for i in items)
+        lines.append(f"{disk}: {values}, from {source} ({formulas})")
+    return lines
 
 
 _SEE_BEARINGS = "see bearings"

@@ -131,13 +131,16 @@ class Derived:
         In SI.
     unit : str
         The SI unit of ``value``.
+    formula : str
+        How: ``"Jd = Jp / 2 + m w^2 / 12"``.
     source : str
-        What it was worked out from, in words with the formula.
+        From what, in words: ``"hollow cylinder Do = 0.2 m, ..."``.
     """
 
     path: str
     value: float
     unit: str
+    formula: str
     source: str
 
 
@@ -457,7 +460,7 @@ def _disk_geometry(
     }
     for key, (unit, formula) in formulas.items():
         value = getattr(disk, key)
-        derived.append(Derived(f"{path}.{key}", value, unit, f"{formula}: {source}"))
+        derived.append(Derived(f"{path}.{key}", value, unit, formula, source))
     return {"mass": disk.mass, "Jd": disk.Jd, "Jp": disk.Jp}
 
 
@@ -517,16 +520,17 @@ def _disk_unbalance(
                 "unbalance", f"needs a disk mass > 0 (the mass is {mass!r} kg)", value=unbalance
             )
         e = unbalance / mass
-        source = f"e = U / m = {unbalance!r} kg m / {mass!r} kg"
+        formula, source = "e = U / m", f"unbalance U = {unbalance!r} kg m, mass m = {mass!r} kg"
     elif forms == ["grade"]:
         if "grade_speed" not in entry:
             raise field_error("grade_speed", "missing; a balance grade needs its speed (rad/s)")
         grade = parse_grade(entry["grade"])
         e = grade_eccentricity(grade, entry["grade_speed"])
-        source = f"ISO 21940-11 e = G / Omega = {grade:g} mm/s / {entry['grade_speed']!r} rad/s"
+        formula = "e = G / Omega (ISO 21940-11)"
+        source = f"grade G{grade:g} (G = {grade:g} mm/s), Omega = {entry['grade_speed']!r} rad/s"
     else:
         return {key: entry[key] for key in forms}
-    derived.append(Derived(f"{path}.eccentricity", e, "m", source))
+    derived.append(Derived(f"{path}.eccentricity", e, "m", formula, source))
     return {"eccentricity": e}
 
 
