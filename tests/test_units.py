@@ -304,3 +304,17 @@ def test_a_file_without_units_does_not_load_pint():
     env = {"PYTHONPATH": str(ROOT / "src"), "PATH": "/usr/bin:/bin"}
     done = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
+
+
+def test_the_readme_example_with_units_loads():
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    block = readme.split("### Units and disks from geometry", 1)[1]
+    block = block.split("```toml\n", 1)[1].split("```", 1)[0]
+    head = (
+        '[materials.steel]\nE = "210 GPa"\nnu = 0.3\nrho = 7850\n\n[[bearings]]\nx = 0\nk = 1e8\n'
+    )
+    rotor = rb.parse_model(tomllib.loads(head + block))
+    assert rotor.segments[0].diameter == pytest.approx(0.75 * INCH, rel=1e-15)
+    disk = rotor.disks[0]
+    assert disk.mass * disk.eccentricity == pytest.approx(12e-6, rel=1e-15)  # 12 g mm
+    assert rotor.bearings[1].cyy == pytest.approx(50 * LBF / INCH, rel=1e-15)
