@@ -318,3 +318,33 @@ def test_the_readme_example_with_units_loads():
     disk = rotor.disks[0]
     assert disk.mass * disk.eccentricity == pytest.approx(12e-6, rel=1e-15)  # 12 g mm
     assert rotor.bearings[1].cyy == pytest.approx(50 * LBF / INCH, rel=1e-15)
+
+
+def test_ns_per_m_is_refused_with_a_hint():
+    """pint reads "Ns" as a nanosecond; the CSV tables accept "Ns/m" (their own list)."""
+    with pytest.raises(rb.RotorbeamError) as caught:
+        units.convert("500 Ns/m", units.DAMPING, "bearings[1].c", [])
+    assert str(caught.value) == (
+        "bearings[1].c = '500 Ns/m': unknown unit 'Ns/m' (write N s with a space, or N*s); "
+        "give a damping with its unit, e.g. '500 lbf s/in', or a bare number in N s/m"
+    )
+
+
+def test_a_long_unit_is_refused_before_pint_reads_it():
+    with pytest.raises(rb.RotorbeamError) as caught:
+        units.convert("1 " + "m " * 5000, units.LENGTH, "segments[3].length", [])
+    assert caught.value.path == "segments[3].length"
+    assert len(str(caught.value)) < 300 and "...' is not a unit; give a length" in str(caught.value)
+
+
+def test_the_bearing_tables_units_mean_the_same_in_model_files():
+    """bearing_table keeps its own short list of header units (exact constants, no pint
+    at import); each means in a model file what it means in a CSV header."""
+    from rotorbeam.bearing_table import UNITS
+
+    kinds = {"speed": units.SPEED, "stiffness": units.STIFFNESS}
+    kinds |= {"damping": units.DAMPING, "mass": units.MASS}
+    for kind, spellings in UNITS.items():
+        for spelling, factor in spellings.items():
+            value = units.convert(f"1 {spelling}", kinds[kind], "f", [])
+            assert value == pytest.approx(factor, rel=1e-15), spelling

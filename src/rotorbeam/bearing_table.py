@@ -12,7 +12,11 @@ The ``speed`` column and any of the 12 coefficient columns ``kyy kyz kzy kzz``
 (stiffness), ``cyy cyz czy czz`` (damping), ``myy myz mzy mzz`` (added mass) may
 appear, in any order; a missing coefficient column is 0. Units go in ``[...]`` or
 ``(...)`` and are converted to SI exactly (1 lbf = 4.4482216152605 N, 1 in =
-0.0254 m, 1 lb = 0.45359237 kg). Lines starting with ``#`` and blank lines are
+0.0254 m, 1 lb = 0.45359237 kg). This short list is a subset of what a model file
+accepts (:mod:`rotorbeam.units`, through pint), with the same meaning: each of its units
+converts in a model file to the same factor (tests/test_units.py); the tables keep
+their own list so that reading one needs no pint registry, and ``Ns/m``, which pint
+does not read as N s/m. Lines starting with ``#`` and blank lines are
 skipped; spaces around cells are ignored. Every error names the file, the line,
 the column and what is allowed.
 """

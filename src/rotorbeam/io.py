@@ -1,6 +1,9 @@
-"""Model files: TOML in SI units, read into a :class:`~rotorbeam.model.Rotor`.
+"""Model files: TOML, read into a :class:`~rotorbeam.model.Rotor` in SI units.
 
-The schema (a contract: extend it, don't change it)::
+A bare number is SI, as below; any number may instead be a string with its unit
+(``length = "120 mm"``, ``speeds = ["3000 rpm", "100 Hz"]``, ``kyy = "1.2e5 lbf/in"``),
+converted to SI on load by :mod:`rotorbeam.units`, whose table ``FIELDS`` gives each
+field's dimension. The schema (a contract: extend it, don't change it)::
 
     [model]                       # optional
     name = "..."                  # optional
@@ -26,6 +29,16 @@ The schema (a contract: extend it, don't change it)::
     Jp = 0.0248                   # kg m^2
     eccentricity = 1e-6           # optional, m
     phase = 0.785398              # optional, rad
+
+    [[disks]]                     # or from its geometry (module disks): a hollow cylinder
+    x = 0.6
+    outer_diameter = 0.2          # m
+    inner_diameter = 0.04         # optional, m; default: the shaft's diameter at x
+    width = 0.02                  # m
+    material = "steel"            # a name from [materials], or rho = 7850 (kg/m^3)
+    unbalance = 5e-6              # kg m ("5 g mm"), instead of eccentricity; or
+    # grade = "G2.5"              # ISO 21940-11 balance grade, with
+    # grade_speed = 314.16        # its speed, rad/s ("3000 rpm"): e = G / grade_speed
 
     [[bearings]]                  # isotropic supports, any number
     x = 0.0                       # m
@@ -54,6 +67,12 @@ The schema (a contract: extend it, don't change it)::
     [[bearings]]                  # or the table from a CSV file (module bearing_table)
     x = 1.0
     table = "journal.csv"         # relative to the model file's folder
+
+A disk has ``x`` and either ``mass, Jd, Jp`` or ``outer_diameter, width`` and one of
+``material``, ``rho`` (``inner_diameter`` optional; at a step of the shaft it is
+required), and at most one of ``eccentricity``, ``unbalance`` and ``grade`` (which
+needs ``grade_speed``); the loader turns each form into the disk's mass, ``Jd``, ``Jp``
+and eccentricity (:func:`read_model` keeps what it derived).
 
 A bearing needs ``x`` and coefficients: ``k``/``c``, matrix entries or a ``table``
 (one of these forms only). Between the speeds of a table the coefficients are

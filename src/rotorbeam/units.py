@@ -110,6 +110,8 @@ _QUANTITY = re.compile(
 #: A unit: names joined by spaces, ``*``, ``·`` or ``/``, each with a one-digit power.
 _NAME = r"[A-Za-zµμΩ°]+(?:(?:\^|\*\*)-?\d)?"
 _UNIT = re.compile(rf"{_NAME}(?:(?:\s*[*/·]\s*|\s+){_NAME})*")
+#: Longer unit strings are refused before pint sees them (``"lbf s/in"`` has 8 characters).
+_LONGEST_UNIT = 60
 
 
 @dataclass(frozen=True)
@@ -190,19 +192,22 @@ def si_factor(unit: str, kind: Kind, *, path: str, text: str | None = None) -> F
     from rotorbeam._registry import UREG  # pint costs ~1 s: only when a unit is written
 
     shown = unit if text is None else text
-    if not _UNIT.fullmatch(unit):
-        raise _wrong(path, shown, kind, f"{unit!r} is not a unit")
+    if len(unit) > _LONGEST_UNIT or not _UNIT.fullmatch(unit):
+        short = unit if len(unit) <= _LONGEST_UNIT else unit[: _LONGEST_UNIT - 3] + "..."
+        raise _wrong(path, shown, kind, f"{short!r} is not a unit")
+    # "Ns/m" (the CSV tables take it) is not N s/m to pint: say how to write it.
+    hint = " (write N s with a space, or N*s)" if re.search(r"(?<![A-Za-z])Ns", unit) else ""
     try:
         units = UREG.parse_units(unit.replace("·", "*").replace("^", "**"))
         quantity = UREG.Quantity(Fraction(1), units)
         dimension = {name: int(power) for name, power in quantity.dimensionality.items()}
     except Exception:  # pint's parser raises several types; each means "not a unit"
-        raise _wrong(path, shown, kind, f"unknown unit {unit!r}") from None
+        raise _wrong(path, shown, kind, f"unknown unit {unit!r}{hint}") from None
     if dimension != kind.dimension:
         raise field_error(
             path,
             f"the unit {unit!r} is {_dimension_name(dimension)}, but {_a(kind.name)} is "
-            f"expected (in {kind.si}, e.g. '{kind.example}')",
+            f"expected (in {kind.si}, e.g. '{kind.example}'){hint}",
             value=shown,
         )
     si = UREG.parse_units(kind.si.replace(" ", "*").replace("^", "**"))
