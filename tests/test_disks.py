@@ -239,7 +239,8 @@ def test_unbalance_forms():
             'unbalance = "12 g"\n',
             "disks[1].unbalance = '12 g': the unit 'g' is a mass, but an unbalance",
         ),
-        ("unbalance = -1e-5\n", "disks[1].unbalance = -1e-05: must be zero or positive"),
+        ("unbalance = -1e-5\n", "disks[1].unbalance = -1e-05: must lie in [0, 1e+21] (in kg m)"),
+        ("unbalance = 1" + "0" * 400 + "\n", "disks[1].unbalance = an integer of 401 digits: too"),
     ],
 )
 def test_unbalance_forms_are_refused_naming_the_fields(text, message):
@@ -249,6 +250,8 @@ def test_unbalance_forms_are_refused_naming_the_fields(text, message):
 def test_unbalance_needs_a_mass():
     text = 'x = 0.2\nmass = 0\nJd = 0\nJp = 0\nunbalance = "1 g mm"\n'
     assert error(text).startswith("disks[1].unbalance = 1e-06: needs a disk mass > 0")
+    text = 'x = 0.2\nmass = -1\nJd = 0\nJp = 0\nunbalance = "1 g mm"\n'
+    assert error(text).startswith("disks[1].mass = -1: must lie in [0, 1e+09] (in kg)")
 
 
 def test_show_records_what_was_derived(tmp_path):

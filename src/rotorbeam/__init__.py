@@ -37,7 +37,7 @@ from rotorbeam.analysis import (
     whirl_frequencies,
 )
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
-from rotorbeam.io import dump_model, load_model, parse_model
+from rotorbeam.io import dump_model, load_model, parse_model, read_model
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Analysis, Bearing, Disk, Material, Rotor, Segment
 from rotorbeam.results import ShaftResponse, StressDistribution
@@ -74,6 +74,7 @@ __all__ = [
     "layout",
     "load_model",
     "parse_model",
+    "read_model",
     "shaft_response",
     "shaft_stresses",
     "unbalance_response",

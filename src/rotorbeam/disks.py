@@ -24,9 +24,23 @@ import re
 from dataclasses import dataclass
 
 from rotorbeam.errors import field_error
-from rotorbeam.model import DENSITY_RANGE, LENGTH_RANGE, MAX_SPEED, _bounded
+from rotorbeam.model import (
+    DENSITY_RANGE,
+    LENGTH_RANGE,
+    MAX_ECCENTRICITY,
+    MAX_MASS,
+    MAX_SPEED,
+    _bounded,
+)
 
-__all__ = ["DiskInertia", "hollow_cylinder", "grade_eccentricity", "parse_grade", "GRADES"]
+__all__ = [
+    "DiskInertia",
+    "hollow_cylinder",
+    "unbalance_eccentricity",
+    "grade_eccentricity",
+    "parse_grade",
+    "GRADES",
+]
 
 #: The balance quality grades of ISO 21940-11, mm/s (each 2.5 times the one before).
 GRADES = (0.4, 1.0, 2.5, 6.3, 16.0, 40.0, 100.0, 250.0, 630.0, 1600.0, 4000.0)
@@ -93,6 +107,34 @@ def hollow_cylinder(
     mass = density * math.pi * (do - di) * (do + di) * w / 4.0
     polar = mass * (do * do + di * di) / 8.0
     return DiskInertia(mass=mass, Jd=polar / 2.0 + mass * w * w / 12.0, Jp=polar)
+
+
+def unbalance_eccentricity(unbalance: float, mass: float) -> float:
+    """The eccentricity of an unbalance ``U = m e`` on a disk of mass ``m``.
+
+    Parameters
+    ----------
+    unbalance : float
+        ``U``, kg m (12 g mm is 1.2e-5 kg m).
+    mass : float
+        The disk's mass, kg, positive.
+
+    Returns
+    -------
+    float
+        ``e = U / m``, m.
+
+    Raises
+    ------
+    RotorbeamError
+        For ``unbalance`` (negative, or too large) or ``mass`` (out of range, or zero:
+        an unbalance needs a mass to sit on).
+    """
+    u = _bounded("unbalance", unbalance, "kg m", 0.0, MAX_MASS * MAX_ECCENTRICITY)
+    m = _bounded("mass", mass, "kg", 0.0, MAX_MASS)
+    if m == 0.0:
+        raise field_error("unbalance", "needs a disk mass > 0 (the mass is 0 kg)", value=u)
+    return u / m
 
 
 def parse_grade(text: object) -> float:

@@ -102,7 +102,12 @@ from pathlib import Path
 from typing import Any
 
 from rotorbeam.bearing_table import BearingTable, read_bearing_table
-from rotorbeam.disks import grade_eccentricity, hollow_cylinder, parse_grade
+from rotorbeam.disks import (
+    grade_eccentricity,
+    hollow_cylinder,
+    parse_grade,
+    unbalance_eccentricity,
+)
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error, field_path
 from rotorbeam.errors import toml_key as _key
 from rotorbeam.model import (
@@ -528,17 +533,7 @@ def _disk_unbalance(
         )
     if forms == ["unbalance"]:
         unbalance = entry["unbalance"]
-        if isinstance(unbalance, bool) or not isinstance(unbalance, int | float):
-            raise field_error("unbalance", "must be a number (in kg m)", value=unbalance)
-        if not 0.0 <= unbalance < math.inf:
-            raise field_error(
-                "unbalance", "must be zero or positive and finite (in kg m)", value=unbalance
-            )
-        if not (isinstance(mass, int | float) and mass > 0.0):
-            raise field_error(
-                "unbalance", f"needs a disk mass > 0 (the mass is {mass!r} kg)", value=unbalance
-            )
-        e = unbalance / mass
+        e = unbalance_eccentricity(unbalance, mass)
         formula, source = "e = U / m", f"unbalance U = {unbalance!r} kg m, mass m = {mass!r} kg"
     elif forms == ["grade"]:
         if "grade_speed" not in entry:
