@@ -46,20 +46,24 @@ class Kind:
         The SI unit a bare number is in, as people write it: ``"N s/m"``.
     example : str
         A value with a unit, for messages: ``"120 mm"``.
-    dimension : dict of str to int
-        Exponents of pint's base dimensions: ``{"[mass]": 1, "[time]": -2}``.
+    dimension : tuple of (str, int)
+        Exponents of pint's base dimensions, given as a dict or pairs and kept as sorted
+        pairs (a value, hashable): ``(("[mass]", 1), ("[time]", -2))``.
     """
 
     name: str
     si: str
     example: str
-    dimension: dict[str, int]
+    dimension: tuple[tuple[str, int], ...] | dict[str, int]
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "dimension", tuple(sorted(dict(self.dimension).items())))
 
 
 LENGTH = Kind("length", "m", "120 mm", {"[length]": 1})
 MASS = Kind("mass", "kg", "4.9 kg", {"[mass]": 1})
 INERTIA = Kind("moment of inertia", "kg m^2", "12400 kg mm^2", {"[mass]": 1, "[length]": 2})
-ANGLE = Kind("angle", "rad", "90 deg", {})
+ANGLE = Kind("angle", "rad", "90 deg", ())
 SPEED = Kind("speed", "rad/s", "12000 rpm", {"[time]": -1})
 STIFFNESS = Kind("stiffness", "N/m", "1.2e5 lbf/in", {"[mass]": 1, "[time]": -2})
 DAMPING = Kind("damping", "N s/m", "500 lbf s/in", {"[mass]": 1, "[time]": -1})
@@ -150,15 +154,15 @@ def _a(name: str) -> str:
     return f"{'an' if name[0] in 'aeiou' else 'a'} {name}"
 
 
-def _dimension_name(dimension: dict[str, int]) -> str:
+def _dimension_name(dimension: tuple[tuple[str, int], ...]) -> str:
     """What a unit measures: a kind's name, else its base dimensions."""
     for kind in KINDS:
         if kind.dimension == dimension:
             return _a(kind.name)
     if not dimension:
         return "dimensionless"
-    up = [f"{d}^{p}" if p != 1 else d for d, p in dimension.items() if p > 0]
-    down = [f"{d}^{-p}" if p != -1 else d for d, p in dimension.items() if p < 0]
+    up = [f"{d}^{p}" if p != 1 else d for d, p in dimension if p > 0]
+    down = [f"{d}^{-p}" if p != -1 else d for d, p in dimension if p < 0]
     text = " ".join(up) or "1"
     return f"{text} / {' '.join(down)}" if down else text
 
@@ -200,7 +204,7 @@ def si_factor(unit: str, kind: Kind, *, path: str, text: str | None = None) -> F
     try:
         units = UREG.parse_units(unit.replace("·", "*").replace("^", "**"))
         quantity = UREG.Quantity(Fraction(1), units)
-        dimension = {name: int(power) for name, power in quantity.dimensionality.items()}
+        dimension = tuple(sorted((d, int(p)) for d, p in quantity.dimensionality.items()))
     except Exception:  # pint's parser raises several types; each means "not a unit"
         raise _wrong(path, shown, kind, f"unknown unit {unit!r}{hint}") from None
     if dimension != kind.dimension:
