@@ -4,6 +4,7 @@ engineering units that give the same rotor as the SI ones."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import subprocess
 import sys
@@ -348,3 +349,76 @@ def test_the_bearing_tables_units_mean_the_same_in_model_files():
         for spelling, factor in spellings.items():
             value = units.convert(f"1 {spelling}", kinds[kind], "f", [])
             assert value == pytest.approx(factor, rel=1e-15), spelling
+
+
+MACHINE_SI = """
+[machine]
+min_speed = 600.0
+mcs = 900.0
+trip = 945.0
+probes = [0.1, 0.6]
+
+[[machine.stages]]
+x = 0.6
+power = 2000.0
+diameter = 0.2
+height = 0.01
+density_ratio = 1.3
+
+[[machine.clearances]]
+x = 0.6
+diametral = 0.0005
+"""
+
+MACHINE_UNITS = """
+[machine]
+min_speed = "600 rad/s"
+mcs = "9000 rpm"
+trip = "945 rad/s"
+probes = ["100 mm", "600 mm"]
+
+[[machine.stages]]
+x = "600 mm"
+power = "2 kW"
+diameter = "200 mm"
+height = "10 mm"
+density_ratio = 1.3
+
+[[machine.clearances]]
+x = "0.6 m"
+diametral = "0.5 mm"
+"""
+
+
+def test_machine_table_with_units():
+    from rotorbeam.analysis.api684 import machine_from_table
+
+    converted, written = units.to_si(tomllib.loads(MACHINE_UNITS))
+    machine = machine_from_table(converted["machine"])
+    assert machine.mcs == pytest.approx(9000 * 2 * math.pi / 60, rel=1e-15)
+    # The rest exact (mm, kW): the SI table's Machine once mcs is put back.
+    want = machine_from_table(tomllib.loads(MACHINE_SI)["machine"])
+    assert dataclasses.replace(machine, mcs=900.0) == want
+    assert [w.path for w in written][-3:] == [
+        "machine.stages[1].height",
+        "machine.clearances[1].x",
+        "machine.clearances[1].diametral",
+    ]
+    bad = MACHINE_UNITS.replace('power = "2 kW"', 'power = "2 kN"')
+    with pytest.raises(rb.RotorbeamError, match=r"^machine\.stages\[1\]\.power = '2 kN': the unit"):
+        units.to_si(tomllib.loads(bad))
+
+
+def test_machine_table_with_units_through_the_command_line(capsys, tmp_path):
+    from rotorbeam.cli import main
+
+    path = tmp_path / "machine.toml"
+    model = (EXAMPLES / "kandouci2024_c2000.toml").read_text(encoding="utf-8")
+    path.write_text(model + MACHINE_UNITS.replace('mcs = "9000 rpm"', 'mcs = "900 rad/s"'))
+    path_si = tmp_path / "machine_si.toml"
+    path_si.write_text(model + MACHINE_SI)
+    outputs = []
+    for file in (path, path_si):
+        assert main(["ucs", str(file), "--json"]) == 0
+        outputs.append(capsys.readouterr().out)
+    assert outputs[0] == outputs[1]

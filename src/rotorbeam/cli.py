@@ -854,6 +854,7 @@ def _load_machine(args: argparse.Namespace):
 
     from rotorbeam.analysis.api684 import machine_from_table
     from rotorbeam.io import parse_model
+    from rotorbeam.units import to_si
 
     try:
         with open(args.model, "rb") as stream:
@@ -862,6 +863,10 @@ def _load_machine(args: argparse.Namespace):
         return _load(args), None  # load_model words the error
     if "machine" not in data:
         return _load(args), None
+    try:
+        data, _ = to_si(data)  # numbers with units in [machine] too
+    except RotorbeamError as error:
+        raise RotorbeamError(f"{args.model}: {error}") from None
     machine = machine_from_table(data.pop("machine"))
     try:
         rotor = parse_model(data)

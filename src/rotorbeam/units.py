@@ -69,10 +69,23 @@ STIFFNESS = Kind("stiffness", "N/m", "1.2e5 lbf/in", {"[mass]": 1, "[time]": -2}
 DAMPING = Kind("damping", "N s/m", "500 lbf s/in", {"[mass]": 1, "[time]": -1})
 PRESSURE = Kind("modulus or stress", "Pa", "210 GPa", {"[mass]": 1, "[length]": -1, "[time]": -2})
 DENSITY = Kind("density", "kg/m^3", "7850 kg/m^3", {"[mass]": 1, "[length]": -3})
+POWER = Kind("power", "W", "2.5 MW", {"[mass]": 1, "[length]": 2, "[time]": -3})
 UNBALANCE = Kind("unbalance (mass times radius)", "kg m", "12 g mm", {"[mass]": 1, "[length]": 1})
 
 #: Every kind, for naming the dimension of a unit given where another was expected.
-KINDS = (LENGTH, MASS, INERTIA, ANGLE, SPEED, STIFFNESS, DAMPING, PRESSURE, DENSITY, UNBALANCE)
+KINDS = (
+    LENGTH,
+    MASS,
+    INERTIA,
+    ANGLE,
+    SPEED,
+    STIFFNESS,
+    DAMPING,
+    PRESSURE,
+    DENSITY,
+    POWER,
+    UNBALANCE,
+)
 
 #: The dimension of every field that may carry a unit, by table of the model file. A
 #: list value (``speeds``, a coefficient of a speed table, ``speed_range``) has it in
@@ -104,6 +117,11 @@ FIELDS: dict[str, dict[str, Kind]] = {
         **dict.fromkeys(MASS_KEYS, MASS),
     },
     "analysis": {"speed_range": SPEED, "operating_range": SPEED, "allowable_stress": PRESSURE},
+    # API 684 / 617 data (rotorbeam.analysis.api684.machine_from_table), with its arrays
+    # of tables machine.stages and machine.clearances.
+    "machine": {"min_speed": SPEED, "mcs": SPEED, "trip": SPEED, "probes": LENGTH},
+    "machine.stages": {"x": LENGTH, "power": POWER, "diameter": LENGTH, "height": LENGTH},
+    "machine.clearances": {"x": LENGTH, "diametral": LENGTH},
 }
 assert set(COEFFICIENT_KEYS) <= FIELDS["bearings"].keys()
 
@@ -300,4 +318,16 @@ def to_si(document: dict[str, Any]) -> tuple[dict[str, Any], tuple[Written, ...]
         out["analysis"] = _convert_table(
             document["analysis"], FIELDS["analysis"], "analysis", written
         )
+    machine = document.get("machine")
+    if isinstance(machine, dict):
+        machine = _convert_table(machine, FIELDS["machine"], "machine", written)
+        for name in ("stages", "clearances"):
+            items = machine.get(name)
+            if isinstance(items, list):
+                fields = FIELDS[f"machine.{name}"]
+                machine[name] = [
+                    _convert_table(item, fields, f"machine.{name}[{number}]", written)
+                    for number, item in enumerate(items, start=1)
+                ]
+        out["machine"] = machine
     return out, tuple(written)
