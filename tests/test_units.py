@@ -9,8 +9,11 @@ import math
 import subprocess
 import sys
 import tomllib
+from fractions import Fraction
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import rotorbeam as rb
 from rotorbeam import units
@@ -81,6 +84,17 @@ def test_decimal_units_are_exact(text, si):
     (pint's floats give 2.4999999999999998e-05 for 25 um)."""
     kind = units.INERTIA if "kg" in text else units.LENGTH
     assert units.convert(text, kind, "f", []) == si
+
+
+@settings(max_examples=100, deadline=None, derandomize=True, database=None)
+@given(st.decimals(min_value=-1e7, max_value=1e7, allow_nan=False, allow_infinity=False, places=7))
+def test_decimal_units_are_correctly_rounded(number):
+    """Any decimal written in m is the bare number's double, and in mm (um) the double
+    nearest to it / 1e3 (/ 1e6): exact fractions, one rounding (Python's Fraction)."""
+    text = str(number)
+    assert units.convert(f"{text} m", units.LENGTH, "f", []) == float(text)
+    assert units.convert(f"{text} mm", units.LENGTH, "f", []) == float(Fraction(text) / 1000)
+    assert units.convert(f"{text} um", units.LENGTH, "f", []) == float(Fraction(text) / 10**6)
 
 
 def test_bare_numbers_and_other_values_pass_unchanged():
