@@ -1126,7 +1126,7 @@ def _parser() -> argparse.ArgumentParser:
 
     def command(name: str, run: Callable[[argparse.Namespace], None], help: str):
         p = sub.add_parser(name, help=help, description=help)
-        p.add_argument("model", help="model file (TOML, SI units)")
+        p.add_argument("model", help="model file (TOML; SI numbers, or with units: '120 mm')")
         _debug(p, argparse.SUPPRESS)  # after the command too, without undoing one before it
         p.set_defaults(run=run)
         return p
