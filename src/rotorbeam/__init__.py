@@ -51,7 +51,7 @@ from rotorbeam.analysis.campbell import Crossing
 from rotorbeam.analysis.ucs import MapIntersection
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
-from rotorbeam.io import dump_model, load_model, parse_model
+from rotorbeam.io import dump_model, load_model, parse_model, read_model
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Analysis, Bearing, Disk, Material, Rotor, Segment
 from rotorbeam.results import RootCount, ShaftResponse, StressDistribution
@@ -107,6 +107,7 @@ __all__ = [
     "layout",
     "load_model",
     "parse_model",
+    "read_model",
     "shaft_response",
     "shaft_stresses",
     "unbalance_response",
