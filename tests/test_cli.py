@@ -422,6 +422,7 @@ def test_timeout_stops_a_command_with_one_error_line(capsys, monkeypatch):
         raise AssertionError("the time limit did not stop the command")
 
     monkeypatch.setattr(rotorbeam.io, "load_model", slow)
+    monkeypatch.setattr(rotorbeam.io, "read_model", slow)
     started = time.perf_counter()
     for args in (["--timeout", "0.2", "show", MODEL], ["show", MODEL, "--timeout", "0.2"]):
         status, out, err = run(capsys, *args)
