@@ -132,3 +132,24 @@ def test_api684_errors(capsys, tmp_path):
     assert status == 2 and "machine.mcs" in err
     status, _, err = run(capsys, "ucs", MODEL, "--stiffness", "1e5:1e3:3")
     assert status == 2 and "--stiffness" in err
+
+
+def test_stability_defaults_from_the_machine_table(capsys, tmp_path):
+    # Without --speed and --at: the MCS (900 rad/s) and the one stage at x = 0.6 m, and
+    # q_A of that stage: 2000 W * 3 * 9.55 * 1.3 / (0.2 m * 0.01 m * N), N = 900 rad/s
+    # in rpm = 8594.37 -> 74 490 / 17.1887 = 4333.65 N/m (hand-worked, to 0.01 N/m).
+    path = machine_model(tmp_path)
+    status, out, _ = run(capsys, "stability", path, "--points", "5", "--json")
+    assert status == 0
+    document = json.loads(out)
+    assert document["speed"] == 900.0 and document["x"] == [0.6]
+    n = 900.0 * 60 / (2 * np.pi)
+    assert abs(document["q_a"] / (2000 * 3 * 9.55 * 1.3 / (0.2 * 0.01 * n)) - 1) < 1e-12
+    assert abs(document["q_a"] - 4333.65) < 0.01
+    np.testing.assert_allclose(document["q"][-1], 10 * document["q_a"])
+    assert document["verdict"] in ("pass", "fail")
+    assert document["verdict"] == (
+        "pass" if set(document["status"].values()) == {"pass"} else "fail"
+    )
+    status, _, err = run(capsys, "stability", MODEL)
+    assert status == 2 and "--speed and --at" in err

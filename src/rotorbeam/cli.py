@@ -814,31 +814,9 @@ def _cmd_peaks(args: argparse.Namespace) -> None:
 
 
 def _load_machine(args: argparse.Namespace):
-    """The rotor and the ``[machine]`` table's Machine (None if absent).
-
-    Until io.py reads ``[machine]`` itself, the table is read here with tomllib and
-    taken out before the rest of the file goes to :func:`rotorbeam.io.parse_model`.
-    """
-    import tomllib
-
-    from rotorbeam.analysis.api684 import machine_from_table
-    from rotorbeam.io import parse_model
-
-    try:
-        with open(args.model, "rb") as stream:
-            data = tomllib.load(stream)
-    except (OSError, tomllib.TOMLDecodeError):
-        return _load(args), None  # load_model words the error
-    if "machine" not in data:
-        return _load(args), None
-    machine = machine_from_table(data.pop("machine"))
-    try:
-        rotor = parse_model(data)
-    except RotorbeamError as error:
-        raise RotorbeamError(f"{args.model}: {error}") from None
-    if getattr(args, "no_shaft_gyroscopic", False):
-        rotor = rotor.with_options(shaft_gyroscopic=False)
-    return rotor, machine
+    """The rotor and its ``[machine]`` table's Machine (``rotor.machine``, None if absent)."""
+    rotor = _load(args)
+    return rotor, rotor.machine
 
 
 def _cmd_stability(args: argparse.Namespace) -> None:
@@ -846,15 +824,25 @@ def _cmd_stability(args: argparse.Namespace) -> None:
     from rotorbeam.analysis.stability import level1_stability
 
     rotor, machine = _load_machine(args)
-    speed = _parse_speed(args.speed, args.rpm)
-    try:
-        at = [float(v) for v in args.at.split(",")]
-    except ValueError:
-        raise RotorbeamError(f"--at {args.at!r}: give positions in m, a or a,b,c") from None
+    staged = machine is not None and bool(machine.stages)
+    if (args.speed is None or args.at is None) and not staged:
+        raise RotorbeamError(
+            "stability: give --speed and --at, or a [machine] table with mcs and "
+            "[[machine.stages]] (whose MCS and stage positions are then used)"
+        )
+    speed = machine.mcs if args.speed is None else _parse_speed(args.speed, args.rpm)
     q_a = weights = None
-    if machine is not None and machine.stages:
+    if staged:
         q = anticipated_cross_coupling(machine.stages, speed, kind=machine.kind)
         q_a = float(q.sum())
+    if args.at is None:
+        at = [s.x for s in machine.stages]
+        weights = q / q.sum()
+    else:
+        try:
+            at = [float(v) for v in args.at.split(",")]
+        except ValueError:
+            raise RotorbeamError(f"--at {args.at!r}: give positions in m, a or a,b,c") from None
     result = level1_stability(
         rotor,
         speed=speed,
@@ -875,6 +863,8 @@ def _cmd_stability(args: argparse.Namespace) -> None:
         "frequency_at_q_0": _none(result.frequency_at_q_0),
         "q_a": result.q_a,
         "log_dec_at_q_a": result.log_dec_at_q_a,
+        "ratio": _none(result.ratio),
+        "verdict": _verdict(result.status) if result.q_a is not None else None,
         "status": result.status,
         "units": {
             "q": "N/m",
@@ -907,6 +897,12 @@ def _cmd_stability(args: argparse.Namespace) -> None:
         return head + _table(["Q [N/m]", "log dec [-]", "frequency [rad/s]"], body) + tail
 
     _emit(args, document, table)
+
+
+def _verdict(status: dict[str, str]) -> str:
+    """``"pass"`` if every Level I criterion passes, else ``"fail"`` (or ``"not checked"``)."""
+    values = set(status.values())
+    return "fail" if "fail" in values else "pass" if values == {"pass"} else "not checked"
 
 
 def _parse_stiffness(text: str) -> np.ndarray:
@@ -1200,8 +1196,14 @@ def _parser() -> argparse.ArgumentParser:
     outputs(p)
 
     p = command("stability", _cmd_stability, "API 617 Level I stability: log dec against Q")
-    p.add_argument("--speed", required=True, help="spin speed (rad/s), the MCS")
-    p.add_argument("--at", required=True, help="position(s) of the cross-coupling, m (a,b,..)")
+    p.add_argument(
+        "--speed", default=None, help="spin speed (rad/s); default: the [machine] table's mcs"
+    )
+    p.add_argument(
+        "--at",
+        default=None,
+        help="position(s) of the cross-coupling, m (a,b,..); default: the [machine] stages",
+    )
     p.add_argument("--q-max", type=float, default=None, help="end of the sweep, N/m")
     p.add_argument("--points", type=int, default=21, help="values of Q in the sweep")
     gyro(p)

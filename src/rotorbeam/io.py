@@ -66,6 +66,26 @@ interpolated by PCHIP; outside they are held at the end rows, with a warning.
     operating_range = [300.0, 350.0]  # rad/s
     allowable_stress = 410e6      # Pa
 
+    [machine]                     # optional: the API 684 / 617 checks (module machine)
+    min_speed = 942.5             # rad/s, minimum operating speed (required)
+    mcs = 1204.3                  # rad/s, maximum continuous speed (required)
+    trip = 1264.5                 # rad/s, trip speed
+    kind = "centrifugal"          # "centrifugal" | "axial" | "turbine" | "pump"
+    probes = [0.2, 1.9]           # m, vibration probe positions
+    journal_loads = [1200.0, 1300.0]  # N, one per bearing (default: from the weight)
+
+    [[machine.clearances]]        # close clearances, any number
+    x = 0.8                       # m
+    diametral = 4e-4              # m, minimum diametral clearance
+    name = "impeller 3 eye seal"  # optional label
+
+    [[machine.stages]]            # stages for the Level I q_A, any number
+    x = 0.8                       # m
+    power = 1.2e6                 # W, rated power of the stage
+    diameter = 0.38               # m, impeller diameter D_c
+    height = 0.012                # m, smallest flow-path height H_c
+    density_ratio = 1.3           # discharge over suction gas density (>= 1)
+
 Every error names the field the way the file does (``segments[3].diameter``),
 the value and what is allowed. Tables and array items are numbered from 1, as a person
 counts them: ``segments[1]`` is the first ``[[segments]]`` table.
@@ -84,6 +104,7 @@ from typing import Any
 
 from rotorbeam.bearing_table import BearingTable, read_bearing_table
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error, field_path
+from rotorbeam.machine import machine_from_table, machine_table
 from rotorbeam.model import (
     COEFFICIENT_KEYS,
     Analysis,
@@ -97,7 +118,7 @@ from rotorbeam.model import (
 
 __all__ = ["load_model", "parse_model", "dump_model"]
 
-_TOP = {"model", "materials", "segments", "disks", "bearings", "analysis"}
+_TOP = {"model", "materials", "segments", "disks", "bearings", "analysis", "machine"}
 _MODEL = {"name", "beam", "shaft_gyroscopic"}
 _MATERIAL = {"E", "G", "nu", "rho"}
 _SEGMENT_REQUIRED = {"length", "diameter", "material"}
@@ -275,6 +296,8 @@ def parse_model(data: dict[str, Any], *, base: str | Path | None = None) -> Roto
     with field_path("analysis"):
         analysis = Analysis(**analysis_table)
 
+    machine = machine_from_table(data["machine"]) if "machine" in data else None
+
     options: dict[str, Any] = {}
     if "beam" in model:
         options["beam"] = model["beam"]
@@ -287,6 +310,7 @@ def parse_model(data: dict[str, Any], *, base: str | Path | None = None) -> Roto
             bearings=bearings,
             name=name,
             analysis=analysis,
+            machine=machine,
             **options,
         )
     except RotorbeamError as error:
@@ -445,4 +469,18 @@ def dump_model(rotor: Rotor) -> str:
     ]
     if extra:
         lines += ["", "[analysis]"] + extra
+    if rotor.machine is not None:
+        lines += _machine_lines(machine_table(rotor.machine))
     return "\n".join(lines) + "\n"
+
+
+def _machine_lines(table: dict[str, Any]) -> list[str]:
+    """The ``[machine]`` table and its arrays of tables, as TOML lines."""
+    lines = ["", "[machine]"]
+    arrays = {k: v for k, v in table.items() if k in ("clearances", "stages")}
+    lines += [f"{k} = {_toml_value(v)}" for k, v in table.items() if k not in arrays]
+    for name, entries in arrays.items():
+        for entry in entries:
+            lines += ["", f"[[machine.{name}]]"]
+            lines += [f"{k} = {_toml_value(v)}" for k, v in entry.items()]
+    return lines

@@ -19,6 +19,7 @@ from typing import Literal, get_args
 import numpy as np
 
 from rotorbeam.errors import RotorbeamError, field_error
+from rotorbeam.machine import Machine, positions
 
 __all__ = [
     "implausible",
@@ -713,6 +714,12 @@ class Rotor:
         Label used in reports.
     analysis : Analysis
         Options of the report.
+    machine : Machine or None
+        What the machine is (operating speeds, probes, close clearances, stages) for
+        the API 684 / 617 checks: a model file's ``[machine]`` table
+        (:mod:`rotorbeam.machine`); ``None`` if the file has none. Its positions
+        must lie on the shaft and its ``journal_loads``, if given, number one per
+        bearing.
     """
 
     segments: tuple[Segment, ...]
@@ -722,6 +729,7 @@ class Rotor:
     shaft_gyroscopic: bool = True
     name: str = ""
     analysis: Analysis = field(default_factory=Analysis)
+    machine: Machine | None = None
 
     def __post_init__(self) -> None:
         for name in ("segments", "disks", "bearings"):
@@ -754,6 +762,7 @@ class Rotor:
                         f"is off the shaft, which runs from 0 to {length:g} m",
                         value=item.x,
                     )
+        self._check_machine(length, tolerance)
         supports = sorted(b.x for b in self.bearings if b.holds)
         positions = sum(
             1 for i, x in enumerate(supports) if i == 0 or x - supports[i - 1] > tolerance
@@ -764,6 +773,28 @@ class Rotor:
                 "bearings",
                 "the rotor needs supports (k > 0) at two or more axial positions to be held; "
                 f"found {found}",
+            )
+
+    def _check_machine(self, length: float, tolerance: float) -> None:
+        machine = self.machine
+        if machine is None:
+            return
+        if not isinstance(machine, Machine):
+            raise field_error("machine", "must be a Machine (rotorbeam.machine)", value=machine)
+        for path, x in positions(machine):
+            if not -tolerance <= x <= length + tolerance:
+                raise field_error(
+                    f"machine.{path}",
+                    f"is off the shaft, which runs from 0 to {length:g} m",
+                    value=x,
+                )
+        loads = machine.journal_loads
+        if loads and len(loads) != len(self.bearings):
+            raise field_error(
+                "machine.journal_loads",
+                f"must give one load in N per bearing ({len(self.bearings)} bearings); "
+                f"got {len(loads)}",
+                value=list(loads),
             )
 
     @property
