@@ -106,17 +106,34 @@ def test_ucs_json_contract(capsys):
 
 def test_api684_tables_and_json(capsys, tmp_path):
     path = machine_model(tmp_path)
-    status, out, _ = run(capsys, "api684", path, "--json")
+    options = ("--count", "2", "--stability-points", "4")
+    status, out, _ = run(capsys, "api684", path, *options, "--json")
     assert status == 0
     document = json.loads(out)
     assert document["machine"]["mcs"] == 900.0
     first = document["modes"][0]
     names = [c["name"] for c in first["checks"]]
-    assert names[0] == "amplification factor" and names[2] == "Q_0 / Q_A"
+    assert names[:5] == [
+        "amplification factor",
+        "separation margin (below the operating range)",
+        "unbalance U",
+        "A_max at the probes",
+        "scale factor S_cc",
+    ]
+    assert "Q_0 / Q_A" in names and "log decrement at Q_A" in names
+    # The first mode's own standard unbalance run: 2U at one antinode, U = 6350 W / N
+    # with W the rotor's weight in kg (two bearings: statics) and N = 900 rad/s in rpm.
+    unbalance = first["unbalance"]
+    rotor = rb.load_model(path)
+    n = 900.0 * 60 / (2 * np.pi)
+    assert unbalance["placement"] == "one antinode"
+    assert abs(unbalance["amount"][0] / (2 * 6350 * rotor.mass / n * 1e-6) - 1) < 1e-12
+    assert abs(sum(document["journal_loads"]["load"]) / (rotor.mass * 9.80665) - 1) < 1e-12
+    assert document["units"]["a_vl"].startswith("m peak-to-peak")
     assert all(c["clause"].startswith("API") for c in first["checks"])
     assert all(c["status"] in ("pass", "fail", "info", "not checked") for c in first["checks"])
     assert any("clearance" in note for note in document["not_checked"])
-    status, out, _ = run(capsys, "api684", path)
+    status, out, _ = run(capsys, "api684", path, *options)
     assert status == 0 and "mode 1" in out and "API 684 2.8.2" in out
 
 

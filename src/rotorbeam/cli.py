@@ -966,6 +966,40 @@ def _cmd_ucs(args: argparse.Namespace) -> None:
     _emit(args, document, table)
 
 
+def _unbalance_document(run) -> dict[str, Any] | None:
+    """The standard unbalance run of one mode, for ``api684 --json`` (SI)."""
+    if run is None:
+        return None
+    p = run.placement
+    return {
+        "placement": p.kind,
+        "antinodes": list(p.antinodes),
+        "disks": list(p.disks),
+        "x": list(p.x),
+        "amount": list(p.amount),
+        "phase": list(p.phase),
+        "weight": list(p.weight),
+        "probes": _floats(run.probes),
+        "probe_amplitude": _floats(run.probe_amplitude),
+        "probe_speed": _floats(run.probe_speed),
+        "a_max": run.a_max,
+        "a_vl": run.a_vl,
+        "scale_factor": run.scale_factor,
+        "clearances": [
+            {
+                "name": c.name,
+                "x": c.x,
+                "clearance_amplitude": float(run.clearance_amplitude[j]),
+                "clearance_speed": float(run.clearance_speed[j]),
+                "scaled_amplitude": _none(run.scaled_amplitude[j]),
+                "clearance_limit": float(run.clearance_limit[j]),
+                "status": run.clearance_status[j],
+            }
+            for j, c in enumerate(run.clearances)
+        ],
+    }
+
+
 def _cmd_api684(args: argparse.Namespace) -> None:
     from rotorbeam.analysis.api684 import api684_checks
 
@@ -975,7 +1009,11 @@ def _cmd_api684(args: argparse.Namespace) -> None:
             "machine: the model file has no [machine] table (min_speed, mcs in rad/s, ...): "
             "the API checks need the operating range"
         )
-    modes, notes = api684_checks(rotor, machine, count=args.count)
+    assessment = api684_checks(
+        rotor, machine, count=args.count, stability_points=args.stability_points
+    )
+    modes, notes = assessment.modes, assessment.notes
+    loads = assessment.loads
     document = {
         "machine": {
             "min_speed": machine.min_speed,
@@ -983,11 +1021,16 @@ def _cmd_api684(args: argparse.Namespace) -> None:
             "trip": machine.trip,
             "kind": machine.kind,
         },
+        "journal_loads": None
+        if loads is None
+        else {"x": _floats(loads.x), "load": _floats(loads.load), "source": loads.source},
+        "rigid_first_critical": assessment.rigid_first_critical,
         "modes": [
             {
                 "mode": m.mode,
                 "speed": m.speed,
                 "probe": m.probe,
+                "unbalance": _unbalance_document(m.unbalance),
                 "checks": [
                     {
                         "number": c.number,
@@ -1005,12 +1048,28 @@ def _cmd_api684(args: argparse.Namespace) -> None:
             for m in modes
         ],
         "not_checked": list(notes),
+        "defaults": dict(assessment.defaults),
         "units": {
             "speed": "rad/s",
             "probe": "m",
             "min_speed": "rad/s",
             "mcs": "rad/s",
             "trip": "rad/s",
+            "rigid_first_critical": "rad/s",
+            "load": "N",
+            "x": "m",
+            "amount": "kg m",
+            "phase": "rad",
+            "weight": "kg",
+            "probe_amplitude": "m peak-to-peak (major axis)",
+            "clearance_amplitude": "m peak-to-peak (major axis, unscaled)",
+            "a_max": "m peak-to-peak",
+            "a_vl": "m peak-to-peak",
+            "scaled_amplitude": "m peak-to-peak",
+            "clearance_limit": "m",
+            "probe_speed": "rad/s",
+            "clearance_speed": "rad/s",
+            "value": "the check's unit",
         },
     }
 
@@ -1220,6 +1279,9 @@ def _parser() -> argparse.ArgumentParser:
 
     p = command("api684", _cmd_api684, "API 684 / 617 lateral checks from the [machine] table")
     p.add_argument("--count", type=int, default=4, help="damped critical speeds seeding peaks")
+    p.add_argument(
+        "--stability-points", type=int, default=21, help="values of Q in the Level I sweep"
+    )
     gyro(p)
     outputs(p)
     return parser

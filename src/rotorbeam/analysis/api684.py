@@ -25,12 +25,13 @@ N/m) and convert inside.
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
-from rotorbeam.errors import field_error
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error
 from rotorbeam.machine import (
     STAGE_FACTOR,
     Clearance,
@@ -42,7 +43,9 @@ from rotorbeam.machine import (
 
 __all__ = [
     "CLAUSES",
+    "Assessment",
     "Check",
+    "DEFAULTS",
     "Clearance",
     "Machine",
     "ModeChecks",
@@ -65,7 +68,7 @@ CLAUSES = {
     "amplification factor": "API 684 2.8.1, API 617 6.8.2.10",
     "separation margin": "API 684 2.8.2, API 617 6.8.2.10",
     "unbalance": "API 617 6.8.2.7",
-    "vibration limit": "API 617 6.8.2.8",
+    "vibration limit": "API 617 6.8.2.8, 6.8.2.9",
     "clearance": "API 617 6.8.2.11",
     "level I stability": "API 617 6.8.5, API 684 3.x",
     "undamped critical speed map": "API 684 2.2",
@@ -399,53 +402,208 @@ class ModeChecks:
     probe : float
         Position of the response the peak was read at, m.
     checks : tuple of Check
+    unbalance : StandardUnbalanceResponse or None
+        The mode's standard unbalance run (``None`` if it could not be made).
+    critical_speed : float
+        The damped critical speed the peak belongs to, rad/s (``NaN`` if none).
     """
 
     mode: int
     speed: float
     probe: float
     checks: tuple[Check, ...]
+    unbalance: object = None
+    critical_speed: float = float("nan")
+
+
+@dataclass(frozen=True)
+class Assessment:
+    """The API 684 / 617 assessment of a machine: one table per mode, and the rest.
+
+    Attributes
+    ----------
+    modes : tuple of ModeChecks
+    notes : tuple of str
+        What is not checked for the whole machine (and why), and the analyses' warnings.
+    loads : JournalLoads or None
+        The journal static loads used for the unbalance (N per bearing).
+    stability : Level1Stability or None
+    critical_map : CriticalSpeedMap or None
+        The undamped critical speed map (with the bearings' intersections).
+    rigid_first_critical : float or None
+        The first forward critical speed on rigid supports, rad/s.
+    defaults : tuple of (str, str)
+        The limits used, in words, for the report.
+    """
+
+    modes: tuple[ModeChecks, ...]
+    notes: tuple[str, ...]
+    loads: object = None
+    stability: object = None
+    critical_map: object = None
+    rigid_first_critical: float | None = None
+    defaults: tuple[tuple[str, str], ...] = ()
+
+
+#: The limits of the checks, as the report states them (API 617 8th ed. defaults).
+DEFAULTS = (
+    ("amplification factor", "a separation margin is required for AF >= 2.5"),
+    ("separation margin below N_min", "min(16, 17 (1 - 1/(AF - 1.5))) %"),
+    ("separation margin above MCS", "min(26, 10 + 17 (1 - 1/(AF - 1.5))) %"),
+    (
+        "unbalance",
+        "U = 6350 W / N g mm, N = MCS in rpm (held at 25 000 rpm); 2U at one "
+        "antinode (W = sum of the journal loads), U at each of two (W = the nearest load)",
+    ),
+    ("vibration limit", "A_vl = min(25.4, 25.4 sqrt(12000 / N)) um peak-to-peak"),
+    ("scale factor", "S_cc = A_vl / A_max, limited to [0.5, 6]"),
+    ("clearance", "S_cc A < 75 % of the minimum diametral clearance, 0 to trip"),
+    (
+        "q_A",
+        "P B_c C (rho_d / rho_s) / (D_c H_c N), P in W, D_c and H_c in m, N in rpm, "
+        "C = 9.55, q_A in N/m; B_c = 3 centrifugal, 1.5 axial and turbine",
+    ),
+    ("Level I", "Q_0 / Q_A >= 2 and log dec at Q_A >= 0.1 (first forward mode at the MCS)"),
+)
+
+
+def _check(number, name, value, limit, unit, clause, status, note=""):
+    return Check(number, name, value, limit, unit, clause, status, note)
+
+
+def _unbalance_checks(first: int, run) -> list[Check]:
+    """Checks 3 on of one mode from its standard unbalance run."""
+    p = run.placement
+    where = ", ".join(f"disk {d} (x = {x:g} m)" for d, x in zip(p.disks, p.x, strict=True))
+    amounts = " and ".join(f"{a * 1e6:.4g} g mm" for a in p.amount)
+    out = [
+        _check(
+            first,
+            "unbalance U",
+            run.unbalance,
+            None,
+            "kg m",
+            CLAUSES["unbalance"],
+            "info",
+            f"{p.kind}: {amounts} at {where}"
+            + (", 180 degrees apart" if len(p.disks) == 2 else "")
+            + f"; W = {', '.join(f'{w:.4g}' for w in p.weight)} kg ({run.loads.source})",
+        )
+    ]
+    if run.a_max is None:
+        out.append(
+            _check(
+                first + 1,
+                "A_max at the probes",
+                None,
+                run.a_vl,
+                "m p-p",
+                CLAUSES["vibration limit"],
+                "not checked",
+                "no machine.probes",
+            )
+        )
+    else:
+        k = int(np.argmax(run.probe_amplitude))
+        out.append(
+            _check(
+                first + 1,
+                "A_max at the probes",
+                run.a_max,
+                run.a_vl,
+                "m p-p",
+                CLAUSES["vibration limit"],
+                run.vibration_status,
+                f"major axis at x = {run.probes[k]:g} m, {run.probe_speed[k]:.6g} rad/s, "
+                "in the operating range; A_max <= A_vl",
+            )
+        )
+    out.append(
+        _check(
+            first + 2,
+            "scale factor S_cc",
+            run.scale_factor,
+            6.0,
+            "-",
+            CLAUSES["vibration limit"],
+            "info" if run.scale_factor is not None else "not checked",
+            "A_vl / A_max in [0.5, 6]" if run.scale_factor is not None else "no A_max",
+        )
+    )
+    for j, c in enumerate(run.clearances):
+        label = c.name or f"clearance {j + 1}"
+        scaled = run.scaled_amplitude[j]
+        out.append(
+            _check(
+                first + 3 + j,
+                f"clearance: {label} (x = {c.x:g} m)",
+                None if not np.isfinite(scaled) else float(scaled),
+                float(run.clearance_limit[j]),
+                "m p-p",
+                CLAUSES["clearance"],
+                run.clearance_status[j],
+                f"S_cc A, largest at {run.clearance_speed[j]:.6g} rad/s (0 to "
+                f"{run.top:.6g} rad/s) < 75 % of {c.diametral:g} m diametral",
+            )
+        )
+    return out
 
 
 def api684_checks(
     rotor,
-    machine: Machine,
+    machine: Machine | None = None,
     *,
     count: int = 4,
     top: float | None = None,
     stability_points: int = 21,
-) -> tuple[tuple[ModeChecks, ...], tuple[str, ...]]:
+    map_stiffness: object = None,
+) -> Assessment:
     """The API 684 / 617 lateral checks that the data allow, one table per mode.
 
     Resonance peaks are read at every probe (at the first disk, with a note, if the
     machine has no probes) from 0 to ``top`` (default 1.25 trip, or 1.25 MCS);
-    each mode's peak is the probe's with the largest amplitude. Checks: the
-    amplification factor, the separation margin, and (mode 1) Level I stability
-    with ``Q_A`` from the stages at the MCS. What cannot be checked is listed as
-    such: the standard unbalance response, the vibration limit at the probes and the
-    clearance check are not implemented yet.
+    each mode's peak is the probe's with the largest amplitude. Checks of each
+    mode: the amplification factor, the separation margin, the standard unbalance
+    response (:mod:`rotorbeam.analysis.standard_unbalance`: ``U``, ``A_max`` against
+    ``A_vl``, ``S_cc``, every close clearance), the undamped critical speed map's
+    intersections with the bearings' stiffness; mode 1 adds Level I stability with
+    ``Q_A`` from the stages at the MCS and the critical speed ratio ``MCS / N_c1``
+    (rigid supports). What cannot be checked is listed as such.
 
     Parameters
     ----------
     rotor : Rotor
         A damped rotor.
-    machine : Machine
+    machine : Machine, optional
+        Default ``rotor.machine``.
     count : int
         Damped critical speeds of each direction seeding the peak search.
     top : float, optional
         End of the speed range searched, rad/s.
     stability_points : int
         ``Q`` values of the Level I sweep.
+    map_stiffness : array_like, optional
+        Stiffnesses of the critical speed map, N/m (default 1e5 to 1e10, 11 log-spaced).
 
     Returns
     -------
-    modes : tuple of ModeChecks
-    notes : tuple of str
-        Anything not checked for the whole machine, and the analyses' warnings.
+    Assessment
     """
+    from rotorbeam.analysis.critical import critical_speeds
     from rotorbeam.analysis.peaks import resonance_peaks
     from rotorbeam.analysis.stability import level1_stability
+    from rotorbeam.analysis.standard_unbalance import (
+        loads_of,
+        standard_unbalance_response,
+        with_placement,
+    )
+    from rotorbeam.analysis.ucs import critical_speed_map
 
+    machine = rotor.machine if machine is None else machine
+    if machine is None:
+        raise field_error(
+            "machine", "the API checks need a [machine] table (min_speed, mcs in rad/s, ...)"
+        )
     notes: list[str] = []
     probes = machine.probes
     if not probes:
@@ -454,19 +612,67 @@ def api684_checks(
         notes.append(f"machine.probes: none given; the resonance peaks are read at x = {first:g} m")
     top = 1.25 * (machine.trip or machine.mcs) if top is None else float(top)
     speeds = np.linspace(0.0, top, 2001)
-    readings = [resonance_peaks(rotor, at=p, speeds=speeds, count=count) for p in probes]
-    for r in readings:
-        notes += [w for w in r.warnings if w not in notes]
-    # Each resonance once: by the damped critical speed it belongs to, else its speed.
-    best: dict[float, tuple[float, float, float, float]] = {}
-    for probe, r in zip(probes, readings, strict=True):
-        for s, a, af, c in zip(
-            r.speed, r.amplitude, r.amplification_factor, r.critical_speed, strict=True
-        ):
-            key = round(float(c if np.isfinite(c) else s), 6)
-            if key not in best or a > best[key][1]:
-                best[key] = (float(s), float(a), float(af), float(probe))
-    peaks = sorted(best.values())
+    critical = critical_speeds(rotor, count=count, method="damped")
+    notes += [w for w in critical.warnings if w not in notes]
+    decs = critical.log_dec("forward")
+    decs = np.zeros(critical.forward.size) if decs is None else decs
+    found = [
+        (float(c), float(d))
+        for c, d in zip(critical.forward, decs, strict=True)
+        if np.isfinite(c) and 0 < c <= top
+    ]
+    loads = None
+    if found and rotor.disks:
+        try:
+            loads = loads_of(rotor)
+        except RotorbeamError as error:
+            notes.append(f"not checked: the standard unbalance response: {error}")
+    elif found:
+        notes.append(
+            f"not checked: the standard unbalance response ({CLAUSES['unbalance']}): the "
+            "rotor has no disk to carry the unbalance; the peaks are read on the model's "
+            "own unbalance"
+        )
+    # Each mode: its own standard unbalance run, whose response peak at the probes
+    # (the probe with the largest one) gives N_c and AF.
+    runs, peaks = [], []
+    for i, (crit, dec) in enumerate(found):
+        run = None
+        if loads is not None:
+            try:
+                run = standard_unbalance_response(
+                    rotor, crit, log_dec=dec, machine=machine, loads=loads
+                )
+            except RotorbeamError as error:
+                notes.append(f"mode {i + 1}: the standard unbalance response not run: {error}")
+        driven = rotor if run is None else with_placement(rotor, run.placement)
+        best = None
+        for probe in probes:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", RotorbeamWarning)
+                r = resonance_peaks(driven, at=probe, speeds=speeds, count=count, critical=critical)
+            mine = np.flatnonzero(np.isclose(r.critical_speed, crit, rtol=1e-9))
+            for k in mine:
+                if best is None or r.amplitude[k] > best[1]:
+                    best = (
+                        float(r.speed[k]),
+                        float(r.amplitude[k]),
+                        float(r.amplification_factor[k]),
+                        float(probe),
+                    )
+        if best is None:
+            notes.append(
+                f"mode {i + 1} (damped critical speed {crit:.6g} rad/s): no peak of its "
+                "response at the probes (a node there, or too damped): AF not checked"
+            )
+            best = (crit, float("nan"), float("nan"), float(probes[0]))
+        elif not np.isfinite(best[2]):
+            notes.append(
+                f"mode {i + 1}: the response does not fall to peak/sqrt(2) on both sides of "
+                f"its peak at {best[0]:.6g} rad/s: AF not checked"
+            )
+        runs.append(run)
+        peaks.append((*best, crit, dec))
     margins = (
         separation_margins(
             [p[0] for p in peaks],
@@ -489,8 +695,32 @@ def api684_checks(
             points=stability_points,
         )
         notes += [w for w in stability.warnings if w not in notes]
+    elif machine.kind == "pump":
+        notes.append("Level I stability: a pump (API 610) has no anticipated cross-coupling")
+    else:
+        notes.append(
+            f"not checked: Level I stability ({CLAUSES['level I stability']}): no "
+            "machine.stages to give Q_A"
+        )
+    # The undamped critical speed map, its intersections, and N_c1 on rigid supports.
+    stiffness = np.logspace(5, 10, 11) if map_stiffness is None else map_stiffness
+    stiffness = np.append(np.asarray(stiffness, dtype=float), np.inf)
+    critical_map = critical_speed_map(rotor, stiffness, count=max(1, min(count, len(peaks) or 1)))
+    notes += [w for w in critical_map.warnings if w not in notes]
+    rigid = critical_map.forward[-1, 0]
+    rigid_first = float(rigid) if np.isfinite(rigid) else None
+    if not any(b.tabulated for b in rotor.bearings):
+        notes.append(
+            f"undamped critical speed map ({CLAUSES['undamped critical speed map']}): the "
+            "bearings' stiffness does not vary with speed, so there are no intersections to "
+            "list (the map itself is in the report and `rotorbeam ucs`)"
+        )
+    if not machine.clearances:
+        notes.append(
+            f"not checked: the clearance check ({CLAUSES['clearance']}): no [[machine.clearances]]"
+        )
     out = []
-    for i, (speed, _, af, probe) in enumerate(peaks):
+    for i, (speed, _, af, probe, crit, _dec) in enumerate(peaks):
         checks = [
             Check(
                 1,
@@ -513,11 +743,43 @@ def api684_checks(
                 "actual >= required" if margins.status[i] != "not checked" else "no AF",
             ),
         ]
+        run = runs[i]
+        if run is not None:
+            checks += _unbalance_checks(len(checks) + 1, run)
+            notes += [w for w in run.warnings if w not in notes]
+        else:
+            checks.append(
+                _check(
+                    len(checks) + 1,
+                    "standard unbalance response",
+                    None,
+                    None,
+                    "-",
+                    CLAUSES["unbalance"],
+                    "not checked",
+                    "see the notes",
+                )
+            )
+        for c in critical_map.intersections:
+            if c.mode == i + 1:
+                checks.append(
+                    _check(
+                        len(checks) + 1,
+                        f"map intersection: {c.bearing} {c.axis}",
+                        c.speed,
+                        None,
+                        "rad/s",
+                        CLAUSES["undamped critical speed map"],
+                        "info",
+                        f"k = {c.stiffness:.4g} N/m"
+                        + (" (beyond the bearing's table)" if c.extrapolated else ""),
+                    )
+                )
         if i == 0:
             if stability is None:
                 checks.append(
                     Check(
-                        3,
+                        len(checks) + 1,
                         "Level I stability",
                         None,
                         None,
@@ -530,7 +792,7 @@ def api684_checks(
             else:
                 checks.append(
                     Check(
-                        3,
+                        len(checks) + 1,
                         "Q_0 / Q_A",
                         stability.ratio,
                         stability.min_ratio,
@@ -542,7 +804,7 @@ def api684_checks(
                 )
                 checks.append(
                     Check(
-                        4,
+                        len(checks) + 1,
                         "log decrement at Q_A",
                         stability.log_dec_at_q_a,
                         stability.min_log_dec,
@@ -552,10 +814,29 @@ def api684_checks(
                         "first forward mode at the MCS",
                     )
                 )
-        out.append(ModeChecks(i + 1, speed, probe, tuple(checks)))
-    notes.append(
-        "not checked (not implemented yet): the standard unbalance response runs "
-        f"({CLAUSES['unbalance']}), the vibration limit at the probes "
-        f"({CLAUSES['vibration limit']}) and the clearance check ({CLAUSES['clearance']})"
+            if rigid_first is not None:
+                checks.append(
+                    _check(
+                        len(checks) + 1,
+                        "critical speed ratio MCS / N_c1 (rigid supports)",
+                        machine.mcs / rigid_first,
+                        None,
+                        "-",
+                        CLAUSES["level I stability"],
+                        "info",
+                        f"N_c1 = {rigid_first:.6g} rad/s; with the average gas density a point "
+                        "of API 617's figure (the region is left to the user)",
+                    )
+                )
+        out.append(
+            ModeChecks(i + 1, speed, probe, tuple(checks), unbalance=run, critical_speed=crit)
+        )
+    return Assessment(
+        modes=tuple(out),
+        notes=tuple(notes),
+        loads=loads,
+        stability=stability,
+        critical_map=critical_map,
+        rigid_first_critical=rigid_first,
+        defaults=DEFAULTS,
     )
-    return tuple(out), tuple(notes)

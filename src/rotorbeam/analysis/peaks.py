@@ -130,10 +130,11 @@ def peak_speeds(
     return zoom_maximum(amplitude, np.maximum(centres - widths, 1e-3 * centres), centres + widths)
 
 
-def _sweep(speeds: object, rotor: Rotor, count: int) -> tuple[np.ndarray, object]:
+def _sweep(speeds: object, rotor: Rotor, count: int, critical=None) -> tuple[np.ndarray, object]:
     from rotorbeam.analysis.critical import critical_speeds
 
-    critical = critical_speeds(rotor, count=count, method="damped")
+    if critical is None:
+        critical = critical_speeds(rotor, count=count, method="damped")
     if speeds is None:
         found = np.concatenate([critical.forward, critical.backward])
         found = found[np.isfinite(found)]
@@ -203,6 +204,7 @@ def resonance_peaks(
     count: int = 4,
     direction: str = "forward",
     solver: SolverName = "assembled",
+    critical=None,
 ) -> ResonancePeaks:
     """Every resonance peak of the unbalance response at one position in a speed range.
 
@@ -222,6 +224,9 @@ def resonance_peaks(
     direction : {"forward", "backward"}
         The physical forward response (default) or the paper's backward one.
     solver : {"assembled", "chain"}
+    critical : CriticalSpeeds, optional
+        The rotor's damped critical speeds, if already at hand (they do not depend
+        on the unbalance: the API checks reuse them for every mode's own run).
 
     Returns
     -------
@@ -242,7 +247,7 @@ def resonance_peaks(
     if direction not in ("forward", "backward"):
         raise RotorbeamError(f"direction = {direction!r}: must be 'forward' or 'backward'")
     at = float(at)
-    grid, critical = _sweep(speeds, rotor, count)
+    grid, critical = _sweep(speeds, rotor, count, critical)
     notes: list[str] = list(critical.warnings)
     amplitude = _amplitude_function(rotor, at, direction, solver)
     values = amplitude(grid)
