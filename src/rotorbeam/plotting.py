@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import functools
 import math
+import warnings
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -33,6 +34,8 @@ if TYPE_CHECKING:  # pragma: no cover
     from rotorbeam.results import ShaftResponse, StressDistribution
 
 __all__ = [
+    "critical_speed_map_figure",
+    "level1_figure",
     "STYLE",
     "FORMATS",
     "branch_labels",
@@ -1286,6 +1289,166 @@ def bearing_coefficients_figure(
 
 
 # --- files ---------------------------------------------------------------------------
+
+
+@_styled
+def critical_speed_map_figure(
+    critical_map,
+    bearings: Sequence[Bearing] = (),
+    *,
+    operating_range: tuple[float, float] | None = None,
+) -> Figure:
+    """The undamped critical speed map with the bearings' stiffness over it (API 684 2.2).
+
+    The forward undamped critical speeds against the support stiffness on every
+    bearing (log-log); each bearing's direct stiffness ``kyy`` and ``kzz`` over spin
+    speed drawn on the same axes (a speed-dependent table as a curve, a constant
+    bearing as a vertical line); their intersections (the expected critical speeds)
+    as dots; the operating range as a band.
+
+    Parameters
+    ----------
+    critical_map : CriticalSpeedMap
+        From :func:`rotorbeam.analysis.ucs.critical_speed_map` (rigid rows, ``k = inf``,
+        are left out).
+    bearings : sequence of Bearing
+        The model's bearings.
+    operating_range : (float, float), optional
+        rad/s.
+    """
+    from rotorbeam.errors import RotorbeamWarning
+    from rotorbeam.supports import bearing_matrices
+
+    k = np.asarray(critical_map.stiffness, dtype=float)
+    finite = np.isfinite(k)
+    forward = np.asarray(critical_map.forward)[finite]
+    k = k[finite]
+    figure = _figure(3.8)
+    ax = figure.subplots()
+    for m in range(forward.shape[1]):
+        ax.plot(
+            k,
+            forward[:, m],
+            "-",
+            color="0.15",
+            linewidth=1.3,
+            label="forward critical speeds" if m == 0 else None,
+            gid=f"mode {m + 1}",
+        )
+        good = np.isfinite(forward[:, m])
+        if good.any():
+            j = int(np.flatnonzero(good)[-1])
+            ax.annotate(
+                f"{m + 1}",
+                (k[j], forward[j, m]),
+                textcoords="offset points",
+                xytext=(-8, 4),
+                fontsize=7.5,
+                va="center",
+            )
+    positive = forward[np.isfinite(forward) & (forward > 0)]
+    low = float(positive.min()) * 0.7 if positive.size else 1.0
+    high = float(positive.max()) * 1.4 if positive.size else 10.0
+    if operating_range is not None:
+        low = min(low, 0.8 * operating_range[0])
+        high = max(high, 1.25 * operating_range[1])
+    colors = ["#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b"]
+    for b, bearing in enumerate(bearings):
+        name = bearing.name or f"B{b + 1}"
+        color = colors[b % len(colors)]
+        if bearing.tabulated:
+            speeds = np.geomspace(max(low, 1e-3), high, 200)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", RotorbeamWarning)
+                matrices = bearing_matrices(bearing, speeds)[:, 0]
+            for axis, style in ((0, "--"), (1, ":")):
+                label = f"{name} k{'yy' if axis == 0 else 'zz'}"
+                ax.plot(matrices[:, axis, axis], speeds, style, color=color, label=label)
+        elif bearing.rigid:
+            continue
+        else:
+            with np.errstate(all="ignore"):
+                value = float(bearing_matrices(bearing, np.array([0.0]))[0, 0, 0, 0])
+            ax.axvline(value, color=color, linestyle="--", linewidth=1.0, label=f"{name} k")
+    crossings = list(critical_map.intersections)
+    if crossings:
+        ax.plot(
+            [c.stiffness for c in crossings],
+            [c.speed for c in crossings],
+            "o",
+            color="#d62728",
+            markersize=5,
+            label="intersections",
+            zorder=5,
+        )
+    if operating_range is not None:
+        ax.axhspan(*operating_range, **BAND, label="operating range")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlim(k.min(), k.max())
+    ax.set_ylim(low, high)
+    ax.set_xlabel("support stiffness on every bearing k [N/m]")
+    ax.set_ylabel("critical speed [rad/s]")
+    top = ax.secondary_yaxis("right", functions=(lambda s: s / RPM, lambda n: n * RPM))
+    top.set_ylabel("[rpm]")
+    figure.suptitle("undamped critical speed map (API 684 2.2)", x=0.01, ha="left", fontsize=9.5)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.12, 1.0), borderaxespad=0.0)
+    return figure
+
+
+@_styled
+def level1_figure(stability, *, minimum: float = API_MINIMUM_LOG_DEC) -> Figure:
+    """Level I stability: the first forward mode's log decrement against ``Q`` (API 617 6.8.5).
+
+    Parameters
+    ----------
+    stability : Level1Stability
+        From :func:`rotorbeam.analysis.stability.level1_stability`.
+    minimum : float
+        The smallest acceptable log decrement at ``Q_A`` (0.1), drawn.
+    """
+    q = np.asarray(stability.q, dtype=float)
+    figure = _figure(3.4)
+    ax = figure.subplots()
+    ax.plot(
+        q,
+        stability.log_dec,
+        "o-",
+        color="#1f77b4",
+        markersize=3.5,
+        label="first forward mode at the MCS",
+    )
+    ax.axhline(0.0, color="k", linewidth=0.9, label="0: unstable below")
+    ax.axhline(
+        minimum,
+        color="0.3",
+        linewidth=1.0,
+        linestyle="-.",
+        label=f"{minimum:g}: API 617 minimum at Q_A",
+    )
+    if stability.q_a is not None:
+        ax.axvline(
+            stability.q_a,
+            color="#ff7f0e",
+            linewidth=1.0,
+            linestyle="--",
+            label=f"Q_A = {stability.q_a:.4g} N/m",
+        )
+    if np.isfinite(stability.q_0):
+        ax.plot(
+            [stability.q_0], [0.0], "D", color="#d62728", label=f"Q_0 = {stability.q_0:.4g} N/m"
+        )
+    ax.set_xlim(q[0], q[-1])
+    ax.set_xlabel("cross-coupled stiffness Q [N/m]")
+    ax.set_ylabel("log decrement δ [-]")
+    figure.suptitle(
+        f"Level I stability at {stability.speed:.6g} rad/s ({stability.speed / RPM:.6g} rpm)",
+        x=0.01,
+        ha="left",
+        fontsize=9.5,
+    )
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+    return figure
 
 
 def save_figure(figure: Figure, stem: str | Path, formats: Sequence[str] = FORMATS) -> list[Path]:

@@ -705,7 +705,7 @@ def api684_checks(
     # The undamped critical speed map, its intersections, and N_c1 on rigid supports.
     stiffness = np.logspace(5, 10, 11) if map_stiffness is None else map_stiffness
     stiffness = np.append(np.asarray(stiffness, dtype=float), np.inf)
-    critical_map = critical_speed_map(rotor, stiffness, count=max(1, min(count, len(peaks) or 1)))
+    critical_map = critical_speed_map(rotor, stiffness, count=count)
     notes += [w for w in critical_map.warnings if w not in notes]
     rigid = critical_map.forward[-1, 0]
     rigid_first = float(rigid) if np.isfinite(rigid) else None

@@ -27,6 +27,7 @@ from rotorbeam.analysis import (
     shaft_response,
     shaft_stresses,
 )
+from rotorbeam.analysis.api684 import Assessment, api684_checks
 from rotorbeam.analysis.modes import shapes_at
 
 # Without the public function's "no unbalance" warning: a report says so in its own words.
@@ -74,6 +75,9 @@ UNDAMPED_NEAR = 0.99
 #: speeds put one exactly on that critical speed, where campbell() misses the
 #: crossing (it looks for a strict sign change of |Re omega| - Omega).
 CAMPBELL_POINTS = 42
+#: Values of Q in the report's Level I sweep (Q_0 is root-found on the exact log
+#: decrement, not read off the sweep: fewer points cost only the figure's resolution).
+ASSESSMENT_STABILITY_POINTS = 11
 #: Two critical speeds of one direction closer than this (relative) are "close".
 CLOSE_MODES = 0.01
 
@@ -236,6 +240,9 @@ class ReportData:
     operating : ShaftResponse or None
         The unbalance response at the positions at the two ends of the operating
         range (the orbits there), None without an operating range.
+    assessment : Assessment or None
+        The API 684 / 617 checks (:func:`rotorbeam.analysis.api684.api684_checks`) when
+        the model has a ``[machine]`` table, else None.
     """
 
     rotor: Rotor
@@ -255,6 +262,7 @@ class ReportData:
     notes: tuple[str, ...]
     timings: tuple[tuple[str, float], ...]
     operating: ShaftResponse | None = None
+    assessment: Assessment | None = None
 
     @property
     def damped(self) -> bool:
@@ -416,6 +424,7 @@ class _Steps:
         "unbalance response": 2.0,
         "response along the shaft": 1.0,
         "mode shapes": 2.0,
+        "API 684 / 617 assessment": 6.0,
     }
 
     def __init__(self, progress: Progress | None, end: float) -> None:
@@ -674,6 +683,14 @@ def collect(
             if ends:
                 operating = unbalance_response(rotor, ends, at=at)
         shapes = steps.run("mode shapes", lambda: shapes_at(rotor, critical))
+        assessment = None
+        if rotor.machine is not None and rotor.damped:
+            assessment = steps.run(
+                "API 684 / 617 assessment",
+                lambda: api684_checks(
+                    rotor, count=modes, stability_points=ASSESSMENT_STABILITY_POINTS
+                ),
+            )
 
     numerical: list[str] = []
     for warning in caught:
@@ -705,6 +722,7 @@ def collect(
         notes=tuple(_notes(rotor, options, critical, near, diagram)),
         timings=tuple(steps.timings),
         operating=operating,
+        assessment=assessment,
     )
 
 

@@ -35,6 +35,8 @@ _ALL_FIGURES = (
     "shaft_response",
     "mode_shapes",
     "stresses",
+    "api684_map",
+    "api684_level1",
 )
 _OPTIONAL_DATA = ("operating_response.csv", "disks.csv", "orbits.csv")
 

@@ -130,6 +130,12 @@ def _build(key: str) -> Callable[[ReportData], object]:
             [n.response for n in d.near], _titles(d), d.rotor
         ),
         "mode_shapes": lambda d: plotting.mode_shapes_figure(d.modes, d.rotor),
+        "api684_map": lambda d: plotting.critical_speed_map_figure(
+            d.assessment.critical_map,
+            d.rotor.bearings,
+            operating_range=(d.rotor.machine.min_speed, d.rotor.machine.mcs),
+        ),
+        "api684_level1": lambda d: plotting.level1_figure(d.assessment.stability),
         "stresses": lambda d: plotting.stress_figure(
             [n.stress for n in d.near],
             _titles(d),
@@ -266,6 +272,35 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
                 "paper's Figs. 12-13): reduced (von Mises), bending and shear.",
                 ("stresses.csv", "max_stress.csv"),
                 0.6,
+            )
+        )
+    assessment = data.assessment
+    if assessment is not None and assessment.critical_map is not None:
+        specs.append(
+            FigureSpec(
+                "api684_map",
+                "api684",
+                "Undamped critical speed map (API 684 2.2): the forward undamped critical "
+                "speeds against a support stiffness applied to every bearing (isotropic, no "
+                "damping), with the bearings' own direct stiffness over speed drawn on the "
+                "same axes (dashed kyy, dotted kzz; a constant bearing as a vertical line) "
+                "and their intersections, the expected critical speeds (red dots). The "
+                "band is the operating range.",
+                ("api684_machine.csv",),
+                0.5,
+            )
+        )
+    if assessment is not None and assessment.stability is not None:
+        specs.append(
+            FigureSpec(
+                "api684_level1",
+                "api684",
+                "Level I stability (API 617 6.8.5): the log decrement of the first forward "
+                "mode at the MCS against the cross-coupled stiffness Q at the stages "
+                "(k_yz = +Q, k_zy = -Q, shared as the stages' q_A), from 0 to 10 Q_A; Q_0 "
+                "(where it crosses 0) is root-found on the exact log decrement.",
+                ("api684_mode_1.csv",),
+                0.3,
             )
         )
     return specs

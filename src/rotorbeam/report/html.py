@@ -32,6 +32,7 @@ SECTIONS = (
     ("response", "Unbalance response"),
     ("shaft", "Response along the shaft and mode shapes"),
     ("stresses", "Stresses"),
+    ("api684", "API 684 / 617 assessment"),
     ("warnings", "Warnings and notes"),
 )
 
@@ -103,6 +104,7 @@ th { background: var(--band); text-align: right; font-weight: 600; white-space: 
 th:first-child, td.text { text-align: left; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; }
 td.bad { color: var(--bad); font-weight: bold; }
+td.good { color: var(--good); }
 tbody tr:nth-child(even) { background: #fafbfc; }
 p.note { font-size: 13px; color: var(--muted); margin: 2px 0 14px; max-width: 960px; }
 figure { margin: 14px 0 22px; }
@@ -147,7 +149,8 @@ def _table(table: Table) -> str:
             elif value is None:
                 cells.append('<td class="num">–</td>')
             else:
-                css = "text bad" if value == "exceeds" else "text"
+                css = "text bad" if value in ("exceeds", "fail") else "text"
+                css = "text good" if value == "pass" else css
                 cells.append(f'<td class="{css}">{escape(str(value))}</td>')
         body.append("<tr>" + "".join(cells) + "</tr>")
     note = f'<p class="note">{escape(table.note)}</p>' if table.note else ""
@@ -294,6 +297,48 @@ def _warnings(data: ReportData) -> list[str]:
     return parts
 
 
+def _assessment(data: ReportData, all_tables, by_section) -> list[str]:
+    """The API 684 / 617 assessment section: what was checked, per mode, and what not."""
+    assessment = data.assessment
+    if assessment is None:
+        why = (
+            "the model file has no [machine] table (minimum operating speed, MCS, trip, "
+            "probes, close clearances, stages)"
+            if data.rotor.machine is None
+            else "the bearings have no damping (the resonance peaks would be infinite)"
+        )
+        return [_p(f"Not assessed: {why}. See `rotorbeam api684`.")]
+    checks = [c for m in assessment.modes for c in m.checks]
+    failed = sum(c.status == "fail" for c in checks)
+    passed = sum(c.status == "pass" for c in checks)
+    parts = [
+        _p(
+            f"The lateral checks of API 684 / API 617 for {len(assessment.modes)} mode(s) up "
+            f"to 1.25 times the trip speed: {passed} pass, {failed} fail. Each mode is "
+            "excited by its own standard unbalance (U = 6350 W / N g mm, placed on the "
+            "disk(s) nearest its antinode(s)); its response at the probes gives the peak, "
+            "the amplification factor and the separation margin; A_max is checked against "
+            "A_vl, and the response scaled by S_cc against 75 % of each close clearance "
+            "from 0 to trip. Amplitudes are peak-to-peak along the orbit's major axis. "
+            "Level I stability (mode 1) uses q_A in its SI form: P in W, D_c and H_c in m, "
+            "N in rpm, C = 9.55, q_A in N/m (docs/theory.md section 10)."
+        ),
+        _table(all_tables["api684_machine"]),
+    ]
+    for mode in assessment.modes:
+        parts.append(_table(all_tables[f"api684_mode_{mode.mode}"]))
+    parts += by_section.get("api684", [])
+    not_checked = [n for n in assessment.notes if "not checked" in n or "none given" in n]
+    if not_checked:
+        items = "".join(f"<li>{escape(n)}</li>" for n in not_checked)
+        parts += [
+            "<h3>Not checked</h3>",
+            f'<ul class="warnings" id="api684-not-checked">{items}</ul>',
+        ]
+    parts.append(_table(all_tables["api684_defaults"]))
+    return parts
+
+
 def render_html(data: ReportData, specs: Sequence[FigureSpec]) -> str:
     """The page, as text."""
     all_tables = tables(data)
@@ -412,6 +457,9 @@ def render_html(data: ReportData, specs: Sequence[FigureSpec]) -> str:
     if data.has_unbalance and data.near:
         stresses.append(_table(all_tables["max_stress"]))
     sections.append(_section("stresses", "Stresses", stresses))
+    sections.append(
+        _section("api684", "API 684 / 617 assessment", _assessment(data, all_tables, by_section))
+    )
     sections.append(_section("warnings", "Warnings and notes", _warnings(data)))
     files = "".join(
         f'<li><a href="data/{escape(n)}">{escape(n)}</a>: {escape(d)}</li>'

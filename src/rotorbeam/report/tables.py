@@ -436,6 +436,86 @@ def stress_table(data: ReportData) -> Table:
     )
 
 
+#: How the assessment tables show SI values: the standard's units (um, g mm).
+_DISPLAY = {"m p-p": (1e6, "µm p-p"), "kg m": (1e6, "g mm")}
+
+
+def _shown(value: float | None, unit: str) -> tuple[float | None, str]:
+    factor, shown = _DISPLAY.get(unit, (1.0, unit))
+    return (None if value is None else float(value) * factor), shown
+
+
+def assessment_tables(data: ReportData) -> list[Table]:
+    """The API 684 / 617 assessment: the machine, one table per mode, the defaults used."""
+    assessment = data.assessment
+    machine = data.rotor.machine
+    if assessment is None or machine is None:
+        return []
+    rows = [
+        ("minimum operating speed", machine.min_speed, machine.min_speed / RPM),
+        ("maximum continuous speed (MCS)", machine.mcs, machine.mcs / RPM),
+        ("trip speed", machine.trip, None if machine.trip is None else machine.trip / RPM),
+    ]
+    if assessment.rigid_first_critical is not None:
+        rows.append(
+            (
+                "first critical speed, rigid supports",
+                assessment.rigid_first_critical,
+                assessment.rigid_first_critical / RPM,
+            )
+        )
+    loads = assessment.loads
+    note = f"Machine kind: {machine.kind}."
+    if loads is not None:
+        source = (
+            "given by the model file"
+            if loads.source == "machine"
+            else "from the weight of the shaft and disks on rigid supports"
+        )
+        note += (
+            " Journal static loads "
+            + source
+            + ": "
+            + ", ".join(f"B{i + 1} {w:.5g} N" for i, w in enumerate(loads.load))
+            + "."
+        )
+    out = [
+        Table(
+            "api684_machine",
+            "The machine's speeds",
+            ("speed", "[rad/s]", "[rpm]"),
+            tuple(rows),
+            note,
+        )
+    ]
+    for mode in assessment.modes:
+        body = []
+        for c in mode.checks:
+            value, unit = _shown(c.value, c.unit)
+            limit, _ = _shown(c.limit, c.unit)
+            body.append((c.number, c.name, value, limit, unit, c.clause, c.status, c.note))
+        out.append(
+            Table(
+                f"api684_mode_{mode.mode}",
+                f"Mode {mode.mode}: peak at {mode.speed:.6g} rad/s ({mode.speed / RPM:.6g} rpm),"
+                f" read at x = {mode.probe:g} m",
+                ("#", "check", "value", "limit", "unit", "clause", "result", "note"),
+                tuple(body),
+            )
+        )
+    out.append(
+        Table(
+            "api684_defaults",
+            "The limits used (API 617 8th ed. defaults, as restated in the project's spec)",
+            ("check", "default"),
+            tuple(assessment.defaults),
+            "Every limit is a parameter of rotorbeam.analysis.api684; where a user's own "
+            "edition of the standard differs, it wins.",
+        )
+    )
+    return out
+
+
 def tables(data: ReportData) -> dict[str, Table]:
     """Every table of the report, by key, in reading order."""
     items = [
@@ -448,5 +528,6 @@ def tables(data: ReportData) -> dict[str, Table]:
         peak_table(data),
         operating_table(data),
         stress_table(data),
+        *assessment_tables(data),
     ]
     return {t.key: t for t in items if t is not None}
