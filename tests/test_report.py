@@ -618,3 +618,36 @@ def test_unstable_branches_are_named_on_the_page(supported):
         assert escape(text) in html
     assert re.search(r'<li class="numerical">campbell: branch \d+ \(forward\) is UNSTABLE', html)
     assert re.search(r"UNSTABLE: F\d", html), "at a glance"
+
+
+def test_api684_assessment_section(reports):
+    # The showcase carries the whole assessment; the examples without [machine] say so.
+    built = reports["compressor_6stage"]
+    assessment = built.data.assessment
+    assert assessment is not None and assessment.modes
+    page = built.page
+    assert {"api684_machine", "api684_mode_1", "api684_defaults"} <= set(page.tables)
+    headers, rows = page.table("api684_mode_1")
+    assert headers == ["#", "check", "value", "limit", "unit", "clause", "result", "note"]
+    results = {row[1][0]: row[6][0] for row in rows}
+    assert set(results.values()) <= {"pass", "fail", "info", "not checked"}
+    assert {
+        "Q_0 / Q_A",
+        "A_max at the probes",
+        "separation margin (below the operating range)",
+    } <= (set(results))
+    assert sum(name.startswith("clearance: ") for name in results) == 4
+    # U in g mm as the table shows it: 6350 W / N with W the rotor's mass (two bearings,
+    # statics), N = 11500 rpm, applied as 2U at one antinode for mode 1 (exact: 1e-9 of
+    # the six digits' rounding is not asked; the cell's data-value is exact).
+    k = [row[1][0] for row in rows].index("unbalance U")
+    u = float(rows[k][2][1])
+    assert u == pytest.approx(6350 * built.rotor.mass / (1204.277 * 60 / (2 * np.pi)), rel=1e-9)
+    assert rows[k][4][0] == "g mm"
+    for key in ("api684_map", "api684_level1"):
+        assert f"figures/{key}.png" in page.images
+    assert "q_A in N/m" in built.html
+    others = [name for name in NAMES if reports[name].rotor.machine is None]
+    assert others
+    for name in others:
+        assert "Not assessed: the model file has no [machine] table" in reports[name].html

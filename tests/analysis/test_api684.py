@@ -237,6 +237,38 @@ def test_q0_matches_finite_element_model():
     assert check.forward.frequency[0] == pytest.approx(result.frequency_at_q_0, rel=1e-12)
 
 
+def _fe_log_dec_mesh(rotor: rb.Rotor, spin: float, q: float, elements: int) -> float:
+    model = fe_model(with_cross_coupling(rotor, q, [0.5], [1.0]), elements_per_field=elements)
+    roots = whirl_eigenvalues(model, spin).omega
+    forward = roots[(roots.real > 1.0) & (roots.imag < 0.99 * np.abs(roots))]
+    root = forward[np.argmin(forward.real)]
+    return 2 * np.pi * root.imag / abs(root.real)
+
+
+def test_q0_finite_element_convergence_at_h2():
+    # The same rotor as above; the FE Q_0 (Brent on its own log decrement) with 2, 4 and
+    # 8 elements per field against the exact Q_0 = 7731.81 N/m: relative differences
+    # 2.27e-6, 6.56e-7, 1.51e-7 (measured), observed order 1.79 and 2.12: h^2. The exact
+    # Q_0 is the limit the FE values converge to. Tolerances: order in [1.5, 2.6], the
+    # 8-element difference below 3e-7.
+    disk = rb.Disk(0.5, mass=20.0, Jd=0.05, Jp=0.1, eccentricity=1e-5)
+    bearings = (rb.Bearing(0.0, k=2e7, c=2000.0), rb.Bearing(1.0, k=2e7, c=2000.0))
+    rotor = uniform_shaft(disks=(disk,), bearings=bearings)
+    exact = level1_stability(rotor, speed=800.0, at=0.5, q_max=2e4, points=3).q_0
+    errors = []
+    for n in (2, 4, 8):
+        q0 = scipy.optimize.brentq(
+            lambda q, n=n: _fe_log_dec_mesh(rotor, 800.0, q, n),
+            0.5 * exact,
+            1.5 * exact,
+            xtol=1e-10 * exact,
+        )
+        errors.append(abs(q0 / exact - 1))
+    order = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
+    assert np.all((order > 1.5) & (order < 2.6)), order
+    assert errors[-1] < 3e-7
+
+
 def test_level1_criteria_with_q_a():
     # Q_A = Q_0 / 3 passes the ratio (3 >= 2); delta(Q_A) is the exact log decrement
     # there, checked against 0.1.

@@ -175,3 +175,30 @@ def test_without_probes_and_trip_things_are_listed_not_checked(case):
     assert any("machine.probes" in w for w in result.warnings)
     with pytest.raises(rb.RotorbeamError, match="critical_speed"):
         standard_unbalance_response(rotor, -1.0, machine=machine)
+
+
+def test_api684_checks_run_each_mode_and_list_what_is_missing(case):
+    from rotorbeam.analysis.api684 import api684_checks
+
+    rotor, critical, machine = case
+    # No stages: Level I is listed as not checked, never guessed.
+    assessment = api684_checks(rotor, machine, count=2, map_stiffness=[1e6, 1e8])
+    # Both modes (376.5, 1154.8 rad/s) lie below 1.25 trip = 1.25 * 9450 rpm = 1237.0 rad/s.
+    assert [m.mode for m in assessment.modes] == [1, 2]
+    assert assessment.modes[1].unbalance.placement.kind == "two antinodes"
+    first = assessment.modes[0]
+    run = first.unbalance
+    assert run is not None and run.placement.kind == "one antinode"
+    # The mode's peak, read on its own run, lies within its half-power band of the damped
+    # critical speed (zeta = log dec / 2 pi = 3.6e-3).
+    zeta = critical.log_dec("forward")[0] / (2 * np.pi)
+    assert first.speed == pytest.approx(critical.forward[0], rel=2 * zeta)
+    names = {c.name: c for c in first.checks}
+    assert names["A_max at the probes"].value == run.a_max
+    assert names["clearance: middle seal (x = 0.6 m)"].limit == pytest.approx(0.225e-3)
+    assert names["Level I stability"].status == "not checked"
+    assert any("Level I stability" in n and "not checked" in n for n in assessment.notes)
+    assert any("no intersections" in n for n in assessment.notes)  # constant bearings
+    # The map's rigid row gives N_c1 and the critical speed ratio MCS / N_c1.
+    ratio = names["critical speed ratio MCS / N_c1 (rigid supports)"]
+    assert ratio.value == pytest.approx(machine.mcs / assessment.rigid_first_critical)

@@ -1,6 +1,6 @@
 """API 684 / API 617 lateral analysis checks: machine data, separation margins, unbalance, q_A.
 
-The formulas are those of ``shared/spec/API684.md`` (API 684 2nd ed. section 2, API 617
+The formulas are those of docs/theory.md section 10 (API 684 2nd ed. section 2, API 617
 8th/9th ed. 6.8, as restated from the standards' public summaries and ROSS). The
 standards are not quoted here: every limit is a keyword parameter whose default is
 the value below, and a user's own edition wins. The standards write speeds in rpm

@@ -1,6 +1,6 @@
 """The API 617 standard unbalance response of one mode: amplitudes, A_vl, S_cc, clearances.
 
-For each resonance (docs/theory.md section 10; ``shared`` formulas in
+For each resonance (docs/theory.md section 10; the formulas in
 :mod:`rotorbeam.analysis.api684`):
 
 1. The mode shape at the damped critical speed (:func:`rotorbeam.analysis.modes.mode_shape`)

@@ -3,7 +3,7 @@
 The shaft's weight (``rho S g`` per unit length, uniform on each segment) and the
 disks' weights (``m g`` at their positions) are carried by rigid supports at the
 bearing positions. The static beam equations of each uniform field are solved in
-closed form (docs/theory.md section 14): with the shear force ``V`` and the
+closed form (docs/theory.md section 10): with the shear force ``V`` and the
 bending moment ``M`` of the forces to the left of ``x`` and the load ``q`` per
 unit length,
 
