@@ -169,6 +169,10 @@ def test_every_figure_is_a_non_empty_file_referenced_from_the_page(report):
     if report.data.has_unbalance:
         expected |= {"bode_disks", "bode_bearings", "response_db", "polar", "orbits"}
         expected |= {"shaft_response", "stresses"}
+    if report.data.assessment is not None:
+        expected.add("api684_map")
+        if report.data.assessment.stability is not None:
+            expected.add("api684_level1")
     assert keys == expected
 
 
