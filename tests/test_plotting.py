@@ -374,3 +374,43 @@ def test_branch_labels_count_mixed_branches():
         "F2",
         "M2",
     ]
+
+
+def test_api684_figures_draw_the_numbers_given():
+    # The critical speed map: its curves are the map's forward critical speeds (the rigid
+    # row left out), its red dots the intersections; the Level I figure's line is the
+    # sweep. Exact: the figure holds the arrays themselves.
+    from rotorbeam.analysis.stability import level1_stability
+    from rotorbeam.analysis.ucs import critical_speed_map
+
+    from conftest import uniform_shaft
+
+    table = dict(kyy=[1e6, 1e7, 1e8], kzz=[1e6, 1e7, 1e8], speeds=[0.0, 1000.0, 3000.0])
+    rotor = uniform_shaft(
+        beam="euler-bernoulli",
+        shaft_gyroscopic=False,
+        bearings=(rb.Bearing(0.0, **table), rb.Bearing(1.0, **table)),
+    )
+    result = critical_speed_map(rotor, [1e5, 1e7, 1e9, np.inf], count=2)
+    figure = plotting.critical_speed_map_figure(
+        result, rotor.bearings, operating_range=(300.0, 400.0)
+    )
+    ax = figure.axes[0]
+    modes = [line for line in ax.lines if (line.get_gid() or "").startswith("mode ")]
+    assert len(modes) == 2
+    np.testing.assert_array_equal(modes[0].get_xdata(), [1e5, 1e7, 1e9])
+    np.testing.assert_array_equal(modes[1].get_ydata(), result.forward[:3, 1])
+    dots = [line for line in ax.lines if line.get_label() == "intersections"]
+    assert len(dots) == 1 and len(dots[0].get_xdata()) == len(result.intersections) == 8
+    disk = rb.Disk(0.5, mass=20.0, Jd=0.05, Jp=0.1)
+    damped = uniform_shaft(
+        disks=(disk,), bearings=(rb.Bearing(0.0, k=2e7, c=2000.0), rb.Bearing(1.0, k=2e7, c=2000.0))
+    )
+    stability = level1_stability(damped, speed=800.0, at=0.5, q_a=3000.0, points=4)
+    figure = plotting.level1_figure(stability)
+    line = figure.axes[0].lines[0]
+    np.testing.assert_array_equal(line.get_xdata(), stability.q)
+    np.testing.assert_array_equal(line.get_ydata(), stability.log_dec)
+    labels = [item.get_label() for item in figure.axes[0].lines]
+    assert any(label.startswith("Q_A = ") for label in labels)
+    assert any(label.startswith("Q_0 = ") for label in labels)
