@@ -899,36 +899,9 @@ def _cmd_peaks(args: argparse.Namespace) -> None:
 
 
 def _load_machine(args: argparse.Namespace):
-    """The rotor and the ``[machine]`` table's Machine (None if absent).
-
-    Until io.py reads ``[machine]`` itself, the table is read here with tomllib and
-    taken out before the rest of the file goes to :func:`rotorbeam.io.parse_model`.
-    """
-    import tomllib
-
-    from rotorbeam.analysis.api684 import machine_from_table
-    from rotorbeam.io import parse_model
-    from rotorbeam.units import to_si
-
-    try:
-        with open(args.model, "rb") as stream:
-            data = tomllib.load(stream)
-    except (OSError, tomllib.TOMLDecodeError):
-        return _load(args), None  # load_model words the error
-    if "machine" not in data:
-        return _load(args), None
-    try:
-        data, _ = to_si(data)  # numbers with units in [machine] too
-    except RotorbeamError as error:
-        raise RotorbeamError(f"{args.model}: {error}") from None
-    machine = machine_from_table(data.pop("machine"))
-    try:
-        rotor = parse_model(data)
-    except RotorbeamError as error:
-        raise RotorbeamError(f"{args.model}: {error}") from None
-    if getattr(args, "no_shaft_gyroscopic", False):
-        rotor = rotor.with_options(shaft_gyroscopic=False)
-    return rotor, machine
+    """The rotor and its ``[machine]`` table's Machine (``rotor.machine``, None if absent)."""
+    rotor = _load(args)
+    return rotor, rotor.machine
 
 
 def _cmd_stability(args: argparse.Namespace) -> None:
@@ -936,15 +909,25 @@ def _cmd_stability(args: argparse.Namespace) -> None:
     from rotorbeam.analysis.stability import level1_stability
 
     rotor, machine = _load_machine(args)
-    speed = _parse_speed(args.speed, args.rpm)
-    try:
-        at = [float(v) for v in args.at.split(",")]
-    except ValueError:
-        raise RotorbeamError(f"--at {args.at!r}: give positions in m, a or a,b,c") from None
+    staged = machine is not None and bool(machine.stages)
+    if (args.speed is None or args.at is None) and not staged:
+        raise RotorbeamError(
+            "stability: give --speed and --at, or a [machine] table with mcs and "
+            "[[machine.stages]] (whose MCS and stage positions are then used)"
+        )
+    speed = machine.mcs if args.speed is None else _parse_speed(args.speed, args.rpm)
     q_a = weights = None
-    if machine is not None and machine.stages:
+    if staged:
         q = anticipated_cross_coupling(machine.stages, speed, kind=machine.kind)
         q_a = float(q.sum())
+    if args.at is None:
+        at = [s.x for s in machine.stages]
+        weights = q / q.sum()
+    else:
+        try:
+            at = [float(v) for v in args.at.split(",")]
+        except ValueError:
+            raise RotorbeamError(f"--at {args.at!r}: give positions in m, a or a,b,c") from None
     with _Line(args, "Level I stability") as line:
         result = level1_stability(
             rotor,
@@ -968,6 +951,8 @@ def _cmd_stability(args: argparse.Namespace) -> None:
         "frequency_at_q_0": _none(result.frequency_at_q_0),
         "q_a": result.q_a,
         "log_dec_at_q_a": result.log_dec_at_q_a,
+        "ratio": _none(result.ratio),
+        "verdict": _verdict(result.status) if result.q_a is not None else None,
         "status": result.status,
         "units": {
             "q": "N/m",
@@ -1002,6 +987,12 @@ def _cmd_stability(args: argparse.Namespace) -> None:
         return head + _table(headers, body) + tail
 
     _emit(args, document, table)
+
+
+def _verdict(status: dict[str, str]) -> str:
+    """``"pass"`` if every Level I criterion passes, else ``"fail"`` (or ``"not checked"``)."""
+    values = set(status.values())
+    return "fail" if "fail" in values else "pass" if values == {"pass"} else "not checked"
 
 
 def _parse_stiffness(text: str) -> np.ndarray:
@@ -1068,6 +1059,40 @@ def _cmd_ucs(args: argparse.Namespace) -> None:
     _emit(args, document, table)
 
 
+def _unbalance_document(run) -> dict[str, Any] | None:
+    """The standard unbalance run of one mode, for ``api684 --json`` (SI)."""
+    if run is None:
+        return None
+    p = run.placement
+    return {
+        "placement": p.kind,
+        "antinodes": list(p.antinodes),
+        "disks": list(p.disks),
+        "x": list(p.x),
+        "amount": list(p.amount),
+        "phase": list(p.phase),
+        "weight": list(p.weight),
+        "probes": _floats(run.probes),
+        "probe_amplitude": _floats(run.probe_amplitude),
+        "probe_speed": _floats(run.probe_speed),
+        "a_max": run.a_max,
+        "a_vl": run.a_vl,
+        "scale_factor": run.scale_factor,
+        "clearances": [
+            {
+                "name": c.name,
+                "x": c.x,
+                "clearance_amplitude": float(run.clearance_amplitude[j]),
+                "clearance_speed": float(run.clearance_speed[j]),
+                "scaled_amplitude": _none(run.scaled_amplitude[j]),
+                "clearance_limit": float(run.clearance_limit[j]),
+                "status": run.clearance_status[j],
+            }
+            for j, c in enumerate(run.clearances)
+        ],
+    }
+
+
 def _cmd_api684(args: argparse.Namespace) -> None:
     from rotorbeam.analysis.api684 import api684_checks
 
@@ -1077,7 +1102,11 @@ def _cmd_api684(args: argparse.Namespace) -> None:
             "machine: the model file has no [machine] table (min_speed, mcs in rad/s, ...): "
             "the API checks need the operating range"
         )
-    modes, notes = api684_checks(rotor, machine, count=args.count)
+    assessment = api684_checks(
+        rotor, machine, count=args.count, stability_points=args.stability_points
+    )
+    modes, notes = assessment.modes, assessment.notes
+    loads = assessment.loads
     document = {
         "machine": {
             "min_speed": machine.min_speed,
@@ -1085,11 +1114,16 @@ def _cmd_api684(args: argparse.Namespace) -> None:
             "trip": machine.trip,
             "kind": machine.kind,
         },
+        "journal_loads": None
+        if loads is None
+        else {"x": _floats(loads.x), "load": _floats(loads.load), "source": loads.source},
+        "rigid_first_critical": assessment.rigid_first_critical,
         "modes": [
             {
                 "mode": m.mode,
                 "speed": m.speed,
                 "probe": m.probe,
+                "unbalance": _unbalance_document(m.unbalance),
                 "checks": [
                     {
                         "number": c.number,
@@ -1107,12 +1141,28 @@ def _cmd_api684(args: argparse.Namespace) -> None:
             for m in modes
         ],
         "not_checked": list(notes),
+        "defaults": dict(assessment.defaults),
         "units": {
             "speed": "rad/s",
             "probe": "m",
             "min_speed": "rad/s",
             "mcs": "rad/s",
             "trip": "rad/s",
+            "rigid_first_critical": "rad/s",
+            "load": "N",
+            "x": "m",
+            "amount": "kg m",
+            "phase": "rad",
+            "weight": "kg",
+            "probe_amplitude": "m peak-to-peak (major axis)",
+            "clearance_amplitude": "m peak-to-peak (major axis, unscaled)",
+            "a_max": "m peak-to-peak",
+            "a_vl": "m peak-to-peak",
+            "scaled_amplitude": "m peak-to-peak",
+            "clearance_limit": "m",
+            "probe_speed": "rad/s",
+            "clearance_speed": "rad/s",
+            "value": "the check's unit",
         },
     }
 
@@ -1379,8 +1429,14 @@ def _parser() -> argparse.ArgumentParser:
     outputs(p)
 
     p = command("stability", _cmd_stability, "API 617 Level I stability: log dec against Q")
-    p.add_argument("--speed", required=True, help="spin speed (rad/s), the MCS")
-    p.add_argument("--at", required=True, help="position(s) of the cross-coupling, m (a,b,..)")
+    p.add_argument(
+        "--speed", default=None, help="spin speed (rad/s); default: the [machine] table's mcs"
+    )
+    p.add_argument(
+        "--at",
+        default=None,
+        help="position(s) of the cross-coupling, m (a,b,..); default: the [machine] stages",
+    )
     p.add_argument("--q-max", type=float, default=None, help="end of the sweep, N/m")
     p.add_argument("--points", type=int, default=21, help="values of Q in the sweep")
     gyro(p)
@@ -1401,6 +1457,9 @@ def _parser() -> argparse.ArgumentParser:
 
     p = command("api684", _cmd_api684, "API 684 / 617 lateral checks from the [machine] table")
     p.add_argument("--count", type=int, default=4, help="damped critical speeds seeding peaks")
+    p.add_argument(
+        "--stability-points", type=int, default=21, help="values of Q in the Level I sweep"
+    )
     gyro(p)
     outputs(p)
     return parser
