@@ -19,7 +19,7 @@ MACHINE = """
 min_speed = 600.0
 mcs = 900.0
 trip = 945.0
-kind = "centrifugal"
+kind = "centrifugal-compressor"
 probes = [0.1, 0.6]
 
 [[machine.stages]]

@@ -19,7 +19,7 @@ MACHINE = """
 min_speed = 600.0
 mcs = 900.0
 trip = 945.0
-kind = "centrifugal"
+kind = "centrifugal-compressor"
 probes = [0.1, 0.6]
 journal_loads = [150.0, 160.0, 170.0]
 
@@ -111,3 +111,22 @@ def test_machine_positions_and_loads_checked_against_the_rotor():
         parse(BASE + MACHINE.replace("trip = 945.0", "trip = 800.0"))
     with pytest.raises(rb.RotorbeamError, match=r"machine\.mass.*unknown key"):
         parse(BASE + MACHINE.replace("kind = ", "mass = 1.0\nkind = "))
+
+
+@pytest.mark.parametrize("kind", ["pump", "other"])
+def test_machines_without_anticipated_cross_coupling_refuse_stages(kind):
+    text = BASE + MACHINE.replace('kind = "centrifugal-compressor"', f'kind = "{kind}"')
+    with pytest.raises(rb.RotorbeamError, match=rf"machine\.stages.*kind '{kind}'"):
+        parse(text)
+    without_stages = text[: text.index("[[machine.stages]]")]
+    assert parse(without_stages).machine.kind == kind
+
+
+def test_machine_kind_names_the_allowed_kinds():
+    text = BASE + MACHINE.replace('"centrifugal-compressor"', '"centrifugal"')
+    with pytest.raises(rb.RotorbeamError) as caught:
+        parse(text)
+    message = str(caught.value)
+    assert "machine.kind" in message and "'centrifugal'" in message
+    for kind in ("centrifugal-compressor", "axial-compressor", "turbine", "pump", "other"):
+        assert repr(kind) in message

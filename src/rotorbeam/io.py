@@ -90,7 +90,7 @@ interpolated by PCHIP; outside they are held at the end rows, with a warning.
     min_speed = 942.5             # rad/s, minimum operating speed (required)
     mcs = 1204.3                  # rad/s, maximum continuous speed (required)
     trip = 1264.5                 # rad/s, trip speed
-    kind = "centrifugal"          # "centrifugal" | "axial" | "turbine" | "pump"
+    kind = "centrifugal-compressor"  # | "axial-compressor" | "turbine" | "pump" | "other"
     probes = [0.2, 1.9]           # m, vibration probe positions
     journal_loads = [1200.0, 1300.0]  # N, one per bearing (default: from the weight)
 

@@ -30,9 +30,9 @@ __all__ = [
 ]
 
 #: Machine kinds and their stage factor ``B_c`` of the anticipated cross-coupling.
-STAGE_FACTOR = {"centrifugal": 3.0, "axial": 1.5, "turbine": 1.5}
-#: Kinds of machine: the stage kinds, and a pump (API 610; no q_A).
-KINDS = ("centrifugal", "axial", "turbine", "pump")
+STAGE_FACTOR = {"centrifugal-compressor": 3.0, "axial-compressor": 1.5, "turbine": 1.5}
+#: Kinds of machine: the stage kinds, a pump (API 610) and any other machine (no q_A).
+KINDS = ("centrifugal-compressor", "axial-compressor", "turbine", "pump", "other")
 
 
 def _positive(path: str, value: object, unit: str) -> float:
@@ -62,7 +62,8 @@ class Stage:
         Discharge-to-suction gas density ratio ``rho_d / rho_s`` (>= 1; only
         centrifugal stages use it).
     kind : str or None
-        ``"centrifugal"``, ``"axial"`` or ``"turbine"``; ``None`` takes the machine's.
+        ``"centrifugal-compressor"``, ``"axial-compressor"`` or ``"turbine"``; ``None``
+        takes the machine's.
     """
 
     x: float
@@ -133,8 +134,8 @@ class Machine:
     trip : float or None
         Trip speed, rad/s (``>= mcs``); ``None`` if not given.
     kind : str
-        ``"centrifugal"`` (compressor), ``"axial"`` (compressor), ``"turbine"`` or
-        ``"pump"``.
+        ``"centrifugal-compressor"``, ``"axial-compressor"``, ``"turbine"``, ``"pump"``
+        or ``"other"``.
     probes : tuple of float
         Axial positions of the vibration probes, m.
     clearances : tuple of Clearance
@@ -150,7 +151,7 @@ class Machine:
     min_speed: float
     mcs: float
     trip: float | None = None
-    kind: str = "centrifugal"
+    kind: str = "centrifugal-compressor"
     probes: tuple[float, ...] = ()
     clearances: tuple[Clearance, ...] = ()
     stages: tuple[Stage, ...] = ()
@@ -198,10 +199,12 @@ class Machine:
                 if not isinstance(item, kind):
                     raise field_error(f"{name}[{i + 1}]", f"must be a {kind.__name__}", value=item)
             object.__setattr__(self, name, items)
-        if self.kind == "pump" and self.stages:
+        if self.kind in ("pump", "other") and self.stages:
             raise field_error(
                 "stages",
-                "a pump has no anticipated cross-coupling (API 610): give no stages",
+                f"a machine of kind {self.kind!r} has no anticipated cross-coupling "
+                "(API 610 pumps; API 617's q_A is for compressors and turbines): give no "
+                "stages, or the kind of the machine the stages belong to",
                 value=len(self.stages),
             )
 
@@ -296,7 +299,7 @@ def machine_from_table(data: Mapping) -> Machine:
             min_speed=data["min_speed"],
             mcs=data["mcs"],
             trip=data.get("trip"),
-            kind=data.get("kind", "centrifugal"),
+            kind=data.get("kind", "centrifugal-compressor"),
             probes=tuple(probes),
             journal_loads=_loads(data.get("journal_loads", ())),
             clearances=clearances,

@@ -105,7 +105,7 @@ def test_machine_table_validation():
             "min_speed": 900.0,
             "mcs": 1200.0,
             "trip": 1260.0,
-            "kind": "centrifugal",
+            "kind": "centrifugal-compressor",
             "probes": [0.1, 1.1],
             "clearances": [{"x": 0.6, "diametral": 3e-4, "name": "eye seal"}],
             "stages": [{"x": 0.6, "power": 1e6, "diameter": 0.3, "height": 0.02}],

@@ -328,7 +328,7 @@ def anticipated_cross_coupling(
     stages: Sequence[Stage],
     speed: float,
     *,
-    kind: str = "centrifugal",
+    kind: str = "centrifugal-compressor",
     constant: float = 9.55,
     factors: Mapping[str, float] | None = None,
 ) -> np.ndarray:
@@ -349,7 +349,8 @@ def anticipated_cross_coupling(
     constant : float
         ``C`` (9.55 for this SI form).
     factors : mapping, optional
-        ``B_c`` by kind (default ``{"centrifugal": 3, "axial": 1.5, "turbine": 1.5}``).
+        ``B_c`` by kind (default :data:`rotorbeam.machine.STAGE_FACTOR`: 3 for
+        ``"centrifugal-compressor"``, 1.5 for ``"axial-compressor"`` and ``"turbine"``).
 
     Returns
     -------
@@ -367,7 +368,7 @@ def anticipated_cross_coupling(
                 f"must be one of {', '.join(map(repr, factors))}",
                 value=name,
             )
-        ratio = stage.density_ratio if name == "centrifugal" else 1.0
+        ratio = stage.density_ratio if name == "centrifugal-compressor" else 1.0
         out.append(
             stage.power * factors[name] * constant * ratio / (stage.diameter * stage.height * n)
         )
@@ -745,6 +746,11 @@ def api684_checks(
         notes += [w for w in stability.warnings if w not in notes]
     elif machine.kind == "pump":
         notes.append("Level I stability: a pump (API 610) has no anticipated cross-coupling")
+    elif machine.kind == "other":
+        notes.append(
+            "not checked: Level I stability: API 617's anticipated cross-coupling is for "
+            "compressors and turbines, not a machine of kind 'other'"
+        )
     else:
         notes.append(
             f"not checked: Level I stability ({CLAUSES['level I stability']}): no "
