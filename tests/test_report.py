@@ -286,10 +286,13 @@ def test_resonance_peaks_equal_the_api_peak_reading(report):
         low, high = data.options.speed_range
         inside = (critical >= low) & (critical <= high)
         api = reading.direction(direction)[inside]
-        # Within a thousandth of the half-power width 2 zeta Omega of each peak.
+        # Both are the maximum of the exact response (one maximiser). A peak is flat:
+        # |W| changes by about (d Omega / width)^2 of itself, so round-off in |W|
+        # (1e-13 relative) leaves the speed free to about 1e-6 of the half-power width
+        # 2 zeta Omega (measured: at most 1.4e-6); 1e-5 widths bounds that.
         width = critical[inside] * data.critical.log_dec(direction)[inside] / np.pi
         assert np.array_equal(np.isnan(mine), np.isnan(api))
-        assert np.all(np.abs(mine - api)[~np.isnan(api)] < 1e-3 * width[~np.isnan(api)])
+        assert np.all(np.abs(mine - api)[~np.isnan(api)] < 1e-5 * width[~np.isnan(api)])
     found = [p for p in data.peaks if p.found]
     speeds = np.array([p.speed for p in found])
     positions = [data.positions[p.position].x for p in found]

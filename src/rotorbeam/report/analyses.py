@@ -32,6 +32,7 @@ from rotorbeam.analysis.modes import shapes_at
 
 # Without the public function's "no unbalance" warning: a report says so in its own words.
 from rotorbeam.analysis.response import response_to_unbalance as unbalance_response
+from rotorbeam.analysis.roots import zoom_maximum
 from rotorbeam.errors import RotorbeamWarning
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
@@ -354,19 +355,6 @@ def _peak_windows(centres: np.ndarray, widths: np.ndarray) -> np.ndarray:
     return half
 
 
-def _parabola_vertex(x: np.ndarray, y: np.ndarray) -> tuple[float, float]:
-    """Vertex of the parabola through three points (non-uniform spacing)."""
-    (x0, x1, x2), (y0, y1, y2) = x, y
-    d0, d2 = x0 - x1, x2 - x1
-    s0, s2 = (y0 - y1) / d0, (y2 - y1) / d2
-    curvature = (s2 - s0) / (d2 - d0)
-    if not curvature < 0:
-        return float(x1), float(y1)
-    slope = s0 - curvature * d0
-    shift = -slope / (2 * curvature)
-    return float(x1 + shift), float(y1 + slope * shift / 2)
-
-
 def _peaks(
     rotor: Rotor,
     response: ShaftResponse,
@@ -376,8 +364,11 @@ def _peaks(
 ) -> list[Peak]:
     """Resonance peaks of ``response`` near each centre, at every position.
 
-    The sweep's best sample in each window is refined by the parabola through it and
-    its neighbours; the amplitude given is the response computed at that speed.
+    The sweep's best sample in each window brackets the peak (no peak where it is on
+    the window's edge); the peak is then the maximum of the exact response in that
+    bracket (:func:`rotorbeam.analysis.roots.zoom_maximum`, the maximiser of
+    :func:`rotorbeam.resonance_peaks` and of the critical speeds' peak reading), all
+    windows of all positions at once.
     """
     direction = response.direction
     positions = response.x.size
@@ -390,26 +381,39 @@ def _peaks(
     half = _peak_windows(centres, widths)
     speed = response.speed
     amplitude = response.amplitude
-    found: list[tuple[int, int, float, float]] = []  # (mode, position, centre, speed)
+    found: list[tuple[int, int, float]] = []  # (mode, position, centre)
+    lower: list[float] = []
+    upper: list[float] = []
     for mode, (centre, window) in enumerate(zip(centres, half, strict=True), start=1):
         inside = np.flatnonzero(np.abs(speed - centre) <= window)
         for p in range(positions):
+            found.append((mode, p, float(centre)))
             k = inside[int(np.argmax(amplitude[inside, p]))] if inside.size else -1
             if inside.size < 3 or k in (inside[0], inside[-1]):
-                found.append((mode, p, float(centre), math.nan))
+                lower.append(math.nan)  # the sweep shows no peak in the window
+                upper.append(math.nan)
             else:
-                vertex, _ = _parabola_vertex(speed[k - 1 : k + 2], amplitude[k - 1 : k + 2, p])
-                found.append((mode, p, float(centre), vertex))
-    at = np.array([f[3] for f in found])
-    exact = np.full(at.size, math.nan)
-    good = np.isfinite(at)
+                lower.append(float(speed[k - 1]))
+                upper.append(float(speed[k + 1]))
+    low, high = np.array(lower), np.array(upper)
+    good = np.isfinite(low)
+    at = np.full(low.size, math.nan)
+    exact = np.full(low.size, math.nan)
     if good.any():
-        refined = unbalance_response(rotor, at[good], at=response.x, direction=direction)
         columns = np.array([f[1] for f in found])[good]
+
+        def height(speeds: np.ndarray) -> np.ndarray:
+            grid = speeds.reshape(columns.size, -1)
+            values = unbalance_response(rotor, speeds, at=response.x, direction=direction)
+            picked = values.amplitude.reshape(columns.size, grid.shape[1], positions)
+            return picked[np.arange(columns.size), :, columns].ravel()
+
+        at[good], _ = zoom_maximum(height, low[good], high[good])
+        refined = unbalance_response(rotor, at[good], at=response.x, direction=direction)
         exact[good] = refined.amplitude[np.arange(columns.size), columns]
     return [
         Peak(p, direction, mode, centre, float(s), float(a))
-        for (mode, p, centre, s), a in zip(found, exact, strict=True)
+        for (mode, p, centre), s, a in zip(found, at, exact, strict=True)
     ]
 
 
