@@ -238,3 +238,15 @@ def test_a_root_no_seed_leads_to_is_found_where_the_count_says_it_is():
     found, counted = whirl.counted
     assert found == counted
     assert np.min(np.abs(whirl.backward.frequency - 66882.85)) < 1e-7 * 66882.85
+
+
+def test_whirl_count_sees_two_roots_near_the_bottom_edge(paper_rotor):
+    # Issue 12: at 242848 rad/s the paper rotor's backward roots at -52.6 and -40.5
+    # rad/s lie 4.6 rad/s above the counting rectangle's bottom edge and 12 rad/s
+    # apart; the count's samples there were 55 rad/s apart and it counted 10 of the 11
+    # verified roots. The counts are integers: found must equal counted, exactly.
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", rb.RotorbeamWarning)
+        whirl = rb.whirl_frequencies(paper_rotor, 242848.0, count=4)
+    assert not any("argument principle" in str(w.message) for w in caught)
+    assert whirl.counted == (11, 11)

@@ -15,6 +15,7 @@ __all__ = [
     "refine_brackets",
     "sign_change_brackets",
     "newton_log",
+    "log_derivative",
     "winding_number",
     "zoom_maximum",
 ]
@@ -181,7 +182,7 @@ def newton_log(
         step = np.where(bad | exact, 0.0, step)
         size = np.abs(step)
         cap = limit[active]
-        step = np.where(size > cap, step * (cap / np.maximum(size, 1e-300)), step)
+        step = step * np.minimum(1.0, cap / np.maximum(size, 1e-300))  # (cap may be inf)
         z[active] = za + step
         done = (_converged(np.abs(step), previous[active], scale, tolerance) & ~bad) | exact
         previous[active] = np.abs(step)
@@ -189,17 +190,51 @@ def newton_log(
     return z, converged
 
 
+#: Most phase turn (radians) accepted between two neighbouring samples of the contour.
+MAX_TURN = np.pi / 4
+#: Most ``|d ln f / dz| |dz|`` (radians) accepted at either end of a contour segment:
+#: a zero of ``f`` between two samples (or near the segment) makes this about 2 or more,
+#: whatever the phase difference of the two samples shows.
+MAX_LOG_STEP = 1.0
+
+
+def log_derivative(
+    log_function: Callable[[np.ndarray], np.ndarray], z: np.ndarray, scale: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """``ln f(z)`` and ``f'(z) / f(z)`` from one call of ``log_function``.
+
+    The derivative is the forward difference of ``f`` relative to ``f(z)``,
+    ``(e^(ln f(z+h) - ln f(z)) - 1) / h`` with ``h = 1e-8 scale`` (``scale``: the size
+    of the region, so that points near 0 get a step of the same size): accurate to
+    ``O(h |f''/f|)`` even when a zero lies between ``z`` and ``z + h``.
+    """
+    z = np.asarray(z, dtype=complex)
+    h = 1e-8 * scale
+    logs = log_function(np.concatenate([z, z + h]))
+    base, plus = logs[: z.size], logs[z.size :]
+    with np.errstate(over="ignore", invalid="ignore"):
+        ratio = np.expm1(plus - base) / h
+    return base, ratio
+
+
 def winding_number(
     log_function: Callable[[np.ndarray], np.ndarray],
     corners: tuple[complex, complex],
     *,
-    points: int = 400,
+    points: int = 160,
     max_points: int = 200_000,
 ) -> tuple[int, bool]:
     """Number of zeros of an entire function inside a rectangle (argument principle).
 
     The phase of ``f`` is followed along the rectangle's boundary, counter-clockwise,
-    with segments split until the phase turns by less than ``pi / 4`` across each.
+    with segments split until, across each, the phase turns by less than
+    :data:`MAX_TURN` and ``|f'/f|`` times the segment's length is below
+    :data:`MAX_LOG_STEP` at both ends. The second test is what makes the count safe
+    without knowing where the zeros are: two zeros near a side and between two
+    samples turn the phase by a whole ``2 pi`` there, which the phases of the two
+    samples alone cannot show (they differ by about 0), but each zero adds about
+    ``2 / |dz|`` to ``|f'/f|`` at both samples. The sampling depends only on ``f``,
+    never on roots found by a search.
 
     Parameters
     ----------
@@ -207,6 +242,10 @@ def winding_number(
         Maps an array of complex points to ``ln f`` there (imaginary part: the phase).
     corners : (complex, complex)
         Lower-left and upper-right corners.
+    points : int
+        Samples of the first pass along the boundary.
+    max_points : int
+        Most samples in all.
 
     Returns
     -------
@@ -218,23 +257,34 @@ def winding_number(
     low, high = corners
     path = np.array([low, complex(high.real, low.imag), high, complex(low.real, high.imag), low])
     sides = np.abs(np.diff(path))
+    scale = float(sides.max())
     per_side = np.maximum(2, np.round(points * sides / sides.sum()).astype(int))
     nodes = np.concatenate(
         [np.linspace(path[i], path[i + 1], per_side[i], endpoint=False) for i in range(4)]
         + [path[-1:]]
     )
-    phase = log_function(nodes).imag
+    logs, slope = log_derivative(log_function, nodes, scale)
+    phase, steep = logs.imag, np.abs(slope)
     for _ in range(60):
         turn = np.angle(np.exp(1j * np.diff(phase)))
-        coarse = np.flatnonzero(np.abs(turn) > np.pi / 4)
+        reach = np.abs(np.diff(nodes)) * np.maximum(steep[:-1], steep[1:])
+        excess = np.maximum(np.abs(turn) / MAX_TURN, reach / MAX_LOG_STEP)
+        excess = np.where(np.isfinite(excess), excess, 2.0)
+        coarse = np.flatnonzero(excess > 1.0)
         if coarse.size == 0:
             return int(np.rint(turn.sum() / (2 * np.pi))), True
-        if nodes.size + coarse.size > max_points:
+        # Split each coarse segment into as many pieces as its excess asks for (at
+        # most 8 at once: the excess is only an estimate), so that few passes do.
+        pieces = np.clip(np.ceil(excess[coarse]), 2, 8).astype(int)
+        if nodes.size + int((pieces - 1).sum()) > max_points:
             break
-        middle = 0.5 * (nodes[coarse] + nodes[coarse + 1])
-        new_phase = log_function(middle).imag
-        nodes = np.insert(nodes, coarse + 1, middle)
-        phase = np.insert(phase, coarse + 1, new_phase)
+        owner = np.repeat(coarse, pieces - 1)
+        fraction = np.concatenate([np.arange(1, p) / p for p in pieces])
+        inner = nodes[owner] + fraction * (nodes[owner + 1] - nodes[owner])
+        new_logs, new_slope = log_derivative(log_function, inner, scale)
+        nodes = np.insert(nodes, owner + 1, inner)
+        phase = np.insert(phase, owner + 1, new_logs.imag)
+        steep = np.insert(steep, owner + 1, np.abs(new_slope))
     turn = np.angle(np.exp(1j * np.diff(phase)))
     return int(np.rint(turn.sum() / (2 * np.pi))), False
 

@@ -443,13 +443,14 @@ def _inside(roots: np.ndarray, low: complex, high: complex) -> np.ndarray:
 
 
 def _winding(lay, spin, roots, low, high, solver) -> tuple[int, bool]:
-    """The argument principle on a rectangle, its boundary sampled finer than the
-    distance from any known root to its sides (so that the phase cannot turn by a whole
-    2 pi unseen between two samples)."""
-    gap = _distance_to_boundary(roots, low, high)
-    perimeter = 2 * ((high - low).real + (high - low).imag)
-    points = int(min(MAX_BOUNDARY_POINTS, max(400, 4 * perimeter / max(gap, 1e-12))))
-    return winding_number(_log_delta(lay, spin, solver), (low, high), points=points)
+    """The argument principle on a rectangle (:func:`rotorbeam.analysis.roots.winding_number`).
+
+    Its sampling follows the phase and ``|Delta'/Delta|`` of ``Delta`` alone, not the
+    roots found (``roots`` is unused by the count): a count that used them would share
+    the search's blind spots.
+    """
+    del roots
+    return winding_number(_log_delta(lay, spin, solver), (low, high))
 
 
 #: Deepest halving of the counting rectangle when a root is searched for.
@@ -499,26 +500,6 @@ def _recover(lay, spin, roots, region, solver) -> np.ndarray:
                 nxt += [(low, complex(high.real, middle)), (complex(low.real, middle), high)]
         parts = nxt
     return _distinct(np.array(found, dtype=complex))
-
-
-#: Most samples of the argument principle's first pass along the rectangle.
-MAX_BOUNDARY_POINTS = 20000
-
-
-def _distance_to_boundary(roots: np.ndarray, low: complex, high: complex) -> float:
-    """Shortest distance from any of ``roots`` to the rectangle's sides and top, rad/s.
-
-    The bottom edge runs just below the real axis on purpose (undamped roots sit on
-    it); one root near an edge turns the phase by at most pi there, which the
-    adaptive refinement sees. It takes several roots close to a side to turn it by a
-    whole 2 pi between two samples, and those lie near the ends of the whirl range.
-    """
-    if roots.size == 0:
-        return np.inf
-    x, y = roots.real, roots.imag
-    sides = np.minimum(np.abs(x - low.real), np.abs(x - high.real))
-    top = np.abs(y - high.imag)
-    return float(np.minimum(sides, top).min())
 
 
 def _classify(lay: Layout, spin: float, roots: np.ndarray):
