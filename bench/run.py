@@ -203,6 +203,24 @@ def ours(rotor: rb.Rotor, top: float, repeat: int, *, critical: bool = True) -> 
             "direction": list(result.direction),
             "speeds": campbell_speeds.tolist(),
         }
+        if critical:
+            # Issue 15's rows: 8 whirl roots (4 + 4) with log decs at the top speed, and
+            # the undamped critical speed map, 100 stiffnesses x 4 modes.
+            first, median, result = _median_time(
+                lambda: rb.whirl_frequencies(rotor, top, count=4), repeat
+            )
+            out["whirl"] = {
+                "first_s": first,
+                "median_s": median,
+                "forward": result.forward.eigenvalue.real.tolist(),
+                "backward": result.backward.eigenvalue.real.tolist(),
+            }
+        if critical and rotor.name.startswith("Kandouci"):
+            first, median, result = _median_time(
+                lambda: rb.critical_speed_map(rotor, np.logspace(5, 10, 100), count=4),
+                max(1, repeat // 3),
+            )
+            out["critical_map"] = {"first_s": first, "median_s": median}
         for work, count in (("critical", 8), ("critical_4", 4)) if critical else ():
             first, median, result = _median_time(
                 lambda count=count: rb.critical_speeds(rotor, count=count), repeat
@@ -589,7 +607,7 @@ def table(results: dict) -> list[dict]:
     ross_models = {m["label"]: m for m in results.get("ross", {}).get("models", [])}
     for label, mine in results["rotorbeam"]["models"].items():
         # critical_4: the 4 + 4 of the paper's tables, timed for rotorbeam only.
-        for work in ("unbalance", "campbell", "critical", "critical_4"):
+        for work in ("unbalance", "campbell", "critical", "critical_4", "whirl", "critical_map"):
             if work not in mine:
                 continue
             row = {

@@ -24,10 +24,9 @@ import warnings
 
 import numpy as np
 
-from rotorbeam.analysis.characteristic import characteristic
 from rotorbeam.analysis.direction import shaft_weights, whirl_direction
 from rotorbeam.analysis.response import backward_states_at, shaft_positions, states_at
-from rotorbeam.analysis.roots import refine_brackets, sign_change_brackets
+from rotorbeam.analysis.search import roots_until_counted, seed_grid, synchronous_values
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
@@ -36,8 +35,6 @@ from rotorbeam.supports import TABLE_RANGE_WARNING
 
 __all__ = ["mode_directions", "seed_speeds", "synchronous_roots"]
 
-#: Relative offsets around each seed where Delta is sampled (as for isotropic rotors).
-SEED_OFFSETS = np.array([3e-4, 3e-3, 3e-2])
 #: Uniform samples of the search interval besides the seeds.
 GRID_POINTS = 64
 
@@ -135,23 +132,10 @@ def synchronous_roots(
             "isotropic supports only)"
         )
 
-    def f(points: np.ndarray, index: np.ndarray | None = None) -> np.ndarray:
-        points = np.asarray(points, dtype=float)
-        return characteristic(lay, points, points).value.real
-
     near = seeds[(seeds > 0) & (seeds <= top)]
-    points = [np.linspace(0.0, top, GRID_POINTS)[1:], near]
-    for offset in SEED_OFFSETS:
-        points += [near * (1 - offset), near * (1 + offset)]
-    grid = np.unique(np.clip(np.concatenate(points), top * 1e-6, top))
-    for _ in range(3):
-        values = f(grid)
-        lower, upper, f_lower, f_upper = sign_change_brackets(grid, values)
-        roots = refine_brackets(f, lower, upper, values=(f_lower, f_upper))
-        roots = np.unique(roots)
-        if roots.size >= near.size:
-            return roots
-        # Fewer roots than seeds: two close roots may hide between samples.
-        extra = [np.linspace(0.97 * s, min(1.03 * s, top), 200) for s in near]
-        grid = np.unique(np.concatenate([grid] + extra))
-    return roots
+    # The isotropic search on the one line omega = +Omega (the doubled Delta holds
+    # every mode there): sign changes and dips on a grid around the seeds, searched
+    # densely near any seed no root is close to while the count is short.
+    f = synchronous_values(lay, "assembled")
+    grid = {"all": seed_grid(top, near, points=GRID_POINTS)}
+    return roots_until_counted(f, grid, {"all": 1.0}, {"all": near}, {"all": top})["all"]

@@ -23,8 +23,8 @@ import numpy as np
 
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.characteristic import characteristic
-from rotorbeam.analysis.critical import SIGN, _newton_2d
 from rotorbeam.analysis.roots import newton_log
+from rotorbeam.analysis.search import SIGN, synchronous_newton
 from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.layout import layout
@@ -369,7 +369,7 @@ def _crossings(rotor, speeds, table, direction, solver, notes) -> tuple[Crossing
         branch = np.array([i[0] for i in items])
         speed = np.array([i[1] for i in items])
         eta = np.array([i[2] for i in items])
-        speed, eta, ok = _newton_2d(lay, SIGN[name], speed, eta, solver, 1e-12)
+        speed, eta, ok = synchronous_newton(lay, SIGN[name], speed, eta, solver, 1e-12)
         labels = [name] * speed.size
         if not lay.isotropic and speed.size:
             from rotorbeam.analysis.anisotropic import mode_directions

@@ -32,18 +32,25 @@ import numpy as np
 
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.characteristic import characteristic
-from rotorbeam.analysis.roots import refine_brackets, sign_change_brackets, zoom_maximum
+from rotorbeam.analysis.roots import zoom_maximum
+from rotorbeam.analysis.search import (
+    DIRECTIONS,
+    SIGN,
+    damping_homotopy,
+    roots_until_counted,
+    seed_grid,
+    synchronous_newton,
+    synchronous_values,
+    wavenumber,
+)
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, plain
-from rotorbeam.field import field_solution
-from rotorbeam.layout import Layout, layout
+from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName
 
 __all__ = ["CriticalSpeeds", "Method", "critical_speeds", "damped_synchronous_roots"]
 
 Method = Literal["auto", "undamped", "damped", "peak", "min-delta"]
-DIRECTIONS = ("forward", "backward")
-SIGN = {"forward": 1.0, "backward": -1.0}
 
 #: Element length of the seeding finite-element model times the largest
 #: wavenumber at the top of the range: about 1e-3 relative error on the roots
@@ -52,11 +59,6 @@ SEED_ELEMENT_WAVENUMBER = 1.0
 #: Most elements of the seeding finite-element model (its eigen-solution stays within
 #: seconds); beyond, the check is coarser and a note says so.
 MAX_SEED_ELEMENTS = 600
-#: Largest move of a root in one step of the damping homotopy (relative).
-MAX_MOVE = 0.1
-#: Relative offsets around each finite-element seed where Delta is sampled: they
-#: bracket a root the seed is within 1e-2 of, and separate two close roots.
-SEED_OFFSETS = np.array([3e-4, 3e-3, 3e-2])
 
 
 @dataclass(frozen=True)
@@ -99,23 +101,6 @@ class CriticalSpeeds:
         return self.forward_log_dec if name == "forward" else self.backward_log_dec
 
 
-def _synchronous_values(lay: Layout, solver: SolverName):
-    """``f(speeds, signs)``: the real ``Delta(sign Omega, Omega)`` of an undamped rotor."""
-
-    def f(speeds: np.ndarray, signs: np.ndarray) -> np.ndarray:
-        speeds = np.asarray(speeds, dtype=float)
-        return characteristic(lay, signs * speeds, speeds, solver=solver).value.real
-
-    return f
-
-
-def _wavenumber(rotor: Rotor, top: float) -> float:
-    """Largest wavenumber (1/m) of any field for whirl up to ``top`` rad/s."""
-    lay = layout(rotor)
-    field = field_solution(lay, np.array([top, -top]), np.array([top, top]))
-    return float((np.abs(field.lam) / lay.length[None, :, None]).max())
-
-
 def _seeds(rotor: Rotor, count: int | None, max_speed: float | None, notes: list[str]):
     """Finite-element seeds and the end of the search interval for each direction.
 
@@ -153,7 +138,7 @@ def _seeds(rotor: Rotor, count: int | None, max_speed: float | None, notes: list
                 )
             tops[d] = 1.3 * found[d][min(count, found[d].size) - 1]
     reach = 1.5 * max(tops.values())
-    longest = SEED_ELEMENT_WAVENUMBER / max(_wavenumber(rotor, reach), 1e-12)
+    longest = SEED_ELEMENT_WAVENUMBER / max(wavenumber(rotor, reach), 1e-12)
     if rotor.length / longest > MAX_SEED_ELEMENTS:
         # A root far up the spectrum (an Euler-Bernoulli shaft with its gyroscopic
         # moment has forward critical speeds at millions of rad/s) would need a model
@@ -191,93 +176,13 @@ def _undamped_roots(
     """Undamped critical speeds of both directions, checked against the FE count."""
     notes: list[str] = []
     undamped = rotor.scaled_nonconservative(0.0)
-    f = _synchronous_values(layout(undamped), solver)
+    f = synchronous_values(layout(undamped), solver)
     tops, seeds = _seeds(undamped, count, max_speed, notes)
     inside = {d: seeds[d][seeds[d] <= tops[d]] for d in DIRECTIONS}
-
-    def grid(d: str) -> np.ndarray:
-        top, near = tops[d], inside[d]
-        points = [np.linspace(0.0, top, 32)[1:], near]
-        for offset in SEED_OFFSETS:
-            points += [near * (1 - offset), near * (1 + offset)]
-        return np.unique(np.clip(np.concatenate(points), top * 1e-6, top))
-
-    def search(grids: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-        # One evaluation of Delta for both directions, then all brackets at once.
-        x = np.concatenate([grids[d] for d in DIRECTIONS])
-        signs = np.concatenate([np.full(grids[d].size, SIGN[d]) for d in DIRECTIONS])
-        values = f(x, signs)
-        lower, upper, which, f_lower, f_upper = [], [], [], [], []
-        dips_lower, dips_upper, dips_sign, dips_side, dips_values = [], [], [], [], []
-        start = 0
-        for d in DIRECTIONS:
-            xs, fs = x[start : start + grids[d].size], values[start : start + grids[d].size]
-            start += grids[d].size
-            lo, hi, f_lo, f_hi = sign_change_brackets(xs, fs)
-            lower.append(lo)
-            upper.append(hi)
-            f_lower.append(f_lo)
-            f_upper.append(f_hi)
-            which.append(np.full(lo.size, SIGN[d]))
-            # Two close roots between neighbouring samples leave no sign change, only
-            # a dip of |Delta|: look for the opposite sign inside every such dip.
-            a = np.abs(fs)
-            dip = np.flatnonzero((a[1:-1] < a[:-2]) & (a[1:-1] < a[2:])) + 1
-            dip = dip[
-                (np.sign(fs[dip - 1]) == np.sign(fs[dip]))
-                & (np.sign(fs[dip]) == np.sign(fs[dip + 1]))
-            ]
-            dips_lower.append(xs[dip - 1])
-            dips_upper.append(xs[dip + 1])
-            dips_sign.append(np.full(dip.size, SIGN[d]))
-            dips_side.append(np.sign(fs[dip]))
-            dips_values.append((fs[dip - 1], fs[dip + 1]))
-        dip_sign = np.concatenate(dips_sign)
-        if dip_sign.size:
-            dip_side = np.concatenate(dips_side)
-            a, b = np.concatenate(dips_lower), np.concatenate(dips_upper)
-            count_dips = dip_sign.size
-
-            def opposite(points: np.ndarray) -> np.ndarray:
-                k = np.repeat(np.arange(count_dips), points.size // count_dips)
-                return -dip_side[k] * f(points, dip_sign[k])
-
-            middle, _ = zoom_maximum(opposite, a, b, tolerance=1e-13)
-            f_middle = f(middle, dip_sign)
-            flipped = np.sign(f_middle) == -dip_side
-            f_a = np.concatenate([v[0] for v in dips_values])
-            f_b = np.concatenate([v[1] for v in dips_values])
-            lower += [a[flipped], middle[flipped]]
-            upper += [middle[flipped], b[flipped]]
-            f_lower += [f_a[flipped], f_middle[flipped]]
-            f_upper += [f_middle[flipped], f_b[flipped]]
-            which += [dip_sign[flipped], dip_sign[flipped]]
-        bracket_signs = np.concatenate(which)
-        roots = refine_brackets(
-            lambda points, index: f(points, bracket_signs[index]),
-            np.concatenate(lower),
-            np.concatenate(upper),
-            values=(np.concatenate(f_lower), np.concatenate(f_upper)),
-        )
-        return {d: np.unique(roots[bracket_signs == SIGN[d]]) for d in DIRECTIONS}
-
-    grids = {d: grid(d) for d in DIRECTIONS}
-    roots = search(grids)
-    # Roots missing against the finite-element count: search densely near the
-    # seeds that no root is close to (two close roots can hide between samples).
-    for _ in range(3):
-        short = [d for d in DIRECTIONS if roots[d].size < inside[d].size]
-        if not short:
-            break
-        for d in short:
-            found, near = roots[d], inside[d]
-            distance = np.array(
-                [np.min(np.abs(found - s)) / s if found.size else np.inf for s in near]
-            )
-            lonely = near[np.argsort(-distance)[: near.size - found.size]]
-            extra = [np.linspace(0.9 * s, min(1.1 * s, tops[d]), 400) for s in lonely]
-            grids[d] = np.unique(np.concatenate([grids[d]] + extra))
-        roots = search(grids)
+    grids = {d: seed_grid(tops[d], inside[d]) for d in DIRECTIONS}
+    # Roots missing against the finite-element count: searched densely near the
+    # seeds that no root is close to.
+    roots = roots_until_counted(f, grids, SIGN, inside, tops)
     checked = {}
     for d in DIRECTIONS:
         if roots[d].size != inside[d].size:
@@ -328,7 +233,7 @@ def damped_synchronous_roots(
     converged = np.ones(start.shape, dtype=bool)
     if start.size and rotor.nonconservative:
         full = layout(rotor)
-        speed, eta, converged = _newton_2d(full, signs, start, eta, solver, tolerance)
+        speed, eta, converged = synchronous_newton(full, signs, start, eta, solver, tolerance)
         light = converged & (np.abs(speed - start) < 0.05 * start) & (np.abs(eta) < 0.3 * speed)
         # Two starts that reached the same root: at least one of them jumped.
         same = np.abs(speed[:, None] - speed[None, :]) < 1e-8 * speed[:, None]
@@ -336,7 +241,7 @@ def damped_synchronous_roots(
         light &= same.sum(axis=1) == 1
         if not light.all():
             redo = ~light
-            speed[redo], eta[redo], converged[redo] = _homotopy(
+            speed[redo], eta[redo], converged[redo] = damping_homotopy(
                 rotor,
                 signs[redo],
                 start[redo],
@@ -352,135 +257,6 @@ def damped_synchronous_roots(
         out[d] = (speed[part], eta[part], converged[part])
         offset += size
     return out
-
-
-def _homotopy(rotor, signs, start, solver, tolerance, neighbours):
-    """Follow roots as the damping is scaled from 0 to 1.
-
-    Each step corrects the roots of the last damping by Newton's method at the next
-    damping (to a loose tolerance on the way, to ``tolerance`` at the full
-    damping); the step halves where that fails or moves a root's speed by more
-    than :data:`MAX_MOVE`. A root that cannot be followed even in steps of 1/64 of
-    the damping (two roots of the synchronous problem meet and leave it as the
-    damping grows) is marked not converged. ``neighbours`` (signs, speeds, own)
-    are all the roots, which no root may wander to, and each root's own place
-    among them (see :func:`_newton_2d`); the followed ones are kept where they
-    have got to.
-
-    (Extrapolating the path in the damping, to start each step nearer, was tried:
-    on strongly damped modes, whose path in speed turns back, it jumps to another
-    root.)
-    """
-    speed, eta = start.copy(), np.zeros_like(start)
-    converged = np.ones(start.shape, dtype=bool)
-    other_signs, others, own = neighbours[0], neighbours[1].copy(), neighbours[2]
-    t, step = 0.0, 0.5
-    while t < 1.0 and converged.any():
-        target = min(1.0, t + step)
-        live = np.flatnonzero(converged)
-        lay = layout(rotor.scaled_nonconservative(target))
-        # On the way, a root is only a start for the next step: a loose tolerance will do.
-        new_speed, new_eta, ok = _newton_2d(
-            lay,
-            signs[live],
-            speed[live],
-            eta[live],
-            solver,
-            tolerance if target == 1.0 else 1e-6,
-            neighbours=(other_signs, others, own[live]),
-        )
-        ok &= np.abs(new_speed - speed[live]) <= MAX_MOVE * speed[live]
-        same = np.abs(new_speed[:, None] - new_speed[None, :]) < 1e-8 * new_speed[:, None]
-        same &= signs[live][:, None] == signs[live][None, :]
-        ok &= same.sum(axis=1) == 1
-        if ok.all() or step <= 1 / 64:
-            speed[live], eta[live] = new_speed, new_eta
-            others[own[live]] = new_speed  # where the followed roots are now
-            converged[live[~ok]] = False
-            t = target
-            step = min(0.5, 2 * step)
-        else:
-            step *= 0.5
-    return speed, eta, converged
-
-
-def _newton_2d(lay, sign, speed, eta, solver, tolerance, max_iterations=50, neighbours=None):
-    """Newton's method on (Omega, eta) for G = Delta(sign Omega + j eta, Omega) = 0.
-
-    ``sign`` is +1 (forward) or -1 (backward) for each root. ``Delta`` is analytic in
-    ``omega``, so ``dG/deta = j dDelta/domega`` and ``dG/dOmega = sign dDelta/domega +
-    dDelta/dOmega``: the Jacobian needs two forward differences, in ``omega`` and in
-    the spin, made relative to ``G`` itself (see
-    :func:`rotorbeam.analysis.roots.newton_log`), accurate even across the root.
-    ``neighbours`` (signs, speeds, own), if given, are the roots that each start
-    must keep away from, ``own[i]`` being start ``i``'s own place among them (by
-    default, the other starts).
-    """
-    from rotorbeam.analysis.roots import _converged
-
-    speed = speed.copy()
-    eta = eta.copy()
-    sign = np.broadcast_to(np.asarray(sign, dtype=float), speed.shape)
-    # Keep each start in its basin: steps below a third of the distance to the
-    # nearest other root of the same direction.
-    if neighbours is None:
-        neighbours = (sign, speed, np.arange(speed.size))
-    other_sign, other, own = neighbours
-    apart = np.abs(speed[:, None] - other[None, :]) + np.where(
-        sign[:, None] == other_sign[None, :], 0.0, np.inf
-    )
-    apart[np.arange(speed.size), own] = np.inf
-    reach = np.maximum(apart.min(axis=1, initial=np.inf) / 3, 1e-9 * speed)
-    reach = np.minimum(reach, 0.05 * speed)
-    origin, origin_eta = speed.copy(), eta.copy()
-    failed = np.zeros(speed.shape, dtype=bool)
-    done = np.zeros(speed.shape, dtype=bool)
-    previous = np.full(speed.shape, np.inf)
-    for _ in range(max_iterations):
-        active = np.flatnonzero(~done)
-        if active.size == 0:
-            break
-        om, et, sg = speed[active], eta[active], sign[active]
-        h = 1e-7 * om
-        z = sg * om + 1j * et
-        logs = characteristic(
-            lay, np.concatenate([z, z + h, z]), np.concatenate([om, om, om + h]), solver=solver
-        ).log_si
-        m = om.size
-        base, w_plus, s_plus = logs[:m], logs[m : 2 * m], logs[2 * m :]
-        with np.errstate(over="ignore", invalid="ignore"):
-            d_omega = np.expm1(w_plus - base) / h  # (dDelta/domega) / Delta
-            d_spin = np.expm1(s_plus - base) / h  # (dDelta/dOmega) / Delta
-        d_speed = sg * d_omega + d_spin
-        d_eta = 1j * d_omega
-        # G + J d = 0, divided by G: [dG/dOmega, dG/deta] / G . d = -1 (2 real equations).
-        a11, a12 = d_speed.real, d_eta.real
-        a21, a22 = d_speed.imag, d_eta.imag
-        det = a11 * a22 - a12 * a21
-        with np.errstate(divide="ignore", invalid="ignore"):
-            step_speed = -a22 / det
-            step_eta = a21 / det
-        bad = ~np.isfinite(step_speed) | ~np.isfinite(step_eta)
-        # Delta exactly 0 (a zero pivot): the point is a root.
-        exact = np.isneginf(base.real)
-        bad &= ~exact
-        step_speed = np.where(bad | exact, 0.0, step_speed)
-        step_eta = np.where(bad | exact, 0.0, step_eta)
-        limit = reach[active]
-        size = np.hypot(step_speed, step_eta)
-        shrink = np.where(size > limit, limit / np.maximum(size, 1e-300), 1.0)
-        speed[active] = om + shrink * step_speed
-        eta[active] = et + shrink * step_eta
-        # A root that wanders further than the reach from its start has left its
-        # basin: stop it there (not converged) rather than let it find a neighbour.
-        lost = np.hypot(speed[active] - origin[active], eta[active] - origin_eta[active])
-        lost = lost > 3 * reach[active]
-        failed[active[lost]] = True
-        finished = (_converged(shrink * size, previous[active], om, tolerance) & ~bad) | lost
-        finished |= exact
-        previous[active] = shrink * size
-        done[active[finished]] = True
-    return speed, eta, done & ~failed
 
 
 def _peaks(rotor, direction, centres, widths, at, solver):

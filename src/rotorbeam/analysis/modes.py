@@ -22,9 +22,10 @@ from typing import Literal
 import numpy as np
 
 from rotorbeam._threads import single_blas_thread
-from rotorbeam.analysis.critical import DIRECTIONS, SIGN, CriticalSpeeds, critical_speeds
+from rotorbeam.analysis.critical import CriticalSpeeds, critical_speeds
 from rotorbeam.analysis.direction import shaft_weights, whirl_direction
 from rotorbeam.analysis.response import backward_states_at, shaft_positions, states_at
+from rotorbeam.analysis.search import DIRECTIONS, SIGN
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor

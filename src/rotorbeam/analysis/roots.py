@@ -14,6 +14,7 @@ import numpy as np
 __all__ = [
     "refine_brackets",
     "sign_change_brackets",
+    "step_converged",
     "newton_log",
     "log_derivative",
     "winding_number",
@@ -126,9 +127,24 @@ def refine_brackets(
     return root
 
 
-def _converged(step: np.ndarray, previous: np.ndarray, scale: np.ndarray, tolerance: float):
-    """Converged: the step is below the tolerance, or it is small and has stopped
-    shrinking (the rounding floor of the function has been reached)."""
+def step_converged(
+    step: np.ndarray, previous: np.ndarray, scale: np.ndarray, tolerance: float
+) -> np.ndarray:
+    """Whether an iteration has converged, elementwise.
+
+    Converged: the step is below ``tolerance`` times ``scale``, or it is below 1e-9
+    times ``scale`` and has stopped shrinking (more than half the previous step: the
+    rounding floor of the function has been reached).
+
+    Parameters
+    ----------
+    step, previous : ndarray
+        Sizes of this and the previous step (same unit as ``scale``).
+    scale : ndarray
+        Size of the unknown.
+    tolerance : float
+        Relative tolerance.
+    """
     floor = (step <= 1e-9 * scale) & (step > 0.5 * previous)
     return (step <= tolerance * scale) | floor
 
@@ -184,7 +200,7 @@ def newton_log(
         cap = limit[active]
         step = step * np.minimum(1.0, cap / np.maximum(size, 1e-300))  # (cap may be inf)
         z[active] = za + step
-        done = (_converged(np.abs(step), previous[active], scale, tolerance) & ~bad) | exact
+        done = (step_converged(np.abs(step), previous[active], scale, tolerance) & ~bad) | exact
         previous[active] = np.abs(step)
         converged[active[done]] = True
     return z, converged

@@ -26,6 +26,7 @@ import numpy as np
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.characteristic import characteristic
 from rotorbeam.analysis.roots import newton_log, winding_number
+from rotorbeam.analysis.search import wavenumber
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, plain
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
@@ -150,10 +151,9 @@ def _log_delta(lay: Layout, spin: float, solver: SolverName):
 def _fe_seeds(rotor: Rotor, spin: float, top: float, coarse, coarse_roots) -> np.ndarray:
     """Finite-element whirl roots ``omega`` up to ``|Re omega| <= top``: those of the
     coarse model when its elements are already short enough, else a finer model's."""
-    from rotorbeam.analysis.critical import _wavenumber
     from rotorbeam.fem import fe_model, whirl_eigenvalues
 
-    longest = WHIRL_ELEMENT_WAVENUMBER / max(_wavenumber(rotor, top), 1e-12)
+    longest = WHIRL_ELEMENT_WAVENUMBER / max(wavenumber(rotor, top), 1e-12)
     covered = np.abs(coarse_roots).max(initial=0.0) >= 2.3 * top
     if np.diff(coarse.x).max() <= longest and covered:
         return coarse_roots
