@@ -250,3 +250,20 @@ def test_whirl_count_sees_two_roots_near_the_bottom_edge(paper_rotor):
         whirl = rb.whirl_frequencies(paper_rotor, 242848.0, count=4)
     assert not any("argument principle" in str(w.message) for w in caught)
     assert whirl.counted == (11, 11)
+
+
+def test_a_seed_that_does_not_converge_is_named_with_the_range():
+    # Issue 12: a root search that cannot converge says which root and which range.
+    # The pinned-pinned shaft above has two finite-element seeds that Newton's method
+    # cannot follow at 20000 rad/s: the note names each seed's omega and the range.
+    steel = rb.Material.from_constants(E=210e9, nu=0.3, rho=7850)
+    rotor = rb.Rotor(
+        segments=[rb.Segment(1.5, 0.15, steel)],
+        bearings=[rb.Bearing(0.0, math.inf), rb.Bearing(1.5, math.inf)],
+    )
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", rb.RotorbeamWarning)
+        rb.whirl_frequencies(rotor, 20000.0, count=16)
+    notes = [str(w.message) for w in caught if "did not converge" in str(w.message)]
+    assert len(notes) == 1
+    assert "seed(s) omega = " in notes[0] and "|Re omega| <= " in notes[0]

@@ -297,9 +297,11 @@ def whirl_frequencies(
             break
         top *= 1.5
     if not converged.all():
+        failed = ", ".join(f"{w.real:.6g}{w.imag:+.4g}j" for w in seeds[~converged])
         notes.append(
             f"whirl at {spin:.6g} rad/s: Newton's method did not converge from "
-            f"{int((~converged).sum())} finite-element seed(s); their neighbourhoods are "
+            f"{int((~converged).sum())} finite-element seed(s) omega = {failed} rad/s "
+            f"(searched: |Re omega| <= {1.6 * top:.6g} rad/s); their neighbourhoods are "
             "searched if the root count says a root is missing"
         )
     sets, shares = _lowest(found, shares, count)
