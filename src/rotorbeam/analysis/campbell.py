@@ -280,10 +280,13 @@ def campbell(
         k += accepted
         if accepted == targets.size:
             block = min(2 * block, MAX_BLOCK)
-        elif block > 1:
+        elif accepted > 0:
             block = max(1, block // 2)
         else:
             # One speed step is too long for some branch: cross it in smaller steps.
+            # (A smaller block would retry the same first speed from the same
+            # prediction, and fail the same way.)
+            block = max(1, block // 2)
             local = _substeps(lay, solver, history, speeds[k + 1], alive, notes)
             k += 1
             table[k] = np.where(alive, local[-1][1], np.nan)
@@ -362,26 +365,29 @@ def _crossings(rotor, speeds, table, direction, solver, notes) -> tuple[Crossing
         # A speed of the grid that is a crossing to round-off (a gap of exactly 0).
         for k in np.flatnonzero(gap == 0.0):
             seeds[name].append((b, speeds[k], table[k, b].imag))
+    # Both directions' crossings refined together: one Newton iteration is one call.
+    items = [(name, *item) for name, entries in seeds.items() for item in entries]
     found = []
-    for name, items in seeds.items():
-        if not items:
-            continue
-        branch = np.array([i[0] for i in items])
-        speed = np.array([i[1] for i in items])
-        eta = np.array([i[2] for i in items])
-        speed, eta, ok = synchronous_newton(lay, SIGN[name], speed, eta, solver, 1e-12)
-        labels = [name] * speed.size
-        if not lay.isotropic and speed.size:
-            from rotorbeam.analysis.anisotropic import mode_directions
-            from rotorbeam.analysis.direction import listed_backward
+    if not items:
+        return ()
+    names = np.array([i[0] for i in items])
+    branch = np.array([i[1] for i in items])
+    speed = np.array([i[2] for i in items])
+    eta = np.array([i[3] for i in items])
+    signs = np.array([SIGN[name] for name in names])
+    speed, eta, ok = synchronous_newton(lay, signs, speed, eta, solver, 1e-12)
+    labels = list(names)
+    if not lay.isotropic:
+        from rotorbeam.analysis.anisotropic import mode_directions
+        from rotorbeam.analysis.direction import listed_backward
 
-            # Named as the critical speeds name them (planar ones forward, mixed ones by
-            # where most of their kinetic energy whirls).
-            names, shares = mode_directions(lay, speed + 1j * eta, speed)
-            labels = list(np.where(listed_backward(names, shares), "backward", "forward"))
-        for b, s, e, good, label in zip(branch, speed, eta, ok, labels, strict=True):
-            if good:
-                found.append(Crossing(int(b), str(label), float(s), float(2 * np.pi * e / s)))
-            else:
-                notes.append(f"campbell: the {name} crossing near {s:.6g} rad/s did not converge")
+        # Named as the critical speeds name them (planar ones forward, mixed ones by
+        # where most of their kinetic energy whirls).
+        kinds, shares = mode_directions(lay, speed + 1j * eta, speed)
+        labels = list(np.where(listed_backward(kinds, shares), "backward", "forward"))
+    for name, b, s, e, good, label in zip(names, branch, speed, eta, ok, labels, strict=True):
+        if good:
+            found.append(Crossing(int(b), str(label), float(s), float(2 * np.pi * e / s)))
+        else:
+            notes.append(f"campbell: the {name} crossing near {s:.6g} rad/s did not converge")
     return tuple(sorted(found, key=lambda c: (c.direction != "forward", c.speed)))

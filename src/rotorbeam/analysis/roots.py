@@ -132,21 +132,32 @@ def step_converged(
 ) -> np.ndarray:
     """Whether an iteration has converged, elementwise.
 
-    Converged: the step is below ``tolerance`` times ``scale``, or it is below 1e-9
-    times ``scale`` and has stopped shrinking (more than half the previous step: the
-    rounding floor of the function has been reached).
+    Converged when any of these holds:
+
+    * the step is below ``tolerance`` times ``scale``;
+    * the steps contract (this one at most a tenth of the previous one) and the
+      error left after this step, estimated from the contraction as
+      ``step^2 / previous`` (the next step of a linearly or faster converging
+      iteration), is below ``tolerance`` times ``scale``: the iteration that would
+      only confirm it is saved;
+    * the step is below 1e-9 times ``scale`` and has stopped shrinking (more than half
+      the previous step: the rounding floor of the function has been reached).
 
     Parameters
     ----------
     step, previous : ndarray
-        Sizes of this and the previous step (same unit as ``scale``).
+        Sizes of this and the previous step (same unit as ``scale``; ``inf`` before
+        the first).
     scale : ndarray
         Size of the unknown.
     tolerance : float
         Relative tolerance.
     """
     floor = (step <= 1e-9 * scale) & (step > 0.5 * previous)
-    return (step <= tolerance * scale) | floor
+    with np.errstate(invalid="ignore", over="ignore"):
+        contracting = np.isfinite(previous) & (step <= 0.1 * previous)
+        contracting &= step * (step / np.maximum(previous, 1e-300)) <= tolerance * scale
+    return (step <= tolerance * scale) | contracting | floor
 
 
 def newton_log(
