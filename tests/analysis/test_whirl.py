@@ -252,18 +252,32 @@ def test_whirl_count_sees_two_roots_near_the_bottom_edge(paper_rotor):
     assert whirl.counted == (11, 11)
 
 
-def test_a_seed_that_does_not_converge_is_named_with_the_range():
+def test_a_seed_that_does_not_converge_is_named_with_the_range(paper_rotor, monkeypatch):
     # Issue 12: a root search that cannot converge says which root and which range.
-    # The pinned-pinned shaft above has two finite-element seeds that Newton's method
-    # cannot follow at 20000 rad/s: the note names each seed's omega and the range.
-    steel = rb.Material.from_constants(E=210e9, nu=0.3, rho=7850)
-    rotor = rb.Rotor(
-        segments=[rb.Segment(1.5, 0.15, steel)],
-        bearings=[rb.Bearing(0.0, math.inf), rb.Bearing(1.5, math.inf)],
-    )
+    # Newton's method is made to fail from the first seed (the real refinement
+    # converges from every seed of this rotor): the note names that seed's omega and
+    # the range searched, and the count still closes (the seed's root is recovered
+    # by searching where the argument principle counts it).
+    import rotorbeam.analysis.whirl as whirl_module
+
+    real = whirl_module.refine_whirl
+    failed = []
+
+    def first_seed_fails(lay, spin, seeds, *, solver="assembled"):
+        roots, converged = real(lay, spin, seeds, solver=solver)
+        if not failed:
+            failed.append(seeds[0])
+            converged = converged.copy()
+            converged[0] = False
+        return roots, converged
+
+    monkeypatch.setattr(whirl_module, "refine_whirl", first_seed_fails)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", rb.RotorbeamWarning)
-        rb.whirl_frequencies(rotor, 20000.0, count=16)
+        whirl = whirl_module.whirl_frequencies(paper_rotor, 1000.0, count=4)
     notes = [str(w.message) for w in caught if "did not converge" in str(w.message)]
     assert len(notes) == 1
-    assert "seed(s) omega = " in notes[0] and "|Re omega| <= " in notes[0]
+    seed = failed[0]
+    assert f"seed(s) omega = {seed.real:.6g}{seed.imag:+.4g}j" in notes[0]
+    assert "|Re omega| <= " in notes[0]
+    assert whirl.counted[0] == whirl.counted[1]

@@ -160,6 +160,11 @@ def step_converged(
     return (step <= tolerance * scale) | contracting | floor
 
 
+#: A cut Newton step is confirmed when the next Newton step equals its remainder to
+#: this fraction: the function is as the linear model says over the step.
+TRUSTED = 0.1
+
+
 def newton_log(
     log_function: Callable[[np.ndarray, np.ndarray], np.ndarray],
     start: np.ndarray,
@@ -175,9 +180,12 @@ def newton_log(
     ``h = 1e-7 |z|``. Unlike a difference of ``ln f`` it stays accurate when the root
     lies between ``z`` and ``z + h``; its error of order ``h`` only makes the
     convergence linear with a factor of about 1e-7 per step once close. The step is
-    limited to ``max_step`` to keep each start in its basin. ``log_function(z,
-    index)`` gives ``ln f`` at points ``z`` for the starts ``index`` (so that one call
-    can serve several functions).
+    limited to ``max_step`` to keep each start in its basin; where a cut step proves
+    the local model right (the next Newton step is the remainder of the last one, to
+    :data:`TRUSTED` of the step taken), that start's limit grows fourfold, so that a start
+    far from its root does not crawl towards it in steps of ``max_step`` (a trust
+    region). ``log_function(z, index)`` gives ``ln f`` at points ``z`` for the starts
+    ``index`` (so that one call can serve several functions).
 
     Returns
     -------
@@ -189,7 +197,10 @@ def newton_log(
     if z.size == 0:
         return z, converged
     limit = np.broadcast_to(np.asarray(np.inf if max_step is None else max_step, float), z.shape)
+    limit = limit.copy()
     previous = np.full(z.shape, np.inf)
+    # The uncut Newton step of the last iteration where it was cut (NaN otherwise).
+    remainder = np.full(z.shape, np.nan + 0j)
     for _ in range(max_iterations):
         active = np.flatnonzero(~converged)
         if active.size == 0:
@@ -207,9 +218,15 @@ def newton_log(
         exact = np.isneginf(base.real)
         bad = ~np.isfinite(step) & ~exact
         step = np.where(bad | exact, 0.0, step)
+        # A cut step whose remainder the new Newton step confirms: the limit grows.
+        expected = remainder[active]
+        trusted = np.abs(step - expected) <= TRUSTED * np.abs(expected)  # (False if NaN)
+        limit[active[trusted]] *= 4.0
         size = np.abs(step)
         cap = limit[active]
-        step = step * np.minimum(1.0, cap / np.maximum(size, 1e-300))  # (cap may be inf)
+        shrink = np.minimum(1.0, cap / np.maximum(size, 1e-300))  # (cap may be inf)
+        remainder[active] = np.where(shrink < 1.0, step * (1.0 - shrink), np.nan)
+        step = step * shrink
         z[active] = za + step
         done = (step_converged(np.abs(step), previous[active], scale, tolerance) & ~bad) | exact
         previous[active] = np.abs(step)
