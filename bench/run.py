@@ -647,22 +647,46 @@ def table(results: dict) -> list[dict]:
     return rows
 
 
+#: Issue 15's targets (rotorbeam time, s) for (model, workload); the paper rotor is
+#: kandouci2024, the 100-segment rotor long_100.
+TARGETS = {
+    ("kandouci2024", "critical_4"): 5e-3,
+    ("kandouci2024", "critical"): 12e-3,
+    ("kandouci2024", "whirl"): 5e-3,
+    ("kandouci2024", "campbell"): 50e-3,
+    ("kandouci2024", "unbalance"): 15e-3,
+    ("kandouci2024", "critical_map"): 0.3,
+    ("long_100", "campbell"): 0.4,
+}
+
+
 def render(rows: list[dict], results: dict) -> str:
     lines = [
-        f"{'model':<16} {'workload':<10} {'rotorbeam':>11} {'ROSS':>12} {'speed-up':>9} "
-        f"{'max rel diff':>13}",
-        "-" * 76,
+        f"{'model':<16} {'workload':<12} {'rotorbeam':>11} {'ROSS':>12} {'speed-up':>9} "
+        f"{'max rel diff':>13} {'target':>10}",
+        "-" * 89,
     ]
     for row in rows:
         ross_time = row.get("ross_s")
         mark = "*" if row.get("ross_extrapolated") else " "
+        target = TARGETS.get((row["model"], row["workload"]))
         lines.append(
-            f"{row['model']:<16} {row['workload']:<10} {row['rotorbeam_s'] * 1e3:>8.2f} ms "
+            f"{row['model']:<16} {row['workload']:<12} {row['rotorbeam_s'] * 1e3:>8.2f} ms "
             + (f"{ross_time:>10.3f} s{mark}" if ross_time is not None else f"{'-':>12}")
             + (f" {row['speedup']:>8.0f}x" if "speedup" in row else f" {'-':>9}")
-            + (f" {row['difference']:>13.2e}" if "difference" in row else "")
+            + (f" {row['difference']:>13.2e}" if "difference" in row else f" {'':>13}")
+            + (
+                f" {'<' + format(target * 1e3, 'g') + ' ms':>9}"
+                + (" met" if row["rotorbeam_s"] < target else " MISSED")
+                if target is not None
+                else ""
+            )
         )
     lines.append("* ROSS ran a subset of the speeds; its time is scaled to the full workload.")
+    lines.append(
+        "whirl: 4 + 4 roots with log decs at the top speed; critical_map: 100 stiffnesses x "
+        "4 modes (kandouci2024); ROSS has neither workload in this bench"
+    )
     mine = results["rotorbeam"]
     lines.append(
         f"rotorbeam import: {mine['import_s']:.2f} s; first calls (caches, imports) in results.json"
