@@ -65,3 +65,18 @@ def test_newton_log_converges_to_the_zeros_all_at_once():
     roots, converged = newton_log(lambda z, index: log_p(z), zeros * 1.05)
     assert converged.all()
     np.testing.assert_allclose(roots, zeros, rtol=1e-11)
+
+
+def test_newton_log_trust_region_lets_close_starts_travel():
+    # Two close zeros (0.5 apart) and starts 2 away from them: the step cap of a third
+    # of the starts' spacing (0.167) would need 12 capped steps just to get there;
+    # with the cap growing where the Newton model proves right, each start reaches its
+    # own zero within 12 iterations. Tolerance as above (1e-11 relative).
+    zeros = np.array([10.0 + 0.0j, 10.5 + 0.0j])
+    starts = zeros + 2.0j
+    log_p = _polynomial(zeros)
+    roots, converged = newton_log(
+        lambda z, index: log_p(z), starts, max_step=0.5 / 3, max_iterations=12
+    )
+    assert converged.all()
+    np.testing.assert_allclose(roots, zeros, rtol=1e-11)
