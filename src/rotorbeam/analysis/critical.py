@@ -44,7 +44,7 @@ from rotorbeam.analysis.search import (
     wavenumber,
 )
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, plain
-from rotorbeam.layout import layout
+from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName
 
@@ -101,11 +101,12 @@ class CriticalSpeeds:
         return self.forward_log_dec if name == "forward" else self.backward_log_dec
 
 
-def _seeds(rotor: Rotor, count: int | None, max_speed: float | None, notes: list[str]):
+def _seeds(rotor: Rotor, lay: Layout, count: int | None, max_speed: float | None, notes: list[str]):
     """Finite-element seeds and the end of the search interval for each direction.
 
     The end lies in a gap of the finite-element spectrum, so that its count of
-    roots below the end cannot be upset by a root that sits on the end.
+    roots below the end cannot be upset by a root that sits on the end. ``lay`` is
+    ``rotor``'s layout (built once by the caller, shared by every model built here).
     """
     from rotorbeam.fem import fe_model, synchronous_critical_speeds
 
@@ -116,7 +117,7 @@ def _seeds(rotor: Rotor, count: int | None, max_speed: float | None, notes: list
     else:
         for elements in (4, 16):
             rough = fe_model(
-                rotor,
+                lay,
                 elements_per_field=elements if len(rotor.segments) < 30 else 1,
                 max_element_length=rotor.length / (15 * elements),
             )
@@ -138,7 +139,7 @@ def _seeds(rotor: Rotor, count: int | None, max_speed: float | None, notes: list
                 )
             tops[d] = 1.3 * found[d][min(count, found[d].size) - 1]
     reach = 1.5 * max(tops.values())
-    longest = SEED_ELEMENT_WAVENUMBER / max(wavenumber(rotor, reach), 1e-12)
+    longest = SEED_ELEMENT_WAVENUMBER / max(wavenumber(lay, reach), 1e-12)
     if rotor.length / longest > MAX_SEED_ELEMENTS:
         # A root far up the spectrum (an Euler-Bernoulli shaft with its gyroscopic
         # moment has forward critical speeds at millions of rad/s) would need a model
@@ -152,7 +153,7 @@ def _seeds(rotor: Rotor, count: int | None, max_speed: float | None, notes: list
     if rough is not None and np.diff(rough.x).max() <= longest:
         model = rough  # already fine enough for the seeds
     else:
-        model = fe_model(rotor, elements_per_field=2, max_element_length=longest)
+        model = fe_model(lay, elements_per_field=2, max_element_length=longest)
     seeds = {d: synchronous_critical_speeds(model, direction=d, up_to=reach) for d in DIRECTIONS}
     for d in DIRECTIONS:
         top, found = tops[d], seeds[d]
@@ -176,8 +177,9 @@ def _undamped_roots(
     """Undamped critical speeds of both directions, checked against the FE count."""
     notes: list[str] = []
     undamped = rotor.scaled_nonconservative(0.0)
-    f = synchronous_values(layout(undamped), solver)
-    tops, seeds = _seeds(undamped, count, max_speed, notes)
+    lay = layout(undamped)
+    f = synchronous_values(lay, solver)
+    tops, seeds = _seeds(undamped, lay, count, max_speed, notes)
     inside = {d: seeds[d][seeds[d] <= tops[d]] for d in DIRECTIONS}
     grids = {d: seed_grid(tops[d], inside[d]) for d in DIRECTIONS}
     # Roots missing against the finite-element count: searched densely near the

@@ -60,9 +60,9 @@ def synchronous_values(lay: Layout, solver: SolverName):
     return f
 
 
-def wavenumber(rotor: Rotor, top: float) -> float:
+def wavenumber(rotor: Rotor | Layout, top: float) -> float:
     """Largest wavenumber (1/m) of any field for whirl up to ``top`` rad/s."""
-    lay = layout(rotor)
+    lay = rotor if isinstance(rotor, Layout) else layout(rotor)
     field = field_solution(lay, np.array([top, -top]), np.array([top, top]))
     return float((np.abs(field.lam) / lay.length[None, :, None]).max())
 

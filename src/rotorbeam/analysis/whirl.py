@@ -148,16 +148,16 @@ def _log_delta(lay: Layout, spin: float, solver: SolverName):
     return log_function
 
 
-def _fe_seeds(rotor: Rotor, spin: float, top: float, coarse, coarse_roots) -> np.ndarray:
+def _fe_seeds(lay: Layout, spin: float, top: float, coarse, coarse_roots) -> np.ndarray:
     """Finite-element whirl roots ``omega`` up to ``|Re omega| <= top``: those of the
     coarse model when its elements are already short enough, else a finer model's."""
     from rotorbeam.fem import fe_model, whirl_eigenvalues
 
-    longest = WHIRL_ELEMENT_WAVENUMBER / max(wavenumber(rotor, top), 1e-12)
+    longest = WHIRL_ELEMENT_WAVENUMBER / max(wavenumber(lay, top), 1e-12)
     covered = np.abs(coarse_roots).max(initial=0.0) >= 2.3 * top
     if np.diff(coarse.x).max() <= longest and covered:
         return coarse_roots
-    model = fe_model(rotor, elements_per_field=2, max_element_length=longest)
+    model = fe_model(lay, elements_per_field=2, max_element_length=longest)
     return _both_mirrors(whirl_eigenvalues(model, spin, up_to=2.3 * top).omega)
 
 
@@ -266,7 +266,7 @@ def whirl_frequencies(
         per_field = 4 if len(rotor.segments) < 30 else 1
     else:
         per_field = 4 if lay.n_fields < 12 else 2 if lay.n_fields < 30 else 1
-    coarse = fe_model(rotor, elements_per_field=per_field, max_element_length=rotor.length / 60)
+    coarse = fe_model(lay, elements_per_field=per_field, max_element_length=rotor.length / 60)
     # (Anisotropic supports: each mode once, so the count-th of each direction lies
     # below the 2 count-th mode.)
     wanted = count if lay.isotropic else 2 * count
@@ -287,7 +287,7 @@ def whirl_frequencies(
     # Anisotropic supports: the modes split between the directions only once they are
     # classified, so the region grows until it holds count of each (or 4 tries).
     for _ in range(1 if lay.isotropic else 4):
-        seeds = _fe_seeds(rotor, spin, 1.5 * top, coarse, rough[np.isfinite(rough)])
+        seeds = _fe_seeds(lay, spin, 1.5 * top, coarse, rough[np.isfinite(rough)])
         # The region of interest: whirl up to 1.6 top and damping up to Im omega = 1.6 top.
         seeds = seeds[np.isfinite(seeds) & (np.abs(seeds.real) <= 1.6 * top)]
         seeds = seeds[seeds.imag <= 1.6 * top]
