@@ -1,0 +1,51 @@
+"""The shared rotor-aware search (rotorbeam.analysis.search) on functions with known roots."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from rotorbeam.analysis.search import roots_until_counted, seed_grid, sign_roots
+
+
+def _cubic(x: np.ndarray, sign: np.ndarray) -> np.ndarray:
+    # Line +1: roots 1, 1.0004, 3 (a close pair no uniform grid of 32 points resolves);
+    # line -1: roots 2, 2.5.
+    forward = (x - 1.0) * (x - 1.0004) * (x - 3.0)
+    backward = (x - 2.0) * (x - 2.5)
+    return np.where(sign > 0, forward, backward)
+
+
+def test_sign_roots_finds_a_close_pair_from_its_dip():
+    # The pair 1, 1.0004 lies between two samples (spacing 0.13): no sign change, only
+    # a dip of |f|, where the opposite sign is looked for. Roots are refined to a few
+    # ulps (refine_brackets): tolerance 1e-12 relative.
+    grids = {"forward": np.linspace(0.0, 4.0, 32)[1:], "backward": np.linspace(0.0, 4.0, 32)[1:]}
+    roots = sign_roots(_cubic, grids, {"forward": 1.0, "backward": -1.0})
+    np.testing.assert_allclose(roots["forward"], [1.0, 1.0004, 3.0], rtol=1e-12)
+    np.testing.assert_allclose(roots["backward"], [2.0, 2.5], rtol=1e-12)
+
+
+def test_roots_until_counted_finds_both_roots_of_a_close_pair():
+    # A close pair 1, 1 + 1e-6 leaves no sign change on the grid around the seeds (two
+    # near 1: the count says two roots are there); the dip search or, failing it, the
+    # densification near the seeds no root is close to must find both. Tolerance 1e-12
+    # relative, as above.
+    def f(x, sign):
+        return (x - 1.0) * (x - (1.0 + 1e-6)) * (x - 3.0)
+
+    seeds = np.array([0.999, 1.001, 3.0])
+    grid = {"all": seed_grid(4.0, seeds)}
+    roots = roots_until_counted(f, grid, {"all": 1.0}, {"all": seeds}, {"all": 4.0})["all"]
+    np.testing.assert_allclose(roots, [1.0, 1.0 + 1e-6, 3.0], rtol=1e-12)
+
+
+def test_seed_grid_brackets_each_seed():
+    # Every seed is sampled with the offsets 3e-4, 3e-3, 3e-2 either side (clipped to
+    # the interval), so a root within 1e-2 of a seed is bracketed. Exact arithmetic on
+    # the samples themselves: tolerance 0.
+    grid = seed_grid(10.0, np.array([2.0, 9.9]))
+    for seed in (2.0, 9.9):
+        for offset in (3e-4, 3e-3, 3e-2):
+            for point in (seed * (1 - offset), min(seed * (1 + offset), 10.0)):
+                assert np.any(grid == point)
+    assert grid.min() > 0 and grid.max() == 10.0
