@@ -375,7 +375,7 @@ def _crossings(rotor, speeds, table, direction, solver, notes) -> tuple[Crossing
     speed = np.array([i[2] for i in items])
     eta = np.array([i[3] for i in items])
     signs = np.array([SIGN[name] for name in names])
-    speed, eta, ok = synchronous_newton(lay, signs, speed, eta, solver, 1e-12)
+    speed, eta, ok = synchronous_newton(lay, signs, speed, eta, solver=solver, tolerance=1e-12)
     labels = list(names)
     if not lay.isotropic:
         from rotorbeam.analysis.anisotropic import mode_directions

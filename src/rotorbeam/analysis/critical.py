@@ -235,7 +235,9 @@ def damped_synchronous_roots(
     converged = np.ones(start.shape, dtype=bool)
     if start.size and rotor.nonconservative:
         full = layout(rotor)
-        speed, eta, converged = synchronous_newton(full, signs, start, eta, solver, tolerance)
+        speed, eta, converged = synchronous_newton(
+            full, signs, start, eta, solver=solver, tolerance=tolerance
+        )
         light = converged & (np.abs(speed - start) < 0.05 * start) & (np.abs(eta) < 0.3 * speed)
         # Two starts that reached the same root: at least one of them jumped.
         same = np.abs(speed[:, None] - speed[None, :]) < 1e-8 * speed[:, None]
@@ -247,10 +249,10 @@ def damped_synchronous_roots(
                 rotor,
                 signs[redo],
                 start[redo],
-                solver,
-                tolerance,
+                solver=solver,
+                tolerance=tolerance,
                 # The others where they are: damped if found, else undamped.
-                (signs, np.where(light, speed, start), np.flatnonzero(redo)),
+                neighbours=(signs, np.where(light, speed, start), np.flatnonzero(redo)),
             )
     out, offset = {}, 0
     for d in names:

@@ -183,7 +183,15 @@ def roots_until_counted(
     return roots
 
 
-def damping_homotopy(rotor, signs, start, solver, tolerance, neighbours):
+def damping_homotopy(
+    rotor: Rotor,
+    signs: np.ndarray,
+    start: np.ndarray,
+    *,
+    solver: SolverName,
+    tolerance: float,
+    neighbours: tuple[np.ndarray, np.ndarray, np.ndarray],
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Follow roots as the damping is scaled from 0 to 1.
 
     Each step corrects the roots of the last damping by Newton's method at the next
@@ -199,6 +207,13 @@ def damping_homotopy(rotor, signs, start, solver, tolerance, neighbours):
     (Extrapolating the path in the damping, to start each step nearer, was tried:
     on strongly damped modes, whose path in speed turns back, it jumps to another
     root.)
+
+    Returns
+    -------
+    speed, eta : ndarray
+        The roots at the full damping, rad/s (``Omega`` and ``Im omega``).
+    converged : ndarray of bool
+        False for the roots that could not be followed.
     """
     speed, eta = start.copy(), np.zeros_like(start)
     converged = np.ones(start.shape, dtype=bool)
@@ -214,8 +229,8 @@ def damping_homotopy(rotor, signs, start, solver, tolerance, neighbours):
             signs[live],
             speed[live],
             eta[live],
-            solver,
-            tolerance if target == 1.0 else 1e-6,
+            solver=solver,
+            tolerance=tolerance if target == 1.0 else 1e-6,
             neighbours=(other_signs, others, own[live]),
         )
         ok &= np.abs(new_speed - speed[live]) <= MAX_MOVE * speed[live]
@@ -234,8 +249,16 @@ def damping_homotopy(rotor, signs, start, solver, tolerance, neighbours):
 
 
 def synchronous_newton(
-    lay, sign, speed, eta, solver, tolerance, max_iterations=50, neighbours=None
-):
+    lay: Layout,
+    sign: np.ndarray | float,
+    speed: np.ndarray,
+    eta: np.ndarray,
+    *,
+    solver: SolverName,
+    tolerance: float,
+    max_iterations: int = 50,
+    neighbours: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Newton's method on (Omega, eta) for G = Delta(sign Omega + j eta, Omega) = 0.
 
     ``sign`` is +1 (forward) or -1 (backward) for each root. ``Delta`` is analytic in
@@ -246,6 +269,27 @@ def synchronous_newton(
     ``neighbours`` (signs, speeds, own), if given, are the roots that each start
     must keep away from, ``own[i]`` being start ``i``'s own place among them (by
     default, the other starts).
+
+    Parameters
+    ----------
+    lay : Layout
+    sign : float or ndarray
+        +1 (forward) or -1 (backward), for all starts or each.
+    speed, eta : ndarray
+        Starts: spin speed ``Omega`` and ``Im omega``, rad/s.
+    solver : {"assembled", "chain"}
+    tolerance : float
+        Relative step that ends the iteration (:func:`rotorbeam.analysis.roots.step_converged`).
+    max_iterations : int
+    neighbours : (ndarray, ndarray, ndarray), optional
+
+    Returns
+    -------
+    speed, eta : ndarray
+        The roots, rad/s.
+    converged : ndarray of bool
+        False where a start did not converge or left its basin (wandered further than
+        three times its reach from its start).
     """
     speed = speed.copy()
     eta = eta.copy()
