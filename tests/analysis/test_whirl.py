@@ -238,3 +238,46 @@ def test_a_root_no_seed_leads_to_is_found_where_the_count_says_it_is():
     found, counted = whirl.counted
     assert found == counted
     assert np.min(np.abs(whirl.backward.frequency - 66882.85)) < 1e-7 * 66882.85
+
+
+def test_whirl_count_sees_two_roots_near_the_bottom_edge(paper_rotor):
+    # Issue 12: at 242848 rad/s the paper rotor's backward roots at -52.6 and -40.5
+    # rad/s lie 4.6 rad/s above the counting rectangle's bottom edge and 12 rad/s
+    # apart; the count's samples there were 55 rad/s apart and it counted 10 of the 11
+    # verified roots. The counts are integers: found must equal counted, exactly.
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", rb.RotorbeamWarning)
+        whirl = rb.whirl_frequencies(paper_rotor, 242848.0, count=4)
+    assert not any("argument principle" in str(w.message) for w in caught)
+    assert whirl.counted == (11, 11)
+
+
+def test_a_seed_that_does_not_converge_is_named_with_the_range(paper_rotor, monkeypatch):
+    # Issue 12: a root search that cannot converge says which root and which range.
+    # Newton's method is made to fail from the first seed (the real refinement
+    # converges from every seed of this rotor): the note names that seed's omega and
+    # the range searched, and the count still closes (the seed's root is recovered
+    # by searching where the argument principle counts it).
+    import rotorbeam.analysis.whirl as whirl_module
+
+    real = whirl_module.refine_whirl
+    failed = []
+
+    def first_seed_fails(lay, spin, seeds, *, solver="assembled"):
+        roots, converged = real(lay, spin, seeds, solver=solver)
+        if not failed:
+            failed.append(seeds[0])
+            converged = converged.copy()
+            converged[0] = False
+        return roots, converged
+
+    monkeypatch.setattr(whirl_module, "refine_whirl", first_seed_fails)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", rb.RotorbeamWarning)
+        whirl = whirl_module.whirl_frequencies(paper_rotor, 1000.0, count=4)
+    notes = [str(w.message) for w in caught if "did not converge" in str(w.message)]
+    assert len(notes) == 1
+    seed = failed[0]
+    assert f"seed(s) omega = {seed.real:.6g}{seed.imag:+.4g}j" in notes[0]
+    assert "|Re omega| <= " in notes[0]
+    assert whirl.counted[0] == whirl.counted[1]

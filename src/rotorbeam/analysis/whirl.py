@@ -26,6 +26,7 @@ import numpy as np
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.characteristic import characteristic
 from rotorbeam.analysis.roots import newton_log, winding_number
+from rotorbeam.analysis.search import wavenumber
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, plain
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
@@ -237,17 +238,16 @@ def _log_delta(lay: Layout, spin: float, solver: SolverName):
     return log_function
 
 
-def _fe_seeds(rotor: Rotor, spin: float, top: float, coarse, coarse_roots) -> np.ndarray:
+def _fe_seeds(lay: Layout, spin: float, top: float, coarse, coarse_roots) -> np.ndarray:
     """Finite-element whirl roots ``omega`` up to ``|Re omega| <= top``: those of the
     coarse model when its elements are already short enough, else a finer model's."""
-    from rotorbeam.analysis.critical import _wavenumber
     from rotorbeam.fem import fe_model, whirl_eigenvalues
 
-    longest = WHIRL_ELEMENT_WAVENUMBER / max(_wavenumber(rotor, top), 1e-12)
+    longest = WHIRL_ELEMENT_WAVENUMBER / max(wavenumber(lay, top), 1e-12)
     covered = np.abs(coarse_roots).max(initial=0.0) >= 2.3 * top
     if np.diff(coarse.x).max() <= longest and covered:
         return coarse_roots
-    model = fe_model(rotor, elements_per_field=2, max_element_length=longest)
+    model = fe_model(lay, elements_per_field=2, max_element_length=longest)
     return _both_mirrors(whirl_eigenvalues(model, spin, up_to=2.3 * top).omega)
 
 
@@ -356,7 +356,7 @@ def whirl_frequencies(
         per_field = 4 if len(rotor.segments) < 30 else 1
     else:
         per_field = 4 if lay.n_fields < 12 else 2 if lay.n_fields < 30 else 1
-    coarse = fe_model(rotor, elements_per_field=per_field, max_element_length=rotor.length / 60)
+    coarse = fe_model(lay, elements_per_field=per_field, max_element_length=rotor.length / 60)
     # (Anisotropic supports: each mode once, so the count-th of each direction lies
     # below the 2 count-th mode.)
     wanted = count if lay.isotropic else 2 * count
@@ -377,7 +377,7 @@ def whirl_frequencies(
     # Anisotropic supports: the modes split between the directions only once they are
     # classified, so the region grows until it holds count of each (or 4 tries).
     for _ in range(1 if lay.isotropic else 4):
-        seeds = _fe_seeds(rotor, spin, 1.5 * top, coarse, rough[np.isfinite(rough)])
+        seeds = _fe_seeds(lay, spin, 1.5 * top, coarse, rough[np.isfinite(rough)])
         # The region of interest: whirl up to 1.6 top and damping up to Im omega = 1.6 top.
         seeds = seeds[np.isfinite(seeds) & (np.abs(seeds.real) <= 1.6 * top)]
         seeds = seeds[seeds.imag <= 1.6 * top]
@@ -387,9 +387,11 @@ def whirl_frequencies(
             break
         top *= 1.5
     if not converged.all():
+        failed = ", ".join(f"{w.real:.6g}{w.imag:+.4g}j" for w in seeds[~converged])
         notes.append(
             f"whirl at {spin:.6g} rad/s: Newton's method did not converge from "
-            f"{int((~converged).sum())} finite-element seed(s); their neighbourhoods are "
+            f"{int((~converged).sum())} finite-element seed(s) omega = {failed} rad/s "
+            f"(searched: |Re omega| <= {1.6 * top:.6g} rad/s); their neighbourhoods are "
             "searched if the root count says a root is missing"
         )
     sets, shares = _lowest(found, shares, count)
@@ -533,13 +535,14 @@ def _inside(roots: np.ndarray, low: complex, high: complex) -> np.ndarray:
 
 
 def _winding(lay, spin, roots, low, high, solver) -> tuple[int, bool]:
-    """The argument principle on a rectangle, its boundary sampled finer than the
-    distance from any known root to its sides (so that the phase cannot turn by a whole
-    2 pi unseen between two samples)."""
-    gap = _distance_to_boundary(roots, low, high)
-    perimeter = 2 * ((high - low).real + (high - low).imag)
-    points = int(min(MAX_BOUNDARY_POINTS, max(400, 4 * perimeter / max(gap, 1e-12))))
-    return winding_number(_log_delta(lay, spin, solver), (low, high), points=points)
+    """The argument principle on a rectangle (:func:`rotorbeam.analysis.roots.winding_number`).
+
+    Its sampling follows the phase and ``|Delta'/Delta|`` of ``Delta`` alone, not the
+    roots found (``roots`` is unused by the count): a count that used them would share
+    the search's blind spots.
+    """
+    del roots
+    return winding_number(_log_delta(lay, spin, solver), (low, high))
 
 
 #: Deepest halving of the counting rectangle when a root is searched for.
@@ -589,26 +592,6 @@ def _recover(lay, spin, roots, region, solver) -> np.ndarray:
                 nxt += [(low, complex(high.real, middle)), (complex(low.real, middle), high)]
         parts = nxt
     return _distinct(np.array(found, dtype=complex))
-
-
-#: Most samples of the argument principle's first pass along the rectangle.
-MAX_BOUNDARY_POINTS = 20000
-
-
-def _distance_to_boundary(roots: np.ndarray, low: complex, high: complex) -> float:
-    """Shortest distance from any of ``roots`` to the rectangle's sides and top, rad/s.
-
-    The bottom edge runs just below the real axis on purpose (undamped roots sit on
-    it); one root near an edge turns the phase by at most pi there, which the
-    adaptive refinement sees. It takes several roots close to a side to turn it by a
-    whole 2 pi between two samples, and those lie near the ends of the whirl range.
-    """
-    if roots.size == 0:
-        return np.inf
-    x, y = roots.real, roots.imag
-    sides = np.minimum(np.abs(x - low.real), np.abs(x - high.real))
-    top = np.abs(y - high.imag)
-    return float(np.minimum(sides, top).min())
 
 
 def _classify(lay: Layout, spin: float, roots: np.ndarray):
