@@ -468,7 +468,7 @@ def stress_table(data: ReportData) -> Table:
 _DISPLAY = {"m p-p": (1e6, "µm p-p"), "kg m": (1e6, "g mm")}
 
 
-def _shown(value: float | None, unit: str) -> tuple[float | None, str]:
+def _in_standard_units(value: float | None, unit: str) -> tuple[float | None, str]:
     factor, shown = _DISPLAY.get(unit, (1.0, unit))
     return (None if value is None else float(value) * factor), shown
 
@@ -519,8 +519,8 @@ def assessment_tables(data: ReportData) -> list[Table]:
     for mode in assessment.modes:
         body = []
         for c in mode.checks:
-            value, unit = _shown(c.value, c.unit)
-            limit, _ = _shown(c.limit, c.unit)
+            value, unit = _in_standard_units(c.value, c.unit)
+            limit, _ = _in_standard_units(c.limit, c.unit)
             body.append((c.number, c.name, value, limit, unit, c.clause, c.status, c.note))
         out.append(
             Table(
