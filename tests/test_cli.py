@@ -445,3 +445,17 @@ def test_timeout_must_be_a_number_of_seconds(capsys):
 def test_timeout_zero_means_no_limit(capsys):
     status, out, _ = run(capsys, "show", MODEL, "--timeout", "0")
     assert status == 0 and out
+
+
+def test_show_prints_the_machine_table(capsys):
+    status, out, _ = run(capsys, "show", str(EXAMPLES / "compressor_6stage.toml"))
+    assert status == 0
+    section = out[out.index("machine (for the API 684 / 617 checks)") : out.index("stations")]
+    machine = rb.load_model(EXAMPLES / "compressor_6stage.toml").machine
+    assert f"kind: {machine.kind}" in section
+    # 11500 rpm as the file gives it, with its value in rad/s (2 pi / 60 rad/s per rpm).
+    assert f"MCS: {machine.mcs:.6g} rad/s ({machine.mcs * 60 / (2 * math.pi):.6g} rpm)" in section
+    assert section.count("gas seal") == 2 and "diametral [um]" in section
+    assert [line.split()[0] for line in section.splitlines() if "centrifugal-compressor" in line][
+        1:
+    ] == [str(i) for i in range(1, len(machine.stages) + 1)]

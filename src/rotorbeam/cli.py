@@ -138,6 +138,44 @@ class _Line:
 # --- show -------------------------------------------------------------------
 
 
+def _machine_section(machine) -> list[str]:
+    """The ``[machine]`` table as read: speeds, probes, clearances, stages, loads."""
+    speeds = [("minimum operating speed", machine.min_speed), ("MCS", machine.mcs)]
+    if machine.trip is not None:
+        speeds.append(("trip speed", machine.trip))
+    lines = [f"  kind: {machine.kind}"]
+    lines += [f"  {name}: {value:.6g} rad/s ({value / RPM:.6g} rpm)" for name, value in speeds]
+    if machine.probes:
+        lines.append("  probes [m]: " + ", ".join(f"{x:g}" for x in machine.probes))
+    if machine.journal_loads:
+        loads = ", ".join(f"B{i}: {w:g}" for i, w in enumerate(machine.journal_loads, 1))
+        lines.append(f"  journal loads [N]: {loads}")
+    else:
+        lines.append("  journal loads: from the rotor's weight (a static solution)")
+    if machine.clearances:
+        rows = [
+            [i, c.x, c.diametral * 1e6, c.name or "-"] for i, c in enumerate(machine.clearances, 1)
+        ]
+        table = _table(["clearance", "x [m]", "diametral [um]", "name"], rows)
+        lines += ["  " + line for line in table.splitlines()]
+    if machine.stages:
+        rows = [
+            [
+                i,
+                st.x,
+                st.power,
+                st.diameter,
+                st.height,
+                st.density_ratio,
+                machine.stage_kind(st),
+            ]
+            for i, st in enumerate(machine.stages, 1)
+        ]
+        headers = ["stage", "x [m]", "power [W]", "D [m]", "H [m]", "rho_d/rho_s", "kind"]
+        lines += ["  " + line for line in _table(headers, rows).splitlines()]
+    return lines
+
+
 def _cmd_show(args: argparse.Namespace) -> None:
     from rotorbeam.io import read_model
     from rotorbeam.layout import layout
@@ -199,6 +237,11 @@ def _cmd_show(args: argparse.Namespace) -> None:
     print("bearings")
     for line in _bearings_section(rotor):
         print(line)
+    if rotor.machine is not None:
+        print()
+        print("machine (for the API 684 / 617 checks)")
+        for line in _machine_section(rotor.machine):
+            print(line)
     print()
     print("stations (as the solver sees them)")
     rows = []
