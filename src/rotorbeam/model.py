@@ -806,6 +806,13 @@ class Rotor:
         """True if every bearing is isotropic (see :attr:`Bearing.isotropic`)."""
         return all(b.isotropic for b in self.bearings)
 
+    def _repr_html_(self) -> str:
+        """What a notebook shows: the rotor drawn to scale and its tables
+        (:func:`rotorbeam.notebook.rotor_html`; matplotlib is imported only here)."""
+        from rotorbeam.notebook import rotor_html
+
+        return rotor_html(self)
+
     def with_options(
         self,
         *,

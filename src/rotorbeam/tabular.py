@@ -33,7 +33,7 @@ import numpy as np
 
 from rotorbeam.errors import RotorbeamError
 
-__all__ = ["DataSpec", "Tabular", "Variable", "listing"]
+__all__ = ["DataSpec", "Tabular", "Variable", "grid_parts", "listing"]
 
 #: Suffixes :meth:`Tabular.save` writes.
 SAVE_SUFFIXES = (".csv", ".nc")
@@ -117,6 +117,16 @@ def _require(name: str) -> ModuleType:
 
 def _grid_text(spec: DataSpec) -> str:
     """``speed: 41 from 0 to 4000 rad/s, position: 3 (x from 0.1 to 0.9 m)``."""
+    return ", ".join(f"{dim}: {size} {extent}".rstrip() for dim, size, extent in grid_parts(spec))
+
+
+def grid_parts(spec: DataSpec) -> list[tuple[str, int, str]]:
+    """Each dimension of the grid, its size and its range in words.
+
+    ``("speed", 41, "from 0 to 4000 rad/s")``, ``("position", 3, "(x from 0.1 to
+    0.9 m)")``, ``("direction", 2, "(forward, backward)")``; the range is empty when
+    there is nothing to say.
+    """
     parts = []
     for dim in spec.dims:
         coord = spec.coords[dim]
@@ -133,23 +143,23 @@ def _grid_text(spec: DataSpec) -> str:
             name, other = physical[0]
             values = np.asarray(other.values)
             finite = values[np.isfinite(values)]
-            text = f"{dim}: {values.size}"
+            text = ""
             if finite.size:
-                text += f" ({name} from {finite.min():.6g} to {finite.max():.6g} {other.unit})"
-            parts.append(text)
+                text = f"({name} from {finite.min():.6g} to {finite.max():.6g} {other.unit})"
+            parts.append((dim, values.size, text))
             continue
         values = np.asarray(coord.values)
-        text = f"{dim}: {values.size}"
+        text = ""
         if values.size and values.dtype.kind in "fiu":
             finite = values[np.isfinite(values)] if values.dtype.kind == "f" else values
             if finite.size:
                 low, high = float(finite.min()), float(finite.max())
                 unit = f" {coord.unit}" if coord.unit not in ("", "1") else ""
-                text += f" from {low:.6g} to {high:.6g}{unit}"
+                text = f"from {low:.6g} to {high:.6g}{unit}"
         elif values.size:
-            text += " (" + ", ".join(dict.fromkeys(str(v) for v in values.ravel()[:4])) + ")"
-        parts.append(text)
-    return ", ".join(parts)
+            text = "(" + ", ".join(dict.fromkeys(str(v) for v in values.ravel()[:4])) + ")"
+        parts.append((dim, values.size, text))
+    return parts
 
 
 def _on_grid(values: np.ndarray, var_dims: tuple[str, ...], dims: tuple[str, ...]) -> np.ndarray:
@@ -182,6 +192,12 @@ class Tabular:
         if warnings:
             text += f"; {len(warnings)} warning(s)"
         return text + ">"
+
+    def _repr_html_(self) -> str:
+        """What a notebook shows: the headline numbers as HTML (:mod:`rotorbeam.notebook`)."""
+        from rotorbeam.notebook import result_html
+
+        return result_html(self)
 
     # --- pandas ----------------------------------------------------------------
 
