@@ -12,8 +12,11 @@ from __future__ import annotations
 
 import ast
 import dataclasses
+import html
+import json
 import math
 import re
+import shutil
 import subprocess
 import sys
 from html.parser import HTMLParser
@@ -313,6 +316,34 @@ def test_results_show_their_grid_and_headline_numbers(results):
     assert shown(whirl.backward.frequency[0]) in cells[3]
 
 
+def test_every_kind_of_result_displays(paper_rotor):
+    """The other result types: the page parses, names the type, stays small, and its
+    headline table says what the repr says."""
+    others = [
+        rb.resonance_peaks(paper_rotor, at=0.2, count=2),
+        rb.critical_mode_shapes(paper_rotor, count=1, resolution=20)[0],
+        rb.critical_speed_map(paper_rotor, np.logspace(6.0, 9.0, 3), count=1),
+        rb.characteristic(paper_rotor, np.array([100.0 + 1j, 200.0]), np.array([0.0, 10.0])),
+        rb.separation_margins(
+            np.array([300.0, 900.0]), np.array([8.0, np.nan]), min_speed=400.0, mcs=800.0
+        ),
+    ]
+    for result in others:
+        text = result._repr_html_()
+        page = Page(text)
+        name = type(result).__name__
+        assert name in page.texts and len(text) < MAX_RESULT_HTML, name
+        headline = result._data().headline
+        cells = " ".join(c for c in headline_cells(page) if c)
+        # The same words and numbers as the repr, only laid out as rows.
+        assert sorted(cells.replace(",", " ").split()) == sorted(
+            headline.replace(",", " ").replace(";", " ").replace(" = ", " ").split()
+        ), name
+    peaks = others[0]
+    cells = headline_cells(Page(peaks._repr_html_()))
+    assert cells[:2] == ["peaks at", f"{shown(peaks.speed[0])}, {shown(peaks.speed[1])} rad/s"]
+
+
 def test_result_html_does_not_grow_with_the_grid(paper_rotor, results):
     """No array is shown whole: 2001 speeds display like 11 (only the numbers differ)."""
     small = results["response"]._repr_html_()
@@ -421,3 +452,63 @@ def test_the_notebook_doc_runs_and_its_outputs_hold(tmp_path, monkeypatch):
     for name in ("critical", "response", "frame", "figure"):
         assert name in namespace
     assert namespace["figure"].axes
+
+
+# --- in a browser ----------------------------------------------------------------------
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+
+#: Measures the drawings and the style around them once the page has loaded.
+PROBE = """
+<p id="outside">outside the drawings</p>
+<script>
+window.addEventListener("load", function () {
+  var out = Array.prototype.map.call(document.querySelectorAll("svg"), function (svg) {
+    var box = svg.getBoundingClientRect();
+    var path = svg.querySelector("path");
+    return {width: box.width, height: box.height, join: getComputedStyle(path).strokeLinejoin};
+  });
+  var pre = document.createElement("pre");
+  pre.id = "check";
+  pre.textContent = JSON.stringify(
+    {svgs: out, outside: getComputedStyle(document.getElementById("outside")).strokeLinejoin});
+  document.body.appendChild(pre);
+});
+</script>
+"""
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="no headless browser (Debian's chromium)")
+def test_two_rotors_render_on_one_page_without_restyling_it(tmp_path, small_rotor):
+    """As a notebook page holds them: two drawings of a sensible size, each with its
+    own line joins, and nothing outside them restyled."""
+    paper = rb.load_model(EXAMPLES / "kandouci2024_units.toml")
+    body = paper._repr_html_() + small_rotor._repr_html_()
+    page = tmp_path / "page.html"
+    page.write_text(f"<!DOCTYPE html><html><body>{body}{PROBE}</body></html>", encoding="utf-8")
+    command = [
+        CHROMIUM,
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--no-first-run",
+        "--host-resolver-rules=MAP * ~NOTFOUND",
+        "--proxy-server=127.0.0.1:9",
+        f"--user-data-dir={tmp_path / 'profile'}",
+        "--window-size=1000,2000",
+        "--virtual-time-budget=5000",
+        "--dump-dom",
+        page.as_uri(),
+    ]
+    done = subprocess.run(command, capture_output=True, text=True, timeout=120, check=False)
+    assert done.returncode == 0, done.stderr[-2000:]
+    found = re.search(r'<pre id="check">(.*?)</pre>', done.stdout, re.S)
+    assert found, done.stdout[-2000:]
+    seen = json.loads(html.unescape(found.group(1)))
+    assert len(seen["svgs"]) == 2
+    for svg in seen["svgs"]:
+        # 100 % of a 1000 px window, capped at 60em (960 px at 16 px); the height
+        # follows the drawing's proportions.
+        assert 600 < svg["width"] <= 1000 and 100 < svg["height"] < svg["width"]
+        assert svg["join"] == "round"  # matplotlib's style sheet, scoped to its drawing
+    assert seen["outside"] == "miter"  # the browser's default: the page is not restyled

@@ -9,8 +9,8 @@ expression of a cell. :meth:`rotorbeam.model.Rotor._repr_html_` and
   disks and bearings, numbered from 1 with SI units in every header (phases in
   degrees, as everywhere a person reads them), and its totals;
 - :func:`result_html`: what a result is, its grid and ranges, a small table of its
-  headline numbers (the same numbers as its ``repr``), its scalar settings and its
-  warnings: never a whole array, so the size does not grow with the grid.
+  headline numbers (the same numbers as its ``repr``), its settings (text, flags
+  and counts) and its warnings: never a whole array, so the size does not grow with the grid.
 
 Every text is HTML-escaped. matplotlib is imported only inside :func:`rotor_html`
 (through :mod:`rotorbeam.plotting`), so ``import rotorbeam`` stays light. Nothing
@@ -37,7 +37,14 @@ if TYPE_CHECKING:  # pragma: no cover
     from rotorbeam.model import Bearing, Rotor
     from rotorbeam.tabular import Tabular
 
-__all__ = ["rotor_html", "result_html", "rotor_svg", "MAX_ROWS", "MAX_STATION_LABELS"]
+__all__ = [
+    "MAX_ROWS",
+    "MAX_STATION_LABELS",
+    "headline_rows",
+    "result_html",
+    "rotor_html",
+    "rotor_svg",
+]
 
 #: Rows of a model table shown in full; a longer table shows its first rows and says
 #: how many more there are (the rotor itself holds them all).
@@ -45,7 +52,7 @@ MAX_ROWS = 50
 #: Stations labelled in the drawing; beyond, the labels would overlap, and the
 #: drawing leaves them out.
 MAX_STATION_LABELS = 60
-#: Scalar settings of a result shown, and the characters of each.
+#: Settings of a result shown (text, flags, counts), and the characters of each.
 MAX_SETTINGS = 12
 MAX_TEXT = 120
 #: Warnings of a result quoted, and the characters of each.
@@ -400,18 +407,20 @@ def headline_rows(headline: str) -> list[tuple[str, str]]:
 
 
 def _settings(attrs: dict[str, object]) -> list[tuple[str, str]]:
-    """The scalar attributes of a result (numbers, text, flags), each clipped."""
+    """The settings of a result that need no unit: text, flags and counts, each clipped.
+
+    Physical scalars (a speed, a position) are left out: a result's attributes do
+    not say their unit, and a number without one is not shown; the title and the
+    headline carry them (``"at 400 rad/s"``).
+    """
     rows = []
     for key, value in attrs.items():
-        if value is None:
-            continue
-        array = np.asarray(value)
-        if array.ndim == 0:
-            text = _shown(array.item())
-        elif array.dtype.kind in "fiu":
-            from rotorbeam.tabular import listing
-
-            text = listing(array, "")
+        if isinstance(value, bool | np.bool_):
+            text = _shown(bool(value))
+        elif isinstance(value, int | np.integer):
+            text = str(int(value))
+        elif isinstance(value, str):
+            text = value
         else:
             continue
         rows.append((key, _clipped(text, MAX_TEXT)))
@@ -434,9 +443,9 @@ def result_html(result: Tabular) -> str:
         One ``<div>``: the type and title; a table of the grid (each dimension, its
         size and range, as the ``repr`` says them); a table of the headline numbers
         (:func:`headline_rows` of the ``repr``'s headline); up to
-        :data:`MAX_SETTINGS` scalar settings; the number of warnings and the first
-        :data:`MAX_WARNINGS` of them. No array is shown whole, so the size is bounded
-        whatever the grid (a few kB).
+        :data:`MAX_SETTINGS` settings (text, flags and counts); the number of
+        warnings and the first :data:`MAX_WARNINGS` of them. No array is shown
+        whole, so the size is bounded whatever the grid (a few kB).
     """
     from rotorbeam.tabular import grid_parts
 
