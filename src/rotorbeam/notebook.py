@@ -156,13 +156,12 @@ def rotor_svg(rotor: Rotor) -> str:
     # An id from the drawing itself: the same rotor gives the same page, two rotors
     # on one page do not share it.
     name = "rotorbeam-" + hashlib.sha1(svg.encode("utf-8")).hexdigest()[:12]
-    svg = re.sub(
-        r'<svg([^>]*?) width="[^"]*" height="[^"]*"',
-        rf'<svg\1 id="{name}" width="100%" style="max-width: 60em; height: auto"',
-        svg,
-        count=1,
+    end = svg.index(">")
+    head = re.sub(r'\s(width|height)="[^"]*"', "", svg[:end])  # the viewBox keeps the shape
+    head = head.replace(
+        "<svg", f'<svg id="{name}" width="100%" style="max-width: 60em; height: auto"', 1
     )
-    return svg.replace("*{", f"#{name} *{{", 1).rstrip()
+    return (head + svg[end:]).replace("*{", f"#{name} *{{", 1).rstrip()
 
 
 def _segment_rows(rotor: Rotor) -> list[tuple[object, ...]]:
