@@ -146,3 +146,19 @@ def test_long_field_gives_finite_characteristic():
         warnings.simplefilter("error")
         delta = rb.characteristic(rotor, [100.0, 100.0 + 1j], [0.0, 0.0])
     assert np.isfinite(delta.value).all() and np.isfinite(delta.log_si).all()
+
+
+def test_rotor_repr_is_one_short_line_with_what_is_on_the_shaft():
+    import rotorbeam as rb
+
+    from conftest import EXAMPLES
+
+    rotor = rb.load_model(EXAMPLES / "compressor_6stage.toml")
+    text = repr(rotor)
+    assert "\n" not in text and len(text) < 250
+    assert text.startswith(f"Rotor({rotor.name!r}: {len(rotor.segments)} segments")
+    assert f"L = {rotor.length:.6g} m" in text and f"{rotor.mass:.6g} kg" in text
+    assert f"{len(rotor.disks)} disks" in text and "2 bearings (isotropic, damped)" in text
+    assert "[machine] centrifugal-compressor" in text
+    bare = rotor.with_options(shaft_gyroscopic=False)
+    assert "shaft gyroscopic moment off" in repr(bare)

@@ -697,7 +697,7 @@ class Analysis:
             object.__setattr__(self, "allowable_stress", stress)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class Rotor:
     """A rotor-bearing system.
 
@@ -836,6 +836,24 @@ class Rotor:
     def isotropic(self) -> bool:
         """True if every bearing is isotropic (see :attr:`Bearing.isotropic`)."""
         return all(b.isotropic for b in self.bearings)
+
+    def __repr__(self) -> str:
+        """One line: the name, the shaft, what is on it (the fields: ``rotor.segments``...)."""
+        kind = "isotropic" if self.isotropic else "anisotropic"
+        parts = [
+            f"{len(self.segments)} segments",
+            f"L = {self.length:.6g} m",
+            f"{self.mass:.6g} kg",
+            f"{len(self.disks)} disks",
+            f"{len(self.bearings)} bearings ({kind}{', damped' if self.damped else ''})",
+            self.beam,
+        ]
+        if not self.shaft_gyroscopic:
+            parts.append("shaft gyroscopic moment off")
+        if self.machine is not None:
+            parts.append(f"[machine] {self.machine.kind}")
+        name = f"{self.name!r}: " if self.name else ""
+        return f"Rotor({name}{', '.join(parts)})"
 
     def _repr_html_(self) -> str:
         """What a notebook shows: the rotor drawn to scale and its tables
