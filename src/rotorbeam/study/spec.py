@@ -418,6 +418,8 @@ def _parameter(where: str, table: object, method: str) -> Parameter:
         if not isinstance(raw, list) or not raw:
             raise field_error(f"{where}.values", "must be a non-empty list of numbers", value=raw)
         values = tuple(_number(f"{where}.values[{i}]", v) for i, v in enumerate(raw, start=1))
+        if len(set(values)) != len(values):
+            raise field_error(f"{where}.values", "a value is given twice", value=list(values))
         if "distribution" in table:
             raise field_error(f"{where}.distribution", "a grid study takes values only")
     else:

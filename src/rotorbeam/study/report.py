@@ -1,0 +1,313 @@
+"""The study report: ``OUTDIR/index.html``, static and self-contained, PNG figures beside it.
+
+What it shows, from the stored results (no analysis is run here):
+
+* the study: model, sampling, samples finished / failed / pending, the engine;
+* the parameters, with their fields, units and values or distributions;
+* critical speeds against each parameter (one parameter: curves; a grid over two:
+  maps of each forward critical speed, like the critical speed map; otherwise
+  scatter plots), and the peak response and max stress likewise;
+* for random studies (random, lhs, sobol): percentiles (5-95 % and 25-75 % bands,
+  median) and histograms of every output;
+* the samples that failed (with the message) and those failing an API 684 check;
+* the sensitivity of each output to each parameter: Spearman's rank correlation
+  (:mod:`rotorbeam.study.sensitivity`; Sobol' indices are not computed);
+* links to the data files (``results.csv``, ``results.nc``, ``parts/``).
+"""
+
+from __future__ import annotations
+
+from html import escape
+from pathlib import Path
+
+import numpy as np
+
+from rotorbeam.study.results import StudyResults
+from rotorbeam.study.sensitivity import (
+    PERCENTILES,
+    output_columns,
+    percentiles,
+    rank_correlation,
+)
+from rotorbeam.study.spec import Study
+
+__all__ = ["write_study_report"]
+
+#: Most rows in the table of failing samples.
+MAX_ROWS = 100
+_CSS = """
+body{font-family:system-ui,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}
+table{border-collapse:collapse;margin:0.6em 0;font-size:0.9em}
+td,th{border:1px solid #ccc;padding:0.2em 0.5em;text-align:left}
+td.num{text-align:right;font-variant-numeric:tabular-nums}
+.fail{color:#b00}
+figure{margin:1em 0}
+img{max-width:100%}
+.note{color:#555;font-size:0.9em}
+"""
+
+
+def _fmt(value: float) -> str:
+    return "-" if not np.isfinite(value) else f"{value:.5g}"
+
+
+def _table(headers: list[str], rows: list[list[object]]) -> str:
+    head = "".join(f"<th>{escape(h)}</th>" for h in headers)
+    body = []
+    for row in rows:
+        cells = []
+        for v in row:
+            if isinstance(v, float | np.floating):
+                cells.append(f'<td class="num">{escape(_fmt(float(v)))}</td>')
+            else:
+                cells.append(f"<td>{escape(str(v))}</td>")
+        body.append("<tr>" + "".join(cells) + "</tr>")
+    return f"<table><tr>{head}</tr>{''.join(body)}</table>"
+
+
+def _figure_file(figure, folder: Path, name: str) -> str:
+    path = folder / "figures" / f"{name}.png"
+    figure.savefig(path)
+    return f'<figure><img src="figures/{name}.png" alt="{escape(name)}"></figure>'
+
+
+def _panels(count: int, height: float):
+    """A figure of ``count`` panels in two columns (no pyplot: nothing global)."""
+    from matplotlib.figure import Figure
+
+    rows = (count + 1) // 2
+    figure = Figure(figsize=(7.5, height * rows), layout="constrained")
+    axes = figure.subplots(rows, 2 if count > 1 else 1, squeeze=False).ravel()
+    for ax in axes[count:]:
+        ax.set_visible(False)
+    return figure, list(axes[:count])
+
+
+def _log_axis(values: np.ndarray) -> bool:
+    values = values[np.isfinite(values)]
+    return bool(values.size and values.min() > 0 and values.max() / values.min() > 20)
+
+
+def _edges(centres: np.ndarray) -> np.ndarray:
+    """Cell edges around sorted grid values (midpoints; geometric on a log axis)."""
+    c = np.sort(np.asarray(centres, float))
+    if c.size == 1:
+        return np.array([c[0] * 0.9, c[0] * 1.1]) if c[0] else np.array([-0.5, 0.5])
+    if _log_axis(c):
+        inner = np.sqrt(c[1:] * c[:-1])
+        return np.concatenate([[c[0] ** 2 / inner[0]], inner, [c[-1] ** 2 / inner[-1]]])
+    inner = 0.5 * (c[1:] + c[:-1])
+    return np.concatenate([[2 * c[0] - inner[0]], inner, [2 * c[-1] - inner[-1]]])
+
+
+def _curves(study: Study, results: StudyResults, columns, folder: Path) -> str:
+    """Each output against each parameter (scatter; sorted lines for a 1-parameter grid)."""
+    d = len(study.parameters)
+    ok = results.ok
+    line = study.sampling.method == "grid" and d == 1
+    parts = []
+    for j, parameter in enumerate(study.parameters):
+        x = results.values[:, j]
+        figure, axes = _panels(len(columns), 2.6)
+        order = np.argsort(x, kind="stable")
+        for ax, (label, unit, y) in zip(axes, columns, strict=True):
+            keep = ok & np.isfinite(y)
+            if line:
+                o = order[keep[order]]
+                ax.plot(x[o], y[o], "o-", markersize=3)
+            else:
+                ax.plot(x[keep], y[keep], ".", markersize=3, alpha=0.7)
+            ax.set_xlabel(f"{parameter.name} [{parameter.unit}]")
+            ax.set_ylabel(f"{label} [{unit}]")
+            if _log_axis(x):
+                ax.set_xscale("log")
+            if _log_axis(y) and unit in ("m", "Pa"):
+                ax.set_yscale("log")
+        figure.suptitle(f"outputs against {parameter.name}")
+        parts.append(_figure_file(figure, folder, f"against_{parameter.name}"))
+    return "\n".join(parts)
+
+
+def _maps(study: Study, results: StudyResults, columns, folder: Path) -> str:
+    """A grid over two parameters: a map of each output over the two."""
+    p, q = study.parameters
+    nx, ny = len(p.values), len(q.values)
+    ix, iy = np.argsort(p.values), np.argsort(q.values)
+    x, y = np.array(p.values)[ix], np.array(q.values)[iy]
+    figure, axes = _panels(len(columns), 2.8)
+    from matplotlib.colors import LogNorm
+
+    for ax, (label, unit, values) in zip(axes, columns, strict=True):
+        z = np.where(results.ok, values, np.nan).reshape(nx, ny).T[np.ix_(iy, ix)]
+        norm = LogNorm() if unit in ("m", "Pa") and _log_axis(z.ravel()) else None
+        mesh = ax.pcolormesh(
+            _edges(x), _edges(y), np.ma.masked_invalid(z), shading="flat", norm=norm
+        )
+        figure.colorbar(mesh, ax=ax, label=f"{label} [{unit}]")
+        ax.set_xlabel(f"{p.name} [{p.unit}]")
+        ax.set_ylabel(f"{q.name} [{q.unit}]")
+        if _log_axis(x):
+            ax.set_xscale("log")
+        if _log_axis(y):
+            ax.set_yscale("log")
+    figure.suptitle(f"map over {p.name} and {q.name} (grid points; blank: failed)")
+    return _figure_file(figure, folder, "map")
+
+
+def _spread(results: StudyResults, columns, folder: Path) -> tuple[str, str]:
+    """Percentile bands and histograms of every output (random studies)."""
+    ok = results.ok
+    figure, axes = _panels(len(columns), 2.4)
+    rows = []
+    for ax, (label, unit, values) in zip(axes, columns, strict=True):
+        v = values[ok & np.isfinite(values)]
+        pct = percentiles(v)
+        rows.append([f"{label} [{unit}]", int(v.size), *map(float, pct)])
+        if v.size:
+            ax.hist(v, bins=min(40, max(5, v.size // 5)), color="#8aa", edgecolor="white")
+            ax.axvspan(pct[0], pct[4], color="C0", alpha=0.12, label="5-95 %")
+            ax.axvspan(pct[1], pct[3], color="C0", alpha=0.25, label="25-75 %")
+            ax.axvline(pct[2], color="C3", label="median")
+        ax.set_xlabel(f"{label} [{unit}]")
+        ax.set_ylabel("samples")
+    if axes:
+        axes[0].legend()
+    figure.suptitle("spread of the outputs: histograms with percentile bands")
+    headers = ["output", "samples"] + [f"P{p:g}" for p in PERCENTILES]
+    return _figure_file(figure, folder, "spread"), _table(headers, rows)
+
+
+def _sensitivity(study: Study, results: StudyResults, columns) -> str:
+    ok = results.ok
+    rows = []
+    for label, unit, values in columns:
+        y = np.where(ok, values, np.nan)
+        rows.append(
+            [f"{label} [{unit}]"]
+            + [rank_correlation(results.values[:, j], y) for j in range(len(study.parameters))]
+        )
+    return _table(["output"] + [p.name for p in study.parameters], rows)
+
+
+def _failing(results: StudyResults, names) -> str:
+    status = results.text["status"]
+    api = results.text["api684_status"]
+    rows = []
+    for i in range(results.n_samples):
+        why = ""
+        if status[i] == "failed":
+            why = results.text["message"][i]
+        elif api[i] == "fail":
+            why = "API 684: " + results.text["api684_failures"][i]
+        if why:
+            values = ", ".join(
+                f"{n} = {v:.6g}" for n, v in zip(names, results.values[i], strict=True)
+            )
+            rows.append(
+                [i + 1, status[i] if status[i] == "failed" else "fails a margin", values, why]
+            )
+    if not rows:
+        return "<p>None: every finished sample ran and met the API 684 checks it had data for.</p>"
+    note = ""
+    if len(rows) > MAX_ROWS:
+        note = f'<p class="note">The first {MAX_ROWS} of {len(rows)}; all are in results.csv.</p>'
+    return _table(["sample", "what", "parameters", "why"], rows[:MAX_ROWS]) + note
+
+
+def _parameters(study: Study) -> str:
+    rows = []
+    for p in study.parameters:
+        if p.values is not None:
+            what = ", ".join(f"{v:g}" for v in p.values)
+        else:
+            d = p.distribution
+            what = f"{d.kind}: " + ", ".join(f"{k} = {v:g}" for k, v in d.values)
+        rows.append([p.name, ", ".join(p.paths), p.unit, what])
+    return _table(["name", "sets", "unit", "values / distribution"], rows)
+
+
+def write_study_report(study: Study, run, folder: str | Path) -> Path:
+    """Write the study report.
+
+    Parameters
+    ----------
+    study : Study
+    run : StudyRun
+        From :func:`rotorbeam.study.run_study`.
+    folder : str or Path
+        The study's output folder: ``index.html`` and ``figures/*.png`` go there.
+
+    Returns
+    -------
+    Path
+        The ``index.html`` written.
+    """
+    import matplotlib
+
+    from rotorbeam.plotting import STYLE
+
+    folder = Path(folder)
+    (folder / "figures").mkdir(parents=True, exist_ok=True)
+    results: StudyResults = run.results
+    columns = [c for c in output_columns(results) if "log dec" not in c[0]]
+    status = results.text["status"]
+    counts = {s: status.count(s) for s in ("ok", "failed", "pending")}
+    engine = run.engine
+    where = f"{engine.kind}, {engine.workers} worker(s)" + (
+        f", scheduler {engine.scheduler}" if engine.scheduler else ""
+    )
+    sections = [
+        f"<h1>Design study: {escape(study.source.name)}</h1>",
+        _table(
+            ["", ""],
+            [
+                ["study file", str(study.source)],
+                ["model file", str(study.model_path)],
+                ["sampling", f"{study.sampling.method}, seed {study.sampling.seed}"],
+                [
+                    "samples",
+                    f"{results.n_samples}: {counts['ok']} ok, {counts['failed']} failed, "
+                    f"{counts['pending']} pending",
+                ],
+                ["engine", where],
+                ["this run", f"{run.seconds:.1f} s ({run.resumed} samples resumed from disk)"],
+            ],
+        ),
+        "<h2>Parameters</h2>",
+        _parameters(study),
+        '<p class="note">Outputs (docs/studies.md): forward and backward critical speeds '
+        "(damped, with log decrements, for damped bearings), the largest resonance peak of the "
+        "unbalance response and its speed (rotorbeam.resonance_peaks at the first disk unless "
+        "[outputs] at is given), the largest reduced stress amplitude along the shaft at those "
+        "peaks, and API 684 checks where the model has a [machine] table. SI units.</p>",
+    ]
+    with matplotlib.rc_context(STYLE):
+        if columns and counts["ok"]:
+            sections.append("<h2>Outputs against the parameters</h2>")
+            d = len(study.parameters)
+            if study.sampling.method == "grid" and d == 2:
+                sections.append(_maps(study, results, columns, folder))
+            sections.append(_curves(study, results, columns, folder))
+            if study.sampling.method != "grid":
+                figure, table = _spread(results, columns, folder)
+                sections += ["<h2>Spread of the outputs</h2>", table, figure]
+    sections += ["<h2>Samples that failed or fail a margin</h2>", _failing(results, study.names)]
+    if columns and counts["ok"]:
+        sections += [
+            "<h2>Sensitivity</h2>",
+            '<p class="note">Spearman rank correlation of each output with each parameter '
+            "(+1: rises monotonically with it, -1: falls, 0: no monotone trend), over the samples "
+            "that ran. Sobol' indices are not computed (they need Saltelli's paired samples).</p>",
+            _sensitivity(study, results, columns),
+        ]
+    files = ["results.csv", "results.nc", "study.json", "parts/"]
+    links = " ".join(f'<a href="{f}">{f}</a>' for f in files if (folder / f.rstrip("/")).exists())
+    sections.append(f"<h2>Data</h2><p>{links}</p>")
+    page = (
+        '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
+        f"<title>rotorbeam study: {escape(study.source.name)}</title>"
+        f"<style>{_CSS}</style></head><body>\n" + "\n".join(sections) + "\n</body></html>\n"
+    )
+    path = folder / "index.html"
+    path.write_text(page, encoding="utf-8")
+    return path
