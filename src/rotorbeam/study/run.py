@@ -51,6 +51,8 @@ __all__ = ["ASSEMBLE_EVERY", "Engine", "StudyRun", "batches", "run_batch", "run_
 
 #: Seconds between two assemblies of results.csv / results.nc during a run.
 ASSEMBLE_EVERY = 30.0
+#: Seconds to wait for a Dask scheduler to answer.
+CONNECT_TIMEOUT = 30.0
 #: Most samples in one automatic batch.
 MAX_BATCH = 32
 #: Automatic batches per worker (several, so that the workers finish together).
@@ -207,7 +209,7 @@ def _run_dask(study, remaining, values, scheduler, sink) -> int:
             "rotorbeam[distributed] (pip install 'rotorbeam[distributed]')"
         ) from None
     try:
-        client = Client(scheduler, timeout=30, set_as_default=False)
+        client = Client(scheduler, timeout=CONNECT_TIMEOUT, set_as_default=False)
     except (OSError, TimeoutError) as error:
         raise RotorbeamError(
             f"--scheduler {scheduler}: cannot reach the Dask scheduler ({error})"
@@ -230,7 +232,7 @@ def _run_dask(study, remaining, values, scheduler, sink) -> int:
             for batch in todo
         ]
         try:
-            for future in as_completed(futures):
+            for future in as_completed(futures, loop=client.loop):
                 records = future.result()
                 done += len(records)
                 sink.take(records, done)
