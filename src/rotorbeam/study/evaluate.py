@@ -121,11 +121,15 @@ def _analyse(study: Study, values, notes: list[str]) -> dict[str, Any]:
     peak_speeds = np.zeros(0)
     if out.peak_response or out.max_stress:
         record.update(peak_response=None, peak_speed=None)
+        found = np.asarray(critical.forward, dtype=float)
+        found = found[np.isfinite(found)]
         if not rotor.damped:
             notes.append("undamped: the response peaks are infinite (no peak response)")
+        elif found.size == 0:
+            notes.append("no forward critical speed found to set the peak search's sweep")
         else:
             at = out.at if out.at is not None else (rotor.disks[0].x if rotor.disks else 0.0)
-            top = REACH * float(np.nanmax(critical.forward))
+            top = REACH * float(found.max())
             peaks = resonance_peaks(
                 rotor, at=at, speeds=np.linspace(0.0, top, out.peak_points), count=n
             )

@@ -75,6 +75,25 @@ DISTRIBUTIONS = {
 #: out: a field with a sign rule (a stiffness, a mass, a diameter) then refuses it.
 FAR = 1e6
 _TOP = {"model", "parameters", "sampling", "outputs"}
+#: Names of outputs and dimensions, which a parameter cannot take.
+RESERVED = {
+    "sample",
+    "mode",
+    "direction",
+    "critical_speed",
+    "log_dec",
+    "peak_response",
+    "peak_speed",
+    "max_stress",
+    "max_stress_speed",
+    "margin_surplus",
+    "status",
+    "message",
+    "notes",
+    "method",
+    "api684_status",
+    "api684_failures",
+}
 _PARAMETER = {"name", "set", "values", "distribution"}
 _SAMPLING = {"method", "samples", "seed", "batch"}
 _OUTPUTS = {
@@ -588,6 +607,11 @@ def parse_study(data: dict[str, Any], *, source: Path, raw: bytes = b"") -> Stud
         for i, entry in enumerate(entries, start=1)
     )
     names = [p.name for p in parameters]
+    for i, name in enumerate(names, start=1):
+        if name in RESERVED:
+            raise field_error(
+                f"parameters[{i}].name", "is the name of an output or dimension", value=name
+            )
     for i, name in enumerate(names, start=1):
         if names.index(name) != i - 1:
             raise field_error(f"parameters[{i}].name", "used twice", value=name)
