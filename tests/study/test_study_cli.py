@@ -74,3 +74,17 @@ def test_scheduler_without_a_cluster_is_a_clear_error(tmp_path, capsys, monkeypa
     )
     err = capsys.readouterr().err
     assert status == 2 and "--scheduler tcp://127.0.0.1:9" in err
+
+
+def test_without_dask_the_error_names_the_extra_and_nothing_is_written(
+    tmp_path, capsys, monkeypatch
+):
+    import sys
+
+    monkeypatch.setitem(sys.modules, "distributed", None)  # import distributed fails
+    body = '[[parameters]]\nname = "k"\nset = ["bearings[*].k"]\nvalues = [1e8]\n'
+    out = tmp_path / "o"
+    status = main(["study", str(write_study(tmp_path, body)), "-o", str(out), "--scheduler", "x"])
+    err = capsys.readouterr().err
+    assert status == 2 and "rotorbeam[distributed]" in err
+    assert not out.exists()

@@ -200,7 +200,8 @@ def _run_local(study, todo, values, workers, sink) -> None:
             raise
 
 
-def _run_dask(study, remaining, values, scheduler, sink) -> int:
+def _distributed(scheduler: str):
+    """Dask's ``Client`` and ``as_completed`` (the extra rotorbeam[distributed])."""
     try:
         from distributed import Client, as_completed
     except ImportError:
@@ -208,6 +209,11 @@ def _run_dask(study, remaining, values, scheduler, sink) -> int:
             f"--scheduler {scheduler}: running on a Dask cluster needs the extra "
             "rotorbeam[distributed] (pip install 'rotorbeam[distributed]')"
         ) from None
+    return Client, as_completed
+
+
+def _run_dask(study, remaining, values, scheduler, sink) -> int:
+    Client, as_completed = _distributed(scheduler)
     try:
         client = Client(scheduler, timeout=CONNECT_TIMEOUT, set_as_default=False)
     except (OSError, TimeoutError) as error:
@@ -281,10 +287,13 @@ def run_study(
     start = time.perf_counter()
     values = samples(study)
     total = values.shape[0]
+    # Bad options are refused before the folder is made.
+    engine = Engine("local", _workers(workers)) if scheduler is None else None
+    if scheduler is not None:
+        _distributed(str(scheduler))
     store = Store(folder, study, total)
     done = store.done()
     remaining = [i for i in range(total) if i not in done]
-    engine = Engine("local", _workers(workers)) if scheduler is None else None
     with Progress(total, "study samples", stream=sys.stderr, enabled=progress) as bar:
         bar.advance(len(done))
         sink = _Sink(store, values, bar, on_batch, total)

@@ -17,6 +17,7 @@ depend on how the study is run.
 
 from __future__ import annotations
 
+import inspect
 import itertools
 
 import numpy as np
@@ -42,15 +43,21 @@ def sample_count(study: Study) -> int:
     return int(study.sampling.samples or 0)
 
 
+def _generator(engine: type, rng: np.random.Generator) -> dict[str, np.random.Generator]:
+    parameters = inspect.signature(engine).parameters
+    return {"rng": rng} if "rng" in parameters else {"seed": rng}
+
+
 def unit_cube(method: str, n: int, d: int, seed: int) -> np.ndarray:
     """``n`` points in ``[0, 1)^d`` by ``method`` (``random``, ``lhs`` or ``sobol``)."""
     rng = np.random.default_rng(seed)
     if method == "random":
         return rng.random((n, d))
+    # scipy >= 1.15 names the generator ``rng``; older versions ``seed`` (same meaning).
     if method == "lhs":
-        return qmc.LatinHypercube(d, rng=rng).random(n)
+        return qmc.LatinHypercube(d, **_generator(qmc.LatinHypercube, rng)).random(n)
     if method == "sobol":
-        return qmc.Sobol(d, scramble=True, rng=rng).random(n)
+        return qmc.Sobol(d, scramble=True, **_generator(qmc.Sobol, rng)).random(n)
     raise RotorbeamError(f"sampling.method = {method!r}: must be random, lhs or sobol here")
 
 
