@@ -207,7 +207,16 @@ def _failing(results: StudyResults, names) -> str:
                 [i + 1, status[i] if status[i] == "failed" else "fails a margin", values, why]
             )
     if not rows:
-        return "<p>None: every finished sample ran and met the API 684 checks it had data for.</p>"
+        checked = api.count("pass") + api.count("fail")
+        if checked:
+            return (
+                f"<p>None: every finished sample ran, and the {checked} checked against "
+                "API 684 pass.</p>"
+            )
+        return (
+            "<p>None: every finished sample ran. No margin was checked ([outputs] api684 is off, "
+            "or the model file has no [machine] table).</p>"
+        )
     note = ""
     if len(rows) > MAX_ROWS:
         note = f'<p class="note">The first {MAX_ROWS} of {len(rows)}; all are in results.csv.</p>'
@@ -292,6 +301,13 @@ def write_study_report(study: Study, run, folder: str | Path) -> Path:
                 figure, table = _spread(results, columns, folder)
                 sections += ["<h2>Spread of the outputs</h2>", table, figure]
     sections += ["<h2>Samples that failed or fail a margin</h2>", _failing(results, study.names)]
+    noted = sum(1 for n in results.text["notes"] if n)
+    if noted:
+        sections.append(
+            f'<p class="note">{noted} of {results.n_samples} samples carry notes from the analyses '
+            "(a critical speed left out, no peak of an undamped variant, ...): see the notes "
+            "column of results.csv. A missing number counts as no sample in the tables.</p>"
+        )
     if columns and counts["ok"]:
         sections += [
             "<h2>Sensitivity</h2>",
