@@ -121,7 +121,7 @@ critical_speeds = 1
 peak_response = false
 """
     study = load_study(write_study(tmp_path, body, model=UNDAMPED))
-    run = run_study(study, tmp_path / "out", workers=2)
+    run = run_study(study, tmp_path / "out", workers=1)
     status = run.results.text["status"]
     assert status == ("ok", "ok", "ok", "failed")
     assert "two or more axial positions" in run.results.text["message"][3]
