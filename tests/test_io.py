@@ -16,6 +16,9 @@ import rotorbeam as rb
 
 from conftest import EXAMPLES
 
+#: The example model files (examples/study_*.toml are design-study files).
+MODELS = sorted(p for p in EXAMPLES.glob("*.toml") if not p.name.startswith("study_"))
+
 BASE = """
 [model]
 name = "test rotor"
@@ -371,7 +374,7 @@ def test_items_anywhere_and_adding_up():
     assert lay.disks[station] == (0, 1)
 
 
-@pytest.mark.parametrize("path", sorted(EXAMPLES.glob("*.toml")), ids=lambda p: p.name)
+@pytest.mark.parametrize("path", MODELS, ids=lambda p: p.name)
 def test_examples_round_trip(path):
     rotor = rb.load_model(path)
     again = rb.parse_model(tomllib.loads(rb.dump_model(rotor)))
@@ -785,7 +788,7 @@ def test_journal_bearing_example_is_reproducible():
 # --- plausibility: legal values that are almost certainly a unit slip --------------------
 
 
-@pytest.mark.parametrize("path", sorted(EXAMPLES.glob("*.toml")), ids=lambda p: p.name)
+@pytest.mark.parametrize("path", MODELS, ids=lambda p: p.name)
 def test_examples_load_without_warnings(path):
     with warnings.catch_warnings():
         warnings.simplefilter("error")

@@ -71,7 +71,9 @@ def test_campbell_of_the_compressor_does_not_depend_on_the_threads(monkeypatch):
     np.testing.assert_array_equal(two.eigenvalue, one.eigenvalue)
 
 
-@pytest.mark.parametrize("name", sorted(p.name for p in EXAMPLES.glob("*.toml")))
+@pytest.mark.parametrize(
+    "name", sorted(p.name for p in EXAMPLES.glob("*.toml") if not p.name.startswith("study_"))
+)
 def test_every_workload_of_every_example_does_not_depend_on_the_threads(name, monkeypatch):
     rotor = rb.load_model(EXAMPLES / name)
     speeds = np.linspace(1.0, 2000.0, 700)

@@ -30,7 +30,12 @@ from conftest import EXAMPLES
 #: Examples the report cannot build yet: with anisotropic supports its backward
 #: unbalance response raises RotorbeamError (isotropic only). Remove when it can.
 NO_REPORT_YET: set[str] = set()
-NAMES = sorted(p.stem for p in EXAMPLES.glob("*.toml") if p.stem not in NO_REPORT_YET)
+#: (examples/study_*.toml are design-study files, not models.)
+NAMES = sorted(
+    p.stem
+    for p in EXAMPLES.glob("*.toml")
+    if p.stem not in NO_REPORT_YET and not p.stem.startswith("study_")
+)
 #: The journal-bearing example's sweeps start below its bearings' tables (held there,
 #: with a warning that the report shows): the API values the tests recompute warn too.
 pytestmark = pytest.mark.filterwarnings(
