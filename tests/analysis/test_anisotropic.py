@@ -19,7 +19,12 @@ import pytest
 import rotorbeam as rb
 from rotorbeam.solvers import solve
 
-EXAMPLES = sorted((Path(__file__).parents[2] / "examples").glob("*.toml"))
+#: The example models (examples/study_*.toml are design-study files).
+EXAMPLES = sorted(
+    p
+    for p in (Path(__file__).parents[2] / "examples").glob("*.toml")
+    if not p.name.startswith("study_")
+)
 #: Friswell et al. example 5.9.1's spin speed, 4000 rpm, rad/s.
 SPIN_4000_RPM = 4000 * 2 * math.pi / 60
 
