@@ -28,6 +28,9 @@ def test_apply_values_sets_every_item_and_leaves_the_input_alone():
     assert [b["k"] for b in variant["bearings"]] == [3e7, 3e7, 3e7]
     assert [d["mass"] for d in variant["disks"]] == [4.91, 5.5, 4.85]
     assert DATA == before  # nothing the caller passed is modified
+    # A whole number into an integer field stays an integer, so the loader accepts it.
+    assert apply_values(DATA, {"analysis.modes": 3.0})["analysis"]["modes"] == 3
+    assert isinstance(apply_values(DATA, {"analysis.modes": 3.0})["analysis"]["modes"], int)
 
 
 def test_units_of_fields():

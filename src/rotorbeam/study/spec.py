@@ -355,7 +355,13 @@ def apply_values(data: dict[str, Any], settings: dict[str, float]) -> dict[str, 
     variant = copy.deepcopy(data)
     for path, value in settings.items():
         for table, key in _targets(variant, path):
-            table[key] = value
+            # A whole number into an integer field stays an integer (``analysis.modes``).
+            old = table.get(key)
+            whole = isinstance(value, float) and value.is_integer()
+            if isinstance(old, int) and not isinstance(old, bool) and whole:
+                table[key] = int(value)
+            else:
+                table[key] = value
     return variant
 
 
