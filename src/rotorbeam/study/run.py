@@ -39,6 +39,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.progress import Progress
 from rotorbeam.study.evaluate import evaluate_sample
@@ -155,7 +157,14 @@ def _workers(workers: int | None) -> int:
 class _Sink:
     """Stores finished batches, shows progress, assembles now and then."""
 
-    def __init__(self, store, values, progress, on_batch, total):
+    def __init__(
+        self,
+        store: Store,
+        values: np.ndarray,
+        progress: Progress,
+        on_batch: Callable[[int, int], None] | None,
+        total: int,
+    ) -> None:
         self.store, self.values, self.progress = store, values, progress
         self.on_batch, self.total = on_batch, total
         self.last = time.monotonic()
@@ -182,7 +191,8 @@ def _run_local(study, todo, values, workers, sink) -> None:
         try:
             while pending:
                 finished, pending = wait(pending, return_when=FIRST_COMPLETED)
-                for future in finished:
+                # The good batches first: one that failed must not lose the others.
+                for future in sorted(finished, key=lambda f: f.exception() is not None):
                     try:
                         records = future.result()
                     except BrokenProcessPool:
