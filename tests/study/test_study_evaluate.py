@@ -9,7 +9,7 @@ import pytest
 from studies import ROOT, write_study
 
 import rotorbeam as rb
-from rotorbeam.analysis.api684 import api684_checks, machine_from_table
+from rotorbeam.analysis.api684 import api684_checks
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.study import evaluate_sample, load_study
 
@@ -20,7 +20,7 @@ MACHINE = """
 min_speed = 600.0
 mcs = 900.0
 trip = 945.0
-kind = "centrifugal"
+kind = "centrifugal-compressor"
 probes = [0.1]
 """
 
@@ -42,9 +42,8 @@ api684 = true
     record = evaluate_sample(study, 0, [900.0])
     assert record["status"] == "ok", record["message"]
     # The reference: the checks called directly on the model file's rotor and machine.
-    data = tomllib.loads(model.read_text())
-    machine = machine_from_table(data.pop("machine"))
-    modes, _ = api684_checks(rb.parse_model(data), machine, count=1)
+    rotor = rb.parse_model(tomllib.loads(model.read_text()))
+    modes = api684_checks(rotor, rotor.machine, count=1).modes
     failures = [f"mode {m.mode}: {c.name}" for m in modes for c in m.checks if c.status == "fail"]
     surplus = min(
         c.value - c.limit

@@ -42,14 +42,13 @@ REACH = 1.25
 
 
 def variant(study: Study, values: np.ndarray | list[float]):
-    """The rotor (and the ``[machine]`` table's Machine, or None) of one sample.
+    """The rotor (and its ``[machine]`` table's Machine, or None) of one sample.
 
     Raises
     ------
     RotorbeamError
         As the loader does for the variant's model data.
     """
-    from rotorbeam.analysis.api684 import machine_from_table
     from rotorbeam.io import parse_model
 
     settings: dict[str, float] = {}
@@ -57,10 +56,8 @@ def variant(study: Study, values: np.ndarray | list[float]):
         for path in parameter.paths:
             settings[path] = float(value)
     data = apply_values(study.model_data, settings)
-    machine_table = data.pop("machine", None)
     rotor = parse_model(data, base=study.model_path.parent)
-    machine = None if machine_table is None else machine_from_table(machine_table)
-    return rotor, machine
+    return rotor, rotor.machine
 
 
 def _floats(values: Any, count: int) -> list[float | None]:
@@ -83,10 +80,11 @@ def _api684(rotor, machine, count: int, notes: list[str]) -> dict[str, Any]:
     if machine is None:
         return {"api684_status": "not available", "api684_failures": "no [machine] table"}
     try:
-        modes, api_notes = api684_checks(rotor, machine, count=count)
+        assessment = api684_checks(rotor, machine, count=count)
     except RotorbeamError as error:
         return {"api684_status": "not available", "api684_failures": str(error)}
-    notes += [n for n in api_notes if n not in notes]
+    modes = assessment.modes
+    notes += [n for n in assessment.notes if n not in notes]
     failures = [f"mode {m.mode}: {c.name}" for m in modes for c in m.checks if c.status == "fail"]
     surplus = [
         c.value - c.limit
@@ -131,7 +129,12 @@ def _analyse(study: Study, values, notes: list[str]) -> dict[str, Any]:
             at = out.at if out.at is not None else (rotor.disks[0].x if rotor.disks else 0.0)
             top = REACH * float(found.max())
             peaks = resonance_peaks(
-                rotor, at=at, speeds=np.linspace(0.0, top, out.peak_points), count=n
+                rotor,
+                at=at,
+                speeds=np.linspace(0.0, top, out.peak_points),
+                count=n,
+                # The damped critical speeds seed the peaks: reuse them, not search twice.
+                critical=critical if critical.method == "damped" else None,
             )
             if len(peaks):
                 k = int(np.argmax(peaks.amplitude))
