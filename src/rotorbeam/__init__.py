@@ -112,7 +112,3 @@ __all__ = [
     "shaft_stresses",
     "unbalance_response",
 ]
-
-from rotorbeam import aliases as _aliases  # noqa: E402  (after every result type exists)
-
-_aliases.install()

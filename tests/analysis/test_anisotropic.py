@@ -200,7 +200,7 @@ def test_friswell_5_9_3_whirl_at_4000_rpm():
     found = _all_modes(whirl)[:6] / (2 * math.pi)
     book = np.array([8.545, 13.77, 22.35, 44.06, 78.76, 120.4])
     np.testing.assert_allclose(found, book, rtol=6e-4)
-    assert whirl.counted[0] == whirl.counted[1]
+    assert whirl.root_count[0] == whirl.root_count[1]
 
 
 @pytest.mark.parametrize(
@@ -242,7 +242,7 @@ def test_whirl_modes_are_each_found_once_and_counted():
     # principle counts both, the search reports each mode once.
     rotor = _friswell(kyy=1e6, kzz=0.6e6, kyz=1e5, kzy=1e5, cyy=400.0, czz=900.0)
     whirl = rb.whirl_frequencies(rotor, 300.0, count=3)
-    found, counted = whirl.counted
+    found, counted = whirl.root_count
     assert found == counted > 0
     modes = _all_modes(whirl)
     assert np.all(np.diff(modes) > 1e-6 * modes[1:])

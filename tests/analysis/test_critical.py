@@ -48,8 +48,8 @@ def test_simply_supported_critical_speeds_match_closed_form(beam, gyroscopic):
             for n in range(1, 5)
         ]
         np.testing.assert_allclose(result.direction(direction), expected, rtol=1e-10)
-    assert result.checked == {"forward": (4, 4), "backward": (4, 4)} or all(
-        found == expected for found, expected in result.checked.values()
+    assert result.root_count == {"forward": (4, 4), "backward": (4, 4)} or all(
+        found == expected for found, expected in result.root_count.values()
     )
 
 
@@ -108,7 +108,7 @@ def test_nearly_coincident_roots_are_all_found(mismatch):
         assert side[0] * side[1] < 0
     gaps = np.diff(result.forward)
     assert gaps.min() > 0
-    assert result.checked["forward"][0] == result.checked["forward"][1]
+    assert result.root_count["forward"][0] == result.root_count["forward"][1]
 
 
 def long_rotor() -> rb.Rotor:

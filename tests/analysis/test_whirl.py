@@ -48,7 +48,7 @@ def test_simply_supported_whirl_matches_closed_form(beam, spin):
     np.testing.assert_allclose(whirl.forward.frequency, [e[0] for e in expected], rtol=1e-9)
     np.testing.assert_allclose(whirl.backward.frequency, [e[1] for e in expected], rtol=1e-9)
     np.testing.assert_allclose(whirl.forward.log_dec, 0.0, atol=1e-9)
-    assert whirl.counted[0] == whirl.counted[1]
+    assert whirl.root_count[0] == whirl.root_count[1]
 
 
 FRISWELL = {
@@ -78,7 +78,7 @@ def test_friswell_examples_converged_fe_approaches_exact(name, rpm):
     errors = []
     for elements in (4, 8, 16, 32):
         fe = whirl_eigenvalues(fe_model(rotor, elements_per_field=elements), spin)
-        frequencies = np.sort(fe.natural_frequency[~fe.overdamped])[:6]
+        frequencies = np.sort(fe.frequency[~fe.overdamped])[:6]
         errors.append(np.abs(frequencies - ours) / ours)
     errors = np.array(errors)
     assert np.all(errors[1:] < errors[:-1] / 2.5)
@@ -95,12 +95,10 @@ def test_friswell_damped_example_against_fe():
     fe = whirl_eigenvalues(fe_model(rotor, elements_per_field=32), spin)
     fe_forward = fe.forward()
     fe_backward = fe.backward()
-    np.testing.assert_allclose(whirl.forward.frequency, fe_forward.natural_frequency[:3], rtol=1e-5)
-    np.testing.assert_allclose(
-        whirl.backward.frequency, fe_backward.natural_frequency[:3], rtol=1e-5
-    )
-    np.testing.assert_allclose(whirl.forward.log_dec, fe_forward.log_decrement[:3], rtol=1e-4)
-    np.testing.assert_allclose(whirl.backward.log_dec, fe_backward.log_decrement[:3], rtol=1e-4)
+    np.testing.assert_allclose(whirl.forward.frequency, fe_forward.frequency[:3], rtol=1e-5)
+    np.testing.assert_allclose(whirl.backward.frequency, fe_backward.frequency[:3], rtol=1e-5)
+    np.testing.assert_allclose(whirl.forward.log_dec, fe_forward.log_dec[:3], rtol=1e-4)
+    np.testing.assert_allclose(whirl.backward.log_dec, fe_backward.log_dec[:3], rtol=1e-4)
     ross = {"backward": [0.298, 1.765, 3.862], "forward": [0.337, 1.556, 6.315]}
     np.testing.assert_allclose(whirl.backward.log_dec, ross["backward"], rtol=0.02)
     np.testing.assert_allclose(whirl.forward.log_dec, ross["forward"], rtol=0.02)
@@ -119,7 +117,7 @@ def test_forward_and_backward_coincide_at_zero_spin(paper_rotor):
 def test_overdamped_roots_are_reported_as_such(paper_rotor):
     # The k = 1e8, c = 1e4 bearings give two non-oscillating roots near s = -k/c.
     whirl = whirl_frequencies(paper_rotor, 0.0, count=4)
-    assert np.all(whirl.overdamped < 0)
+    assert np.all(whirl.overdamped_decay_rate < 0)
     assert np.all(whirl.forward.damping_ratio < 0.99)
 
 
@@ -235,7 +233,7 @@ def test_a_root_no_seed_leads_to_is_found_where_the_count_says_it_is():
         whirl = rb.whirl_frequencies(rotor, 20000.0, count=16)
     assert any("found by searching" in str(w.message) for w in caught)
     assert not any("may be missing" in str(w.message) for w in caught)
-    found, counted = whirl.counted
+    found, counted = whirl.root_count
     assert found == counted
     assert np.min(np.abs(whirl.backward.frequency - 66882.85)) < 1e-7 * 66882.85
 
@@ -249,7 +247,7 @@ def test_whirl_count_sees_two_roots_near_the_bottom_edge(paper_rotor):
         warnings.simplefilter("always", rb.RotorbeamWarning)
         whirl = rb.whirl_frequencies(paper_rotor, 242848.0, count=4)
     assert not any("argument principle" in str(w.message) for w in caught)
-    assert whirl.counted == (11, 11)
+    assert whirl.root_count == (11, 11)
 
 
 def test_a_seed_that_does_not_converge_is_named_with_the_range(paper_rotor, monkeypatch):
@@ -280,4 +278,4 @@ def test_a_seed_that_does_not_converge_is_named_with_the_range(paper_rotor, monk
     seed = failed[0]
     assert f"seed(s) omega = {seed.real:.6g}{seed.imag:+.4g}j" in notes[0]
     assert "|Re omega| <= " in notes[0]
-    assert whirl.counted[0] == whirl.counted[1]
+    assert whirl.root_count[0] == whirl.root_count[1]

@@ -125,7 +125,7 @@ def test_friswell_examples(example, bearing, per_field, rpm, unit, printed):
     model = fe_model(friswell(**bearing), elements_per_field=per_field)
     assert model.n_elements == 3 * per_field
     whirl = whirl_eigenvalues(model, rpm * RPM)
-    got = whirl.natural_frequency[:6] / unit
+    got = whirl.frequency[:6] / unit
     printed, half_unit = _printed(printed)
     tolerance = half_unit + ROUND_OFF * printed
     miss = np.abs(got - printed) - tolerance
@@ -159,9 +159,7 @@ def test_friswell_5_9_2_directions():
     # within round-off of each other and their eigenvectors mix.
     assert np.all(still.direction[:6] == "planar")
     # forward()/backward() split by the classification.
-    np.testing.assert_array_equal(
-        whirl.forward().natural_frequency[:3], whirl.natural_frequency[1:6:2]
-    )
+    np.testing.assert_array_equal(whirl.forward().frequency[:3], whirl.frequency[1:6:2])
 
 
 # ---------------------------------------------------------------------------
@@ -177,7 +175,7 @@ def _by_frequency(s: np.ndarray) -> np.ndarray:
 def _frequencies(rotor: rb.Rotor, spin: float, count: int = 12) -> np.ndarray:
     """The lowest natural frequencies, each pair omega / -conj(omega) once, rad/s."""
     whirl = whirl_eigenvalues(fe_model(rotor, elements_per_field=2), spin)
-    return np.sort(whirl.natural_frequency)[:count]
+    return np.sort(whirl.frequency)[:count]
 
 
 def test_zero_spin_is_the_union_of_two_isotropic_rotors():
@@ -191,7 +189,7 @@ def test_zero_spin_is_the_union_of_two_isotropic_rotors():
         whirl_eigenvalues(fe_model(friswell(k=k, c=c), elements_per_field=2), 0.0).forward()
         for k, c in ((1e6, 300.0), (0.2e6, 100.0))
     ]
-    union = np.sort(np.concatenate([p.natural_frequency for p in parts]))[:12]
+    union = np.sort(np.concatenate([p.frequency for p in parts]))[:12]
     np.testing.assert_allclose(aniso, union, rtol=ROUND_OFF)
 
 
@@ -244,13 +242,11 @@ def test_skew_cross_coupling_splits_modes_into_growing_and_decaying_pairs():
     whirl = whirl_eigenvalues(model, 0.0)
     forward, backward = whirl.forward(), whirl.backward()
     assert len(forward.s) == len(backward.s) == model.n_dof
-    np.testing.assert_allclose(
-        forward.natural_frequency, backward.natural_frequency, rtol=ROUND_OFF
-    )
-    delta = forward.log_decrement
+    np.testing.assert_allclose(forward.frequency, backward.frequency, rtol=ROUND_OFF)
+    delta = forward.log_dec
     assert np.abs(delta[:3]).min() > 1e-4
     np.testing.assert_allclose(
-        delta, -backward.log_decrement, rtol=0, atol=ROUND_OFF * np.abs(delta).max()
+        delta, -backward.log_dec, rtol=0, atol=ROUND_OFF * np.abs(delta).max()
     )
     # The roots make the (non-symmetric) dynamic matrix singular.
     D = dynamic_matrix(model, whirl.omega[:6], 0.0)
@@ -463,8 +459,8 @@ def test_anisotropic_critical_speeds_are_bracketed_and_are_whirl_roots():
     assert np.all(sigma[:, -1] / sigma[:, 0] < 1e-10)
     for speed, direction in zip(critical.speed[low], critical.direction[low], strict=True):
         whirl = whirl_eigenvalues(model, speed)
-        i = np.argmin(np.abs(whirl.natural_frequency / speed - 1.0))
-        assert abs(whirl.natural_frequency[i] / speed - 1.0) < 1e-9
+        i = np.argmin(np.abs(whirl.frequency / speed - 1.0))
+        assert abs(whirl.frequency[i] / speed - 1.0) < 1e-9
         assert whirl.direction[i] == direction
 
 

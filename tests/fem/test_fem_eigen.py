@@ -50,8 +50,8 @@ def _whirl_errors(beam: str, meshes: tuple[int, ...]):
         model = fe_model(simply_supported(beam), elements_per_field=n_elements)
         for spin in SPINS:
             whirl = whirl_eigenvalues(model, spin)
-            forward = whirl.forward().natural_frequency
-            backward = whirl.backward().natural_frequency
+            forward = whirl.forward().frequency
+            backward = whirl.backward().frequency
             for n in (1, 2):
                 exact_f, exact_b = reference(n, spin)
                 errors.setdefault((spin, n, +1), []).append(forward[n - 1] / exact_f - 1.0)
@@ -152,7 +152,7 @@ def test_euler_bernoulli_without_gyroscopic_moment_matches_closed_form():
     for spin in SPINS:
         whirl = whirl_eigenvalues(model, spin)
         for part in (whirl.forward(), whirl.backward()):
-            error = part.natural_frequency[0] / euler_bernoulli_frequency(1) - 1.0
+            error = part.frequency[0] / euler_bernoulli_frequency(1) - 1.0
             assert error == pytest.approx(predicted, rel=0.05)
 
 
@@ -170,14 +170,12 @@ def test_forward_and_backward_whirl_coincide_at_zero_spin():
         whirl = whirl_eigenvalues(model, 0.0)
         forward, backward = whirl.forward(), whirl.backward()
         assert len(forward.s) == len(backward.s)
-        scale = forward.natural_frequency.max()
-        np.testing.assert_allclose(
-            forward.natural_frequency, backward.natural_frequency, rtol=0, atol=1e-9 * scale
-        )
+        scale = forward.frequency.max()
+        np.testing.assert_allclose(forward.frequency, backward.frequency, rtol=0, atol=1e-9 * scale)
         np.testing.assert_allclose(forward.damping_ratio, backward.damping_ratio, rtol=0, atol=1e-9)
         # Spinning splits them: the gyroscopic moment stiffens forward whirl.
         spinning = whirl_eigenvalues(model, 3000.0)
-        assert spinning.forward().natural_frequency[0] > spinning.backward().natural_frequency[0]
+        assert spinning.forward().frequency[0] > spinning.backward().frequency[0]
 
 
 def test_sylvester_count_matches_critical_speeds():
@@ -221,7 +219,7 @@ def test_critical_speeds_and_whirl_roots_make_D_singular():
         for speed in critical:
             whirl = whirl_eigenvalues(model, speed)
             part = whirl.forward() if sign > 0 else whirl.backward()
-            assert np.min(np.abs(part.natural_frequency / speed - 1.0)) < 1e-9
+            assert np.min(np.abs(part.frequency / speed - 1.0)) < 1e-9
     damped = fe_model(paper_rotor(), elements_per_field=2)
     whirl = whirl_eigenvalues(damped, 2000.0)
     D = dynamic_matrix(damped, whirl.omega[:8], 2000.0)
@@ -254,11 +252,11 @@ def test_jeffcott_peak_and_damped_whirl():
     for spin in (0.0, 30.0):
         whirl = whirl_eigenvalues(model, spin)
         for part in (whirl.forward(), whirl.backward()):
-            assert part.natural_frequency[0] == pytest.approx(
+            assert part.frequency[0] == pytest.approx(
                 J_WN * math.sqrt(1.0 - J_ZETA**2), rel=tol_frequency
             )
             assert part.damping_ratio[0] == pytest.approx(J_ZETA, rel=tol_damping)
-            assert part.log_decrement[0] == pytest.approx(
+            assert part.log_dec[0] == pytest.approx(
                 2.0 * math.pi * J_ZETA / math.sqrt(1.0 - J_ZETA**2), rel=tol_damping
             )
 
@@ -279,8 +277,8 @@ def test_overdamped_roots_are_flagged():
     over = whirl.overdamped
     assert over.any()
     assert np.all(whirl.s[over].real < 0.0)
-    assert np.all(np.isinf(whirl.log_decrement[over]))
+    assert np.all(np.isinf(whirl.log_dec[over]))
     assert len(whirl.forward().s) + len(whirl.backward().s) + over.sum() == len(whirl.s)
     # Oscillating eigenvalues first, ascending in frequency; overdamped ones last.
     assert not over[: len(whirl.s) - over.sum()].any()
-    assert np.all(np.diff(whirl.natural_frequency[~over]) >= 0.0)
+    assert np.all(np.diff(whirl.frequency[~over]) >= 0.0)

@@ -93,7 +93,7 @@ def fe_table(rotor, spin: float, element: float, count: int) -> np.ndarray:
     model = fe_model(rotor, elements_per_field=1, max_element_length=element * (1 + 1e-12))
     roots = whirl_eigenvalues(model, spin)
     s = roots.s[~roots.overdamped]
-    # The log decrement from s itself: WhirlEigenvalues.log_decrement warns on an
+    # The log decrement from s itself: WhirlEigenvalues.log_dec warns on an
     # undamped model (see the xfail test below).
     table = np.column_stack([np.abs(s.imag), -2 * np.pi * s.real / np.abs(s.imag), np.abs(s)])
     return table[np.argsort(table[:, 0], kind="stable")][:count]
@@ -175,7 +175,7 @@ def test_fe_log_decrement_of_an_undamped_model_does_not_warn(record):
     # and give no warning (this found a bug: 0 * inf inside np.where warned).
     row = record.add(
         "FE reference",
-        "rotorbeam.fem.WhirlEigenvalues.log_decrement, example 5.9.1 (undamped)",
+        "rotorbeam.fem.WhirlEigenvalues.log_dec, example 5.9.1 (undamped)",
         "largest |log decrement| of an undamped FE model, without a warning",
         0.0,
         math.nan,
@@ -183,6 +183,6 @@ def test_fe_log_decrement_of_an_undamped_model_does_not_warn(record):
     )
     rotor = friswell_model("5.9.1")
     roots = whirl_eigenvalues(fe_model(rotor, elements_per_field=8), 0.0)
-    row.ours = float(np.abs(roots.log_decrement[~roots.overdamped]).max())
+    row.ours = float(np.abs(roots.log_dec[~roots.overdamped]).max())
     row.error = row.ours
     record.check([row])
