@@ -43,6 +43,9 @@ pytestmark = pytest.mark.filterwarnings(
 )
 #: Fewer uniform speeds than the examples ask for: the peaks come from the clusters.
 SPEED_POINTS = 240
+#: The example whose figures are also written as SVG (the others PNG only: drawing
+#: every figure twice for every example would double the suite's longest step).
+SVG_EXAMPLE = "kandouci2024"
 
 
 class Page(HTMLParser):
@@ -104,6 +107,7 @@ class Built:
     page: Page
     html: str
     warned: tuple[str, ...]
+    name: str
 
 
 def _build(name: str, folder: Path):
@@ -111,7 +115,8 @@ def _build(name: str, folder: Path):
     rotor = with_analysis(rb.load_model(EXAMPLES / f"{name}.toml"), speed_points=SPEED_POINTS)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        data, _ = build_report(rotor, folder, source=f"examples/{name}.toml")
+        formats = ("png", "svg") if name == SVG_EXAMPLE else ("png",)
+        data, _ = build_report(rotor, folder, source=f"examples/{name}.toml", formats=formats)
     return data, tuple(f"{w.category.__name__}: {w.message}" for w in caught)
 
 
@@ -128,7 +133,7 @@ def reports(tmp_path_factory) -> dict[str, Built]:
     for name in NAMES:
         data, warned = results[name]
         html = (folders[name] / "index.html").read_text(encoding="utf-8")
-        built[name] = Built(data.rotor, data, folders[name], Page(html), html, warned)
+        built[name] = Built(data.rotor, data, folders[name], Page(html), html, warned, name)
     return built
 
 
@@ -166,7 +171,9 @@ def test_every_figure_is_a_non_empty_file_referenced_from_the_page(report):
         )
     for src in report.page.images:
         assert (report.folder / src).is_file(), src
-        assert src.endswith(".png") and (report.folder / src).with_suffix(".svg").is_file()
+        assert src.endswith(".png")
+        if report.name == SVG_EXAMPLE:
+            assert (report.folder / src).with_suffix(".svg").is_file()
     keys = {Path(src).stem for src in report.page.images}
     expected = {"rotor", "campbell", "stability", "mode_shapes"}
     if any(b.tabulated for b in report.rotor.bearings):
@@ -640,3 +647,16 @@ def test_api684_assessment_section(reports):
     assert others
     for name in others:
         assert "Not assessed: the model file has no [machine] table" in reports[name].html
+
+
+def test_the_page_links_only_the_figure_files_written(reports, tmp_path):
+    png_only = reports["friswell_5_9_1"]
+    assert not any(link.endswith(".svg") for link in png_only.page.links)
+    assert not list((png_only.folder / "figures").glob("*.svg"))
+    both = reports[SVG_EXAMPLE]
+    svgs = [link for link in both.page.links if link.endswith(".svg")]
+    assert svgs and all((both.folder / link).is_file() for link in svgs)
+    # The page shows the PNG: a report without it is refused before anything is written.
+    with pytest.raises(rb.RotorbeamError, match=r"formats = \['svg'\].*give 'png'"):
+        write_report(png_only.data, tmp_path / "svg_only", formats=("svg",))
+    assert not (tmp_path / "svg_only").exists()

@@ -13,6 +13,7 @@ from collections.abc import Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor
 from pathlib import Path
 
+from rotorbeam.errors import RotorbeamError
 from rotorbeam.model import Rotor
 from rotorbeam.plotting import FORMATS
 from rotorbeam.report.analyses import Progress, ReportData, collect
@@ -86,6 +87,11 @@ def write_report(
     Path
         ``folder/index.html``.
     """
+    if "png" not in formats or not set(formats) <= {"png", "svg", "pdf"}:
+        raise RotorbeamError(
+            f"formats = {list(formats)!r}: the page shows PNG figures, so give 'png', "
+            "optionally with 'svg' and 'pdf'"
+        )
     folder = Path(folder)
     figures = folder / "figures"
     figures.mkdir(parents=True, exist_ok=True)
@@ -120,11 +126,11 @@ def write_report(
                 warnings.warn(message, category, stacklevel=2)
             advance(f"figure {key}")
     index = folder / "index.html"
-    index.write_text(render_html(data, specs), encoding="utf-8")
+    index.write_text(render_html(data, specs, formats), encoding="utf-8")
     drawn = {s.key for s in specs}
-    for key in _ALL_FIGURES:
-        if key not in drawn:
-            for fmt in formats:
+    for key in _ALL_FIGURES:  # what an earlier report left that this one did not draw
+        for fmt in ("png", "svg", "pdf"):
+            if key not in drawn or fmt not in formats:
                 (figures / f"{key}.{fmt}").unlink(missing_ok=True)
     for name in _OPTIONAL_DATA:
         if name not in written:

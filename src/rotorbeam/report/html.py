@@ -176,11 +176,9 @@ INTERACTIVE_NOTE = (
 )
 
 
-def _figure(spec: FigureSpec, plot: str = "") -> str:
-    files = [
-        f'<a href="figures/{spec.key}.svg">SVG</a>',
-        f'<a href="figures/{spec.key}.png">PNG</a>',
-    ]
+def _figure(spec: FigureSpec, plot: str = "", formats: Sequence[str] = ("svg", "png")) -> str:
+    order = sorted(formats, key=lambda f: f != "svg")  # the print format first
+    files = [f'<a href="figures/{spec.key}.{f}">{escape(f.upper())}</a>' for f in order]
     files += [f'<a href="data/{escape(name)}">{escape(name)}</a>' for name in spec.data]
     return (
         f'<figure id="figure-{spec.key}">{plot}<img class="rb-static" '
@@ -353,15 +351,17 @@ def _assessment(data: ReportData, all_tables, by_section) -> list[str]:
     return parts
 
 
-def render_html(data: ReportData, specs: Sequence[FigureSpec]) -> str:
-    """The page, as text."""
+def render_html(
+    data: ReportData, specs: Sequence[FigureSpec], formats: Sequence[str] = ("png", "svg")
+) -> str:
+    """The page, as text; ``formats`` are the figure files written (PNG among them)."""
     all_tables = tables(data)
     by_section: dict[str, list[str]] = {}
     for spec in specs:
         if spec.key != "bearing_coefficients":  # shown under the bearing table
             plot = interactive.figure_html(data, spec.key)
-            by_section.setdefault(spec.section, []).append(_figure(spec, plot))
-    coefficients = [_figure(s) for s in specs if s.key == "bearing_coefficients"]
+            by_section.setdefault(spec.section, []).append(_figure(spec, plot, formats))
+    coefficients = [_figure(s, "", formats) for s in specs if s.key == "bearing_coefficients"]
     rotor = data.rotor
     name = rotor.name or data.source or "rotor"
     low, high = data.options.speed_range
