@@ -27,7 +27,11 @@ Request
         {"kind": "modal", "speeds": [...], "modes": 6, "sparse": true, "repeat": 0},
         {"kind": "unbalance", "speeds": [...], "positions": [...], "repeat": 0},
         {"kind": "critical_speeds", "count": 3, "undamped": true, "rtol": 1e-10},
-        {"kind": "synchronous", "count": 4, "rouch": true}
+        {"kind": "synchronous", "count": 4, "rouch": true},
+        {"kind": "ucs", "exponents": [5, 10], "num": 11, "count": 4,
+         "synchronous": true, "pencil": true},
+        {"kind": "level1", "speed": 3000.0, "position": 0.6, "q_range": [0, 4e4, 9],
+         "q_0": true, "modes": 6}
       ],
       "options": {"disable_jit": false, "rigid_stiffness": null}
     }
@@ -110,6 +114,32 @@ synchronous=True)``, Rouch's formulation, forward only) is reported beside it as
 ascending, the first ``count`` of each, and ``whirl_purity`` (the smaller of the two
 whirl norms over the larger, per speed; 0 for a perfectly circular whirl).
 
+ucs: ROSS's ``Rotor.run_ucs(stiffness_range=exponents, num=num, num_modes=4 count,
+synchronous=...)``: every bearing replaced by ``BearingElement(kxx=k, cxx=0)``
+(isotropic, undamped) for ``k`` in ``numpy.logspace(*exponents, num)`` N/m, then
+``run_modal(speed=0, synchronous=...)`` and every other ``wn`` (ROSS reports each
+isotropic frequency twice, x and y). With ``synchronous`` true that is Rouch's
+synchronous formulation (the gyroscopic matrix folded into the mass matrix), i.e. the
+forward synchronous undamped critical speeds; with false it is the natural
+frequencies at rest (no gyroscopic effect at all). Result: ``stiffness`` (N/m) and
+``forward`` (rad/s, one list of ``count`` per stiffness, ascending), ROSS's
+``intersections`` (``{"stiffness", "speed"}`` with the first bearing's ``kxx``), and
+with ``"pencil": true`` ``pencil_forward``: the same critical speeds from ROSS's
+assembled matrices on the same supports (the synchronous task's pencil), one list
+per stiffness.
+level1: ROSS's ``Rotor.run_level1(n=node, stiffness_range=(start, stop), num=num)``
+with ``rated_w = speed``: a ``BearingElement(n, kxx=0, cxx=0, kxy=Q, kyx=-Q)`` (our
+``k_yz = +Q``, ``k_zy = -Q``) added at the node of ``position`` for ``Q`` in
+``numpy.linspace(start, stop, num)`` N/m, and the log decrement of the first mode
+(by damped frequency, of ROSS's default 6 of ``run_modal(speed)``) whose whirl is not
+backward: ``ross_log_dec``. Beside it the same sweep with the mode chosen as
+rotorbeam does, the lowest *lateral forward* mode (``modes`` lateral modes asked,
+overdamped ones and torsional/axial ones left out): ``q``, ``log_dec``,
+``frequency`` (rad/s), ``whirl`` of ROSS's pick and ``ross_pick_is_forward_lateral``
+per ``Q``. With ``"q_0": true``, ``q_0`` (N/m) where that log decrement reaches 0,
+by Brent's method (``scipy.optimize.brentq``, ``xtol = 1e-9 Q``) bracketed by the
+sweep's first sign change, and ``frequency_at_q_0``; null if it never changes sign.
+
 Timing: ``"repeat": R`` runs a task R more times after the first call and reports
 ``timing = {"first_call_s", "times_s": [...]}``; the top level has
 ``timing = {"import_s", "build_s"}``. ROSS caches ``run_modal`` and the frequency
@@ -131,7 +161,7 @@ import time
 import traceback
 import warnings
 
-RUNNER_VERSION = 3
+RUNNER_VERSION = 4
 POSITION_TOLERANCE = 1e-9  # fraction of the shaft length: positions closer are one node
 
 
@@ -573,11 +603,136 @@ def run_synchronous_task(rs, model, mesh, task, rotor, nodes, elements, tol, rig
     return result
 
 
+def _on_supports(rotor, k):
+    """The request rotor with every bearing an isotropic undamped support ``k`` (N/m)."""
+    return dict(
+        rotor,
+        bearings=[{"x": float(b["x"]), "k": float(k), "c": 0.0} for b in rotor.get("bearings", [])],
+    )
+
+
+def run_ucs_task(rs, model, mesh, task, rotor, nodes, elements, tol, rigid):
+    import numpy as np
+
+    start, stop = (float(v) for v in task["exponents"])
+    num = int(task.get("num", 20))
+    count = int(task.get("count", 4))
+    synchronous = bool(task.get("synchronous", True))
+    clear_caches(model)
+    ucs = model.run_ucs(
+        stiffness_range=(start, stop), num=num, num_modes=4 * count, synchronous=synchronous
+    )
+    wn = np.asarray(ucs.wn, dtype=float)  # (count, num)
+    result = {
+        "synchronous": synchronous,
+        "stiffness": [float(k) for k in ucs.stiffness_log],
+        "forward": [[_float(v) for v in wn[:, i]] for i in range(wn.shape[1])],
+        "intersections": {
+            "stiffness": [float(v) for v in ucs.intersection_points["x"]],
+            "speed": [float(v) for v in ucs.intersection_points["y"]],
+        },
+    }
+    if task.get("pencil"):
+        pencil = []
+        for k in ucs.stiffness_log:
+            supported = _on_supports(rotor, k)
+            model_k, _ = build_rotor(rs, supported, nodes, elements, tol, rigid_stiffness=rigid)
+            sync = run_synchronous_task(
+                rs, model_k, mesh, {"count": count}, supported, nodes, elements, tol, rigid
+            )
+            pencil.append(sync["forward"])
+        result["pencil_forward"] = pencil
+    clear_caches(model)
+    return result
+
+
+def _first_forward_lateral(rs, rotor, nodes, elements, tol, rigid, speed, x, q, modes):
+    """Lowest lateral forward mode of the rotor with ``kxy = Q, kyx = -Q`` at ``x``."""
+    coupled = dict(rotor, bearings=[*rotor.get("bearings", []), {"x": x, "kyz": q, "kzy": -q}])
+    model, _ = build_rotor(rs, coupled, nodes, elements, tol, rigid_stiffness=rigid)
+    entry = modal_at(model, speed, modes, True)
+    forward = [
+        m
+        for m in entry["modes"]
+        if m["whirl"] == "forward"
+        and m["damping_ratio"] is not None
+        and m["damping_ratio"] < 0.99
+        and m["wd"] is not None
+        and m["wd"] > 0
+    ]
+    if not forward:
+        raise ValueError(f"no lateral forward mode among the first {modes} at Q = {q} N/m")
+    first = min(forward, key=lambda m: m["wd"])
+    return first, entry
+
+
+def run_level1_task(rs, model, mesh, task, rotor, nodes, elements, tol, rigid):
+    import numpy as np
+    import scipy.optimize
+
+    speed = float(task["speed"])
+    x = float(task["position"])
+    start, stop, num = task["q_range"]
+    start, stop, num = float(start), float(stop), int(num)
+    modes = int(task.get("modes", 6))
+    node = node_at(nodes, x, tol)
+    model.rated_w = speed
+    clear_caches(model)
+    own = model.run_level1(n=node, stiffness_range=(start, stop), num=num)
+    clear_caches(model)
+    q = np.linspace(start, stop, num)
+    log_dec, frequency, picks = [], [], []
+    for value in q:
+        first, entry = _first_forward_lateral(
+            rs, rotor, nodes, elements, tol, rigid, speed, x, float(value), modes
+        )
+        log_dec.append(first["log_dec"])
+        frequency.append(first["wd"])
+    ross_log_dec = [float(v) for v in own.log_dec]
+    for value, mine in zip(ross_log_dec, log_dec, strict=True):
+        picks.append(abs(value - mine) <= 1e-9 * max(1.0, abs(mine)))
+    result = {
+        "speed": speed,
+        "position": x,
+        "node": node,
+        "node_x": nodes[node],
+        "q": [float(v) for v in q],
+        "ross_q": [float(v) for v in own.stiffness_range],
+        "ross_log_dec": ross_log_dec,
+        "log_dec": log_dec,
+        "frequency": frequency,
+        "ross_pick_is_forward_lateral": picks,
+        "q_0": None,
+        "frequency_at_q_0": None,
+        "brent_evaluations": 0,
+    }
+    if task.get("q_0"):
+        values = np.asarray(log_dec, dtype=float)
+        change = np.flatnonzero((values[:-1] > 0) & (values[1:] <= 0))
+        if change.size:
+            j = int(change[0])
+            calls = [0]
+
+            def decrement(v):
+                calls[0] += 1
+                return _first_forward_lateral(
+                    rs, rotor, nodes, elements, tol, rigid, speed, x, float(v), modes
+                )[0]["log_dec"]
+
+            q_0 = scipy.optimize.brentq(decrement, q[j], q[j + 1], xtol=1e-9 * q[j + 1], rtol=1e-12)
+            first, _ = _first_forward_lateral(
+                rs, rotor, nodes, elements, tol, rigid, speed, x, float(q_0), modes
+            )
+            result.update(q_0=float(q_0), frequency_at_q_0=first["wd"], brent_evaluations=calls[0])
+    return result
+
+
 # --------------------------------------------------------------------------- main
 
 
 def _run_one(rs, np, rotor, elements_per_segment, tasks, options):
     extra = [x for t in tasks if t.get("kind") == "unbalance" for x in t.get("positions", [])]
+    extra += [t["position"] for t in tasks if t.get("kind") == "level1"]
     nodes, elements, tol = build_mesh(rotor, int(elements_per_segment), extra)
     start = time.perf_counter()
     model, mesh = build_rotor(
@@ -599,6 +754,11 @@ def _run_one(rs, np, rotor, elements_per_segment, tasks, options):
             )
         elif kind == "synchronous":
             call = lambda task=task: run_synchronous_task(  # noqa: E731
+                rs, model, mesh, task, rotor, nodes, elements, tol, rigid
+            )
+        elif kind in ("ucs", "level1"):
+            runner = run_ucs_task if kind == "ucs" else run_level1_task
+            call = lambda task=task, runner=runner: runner(  # noqa: E731
                 rs, model, mesh, task, rotor, nodes, elements, tol, rigid
             )
         else:
