@@ -39,6 +39,7 @@ TABLES = (
     "kandouci2024_table4",
     "ross",
     "ross_aniso",
+    "ross_api684",
     "random_rotors",
 )
 #: Tables longer than this are summarised by (group, case), all rows in a <details> block.
@@ -686,6 +687,123 @@ def ross_aniso_section(data: dict) -> str:
     return out
 
 
+def ross_api684_section(data: dict) -> str:
+    """ROSS's run_ucs and run_level1 against the critical speed map and Level I."""
+    out = header_block(data)
+    if data.get("skipped"):
+        return out
+    extra = data["extra"]
+    runner = extra.get("runner", {})
+    rows = data["rows"]
+    out += (
+        f"ROSS {runner.get('ross_version', '?')}, all meshes in one call of the runner: "
+        f"{runner.get('elapsed_s', float('nan')):.0f} s, of which "
+        f"{runner.get('import_s', float('nan')):.0f} s importing ROSS.\n\n"
+    )
+    pencil = [r for r in rows if r["group"] == "ROSS run_ucs vs ROSS matrices"]
+    if pencil:
+        worst = max(pencil, key=lambda r: r["error"])
+        out += (
+            "**What ROSS's UCS computes.** `run_ucs(synchronous=True)` agrees with the forward "
+            "synchronous critical speeds of ROSS's own assembled matrices on the same supports "
+            f"(K - Omega^2 (M - jG)) to {e(worst['error'])} at worst over the "
+            f"{len(pencil)} values ({worst['case']}): it is the API 684 map. "
+        )
+    rest = extra.get("ucs_at_rest")
+    if rest:
+        ratios = [
+            abs(a - b) / b
+            for row_a, row_b in zip(rest["at_rest"], rest["synchronous"], strict=True)
+            for a, b in zip(row_a, row_b, strict=True)
+        ]
+        out += (
+            "Its default, `synchronous=False`, is `run_modal(speed=0)`: the natural "
+            "frequencies at rest, without the gyroscopic effect, a different quantity, "
+            f"{e(min(ratios))} to {pct(max(ratios), 0)} away from the forward critical speeds "
+            f"on this rotor (its disks' polar inertia; {rest['elements_per_segment']} elements "
+            "per segment); not compared. "
+        )
+    out += (
+        "ROSS's intersections with constant bearings are the vertical line k = const (the map's "
+        "own values there), so they are not compared; rotorbeam intersects only tabulated "
+        "bearing curves.\n\n"
+    )
+    ucs = [r for r in rows if r["group"] == "critical speed map"]
+    if ucs:
+        meshes = ucs[0]["extra"]["meshes"]
+        by_k: dict[str, list[dict]] = defaultdict(list)
+        for r in ucs:
+            by_k[r["quantity"].split(" at ")[1]].append(r)
+        cells = []
+        for k, members in by_k.items():
+            cells.append(
+                [
+                    k,
+                    ", ".join(g(r["ours"], 9) for r in members),
+                    *[e(max(r["extra"]["errors"][i] for r in members)) for i in range(len(meshes))],
+                    e(max(r["extra"]["richardson_error"] for r in members)),
+                    f"{max(r['error'] / r['tolerance'] for r in members):.3g}",
+                    ", ".join(sorted({r["status"] for r in members})),
+                ]
+            )
+        out += (
+            "**Critical speed map.** Forward undamped critical speeds 1 to 4 per support "
+            "stiffness (ours), and the largest relative error of ROSS's `run_ucs` over the "
+            "four modes on each mesh:\n\n"
+        )
+        out += table(
+            ["support stiffness", "ours, modes 1-4 (rad/s)"]
+            + [f"max error n = {n}" for n in meshes]
+            + ["max Richardson error", "max error / tolerance", "status"],
+            cells,
+        )
+        orders = [r["extra"]["orders"][-1] for r in ucs if r["extra"].get("shrinks")]
+        if orders:
+            out += (
+                f"\nROSS's error falls like h^2 towards ours (observed order 16 -> 32 from "
+                f"{min(orders):.2f} to {max(orders):.2f} where it is above round-off), and "
+                "its values lie above ours, as finite-element upper bounds must.\n\n"
+            )
+    level = [r for r in rows if r["group"] == "Level I"]
+    if level:
+        meshes = level[0]["extra"]["meshes"]
+        out += (
+            "**Level I.** ROSS's `run_level1` (log decrement of its first non-backward mode; "
+            "here the lowest forward lateral mode at every Q, asserted) and Q_0 found on "
+            "ROSS's model, against `level1_stability`. Errors relative to ours (absolute "
+            "for the log decrements):\n\n"
+        )
+        cells = []
+        for r in level:
+            absolute = "log decrement" in r["quantity"]
+            scale = abs(r["ours"]) if absolute and r["ours"] else 1.0
+            cells.append(
+                [
+                    r["quantity"],
+                    g(r["ours"], 9) + unit(r, r["ours"]),
+                    *[e(v * scale) for v in r["extra"]["errors"]],
+                    " / ".join(
+                        "—" if v is None or not math.isfinite(v) else f"{v:.2f}"
+                        for v in r["extra"]["orders"]
+                    ),
+                    e(r["tolerance"] * scale),
+                    r["status"],
+                ]
+            )
+        out += table(
+            ["quantity", "ours"]
+            + [f"error n = {n}" for n in meshes]
+            + ["orders", "tolerance", "status"],
+            cells,
+        )
+        out += (
+            "\nThe log decrements agree to about 1e-8 absolute already on the coarsest mesh, "
+            "inside the eigenvalues' round-off allowance (2 pi 1e-8), so their orders are "
+            "noise; the frequencies and Q_0 converge at h^2.\n"
+        )
+    return out
+
+
 def plot_series(data: dict, path: Path) -> bool:
     series = (data or {}).get("extra", {}).get("series")
     if not series:
@@ -851,6 +969,7 @@ def write(results: dict[str, dict]) -> str:
         ("kandouci2024_table4", table4_section),
         ("ross", "ross"),
         ("ross_aniso", "ross_aniso"),
+        ("ross_api684", "ross_api684"),
         ("random_rotors", "random"),
     ]
     for name, special in sections:
@@ -867,6 +986,9 @@ def write(results: dict[str, dict]) -> str:
             continue
         if special == "ross_aniso":
             out.append(ross_aniso_section(data))
+            continue
+        if special == "ross_api684":
+            out.append(ross_api684_section(data))
             continue
         out.append(header_block(data))
         if special is not None:
