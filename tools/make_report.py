@@ -719,9 +719,9 @@ def ross_api684_section(data: dict) -> str:
         out += (
             "Its default, `synchronous=False`, is `run_modal(speed=0)`: the natural "
             "frequencies at rest, without the gyroscopic effect, a different quantity, "
-            f"{e(min(ratios))} to {pct(max(ratios), 0)} away from the forward critical speeds "
-            f"on this rotor (its disks' polar inertia; {rest['elements_per_segment']} elements "
-            "per segment); not compared. "
+            f"{100 * min(ratios):.2g} % to {100 * max(ratios):.2g} % away from the forward "
+            "critical speeds on this rotor (its disks' polar inertia; "
+            f"{rest['elements_per_segment']} elements per segment); not compared. "
         )
     out += (
         "ROSS's intersections with constant bearings are the vertical line k = const (the map's "
@@ -796,10 +796,22 @@ def ross_api684_section(data: dict) -> str:
             + ["orders", "tolerance", "status"],
             cells,
         )
+        decs = [r for r in level if "log decrement" in r["quantity"]]
+        coarse = max(r["extra"]["errors"][0] * abs(r["ours"]) for r in decs)
+        q_0 = next((r for r in level if r["quantity"] == "Q_0"), None)
         out += (
-            "\nThe log decrements agree to about 1e-8 absolute already on the coarsest mesh, "
-            "inside the eigenvalues' round-off allowance (2 pi 1e-8), so their orders are "
-            "noise; the frequencies and Q_0 converge at h^2.\n"
+            f"\nThe log decrements agree to {e(coarse)} absolute or better already on "
+            f"{meshes[0]} elements per segment, inside the eigenvalues' round-off allowance "
+            "(2 pi 1e-8), so their orders are noise; the frequencies converge at h^2 "
+            "(asserted)"
+            + (
+                ", and Q_0 with them (orders "
+                + " / ".join(f"{v:.2f}" for v in q_0["extra"]["orders"])
+                + ")"
+                if q_0
+                else ""
+            )
+            + ".\n"
         )
     return out
 

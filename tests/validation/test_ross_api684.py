@@ -43,7 +43,9 @@ falls 16 -> 32. Floors (round-off, as in the other ROSS cross-checks): 1e-8
 relative on frequencies (ROSS's eigenvalues, from ``M^-1 K`` state matrices, vary by
 ~2e-9 relative between calls), so ``2 pi 1e-8`` absolute on a log decrement
 ``2 pi Re(s) / |Im(s)|``; on ``Q_0`` that divided by the log decrement's slope
-``d delta / dQ`` there, plus Brent's ``1e-9 Q_0``.
+``d delta / dQ`` there, plus Brent's ``1e-9 Q_0``. (Measured: two runs of this test
+gave log decrements on 32 elements up to 2e-9 apart; within one run ROSS's
+``run_level1`` and the runner's own sweep agree to ~2e-12.)
 
 Marked ``ross``: left out of the default run (``python -m pytest -m ross`` runs it).
 """
