@@ -14,7 +14,8 @@ tool's), so those two methods are what is compared.
   same mode count. Its default ``synchronous=False`` is a different quantity (the
   natural frequencies at rest, without any gyroscopic effect): recorded beside it,
   not compared. ROSS's values are also checked against the critical speeds of its
-  own assembled matrices on the same supports (the runner's pencil), to round-off.
+  own assembled matrices on the same supports (the runner's pencil), to round-off
+  (``UCS_ROUND_OFF``).
 - ``run_level1(n, stiffness_range=(0, 4e4), num=9)`` with ``rated_w`` = the spin
   adds ``BearingElement(n, kxx=0, cxx=0, kxy=Q, kyx=-Q)`` (our ``k_yz = +Q``,
   ``k_zy = -Q``, the sign of :func:`rotorbeam.level1_stability`) at one node for
@@ -79,6 +80,11 @@ POSITION = 0.6  # m, the middle disk
 Q_RANGE = (0.0, 4e4, 9)  # N/m: Q_0 is near 1.4e4 N/m
 #: Frequencies: ROSS's eigen-solves vary by ~2e-9 relative from one call to the next.
 MODAL_ROUND_OFF = 1e-8
+#: run_ucs (a dense eig of ROSS's non-symmetric state matrix, M^-1 K inside) against the
+#: Hermitian pencil on the same matrices: on the softest supports (1e5 N/m, ~7e6 times
+#: below the stiffest element's 12 E I / L^3 on 32 elements) it lost up to 8e-9 in two
+#: runs, the conditioning's eps * 7e6 / 2 ~ 1e-9 with some slack: allowance 5e-8.
+UCS_ROUND_OFF = 5e-8
 #: Log decrements, absolute: an eigenvalue good to MODAL_ROUND_OFF relative gives
 #: 2 pi Re(s) / Im(s) to 2 pi MODAL_ROUND_OFF.
 LOG_DEC_FLOOR = 2 * math.pi * MODAL_ROUND_OFF
@@ -136,7 +142,8 @@ def record():
             "the 4 forward undamped critical speeds per stiffness, against "
             "rotorbeam.critical_speed_map(rotor, logspace(5, 10, 11), count=4). ROSS's "
             "values also against the critical speeds of its own assembled matrices on the "
-            "same supports (K - Omega^2 (M - jG)), 32 elements per segment, to 1e-8.",
+            "same supports (K - Omega^2 (M - jG)), 32 elements per segment, to 5e-8 (its "
+            "dense eig of M^-1 K on the softest supports; up to 8e-9 seen).",
             "Level I: run_level1(n=node at x = 0.6 m, stiffness_range=(0, 4e4), num=9) with "
             "rated_w = 3000 rad/s: kxy = +Q, kyx = -Q (our k_yz = +Q, k_zy = -Q) at the node; "
             "the log decrement of ROSS's first non-backward mode, which is here the lowest "
@@ -267,7 +274,7 @@ def test_ross_ucs_is_the_forward_synchronous_critical_speeds(ross, record):
                     f"forward {mode} at k = {k:.3g} N/m",
                     pencil,
                     value,
-                    MODAL_ROUND_OFF,
+                    UCS_ROUND_OFF,
                     unit="rad/s",
                 )
             )
