@@ -54,3 +54,59 @@ def test_no_reference_to_the_old_places(folder):
         text = path.read_text(encoding="utf-8")
         for old in ("tests/validation/make_report", "tests/validation/ross_"):
             assert old not in text, (path, old)
+
+
+def test_ross_api684_section_renders_a_record_and_a_skip():
+    import make_report
+
+    def row(group, quantity, ours, errors, tolerance):
+        return {
+            "group": group,
+            "case": "c",
+            "quantity": quantity,
+            "reference": ours * (1 + errors[-1]),
+            "ours": ours,
+            "error": errors[-1],
+            "tolerance": tolerance,
+            "unit": "rad/s",
+            "status": "met",
+            "extra": {
+                "meshes": [8, 16, 32],
+                "errors": errors,
+                "orders": [2.0, 2.0],
+                "richardson_error": 1e-9,
+                "shrinks": True,
+            },
+        }
+
+    data = {
+        "source": "ROSS",
+        "notes": [],
+        "skipped": None,
+        "rows": [
+            row("ROSS run_ucs vs ROSS matrices", "forward 1 at k = 1e+05 N/m", 100.0, [1e-9], 5e-8),
+            row(
+                "critical speed map",
+                "forward 1 at k = 1e+05 N/m",
+                100.0,
+                [4e-6, 1e-6, 2.5e-7],
+                1e-6,
+            ),
+            row("Level I", "log decrement at Q = 0 N/m", 0.005, [4e-6, 1e-6, 2.5e-7], 1e-5),
+            row("Level I", "Q_0", 1.4e4, [4e-6, 1e-6, 2.5e-7], 1e-5),
+        ],
+        "extra": {
+            "runner": {"ross_version": "3.1.0", "elapsed_s": 1.0, "import_s": 0.5},
+            "ucs_at_rest": {
+                "elements_per_segment": 8,
+                "at_rest": [[90.0, 200.0]],
+                "synchronous": [[100.0, 200.0]],
+            },
+        },
+    }
+    text = make_report.ross_api684_section(data)
+    assert "| k = 1e+05 N/m | 100 |" in text
+    assert "quantity, 0 % to 10 % away" in text  # the 200s agree, |90 - 100| / 100
+    assert "2.0e-08 absolute" in text  # 4e-6 of the log decrement 0.005
+    skipped = make_report.ross_api684_section(dict(data, skipped="ROSS unavailable: no"))
+    assert "**Skipped:** ROSS unavailable: no" in skipped and "Critical speed map" not in skipped
