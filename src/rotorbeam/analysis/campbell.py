@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rotorbeam._threads import single_blas_thread
-from rotorbeam.analysis.characteristic import characteristic
+from rotorbeam.analysis.characteristic import characteristic, prepared
 from rotorbeam.analysis.roots import newton_log
 from rotorbeam.analysis.search import SIGN, synchronous_newton
 from rotorbeam.analysis.whirl import whirl_frequencies
@@ -194,9 +194,10 @@ def _track(lay, solver, spins, guess, max_step, tolerance=1e-11):
     """Newton's method on whirl roots at their spins, all at once
     (:func:`rotorbeam.analysis.roots.newton_log`)."""
     spins = np.asarray(spins, dtype=float)
+    target = prepared(lay, solver)
 
     def log_function(points: np.ndarray, index: np.ndarray) -> np.ndarray:
-        return characteristic(lay, points, spins[index], solver=solver).log_si
+        return characteristic(target, points, spins[index], solver=solver).log_si
 
     return newton_log(log_function, guess, tolerance=tolerance, max_step=max_step)
 

@@ -24,12 +24,14 @@ import numpy as np
 
 from rotorbeam._parallel import CACHE_FIELD_POINTS, over_points
 from rotorbeam._threads import single_blas_thread
+from rotorbeam.errors import RotorbeamError
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName, solve
+from rotorbeam.solvers.kernel import DeltaKernel, delta_kernel, kernel_applies, kernel_delta
 from rotorbeam.tabular import DataSpec, Tabular, Variable
 
-__all__ = ["Characteristic", "characteristic"]
+__all__ = ["Characteristic", "characteristic", "prepared"]
 
 
 @dataclass(frozen=True, repr=False)
@@ -84,9 +86,21 @@ class Characteristic(Tabular):
         )
 
 
+def prepared(lay: Layout, solver: SolverName = "assembled") -> Layout | DeltaKernel:
+    """What a search passes to :func:`characteristic` for many calls on one rotor.
+
+    The rotor's constants prepared once (:func:`rotorbeam.solvers.kernel.delta_kernel`)
+    where the fused kernel solves it (isotropic supports, few fields, the assembled
+    solver), else the layout itself.
+    """
+    if solver == "assembled" and kernel_applies(lay):
+        return delta_kernel(lay)
+    return lay
+
+
 @single_blas_thread
 def characteristic(
-    rotor: Rotor | Layout,
+    rotor: Rotor | Layout | DeltaKernel,
     omega: object,
     spin: object,
     *,
@@ -96,8 +110,10 @@ def characteristic(
 
     Parameters
     ----------
-    rotor : Rotor or Layout
-        The rotor (or its layout).
+    rotor : Rotor, Layout or DeltaKernel
+        The rotor, its layout, or its layout's constants prepared by
+        :func:`rotorbeam.solvers.kernel.delta_kernel` (a search that calls ``Delta``
+        many times prepares them once).
     omega : array_like of complex, shape (N,)
         Signed whirl frequencies, rad/s (``> 0`` forward, ``< 0`` backward).
     spin : array_like, shape (N,)
@@ -109,13 +125,33 @@ def characteristic(
     -------
     Characteristic
     """
-    lay = rotor if isinstance(rotor, Layout) else layout(rotor)
+    kernel = rotor if isinstance(rotor, DeltaKernel) else None
+    if kernel is not None:
+        lay = kernel.layout
+    else:
+        lay = rotor if isinstance(rotor, Layout) else layout(rotor)
     omega = np.atleast_1d(np.asarray(omega, dtype=complex))
     spin = np.broadcast_to(np.asarray(spin, dtype=float), omega.shape)
+    fused = solver == "assembled" and kernel_applies(lay)
+    if fused and kernel is None:
+        kernel = delta_kernel(lay)
+    if omega.size and not (np.all(np.isfinite(omega)) and np.all(np.isfinite(spin))):
+        raise RotorbeamError("whirl frequencies and spin speeds must be finite numbers")
+
+    def general(w: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        solution = solve(lay, w, s, solver=solver, coefficients=False)
+        return solution.log_abs_delta, solution.delta_phase, solution.log_delta_scale
 
     def chunk(part: slice) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        solution = solve(lay, omega[part], spin[part], solver=solver, coefficients=False)
-        return solution.log_abs_delta, solution.delta_phase, solution.log_delta_scale
+        if not fused:
+            return general(omega[part], spin[part])
+        # The fused kernel (the same Delta in fewer operations); points that need
+        # the power series in some field go to the general path.
+        log_abs, phase, log_scale, series = kernel_delta(kernel, omega[part], spin[part])
+        if series.any():
+            values = general(omega[part][series], spin[part][series])
+            log_abs[series], phase[series], log_scale[series] = values
+        return log_abs, phase, log_scale
 
     # The points split over the cores, in chunks small enough for the cache.
     parts = over_points(chunk, omega.size, max_chunk=CACHE_FIELD_POINTS // lay.n_fields)

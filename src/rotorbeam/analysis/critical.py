@@ -31,7 +31,7 @@ from typing import Literal
 import numpy as np
 
 from rotorbeam._threads import single_blas_thread
-from rotorbeam.analysis.characteristic import characteristic
+from rotorbeam.analysis.characteristic import characteristic, prepared
 from rotorbeam.analysis.roots import zoom_maximum
 from rotorbeam.analysis.search import (
     DIRECTIONS,
@@ -321,11 +321,11 @@ def _peaks(rotor, direction, centres, widths, at, solver):
 
 
 def _min_delta(rotor, direction, centres, widths, solver):
-    lay = layout(rotor)
+    target = prepared(layout(rotor), solver)
     sign = SIGN[direction]
 
     def closeness(speeds):
-        return -characteristic(lay, sign * speeds, speeds, solver=solver).log_abs
+        return -characteristic(target, sign * speeds, speeds, solver=solver).log_abs
 
     return zoom_maximum(closeness, np.maximum(centres - widths, 1e-3 * centres), centres + widths)
 

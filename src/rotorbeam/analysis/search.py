@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from rotorbeam.analysis.characteristic import characteristic
+from rotorbeam.analysis.characteristic import characteristic, prepared
 from rotorbeam.analysis.roots import (
     refine_brackets,
     sign_change_brackets,
@@ -53,9 +53,11 @@ MAX_MOVE = 0.1
 def synchronous_values(lay: Layout, solver: SolverName):
     """``f(speeds, signs)``: the real ``Delta(sign Omega, Omega)`` of an undamped rotor."""
 
+    target = prepared(lay, solver)
+
     def f(speeds: np.ndarray, signs: np.ndarray) -> np.ndarray:
         speeds = np.asarray(speeds, dtype=float)
-        return characteristic(lay, signs * speeds, speeds, solver=solver).value.real
+        return characteristic(target, signs * speeds, speeds, solver=solver).value.real
 
     return f
 
@@ -309,6 +311,7 @@ def synchronous_newton(
     failed = np.zeros(speed.shape, dtype=bool)
     done = np.zeros(speed.shape, dtype=bool)
     previous = np.full(speed.shape, np.inf)
+    target = prepared(lay, solver)
     for _ in range(max_iterations):
         active = np.flatnonzero(~done)
         if active.size == 0:
@@ -317,7 +320,7 @@ def synchronous_newton(
         h = 1e-7 * om
         z = sg * om + 1j * et
         logs = characteristic(
-            lay, np.concatenate([z, z + h, z]), np.concatenate([om, om, om + h]), solver=solver
+            target, np.concatenate([z, z + h, z]), np.concatenate([om, om, om + h]), solver=solver
         ).log_si
         m = om.size
         base, w_plus, s_plus = logs[:m], logs[m : 2 * m], logs[2 * m :]

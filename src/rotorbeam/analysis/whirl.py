@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rotorbeam._threads import single_blas_thread
-from rotorbeam.analysis.characteristic import characteristic
+from rotorbeam.analysis.characteristic import characteristic, prepared
 from rotorbeam.analysis.roots import newton_log, winding_number
 from rotorbeam.analysis.search import wavenumber
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, plain
@@ -231,9 +231,10 @@ class Whirl(Tabular):
 
 def _log_delta(lay: Layout, spin: float, solver: SolverName):
     """``ln Delta_SI`` at one spin speed, as ``f(z)``."""
+    target = prepared(lay, solver)
 
     def log_function(z: np.ndarray) -> np.ndarray:
-        return characteristic(lay, z, np.full(z.shape, spin), solver=solver).log_si
+        return characteristic(target, z, np.full(z.shape, spin), solver=solver).log_si
 
     return log_function
 
@@ -287,9 +288,10 @@ def refine_whirl(
     distance[spins[:, None] != spins[None, :]] = np.inf
     np.fill_diagonal(distance, np.inf)
     max_step = np.maximum(distance.min(axis=1) / 3, 1e-9 * np.abs(seeds))
+    target = prepared(lay, solver)
 
     def log_function(z: np.ndarray, index: np.ndarray) -> np.ndarray:
-        return characteristic(lay, z, spins[index], solver=solver).log_si
+        return characteristic(target, z, spins[index], solver=solver).log_si
 
     return newton_log(log_function, seeds, max_step=max_step, tolerance=NEWTON_TOLERANCE)
 

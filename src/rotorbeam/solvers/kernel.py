@@ -1,0 +1,370 @@
+"""``Delta`` of an isotropic rotor of a few fields in a few large array operations.
+
+The general path (:func:`rotorbeam.field.field_solution`, :func:`rotorbeam.station.station_rule`
+and the dense assembly of :mod:`rotorbeam.solvers.assembled`) builds the same
+determinant from a few hundred small numpy operations, which cost about half a
+millisecond per call whatever the number of points: root searches call ``Delta``
+hundreds of times with a few points each. This module computes the same ``Delta``
+(docs/theory.md sections 3 to 5) from the rotor's constants prepared once per
+search (:class:`DeltaKernel`, an explicit object the search passes down) with about
+sixty array operations a call:
+
+* the bounded basis at both ends of every field (docs/theory.md section 3) written
+  as one ``(N, n, 4, 2, 2)`` array (row, root pair, column of the pair), the
+  cosh/sinh forms laid over the exponential ones where ``|lambda| <= 1``;
+* the columns are not scaled to unit size: a column's scale multiplies both the
+  dense determinant and the basis determinant ``det X_i(0)`` and cancels exactly in
+  ``Delta`` (docs/theory.md section 5), and partial pivoting does not depend on it;
+* the basis determinant in closed form: the cosh/sinh columns of a field at
+  ``xi = 0`` are ``(1, 0, 0, g_q)`` and ``(0, g_q, -gamma, 0)`` (times the
+  local-to-global diagonal ``D``), whose determinant is ``-gamma (P_2 - P_1)^2 det D``;
+  a bounded-exponential pair is the cosh/sinh pair times ``[[-lambda, lambda],
+  [1, 1]]`` (its plus column taken at ``xi = 1``, the factor ``exp(-lambda)`` apart,
+  as :func:`rotorbeam.solvers.assembled.basis_determinant` does), which multiplies
+  the determinant by ``-2 lambda``;
+* the station rule's rows written into one block array and scattered into the dense
+  ``4n x 4n`` matrix with one precomputed index;
+* the row scales of ``Delta_SI`` summed in closed form.
+
+Points where some field needs the power series (the static limit or a double root,
+:data:`rotorbeam.field.SEPARATION`) are left to the general path, which the caller
+(:func:`rotorbeam.analysis.characteristic.characteristic`) runs on them instead.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from rotorbeam.field import SEPARATION, SMALL_ROOT
+from rotorbeam.layout import Layout
+from rotorbeam.supports import SupportTerms
+
+__all__ = ["DeltaKernel", "delta_kernel", "kernel_applies", "kernel_delta"]
+
+#: Most fields solved by the fused dense path (as the general path's dense limit).
+KERNEL_FIELDS = 10
+#: Points factored in one batched ``slogdet`` call (keeps its copies in cache).
+KERNEL_CHUNK = 64
+
+
+@dataclass(frozen=True)
+class DeltaKernel:
+    """The constants of one rotor that every evaluation of ``Delta`` uses.
+
+    Built by :func:`delta_kernel` once per search and passed to
+    :func:`kernel_delta` (or to :func:`~rotorbeam.analysis.characteristic.characteristic`
+    in place of the layout). Arrays are per field (shape ``(n,)``) or per station
+    (``(n + 1,)``).
+
+    Attributes
+    ----------
+    layout : Layout
+        The rotor's stations and fields.
+    phi : ndarray
+        Shear flexibility ``EI / (k G S L^2)`` per field.
+    mass_term, rotary_term, polar_term : ndarray
+        ``rho S L^4 / EI``, ``rho I L^2 / EI`` and ``rho I_p L^2 / EI`` per field (s^2):
+        ``gamma = mass_term omega^2``, ``delta = rotary_term omega^2 - polar_term Omega omega``.
+    inverse_length : ndarray
+        ``1 / L`` per field, 1/m.
+    w_scale, q_scale, m_scale : ndarray
+        The local-to-global diagonal ``[L / l, 1, EI l^2 / (L^2 EI0), EI l / (L EI0)]``
+        without its powers of ``l`` per field.
+    log_basis_constant : float
+        ``sum over fields of ln(L EI^2 / (L^3 EI0^2))``: ``ln det D`` without ``l``.
+    supports : SupportTerms or None
+        The support terms when they do not depend on the spin speed (else None and
+        each call interpolates them).
+    station_mass, station_jd, station_jp : ndarray
+        Disk mass (kg) and moments of inertia (kg m^2) per station.
+    free : ndarray of bool
+        Stations without a rigid support.
+    row_log_ell, row_log_constant : float
+        ``sum ln(row scales) = sum over free stations of ln alpha + row_log_ell ln l +
+        row_log_constant`` (docs/theory.md section 4, :class:`rotorbeam.station.StationRule`).
+    destination, source : ndarray of int
+        Where each entry of the block array goes in the flattened dense matrix.
+    """
+
+    layout: Layout
+    phi: np.ndarray
+    mass_term: np.ndarray
+    rotary_term: np.ndarray
+    polar_term: np.ndarray
+    inverse_length: np.ndarray
+    w_scale: np.ndarray
+    q_scale: np.ndarray
+    m_scale: np.ndarray
+    log_basis_constant: float
+    supports: SupportTerms | None
+    station_mass: np.ndarray
+    station_jd: np.ndarray
+    station_jp: np.ndarray
+    free: np.ndarray
+    row_log_ell: float
+    row_log_constant: float
+    destination: np.ndarray
+    source: np.ndarray
+
+
+def kernel_applies(lay: Layout) -> bool:
+    """Whether :func:`kernel_delta` solves ``lay``: isotropic supports, few fields."""
+    return lay.isotropic and lay.n_fields <= KERNEL_FIELDS
+
+
+def delta_kernel(lay: Layout) -> DeltaKernel:
+    """Prepare the constants of ``lay`` for :func:`kernel_delta` (see :class:`DeltaKernel`)."""
+    n = lay.n_fields
+    L = lay.length
+    ei = lay.bending_stiffness
+    ei0 = lay.stiffness_scale
+    with np.errstate(divide="ignore"):
+        phi = ei / (lay.shear_stiffness * L**2)
+    w_scale = L
+    q_scale = ei / L**2 / ei0
+    m_scale = ei / L / ei0
+    rigid = lay.rigid
+    ends = np.zeros(n + 1, dtype=bool)
+    ends[[0, -1]] = True
+    # StationRule.log_row_scale: inner free ln alpha + 2 ln l - 2 ln EI0, inner rigid
+    # -ln l - ln EI0, end free ln alpha + 3 ln l - 2 ln EI0, end rigid -ln EI0.
+    log_ei0 = np.log(ei0)
+    per_ell = np.where(rigid, np.where(ends, 0.0, -1.0), np.where(ends, 3.0, 2.0))
+    per_constant = np.where(rigid, -log_ei0, -2.0 * log_ei0)
+    destination, source = _scatter(n)
+    return DeltaKernel(
+        layout=lay,
+        phi=phi,
+        mass_term=lay.rho * lay.area * L**4 / ei,
+        rotary_term=lay.rho * lay.rotary * L**2 / ei,
+        polar_term=lay.rho * lay.polar * L**2 / ei,
+        inverse_length=1.0 / L,
+        w_scale=w_scale,
+        q_scale=q_scale,
+        m_scale=m_scale,
+        log_basis_constant=float(np.log(w_scale * q_scale * m_scale).sum()),
+        supports=None if lay.tabulated else lay.support_terms(np.zeros(1)),
+        station_mass=lay.mass,
+        station_jd=lay.Jd,
+        station_jp=lay.Jp,
+        free=~rigid,
+        row_log_ell=float(per_ell.sum()),
+        row_log_constant=float(per_constant.sum()),
+        destination=destination,
+        source=source,
+    )
+
+
+def _scatter(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Indices from the block array (row, column, block) into the flat 4n x 4n matrix.
+
+    Block ``f`` (``f < n``) is ``R X_f(0)`` of field ``f`` (rows 2, 3 of block 0 are the
+    left end's rows), block ``n + f`` is ``-J X_f(1)`` of the station at the field's end
+    (rows 2, 3 of block ``2n - 1`` are the right end's rows).
+    """
+    size = 4 * n
+    dst: list[np.ndarray] = []
+    src: list[np.ndarray] = []
+    r4, c4 = np.meshgrid(np.arange(4), np.arange(4), indexing="ij")
+    r2, c2 = np.meshgrid(np.arange(2, 4), np.arange(4), indexing="ij")
+
+    def put(block: int, rows, cols, row0: int, col0: int) -> None:
+        dst.append(((row0 + rows - rows.min()) * size + col0 + cols).ravel())
+        src.append(((rows * 4 + cols) * (2 * n) + block).ravel())
+
+    put(0, r2, c2, 0, 0)
+    for j in range(1, n):
+        row0 = 2 + 4 * (j - 1)
+        put(n + j - 1, r4, c4, row0, 4 * (j - 1))
+        put(j, r4, c4, row0, 4 * j)
+    put(2 * n - 1, r2, c2, size - 2, size - 4)
+    return np.concatenate(dst), np.concatenate(src)
+
+
+def kernel_delta(
+    kernel: DeltaKernel, omega: np.ndarray, spin: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """``Delta`` at a batch of points, as the general assembled solver gives it.
+
+    Every array is laid out with the points last, so that each operation runs over
+    contiguous memory.
+
+    Parameters
+    ----------
+    kernel : DeltaKernel
+        The rotor's constants (:func:`delta_kernel`).
+    omega : ndarray of complex, shape (N,)
+        Whirl frequencies, rad/s.
+    spin : ndarray, shape (N,)
+        Spin speeds, rad/s.
+
+    Returns
+    -------
+    log_abs, phase, log_scale : ndarray, shape (N,)
+        As :class:`rotorbeam.solvers.common.Solution`'s ``log_abs_delta``,
+        ``delta_phase`` and ``log_delta_scale``.
+    series : ndarray of bool, shape (N,)
+        Points where some field needs the power series: their three values are not
+        computed (NaN) and must come from the general path.
+    """
+    lay = kernel.layout
+    n = lay.n_fields
+    n_points = omega.shape[0]
+    w = omega
+    w2 = w * w
+    spin_w = spin * w
+    gamma = kernel.mass_term[:, None] * w2  # (n, N)
+    delta = kernel.rotary_term[:, None] * w2 - kernel.polar_term[:, None] * spin_w
+    shear = gamma * kernel.phi[:, None]
+    # P^2 + (gamma phi + delta) P + gamma (phi delta - 1) = 0, stably (field._roots).
+    b = shear + delta
+    root = np.sqrt((shear - delta) ** 2 + 4.0 * gamma)
+    root = np.where((np.conj(b) * root).real < 0.0, -root, root)
+    P = np.empty((2,) + gamma.shape, dtype=complex)  # (pair, n, N)
+    q = P[0]
+    np.multiply(b + root, -0.5, out=q)
+    zero_q = q == 0.0
+    c = shear * delta - gamma  # gamma (phi delta - 1)
+    P[1] = np.where(zero_q, 0.0, c / np.where(zero_q, 1.0, q))
+    lam = np.sqrt(P)
+    size = np.abs(lam)
+    trig = size <= SMALL_ROOT  # cosh/sinh pairs; the rest bounded exponentials
+    dP = P[1] - P[0]
+    series = (trig.all(axis=0) & (np.abs(dP) < SEPARATION)).any(axis=0)
+
+    wavenumber = (size * kernel.inverse_length[:, None]).max(axis=(0, 1))
+    ell = lay.length_scale / np.maximum(1.0, lay.length_scale * wavenumber)  # (N,)
+
+    # Basis columns (row, pair, column of the pair, field, point), local variables.
+    g = P + shear
+    vp = np.empty((4,) + P.shape, dtype=complex)  # v(lambda) = [lam, g, -gamma, lam g]
+    vp[0] = lam
+    vp[1] = g
+    vp[2] = -gamma
+    np.multiply(lam, g, out=vp[3])
+    with np.errstate(under="ignore"):
+        decay = np.exp(-np.where(trig, 0.0, lam))  # exp(-lambda)
+    start = np.empty((4, 2, 2) + gamma.shape, dtype=complex)
+    end = np.empty_like(start)
+    np.multiply(vp, _MINUS, out=start[:, :, 0])
+    np.multiply(vp, decay, out=start[:, :, 1])
+    np.multiply(start[:, :, 0], decay, out=end[:, :, 0])
+    end[:, :, 1] = vp
+    if trig.any():
+        small = np.where(trig, lam, 0.0)
+        cosh = np.cosh(small)
+        shc = _shc(small)
+        t_start = np.zeros_like(start)
+        t_start[0, :, 0] = 1.0
+        t_start[3, :, 0] = g
+        t_start[1, :, 1] = g
+        t_start[2, :, 1] = vp[2]
+        # end: (1, g, -gamma, g) (cosh, shc, shc, cosh) and (P, g, -gamma, g P) (shc,
+        # cosh, cosh, shc): cosh(lam xi) and lam sinh(lam xi) at xi = 1.
+        t_end = np.empty_like(start)
+        t_end[:, :, 0] = vp
+        t_end[0, :, 0] = 1.0
+        t_end[3, :, 0] = g
+        t_end[:, :, 1] = vp
+        t_end[0, :, 1] = P
+        t_end[3, :, 1] *= lam
+        t_end[_CH_ROWS, :, 0] *= cosh
+        t_end[_SH_ROWS, :, 0] *= shc
+        t_end[_CH_ROWS, :, 1] *= shc
+        t_end[_SH_ROWS, :, 1] *= cosh
+        mask = trig[:, None]
+        np.copyto(start, t_start, where=mask)
+        np.copyto(end, t_end, where=mask)
+
+    # Local-to-global row scale D = [L / l, 1, EI l^2 / (L^2 EI0), EI l / (L EI0)].
+    d = np.empty((4, n, n_points))
+    np.divide(kernel.w_scale[:, None], ell, out=d[0])
+    d[1] = 1.0
+    np.multiply(kernel.q_scale[:, None], ell * ell, out=d[2])
+    np.multiply(kernel.m_scale[:, None], ell, out=d[3])
+
+    # Station rule (station.station_rule): alpha, alpha kd and jd at every station.
+    supports = kernel.supports
+    if supports is None:
+        supports = lay.support_terms(spin)
+    ei0 = lay.stiffness_scale
+    ell3 = ell**3 / ei0
+    kd = supports.kd.T  # (n + 1, 1 or N)
+    free = kernel.free[:, None]
+    alpha = np.where(free, 1.0 / (1.0 + np.abs(kd * ell3)), 0.0)  # (n + 1, N)
+    load = kd + 1j * w * supports.cd.T - w2 * (supports.md.T + kernel.station_mass[:, None])
+    alpha_kd = np.where(free, alpha * (load * ell3), 1.0)
+    jd = (kernel.station_jd[:, None] * w2 - kernel.station_jp[:, None] * spin_w) * (ell / ei0)
+
+    # Blocks (row, column, block, point): R X_f(0) for f < n, then -J X_f(1).
+    blocks = np.empty((4, 4, 2 * n, n_points), dtype=complex)
+    row_start = d.copy()
+    row_start[2] *= alpha[:n]
+    np.multiply(start.reshape(4, 4, n, n_points), row_start[:, None], out=blocks[:, :, :n])
+    row_end = -d
+    row_end[2] *= alpha[1:]
+    after = blocks[:, :, n:]
+    np.multiply(end.reshape(4, 4, n, n_points), row_end[:, None], out=after)
+    after[2] += alpha_kd[1:] * after[0]
+    after[3] -= jd[1:] * after[1]
+    # The left end's rows (R - J E) X_0(0): -alpha kd W + alpha Q and jd Psi + M.
+    first = blocks[:, :, 0]
+    first[2] -= alpha_kd[0] * first[0]
+    first[3] += jd[0] * first[1]
+
+    size4 = 4 * n
+    matrix = np.zeros((size4 * size4, n_points), dtype=complex)
+    matrix[kernel.destination] = blocks.reshape(-1, n_points)[kernel.source]
+    matrices = matrix.reshape(size4, size4, n_points).transpose(2, 0, 1)
+    log_det = np.empty(n_points)
+    sign = np.empty(n_points, dtype=complex)
+    for begin in range(0, n_points, KERNEL_CHUNK):
+        part = slice(begin, min(begin + KERNEL_CHUNK, n_points))
+        # (A contiguous copy first: LAPACK's own copy of a strided matrix is slower.)
+        sign[part], log_det[part] = np.linalg.slogdet(np.ascontiguousarray(matrices[part]))
+
+    # Basis determinants det X_f(0) in closed form (module docstring), as logs and angles.
+    growth = np.abs(lam.real).sum(axis=(0, 1))
+    expo = ~trig
+    log_ell = np.log(ell)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        log_basis = (
+            kernel.log_basis_constant
+            + 2.0 * n * log_ell
+            + np.log(np.abs(gamma)).sum(axis=0)
+            + 2.0 * np.log(np.abs(dP)).sum(axis=0)
+            + np.where(expo, np.log(2.0 * size) - lam.real, 0.0).sum(axis=(0, 1))
+        )
+        angle = (
+            np.angle(-gamma).sum(axis=0)
+            + 2.0 * np.angle(dP).sum(axis=0)
+            + np.where(expo, np.angle(-lam) - lam.imag, 0.0).sum(axis=(0, 1))
+        )
+        log_abs = log_det - log_basis - growth
+        # ln |Delta_SI| - ln |Delta| (solvers.common.delta_scale) with the rows summed.
+        log_alpha = np.where(free, np.log(alpha), 0.0).sum(axis=0)
+    phase = sign * np.exp(-1j * angle)
+    rows = log_alpha + kernel.row_log_ell * log_ell + kernel.row_log_constant
+    log_scale = growth - rows - n * (2.0 * np.log(ei0) - 2.0 * log_ell)
+    if series.any():
+        log_abs[series] = phase[series] = log_scale[series] = np.nan
+    return log_abs, phase, log_scale, series
+
+
+#: v(-lambda) = v(lambda) times this on the rows (W and M change sign).
+_MINUS = np.array([-1.0, 1.0, 1.0, -1.0])[:, None, None, None]
+#: The rows of the cosh/sinh columns at xi = 1 that carry cosh (W, M) and shc (Psi, Q)
+#: for the "c" column; the "s" column has them the other way round.
+_CH_ROWS = np.array([0, 3])
+_SH_ROWS = np.array([1, 2])
+
+
+def _shc(z: np.ndarray) -> np.ndarray:
+    """``sinh(z) / z`` for ``|z| <= 1``, accurate near 0 (as ``rotorbeam.field._shc``)."""
+    z2 = z * z
+    tiny = np.abs(z) < 0.1
+    series = 1.0 + z2 / 6.0 * (1.0 + z2 / 20.0 * (1.0 + z2 / 42.0 * (1.0 + z2 / 72.0)))
+    direct = np.sinh(z) / np.where(tiny, 1.0, z)
+    return np.where(tiny, series, direct)

@@ -1,0 +1,125 @@
+"""The fused Delta kernel against the general assembled solver, which the rest of the
+suite checks against closed forms, published tables and a multiple-shooting reference.
+
+Both compute the same determinant by different operations (the kernel skips the
+column scaling, takes the basis determinant in closed form and sums the row scales
+analytically), so they agree to round-off: the tolerance 1e-11 on ``ln |Delta|``
+(a relative 1e-11 on Delta itself) allows round-off amplified by the determinant of a
+24x24 system near a root (measured worst case 2.3e-12 over the example rotors), and
+would catch any wrong sign, row or term (those are O(1) or more).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import rotorbeam as rb
+from rotorbeam.analysis.characteristic import characteristic, prepared
+from rotorbeam.solvers import solve
+from rotorbeam.solvers.kernel import DeltaKernel, delta_kernel, kernel_applies, kernel_delta
+
+from conftest import EXAMPLES, steel, uniform_shaft
+
+TOLERANCE = 1e-11
+
+
+def _rotors() -> dict[str, rb.Rotor]:
+    material = steel()
+    segments = [
+        rb.Segment(0.3, 0.08, material),
+        rb.Segment(0.4, 0.12, material, inner_diameter=0.04),
+        rb.Segment(0.3, 0.07, material),
+    ]
+    disks = [rb.Disk(0.3, 20.0, 0.3, 0.5, 1e-5, 0.3), rb.Disk(0.85, 8.0, 0.1, 0.18)]
+    table = rb.Bearing(
+        0.95,
+        kyy=(2e7, 4e7, 9e7),
+        kzz=(2e7, 4e7, 9e7),
+        cyy=(3e3, 2e3, 1e3),
+        czz=(3e3, 2e3, 1e3),
+        myy=(0.0, 0.5, 1.0),
+        mzz=(0.0, 0.5, 1.0),
+        speeds=(0.0, 15000.0, 40000.0),
+    )
+    return {
+        "paper": rb.load_model(EXAMPLES / "kandouci2024.toml"),
+        "pinned": uniform_shaft(pieces=3, disks=(rb.Disk(0.5, 5.0, 0.02, 0.04),)),
+        "euler, rigid inside": uniform_shaft(
+            length=2.0,
+            beam="euler-bernoulli",
+            shaft_gyroscopic=False,
+            bearings=(rb.Bearing(0.0, 1e7, 50.0), rb.Bearing(1.0, math.inf), rb.Bearing(2.0, 1e7)),
+        ),
+        "tabulated, added mass": rb.Rotor(
+            segments=segments, disks=disks, bearings=[rb.Bearing(0.05, 5e7, 2e3), table]
+        ),
+    }
+
+
+def _points(top: float, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    line = np.linspace(1.0, top, 120)
+    damped = rng.uniform(-top, top, 120) + 1j * rng.uniform(-0.1 * top, 0.1 * top, 120)
+    omega = np.concatenate([line, -line, damped, [0.0, 1e-3]])
+    spin = np.concatenate([line, line, rng.uniform(0.0, top, 120), [0.0, 5.0]])
+    return omega, spin
+
+
+@pytest.mark.parametrize("name", list(_rotors()))
+def test_kernel_matches_the_general_solver(name):
+    rotor = _rotors()[name]
+    lay = rb.layout(rotor)
+    assert kernel_applies(lay)
+    omega, spin = _points(30000.0, np.random.default_rng(7))
+    general = solve(lay, omega, spin, coefficients=False)
+    log_abs, phase, log_scale, series = kernel_delta(delta_kernel(lay), omega.astype(complex), spin)
+    # The static points (omega = 0 and 1e-3 rad/s) need the power series: left to the
+    # general path, with the few lowest frequencies of short fields (< 5 % of these).
+    assert series[-2:].all() and series.sum() < 0.05 * series.size
+    ok = ~series
+    assert np.all(np.isnan(log_abs[series]))
+    assert np.max(np.abs(log_abs - general.log_abs_delta)[ok]) < TOLERANCE
+    assert np.max(np.abs(phase - general.delta_phase)[ok]) < TOLERANCE
+    assert np.max(np.abs(log_scale - general.log_delta_scale)[ok]) < TOLERANCE
+
+
+def test_characteristic_takes_the_kernel_and_fills_series_points():
+    lay = rb.layout(_rotors()["paper"])
+    omega, spin = _points(8000.0, np.random.default_rng(3))
+    target = prepared(lay)
+    assert isinstance(target, DeltaKernel)
+    fused = characteristic(target, omega, spin)
+    general = solve(lay, omega, spin, coefficients=False)
+    # Every point filled (the static ones by the general path: equal to the last bit).
+    assert np.all(np.isfinite(fused.log_abs))
+    assert np.array_equal(fused.log_abs[-2:], general.log_abs_delta[-2:])
+    assert (
+        np.max(
+            np.abs(
+                fused.log_si
+                - (
+                    general.log_abs_delta
+                    + general.log_delta_scale
+                    + 1j * np.angle(general.delta_phase)
+                )
+            )
+        )
+        < 1e-10
+    )
+    # The same through a Rotor or a Layout.
+    assert np.array_equal(characteristic(lay, omega, spin).log_abs, fused.log_abs)
+
+
+def test_general_path_where_the_kernel_does_not_apply():
+    rotor = rb.load_model(EXAMPLES / "journal_bearing_compressor.toml")
+    lay = rb.layout(rotor)
+    assert not kernel_applies(lay)
+    assert prepared(lay) is lay
+    assert prepared(rb.layout(_rotors()["paper"]), "chain").__class__ is rb.Layout
+
+
+def test_kernel_rejects_non_finite_points():
+    with pytest.raises(rb.RotorbeamError, match="finite"):
+        characteristic(prepared(rb.layout(_rotors()["paper"])), [np.nan], [1.0])
