@@ -74,15 +74,33 @@ def test_kernel_matches_the_general_solver(name):
     assert kernel_applies(lay)
     omega, spin = _points(30000.0, np.random.default_rng(7))
     general = solve(lay, omega, spin, coefficients=False)
-    log_abs, phase, log_scale, series = kernel_delta(delta_kernel(lay), omega.astype(complex), spin)
-    # The static points (omega = 0 and 1e-3 rad/s) need the power series: left to the
-    # general path, with the few lowest frequencies of short fields (< 5 % of these).
-    assert series[-2:].all() and series.sum() < 0.05 * series.size
-    ok = ~series
-    assert np.all(np.isnan(log_abs[series]))
-    assert np.max(np.abs(log_abs - general.log_abs_delta)[ok]) < TOLERANCE
-    assert np.max(np.abs(phase - general.delta_phase)[ok]) < TOLERANCE
-    assert np.max(np.abs(log_scale - general.log_delta_scale)[ok]) < TOLERANCE
+    log_abs, phase, log_scale = kernel_delta(delta_kernel(lay), omega.astype(complex), spin)
+    # Among them the static points (omega = 0 and 1e-3 rad/s) and the lowest
+    # frequencies of short fields, which take the power series.
+    assert np.max(np.abs(log_abs - general.log_abs_delta)) < TOLERANCE
+    assert np.max(np.abs(phase - general.delta_phase)) < TOLERANCE
+    assert np.max(np.abs(log_scale - general.log_delta_scale)) < TOLERANCE
+
+
+def test_kernel_takes_supports_per_point():
+    # A different support stiffness at each point (the critical speed map) equals the
+    # rotor built with that stiffness, point by point.
+    from rotorbeam.analysis.ucs import on_stiffness
+    from rotorbeam.supports import SupportTerms
+
+    rotor = _rotors()["paper"]
+    stiffness = np.array([1e5, 1e6, 1e7, 1e8, 1e9, 1e10])
+    speeds = np.array([50.0, 300.0, 900.0, 2000.0, 4000.0, 9000.0])
+    base = rb.layout(on_stiffness(rotor, 1.0))
+    unit = base.support_terms(np.zeros(1)).kd.real
+    zero = np.zeros((1, base.n_stations), dtype=complex)
+    terms = SupportTerms(kd=stiffness[:, None] * unit, kc=zero, cd=zero, cc=zero, md=zero, mc=zero)
+    fused = kernel_delta(delta_kernel(base), speeds.astype(complex), speeds, supports=terms)
+    for j, k in enumerate(stiffness):
+        general = solve(rb.layout(on_stiffness(rotor, k)), speeds[j : j + 1], speeds[j : j + 1])
+        assert abs(fused[0][j] - general.log_abs_delta[0]) < TOLERANCE
+        assert abs(fused[1][j] - general.delta_phase[0]) < TOLERANCE
+        assert abs(fused[2][j] - general.log_delta_scale[0]) < TOLERANCE
 
 
 def test_characteristic_takes_the_kernel_and_fills_series_points():
@@ -92,9 +110,7 @@ def test_characteristic_takes_the_kernel_and_fills_series_points():
     assert isinstance(target, DeltaKernel)
     fused = characteristic(target, omega, spin)
     general = solve(lay, omega, spin, coefficients=False)
-    # Every point filled (the static ones by the general path: equal to the last bit).
     assert np.all(np.isfinite(fused.log_abs))
-    assert np.array_equal(fused.log_abs[-2:], general.log_abs_delta[-2:])
     assert (
         np.max(
             np.abs(

@@ -145,13 +145,8 @@ def characteristic(
     def chunk(part: slice) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         if not fused:
             return general(omega[part], spin[part])
-        # The fused kernel (the same Delta in fewer operations); points that need
-        # the power series in some field go to the general path.
-        log_abs, phase, log_scale, series = kernel_delta(kernel, omega[part], spin[part])
-        if series.any():
-            values = general(omega[part][series], spin[part][series])
-            log_abs[series], phase[series], log_scale[series] = values
-        return log_abs, phase, log_scale
+        # The fused kernel: the same Delta in fewer operations.
+        return kernel_delta(kernel, omega[part], spin[part])
 
     # The points split over the cores, in chunks small enough for the cache.
     parts = over_points(chunk, omega.size, max_chunk=CACHE_FIELD_POINTS // lay.n_fields)

@@ -26,9 +26,9 @@ sixty array operations a call:
   ``4n x 4n`` matrix with one precomputed index;
 * the row scales of ``Delta_SI`` summed in closed form.
 
-Points where some field needs the power series (the static limit or a double root,
-:data:`rotorbeam.field.SEPARATION`) are left to the general path, which the caller
-(:func:`rotorbeam.analysis.characteristic.characteristic`) runs on them instead.
+Fields that need the power series (the static limit or a double root,
+:data:`rotorbeam.field.SEPARATION`) take it as the general path does: the identity at
+``xi = 0`` and ``D expm(L A) D^-1`` at ``xi = 1`` in global variables (basis determinant 1).
 """
 
 from __future__ import annotations
@@ -37,7 +37,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rotorbeam.field import SEPARATION, SMALL_ROOT
+from rotorbeam.field import SEPARATION, SMALL_ROOT, _series_states
 from rotorbeam.layout import Layout
 from rotorbeam.supports import SupportTerms
 
@@ -72,8 +72,10 @@ class DeltaKernel:
     w_scale, q_scale, m_scale : ndarray
         The local-to-global diagonal ``[L / l, 1, EI l^2 / (L^2 EI0), EI l / (L EI0)]``
         without its powers of ``l`` per field.
+    log_basis_scale : ndarray
+        ``ln(L EI^2 / (L^3 EI0^2))`` per field: ``ln det D`` without ``l``.
     log_basis_constant : float
-        ``sum over fields of ln(L EI^2 / (L^3 EI0^2))``: ``ln det D`` without ``l``.
+        Its sum over the fields.
     supports : SupportTerms or None
         The support terms when they do not depend on the spin speed (else None and
         each call interpolates them).
@@ -97,6 +99,7 @@ class DeltaKernel:
     w_scale: np.ndarray
     q_scale: np.ndarray
     m_scale: np.ndarray
+    log_basis_scale: np.ndarray
     log_basis_constant: float
     supports: SupportTerms | None
     station_mass: np.ndarray
@@ -144,6 +147,7 @@ def delta_kernel(lay: Layout) -> DeltaKernel:
         w_scale=w_scale,
         q_scale=q_scale,
         m_scale=m_scale,
+        log_basis_scale=np.log(w_scale * q_scale * m_scale),
         log_basis_constant=float(np.log(w_scale * q_scale * m_scale).sum()),
         supports=None if lay.tabulated else lay.support_terms(np.zeros(1)),
         station_mass=lay.mass,
@@ -184,8 +188,12 @@ def _scatter(n: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def kernel_delta(
-    kernel: DeltaKernel, omega: np.ndarray, spin: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    kernel: DeltaKernel,
+    omega: np.ndarray,
+    spin: np.ndarray,
+    *,
+    supports: SupportTerms | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``Delta`` at a batch of points, as the general assembled solver gives it.
 
     Every array is laid out with the points last, so that each operation runs over
@@ -199,15 +207,16 @@ def kernel_delta(
         Whirl frequencies, rad/s.
     spin : ndarray, shape (N,)
         Spin speeds, rad/s.
+    supports : SupportTerms, optional
+        Support terms per point, arrays (N, n + 1) (or (1, n + 1)), in place of the
+        layout's at ``spin``: e.g. a different support stiffness at each point (the
+        critical speed map). Only ``kd``, ``cd`` and ``md`` enter (isotropic).
 
     Returns
     -------
     log_abs, phase, log_scale : ndarray, shape (N,)
         As :class:`rotorbeam.solvers.common.Solution`'s ``log_abs_delta``,
         ``delta_phase`` and ``log_delta_scale``.
-    series : ndarray of bool, shape (N,)
-        Points where some field needs the power series: their three values are not
-        computed (NaN) and must come from the general path.
     """
     lay = kernel.layout
     n = lay.n_fields
@@ -232,7 +241,8 @@ def kernel_delta(
     size = np.abs(lam)
     trig = size <= SMALL_ROOT  # cosh/sinh pairs; the rest bounded exponentials
     dP = P[1] - P[0]
-    series = (trig.all(axis=0) & (np.abs(dP) < SEPARATION)).any(axis=0)
+    series = trig.all(axis=0) & (np.abs(dP) < SEPARATION)  # (n, N)
+    any_series = bool(series.any())
 
     wavenumber = (size * kernel.inverse_length[:, None]).max(axis=(0, 1))
     ell = lay.length_scale / np.maximum(1.0, lay.length_scale * wavenumber)  # (N,)
@@ -284,9 +294,22 @@ def kernel_delta(
     d[1] = 1.0
     np.multiply(kernel.q_scale[:, None], ell * ell, out=d[2])
     np.multiply(kernel.m_scale[:, None], ell, out=d[3])
+    if any_series:
+        # Global identity at xi = 0 and D expm(L A) D^-1 at xi = 1: locally D^-1 and
+        # expm(L A) D^-1 (the rows are scaled by D below).
+        f, i = np.nonzero(series)
+        inverse = 1.0 / d[:, f, i].T  # (m, 4)
+        states = _series_states(gamma[f, i], kernel.phi[f], delta[f, i], np.ones(f.size))
+        diagonal = np.zeros_like(states)
+        diagonal[:, _FOUR, _FOUR] = inverse
+        start.reshape(4, 4, n, n_points)[:, :, f, i] = np.moveaxis(diagonal, 0, -1)
+        end.reshape(4, 4, n, n_points)[:, :, f, i] = np.moveaxis(
+            states * inverse[:, None, :], 0, -1
+        )
 
     # Station rule (station.station_rule): alpha, alpha kd and jd at every station.
-    supports = kernel.supports
+    if supports is None:
+        supports = kernel.supports
     if supports is None:
         supports = lay.support_terms(spin)
     ei0 = lay.stiffness_scale
@@ -330,17 +353,22 @@ def kernel_delta(
     expo = ~trig
     log_ell = np.log(ell)
     with np.errstate(divide="ignore", invalid="ignore"):
+        field_log = np.log(np.abs(gamma)) + 2.0 * np.log(np.abs(dP))  # (n, N)
+        field_angle = np.angle(-gamma) + 2.0 * np.angle(dP)
+        if any_series:
+            # det X_f(0) = 1 for a series field: cancel its ln det D too.
+            field_log = np.where(
+                series, -(kernel.log_basis_scale[:, None] + 2.0 * log_ell), field_log
+            )
+            field_angle = np.where(series, 0.0, field_angle)
         log_basis = (
             kernel.log_basis_constant
             + 2.0 * n * log_ell
-            + np.log(np.abs(gamma)).sum(axis=0)
-            + 2.0 * np.log(np.abs(dP)).sum(axis=0)
+            + field_log.sum(axis=0)
             + np.where(expo, np.log(2.0 * size) - lam.real, 0.0).sum(axis=(0, 1))
         )
-        angle = (
-            np.angle(-gamma).sum(axis=0)
-            + 2.0 * np.angle(dP).sum(axis=0)
-            + np.where(expo, np.angle(-lam) - lam.imag, 0.0).sum(axis=(0, 1))
+        angle = field_angle.sum(axis=0) + np.where(expo, np.angle(-lam) - lam.imag, 0.0).sum(
+            axis=(0, 1)
         )
         log_abs = log_det - log_basis - growth
         # ln |Delta_SI| - ln |Delta| (solvers.common.delta_scale) with the rows summed.
@@ -348,9 +376,7 @@ def kernel_delta(
     phase = sign * np.exp(-1j * angle)
     rows = log_alpha + kernel.row_log_ell * log_ell + kernel.row_log_constant
     log_scale = growth - rows - n * (2.0 * np.log(ei0) - 2.0 * log_ell)
-    if series.any():
-        log_abs[series] = phase[series] = log_scale[series] = np.nan
-    return log_abs, phase, log_scale, series
+    return log_abs, phase, log_scale
 
 
 #: v(-lambda) = v(lambda) times this on the rows (W and M change sign).
@@ -358,6 +384,7 @@ _MINUS = np.array([-1.0, 1.0, 1.0, -1.0])[:, None, None, None]
 #: The rows of the cosh/sinh columns at xi = 1 that carry cosh (W, M) and shc (Psi, Q)
 #: for the "c" column; the "s" column has them the other way round.
 _CH_ROWS = np.array([0, 3])
+_FOUR = np.arange(4)
 _SH_ROWS = np.array([1, 2])
 
 
