@@ -28,10 +28,19 @@ from rotorbeam.errors import RotorbeamError
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName, solve
-from rotorbeam.solvers.kernel import DeltaKernel, delta_kernel, kernel_applies, kernel_delta
+from rotorbeam.solvers.kernel import (
+    KERNEL_FIELDS,
+    DeltaKernel,
+    delta_kernel,
+    kernel_applies,
+    kernel_delta,
+)
+from rotorbeam.supports import SupportTerms
 from rotorbeam.tabular import DataSpec, Tabular, Variable
 
 __all__ = ["Characteristic", "characteristic", "prepared"]
+
+_TERMS = ("kd", "kc", "cd", "cc", "md", "mc")
 
 
 @dataclass(frozen=True, repr=False)
@@ -105,6 +114,7 @@ def characteristic(
     spin: object,
     *,
     solver: SolverName = "assembled",
+    supports: SupportTerms | None = None,
 ) -> Characteristic:
     """Evaluate ``Delta(omega, Omega)`` at a batch of points.
 
@@ -120,6 +130,10 @@ def characteristic(
         Spin speeds, rad/s.
     solver : {"assembled", "chain"}
         Which solver's determinant.
+    supports : SupportTerms, optional
+        Isotropic support terms per point (arrays (N, n + 1)) in place of the rotor's,
+        e.g. a different support stiffness at each point (the critical speed map);
+        only where the fused kernel solves the rotor.
 
     Returns
     -------
@@ -135,6 +149,11 @@ def characteristic(
     fused = solver == "assembled" and kernel_applies(lay)
     if fused and kernel is None:
         kernel = delta_kernel(lay)
+    if supports is not None and not fused:
+        raise RotorbeamError(
+            "supports per point: only for isotropic rotors of at most "
+            f"{KERNEL_FIELDS} fields with the assembled solver"
+        )
     if omega.size and not (np.all(np.isfinite(omega)) and np.all(np.isfinite(spin))):
         raise RotorbeamError("whirl frequencies and spin speeds must be finite numbers")
 
@@ -146,7 +165,14 @@ def characteristic(
         if not fused:
             return general(omega[part], spin[part])
         # The fused kernel: the same Delta in fewer operations.
-        return kernel_delta(kernel, omega[part], spin[part])
+        terms = supports
+        if terms is not None:
+            # The arrays per point are cut to the chunk; those of one row broadcast.
+            values = {name: getattr(terms, name) for name in _TERMS}
+            terms = SupportTerms(
+                **{n: v if v.shape[0] == 1 else v[part] for n, v in values.items()}
+            )
+        return kernel_delta(kernel, omega[part], spin[part], supports=terms)
 
     # The points split over the cores, in chunks small enough for the cache.
     parts = over_points(chunk, omega.size, max_chunk=CACHE_FIELD_POINTS // lay.n_fields)

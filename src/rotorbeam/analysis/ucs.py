@@ -25,6 +25,7 @@ import numpy as np
 import scipy.optimize
 
 from rotorbeam.analysis.critical import critical_speeds
+from rotorbeam.analysis.map_search import forward_map
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.model import Bearing, Rotor
 from rotorbeam.solvers import SolverName
@@ -150,6 +151,27 @@ def _forward(rotor: Rotor, k: float, count: int, solver: SolverName, notes: list
     return out
 
 
+def _forward_together(rotor, k, count, solver, notes) -> tuple[np.ndarray, np.ndarray]:
+    """The stiffnesses searched together (:mod:`rotorbeam.analysis.map_search`), and
+    which of them are certified there (the others are searched on their own)."""
+    forward = np.full((k.size, count), np.nan)
+    done = np.zeros(k.size, dtype=bool)
+    finite = np.flatnonzero(np.isfinite(k))
+    if solver != "assembled" or finite.size < 2:
+        return forward, done
+    unique, inverse = np.unique(k[finite], return_inverse=True)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        together = forward_map(on_stiffness, rotor, unique, count)
+    for item in caught:
+        text = f"critical speed map: {item.message}"
+        if text not in notes:
+            notes.append(text)
+    if together is not None:
+        forward[finite], done[finite] = together[0][inverse], together[1][inverse]
+    return forward, done
+
+
 def critical_speed_map(
     rotor: Rotor,
     stiffness: object,
@@ -192,12 +214,12 @@ def critical_speed_map(
         )
     k = np.sort(k)
     notes: list[str] = []
-    rows = []
-    for i, v in enumerate(k):  # one whole critical-speed search per stiffness
-        rows.append(_forward(rotor, float(v), count, solver, notes))
+    forward, done = _forward_together(rotor, k, count, solver, notes)
+    for i in range(k.size):
+        if not done[i]:  # a whole critical-speed search for this stiffness on its own
+            forward[i] = _forward(rotor, float(k[i]), count, solver, notes)
         if progress is not None:
             progress("critical speed map", (i + 1) / (k.size + 1))
-    forward = np.array(rows)
     crossings = _intersections(rotor, k, forward, count, solver, notes)
     if progress is not None:
         progress("critical speed map", 1.0)
