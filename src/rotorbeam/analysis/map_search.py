@@ -31,6 +31,8 @@ model finds fewer than ``count`` critical speeds, is searched again on its own b
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import scipy.linalg
 
@@ -38,6 +40,7 @@ from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.characteristic import characteristic, prepared
 from rotorbeam.analysis.critical import MAX_SEED_ELEMENTS, SEED_ELEMENT_WAVENUMBER
 from rotorbeam.analysis.search import roots_until_counted, seed_grid, wavenumber
+from rotorbeam.errors import RotorbeamWarning
 from rotorbeam.fem.eigen import NU_TOLERANCE
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
@@ -95,7 +98,17 @@ def forward_map(
         return None
     reach = REACH_FACTOR * TOP_FACTOR * highest[count - 1]
     longest = SEED_ELEMENT_WAVENUMBER / max(wavenumber(top_lay, reach), 1e-12)
-    longest = min(max(longest, rotor.length / MAX_SEED_ELEMENTS), rotor.length / 60)
+    if rotor.length / longest > MAX_SEED_ELEMENTS:
+        longest = rotor.length / MAX_SEED_ELEMENTS
+        warnings.warn(
+            f"critical speeds: the finite-element check is limited to {MAX_SEED_ELEMENTS} "
+            f"elements, too coarse for roots up to {reach:.6g} rad/s: the highest critical "
+            "speeds found are less certain (ask for fewer)",
+            RotorbeamWarning,
+            stacklevel=2,
+        )
+    # The seeding model of critical_speeds (elements of at most 1 / wavenumber at the
+    # reach), at the highest stiffness' reach: as fine as every stiffness needs.
     model = fe_model(lay, elements_per_field=2, max_element_length=longest)
 
     # K(k) = K_shaft + k B (B on the supported W), M_eff = M - Gp (forward whirl).
