@@ -137,8 +137,11 @@ def forward_map(
             top = 0.5 * (near.max() + above[0]) if above.size else 1.05 * near.max()
         tops[i] = top
         seeds.append(found[found <= top])
-    usable = np.flatnonzero(np.isfinite(tops))
-    names = [int(i) for i in usable]
+    names = [int(i) for i in np.flatnonzero(np.isfinite(tops))]
+    forward = np.full((stiffness.size, count), np.nan)
+    certified = np.zeros(stiffness.size, dtype=bool)
+    if not names:
+        return forward, certified
     lines = {i: float(stiffness[i]) for i in names}
     zero = np.zeros((1, lay.n_stations), dtype=complex)
 
@@ -158,8 +161,6 @@ def forward_map(
     roots = roots_until_counted(
         f, grids, lines, {i: seeds[i] for i in names}, {i: tops[i] for i in names}
     )
-    forward = np.full((stiffness.size, count), np.nan)
-    certified = np.zeros(stiffness.size, dtype=bool)
     for i in names:
         if roots[i].size == seeds[i].size:
             certified[i] = True
