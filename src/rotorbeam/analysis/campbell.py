@@ -306,6 +306,7 @@ def campbell(
     speeds = _speeds(speeds)
     notes: list[str] = []
     lay = layout(rotor)
+    prepared_lay = prepared(lay, solver)  # Delta's constants, once for every speed
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", RotorbeamWarning)
         # (Anisotropic supports: each mode once, planar ones counting for both
@@ -332,7 +333,7 @@ def campbell(
         targets = speeds[k + 1 : stop + 1]
         guess = _predict(history, targets)
         guess[:, ~alive] = history[-1][1][~alive]
-        new, ok = _correct(lay, solver, targets, guess, alive)
+        new, ok = _correct(prepared_lay, solver, targets, guess, alive)
         good = ok.all(axis=1)
         accepted = targets.size if good.all() else int(np.argmin(good))
         for i in range(accepted):
@@ -351,7 +352,7 @@ def campbell(
             # (A smaller block would retry the same first speed from the same
             # prediction, and fail the same way.)
             block = max(1, block // 2)
-            local = _substeps(lay, solver, history, speeds[k + 1], alive, notes)
+            local = _substeps(prepared_lay, solver, history, speeds[k + 1], alive, notes)
             k += 1
             table[k] = np.where(alive, local[-1][1], np.nan)
             # Keep the history on the grid's spacing, for the next block's prediction.

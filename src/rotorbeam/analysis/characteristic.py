@@ -95,13 +95,15 @@ class Characteristic(Tabular):
         )
 
 
-def prepared(lay: Layout, solver: SolverName = "assembled") -> Layout | DeltaKernel:
+def prepared(lay: Layout | DeltaKernel, solver: SolverName = "assembled") -> Layout | DeltaKernel:
     """What a search passes to :func:`characteristic` for many calls on one rotor.
 
     The rotor's constants prepared once (:func:`rotorbeam.solvers.kernel.delta_kernel`)
     where the fused kernel solves it (isotropic supports, few fields, the assembled
-    solver), else the layout itself.
+    solver), else the layout itself; constants already prepared are passed through.
     """
+    if isinstance(lay, DeltaKernel):
+        return lay if solver == "assembled" else lay.layout
     if solver == "assembled" and kernel_applies(lay):
         return delta_kernel(lay)
     return lay
