@@ -83,7 +83,10 @@ def forward_map(
     """
     from rotorbeam.fem import fe_model, synchronous_critical_speeds
 
-    lay = layout(on_stiffness(rotor, 1.0))  # supports: k = 1 N/m per bearing
+    # The rotor at the lowest stiffness (its finite-element model must be held: as the
+    # stiffness-by-stiffness search would check it there); the others differ in kd only.
+    lowest = float(stiffness[0])
+    lay = layout(on_stiffness(rotor, lowest))
     target = prepared(lay)
     if not isinstance(target, DeltaKernel):
         return None
@@ -112,7 +115,7 @@ def forward_map(
     model = fe_model(lay, elements_per_field=2, max_element_length=longest)
 
     # K(k) = K_shaft + k B (B on the supported W), M_eff = M - Gp (forward whirl).
-    unit = lay.support_terms(np.zeros(1)).kd.real[0]  # bearings per station
+    unit = lay.support_terms(np.zeros(1)).kd.real[0] / lowest  # bearings per station
     incidence = unit[model.support_station]
     m_eff = model.M - model.Gp
     diagonal = model.support_dof

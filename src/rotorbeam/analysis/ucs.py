@@ -2,8 +2,9 @@
 
 Every bearing is replaced by an isotropic, undamped support of the same stiffness
 ``k`` (no cross-coupling, damping or added mass), and the forward synchronous
-undamped critical speeds are found for each ``k`` of a (log-spaced) list by
-:func:`rotorbeam.analysis.critical.critical_speeds` (``method="undamped"``). Low ``k``
+undamped critical speeds are found for each ``k`` of a (log-spaced) list as
+:func:`rotorbeam.analysis.critical.critical_speeds` (``method="undamped"``) finds them,
+all finite ``k`` searched together (:mod:`rotorbeam.analysis.map_search`). Low ``k``
 tends to the free-free rotor (two rigid-body modes, then the free-free bending
 modes), high ``k`` to the rotor on rigid supports (``k = inf`` is allowed).
 
