@@ -139,3 +139,14 @@ def test_general_path_where_the_kernel_does_not_apply():
 def test_kernel_rejects_non_finite_points():
     with pytest.raises(rb.RotorbeamError, match="finite"):
         characteristic(prepared(rb.layout(_rotors()["paper"])), [np.nan], [1.0])
+
+
+def test_supports_per_point_need_the_kernel():
+    lay = rb.layout(_rotors()["paper"])
+    terms = lay.support_terms(np.zeros(1))
+    with pytest.raises(rb.RotorbeamError, match="supports per point"):
+        characteristic(lay, [100.0], [100.0], solver="chain", supports=terms)
+    # Prepared constants pass through prepared() unchanged (or back to the layout for
+    # the chain solver).
+    kernel = prepared(lay)
+    assert prepared(kernel) is kernel and prepared(kernel, "chain") is lay
