@@ -24,12 +24,23 @@ import numpy as np
 
 from rotorbeam._parallel import CACHE_FIELD_POINTS, over_points
 from rotorbeam._threads import single_blas_thread
+from rotorbeam.errors import RotorbeamError
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName, solve
+from rotorbeam.solvers.kernel import (
+    KERNEL_FIELDS,
+    DeltaKernel,
+    delta_kernel,
+    kernel_applies,
+    kernel_delta,
+)
+from rotorbeam.supports import SupportTerms
 from rotorbeam.tabular import DataSpec, Tabular, Variable
 
-__all__ = ["Characteristic", "characteristic"]
+__all__ = ["Characteristic", "characteristic", "prepared"]
+
+_TERMS = ("kd", "kc", "cd", "cc", "md", "mc")
 
 
 @dataclass(frozen=True, repr=False)
@@ -84,38 +95,86 @@ class Characteristic(Tabular):
         )
 
 
+def prepared(lay: Layout | DeltaKernel, solver: SolverName = "assembled") -> Layout | DeltaKernel:
+    """What a search passes to :func:`characteristic` for many calls on one rotor.
+
+    The rotor's constants prepared once (:func:`rotorbeam.solvers.kernel.delta_kernel`)
+    where the fused kernel solves it (isotropic supports, few fields, the assembled
+    solver), else the layout itself; constants already prepared are passed through.
+    """
+    if isinstance(lay, DeltaKernel):
+        return lay if solver == "assembled" else lay.layout
+    if solver == "assembled" and kernel_applies(lay):
+        return delta_kernel(lay)
+    return lay
+
+
 @single_blas_thread
 def characteristic(
-    rotor: Rotor | Layout,
+    rotor: Rotor | Layout | DeltaKernel,
     omega: object,
     spin: object,
     *,
     solver: SolverName = "assembled",
+    supports: SupportTerms | None = None,
 ) -> Characteristic:
     """Evaluate ``Delta(omega, Omega)`` at a batch of points.
 
     Parameters
     ----------
-    rotor : Rotor or Layout
-        The rotor (or its layout).
+    rotor : Rotor, Layout or DeltaKernel
+        The rotor, its layout, or its layout's constants prepared by
+        :func:`rotorbeam.solvers.kernel.delta_kernel` (a search that calls ``Delta``
+        many times prepares them once).
     omega : array_like of complex, shape (N,)
         Signed whirl frequencies, rad/s (``> 0`` forward, ``< 0`` backward).
     spin : array_like, shape (N,)
         Spin speeds, rad/s.
     solver : {"assembled", "chain"}
         Which solver's determinant.
+    supports : SupportTerms, optional
+        Isotropic support terms per point (arrays (N, n + 1)) in place of the rotor's,
+        e.g. a different support stiffness at each point (the critical speed map);
+        only where the fused kernel solves the rotor.
 
     Returns
     -------
     Characteristic
     """
-    lay = rotor if isinstance(rotor, Layout) else layout(rotor)
+    kernel = rotor if isinstance(rotor, DeltaKernel) else None
+    if kernel is not None:
+        lay = kernel.layout
+    else:
+        lay = rotor if isinstance(rotor, Layout) else layout(rotor)
     omega = np.atleast_1d(np.asarray(omega, dtype=complex))
     spin = np.broadcast_to(np.asarray(spin, dtype=float), omega.shape)
+    fused = solver == "assembled" and kernel_applies(lay)
+    if fused and kernel is None:
+        kernel = delta_kernel(lay)
+    if supports is not None and not fused:
+        raise RotorbeamError(
+            "supports per point: only for isotropic rotors of at most "
+            f"{KERNEL_FIELDS} fields with the assembled solver"
+        )
+    if omega.size and not (np.all(np.isfinite(omega)) and np.all(np.isfinite(spin))):
+        raise RotorbeamError("whirl frequencies and spin speeds must be finite numbers")
+
+    def general(w: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        solution = solve(lay, w, s, solver=solver, coefficients=False)
+        return solution.log_abs_delta, solution.delta_phase, solution.log_delta_scale
 
     def chunk(part: slice) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        solution = solve(lay, omega[part], spin[part], solver=solver, coefficients=False)
-        return solution.log_abs_delta, solution.delta_phase, solution.log_delta_scale
+        if not fused:
+            return general(omega[part], spin[part])
+        # The fused kernel: the same Delta in fewer operations.
+        terms = supports
+        if terms is not None:
+            # The arrays per point are cut to the chunk; those of one row broadcast.
+            values = {name: getattr(terms, name) for name in _TERMS}
+            terms = SupportTerms(
+                **{n: v if v.shape[0] == 1 else v[part] for n, v in values.items()}
+            )
+        return kernel_delta(kernel, omega[part], spin[part], supports=terms)
 
     # The points split over the cores, in chunks small enough for the cache.
     parts = over_points(chunk, omega.size, max_chunk=CACHE_FIELD_POINTS // lay.n_fields)
