@@ -26,7 +26,6 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.interpolate import PchipInterpolator
 
 from rotorbeam.errors import RotorbeamWarning
 from rotorbeam.model import Bearing
@@ -72,6 +71,9 @@ def bearing_matrices(bearing: Bearing, spin: np.ndarray, *, label: str = "") -> 
             stacklevel=4,
         )
     held = np.clip(spin, low, high)
+    # (imported here: scipy.interpolate costs 0.6 s to import, and only tables need it)
+    from scipy.interpolate import PchipInterpolator
+
     out = PchipInterpolator(speeds, table.reshape(len(speeds), -1), axis=0)(held)
     # PCHIP reproduces the rows to round-off; at a table speed use the row exactly.
     index = np.searchsorted(speeds, held)

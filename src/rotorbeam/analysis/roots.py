@@ -375,3 +375,11 @@ def zoom_maximum(
         if np.all(b - a <= tolerance * np.abs(best)):
             break
     return best, interior
+
+
+def brentq(*args, **kwargs):
+    """:func:`scipy.optimize.brentq`, imported when first called (scipy.optimize costs
+    about 0.3 s to import, which ``import rotorbeam`` should not pay)."""
+    from scipy.optimize import brentq as scipy_brentq
+
+    return scipy_brentq(*args, **kwargs)

@@ -19,8 +19,8 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.optimize
 
+from rotorbeam.analysis.roots import brentq
 from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.model import Bearing, Rotor
@@ -267,7 +267,7 @@ def level1_stability(
             q_0 = float(q[k + 1])
         else:
             q_0 = float(
-                scipy.optimize.brentq(
+                brentq(
                     lambda v: first_forward(v)[0],
                     q[k],
                     q[k + 1],

@@ -23,10 +23,10 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.optimize
 
 from rotorbeam.analysis.critical import critical_speeds
 from rotorbeam.analysis.map_search import forward_map
+from rotorbeam.analysis.roots import brentq
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.model import Bearing, Rotor
 from rotorbeam.solvers import SolverName
@@ -267,9 +267,7 @@ def _intersections(rotor, k, forward, count, solver, notes) -> list[MapIntersect
                             n = _forward(rotor, float(np.exp(t)), mode + 1, solver, notes)[mode]
                             return t - np.log(_bearing_stiffness(bearing, axis, n)[0])
 
-                        t = scipy.optimize.brentq(
-                            h, log_k[j], log_k[j + 1], xtol=INTERSECTION_TOLERANCE
-                        )
+                        t = brentq(h, log_k[j], log_k[j + 1], xtol=INTERSECTION_TOLERANCE)
                         stiff = float(np.exp(t))
                         if any(
                             m == mode + 1 and abs(v - stiff) <= 1e-8 * stiff
