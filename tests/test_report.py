@@ -27,14 +27,17 @@ from rotorbeam.report.html import SECTIONS, format_value
 
 from conftest import EXAMPLES
 
-#: Examples the report cannot build yet: with anisotropic supports its backward
-#: unbalance response raises RotorbeamError (isotropic only). Remove when it can.
-NO_REPORT_YET: set[str] = set()
+#: Examples whose whole report (every figure drawn) is built here: one of each kind.
+#: The others are the same rotors with other bearing constants (kandouci2024_k1e6,
+#: _k1e7; friswell_5_9_5 is 5.9.1 with damping, as kandouci2024_c2000 is damped):
+#: their models run through every analysis in tests/test_parallel.py and their
+#: numbers in tests/validation, so drawing their figures again would only add minutes.
 #: (examples/study_*.toml are design-study files, not models.)
+SAME_KIND = {"kandouci2024_k1e6", "kandouci2024_k1e7", "friswell_5_9_5"}
 NAMES = sorted(
     p.stem
     for p in EXAMPLES.glob("*.toml")
-    if p.stem not in NO_REPORT_YET and not p.stem.startswith("study_")
+    if p.stem not in SAME_KIND and not p.stem.startswith("study_")
 )
 #: The journal-bearing example's sweeps start below its bearings' tables (held there,
 #: with a warning that the report shows): the API values the tests recompute warn too.
