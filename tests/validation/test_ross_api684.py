@@ -64,7 +64,7 @@ import rotorbeam as rb
 from ross_bridge import ensure_ross, ross_batch_request, run_ross  # tools/, see conftest
 
 try:
-    from validation_tools import Record, paper_rotor, with_cowper
+    from validation_tools import Record, mesh_row, paper_rotor, with_cowper
 except ImportError:  # tests/validation imported as a package
     from .validation_tools import Record, paper_rotor, with_cowper
 
@@ -217,29 +217,8 @@ def converge(record, group, case, quantity, ours, values, floor, unit=""):
     Returns the row and whether the error shrinks with the mesh (None where it is
     within 10 floors of round-off on the two finer meshes and so cannot show it).
     """
-    scale = abs(ours) if ours != 0 else 1.0
-    errors = [abs(v - ours) for v in values]
-    orders = [
-        math.log2(a / b) if a > 0 and b > 0 else float("nan")
-        for a, b in zip(errors[:-1], errors[1:], strict=True)
-    ]
-    tolerance = (abs(values[-2] - values[-1]) + floor) / scale
-    richardson = values[-1] + (values[-1] - values[-2]) / 3.0
-    row = record.add(
-        group,
-        case,
-        quantity,
-        values[-1],
-        ours,
-        tolerance,
-        unit=unit,
-        extra={
-            "meshes": list(MESHES),
-            "ross": list(values),
-            "errors": [err / scale for err in errors],
-            "orders": orders,
-            "richardson_error": abs(richardson - ours) / scale,
-        },
+    row, errors, orders = mesh_row(
+        record, group, case, quantity, ours, values, floor, MESHES, unit=unit
     )
     verdict = None
     if errors[-1] > 10 * floor:

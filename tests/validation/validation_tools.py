@@ -294,3 +294,43 @@ def friswell_model(name: str, *, eccentricity: float = 0.0) -> rb.Rotor:
         bearings=tuple(rb.Bearing(x, k, c) for x, k, c in spec["bearings"]),
         name=f"Friswell et al. example {name}",
     )
+
+
+def mesh_row(record, group, case, quantity, ours, values, floor, meshes, unit=""):
+    """A row for a reference's finest mesh against ``ours``, its convergence in ``extra``.
+
+    ``values`` are the reference on ``meshes`` (coarse to fine). The tolerance is the
+    difference of the two finest meshes plus ``floor`` (round-off), relative to ``ours``:
+    three times the finest mesh's expected error for an h^2 method.
+
+    Returns
+    -------
+    row, errors, orders
+        The record's row; the absolute errors per mesh; the observed orders between
+        successive meshes (``log2`` of the error ratios, NaN where an error is 0).
+    """
+    scale = abs(ours) if ours != 0 else 1.0
+    errors = [abs(v - ours) for v in values]
+    orders = [
+        math.log2(a / b) if a > 0 and b > 0 else float("nan")
+        for a, b in zip(errors[:-1], errors[1:], strict=True)
+    ]
+    tolerance = (abs(values[-2] - values[-1]) + floor) / scale
+    richardson = values[-1] + (values[-1] - values[-2]) / 3.0
+    row = record.add(
+        group,
+        case,
+        quantity,
+        values[-1],
+        ours,
+        tolerance,
+        unit=unit,
+        extra={
+            "meshes": list(meshes),
+            "ross": list(values),
+            "errors": [err / scale for err in errors],
+            "orders": orders,
+            "richardson_error": abs(richardson - ours) / scale,
+        },
+    )
+    return row, errors, orders
