@@ -273,6 +273,23 @@ def _branches(data: ReportData):
     return diagram, labels, colors
 
 
+def _branch_series(figure, panel, speed, data: ReportData, *, y: str) -> None:
+    """One series per Campbell branch: its frequency or its log decrement over spin
+    speed, the other and the whirl direction in the readout."""
+    diagram, labels, colors = _branches(data)
+    whirl = diagram.whirl
+    for b, label in enumerate(labels):
+        f = figure.array(f"frequency {label}", diagram.frequency[:, b])
+        d = figure.array(f"log dec {label}", diagram.log_dec[:, b])
+        names = [diagram.direction[b]] * diagram.speed.size if whirl is None else whirl[:, b]
+        w = figure.text(f"whirl {label}", names)
+        style = _STYLES[plotting.WHIRL_STYLES.get(diagram.direction[b], "-")]
+        shown, other = (f, ("log dec", "-", d)) if y == "frequency" else (d, ("ω", "rad/s", f))
+        panel["series"].append(
+            _series(label, speed, shown, colors[b], dash=style, extra=[other, ("whirl", "", w)])
+        )
+
+
 def _campbell(data: ReportData) -> dict[str, object]:
     """Whirl frequency of each branch over spin speed, the 1X line, the crossings."""
     diagram, labels, colors = _branches(data)
@@ -291,23 +308,7 @@ def _campbell(data: ReportData) -> dict[str, object]:
         height=380,
         bands=_band(data.options.operating_range),
     )
-    whirl = diagram.whirl
-    for b, label in enumerate(labels):
-        f = figure.array(f"frequency {label}", diagram.frequency[:, b])
-        d = figure.array(f"log dec {label}", diagram.log_dec[:, b])
-        names = [diagram.direction[b]] * diagram.speed.size if whirl is None else whirl[:, b]
-        w = figure.text(f"whirl {label}", names)
-        style = _STYLES[plotting.WHIRL_STYLES.get(diagram.direction[b], "-")]
-        panel["series"].append(
-            _series(
-                label,
-                speed,
-                f,
-                colors[b],
-                dash=style,
-                extra=[("log dec", "-", d), ("whirl", "", w)],
-            )
-        )
+    _branch_series(figure, panel, speed, data, y="frequency")
     one = figure.array("1X", [0.0, float(diagram.speed[-1])])
     panel["series"].append(_series("1X (synchronous)", one, one, "#000000", width=0.9))
     for direction, marker in (("forward", "o"), ("backward", "s")):
@@ -353,23 +354,7 @@ def _stability(data: ReportData) -> dict[str, object]:
             },
         ],
     )
-    whirl = diagram.whirl
-    for b, label in enumerate(labels):
-        d = figure.array(f"log dec {label}", diagram.log_dec[:, b])
-        f = figure.array(f"frequency {label}", diagram.frequency[:, b])
-        names = [diagram.direction[b]] * diagram.speed.size if whirl is None else whirl[:, b]
-        w = figure.text(f"whirl {label}", names)
-        style = _STYLES[plotting.WHIRL_STYLES.get(diagram.direction[b], "-")]
-        panel["series"].append(
-            _series(
-                label,
-                speed,
-                d,
-                colors[b],
-                dash=style,
-                extra=[("ω", "rad/s", f), ("whirl", "", w)],
-            )
-        )
+    _branch_series(figure, panel, speed, data, y="log_dec")
     return figure.document
 
 
