@@ -189,12 +189,8 @@ def _seeds(rotor: Rotor, lay: Layout, count: int | None, max_speed: float | None
                 )
             tops[d] = 1.3 * found[d][min(count, found[d].size) - 1]
     reach = 1.5 * max(tops.values())
-    longest = SEED_ELEMENT_WAVENUMBER / max(wavenumber(lay, reach), 1e-12)
-    if rotor.length / longest > MAX_SEED_ELEMENTS:
-        # A root far up the spectrum (an Euler-Bernoulli shaft with its gyroscopic
-        # moment has forward critical speeds at millions of rad/s) would need a model
-        # whose eigen-solution takes minutes: the cost is bounded instead, and said.
-        longest = rotor.length / MAX_SEED_ELEMENTS
+    longest, capped = seed_element_length(lay, rotor.length, reach)
+    if capped:
         notes.append(
             f"critical speeds: the finite-element check is limited to {MAX_SEED_ELEMENTS} "
             f"elements, too coarse for roots up to {reach:.6g} rad/s: the highest critical "
@@ -206,15 +202,38 @@ def _seeds(rotor: Rotor, lay: Layout, count: int | None, max_speed: float | None
         model = fe_model(lay, elements_per_field=2, max_element_length=longest)
     seeds = {d: synchronous_critical_speeds(model, direction=d, up_to=reach) for d in DIRECTIONS}
     for d in DIRECTIONS:
-        top, found = tops[d], seeds[d]
-        if count is not None and found.size > count:
-            top = max(top, 0.5 * (found[count - 1] + found[count]))
-        near = found[np.abs(found - top) < 0.03 * top]
-        if near.size:
-            above = found[found > near.max()]
-            top = 0.5 * (near.max() + above[0]) if above.size else 1.05 * near.max()
-        tops[d] = top
+        tops[d] = gap_top(seeds[d], tops[d], count)
     return tops, seeds
+
+
+def seed_element_length(lay: Layout, length: float, reach: float) -> tuple[float, bool]:
+    """Longest element of the seeding finite-element model for roots up to ``reach``.
+
+    ``SEED_ELEMENT_WAVENUMBER`` over the shaft's largest wavenumber at ``reach``, but
+    never more than ``MAX_SEED_ELEMENTS`` elements on the shaft: a root far up the
+    spectrum (an Euler-Bernoulli shaft with its gyroscopic moment has forward critical
+    speeds at millions of rad/s) would need a model whose eigen-solution takes
+    minutes, so the cost is bounded instead; ``True`` says so (the caller warns).
+    """
+    longest = SEED_ELEMENT_WAVENUMBER / max(wavenumber(lay, reach), 1e-12)
+    if length / longest > MAX_SEED_ELEMENTS:
+        return length / MAX_SEED_ELEMENTS, True
+    return longest, False
+
+
+def gap_top(found: np.ndarray, top: float, count: int | None) -> float:
+    """The end of the counted interval, moved into a gap of the seeds' spectrum.
+
+    At least half-way past the ``count``-th seed, and never within 3 % of a seed (an
+    end next to a root would make the count hang on the last digits of either).
+    """
+    if count is not None and found.size > count:
+        top = max(top, 0.5 * (found[count - 1] + found[count]))
+    near = found[np.abs(found - top) < 0.03 * top]
+    if near.size:
+        above = found[found > near.max()]
+        top = 0.5 * (near.max() + above[0]) if above.size else 1.05 * near.max()
+    return top
 
 
 def _undamped_roots(

@@ -38,8 +38,8 @@ import scipy.linalg
 
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.characteristic import characteristic, prepared
-from rotorbeam.analysis.critical import MAX_SEED_ELEMENTS, SEED_ELEMENT_WAVENUMBER
-from rotorbeam.analysis.search import roots_until_counted, seed_grid, wavenumber
+from rotorbeam.analysis.critical import MAX_SEED_ELEMENTS, gap_top, seed_element_length
+from rotorbeam.analysis.search import roots_until_counted, seed_grid
 from rotorbeam.errors import RotorbeamWarning
 from rotorbeam.fem.eigen import NU_TOLERANCE
 from rotorbeam.layout import layout
@@ -100,9 +100,8 @@ def forward_map(
     if highest.size < count:
         return None
     reach = REACH_FACTOR * TOP_FACTOR * highest[count - 1]
-    longest = SEED_ELEMENT_WAVENUMBER / max(wavenumber(top_lay, reach), 1e-12)
-    if rotor.length / longest > MAX_SEED_ELEMENTS:
-        longest = rotor.length / MAX_SEED_ELEMENTS
+    longest, capped = seed_element_length(top_lay, rotor.length, reach)
+    if capped:
         warnings.warn(
             f"critical speeds: the finite-element check is limited to {MAX_SEED_ELEMENTS} "
             f"elements, too coarse for roots up to {reach:.6g} rad/s: the highest critical "
@@ -131,13 +130,7 @@ def forward_map(
             tops[i] = np.nan
             seeds.append(found)
             continue
-        top = TOP_FACTOR * found[count - 1]
-        if found.size > count:
-            top = max(top, 0.5 * (found[count - 1] + found[count]))
-        near = found[np.abs(found - top) < 0.03 * top]
-        if near.size:
-            above = found[found > near.max()]
-            top = 0.5 * (near.max() + above[0]) if above.size else 1.05 * near.max()
+        top = gap_top(found, TOP_FACTOR * found[count - 1], count)
         tops[i] = top
         seeds.append(found[found <= top])
     names = [int(i) for i in np.flatnonzero(np.isfinite(tops))]
