@@ -1,7 +1,9 @@
 """The fused Delta kernel against the general assembled solver, which the rest of the
 suite checks against closed forms, published tables and a multiple-shooting reference.
 
-Both compute the same determinant by different operations (the kernel skips the
+Both paths of the kernel (the compiled loop of :mod:`rotorbeam.solvers.compiled`, with its
+banded LU, and the fused numpy operations) run every test here. Both compute the same
+determinant as the general solver by different operations (the kernel skips the
 column scaling, takes the basis determinant in closed form and sums the row scales
 analytically), so they agree to round-off: the tolerance 1e-11 on ``ln |Delta|``
 (a relative 1e-11 on Delta itself) allows round-off amplified by the determinant of a
@@ -24,6 +26,17 @@ from rotorbeam.solvers.kernel import DeltaKernel, delta_kernel, kernel_applies, 
 from conftest import EXAMPLES, steel, uniform_shaft
 
 TOLERANCE = 1e-11
+
+
+@pytest.fixture(autouse=True, params=["compiled", "numpy"])
+def kernel_path(request, monkeypatch):
+    """Every test on both paths of the kernel: the compiled loop and the numpy one."""
+    if request.param == "compiled":
+        pytest.importorskip("numba", reason="the compiled kernel needs numba (rotorbeam[fast])")
+        monkeypatch.setenv("ROTORBEAM_COMPILED", "1")
+    else:
+        monkeypatch.setenv("ROTORBEAM_COMPILED", "0")
+    return request.param
 
 
 def _rotors() -> dict[str, rb.Rotor]:

@@ -153,8 +153,8 @@ def characteristic(
         kernel = delta_kernel(lay)
     if supports is not None and not fused:
         raise RotorbeamError(
-            "supports per point: only for isotropic rotors of at most "
-            f"{KERNEL_FIELDS} fields with the assembled solver"
+            "supports per point: only for isotropic rotors with the assembled solver, of at "
+            f"most {KERNEL_FIELDS} fields without the compiled kernel (rotorbeam[fast])"
         )
     if omega.size and not (np.all(np.isfinite(omega)) and np.all(np.isfinite(spin))):
         raise RotorbeamError("whirl frequencies and spin speeds must be finite numbers")

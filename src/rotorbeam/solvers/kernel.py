@@ -37,11 +37,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotorbeam.errors import RotorbeamError
 from rotorbeam.field import SEPARATION, SMALL_ROOT, _series_states
 from rotorbeam.layout import Layout
+from rotorbeam.solvers import compiled
 from rotorbeam.supports import SupportTerms
 
-__all__ = ["DeltaKernel", "delta_kernel", "kernel_applies", "kernel_delta"]
+__all__ = ["DeltaKernel", "delta_kernel", "kernel_applies", "kernel_delta", "numpy_delta"]
 
 #: Most fields solved by the fused dense path (as the general path's dense limit).
 KERNEL_FIELDS = 10
@@ -113,8 +115,9 @@ class DeltaKernel:
 
 
 def kernel_applies(lay: Layout) -> bool:
-    """Whether :func:`kernel_delta` solves ``lay``: isotropic supports, few fields."""
-    return lay.isotropic and lay.n_fields <= KERNEL_FIELDS
+    """Whether :func:`kernel_delta` solves ``lay``: isotropic supports, and few fields
+    unless the compiled loop (:mod:`rotorbeam.solvers.compiled`) runs, which takes any."""
+    return lay.isotropic and (lay.n_fields <= KERNEL_FIELDS or compiled.available())
 
 
 def delta_kernel(lay: Layout) -> DeltaKernel:
@@ -136,7 +139,8 @@ def delta_kernel(lay: Layout) -> DeltaKernel:
     log_ei0 = np.log(ei0)
     per_ell = np.where(rigid, np.where(ends, 0.0, -1.0), np.where(ends, 3.0, 2.0))
     per_constant = np.where(rigid, -log_ei0, -2.0 * log_ei0)
-    destination, source = _scatter(n)
+    # (The dense scatter only where the numpy path may factor the whole system.)
+    destination, source = _scatter(n) if n <= KERNEL_FIELDS else (np.zeros(0, int),) * 2
     return DeltaKernel(
         layout=lay,
         phi=phi,
@@ -196,6 +200,42 @@ def kernel_delta(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``Delta`` at a batch of points, as the general assembled solver gives it.
 
+    The compiled loop (:func:`rotorbeam.solvers.compiled.compiled_delta`) where it
+    runs (numba installed), else the fused numpy operations (:func:`numpy_delta`).
+
+    Parameters
+    ----------
+    kernel : DeltaKernel
+        The rotor's constants (:func:`delta_kernel`).
+    omega : ndarray of complex, shape (N,)
+        Whirl frequencies, rad/s.
+    spin : ndarray, shape (N,)
+        Spin speeds, rad/s.
+    supports : SupportTerms, optional
+        Support terms per point, arrays (N, n + 1) (or (1, n + 1)), in place of the
+        layout's at ``spin`` (only ``kd``, ``cd`` and ``md`` enter).
+
+    Returns
+    -------
+    log_abs, phase, log_scale : ndarray, shape (N,)
+        As :class:`rotorbeam.solvers.common.Solution`'s ``log_abs_delta``,
+        ``delta_phase`` and ``log_delta_scale``.
+    """
+    if not compiled.available():
+        return numpy_delta(kernel, omega, spin, supports=supports)
+    return compiled.compiled_delta(kernel, omega, spin, supports)
+
+
+def numpy_delta(
+    kernel: DeltaKernel,
+    omega: np.ndarray,
+    spin: np.ndarray,
+    *,
+    supports: SupportTerms | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``Delta`` at a batch of points by fused numpy operations (a rotor of at most
+    :data:`KERNEL_FIELDS` fields), as :func:`kernel_delta` returns it.
+
     Every array is laid out with the points last, so that each operation runs over
     contiguous memory.
 
@@ -218,6 +258,10 @@ def kernel_delta(
         As :class:`rotorbeam.solvers.common.Solution`'s ``log_abs_delta``,
         ``delta_phase`` and ``log_delta_scale``.
     """
+    if kernel.layout.n_fields > KERNEL_FIELDS:
+        raise RotorbeamError(
+            f"the numpy kernel solves at most {KERNEL_FIELDS} fields, not {kernel.layout.n_fields}"
+        )
     lay = kernel.layout
     n = lay.n_fields
     n_points = omega.shape[0]

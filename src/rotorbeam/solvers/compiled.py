@@ -1,0 +1,415 @@
+"""``Delta`` of an isotropic rotor compiled point by point (numba, optional).
+
+The fused numpy kernel (:mod:`rotorbeam.solvers.kernel`) pays about sixty array
+operations a call whatever the number of points, and a dense ``4n x 4n`` LU per
+point. Root searches call ``Delta`` hundreds of times with a few points each, so
+both costs are felt. This module computes the same ``Delta`` (docs/theory.md
+sections 3 to 5, written out in :mod:`rotorbeam.solvers.kernel`) in one compiled
+loop over the points:
+
+* per point, the root pairs, the bounded basis at both ends of every field, the
+  station rule's rows and the basis determinants, in scalars;
+* the ``4n x 4n`` system stored as a band (it is block bidiagonal: every entry lies
+  within 5 of the diagonal) and factored by Gaussian elimination with partial
+  pivoting inside the band, the pivots' logarithms and phases summed: the cost is
+  linear in the number of fields (about 60 complex multiply-adds a row), so long
+  rotors need no other path.
+
+The pivoting is the dense LU's (partial, over the rows that can be nonzero), so
+``Delta`` is the same to rounding; ``tests/solvers/test_compiled.py`` checks it
+against the numpy kernel and the general solver. Points where a field needs the
+power series (the static limit or a double root, :data:`rotorbeam.field.SEPARATION`)
+take it as the numpy path does (:func:`_series_end`).
+
+numba is an optional dependency (``pip install rotorbeam[fast]``); without it, or
+with the environment variable ``ROTORBEAM_COMPILED=0``, every call takes the numpy
+path. The first call in a process loads the compiled code from numba's cache (a
+few seconds to compile the first time on a machine).
+"""
+
+from __future__ import annotations
+
+import cmath
+import importlib.util
+import math
+import os
+import threading
+
+import numpy as np
+
+from rotorbeam.field import SEPARATION, SERIES_TERMS, SMALL_ROOT
+
+__all__ = ["available", "compiled_delta"]
+
+#: Lower and upper bandwidth of the assembled system (rows of a station reach 5
+#: columns either side of the diagonal).
+BAND = 5
+
+#: The compiled loop, built (numba imported, its cache read) on first use: numba
+#: costs about half a second to import, which ``import rotorbeam`` should not pay.
+_compiled = None
+_lock = threading.Lock()
+
+
+def available() -> bool:
+    """Whether the compiled kernel runs here (numba installed, not switched off)."""
+    if os.environ.get("ROTORBEAM_COMPILED", "1") == "0":
+        return False
+    return _compiled is not None or importlib.util.find_spec("numba") is not None
+
+
+def _loop():
+    """The compiled :func:`_points` (compiled, or read from numba's cache, once)."""
+    global _compiled
+    with _lock:  # the point axis runs in threads (rotorbeam._parallel): compile once
+        if _compiled is None:
+            import numba
+
+            jit = numba.njit(cache=True, nogil=True)
+            # _points calls these by their global names: the compiled ones from now on.
+            globals()["_shc"] = jit(_shc)
+            globals()["_series_end"] = jit(_series_end)
+            _compiled = jit(_points)
+    return _compiled
+
+
+def _shc(z: complex) -> complex:
+    """``sinh(z) / z``, accurate near 0 (as :func:`rotorbeam.field._shc`)."""
+    if abs(z) < 0.1:
+        z2 = z * z
+        return 1.0 + z2 / 6.0 * (1.0 + z2 / 20.0 * (1.0 + z2 / 42.0 * (1.0 + z2 / 72.0)))
+    return cmath.sinh(z) / z
+
+
+def _series_end(gamma: complex, phi: float, delta: complex, out) -> None:
+    """``expm(L A)`` of a field in local variables by its power series, into ``out`` (4x4).
+
+    As :func:`rotorbeam.field._series_states` at ``xi = 1``: ``(L A)^2`` is block
+    diagonal, ``[[-gamma phi, 1], [gamma, -delta]]`` on ``(W, M)`` and
+    ``[[-delta, -1], [-gamma, -gamma phi]]`` on ``(Psi, Q)``, and
+    ``expm(L A) = cosh_series(Z) + L A sinh_series(Z)``.
+    """
+    shear = gamma * phi
+    size = 2.0 * max(abs(shear), 1.0, abs(gamma), abs(delta))
+    terms, bound = 1, size / 2.0
+    while bound > 1e-17 and terms < SERIES_TERMS:
+        terms += 1
+        bound *= size / ((2 * terms - 1) * (2 * terms))
+    # blocks b = 0 (W, M), 1 (Psi, Q); series s = 0 (cosh), 1 (sinh); entries t11..t22.
+    z = np.empty((2, 4), dtype=np.complex128)
+    z[0, 0], z[0, 1], z[0, 2], z[0, 3] = -shear, 1.0, gamma, -delta
+    z[1, 0], z[1, 1], z[1, 2], z[1, 3] = -delta, -1.0, -gamma, -shear
+    t = np.zeros((2, 2, 4), dtype=np.complex128)
+    for b in range(2):
+        for series in range(2):
+            t[b, series, 0] = 1.0
+            t[b, series, 3] = 1.0
+    for k in range(terms, 0, -1):
+        for series in range(2):
+            f = 1.0 / ((2 * k - 1 + series) * (2 * k + series))
+            for b in range(2):
+                z11, z12, z21, z22 = z[b, 0], z[b, 1], z[b, 2], z[b, 3]
+                t11, t12 = t[b, series, 0], t[b, series, 1]
+                t21, t22 = t[b, series, 2], t[b, series, 3]
+                t[b, series, 0] = 1.0 + f * (z11 * t11 + z12 * t21)
+                t[b, series, 1] = f * (z11 * t12 + z12 * t22)
+                t[b, series, 2] = f * (z21 * t11 + z22 * t21)
+                t[b, series, 3] = 1.0 + f * (z21 * t12 + z22 * t22)
+    for r in range(4):
+        for c in range(4):
+            out[r, c] = 0.0
+    # cosh part: (W, M) block on indices (0, 3), (Psi, Q) block on (1, 2).
+    out[0, 0], out[0, 3], out[3, 0], out[3, 3] = t[0, 0, 0], t[0, 0, 1], t[0, 0, 2], t[0, 0, 3]
+    out[1, 1], out[1, 2], out[2, 1], out[2, 2] = t[1, 0, 0], t[1, 0, 1], t[1, 0, 2], t[1, 0, 3]
+    # L A times the sinh part: (W, M) -> (Psi, Q) is [[0, 1], [-gamma, 0]],
+    out[1, 0], out[1, 3] = t[0, 1, 2], t[0, 1, 3]
+    out[2, 0], out[2, 3] = -gamma * t[0, 1, 0], -gamma * t[0, 1, 1]
+    # (Psi, Q) -> (W, M) is [[1, phi], [-delta, -1]].
+    out[0, 1] = t[1, 1, 0] + phi * t[1, 1, 2]
+    out[0, 2] = t[1, 1, 1] + phi * t[1, 1, 3]
+    out[3, 1] = -delta * t[1, 1, 0] - t[1, 1, 2]
+    out[3, 2] = -delta * t[1, 1, 1] - t[1, 1, 3]
+
+
+def _points(
+    omega,
+    spin,
+    phi,
+    mass_term,
+    rotary_term,
+    polar_term,
+    inverse_length,
+    w_scale,
+    q_scale,
+    m_scale,
+    log_basis_scale,
+    kd,
+    cd,
+    md,
+    station_mass,
+    station_jd,
+    station_jp,
+    free,
+    length_scale,
+    stiffness_scale,
+    log_basis_constant,
+    row_log_ell,
+    row_log_constant,
+    log_abs,
+    phase,
+    log_scale,
+):
+    """The loop over points: writes ``log_abs``, ``phase`` and ``log_scale``."""
+    n = phi.shape[0]
+    size = 4 * n
+    width = 3 * BAND + 1
+    band = np.zeros((size, width), dtype=np.complex128)
+    gamma = np.empty(n, dtype=np.complex128)
+    shear = np.empty(n, dtype=np.complex128)
+    P = np.empty((n, 2), dtype=np.complex128)
+    lam = np.empty((n, 2), dtype=np.complex128)
+    trig = np.empty((n, 2), dtype=np.bool_)
+    series = np.empty(n, dtype=np.bool_)
+    start = np.empty((4, 4), dtype=np.complex128)
+    end = np.empty((4, 4), dtype=np.complex128)
+    d = np.empty(4)
+    alpha = np.empty(n + 1)
+    alpha_kd = np.empty(n + 1, dtype=np.complex128)
+    jd = np.empty(n + 1, dtype=np.complex128)
+    sign_minus = (-1.0, 1.0, 1.0, -1.0)
+    per_point_supports = kd.shape[0] > 1
+    log_ei0 = math.log(stiffness_scale)
+    for p in range(omega.shape[0]):
+        w = omega[p]
+        w2 = w * w
+        spin_w = spin[p] * w
+        # Root pairs of every field (as rotorbeam.field._roots), and the wavenumber.
+        wavenumber = 0.0
+        for f in range(n):
+            g = mass_term[f] * w2
+            dl = rotary_term[f] * w2 - polar_term[f] * spin_w
+            sh = g * phi[f]
+            b = sh + dl
+            root = cmath.sqrt((sh - dl) ** 2 + 4.0 * g)
+            if (b.conjugate() * root).real < 0.0:
+                root = -root
+            q = -0.5 * (b + root)
+            c = sh * dl - g
+            other = 0.0j if q == 0.0 else c / q
+            gamma[f] = g
+            shear[f] = sh
+            P[f, 0] = q
+            P[f, 1] = other
+            for k in range(2):
+                lk = cmath.sqrt(P[f, k])
+                lam[f, k] = lk
+                magnitude = abs(lk)
+                trig[f, k] = magnitude <= SMALL_ROOT
+                wavenumber = max(wavenumber, magnitude * inverse_length[f])
+            series[f] = trig[f, 0] and trig[f, 1] and abs(P[f, 1] - P[f, 0]) < SEPARATION
+        ell = length_scale / max(1.0, length_scale * wavenumber)
+        log_ell = math.log(ell)
+        ell3 = ell**3 / stiffness_scale
+        row = p if per_point_supports else 0
+        log_alpha = 0.0
+        for j in range(n + 1):
+            load = kd[row, j] + 1j * w * cd[row, j] - w2 * (md[row, j] + station_mass[j])
+            if free[j]:
+                a = 1.0 / (1.0 + abs(kd[row, j] * ell3))
+                alpha[j] = a
+                alpha_kd[j] = a * (load * ell3)
+                log_alpha += math.log(a)
+            else:
+                alpha[j] = 0.0
+                alpha_kd[j] = 1.0
+            jd[j] = (station_jd[j] * w2 - station_jp[j] * spin_w) * (ell / stiffness_scale)
+
+        band[:, :] = 0.0
+        growth = 0.0
+        log_basis = log_basis_constant + 2.0 * n * log_ell
+        angle = 0.0
+        for f in range(n):
+            g_f = gamma[f]
+            # Row scales D = [L / l, 1, EI l^2 / (L^2 EI0), EI l / (L EI0)].
+            d[0] = w_scale[f] / ell
+            d[1] = 1.0
+            d[2] = q_scale[f] * ell * ell
+            d[3] = m_scale[f] * ell
+            for k in range(2):
+                lk = lam[f, k]
+                gk = P[f, k] + shear[f]
+                c0 = 2 * k
+                growth += abs(lk.real)
+                if series[f]:
+                    continue
+                if trig[f, k]:
+                    ch = cmath.cosh(lk)
+                    sc = _shc(lk)
+                    start[0, c0], start[1, c0], start[2, c0], start[3, c0] = 1.0, 0.0, 0.0, gk
+                    start[0, c0 + 1], start[1, c0 + 1] = 0.0, gk
+                    start[2, c0 + 1], start[3, c0 + 1] = -g_f, 0.0
+                    end[0, c0], end[1, c0] = ch, gk * sc
+                    end[2, c0], end[3, c0] = -g_f * sc, gk * ch
+                    end[0, c0 + 1], end[1, c0 + 1] = P[f, k] * sc, gk * ch
+                    end[2, c0 + 1], end[3, c0 + 1] = -g_f * ch, gk * P[f, k] * sc
+                else:
+                    decay = cmath.exp(-lk)
+                    v0, v1, v2, v3 = lk, gk, -g_f, lk * gk
+                    start[0, c0] = v0 * sign_minus[0]
+                    start[1, c0] = v1
+                    start[2, c0] = v2
+                    start[3, c0] = v3 * sign_minus[3]
+                    start[0, c0 + 1] = v0 * decay
+                    start[1, c0 + 1] = v1 * decay
+                    start[2, c0 + 1] = v2 * decay
+                    start[3, c0 + 1] = v3 * decay
+                    for r in range(4):
+                        end[r, c0] = start[r, c0] * decay
+                    end[0, c0 + 1], end[1, c0 + 1] = v0, v1
+                    end[2, c0 + 1], end[3, c0 + 1] = v2, v3
+                    log_basis += math.log(2.0 * abs(lk)) - lk.real
+                    angle += cmath.phase(-lk) - lk.imag
+            if series[f]:
+                # The global identity at xi = 0 and D expm(L A) D^-1 at xi = 1 (the rows
+                # are scaled by D below): locally D^-1 and expm(L A) D^-1; det X_f(0) = 1
+                # cancels its ln det D.
+                _series_end(g_f, phi[f], rotary_term[f] * w2 - polar_term[f] * spin_w, end)
+                for r in range(4):
+                    for c in range(4):
+                        start[r, c] = 1.0 / d[c] if r == c else 0.0
+                        end[r, c] = end[r, c] / d[c]
+                log_basis -= log_basis_scale[f] + 2.0 * log_ell
+            else:
+                dP = P[f, 1] - P[f, 0]
+                log_basis += math.log(abs(g_f)) + 2.0 * math.log(abs(dP))
+                angle += cmath.phase(-g_f) + 2.0 * cmath.phase(dP)
+            column = 4 * f
+            # R X_f(0) at station f: rows 2, 3 are the left end's rows when f = 0.
+            if f == 0:
+                for c in range(4):
+                    w_row = d[0] * start[0, c]
+                    psi_row = d[1] * start[1, c]
+                    q_row = alpha[0] * d[2] * start[2, c] - alpha_kd[0] * w_row
+                    m_row = d[3] * start[3, c] + jd[0] * psi_row
+                    # rows 0 and 1 of the system, columns 0..3
+                    band[0, c - 0 + BAND] = q_row
+                    band[1, c - 1 + BAND] = m_row
+            else:
+                top = 2 + 4 * (f - 1)
+                for c in range(4):
+                    for r in range(4):
+                        value = d[r] * start[r, c]
+                        if r == 2:
+                            value *= alpha[f]
+                        i = top + r
+                        band[i, column + c - i + BAND] = value
+            # -J X_f(1) at station f + 1 (its rows 2, 3 are the right end's when f = n - 1).
+            s = f + 1
+            for c in range(4):
+                w_row = -d[0] * end[0, c]
+                psi_row = -d[1] * end[1, c]
+                q_row = -alpha[s] * d[2] * end[2, c] + alpha_kd[s] * w_row
+                m_row = -d[3] * end[3, c] - jd[s] * psi_row
+                if f < n - 1:
+                    top = 2 + 4 * f
+                    band[top, column + c - top + BAND] = w_row
+                    band[top + 1, column + c - top - 1 + BAND] = psi_row
+                    band[top + 2, column + c - top - 2 + BAND] = q_row
+                    band[top + 3, column + c - top - 3 + BAND] = m_row
+                else:
+                    top = size - 2
+                    band[top, column + c - top + BAND] = q_row
+                    band[top + 1, column + c - top - 1 + BAND] = m_row
+
+        # Banded LU with partial pivoting: band[i, j - i + BAND] holds entry (i, j).
+        log_det = 0.0
+        sign = 1.0 + 0.0j
+        for k in range(size):
+            last_row = min(k + BAND, size - 1)
+            last_col = min(k + 2 * BAND, size - 1)
+            best = k
+            best_size = abs(band[k, BAND])
+            for i in range(k + 1, last_row + 1):
+                value = abs(band[i, k - i + BAND])
+                if value > best_size:
+                    best, best_size = i, value
+            if best_size == 0.0:
+                log_det = -math.inf
+                sign = 0.0j
+                break
+            if best != k:
+                for j in range(k, last_col + 1):
+                    t = band[k, j - k + BAND]
+                    band[k, j - k + BAND] = band[best, j - best + BAND]
+                    band[best, j - best + BAND] = t
+                sign = -sign
+            pivot = band[k, BAND]
+            log_det += math.log(best_size)
+            sign *= pivot / best_size
+            for i in range(k + 1, last_row + 1):
+                a = band[i, k - i + BAND]
+                if a != 0.0:
+                    factor = a / pivot
+                    for j in range(k + 1, last_col + 1):
+                        band[i, j - i + BAND] -= factor * band[k, j - k + BAND]
+
+        log_abs[p] = log_det - log_basis - growth
+        phase[p] = sign * cmath.exp(-1j * angle)
+        rows = log_alpha + row_log_ell * log_ell + row_log_constant
+        log_scale[p] = growth - rows - n * (2.0 * log_ei0 - 2.0 * log_ell)
+
+
+def compiled_delta(kernel, omega: np.ndarray, spin: np.ndarray, supports=None):
+    """``Delta`` at a batch of points with the compiled loop (see the module docstring).
+
+    Parameters are those of :func:`rotorbeam.solvers.kernel.kernel_delta`.
+
+    Returns
+    -------
+    log_abs, phase, log_scale : ndarray, shape (N,)
+        As :func:`rotorbeam.solvers.kernel.kernel_delta`.
+    """
+    lay = kernel.layout
+    if supports is None:
+        supports = kernel.supports
+    if supports is None:
+        supports = lay.support_terms(spin)
+    n_points = omega.shape[0]
+    log_abs = np.empty(n_points)
+    phase = np.empty(n_points, dtype=complex)
+    log_scale = np.empty(n_points)
+
+    # kd, cd and md per point or one row for all (broadcast to a common shape).
+    terms = np.broadcast_arrays(supports.kd, supports.cd, supports.md)
+    terms = [np.ascontiguousarray(term, dtype=complex) for term in terms]
+
+    def real(a):
+        return np.ascontiguousarray(a, dtype=float)
+
+    _loop()(
+        np.ascontiguousarray(omega, dtype=complex),
+        real(spin),
+        real(kernel.phi),
+        real(kernel.mass_term),
+        real(kernel.rotary_term),
+        real(kernel.polar_term),
+        real(kernel.inverse_length),
+        real(kernel.w_scale),
+        real(kernel.q_scale),
+        real(kernel.m_scale),
+        real(kernel.log_basis_scale),
+        *terms,
+        real(kernel.station_mass),
+        real(kernel.station_jd),
+        real(kernel.station_jp),
+        np.ascontiguousarray(kernel.free, dtype=bool),
+        float(lay.length_scale),
+        float(lay.stiffness_scale),
+        float(kernel.log_basis_constant),
+        float(kernel.row_log_ell),
+        float(kernel.row_log_constant),
+        log_abs,
+        phase,
+        log_scale,
+    )
+    return log_abs, phase, log_scale
