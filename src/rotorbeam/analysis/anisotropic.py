@@ -24,6 +24,7 @@ import warnings
 
 import numpy as np
 
+from rotorbeam._parallel import over_points
 from rotorbeam.analysis.direction import shaft_weights, whirl_direction
 from rotorbeam.analysis.response import backward_states_at, shaft_positions, states_at
 from rotorbeam.analysis.search import roots_until_counted, seed_grid, synchronous_values
@@ -37,6 +38,8 @@ __all__ = ["mode_directions", "seed_speeds", "synchronous_roots"]
 
 #: Uniform samples of the search interval besides the seeds.
 GRID_POINTS = 64
+#: Modes whose shapes are sampled together (measured fastest between 8 and 64).
+MODE_CHUNK = 32
 
 
 def mode_directions(
@@ -48,12 +51,22 @@ def mode_directions(
     if omega.size == 0:
         return np.zeros(0, dtype="<U8"), np.zeros(0)
     spin = np.broadcast_to(np.asarray(spin, dtype=float), omega.shape)
-    solution = solve(lay, omega, spin, null=True)
     x, side = shaft_positions(lay, resolution=resolution)
     inside = side == 0  # one sample per position for the weights
-    forward = states_at(solution, x[inside], side[inside])[..., 0]
-    backward = backward_states_at(solution, x[inside], side[inside])[..., 0]
-    return whirl_direction(forward, backward, shaft_weights(lay, x[inside]))
+    x = x[inside]
+    side = side[inside]
+
+    def chunk(part: slice) -> tuple[np.ndarray, np.ndarray]:
+        solution = solve(lay, omega[part], spin[part], null=True)
+        forward = states_at(solution, x, side)[..., 0]
+        return forward, backward_states_at(solution, x, side)[..., 0]
+
+    # The modes in chunks whose states at every position stay in cache (all 400 roots
+    # of a Campbell diagram at once spilled to memory: 3.7x slower).
+    parts = over_points(chunk, omega.size, max_chunk=MODE_CHUNK)
+    forward = np.concatenate([p[0] for p in parts])
+    backward = np.concatenate([p[1] for p in parts])
+    return whirl_direction(forward, backward, shaft_weights(lay, x))
 
 
 def seed_speeds(rotor: Rotor, top: float | None, *, count: int | None = None) -> np.ndarray:
