@@ -99,3 +99,84 @@ def test_critical_speeds_are_the_same_on_both_paths(monkeypatch):
     # Roots converged to the searches' own tolerance (1e-12 relative) from Delta values
     # that differ by round-off.
     assert np.allclose(found["1"], found["0"], rtol=1e-10, atol=0.0)
+
+
+def _blocks(lay, speeds):
+    """The forced system's blocks as the assembled solver builds them (its _banded)."""
+    from rotorbeam.field import field_solution
+    from rotorbeam.station import END_ROWS, dimensionless_force, station_rule
+
+    n = lay.n_fields
+    basis = field_solution(lay, speeds, speeds, kind="bounded")
+    rule = station_rule(lay, speeds, speeds, basis.length_scale)
+    force = dimensionless_force(
+        lay, lay.unbalance[None, :] * speeds[:, None] ** 2, basis.length_scale
+    )
+    rhs = rule.rhs(force, speeds.size)
+    ends = END_ROWS[4]
+    left = rule.left_end_rows() @ basis.start[:, 0]
+    right = rule.right_end_rows() @ basis.end[:, -1]
+    into = rule.right[:, 1:n, :, None] * basis.start[:, 1:n]
+    across = -rule.jump_times(basis.end[:, : n - 1], slice(1, n))
+    vector = np.concatenate(
+        [rhs[:, 0, ends], rhs[:, 1:n].reshape(speeds.size, -1), rhs[:, n, ends]], axis=1
+    )
+    return left, across, into, right, vector
+
+
+def _dense(left, across, into, right):
+    """The same systems as dense matrices (N, 4n, 4n)."""
+    n_points, n = left.shape[0], across.shape[1] + 1
+    size = 4 * n
+    matrix = np.zeros((n_points, size, size), dtype=complex)
+    matrix[:, 0:2, 0:4] = left
+    for j in range(1, n):
+        rows = slice(2 + 4 * (j - 1), 2 + 4 * j)
+        matrix[:, rows, 4 * (j - 1) : 4 * j] = across[:, j - 1]
+        matrix[:, rows, 4 * j : 4 * (j + 1)] = into[:, j - 1]
+    matrix[:, size - 2 :, size - 4 :] = right
+    return matrix
+
+
+def test_forced_banded_solve_against_dense_algebra(monkeypatch):
+    # The compressor (35 fields, 140 unknowns): the solution against numpy's dense solve
+    # of the same matrices, and the condition estimate against the exact 1-norm
+    # condition number. Hager's estimate is a lower bound by construction (each value
+    # is ||A^-1 v||_1 for a unit vector v), and within a factor of 3 in practice
+    # (Higham 1988): both are checked at every point.
+    monkeypatch.setenv("ROTORBEAM_COMPILED", "1")
+    lay = rb.layout(rb.load_model(EXAMPLES / "compressor_6stage.toml"))
+    speeds = np.linspace(100.0, 3000.0, 12)
+    left, across, into, right, vector = _blocks(lay, speeds)
+    coefficients, condition = compiled.compiled_forced(left, across, into, right, vector)
+    matrix = _dense(left, across, into, right)
+    exact = np.linalg.solve(matrix, vector[..., None])[..., 0]
+    # Round-off of two pivoted LU factorisations of a system of condition up to ~1e5.
+    assert np.max(np.abs(coefficients - exact)) < 1e-10 * np.max(np.abs(exact))
+    true = np.linalg.cond(matrix, 1)
+    assert np.all(condition <= true * (1 + 1e-9))
+    assert np.all(condition >= true / 3)
+
+
+def test_forced_banded_solve_reports_an_exactly_singular_system(monkeypatch):
+    monkeypatch.setenv("ROTORBEAM_COMPILED", "1")
+    lay = rb.layout(rb.load_model(EXAMPLES / "compressor_6stage.toml"))
+    left, across, into, right, vector = _blocks(lay, np.array([500.0, 900.0]))
+    left = left.copy()
+    left[0] = 0.0  # the first point's end rows vanish: no pivot in its first column
+    coefficients, condition = compiled.compiled_forced(left, across, into, right, vector)
+    assert np.isinf(condition[0]) and np.all(np.isnan(coefficients[0]))
+    assert np.isfinite(condition[1]) and np.all(np.isfinite(coefficients[1]))
+
+
+def test_long_rotor_response_is_the_same_on_both_paths(monkeypatch):
+    # The 102-field bench rotor's unbalance response: compiled banded LU against the
+    # QR sweep, to round-off of systems of condition up to ~1e6 (measured 1e-12).
+    rotor = _long_rotor()
+    speeds = np.linspace(50.0, 3000.0, 40)
+    found = {}
+    for value in ("1", "0"):
+        monkeypatch.setenv("ROTORBEAM_COMPILED", value)
+        found[value] = rb.unbalance_response(rotor, speeds, at=[d.x for d in rotor.disks])
+    a, b = found["1"].amplitude, found["0"].amplitude
+    assert np.max(np.abs(a - b)) < 1e-9 * np.max(np.abs(b))

@@ -32,6 +32,7 @@ import numpy as np
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.field import FieldSolution, field_solution
 from rotorbeam.layout import Layout
+from rotorbeam.solvers import compiled
 from rotorbeam.solvers.common import (
     Solution,
     condition_number,
@@ -150,6 +151,11 @@ def solve(
     else:
         blocks = basis
     run = _dense if n <= DENSE_FIELDS and not forced else _sweep
+    if n > DENSE_FIELDS and forced and not determinant and compiled.available():
+        # Long rotors' forced solutions by the compiled banded LU: measured 2.2x faster
+        # than the sweep on 102 fields; on a few fields the numpy work around the
+        # solve dominates and the sweep stays (with its 4x4 condition number).
+        run = _banded
     parts = run(
         layout, blocks, rule, rhs, coefficients=coefficients, determinant=determinant, null=null
     )
@@ -246,6 +252,25 @@ def _half(solution: FieldSolution, part: slice) -> FieldSolution:
         )
     }
     return replace(solution, **changes)
+
+
+def _banded(layout, basis, rule, rhs, *, coefficients, determinant, null):
+    """A forced solution by the compiled banded LU (:func:`rotorbeam.solvers.compiled.
+    compiled_forced`): the same system as :func:`_sweep`, its condition number that of
+    the whole system (1-norm, estimated)."""
+    n = layout.n_fields
+    n_points = rhs.shape[0]
+    start, end = basis.start, basis.end
+    w = start.shape[-1]
+    ends = END_ROWS[w]
+    left, right = _end_rows(rule, start, end)
+    into = rule.right[:, 1:n, :, None] * start[:, 1:n]
+    across = -rule.jump_times(end[:, : n - 1], slice(1, n))
+    vector = np.concatenate(
+        [rhs[:, 0, ends], rhs[:, 1:n].reshape(n_points, -1), rhs[:, n, ends]], axis=1
+    )
+    coeffs, condition = compiled.compiled_forced(left, across, into, right, vector)
+    return coeffs.reshape(n_points, n, w), None, None, condition
 
 
 def _sweep(layout, basis, rule, rhs, *, coefficients, determinant, null):

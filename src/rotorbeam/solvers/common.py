@@ -42,7 +42,9 @@ class Solution:
         ``delta_phase`` too.
     condition : ndarray, shape (N,) or None
         Condition number of the final system (``inf`` when singular): the 4x4 system
-        left after the banded sweep, or the whole system when it is solved dense.
+        left after the banded sweep, or the whole system when it is solved dense or,
+        for a forced solution of more than ten fields, by the compiled banded LU
+        (:mod:`rotorbeam.solvers.compiled`, its 1-norm condition estimated).
         Computed only with the coefficients.
     solver : str
         ``"assembled"`` or ``"chain"``.

@@ -39,7 +39,7 @@ import numpy as np
 
 from rotorbeam.field import SEPARATION, SERIES_TERMS, SMALL_ROOT
 
-__all__ = ["available", "compiled_delta"]
+__all__ = ["available", "compiled_delta", "compiled_forced"]
 
 #: Lower and upper bandwidth of the assembled system (rows of a station reach 5
 #: columns either side of the diagonal).
@@ -65,7 +65,7 @@ def _loop():
         if _compiled is None:
             import numba
 
-            jit = numba.njit(cache=True, nogil=True)
+            jit = numba.njit(cache=True, nogil=True, error_model="numpy")
             # _points calls these by their global names: the compiled ones from now on.
             globals()["_shc"] = jit(_shc)
             globals()["_series_end"] = jit(_series_end)
@@ -413,3 +413,221 @@ def compiled_delta(kernel, omega: np.ndarray, spin: np.ndarray, supports=None):
         log_scale,
     )
     return log_abs, phase, log_scale
+
+
+# ----------------------------------------------------------------- forced solutions
+
+
+def _factor(band, pivots, m, b):
+    """Banded LU with partial pivoting in place (``band[i, j - i + b]`` holds entry
+    ``(i, j)``, lower and upper bandwidth ``b``; the upper factor reaches ``2 b``).
+
+    The multiplier of row ``i`` at step ``k`` is left at ``(i, k)``, the pivot row of
+    step ``k`` in ``pivots[k]`` (LAPACK's ``gbtrf`` order). Returns False at a zero pivot.
+    """
+    for k in range(m):
+        last_row = min(k + b, m - 1)
+        last_col = min(k + 2 * b, m - 1)
+        best = k
+        best_size = abs(band[k, b])
+        for i in range(k + 1, last_row + 1):
+            value = abs(band[i, k - i + b])
+            if value > best_size:
+                best, best_size = i, value
+        pivots[k] = best
+        if best_size == 0.0:
+            return False
+        if best != k:
+            for j in range(k, last_col + 1):
+                t = band[k, j - k + b]
+                band[k, j - k + b] = band[best, j - best + b]
+                band[best, j - best + b] = t
+        pivot = band[k, b]
+        for i in range(k + 1, last_row + 1):
+            a = band[i, k - i + b]
+            if a != 0.0:
+                factor = a / pivot
+                band[i, k - i + b] = factor
+                for j in range(k + 1, last_col + 1):
+                    band[i, j - i + b] -= factor * band[k, j - k + b]
+    return True
+
+
+def _solve_factored(band, pivots, m, b, x, conjugate):
+    """``A x = rhs`` (or ``A^H x = rhs`` with ``conjugate``) in place, from :func:`_factor`."""
+    if not conjugate:
+        for k in range(m):
+            p = pivots[k]
+            if p != k:
+                x[k], x[p] = x[p], x[k]
+            for i in range(k + 1, min(k + b, m - 1) + 1):
+                x[i] -= band[i, k - i + b] * x[k]
+        for k in range(m - 1, -1, -1):
+            total = x[k]
+            for j in range(k + 1, min(k + 2 * b, m - 1) + 1):
+                total -= band[k, j - k + b] * x[j]
+            x[k] = total / band[k, b]
+    else:
+        for k in range(m):
+            total = x[k]
+            for j in range(max(0, k - 2 * b), k):
+                total -= band[j, k - j + b].conjugate() * x[j]
+            x[k] = total / band[k, b].conjugate()
+        for k in range(m - 1, -1, -1):
+            total = x[k]
+            for i in range(k + 1, min(k + b, m - 1) + 1):
+                total -= band[i, k - i + b].conjugate() * x[i]
+            x[k] = total
+            p = pivots[k]
+            if p != k:
+                x[k], x[p] = x[p], x[k]
+
+
+def _inverse_norm(band, pivots, m, b, x, z):
+    """An estimate of ``||A^-1||_1`` from the factors (Hager's method with Higham's
+    refinements, as LAPACK's ``zlacn2``): a lower bound, in practice within a factor
+    of 3 and usually exact, from about five solves."""
+    for i in range(m):
+        x[i] = 1.0 / m
+    _solve_factored(band, pivots, m, b, x, False)
+    estimate = 0.0
+    for i in range(m):
+        estimate += abs(x[i])
+    if m == 1:
+        return estimate
+    j = 0
+    for _ in range(5):
+        for i in range(m):
+            size = abs(x[i])
+            z[i] = x[i] / size if size > 0.0 else 1.0
+        _solve_factored(band, pivots, m, b, z, True)
+        previous_j = j
+        j = 0
+        for i in range(1, m):
+            if abs(z[i]) > abs(z[j]):
+                j = i
+        if _ > 0 and abs(z[j]) <= abs(z[previous_j]):
+            break
+        for i in range(m):
+            x[i] = 0.0
+        x[j] = 1.0
+        _solve_factored(band, pivots, m, b, x, False)
+        previous = estimate
+        estimate = 0.0
+        for i in range(m):
+            estimate += abs(x[i])
+        if estimate <= previous:
+            estimate = previous
+            break
+    # Higham's alternative vector, against the estimator's worst cases.
+    for i in range(m):
+        x[i] = (1.0 if i % 2 == 0 else -1.0) * (1.0 + i / (m - 1))
+    _solve_factored(band, pivots, m, b, x, False)
+    alternative = 0.0
+    for i in range(m):
+        alternative += abs(x[i])
+    return max(estimate, 2.0 * alternative / (3.0 * m))
+
+
+def _forced_points(left, across, into, right, rhs, coefficients, condition, singular):
+    """The block-bidiagonal systems of :mod:`rotorbeam.solvers.assembled`, one a point:
+    assembled as a band, factored, solved, and the 1-norm condition estimated."""
+    n_points = rhs.shape[0]
+    w = left.shape[2]
+    h = w // 2
+    n = across.shape[1] + 1
+    m = w * n
+    b = w + h - 1
+    band = np.zeros((m, 3 * b + 1), dtype=np.complex128)
+    pivots = np.empty(m, dtype=np.int64)
+    column_sum = np.empty(m)
+    x = np.empty(m, dtype=np.complex128)
+    z = np.empty(m, dtype=np.complex128)
+    for p in range(n_points):
+        band[:, :] = 0.0
+        for r in range(h):
+            for c in range(w):
+                band[r, c - r + b] = left[p, r, c]
+                i = m - h + r
+                band[i, m - w + c - i + b] = right[p, r, c]
+        for j in range(1, n):
+            top = h + w * (j - 1)
+            for r in range(w):
+                i = top + r
+                for c in range(w):
+                    band[i, w * (j - 1) + c - i + b] = across[p, j - 1, r, c]
+                    band[i, w * j + c - i + b] = into[p, j - 1, r, c]
+        # ||A||_1: the largest column sum, before the factors overwrite the band.
+        for c in range(m):
+            column_sum[c] = 0.0
+        for i in range(m):
+            for c in range(max(0, i - b), min(m, i + b + 1)):
+                column_sum[c] += abs(band[i, c - i + b])
+        norm = 0.0
+        for c in range(m):
+            norm = max(norm, column_sum[c])
+        if not _factor(band, pivots, m, b):
+            singular[p] = True
+            condition[p] = np.inf
+            continue
+        singular[p] = False
+        for i in range(m):
+            x[i] = rhs[p, i]
+        _solve_factored(band, pivots, m, b, x, False)
+        for i in range(m):
+            coefficients[p, i] = x[i]
+        condition[p] = norm * _inverse_norm(band, pivots, m, b, x, z)
+
+
+_forced_compiled = None
+
+
+def _forced_loop():
+    """The compiled :func:`_forced_points` (and its helpers), once."""
+    global _forced_compiled
+    with _lock:
+        if _forced_compiled is None:
+            import numba
+
+            jit = numba.njit(cache=True, nogil=True, error_model="numpy")
+            for name in ("_factor", "_solve_factored", "_inverse_norm"):
+                globals()[name] = jit(globals()[name])
+            _forced_compiled = jit(_forced_points)
+    return _forced_compiled
+
+
+def compiled_forced(
+    left: np.ndarray, across: np.ndarray, into: np.ndarray, right: np.ndarray, rhs: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Solve the assembled solver's block-bidiagonal systems, one per point.
+
+    Parameters
+    ----------
+    left, right : ndarray of complex, shape (N, h, w)
+        The end rows on the first and on the last field's coefficients (``w`` = 4,
+        or 8 for the doubled state, ``h = w / 2``).
+    across, into : ndarray of complex, shape (N, n - 1, w, w)
+        Each inner station's rows on the field before it and on the field after it.
+    rhs : ndarray of complex, shape (N, w n)
+        The right-hand sides in the rows' order.
+
+    Returns
+    -------
+    coefficients : ndarray of complex, shape (N, w n)
+        (NaN where the system is exactly singular).
+    condition : ndarray, shape (N,)
+        The 1-norm condition number of each system (an estimate: a lower bound, in
+        practice within a factor of 3); ``inf`` where it is exactly singular.
+    """
+    n_points, size = rhs.shape
+    coefficients = np.empty((n_points, size), dtype=complex)
+    condition = np.empty(n_points)
+    singular = np.zeros(n_points, dtype=bool)
+
+    def cast(a):
+        return np.ascontiguousarray(a, dtype=complex)
+
+    arrays = (cast(left), cast(across), cast(into), cast(right), cast(rhs))
+    _forced_loop()(*arrays, coefficients, condition, singular)
+    coefficients[singular] = np.nan
+    return coefficients, condition
