@@ -3,8 +3,9 @@
 On rotors of at most ``KERNEL_FIELDS`` fields it is checked against the numpy kernel
 and the general solver in tests/solvers/test_kernel.py (both paths run every test
 there). Here: rotors of 35 and 100 fields against the general assembled solver (the
-banded QR sweep, a different factorisation of the same system), the fields that take the
-power series, and the switch that turns it off.
+banded QR sweep, a different factorisation of the same system), the doubled state of
+anisotropic supports against the general doubled solver, the fields that take the power
+series, the switch that turns it off, and the compiled forced solutions.
 
 Tolerance 1e-10 on ``ln |Delta|`` and the phase: round-off of an LU of 140 to 400
 unknowns amplified by the conditioning near a root (measured worst 2.3e-13 on the
@@ -55,6 +56,32 @@ def test_long_rotors_match_the_banded_sweep(name, monkeypatch):
     lay = rb.layout(rotor)
     assert lay.n_fields > 10 and kernel_applies(lay)
     omega, spin = _points(20000.0, 60, seed=1)
+    log_abs, phase, log_scale = kernel_delta(delta_kernel(lay), omega, spin)
+    general = solve(lay, omega, spin, coefficients=False)
+    assert np.max(np.abs(log_abs - general.log_abs_delta)) < TOLERANCE
+    assert np.max(np.abs(phase - general.delta_phase)) < TOLERANCE
+    assert np.max(np.abs(log_scale - general.log_delta_scale)) < TOLERANCE
+
+
+@pytest.mark.parametrize("name", ["anisotropic", "journal bearings"])
+def test_doubled_state_matches_the_general_solver(name, monkeypatch):
+    # Anisotropic, cross-coupled supports (the doubled state, 8 unknowns a field): the
+    # bench's anisotropic paper rotor (6 fields) and the journal-bearing compressor
+    # (35 fields, coefficients tabulated in speed), against the general doubled solver,
+    # static and low-frequency points (power series) included.
+    monkeypatch.setenv("ROTORBEAM_COMPILED", "1")
+    if name == "anisotropic":
+        from run import anisotropic_models
+
+        rotor = anisotropic_models()["c2000_anisotropic"]
+        omega, spin = _points(8000.0, 60, seed=2)
+    else:
+        rotor = rb.load_model(EXAMPLES / "journal_bearing_compressor.toml")
+        omega, spin = _points(1400.0, 60, seed=2)
+        spin = 210.0 + 0.9 * spin  # inside the bearings' tables (209 to 1466 rad/s)
+    omega[:4] = [0.0, 1e-3, 0.5, 2.0]
+    lay = rb.layout(rotor)
+    assert not lay.isotropic and kernel_applies(lay)
     log_abs, phase, log_scale = kernel_delta(delta_kernel(lay), omega, spin)
     general = solve(lay, omega, spin, coefficients=False)
     assert np.max(np.abs(log_abs - general.log_abs_delta)) < TOLERANCE

@@ -141,9 +141,14 @@ def test_characteristic_takes_the_kernel_and_fills_series_points():
     assert np.array_equal(characteristic(lay, omega, spin).log_abs, fused.log_abs)
 
 
-def test_general_path_where_the_kernel_does_not_apply():
+def test_general_path_where_the_kernel_does_not_apply(kernel_path):
+    # Without the compiled loop an anisotropic rotor takes the general solver; with it,
+    # every rotor takes the kernel (tests/solvers/test_compiled.py).
     rotor = rb.load_model(EXAMPLES / "journal_bearing_compressor.toml")
     lay = rb.layout(rotor)
+    if kernel_path == "compiled":
+        assert kernel_applies(lay) and isinstance(prepared(lay), DeltaKernel)
+        return
     assert not kernel_applies(lay)
     assert prepared(lay) is lay
     assert prepared(rb.layout(_rotors()["paper"]), "chain").__class__ is rb.Layout

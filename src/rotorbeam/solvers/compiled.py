@@ -41,14 +41,23 @@ from rotorbeam.field import SEPARATION, SERIES_TERMS, SMALL_ROOT
 
 __all__ = ["available", "compiled_delta", "compiled_forced"]
 
-#: Lower and upper bandwidth of the assembled system (rows of a station reach 5
-#: columns either side of the diagonal).
-BAND = 5
-
 #: The compiled loop, built (numba imported, its cache read) on first use: numba
 #: costs about half a second to import, which ``import rotorbeam`` should not pay.
 _compiled = None
+_forced_compiled = None
 _lock = threading.Lock()
+#: The functions the compiled loops call (compiled with them).
+_HELPERS = (
+    "_shc",
+    "_series_end",
+    "_half_roots",
+    "_half_stations",
+    "_field_states",
+    "_determinant",
+    "_factor",
+    "_solve_factored",
+    "_inverse_norm",
+)
 
 
 def available() -> bool:
@@ -66,9 +75,10 @@ def _loop():
             import numba
 
             jit = numba.njit(cache=True, nogil=True, error_model="numpy")
-            # _points calls these by their global names: the compiled ones from now on.
-            globals()["_shc"] = jit(_shc)
-            globals()["_series_end"] = jit(_series_end)
+            # The helpers are called by their global names: the compiled ones from now on.
+            for name in _HELPERS:
+                if not hasattr(globals()[name], "py_func"):
+                    globals()[name] = jit(globals()[name])
             _compiled = jit(_points)
     return _compiled
 
@@ -131,6 +141,114 @@ def _series_end(gamma: complex, phi: float, delta: complex, out) -> None:
     out[3, 2] = -delta * t[1, 1, 1] - t[1, 1, 3]
 
 
+def _half_roots(w, spin, mass_term, rotary_term, polar_term, phi, inverse_length, half):
+    """Root pairs of every field of one half of the state at ``(omega, spin)`` (as
+    :func:`rotorbeam.field._roots`), into the half's scratch arrays; returns the
+    largest wavenumber ``|lambda| / L``, 1/m."""
+    gamma, delta, shear, P, lam, trig, series = half
+    w2 = w * w
+    wavenumber = 0.0
+    for f in range(phi.shape[0]):
+        g = mass_term[f] * w2
+        dl = rotary_term[f] * w2 - polar_term[f] * spin * w
+        sh = g * phi[f]
+        b = sh + dl
+        root = cmath.sqrt((sh - dl) ** 2 + 4.0 * g)
+        if (b.conjugate() * root).real < 0.0:
+            root = -root
+        q = -0.5 * (b + root)
+        c = sh * dl - g
+        gamma[f] = g
+        delta[f] = dl
+        shear[f] = sh
+        P[f, 0] = q
+        P[f, 1] = 0.0j if q == 0.0 else c / q
+        for k in range(2):
+            lk = cmath.sqrt(P[f, k])
+            lam[f, k] = lk
+            magnitude = abs(lk)
+            trig[f, k] = magnitude <= SMALL_ROOT
+            wavenumber = max(wavenumber, magnitude * inverse_length[f])
+        series[f] = trig[f, 0] and trig[f, 1] and abs(P[f, 1] - P[f, 0]) < SEPARATION
+    return wavenumber
+
+
+def _half_stations(w, spin, ell, kd, cd, md, mass, jd_disk, jp_disk, free, ei0, rows):
+    """``alpha``, ``alpha kd`` and ``jd`` of every station (the station rule, docs/theory.md
+    section 4) of one half, into ``rows``; returns ``sum ln alpha`` over free stations."""
+    alpha, alpha_kd, jd = rows
+    w2 = w * w
+    ell3 = ell**3 / ei0
+    log_alpha = 0.0
+    for j in range(free.shape[0]):
+        load = kd[j] + 1j * w * cd[j] - w2 * (md[j] + mass[j])
+        if free[j]:
+            a = 1.0 / (1.0 + abs(kd[j] * ell3))
+            alpha[j] = a
+            alpha_kd[j] = a * (load * ell3)
+            log_alpha += math.log(a)
+        else:
+            alpha[j] = 0.0
+            alpha_kd[j] = 1.0
+        jd[j] = (jd_disk[j] * w2 - jp_disk[j] * spin * w) * (ell / ei0)
+    return log_alpha
+
+
+def _field_states(f, half, phi_f, log_basis_scale_f, log_ell, d, start, end):
+    """The bounded basis of field ``f`` at both ends in local variables, into ``start``
+    and ``end`` (4x4), and its terms of ``ln det X_f(0)``, its phase and its growth."""
+    gamma, delta, shear, P, lam, trig, series = half
+    g_f = gamma[f]
+    log_basis = 0.0
+    angle = 0.0
+    growth = 0.0
+    for k in range(2):
+        lk = lam[f, k]
+        gk = P[f, k] + shear[f]
+        c0 = 2 * k
+        growth += abs(lk.real)
+        if series[f]:
+            continue
+        if trig[f, k]:
+            ch = cmath.cosh(lk)
+            sc = _shc(lk)
+            start[0, c0], start[1, c0], start[2, c0], start[3, c0] = 1.0, 0.0, 0.0, gk
+            start[0, c0 + 1], start[1, c0 + 1] = 0.0, gk
+            start[2, c0 + 1], start[3, c0 + 1] = -g_f, 0.0
+            end[0, c0], end[1, c0] = ch, gk * sc
+            end[2, c0], end[3, c0] = -g_f * sc, gk * ch
+            end[0, c0 + 1], end[1, c0 + 1] = P[f, k] * sc, gk * ch
+            end[2, c0 + 1], end[3, c0 + 1] = -g_f * ch, gk * P[f, k] * sc
+        else:
+            # v(lambda) = [lambda, g, -gamma, lambda g]: exp(-lambda xi) v(-lambda) and
+            # exp(lambda (xi - 1)) v(lambda).
+            decay = cmath.exp(-lk)
+            v0, v1, v2, v3 = lk, gk, -g_f, lk * gk
+            start[0, c0], start[1, c0], start[2, c0], start[3, c0] = -v0, v1, v2, -v3
+            start[0, c0 + 1], start[1, c0 + 1] = v0 * decay, v1 * decay
+            start[2, c0 + 1], start[3, c0 + 1] = v2 * decay, v3 * decay
+            for r in range(4):
+                end[r, c0] = start[r, c0] * decay
+            end[0, c0 + 1], end[1, c0 + 1], end[2, c0 + 1], end[3, c0 + 1] = v0, v1, v2, v3
+            log_basis += math.log(2.0 * abs(lk)) - lk.real
+            angle += cmath.phase(-lk) - lk.imag
+    if series[f]:
+        # The global identity at xi = 0 and D expm(L A) D^-1 at xi = 1 (the rows are
+        # scaled by D by the caller): locally D^-1 and expm(L A) D^-1; det X_f(0) = 1
+        # cancels its ln det D.
+        _series_end(g_f, phi_f, delta[f], end)
+        for r in range(4):
+            for c in range(4):
+                start[r, c] = 1.0 / d[c] if r == c else 0.0
+                end[r, c] = end[r, c] / d[c]
+        log_basis -= log_basis_scale_f + 2.0 * log_ell
+    else:
+        dP = P[f, 1] - P[f, 0]
+        log_basis += math.log(abs(g_f)) + 2.0 * math.log(abs(dP))
+        angle += cmath.phase(-g_f) + 2.0 * cmath.phase(dP)
+    return log_basis, angle, growth
+
+
 def _points(
     omega,
     spin,
@@ -143,9 +261,7 @@ def _points(
     q_scale,
     m_scale,
     log_basis_scale,
-    kd,
-    cd,
-    md,
+    terms,
     station_mass,
     station_jd,
     station_jp,
@@ -155,214 +271,211 @@ def _points(
     log_basis_constant,
     row_log_ell,
     row_log_constant,
+    halves,
     log_abs,
     phase,
     log_scale,
 ):
-    """The loop over points: writes ``log_abs``, ``phase`` and ``log_scale``."""
+    """The loop over points: writes ``log_abs``, ``phase`` and ``log_scale``.
+
+    ``terms`` is (6, rows, n + 1): ``kd, kc, cd, cc, md, mc`` per point (``rows = N``)
+    or for all points (``rows = 1``). ``halves`` is 1 (isotropic: 4 unknowns a field)
+    or 2 (the doubled state of docs/theory.md section 8: the forward component ``A``
+    at ``(omega, +Omega)``, the backward one ``B`` at ``(omega, -Omega)`` with the
+    supports conjugated, coupled at the supports by the conjugate parts).
+    """
     n = phi.shape[0]
-    size = 4 * n
-    width = 3 * BAND + 1
-    band = np.zeros((size, width), dtype=np.complex128)
-    gamma = np.empty(n, dtype=np.complex128)
-    shear = np.empty(n, dtype=np.complex128)
-    P = np.empty((n, 2), dtype=np.complex128)
-    lam = np.empty((n, 2), dtype=np.complex128)
-    trig = np.empty((n, 2), dtype=np.bool_)
-    series = np.empty(n, dtype=np.bool_)
-    start = np.empty((4, 4), dtype=np.complex128)
-    end = np.empty((4, 4), dtype=np.complex128)
-    d = np.empty(4)
-    alpha = np.empty(n + 1)
-    alpha_kd = np.empty(n + 1, dtype=np.complex128)
-    jd = np.empty(n + 1, dtype=np.complex128)
-    sign_minus = (-1.0, 1.0, 1.0, -1.0)
-    per_point_supports = kd.shape[0] > 1
+    width = 4 * halves  # unknowns a field
+    h = width // 2  # end rows
+    size = width * n
+    b = width + h - 1  # bandwidth
+    band = np.zeros((size, 3 * b + 1), dtype=np.complex128)
+    pivots = np.empty(size, dtype=np.int64)
+    gamma = np.empty((2, n), dtype=np.complex128)
+    delta = np.empty((2, n), dtype=np.complex128)
+    shear = np.empty((2, n), dtype=np.complex128)
+    P = np.empty((2, n, 2), dtype=np.complex128)
+    lam = np.empty((2, n, 2), dtype=np.complex128)
+    trig = np.empty((2, n, 2), dtype=np.bool_)
+    series = np.empty((2, n), dtype=np.bool_)
+    alpha = np.empty((2, n + 1))
+    alpha_kd = np.empty((2, n + 1), dtype=np.complex128)
+    jd = np.empty((2, n + 1), dtype=np.complex128)
+    couple = np.zeros((2, n + 1), dtype=np.complex128)
+    kd = np.empty(n + 1, dtype=np.complex128)
+    cd = np.empty(n + 1, dtype=np.complex128)
+    md = np.empty(n + 1, dtype=np.complex128)
+    start = np.empty((2, 4, 4), dtype=np.complex128)
+    end = np.empty((2, 4, 4), dtype=np.complex128)
+    d = np.empty((2, 4))
+    ell = np.empty(2)
+    log_ell = np.empty(2)
+    per_point = terms.shape[1] > 1
     log_ei0 = math.log(stiffness_scale)
     for p in range(omega.shape[0]):
         w = omega[p]
-        w2 = w * w
-        spin_w = spin[p] * w
-        # Root pairs of every field (as rotorbeam.field._roots), and the wavenumber.
-        wavenumber = 0.0
-        for f in range(n):
-            g = mass_term[f] * w2
-            dl = rotary_term[f] * w2 - polar_term[f] * spin_w
-            sh = g * phi[f]
-            b = sh + dl
-            root = cmath.sqrt((sh - dl) ** 2 + 4.0 * g)
-            if (b.conjugate() * root).real < 0.0:
-                root = -root
-            q = -0.5 * (b + root)
-            c = sh * dl - g
-            other = 0.0j if q == 0.0 else c / q
-            gamma[f] = g
-            shear[f] = sh
-            P[f, 0] = q
-            P[f, 1] = other
-            for k in range(2):
-                lk = cmath.sqrt(P[f, k])
-                lam[f, k] = lk
-                magnitude = abs(lk)
-                trig[f, k] = magnitude <= SMALL_ROOT
-                wavenumber = max(wavenumber, magnitude * inverse_length[f])
-            series[f] = trig[f, 0] and trig[f, 1] and abs(P[f, 1] - P[f, 0]) < SEPARATION
-        ell = length_scale / max(1.0, length_scale * wavenumber)
-        log_ell = math.log(ell)
-        ell3 = ell**3 / stiffness_scale
-        row = p if per_point_supports else 0
-        log_alpha = 0.0
-        for j in range(n + 1):
-            load = kd[row, j] + 1j * w * cd[row, j] - w2 * (md[row, j] + station_mass[j])
-            if free[j]:
-                a = 1.0 / (1.0 + abs(kd[row, j] * ell3))
-                alpha[j] = a
-                alpha_kd[j] = a * (load * ell3)
-                log_alpha += math.log(a)
-            else:
-                alpha[j] = 0.0
-                alpha_kd[j] = 1.0
-            jd[j] = (station_jd[j] * w2 - station_jp[j] * spin_w) * (ell / stiffness_scale)
+        row = p if per_point else 0
+        total_log_basis = 0.0
+        total_angle = 0.0
+        total_growth = 0.0
+        total_scale = 0.0
+        for half in range(halves):
+            arrays = (
+                gamma[half],
+                delta[half],
+                shear[half],
+                P[half],
+                lam[half],
+                trig[half],
+                series[half],
+            )
+            s = spin[p] if half == 0 else -spin[p]
+            wavenumber = _half_roots(
+                w, s, mass_term, rotary_term, polar_term, phi, inverse_length, arrays
+            )
+            ell[half] = length_scale / max(1.0, length_scale * wavenumber)
+            log_ell[half] = math.log(ell[half])
+            # The B half sees the supports conjugated (docs/theory.md section 8).
+            for j in range(n + 1):
+                kd[j] = terms[0, row, j] if half == 0 else terms[0, row, j].conjugate()
+                cd[j] = terms[2, row, j] if half == 0 else terms[2, row, j].conjugate()
+                md[j] = terms[4, row, j] if half == 0 else terms[4, row, j].conjugate()
+            log_alpha = _half_stations(
+                w,
+                s,
+                ell[half],
+                kd,
+                cd,
+                md,
+                station_mass,
+                station_jd,
+                station_jp,
+                free,
+                stiffness_scale,
+                (alpha[half], alpha_kd[half], jd[half]),
+            )
+            rows = log_alpha + row_log_ell * log_ell[half] + row_log_constant
+            total_log_basis += log_basis_constant + 2.0 * n * log_ell[half]
+            total_scale -= rows + n * (2.0 * log_ei0 - 2.0 * log_ell[half])
+        if halves == 2:
+            # J[2, 4] and J[6, 0]: the conjugate support terms on the other half's W.
+            for j in range(n + 1):
+                if free[j]:
+                    kc, cc, mc = terms[1, row, j], terms[3, row, j], terms[5, row, j]
+                    term = kc + 1j * w * cc - w * w * mc
+                    mirrored = kc.conjugate() + 1j * w * cc.conjugate() - w * w * mc.conjugate()
+                    common = ell[0] * ell[1] / stiffness_scale
+                    couple[0, j] = alpha[0, j] * term * ell[0] * common
+                    couple[1, j] = alpha[1, j] * mirrored * ell[1] * common
 
         band[:, :] = 0.0
-        growth = 0.0
-        log_basis = log_basis_constant + 2.0 * n * log_ell
-        angle = 0.0
         for f in range(n):
-            g_f = gamma[f]
-            # Row scales D = [L / l, 1, EI l^2 / (L^2 EI0), EI l / (L EI0)].
-            d[0] = w_scale[f] / ell
-            d[1] = 1.0
-            d[2] = q_scale[f] * ell * ell
-            d[3] = m_scale[f] * ell
-            for k in range(2):
-                lk = lam[f, k]
-                gk = P[f, k] + shear[f]
-                c0 = 2 * k
-                growth += abs(lk.real)
-                if series[f]:
-                    continue
-                if trig[f, k]:
-                    ch = cmath.cosh(lk)
-                    sc = _shc(lk)
-                    start[0, c0], start[1, c0], start[2, c0], start[3, c0] = 1.0, 0.0, 0.0, gk
-                    start[0, c0 + 1], start[1, c0 + 1] = 0.0, gk
-                    start[2, c0 + 1], start[3, c0 + 1] = -g_f, 0.0
-                    end[0, c0], end[1, c0] = ch, gk * sc
-                    end[2, c0], end[3, c0] = -g_f * sc, gk * ch
-                    end[0, c0 + 1], end[1, c0 + 1] = P[f, k] * sc, gk * ch
-                    end[2, c0 + 1], end[3, c0 + 1] = -g_f * ch, gk * P[f, k] * sc
-                else:
-                    decay = cmath.exp(-lk)
-                    v0, v1, v2, v3 = lk, gk, -g_f, lk * gk
-                    start[0, c0] = v0 * sign_minus[0]
-                    start[1, c0] = v1
-                    start[2, c0] = v2
-                    start[3, c0] = v3 * sign_minus[3]
-                    start[0, c0 + 1] = v0 * decay
-                    start[1, c0 + 1] = v1 * decay
-                    start[2, c0 + 1] = v2 * decay
-                    start[3, c0 + 1] = v3 * decay
-                    for r in range(4):
-                        end[r, c0] = start[r, c0] * decay
-                    end[0, c0 + 1], end[1, c0 + 1] = v0, v1
-                    end[2, c0 + 1], end[3, c0 + 1] = v2, v3
-                    log_basis += math.log(2.0 * abs(lk)) - lk.real
-                    angle += cmath.phase(-lk) - lk.imag
-            if series[f]:
-                # The global identity at xi = 0 and D expm(L A) D^-1 at xi = 1 (the rows
-                # are scaled by D below): locally D^-1 and expm(L A) D^-1; det X_f(0) = 1
-                # cancels its ln det D.
-                _series_end(g_f, phi[f], rotary_term[f] * w2 - polar_term[f] * spin_w, end)
-                for r in range(4):
+            for half in range(halves):
+                arrays = (
+                    gamma[half],
+                    delta[half],
+                    shear[half],
+                    P[half],
+                    lam[half],
+                    trig[half],
+                    series[half],
+                )
+                # Row scales D = [L / l, 1, EI l^2 / (L^2 EI0), EI l / (L EI0)].
+                l_h = ell[half]
+                d[half, 0] = w_scale[f] / l_h
+                d[half, 1] = 1.0
+                d[half, 2] = q_scale[f] * l_h * l_h
+                d[half, 3] = m_scale[f] * l_h
+                log_basis, angle, growth = _field_states(
+                    f,
+                    arrays,
+                    phi[f],
+                    log_basis_scale[f],
+                    log_ell[half],
+                    d[half],
+                    start[half],
+                    end[half],
+                )
+                total_log_basis += log_basis
+                total_angle += angle
+                total_growth += growth
+            for half in range(halves):
+                other = 1 - half
+                column = width * f + 4 * half
+                other_column = width * f + 4 * other
+                dh = d[half]
+                st = start[half]
+                en = end[half]
+                # R X_f(0) at station f: the left end's rows (Q, M) when f = 0.
+                if f == 0:
+                    top = 2 * half
                     for c in range(4):
-                        start[r, c] = 1.0 / d[c] if r == c else 0.0
-                        end[r, c] = end[r, c] / d[c]
-                log_basis -= log_basis_scale[f] + 2.0 * log_ell
-            else:
-                dP = P[f, 1] - P[f, 0]
-                log_basis += math.log(abs(g_f)) + 2.0 * math.log(abs(dP))
-                angle += cmath.phase(-g_f) + 2.0 * cmath.phase(dP)
-            column = 4 * f
-            # R X_f(0) at station f: rows 2, 3 are the left end's rows when f = 0.
-            if f == 0:
-                for c in range(4):
-                    w_row = d[0] * start[0, c]
-                    psi_row = d[1] * start[1, c]
-                    q_row = alpha[0] * d[2] * start[2, c] - alpha_kd[0] * w_row
-                    m_row = d[3] * start[3, c] + jd[0] * psi_row
-                    # rows 0 and 1 of the system, columns 0..3
-                    band[0, c - 0 + BAND] = q_row
-                    band[1, c - 1 + BAND] = m_row
-            else:
-                top = 2 + 4 * (f - 1)
-                for c in range(4):
-                    for r in range(4):
-                        value = d[r] * start[r, c]
-                        if r == 2:
-                            value *= alpha[f]
-                        i = top + r
-                        band[i, column + c - i + BAND] = value
-            # -J X_f(1) at station f + 1 (its rows 2, 3 are the right end's when f = n - 1).
-            s = f + 1
-            for c in range(4):
-                w_row = -d[0] * end[0, c]
-                psi_row = -d[1] * end[1, c]
-                q_row = -alpha[s] * d[2] * end[2, c] + alpha_kd[s] * w_row
-                m_row = -d[3] * end[3, c] - jd[s] * psi_row
-                if f < n - 1:
-                    top = 2 + 4 * f
-                    band[top, column + c - top + BAND] = w_row
-                    band[top + 1, column + c - top - 1 + BAND] = psi_row
-                    band[top + 2, column + c - top - 2 + BAND] = q_row
-                    band[top + 3, column + c - top - 3 + BAND] = m_row
+                        w_row = dh[0] * st[0, c]
+                        q_row = alpha[half, 0] * dh[2] * st[2, c] - alpha_kd[half, 0] * w_row
+                        m_row = dh[3] * st[3, c] + jd[half, 0] * (dh[1] * st[1, c])
+                        band[top, column + c - top + b] = q_row
+                        band[top + 1, column + c - top - 1 + b] = m_row
+                        if halves == 2:
+                            value = -couple[half, 0] * d[other, 0] * start[other, 0, c]
+                            band[top, other_column + c - top + b] += value
                 else:
-                    top = size - 2
-                    band[top, column + c - top + BAND] = q_row
-                    band[top + 1, column + c - top - 1 + BAND] = m_row
+                    top = h + width * (f - 1) + 4 * half
+                    for c in range(4):
+                        for r in range(4):
+                            value = dh[r] * st[r, c]
+                            if r == 2:
+                                value *= alpha[half, f]
+                            i = top + r
+                            band[i, column + c - i + b] = value
+                # -J X_f(1) at station f + 1 (the right end's rows Q, M when f = n - 1).
+                s = f + 1
+                last = f == n - 1
+                top = size - h + 2 * half if last else h + width * f + 4 * half
+                shear_row = top if last else top + 2
+                for c in range(4):
+                    w_row = -dh[0] * en[0, c]
+                    psi_row = -dh[1] * en[1, c]
+                    q_row = -alpha[half, s] * dh[2] * en[2, c] + alpha_kd[half, s] * w_row
+                    m_row = -dh[3] * en[3, c] - jd[half, s] * psi_row
+                    if last:
+                        band[top, column + c - top + b] = q_row
+                        band[top + 1, column + c - top - 1 + b] = m_row
+                    else:
+                        band[top, column + c - top + b] = w_row
+                        band[top + 1, column + c - top - 1 + b] = psi_row
+                        band[top + 2, column + c - top - 2 + b] = q_row
+                        band[top + 3, column + c - top - 3 + b] = m_row
+                    if halves == 2:
+                        value = -couple[half, s] * d[other, 0] * end[other, 0, c]
+                        band[shear_row, other_column + c - shear_row + b] += value
 
-        # Banded LU with partial pivoting: band[i, j - i + BAND] holds entry (i, j).
-        log_det = 0.0
-        sign = 1.0 + 0.0j
-        for k in range(size):
-            last_row = min(k + BAND, size - 1)
-            last_col = min(k + 2 * BAND, size - 1)
-            best = k
-            best_size = abs(band[k, BAND])
-            for i in range(k + 1, last_row + 1):
-                value = abs(band[i, k - i + BAND])
-                if value > best_size:
-                    best, best_size = i, value
-            if best_size == 0.0:
-                log_det = -math.inf
-                sign = 0.0j
-                break
-            if best != k:
-                for j in range(k, last_col + 1):
-                    t = band[k, j - k + BAND]
-                    band[k, j - k + BAND] = band[best, j - best + BAND]
-                    band[best, j - best + BAND] = t
-                sign = -sign
-            pivot = band[k, BAND]
-            log_det += math.log(best_size)
-            sign *= pivot / best_size
-            for i in range(k + 1, last_row + 1):
-                a = band[i, k - i + BAND]
-                if a != 0.0:
-                    factor = a / pivot
-                    for j in range(k + 1, last_col + 1):
-                        band[i, j - i + BAND] -= factor * band[k, j - k + BAND]
+        log_det, sign = _determinant(band, pivots, size, b)
+        log_abs[p] = log_det - total_log_basis - total_growth
+        phase[p] = sign * cmath.exp(-1j * total_angle)
+        log_scale[p] = total_growth + total_scale
 
-        log_abs[p] = log_det - log_basis - growth
-        phase[p] = sign * cmath.exp(-1j * angle)
-        rows = log_alpha + row_log_ell * log_ell + row_log_constant
-        log_scale[p] = growth - rows - n * (2.0 * log_ei0 - 2.0 * log_ell)
+
+def _determinant(band, pivots, m, b):
+    """``ln |det|`` and ``det / |det|`` of a band matrix, from :func:`_factor` (in place)."""
+    if not _factor(band, pivots, m, b):
+        return -math.inf, 0.0j
+    log_det = 0.0
+    sign = 1.0 + 0.0j
+    for k in range(m):
+        pivot = band[k, b]
+        size = abs(pivot)
+        log_det += math.log(size)
+        sign *= pivot / size
+        if pivots[k] != k:
+            sign = -sign
+    return log_det, sign
 
 
 def compiled_delta(kernel, omega: np.ndarray, spin: np.ndarray, supports=None):
     """``Delta`` at a batch of points with the compiled loop (see the module docstring).
 
-    Parameters are those of :func:`rotorbeam.solvers.kernel.kernel_delta`.
+    Parameters are those of :func:`rotorbeam.solvers.kernel.kernel_delta`; an
+    anisotropic rotor's ``Delta`` is that of its doubled state.
 
     Returns
     -------
@@ -378,10 +491,12 @@ def compiled_delta(kernel, omega: np.ndarray, spin: np.ndarray, supports=None):
     log_abs = np.empty(n_points)
     phase = np.empty(n_points, dtype=complex)
     log_scale = np.empty(n_points)
-
-    # kd, cd and md per point or one row for all (broadcast to a common shape).
-    terms = np.broadcast_arrays(supports.kd, supports.cd, supports.md)
-    terms = [np.ascontiguousarray(term, dtype=complex) for term in terms]
+    # The support terms per point or one row for all, stacked (6, rows, n + 1).
+    names = ("kd", "kc", "cd", "cc", "md", "mc")
+    terms = np.ascontiguousarray(
+        np.stack(np.broadcast_arrays(*(getattr(supports, name) for name in names))),
+        dtype=complex,
+    )
 
     def real(a):
         return np.ascontiguousarray(a, dtype=float)
@@ -398,7 +513,7 @@ def compiled_delta(kernel, omega: np.ndarray, spin: np.ndarray, supports=None):
         real(kernel.q_scale),
         real(kernel.m_scale),
         real(kernel.log_basis_scale),
-        *terms,
+        terms,
         real(kernel.station_mass),
         real(kernel.station_jd),
         real(kernel.station_jp),
@@ -408,6 +523,7 @@ def compiled_delta(kernel, omega: np.ndarray, spin: np.ndarray, supports=None):
         float(kernel.log_basis_constant),
         float(kernel.row_log_ell),
         float(kernel.row_log_constant),
+        1 if lay.isotropic else 2,
         log_abs,
         phase,
         log_scale,
@@ -579,19 +695,15 @@ def _forced_points(left, across, into, right, rhs, coefficients, condition, sing
         condition[p] = norm * _inverse_norm(band, pivots, m, b, x, z)
 
 
-_forced_compiled = None
-
-
 def _forced_loop():
     """The compiled :func:`_forced_points` (and its helpers), once."""
     global _forced_compiled
+    _loop()  # the helpers
     with _lock:
         if _forced_compiled is None:
             import numba
 
             jit = numba.njit(cache=True, nogil=True, error_model="numpy")
-            for name in ("_factor", "_solve_factored", "_inverse_norm"):
-                globals()[name] = jit(globals()[name])
             _forced_compiled = jit(_forced_points)
     return _forced_compiled
 

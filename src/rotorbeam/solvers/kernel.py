@@ -115,9 +115,9 @@ class DeltaKernel:
 
 
 def kernel_applies(lay: Layout) -> bool:
-    """Whether :func:`kernel_delta` solves ``lay``: isotropic supports, and few fields
-    unless the compiled loop (:mod:`rotorbeam.solvers.compiled`) runs, which takes any."""
-    return lay.isotropic and (lay.n_fields <= KERNEL_FIELDS or compiled.available())
+    """Whether :func:`kernel_delta` solves ``lay``: every rotor where the compiled loop
+    (:mod:`rotorbeam.solvers.compiled`) runs, else isotropic supports and few fields."""
+    return compiled.available() or (lay.isotropic and lay.n_fields <= KERNEL_FIELDS)
 
 
 def delta_kernel(lay: Layout) -> DeltaKernel:
