@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from rotorbeam.analysis.roots import log_derivative, newton_log, winding_number
+from rotorbeam.analysis.roots import log_derivative, newton_log, winding_number, zoom_maximum
+from rotorbeam.errors import RotorbeamError
 
 
 def _polynomial(zeros: np.ndarray):
@@ -80,3 +81,93 @@ def test_newton_log_trust_region_lets_close_starts_travel():
     )
     assert converged.all()
     np.testing.assert_allclose(roots, zeros, rtol=1e-11)
+
+
+# --- zoom_maximum: the peak reader's maximiser ---------------------------------------
+
+#: A single-degree-of-freedom resonance: k = 1e7 N/m, m = 10 kg, one window per damping
+#: ratio (light to heavy), off-centre so that the maximum is not a sample of the first pass.
+SDOF_K, SDOF_M = 1e7, 10.0
+SDOF_ZETA = np.array([1e-4, 1e-3, 1e-2, 0.05, 0.2])
+
+
+def _sdof():
+    """``|1 / (k - m w^2 + i c w)|`` in each window, its peak speeds and amplitudes
+    (closed form: ``w_p = w_n sqrt(1 - 2 zeta^2)``, ``|H|_max = 1 / (2 k zeta sqrt(1 -
+    zeta^2))``), the windows, and a counter of the calls."""
+    k, m, zeta = SDOF_K, SDOF_M, SDOF_ZETA
+    c = 2 * zeta * np.sqrt(k * m)
+    calls = []
+
+    def amplitude(w: np.ndarray) -> np.ndarray:
+        calls.append(w.size)
+        w = np.asarray(w, dtype=float).reshape(zeta.size, -1)
+        return (1.0 / np.abs(k - m * w**2 + 1j * c[:, None] * w)).ravel()
+
+    wn = np.sqrt(k / m)
+    speed = wn * np.sqrt(1 - 2 * zeta**2)
+    peak = 1.0 / (2 * k * zeta * np.sqrt(1 - zeta**2))
+    lower, upper = wn * (1 - 5.2 * zeta), wn * (1 + 3.2 * zeta)
+    return amplitude, speed, peak, lower, upper, calls
+
+
+def test_brent_maximum_of_a_resonance_matches_the_closed_form():
+    # With flatness = 1e-12 the amplitude at the speed found is the peak amplitude to
+    # 1e-12 (relative; the stopping rule's bound), plus the rounding of two evaluations
+    # of |H| (4 eps). Near the peak |H| falls by (dw / w_p)^2 / (2 zeta^2) (relative,
+    # to leading order in zeta), so that bound puts the speed within zeta sqrt(2e-12);
+    # the tolerance doubles it for the higher-order terms at zeta = 0.2.
+    amplitude, speed, peak, lower, upper, calls = _sdof()
+    x, interior = zoom_maximum(amplitude, lower, upper, method="brent", flatness=1e-12)
+    assert interior.all()
+    eps = np.finfo(float).eps
+    defect = 1 - amplitude(x) / peak
+    assert np.all(defect <= 1e-12 + 4 * eps)
+    assert np.all(np.abs(x / speed - 1) <= 2 * SDOF_ZETA * np.sqrt(2e-12))
+
+
+def test_brent_maximum_beats_a_dense_sweep_and_the_grid_in_calls():
+    # A dense sweep of 100001 points over each window: its best sample lies within one
+    # spacing of the maximum found, and is no higher than the amplitude there (to the
+    # flatness, 1e-12, and the rounding, 4 eps). Every iteration is one call for all
+    # windows, and fewer calls than the grid zoom's (13 here) reach the peak: 9 measured,
+    # 12 allowed.
+    amplitude, speed, peak, lower, upper, calls = _sdof()
+    x, _ = zoom_maximum(amplitude, lower, upper, method="brent", flatness=1e-12)
+    brent_calls = len(calls)
+    t = np.linspace(0.0, 1.0, 100001)
+    dense = lower[:, None] + (upper - lower)[:, None] * t[None, :]
+    values = amplitude(dense.ravel()).reshape(dense.shape)
+    best = dense[np.arange(dense.shape[0]), values.argmax(axis=1)]
+    spacing = (upper - lower) / (t.size - 1)
+    assert np.all(np.abs(best - x) <= spacing)
+    eps = np.finfo(float).eps
+    assert np.all(values.max(axis=1) <= amplitude(x) * (1 + 1e-12 + 4 * eps))
+    calls.clear()
+    grid_x, _ = zoom_maximum(amplitude, lower, upper, method="grid")
+    assert brent_calls <= 12 < len(calls)
+    # The two methods agree to what the flatness allows (the bound above, both ways).
+    assert np.all(np.abs(x / grid_x - 1) <= 4 * SDOF_ZETA * np.sqrt(2e-12))
+
+
+def test_brent_maximum_of_a_kink_and_at_an_edge():
+    # Not smooth: -|x - 0.3| has no parabola; the golden-section steps still converge,
+    # to the position tolerance (the bracket half-width stops below 4 tolerance |x|).
+    # A function rising to the window's end: not interior, and the edge is returned.
+    def kink(x: np.ndarray) -> np.ndarray:
+        return -np.abs(x - 0.3)
+
+    x, interior = zoom_maximum(kink, np.array([0.0, 0.29]), np.array([1.0, 0.5]), method="brent")
+    assert interior.all()
+    np.testing.assert_allclose(x, 0.3, rtol=4e-12, atol=0)
+    for method in ("grid", "brent"):
+        x, interior = zoom_maximum(lambda x: x, np.array([0.0]), np.array([1.0]), method=method)
+        assert not interior[0]
+        assert x[0] == 1.0
+
+
+def test_zoom_maximum_options_are_checked():
+    with pytest.raises(RotorbeamError, match="method = 'newton'"):
+        zoom_maximum(np.sin, np.array([0.0]), np.array([3.0]), method="newton")
+    with pytest.raises(RotorbeamError, match="flatness"):
+        zoom_maximum(np.sin, np.array([0.0]), np.array([3.0]), flatness=1e-12)

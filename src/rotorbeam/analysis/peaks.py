@@ -6,7 +6,7 @@ position the amplitude ``A(Omega)`` is the orbit's semi-major axis
 sampled sweep (its interior local maxima) and from the damped critical speeds
 (:func:`rotorbeam.analysis.critical.critical_speeds`), so that a peak narrower than
 the sweep's spacing is not missed. Each peak is then found by maximising the exact
-response (:func:`rotorbeam.analysis.roots.zoom_maximum`), and its half-power speeds
+response (:func:`peak_maximum`), and its half-power speeds
 ``N1 < N2``, where ``A = A_peak / sqrt(2)``, by root-finding on the exact response
 (:func:`rotorbeam.analysis.roots.refine_brackets`), bracketed by the sweep's samples.
 The amplification factor is ``AF = N_c / (N2 - N1)``; for light damping
@@ -16,6 +16,7 @@ The amplification factor is ``AF = N_c / (N2 - N1)``; for light damping
 from __future__ import annotations
 
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -26,8 +27,10 @@ from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName
 from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 
-__all__ = ["ResonancePeaks", "peak_speeds", "resonance_peaks"]
+__all__ = ["PEAK_FLATNESS", "ResonancePeaks", "peak_maximum", "peak_speeds", "resonance_peaks"]
 
+#: The peak amplitude is read to this relative tolerance (see :func:`peak_maximum`).
+PEAK_FLATNESS = 1e-12
 #: Two refined peaks closer than this (relative) are one peak.
 SAME_PEAK = 1e-6
 #: Samples of the default sweep.
@@ -114,6 +117,41 @@ class ResonancePeaks(Tabular):
         )
 
 
+def peak_maximum(
+    amplitude: Callable[[np.ndarray], np.ndarray], lower: np.ndarray, upper: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """The one peak reader: the largest response amplitude in each window, all at once.
+
+    :func:`rotorbeam.analysis.roots.zoom_maximum` by Brent's method (the amplitude is
+    smooth near a peak), stopped where the amplitude is flat to :data:`PEAK_FLATNESS`
+    over the bracket: the amplitude at the returned speed is then the peak amplitude to
+    1e-12 (relative), about twice the scatter of the computed response itself (4e-13
+    relative on the paper's rotor near its first peak, from a parabola fitted over
+    +-1e-9 relative in speed), so a tighter tolerance would chase rounding. The speed
+    is found to what that amplitude tolerance allows: near a peak of half-power
+    half-width ``zeta N_c`` the amplitude falls by ``(dN / (zeta N_c))^2 / 2``
+    (relative), so ``dN / N_c ~ zeta sqrt(2e-12) = 1.4e-6 zeta`` (5e-10 at the paper's
+    rotor's ``zeta = 3.7e-4``); finer than that the peak speed is not defined by the
+    computed amplitude anyway.
+
+    Parameters
+    ----------
+    amplitude : callable
+        Amplitude at an array of speeds, window after window (as
+        :func:`~rotorbeam.analysis.roots.zoom_maximum` calls it), m.
+    lower, upper : ndarray
+        The windows, rad/s.
+
+    Returns
+    -------
+    speed : ndarray
+        Peak speeds, rad/s.
+    interior : ndarray of bool
+        False where the window's largest sample is on its edge (no peak inside).
+    """
+    return zoom_maximum(amplitude, lower, upper, method="brent", flatness=PEAK_FLATNESS)
+
+
 def _amplitude_function(rotor: Rotor, at: float, direction: str, solver: SolverName):
     # (The variant without the "no unbalance" warning: the caller's sweep gave it.)
     from rotorbeam.analysis.response import response_to_unbalance
@@ -159,7 +197,7 @@ def peak_speeds(
     widths = np.asarray(widths, dtype=float)
     amplitude = _amplitude_function(rotor, at, direction, solver)
     # Heavy damping (zeta > 0.25) widens the window past zero speed: keep it above.
-    return zoom_maximum(amplitude, np.maximum(centres - widths, 1e-3 * centres), centres + widths)
+    return peak_maximum(amplitude, np.maximum(centres - widths, 1e-3 * centres), centres + widths)
 
 
 def _sweep(speeds: object, rotor: Rotor, count: int, critical=None) -> tuple[np.ndarray, object]:
@@ -293,7 +331,7 @@ def resonance_peaks(
     lower = np.concatenate([np.maximum(c_speed - c_width, 1e-3 * c_speed), grid[k - 1]])
     upper = np.concatenate([c_speed + c_width, grid[k + 1]])
     lower, upper = np.maximum(lower, low), np.minimum(upper, high)
-    found, interior = zoom_maximum(amplitude, lower, upper)
+    found, interior = peak_maximum(amplitude, lower, upper)
     seeded = np.arange(found.size) < c_speed.size
     good = interior & (found > low) & (found < high)
     found, seeded_from = found[good], np.flatnonzero(good)

@@ -8,8 +8,11 @@ Python loop per root or per frequency point.
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Literal
 
 import numpy as np
+
+from rotorbeam.errors import RotorbeamError
 
 __all__ = [
     "refine_brackets",
@@ -333,6 +336,73 @@ def winding_number(
     return int(np.rint(turn.sum() / (2 * np.pi))), False
 
 
+#: Curvature is read off a bracket only where ``g`` at both ends exceeds ``g`` at its
+#: best point by this much (relative): well above rounding, so the differences are not
+#: noise.
+RESOLVED = 1e-10
+
+
+def _curvature(a, x, b, ga, gx, gb, previous: np.ndarray) -> np.ndarray:
+    """The curvature ``g[a, x, b]`` (second divided difference, ``>= 0`` in a bracket)
+    where the bracket resolves it, else ``previous``.
+
+    Resolved means balanced (``x`` at least a tenth of the width from either end: a
+    slope over a tiny side amplifies rounding) and with end values above ``g(x)`` by
+    :data:`RESOLVED` (relative). The curvature at a smooth maximum does not change as
+    the bracket shrinks, so the last resolved value serves.
+    """
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        c = ((gb - gx) / (b - x) + (ga - gx) / (x - a)) / (b - a)
+        balanced = np.minimum(x - a, b - x) >= 0.1 * (b - a)
+        above = RESOLVED * np.abs(gx)
+        resolved = balanced & (ga - gx >= above) & (gb - gx >= above) & np.isfinite(c)
+    return np.where(resolved, c, previous)
+
+
+def _flat(a, x, b, c, gx, flatness: float) -> np.ndarray:
+    """Whether ``-g`` is flat to ``flatness`` (relative) over each bracket ``a < x < b``.
+
+    For a parabola of curvature ``c`` whose minimum lies in the bracket, that minimum
+    is at most ``max(x - a, b - x)`` from ``x``, so ``g(x)`` exceeds it by at most
+    ``c max(x - a, b - x)^2``.
+    """
+    with np.errstate(invalid="ignore", over="ignore"):
+        bound = c * np.maximum(x - a, b - x) ** 2
+    return np.isfinite(bound) & (bound <= flatness * np.abs(gx))
+
+
+def _brent_update(state: tuple, u: np.ndarray, gu: np.ndarray, where: np.ndarray) -> tuple:
+    """Brent's bookkeeping after ``g(u)``, where ``where``: the bracket ``[a, b]`` (with
+    ``g`` there), the best point ``x``, the second best ``w``, the previous ``w``, ``v``."""
+    a, b, x, w, v, ga, gb, gx, gw, gv = state
+    improved = where & (gu <= gx)
+    worse = where & ~(gu <= gx)
+    to_a = (improved & (u >= x), worse & (u < x))
+    to_b = (improved & (u < x), worse & (u >= x))
+    a, ga = (
+        np.where(to_a[0], x, np.where(to_a[1], u, a)),
+        np.where(to_a[0], gx, np.where(to_a[1], gu, ga)),
+    )
+    b, gb = (
+        np.where(to_b[0], x, np.where(to_b[1], u, b)),
+        np.where(to_b[0], gx, np.where(to_b[1], gu, gb)),
+    )
+    second = worse & ((gu <= gw) | (w == x))
+    third = worse & ~second & ((gu <= gv) | (v == x) | (v == w))
+    v = np.where(improved | second, w, np.where(third, u, v))
+    gv = np.where(improved | second, gw, np.where(third, gu, gv))
+    w, gw = (
+        np.where(improved, x, np.where(second, u, w)),
+        np.where(improved, gx, np.where(second, gu, gw)),
+    )
+    x, gx = np.where(improved, u, x), np.where(improved, gu, gx)
+    return a, b, x, w, v, ga, gb, gx, gw, gv
+
+
+#: Golden-section fraction of Brent's method, (3 - sqrt 5) / 2.
+GOLDEN = 0.5 * (3.0 - 5.0**0.5)
+
+
 def zoom_maximum(
     function: Callable[[np.ndarray], np.ndarray],
     lower: np.ndarray,
@@ -340,21 +410,92 @@ def zoom_maximum(
     *,
     points: int = 41,
     tolerance: float = 1e-12,
-    max_iterations: int = 40,
+    method: Literal["grid", "brent"] = "grid",
+    flatness: float | None = None,
+    max_iterations: int | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Maximum of a smooth real function in each of several windows, all at once.
+    """Maximum of a real function in each of several windows, all at once.
 
-    Each window is sampled on ``points`` points and shrunk around its best sample
-    until it is ``tolerance`` (relative) wide; a maximum on the edge of the first
-    window is reported as not interior.
+    Each window is first sampled on ``points`` points; a best sample on the edge of
+    the window is reported as not interior. Then, by ``method``:
+
+    * ``"grid"`` (any continuous function, kinks included): the window is shrunk to
+      two samples either side of its best sample and sampled again on ``points``
+      points, until it is ``tolerance`` (relative) wide: a factor of about
+      ``(points - 1) / 4`` a call (10 for 41 points).
+    * ``"brent"`` (a smooth function): the best sample and its neighbours bracket a
+      maximum, refined by Brent's method (R. P. Brent, *Algorithms for Minimization
+      without Derivatives*, 1973, ch. 5) in every window at once: a parabola through
+      the three best points so far where its vertex falls well inside the bracket and
+      the steps shrink, a golden-section step otherwise, so that it converges
+      superlinearly on a smooth maximum and never more slowly than golden section.
+      Each iteration is one call of ``function`` with two points per window: Brent's
+      point ``u`` and a point for the bracket's far end (after a parabolic step the
+      mirror of the best point ``x`` about ``u``, which lands beyond the maximum when
+      the parabola is right; after a golden-section step the mirror about ``x`` of
+      the bracket's end nearer to it), so that the bracket shrinks from both ends
+      (Brent's method alone converges to the maximum from one side and shrinks the
+      bracket's other side only by golden-section steps). It
+      stops where the bracket is ``tolerance`` (relative) wide about its best point,
+      or, with ``flatness``, where the function is flat to ``flatness`` (relative)
+      over the bracket (:func:`_flat`, with the curvature of the last bracket that
+      resolved it, :func:`_curvature`): the value at the best point is then within
+      ``flatness`` of the maximum's, for a function that is a parabola over the
+      bracket (any smooth one, once the bracket is small). A window whose best sample
+      is on its edge is not refined (its ``x`` is that edge).
+
+    Parameters
+    ----------
+    function : callable
+        Maps an array of points, window after window (the same number of points for
+        each window, in the windows' order), to the function's values there.
+    lower, upper : ndarray
+        The windows.
+    points : int
+        Samples of each window in the first pass (and of each pass of ``"grid"``).
+    tolerance : float
+        Relative tolerance on where the maximum is.
+    method : {"grid", "brent"}
+    flatness : float, optional
+        ``"brent"`` only: relative tolerance on the maximum's value (see above).
+    max_iterations : int, optional
+        Most passes (``"grid"``, default 40) or iterations after the first pass
+        (``"brent"``, default 100).
 
     Returns
     -------
     x : ndarray
         Where each maximum is.
     interior : ndarray of bool
-        False where the best point stayed on the window's edge (no peak inside).
+        False where the best sample of the first pass was on the window's edge (no
+        peak inside).
     """
+    if method not in ("grid", "brent"):
+        raise RotorbeamError(f"method = {method!r}: must be 'grid' or 'brent'")
+    if flatness is not None and method != "brent":
+        raise RotorbeamError(f"flatness = {flatness!r}: only with method = 'brent'")
+    if method == "grid":
+        return _grid_maximum(
+            function,
+            lower,
+            upper,
+            points,
+            tolerance,
+            40 if max_iterations is None else max_iterations,
+        )
+    return _brent_maximum(
+        function,
+        lower,
+        upper,
+        points,
+        tolerance,
+        flatness,
+        100 if max_iterations is None else max_iterations,
+    )
+
+
+def _grid_maximum(function, lower, upper, points, tolerance, max_iterations):
+    """:func:`zoom_maximum` by shrinking grids."""
     a = np.array(lower, dtype=float)
     b = np.array(upper, dtype=float)
     if a.size == 0:
@@ -375,6 +516,91 @@ def zoom_maximum(
         if np.all(b - a <= tolerance * np.abs(best)):
             break
     return best, interior
+
+
+def _brent_maximum(function, lower, upper, points, tolerance, flatness, max_iterations):
+    """:func:`zoom_maximum` by Brent's method with a second, mirrored point a call."""
+    lo = np.array(lower, dtype=float)
+    hi = np.array(upper, dtype=float)
+    n = lo.size
+    if n == 0:
+        return lo, np.zeros(0, dtype=bool)
+    t = np.linspace(0.0, 1.0, max(int(points), 3))
+    grid = lo[:, None] + (hi - lo)[:, None] * t[None, :]
+    values = np.asarray(function(grid.ravel()), dtype=float).reshape(grid.shape)
+    rows = np.arange(n)
+    k = np.argmax(values, axis=1)
+    last = t.size - 1
+    interior = (k > 0) & (k < last)
+    left, right = np.maximum(k - 1, 0), np.minimum(k + 1, last)
+    # Brent's method minimises g = -f on [a, b]: x is the best point so far, w the
+    # second best, v the previous w; d the last step, e the one before.
+    a, b = grid[rows, left], grid[rows, right]
+    x, gx = grid[rows, k], -values[rows, k]
+    g_left, g_right = -values[rows, left], -values[rows, right]
+    ga, gb = g_left, g_right
+    curvature = _curvature(a, x, b, ga, gx, gb, np.full(n, np.inf))
+    better = g_left <= g_right
+    w = np.where(better, a, b)
+    gw = np.where(better, g_left, g_right)
+    v = np.where(better, b, a)
+    gv = np.where(better, g_right, g_left)
+    # The first step may be a parabola through the three samples.
+    e = b - a
+    d = np.zeros(n)
+    floor = 4 * np.finfo(float).eps * np.maximum(np.abs(hi - lo), np.finfo(float).tiny)
+    active = interior.copy()
+    for _ in range(max_iterations):
+        middle = 0.5 * (a + b)
+        tol1 = tolerance * np.abs(x) + floor
+        tol2 = 2.0 * tol1
+        active &= np.abs(x - middle) > tol2 - 0.5 * (b - a)
+        if flatness is not None:
+            curvature = _curvature(a, x, b, ga, gx, gb, curvature)
+            active &= ~_flat(a, x, b, curvature, gx, flatness)
+        if not active.any():
+            break
+        # The parabola through (v, gv), (w, gw), (x, gx): its vertex is x + p / q.
+        r = (x - w) * (gx - gv)
+        q = (x - v) * (gx - gw)
+        p = (x - v) * q - (x - w) * r
+        q = 2.0 * (q - r)
+        p = np.where(q > 0, -p, p)
+        q = np.abs(q)
+        before = e
+        parabolic = np.abs(e) > tol1
+        parabolic &= np.abs(p) < np.abs(0.5 * q * before)
+        parabolic &= (p > q * (a - x)) & (p < q * (b - x))
+        golden_e = np.where(x >= middle, a - x, b - x)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = np.where(parabolic, p / np.where(q == 0, 1.0, q), GOLDEN * golden_e)
+        u = x + step
+        # Never evaluate within tol1 of the bracket's ends or of x.
+        near_end = parabolic & ((u - a < tol2) | (b - u < tol2))
+        step = np.where(near_end, np.copysign(tol1, middle - x), step)
+        e = np.where(parabolic, d, golden_e)
+        d = step
+        u = x + np.where(np.abs(d) >= tol1, d, np.copysign(tol1, d))
+        u = np.where(active, u, x)
+        # A second point, for the bracket's far end (Brent's method alone converges
+        # to the maximum from one side and shrinks the bracket's other side only by
+        # golden-section steps): after a parabolic step the mirror of x about u, which
+        # lands beyond the maximum where the parabola is right; after a golden step,
+        # where x sits close to one end, the mirror of that end about x. It costs a
+        # point, not a call.
+        near = np.where(b - x < x - a, b, a)
+        mirror = np.where(parabolic, 2.0 * u - x, 2.0 * x - near)
+        mirrored = active & (mirror - a > tol2) & (b - mirror > tol2)
+        mirrored &= np.abs(mirror - u) > tol1
+        mirror = np.where(mirrored, mirror, u)
+        both = function(np.stack([u, mirror], axis=1).ravel())
+        both = -np.asarray(both, dtype=float).reshape(n, 2)
+        gu, gm = both[:, 0], both[:, 1]
+        state = (a, b, x, w, v, ga, gb, gx, gw, gv)
+        state = _brent_update(state, u, gu, active)
+        state = _brent_update(state, mirror, gm, mirrored & (mirror != state[2]))
+        a, b, x, w, v, ga, gb, gx, gw, gv = state
+    return x, interior
 
 
 def brentq(*args, **kwargs):

@@ -19,7 +19,7 @@ For each resonance (docs/theory.md section 10; the formulas in
    largest value over the operating range ``[min_speed, MCS]``, and at each close
    clearance its largest value from 0 to the trip speed, are found exactly: the
    interior maxima of a sampled sweep refined on the exact response
-   (:func:`rotorbeam.analysis.roots.zoom_maximum`), beside the range's ends.
+   (:func:`rotorbeam.analysis.peaks.peak_maximum`), beside the range's ends.
 4. ``A_max`` is the largest probe amplitude; ``A_vl = min(25.4, 25.4 sqrt(12000/N))``
    um; the check ``A_max <= A_vl``; ``S_cc = A_vl / A_max`` in ``[0.5, 6]``; at each
    clearance ``S_cc A <= 0.75`` times its minimum diametral clearance.
@@ -38,7 +38,7 @@ from rotorbeam.analysis.api684 import (
     unbalance_scale_factor,
     vibration_limit,
 )
-from rotorbeam.analysis.roots import zoom_maximum
+from rotorbeam.analysis.peaks import peak_maximum
 from rotorbeam.analysis.static import STANDARD_GRAVITY, JournalLoads, journal_loads
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.machine import Clearance, Machine
@@ -302,7 +302,7 @@ def largest_amplitudes(
             table = amplitude(flat).reshape(windows, -1, at.size)
             return table[np.arange(windows), :, column]
 
-        found, _ = zoom_maximum(one, grid[k - 1], grid[k + 1])
+        found, _ = peak_maximum(one, grid[k - 1], grid[k + 1])
         refined = amplitude(found)[np.arange(windows), column]
         for s, a, c in zip(found, refined, column, strict=True):
             if a > height[c]:

@@ -29,10 +29,10 @@ from rotorbeam.analysis import (
 )
 from rotorbeam.analysis.api684 import Assessment, api684_checks
 from rotorbeam.analysis.modes import shapes_at
+from rotorbeam.analysis.peaks import peak_maximum
 
 # Without the public function's "no unbalance" warning: a report says so in its own words.
 from rotorbeam.analysis.response import response_to_unbalance as unbalance_response
-from rotorbeam.analysis.roots import zoom_maximum
 from rotorbeam.errors import RotorbeamWarning
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
@@ -366,7 +366,7 @@ def _peaks(
 
     The sweep's best sample in each window brackets the peak (no peak where it is on
     the window's edge); the peak is then the maximum of the exact response in that
-    bracket (:func:`rotorbeam.analysis.roots.zoom_maximum`, the maximiser of
+    bracket (:func:`rotorbeam.analysis.peaks.peak_maximum`, the maximiser of
     :func:`rotorbeam.resonance_peaks` and of the critical speeds' peak reading), all
     windows of all positions at once.
     """
@@ -408,7 +408,7 @@ def _peaks(
             picked = values.amplitude.reshape(columns.size, grid.shape[1], positions)
             return picked[np.arange(columns.size), :, columns].ravel()
 
-        at[good], _ = zoom_maximum(height, low[good], high[good])
+        at[good], _ = peak_maximum(height, low[good], high[good])
         refined = unbalance_response(rotor, at[good], at=response.x, direction=direction)
         exact[good] = refined.amplitude[np.arange(columns.size), columns]
     return [
