@@ -33,6 +33,9 @@ __all__ = ["PEAK_FLATNESS", "ResonancePeaks", "peak_maximum", "peak_speeds", "re
 PEAK_FLATNESS = 1e-12
 #: Two refined peaks closer than this (relative) are one peak.
 SAME_PEAK = 1e-6
+#: Relative offsets of the samples around each peak that bracket its half-power speeds
+#: (``N1, N2 ~ N_c (1 -+ zeta)``: these cover ``zeta`` from 1e-5 to 0.3, 3 a decade).
+HALF_POWER_CLUSTER = np.concatenate([-np.geomspace(0.3, 1e-5, 14), np.geomspace(1e-5, 0.3, 14)])
 #: Samples of the default sweep.
 DEFAULT_POINTS = 2001
 #: The default sweep runs from 0 to this multiple of the highest critical speed found.
@@ -365,11 +368,18 @@ def resonance_peaks(
             f"critical speed(s) {', '.join(f'{s:.6g}' for s in missed)} rad/s (the mode "
             "has a node there, is too damped, or lies at the edge of the sweep)"
         )
-    height = amplitude(peak) if peak.size else np.zeros(0)
+    # The peaks' amplitudes, and a cluster of samples around each peak (one call):
+    # the half-power brackets then come from samples near the crossings, not from the
+    # sweep's spacing (which can be many half-power widths), so the roots take few steps.
+    cluster = (peak[:, None] * (1.0 + HALF_POWER_CLUSTER[None, :])).ravel()
+    cluster = cluster[(cluster > low) & (cluster < high)]
+    both = amplitude(np.concatenate([peak, cluster])) if peak.size else np.zeros(0)
+    height = both[: peak.size]
 
-    # Half-power speeds: brackets from the sweep (plus the peaks), roots on the exact response.
-    samples = np.concatenate([grid, peak])
-    sample_values = np.concatenate([values, height])
+    # Half-power speeds: brackets from the sweep, the peaks and the clusters, roots on
+    # the exact response.
+    samples = np.concatenate([grid, peak, cluster])
+    sample_values = np.concatenate([values, both])
     order = np.argsort(samples)
     samples, sample_values = samples[order], sample_values[order]
     threshold = height / np.sqrt(2.0)
