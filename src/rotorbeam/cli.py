@@ -1244,6 +1244,7 @@ def _cmd_api684(args: argparse.Namespace) -> None:
 
 def _cmd_study(args: argparse.Namespace) -> None:
     from rotorbeam.study import load_study, run_study, write_study_report
+    from rotorbeam.study.sensitivity import sensitivity
 
     study = load_study(args.study)
     run = run_study(study, args.output, workers=args.workers, scheduler=args.scheduler)
@@ -1255,11 +1256,13 @@ def _cmd_study(args: argparse.Namespace) -> None:
         "workers": run.engine.workers,
         "scheduler": run.engine.scheduler,
     }
+    document["sensitivity"] = sensitivity(results, study.sampling.method)
     document["files"] = {
         "folder": str(args.output),
         "csv": "results.csv",
         "netcdf": "results.nc" if (run.folder / "results.nc").exists() else None,
         "report": report.name,
+        "sensitivity": "sensitivity.json",
     }
 
     def table() -> str:

@@ -10,13 +10,16 @@ What it shows, from the stored results (no analysis is run here):
 * for random studies (random, lhs, sobol): percentiles (5-95 % and 25-75 % bands,
   median) and histograms of every output;
 * the samples that failed (with the message) and those failing an API 684 check;
-* the sensitivity of each output to each parameter: Spearman's rank correlation
-  (:mod:`rotorbeam.study.sensitivity`; Sobol' indices are not computed);
-* links to the data files (``results.csv``, ``results.nc``, ``parts/``).
+* the sensitivity of each output to each parameter: Spearman's rank correlation and,
+  for random studies, first-order Sobol' indices from the given samples
+  (:mod:`rotorbeam.study.sensitivity`), also written to ``sensitivity.json``;
+* links to the data files (``results.csv``, ``results.nc``, ``sensitivity.json``,
+  ``parts/``).
 """
 
 from __future__ import annotations
 
+import json
 from html import escape
 from pathlib import Path
 
@@ -24,10 +27,12 @@ import numpy as np
 
 from rotorbeam.study.results import StudyResults
 from rotorbeam.study.sensitivity import (
+    MIN_SOBOL_SAMPLES,
     PERCENTILES,
+    named_output_columns,
     output_columns,
     percentiles,
-    rank_correlation,
+    sensitivity,
 )
 from rotorbeam.study.spec import Study
 
@@ -177,16 +182,68 @@ def _spread(results: StudyResults, columns, folder: Path) -> tuple[str, str]:
     return _figure_file(figure, folder, "spread"), _table(headers, rows)
 
 
-def _sensitivity(study: Study, results: StudyResults, columns) -> str:
-    ok = results.ok
-    rows = []
-    for label, unit, values in columns:
-        y = np.where(ok, values, np.nan)
-        rows.append(
-            [f"{label} [{unit}]"]
-            + [rank_correlation(results.values[:, j], y) for j in range(len(study.parameters))]
+def _number(value: float | None) -> float:
+    return float("nan") if value is None else float(value)
+
+
+def _sensitivity(study: Study, results: StudyResults, document: dict) -> str:
+    """The sensitivity tables, from the same document as ``sensitivity.json``."""
+    names = list(study.names)
+    keyed = [
+        (key, label, unit)
+        for key, label, unit, _ in named_output_columns(results)
+        if "log dec" not in label
+    ]
+    rank = document["rank_correlation"]
+    rows = [
+        [f"{label} [{unit}]"] + [_number(rank[k][n]) for n in names] for k, label, unit in keyed
+    ]
+    parts = [
+        '<p class="note">Spearman rank correlation of each output with each parameter '
+        "(+1: rises monotonically with it, -1: falls, 0: no monotone trend), over the "
+        f"{document['samples']} samples that ran.</p>",
+        _table(["output"] + names, rows),
+    ]
+    sobol = document["first_order_sobol"]
+    if sobol is None:
+        parts.append(
+            '<p class="note">No Sobol\' indices: they are estimated from random samples '
+            "(random, lhs or sobol sampling), and a grid is not one.</p>"
         )
-    return _table(["output"] + [p.name for p in study.parameters], rows)
+        return "\n".join(parts)
+    bins = document["sobol_bins"]
+    if bins is None:
+        parts.append(
+            '<p class="note">No Sobol\' indices: too few samples ran '
+            f"(at least {MIN_SOBOL_SAMPLES}).</p>"
+        )
+        return "\n".join(parts)
+    error = document["first_order_sobol_standard_error"]
+
+    def cell(k: str, n: str) -> str:
+        value, spread = sobol[k][n], error[k][n]
+        if value is None:
+            return ""
+        return f"{value:.3f} \u00b1 {spread:.3f}" if spread is not None else f"{value:.3f}"
+
+    rows = [[f"{label} [{unit}]"] + [cell(k, n) for n in names] for k, label, unit in keyed]
+    corrected = study.sampling.method != "sobol"
+    parts += [
+        '<p class="note">First-order Sobol\' indices S<sub>i</sub> = Var(E[Y | X<sub>i</sub>]) '
+        "/ Var(Y): the share of each output's variance that the parameter explains alone "
+        "(the rest is the other parameters and their interactions), estimated from these "
+        f"samples with {bins} bins of equal count along each parameter"
+        + (
+            ", corrected for the bins' sampling spread"
+            if corrected
+            else " (Sobol' points: no correction for the bins' sampling spread is needed)"
+        )
+        + ". &plusmn;: about one standard error for independent draws"
+        + ("" if corrected else ", a generous bound for Sobol' points")
+        + "; a value slightly below 0 is such error. See docs/studies.md.</p>",
+        _table(["output"] + names, rows),
+    ]
+    return "\n".join(parts)
 
 
 def _failing(results: StudyResults, names) -> str:
@@ -308,15 +365,11 @@ def write_study_report(study: Study, run, folder: str | Path) -> Path:
             "(a critical speed left out, no peak of an undamped variant, ...): see the notes "
             "column of results.csv. A missing number counts as no sample in the tables.</p>"
         )
+    document = sensitivity(results, study.sampling.method)
+    (folder / "sensitivity.json").write_text(json.dumps(document, indent=1) + "\n")
     if columns and counts["ok"]:
-        sections += [
-            "<h2>Sensitivity</h2>",
-            '<p class="note">Spearman rank correlation of each output with each parameter '
-            "(+1: rises monotonically with it, -1: falls, 0: no monotone trend), over the samples "
-            "that ran. Sobol' indices are not computed (they need Saltelli's paired samples).</p>",
-            _sensitivity(study, results, columns),
-        ]
-    files = ["results.csv", "results.nc", "study.json", "parts/"]
+        sections += ["<h2>Sensitivity</h2>", _sensitivity(study, results, document)]
+    files = ["results.csv", "results.nc", "sensitivity.json", "study.json", "parts/"]
     links = " ".join(f'<a href="{f}">{f}</a>' for f in files if (folder / f.rstrip("/")).exists())
     sections.append(f"<h2>Data</h2><p>{links}</p>")
     page = (
