@@ -15,7 +15,10 @@ Prints and writes bench/study.json: samples per second on 1 and 2 local workers,
 scaling ratio, the Dask path's overhead per sample against the local one at 2
 workers, the projected time of 1000 samples on 2 workers (target: under 60 s), and
 the machine's load average (other engineers share these 2 cores: say so with the
-numbers).
+numbers). Also the CPU time of one sample in this process (``time.process_time`` over
+``--cpu-samples`` samples, after one to warm up): other work on the machine slows the
+wall clock far more than it does this, so ``1000 x`` it over 2 workers is the time of
+1000 samples on the 2 cores alone, start-up and storage aside.
 """
 
 from __future__ import annotations
@@ -72,11 +75,29 @@ def _timed(study, out: Path, **options) -> tuple[float, object]:
     return seconds, run
 
 
+def _cpu_per_sample(study, count: int) -> float:
+    """CPU seconds of one sample evaluated in this process, set up as a worker (one
+    thread); the first sample, to warm up, is not counted."""
+    from rotorbeam.study.evaluate import evaluate_sample
+    from rotorbeam.study.run import _configure_worker
+    from rotorbeam.study.sampling import samples
+
+    _configure_worker()
+    values = samples(study)
+    count = min(count, len(values) - 1)
+    evaluate_sample(study, 0, values[0])
+    start = time.process_time()
+    for i in range(1, count + 1):
+        evaluate_sample(study, i, values[i])
+    return (time.process_time() - start) / count
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--samples", type=int, default=200, help="samples on 2 workers")
     parser.add_argument("--one-worker", type=int, default=100, help="samples on 1 worker")
     parser.add_argument("--no-dask", action="store_true")
+    parser.add_argument("--cpu-samples", type=int, default=20, help="samples timed in-process")
     args = parser.parse_args()
     sys.path.insert(0, str(ROOT / "src"))
     import numpy as np
@@ -123,6 +144,13 @@ def main() -> int:
                 dask_overhead_per_sample_s=(td - t2) / args.samples,
                 dask_equals_local=same,
             )
+        # Last: it sets this process up as a worker is (one thread).
+        cpu = _cpu_per_sample(two, args.cpu_samples)
+        print(f"CPU time of one sample, in-process: {cpu:.4f} s", flush=True)
+        result.update(
+            cpu_seconds_per_sample=cpu,
+            projected_1000_samples_2_workers_from_cpu_s=1000.0 * cpu / 2,
+        )
     result["load_average_after"] = os.getloadavg()
     result["cores"] = os.cpu_count()
     for key, value in result.items():

@@ -598,7 +598,9 @@ def _brent_maximum(function, lower, upper, points, tolerance, flatness, max_iter
         gu, gm = both[:, 0], both[:, 1]
         state = (a, b, x, w, v, ga, gb, gx, gw, gv)
         state = _brent_update(state, u, gu, active)
-        state = _brent_update(state, mirror, gm, mirrored & (mirror != state[2]))
+        # (Only inside the bracket that u left: beyond it the maximum is not.)
+        inside = mirrored & (mirror > state[0]) & (mirror < state[1]) & (mirror != state[2])
+        state = _brent_update(state, mirror, gm, inside)
         a, b, x, w, v, ga, gb, gx, gw, gv = state
     return x, interior
 
