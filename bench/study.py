@@ -15,10 +15,13 @@ Prints and writes bench/study.json: samples per second on 1 and 2 local workers,
 scaling ratio, the Dask path's overhead per sample against the local one at 2
 workers, the projected time of 1000 samples on 2 workers (target: under 60 s), and
 the machine's load average (other engineers share these 2 cores: say so with the
-numbers). Also the CPU time of one sample in this process (``time.process_time`` over
-``--cpu-samples`` samples, after one to warm up): other work on the machine slows the
-wall clock far more than it does this, so ``1000 x`` it over 2 workers is the time of
-1000 samples on the 2 cores alone, start-up and storage aside.
+numbers). The CPU seconds of each local run (this process and its workers, from
+``getrusage``) are counted too: spread over 2 cores they estimate the run's time on an
+idle 2-core machine. Also the CPU time of one sample in this process
+(``time.process_time`` over ``--cpu-samples`` samples, after one to warm up). Other
+work on the machine slows the wall clock far more than the CPU time (which it still
+inflates, through shared caches and cores), so the CPU numbers are the better guide
+to a quiet machine.
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import sys
 import tempfile
 import time
@@ -62,17 +66,30 @@ def _study(folder: Path, samples: int):
     return load_study(path)
 
 
-def _timed(study, out: Path, **options) -> tuple[float, object]:
+def _cpu() -> float:
+    """CPU seconds (user + system) of this process and its reaped children so far."""
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+
+
+def _timed(study, out: Path, **options) -> tuple[float, object, float]:
+    """Wall seconds, the run, and the CPU seconds of this process and of the local
+    workers (reaped when the run ends; a Dask cluster's workers are not counted)."""
     from rotorbeam.study import run_study
 
+    cpu = _cpu()
     start = time.perf_counter()
     run = run_study(study, out, progress=True, **options)
     seconds = time.perf_counter() - start
+    cpu = _cpu() - cpu
     failed = run.results.text["status"].count("failed")
     print(
-        f"  {run.engine.kind} x{run.engine.workers}: {seconds:.1f} s, {failed} failed", flush=True
+        f"  {run.engine.kind} x{run.engine.workers}: {seconds:.1f} s ({cpu:.1f} CPU s), "
+        f"{failed} failed",
+        flush=True,
     )
-    return seconds, run
+    return seconds, run, cpu
 
 
 def _cpu_per_sample(study, count: int) -> float:
@@ -109,9 +126,9 @@ def main() -> int:
         one = _study(folder, args.one_worker)
         two = _study(folder, args.samples)
         print(f"1 worker, {args.one_worker} samples", flush=True)
-        t1, _ = _timed(one, folder / "one", workers=1)
+        t1, _, cpu1 = _timed(one, folder / "one", workers=1)
         print(f"2 workers, {args.samples} samples", flush=True)
-        t2, local = _timed(two, folder / "two", workers=2)
+        t2, local, cpu2 = _timed(two, folder / "two", workers=2)
         rate1, rate2 = args.one_worker / t1, args.samples / t2
         result.update(
             samples_one_worker=args.one_worker,
@@ -122,6 +139,10 @@ def main() -> int:
             samples_per_second_2=rate2,
             scaling_ratio=rate2 / rate1,
             projected_1000_samples_2_workers_s=1000.0 / rate2,
+            cpu_seconds_one_worker=cpu1,
+            cpu_seconds_two_workers=cpu2,
+            # The run's CPU (workers, start-up and storage) spread over 2 idle cores.
+            projected_1000_samples_2_idle_cores_s=1000.0 / args.samples * cpu2 / 2,
         )
         if not args.no_dask:
             import distributed
@@ -134,7 +155,7 @@ def main() -> int:
                 silence_logs=50,
             ) as cluster:
                 print(f"dask, 2 workers, {args.samples} samples", flush=True)
-                td, dask = _timed(two, folder / "dask", scheduler=cluster.scheduler_address)
+                td, dask, _ = _timed(two, folder / "dask", scheduler=cluster.scheduler_address)
             same = all(
                 np.array_equal(dask.results.arrays[k], v, equal_nan=True)
                 for k, v in local.results.arrays.items()

@@ -76,7 +76,8 @@ def test_paper_rotor_peaks_and_the_critical_speed_peak_reading(paper_rotor):
     # All four forward peaks of the paper's rotor at x = 0.6 m, each a true maximum of
     # the exact response (its neighbours at +-1e-6 relative are lower), and the same
     # speeds as critical_speeds(method="peak"), which uses the same reader (1e-9: both
-    # maximise to 1e-12 relative in windows of different widths).
+    # read the amplitude to 1e-12, so each speed to about 1.4e-6 zeta, 5e-10 relative at
+    # the first mode's zeta = 3.7e-4, in windows of different widths).
     peaks = resonance_peaks(paper_rotor, at=0.6, count=4)
     assert len(peaks) == 4
     assert np.all(np.isfinite(peaks.amplification_factor))
