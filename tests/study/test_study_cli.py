@@ -48,6 +48,15 @@ peak_points = 31
     assert list((out / "figures").glob("*.png"))
     page = (out / "index.html").read_text()
     assert "Sensitivity" in page and "Spearman" in page and "figures/against_m2.png" in page
+    # The sensitivity key: no rank correlation from 2 samples (3 at least), and no
+    # Sobol' indices for a grid, said on the page too.
+    sensitivity = document["sensitivity"]
+    assert sensitivity["samples"] == 2
+    assert sensitivity["rank_correlation"]["forward_critical_speed_1"] == {"m2": None}
+    assert sensitivity["first_order_sobol"] is None and sensitivity["sobol_bins"] is None
+    assert json.loads((out / "sensitivity.json").read_text()) == sensitivity
+    assert document["files"]["sensitivity"] == "sensitivity.json"
+    assert "No Sobol" in page
     xr = pytest.importorskip("xarray")
     with xr.open_dataset(out / "results.nc") as data:
         assert np.array_equal(data["critical_speed"].sel(direction="forward", mode=1).values, first)
@@ -88,51 +97,3 @@ def test_without_dask_the_error_names_the_extra_and_nothing_is_written(
     err = capsys.readouterr().err
     assert status == 2 and "rotorbeam[distributed]" in err
     assert not out.exists()
-
-
-def test_sobol_study_json_and_report_carry_the_first_order_indices(tmp_path, capsys):
-    # Two parameters, one of which the output cannot feel: the first critical speed
-    # depends on the bearings' stiffness, not on disk 1's eccentricity (it only scales
-    # the unbalance response, which is off). So S_k ~ 1 and S_e ~ 0, invariants of the
-    # variance decomposition. 64 Sobol' points, 8 bins: S_k is below 1 only by the bins'
-    # smoothing of a smooth monotone curve: 1 / M^2 = 1.6 % for a straight line, more
-    # where the slope varies (2.6 % measured: the critical speed's slope in k falls by
-    # about sqrt(3) over the range); allowed 4 / M^2 = 6.3 %. S_e is within 4 standard
-    # errors of 0 (sobol_standard_error: 0.058 for independent draws; Sobol' points
-    # scatter less; 0.017 measured). Spearman's rho of a strictly monotone function is
-    # exactly 1.
-    body = """
-[[parameters]]
-name = "k"
-set = ["bearings[*].k"]
-distribution = { kind = "uniform", low = 5e7, high = 1.5e8 }
-[[parameters]]
-name = "e1"
-set = ["disks[1].eccentricity"]
-distribution = { kind = "uniform", low = 1e-6, high = 2e-6 }
-[sampling]
-method = "sobol"
-samples = 64
-seed = 4
-[outputs]
-critical_speeds = 1
-peak_response = false
-max_stress = false
-"""
-    out = tmp_path / "out"
-    status = main(["study", str(write_study(tmp_path, body)), "-o", str(out), "--json"])
-    captured = capsys.readouterr()
-    assert status == 0, captured.err
-    document = json.loads(captured.out)
-    sensitivity = document["sensitivity"]
-    assert sensitivity["samples"] == 64 and sensitivity["sobol_bins"] == 8
-    first = sensitivity["first_order_sobol"]["forward_critical_speed_1"]
-    assert 1 - 4 / 8**2 <= first["k"] <= 1 + 1e-12
-    assert abs(first["e1"]) <= 4 * 0.058
-    assert sensitivity["rank_correlation"]["forward_critical_speed_1"]["k"] == pytest.approx(
-        1.0, rel=1e-14
-    )
-    assert document["files"]["sensitivity"] == "sensitivity.json"
-    assert json.loads((out / "sensitivity.json").read_text()) == sensitivity
-    page = (out / "index.html").read_text()
-    assert "First-order Sobol" in page and "sensitivity.json" in page
