@@ -8,7 +8,9 @@ sampled sweep (its interior local maxima) and from the damped critical speeds
 the sweep's spacing is not missed. Each peak is then found by maximising the exact
 response (:func:`peak_maximum`), and its half-power speeds
 ``N1 < N2``, where ``A = A_peak / sqrt(2)``, by root-finding on the exact response
-(:func:`rotorbeam.analysis.roots.refine_brackets`), bracketed by the sweep's samples.
+(:func:`rotorbeam.analysis.roots.refine_brackets`), bracketed by the sweep's samples and
+a cluster of samples around each peak (:data:`HALF_POWER_CLUSTER`), the innermost
+crossing on each side.
 The amplification factor is ``AF = N_c / (N2 - N1)``; for light damping
 ``AF ~ pi / delta`` (``delta`` the log decrement of the mode).
 """
