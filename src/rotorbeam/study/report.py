@@ -236,9 +236,9 @@ def _sensitivity(study: Study, results: StudyResults, document: dict) -> str:
         + (
             ", corrected for the bins' sampling spread"
             if corrected
-            else " (Sobol' points: no correction for the bins' sampling spread is needed)"
+            else " (Sobol' points: no correction for the bins' sampling spread is made)"
         )
-        + ". &plusmn;: about one standard error for independent draws"
+        + ". \u00b1: about one standard error for independent draws"
         + ("" if corrected else ", a generous bound for Sobol' points")
         + "; a value slightly below 0 is such error. See docs/studies.md.</p>",
         _table(["output"] + names, rows),
