@@ -15,7 +15,13 @@ Prints and writes bench/study.json: samples per second on 1 and 2 local workers,
 scaling ratio, the Dask path's overhead per sample against the local one at 2
 workers, the projected time of 1000 samples on 2 workers (target: under 60 s), and
 the machine's load average (other engineers share these 2 cores: say so with the
-numbers).
+numbers). The CPU seconds of each local run (this process and its workers, from
+``getrusage``) are counted too: spread over 2 cores they estimate the run's time on an
+idle 2-core machine. Also the CPU time of one sample in this process
+(``time.process_time`` over ``--cpu-samples`` samples, after one to warm up). Other
+work on the machine slows the wall clock far more than the CPU time (which it still
+inflates, through shared caches and cores), so the CPU numbers are the better guide
+to a quiet machine.
 """
 
 from __future__ import annotations
@@ -23,6 +29,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import sys
 import tempfile
 import time
@@ -59,17 +66,47 @@ def _study(folder: Path, samples: int):
     return load_study(path)
 
 
-def _timed(study, out: Path, **options) -> tuple[float, object]:
+def _cpu() -> float:
+    """CPU seconds (user + system) of this process and its reaped children so far."""
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+
+
+def _timed(study, out: Path, **options) -> tuple[float, object, float]:
+    """Wall seconds, the run, and the CPU seconds of this process and of the local
+    workers (reaped when the run ends; a Dask cluster's workers are not counted)."""
     from rotorbeam.study import run_study
 
+    cpu = _cpu()
     start = time.perf_counter()
     run = run_study(study, out, progress=True, **options)
     seconds = time.perf_counter() - start
+    cpu = _cpu() - cpu
     failed = run.results.text["status"].count("failed")
     print(
-        f"  {run.engine.kind} x{run.engine.workers}: {seconds:.1f} s, {failed} failed", flush=True
+        f"  {run.engine.kind} x{run.engine.workers}: {seconds:.1f} s ({cpu:.1f} CPU s), "
+        f"{failed} failed",
+        flush=True,
     )
-    return seconds, run
+    return seconds, run, cpu
+
+
+def _cpu_per_sample(study, count: int) -> float:
+    """CPU seconds of one sample evaluated in this process, set up as a worker (one
+    thread); the first sample, to warm up, is not counted."""
+    from rotorbeam.study.evaluate import evaluate_sample
+    from rotorbeam.study.run import _configure_worker
+    from rotorbeam.study.sampling import samples
+
+    _configure_worker()
+    values = samples(study)
+    count = min(count, len(values) - 1)
+    evaluate_sample(study, 0, values[0])
+    start = time.process_time()
+    for i in range(1, count + 1):
+        evaluate_sample(study, i, values[i])
+    return (time.process_time() - start) / count
 
 
 def main() -> int:
@@ -77,6 +114,7 @@ def main() -> int:
     parser.add_argument("--samples", type=int, default=200, help="samples on 2 workers")
     parser.add_argument("--one-worker", type=int, default=100, help="samples on 1 worker")
     parser.add_argument("--no-dask", action="store_true")
+    parser.add_argument("--cpu-samples", type=int, default=20, help="samples timed in-process")
     args = parser.parse_args()
     sys.path.insert(0, str(ROOT / "src"))
     import numpy as np
@@ -88,9 +126,9 @@ def main() -> int:
         one = _study(folder, args.one_worker)
         two = _study(folder, args.samples)
         print(f"1 worker, {args.one_worker} samples", flush=True)
-        t1, _ = _timed(one, folder / "one", workers=1)
+        t1, _, cpu1 = _timed(one, folder / "one", workers=1)
         print(f"2 workers, {args.samples} samples", flush=True)
-        t2, local = _timed(two, folder / "two", workers=2)
+        t2, local, cpu2 = _timed(two, folder / "two", workers=2)
         rate1, rate2 = args.one_worker / t1, args.samples / t2
         result.update(
             samples_one_worker=args.one_worker,
@@ -101,6 +139,10 @@ def main() -> int:
             samples_per_second_2=rate2,
             scaling_ratio=rate2 / rate1,
             projected_1000_samples_2_workers_s=1000.0 / rate2,
+            cpu_seconds_one_worker=cpu1,
+            cpu_seconds_two_workers=cpu2,
+            # The run's CPU (workers, start-up and storage) spread over 2 idle cores.
+            projected_1000_samples_2_idle_cores_s=1000.0 / args.samples * cpu2 / 2,
         )
         if not args.no_dask:
             import distributed
@@ -113,7 +155,7 @@ def main() -> int:
                 silence_logs=50,
             ) as cluster:
                 print(f"dask, 2 workers, {args.samples} samples", flush=True)
-                td, dask = _timed(two, folder / "dask", scheduler=cluster.scheduler_address)
+                td, dask, _ = _timed(two, folder / "dask", scheduler=cluster.scheduler_address)
             same = all(
                 np.array_equal(dask.results.arrays[k], v, equal_nan=True)
                 for k, v in local.results.arrays.items()
@@ -123,6 +165,13 @@ def main() -> int:
                 dask_overhead_per_sample_s=(td - t2) / args.samples,
                 dask_equals_local=same,
             )
+        # Last: it sets this process up as a worker is (one thread).
+        cpu = _cpu_per_sample(two, args.cpu_samples)
+        print(f"CPU time of one sample, in-process: {cpu:.4f} s", flush=True)
+        result.update(
+            cpu_seconds_per_sample=cpu,
+            projected_1000_samples_2_workers_from_cpu_s=1000.0 * cpu / 2,
+        )
     result["load_average_after"] = os.getloadavg()
     result["cores"] = os.cpu_count()
     for key, value in result.items():

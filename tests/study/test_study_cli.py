@@ -48,6 +48,15 @@ peak_points = 31
     assert list((out / "figures").glob("*.png"))
     page = (out / "index.html").read_text()
     assert "Sensitivity" in page and "Spearman" in page and "figures/against_m2.png" in page
+    # The sensitivity key: no rank correlation from 2 samples (3 at least), and no
+    # Sobol' indices for a grid, said on the page too.
+    sensitivity = document["sensitivity"]
+    assert sensitivity["samples"] == 2
+    assert sensitivity["rank_correlation"]["forward_critical_speed_1"] == {"m2": None}
+    assert sensitivity["first_order_sobol"] is None and sensitivity["sobol_bins"] is None
+    assert json.loads((out / "sensitivity.json").read_text()) == sensitivity
+    assert document["files"]["sensitivity"] == "sensitivity.json"
+    assert "No Sobol" in page
     xr = pytest.importorskip("xarray")
     with xr.open_dataset(out / "results.nc") as data:
         assert np.array_equal(data["critical_speed"].sel(direction="forward", mode=1).values, first)
