@@ -41,13 +41,24 @@ def cell_text(value: object) -> str:
     return str(value)
 
 
-def write_csv(path: Path, columns: Sequence[str], rows: Iterable[Sequence[object]]) -> Path:
-    """Write one CSV file with a header row."""
+def write_csv(
+    path: Path, columns: Sequence[str], rows: Iterable[Sequence[object]] | np.ndarray
+) -> Path:
+    """Write one CSV file with a header row.
+
+    ``rows`` is rows of cells (:func:`cell_text`) or a 2-d float array, written the
+    same way, faster: the csv module writes a float as ``repr`` writes it, and NaN
+    (no value) as an empty cell.
+    """
     with path.open("w", newline="", encoding="utf-8") as handle:
         writer = csv.writer(handle, lineterminator="\n")
         writer.writerow(columns)
-        for row in rows:
-            writer.writerow([cell_text(v) for v in row])
+        if isinstance(rows, np.ndarray):
+            cells = rows.astype(float).astype(object)
+            cells[np.isnan(rows)] = None  # written as an empty cell
+            writer.writerows(cells.tolist())
+        else:
+            writer.writerows([cell_text(v) for v in row] for row in rows)
     return path
 
 
@@ -77,15 +88,12 @@ def _sweep_rows(data: ReportData, direction: str):
     response = data.response(direction)
     amplitude, phase, db = response.amplitude, response.phase, response.amplitude_db
     split = not data.rotor.isotropic
-    forward, backward = response.forward_amplitude, response.backward_amplitude
-    for k, speed in enumerate(response.speed):
-        row: list[object] = [float(speed)]
-        for p in range(len(data.positions)):
-            row += [float(amplitude[k, p]), float(phase[k, p]), float(db[k, p])]
-        if split:
-            for p in range(len(data.positions)):
-                row += [float(forward[k, p]), float(backward[k, p])]
-        yield row
+    # Columns: speed, then |W|, phase, dB of each position, then (split) |A|, |B| of each.
+    blocks = [np.stack([amplitude, phase, db], axis=2).reshape(response.speed.size, -1)]
+    if split:
+        forward, backward = response.forward_amplitude, response.backward_amplitude
+        blocks.append(np.stack([forward, backward], axis=2).reshape(response.speed.size, -1))
+    return np.column_stack([response.speed, *blocks]).astype(float)
 
 
 def _sweep_columns(data: ReportData) -> list[str]:
