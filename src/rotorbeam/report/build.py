@@ -1,8 +1,12 @@
 """Write the report folder: ``index.html``, ``figures/`` and ``data/``.
 
-Drawing the figures takes about as long as the analyses. On a machine with more
-than one core :func:`build_report` starts one helper process before the
-analyses run (it imports matplotlib meanwhile) and shares the figures with it.
+Drawing the figures (PNG and SVG) takes several times as long as the analyses. On a
+machine with more than one core :func:`build_report` starts a pool of drawing
+processes, one a core, before the analyses run: they import and warm up matplotlib
+meanwhile (:mod:`rotorbeam.report._worker`, through a fork server where the platform
+has one), then draw the figures, the costliest first, while this process writes the
+data files and the page. Every figure is drawn whole by one process, so the files
+are the same, byte for byte, however many processes drew them.
 """
 
 from __future__ import annotations
@@ -42,20 +46,21 @@ _ALL_FIGURES = (
 _OPTIONAL_DATA = ("operating_response.csv", "disks.csv", "orbits.csv")
 
 
-def _draw(data: ReportData, keys: Sequence[str], folder: Path, formats: Sequence[str]):
-    """Draw some figures (in the helper process); returns the files and the warnings."""
+#: Most drawing processes started (each is sent the data: megabytes).
+MAX_WORKERS = 4
+
+
+def _draw(data: ReportData, key: str, folder: Path, formats: Sequence[str]):
+    """Draw one figure (in a drawing process); returns the files and the warnings."""
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        paths = [path for key in keys for path in render(data, key, folder, formats)]
+        paths = render(data, key, folder, formats)
     return paths, [(w.category, str(w.message)) for w in caught]
 
 
 def _warm() -> None:
-    """Import what drawing needs, while the parent runs the analyses."""
-    import matplotlib.backends.backend_agg  # noqa: F401
-    import matplotlib.backends.backend_svg  # noqa: F401
-
-    import rotorbeam.plotting  # noqa: F401
+    """Import (and warm up) what drawing needs, while the parent runs the analyses."""
+    import rotorbeam.report._worker  # noqa: F401
 
 
 def write_report(
@@ -80,7 +85,7 @@ def write_report(
     progress : callable, optional
         ``progress(label, fraction)``, from ``progress_start`` to 1.
     executor : Executor, optional
-        A process pool that draws figures too (those it gets to first).
+        A process pool that draws the figures (this process then draws none).
 
     Returns
     -------
@@ -96,13 +101,12 @@ def write_report(
     figures = folder / "figures"
     figures.mkdir(parents=True, exist_ok=True)
     specs = figure_specs(data)
-    # The helper takes figures from the front of the queue (largest first), this
-    # process from the back, each figure by whoever gets to it first.
-    queue = sorted(specs, key=lambda spec: -spec.cost)
+    # The pool draws the costliest first (the last to start is then a short one).
     futures = {}
     if executor is not None:
         futures = {
-            spec.key: executor.submit(_draw, data, [spec.key], figures, formats) for spec in queue
+            spec.key: executor.submit(_draw, data, spec.key, figures, formats)
+            for spec in sorted(specs, key=lambda spec: -spec.cost)
         }
     steps, done = len(specs) + 2, 0
 
@@ -114,19 +118,18 @@ def write_report(
 
     written = set(write_data(data, folder / "data"))
     advance("data files")
-    for spec in reversed(queue):
+    page = render_html(data, specs, formats)  # written once the figures are there
+    for spec in specs:
         future = futures.get(spec.key)
-        if future is None or future.cancel():
+        if future is None:
             render(data, spec.key, figures, formats)
-            advance(f"figure {spec.key}")
-    for key, future in futures.items():
-        if not future.cancelled():
+        else:
             _, caught = future.result()
-            for category, message in caught:  # the helper's warnings, issued here
+            for category, message in caught:  # the drawing process's warnings, here
                 warnings.warn(message, category, stacklevel=2)
-            advance(f"figure {key}")
+        advance(f"figure {spec.key}")
     index = folder / "index.html"
-    index.write_text(render_html(data, specs, formats), encoding="utf-8")
+    index.write_text(page, encoding="utf-8")
     drawn = {s.key for s in specs}
     for key in _ALL_FIGURES:  # what an earlier report left that this one did not draw
         for fmt in ("png", "svg", "pdf"):
@@ -139,15 +142,34 @@ def write_report(
     return index
 
 
-def _helper() -> Executor | None:
-    """One helper process for drawing, started now, or None on a single core."""
-    if (os.cpu_count() or 1) < 2:
+def _cores() -> int:
+    """The cores this process may run on."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # pragma: no cover - not Linux
+        return os.cpu_count() or 1
+
+
+def _pool() -> Executor | None:
+    """The drawing processes, one a core (at most :data:`MAX_WORKERS`), started now;
+    None on a single core."""
+    workers = min(_cores(), MAX_WORKERS)
+    if workers < 2:
         return None
     try:
         import multiprocessing
 
-        executor = ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("spawn"))
-        executor.submit(_warm)
+        if "forkserver" in multiprocessing.get_all_start_methods():
+            # The fork server imports and warms up the drawing code once; every worker
+            # is forked from it ready to draw. (It does not fork this process, whose
+            # analyses run threads.)
+            context = multiprocessing.get_context("forkserver")
+            context.set_forkserver_preload(["rotorbeam.report._worker"])
+        else:  # pragma: no cover - Windows
+            context = multiprocessing.get_context("spawn")
+        executor = ProcessPoolExecutor(workers, mp_context=context)
+        for _ in range(workers):
+            executor.submit(_warm)
     except (OSError, NotImplementedError, ImportError):  # pragma: no cover - platform
         return None
     return executor
@@ -177,17 +199,19 @@ def build_report(
     progress : callable, optional
         ``progress(label, fraction)``.
     parallel : bool
-        Draw figures in a helper process too (when the machine has two cores), which
-        overlaps its start with the analyses. The helper is started with
-        :mod:`multiprocessing`'s "spawn" method: a script that asks for it must guard
-        its main code with ``if __name__ == "__main__":``. ``rotorbeam report`` does.
+        Draw the figures in a pool of processes, one a core (when the machine has
+        more than one), started before the analyses so that their start overlaps
+        them. They are started with :mod:`multiprocessing`'s "forkserver" method
+        (preloading :mod:`rotorbeam.report._worker`), or "spawn" where there is no
+        fork server: a script that asks for it must guard its main code with
+        ``if __name__ == "__main__":``. ``rotorbeam report`` does.
 
     Returns
     -------
     (ReportData, Path)
         The results and the page.
     """
-    executor = _helper() if parallel else None
+    executor = _pool() if parallel else None
     try:
         data = collect(rotor, source=source, progress=progress, progress_end=0.55)
         index = write_report(

@@ -31,7 +31,8 @@ class FigureSpec:
     data : tuple of str
         Files in ``data/`` with the numbers drawn.
     cost : float
-        Rough drawing time, s (to share figures between processes).
+        Drawing time (PNG and SVG), s, measured on the paper's rotor: the drawing
+        processes take the costliest first.
     """
 
     key: str
@@ -156,7 +157,7 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
             "solver's stations. Disks are drawn as uniform disks with their mass and "
             "polar moment of inertia.",
             ("segments.csv", "disks.csv", "bearings.csv", "stations.csv", "model.toml"),
-            0.3,
+            0.2,
         ),
     ]
     if any(b.tabulated for b in data.rotor.bearings):
@@ -182,7 +183,7 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
             "(solid forward, dashed backward, dotted with diamonds mixed); red dots mark "
             "speeds where a branch is unstable.",
             ("campbell.csv", "campbell_crossings.csv"),
-            0.45,
+            0.4,
         ),
         FigureSpec(
             "stability",
@@ -191,7 +192,7 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
             "(red band) a branch grows: unstable, red dots. The dash-dotted line is API 684's "
             "minimum log decrement 0.1.",
             ("campbell.csv",),
-            0.4,
+            0.35,
         ),
     ]
     if data.has_unbalance and data.near:
@@ -203,7 +204,7 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
                     "Bode plot of the unbalance response at the disks: amplitude |W| and "
                     "phase over spin speed, resonance peaks marked.",
                     ("response_forward.csv", "peaks.csv"),
-                    1.1,
+                    0.75,
                 )
             )
         specs += [
@@ -212,7 +213,7 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
                 "response",
                 "Bode plot of the unbalance response at the bearings.",
                 ("response_forward.csv", "peaks.csv"),
-                1.1,
+                0.65,
             ),
             FigureSpec(
                 "response_db",
@@ -221,7 +222,7 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
                 "and bearing: forward whirl (the unbalance response) and backward whirl under "
                 "the same loads (the paper's Figs. 5-6).",
                 ("response_forward.csv", "response_backward.csv", "peaks.csv"),
-                0.9,
+                0.7,
             ),
             FigureSpec(
                 "polar",
@@ -229,7 +230,7 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
                 "Polar plot of the unbalance response W at every disk and bearing: each loop "
                 "is a resonance, traced as the speed rises.",
                 ("response_forward.csv", "peaks.csv"),
-                1.5,
+                0.65,
             ),
             FigureSpec(
                 "orbits",
@@ -242,7 +243,7 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
                 "motion (blue forward whirl, red backward), the dashed line the major axis. "
                 "Isotropic supports give circles.",
                 ("orbits.csv",),
-                1.0,
+                1.2,
             ),
             FigureSpec(
                 "shaft_response",
@@ -250,7 +251,7 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
                 "Deflection along the shaft near each forward critical speed (the paper's "
                 "Figs. 8-11): the orbit radius |W| and its two components.",
                 ("shaft_response.csv",),
-                0.85,
+                0.55,
             ),
         ]
     specs.append(
@@ -260,7 +261,7 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
             "Whirling mode shapes at the critical speeds (the paper's Figs. 14-15), forward "
             "and backward mode of each order together.",
             ("mode_shapes.csv",),
-            0.6,
+            0.55,
         )
     )
     if data.has_unbalance and data.near:
@@ -271,7 +272,7 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
                 "Stress amplitudes along the shaft near each forward critical speed (the "
                 "paper's Figs. 12-13): reduced (von Mises), bending and shear.",
                 ("stresses.csv", "max_stress.csv"),
-                0.6,
+                0.5,
             )
         )
     assessment = data.assessment

@@ -1,0 +1,41 @@
+"""What a drawing process of the report imports before it is given any figure.
+
+:func:`rotorbeam.report.build.build_report` draws the figures in a pool of worker
+processes. Where the platform has the "forkserver" start method, the pool's fork
+server imports this module once, while the analyses run in the parent; every worker
+is then forked from it with matplotlib, the plotting module and the report's figure
+code already imported and warmed up (fonts loaded, the mathtext parser built), so no
+worker pays for that again. Elsewhere ("spawn") each worker imports it on start.
+
+Importing this module changes nothing global: the warm-up figure is drawn inside
+:data:`rotorbeam.plotting.STYLE`'s ``rc_context`` into memory and dropped.
+"""
+
+from __future__ import annotations
+
+import io
+
+import matplotlib.backends.backend_agg  # noqa: F401
+import matplotlib.backends.backend_svg  # noqa: F401
+
+import rotorbeam.plotting
+import rotorbeam.report.figures  # noqa: F401
+
+__all__ = ["warm_up"]
+
+
+def warm_up() -> None:
+    """Draw a small figure (a log axis, a legend, mathtext) as PNG and SVG in memory."""
+    import matplotlib
+
+    with matplotlib.rc_context(rotorbeam.plotting.STYLE):
+        figure = rotorbeam.plotting._figure(1.0, 2.0)
+        ax = figure.subplots()
+        ax.plot([1.0, 10.0], [1e-6, 1e-3], label="Ω [rad/s]")
+        ax.set_yscale("log")
+        ax.legend()
+        for fmt in ("png", "svg"):
+            figure.savefig(io.BytesIO(), format=fmt)
+
+
+warm_up()
