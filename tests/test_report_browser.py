@@ -365,7 +365,7 @@ def test_the_interactive_figures_draw_zoom_pan_and_read_out(built, tmp_path):
     assert values["Ω"] == pytest.approx(speed, rel=5e-6)
     assert values["|W|"] == pytest.approx(amplitude, rel=5e-6)
     assert values["phase"] == pytest.approx(phase, rel=5e-6, abs=5e-6)
-    assert re.search(r"rad/s \(\S+ rpm\)", readout) and " m, phase = " in readout
+    assert re.search(r"rad/s \(\S+ rpm\)", readout) and " m 0-pk, phase = " in readout
     assert readout.endswith(" deg")
 
     text = out["hovers"].pop()

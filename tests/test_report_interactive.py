@@ -15,6 +15,7 @@ import json
 import math
 import re
 import tomllib
+from dataclasses import replace
 from importlib import resources
 
 import numpy as np
@@ -22,12 +23,13 @@ import pytest
 
 import rotorbeam as rb
 from rotorbeam import plotting
+from rotorbeam.display import parse_units
 from rotorbeam.report import collect
 from rotorbeam.report.analyses import CLUSTER_POINTS, CLUSTER_SPAN, with_analysis
 from rotorbeam.report.data import write_data
 from rotorbeam.report.figures import figure_specs
 from rotorbeam.report.html import INTERACTIVE_NOTE, render_html
-from rotorbeam.report.interactive import KEYS
+from rotorbeam.report.interactive import KEYS, plot_data
 
 from conftest import EXAMPLES, ROOT
 
@@ -238,3 +240,131 @@ def test_orbits_are_the_ellipses_of_the_csv_phasors(report):
             wz = Z.real * np.cos(theta) - Z.imag * np.sin(theta)
             np.testing.assert_allclose(arrays[f"w_y {name}"], wy, rtol=0, atol=1e-12 * major)
             np.testing.assert_allclose(arrays[f"w_z {name}"], wz, rtol=0, atol=1e-12 * major)
+
+
+#: Display units other than SI, and the factors that turn SI values into them, written
+#: out here from their definitions (not from rotorbeam.display): rpm = 2 pi / 60 rad/s,
+#: Hz = 2 pi rad/s, um = 1e-6 m, mil = 25.4e-6 m (exactly), peak-to-peak = 2 x 0-peak.
+UNITS = {
+    "rpm,um,pk-pk,rad": dict(speed=60 / (2 * math.pi), length=1e6, measure=2.0, deg=False),
+    "Hz,mil,deg": dict(speed=1 / (2 * math.pi), length=1 / 25.4e-6, measure=1.0, deg=True),
+}
+#: Two conversions of the same float (the page's, and this test's with other
+#: operations: a product against a quotient, 60 / (2 pi) rounded first): a few
+#: roundings of 1.1e-16 each.
+CONVERTED = 1e-15
+
+
+@pytest.fixture(scope="module", params=sorted(UNITS))
+def in_units(request, report):
+    """The paper rotor's figures in other display units (the same analyses)."""
+    data = report[0]
+    shown = replace(data, rotor=with_analysis(data.rotor, units=parse_units(request.param)))
+    plots = {key: plot_data(shown, key) for key in KEYS}
+    return request.param, UNITS[request.param], data, plots
+
+
+def test_interactive_figures_follow_the_display_units(in_units):
+    spec, factor, data, plots = in_units
+    units = parse_units(spec)
+    speed_unit, length_unit = units.speed, {"um": "µm", "mil": "mil"}[units.amplitude]
+    amplitude_unit = f"{units.amplitude} {units.measure}"
+    amplitude = factor["length"] * factor["measure"]  # per m, 0-peak
+    response = data.forward
+    for kind in ("disk", "bearing"):
+        plot = plots[f"bode_{kind}s"]
+        arrays = plot["arrays"]
+        assert plot["units"] == {
+            "speed": speed_unit,
+            "amplitude": amplitude_unit,
+            "phase": units.phase,
+        }
+        top, bottom = plot["panels"]
+        for panel in (top, bottom):
+            assert panel["xlabel"] == f"spin speed Ω [{speed_unit}]"
+            assert panel["xunit"] == speed_unit and panel["rpm"] is False
+            lines = [v["x"] for v in panel["vlines"]]
+            np.testing.assert_allclose(
+                lines, data.critical.forward * factor["speed"], rtol=CONVERTED
+            )
+        assert top["ylabel"].endswith(f"[{amplitude_unit}]") and top["yunit"] == amplitude_unit
+        assert bottom["ylabel"].endswith(f"[{units.phase}]") and bottom["yunit"] == units.phase
+        np.testing.assert_allclose(
+            arrays["speed"], response.speed * factor["speed"], rtol=CONVERTED
+        )
+        for column, position in enumerate(data.positions):
+            if position.kind != kind:
+                continue
+            label = position.label
+            np.testing.assert_allclose(
+                arrays[f"amplitude {label}"], response.major[:, column] * amplitude, rtol=CONVERTED
+            )
+            # The unwrapped phase equals the SI wrapped phase modulo one turn.
+            turn = 360.0 if factor["deg"] else 2 * math.pi
+            wrapped = response.phase[:, column] * (180 / math.pi if factor["deg"] else 1.0)
+            turns = (np.array(arrays[f"phase {label}"], dtype=float) - wrapped) / turn
+            finite = np.isfinite(turns)
+            np.testing.assert_allclose(turns[finite], np.round(turns[finite]), atol=1e-12)
+            series = next(s for s in top["series"] if s["name"] == label)
+            assert [(e["name"], e["unit"]) for e in series["extra"]] == [("phase", units.phase)]
+            phase_series = next(s for s in bottom["series"] if s["name"] == label)
+            assert phase_series["extra"][0]["unit"] == amplitude_unit
+            peaks = [p for p in data.peaks_at(column) if p.found]
+            np.testing.assert_allclose(
+                arrays[f"peak speed {label}"],
+                [p.speed * factor["speed"] for p in peaks],
+                rtol=CONVERTED,
+            )
+            np.testing.assert_allclose(
+                arrays[f"peak amplitude {label}"],
+                [p.amplitude * amplitude for p in peaks],
+                rtol=CONVERTED,
+            )
+    diagram = data.campbell
+    labels = plotting.branch_labels(diagram.direction)
+    campbell = plots["campbell"]
+    (panel,) = campbell["panels"]
+    assert panel["ylabel"] == f"whirl frequency ω [{speed_unit}]"
+    assert panel["xlabel"] == f"spin speed Ω [{speed_unit}]"
+    arrays = campbell["arrays"]
+    np.testing.assert_allclose(arrays["speed"], diagram.speed * factor["speed"], rtol=CONVERTED)
+    for b, label in enumerate(labels):
+        got = np.array(arrays[f"frequency {label}"], dtype=float)
+        np.testing.assert_allclose(got, diagram.frequency[:, b] * factor["speed"], rtol=CONVERTED)
+        # The log decrement has no unit: unchanged, to the bit.
+        assert plots["stability"]["arrays"][f"log dec {label}"] == _floats(
+            [repr(float(v)) for v in diagram.log_dec[:, b]]
+        )
+    one = arrays["1X"]
+    assert one[0] == 0 and one[1] == pytest.approx(diagram.speed[-1] * factor["speed"], rel=1e-15)
+    # Orbits: coordinates in the length unit (no peak-to-peak factor on a coordinate).
+    orbits = plots["orbits"]
+    arrays = orbits["arrays"]
+    theta = np.array(arrays["angle"]) * (math.pi / 180 if factor["deg"] else 1.0)
+    assert theta[-1] == pytest.approx(2 * math.pi, rel=1e-15)
+    for r, item in enumerate(data.near):
+        for position in data.positions:
+            p = item.response.index(position.x)
+            Y, Z = item.response.y[0, p], item.response.z[0, p]
+            major = float(item.response.major[0, p]) * factor["length"]
+            name = f"{r} {position.label}"
+            wy = (Y.real * np.cos(theta) - Y.imag * np.sin(theta)) * factor["length"]
+            wz = (Z.real * np.cos(theta) - Z.imag * np.sin(theta)) * factor["length"]
+            # A few roundings of numbers of the size of the semi-major axis.
+            np.testing.assert_allclose(arrays[f"w_y {name}"], wy, rtol=0, atol=1e-12 * major)
+            np.testing.assert_allclose(arrays[f"w_z {name}"], wz, rtol=0, atol=1e-12 * major)
+    for panel in orbits["panels"]:
+        assert panel["xlabel"] == f"w_y [{length_unit}]" and panel["yunit"] == length_unit
+    along = plots["shaft_response"]
+    for k, item in enumerate(data.near):
+        panel = along["panels"][k]
+        assert panel["ylabel"] == f"deflection [{length_unit}]"
+        assert f"{item.speed * factor['speed']:.6g} {speed_unit}" in panel["title"]
+        np.testing.assert_allclose(
+            along["arrays"][f"|W| {k}"],
+            np.abs(item.response.W[0]) * factor["length"],
+            rtol=CONVERTED,
+        )
+    # What has no display unit stays as it was: stresses in MPa, positions in m.
+    assert plots["stresses"]["panels"][0]["yunit"] == "MPa"
+    assert plots["mode_shapes"]["panels"][0]["xunit"] == "m"

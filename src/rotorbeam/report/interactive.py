@@ -10,18 +10,28 @@ script shows and what is printed. Why a script of our own and not plotly.js:
 ``docs/figures.md``.
 
 Every array drawn is taken from the same :class:`ReportData` arrays as the static
-figure and the CSV files in ``data/``, in the static figure's units (said in each axis
-label): amplitudes in m, the phase in degrees unwrapped along speed
-(:func:`rotorbeam.plotting.unwrapped_phase`), orbits and deflections in the static
-figure's µm/mm/nm, stresses in MPa. Numbers are written with ``repr`` (exactly the
-floats of the arrays); a value that is not finite is ``null`` (a gap in the line).
+figure and the CSV files in ``data/``, in the report's display units
+(``rotor.analysis.units``: ``--units`` or ``[analysis] units``, the units of the
+tables; :mod:`rotorbeam.display`), said in each axis label and readout: spin speeds
+and whirl frequencies in its speed unit (rad/s by default, with rpm beside it in the
+readout), amplitudes (``|W|``, the semi-major axis, ``|A|``, ``|B|``) in its amplitude
+unit as 0-peak or peak-to-peak (m 0-pk by default), the phase in its phase unit (deg
+by default) unwrapped along speed (:func:`rotorbeam.plotting.unwrapped_phase`).
+Orbit coordinates and deflections along the shaft are lengths, not amplitudes: in
+the amplitude unit without the 0-peak/peak-to-peak factor, or, with the default m,
+in the static figure's µm/mm/nm. Stresses are in MPa and positions along the shaft
+in m. Numbers are written with ``repr`` (exactly the floats of the arrays, converted
+by one multiplication or division where the unit is not SI); a value that is not
+finite is ``null`` (a gap in the line). Each figure's JSON names its units in
+``"units"``.
 
 The JSON of one figure::
 
     {"key": "bode_disks", "title": "...", "linkx": true, "columns": 1,
+     "units": {"speed": "rad/s", "amplitude": "m 0-pk", "phase": "deg"},
      "arrays": {"speed": [...], "amplitude 1": [...], ...},
      "panels": [{"title": "", "xlabel": "spin speed Ω [rad/s]", "ylabel": "...",
-                 "xname": "Ω", "xunit": "rad/s", "yname": "|W|", "yunit": "m",
+                 "xname": "Ω", "xunit": "rad/s", "yname": "|W|", "yunit": "m 0-pk",
                  "xscale": "linear", "yscale": "log", "rpm": true, "zoom": "x",
                  "yfit": true, "equal": false, "height": 300, "xlim": [lo, hi],
                  "ylim": [lo, hi], "ystep": null,
@@ -50,8 +60,8 @@ from importlib import resources
 import numpy as np
 
 from rotorbeam import plotting
+from rotorbeam.display import AMPLITUDE_UNITS, DisplayUnits
 from rotorbeam.report.analyses import ReportData
-from rotorbeam.report.figures import _titles
 
 __all__ = ["CSS", "KEYS", "figure_html", "plot_data", "script_html"]
 
@@ -93,12 +103,25 @@ def _number(value: float) -> float | None:
 class _Figure:
     """Collects the arrays and panels of one figure's JSON."""
 
-    def __init__(self, key: str, title: str, *, linkx: bool = False, columns: int = 1):
+    def __init__(
+        self,
+        key: str,
+        title: str,
+        units: DisplayUnits,
+        *,
+        linkx: bool = False,
+        columns: int = 1,
+    ):
         self.document: dict[str, object] = {
             "key": key,
             "title": title,
             "linkx": linkx,
             "columns": columns,
+            "units": {
+                "speed": units.speed,
+                "amplitude": units.amplitude_unit,
+                "phase": units.phase,
+            },
             "arrays": {},
             "panels": [],
         }
@@ -167,21 +190,82 @@ def _series(
     }
 
 
-def _band(operating_range: tuple[float, float] | None) -> list[dict[str, object]]:
+def _units(data: ReportData) -> DisplayUnits:
+    """The report's display units (those of its tables)."""
+    return data.rotor.analysis.units
+
+
+def _speed(data: ReportData, value: float) -> float:
+    """A speed or frequency, rad/s, in the display unit."""
+    return float(_units(data).speed_value(value))
+
+
+def _band(data: ReportData) -> list[dict[str, object]]:
+    operating_range = data.options.operating_range
     if operating_range is None:
         return []
-    return [{"lo": operating_range[0], "hi": operating_range[1], "label": "operating range"}]
+    lo, hi = (_speed(data, s) for s in operating_range)
+    return [{"lo": lo, "hi": hi, "label": "operating range"}]
 
 
-def _critical_lines(speeds: Sequence[float], prefix: str = "F") -> list[dict[str, object]]:
+def _critical_lines(data: ReportData, prefix: str = "F") -> list[dict[str, object]]:
     return [
-        {"x": float(s), "color": _REFERENCE, "dash": [2, 2], "label": f"critical speed {prefix}{k}"}
-        for k, s in enumerate(speeds, start=1)
+        {
+            "x": _speed(data, s),
+            "color": _REFERENCE,
+            "dash": [2, 2],
+            "label": f"critical speed {prefix}{k}",
+        }
+        for k, s in enumerate(data.critical.forward, start=1)
         if math.isfinite(s)
     ]
 
 
-SPEED_AXIS = dict(xlabel="spin speed Ω [rad/s]", xname="Ω", xunit="rad/s", rpm=True)
+def _speed_axis(data: ReportData) -> dict[str, object]:
+    """The spin-speed axis in the display unit; the readout adds rpm beside rad/s."""
+    units = _units(data)
+    return dict(
+        xlabel=units.speed_label("spin speed Ω"),
+        xname="Ω",
+        xunit=units.speed,
+        rpm=units.speed == "rad/s",
+    )
+
+
+def _length(data: ReportData, default: tuple[float, str]) -> tuple[float, str]:
+    """Scale (per m) and unit of lengths drawn (orbit coordinates, deflections): the
+    display amplitude unit, or with the default m the static figure's ``default``."""
+    units = _units(data)
+    if units.amplitude == "m":
+        return default
+    return 1.0 / AMPLITUDE_UNITS[units.amplitude], _LENGTH[units.amplitude]
+
+
+def _titles(data: ReportData) -> list[str]:
+    """Panel titles near each forward critical speed (as the static figure's), the
+    speeds in the display unit."""
+    unit = _units(data).speed
+    if data.damped:
+        return [
+            f"F{n.mode}: at the critical speed {_speed(data, n.speed):.6g} {unit}"
+            for n in data.near
+        ]
+    return [
+        f"F{n.mode}: {_speed(data, n.speed):.6g} {unit} ({n.speed / n.critical_speed:g} x "
+        f"{_speed(data, n.critical_speed):.6g})"
+        for n in data.near
+    ]
+
+
+def _axes_text(major: float, minor: float, unit: str) -> str:
+    """The orbit's semi-axes in ``unit`` (in µm: the static figure's text, µm/mm/nm)."""
+    if unit == "µm":
+        return plotting._axes_text(major, minor)
+    return f"{major:.3g} × {minor:.3g} {unit}"
+
+
+#: How a length unit of :mod:`rotorbeam.display` is written on an axis.
+_LENGTH = {"m": "m", "mm": "mm", "um": "µm", "mil": "mil"}
 ALONG_AXIS = dict(xlabel="axial position x [m]", xname="x", xunit="m", zoom="xy")
 
 
@@ -197,67 +281,80 @@ def _amplitude_range(amplitude: np.ndarray) -> list[float] | None:
 
 
 def _bode(data: ReportData, kind: str) -> dict[str, object]:
-    """Amplitude (log) and unwrapped phase (deg) over the sweep, linked in speed."""
+    """Amplitude (log) and unwrapped phase over the sweep, linked in speed."""
+    units = _units(data)
     response = data.forward
     columns = [i for i, p in enumerate(data.positions) if p.kind == kind]
     split = bool(np.any(response.W_backward[:, columns] != 0))
     major = response.major
     degrees = plotting.unwrapped_phase(response.phase, major)
+    # Unwrapped in degrees (as the static figure); radians on request.
+    angles = degrees if units.phase == "deg" else np.radians(degrees)
     figure = _Figure(
         f"bode_{kind}s",
         f"unbalance response at the {kind}s",
+        units,
         linkx=True,
     )
-    speed = figure.array("speed", response.speed)
+    sweep = units.speed_value(response.speed)
+    speed = figure.array("speed", sweep)
     what = "semi-major axis" if split else "|W|"
-    low = 0.0 if response.speed[0] < 0.05 * response.speed[-1] else float(response.speed[0])
-    xlim = [low, float(response.speed[-1])]
+    low = 0.0 if sweep[0] < 0.05 * sweep[-1] else float(sweep[0])
+    xlim = [low, float(sweep[-1])]
+    shown = units.amplitude_value(major)
     amplitude = figure.panel(
-        **SPEED_AXIS,
-        ylabel="semi-major axis [m]" if split else "amplitude |W| [m]",
+        **_speed_axis(data),
+        ylabel=units.amplitude_label("semi-major axis" if split else "amplitude |W|"),
         yname=what,
-        yunit="m",
+        yunit=units.amplitude_unit,
         yscale="log",
         yfit=True,
         xlim=xlim,
-        ylim=_amplitude_range(major[:, columns]),
+        ylim=_amplitude_range(shown[:, columns]),
         height=300,
-        vlines=_critical_lines(data.critical.forward),
-        bands=_band(data.options.operating_range),
+        vlines=_critical_lines(data),
+        bands=_band(data),
     )
     phase = figure.panel(
-        **SPEED_AXIS,
+        **_speed_axis(data),
         title="phase, unwrapped along the speed axis",
-        ylabel="phase of A [deg]" if split else "phase of W [deg]",
+        ylabel=units.phase_label("phase of A" if split else "phase of W"),
         yname="phase",
-        yunit="deg",
+        yunit=units.phase,
         yfit=True,
         xlim=xlim,
-        ystep=90,
+        ystep=90 if units.phase == "deg" else math.pi / 2,
         height=200,
-        vlines=_critical_lines(data.critical.forward),
-        bands=_band(data.options.operating_range),
+        vlines=_critical_lines(data),
+        bands=_band(data),
     )
+    unit = units.amplitude_unit
     for n, column in enumerate(columns):
         label = data.positions[column].label
         color = plotting.COLORS[n % len(plotting.COLORS)]
-        a = figure.array(f"amplitude {label}", major[:, column])
-        p = figure.array(f"phase {label}", degrees[:, column])
-        extra = [("phase", "deg", p)]
+        a = figure.array(f"amplitude {label}", shown[:, column])
+        p = figure.array(f"phase {label}", angles[:, column])
+        extra = [("phase", units.phase, p)]
         if split:
-            fa = figure.array(f"|A| {label}", response.forward_amplitude[:, column])
-            fb = figure.array(f"|B| {label}", response.backward_amplitude[:, column])
-            extra += [("|A|", "m", fa), ("|B|", "m", fb)]
+            fa = figure.array(
+                f"|A| {label}", units.amplitude_value(response.forward_amplitude[:, column])
+            )
+            fb = figure.array(
+                f"|B| {label}", units.amplitude_value(response.backward_amplitude[:, column])
+            )
+            extra += [("|A|", unit, fa), ("|B|", unit, fb)]
             amplitude["series"] += [
                 _series(f"{label} |A|", speed, fa, color, dash=_DASH_DOT, width=0.7, legend=False),
                 _series(f"{label} |B|", speed, fb, color, dash=_DOTTED, width=0.7, legend=False),
             ]
         amplitude["series"].append(_series(label, speed, a, color, extra=extra))
-        phase["series"].append(_series(label, speed, p, color, width=0.9, extra=[(what, "m", a)]))
+        phase["series"].append(_series(label, speed, p, color, width=0.9, extra=[(what, unit, a)]))
         found = [q for q in data.peaks_at(column) if q.found and math.isfinite(q.amplitude)]
         if found:
-            px = figure.array(f"peak speed {label}", [q.speed for q in found])
-            py = figure.array(f"peak amplitude {label}", [q.amplitude for q in found])
+            px = figure.array(f"peak speed {label}", units.speed_value([q.speed for q in found]))
+            py = figure.array(
+                f"peak amplitude {label}", units.amplitude_value([q.amplitude for q in found])
+            )
             amplitude["series"].append(
                 _series(
                     f"{label} resonance peak", px, py, color, marker="v", line=False, legend=False
@@ -277,14 +374,16 @@ def _branch_series(figure, panel, speed, data: ReportData, *, y: str) -> None:
     """One series per Campbell branch: its frequency or its log decrement over spin
     speed, the other and the whirl direction in the readout."""
     diagram, labels, colors = _branches(data)
+    units = _units(data)
     whirl = diagram.whirl
     for b, label in enumerate(labels):
-        f = figure.array(f"frequency {label}", diagram.frequency[:, b])
+        f = figure.array(f"frequency {label}", units.speed_value(diagram.frequency[:, b]))
         d = figure.array(f"log dec {label}", diagram.log_dec[:, b])
         names = [diagram.direction[b]] * diagram.speed.size if whirl is None else whirl[:, b]
         w = figure.text(f"whirl {label}", names)
         style = _STYLES[plotting.WHIRL_STYLES.get(diagram.direction[b], "-")]
-        shown, other = (f, ("log dec", "-", d)) if y == "frequency" else (d, ("ω", "rad/s", f))
+        frequency = ("ω", units.speed, f)
+        shown, other = (f, ("log dec", "-", d)) if y == "frequency" else (d, frequency)
         panel["series"].append(
             _series(label, speed, shown, colors[b], dash=style, extra=[other, ("whirl", "", w)])
         )
@@ -293,28 +392,32 @@ def _branch_series(figure, panel, speed, data: ReportData, *, y: str) -> None:
 def _campbell(data: ReportData) -> dict[str, object]:
     """Whirl frequency of each branch over spin speed, the 1X line, the crossings."""
     diagram, labels, colors = _branches(data)
-    figure = _Figure("campbell", "Campbell diagram")
-    speed = figure.array("speed", diagram.speed)
+    units = _units(data)
+    figure = _Figure("campbell", "Campbell diagram", units)
+    speed = figure.array("speed", units.speed_value(diagram.speed))
     top = float(np.nanmax(diagram.frequency, initial=diagram.speed[-1]))
     top = min(top, 1.6 * diagram.speed[-1]) * 1.05
+    first, last = _speed(data, diagram.speed[0]), _speed(data, diagram.speed[-1])
     panel = figure.panel(
-        **SPEED_AXIS,
-        ylabel="whirl frequency ω [rad/s]",
+        **_speed_axis(data),
+        ylabel=units.speed_label("whirl frequency ω"),
         yname="ω",
-        yunit="rad/s",
+        yunit=units.speed,
         zoom="xy",
-        xlim=[float(diagram.speed[0]), float(diagram.speed[-1])],
-        ylim=[0.0, top],
+        xlim=[first, last],
+        ylim=[0.0, _speed(data, top)],
         height=380,
-        bands=_band(data.options.operating_range),
+        bands=_band(data),
     )
     _branch_series(figure, panel, speed, data, y="frequency")
-    one = figure.array("1X", [0.0, float(diagram.speed[-1])])
+    one = figure.array("1X", [0.0, last])
     panel["series"].append(_series("1X (synchronous)", one, one, "#000000", width=0.9))
     for direction, marker in (("forward", "o"), ("backward", "s")):
         crossings = [c for c in diagram.crossings if c.direction == direction]
         if crossings:
-            c = figure.array(f"critical {direction}", [c.speed for c in crossings])
+            c = figure.array(
+                f"critical {direction}", units.speed_value([c.speed for c in crossings])
+            )
             d = figure.array(f"critical {direction} log dec", [c.log_dec for c in crossings])
             panel["series"].append(
                 _series(
@@ -333,17 +436,18 @@ def _campbell(data: ReportData) -> dict[str, object]:
 def _stability(data: ReportData) -> dict[str, object]:
     """Log decrement of each branch over spin speed, 0 and API 684's minimum."""
     diagram, labels, colors = _branches(data)
-    figure = _Figure("stability", "stability: log decrement of each branch")
-    speed = figure.array("speed", diagram.speed)
+    units = _units(data)
+    figure = _Figure("stability", "stability: log decrement of each branch", units)
+    speed = figure.array("speed", units.speed_value(diagram.speed))
     panel = figure.panel(
-        **SPEED_AXIS,
+        **_speed_axis(data),
         ylabel="log decrement δ [-]",
         yname="δ",
         yunit="-",
         zoom="xy",
-        xlim=[float(diagram.speed[0]), float(diagram.speed[-1])],
+        xlim=[_speed(data, diagram.speed[0]), _speed(data, diagram.speed[-1])],
         height=300,
-        bands=_band(data.options.operating_range),
+        bands=_band(data),
         hlines=[
             {"y": 0.0, "color": "#000000", "dash": [], "label": "0: unstable below"},
             {
@@ -359,22 +463,27 @@ def _stability(data: ReportData) -> dict[str, object]:
 
 
 def _orbits(data: ReportData) -> dict[str, object]:
-    """One square panel per position and speed: the orbit in µm, t = 0 marked."""
+    """One square panel per position and speed: the orbit (in µm unless the display
+    units give a length unit), t = 0 marked."""
+    units = _units(data)
     responses = [(n.response, 0, title) for n, title in zip(data.near, _titles(data), strict=True)]
     if data.operating is not None:
         for k, speed in enumerate(data.operating.speed):
-            responses.append((data.operating, k, f"operating range: {speed:.6g} rad/s"))
+            shown = f"{_speed(data, speed):.6g} {units.speed}"
+            responses.append((data.operating, k, f"operating range: {shown}"))
     count = len(data.positions)
     columns = count if count <= 6 else math.ceil(count / math.ceil(count / 6))  # as the PNG
-    figure = _Figure("orbits", "orbits of the shaft's centre", columns=columns)
+    figure = _Figure("orbits", "orbits of the shaft's centre", units, columns=columns)
     turns = np.arange(plotting.ORBIT_POINTS + 1) / plotting.ORBIT_POINTS
-    angle = figure.array("angle", 360.0 * turns)
+    turn = 360.0 if units.phase == "deg" else 2 * math.pi
+    angle = figure.array("angle", turn * turns)
+    scale, unit = _length(data, (1e6, "µm"))
     for r, (response, row, title) in enumerate(responses):
         for position in data.positions:
             p = response.index(position.x)
-            Y, Z = response.y[row, p] * 1e6, response.z[row, p] * 1e6
-            major = float(response.major[row, p]) * 1e6
-            minor = float(response.minor[row, p]) * 1e6
+            Y, Z = response.y[row, p] * scale, response.z[row, p] * scale
+            major = float(response.major[row, p]) * scale
+            minor = float(response.minor[row, p]) * scale
             whirl = int(response.whirl[row, p])
             color = plotting.WHIRL_COLORS[whirl]
             wy, wz = plotting._orbit_points(Y, Z, turns)  # the static figure's points
@@ -390,7 +499,7 @@ def _orbits(data: ReportData) -> dict[str, object]:
                     y,
                     z,
                     color,
-                    extra=[("Ω t", "deg", angle)],
+                    extra=[("Ω t", units.phase, angle)],
                 ),
                 _series("t = 0", y0, z0, color, marker="o", line=False),
             ]
@@ -420,14 +529,14 @@ def _orbits(data: ReportData) -> dict[str, object]:
                 )
             figure.panel(
                 title=f"{title}: {position.label}, "
-                + plotting._axes_text(major, minor)
+                + _axes_text(major, minor, unit)
                 + f", {plotting.WHIRL_NAMES[whirl]} whirl",
-                xlabel="w_y [µm]",
-                ylabel="w_z [µm]",
+                xlabel=f"w_y [{unit}]",
+                ylabel=f"w_z [{unit}]",
                 xname="w_y",
-                xunit="µm",
+                xunit=unit,
                 yname="w_z",
-                yunit="µm",
+                yunit=unit,
                 zoom="xy",
                 equal=True,
                 height=0,  # square
@@ -440,11 +549,11 @@ def _orbits(data: ReportData) -> dict[str, object]:
 
 def _along(data: ReportData) -> dict[str, object]:
     """|W|, Re W and Im W along the shaft near each forward critical speed."""
-    figure = _Figure("shaft_response", "response along the shaft", columns=2)
+    figure = _Figure("shaft_response", "response along the shaft", _units(data), columns=2)
     for k, (item, title) in enumerate(zip(data.near, _titles(data), strict=True)):
         response = item.response
         W = response.W[0]
-        scale, unit = plotting._micro(np.abs(W))
+        scale, unit = _length(data, plotting._micro(np.abs(W)))
         x = figure.array(f"x {k}", response.x)
         series = []
         for name, values, color, dash, width in (
@@ -489,7 +598,8 @@ def _modes(data: ReportData) -> dict[str, object]:
         name = mode.direction if mode.direction == "backward" else "forward"
         counts[name] = counts.get(name, 0) + 1
         orders.setdefault(counts[name], {})[name] = mode
-    figure = _Figure("mode_shapes", "whirling mode shapes", columns=2)
+    units = _units(data)
+    figure = _Figure("mode_shapes", "whirling mode shapes", units, columns=2)
     styles = {"forward": plotting.FORWARD, "backward": plotting.BACKWARD}
     for k, pair in sorted(orders.items()):
         series = []
@@ -502,7 +612,7 @@ def _modes(data: ReportData) -> dict[str, object]:
             style = styles[name]
             series.append(
                 _series(
-                    f"{name} {mode.speed:.5g} rad/s",
+                    f"{name} {_speed(data, mode.speed):.5g} {units.speed}",
                     x,
                     y,
                     style["color"],
@@ -526,7 +636,7 @@ def _modes(data: ReportData) -> dict[str, object]:
 
 def _stresses(data: ReportData) -> dict[str, object]:
     """Reduced, bending and shear stress amplitudes along the shaft, MPa."""
-    figure = _Figure("stresses", "stress amplitudes along the shaft", columns=2)
+    figure = _Figure("stresses", "stress amplitudes along the shaft", _units(data), columns=2)
     allowable = data.options.allowable_stress
     for k, (item, title) in enumerate(zip(data.near, _titles(data), strict=True)):
         stress = item.stress
