@@ -12,9 +12,11 @@ are the same, byte for byte, however many processes drew them.
 from __future__ import annotations
 
 import os
+import threading
 import warnings
 from collections.abc import Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 
 from rotorbeam.errors import RotorbeamError
@@ -104,10 +106,13 @@ def write_report(
     # The pool draws the costliest first (the last to start is then a short one).
     futures = {}
     if executor is not None:
-        futures = {
-            spec.key: executor.submit(_draw, data, spec.key, figures, formats)
-            for spec in sorted(specs, key=lambda spec: -spec.cost)
-        }
+        try:
+            futures = {
+                spec.key: executor.submit(_draw, data, spec.key, figures, formats)
+                for spec in sorted(specs, key=lambda spec: -spec.cost)
+            }
+        except (RuntimeError, BrokenProcessPool):  # pragma: no cover - no workers started
+            futures = {}  # drawn here
     steps, done = len(specs) + 2, 0
 
     def advance(label: str) -> None:
@@ -168,11 +173,21 @@ def _pool() -> Executor | None:
         else:  # pragma: no cover - Windows
             context = multiprocessing.get_context("spawn")
         executor = ProcessPoolExecutor(workers, mp_context=context)
-        for _ in range(workers):
-            executor.submit(_warm)
     except (OSError, NotImplementedError, ImportError):  # pragma: no cover - platform
         return None
+    # Starting a worker waits until the fork server has imported and warmed up the
+    # drawing code (about a second): in a thread, while this one runs the analyses.
+    threading.Thread(target=_start, args=(executor, workers), daemon=True).start()
     return executor
+
+
+def _start(executor: Executor, workers: int) -> None:
+    """Start the pool's workers (in a thread of :func:`_pool`)."""
+    try:
+        for _ in range(workers):
+            executor.submit(_warm)
+    except (OSError, RuntimeError, BrokenProcessPool):  # pragma: no cover - platform
+        pass  # the pool is broken: write_report draws the figures itself
 
 
 def build_report(
