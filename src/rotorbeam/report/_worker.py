@@ -7,12 +7,16 @@ is then forked from it with matplotlib, the plotting module and the report's fig
 code already imported and warmed up (fonts loaded, the mathtext parser built), so no
 worker pays for that again. Elsewhere ("spawn") each worker imports it on start.
 
-Importing this module changes nothing global: the warm-up figure is drawn inside
-:data:`rotorbeam.plotting.STYLE`'s ``rc_context`` into memory and dropped.
+Only drawing processes import this module. The warm-up figure is drawn inside
+:data:`rotorbeam.plotting.STYLE`'s ``rc_context`` into memory and dropped; then
+every object so far is moved out of the garbage collector's reach
+(:func:`gc.freeze`), so that the collections of a forked worker neither scan the
+fork server's imports again nor copy the memory pages they share with it.
 """
 
 from __future__ import annotations
 
+import gc
 import io
 
 import matplotlib.backends.backend_agg  # noqa: F401
@@ -39,3 +43,4 @@ def warm_up() -> None:
 
 
 warm_up()
+gc.freeze()
