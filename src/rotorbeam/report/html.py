@@ -171,8 +171,9 @@ def _table(table: Table) -> str:
 INTERACTIVE_NOTE = (
     " The page has one script of its own (no network): on screen the Bode, Campbell, "
     "stability, orbit, shaft-response, mode-shape and stress figures zoom (click, then the "
-    "wheel), pan (drag), reset (double-click) and read out the nearest point (hover); "
-    "without script, and in print, the page shows the static figures."
+    "wheel), pan (drag), reset (double-click) and read out the nearest point (hover), in "
+    "the units of the tables; without script, and in print, the page shows the static "
+    "figures."
 )
 
 
