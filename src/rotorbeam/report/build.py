@@ -219,7 +219,9 @@ def build_report(
         them. They are started with :mod:`multiprocessing`'s "forkserver" method
         (preloading :mod:`rotorbeam.report._worker`), or "spawn" where there is no
         fork server: a script that asks for it must guard its main code with
-        ``if __name__ == "__main__":``. ``rotorbeam report`` does.
+        ``if __name__ == "__main__":``. ``rotorbeam report`` does. The fork server
+        (multiprocessing's one per interpreter, its preload set to that module) stays,
+        idle, until the interpreter exits.
 
     Returns
     -------
