@@ -3,9 +3,9 @@
 Runs the real command (a new interpreter each time, imports included) a few times
 into a temporary folder and prints the wall times, the machine's load, the processor
 time of the command and every process it started (on Linux: this script reaps them,
-the drawing pool's fork server included; on a shared machine that total moves far
-less than the wall time) and the time of each analysis step (from the report's
-data/report.json). Exits with status 1 if the best run misses the target.
+the drawing pool's fork server included; on a shared machine that total moves less
+than the wall time, though it too grows when other jobs share the cores) and the time
+of each analysis step (from the report's data/report.json). Exits with status 1 if the best run misses the target.
 
     python bench/report.py [MODEL] [--repeat N] [--target SECONDS]
 """
