@@ -5,7 +5,8 @@ into a temporary folder and prints the wall times, the machine's load, the proce
 time of the command and every process it started (on Linux: this script reaps them,
 the drawing pool's fork server included; on a shared machine that total moves less
 than the wall time, though it too grows when other jobs share the cores) and the time
-of each analysis step (from the report's data/report.json). Exits with status 1 if the best run misses the target.
+of each analysis step (from the report's data/report.json). Exits with status 1 if
+the best run misses the target.
 
     python bench/report.py [MODEL] [--repeat N] [--target SECONDS]
 """
