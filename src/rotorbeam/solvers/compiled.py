@@ -50,6 +50,7 @@ _lock = threading.Lock()
 _HELPERS = (
     "_shc",
     "_series_end",
+    "_half_arrays",
     "_half_roots",
     "_half_stations",
     "_field_states",
@@ -139,6 +140,20 @@ def _series_end(gamma: complex, phi: float, delta: complex, out) -> None:
     out[0, 2] = t[1, 1, 1] + phi * t[1, 1, 3]
     out[3, 1] = -delta * t[1, 1, 0] - t[1, 1, 2]
     out[3, 2] = -delta * t[1, 1, 1] - t[1, 1, 3]
+
+
+def _half_arrays(half, gamma, delta, shear, P, lam, trig, series):
+    """One half's scratch arrays (views), as :func:`_half_roots` and
+    :func:`_field_states` take them."""
+    return (
+        gamma[half],
+        delta[half],
+        shear[half],
+        P[half],
+        lam[half],
+        trig[half],
+        series[half],
+    )
 
 
 def _half_roots(w, spin, mass_term, rotary_term, polar_term, phi, inverse_length, half):
@@ -320,15 +335,7 @@ def _points(
         total_growth = 0.0
         total_scale = 0.0
         for half in range(halves):
-            arrays = (
-                gamma[half],
-                delta[half],
-                shear[half],
-                P[half],
-                lam[half],
-                trig[half],
-                series[half],
-            )
+            arrays = _half_arrays(half, gamma, delta, shear, P, lam, trig, series)
             s = spin[p] if half == 0 else -spin[p]
             wavenumber = _half_roots(
                 w, s, mass_term, rotary_term, polar_term, phi, inverse_length, arrays
@@ -371,15 +378,7 @@ def _points(
         band[:, :] = 0.0
         for f in range(n):
             for half in range(halves):
-                arrays = (
-                    gamma[half],
-                    delta[half],
-                    shear[half],
-                    P[half],
-                    lam[half],
-                    trig[half],
-                    series[half],
-                )
+                arrays = _half_arrays(half, gamma, delta, shear, P, lam, trig, series)
                 # Row scales D = [L / l, 1, EI l^2 / (L^2 EI0), EI l / (L EI0)].
                 l_h = ell[half]
                 d[half, 0] = w_scale[f] / l_h

@@ -200,26 +200,11 @@ def kernel_delta(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``Delta`` at a batch of points, as the general assembled solver gives it.
 
-    The compiled loop (:func:`rotorbeam.solvers.compiled.compiled_delta`) where it
-    runs (numba installed), else the fused numpy operations (:func:`numpy_delta`).
-
-    Parameters
-    ----------
-    kernel : DeltaKernel
-        The rotor's constants (:func:`delta_kernel`).
-    omega : ndarray of complex, shape (N,)
-        Whirl frequencies, rad/s.
-    spin : ndarray, shape (N,)
-        Spin speeds, rad/s.
-    supports : SupportTerms, optional
-        Support terms per point, arrays (N, n + 1) (or (1, n + 1)), in place of the
-        layout's at ``spin`` (only ``kd``, ``cd`` and ``md`` enter).
-
-    Returns
-    -------
-    log_abs, phase, log_scale : ndarray, shape (N,)
-        As :class:`rotorbeam.solvers.common.Solution`'s ``log_abs_delta``,
-        ``delta_phase`` and ``log_delta_scale``.
+    The compiled loop (:func:`rotorbeam.solvers.compiled.compiled_delta`, any rotor)
+    where it runs (numba installed), else the fused numpy operations (:func:`numpy_delta`,
+    isotropic rotors of at most :data:`KERNEL_FIELDS` fields); the parameters and the
+    returned arrays are :func:`numpy_delta`'s (on anisotropic supports every support
+    term enters).
     """
     if not compiled.available():
         return numpy_delta(kernel, omega, spin, supports=supports)
