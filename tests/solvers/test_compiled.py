@@ -207,3 +207,23 @@ def test_long_rotor_response_is_the_same_on_both_paths(monkeypatch):
         found[value] = rb.unbalance_response(rotor, speeds, at=[d.x for d in rotor.disks])
     a, b = found["1"].amplitude, found["0"].amplitude
     assert np.max(np.abs(a - b)) < 1e-9 * np.max(np.abs(b))
+
+
+def test_compiles_in_memory_where_nothing_can_be_cached():
+    # A read-only installation with no writable cache folder: numba refuses cache=True
+    # at decoration ("no locator available"); the kernel is then compiled in memory.
+    calls = []
+
+    class Numba:
+        @staticmethod
+        def njit(cache, **options):
+            calls.append((cache, options["nogil"]))
+            if cache:
+                raise RuntimeError("cannot cache function 'f': no locator available for file")
+            return lambda function: ("compiled", function)
+
+    def function():
+        return None
+
+    assert compiled._jit(Numba, function) == ("compiled", function)
+    assert calls == [(True, True), (False, True)]

@@ -75,12 +75,11 @@ def _loop():
         if _compiled is None:
             import numba
 
-            jit = numba.njit(cache=True, nogil=True, error_model="numpy")
             # The helpers are called by their global names: the compiled ones from now on.
             for name in _HELPERS:
                 if not hasattr(globals()[name], "py_func"):
-                    globals()[name] = jit(globals()[name])
-            _compiled = jit(_points)
+                    globals()[name] = _jit(numba, globals()[name])
+            _compiled = _jit(numba, _points)
     return _compiled
 
 
@@ -694,6 +693,16 @@ def _forced_points(left, across, into, right, rhs, coefficients, condition, sing
         condition[p] = norm * _inverse_norm(band, pivots, m, b, x, z)
 
 
+def _jit(numba, function):
+    """``function`` compiled, cached on disk where numba finds a writable place (beside
+    the package, or its user-wide cache folder); without one, compiled in memory."""
+    options = {"nogil": True, "error_model": "numpy"}
+    try:
+        return numba.njit(cache=True, **options)(function)
+    except RuntimeError:  # "cannot cache function ...: no locator available"
+        return numba.njit(cache=False, **options)(function)
+
+
 def _forced_loop():
     """The compiled :func:`_forced_points` (and its helpers), once."""
     global _forced_compiled
@@ -702,8 +711,7 @@ def _forced_loop():
         if _forced_compiled is None:
             import numba
 
-            jit = numba.njit(cache=True, nogil=True, error_model="numpy")
-            _forced_compiled = jit(_forced_points)
+            _forced_compiled = _jit(numba, _forced_points)
     return _forced_compiled
 
 
