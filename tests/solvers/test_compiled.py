@@ -129,26 +129,16 @@ def test_critical_speeds_are_the_same_on_both_paths(monkeypatch):
 
 
 def _blocks(lay, speeds):
-    """The forced system's blocks as the assembled solver builds them (its _banded)."""
+    """The forced system's blocks as the assembled solver builds them."""
     from rotorbeam.field import field_solution
+    from rotorbeam.solvers.assembled import _blocks, _rhs_vector
     from rotorbeam.station import END_ROWS, dimensionless_force, station_rule
 
-    n = lay.n_fields
     basis = field_solution(lay, speeds, speeds, kind="bounded")
     rule = station_rule(lay, speeds, speeds, basis.length_scale)
-    force = dimensionless_force(
-        lay, lay.unbalance[None, :] * speeds[:, None] ** 2, basis.length_scale
-    )
-    rhs = rule.rhs(force, speeds.size)
-    ends = END_ROWS[4]
-    left = rule.left_end_rows() @ basis.start[:, 0]
-    right = rule.right_end_rows() @ basis.end[:, -1]
-    into = rule.right[:, 1:n, :, None] * basis.start[:, 1:n]
-    across = -rule.jump_times(basis.end[:, : n - 1], slice(1, n))
-    vector = np.concatenate(
-        [rhs[:, 0, ends], rhs[:, 1:n].reshape(speeds.size, -1), rhs[:, n, ends]], axis=1
-    )
-    return left, across, into, right, vector
+    force = lay.unbalance[None, :] * speeds[:, None] ** 2
+    rhs = rule.rhs(dimensionless_force(lay, force, basis.length_scale), speeds.size)
+    return (*_blocks(rule, basis.start, basis.end), _rhs_vector(rhs, END_ROWS[4]))
 
 
 def _dense(left, across, into, right):

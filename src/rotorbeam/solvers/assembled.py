@@ -61,9 +61,24 @@ DENSE_FIELDS = 10
 DENSE_CHUNK = 256
 
 
-def _end_rows(rule, start, end):
-    """Left-end rows on a_0 and right-end rows on a_{n-1}: (N, 2, 4) each."""
-    return rule.left_end_rows() @ start[:, 0], rule.right_end_rows() @ end[:, -1]
+def _blocks(rule, start, end):
+    """The system's blocks (module docstring), every solver's: the left-end rows on
+    ``a_0`` and the right-end rows on ``a_{n-1}`` (N, h, w), and each inner station's
+    rows on the field before it (``-J X_{j-1}(L)``) and after it (``R X_j(0)``),
+    (N, n - 1, w, w) each."""
+    n = start.shape[1]
+    left = rule.left_end_rows() @ start[:, 0]
+    right = rule.right_end_rows() @ end[:, -1]
+    across = -rule.jump_times(end[:, : n - 1], slice(1, n))
+    into = rule.right[:, 1:n, :, None] * start[:, 1:n]
+    return left, across, into, right
+
+
+def _rhs_vector(rhs, ends):
+    """The right-hand sides (N, n + 1, w) in the rows' order: (N, w n)."""
+    n_points, stations = rhs.shape[:2]
+    inner = rhs[:, 1 : stations - 1].reshape(n_points, -1)
+    return np.concatenate([rhs[:, 0, ends], inner, rhs[:, -1, ends]], axis=1)
 
 
 def _dense(layout, basis, rule, rhs, *, coefficients, determinant, null):
@@ -75,10 +90,8 @@ def _dense(layout, basis, rule, rhs, *, coefficients, determinant, null):
     half = width // 2
     ends = END_ROWS[width]
     size = width * n
-    left_rows, right_rows = _end_rows(rule, start, end)
-    if n > 1:
-        across = rule.jump_times(end[:, : n - 1], slice(1, n))  # on a_{j-1}, with a minus
-        into = rule.right[:, 1:n, :, None] * start[:, 1:n]  # on a_j
+    left_rows, across, into, right_rows = _blocks(rule, start, end)
+    vectors = _rhs_vector(rhs, ends)
     log_abs = np.empty(n_points) if determinant else None
     sign = np.empty(n_points, dtype=complex) if determinant else None
     condition = np.empty(n_points) if coefficients else None
@@ -87,16 +100,13 @@ def _dense(layout, basis, rule, rhs, *, coefficients, determinant, null):
         part = slice(first, min(first + DENSE_CHUNK, n_points))
         m = part.stop - part.start
         matrix = np.zeros((m, size, size), dtype=complex)
-        vector = np.zeros((m, size), dtype=complex)
+        vector = vectors[part]
         matrix[:, 0:half, 0:width] = left_rows[part]
-        vector[:, 0:half] = rhs[part, 0, ends]
         for j in range(1, n):
             rows = slice(half + width * (j - 1), half + width * j)
-            matrix[:, rows, width * (j - 1) : width * j] = -across[part, j - 1]
+            matrix[:, rows, width * (j - 1) : width * j] = across[part, j - 1]
             matrix[:, rows, width * j : width * (j + 1)] = into[part, j - 1]
-        vector[:, half : size - half] = rhs[part, 1:n].reshape(m, -1)
         matrix[:, size - half :, size - width :] = right_rows[part]
-        vector[:, size - half :] = rhs[part, n, ends]
         if determinant:
             sign[part], log_abs[part] = np.linalg.slogdet(matrix)
         if coefficients:
@@ -262,13 +272,8 @@ def _banded(layout, basis, rule, rhs, *, coefficients, determinant, null):
     n_points = rhs.shape[0]
     start, end = basis.start, basis.end
     w = start.shape[-1]
-    ends = END_ROWS[w]
-    left, right = _end_rows(rule, start, end)
-    into = rule.right[:, 1:n, :, None] * start[:, 1:n]
-    across = -rule.jump_times(end[:, : n - 1], slice(1, n))
-    vector = np.concatenate(
-        [rhs[:, 0, ends], rhs[:, 1:n].reshape(n_points, -1), rhs[:, n, ends]], axis=1
-    )
+    left, across, into, right = _blocks(rule, start, end)
+    vector = _rhs_vector(rhs, END_ROWS[w])
     coeffs, condition = compiled.compiled_forced(left, across, into, right, vector)
     return coeffs.reshape(n_points, n, w), None, None, condition
 
@@ -284,12 +289,12 @@ def _sweep(layout, basis, rule, rhs, *, coefficients, determinant, null):
 
     log_abs = np.zeros(n_points)
     phase = np.ones(n_points, dtype=complex)
-    carry = rule.left_end_rows() @ start[:, 0]  # (N, 2, 4) rows on a_0
+    carry, across, into, right = _blocks(rule, start, end)  # carry: (N, 2, 4) rows on a_0
     carry_rhs = rhs[:, 0, ends]
     # Station-major copies, so that each step of the sweep reads and writes
     # contiguous memory (the cost then stays linear in the number of stations).
-    into = np.ascontiguousarray(np.moveaxis(rule.right[:, 1:n, :, None] * start[:, 1:n], 1, 0))
-    across = np.ascontiguousarray(np.moveaxis(-rule.jump_times(end[:, : n - 1], slice(1, n)), 1, 0))
+    into = np.ascontiguousarray(np.moveaxis(into, 1, 0))
+    across = np.ascontiguousarray(np.moveaxis(across, 1, 0))
     station_rhs = np.ascontiguousarray(np.moveaxis(rhs[:, 1:n], 1, 0))
     if coefficients:
         upper = np.empty((max(n - 1, 0), n_points, w, w), dtype=complex)
@@ -326,7 +331,7 @@ def _sweep(layout, basis, rule, rhs, *, coefficients, determinant, null):
         carry = moved[:, w:, :w]
         carry_rhs = moved[:, w:, w]
 
-    final = np.concatenate([carry, rule.right_end_rows() @ end[:, n - 1]], axis=1)
+    final = np.concatenate([carry, right], axis=1)
     final_rhs = np.concatenate([carry_rhs, rhs[:, n, ends]], axis=1)
     if determinant:
         final_sign, final_log = np.linalg.slogdet(final)

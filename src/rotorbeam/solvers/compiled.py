@@ -73,14 +73,22 @@ def _loop():
     global _compiled
     with _lock:  # the point axis runs in threads (rotorbeam._parallel): compile once
         if _compiled is None:
-            import numba
-
-            # The helpers are called by their global names: the compiled ones from now on.
-            for name in _HELPERS:
-                if not hasattr(globals()[name], "py_func"):
-                    globals()[name] = _jit(numba, globals()[name])
-            _compiled = _jit(numba, _points)
+            _compiled = _jit(_compiled_helpers(), _points)
     return _compiled
+
+
+def _compiled_helpers():
+    """numba, after compiling the functions the loops call (:data:`_HELPERS`), once.
+
+    The loops call them by their global names: the compiled ones from then on. The
+    caller holds :data:`_lock`.
+    """
+    import numba
+
+    for name in _HELPERS:
+        if not hasattr(globals()[name], "py_func"):
+            globals()[name] = _jit(numba, globals()[name])
+    return numba
 
 
 def _shc(z: complex) -> complex:
@@ -704,14 +712,11 @@ def _jit(numba, function):
 
 
 def _forced_loop():
-    """The compiled :func:`_forced_points` (and its helpers), once."""
+    """The compiled :func:`_forced_points` (compiled, or read from numba's cache, once)."""
     global _forced_compiled
-    _loop()  # the helpers
     with _lock:
         if _forced_compiled is None:
-            import numba
-
-            _forced_compiled = _jit(numba, _forced_points)
+            _forced_compiled = _jit(_compiled_helpers(), _forced_points)
     return _forced_compiled
 
 
