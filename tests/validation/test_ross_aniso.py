@@ -35,12 +35,12 @@ import pytest
 
 import rotorbeam as rb
 
-from ross_bridge import ensure_ross, ross_batch_request, run_ross  # tools/, see conftest
+from ross_bridge import ross_batch_request, run_ross  # tools/, see conftest
 
 try:
-    from validation_tools import EXAMPLES, Record, mesh_row, with_cowper
+    from validation_tools import EXAMPLES, Record, mesh_row, ross_python, with_cowper
 except ImportError:  # tests/validation imported as a package
-    from .validation_tools import EXAMPLES, Record, with_cowper
+    from .validation_tools import EXAMPLES, Record, mesh_row, ross_python, with_cowper
 
 pytestmark = pytest.mark.ross
 
@@ -106,10 +106,7 @@ def record():
 
 @pytest.fixture(scope="module")
 def ross(record):
-    python, reason = ensure_ross()
-    if python is None:
-        record.skipped = f"ROSS unavailable: {reason}"
-        pytest.skip(record.skipped)
+    python = ross_python(record)
     model = rotor()
     positions = [d.x for d in model.disks]
     tasks = [

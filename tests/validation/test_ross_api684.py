@@ -61,12 +61,12 @@ import pytest
 
 import rotorbeam as rb
 
-from ross_bridge import ensure_ross, ross_batch_request, run_ross  # tools/, see conftest
+from ross_bridge import ross_batch_request, run_ross  # tools/, see conftest
 
 try:
-    from validation_tools import Record, mesh_row, paper_rotor, with_cowper
+    from validation_tools import Record, mesh_row, paper_rotor, ross_python, with_cowper
 except ImportError:  # tests/validation imported as a package
-    from .validation_tools import Record, paper_rotor, with_cowper
+    from .validation_tools import Record, mesh_row, paper_rotor, ross_python, with_cowper
 
 pytestmark = pytest.mark.ross
 
@@ -164,10 +164,7 @@ def record():
 
 @pytest.fixture(scope="module")
 def ross(record):
-    python, reason = ensure_ross()
-    if python is None:
-        record.skipped = f"ROSS unavailable: {reason}"
-        pytest.skip(record.skipped)
+    python = ross_python(record)
     model = rotor()
     runs = [(f"api684/{n}", model, n, tasks(n)) for n in MESHES]
     start = time.perf_counter()

@@ -41,12 +41,26 @@ import pytest
 
 import rotorbeam as rb
 
-from ross_bridge import ensure_ross, ross_batch_request, run_ross  # tools/, see conftest
+from ross_bridge import ross_batch_request, run_ross  # tools/, see conftest
 
 try:
-    from validation_tools import RPM, Record, friswell_model, paper_rotor, with_cowper
+    from validation_tools import (
+        RPM,
+        Record,
+        friswell_model,
+        paper_rotor,
+        ross_python,
+        with_cowper,
+    )
 except ImportError:  # tests/validation imported as a package
-    from .validation_tools import RPM, Record, friswell_model, paper_rotor, with_cowper
+    from .validation_tools import (
+        RPM,
+        Record,
+        friswell_model,
+        paper_rotor,
+        ross_python,
+        with_cowper,
+    )
 
 pytestmark = pytest.mark.ross
 
@@ -162,10 +176,7 @@ def record():
 
 @pytest.fixture(scope="module")
 def ross(record):
-    python, reason = ensure_ross()
-    if python is None:
-        record.skipped = f"ROSS unavailable: {reason}"
-        pytest.skip(record.skipped)
+    python = ross_python(record)
     rotors = models()
     runs, meta = plan(rotors)
     start = time.perf_counter()

@@ -334,3 +334,17 @@ def mesh_row(record, group, case, quantity, ours, values, floor, meshes, unit=""
         },
     )
     return row, errors, orders
+
+
+def ross_python(record) -> Path:
+    """ROSS's interpreter (its environment built on first use), or the test skipped
+    with the reason, recorded in ``record``."""
+    import pytest
+
+    from ross_bridge import ensure_ross  # tools/, see tests/conftest.py
+
+    python, reason = ensure_ross()
+    if python is None:
+        record.skipped = f"ROSS unavailable: {reason}"
+        pytest.skip(record.skipped)
+    return python
