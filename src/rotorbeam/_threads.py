@@ -11,6 +11,7 @@ threadpoolctl's controller, found once per process.
 from __future__ import annotations
 
 import functools
+import threading
 from collections.abc import Callable
 from typing import ParamSpec, TypeVar
 
@@ -19,6 +20,7 @@ __all__ = ["single_blas_thread"]
 P = ParamSpec("P")
 R = TypeVar("R")
 _controller = None
+_inside = threading.local()  # set while this thread runs a limited function
 
 
 def single_blas_thread(function: Callable[P, R]) -> Callable[P, R]:
@@ -27,6 +29,8 @@ def single_blas_thread(function: Callable[P, R]) -> Callable[P, R]:
     @functools.wraps(function)
     def wrapper(*args: P.args, **kwargs: P.kwargs) -> R:
         global _controller
+        if getattr(_inside, "active", False):
+            return function(*args, **kwargs)  # an outer call holds the limit already
         if _controller is None:
             # Load scipy's own BLAS first, so that the controller finds and limits it too.
             import scipy.linalg  # noqa: F401
@@ -34,6 +38,10 @@ def single_blas_thread(function: Callable[P, R]) -> Callable[P, R]:
 
             _controller = ThreadpoolController()
         with _controller.limit(limits=1, user_api="blas"):
-            return function(*args, **kwargs)
+            _inside.active = True
+            try:
+                return function(*args, **kwargs)
+            finally:
+                _inside.active = False
 
     return wrapper

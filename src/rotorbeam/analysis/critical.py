@@ -62,6 +62,10 @@ SEED_ELEMENT_WAVENUMBER = 1.0
 #: seconds); beyond, the check is coarser and a note says so.
 MAX_SEED_ELEMENTS = 600
 
+#: Elements per field of the coarse models that place the end of the search (the
+#: first that has ``count`` critical speeds of each direction is used).
+ROUGH_ELEMENTS = (1, 4, 16)
+
 
 @dataclass(frozen=True, repr=False)
 class CriticalSpeeds(Tabular):
@@ -159,13 +163,18 @@ def _seeds(rotor: Rotor, lay: Layout, count: int | None, max_speed: float | None
     ``rotor``'s layout (built once by the caller, shared by every model built here).
     """
     from rotorbeam.fem import fe_model, synchronous_critical_speeds
+    from rotorbeam.fem.eigen import SPARSE_SYMMETRIC_DOF
 
     tops: dict[str, float] = {}
     rough = None
     if max_speed is not None:
         tops = dict.fromkeys(DIRECTIONS, float(max_speed))
     else:
-        for elements in (4, 16):
+        # Only where the count-th critical speed lies is needed here, to within the
+        # 30 % margin below: a coarse model places it well enough (one element a field
+        # puts the paper rotor's 8th 0.8 % high). The seeds and the count come from
+        # a model refined for the whole interval.
+        for elements in ROUGH_ELEMENTS:
             rough = fe_model(
                 lay,
                 elements_per_field=elements if len(rotor.segments) < 30 else 1,
@@ -196,11 +205,11 @@ def _seeds(rotor: Rotor, lay: Layout, count: int | None, max_speed: float | None
             f"elements, too coarse for roots up to {reach:.6g} rad/s: the highest critical "
             "speeds found are less certain (ask for fewer, or give max_speed)"
         )
-    if rough is not None and np.diff(rough.x).max() <= longest:
-        model = rough  # already fine enough for the seeds
+    if rough is not None and np.diff(rough.x).max() <= longest and rough.n_dof <= SPARSE_SYMMETRIC_DOF:
+        seeds = found  # fine enough for the seeds, and solved in full (a dense eigh)
     else:
         model = fe_model(lay, elements_per_field=2, max_element_length=longest)
-    seeds = {d: synchronous_critical_speeds(model, direction=d, up_to=reach) for d in DIRECTIONS}
+        seeds = {d: synchronous_critical_speeds(model, direction=d, up_to=reach) for d in DIRECTIONS}
     for d in DIRECTIONS:
         tops[d] = gap_top(seeds[d], tops[d], count)
     return tops, seeds

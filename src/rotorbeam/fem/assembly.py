@@ -379,6 +379,11 @@ def _check_held(model: FEModel) -> None:
         warnings.simplefilter("ignore", RotorbeamWarning)
         terms = model.support_terms(0.0)
     n, d = model.n_dof, model.support_dof
+    if model.isotropic:
+        K = model.K.copy()
+        K[d, d] += terms.kd[0].real
+        _cholesky_or_raise(K)
+        return
     # The symmetric part of [[kyy, kyz], [kzy, kzz]] has the direct part Re K_d and
     # the conjugate part K_c: the doubled Hermitian stiffness.
     K = np.zeros((2 * n, 2 * n), dtype=complex)
@@ -387,8 +392,12 @@ def _check_held(model: FEModel) -> None:
     K[n + d, n + d] += terms.kd[0].real
     K[d, n + d] += terms.kc[0]
     K[n + d, d] += terms.kc[0].conj()
+    _cholesky_or_raise(K)
+
+
+def _cholesky_or_raise(K: np.ndarray) -> None:
     try:
-        np.linalg.cholesky(K if not model.isotropic else K[:n, :n].real)
+        np.linalg.cholesky(K)
     except np.linalg.LinAlgError:
         raise RotorbeamError(
             "the stiffness matrix is not positive definite: the rotor is not held by its "
