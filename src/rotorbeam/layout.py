@@ -12,6 +12,7 @@ the physics can be evaluated for all fields and all frequencies at once.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -110,9 +111,13 @@ class Layout:
         """Bending section modulus ``W_b = 2 I / d`` of each field, m^3."""
         return 2.0 * self.inertia / self.diameter
 
-    @property
+    @functools.cached_property
     def isotropic(self) -> bool:
-        """True if every support is isotropic: four unknowns per field suffice."""
+        """True if every support is isotropic: four unknowns per field suffice.
+
+        (Worked out on first use and kept: the layout does not change, and every
+        evaluation of ``Delta`` asks.)
+        """
         return all(b.isotropic for _, _, b in self.supports)
 
     @property
