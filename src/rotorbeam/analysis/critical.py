@@ -205,11 +205,17 @@ def _seeds(rotor: Rotor, lay: Layout, count: int | None, max_speed: float | None
             f"elements, too coarse for roots up to {reach:.6g} rad/s: the highest critical "
             "speeds found are less certain (ask for fewer, or give max_speed)"
         )
-    if rough is not None and np.diff(rough.x).max() <= longest and rough.n_dof <= SPARSE_SYMMETRIC_DOF:
+    if (
+        rough is not None
+        and np.diff(rough.x).max() <= longest
+        and rough.n_dof <= SPARSE_SYMMETRIC_DOF
+    ):
         seeds = found  # fine enough for the seeds, and solved in full (a dense eigh)
     else:
         model = fe_model(lay, elements_per_field=2, max_element_length=longest)
-        seeds = {d: synchronous_critical_speeds(model, direction=d, up_to=reach) for d in DIRECTIONS}
+        seeds = {
+            d: synchronous_critical_speeds(model, direction=d, up_to=reach) for d in DIRECTIONS
+        }
     for d in DIRECTIONS:
         tops[d] = gap_top(seeds[d], tops[d], count)
     return tops, seeds

@@ -364,9 +364,7 @@ def whirl_frequencies(
         per_field, elements = 1, COARSE_ELEMENTS
     else:
         per_field, elements = (4 if lay.n_fields < 12 else 2 if lay.n_fields < 30 else 1), 60
-    coarse = fe_model(
-        lay, elements_per_field=per_field, max_element_length=rotor.length / elements
-    )
+    coarse = fe_model(lay, elements_per_field=per_field, max_element_length=rotor.length / elements)
     # (Anisotropic supports: each mode once, so the count-th of each direction lies
     # below the 2 count-th mode.)
     wanted = count if lay.isotropic else 2 * count
