@@ -43,8 +43,9 @@ OVERDAMPED = 0.99
 #: quarter of the cost of a mesh twice as fine (complex eigen-solves grow as n^3).
 WHIRL_ELEMENT_WAVENUMBER = 1.0
 #: Least number of elements of the rough model that places the count-th root of an
-#: isotropic rotor (an eigen-solution grows as the cube of its size): short enough
-#: that it gives the paper rotor's seeds too, up to its top speed.
+#: rotor (an eigen-solution grows as the cube of its size; the doubled form of
+#: anisotropic supports is twice the size): short enough that it gives the paper
+#: rotor's seeds too, up to its top speed.
 COARSE_ELEMENTS = 20
 #: Newton's method stops when a step is this small (relative): quadratic convergence
 #: leaves an error of about its square, far below round-off.
@@ -357,14 +358,7 @@ def whirl_frequencies(
     # A rough finite-element model tells how high the count-th root of each
     # direction lies (to within the 30 % margin below: one element a field does);
     # a model refined for the frequencies up there gives the seeds.
-    # (The doubled form of anisotropic supports is solved dense, at twice the size,
-    # and its damped roots reach far: its rough model is finer, so that the region
-    # searched does not grow with the rough model's error.)
-    if lay.isotropic:
-        per_field, elements = 1, COARSE_ELEMENTS
-    else:
-        per_field, elements = (4 if lay.n_fields < 12 else 2 if lay.n_fields < 30 else 1), 60
-    coarse = fe_model(lay, elements_per_field=per_field, max_element_length=rotor.length / elements)
+    coarse = fe_model(lay, elements_per_field=1, max_element_length=rotor.length / COARSE_ELEMENTS)
     # (Anisotropic supports: each mode once, so the count-th of each direction lies
     # below the 2 count-th mode.)
     wanted = count if lay.isotropic else 2 * count
