@@ -42,7 +42,7 @@ OVERDAMPED = 0.99
 #: seeds within about 1 % (Newton's method and the root count do the rest), at a
 #: quarter of the cost of a mesh twice as fine (complex eigen-solves grow as n^3).
 WHIRL_ELEMENT_WAVENUMBER = 1.0
-#: Least number of elements of the rough model that places the count-th root of an
+#: Least number of elements of the rough model that places the count-th root of a
 #: rotor (an eigen-solution grows as the cube of its size; the doubled form of
 #: anisotropic supports is twice the size): short enough that it gives the paper
 #: rotor's seeds too, up to its top speed.
