@@ -89,7 +89,8 @@ class DeltaKernel:
         ``sum ln(row scales) = sum over free stations of ln alpha + row_log_ell ln l +
         row_log_constant`` (docs/theory.md section 4, :class:`rotorbeam.station.StationRule`).
     destination, source : ndarray of int
-        Where each entry of the block array goes in the flattened dense matrix.
+        Where each entry of the block array goes in the flattened dense matrix (for
+        the numpy path; empty where the compiled loop was to be used).
     """
 
     layout: Layout
@@ -139,8 +140,10 @@ def delta_kernel(lay: Layout) -> DeltaKernel:
     log_ei0 = np.log(ei0)
     per_ell = np.where(rigid, np.where(ends, 0.0, -1.0), np.where(ends, 3.0, 2.0))
     per_constant = np.where(rigid, -log_ei0, -2.0 * log_ei0)
-    # (The dense scatter only where the numpy path may factor the whole system.)
-    destination, source = _scatter(n) if n <= KERNEL_FIELDS else (np.zeros(0, int),) * 2
+    # (The dense scatter only where the numpy path will factor the whole system: the
+    # compiled loop needs none, and it is a third of the cost of this function.)
+    numpy_path = n <= KERNEL_FIELDS and not compiled.available()
+    destination, source = _scatter(n) if numpy_path else (np.zeros(0, int),) * 2
     return DeltaKernel(
         layout=lay,
         phi=phi,
@@ -368,7 +371,10 @@ def numpy_delta(
 
     size4 = 4 * n
     matrix = np.zeros((size4 * size4, n_points), dtype=complex)
-    matrix[kernel.destination] = blocks.reshape(-1, n_points)[kernel.source]
+    destination, source = kernel.destination, kernel.source
+    if destination.size == 0:  # prepared where the compiled loop ran
+        destination, source = _scatter(n)
+    matrix[destination] = blocks.reshape(-1, n_points)[source]
     matrices = matrix.reshape(size4, size4, n_points).transpose(2, 0, 1)
     log_det = np.empty(n_points)
     sign = np.empty(n_points, dtype=complex)
