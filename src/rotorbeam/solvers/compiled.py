@@ -546,32 +546,48 @@ def _factor(band, pivots, m, b):
 
     The multiplier of row ``i`` at step ``k`` is left at ``(i, k)``, the pivot row of
     step ``k`` in ``pivots[k]`` (LAPACK's ``gbtrf`` order). Returns False at a zero pivot.
+
+    The pivot is the entry of largest modulus (compared squared: no square roots).
+    Each row's last nonzero column is tracked (the system is block bidiagonal, so a
+    row holds 8 of the band's ``3 b + 1`` places until fill-in widens it): the
+    elimination runs over the pivot row's nonzeros only.
     """
+    last = np.empty(m, dtype=np.int64)
+    for i in range(m):
+        j = min(i + 2 * b, m - 1)
+        while j > max(i - b, 0) and band[i, j - i + b] == 0.0:
+            j -= 1
+        last[i] = j
     for k in range(m):
         last_row = min(k + b, m - 1)
-        last_col = min(k + 2 * b, m - 1)
         best = k
-        best_size = abs(band[k, b])
+        entry = band[k, b]
+        best_size = entry.real * entry.real + entry.imag * entry.imag
         for i in range(k + 1, last_row + 1):
-            value = abs(band[i, k - i + b])
+            entry = band[i, k - i + b]
+            value = entry.real * entry.real + entry.imag * entry.imag
             if value > best_size:
                 best, best_size = i, value
         pivots[k] = best
         if best_size == 0.0:
             return False
         if best != k:
-            for j in range(k, last_col + 1):
+            for j in range(k, max(last[k], last[best]) + 1):
                 t = band[k, j - k + b]
                 band[k, j - k + b] = band[best, j - best + b]
                 band[best, j - best + b] = t
-        pivot = band[k, b]
+            last[k], last[best] = last[best], last[k]
+        inverse = 1.0 / band[k, b]
+        end = last[k]
         for i in range(k + 1, last_row + 1):
             a = band[i, k - i + b]
             if a != 0.0:
-                factor = a / pivot
+                factor = a * inverse
                 band[i, k - i + b] = factor
-                for j in range(k + 1, last_col + 1):
+                for j in range(k + 1, end + 1):
                     band[i, j - i + b] -= factor * band[k, j - k + b]
+                if end > last[i]:
+                    last[i] = end
     return True
 
 
