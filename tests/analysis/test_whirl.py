@@ -205,6 +205,24 @@ def test_mode_shape_positions_include_station_sides(paper_rotor):
     assert set(np.round(x, 12)) <= set(np.round(shape.x, 12))
 
 
+def test_campbell_on_anisotropic_supports_never_follows_another_branch_s_mirror():
+    # The doubled Delta has every mode as a mirror pair (omega, -conj(omega)) and the
+    # diagram follows one of each: a branch that stepped onto another's mirror would
+    # show that mode twice and lose its own (it did, at 2 speeds of this grid, before
+    # the mirrors counted as neighbours). Distinct modes differ by 4 % here at the
+    # least; a branch on a mirror differs by round-off: 1e-6 separates the two.
+    rotor = rb.load_model(EXAMPLES / "journal_bearing_compressor.toml")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rb.RotorbeamWarning)  # outside the bearing tables
+        roots = campbell(rotor, np.linspace(0.0, 6000.0, 50), count=4).eigenvalue
+    mirror_gap = np.abs(roots[:, :, None] + np.conj(roots)[:, None, :])
+    same_gap = np.abs(roots[:, :, None] - roots[:, None, :])
+    branches = np.arange(roots.shape[1])
+    for gap in (mirror_gap, same_gap):
+        gap[:, branches, branches] = np.inf
+        assert np.nanmin(gap / np.abs(roots)[:, :, None]) > 1e-6
+
+
 def test_campbell_crossing_on_a_grid_speed_is_kept():
     # A grid speed that is a critical speed to round-off gives a gap |Re omega| - Omega of
     # exactly 0 there, with no sign change between neighbours: it is still a crossing.

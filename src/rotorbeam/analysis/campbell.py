@@ -221,8 +221,11 @@ def _correct(lay, solver, speeds: np.ndarray, guess: np.ndarray, alive: np.ndarr
     Returns the roots and whether each is accepted.
     """
     m, b = guess.shape
-    spacing = np.abs(guess[:, :, None] - guess[:, None, :])
-    spacing[:, np.arange(b), np.arange(b)] = np.inf
+    # On anisotropic supports every mode is a mirror pair (omega, -conj(omega)) of the
+    # doubled Delta and one of each is followed: the other branches' mirrors are roots
+    # too, which no branch may step to.
+    mirrored = not getattr(lay, "layout", lay).isotropic
+    spacing = _distances(guess, guess, mirrored)
     nearest = spacing.min(axis=2)
     max_step = np.maximum(nearest / 3, 1e-9 * np.abs(guess)).reshape(-1)
     roots, converged = _track(lay, solver, np.repeat(speeds, b), guess.reshape(-1), max_step)
@@ -234,11 +237,22 @@ def _correct(lay, solver, speeds: np.ndarray, guess: np.ndarray, alive: np.ndarr
     # no two branches reached the same root.
     moved = np.abs(roots - guess)
     near = (moved < 0.25 * nearest) | (moved < SMALL_MOVE * np.abs(guess))
-    gaps = np.abs(roots[:, :, None] - roots[:, None, :])
-    gaps[:, np.arange(b), np.arange(b)] = np.inf
+    gaps = _distances(roots, roots, mirrored)
     distinct = ~np.any(gaps <= 1e-8 * np.abs(roots)[:, :, None], axis=2)
     ok = converged & near & distinct & np.isfinite(roots)
     return roots, ok | ~alive[None, :]
+
+
+def _distances(a: np.ndarray, others: np.ndarray, mirrored: bool) -> np.ndarray:
+    """``|a[:, i] - others[:, j]|`` for every pair of branches (inf for ``i = j``), shape
+    (m, b, b); with ``mirrored`` the nearer of ``others[:, j]`` and its mirror
+    ``-conj(others[:, j])``."""
+    b = a.shape[1]
+    distance = np.abs(a[:, :, None] - others[:, None, :])
+    if mirrored:
+        distance = np.minimum(distance, np.abs(a[:, :, None] + np.conj(others)[:, None, :]))
+    distance[:, np.arange(b), np.arange(b)] = np.inf
+    return distance
 
 
 def _substeps(lay, solver, history, target, alive, notes):
