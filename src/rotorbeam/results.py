@@ -79,7 +79,9 @@ class ShaftResponse(Tabular):
     solver : str
         ``"assembled"`` or ``"chain"``.
     condition : ndarray, shape (N,)
-        Condition number of the solver's final 4x4 system at each speed.
+        1-norm condition number at each speed: of the chain's 4x4 system, of the
+        assembled sweep's final 4x4 system (the numpy path), or of the whole assembled
+        system (the compiled path, an estimate: docs/theory.md section 6).
     warnings : tuple of str
         Numerical trouble met, in plain words.
     """

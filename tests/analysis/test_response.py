@@ -17,6 +17,18 @@ from reference import simply_supported_fourier
 MATERIAL = rb.Material.from_constants(E=211e9, nu=0.3, rho=7810.0)
 
 
+@pytest.fixture(autouse=True, params=["compiled", "numpy"])
+def response_path(request, monkeypatch):
+    """Every test on both paths of the assembled response: the compiled loop
+    (rotorbeam.solvers.compiled.compiled_response) and the numpy one (the QR sweep)."""
+    if request.param == "compiled":
+        pytest.importorskip("numba", reason="the compiled response needs numba (rotorbeam[fast])")
+        monkeypatch.setenv("ROTORBEAM_COMPILED", "1")
+    else:
+        monkeypatch.setenv("ROTORBEAM_COMPILED", "0")
+    return request.param
+
+
 def point_force_disk(x: float, force_per_speed2: float) -> rb.Disk:
     """A disk of negligible mass whose unbalance is a point force ``U Omega^2``.
 
@@ -231,3 +243,31 @@ def test_speeds_beyond_the_analysed_range_are_refused_and_high_ones_give_no_nump
         warnings.simplefilter("error")
         stress = rb.shaft_stresses(paper_rotor, 9e6)
     assert np.all(np.isfinite(stress.reduced))
+
+
+def test_a_speed_within_round_off_of_an_undamped_resonance_warns(paper_rotor, response_path):
+    # The paper's rotor without damping, at relative distances 1e-8, 1e-11, 1e-13 and
+    # 1e-14 from its first critical speed (found to the last bits: Delta's root).
+    # The numpy path reports the sweep's 4x4 condition number (4.4e8, 4.4e11, 4.4e13,
+    # 4.7e14 measured) against RESONANCE_CONDITION_LIMIT = 1e13, the compiled path the
+    # whole system's (5.9e9, 5.9e12, 5.9e14, 6.3e15) against SYSTEM_CONDITION_LIMIT =
+    # 1e14: both flag the same two speeds, each past its limit by a factor 4 or more
+    # and the others below it by 17 or more. (At 1e-13 the response has about 3
+    # correct digits left: measured error 7e-4 to 6e-3 against an extended-precision
+    # solve of the same system.)
+    from rotorbeam.analysis.response import RESONANCE_CONDITION_LIMIT, SYSTEM_CONDITION_LIMIT
+
+    undamped = paper_rotor.without_damping()
+    critical = float(rb.critical_speeds(undamped, count=1).forward[0])
+    speeds = critical * (1.0 + np.array([1e-8, 1e-11, 1e-13, 1e-14]))
+    with pytest.warns(rb.RotorbeamWarning, match="2 speed\\(s\\) lie within round-off"):
+        response = rb.unbalance_response(undamped, speeds, at=[0.1])
+    limit = SYSTEM_CONDITION_LIMIT if response_path == "compiled" else RESONANCE_CONDITION_LIMIT
+    assert list(response.condition > limit) == [False, False, True, True]
+    assert response.warnings[0].startswith("unbalance response: 2 speed(s)")
+    # The amplitude grows like 1 / distance up to there, 1e3 and 1e5 times from 1e-8:
+    # to 1e-3 and 5e-2, what an error of 1e-14 relative in the critical speed (a few
+    # ulps; measured 1.3e-15) makes of distances of 1e-11 and 1e-13.
+    amplitude = response.amplitude[:, 0]
+    assert amplitude[1] / amplitude[0] == pytest.approx(1e3, rel=1e-3)
+    assert amplitude[2] / amplitude[0] == pytest.approx(1e5, rel=5e-2)

@@ -15,6 +15,7 @@ unknowns amplified by the conditioning near a root (measured worst 2.3e-13 on th
 from __future__ import annotations
 
 import sys
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -217,3 +218,183 @@ def test_compiles_in_memory_where_nothing_can_be_cached():
 
     assert compiled._jit(Numba, function) == ("compiled", function)
     assert calls == [(True, True), (False, True)]
+
+
+# ------------------------------------------------- the compiled unbalance response
+
+
+def _response_rotors() -> dict[str, tuple[rb.Rotor, np.ndarray]]:
+    """Rotors and speeds (rad/s): the paper's (damped), the same undamped at 1e-4 from
+    its first critical speed, the 35-field compressor, and the doubled state of the
+    bench's anisotropic rotor. Each with zero spin and the lowest speeds (power-series
+    fields: the interior positions then take the series at ``xi``)."""
+    from run import anisotropic_models
+
+    paper = rb.load_model(EXAMPLES / "kandouci2024.toml")
+    undamped = paper.without_damping()
+    critical = float(rb.critical_speeds(undamped, count=1).forward[0])
+    low = np.array([0.0, 1e-3, 0.5, 2.0])
+    return {
+        "paper": (paper, np.concatenate([low, [critical], np.linspace(10.0, 5000.0, 23)])),
+        "undamped, next to its first critical speed": (
+            undamped,
+            np.concatenate([low, critical * (1.0 + np.array([-1e-4, 1e-4])), [800.0]]),
+        ),
+        "compressor": (
+            rb.load_model(EXAMPLES / "compressor_6stage.toml"),
+            np.concatenate([low, np.linspace(50.0, 3000.0, 9)]),
+        ),
+        "anisotropic": (
+            anisotropic_models()["c2000_anisotropic"],
+            np.concatenate([low, np.linspace(50.0, 6000.0, 11)]),
+        ),
+    }
+
+
+def _response_on_both_paths(monkeypatch, rotor, speeds, at):
+    found = {}
+    for value in ("1", "0"):
+        monkeypatch.setenv("ROTORBEAM_COMPILED", value)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", rb.RotorbeamWarning)  # the undamped rotor's
+            found[value] = rb.unbalance_response(rotor, speeds, at=at)
+    return found["1"], found["0"]
+
+
+RESPONSE_ROTORS = [
+    "paper",
+    "undamped, next to its first critical speed",
+    "compressor",
+    "anisotropic",
+]
+
+
+@pytest.mark.parametrize("name", RESPONSE_ROTORS)
+def test_compiled_response_equals_the_numpy_path(name, monkeypatch):
+    # The compiled loop (basis, station rows, banded LU, states at the positions) against
+    # the numpy path (field_solution, station_rule, the QR sweep or, past 10 fields, the
+    # same banded LU from numpy-built blocks, and basis_states): every state, forward and
+    # backward components, at the stations, the disks and points inside the fields.
+    # Tolerance 1e-10 relative to the largest value of the quantity at that speed: two
+    # factorisations of systems of condition up to ~1e6 (the undamped rotor at 1e-4
+    # from its critical speed: 6e5) differ by eps * cond ~ 1e-10 at worst (measured
+    # 1.5e-12 on the paper's rotor, 2.7e-11 on the undamped one); a wrong entry, sign
+    # or position is O(1).
+    rotor, speeds = _response_rotors()[name]
+    lay = rb.layout(rotor)
+    inside = lay.x[:-1] + np.array([0.013, 0.5, 0.97])[:, None] * lay.length
+    at = np.concatenate([lay.x, [d.x for d in rotor.disks], inside.ravel()])
+    fast, reference = _response_on_both_paths(monkeypatch, rotor, speeds, at)
+    for quantity in ("W", "Psi", "Q", "M", "W_backward", "Psi_backward", "Q_backward"):
+        got, want = getattr(fast, quantity), getattr(reference, quantity)
+        scale = np.abs(want).max(axis=1, keepdims=True)
+        assert np.all(np.abs(got - want) <= 1e-10 * scale), quantity
+    assert np.all(fast.W[0] == 0.0)  # no spin, no unbalance force
+    if name == "anisotropic":
+        assert np.abs(fast.W_backward).max() > 1e-3 * np.abs(fast.W).max()
+
+
+def test_compiled_shaft_response_equals_the_numpy_path(monkeypatch):
+    # Along the whole shaft, both sides of every station (the shear force and moment
+    # jump there), at a speed between the first two critical speeds; tolerance as above.
+    rotor = rb.load_model(EXAMPLES / "kandouci2024.toml")
+    found = {}
+    for value in ("1", "0"):
+        monkeypatch.setenv("ROTORBEAM_COMPILED", value)
+        found[value] = rb.shaft_response(rotor, 700.0, resolution=120)
+    assert np.array_equal(found["1"].x, found["0"].x)
+    for quantity in ("W", "Psi", "Q", "M"):
+        got, want = getattr(found["1"], quantity), getattr(found["0"], quantity)
+        assert np.abs(got - want).max() <= 1e-10 * np.abs(want).max(), quantity
+
+
+def _assembled_system(lay, speeds):
+    """The forced systems as the numpy path builds them (N, m, m) and the right-hand
+    sides (N, m): isotropic or doubled."""
+    from rotorbeam.field import field_solution
+    from rotorbeam.solvers.assembled import (
+        _blocks,
+        _DoubledBasis,
+        _rhs_vector,
+        doubled_field_solution,
+    )
+    from rotorbeam.station import (
+        END_ROWS,
+        dimensionless_force,
+        doubled_station_rule,
+        station_rule,
+    )
+
+    if lay.isotropic:
+        basis = field_solution(lay, speeds, speeds, kind="bounded")
+        rule = station_rule(lay, speeds, speeds, basis.length_scale)
+        blocks = basis
+    else:
+        basis, backward = doubled_field_solution(lay, speeds, speeds)
+        rule = doubled_station_rule(
+            lay, speeds, speeds, (basis.length_scale, backward.length_scale)
+        )
+        blocks = _DoubledBasis(basis, backward)
+    force = lay.unbalance[None, :] * speeds[:, None] ** 2
+    rhs = rule.rhs(dimensionless_force(lay, force, basis.length_scale), speeds.size)
+    left, across, into, right = _blocks(rule, blocks.start, blocks.end)
+    w = left.shape[-1]
+    h, n = w // 2, lay.n_fields
+    size = w * n
+    matrix = np.zeros((speeds.size, size, size), dtype=complex)
+    matrix[:, :h, :w] = left
+    for j in range(1, n):
+        rows = slice(h + w * (j - 1), h + w * j)
+        matrix[:, rows, w * (j - 1) : w * j] = across[:, j - 1]
+        matrix[:, rows, w * j : w * (j + 1)] = into[:, j - 1]
+    matrix[:, size - h :, size - w :] = right
+    return matrix, _rhs_vector(rhs, END_ROWS[w])
+
+
+@pytest.mark.parametrize("name", ["paper", "anisotropic"])
+def test_compiled_response_condition_against_dense_algebra(name, monkeypatch):
+    # The condition number the compiled response reports is the whole system's 1-norm
+    # one (Hager-Higham's estimate): against numpy's exact np.linalg.cond(A, 1) of the
+    # dense system the numpy path builds (unit basis columns, the same rows). A lower
+    # bound (each estimate is ||A^-1 v||_1 for a unit v; 1e-8 allows the two builds'
+    # rounding, amplified by a condition up to ~1e6) and within a factor of 3
+    # (Higham 1988), at every point: zero spin, the static limit, near and between
+    # the critical speeds.
+    monkeypatch.setenv("ROTORBEAM_COMPILED", "1")
+    rotor, speeds = _response_rotors()[name]
+    lay = rb.layout(rotor)
+    fields, xi = np.zeros(1, dtype=int), np.zeros(1)
+    force = lay.unbalance[None, :] * speeds[:, None] ** 2
+    _, _, condition = compiled.compiled_response(
+        delta_kernel(lay), speeds.astype(complex), speeds, force, fields, xi
+    )
+    matrix, _ = _assembled_system(lay, speeds)
+    true = np.linalg.cond(matrix, 1)
+    assert np.all(condition <= true * (1 + 1e-8))
+    assert np.all(condition >= true / 3)
+
+
+def test_compiled_response_solves_the_dense_system(monkeypatch):
+    # The states against numpy's dense solve of the numpy path's matrices (not the QR
+    # sweep), evaluated by field.basis_states inside every field. Tolerance 1e-10
+    # relative, as above.
+    monkeypatch.setenv("ROTORBEAM_COMPILED", "1")
+    from rotorbeam.analysis.response import _locate
+    from rotorbeam.field import basis_states, field_solution, state_scale
+
+    rotor, speeds = _response_rotors()["paper"]
+    lay = rb.layout(rotor)
+    matrix, rhs = _assembled_system(lay, speeds)
+    coefficients = np.linalg.solve(matrix, rhs[..., None])[..., 0].reshape(speeds.size, -1, 4)
+    x = lay.x[:-1] + 0.37 * lay.length
+    fields, xi = _locate(lay, x, np.zeros(x.size, dtype=int))
+    basis = field_solution(lay, speeds, speeds, kind="bounded")
+    X = basis_states(basis, xi, fields)
+    want = np.einsum("npij,npj->npi", X, coefficients[:, fields])
+    want = want * state_scale(lay, basis.length_scale)[:, None, :]
+    force = lay.unbalance[None, :] * speeds[:, None] ** 2
+    got, _, _ = compiled.compiled_response(
+        delta_kernel(lay), speeds.astype(complex), speeds, force, fields, xi
+    )
+    scale = np.abs(want).max(axis=1, keepdims=True)
+    assert np.all(np.abs(got - want) <= 1e-10 * scale)

@@ -24,7 +24,8 @@ from rotorbeam.field import basis_states, state_scale
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import MAX_SPEED, POSITION_TOLERANCE, Rotor
 from rotorbeam.results import ShaftResponse
-from rotorbeam.solvers import Solution, SolverName, solve
+from rotorbeam.solvers import Solution, SolverName, compiled, solve
+from rotorbeam.solvers.kernel import delta_kernel
 
 __all__ = [
     "Direction",
@@ -39,9 +40,18 @@ Direction = Literal["forward", "backward"]
 #: Condition number of the chain's 4x4 system above which its answer has fewer
 #: than about 8 correct digits: reported to the user.
 CHAIN_CONDITION_LIMIT = 1e8
-#: Condition number beyond which a forced solve is at an undamped resonance to
-#: within round-off (the response there is bounded only by rounding).
+#: Condition number of the banded sweep's final 4x4 system (the numpy path) beyond
+#: which a forced solve is at an undamped resonance to within round-off (the response
+#: there is bounded only by rounding): measured on the paper's rotor, undamped, the
+#: response's error is then 1e-3 or more (docs/theory.md section 6).
 RESONANCE_CONDITION_LIMIT = 1e13
+#: The same trouble for the 1-norm condition number of the whole system (the compiled
+#: path, :func:`rotorbeam.solvers.compiled.compiled_response`). That number is 13 to 23
+#: times the sweep's 4x4 one near the paper rotor's first two critical speeds (70 and
+#: 1300 times on the 35-field compressor): 1e14 flags the speeds the sweep's 1e13 flagged,
+#: to within a factor 2.3 in the distance to the resonance on the paper's rotor (docs/
+#: theory.md section 6); ``eps * 1e14 = 1e-2`` bounds the error of the response there.
+SYSTEM_CONDITION_LIMIT = 1e14
 
 
 def _speeds(speeds: object, name: str = "speeds") -> np.ndarray:
@@ -188,10 +198,18 @@ def _states(solution, field, part, x, side) -> np.ndarray:
 
 
 def diagnose(
-    condition: np.ndarray, speeds: np.ndarray, solver: SolverName, what: str
+    condition: np.ndarray,
+    speeds: np.ndarray,
+    solver: SolverName,
+    what: str,
+    *,
+    limit: float = RESONANCE_CONDITION_LIMIT,
 ) -> tuple[str, ...]:
     """Plain-words warnings about a forced solution's numerics (its condition numbers
-    at the spin speeds, rad/s); also issued as RotorbeamWarning."""
+    at the spin speeds, rad/s); also issued as RotorbeamWarning. ``limit`` is the
+    assembled solver's condition number at an undamped resonance to within round-off:
+    :data:`RESONANCE_CONDITION_LIMIT` for the sweep's 4x4 number,
+    :data:`SYSTEM_CONDITION_LIMIT` for the whole system's."""
     notes = []
     if solver == "chain":
         bad = ~np.isfinite(condition) | (condition > CHAIN_CONDITION_LIMIT)
@@ -209,7 +227,7 @@ def diagnose(
                 "use the assembled solver"
             )
     else:
-        bad = condition > RESONANCE_CONDITION_LIMIT
+        bad = condition > limit
         if bad.any():
             worst = int(np.argmax(condition))
             notes.append(
@@ -222,7 +240,8 @@ def diagnose(
     return tuple(notes)
 
 
-def _forced(lay: Layout, speeds: np.ndarray, direction: str, solver: SolverName) -> Solution:
+def _whirl_sign(lay: Layout, direction: str) -> float:
+    """``omega / Omega``: +1 forward, -1 the paper's backward curve (isotropic only)."""
     sign = _direction_sign(direction)
     if sign < 0 and not lay.isotropic:
         raise RotorbeamError(
@@ -230,6 +249,11 @@ def _forced(lay: Layout, speeds: np.ndarray, direction: str, solver: SolverName)
             "the unbalance loads) is defined for isotropic supports only; with anisotropic "
             "ones the forward response already carries the backward whirl component"
         )
+    return sign
+
+
+def _forced(lay: Layout, speeds: np.ndarray, direction: str, solver: SolverName) -> Solution:
+    sign = _whirl_sign(lay, direction)
     force = lay.unbalance[None, :] * speeds[:, None] ** 2
     solution = solve(lay, sign * speeds, speeds, force, solver=solver, determinant=False)
     if not np.all(np.isfinite(solution.coefficients)):
@@ -253,7 +277,17 @@ def unbalance_response(
     """Unbalance response over an array of spin speeds.
 
     Warns (:class:`~rotorbeam.errors.RotorbeamWarning`) when no disk carries an
-    unbalance: the response is then zero everywhere.
+    unbalance: the response is then zero everywhere, and where a speed lies within
+    round-off of an undamped resonance (its condition number past the limit).
+
+    With the assembled solver and numba installed (:func:`rotorbeam.solvers.compiled.
+    available`) the response is computed by one compiled loop over the speeds
+    (:func:`rotorbeam.solvers.compiled.compiled_response`), and the condition number it
+    reports is the whole system's 1-norm condition number (estimated), warned on past
+    :data:`SYSTEM_CONDITION_LIMIT`; otherwise by the numpy path, whose condition number
+    is that of the QR sweep's final 4x4 system, warned on past
+    :data:`RESONANCE_CONDITION_LIMIT` (the two flag about the same speeds: docs/theory.md
+    section 6).
 
     Parameters
     ----------
@@ -303,10 +337,22 @@ def response_to_unbalance(
         x = np.atleast_1d(np.asarray(at, dtype=float))
         side = np.zeros(x.shape, dtype=int)
 
-    def chunk(part: slice) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        solution = _forced(lay, speeds[part], direction, solver)
-        forward = states_at(solution, x, side)
-        return forward, backward_states_at(solution, x, side), solution.condition
+    fast = _compiled_path(solver)
+    limit = SYSTEM_CONDITION_LIMIT if fast else RESONANCE_CONDITION_LIMIT
+    if fast:
+        sign = _whirl_sign(lay, direction)
+        kernel = delta_kernel(lay)
+        fields, xi = _locate(lay, x, side)
+
+        def chunk(part: slice) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            return _compiled_states(kernel, speeds[part], sign, fields, xi)
+
+    else:
+
+        def chunk(part: slice) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            solution = _forced(lay, speeds[part], direction, solver)
+            forward = states_at(solution, x, side)
+            return forward, backward_states_at(solution, x, side), solution.condition
 
     # The speeds split over the cores, in chunks small enough for the cache.
     size = CACHE_FIELD_POINTS // (lay.n_fields * (1 if lay.isotropic else 4))
@@ -315,11 +361,54 @@ def response_to_unbalance(
     backward = np.concatenate([p[1] for p in parts])
     condition = np.concatenate([p[2] for p in parts])
     return _result(
-        speeds, x, side, states, backward, direction, solver, condition, "unbalance response"
+        speeds,
+        x,
+        side,
+        states,
+        backward,
+        direction,
+        solver,
+        condition,
+        "unbalance response",
+        limit=limit,
     )
 
 
-def _result(speeds, x, side, states, backward, direction, solver, condition, what):
+def _compiled_path(solver: SolverName) -> bool:
+    """Whether a forced response takes the compiled loop: the assembled solver where
+    numba runs (:func:`rotorbeam.solvers.compiled.available`)."""
+    return solver == "assembled" and compiled.available()
+
+
+def _compiled_states(
+    kernel, speeds: np.ndarray, sign: float, fields: np.ndarray, xi: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The unbalance response at the positions (``fields``, ``xi``) by the compiled loop
+    (:func:`rotorbeam.solvers.compiled.compiled_response`): the states of ``A`` and
+    ``B`` (N, P, 4) and the whole system's 1-norm condition number (N,)."""
+    lay = kernel.layout
+    force = lay.unbalance[None, :] * speeds[:, None] ** 2
+    forward, backward, condition = compiled.compiled_response(
+        kernel, sign * speeds.astype(complex), speeds, force, fields, xi
+    )
+    singular = ~np.isfinite(condition)
+    if singular.any():
+        raise RotorbeamError(
+            f"the assembled system is exactly singular at {int(singular.sum())} speed(s), "
+            f"first {speeds[singular][0]:.9g} rad/s (an undamped resonance to the last "
+            "bit): move the speed off it"
+        )
+    bad = ~(np.all(np.isfinite(forward), axis=(1, 2)) & np.all(np.isfinite(backward), axis=(1, 2)))
+    if bad.any():
+        raise RotorbeamError(
+            f"the response at {int(bad.sum())} speed(s), first at {speeds[bad][0]:.6g} "
+            "rad/s, is not a finite number: the solution overflows there (a speed far "
+            "beyond the rotor's modes?); use lower speeds"
+        )
+    return forward, backward, condition
+
+
+def _result(speeds, x, side, states, backward, direction, solver, condition, what, *, limit):
     return ShaftResponse(
         speed=speeds,
         x=x,
@@ -335,7 +424,7 @@ def _result(speeds, x, side, states, backward, direction, solver, condition, wha
         direction=direction,
         solver=solver,
         condition=condition,
-        warnings=diagnose(condition, speeds, solver, what),
+        warnings=diagnose(condition, speeds, solver, what, limit=limit),
     )
 
 
@@ -370,10 +459,26 @@ def shaft_response(
     if speeds.size != 1:
         raise RotorbeamError("speed: give one spin speed in rad/s")
     lay = layout(rotor)
-    solution = _forced(lay, speeds, direction, solver)
     x, side = shaft_positions(lay, resolution=resolution)
-    states = states_at(solution, x, side)
-    backward = backward_states_at(solution, x, side)
+    if _compiled_path(solver):
+        fields, xi = _locate(lay, x, side)
+        sign = _whirl_sign(lay, direction)
+        states, backward, condition = _compiled_states(delta_kernel(lay), speeds, sign, fields, xi)
+        limit = SYSTEM_CONDITION_LIMIT
+    else:
+        solution = _forced(lay, speeds, direction, solver)
+        states = states_at(solution, x, side)
+        backward = backward_states_at(solution, x, side)
+        condition, limit = solution.condition, RESONANCE_CONDITION_LIMIT
     return _result(
-        speeds, x, side, states, backward, direction, solver, solution.condition, "shaft response"
+        speeds,
+        x,
+        side,
+        states,
+        backward,
+        direction,
+        solver,
+        condition,
+        "shaft response",
+        limit=limit,
     )

@@ -19,7 +19,14 @@ The pivoting is the dense LU's (partial, over the rows that can be nonzero), so
 ``Delta`` is the same to rounding; ``tests/solvers/test_compiled.py`` checks it
 against the numpy kernel and the general solver. Points where a field needs the
 power series (the static limit or a double root, :data:`rotorbeam.field.SEPARATION`)
-take it as the numpy path does (:func:`_series_end`).
+take it as the numpy path does (:func:`_series_states`).
+
+Forced solutions (:func:`compiled_response`, the unbalance response) run the same
+per-point helpers in their own loop: the bases with unit columns (as
+:func:`rotorbeam.field.field_solution` scales them), the unbalance on the shear rows,
+the banded LU's solve, Hager-Higham's estimate of the whole system's 1-norm condition
+number from the factors, and the physical states at the asked positions (the basis
+inside a field by :func:`_basis_at`), so that no array of blocks is built in numpy.
 
 numba is an optional dependency (``pip install rotorbeam[fast]``); without it, or
 with the environment variable ``ROTORBEAM_COMPILED=0``, every call takes the numpy
@@ -39,25 +46,33 @@ import numpy as np
 
 from rotorbeam.field import SEPARATION, SERIES_TERMS, SMALL_ROOT
 
-__all__ = ["available", "compiled_delta", "compiled_forced"]
+__all__ = ["available", "compiled_delta", "compiled_forced", "compiled_response"]
 
-#: The compiled loop, built (numba imported, its cache read) on first use: numba
-#: costs about half a second to import, which ``import rotorbeam`` should not pay.
-_compiled = None
-_forced_compiled = None
+#: The compiled loops by name, each built (numba imported, its cache read) on first
+#: use: numba costs about half a second to import, which ``import rotorbeam`` should
+#: not pay, and a forced solution should not compile the ``Delta`` loop.
+_compiled: dict = {}
 _lock = threading.Lock()
 #: The functions the compiled loops call (compiled with them).
 _HELPERS = (
     "_shc",
-    "_series_end",
+    "_series_states",
     "_half_arrays",
     "_half_roots",
     "_half_stations",
+    "_scratch",
+    "_prepare_point",
+    "_row_scales",
     "_field_states",
+    "_field_rows",
     "_determinant",
+    "_size2",
     "_factor",
     "_solve_factored",
     "_inverse_norm",
+    "_condition_solve",
+    "_unit_columns",
+    "_basis_at",
 )
 
 
@@ -65,16 +80,16 @@ def available() -> bool:
     """Whether the compiled kernel runs here (numba installed, not switched off)."""
     if os.environ.get("ROTORBEAM_COMPILED", "1") == "0":
         return False
-    return _compiled is not None or importlib.util.find_spec("numba") is not None
+    return bool(_compiled) or importlib.util.find_spec("numba") is not None
 
 
-def _loop():
-    """The compiled :func:`_points` (compiled, or read from numba's cache, once)."""
-    global _compiled
+def _loop(name: str = "_points"):
+    """The compiled loop ``name`` (:func:`_points`, :func:`_forced_points` or
+    :func:`_response_points`), compiled or read from numba's cache once."""
     with _lock:  # the point axis runs in threads (rotorbeam._parallel): compile once
-        if _compiled is None:
-            _compiled = _jit(_compiled_helpers(), _points)
-    return _compiled
+        if name not in _compiled:
+            _compiled[name] = _jit(_compiled_helpers(), globals()[name])
+    return _compiled[name]
 
 
 def _compiled_helpers():
@@ -99,24 +114,25 @@ def _shc(z: complex) -> complex:
     return cmath.sinh(z) / z
 
 
-def _series_end(gamma: complex, phi: float, delta: complex, out) -> None:
-    """``expm(L A)`` of a field in local variables by its power series, into ``out`` (4x4).
+def _series_states(gamma: complex, phi: float, delta: complex, xi: float, out) -> None:
+    """``expm(xi L A)`` of a field in local variables by its power series, into ``out`` (4x4).
 
-    As :func:`rotorbeam.field._series_states` at ``xi = 1``: ``(L A)^2`` is block
-    diagonal, ``[[-gamma phi, 1], [gamma, -delta]]`` on ``(W, M)`` and
-    ``[[-delta, -1], [-gamma, -gamma phi]]`` on ``(Psi, Q)``, and
-    ``expm(L A) = cosh_series(Z) + L A sinh_series(Z)``.
+    As :func:`rotorbeam.field._series_states`: ``(xi L A)^2`` is block diagonal,
+    ``xi^2 [[-gamma phi, 1], [gamma, -delta]]`` on ``(W, M)`` and
+    ``xi^2 [[-delta, -1], [-gamma, -gamma phi]]`` on ``(Psi, Q)``, and
+    ``expm(xi L A) = cosh_series(Z) + xi L A sinh_series(Z)``.
     """
     shear = gamma * phi
-    size = 2.0 * max(abs(shear), 1.0, abs(gamma), abs(delta))
+    x2 = xi * xi
+    size = 2.0 * x2 * max(abs(shear), 1.0, abs(gamma), abs(delta))
     terms, bound = 1, size / 2.0
     while bound > 1e-17 and terms < SERIES_TERMS:
         terms += 1
         bound *= size / ((2 * terms - 1) * (2 * terms))
     # blocks b = 0 (W, M), 1 (Psi, Q); series s = 0 (cosh), 1 (sinh); entries t11..t22.
     z = np.empty((2, 4), dtype=np.complex128)
-    z[0, 0], z[0, 1], z[0, 2], z[0, 3] = -shear, 1.0, gamma, -delta
-    z[1, 0], z[1, 1], z[1, 2], z[1, 3] = -delta, -1.0, -gamma, -shear
+    z[0, 0], z[0, 1], z[0, 2], z[0, 3] = -shear * x2, x2, gamma * x2, -delta * x2
+    z[1, 0], z[1, 1], z[1, 2], z[1, 3] = -delta * x2, -x2, -gamma * x2, -shear * x2
     t = np.zeros((2, 2, 4), dtype=np.complex128)
     for b in range(2):
         for series in range(2):
@@ -139,14 +155,14 @@ def _series_end(gamma: complex, phi: float, delta: complex, out) -> None:
     # cosh part: (W, M) block on indices (0, 3), (Psi, Q) block on (1, 2).
     out[0, 0], out[0, 3], out[3, 0], out[3, 3] = t[0, 0, 0], t[0, 0, 1], t[0, 0, 2], t[0, 0, 3]
     out[1, 1], out[1, 2], out[2, 1], out[2, 2] = t[1, 0, 0], t[1, 0, 1], t[1, 0, 2], t[1, 0, 3]
-    # L A times the sinh part: (W, M) -> (Psi, Q) is [[0, 1], [-gamma, 0]],
-    out[1, 0], out[1, 3] = t[0, 1, 2], t[0, 1, 3]
-    out[2, 0], out[2, 3] = -gamma * t[0, 1, 0], -gamma * t[0, 1, 1]
+    # xi L A times the sinh part: (W, M) -> (Psi, Q) is [[0, 1], [-gamma, 0]],
+    out[1, 0], out[1, 3] = xi * t[0, 1, 2], xi * t[0, 1, 3]
+    out[2, 0], out[2, 3] = -xi * gamma * t[0, 1, 0], -xi * gamma * t[0, 1, 1]
     # (Psi, Q) -> (W, M) is [[1, phi], [-delta, -1]].
-    out[0, 1] = t[1, 1, 0] + phi * t[1, 1, 2]
-    out[0, 2] = t[1, 1, 1] + phi * t[1, 1, 3]
-    out[3, 1] = -delta * t[1, 1, 0] - t[1, 1, 2]
-    out[3, 2] = -delta * t[1, 1, 1] - t[1, 1, 3]
+    out[0, 1] = xi * (t[1, 1, 0] + phi * t[1, 1, 2])
+    out[0, 2] = xi * (t[1, 1, 1] + phi * t[1, 1, 3])
+    out[3, 1] = xi * (-delta * t[1, 1, 0] - t[1, 1, 2])
+    out[3, 2] = xi * (-delta * t[1, 1, 1] - t[1, 1, 3])
 
 
 def _half_arrays(half, gamma, delta, shear, P, lam, trig, series):
@@ -216,9 +232,10 @@ def _half_stations(w, spin, ell, kd, cd, md, mass, jd_disk, jp_disk, free, ei0, 
     return log_alpha
 
 
-def _field_states(f, half, phi_f, log_basis_scale_f, log_ell, d, start, end):
+def _field_states(f, half, phi_f, log_basis_scale_f, log_ell, d, start, end, logs):
     """The bounded basis of field ``f`` at both ends in local variables, into ``start``
-    and ``end`` (4x4), and its terms of ``ln det X_f(0)``, its phase and its growth."""
+    and ``end`` (4x4), and (with ``logs``, else zeros) its terms of ``ln det X_f(0)``, its
+    phase and its growth."""
     gamma, delta, shear, P, lam, trig, series = half
     g_f = gamma[f]
     log_basis = 0.0
@@ -252,60 +269,190 @@ def _field_states(f, half, phi_f, log_basis_scale_f, log_ell, d, start, end):
             for r in range(4):
                 end[r, c0] = start[r, c0] * decay
             end[0, c0 + 1], end[1, c0 + 1], end[2, c0 + 1], end[3, c0 + 1] = v0, v1, v2, v3
-            log_basis += math.log(2.0 * abs(lk)) - lk.real
-            angle += cmath.phase(-lk) - lk.imag
+            if logs:
+                log_basis += math.log(2.0 * abs(lk)) - lk.real
+                angle += cmath.phase(-lk) - lk.imag
     if series[f]:
         # The global identity at xi = 0 and D expm(L A) D^-1 at xi = 1 (the rows are
         # scaled by D by the caller): locally D^-1 and expm(L A) D^-1; det X_f(0) = 1
         # cancels its ln det D.
-        _series_end(g_f, phi_f, delta[f], end)
+        _series_states(g_f, phi_f, delta[f], 1.0, end)
         for r in range(4):
             for c in range(4):
                 start[r, c] = 1.0 / d[c] if r == c else 0.0
                 end[r, c] = end[r, c] / d[c]
         log_basis -= log_basis_scale_f + 2.0 * log_ell
-    else:
+    elif logs:
         dP = P[f, 1] - P[f, 0]
         log_basis += math.log(abs(g_f)) + 2.0 * math.log(abs(dP))
         angle += cmath.phase(-g_f) + 2.0 * cmath.phase(dP)
     return log_basis, angle, growth
 
 
-def _points(
-    omega,
-    spin,
-    phi,
-    mass_term,
-    rotary_term,
-    polar_term,
-    inverse_length,
-    w_scale,
-    q_scale,
-    m_scale,
-    log_basis_scale,
-    terms,
-    station_mass,
-    station_jd,
-    station_jp,
-    free,
-    length_scale,
-    stiffness_scale,
-    log_basis_constant,
-    row_log_ell,
-    row_log_constant,
-    halves,
-    log_abs,
-    phase,
-    log_scale,
-):
+def _scratch(n):
+    """One point's scratch arrays, both halves, reused from point to point: the root
+    pairs (as :func:`_half_arrays` takes them), the station rows (``alpha``,
+    ``alpha kd``, ``jd``, the conjugate coupling and the support terms of one half)."""
+    roots = (
+        np.empty((2, n), dtype=np.complex128),  # gamma
+        np.empty((2, n), dtype=np.complex128),  # delta
+        np.empty((2, n), dtype=np.complex128),  # gamma phi
+        np.empty((2, n, 2), dtype=np.complex128),  # P
+        np.empty((2, n, 2), dtype=np.complex128),  # lambda
+        np.empty((2, n, 2), dtype=np.bool_),  # cosh/sinh pair
+        np.empty((2, n), dtype=np.bool_),  # power series
+    )
+    stations = (
+        np.empty((2, n + 1)),  # alpha
+        np.empty((2, n + 1), dtype=np.complex128),  # alpha kd
+        np.empty((2, n + 1), dtype=np.complex128),  # jd
+        np.zeros((2, n + 1), dtype=np.complex128),  # conjugate coupling
+        np.empty(n + 1, dtype=np.complex128),  # kd
+        np.empty(n + 1, dtype=np.complex128),  # cd
+        np.empty(n + 1, dtype=np.complex128),  # md
+    )
+    return roots, stations
+
+
+def _prepare_point(w, s, row, rotor, terms, halves, roots, stations, ell, log_ell):
+    """The root pairs, length scales and station rows of every half at one point
+    ``(omega, Omega) = (w, s)`` (support terms ``terms[:, row]``), into the scratch
+    arrays; returns the point's terms of ``ln det X(0)`` and of ``ln |Delta_SI| -
+    ln |Delta|`` that do not depend on the fields."""
+    (phi, mass_term, rotary_term, polar_term, inverse_length) = rotor[:5]
+    station_mass, station_jd, station_jp, free = rotor[9:13]
+    length_scale, stiffness_scale, log_basis_constant, row_log_ell, row_log_constant = rotor[13:]
+    gamma, delta, shear, P, lam, trig, series = roots
+    alpha, alpha_kd, jd, couple, kd, cd, md = stations
+    n = phi.shape[0]
+    log_ei0 = math.log(stiffness_scale)
+    log_basis = 0.0
+    scale = 0.0
+    for half in range(halves):
+        arrays = _half_arrays(half, gamma, delta, shear, P, lam, trig, series)
+        spin = s if half == 0 else -s
+        wavenumber = _half_roots(
+            w, spin, mass_term, rotary_term, polar_term, phi, inverse_length, arrays
+        )
+        ell[half] = length_scale / max(1.0, length_scale * wavenumber)
+        log_ell[half] = math.log(ell[half])
+        # The B half sees the supports conjugated (docs/theory.md section 8).
+        for j in range(n + 1):
+            kd[j] = terms[0, row, j] if half == 0 else terms[0, row, j].conjugate()
+            cd[j] = terms[2, row, j] if half == 0 else terms[2, row, j].conjugate()
+            md[j] = terms[4, row, j] if half == 0 else terms[4, row, j].conjugate()
+        log_alpha = _half_stations(
+            w,
+            spin,
+            ell[half],
+            kd,
+            cd,
+            md,
+            station_mass,
+            station_jd,
+            station_jp,
+            free,
+            stiffness_scale,
+            (alpha[half], alpha_kd[half], jd[half]),
+        )
+        rows = log_alpha + row_log_ell * log_ell[half] + row_log_constant
+        log_basis += log_basis_constant + 2.0 * n * log_ell[half]
+        scale -= rows + n * (2.0 * log_ei0 - 2.0 * log_ell[half])
+    if halves == 2:
+        # J[2, 4] and J[6, 0]: the conjugate support terms on the other half's W.
+        for j in range(n + 1):
+            if free[j]:
+                kc, cc, mc = terms[1, row, j], terms[3, row, j], terms[5, row, j]
+                term = kc + 1j * w * cc - w * w * mc
+                mirrored = kc.conjugate() + 1j * w * cc.conjugate() - w * w * mc.conjugate()
+                common = ell[0] * ell[1] / stiffness_scale
+                couple[0, j] = alpha[0, j] * term * ell[0] * common
+                couple[1, j] = alpha[1, j] * mirrored * ell[1] * common
+    return log_basis, scale
+
+
+def _row_scales(f, ell, w_scale, q_scale, m_scale, d):
+    """The local-to-global diagonal ``D = [L / l, 1, EI l^2 / (L^2 EI0), EI l / (L EI0)]``
+    of field ``f`` at the length scale ``l``, into ``d``."""
+    d[0] = w_scale[f] / ell
+    d[1] = 1.0
+    d[2] = q_scale[f] * ell * ell
+    d[3] = m_scale[f] * ell
+
+
+def _field_rows(band, f, n, halves, b, d, start, end, stations):
+    """The station rows on field ``f``'s coefficients, into the band: ``R X_f(0)`` at
+    station ``f`` (the left end's rows when ``f = 0``) and ``-J X_f(1)`` at station
+    ``f + 1`` (the right end's rows when ``f = n - 1``), from the field's bases in local
+    variables at both ends (``start``, ``end``: (half, 4, 4)) and row scales ``d``
+    (half, 4)."""
+    alpha, alpha_kd, jd, couple = stations[:4]
+    width = 4 * halves
+    h = width // 2
+    size = width * n
+    for half in range(halves):
+        other = 1 - half
+        column = width * f + 4 * half
+        other_column = width * f + 4 * other
+        dh = d[half]
+        st = start[half]
+        en = end[half]
+        # R X_f(0) at station f: the left end's rows (Q, M) when f = 0.
+        if f == 0:
+            top = 2 * half
+            for c in range(4):
+                w_row = dh[0] * st[0, c]
+                q_row = alpha[half, 0] * dh[2] * st[2, c] - alpha_kd[half, 0] * w_row
+                m_row = dh[3] * st[3, c] + jd[half, 0] * (dh[1] * st[1, c])
+                band[top, column + c - top + b] = q_row
+                band[top + 1, column + c - top - 1 + b] = m_row
+                if halves == 2:
+                    value = -couple[half, 0] * d[other, 0] * start[other, 0, c]
+                    band[top, other_column + c - top + b] += value
+        else:
+            top = h + width * (f - 1) + 4 * half
+            for c in range(4):
+                for r in range(4):
+                    value = dh[r] * st[r, c]
+                    if r == 2:
+                        value *= alpha[half, f]
+                    i = top + r
+                    band[i, column + c - i + b] = value
+        # -J X_f(1) at station f + 1 (the right end's rows Q, M when f = n - 1).
+        s = f + 1
+        last = f == n - 1
+        top = size - h + 2 * half if last else h + width * f + 4 * half
+        shear_row = top if last else top + 2
+        for c in range(4):
+            w_row = -dh[0] * en[0, c]
+            psi_row = -dh[1] * en[1, c]
+            q_row = -alpha[half, s] * dh[2] * en[2, c] + alpha_kd[half, s] * w_row
+            m_row = -dh[3] * en[3, c] - jd[half, s] * psi_row
+            if last:
+                band[top, column + c - top + b] = q_row
+                band[top + 1, column + c - top - 1 + b] = m_row
+            else:
+                band[top, column + c - top + b] = w_row
+                band[top + 1, column + c - top - 1 + b] = psi_row
+                band[top + 2, column + c - top - 2 + b] = q_row
+                band[top + 3, column + c - top - 3 + b] = m_row
+            if halves == 2:
+                value = -couple[half, s] * d[other, 0] * end[other, 0, c]
+                band[shear_row, other_column + c - shear_row + b] += value
+
+
+def _points(omega, spin, rotor, terms, halves, log_abs, phase, log_scale):
     """The loop over points: writes ``log_abs``, ``phase`` and ``log_scale``.
 
-    ``terms`` is (6, rows, n + 1): ``kd, kc, cd, cc, md, mc`` per point (``rows = N``)
-    or for all points (``rows = 1``). ``halves`` is 1 (isotropic: 4 unknowns a field)
-    or 2 (the doubled state of docs/theory.md section 8: the forward component ``A``
-    at ``(omega, +Omega)``, the backward one ``B`` at ``(omega, -Omega)`` with the
+    ``rotor`` is the tuple of the kernel's constants (:func:`_rotor`). ``terms`` is
+    (6, rows, n + 1): ``kd, kc, cd, cc, md, mc`` per point (``rows = N``) or for all
+    points (``rows = 1``). ``halves`` is 1 (isotropic: 4 unknowns a field) or 2 (the
+    doubled state of docs/theory.md section 8: the forward component ``A`` at
+    ``(omega, +Omega)``, the backward one ``B`` at ``(omega, -Omega)`` with the
     supports conjugated, coupled at the supports by the conjugate parts).
     """
+    phi = rotor[0]
+    w_scale, q_scale, m_scale, log_basis_scale = rotor[5:9]
     n = phi.shape[0]
     width = 4 * halves  # unknowns a field
     h = width // 2  # end rows
@@ -313,85 +460,26 @@ def _points(
     b = width + h - 1  # bandwidth
     band = np.zeros((size, 3 * b + 1), dtype=np.complex128)
     pivots = np.empty(size, dtype=np.int64)
-    gamma = np.empty((2, n), dtype=np.complex128)
-    delta = np.empty((2, n), dtype=np.complex128)
-    shear = np.empty((2, n), dtype=np.complex128)
-    P = np.empty((2, n, 2), dtype=np.complex128)
-    lam = np.empty((2, n, 2), dtype=np.complex128)
-    trig = np.empty((2, n, 2), dtype=np.bool_)
-    series = np.empty((2, n), dtype=np.bool_)
-    alpha = np.empty((2, n + 1))
-    alpha_kd = np.empty((2, n + 1), dtype=np.complex128)
-    jd = np.empty((2, n + 1), dtype=np.complex128)
-    couple = np.zeros((2, n + 1), dtype=np.complex128)
-    kd = np.empty(n + 1, dtype=np.complex128)
-    cd = np.empty(n + 1, dtype=np.complex128)
-    md = np.empty(n + 1, dtype=np.complex128)
+    roots, stations = _scratch(n)
+    gamma, delta, shear, P, lam, trig, series = roots
     start = np.empty((2, 4, 4), dtype=np.complex128)
     end = np.empty((2, 4, 4), dtype=np.complex128)
     d = np.empty((2, 4))
     ell = np.empty(2)
     log_ell = np.empty(2)
     per_point = terms.shape[1] > 1
-    log_ei0 = math.log(stiffness_scale)
     for p in range(omega.shape[0]):
-        w = omega[p]
         row = p if per_point else 0
-        total_log_basis = 0.0
+        total_log_basis, total_scale = _prepare_point(
+            omega[p], spin[p], row, rotor, terms, halves, roots, stations, ell, log_ell
+        )
         total_angle = 0.0
         total_growth = 0.0
-        total_scale = 0.0
-        for half in range(halves):
-            arrays = _half_arrays(half, gamma, delta, shear, P, lam, trig, series)
-            s = spin[p] if half == 0 else -spin[p]
-            wavenumber = _half_roots(
-                w, s, mass_term, rotary_term, polar_term, phi, inverse_length, arrays
-            )
-            ell[half] = length_scale / max(1.0, length_scale * wavenumber)
-            log_ell[half] = math.log(ell[half])
-            # The B half sees the supports conjugated (docs/theory.md section 8).
-            for j in range(n + 1):
-                kd[j] = terms[0, row, j] if half == 0 else terms[0, row, j].conjugate()
-                cd[j] = terms[2, row, j] if half == 0 else terms[2, row, j].conjugate()
-                md[j] = terms[4, row, j] if half == 0 else terms[4, row, j].conjugate()
-            log_alpha = _half_stations(
-                w,
-                s,
-                ell[half],
-                kd,
-                cd,
-                md,
-                station_mass,
-                station_jd,
-                station_jp,
-                free,
-                stiffness_scale,
-                (alpha[half], alpha_kd[half], jd[half]),
-            )
-            rows = log_alpha + row_log_ell * log_ell[half] + row_log_constant
-            total_log_basis += log_basis_constant + 2.0 * n * log_ell[half]
-            total_scale -= rows + n * (2.0 * log_ei0 - 2.0 * log_ell[half])
-        if halves == 2:
-            # J[2, 4] and J[6, 0]: the conjugate support terms on the other half's W.
-            for j in range(n + 1):
-                if free[j]:
-                    kc, cc, mc = terms[1, row, j], terms[3, row, j], terms[5, row, j]
-                    term = kc + 1j * w * cc - w * w * mc
-                    mirrored = kc.conjugate() + 1j * w * cc.conjugate() - w * w * mc.conjugate()
-                    common = ell[0] * ell[1] / stiffness_scale
-                    couple[0, j] = alpha[0, j] * term * ell[0] * common
-                    couple[1, j] = alpha[1, j] * mirrored * ell[1] * common
-
         band[:, :] = 0.0
         for f in range(n):
             for half in range(halves):
                 arrays = _half_arrays(half, gamma, delta, shear, P, lam, trig, series)
-                # Row scales D = [L / l, 1, EI l^2 / (L^2 EI0), EI l / (L EI0)].
-                l_h = ell[half]
-                d[half, 0] = w_scale[f] / l_h
-                d[half, 1] = 1.0
-                d[half, 2] = q_scale[f] * l_h * l_h
-                d[half, 3] = m_scale[f] * l_h
+                _row_scales(f, ell[half], w_scale, q_scale, m_scale, d[half])
                 log_basis, angle, growth = _field_states(
                     f,
                     arrays,
@@ -401,60 +489,12 @@ def _points(
                     d[half],
                     start[half],
                     end[half],
+                    True,
                 )
                 total_log_basis += log_basis
                 total_angle += angle
                 total_growth += growth
-            for half in range(halves):
-                other = 1 - half
-                column = width * f + 4 * half
-                other_column = width * f + 4 * other
-                dh = d[half]
-                st = start[half]
-                en = end[half]
-                # R X_f(0) at station f: the left end's rows (Q, M) when f = 0.
-                if f == 0:
-                    top = 2 * half
-                    for c in range(4):
-                        w_row = dh[0] * st[0, c]
-                        q_row = alpha[half, 0] * dh[2] * st[2, c] - alpha_kd[half, 0] * w_row
-                        m_row = dh[3] * st[3, c] + jd[half, 0] * (dh[1] * st[1, c])
-                        band[top, column + c - top + b] = q_row
-                        band[top + 1, column + c - top - 1 + b] = m_row
-                        if halves == 2:
-                            value = -couple[half, 0] * d[other, 0] * start[other, 0, c]
-                            band[top, other_column + c - top + b] += value
-                else:
-                    top = h + width * (f - 1) + 4 * half
-                    for c in range(4):
-                        for r in range(4):
-                            value = dh[r] * st[r, c]
-                            if r == 2:
-                                value *= alpha[half, f]
-                            i = top + r
-                            band[i, column + c - i + b] = value
-                # -J X_f(1) at station f + 1 (the right end's rows Q, M when f = n - 1).
-                s = f + 1
-                last = f == n - 1
-                top = size - h + 2 * half if last else h + width * f + 4 * half
-                shear_row = top if last else top + 2
-                for c in range(4):
-                    w_row = -dh[0] * en[0, c]
-                    psi_row = -dh[1] * en[1, c]
-                    q_row = -alpha[half, s] * dh[2] * en[2, c] + alpha_kd[half, s] * w_row
-                    m_row = -dh[3] * en[3, c] - jd[half, s] * psi_row
-                    if last:
-                        band[top, column + c - top + b] = q_row
-                        band[top + 1, column + c - top - 1 + b] = m_row
-                    else:
-                        band[top, column + c - top + b] = w_row
-                        band[top + 1, column + c - top - 1 + b] = psi_row
-                        band[top + 2, column + c - top - 2 + b] = q_row
-                        band[top + 3, column + c - top - 3 + b] = m_row
-                    if halves == 2:
-                        value = -couple[half, s] * d[other, 0] * end[other, 0, c]
-                        band[shear_row, other_column + c - shear_row + b] += value
-
+            _field_rows(band, f, n, halves, b, d, start, end, stations)
         log_det, sign = _determinant(band, pivots, size, b)
         log_abs[p] = log_det - total_log_basis - total_growth
         phase[p] = sign * cmath.exp(-1j * total_angle)
@@ -477,6 +517,48 @@ def _determinant(band, pivots, m, b):
     return log_det, sign
 
 
+def _rotor(kernel) -> tuple:
+    """The kernel's constants as the compiled loops take them (:func:`_prepare_point`)."""
+    lay = kernel.layout
+
+    def real(a):
+        return np.ascontiguousarray(a, dtype=float)
+
+    return (
+        real(kernel.phi),
+        real(kernel.mass_term),
+        real(kernel.rotary_term),
+        real(kernel.polar_term),
+        real(kernel.inverse_length),
+        real(kernel.w_scale),
+        real(kernel.q_scale),
+        real(kernel.m_scale),
+        real(kernel.log_basis_scale),
+        real(kernel.station_mass),
+        real(kernel.station_jd),
+        real(kernel.station_jp),
+        np.ascontiguousarray(kernel.free, dtype=bool),
+        float(lay.length_scale),
+        float(lay.stiffness_scale),
+        float(kernel.log_basis_constant),
+        float(kernel.row_log_ell),
+        float(kernel.row_log_constant),
+    )
+
+
+def _terms(kernel, spin: np.ndarray, supports) -> np.ndarray:
+    """The support terms per point or one row for all, stacked (6, rows, n + 1)."""
+    if supports is None:
+        supports = kernel.supports
+    if supports is None:
+        supports = kernel.layout.support_terms(spin)
+    names = ("kd", "kc", "cd", "cc", "md", "mc")
+    return np.ascontiguousarray(
+        np.stack(np.broadcast_arrays(*(getattr(supports, name) for name in names))),
+        dtype=complex,
+    )
+
+
 def compiled_delta(kernel, omega: np.ndarray, spin: np.ndarray, supports=None):
     """``Delta`` at a batch of points with the compiled loop (see the module docstring).
 
@@ -488,48 +570,16 @@ def compiled_delta(kernel, omega: np.ndarray, spin: np.ndarray, supports=None):
     log_abs, phase, log_scale : ndarray, shape (N,)
         As :func:`rotorbeam.solvers.kernel.kernel_delta`.
     """
-    lay = kernel.layout
-    if supports is None:
-        supports = kernel.supports
-    if supports is None:
-        supports = lay.support_terms(spin)
     n_points = omega.shape[0]
     log_abs = np.empty(n_points)
     phase = np.empty(n_points, dtype=complex)
     log_scale = np.empty(n_points)
-    # The support terms per point or one row for all, stacked (6, rows, n + 1).
-    names = ("kd", "kc", "cd", "cc", "md", "mc")
-    terms = np.ascontiguousarray(
-        np.stack(np.broadcast_arrays(*(getattr(supports, name) for name in names))),
-        dtype=complex,
-    )
-
-    def real(a):
-        return np.ascontiguousarray(a, dtype=float)
-
     _loop()(
         np.ascontiguousarray(omega, dtype=complex),
-        real(spin),
-        real(kernel.phi),
-        real(kernel.mass_term),
-        real(kernel.rotary_term),
-        real(kernel.polar_term),
-        real(kernel.inverse_length),
-        real(kernel.w_scale),
-        real(kernel.q_scale),
-        real(kernel.m_scale),
-        real(kernel.log_basis_scale),
-        terms,
-        real(kernel.station_mass),
-        real(kernel.station_jd),
-        real(kernel.station_jp),
-        np.ascontiguousarray(kernel.free, dtype=bool),
-        float(lay.length_scale),
-        float(lay.stiffness_scale),
-        float(kernel.log_basis_constant),
-        float(kernel.row_log_ell),
-        float(kernel.row_log_constant),
-        1 if lay.isotropic else 2,
+        np.ascontiguousarray(spin, dtype=float),
+        _rotor(kernel),
+        _terms(kernel, spin, supports),
+        1 if kernel.layout.isotropic else 2,
         log_abs,
         phase,
         log_scale,
@@ -551,9 +601,9 @@ def _factor(band, pivots, m, b):
         last_row = min(k + b, m - 1)
         last_col = min(k + 2 * b, m - 1)
         best = k
-        best_size = abs(band[k, b])
+        best_size = _size2(band[k, b])
         for i in range(k + 1, last_row + 1):
-            value = abs(band[i, k - i + b])
+            value = _size2(band[i, k - i + b])
             if value > best_size:
                 best, best_size = i, value
         pivots[k] = best
@@ -564,19 +614,25 @@ def _factor(band, pivots, m, b):
                 t = band[k, j - k + b]
                 band[k, j - k + b] = band[best, j - best + b]
                 band[best, j - best + b] = t
-        pivot = band[k, b]
+        inverse = 1.0 / band[k, b]
         for i in range(k + 1, last_row + 1):
             a = band[i, k - i + b]
             if a != 0.0:
-                factor = a / pivot
+                factor = a * inverse
                 band[i, k - i + b] = factor
                 for j in range(k + 1, last_col + 1):
                     band[i, j - i + b] -= factor * band[k, j - k + b]
     return True
 
 
-def _solve_factored(band, pivots, m, b, x, conjugate):
-    """``A x = rhs`` (or ``A^H x = rhs`` with ``conjugate``) in place, from :func:`_factor`."""
+def _size2(z: complex) -> float:
+    """``|z|^2`` (orders as ``|z|`` does, without its square root)."""
+    return z.real * z.real + z.imag * z.imag
+
+
+def _solve_factored(band, pivots, inverse, m, b, x, conjugate):
+    """``A x = rhs`` (or ``A^H x = rhs`` with ``conjugate``) in place, from :func:`_factor`
+    and the reciprocals of its pivots (``inverse``)."""
     if not conjugate:
         for k in range(m):
             p = pivots[k]
@@ -588,13 +644,13 @@ def _solve_factored(band, pivots, m, b, x, conjugate):
             total = x[k]
             for j in range(k + 1, min(k + 2 * b, m - 1) + 1):
                 total -= band[k, j - k + b] * x[j]
-            x[k] = total / band[k, b]
+            x[k] = total * inverse[k]
     else:
         for k in range(m):
             total = x[k]
             for j in range(max(0, k - 2 * b), k):
                 total -= band[j, k - j + b].conjugate() * x[j]
-            x[k] = total / band[k, b].conjugate()
+            x[k] = total * inverse[k].conjugate()
         for k in range(m - 1, -1, -1):
             total = x[k]
             for i in range(k + 1, min(k + b, m - 1) + 1):
@@ -605,13 +661,13 @@ def _solve_factored(band, pivots, m, b, x, conjugate):
                 x[k], x[p] = x[p], x[k]
 
 
-def _inverse_norm(band, pivots, m, b, x, z):
+def _inverse_norm(band, pivots, inverse, m, b, x, z):
     """An estimate of ``||A^-1||_1`` from the factors (Hager's method with Higham's
     refinements, as LAPACK's ``zlacn2``): a lower bound, in practice within a factor
     of 3 and usually exact, from about five solves."""
     for i in range(m):
         x[i] = 1.0 / m
-    _solve_factored(band, pivots, m, b, x, False)
+    _solve_factored(band, pivots, inverse, m, b, x, False)
     estimate = 0.0
     for i in range(m):
         estimate += abs(x[i])
@@ -621,19 +677,19 @@ def _inverse_norm(band, pivots, m, b, x, z):
     for _ in range(5):
         for i in range(m):
             size = abs(x[i])
-            z[i] = x[i] / size if size > 0.0 else 1.0
-        _solve_factored(band, pivots, m, b, z, True)
+            z[i] = x[i] * (1.0 / size) if size > 0.0 else 1.0
+        _solve_factored(band, pivots, inverse, m, b, z, True)
         previous_j = j
         j = 0
         for i in range(1, m):
-            if abs(z[i]) > abs(z[j]):
+            if _size2(z[i]) > _size2(z[j]):
                 j = i
-        if _ > 0 and abs(z[j]) <= abs(z[previous_j]):
+        if _ > 0 and _size2(z[j]) <= _size2(z[previous_j]):
             break
         for i in range(m):
             x[i] = 0.0
         x[j] = 1.0
-        _solve_factored(band, pivots, m, b, x, False)
+        _solve_factored(band, pivots, inverse, m, b, x, False)
         previous = estimate
         estimate = 0.0
         for i in range(m):
@@ -644,11 +700,33 @@ def _inverse_norm(band, pivots, m, b, x, z):
     # Higham's alternative vector, against the estimator's worst cases.
     for i in range(m):
         x[i] = (1.0 if i % 2 == 0 else -1.0) * (1.0 + i / (m - 1))
-    _solve_factored(band, pivots, m, b, x, False)
+    _solve_factored(band, pivots, inverse, m, b, x, False)
     alternative = 0.0
     for i in range(m):
         alternative += abs(x[i])
     return max(estimate, 2.0 * alternative / (3.0 * m))
+
+
+def _condition_solve(band, pivots, m, b, x, y, z, inverse, column_sum):
+    """Factor the band in place, solve for ``x`` (the right-hand side, overwritten) and
+    return the 1-norm condition estimate ``||A||_1 * est(||A^-1||_1)``; ``inf`` (and
+    ``x`` left as it was) where a pivot is exactly zero. ``y``, ``z``, ``inverse``,
+    ``column_sum``: scratch of length ``m``."""
+    # ||A||_1: the largest column sum, before the factors overwrite the band.
+    for c in range(m):
+        column_sum[c] = 0.0
+    for i in range(m):
+        for c in range(max(0, i - b), min(m, i + b + 1)):
+            column_sum[c] += abs(band[i, c - i + b])
+    norm = 0.0
+    for c in range(m):
+        norm = max(norm, column_sum[c])
+    if not _factor(band, pivots, m, b):
+        return np.inf
+    for k in range(m):
+        inverse[k] = 1.0 / band[k, b]
+    _solve_factored(band, pivots, inverse, m, b, x, False)
+    return norm * _inverse_norm(band, pivots, inverse, m, b, y, z)
 
 
 def _forced_points(left, across, into, right, rhs, coefficients, condition, singular):
@@ -664,7 +742,9 @@ def _forced_points(left, across, into, right, rhs, coefficients, condition, sing
     pivots = np.empty(m, dtype=np.int64)
     column_sum = np.empty(m)
     x = np.empty(m, dtype=np.complex128)
+    y = np.empty(m, dtype=np.complex128)
     z = np.empty(m, dtype=np.complex128)
+    inverse = np.empty(m, dtype=np.complex128)
     for p in range(n_points):
         band[:, :] = 0.0
         for r in range(h):
@@ -679,26 +759,155 @@ def _forced_points(left, across, into, right, rhs, coefficients, condition, sing
                 for c in range(w):
                     band[i, w * (j - 1) + c - i + b] = across[p, j - 1, r, c]
                     band[i, w * j + c - i + b] = into[p, j - 1, r, c]
-        # ||A||_1: the largest column sum, before the factors overwrite the band.
-        for c in range(m):
-            column_sum[c] = 0.0
-        for i in range(m):
-            for c in range(max(0, i - b), min(m, i + b + 1)):
-                column_sum[c] += abs(band[i, c - i + b])
-        norm = 0.0
-        for c in range(m):
-            norm = max(norm, column_sum[c])
-        if not _factor(band, pivots, m, b):
-            singular[p] = True
-            condition[p] = np.inf
-            continue
-        singular[p] = False
         for i in range(m):
             x[i] = rhs[p, i]
-        _solve_factored(band, pivots, m, b, x, False)
-        for i in range(m):
-            coefficients[p, i] = x[i]
-        condition[p] = norm * _inverse_norm(band, pivots, m, b, x, z)
+        condition[p] = _condition_solve(band, pivots, m, b, x, y, z, inverse, column_sum)
+        singular[p] = not math.isfinite(condition[p])
+        if not singular[p]:
+            for i in range(m):
+                coefficients[p, i] = x[i]
+
+
+def _unit_columns(f, half, d, start, end, scale):
+    """Scale field ``f``'s basis columns (local, at both ends) to unit size in global
+    variables (row scales ``d``) where their form peaks, as
+    :func:`rotorbeam.field.field_solution` does: at ``xi = 1`` for the bounded
+    ``exp(lambda (xi - 1))`` columns, else at ``xi = 0``; the factors into ``scale``."""
+    trig = half[5]
+    for c in range(4):
+        at_end = (c == 1 and not trig[f, 0]) or (c == 3 and not trig[f, 1])
+        total = 0.0
+        for r in range(4):
+            value = d[r] * (end[r, c] if at_end else start[r, c])
+            total += value.real * value.real + value.imag * value.imag
+        size = math.sqrt(total)
+        factor = 1.0 / size if size > 0.0 else 1.0
+        scale[c] = factor
+        for r in range(4):
+            start[r, c] *= factor
+            end[r, c] *= factor
+
+
+def _basis_at(f, half, phi_f, xi, d, out):
+    """The bounded basis of field ``f`` at ``0 < xi < 1`` in local variables (the forms of
+    :func:`_field_states`, unscaled), into ``out`` (4x4); as
+    :func:`rotorbeam.field.basis_states` before its column scale."""
+    gamma, delta, shear, P, lam, trig, series = half
+    g_f = gamma[f]
+    if series[f]:
+        # expm(xi L A) D^-1: the global identity at xi = 0 carried to xi.
+        _series_states(g_f, phi_f, delta[f], xi, out)
+        for r in range(4):
+            for c in range(4):
+                out[r, c] = out[r, c] / d[c]
+        return
+    for k in range(2):
+        lk = lam[f, k]
+        gk = P[f, k] + shear[f]
+        c0 = 2 * k
+        if trig[f, k]:
+            # "c" has W = cosh(lambda xi), "s" has W = lambda sinh(lambda xi).
+            ch = cmath.cosh(lk * xi)
+            sc = xi * _shc(lk * xi)
+            out[0, c0], out[1, c0], out[2, c0], out[3, c0] = ch, gk * sc, -g_f * sc, gk * ch
+            out[0, c0 + 1], out[1, c0 + 1] = P[f, k] * sc, gk * ch
+            out[2, c0 + 1], out[3, c0 + 1] = -g_f * ch, gk * P[f, k] * sc
+        else:
+            # exp(-lambda xi) v(-lambda) and exp(lambda (xi - 1)) v(lambda).
+            minus = cmath.exp(-lk * xi)
+            plus = cmath.exp(lk * (xi - 1.0))
+            v0, v1, v2, v3 = lk, gk, -g_f, lk * gk
+            out[0, c0], out[1, c0] = -v0 * minus, v1 * minus
+            out[2, c0], out[3, c0] = v2 * minus, -v3 * minus
+            out[0, c0 + 1], out[1, c0 + 1] = v0 * plus, v1 * plus
+            out[2, c0 + 1], out[3, c0 + 1] = v2 * plus, v3 * plus
+
+
+def _response_points(omega, spin, force, fields, xi, rotor, terms, halves, states, condition):
+    """The forced loop: per point the system of :func:`_points` with unit basis columns
+    and the unbalance on the shear rows, solved by the banded LU with its condition
+    estimate (``condition``), and the physical states ``[W, Psi, Q, M]`` of every half at
+    the positions (``fields``, ``xi``) into ``states`` (N, positions, halves, 4)."""
+    phi = rotor[0]
+    w_scale, q_scale, m_scale, log_basis_scale = rotor[5:9]
+    ei0 = rotor[14]
+    n = phi.shape[0]
+    width = 4 * halves
+    h = width // 2
+    size = width * n
+    b = width + h - 1
+    band = np.zeros((size, 3 * b + 1), dtype=np.complex128)
+    pivots = np.empty(size, dtype=np.int64)
+    column_sum = np.empty(size)
+    x = np.empty(size, dtype=np.complex128)
+    y = np.empty(size, dtype=np.complex128)
+    z = np.empty(size, dtype=np.complex128)
+    inverse = np.empty(size, dtype=np.complex128)
+    roots, stations = _scratch(n)
+    gamma, delta, shear, P, lam, trig, series = roots
+    alpha = stations[0]
+    start = np.empty((n, 2, 4, 4), dtype=np.complex128)
+    end = np.empty((n, 2, 4, 4), dtype=np.complex128)
+    d = np.empty((n, 2, 4))
+    scale = np.empty((n, 2, 4))
+    basis = np.empty((4, 4), dtype=np.complex128)
+    ell = np.empty(2)
+    log_ell = np.empty(2)
+    per_point = terms.shape[1] > 1
+    for p in range(omega.shape[0]):
+        row = p if per_point else 0
+        _prepare_point(omega[p], spin[p], row, rotor, terms, halves, roots, stations, ell, log_ell)
+        band[:, :] = 0.0
+        for f in range(n):
+            for half in range(halves):
+                arrays = _half_arrays(half, gamma, delta, shear, P, lam, trig, series)
+                _row_scales(f, ell[half], w_scale, q_scale, m_scale, d[f, half])
+                _field_states(
+                    f,
+                    arrays,
+                    phi[f],
+                    log_basis_scale[f],
+                    log_ell[half],
+                    d[f, half],
+                    start[f, half],
+                    end[f, half],
+                    False,
+                )
+                _unit_columns(f, arrays, d[f, half], start[f, half], end[f, half], scale[f, half])
+            _field_rows(band, f, n, halves, b, d[f], start[f], end[f], stations)
+        # The unbalance on the A half's shear rows: -alpha F l^2 / EI0 (station.py).
+        for i in range(size):
+            x[i] = 0.0
+        for j in range(n + 1):
+            if force[p, j] != 0.0:
+                i = 0 if j == 0 else (size - h if j == n else h + width * (j - 1) + 2)
+                x[i] = -alpha[0, j] * force[p, j] * (ell[0] * ell[0] / ei0)
+        condition[p] = _condition_solve(band, pivots, size, b, x, y, z, inverse, column_sum)
+        if not math.isfinite(condition[p]):
+            states[p] = np.nan
+            continue
+        for k in range(fields.shape[0]):
+            f = fields[k]
+            # Local variables to physical ones: [L, 1, EI / L^2, EI / L].
+            physical = (w_scale[f], 1.0, q_scale[f] * ei0, m_scale[f] * ei0)
+            for half in range(halves):
+                if xi[k] == 0.0:
+                    X = start[f, half]
+                elif xi[k] == 1.0:
+                    X = end[f, half]
+                else:
+                    arrays = _half_arrays(half, gamma, delta, shear, P, lam, trig, series)
+                    _basis_at(f, arrays, phi[f], xi[k], d[f, half], basis)
+                    for c in range(4):
+                        for r in range(4):
+                            basis[r, c] *= scale[f, half, c]
+                    X = basis
+                first = width * f + 4 * half
+                for r in range(4):
+                    total = 0.0j
+                    for c in range(4):
+                        total += X[r, c] * x[first + c]
+                    states[p, k, half, r] = physical[r] * total
 
 
 def _jit(numba, function):
@@ -709,15 +918,6 @@ def _jit(numba, function):
         return numba.njit(cache=True, **options)(function)
     except RuntimeError:  # "cannot cache function ...: no locator available"
         return numba.njit(cache=False, **options)(function)
-
-
-def _forced_loop():
-    """The compiled :func:`_forced_points` (compiled, or read from numba's cache, once)."""
-    global _forced_compiled
-    with _lock:
-        if _forced_compiled is None:
-            _forced_compiled = _jit(_compiled_helpers(), _forced_points)
-    return _forced_compiled
 
 
 def compiled_forced(
@@ -752,6 +952,73 @@ def compiled_forced(
         return np.ascontiguousarray(a, dtype=complex)
 
     arrays = (cast(left), cast(across), cast(into), cast(right), cast(rhs))
-    _forced_loop()(*arrays, coefficients, condition, singular)
+    _loop("_forced_points")(*arrays, coefficients, condition, singular)
     coefficients[singular] = np.nan
     return coefficients, condition
+
+
+def compiled_response(
+    kernel,
+    omega: np.ndarray,
+    spin: np.ndarray,
+    force: np.ndarray,
+    fields: np.ndarray,
+    xi: np.ndarray,
+    supports=None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A forced solution and its states at positions, in one compiled loop over the points.
+
+    Per point, the system of the assembled solver (:mod:`rotorbeam.solvers.assembled`:
+    the bounded bases with unit columns, the station rows, the forces on the shear
+    rows) is built in the loop from the root pairs (the helpers of :func:`compiled_delta`),
+    solved by the banded LU with partial pivoting, its 1-norm condition estimated, and
+    the states evaluated at the positions; anisotropic supports take the doubled state.
+
+    Parameters
+    ----------
+    kernel : DeltaKernel
+        The rotor's constants (:func:`rotorbeam.solvers.kernel.delta_kernel`).
+    omega : ndarray of complex, shape (N,)
+        Whirl frequencies, rad/s (``+Omega`` for the unbalance response).
+    spin : ndarray, shape (N,)
+        Spin speeds, rad/s.
+    force : ndarray of complex, shape (N, n + 1)
+        The force at each station, N (it drives the forward component ``A``).
+    fields : ndarray of int, shape (P,)
+        The field of each position (numbered from 0).
+    xi : ndarray, shape (P,)
+        Its local coordinate ``x / L`` in ``[0, 1]``; 0 and 1 are the field's ends.
+    supports : SupportTerms, optional
+        As in :func:`compiled_delta`.
+
+    Returns
+    -------
+    forward, backward : ndarray of complex, shape (N, P, 4)
+        The physical states ``[W, Psi, Q, M]`` (m, rad, N, N m) of the forward component
+        ``A`` and of the backward one ``B`` (zero for isotropic supports) at the
+        positions; NaN at points whose system is exactly singular.
+    condition : ndarray, shape (N,)
+        The 1-norm condition number of each point's whole system (Hager-Higham's
+        estimate from the factors: a lower bound, in practice within a factor of 3);
+        ``inf`` where it is exactly singular.
+    """
+    halves = 1 if kernel.layout.isotropic else 2
+    n_points = omega.shape[0]
+    fields = np.ascontiguousarray(fields, dtype=np.int64)
+    states = np.zeros((n_points, fields.size, halves, 4), dtype=complex)
+    condition = np.empty(n_points)
+    _loop("_response_points")(
+        np.ascontiguousarray(omega, dtype=complex),
+        np.ascontiguousarray(spin, dtype=float),
+        np.ascontiguousarray(force, dtype=complex),
+        fields,
+        np.ascontiguousarray(xi, dtype=float),
+        _rotor(kernel),
+        _terms(kernel, spin, supports),
+        halves,
+        states,
+        condition,
+    )
+    forward = states[:, :, 0]
+    backward = states[:, :, 1] if halves == 2 else np.zeros_like(forward)
+    return forward, backward, condition
