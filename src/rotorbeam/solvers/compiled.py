@@ -55,7 +55,7 @@ _compiled: dict = {}
 _lock = threading.Lock()
 #: The functions the compiled loops call (compiled with them).
 _HELPERS = (
-    "_shc",
+    "_cosh_shc",
     "_series_states",
     "_half_arrays",
     "_half_roots",
@@ -67,6 +67,7 @@ _HELPERS = (
     "_field_rows",
     "_determinant",
     "_size2",
+    "_last_column",
     "_factor",
     "_solve_factored",
     "_inverse_norm",
@@ -106,12 +107,17 @@ def _compiled_helpers():
     return numba
 
 
-def _shc(z: complex) -> complex:
-    """``sinh(z) / z``, accurate near 0 (as :func:`rotorbeam.field._shc`)."""
+def _cosh_shc(z: complex) -> tuple[complex, complex]:
+    """``cosh(z)`` and ``sinh(z) / z``, the latter accurate near 0 (as
+    :func:`rotorbeam.field._shc`), from one ``cosh``, ``sinh``, ``cos`` and ``sin`` of
+    the real and imaginary parts (``cmath.cosh`` and ``cmath.sinh`` take four each)."""
+    ch, sh = math.cosh(z.real), math.sinh(z.real)
+    c, s = math.cos(z.imag), math.sin(z.imag)
+    cosh = complex(ch * c, sh * s)
     if abs(z) < 0.1:
         z2 = z * z
-        return 1.0 + z2 / 6.0 * (1.0 + z2 / 20.0 * (1.0 + z2 / 42.0 * (1.0 + z2 / 72.0)))
-    return cmath.sinh(z) / z
+        return cosh, 1.0 + z2 / 6.0 * (1.0 + z2 / 20.0 * (1.0 + z2 / 42.0 * (1.0 + z2 / 72.0)))
+    return cosh, complex(sh * c, ch * s) / z
 
 
 def _series_states(gamma: complex, phi: float, delta: complex, xi: float, out) -> None:
@@ -249,8 +255,7 @@ def _field_states(f, half, phi_f, log_basis_scale_f, log_ell, d, start, end, log
         if series[f]:
             continue
         if trig[f, k]:
-            ch = cmath.cosh(lk)
-            sc = _shc(lk)
+            ch, sc = _cosh_shc(lk)
             start[0, c0], start[1, c0], start[2, c0], start[3, c0] = 1.0, 0.0, 0.0, gk
             start[0, c0 + 1], start[1, c0 + 1] = 0.0, gk
             start[2, c0 + 1], start[3, c0 + 1] = -g_f, 0.0
@@ -495,15 +500,15 @@ def _points(omega, spin, rotor, terms, halves, log_abs, phase, log_scale):
                 total_angle += angle
                 total_growth += growth
             _field_rows(band, f, n, halves, b, d, start, end, stations)
-        log_det, sign = _determinant(band, pivots, size, b)
+        log_det, sign = _determinant(band, pivots, size, b, width)
         log_abs[p] = log_det - total_log_basis - total_growth
         phase[p] = sign * cmath.exp(-1j * total_angle)
         log_scale[p] = total_growth + total_scale
 
 
-def _determinant(band, pivots, m, b):
+def _determinant(band, pivots, m, b, w):
     """``ln |det|`` and ``det / |det|`` of a band matrix, from :func:`_factor` (in place)."""
-    if not _factor(band, pivots, m, b):
+    if not _factor(band, pivots, m, b, w):
         return -math.inf, 0.0j
     log_det = 0.0
     sign = 1.0 + 0.0j
@@ -590,16 +595,19 @@ def compiled_delta(kernel, omega: np.ndarray, spin: np.ndarray, supports=None):
 # ----------------------------------------------------------------- forced solutions
 
 
-def _factor(band, pivots, m, b):
+def _factor(band, pivots, m, b, w):
     """Banded LU with partial pivoting in place (``band[i, j - i + b]`` holds entry
     ``(i, j)``, lower and upper bandwidth ``b``; the upper factor reaches ``2 b``).
 
     The multiplier of row ``i`` at step ``k`` is left at ``(i, k)``, the pivot row of
     step ``k`` in ``pivots[k]`` (LAPACK's ``gbtrf`` order). Returns False at a zero pivot.
+    The rows that reach field ``f``'s ``w`` columns are those of its two stations,
+    which reach no further than field ``f + 1``'s, and so do their combinations: the
+    updates stop there (:func:`_last_column`), short of ``k + 2 b``.
     """
     for k in range(m):
         last_row = min(k + b, m - 1)
-        last_col = min(k + 2 * b, m - 1)
+        last_col = _last_column(k, m, w)
         best = k
         best_size = _size2(band[k, b])
         for i in range(k + 1, last_row + 1):
@@ -625,12 +633,18 @@ def _factor(band, pivots, m, b):
     return True
 
 
+def _last_column(k, m, w):
+    """The last column a row of the factors can reach from column ``k`` on: the end of
+    the next field's ``w`` columns (:func:`_factor`)."""
+    return min(w * (k // w) + 2 * w - 1, m - 1)
+
+
 def _size2(z: complex) -> float:
     """``|z|^2`` (orders as ``|z|`` does, without its square root)."""
     return z.real * z.real + z.imag * z.imag
 
 
-def _solve_factored(band, pivots, inverse, m, b, x, conjugate):
+def _solve_factored(band, pivots, inverse, m, b, w, x, conjugate):
     """``A x = rhs`` (or ``A^H x = rhs`` with ``conjugate``) in place, from :func:`_factor`
     and the reciprocals of its pivots (``inverse``)."""
     if not conjugate:
@@ -642,13 +656,14 @@ def _solve_factored(band, pivots, inverse, m, b, x, conjugate):
                 x[i] -= band[i, k - i + b] * x[k]
         for k in range(m - 1, -1, -1):
             total = x[k]
-            for j in range(k + 1, min(k + 2 * b, m - 1) + 1):
+            for j in range(k + 1, _last_column(k, m, w) + 1):
                 total -= band[k, j - k + b] * x[j]
             x[k] = total * inverse[k]
     else:
         for k in range(m):
             total = x[k]
-            for j in range(max(0, k - 2 * b), k):
+            # The rows of U that reach column k: from the previous field's on.
+            for j in range(max(0, w * (k // w) - w), k):
                 total -= band[j, k - j + b].conjugate() * x[j]
             x[k] = total * inverse[k].conjugate()
         for k in range(m - 1, -1, -1):
@@ -661,13 +676,13 @@ def _solve_factored(band, pivots, inverse, m, b, x, conjugate):
                 x[k], x[p] = x[p], x[k]
 
 
-def _inverse_norm(band, pivots, inverse, m, b, x, z):
+def _inverse_norm(band, pivots, inverse, m, b, w, x, z):
     """An estimate of ``||A^-1||_1`` from the factors (Hager's method with Higham's
     refinements, as LAPACK's ``zlacn2``): a lower bound, in practice within a factor
     of 3 and usually exact, from about five solves."""
     for i in range(m):
         x[i] = 1.0 / m
-    _solve_factored(band, pivots, inverse, m, b, x, False)
+    _solve_factored(band, pivots, inverse, m, b, w, x, False)
     estimate = 0.0
     for i in range(m):
         estimate += abs(x[i])
@@ -678,7 +693,7 @@ def _inverse_norm(band, pivots, inverse, m, b, x, z):
         for i in range(m):
             size = abs(x[i])
             z[i] = x[i] * (1.0 / size) if size > 0.0 else 1.0
-        _solve_factored(band, pivots, inverse, m, b, z, True)
+        _solve_factored(band, pivots, inverse, m, b, w, z, True)
         previous_j = j
         j = 0
         for i in range(1, m):
@@ -689,7 +704,7 @@ def _inverse_norm(band, pivots, inverse, m, b, x, z):
         for i in range(m):
             x[i] = 0.0
         x[j] = 1.0
-        _solve_factored(band, pivots, inverse, m, b, x, False)
+        _solve_factored(band, pivots, inverse, m, b, w, x, False)
         previous = estimate
         estimate = 0.0
         for i in range(m):
@@ -700,14 +715,14 @@ def _inverse_norm(band, pivots, inverse, m, b, x, z):
     # Higham's alternative vector, against the estimator's worst cases.
     for i in range(m):
         x[i] = (1.0 if i % 2 == 0 else -1.0) * (1.0 + i / (m - 1))
-    _solve_factored(band, pivots, inverse, m, b, x, False)
+    _solve_factored(band, pivots, inverse, m, b, w, x, False)
     alternative = 0.0
     for i in range(m):
         alternative += abs(x[i])
     return max(estimate, 2.0 * alternative / (3.0 * m))
 
 
-def _condition_solve(band, pivots, m, b, x, y, z, inverse, column_sum):
+def _condition_solve(band, pivots, m, b, w, x, y, z, inverse, column_sum):
     """Factor the band in place, solve for ``x`` (the right-hand side, overwritten) and
     return the 1-norm condition estimate ``||A||_1 * est(||A^-1||_1)``; ``inf`` (and
     ``x`` left as it was) where a pivot is exactly zero. ``y``, ``z``, ``inverse``,
@@ -721,12 +736,12 @@ def _condition_solve(band, pivots, m, b, x, y, z, inverse, column_sum):
     norm = 0.0
     for c in range(m):
         norm = max(norm, column_sum[c])
-    if not _factor(band, pivots, m, b):
+    if not _factor(band, pivots, m, b, w):
         return np.inf
     for k in range(m):
         inverse[k] = 1.0 / band[k, b]
-    _solve_factored(band, pivots, inverse, m, b, x, False)
-    return norm * _inverse_norm(band, pivots, inverse, m, b, y, z)
+    _solve_factored(band, pivots, inverse, m, b, w, x, False)
+    return norm * _inverse_norm(band, pivots, inverse, m, b, w, y, z)
 
 
 def _forced_points(left, across, into, right, rhs, coefficients, condition, singular):
@@ -761,7 +776,7 @@ def _forced_points(left, across, into, right, rhs, coefficients, condition, sing
                     band[i, w * j + c - i + b] = into[p, j - 1, r, c]
         for i in range(m):
             x[i] = rhs[p, i]
-        condition[p] = _condition_solve(band, pivots, m, b, x, y, z, inverse, column_sum)
+        condition[p] = _condition_solve(band, pivots, m, b, w, x, y, z, inverse, column_sum)
         singular[p] = not math.isfinite(condition[p])
         if not singular[p]:
             for i in range(m):
@@ -807,8 +822,8 @@ def _basis_at(f, half, phi_f, xi, d, out):
         c0 = 2 * k
         if trig[f, k]:
             # "c" has W = cosh(lambda xi), "s" has W = lambda sinh(lambda xi).
-            ch = cmath.cosh(lk * xi)
-            sc = xi * _shc(lk * xi)
+            ch, sc = _cosh_shc(lk * xi)
+            sc *= xi
             out[0, c0], out[1, c0], out[2, c0], out[3, c0] = ch, gk * sc, -g_f * sc, gk * ch
             out[0, c0 + 1], out[1, c0 + 1] = P[f, k] * sc, gk * ch
             out[2, c0 + 1], out[3, c0 + 1] = -g_f * ch, gk * P[f, k] * sc
@@ -882,7 +897,7 @@ def _response_points(omega, spin, force, fields, xi, rotor, terms, halves, state
             if force[p, j] != 0.0:
                 i = 0 if j == 0 else (size - h if j == n else h + width * (j - 1) + 2)
                 x[i] = -alpha[0, j] * force[p, j] * (ell[0] * ell[0] / ei0)
-        condition[p] = _condition_solve(band, pivots, size, b, x, y, z, inverse, column_sum)
+        condition[p] = _condition_solve(band, pivots, size, b, width, x, y, z, inverse, column_sum)
         if not math.isfinite(condition[p]):
             states[p] = np.nan
             continue
