@@ -66,6 +66,7 @@ _HELPERS = (
     "_field_states",
     "_field_rows",
     "_determinant",
+    "_modulus",
     "_size2",
     "_last_column",
     "_factor",
@@ -639,6 +640,15 @@ def _last_column(k, m, w):
     return min(w * (k // w) + 2 * w - 1, m - 1)
 
 
+def _modulus(z: complex) -> float:
+    """``|z|`` from the square root of ``|z|^2`` (to an ulp of ``abs``, which guards
+    against overflow at every call: here only outside ``1e-145 < |z| < 1e145``)."""
+    size2 = z.real * z.real + z.imag * z.imag
+    if 1e-290 < size2 < 1e290:
+        return math.sqrt(size2)
+    return abs(z)
+
+
 def _size2(z: complex) -> float:
     """``|z|^2`` (orders as ``|z|`` does, without its square root)."""
     return z.real * z.real + z.imag * z.imag
@@ -685,13 +695,13 @@ def _inverse_norm(band, pivots, inverse, m, b, w, x, z):
     _solve_factored(band, pivots, inverse, m, b, w, x, False)
     estimate = 0.0
     for i in range(m):
-        estimate += abs(x[i])
+        estimate += _modulus(x[i])
     if m == 1:
         return estimate
     j = 0
     for _ in range(5):
         for i in range(m):
-            size = abs(x[i])
+            size = _modulus(x[i])
             z[i] = x[i] * (1.0 / size) if size > 0.0 else 1.0
         _solve_factored(band, pivots, inverse, m, b, w, z, True)
         previous_j = j
@@ -708,7 +718,7 @@ def _inverse_norm(band, pivots, inverse, m, b, w, x, z):
         previous = estimate
         estimate = 0.0
         for i in range(m):
-            estimate += abs(x[i])
+            estimate += _modulus(x[i])
         if estimate <= previous:
             estimate = previous
             break
@@ -718,7 +728,7 @@ def _inverse_norm(band, pivots, inverse, m, b, w, x, z):
     _solve_factored(band, pivots, inverse, m, b, w, x, False)
     alternative = 0.0
     for i in range(m):
-        alternative += abs(x[i])
+        alternative += _modulus(x[i])
     return max(estimate, 2.0 * alternative / (3.0 * m))
 
 
@@ -732,7 +742,7 @@ def _condition_solve(band, pivots, m, b, w, x, y, z, inverse, column_sum):
         column_sum[c] = 0.0
     for i in range(m):
         for c in range(max(0, i - b), min(m, i + b + 1)):
-            column_sum[c] += abs(band[i, c - i + b])
+            column_sum[c] += _modulus(band[i, c - i + b])
     norm = 0.0
     for c in range(m):
         norm = max(norm, column_sum[c])
