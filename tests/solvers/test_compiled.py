@@ -398,3 +398,21 @@ def test_compiled_response_solves_the_dense_system(monkeypatch):
     )
     scale = np.abs(want).max(axis=1, keepdims=True)
     assert np.all(np.abs(got - want) <= 1e-10 * scale)
+
+
+def test_a_singular_point_is_an_error_not_a_nan(monkeypatch):
+    # Where the banded LU meets a zero pivot the loop leaves NaN states and an infinite
+    # condition number; the response refuses them, naming the speed, instead of
+    # returning NaN (exactly singular systems do not arise from real speeds: the loop's
+    # answer is imitated here).
+    monkeypatch.setenv("ROTORBEAM_COMPILED", "1")
+    rotor = rb.load_model(EXAMPLES / "kandouci2024.toml")
+
+    def singular_at_the_second(kernel, omega, spin, force, fields, xi):
+        states = np.zeros((omega.size, fields.size, 4), dtype=complex)
+        states[1] = np.nan
+        return states, np.zeros_like(states), np.array([1e3, np.inf, 1e3])
+
+    monkeypatch.setattr(compiled, "compiled_response", singular_at_the_second)
+    with pytest.raises(rb.RotorbeamError, match="singular to working precision at 1 speed"):
+        rb.unbalance_response(rotor, [100.0, 437.5, 900.0], at=[0.1])

@@ -394,9 +394,9 @@ def _compiled_states(
     singular = ~np.isfinite(condition)
     if singular.any():
         raise RotorbeamError(
-            f"the assembled system is exactly singular at {int(singular.sum())} speed(s), "
-            f"first {speeds[singular][0]:.9g} rad/s (an undamped resonance to the last "
-            "bit): move the speed off it"
+            f"the assembled system is singular to working precision at "
+            f"{int(singular.sum())} speed(s), first {speeds[singular][0]:.9g} rad/s (an "
+            "undamped resonance to the last bits): move the speed off it"
         )
     bad = ~(np.all(np.isfinite(forward), axis=(1, 2)) & np.all(np.isfinite(backward), axis=(1, 2)))
     if bad.any():
