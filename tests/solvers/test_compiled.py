@@ -225,9 +225,10 @@ def test_compiles_in_memory_where_nothing_can_be_cached():
 
 def _response_rotors() -> dict[str, tuple[rb.Rotor, np.ndarray]]:
     """Rotors and speeds (rad/s): the paper's (damped), the same undamped at 1e-4 from
-    its first critical speed, the 35-field compressor, and the doubled state of the
-    bench's anisotropic rotor. Each with zero spin and the lowest speeds (power-series
-    fields: the interior positions then take the series at ``xi``)."""
+    its first critical speed, the 35-field compressor, the doubled state of the bench's
+    anisotropic rotor and of the journal-bearing compressor (tabulated bearings). Each
+    but the last with zero spin and the lowest speeds (power-series fields: the interior
+    positions then take the series at ``xi``)."""
     from run import anisotropic_models
 
     paper = rb.load_model(EXAMPLES / "kandouci2024.toml")
@@ -248,6 +249,11 @@ def _response_rotors() -> dict[str, tuple[rb.Rotor, np.ndarray]]:
             anisotropic_models()["c2000_anisotropic"],
             np.concatenate([low, np.linspace(50.0, 6000.0, 11)]),
         ),
+        # Tabulated cross-coupled bearings (support terms per speed), 35 fields doubled.
+        "journal bearings": (
+            rb.load_model(EXAMPLES / "journal_bearing_compressor.toml"),
+            np.linspace(210.0, 1460.0, 7),
+        ),
     }
 
 
@@ -266,6 +272,7 @@ RESPONSE_ROTORS = [
     "undamped, next to its first critical speed",
     "compressor",
     "anisotropic",
+    "journal bearings",
 ]
 
 
@@ -289,8 +296,9 @@ def test_compiled_response_equals_the_numpy_path(name, monkeypatch):
         got, want = getattr(fast, quantity), getattr(reference, quantity)
         scale = np.abs(want).max(axis=1, keepdims=True)
         assert np.all(np.abs(got - want) <= 1e-10 * scale), quantity
-    assert np.all(fast.W[0] == 0.0)  # no spin, no unbalance force
-    if name == "anisotropic":
+    if speeds[0] == 0.0:
+        assert np.all(fast.W[0] == 0.0)  # no spin, no unbalance force
+    if not rb.layout(rotor).isotropic:
         assert np.abs(fast.W_backward).max() > 1e-3 * np.abs(fast.W).max()
 
 
