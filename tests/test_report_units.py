@@ -77,3 +77,42 @@ def test_command_line_summary_in_the_chosen_units(data):
     assert "|W| [um 0-pk]" in text and "at [rpm]" in text
     first = f"{data.critical.forward[0] / (2 * math.pi / 60):.6g}"
     assert first in text
+
+
+def test_static_figures_in_the_chosen_units(data):
+    # The report's PNG/SVG figures follow [analysis] units as its tables do: each array
+    # drawn is the SI array times a factor written here (rtol: the round-off of one
+    # product), each axis label names the unit.
+    from rotorbeam.report.figures import _build
+
+    chosen = replace(data, rotor=with_analysis(data.rotor, units="rpm,um,pk-pk"))
+    rpm = 2 * math.pi / 60  # rad/s per rpm, by hand
+    bode = _build("bode_disks")(chosen)
+    ax, bx = bode.axes[:2]
+    line = ax.get_lines()[0]
+    np.testing.assert_allclose(line.get_xdata(), data.forward.speed / rpm, rtol=1e-12)
+    np.testing.assert_allclose(line.get_ydata(), data.forward.major[:, 0] * 2e6, rtol=1e-12)
+    assert ax.get_ylabel() == "amplitude |W| [um pk-pk]"
+    assert bx.get_xlabel() == "spin speed Ω [rpm]" and bx.get_ylabel() == "phase of W [deg]"
+    campbell = _build("campbell")(chosen).axes[0]
+    assert campbell.get_ylabel() == "whirl frequency ω [rpm]"
+    orbits = _build("orbits")(chosen)
+    texts = [t.get_text() for t in orbits.texts]
+    near = data.near[0]
+    assert any(f"{near.speed / rpm:.6g} rpm" in t for t in texts)
+    assert not any("rad/s" in t for t in texts)
+    assert orbits.axes[0].get_xlabel() == "w_y [µm]"  # a coordinate: no pk-pk factor
+    for key in ("stability", "response_db", "shaft_response", "mode_shapes", "stresses"):
+        figure = _build(key)(chosen)
+        labels = [ax.get_xlabel() for ax in figure.axes] + [ax.get_title() for ax in figure.axes]
+        labels += [
+            t.get_text()
+            for ax in figure.axes
+            if ax.get_legend()
+            for t in ax.get_legend().get_texts()
+        ]
+        assert not any("rad/s" in text for text in labels), (key, labels)
+    # The default units: rad/s, m 0-pk, deg.
+    default = _build("bode_disks")(data).axes
+    assert default[0].get_ylabel() == "amplitude |W| [m 0-pk]"
+    assert default[1].get_xlabel() == "spin speed Ω [rad/s]"

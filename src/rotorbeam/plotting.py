@@ -20,10 +20,13 @@ import functools
 import math
 import warnings
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+
+from rotorbeam.display import AMPLITUDE_UNITS, DisplayUnits
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.axes import Axes
@@ -146,8 +149,86 @@ def _subplots(figure: Figure, count: int, columns: int = 2, **kwargs) -> list[Ax
     return list(axes[:count])
 
 
-def _rpm_axis(ax: Axes) -> None:
-    """A second speed axis in rpm along the top."""
+#: How a length unit of :mod:`rotorbeam.display` is written on an axis.
+LENGTH_LABELS = {"m": "m", "mm": "mm", "um": "µm", "mil": "mil"}
+
+
+@dataclass(frozen=True)
+class _Shown:
+    """What the axes of one figure show: SI values in, values in the display units out.
+
+    ``units`` None is the figures' own units (speeds in rad/s, amplitudes in m, phases
+    in deg, lengths in µm, mm or nm by their size), the default of every function;
+    a :class:`~rotorbeam.display.DisplayUnits` gives speeds and frequencies in its speed
+    unit, amplitudes in its amplitude unit as 0-peak or peak-to-peak, phases in its
+    phase unit. Lengths (orbit coordinates, deflections) are coordinates, not
+    amplitudes: in the amplitude unit without the peak-to-peak factor, or, with m, in
+    µm, mm or nm by their size (as the report's interactive figures show them).
+    Positions along the shaft stay in m and stresses in MPa.
+    """
+
+    units: DisplayUnits | None = None
+
+    @property
+    def chosen(self) -> DisplayUnits:
+        return DisplayUnits() if self.units is None else self.units
+
+    def speed(self, values: object) -> np.ndarray:
+        """Speeds or frequencies, rad/s, in the speed unit."""
+        return self.chosen.speed_value(values)
+
+    def speed_label(self, name: str) -> str:
+        return self.chosen.speed_label(name)
+
+    def speed_text(self, value: float, digits: int = 6) -> str:
+        """``440.297 rad/s``: a speed, rad/s, with its unit."""
+        return f"{float(self.speed(value)):.{digits}g} {self.chosen.speed}"
+
+    @property
+    def rpm_axis(self) -> bool:
+        """A second speed axis in rpm beside rad/s (as the tables' rpm column)."""
+        return self.chosen.speed == "rad/s"
+
+    def amplitude(self, values: object) -> np.ndarray:
+        """0-peak amplitudes, m, in the amplitude unit and measure."""
+        if self.units is None:
+            return np.asarray(values, dtype=float)
+        return self.units.amplitude_value(values)
+
+    def amplitude_label(self, name: str) -> str:
+        return f"{name} [m]" if self.units is None else self.units.amplitude_label(name)
+
+    def length(self, values: object) -> tuple[float, str]:
+        """Scale (per m) and unit of lengths of the size of ``values``, m."""
+        if self.units is None or self.units.amplitude == "m":
+            return _micro(np.asarray(values, dtype=float))
+        return 1.0 / AMPLITUDE_UNITS[self.units.amplitude], LENGTH_LABELS[self.units.amplitude]
+
+    def peak_scale(self, values: object) -> tuple[float, str]:
+        """Scale (per m, 0-peak) and unit of amplitudes on a linear axis sized to
+        ``values`` (a polar plot's radius): the length unit, times 2 for peak-to-peak."""
+        scale, unit = self.length(np.asarray(values, dtype=float) * self._measure)
+        return scale * self._measure, unit if self.units is None else f"{unit} {self.units.measure}"
+
+    @property
+    def _measure(self) -> float:
+        return 2.0 if self.units is not None and self.units.measure == "pk-pk" else 1.0
+
+    def phase(self, degrees: np.ndarray) -> np.ndarray:
+        """Phases in degrees, in the phase unit."""
+        return degrees if self.chosen.phase == "deg" else np.radians(degrees)
+
+    def phase_label(self, name: str) -> str:
+        return self.chosen.phase_label(name)
+
+    def operating_range(self, span: tuple[float, float] | None) -> tuple[float, float] | None:
+        return None if span is None else (float(self.speed(span[0])), float(self.speed(span[1])))
+
+
+def _rpm_axis(ax: Axes, shown: _Shown | None = None) -> None:
+    """A second speed axis in rpm along the top (when the speeds are in rad/s)."""
+    if shown is not None and not shown.rpm_axis:
+        return
     top = ax.secondary_xaxis("top", functions=(lambda s: s / RPM, lambda n: n * RPM))
     top.set_xlabel("spin speed [rpm]")
 
@@ -434,14 +515,16 @@ def _branch_colors(directions: Sequence[str]) -> list[str]:
 MIXED = dict(marker="D", markersize=3.0, markerfacecolor="white", linestyle="none", zorder=6)
 
 
-def _mixed_points(ax: Axes, diagram: Campbell, values: np.ndarray, colors: Sequence[str]) -> None:
+def _mixed_points(
+    ax: Axes, diagram: Campbell, speed: np.ndarray, values: np.ndarray, colors: Sequence[str]
+) -> None:
     """Open diamonds where a branch is mixed (its orbits change direction along the shaft)."""
     if diagram.whirl is None:
         return
     for b in range(values.shape[1]):
         mixed = diagram.whirl[:, b] == "mixed"
         if mixed.any():
-            ax.plot(diagram.speed[mixed], values[mixed, b], color=colors[b], **MIXED)
+            ax.plot(speed[mixed], values[mixed, b], color=colors[b], **MIXED)
 
 
 def _whirl_legend(ax: Axes, present: set[str]) -> None:
@@ -475,6 +558,7 @@ def campbell_figure(
     *,
     operating_range: tuple[float, float] | None = None,
     log_dec: bool | None = None,
+    units: DisplayUnits | None = None,
 ) -> Figure:
     """Campbell diagram: whirl frequency of each branch over spin speed, the 1X line
     and the critical speeds (its crossings); below it the log decrements.
@@ -491,9 +575,15 @@ def campbell_figure(
         Shaded, rad/s.
     log_dec : bool, optional
         Draw the log decrement panel (default: when any branch is damped).
+    units : DisplayUnits, optional
+        The units the axes show (:mod:`rotorbeam.display`: speeds and frequencies in
+        rad/s, rpm or Hz, amplitudes in m, mm, um or mil as 0-peak or peak-to-peak,
+        phases in deg or rad); default: rad/s, m and deg with rpm along the top.
     """
-    speed = diagram.speed
-    frequency = diagram.frequency
+    shown = _Shown(units)
+    speed = shown.speed(diagram.speed)
+    frequency = shown.speed(diagram.frequency)
+    operating_range = shown.operating_range(operating_range)
     decrement = diagram.log_dec
     unstable = diagram.unstable
     if log_dec is None:
@@ -516,26 +606,20 @@ def campbell_figure(
         ax.plot(speed[part], frequency[part, b], style, color=colors[b], label=label, gid=gid)
         if bx is not None:
             bx.plot(speed[part], decrement[part, b], style, color=colors[b], gid=gid)
-    _mixed_points(ax, diagram, frequency, colors)
+    _mixed_points(ax, diagram, speed, frequency, colors)
     if bx is not None:
-        _mixed_points(bx, diagram, decrement, colors)
+        _mixed_points(bx, diagram, speed, decrement, colors)
     top = float(np.nanmax(frequency, initial=speed[-1]))
     top = min(top, 1.6 * speed[-1]) * 1.05
     ax.plot([0, speed[-1]], [0, speed[-1]], color="k", linewidth=0.9, label="1X (synchronous)")
     for crossing in diagram.crossings:
         marker = "o" if crossing.direction == "forward" else "s"
-        ax.plot(
-            crossing.speed,
-            crossing.speed,
-            marker,
-            markerfacecolor="white",
-            markeredgecolor="k",
-            zorder=5,
-        )
+        at = float(shown.speed(crossing.speed))
+        ax.plot(at, at, marker, markerfacecolor="white", markeredgecolor="k", zorder=5)
         forward = crossing.direction == "forward"
         ax.annotate(
-            f"{crossing.speed:.4g}",
-            (crossing.speed, crossing.speed),
+            f"{at:.4g}",
+            (at, at),
             xytext=(-6, 3) if forward else (6, -3),
             textcoords="offset points",
             ha="right" if forward else "left",
@@ -555,7 +639,7 @@ def campbell_figure(
     _band(ax, operating_range)
     ax.set_xlim(speed[0], speed[-1])
     ax.set_ylim(0, top)
-    ax.set_ylabel("whirl frequency ω [rad/s]")
+    ax.set_ylabel(shown.speed_label("whirl frequency ω"))
     figure.suptitle(
         "Campbell diagram (line style: whirl direction at each speed; red dots: unstable)"
         if unstable.any() or "mixed" in present
@@ -565,14 +649,14 @@ def campbell_figure(
         fontsize=9.5,
     )
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
-    _rpm_axis(ax)
+    _rpm_axis(ax, shown)
     last = bx if bx is not None else ax
     if bx is not None:
         _band(bx, operating_range, label=False)
         _unstable_points(bx, speed, decrement, unstable)
         bx.set_ylabel("log decrement [-]")
         bx.axhline(0.0, color="k", linewidth=0.6)
-    last.set_xlabel("spin speed Ω [rad/s]")
+    last.set_xlabel(shown.speed_label("spin speed Ω"))
     return figure
 
 
@@ -586,6 +670,7 @@ def stability_figure(
     *,
     operating_range: tuple[float, float] | None = None,
     minimum: float = API_MINIMUM_LOG_DEC,
+    units: DisplayUnits | None = None,
 ) -> Figure:
     """Stability: the logarithmic decrement of each Campbell branch over spin speed.
 
@@ -601,8 +686,14 @@ def stability_figure(
         Shaded, rad/s.
     minimum : float
         The smallest acceptable log decrement drawn.
+    units : DisplayUnits, optional
+        The units the axes show (:mod:`rotorbeam.display`: speeds and frequencies in
+        rad/s, rpm or Hz, amplitudes in m, mm, um or mil as 0-peak or peak-to-peak,
+        phases in deg or rad); default: rad/s, m and deg with rpm along the top.
     """
-    speed = diagram.speed
+    shown = _Shown(units)
+    speed = shown.speed(diagram.speed)
+    operating_range = shown.operating_range(operating_range)
     decrement = diagram.log_dec
     unstable = diagram.unstable
     figure = _figure(3.6)
@@ -623,7 +714,7 @@ def stability_figure(
             label=label,
             gid=f"branch {b} {name}",
         )
-    _mixed_points(ax, diagram, decrement, colors)
+    _mixed_points(ax, diagram, speed, decrement, colors)
     finite = decrement[np.isfinite(decrement)]
     low = min(0.0, float(finite.min())) if finite.size else 0.0
     high = max(minimum, float(finite.max())) if finite.size else minimum
@@ -645,7 +736,7 @@ def stability_figure(
     ax.set_xlim(speed[0], speed[-1])
     ax.set_ylim(low - pad, high + pad)
     ax.set_ylabel("log decrement δ [-]")
-    ax.set_xlabel("spin speed Ω [rad/s]")
+    ax.set_xlabel(shown.speed_label("spin speed Ω"))
     count = int(unstable.any(axis=0).sum())
     verdict = f"{count} branch(es) unstable" if count else "no branch unstable"
     figure.suptitle(
@@ -655,7 +746,7 @@ def stability_figure(
         fontsize=9.5,
     )
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
-    _rpm_axis(ax)
+    _rpm_axis(ax, shown)
     return figure
 
 
@@ -715,21 +806,25 @@ def unwrapped_phase(
     return unwrapped.reshape(shape)
 
 
-def _phase_ticks(ax: Axes, degrees: np.ndarray) -> None:
-    """Phase ticks at multiples of 90 deg (180 or 360 when the range is wide)."""
+def _phase_ticks(ax: Axes, degrees: np.ndarray, per_degree: float = 1.0) -> None:
+    """Phase ticks at multiples of 90 deg (180 or 360 when the range is wide); the axis
+    is in units of ``1 / per_degree`` deg (``pi / 180`` per degree: radians)."""
     from matplotlib.ticker import MultipleLocator
 
     finite = degrees[np.isfinite(degrees)]
     span = float(finite.max() - finite.min()) if finite.size else 0.0
     step = 90.0 if span <= 540.0 else (180.0 if span <= 1080.0 else 360.0)
-    ax.yaxis.set_major_locator(MultipleLocator(step))
+    ax.yaxis.set_major_locator(MultipleLocator(step * per_degree))
 
 
-def _peak_markers(ax, peaks, color, y=None):
-    """Mark peaks ``(speed, value)``; ``y`` maps a peak to its y value."""
-    xs = [p[0] for p in peaks if np.isfinite(p[0]) and np.isfinite(p[1])]
-    ys = [p[1] if y is None else y(p) for p in peaks if np.isfinite(p[0]) and np.isfinite(p[1])]
-    if xs:
+def _peak_markers(ax, peaks, color, shown: _Shown, amplitude: bool = True):
+    """Mark peaks ``(speed, value)``, SI (``value`` an amplitude, m, or, with
+    ``amplitude`` False, drawn as it is)."""
+    good = [p for p in peaks if np.isfinite(p[0]) and np.isfinite(p[1])]
+    if good:
+        xs = shown.speed([p[0] for p in good])
+        ys = [p[1] for p in good]
+        ys = shown.amplitude(ys) if amplitude else ys
         ax.plot(xs, ys, "v", color=color, markeredgecolor="k", markeredgewidth=0.5, zorder=6)
 
 
@@ -743,6 +838,7 @@ def bode_figure(
     critical_speeds: Sequence[float] = (),
     operating_range: tuple[float, float] | None = None,
     title: str = "",
+    units: DisplayUnits | None = None,
 ) -> Figure:
     """Bode plot: amplitude (m, log scale) and phase (deg, unwrapped along the speed axis:
     :func:`unwrapped_phase`) over spin speed.
@@ -767,23 +863,33 @@ def bode_figure(
         Drawn as dotted vertical lines, rad/s.
     operating_range : (float, float), optional
         Shaded, rad/s.
+    title : str
+        The figure's title (default: what it shows).
+    units : DisplayUnits, optional
+        The units the axes show (:mod:`rotorbeam.display`: speeds and frequencies in
+        rad/s, rpm or Hz, amplitudes in m, mm, um or mil as 0-peak or peak-to-peak,
+        phases in deg or rad); default: rad/s, m and deg with rpm along the top.
     """
+    shown = _Shown(units)
     columns = list(range(response.x.size)) if columns is None else list(columns)
     figure = _figure(5.0)
     ax, bx = figure.subplots(2, 1, sharex=True, height_ratios=[1.6, 1])
-    speed = response.speed
+    speed = shown.speed(response.speed)
     split = bool(np.any(response.W_backward[:, columns] != 0))
-    major = response.major
-    degrees = unwrapped_phase(response.phase, major)[:, columns]
+    degrees = unwrapped_phase(response.phase, response.major)[:, columns]
+    phase = shown.phase(degrees)
+    major = shown.amplitude(response.major)
     for n, column in enumerate(columns):
         color = COLORS[n % len(COLORS)]
         ax.plot(speed, major[:, column], color=color, label=labels[n])
         if split:
-            ax.plot(speed, response.forward_amplitude[:, column], color=color, **SPLIT["forward"])
-            ax.plot(speed, response.backward_amplitude[:, column], color=color, **SPLIT["backward"])
-        bx.plot(speed, degrees[:, n], color=color, linewidth=0.9)
+            forward = shown.amplitude(response.forward_amplitude[:, column])
+            backward = shown.amplitude(response.backward_amplitude[:, column])
+            ax.plot(speed, forward, color=color, **SPLIT["forward"])
+            ax.plot(speed, backward, color=color, **SPLIT["backward"])
+        bx.plot(speed, phase[:, n], color=color, linewidth=0.9)
         if peaks is not None:
-            _peak_markers(ax, peaks[n], color)
+            _peak_markers(ax, peaks[n], color, shown)
     if peaks is not None and any(len(p) for p in peaks):
         ax.plot(
             [],
@@ -799,14 +905,14 @@ def bode_figure(
         ax.plot([], [], color="0.3", label="forward component |A|", **SPLIT["forward"])
         ax.plot([], [], color="0.3", label="backward component |B|", **SPLIT["backward"])
     for axes in (ax, bx):
-        _critical_lines(axes, critical_speeds)
-        _band(axes, operating_range, label=axes is ax)
+        _critical_lines(axes, shown.speed(np.asarray(critical_speeds, dtype=float)))
+        _band(axes, shown.operating_range(operating_range), label=axes is ax)
     _log_scale(ax, "y")
     positive = major[:, columns]
     positive = positive[positive > 0]
     if positive.size:
         ax.set_ylim(max(positive.min(), positive.max() * 1e-6) / 2, positive.max() * 3)
-    ax.set_ylabel("semi-major axis [m]" if split else "amplitude |W| [m]")
+    ax.set_ylabel(shown.amplitude_label("semi-major axis" if split else "amplitude |W|"))
     default = (
         "unbalance response (semi-major axis of the orbits)"
         if split
@@ -814,10 +920,10 @@ def bode_figure(
     )
     figure.suptitle(title or default, x=0.01, ha="left", fontsize=9.5)
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
-    _rpm_axis(ax)
-    _phase_ticks(bx, degrees)
-    bx.set_ylabel("phase of A [deg]" if split else "phase of W [deg]")
-    bx.set_xlabel("spin speed Ω [rad/s]")
+    _rpm_axis(ax, shown)
+    _phase_ticks(bx, degrees, float(shown.phase(np.ones(1))[0]))
+    bx.set_ylabel(shown.phase_label("phase of A" if split else "phase of W"))
+    bx.set_xlabel(shown.speed_label("spin speed Ω"))
     bx.set_xlim(0 if speed[0] < 0.05 * speed[-1] else speed[0], speed[-1])
     return figure
 
@@ -831,6 +937,7 @@ def response_db_figure(
     peaks: Sequence[dict[str, Sequence[tuple[float, float]]]] | None = None,
     operating_range: tuple[float, float] | None = None,
     floor: float = -80.0,
+    units: DisplayUnits | None = None,
 ) -> Figure:
     """The paper's response in dB, ``20 log10(|W| / max |W|)``, one panel per position,
     forward and backward whirl (its Figs. 5-6).
@@ -845,7 +952,12 @@ def response_db_figure(
         For each position, ``{"forward": [(speed, amplitude), ...], "backward": ...}``.
     floor : float
         Lowest dB drawn.
+    units : DisplayUnits, optional
+        The units the axes show (:mod:`rotorbeam.display`: speeds and frequencies in
+        rad/s, rpm or Hz, amplitudes in m, mm, um or mil as 0-peak or peak-to-peak,
+        phases in deg or rad); default: rad/s, m and deg with rpm along the top.
     """
+    shown = _Shown(units)
     count = forward.x.size
     rows, _ = _grid(count)
     figure = _figure(1.9 * rows + 0.6)
@@ -856,7 +968,7 @@ def response_db_figure(
     for p, ax in enumerate(axes):
         for name, response, style in sweeps:
             db = response.amplitude_db[:, p]
-            ax.plot(response.speed, np.maximum(db, floor - 10), label=name, **style)
+            ax.plot(shown.speed(response.speed), np.maximum(db, floor - 10), label=name, **style)
             if peaks is not None:
                 top = np.nanmax(response.amplitude[:, p])
                 marks = [
@@ -864,13 +976,13 @@ def response_db_figure(
                     for s, a in peaks[p].get(name, ())
                     if np.isfinite(a) and a > 0 and top > 0
                 ]
-                _peak_markers(ax, marks, style["color"])
-        _band(ax, operating_range, label=False)
+                _peak_markers(ax, marks, style["color"], shown, amplitude=False)
+        _band(ax, shown.operating_range(operating_range), label=False)
         ax.set_ylim(floor, 5)
         ax.set_title(labels[p], loc="left")
         ax.set_ylabel("amplitude [dB]")
     for ax in axes[-2:]:
-        ax.set_xlabel("spin speed Ω [rad/s]")
+        ax.set_xlabel(shown.speed_label("spin speed Ω"))
     axes[0].legend(loc="lower right")
     figure.suptitle(
         "response in dB, 20 log10(|W| / max |W|), resonance peaks marked",
@@ -897,17 +1009,24 @@ def polar_figure(
     labels: Sequence[str],
     *,
     peaks: Sequence[Sequence[tuple[float, float]]] | None = None,
+    units: DisplayUnits | None = None,
 ) -> Figure:
     """Polar plot of the response: ``W`` in the complex plane over the speed range,
-    one panel per position, peaks marked."""
+    one panel per position, peaks marked.
+
+    The radius is the amplitude ``|W|``: in µm, mm or nm by its size (default), or in
+    the amplitude unit and measure of ``units`` (with m: µm, mm or nm, 0-peak or
+    peak-to-peak); the angle is the phase ``arg W``.
+    """
     from matplotlib.ticker import MaxNLocator
 
+    shown = _Shown(units)
     count = response.x.size
     rows, _ = _grid(count, 3)
     figure = _figure(2.5 * rows + 0.4)
     axes = _subplots(figure, count, 3, subplot_kw={"projection": "polar"})
     for p, ax in enumerate(axes):
-        scale, unit = _micro(response.amplitude[:, p])
+        scale, unit = shown.peak_scale(response.amplitude[:, p])
         color = COLORS[p % len(COLORS)]
         ax.plot(response.phase[:, p], response.amplitude[:, p] * scale, color=color, linewidth=0.9)
         if peaks is not None:
@@ -964,6 +1083,7 @@ def orbit_figure(
     positions: Sequence[tuple[str, float]],
     *,
     rows: Sequence[int] | None = None,
+    units: DisplayUnits | None = None,
 ) -> Figure:
     """Orbits of the shaft's centre at some positions and spin speeds, small multiples.
 
@@ -990,6 +1110,10 @@ def orbit_figure(
         is read on its right side (the deflection is continuous).
     rows : sequence of int, optional
         The speed (row) of each response drawn (default: the first of each).
+    units : DisplayUnits, optional
+        The orbits' coordinates are lengths: in µm by default (and with the amplitude
+        unit m), otherwise in the amplitude unit of ``units`` (mm, um or mil), without
+        the peak-to-peak factor.
     """
     from matplotlib.figure import Figure
     from matplotlib.ticker import MaxNLocator
@@ -1008,6 +1132,7 @@ def orbit_figure(
     height = top + len(responses) * block + bottom
     figure = Figure(figsize=(WIDTH, height))
     turns = np.arange(ORBIT_POINTS + 1) / ORBIT_POINTS
+    scale, unit = _Shown(units).length(1e-6)  # µm unless a length unit is chosen
     present: set[int] = set()
     axes_drawn = False
     rows = [0] * len(responses) if rows is None else list(rows)
@@ -1025,9 +1150,9 @@ def orbit_figure(
                 )
             )
             p = response.index(x)
-            Y, Z = response.y[row, p] * 1e6, response.z[row, p] * 1e6
-            major = float(response.major[row, p]) * 1e6
-            minor = float(response.minor[row, p]) * 1e6
+            Y, Z = response.y[row, p] * scale, response.z[row, p] * scale
+            major = float(response.major[row, p]) * scale
+            minor = float(response.minor[row, p]) * scale
             whirl = int(response.whirl[row, p])
             present.add(whirl)
             color = WHIRL_COLORS[whirl]
@@ -1069,13 +1194,13 @@ def orbit_figure(
             ax.yaxis.set_major_locator(MaxNLocator(3, symmetric=True))
             ax.tick_params(labelsize=6.5, pad=1.5)
             ax.set_title(
-                f"{label}\n{_axes_text(major, minor)}",
+                f"{label}\n{_axes_text(major, minor, unit)}",
                 loc="left",
                 fontsize=7,
                 linespacing=1.1,
             )
-            ax.set_xlabel("w_y [µm]", fontsize=7, labelpad=1)
-            ax.set_ylabel("w_z [µm]", fontsize=7, labelpad=0)
+            ax.set_xlabel(f"w_y [{unit}]", fontsize=7, labelpad=1)
+            ax.set_ylabel(f"w_z [{unit}]", fontsize=7, labelpad=0)
     handles = [
         _proxy(color=WHIRL_COLORS[w], label=f"{WHIRL_NAMES[w]} whirl")
         for w in (1, -1, 0)
@@ -1103,7 +1228,7 @@ def orbit_figure(
     figure.text(
         0.01,
         1 - 0.5 * top / height,
-        "orbits of the shaft's centre in µm (semi-major × semi-minor axis under each "
+        f"orbits of the shaft's centre in {unit} (semi-major × semi-minor axis under each "
         "position; each panel its own scale)",
         fontsize=9.5,
         va="center",
@@ -1111,8 +1236,11 @@ def orbit_figure(
     return figure
 
 
-def _axes_text(major: float, minor: float) -> str:
-    """``"82.2 × 78.6 µm"``: two lengths given in µm, in the unit of the larger."""
+def _axes_text(major: float, minor: float, unit: str = "µm") -> str:
+    """``"82.2 × 78.6 µm"``: two lengths given in µm, in the unit of the larger (given in
+    another ``unit``: in it)."""
+    if unit != "µm":
+        return f"{major:.3g} × {minor:.3g} {unit}"
     if major >= 1000:
         return f"{major / 1000:.3g} × {minor / 1000:.3g} mm"
     if major >= 1 or major == 0:
@@ -1155,16 +1283,24 @@ def shaft_response_figure(
     responses: Sequence[ShaftResponse],
     titles: Sequence[str],
     rotor: Rotor,
+    *,
+    units: DisplayUnits | None = None,
 ) -> Figure:
     """The deflection along the shaft at some spin speeds (the paper's Figs. 8-11):
-    ``|W|`` and its components ``w_y = Re W``, ``w_z = Im W``."""
+    ``|W|`` and its components ``w_y = Re W``, ``w_z = Im W``.
+
+    Deflections are lengths: in µm, mm or nm by their size (default, and with the
+    amplitude unit m), otherwise in the amplitude unit of ``units`` (a
+    :class:`~rotorbeam.display.DisplayUnits`), without the peak-to-peak factor.
+    """
+    shown = _Shown(units)
     count = len(responses)
     rows, _ = _grid(count)
     figure = _figure(2.2 * rows + 0.5)
     axes = _subplots(figure, count)
     for ax, response, title in zip(axes, responses, titles, strict=True):
         W = response.W[0]
-        scale, unit = _micro(np.abs(W))
+        scale, unit = shown.length(np.abs(W))
         ax.plot(response.x, np.abs(W) * scale, color="k", label="|W|")
         ax.plot(response.x, W.real * scale, color=COLORS[0], linewidth=0.8, label="w_y = Re W")
         ax.plot(
@@ -1192,9 +1328,14 @@ def shaft_response_figure(
 
 
 @_styled
-def mode_shapes_figure(modes: Sequence[ModeShape], rotor: Rotor) -> Figure:
+def mode_shapes_figure(
+    modes: Sequence[ModeShape], rotor: Rotor, *, units: DisplayUnits | None = None
+) -> Figure:
     """Whirling mode shapes (the paper's Figs. 14-15): forward and backward mode ``k``
-    in one panel, ``Re W`` with the largest ``|W|`` = 1."""
+    in one panel, ``Re W`` with the largest ``|W|`` = 1; each mode's speed in the
+    legend, in rad/s or the speed unit of ``units`` (a
+    :class:`~rotorbeam.display.DisplayUnits`)."""
+    shown = _Shown(units)
     orders: dict[int, dict[str, ModeShape]] = {}
     counts: dict[str, int] = {}
     for mode in modes:
@@ -1212,7 +1353,8 @@ def mode_shapes_figure(modes: Sequence[ModeShape], rotor: Rotor) -> Figure:
             mode = pair.get(name)
             if mode is None:
                 continue
-            ax.plot(mode.x, mode.W.real, label=f"{name} {mode.speed:.5g} rad/s", **style)
+            label = f"{name} {shown.speed_text(mode.speed, 5)}"
+            ax.plot(mode.x, mode.W.real, label=label, **style)
             parts.append(f"{name[0].upper()}{k}")
         ax.axhline(0.0, color="k", linewidth=0.5)
         _mark_items(ax, rotor)
@@ -1309,6 +1451,7 @@ def bearing_coefficients_figure(
     labels: Sequence[str] | None = None,
     speed_range: tuple[float, float] | None = None,
     points: int = 200,
+    units: DisplayUnits | None = None,
 ) -> Figure:
     """Coefficients of speed-dependent bearings over spin speed.
 
@@ -1328,9 +1471,12 @@ def bearing_coefficients_figure(
         The analyses' speed range, rad/s.
     points : int
         Speeds of each curve.
+    units : DisplayUnits, optional
+        The spin speed axis in rad/s (default) or the speed unit of ``units``.
     """
     from rotorbeam.supports import bearing_matrices
 
+    shown = _Shown(units)
     if labels is None:
         labels = [b.name or f"B{i}" for i, b in enumerate(bearings, start=1)]
     chosen = [(label, b) for label, b in zip(labels, bearings, strict=True) if b.tabulated]
@@ -1351,23 +1497,24 @@ def bearing_coefficients_figure(
         if speed_range is not None:
             low, high = min(low, speed_range[0]), max(high, speed_range[1])
         for ax, (g, letter, quantity, unit) in zip(axes[r], groups, strict=True):
-            scale, shown = _prefixed(table[:, g], unit)
+            scale, prefixed = _prefixed(table[:, g], unit)
+            x, rows, ends = shown.speed(grid), shown.speed(speeds), shown.speed([low, high])
             for name, (i, j) in {"yy": (0, 0), "yz": (0, 1), "zy": (1, 0), "zz": (1, 1)}.items():
                 color, style = ENTRY_COLORS[name], ENTRY_STYLES[name]
-                ax.plot(grid, curves[:, g, i, j] * scale, style, color=color, label=letter + name)
-                ax.plot(speeds, table[:, g, i, j] * scale, "o", color=color, markersize=3.5)
+                ax.plot(x, curves[:, g, i, j] * scale, style, color=color, label=letter + name)
+                ax.plot(rows, table[:, g, i, j] * scale, "o", color=color, markersize=3.5)
                 if low < speeds[0]:
-                    ax.plot([low, speeds[0]], [table[0, g, i, j] * scale] * 2, ":", color=color)
+                    ax.plot([ends[0], rows[0]], [table[0, g, i, j] * scale] * 2, ":", color=color)
                 if high > speeds[-1]:
-                    ax.plot([speeds[-1], high], [table[-1, g, i, j] * scale] * 2, ":", color=color)
+                    ax.plot([rows[-1], ends[1]], [table[-1, g, i, j] * scale] * 2, ":", color=color)
             ax.axhline(0.0, color="k", linewidth=0.5)
-            ax.set_xlim(low, high)
+            ax.set_xlim(*ends)
             ax.set_title(f"{label}: {quantity}", loc="left")
-            ax.set_ylabel(f"{quantity} [{shown}]")
+            ax.set_ylabel(f"{quantity} [{prefixed}]")
             if r == 0:
                 ax.legend(loc="best", fontsize=7, ncols=2)
     for ax in axes[-1]:
-        ax.set_xlabel("spin speed Ω [rad/s]")
+        ax.set_xlabel(shown.speed_label("spin speed Ω"))
     figure.suptitle(
         "bearing coefficients over spin speed (markers: table rows; lines: PCHIP "
         "interpolation; dotted: end rows held)",
@@ -1387,6 +1534,7 @@ def critical_speed_map_figure(
     bearings: Sequence[Bearing] = (),
     *,
     operating_range: tuple[float, float] | None = None,
+    units: DisplayUnits | None = None,
 ) -> Figure:
     """The undamped critical speed map with the bearings' stiffness over it (API 684 2.2).
 
@@ -1405,6 +1553,9 @@ def critical_speed_map_figure(
         The model's bearings.
     operating_range : (float, float), optional
         rad/s.
+    units : DisplayUnits, optional
+        The speeds in rad/s with rpm on the right (default) or in the speed unit of
+        ``units``.
     """
     from rotorbeam.errors import RotorbeamWarning
     from rotorbeam.supports import bearing_matrices
@@ -1413,6 +1564,9 @@ def critical_speed_map_figure(
     finite = np.isfinite(k)
     forward = np.asarray(critical_map.forward)[finite]
     k = k[finite]
+    shown = _Shown(units)
+    forward = shown.speed(forward)
+    operating_range = shown.operating_range(operating_range)
     figure = _figure(3.8)
     ax = figure.subplots()
     for m in range(forward.shape[1]):
@@ -1447,10 +1601,10 @@ def critical_speed_map_figure(
         name = bearing.name or f"B{b + 1}"
         color = colors[b % len(colors)]
         if bearing.tabulated:
-            speeds = np.geomspace(max(low, 1e-3), high, 200)
+            speeds = np.geomspace(max(low, 1e-3), high, 200)  # in the speed unit
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", RotorbeamWarning)
-                matrices = bearing_matrices(bearing, speeds)[:, 0]
+                matrices = bearing_matrices(bearing, speeds / shown.speed(1.0))[:, 0]
             for axis, style in ((0, "--"), (1, ":")):
                 label = f"{name} k{'yy' if axis == 0 else 'zz'}"
                 ax.plot(matrices[:, axis, axis], speeds, style, color=color, label=label)
@@ -1464,7 +1618,7 @@ def critical_speed_map_figure(
     if crossings:
         ax.plot(
             [c.stiffness for c in crossings],
-            [c.speed for c in crossings],
+            shown.speed([c.speed for c in crossings]),
             "o",
             color="#d62728",
             markersize=5,
@@ -1478,16 +1632,19 @@ def critical_speed_map_figure(
     ax.set_xlim(k.min(), k.max())
     ax.set_ylim(low, high)
     ax.set_xlabel("support stiffness on every bearing k [N/m]")
-    ax.set_ylabel("critical speed [rad/s]")
-    top = ax.secondary_yaxis("right", functions=(lambda s: s / RPM, lambda n: n * RPM))
-    top.set_ylabel("[rpm]")
+    ax.set_ylabel(shown.speed_label("critical speed"))
+    if shown.rpm_axis:
+        top = ax.secondary_yaxis("right", functions=(lambda s: s / RPM, lambda n: n * RPM))
+        top.set_ylabel("[rpm]")
     figure.suptitle("undamped critical speed map (API 684 2.2)", x=0.01, ha="left", fontsize=9.5)
     ax.legend(loc="upper left", bbox_to_anchor=(1.12, 1.0), borderaxespad=0.0)
     return figure
 
 
 @_styled
-def level1_figure(stability, *, minimum: float = API_MINIMUM_LOG_DEC) -> Figure:
+def level1_figure(
+    stability, *, minimum: float = API_MINIMUM_LOG_DEC, units: DisplayUnits | None = None
+) -> Figure:
     """Level I stability: the first forward mode's log decrement against ``Q`` (API 617 6.8.5).
 
     Parameters
@@ -1496,6 +1653,9 @@ def level1_figure(stability, *, minimum: float = API_MINIMUM_LOG_DEC) -> Figure:
         From :func:`rotorbeam.analysis.stability.level1_stability`.
     minimum : float
         The smallest acceptable log decrement at ``Q_A`` (0.1), drawn.
+    units : DisplayUnits, optional
+        The speed in the title: in rad/s and rpm (default) or in the speed unit of
+        ``units``.
     """
     q = np.asarray(stability.q, dtype=float)
     figure = _figure(3.4)
@@ -1532,7 +1692,7 @@ def level1_figure(stability, *, minimum: float = API_MINIMUM_LOG_DEC) -> Figure:
     ax.set_xlabel("cross-coupled stiffness Q [N/m]")
     ax.set_ylabel("log decrement δ [-]")
     figure.suptitle(
-        f"Level I stability at {stability.speed:.6g} rad/s ({stability.speed / RPM:.6g} rpm)",
+        f"Level I stability at {_Shown(units).chosen.speed_text(stability.speed)}",
         x=0.01,
         ha="left",
         fontsize=9.5,

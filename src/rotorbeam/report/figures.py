@@ -2,7 +2,9 @@
 
 Each figure is drawn by :mod:`rotorbeam.plotting` from the :class:`ReportData`
 and written as PNG and SVG into ``figures/``. :func:`render` draws one figure by
-key, so figures can be drawn in another process.
+key, so figures can be drawn in another process. Every figure shows the report's
+display units (``rotor.analysis.units``: ``--units`` or ``[analysis] units``, those of
+its tables and interactive figures; :mod:`rotorbeam.display`).
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ from pathlib import Path
 
 from rotorbeam.report.analyses import ReportData
 
-__all__ = ["FigureSpec", "figure_specs", "render"]
+__all__ = ["FigureSpec", "figure_specs", "render", "titles"]
 
 
 @dataclass(frozen=True)
@@ -46,6 +48,11 @@ def _peaks(data: ReportData, position: int, direction: str = "forward"):
     return [(p.speed, p.amplitude) for p in data.peaks_at(position, direction)]
 
 
+def _units(data: ReportData):
+    """The report's display units (those of its tables)."""
+    return data.rotor.analysis.units
+
+
 def _columns(data: ReportData, kind: str) -> list[int]:
     return [i for i, p in enumerate(data.positions) if p.kind == kind]
 
@@ -64,15 +71,25 @@ def _bode(data: ReportData, kind: str):
         title=f"unbalance response at the {kind}s ("
         + ("forward whirl" if data.rotor.isotropic else "semi-major axis of the orbits")
         + "); dotted: critical speeds",
+        units=_units(data),
     )
 
 
-def _titles(data: ReportData) -> list[str]:
-    """Panel titles: ``F1: at the critical speed 440.297 rad/s`` (undamped: the speed used)."""
+def titles(data: ReportData) -> list[str]:
+    """Panel titles near each forward critical speed, in the display speed unit:
+    ``F1: at the critical speed 440.297 rad/s`` (undamped: the speed used)."""
+    units = _units(data)
+
+    def speed(value: float) -> str:
+        return f"{float(units.speed_value(value)):.6g}"
+
     if data.damped:
-        return [f"F{n.mode}: at the critical speed {n.speed:.6g} rad/s" for n in data.near]
+        return [
+            f"F{n.mode}: at the critical speed {speed(n.speed)} {units.speed}" for n in data.near
+        ]
     return [
-        f"F{n.mode}: {n.speed:.6g} rad/s ({n.speed / n.critical_speed:g} x {n.critical_speed:.6g})"
+        f"F{n.mode}: {speed(n.speed)} {units.speed} ({n.speed / n.critical_speed:g} x "
+        f"{speed(n.critical_speed)})"
         for n in data.near
     ]
 
@@ -82,16 +99,17 @@ def _orbits(data: ReportData):
     of the operating range."""
     from rotorbeam import plotting
 
+    units = _units(data)
     responses = [n.response for n in data.near]
-    titles = _titles(data)
+    shown = titles(data)
     rows = [0] * len(responses)
     if data.operating is not None:
         for k, speed in enumerate(data.operating.speed):
             responses.append(data.operating)
-            titles.append(f"operating range: {speed:.6g} rad/s")
+            shown.append(f"operating range: {float(units.speed_value(speed)):.6g} {units.speed}")
             rows.append(k)
     return plotting.orbit_figure(
-        responses, titles, [(p.label, p.x) for p in data.positions], rows=rows
+        responses, shown, [(p.label, p.x) for p in data.positions], rows=rows, units=units
     )
 
 
@@ -103,13 +121,13 @@ def _build(key: str) -> Callable[[ReportData], object]:
         "rotor": lambda d: plotting.rotor_figure(d.rotor),
         # The log decrements are in the stability plot.
         "campbell": lambda d: plotting.campbell_figure(
-            d.campbell, operating_range=d.options.operating_range, log_dec=False
+            d.campbell, operating_range=d.options.operating_range, log_dec=False, units=_units(d)
         ),
         "stability": lambda d: plotting.stability_figure(
-            d.campbell, operating_range=d.options.operating_range
+            d.campbell, operating_range=d.options.operating_range, units=_units(d)
         ),
         "bearing_coefficients": lambda d: plotting.bearing_coefficients_figure(
-            d.rotor.bearings, speed_range=d.options.speed_range
+            d.rotor.bearings, speed_range=d.options.speed_range, units=_units(d)
         ),
         "orbits": _orbits,
         "bode_disks": lambda d: _bode(d, "disk"),
@@ -123,23 +141,28 @@ def _build(key: str) -> Callable[[ReportData], object]:
                 for i in range(len(d.positions))
             ],
             operating_range=d.options.operating_range,
+            units=_units(d),
         ),
         "polar": lambda d: plotting.polar_figure(
-            d.forward, labels(d), peaks=[_peaks(d, i) for i in range(len(d.positions))]
+            d.forward,
+            labels(d),
+            peaks=[_peaks(d, i) for i in range(len(d.positions))],
+            units=_units(d),
         ),
         "shaft_response": lambda d: plotting.shaft_response_figure(
-            [n.response for n in d.near], _titles(d), d.rotor
+            [n.response for n in d.near], titles(d), d.rotor, units=_units(d)
         ),
-        "mode_shapes": lambda d: plotting.mode_shapes_figure(d.modes, d.rotor),
+        "mode_shapes": lambda d: plotting.mode_shapes_figure(d.modes, d.rotor, units=_units(d)),
         "api684_map": lambda d: plotting.critical_speed_map_figure(
             d.assessment.critical_map,
             d.rotor.bearings,
             operating_range=(d.rotor.machine.min_speed, d.rotor.machine.mcs),
+            units=_units(d),
         ),
-        "api684_level1": lambda d: plotting.level1_figure(d.assessment.stability),
+        "api684_level1": lambda d: plotting.level1_figure(d.assessment.stability, units=_units(d)),
         "stresses": lambda d: plotting.stress_figure(
             [n.stress for n in d.near],
-            _titles(d),
+            titles(d),
             d.rotor,
             allowable=d.options.allowable_stress,
         ),
@@ -238,7 +261,7 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
                 "Orbits of the shaft's centre at every disk and bearing near each forward "
                 "critical speed"
                 + (" and at the ends of the operating range" if data.operating else "")
-                + ": the ellipse traced over one revolution, in µm on equal axes (each panel "
+                + ": the ellipse traced over one revolution, on equal axes (each panel "
                 "its own scale). The dot is the position at t = 0, the arrow the direction of "
                 "motion (blue forward whirl, red backward), the dashed line the major axis. "
                 "Isotropic supports give circles.",

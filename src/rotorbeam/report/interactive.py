@@ -60,8 +60,9 @@ from importlib import resources
 import numpy as np
 
 from rotorbeam import plotting
-from rotorbeam.display import AMPLITUDE_UNITS, DisplayUnits
+from rotorbeam.display import DisplayUnits
 from rotorbeam.report.analyses import ReportData
+from rotorbeam.report.figures import titles
 
 __all__ = ["CSS", "KEYS", "figure_html", "plot_data", "script_html"]
 
@@ -232,40 +233,12 @@ def _speed_axis(data: ReportData) -> dict[str, object]:
     )
 
 
-def _length(data: ReportData, default: tuple[float, str]) -> tuple[float, str]:
-    """Scale (per m) and unit of lengths drawn (orbit coordinates, deflections): the
-    display amplitude unit, or with the default m the static figure's ``default``."""
-    units = _units(data)
-    if units.amplitude == "m":
-        return default
-    return 1.0 / AMPLITUDE_UNITS[units.amplitude], _LENGTH[units.amplitude]
+def _length(data: ReportData, values: object) -> tuple[float, str]:
+    """Scale (per m) and unit of lengths of the size of ``values``, m (orbit
+    coordinates, deflections), as the static figure's (:class:`plotting._Shown`)."""
+    return plotting._Shown(_units(data)).length(values)
 
 
-def _titles(data: ReportData) -> list[str]:
-    """Panel titles near each forward critical speed (as the static figure's), the
-    speeds in the display unit."""
-    unit = _units(data).speed
-    if data.damped:
-        return [
-            f"F{n.mode}: at the critical speed {_speed(data, n.speed):.6g} {unit}"
-            for n in data.near
-        ]
-    return [
-        f"F{n.mode}: {_speed(data, n.speed):.6g} {unit} ({n.speed / n.critical_speed:g} x "
-        f"{_speed(data, n.critical_speed):.6g})"
-        for n in data.near
-    ]
-
-
-def _axes_text(major: float, minor: float, unit: str) -> str:
-    """The orbit's semi-axes in ``unit`` (in µm: the static figure's text, µm/mm/nm)."""
-    if unit == "µm":
-        return plotting._axes_text(major, minor)
-    return f"{major:.3g} × {minor:.3g} {unit}"
-
-
-#: How a length unit of :mod:`rotorbeam.display` is written on an axis.
-_LENGTH = {"m": "m", "mm": "mm", "um": "µm", "mil": "mil"}
 ALONG_AXIS = dict(xlabel="axial position x [m]", xname="x", xunit="m", zoom="xy")
 
 
@@ -466,7 +439,7 @@ def _orbits(data: ReportData) -> dict[str, object]:
     """One square panel per position and speed: the orbit (in µm unless the display
     units give a length unit), t = 0 marked."""
     units = _units(data)
-    responses = [(n.response, 0, title) for n, title in zip(data.near, _titles(data), strict=True)]
+    responses = [(n.response, 0, title) for n, title in zip(data.near, titles(data), strict=True)]
     if data.operating is not None:
         for k, speed in enumerate(data.operating.speed):
             shown = f"{_speed(data, speed):.6g} {units.speed}"
@@ -477,7 +450,7 @@ def _orbits(data: ReportData) -> dict[str, object]:
     turns = np.arange(plotting.ORBIT_POINTS + 1) / plotting.ORBIT_POINTS
     turn = 360.0 if units.phase == "deg" else 2 * math.pi
     angle = figure.array("angle", turn * turns)
-    scale, unit = _length(data, (1e6, "µm"))
+    scale, unit = _length(data, 1e-6)
     for r, (response, row, title) in enumerate(responses):
         for position in data.positions:
             p = response.index(position.x)
@@ -529,7 +502,7 @@ def _orbits(data: ReportData) -> dict[str, object]:
                 )
             figure.panel(
                 title=f"{title}: {position.label}, "
-                + _axes_text(major, minor, unit)
+                + plotting._axes_text(major, minor, unit)
                 + f", {plotting.WHIRL_NAMES[whirl]} whirl",
                 xlabel=f"w_y [{unit}]",
                 ylabel=f"w_z [{unit}]",
@@ -550,10 +523,10 @@ def _orbits(data: ReportData) -> dict[str, object]:
 def _along(data: ReportData) -> dict[str, object]:
     """|W|, Re W and Im W along the shaft near each forward critical speed."""
     figure = _Figure("shaft_response", "response along the shaft", _units(data), columns=2)
-    for k, (item, title) in enumerate(zip(data.near, _titles(data), strict=True)):
+    for k, (item, title) in enumerate(zip(data.near, titles(data), strict=True)):
         response = item.response
         W = response.W[0]
-        scale, unit = _length(data, plotting._micro(np.abs(W)))
+        scale, unit = _length(data, np.abs(W))
         x = figure.array(f"x {k}", response.x)
         series = []
         for name, values, color, dash, width in (
@@ -638,7 +611,7 @@ def _stresses(data: ReportData) -> dict[str, object]:
     """Reduced, bending and shear stress amplitudes along the shaft, MPa."""
     figure = _Figure("stresses", "stress amplitudes along the shaft", _units(data), columns=2)
     allowable = data.options.allowable_stress
-    for k, (item, title) in enumerate(zip(data.near, _titles(data), strict=True)):
+    for k, (item, title) in enumerate(zip(data.near, titles(data), strict=True)):
         stress = item.stress
         x = figure.array(f"x {k}", stress.x)
         series = []
