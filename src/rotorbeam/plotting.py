@@ -1133,6 +1133,7 @@ def orbit_figure(
     figure = Figure(figsize=(WIDTH, height))
     turns = np.arange(ORBIT_POINTS + 1) / ORBIT_POINTS
     scale, unit = _Shown(units).length(1e-6)  # µm unless a length unit is chosen
+    chosen = units is not None and units.amplitude != "m"
     present: set[int] = set()
     axes_drawn = False
     rows = [0] * len(responses) if rows is None else list(rows)
@@ -1194,7 +1195,7 @@ def orbit_figure(
             ax.yaxis.set_major_locator(MaxNLocator(3, symmetric=True))
             ax.tick_params(labelsize=6.5, pad=1.5)
             ax.set_title(
-                f"{label}\n{_axes_text(major, minor, unit)}",
+                f"{label}\n{_axes_text(major, minor, unit, chosen=chosen)}",
                 loc="left",
                 fontsize=7,
                 linespacing=1.1,
@@ -1236,10 +1237,10 @@ def orbit_figure(
     return figure
 
 
-def _axes_text(major: float, minor: float, unit: str = "µm") -> str:
-    """``"82.2 × 78.6 µm"``: two lengths given in µm, in the unit of the larger (given in
-    another ``unit``: in it)."""
-    if unit != "µm":
+def _axes_text(major: float, minor: float, unit: str = "µm", *, chosen: bool = False) -> str:
+    """``"82.2 × 78.6 µm"``: two lengths given in µm, in the unit of the larger (µm, mm or
+    nm); given in another ``unit``, or in a ``chosen`` one, in it."""
+    if unit != "µm" or chosen:
         return f"{major:.3g} × {minor:.3g} {unit}"
     if major >= 1000:
         return f"{major / 1000:.3g} × {minor / 1000:.3g} mm"
@@ -1705,6 +1706,11 @@ def save_figure(figure: Figure, stem: str | Path, formats: Sequence[str] = FORMA
     """Write ``figure`` as ``stem.png``, ``stem.svg`` (the formats given); returns the paths.
 
     Files are reproducible: no dates in their metadata, fixed SVG ids.
+
+    The layout (matplotlib's constrained layout) is settled once, at the files'
+    resolution, before the first file: the layout ``savefig`` would find in a dry-run
+    draw of a PNG, so the files are the same, but each is drawn once (``savefig``
+    draws a figure that has a layout engine twice, the first time for its layout).
     """
     import matplotlib
 
@@ -1713,13 +1719,20 @@ def save_figure(figure: Figure, stem: str | Path, formats: Sequence[str] = FORMA
     engine = figure.get_layout_engine()
     with matplotlib.rc_context(STYLE):
         try:
+            if engine is not None:
+                dpi = figure.get_dpi()
+                resolution = matplotlib.rcParams["savefig.dpi"]
+                figure.set_dpi(dpi if resolution == "figure" else float(resolution))
+                try:
+                    engine.execute(figure)
+                finally:
+                    figure.set_dpi(dpi)
+                figure.set_layout_engine(None)
             for fmt in formats:
                 path = stem.with_suffix(f".{fmt}")
                 metadata = {"Date": None} if fmt == "svg" else {"Software": None}
                 figure.savefig(path, format=fmt, metadata=metadata)
                 paths.append(path)
-                # The layout is settled by the first file: keep it for the others.
-                figure.set_layout_engine("none")
         finally:
             figure.set_layout_engine(engine)
     return paths

@@ -502,7 +502,7 @@ def _orbits(data: ReportData) -> dict[str, object]:
                 )
             figure.panel(
                 title=f"{title}: {position.label}, "
-                + plotting._axes_text(major, minor, unit)
+                + plotting._axes_text(major, minor, unit, chosen=units.amplitude != "m")
                 + f", {plotting.WHIRL_NAMES[whirl]} whirl",
                 xlabel=f"w_y [{unit}]",
                 ylabel=f"w_z [{unit}]",
