@@ -1116,7 +1116,7 @@ def orbit_figure(
         the peak-to-peak factor.
     """
     from matplotlib.figure import Figure
-    from matplotlib.ticker import MaxNLocator
+    from matplotlib.ticker import FixedLocator, MaxNLocator
 
     count = len(positions)
     columns = count if count <= 6 else math.ceil(count / math.ceil(count / 6))
@@ -1191,8 +1191,12 @@ def orbit_figure(
             ax.set_xlim(-reach, reach)
             ax.set_ylim(-reach, reach)
             ax.set_aspect("equal", adjustable="box")
-            ax.xaxis.set_major_locator(MaxNLocator(3, symmetric=True))
-            ax.yaxis.set_major_locator(MaxNLocator(3, symmetric=True))
+            # The ticks a symmetric locator puts in view, fixed: a locator's ticks
+            # beyond the view are made (and measured) at every draw, never drawn.
+            ticks = MaxNLocator(3, symmetric=True).tick_values(-reach, reach)
+            ticks = ticks[np.abs(ticks) <= reach * (1 + 1e-9)]
+            ax.xaxis.set_major_locator(FixedLocator(ticks))
+            ax.yaxis.set_major_locator(FixedLocator(ticks))
             ax.tick_params(labelsize=6.5, pad=1.5)
             ax.set_title(
                 f"{label}\n{_axes_text(major, minor, unit, chosen=chosen)}",
