@@ -12,6 +12,13 @@ Only drawing processes import this module. The warm-up figure is drawn inside
 every object so far is moved out of the garbage collector's reach
 (:func:`gc.freeze`), so that the collections of a forked worker neither scan the
 fork server's imports again nor copy the memory pages they share with it.
+
+A figure makes and drops hundreds of thousands of small objects (artists,
+transforms, paths): with Python's default thresholds the collector ran about 300
+times over the paper rotor's figures, a tenth of their drawing time. A drawing
+process collects its youngest objects every :data:`YOUNG` allocations instead (the
+figures' garbage cycles are still collected, after a figure or two); only drawing
+processes, which import this module, do so.
 """
 
 from __future__ import annotations
@@ -25,7 +32,11 @@ import matplotlib.backends.backend_svg  # noqa: F401
 import rotorbeam.plotting
 import rotorbeam.report.figures  # noqa: F401
 
-__all__ = ["warm_up"]
+__all__ = ["YOUNG", "warm_up"]
+
+#: Allocations between collections of the youngest generation in a drawing process
+#: (Python's default: 700); the older generations every 10 of the younger's.
+YOUNG = 20_000
 
 
 def warm_up() -> None:
@@ -44,3 +55,4 @@ def warm_up() -> None:
 
 warm_up()
 gc.freeze()
+gc.set_threshold(YOUNG, 10, 10)
