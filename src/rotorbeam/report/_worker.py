@@ -26,11 +26,15 @@ from __future__ import annotations
 import gc
 import io
 
-import matplotlib.backends.backend_agg  # noqa: F401
-import matplotlib.backends.backend_svg  # noqa: F401
+# No collection while matplotlib is imported and warmed up (a tenth of that time); its
+# objects are frozen below, the collector enabled again after.
+gc.disable()
 
-import rotorbeam.plotting
-import rotorbeam.report.figures  # noqa: F401
+import matplotlib.backends.backend_agg  # noqa: E402, F401
+import matplotlib.backends.backend_svg  # noqa: E402, F401
+
+import rotorbeam.plotting  # noqa: E402
+import rotorbeam.report.figures  # noqa: E402, F401
 
 __all__ = ["YOUNG", "warm_up"]
 
@@ -56,3 +60,4 @@ def warm_up() -> None:
 warm_up()
 gc.freeze()
 gc.set_threshold(YOUNG, 10, 10)
+gc.enable()
