@@ -12,6 +12,13 @@ Only drawing processes import this module. The warm-up figure is drawn inside
 every object so far is moved out of the garbage collector's reach
 (:func:`gc.freeze`), so that the collections of a forked worker neither scan the
 fork server's imports again nor copy the memory pages they share with it.
+
+A figure makes and drops hundreds of thousands of small objects (artists,
+transforms, paths): with Python's default thresholds the collector ran about 300
+times over the paper rotor's figures, a tenth of their drawing time. A drawing
+process collects its youngest objects every :data:`YOUNG` allocations instead (the
+figures' garbage cycles are still collected, after a figure or two); only drawing
+processes, which import this module, do so.
 """
 
 from __future__ import annotations
@@ -19,13 +26,21 @@ from __future__ import annotations
 import gc
 import io
 
-import matplotlib.backends.backend_agg  # noqa: F401
-import matplotlib.backends.backend_svg  # noqa: F401
+# No collection while matplotlib is imported and warmed up (a tenth of that time); its
+# objects are frozen below, the collector enabled again after.
+gc.disable()
 
-import rotorbeam.plotting
-import rotorbeam.report.figures  # noqa: F401
+import matplotlib.backends.backend_agg  # noqa: E402, F401
+import matplotlib.backends.backend_svg  # noqa: E402, F401
 
-__all__ = ["warm_up"]
+import rotorbeam.plotting  # noqa: E402
+import rotorbeam.report.figures  # noqa: E402, F401
+
+__all__ = ["YOUNG", "warm_up"]
+
+#: Allocations between collections of the youngest generation in a drawing process
+#: (Python's default: 700); the older generations every 10 of the younger's.
+YOUNG = 20_000
 
 
 def warm_up() -> None:
@@ -44,3 +59,5 @@ def warm_up() -> None:
 
 warm_up()
 gc.freeze()
+gc.set_threshold(YOUNG, 10, 10)
+gc.enable()
