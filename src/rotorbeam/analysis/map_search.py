@@ -34,7 +34,6 @@ from __future__ import annotations
 import warnings
 
 import numpy as np
-import scipy.linalg
 
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.characteristic import characteristic, prepared
@@ -81,6 +80,8 @@ def forward_map(
         solve the rotor, or the finite-element model finds fewer than ``count``
         critical speeds at the highest stiffness): search stiffness by stiffness.
     """
+    import scipy.linalg  # (imported on use: it is half of importing rotorbeam)
+
     from rotorbeam.fem import fe_model, synchronous_critical_speeds
 
     # The rotor at the lowest stiffness (its finite-element model must be held: as the

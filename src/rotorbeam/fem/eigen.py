@@ -16,7 +16,6 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
-import scipy.linalg
 
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.errors import RotorbeamError, field_error
@@ -284,6 +283,8 @@ def _synchronous_pencil(
 
 def _pencil_speeds(m_eff: np.ndarray, K: np.ndarray, *, vectors: bool):
     """Critical speeds (ascending) of ``(M_eff - nu K) v = 0``, and the vectors."""
+    import scipy.linalg  # (imported on use: it is half of importing rotorbeam)
+
     hermitian = _is_hermitian(K) and _is_hermitian(m_eff)
     nu = v = None
     if hermitian:
@@ -414,6 +415,8 @@ def synchronous_critical_speeds(
         up to ``up_to`` or the lowest ``count``). Eigenvalues ``nu`` below
         :data:`NU_TOLERANCE` times the largest ``|nu|`` are round-off and dropped.
     """
+    import scipy.linalg  # (imported on use: it is half of importing rotorbeam)
+
     direction = _direction(direction)
     spin = _support_spin(support_spin)
     if not model.isotropic:
@@ -477,6 +480,8 @@ def count_critical_speeds_below(
     RotorbeamError
         For a non-Hermitian matrix, or a single direction of an anisotropic model.
     """
+    import scipy.linalg  # (imported on use: it is half of importing rotorbeam)
+
     if direction not in (*DIRECTIONS, "all"):
         raise field_error("direction", "must be 'forward', 'backward' or 'all'", value=direction)
     speed = float(speed)
@@ -515,6 +520,8 @@ def _companion_roots(
     ``Ct = R^-H damping R^-1``, ``Mt = R^-H M R^-1``; otherwise (cross-coupled
     supports: ``K`` not Hermitian) ``(mu^2 I + mu K^-1 damping + K^-1 M) u = 0``.
     """
+    import scipy.linalg  # (imported on use: it is half of importing rotorbeam)
+
     n = K.shape[0]
     R = None
     if _is_hermitian(K):
