@@ -72,6 +72,7 @@ _HELPERS = (
     "_factor",
     "_solve_factored",
     "_inverse_norm",
+    "_system_scratch",
     "_condition_solve",
     "_unit_columns",
     "_basis_at",
@@ -732,6 +733,21 @@ def _inverse_norm(band, pivots, inverse, m, b, w, x, z):
     return max(estimate, 2.0 * alternative / (3.0 * m))
 
 
+def _system_scratch(m, b):
+    """A forced system's scratch arrays, reused from point to point: the band (``m``
+    unknowns, bandwidth ``b``), the pivots, and the condition estimate's column sums,
+    three vectors and the pivots' reciprocals (:func:`_condition_solve`)."""
+    return (
+        np.zeros((m, 3 * b + 1), dtype=np.complex128),
+        np.empty(m, dtype=np.int64),
+        np.empty(m),
+        np.empty(m, dtype=np.complex128),
+        np.empty(m, dtype=np.complex128),
+        np.empty(m, dtype=np.complex128),
+        np.empty(m, dtype=np.complex128),
+    )
+
+
 def _condition_solve(band, pivots, m, b, w, x, y, z, inverse, column_sum):
     """Factor the band in place, solve for ``x`` (the right-hand side, overwritten) and
     return the 1-norm condition estimate ``||A||_1 * est(||A^-1||_1)``; ``inf`` (and
@@ -763,13 +779,7 @@ def _forced_points(left, across, into, right, rhs, coefficients, condition, sing
     n = across.shape[1] + 1
     m = w * n
     b = w + h - 1
-    band = np.zeros((m, 3 * b + 1), dtype=np.complex128)
-    pivots = np.empty(m, dtype=np.int64)
-    column_sum = np.empty(m)
-    x = np.empty(m, dtype=np.complex128)
-    y = np.empty(m, dtype=np.complex128)
-    z = np.empty(m, dtype=np.complex128)
-    inverse = np.empty(m, dtype=np.complex128)
+    band, pivots, column_sum, x, y, z, inverse = _system_scratch(m, b)
     for p in range(n_points):
         band[:, :] = 0.0
         for r in range(h):
@@ -861,13 +871,7 @@ def _response_points(omega, spin, force, fields, xi, rotor, terms, halves, state
     h = width // 2
     size = width * n
     b = width + h - 1
-    band = np.zeros((size, 3 * b + 1), dtype=np.complex128)
-    pivots = np.empty(size, dtype=np.int64)
-    column_sum = np.empty(size)
-    x = np.empty(size, dtype=np.complex128)
-    y = np.empty(size, dtype=np.complex128)
-    z = np.empty(size, dtype=np.complex128)
-    inverse = np.empty(size, dtype=np.complex128)
+    band, pivots, column_sum, x, y, z, inverse = _system_scratch(size, b)
     roots, stations = _scratch(n)
     gamma, delta, shear, P, lam, trig, series = roots
     alpha = stations[0]
