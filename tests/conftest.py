@@ -60,3 +60,15 @@ def uniform_shaft(
 def paper_rotor() -> rb.Rotor:
     """The paper's validation rotor, k = 1e8 N/m, c = 10000 N s/m (examples/kandouci2024.toml)."""
     return rb.load_model(EXAMPLES / "kandouci2024.toml")
+
+
+def compiled_or_numpy(request, monkeypatch) -> str:
+    """Body of the autouse fixtures that run a module's tests on both paths of the
+    assembled solver: the compiled loops (numba, rotorbeam[fast]) and the numpy code,
+    chosen by ``ROTORBEAM_COMPILED``; returns the path's name."""
+    if request.param == "compiled":
+        pytest.importorskip("numba", reason="the compiled path needs numba (rotorbeam[fast])")
+        monkeypatch.setenv("ROTORBEAM_COMPILED", "1")
+    else:
+        monkeypatch.setenv("ROTORBEAM_COMPILED", "0")
+    return request.param

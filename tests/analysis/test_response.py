@@ -11,7 +11,7 @@ import pytest
 
 import rotorbeam as rb
 
-from conftest import uniform_shaft
+from conftest import compiled_or_numpy, uniform_shaft
 from reference import simply_supported_fourier
 
 MATERIAL = rb.Material.from_constants(E=211e9, nu=0.3, rho=7810.0)
@@ -21,12 +21,7 @@ MATERIAL = rb.Material.from_constants(E=211e9, nu=0.3, rho=7810.0)
 def response_path(request, monkeypatch):
     """Every test on both paths of the assembled response: the compiled loop
     (rotorbeam.solvers.compiled.compiled_response) and the numpy one (the QR sweep)."""
-    if request.param == "compiled":
-        pytest.importorskip("numba", reason="the compiled response needs numba (rotorbeam[fast])")
-        monkeypatch.setenv("ROTORBEAM_COMPILED", "1")
-    else:
-        monkeypatch.setenv("ROTORBEAM_COMPILED", "0")
-    return request.param
+    return compiled_or_numpy(request, monkeypatch)
 
 
 def point_force_disk(x: float, force_per_speed2: float) -> rb.Disk:

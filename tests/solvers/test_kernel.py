@@ -23,7 +23,7 @@ from rotorbeam.analysis.characteristic import characteristic, prepared
 from rotorbeam.solvers import solve
 from rotorbeam.solvers.kernel import DeltaKernel, delta_kernel, kernel_applies, kernel_delta
 
-from conftest import EXAMPLES, steel, uniform_shaft
+from conftest import EXAMPLES, compiled_or_numpy, steel, uniform_shaft
 
 TOLERANCE = 1e-11
 
@@ -31,12 +31,7 @@ TOLERANCE = 1e-11
 @pytest.fixture(autouse=True, params=["compiled", "numpy"])
 def kernel_path(request, monkeypatch):
     """Every test on both paths of the kernel: the compiled loop and the numpy one."""
-    if request.param == "compiled":
-        pytest.importorskip("numba", reason="the compiled kernel needs numba (rotorbeam[fast])")
-        monkeypatch.setenv("ROTORBEAM_COMPILED", "1")
-    else:
-        monkeypatch.setenv("ROTORBEAM_COMPILED", "0")
-    return request.param
+    return compiled_or_numpy(request, monkeypatch)
 
 
 def _rotors() -> dict[str, rb.Rotor]:
