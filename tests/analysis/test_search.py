@@ -49,3 +49,36 @@ def test_seed_grid_brackets_each_seed():
             for point in (seed * (1 - offset), min(seed * (1 + offset), 10.0)):
                 assert np.any(grid == point)
     assert grid.min() > 0 and grid.max() == 10.0
+
+
+def test_damping_steps_interpolate_the_support_terms_exactly():
+    # The homotopy's support terms at damping scale t, interpolated between t = 0 and
+    # t = 1, against the layout of the rotor scaled by t itself: the same to rounding
+    # (1e-14 relative: two or three operations on terms of one size), for damping and
+    # a skew-symmetric (circulatory) stiffness and added mass.
+    import dataclasses
+
+    import rotorbeam as rb
+    from rotorbeam.analysis.search import _scaled_supports
+    from rotorbeam.layout import layout
+    from rotorbeam.solvers.kernel import DeltaKernel
+    from rotorbeam.supports import SupportTerms
+
+    from conftest import uniform_shaft
+
+    shaft = uniform_shaft()
+    bearings = (
+        rb.Bearing(0.0, kyy=2e7, kzz=2e7, kyz=3e6, kzy=-3e6, cyy=900.0, czz=900.0),
+        rb.Bearing(shaft.length, kyy=1e7, kzz=1e7, cyy=400.0, czz=400.0, myz=0.5, mzy=-0.5),
+    )
+    rotor = dataclasses.replace(shaft, bearings=bearings)
+    assert rotor.isotropic and any(b.circulatory for b in bearings)
+    scaled = _scaled_supports(rotor, "assembled")
+    for t in (0.0, 0.25, 0.5, 0.875, 1.0):
+        kernel = scaled(t)
+        assert isinstance(kernel, DeltaKernel)
+        direct = layout(rotor.scaled_nonconservative(t)).support_terms(np.zeros(1))
+        for field in dataclasses.fields(SupportTerms):
+            got, want = getattr(kernel.supports, field.name), getattr(direct, field.name)
+            scale = max(np.abs(want).max(), 1e-300)
+            assert np.abs(got - want).max() <= 1e-14 * scale, (t, field.name)

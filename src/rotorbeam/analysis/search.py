@@ -14,6 +14,8 @@ none another analysis' internals.
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from rotorbeam.analysis.characteristic import characteristic, prepared
@@ -27,6 +29,8 @@ from rotorbeam.field import field_solution
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName
+from rotorbeam.solvers.kernel import DeltaKernel
+from rotorbeam.supports import SupportTerms
 
 __all__ = [
     "DIRECTIONS",
@@ -220,11 +224,12 @@ def damping_homotopy(
     speed, eta = start.copy(), np.zeros_like(start)
     converged = np.ones(start.shape, dtype=bool)
     other_signs, others, own = neighbours[0], neighbours[1].copy(), neighbours[2]
+    scaled = _scaled_supports(rotor, solver)
     t, step = 0.0, 0.5
     while t < 1.0 and converged.any():
         target = min(1.0, t + step)
         live = np.flatnonzero(converged)
-        lay = layout(rotor.scaled_nonconservative(target))
+        lay = scaled(target)
         # On the way, a root is only a start for the next step: a loose tolerance will do.
         new_speed, new_eta, ok = synchronous_newton(
             lay,
@@ -250,8 +255,34 @@ def damping_homotopy(
     return speed, eta, converged
 
 
+def _scaled_supports(rotor: Rotor, solver: SolverName):
+    """``t -> `` what :func:`synchronous_newton` takes for the rotor with its
+    nonconservative support terms scaled by ``t`` (:meth:`Rotor.scaled_nonconservative`).
+
+    The support terms are linear in ``t`` (damping times ``t``, the skew-symmetric
+    stiffness and added mass times ``t``), so where ``Delta``'s constants are prepared
+    once (:class:`~rotorbeam.solvers.kernel.DeltaKernel`, supports that do not depend
+    on the spin speed) only the terms are interpolated between ``t = 0`` and ``t = 1``;
+    otherwise each ``t`` gets its own layout.
+    """
+    full = prepared(layout(rotor), solver)
+    if not isinstance(full, DeltaKernel) or full.supports is None:
+        return lambda t: layout(rotor.scaled_nonconservative(t))
+    conservative = layout(rotor.scaled_nonconservative(0.0)).support_terms(np.zeros(1))
+    names = [f.name for f in dataclasses.fields(SupportTerms)]
+
+    def at(t: float) -> DeltaKernel:
+        terms = {
+            name: (1.0 - t) * getattr(conservative, name) + t * getattr(full.supports, name)
+            for name in names
+        }
+        return dataclasses.replace(full, supports=SupportTerms(**terms))
+
+    return at
+
+
 def synchronous_newton(
-    lay: Layout,
+    lay: Layout | DeltaKernel,
     sign: np.ndarray | float,
     speed: np.ndarray,
     eta: np.ndarray,
