@@ -27,7 +27,7 @@ from rotorbeam._threads import single_blas_thread
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
-from rotorbeam.solvers import SolverName, solve
+from rotorbeam.solvers import SolverName, compiled, solve
 from rotorbeam.solvers.kernel import (
     KERNEL_FIELDS,
     DeltaKernel,
@@ -37,6 +37,11 @@ from rotorbeam.solvers.kernel import (
 )
 from rotorbeam.supports import SupportTerms
 from rotorbeam.tabular import DataSpec, Tabular, Variable
+
+#: Most (point x field) work of one chunk of the compiled loop (a thread's unit):
+#: about 4 ms, where the threads of a call pay for themselves (a chunk of the paper
+#: rotor, 256 points of 10 fields, does not: it stays whole).
+COMPILED_CHUNK_WORK = 4096
 
 __all__ = ["Characteristic", "characteristic", "prepared"]
 
@@ -177,7 +182,15 @@ def characteristic(
         return kernel_delta(kernel, omega[part], spin[part], supports=terms)
 
     # The points split over the cores, in chunks small enough for the cache.
-    parts = over_points(chunk, omega.size, max_chunk=CACHE_FIELD_POINTS // lay.n_fields)
+    # (The compiled loop solves a point in about 1 us a field, 4 for the doubled state,
+    # whatever the batch: its chunks are cut by work, so that a root search's calls of
+    # a few dozen points on a long rotor run on every core too.)
+    if fused and compiled.available():
+        work = lay.n_fields * (1 if lay.isotropic else 4)
+        max_chunk = max(1, COMPILED_CHUNK_WORK // work)
+    else:
+        max_chunk = CACHE_FIELD_POINTS // lay.n_fields
+    parts = over_points(chunk, omega.size, max_chunk=max_chunk)
     log_abs, phase, log_scale = (np.concatenate(values) for values in zip(*parts, strict=True))
     return Characteristic(
         omega=omega,
