@@ -337,41 +337,44 @@ def response_to_unbalance(
         x = np.atleast_1d(np.asarray(at, dtype=float))
         side = np.zeros(x.shape, dtype=int)
 
-    fast = _compiled_path(solver)
-    limit = SYSTEM_CONDITION_LIMIT if fast else RESONANCE_CONDITION_LIMIT
-    if fast:
+    return _result(
+        speeds,
+        x,
+        side,
+        direction,
+        solver,
+        *_forced_states(lay, speeds, x, side, direction, solver),
+        "unbalance response",
+    )
+
+
+def _forced_states(lay, speeds: np.ndarray, x: np.ndarray, side: np.ndarray, direction, solver):
+    """The forced response's states at the positions, forward and backward (N, P, 4),
+    its condition number per speed and the limit it is warned past: by the compiled
+    loop where it runs (the whole system's condition number), else by the solver's
+    coefficients (the sweep's). The speeds are split over the cores."""
+    if _compiled_path(solver):
         sign = _whirl_sign(lay, direction)
         kernel = delta_kernel(lay)
         fields, xi = _locate(lay, x, side)
+        limit = SYSTEM_CONDITION_LIMIT
 
         def chunk(part: slice) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             return _compiled_states(kernel, speeds[part], sign, fields, xi)
 
     else:
+        limit = RESONANCE_CONDITION_LIMIT
 
         def chunk(part: slice) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             solution = _forced(lay, speeds[part], direction, solver)
             forward = states_at(solution, x, side)
             return forward, backward_states_at(solution, x, side), solution.condition
 
-    # The speeds split over the cores, in chunks small enough for the cache.
+    # In chunks small enough for the cache.
     size = CACHE_FIELD_POINTS // (lay.n_fields * (1 if lay.isotropic else 4))
     parts = over_points(chunk, speeds.size, max_chunk=max(size, 1))
-    states = np.concatenate([p[0] for p in parts])
-    backward = np.concatenate([p[1] for p in parts])
-    condition = np.concatenate([p[2] for p in parts])
-    return _result(
-        speeds,
-        x,
-        side,
-        states,
-        backward,
-        direction,
-        solver,
-        condition,
-        "unbalance response",
-        limit=limit,
-    )
+    states, backward, condition = (np.concatenate(p) for p in zip(*parts, strict=True))
+    return states, backward, condition, limit
 
 
 def _compiled_path(solver: SolverName) -> bool:
@@ -408,7 +411,7 @@ def _compiled_states(
     return forward, backward, condition
 
 
-def _result(speeds, x, side, states, backward, direction, solver, condition, what, *, limit):
+def _result(speeds, x, side, direction, solver, states, backward, condition, limit, what):
     return ShaftResponse(
         speed=speeds,
         x=x,
@@ -460,25 +463,12 @@ def shaft_response(
         raise RotorbeamError("speed: give one spin speed in rad/s")
     lay = layout(rotor)
     x, side = shaft_positions(lay, resolution=resolution)
-    if _compiled_path(solver):
-        fields, xi = _locate(lay, x, side)
-        sign = _whirl_sign(lay, direction)
-        states, backward, condition = _compiled_states(delta_kernel(lay), speeds, sign, fields, xi)
-        limit = SYSTEM_CONDITION_LIMIT
-    else:
-        solution = _forced(lay, speeds, direction, solver)
-        states = states_at(solution, x, side)
-        backward = backward_states_at(solution, x, side)
-        condition, limit = solution.condition, RESONANCE_CONDITION_LIMIT
     return _result(
         speeds,
         x,
         side,
-        states,
-        backward,
         direction,
         solver,
-        condition,
+        *_forced_states(lay, speeds, x, side, direction, solver),
         "shaft response",
-        limit=limit,
     )
