@@ -853,8 +853,7 @@ def _check_folder(output: str) -> None:
 
 
 def _cmd_report(args: argparse.Namespace) -> None:
-    import gc
-
+    from rotorbeam._gc import few_collections
     from rotorbeam.report import build_report
     from rotorbeam.report.analyses import with_analysis
 
@@ -862,21 +861,12 @@ def _cmd_report(args: argparse.Namespace) -> None:
     rotor = with_analysis(_load(args), speed_points=args.speed_points, modes=args.modes)
     if getattr(args, "units", None) is not None:
         rotor = with_analysis(rotor, units=_units(args, rotor))
-    # While the report runs, the imports are out of the garbage collector's reach and
-    # it collects the youngest objects every 20000 allocations (as the drawing
-    # processes do, rotorbeam.report._worker): with the default 700 the collector took
-    # a tenth of the analyses' time. Restored after.
-    threshold = gc.get_threshold()
-    gc.freeze()
-    gc.set_threshold(20_000, 10, 10)
-    try:
-        with _Line(args, "report") as line:
-            data, index = build_report(
-                rotor, args.output, source=args.model, progress=line, parallel=True
-            )
-    finally:
-        gc.set_threshold(*threshold)
-        gc.unfreeze()
+    # While the report runs, fewer garbage collections (rotorbeam._gc: with the default
+    # thresholds the collector took a tenth of the analyses' time). Restored after.
+    with few_collections(), _Line(args, "report") as line:
+        data, index = build_report(
+            rotor, args.output, source=args.model, progress=line, parallel=True
+        )
     print(_report_summary(data, index))
 
 

@@ -16,9 +16,9 @@ fork server's imports again nor copy the memory pages they share with it.
 A figure makes and drops hundreds of thousands of small objects (artists,
 transforms, paths): with Python's default thresholds the collector ran about 300
 times over the paper rotor's figures, a tenth of their drawing time. A drawing
-process collects its youngest objects every :data:`YOUNG` allocations instead (the
-figures' garbage cycles are still collected, after a figure or two); only drawing
-processes, which import this module, do so.
+process collects far less often (:mod:`rotorbeam._gc`; the figures' garbage cycles
+are still collected, after a figure or two); only drawing processes, which import
+this module, do so for good.
 """
 
 from __future__ import annotations
@@ -35,12 +35,9 @@ import matplotlib.backends.backend_svg  # noqa: E402, F401
 
 import rotorbeam.plotting  # noqa: E402
 import rotorbeam.report.figures  # noqa: E402, F401
+from rotorbeam._gc import set_few_collections  # noqa: E402
 
-__all__ = ["YOUNG", "warm_up"]
-
-#: Allocations between collections of the youngest generation in a drawing process
-#: (Python's default: 700); the older generations every 10 of the younger's.
-YOUNG = 20_000
+__all__ = ["warm_up"]
 
 
 def warm_up() -> None:
@@ -58,6 +55,5 @@ def warm_up() -> None:
 
 
 warm_up()
-gc.freeze()
-gc.set_threshold(YOUNG, 10, 10)
+set_few_collections()
 gc.enable()
