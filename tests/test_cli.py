@@ -388,6 +388,35 @@ def test_piped_into_head_subprocess():
     assert status in (0, 141)
 
 
+def test_the_command_exits_with_the_status_of_main_and_freezes_the_collector(monkeypatch):
+    import gc
+
+    from rotorbeam import cli
+
+    monkeypatch.setattr(cli, "main", lambda: 2)
+    try:
+        with pytest.raises(SystemExit) as exit:
+            cli.console()
+        assert exit.value.code == 2
+        assert gc.get_freeze_count() > 0  # the exit's collections have nothing to scan
+    finally:
+        gc.unfreeze()
+
+
+def test_python_m_rotorbeam_cli_exits_with_the_status(tmp_path):
+    import subprocess
+    import sys
+
+    command = [sys.executable, "-m", "rotorbeam.cli", "show"]
+    missing = subprocess.run(
+        [*command, str(tmp_path / "missing.toml")], capture_output=True, text=True
+    )
+    assert missing.returncode == 2
+    assert missing.stderr.startswith("error: ") and "missing.toml" in missing.stderr
+    shown = subprocess.run([*command, MODEL], capture_output=True, text=True)
+    assert shown.returncode == 0 and "segments" in shown.stdout
+
+
 def test_warnings_are_one_line_each(capsys, tmp_path):
     from test_io import BASE, millimetres
 

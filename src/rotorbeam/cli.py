@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import gc
 import json
 import math
 import os
@@ -1651,5 +1652,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     return 0
 
 
+def console() -> NoReturn:
+    """The ``rotorbeam`` command: :func:`main`, then exit with its status.
+
+    Before exiting, every object left is moved out of the garbage collector's reach
+    (:func:`gc.freeze`): the interpreter's last collections, at exit, then have
+    nothing to scan. Once numba's compiled code is loaded those collections took
+    about 0.7 s of every command's time (measured on the paper rotor: ``rotorbeam
+    report`` 0.75 s, a bare cached ``njit`` function 0.7 s), for memory the system
+    takes back anyway. :func:`main`, which tests and scripts call, does not do this.
+    """
+    status = main()
+    gc.freeze()
+    sys.exit(status)
+
+
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    console()
