@@ -12,6 +12,7 @@ are the same, byte for byte, however many processes drew them.
 from __future__ import annotations
 
 import os
+import pickle
 import threading
 import warnings
 from collections.abc import Sequence
@@ -52,8 +53,10 @@ _OPTIONAL_DATA = ("operating_response.csv", "disks.csv", "orbits.csv")
 MAX_WORKERS = 4
 
 
-def _draw(data: ReportData, key: str, folder: Path, formats: Sequence[str]):
-    """Draw one figure (in a drawing process); returns the files and the warnings."""
+def _draw(payload: bytes, key: str, folder: Path, formats: Sequence[str]):
+    """Draw one figure (in a drawing process) of the pickled :class:`ReportData`;
+    returns the files and the warnings."""
+    data = pickle.loads(payload)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         paths = render(data, key, folder, formats)
@@ -106,9 +109,12 @@ def write_report(
     # The pool draws the costliest first (the last to start is then a short one).
     futures = {}
     if executor is not None:
+        # Pickled once (the paper rotor's results are 7 MB, 20 ms to pickle), not once
+        # a figure.
+        payload = pickle.dumps(data, protocol=pickle.HIGHEST_PROTOCOL)
         try:
             futures = {
-                spec.key: executor.submit(_draw, data, spec.key, figures, formats)
+                spec.key: executor.submit(_draw, payload, spec.key, figures, formats)
                 for spec in sorted(specs, key=lambda spec: -spec.cost)
             }
         except (RuntimeError, BrokenProcessPool):  # pragma: no cover - no workers started
