@@ -273,8 +273,24 @@ def _synchronous_pencil(
     parts. Doubled form (``direction=None``), at ``omega = +Omega``: the A block
     ``M - Gp``, the B block ``M + Gp``, coupled by ``K_c`` and ``M_c``.
     """
-    K, _, M, G = model.matrices(support_spin, doubled=direction is None)
     sign = -1.0 if direction in (None, "forward") else 1.0
+    if direction is not None:
+        # The single form straight from the support terms (what ``model.matrices``
+        # gives, without its damping matrix and complex copies): real for real
+        # supports.
+        terms = model.support_terms(support_spin)
+        kd, md = terms.kd[0], terms.md[0]
+        d = model.support_dof
+        if not kd.imag.any() and not md.imag.any():
+            kd, md = kd.real, md.real
+        K = model.K.astype(kd.dtype)
+        m_eff = (model.M + sign * model.Gp).astype(md.dtype)
+        K[d, d] += kd
+        m_eff[d, d] += md
+        if np.iscomplexobj(K) != np.iscomplexobj(m_eff):
+            K, m_eff = K.astype(complex), m_eff.astype(complex)
+        return m_eff, K
+    K, _, M, G = model.matrices(support_spin, doubled=True)
     K, m_eff = K[0], M[0] + sign * G[0]
     if not K.imag.any() and not m_eff.imag.any():
         return m_eff.real, K.real
