@@ -173,12 +173,15 @@ def _seeds(rotor: Rotor, lay: Layout, count: int | None, max_speed: float | None
         # Only where the count-th critical speed lies is needed here, to within the
         # 30 % margin below: a coarse model places it well enough (one element a field
         # puts the paper rotor's 8th 0.8 % high). The seeds and the count come from
-        # a model refined for the whole interval.
+        # a model refined for the whole interval; elements of at most a twentieth of
+        # the shaft make the rough model that one already for the paper rotor's four
+        # critical speeds of each direction (48 unknowns), so that no second model
+        # is built.
         for elements in ROUGH_ELEMENTS:
             rough = fe_model(
                 lay,
                 elements_per_field=elements if len(rotor.segments) < 30 else 1,
-                max_element_length=rotor.length / (15 * elements),
+                max_element_length=rotor.length / (20 * elements),
             )
             found = {
                 d: synchronous_critical_speeds(rough, direction=d, count=count) for d in DIRECTIONS
