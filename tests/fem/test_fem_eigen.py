@@ -10,6 +10,7 @@ import math
 import numpy as np
 import pytest
 
+from rotorbeam.errors import RotorbeamError
 from rotorbeam.fem import (
     count_critical_speeds_below,
     dynamic_matrix,
@@ -282,3 +283,66 @@ def test_overdamped_roots_are_flagged():
     # Oscillating eigenvalues first, ascending in frequency; overdamped ones last.
     assert not over[: len(whirl.s) - over.sum()].any()
     assert np.all(np.diff(whirl.frequency[~over]) >= 0.0)
+
+
+def _matched(full: np.ndarray, approximate: np.ndarray, reach: float) -> float:
+    """Largest relative distance from a root of ``full`` in the region ``|Re| <= reach``,
+    ``Im <= reach`` to the nearest of ``approximate``."""
+    full = full[np.isfinite(full) & (np.abs(full.real) <= reach) & (full.imag <= reach)]
+    assert full.size >= 8
+    return max(float(np.min(np.abs(approximate - w)) / abs(w)) for w in full)
+
+
+@pytest.mark.parametrize("spin", [0.0, 4000.0, 12000.0])
+def test_pseudo_modal_whirl_roots_keep_the_lowest_roots(spin):
+    # The paper rotor's damped bearings make C a full matrix in the modal basis. 24
+    # modes keep every root up to twice the 4th of each direction within 1e-4
+    # (measured 5e-6 .. 7e-5); 1e-3 leaves a margin, and is still far below the 1 %
+    # a seed may be off (Newton's method on the exact Delta does the rest).
+    model = fe_model(paper_rotor(), elements_per_field=1, max_element_length=0.06)
+    full = whirl_eigenvalues(model, spin)
+    reduced = whirl_eigenvalues(model, spin, count=4, modes=24)
+    assert reduced.omega.size == 48 < full.omega.size
+    reach = 2.0 * max(full.forward().frequency[3], full.backward().frequency[3])
+    assert _matched(full.omega, reduced.omega, reach) < 1e-3
+
+
+def test_pseudo_modal_reduction_on_every_mode_is_exact():
+    # On all n modes the projection is a congruence: the same 2 n roots.
+    from rotorbeam.fem.eigen import _companion_roots, _pseudo_modal_roots
+
+    model = fe_model(paper_rotor(), elements_per_field=1, max_element_length=0.06)
+    K, C, M, G = (a[0].real for a in model.matrices(4000.0, doubled=False))
+    damping = C - 4000j * G
+    every = _pseudo_modal_roots(K, damping, M, K.shape[0])
+    dense, _ = _companion_roots(K, damping, M, vectors=False)
+    every, dense = np.sort_complex(every), np.sort_complex(dense)
+    finite = np.abs(dense) < 1e6  # the stiffest modes' roots carry round-off of K's scale
+    assert np.allclose(every[finite], dense[finite], rtol=1e-8, atol=0)
+
+
+def test_pseudo_modal_modes_are_checked_and_ignored_where_they_do_not_apply():
+    model = fe_model(paper_rotor(), elements_per_field=1, max_element_length=0.06)
+    with pytest.raises(RotorbeamError, match="modes"):
+        whirl_eigenvalues(model, 0.0, modes=0)
+    # As many modes as unknowns: the full problem.
+    full = whirl_eigenvalues(model, 100.0)
+    same = whirl_eigenvalues(model, 100.0, modes=model.n_dof)
+    assert np.array_equal(full.omega, same.omega)
+    # Cross-coupled (k_yz = -k_zy) isotropic supports: K is not symmetric, no
+    # undamped modes to project on, so the full problem is solved.
+    import dataclasses
+
+    rotor = paper_rotor()
+    coupled = dataclasses.replace(
+        rotor,
+        bearings=tuple(
+            Bearing(b.x, kyy=1e7, kyz=2e6, kzy=-2e6, kzz=1e7, cyy=2000.0, czz=2000.0)
+            for b in rotor.bearings
+        ),
+    )
+    model = fe_model(coupled, elements_per_field=1, max_element_length=0.06)
+    assert model.isotropic
+    full = whirl_eigenvalues(model, 100.0)
+    same = whirl_eigenvalues(model, 100.0, count=4, modes=24)
+    assert np.array_equal(full.omega, same.omega)

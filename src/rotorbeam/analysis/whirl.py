@@ -47,6 +47,11 @@ WHIRL_ELEMENT_WAVENUMBER = 1.0
 #: anisotropic supports is twice the size): short enough that it gives the paper
 #: rotor's seeds too, up to its top speed.
 COARSE_ELEMENTS = 20
+#: Undamped modes per wanted root of each direction that the rough model's
+#: (isotropic) whirl roots are solved on (pseudo-modal reduction): on the examples
+#: the seeds in the searched region move by at most 3e-4 (relative) from the full
+#: model's, far below its own discretisation error, at a third of the cost.
+ROUGH_MODES_PER_ROOT = 6
 #: Newton's method stops when a step is this small (relative): quadratic convergence
 #: leaves an error of about its square, far below round-off.
 NEWTON_TOLERANCE = 1e-11
@@ -362,8 +367,14 @@ def whirl_frequencies(
     # (Anisotropic supports: each mode once, so the count-th of each direction lies
     # below the 2 count-th mode.)
     wanted = count if lay.isotropic else 2 * count
-    # (The doubled form is solved dense: all its roots come at once.)
-    rough = whirl_eigenvalues(coarse, spin, count=count if lay.isotropic else None).omega
+    # (The doubled form is solved dense: all its roots come at once. The single form
+    # on the model's ROUGH_MODES_PER_ROOT * count lowest undamped modes.)
+    rough = whirl_eigenvalues(
+        coarse,
+        spin,
+        count=count if lay.isotropic else None,
+        modes=ROUGH_MODES_PER_ROOT * count if lay.isotropic else None,
+    ).omega
     if not lay.isotropic:
         rough = _both_mirrors(rough)
     tops = []

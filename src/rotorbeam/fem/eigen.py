@@ -574,6 +574,26 @@ def _companion_roots(
     return s, u
 
 
+def _pseudo_modal_roots(
+    K: np.ndarray, damping: np.ndarray, M: np.ndarray, modes: int
+) -> np.ndarray | None:
+    """Roots ``s`` of ``(K + s damping + s^2 M) u = 0`` projected on the ``modes``
+    lowest undamped modes (``Phi^T M Phi = I``, ``Phi^T K Phi = diag(w^2)``); None
+    unless ``K`` and ``M`` are real symmetric and positive definite."""
+    import scipy.linalg  # (imported on use: it is half of importing rotorbeam)
+
+    if np.iscomplexobj(K) or np.iscomplexobj(M) or not (_is_hermitian(K) and _is_hermitian(M)):
+        return None
+    try:
+        squares, phi = scipy.linalg.eigh(K, M, subset_by_index=[0, modes - 1])
+    except np.linalg.LinAlgError:
+        return None
+    if squares[0] <= 0.0:
+        return None
+    s, _ = _companion_roots(np.diag(squares), phi.T @ damping @ phi, np.eye(modes), vectors=False)
+    return s
+
+
 def _sorted(result: WhirlEigenvalues) -> WhirlEigenvalues:
     over = result.overdamped
     order = np.lexsort(
@@ -602,6 +622,7 @@ def whirl_eigenvalues(
     up_to: float | None = None,
     count: int | None = None,
     doubled: bool | None = None,
+    modes: int | None = None,
 ) -> WhirlEigenvalues:
     """Complex whirl eigenvalues at one spin speed, from a companion linearization.
 
@@ -632,6 +653,15 @@ def whirl_eigenvalues(
         roots, each once, classified by eigenvector) or the single form (``False``,
         isotropic models only); ``None`` for the doubled form exactly when the model
         is anisotropic.
+    modes : int, optional
+        Pseudo-modal reduction (single form with real symmetric ``K`` and ``M``
+        only; otherwise ignored): the problem is projected on the ``modes`` lowest
+        undamped, non-rotating modes ``K phi = w^2 M phi`` (supports at ``spin``;
+        ``C - j Omega G`` becomes a full ``modes x modes`` matrix) and solved dense,
+        giving ``2 modes`` eigenvalues that approximate the model's lowest ones (on
+        the paper rotor's 48-unknown model, 24 modes keep the 4 + 4 lowest roots and
+        all up to 2 times higher within 1e-4, relative). For seeds: far cheaper than
+        the full ``2 ndof`` problem.
 
     Returns
     -------
@@ -659,6 +689,13 @@ def whirl_eigenvalues(
         G = G.real
     damping = C - 1j * spin * G
     n = K.shape[0]
+    if modes is not None:
+        if isinstance(modes, bool) or not isinstance(modes, int | np.integer) or modes < 1:
+            raise field_error("modes", "must be an integer >= 1 or None", value=modes)
+        if not doubled and modes < n:
+            s = _pseudo_modal_roots(K, damping, M, int(modes))
+            if s is not None:
+                return _sorted(WhirlEigenvalues(speed=spin, s=s))
     # The sparse path is for the single form only: on the doubled form it was seen
     # to return wrong roots (not investigated yet), so that is always dense.
     if (up_to is not None or count is not None) and n > SPARSE_DOF and not doubled:
