@@ -116,6 +116,28 @@ def test_the_switch_turns_it_off(monkeypatch):
     assert compiled.available() and kernel_applies(lay)
 
 
+def test_the_packed_constants_follow_a_replaced_kernel(monkeypatch):
+    # The kernel packs its constants and support terms for the compiled loop once;
+    # a kernel made from it with other supports (dataclasses.replace, as the damping
+    # homotopy does) must pack those, not keep the old ones.
+    import dataclasses
+
+    from rotorbeam.supports import SupportTerms
+
+    pytest.importorskip("numba")
+    monkeypatch.setenv("ROTORBEAM_COMPILED", "1")
+    kernel = delta_kernel(rb.layout(rb.load_model(EXAMPLES / "kandouci2024.toml")))
+    assert kernel.packed and kernel.packed_supports is not None
+    names = ("kd", "kc", "cd", "cc", "md", "mc")
+    halved = SupportTerms(**{n: 0.5 * getattr(kernel.supports, n) for n in names})
+    replaced = dataclasses.replace(kernel, supports=halved)
+    omega, spin = _points(3000.0, 16, seed=5)
+    given = kernel_delta(kernel, omega, spin, supports=halved)  # packed per call
+    for got, want in zip(kernel_delta(replaced, omega, spin), given, strict=True):
+        assert np.array_equal(got, want)
+    assert not np.array_equal(kernel_delta(kernel, omega, spin)[0], given[0])
+
+
 def test_critical_speeds_are_the_same_on_both_paths(monkeypatch):
     # End to end: the searches built on Delta find the same roots through either path.
     rotor = rb.load_model(EXAMPLES / "kandouci2024.toml")

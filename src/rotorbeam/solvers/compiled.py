@@ -525,6 +525,12 @@ def _determinant(band, pivots, m, b, w):
 
 
 def _rotor(kernel) -> tuple:
+    """The kernel's constants as the compiled loops take them: packed by
+    :func:`rotorbeam.solvers.kernel.delta_kernel` (:func:`packed_rotor`)."""
+    return kernel.packed if kernel.packed else packed_rotor(kernel)
+
+
+def packed_rotor(kernel) -> tuple:
     """The kernel's constants as the compiled loops take them (:func:`_prepare_point`)."""
     lay = kernel.layout
 
@@ -555,10 +561,17 @@ def _rotor(kernel) -> tuple:
 
 def _terms(kernel, spin: np.ndarray, supports) -> np.ndarray:
     """The support terms per point or one row for all, stacked (6, rows, n + 1)."""
+    if supports is None and kernel.packed_supports is not None:
+        return kernel.packed_supports
     if supports is None:
         supports = kernel.supports
     if supports is None:
         supports = kernel.layout.support_terms(spin)
+    return stacked_supports(supports)
+
+
+def stacked_supports(supports) -> np.ndarray:
+    """Support terms as the compiled loops take them, stacked (6, rows, n + 1)."""
     names = ("kd", "kc", "cd", "cc", "md", "mc")
     return np.ascontiguousarray(
         np.stack(np.broadcast_arrays(*(getattr(supports, name) for name in names))),

@@ -33,7 +33,7 @@ Fields that need the power series (the static limit or a double root,
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -91,6 +91,12 @@ class DeltaKernel:
     destination, source : ndarray of int
         Where each entry of the block array goes in the flattened dense matrix (for
         the numpy path; empty where the compiled loop was to be used).
+    packed : tuple
+        These constants as the compiled loops take them, and ``packed_supports``
+        the support terms stacked for them (None when they depend on the spin
+        speed): packed when the kernel is made (also by :func:`dataclasses.replace`,
+        so they always follow the other fields), not at every call; empty and None
+        where the compiled loop does not run.
     """
 
     layout: Layout
@@ -113,6 +119,17 @@ class DeltaKernel:
     row_log_constant: float
     destination: np.ndarray
     source: np.ndarray
+    packed: tuple = field(init=False, repr=False, compare=False)
+    packed_supports: np.ndarray | None = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        packed, stacked = (), None
+        if compiled.available():
+            packed = compiled.packed_rotor(self)
+            if self.supports is not None:
+                stacked = compiled.stacked_supports(self.supports)
+        object.__setattr__(self, "packed", packed)
+        object.__setattr__(self, "packed_supports", stacked)
 
 
 def kernel_applies(lay: Layout) -> bool:
