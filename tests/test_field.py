@@ -119,3 +119,24 @@ def test_gyroscopic_term_enters_with_spin():
     spinning = field_solution(lay, np.array([800.0]), np.array([800.0]))
     # delta = rho (I omega^2 - I_p Omega omega) L^2 / EI with I_p = 2 I: the sign flips.
     np.testing.assert_allclose(spinning.delta, -still.delta, rtol=1e-14)
+
+
+def test_largest_wavenumber_of_euler_bernoulli_fields_is_the_closed_form():
+    # Euler-Bernoulli without spin (the polar term stays in this model):
+    # lambda^4 = rho A omega^2 L^4 / EI, so |lambda| / L = (rho A omega^2 / EI)^(1/4)
+    # in every field; the largest is over the fields.
+    from rotorbeam.field import largest_wavenumber
+
+    lay = rb.layout(stepped_rotor("euler-bernoulli"))
+    omega = np.array([50.0, 800.0, -3000.0])
+    expected = ((lay.rho * lay.area)[None, :] * omega[:, None] ** 2 / lay.bending_stiffness) ** 0.25
+    got = largest_wavenumber(lay, omega, np.zeros(3))
+    np.testing.assert_allclose(got, expected.max(axis=1), rtol=1e-12)
+    # And it is the one field_solution scales its length by (any beam, spin, damping).
+    lay = rb.layout(stepped_rotor())
+    omega, spin = np.array([300.0 + 5j, -2500.0, 9000.0]), np.array([0.0, 4000.0, 100.0])
+    solution = field_solution(lay, omega, spin)
+    np.testing.assert_array_equal(
+        largest_wavenumber(lay, omega, spin),
+        (np.abs(solution.lam) / lay.length[None, :, None]).max(axis=(1, 2)),
+    )

@@ -162,6 +162,29 @@ def _roots(gamma: np.ndarray, phi: np.ndarray, delta: np.ndarray) -> np.ndarray:
     return np.stack([q, other], axis=-1)
 
 
+def _field_roots(layout: Layout, omega: np.ndarray, spin: np.ndarray):
+    """``phi`` (n,), ``gamma``, ``delta`` (N, n), the roots ``P`` and ``lambda = sqrt(P)``
+    (N, n, 2) of every field at every point."""
+    L = layout.length
+    ei = layout.bending_stiffness
+    with np.errstate(divide="ignore"):
+        phi = ei / (layout.shear_stiffness * L**2)  # 0 for Rayleigh / Euler-Bernoulli
+    w = omega[:, None]
+    gamma = layout.rho * layout.area * w**2 * L**4 / ei
+    delta = layout.rho * (layout.rotary * w**2 - layout.polar * spin[:, None] * w) * L**2 / ei
+    P = _roots(gamma, phi, delta)
+    return phi, gamma, delta, P, np.sqrt(P)
+
+
+def largest_wavenumber(layout: Layout, omega: np.ndarray, spin: np.ndarray) -> np.ndarray:
+    """The largest wavenumber ``|lambda| / L`` of any field at each point, 1/m, shape (N,)
+    (what :func:`field_solution` scales its length by, without the solution)."""
+    omega = np.asarray(omega, dtype=complex).reshape(-1)
+    spin = np.broadcast_to(np.asarray(spin, dtype=float), omega.shape)
+    lam = _field_roots(layout, omega, spin)[4]
+    return (np.abs(lam) / layout.length[:, None]).max(axis=(1, 2))
+
+
 def field_solution(
     layout: Layout,
     omega: np.ndarray,
@@ -192,13 +215,7 @@ def field_solution(
     spin = np.broadcast_to(np.asarray(spin, dtype=float), omega.shape)
     L = layout.length
     ei = layout.bending_stiffness
-    with np.errstate(divide="ignore"):
-        phi = ei / (layout.shear_stiffness * L**2)  # 0 for Rayleigh / Euler-Bernoulli
-    w = omega[:, None]
-    gamma = layout.rho * layout.area * w**2 * L**4 / ei
-    delta = layout.rho * (layout.rotary * w**2 - layout.polar * spin[:, None] * w) * L**2 / ei
-    P = _roots(gamma, phi, delta)
-    lam = np.sqrt(P)
+    phi, gamma, delta, P, lam = _field_roots(layout, omega, spin)
     small = np.abs(lam) <= SMALL_ROOT
     # Two small pairs in cosh/sinh form differ by P_a - P_b: when that is small too
     # (the static limit, a double root) the form degenerates and the series takes over.

@@ -25,7 +25,7 @@ from rotorbeam.analysis.roots import (
     step_converged,
     zoom_maximum,
 )
-from rotorbeam.field import field_solution
+from rotorbeam.field import largest_wavenumber
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName
@@ -69,8 +69,7 @@ def synchronous_values(lay: Layout, solver: SolverName):
 def wavenumber(rotor: Rotor | Layout, top: float) -> float:
     """Largest wavenumber (1/m) of any field for whirl up to ``top`` rad/s."""
     lay = rotor if isinstance(rotor, Layout) else layout(rotor)
-    field = field_solution(lay, np.array([top, -top]), np.array([top, top]))
-    return float((np.abs(field.lam) / lay.length[None, :, None]).max())
+    return float(largest_wavenumber(lay, np.array([top, -top]), np.array([top, top])).max())
 
 
 def seed_grid(top: float, seeds: np.ndarray, *, points: int = 32) -> np.ndarray:
