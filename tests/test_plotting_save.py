@@ -51,5 +51,26 @@ def test_files_are_matplotlibs_own_and_each_is_drawn_once(tmp_path):
     paths = plotting.save_figure(figure, tmp_path / "bode")
     assert [p.read_bytes() for p in paths] == [expected["png"], expected["svg"]]
     assert draws[0] == 2  # one draw a file
-    # The figure keeps its layout engine.
+    # The figure keeps its layout engine, and its canvas (the files were drawn on an
+    # Agg canvas of their own).
     assert figure.get_layout_engine() is not None
+    assert type(figure.canvas) is matplotlib.backend_bases.FigureCanvasBase
+
+
+def test_the_png_reuses_the_text_extents_the_layout_measured(tmp_path, monkeypatch):
+    # On one Agg canvas the layout and the PNG share a renderer, and with it
+    # matplotlib's cache of text extents: no text is measured twice (each measure
+    # below is a miss of that cache). On a canvas-less figure the layout measured on a
+    # renderer of its own and the PNG everything again.
+    from matplotlib.backends.backend_agg import RendererAgg
+
+    measured = []
+    original = RendererAgg.get_text_width_height_descent
+
+    def counted(self, text, prop, ismath):
+        measured.append((text, prop.get_size_in_points(), prop.get_weight(), ismath, self.dpi))
+        return original(self, text, prop, ismath)
+
+    monkeypatch.setattr(RendererAgg, "get_text_width_height_descent", counted)
+    plotting.save_figure(_bode(), tmp_path / "bode", ("png",))
+    assert measured and len(measured) == len(set(measured))

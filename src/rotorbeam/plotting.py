@@ -1717,10 +1717,19 @@ def save_figure(figure: Figure, stem: str | Path, formats: Sequence[str] = FORMA
     draws a figure that has a layout engine twice, the first time for its layout).
     """
     import matplotlib
+    from matplotlib.backend_bases import FigureCanvasBase
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
 
     stem = Path(stem)
     paths = []
     engine = figure.get_layout_engine()
+    canvas = figure.canvas
+    if type(canvas) is FigureCanvasBase:
+        # A figure made without pyplot: drawn on one Agg canvas for the layout and the
+        # PNG, so that the PNG finds every text's extent measured by the layout
+        # (matplotlib caches them per renderer; without a canvas of its own the layout
+        # would measure on a renderer of its own, then the PNG again on another).
+        FigureCanvasAgg(figure)
     with matplotlib.rc_context(STYLE):
         try:
             if engine is not None:
@@ -1739,4 +1748,5 @@ def save_figure(figure: Figure, stem: str | Path, formats: Sequence[str] = FORMA
                 paths.append(path)
         finally:
             figure.set_layout_engine(engine)
+            figure.set_canvas(canvas)
     return paths
