@@ -268,7 +268,7 @@ def winding_number(
     log_function: Callable[[np.ndarray], np.ndarray],
     corners: tuple[complex, complex],
     *,
-    points: int = 160,
+    points: int = 64,
     max_points: int = 200_000,
 ) -> tuple[int, bool]:
     """Number of zeros of an entire function inside a rectangle (argument principle).
