@@ -661,7 +661,7 @@ def whirl_eigenvalues(
         giving ``2 modes`` eigenvalues that approximate the model's lowest ones (on
         the paper rotor's 48-unknown model, 24 modes keep the 4 + 4 lowest roots and
         all up to 2 times higher within 1e-4, relative). For seeds: far cheaper than
-        the full ``2 ndof`` problem.
+        the full ``2 ndof`` problem (docs/theory.md section 9).
 
     Returns
     -------

@@ -525,8 +525,8 @@ def _determinant(band, pivots, m, b, w):
 
 
 def _rotor(kernel) -> tuple:
-    """The kernel's constants as the compiled loops take them: packed by
-    :func:`rotorbeam.solvers.kernel.delta_kernel` (:func:`packed_rotor`)."""
+    """The kernel's constants as the compiled loops take them: those it packed when it
+    was made (:class:`~rotorbeam.solvers.kernel.DeltaKernel`), else packed now."""
     return kernel.packed if kernel.packed else packed_rotor(kernel)
 
 
