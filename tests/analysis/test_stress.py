@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
 import pytest
 
 import rotorbeam as rb
+
+from conftest import EXAMPLES
 
 
 def test_stresses_of_a_simply_supported_shaft_match_statics():
@@ -50,3 +53,31 @@ def test_stress_jumps_at_a_section_change(paper_rotor):
     right = np.flatnonzero(np.isclose(result.x, 0.2) & (result.side == 1))[0]
     assert result.moment[right] == pytest.approx(result.moment[left], rel=1e-10)
     assert result.sigma[left] / result.sigma[right] == pytest.approx(8.0, rel=1e-12)
+
+
+@pytest.mark.parametrize("name", ["kandouci2024.toml", "kandouci2024_c2000.toml"])
+def test_largest_reduced_stress_at_many_speeds_is_that_of_each_speed(name):
+    # One batched solve at several speeds against shaft_stresses at each speed alone
+    # (the same positions, states solved speed by speed in the compiled loop or the
+    # sweep): equal to round-off, 1e-12.
+    from rotorbeam.analysis.stress import largest_reduced_stress
+
+    rotor = rb.load_model(EXAMPLES / name)
+    speeds = np.array([300.0, 440.0, 1070.0, 2500.0])
+    each = [rb.shaft_stresses(rotor, s).max_reduced for s in speeds]
+    np.testing.assert_allclose(largest_reduced_stress(rotor, speeds), each, rtol=1e-12)
+
+
+def test_largest_reduced_stress_on_anisotropic_supports_is_that_of_each_speed():
+    from rotorbeam.analysis.stress import largest_reduced_stress
+
+    rotor = rb.load_model(EXAMPLES / "kandouci2024.toml")
+    bearings = tuple(
+        rb.Bearing(b.x, kyy=1e7, kzz=4e6, kyz=1e5, kzy=-1e5, cyy=2000.0, czz=2000.0)
+        for b in rotor.bearings
+    )
+    rotor = dataclasses.replace(rotor, bearings=bearings)
+    assert not rb.layout(rotor).isotropic
+    speeds = np.array([350.0, 900.0, 2000.0])
+    each = [rb.shaft_stresses(rotor, s).max_reduced for s in speeds]
+    np.testing.assert_allclose(largest_reduced_stress(rotor, speeds), each, rtol=1e-12)

@@ -461,6 +461,20 @@ def shaft_response(
     speeds = _speeds(speed, "speed")
     if speeds.size != 1:
         raise RotorbeamError("speed: give one spin speed in rad/s")
+    return shaft_responses(rotor, speeds, resolution=resolution, direction=direction, solver=solver)
+
+
+def shaft_responses(
+    rotor: Rotor,
+    speeds: np.ndarray,
+    *,
+    resolution: int = 400,
+    direction: Direction = "forward",
+    solver: SolverName = "assembled",
+) -> ShaftResponse:
+    """:func:`shaft_response` at several spin speeds (rad/s) in one batched solve, on
+    the same positions along the shaft."""
+    speeds = _speeds(speeds, "speeds")
     lay = layout(rotor)
     x, side = shaft_positions(lay, resolution=resolution)
     return _result(

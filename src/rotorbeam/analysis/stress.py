@@ -26,13 +26,13 @@ from __future__ import annotations
 import numpy as np
 
 from rotorbeam._threads import single_blas_thread
-from rotorbeam.analysis.response import Direction, _locate, shaft_response
+from rotorbeam.analysis.response import Direction, _locate, shaft_response, shaft_responses
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
 from rotorbeam.results import StressDistribution
 from rotorbeam.solvers import SolverName
 
-__all__ = ["shaft_stresses"]
+__all__ = ["largest_reduced_stress", "shaft_stresses"]
 
 
 @single_blas_thread
@@ -65,29 +65,65 @@ def shaft_stresses(
     response = shaft_response(
         rotor, speed, resolution=resolution, direction=direction, solver=solver
     )
-    lay = layout(rotor)
-    fields, _ = _locate(lay, response.x, response.side)
-    modulus, area = lay.section_modulus[fields], lay.area[fields]
-    m_a, m_b = response.M[0], response.M_backward[0]
-    q_a, q_b = response.Q[0], response.Q_backward[0]
-    moment = np.abs(m_a) + np.abs(m_b)
-    shear = np.abs(q_a) + np.abs(q_b)
-    sigma = moment / modulus
-    tau = shear / area
-    mean = (np.abs(m_a) ** 2 + np.abs(m_b) ** 2) / modulus**2
-    mean += 3.0 * (np.abs(q_a) ** 2 + np.abs(q_b) ** 2) / area**2
-    swing = np.abs(2.0 * m_a * m_b / modulus**2 + 6.0 * q_a * q_b / area**2)
+    moment, shear, sigma, tau, reduced = _stresses(rotor, response)
     return StressDistribution(
         speed=float(response.speed[0]),
         x=response.x,
         side=response.side,
         deflection=response.major[0],
-        moment=moment,
-        shear=shear,
-        sigma=sigma,
-        tau=tau,
-        reduced=np.sqrt(mean + swing),
+        moment=moment[0],
+        shear=shear[0],
+        sigma=sigma[0],
+        tau=tau[0],
+        reduced=reduced[0],
         direction=direction,
         solver=solver,
         warnings=response.warnings,
     )
+
+
+@single_blas_thread
+def largest_reduced_stress(
+    rotor: Rotor,
+    speeds: object,
+    *,
+    resolution: int = 400,
+    direction: Direction = "forward",
+    solver: SolverName = "assembled",
+) -> np.ndarray:
+    """The largest reduced stress amplitude along the shaft at each spin speed, Pa.
+
+    :attr:`StressDistribution.max_reduced` of :func:`shaft_stresses` at every speed,
+    from one batched solve (a study's resonance peaks, say).
+
+    Parameters
+    ----------
+    speeds : array_like, shape (S,)
+        Spin speeds, rad/s.
+    resolution, direction, solver
+        As in :func:`shaft_stresses`.
+
+    Returns
+    -------
+    ndarray, shape (S,)
+    """
+    response = shaft_responses(
+        rotor, speeds, resolution=resolution, direction=direction, solver=solver
+    )
+    return _stresses(rotor, response)[4].max(axis=1)
+
+
+def _stresses(rotor: Rotor, response):
+    """Moment, shear (N m, N), bending, shear and reduced stress amplitudes (Pa) at
+    every speed and position of ``response``, arrays (S, P)."""
+    lay = layout(rotor)
+    fields, _ = _locate(lay, response.x, response.side)
+    modulus, area = lay.section_modulus[fields], lay.area[fields]
+    m_a, m_b = response.M, response.M_backward
+    q_a, q_b = response.Q, response.Q_backward
+    moment = np.abs(m_a) + np.abs(m_b)
+    shear = np.abs(q_a) + np.abs(q_b)
+    mean = (np.abs(m_a) ** 2 + np.abs(m_b) ** 2) / modulus**2
+    mean += 3.0 * (np.abs(q_a) ** 2 + np.abs(q_b) ** 2) / area**2
+    swing = np.abs(2.0 * m_a * m_b / modulus**2 + 6.0 * q_a * q_b / area**2)
+    return moment, shear, moment / modulus, shear / area, np.sqrt(mean + swing)

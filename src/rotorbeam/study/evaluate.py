@@ -102,7 +102,7 @@ def _api684(rotor, machine, count: int, notes: list[str]) -> dict[str, Any]:
 def _analyse(study: Study, values, notes: list[str]) -> dict[str, Any]:
     from rotorbeam.analysis.critical import critical_speeds
     from rotorbeam.analysis.peaks import resonance_peaks
-    from rotorbeam.analysis.stress import shaft_stresses
+    from rotorbeam.analysis.stress import largest_reduced_stress
 
     out = study.outputs
     n = out.critical_speeds
@@ -148,7 +148,7 @@ def _analyse(study: Study, values, notes: list[str]) -> dict[str, Any]:
         speeds = np.concatenate([peak_speeds, np.asarray(out.stress_speeds, dtype=float)])
         record.update(max_stress=None, max_stress_speed=None)
         if speeds.size:
-            stresses = [shaft_stresses(rotor, float(s)).max_reduced for s in speeds]
+            stresses = largest_reduced_stress(rotor, speeds)
             k = int(np.argmax(stresses))
             record.update(max_stress=_number(stresses[k]), max_stress_speed=float(speeds[k]))
     if out.api684:
