@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import re
 import reprlib
 from collections.abc import Iterator
@@ -14,6 +15,7 @@ __all__ = [
     "field_error",
     "field_path",
     "plain",
+    "positive",
     "toml_key",
 ]
 
@@ -87,6 +89,19 @@ def field_error(path: str, allowed: str, *, value: object = _UNSET) -> Rotorbeam
     return RotorbeamError(
         f"{path}{_show(value)}: {allowed}", path=path, value=value, allowed=allowed
     )
+
+
+def positive(path: str, value: object, unit: str) -> float:
+    """``value`` as a float if it is a finite number > 0 (in ``unit``), else the error
+    of the field ``path``."""
+    import numpy as np
+
+    if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
+        raise field_error(path, f"must be a number in {unit}", value=value)
+    number = float(value)
+    if not (math.isfinite(number) and number > 0):
+        raise field_error(path, f"must be a finite number > 0 {unit}", value=value)
+    return number
 
 
 @contextmanager

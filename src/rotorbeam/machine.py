@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rotorbeam.errors import RotorbeamError, field_error
+from rotorbeam.errors import RotorbeamError, field_error, positive
 
 __all__ = [
     "KINDS",
@@ -33,15 +33,6 @@ __all__ = [
 STAGE_FACTOR = {"centrifugal-compressor": 3.0, "axial-compressor": 1.5, "turbine": 1.5}
 #: Kinds of machine: the stage kinds, a pump (API 610) and any other machine (no q_A).
 KINDS = ("centrifugal-compressor", "axial-compressor", "turbine", "pump", "other")
-
-
-def _positive(path: str, value: object, unit: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
-        raise field_error(path, f"must be a number in {unit}", value=value)
-    number = float(value)
-    if not (math.isfinite(number) and number > 0):
-        raise field_error(path, f"must be a finite number > 0 {unit}", value=value)
-    return number
 
 
 @dataclass(frozen=True)
@@ -79,10 +70,10 @@ class Stage:
         if not math.isfinite(float(self.x)):
             raise field_error("x", "must be a finite axial position in m", value=self.x)
         object.__setattr__(self, "x", float(self.x))
-        object.__setattr__(self, "power", _positive("power", self.power, "W"))
-        object.__setattr__(self, "diameter", _positive("diameter", self.diameter, "m"))
-        object.__setattr__(self, "height", _positive("height", self.height, "m"))
-        ratio = _positive("density_ratio", self.density_ratio, "(dimensionless)")
+        object.__setattr__(self, "power", positive("power", self.power, "W"))
+        object.__setattr__(self, "diameter", positive("diameter", self.diameter, "m"))
+        object.__setattr__(self, "height", positive("height", self.height, "m"))
+        ratio = positive("density_ratio", self.density_ratio, "(dimensionless)")
         if ratio < 1.0:
             raise field_error(
                 "density_ratio", "must be >= 1 (discharge over suction density)", value=ratio
@@ -116,7 +107,7 @@ class Clearance:
         if isinstance(self.x, bool) or not isinstance(self.x, int | float | np.number):
             raise field_error("x", "must be an axial position in m", value=self.x)
         object.__setattr__(self, "x", float(self.x))
-        object.__setattr__(self, "diametral", _positive("diametral", self.diametral, "m"))
+        object.__setattr__(self, "diametral", positive("diametral", self.diametral, "m"))
         if not isinstance(self.name, str):
             raise field_error("name", "must be a string", value=self.name)
 
@@ -158,14 +149,14 @@ class Machine:
     journal_loads: tuple[float, ...] = ()
 
     def __post_init__(self) -> None:
-        min_speed = _positive("min_speed", self.min_speed, "rad/s")
-        mcs = _positive("mcs", self.mcs, "rad/s")
+        min_speed = positive("min_speed", self.min_speed, "rad/s")
+        mcs = positive("mcs", self.mcs, "rad/s")
         if mcs < min_speed:
             raise field_error("mcs", f"must be >= min_speed = {min_speed:g} rad/s", value=self.mcs)
         object.__setattr__(self, "min_speed", min_speed)
         object.__setattr__(self, "mcs", mcs)
         if self.trip is not None:
-            trip = _positive("trip", self.trip, "rad/s")
+            trip = positive("trip", self.trip, "rad/s")
             if trip < mcs:
                 raise field_error("trip", f"must be >= mcs = {mcs:g} rad/s", value=self.trip)
             object.__setattr__(self, "trip", trip)
@@ -190,7 +181,7 @@ class Machine:
                 value=self.journal_loads,
             )
         loads = tuple(
-            _positive(f"journal_loads[{i + 1}]", w, "N") for i, w in enumerate(self.journal_loads)
+            positive(f"journal_loads[{i + 1}]", w, "N") for i, w in enumerate(self.journal_loads)
         )
         object.__setattr__(self, "journal_loads", loads)
         for name, kind in (("clearances", Clearance), ("stages", Stage)):

@@ -31,13 +31,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error, positive
 from rotorbeam.machine import (
     STAGE_FACTOR,
     Clearance,
     Machine,
     Stage,
-    _positive,
     machine_from_table,
 )
 from rotorbeam.tabular import DataSpec, Tabular, Variable
@@ -209,8 +208,8 @@ def separation_margins(
     """
     n_c = np.atleast_1d(np.asarray(speed, dtype=float))
     af = np.broadcast_to(np.asarray(amplification_factor, dtype=float), n_c.shape)
-    min_speed = _positive("min_speed", min_speed, "rad/s")
-    mcs = _positive("mcs", mcs, "rad/s")
+    min_speed = positive("min_speed", min_speed, "rad/s")
+    mcs = positive("mcs", mcs, "rad/s")
     if mcs < min_speed:
         raise field_error("mcs", f"must be >= min_speed = {min_speed:g} rad/s", value=mcs)
     below_margin = 100.0 * (min_speed - n_c) / n_c
@@ -275,8 +274,8 @@ def unbalance_amount(
     float
         ``U``, kg m (applied as ``2 U`` at one antinode, or ``U`` at each of two).
     """
-    weight = _positive("weight", weight, "kg")
-    n = min(_positive("mcs", mcs, "rad/s"), speed_cap) / RPM
+    weight = positive("weight", weight, "kg")
+    n = min(positive("mcs", mcs, "rad/s"), speed_cap) / RPM
     return coefficient * weight / n * 1e-6  # g mm -> kg m
 
 
@@ -299,7 +298,7 @@ def vibration_limit(
     float
         Peak-to-peak limit, m.
     """
-    mcs = _positive("mcs", mcs, "rad/s")
+    mcs = positive("mcs", mcs, "rad/s")
     return min(base, base * math.sqrt(reference_speed / mcs))
 
 
@@ -317,7 +316,7 @@ def unbalance_scale_factor(
     max_factor, min_factor : float
         The limits (6, and ROSS's floor 0.5).
     """
-    ratio = _positive("limit", limit, "m") / _positive("amplitude", amplitude, "m")
+    ratio = positive("limit", limit, "m") / positive("amplitude", amplitude, "m")
     return float(min(max_factor, max(min_factor, ratio)))
 
 
@@ -358,7 +357,7 @@ def anticipated_cross_coupling(
         ``q_A`` of each stage, N/m.
     """
     factors = dict(STAGE_FACTOR if factors is None else factors)
-    n = _positive("speed", speed, "rad/s") / RPM
+    n = positive("speed", speed, "rad/s") / RPM
     out = []
     for i, stage in enumerate(stages):
         name = stage.kind or kind
