@@ -472,8 +472,22 @@ def shaft_responses(
     direction: Direction = "forward",
     solver: SolverName = "assembled",
 ) -> ShaftResponse:
-    """:func:`shaft_response` at several spin speeds (rad/s) in one batched solve, on
-    the same positions along the shaft."""
+    """:func:`shaft_response` at several spin speeds in one batched solve.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        The rotor.
+    speeds : array_like, shape (S,)
+        Spin speeds, rad/s.
+    resolution, direction, solver
+        As in :func:`shaft_response`.
+
+    Returns
+    -------
+    ShaftResponse
+        With the S speeds, on the positions of :func:`shaft_positions`.
+    """
     speeds = _speeds(speeds, "speeds")
     lay = layout(rotor)
     x, side = shaft_positions(lay, resolution=resolution)

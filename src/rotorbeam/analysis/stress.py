@@ -98,6 +98,8 @@ def largest_reduced_stress(
 
     Parameters
     ----------
+    rotor : Rotor
+        The rotor.
     speeds : array_like, shape (S,)
         Spin speeds, rad/s.
     resolution, direction, solver
@@ -106,6 +108,7 @@ def largest_reduced_stress(
     Returns
     -------
     ndarray, shape (S,)
+        The largest reduced (von Mises) stress amplitude at each speed, Pa.
     """
     response = shaft_responses(
         rotor, speeds, resolution=resolution, direction=direction, solver=solver
