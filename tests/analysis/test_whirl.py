@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import warnings
 
@@ -297,3 +298,23 @@ def test_a_seed_that_does_not_converge_is_named_with_the_range(paper_rotor, monk
     assert f"seed(s) omega = {seed.real:.6g}{seed.imag:+.4g}j" in notes[0]
     assert "|Re omega| <= " in notes[0]
     assert whirl.root_count[0] == whirl.root_count[1]
+
+
+def test_the_highest_anisotropic_branch_does_not_step_onto_the_next_mode_up():
+    # The paper rotor (c = 2000 N s/m) on anisotropic cross-coupled bearings, 8 branches:
+    # no branch bounds the highest one from above, and on the grid of step 4000/49 rad/s
+    # it stepped, for one speed (1551 rad/s), from its mode (3050+32j rad/s) onto the
+    # next one up (3124+7j), which no branch follows. An exact answer does not depend on
+    # the grid: the same speeds on a grid four times finer give the same roots (1e-8:
+    # Newton's tolerance is 1e-11; another mode differs by a few per cent).
+    rotor = rb.load_model(EXAMPLES / "kandouci2024_c2000.toml")
+    factors = {"kyy": 1.0, "kzz": 0.6, "kyz": 0.15, "kzy": 0.14, "cyy": 1.0, "czz": 1.3}
+    bearings = tuple(
+        rb.Bearing(b.x, **{k: f * (b.k if k[0] == "k" else b.c) for k, f in factors.items()})
+        for b in rotor.bearings
+    )
+    rotor = dataclasses.replace(rotor, bearings=bearings)
+    step = 4000.0 / 49
+    coarse = campbell(rotor, step * np.arange(14, 25), count=4).eigenvalue
+    fine = campbell(rotor, step * np.arange(14, 24.01, 0.25), count=4).eigenvalue[::4]
+    np.testing.assert_allclose(coarse, fine, rtol=1e-8)

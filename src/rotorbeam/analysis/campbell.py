@@ -215,8 +215,14 @@ def _predict(history, speeds: np.ndarray) -> np.ndarray:
     return guess
 
 
-def _correct(lay, solver, speeds: np.ndarray, guess: np.ndarray, alive: np.ndarray):
+def _correct(lay, solver, speeds: np.ndarray, guess: np.ndarray, alive: np.ndarray, last=None):
     """Newton on all branches at all ``speeds`` at once; ok where each stays near its guess.
+
+    ``last`` (the roots at the last accepted speed, when the guess is an extrapolation
+    through two or more) also bounds the highest branch of each direction, which no
+    branch bounds from above: its correction must be smaller than the step predicted
+    from ``last``, or it may have stepped onto the next root up, which no branch
+    follows.
 
     Returns the roots and whether each is accepted.
     """
@@ -239,8 +245,28 @@ def _correct(lay, solver, speeds: np.ndarray, guess: np.ndarray, alive: np.ndarr
     near = (moved < 0.25 * nearest) | (moved < SMALL_MOVE * np.abs(guess))
     gaps = _distances(roots, roots, mirrored)
     distinct = ~np.any(gaps <= 1e-8 * np.abs(roots)[:, :, None], axis=2)
+    if last is not None:
+        before = np.vstack([last[None, :], guess[:-1]])
+        predicted = np.abs(guess - before)
+        top = _highest(guess[0], mirrored)
+        near[:, top] &= moved[:, top] < np.maximum(
+            predicted[:, top], SMALL_MOVE * np.abs(guess[:, top])
+        )
     ok = converged & near & distinct & np.isfinite(roots)
     return roots, ok | ~alive[None, :]
+
+
+def _highest(roots: np.ndarray, mirrored: bool) -> np.ndarray:
+    """The branches with no branch above them: the highest ``Re omega > 0`` and the
+    lowest ``Re omega < 0`` (with ``mirrored``, the highest ``|Re omega|``)."""
+    if mirrored:
+        return np.array([int(np.argmax(np.abs(roots.real)))])
+    picks = []
+    for side in (roots.real > 0, roots.real < 0):
+        if side.any():
+            index = np.flatnonzero(side)
+            picks.append(int(index[np.argmax(np.abs(roots.real[index]))]))
+    return np.array(picks, dtype=int)
 
 
 def _distances(a: np.ndarray, others: np.ndarray, mirrored: bool) -> np.ndarray:
@@ -268,7 +294,8 @@ def _substeps(lay, solver, history, target, alive, notes):
         # Near the last speed only: the older entries may lie a long step behind.
         guess = _predict(local[-2:], np.array([spin]))
         guess[:, ~alive] = roots[~alive]
-        new, ok = _correct(lay, solver, np.array([spin]), guess, alive)
+        last = roots if len(local) >= 2 else None
+        new, ok = _correct(lay, solver, np.array([spin]), guess, alive, last)
         ok = ok[0]
         if ok.all() or halvings >= MAX_HALVINGS:
             if not ok.all():
@@ -347,7 +374,8 @@ def campbell(
         targets = speeds[k + 1 : stop + 1]
         guess = _predict(history, targets)
         guess[:, ~alive] = history[-1][1][~alive]
-        new, ok = _correct(prepared_lay, solver, targets, guess, alive)
+        last = history[-1][1] if len(history) >= 2 else None
+        new, ok = _correct(prepared_lay, solver, targets, guess, alive, last)
         good = ok.all(axis=1)
         accepted = targets.size if good.all() else int(np.argmin(good))
         for i in range(accepted):
