@@ -5,12 +5,12 @@ root count) are followed over the speeds: a polynomial in speed through the last
 (up to :data:`HISTORY`) accepted roots of each branch predicts a block of speeds
 ahead, and Newton's method on the exact ``Delta`` corrects all branches at all
 speeds of the block at once. A root that does not converge, or lands nearer
-another branch than a quarter of their spacing, shortens the block; a single
-speed step that fails is crossed in halving sub-steps. Branches are labelled
-forward or backward by the sign of ``Re omega``. The crossings of each branch
+another branch than a quarter of their spacing (the highest branch of each
+direction: or moves further from its prediction than the prediction's step),
+shortens the block; a single speed step that fails is crossed in halving sub-steps.
+Branches are labelled forward or backward by the sign of ``Re omega``. The crossings of each branch
 with the synchronous line (``Re omega = +Omega`` forward, ``-Omega`` backward) are
-the
-critical speeds; they are refined on ``Delta`` as in
+the critical speeds; they are refined on ``Delta`` as in
 :func:`rotorbeam.analysis.critical.critical_speeds` (``method="damped"``).
 """
 
