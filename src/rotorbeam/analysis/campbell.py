@@ -8,9 +8,9 @@ speeds of the block at once. A root that does not converge, or lands nearer
 another branch than a quarter of their spacing (the highest branch of each
 direction: or moves further from its prediction than the prediction's step),
 shortens the block; a single speed step that fails is crossed in halving sub-steps.
-Branches are labelled forward or backward by the sign of ``Re omega``. The crossings of each branch
-with the synchronous line (``Re omega = +Omega`` forward, ``-Omega`` backward) are
-the critical speeds; they are refined on ``Delta`` as in
+Branches are labelled forward or backward by the sign of ``Re omega``. The
+crossings of each branch with the synchronous line (``Re omega = +Omega`` forward,
+``-Omega`` backward) are the critical speeds; they are refined on ``Delta`` as in
 :func:`rotorbeam.analysis.critical.critical_speeds` (``method="damped"``).
 """
 
