@@ -34,6 +34,9 @@ def test_tools_live_outside_tests_and_import():
 
     assert ross_bridge.RUNNER == ROOT / "tools" / "ross_runner.py"
     assert make_report.ROOT == ROOT
+    import campbell_grids
+
+    assert campbell_grids.ROOT == ROOT and callable(campbell_grids.main)
 
 
 def test_make_report_without_records_says_what_to_run(tmp_path, monkeypatch, capsys):
