@@ -341,30 +341,10 @@ def test_compiled_shaft_response_equals_the_numpy_path(monkeypatch):
 def _assembled_system(lay, speeds):
     """The forced systems as the numpy path builds them (N, m, m) and the right-hand
     sides (N, m): isotropic or doubled."""
-    from rotorbeam.field import field_solution
-    from rotorbeam.solvers.assembled import (
-        _blocks,
-        _DoubledBasis,
-        _rhs_vector,
-        doubled_field_solution,
-    )
-    from rotorbeam.station import (
-        END_ROWS,
-        dimensionless_force,
-        doubled_station_rule,
-        station_rule,
-    )
+    from rotorbeam.solvers.assembled import _blocks, _rhs_vector, system_parts
+    from rotorbeam.station import END_ROWS, dimensionless_force
 
-    if lay.isotropic:
-        basis = field_solution(lay, speeds, speeds, kind="bounded")
-        rule = station_rule(lay, speeds, speeds, basis.length_scale)
-        blocks = basis
-    else:
-        basis, backward = doubled_field_solution(lay, speeds, speeds)
-        rule = doubled_station_rule(
-            lay, speeds, speeds, (basis.length_scale, backward.length_scale)
-        )
-        blocks = _DoubledBasis(basis, backward)
+    basis, _, rule, blocks = system_parts(lay, speeds, speeds, doubled=not lay.isotropic)
     force = lay.unbalance[None, :] * speeds[:, None] ** 2
     rhs = rule.rhs(dimensionless_force(lay, force, basis.length_scale), speeds.size)
     left, across, into, right = _blocks(rule, blocks.start, blocks.end)

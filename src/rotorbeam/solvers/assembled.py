@@ -124,6 +124,18 @@ def _dense(layout, basis, rule, rhs, *, coefficients, determinant, null):
     return coeffs, log_abs, phase, condition
 
 
+def system_parts(layout: Layout, omega: np.ndarray, spin: np.ndarray, *, doubled: bool):
+    """What the assembled system is built from: the field basis (for the doubled state
+    its forward half), the backward half (None for the single form), the station rule
+    and the blocks (the basis, or the doubled state's two halves block-diagonal)."""
+    if not doubled:
+        basis = field_solution(layout, omega, spin, kind="bounded")
+        return basis, None, station_rule(layout, omega, spin, basis.length_scale), basis
+    basis, backward = doubled_field_solution(layout, omega, spin)
+    rule = doubled_station_rule(layout, omega, spin, (basis.length_scale, backward.length_scale))
+    return basis, backward, rule, _DoubledBasis(basis, backward)
+
+
 def solve(
     layout: Layout,
     omega: np.ndarray,
@@ -142,24 +154,11 @@ def solve(
     n_points = omega.shape[0]
     if doubled is None:
         doubled = not layout.isotropic
-    if not doubled:
-        basis = field_solution(layout, omega, spin, kind="bounded")
-        rule = station_rule(layout, omega, spin, basis.length_scale)
-        backward = None
-    else:
-        basis, backward = doubled_field_solution(layout, omega, spin)
-        rule = doubled_station_rule(
-            layout, omega, spin, (basis.length_scale, backward.length_scale)
-        )
+    basis, backward, rule, blocks = system_parts(layout, omega, spin, doubled=doubled)
     forced = force is not None and not null
     rhs = rule.rhs(
         dimensionless_force(layout, force, basis.length_scale) if forced else None, n_points
     )
-    if backward is not None:
-        # The doubled system's matrices: block-diagonal bases of the two halves.
-        blocks = _DoubledBasis(basis, backward)
-    else:
-        blocks = basis
     run = _dense if n <= DENSE_FIELDS and not forced else _sweep
     if n > DENSE_FIELDS and forced and not determinant and compiled.available():
         # Long rotors' forced solutions by the compiled banded LU: measured 2.2x faster
