@@ -47,6 +47,65 @@ def test_count_equals_the_zeros_inside_for_random_polynomials(seed):
     assert count == int(inside.sum())
 
 
+def _inside(zeros, low, high):
+    return int(
+        (
+            (zeros.real > low.real)
+            & (zeros.real < high.real)
+            & (zeros.imag > low.imag)
+            & (zeros.imag < high.imag)
+        ).sum()
+    )
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_deflated_count_is_the_same_whatever_is_divided_out(seed):
+    # The count with known points divided out must equal the zeros inside, exactly (an
+    # integer), whether the known points are all the zeros, only some of them (a zero
+    # left out 1e-4 from a known one, one pressed against the bottom edge), points that
+    # are no zeros at all (a pole of the deflated function, inside and outside), or
+    # zeros known only to 1e-9.
+    rng = np.random.default_rng(seed)
+    zeros = rng.uniform(-1.2, 1.2, 12) + 1j * rng.uniform(-0.2, 1.2, 12)
+    zeros[:3] = zeros[:3].real + 1j * rng.uniform(-1e-3, 1e-3, 3)
+    zeros[3] = zeros[4] + 1e-4 * np.exp(2j * np.pi * rng.uniform())
+    low, high = complex(-1, 0), complex(1, 1)
+    exact = _inside(zeros, low, high)
+    spurious = np.array([0.1 + 0.5j, -0.7 + 0.3j, 1.5 + 0.5j])
+    cases = {
+        "all": zeros,
+        "some": zeros[4:],
+        "spurious": np.concatenate([zeros[5:], spurious]),
+        "inexact": zeros * (1 + 1e-9),
+    }
+    for name, known in cases.items():
+        count, resolved = winding_number(_polynomial(zeros), (low, high), known=known)
+        assert resolved, name
+        assert count == exact, name
+
+
+def test_deflation_spares_the_samples_next_to_known_zeros():
+    # Zeros 1e-4 above the bottom edge turn the phase of f by pi within a few 1e-4 of
+    # it, and the sampling must follow that; with those zeros divided out it need not.
+    # The counts are equal (exact) and the deflated one uses fewer than half the
+    # samples (measured: 66 against 330, the derivative points included).
+    zeros = np.array([-0.5 + 1e-4j, 0.2 + 1e-4j, 0.6 + 2e-4j, 0.1 + 0.5j])
+    low, high = complex(-1, 0), complex(1, 1)
+    used = {}
+    for name, known in (("plain", None), ("deflated", zeros)):
+        samples = []
+        log_p = _polynomial(zeros)
+
+        def counting(z, log_p=log_p, samples=samples):
+            samples.append(z.size)
+            return log_p(z)
+
+        count, resolved = winding_number(counting, (low, high), known=known)
+        assert resolved and count == 4
+        used[name] = sum(samples)
+    assert used["deflated"] < 0.5 * used["plain"]
+
+
 def test_log_derivative_matches_the_closed_form():
     # p'/p = sum 1 / (z - z_k). The forward difference with h = 1e-8 scale has a
     # truncation error of about h |p''/p| / 2 (here ~1e-7 relative) and a rounding error

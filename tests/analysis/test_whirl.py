@@ -269,6 +269,46 @@ def test_whirl_count_sees_two_roots_near_the_bottom_edge(paper_rotor):
     assert whirl.root_count == (11, 11)
 
 
+def test_whirl_count_sees_a_dropped_root_next_to_a_known_one(paper_rotor, monkeypatch):
+    # The count divides the roots found out of Delta for its sampling; a root the
+    # search missed must still be counted. At 242848 rad/s the two backward roots at
+    # -52.6 and -40.5 rad/s (12 rad/s apart, 4.6 rad/s above the bottom edge) are the
+    # hardest place: the search is made to lose the one at -40.5, and the count alone
+    # must say one root is missing and the search of its part of the rectangle must
+    # bring it back (found equals counted, exactly: the counts are integers).
+    import rotorbeam.analysis.whirl as whirl_module
+
+    real = whirl_module.refine_whirl
+    dropped = []
+
+    def loses_one(lay, spin, seeds, *, solver="assembled"):
+        roots, converged = real(lay, spin, seeds, solver=solver)
+        if not dropped:
+            lost = np.flatnonzero(np.abs(roots - (-40.5)) < 1.0)
+            assert lost.size == 1
+            dropped.append(roots[lost[0]])
+            roots, converged = np.delete(roots, lost), np.delete(converged, lost)
+        return roots, converged
+
+    counts = []
+    real_count = whirl_module._count
+
+    def recording(lay, spin, roots, sets, solver):
+        out = real_count(lay, spin, roots, sets, solver)
+        counts.append(out[1])
+        return out
+
+    monkeypatch.setattr(whirl_module, "refine_whirl", loses_one)
+    monkeypatch.setattr(whirl_module, "_count", recording)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", rb.RotorbeamWarning)
+        whirl = whirl_module.whirl_frequencies(paper_rotor, 242848.0, count=4)
+    assert counts == [1, 0]
+    assert any("found by searching" in str(w.message) for w in caught)
+    assert whirl.root_count == (11, 11)
+    assert np.min(np.abs(whirl.backward.eigenvalue - dropped[0])) < 1e-8 * abs(dropped[0])
+
+
 def test_a_seed_that_does_not_converge_is_named_with_the_range(paper_rotor, monkeypatch):
     # Issue 12: a root search that cannot converge says which root and which range.
     # Newton's method is made to fail from the first seed (the real refinement

@@ -268,7 +268,8 @@ def winding_number(
     log_function: Callable[[np.ndarray], np.ndarray],
     corners: tuple[complex, complex],
     *,
-    points: int = 64,
+    known: np.ndarray | None = None,
+    points: int = 32,
     max_points: int = 200_000,
 ) -> tuple[int, bool]:
     """Number of zeros of an entire function inside a rectangle (argument principle).
@@ -280,8 +281,18 @@ def winding_number(
     without knowing where the zeros are: two zeros near a side and between two
     samples turn the phase by a whole ``2 pi`` there, which the phases of the two
     samples alone cannot show (they differ by about 0), but each zero adds about
-    ``2 / |dz|`` to ``|f'/f|`` at both samples. The sampling depends only on ``f``,
-    never on roots found by a search.
+    ``2 / |dz|`` to ``|f'/f|`` at both samples.
+
+    With ``known`` points ``r_k`` (roots a search found), the phase followed is that
+    of ``g = f / prod (z - r_k)`` (deflation), and each ``r_k`` inside adds exactly 1
+    back. The count is the same whatever ``known`` holds: each ``z - r_k`` winds
+    exactly once around the boundary if ``r_k`` is inside and not at all otherwise,
+    so a point of ``known`` that is no zero of ``f`` adds a pole to ``g`` and takes
+    nothing from the count; a zero of ``f`` that the search missed is a zero of ``g``
+    and is resolved by the same two tests, which apply to ``g`` in full. What the
+    division changes is only the sampling: near a lightly damped root the phase of
+    ``f`` swings by ``pi`` over a few root distances from the boundary, that of ``g``
+    does not, so the sides need far fewer samples there.
 
     Parameters
     ----------
@@ -289,6 +300,8 @@ def winding_number(
         Maps an array of complex points to ``ln f`` there (imaginary part: the phase).
     corners : (complex, complex)
         Lower-left and upper-right corners.
+    known : ndarray of complex, optional
+        Points divided out of ``f`` (see above); none on the boundary.
     points : int
         Samples of the first pass along the boundary.
     max_points : int
@@ -302,6 +315,18 @@ def winding_number(
         Whether every segment was resolved before ``max_points`` were used.
     """
     low, high = corners
+    back = 0
+    if known is not None and np.size(known):
+        known = np.asarray(known, dtype=complex).ravel()
+        back = int(
+            (
+                (known.real > low.real)
+                & (known.real < high.real)
+                & (known.imag > low.imag)
+                & (known.imag < high.imag)
+            ).sum()
+        )
+        log_function = _deflated(log_function, known)
     path = np.array([low, complex(high.real, low.imag), high, complex(low.real, high.imag), low])
     sides = np.abs(np.diff(path))
     scale = float(sides.max())
@@ -319,7 +344,7 @@ def winding_number(
         excess = np.where(np.isfinite(excess), excess, 2.0)
         coarse = np.flatnonzero(excess > 1.0)
         if coarse.size == 0:
-            return int(np.rint(turn.sum() / (2 * np.pi))), True
+            return int(np.rint(turn.sum() / (2 * np.pi))) + back, True
         # Split each coarse segment into as many pieces as its excess asks for (at
         # most 8 at once: the excess is only an estimate), so that few passes do.
         pieces = np.clip(np.ceil(excess[coarse]), 2, 8).astype(int)
@@ -333,7 +358,17 @@ def winding_number(
         phase = np.insert(phase, owner + 1, new_logs.imag)
         steep = np.insert(steep, owner + 1, np.abs(new_slope))
     turn = np.angle(np.exp(1j * np.diff(phase)))
-    return int(np.rint(turn.sum() / (2 * np.pi))), False
+    return int(np.rint(turn.sum() / (2 * np.pi))) + back, False
+
+
+def _deflated(log_function, known: np.ndarray):
+    """``ln g = ln f - sum ln (z - r_k)``: ``f`` with the points ``known`` divided out."""
+
+    def log_g(z: np.ndarray) -> np.ndarray:
+        with np.errstate(divide="ignore"):  # (a sample on a known point: -inf, refined)
+            return log_function(z) - np.log(z[:, None] - known[None, :]).sum(axis=1)
+
+    return log_g
 
 
 #: Curvature is read off a bracket only where ``g`` at both ends exceeds ``g`` at its

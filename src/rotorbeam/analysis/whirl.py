@@ -550,12 +550,12 @@ def _inside(roots: np.ndarray, low: complex, high: complex) -> np.ndarray:
 def _winding(lay, spin, roots, low, high, solver) -> tuple[int, bool]:
     """The argument principle on a rectangle (:func:`rotorbeam.analysis.roots.winding_number`).
 
-    Its sampling follows the phase and ``|Delta'/Delta|`` of ``Delta`` alone, not the
-    roots found (``roots`` is unused by the count): a count that used them would share
-    the search's blind spots.
+    The roots found are divided out of ``Delta`` for the sampling (they add exactly
+    one each to the count, whether or not they are zeros): the sides then need no
+    dense samples next to the lightly damped roots, while a zero the search missed
+    is still a zero of what is sampled, found by the same tests.
     """
-    del roots
-    return winding_number(_log_delta(lay, spin, solver), (low, high))
+    return winding_number(_log_delta(lay, spin, solver), (low, high), known=roots)
 
 
 #: Deepest halving of the counting rectangle when a root is searched for.
