@@ -49,9 +49,10 @@ WHIRL_ELEMENT_WAVENUMBER = 1.0
 COARSE_ELEMENTS = 20
 #: Undamped modes per wanted root of each direction that the rough model's
 #: (isotropic) whirl roots are solved on (pseudo-modal reduction): on the examples
-#: the seeds in the searched region move by at most 3e-4 (relative) from the full
-#: model's, far below its own discretisation error, at a third of the cost.
-ROUGH_MODES_PER_ROOT = 6
+#: the roots up to twice the count-th move by at most 2e-3 (relative) from the full
+#: model's (6 modes a root: 2e-4), far below the 1 % a seed may be off, at a fifth of
+#: the cost of the full problem (its eigenvalues grow as the cube of its size).
+ROUGH_MODES_PER_ROOT = 4
 #: Newton's method stops when a step is this small (relative): quadratic convergence
 #: leaves an error of about its square, far below round-off.
 NEWTON_TOLERANCE = 1e-11

@@ -574,6 +574,10 @@ def _companion_roots(
     return s, u
 
 
+#: Largest model whose undamped modes are all computed for a pseudo-modal reduction.
+DENSE_MODES = 80
+
+
 def _pseudo_modal_roots(
     K: np.ndarray, damping: np.ndarray, M: np.ndarray, modes: int
 ) -> np.ndarray | None:
@@ -585,13 +589,26 @@ def _pseudo_modal_roots(
     if np.iscomplexobj(K) or np.iscomplexobj(M) or not (_is_hermitian(K) and _is_hermitian(M)):
         return None
     try:
-        squares, phi = scipy.linalg.eigh(K, M, subset_by_index=[0, modes - 1])
+        # (All modes of a small model: LAPACK's divide and conquer is faster than its
+        # subset solver up to about 100 unknowns, measured 0.23 against 0.34 ms for 16
+        # modes of 48 unknowns, 1.0 against 0.9 ms at 100.)
+        subset = None if K.shape[0] <= DENSE_MODES else [0, modes - 1]
+        squares, phi = scipy.linalg.eigh(K, M, subset_by_index=subset, check_finite=False)
     except np.linalg.LinAlgError:
         return None
+    squares, phi = squares[:modes], phi[:, :modes]
     if squares[0] <= 0.0:
         return None
-    s, _ = _companion_roots(np.diag(squares), phi.T @ damping @ phi, np.eye(modes), vectors=False)
-    return s
+    # The companion form of _companion_roots with K = diag(w^2) and M = I, whose
+    # Cholesky factor is diag(w): Ct = W^-1 (Phi^T damping Phi) W^-1, Mt = W^-2.
+    w = np.sqrt(squares)
+    c_t = (phi.T @ damping @ phi) / np.outer(w, w)
+    mu0 = 1.0 / w[0]
+    A = np.block(
+        [[np.zeros((modes, modes)), mu0 * np.eye(modes)], [-np.diag(w[0] / squares), -c_t]]
+    )
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return 1.0 / scipy.linalg.eigvals(A, check_finite=False)
 
 
 def _sorted(result: WhirlEigenvalues) -> WhirlEigenvalues:
