@@ -82,3 +82,75 @@ def test_damping_steps_interpolate_the_support_terms_exactly():
             got, want = getattr(kernel.supports, field.name), getattr(direct, field.name)
             scale = max(np.abs(want).max(), 1e-300)
             assert np.abs(got - want).max() <= 1e-14 * scale, (t, field.name)
+
+
+def _paper_variant(k: float, c: float):
+    import dataclasses
+
+    import rotorbeam as rb
+
+    from conftest import EXAMPLES
+
+    rotor = rb.load_model(EXAMPLES / "kandouci2024.toml")
+    bearings = tuple(dataclasses.replace(b, k=k, c=c) for b in rotor.bearings)
+    return dataclasses.replace(rotor, bearings=bearings)
+
+
+def test_damping_tangent_is_the_slope_of_the_root_path():
+    # The homotopy's predictor, -J^-1 dG/dt, against the central difference of the
+    # root path itself: the paper rotor's most strongly damped root followed (its
+    # 6th forward critical speed, whose decay rate at half the damping is 1470 rad/s),
+    # at t = 0.5 +- 1e-3 by Newton's method to 1e-12. The difference's error is
+    # O(1e-6 |path''|), the tangent's forward differences (h = 1e-7 relative) leave
+    # about 1e-5 of the slope: tolerance 1e-4 of the path's size per unit t.
+    from rotorbeam.analysis.search import _damping_tangent, _scaled_supports, synchronous_newton
+
+    rotor = _paper_variant(1e8, 1e4)
+    scaled = _scaled_supports(rotor, "assembled")
+    sign = np.array([1.0])
+    speed, eta, ok = synchronous_newton(
+        scaled(0.5),
+        sign,
+        np.array([10314.0]),
+        np.array([1470.0]),
+        solver="assembled",
+        tolerance=1e-12,
+    )
+    assert ok.all()
+    ends = []
+    for t in (0.499, 0.501):
+        s, e, ok = synchronous_newton(
+            scaled(t), sign, speed, eta, solver="assembled", tolerance=1e-12
+        )
+        assert ok.all()
+        ends.append((s[0], e[0]))
+    slope = ((ends[1][0] - ends[0][0]) / 2e-3, (ends[1][1] - ends[0][1]) / 2e-3)
+    rate = _damping_tangent(scaled, 0.5, sign, speed, eta, "assembled")
+    size = np.hypot(speed[0], eta[0])
+    assert abs(rate[0][0] - slope[0]) <= 1e-4 * size
+    assert abs(rate[1][0] - slope[1]) <= 1e-4 * size
+    assert abs(slope[1]) > 1e3  # the decay rate does move: the test has something to see
+
+
+def test_damping_homotopy_does_not_depend_on_its_steps(monkeypatch):
+    # An exact path-following answer does not depend on the step: the paper rotor on
+    # softer, more damped bearings (k = 1e7 N/m, c = 1000 N s/m), whose strongly damped
+    # roots the homotopy follows, gives the same damped critical speeds with its steps
+    # (1/2 down to 1/1024 of the damping) as with steps of at most 1/200 (and moves of at
+    # most 2 %). Without the tangent predictor the large steps lost two of the roots.
+    # Tolerance 1e-8 relative: both are Newton roots to 1e-12; a root of another path
+    # differs by per cents.
+    import rotorbeam as rb
+    import rotorbeam.analysis.search as search
+
+    rotor = _paper_variant(1e7, 1e3)
+    coarse = rb.critical_speeds(rotor, count=8)
+    monkeypatch.setattr(search, "LARGEST_DAMPING_STEP", 1 / 200)
+    monkeypatch.setattr(search, "SMALLEST_DAMPING_STEP", 1 / 5000)
+    monkeypatch.setattr(search, "MAX_MOVE", 0.02)
+    fine = rb.critical_speeds(rotor, count=8)
+    for direction in ("forward", "backward"):
+        assert coarse.direction(direction).size == 8
+        np.testing.assert_allclose(
+            coarse.direction(direction), fine.direction(direction), rtol=1e-8
+        )

@@ -52,6 +52,13 @@ SIGN = {"forward": 1.0, "backward": -1.0}
 SEED_OFFSETS = np.array([3e-4, 3e-3, 3e-2])
 #: Largest move of a root in one step of the damping homotopy (relative).
 MAX_MOVE = 0.1
+#: Largest and smallest steps of the damping homotopy (fractions of the damping).
+LARGEST_DAMPING_STEP = 0.5
+SMALLEST_DAMPING_STEP = 1 / 1024
+#: Largest difference between a homotopy step's chord and the mean of the tangents at
+#: its ends, as a fraction of the chord: a jump to another root's path gave 0.47 (on
+#: friswell_5_9_5), the steps along one path at most 0.21.
+PREDICTOR_TRUST = 0.25
 
 
 def synchronous_values(lay: Layout, solver: SolverName):
@@ -199,19 +206,23 @@ def damping_homotopy(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Follow roots as the damping is scaled from 0 to 1.
 
-    Each step corrects the roots of the last damping by Newton's method at the next
-    damping (to a loose tolerance on the way, to ``tolerance`` at the full
-    damping); the step halves where that fails or moves a root's speed by more
-    than :data:`MAX_MOVE`. A root that cannot be followed even in steps of 1/64 of
-    the damping (two roots of the synchronous problem meet and leave it as the
-    damping grows) is marked not converged. ``neighbours`` (signs, speeds, own)
-    are all the roots, which no root may wander to, and each root's own place
-    among them (see :func:`synchronous_newton`); the followed ones are kept where they
-    have got to.
+    Each step predicts the roots at the next damping along the tangent of each root's
+    path (:func:`_damping_tangent`: Euler-Newton continuation) and corrects them by
+    Newton's method there (to a loose tolerance on the way, to ``tolerance`` at the
+    full damping); the step halves where that fails, moves a root's speed by more
+    than :data:`MAX_MOVE` from the last damping's root, or is not a step along one
+    smooth path: its chord must be the mean of the tangents at its two ends (exact for
+    a path quadratic in the damping) to :data:`PREDICTOR_TRUST` of its length, which a
+    root of another path does not give. A root that cannot be followed
+    even in steps of :data:`SMALLEST_DAMPING_STEP` of the damping (two roots of the
+    synchronous problem meet and leave it as the damping grows) is marked not
+    converged. ``neighbours`` (signs, speeds, own) are all the roots, which no root
+    may wander to, and each root's own place among them (see
+    :func:`synchronous_newton`); the followed ones are kept where they have got to.
 
-    (Extrapolating the path in the damping, to start each step nearer, was tried:
-    on strongly damped modes, whose path in speed turns back, it jumps to another
-    root.)
+    (Extrapolating from the last two dampings' roots was tried as the predictor: on
+    strongly damped modes, whose path in speed turns back, it jumped to other roots.
+    The tangent is the path's own slope at the last root.)
 
     Returns
     -------
@@ -224,34 +235,81 @@ def damping_homotopy(
     converged = np.ones(start.shape, dtype=bool)
     other_signs, others, own = neighbours[0], neighbours[1].copy(), neighbours[2]
     scaled = _scaled_supports(rotor, solver)
-    t, step = 0.0, 0.5
+    t, step = 0.0, LARGEST_DAMPING_STEP
+    rate = _damping_tangent(scaled, 0.0, signs, speed, eta, solver)
     while t < 1.0 and converged.any():
         target = min(1.0, t + step)
         live = np.flatnonzero(converged)
         lay = scaled(target)
+        # The tangent of each root's path predicts its start (Euler-Newton continuation).
+        guess_speed = speed[live] + (target - t) * rate[0][live]
+        guess_eta = eta[live] + (target - t) * rate[1][live]
         # On the way, a root is only a start for the next step: a loose tolerance will do.
         new_speed, new_eta, ok = synchronous_newton(
             lay,
             signs[live],
-            speed[live],
-            eta[live],
+            guess_speed,
+            guess_eta,
             solver=solver,
             tolerance=tolerance if target == 1.0 else 1e-6,
             neighbours=(other_signs, others, own[live]),
         )
         ok &= np.abs(new_speed - speed[live]) <= MAX_MOVE * speed[live]
+        # The step must be one of a smooth path: its chord the mean of the tangents at
+        # its two ends (exact for a path quadratic in t), which a root of another path
+        # does not give.
+        new_rate = _damping_tangent(scaled, target, signs[live], new_speed, new_eta, solver)
+        span = target - t
+        chord = ((new_speed - speed[live]) / span, (new_eta - eta[live]) / span)
+        miss = np.hypot(
+            chord[0] - 0.5 * (rate[0][live] + new_rate[0]),
+            chord[1] - 0.5 * (rate[1][live] + new_rate[1]),
+        )
+        ok &= miss <= PREDICTOR_TRUST * np.hypot(*chord) + 1e-4 * speed[live] / span
         same = np.abs(new_speed[:, None] - new_speed[None, :]) < 1e-8 * new_speed[:, None]
         same &= signs[live][:, None] == signs[live][None, :]
         ok &= same.sum(axis=1) == 1
-        if ok.all() or step <= 1 / 64:
+        if ok.all() or step <= SMALLEST_DAMPING_STEP:
             speed[live], eta[live] = new_speed, new_eta
             others[own[live]] = new_speed  # where the followed roots are now
             converged[live[~ok]] = False
+            rate[0][live], rate[1][live] = new_rate
             t = target
-            step = min(0.5, 2 * step)
+            step = min(LARGEST_DAMPING_STEP, 2 * step)
         else:
             step *= 0.5
     return speed, eta, converged
+
+
+def _damping_tangent(scaled, t, signs, speed, eta, solver):
+    """``(dOmega/dt, deta/dt)`` of the roots ``(speed, eta)`` of the rotor scaled by
+    ``t``: ``-J^-1 dG/dt`` (implicit function theorem), every derivative a forward
+    difference made relative to ``G`` (as in :func:`synchronous_newton`). Zero where
+    it is not finite."""
+    h = 1e-7 * speed
+    z = signs * speed + 1j * eta
+    here = characteristic(
+        prepared(scaled(t), solver),
+        np.concatenate([z, z + h, z]),
+        np.concatenate([speed, speed, speed + h]),
+        solver=solver,
+    ).log_si
+    dt = 1e-6
+    later = characteristic(prepared(scaled(t + dt), solver), z, speed, solver=solver).log_si
+    m = speed.size
+    base = here[:m]
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        d_omega = np.expm1(here[m : 2 * m] - base) / h
+        d_spin = np.expm1(here[2 * m :] - base) / h
+        d_t = np.expm1(later - base) / dt
+        d_speed = signs * d_omega + d_spin
+        d_eta = 1j * d_omega
+        a11, a12, a21, a22 = d_speed.real, d_eta.real, d_speed.imag, d_eta.imag
+        det = a11 * a22 - a12 * a21
+        rate_speed = -(a22 * d_t.real - a12 * d_t.imag) / det
+        rate_eta = -(-a21 * d_t.real + a11 * d_t.imag) / det
+    good = np.isfinite(rate_speed) & np.isfinite(rate_eta)
+    return np.where(good, rate_speed, 0.0), np.where(good, rate_eta, 0.0)
 
 
 def _scaled_supports(rotor: Rotor, solver: SolverName):
