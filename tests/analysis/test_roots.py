@@ -127,16 +127,43 @@ def test_newton_log_converges_to_the_zeros_all_at_once():
     np.testing.assert_allclose(roots, zeros, rtol=1e-11)
 
 
+def test_newton_log_takes_the_secant_once_close(monkeypatch):
+    # Starts within 1.4e-4 of three zeros: the first step needs the forward difference
+    # (2 evaluations a root), the next ones take the secant through the last two points
+    # (1 each). The roots are as exact as with forward differences only (1e-11, as
+    # above), with 12 evaluations instead of 18 (measured).
+    import rotorbeam.analysis.roots as roots_module
+
+    zeros = np.array([1.0 + 0.5j, -2.0 + 0.1j, 3.0 + 2.0j])
+    log_p = _polynomial(zeros)
+    used = {}
+    for name, secant in (("secant", roots_module.SECANT_STEP), ("difference", 0.0)):
+        monkeypatch.setattr(roots_module, "SECANT_STEP", secant)
+        points = []
+
+        def counting(z, index, points=points):
+            points.append(z.size)
+            return log_p(z)
+
+        roots, converged = newton_log(counting, zeros * (1 + 1e-4 * (1 + 1j)))
+        assert converged.all()
+        np.testing.assert_allclose(roots, zeros, rtol=1e-11)
+        used[name] = sum(points)
+    assert used["secant"] <= 4 * zeros.size < used["difference"]
+
+
 def test_newton_log_trust_region_lets_close_starts_travel():
     # Two close zeros (0.5 apart) and starts 2 away from them: the step cap of a third
-    # of the starts' spacing (0.167) would need 12 capped steps just to get there;
-    # with the cap growing where the Newton model proves right, each start reaches its
-    # own zero within 12 iterations. Tolerance as above (1e-11 relative).
+    # of the starts' spacing (0.167) would need 12 capped steps just to get there (17
+    # iterations in all, measured with a cap that does not grow); with the cap growing
+    # where the Newton model proves right, each start reaches its own zero within 13
+    # (12 with forward differences only; the secant of the last steps costs one more
+    # iteration and two fewer evaluations). Tolerance as above (1e-11 relative).
     zeros = np.array([10.0 + 0.0j, 10.5 + 0.0j])
     starts = zeros + 2.0j
     log_p = _polynomial(zeros)
     roots, converged = newton_log(
-        lambda z, index: log_p(z), starts, max_step=0.5 / 3, max_iterations=12
+        lambda z, index: log_p(z), starts, max_step=0.5 / 3, max_iterations=13
     )
     assert converged.all()
     np.testing.assert_allclose(roots, zeros, rtol=1e-11)

@@ -163,6 +163,9 @@ def step_converged(
     return (step <= tolerance * scale) | contracting | floor
 
 
+#: Newton's method takes the derivative from the secant through the last two points
+#: once the last step was at most this (relative), else from a forward difference.
+SECANT_STEP = 1e-3
 #: A cut Newton step is confirmed when the next Newton step equals its remainder to
 #: this fraction: the function is as the linear model says over the step.
 TRUSTED = 0.1
@@ -182,7 +185,11 @@ def newton_log(
     made relative to ``f(z)``: ``f'(z) / f(z) = (e^(ln f(z+h) - ln f(z)) - 1) / h`` with
     ``h = 1e-7 |z|``. Unlike a difference of ``ln f`` it stays accurate when the root
     lies between ``z`` and ``z + h``; its error of order ``h`` only makes the
-    convergence linear with a factor of about 1e-7 per step once close. The step is
+    convergence linear with a factor of about 1e-7 per step once close. Once the last
+    step was a full one of at most :data:`SECANT_STEP` (relative), the derivative is the
+    secant through the last two points instead, ``(1 - e^(ln f(z_last) - ln f(z))) /
+    (z - z_last)``, in the same relative form: one evaluation a step instead of two,
+    and superlinear convergence (order 1.6) from there. The step is
     limited to ``max_step`` to keep each start in its basin; where a cut step proves
     the local model right (the next Newton step is the remainder of the last one, to
     :data:`TRUSTED` of the step taken), that start's limit grows fourfold, so that a start
@@ -204,18 +211,29 @@ def newton_log(
     previous = np.full(z.shape, np.inf)
     # The uncut Newton step of the last iteration where it was cut (NaN otherwise).
     remainder = np.full(z.shape, np.nan + 0j)
+    # The last point and ln f there, for the secant, where the last step was a full one.
+    last_z = np.full(z.shape, np.nan + 0j)
+    last_log = np.full(z.shape, np.nan + 0j)
     for _ in range(max_iterations):
         active = np.flatnonzero(~converged)
         if active.size == 0:
             break
         za = z[active]
         scale = np.maximum(np.abs(za), 1e-300)
-        h = 1e-7 * scale
-        logs = log_function(np.concatenate([za, za + h]), np.tile(active, 2))
+        # The derivative by a forward difference where there is no secant to take
+        # (the first step, after a cut one, or a secant that is not finite).
+        known = np.isfinite(last_z[active]) & np.isfinite(last_log[active])
+        fresh = np.flatnonzero(~known | (za == last_z[active]))
+        h = 1e-7 * scale[fresh]
+        logs = log_function(
+            np.concatenate([za, za[fresh] + h]), np.concatenate([active, active[fresh]])
+        )
         m = za.size
         base, plus = logs[:m], logs[m:]
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-            ratio = np.expm1(plus - base) / h
+            # Secant: f'/f = (f(z) - f(z_last)) / (z - z_last) / f(z).
+            ratio = -np.expm1(last_log[active] - base) / (za - last_z[active])
+            ratio[fresh] = np.expm1(plus - base[fresh]) / h
             step = -1.0 / ratio
         # ln f = -inf: f is exactly 0 there (a zero pivot), the point is a root.
         exact = np.isneginf(base.real)
@@ -230,6 +248,11 @@ def newton_log(
         shrink = np.minimum(1.0, cap / np.maximum(size, 1e-300))  # (cap may be inf)
         remainder[active] = np.where(shrink < 1.0, step * (1.0 - shrink), np.nan)
         step = step * shrink
+        # The secant serves once the steps are small (it is the derivative between the
+        # two points, off by about the step times f''/f'), not after a cut step.
+        close = (shrink == 1.0) & (np.abs(step) <= SECANT_STEP * scale)
+        last_z[active] = np.where(close, za, np.nan)
+        last_log[active] = base
         z[active] = za + step
         done = (step_converged(np.abs(step), previous[active], scale, tolerance) & ~bad) | exact
         previous[active] = np.abs(step)
