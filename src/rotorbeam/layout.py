@@ -12,6 +12,7 @@ the physics can be evaluated for all fields and all frequencies at once.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 from dataclasses import dataclass
@@ -124,6 +125,13 @@ class Layout:
     def tabulated(self) -> bool:
         """True if some support's coefficients depend on the spin speed."""
         return any(b.tabulated for _, _, b in self.supports)
+
+    def with_nonconservative(self, factor: float) -> Layout:
+        """The layout of ``rotor.scaled_nonconservative(factor)`` without placing the
+        stations again: every support's damping and circulatory stiffness scaled by
+        ``factor`` (:meth:`rotorbeam.model.Bearing.with_nonconservative`)."""
+        scaled = tuple((j, i, b.with_nonconservative(factor)) for j, i, b in self.supports)
+        return dataclasses.replace(self, supports=scaled)
 
     def support_terms(self, spin: np.ndarray) -> SupportTerms:
         """Support coefficients at every station at the spin speeds ``spin`` (rad/s)."""

@@ -73,7 +73,7 @@ def test_damping_steps_interpolate_the_support_terms_exactly():
     )
     rotor = dataclasses.replace(shaft, bearings=bearings)
     assert rotor.isotropic and any(b.circulatory for b in bearings)
-    scaled = _scaled_supports(rotor, "assembled")
+    scaled = _scaled_supports(layout(rotor), "assembled")
     for t in (0.0, 0.25, 0.5, 0.875, 1.0):
         kernel = scaled(t)
         assert isinstance(kernel, DeltaKernel)
@@ -82,6 +82,38 @@ def test_damping_steps_interpolate_the_support_terms_exactly():
             got, want = getattr(kernel.supports, field.name), getattr(direct, field.name)
             scale = max(np.abs(want).max(), 1e-300)
             assert np.abs(got - want).max() <= 1e-14 * scale, (t, field.name)
+
+
+def test_layout_with_nonconservative_is_the_layout_of_the_scaled_rotor():
+    # Layout.with_nonconservative scales the supports without placing the stations
+    # again: it must equal the layout of rotor.scaled_nonconservative(t) exactly (the
+    # same bearings, the same arithmetic), fields and support terms, for damping and
+    # circulatory stiffness and added mass.
+    import dataclasses
+
+    import rotorbeam as rb
+    from rotorbeam.layout import layout
+
+    from conftest import uniform_shaft
+
+    shaft = uniform_shaft()
+    bearings = (
+        rb.Bearing(0.0, kyy=2e7, kzz=2e7, kyz=3e6, kzy=-3e6, cyy=900.0, czz=900.0),
+        rb.Bearing(shaft.length, kyy=1e7, kzz=1e7, cyy=400.0, czz=400.0, myz=0.5, mzy=-0.5),
+    )
+    rotor = dataclasses.replace(shaft, bearings=bearings)
+    for t in (0.0, 0.3, 1.0):
+        fast = layout(rotor).with_nonconservative(t)
+        slow = layout(rotor.scaled_nonconservative(t))
+        assert fast.supports == slow.supports
+        spin = np.array([0.0, 100.0])
+        for name in ("kd", "kc", "cd", "cc", "md", "mc"):
+            np.testing.assert_array_equal(
+                getattr(fast.support_terms(spin), name), getattr(slow.support_terms(spin), name)
+            )
+        for field in dataclasses.fields(fast):
+            if field.name != "supports":
+                np.testing.assert_array_equal(getattr(fast, field.name), getattr(slow, field.name))
 
 
 def _paper_variant(k: float, c: float):
@@ -104,9 +136,10 @@ def test_damping_tangent_is_the_slope_of_the_root_path():
     # O(1e-6 |path''|), the tangent's forward differences (h = 1e-7 relative) leave
     # about 1e-5 of the slope: tolerance 1e-4 of the path's size per unit t.
     from rotorbeam.analysis.search import _damping_tangent, _scaled_supports, synchronous_newton
+    from rotorbeam.layout import layout
 
     rotor = _paper_variant(1e8, 1e4)
-    scaled = _scaled_supports(rotor, "assembled")
+    scaled = _scaled_supports(layout(rotor), "assembled")
     sign = np.array([1.0])
     speed, eta, ok = synchronous_newton(
         scaled(0.5),

@@ -260,13 +260,14 @@ def _undamped_roots(
     count: int | None,
     max_speed: float | None,
     solver: SolverName,
+    lay: Layout | None = None,
 ) -> tuple[dict[str, np.ndarray], dict[str, tuple[int, int]], list[str]]:
-    """Undamped critical speeds of both directions, checked against the FE count."""
+    """Undamped critical speeds of both directions, checked against the FE count
+    (``lay``: the rotor's layout, if the caller has it)."""
     notes: list[str] = []
-    undamped = rotor.scaled_nonconservative(0.0)
-    lay = layout(undamped)
+    lay = (layout(rotor) if lay is None else lay).with_nonconservative(0.0)
     f = synchronous_values(lay, solver)
-    tops, seeds = _seeds(undamped, lay, count, max_speed, notes)
+    tops, seeds = _seeds(rotor, lay, count, max_speed, notes)
     inside = {d: seeds[d][seeds[d] <= tops[d]] for d in DIRECTIONS}
     grids = {d: seed_grid(tops[d], inside[d]) for d in DIRECTIONS}
     # Roots missing against the finite-element count: searched densely near the
@@ -294,6 +295,7 @@ def damped_synchronous_roots(
     *,
     solver: SolverName = "assembled",
     tolerance: float = 1e-12,
+    lay: Layout | None = None,
 ) -> dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """Damped critical speeds: ``(Omega, eta)`` with ``Delta(+-Omega + j eta, Omega) = 0``.
 
@@ -308,6 +310,8 @@ def damped_synchronous_roots(
         The damped rotor.
     undamped_roots : dict
         ``{"forward": speeds, "backward": speeds}``, rad/s, of the undamped rotor.
+    lay : Layout, optional
+        ``rotor``'s layout, if the caller has it (else it is built here).
 
     Returns
     -------
@@ -321,7 +325,8 @@ def damped_synchronous_roots(
     speed, eta = start.copy(), np.zeros_like(start)
     converged = np.ones(start.shape, dtype=bool)
     if start.size and rotor.nonconservative:
-        full = layout(rotor)
+        # (Prepared once for the first Newton and the homotopy.)
+        full = prepared(layout(rotor) if lay is None else lay, solver)
         speed, eta, converged = synchronous_newton(
             full, signs, start, eta, solver=solver, tolerance=tolerance
         )
@@ -333,7 +338,7 @@ def damped_synchronous_roots(
         if not light.all():
             redo = ~light
             speed[redo], eta[redo], converged[redo] = damping_homotopy(
-                rotor,
+                full,
                 signs[redo],
                 start[redo],
                 solver=solver,
@@ -422,11 +427,16 @@ def critical_speeds(
     # For a damped rotor searched up to max_speed, search the undamped rotor a little
     # higher: damping moves critical speeds.
     top = None if max_speed is None else max_speed * (1.2 if rotor.nonconservative else 1.0)
-    undamped, checked, notes = _undamped_roots(rotor, count=count, max_speed=top, solver=solver)
+    lay = layout(rotor)
+    undamped, checked, notes = _undamped_roots(
+        rotor, count=count, max_speed=top, solver=solver, lay=lay
+    )
     speeds: dict[str, np.ndarray] = {}
     log_decs: dict[str, np.ndarray | None] = {}
     undamped_only = method == "undamped" or not rotor.nonconservative
-    damped = {} if undamped_only else damped_synchronous_roots(rotor, undamped, solver=solver)
+    damped = (
+        {} if undamped_only else damped_synchronous_roots(rotor, undamped, solver=solver, lay=lay)
+    )
     for direction in DIRECTIONS:
         roots = undamped[direction]
         log_decs[direction] = None

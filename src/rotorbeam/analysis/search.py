@@ -196,7 +196,7 @@ def roots_until_counted(
 
 
 def damping_homotopy(
-    rotor: Rotor,
+    lay: Layout | DeltaKernel,
     signs: np.ndarray,
     start: np.ndarray,
     *,
@@ -204,7 +204,8 @@ def damping_homotopy(
     tolerance: float,
     neighbours: tuple[np.ndarray, np.ndarray, np.ndarray],
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Follow roots as the damping is scaled from 0 to 1.
+    """Follow roots as the damping of the rotor ``lay`` (its layout, or its prepared
+    ``Delta``) is scaled from 0 to 1.
 
     Each step predicts the roots at the next damping along the tangent of each root's
     path (:func:`_damping_tangent`: Euler-Newton continuation) and corrects them by
@@ -234,7 +235,7 @@ def damping_homotopy(
     speed, eta = start.copy(), np.zeros_like(start)
     converged = np.ones(start.shape, dtype=bool)
     other_signs, others, own = neighbours[0], neighbours[1].copy(), neighbours[2]
-    scaled = _scaled_supports(rotor, solver)
+    scaled = _scaled_supports(lay, solver)
     t, step = 0.0, LARGEST_DAMPING_STEP
     rate = _damping_tangent(scaled, 0.0, signs, speed, eta, solver)
     while t < 1.0 and converged.any():
@@ -312,9 +313,10 @@ def _damping_tangent(scaled, t, signs, speed, eta, solver):
     return np.where(good, rate_speed, 0.0), np.where(good, rate_eta, 0.0)
 
 
-def _scaled_supports(rotor: Rotor, solver: SolverName):
-    """``t -> `` what :func:`synchronous_newton` takes for the rotor with its
-    nonconservative support terms scaled by ``t`` (:meth:`Rotor.scaled_nonconservative`).
+def _scaled_supports(lay: Layout | DeltaKernel, solver: SolverName):
+    """``t -> `` what :func:`synchronous_newton` takes for the rotor ``lay`` (its layout,
+    or its prepared ``Delta``) with its nonconservative support terms scaled by ``t``
+    (:meth:`Layout.with_nonconservative`).
 
     The support terms are linear in ``t`` (damping times ``t``, the skew-symmetric
     stiffness and added mass times ``t``), so where ``Delta``'s constants are prepared
@@ -322,10 +324,11 @@ def _scaled_supports(rotor: Rotor, solver: SolverName):
     on the spin speed) only the terms are interpolated between ``t = 0`` and ``t = 1``;
     otherwise each ``t`` gets its own layout.
     """
-    full = prepared(layout(rotor), solver)
+    full = prepared(lay, solver)
+    stations = full.layout if isinstance(full, DeltaKernel) else full
     if not isinstance(full, DeltaKernel) or full.supports is None:
-        return lambda t: layout(rotor.scaled_nonconservative(t))
-    conservative = layout(rotor.scaled_nonconservative(0.0)).support_terms(np.zeros(1))
+        return stations.with_nonconservative
+    conservative = stations.with_nonconservative(0.0).support_terms(np.zeros(1))
     names = [f.name for f in dataclasses.fields(SupportTerms)]
 
     def at(t: float) -> DeltaKernel:
