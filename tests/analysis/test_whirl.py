@@ -358,3 +358,15 @@ def test_the_highest_anisotropic_branch_does_not_step_onto_the_next_mode_up():
     coarse = campbell(rotor, step * np.arange(14, 25), count=4).eigenvalue
     fine = campbell(rotor, step * np.arange(14, 24.01, 0.25), count=4).eigenvalue[::4]
     np.testing.assert_allclose(coarse, fine, rtol=1e-8)
+
+
+def test_campbell_notes_each_warning_once():
+    # The journal-bearing compressor's tabulated bearings are used past their table at
+    # both ends of the speed range: every evaluation of Delta there raises the same
+    # note, which the diagram must list once (it listed 54 notes, 4 of them distinct).
+    rotor = rb.load_model(EXAMPLES / "journal_bearing_compressor.toml")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rb.RotorbeamWarning)
+        diagram = campbell(rotor, np.linspace(0.0, 3000.0, 12), count=2)
+    assert any("coefficient table" in note for note in diagram.warnings)
+    assert len(diagram.warnings) == len(set(diagram.warnings))

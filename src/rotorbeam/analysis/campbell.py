@@ -416,6 +416,8 @@ def campbell(
             f"campbell: branch {b + 1} ({direction[b]}) is UNSTABLE (negative log decrement) "
             f"from {where.min():.6g} to {where.max():.6g} rad/s"
         )
+    # Once each (a note of the supports comes from every evaluation that raised it).
+    notes = list(dict.fromkeys(notes))
     for note in notes:
         warnings.warn(note, RotorbeamWarning, stacklevel=2)
     return Campbell(
