@@ -26,7 +26,7 @@ from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.characteristic import characteristic, prepared
 from rotorbeam.analysis.roots import newton_log
 from rotorbeam.analysis.search import SIGN, synchronous_newton
-from rotorbeam.analysis.whirl import whirl_frequencies
+from rotorbeam.analysis.whirl import NEWTON_TOLERANCE, whirl_frequencies
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
@@ -190,9 +190,10 @@ def _speeds(speeds: object) -> np.ndarray:
     return array
 
 
-def _track(lay, solver, spins, guess, max_step, tolerance=1e-11):
+def _track(lay, solver, spins, guess, max_step, tolerance=NEWTON_TOLERANCE):
     """Newton's method on whirl roots at their spins, all at once
-    (:func:`rotorbeam.analysis.roots.newton_log`)."""
+    (:func:`rotorbeam.analysis.roots.newton_log`; the tolerance of
+    :data:`rotorbeam.analysis.whirl.NEWTON_TOLERANCE`)."""
     spins = np.asarray(spins, dtype=float)
     target = prepared(lay, solver)
 

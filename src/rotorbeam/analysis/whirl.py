@@ -53,9 +53,13 @@ COARSE_ELEMENTS = 20
 #: model's (6 modes a root: 2e-4), far below the 1 % a seed may be off, at a fifth of
 #: the cost of the full problem (its eigenvalues grow as the cube of its size).
 ROUGH_MODES_PER_ROOT = 4
-#: Newton's method stops when a step is this small (relative): quadratic convergence
-#: leaves an error of about its square, far below round-off.
-NEWTON_TOLERANCE = 1e-11
+#: Newton's method stops when a step is this small (relative), or its error estimated
+#: from the contraction of the steps is: the secant steps of its last iterations
+#: (:func:`rotorbeam.analysis.roots.newton_log`) leave an error of about the product of
+#: the last two steps, so 1e-13 keeps the roots at round-off (the closed forms of
+#: ``tests/analysis/test_whirl.py``: 1.2e-14; 3.4e-12 with 1e-11, which forward
+#: differences alone had kept at round-off too).
+NEWTON_TOLERANCE = 1e-13
 #: A root with ``Im omega < -UNSTABLE |omega|`` grows: an unstable mode (smaller
 #: negative parts are the round-off of an undamped root, whose Im omega is 0).
 UNSTABLE = 1e-9
