@@ -308,20 +308,17 @@ def fe_model(
     field = np.repeat(np.arange(lay.n_fields), counts)
 
     element_length = np.diff(x)
-    Ke, Mt, Mr = element_matrices(
+    # The rotary-inertia matrix is linear in rho I: the one of unit density gives both
+    # the rotary inertia (rho I) and the gyroscopic matrix (rho I_p).
+    Ke, Mt, unit = element_matrices(
         element_length,
         lay.bending_stiffness[field],
         lay.shear_stiffness[field],
         (lay.rho * lay.area)[field],
-        (lay.rho * lay.rotary)[field],
+        np.ones(len(field)),
     )
-    _, _, Gr = element_matrices(
-        element_length,
-        lay.bending_stiffness[field],
-        lay.shear_stiffness[field],
-        np.zeros(len(field)),
-        (lay.rho * lay.polar)[field],
-    )
+    Mr = (lay.rho * lay.rotary)[field][:, None, None] * unit
+    Gr = (lay.rho * lay.polar)[field][:, None, None] * unit
     n_nodes = len(x)
     n_full = 2 * n_nodes
     index = 2 * np.arange(len(field))[:, None] + np.arange(4)[None, :]
