@@ -51,18 +51,12 @@ def test_seed_grid_brackets_each_seed():
     assert grid.min() > 0 and grid.max() == 10.0
 
 
-def test_damping_steps_interpolate_the_support_terms_exactly():
-    # The homotopy's support terms at damping scale t, interpolated between t = 0 and
-    # t = 1, against the layout of the rotor scaled by t itself: the same to rounding
-    # (1e-14 relative: two or three operations on terms of one size), for damping and
-    # a skew-symmetric (circulatory) stiffness and added mass.
+def _circulatory_rotor():
+    """A uniform shaft on damped bearings with skew-symmetric (circulatory) stiffness
+    and added mass."""
     import dataclasses
 
     import rotorbeam as rb
-    from rotorbeam.analysis.search import _scaled_supports
-    from rotorbeam.layout import layout
-    from rotorbeam.solvers.kernel import DeltaKernel
-    from rotorbeam.supports import SupportTerms
 
     from conftest import uniform_shaft
 
@@ -73,6 +67,22 @@ def test_damping_steps_interpolate_the_support_terms_exactly():
     )
     rotor = dataclasses.replace(shaft, bearings=bearings)
     assert rotor.isotropic and any(b.circulatory for b in bearings)
+    return rotor
+
+
+def test_damping_steps_interpolate_the_support_terms_exactly():
+    # The homotopy's support terms at damping scale t, interpolated between t = 0 and
+    # t = 1, against the layout of the rotor scaled by t itself: the same to rounding
+    # (1e-14 relative: two or three operations on terms of one size), for damping and
+    # a skew-symmetric (circulatory) stiffness and added mass.
+    import dataclasses
+
+    from rotorbeam.analysis.search import _scaled_supports
+    from rotorbeam.layout import layout
+    from rotorbeam.solvers.kernel import DeltaKernel
+    from rotorbeam.supports import SupportTerms
+
+    rotor = _circulatory_rotor()
     scaled = _scaled_supports(layout(rotor), "assembled")
     for t in (0.0, 0.25, 0.5, 0.875, 1.0):
         kernel = scaled(t)
@@ -91,17 +101,9 @@ def test_layout_with_nonconservative_is_the_layout_of_the_scaled_rotor():
     # circulatory stiffness and added mass.
     import dataclasses
 
-    import rotorbeam as rb
     from rotorbeam.layout import layout
 
-    from conftest import uniform_shaft
-
-    shaft = uniform_shaft()
-    bearings = (
-        rb.Bearing(0.0, kyy=2e7, kzz=2e7, kyz=3e6, kzy=-3e6, cyy=900.0, czz=900.0),
-        rb.Bearing(shaft.length, kyy=1e7, kzz=1e7, cyy=400.0, czz=400.0, myz=0.5, mzy=-0.5),
-    )
-    rotor = dataclasses.replace(shaft, bearings=bearings)
+    rotor = _circulatory_rotor()
     for t in (0.0, 0.3, 1.0):
         fast = layout(rotor).with_nonconservative(t)
         slow = layout(rotor.scaled_nonconservative(t))

@@ -241,13 +241,13 @@ def damping_homotopy(
     while t < 1.0 and converged.any():
         target = min(1.0, t + step)
         live = np.flatnonzero(converged)
-        lay = scaled(target)
+        at_target = scaled(target)
         # The tangent of each root's path predicts its start (Euler-Newton continuation).
         guess_speed = speed[live] + (target - t) * rate[0][live]
         guess_eta = eta[live] + (target - t) * rate[1][live]
         # On the way, a root is only a start for the next step: a loose tolerance will do.
         new_speed, new_eta, ok = synchronous_newton(
-            lay,
+            at_target,
             signs[live],
             guess_speed,
             guess_eta,
@@ -287,30 +287,53 @@ def _damping_tangent(scaled, t, signs, speed, eta, solver):
     ``t``: ``-J^-1 dG/dt`` (implicit function theorem), every derivative a forward
     difference made relative to ``G`` (as in :func:`synchronous_newton`). Zero where
     it is not finite."""
-    h = 1e-7 * speed
+    base, d_speed, d_eta = _relative_jacobian(
+        prepared(scaled(t), solver), signs, speed, eta, solver
+    )
+    dt = 1e-6
     z = signs * speed + 1j * eta
-    here = characteristic(
-        prepared(scaled(t), solver),
+    later = characteristic(prepared(scaled(t + dt), solver), z, speed, solver=solver).log_si
+    with np.errstate(over="ignore", invalid="ignore"):
+        d_t = np.expm1(later - base) / dt
+    rate_speed, rate_eta = _solve_real(d_speed, d_eta, -d_t)
+    good = np.isfinite(rate_speed) & np.isfinite(rate_eta)
+    return np.where(good, rate_speed, 0.0), np.where(good, rate_eta, 0.0)
+
+
+def _relative_jacobian(target, sign, speed, eta, solver):
+    """``ln G`` and ``[dG/dOmega, dG/deta] / G`` of ``G = Delta(sign Omega + j eta,
+    Omega)`` at the points ``(speed, eta)``, from one call with three points each.
+
+    ``Delta`` is analytic in ``omega``, so ``dG/deta = j dDelta/domega`` and ``dG/dOmega
+    = sign dDelta/domega + dDelta/dOmega``: two forward differences, in ``omega`` and in
+    the spin, made relative to ``G`` itself (see
+    :func:`rotorbeam.analysis.roots.newton_log`), accurate even across the root.
+    """
+    h = 1e-7 * speed
+    z = sign * speed + 1j * eta
+    logs = characteristic(
+        target,
         np.concatenate([z, z + h, z]),
         np.concatenate([speed, speed, speed + h]),
         solver=solver,
     ).log_si
-    dt = 1e-6
-    later = characteristic(prepared(scaled(t + dt), solver), z, speed, solver=solver).log_si
     m = speed.size
-    base = here[:m]
-    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        d_omega = np.expm1(here[m : 2 * m] - base) / h
-        d_spin = np.expm1(here[2 * m :] - base) / h
-        d_t = np.expm1(later - base) / dt
-        d_speed = signs * d_omega + d_spin
-        d_eta = 1j * d_omega
-        a11, a12, a21, a22 = d_speed.real, d_eta.real, d_speed.imag, d_eta.imag
+    base, w_plus, s_plus = logs[:m], logs[m : 2 * m], logs[2 * m :]
+    with np.errstate(over="ignore", invalid="ignore"):
+        d_omega = np.expm1(w_plus - base) / h  # (dDelta/domega) / Delta
+        d_spin = np.expm1(s_plus - base) / h  # (dDelta/dOmega) / Delta
+    return base, sign * d_omega + d_spin, 1j * d_omega
+
+
+def _solve_real(d_speed, d_eta, rhs):
+    """``(x, y)`` with ``d_speed x + d_eta y = rhs``: complex coefficients, real
+    unknowns (two real equations, by Cramer's rule; inf or NaN where singular)."""
+    rhs = np.asarray(rhs, dtype=complex)
+    a11, a12 = d_speed.real, d_eta.real
+    a21, a22 = d_speed.imag, d_eta.imag
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         det = a11 * a22 - a12 * a21
-        rate_speed = -(a22 * d_t.real - a12 * d_t.imag) / det
-        rate_eta = -(-a21 * d_t.real + a11 * d_t.imag) / det
-    good = np.isfinite(rate_speed) & np.isfinite(rate_eta)
-    return np.where(good, rate_speed, 0.0), np.where(good, rate_eta, 0.0)
+        return (a22 * rhs.real - a12 * rhs.imag) / det, (a11 * rhs.imag - a21 * rhs.real) / det
 
 
 def _scaled_supports(lay: Layout | DeltaKernel, solver: SolverName):
@@ -354,14 +377,11 @@ def synchronous_newton(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Newton's method on (Omega, eta) for G = Delta(sign Omega + j eta, Omega) = 0.
 
-    ``sign`` is +1 (forward) or -1 (backward) for each root. ``Delta`` is analytic in
-    ``omega``, so ``dG/deta = j dDelta/domega`` and ``dG/dOmega = sign dDelta/domega +
-    dDelta/dOmega``: the Jacobian needs two forward differences, in ``omega`` and in
-    the spin, made relative to ``G`` itself (see
-    :func:`rotorbeam.analysis.roots.newton_log`), accurate even across the root.
-    ``neighbours`` (signs, speeds, own), if given, are the roots that each start
-    must keep away from, ``own[i]`` being start ``i``'s own place among them (by
-    default, the other starts).
+    ``sign`` is +1 (forward) or -1 (backward) for each root. The Jacobian comes from
+    two forward differences, in ``omega`` and in the spin, made relative to ``G``
+    (:func:`_relative_jacobian`). ``neighbours`` (signs, speeds, own), if given, are
+    the roots that each start must keep away from, ``own[i]`` being start ``i``'s own
+    place among them (by default, the other starts).
 
     Parameters
     ----------
@@ -408,25 +428,9 @@ def synchronous_newton(
         if active.size == 0:
             break
         om, et, sg = speed[active], eta[active], sign[active]
-        h = 1e-7 * om
-        z = sg * om + 1j * et
-        logs = characteristic(
-            target, np.concatenate([z, z + h, z]), np.concatenate([om, om, om + h]), solver=solver
-        ).log_si
-        m = om.size
-        base, w_plus, s_plus = logs[:m], logs[m : 2 * m], logs[2 * m :]
-        with np.errstate(over="ignore", invalid="ignore"):
-            d_omega = np.expm1(w_plus - base) / h  # (dDelta/domega) / Delta
-            d_spin = np.expm1(s_plus - base) / h  # (dDelta/dOmega) / Delta
-        d_speed = sg * d_omega + d_spin
-        d_eta = 1j * d_omega
+        base, d_speed, d_eta = _relative_jacobian(target, sg, om, et, solver)
         # G + J d = 0, divided by G: [dG/dOmega, dG/deta] / G . d = -1 (2 real equations).
-        a11, a12 = d_speed.real, d_eta.real
-        a21, a22 = d_speed.imag, d_eta.imag
-        det = a11 * a22 - a12 * a21
-        with np.errstate(divide="ignore", invalid="ignore"):
-            step_speed = -a22 / det
-            step_eta = a21 / det
+        step_speed, step_eta = _solve_real(d_speed, d_eta, -1.0)
         bad = ~np.isfinite(step_speed) | ~np.isfinite(step_eta)
         # Delta exactly 0 (a zero pivot): the point is a root.
         exact = np.isneginf(base.real)
