@@ -259,7 +259,9 @@ def damping_homotopy(
         # The step must be one of a smooth path: its chord the mean of the tangents at
         # its two ends (exact for a path quadratic in t), which a root of another path
         # does not give.
-        new_rate = _damping_tangent(scaled, target, signs[live], new_speed, new_eta, solver)
+        new_rate = _damping_tangent(
+            scaled, target, signs[live], new_speed, new_eta, solver, here=at_target
+        )
         span = target - t
         chord = ((new_speed - speed[live]) / span, (new_eta - eta[live]) / span)
         miss = np.hypot(
@@ -282,14 +284,13 @@ def damping_homotopy(
     return speed, eta, converged
 
 
-def _damping_tangent(scaled, t, signs, speed, eta, solver):
+def _damping_tangent(scaled, t, signs, speed, eta, solver, *, here=None):
     """``(dOmega/dt, deta/dt)`` of the roots ``(speed, eta)`` of the rotor scaled by
     ``t``: ``-J^-1 dG/dt`` (implicit function theorem), every derivative a forward
     difference made relative to ``G`` (as in :func:`synchronous_newton`). Zero where
-    it is not finite."""
-    base, d_speed, d_eta = _relative_jacobian(
-        prepared(scaled(t), solver), signs, speed, eta, solver
-    )
+    it is not finite. ``here``: ``scaled(t)``, if the caller has it."""
+    here = scaled(t) if here is None else here
+    base, d_speed, d_eta = _relative_jacobian(prepared(here, solver), signs, speed, eta, solver)
     dt = 1e-6
     z = signs * speed + 1j * eta
     later = characteristic(prepared(scaled(t + dt), solver), z, speed, solver=solver).log_si
