@@ -525,6 +525,14 @@ def count_critical_speeds_below(
     return int(np.sum(np.linalg.eigvalsh(d) < 0.0))
 
 
+def _companion(m_t: np.ndarray, c_t: np.ndarray, mu0: float) -> np.ndarray:
+    """``[[0, mu0 I], [-m_t / mu0, -c_t]]``: ``(mu^2 I + mu c_t + m_t) q = 0`` in first
+    order, its second half scaled by ``mu0`` (about the largest ``|mu|``) so that both
+    halves are of one size."""
+    n = m_t.shape[0]
+    return np.block([[np.zeros((n, n)), mu0 * np.eye(n)], [-m_t / mu0, -c_t]])
+
+
 def _companion_roots(
     K: np.ndarray, damping: np.ndarray, M: np.ndarray, *, vectors: bool
 ) -> tuple[np.ndarray, np.ndarray | None]:
@@ -561,7 +569,7 @@ def _companion_roots(
         m_t = scipy.linalg.lu_solve(lu, M)
         c_t = scipy.linalg.lu_solve(lu, damping)
     mu0 = math.sqrt(max(np.linalg.norm(m_t, 2), np.finfo(float).tiny))
-    A = np.block([[np.zeros((n, n)), mu0 * np.eye(n)], [-m_t / mu0, -c_t]])
+    A = _companion(m_t, c_t, mu0)
     if vectors:
         mu, z = scipy.linalg.eig(A)
         u = z[:n]
@@ -603,10 +611,7 @@ def _pseudo_modal_roots(
     # Cholesky factor is diag(w): Ct = W^-1 (Phi^T damping Phi) W^-1, Mt = W^-2.
     w = np.sqrt(squares)
     c_t = (phi.T @ damping @ phi) / np.outer(w, w)
-    mu0 = 1.0 / w[0]
-    A = np.block(
-        [[np.zeros((modes, modes)), mu0 * np.eye(modes)], [-np.diag(w[0] / squares), -c_t]]
-    )
+    A = _companion(np.diag(1.0 / squares), c_t, 1.0 / w[0])  # (|Mt| = 1 / w_1^2)
     with np.errstate(divide="ignore", invalid="ignore"):
         return 1.0 / scipy.linalg.eigvals(A, check_finite=False)
 
