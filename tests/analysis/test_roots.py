@@ -5,7 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from rotorbeam.analysis.roots import log_derivative, newton_log, winding_number, zoom_maximum
+from rotorbeam.analysis.roots import (
+    log_derivative,
+    newton_log,
+    refine_brackets,
+    winding_number,
+    zoom_maximum,
+)
 from rotorbeam.errors import RotorbeamError
 
 
@@ -17,6 +23,47 @@ def _polynomial(zeros: np.ndarray):
             return np.log(z[:, None] - zeros[None, :]).sum(axis=1)
 
     return log_p
+
+
+def test_refine_brackets_finds_known_roots_to_round_off_in_few_evaluations():
+    # Brackets of every kind at once: narrow ones around a root (as the seeds of a
+    # critical speed search give: 3e-4 relative), wide ones with the root far from the
+    # middle, one with an exact zero at an end, one reversed (lower > upper), and a
+    # steep function whose secant start is poor. Tolerance 4 ulps relative: the
+    # refinement stops at a step of 1e-14 of an interpolation converging with order
+    # 1.8, whose error is then far below the step.
+    roots = np.array([1.0, 2.0, np.pi, np.sqrt(2.0), 0.5, 7.0])
+    lower = np.array([1.0 - 3e-4, 1.2, 3.1, 1.0, 0.5, 9.0])
+    upper = np.array([1.0 + 3e-4, 2.7, 3.2, 1.5, 0.9, 6.5])
+    calls = []
+
+    def f(x, index):
+        calls.append(x.size)
+        r = roots[index]
+        # Index 4: exp(10 (x - r)) - 1, steep and convex; the others a cubic through r.
+        return np.where(index == 4, np.expm1(10 * (x - r)), (x - r) * (1 + (x - r) ** 2) * (x + 3))
+
+    found = refine_brackets(f, lower, upper)
+    np.testing.assert_allclose(found, roots, rtol=1e-15, atol=0)
+    # One evaluation a bracket and step: at most 8 steps for these (a bisection where
+    # the bracket does not halve), 3 for the narrow bracket.
+    assert len(calls) <= 9
+    narrow = []
+    refine_brackets(lambda x, i: (narrow.append(x.size), f(x, i))[1], lower[:1], upper[:1])
+    assert len(narrow) <= 4 and sum(narrow) <= 4
+
+
+def test_refine_brackets_bisects_a_function_the_interpolation_cannot_follow():
+    # sign(x - r) |x - r|^0.1 is continuous with an infinite slope at its root, which
+    # defeats every interpolation: the bracket must still close on it by bisection.
+    # Tolerance: the bracket's end rule (a few ulps), 1e-15 relative.
+    root = 0.3
+
+    def f(x, index):
+        return np.sign(x - root) * np.abs(x - root) ** 0.1
+
+    found = refine_brackets(f, np.array([0.0]), np.array([1.0]))
+    np.testing.assert_allclose(found, [root], rtol=1e-15)
 
 
 def test_two_zeros_between_two_samples_near_a_side_are_counted():

@@ -64,11 +64,15 @@ def refine_brackets(
 ) -> np.ndarray:
     """Roots of smooth real functions in sign-change brackets, all at once.
 
-    Safeguarded Newton's method: the derivative from a central difference (the
-    function is smooth), a bisection wherever the Newton point leaves the
-    bracket or the bracket fails to halve, and the bracket kept around the root
-    throughout, so that it always converges. Stops when two successive estimates
-    agree to :data:`STEP_TOLERANCE` (relative) or the bracket is a few ulps wide.
+    Safeguarded inverse interpolation (as Brent's method, one evaluation a step):
+    the next estimate is where the inverse quadratic through the last three points
+    (the secant through the last two where that fails) is zero, or the bracket's
+    middle wherever the estimate leaves the bracket or the bracket fails to halve
+    while the estimates stay large; the bracket is kept around the root throughout,
+    so that it always converges. Stops when an estimate moves the last one by at
+    most :data:`STEP_TOLERANCE` (relative: the interpolation's error is then far
+    smaller still, the convergence being superlinear, of order 1.8) or the bracket
+    is a few ulps wide.
 
     Parameters
     ----------
@@ -93,41 +97,55 @@ def refine_brackets(
     done = (fa == 0) | (fb == 0) | (a == b)
     root = np.where(fa == 0, a, np.where(fb == 0, b, 0.5 * (a + b)))
     # First estimate: the secant through the bracket's ends.
-    with np.errstate(invalid="ignore", divide="ignore"):
-        c = (a * fb - b * fa) / (fb - fa)
+    c = _interpolated(a, fa, b, fb)
     c = np.where(np.isfinite(c) & (c > np.minimum(a, b)) & (c < np.maximum(a, b)), c, 0.5 * (a + b))
+    # The two points evaluated before the estimate (at first the bracket's ends).
+    p, fp, q, fq = b.copy(), fb.copy(), a.copy(), fa.copy()
     width = np.abs(b - a)
     for _ in range(max_iterations):
         active = np.flatnonzero(~done)
         if active.size == 0:
             break
         ca = c[active]
-        h = 1e-7 * np.maximum(np.abs(ca), 1e-300)
-        f = function(np.concatenate([ca, ca + h, ca - h]), np.tile(active, 3))
-        m = ca.size
-        fc, slope = f[:m], (f[m : 2 * m] - f[2 * m :]) / (2 * h)
+        fc = function(ca, active)
         # Keep the root bracketed.
         aa, bb, fa_, fb_ = a[active], b[active], fa[active], fb[active]
         left = np.sign(fc) == np.sign(fa_)
         aa, fa_ = np.where(left, ca, aa), np.where(left, fc, fa_)
         bb, fb_ = np.where(left, bb, ca), np.where(left, fb_, fc)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            newton = ca - fc / slope
-        inside = np.isfinite(newton)
-        inside &= (newton >= np.minimum(aa, bb)) & (newton <= np.maximum(aa, bb))
-        # A Newton step this small means the root is found (checked before any bisection).
-        tiny = inside & (np.abs(newton - ca) <= STEP_TOLERANCE * np.abs(ca))
+        pa, fpa, qa, fqa = p[active], fp[active], q[active], fq[active]
+        estimate = _interpolated(ca, fc, pa, fpa, qa, fqa)
+        secant = _interpolated(ca, fc, pa, fpa)
+        estimate = np.where(np.isfinite(estimate), estimate, secant)
+        inside = np.isfinite(estimate)
+        inside &= (estimate >= np.minimum(aa, bb)) & (estimate <= np.maximum(aa, bb))
+        # An estimate this close means the root is found (checked before any bisection).
+        move = np.abs(estimate - ca)
+        tiny = inside & (move <= STEP_TOLERANCE * np.abs(ca))
         halved = np.abs(bb - aa) <= 0.5 * width[active]
-        use = inside & (halved | (np.abs(newton - ca) < 0.25 * np.abs(bb - aa)))
-        step = np.where(use, newton, 0.5 * (aa + bb))
+        use = inside & (halved | (move < 0.25 * np.abs(bb - aa)))
+        step = np.where(use, estimate, 0.5 * (aa + bb))
         settled = (fc == 0) | tiny
         settled |= np.abs(bb - aa) <= REAL_TOLERANCE * np.maximum(np.abs(aa), np.abs(bb))
         a[active], b[active], fa[active], fb[active] = aa, bb, fa_, fb_
+        q[active], fq[active], p[active], fp[active] = pa, fpa, ca, fc
         width[active] = np.abs(bb - aa)
         root[active] = np.where(fc == 0, ca, step)
         c[active] = step
         done[active[settled]] = True
     return root
+
+
+def _interpolated(x0, f0, x1, f1, x2=None, f2=None):
+    """Zero of the inverse interpolant of ``x(f)`` through two or three points, in
+    Newton's form about ``(x0, f0)`` (inf or NaN where two values coincide)."""
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        d01 = (x1 - x0) / (f1 - f0)
+        estimate = x0 - f0 * d01
+        if x2 is None:
+            return estimate
+        d12 = (x2 - x1) / (f2 - f1)
+        return estimate + f0 * (f1 / (f2 - f0)) * (d12 - d01)
 
 
 def step_converged(
