@@ -236,3 +236,30 @@ def test_roots_far_up_the_spectrum_are_searched_at_bounded_cost():
         critical = rb.critical_speeds(rotor, count=9)
     assert any("limited to" in str(w.message) for w in caught)
     assert critical.backward.size == 9 and np.all(np.diff(critical.backward) > 0)
+
+
+@pytest.mark.parametrize("count", [4, 8])
+def test_one_finite_element_model_seeds_the_paper_rotor(paper_rotor, monkeypatch, count):
+    # The coarse model that places the count-th root is made fine enough to be the
+    # seeding model too (ROUGH_GROWTH): one model is built, and its elements are no
+    # longer than the seeding bound (seed_element_length) at the interval's reach.
+    import rotorbeam.analysis.critical as module
+    import rotorbeam.fem as fem
+
+    built, bounds = [], []
+    original_model, original_bound = fem.fe_model, module.seed_element_length
+
+    def counted(*args, **kwargs):
+        built.append(original_model(*args, **kwargs))
+        return built[-1]
+
+    def bound(*args):
+        bounds.append(original_bound(*args)[0])
+        return original_bound(*args)
+
+    monkeypatch.setattr(fem, "fe_model", counted)
+    monkeypatch.setattr(module, "seed_element_length", bound)
+    critical = module.critical_speeds(paper_rotor, count=count)
+    assert len(built) == 1
+    assert np.diff(built[0].x).max() <= bounds[0]
+    assert critical.forward.size == critical.backward.size == count

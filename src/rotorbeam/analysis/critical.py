@@ -65,6 +65,14 @@ MAX_SEED_ELEMENTS = 600
 #: Elements per field of the coarse models that place the end of the search (the
 #: first that has ``count`` critical speeds of each direction is used).
 ROUGH_ELEMENTS = (1, 4, 16)
+#: The coarse models' elements are at most the shaft's length over this (times the
+#: elements per field of :data:`ROUGH_ELEMENTS`) for four roots of each direction,
+#: over ``(count / 4) ** ROUGH_GROWTH`` times this for more: fine enough, on every
+#: example rotor, to serve as the seeding model too (the count-th root's wavenumber,
+#: and with it :func:`seed_element_length`'s bound, grows about so: 2.3 times from
+#: 4 to 8 roots on the paper rotor), so that no second model is built.
+ROUGH_DIVISIONS = 20
+ROUGH_GROWTH = 1.25
 
 
 @dataclass(frozen=True, repr=False)
@@ -175,13 +183,14 @@ def _seeds(rotor: Rotor, lay: Layout, count: int | None, max_speed: float | None
         # puts the paper rotor's 8th 0.8 % high). The seeds and the count come from
         # a model refined for the whole interval; elements of at most a twentieth of
         # the shaft make the rough model that one already for the paper rotor's four
-        # critical speeds of each direction (48 unknowns), so that no second model
-        # is built.
+        # critical speeds of each direction (48 unknowns), and of a 48th for its
+        # eight (96 unknowns), so that no second model is built.
+        divisions = ROUGH_DIVISIONS * max(1.0, count / 4) ** ROUGH_GROWTH
         for elements in ROUGH_ELEMENTS:
             rough = fe_model(
                 lay,
                 elements_per_field=elements if len(rotor.segments) < 30 else 1,
-                max_element_length=rotor.length / (20 * elements),
+                max_element_length=rotor.length / (divisions * elements),
             )
             found = {
                 d: synchronous_critical_speeds(rough, direction=d, count=count) for d in DIRECTIONS
