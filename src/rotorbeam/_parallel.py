@@ -73,7 +73,6 @@ def over_points(
         The results of the chunks, in order (computed in this thread when there is
         one chunk or one thread is set).
     """
-    threads = thread_count()
     # The chunks do not depend on the number of threads: numpy's vectorised loops
     # may round differently (by an ulp) for different batch sizes, so a split that
     # followed the thread count would make the results depend on it.
@@ -82,8 +81,9 @@ def over_points(
     if n_points == 0:
         bounds = [0, 0]
     parts = [slice(a, b) for a, b in zip(bounds[:-1], bounds[1:], strict=True)]
-    chunks = len(parts)
-    workers = min(threads, chunks)
+    if len(parts) == 1:  # (most calls of a root search: no threads to ask for)
+        return [function(parts[0])]
+    workers = min(thread_count(), len(parts))
     if workers <= 1:
         return [function(part) for part in parts]
     with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="rotorbeam") as pool:

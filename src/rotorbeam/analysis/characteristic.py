@@ -152,8 +152,14 @@ def characteristic(
     else:
         lay = rotor if isinstance(rotor, Layout) else layout(rotor)
     omega = np.atleast_1d(np.asarray(omega, dtype=complex))
-    spin = np.broadcast_to(np.asarray(spin, dtype=float), omega.shape)
-    fused = solver == "assembled" and kernel_applies(lay)
+    spin = np.asarray(spin, dtype=float)
+    if spin.shape != omega.shape:
+        spin = np.broadcast_to(spin, omega.shape)
+    # (Asked once a call: a root search makes hundreds of small calls.)
+    with_compiled = compiled.available()
+    fused = solver == "assembled" and (
+        with_compiled or (lay.isotropic and lay.n_fields <= KERNEL_FIELDS)
+    )
     if fused and kernel is None:
         kernel = delta_kernel(lay)
     if supports is not None and not fused:
@@ -161,7 +167,7 @@ def characteristic(
             "supports per point: only for isotropic rotors with the assembled solver, of at "
             f"most {KERNEL_FIELDS} fields without the compiled kernel (rotorbeam[fast])"
         )
-    if omega.size and not (np.all(np.isfinite(omega)) and np.all(np.isfinite(spin))):
+    if omega.size and not (np.isfinite(omega).all() and np.isfinite(spin).all()):
         raise RotorbeamError("whirl frequencies and spin speeds must be finite numbers")
 
     def general(w: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -179,19 +185,24 @@ def characteristic(
             terms = SupportTerms(
                 **{n: v if v.shape[0] == 1 else v[part] for n, v in values.items()}
             )
+        if with_compiled:
+            return compiled.compiled_delta(kernel, omega[part], spin[part], terms)
         return kernel_delta(kernel, omega[part], spin[part], supports=terms)
 
     # The points split over the cores, in chunks small enough for the cache.
     # (The compiled loop solves a point in about 1 us a field, 4 for the doubled state,
     # whatever the batch: its chunks are cut by work, so that a root search's calls of
     # a few dozen points on a long rotor run on every core too.)
-    if fused and compiled.available():
+    if fused and with_compiled:
         work = lay.n_fields * (1 if lay.isotropic else 4)
         max_chunk = max(1, COMPILED_CHUNK_WORK // work)
     else:
         max_chunk = CACHE_FIELD_POINTS // lay.n_fields
     parts = over_points(chunk, omega.size, max_chunk=max_chunk)
-    log_abs, phase, log_scale = (np.concatenate(values) for values in zip(*parts, strict=True))
+    if len(parts) == 1:
+        log_abs, phase, log_scale = parts[0]
+    else:
+        log_abs, phase, log_scale = (np.concatenate(v) for v in zip(*parts, strict=True))
     return Characteristic(
         omega=omega,
         speed=np.array(spin),
