@@ -134,8 +134,21 @@ class Layout:
         return dataclasses.replace(self, supports=scaled)
 
     def support_terms(self, spin: np.ndarray) -> SupportTerms:
-        """Support coefficients at every station at the spin speeds ``spin`` (rad/s)."""
+        """Support coefficients at every station at the spin speeds ``spin`` (rad/s).
+
+        Arrays (1, n + 1) where no support depends on the spin speed: then worked out
+        once and kept, read-only (a root search asks at every step).
+        """
+        if not self.tabulated:
+            return self._fixed_support_terms
         return support_terms(self.supports, self.n_stations, spin)
+
+    @functools.cached_property
+    def _fixed_support_terms(self) -> SupportTerms:
+        terms = support_terms(self.supports, self.n_stations, np.zeros(1))
+        for name in ("kd", "kc", "cd", "cc", "md", "mc"):
+            getattr(terms, name).setflags(write=False)
+        return terms
 
     @property
     def bare(self) -> np.ndarray:
