@@ -56,6 +56,23 @@ def test_layout_arrays_are_read_only():
         lay.length[0] = 1.0
 
 
+def test_fixed_support_terms_are_kept_read_only_and_scaled_layouts_get_their_own():
+    # Supports that do not depend on the spin speed: one set of terms for every spin,
+    # equal to a fresh sum of the bearings, read-only (shared by every later call); a
+    # layout with scaled damping (with_nonconservative) has its own, scaled.
+    lay = rb.layout(rotor())
+    first = lay.support_terms(np.zeros(1))
+    again = lay.support_terms(np.array([10.0, 500.0]))
+    fresh = rb.supports.support_terms(lay.supports, lay.n_stations, np.zeros(1))
+    assert again is first
+    np.testing.assert_array_equal(first.cd, fresh.cd)
+    with pytest.raises(ValueError):
+        first.kd[0, 0] = 1.0
+    half = lay.with_nonconservative(0.5).support_terms(np.zeros(1))
+    np.testing.assert_array_equal(half.cd, 0.5 * fresh.cd)
+    np.testing.assert_array_equal(half.kd, fresh.kd)
+
+
 def test_bare_stations():
     material = steel()
     lay = rb.layout(
