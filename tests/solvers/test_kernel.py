@@ -111,6 +111,30 @@ def test_kernel_takes_supports_per_point():
         assert abs(fused[2][j] - general.log_delta_scale[0]) < TOLERANCE
 
 
+@pytest.mark.parametrize("factor", [0.0, 0.3, 1.0])
+def test_kernel_with_scaled_damping_is_the_kernel_of_the_scaled_layout(factor):
+    # Deriving the kernel (only its supports change) must give what preparing the
+    # scaled layout from scratch gives: every constant equal, and Delta bit for bit.
+    import dataclasses
+
+    lay = rb.layout(_rotors()["paper"])
+    derived = delta_kernel(lay).with_nonconservative(factor)
+    fresh = delta_kernel(lay.with_nonconservative(factor))
+    for item in dataclasses.fields(DeltaKernel):
+        if item.name in ("layout", "supports", "packed", "packed_supports"):
+            continue
+        np.testing.assert_array_equal(getattr(derived, item.name), getattr(fresh, item.name))
+    for name in ("kd", "kc", "cd", "cc", "md", "mc"):
+        np.testing.assert_array_equal(
+            getattr(derived.supports, name), getattr(fresh.supports, name)
+        )
+    omega, spin = _points(30000.0, np.random.default_rng(3))
+    a = kernel_delta(derived, omega.astype(complex), spin)
+    b = kernel_delta(fresh, omega.astype(complex), spin)
+    for x, y in zip(a, b, strict=True):
+        np.testing.assert_array_equal(x, y)
+
+
 def test_characteristic_takes_the_kernel_and_fills_series_points():
     lay = rb.layout(_rotors()["paper"])
     omega, spin = _points(8000.0, np.random.default_rng(3))

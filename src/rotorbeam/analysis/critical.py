@@ -48,6 +48,7 @@ from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.results import RootCount
 from rotorbeam.solvers import SolverName
+from rotorbeam.solvers.kernel import DeltaKernel
 from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 
 __all__ = ["CriticalSpeeds", "Method", "critical_speeds", "damped_synchronous_roots"]
@@ -269,14 +270,15 @@ def _undamped_roots(
     count: int | None,
     max_speed: float | None,
     solver: SolverName,
-    lay: Layout | None = None,
+    lay: Layout | DeltaKernel | None = None,
 ) -> tuple[dict[str, np.ndarray], dict[str, tuple[int, int]], list[str]]:
     """Undamped critical speeds of both directions, checked against the FE count
-    (``lay``: the rotor's layout, if the caller has it)."""
+    (``lay``: the rotor's layout or its prepared ``Delta``, if the caller has it)."""
     notes: list[str] = []
-    lay = (layout(rotor) if lay is None else lay).with_nonconservative(0.0)
-    f = synchronous_values(lay, solver)
-    tops, seeds = _seeds(rotor, lay, count, max_speed, notes)
+    undamped = (layout(rotor) if lay is None else lay).with_nonconservative(0.0)
+    f = synchronous_values(undamped, solver)
+    stations = undamped.layout if isinstance(undamped, DeltaKernel) else undamped
+    tops, seeds = _seeds(rotor, stations, count, max_speed, notes)
     inside = {d: seeds[d][seeds[d] <= tops[d]] for d in DIRECTIONS}
     grids = {d: seed_grid(tops[d], inside[d]) for d in DIRECTIONS}
     # Roots missing against the finite-element count: searched densely near the
@@ -304,7 +306,7 @@ def damped_synchronous_roots(
     *,
     solver: SolverName = "assembled",
     tolerance: float = 1e-12,
-    lay: Layout | None = None,
+    lay: Layout | DeltaKernel | None = None,
 ) -> dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """Damped critical speeds: ``(Omega, eta)`` with ``Delta(+-Omega + j eta, Omega) = 0``.
 
@@ -319,8 +321,9 @@ def damped_synchronous_roots(
         The damped rotor.
     undamped_roots : dict
         ``{"forward": speeds, "backward": speeds}``, rad/s, of the undamped rotor.
-    lay : Layout, optional
-        ``rotor``'s layout, if the caller has it (else it is built here).
+    lay : Layout or DeltaKernel, optional
+        ``rotor``'s layout or its prepared ``Delta``, if the caller has it (else it is
+        built here).
 
     Returns
     -------
@@ -436,7 +439,8 @@ def critical_speeds(
     # For a damped rotor searched up to max_speed, search the undamped rotor a little
     # higher: damping moves critical speeds.
     top = None if max_speed is None else max_speed * (1.2 if rotor.nonconservative else 1.0)
-    lay = layout(rotor)
+    # The rotor's Delta prepared once; the undamped rotor's is derived from it.
+    lay = prepared(layout(rotor), solver)
     undamped, checked, notes = _undamped_roots(
         rotor, count=count, max_speed=top, solver=solver, lay=lay
     )

@@ -33,6 +33,7 @@ Fields that need the power series (the static limit or a double root,
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -130,6 +131,14 @@ class DeltaKernel:
                 stacked = compiled.stacked_supports(self.supports)
         object.__setattr__(self, "packed", packed)
         object.__setattr__(self, "packed_supports", stacked)
+
+    def with_nonconservative(self, factor: float) -> DeltaKernel:
+        """The kernel of ``layout.with_nonconservative(factor)``
+        (:meth:`rotorbeam.layout.Layout.with_nonconservative`): only the support terms
+        change (the stations, the fields and which supports are rigid stay)."""
+        lay = self.layout.with_nonconservative(factor)
+        terms = None if lay.tabulated else lay.support_terms(np.zeros(1))
+        return dataclasses.replace(self, layout=lay, supports=terms)
 
 
 def kernel_applies(lay: Layout) -> bool:
