@@ -51,6 +51,22 @@ def test_mesh_and_dof_bookkeeping():
     assert translation @ free.M @ translation == pytest.approx(rotor.mass, rel=1e-13)
 
 
+def test_support_terms_of_fixed_supports_are_shared_read_only():
+    """Supports that do not depend on the spin speed: the model's terms at its supported
+    W are the layout's there, the same object at every spin, and read-only."""
+    rotor = paper_rotor()
+    model = fe_model(rotor, elements_per_field=2)
+    terms = model.support_terms(0.0)
+    assert model.support_terms(np.array([100.0, 900.0])) is terms
+    expected = layout(rotor).support_terms(np.zeros(1))
+    for name in ("kd", "kc", "cd", "cc", "md", "mc"):
+        np.testing.assert_array_equal(
+            getattr(terms, name), getattr(expected, name)[:, model.support_station]
+        )
+    with pytest.raises(ValueError):
+        terms.cd[0, 0] = 0.0
+
+
 def test_bad_input_raises_rotorbeam_error():
     """Options and arguments are checked."""
     rotor = simply_supported()

@@ -11,6 +11,7 @@ tabulated bearing changes with spin), from
 
 from __future__ import annotations
 
+import functools
 import math
 import warnings
 from dataclasses import dataclass
@@ -32,6 +33,7 @@ DIRECTIONS: tuple[str, ...] = get_args(Direction)
 #: Kind of each degree of freedom, as stored in :attr:`FEModel.dof_kind`.
 W_DOF = "W"
 PSI_DOF = "Psi"
+_TERM_NAMES = ("kd", "kc", "cd", "cc", "md", "mc")
 
 
 @dataclass(frozen=True)
@@ -147,11 +149,22 @@ class FEModel:
             Arrays of shape (P, n_supports), ``P = N`` for tabulated supports, else 1:
             ``kd, kc`` (N/m), ``cd, cc`` (N s/m), ``md, mc`` (kg).
         """
-        terms = self.layout.support_terms(np.atleast_1d(np.asarray(spin, dtype=float)))
+        if not self.tabulated:
+            return self._fixed_support_terms
+        return self._picked(self.layout.support_terms(np.atleast_1d(np.asarray(spin, dtype=float))))
+
+    @functools.cached_property
+    def _fixed_support_terms(self) -> SupportTerms:
+        # (Supports that do not depend on the spin speed: worked out on first use and
+        # kept, read-only, as the layout's.)
+        terms = self._picked(self.layout.support_terms(np.zeros(1)))
+        for name in _TERM_NAMES:
+            getattr(terms, name).setflags(write=False)
+        return terms
+
+    def _picked(self, terms: SupportTerms) -> SupportTerms:
         pick = self.support_station
-        return SupportTerms(
-            **{name: getattr(terms, name)[:, pick] for name in ("kd", "kc", "cd", "cc", "md", "mc")}
-        )
+        return SupportTerms(**{name: getattr(terms, name)[:, pick] for name in _TERM_NAMES})
 
     def matrices(
         self, spin: np.ndarray | float, *, doubled: bool | None = None
@@ -343,7 +356,7 @@ def fe_model(
     new_index[dofs] = np.arange(len(dofs))
 
     def reduce(matrix: np.ndarray) -> np.ndarray:
-        out = matrix[np.ix_(dofs, dofs)]
+        out = matrix if dofs.size == n_full else matrix[np.ix_(dofs, dofs)]
         out = 0.5 * (out + out.T)  # the shaft and disk matrices only: real symmetric
         out.setflags(write=False)
         return out
