@@ -360,7 +360,7 @@ def _scaled_supports(lay: Layout | DeltaKernel, solver: SolverName):
             name: (1.0 - t) * getattr(conservative, name) + t * getattr(full.supports, name)
             for name in names
         }
-        return dataclasses.replace(full, supports=SupportTerms(**terms))
+        return full.with_supports(SupportTerms(**terms))
 
     return at
 

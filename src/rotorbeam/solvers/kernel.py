@@ -33,7 +33,7 @@ Fields that need the power series (the static limit or a double root,
 
 from __future__ import annotations
 
-import dataclasses
+import copy
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -137,8 +137,22 @@ class DeltaKernel:
         (:meth:`rotorbeam.layout.Layout.with_nonconservative`): only the support terms
         change (the stations, the fields and which supports are rigid stay)."""
         lay = self.layout.with_nonconservative(factor)
-        terms = None if lay.tabulated else lay.support_terms(np.zeros(1))
-        return dataclasses.replace(self, layout=lay, supports=terms)
+        return self.with_supports(None if lay.tabulated else lay.support_terms(np.zeros(1)), lay)
+
+    def with_supports(
+        self, supports: SupportTerms | None, lay: Layout | None = None
+    ) -> DeltaKernel:
+        """This kernel with other support terms (and ``lay``, the layout they belong
+        to, if given): the rotor's constants and their packing kept, the supports
+        packed anew. (A copy with those fields set: ``dataclasses.replace`` would
+        build all twenty anew, 57 us, and a homotopy makes one a step.)"""
+        out = copy.copy(self)
+        object.__setattr__(out, "layout", self.layout if lay is None else lay)
+        object.__setattr__(out, "supports", supports)
+        stacked = bool(self.packed) and supports is not None
+        packed = compiled.stacked_supports(supports) if stacked else None
+        object.__setattr__(out, "packed_supports", packed)
+        return out
 
 
 def kernel_applies(lay: Layout) -> bool:
