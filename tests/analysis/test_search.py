@@ -40,12 +40,12 @@ def test_roots_until_counted_finds_both_roots_of_a_close_pair():
 
 
 def test_seed_grid_brackets_each_seed():
-    # Every seed is sampled with the offsets 3e-4, 3e-3, 3e-2 either side (clipped to
-    # the interval), so a root within 1e-2 of a seed is bracketed. Exact arithmetic on
-    # the samples themselves: tolerance 0.
+    # Every seed is sampled with the offsets 3e-4 and 3e-3 either side (clipped to the
+    # interval), so a root within 3e-3 of a seed (the seeding model's error is about
+    # 1e-3) is bracketed. Exact arithmetic on the samples themselves: tolerance 0.
     grid = seed_grid(10.0, np.array([2.0, 9.9]))
     for seed in (2.0, 9.9):
-        for offset in (3e-4, 3e-3, 3e-2):
+        for offset in (3e-4, 3e-3):
             for point in (seed * (1 - offset), min(seed * (1 + offset), 10.0)):
                 assert np.any(grid == point)
     assert grid.min() > 0 and grid.max() == 10.0

@@ -48,8 +48,12 @@ DIRECTIONS = ("forward", "backward")
 #: The synchronous line of each direction: ``omega = SIGN[d] Omega``.
 SIGN = {"forward": 1.0, "backward": -1.0}
 #: Relative offsets around each finite-element seed where Delta is sampled: they
-#: bracket a root the seed is within 1e-2 of, and separate two close roots.
-SEED_OFFSETS = np.array([3e-4, 3e-3, 3e-2])
+#: bracket a root the seed is within 3e-3 of (the seeding model's error is about 1e-3:
+#: :data:`rotorbeam.analysis.critical.SEED_ELEMENT_WAVENUMBER`; at most 1e-3 on the
+#: example rotors), and separate two close roots. A root further from its seed is
+#: bracketed by the uniform samples, and one that no sample brackets is missing from
+#: the finite-element count, which brings a dense search near the seed.
+SEED_OFFSETS = np.array([3e-4, 3e-3])
 #: Largest move of a root in one step of the damping homotopy (relative).
 MAX_MOVE = 0.1
 #: Largest and smallest steps of the damping homotopy (fractions of the damping).
