@@ -10,8 +10,9 @@ Each tool runs in one process on this machine: rotorbeam in this one (its import
 time measured apart in a fresh interpreter), ROSS in its own Python 3.13 virtual
 environment (tools/ross_bridge.py creates it) through
 ``bench/ross_workloads.py``, with a mesh of 8 elements per segment. Times are the
-median of several warm repeats, after a first call that pays for imports, caches
-and numba compilation (reported apart). Beside each time: the largest relative
+median of several warm repeats (rotorbeam's: at least 7, and at least a second of
+them, :data:`MIN_TIME`; their least is reported beside), after a first call that pays
+for imports, caches and numba compilation (reported apart). Beside each time: the largest relative
 difference between the two tools on that workload. Results go to
 ``bench/results.json`` and the scaling plot to ``bench/scaling.png``.
 
@@ -161,16 +162,32 @@ def top_speed(rotor: rb.Rotor) -> float:
 # ----------------------------------------------------------------- rotorbeam
 
 
-def _median_time(call, repeat: int) -> tuple[float, float, object]:
+#: A workload is repeated at least ``repeat`` times and for at least this long, s (at
+#: most :data:`MAX_REPEAT` times): the host's speed moves by up to 2x within minutes,
+#: and a median of seven calls of a few ms each (a twentieth of a second) falls into
+#: whatever burst of other work is on the machine; a median over a second is steadier.
+MIN_TIME = 1.0
+MAX_REPEAT = 200
+
+
+def _timed(call, repeat: int) -> tuple[dict, object]:
+    """``call``'s times, s: its first call (imports, caches, numba), the median and least
+    of the repeats after it, and how many there were; and its result."""
     start = time.perf_counter()
     result = call()
     first = time.perf_counter() - start
-    times = []
-    for _ in range(repeat):
+    times: list[float] = []
+    while len(times) < repeat or (sum(times) < MIN_TIME and len(times) < MAX_REPEAT):
         start = time.perf_counter()
         call()
         times.append(time.perf_counter() - start)
-    return first, statistics.median(times), result
+    timing = {
+        "first_s": first,
+        "median_s": statistics.median(times),
+        "least_s": min(times),
+        "repeats": len(times),
+    }
+    return timing, result
 
 
 def ours(rotor: rb.Rotor, top: float, repeat: int, *, critical: bool = True) -> dict:
@@ -180,12 +197,9 @@ def ours(rotor: rb.Rotor, top: float, repeat: int, *, critical: bool = True) -> 
     out = {}
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", rb.RotorbeamWarning)
-        first, median, result = _median_time(
-            lambda: rb.unbalance_response(rotor, speeds, at=disks), repeat
-        )
+        timing, result = _timed(lambda: rb.unbalance_response(rotor, speeds, at=disks), repeat)
         out["unbalance"] = {
-            "first_s": first,
-            "median_s": median,
+            **timing,
             "result": result.forward_amplitude.tolist(),
             "major": result.major.tolist(),
             "speeds": speeds.tolist(),
@@ -193,12 +207,9 @@ def ours(rotor: rb.Rotor, top: float, repeat: int, *, critical: bool = True) -> 
         # 8 branches: 4 forward + 4 backward on isotropic supports; on anisotropic
         # ones count is per root set and the low roots are one set: count = 8.
         count = 4 if isotropic(rotor) else 8
-        first, median, result = _median_time(
-            lambda: rb.campbell(rotor, campbell_speeds, count=count), repeat
-        )
+        timing, result = _timed(lambda: rb.campbell(rotor, campbell_speeds, count=count), repeat)
         out["campbell"] = {
-            "first_s": first,
-            "median_s": median,
+            **timing,
             "result": result.frequency.tolist(),
             "direction": list(result.direction),
             "speeds": campbell_speeds.tolist(),
@@ -206,28 +217,24 @@ def ours(rotor: rb.Rotor, top: float, repeat: int, *, critical: bool = True) -> 
         if critical:
             # Issue 15's rows: 8 whirl roots (4 + 4) with log decs at the top speed, and
             # the undamped critical speed map, 100 stiffnesses x 4 modes.
-            first, median, result = _median_time(
-                lambda: rb.whirl_frequencies(rotor, top, count=4), repeat
-            )
+            timing, result = _timed(lambda: rb.whirl_frequencies(rotor, top, count=4), repeat)
             out["whirl"] = {
-                "first_s": first,
-                "median_s": median,
+                **timing,
                 "forward": result.forward.eigenvalue.real.tolist(),
                 "backward": result.backward.eigenvalue.real.tolist(),
             }
         if critical and rotor.name.startswith("Kandouci"):
-            first, median, result = _median_time(
+            timing, result = _timed(
                 lambda: rb.critical_speed_map(rotor, np.logspace(5, 10, 100), count=4),
                 max(1, repeat // 3),
             )
-            out["critical_map"] = {"first_s": first, "median_s": median}
+            out["critical_map"] = timing
         for work, count in (("critical", 8), ("critical_4", 4)) if critical else ():
-            first, median, result = _median_time(
+            timing, result = _timed(
                 lambda count=count: rb.critical_speeds(rotor, count=count), repeat
             )
             out[work] = {
-                "first_s": first,
-                "median_s": median,
+                **timing,
                 "forward": result.forward.tolist(),
                 "backward": result.backward.tolist(),
             }
@@ -615,6 +622,8 @@ def table(results: dict) -> list[dict]:
                 "workload": work,
                 "rotorbeam_s": mine[work]["median_s"],
                 "rotorbeam_first_s": mine[work]["first_s"],
+                "rotorbeam_least_s": mine[work].get("least_s"),
+                "rotorbeam_repeats": mine[work].get("repeats"),
             }
             theirs = ross_models.get(label, {}).get("workloads", {}).get(work)
             if theirs and "error" not in theirs:
@@ -662,9 +671,9 @@ TARGETS = {
 
 def render(rows: list[dict], results: dict) -> str:
     lines = [
-        f"{'model':<16} {'workload':<12} {'rotorbeam':>11} {'ROSS':>12} {'speed-up':>9} "
-        f"{'max rel diff':>13} {'target':>10}",
-        "-" * 89,
+        f"{'model':<16} {'workload':<12} {'rotorbeam':>11} {'least':>11} {'ROSS':>12} "
+        f"{'speed-up':>9} {'max rel diff':>13} {'target':>10}",
+        "-" * 101,
     ]
     for row in rows:
         ross_time = row.get("ross_s")
@@ -672,6 +681,11 @@ def render(rows: list[dict], results: dict) -> str:
         target = TARGETS.get((row["model"], row["workload"]))
         lines.append(
             f"{row['model']:<16} {row['workload']:<12} {row['rotorbeam_s'] * 1e3:>8.2f} ms "
+            + (
+                f"{row['rotorbeam_least_s'] * 1e3:>8.2f} ms "
+                if row.get("rotorbeam_least_s") is not None
+                else f"{'-':>11} "
+            )
             + (f"{ross_time:>10.3f} s{mark}" if ross_time is not None else f"{'-':>12}")
             + (f" {row['speedup']:>8.0f}x" if "speedup" in row else f" {'-':>9}")
             + (f" {row['difference']:>13.2e}" if "difference" in row else f" {'':>13}")
@@ -682,6 +696,10 @@ def render(rows: list[dict], results: dict) -> str:
                 else ""
             )
         )
+    lines.append(
+        f"rotorbeam: median and least of at least {MIN_TIME:g} s of repeats (at most "
+        f"{MAX_REPEAT}), wall time; targets are on the median"
+    )
     lines.append("* ROSS ran a subset of the speeds; its time is scaled to the full workload.")
     lines.append(
         "whirl: 4 + 4 roots with log decs at the top speed; critical_map: 100 stiffnesses x "
