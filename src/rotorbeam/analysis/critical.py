@@ -185,7 +185,7 @@ def _seeds(rotor: Rotor, lay: Layout, count: int | None, max_speed: float | None
         # a model refined for the whole interval; elements of at most a twentieth of
         # the shaft make the rough model that one already for the paper rotor's four
         # critical speeds of each direction (48 unknowns), and of a 48th for its
-        # eight (96 unknowns), so that no second model is built.
+        # eight (98 unknowns), so that no second model is built.
         divisions = ROUGH_DIVISIONS * max(1.0, count / 4) ** ROUGH_GROWTH
         for elements in ROUGH_ELEMENTS:
             rough = fe_model(
