@@ -165,6 +165,16 @@ def test_damping_tangent_is_the_slope_of_the_root_path():
     assert abs(rate[0][0] - slope[0]) <= 1e-4 * size
     assert abs(rate[1][0] - slope[1]) <= 1e-4 * size
     assert abs(slope[1]) > 1e3  # the decay rate does move: the test has something to see
+    # The homotopy's tangent from the Jacobian of Newton's last step (taken a step of at
+    # most the tolerance, here 1e-6 relative, from the root): the same slope.
+    start = (np.array([speed[0] * (1 + 1e-3)]), np.array([eta[0] * (1 - 1e-3)]))
+    *_, last = synchronous_newton(
+        scaled(0.5), sign, *start, solver="assembled", tolerance=1e-6, jacobian=True
+    )
+    reused = _damping_tangent(scaled, 0.5, sign, speed, eta, "assembled", jacobian=last)
+    assert abs(reused[0][0] - slope[0]) <= 1e-4 * size
+    assert abs(reused[1][0] - slope[1]) <= 1e-4 * size
+    assert last[0][0] != speed[0]  # taken at Newton's last point, not at the root
 
 
 def test_damping_homotopy_does_not_depend_on_its_steps(monkeypatch):

@@ -250,7 +250,7 @@ def damping_homotopy(
         guess_speed = speed[live] + (target - t) * rate[0][live]
         guess_eta = eta[live] + (target - t) * rate[1][live]
         # On the way, a root is only a start for the next step: a loose tolerance will do.
-        new_speed, new_eta, ok = synchronous_newton(
+        new_speed, new_eta, ok, last = synchronous_newton(
             at_target,
             signs[live],
             guess_speed,
@@ -258,13 +258,14 @@ def damping_homotopy(
             solver=solver,
             tolerance=tolerance if target == 1.0 else 1e-6,
             neighbours=(other_signs, others, own[live]),
+            jacobian=True,
         )
         ok &= np.abs(new_speed - speed[live]) <= MAX_MOVE * speed[live]
         # The step must be one of a smooth path: its chord the mean of the tangents at
         # its two ends (exact for a path quadratic in t), which a root of another path
         # does not give.
         new_rate = _damping_tangent(
-            scaled, target, signs[live], new_speed, new_eta, solver, here=at_target
+            scaled, target, signs[live], new_speed, new_eta, solver, jacobian=last
         )
         span = target - t
         chord = ((new_speed - speed[live]) / span, (new_eta - eta[live]) / span)
@@ -288,13 +289,20 @@ def damping_homotopy(
     return speed, eta, converged
 
 
-def _damping_tangent(scaled, t, signs, speed, eta, solver, *, here=None):
+def _damping_tangent(scaled, t, signs, speed, eta, solver, *, here=None, jacobian=None):
     """``(dOmega/dt, deta/dt)`` of the roots ``(speed, eta)`` of the rotor scaled by
     ``t``: ``-J^-1 dG/dt`` (implicit function theorem), every derivative a forward
     difference made relative to ``G`` (as in :func:`synchronous_newton`). Zero where
-    it is not finite. ``here``: ``scaled(t)``, if the caller has it."""
-    here = scaled(t) if here is None else here
-    base, d_speed, d_eta = _relative_jacobian(prepared(here, solver), signs, speed, eta, solver)
+    it is not finite. ``here``: ``scaled(t)``, if the caller has it. ``jacobian``: the
+    last point of Newton's method that found the roots and ``ln G`` and the relative
+    Jacobian there (:func:`synchronous_newton`'s ``jacobian=True``), if the caller has
+    them: the tangent is then taken there, a step of at most Newton's tolerance from
+    the root, and only ``dG/dt`` is evaluated."""
+    if jacobian is None:
+        here = scaled(t) if here is None else here
+        base, d_speed, d_eta = _relative_jacobian(prepared(here, solver), signs, speed, eta, solver)
+    else:
+        speed, eta, base, d_speed, d_eta = jacobian
     dt = 1e-6
     z = signs * speed + 1j * eta
     later = characteristic(prepared(scaled(t + dt), solver), z, speed, solver=solver).log_si
@@ -379,7 +387,8 @@ def synchronous_newton(
     tolerance: float,
     max_iterations: int = 50,
     neighbours: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    jacobian: bool = False,
+) -> tuple:
     """Newton's method on (Omega, eta) for G = Delta(sign Omega + j eta, Omega) = 0.
 
     ``sign`` is +1 (forward) or -1 (backward) for each root. The Jacobian comes from
@@ -400,6 +409,10 @@ def synchronous_newton(
         Relative step that ends the iteration (:func:`rotorbeam.analysis.roots.step_converged`).
     max_iterations : int
     neighbours : (ndarray, ndarray, ndarray), optional
+    jacobian : bool
+        Also return, for each start, the last point where the Jacobian was evaluated
+        (the one the last step was taken from) with ``ln G`` and the relative Jacobian
+        there (:func:`_relative_jacobian`).
 
     Returns
     -------
@@ -408,6 +421,9 @@ def synchronous_newton(
     converged : ndarray of bool
         False where a start did not converge or left its basin (wandered further than
         three times its reach from its start).
+    last : tuple of ndarray
+        With ``jacobian=True``: ``(speed, eta, ln G, dG/dOmega / G, dG/deta / G)`` at
+        that last point.
     """
     speed = speed.copy()
     eta = eta.copy()
@@ -427,6 +443,11 @@ def synchronous_newton(
     failed = np.zeros(speed.shape, dtype=bool)
     done = np.zeros(speed.shape, dtype=bool)
     previous = np.full(speed.shape, np.inf)
+    last = (
+        (speed.copy(), eta.copy(), *(np.zeros(speed.shape, dtype=complex) for _ in range(3)))
+        if jacobian
+        else None
+    )
     target = prepared(lay, solver)
     for _ in range(max_iterations):
         active = np.flatnonzero(~done)
@@ -434,6 +455,9 @@ def synchronous_newton(
             break
         om, et, sg = speed[active], eta[active], sign[active]
         base, d_speed, d_eta = _relative_jacobian(target, sg, om, et, solver)
+        if last is not None:
+            for kept, value in zip(last, (om, et, base, d_speed, d_eta), strict=True):
+                kept[active] = value
         # G + J d = 0, divided by G: [dG/dOmega, dG/deta] / G . d = -1 (2 real equations).
         step_speed, step_eta = _solve_real(d_speed, d_eta, -1.0)
         bad = ~np.isfinite(step_speed) | ~np.isfinite(step_eta)
@@ -456,4 +480,6 @@ def synchronous_newton(
         finished |= exact
         previous[active] = shrink * size
         done[active[finished]] = True
+    if last is not None:
+        return speed, eta, done & ~failed, last
     return speed, eta, done & ~failed
