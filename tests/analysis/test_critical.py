@@ -241,8 +241,9 @@ def test_roots_far_up_the_spectrum_are_searched_at_bounded_cost():
 @pytest.mark.parametrize("count", [4, 8])
 def test_one_finite_element_model_seeds_the_paper_rotor(paper_rotor, monkeypatch, count):
     # The coarse model that places the count-th root is made fine enough to be the
-    # seeding model too (ROUGH_GROWTH): one model is built, and its elements are no
-    # longer than the seeding bound (seed_element_length) at the interval's reach.
+    # seeding model too (ROUGH_GROWTH, rough_element_lengths): one model is built, and
+    # the elements of each field are no longer than that field's seeding bound
+    # (seed_element_length) at the interval's reach.
     import rotorbeam.analysis.critical as module
     import rotorbeam.fem as fem
 
@@ -261,5 +262,33 @@ def test_one_finite_element_model_seeds_the_paper_rotor(paper_rotor, monkeypatch
     monkeypatch.setattr(module, "seed_element_length", bound)
     critical = module.critical_speeds(paper_rotor, count=count)
     assert len(built) == 1
-    assert np.diff(built[0].x).max() <= bounds[0]
+    lengths = built[0].layout.length / np.diff(built[0].station_node)  # each field's
+    assert np.all(lengths <= bounds[0] * (1 + 1e-12))
     assert critical.forward.size == critical.backward.size == count
+
+
+def test_seed_elements_follow_each_fields_wavenumber(paper_rotor):
+    # Each field is meshed for its own waves: elements of 1 / (its largest wavenumber at
+    # the reach), so the paper rotor's 40 mm fields get longer elements than its 20 mm
+    # ones (bending wavenumbers go as d^-1/2: 0.7 of them), and a model built with them
+    # resolves every field as the one-length model resolved the thinnest. Its critical
+    # speeds (the seeds) are then within about 1e-3 of the exact ones (1.1e-3 here):
+    # tolerance 3e-3, the widest seed offset of the search (SEED_OFFSETS), which is
+    # what the seeds must be good for.
+    from rotorbeam.analysis.critical import seed_element_length
+    from rotorbeam.analysis.search import field_wavenumbers
+
+    lay = rb.layout(paper_rotor.without_damping())
+    reach = 20000.0
+    longest, capped = seed_element_length(lay, paper_rotor.length, reach)
+    assert not capped
+    np.testing.assert_allclose(longest * field_wavenumbers(lay, reach), 1.0, rtol=1e-12)
+    thin, thick = longest[lay.diameter == 0.02], longest[lay.diameter == 0.04]
+    assert thick.min() > 1.3 * thin.max()
+    model = fe_model(lay, elements_per_field=2, max_element_length=longest)
+    lengths = lay.length / np.diff(model.station_node)
+    assert np.all(lengths <= longest * (1 + 1e-12))
+    exact = critical_speeds(paper_rotor.without_damping(), max_speed=reach / 1.5)
+    seeds = synchronous_critical_speeds(model, direction="forward")
+    for root in exact.forward:
+        assert np.min(np.abs(seeds - root)) <= 3e-3 * root

@@ -67,6 +67,22 @@ def test_support_terms_of_fixed_supports_are_shared_read_only():
         terms.cd[0, 0] = 0.0
 
 
+def test_element_lengths_per_field():
+    """One longest element per field: each field cut into the fewest equal elements no
+    longer than its own bound (exact counts), and a scalar is the same bound everywhere."""
+    rotor = paper_rotor()
+    lay = layout(rotor)
+    bounds = np.linspace(0.03, 0.09, lay.n_fields)
+    model = fe_model(rotor, elements_per_field=1, max_element_length=bounds)
+    np.testing.assert_array_equal(
+        np.diff(model.station_node), np.ceil(lay.length / bounds * (1 - 1e-12))
+    )
+    same = fe_model(rotor, elements_per_field=1, max_element_length=np.full(lay.n_fields, 0.05))
+    np.testing.assert_array_equal(
+        same.x, fe_model(rotor, elements_per_field=1, max_element_length=0.05).x
+    )
+
+
 def test_bad_input_raises_rotorbeam_error():
     """Options and arguments are checked."""
     rotor = simply_supported()
@@ -75,8 +91,10 @@ def test_bad_input_raises_rotorbeam_error():
         {"elements_per_field": 2.0},
         {"max_element_length": 0.0},
         {"max_element_length": math.inf},
+        {"max_element_length": np.array([0.1, -0.1])},
+        {"max_element_length": np.array([0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1])},
     ):
-        with pytest.raises(RotorbeamError):
+        with pytest.raises(RotorbeamError, match="max_element_length|elements_per_field"):
             fe_model(rotor, **options)
     model = fe_model(rotor, elements_per_field=2)
     with pytest.raises(RotorbeamError):

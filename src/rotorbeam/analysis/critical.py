@@ -37,11 +37,11 @@ from rotorbeam.analysis.search import (
     DIRECTIONS,
     SIGN,
     damping_homotopy,
+    field_wavenumbers,
     roots_until_counted,
     seed_grid,
     synchronous_newton,
     synchronous_values,
-    wavenumber,
 )
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, plain
 from rotorbeam.layout import Layout, layout
@@ -55,9 +55,10 @@ __all__ = ["CriticalSpeeds", "Method", "critical_speeds", "damped_synchronous_ro
 
 Method = Literal["auto", "undamped", "damped", "peak", "min-delta"]
 
-#: Element length of the seeding finite-element model times the largest
+#: Element length of the seeding finite-element model times each field's largest
 #: wavenumber at the top of the range: about 1e-3 relative error on the roots
-#: (measured on the paper's rotor: 1e-3 at 1.0, 3e-4 at 0.5).
+#: (measured on the paper's rotor with one length for the whole shaft: 1e-3 at 1.0,
+#: 3e-4 at 0.5; with each field's own, at most 1.5e-3 on the example rotors' 8 + 8).
 SEED_ELEMENT_WAVENUMBER = 1.0
 #: Most elements of the seeding finite-element model (its eigen-solution stays within
 #: seconds); beyond, the check is coarser and a note says so.
@@ -183,15 +184,18 @@ def _seeds(rotor: Rotor, lay: Layout, count: int | None, max_speed: float | None
         # 30 % margin below: a coarse model places it well enough (one element a field
         # puts the paper rotor's 8th 0.8 % high). The seeds and the count come from
         # a model refined for the whole interval; elements of at most a twentieth of
-        # the shaft make the rough model that one already for the paper rotor's four
-        # critical speeds of each direction (48 unknowns), and of a 48th for its
-        # eight (98 unknowns), so that no second model is built.
+        # the shaft (in its thinnest fields, longer in the thicker ones) make the rough
+        # model that one already for the paper rotor's four critical speeds of each
+        # direction (38 unknowns), and of a 48th for its eight (82 unknowns), so that
+        # no second model is built.
         divisions = ROUGH_DIVISIONS * max(1.0, count / 4) ** ROUGH_GROWTH
         for elements in ROUGH_ELEMENTS:
             rough = fe_model(
                 lay,
                 elements_per_field=elements if len(rotor.segments) < 30 else 1,
-                max_element_length=rotor.length / (divisions * elements),
+                max_element_length=rough_element_lengths(
+                    lay, rotor.length / (divisions * elements)
+                ),
             )
             found = {
                 d: synchronous_critical_speeds(rough, direction=d, count=count) for d in DIRECTIONS
@@ -218,11 +222,7 @@ def _seeds(rotor: Rotor, lay: Layout, count: int | None, max_speed: float | None
             f"elements, too coarse for roots up to {reach:.6g} rad/s: the highest critical "
             "speeds found are less certain (ask for fewer, or give max_speed)"
         )
-    if (
-        rough is not None
-        and np.diff(rough.x).max() <= longest
-        and rough.n_dof <= SPARSE_SYMMETRIC_DOF
-    ):
+    if rough is not None and _fine_enough(rough, longest) and rough.n_dof <= SPARSE_SYMMETRIC_DOF:
         seeds = found  # fine enough for the seeds, and solved in full (a dense eigh)
     else:
         model = fe_model(lay, elements_per_field=2, max_element_length=longest)
@@ -234,19 +234,42 @@ def _seeds(rotor: Rotor, lay: Layout, count: int | None, max_speed: float | None
     return tops, seeds
 
 
-def seed_element_length(lay: Layout, length: float, reach: float) -> tuple[float, bool]:
-    """Longest element of the seeding finite-element model for roots up to ``reach``.
+def seed_element_length(lay: Layout, length: float, reach: float) -> tuple[np.ndarray, bool]:
+    """Longest element of each field of the seeding finite-element model for roots up
+    to ``reach``, m, shape (n,).
 
-    ``SEED_ELEMENT_WAVENUMBER`` over the shaft's largest wavenumber at ``reach``, but
-    never more than ``MAX_SEED_ELEMENTS`` elements on the shaft: a root far up the
-    spectrum (an Euler-Bernoulli shaft with its gyroscopic moment has forward critical
-    speeds at millions of rad/s) would need a model whose eigen-solution takes
-    minutes, so the cost is bounded instead; ``True`` says so (the caller warns).
+    ``SEED_ELEMENT_WAVENUMBER`` over the field's largest wavenumber at ``reach`` (each
+    field meshed for its own waves: a thick field's are longer), but never more than
+    ``MAX_SEED_ELEMENTS`` elements on the shaft: a root far up the spectrum (an
+    Euler-Bernoulli shaft with its gyroscopic moment has forward critical speeds at
+    millions of rad/s) would need a model whose eigen-solution takes minutes, so the
+    cost is bounded instead (every element lengthened by the same factor); ``True``
+    says so (the caller warns). ``length`` is the shaft's, m.
     """
-    longest = SEED_ELEMENT_WAVENUMBER / max(wavenumber(lay, reach), 1e-12)
-    if length / longest > MAX_SEED_ELEMENTS:
-        return length / MAX_SEED_ELEMENTS, True
+    longest = SEED_ELEMENT_WAVENUMBER / np.maximum(field_wavenumbers(lay, reach), 1e-12)
+    elements = float(np.sum(lay.length / longest))
+    if elements > MAX_SEED_ELEMENTS:
+        return longest * (elements / MAX_SEED_ELEMENTS), True
     return longest, False
+
+
+def rough_element_lengths(lay: Layout, shortest: float) -> np.ndarray:
+    """Element lengths of each field, m, ``shortest`` in the field of the largest
+    wavenumber and longer in the others in proportion: the wavenumbers taken where that
+    field's is ``1 / shortest`` (found from its Euler-Bernoulli wavenumber
+    ``(rho S omega^2 / EI)^(1/4)``), the seeding bound's shape
+    (:func:`seed_element_length`) at the frequency this mesh resolves."""
+    target = 1.0 / shortest
+    omega = np.min(target**2 * np.sqrt(lay.bending_stiffness / (lay.rho * lay.area)))
+    k = np.maximum(field_wavenumbers(lay, float(omega)), 1e-12)
+    return shortest * k.max() / k
+
+
+def _fine_enough(model, longest: np.ndarray) -> bool:
+    """Whether every field of ``model`` has elements no longer than ``longest`` (m, one
+    a field)."""
+    lengths = model.layout.length / np.diff(model.station_node)
+    return bool(np.all(lengths <= longest * (1.0 + 1e-12)))
 
 
 def gap_top(found: np.ndarray, top: float, count: int | None) -> float:

@@ -25,7 +25,7 @@ from rotorbeam.analysis.roots import (
     step_converged,
     zoom_maximum,
 )
-from rotorbeam.field import largest_wavenumber
+from rotorbeam.field import _field_roots, largest_wavenumber
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName
@@ -41,6 +41,7 @@ __all__ = [
     "roots_until_counted",
     "synchronous_newton",
     "synchronous_values",
+    "field_wavenumbers",
     "wavenumber",
 ]
 
@@ -49,7 +50,7 @@ DIRECTIONS = ("forward", "backward")
 SIGN = {"forward": 1.0, "backward": -1.0}
 #: Relative offsets around each finite-element seed where Delta is sampled: they
 #: bracket a root the seed is within 3e-3 of (the seeding model's error is about 1e-3:
-#: :data:`rotorbeam.analysis.critical.SEED_ELEMENT_WAVENUMBER`; at most 1e-3 on the
+#: :data:`rotorbeam.analysis.critical.SEED_ELEMENT_WAVENUMBER`; at most 1.5e-3 on the
 #: example rotors), and separate two close roots. A root further from its seed is
 #: bracketed by the uniform samples, and one that no sample brackets is missing from
 #: the finite-element count, which brings a dense search near the seed.
@@ -81,6 +82,13 @@ def wavenumber(rotor: Rotor | Layout, top: float) -> float:
     """Largest wavenumber (1/m) of any field for whirl up to ``top`` rad/s."""
     lay = rotor if isinstance(rotor, Layout) else layout(rotor)
     return float(largest_wavenumber(lay, np.array([top, -top]), np.array([top, top])).max())
+
+
+def field_wavenumbers(lay: Layout, top: float) -> np.ndarray:
+    """Largest wavenumber (1/m) of each field for synchronous whirl at ``top`` rad/s,
+    forward or backward, shape (n,)."""
+    roots = _field_roots(lay, np.array([top, -top], dtype=complex), np.array([top, top]))[4]
+    return (np.abs(roots) / lay.length[None, :, None]).max(axis=(0, 2))
 
 
 def seed_grid(top: float, seeds: np.ndarray, *, points: int = 32) -> np.ndarray:

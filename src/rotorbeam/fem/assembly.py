@@ -249,27 +249,33 @@ def _check_options(elements_per_field: object, max_element_length: object) -> No
     ):
         raise field_error("elements_per_field", "must be an integer >= 1", value=elements_per_field)
     if max_element_length is not None:
-        if isinstance(max_element_length, bool) or not isinstance(
-            max_element_length, int | float | np.floating
-        ):
-            raise field_error(
-                "max_element_length",
-                "must be a positive length in m or None",
-                value=max_element_length,
-            )
-        if not 0.0 < float(max_element_length) < math.inf:
-            raise field_error(
-                "max_element_length",
-                "must be positive and finite (in m)",
-                value=max_element_length,
-            )
+        lengths = (
+            max_element_length
+            if isinstance(max_element_length, np.ndarray)
+            else [max_element_length]
+        )
+        for value in np.ravel(lengths):
+            if isinstance(value, bool | np.bool_) or not isinstance(
+                value, int | float | np.floating | np.integer
+            ):
+                raise field_error(
+                    "max_element_length",
+                    "must be a positive length in m, an array of them (one a field) or None",
+                    value=max_element_length,
+                )
+            if not 0.0 < float(value) < math.inf:
+                raise field_error(
+                    "max_element_length",
+                    "must be positive and finite (in m)",
+                    value=max_element_length,
+                )
 
 
 def fe_model(
     rotor: Rotor | Layout,
     *,
     elements_per_field: int = 4,
-    max_element_length: float | None = None,
+    max_element_length: float | np.ndarray | None = None,
 ) -> FEModel:
     """Build the finite-element model of a rotor.
 
@@ -285,8 +291,9 @@ def fe_model(
         The rotor, or its :func:`~rotorbeam.layout.layout`.
     elements_per_field : int
         Least number of elements in each field (>= 1).
-    max_element_length : float or None
-        Longest element allowed, m; ``None`` for no limit.
+    max_element_length : float, ndarray or None
+        Longest element allowed, m, on the whole shaft or in each field (an array of
+        the layout's ``n_fields``); ``None`` for no limit.
 
     Returns
     -------
@@ -309,7 +316,14 @@ def fe_model(
 
     counts = np.full(lay.n_fields, int(elements_per_field))
     if max_element_length is not None:
-        needed = np.ceil(lay.length / float(max_element_length) * (1.0 - 1e-12)).astype(int)
+        longest = np.asarray(max_element_length, dtype=float)
+        if longest.ndim and longest.shape != (lay.n_fields,):
+            raise field_error(
+                "max_element_length",
+                f"must be one length or one a field ({lay.n_fields}), not {longest.size}",
+                value=max_element_length,
+            )
+        needed = np.ceil(lay.length / longest * (1.0 - 1e-12)).astype(int)
         counts = np.maximum(counts, needed)
     # Nodes: the stations, and equally spaced points inside each field.
     pieces = [
