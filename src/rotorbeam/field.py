@@ -176,13 +176,19 @@ def _field_roots(layout: Layout, omega: np.ndarray, spin: np.ndarray):
     return phi, gamma, delta, P, np.sqrt(P)
 
 
-def largest_wavenumber(layout: Layout, omega: np.ndarray, spin: np.ndarray) -> np.ndarray:
-    """The largest wavenumber ``|lambda| / L`` of any field at each point, 1/m, shape (N,)
-    (what :func:`field_solution` scales its length by, without the solution)."""
+def field_wavenumbers(layout: Layout, omega: np.ndarray, spin: np.ndarray) -> np.ndarray:
+    """The largest wavenumber ``|lambda| / L`` of each field at each point, 1/m, shape
+    (N, n)."""
     omega = np.asarray(omega, dtype=complex).reshape(-1)
     spin = np.broadcast_to(np.asarray(spin, dtype=float), omega.shape)
     lam = _field_roots(layout, omega, spin)[4]
-    return (np.abs(lam) / layout.length[:, None]).max(axis=(1, 2))
+    return (np.abs(lam) / layout.length[:, None]).max(axis=2)
+
+
+def largest_wavenumber(layout: Layout, omega: np.ndarray, spin: np.ndarray) -> np.ndarray:
+    """The largest wavenumber ``|lambda| / L`` of any field at each point, 1/m, shape (N,)
+    (what :func:`field_solution` scales its length by, without the solution)."""
+    return field_wavenumbers(layout, omega, spin).max(axis=1)
 
 
 def field_solution(

@@ -25,7 +25,8 @@ from rotorbeam.analysis.roots import (
     step_converged,
     zoom_maximum,
 )
-from rotorbeam.field import _field_roots, largest_wavenumber
+from rotorbeam.field import field_wavenumbers as _wavenumbers
+from rotorbeam.field import largest_wavenumber
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName
@@ -87,8 +88,7 @@ def wavenumber(rotor: Rotor | Layout, top: float) -> float:
 def field_wavenumbers(lay: Layout, top: float) -> np.ndarray:
     """Largest wavenumber (1/m) of each field for synchronous whirl at ``top`` rad/s,
     forward or backward, shape (n,)."""
-    roots = _field_roots(lay, np.array([top, -top], dtype=complex), np.array([top, top]))[4]
-    return (np.abs(roots) / lay.length[None, :, None]).max(axis=(0, 2))
+    return _wavenumbers(lay, np.array([top, -top]), np.array([top, top])).max(axis=0)
 
 
 def seed_grid(top: float, seeds: np.ndarray, *, points: int = 32) -> np.ndarray:
@@ -297,18 +297,19 @@ def damping_homotopy(
     return speed, eta, converged
 
 
-def _damping_tangent(scaled, t, signs, speed, eta, solver, *, here=None, jacobian=None):
+def _damping_tangent(scaled, t, signs, speed, eta, solver, *, jacobian=None):
     """``(dOmega/dt, deta/dt)`` of the roots ``(speed, eta)`` of the rotor scaled by
     ``t``: ``-J^-1 dG/dt`` (implicit function theorem), every derivative a forward
     difference made relative to ``G`` (as in :func:`synchronous_newton`). Zero where
-    it is not finite. ``here``: ``scaled(t)``, if the caller has it. ``jacobian``: the
+    it is not finite. ``jacobian``: the
     last point of Newton's method that found the roots and ``ln G`` and the relative
     Jacobian there (:func:`synchronous_newton`'s ``jacobian=True``), if the caller has
     them: the tangent is then taken there, a step of at most Newton's tolerance from
     the root, and only ``dG/dt`` is evaluated."""
     if jacobian is None:
-        here = scaled(t) if here is None else here
-        base, d_speed, d_eta = _relative_jacobian(prepared(here, solver), signs, speed, eta, solver)
+        base, d_speed, d_eta = _relative_jacobian(
+            prepared(scaled(t), solver), signs, speed, eta, solver
+        )
     else:
         speed, eta, base, d_speed, d_eta = jacobian
     dt = 1e-6
