@@ -360,6 +360,20 @@ def test_the_highest_anisotropic_branch_does_not_step_onto_the_next_mode_up():
     np.testing.assert_allclose(coarse, fine, rtol=1e-8)
 
 
+def test_campbell_follows_the_paper_rotor_s_veering_branches_on_a_coarse_grid(paper_rotor):
+    # The paper rotor's third and fourth backward branches veer near 2080 rad/s (they
+    # pass 10 rad/s apart and trade their damping: Im omega 11 -> 7 and 6 -> 10 rad/s),
+    # which a step of 4000/49 rad/s crosses in sub-steps, and the highest forward one
+    # bends (its step falls from 57 to 10 rad/s per step), which a long block predicts
+    # badly. An exact answer does not depend on the grid: every root on the 50-speed
+    # grid is the one on a grid four times finer (1e-10; Newton's tolerance is 1e-11,
+    # and a swapped branch differs by 1e-2).
+    coarse = campbell(paper_rotor, np.linspace(0.0, 4000.0, 50), count=4).eigenvalue
+    fine = campbell(paper_rotor, np.linspace(0.0, 4000.0, 197), count=4).eigenvalue[::4]
+    np.testing.assert_allclose(coarse, fine, rtol=1e-10)
+    assert abs(coarse[26, 6].imag - coarse[24, 6].imag) > 4  # the veering is in the range
+
+
 def test_campbell_notes_each_warning_once():
     # The journal-bearing compressor's tabulated bearings are used past their table at
     # both ends of the speed range: every evaluation of Delta there raises the same

@@ -37,11 +37,13 @@ __all__ = ["Campbell", "Crossing", "campbell"]
 
 #: Deepest halving of a speed step before a branch is given up.
 MAX_HALVINGS = 8
+#: Most sub-steps of a halved speed step corrected together.
+SUBSTEPS = 4
 #: Most speeds predicted and corrected together.
 MAX_BLOCK = 64
 #: A corrected root that moved less than this (relative) is on its branch.
 SMALL_MOVE = 2e-3
-#: Accepted speeds the prediction goes through (a cubic at most).
+#: Accepted speeds the prediction goes through (a quadratic at most).
 HISTORY = 3
 
 
@@ -216,14 +218,14 @@ def _predict(history, speeds: np.ndarray) -> np.ndarray:
     return guess
 
 
-def _correct(lay, solver, speeds: np.ndarray, guess: np.ndarray, alive: np.ndarray, last=None):
+def _correct(lay, solver, speeds: np.ndarray, guess: np.ndarray, alive: np.ndarray, history):
     """Newton on all branches at all ``speeds`` at once; ok where each stays near its guess.
 
-    ``last`` (the roots at the last accepted speed, when the guess is an extrapolation
-    through two or more) also bounds the highest branch of each direction, which no
-    branch bounds from above: its correction must be smaller than the step predicted
-    from ``last``, or it may have stepped onto the next root up, which no branch
-    follows.
+    ``history`` (the accepted speeds and roots the guess extrapolates) also bounds the
+    highest branch of each direction, which no branch bounds from above: it must stay
+    as near its guess as the step predicted, or as near the line through its two
+    previous roots as a quarter of that line's step; else it may have stepped onto
+    the next root up, which no branch follows.
 
     Returns the roots and whether each is accepted.
     """
@@ -231,7 +233,7 @@ def _correct(lay, solver, speeds: np.ndarray, guess: np.ndarray, alive: np.ndarr
     # On anisotropic supports every mode is a mirror pair (omega, -conj(omega)) of the
     # doubled Delta and one of each is followed: the other branches' mirrors are roots
     # too, which no branch may step to.
-    mirrored = not getattr(lay, "layout", lay).isotropic
+    mirrored = _mirrored(lay)
     spacing = _distances(guess, guess, mirrored)
     nearest = spacing.min(axis=2)
     max_step = np.maximum(nearest / 3, 1e-9 * np.abs(guess)).reshape(-1)
@@ -246,15 +248,28 @@ def _correct(lay, solver, speeds: np.ndarray, guess: np.ndarray, alive: np.ndarr
     near = (moved < 0.25 * nearest) | (moved < SMALL_MOVE * np.abs(guess))
     gaps = _distances(roots, roots, mirrored)
     distinct = ~np.any(gaps <= 1e-8 * np.abs(roots)[:, :, None], axis=2)
-    if last is not None:
-        before = np.vstack([last[None, :], guess[:-1]])
-        predicted = np.abs(guess - before)
+    if len(history) >= 2:
         top = _highest(guess[0], mirrored)
-        near[:, top] &= moved[:, top] < np.maximum(
-            predicted[:, top], SMALL_MOVE * np.abs(guess[:, top])
+        (s0, r0), (s1, r1) = history[-2], history[-1]
+        before = np.vstack([r1[None, :], guess[:-1]])
+        predicted = np.abs(guess - before)
+        # The line through the two roots before each one (accepted, then corrected).
+        at = np.concatenate([[s0, s1], speeds])
+        chain = np.vstack([r0[None, :], r1[None, :], roots])
+        slope = (chain[1:-1] - chain[:-2]) / np.diff(at)[:-1, None]
+        line_step = slope * np.diff(at)[1:, None]
+        off_line = np.abs(roots - chain[1:-1] - line_step)
+        size = SMALL_MOVE * np.abs(guess[:, top])
+        near[:, top] &= (moved[:, top] < np.maximum(predicted[:, top], size)) | (
+            off_line[:, top] < 0.25 * np.abs(line_step[:, top]) + size
         )
     ok = converged & near & distinct & np.isfinite(roots)
     return roots, ok | ~alive[None, :]
+
+
+def _mirrored(lay) -> bool:
+    """Whether every root has a mirror ``-conj(omega)`` (anisotropic supports)."""
+    return not getattr(lay, "layout", lay).isotropic
 
 
 def _highest(roots: np.ndarray, mirrored: bool) -> np.ndarray:
@@ -283,36 +298,46 @@ def _distances(a: np.ndarray, others: np.ndarray, mirrored: bool) -> np.ndarray:
 
 
 def _substeps(lay, solver, history, target, alive, notes):
-    """Reach ``target`` from the last accepted speed in halving steps; ``alive`` is
-    updated in place for branches that cannot be followed. Returns the history
-    with the new entries."""
+    """Reach ``target`` from the last accepted speed in sub-steps; ``alive`` is updated
+    in place for branches that cannot be followed. Returns the history with the new
+    entries.
+
+    The sub-step is the rest of the step over ``2^h``; up to :data:`SUBSTEPS` of them
+    are corrected together (one Newton run for all), and those before the first that
+    fails are kept. ``h`` grows by one while the first sub-step fails, up to
+    :data:`MAX_HALVINGS`, and falls by one after a run that keeps some.
+    """
     speed, roots = history[-1]
     local = list(history)
-    step = target - speed
-    halvings = 0
+    halvings = 1
     while speed < target:
-        spin = min(target, speed + step)
-        # Near the last speed only: the older entries may lie a long step behind.
-        guess = _predict(local[-2:], np.array([spin]))
+        pieces = 2**halvings
+        spins = speed + (target - speed) * np.arange(1, min(pieces, SUBSTEPS) + 1) / pieces
+        if spins.size == pieces:
+            spins[-1] = target
+        # Through the history so far, a quadratic: the branches that need sub-steps
+        # (two that veer) bend too sharply for a line.
+        guess = _predict(local, spins)
         guess[:, ~alive] = roots[~alive]
-        last = roots if len(local) >= 2 else None
-        new, ok = _correct(lay, solver, np.array([spin]), guess, alive, last)
-        ok = ok[0]
-        if ok.all() or halvings >= MAX_HALVINGS:
-            if not ok.all():
-                lost = np.flatnonzero(~ok)
-                notes.append(
-                    f"campbell: branch(es) {[int(b) + 1 for b in lost]} could not be followed past "
-                    f"{speed:.6g} rad/s"
-                )
-                alive &= ok
-            roots = np.where(alive, new[0], roots)
-            speed = spin
-            local = (local + [(spin, roots.copy())])[-HISTORY:]
-            step, halvings = (min(2 * step, target - speed) if speed < target else step), 0
-        else:
-            step *= 0.5
+        new, ok = _correct(lay, solver, spins, guess, alive, local[-2:])
+        good = ok.all(axis=1)
+        kept = spins.size if good.all() else int(np.argmin(good))
+        if kept == 0 and halvings < MAX_HALVINGS:
             halvings += 1
+            continue
+        if kept == 0:
+            lost = np.flatnonzero(~ok[0])
+            notes.append(
+                f"campbell: branch(es) {[int(b) + 1 for b in lost]} could not be followed past "
+                f"{speed:.6g} rad/s"
+            )
+            alive &= ok[0]
+            kept = 1
+        for i in range(kept):
+            roots = np.where(alive, new[i], roots)
+            local = (local + [(spins[i], roots.copy())])[-HISTORY:]
+        speed = spins[kept - 1]
+        halvings = max(1, halvings - 1)
     return local
 
 
@@ -375,8 +400,7 @@ def campbell(
         targets = speeds[k + 1 : stop + 1]
         guess = _predict(history, targets)
         guess[:, ~alive] = history[-1][1][~alive]
-        last = history[-1][1] if len(history) >= 2 else None
-        new, ok = _correct(prepared_lay, solver, targets, guess, alive, last)
+        new, ok = _correct(prepared_lay, solver, targets, guess, alive, history)
         good = ok.all(axis=1)
         accepted = targets.size if good.all() else int(np.argmin(good))
         for i in range(accepted):
