@@ -426,3 +426,24 @@ def test_a_singular_point_is_an_error_not_a_nan(monkeypatch):
     monkeypatch.setattr(compiled, "compiled_response", singular_at_the_second)
     with pytest.raises(rb.RotorbeamError, match="singular to working precision at 1 speed"):
         rb.unbalance_response(rotor, [100.0, 437.5, 900.0], at=[0.1])
+
+
+def test_the_determinant_of_pivots_far_beyond_the_floating_range():
+    # The pivots' product is rescaled only when it leaves 1e+-100: a band matrix of 12
+    # pivots of 1e60 e^(j k) (det 1e720 e^(66 j), far beyond a double) and one row swap
+    # (det -1e60 e^(j 5) 1e60 for the swapped pair), against the closed form to 1e-12
+    # (round-off of 12 products; a pivot left out is 138 in the log).
+    m, w, b = 12, 4, 5
+    band = np.zeros((m, 3 * b + 1), dtype=complex)
+    for k in range(m):
+        band[k, b] = 1e60 * np.exp(1j * k)
+    log_det, sign = compiled._determinant(band.copy(), np.zeros(m, dtype=np.int64), m, b, w)
+    assert log_det == pytest.approx(m * np.log(1e60), rel=1e-12)
+    assert abs(sign - np.exp(1j * 66.0)) < 1e-12
+    # Rows 4 and 5 as [[1e-70, 1e60 e^(5j)], [1e60, 0]]: the LU swaps them.
+    band[4, b], band[4, b + 1] = 1e-70, 1e60 * np.exp(5j)
+    band[5, b - 1], band[5, b] = 1e60, 0.0
+    log_det, sign = compiled._determinant(band.copy(), np.zeros(m, dtype=np.int64), m, b, w)
+    expected = -np.exp(1j * (66.0 - 4.0))  # e^(4j) e^(5j) replaced by -e^(5j)
+    assert log_det == pytest.approx(m * np.log(1e60), rel=1e-12)
+    assert abs(sign - expected) < 1e-12

@@ -242,13 +242,16 @@ def _half_stations(w, spin, ell, kd, cd, md, mass, jd_disk, jp_disk, free, ei0, 
 
 def _field_states(f, half, phi_f, log_basis_scale_f, log_ell, d, start, end, logs):
     """The bounded basis of field ``f`` at both ends in local variables, into ``start``
-    and ``end`` (4x4), and (with ``logs``, else zeros) its terms of ``ln det X_f(0)``, its
-    phase and its growth."""
+    and ``end`` (4x4), and (with ``logs``, else zeros and 1) its terms of
+    ``ln det X_f(0)`` and of its phase, and its growth. Of ``det X_f(0)`` a factor
+    ``factor`` is returned as it is, its log and phase for the caller to take once for
+    every field (:func:`_points`)."""
     gamma, delta, shear, P, lam, trig, series = half
     g_f = gamma[f]
     log_basis = 0.0
     angle = 0.0
     growth = 0.0
+    factor = 1.0 + 0.0j
     for k in range(2):
         lk = lam[f, k]
         gk = P[f, k] + shear[f]
@@ -277,8 +280,9 @@ def _field_states(f, half, phi_f, log_basis_scale_f, log_ell, d, start, end, log
                 end[r, c0] = start[r, c0] * decay
             end[0, c0 + 1], end[1, c0 + 1], end[2, c0 + 1], end[3, c0 + 1] = v0, v1, v2, v3
             if logs:
-                log_basis += math.log(2.0 * abs(lk)) - lk.real
-                angle += cmath.phase(-lk) - lk.imag
+                factor *= -2.0 * lk
+                log_basis -= lk.real
+                angle -= lk.imag
     if series[f]:
         # The global identity at xi = 0 and D expm(L A) D^-1 at xi = 1 (the rows are
         # scaled by D by the caller): locally D^-1 and expm(L A) D^-1; det X_f(0) = 1
@@ -291,9 +295,8 @@ def _field_states(f, half, phi_f, log_basis_scale_f, log_ell, d, start, end, log
         log_basis -= log_basis_scale_f + 2.0 * log_ell
     elif logs:
         dP = P[f, 1] - P[f, 0]
-        log_basis += math.log(abs(g_f)) + 2.0 * math.log(abs(dP))
-        angle += cmath.phase(-g_f) + 2.0 * cmath.phase(dP)
-    return log_basis, angle, growth
+        factor *= -g_f * dP * dP
+    return log_basis, angle, growth, factor
 
 
 def _scratch(n):
@@ -482,12 +485,15 @@ def _points(omega, spin, rotor, terms, halves, log_abs, phase, log_scale):
         )
         total_angle = 0.0
         total_growth = 0.0
+        # The fields' factors of det X_f(0), multiplied as they are and rescaled only
+        # when they leave 1e-100 < |product| < 1e100 (as in :func:`_determinant`).
+        product = 1.0 + 0.0j
         band[:, :] = 0.0
         for f in range(n):
             for half in range(halves):
                 arrays = _half_arrays(half, gamma, delta, shear, P, lam, trig, series)
                 _row_scales(f, ell[half], w_scale, q_scale, m_scale, d[half])
-                log_basis, angle, growth = _field_states(
+                log_basis, angle, growth, factor = _field_states(
                     f,
                     arrays,
                     phi[f],
@@ -501,7 +507,15 @@ def _points(omega, spin, rotor, terms, halves, log_abs, phase, log_scale):
                 total_log_basis += log_basis
                 total_angle += angle
                 total_growth += growth
+                product *= factor
+                size2 = _size2(product)
+                if not 1e-200 < size2 < 1e200:
+                    modulus = _modulus(product)
+                    total_log_basis += math.log(modulus)
+                    product /= modulus
             _field_rows(band, f, n, halves, b, d, start, end, stations)
+        total_log_basis += math.log(_modulus(product))
+        total_angle += cmath.phase(product)
         log_det, sign = _determinant(band, pivots, size, b, width)
         log_abs[p] = log_det - total_log_basis - total_growth
         phase[p] = sign * cmath.exp(-1j * total_angle)
@@ -509,19 +523,27 @@ def _points(omega, spin, rotor, terms, halves, log_abs, phase, log_scale):
 
 
 def _determinant(band, pivots, m, b, w):
-    """``ln |det|`` and ``det / |det|`` of a band matrix, from :func:`_factor` (in place)."""
+    """``ln |det|`` and ``det / |det|`` of a band matrix, from :func:`_factor` (in place).
+
+    The pivots' product is taken as it is and rescaled (its modulus taken into the log)
+    only when it leaves ``1e-100 < |product| < 1e100``: one ``log`` and one division a
+    point in place of one of each per pivot, the same to round-off.
+    """
     if not _factor(band, pivots, m, b, w):
         return -math.inf, 0.0j
     log_det = 0.0
-    sign = 1.0 + 0.0j
+    product = 1.0 + 0.0j
     for k in range(m):
-        pivot = band[k, b]
-        size = abs(pivot)
-        log_det += math.log(size)
-        sign *= pivot / size
+        product *= band[k, b]
         if pivots[k] != k:
-            sign = -sign
-    return log_det, sign
+            product = -product
+        size2 = _size2(product)
+        if not 1e-200 < size2 < 1e200:
+            size = _modulus(product)
+            log_det += math.log(size)
+            product /= size
+    size = _modulus(product)
+    return log_det + math.log(size), product / size
 
 
 def _rotor(kernel) -> tuple:
