@@ -349,12 +349,14 @@ def fe_model(
     n_nodes = len(x)
     n_full = 2 * n_nodes
     index = 2 * np.arange(len(field))[:, None] + np.arange(4)[None, :]
-    rows = np.broadcast_to(index[:, :, None], Ke.shape)
-    cols = np.broadcast_to(index[:, None, :], Ke.shape)
-    K, M, Gp = (np.zeros((n_full, n_full)) for _ in range(3))
-    np.add.at(K, (rows, cols), Ke)
-    np.add.at(M, (rows, cols), Mt + Mr)
-    np.add.at(Gp, (rows, cols), Gr)
+    # Entry (i, j) of every element matrix summed into (i, j) of the global one.
+    flat = (index[:, :, None] * n_full + index[:, None, :]).reshape(-1)
+
+    def assembled(blocks: np.ndarray) -> np.ndarray:
+        total = np.bincount(flat, weights=blocks.reshape(-1), minlength=n_full * n_full)
+        return total.reshape(n_full, n_full)
+
+    K, M, Gp = assembled(Ke), assembled(Mt + Mr), assembled(Gr)
 
     w = 2 * station_node
     psi = w + 1

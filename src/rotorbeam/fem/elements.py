@@ -54,10 +54,13 @@ def element_matrices(
     rho_s = np.asarray(mass_per_length, dtype=float)
     rho_i = np.asarray(rotary_per_length, dtype=float)
     p, p2 = phi, phi * phi
-    one = np.ones_like(L)
 
     def matrix(rows: list[list[np.ndarray]]) -> np.ndarray:
-        return np.moveaxis(np.array([[one * entry for entry in row] for row in rows]), -1, 0)
+        out = np.empty((L.size, 4, 4))
+        for i, row in enumerate(rows):
+            for j, entry in enumerate(row):
+                out[:, i, j] = entry
+        return out
 
     k_scale = ei / ((1.0 + p) * L**3)
     K = k_scale[:, None, None] * matrix(
