@@ -32,6 +32,7 @@ from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.results import RootCount
 from rotorbeam.solvers import SolverName
+from rotorbeam.solvers.kernel import DeltaKernel
 from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 
 __all__ = ["WhirlSet", "Whirl", "whirl_frequencies", "refine_whirl", "split_whirl"]
@@ -244,8 +245,9 @@ class Whirl(Tabular):
         )
 
 
-def _log_delta(lay: Layout, spin: float, solver: SolverName):
-    """``ln Delta_SI`` at one spin speed, as ``f(z)``."""
+def _log_delta(lay: Layout | DeltaKernel, spin: float, solver: SolverName):
+    """``ln Delta_SI`` at one spin speed, as ``f(z)`` (``lay``: the layout, or its
+    prepared ``Delta``)."""
     target = prepared(lay, solver)
 
     def log_function(z: np.ndarray) -> np.ndarray:
@@ -276,13 +278,19 @@ def _both_mirrors(roots: np.ndarray) -> np.ndarray:
 
 
 def refine_whirl(
-    lay: Layout, spin: float | np.ndarray, seeds: np.ndarray, *, solver: SolverName = "assembled"
+    lay: Layout | DeltaKernel,
+    spin: float | np.ndarray,
+    seeds: np.ndarray,
+    *,
+    solver: SolverName = "assembled",
 ) -> tuple[np.ndarray, np.ndarray]:
     """Refine approximate whirl roots on the exact ``Delta``, all at once.
 
     Parameters
     ----------
-    lay : Layout
+    lay : Layout or DeltaKernel
+        The rotor's layout, or its prepared ``Delta``
+        (:func:`rotorbeam.analysis.characteristic.prepared`).
     spin : float or ndarray
         Spin speed of all seeds, or of each seed, rad/s.
     seeds : ndarray of complex
@@ -363,6 +371,7 @@ def whirl_frequencies(
         raise RotorbeamError(f"spin = {spin!r}: must be a finite spin speed >= 0 rad/s")
     notes: list[str] = []
     lay = layout(rotor)
+    target = prepared(lay, solver)  # Delta's constants, once for the search and the count
     from rotorbeam.fem import fe_model, whirl_eigenvalues
 
     # A rough finite-element model tells how high the count-th root of each
@@ -399,7 +408,7 @@ def whirl_frequencies(
         # The region of interest: whirl up to 1.6 top and damping up to Im omega = 1.6 top.
         seeds = seeds[np.isfinite(seeds) & (np.abs(seeds.real) <= 1.6 * top)]
         seeds = seeds[seeds.imag <= 1.6 * top]
-        roots, converged = refine_whirl(lay, spin, seeds, solver=solver)
+        roots, converged = refine_whirl(target, spin, seeds, solver=solver)
         roots, found, over, shares = _directions_of(lay, spin, _distinct(roots[converged]))
         if lay.isotropic or _enough(found, count):
             break
@@ -415,11 +424,11 @@ def whirl_frequencies(
     sets, shares = _lowest(found, shares, count)
     counted = (-1, -1)
     if check and roots.size:
-        counted, missing, region = _count(lay, spin, roots, sets, solver)
+        counted, missing, region = _count(target, spin, roots, sets, solver)
         if missing > 0:
             # A root the seeds missed: search the rectangle's parts whose count exceeds
             # the roots known there, until the count closes.
-            extra = _recover(lay, spin, roots, region, solver)
+            extra = _recover(lay, target, spin, roots, region, solver)
             if extra.size:
                 notes.append(
                     f"whirl at {spin:.6g} rad/s: {extra.size} root(s) that no finite-element "
@@ -430,7 +439,7 @@ def whirl_frequencies(
                     lay, spin, _distinct(np.concatenate([roots, extra]))
                 )
                 sets, shares = _lowest(found, shares, count)
-                counted, missing, region = _count(lay, spin, roots, sets, solver)
+                counted, missing, region = _count(target, spin, roots, sets, solver)
         if missing != 0:
             low, high = region
             notes.append(
@@ -521,8 +530,9 @@ def _lowest(found: dict, shares: dict, count: int):
     return sets, shares
 
 
-def _count(lay: Layout, spin: float, roots: np.ndarray, sets: dict, solver: SolverName):
-    """The argument principle's count in a rectangle just past the highest root reported.
+def _count(target, spin: float, roots: np.ndarray, sets: dict, solver: SolverName):
+    """The argument principle's count in a rectangle just past the highest root reported
+    (``target``: the layout or its prepared ``Delta``).
 
     Returns ``(found, counted)``, ``counted - found`` (NaN-free: unresolved counts as a
     mismatch of 1) and the rectangle's corners.
@@ -537,7 +547,7 @@ def _count(lay: Layout, spin: float, roots: np.ndarray, sets: dict, solver: Solv
     edge = min(edge, 1.05 * reach)
     low, high = complex(-edge, -1e-3 * edge), complex(edge, edge)
     inside = _inside(roots, low, high)
-    number, resolved = _winding(lay, spin, roots, low, high, solver)
+    number, resolved = _winding(target, spin, roots, low, high, solver)
     found = int(inside.sum())
     missing = number - found if resolved else max(1, number - found)
     return (found, number), missing, (low, high)
@@ -552,7 +562,7 @@ def _inside(roots: np.ndarray, low: complex, high: complex) -> np.ndarray:
     )
 
 
-def _winding(lay, spin, roots, low, high, solver) -> tuple[int, bool]:
+def _winding(target, spin, roots, low, high, solver) -> tuple[int, bool]:
     """The argument principle on a rectangle (:func:`rotorbeam.analysis.roots.winding_number`).
 
     The roots found are divided out of ``Delta`` for the sampling (they add exactly
@@ -560,17 +570,18 @@ def _winding(lay, spin, roots, low, high, solver) -> tuple[int, bool]:
     dense samples next to the lightly damped roots, while a zero the search missed
     is still a zero of what is sampled, found by the same tests.
     """
-    return winding_number(_log_delta(lay, spin, solver), (low, high), known=roots)
+    return winding_number(_log_delta(target, spin, solver), (low, high), known=roots)
 
 
 #: Deepest halving of the counting rectangle when a root is searched for.
 MAX_SPLITS = 12
 
 
-def _recover(lay, spin, roots, region, solver) -> np.ndarray:
+def _recover(lay, target, spin, roots, region, solver) -> np.ndarray:
     """Roots inside ``region`` that ``roots`` lacks: halve the rectangle (along its
     longer side, cutting between known roots) while a part counts more zeros than it
-    holds known roots, then start Newton's method from a grid of points in it."""
+    holds known roots, then start Newton's method from a grid of points in it
+    (``target``: ``lay``'s prepared ``Delta``)."""
     found: list[complex] = []
     parts = [region]
     for _ in range(MAX_SPLITS):
@@ -579,7 +590,7 @@ def _recover(lay, spin, roots, region, solver) -> np.ndarray:
         nxt = []
         for low, high in parts:
             known = np.concatenate([roots, np.array(found, dtype=complex)])
-            number, _ = _winding(lay, spin, known, low, high, solver)
+            number, _ = _winding(target, spin, known, low, high, solver)
             if number <= int(_inside(known, low, high).sum()):
                 continue
             width, height = (high - low).real, (high - low).imag
@@ -588,7 +599,7 @@ def _recover(lay, spin, roots, region, solver) -> np.ndarray:
                 + width * np.linspace(0.1, 0.9, 5)[:, None]
                 + 1j * (low.imag + height * np.linspace(0.05, 0.6, 4)[None, :])
             ).ravel()
-            new, ok = refine_whirl(lay, spin, starts, solver=solver)
+            new, ok = refine_whirl(target, spin, starts, solver=solver)
             new = new[ok & _inside(new, low, high)]
             new = [
                 w
