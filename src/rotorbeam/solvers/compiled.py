@@ -68,6 +68,7 @@ _HELPERS = (
     "_determinant",
     "_modulus",
     "_size2",
+    "_rescaled",
     "_last_column",
     "_factor",
     "_solve_factored",
@@ -486,7 +487,7 @@ def _points(omega, spin, rotor, terms, halves, log_abs, phase, log_scale):
         total_angle = 0.0
         total_growth = 0.0
         # The fields' factors of det X_f(0), multiplied as they are and rescaled only
-        # when they leave 1e-100 < |product| < 1e100 (as in :func:`_determinant`).
+        # when they leave 1e-100 < |product| < 1e100 (:func:`_rescaled`).
         product = 1.0 + 0.0j
         band[:, :] = 0.0
         for f in range(n):
@@ -507,12 +508,8 @@ def _points(omega, spin, rotor, terms, halves, log_abs, phase, log_scale):
                 total_log_basis += log_basis
                 total_angle += angle
                 total_growth += growth
-                product *= factor
-                size2 = _size2(product)
-                if not 1e-200 < size2 < 1e200:
-                    modulus = _modulus(product)
-                    total_log_basis += math.log(modulus)
-                    product /= modulus
+                factor, total_log_basis = _rescaled(factor, total_log_basis)
+                product, total_log_basis = _rescaled(product * factor, total_log_basis)
             _field_rows(band, f, n, halves, b, d, start, end, stations)
         total_log_basis += math.log(_modulus(product))
         total_angle += cmath.phase(product)
@@ -526,22 +523,17 @@ def _determinant(band, pivots, m, b, w):
     """``ln |det|`` and ``det / |det|`` of a band matrix, from :func:`_factor` (in place).
 
     The pivots' product is taken as it is and rescaled (its modulus taken into the log)
-    only when it leaves ``1e-100 < |product| < 1e100``: one ``log`` and one division a
-    point in place of one of each per pivot, the same to round-off.
+    only when it leaves ``1e-100 < |product| < 1e100`` (:func:`_rescaled`): one ``log``
+    and one division a point in place of one of each per pivot, the same to round-off.
     """
     if not _factor(band, pivots, m, b, w):
         return -math.inf, 0.0j
     log_det = 0.0
     product = 1.0 + 0.0j
     for k in range(m):
-        product *= band[k, b]
+        product, log_det = _rescaled(product * band[k, b], log_det)
         if pivots[k] != k:
             product = -product
-        size2 = _size2(product)
-        if not 1e-200 < size2 < 1e200:
-            size = _modulus(product)
-            log_det += math.log(size)
-            product /= size
     size = _modulus(product)
     return log_det + math.log(size), product / size
 
@@ -688,6 +680,17 @@ def _modulus(z: complex) -> float:
 def _size2(z: complex) -> float:
     """``|z|^2`` (orders as ``|z|`` does, without its square root)."""
     return z.real * z.real + z.imag * z.imag
+
+
+def _rescaled(product: complex, log_sum: float) -> tuple[complex, float]:
+    """``product`` brought back to modulus 1, its log added to ``log_sum``, where it
+    leaves ``1e-100 < |product| < 1e100`` (a running product of pivots or factors is
+    kept in range so: no ``log`` per factor, no overflow); a product of 0 is kept."""
+    size2 = _size2(product)
+    if 1e-200 < size2 < 1e200 or size2 == 0.0:
+        return product, log_sum
+    modulus = _modulus(product)
+    return product / modulus, log_sum + math.log(modulus)
 
 
 def _solve_factored(band, pivots, inverse, m, b, w, x, conjugate):
