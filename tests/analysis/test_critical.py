@@ -262,8 +262,7 @@ def test_one_finite_element_model_seeds_the_paper_rotor(paper_rotor, monkeypatch
     monkeypatch.setattr(module, "seed_element_length", bound)
     critical = module.critical_speeds(paper_rotor, count=count)
     assert len(built) == 1
-    lengths = built[0].layout.length / np.diff(built[0].station_node)  # each field's
-    assert np.all(lengths <= bounds[0] * (1 + 1e-12))
+    assert np.all(built[0].field_element_length <= bounds[0] * (1 + 1e-12))
     assert critical.forward.size == critical.backward.size == count
 
 
@@ -286,8 +285,7 @@ def test_seed_elements_follow_each_fields_wavenumber(paper_rotor):
     thin, thick = longest[lay.diameter == 0.02], longest[lay.diameter == 0.04]
     assert thick.min() > 1.3 * thin.max()
     model = fe_model(lay, elements_per_field=2, max_element_length=longest)
-    lengths = lay.length / np.diff(model.station_node)
-    assert np.all(lengths <= longest * (1 + 1e-12))
+    assert np.all(model.field_element_length <= longest * (1 + 1e-12))
     exact = critical_speeds(paper_rotor.without_damping(), max_speed=reach / 1.5)
     seeds = synchronous_critical_speeds(model, direction="forward")
     for root in exact.forward:

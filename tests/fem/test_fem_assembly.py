@@ -74,9 +74,14 @@ def test_element_lengths_per_field():
     lay = layout(rotor)
     bounds = np.linspace(0.03, 0.09, lay.n_fields)
     model = fe_model(rotor, elements_per_field=1, max_element_length=bounds)
-    np.testing.assert_array_equal(
-        np.diff(model.station_node), np.ceil(lay.length / bounds * (1 - 1e-12))
-    )
+    counts = np.ceil(lay.length / bounds * (1 - 1e-12))
+    np.testing.assert_array_equal(np.diff(model.station_node), counts)
+    # Each field's element length, as its nodes are spaced (1e-12: round-off of x).
+    np.testing.assert_allclose(model.field_element_length, lay.length / counts, rtol=1e-12)
+    spacing = np.diff(model.x)
+    for f in range(lay.n_fields):
+        inside = spacing[model.station_node[f] : model.station_node[f + 1]]
+        np.testing.assert_allclose(inside, model.field_element_length[f], rtol=1e-9)
     same = fe_model(rotor, elements_per_field=1, max_element_length=np.full(lay.n_fields, 0.05))
     np.testing.assert_array_equal(
         same.x, fe_model(rotor, elements_per_field=1, max_element_length=0.05).x

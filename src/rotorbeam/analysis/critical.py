@@ -268,8 +268,7 @@ def rough_element_lengths(lay: Layout, shortest: float) -> np.ndarray:
 def _fine_enough(model, longest: np.ndarray) -> bool:
     """Whether every field of ``model`` has elements no longer than ``longest`` (m, one
     a field)."""
-    lengths = model.layout.length / np.diff(model.station_node)
-    return bool(np.all(lengths <= longest * (1.0 + 1e-12)))
+    return bool(np.all(model.field_element_length <= longest * (1.0 + 1e-12)))
 
 
 def gap_top(found: np.ndarray, top: float, count: int | None) -> float:

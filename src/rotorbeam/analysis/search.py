@@ -26,7 +26,6 @@ from rotorbeam.analysis.roots import (
     zoom_maximum,
 )
 from rotorbeam.field import field_wavenumbers as _wavenumbers
-from rotorbeam.field import largest_wavenumber
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName
@@ -82,7 +81,7 @@ def synchronous_values(lay: Layout, solver: SolverName):
 def wavenumber(rotor: Rotor | Layout, top: float) -> float:
     """Largest wavenumber (1/m) of any field for whirl up to ``top`` rad/s."""
     lay = rotor if isinstance(rotor, Layout) else layout(rotor)
-    return float(largest_wavenumber(lay, np.array([top, -top]), np.array([top, top])).max())
+    return float(field_wavenumbers(lay, top).max())
 
 
 def field_wavenumbers(lay: Layout, top: float) -> np.ndarray:

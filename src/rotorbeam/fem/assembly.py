@@ -104,6 +104,11 @@ class FEModel:
         return len(self.x) - 1
 
     @property
+    def field_element_length(self) -> np.ndarray:
+        """Length of the (equal) elements of each field of the layout, m, shape (n,)."""
+        return self.layout.length / np.diff(self.station_node)
+
+    @property
     def isotropic(self) -> bool:
         """True if every support is isotropic (``K_c = C_c = M_c = 0``): ``ndof``
         unknowns suffice; otherwise the doubled form of ``2 ndof`` is used."""
