@@ -48,6 +48,7 @@ from rotorbeam.analysis import (
 )
 from rotorbeam.analysis.api684 import Check, ModeChecks
 from rotorbeam.analysis.campbell import Crossing
+from rotorbeam.analysis.frf import FrequencyResponse, frf
 from rotorbeam.analysis.ucs import MapIntersection
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
@@ -66,6 +67,7 @@ __all__ = [
     "CriticalSpeedMap",
     "CriticalSpeeds",
     "Crossing",
+    "FrequencyResponse",
     "Level1Stability",
     "MapIntersection",
     "ModeChecks",
@@ -104,6 +106,7 @@ __all__ = [
     "ShaftResponse",
     "StressDistribution",
     "dump_model",
+    "frf",
     "layout",
     "load_model",
     "parse_model",

@@ -77,9 +77,7 @@ def check_position(rotor: Rotor, x: object, name: str) -> float:
     length = rotor.length
     tolerance = POSITION_TOLERANCE * length
     if not (np.isfinite(value) and -tolerance <= value <= length + tolerance):
-        raise RotorbeamError(
-            f"{name} = {x!r}: is off the shaft, which runs from 0 to {length:g} m"
-        )
+        raise RotorbeamError(f"{name} = {x!r}: is off the shaft, which runs from 0 to {length:g} m")
     return min(max(value, 0.0), length)
 
 
@@ -303,7 +301,10 @@ def harmonic_states(
             f"frequency point(s), first {first:.9g} rad/s (an undamped resonance to the "
             "last bits): move the frequency off it"
         )
-    bad = ~(np.all(np.isfinite(states[0]), axis=(1, 2, 3)) & np.all(np.isfinite(states[1]), axis=(1, 2, 3)))
+    bad = ~(
+        np.all(np.isfinite(states[0]), axis=(1, 2, 3))
+        & np.all(np.isfinite(states[1]), axis=(1, 2, 3))
+    )
     if bad.any():
         first = float(omega[bad][0].real)
         raise RotorbeamError(
