@@ -49,6 +49,7 @@ from rotorbeam.analysis import (
 from rotorbeam.analysis.api684 import Check, ModeChecks
 from rotorbeam.analysis.campbell import Crossing
 from rotorbeam.analysis.frf import FrequencyResponse, frf
+from rotorbeam.analysis.static_line import StaticLine, static_line
 from rotorbeam.analysis.ucs import MapIntersection
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
@@ -104,6 +105,7 @@ __all__ = [
     "RotorbeamWarning",
     "Segment",
     "ShaftResponse",
+    "StaticLine",
     "StressDistribution",
     "dump_model",
     "frf",
@@ -113,5 +115,6 @@ __all__ = [
     "read_model",
     "shaft_response",
     "shaft_stresses",
+    "static_line",
     "unbalance_response",
 ]

@@ -414,6 +414,10 @@ class Bearing:
         Accept negative direct coefficients (magnetic bearings, some seals).
     name : str
         Label in tables and warnings (default ``B<number>``).
+    offset : float or (float, float)
+        Static position of the support's centre from the line of the others, m (the
+        alignment): one number is vertical (``z``), a pair is ``(y, z)``. Only the
+        static line (:mod:`rotorbeam.analysis.static_line`) uses it.
     """
 
     x: float
@@ -434,11 +438,13 @@ class Bearing:
     speeds: tuple[float, ...] | None = None
     allow_negative: bool = False
     name: str = ""
+    offset: float | tuple[float, float] = 0.0
     #: The coefficients as a table, (12, P): COEFFICIENT_KEYS by table row.
     _values: tuple[tuple[float, ...], ...] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "x", _finite("x", self.x, "m"))
+        object.__setattr__(self, "offset", _offset(self.offset))
         if not isinstance(self.allow_negative, bool):
             raise field_error("allow_negative", "must be true or false", value=self.allow_negative)
         if not isinstance(self.name, str):
@@ -636,6 +642,17 @@ class Bearing:
             )
             changes[key] = scaled
         return replace(self, **changes)
+
+
+def _offset(value: object) -> tuple[float, float]:
+    """A bearing's ``offset``: one number (vertical, ``z``) or a pair ``(y, z)``, m."""
+    if isinstance(value, list | tuple):
+        if len(value) != 2:
+            allowed = "must be one number (z, m) or a pair [y, z] in m"
+            raise field_error("offset", allowed, value=value)
+        y = _bounded("offset[1]", value[0], "m", -1.0, 1.0)
+        return (y, _bounded("offset[2]", value[1], "m", -1.0, 1.0))
+    return (0.0, _bounded("offset", value, "m", -1.0, 1.0))
 
 
 def _given(value: object) -> bool:

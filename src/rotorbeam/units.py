@@ -112,6 +112,7 @@ FIELDS: dict[str, dict[str, Kind]] = {
         "k": STIFFNESS,
         "c": DAMPING,
         "speeds": SPEED,
+        "offset": LENGTH,
         **dict.fromkeys(STIFFNESS_KEYS, STIFFNESS),
         **dict.fromkeys(DAMPING_KEYS, DAMPING),
         **dict.fromkeys(MASS_KEYS, MASS),

@@ -28,7 +28,7 @@ import numpy as np
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.model import POSITION_TOLERANCE, Rotor
 
-__all__ = ["STANDARD_GRAVITY", "JournalLoads", "journal_loads"]
+__all__ = ["STANDARD_GRAVITY", "JournalLoads", "field_matrix", "journal_loads"]
 
 #: Standard gravity, m/s^2.
 STANDARD_GRAVITY = 9.80665
@@ -65,7 +65,7 @@ class JournalLoads:
         return self.load / self.gravity
 
 
-def _field_matrix(length: float, ei: float, shear: float, q: float) -> np.ndarray:
+def field_matrix(length: float, ei: float, shear: float, q: float) -> np.ndarray:
     """The affine map of ``[w, theta, V, M, 1]`` across a uniform field under load ``q``.
 
     ``shear`` is ``kappa G S`` (``inf`` for no shear deformation).
@@ -160,7 +160,7 @@ def journal_loads(rotor: Rotor, *, gravity: float = STANDARD_GRAVITY) -> Journal
         q = segment.material.rho * segment.area * gravity
         span = merged[j + 1] - x
         weight += q * span
-        t = _field_matrix(span, ei, shear, q)
+        t = field_matrix(span, ei, shear, q)
         extended = np.vstack([state, np.eye(n + 3)[-1]])
         state = (t @ extended)[:4]
     rows += [state[2], state[3]]  # V = M = 0 past the right end
