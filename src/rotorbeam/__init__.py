@@ -48,11 +48,13 @@ from rotorbeam.analysis import (
 )
 from rotorbeam.analysis.api684 import Check, ModeChecks
 from rotorbeam.analysis.campbell import Crossing
+from rotorbeam.analysis.forced import ForcedResponse, forced_response
 from rotorbeam.analysis.frf import FrequencyResponse, frf
 from rotorbeam.analysis.static_line import StaticLine, static_line
 from rotorbeam.analysis.ucs import MapIntersection
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
+from rotorbeam.forces import Force
 from rotorbeam.io import dump_model, load_model, parse_model, read_model
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Analysis, Bearing, Disk, Material, Rotor, Segment
@@ -68,6 +70,7 @@ __all__ = [
     "CriticalSpeedMap",
     "CriticalSpeeds",
     "Crossing",
+    "ForcedResponse",
     "FrequencyResponse",
     "Level1Stability",
     "MapIntersection",
@@ -98,6 +101,7 @@ __all__ = [
     "whirl_frequencies",
     "Bearing",
     "Disk",
+    "Force",
     "Layout",
     "Material",
     "Rotor",
@@ -108,6 +112,7 @@ __all__ = [
     "StaticLine",
     "StressDistribution",
     "dump_model",
+    "forced_response",
     "frf",
     "layout",
     "load_model",

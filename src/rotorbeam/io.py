@@ -131,6 +131,7 @@ from rotorbeam.disks import (
 )
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error, field_path
 from rotorbeam.errors import toml_key as _key
+from rotorbeam.forces import Force
 from rotorbeam.machine import machine_from_table, machine_table
 from rotorbeam.model import (
     COEFFICIENT_KEYS,
@@ -148,6 +149,8 @@ from rotorbeam.units import Written, to_si
 __all__ = ["load_model", "parse_model", "dump_model", "read_model", "ModelFile", "Derived"]
 
 _TOP = {"model", "materials", "segments", "disks", "bearings", "analysis", "machine"}
+_TOP |= {"forces"}  # harmonic forces (rotorbeam.forces)
+_FORCE = {"x", "amplitude", "direction", "phase", "harmonic", "frequency", "name"}
 _MODEL = {"name", "beam", "shaft_gyroscopic"}
 _MATERIAL = {"E", "G", "nu", "rho"}
 _SEGMENT_REQUIRED = {"length", "diameter", "material"}
@@ -393,6 +396,12 @@ def _parse(data: dict[str, Any], *, base: str | Path | None) -> ModelFile:
         for number, entry in enumerate(_array_of_tables(data, "bearings"), start=1)
     ]
 
+    forces = []
+    for number, entry in enumerate(_array_of_tables(data, "forces"), start=1):
+        _check_keys(entry, f"forces[{number}]", _FORCE, {"x", "amplitude"})
+        with field_path(f"forces[{number}]"):
+            forces.append(Force(**entry))
+
     analysis_table = _table(data.get("analysis", {}), "analysis")
     _check_keys(analysis_table, "analysis", _ANALYSIS, set())
     with field_path("analysis"):
@@ -413,6 +422,7 @@ def _parse(data: dict[str, Any], *, base: str | Path | None) -> ModelFile:
             name=name,
             analysis=analysis,
             machine=machine,
+            forces=forces,
             **options,
         )
     except RotorbeamError as error:
@@ -713,6 +723,11 @@ def dump_model(rotor: Rotor) -> str:
             lines.append(f"{key} = {_toml_value(getattr(disk, key))}")
     for bearing in rotor.bearings:
         lines += ["", "[[bearings]]"] + _bearing_lines(bearing)
+    for force in rotor.forces:
+        lines += ["", "[[forces]]"]
+        for key in ("x", "amplitude", "direction", "phase", "harmonic", "frequency", "name"):
+            if getattr(force, key) not in (None, ""):
+                lines.append(f"{key} = {_toml_value(getattr(force, key))}")
     analysis = rotor.analysis
     defaults = Analysis()
     extra = [

@@ -20,6 +20,7 @@ import numpy as np
 
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, field_error
+from rotorbeam.forces import Force
 from rotorbeam.machine import Machine, positions
 
 __all__ = [
@@ -744,6 +745,9 @@ class Rotor:
         (:mod:`rotorbeam.machine`); ``None`` if the file has none. Its positions
         must lie on the shaft and its ``journal_loads``, if given, number one per
         bearing.
+    forces : sequence of Force
+        Harmonic forces on the shaft (:mod:`rotorbeam.forces`): a model file's
+        ``[[forces]]``, for :func:`rotorbeam.analysis.forced.forced_response`.
     """
 
     segments: tuple[Segment, ...]
@@ -754,16 +758,18 @@ class Rotor:
     name: str = ""
     analysis: Analysis = field(default_factory=Analysis)
     machine: Machine | None = None
+    forces: tuple[Force, ...] = ()
 
     def __post_init__(self) -> None:
-        for name in ("segments", "disks", "bearings"):
+        for name in ("segments", "disks", "bearings", "forces"):
             value = getattr(self, name)
             if isinstance(value, str) or not hasattr(value, "__iter__"):
                 raise field_error(name, "must be a sequence", value=value)
             object.__setattr__(self, name, tuple(value))
         if not self.segments:
             raise field_error("segments", "the shaft needs at least one segment")
-        for name, kind in (("segments", Segment), ("disks", Disk), ("bearings", Bearing)):
+        kinds = (("segments", Segment), ("disks", Disk), ("bearings", Bearing), ("forces", Force))
+        for name, kind in kinds:
             for number, item in enumerate(getattr(self, name), start=1):
                 if not isinstance(item, kind):
                     raise field_error(f"{name}[{number}]", f"must be a {kind.__name__}", value=item)
@@ -778,7 +784,7 @@ class Rotor:
             raise field_error("analysis", "must be an Analysis", value=self.analysis)
         length = self.length
         tolerance = POSITION_TOLERANCE * length
-        for name in ("disks", "bearings"):
+        for name in ("disks", "bearings", "forces"):
             for number, item in enumerate(getattr(self, name), start=1):
                 if not -tolerance <= item.x <= length + tolerance:
                     raise field_error(

@@ -71,6 +71,7 @@ PRESSURE = Kind("modulus or stress", "Pa", "210 GPa", {"[mass]": 1, "[length]": 
 DENSITY = Kind("density", "kg/m^3", "7850 kg/m^3", {"[mass]": 1, "[length]": -3})
 POWER = Kind("power", "W", "2.5 MW", {"[mass]": 1, "[length]": 2, "[time]": -3})
 UNBALANCE = Kind("unbalance (mass times radius)", "kg m", "12 g mm", {"[mass]": 1, "[length]": 1})
+FORCE = Kind("force", "N", "120 N", {"[mass]": 1, "[length]": 1, "[time]": -2})
 
 #: Every kind, for naming the dimension of a unit given where another was expected.
 KINDS = (
@@ -85,6 +86,7 @@ KINDS = (
     DENSITY,
     POWER,
     UNBALANCE,
+    FORCE,
 )
 
 #: The dimension of every field that may carry a unit, by table of the model file. A
@@ -117,6 +119,7 @@ FIELDS: dict[str, dict[str, Kind]] = {
         **dict.fromkeys(DAMPING_KEYS, DAMPING),
         **dict.fromkeys(MASS_KEYS, MASS),
     },
+    "forces": {"x": LENGTH, "amplitude": FORCE, "phase": ANGLE, "frequency": SPEED},
     "analysis": {"speed_range": SPEED, "operating_range": SPEED, "allowable_stress": PRESSURE},
     # API 684 / 617 data (rotorbeam.analysis.api684.machine_from_table), with its arrays
     # of tables machine.stages and machine.clearances.
@@ -308,7 +311,7 @@ def to_si(document: dict[str, Any]) -> tuple[dict[str, Any], tuple[Written, ...]
             name: _convert_table(entry, FIELDS["materials"], f"materials.{toml_key(name)}", written)
             for name, entry in materials.items()
         }
-    for name in ("segments", "disks", "bearings"):
+    for name in ("segments", "disks", "bearings", "forces"):
         items = document.get(name)
         if isinstance(items, list):
             out[name] = [
