@@ -279,13 +279,14 @@ def test_version(capsys):
 
 
 def test_unexpected_failure_is_one_line_and_debug_shows_traceback(capsys, monkeypatch):
-    import rotorbeam.io
+    import rotorbeam.cli.common
+    import rotorbeam.cli.show
 
     def broken(path):
         raise ZeroDivisionError("float division by zero")
 
-    monkeypatch.setattr(rotorbeam.io, "load_model", broken)
-    monkeypatch.setattr(rotorbeam.io, "read_model", broken)  # what show reads with
+    monkeypatch.setattr(rotorbeam.cli.common, "load_model", broken)
+    monkeypatch.setattr(rotorbeam.cli.show, "read_model", broken)  # what show reads with
     status, out, err = run(capsys, "show", MODEL)
     assert status == 1 and out == ""
     assert len(err.splitlines()) == 1
@@ -310,13 +311,14 @@ def test_usage_error_is_one_line(capsys):
 
 
 def test_os_error_is_one_line(capsys, monkeypatch):
-    import rotorbeam.io
+    import rotorbeam.cli.common
+    import rotorbeam.cli.show
 
     def denied(path):
         raise PermissionError(13, "Permission denied", str(path))
 
-    monkeypatch.setattr(rotorbeam.io, "load_model", denied)
-    monkeypatch.setattr(rotorbeam.io, "read_model", denied)  # what show reads with
+    monkeypatch.setattr(rotorbeam.cli.common, "load_model", denied)
+    monkeypatch.setattr(rotorbeam.cli.show, "read_model", denied)  # what show reads with
     status, _, err = run(capsys, "show", MODEL)
     assert status == 1
     assert err.splitlines() == [f"error: {MODEL}: Permission denied"]
@@ -391,12 +393,12 @@ def test_piped_into_head_subprocess():
 def test_the_command_exits_with_the_status_of_main_and_freezes_the_collector(monkeypatch):
     import gc
 
-    from rotorbeam import cli
+    from rotorbeam.cli import entry
 
-    monkeypatch.setattr(cli, "main", lambda: 2)
+    monkeypatch.setattr(entry, "main", lambda: 2)
     try:
         with pytest.raises(SystemExit) as exit:
-            cli.console()
+            entry.console()
         assert exit.value.code == 2
         assert gc.get_freeze_count() > 0  # the exit's collections have nothing to scan
     finally:
@@ -444,14 +446,15 @@ def test_response_without_unbalance_warns(capsys, tmp_path):
 def test_timeout_stops_a_command_with_one_error_line(capsys, monkeypatch):
     import time
 
-    import rotorbeam.io
+    import rotorbeam.cli.common
+    import rotorbeam.cli.show
 
     def slow(path):  # stands for a search that runs too long
         time.sleep(5.0)
         raise AssertionError("the time limit did not stop the command")
 
-    monkeypatch.setattr(rotorbeam.io, "load_model", slow)
-    monkeypatch.setattr(rotorbeam.io, "read_model", slow)
+    monkeypatch.setattr(rotorbeam.cli.common, "load_model", slow)
+    monkeypatch.setattr(rotorbeam.cli.show, "read_model", slow)
     started = time.perf_counter()
     for args in (["--timeout", "0.2", "show", MODEL], ["show", MODEL, "--timeout", "0.2"]):
         status, out, err = run(capsys, *args)

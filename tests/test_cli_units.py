@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 import rotorbeam as rb
-from rotorbeam.cli import _Line, main
+from rotorbeam.cli import main
+from rotorbeam.cli.common import ProgressLine
 
 from conftest import EXAMPLES
 
@@ -133,19 +134,19 @@ class _Args:
 def test_progress_line_on_a_terminal_only_and_never_quiet(monkeypatch):
     monkeypatch.setattr("rotorbeam.progress.REDRAW_INTERVAL", 0.0)  # draw every step
     terminal = _Terminal()
-    with _Line(_Args(), "report", stream=terminal) as line:
+    with ProgressLine(_Args(), "report", stream=terminal) as line:
         line("critical speeds", 0.25)
         assert line.line.text().startswith("report: critical speeds: 25/100 (25%)")
     assert "report: critical speeds: 25/100" in terminal.getvalue()
     assert terminal.getvalue().endswith("\r")  # the line is cleared
     pipe = io.StringIO()
-    with _Line(_Args(), "report", stream=pipe) as line:
+    with ProgressLine(_Args(), "report", stream=pipe) as line:
         line("critical speeds", 0.5)
     assert pipe.getvalue() == ""
     quiet = _Args()
     quiet.quiet = True
     terminal = _Terminal()
-    with _Line(quiet, "report", stream=terminal) as line:
+    with ProgressLine(quiet, "report", stream=terminal) as line:
         line("critical speeds", 0.5)
     assert terminal.getvalue() == ""
 

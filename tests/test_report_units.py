@@ -69,10 +69,10 @@ def test_report_json_stays_si(data, tmp_path):
 
 
 def test_command_line_summary_in_the_chosen_units(data):
-    from rotorbeam.cli import _report_summary
+    from rotorbeam.cli.report import report_summary
 
     rotor = with_analysis(data.rotor, units="rpm,um")
-    text = _report_summary(replace(data, rotor=rotor), "report/index.html")
+    text = report_summary(replace(data, rotor=rotor), "report/index.html")
     assert "forward [rpm]" in text and "backward [rpm]" in text
     assert "|W| [um 0-pk]" in text and "at [rpm]" in text
     first = f"{data.critical.forward[0] / (2 * math.pi / 60):.6g}"

@@ -1,0 +1,5 @@
+"""``python -m rotorbeam.cli``: the ``rotorbeam`` command."""
+
+from rotorbeam.cli.entry import console
+
+console()

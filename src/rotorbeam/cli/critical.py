@@ -1,0 +1,247 @@
+"""``rotorbeam critical-speeds``, ``peaks`` and ``ucs``: the critical speeds, the
+resonance peaks of the unbalance response, and the undamped critical speed map."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+import numpy as np
+
+from rotorbeam.analysis.critical import critical_speeds
+from rotorbeam.analysis.peaks import resonance_peaks
+from rotorbeam.analysis.ucs import critical_speed_map
+from rotorbeam.cli.common import (
+    RPM,
+    ProgressLine,
+    display_units,
+    emit,
+    finite_or_none,
+    float_or_none,
+    load,
+    load_machine,
+    parse_speeds,
+    render_table,
+)
+from rotorbeam.cli.options import (
+    Subcommands,
+    add_command,
+    add_gyro,
+    add_outputs,
+    add_quiet,
+    add_rpm,
+    add_solver,
+    add_units,
+)
+from rotorbeam.errors import RotorbeamError
+
+
+def _cmd_critical_speeds(args: argparse.Namespace) -> None:
+
+    rotor = load(args)
+    limit = None if args.max is None else args.max * (RPM if args.rpm else 1.0)
+    count = None if limit is not None else args.count
+    result = critical_speeds(
+        rotor, count=count, max_speed=limit, method=args.method, at=args.at, solver=args.solver
+    )
+    document: dict[str, Any] = {
+        "units": "rad/s",
+        "forward": finite_or_none(result.forward),
+        "backward": finite_or_none(result.backward),
+        "method": result.method,
+        "shaft_gyroscopic": result.shaft_gyroscopic,
+    }
+    if result.forward_log_dec is not None:
+        document["forward_log_dec"] = finite_or_none(result.forward_log_dec)
+        document["backward_log_dec"] = finite_or_none(result.backward_log_dec)
+    units = display_units(args, rotor)
+
+    def table() -> str:
+        rows = []
+        for name in ("forward", "backward"):
+            speeds = result.direction(name)
+            decs = result.log_dec(name)
+            for k, speed in enumerate(speeds):
+                row = [name, k + 1, *units.speed_cells(speed)]
+                if decs is not None:
+                    row.append(float(decs[k]))
+                rows.append(row)
+        headers = ["direction", "mode", *units.speed_columns("speed")]
+        if result.forward_log_dec is not None:
+            headers.append("log dec [-]")
+        gyro = "included" if result.shaft_gyroscopic else "neglected"
+        head = f"critical speeds ({result.method}; shaft gyroscopic moment {gyro})\n"
+        return head + render_table(headers, rows)
+
+    emit(args, document, table)
+
+
+def _cmd_peaks(args: argparse.Namespace) -> None:
+
+    rotor, _ = load_machine(args)
+    speeds = None if args.speeds is None else parse_speeds(args.speeds, args.rpm)
+    result = resonance_peaks(rotor, at=args.at, speeds=speeds, count=args.count, solver=args.solver)
+    rows = [
+        {
+            "speed": float(s),
+            "amplitude": float(a),
+            "half_power": [float_or_none(h[0]), float_or_none(h[1])],
+            "amplification_factor": float_or_none(af),
+        }
+        for s, a, h, af in zip(
+            result.speed,
+            result.amplitude,
+            result.half_power,
+            result.amplification_factor,
+            strict=True,
+        )
+    ]
+    document = {
+        "x": result.x,
+        "speed_range": list(result.speed_range),
+        "peaks": rows,
+        "units": {
+            "speed": "rad/s",
+            "amplitude": "m (semi-major axis of the orbit, 0-peak)",
+            "half_power": "rad/s",
+            "amplification_factor": "-",
+            "x": "m",
+        },
+    }
+
+    units = display_units(args, rotor)
+
+    def table() -> str:
+        body = [
+            [
+                k + 1,
+                *units.speed_cells(r["speed"]),
+                float(units.amplitude_value(r["amplitude"])),
+                *(
+                    ["-", "-"]
+                    if None in r["half_power"]
+                    else [float(units.speed_value(h)) for h in r["half_power"]]
+                ),
+                "-" if r["amplification_factor"] is None else r["amplification_factor"],
+            ]
+            for k, r in enumerate(rows)
+        ]
+        head = f"resonance peaks of the unbalance response at x = {result.x:g} m\n"
+        return head + render_table(
+            [
+                "peak",
+                *units.speed_columns("speed"),
+                units.amplitude_label("amplitude"),
+                units.speed_label("N1"),
+                units.speed_label("N2"),
+                "AF [-]",
+            ],
+            body,
+        )
+
+    emit(args, document, table)
+
+
+def _parse_stiffness(text: str) -> np.ndarray:
+    """``START:STOP:N`` (N log-spaced, both ends included) or ``a,b,c``, N/m."""
+    try:
+        if ":" in text:
+            start, stop, count = text.split(":")
+            start_, stop_, n = float(start), float(stop), int(count)
+            if not (0 < start_ < stop_ and n >= 1):
+                raise ValueError
+            return np.logspace(np.log10(start_), np.log10(stop_), n)
+        return np.array([float(v) for v in text.split(",") if v.strip()])
+    except ValueError:
+        raise RotorbeamError(
+            f"--stiffness {text!r}: give START:STOP:N (N log-spaced stiffnesses, 0 < START "
+            "< STOP, N/m) or a comma-separated list"
+        ) from None
+
+
+def _cmd_ucs(args: argparse.Namespace) -> None:
+
+    rotor, _ = load_machine(args)
+    stiffness = _parse_stiffness(args.stiffness)
+    with ProgressLine(args, "critical speed map") as line:
+        result = critical_speed_map(
+            rotor, stiffness, count=args.count, solver=args.solver, progress=line
+        )
+    units = display_units(args, rotor)
+    document = {
+        "stiffness": finite_or_none(result.stiffness),
+        "forward": [finite_or_none(row) for row in result.forward],
+        "intersections": [
+            {
+                "mode": c.mode,
+                "bearing": c.bearing,
+                "axis": c.axis,
+                "speed": c.speed,
+                "stiffness": c.stiffness,
+                "extrapolated": c.extrapolated,
+            }
+            for c in result.intersections
+        ],
+        "units": {"stiffness": "N/m (null: rigid)", "forward": "rad/s", "speed": "rad/s"},
+    }
+
+    def table() -> str:
+        headers = ["k [N/m]"] + [units.speed_label(f"mode {i + 1}") for i in range(args.count)]
+        body = [
+            [float(k), *map(float, units.speed_value(row))]
+            for k, row in zip(result.stiffness, result.forward, strict=True)
+        ]
+        text = "undamped critical speed map (forward)\n" + render_table(headers, body)
+        if result.intersections:
+            text += "\n\nintersections with the bearings' stiffness\n" + render_table(
+                ["mode", "bearing", "axis", *units.speed_columns("speed"), "k [N/m]"],
+                [
+                    [c.mode, c.bearing, c.axis, *units.speed_cells(c.speed), c.stiffness]
+                    for c in result.intersections
+                ],
+            )
+        return text
+
+    emit(args, document, table)
+
+
+def register(sub: Subcommands) -> None:
+    """``critical-speeds``, ``peaks`` and ``ucs``."""
+    p = add_command(
+        sub, "critical-speeds", _cmd_critical_speeds, "forward and backward critical speeds"
+    )
+    p.add_argument("--count", type=int, default=4, help="how many of each direction")
+    p.add_argument("--max", type=float, default=None, help="all up to this speed instead")
+    p.add_argument(
+        "--method",
+        choices=["auto", "undamped", "damped", "peak", "min-delta"],
+        default="auto",
+        help="damped rotors: rigorous (damped), response peak, or min |Delta|",
+    )
+    p.add_argument("--at", type=float, default=None, help="position of the peak reading, m")
+    add_gyro(p)
+    add_rpm(p)
+    add_solver(p)
+    add_units(p)
+    add_outputs(p)
+
+    p = add_command(
+        sub, "peaks", _cmd_peaks, "resonance peaks, half-power speeds and amplification factors"
+    )
+    p.add_argument("--at", required=True, type=float, help="axial position, m")
+    p.add_argument("--speeds", default=None, help="sweep START:STOP:N or a,b,c (rad/s)")
+    p.add_argument("--count", type=int, default=4, help="damped critical speeds seeding it")
+    add_gyro(p)
+    add_rpm(p)
+    add_solver(p)
+    add_units(p)
+    add_outputs(p)
+
+    p = add_command(sub, "ucs", _cmd_ucs, "undamped critical speed map against support stiffness")
+    p.add_argument("--stiffness", default="1e5:1e10:11", help="START:STOP:N log-spaced, N/m")
+    p.add_argument("--count", type=int, default=4, help="forward critical speeds per stiffness")
+    add_gyro(p)
+    add_solver(p)
+    add_units(p)
+    add_quiet(p)
+    add_outputs(p)

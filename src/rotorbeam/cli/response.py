@@ -1,0 +1,196 @@
+"""``rotorbeam response`` and ``rotorbeam stress``: the unbalance response at one
+position over speed, and the stresses along the shaft at one speed."""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+
+from rotorbeam.analysis.response import unbalance_response
+from rotorbeam.analysis.stress import shaft_stresses
+from rotorbeam.cli.common import (
+    display_units,
+    emit,
+    floats,
+    load,
+    parse_speed,
+    parse_speeds,
+    render_table,
+)
+from rotorbeam.cli.options import (
+    Subcommands,
+    add_command,
+    add_outputs,
+    add_rpm,
+    add_solver,
+    add_units,
+)
+
+
+def _cmd_response(args: argparse.Namespace) -> None:
+
+    rotor = load(args)
+    speeds = parse_speeds(args.speeds, args.rpm)
+    result = unbalance_response(
+        rotor, speeds, at=[args.at], direction=args.direction, solver=args.solver
+    )
+    amplitude = result.amplitude[:, 0]
+    phase = result.phase[:, 0]
+    y, z = result.y[:, 0], result.z[:, 0]
+    whirl = {1: "forward", -1: "backward", 0: "straight"}
+    document = {
+        "speed": floats(result.speed),
+        "x": float(args.at),
+        "amplitude": floats(amplitude),
+        "phase": floats(phase),
+        "forward_amplitude": floats(result.forward_amplitude[:, 0]),
+        "backward_amplitude": floats(result.backward_amplitude[:, 0]),
+        "major": floats(result.major[:, 0]),
+        "minor": floats(result.minor[:, 0]),
+        "major_angle": floats(result.major_angle[:, 0]),
+        "whirl": [whirl[int(v)] for v in result.whirl[:, 0]],
+        "y_amplitude": floats(np.abs(y)),
+        "y_phase": floats(np.angle(y)),
+        "z_amplitude": floats(np.abs(z)),
+        "z_phase": floats(np.angle(z)),
+        "direction": args.direction,
+        "solver": args.solver,
+        "units": {
+            "speed": "rad/s",
+            "x": "m",
+            "amplitude": "m (semi-major axis of the orbit, 0-peak)",
+            "phase": "rad (of the forward component)",
+            "forward_amplitude": "m",
+            "backward_amplitude": "m",
+            "major": "m",
+            "minor": "m",
+            "major_angle": "rad (from y towards z)",
+            "y_amplitude": "m",
+            "y_phase": "rad",
+            "z_amplitude": "m",
+            "z_phase": "rad",
+        },
+    }
+
+    units = display_units(args, rotor)
+
+    def table() -> str:
+        head = f"unbalance response ({args.direction} whirl) at x = {args.at:g} m\n"
+        a_ = units.amplitude_value
+        if rotor.isotropic:
+            rows = [
+                [*units.speed_cells(s), float(a_(a)), float(units.phase_value(p))]
+                for s, a, p in zip(result.speed, amplitude, phase, strict=True)
+            ]
+            headers = units.speed_columns("speed") + [
+                units.amplitude_label("|W|"),
+                units.phase_label("phase"),
+            ]
+            return head + render_table(headers, rows)
+        # Anisotropic supports: the orbit is an ellipse (semi-axes; pk-pk: the axes).
+        rows = [
+            [*units.speed_cells(s), *(float(a_(v)) for v in (a, b, f, k)), whirl[int(w)]]
+            for s, a, b, f, k, w in zip(
+                result.speed,
+                result.major[:, 0],
+                result.minor[:, 0],
+                result.forward_amplitude[:, 0],
+                result.backward_amplitude[:, 0],
+                result.whirl[:, 0],
+                strict=True,
+            )
+        ]
+        headers = units.speed_columns("speed") + [
+            units.amplitude_label(name) for name in ("major", "minor", "|A|", "|B|")
+        ]
+        head += "orbit axes; |A|, |B|: forward and backward circular components\n"
+        return head + render_table(headers + ["whirl"], rows)
+
+    emit(args, document, table)
+
+
+def _cmd_stress(args: argparse.Namespace) -> None:
+
+    rotor = load(args)
+    speed = parse_speed(args.speed, args.rpm)
+    result = shaft_stresses(rotor, speed, direction=args.direction, solver=args.solver)
+    document = {
+        "speed": result.speed,
+        "x": floats(result.x),
+        "deflection": floats(result.deflection),
+        "moment": floats(result.moment),
+        "shear": floats(result.shear),
+        "sigma": floats(result.sigma),
+        "tau": floats(result.tau),
+        "reduced": floats(result.reduced),
+        "max_reduced": result.max_reduced,
+        "x_max": result.x_max,
+        "direction": args.direction,
+        "solver": args.solver,
+        "units": {
+            "speed": "rad/s",
+            "x": "m",
+            "deflection": "m",
+            "moment": "N m",
+            "shear": "N",
+            "sigma": "Pa",
+            "tau": "Pa",
+            "reduced": "Pa",
+            "max_reduced": "Pa",
+            "x_max": "m",
+        },
+    }
+
+    units = display_units(args, rotor)
+
+    def table() -> str:
+        step = max(1, len(result.x) // 40)
+        keep = sorted(set(range(0, len(result.x), step)) | {int(np.argmax(result.reduced))})
+        rows = [
+            [
+                float(result.x[i]),
+                float(units.amplitude_value(result.deflection[i])),
+                float(result.moment[i]),
+                float(result.shear[i]),
+                float(result.sigma[i] / 1e6),
+                float(result.tau[i] / 1e6),
+                float(result.reduced[i] / 1e6),
+            ]
+            for i in keep
+        ]
+        head = (
+            f"stress amplitudes along the shaft at {units.speed_text(result.speed)}, "
+            f"{args.direction} whirl\n"
+        )
+        tail = (
+            f"\nmaximum reduced stress {result.max_reduced / 1e6:.6g} MPa at x = "
+            f"{result.x_max:.6g} m"
+        )
+        headers = ["x [m]", units.amplitude_label("|W|"), "|M| [N m]", "|Q| [N]"]
+        headers += ["sigma [MPa]", "tau [MPa]"]
+        return head + render_table(headers + ["reduced [MPa]"], rows) + tail
+
+    emit(args, document, table)
+
+
+def register(sub: Subcommands) -> None:
+    """``response`` and ``stress``."""
+    p = add_command(
+        sub, "response", _cmd_response, "synchronous unbalance response at one position"
+    )
+    p.add_argument("--speeds", required=True, help="START:STOP:N or a,b,c (rad/s)")
+    p.add_argument("--at", required=True, type=float, help="axial position, m")
+    p.add_argument("--direction", choices=["forward", "backward"], default="forward")
+    add_rpm(p)
+    add_solver(p)
+    add_units(p)
+    add_outputs(p)
+
+    p = add_command(sub, "stress", _cmd_stress, "stress amplitudes along the shaft at one speed")
+    p.add_argument("--speed", required=True, help="spin speed (rad/s)")
+    p.add_argument("--direction", choices=["forward", "backward"], default="forward")
+    add_rpm(p)
+    add_solver(p)
+    add_units(p)
+    add_outputs(p)

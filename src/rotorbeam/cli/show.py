@@ -1,0 +1,288 @@
+"""``rotorbeam show``: a model validated and printed as the solver sees it."""
+
+from __future__ import annotations
+
+import argparse
+import math
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from rotorbeam.cli.common import RPM, render_table
+from rotorbeam.cli.options import Subcommands, add_command
+from rotorbeam.io import read_model
+from rotorbeam.layout import layout
+from rotorbeam.model import Bearing, Rotor
+
+
+def _machine_section(machine) -> list[str]:
+    """The ``[machine]`` table as read: speeds, probes, clearances, stages, loads."""
+    speeds = [("minimum operating speed", machine.min_speed), ("MCS", machine.mcs)]
+    if machine.trip is not None:
+        speeds.append(("trip speed", machine.trip))
+    lines = [f"  kind: {machine.kind}"]
+    lines += [f"  {name}: {value:.6g} rad/s ({value / RPM:.6g} rpm)" for name, value in speeds]
+    if machine.probes:
+        lines.append("  probes [m]: " + ", ".join(f"{x:g}" for x in machine.probes))
+    if machine.journal_loads:
+        loads = ", ".join(f"B{i}: {w:g}" for i, w in enumerate(machine.journal_loads, 1))
+        lines.append(f"  journal loads [N]: {loads}")
+    else:
+        lines.append("  journal loads: from the rotor's weight (a static solution)")
+    if machine.clearances:
+        rows = [
+            [i, c.x, c.diametral * 1e6, c.name or "-"] for i, c in enumerate(machine.clearances, 1)
+        ]
+        table = render_table(["clearance", "x [m]", "diametral [um]", "name"], rows)
+        lines += ["  " + line for line in table.splitlines()]
+    if machine.stages:
+        rows = [
+            [
+                i,
+                st.x,
+                st.power,
+                st.diameter,
+                st.height,
+                st.density_ratio,
+                machine.stage_kind(st),
+            ]
+            for i, st in enumerate(machine.stages, 1)
+        ]
+        headers = ["stage", "x [m]", "power [W]", "D [m]", "H [m]", "rho_d/rho_s", "kind"]
+        lines += ["  " + line for line in render_table(headers, rows).splitlines()]
+    return lines
+
+
+def _cmd_show(args: argparse.Namespace) -> None:
+
+    model = read_model(args.model)
+    rotor = model.rotor
+    lay = layout(rotor)
+    print(f"model: {rotor.name or args.model}")
+    print(f"beam: {rotor.beam}; shaft gyroscopic moment: {rotor.shaft_gyroscopic}")
+    print(
+        f"length: {rotor.length:.6g} m; mass: {rotor.mass:.6g} kg "
+        f"(shaft {rotor.shaft_mass:.6g} kg, disks {rotor.mass - rotor.shaft_mass:.6g} kg)"
+    )
+    print()
+    print("segments")
+    rows = []
+    for i, s in enumerate(rotor.segments, start=1):
+        rows.append(
+            [
+                i,
+                s.length,
+                s.diameter * 1e3,
+                s.inner_diameter * 1e3,
+                s.material.name,
+                s.material.E / 1e9,
+                s.material.G / 1e9,
+                s.material.rho,
+                s.kappa,
+                s.area,
+                s.inertia,
+                s.mass,
+            ]
+        )
+    print(
+        render_table(
+            [
+                "#",
+                "length [m]",
+                "d [mm]",
+                "d_in [mm]",
+                "material",
+                "E [GPa]",
+                "G [GPa]",
+                "rho [kg/m3]",
+                "shear coef [-]",
+                "S [m2]",
+                "I [m4]",
+                "mass [kg]",
+            ],
+            rows,
+        )
+    )
+    if rotor.disks:
+        print()
+        print("disks")
+        for line in _disks_section(rotor, model.derived):
+            print(line)
+    print()
+    print("bearings")
+    for line in _bearings_section(rotor):
+        print(line)
+    if rotor.machine is not None:
+        print()
+        print("machine (for the API 684 / 617 checks)")
+        for line in _machine_section(rotor.machine):
+            print(line)
+    print()
+    print("stations (as the solver sees them)")
+    rows = []
+    for j, x in enumerate(lay.x):
+        what = []
+        if lay.segment_ends[j]:
+            what.append("segment end" if j not in (0, lay.n_stations - 1) else "shaft end")
+        what += [f"disk {i + 1}" for i in lay.disks[j]]
+        what += [f"bearing {i + 1}" for i in lay.bearings[j]]
+        k, c = _station_support([rotor.bearings[i] for i in lay.bearings[j]])
+        rows.append(
+            [
+                j + 1,
+                float(x),
+                math.inf if lay.rigid[j] else k,
+                c,
+                float(lay.mass[j]),
+                float(lay.Jd[j]),
+                float(lay.Jp[j]),
+                abs(complex(lay.unbalance[j])),
+                ", ".join(what) or "-",
+            ]
+        )
+    print(
+        render_table(
+            [
+                "#",
+                "x [m]",
+                "k [N/m]",
+                "c [N s/m]",
+                "mass [kg]",
+                "Jd [kg m2]",
+                "Jp [kg m2]",
+                "m e [kg m]",
+                "what",
+            ],
+            rows,
+        )
+    )
+    if any(_SEE_BEARINGS in row for row in rows):
+        print(
+            f"{_SEE_BEARINGS}: an anisotropic, cross-coupled, added-mass or speed-dependent "
+            "support; its matrices are listed under bearings"
+        )
+    print()
+    print(f"fields: {lay.n_fields} (uniform pieces between stations, each solved exactly)")
+    if model.written:
+        print()
+        print("written with units (converted to SI on load)")
+        width = max(len(w.path) for w in model.written)
+        for w in model.written:
+            print(f"  {w.path:<{width}}  {w.text!r} = {w.value:.10g} {w.unit}")
+
+
+def _disks_section(rotor: Rotor, derived: Sequence[Any]) -> list[str]:
+    """The disks as read (SI), then the values derived from a geometry or a grade."""
+    rows = [
+        [i, d.x, d.mass, d.Jd, d.Jp, d.eccentricity, d.phase, abs(d.unbalance)]
+        for i, d in enumerate(rotor.disks, start=1)
+    ]
+    headers = ["#", "x [m]", "mass [kg]", "Jd [kg m2]", "Jp [kg m2]", "e [m]", "phase [rad]"]
+    lines = render_table(headers + ["m e [kg m]"], rows).splitlines()
+    groups: dict[tuple[str, str], list[Any]] = {}
+    for item in derived:  # one line per disk and input form: mass, Jd, Jp share theirs
+        groups.setdefault((item.path.split(".")[0], item.source), []).append(item)
+    for (disk, source), items in groups.items():
+        values = ", ".join(f"{i.path.split('.')[1]} = {i.value:.6g} {i.unit}" for i in items)
+        formulas = "; ".join(i.formula for i in items)
+        lines.append(f"{disk}: {values}, from {source} ({formulas})")
+    return lines
+
+
+_SEE_BEARINGS = "see bearings"
+
+
+def _cross_coupled(bearing: Bearing) -> bool:
+    """True if an off-diagonal entry (kyz, kzy, cyz, czy, myz, mzy) is non-zero."""
+    _, matrices = bearing.table()
+    return bool(np.any(matrices[:, :, 0, 1] != 0) or np.any(matrices[:, :, 1, 0] != 0))
+
+
+def _has_mass(bearing: Bearing) -> bool:
+    return bool(np.any(bearing.table()[1][:, 2] != 0))
+
+
+def _plain(bearing: Bearing) -> bool:
+    """A constant isotropic support without cross-coupling or added mass: one k, one c."""
+    return (
+        not bearing.tabulated
+        and bearing.isotropic
+        and not _cross_coupled(bearing)
+        and not _has_mass(bearing)
+    )
+
+
+def _station_support(bearings: list[Bearing]) -> tuple[float | str, float | str]:
+    """The station table's k (N/m) and c (N s/m), or "see bearings" when one number
+    would not tell the truth."""
+    if not all(_plain(b) for b in bearings):
+        return _SEE_BEARINGS, _SEE_BEARINGS
+    matrices = [b.table()[1][0] for b in bearings]
+    return math.fsum(m[0, 0, 0] for m in matrices), math.fsum(m[1, 0, 0] for m in matrices)
+
+
+def _matrix_lines(label: str, matrix: np.ndarray, indent: str) -> list[str]:
+    """A 2x2 matrix (rows y, z) in two aligned lines after its label."""
+    rows = [f"{matrix[r, 0]:>12.5g} {matrix[r, 1]:>12.5g}" for r in range(2)]
+    return [f"{indent}{label:<12}{rows[0]}", f"{indent}{'':<12}{rows[1]}"]
+
+
+def _matrices_lines(bearing: Bearing, matrices: np.ndarray, indent: str) -> list[str]:
+    """K, C and (if non-zero) M of one table row (3, 2, 2)."""
+    if bearing.rigid:
+        lines = [f"{indent}{'K [N/m]':<12}rigid (pinned: W = 0 there)"]
+    else:
+        lines = _matrix_lines("K [N/m]", matrices[0], indent)
+    lines += _matrix_lines("C [N s/m]", matrices[1], indent)
+    if np.any(matrices[2] != 0):
+        lines += _matrix_lines("M [kg]", matrices[2], indent)
+    return lines
+
+
+def _speed(value: float) -> str:
+    return f"{value:.6g} rad/s ({value / RPM:.6g} rpm)"
+
+
+def _bearing_lines(number: int, bearing: Bearing) -> list[str]:
+    """One bearing of ``show`` (numbered from 1): where, what kind, its matrices (a
+    table: first and last row)."""
+    name = f' "{bearing.name}"' if bearing.name else ""
+    head = f"bearing {number}{name} at x = {bearing.x:.6g} m"
+    speeds, matrices = bearing.table()
+    kind = "isotropic" if bearing.isotropic else "anisotropic"
+    if _cross_coupled(bearing):
+        kind += ", cross-coupled"
+    if not bearing.tabulated:
+        return [f"{head}: {kind}"] + _matrices_lines(bearing, matrices[0], "    ")
+    lines = [
+        f"{head}: {kind}; speed table of {speeds.size} rows, {_speed(speeds[0])} to "
+        f"{_speed(speeds[-1])} (PCHIP between rows, end rows held outside)",
+    ]
+    for row in (0, speeds.size - 1):
+        lines.append(f"  at {_speed(speeds[row])}:")
+        lines += _matrices_lines(bearing, matrices[row], "    ")
+    return lines
+
+
+def _bearings_section(rotor: Rotor) -> list[str]:
+    """Every bearing's matrices, then which supports are anisotropic and cross-coupled."""
+    lines: list[str] = []
+    for number, bearing in enumerate(rotor.bearings, start=1):
+        lines += _bearing_lines(number, bearing)
+    numbered = list(enumerate(rotor.bearings, start=1))
+    anisotropic = [f"bearing {i}" for i, b in numbered if not b.isotropic]
+    coupled = [f"bearing {i}" for i, b in numbered if _cross_coupled(b)]
+    lines.append(
+        "anisotropic (K_c, C_c or M_c != 0: kyy != kzz or kyz != -kzy, and the same for c, m): "
+        + (", ".join(anisotropic) or "none")
+    )
+    lines.append(
+        "cross-coupled (kyz, kzy, cyz, czy, myz or mzy != 0): " + (", ".join(coupled) or "none")
+    )
+    return lines
+
+
+def register(sub: Subcommands) -> None:
+    """``show``."""
+    add_command(sub, "show", _cmd_show, "validate a model and print it as the solver sees it")

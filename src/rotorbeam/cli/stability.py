@@ -1,0 +1,142 @@
+"""``rotorbeam stability``: API 617 Level I stability, the log dec against the
+cross-coupling Q."""
+
+from __future__ import annotations
+
+import argparse
+
+from rotorbeam.analysis.api684 import anticipated_cross_coupling
+from rotorbeam.analysis.stability import level1_stability
+from rotorbeam.cli.common import (
+    ProgressLine,
+    display_units,
+    emit,
+    float_or_none,
+    floats,
+    load_machine,
+    parse_speed,
+    render_table,
+)
+from rotorbeam.cli.options import (
+    Subcommands,
+    add_command,
+    add_gyro,
+    add_outputs,
+    add_quiet,
+    add_rpm,
+    add_solver,
+    add_units,
+)
+from rotorbeam.errors import RotorbeamError
+
+
+def _cmd_stability(args: argparse.Namespace) -> None:
+
+    rotor, machine = load_machine(args)
+    staged = machine is not None and bool(machine.stages)
+    if (args.speed is None or args.at is None) and not staged:
+        raise RotorbeamError(
+            "stability: give --speed and --at, or a [machine] table with mcs and "
+            "[[machine.stages]] (whose MCS and stage positions are then used)"
+        )
+    speed = machine.mcs if args.speed is None else parse_speed(args.speed, args.rpm)
+    q_a = weights = None
+    if staged:
+        q = anticipated_cross_coupling(machine.stages, speed, kind=machine.kind)
+        q_a = float(q.sum())
+    if args.at is None:
+        at = [s.x for s in machine.stages]
+        weights = q / q.sum()
+    else:
+        try:
+            at = [float(v) for v in args.at.split(",")]
+        except ValueError:
+            raise RotorbeamError(f"--at {args.at!r}: give positions in m, a or a,b,c") from None
+    with ProgressLine(args, "Level I stability") as line:
+        result = level1_stability(
+            rotor,
+            speed=speed,
+            at=at,
+            q_a=q_a,
+            q_max=args.q_max,
+            weights=weights,
+            points=args.points,
+            solver=args.solver,
+            progress=line,
+        )
+    units = display_units(args, rotor)
+    document = {
+        "speed": result.speed,
+        "x": floats(result.x),
+        "q": floats(result.q),
+        "log_dec": floats(result.log_dec),
+        "frequency": floats(result.frequency),
+        "q_0": float_or_none(result.q_0),
+        "frequency_at_q_0": float_or_none(result.frequency_at_q_0),
+        "q_a": result.q_a,
+        "log_dec_at_q_a": result.log_dec_at_q_a,
+        "ratio": float_or_none(result.ratio),
+        "verdict": _verdict(result.status) if result.q_a is not None else None,
+        "status": result.status,
+        "units": {
+            "q": "N/m",
+            "q_0": "N/m",
+            "q_a": "N/m",
+            "speed": "rad/s",
+            "frequency": "rad/s",
+            "frequency_at_q_0": "rad/s",
+            "x": "m",
+            "log_dec": "-",
+        },
+    }
+
+    def table() -> str:
+        body = [
+            [float(q), float(d), float(units.speed_value(f))]
+            for q, d, f in zip(result.q, result.log_dec, result.frequency, strict=True)
+        ]
+        head = (
+            f"Level I stability at {units.speed_text(result.speed)}, cross-coupling at x = "
+            f"{', '.join(f'{v:g}' for v in result.x)} m\n"
+        )
+        there = float(units.speed_value(result.frequency_at_q_0))
+        tail = f"\nQ_0 = {result.q_0:.6g} N/m, frequency there {there:.6g} {units.speed}"
+        if result.q_a is not None:
+            tail += (
+                f"\nQ_A = {result.q_a:.6g} N/m: Q_0/Q_A = {result.ratio:.4g} "
+                f"({result.status['Q_0/Q_A']}), log dec at Q_A = {result.log_dec_at_q_a:.4g} "
+                f"({result.status['delta_A']})"
+            )
+        headers = ["Q [N/m]", "log dec [-]", units.speed_label("frequency")]
+        return head + render_table(headers, body) + tail
+
+    emit(args, document, table)
+
+
+def _verdict(status: dict[str, str]) -> str:
+    """``"pass"`` if every Level I criterion passes, else ``"fail"`` (or ``"not checked"``)."""
+    values = set(status.values())
+    return "fail" if "fail" in values else "pass" if values == {"pass"} else "not checked"
+
+
+def register(sub: Subcommands) -> None:
+    """``stability``."""
+    p = add_command(
+        sub, "stability", _cmd_stability, "API 617 Level I stability: log dec against Q"
+    )
+    p.add_argument(
+        "--speed", default=None, help="spin speed (rad/s); default: the [machine] table's mcs"
+    )
+    p.add_argument(
+        "--at",
+        default=None,
+        help="position(s) of the cross-coupling, m (a,b,..); default: the [machine] stages",
+    )
+    p.add_argument("--q-max", type=float, default=None, help="end of the sweep, N/m")
+    p.add_argument("--points", type=int, default=21, help="values of Q in the sweep")
+    add_gyro(p)
+    add_rpm(p)
+    add_solver(p)
+    add_units(p)
+    add_quiet(p)
+    add_outputs(p)

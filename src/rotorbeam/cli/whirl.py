@@ -1,0 +1,231 @@
+"""``rotorbeam whirl``, ``campbell`` and ``modes``: the whirl roots at one speed, the
+Campbell diagram over a speed range, and the mode shapes at the critical speeds."""
+
+from __future__ import annotations
+
+import argparse
+import math
+from typing import Any
+
+import numpy as np
+
+from rotorbeam.analysis.campbell import campbell
+from rotorbeam.analysis.modes import critical_mode_shapes
+from rotorbeam.analysis.whirl import whirl_frequencies
+from rotorbeam.cli.common import (
+    ProgressLine,
+    display_units,
+    emit,
+    finite_or_none,
+    floats,
+    load,
+    parse_speed,
+    parse_speeds,
+    render_table,
+)
+from rotorbeam.cli.options import (
+    Subcommands,
+    add_command,
+    add_gyro,
+    add_outputs,
+    add_quiet,
+    add_rpm,
+    add_solver,
+    add_units,
+)
+from rotorbeam.display import DisplayUnits
+
+
+def _whirl_document(whirl) -> dict[str, Any]:
+    names = ("forward", "backward")
+    names += tuple(n for n in ("mixed", "planar") if getattr(whirl, n).eigenvalue.size)
+    document: dict[str, Any] = {}
+    for name in names:
+        roots = getattr(whirl, name)
+        document[name] = {
+            "frequency": floats(roots.frequency),
+            "log_dec": floats(roots.log_dec),
+            "damping_ratio": floats(roots.damping_ratio),
+        }
+        if roots.forward_share is not None:
+            document[name]["forward_energy_share"] = floats(roots.forward_share)
+    return document
+
+
+def _frequency_headers(units: DisplayUnits) -> list[str]:
+    """Whirl frequency columns: the chosen unit, and Hz beside rad/s as before."""
+    headers = [units.speed_label("frequency")]
+    return headers + ["frequency [Hz]"] if units.speed == "rad/s" else headers
+
+
+def _frequency_cells(units: DisplayUnits, value: float) -> list[float]:
+    cells = [float(units.speed_value(value))]
+    return cells + [float(value / (2 * math.pi))] if units.speed == "rad/s" else cells
+
+
+def _cmd_whirl(args: argparse.Namespace) -> None:
+
+    rotor = load(args)
+    speed = parse_speed(args.speed, args.rpm)
+    whirl = whirl_frequencies(rotor, speed, count=args.count, solver=args.solver)
+    document = {"speed": speed, **_whirl_document(whirl)}
+    document["overdamped_decay_rate"] = floats(whirl.overdamped_decay_rate)
+    document["units"] = {
+        "speed": "rad/s",
+        "frequency": "rad/s",
+        "log_dec": "1",
+        "damping_ratio": "1",
+        "overdamped_decay_rate": "1/s",
+        "forward_energy_share": "1 (forward share of the shaft's kinetic energy)",
+    }
+    units = display_units(args, rotor)
+
+    def table() -> str:
+        rows = []
+        for name in ("forward", "backward", "mixed", "planar"):
+            roots = getattr(whirl, name)
+            for k in range(roots.eigenvalue.size):
+                rows.append(
+                    [
+                        name,
+                        k + 1,
+                        *_frequency_cells(units, roots.frequency[k]),
+                        float(roots.log_dec[k]),
+                        float(roots.damping_ratio[k]),
+                    ]
+                )
+        head = f"whirl at spin {units.speed_text(speed)}\n"
+        headers = ["direction", "mode", *_frequency_headers(units), "log dec [-]"]
+        body = render_table(headers + ["damping ratio [-]"], rows)
+        if whirl.overdamped_decay_rate.size:
+            body += "\noverdamped (non-oscillating) roots, decay rate [1/s]: " + ", ".join(
+                f"{v:.6g}" for v in whirl.overdamped_decay_rate
+            )
+        return head + body
+
+    emit(args, document, table)
+
+
+def _cmd_campbell(args: argparse.Namespace) -> None:
+
+    rotor = load(args)
+    speeds = parse_speeds(args.speeds, args.rpm)
+    with ProgressLine(args, "Campbell diagram") as line:
+        result = campbell(rotor, speeds, count=args.count, solver=args.solver, progress=line)
+    units = display_units(args, rotor)
+    document = {
+        "speed": floats(result.speed),
+        "branches": [
+            {
+                "direction": result.direction[b],
+                "frequency": finite_or_none(result.frequency[:, b]),
+                "log_dec": finite_or_none(result.log_dec[:, b]),
+            }
+            for b in range(len(result.direction))
+        ],
+        "crossings": [
+            {"direction": c.direction, "branch": c.branch, "speed": c.speed, "log_dec": c.log_dec}
+            for c in result.crossings
+        ],
+        "units": {"speed": "rad/s", "frequency": "rad/s", "log_dec": "1"},
+    }
+
+    def table() -> str:
+        labels = [
+            f"{d[0].upper()}{sum(1 for x in result.direction[: b + 1] if x == d)}"
+            for b, d in enumerate(result.direction)
+        ]
+        headers = [units.speed_label("speed")] + [units.speed_label(label) for label in labels]
+        rows = [
+            [float(units.speed_value(result.speed[k]))]
+            + [float(v) for v in units.speed_value(result.frequency[k])]
+            for k in range(result.speed.size)
+        ]
+        crossings = "\n".join(
+            f"  branch {labels[c.branch]}: critical speed {units.speed_text(c.speed)}, "
+            f"log dec {c.log_dec:.4g}"
+            for c in result.crossings
+        )
+        return (
+            "Campbell diagram: damped natural frequencies (F forward, B backward)\n"
+            + render_table(headers, rows)
+            + "\ncrossings with the 1X line:\n"
+            + (crossings or "  none in this speed range")
+        )
+
+    emit(args, document, table)
+
+
+def _cmd_modes(args: argparse.Namespace) -> None:
+
+    rotor = load(args)
+    shapes = critical_mode_shapes(rotor, count=args.count, method=args.method)
+    document = {
+        "modes": [
+            {
+                "direction": m.direction,
+                "speed": m.speed,
+                "whirl_frequency": float(abs(m.eigenvalue.real)),
+                "log_dec": m.log_dec,
+                "x": floats(m.x),
+                "W_real": floats(m.W.real),
+                "W_imag": floats(m.W.imag),
+            }
+            for m in shapes
+        ],
+        "method": args.method,
+        "units": {"speed": "rad/s", "whirl_frequency": "rad/s", "x": "m", "W": "1 (max |W| = 1)"},
+    }
+
+    units = display_units(args, rotor)
+
+    def table() -> str:
+        rows = []
+        for m in shapes:
+            nodes = np.flatnonzero(np.diff(np.sign(m.W.real)) != 0)
+            rows.append(
+                [
+                    m.direction,
+                    *units.speed_cells(m.speed),
+                    m.log_dec,
+                    len(nodes),
+                    float(m.x[int(np.argmax(np.abs(m.W)))]),
+                ]
+            )
+        headers = ["direction", *units.speed_columns("speed"), "log dec [-]", "nodes [-]"]
+        return "mode shapes at the critical speeds\n" + render_table(
+            headers + ["max |W| at [m]"], rows
+        )
+
+    emit(args, document, table)
+
+
+def register(sub: Subcommands) -> None:
+    """``whirl``, ``campbell`` and ``modes``."""
+    p = add_command(
+        sub, "whirl", _cmd_whirl, "whirl frequencies and log decrements at one spin speed"
+    )
+    p.add_argument("--speed", required=True, help="spin speed (rad/s)")
+    p.add_argument("--count", type=int, default=4, help="how many of each direction")
+    add_gyro(p)
+    add_rpm(p)
+    add_solver(p)
+    add_units(p)
+    add_outputs(p)
+
+    p = add_command(sub, "campbell", _cmd_campbell, "Campbell diagram data over a speed range")
+    p.add_argument("--speeds", required=True, help="START:STOP:N or a,b,c (rad/s)")
+    p.add_argument("--count", type=int, default=4, help="branches of each direction")
+    add_gyro(p)
+    add_rpm(p)
+    add_solver(p)
+    add_units(p)
+    add_quiet(p)
+    add_outputs(p)
+
+    p = add_command(sub, "modes", _cmd_modes, "mode shapes at the critical speeds")
+    p.add_argument("--count", type=int, default=4, help="how many of each direction")
+    p.add_argument("--method", choices=["svd", "natanson"], default="svd")
+    add_gyro(p)
+    add_units(p)
+    add_outputs(p)
