@@ -243,11 +243,12 @@ def test_plot_is_a_thin_call_into_plotting(results, paper_rotor):
     plt.close(figure)
 
 
-def test_importing_rotorbeam_does_not_import_plotting_or_pandas():
+def test_importing_rotorbeam_does_not_import_matplotlib_or_pandas():
+    # rotorbeam.plotting is imported (rotorbeam.notebook registers its HTML renderers),
+    # but it imports matplotlib only inside the functions that draw.
     code = (
         "import sys, rotorbeam; "
-        "print(any(m in sys.modules for m in ('matplotlib', 'pandas', 'xarray', "
-        "'rotorbeam.plotting')))"
+        "print(any(m in sys.modules for m in ('matplotlib', 'pandas', 'xarray')))"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"

@@ -17,6 +17,7 @@ stations and fields (:mod:`rotorbeam.layout`) -> exact field solution
 >>> response = rb.unbalance_response(rotor, [100.0, 437.0], at=[0.1])  # doctest: +SKIP
 """
 
+from rotorbeam import notebook as notebook  # registers the HTML of rotors and results
 from rotorbeam.analysis import (
     Campbell,
     Characteristic,

@@ -20,6 +20,7 @@ import numpy as np
 
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, field_error
+from rotorbeam.html_display import html_of
 from rotorbeam.machine import Machine, positions
 
 __all__ = [
@@ -855,12 +856,10 @@ class Rotor:
         name = f"{self.name!r}: " if self.name else ""
         return f"Rotor({name}{', '.join(parts)})"
 
-    def _repr_html_(self) -> str:
+    def _repr_html_(self) -> str | None:
         """What a notebook shows: the rotor drawn to scale and its tables
-        (:func:`rotorbeam.notebook.rotor_html`; matplotlib is imported only here)."""
-        from rotorbeam.notebook import rotor_html
-
-        return rotor_html(self)
+        (:func:`rotorbeam.notebook.rotor_html`, registered in :mod:`rotorbeam.html_display`)."""
+        return html_of(self)
 
     def with_options(
         self,

@@ -2,7 +2,8 @@
 
 A notebook shows an object with its ``_repr_html_`` when the object is the last
 expression of a cell. :meth:`rotorbeam.model.Rotor._repr_html_` and
-:meth:`rotorbeam.tabular.Tabular._repr_html_` are thin calls into this module:
+:meth:`rotorbeam.tabular.Tabular._repr_html_` ask :func:`rotorbeam.html_display.html_of`,
+with which this module registers its two renderers (at the end of the module):
 
 - :func:`rotor_html`: the rotor drawn to scale as inline SVG (the report's drawing,
   :func:`rotorbeam.plotting.rotor_figure`), then compact tables of its segments,
@@ -12,8 +13,8 @@ expression of a cell. :meth:`rotorbeam.model.Rotor._repr_html_` and
   headline numbers (the same numbers as its ``repr``), its settings (text, flags
   and counts) and its warnings: never a whole array, so the size does not grow with the grid.
 
-Every text is HTML-escaped. matplotlib is imported only inside :func:`rotor_html`
-(through :mod:`rotorbeam.plotting`), so ``import rotorbeam`` stays light. Nothing
+Every text is HTML-escaped. matplotlib is imported only inside :func:`rotor_svg`,
+so ``import rotorbeam`` stays light. Nothing
 is cached: each call draws again.
 
 >>> import rotorbeam as rb
@@ -29,13 +30,14 @@ import io
 import math
 import re
 from collections.abc import Iterable, Sequence
-from typing import TYPE_CHECKING
 
 import numpy as np
 
-if TYPE_CHECKING:  # pragma: no cover
-    from rotorbeam.model import Bearing, Rotor
-    from rotorbeam.tabular import Tabular
+from rotorbeam.html_display import html_of
+from rotorbeam.layout import layout
+from rotorbeam.model import Bearing, Rotor
+from rotorbeam.plotting import STYLE, rotor_figure
+from rotorbeam.tabular import Tabular, grid_parts
 
 __all__ = [
     "MAX_ROWS",
@@ -141,9 +143,6 @@ def rotor_svg(rotor: Rotor) -> str:
         One ``<svg ...>...</svg>`` element.
     """
     import matplotlib
-
-    from rotorbeam.layout import layout
-    from rotorbeam.plotting import STYLE, rotor_figure
 
     stations = layout(rotor).n_stations <= MAX_STATION_LABELS
     figure = rotor_figure(rotor, stations=stations)
@@ -279,7 +278,6 @@ def _bearing_table(rotor: Rotor) -> tuple[tuple[str, ...], list[tuple[object, ..
 
 
 def _totals(rotor: Rotor) -> list[tuple[object, ...]]:
-    from rotorbeam.layout import layout
 
     disks = math.fsum(d.mass for d in rotor.disks)
     return [
@@ -446,7 +444,6 @@ def result_html(result: Tabular) -> str:
         warnings and the first :data:`MAX_WARNINGS` of them. No array is shown
         whole, so the size is bounded whatever the grid (a few kB).
     """
-    from rotorbeam.tabular import grid_parts
 
     spec = result._data()
     parts = [
@@ -474,3 +471,7 @@ def result_html(result: Tabular) -> str:
         "<code>.save(path)</code>.</small></p></div>"
     )
     return "".join(parts)
+
+
+html_of.register(Rotor, rotor_html)
+html_of.register(Tabular, result_html)

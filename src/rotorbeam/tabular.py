@@ -32,6 +32,7 @@ from types import ModuleType
 import numpy as np
 
 from rotorbeam.errors import RotorbeamError
+from rotorbeam.html_display import html_of
 
 __all__ = ["DataSpec", "Tabular", "Variable", "grid_parts", "listing"]
 
@@ -193,11 +194,10 @@ class Tabular:
             text += f"; {len(warnings)} warning(s)"
         return text + ">"
 
-    def _repr_html_(self) -> str:
-        """What a notebook shows: the headline numbers as HTML (:mod:`rotorbeam.notebook`)."""
-        from rotorbeam.notebook import result_html
-
-        return result_html(self)
+    def _repr_html_(self) -> str | None:
+        """What a notebook shows: the headline numbers as HTML (:func:`rotorbeam.notebook.
+        result_html`, registered in :mod:`rotorbeam.html_display`)."""
+        return html_of(self)
 
     # --- pandas ----------------------------------------------------------------
 
