@@ -30,7 +30,7 @@ from rotorbeam.model import (
     MAX_ECCENTRICITY,
     MAX_MASS,
     MAX_SPEED,
-    _bounded,
+    bounded,
 )
 
 __all__ = [
@@ -94,16 +94,16 @@ def hollow_cylinder(
     RotorbeamError
         Naming the field, if a value is out of range or ``Di >= Do``.
     """
-    do = _bounded("outer_diameter", outer_diameter, "m", *LENGTH_RANGE)
-    di = _bounded("inner_diameter", inner_diameter, "m", 0.0, LENGTH_RANGE[1])
+    do = bounded("outer_diameter", outer_diameter, "m", *LENGTH_RANGE)
+    di = bounded("inner_diameter", inner_diameter, "m", 0.0, LENGTH_RANGE[1])
     if not di < do:
         raise field_error(
             "inner_diameter",
             f"must be smaller than the outer_diameter {do:g} m",
             value=inner_diameter,
         )
-    w = _bounded("width", width, "m", *LENGTH_RANGE)
-    density = _bounded("rho", rho, "kg/m^3", *DENSITY_RANGE)
+    w = bounded("width", width, "m", *LENGTH_RANGE)
+    density = bounded("rho", rho, "kg/m^3", *DENSITY_RANGE)
     mass = density * math.pi * (do - di) * (do + di) * w / 4.0
     polar = mass * (do * do + di * di) / 8.0
     return DiskInertia(mass=mass, Jd=polar / 2.0 + mass * w * w / 12.0, Jp=polar)
@@ -130,8 +130,8 @@ def unbalance_eccentricity(unbalance: float, mass: float) -> float:
         For ``unbalance`` (negative, or too large) or ``mass`` (out of range, or zero:
         an unbalance needs a mass to sit on).
     """
-    u = _bounded("unbalance", unbalance, "kg m", 0.0, MAX_MASS * MAX_ECCENTRICITY)
-    m = _bounded("mass", mass, "kg", 0.0, MAX_MASS)
+    u = bounded("unbalance", unbalance, "kg m", 0.0, MAX_MASS * MAX_ECCENTRICITY)
+    m = bounded("mass", mass, "kg", 0.0, MAX_MASS)
     if m == 0.0:
         raise field_error("unbalance", "needs a disk mass > 0 (the mass is 0 kg)", value=u)
     return u / m
@@ -175,7 +175,7 @@ def grade_eccentricity(grade: float, speed: float) -> float:
         For ``grade_speed``, if the speed is not positive and at most
         :data:`~rotorbeam.model.MAX_SPEED`.
     """
-    omega = _bounded("grade_speed", speed, "rad/s", 0.0, MAX_SPEED)
+    omega = bounded("grade_speed", speed, "rad/s", 0.0, MAX_SPEED)
     if omega == 0.0:
         raise field_error("grade_speed", "must be positive (in rad/s)", value=speed)
     return grade / 1000.0 / omega

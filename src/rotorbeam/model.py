@@ -98,7 +98,7 @@ def _in(unit: str) -> str:
     return f" (in {unit})" if unit else ""
 
 
-def _bounded(
+def bounded(
     name: str,
     value: object,
     unit: str,
@@ -180,9 +180,9 @@ class Material:
     name: str = ""
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "E", _bounded("E", self.E, "Pa", *MODULUS_RANGE))
-        object.__setattr__(self, "G", _bounded("G", self.G, "Pa", *MODULUS_RANGE))
-        object.__setattr__(self, "rho", _bounded("rho", self.rho, "kg/m^3", *DENSITY_RANGE))
+        object.__setattr__(self, "E", bounded("E", self.E, "Pa", *MODULUS_RANGE))
+        object.__setattr__(self, "G", bounded("G", self.G, "Pa", *MODULUS_RANGE))
+        object.__setattr__(self, "rho", bounded("rho", self.rho, "kg/m^3", *DENSITY_RANGE))
         nu = self.nu
         if not -1.0 < nu < 0.5:
             raise field_error(
@@ -219,10 +219,10 @@ class Material:
             if not -1.0 < nu < 0.5:
                 raise field_error("nu", "Poisson's ratio must lie in (-1, 0.5)", value=nu)
         if E is None:
-            G = _bounded("G", G, "Pa", *MODULUS_RANGE)
+            G = bounded("G", G, "Pa", *MODULUS_RANGE)
             E = _derived("E", 2.0 * G * (1.0 + nu), "2 G (1 + nu)")
         elif G is None:
-            E = _bounded("E", E, "Pa", *MODULUS_RANGE)
+            E = bounded("E", E, "Pa", *MODULUS_RANGE)
             G = _derived("G", E / (2.0 * (1.0 + nu)), "E / (2 (1 + nu))")
         return cls(E=E, G=G, rho=rho, name=name)
 
@@ -265,10 +265,10 @@ class Segment:
     shear_coefficient: float | None = None
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "length", _bounded("length", self.length, "m", *LENGTH_RANGE))
-        diameter = _bounded("diameter", self.diameter, "m", *LENGTH_RANGE)
+        object.__setattr__(self, "length", bounded("length", self.length, "m", *LENGTH_RANGE))
+        diameter = bounded("diameter", self.diameter, "m", *LENGTH_RANGE)
         object.__setattr__(self, "diameter", diameter)
-        inner = _bounded("inner_diameter", self.inner_diameter, "m", 0.0, LENGTH_RANGE[1])
+        inner = bounded("inner_diameter", self.inner_diameter, "m", 0.0, LENGTH_RANGE[1])
         if inner >= diameter:
             raise field_error(
                 "inner_diameter",
@@ -286,7 +286,7 @@ class Segment:
         if not isinstance(self.material, Material):
             raise field_error("material", "must be a Material", value=self.material)
         if self.shear_coefficient is not None:
-            k = _bounded("shear_coefficient", self.shear_coefficient, "", *SHEAR_COEFFICIENT_RANGE)
+            k = bounded("shear_coefficient", self.shear_coefficient, "", *SHEAR_COEFFICIENT_RANGE)
             object.__setattr__(self, "shear_coefficient", k)
 
     @property
@@ -351,10 +351,10 @@ class Disk:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "x", _finite("x", self.x, "m"))
-        object.__setattr__(self, "mass", _bounded("mass", self.mass, "kg", 0.0, MAX_MASS))
-        object.__setattr__(self, "Jd", _bounded("Jd", self.Jd, "kg m^2", 0.0, MAX_INERTIA))
-        object.__setattr__(self, "Jp", _bounded("Jp", self.Jp, "kg m^2", 0.0, MAX_INERTIA))
-        e = _bounded("eccentricity", self.eccentricity, "m", 0.0, MAX_ECCENTRICITY)
+        object.__setattr__(self, "mass", bounded("mass", self.mass, "kg", 0.0, MAX_MASS))
+        object.__setattr__(self, "Jd", bounded("Jd", self.Jd, "kg m^2", 0.0, MAX_INERTIA))
+        object.__setattr__(self, "Jp", bounded("Jp", self.Jp, "kg m^2", 0.0, MAX_INERTIA))
+        e = bounded("eccentricity", self.eccentricity, "m", 0.0, MAX_ECCENTRICITY)
         object.__setattr__(self, "eccentricity", e)
         object.__setattr__(self, "phase", _finite("phase", self.phase, "rad"))
 
@@ -476,8 +476,8 @@ class Bearing:
         k = 0.0 if self.k is None else self.k
         c = 0.0 if self.c is None else self.c
         low = -1.0 if self.allow_negative else 0.0
-        k = _bounded("k", k, "N/m", low * MAX_STIFFNESS, MAX_STIFFNESS, allow_inf=True)
-        c = _bounded("c", c, "N s/m", low * MAX_DAMPING, MAX_DAMPING)
+        k = bounded("k", k, "N/m", low * MAX_STIFFNESS, MAX_STIFFNESS, allow_inf=True)
+        c = bounded("c", c, "N s/m", low * MAX_DAMPING, MAX_DAMPING)
         object.__setattr__(self, "k", k)
         object.__setattr__(self, "c", c)
         stiffness = 0.0 if math.isinf(k) else k
@@ -493,7 +493,7 @@ class Bearing:
         if isinstance(value, str | bytes) or not hasattr(value, "__len__"):
             raise field_error("speeds", "must be a list of spin speeds in rad/s", value=value)
         speeds = tuple(
-            _bounded(f"speeds[{i + 1}]", v, "rad/s", 0.0, MAX_SPEED) for i, v in enumerate(value)
+            bounded(f"speeds[{i + 1}]", v, "rad/s", 0.0, MAX_SPEED) for i, v in enumerate(value)
         )
         if len(speeds) < 2:
             raise field_error("speeds", "a speed table needs at least 2 speeds", value=list(value))
@@ -533,7 +533,7 @@ class Bearing:
         out = []
         for i, v in enumerate(values):
             name = key if speeds is None else f"{key}[{i + 1}]"
-            number = _bounded(name, v, unit, -COEFFICIENT_BOUNDS[key], COEFFICIENT_BOUNDS[key])
+            number = bounded(name, v, unit, -COEFFICIENT_BOUNDS[key], COEFFICIENT_BOUNDS[key])
             if key in DIRECT_KEYS and number < 0 and not self.allow_negative:
                 raise field_error(
                     name,
@@ -684,8 +684,8 @@ class Analysis:
                 continue
             if isinstance(value, str) or not hasattr(value, "__len__") or len(value) != 2:
                 raise field_error(name, "must be [min, max] in rad/s", value=value)
-            low = _bounded(f"{name}[1]", value[0], "rad/s", 0.0, MAX_SPEED)
-            high = _bounded(f"{name}[2]", value[1], "rad/s", 0.0, MAX_SPEED)
+            low = bounded(f"{name}[1]", value[0], "rad/s", 0.0, MAX_SPEED)
+            high = bounded(f"{name}[2]", value[1], "rad/s", 0.0, MAX_SPEED)
             if not low < high:
                 raise field_error(name, "needs min < max (rad/s)", value=list(value))
             object.__setattr__(self, name, (low, high))
@@ -694,7 +694,7 @@ class Analysis:
             if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
                 raise field_error(name, f"must be an integer from {low} to {high}", value=value)
         if self.allowable_stress is not None:
-            stress = _bounded("allowable_stress", self.allowable_stress, "Pa", *STRESS_RANGE)
+            stress = bounded("allowable_stress", self.allowable_stress, "Pa", *STRESS_RANGE)
             object.__setattr__(self, "allowable_stress", stress)
 
 

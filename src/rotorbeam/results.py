@@ -37,7 +37,7 @@ class RootCount(NamedTuple):
         return self.found == self.expected
 
 
-def _positions(x: np.ndarray, side: np.ndarray) -> dict[str, Variable]:
+def position_coords(x: np.ndarray, side: np.ndarray) -> dict[str, Variable]:
     """The ``position`` dimension (numbered from 1) with its ``x`` and ``side``."""
     return {
         "position": Variable(("position",), np.arange(1, x.size + 1), "1", "position number"),
@@ -194,7 +194,7 @@ class ShaftResponse(Tabular):
             title=f"unbalance response ({self.direction} whirl)",
             dims=both,
             coords={"speed": Variable(("speed",), self.speed, "rad/s", "spin speed")}
-            | _positions(self.x, self.side),
+            | position_coords(self.x, self.side),
             data=data,
             attrs={"direction": self.direction, "solver": self.solver},
             headline=headline,
@@ -288,7 +288,7 @@ class StressDistribution(Tabular):
         return DataSpec(
             title=f"stress amplitudes at {self.speed:.6g} rad/s ({self.direction} whirl)",
             dims=along,
-            coords=_positions(self.x, self.side),
+            coords=position_coords(self.x, self.side),
             data=data,
             attrs={"speed": self.speed, "direction": self.direction, "solver": self.solver},
             headline=(

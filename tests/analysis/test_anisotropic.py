@@ -116,9 +116,9 @@ def test_largest_reduced_stress_over_a_revolution():
     stresses = rb.shaft_stresses(rotor, speed, resolution=80)
     response = rb.shaft_response(rotor, speed, resolution=80)
     lay = rb.layout(rotor)
-    from rotorbeam.analysis.response import _locate
+    from rotorbeam.analysis.response import locate
 
-    fields, _ = _locate(lay, response.x, response.side)
+    fields, _ = locate(lay, response.x, response.side)
     theta = np.linspace(0, 2 * np.pi, 7200, endpoint=False)[:, None]
     m = response.M[0] * np.exp(1j * theta) + np.conj(response.M_backward[0] * np.exp(1j * theta))
     q = response.Q[0] * np.exp(1j * theta) + np.conj(response.Q_backward[0] * np.exp(1j * theta))

@@ -389,7 +389,7 @@ def test_compiled_response_solves_the_dense_system(monkeypatch):
     # sweep), evaluated by field.basis_states inside every field. Tolerance 1e-10
     # relative, as above.
     monkeypatch.setenv("ROTORBEAM_COMPILED", "1")
-    from rotorbeam.analysis.response import _locate
+    from rotorbeam.analysis.response import locate
     from rotorbeam.field import basis_states, field_solution, state_scale
 
     rotor, speeds = _response_rotors()["paper"]
@@ -397,7 +397,7 @@ def test_compiled_response_solves_the_dense_system(monkeypatch):
     matrix, rhs = _assembled_system(lay, speeds)
     coefficients = np.linalg.solve(matrix, rhs[..., None])[..., 0].reshape(speeds.size, -1, 4)
     x = lay.x[:-1] + 0.37 * lay.length
-    fields, xi = _locate(lay, x, np.zeros(x.size, dtype=int))
+    fields, xi = locate(lay, x, np.zeros(x.size, dtype=int))
     basis = field_solution(lay, speeds, speeds, kind="bounded")
     X = basis_states(basis, xi, fields)
     want = np.einsum("npij,npj->npi", X, coefficients[:, fields])

@@ -29,7 +29,7 @@ from rotorbeam.analysis.search import DIRECTIONS, SIGN
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
-from rotorbeam.results import _positions
+from rotorbeam.results import position_coords
 from rotorbeam.solvers import solve
 from rotorbeam.tabular import DataSpec, Tabular, Variable
 
@@ -125,7 +125,7 @@ class ModeShape(Tabular):
         return DataSpec(
             title=f"{self.direction} mode shape at {self.speed:.6g} rad/s",
             dims=along,
-            coords=_positions(self.x, self.side),
+            coords=position_coords(self.x, self.side),
             data=data,
             attrs={
                 "direction": self.direction,

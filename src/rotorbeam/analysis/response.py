@@ -136,7 +136,7 @@ def shaft_positions(layout: Layout, *, resolution: int = 400) -> tuple[np.ndarra
     return np.concatenate(x), np.concatenate(side)
 
 
-def _locate(layout: Layout, x: np.ndarray, side: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def locate(layout: Layout, x: np.ndarray, side: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Field index and local coordinate ``x / L`` of each position."""
     tolerance = POSITION_TOLERANCE * (layout.x[-1] - layout.x[0])
     if np.any(x < layout.x[0] - tolerance) or np.any(x > layout.x[-1] + tolerance):
@@ -173,7 +173,7 @@ def backward_states_at(solution: Solution, x: np.ndarray, side: np.ndarray) -> n
 
 
 def _states(solution, field, part, x, side) -> np.ndarray:
-    fields, xi = _locate(solution.layout, np.asarray(x, float), np.asarray(side))
+    fields, xi = locate(solution.layout, np.asarray(x, float), np.asarray(side))
     # Station positions are field ends, where the solver's basis states are at hand.
     at_start, at_end = xi == 0.0, xi == 1.0
     inside = ~(at_start | at_end)
@@ -356,7 +356,7 @@ def _forced_states(lay, speeds: np.ndarray, x: np.ndarray, side: np.ndarray, dir
     if _compiled_path(solver):
         sign = _whirl_sign(lay, direction)
         kernel = delta_kernel(lay)
-        fields, xi = _locate(lay, x, side)
+        fields, xi = locate(lay, x, side)
         limit = SYSTEM_CONDITION_LIMIT
 
         def chunk(part: slice) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

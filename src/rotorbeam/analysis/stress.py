@@ -26,7 +26,7 @@ from __future__ import annotations
 import numpy as np
 
 from rotorbeam._threads import single_blas_thread
-from rotorbeam.analysis.response import Direction, _locate, shaft_response, shaft_responses
+from rotorbeam.analysis.response import Direction, locate, shaft_response, shaft_responses
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
 from rotorbeam.results import StressDistribution
@@ -120,7 +120,7 @@ def _stresses(rotor: Rotor, response):
     """Moment, shear (N m, N), bending, shear and reduced stress amplitudes (Pa) at
     every speed and position of ``response``, arrays (S, P)."""
     lay = layout(rotor)
-    fields, _ = _locate(lay, response.x, response.side)
+    fields, _ = locate(lay, response.x, response.side)
     modulus, area = lay.section_modulus[fields], lay.area[fields]
     m_a, m_b = response.M, response.M_backward
     q_a, q_b = response.Q, response.Q_backward

@@ -522,7 +522,8 @@ def dynamic_matrix(
     return D
 
 
-def _direction(direction: object) -> str:
+def checked_direction(direction: object) -> str:
+    """``direction`` if it is one of :data:`DIRECTIONS`, else an error naming it."""
     if direction not in DIRECTIONS:
         allowed = ", ".join(repr(d) for d in DIRECTIONS)
         raise field_error("direction", f"must be one of {allowed}", value=direction)

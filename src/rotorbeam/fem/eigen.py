@@ -19,7 +19,7 @@ import numpy as np
 
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.errors import RotorbeamError, field_error
-from rotorbeam.fem.assembly import DIRECTIONS, Direction, FEModel, _direction
+from rotorbeam.fem.assembly import DIRECTIONS, Direction, FEModel, checked_direction
 
 __all__ = [
     "CriticalSpeeds",
@@ -433,7 +433,7 @@ def synchronous_critical_speeds(
     """
     import scipy.linalg  # (imported on use: it is half of importing rotorbeam)
 
-    direction = _direction(direction)
+    direction = checked_direction(direction)
     spin = _support_spin(support_spin)
     if not model.isotropic:
         return classified_critical_speeds(model, support_spin=spin).of(direction)

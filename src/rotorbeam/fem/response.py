@@ -11,7 +11,7 @@ import numpy as np
 
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.errors import RotorbeamError
-from rotorbeam.fem.assembly import Direction, FEModel, _direction, dynamic_matrix
+from rotorbeam.fem.assembly import Direction, FEModel, checked_direction, dynamic_matrix
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 
@@ -129,7 +129,7 @@ def unbalance_response(
         If the unbalance does not fit the model, or ``D`` is singular at a speed
         (an undamped critical speed).
     """
-    sign = 1.0 if _direction(direction) == "forward" else -1.0
+    sign = 1.0 if checked_direction(direction) == "forward" else -1.0
     spin = np.atleast_1d(np.asarray(spin, dtype=float))
     if spin.ndim != 1:
         raise RotorbeamError("spin must be a scalar or a one-dimensional array (rad/s)")
