@@ -278,7 +278,6 @@ def _bearing_table(rotor: Rotor) -> tuple[tuple[str, ...], list[tuple[object, ..
 
 
 def _totals(rotor: Rotor) -> list[tuple[object, ...]]:
-
     disks = math.fsum(d.mass for d in rotor.disks)
     return [
         ("shaft length [m]", rotor.length),

@@ -46,7 +46,6 @@ def _unbalance_document(run) -> dict[str, Any] | None:
 
 
 def _cmd_api684(args: argparse.Namespace) -> None:
-
     rotor, machine = load_machine(args)
     if machine is None:
         raise RotorbeamError(

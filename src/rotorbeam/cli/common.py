@@ -106,7 +106,6 @@ class ProgressLine:
     on stderr (only when it is a terminal; never with ``--quiet``), in percent."""
 
     def __init__(self, args: argparse.Namespace, label: str, *, stream=None) -> None:
-
         enabled = False if getattr(args, "quiet", False) else None
         self.label = label
         self.line = Progress(100, label, stream=stream, enabled=enabled)

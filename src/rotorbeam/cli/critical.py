@@ -37,7 +37,6 @@ from rotorbeam.errors import RotorbeamError
 
 
 def _cmd_critical_speeds(args: argparse.Namespace) -> None:
-
     rotor = load(args)
     limit = None if args.max is None else args.max * (RPM if args.rpm else 1.0)
     count = None if limit is not None else args.count
@@ -77,7 +76,6 @@ def _cmd_critical_speeds(args: argparse.Namespace) -> None:
 
 
 def _cmd_peaks(args: argparse.Namespace) -> None:
-
     rotor, _ = load_machine(args)
     speeds = None if args.speeds is None else parse_speeds(args.speeds, args.rpm)
     result = resonance_peaks(rotor, at=args.at, speeds=speeds, count=args.count, solver=args.solver)
@@ -160,7 +158,6 @@ def _parse_stiffness(text: str) -> np.ndarray:
 
 
 def _cmd_ucs(args: argparse.Namespace) -> None:
-
     rotor, _ = load_machine(args)
     stiffness = _parse_stiffness(args.stiffness)
     with ProgressLine(args, "critical speed map") as line:

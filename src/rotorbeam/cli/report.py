@@ -91,7 +91,6 @@ def _check_folder(output: str) -> None:
 
 
 def _cmd_report(args: argparse.Namespace) -> None:
-
     _check_folder(args.output)
     rotor = with_analysis(load(args), speed_points=args.speed_points, modes=args.modes)
     if getattr(args, "units", None) is not None:

@@ -29,7 +29,6 @@ from rotorbeam.cli.options import (
 
 
 def _cmd_response(args: argparse.Namespace) -> None:
-
     rotor = load(args)
     speeds = parse_speeds(args.speeds, args.rpm)
     result = unbalance_response(
@@ -111,7 +110,6 @@ def _cmd_response(args: argparse.Namespace) -> None:
 
 
 def _cmd_stress(args: argparse.Namespace) -> None:
-
     rotor = load(args)
     speed = parse_speed(args.speed, args.rpm)
     result = shaft_stresses(rotor, speed, direction=args.direction, solver=args.solver)

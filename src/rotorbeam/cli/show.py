@@ -55,7 +55,6 @@ def _machine_section(machine) -> list[str]:
 
 
 def _cmd_show(args: argparse.Namespace) -> None:
-
     model = read_model(args.model)
     rotor = model.rotor
     lay = layout(rotor)

@@ -31,7 +31,6 @@ from rotorbeam.errors import RotorbeamError
 
 
 def _cmd_stability(args: argparse.Namespace) -> None:
-
     rotor, machine = load_machine(args)
     staged = machine is not None and bool(machine.stages)
     if (args.speed is None or args.at is None) and not staged:

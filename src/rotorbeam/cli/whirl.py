@@ -64,7 +64,6 @@ def _frequency_cells(units: DisplayUnits, value: float) -> list[float]:
 
 
 def _cmd_whirl(args: argparse.Namespace) -> None:
-
     rotor = load(args)
     speed = parse_speed(args.speed, args.rpm)
     whirl = whirl_frequencies(rotor, speed, count=args.count, solver=args.solver)
@@ -107,7 +106,6 @@ def _cmd_whirl(args: argparse.Namespace) -> None:
 
 
 def _cmd_campbell(args: argparse.Namespace) -> None:
-
     rotor = load(args)
     speeds = parse_speeds(args.speeds, args.rpm)
     with ProgressLine(args, "Campbell diagram") as line:
@@ -157,7 +155,6 @@ def _cmd_campbell(args: argparse.Namespace) -> None:
 
 
 def _cmd_modes(args: argparse.Namespace) -> None:
-
     rotor = load(args)
     shapes = critical_mode_shapes(rotor, count=args.count, method=args.method)
     document = {

@@ -12,6 +12,7 @@ JSON) -> :func:`write_study_report` (``index.html`` with figures).
 """
 
 from rotorbeam.study.evaluate import evaluate_sample, variant
+from rotorbeam.study.report import write_study_report
 from rotorbeam.study.results import StudyResults
 from rotorbeam.study.run import Engine, StudyRun, run_in_process, run_study
 from rotorbeam.study.sampling import sample_count, samples
@@ -32,10 +33,3 @@ __all__ = [
     "variant",
     "write_study_report",
 ]
-
-
-def write_study_report(study, run, folder):
-    """Write ``folder/index.html`` and its figures (see :mod:`rotorbeam.study.report`)."""
-    from rotorbeam.study.report import write_study_report as write
-
-    return write(study, run, folder)

@@ -32,7 +32,12 @@ from typing import Any
 
 import numpy as np
 
+from rotorbeam.analysis.api684 import api684_checks
+from rotorbeam.analysis.critical import critical_speeds
+from rotorbeam.analysis.peaks import resonance_peaks
+from rotorbeam.analysis.stress import largest_reduced_stress
 from rotorbeam.errors import RotorbeamError
+from rotorbeam.io import parse_model
 from rotorbeam.study.spec import Study, apply_values
 
 __all__ = ["REACH", "evaluate_sample", "variant"]
@@ -49,7 +54,6 @@ def variant(study: Study, values: np.ndarray | list[float]):
     RotorbeamError
         As the loader does for the variant's model data.
     """
-    from rotorbeam.io import parse_model
 
     settings: dict[str, float] = {}
     for parameter, value in zip(study.parameters, values, strict=True):
@@ -75,8 +79,6 @@ def _number(value: float) -> float | None:
 
 
 def _api684(rotor, machine, count: int, notes: list[str]) -> dict[str, Any]:
-    from rotorbeam.analysis.api684 import api684_checks
-
     if machine is None:
         return {"api684_status": "not available", "api684_failures": "no [machine] table"}
     try:
@@ -100,10 +102,6 @@ def _api684(rotor, machine, count: int, notes: list[str]) -> dict[str, Any]:
 
 
 def _analyse(study: Study, values, notes: list[str]) -> dict[str, Any]:
-    from rotorbeam.analysis.critical import critical_speeds
-    from rotorbeam.analysis.peaks import resonance_peaks
-    from rotorbeam.analysis.stress import largest_reduced_stress
-
     out = study.outputs
     n = out.critical_speeds
     rotor, machine = variant(study, values)

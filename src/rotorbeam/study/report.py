@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+from rotorbeam.plotting import STYLE
 from rotorbeam.study.results import StudyResults
 from rotorbeam.study.sensitivity import (
     MIN_SOBOL_SAMPLES,
@@ -309,8 +310,6 @@ def write_study_report(study: Study, run, folder: str | Path) -> Path:
         The ``index.html`` written.
     """
     import matplotlib
-
-    from rotorbeam.plotting import STYLE
 
     folder = Path(folder)
     (folder / "figures").mkdir(parents=True, exist_ok=True)

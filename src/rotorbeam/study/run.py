@@ -41,10 +41,11 @@ from typing import Any
 
 import numpy as np
 
+from rotorbeam._parallel import thread_count
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.progress import Progress
 from rotorbeam.study.evaluate import evaluate_sample
-from rotorbeam.study.results import StudyResults
+from rotorbeam.study.results import StudyResults, collect_records
 from rotorbeam.study.sampling import samples
 from rotorbeam.study.spec import Study
 from rotorbeam.study.store import Store
@@ -143,8 +144,6 @@ def batches(indices: list[int], *, workers: int, size: int | None = None) -> lis
 
 def _workers(workers: int | None) -> int:
     if workers is None:
-        from rotorbeam._parallel import thread_count
-
         try:
             return max(1, len(os.sched_getaffinity(0)))
         except AttributeError:
@@ -331,7 +330,6 @@ def run_study(
 def run_in_process(study: Study) -> StudyResults:
     """Every sample evaluated here, one after the other, nothing stored (for tests and
     small studies in a notebook)."""
-    from rotorbeam.study.results import collect_records
 
     values = samples(study)
     records = {i: evaluate_sample(study, i, v) for i, v in enumerate(values)}

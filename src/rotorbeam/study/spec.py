@@ -46,6 +46,7 @@ from pathlib import Path
 from typing import Any
 
 from rotorbeam.errors import RotorbeamError, field_error
+from rotorbeam.io import parse_model
 
 __all__ = [
     "DISTRIBUTIONS",
@@ -549,7 +550,6 @@ def probe_values(parameter: Parameter) -> tuple[float, ...]:
 def _probe(study_data: dict[str, Any], base: Path, parameter: Parameter) -> str | None:
     """Why the loader refuses the model with this parameter at a probe value (None: it
     accepts them all)."""
-    from rotorbeam.io import parse_model
 
     for value in probe_values(parameter):
         settings = dict.fromkeys(parameter.paths, value)
