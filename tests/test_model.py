@@ -107,11 +107,11 @@ def test_section_properties_finite_at_the_bounds(diameter, length, rho):
     assert all(math.isfinite(v) and v > 0.0 for v in values)
 
 
-def test_bounds_are_documented_in_the_readme():
+def test_bounds_are_documented_in_the_model_page():
     from conftest import ROOT
 
-    readme = (ROOT / "README.md").read_text(encoding="utf-8")
-    section = readme.split("## Valid inputs and warnings", 1)[1].split("\n## ", 1)[0]
+    page = (ROOT / "docs" / "model.md").read_text(encoding="utf-8")
+    section = page.split("## Valid inputs and warnings", 1)[1].split("\n## ", 1)[0]
     for name in (
         "LENGTH_RANGE",
         "MODULUS_RANGE",
@@ -162,3 +162,17 @@ def test_rotor_repr_is_one_short_line_with_what_is_on_the_shaft():
     assert "[machine] centrifugal-compressor" in text
     bare = rotor.with_options(shaft_gyroscopic=False)
     assert "shaft gyroscopic moment off" in repr(bare)
+
+
+def test_the_readme_model_loads_and_says_what_it_shows():
+    """The README's model file at a glance is a model the loader accepts, as written."""
+    import tomllib
+
+    from conftest import ROOT
+
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    block = readme.split("## The model file", 1)[1].split("```toml\n", 1)[1].split("```", 1)[0]
+    rotor = rb.parse_model(tomllib.loads(block))
+    assert rotor.length == pytest.approx(1.0, rel=1e-15)  # "1000 mm"
+    assert rotor.bearings[1].tabulated and not rotor.bearings[1].isotropic
+    assert rotor.machine is not None and rotor.analysis.units.speed == "rpm"

@@ -25,10 +25,7 @@ def test_ross_tests_are_marked_and_deselected_by_default():
         assert "pytestmark = pytest.mark.ross" in path.read_text(encoding="utf-8"), path
 
 
-def test_tools_live_outside_tests_and_import():
-    for name in ("make_report.py", "ross_bridge.py", "ross_runner.py"):
-        assert (ROOT / "tools" / name).is_file()
-        assert not (ROOT / "tests" / "validation" / name).exists()
+def test_tools_import():
     import make_report
     import ross_bridge
 
@@ -45,18 +42,6 @@ def test_make_report_without_records_says_what_to_run(tmp_path, monkeypatch, cap
     monkeypatch.setattr(make_report, "ARTIFACTS", tmp_path)
     assert make_report.main(["--output", str(tmp_path / "validation.md")]) == 2
     assert 'python -m pytest tests/validation -m ""' in capsys.readouterr().err
-
-
-@pytest.mark.parametrize("folder", ["README.md", "docs", "bench", "tools", "tests"])
-def test_no_reference_to_the_old_places(folder):
-    root = ROOT / folder
-    paths = [root] if root.is_file() else [p for p in root.rglob("*") if p.suffix in {".py", ".md"}]
-    for path in paths:
-        if "artifacts" in path.parts or path.name == "test_tools.py":
-            continue
-        text = path.read_text(encoding="utf-8")
-        for old in ("tests/validation/make_report", "tests/validation/ross_"):
-            assert old not in text, (path, old)
 
 
 def test_ross_api684_section_renders_a_record_and_a_skip():

@@ -321,9 +321,9 @@ def test_a_file_without_units_does_not_load_pint():
     assert done.returncode == 0, done.stderr
 
 
-def test_the_readme_example_with_units_loads():
-    readme = (ROOT / "README.md").read_text(encoding="utf-8")
-    block = readme.split("### Units and disks from geometry", 1)[1]
+def test_the_model_page_example_with_units_loads():
+    page = (ROOT / "docs" / "model.md").read_text(encoding="utf-8")
+    block = page.split("## Units and disks from geometry", 1)[1]
     block = block.split("```toml\n", 1)[1].split("```", 1)[0]
     head = (
         '[materials.steel]\nE = "210 GPa"\nnu = 0.3\nrho = 7850\n\n[[bearings]]\nx = 0\nk = 1e8\n'
