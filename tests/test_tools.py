@@ -5,8 +5,6 @@ from __future__ import annotations
 
 import tomllib
 
-import pytest
-
 from conftest import ROOT
 
 
