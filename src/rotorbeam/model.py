@@ -652,9 +652,9 @@ def _offset(value: object) -> tuple[float, float]:
         if len(value) != 2:
             allowed = "must be one number (z, m) or a pair [y, z] in m"
             raise field_error("offset", allowed, value=value)
-        y = _bounded("offset[1]", value[0], "m", -1.0, 1.0)
-        return (y, _bounded("offset[2]", value[1], "m", -1.0, 1.0))
-    return (0.0, _bounded("offset", value, "m", -1.0, 1.0))
+        y = bounded("offset[1]", value[0], "m", -1.0, 1.0)
+        return (y, bounded("offset[2]", value[1], "m", -1.0, 1.0))
+    return (0.0, bounded("offset", value, "m", -1.0, 1.0))
 
 
 def _given(value: object) -> bool:

@@ -1,0 +1,85 @@
+"""``rotorbeam frf`` and ``rotorbeam static``: JSON contracts and tables."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+
+import rotorbeam as rb
+from rotorbeam.cli import main
+
+from conftest import EXAMPLES
+
+MODEL = str(EXAMPLES / "kandouci2024.toml")
+
+
+def run(capsys, *args) -> tuple[int, str, str]:
+    status = main(list(args))
+    out, err = capsys.readouterr()
+    return status, out, err
+
+
+def test_frf_json_contract(capsys, paper_rotor):
+    status, out, _ = run(
+        capsys, "frf", MODEL, "--speed", "500", "--input", "0.6", "--input-direction", "z",
+        "--output", "0.1", "--output", "1.0", "--frequencies", "0:3000:31", "--json",
+    )  # fmt: skip
+    assert status == 0
+    document = json.loads(out)
+    assert {"frequency", "receptance", "units", "warnings"} <= document.keys()
+    np.testing.assert_allclose(document["frequency"], np.linspace(0, 3000, 31))
+    expected = rb.frf(
+        paper_rotor, speed=500.0, inputs=(0.6, "z"), outputs=[0.1, 1.0],
+        frequencies=np.linspace(0, 3000, 31),
+    )  # fmt: skip
+    for p, entry in enumerate(document["outputs"]):
+        for d, axis in enumerate("yz"):
+            value = np.array(entry["receptance"][axis]["real"]) + 1j * np.array(
+                entry["receptance"][axis]["imag"]
+            )
+            np.testing.assert_array_equal(value, expected.receptance[:, p, d, 0])
+    assert document["receptance"] == document["outputs"][0]["receptance"]
+    assert document["units"]["receptance"] == "m/N" and document["units"]["frequency"] == "rad/s"
+
+
+def test_frf_hz_mobility_and_table(capsys, paper_rotor):
+    status, out, _ = run(
+        capsys, "frf", MODEL, "--input", "0.1", "--output", "0.6", "--output-kind", "slope",
+        "--frequencies", "10,20", "--hz", "--quantity", "mobility", "--json",
+    )  # fmt: skip
+    assert status == 0
+    document = json.loads(out)
+    np.testing.assert_allclose(document["frequency"], [20 * math.pi, 40 * math.pi])
+    assert document["units"]["mobility"] == "rad/s/N"
+    status, out, _ = run(
+        capsys, "frf", MODEL, "--input", "0.1", "--output", "0.6", "--frequencies", "0:100:3"
+    )
+    assert status == 0 and "|y| x=0.6 [m/N]" in out and len(out.strip().splitlines()) == 3 + 3
+
+
+def test_frf_refuses_bad_input_by_name(capsys):
+    status, _, err = run(
+        capsys, "frf", MODEL, "--input", "2", "--output", "0.6", "--frequencies", "10"
+    )
+    assert status != 0 and "inputs[1].x = 2.0: is off the shaft" in err
+    status, _, err = run(
+        capsys, "frf", MODEL, "--input", "0.1", "--output", "0.6", "--frequencies", "10,-5"
+    )
+    assert status != 0 and "--frequencies: excitation frequencies must be finite and >= 0" in err
+
+
+def test_static_json_contract(capsys, paper_rotor):
+    status, out, _ = run(capsys, "static", MODEL, "--json")
+    assert status == 0
+    document = json.loads(out)
+    expected = rb.static_line(paper_rotor)
+    np.testing.assert_array_equal(document["deflection"]["z"], expected.deflection[:, 1])
+    reactions = [b["reaction"]["z"] for b in document["bearings"]]
+    np.testing.assert_array_equal(reactions, expected.reaction[:, 1])
+    # The reactions carry the weight (statics), to the round-off of the static solve
+    # (three supports, condition ~1e8 after column scaling: 1e-10).
+    assert math.isclose(sum(reactions), -expected.load[1], rel_tol=1e-10)
+    status, out, _ = run(capsys, "static", MODEL, "--gravity-direction", "+y")
+    assert status == 0 and "R_y [N]" in out and "largest deflection" in out
