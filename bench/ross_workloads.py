@@ -11,7 +11,10 @@ each workload calls ROSS's own public analysis the way a user would:
   disk: the forward and backward whirl amplitudes ``|A|``, ``|B|``, the orbit's major
   semi-axis ``|A| + |B|`` and the amplitudes of our ``y`` and ``z`` (ROSS's x, y);
 - ``campbell``: ``Rotor.run_campbell(speeds, frequencies=N)`` (damped frequencies);
-- ``critical``: ``Rotor.run_critical_speed(num_modes=..., rtol=...)``.
+- ``critical``: ``Rotor.run_critical_speed(num_modes=..., rtol=...)``;
+- ``frf``: ``Rotor.run_freq_response`` over the frequencies (its keyword for them and
+  for the spin found from its signature: not run against ROSS 3.1 when written), the
+  receptances from the input disk's x to every disk's x and y.
 
 Each workload is called once (the first call: numba compilation and caches) and then
 ``repeat`` times (0: the first call is the only one), clearing ROSS's per-instance
@@ -100,6 +103,32 @@ def critical(model, count, rtol):
     return {"wd": wd, "whirl": whirl}
 
 
+def frf(model, mesh, task, frequencies):
+    import inspect
+
+    import numpy as np
+
+    omega = np.asarray(frequencies)
+    parameters = inspect.signature(model.run_freq_response).parameters
+    for name in ("frequency", "frequency_range", "speed_range"):
+        if name in parameters:
+            options = {name: omega}
+            break
+    else:
+        raise TypeError("run_freq_response takes none of frequency, frequency_range, speed_range")
+    if "speed" in parameters:
+        options["speed"] = task["speed"]
+    response = model.run_freq_response(**options)
+    H = np.asarray(response.freq_resp)  # (dof, dof, frequencies)
+    dof = model.number_dof
+    source = dof * mesh["disk_nodes"][task["input_disk"]]
+    nodes = mesh["disk_nodes"]
+    return {
+        "y": [np.abs(H[dof * n + 0, source, :]).tolist() for n in nodes],
+        "z": [np.abs(H[dof * n + 1, source, :]).tolist() for n in nodes],
+    }
+
+
 def _workload(name, task, model, mesh, rotor):
     """The call that runs one workload, and how many speeds it covers."""
     if name == "unbalance":
@@ -110,6 +139,9 @@ def _workload(name, task, model, mesh, rotor):
         return (lambda: campbell(model, speeds, task["frequencies"])), len(speeds)
     if name == "critical":
         return (lambda: critical(model, task["count"], task.get("rtol", 1e-6))), None
+    if name == "frf":
+        frequencies = task["frequencies"][: task.get("limit") or None]
+        return (lambda: frf(model, mesh, task, frequencies)), len(frequencies)
     raise ValueError(f"unknown workload {name!r}")
 
 

@@ -224,6 +224,21 @@ def ours(rotor: rb.Rotor, top: float, repeat: int, *, critical: bool = True) -> 
                 "backward": result.backward.eigenvalue.real.tolist(),
             }
         if critical and rotor.name.startswith("Kandouci"):
+            # Issue 29's row: one FRF at 1000 excitation frequencies, a force in y at the
+            # middle disk, the response in y and z at every disk, spinning at half the
+            # top speed.
+            spec = frf_workload(rotor, top)
+            timing, result = _timed(
+                lambda: rb.frf(
+                    rotor,
+                    speed=spec["speed"],
+                    inputs=(spec["input"], "y"),
+                    outputs=spec["outputs"],
+                    frequencies=spec["frequencies"],
+                ),
+                repeat,
+            )
+            out["frf"] = {**timing, "result_abs_yy": np.abs(result.y[:, :, 0]).tolist()}
             timing, result = _timed(
                 lambda: rb.critical_speed_map(rotor, np.logspace(5, 10, 100), count=4),
                 max(1, repeat // 3),
@@ -239,6 +254,19 @@ def ours(rotor: rb.Rotor, top: float, repeat: int, *, critical: bool = True) -> 
                 "backward": result.backward.tolist(),
             }
     return out
+
+
+def frf_workload(rotor: rb.Rotor, top: float) -> dict:
+    """The FRF row's inputs: spin, input position (the middle disk), outputs (every
+    disk) and 1000 excitation frequencies from 0 to the top speed, rad/s."""
+    disks = [d.x for d in rotor.disks]
+    return {
+        "speed": 0.5 * top,
+        "input": disks[len(disks) // 2],
+        "input_disk": len(disks) // 2,
+        "outputs": disks,
+        "frequencies": np.linspace(0.0, top, 1000).tolist(),
+    }
 
 
 def isotropic(rotor: rb.Rotor) -> bool:
@@ -289,6 +317,15 @@ def ross(models_: dict[str, rb.Rotor], tops: dict[str, float], repeat: int, quic
             # On the long rotor (4806 unknowns in ROSS) one ROSS modal analysis takes
             # about 110 s here, and run_critical_speed needs many: not run.
             specs[-1]["workloads"]["critical"] = {"count": 8, "rtol": 1e-6, "repeat": 1}
+        if label == "kandouci2024":
+            # Issue 29: ROSS's run_freq_response on the same frequencies (its time; the
+            # values are not compared: how ROSS 3.1 sets the spin of an FRF was not
+            # checked here, no ROSS being installed when this row was added).
+            specs[-1]["workloads"]["frf"] = {
+                **frf_workload(rotor, top),
+                "limit": 100 if quick else None,
+                "repeat": 1,
+            }
     data, cut, wall = run_ross(python, specs)
     if data is None:
         return None, f"ROSS finished no workload in {ROSS_TIMEOUT} s"
@@ -614,7 +651,8 @@ def table(results: dict) -> list[dict]:
     ross_models = {m["label"]: m for m in results.get("ross", {}).get("models", [])}
     for label, mine in results["rotorbeam"]["models"].items():
         # critical_4: the 4 + 4 of the paper's tables, timed for rotorbeam only.
-        for work in ("unbalance", "campbell", "critical", "critical_4", "whirl", "critical_map"):
+        works = ("unbalance", "campbell", "critical", "critical_4", "whirl", "critical_map", "frf")
+        for work in works:
             if work not in mine:
                 continue
             row = {
@@ -628,7 +666,7 @@ def table(results: dict) -> list[dict]:
             theirs = ross_models.get(label, {}).get("workloads", {}).get(work)
             if theirs and "error" not in theirs:
                 measured = statistics.median(theirs["times_s"] or [theirs["first_s"]])
-                full = {"unbalance": 1000, "campbell": 50}.get(work)
+                full = {"unbalance": 1000, "campbell": 50, "frf": 1000}.get(work)
                 scale = full / theirs["points"] if full and theirs["points"] else 1.0
                 row.update(
                     ross_s=measured * scale,
@@ -643,6 +681,8 @@ def table(results: dict) -> list[dict]:
                         mine[work], theirs["result"], theirs["points"], key
                     )
                     row["compared"] = key
+                elif work == "frf":
+                    pass  # time only (see ross())
                 elif work == "campbell":
                     row["difference"] = campbell_difference(
                         mine[work], theirs["result"], theirs["points"]
@@ -667,6 +707,8 @@ TARGETS = {
     ("kandouci2024", "critical_map"): 0.3,
     ("long_100", "campbell"): 0.4,
 }
+#: Issue 29's target: the FRF row at least this many times faster than ROSS's.
+FRF_SPEEDUP = 1000
 
 
 def render(rows: list[dict], results: dict) -> str:
@@ -701,6 +743,10 @@ def render(rows: list[dict], results: dict) -> str:
         f"{MAX_REPEAT}), wall time; targets are on the median"
     )
     lines.append("* ROSS ran a subset of the speeds; its time is scaled to the full workload.")
+    lines.append(
+        "frf: 1000 excitation frequencies, a y force at the middle disk, y and z at every "
+        f"disk, spin half the top speed (target: >= {FRF_SPEEDUP}x ROSS's run_freq_response)"
+    )
     lines.append(
         "whirl: 4 + 4 roots with log decs at the top speed; critical_map: 100 stiffnesses x "
         "4 modes (kandouci2024); ROSS has neither workload in this bench"

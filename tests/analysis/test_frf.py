@@ -6,10 +6,20 @@ import math
 
 import numpy as np
 import pytest
+from frf_rotors import stepped_rotor
 
 import rotorbeam as rb
 from rotorbeam.analysis.frf import frequencies_from_text, frf
-from tests.conftest import EXAMPLES
+
+from conftest import EXAMPLES, compiled_or_numpy
+
+
+@pytest.fixture(autouse=True, params=["compiled", "numpy"])
+def solver_path(request, monkeypatch):
+    """Every test on both paths of the harmonic solve: the compiled banded LU (numba)
+    and the dense numpy one."""
+    return compiled_or_numpy(request, monkeypatch)
+
 
 E, RHO, D, L = 2.1e11, 7800.0, 0.05, 1.2
 AREA, INERTIA = math.pi * D**2 / 4, math.pi * D**4 / 64
@@ -97,36 +107,6 @@ def test_pinned_shaft_receptance_is_the_closed_form():
     assert np.all(H[:, :, 1, 2] == 0)
     np.testing.assert_allclose(result.mobility, 1j * omega[:, None, None, None] * H)
     np.testing.assert_allclose(result.accelerance, -(omega[:, None, None, None] ** 2) * H)
-
-
-def stepped_rotor(*, k: float = 2e7, c: float = 400.0, anisotropic: bool = True) -> rb.Rotor:
-    """A stepped Timoshenko rotor with two disks, gyroscopic, on damped supports that
-    are anisotropic with symmetric cross-coupling (reciprocal at zero spin)."""
-    steel = rb.Material.from_constants(E=2.1e11, nu=0.3, rho=7850.0)
-    segments = [
-        rb.Segment(0.2, 0.04, steel),
-        rb.Segment(0.5, 0.06, steel),
-        rb.Segment(0.3, 0.045, steel),
-    ]
-    disks = [rb.Disk(0.35, 8.0, 0.03, 0.06, 2e-5, 0.3), rb.Disk(0.85, 5.0, 0.02, 0.04, 1e-5, 2.0)]
-    if anisotropic:
-        bearings = [
-            rb.Bearing(
-                0.05,
-                kyy=k,
-                kzz=1.7 * k,
-                kyz=0.2 * k,
-                kzy=0.2 * k,
-                cyy=c,
-                czz=2 * c,
-                cyz=0.3 * c,
-                czy=0.3 * c,
-            ),
-            rb.Bearing(0.95, kyy=1.3 * k, kzz=0.8 * k, cyy=1.5 * c, czz=c),
-        ]
-    else:
-        bearings = [rb.Bearing(0.05, k=k, c=c), rb.Bearing(0.95, k=1.3 * k, c=1.5 * c)]
-    return rb.Rotor(segments=segments, disks=disks, bearings=bearings)
 
 
 POINTS_IN = [

@@ -31,11 +31,12 @@ sign as the disk's inertial force ``m omega^2 W`` and moment ``J_d omega^2 Psi``
 the right-hand side of the shear row is ``-alpha F l^2 / EI0`` and of the moment
 row ``-T l / EI0`` in the solvers' dimensionless variables.
 
-The system is the assembled solver's (:func:`rotorbeam.solvers.assembled.
-system_parts`), solved for many right-hand sides at once: dense and batched over the
-frequency points (one LU a chunk of points) for the few fields of most rotors, by
-the compiled banded LU for long ones. Isotropic supports leave the two halves
-uncoupled: each is then solved alone with four unknowns per field.
+The system is the assembled solver's (:mod:`rotorbeam.solvers.assembled`: the
+bounded bases and the station rows), solved by the compiled banded LU
+(:func:`rotorbeam.solvers.compiled.compiled_forced`) where numba runs, else dense
+and batched over the frequency points (one LU a point for all load cases). Isotropic
+supports leave the two halves uncoupled: each is then solved alone with four
+unknowns per field.
 """
 
 from __future__ import annotations
@@ -50,9 +51,8 @@ from rotorbeam.field import basis_states, state_scale
 from rotorbeam.layout import Layout
 from rotorbeam.model import LENGTH_RANGE, POSITION_TOLERANCE, Rotor, Segment
 from rotorbeam.solvers import compiled
-from rotorbeam.solvers.assembled import system_parts
-from rotorbeam.solvers.common import condition_number
-from rotorbeam.station import END_ROWS, StationRule
+from rotorbeam.solvers.assembled import doubled_field_solution
+from rotorbeam.station import END_ROWS, StationRule, doubled_station_rule
 
 __all__ = [
     "HarmonicStates",
@@ -62,9 +62,6 @@ __all__ = [
     "station_index",
 ]
 
-#: Largest dense system (unknowns) solved as one matrix per point; beyond it the
-#: compiled banded LU takes over where numba runs.
-DENSE_UNKNOWNS = 256
 #: Complex entries of the dense matrices built at once (about 64 MB).
 DENSE_ENTRIES = 4_000_000
 
@@ -161,6 +158,14 @@ def _system(rule, start, end):
     return left, across, into, right
 
 
+def _block_diagonal(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The two halves' basis states as block-diagonal 8x8 matrices."""
+    out = np.zeros(a.shape[:-2] + (8, 8), dtype=complex)
+    out[..., :4, :4] = a
+    out[..., 4:, 4:] = b
+    return out
+
+
 def _rows(rhs: np.ndarray, width: int) -> np.ndarray:
     """Right-hand sides per station (N, n + 1, w, K) in the system's row order (N, w n, K)."""
     ends = END_ROWS[width]
@@ -170,24 +175,31 @@ def _rows(rhs: np.ndarray, width: int) -> np.ndarray:
 
 
 def _solve(rule, start, end, rhs) -> tuple[np.ndarray, np.ndarray]:
-    """Coefficients (N, n, w, K) and condition numbers (N,) of one system."""
+    """Coefficients (N, n, w, K) and condition numbers (N,) of one system.
+
+    By the compiled banded LU where numba runs (its 1-norm condition estimate), else
+    dense and batched: one LU a point solves the K load cases and :data:`PROBES` fixed
+    random right-hand sides, whose solutions bound ``||A^-1||_1`` from below; times
+    ``||A||_1`` that is the condition estimate (a component along the smallest
+    singular vector is almost surely in a random vector: near a resonance the estimate
+    grows as the true number does, within a small factor)."""
     n_points, n, width = start.shape[:3]
     half = width // 2
     size = width * n
     n_cases = rhs.shape[-1]
     left, across, into, right = _system(rule, start, end)
     vector = _rows(rhs, width)
-    if size > DENSE_UNKNOWNS and compiled.available():
-        # One compiled banded solve a load case (the matrix is refactored for each).
-        out = np.empty((n_points, size, n_cases), dtype=complex)
+    out = np.empty((n_points, size, n_cases), dtype=complex)
+    if compiled.available():
         condition = np.zeros(n_points)
         for k in range(n_cases):
+            # One compiled banded solve a load case (the matrix is refactored for each).
             out[..., k], condition = compiled.compiled_forced(
                 left, across, into, right, vector[..., k]
             )
         return out.reshape(n_points, n, width, n_cases), condition
-    out = np.empty((n_points, size, n_cases), dtype=complex)
     condition = np.empty(n_points)
+    probes = _probes(size)
     chunk = max(1, DENSE_ENTRIES // (size * size))
     for first in range(0, n_points, chunk):
         part = slice(first, min(first + chunk, n_points))
@@ -199,13 +211,33 @@ def _solve(rule, start, end, rhs) -> tuple[np.ndarray, np.ndarray]:
             matrix[:, rows, width * (j - 1) : width * j] = across[part, j - 1]
             matrix[:, rows, width * j : width * (j + 1)] = into[part, j - 1]
         matrix[:, size - half :, size - width :] = right[part]
-        condition[part] = condition_number(matrix)
-        good = np.isfinite(condition[part])
-        out[part] = np.nan
-        if good.any():
-            index = np.flatnonzero(good) + first
-            out[index] = np.linalg.solve(matrix[good], vector[index])
+        stacked = np.concatenate([vector[part], np.broadcast_to(probes, (m,) + probes.shape)], -1)
+        with np.errstate(all="ignore"):
+            try:
+                solution = np.linalg.solve(matrix, stacked)
+            except np.linalg.LinAlgError:  # some exactly singular: one by one
+                solution = np.full(stacked.shape, np.nan, dtype=complex)
+                for i in range(m):
+                    try:
+                        solution[i] = np.linalg.solve(matrix[i], stacked[i])
+                    except np.linalg.LinAlgError:
+                        pass
+            norm = np.abs(matrix).sum(axis=1).max(axis=-1)
+            inverse = np.abs(solution[..., n_cases:]).sum(axis=1).max(axis=-1)
+            estimate = norm * inverse / np.abs(probes).sum(axis=0).max()
+        condition[part] = np.where(np.isfinite(estimate), estimate, np.inf)
+        out[part] = solution[..., :n_cases]
     return out.reshape(n_points, n, width, n_cases), condition
+
+
+#: Random right-hand sides of the dense path's condition estimate.
+PROBES = 2
+
+
+def _probes(size: int) -> np.ndarray:
+    """:data:`PROBES` fixed random complex vectors (size, PROBES): the same every call."""
+    rng = np.random.default_rng(29)
+    return rng.standard_normal((size, PROBES)) + 1j * rng.standard_normal((size, PROBES))
 
 
 def _station_rhs(rule, half_index: int, ell: np.ndarray, ei0: float, loads: np.ndarray):
@@ -254,7 +286,8 @@ def harmonic_states(
     n_stations = lay.n_stations
     n_cases = forward.shape[-1]
     ei0 = lay.stiffness_scale
-    basis, back, rule, blocks = system_parts(lay, omega, spin, doubled=True)
+    basis, back = doubled_field_solution(lay, omega, spin)
+    rule = doubled_station_rule(lay, omega, spin, (basis.length_scale, back.length_scale))
     fields, xi = _locate(lay, positions)
     if lay.isotropic:
         # The halves are uncoupled (the conjugate support terms vanish): 4 unknowns each.
@@ -279,7 +312,9 @@ def harmonic_states(
             force, moment = _station_rhs(rule, h, field.length_scale, ei0, load)
             rhs[:, :, 4 * h + 2] = force
             rhs[:, :, 4 * h + 3] = moment
-        coefficients, condition = _solve(rule, blocks.start, blocks.end, rhs)
+        start = _block_diagonal(basis.start, back.start)
+        end = _block_diagonal(basis.end, back.end)
+        coefficients, condition = _solve(rule, start, end, rhs)
         halves = [
             (basis, coefficients[:, :, :4], condition),
             (back, coefficients[:, :, 4:], condition),
