@@ -28,12 +28,14 @@ from rotorbeam.analysis import (
     shaft_stresses,
 )
 from rotorbeam.analysis.api684 import Assessment, api684_checks
+from rotorbeam.analysis.forced import ForcedResponse, forced_response
 from rotorbeam.analysis.modes import shapes_at
 from rotorbeam.analysis.peaks import peak_maximum
 
 # Without the public function's "no unbalance" warning: a report says so in its own words.
 from rotorbeam.analysis.response import response_to_unbalance as unbalance_response
-from rotorbeam.errors import RotorbeamWarning
+from rotorbeam.analysis.static_line import StaticLine, static_line
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.results import ShaftResponse, StressDistribution
@@ -244,6 +246,13 @@ class ReportData:
     assessment : Assessment or None
         The API 684 / 617 checks (:func:`rotorbeam.analysis.api684.api684_checks`) when
         the model has a ``[machine]`` table, else None.
+    static : StaticLine or None
+        The static line under gravity on the supports (:func:`rotorbeam.static_line`,
+        tabulated bearings read at :func:`static_speed`); None if the supports cannot
+        hold the rotor statically.
+    forced : ForcedResponse or None
+        The response to the unbalance and the model's ``[[forces]]`` at the positions
+        over the sweep grid (:func:`rotorbeam.forced_response`); None without forces.
     """
 
     rotor: Rotor
@@ -264,6 +273,8 @@ class ReportData:
     timings: tuple[tuple[str, float], ...]
     operating: ShaftResponse | None = None
     assessment: Assessment | None = None
+    static: StaticLine | None = None
+    forced: ForcedResponse | None = None
 
     @property
     def damped(self) -> bool:
@@ -429,6 +440,8 @@ class _Steps:
         "response along the shaft": 1.0,
         "mode shapes": 2.0,
         "API 684 / 617 assessment": 6.0,
+        "static line": 0.2,
+        "harmonic forces": 1.0,
     }
 
     def __init__(self, progress: Progress | None, end: float) -> None:
@@ -687,6 +700,10 @@ def collect(
             if ends:
                 operating = unbalance_response(rotor, ends, at=at)
         shapes = steps.run("mode shapes", lambda: shapes_at(rotor, critical))
+        static = steps.run("static line", lambda: _static(rotor, options))
+        forced = None
+        if rotor.forces:
+            forced = steps.run("harmonic forces", lambda: forced_response(rotor, speeds, at=at))
         assessment = None
         if rotor.machine is not None and rotor.damped:
             assessment = steps.run(
@@ -727,7 +744,25 @@ def collect(
         timings=tuple(steps.timings),
         operating=operating,
         assessment=assessment,
+        static=static,
+        forced=forced,
     )
+
+
+def static_speed(options: Options) -> float:
+    """The spin speed at which the report reads tabulated bearings for the static line:
+    the middle of the operating range, else 0 rad/s."""
+    if options.operating_range is None:
+        return 0.0
+    return 0.5 * (options.operating_range[0] + options.operating_range[1])
+
+
+def _static(rotor: Rotor, options: Options) -> StaticLine | None:
+    """The static line under standard gravity, or None if the supports cannot hold it."""
+    try:
+        return static_line(rotor, speed=static_speed(options))
+    except RotorbeamError:
+        return None
 
 
 def with_analysis(rotor: Rotor, **changes: object) -> Rotor:

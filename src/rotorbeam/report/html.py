@@ -36,6 +36,7 @@ SECTIONS = (
     ("response", "Unbalance response"),
     ("shaft", "Response along the shaft and mode shapes"),
     ("stresses", "Stresses"),
+    ("static", "Static line and bearing loads"),
     ("api684", "API 684 / 617 assessment"),
     ("warnings", "Warnings and notes"),
 )
@@ -444,6 +445,8 @@ def render_html(
         response.append(_table(all_tables["peaks"]))
         if "operating_response" in all_tables:
             response.append(_table(all_tables["operating_response"]))
+    if "forced_response" in all_tables:
+        response.append(_table(all_tables["forced_response"]))
     sections.append(_section("response", "Unbalance response", response))
     sections.append(
         _section(
@@ -473,6 +476,10 @@ def render_html(
     if data.has_unbalance and data.near:
         stresses.append(_table(all_tables["max_stress"]))
     sections.append(_section("stresses", "Stresses", stresses))
+    static = [_p("The supports cannot hold the rotor statically: no static line.")]
+    if "static_reactions" in all_tables:
+        static = [_table(all_tables["static_reactions"])]
+    sections.append(_section("static", "Static line and bearing loads", static))
     sections.append(
         _section("api684", "API 684 / 617 assessment", _assessment(data, all_tables, by_section))
     )

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rotorbeam.report.analyses import RANGE_MARGIN, ReportData
+from rotorbeam.report.analyses import RANGE_MARGIN, ReportData, static_speed
 
 __all__ = ["Table", "tables", "critical_rows", "peak_table", "stress_table"]
 
@@ -557,5 +557,71 @@ def tables(data: ReportData) -> dict[str, Table]:
         operating_table(data),
         stress_table(data),
         *assessment_tables(data),
+        static_table(data),
+        forced_table(data),
     ]
     return {t.key: t for t in items if t is not None}
+
+
+def static_table(data: ReportData) -> Table | None:
+    """The bearings' static reactions and journal displacements under gravity."""
+    line = data.static
+    if line is None:
+        return None
+    rows = tuple(
+        (
+            i + 1,
+            float(line.bearing_x[i]),
+            float(line.reaction[i, 0]),
+            float(line.reaction[i, 1]),
+            float(line.bearing_load[i]),
+            float(line.bearing_deflection[i, 0]),
+            float(line.bearing_deflection[i, 1]),
+        )
+        for i in range(line.bearing_x.size)
+    )
+    columns = ("#", "x [m]", "R_y [N]", "R_z [N]", "load [N]", "w_y [m]", "w_z [m]")
+    speed = static_speed(data.options)
+    tabulated = any(b.tabulated for b in data.rotor.bearings)
+    note = (
+        f"Under gravity {abs(line.gravity[1]):.6g} m/s^2 in -z on the flexible supports, with "
+        f"the bearings' offsets: R is the force of the bearing on the shaft, load its "
+        f"magnitude (what a journal bearing's coefficients are computed at), w the journal's "
+        f"static displacement. Largest deflection {line.max_deflection:.6g} m, largest "
+        f"bending stress {line.max_stress / 1e6:.6g} MPa."
+    )
+    if tabulated:
+        note += f" Tabulated bearings read at {speed:.6g} rad/s."
+    return Table("static_reactions", "Static bearing reactions", columns, rows, note)
+
+
+def forced_table(data: ReportData) -> Table | None:
+    """The largest response to each excitation frequency of the unbalance and forces."""
+    forced = data.forced
+    if forced is None:
+        return None
+    units = data.rotor.analysis.units
+    rows = []
+    for c, label in enumerate(forced.components):
+        major = forced.major[:, c]
+        k, p = np.unravel_index(int(np.argmax(major)), major.shape)
+        rows.append(
+            (
+                label,
+                float(units.amplitude_value(major[k, p])),
+                float(units.speed_value(forced.speed[k])),
+                float(forced.x[p]),
+            )
+        )
+    columns = (
+        "excitation",
+        units.amplitude_label("largest semi-major axis"),
+        units.speed_label("at spin"),
+        "at x [m]",
+    )
+    note = (
+        "Responses to the disks' unbalance and the model's [[forces]], one row a distinct "
+        "frequency (1x: unbalance and 1x forces, added as phasors); responses at different "
+        "frequencies do not add as phasors, their amplitudes bound the sum."
+    )
+    return Table("forced_response", "Response to the harmonic forces", columns, tuple(rows), note)
