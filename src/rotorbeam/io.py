@@ -132,6 +132,7 @@ from rotorbeam.disks import (
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error, field_path
 from rotorbeam.errors import toml_key as _key
 from rotorbeam.forces import Force
+from rotorbeam.frf_requests import FrfRequest
 from rotorbeam.machine import machine_from_table, machine_table
 from rotorbeam.model import (
     COEFFICIENT_KEYS,
@@ -149,8 +150,10 @@ from rotorbeam.units import Written, to_si
 __all__ = ["load_model", "parse_model", "dump_model", "read_model", "ModelFile", "Derived"]
 
 _TOP = {"model", "materials", "segments", "disks", "bearings", "analysis", "machine"}
-_TOP |= {"forces"}  # harmonic forces (rotorbeam.forces)
+_TOP |= {"forces", "frf"}  # harmonic forces (rotorbeam.forces), the report's FRFs
 _FORCE = {"x", "amplitude", "direction", "phase", "harmonic", "frequency", "name"}
+_FRF = {"input", "outputs", "speed", "input_direction", "input_kind", "output_kind"}
+_FRF |= {"frequencies", "frequency_range", "frequency_points", "quantity", "name"}
 _MODEL = {"name", "beam", "shaft_gyroscopic"}
 _MATERIAL = {"E", "G", "nu", "rho"}
 _SEGMENT_REQUIRED = {"length", "diameter", "material"}
@@ -402,10 +405,16 @@ def _parse(data: dict[str, Any], *, base: str | Path | None) -> ModelFile:
         with field_path(f"forces[{number}]"):
             forces.append(Force(**entry))
 
+    requests = []
+    for number, entry in enumerate(_array_of_tables(data, "frf"), start=1):
+        _check_keys(entry, f"frf[{number}]", _FRF, {"input", "outputs"})
+        with field_path(f"frf[{number}]"):
+            requests.append(FrfRequest(**entry))
+
     analysis_table = _table(data.get("analysis", {}), "analysis")
     _check_keys(analysis_table, "analysis", _ANALYSIS, set())
     with field_path("analysis"):
-        analysis = Analysis(**analysis_table)
+        analysis = Analysis(**analysis_table, frf=tuple(requests))
 
     machine = machine_from_table(data["machine"]) if "machine" in data else None
 
@@ -739,6 +748,12 @@ def dump_model(rotor: Rotor) -> str:
         extra.append(f"units = {_toml_value(analysis.units.spec)}")
     if extra:
         lines += ["", "[analysis]"] + extra
+    for request in analysis.frf:
+        lines += ["", "[[frf]]"]
+        for key in sorted(_FRF):
+            value = getattr(request, key)
+            if value is not None and value != "":
+                lines.append(f"{key} = {_toml_value(value)}")
     if rotor.machine is not None:
         lines += _machine_lines(machine_table(rotor.machine))
     return "\n".join(lines) + "\n"

@@ -21,6 +21,7 @@ import numpy as np
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, field_error
 from rotorbeam.forces import Force
+from rotorbeam.frf_requests import FrfRequest
 from rotorbeam.html_display import html_of
 from rotorbeam.machine import Machine, positions
 
@@ -685,6 +686,8 @@ class Analysis:
         Units of the report's tables for people (speeds, amplitudes, 0-peak or
         peak-to-peak, phases), e.g. ``"rpm,um,pk-pk"``: see
         :mod:`rotorbeam.display`. The numbers stay SI everywhere else.
+    frf : sequence of FrfRequest
+        Frequency responses for the report (a model file's ``[[frf]]``).
     """
 
     speed_range: tuple[float, float] | None = None
@@ -693,9 +696,14 @@ class Analysis:
     operating_range: tuple[float, float] | None = None
     allowable_stress: float | None = None
     units: DisplayUnits = field(default_factory=DisplayUnits)
+    frf: tuple[FrfRequest, ...] = ()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "units", parse_units(self.units, field="units"))
+        object.__setattr__(self, "frf", tuple(self.frf))
+        for number, request in enumerate(self.frf, start=1):
+            if not isinstance(request, FrfRequest):
+                raise field_error(f"frf[{number}]", "must be an FrfRequest", value=request)
         for name in ("speed_range", "operating_range"):
             value = getattr(self, name)
             if value is None:
@@ -794,6 +802,16 @@ class Rotor:
                         value=item.x,
                     )
         self._check_machine(length, tolerance)
+        for number, request in enumerate(self.analysis.frf, start=1):
+            for name, x in [("input", request.input)] + [
+                (f"outputs[{i}]", v) for i, v in enumerate(request.outputs, start=1)
+            ]:
+                if not -tolerance <= x <= length + tolerance:
+                    raise field_error(
+                        f"frf[{number}].{name}",
+                        f"is off the shaft, which runs from 0 to {length:g} m",
+                        value=x,
+                    )
         supports = sorted(b.x for b in self.bearings if b.holds)
         positions = sum(
             1 for i, x in enumerate(supports) if i == 0 or x - supports[i - 1] > tolerance

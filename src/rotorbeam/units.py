@@ -120,6 +120,13 @@ FIELDS: dict[str, dict[str, Kind]] = {
         **dict.fromkeys(MASS_KEYS, MASS),
     },
     "forces": {"x": LENGTH, "amplitude": FORCE, "phase": ANGLE, "frequency": SPEED},
+    "frf": {
+        "input": LENGTH,
+        "outputs": LENGTH,
+        "speed": SPEED,
+        "frequencies": SPEED,
+        "frequency_range": SPEED,
+    },
     "analysis": {"speed_range": SPEED, "operating_range": SPEED, "allowable_stress": PRESSURE},
     # API 684 / 617 data (rotorbeam.analysis.api684.machine_from_table), with its arrays
     # of tables machine.stages and machine.clearances.
@@ -311,7 +318,7 @@ def to_si(document: dict[str, Any]) -> tuple[dict[str, Any], tuple[Written, ...]
             name: _convert_table(entry, FIELDS["materials"], f"materials.{toml_key(name)}", written)
             for name, entry in materials.items()
         }
-    for name in ("segments", "disks", "bearings", "forces"):
+    for name in ("segments", "disks", "bearings", "forces", "frf"):
         items = document.get(name)
         if isinstance(items, list):
             out[name] = [

@@ -29,6 +29,7 @@ from rotorbeam.analysis import (
 )
 from rotorbeam.analysis.api684 import Assessment, api684_checks
 from rotorbeam.analysis.forced import ForcedResponse, forced_response
+from rotorbeam.analysis.frf import FrequencyResponse, frf
 from rotorbeam.analysis.modes import shapes_at
 from rotorbeam.analysis.peaks import peak_maximum
 
@@ -253,6 +254,9 @@ class ReportData:
     forced : ForcedResponse or None
         The response to the unbalance and the model's ``[[forces]]`` at the positions
         over the sweep grid (:func:`rotorbeam.forced_response`); None without forces.
+    frfs : tuple of FrequencyResponse
+        The frequency responses the model's ``[[frf]]`` entries ask for
+        (:func:`frf_frequencies`), in their order.
     """
 
     rotor: Rotor
@@ -275,6 +279,7 @@ class ReportData:
     assessment: Assessment | None = None
     static: StaticLine | None = None
     forced: ForcedResponse | None = None
+    frfs: tuple[FrequencyResponse, ...] = ()
 
     @property
     def damped(self) -> bool:
@@ -442,6 +447,7 @@ class _Steps:
         "API 684 / 617 assessment": 6.0,
         "static line": 0.2,
         "harmonic forces": 1.0,
+        "frequency responses": 0.5,
     }
 
     def __init__(self, progress: Progress | None, end: float) -> None:
@@ -704,6 +710,10 @@ def collect(
         forced = None
         if rotor.forces:
             forced = steps.run("harmonic forces", lambda: forced_response(rotor, speeds, at=at))
+        frfs = steps.run(
+            "frequency responses",
+            lambda: tuple(_frf(rotor, r, options) for r in rotor.analysis.frf),
+        )
         assessment = None
         if rotor.machine is not None and rotor.damped:
             assessment = steps.run(
@@ -746,6 +756,27 @@ def collect(
         assessment=assessment,
         static=static,
         forced=forced,
+        frfs=frfs,
+    )
+
+
+def frf_frequencies(request, options: Options) -> np.ndarray:
+    """The excitation frequencies of an ``[[frf]]`` entry, rad/s: its list, its range,
+    else 0 to the report's top speed, ``frequency_points`` of them."""
+    if request.frequencies is not None:
+        return np.array(request.frequencies)
+    low, high = request.frequency_range or (0.0, options.speed_range[1])
+    return np.linspace(low, high, request.frequency_points)
+
+
+def _frf(rotor: Rotor, request, options: Options) -> FrequencyResponse:
+    return frf(
+        rotor,
+        speed=request.speed,
+        inputs=(request.input, request.input_direction, request.input_kind),
+        outputs=[(x, request.output_kind) for x in request.outputs],
+        frequencies=frf_frequencies(request, options),
+        quantity=request.quantity,
     )
 
 

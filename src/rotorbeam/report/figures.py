@@ -116,6 +116,11 @@ def _orbits(data: ReportData):
 def _build(key: str) -> Callable[[ReportData], object]:
     from rotorbeam import plotting
 
+    if key.startswith("frf_"):  # the [[frf]] entries' Bode plots
+        from rotorbeam.frf_plots import bode
+
+        return lambda d: bode(d.frfs[int(key[4:]) - 1])
+
     labels = lambda d: [p.label for p in d.positions]  # noqa: E731
     builders: dict[str, Callable[[ReportData], object]] = {
         "rotor": lambda d: plotting.rotor_figure(d.rotor),
@@ -325,6 +330,20 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
                 "(where it crosses 0) is root-found on the exact log decrement.",
                 ("api684_mode_1.csv",),
                 0.3,
+            )
+        )
+    for number, result in enumerate(data.frfs, start=1):
+        source = result.inputs[0]
+        specs.append(
+            FigureSpec(
+                f"frf_{number}",
+                "frf",
+                f"Frequency response {number}: {result.quantity} for a unit {source.kind} in "
+                f"{source.direction} at x = {source.x:g} m, the rotor spinning at "
+                f"{result.speed:.6g} rad/s; magnitude (log scale) and phase over the "
+                "excitation frequency.",
+                ("frf_peaks.csv",),
+                0.4,
             )
         )
     return specs

@@ -37,6 +37,7 @@ SECTIONS = (
     ("shaft", "Response along the shaft and mode shapes"),
     ("stresses", "Stresses"),
     ("static", "Static line and bearing loads"),
+    ("frf", "Frequency responses"),
     ("api684", "API 684 / 617 assessment"),
     ("warnings", "Warnings and notes"),
 )
@@ -480,6 +481,10 @@ def render_html(
     if "static_reactions" in all_tables:
         static = [_table(all_tables["static_reactions"])]
     sections.append(_section("static", "Static line and bearing loads", static))
+    frfs = [_p("The model asks for no frequency response ([[frf]] entries).")]
+    if "frf_peaks" in all_tables:
+        frfs = [*by_section.get("frf", []), _table(all_tables["frf_peaks"])]
+    sections.append(_section("frf", "Frequency responses", frfs))
     sections.append(
         _section("api684", "API 684 / 617 assessment", _assessment(data, all_tables, by_section))
     )

@@ -559,6 +559,7 @@ def tables(data: ReportData) -> dict[str, Table]:
         *assessment_tables(data),
         static_table(data),
         forced_table(data),
+        frf_table(data),
     ]
     return {t.key: t for t in items if t is not None}
 
@@ -625,3 +626,42 @@ def forced_table(data: ReportData) -> Table | None:
         "frequencies do not add as phasors, their amplitudes bound the sum."
     )
     return Table("forced_response", "Response to the harmonic forces", columns, tuple(rows), note)
+
+
+def frf_table(data: ReportData) -> Table | None:
+    """The largest ``|H|`` of every ``[[frf]]`` entry's outputs, and its frequency."""
+    if not data.frfs:
+        return None
+    units = data.rotor.analysis.units
+    rows = []
+    for number, result in enumerate(data.frfs, start=1):
+        source = result.inputs[0]
+        for p, target in enumerate(result.outputs):
+            for d, axis in enumerate("yz"):
+                magnitude = np.abs(result.values[:, p, d, 0])
+                k = int(np.argmax(magnitude))
+                rows.append(
+                    (
+                        number,
+                        f"{source.kind} {source.direction} at {source.x:g} m",
+                        f"{target.kind} {axis} at {target.x:g} m",
+                        float(units.speed_value(result.speed)),
+                        float(magnitude[k]),
+                        result.unit(p, 0),
+                        float(units.speed_value(result.frequency[k])),
+                    )
+                )
+    columns = (
+        "frf",
+        "input",
+        "output",
+        units.speed_label("spin"),
+        "largest |H|",
+        "unit",
+        units.speed_label("at frequency"),
+    )
+    note = (
+        "The frequency responses of the model's [[frf]] entries (rotorbeam.frf): the "
+        "largest magnitude over the frequencies of each output and direction."
+    )
+    return Table("frf_peaks", "Frequency responses", columns, tuple(rows), note)
