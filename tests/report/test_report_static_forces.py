@@ -37,6 +37,9 @@ def test_static_reactions_table_is_the_static_line(data):
     line = rb.static_line(data.rotor)
     np.testing.assert_array_equal([row[3] for row in table.rows], line.reaction[:, 1])
     np.testing.assert_array_equal([row[4] for row in table.rows], line.bearing_load)
+    bearings = tables(data)["bearings"]
+    column = bearings.columns.index("static load [N]")
+    np.testing.assert_array_equal([row[column] for row in bearings.rows], line.bearing_load)
     assert "static" in render_html(data, [])
 
 

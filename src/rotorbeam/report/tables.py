@@ -130,19 +130,32 @@ def _support_kind(bearing) -> str:
     return kind
 
 
+def _load(value: object) -> float | None:
+    return None if value is None else float(value)
+
+
 def bearings_table(data: ReportData) -> Table:
     """The supports: ``k``, ``c`` for isotropic ones given so, else their matrices (one
     row per table speed for a speed-dependent bearing)."""
     bearings = data.rotor.bearings
     rigid = "k = inf is a rigid support." if any(b.rigid for b in bearings) else ""
+    # The static load under gravity (the static line), what a journal bearing's
+    # coefficients are computed at; None if the supports cannot hold the rotor.
+    loads = [None] * len(bearings) if data.static is None else data.static.bearing_load
+    load_note = " Static load: under gravity, from the static line." if data.static else ""
     if all(b.k is not None for b in bearings):
-        rows = [(i + 1, b.x, _station_of(data, b.x), b.k, b.c) for i, b in enumerate(bearings)]
-        columns = ("#", "x [m]", "station", "k [N/m]", "c [N s/m]")
-        return Table("bearings", "Bearings (isotropic)", columns, tuple(rows), rigid)
+        rows = [
+            (i + 1, b.x, _station_of(data, b.x), b.k, b.c, _load(loads[i]))
+            for i, b in enumerate(bearings)
+        ]
+        columns = ("#", "x [m]", "station", "k [N/m]", "c [N s/m]", "static load [N]")
+        note = (rigid + load_note).strip()
+        return Table("bearings", "Bearings (isotropic)", columns, tuple(rows), note)
     masses = any(np.any(b.table()[1][:, 2] != 0) for b in bearings)
     groups = [("k", "N/m", 0), ("c", "N s/m", 1)] + ([("m", "kg", 2)] if masses else [])
     columns = ["#", "x [m]", "station", "support", "speed [rad/s]"]
     columns += [f"{letter}{e} [{unit}]" for letter, unit, _ in groups for e in ENTRIES]
+    columns.append("static load [N]")
     rows = []
     for i, b in enumerate(bearings):
         speeds, table = b.table()
@@ -160,6 +173,7 @@ def bearings_table(data: ReportData) -> Table:
                 if b.rigid and g == 0:
                     values = [math.inf, 0.0, 0.0, math.inf]
                 row += values
+            row.append(_load(loads[i]) if first else None)
             rows.append(tuple(row))
     anisotropic = [f"B{i}" for i, b in enumerate(bearings, start=1) if not b.isotropic]
     tabulated = [f"B{i}" for i, b in enumerate(bearings, start=1) if b.tabulated]
@@ -180,6 +194,7 @@ def bearings_table(data: ReportData) -> Table:
         )
     if rigid:
         note += " " + rigid
+    note += load_note
     title = "Bearings" + (" (anisotropic: " + ", ".join(anisotropic) + ")" if anisotropic else "")
     return Table("bearings", title, tuple(columns), tuple(rows), note)
 
