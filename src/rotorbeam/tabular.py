@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import os
 import re
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import ModuleType
@@ -32,6 +31,7 @@ from types import ModuleType
 import numpy as np
 
 from rotorbeam.errors import RotorbeamError
+from rotorbeam.files import atomic_write
 from rotorbeam.html_display import html_of
 
 __all__ = ["DataSpec", "Tabular", "Variable", "grid_parts", "listing"]
@@ -310,15 +310,7 @@ class Tabular:
         else:
             dataset = _netcdf_dataset(self.to_xarray())
             write = lambda target: dataset.to_netcdf(target, engine="scipy")  # noqa: E731
-        folder = path.parent if str(path.parent) else Path(".")
-        handle, temporary = tempfile.mkstemp(suffix=suffix, dir=folder)
-        os.close(handle)
-        try:
-            write(temporary)
-            os.replace(temporary, path)
-        finally:
-            if os.path.exists(temporary):
-                os.unlink(temporary)
+        atomic_write(path, write)
         return path
 
 

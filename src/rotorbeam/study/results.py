@@ -12,8 +12,6 @@ from __future__ import annotations
 
 import csv
 import math
-import os
-import tempfile
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -21,6 +19,7 @@ from typing import Any
 
 import numpy as np
 
+from rotorbeam.files import atomic_write
 from rotorbeam.study.spec import Study
 
 __all__ = ["SCALARS", "UNITS", "StudyResults", "collect_records"]
@@ -50,15 +49,13 @@ _MODES = {
 
 
 def _atomic_write(path: Path, write) -> None:
-    """Write ``path`` through a temporary file in its folder and ``os.replace``."""
-    handle, temp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "w", newline="", encoding="utf-8") as stream:
+    """Write ``path`` (text, UTF-8) through :func:`rotorbeam.files.atomic_write`."""
+
+    def text(temporary: Path) -> None:
+        with temporary.open("w", newline="", encoding="utf-8") as stream:
             write(stream)
-        os.replace(temp, path)
-    except BaseException:
-        Path(temp).unlink(missing_ok=True)
-        raise
+
+    atomic_write(path, text)
 
 
 def _nan(value: Any) -> float:
@@ -194,15 +191,8 @@ class StudyResults:
 
     def write_netcdf(self, path: Path) -> None:
         """``results.nc`` (netCDF, written to a temporary file and moved in place)."""
-        path = Path(path)
-        handle, temp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-        os.close(handle)
-        try:
-            self.to_xarray().to_netcdf(temp)
-            os.replace(temp, path)
-        except BaseException:
-            Path(temp).unlink(missing_ok=True)
-            raise
+        dataset = self.to_xarray()
+        atomic_write(path, dataset.to_netcdf)
 
 
 def collect_records(

@@ -19,8 +19,6 @@ Dask worker finished twice) hold the same record: the first is kept.
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 import uuid
 import warnings
 from collections.abc import Iterable
@@ -30,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
+from rotorbeam.files import atomic_write
 from rotorbeam.study.results import StudyResults, collect_records
 from rotorbeam.study.spec import Study
 
@@ -49,16 +48,11 @@ def xarray_available() -> bool:
 
 
 def _write_json(path: Path, document: Any) -> None:
-    handle, temp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8") as stream:
+    def dump(temporary: Path) -> None:
+        with temporary.open("w", encoding="utf-8") as stream:
             json.dump(document, stream)
-            stream.flush()
-            os.fsync(stream.fileno())
-        os.replace(temp, path)
-    except BaseException:
-        Path(temp).unlink(missing_ok=True)
-        raise
+
+    atomic_write(path, dump, sync=True)
 
 
 class Store:
