@@ -527,7 +527,7 @@ def test_orbit_file_equals_the_api(report):
 
 
 def _supported(kind: str) -> rb.Rotor:
-    from test_plotting import anisotropic_rotor, tabulated_rotor
+    from rotors import anisotropic_rotor, tabulated_rotor
 
     rotor = (anisotropic_rotor if kind == "anisotropic" else tabulated_rotor)()
     return with_analysis(rotor, speed_points=60, modes=2, operating_range=(1000.0, 1100.0))

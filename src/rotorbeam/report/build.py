@@ -21,6 +21,7 @@ from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 
 from rotorbeam.errors import RotorbeamError
+from rotorbeam.files import atomic_write
 from rotorbeam.model import Rotor
 from rotorbeam.plotting import FORMATS
 from rotorbeam.report.analyses import Progress, ReportData, collect
@@ -139,8 +140,7 @@ def write_report(
             for category, message in caught:  # the drawing process's warnings, here
                 warnings.warn(message, category, stacklevel=2)
         advance(f"figure {spec.key}")
-    index = folder / "index.html"
-    index.write_text(page, encoding="utf-8")
+    index = atomic_write(folder / "index.html", lambda p: p.write_text(page, encoding="utf-8"))
     drawn = {s.key for s in specs}
     for key in _ALL_FIGURES:  # what an earlier report left that this one did not draw
         for fmt in ("png", "svg", "pdf"):

@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from rotorbeam.display import DisplayUnits
+from rotorbeam.files import atomic_write
 from rotorbeam.io import dump_model
 from rotorbeam.plotting import branch_labels
 from rotorbeam.report.analyses import ReportData, with_analysis
@@ -50,16 +51,19 @@ def write_csv(
     same way, faster: the csv module writes a float as ``repr`` writes it, and NaN
     (no value) as an empty cell.
     """
-    with path.open("w", newline="", encoding="utf-8") as handle:
-        writer = csv.writer(handle, lineterminator="\n")
-        writer.writerow(columns)
-        if isinstance(rows, np.ndarray):
-            cells = rows.astype(float).astype(object)
-            cells[np.isnan(rows)] = None  # written as an empty cell
-            writer.writerows(cells.tolist())
-        else:
-            writer.writerows([cell_text(v) for v in row] for row in rows)
-    return path
+
+    def write(temporary: Path) -> None:
+        with temporary.open("w", newline="", encoding="utf-8") as handle:
+            writer = csv.writer(handle, lineterminator="\n")
+            writer.writerow(columns)
+            if isinstance(rows, np.ndarray):
+                cells = rows.astype(float).astype(object)
+                cells[np.isnan(rows)] = None  # written as an empty cell
+                writer.writerows(cells.tolist())
+            else:
+                writer.writerows([cell_text(v) for v in row] for row in rows)
+
+    return atomic_write(path, write)
 
 
 def _json_value(value: object) -> object:
@@ -255,9 +259,10 @@ def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
     all_tables = tables(data)
     for key, table in all_tables.items():
         written[f"{key}.csv"] = write_csv(folder / f"{key}.csv", table.columns, table.rows)
-    path = folder / "model.toml"
-    path.write_text(dump_model(data.rotor), encoding="utf-8")
-    written["model.toml"] = path
+    model = dump_model(data.rotor)
+    written["model.toml"] = atomic_write(
+        folder / "model.toml", lambda p: p.write_text(model, encoding="utf-8")
+    )
     written["stations.csv"] = write_csv(
         folder / "stations.csv", ("station", "x [m]", "what"), _stations(data)
     )
@@ -353,7 +358,8 @@ def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
             "side": "-1 left of a station, +1 right of it, 0 inside a field",
         },
     }
-    path = folder / "report.json"
-    path.write_text(json.dumps(document, indent=1, allow_nan=False) + "\n", encoding="utf-8")
-    written["report.json"] = path
+    text = json.dumps(document, indent=1, allow_nan=False) + "\n"
+    written["report.json"] = atomic_write(
+        folder / "report.json", lambda p: p.write_text(text, encoding="utf-8")
+    )
     return written
