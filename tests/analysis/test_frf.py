@@ -109,15 +109,20 @@ def test_pinned_shaft_receptance_is_the_closed_form():
     np.testing.assert_allclose(result.accelerance, -(omega[:, None, None, None] ** 2) * H)
 
 
+# Inside a field (0.1), at a disk (0.35, a station), at the free overhung end (1.0).
 POINTS_IN = [
     (0.1, "y"),
     (0.1, "z"),
     (0.1, "y", "moment"),
     (0.1, "z", "moment"),
-    (0.62, "y"),
-    (0.62, "z"),
+    (0.35, "y"),
+    (0.35, "z"),
+    (1.0, "y"),
+    (1.0, "z"),
+    (1.0, "y", "moment"),
+    (1.0, "z", "moment"),
 ]
-POINTS_OUT = [0.1, (0.1, "slope"), 0.62]
+POINTS_OUT = [0.1, (0.1, "slope"), 0.35, 1.0, (1.0, "slope")]
 
 
 @pytest.mark.parametrize("anisotropic", [True, False])
@@ -130,7 +135,7 @@ def test_reciprocity_at_zero_spin(anisotropic):
         outputs=POINTS_OUT,
         frequencies=omega,
     ).matrix
-    # H is 6 x 6: the outputs' rows are the inputs' work-conjugates in the same order.
+    # H is 10 x 10: the outputs' rows are the inputs' work-conjugates in the same order.
     # Maxwell-Betti with symmetric support matrices: H = H^T to round-off (1e-10 of the
     # largest entry: the solve's error, condition ~1e6).
     scale = np.abs(H).max(axis=(1, 2), keepdims=True)
@@ -149,9 +154,9 @@ def test_reciprocity_with_spin_reverses_the_spin():
     assert np.abs(plus - np.swapaxes(plus, 1, 2)).max() / np.abs(plus).max() > 1e-3
 
 
-@pytest.mark.parametrize("anisotropic", [True, False])
-def test_unbalance_response_is_the_sum_over_disks_of_the_frf(anisotropic):
-    rotor = stepped_rotor(anisotropic=anisotropic)
+@pytest.mark.parametrize("kind", ["anisotropic", "isotropic", "circulatory"])
+def test_unbalance_response_is_the_sum_over_disks_of_the_frf(kind):
+    rotor = stepped_rotor(anisotropic=kind != "isotropic", circulatory=kind == "circulatory")
     outputs = [0.1, 0.5, 0.85]
     for speed in (300.0, 1234.5, 2600.0):
         inputs = [(d.x, direction) for d in rotor.disks for direction in ("y", "z")]
@@ -211,6 +216,16 @@ def test_peaks_at_the_damped_whirl_frequencies_with_half_power_widths_of_the_log
         # measured 0.02 sigma and 5e-4): 0.05 sigma and 1 %; the grid step is sigma / 250.
         assert abs(peak - wd) < 0.05 * sigma
         assert width == pytest.approx(wd * log_dec / np.pi, rel=0.01)
+
+
+def test_a_load_on_a_rigid_support_moves_nothing():
+    # The pinned support takes the whole force: every response is zero.
+    result = frf(pinned_shaft(), inputs=0.0, outputs=[0.3, 0.9], frequencies=[0.0, 300.0])
+    assert np.all(result.receptance == 0)
+    # A moment there turns the shaft (a pin holds no moment): statically, the Green's
+    # function's derivative in a at a = 0 (static_green; exact, round-off of the solve).
+    turned = frf(pinned_shaft(), inputs=(0.0, "y", "moment"), outputs=0.3, frequencies=[0.0])
+    assert turned.y[0, 0, 0] == pytest.approx(static_green(0.3, 0.0, da=1), rel=1e-9)
 
 
 def test_tabulated_support_is_read_at_the_spin():
