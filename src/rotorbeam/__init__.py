@@ -55,6 +55,7 @@ from rotorbeam.io import dump_model, load_model, parse_model, read_model
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Analysis, Bearing, Disk, Material, Rotor, Segment
 from rotorbeam.results import RootCount, ShaftResponse, StressDistribution
+from rotorbeam.torsion import NaturalFrequencies, Shaft, Train, axial, load_train, torsional
 
 __version__ = "0.1.0"
 
@@ -111,4 +112,11 @@ __all__ = [
     "shaft_response",
     "shaft_stresses",
     "unbalance_response",
+    # torsional and axial vibration (rotorbeam.torsion)
+    "NaturalFrequencies",
+    "Shaft",
+    "Train",
+    "axial",
+    "load_train",
+    "torsional",
 ]

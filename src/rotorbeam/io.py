@@ -64,6 +64,11 @@ field's dimension. The schema (a contract: extend it, don't change it)::
     kzz = [1.5e8, 1.6e8, 1.7e8]
     cyy = 2e4
 
+    [[bearings]]                  # torsional / axial supports (module torsion), optional
+    x = 0.0                       # on any bearing, or alone
+    kt = 1e6                      # N m/rad to ground (inf: clamped); ct: N m s/rad
+    kx = 1e8                      # N/m, thrust bearing (inf: fixed); cx: N s/m
+
     [[bearings]]                  # or the table from a CSV file (module bearing_table)
     x = 1.0
     table = "journal.csv"         # relative to the model file's folder
@@ -135,6 +140,7 @@ from rotorbeam.machine import machine_from_table, machine_table
 from rotorbeam.model import (
     COEFFICIENT_KEYS,
     POSITION_TOLERANCE,
+    TORSIONAL_AXIAL_KEYS,
     Analysis,
     Bearing,
     Disk,
@@ -161,7 +167,10 @@ _DISK = {"x", "phase", "grade_speed"} | _DISK_INERTIA | _DISK_GEOMETRY | _DISK_U
 _BEARING_REQUIRED = {"x"}
 #: The keys that give a bearing's coefficients; ``table`` excludes the others.
 _BEARING_COEFFICIENTS = {"k", "c", "table", *COEFFICIENT_KEYS}
+#: A support's torsional (kt, ct) and axial (kx, cx) terms, read by rotorbeam.torsion only.
+_BEARING_TORSIONAL_AXIAL = {key for key, *_ in TORSIONAL_AXIAL_KEYS}
 _BEARING = _BEARING_REQUIRED | _BEARING_COEFFICIENTS | {"speeds", "allow_negative", "name"}
+_BEARING |= _BEARING_TORSIONAL_AXIAL
 _ANALYSIS = {"speed_range", "speed_points", "modes", "operating_range", "allowable_stress"}
 _ANALYSIS |= {"units"}  # output units for people (rotorbeam.display)
 
@@ -577,11 +586,11 @@ def _disk_unbalance(
 def _bearing(entry: dict[str, Any], path: str, base: str | Path | None) -> Bearing:
     """One ``[[bearings]]`` table: ``k``/``c``, matrix entries, or a CSV ``table``."""
     _check_keys(entry, path, _BEARING, _BEARING_REQUIRED)
-    if not _BEARING_COEFFICIENTS & entry.keys():
+    if not (_BEARING_COEFFICIENTS | _BEARING_TORSIONAL_AXIAL) & entry.keys():
         raise field_error(
             path,
             "a bearing needs coefficients: k (and c), matrix entries (kyy, kyz, kzy, kzz, "
-            'cyy, ..., mzz) or table = "file.csv"',
+            'cyy, ..., mzz), table = "file.csv", or torsional kt, ct / axial kx, cx',
         )
     if "table" in entry:
         return _table_bearing(entry, path, base)
@@ -669,6 +678,9 @@ def _bearing_lines(bearing: Bearing) -> list[str]:
             values["kyy"] = 0.0  # a support with no coefficients at all
     if bearing.allow_negative:
         values["allow_negative"] = True
+    for key, *_ in TORSIONAL_AXIAL_KEYS:
+        if getattr(bearing, key) != 0.0:
+            values[key] = getattr(bearing, key)
     return [f"{key} = {_toml_value(value)}" for key, value in values.items()]
 
 

@@ -377,6 +377,14 @@ COEFFICIENT_BOUNDS = (
     | dict.fromkeys(DAMPING_KEYS, MAX_DAMPING)
     | dict.fromkeys(MASS_KEYS, MAX_MASS)
 )
+#: A support's torsional and axial terms (rotorbeam.torsion): key, unit, largest value,
+#: whether inf (rigid) is allowed.
+TORSIONAL_AXIAL_KEYS = (
+    ("kt", "N m/rad", MAX_STIFFNESS, True),
+    ("ct", "N m s/rad", MAX_DAMPING, False),
+    ("kx", "N/m", MAX_STIFFNESS, True),
+    ("cx", "N s/m", MAX_DAMPING, False),
+)
 #: Direct (diagonal) coefficients: negative only with ``allow_negative``.
 DIRECT_KEYS = ("kyy", "kzz", "cyy", "czz", "myy", "mzz")
 
@@ -414,6 +422,13 @@ class Bearing:
         Accept negative direct coefficients (magnetic bearings, some seals).
     name : str
         Label in tables and warnings (default ``B<number>``).
+    kt, ct : float
+        Torsional support to ground: stiffness, N m/rad (``math.inf``: clamped), and
+        viscous damping, N m s/rad. Only the torsional analyses read them
+        (:mod:`rotorbeam.torsion`); a lateral bearing gives no torsional restraint.
+    kx, cx : float
+        Thrust bearing: axial stiffness, N/m (``math.inf``: fixed), and damping,
+        N s/m. Only the axial analyses read them.
     """
 
     x: float
@@ -434,6 +449,10 @@ class Bearing:
     speeds: tuple[float, ...] | None = None
     allow_negative: bool = False
     name: str = ""
+    kt: float = 0.0
+    ct: float = 0.0
+    kx: float = 0.0
+    cx: float = 0.0
     #: The coefficients as a table, (12, P): COEFFICIENT_KEYS by table row.
     _values: tuple[tuple[float, ...], ...] = field(init=False, repr=False, compare=False)
 
@@ -443,6 +462,9 @@ class Bearing:
             raise field_error("allow_negative", "must be true or false", value=self.allow_negative)
         if not isinstance(self.name, str):
             raise field_error("name", "must be a string", value=self.name)
+        for key, unit, high, rigid in TORSIONAL_AXIAL_KEYS:
+            value = _bounded(key, getattr(self, key), unit, 0.0, high, allow_inf=rigid)
+            object.__setattr__(self, key, value)
         given = [key for key in COEFFICIENT_KEYS if _given(getattr(self, key))]
         if self.k is not None or self.c is not None:
             self._isotropic_shorthand(given)

@@ -70,6 +70,12 @@ DAMPING = Kind("damping", "N s/m", "500 lbf s/in", {"[mass]": 1, "[time]": -1})
 PRESSURE = Kind("modulus or stress", "Pa", "210 GPa", {"[mass]": 1, "[length]": -1, "[time]": -2})
 DENSITY = Kind("density", "kg/m^3", "7850 kg/m^3", {"[mass]": 1, "[length]": -3})
 POWER = Kind("power", "W", "2.5 MW", {"[mass]": 1, "[length]": 2, "[time]": -3})
+TORQUE_STIFFNESS = Kind(
+    "torsional stiffness", "N m/rad", "5e5 N m/rad", {"[mass]": 1, "[length]": 2, "[time]": -2}
+)
+TORQUE_DAMPING = Kind(
+    "torsional damping", "N m s/rad", "20 N m s/rad", {"[mass]": 1, "[length]": 2, "[time]": -1}
+)
 UNBALANCE = Kind("unbalance (mass times radius)", "kg m", "12 g mm", {"[mass]": 1, "[length]": 1})
 
 #: Every kind, for naming the dimension of a unit given where another was expected.
@@ -85,6 +91,8 @@ KINDS = (
     DENSITY,
     POWER,
     UNBALANCE,
+    TORQUE_STIFFNESS,
+    TORQUE_DAMPING,
 )
 
 #: The dimension of every field that may carry a unit, by table of the model file. A
@@ -115,6 +123,10 @@ FIELDS: dict[str, dict[str, Kind]] = {
         **dict.fromkeys(STIFFNESS_KEYS, STIFFNESS),
         **dict.fromkeys(DAMPING_KEYS, DAMPING),
         **dict.fromkeys(MASS_KEYS, MASS),
+        "kt": TORQUE_STIFFNESS,
+        "ct": TORQUE_DAMPING,
+        "kx": STIFFNESS,
+        "cx": DAMPING,
     },
     "analysis": {"speed_range": SPEED, "operating_range": SPEED, "allowable_stress": PRESSURE},
     # API 684 / 617 data (rotorbeam.analysis.api684.machine_from_table), with its arrays
