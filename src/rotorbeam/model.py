@@ -464,7 +464,7 @@ class Bearing:
         if not isinstance(self.name, str):
             raise field_error("name", "must be a string", value=self.name)
         for key, unit, high, rigid in TORSIONAL_AXIAL_KEYS:
-            value = _bounded(key, getattr(self, key), unit, 0.0, high, allow_inf=rigid)
+            value = bounded(key, getattr(self, key), unit, 0.0, high, allow_inf=rigid)
             object.__setattr__(self, key, value)
         given = [key for key in COEFFICIENT_KEYS if _given(getattr(self, key))]
         if self.k is not None or self.c is not None:

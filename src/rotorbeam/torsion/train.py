@@ -355,14 +355,17 @@ def parse_train(data: dict[str, Any], *, base: str | Path | None = None) -> Trai
             raise field_error("train.operating_range", "needs min < max (rad/s)", value=value)
         operating = (low, high)
     units = parse_units(table["units"], field="train.units") if "units" in table else None
-    train = Train(
-        shafts=tuple(shafts),
-        couplings=tuple(couplings),
-        gears=tuple(gears),
-        name=name,
-        units=units,
-        operating_range=operating,
-    )
+    try:
+        train = Train(
+            shafts=tuple(shafts),
+            couplings=tuple(couplings),
+            gears=tuple(gears),
+            name=name,
+            units=units,
+            operating_range=operating,
+        )
+    except RotorbeamError as error:
+        raise error.with_prefix("train") from None
     _check_positions(train)
     return train
 

@@ -1,0 +1,67 @@
+"""``rotorbeam torsional`` and ``rotorbeam axial``: tables, JSON (SI, units, warnings)."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+
+import rotorbeam as rb
+from rotorbeam.cli import main
+
+from conftest import EXAMPLES
+
+FRISWELL = EXAMPLES / "friswell_5_9_1.toml"
+
+NO_BEARINGS = """
+[analysis]
+units = "rpm"
+[materials.steel]
+E = 211e9
+G = 81.2e9
+rho = 7810
+[[segments]]
+length = 1.5
+diameter = 0.05
+material = "steel"
+"""
+
+
+def test_torsional_json_is_si_with_units_and_warnings(capsys):
+    assert main(["torsional", str(FRISWELL), "--count", "3", "--json"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    api = rb.torsional(FRISWELL, count=3)
+    np.testing.assert_array_equal(document["frequency"], api.frequency)
+    assert document["units"]["frequency"] == "rad/s"
+    assert document["warnings"] == []
+    assert document["rigid_body_modes"] == 1
+    assert [m["number"] for m in document["modes"]] == [1, 2, 3]
+    assert len(document["modes"][0]["angle"]) == len(document["x"])
+    assert document["root_count"] == {"found": 3, "expected": 3}
+
+
+def test_a_model_without_bearings_in_its_units(tmp_path, capsys):
+    path = tmp_path / "free.toml"
+    path.write_text(NO_BEARINGS)
+    assert main(["axial", str(path), "--count", "2"]) == 0
+    out = capsys.readouterr().out
+    assert "frequency [rpm]" in out and "rigid-body mode" in out
+    first = rb.axial(path, 1).frequency[0] * 30 / np.pi
+    assert f"{first:.6g}" in out
+    # The lateral analyses still refuse it.
+    assert main(["critical-speeds", str(path)]) != 0
+    assert "bearings" in capsys.readouterr().err
+
+
+def test_a_train_file_and_a_bad_count(tmp_path, capsys):
+    train = tmp_path / "train.toml"
+    train.write_text(
+        f'[train]\n[[train.shafts]]\nmodel = "{FRISWELL.as_posix()}"\n[[train.shafts]]\n'
+        f'model = "{FRISWELL.as_posix()}"\n[[train.couplings]]\nshafts = [1, 2]\n'
+        "stiffness = 1e5\n"
+    )
+    assert main(["torsional", str(train), "--count", "2", "--json"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    assert document["shaft"][0] == 1 and document["shaft"][-1] == 2
+    assert main(["torsional", str(FRISWELL), "--count", "0"]) != 0
+    assert "count = 0" in capsys.readouterr().err

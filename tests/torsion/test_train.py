@@ -1,0 +1,249 @@
+"""Trains: a geared train against its single-speed equivalent, the rigid-coupling limit,
+and the train file (units, errors naming the field)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import rotorbeam as rb
+from rotorbeam.errors import RotorbeamError
+from rotorbeam.model import Disk, Material, Segment
+from rotorbeam.torsion import Coupling, Gear, Shaft, Train, load_train, torsional
+
+STEEL = Material(E=211e9, G=81.2e9, rho=7810.0)
+
+
+def _motor() -> Shaft:
+    return Shaft(
+        segments=[Segment(0.4, 0.09, STEEL), Segment(0.6, 0.07, STEEL)],
+        disks=[Disk(0.0, 200.0, 0.0, 2.0), Disk(1.0, 40.0, 0.0, 0.5)],
+        name="motor",
+    )
+
+
+def _pinion(diameter_scale: float = 1.0, inertia_scale: float = 1.0) -> Shaft:
+    return Shaft(
+        segments=[
+            Segment(0.25, 0.05 * diameter_scale, STEEL),
+            Segment(0.35, 0.04 * diameter_scale, STEEL),
+        ],
+        disks=[
+            Disk(0.0, 3.0, 0.0, 0.02 * inertia_scale),
+            Disk(0.6, 20.0, 0.0, 0.3 * inertia_scale),
+        ],
+        name="pinion",
+    )
+
+
+def _joined(first: Shaft, second: Shaft) -> Shaft:
+    """``first`` then ``second`` as one shaft (``second``'s x shifted by first's length)."""
+    shift = first.length
+    return Shaft(
+        segments=first.segments + second.segments,
+        disks=first.disks + tuple(Disk(d.x + shift, d.mass, 0.0, d.Jp) for d in second.disks),
+    )
+
+
+@pytest.mark.parametrize("ratio", [3.0, 0.4])
+def test_a_geared_train_equals_its_single_speed_equivalent(ratio):
+    # Referred to the motor's speed, the pinion's inertias and stiffnesses are times n^2:
+    # its inertias Jp n^2 and its sections J n^2 (the diameter times sqrt(n), a solid
+    # section, so G J and rho J both scale by n^2 and the wave speed stays).
+    train = Train(shafts=(_motor(), _pinion()), gears=(Gear((1, 2), (1.0, 0.0), ratio),))
+    equivalent = _joined(_motor(), _pinion(math.sqrt(ratio), ratio**2))
+    geared = torsional(train, count=6)
+    single = torsional(equivalent, count=6)
+    # Both bisected to ulps; the referred sections round at 1e-16: 1e-12.
+    np.testing.assert_allclose(geared.frequency, single.frequency, rtol=1e-12)
+    assert geared.rigid_modes == single.rigid_modes == 1
+    # The rigid-body mode turns the pinion -n times the motor (the mesh reverses).
+    on_pinion = geared.shaft == 2
+    np.testing.assert_allclose(geared.rigid_shape[~on_pinion], 1.0, atol=1e-9)
+    np.testing.assert_allclose(geared.rigid_shape[on_pinion], -ratio, rtol=1e-9)
+    # Each mode turns the pinion's far end -n times the equivalent's (referred) far end,
+    # relative to the motor's end at x = 0 (the same mode, any scale).
+    for mode in range(3):
+        geared_end = geared.shape[mode][on_pinion][-1] / geared.shape[mode][0]
+        single_end = single.shape[mode][-1] / single.shape[mode][0]
+        assert geared_end == pytest.approx(-ratio * single_end, rel=1e-9)
+
+
+def test_a_mesh_stiffness_is_a_spring_referred_to_the_first_shaft():
+    # A finite mesh k (N m/rad on the motor's side) = the referred pinion on a coupling k.
+    k = 2e6
+    ratio = 2.5
+    train = Train(
+        shafts=(_motor(), _pinion()),
+        gears=(Gear((1, 2), (1.0, 0.0), ratio, mesh_stiffness=k),),
+    )
+    coupled = Train(
+        shafts=(_motor(), _pinion(math.sqrt(ratio), ratio**2)),
+        couplings=(Coupling((1, 2), k),),
+    )
+    np.testing.assert_allclose(
+        torsional(train, 6).frequency, torsional(coupled, 6).frequency, rtol=1e-12
+    )
+
+
+def test_a_stiff_coupling_joins_two_shafts_into_one():
+    one = torsional(_joined(_motor(), _pinion()), count=4).frequency
+    rigid = torsional(
+        Train(shafts=(_motor(), _pinion()), couplings=(Coupling((1, 2), math.inf),)), 4
+    )
+    np.testing.assert_allclose(rigid.frequency, one, rtol=1e-12)
+    # A finite coupling converges to it as 1/k (the compliance 1/k adds to the shaft's).
+    stiffness = np.array([1e8, 1e9, 1e10, 1e11])
+    errors = [
+        abs(
+            torsional(
+                Train(shafts=(_motor(), _pinion()), couplings=(Coupling((1, 2), k),)), 4
+            ).frequency[0]
+            / one[0]
+            - 1
+        )
+        for k in stiffness
+    ]
+    slope = np.polyfit(np.log(stiffness), np.log(errors), 1)[0]
+    assert abs(slope + 1.0) < 0.02, slope
+
+
+def _write(folder, name, text):
+    path = folder / name
+    path.write_text(text)
+    return path
+
+
+MOTOR = """
+[model]
+name = "motor"
+[materials.steel]
+E = 211e9
+G = 81.2e9
+rho = 7810
+[[segments]]
+length = "1000 mm"
+diameter = 0.08
+material = "steel"
+[[disks]]
+x = 0.0
+mass = 200
+Jd = 1
+Jp = 2.0
+[[disks]]
+x = 1.0
+mass = 40
+Jd = 0.3
+Jp = 0.5
+"""
+
+PINION = """
+[materials.steel]
+E = 211e9
+G = 81.2e9
+rho = 7810
+[[segments]]
+length = 0.6
+diameter = 0.05
+material = "steel"
+[[disks]]
+x = 0.0
+mass = 3
+Jd = 0.01
+Jp = 0.02
+[[disks]]
+x = 0.6
+mass = 20
+Jd = 0.2
+Jp = 0.3
+"""
+
+
+def test_a_train_file_reads_with_units_and_runs(tmp_path):
+    _write(tmp_path, "motor.toml", MOTOR)
+    _write(tmp_path, "pinion.toml", PINION)
+    path = _write(
+        tmp_path,
+        "train.toml",
+        """
+[train]
+name = "motor and pinion"
+operating_range = ["1480 rpm", "1500 rpm"]
+[[train.shafts]]
+model = "motor.toml"
+[[train.shafts]]
+model = "pinion.toml"
+name = "pinion"
+[[train.gears]]
+shafts = [1, 2]
+at = ["1000 mm", 0.0]
+ratio = 3.0
+teeth = [87, 29]
+""",
+    )
+    train = load_train(path)
+    assert [s.name for s in train.shafts] == ["motor", "pinion"]
+    assert train.gears[0].teeth == (87, 29) and train.gears[0].mesh_order == 87.0
+    assert train.operating_range == pytest.approx((1480 * math.pi / 30, 1500 * math.pi / 30))
+    direct = Train(
+        shafts=(
+            rb.torsion.load_shaft(tmp_path / "motor.toml"),
+            rb.torsion.load_shaft(tmp_path / "pinion.toml"),
+        ),
+        gears=(Gear((1, 2), (1.0, 0.0), 3.0),),
+    )
+    np.testing.assert_array_equal(torsional(path, 3).frequency, torsional(direct, 3).frequency)
+
+
+@pytest.mark.parametrize(
+    ("body", "message"),
+    [
+        (
+            "[[train.gears]]\nshafts = [1, 2]\nat = [1.0, 0.0]\nratio = 3.0\nteeth = [80, 29]\n",
+            "train.gears[1].ratio = 3.0: must be teeth[1] / teeth[2] = 80/29",
+        ),
+        (
+            "[[train.gears]]\nshafts = [1, 3]\nat = [1.0, 0.0]\nratio = 3.0\n",
+            "train.gears[1].shafts[2] = 3: there are 2 shafts",
+        ),
+        (
+            "[[train.couplings]]\nshafts = [1, 2]\nstiffness = -5.0\n",
+            "train.couplings[1].stiffness = -5.0: must lie in [0, 1e+15] (in N m/rad) or be inf",
+        ),
+        (
+            "[[train.couplings]]\nshafts = [1, 2]\nstiffness = '5 N/m'\n",
+            "train.couplings[1].stiffness = '5 N/m': the unit 'N/m' is a stiffness",
+        ),
+        (
+            "[[train.couplings]]\nshafts = [1, 2]\nstiffness = 5e5\nspeed = 3\n",
+            "train.couplings[1].speed: unknown key",
+        ),
+        (
+            "[[train.gears]]\nshafts = [1, 2]\nat = [1.7, 0.0]\nratio = 3.0\n",
+            "train.gears[1].at[1] = 1.7: is off shaft 1",
+        ),
+        ("", "shaft 2 of the train is connected to nothing"),
+        (
+            "[[train.couplings]]\nshafts = [1, 2]\nstiffness = 5e5\n"
+            "[[train.gears]]\nshafts = [1, 2]\nat = [0.5, 0.3]\nratio = 3.0\n",
+            "close a loop",
+        ),
+    ],
+)
+def test_bad_train_files_are_refused_naming_the_field(tmp_path, body, message):
+    _write(tmp_path, "motor.toml", MOTOR)
+    _write(tmp_path, "pinion.toml", PINION)
+    head = (
+        '[train]\n[[train.shafts]]\nmodel = "motor.toml"\n[[train.shafts]]\nmodel = "pinion.toml"\n'
+    )
+    path = _write(tmp_path, "train.toml", head + body)
+    with pytest.raises(RotorbeamError) as caught:
+        torsional(path, 2)
+    assert message in str(caught.value)
+
+
+def test_axial_takes_one_shaft_only():
+    with pytest.raises(RotorbeamError, match="shaft by shaft"):
+        rb.axial(Train(shafts=(_motor(), _pinion()), couplings=(Coupling((1, 2), 1e6),)))
