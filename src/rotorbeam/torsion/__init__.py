@@ -14,13 +14,18 @@ Theory and sign conventions: docs/torsion.md.
 """
 
 from rotorbeam.torsion.api import as_network, as_train, axial, load, torsional
+from rotorbeam.torsion.interference import InterferenceDiagram, interference_diagram
 from rotorbeam.torsion.natural import NaturalFrequencies, natural_frequencies
 from rotorbeam.torsion.network import Network, network
+from rotorbeam.torsion.response import Excitation, ForcedResponse, forced_response
 from rotorbeam.torsion.shaft import Shaft, load_shaft, parse_shaft
 from rotorbeam.torsion.train import Coupling, Gear, Train, load_train, parse_train
 
 __all__ = [
     "Coupling",
+    "Excitation",
+    "ForcedResponse",
+    "InterferenceDiagram",
     "Gear",
     "NaturalFrequencies",
     "Network",
@@ -29,6 +34,8 @@ __all__ = [
     "as_network",
     "as_train",
     "axial",
+    "forced_response",
+    "interference_diagram",
     "load",
     "load_shaft",
     "load_train",

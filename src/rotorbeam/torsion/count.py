@@ -59,7 +59,7 @@ def member_coefficients(
         k = net.stiffness[spring] + (
             1j * omega[:, None] * net.damping[spring] if damped else 0.0 * omega[:, None]
         )
-        with np.errstate(divide="ignore"):
+        with np.errstate(divide="ignore", invalid="ignore"):
             h[:, spring] = np.where(np.isinf(net.stiffness[spring]), 0.0, 1.0 / k)
     return c, g, h
 
