@@ -247,3 +247,31 @@ def test_bad_train_files_are_refused_naming_the_field(tmp_path, body, message):
 def test_axial_takes_one_shaft_only():
     with pytest.raises(RotorbeamError, match="shaft by shaft"):
         rb.axial(Train(shafts=(_motor(), _pinion()), couplings=(Coupling((1, 2), 1e6),)))
+
+
+def test_three_identical_branches_give_double_roots_and_two_shapes():
+    # A hub driving three identical pinions: in the modes where the hub stands still the
+    # pinions are clamped at their mesh, and two independent combinations of them (sum
+    # zero) share each frequency of the clamped pinion (a double root).
+    branches = 3
+    hub = Shaft(segments=[Segment(0.5, 0.1, STEEL)], disks=[Disk(0.5, 50.0, 0.0, 1.0)], name="hub")
+    train = Train(
+        shafts=(hub,) + (_pinion(),) * branches,
+        gears=tuple(Gear((1, k), (0.5, 0.0), 2.0) for k in range(2, 2 + branches)),
+    )
+    result = torsional(train, count=8)
+    clamped = Shaft(
+        segments=_pinion().segments,
+        disks=_pinion().disks,
+        bearings=[rb.Bearing(0.0, kt=math.inf)],
+    )
+    reference = torsional(clamped, count=2).frequency
+    for value in reference:
+        close = np.flatnonzero(np.abs(result.frequency / value - 1) < 1e-12)
+        assert close.size == 2, (value, result.frequency)
+        # The two shapes are independent: their pinion parts have rank 2.
+        pinions = result.shape[close][:, result.shaft > 1]
+        assert np.linalg.matrix_rank(pinions, tol=1e-8) == 2
+        # The hub stands still in them.
+        np.testing.assert_allclose(result.shape[close][:, result.shaft == 1], 0.0, atol=1e-9)
+    assert result.root_count.complete

@@ -28,7 +28,7 @@ from rotorbeam.results import RootCount
 from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 from rotorbeam.torsion.count import sturm_count
 from rotorbeam.torsion.network import Network
-from rotorbeam.torsion.system import along, null_vectors, system_matrix
+from rotorbeam.torsion.system import along, null_vectors
 
 __all__ = ["NaturalFrequencies", "natural_frequencies", "find_roots", "MAX_COUNT"]
 
@@ -70,7 +70,8 @@ class NaturalFrequencies(Tabular):
     root_count : RootCount
         Roots found against the count at a bound just above the last one.
     residual : ndarray, shape (N,)
-        Smallest over largest singular value of the system matrix at each root.
+        ``max |H q| / max |H|`` of the system matrix ``H`` at each root and its null
+        vector ``q`` (largest entry 1): round-off at an exact root.
     names : tuple of str
         The shafts' names.
     units : DisplayUnits
@@ -226,27 +227,27 @@ def natural_frequencies(
     if not 1 <= count <= MAX_COUNT:
         raise RotorbeamError(f"count = {count!r}: must be an integer from 1 to {MAX_COUNT}")
     rigid = 0 if net.grounded else 1
-    roots = find_roots(net, 1, rigid + count + 1)
+    roots = find_roots(net, rigid + 1, rigid + count + 1)
     following = roots[-1]
-    elastic = roots[rigid:-1]
+    elastic = roots[:-1]
     warnings = []
     if following == elastic[-1]:
         warnings.append(
             f"natural frequency {count} is a multiple root: the next one, {count + 1}, is "
             "equal to it and left out"
         )
-    if rigid and roots[0] > 1e-6 * elastic[0]:
+    low = int(sturm_count(net, np.array([1e-6 * elastic[0]]))[0])
+    if low != rigid:
         warnings.append(
-            f"the rigid-body mode was found at {roots[0]:.3g} rad/s, not 0: round-off in a "
-            "badly scaled model"
+            f"the count just above 0 is {low}, not the {rigid} rigid-body mode(s) expected: "
+            "round-off in a badly scaled model"
         )
     rank = _groups(elastic)
     multiplicity = np.zeros_like(rank)
     for i in range(elastic.size):
         multiplicity[i - rank[i]] = rank[i] + 1
     lead = np.flatnonzero(rank == 0)
-    matrices = system_matrix(net, elastic[lead])
-    vectors, residual_lead = null_vectors(matrices, multiplicity[lead])
+    vectors, residual_lead = null_vectors(net, elastic[lead], multiplicity[lead])
     leader = np.searchsorted(lead, np.arange(elastic.size) - rank)
     states = vectors[leader, :, rank]
     residual = residual_lead[leader]
@@ -254,8 +255,10 @@ def natural_frequencies(
     u, load = _scaled(u, load)
     rigid_shape = None
     if rigid:
-        zero, _ = null_vectors(system_matrix(net, np.zeros(1)), np.ones(1, dtype=np.int64))
-        _, _, _, u0, load0 = along(net, np.zeros(1), zero[:, :, 0], resolution)
+        # The rigid-body mode: every shaft turns as a whole, -n times across a mesh.
+        zero = np.zeros((1, net.n_nodes + net.n_members))
+        zero[0, : net.n_nodes] = net.speed_factor()[net.node_shaft]
+        _, _, _, u0, _ = along(net, np.zeros(1), zero, resolution)
         first = np.flatnonzero(shaft == 0)[0]
         rigid_shape = np.real(u0[0] / u0[0, first])
     bound = 0.5 * (elastic[-1] + following) if following > elastic[-1] else following

@@ -28,7 +28,8 @@ from rotorbeam.model import POSITION_TOLERANCE
 from rotorbeam.tabular import DataSpec, Tabular, Variable
 from rotorbeam.torsion.api import Model, as_network
 from rotorbeam.torsion.network import Network
-from rotorbeam.torsion.system import along, reference_stiffness, solve, system_matrix
+from rotorbeam.torsion.solve import tree_solve
+from rotorbeam.torsion.system import along, reference_stiffness
 
 __all__ = ["Excitation", "ForcedResponse", "forced_response"]
 
@@ -214,25 +215,16 @@ def forced_response(
     if not torques:
         raise RotorbeamError("torques: give at least one Excitation")
     loss = 2.0 * float(damping_ratio)
-    matrix = system_matrix(net, omega, damped=True, loss=loss)
-    m = net.n_members
-    rhs = np.zeros(matrix.shape[:2], dtype=complex)
-    scale = reference_stiffness(net)
+    loads = np.zeros((omega.size, net.n_nodes), dtype=complex)
     for number, excitation in enumerate(torques, start=1):
         node = _station(net, excitation, number)
         if np.isinf(net.ground_stiffness[node]):
             raise RotorbeamError(
                 f"torques[{number}]: acts on a clamped station (kt = inf), which does not move"
             )
-        rhs[:, m + node] -= complex(excitation.amplitude) / scale
-    condition = np.linalg.cond(matrix)
-    if np.any(~np.isfinite(condition)) or np.any(condition > 1e14):
-        worst = omega[int(np.argmax(np.where(np.isfinite(condition), condition, np.inf)))]
-        raise RotorbeamError(
-            f"the system is singular at {worst:g} rad/s (a natural frequency of an undamped "
-            "model): give damping (damping_ratio, couplings' damping, ct) or move the frequency"
-        )
-    state = solve(matrix, rhs)
+        loads[:, node] += complex(excitation.amplitude)
+    state = tree_solve(net, omega, loads, loss=loss)
+    scale = reference_stiffness(net)
     x, shaft, segment, u, load = along(net, omega, state, resolution, loss=loss)
     if kind == "torsional":
         stress = load * net.radius[segment] / net.section[segment]

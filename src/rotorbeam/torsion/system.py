@@ -25,6 +25,8 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
+import scipy.sparse
+import scipy.sparse.linalg
 
 from rotorbeam.torsion.count import member_coefficients
 from rotorbeam.torsion.field import coefficients
@@ -32,9 +34,10 @@ from rotorbeam.torsion.network import MESH, SEGMENT, Network
 
 __all__ = [
     "reference_stiffness",
+    "with_loss",
+    "triplets",
     "system_matrix",
     "null_vectors",
-    "solve",
     "sample_points",
     "along",
 ]
@@ -46,80 +49,135 @@ def reference_stiffness(net: Network) -> float:
     return float(np.median(net.rigidity[seg] / net.length[seg]))
 
 
-def system_matrix(
+def triplets(
     net: Network, omega: np.ndarray, *, damped: bool = False, loss: float = 0.0
-) -> np.ndarray:
-    """The system matrix at each ``omega`` (F,): shape (F, n + m, n + m) (module doc).
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The non-zero entries of the system matrix (module doc) at each ``omega`` (F,).
 
-    ``damped`` adds the supports' and springs' viscous damping (complex matrix);
+    Returns rows (K,), columns (K,) and values (F, K), duplicates to be summed.
+    ``damped`` adds the supports' and springs' viscous damping (complex values);
     ``loss`` is a loss factor ``eta`` on every stiffness (``k (1 + j eta)``).
     """
     omega = np.atleast_1d(omega)
     n, m = net.n_nodes, net.n_members
     scale = reference_stiffness(net)
     if loss:
-        net = _lossy(net, loss)
+        net = with_loss(net, loss)
     complex_ = damped or bool(loss)
     c, g, h = member_coefficients(net, omega.astype(complex) if complex_ else omega, damped=damped)
-    dtype = complex if complex_ else float
-    matrix = np.zeros((omega.size, m + n, n + m), dtype=dtype)
-    rows = np.arange(m)
+    size = omega.size
+    ones = np.ones((size, 1))
+    rows, cols, values = [], [], []
+
+    def put(r, cl, v):
+        rows.append(np.asarray(r))
+        cols.append(np.asarray(cl))
+        values.append(np.broadcast_to(v, (size, np.size(r))))
+
+    e_all = np.arange(m)
     mesh = net.member == MESH
-    other = ~mesh
-    e = rows[other]
-    matrix[:, e, net.a[other]] += c[:, other]
-    matrix[:, e, net.b[other]] -= 1.0
-    matrix[:, e, n + e] += h[:, other] * scale
-    e = rows[mesh]
-    matrix[:, e, net.a[mesh]] += 1.0
-    matrix[:, e, net.b[mesh]] += 1.0 / net.ratio[mesh]
-    matrix[:, e, n + e] -= h[:, mesh] * scale
-    # Station equations (divided by the reference stiffness).
-    e = rows[other]
-    np.add.at(matrix, (slice(None), m + net.a[other], n + e), 1.0)
-    np.add.at(matrix, (slice(None), m + net.b[other], net.a[other]), g[:, other] / scale)
-    np.add.at(matrix, (slice(None), m + net.b[other], n + e), -c[:, other])
-    e = rows[mesh]
-    np.add.at(matrix, (slice(None), m + net.a[mesh], n + e), -1.0)
-    np.add.at(matrix, (slice(None), m + net.b[mesh], n + e), -1.0 / net.ratio[mesh])
+    e, o = e_all[~mesh], ~mesh
+    put(e, net.a[o], c[:, o])
+    put(e, net.b[o], -ones)
+    put(e, n + e, h[:, o] * scale)
+    put(m + net.a[o], n + e, ones)
+    put(m + net.b[o], net.a[o], g[:, o] / scale)
+    put(m + net.b[o], n + e, -c[:, o])
+    e = e_all[mesh]
+    put(e, net.a[mesh], ones)
+    put(e, net.b[mesh], 1.0 / net.ratio[mesh] * ones)
+    put(e, n + e, -h[:, mesh] * scale)
+    put(m + net.a[mesh], n + e, -ones)
+    put(m + net.b[mesh], n + e, -1.0 / net.ratio[mesh] * ones)
     clamped = np.isinf(net.ground_stiffness)
     k = np.where(clamped, 0.0, net.ground_stiffness) * (1.0 + 1j * loss if loss else 1.0)
     diagonal = omega[:, None] ** 2 * net.inertia - k
     if damped:
         diagonal = diagonal - 1j * omega[:, None] * net.ground_damping
     nodes = np.arange(n)
-    matrix[:, m + nodes, nodes] += diagonal / scale
-    held = np.flatnonzero(clamped)
-    matrix[:, m + held, :] = 0.0
-    matrix[:, m + held, held] = 1.0
+    put(m + nodes, nodes, diagonal / scale)
+    rows_, cols_ = np.concatenate(rows), np.concatenate(cols)
+    values_ = np.concatenate(values, axis=1)
+    # A clamped station's equation is u_j = 0.
+    held = np.isin(rows_, m + np.flatnonzero(clamped))
+    fixed = np.flatnonzero(clamped)
+    rows_ = np.concatenate([rows_[~held], m + fixed])
+    cols_ = np.concatenate([cols_[~held], fixed])
+    values_ = np.concatenate([values_[:, ~held], np.ones((size, fixed.size))], axis=1)
+    if not complex_:
+        values_ = np.real(values_)
+    return rows_, cols_, values_
+
+
+def system_matrix(
+    net: Network, omega: np.ndarray, *, damped: bool = False, loss: float = 0.0
+) -> np.ndarray:
+    """The dense system matrix at each ``omega`` (F,): shape (F, n + m, n + m)."""
+    rows, cols, values = triplets(net, omega, damped=damped, loss=loss)
+    size = net.n_nodes + net.n_members
+    matrix = np.zeros((values.shape[0], size, size), dtype=values.dtype)
+    np.add.at(matrix, (slice(None), rows, cols), values)
     return matrix
 
 
-def _lossy(net: Network, loss: float) -> Network:
-    """The network with every stiffness times ``1 + j loss`` (supports apart)."""
+def with_loss(net: Network, loss: float) -> Network:
+    """The network with every member's stiffness times ``1 + j loss`` (rigid ones stay
+    inf; the supports to ground are the caller's)."""
     factor = 1.0 + 1j * loss
-    return replace(net, rigidity=net.rigidity * factor, stiffness=net.stiffness * factor)
+    rigid = np.isinf(net.stiffness)
+    stiffness = np.where(rigid, np.inf, np.where(rigid, 0.0, net.stiffness) * factor)
+    return replace(net, rigidity=net.rigidity * factor, stiffness=stiffness)
 
 
-def null_vectors(matrix: np.ndarray, count: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The ``count[i]`` right singular vectors of smallest singular value of each matrix.
+def null_vectors(
+    net: Network, omega: np.ndarray, count: np.ndarray, *, seed: int = 0
+) -> tuple[np.ndarray, np.ndarray]:
+    """``count[i]`` orthonormal null vectors of the system matrix at each ``omega[i]``.
 
-    Returns the vectors (F, N, max count) (padded with zeros) and the smallest
-    singular value over the largest of each matrix (F,).
+    One step of inverse iteration on the sparse LU factors of the matrix at the root
+    (a block of ``count[i]`` seeded random vectors, solved, then orthonormalized): at a
+    root to a few ulps ``H^-1 ~ x y^T / sigma`` amplifies the null space by ``1 / eps``,
+    so one step leaves the vectors exact to round-off. (A second step would multiply
+    by ``y^T x``, which the system matrix, not symmetric, may have near 0.) One sparse
+    LU per root, each O(n).
+
+    Returns
+    -------
+    vectors : ndarray, shape (F, n + m, max count)
+        Padded with zeros past ``count[i]``.
+    residual : ndarray, shape (F,)
+        ``max |H q| / max |H|`` over the vectors ``q`` (largest entry 1) of each root.
     """
-    _, sigma, vh = np.linalg.svd(matrix)
-    vectors = np.conj(np.swapaxes(vh, -1, -2))[..., ::-1]  # smallest singular value first
+    omega = np.atleast_1d(omega)
+    rows, cols, values = triplets(net, omega)
+    size = net.n_nodes + net.n_members
     top = int(np.max(count)) if np.size(count) else 0
-    out = np.zeros(vectors.shape[:-1] + (top,), dtype=vectors.dtype)
-    for j in range(top):
-        keep = np.asarray(count) > j
-        out[keep, :, j] = vectors[keep, :, j]
-    return out, sigma[..., -1] / sigma[..., 0]
+    out = np.zeros((omega.size, size, top))
+    residual = np.zeros(omega.size)
+    rng = np.random.default_rng(seed)
+    for i in range(omega.size):  # one sparse factorization per root
+        matrix = scipy.sparse.csc_matrix((values[i], (rows, cols)), shape=(size, size))
+        matrix.sum_duplicates()
+        lu = _factor(matrix, net, omega[i])
+        block = rng.standard_normal((size, int(count[i])))
+        block = np.linalg.qr(lu.solve(block))[0]
+        peak = np.max(np.abs(block), axis=0)
+        out[i, :, : block.shape[1]] = block
+        scaled = block / peak
+        residual[i] = float(np.max(np.abs(matrix @ scaled)) / np.max(np.abs(matrix.data)))
+    return out, residual
 
 
-def solve(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
-    """The solution of ``matrix x = rhs`` at every frequency: shapes (F, N, N), (F, N)."""
-    return np.linalg.solve(matrix, rhs[..., None])[..., 0]
+def _factor(matrix: scipy.sparse.csc_matrix, net: Network, omega: float):
+    """The sparse LU of ``matrix``; an exactly singular one is refactored a few ulps off."""
+    try:
+        return scipy.sparse.linalg.splu(matrix)
+    except RuntimeError:  # "Factor is exactly singular": move the root by 8 ulps
+        rows, cols, values = triplets(net, np.array([omega + 8 * np.spacing(omega)]))
+        shape = matrix.shape
+        return scipy.sparse.linalg.splu(
+            scipy.sparse.csc_matrix((values[0], (rows, cols)), shape=shape)
+        )
 
 
 def sample_points(net: Network, resolution: int) -> tuple[np.ndarray, np.ndarray]:
