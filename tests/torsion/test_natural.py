@@ -268,3 +268,30 @@ def test_the_count_against_the_eigenvalues_of_the_assembled_dynamic_stiffness():
         j0 = int(np.sum(np.maximum(np.ceil(kl / np.pi) - 1, 0)))
         count.append(j0 + int(np.sum(np.linalg.eigvalsh(matrix) < 0)))
     np.testing.assert_array_equal(sturm_count(net, omega), count)
+
+
+@pytest.mark.parametrize("kind", ["torsional", "axial"])
+def test_a_spring_support_and_a_tip_inertia_against_their_determinant(kind):
+    # u = A cos kx + B sin kx; at 0 the support: s u'(0) = k u(0); at L the disk:
+    # s u'(L) = omega^2 I u(L). The 2x2 determinant in (A, B) is entire: brentq on it.
+    torsion = kind == "torsional"
+    support = 4e4 if torsion else 4e7
+    inertia = 0.3 if torsion else 30.0
+    bearing = Bearing(0.0, kt=support) if torsion else Bearing(0.0, kx=support)
+    disk = Disk(1.5, inertia, 0.0, inertia) if torsion else Disk(1.5, inertia, 0.0, 0.0)
+    shaft = Shaft(segments=[Segment(1.5, 0.05, STEEL)], disks=[disk], bearings=[bearing])
+    result = (torsional if torsion else axial)(shaft, count=5)
+    modulus = STEEL.G if torsion else STEEL.E
+    s = modulus * (shaft.segments[0].polar_inertia if torsion else shaft.segments[0].area)
+    wave = math.sqrt(modulus / STEEL.rho)
+
+    def f(w):
+        k = w / wave
+        sn, cs = math.sin(1.5 * k), math.cos(1.5 * k)
+        return support * (s * k * cs - w * w * inertia * sn) - s * k * (
+            s * k * sn + w * w * inertia * cs
+        )
+
+    reference = _roots(f, 1.05 * result.frequency[-1])
+    assert result.rigid_modes == 0
+    np.testing.assert_allclose(result.frequency, reference[:5], rtol=1e-12)

@@ -7,11 +7,14 @@ import math
 
 import numpy as np
 import pytest
+import scipy.linalg
 
 import rotorbeam as rb
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.model import Disk, Material, Segment
-from rotorbeam.torsion import Coupling, Gear, Shaft, Train, load_train, torsional
+from rotorbeam.torsion import Coupling, Gear, Shaft, Train, load_train, network, torsional
+from rotorbeam.torsion.solve import tree_solve
+from rotorbeam.torsion.system import reference_stiffness, system_matrix
 
 STEEL = Material(E=211e9, G=81.2e9, rho=7810.0)
 
@@ -275,3 +278,103 @@ def test_three_identical_branches_give_double_roots_and_two_shapes():
         # The hub stands still in them.
         np.testing.assert_allclose(result.shape[close][:, result.shaft == 1], 0.0, atol=1e-9)
     assert result.root_count.complete
+
+
+def _fe_train(train: Train, per_metre: float, top: int = 10) -> np.ndarray:
+    """Linear finite elements (consistent mass) on every shaft, couplings as springs
+    between their nodes, rigid meshes as the constraint u_b = -n u_a (eliminated by a
+    transformation); the lowest frequencies."""
+    offsets, nodes_of, elements = [], [], []
+    total = 0
+    for shaft in train.shafts:
+        breaks = sorted({*shaft.segment_ends, *[d.x for d in shaft.disks]})
+        ends = np.asarray(shaft.segment_ends)
+        nodes = [0.0]
+        for left, right in zip(breaks[:-1], breaks[1:], strict=True):
+            segment = shaft.segments[int(np.searchsorted(ends, 0.5 * (left + right))) - 1]
+            count = max(1, int(math.ceil((right - left) * per_metre)))
+            h = (right - left) / count
+            for _ in range(count):
+                elements.append((total + len(nodes) - 1, segment, h))
+                nodes.append(nodes[-1] + h)
+        offsets.append(total)
+        nodes_of.append(np.array(nodes))
+        total += len(nodes)
+    stiffness, mass = np.zeros((total, total)), np.zeros((total, total))
+    for i, segment, h in elements:
+        gj = segment.material.G * segment.polar_inertia
+        rj = segment.material.rho * segment.polar_inertia
+        stiffness[i : i + 2, i : i + 2] += gj / h * np.array([[1.0, -1.0], [-1.0, 1.0]])
+        mass[i : i + 2, i : i + 2] += rj * h / 6.0 * np.array([[2.0, 1.0], [1.0, 2.0]])
+
+    def node(shaft_number, x):
+        nodes = nodes_of[shaft_number - 1]
+        return offsets[shaft_number - 1] + int(np.argmin(np.abs(nodes - x)))
+
+    for number, shaft in enumerate(train.shafts, start=1):
+        for disk in shaft.disks:
+            j = node(number, disk.x)
+            mass[j, j] += disk.Jp
+    for coupling in train.couplings:
+        first, second = coupling.shafts
+        at = coupling.at or (train.shafts[first - 1].length, 0.0)
+        i, j = node(first, at[0]), node(second, at[1])
+        stiffness[np.ix_([i, j], [i, j])] += coupling.stiffness * np.array([[1, -1], [-1, 1]])
+    transform = np.eye(total)
+    for gear in train.gears:
+        i, j = node(gear.shafts[0], gear.at[0]), node(gear.shafts[1], gear.at[1])
+        column = np.zeros(total)  # u_j = -n u_i: drop j's column, add it to i's
+        transform[:, i] -= gear.ratio * transform[:, j]
+        transform[:, j] = column
+    keep = np.any(transform != 0, axis=0)
+    transform = transform[:, keep]
+    k = transform.T @ stiffness @ transform
+    m = transform.T @ mass @ transform
+    values = scipy.linalg.eigh(k, m, eigvals_only=True, subset_by_index=[0, top])
+    return np.sqrt(np.abs(values))
+
+
+def test_a_geared_and_coupled_train_against_finite_elements():
+    # Motor -- coupling -- gearbox wheel shaft -- mesh -- two pinions (a tree): the FE
+    # frequencies converge from above to the exact ones (1e-4 at 400 elements per metre),
+    # and the FE count below a bound between two exact roots equals the exact count.
+    wheel = Shaft(
+        segments=[Segment(0.8, 0.1, STEEL)],
+        disks=[Disk(0.0, 5.0, 0.0, 0.1), Disk(0.5, 60.0, 0.0, 1.2)],
+        name="wheel",
+    )
+    train = Train(
+        shafts=(_motor(), wheel, _pinion(), _pinion()),
+        couplings=(Coupling((1, 2), 3e5),),
+        gears=(Gear((2, 3), (0.5, 0.0), 3.0), Gear((2, 4), (0.5, 0.6), 2.0)),
+    )
+    exact = torsional(train, count=7)
+    fe = _fe_train(train, 400)
+    assert exact.rigid_modes == 1
+    np.testing.assert_allclose(fe[1:8], exact.frequency, rtol=1e-4)
+    # Upper bounds, up to the dense eigen-solver's rounding (eps lambda_max / lambda_1,
+    # some 1e-8 at this mesh): 1e-7.
+    assert np.all(fe[1:8] >= exact.frequency * (1 - 1e-7))
+    bound = 0.5 * (exact.frequency[-2] + exact.frequency[-1])
+    assert int(np.sum(fe < bound)) == 1 + 6
+
+
+def test_the_tree_solution_is_the_system_matrix_solution():
+    # The forced response by elimination along the tree against a dense solve of the
+    # bounded system matrix (numpy LU) of a damped geared train: 1e-10.
+    train = Train(
+        shafts=(_motor(), _pinion(), _pinion()),
+        couplings=(Coupling((1, 2), 3e5, damping=40.0),),
+        gears=(Gear((1, 3), (0.4, 0.6), 2.5, mesh_stiffness=5e6),),
+    )
+    net = network(train.shafts, train.links(), kind="torsional")
+    omega = np.linspace(10.0, 20000.0, 37)
+    rng = np.random.default_rng(3)
+    loads = rng.standard_normal((omega.size, net.n_nodes)) + 0j
+    state = tree_solve(net, omega, loads, loss=0.02)
+    matrix = system_matrix(net, omega, damped=True, loss=0.02)
+    rhs = np.zeros(matrix.shape[:2], dtype=complex)
+    rhs[:, net.n_members :] = -loads / reference_stiffness(net)
+    dense = np.linalg.solve(matrix, rhs[..., None])[..., 0]
+    scale = np.max(np.abs(dense), axis=1, keepdims=True)
+    np.testing.assert_allclose(state / scale, dense / scale, rtol=0, atol=1e-10)
