@@ -65,3 +65,29 @@ def test_a_train_file_and_a_bad_count(tmp_path, capsys):
     assert document["shaft"][0] == 1 and document["shaft"][-1] == 2
     assert main(["torsional", str(FRISWELL), "--count", "0"]) != 0
     assert "count = 0" in capsys.readouterr().err
+
+
+def test_interference_and_response_options(tmp_path, capsys):
+    train = tmp_path / "train.toml"
+    train.write_text(
+        f'[train]\noperating_range = ["1400 rpm", "1500 rpm"]\n'
+        f'[[train.shafts]]\nmodel = "{FRISWELL.as_posix()}"\n[[train.shafts]]\n'
+        f'model = "{FRISWELL.as_posix()}"\n[[train.gears]]\nshafts = [1, 2]\n'
+        "at = [1.5, 0.0]\nratio = 3.0\nteeth = [87, 29]\n"
+    )
+    argv = ["torsional", str(train), "--count", "2", "--interference", "--orders", "6"]
+    argv += ["--response", "100,200", "--torque", "0.5:100:1", "--damping-ratio", "0.02"]
+    assert main([*argv, "--json"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    diagram = rb.torsion.interference_diagram(train, count=2, orders=[6.0])
+    assert [e["label"] for e in document["interference"]["excitations"]] == list(diagram.labels)
+    np.testing.assert_array_equal(document["interference"]["margins"], diagram.margin)
+    response = rb.torsion.forced_response(
+        train, [100.0, 200.0], [rb.torsion.Excitation(0.5, 100.0, 1)], damping_ratio=0.02
+    )
+    np.testing.assert_array_equal(document["response"]["torque_real"], response.torque.real)
+    assert main(argv) == 0
+    out = capsys.readouterr().out
+    assert "separation margins" in out and "forced torsional response" in out
+    assert main(["torsional", str(train), "--response", "100", "--torque", "x"]) != 0
+    assert "--torque 'x'" in capsys.readouterr().err

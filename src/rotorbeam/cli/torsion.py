@@ -9,11 +9,19 @@ from typing import Any
 
 import numpy as np
 
-from rotorbeam.cli.common import emit, floats, render_table
-from rotorbeam.cli.options import Subcommands, add_command, add_outputs, add_units
+from rotorbeam.cli.common import emit, floats, parse_speeds, render_table
+from rotorbeam.cli.options import Subcommands, add_command, add_outputs, add_rpm, add_units
 from rotorbeam.display import DisplayUnits, parse_units
+from rotorbeam.errors import RotorbeamError
 from rotorbeam.torsion.api import as_train, axial, torsional
+from rotorbeam.torsion.interference import (
+    REQUIRED_MARGIN,
+    InterferenceDiagram,
+    interference_diagram,
+)
 from rotorbeam.torsion.natural import QUANTITIES, NaturalFrequencies
+from rotorbeam.torsion.response import Excitation, ForcedResponse, forced_response
+from rotorbeam.torsion.train import Train
 
 
 def _units(args: argparse.Namespace, result: NaturalFrequencies) -> DisplayUnits:
@@ -76,43 +84,231 @@ def document(result: NaturalFrequencies) -> dict[str, Any]:
     return out
 
 
+def _orders(text: str | None) -> list[float | tuple[int, float]]:
+    """``--orders 3,6,2:4``: orders of shaft 1's speed, or SHAFT:ORDER."""
+    if not text:
+        return []
+    out: list[float | tuple[int, float]] = []
+    for word in (w.strip() for w in text.split(",") if w.strip()):
+        try:
+            if ":" in word:
+                shaft, order = word.split(":")
+                out.append((int(shaft), float(order)))
+            else:
+                out.append(float(word))
+        except ValueError:
+            raise RotorbeamError(
+                f"--orders {text!r}: give orders of shaft 1's speed or SHAFT:ORDER, "
+                "comma-separated (e.g. 3,6,2:4)"
+            ) from None
+    return out
+
+
+def _torques(texts: list[str] | None) -> list[Excitation]:
+    """``--torque X[:AMPLITUDE[:SHAFT]]`` (m, N m, shaft number from 1)."""
+    out = []
+    for text in texts or []:
+        parts = text.split(":")
+        try:
+            if not 1 <= len(parts) <= 3:
+                raise ValueError
+            x = float(parts[0])
+            amplitude = float(parts[1]) if len(parts) > 1 else 1.0
+            shaft = int(parts[2]) if len(parts) > 2 else 1
+        except ValueError:
+            raise RotorbeamError(
+                f"--torque {text!r}: give X[:AMPLITUDE[:SHAFT]] (m, N m, shaft from 1), "
+                "e.g. 0.0:1000:1"
+            ) from None
+        out.append(Excitation(x=x, amplitude=amplitude, shaft=shaft))
+    return out
+
+
+def _interference_document(diagram: InterferenceDiagram) -> dict[str, Any]:
+    return {
+        "excitations": [
+            {"number": i + 1, "label": label, "factor": float(f)}
+            for i, (label, f) in enumerate(zip(diagram.labels, diagram.factor, strict=True))
+        ],
+        "intersections": [
+            {
+                "mode": int(m),
+                "excitation": int(e),
+                "speed": float(s),
+                "frequency": float(w),
+            }
+            for m, e, s, w in zip(
+                diagram.intersection_mode,
+                diagram.intersection_excitation,
+                diagram.intersection_speed,
+                diagram.intersection_frequency,
+                strict=True,
+            )
+        ],
+        "operating_range": None
+        if diagram.operating_range is None
+        else [float(v) for v in diagram.operating_range],
+        "margins": None
+        if diagram.margin is None
+        else [[float(v) for v in row] for row in diagram.margin],
+        "required_margin": REQUIRED_MARGIN,
+    }
+
+
+def _interference_table(diagram: InterferenceDiagram, units: DisplayUnits) -> str:
+    lines = ["interference diagram (speeds of shaft 1)"]
+    rows = [
+        [int(m), diagram.labels[int(e) - 1], float(units.speed_value(s))]
+        for m, e, s in zip(
+            diagram.intersection_mode,
+            diagram.intersection_excitation,
+            diagram.intersection_speed,
+            strict=True,
+        )
+    ]
+    if rows:
+        lines.append(render_table(["mode", "excitation", units.speed_label("speed")], rows))
+    else:
+        lines.append("no intersection in the speed span")
+    if diagram.margin is None:
+        lines.append("no operating range ([train] operating_range or [machine]): no margins")
+        return "\n".join(lines)
+    low, high = (units.speed_text(v) for v in diagram.operating_range)
+    lines.append(f"separation margins over the operating range {low} to {high}:")
+    rows = []
+    for e, label in enumerate(diagram.labels):
+        for m in range(diagram.frequency.size):
+            margin = float(diagram.margin[e, m])
+            verdict = "ok" if margin >= REQUIRED_MARGIN else "FAILS 10 %"
+            rows.append([label, m + 1, f"{100 * margin:.1f}", verdict])
+    lines.append(render_table(["excitation", "mode", "margin [%]", "API"], rows))
+    return "\n".join(lines)
+
+
+def _response_document(response: ForcedResponse) -> dict[str, Any]:
+    motion, load = (
+        ("angle", "torque") if response.kind == "torsional" else ("displacement", "force")
+    )
+    return {
+        "frequency": floats(response.frequency),
+        "damping_ratio": response.damping_ratio,
+        f"{motion}_real": [floats(row.real) for row in response.angle],
+        f"{motion}_imag": [floats(row.imag) for row in response.angle],
+        f"{load}_real": [floats(row.real) for row in response.torque],
+        f"{load}_imag": [floats(row.imag) for row in response.torque],
+        "stress_amplitude": [floats(np.abs(row)) for row in response.stress],
+        "links": [
+            {
+                "name": name,
+                f"{load}_real": floats(response.link_torque[:, k].real),
+                f"{load}_imag": floats(response.link_torque[:, k].imag),
+            }
+            for k, name in enumerate(response.links)
+        ],
+    }
+
+
+def _response_table(response: ForcedResponse, units: DisplayUnits) -> str:
+    motion, motion_unit, load, load_unit = (
+        ("angle", "rad", "torque", "N m")
+        if response.kind == "torsional"
+        else ("displacement", "m", "force", "N")
+    )
+    rows = []
+    for i, w in enumerate(response.frequency):
+        peak = int(np.argmax(np.abs(response.stress[i])))
+        where = f"{response.x[peak]:.4g}"
+        if len(response.names) > 1:
+            where = f"shaft {response.shaft[peak]}, {where}"
+        rows.append(
+            [
+                float(units.speed_value(w)),
+                float(np.max(np.abs(response.angle[i]))),
+                float(np.max(np.abs(response.torque[i]))),
+                float(np.abs(response.stress[i, peak])),
+                where,
+            ]
+            + [float(abs(response.link_torque[i, k])) for k in range(len(response.links))]
+        )
+    headers = [
+        units.speed_label("frequency"),
+        f"max |{motion}| [{motion_unit}]",
+        f"max |{load}| [{load_unit}]",
+        "max |stress| [Pa]",
+        "at x [m]",
+    ] + [f"|{name}| [{load_unit}]" for name in response.links]
+    head = f"forced {response.kind} response (amplitudes; damping ratio {response.damping_ratio:g})"
+    return head + "\n" + render_table(headers, rows)
+
+
 def _run(args: argparse.Namespace, kind: str) -> None:
     model = as_train(args.model)
     analyse = torsional if kind == "torsional" else axial
     result = analyse(model, count=args.count)
     units = _units(args, result)
-    shape, load, _, shape_si, load_si = QUANTITIES[kind]
+    out = document(result)
+    extra: list[str] = []
+    if getattr(args, "interference", False):
+        span = None
+        if args.speeds:
+            values = parse_speeds(args.speeds, args.rpm)
+            span = (float(values.min()), float(values.max()))
+        diagram = interference_diagram(
+            model, count=args.count, speeds=span, orders=_orders(args.orders)
+        )
+        out["interference"] = _interference_document(diagram)
+        extra.append(_interference_table(diagram, units))
+    if args.response:
+        frequencies = parse_speeds(args.response, args.rpm)
+        torques = _torques(args.torque)
+        if not torques:
+            raise RotorbeamError("--response needs at least one --torque X[:AMPLITUDE[:SHAFT]]")
+        response = forced_response(
+            model, frequencies, torques, damping_ratio=args.damping_ratio, kind=kind
+        )
+        out["response"] = _response_document(response)
+        extra.append(_response_table(response, units))
+    shape, load, load_unit, *_ = QUANTITIES[kind]
+    out["units"] |= {
+        "speed": "rad/s (of shaft 1)",
+        "stress_amplitude": "Pa",
+        "margins": "1 (fraction; API asks >= 0.10)",
+    }
+    if args.response:
+        motion_unit = "rad" if kind == "torsional" else "m"
+        out["units"][f"{shape}_real"] = motion_unit
+        out["units"][f"{load}_real"] = "N m" if kind == "torsional" else "N"
 
     def table() -> str:
-        rows = []
-        for i, value in enumerate(result.frequency):
-            peak = int(np.argmax(np.abs(result.load[i])))
-            where = f"{result.x[peak]:.4g}"
-            if len(result.names) > 1:
-                where = f"shaft {result.shaft[peak]}, {where}"
-            rows.append(
-                [
-                    i + 1,
-                    *_frequency_cells(units, value),
-                    _nodes(result.shape[i], result.shaft),
-                    where,
-                ]
-            )
-        headers = ["mode", *_frequency_headers(units), "nodes [-]", f"max |{load}| at x [m]"]
-        name = f" of {model.name}" if model.name else ""
-        lines = [f"{kind} natural frequencies{name}", render_table(headers, rows)]
-        if result.rigid_modes:
-            lines.append("rigid-body mode at 0 (no support to ground): not in the list")
-        count = result.root_count
-        lines.append(
-            f"completeness: {count.expected} elastic roots up to mode {count.found} by the "
-            f"Wittrick-Williams count, {count.found} found"
-        )
-        for text in result.warnings:
-            lines.append(f"warning: {text}")
-        return "\n".join(lines)
+        return "\n\n".join([_natural_table(result, model, units, kind), *extra])
 
-    emit(args, document(result), table)
+    emit(args, out, table)
+
+
+def _natural_table(result: NaturalFrequencies, model: Train, units: DisplayUnits, kind: str) -> str:
+    _, load, *_ = QUANTITIES[kind]
+    rows = []
+    for i, value in enumerate(result.frequency):
+        peak = int(np.argmax(np.abs(result.load[i])))
+        where = f"{result.x[peak]:.4g}"
+        if len(result.names) > 1:
+            where = f"shaft {result.shaft[peak]}, {where}"
+        rows.append(
+            [i + 1, *_frequency_cells(units, value), _nodes(result.shape[i], result.shaft), where]
+        )
+    headers = ["mode", *_frequency_headers(units), "nodes [-]", f"max |{load}| at x [m]"]
+    name = f" of {model.name}" if model.name else ""
+    lines = [f"{kind} natural frequencies{name}", render_table(headers, rows)]
+    if result.rigid_modes:
+        lines.append("rigid-body mode at 0 (no support to ground): not in the list")
+    count = result.root_count
+    lines.append(
+        f"completeness: {count.expected} elastic roots up to mode {count.found} by the "
+        f"Wittrick-Williams count, {count.found} found"
+    )
+    for text in result.warnings:
+        lines.append(f"warning: {text}")
+    return "\n".join(lines)
 
 
 def _cmd_torsional(args: argparse.Namespace) -> None:
@@ -135,5 +331,33 @@ def register(sub: Subcommands) -> None:
     ):
         p = add_command(sub, name, run, what, positional=positional)
         p.add_argument("--count", type=int, default=4, help="how many elastic frequencies")
+        p.add_argument(
+            "--response",
+            metavar="FREQUENCIES",
+            help="forced response at START:STOP:N or a,b,c (rad/s; rpm with --rpm) to the "
+            "--torque loads",
+        )
+        p.add_argument(
+            "--torque",
+            action="append",
+            metavar="X[:AMPLITUDE[:SHAFT]]",
+            help="a harmonic torque (force) at a station: x in m, amplitude in N m (N), "
+            "shaft from 1; repeat for several",
+        )
+        p.add_argument(
+            "--damping-ratio",
+            type=float,
+            default=0.0,
+            help="uniform modal damping ratio of the response (a loss factor 2 zeta)",
+        )
+        if name == "torsional":
+            p.add_argument(
+                "--interference",
+                action="store_true",
+                help="the interference diagram: intersections and API 10 %% margins",
+            )
+            p.add_argument("--orders", help="more excitation orders: 3,6 or SHAFT:ORDER")
+            p.add_argument("--speeds", help="speed span of shaft 1, MIN:MAX:N (rad/s; --rpm)")
+        add_rpm(p)
         add_units(p)
         add_outputs(p)
