@@ -296,7 +296,7 @@ def _natural_table(result: NaturalFrequencies, model: Train, units: DisplayUnits
         rows.append(
             [i + 1, *_frequency_cells(units, value), _nodes(result.shape[i], result.shaft), where]
         )
-    headers = ["mode", *_frequency_headers(units), "nodes [-]", f"max |{load}| at x [m]"]
+    headers = ["mode", *_frequency_headers(units), "nodes on shafts", f"max |{load}| at x [m]"]
     name = f" of {model.name}" if model.name else ""
     lines = [f"{kind} natural frequencies{name}", render_table(headers, rows)]
     if result.rigid_modes:
