@@ -170,7 +170,7 @@ def _interference_table(diagram: InterferenceDiagram, units: DisplayUnits) -> st
         lines.append(render_table(["mode", "excitation", units.speed_label("speed")], rows))
     else:
         lines.append("no intersection in the speed span")
-    if diagram.margin is None:
+    if diagram.margin is None or diagram.operating_range is None:
         lines.append("no operating range ([train] operating_range or [machine]): no margins")
         return "\n".join(lines)
     low, high = (units.speed_text(v) for v in diagram.operating_range)

@@ -197,8 +197,8 @@ def interference_diagram(
             first = gear.shafts[0] - 1
             labels.append(f"mesh gears[{number}] ({order:g}x {names[first]})")
             factor.append(order * ratio[first])
-    for number, order in enumerate(orders, start=1):
-        shaft, value = (1, order) if isinstance(order, int | float) else order
+    for number, item in enumerate(orders, start=1):
+        shaft, value = (1, item) if isinstance(item, int | float) else item
         if not 1 <= int(shaft) <= len(names):
             raise RotorbeamError(f"orders[{number}]: shaft {shaft!r} is not a shaft of the train")
         if not (isinstance(value, int | float) and value > 0):

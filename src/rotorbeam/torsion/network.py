@@ -171,10 +171,10 @@ def _stations(shaft: Shaft, kind: str, extra: Sequence[float]) -> np.ndarray:
         terms = (bearing.kt, bearing.ct) if kind == "torsional" else (bearing.kx, bearing.cx)
         if any(t != 0.0 for t in terms):
             points.append(bearing.x)
-    points = np.sort(np.clip(np.asarray(points, dtype=float), 0.0, length))
+    ordered = np.sort(np.clip(np.asarray(points, dtype=float), 0.0, length))
     tolerance = POSITION_TOLERANCE * length
-    keep = np.concatenate([[True], np.diff(points) > tolerance])
-    stations = points[keep]
+    keep = np.concatenate([[True], np.diff(ordered) > tolerance])
+    stations = ordered[keep]
     stations[-1] = length
     return stations
 
@@ -207,9 +207,22 @@ def network(shafts: Sequence[Shaft], links: Sequence[Link] = (), *, kind: str) -
                     f"which runs from 0 to {shaft.length:g} m"
                 )
             extra[link.shafts[side]].append(x)
-    node_shaft, node_x, inertia, kg, cg = [], [], [], [], []
-    a, b, member, rigidity, line, length, radius, section = [], [], [], [], [], [], [], []
-    stiffness, damping, ratio = [], [], []
+    node_shaft: list[int] = []
+    node_x: list[float] = []
+    inertia: list[float] = []
+    kg: list[float] = []
+    cg: list[float] = []
+    a: list[int] = []
+    b: list[int] = []
+    member: list[int] = []
+    rigidity: list[float] = []
+    line: list[float] = []
+    length: list[float] = []
+    radius: list[float] = []
+    section: list[float] = []
+    stiffness: list[float] = []
+    damping: list[float] = []
+    ratio: list[float] = []
     offsets, station_sets = [], []
     for number, shaft in enumerate(shafts):
         stations = _stations(shaft, kind, extra[number])
