@@ -6,11 +6,12 @@ import dataclasses
 
 import numpy as np
 import pytest
-from frf_rotors import stepped_rotor
 
 import rotorbeam as rb
 from rotorbeam.analysis.forced import forced_response
 from rotorbeam.forces import Force
+
+from rotors import stepped_rotor
 
 OUT = [0.1, 0.5, 0.85]
 

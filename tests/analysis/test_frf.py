@@ -6,12 +6,12 @@ import math
 
 import numpy as np
 import pytest
-from frf_rotors import stepped_rotor
 
 import rotorbeam as rb
 from rotorbeam.analysis.frf import frequencies_from_text, frf
 
 from conftest import EXAMPLES, compiled_or_numpy
+from rotors import stepped_rotor
 
 
 @pytest.fixture(autouse=True, params=["compiled", "numpy"])
