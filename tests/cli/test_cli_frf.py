@@ -83,3 +83,30 @@ def test_static_json_contract(capsys, paper_rotor):
     assert math.isclose(sum(reactions), -expected.load[1], rel_tol=1e-10)
     status, out, _ = run(capsys, "static", MODEL, "--gravity-direction", "+y")
     assert status == 0 and "R_y [N]" in out and "largest deflection" in out
+
+
+def test_forced_json_contract(capsys, tmp_path):
+    text = (
+        "[materials.steel]\nE = 210e9\nnu = 0.3\nrho = 7800\n"
+        '[[segments]]\nlength = 1.0\ndiameter = 0.05\nmaterial = "steel"\n'
+        '[[disks]]\nx = 0.5\nmass = 10\nJd = 0.02\nJp = 0.04\neccentricity = "10 um"\n'
+        "[[bearings]]\nx = 0.0\nk = 1e7\nc = 300\n[[bearings]]\nx = 1.0\nk = 1e7\nc = 300\n"
+        '[[forces]]\nx = 0.3\namplitude = "20 N"\nharmonic = 2\n'
+    )
+    path = tmp_path / "forced.toml"
+    path.write_text(text)
+    status, out, _ = run(
+        capsys, "forced", str(path), "--speeds", "0:1000:5", "--at", "0.5", "--json"
+    )
+    assert status == 0
+    document = json.loads(out)
+    expected = rb.forced_response(rb.load_model(path), np.linspace(0, 1000, 5), at=[0.5])
+    assert [c["label"] for c in document["components"]] == ["1x", "2x"]
+    for c, component in enumerate(document["components"]):
+        np.testing.assert_array_equal(component["y"]["real"], expected.y[:, c, 0].real)
+        np.testing.assert_array_equal(component["major"], expected.major[:, c, 0])
+    np.testing.assert_array_equal(document["amplitude"], expected.amplitude[:, 0])
+    status, out, _ = run(
+        capsys, "forced", str(path), "--speeds", "100", "--at", "0.5", "--no-unbalance"
+    )
+    assert status == 0 and "2x axis" in out and "1x axis" not in out

@@ -1,5 +1,6 @@
-"""``rotorbeam frf`` and ``rotorbeam static``: the frequency response between two points
-at one spin speed, and the static line on the supports."""
+"""``rotorbeam frf``, ``rotorbeam forced`` and ``rotorbeam static``: the frequency
+response between two points at one spin speed, the response to the unbalance and the
+model's ``[[forces]]`` over speed, and the static line on the supports."""
 
 from __future__ import annotations
 
@@ -8,10 +9,19 @@ import math
 
 import numpy as np
 
+from rotorbeam.analysis.forced import forced_response
 from rotorbeam.analysis.frf import frequencies_from_text, frf
 from rotorbeam.analysis.static import STANDARD_GRAVITY
 from rotorbeam.analysis.static_line import static_line
-from rotorbeam.cli.common import display_units, emit, floats, load, parse_speed, render_table
+from rotorbeam.cli.common import (
+    display_units,
+    emit,
+    floats,
+    load,
+    parse_speed,
+    parse_speeds,
+    render_table,
+)
 from rotorbeam.cli.options import Subcommands, add_command, add_outputs, add_rpm, add_units
 
 
@@ -80,6 +90,61 @@ def _cmd_frf(args: argparse.Namespace) -> None:
                 row += [float(abs(values[f, p, d])) for d in range(2)]
                 row += [float(units.phase_value(np.angle(values[f, p, d]))) for d in range(2)]
             rows.append(row)
+        return head + render_table(headers, rows)
+
+    emit(args, document, table)
+
+
+def _cmd_forced(args: argparse.Namespace) -> None:
+    rotor = load(args)
+    speeds = parse_speeds(args.speeds, args.rpm)
+    result = forced_response(rotor, speeds, at=[args.at], unbalance=not args.no_unbalance)
+    document = {
+        "speed": floats(result.speed),
+        "x": float(args.at),
+        "components": [
+            {
+                "label": label,
+                "frequency": floats(result.frequency[:, c]),
+                "y": {
+                    "real": floats(result.y[:, c, 0].real),
+                    "imag": floats(result.y[:, c, 0].imag),
+                },
+                "z": {
+                    "real": floats(result.z[:, c, 0].real),
+                    "imag": floats(result.z[:, c, 0].imag),
+                },
+                "major": floats(result.major[:, c, 0]),
+            }
+            for c, label in enumerate(result.components)
+        ],
+        "amplitude": floats(result.amplitude[:, 0]),
+        "units": {
+            "speed": "rad/s",
+            "x": "m",
+            "frequency": "rad/s",
+            "y": "m (phasor: w_y = Re(Y exp(j omega t)))",
+            "z": "m",
+            "major": "m (semi-major axis of the component's orbit, 0-peak)",
+            "amplitude": "m (sum of the components' semi-major axes)",
+        },
+        "warnings": list(result.warnings),
+    }
+    units = display_units(args, rotor)
+
+    def table() -> str:
+        head = f"response to the unbalance and [[forces]] at x = {args.at:g} m\n"
+        headers = units.speed_columns("speed")
+        headers += [units.amplitude_label(f"{label} axis") for label in result.components]
+        headers.append(units.amplitude_label("sum"))
+        rows = [
+            [
+                *units.speed_cells(speed),
+                *(float(units.amplitude_value(v)) for v in result.major[k, :, 0]),
+                float(units.amplitude_value(result.amplitude[k, 0])),
+            ]
+            for k, speed in enumerate(result.speed)
+        ]
         return head + render_table(headers, rows)
 
     emit(args, document, table)
@@ -159,7 +224,7 @@ def _cmd_static(args: argparse.Namespace) -> None:
 
 
 def register(sub: Subcommands) -> None:
-    """``frf`` and ``static``."""
+    """``frf``, ``forced`` and ``static``."""
     p = add_command(sub, "frf", _cmd_frf, "frequency response between two points at one spin speed")
     p.add_argument("--speed", default="0", help="spin speed (rad/s; default 0)")
     p.add_argument("--input", required=True, type=float, help="input position, m")
@@ -182,6 +247,16 @@ def register(sub: Subcommands) -> None:
     p.add_argument(
         "--quantity", choices=["receptance", "mobility", "accelerance"], default="receptance"
     )
+    add_rpm(p)
+    add_units(p)
+    add_outputs(p)
+
+    p = add_command(
+        sub, "forced", _cmd_forced, "response to the unbalance and the [[forces]] over speed"
+    )
+    p.add_argument("--speeds", required=True, help="START:STOP:N or a,b,c (rad/s)")
+    p.add_argument("--at", required=True, type=float, help="axial position, m")
+    p.add_argument("--no-unbalance", action="store_true", help="the [[forces]] alone")
     add_rpm(p)
     add_units(p)
     add_outputs(p)
