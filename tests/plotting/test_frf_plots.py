@@ -33,3 +33,17 @@ def test_bode_and_nyquist_draw_the_values(paper_rotor, tmp_path):
         len([line for line in bode(still).axes[0].get_lines() if line.get_label().startswith("w_")])
         == 1
     )
+
+
+def test_static_line_figure_draws_the_line(paper_rotor, tmp_path):
+    line = rb.static_line(paper_rotor)
+    figure = line.plot()
+    deflection = [c for c in figure.axes[0].get_lines() if c.get_label() == "w_z"]
+    np.testing.assert_array_equal(deflection[0].get_ydata(), line.deflection[:, 1])
+    # w_y is zero everywhere under gravity in -z on isotropic supports: not drawn.
+    assert not [c for c in figure.axes[0].get_lines() if c.get_label() == "w_y"]
+    stress = figure.axes[2].get_lines()[0]
+    np.testing.assert_array_equal(stress.get_ydata(), line.stress / 1e6)
+    labels = [c.get_label() for c in figure.axes[0].get_lines()]
+    assert f"B2: {line.bearing_load[1]:.4g} N" in labels
+    figure.savefig(tmp_path / "static.png")

@@ -70,6 +70,7 @@ def test_frf_entries_in_the_report(data, tmp_path):
         warnings.simplefilter("ignore", rb.RotorbeamWarning)
         built, index = build_report(data.rotor, tmp_path, formats=("png",))
     assert (tmp_path / "figures" / "frf_1.png").exists()
+    assert (tmp_path / "figures" / "static_line.png").exists()
     html = index.read_text(encoding="utf-8")
     assert "Frequency responses" in html and "frf_1.png" in html
     assert (tmp_path / "data" / "frf_peaks.csv").exists()

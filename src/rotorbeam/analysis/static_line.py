@@ -142,6 +142,12 @@ class StaticLine(Tabular):
         """Largest bending stress, Pa."""
         return float(self.stress.max())
 
+    def plot(self, **options: object):
+        """The line drawn (:func:`rotorbeam.static_plots.static_line_figure`)."""
+        from rotorbeam.static_plots import static_line_figure
+
+        return static_line_figure(self, **options)
+
     def _data(self) -> DataSpec:
         along = ("position",)
         coords = {

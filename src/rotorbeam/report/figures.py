@@ -116,6 +116,10 @@ def _orbits(data: ReportData):
 def _build(key: str) -> Callable[[ReportData], object]:
     from rotorbeam import plotting
 
+    if key == "static_line":
+        from rotorbeam.static_plots import static_line_figure
+
+        return lambda d: static_line_figure(d.static)
     if key.startswith("frf_"):  # the [[frf]] entries' Bode plots
         from rotorbeam.frf_plots import bode
 
@@ -330,6 +334,18 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
                 "(where it crosses 0) is root-found on the exact log decrement.",
                 ("api684_mode_1.csv",),
                 0.3,
+            )
+        )
+    if data.static is not None:
+        specs.append(
+            FigureSpec(
+                "static_line",
+                "static",
+                "The static line under gravity on the supports (with their offsets): "
+                "deflection, bending moment and bending stress along the shaft; the "
+                "bearings dotted, their static loads in the legend.",
+                ("static_reactions.csv",),
+                0.4,
             )
         )
     for number, result in enumerate(data.frfs, start=1):

@@ -479,7 +479,7 @@ def render_html(
     sections.append(_section("stresses", "Stresses", stresses))
     static = [_p("The supports cannot hold the rotor statically: no static line.")]
     if "static_reactions" in all_tables:
-        static = [_table(all_tables["static_reactions"])]
+        static = [*by_section.get("static", []), _table(all_tables["static_reactions"])]
     sections.append(_section("static", "Static line and bearing loads", static))
     frfs = [_p("The model asks for no frequency response ([[frf]] entries).")]
     if "frf_peaks" in all_tables:
