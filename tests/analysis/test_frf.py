@@ -218,6 +218,41 @@ def test_peaks_at_the_damped_whirl_frequencies_with_half_power_widths_of_the_log
         assert width == pytest.approx(wd * log_dec / np.pi, rel=0.01)
 
 
+def test_anisotropic_supports_at_zero_spin_split_into_two_isotropic_planes():
+    # kyz = kzy = 0 and no spin: the y plane is the rotor on k = kyy, c = cyy, the z plane
+    # the rotor on kzz, czz (METHOD.md section 8's check), solved by the 4-unknown path;
+    # the anisotropic rotor by the coupled 8-unknown one. Round-off: 1e-10.
+    steel = rb.Material.from_constants(E=2.1e11, nu=0.3, rho=7850.0)
+    segments = [rb.Segment(0.4, 0.05, steel), rb.Segment(0.6, 0.04, steel)]
+    disks = [rb.Disk(0.5, 6.0, 0.02, 0.04)]
+    specs = [(0.0, 1e7, 3e7, 200.0, 500.0), (1.0, 2e7, 0.5e7, 300.0, 100.0)]
+    aniso = rb.Rotor(
+        segments=segments,
+        disks=disks,
+        bearings=[rb.Bearing(x, kyy=a, kzz=b, cyy=c, czz=d) for x, a, b, c, d in specs],
+    )
+    plane_y = rb.Rotor(
+        segments=segments,
+        disks=disks,
+        bearings=[rb.Bearing(x, k=a, c=c) for x, a, _, c, _ in specs],
+    )
+    plane_z = rb.Rotor(
+        segments=segments,
+        disks=disks,
+        bearings=[rb.Bearing(x, k=b, c=d) for x, _, b, _, d in specs],
+    )
+    omega = np.linspace(0.0, 4000.0, 41)
+    options = dict(inputs=[(0.3, "y"), (0.3, "z")], outputs=[0.3, 0.8], frequencies=omega)
+    H = frf(aniso, **options).receptance
+    Hy = frf(plane_y, **options).receptance
+    Hz = frf(plane_z, **options).receptance
+    scale = np.abs(H).max()
+    np.testing.assert_allclose(H[:, :, 0, 0], Hy[:, :, 0, 0], rtol=0, atol=1e-10 * scale)
+    np.testing.assert_allclose(H[:, :, 1, 1], Hz[:, :, 1, 1], rtol=0, atol=1e-10 * scale)
+    np.testing.assert_allclose(H[:, :, 1, 0], 0, atol=1e-10 * scale)
+    np.testing.assert_allclose(H[:, :, 0, 1], 0, atol=1e-10 * scale)
+
+
 def test_a_load_on_a_rigid_support_moves_nothing():
     # The pinned support takes the whole force: every response is zero.
     result = frf(pinned_shaft(), inputs=0.0, outputs=[0.3, 0.9], frequencies=[0.0, 300.0])
@@ -258,6 +293,9 @@ def test_frf_of_the_paper_rotor_as_data():
     frame = result.to_dataframe()
     assert len(frame) == 31 * 2 * 2 * 2
     assert frame.attrs["units"]["receptance"] == "m/N"
+    dataset = result.to_xarray()
+    assert dict(dataset.sizes) == {"frequency": 31, "output": 2, "direction": 2, "input": 2}
+    np.testing.assert_array_equal(dataset["receptance"].values, result.receptance)
     assert "receptance" in repr(result)
 
 

@@ -44,6 +44,22 @@ def test_self_weight_on_two_rigid_supports_is_5wL4_over_384EI():
     assert abs(line.slope[0, 1]) == pytest.approx(w * L**3 / (24 * EI), rel=1e-12)
 
 
+def test_timoshenko_shear_adds_its_deflection():
+    # A simply supported Timoshenko beam under a uniform load: the bending deflection
+    # plus the shear one, 5 w L^4 / (384 E I) + w L^2 / (8 kappa G S), at mid-span.
+    L, kappa = 0.8, 0.75
+    segment = rb.Segment(L / 2, D, STEEL, shear_coefficient=kappa)
+    rotor = rb.Rotor(
+        segments=(segment, segment),
+        bearings=[rb.Bearing(0.0, k=math.inf), rb.Bearing(L, k=math.inf)],
+        beam="timoshenko",
+    )
+    w = RHO * AREA * G
+    middle = static_line(rotor, gravity=G, at=[L / 2]).deflection[0, 1]
+    expected = 5 * w * L**4 / (384 * EI) + w * L**2 / (8 * kappa * STEEL.G * AREA)
+    assert middle == pytest.approx(-expected, rel=1e-12)
+
+
 def test_flexible_supports_add_their_compression():
     L, k = 1.2, 3e6
     disk = rb.Disk(0.4, 12.0)
