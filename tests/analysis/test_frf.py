@@ -329,6 +329,14 @@ def test_bad_input_is_refused_by_name(options, message):
     assert message in str(error.value)
 
 
+def test_one_point_as_a_list_is_one_point():
+    rotor = pinned_shaft()
+    a = frf(rotor, inputs=[0.3, "z"], outputs=[0.9, "slope"], frequencies=[100.0])
+    b = frf(rotor, inputs=(0.3, "z"), outputs=[(0.9, "slope")], frequencies=[100.0])
+    np.testing.assert_array_equal(a.receptance, b.receptance)
+    assert len(a.inputs) == 1 and len(a.outputs) == 1
+
+
 def test_frequencies_from_text():
     np.testing.assert_array_equal(frequencies_from_text("0:100:5"), [0, 25, 50, 75, 100])
     np.testing.assert_array_equal(frequencies_from_text("10, 20,30"), [10, 20, 30])

@@ -79,8 +79,8 @@ def _items(value: object, name: str) -> list:
         return [value]
     if isinstance(value, dict):
         return [value]
-    if isinstance(value, tuple) and value and isinstance(value[-1], str):
-        return [value]  # one (x, direction[, kind]) item
+    if isinstance(value, tuple | list) and value and isinstance(value[-1], str):
+        return [value]  # one (x, direction[, kind]) item, as a tuple or a list
     if isinstance(value, str) or not hasattr(value, "__iter__"):
         raise RotorbeamError(
             f"{name} = {plain(value)!r}: give a position in m, a (position, direction) "
