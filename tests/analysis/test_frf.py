@@ -263,18 +263,15 @@ def test_a_load_on_a_rigid_support_moves_nothing():
     assert turned.y[0, 0, 0] == pytest.approx(static_green(0.3, 0.0, da=1), rel=1e-9)
 
 
-def test_tabulated_support_is_read_at_the_spin():
+@pytest.mark.parametrize("isotropic", [False, True])
+def test_tabulated_support_is_read_at_the_spin(isotropic):
     steel = rb.Material.from_constants(E=2.1e11, nu=0.3, rho=7850.0)
     segments = [rb.Segment(1.0, 0.05, steel)]
+    kzz, czz = ([1e7, 3e7], [100.0, 300.0]) if isotropic else ([2e7, 5e7], [200.0, 100.0])
     table = rb.Bearing(
-        0.0,
-        kyy=[1e7, 3e7],
-        kzz=[2e7, 5e7],
-        cyy=[100.0, 300.0],
-        czz=[200.0, 100.0],
-        speeds=[0.0, 1000.0],
+        0.0, kyy=[1e7, 3e7], kzz=kzz, cyy=[100.0, 300.0], czz=czz, speeds=[0.0, 1000.0]
     )
-    fixed = rb.Bearing(0.0, kyy=3e7, kzz=5e7, cyy=300.0, czz=100.0)
+    fixed = rb.Bearing(0.0, kyy=3e7, kzz=kzz[1], cyy=300.0, czz=czz[1])
     other = rb.Bearing(1.0, k=2e7, c=100.0)
     omega = np.linspace(10.0, 4000.0, 9)
     options = dict(speed=1000.0, inputs=[0.0, 0.7], outputs=[0.2, 1.0], frequencies=omega)

@@ -32,9 +32,12 @@ the right-hand side of the shear row is ``-alpha F l^2 / EI0`` and of the moment
 row ``-T l / EI0`` in the solvers' dimensionless variables.
 
 The system is the assembled solver's (:mod:`rotorbeam.solvers.assembled`: the
-bounded bases and the station rows), solved by the compiled banded LU
-(:func:`rotorbeam.solvers.compiled.compiled_forced`) where numba runs, else dense
-and batched over the frequency points (one LU a point for all load cases). Isotropic
+bounded bases and the station rows). Where numba runs, forces on isotropic supports
+take the unbalance response's compiled loop (:func:`rotorbeam.solvers.compiled.
+compiled_response`: ``B`` with the supports' mirror terms at ``-Omega``), and any other
+case the compiled banded LU (:func:`rotorbeam.solvers.compiled.compiled_forced`);
+without numba the system is solved dense and batched over the frequency points (one LU a
+point for all load cases). Isotropic
 supports leave the two halves uncoupled: each is then solved alone with four
 unknowns per field.
 """
@@ -46,12 +49,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotorbeam._parallel import CACHE_FIELD_POINTS, over_points
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.field import basis_states, state_scale
 from rotorbeam.layout import Layout
 from rotorbeam.model import LENGTH_RANGE, POSITION_TOLERANCE, Rotor, Segment
 from rotorbeam.solvers import compiled
 from rotorbeam.solvers.assembled import doubled_field_solution
+from rotorbeam.solvers.kernel import delta_kernel
 from rotorbeam.station import END_ROWS, StationRule, doubled_station_rule
 
 __all__ = [
@@ -252,6 +257,66 @@ def _station_rhs(rule, half_index: int, ell: np.ndarray, ei0: float, loads: np.n
     return force, moment
 
 
+def _compiled_halves(lay, omega, spin, forward, backward, positions) -> HarmonicStates:
+    """Forces alone on isotropic supports: each half by the compiled response loop
+    (:func:`rotorbeam.solvers.compiled.compiled_response`, the unbalance response's),
+    ``A`` at ``(omega, +Omega)`` on the supports, ``B`` at ``(omega, -Omega)`` on their
+    mirror (conjugate) terms, one call a half and load case."""
+    kernel = delta_kernel(lay)
+    fields, xi = _locate(lay, positions)
+    terms = lay.support_terms(spin)
+    names = ("kd", "kc", "cd", "cc", "md", "mc")
+    mirrored = dataclasses.replace(terms, **{n: np.conj(getattr(terms, n)) for n in names})
+    shape = (omega.size, positions.size, 4, forward.shape[-1])
+    states = [np.empty(shape, dtype=complex), np.empty(shape, dtype=complex)]
+    condition = np.zeros(omega.size)
+    tabulated = terms.kd.shape[0] > 1  # per point: sliced with the chunks
+    for k in range(forward.shape[-1]):
+        for h, (sign, supports, load) in enumerate(
+            ((1.0, terms, forward), (-1.0, mirrored, backward))
+        ):
+            force = np.broadcast_to(load[:, :, 0, k], (omega.size, lay.n_stations))
+
+            def chunk(part: slice, sign=sign, supports=supports, force=force):
+                if tabulated:
+                    supports = dataclasses.replace(
+                        supports, **{n: getattr(supports, n)[part] for n in names}
+                    )
+                half, _, cond = compiled.compiled_response(
+                    kernel, omega[part], sign * spin[part], force[part], fields, xi, supports
+                )
+                return half, cond
+
+            # In chunks that stay in cache, over the cores (as the unbalance response).
+            size = max(CACHE_FIELD_POINTS // lay.n_fields, 1)
+            parts = over_points(chunk, omega.size, max_chunk=size)
+            states[h][..., k] = np.concatenate([p[0] for p in parts])
+            condition = np.maximum(condition, np.concatenate([p[1] for p in parts]))
+    _check(omega, condition, states)
+    return HarmonicStates(forward=states[0], backward=states[1], condition=condition)
+
+
+def _check(omega, condition, states) -> None:
+    """Refuse a singular point or a response that is not a finite number."""
+    singular = ~np.isfinite(condition)
+    if singular.any():
+        first = float(omega[singular][0].real)
+        raise RotorbeamError(
+            f"the system is singular to working precision at {int(singular.sum())} "
+            f"frequency point(s), first {first:.9g} rad/s (an undamped resonance to the "
+            "last bits): move the frequency off it"
+        )
+    finite = np.all(np.isfinite(states[0]), axis=(1, 2, 3))
+    bad = ~(finite & np.all(np.isfinite(states[1]), axis=(1, 2, 3)))
+    if bad.any():
+        first = float(omega[bad][0].real)
+        raise RotorbeamError(
+            f"the response at {int(bad.sum())} frequency point(s), first {first:.6g} "
+            "rad/s, is not a finite number: the field solutions overflow there (a "
+            "frequency far beyond the rotor's modes?); use lower frequencies"
+        )
+
+
 def harmonic_states(
     lay: Layout,
     omega: np.ndarray,
@@ -282,6 +347,18 @@ def harmonic_states(
     """
     omega = np.asarray(omega, dtype=complex)
     spin = np.broadcast_to(np.asarray(spin, dtype=float), omega.shape)
+    if (
+        compiled.available()
+        and lay.isotropic
+        and not np.any(forward[:, :, 1])
+        and not np.any(backward[:, :, 1])
+    ):
+        return _compiled_halves(lay, omega, spin, forward, backward, positions)
+    return _assembled_states(lay, omega, spin, forward, backward, positions)
+
+
+def _assembled_states(lay, omega, spin, forward, backward, positions) -> HarmonicStates:
+    """:func:`harmonic_states` by the assembled system's blocks: any loads, any supports."""
     n_points = omega.size
     n_stations = lay.n_stations
     n_cases = forward.shape[-1]
@@ -328,23 +405,5 @@ def harmonic_states(
             scale = state_scale(lay, field.length_scale)[:, None, :, None]
             states.append(dimensionless * scale)
     condition = np.maximum(halves[0][2], halves[1][2])
-    singular = ~np.isfinite(condition)
-    if singular.any():
-        first = float(omega[singular][0].real)
-        raise RotorbeamError(
-            f"the system is singular to working precision at {int(singular.sum())} "
-            f"frequency point(s), first {first:.9g} rad/s (an undamped resonance to the "
-            "last bits): move the frequency off it"
-        )
-    bad = ~(
-        np.all(np.isfinite(states[0]), axis=(1, 2, 3))
-        & np.all(np.isfinite(states[1]), axis=(1, 2, 3))
-    )
-    if bad.any():
-        first = float(omega[bad][0].real)
-        raise RotorbeamError(
-            f"the response at {int(bad.sum())} frequency point(s), first {first:.6g} "
-            "rad/s, is not a finite number: the field solutions overflow there (a "
-            "frequency far beyond the rotor's modes?); use lower frequencies"
-        )
+    _check(omega, condition, states)
     return HarmonicStates(forward=states[0], backward=states[1], condition=condition)
