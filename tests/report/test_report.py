@@ -188,6 +188,8 @@ def test_every_figure_is_a_non_empty_file_referenced_from_the_page(report):
         expected.add("api684_map")
         if report.data.assessment.stability is not None:
             expected.add("api684_level1")
+    if report.data.static is not None:
+        expected.add("static_line")
     assert keys == expected
 
 
@@ -445,6 +447,7 @@ def test_a_rotor_without_unbalance(tmp_path):
         "mode_shapes.png",
         "rotor.png",
         "stability.png",
+        "static_line.png",
     ]
 
 
@@ -561,6 +564,8 @@ def test_anisotropic_report_has_every_figure(supported):
     expected |= {"bode_disks", "bode_bearings", "response_db", "polar", "stresses"}
     if kind == "tabulated":
         expected.add("bearing_coefficients")
+    if data.static is not None:
+        expected.add("static_line")
     assert keys == expected
     for key in keys:
         for fmt in ("png", "svg"):

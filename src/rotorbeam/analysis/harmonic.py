@@ -37,9 +37,8 @@ take the unbalance response's compiled loop (:func:`rotorbeam.solvers.compiled.
 compiled_response`: ``B`` with the supports' mirror terms at ``-Omega``), and any other
 case the compiled banded LU (:func:`rotorbeam.solvers.compiled.compiled_forced`);
 without numba the system is solved dense and batched over the frequency points (one LU a
-point for all load cases). Isotropic
-supports leave the two halves uncoupled: each is then solved alone with four
-unknowns per field.
+point for all load cases). Isotropic supports leave the two halves uncoupled: each
+is then solved alone with four unknowns per field.
 """
 
 from __future__ import annotations
