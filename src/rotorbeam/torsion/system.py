@@ -23,10 +23,9 @@ reference stiffness so that the columns are of one size.
 from __future__ import annotations
 
 from dataclasses import replace
+from typing import Any
 
 import numpy as np
-import scipy.sparse
-import scipy.sparse.linalg
 
 from rotorbeam.torsion.count import member_coefficients
 from rotorbeam.torsion.field import coefficients
@@ -148,6 +147,10 @@ def null_vectors(
     residual : ndarray, shape (F,)
         ``max |H q| / max |H|`` over the vectors ``q`` (largest entry 1) of each root.
     """
+    # SciPy's sparse LU is imported when a mode shape is asked for: ``import rotorbeam``
+    # loads no SciPy (as rotorbeam.fem.eigen does for ARPACK).
+    from scipy.sparse import csc_matrix
+
     omega = np.atleast_1d(omega)
     rows, cols, values = triplets(net, omega)
     size = net.n_nodes + net.n_members
@@ -156,7 +159,7 @@ def null_vectors(
     residual = np.zeros(omega.size)
     rng = np.random.default_rng(seed)
     for i in range(omega.size):  # one sparse factorization per root
-        matrix = scipy.sparse.csc_matrix((values[i], (rows, cols)), shape=(size, size))
+        matrix = csc_matrix((values[i], (rows, cols)), shape=(size, size))
         matrix.sum_duplicates()
         lu = _factor(matrix, net, omega[i])
         block = rng.standard_normal((size, int(count[i])))
@@ -168,16 +171,16 @@ def null_vectors(
     return out, residual
 
 
-def _factor(matrix: scipy.sparse.csc_matrix, net: Network, omega: float):
+def _factor(matrix: Any, net: Network, omega: float) -> Any:
     """The sparse LU of ``matrix``; an exactly singular one is refactored a few ulps off."""
+    from scipy.sparse import csc_matrix
+    from scipy.sparse.linalg import splu
+
     try:
-        return scipy.sparse.linalg.splu(matrix)
+        return splu(matrix)
     except RuntimeError:  # "Factor is exactly singular": move the root by 8 ulps
         rows, cols, values = triplets(net, np.array([omega + 8 * np.spacing(omega)]))
-        shape = matrix.shape
-        return scipy.sparse.linalg.splu(
-            scipy.sparse.csc_matrix((values[0], (rows, cols)), shape=shape)
-        )
+        return splu(csc_matrix((values[0], (rows, cols)), shape=matrix.shape))
 
 
 def sample_points(net: Network, resolution: int) -> tuple[np.ndarray, np.ndarray]:
