@@ -2,9 +2,9 @@
 
 The ``i``-th natural frequency is where the Wittrick-Williams count
 (:func:`rotorbeam.torsion.count.sturm_count`) steps from ``i - 1`` to ``i``: every
-root is bracketed by the count and bisected down to a few units in the last place,
-all roots at once (the loop is over the bisection steps, each one count over an
-array of frequencies). No root can be missed or found twice: a double root is two
+root is bracketed by the count and narrowed down to a few units in the last place by
+multisection, all roots at once (the loop is over the steps, each one count over an
+array of frequencies: 15 points in every bracket). No root can be missed or found twice: a double root is two
 equal entries, and the count at a bound above the last root equals the number of
 roots found (:attr:`NaturalFrequencies.root_count`). The rigid-body mode (a shaft or
 train with no support to ground) is at 0 and reported apart.
@@ -34,8 +34,11 @@ __all__ = ["NaturalFrequencies", "natural_frequencies", "find_roots", "MAX_COUNT
 
 #: Most natural frequencies asked for at once.
 MAX_COUNT = 1000
-#: Bisection steps at most (each halves every bracket; 1100 reach any double from 0).
-_MAX_STEPS = 1100
+#: Multisection steps at most (each divides every bracket by _SECTIONS; 200 reach any
+#: double from 0).
+_MAX_STEPS = 200
+#: Sections of a bracket per step.
+_SECTIONS = 16
 
 #: Names and units of the shape and the load, by kind.
 QUANTITIES = {
@@ -171,14 +174,26 @@ def find_roots(net: Network, first: int, last: int) -> np.ndarray:
     upper = np.searchsorted(counts, index, side="left")  # first grid point with J >= i
     hi = grid[upper]
     lo = grid[np.maximum(upper - 1, 0)]
+    fractions = np.arange(1, _SECTIONS) / _SECTIONS
     for _ in range(_MAX_STEPS):
-        active = hi - lo > 2.0 * np.spacing(hi)
-        if not np.any(active):
+        active = np.flatnonzero(hi - lo > 2.0 * np.spacing(hi))
+        if not active.size:
             break
-        mid = 0.5 * (lo[active] + hi[active])
-        below = sturm_count(net, mid) < index[active]
-        lo[active] = np.where(below, mid, lo[active])
-        hi[active] = np.where(below, hi[active], mid)
+        # Multisection: _SECTIONS - 1 points in every bracket, one count for them all
+        # (a count costs a loop over the stations, whatever the number of points).
+        width = hi[active] - lo[active]
+        points = lo[active, None] + width[:, None] * fractions[None, :]
+        below = sturm_count(net, points.ravel()).reshape(points.shape) < index[active, None]
+        steps = np.sum(below, axis=1)  # J < i holds on a prefix of the points
+        new_lo = np.where(
+            steps > 0, points[np.arange(active.size), np.maximum(steps - 1, 0)], lo[active]
+        )
+        new_hi = np.where(
+            steps < fractions.size,
+            points[np.arange(active.size), np.minimum(steps, fractions.size - 1)],
+            hi[active],
+        )
+        lo[active], hi[active] = new_lo, new_hi
     return 0.5 * (lo + hi)
 
 
