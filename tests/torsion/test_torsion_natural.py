@@ -38,7 +38,7 @@ def _roots(f, high: float, points: int = 40_001) -> list[float]:
 
 @pytest.mark.parametrize("kind", ["torsional", "axial"])
 def test_uniform_free_free_is_n_pi_c_over_l(kind):
-    # omega_n = n pi sqrt(G / rho) / L (E axially); the roots are bisected to a few
+    # omega_n = n pi sqrt(G / rho) / L (E axially); the roots are narrowed to a few
     # ulps, so 1e-12 leaves room for the rounding of kL.
     shaft = Shaft(segments=[Segment(1.5, 0.05, STEEL)])
     result = (torsional if kind == "torsional" else axial)(shaft, count=8)
@@ -91,7 +91,7 @@ def test_clamped_shaft_with_tip_inertia_against_its_transcendental_equation():
 
     reference = _roots(f, 1.05 * result.frequency[-1])
     assert result.rigid_modes == 0
-    # brentq to 1e-15 relative and bisection to ulps: 1e-12.
+    # brentq to 1e-15 relative and roots to ulps: 1e-12.
     np.testing.assert_allclose(result.frequency, reference[:5], rtol=1e-12)
     # The mode shape is sin(k x) scaled to a largest |u| of 1.
     k = result.frequency[0] / wave
@@ -158,7 +158,7 @@ def test_friswell_5_9_1_free_free_in_torsion_and_axially():
     for kind, run in (("torsional", torsional), ("axial", axial)):
         result = run(path, count=6)
         reference = _transfer_roots(shaft, 1.02 * result.frequency[-1], kind)
-        # brentq on the test's transfer matrix to 1e-15, bisection to ulps: 1e-12.
+        # brentq on the test's transfer matrix to 1e-15, roots to ulps: 1e-12.
         np.testing.assert_allclose(result.frequency, reference[:6], rtol=1e-12)
         assert result.rigid_modes == 1 and result.root_count.complete
 

@@ -59,7 +59,7 @@ def test_a_geared_train_equals_its_single_speed_equivalent(ratio):
     equivalent = _joined(_motor(), _pinion(math.sqrt(ratio), ratio**2))
     geared = torsional(train, count=6)
     single = torsional(equivalent, count=6)
-    # Both bisected to ulps; the referred sections round at 1e-16: 1e-12.
+    # Both narrowed to ulps; the referred sections round at 1e-16: 1e-12.
     np.testing.assert_allclose(geared.frequency, single.frequency, rtol=1e-12)
     assert geared.rigid_modes == single.rigid_modes == 1
     # The rigid-body mode turns the pinion -n times the motor (the mesh reverses).

@@ -4,10 +4,11 @@ The ``i``-th natural frequency is where the Wittrick-Williams count
 (:func:`rotorbeam.torsion.count.sturm_count`) steps from ``i - 1`` to ``i``: every
 root is bracketed by the count and narrowed down to a few units in the last place by
 multisection, all roots at once (the loop is over the steps, each one count over an
-array of frequencies: 15 points in every bracket). No root can be missed or found twice: a double root is two
-equal entries, and the count at a bound above the last root equals the number of
-roots found (:attr:`NaturalFrequencies.root_count`). The rigid-body mode (a shaft or
-train with no support to ground) is at 0 and reported apart.
+array of frequencies: 15 points in every bracket). No root can be missed or found
+twice: a double root is two equal entries, and the count at a bound above the last
+root equals the number of roots found (:attr:`NaturalFrequencies.root_count`). The
+rigid-body mode (a shaft or train with no support to ground) is at 0 and reported
+apart.
 
 The mode shapes are the null vectors of the bounded system matrix
 (:mod:`rotorbeam.torsion.system`) at each root, as many as the root's multiplicity,
@@ -165,7 +166,7 @@ def find_roots(net: Network, first: int, last: int) -> np.ndarray:
     """The ``first``-th to ``last``-th (from 1, inclusive) natural frequencies, rad/s.
 
     The rigid-body mode, if any, is the first. Every root bracketed by
-    :func:`~rotorbeam.torsion.count.sturm_count` and bisected to a few ulps.
+    :func:`~rotorbeam.torsion.count.sturm_count` and narrowed to a few ulps (multisection).
     """
     index = np.arange(first, last + 1)
     high = _bracket(net, last)
