@@ -32,8 +32,8 @@ _COLORS = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b")
 
 def _entries(result: FrequencyResponse, outputs, inputs) -> list[tuple[int, int, int, str]]:
     """(output, direction, input, label) of every curve drawn."""
-    outputs = range(len(result.outputs)) if outputs is None else outputs
-    inputs = range(len(result.inputs)) if inputs is None else inputs
+    outputs = range(len(result.outputs)) if outputs is None else [n - 1 for n in outputs]
+    inputs = range(len(result.inputs)) if inputs is None else [n - 1 for n in inputs]
     entries = []
     for k in inputs:
         source = result.inputs[k]
@@ -69,7 +69,7 @@ def bode(
     result : FrequencyResponse
         From :func:`rotorbeam.frf`.
     outputs, inputs : list of int, optional
-        Which outputs and inputs to draw (numbers from 0; default all). Entries that are
+        Which outputs and inputs to draw (numbered from 1; default all). Entries that are
         zero at every frequency (no coupling) are left out.
     title : str
         The figure's title (default: what it shows).

@@ -341,3 +341,19 @@ def test_frequencies_from_text():
         frequencies_from_text("1:2")
     with pytest.raises(rb.RotorbeamError, match="--frequencies: give a non-empty"):
         frequencies_from_text("")
+
+
+def test_outputs_and_inputs_are_numbered_from_1():
+    result = frf(
+        pinned_shaft(),
+        inputs=[(0.3, "y"), (0.3, "y", "moment")],
+        outputs=[0.9, (0.9, "slope")],
+        frequencies=[0.0, 100.0],
+    )
+    assert result.unit(1, 1) == "m/N" and result.unit(2, 2) == "rad/(N m)"
+    assert result.unit(1, 2) == "m/(N m)" and result.units == "SI"
+    assert result.peak(1, "y", 1) in (0.0, 100.0)
+    with pytest.raises(rb.RotorbeamError, match="output = 0: give a number from 1 to 2"):
+        result.unit(0, 1)
+    with pytest.raises(rb.RotorbeamError, match="input = 3: give a number from 1 to 2"):
+        result.peak(1, "y", 3)

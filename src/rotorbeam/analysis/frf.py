@@ -31,7 +31,7 @@ from rotorbeam.layout import layout
 from rotorbeam.model import MAX_SPEED, Rotor
 from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 
-__all__ = ["FrequencyResponse", "Quantity", "frf", "frequencies_from_text"]
+__all__ = ["FrequencyResponse", "Point", "Quantity", "frf", "frequencies_from_text"]
 
 Quantity = Literal["receptance", "mobility", "accelerance"]
 QUANTITIES: tuple[str, ...] = ("receptance", "mobility", "accelerance")
@@ -266,27 +266,41 @@ class FrequencyResponse(Tabular):
         shape = self.receptance.shape
         return self.values.reshape(shape[0], 2 * shape[1], shape[3])
 
-    def unit(self, output: int = 0, input: int = 0) -> str:
-        """SI unit of :attr:`values` for output and input numbers (from 0)."""
-        top = self.outputs[output].unit
+    def _index(self, number: object, count: int, what: str) -> int:
+        """The array index of an output or input number (numbered from 1)."""
+        if isinstance(number, bool) or not isinstance(number, int | np.integer):
+            raise RotorbeamError(f"{what} = {plain(number)!r}: give a number from 1 to {count}")
+        if not 1 <= number <= count:
+            raise RotorbeamError(f"{what} = {int(number)}: give a number from 1 to {count}")
+        return int(number) - 1
+
+    def unit(self, output: int = 1, input: int = 1) -> str:
+        """SI unit of :attr:`values` for an output and an input, numbered from 1."""
+        top = self.outputs[self._index(output, len(self.outputs), "output")].unit
         top = {
             "receptance": top,
             "mobility": f"{top}/s",
             "accelerance": f"{top}/s^2",
         }[self.quantity]
-        bottom = self.inputs[input].unit
+        bottom = self.inputs[self._index(input, len(self.inputs), "input")].unit
         return f"{top}/({bottom})" if " " in bottom else f"{top}/{bottom}"
 
     @property
     def units(self) -> str:
         """One unit if all entries share it, else ``"SI"`` (see :meth:`unit`)."""
-        found = {self.unit(p, k) for p in range(len(self.outputs)) for k in range(len(self.inputs))}
+        found = {
+            self.unit(p, k)
+            for p in range(1, len(self.outputs) + 1)
+            for k in range(1, len(self.inputs) + 1)
+        }
         return found.pop() if len(found) == 1 else "SI"
 
-    def peak(self, output: int = 0, direction: str = "y", input: int = 0) -> float:
-        """Frequency (rad/s) of the largest ``|values|`` of one entry."""
-        d = _DIRECTIONS.index(direction)
-        return float(self.frequency[int(np.argmax(np.abs(self.values[:, output, d, input])))])
+    def peak(self, output: int = 1, direction: str = "y", input: int = 1) -> float:
+        """Frequency (rad/s) of the largest ``|values|`` of one entry (numbered from 1)."""
+        d = _DIRECTIONS.index(_choice(direction, _DIRECTIONS, "direction"))
+        p = self._index(output, len(self.outputs), "output")
+        k = self._index(input, len(self.inputs), "input")
+        return float(self.frequency[int(np.argmax(np.abs(self.values[:, p, d, k])))])
 
     def _data(self) -> DataSpec:
         dims = ("frequency", "output", "direction", "input")
@@ -320,7 +334,7 @@ class FrequencyResponse(Tabular):
         magnitude = np.abs(self.values)
         f, p, d, k = np.unravel_index(int(np.argmax(magnitude)), magnitude.shape)
         headline = (
-            f"largest |{self.quantity}| {magnitude[f, p, d, k]:.4g} {self.unit(p, k)} at "
+            f"largest |{self.quantity}| {magnitude[f, p, d, k]:.4g} {self.unit(p + 1, k + 1)} at "
             f"{self.frequency[f]:.6g} rad/s (output {p + 1} {_DIRECTIONS[d]}, input {k + 1})"
         )
         return DataSpec(

@@ -41,7 +41,7 @@ def _cmd_frf(args: argparse.Namespace) -> None:
         quantity=args.quantity,
     )
     values = result.values[..., 0]  # (F, P, 2): the one input
-    unit = result.unit(0, 0)
+    unit = result.unit(1, 1)
 
     def parts(p: int) -> dict[str, dict[str, list[float]]]:
         return {
@@ -68,7 +68,7 @@ def _cmd_frf(args: argparse.Namespace) -> None:
         "warnings": list(result.warnings),
     }
     for i, entry in enumerate(document["outputs"]):
-        entry["unit"] = result.unit(i, 0)
+        entry["unit"] = result.unit(i + 1, 1)
 
     units = display_units(args, rotor)
 
@@ -80,7 +80,7 @@ def _cmd_frf(args: argparse.Namespace) -> None:
         headers = [units.speed_label("frequency")]
         for i, p in enumerate(result.outputs):
             label = f"x={p.x:g}" + (" slope" if p.kind == "slope" else "")
-            u = result.unit(i, 0)
+            u = result.unit(i + 1, 1)
             headers += [f"|{axis}| {label} [{u}]" for axis in "yz"]
             headers += [units.phase_label(f"{axis} {label}") for axis in "yz"]
         rows = []

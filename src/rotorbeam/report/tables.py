@@ -662,7 +662,7 @@ def frf_table(data: ReportData) -> Table | None:
                         f"{target.kind} {axis} at {target.x:g} m",
                         float(units.speed_value(result.speed)),
                         float(magnitude[k]),
-                        result.unit(p, 0),
+                        result.unit(p + 1, 1),
                         float(units.speed_value(result.frequency[k])),
                     )
                 )
