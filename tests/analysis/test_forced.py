@@ -124,6 +124,13 @@ def test_forces_from_a_model_file(tmp_path):
         assert message in str(error.value)
 
 
+def test_positions_off_the_shaft_are_refused():
+    rotor = stepped_rotor()
+    force = Force(0.62, 1.0, "y", harmonic=2)
+    with pytest.raises(rb.RotorbeamError, match=r"at\[2\] = 1.5: is off the shaft"):
+        forced_response(rotor, [100.0], at=[0.2, 1.5], forces=[force], unbalance=False)
+
+
 def test_nothing_to_drive_is_refused():
     with pytest.raises(rb.RotorbeamError, match="nothing drives the rotor"):
         forced_response(without_unbalance(stepped_rotor()), [100.0])

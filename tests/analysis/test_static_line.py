@@ -174,6 +174,8 @@ def test_gravity_direction_and_forces():
         (dict(gravity=-1.0), "gravity = -1.0"),
         (dict(forces=[(2.0, 1.0, 0.0)]), "forces[1].x = 2.0: is off the shaft"),
         (dict(forces=[(0.5, 1.0)]), "forces[1] = (0.5, 1.0)"),
+        (dict(speed="fast"), "speed = 'fast'"),
+        (dict(at=[0.5, -1.0]), "at[2] = -1.0: is off the shaft"),
     ],
 )
 def test_bad_input(options, message):

@@ -21,7 +21,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from rotorbeam._threads import single_blas_thread
-from rotorbeam.analysis.harmonic import harmonic_states, split_at, station_index
+from rotorbeam.analysis.harmonic import (
+    check_position,
+    harmonic_states,
+    split_at,
+    station_index,
+)
 from rotorbeam.analysis.response import (
     SYSTEM_CONDITION_LIMIT,
     response_to_unbalance,
@@ -176,7 +181,9 @@ def forced_response(
         x = station_positions(layout(rotor))[0]
         x = np.unique(x)
     else:
-        x = np.atleast_1d(np.asarray(at, dtype=float))
+        x = np.array(
+            [check_position(rotor, v, f"at[{i}]") for i, v in enumerate(np.atleast_1d(at), 1)]
+        )
     groups: dict[tuple[str, float], list[Force]] = {}
     has_unbalance = unbalance and any(d.unbalance != 0 for d in rotor.disks)
     if has_unbalance:

@@ -49,7 +49,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rotorbeam._parallel import CACHE_FIELD_POINTS, over_points
-from rotorbeam.errors import RotorbeamError
+from rotorbeam.errors import RotorbeamError, plain
 from rotorbeam.field import basis_states, state_scale
 from rotorbeam.layout import Layout
 from rotorbeam.model import LENGTH_RANGE, POSITION_TOLERANCE, Rotor, Segment
@@ -73,12 +73,14 @@ DENSE_ENTRIES = 4_000_000
 def check_position(rotor: Rotor, x: object, name: str) -> float:
     """``x`` (m) as a float if it lies on the shaft, else the error naming ``name``."""
     if isinstance(x, bool) or not isinstance(x, int | float | np.integer | np.floating):
-        raise RotorbeamError(f"{name} = {x!r}: must be an axial position in m (a number)")
+        raise RotorbeamError(f"{name} = {plain(x)!r}: must be an axial position in m (a number)")
     value = float(x)
     length = rotor.length
     tolerance = POSITION_TOLERANCE * length
     if not (np.isfinite(value) and -tolerance <= value <= length + tolerance):
-        raise RotorbeamError(f"{name} = {x!r}: is off the shaft, which runs from 0 to {length:g} m")
+        raise RotorbeamError(
+            f"{name} = {plain(x)!r}: is off the shaft, which runs from 0 to {length:g} m"
+        )
     return min(max(value, 0.0), length)
 
 

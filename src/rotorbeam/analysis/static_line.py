@@ -251,6 +251,8 @@ def static_line(
     """
     g = gravity_vector(gravity, gravity_direction)
     loads = _forces(rotor, forces)
+    if isinstance(speed, bool) or not isinstance(speed, int | float | np.integer | np.floating):
+        raise RotorbeamError(f"speed = {plain(speed)!r}: must be a spin speed in rad/s")
     if not (np.isfinite(speed) and speed >= 0):
         raise RotorbeamError(f"speed = {plain(speed)!r}: must be a finite spin speed >= 0 rad/s")
     lay = layout(split_at(rotor, [x for x, _, _ in loads]) if loads else rotor)
