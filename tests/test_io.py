@@ -89,8 +89,8 @@ def test_base_model_loads():
         (
             "length = 0.5\ndiameter = 0.04\n",
             "lenght = 0.5\ndiameter = 0.04\n",
-            "segments[1].lenght: unknown key; allowed here: diameter, inner_diameter, length, "
-            "material, shear_coefficient",
+            "segments[1].lenght: unknown key; allowed here: diameter, inner_diameter, layers, "
+            "length, material, shear_coefficient",
         ),
         ("Jp = 0.02\n", "", "disks[1].Jp: missing; this key is required"),
         (

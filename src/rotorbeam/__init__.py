@@ -53,7 +53,7 @@ from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.io import dump_model, load_model, parse_model, read_model
 from rotorbeam.layout import Layout, layout
-from rotorbeam.model import Analysis, Bearing, Disk, Material, Rotor, Segment
+from rotorbeam.model import Analysis, Bearing, Disk, Layer, Material, Rotor, Segment
 from rotorbeam.results import RootCount, ShaftResponse, StressDistribution
 
 __version__ = "0.1.0"
@@ -95,6 +95,7 @@ __all__ = [
     "whirl_frequencies",
     "Bearing",
     "Disk",
+    "Layer",
     "Layout",
     "Material",
     "Rotor",

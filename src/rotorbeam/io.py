@@ -21,6 +21,9 @@ field's dimension. The schema (a contract: extend it, don't change it)::
     inner_diameter = 0.0          # optional, m
     material = "steel"
     shear_coefficient = 0.75      # optional; default: Cowper's formula
+    layers = [                    # optional: concentric layers moving with it, e.g. a
+      { diameter = 0.03, inner_diameter = 0.02, material = "lead", mass_only = true },
+    ]                             # sleeve (mass_only: no stiffness; shear_coefficient too)
 
     [[disks]]                     # rigid disks, any number
     x = 0.1                       # m, anywhere on the shaft
@@ -138,6 +141,7 @@ from rotorbeam.model import (
     Analysis,
     Bearing,
     Disk,
+    Layer,
     Material,
     Rotor,
     Segment,
@@ -151,7 +155,9 @@ _TOP = {"model", "materials", "segments", "disks", "bearings", "analysis", "mach
 _MODEL = {"name", "beam", "shaft_gyroscopic"}
 _MATERIAL = {"E", "G", "nu", "rho"}
 _SEGMENT_REQUIRED = {"length", "diameter", "material"}
-_SEGMENT = _SEGMENT_REQUIRED | {"inner_diameter", "shear_coefficient"}
+_SEGMENT = _SEGMENT_REQUIRED | {"inner_diameter", "shear_coefficient", "layers"}
+_LAYER_REQUIRED = {"diameter", "material"}
+_LAYER = _LAYER_REQUIRED | {"inner_diameter", "mass_only", "shear_coefficient"}
 #: A disk: its position, then mass and inertias or the geometry (module disks), then
 #: at most one unbalance form and its phase.
 _DISK_INERTIA = {"mass", "Jd", "Jp"}
@@ -361,20 +367,17 @@ def _parse(data: dict[str, Any], *, base: str | Path | None) -> ModelFile:
     for number, entry in enumerate(_array_of_tables(data, "segments"), start=1):
         path = f"segments[{number}]"
         _check_keys(entry, path, _SEGMENT, _SEGMENT_REQUIRED)
-        material = entry["material"]
-        if not isinstance(material, str) or material not in materials:
-            defined = ", ".join(repr(m) for m in materials)
-            raise field_error(
-                f"{path}.material", f"unknown material; defined: {defined}", value=material
-            )
+        material = _material(entry["material"], f"{path}.material", materials)
+        layers = _layers(entry.get("layers", []), f"{path}.layers", materials)
         with field_path(path):
             segments.append(
                 Segment(
                     length=entry["length"],
                     diameter=entry["diameter"],
-                    material=materials[material],
+                    material=material,
                     inner_diameter=entry.get("inner_diameter", 0.0),
                     shear_coefficient=entry.get("shear_coefficient"),
+                    layers=layers,
                 )
             )
     if not segments:
@@ -423,6 +426,28 @@ def _parse(data: dict[str, Any], *, base: str | Path | None) -> ModelFile:
     for note in implausible(rotor):
         warnings.warn(note, RotorbeamWarning, stacklevel=3)
     return ModelFile(rotor=rotor, written=written, derived=tuple(derived))
+
+
+def _material(name: object, path: str, materials: dict[str, Material]) -> Material:
+    if not isinstance(name, str) or name not in materials:
+        defined = ", ".join(repr(m) for m in materials)
+        raise field_error(path, f"unknown material; defined: {defined}", value=name)
+    return materials[name]
+
+
+def _layers(items: object, path: str, materials: dict[str, Material]) -> tuple[Layer, ...]:
+    """A segment's ``layers``: an array of inline tables (:class:`~rotorbeam.model.Layer`)."""
+    if not isinstance(items, list):
+        raise field_error(path, "must be an array of tables ({ diameter, material, ... })")
+    layers = []
+    for number, item in enumerate(items, start=1):
+        where = f"{path}[{number}]"
+        item = _table(item, where)
+        _check_keys(item, where, _LAYER, _LAYER_REQUIRED)
+        material = _material(item["material"], f"{where}.material", materials)
+        with field_path(where):
+            layers.append(Layer(**(item | {"material": material})))
+    return tuple(layers)
 
 
 def _disk(
@@ -680,8 +705,8 @@ def dump_model(rotor: Rotor) -> str:
     lines.append(f"beam = {_toml_value(rotor.beam)}")
     lines.append(f"shaft_gyroscopic = {_toml_value(rotor.shaft_gyroscopic)}")
     names: dict[Material, str] = {}
-    for segment in rotor.segments:
-        material = segment.material
+    used = [m for s in rotor.segments for m in (s.material, *(a.material for a in s.layers))]
+    for material in used:
         if material not in names:
             base = material.name or "material"
             label = base if base not in names.values() else f"{base}_{len(names)}"
@@ -704,6 +729,20 @@ def dump_model(rotor: Rotor) -> str:
         ]
         if segment.shear_coefficient is not None:
             lines.append(f"shear_coefficient = {segment.shear_coefficient!r}")
+        if segment.layers:
+            lines.append("layers = [")
+            for layer in segment.layers:
+                keys = [
+                    f"diameter = {layer.diameter!r}",
+                    f"inner_diameter = {layer.inner_diameter!r}",
+                    f"material = {_toml_value(names[layer.material])}",
+                ]
+                if layer.mass_only:
+                    keys.append("mass_only = true")
+                if layer.shear_coefficient is not None:
+                    keys.append(f"shear_coefficient = {layer.shear_coefficient!r}")
+                lines.append(f"  {{ {', '.join(keys)} }},")
+            lines.append("]")
     for disk in rotor.disks:
         lines += ["", "[[disks]]"]
         for key in ("x", "mass", "Jd", "Jp", "eccentricity", "phase"):

@@ -44,6 +44,11 @@ class Layout:
     rotary : ndarray, shape (n,)
         Second moment of area that carries rotary inertia, m^4 (0 for
         Euler-Bernoulli).
+
+    A field of a segment with layers (:class:`rotorbeam.model.Layer`) has equivalent
+    ``inertia = E I / E``, ``rho = rho S / S``, ``rotary = rho I / rho`` and
+    ``shear_stiffness``, each sum over the section and its layers, so that every
+    product the solvers form (``E I``, ``rho S``, ``rho I``, ``rho I_p``) is the sum.
     polar : ndarray, shape (n,)
         Polar second moment that carries the shaft gyroscopic moment, m^4 (0 when
         the shaft gyroscopic moment is neglected).
@@ -157,7 +162,8 @@ class Layout:
         supported[[station for station, _, _ in self.supports]] = True
         items = supported | (self.mass != 0) | (self.Jd != 0) | (self.Jp != 0)
         same = np.zeros(self.n_stations, dtype=bool)
-        names = ("E", "G", "rho", "diameter", "inner_diameter", "shear_stiffness")
+        names = ("E", "G", "rho", "diameter", "inner_diameter", "shear_stiffness", "inertia")
+        names += ("rotary",)
         same[1:-1] = np.all([getattr(self, a)[:-1] == getattr(self, a)[1:] for a in names], axis=0)
         return same & ~items & (self.unbalance == 0)
 
@@ -225,8 +231,27 @@ def layout(rotor: Rotor) -> Layout:
     shear = np.array(
         [s.kappa * s.material.G * s.area if timoshenko else math.inf for s in segments]
     )
-    rotary = inertia if rotor.beam != "euler-bernoulli" else np.zeros(n)
-    polar = 2.0 * inertia if rotor.shaft_gyroscopic else np.zeros(n)
+    rho = np.array([s.material.rho for s in segments])
+    rotary_inertia = inertia
+    layered = [i for i, s in enumerate(segments) if s.layers]
+    if layered:
+        # Layers (docs/theory.md, "Layers"): the solvers form E I, k G S, rho S, rho I and
+        # rho I_p from these arrays; the sums are carried by an equivalent second moment
+        # E I / E of the section, density rho S / S and rotary moment rho I / rho.
+        inertia, shear, rho, rotary_inertia = (
+            inertia.copy(),
+            shear.copy(),
+            rho.copy(),
+            inertia.copy(),
+        )
+        for i in layered:
+            s = segments[i]
+            inertia[i] = s.bending_stiffness / s.material.E
+            shear[i] = s.shear_stiffness if timoshenko else math.inf
+            rho[i] = s.mass_per_length / s.area
+            rotary_inertia[i] = s.rotary_per_length / rho[i]
+    rotary = rotary_inertia if rotor.beam != "euler-bernoulli" else np.zeros(n)
+    polar = 2.0 * rotary_inertia if rotor.shaft_gyroscopic else np.zeros(n)
 
     mass, Jd, Jp = (np.zeros(n + 1) for _ in range(3))
     rigid = np.zeros(n + 1, dtype=bool)
@@ -255,7 +280,7 @@ def layout(rotor: Rotor) -> Layout:
         length=length,
         E=E,
         G=np.array([s.material.G for s in segments]),
-        rho=np.array([s.material.rho for s in segments]),
+        rho=rho,
         diameter=np.array([s.diameter for s in segments]),
         inner_diameter=np.array([s.inner_diameter for s in segments]),
         area=np.array([s.area for s in segments]),

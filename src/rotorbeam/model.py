@@ -26,6 +26,7 @@ __all__ = [
     "implausible",
     "BeamModel",
     "Material",
+    "Layer",
     "Segment",
     "Disk",
     "Bearing",
@@ -238,6 +239,86 @@ def _derived(name: str, value: float, formula: str) -> float:
     return value
 
 
+def _annulus(diameter: object, inner_diameter: object) -> tuple[float, float]:
+    """The outer and inner diameter of a section, checked: ``0 <= inner < outer``."""
+    diameter = _bounded("diameter", diameter, "m", *LENGTH_RANGE)
+    inner = _bounded("inner_diameter", inner_diameter, "m", 0.0, LENGTH_RANGE[1])
+    if inner >= diameter:
+        raise field_error(
+            "inner_diameter",
+            f"must be smaller than the outer diameter {diameter:g} m",
+            value=inner_diameter,
+        )
+    if inner > 0.0 and (diameter - inner) / 2.0 < LENGTH_RANGE[0]:
+        raise field_error(
+            "inner_diameter",
+            f"leaves a wall thinner than {LENGTH_RANGE[0]:g} m in the outer diameter "
+            f"{diameter:g} m",
+            value=inner_diameter,
+        )
+    return diameter, inner
+
+
+@dataclass(frozen=True)
+class Layer:
+    """A further concentric layer of a segment: a sleeve, a shrunk-on hub, a lamination
+    stack (XLTRC2's and ROSS's "mass-only" elements).
+
+    The segment and its layers move as one beam: their bending stiffnesses ``E I``,
+    shear stiffnesses ``k G S``, masses ``rho S`` and rotary and polar inertias
+    ``rho I``, ``rho I_p`` per length add up (docs/theory.md, "Layers").
+
+    Parameters
+    ----------
+    diameter : float
+        Outer diameter, m.
+    material : Material
+        The layer's material.
+    inner_diameter : float
+        Inner diameter, m; 0 for a full section.
+    mass_only : bool
+        True: the layer adds mass and inertia and no stiffness (a sleeve that does
+        not carry load).
+    shear_coefficient : float or None
+        Its shear coefficient; ``None``: Cowper's for its own section.
+    """
+
+    diameter: float
+    material: Material
+    inner_diameter: float = 0.0
+    mass_only: bool = False
+    shear_coefficient: float | None = None
+
+    def __post_init__(self) -> None:
+        diameter, inner = _annulus(self.diameter, self.inner_diameter)
+        object.__setattr__(self, "diameter", diameter)
+        object.__setattr__(self, "inner_diameter", inner)
+        if not isinstance(self.material, Material):
+            raise field_error("material", "must be a Material", value=self.material)
+        if not isinstance(self.mass_only, bool):
+            raise field_error("mass_only", "must be true or false", value=self.mass_only)
+        if self.shear_coefficient is not None:
+            k = _bounded("shear_coefficient", self.shear_coefficient, "", *SHEAR_COEFFICIENT_RANGE)
+            object.__setattr__(self, "shear_coefficient", k)
+
+    @property
+    def area(self) -> float:
+        """Section area, m^2."""
+        return math.pi * (self.diameter**2 - self.inner_diameter**2) / 4.0
+
+    @property
+    def inertia(self) -> float:
+        """Second moment of area about a diameter, m^4."""
+        return math.pi * (self.diameter**4 - self.inner_diameter**4) / 64.0
+
+    @property
+    def kappa(self) -> float:
+        """The shear coefficient used: the given one or Cowper's for the section."""
+        if self.shear_coefficient is not None:
+            return self.shear_coefficient
+        return cowper_shear_coefficient(self.material.nu, self.inner_diameter / self.diameter)
+
+
 @dataclass(frozen=True)
 class Segment:
     """A uniform length of shaft, solid or hollow.
@@ -255,6 +336,10 @@ class Segment:
     shear_coefficient : float or None
         Timoshenko shear coefficient in (0, 1]; ``None`` uses Cowper's formula
         for the section (:func:`cowper_shear_coefficient`).
+    layers : sequence of Layer
+        Further concentric layers moving with the section (sleeves, mass-only or
+        not); their stiffnesses and inertias add to the section's
+        (:attr:`bending_stiffness`, :attr:`mass_per_length`, ...).
     """
 
     length: float
@@ -262,31 +347,55 @@ class Segment:
     material: Material
     inner_diameter: float = 0.0
     shear_coefficient: float | None = None
+    layers: tuple[Layer, ...] = ()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "length", _bounded("length", self.length, "m", *LENGTH_RANGE))
-        diameter = _bounded("diameter", self.diameter, "m", *LENGTH_RANGE)
+        diameter, inner = _annulus(self.diameter, self.inner_diameter)
         object.__setattr__(self, "diameter", diameter)
-        inner = _bounded("inner_diameter", self.inner_diameter, "m", 0.0, LENGTH_RANGE[1])
-        if inner >= diameter:
-            raise field_error(
-                "inner_diameter",
-                f"must be smaller than the outer diameter {diameter:g} m",
-                value=self.inner_diameter,
-            )
-        if inner > 0.0 and (diameter - inner) / 2.0 < LENGTH_RANGE[0]:
-            raise field_error(
-                "inner_diameter",
-                f"leaves a wall thinner than {LENGTH_RANGE[0]:g} m in the outer diameter "
-                f"{diameter:g} m",
-                value=self.inner_diameter,
-            )
         object.__setattr__(self, "inner_diameter", inner)
         if not isinstance(self.material, Material):
             raise field_error("material", "must be a Material", value=self.material)
         if self.shear_coefficient is not None:
             k = _bounded("shear_coefficient", self.shear_coefficient, "", *SHEAR_COEFFICIENT_RANGE)
             object.__setattr__(self, "shear_coefficient", k)
+        layers = self.layers
+        if isinstance(layers, str) or not hasattr(layers, "__iter__"):
+            raise field_error("layers", "must be a sequence of Layer", value=layers)
+        object.__setattr__(self, "layers", tuple(layers))
+        for number, layer in enumerate(self.layers, start=1):
+            if not isinstance(layer, Layer):
+                raise field_error(f"layers[{number}]", "must be a Layer", value=layer)
+
+    @property
+    def bending_stiffness(self) -> float:
+        """``E I`` of the section and its stiff layers, N m^2."""
+        own = self.material.E * self.inertia
+        return own + math.fsum(
+            layer.material.E * layer.inertia for layer in self.layers if not layer.mass_only
+        )
+
+    @property
+    def shear_stiffness(self) -> float:
+        """``k G S`` of the section and its stiff layers, N."""
+        own = self.kappa * self.material.G * self.area
+        return own + math.fsum(
+            layer.kappa * layer.material.G * layer.area
+            for layer in self.layers
+            if not layer.mass_only
+        )
+
+    @property
+    def mass_per_length(self) -> float:
+        """``rho S`` of the section and all its layers, kg/m."""
+        own = self.material.rho * self.area
+        return own + math.fsum(layer.material.rho * layer.area for layer in self.layers)
+
+    @property
+    def rotary_per_length(self) -> float:
+        """``rho I`` of the section and all its layers, kg m (``rho I_p`` is twice it)."""
+        own = self.material.rho * self.inertia
+        return own + math.fsum(layer.material.rho * layer.inertia for layer in self.layers)
 
     @property
     def area(self) -> float:
@@ -317,7 +426,9 @@ class Segment:
 
     @property
     def mass(self) -> float:
-        """Mass of the segment, kg."""
+        """Mass of the segment with its layers, kg."""
+        if self.layers:
+            return self.mass_per_length * self.length
         return self.material.rho * self.area * self.length
 
 

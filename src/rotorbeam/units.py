@@ -314,6 +314,13 @@ def to_si(document: dict[str, Any]) -> tuple[dict[str, Any], tuple[Written, ...]
                 _convert_table(item, FIELDS[name], f"{name}[{number}]", written)
                 for number, item in enumerate(items, start=1)
             ]
+    for number, segment in enumerate(out.get("segments", []), start=1):
+        layers = segment.get("layers") if isinstance(segment, dict) else None
+        if isinstance(layers, list):  # a segment's layers (rotorbeam.model.Layer)
+            segment["layers"] = [
+                _convert_table(item, FIELDS["segments"], f"segments[{number}].layers[{i}]", written)
+                for i, item in enumerate(layers, start=1)
+            ]
     if "analysis" in document:
         out["analysis"] = _convert_table(
             document["analysis"], FIELDS["analysis"], "analysis", written

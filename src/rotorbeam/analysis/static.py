@@ -151,13 +151,9 @@ def journal_loads(rotor: Rotor, *, gravity: float = STANDARD_GRAVITY) -> Journal
         middle = 0.5 * (x + merged[j + 1])
         k = min(int(np.searchsorted(ends, middle, side="right")) - 1, len(rotor.segments) - 1)
         segment = rotor.segments[k]
-        ei = segment.material.E * segment.inertia
-        shear = (
-            segment.kappa * segment.material.G * segment.area
-            if rotor.beam == "timoshenko"
-            else np.inf
-        )
-        q = segment.material.rho * segment.area * gravity
+        ei = segment.bending_stiffness  # with its layers, if any
+        shear = segment.shear_stiffness if rotor.beam == "timoshenko" else np.inf
+        q = segment.mass_per_length * gravity
         span = merged[j + 1] - x
         weight += q * span
         t = _field_matrix(span, ei, shear, q)
