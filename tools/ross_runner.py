@@ -161,7 +161,7 @@ import time
 import traceback
 import warnings
 
-RUNNER_VERSION = 4
+RUNNER_VERSION = 5
 POSITION_TOLERANCE = 1e-9  # fraction of the shaft length: positions closer are one node
 
 
@@ -788,6 +788,42 @@ def _run_one(rs, np, rotor, elements_per_segment, tasks, options):
     return {"mesh": mesh, "timing": {"build_s": build_s}, "tasks": results}
 
 
+def run_file(rs, request):
+    """A ROSS rotor file (``Rotor.load``) on ROSS's own refinements of its mesh.
+
+    Request ``{"file": PATH, "speed": rad/s, "modes": N, "subdivisions": [1, 2, 4],
+    "sparse": true}``: for each ``s`` the rotor's shaft intervals are cut into ``s``
+    equal elements (``Rotor.refine(s)``; 1 is the file's mesh) and ``modal_at``
+    (above) gives its lowest ``modes`` lateral modes at ``speed``. Result
+    ``{"file", "mass", "meshes": [{"subdivisions", "elements", "modal"}]}``.
+    """
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        rotor = rs.Rotor.load(request["file"])
+    meshes = []
+    for count in request.get("subdivisions", [1]):
+        model = rotor if int(count) == 1 else rotor.refine(int(count))
+        start = time.perf_counter()
+        modal = modal_at(
+            model, float(request["speed"]), int(request.get("modes", 6)),
+            bool(request.get("sparse", True)),
+        )  # fmt: skip
+        meshes.append(
+            {
+                "subdivisions": int(count),
+                "elements": len(model.shaft_elements),
+                "modal": modal,
+                "seconds": time.perf_counter() - start,
+            }
+        )
+    return {
+        "file": str(request["file"]),
+        "mass": float(rotor.m),
+        "load_warnings": [str(w.message) for w in caught],
+        "meshes": meshes,
+    }
+
+
 def run(request):
     options = request.get("options") or {}
     if options.get("disable_jit"):
@@ -804,6 +840,8 @@ def run(request):
         "numpy": np.__version__,
         "jit_disabled": os.environ.get("NUMBA_DISABLE_JIT") == "1",
     }
+    if "file" in request:
+        return {**header, "timing": {"import_s": import_s}, **run_file(rs, request)}
     if "runs" in request:
         runs = []
         for spec in request["runs"]:
