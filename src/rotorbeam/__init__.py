@@ -55,6 +55,7 @@ from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.io import dump_model, load_model, parse_model, read_model
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Analysis, Bearing, Disk, Layer, Material, Rotor, Segment
+from rotorbeam.readers.ross import from_ross, read_ross
 from rotorbeam.results import RootCount, ShaftResponse, StressDistribution
 
 __version__ = "0.1.0"
@@ -106,10 +107,12 @@ __all__ = [
     "ShaftResponse",
     "StressDistribution",
     "dump_model",
+    "from_ross",
     "layout",
     "load_model",
     "parse_model",
     "read_model",
+    "read_ross",
     "shaft_response",
     "shaft_stresses",
     "unbalance_response",

@@ -504,7 +504,7 @@ def _segments(
                 )
         positions.append(positions[-1] + core.L)
     notes.append(
-        f"{len(shafts)} ROSS shaft elements on {len(groups)} nodes' elements -> "
+        f"{len(shafts)} ROSS shaft elements on {len(groups)} node intervals -> "
         f"{len(segments)} segments ({layered} with layers: ROSS elements sharing a node "
         f"number; {tapered} tapered)."
     )

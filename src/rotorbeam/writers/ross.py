@@ -403,6 +403,10 @@ def write_ross(rotor: Rotor, path: str | Path, **options: object) -> RossExport:
     for message in export.warnings:
         warnings.warn(message, RotorbeamWarning, stacklevel=2)
     temporary = path.with_name(path.name + ".part")
-    temporary.write_text(export.text, encoding="utf-8")
-    temporary.replace(path)
+    try:
+        temporary.write_text(export.text, encoding="utf-8")
+        temporary.replace(path)
+    except OSError as error:
+        temporary.unlink(missing_ok=True)
+        raise RotorbeamError(f"{path}: cannot write the ROSS file ({error.strerror})") from None
     return export
