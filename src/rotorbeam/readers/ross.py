@@ -17,9 +17,7 @@ element's material in its ``.material`` sub-table. :func:`read_ross` turns it in
   (Cowper or Hutchinson, from the element's mean diameter ratio) is kept. The flags
   ``shear_effects``, ``rotary_inertia`` and ``gyroscopic`` must be the same on every
   element; they give the model's ``beam`` and ``shaft_gyroscopic``;
-- **disks** (``n, m, Id, Ip``) and **point masses** on a shaft node (``mx = my``) become
-  disks; a point mass off the shaft (a pedestal, linked through a bearing's ``n_link``)
-  is refused until rotorbeam has pedestals;
+- **disks** (``n, m, Id, Ip``);
 - **bearings and seals** (``BearingElement``, ``SealElement``): stiffness, damping and
   added mass, constant or over a rotor ``speed`` table (PCHIP between the speeds, as ROSS
   interpolates), with ROSS's axes mapped to rotorbeam's: ROSS's ``x`` (horizontal),
@@ -28,7 +26,9 @@ element's material in its ``.material`` sub-table. :func:`read_ross` turns it in
   kyz, kzy, kzz`` (``c`` and ``m`` alike). Axial coefficients (``kzz``, ``czz``,
   ``mzz``) are not carried (a lateral model): warned when non-zero.
 
-Refused, by name: any other element class (magnetic bearings, couplings, motors, fault
+Refused, by name: a point mass (in ROSS a ``PointMass`` has degrees of freedom of its
+own, held by bearings linked to it through ``n_link``: a pedestal, which rotorbeam does
+not model yet), any other element class (magnetic bearings, couplings, motors, fault
 elements, classes rotorbeam does not know), a table over whirl ``frequency``, a bearing
 linked to another node (``n_link``), shaft elements with axial force, torque or
 proportional damping (``alpha``, ``beta``), rotor proportional or modal damping, and a
@@ -92,7 +92,6 @@ _SHAFT_KEYS = {
 }  # fmt: skip
 _MATERIAL_KEYS = {"name", "rho", "E", "G_s", "Poisson", "color"}
 _DISK_KEYS = {"n", "m", "Id", "Ip", "tag", "scale_factor", "color"}
-_POINT_MASS_KEYS = {"n", "m", "mx", "my", "mz", "tag", "scale_factor", "color"}
 #: ROSS's bearing coefficients in ROSS's axes -> rotorbeam's keys (lateral ones).
 AXES = {
     "kxx": "kyy", "kxy": "kyz", "kyx": "kzy", "kyy": "kzz",
@@ -535,9 +534,10 @@ def _coefficients(
         for i, v in enumerate(values):
             if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
                 raise _refuse(key, f"{name}[{i + 1}]", "must be a finite number", v)
+        if all(v == 0 for v in values):
+            continue  # a zero column, constant or over the table: 0
         if len(values) == 1:
-            if values[0] != 0.0:
-                out[ours] = float(values[0])
+            out[ours] = float(values[0])
         elif len(values) == rows:
             out[ours] = tuple(float(v) for v in values)
         else:
@@ -620,32 +620,17 @@ def _disk(key: str, table: dict[str, Any], nodes: list[int], positions: list[flo
         )
 
 
-def _point_mass(
-    key: str, table: dict[str, Any], nodes: list[int], positions: list[float], warned: list[str]
-) -> Disk:
-    _check_keys(key, table, _POINT_MASS_KEYS)
-    n = _node(key, table)
-    if n not in nodes:
-        raise _refuse(
-            key,
-            "n",
-            f"a point mass off the shaft (nodes {nodes[0]} to {nodes[-1]}): a pedestal, "
-            "linked to the shaft by a bearing's n_link; rotorbeam has no pedestals yet",
-            n,
-        )
-    m = table.get("m")
-    mx = _number(key, table, "mx", None if m is None else float(m))
-    my = _number(key, table, "my", None if m is None else float(m))
-    if mx != my:
-        raise _refuse(
-            key,
-            "my",
-            f"differs from mx = {mx!r}: an anisotropic point mass is not carried",
-            my,
-        )
-    _number(key, table, "mz", 0.0)  # axial: not part of a lateral model
-    with field_path(_element_path(key)):
-        return Disk(x=positions[nodes.index(n)], mass=mx)
+def _point_mass(key: str, table: dict[str, Any]) -> RotorbeamError:
+    """The refusal of a point mass: in ROSS 3.1 a ``PointMass`` has degrees of freedom
+    of its own (``Rotor.ndof`` counts them apart from the shaft's nodes, whatever its
+    ``n``), held only by bearings linked to it (``n_link``): a pedestal."""
+    return _refuse(
+        key,
+        None,
+        f"a ROSS point mass (m = {table.get('m', table.get('mx'))!r} kg at node "
+        f"{table.get('n')!r}) is a pedestal: its own degrees of freedom, held by bearings "
+        "linked to it (n_link); rotorbeam has no pedestals yet: not carried",
+    )
 
 
 def parse_ross(
@@ -706,12 +691,12 @@ def parse_ross(
     beam, gyroscopic = _beam(shafts)
     segments, nodes, positions = _segments(shafts, beam, taper_steps, notes, warned)
     disks = [_disk(key, table, nodes, positions) for key, table in disks_in]
-    disks += [_point_mass(key, table, nodes, positions, warned) for key, table in masses_in]
+    for key, table in masses_in:
+        raise _point_mass(key, table)
     bearings = [_bearing(key, table, nodes, positions, warned) for key, table in bearings_in]
     notes.append(
-        f"{len(disks_in)} disks, {len(masses_in)} point masses (as disks without inertia), "
-        f"{len(bearings_in)} bearings and seals; beam {beam!r}, shaft gyroscopic "
-        f"{'on' if gyroscopic else 'off'}."
+        f"{len(disks_in)} disks, {len(bearings_in)} bearings and seals; beam {beam!r}, "
+        f"shaft gyroscopic {'on' if gyroscopic else 'off'}."
     )
     name = parameters.get("tag") or (Path(source).stem if source else "ross")
     rotor = Rotor(
