@@ -128,6 +128,24 @@ def check_speed(rotor: Rotor) -> float:
     return float(low if low <= high else tables[0][0])
 
 
+def _shared_out(segment: np.ndarray, length: np.ndarray, total: int) -> np.ndarray:
+    """Elements of each field: ``total`` a segment, shared out among its fields in
+    proportion to their lengths (largest remainder, at least one a field), as
+    ``tools/ross_runner.py`` meshes a segment."""
+    counts = np.ones(len(length), dtype=int)
+    for number in np.unique(segment):
+        fields = np.flatnonzero(segment == number)
+        if len(fields) >= total:
+            continue
+        share = total * length[fields] / length[fields].sum()
+        whole = np.maximum(1, np.floor(share)).astype(int)
+        left = total - whole.sum()
+        order = np.argsort(-(share - whole), kind="stable")
+        whole[order[: max(left, 0)]] += 1
+        counts[fields] = whole
+    return counts
+
+
 def _counts(
     rotor: Rotor,
     elements_per_segment: int | None,
@@ -142,8 +160,7 @@ def _counts(
             raise RotorbeamError(f"elements_per_segment = {elements_per_segment!r}: an integer")
         if elements_per_segment < 1:
             raise RotorbeamError(f"elements_per_segment = {elements_per_segment!r}: must be >= 1")
-        share = lay.length / np.array([rotor.segments[i].length for i in lay.segment])
-        return np.maximum(1, np.round(elements_per_segment * share)).astype(int), None
+        return _shared_out(lay.segment, lay.length, elements_per_segment), None
     exact = _roots(rotor, spin, modes)
     # Elements of each field sized by its bending wavenumber at the highest root:
     # k h <= c, c halved until the FE roots are within the tolerance.
