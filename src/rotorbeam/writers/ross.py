@@ -260,6 +260,10 @@ def ross_text(
     source : str
         The model file's name, for the header.
     """
+    if not (isinstance(tolerance, int | float) and 0.0 < tolerance < 1.0):
+        raise RotorbeamError(f"tolerance = {tolerance!r}: must lie in (0, 1) (relative)")
+    if isinstance(modes, bool) or not isinstance(modes, int) or modes < 1:
+        raise RotorbeamError(f"modes = {modes!r}: must be an integer >= 1")
     warned: list[str] = []
     spin = check_speed(rotor) if spin is None else float(spin)
     counts, error = _counts(rotor, elements_per_segment, tolerance, modes, spin, warned)
@@ -369,7 +373,7 @@ def ross_text(
             ]
         )
     bearings: list[list[str]] = []
-    tags: set[str] = set()
+    tags = {f"Disk {number}" for number in range(len(rotor.disks))}  # ROSS: all tags unique
     for number, bearing in enumerate(rotor.bearings, start=1):
         seal = bearing.name.lower().startswith("seal")
         kind = "SealElement" if seal else "BearingElement"
