@@ -61,7 +61,7 @@ def nearest(modes: list[dict], frequency: float) -> dict:
 @pytest.mark.parametrize("name", ["simple.toml", "layer.toml", "bearing_table.toml"])
 def test_ross_reads_the_hand_written_files_as_rotorbeam_does(name):
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RotorbeamWarning)
+        warnings.simplefilter("ignore", RotorbeamWarning)  # an unstable mode of the file
         ours = exact(read_ross(DATA / name).rotor)
     coarse, fine = ross_modes(DATA / name, [8, 16])
     for frequency, log_dec in ours:
@@ -74,11 +74,14 @@ def test_ross_reads_the_hand_written_files_as_rotorbeam_does(name):
 
 def test_ross_loads_the_exported_file_within_its_tolerance(tmp_path):
     with warnings.catch_warnings():
+        # bearing_table.toml's cross-coupling leaves a forward mode unstable at 500 rad/s
+        # (warned): the comparison holds all the same.
         warnings.simplefilter("ignore", RotorbeamWarning)
         rotor = read_ross(DATA / "bearing_table.toml").rotor
+        ours = exact(rotor)
     path = tmp_path / "exported.toml"
     write_ross(rotor, path, tolerance=1e-4)
     (modes,) = ross_modes(path, [1])
-    for frequency, _ in exact(rotor):
+    for frequency, _ in ours:
         assert abs(nearest(modes, frequency)["wd"] - frequency) <= 1e-4 * frequency
     assert np.isfinite(frequency)

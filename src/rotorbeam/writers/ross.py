@@ -161,6 +161,16 @@ def _counts(
         if elements_per_segment < 1:
             raise RotorbeamError(f"elements_per_segment = {elements_per_segment!r}: must be >= 1")
         return _shared_out(lay.segment, lay.length, elements_per_segment), None
+    with warnings.catch_warnings():
+        # The check only sizes the mesh: an unstable mode is no concern of the file, and
+        # a root found badly shows as a large FE error (refined, then warned below).
+        warnings.simplefilter("ignore", RotorbeamWarning)
+        return _refined(rotor, lay, tolerance, modes, spin, warned)
+
+
+def _refined(
+    rotor: Rotor, lay, tolerance: float, modes: int, spin: float, warned: list[str]
+) -> tuple[np.ndarray, float]:
     exact = _roots(rotor, spin, modes)
     # Elements of each field sized by its bending wavenumber at the highest root:
     # k h <= c, c halved until the FE roots are within the tolerance.
