@@ -57,6 +57,7 @@ from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Analysis, Bearing, Disk, Layer, Material, Rotor, Segment
 from rotorbeam.readers.ross import from_ross, read_ross
 from rotorbeam.results import RootCount, ShaftResponse, StressDistribution
+from rotorbeam.torsion import NaturalFrequencies, Shaft, Train, axial, load_train, torsional
 
 __version__ = "0.1.0"
 
@@ -116,4 +117,11 @@ __all__ = [
     "shaft_response",
     "shaft_stresses",
     "unbalance_response",
+    # torsional and axial vibration (rotorbeam.torsion)
+    "NaturalFrequencies",
+    "Shaft",
+    "Train",
+    "axial",
+    "load_train",
+    "torsional",
 ]

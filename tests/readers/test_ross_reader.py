@@ -275,3 +275,14 @@ def test_cli_import_writes_the_model(tmp_path, capsys):
     )
     assert "3.2.0" in capsys.readouterr().err
     assert not (tmp_path / "x.toml").exists()
+
+
+def test_axial_coefficients_become_the_thrust_terms():
+    """ROSS's axial kzz, czz (its z is the shaft axis) are rotorbeam's kx, cx when
+    constant; a table of them or an axial added mass is warned by name, not carried."""
+    document = {k: (dict(v) if isinstance(v, dict) else v) for k, v in data("simple.toml").items()}
+    document["BearingElement_Bearing 1"].update(kzz=[3e8], czz=[120.0], mzz=[0.4])
+    imported = parse_ross(document)
+    bearing = imported.rotor.bearings[1]
+    assert (bearing.kx, bearing.cx) == (3e8, 120.0)
+    assert any('"BearingElement_Bearing 1".mzz' in w for w in imported.warnings)

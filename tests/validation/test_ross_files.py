@@ -9,7 +9,7 @@ that ROSS loads what the writer writes.
 
 Tolerances. ROSS's error is ``C2 h^2 + O(h^4)``, so ``(4 f_16 - f_8) / 3`` cancels the
 h^2 term; 1e-6 relative on the damped frequencies leaves room for the O(h^4) remainder
-on these short coarse files (measured below 1e-7) while any modelling difference (a
+on these short coarse files (measured: at most 2.0e-7, layer.toml) while any modelling difference (a
 mapped axis, a layer, a disk) shows at 1e-3 or more. Log decrements: 1e-5 absolute.
 The exported file: ROSS within 1e-4 on the file's own mesh (the writer's tolerance).
 """

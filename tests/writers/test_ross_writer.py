@@ -152,3 +152,14 @@ def test_cli_export(tmp_path, capsys):
     assert "ROSS 3.1.0" in capsys.readouterr().out
     back = parse_ross(tomllib.loads(out.read_text(encoding="utf-8"))).rotor
     np.testing.assert_allclose(roots(back), roots(model()), rtol=1e-10)
+
+
+def test_thrust_terms_are_ross_axial_and_torsional_ones_warned():
+    rotor = model(kyy=1.5e7, kzz=1.5e7, cyy=600.0, czz=600.0, kx=2e8, cx=50.0, kt=1e5)
+    export = ross_text(rotor, elements_per_segment=2)
+    document = tomllib.loads(export.text)
+    bearing = document["BearingElement_Bearing 0"]
+    assert (bearing["kzz"], bearing["czz"]) == (2e8, 50.0)
+    assert any("bearings[1].kt (torsional support) is not carried" in w for w in export.warnings)
+    back = parse_ross(document).rotor.bearings[0]
+    assert (back.kx, back.cx, back.kt) == (2e8, 50.0, 0.0)

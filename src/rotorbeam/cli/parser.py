@@ -16,12 +16,13 @@ from rotorbeam.cli import (
     show,
     stability,
     study,
+    torsion,
     whirl,
 )
 from rotorbeam.cli.options import add_debug
 
 #: The command modules, in the order ``--help`` lists them; each has ``register(sub)``.
-COMMANDS = (show, response, critical, whirl, report, stability, api684, study, interchange)
+COMMANDS = (show, response, critical, whirl, report, stability, api684, study, torsion, interchange)
 
 
 def one_line(text: str) -> str:

@@ -23,8 +23,9 @@ element's material in its ``.material`` sub-table. :func:`read_ross` turns it in
   interpolates), with ROSS's axes mapped to rotorbeam's: ROSS's ``x`` (horizontal),
   ``y`` (vertical), ``z`` (axial) are rotorbeam's ``y``, ``z``, ``x`` (both frames
   right-handed, spin about the axial axis), so ``kxx, kxy, kyx, kyy`` become ``kyy,
-  kyz, kzy, kzz`` (``c`` and ``m`` alike). Axial coefficients (``kzz``, ``czz``,
-  ``mzz``) are not carried (a lateral model): warned when non-zero.
+  kyz, kzy, kzz`` (``c`` and ``m`` alike). ROSS's axial ``kzz``, ``czz`` become the
+  thrust terms ``kx``, ``cx`` when constant (the axial analyses read them); a table of
+  them, or an axial added mass ``mzz``, is warned and not carried.
 
 Refused, by name: a point mass (in ROSS a ``PointMass`` has degrees of freedom of its
 own, held by bearings linked to it through ``n_link``: a pedestal, which rotorbeam does
@@ -577,12 +578,20 @@ def _bearing(
                 raise _refuse(key, f"speed[{i + 1}]", "must be a finite speed in rad/s", v)
         if len(speeds) < 2:
             speeds = None  # a one-row table is constant (ROSS holds it everywhere)
+    axial: dict[str, float] = {}
     for name in _AXIAL:
         value = table.get(name, 0.0)
         values = value if isinstance(value, list) else [value]
-        if any(v != 0 for v in values):
+        if all(v == 0 for v in values):
+            continue
+        ours = {"kzz": "kx", "czz": "cx"}.get(name)
+        if ours is not None and all(v == values[0] for v in values):
+            axial[ours] = float(values[0])  # a constant thrust term: the axial analyses'
+        else:
+            what = "a speed table" if ours is not None else "axial added mass"
             warned.append(
-                f"{_element_path(key, name)} (axial) is not carried: rotorbeam's model is lateral"
+                f"{_element_path(key, name)} ({what}) is not carried: rotorbeam's axial "
+                "support is a constant kx, cx"
             )
     if speeds is not None and len(speeds) > 2 and table.get("interpolation") == "linear":
         warned.append(
@@ -601,6 +610,7 @@ def _bearing(
             allow_negative=negative,
             name=str(tag) if tag is not None else "",
             **values,
+            **axial,
         )
 
 

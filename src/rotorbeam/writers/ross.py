@@ -20,7 +20,9 @@ so its error on the mesh is the error ROSS's model of the file has (the opt-in
 check ``tools/ross_crosscheck.py`` measures ROSS's); ``elements_per_segment`` sets
 the mesh instead (each segment's elements shared out among its fields by length).
 
-Not carried, by name: a rigid support (ROSS has none: refused), a disk's unbalance
+The thrust terms ``kx``, ``cx`` are written as ROSS's axial ``kzz``, ``czz``. Not
+carried, by name: a rigid support (ROSS has none: refused), a torsional support ``kt``,
+``ct`` (ROSS's bearings have none: warned), a disk's unbalance
 (ROSS takes it when an analysis is run: warned), a given shear coefficient that is
 neither Cowper's nor Hutchinson's for the section (ROSS computes its own: warned).
 A mass-only layer is written as an element of a material with ``E = G = 1000 Pa``
@@ -237,6 +239,16 @@ def _bearing_lines(bearing: Bearing, number: int, node: int, tag: str) -> list[s
     for ross, key in AXES.items():
         column = [float(v) for v in matrices[(slice(None), *ours[key])]]
         lines.append(f"{ross} = {_value(column if bearing.tabulated else column[0])}")
+    for ours, ross in (("kx", "kzz"), ("cx", "czz")):  # the thrust terms: ROSS's axial z
+        value = float(getattr(bearing, ours, 0.0))
+        if value != 0.0:
+            if not math.isfinite(value):
+                raise RotorbeamError(
+                    f"bearings[{number}].{ours} = inf (a fixed thrust bearing): ROSS has no rigid "
+                    "support; give it a finite stiffness",
+                    path=f"bearings[{number}].{ours}",
+                )
+            lines.append(f"{ross} = {_value(value)}")
     if bearing.tabulated:
         lines.append(f"speed = {_value([float(v) for v in speeds])}")
     lines += [f"tag = {_value(tag)}", "scale_factor = 1"]
@@ -392,6 +404,12 @@ def ross_text(
             tag = f"{tag} ({number})"
         tags.add(tag)
         node = int(station_node[int(np.argmin(np.abs(lay.x - bearing.x)))])
+        for key in ("kt", "ct"):
+            if getattr(bearing, key, 0.0) != 0.0:
+                warned.append(
+                    f"bearings[{number}].{key} (torsional support) is not carried: ROSS's "
+                    "bearings have no torsional coefficient"
+                )
         bearings.append(
             [f"[{_quoted(kind + '_' + tag)}]"] + _bearing_lines(bearing, number, node, tag)
         )
