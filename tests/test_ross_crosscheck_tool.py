@@ -9,9 +9,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ross_crosscheck import rotorbeam_roots, table  # tools/, see conftest
-
 import rotorbeam as rb
+
+from ross_crosscheck import rotorbeam_roots, table  # tools/, see conftest
 
 DATA = Path(__file__).resolve().parent / "data" / "ross"
 
