@@ -171,3 +171,18 @@ def test_bad_layers_are_refused_by_name(layer, path):
     with pytest.raises(RotorbeamError) as error:
         rb.parse_model(tomllib.loads(text))
     assert error.value.path == path
+
+
+def test_show_lists_the_layers_and_their_sums(tmp_path, capsys):
+    from rotorbeam.cli import main
+
+    sleeve = Layer(diameter=0.07, inner_diameter=DIAMETER, material=LEAD, mass_only=True)
+    rotor = pinned(rb.Segment(LENGTH, DIAMETER, STEEL, layers=(sleeve,)))
+    path = tmp_path / "sleeved.toml"
+    path.write_text(rb.dump_model(rotor), encoding="utf-8")
+    assert main(["show", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "segments[1].layers[1]: d 70 mm, d_in 50 mm, lead, mass only" in out
+    # rho S of the core and the sleeve, by hand:
+    total = STEEL.rho * math.pi * DIAMETER**2 / 4 + LEAD.rho * math.pi * (0.07**2 - DIAMETER**2) / 4
+    assert f"rho S {total:.6g} kg/m" in out

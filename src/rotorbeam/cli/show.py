@@ -103,6 +103,8 @@ def _cmd_show(args: argparse.Namespace) -> None:
             rows,
         )
     )
+    for line in _layers_section(rotor):
+        print(line)
     if rotor.disks:
         print()
         print("disks")
@@ -169,6 +171,26 @@ def _cmd_show(args: argparse.Namespace) -> None:
         width = max(len(w.path) for w in model.written)
         for w in model.written:
             print(f"  {w.path:<{width}}  {w.text!r} = {w.value:.10g} {w.unit}")
+
+
+def _layers_section(rotor: Rotor) -> list[str]:
+    """The segments' layers (sleeves) and their sums (docs/theory.md section 12)."""
+    layered = [(i, s) for i, s in enumerate(rotor.segments, start=1) if s.layers]
+    if not layered:
+        return []
+    lines = ["", "layers (the segment's mass above includes them)"]
+    for i, s in layered:
+        for k, layer in enumerate(s.layers, start=1):
+            kind = "mass only" if layer.mass_only else "stiff"
+            lines.append(
+                f"  segments[{i}].layers[{k}]: d {layer.diameter * 1e3:.6g} mm, d_in "
+                f"{layer.inner_diameter * 1e3:.6g} mm, {layer.material.name}, {kind}"
+            )
+        lines.append(
+            f"  segments[{i}] with its layers: E I {s.bending_stiffness:.6g} N m2, "
+            f"rho S {s.mass_per_length:.6g} kg/m, rho I {s.rotary_per_length:.6g} kg m"
+        )
+    return lines
 
 
 def _disks_section(rotor: Rotor, derived: Sequence[Any]) -> list[str]:
