@@ -40,6 +40,7 @@ TABLES = (
     "ross",
     "ross_aniso",
     "ross_api684",
+    "ross_compressor",
     "random_rotors",
 )
 #: Tables longer than this are summarised by (group, case), all rows in a <details> block.
@@ -982,6 +983,7 @@ def write(results: dict[str, dict]) -> str:
         ("ross", "ross"),
         ("ross_aniso", "ross_aniso"),
         ("ross_api684", "ross_api684"),
+        ("ross_compressor", None),
         ("random_rotors", "random"),
     ]
     for name, special in sections:

@@ -33,9 +33,9 @@ from rotorbeam.readers.ross import read_ross
 from ross_bridge import ross_venv  # tools/, see conftest
 
 try:
-    from validation_tools import read_csv
+    from validation_tools import Record, read_csv
 except ImportError:  # tests/validation imported as a package
-    from .validation_tools import read_csv
+    from .validation_tools import Record, read_csv
 
 pytestmark = pytest.mark.ross
 
@@ -72,6 +72,26 @@ def ours() -> tuple[np.ndarray, np.ndarray, rb.Whirl]:
     return frequency[order], log_dec[order], whirl
 
 
+@pytest.fixture(scope="module")
+def record():
+    record = Record(
+        "ross_compressor",
+        "ROSS 3.1.0's compressor (ROSS file import): damped whirl at 1000 rad/s",
+        "ROSS 3.1.0's own compressor_example.toml read by rotorbeam.readers.ross; ROSS 3.1.0 "
+        "run_modal on Rotor.refine(1, 2, 4, 8) of the same file and on the file rotorbeam "
+        "exports (data/ross_compressor_1000.csv, data/ross_compressor_exported_1000.csv; "
+        "how obtained: data/ross_compressor.md)",
+        notes=[
+            "'extrapolated': ROSS's (4 f_8 - f_4) / 3, which cancels its C2 h^2 error; "
+            "tolerance 1e-8 relative on frequencies, 1e-7 absolute on log decrements "
+            "(error column absolute for those).",
+            "'exported file': ROSS on the file's own mesh; tolerance 1e-4, the writer's.",
+        ],
+    )
+    yield record
+    record.write()
+
+
 def nearest(modes: list[dict[str, float]], frequency: float) -> dict[str, float]:
     return min(modes, key=lambda mode: abs(mode["wd"] - frequency))
 
@@ -83,9 +103,26 @@ def test_every_root_found_once(ours):
     assert np.all(np.diff(frequency) > 1e-6 * frequency[1:])  # no root twice
 
 
-def test_ross_converges_to_rotorbeam_as_h_squared(ours):
+def test_ross_converges_to_rotorbeam_as_h_squared(ours, record):
     frequency, log_dec, _ = ours
     meshes = ross_table("ross_compressor_1000.csv")
+    rows = []
+    for mode, (f, delta) in enumerate(zip(frequency, log_dec, strict=True), start=1):
+        ross = [nearest(meshes[s], f) for s in (1, 2, 4, 8)]
+        extrapolated = (4 * ross[3]["wd"] - ross[2]["wd"]) / 3
+        dec = (4 * ross[3]["log_dec"] - ross[2]["log_dec"]) / 3
+        case = f"mode {mode}"
+        rows.append(
+            record.add(
+                "extrapolated", case, "damped frequency", extrapolated, f, 1e-8, unit="rad/s"
+            )
+        )
+        rows.append(
+            record.add(
+                "extrapolated", case, "log decrement", dec, delta, 1e-7, error=abs(dec - delta)
+            )
+        )
+    record.check(rows)
     for f, delta in zip(frequency, log_dec, strict=True):
         ross = [nearest(meshes[s], f) for s in (1, 2, 4, 8)]
         errors = [r["wd"] - f for r in ross]
@@ -97,9 +134,22 @@ def test_ross_converges_to_rotorbeam_as_h_squared(ours):
         assert abs(dec - delta) <= 1e-7, (f, delta, dec)
 
 
-def test_exported_file_leaves_ross_within_the_tolerance(ours):
+def test_exported_file_leaves_ross_within_the_tolerance(ours, record):
     frequency, _, _ = ours
     meshes = ross_table("ross_compressor_exported_1000.csv")
+    rows = [
+        record.add(
+            "exported file",
+            f"mode {mode}",
+            "damped frequency",
+            nearest(meshes[1], f)["wd"],
+            f,
+            1e-4,
+            unit="rad/s",
+        )  # fmt: skip
+        for mode, f in enumerate(frequency, start=1)
+    ]
+    record.check(rows)
     for f in frequency:
         first, refined = (nearest(meshes[s], f)["wd"] for s in (1, 2))
         assert abs(first - f) <= 1e-4 * f
