@@ -58,7 +58,8 @@ from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.forces import Force
 from rotorbeam.io import dump_model, load_model, parse_model, read_model
 from rotorbeam.layout import Layout, layout
-from rotorbeam.model import Analysis, Bearing, Disk, Material, Rotor, Segment
+from rotorbeam.model import Analysis, Bearing, Disk, Layer, Material, Rotor, Segment
+from rotorbeam.readers.ross import from_ross, read_ross
 from rotorbeam.results import RootCount, ShaftResponse, StressDistribution
 from rotorbeam.torsion import NaturalFrequencies, Shaft, Train, axial, load_train, torsional
 
@@ -104,6 +105,7 @@ __all__ = [
     "Bearing",
     "Disk",
     "Force",
+    "Layer",
     "Layout",
     "Material",
     "Rotor",
@@ -116,10 +118,12 @@ __all__ = [
     "dump_model",
     "forced_response",
     "frf",
+    "from_ross",
     "layout",
     "load_model",
     "parse_model",
     "read_model",
+    "read_ross",
     "shaft_response",
     "shaft_stresses",
     "static_line",

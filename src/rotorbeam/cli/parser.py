@@ -11,6 +11,7 @@ from rotorbeam.cli import (
     api684,
     critical,
     frf,
+    interchange,
     report,
     response,
     show,
@@ -22,7 +23,19 @@ from rotorbeam.cli import (
 from rotorbeam.cli.options import add_debug
 
 #: The command modules, in the order ``--help`` lists them; each has ``register(sub)``.
-COMMANDS = (show, response, critical, whirl, report, stability, api684, study, torsion, frf)
+COMMANDS = (
+    show,
+    response,
+    critical,
+    whirl,
+    report,
+    stability,
+    api684,
+    study,
+    torsion,
+    frf,
+    interchange,
+)
 
 
 def one_line(text: str) -> str:
