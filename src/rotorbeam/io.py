@@ -143,6 +143,7 @@ from rotorbeam.model import (
     Segment,
     implausible,
 )
+from rotorbeam.pedestal import PEDESTAL_KEYS
 from rotorbeam.units import Written, to_si
 
 __all__ = ["load_model", "parse_model", "dump_model", "read_model", "ModelFile", "Derived"]
@@ -162,6 +163,7 @@ _BEARING_REQUIRED = {"x"}
 #: The keys that give a bearing's coefficients; ``table`` excludes the others.
 _BEARING_COEFFICIENTS = {"k", "c", "table", *COEFFICIENT_KEYS}
 _BEARING = _BEARING_REQUIRED | _BEARING_COEFFICIENTS | {"speeds", "allow_negative", "name"}
+_BEARING |= {"pedestal"}  # a table: mass, kyy, ..., czz (rotorbeam.pedestal)
 _ANALYSIS = {"speed_range", "speed_points", "modes", "operating_range", "allowable_stress"}
 _ANALYSIS |= {"units"}  # output units for people (rotorbeam.display)
 
@@ -669,7 +671,14 @@ def _bearing_lines(bearing: Bearing) -> list[str]:
             values["kyy"] = 0.0  # a support with no coefficients at all
     if bearing.allow_negative:
         values["allow_negative"] = True
-    return [f"{key} = {_toml_value(value)}" for key, value in values.items()]
+    lines = [f"{key} = {_toml_value(value)}" for key, value in values.items()]
+    if bearing.pedestal is not None:
+        entries = {"mass": bearing.pedestal.mass} | {
+            key: getattr(bearing.pedestal, key) for key in PEDESTAL_KEYS
+        }
+        inline = ", ".join(f"{key} = {_toml_value(value)}" for key, value in entries.items())
+        lines.append(f"pedestal = {{ {inline} }}")
+    return lines
 
 
 def dump_model(rotor: Rotor) -> str:

@@ -126,6 +126,12 @@ class Layout:
         """True if some support's coefficients depend on the spin speed."""
         return any(b.tabulated for _, _, b in self.supports)
 
+    @property
+    def moving(self) -> bool:
+        """True if some bearing stands on a pedestal (docs/theory.md section 12): its
+        impedance then depends on the whirl frequency, solved by the numpy path."""
+        return any(b.pedestal is not None for _, _, b in self.supports)
+
     def with_nonconservative(self, factor: float) -> Layout:
         """The layout of ``rotor.scaled_nonconservative(factor)`` without placing the
         stations again: every support's damping and circulatory stiffness scaled by

@@ -19,8 +19,9 @@ from typing import Literal, get_args
 import numpy as np
 
 from rotorbeam.display import DisplayUnits, parse_units
-from rotorbeam.errors import RotorbeamError, field_error
+from rotorbeam.errors import RotorbeamError, field_error, field_path
 from rotorbeam.machine import Machine, positions
+from rotorbeam.pedestal import Pedestal
 
 __all__ = [
     "implausible",
@@ -414,6 +415,9 @@ class Bearing:
         Accept negative direct coefficients (magnetic bearings, some seals).
     name : str
         Label in tables and warnings (default ``B<number>``).
+    pedestal : Pedestal, dict or None
+        The pedestal the bearing stands on (:class:`~rotorbeam.pedestal.Pedestal`, in
+        series with it; docs/theory.md section 12); None for a bearing on ground.
     """
 
     x: float
@@ -434,6 +438,7 @@ class Bearing:
     speeds: tuple[float, ...] | None = None
     allow_negative: bool = False
     name: str = ""
+    pedestal: Pedestal | None = None
     #: The coefficients as a table, (12, P): COEFFICIENT_KEYS by table row.
     _values: tuple[tuple[float, ...], ...] = field(init=False, repr=False, compare=False)
 
@@ -443,6 +448,7 @@ class Bearing:
             raise field_error("allow_negative", "must be true or false", value=self.allow_negative)
         if not isinstance(self.name, str):
             raise field_error("name", "must be a string", value=self.name)
+        self._check_pedestal()
         given = [key for key in COEFFICIENT_KEYS if _given(getattr(self, key))]
         if self.k is not None or self.c is not None:
             self._isotropic_shorthand(given)
@@ -456,6 +462,39 @@ class Bearing:
             object.__setattr__(self, key, column if isinstance(value, list | tuple) else column[0])
             values.append(column)
         object.__setattr__(self, "_values", tuple(values))
+
+    def _check_pedestal(self) -> None:
+        pedestal = self.pedestal
+        if isinstance(pedestal, dict):
+            with field_path("pedestal"):
+                pedestal = Pedestal(**pedestal)
+            object.__setattr__(self, "pedestal", pedestal)
+        if pedestal is None:
+            return
+        if not isinstance(pedestal, Pedestal):
+            raise field_error(
+                "pedestal", "must be a table of mass, kyy, ..., czz (or None)", value=pedestal
+            )
+        if self.k == math.inf:
+            raise field_error(
+                "k",
+                "a rigid bearing on a pedestal is the pedestal itself: give the pedestal's "
+                "mass, stiffness and damping as this bearing's (k = finite)",
+                value=self.k,
+            )
+        if pedestal.massless:
+            dynamic = [self.c] + [getattr(self, key) for key in DAMPING_KEYS + MASS_KEYS]
+            values = [
+                v for item in dynamic for v in (item if isinstance(item, tuple | list) else [item])
+            ]
+            if any(v is not None and v != 0 for v in values):
+                raise field_error(
+                    "pedestal.mass",
+                    "a massless pedestal under a bearing with damping or added mass is not "
+                    "supported (the series impedance has a mode of its own without a "
+                    "finite-element seed): give the pedestal's mass",
+                    value=pedestal.mass,
+                )
 
     def _isotropic_shorthand(self, given: list[str]) -> None:
         shorthand = [name for name in ("k", "c") if getattr(self, name) is not None]
@@ -565,17 +604,20 @@ class Bearing:
             for a, b, c, d in zip(yy, yz, zy, zz, strict=True):
                 if a != d or b != -c:
                     return False
-        return True
+        return self.pedestal is None or self.pedestal.isotropic
 
     @property
     def damped(self) -> bool:
-        """True if any damping coefficient is non-zero."""
-        return any(v != 0.0 for column in self._values[4:8] for v in column)
+        """True if any damping coefficient (of the pedestal too) is non-zero."""
+        own = any(v != 0.0 for column in self._values[4:8] for v in column)
+        return own or (self.pedestal is not None and self.pedestal.damped)
 
     @property
     def holds(self) -> bool:
         """True if the support has stiffness (it can hold the shaft)."""
-        return self.rigid or any(v != 0.0 for i in (0, 3) for v in self._values[i])
+        own = self.rigid or any(v != 0.0 for i in (0, 3) for v in self._values[i])
+        pedestal = self.pedestal
+        return own and (pedestal is None or pedestal.kyy != 0.0 or pedestal.kzz != 0.0)
 
     def table(self) -> tuple[np.ndarray, np.ndarray]:
         """The coefficient table: speeds (P,) (``[0]`` if constant), rad/s, and
@@ -603,6 +645,8 @@ class Bearing:
         critical-speed search (:mod:`rotorbeam.analysis.critical`).
         """
         damped = self.with_damping(factor)
+        if damped.pedestal is not None:
+            damped = damped.with_pedestal(damped.pedestal.with_circulatory(factor))
         if not self.circulatory:
             return damped
         changes: dict[str, object] = {}
@@ -625,7 +669,13 @@ class Bearing:
         return replace(damped, **changes)
 
     def with_damping(self, factor: float) -> Bearing:
-        """A copy with every damping coefficient multiplied by ``factor``."""
+        """A copy with every damping coefficient (of the pedestal too) multiplied by
+        ``factor``."""
+        if self.pedestal is not None and self.pedestal.damped:
+            scaled = replace(self, pedestal=self.pedestal.with_damping(factor))
+            return (
+                replace(scaled, pedestal=None).with_damping(factor).with_pedestal(scaled.pedestal)
+            )
         if self.k is not None:
             return replace(self, c=self.c * factor)
         changes: dict[str, object] = {}
@@ -636,6 +686,10 @@ class Bearing:
             )
             changes[key] = scaled
         return replace(self, **changes)
+
+    def with_pedestal(self, pedestal: Pedestal | None) -> Bearing:
+        """A copy on ``pedestal`` (None: on ground)."""
+        return replace(self, pedestal=pedestal)
 
 
 def _given(value: object) -> bool:

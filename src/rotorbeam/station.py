@@ -50,12 +50,20 @@ class StationRule:
         ``ln`` of the factor by which the station's rows (4 inside, 2 at the ends)
         were scaled from the physical equations (state jumps in SI units, ``-W = 0``
         for a rigid support): the solvers use it to give ``Delta`` in physical units.
+    clearing : ndarray of complex, shape (N,), or None
+        ``ln`` of the factor that clears ``Delta`` of the pedestals' poles
+        (:meth:`rotorbeam.supports.SupportTerms.clearing`), made dimensionless by
+        ``(EI0 / l0^3)^count``; None without pedestals (:func:`cleared`).
+    clearing_scale : float
+        ``count ln(EI0 / l0^3)``: what turns it back into SI.
     """
 
     right: np.ndarray
     jump: np.ndarray
     force_row: np.ndarray
     log_row_scale: np.ndarray
+    clearing: np.ndarray | None = None
+    clearing_scale: float = 0.0
 
     def jump_times(self, states: np.ndarray, stations: slice) -> np.ndarray:
         """``J @ X`` for the stations ``stations`` and states ``X`` (N, k, 4, m).
@@ -147,6 +155,7 @@ def station_rule(
     jump[..., 3, 3] = 1.0
     right = np.ones((n_points, n_stations, 4))
     right[..., 2] = alpha
+    clearing, clearing_scale = _clearing(layout, supports, omega, doubled=False)
     # Rows are diag(1, 1, alpha, 1) D^-1 times the physical jump equations, with
     # D = diag(l, 1, EI0 / l^2, EI0 / l); a rigid support's shear row is -W / l.
     with np.errstate(divide="ignore"):
@@ -155,7 +164,39 @@ def station_rule(
     ends = np.where(rigid, -np.log(ei0), log_alpha + np.log(ell**3 / ei0**2))
     log_row_scale = inner.copy()
     log_row_scale[:, [0, -1]] = ends[:, [0, -1]]
-    return StationRule(right=right, jump=jump, force_row=-alpha, log_row_scale=log_row_scale)
+    return StationRule(
+        right=right,
+        jump=jump,
+        force_row=-alpha,
+        log_row_scale=log_row_scale,
+        clearing=clearing,
+        clearing_scale=clearing_scale,
+    )
+
+
+def _clearing(
+    layout: Layout, supports: SupportTerms, omega: np.ndarray, *, doubled: bool
+) -> tuple[np.ndarray | None, float]:
+    """The pedestals' clearing factor (:class:`StationRule`), dimensionless, and its scale."""
+    if not supports.pedestals:
+        return None, 0.0
+    log, count = supports.clearing(omega, doubled=doubled)
+    scale = count * float(np.log(layout.stiffness_scale / layout.length_scale**3))
+    return log - scale, scale
+
+
+def cleared(rule, log_abs: np.ndarray, phase: np.ndarray, log_scale: np.ndarray):
+    """``Delta`` times the rule's clearing factor (docs/theory.md section 12): the
+    scaled ``ln |Delta|``, its phase and ``ln |Delta_SI| - ln |Delta|``, unchanged
+    without pedestals."""
+    if rule.clearing is None:
+        return log_abs, phase, log_scale
+    factor = rule.clearing
+    return (
+        log_abs + factor.real,
+        phase * np.exp(1j * factor.imag),
+        log_scale + rule.clearing_scale,
+    )
 
 
 #: Rows of the station equations that remain at a free end (shear and moment), for
@@ -183,6 +224,8 @@ class DoubledRule:
     jump: np.ndarray
     force_row: np.ndarray
     log_row_scale: np.ndarray
+    clearing: np.ndarray | None = None
+    clearing_scale: float = 0.0
 
     def jump_times(self, states: np.ndarray, stations: slice) -> np.ndarray:
         """``J @ X`` for the stations ``stations`` and states ``X`` (N, k, 8, m)."""
@@ -230,14 +273,7 @@ def doubled_station_rule(
     ell_a, ell_b = (np.asarray(e, dtype=float) for e in length_scale)
     spin = np.asarray(spin, dtype=float)
     terms = layout.support_terms(spin)
-    mirrored = SupportTerms(
-        kd=np.conj(terms.kd),
-        kc=np.conj(terms.kc),
-        cd=np.conj(terms.cd),
-        cc=np.conj(terms.cc),
-        md=np.conj(terms.md),
-        mc=np.conj(terms.mc),
-    )
+    mirrored = terms.mirror()
     forward = station_rule(layout, omega, spin, ell_a, supports=terms)
     backward = station_rule(layout, omega, -spin, ell_b, supports=mirrored)
     n_points, n_stations = forward.right.shape[:2]
@@ -253,9 +289,12 @@ def doubled_station_rule(
         free, backward.right[..., 2] * mirrored.conjugate(w) * b**2 * a / ei0, 0
     )
     right = np.concatenate([forward.right, backward.right], axis=-1)
+    clearing, clearing_scale = _clearing(layout, terms, w, doubled=True)
     return DoubledRule(
         right=right,
         jump=jump,
         force_row=forward.force_row,
         log_row_scale=forward.log_row_scale + backward.log_row_scale,
+        clearing=clearing,
+        clearing_scale=clearing_scale,
     )

@@ -23,14 +23,22 @@ table the end rows are held, with one warning naming the bearing and the range.
 from __future__ import annotations
 
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from rotorbeam.errors import RotorbeamWarning
 from rotorbeam.model import Bearing
+from rotorbeam.pedestal import impedance, series, whirl_parts
 
-__all__ = ["TABLE_RANGE_WARNING", "SupportTerms", "bearing_matrices", "split", "support_terms"]
+__all__ = [
+    "TABLE_RANGE_WARNING",
+    "PedestalTerm",
+    "SupportTerms",
+    "bearing_matrices",
+    "split",
+    "support_terms",
+]
 
 #: The start of the warning given where spin speeds leave a bearing's table (a
 #: regular expression for :func:`warnings.filterwarnings`).
@@ -93,6 +101,31 @@ def split(matrix: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 @dataclass(frozen=True)
+class PedestalTerm:
+    """A bearing on a pedestal at one station (docs/theory.md section 12).
+
+    Attributes
+    ----------
+    station : int
+        The station.
+    bearing : ndarray, shape (P, 3, 2, 2)
+        The bearing's stiffness, damping and added mass matrices at the spin speeds
+        (``P = 1`` when they do not depend on it).
+    pedestal : ndarray, shape (3, 2, 2)
+        The pedestal's stiffness, damping and mass matrices to ground.
+    """
+
+    station: int
+    bearing: np.ndarray
+    pedestal: np.ndarray
+
+    def impedances(self, omega: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``Z_b`` and ``Z_p`` at whirl frequencies ``omega`` (N,): (N, 2, 2) each, N/m."""
+        s = 1j * np.asarray(omega, dtype=complex).reshape(-1)
+        return impedance(self.bearing, s), impedance(self.pedestal, s)
+
+
+@dataclass(frozen=True)
 class SupportTerms:
     """Summed support coefficients at every station, direct and conjugate parts.
 
@@ -115,14 +148,72 @@ class SupportTerms:
     cc: np.ndarray
     md: np.ndarray
     mc: np.ndarray
+    pedestals: tuple[PedestalTerm, ...] = ()
+    mirrored: bool = False
 
     def direct(self, omega: np.ndarray) -> np.ndarray:
-        """``K_d + j omega C_d - omega^2 M_d`` for whirl frequencies (N, 1), N/m."""
-        return self.kd + 1j * omega * self.cd - omega**2 * self.md
+        """``K_d + j omega C_d - omega^2 M_d`` for whirl frequencies (N, 1), N/m; with
+        the direct part of every bearing-on-pedestal's ``Z_eff`` added at its station."""
+        out = self.kd + 1j * omega * self.cd - omega**2 * self.md
+        return self._with_pedestals(out, omega, 0)
 
     def conjugate(self, omega: np.ndarray) -> np.ndarray:
-        """``K_c + j omega C_c - omega^2 M_c`` for whirl frequencies (N, 1), N/m."""
-        return self.kc + 1j * omega * self.cc - omega**2 * self.mc
+        """``K_c + j omega C_c - omega^2 M_c`` for whirl frequencies (N, 1), N/m (and the
+        pedestals' conjugate parts)."""
+        out = self.kc + 1j * omega * self.cc - omega**2 * self.mc
+        return self._with_pedestals(out, omega, 1)
+
+    def _with_pedestals(self, out: np.ndarray, omega: np.ndarray, part: int) -> np.ndarray:
+        if not self.pedestals:
+            return out
+        omega = np.asarray(omega).reshape(-1, 1)
+        out = np.array(np.broadcast_to(out, np.broadcast_shapes(out.shape, omega.shape)))
+        out = out.astype(complex)
+        for term in self.pedestals:
+            parts = whirl_parts(series(*term.impedances(omega)))
+            # (d, c) for the forward half A; its mirror (the B half) takes (d_m, c_m).
+            out[:, term.station] += parts[part + 2 * self.mirrored]
+        return out
+
+    def mirror(self) -> SupportTerms:
+        """The supports as the backward half ``B`` of the doubled state sees them: every
+        coefficient conjugated (docs/theory.md section 8)."""
+        names = ("kd", "kc", "cd", "cc", "md", "mc")
+        conjugated = {name: np.conj(getattr(self, name)) for name in names}
+        return replace(self, **conjugated, mirrored=not self.mirrored)
+
+    def clearing(self, omega: np.ndarray, *, doubled: bool) -> tuple[np.ndarray, int]:
+        """The factor that clears ``Delta`` of the pedestals' poles, as ``ln`` (N,).
+
+        ``Z_eff`` has poles where ``det(Z_b + Z_p) = 0``; ``Delta`` times
+        ``det(Z_b + Z_p)`` of every pedestal is the determinant of the equations with
+        the pedestals' coordinates as unknowns (docs/theory.md section 12): entire,
+        its zeros the whirl roots, the pedestals' own modes among them. For the
+        doubled state the factor is ``det(Z_b + Z_p)`` (N^2/m^2); for the single
+        (isotropic) form the direct part of ``Z_b + Z_p`` (N/m) of the half solved.
+
+        Returns
+        -------
+        log : ndarray of complex, shape (N,)
+            ``ln`` of the product of the factors, SI.
+        count : int
+            How many N/m factors it holds (for the solvers' dimensionless scaling).
+        """
+        omega = np.asarray(omega, dtype=complex).reshape(-1)
+        log = np.zeros(omega.shape, dtype=complex)
+        count = 0
+        for term in self.pedestals:
+            bearing, pedestal = term.impedances(omega)
+            total = bearing + pedestal
+            if doubled:
+                factor = np.linalg.det(total)
+                count += 2
+            else:
+                factor = whirl_parts(total)[2 if self.mirrored else 0]
+                count += 1
+            with np.errstate(divide="ignore"):
+                log = log + np.log(factor)
+        return log, count
 
 
 def support_terms(
@@ -136,13 +227,16 @@ def support_terms(
     tabulated = any(b.tabulated for _, _, b in bearings)
     points = spin.size if tabulated else 1
     total = np.zeros((points, n_stations, 3, 2, 2))
+    pedestals = []
     for station, index, bearing in bearings:
         if bearing.rigid:
             continue
-        total[:, station] += bearing_matrices(
-            bearing, spin if tabulated else spin[:1], label=f"B{index + 1}"
-        )
+        matrices = bearing_matrices(bearing, spin if tabulated else spin[:1], label=f"B{index + 1}")
+        if bearing.pedestal is not None:
+            pedestals.append(PedestalTerm(station, matrices, bearing.pedestal.matrices()))
+            continue
+        total[:, station] += matrices
     kd, kc = split(total[:, :, 0])
     cd, cc = split(total[:, :, 1])
     md, mc = split(total[:, :, 2])
-    return SupportTerms(kd=kd, kc=kc, cd=cd, cc=cc, md=md, mc=mc)
+    return SupportTerms(kd=kd, kc=kc, cd=cd, cc=cc, md=md, mc=mc, pedestals=tuple(pedestals))

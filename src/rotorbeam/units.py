@@ -116,6 +116,12 @@ FIELDS: dict[str, dict[str, Kind]] = {
         **dict.fromkeys(DAMPING_KEYS, DAMPING),
         **dict.fromkeys(MASS_KEYS, MASS),
     },
+    # A bearing's pedestal table (rotorbeam.pedestal), bearings[i].pedestal.
+    "bearings.pedestal": {
+        "mass": MASS,
+        **dict.fromkeys(("kyy", "kyz", "kzy", "kzz"), STIFFNESS),
+        **dict.fromkeys(("cyy", "cyz", "czy", "czz"), DAMPING),
+    },
     "analysis": {"speed_range": SPEED, "operating_range": SPEED, "allowable_stress": PRESSURE},
     # API 684 / 617 data (rotorbeam.analysis.api684.machine_from_table), with its arrays
     # of tables machine.stages and machine.clearances.
@@ -314,6 +320,11 @@ def to_si(document: dict[str, Any]) -> tuple[dict[str, Any], tuple[Written, ...]
                 _convert_table(item, FIELDS[name], f"{name}[{number}]", written)
                 for number, item in enumerate(items, start=1)
             ]
+    for number, item in enumerate(out.get("bearings") or [], start=1):
+        if isinstance(item, dict) and isinstance(item.get("pedestal"), dict):
+            path = f"bearings[{number}].pedestal"
+            fields = FIELDS["bearings.pedestal"]
+            item["pedestal"] = _convert_table(item["pedestal"], fields, path, written)
     if "analysis" in document:
         out["analysis"] = _convert_table(
             document["analysis"], FIELDS["analysis"], "analysis", written

@@ -157,9 +157,7 @@ def characteristic(
         spin = np.broadcast_to(spin, omega.shape)
     # (Asked once a call: a root search makes hundreds of small calls.)
     with_compiled = compiled.available()
-    fused = solver == "assembled" and (
-        with_compiled or (lay.isotropic and lay.n_fields <= KERNEL_FIELDS)
-    )
+    fused = solver == "assembled" and kernel_applies(lay)
     if fused and kernel is None:
         kernel = delta_kernel(lay)
     if supports is not None and not fused:

@@ -25,7 +25,7 @@ from rotorbeam.layout import Layout, layout
 from rotorbeam.model import MAX_SPEED, POSITION_TOLERANCE, Rotor
 from rotorbeam.results import ShaftResponse
 from rotorbeam.solvers import Solution, SolverName, compiled, solve
-from rotorbeam.solvers.kernel import delta_kernel
+from rotorbeam.solvers.kernel import delta_kernel, kernel_applies
 
 __all__ = [
     "Direction",
@@ -353,7 +353,7 @@ def _forced_states(lay, speeds: np.ndarray, x: np.ndarray, side: np.ndarray, dir
     its condition number per speed and the limit it is warned past: by the compiled
     loop where it runs (the whole system's condition number), else by the solver's
     coefficients (the sweep's). The speeds are split over the cores."""
-    if _compiled_path(solver):
+    if _compiled_path(solver) and kernel_applies(lay):
         sign = _whirl_sign(lay, direction)
         kernel = delta_kernel(lay)
         fields, xi = _locate(lay, x, side)

@@ -18,6 +18,7 @@ cross the critical-speed curves ``N_c(k)``: the speeds where
 from __future__ import annotations
 
 import dataclasses
+import math
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -130,11 +131,23 @@ class CriticalSpeedMap(Tabular):
 
 
 def on_stiffness(rotor: Rotor, k: float) -> Rotor:
-    """The rotor with every bearing replaced by an isotropic undamped support ``k`` (N/m)."""
-    bearings = tuple(
-        Bearing(b.x, k=float(k), name=b.name or f"B{i + 1}") for i, b in enumerate(rotor.bearings)
-    )
-    return dataclasses.replace(rotor, bearings=bearings)
+    """The rotor with every bearing replaced by an isotropic undamped support ``k`` (N/m).
+
+    A bearing on a pedestal keeps its pedestal, undamped, in series with ``k``
+    (docs/theory.md section 12); a rigid ``k`` there leaves the pedestal itself, its
+    mass as the support's added mass.
+    """
+    bearings = []
+    for i, b in enumerate(rotor.bearings):
+        name = b.name or f"B{i + 1}"
+        pedestal = None if b.pedestal is None else b.pedestal.with_damping(0.0)
+        if pedestal is not None and math.isinf(k):
+            my, mz = pedestal.masses
+            values = {key: getattr(pedestal, key) for key in ("kyy", "kyz", "kzy", "kzz")}
+            bearings.append(Bearing(b.x, myy=my, mzz=mz, name=name, **values))
+            continue
+        bearings.append(Bearing(b.x, k=float(k), name=name, pedestal=pedestal))
+    return dataclasses.replace(rotor, bearings=tuple(bearings))
 
 
 def _forward(rotor: Rotor, k: float, count: int, solver: SolverName, notes: list[str]):

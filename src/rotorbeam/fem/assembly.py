@@ -14,7 +14,7 @@ from __future__ import annotations
 import functools
 import math
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal, get_args
 
 import numpy as np
@@ -23,7 +23,7 @@ from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error
 from rotorbeam.fem.elements import element_matrices
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
-from rotorbeam.supports import SupportTerms
+from rotorbeam.supports import SupportTerms, split
 
 __all__ = ["Direction", "FEModel", "dynamic_matrix", "fe_model"]
 
@@ -33,6 +33,8 @@ DIRECTIONS: tuple[str, ...] = get_args(Direction)
 #: Kind of each degree of freedom, as stored in :attr:`FEModel.dof_kind`.
 W_DOF = "W"
 PSI_DOF = "Psi"
+#: A pedestal's displacement (m) under a bearing (docs/theory.md section 12).
+PEDESTAL_DOF = "P"
 _TERM_NAMES = ("kd", "kc", "cd", "cc", "md", "mc")
 
 
@@ -73,6 +75,11 @@ class FEModel:
         Stations with a finite support and a free ``W``.
     support_dof : ndarray of int, shape (n_supports,)
         The free degree of freedom (``W``) of each of them.
+    pedestal_shaft_dof, pedestal_dof : ndarray of int, shape (n_pedestals,)
+        For each bearing on a pedestal (in the order of the layout's supports), the
+        shaft's ``W`` under it and the pedestal's own degree of freedom (kind
+        ``"P"``, appended after the shaft's; ``-1`` for a massless pedestal, whose
+        stiffness is condensed into the bearing's, in series).
     """
 
     x: np.ndarray
@@ -87,6 +94,8 @@ class FEModel:
     layout: Layout
     support_station: np.ndarray
     support_dof: np.ndarray
+    pedestal_shaft_dof: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    pedestal_dof: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
 
     @property
     def n_nodes(self) -> int:
@@ -218,7 +227,46 @@ class FEModel:
                     A[:, d, n + d] += conjugate
                     A[:, n + d, d] += conjugate.conj()
             out.append(A)
+        if self.pedestal_shaft_dof.size:
+            out = self._with_pedestals(out, spin, doubled)
         return tuple(out)
+
+    def _with_pedestals(self, out: list, spin, doubled: bool) -> list:
+        """Add the bearings on pedestals (docs/theory.md section 12) to ``K, C, M``: the
+        bearing's matrices between the shaft's ``W`` and the pedestal's coordinate,
+        the pedestal's between it and ground (a massless pedestal: the two stiffnesses
+        in series on ``W``)."""
+        terms = self.layout.support_terms(np.atleast_1d(np.asarray(spin, dtype=float)))
+        n = self.n_dof
+        P = max([out[0].shape[0]] + [t.bearing.shape[0] for t in terms.pedestals])
+        out = [np.array(np.broadcast_to(A, (P,) + A.shape[1:])) for A in out[:3]] + [out[3]]
+        for a, p, term in zip(
+            self.pedestal_shaft_dof, self.pedestal_dof, terms.pedestals, strict=True
+        ):
+            bearing = np.broadcast_to(term.bearing, (P, 3, 2, 2))
+            pedestal = np.broadcast_to(term.pedestal, (P, 3, 2, 2))
+            if p < 0:  # massless and undamped (rotorbeam.model): the springs in series
+                kb, kp = bearing[:, 0], pedestal[:, 0]
+                entries = [(0, a, a, kb @ np.linalg.solve(kb + kp, kp))]
+            else:
+                entries = []
+                for kind in range(3):
+                    b = bearing[:, kind]
+                    entries += [
+                        (kind, a, a, b),
+                        (kind, p, p, b + pedestal[:, kind]),
+                        (kind, a, p, -b),
+                        (kind, p, a, -b),
+                    ]
+            for kind, i, j, matrix in entries:
+                A = out[kind]
+                direct, conjugate = split(matrix)
+                A[:, i, j] += direct
+                if doubled:
+                    A[:, n + i, n + j] += direct.conj()
+                    A[:, i, n + j] += conjugate
+                    A[:, n + i, j] += conjugate.conj()
+        return out
 
     def nodal(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Nodal ``W`` and ``Psi`` from vectors over the free degrees of freedom.
@@ -386,10 +434,28 @@ def fe_model(
     finite = sorted({station for station, _, b in lay.supports if not b.rigid})
     support_station = np.array([s for s in finite if not rigid[s]], dtype=int)
     support_dof = new_index[2 * station_node[support_station]]
+    # Bearings on pedestals (docs/theory.md section 12): one more unknown per pedestal
+    # with mass, after the shaft's (its matrices come with the supports).
+    on_pedestal = [(j, b) for j, _, b in lay.supports if b.pedestal is not None and not b.rigid]
+    pedestal_shaft_dof = np.array(
+        [new_index[2 * station_node[j]] for j, _ in on_pedestal], dtype=int
+    )
+    massive = np.array([not b.pedestal.massless for _, b in on_pedestal], dtype=bool)
+    pedestal_dof = np.full(len(on_pedestal), -1, dtype=int)
+    pedestal_dof[massive] = len(dofs) + np.arange(int(massive.sum()))
+    extra = int(massive.sum())
+    if extra:
+        K, M, Gp = (_padded(m, extra) for m in (K, M, Gp))
+    dof_node = np.concatenate([dofs // 2, station_node[[j for j, _ in on_pedestal]][massive]])
+    dof_kind = np.concatenate(
+        [np.where(dofs % 2 == 0, W_DOF, PSI_DOF), np.full(extra, PEDESTAL_DOF)]
+    )
     arrays = dict(
         x=x,
-        dof_node=dofs // 2,
-        dof_kind=np.where(dofs % 2 == 0, W_DOF, PSI_DOF),
+        dof_node=dof_node.astype(int),
+        dof_kind=dof_kind,
+        pedestal_shaft_dof=pedestal_shaft_dof,
+        pedestal_dof=pedestal_dof,
         station_node=station_node,
         w_dof=new_index[0::2],
         psi_dof=new_index[1::2],
@@ -403,12 +469,26 @@ def fe_model(
     return model
 
 
+def _padded(matrix: np.ndarray, extra: int) -> np.ndarray:
+    """``matrix`` with ``extra`` zero rows and columns appended (read-only)."""
+    n = matrix.shape[0]
+    out = np.zeros((n + extra, n + extra))
+    out[:n, :n] = matrix
+    out.setflags(write=False)
+    return out
+
+
 def _check_held(model: FEModel) -> None:
     """Raise unless the shaft with the symmetric part of the support stiffness (at
     zero spin, the first row of a table) is positive definite."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RotorbeamWarning)
         terms = model.support_terms(0.0)
+        if model.pedestal_shaft_dof.size:
+            # With the pedestals: the Hermitian part of the (doubled) stiffness.
+            K = model.matrices(0.0, doubled=not model.isotropic)[0][0]
+            _cholesky_or_raise(0.5 * (K + K.conj().T))
+            return
     n, d = model.n_dof, model.support_dof
     if model.isotropic:
         K = model.K.copy()
@@ -500,6 +580,10 @@ def dynamic_matrix(
         )
     w = omega[:, None, None]
     W = omega[:, None]
+    if model.pedestal_shaft_dof.size:
+        # Bearings on pedestals: the full matrices (their blocks are not diagonal).
+        K, C, M, G = model.matrices(spin, doubled=doubled)
+        return K + 1j * w * C - w**2 * M + (spin[:, None, None] * w) * G
     n, d = model.n_dof, model.support_dof
     shaft = model.K - w**2 * model.M
     gyro = (spin[:, None, None] * w) * model.Gp

@@ -274,6 +274,13 @@ def _synchronous_pencil(
     ``M - Gp``, the B block ``M + Gp``, coupled by ``K_c`` and ``M_c``.
     """
     sign = -1.0 if direction in (None, "forward") else 1.0
+    if direction is not None and model.pedestal_shaft_dof.size:
+        # Bearings on pedestals: from the full matrices (real for real supports).
+        K, _, M, G = model.matrices(support_spin, doubled=False)
+        K, m_eff = K[0], M[0] + sign * G[0]
+        if not K.imag.any() and not m_eff.imag.any():
+            return m_eff.real, K.real
+        return m_eff, K
     if direction is not None:
         # The single form straight from the support terms (what ``model.matrices``
         # gives, without its damping matrix and complex copies): real for real

@@ -42,6 +42,7 @@ from rotorbeam.solvers.common import (
 )
 from rotorbeam.station import (
     END_ROWS,
+    cleared,
     dimensionless_force,
     doubled_station_rule,
     station_rule,
@@ -175,6 +176,8 @@ def solve(
         if backward is not None:
             # The second half's basis growth and state scales (its rows are in rule).
             log_scale = log_scale + delta_scale(backward, None, layout)
+        # Bearings on pedestals: Delta times det(Z_b + Z_p), free of their poles.
+        log_abs, phase, log_scale = cleared(rule, log_abs, phase, log_scale)
     return Solution(
         layout=layout,
         field=basis,

@@ -105,6 +105,11 @@ def solve(
             "the chain solver (the paper's method) handles isotropic supports only; this "
             "rotor has anisotropic or cross-coupled ones: use solver='assembled'"
         )
+    if layout.moving:
+        raise RotorbeamError(
+            "the chain solver (the paper's method) handles supports to ground only; this "
+            "rotor has bearings on pedestals: use solver='assembled'"
+        )
     if np.any(layout.rigid):
         raise RotorbeamError(
             "the chain solver needs finite bearing stiffness (a rigid support has an "

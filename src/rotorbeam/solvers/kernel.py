@@ -157,7 +157,15 @@ class DeltaKernel:
 
 def kernel_applies(lay: Layout) -> bool:
     """Whether :func:`kernel_delta` solves ``lay``: every rotor where the compiled loop
-    (:mod:`rotorbeam.solvers.compiled`) runs, else isotropic supports and few fields."""
+    (:mod:`rotorbeam.solvers.compiled`) runs, else isotropic supports and few fields.
+
+    Never a rotor with bearings on pedestals (:attr:`Layout.moving`): their impedance
+    depends on the whirl frequency, which the fused and compiled loops do not carry;
+    such rotors take the general numpy path (:func:`rotorbeam.solvers.solve`) for
+    ``Delta`` and the unbalance response alike. This is the one place that decides it.
+    """
+    if lay.moving:
+        return False
     return compiled.available() or (lay.isotropic and lay.n_fields <= KERNEL_FIELDS)
 
 
