@@ -23,6 +23,7 @@ import numpy as np
 import pytest
 import scipy.linalg
 
+from rotorbeam.analysis.campbell import campbell
 from rotorbeam.analysis.characteristic import characteristic
 from rotorbeam.analysis.critical import critical_speeds
 from rotorbeam.analysis.pedestals import pedestal_response
@@ -381,3 +382,25 @@ def test_chain_solver_and_rigid_bearings_refuse_pedestals(friswell):
     with pytest.raises(RotorbeamError, match="massless pedestal under a bearing with damping"):
         Bearing(0.0, k=1e6, c=100.0, pedestal=Pedestal(kyy=5e6, kzz=5e6))
     assert rotor.bearings[0].pedestal is not None
+
+
+def test_campbell_diagram_follows_the_reference(friswell):
+    """The Campbell diagram's branches at 0, 2000 and 4000 rpm: each root the diagram
+    follows is a root of the reference there (mesh error as above)."""
+    pedestal = PEDESTALS["anisotropic damped"]
+    rotor = on_pedestals(friswell, pedestal)
+    speeds = np.array([0.0, 2000.0, 4000.0]) * RPM
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RotorbeamWarning)  # mixed or planar modes
+        diagram = campbell(rotor, speeds, count=3)
+    for row, spin in enumerate(speeds):
+        fine = reference_roots(friswell, pedestal, spin, 20)
+        coarse = reference_roots(friswell, pedestal, spin, 10)
+        relative = np.max(np.abs(fine[:12] - coarse[:12]) / np.abs(fine[:12]))
+        roots = diagram.eigenvalue[row]
+        roots = roots[np.isfinite(roots)]
+        roots = np.where(roots.real < 0, -np.conj(roots), roots)  # each mode once
+        assert roots.size >= 6
+        for root in roots:
+            nearest = fine[np.argmin(np.abs(fine - root))]
+            assert abs(root - nearest) <= (2 * relative + 1e-9) * abs(nearest), (spin, root)
