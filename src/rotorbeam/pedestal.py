@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rotorbeam.errors import field_error
+from rotorbeam.errors import RotorbeamError, field_error
 
 __all__ = [
     "PEDESTAL_KEYS",
@@ -207,12 +207,22 @@ def impedance(matrices: np.ndarray, s: np.ndarray) -> np.ndarray:
 
 def series(bearing: np.ndarray, pedestal: np.ndarray) -> np.ndarray:
     """``Z_b (Z_b + Z_p)^-1 Z_p`` of impedances (N, 2, 2): the two in series."""
-    return bearing @ np.linalg.solve(bearing + pedestal, pedestal)
+    return bearing @ _solve(bearing + pedestal, pedestal)
 
 
 def pedestal_motion(bearing: np.ndarray, pedestal: np.ndarray) -> np.ndarray:
     """``(Z_b + Z_p)^-1 Z_b``, (N, 2, 2): the pedestal's motion per unit shaft motion."""
-    return np.linalg.solve(bearing + pedestal, bearing)
+    return _solve(bearing + pedestal, bearing)
+
+
+def _solve(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    try:
+        return np.linalg.solve(matrix, rhs)
+    except np.linalg.LinAlgError:
+        raise RotorbeamError(
+            "a frequency asked is exactly one at which a pedestal vibrates with the shaft "
+            "held still (det(Z_b + Z_p) = 0): move it off that frequency"
+        ) from None
 
 
 def whirl_parts(z: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
