@@ -122,6 +122,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from rotorbeam.amb import AMB_KEYS
 from rotorbeam.bearing_table import BearingTable, read_bearing_table
 from rotorbeam.disks import (
     grade_eccentricity,
@@ -163,7 +164,7 @@ _BEARING_REQUIRED = {"x"}
 #: The keys that give a bearing's coefficients; ``table`` excludes the others.
 _BEARING_COEFFICIENTS = {"k", "c", "table", *COEFFICIENT_KEYS}
 _BEARING = _BEARING_REQUIRED | _BEARING_COEFFICIENTS | {"speeds", "allow_negative", "name"}
-_BEARING |= {"pedestal"}  # a table: mass, kyy, ..., czz (rotorbeam.pedestal)
+_BEARING |= {"pedestal", "amb"}  # tables: rotorbeam.pedestal, rotorbeam.amb
 _ANALYSIS = {"speed_range", "speed_points", "modes", "operating_range", "allowable_stress"}
 _ANALYSIS |= {"units"}  # output units for people (rotorbeam.display)
 
@@ -579,7 +580,7 @@ def _disk_unbalance(
 def _bearing(entry: dict[str, Any], path: str, base: str | Path | None) -> Bearing:
     """One ``[[bearings]]`` table: ``k``/``c``, matrix entries, or a CSV ``table``."""
     _check_keys(entry, path, _BEARING, _BEARING_REQUIRED)
-    if not _BEARING_COEFFICIENTS & entry.keys():
+    if not (_BEARING_COEFFICIENTS | {"amb"}) & entry.keys():
         raise field_error(
             path,
             "a bearing needs coefficients: k (and c), matrix entries (kyy, kyz, kzy, kzz, "
@@ -671,7 +672,12 @@ def _bearing_lines(bearing: Bearing) -> list[str]:
             values["kyy"] = 0.0  # a support with no coefficients at all
     if bearing.allow_negative:
         values["allow_negative"] = True
+    if bearing.amb is not None:
+        values = {key: value for key, value in values.items() if key in ("x", "name")}
     lines = [f"{key} = {_toml_value(value)}" for key, value in values.items()]
+    if bearing.amb is not None:
+        inline = ", ".join(f"{key} = {_toml_value(getattr(bearing.amb, key))}" for key in AMB_KEYS)
+        lines.append(f"amb = {{ {inline} }}")
     if bearing.pedestal is not None:
         entries = {"mass": bearing.pedestal.mass} | {
             key: getattr(bearing.pedestal, key) for key in PEDESTAL_KEYS

@@ -128,9 +128,10 @@ class Layout:
 
     @property
     def moving(self) -> bool:
-        """True if some bearing stands on a pedestal (docs/theory.md section 12): its
-        impedance then depends on the whirl frequency, solved by the numpy path."""
-        return any(b.pedestal is not None for _, _, b in self.supports)
+        """True if some bearing stands on a pedestal or is a magnetic bearing
+        (docs/theory.md section 12): its impedance then depends on the whirl frequency,
+        solved by the numpy path."""
+        return any(b.pedestal is not None or b.amb is not None for _, _, b in self.supports)
 
     def with_nonconservative(self, factor: float) -> Layout:
         """The layout of ``rotor.scaled_nonconservative(factor)`` without placing the

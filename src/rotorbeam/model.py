@@ -18,6 +18,7 @@ from typing import Literal, get_args
 
 import numpy as np
 
+from rotorbeam.amb import MagneticBearing
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, field_error, field_path
 from rotorbeam.html_display import html_of
@@ -419,6 +420,10 @@ class Bearing:
     pedestal : Pedestal, dict or None
         The pedestal the bearing stands on (:class:`~rotorbeam.pedestal.Pedestal`, in
         series with it; docs/theory.md section 12); None for a bearing on ground.
+    amb : MagneticBearing, dict or None
+        An active magnetic bearing (:class:`~rotorbeam.amb.MagneticBearing`: its
+        negative stiffness, current gain and PID controller) in place of the
+        coefficients; None for a passive bearing.
     """
 
     x: float
@@ -440,6 +445,7 @@ class Bearing:
     allow_negative: bool = False
     name: str = ""
     pedestal: Pedestal | None = None
+    amb: MagneticBearing | None = None
     #: The coefficients as a table, (12, P): COEFFICIENT_KEYS by table row.
     _values: tuple[tuple[float, ...], ...] = field(init=False, repr=False, compare=False)
 
@@ -451,6 +457,7 @@ class Bearing:
             raise field_error("name", "must be a string", value=self.name)
         self._check_pedestal()
         given = [key for key in COEFFICIENT_KEYS if _given(getattr(self, key))]
+        self._check_amb(given)
         if self.k is not None or self.c is not None:
             self._isotropic_shorthand(given)
             return
@@ -496,6 +503,29 @@ class Bearing:
                     "finite-element seed): give the pedestal's mass",
                     value=pedestal.mass,
                 )
+
+    def _check_amb(self, given: list[str]) -> None:
+        amb = self.amb
+        if isinstance(amb, dict):
+            with field_path("amb"):
+                amb = MagneticBearing(**amb)
+            object.__setattr__(self, "amb", amb)
+        if amb is None:
+            return
+        if not isinstance(amb, MagneticBearing):
+            raise field_error(
+                "amb", "must be a table of ks, ki, kp, ki_ctrl, kd, tau, lag (or None)", value=amb
+            )
+        others = given + [name for name in ("k", "c", "speeds") if getattr(self, name) is not None]
+        if self.pedestal is not None:
+            others.append("pedestal")
+        if others:
+            raise field_error(
+                "amb",
+                f"a magnetic bearing cannot be combined with {', '.join(others)}: give its "
+                "ks, ki and controller gains alone",
+                value=others,
+            )
 
     def _isotropic_shorthand(self, given: list[str]) -> None:
         shorthand = [name for name in ("k", "c") if getattr(self, name) is not None]
@@ -611,11 +641,15 @@ class Bearing:
     def damped(self) -> bool:
         """True if any damping coefficient (of the pedestal too) is non-zero."""
         own = any(v != 0.0 for column in self._values[4:8] for v in column)
+        if self.amb is not None:
+            own = self.amb.kd != 0.0 or self.amb.ki_ctrl != 0.0
         return own or (self.pedestal is not None and self.pedestal.damped)
 
     @property
     def holds(self) -> bool:
         """True if the support has stiffness (it can hold the shaft)."""
+        if self.amb is not None:
+            return True  # (its controller holds the rotor: docs/theory.md section 12)
         own = self.rigid or any(v != 0.0 for i in (0, 3) for v in self._values[i])
         pedestal = self.pedestal
         return own and (pedestal is None or pedestal.kyy != 0.0 or pedestal.kzz != 0.0)
@@ -671,7 +705,9 @@ class Bearing:
 
     def with_damping(self, factor: float) -> Bearing:
         """A copy with every damping coefficient (of the pedestal too) multiplied by
-        ``factor``."""
+        ``factor``. A magnetic bearing's controller is left as it is."""
+        if self.amb is not None:
+            return self
         if self.pedestal is not None and self.pedestal.damped:
             scaled = replace(self, pedestal=self.pedestal.with_damping(factor))
             return (

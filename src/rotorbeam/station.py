@@ -51,7 +51,8 @@ class StationRule:
         were scaled from the physical equations (state jumps in SI units, ``-W = 0``
         for a rigid support): the solvers use it to give ``Delta`` in physical units.
     clearing : ndarray of complex, shape (N,), or None
-        ``ln`` of the factor that clears ``Delta`` of the pedestals' poles
+        ``ln`` of the factor that clears ``Delta`` of the supports' poles (pedestals,
+        magnetic bearings)
         (:meth:`rotorbeam.supports.SupportTerms.clearing`), made dimensionless by
         ``(EI0 / l0^3)^count``; None without pedestals (:func:`cleared`).
     clearing_scale : float
@@ -178,7 +179,7 @@ def _clearing(
     layout: Layout, supports: SupportTerms, omega: np.ndarray, *, doubled: bool
 ) -> tuple[np.ndarray | None, float]:
     """The pedestals' clearing factor (:class:`StationRule`), dimensionless, and its scale."""
-    if not supports.pedestals:
+    if not supports.moving:
         return None, 0.0
     log, count = supports.clearing(omega, doubled=doubled)
     scale = count * float(np.log(layout.stiffness_scale / layout.length_scale**3))

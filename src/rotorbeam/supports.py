@@ -27,12 +27,14 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from rotorbeam.amb import MagneticBearing
 from rotorbeam.errors import RotorbeamWarning
 from rotorbeam.model import Bearing
 from rotorbeam.pedestal import impedance, series, whirl_parts
 
 __all__ = [
     "TABLE_RANGE_WARNING",
+    "MagneticTerm",
     "PedestalTerm",
     "SupportTerms",
     "bearing_matrices",
@@ -124,6 +126,34 @@ class PedestalTerm:
         s = 1j * np.asarray(omega, dtype=complex).reshape(-1)
         return impedance(self.bearing, s), impedance(self.pedestal, s)
 
+    def effective(self, omega: np.ndarray) -> np.ndarray:
+        """``Z_eff = Z_b (Z_b + Z_p)^-1 Z_p``, (N, 2, 2), N/m."""
+        return series(*self.impedances(omega))
+
+    def denominator(self, omega: np.ndarray) -> np.ndarray:
+        """``Z_b + Z_p`` (N, 2, 2): its determinant clears ``Z_eff``'s poles."""
+        bearing, pedestal = self.impedances(omega)
+        return bearing + pedestal
+
+
+@dataclass(frozen=True)
+class MagneticTerm:
+    """A magnetic bearing at one station (:mod:`rotorbeam.amb`): ``Z(s) I`` with the
+    controller's denominator ``D(s) I``."""
+
+    station: int
+    amb: MagneticBearing
+
+    def effective(self, omega: np.ndarray) -> np.ndarray:
+        """``Z(j omega) I``, (N, 2, 2), N/m."""
+        s = 1j * np.asarray(omega, dtype=complex).reshape(-1)
+        return self.amb.impedance(s)[:, None, None] * np.eye(2)
+
+    def denominator(self, omega: np.ndarray) -> np.ndarray:
+        """``D(j omega) I``, (N, 2, 2)."""
+        s = 1j * np.asarray(omega, dtype=complex).reshape(-1)
+        return self.amb.denominator(s)[:, None, None] * np.eye(2)
+
 
 @dataclass(frozen=True)
 class SupportTerms:
@@ -148,29 +178,29 @@ class SupportTerms:
     cc: np.ndarray
     md: np.ndarray
     mc: np.ndarray
-    pedestals: tuple[PedestalTerm, ...] = ()
+    moving: tuple[PedestalTerm | MagneticTerm, ...] = ()
     mirrored: bool = False
 
     def direct(self, omega: np.ndarray) -> np.ndarray:
         """``K_d + j omega C_d - omega^2 M_d`` for whirl frequencies (N, 1), N/m; with
         the direct part of every bearing-on-pedestal's ``Z_eff`` added at its station."""
         out = self.kd + 1j * omega * self.cd - omega**2 * self.md
-        return self._with_pedestals(out, omega, 0)
+        return self._with_moving(out, omega, 0)
 
     def conjugate(self, omega: np.ndarray) -> np.ndarray:
         """``K_c + j omega C_c - omega^2 M_c`` for whirl frequencies (N, 1), N/m (and the
         pedestals' conjugate parts)."""
         out = self.kc + 1j * omega * self.cc - omega**2 * self.mc
-        return self._with_pedestals(out, omega, 1)
+        return self._with_moving(out, omega, 1)
 
-    def _with_pedestals(self, out: np.ndarray, omega: np.ndarray, part: int) -> np.ndarray:
-        if not self.pedestals:
+    def _with_moving(self, out: np.ndarray, omega: np.ndarray, part: int) -> np.ndarray:
+        if not self.moving:
             return out
         omega = np.asarray(omega).reshape(-1, 1)
         out = np.array(np.broadcast_to(out, np.broadcast_shapes(out.shape, omega.shape)))
         out = out.astype(complex)
-        for term in self.pedestals:
-            parts = whirl_parts(series(*term.impedances(omega)))
+        for term in self.moving:
+            parts = whirl_parts(term.effective(omega))
             # (d, c) for the forward half A; its mirror (the B half) takes (d_m, c_m).
             out[:, term.station] += parts[part + 2 * self.mirrored]
         return out
@@ -183,7 +213,8 @@ class SupportTerms:
         return replace(self, **conjugated, mirrored=not self.mirrored)
 
     def clearing(self, omega: np.ndarray, *, doubled: bool) -> tuple[np.ndarray, int]:
-        """The factor that clears ``Delta`` of the pedestals' poles, as ``ln`` (N,).
+        """The factor that clears ``Delta`` of the pedestals' and magnetic bearings' poles,
+        as ``ln`` (N,).
 
         ``Z_eff`` has poles where ``det(Z_b + Z_p) = 0``; ``Delta`` times
         ``det(Z_b + Z_p)`` of every pedestal is the determinant of the equations with
@@ -202,9 +233,8 @@ class SupportTerms:
         omega = np.asarray(omega, dtype=complex).reshape(-1)
         log = np.zeros(omega.shape, dtype=complex)
         count = 0
-        for term in self.pedestals:
-            bearing, pedestal = term.impedances(omega)
-            total = bearing + pedestal
+        for term in self.moving:
+            total = term.denominator(omega)
             if doubled:
                 factor = np.linalg.det(total)
                 count += 2
@@ -227,16 +257,19 @@ def support_terms(
     tabulated = any(b.tabulated for _, _, b in bearings)
     points = spin.size if tabulated else 1
     total = np.zeros((points, n_stations, 3, 2, 2))
-    pedestals = []
+    moving: list[PedestalTerm | MagneticTerm] = []
     for station, index, bearing in bearings:
         if bearing.rigid:
             continue
+        if bearing.amb is not None:
+            moving.append(MagneticTerm(station, bearing.amb))
+            continue
         matrices = bearing_matrices(bearing, spin if tabulated else spin[:1], label=f"B{index + 1}")
         if bearing.pedestal is not None:
-            pedestals.append(PedestalTerm(station, matrices, bearing.pedestal.matrices()))
+            moving.append(PedestalTerm(station, matrices, bearing.pedestal.matrices()))
             continue
         total[:, station] += matrices
     kd, kc = split(total[:, :, 0])
     cd, cc = split(total[:, :, 1])
     md, mc = split(total[:, :, 2])
-    return SupportTerms(kd=kd, kc=kc, cd=cd, cc=cc, md=md, mc=mc, pedestals=tuple(pedestals))
+    return SupportTerms(kd=kd, kc=kc, cd=cd, cc=cc, md=md, mc=mc, moving=tuple(moving))

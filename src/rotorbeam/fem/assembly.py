@@ -23,7 +23,7 @@ from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error
 from rotorbeam.fem.elements import element_matrices
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
-from rotorbeam.supports import SupportTerms, split
+from rotorbeam.supports import PedestalTerm, SupportTerms, split
 
 __all__ = ["Direction", "FEModel", "dynamic_matrix", "fe_model"]
 
@@ -35,6 +35,8 @@ W_DOF = "W"
 PSI_DOF = "Psi"
 #: A pedestal's displacement (m) under a bearing (docs/theory.md section 12).
 PEDESTAL_DOF = "P"
+#: A state of a magnetic bearing's controller (integral, derivative filter, lag).
+CONTROLLER_DOF = "C"
 _TERM_NAMES = ("kd", "kc", "cd", "cc", "md", "mc")
 
 
@@ -80,6 +82,12 @@ class FEModel:
         shaft's ``W`` under it and the pedestal's own degree of freedom (kind
         ``"P"``, appended after the shaft's; ``-1`` for a massless pedestal, whose
         stiffness is condensed into the bearing's, in series).
+    amb_dofs : tuple of (int, int, int, int)
+        For each magnetic bearing (in the order of the layout's supports): the shaft's
+        ``W`` and its controller's states (kind ``"C"``, after the pedestals'): the
+        integral ``q`` (``s q = W``), the filtered derivative ``v`` (``(1 + tau s) v =
+        k_d s W``) and the lagged current ``i`` (``(1 + lag s) i = k_p W + k_ic q +
+        v``); ``-1`` for a state the controller does not have.
     """
 
     x: np.ndarray
@@ -96,6 +104,7 @@ class FEModel:
     support_dof: np.ndarray
     pedestal_shaft_dof: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
     pedestal_dof: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    amb_dofs: tuple[tuple[int, int, int, int], ...] = ()
 
     @property
     def n_nodes(self) -> int:
@@ -229,7 +238,41 @@ class FEModel:
             out.append(A)
         if self.pedestal_shaft_dof.size:
             out = self._with_pedestals(out, spin, doubled)
+        if self.amb_dofs:
+            out = self._with_ambs(out, doubled)
         return tuple(out)
+
+    def _with_ambs(self, out: list, doubled: bool) -> list:
+        """Add the magnetic bearings and their controllers' states (:attr:`amb_dofs`) to
+        ``K, C``: the force ``-(-k_s W + k_i i)`` on the shaft with the current ``i``
+        of the controller (rows of the states scaled by ``k_i`` for balance)."""
+        terms = [b.amb for _, _, b in self.layout.supports if b.amb is not None]
+        out = [A.copy() for A in out[:3]] + [out[3]]
+        K, C = out[0], out[1]
+        n = self.n_dof
+        halves = (0, n) if doubled else (0,)
+        for (a, q, v, i), amb in zip(self.amb_dofs, terms, strict=True):
+            ki = amb.ki
+            entries = []  # (matrix, row, column, value)
+            if i >= 0:
+                entries += [(K, a, a, -amb.ks), (K, a, i, ki)]
+                entries += [(K, i, i, ki), (C, i, i, ki * amb.lag), (K, i, a, -ki * amb.kp)]
+                current = i
+            else:
+                entries += [(K, a, a, -amb.ks + ki * amb.kp)]
+                current = a
+            if q >= 0:
+                entries += [(C, q, q, ki * amb.ki_ctrl), (K, q, a, -ki * amb.ki_ctrl)]
+                entries += [(K, current, q, (-1 if i >= 0 else 1) * ki * amb.ki_ctrl)]
+            if v >= 0:
+                entries += [(K, v, v, ki), (C, v, v, ki * amb.tau), (C, v, a, -ki * amb.kd)]
+                entries += [(K, current, v, -ki if i >= 0 else ki)]
+            elif amb.kd:
+                entries += [(C, current, a, (-1 if i >= 0 else 1) * ki * amb.kd)]
+            for matrix, row, column, value in entries:
+                for h in halves:
+                    matrix[:, h + row, h + column] += value
+        return out
 
     def _with_pedestals(self, out: list, spin, doubled: bool) -> list:
         """Add the bearings on pedestals (docs/theory.md section 12) to ``K, C, M``: the
@@ -237,12 +280,11 @@ class FEModel:
         the pedestal's between it and ground (a massless pedestal: the two stiffnesses
         in series on ``W``)."""
         terms = self.layout.support_terms(np.atleast_1d(np.asarray(spin, dtype=float)))
+        pedestals = [t for t in terms.moving if isinstance(t, PedestalTerm)]
         n = self.n_dof
-        P = max([out[0].shape[0]] + [t.bearing.shape[0] for t in terms.pedestals])
+        P = max([out[0].shape[0]] + [t.bearing.shape[0] for t in pedestals])
         out = [np.array(np.broadcast_to(A, (P,) + A.shape[1:])) for A in out[:3]] + [out[3]]
-        for a, p, term in zip(
-            self.pedestal_shaft_dof, self.pedestal_dof, terms.pedestals, strict=True
-        ):
+        for a, p, term in zip(self.pedestal_shaft_dof, self.pedestal_dof, pedestals, strict=True):
             bearing = np.broadcast_to(term.bearing, (P, 3, 2, 2))
             pedestal = np.broadcast_to(term.pedestal, (P, 3, 2, 2))
             if p < 0:  # massless and undamped (rotorbeam.model): the springs in series
@@ -450,6 +492,33 @@ def fe_model(
     dof_kind = np.concatenate(
         [np.where(dofs % 2 == 0, W_DOF, PSI_DOF), np.full(extra, PEDESTAL_DOF)]
     )
+    # Magnetic bearings: their controllers' states after the pedestals'.
+    amb_dofs = []
+    size = len(dof_node)
+    for j, _, b in lay.supports:
+        if b.amb is None:
+            continue
+        states = [b.amb.ki_ctrl != 0, b.amb.kd != 0 and b.amb.tau != 0, b.amb.lag != 0]
+        index = []
+        for present in states:
+            index.append(size if present else -1)
+            size += int(present)
+        amb_dofs.append((int(new_index[2 * station_node[j]]), *index))
+    added = size - len(dof_node)
+    if added:
+        K, M, Gp = (_padded(m, added) for m in (K, M, Gp))
+        dof_node = np.concatenate(
+            [dof_node]
+            + [
+                np.full(sum(i >= 0 for i in d[1:]), model_node)
+                for d, model_node in zip(
+                    amb_dofs,
+                    [station_node[j] for j, _, b in lay.supports if b.amb is not None],
+                    strict=True,
+                )
+            ]
+        )
+        dof_kind = np.concatenate([dof_kind, np.full(added, CONTROLLER_DOF)])
     arrays = dict(
         x=x,
         dof_node=dof_node.astype(int),
@@ -464,8 +533,9 @@ def fe_model(
     )
     for array in arrays.values():
         array.setflags(write=False)
-    model = FEModel(K=K, M=M, Gp=Gp, layout=lay, **arrays)
-    _check_held(model)
+    model = FEModel(K=K, M=M, Gp=Gp, layout=lay, amb_dofs=tuple(amb_dofs), **arrays)
+    if not amb_dofs:  # (magnetic bearings hold the rotor by their controllers' action)
+        _check_held(model)
     return model
 
 

@@ -274,6 +274,12 @@ def _synchronous_pencil(
     ``M - Gp``, the B block ``M + Gp``, coupled by ``K_c`` and ``M_c``.
     """
     sign = -1.0 if direction in (None, "forward") else 1.0
+    if model.amb_dofs:
+        raise RotorbeamError(
+            "undamped critical speeds of a rotor on magnetic bearings are not defined (its "
+            "supports are controllers, with no undamped limit): use the whirl roots "
+            "(closed loop) or the unbalance response"
+        )
     if direction is not None and model.pedestal_shaft_dof.size:
         # Bearings on pedestals: from the full matrices (real for real supports).
         K, _, M, G = model.matrices(support_spin, doubled=False)
