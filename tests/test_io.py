@@ -448,7 +448,7 @@ def test_allow_negative_loads():
         ),
         (
             "kyy = 2e7\nkxx = 1.0\n",
-            "bearings[2].kxx: unknown key; allowed here: allow_negative, c,",
+            "bearings[2].kxx: unknown key; allowed here: allow_negative, amb, c,",
         ),
         ("name = 'NDE'\n", "bearings[2]: a bearing needs coefficients"),
         (

@@ -132,6 +132,7 @@ from rotorbeam.disks import (
 )
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error, field_path
 from rotorbeam.errors import toml_key as _key
+from rotorbeam.foundation import RECEPTANCE_KEYS
 from rotorbeam.machine import machine_from_table, machine_table
 from rotorbeam.model import (
     COEFFICIENT_KEYS,
@@ -164,7 +165,7 @@ _BEARING_REQUIRED = {"x"}
 #: The keys that give a bearing's coefficients; ``table`` excludes the others.
 _BEARING_COEFFICIENTS = {"k", "c", "table", *COEFFICIENT_KEYS}
 _BEARING = _BEARING_REQUIRED | _BEARING_COEFFICIENTS | {"speeds", "allow_negative", "name"}
-_BEARING |= {"pedestal", "amb"}  # tables: rotorbeam.pedestal, rotorbeam.amb
+_BEARING |= {"pedestal", "amb", "foundation"}  # rotorbeam.pedestal, .amb, .foundation
 _ANALYSIS = {"speed_range", "speed_points", "modes", "operating_range", "allowable_stress"}
 _ANALYSIS |= {"units"}  # output units for people (rotorbeam.display)
 
@@ -678,6 +679,13 @@ def _bearing_lines(bearing: Bearing) -> list[str]:
     if bearing.amb is not None:
         inline = ", ".join(f"{key} = {_toml_value(getattr(bearing.amb, key))}" for key in AMB_KEYS)
         lines.append(f"amb = {{ {inline} }}")
+    if bearing.foundation is not None:
+        found = bearing.foundation
+        entries = {"frequencies": found.frequencies} | {
+            key: [[v.real, v.imag] for v in getattr(found, key)] for key in RECEPTANCE_KEYS
+        }
+        inline = ", ".join(f"{key} = {_toml_value(value)}" for key, value in entries.items())
+        lines.append(f"foundation = {{ {inline} }}")
     if bearing.pedestal is not None:
         entries = {"mass": bearing.pedestal.mass} | {
             key: getattr(bearing.pedestal, key) for key in PEDESTAL_KEYS

@@ -131,7 +131,10 @@ class Layout:
         """True if some bearing stands on a pedestal or is a magnetic bearing
         (docs/theory.md section 12): its impedance then depends on the whirl frequency,
         solved by the numpy path."""
-        return any(b.pedestal is not None or b.amb is not None for _, _, b in self.supports)
+        return any(
+            b.pedestal is not None or b.amb is not None or b.foundation is not None
+            for _, _, b in self.supports
+        )
 
     def with_nonconservative(self, factor: float) -> Layout:
         """The layout of ``rotor.scaled_nonconservative(factor)`` without placing the

@@ -21,6 +21,7 @@ import numpy as np
 from rotorbeam.amb import MagneticBearing
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, field_error, field_path
+from rotorbeam.foundation import Foundation
 from rotorbeam.html_display import html_of
 from rotorbeam.machine import Machine, positions
 from rotorbeam.pedestal import Pedestal
@@ -424,6 +425,10 @@ class Bearing:
         An active magnetic bearing (:class:`~rotorbeam.amb.MagneticBearing`: its
         negative stiffness, current gain and PID controller) in place of the
         coefficients; None for a passive bearing.
+    foundation : Foundation, dict or None
+        Measured receptances of the foundation under the bearing
+        (:class:`~rotorbeam.foundation.Foundation`, in series with it): for the
+        unbalance response only (roots need a modal fit, a ``pedestal``).
     """
 
     x: float
@@ -446,6 +451,7 @@ class Bearing:
     name: str = ""
     pedestal: Pedestal | None = None
     amb: MagneticBearing | None = None
+    foundation: Foundation | None = None
     #: The coefficients as a table, (12, P): COEFFICIENT_KEYS by table row.
     _values: tuple[tuple[float, ...], ...] = field(init=False, repr=False, compare=False)
 
@@ -458,6 +464,7 @@ class Bearing:
         self._check_pedestal()
         given = [key for key in COEFFICIENT_KEYS if _given(getattr(self, key))]
         self._check_amb(given)
+        self._check_foundation()
         if self.k is not None or self.c is not None:
             self._isotropic_shorthand(given)
             return
@@ -503,6 +510,28 @@ class Bearing:
                     "finite-element seed): give the pedestal's mass",
                     value=pedestal.mass,
                 )
+
+    def _check_foundation(self) -> None:
+        foundation = self.foundation
+        if isinstance(foundation, dict):
+            with field_path("foundation"):
+                foundation = Foundation(**foundation)
+            object.__setattr__(self, "foundation", foundation)
+        if foundation is None:
+            return
+        if not isinstance(foundation, Foundation):
+            raise field_error(
+                "foundation", "must be a table of frequencies and hyy, ..., hzz", value=foundation
+            )
+        clash = [n for n in ("pedestal", "amb") if getattr(self, n) is not None]
+        if self.k == math.inf:
+            clash.append("k = inf")
+        if clash:
+            raise field_error(
+                "foundation",
+                f"cannot be combined with {', '.join(clash)}: a bearing stands on one support",
+                value=clash,
+            )
 
     def _check_amb(self, given: list[str]) -> None:
         amb = self.amb
@@ -635,6 +664,8 @@ class Bearing:
             for a, b, c, d in zip(yy, yz, zy, zz, strict=True):
                 if a != d or b != -c:
                     return False
+        if self.foundation is not None and not self.foundation.isotropic:
+            return False
         return self.pedestal is None or self.pedestal.isotropic
 
     @property

@@ -29,11 +29,14 @@ import numpy as np
 
 from rotorbeam.amb import MagneticBearing
 from rotorbeam.errors import RotorbeamWarning
+from rotorbeam.foundation import Foundation
 from rotorbeam.model import Bearing
 from rotorbeam.pedestal import impedance, series, whirl_parts
 
 __all__ = [
     "TABLE_RANGE_WARNING",
+    "TERM_NAMES",
+    "FoundationTerm",
     "MagneticTerm",
     "PedestalTerm",
     "SupportTerms",
@@ -41,6 +44,10 @@ __all__ = [
     "split",
     "support_terms",
 ]
+
+#: The coefficient arrays of :class:`SupportTerms` (its other fields are the supports
+#: that move and the mirror flag).
+TERM_NAMES = ("kd", "kc", "cd", "cc", "md", "mc")
 
 #: The start of the warning given where spin speeds leave a bearing's table (a
 #: regular expression for :func:`warnings.filterwarnings`).
@@ -137,6 +144,29 @@ class PedestalTerm:
 
 
 @dataclass(frozen=True)
+class FoundationTerm:
+    """A bearing on a foundation given by measured receptances
+    (:mod:`rotorbeam.foundation`): ``Z_eff = Z_b (I + H Z_b)^-1`` at real frequencies."""
+
+    station: int
+    bearing: np.ndarray
+    foundation: Foundation
+    label: str
+
+    def effective(self, omega: np.ndarray) -> np.ndarray:
+        """``Z_eff``, (N, 2, 2), N/m; refused at complex frequencies."""
+        omega = np.asarray(omega).reshape(-1)
+        h = self.foundation.receptance(omega, label=self.label)
+        z_b = impedance(self.bearing, 1j * omega)
+        return z_b @ np.linalg.inv(np.eye(2) + h @ z_b)
+
+    def denominator(self, omega: np.ndarray) -> np.ndarray:
+        """The identity: no ``Delta`` is asked of a receptance table (roots refused)."""
+        size = np.asarray(omega).reshape(-1).size
+        return np.broadcast_to(np.eye(2, dtype=complex), (size, 2, 2))
+
+
+@dataclass(frozen=True)
 class MagneticTerm:
     """A magnetic bearing at one station (:mod:`rotorbeam.amb`): ``Z(s) I`` with the
     controller's denominator ``D(s) I``."""
@@ -178,7 +208,7 @@ class SupportTerms:
     cc: np.ndarray
     md: np.ndarray
     mc: np.ndarray
-    moving: tuple[PedestalTerm | MagneticTerm, ...] = ()
+    moving: tuple[PedestalTerm | MagneticTerm | FoundationTerm, ...] = ()
     mirrored: bool = False
 
     def direct(self, omega: np.ndarray) -> np.ndarray:
@@ -208,8 +238,7 @@ class SupportTerms:
     def mirror(self) -> SupportTerms:
         """The supports as the backward half ``B`` of the doubled state sees them: every
         coefficient conjugated (docs/theory.md section 8)."""
-        names = ("kd", "kc", "cd", "cc", "md", "mc")
-        conjugated = {name: np.conj(getattr(self, name)) for name in names}
+        conjugated = {name: np.conj(getattr(self, name)) for name in TERM_NAMES}
         return replace(self, **conjugated, mirrored=not self.mirrored)
 
     def clearing(self, omega: np.ndarray, *, doubled: bool) -> tuple[np.ndarray, int]:
@@ -257,7 +286,7 @@ def support_terms(
     tabulated = any(b.tabulated for _, _, b in bearings)
     points = spin.size if tabulated else 1
     total = np.zeros((points, n_stations, 3, 2, 2))
-    moving: list[PedestalTerm | MagneticTerm] = []
+    moving: list[PedestalTerm | MagneticTerm | FoundationTerm] = []
     for station, index, bearing in bearings:
         if bearing.rigid:
             continue
@@ -267,6 +296,10 @@ def support_terms(
         matrices = bearing_matrices(bearing, spin if tabulated else spin[:1], label=f"B{index + 1}")
         if bearing.pedestal is not None:
             moving.append(PedestalTerm(station, matrices, bearing.pedestal.matrices()))
+            continue
+        if bearing.foundation is not None:
+            name = bearing.name or f"B{index + 1}"
+            moving.append(FoundationTerm(station, matrices, bearing.foundation, name))
             continue
         total[:, station] += matrices
     kd, kc = split(total[:, :, 0])

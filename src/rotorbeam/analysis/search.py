@@ -14,8 +14,6 @@ none another analysis' internals.
 
 from __future__ import annotations
 
-import dataclasses
-
 import numpy as np
 
 from rotorbeam.analysis.characteristic import characteristic, prepared
@@ -30,7 +28,7 @@ from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName
 from rotorbeam.solvers.kernel import DeltaKernel
-from rotorbeam.supports import SupportTerms
+from rotorbeam.supports import TERM_NAMES, SupportTerms
 
 __all__ = [
     "DIRECTIONS",
@@ -373,7 +371,7 @@ def _scaled_supports(lay: Layout | DeltaKernel, solver: SolverName):
     if not isinstance(full, DeltaKernel) or full.supports is None:
         return stations.with_nonconservative
     conservative = stations.with_nonconservative(0.0).support_terms(np.zeros(1))
-    names = [f.name for f in dataclasses.fields(SupportTerms)]
+    names = TERM_NAMES  # (the arrays; no bearing of a kernel moves)
 
     def at(t: float) -> DeltaKernel:
         terms = {

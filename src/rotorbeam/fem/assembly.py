@@ -409,6 +409,15 @@ def fe_model(
     else:
         raise RotorbeamError(f"fe_model needs a Rotor or a Layout, not {type(rotor).__name__}")
 
+    for _, i, b in lay.supports:
+        if b.foundation is not None:
+            raise field_error(
+                f"bearings[{i + 1}].foundation",
+                "a foundation given by measured receptances has values at real frequencies "
+                "only: the finite-element model (the seeds and counts of every root search) "
+                "needs a modal fit of it (give it as the bearing's pedestal: mass, stiffness "
+                "and damping); the unbalance response uses the table",
+            )
     counts = np.full(lay.n_fields, int(elements_per_field))
     if max_element_length is not None:
         longest = np.asarray(max_element_length, dtype=float)
