@@ -147,6 +147,7 @@ from rotorbeam.model import (
 )
 from rotorbeam.pedestal import PEDESTAL_KEYS
 from rotorbeam.units import Written, to_si
+from rotorbeam.whirl_table import WHIRL_TABLE_KEYS
 
 __all__ = ["load_model", "parse_model", "dump_model", "read_model", "ModelFile", "Derived"]
 
@@ -165,7 +166,7 @@ _BEARING_REQUIRED = {"x"}
 #: The keys that give a bearing's coefficients; ``table`` excludes the others.
 _BEARING_COEFFICIENTS = {"k", "c", "table", *COEFFICIENT_KEYS}
 _BEARING = _BEARING_REQUIRED | _BEARING_COEFFICIENTS | {"speeds", "allow_negative", "name"}
-_BEARING |= {"pedestal", "amb", "foundation"}  # rotorbeam.pedestal, .amb, .foundation
+_BEARING |= {"pedestal", "amb", "foundation", "whirl_table"}  # their own modules
 _ANALYSIS = {"speed_range", "speed_points", "modes", "operating_range", "allowable_stress"}
 _ANALYSIS |= {"units"}  # output units for people (rotorbeam.display)
 
@@ -581,7 +582,7 @@ def _disk_unbalance(
 def _bearing(entry: dict[str, Any], path: str, base: str | Path | None) -> Bearing:
     """One ``[[bearings]]`` table: ``k``/``c``, matrix entries, or a CSV ``table``."""
     _check_keys(entry, path, _BEARING, _BEARING_REQUIRED)
-    if not (_BEARING_COEFFICIENTS | {"amb"}) & entry.keys():
+    if not (_BEARING_COEFFICIENTS | {"amb", "whirl_table"}) & entry.keys():
         raise field_error(
             path,
             "a bearing needs coefficients: k (and c), matrix entries (kyy, kyz, kzy, kzz, "
@@ -673,12 +674,22 @@ def _bearing_lines(bearing: Bearing) -> list[str]:
             values["kyy"] = 0.0  # a support with no coefficients at all
     if bearing.allow_negative:
         values["allow_negative"] = True
-    if bearing.amb is not None:
+    if bearing.amb is not None or bearing.whirl_table is not None:
         values = {key: value for key, value in values.items() if key in ("x", "name")}
     lines = [f"{key} = {_toml_value(value)}" for key, value in values.items()]
     if bearing.amb is not None:
         inline = ", ".join(f"{key} = {_toml_value(getattr(bearing.amb, key))}" for key in AMB_KEYS)
         lines.append(f"amb = {{ {inline} }}")
+    if bearing.whirl_table is not None:
+        table = bearing.whirl_table
+        entries = {"frequencies": table.frequencies}
+        if table.speeds is not None:
+            entries["speeds"] = table.speeds
+        for key in WHIRL_TABLE_KEYS:
+            rows = getattr(table, key)
+            entries[key] = list(rows[0]) if table.speeds is None else [list(r) for r in rows]
+        inline = ", ".join(f"{key} = {_toml_value(value)}" for key, value in entries.items())
+        lines.append(f"whirl_table = {{ {inline} }}")
     if bearing.foundation is not None:
         found = bearing.foundation
         entries = {"frequencies": found.frequencies} | {

@@ -132,7 +132,10 @@ class Layout:
         (docs/theory.md section 12): its impedance then depends on the whirl frequency,
         solved by the numpy path."""
         return any(
-            b.pedestal is not None or b.amb is not None or b.foundation is not None
+            b.pedestal is not None
+            or b.amb is not None
+            or b.foundation is not None
+            or b.whirl_table is not None
             for _, _, b in self.supports
         )
 
@@ -143,7 +146,7 @@ class Layout:
         scaled = tuple((j, i, b.with_nonconservative(factor)) for j, i, b in self.supports)
         return dataclasses.replace(self, supports=scaled)
 
-    def support_terms(self, spin: np.ndarray) -> SupportTerms:
+    def support_terms(self, spin: np.ndarray, *, synchronous: bool = False) -> SupportTerms:
         """Support coefficients at every station at the spin speeds ``spin`` (rad/s).
 
         Arrays (1, n + 1) where no support depends on the spin speed: then worked out
@@ -151,7 +154,7 @@ class Layout:
         """
         if not self.tabulated:
             return self._fixed_support_terms
-        return support_terms(self.supports, self.n_stations, spin)
+        return support_terms(self.supports, self.n_stations, spin, synchronous=synchronous)
 
     @functools.cached_property
     def _fixed_support_terms(self) -> SupportTerms:

@@ -25,6 +25,7 @@ from rotorbeam.foundation import Foundation
 from rotorbeam.html_display import html_of
 from rotorbeam.machine import Machine, positions
 from rotorbeam.pedestal import Pedestal
+from rotorbeam.whirl_table import WhirlTable
 
 __all__ = [
     "implausible",
@@ -429,6 +430,9 @@ class Bearing:
         Measured receptances of the foundation under the bearing
         (:class:`~rotorbeam.foundation.Foundation`, in series with it): for the
         unbalance response only (roots need a modal fit, a ``pedestal``).
+    whirl_table : WhirlTable, dict or None
+        Coefficients against the whirl frequency, and optionally the spin speed
+        (:class:`~rotorbeam.whirl_table.WhirlTable`), in place of the coefficients.
     """
 
     x: float
@@ -452,6 +456,7 @@ class Bearing:
     pedestal: Pedestal | None = None
     amb: MagneticBearing | None = None
     foundation: Foundation | None = None
+    whirl_table: WhirlTable | None = None
     #: The coefficients as a table, (12, P): COEFFICIENT_KEYS by table row.
     _values: tuple[tuple[float, ...], ...] = field(init=False, repr=False, compare=False)
 
@@ -465,6 +470,7 @@ class Bearing:
         given = [key for key in COEFFICIENT_KEYS if _given(getattr(self, key))]
         self._check_amb(given)
         self._check_foundation()
+        self._check_whirl_table(given)
         if self.k is not None or self.c is not None:
             self._isotropic_shorthand(given)
             return
@@ -510,6 +516,28 @@ class Bearing:
                     "finite-element seed): give the pedestal's mass",
                     value=pedestal.mass,
                 )
+
+    def _check_whirl_table(self, given: list[str]) -> None:
+        table = self.whirl_table
+        if isinstance(table, dict):
+            with field_path("whirl_table"):
+                table = WhirlTable(**table)
+            object.__setattr__(self, "whirl_table", table)
+        if table is None:
+            return
+        if not isinstance(table, WhirlTable):
+            raise field_error(
+                "whirl_table", "must be a table of frequencies and coefficients", value=table
+            )
+        others = given + [n for n in ("k", "c", "speeds") if getattr(self, n) is not None]
+        others += [n for n in ("pedestal", "amb", "foundation") if getattr(self, n) is not None]
+        if others:
+            raise field_error(
+                "whirl_table",
+                f"cannot be combined with {', '.join(others)}: give the bearing's "
+                "coefficients in the table alone",
+                value=others,
+            )
 
     def _check_foundation(self) -> None:
         foundation = self.foundation
@@ -649,8 +677,9 @@ class Bearing:
 
     @property
     def tabulated(self) -> bool:
-        """True if the coefficients depend on the spin speed."""
-        return self.speeds is not None
+        """True if the coefficients depend on the spin speed (a whirl table too: the
+        finite-element model takes it at the whirl frequency ``Omega``)."""
+        return self.speeds is not None or self.whirl_table is not None
 
     @property
     def isotropic(self) -> bool:
@@ -666,6 +695,8 @@ class Bearing:
                     return False
         if self.foundation is not None and not self.foundation.isotropic:
             return False
+        if self.whirl_table is not None and not self.whirl_table.isotropic:
+            return False
         return self.pedestal is None or self.pedestal.isotropic
 
     @property
@@ -674,6 +705,8 @@ class Bearing:
         own = any(v != 0.0 for column in self._values[4:8] for v in column)
         if self.amb is not None:
             own = self.amb.kd != 0.0 or self.amb.ki_ctrl != 0.0
+        if self.whirl_table is not None:
+            own = self.whirl_table.damped
         return own or (self.pedestal is not None and self.pedestal.damped)
 
     @property
@@ -681,6 +714,8 @@ class Bearing:
         """True if the support has stiffness (it can hold the shaft)."""
         if self.amb is not None:
             return True  # (its controller holds the rotor: docs/theory.md section 12)
+        if self.whirl_table is not None:
+            return self.whirl_table.holds
         own = self.rigid or any(v != 0.0 for i in (0, 3) for v in self._values[i])
         pedestal = self.pedestal
         return own and (pedestal is None or pedestal.kyy != 0.0 or pedestal.kzz != 0.0)
@@ -710,6 +745,8 @@ class Bearing:
         damping), whose synchronous roots are real: the start of the damped
         critical-speed search (:mod:`rotorbeam.analysis.critical`).
         """
+        if self.whirl_table is not None:
+            return replace(self, whirl_table=self.whirl_table.scaled(factor, factor))
         damped = self.with_damping(factor)
         if damped.pedestal is not None:
             damped = damped.with_pedestal(damped.pedestal.with_circulatory(factor))
@@ -739,6 +776,8 @@ class Bearing:
         ``factor``. A magnetic bearing's controller is left as it is."""
         if self.amb is not None:
             return self
+        if self.whirl_table is not None:
+            return replace(self, whirl_table=self.whirl_table.scaled(factor, 1.0))
         if self.pedestal is not None and self.pedestal.damped:
             scaled = replace(self, pedestal=self.pedestal.with_damping(factor))
             return (

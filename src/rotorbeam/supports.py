@@ -32,6 +32,7 @@ from rotorbeam.errors import RotorbeamWarning
 from rotorbeam.foundation import Foundation
 from rotorbeam.model import Bearing
 from rotorbeam.pedestal import impedance, series, whirl_parts
+from rotorbeam.whirl_table import WhirlTable
 
 __all__ = [
     "TABLE_RANGE_WARNING",
@@ -40,6 +41,7 @@ __all__ = [
     "MagneticTerm",
     "PedestalTerm",
     "SupportTerms",
+    "WhirlTableTerm",
     "bearing_matrices",
     "split",
     "support_terms",
@@ -167,6 +169,26 @@ class FoundationTerm:
 
 
 @dataclass(frozen=True)
+class WhirlTableTerm:
+    """A bearing whose coefficients depend on the whirl frequency
+    (:mod:`rotorbeam.whirl_table`), at the spin speeds of the points."""
+
+    station: int
+    table: WhirlTable
+    spin: np.ndarray
+
+    def effective(self, omega: np.ndarray) -> np.ndarray:
+        """``K(f) + s C(f) + s^2 M(f)``, ``f = |Re omega|``, ``s = j omega``: (N, 2, 2)."""
+        omega = np.asarray(omega, dtype=complex).reshape(-1)
+        return impedance(self.table.at(self.spin, omega.real), 1j * omega)
+
+    def denominator(self, omega: np.ndarray) -> np.ndarray:
+        """The identity: a table's impedance has no poles."""
+        size = np.asarray(omega).reshape(-1).size
+        return np.broadcast_to(np.eye(2, dtype=complex), (size, 2, 2))
+
+
+@dataclass(frozen=True)
 class MagneticTerm:
     """A magnetic bearing at one station (:mod:`rotorbeam.amb`): ``Z(s) I`` with the
     controller's denominator ``D(s) I``."""
@@ -208,7 +230,7 @@ class SupportTerms:
     cc: np.ndarray
     md: np.ndarray
     mc: np.ndarray
-    moving: tuple[PedestalTerm | MagneticTerm | FoundationTerm, ...] = ()
+    moving: tuple[PedestalTerm | MagneticTerm | FoundationTerm | WhirlTableTerm, ...] = ()
     mirrored: bool = False
 
     def direct(self, omega: np.ndarray) -> np.ndarray:
@@ -276,22 +298,36 @@ class SupportTerms:
 
 
 def support_terms(
-    bearings: tuple[tuple[int, int, Bearing], ...], n_stations: int, spin: np.ndarray
+    bearings: tuple[tuple[int, int, Bearing], ...],
+    n_stations: int,
+    spin: np.ndarray,
+    *,
+    synchronous: bool = False,
 ) -> SupportTerms:
     """Sum the supports at each station, at the spin speeds ``spin`` (rad/s).
 
     ``bearings`` holds ``(station, index in the model, bearing)`` for every bearing.
+    ``synchronous``: a whirl table is taken at the whirl frequency ``Omega`` and summed
+    with the rest (the finite-element model's use), instead of kept apart to be
+    evaluated at each whirl frequency.
     """
     spin = np.atleast_1d(np.asarray(spin, dtype=float))
     tabulated = any(b.tabulated for _, _, b in bearings)
     points = spin.size if tabulated else 1
     total = np.zeros((points, n_stations, 3, 2, 2))
-    moving: list[PedestalTerm | MagneticTerm | FoundationTerm] = []
+    moving: list[PedestalTerm | MagneticTerm | FoundationTerm | WhirlTableTerm] = []
     for station, index, bearing in bearings:
         if bearing.rigid:
             continue
         if bearing.amb is not None:
             moving.append(MagneticTerm(station, bearing.amb))
+            continue
+        if bearing.whirl_table is not None:
+            at = spin if tabulated else spin[:1]
+            if synchronous:
+                total[:, station] += bearing.whirl_table.at(at, at)
+            else:
+                moving.append(WhirlTableTerm(station, bearing.whirl_table, at))
             continue
         matrices = bearing_matrices(bearing, spin if tabulated else spin[:1], label=f"B{index + 1}")
         if bearing.pedestal is not None:

@@ -34,6 +34,7 @@ from rotorbeam.results import RootCount
 from rotorbeam.solvers import SolverName
 from rotorbeam.solvers.kernel import DeltaKernel
 from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
+from rotorbeam.whirl_table import uncovered_notes
 
 __all__ = ["WhirlSet", "Whirl", "whirl_frequencies", "refine_whirl", "split_whirl"]
 
@@ -449,6 +450,8 @@ def whirl_frequencies(
             )
     forward, backward = sets["forward"], sets["backward"]
     mixed, planar = sets["mixed"], sets["planar"]
+    reported = np.concatenate([forward, backward, mixed, planar])
+    notes += uncovered_notes(rotor.bearings, spin, reported, f"whirl at {spin:.6g} rad/s")
     if forward.size + planar.size < count or backward.size + planar.size < count:
         notes.append(
             f"whirl at {spin:.6g} rad/s: found {forward.size} forward and {backward.size} "

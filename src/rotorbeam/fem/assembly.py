@@ -174,7 +174,9 @@ class FEModel:
         """
         if not self.tabulated:
             return self._fixed_support_terms
-        return self._picked(self.layout.support_terms(np.atleast_1d(np.asarray(spin, dtype=float))))
+        spins = np.atleast_1d(np.asarray(spin, dtype=float))
+        # (A whirl table at the whirl frequency Omega: synchronous, docs/theory.md 12.)
+        return self._picked(self.layout.support_terms(spins, synchronous=True))
 
     @functools.cached_property
     def _fixed_support_terms(self) -> SupportTerms:
