@@ -75,12 +75,10 @@ def test_damping_steps_interpolate_the_support_terms_exactly():
     # t = 1, against the layout of the rotor scaled by t itself: the same to rounding
     # (1e-14 relative: two or three operations on terms of one size), for damping and
     # a skew-symmetric (circulatory) stiffness and added mass.
-    import dataclasses
-
     from rotorbeam.analysis.search import _scaled_supports
     from rotorbeam.layout import layout
     from rotorbeam.solvers.kernel import DeltaKernel
-    from rotorbeam.supports import SupportTerms
+    from rotorbeam.supports import TERM_NAMES
 
     rotor = _circulatory_rotor()
     scaled = _scaled_supports(layout(rotor), "assembled")
@@ -88,10 +86,11 @@ def test_damping_steps_interpolate_the_support_terms_exactly():
         kernel = scaled(t)
         assert isinstance(kernel, DeltaKernel)
         direct = layout(rotor.scaled_nonconservative(t)).support_terms(np.zeros(1))
-        for field in dataclasses.fields(SupportTerms):
-            got, want = getattr(kernel.supports, field.name), getattr(direct, field.name)
+        for name in TERM_NAMES:  # (the coefficient arrays; nothing of this rotor moves)
+            got, want = getattr(kernel.supports, name), getattr(direct, name)
             scale = max(np.abs(want).max(), 1e-300)
-            assert np.abs(got - want).max() <= 1e-14 * scale, (t, field.name)
+            assert np.abs(got - want).max() <= 1e-14 * scale, (t, name)
+        assert kernel.supports.moving == direct.moving == ()
 
 
 def test_layout_with_nonconservative_is_the_layout_of_the_scaled_rotor():
