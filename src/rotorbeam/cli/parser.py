@@ -7,11 +7,21 @@ from importlib.metadata import PackageNotFoundError, version
 from typing import NoReturn
 
 from rotorbeam import __version__
-from rotorbeam.cli import api684, critical, report, response, show, stability, study, whirl
+from rotorbeam.cli import (
+    api684,
+    critical,
+    report,
+    response,
+    show,
+    stability,
+    study,
+    supports,
+    whirl,
+)
 from rotorbeam.cli.options import add_debug
 
 #: The command modules, in the order ``--help`` lists them; each has ``register(sub)``.
-COMMANDS = (show, response, critical, whirl, report, stability, api684, study)
+COMMANDS = (show, response, critical, whirl, report, stability, api684, study, supports)
 
 
 def one_line(text: str) -> str:

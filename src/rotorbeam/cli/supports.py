@@ -1,0 +1,163 @@
+"""``rotorbeam pedestals`` and ``rotorbeam sensitivity``: supports that move
+(docs/supports.md): the pedestals' unbalance response over speed, and a magnetic
+bearing's sensitivity function with its ISO 14839-3 zone."""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+
+from rotorbeam.analysis.magnetic import sensitivity
+from rotorbeam.analysis.pedestals import pedestal_response
+from rotorbeam.cli.common import (
+    display_units,
+    emit,
+    floats,
+    load,
+    parse_speed,
+    parse_speeds,
+    render_table,
+)
+from rotorbeam.cli.options import Subcommands, add_command, add_outputs, add_rpm, add_units
+
+
+def _cmd_pedestals(args: argparse.Namespace) -> None:
+    rotor = load(args)
+    speeds = parse_speeds(args.speeds, args.rpm)
+    result = pedestal_response(rotor, speeds)
+    document = {
+        "speed": floats(result.speed),
+        "bearing": [int(b) for b in result.bearing],
+        "x": floats(result.x),
+        "major": [floats(row) for row in result.major.T],
+        "minor": [floats(row) for row in result.minor.T],
+        "y_amplitude": [floats(row) for row in np.abs(result.y).T],
+        "y_phase": [floats(row) for row in np.angle(result.y).T],
+        "z_amplitude": [floats(row) for row in np.abs(result.z).T],
+        "z_phase": [floats(row) for row in np.angle(result.z).T],
+        "shaft_major": [
+            floats(row) for row in (np.abs(result.shaft_forward) + np.abs(result.shaft_backward)).T
+        ],
+        "units": {
+            "speed": "rad/s",
+            "x": "m",
+            "major": "m (semi-major axis of the pedestal's orbit, 0-peak; one list a bearing)",
+            "minor": "m",
+            "y_amplitude": "m",
+            "y_phase": "rad",
+            "z_amplitude": "m",
+            "z_phase": "rad",
+            "shaft_major": "m (the shaft's orbit at the bearing)",
+        },
+    }
+    units = display_units(args, rotor)
+
+    def table() -> str:
+        a_ = units.amplitude_value
+        parts = []
+        for column, number in enumerate(result.bearing):
+            rows = [
+                [
+                    *units.speed_cells(s),
+                    float(a_(result.major[i, column])),
+                    float(a_(result.minor[i, column])),
+                    float(a_(abs(result.y[i, column]))),
+                    float(a_(abs(result.z[i, column]))),
+                    float(
+                        a_(
+                            abs(result.shaft_forward[i, column])
+                            + abs(result.shaft_backward[i, column])
+                        )
+                    ),
+                ]
+                for i, s in enumerate(result.speed)
+            ]
+            headers = units.speed_columns("speed") + [
+                units.amplitude_label(name)
+                for name in ("major", "minor", "|Y|", "|Z|", "shaft major")
+            ]
+            head = (
+                f"pedestal of bearing {number} at x = {result.x[column]:g} m: unbalance "
+                "response (orbit axes; Y horizontal, Z vertical)\n"
+            )
+            parts.append(head + render_table(headers, rows))
+        return "\n\n".join(parts)
+
+    emit(args, document, table)
+
+
+def _cmd_sensitivity(args: argparse.Namespace) -> None:
+    rotor = load(args)
+    frequencies = parse_speeds(args.frequencies, args.rpm)
+    speed = parse_speed(args.speed, args.rpm) if args.speed is not None else 0.0
+    result = sensitivity(rotor, args.bearing, frequencies, speed=speed)
+    document = {
+        "bearing": result.bearing,
+        "speed": result.speed,
+        "frequency": floats(result.frequency),
+        "sensitivity": floats(np.abs(result.S)),
+        "sensitivity_phase": floats(np.angle(result.S)),
+        "peak": result.peak,
+        "peak_db": result.peak_db,
+        "peak_frequency": result.peak_frequency,
+        "zone": result.zone,
+        "units": {
+            "speed": "rad/s",
+            "frequency": "rad/s",
+            "sensitivity": "1 (|S|)",
+            "sensitivity_phase": "rad",
+            "peak": "1",
+            "peak_db": "dB",
+            "peak_frequency": "rad/s",
+            "zone": "ISO 14839-3 (A < 3, B < 4, C < 5, D beyond)",
+        },
+    }
+
+    def table() -> str:
+        step = max(1, result.frequency.size // 30)
+        keep = sorted(
+            set(range(0, result.frequency.size, step)) | {int(np.argmax(np.abs(result.S)))}
+        )
+        rows = [
+            [
+                float(result.frequency[i]),
+                float(abs(result.S[i])),
+                float(20 * np.log10(abs(result.S[i]))),
+            ]
+            for i in keep
+        ]
+        head = (
+            f"sensitivity function of magnetic bearing {result.bearing} at spin "
+            f"{result.speed:.6g} rad/s\n"
+        )
+        tail = (
+            f"\npeak |S| = {result.peak:.4g} ({result.peak_db:.3g} dB) at "
+            f"{result.peak_frequency:.6g} rad/s: ISO 14839-3 zone {result.zone}"
+        )
+        return head + render_table(["frequency [rad/s]", "|S|", "|S| [dB]"], rows) + tail
+
+    emit(args, document, table)
+
+
+def register(sub: Subcommands) -> None:
+    """``pedestals`` and ``sensitivity``."""
+    p = add_command(
+        sub, "pedestals", _cmd_pedestals, "unbalance response of the pedestals under the bearings"
+    )
+    p.add_argument("--speeds", required=True, help="START:STOP:N or a,b,c (rad/s)")
+    add_rpm(p)
+    add_units(p)
+    add_outputs(p)
+
+    p = add_command(
+        sub,
+        "sensitivity",
+        _cmd_sensitivity,
+        "a magnetic bearing's sensitivity function and its ISO 14839-3 zone",
+    )
+    p.add_argument("--bearing", required=True, type=int, help="the magnetic bearing's number")
+    p.add_argument("--frequencies", required=True, help="START:STOP:N or a,b,c (rad/s)")
+    p.add_argument("--speed", default=None, help="spin speed (rad/s; default 0)")
+    add_rpm(p)
+    add_outputs(p)
