@@ -9,13 +9,14 @@ import json
 
 import numpy as np
 
-from conftest import EXAMPLES
 from rotorbeam.amb import MagneticBearing
 from rotorbeam.analysis.magnetic import sensitivity
 from rotorbeam.analysis.pedestals import pedestal_response
 from rotorbeam.cli import main
 from rotorbeam.io import dump_model, load_model
 from rotorbeam.model import Bearing
+
+from conftest import EXAMPLES
 
 
 def run(capsys, *args) -> tuple[int, str, str]:
