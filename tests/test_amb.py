@@ -10,6 +10,7 @@ controller's denominator), solved by numpy's polynomial roots.
 from __future__ import annotations
 
 import dataclasses
+import tomllib
 from pathlib import Path
 
 import numpy as np
@@ -167,8 +168,6 @@ def test_critical_speeds_are_refused_on_magnetic_bearings():
 
 
 def test_the_model_file_reads_and_writes_magnetic_bearings():
-    import tomllib
-
     text = dump_model(rigid_rotor())
     data = tomllib.loads(text)
     assert data["bearings"][0]["amb"]["ks"] == AMB.ks

@@ -10,6 +10,7 @@ the interpolation's error.
 from __future__ import annotations
 
 import dataclasses
+import tomllib
 from pathlib import Path
 
 import numpy as np
@@ -106,8 +107,6 @@ def test_bad_tables_are_refused_by_name():
 
 
 def test_the_model_file_round_trip(friswell):
-    import tomllib
-
     rotor = dataclasses.replace(
         friswell,
         bearings=tuple(

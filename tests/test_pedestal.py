@@ -16,6 +16,7 @@ The rotor is Friswell et al.'s example 5.9.1 (a 1.5 m, 50 mm shaft with two disk
 from __future__ import annotations
 
 import dataclasses
+import tomllib
 import warnings
 from pathlib import Path
 
@@ -31,7 +32,7 @@ from rotorbeam.analysis.response import unbalance_response
 from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.fem import fe_model
-from rotorbeam.io import load_model, parse_model
+from rotorbeam.io import dump_model, load_model, parse_model
 from rotorbeam.model import Bearing
 from rotorbeam.pedestal import Pedestal
 
@@ -317,10 +318,7 @@ def test_undamped_critical_speeds_match_the_reference(friswell):
 
 
 def test_the_model_file_reads_pedestals_with_units():
-    text = (EXAMPLES / "friswell_5_9_1.toml").read_text()
-    import tomllib
-
-    data = tomllib.loads(text)
+    data = tomllib.loads((EXAMPLES / "friswell_5_9_1.toml").read_text())
     data["bearings"][0]["pedestal"] = {
         "mass": "30 kg",
         "kyy": "5 MN/m",
@@ -332,8 +330,6 @@ def test_the_model_file_reads_pedestals_with_units():
     first, second = (b.pedestal for b in rotor.bearings)
     assert first == Pedestal(mass=30.0, kyy=5e6, kzz=2e6, cyy=1000.0)
     assert second.masses == (30.0, 40.0)
-    from rotorbeam.io import dump_model
-
     again = parse_model(tomllib.loads(dump_model(rotor)))
     assert again.bearings == rotor.bearings
 
@@ -358,8 +354,6 @@ def test_bad_pedestals_are_refused_by_name(entry, path):
 
 
 def test_zero_mass_and_zero_stiffness_are_refused_in_the_file(friswell):
-    import tomllib
-
     data = tomllib.loads((EXAMPLES / "friswell_5_9_1.toml").read_text())
     data["bearings"][1]["pedestal"] = {"mass": 0.0, "cyy": 10.0}
     with pytest.raises(

@@ -11,6 +11,7 @@ PCHIP reproduces exactly, so the plain bearings' coefficients are written here.
 from __future__ import annotations
 
 import dataclasses
+import tomllib
 from pathlib import Path
 
 import numpy as np
@@ -154,8 +155,6 @@ def test_bad_tables_are_refused_by_name():
 
 
 def test_the_model_file_round_trip(friswell):
-    import tomllib
-
     rotor = on(friswell, whirl_table=table(with_speeds=True))
     again = parse_model(tomllib.loads(dump_model(rotor)))
     assert again.bearings == rotor.bearings

@@ -222,6 +222,16 @@ class SupportTerms:
         Damping, N s/m.
     md, mc : ndarray of complex
         Added mass, kg.
+    moving : tuple
+        The supports whose impedance depends on the whirl frequency, kept apart from
+        the sums (docs/theory.md section 12): bearings on pedestals
+        (:class:`PedestalTerm`), magnetic bearings (:class:`MagneticTerm`), whirl
+        tables (:class:`WhirlTableTerm`) and receptance foundations
+        (:class:`FoundationTerm`); each gives its ``effective`` impedance and the
+        ``denominator`` whose determinant clears its poles.
+    mirrored : bool
+        True for the terms as the backward half ``B`` of the doubled state sees them
+        (:meth:`mirror`).
     """
 
     kd: np.ndarray

@@ -56,3 +56,10 @@ def test_sensitivity_json_and_table(capsys, tmp_path):
     assert code == 0 and f"zone {wanted.zone}" in out
     code, _, err = run(capsys, "sensitivity", str(path), "--bearing", "3", "--frequencies", "10")
     assert code != 0 and "bearing number from 1 to 2" in err
+
+
+def test_show_lists_the_pedestals(capsys):
+    code, out, _ = run(capsys, "show", str(EXAMPLES / "friswell_pedestals.toml"))
+    assert code == 0
+    assert out.count("on a pedestal (in series): mass 30, 30 kg") == 2
+    assert "5e+06" in out and "2e+06" in out

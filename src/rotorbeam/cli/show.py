@@ -252,8 +252,11 @@ def _bearing_lines(number: int, bearing: Bearing) -> list[str]:
     kind = "isotropic" if bearing.isotropic else "anisotropic"
     if _cross_coupled(bearing):
         kind += ", cross-coupled"
+    moving = _moving_lines(bearing)
+    if bearing.amb is not None or bearing.whirl_table is not None:
+        return [f"{head}: {kind}"] + moving
     if not bearing.tabulated:
-        return [f"{head}: {kind}"] + _matrices_lines(bearing, matrices[0], "    ")
+        return [f"{head}: {kind}"] + _matrices_lines(bearing, matrices[0], "    ") + moving
     lines = [
         f"{head}: {kind}; speed table of {speeds.size} rows, {_speed(speeds[0])} to "
         f"{_speed(speeds[-1])} (PCHIP between rows, end rows held outside)",
@@ -261,7 +264,38 @@ def _bearing_lines(number: int, bearing: Bearing) -> list[str]:
     for row in (0, speeds.size - 1):
         lines.append(f"  at {_speed(speeds[row])}:")
         lines += _matrices_lines(bearing, matrices[row], "    ")
-    return lines
+    return lines + moving
+
+
+def _moving_lines(bearing: Bearing) -> list[str]:
+    """A pedestal, magnetic bearing, whirl table or foundation (docs/supports.md)."""
+    indent = "    "
+    if bearing.pedestal is not None:
+        p = bearing.pedestal
+        k, c, m = p.matrices()
+        lines = [f"  on a pedestal (in series): mass {p.masses[0]:.6g}, {p.masses[1]:.6g} kg"]
+        return lines + _matrix_lines("K [N/m]", k, indent) + _matrix_lines("C [N s/m]", c, indent)
+    if bearing.amb is not None:
+        a = bearing.amb
+        return [
+            f"  magnetic bearing: ks {a.ks:.6g} N/m, ki {a.ki:.6g} N/A, kp {a.kp:.6g} A/m, "
+            f"ki_ctrl {a.ki_ctrl:.6g} A/(m s), kd {a.kd:.6g} A s/m, tau {a.tau:.6g} s, "
+            f"lag {a.lag:.6g} s (static stiffness {a.static_stiffness:.6g} N/m)"
+        ]
+    if bearing.whirl_table is not None:
+        t = bearing.whirl_table
+        speeds = "" if t.speeds is None else f", {len(t.speeds)} spin speeds"
+        return [
+            f"  whirl table: {len(t.frequencies)} whirl frequencies {t.frequencies[0]:.6g} to "
+            f"{t.frequencies[-1]:.6g} rad/s{speeds} (taken at |Re omega|)"
+        ]
+    if bearing.foundation is not None:
+        f = bearing.foundation
+        return [
+            f"  on a foundation of measured receptances: {len(f.frequencies)} frequencies "
+            f"{f.frequencies[0]:.6g} to {f.frequencies[-1]:.6g} rad/s (unbalance response only)"
+        ]
+    return []
 
 
 def _bearings_section(rotor: Rotor) -> list[str]:

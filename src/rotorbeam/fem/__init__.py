@@ -69,6 +69,16 @@ are the same motion; each is reported once (``Re omega > 0``) and classified
 forward, backward, mixed or planar from its eigenvector. ``tests/fem`` checks the
 equivalence against a real-coordinate model built independently.
 
+Supports that move (docs/theory.md section 12)
+----------------------------------------------
+A bearing on a pedestal adds the pedestal's displacement as one more unknown (kind
+``"P"``, after the shaft's): the bearing's matrices act between the shaft's ``W`` and
+it, the pedestal's mass, stiffness and damping between it and ground. A magnetic
+bearing adds its controller's states (kind ``"C"``: the integral, the filtered
+derivative, the lagged current) as first-order unknowns without mass. A whirl table is
+taken at the whirl frequency ``Omega`` (synchronous). A foundation given by measured
+receptances is refused (it has no values at complex frequencies).
+
 The element is exact for static nodal loads. Frequencies converge like ``h^4``
 for the Rayleigh and Euler-Bernoulli beams (``Phi = 0``: the Hermite cubic
 element). For the Timoshenko beam the static shape functions make the shear
