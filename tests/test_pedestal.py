@@ -398,3 +398,29 @@ def test_campbell_diagram_follows_the_reference(friswell):
         for root in roots:
             nearest = fine[np.argmin(np.abs(fine - root))]
             assert abs(root - nearest) <= (2 * relative + 1e-9) * abs(nearest), (spin, root)
+
+
+@pytest.mark.parametrize("name", ["isotropic damped", "anisotropic damped"])
+def test_damped_critical_speeds_are_roots_of_the_reference(friswell, name):
+    """A damped critical speed ``Omega_c`` with log decrement ``delta`` is a whirl root
+    ``omega = Omega_c + j eta``, ``eta = delta Omega_c / (2 pi)``, at spin ``Omega_c``:
+    the reference must have that root there (mesh error as above)."""
+    pedestal = PEDESTALS[name]
+    rotor = on_pedestals(friswell, pedestal)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RotorbeamWarning)  # planar or mixed modes
+        result = critical_speeds(rotor, count=3, method="damped")
+    checked = 0
+    for speeds, decs in (
+        (result.forward, result.forward_log_dec),
+        (result.backward, result.backward_log_dec),
+    ):
+        for speed, dec in zip(speeds, decs, strict=True):
+            root = speed + 1j * dec * speed / (2 * np.pi)
+            fine = reference_roots(friswell, pedestal, speed, 20)
+            coarse = reference_roots(friswell, pedestal, speed, 10)
+            relative = np.max(np.abs(fine[:10] - coarse[:10]) / np.abs(fine[:10]))
+            nearest = fine[np.argmin(np.abs(fine - root))]
+            assert abs(nearest - root) <= (2 * relative + 1e-9) * abs(root), (speed, dec)
+            checked += 1
+    assert checked >= 4
