@@ -30,6 +30,7 @@ from rotorbeam.analysis import (
 from rotorbeam.analysis.api684 import Assessment, api684_checks
 from rotorbeam.analysis.modes import shapes_at
 from rotorbeam.analysis.peaks import peak_maximum
+from rotorbeam.analysis.pedestals import PedestalResponse, pedestal_response
 
 # Without the public function's "no unbalance" warning: a report says so in its own words.
 from rotorbeam.analysis.response import response_to_unbalance as unbalance_response
@@ -244,6 +245,10 @@ class ReportData:
     assessment : Assessment or None
         The API 684 / 617 checks (:func:`rotorbeam.analysis.api684.api684_checks`) when
         the model has a ``[machine]`` table, else None.
+    pedestals : PedestalResponse or None
+        The pedestals' unbalance response over the sweep grid
+        (:func:`rotorbeam.analysis.pedestals.pedestal_response`) when a bearing stands on
+        a pedestal, else None.
     """
 
     rotor: Rotor
@@ -264,6 +269,7 @@ class ReportData:
     timings: tuple[tuple[str, float], ...]
     operating: ShaftResponse | None = None
     assessment: Assessment | None = None
+    pedestals: PedestalResponse | None = None
 
     @property
     def damped(self) -> bool:
@@ -656,6 +662,9 @@ def collect(
             )
 
         forward, backward = steps.run("unbalance response", sweeps)
+        pedestals = None
+        if any(b.pedestal is not None for b in rotor.bearings):
+            pedestals = pedestal_response(rotor, speeds)  # (with the response's step)
         peaks: list[Peak] = []
         for direction, response in (("forward", forward), ("backward", backward)):
             keep = in_range[direction]
@@ -727,6 +736,7 @@ def collect(
         timings=tuple(steps.timings),
         operating=operating,
         assessment=assessment,
+        pedestals=pedestals,
     )
 
 

@@ -387,7 +387,10 @@ def render_html(
     ]
     if rotor.disks:
         model.append(_table(all_tables["disks"]))
-    model += [_table(all_tables["bearings"]), *coefficients, "<h3>Analysis options</h3>"]
+    model += [_table(all_tables["bearings"]), *coefficients]
+    if "pedestals" in all_tables:
+        model.append(_table(all_tables["pedestals"]))
+    model.append("<h3>Analysis options</h3>")
     model.append(_table(all_tables["options"]))
     sections.append(_section("model", "Model", model))
     reading = (

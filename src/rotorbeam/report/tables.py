@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotorbeam.pedestal import PEDESTAL_KEYS
 from rotorbeam.report.analyses import RANGE_MARGIN, ReportData
 
 __all__ = ["Table", "tables", "critical_rows", "peak_table", "stress_table"]
@@ -124,7 +125,10 @@ def _support_kind(bearing) -> str:
     if bearing.rigid:
         return "rigid"
     kind = "isotropic" if bearing.isotropic else "anisotropic"
-    if bearing.tabulated:
+    for name in ("pedestal", "amb", "whirl_table", "foundation"):
+        if getattr(bearing, name) is not None:
+            kind += f", {name.replace('_', ' ')} (docs/supports.md)"
+    if bearing.speeds is not None:
         speeds = bearing.speeds
         kind += f", table: {len(speeds)} speeds from {speeds[0]:.6g} to {speeds[-1]:.6g} rad/s"
     return kind
@@ -182,6 +186,38 @@ def bearings_table(data: ReportData) -> Table:
         note += " " + rigid
     title = "Bearings" + (" (anisotropic: " + ", ".join(anisotropic) + ")" if anisotropic else "")
     return Table("bearings", title, tuple(columns), tuple(rows), note)
+
+
+def pedestals_table(data: ReportData) -> Table | None:
+    """Each bearing's pedestal (mass, stiffness, damping to ground) and the largest
+    semi-major axis of its orbit over the sweep, with its speed."""
+    response = data.pedestals
+    if response is None:
+        return None
+    columns = ["bearing", "x [m]", "m_y [kg]", "m_z [kg]"]
+    columns += [f"{key} [{'N/m' if key[0] == 'k' else 'N s/m'}]" for key in PEDESTAL_KEYS]
+    columns += ["largest orbit [m]", "at speed [rad/s]"]
+    rows = []
+    for column, number in enumerate(response.bearing):
+        pedestal = data.rotor.bearings[number - 1].pedestal
+        major = response.major[:, column]
+        k = int(np.argmax(major))
+        rows.append(
+            (
+                int(number),
+                float(response.x[column]),
+                *pedestal.masses,
+                *(float(getattr(pedestal, key)) for key in PEDESTAL_KEYS),
+                float(major[k]),
+                float(response.speed[k]),
+            )
+        )
+    note = (
+        "Each pedestal is a mass on its own stiffness and damping to ground, in series "
+        "with its bearing (docs/theory.md section 12); its orbit under the unbalance is "
+        "an ellipse, its semi-major axis (0-peak) given at its largest over the sweep."
+    )
+    return Table("pedestals", "Pedestals", tuple(columns), tuple(rows), note)
 
 
 def model_table(data: ReportData) -> Table:
@@ -552,6 +588,7 @@ def tables(data: ReportData) -> dict[str, Table]:
         segments_table(data),
         disks_table(data),
         bearings_table(data),
+        pedestals_table(data),
         critical_rows(data),
         peak_table(data),
         operating_table(data),
