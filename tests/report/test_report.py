@@ -271,7 +271,13 @@ def test_critical_speeds_equal_the_api(report):
     # The mode shapes are taken at them.
     assert len(data.modes) == expected.size
     for mode in data.modes:
-        assert np.min(np.abs(api.direction(mode.direction) - mode.speed)) < 1e-8 * mode.speed
+        # (A planar or mixed mode is listed under the direction that dominates.)
+        listed = (
+            api.direction(mode.direction)
+            if mode.direction in ("forward", "backward")
+            else np.concatenate([api.forward, api.backward])
+        )
+        assert np.min(np.abs(listed - mode.speed)) < 1e-8 * mode.speed
 
 
 def test_mode_shapes_equal_the_api(reports):
@@ -520,7 +526,8 @@ def test_orbit_file_equals_the_api(report):
         assert float(row["Re Y [m]"]) == pytest.approx(response.y[0, p].real, rel=1e-9, abs=1e-18)
         assert float(row["semi-major axis [m]"]) == pytest.approx(response.major[0, p], rel=1e-9)
         assert float(row["semi-minor axis [m]"]) == pytest.approx(response.minor[0, p], rel=1e-9)
-        assert row["whirl"] == "forward", "isotropic supports whirl forward"
+        if data.rotor.isotropic:  # (anisotropic supports may whirl backward)
+            assert row["whirl"] == "forward", "isotropic supports whirl forward"
 
 
 # --- anisotropic and speed-dependent supports -----------------------------------------
