@@ -115,6 +115,7 @@ def station_rule(
     length_scale: np.ndarray,
     *,
     supports: SupportTerms | None = None,
+    clear: bool = True,
 ) -> StationRule:
     """Build the station rule of every station.
 
@@ -130,6 +131,9 @@ def station_rule(
         The support coefficients at the points' spin speeds (default: the layout's
         at ``spin``). Only their direct parts enter: the conjugate parts couple the
         doubled state (:func:`coupling_rows`).
+    clear : bool
+        Give the rule the clearing factor of the supports' poles (the doubled rule,
+        which builds its halves with this function, gives its own).
     """
     omega = np.asarray(omega, dtype=complex).reshape(-1, 1)
     spin = np.asarray(spin, dtype=float).reshape(-1, 1)
@@ -156,7 +160,9 @@ def station_rule(
     jump[..., 3, 3] = 1.0
     right = np.ones((n_points, n_stations, 4))
     right[..., 2] = alpha
-    clearing, clearing_scale = _clearing(layout, supports, omega, doubled=False)
+    clearing, clearing_scale = (None, 0.0)
+    if clear:  # (the doubled rule clears its own, by the determinant)
+        clearing, clearing_scale = _clearing(layout, supports, omega, doubled=False)
     # Rows are diag(1, 1, alpha, 1) D^-1 times the physical jump equations, with
     # D = diag(l, 1, EI0 / l^2, EI0 / l); a rigid support's shear row is -W / l.
     with np.errstate(divide="ignore"):
@@ -275,8 +281,8 @@ def doubled_station_rule(
     spin = np.asarray(spin, dtype=float)
     terms = layout.support_terms(spin)
     mirrored = terms.mirror()
-    forward = station_rule(layout, omega, spin, ell_a, supports=terms)
-    backward = station_rule(layout, omega, -spin, ell_b, supports=mirrored)
+    forward = station_rule(layout, omega, spin, ell_a, supports=terms, clear=False)
+    backward = station_rule(layout, omega, -spin, ell_b, supports=mirrored, clear=False)
     n_points, n_stations = forward.right.shape[:2]
     w = np.asarray(omega, dtype=complex).reshape(-1, 1)
     ei0 = layout.stiffness_scale
