@@ -132,6 +132,18 @@ PEDESTALS = {
     "anisotropic": Pedestal(mass=30.0, kyy=5e6, kzz=2e6),
     "anisotropic damped": Pedestal(mass=30.0, kyy=5e6, kzz=2e6, cyy=1000.0, czz=1000.0),
     "isotropic damped": Pedestal(mass=30.0, kyy=5e6, kzz=5e6, cyy=1000.0, czz=1000.0),
+    # Cross terms (symmetric stiffness, skew damping) and two masses.
+    "cross-coupled": Pedestal(
+        mass=(30.0, 40.0),
+        kyy=5e6,
+        kyz=1e6,
+        kzy=1e6,
+        kzz=2e6,
+        cyy=800.0,
+        cyz=200.0,
+        czy=-200.0,
+        czz=1200.0,
+    ),  # fmt: skip
 }
 
 
