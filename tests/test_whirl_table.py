@@ -158,3 +158,25 @@ def test_the_model_file_round_trip(friswell):
     rotor = on(friswell, whirl_table=table(with_speeds=True))
     again = parse_model(tomllib.loads(dump_model(rotor)))
     assert again.bearings == rotor.bearings
+
+
+def test_the_model_file_reads_units(friswell):
+    data = tomllib.loads((EXAMPLES / "friswell_5_9_1.toml").read_text())
+    for entry in data["bearings"]:
+        del entry["k"]
+        entry["whirl_table"] = {
+            "frequencies": ["0 rpm", "3000 rpm"],
+            "speeds": [0.0, "1000 rpm"],
+            "kyy": [["1 MN/m", 1.2e6], [1.1e6, "1.3 MN/m"]],
+            "kzz": 1e6,
+            "cyy": ["400 N s/m", 500.0],
+        }
+    with pytest.raises(RotorbeamError, match=r"whirl_table\.cyy.*2 lists"):
+        parse_model(data)  # (with speeds, one list a speed)
+    for entry in data["bearings"]:
+        entry["whirl_table"]["cyy"] = [["400 N s/m", 500.0]] * 2
+    rotor = parse_model(data)
+    table = rotor.bearings[0].whirl_table
+    assert table.frequencies == pytest.approx((0.0, 3000 * np.pi / 30))
+    assert table.speeds == pytest.approx((0.0, 1000 * np.pi / 30))
+    assert table.kyy == ((1e6, 1.2e6), (1.1e6, 1.3e6))

@@ -122,6 +122,17 @@ FIELDS: dict[str, dict[str, Kind]] = {
         **dict.fromkeys(("kyy", "kyz", "kzy", "kzz"), STIFFNESS),
         **dict.fromkeys(("cyy", "cyz", "czy", "czz"), DAMPING),
     },
+    # A bearing's whirl table (rotorbeam.whirl_table), bearings[i].whirl_table; its
+    # entries may be lists of lists (one a speed).
+    "bearings.whirl_table": {
+        "frequencies": SPEED,
+        "speeds": SPEED,
+        **dict.fromkeys(STIFFNESS_KEYS, STIFFNESS),
+        **dict.fromkeys(DAMPING_KEYS, DAMPING),
+        **dict.fromkeys(MASS_KEYS, MASS),
+    },
+    # A foundation's receptance table (rotorbeam.foundation): its frequencies.
+    "bearings.foundation": {"frequencies": SPEED},
     "analysis": {"speed_range": SPEED, "operating_range": SPEED, "allowable_stress": PRESSURE},
     # API 684 / 617 data (rotorbeam.analysis.api684.machine_from_table), with its arrays
     # of tables machine.stages and machine.clearances.
@@ -321,10 +332,11 @@ def to_si(document: dict[str, Any]) -> tuple[dict[str, Any], tuple[Written, ...]
                 for number, item in enumerate(items, start=1)
             ]
     for number, item in enumerate(out.get("bearings") or [], start=1):
-        if isinstance(item, dict) and isinstance(item.get("pedestal"), dict):
-            path = f"bearings[{number}].pedestal"
-            fields = FIELDS["bearings.pedestal"]
-            item["pedestal"] = _convert_table(item["pedestal"], fields, path, written)
+        for name in ("pedestal", "whirl_table", "foundation"):
+            if isinstance(item, dict) and isinstance(item.get(name), dict):
+                path = f"bearings[{number}].{name}"
+                fields = FIELDS[f"bearings.{name}"]
+                item[name] = _convert_table(item[name], fields, path, written)
     if "analysis" in document:
         out["analysis"] = _convert_table(
             document["analysis"], FIELDS["analysis"], "analysis", written
