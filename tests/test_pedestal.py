@@ -29,6 +29,7 @@ from rotorbeam.analysis.characteristic import characteristic
 from rotorbeam.analysis.critical import critical_speeds
 from rotorbeam.analysis.pedestals import pedestal_response
 from rotorbeam.analysis.response import unbalance_response
+from rotorbeam.analysis.static_line import static_line
 from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.fem import fe_model
@@ -436,3 +437,20 @@ def test_damped_critical_speeds_are_roots_of_the_reference(friswell, name):
             assert abs(nearest - root) <= (2 * relative + 1e-9) * abs(root), (speed, dec)
             checked += 1
     assert checked >= 4
+
+
+def test_the_static_line_sees_the_pedestal_springs_in_series(friswell):
+    """Under gravity a pedestal carries the bearing's load through its own springs: the
+    static line on pedestals is that on bearings of ``k_b k_p / (k_b + k_p)`` (the mass
+    adds no static stiffness), the deflections at the bearings to round-off."""
+    kp = 4e6
+    on_pedestal = static_line(on_pedestals(friswell, Pedestal(mass=30.0, kyy=kp, kzz=kp)))
+    series = 1e6 * kp / (1e6 + kp)
+    spring = static_line(
+        dataclasses.replace(
+            friswell, bearings=tuple(Bearing(b.x, k=series) for b in friswell.bearings)
+        )
+    )
+    scale = np.abs(spring.deflection).max()
+    assert np.allclose(on_pedestal.deflection, spring.deflection, rtol=0, atol=1e-12 * scale)
+    assert np.allclose(on_pedestal.reaction, spring.reaction, rtol=1e-12)

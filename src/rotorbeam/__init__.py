@@ -49,13 +49,18 @@ from rotorbeam.analysis import (
 )
 from rotorbeam.analysis.api684 import Check, ModeChecks
 from rotorbeam.analysis.campbell import Crossing
+from rotorbeam.analysis.forced import ForcedResponse, forced_response
+from rotorbeam.analysis.frf import FrequencyResponse, frf
+from rotorbeam.analysis.static_line import StaticLine, static_line
 from rotorbeam.analysis.ucs import MapIntersection
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
+from rotorbeam.forces import Force
 from rotorbeam.io import dump_model, load_model, parse_model, read_model
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Analysis, Bearing, Disk, Material, Rotor, Segment
 from rotorbeam.results import RootCount, ShaftResponse, StressDistribution
+from rotorbeam.torsion import NaturalFrequencies, Shaft, Train, axial, load_train, torsional
 
 __version__ = "0.1.0"
 
@@ -67,6 +72,8 @@ __all__ = [
     "CriticalSpeedMap",
     "CriticalSpeeds",
     "Crossing",
+    "ForcedResponse",
+    "FrequencyResponse",
     "Level1Stability",
     "MapIntersection",
     "ModeChecks",
@@ -96,6 +103,7 @@ __all__ = [
     "whirl_frequencies",
     "Bearing",
     "Disk",
+    "Force",
     "Layout",
     "Material",
     "Rotor",
@@ -103,13 +111,24 @@ __all__ = [
     "RotorbeamWarning",
     "Segment",
     "ShaftResponse",
+    "StaticLine",
     "StressDistribution",
     "dump_model",
+    "forced_response",
+    "frf",
     "layout",
     "load_model",
     "parse_model",
     "read_model",
     "shaft_response",
     "shaft_stresses",
+    "static_line",
     "unbalance_response",
+    # torsional and axial vibration (rotorbeam.torsion)
+    "NaturalFrequencies",
+    "Shaft",
+    "Train",
+    "axial",
+    "load_train",
+    "torsional",
 ]

@@ -64,6 +64,11 @@ field's dimension. The schema (a contract: extend it, don't change it)::
     kzz = [1.5e8, 1.6e8, 1.7e8]
     cyy = 2e4
 
+    [[bearings]]                  # torsional / axial supports (module torsion), optional
+    x = 0.0                       # on any bearing, or alone
+    kt = 1e6                      # N m/rad to ground (inf: clamped); ct: N m s/rad
+    kx = 1e8                      # N/m, thrust bearing (inf: fixed); cx: N s/m
+
     [[bearings]]                  # or the table from a CSV file (module bearing_table)
     x = 1.0
     table = "journal.csv"         # relative to the model file's folder
@@ -132,11 +137,14 @@ from rotorbeam.disks import (
 )
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error, field_path
 from rotorbeam.errors import toml_key as _key
+from rotorbeam.forces import Force
 from rotorbeam.foundation import RECEPTANCE_KEYS
+from rotorbeam.frf_requests import FrfRequest
 from rotorbeam.machine import machine_from_table, machine_table
 from rotorbeam.model import (
     COEFFICIENT_KEYS,
     POSITION_TOLERANCE,
+    TORSIONAL_AXIAL_KEYS,
     Analysis,
     Bearing,
     Disk,
@@ -152,6 +160,10 @@ from rotorbeam.whirl_table import WHIRL_TABLE_KEYS
 __all__ = ["load_model", "parse_model", "dump_model", "read_model", "ModelFile", "Derived"]
 
 _TOP = {"model", "materials", "segments", "disks", "bearings", "analysis", "machine"}
+_TOP |= {"forces", "frf"}  # harmonic forces (rotorbeam.forces), the report's FRFs
+_FORCE = {"x", "amplitude", "direction", "phase", "harmonic", "frequency", "name"}
+_FRF = {"input", "outputs", "speed", "input_direction", "input_kind", "output_kind"}
+_FRF |= {"frequencies", "frequency_range", "frequency_points", "quantity", "name"}
 _MODEL = {"name", "beam", "shaft_gyroscopic"}
 _MATERIAL = {"E", "G", "nu", "rho"}
 _SEGMENT_REQUIRED = {"length", "diameter", "material"}
@@ -165,7 +177,11 @@ _DISK = {"x", "phase", "grade_speed"} | _DISK_INERTIA | _DISK_GEOMETRY | _DISK_U
 _BEARING_REQUIRED = {"x"}
 #: The keys that give a bearing's coefficients; ``table`` excludes the others.
 _BEARING_COEFFICIENTS = {"k", "c", "table", *COEFFICIENT_KEYS}
+#: A support's torsional (kt, ct) and axial (kx, cx) terms, read by rotorbeam.torsion only.
+_BEARING_TORSIONAL_AXIAL = {key for key, *_ in TORSIONAL_AXIAL_KEYS}
 _BEARING = _BEARING_REQUIRED | _BEARING_COEFFICIENTS | {"speeds", "allow_negative", "name"}
+_BEARING |= _BEARING_TORSIONAL_AXIAL
+_BEARING |= {"offset"}  # alignment, m (rotorbeam.analysis.static_line)
 _BEARING |= {"pedestal", "amb", "foundation", "whirl_table"}  # their own modules
 _ANALYSIS = {"speed_range", "speed_points", "modes", "operating_range", "allowable_stress"}
 _ANALYSIS |= {"units"}  # output units for people (rotorbeam.display)
@@ -397,10 +413,22 @@ def _parse(data: dict[str, Any], *, base: str | Path | None) -> ModelFile:
         for number, entry in enumerate(_array_of_tables(data, "bearings"), start=1)
     ]
 
+    forces = []
+    for number, entry in enumerate(_array_of_tables(data, "forces"), start=1):
+        _check_keys(entry, f"forces[{number}]", _FORCE, {"x", "amplitude"})
+        with field_path(f"forces[{number}]"):
+            forces.append(Force(**entry))
+
+    requests = []
+    for number, entry in enumerate(_array_of_tables(data, "frf"), start=1):
+        _check_keys(entry, f"frf[{number}]", _FRF, {"input", "outputs"})
+        with field_path(f"frf[{number}]"):
+            requests.append(FrfRequest(**entry))
+
     analysis_table = _table(data.get("analysis", {}), "analysis")
     _check_keys(analysis_table, "analysis", _ANALYSIS, set())
     with field_path("analysis"):
-        analysis = Analysis(**analysis_table)
+        analysis = Analysis(**analysis_table, frf=tuple(requests))
 
     machine = machine_from_table(data["machine"]) if "machine" in data else None
 
@@ -417,6 +445,7 @@ def _parse(data: dict[str, Any], *, base: str | Path | None) -> ModelFile:
             name=name,
             analysis=analysis,
             machine=machine,
+            forces=forces,
             **options,
         )
     except RotorbeamError as error:
@@ -582,11 +611,14 @@ def _disk_unbalance(
 def _bearing(entry: dict[str, Any], path: str, base: str | Path | None) -> Bearing:
     """One ``[[bearings]]`` table: ``k``/``c``, matrix entries, or a CSV ``table``."""
     _check_keys(entry, path, _BEARING, _BEARING_REQUIRED)
-    if not (_BEARING_COEFFICIENTS | {"amb", "whirl_table"}) & entry.keys():
+    if (
+        not (_BEARING_COEFFICIENTS | _BEARING_TORSIONAL_AXIAL | {"amb", "whirl_table"})
+        & entry.keys()
+    ):
         raise field_error(
             path,
             "a bearing needs coefficients: k (and c), matrix entries (kyy, kyz, kzy, kzz, "
-            'cyy, ..., mzz) or table = "file.csv"',
+            'cyy, ..., mzz), table = "file.csv", or torsional kt, ct / axial kx, cx',
         )
     if "table" in entry:
         return _table_bearing(entry, path, base)
@@ -674,8 +706,14 @@ def _bearing_lines(bearing: Bearing) -> list[str]:
             values["kyy"] = 0.0  # a support with no coefficients at all
     if bearing.allow_negative:
         values["allow_negative"] = True
+    for key, *_ in TORSIONAL_AXIAL_KEYS:
+        if getattr(bearing, key) != 0.0:
+            values[key] = getattr(bearing, key)
+    if bearing.offset != (0.0, 0.0):
+        values["offset"] = list(bearing.offset)
     if bearing.amb is not None or bearing.whirl_table is not None:
-        values = {key: value for key, value in values.items() if key in ("x", "name")}
+        coefficients = {"k", "c", "speeds", *COEFFICIENT_KEYS}
+        values = {key: value for key, value in values.items() if key not in coefficients}
     lines = [f"{key} = {_toml_value(value)}" for key, value in values.items()]
     if bearing.amb is not None:
         inline = ", ".join(f"{key} = {_toml_value(getattr(bearing.amb, key))}" for key in AMB_KEYS)
@@ -744,6 +782,11 @@ def dump_model(rotor: Rotor) -> str:
             lines.append(f"{key} = {_toml_value(getattr(disk, key))}")
     for bearing in rotor.bearings:
         lines += ["", "[[bearings]]"] + _bearing_lines(bearing)
+    for force in rotor.forces:
+        lines += ["", "[[forces]]"]
+        for key in ("x", "amplitude", "direction", "phase", "harmonic", "frequency", "name"):
+            if getattr(force, key) not in (None, ""):
+                lines.append(f"{key} = {_toml_value(getattr(force, key))}")
     analysis = rotor.analysis
     defaults = Analysis()
     extra = [
@@ -755,6 +798,12 @@ def dump_model(rotor: Rotor) -> str:
         extra.append(f"units = {_toml_value(analysis.units.spec)}")
     if extra:
         lines += ["", "[analysis]"] + extra
+    for request in analysis.frf:
+        lines += ["", "[[frf]]"]
+        for key in sorted(_FRF):
+            value = getattr(request, key)
+            if value is not None and value != "":
+                lines.append(f"{key} = {_toml_value(value)}")
     if rotor.machine is not None:
         lines += _machine_lines(machine_table(rotor.machine))
     return "\n".join(lines) + "\n"

@@ -21,7 +21,9 @@ import numpy as np
 from rotorbeam.amb import MagneticBearing
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, field_error, field_path
+from rotorbeam.forces import Force
 from rotorbeam.foundation import Foundation
+from rotorbeam.frf_requests import FrfRequest
 from rotorbeam.html_display import html_of
 from rotorbeam.machine import Machine, positions
 from rotorbeam.pedestal import Pedestal
@@ -382,6 +384,14 @@ COEFFICIENT_BOUNDS = (
     | dict.fromkeys(DAMPING_KEYS, MAX_DAMPING)
     | dict.fromkeys(MASS_KEYS, MAX_MASS)
 )
+#: A support's torsional and axial terms (rotorbeam.torsion): key, unit, largest value,
+#: whether inf (rigid) is allowed.
+TORSIONAL_AXIAL_KEYS = (
+    ("kt", "N m/rad", MAX_STIFFNESS, True),
+    ("ct", "N m s/rad", MAX_DAMPING, False),
+    ("kx", "N/m", MAX_STIFFNESS, True),
+    ("cx", "N s/m", MAX_DAMPING, False),
+)
 #: Direct (diagonal) coefficients: negative only with ``allow_negative``.
 DIRECT_KEYS = ("kyy", "kzz", "cyy", "czz", "myy", "mzz")
 
@@ -419,6 +429,17 @@ class Bearing:
         Accept negative direct coefficients (magnetic bearings, some seals).
     name : str
         Label in tables and warnings (default ``B<number>``).
+    kt, ct : float
+        Torsional support to ground: stiffness, N m/rad (``math.inf``: clamped), and
+        viscous damping, N m s/rad. Only the torsional analyses read them
+        (:mod:`rotorbeam.torsion`); a lateral bearing gives no torsional restraint.
+    kx, cx : float
+        Thrust bearing: axial stiffness, N/m (``math.inf``: fixed), and damping,
+        N s/m. Only the axial analyses read them.
+    offset : float or (float, float)
+        Static position of the support's centre from the line of the others, m (the
+        alignment): one number is vertical (``z``), a pair is ``(y, z)``. Only the
+        static line (:mod:`rotorbeam.analysis.static_line`) uses it.
     pedestal : Pedestal, dict or None
         The pedestal the bearing stands on (:class:`~rotorbeam.pedestal.Pedestal`, in
         series with it; docs/theory.md section 12); None for a bearing on ground.
@@ -453,6 +474,11 @@ class Bearing:
     speeds: tuple[float, ...] | None = None
     allow_negative: bool = False
     name: str = ""
+    kt: float = 0.0
+    ct: float = 0.0
+    kx: float = 0.0
+    cx: float = 0.0
+    offset: float | tuple[float, float] = 0.0
     pedestal: Pedestal | None = None
     amb: MagneticBearing | None = None
     foundation: Foundation | None = None
@@ -462,10 +488,14 @@ class Bearing:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "x", _finite("x", self.x, "m"))
+        object.__setattr__(self, "offset", _offset(self.offset))
         if not isinstance(self.allow_negative, bool):
             raise field_error("allow_negative", "must be true or false", value=self.allow_negative)
         if not isinstance(self.name, str):
             raise field_error("name", "must be a string", value=self.name)
+        for key, unit, high, rigid in TORSIONAL_AXIAL_KEYS:
+            value = bounded(key, getattr(self, key), unit, 0.0, high, allow_inf=rigid)
+            object.__setattr__(self, key, value)
         self._check_pedestal()
         given = [key for key in COEFFICIENT_KEYS if _given(getattr(self, key))]
         self._check_amb(given)
@@ -799,6 +829,17 @@ class Bearing:
         return replace(self, pedestal=pedestal)
 
 
+def _offset(value: object) -> tuple[float, float]:
+    """A bearing's ``offset``: one number (vertical, ``z``) or a pair ``(y, z)``, m."""
+    if isinstance(value, list | tuple):
+        if len(value) != 2:
+            allowed = "must be one number (z, m) or a pair [y, z] in m"
+            raise field_error("offset", allowed, value=value)
+        y = bounded("offset[1]", value[0], "m", -1.0, 1.0)
+        return (y, bounded("offset[2]", value[1], "m", -1.0, 1.0))
+    return (0.0, bounded("offset", value, "m", -1.0, 1.0))
+
+
 def _given(value: object) -> bool:
     """Whether a matrix entry was given (a default 0 counts as not given)."""
     if isinstance(value, list | tuple):
@@ -827,6 +868,8 @@ class Analysis:
         Units of the report's tables for people (speeds, amplitudes, 0-peak or
         peak-to-peak, phases), e.g. ``"rpm,um,pk-pk"``: see
         :mod:`rotorbeam.display`. The numbers stay SI everywhere else.
+    frf : sequence of FrfRequest
+        Frequency responses for the report (a model file's ``[[frf]]``).
     """
 
     speed_range: tuple[float, float] | None = None
@@ -835,9 +878,14 @@ class Analysis:
     operating_range: tuple[float, float] | None = None
     allowable_stress: float | None = None
     units: DisplayUnits = field(default_factory=DisplayUnits)
+    frf: tuple[FrfRequest, ...] = ()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "units", parse_units(self.units, field="units"))
+        object.__setattr__(self, "frf", tuple(self.frf))
+        for number, request in enumerate(self.frf, start=1):
+            if not isinstance(request, FrfRequest):
+                raise field_error(f"frf[{number}]", "must be an FrfRequest", value=request)
         for name in ("speed_range", "operating_range"):
             value = getattr(self, name)
             if value is None:
@@ -888,6 +936,9 @@ class Rotor:
         (:mod:`rotorbeam.machine`); ``None`` if the file has none. Its positions
         must lie on the shaft and its ``journal_loads``, if given, number one per
         bearing.
+    forces : sequence of Force
+        Harmonic forces on the shaft (:mod:`rotorbeam.forces`): a model file's
+        ``[[forces]]``, for :func:`rotorbeam.analysis.forced.forced_response`.
     """
 
     segments: tuple[Segment, ...]
@@ -898,16 +949,18 @@ class Rotor:
     name: str = ""
     analysis: Analysis = field(default_factory=Analysis)
     machine: Machine | None = None
+    forces: tuple[Force, ...] = ()
 
     def __post_init__(self) -> None:
-        for name in ("segments", "disks", "bearings"):
+        for name in ("segments", "disks", "bearings", "forces"):
             value = getattr(self, name)
             if isinstance(value, str) or not hasattr(value, "__iter__"):
                 raise field_error(name, "must be a sequence", value=value)
             object.__setattr__(self, name, tuple(value))
         if not self.segments:
             raise field_error("segments", "the shaft needs at least one segment")
-        for name, kind in (("segments", Segment), ("disks", Disk), ("bearings", Bearing)):
+        kinds = (("segments", Segment), ("disks", Disk), ("bearings", Bearing), ("forces", Force))
+        for name, kind in kinds:
             for number, item in enumerate(getattr(self, name), start=1):
                 if not isinstance(item, kind):
                     raise field_error(f"{name}[{number}]", f"must be a {kind.__name__}", value=item)
@@ -922,7 +975,7 @@ class Rotor:
             raise field_error("analysis", "must be an Analysis", value=self.analysis)
         length = self.length
         tolerance = POSITION_TOLERANCE * length
-        for name in ("disks", "bearings"):
+        for name in ("disks", "bearings", "forces"):
             for number, item in enumerate(getattr(self, name), start=1):
                 if not -tolerance <= item.x <= length + tolerance:
                     raise field_error(
@@ -931,6 +984,16 @@ class Rotor:
                         value=item.x,
                     )
         self._check_machine(length, tolerance)
+        for number, request in enumerate(self.analysis.frf, start=1):
+            for name, x in [("input", request.input)] + [
+                (f"outputs[{i}]", v) for i, v in enumerate(request.outputs, start=1)
+            ]:
+                if not -tolerance <= x <= length + tolerance:
+                    raise field_error(
+                        f"frf[{number}].{name}",
+                        f"is off the shaft, which runs from 0 to {length:g} m",
+                        value=x,
+                    )
         supports = sorted(b.x for b in self.bearings if b.holds)
         positions = sum(
             1 for i, x in enumerate(supports) if i == 0 or x - supports[i - 1] > tolerance

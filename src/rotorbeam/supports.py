@@ -30,7 +30,7 @@ import numpy as np
 from rotorbeam.amb import MagneticBearing
 from rotorbeam.errors import RotorbeamWarning
 from rotorbeam.foundation import Foundation
-from rotorbeam.model import Bearing
+from rotorbeam.model import MAX_STIFFNESS, Bearing
 from rotorbeam.pedestal import impedance, series, whirl_parts
 from rotorbeam.whirl_table import WhirlTable
 
@@ -44,6 +44,7 @@ __all__ = [
     "WhirlTableTerm",
     "bearing_matrices",
     "split",
+    "static_stiffness",
     "support_terms",
 ]
 
@@ -100,6 +101,39 @@ def bearing_matrices(bearing: Bearing, spin: np.ndarray, *, label: str = "") -> 
     out = out.reshape(-1, 3, 2, 2)
     out[exact] = table[index[exact]]
     return out
+
+
+def static_stiffness(bearing: Bearing, speed: float, *, label: str = "") -> np.ndarray:
+    """A support's static stiffness matrix (2, 2), N/m, at the spin speed ``speed``
+    (rad/s): its ``Z(0)``, the supports that move included (docs/theory.md section 12):
+    a bearing on a pedestal in series with the pedestal's springs, ``K_b (K_b +
+    K_p)^-1 K_p`` (0 for a pedestal of mass alone); a magnetic bearing's
+    ``-k_s + k_i k_p``, or, with integral action (which holds the shaft at its set
+    point), the largest stiffness a bearing may have, 1e15 N/m; a whirl table at
+    ``f = 0``; a receptance foundation in series as ``H(0)^-1`` (its lowest row)."""
+    speeds = np.array([float(speed)])
+    if bearing.amb is not None:
+        amb = bearing.amb
+        value = MAX_STATIC if amb.ki_ctrl else amb.static_stiffness
+        return value * np.eye(2)
+    if bearing.whirl_table is not None:
+        return bearing.whirl_table.at(speeds, np.zeros(1))[0, 0]
+    K = bearing_matrices(bearing, speeds, label=label)[0, 0]
+    if bearing.pedestal is not None:
+        K_p = bearing.pedestal.matrices()[0]
+        total = K + K_p
+        if np.linalg.det(total) == 0.0:
+            return np.zeros((2, 2))
+        return K @ np.linalg.solve(total, K_p)
+    if bearing.foundation is not None:
+        H = bearing.foundation.receptance(np.zeros(1), label=label or "a bearing")[0]
+        return (K @ np.linalg.inv(np.eye(2) + H @ K)).real
+    return K
+
+
+#: The static stiffness of a magnetic bearing with integral action, N/m (the largest
+#: stiffness a bearing may have).
+MAX_STATIC = MAX_STIFFNESS
 
 
 def split(matrix: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

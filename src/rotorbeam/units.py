@@ -70,7 +70,14 @@ DAMPING = Kind("damping", "N s/m", "500 lbf s/in", {"[mass]": 1, "[time]": -1})
 PRESSURE = Kind("modulus or stress", "Pa", "210 GPa", {"[mass]": 1, "[length]": -1, "[time]": -2})
 DENSITY = Kind("density", "kg/m^3", "7850 kg/m^3", {"[mass]": 1, "[length]": -3})
 POWER = Kind("power", "W", "2.5 MW", {"[mass]": 1, "[length]": 2, "[time]": -3})
+TORQUE_STIFFNESS = Kind(
+    "torsional stiffness", "N m/rad", "5e5 N m/rad", {"[mass]": 1, "[length]": 2, "[time]": -2}
+)
+TORQUE_DAMPING = Kind(
+    "torsional damping", "N m s/rad", "20 N m s/rad", {"[mass]": 1, "[length]": 2, "[time]": -1}
+)
 UNBALANCE = Kind("unbalance (mass times radius)", "kg m", "12 g mm", {"[mass]": 1, "[length]": 1})
+FORCE = Kind("force", "N", "120 N", {"[mass]": 1, "[length]": 1, "[time]": -2})
 
 #: Every kind, for naming the dimension of a unit given where another was expected.
 KINDS = (
@@ -85,6 +92,9 @@ KINDS = (
     DENSITY,
     POWER,
     UNBALANCE,
+    TORQUE_STIFFNESS,
+    TORQUE_DAMPING,
+    FORCE,
 )
 
 #: The dimension of every field that may carry a unit, by table of the model file. A
@@ -112,9 +122,22 @@ FIELDS: dict[str, dict[str, Kind]] = {
         "k": STIFFNESS,
         "c": DAMPING,
         "speeds": SPEED,
+        "offset": LENGTH,
         **dict.fromkeys(STIFFNESS_KEYS, STIFFNESS),
         **dict.fromkeys(DAMPING_KEYS, DAMPING),
         **dict.fromkeys(MASS_KEYS, MASS),
+        "kt": TORQUE_STIFFNESS,
+        "ct": TORQUE_DAMPING,
+        "kx": STIFFNESS,
+        "cx": DAMPING,
+    },
+    "forces": {"x": LENGTH, "amplitude": FORCE, "phase": ANGLE, "frequency": SPEED},
+    "frf": {
+        "input": LENGTH,
+        "outputs": LENGTH,
+        "speed": SPEED,
+        "frequencies": SPEED,
+        "frequency_range": SPEED,
     },
     # A bearing's pedestal table (rotorbeam.pedestal), bearings[i].pedestal.
     "bearings.pedestal": {
@@ -324,7 +347,7 @@ def to_si(document: dict[str, Any]) -> tuple[dict[str, Any], tuple[Written, ...]
             name: _convert_table(entry, FIELDS["materials"], f"materials.{toml_key(name)}", written)
             for name, entry in materials.items()
         }
-    for name in ("segments", "disks", "bearings"):
+    for name in ("segments", "disks", "bearings", "forces", "frf"):
         items = document.get(name)
         if isinstance(items, list):
             out[name] = [

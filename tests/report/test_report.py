@@ -188,6 +188,8 @@ def test_every_figure_is_a_non_empty_file_referenced_from_the_page(report):
         expected.add("api684_map")
         if report.data.assessment.stability is not None:
             expected.add("api684_level1")
+    if report.data.static is not None:
+        expected.add("static_line")
     assert keys == expected
 
 
@@ -451,6 +453,7 @@ def test_a_rotor_without_unbalance(tmp_path):
         "mode_shapes.png",
         "rotor.png",
         "stability.png",
+        "static_line.png",
     ]
 
 
@@ -534,7 +537,7 @@ def test_orbit_file_equals_the_api(report):
 
 
 def _supported(kind: str) -> rb.Rotor:
-    from test_plotting import anisotropic_rotor, tabulated_rotor
+    from rotors import anisotropic_rotor, tabulated_rotor
 
     rotor = (anisotropic_rotor if kind == "anisotropic" else tabulated_rotor)()
     return with_analysis(rotor, speed_points=60, modes=2, operating_range=(1000.0, 1100.0))
@@ -568,6 +571,8 @@ def test_anisotropic_report_has_every_figure(supported):
     expected |= {"bode_disks", "bode_bearings", "response_db", "polar", "stresses"}
     if kind == "tabulated":
         expected.add("bearing_coefficients")
+    if data.static is not None:
+        expected.add("static_line")
     assert keys == expected
     for key in keys:
         for fmt in ("png", "svg"):

@@ -10,18 +10,32 @@ from rotorbeam import __version__
 from rotorbeam.cli import (
     api684,
     critical,
+    frf,
     report,
     response,
     show,
     stability,
     study,
     supports,
+    torsion,
     whirl,
 )
 from rotorbeam.cli.options import add_debug
 
 #: The command modules, in the order ``--help`` lists them; each has ``register(sub)``.
-COMMANDS = (show, response, critical, whirl, report, stability, api684, study, supports)
+COMMANDS = (
+    show,
+    response,
+    critical,
+    whirl,
+    report,
+    stability,
+    api684,
+    study,
+    torsion,
+    frf,
+    supports,
+)
 
 
 def one_line(text: str) -> str:

@@ -28,13 +28,16 @@ from rotorbeam.analysis import (
     shaft_stresses,
 )
 from rotorbeam.analysis.api684 import Assessment, api684_checks
+from rotorbeam.analysis.forced import ForcedResponse, forced_response
+from rotorbeam.analysis.frf import FrequencyResponse, frf
 from rotorbeam.analysis.modes import shapes_at
 from rotorbeam.analysis.peaks import peak_maximum
 from rotorbeam.analysis.pedestals import PedestalResponse, pedestal_response
 
 # Without the public function's "no unbalance" warning: a report says so in its own words.
 from rotorbeam.analysis.response import response_to_unbalance as unbalance_response
-from rotorbeam.errors import RotorbeamWarning
+from rotorbeam.analysis.static_line import StaticLine, static_line
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.results import ShaftResponse, StressDistribution
@@ -245,6 +248,16 @@ class ReportData:
     assessment : Assessment or None
         The API 684 / 617 checks (:func:`rotorbeam.analysis.api684.api684_checks`) when
         the model has a ``[machine]`` table, else None.
+    static : StaticLine or None
+        The static line under gravity on the supports (:func:`rotorbeam.static_line`,
+        tabulated bearings read at :func:`static_speed`); None if the supports cannot
+        hold the rotor statically.
+    forced : ForcedResponse or None
+        The response to the unbalance and the model's ``[[forces]]`` at the positions
+        over the sweep grid (:func:`rotorbeam.forced_response`); None without forces.
+    frfs : tuple of FrequencyResponse
+        The frequency responses the model's ``[[frf]]`` entries ask for
+        (:func:`frf_frequencies`), in their order.
     pedestals : PedestalResponse or None
         The pedestals' unbalance response over the sweep grid
         (:func:`rotorbeam.analysis.pedestals.pedestal_response`) when a bearing stands on
@@ -269,6 +282,9 @@ class ReportData:
     timings: tuple[tuple[str, float], ...]
     operating: ShaftResponse | None = None
     assessment: Assessment | None = None
+    static: StaticLine | None = None
+    forced: ForcedResponse | None = None
+    frfs: tuple[FrequencyResponse, ...] = ()
     pedestals: PedestalResponse | None = None
 
     @property
@@ -435,6 +451,9 @@ class _Steps:
         "response along the shaft": 1.0,
         "mode shapes": 2.0,
         "API 684 / 617 assessment": 6.0,
+        "static line": 0.2,
+        "harmonic forces": 1.0,
+        "frequency responses": 0.5,
     }
 
     def __init__(self, progress: Progress | None, end: float) -> None:
@@ -696,6 +715,14 @@ def collect(
             if ends:
                 operating = unbalance_response(rotor, ends, at=at)
         shapes = steps.run("mode shapes", lambda: shapes_at(rotor, critical))
+        static = steps.run("static line", lambda: _static(rotor, options))
+        forced = None
+        if rotor.forces:
+            forced = steps.run("harmonic forces", lambda: forced_response(rotor, speeds, at=at))
+        frfs = steps.run(
+            "frequency responses",
+            lambda: tuple(_frf(rotor, r, options) for r in rotor.analysis.frf),
+        )
         assessment = None
         if rotor.machine is not None and rotor.damped:
             assessment = steps.run(
@@ -736,8 +763,47 @@ def collect(
         timings=tuple(steps.timings),
         operating=operating,
         assessment=assessment,
+        static=static,
+        forced=forced,
+        frfs=frfs,
         pedestals=pedestals,
     )
+
+
+def frf_frequencies(request, options: Options) -> np.ndarray:
+    """The excitation frequencies of an ``[[frf]]`` entry, rad/s: its list, its range,
+    else 0 to the report's top speed, ``frequency_points`` of them."""
+    if request.frequencies is not None:
+        return np.array(request.frequencies)
+    low, high = request.frequency_range or (0.0, options.speed_range[1])
+    return np.linspace(low, high, request.frequency_points)
+
+
+def _frf(rotor: Rotor, request, options: Options) -> FrequencyResponse:
+    return frf(
+        rotor,
+        speed=request.speed,
+        inputs=(request.input, request.input_direction, request.input_kind),
+        outputs=[(x, request.output_kind) for x in request.outputs],
+        frequencies=frf_frequencies(request, options),
+        quantity=request.quantity,
+    )
+
+
+def static_speed(options: Options) -> float:
+    """The spin speed at which the report reads tabulated bearings for the static line:
+    the middle of the operating range, else 0 rad/s."""
+    if options.operating_range is None:
+        return 0.0
+    return 0.5 * (options.operating_range[0] + options.operating_range[1])
+
+
+def _static(rotor: Rotor, options: Options) -> StaticLine | None:
+    """The static line under standard gravity, or None if the supports cannot hold it."""
+    try:
+        return static_line(rotor, speed=static_speed(options))
+    except RotorbeamError:
+        return None
 
 
 def with_analysis(rotor: Rotor, **changes: object) -> Rotor:

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rotorbeam.pedestal import PEDESTAL_KEYS
-from rotorbeam.report.analyses import RANGE_MARGIN, ReportData
+from rotorbeam.report.analyses import RANGE_MARGIN, ReportData, static_speed
 
 __all__ = ["Table", "tables", "critical_rows", "peak_table", "stress_table"]
 
@@ -134,19 +134,32 @@ def _support_kind(bearing) -> str:
     return kind
 
 
+def _load(value: object) -> float | None:
+    return None if value is None else float(value)
+
+
 def bearings_table(data: ReportData) -> Table:
     """The supports: ``k``, ``c`` for isotropic ones given so, else their matrices (one
     row per table speed for a speed-dependent bearing)."""
     bearings = data.rotor.bearings
     rigid = "k = inf is a rigid support." if any(b.rigid for b in bearings) else ""
+    # The static load under gravity (the static line), what a journal bearing's
+    # coefficients are computed at; None if the supports cannot hold the rotor.
+    loads = [None] * len(bearings) if data.static is None else data.static.bearing_load
+    load_note = " Static load: under gravity, from the static line." if data.static else ""
     if all(b.k is not None for b in bearings):
-        rows = [(i + 1, b.x, _station_of(data, b.x), b.k, b.c) for i, b in enumerate(bearings)]
-        columns = ("#", "x [m]", "station", "k [N/m]", "c [N s/m]")
-        return Table("bearings", "Bearings (isotropic)", columns, tuple(rows), rigid)
+        rows = [
+            (i + 1, b.x, _station_of(data, b.x), b.k, b.c, _load(loads[i]))
+            for i, b in enumerate(bearings)
+        ]
+        columns = ("#", "x [m]", "station", "k [N/m]", "c [N s/m]", "static load [N]")
+        note = (rigid + load_note).strip()
+        return Table("bearings", "Bearings (isotropic)", columns, tuple(rows), note)
     masses = any(np.any(b.table()[1][:, 2] != 0) for b in bearings)
     groups = [("k", "N/m", 0), ("c", "N s/m", 1)] + ([("m", "kg", 2)] if masses else [])
     columns = ["#", "x [m]", "station", "support", "speed [rad/s]"]
     columns += [f"{letter}{e} [{unit}]" for letter, unit, _ in groups for e in ENTRIES]
+    columns.append("static load [N]")
     rows = []
     for i, b in enumerate(bearings):
         speeds, table = b.table()
@@ -164,6 +177,7 @@ def bearings_table(data: ReportData) -> Table:
                 if b.rigid and g == 0:
                     values = [math.inf, 0.0, 0.0, math.inf]
                 row += values
+            row.append(_load(loads[i]) if first else None)
             rows.append(tuple(row))
     anisotropic = [f"B{i}" for i, b in enumerate(bearings, start=1) if not b.isotropic]
     tabulated = [f"B{i}" for i, b in enumerate(bearings, start=1) if b.tabulated]
@@ -184,6 +198,7 @@ def bearings_table(data: ReportData) -> Table:
         )
     if rigid:
         note += " " + rigid
+    note += load_note
     title = "Bearings" + (" (anisotropic: " + ", ".join(anisotropic) + ")" if anisotropic else "")
     return Table("bearings", title, tuple(columns), tuple(rows), note)
 
@@ -594,5 +609,111 @@ def tables(data: ReportData) -> dict[str, Table]:
         operating_table(data),
         stress_table(data),
         *assessment_tables(data),
+        static_table(data),
+        forced_table(data),
+        frf_table(data),
     ]
     return {t.key: t for t in items if t is not None}
+
+
+def static_table(data: ReportData) -> Table | None:
+    """The bearings' static reactions and journal displacements under gravity."""
+    line = data.static
+    if line is None:
+        return None
+    rows = tuple(
+        (
+            i + 1,
+            float(line.bearing_x[i]),
+            float(line.reaction[i, 0]),
+            float(line.reaction[i, 1]),
+            float(line.bearing_load[i]),
+            float(line.bearing_deflection[i, 0]),
+            float(line.bearing_deflection[i, 1]),
+        )
+        for i in range(line.bearing_x.size)
+    )
+    columns = ("#", "x [m]", "R_y [N]", "R_z [N]", "load [N]", "w_y [m]", "w_z [m]")
+    speed = static_speed(data.options)
+    tabulated = any(b.tabulated for b in data.rotor.bearings)
+    note = (
+        f"Under gravity {abs(line.gravity[1]):.6g} m/s^2 in -z on the flexible supports, with "
+        f"the bearings' offsets: R is the force of the bearing on the shaft, load its "
+        f"magnitude (what a journal bearing's coefficients are computed at), w the journal's "
+        f"static displacement. Largest deflection {line.max_deflection:.6g} m, largest "
+        f"bending stress {line.max_stress / 1e6:.6g} MPa."
+    )
+    if tabulated:
+        note += f" Tabulated bearings read at {speed:.6g} rad/s."
+    return Table("static_reactions", "Static bearing reactions", columns, rows, note)
+
+
+def forced_table(data: ReportData) -> Table | None:
+    """The largest response to each excitation frequency of the unbalance and forces."""
+    forced = data.forced
+    if forced is None:
+        return None
+    units = data.rotor.analysis.units
+    rows = []
+    for c, label in enumerate(forced.components):
+        major = forced.major[:, c]
+        k, p = np.unravel_index(int(np.argmax(major)), major.shape)
+        rows.append(
+            (
+                label,
+                float(units.amplitude_value(major[k, p])),
+                float(units.speed_value(forced.speed[k])),
+                float(forced.x[p]),
+            )
+        )
+    columns = (
+        "excitation",
+        units.amplitude_label("largest semi-major axis"),
+        units.speed_label("at spin"),
+        "at x [m]",
+    )
+    note = (
+        "Responses to the disks' unbalance and the model's [[forces]], one row a distinct "
+        "frequency (1x: unbalance and 1x forces, added as phasors); responses at different "
+        "frequencies do not add as phasors, their amplitudes bound the sum."
+    )
+    return Table("forced_response", "Response to the harmonic forces", columns, tuple(rows), note)
+
+
+def frf_table(data: ReportData) -> Table | None:
+    """The largest ``|H|`` of every ``[[frf]]`` entry's outputs, and its frequency."""
+    if not data.frfs:
+        return None
+    units = data.rotor.analysis.units
+    rows = []
+    for number, result in enumerate(data.frfs, start=1):
+        source = result.inputs[0]
+        for p, target in enumerate(result.outputs):
+            for d, axis in enumerate("yz"):
+                magnitude = np.abs(result.values[:, p, d, 0])
+                k = int(np.argmax(magnitude))
+                rows.append(
+                    (
+                        number,
+                        f"{source.kind} {source.direction} at {source.x:g} m",
+                        f"{target.kind} {axis} at {target.x:g} m",
+                        float(units.speed_value(result.speed)),
+                        float(magnitude[k]),
+                        result.unit(p + 1, 1),
+                        float(units.speed_value(result.frequency[k])),
+                    )
+                )
+    columns = (
+        "frf",
+        "input",
+        "output",
+        units.speed_label("spin"),
+        "largest |H|",
+        "unit",
+        units.speed_label("at frequency"),
+    )
+    note = (
+        "The frequency responses of the model's [[frf]] entries (rotorbeam.frf): the "
+        "largest magnitude over the frequencies of each output and direction."
+    )
+    return Table("frf_peaks", "Frequency responses", columns, tuple(rows), note)
