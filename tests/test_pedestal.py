@@ -27,6 +27,7 @@ import scipy.linalg
 from rotorbeam.analysis.campbell import campbell
 from rotorbeam.analysis.characteristic import characteristic
 from rotorbeam.analysis.critical import critical_speeds
+from rotorbeam.analysis.frf import frf
 from rotorbeam.analysis.pedestals import pedestal_response
 from rotorbeam.analysis.response import unbalance_response
 from rotorbeam.analysis.static_line import static_line
@@ -454,3 +455,30 @@ def test_the_static_line_sees_the_pedestal_springs_in_series(friswell):
     scale = np.abs(spring.deflection).max()
     assert np.allclose(on_pedestal.deflection, spring.deflection, rtol=0, atol=1e-12 * scale)
     assert np.allclose(on_pedestal.reaction, spring.reaction, rtol=1e-12)
+
+
+def test_frequency_response_matches_the_reference(friswell):
+    """The receptance at the second disk for forces in ``y`` and ``z`` there, at 3000
+    rpm, against the reference's ``(K + j omega C - omega^2 M)^-1`` (mesh error as
+    above: twice the change from 10 to 20 elements, and 1e-9 of the largest)."""
+    pedestal = PEDESTALS["cross-coupled"]
+    rotor = on_pedestals(friswell, pedestal)
+    spin = 3000 * RPM
+    omega = np.array([60.0, 150.0, 320.0, 700.0])
+    result = frf(
+        rotor, speed=spin, inputs=[(1.0, "y"), (1.0, "z")], outputs=[1.0], frequencies=omega
+    )
+    found = result.receptance[:, 0]  # (F, 2 outputs y z, 2 inputs)
+    refs = []
+    for elements in (10, 20):
+        KK, CC, MM, model, _ = reference_matrices(friswell, pedestal, spin, elements)
+        n = model.n_dof
+        d = model.w_dof[np.argmin(np.abs(model.x - 1.0))]
+        H = np.empty((omega.size, 2, 2), dtype=complex)
+        for i, w in enumerate(omega):
+            inv = np.linalg.inv(KK + 1j * w * CC - w**2 * MM)
+            H[i] = inv[np.ix_([d, n + d], [d, n + d])]
+        refs.append(H)
+    coarse, fine = refs
+    scale = np.abs(fine).max()
+    assert np.all(np.abs(found - fine) <= 2 * np.abs(fine - coarse) + 1e-9 * scale)
