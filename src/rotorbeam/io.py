@@ -130,6 +130,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from rotorbeam.amb import AMB_KEYS
 from rotorbeam.bearing_table import BearingTable, read_bearing_table
 from rotorbeam.disks import (
     grade_eccentricity,
@@ -140,6 +141,7 @@ from rotorbeam.disks import (
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error, field_path
 from rotorbeam.errors import toml_key as _key
 from rotorbeam.forces import Force
+from rotorbeam.foundation import RECEPTANCE_KEYS
 from rotorbeam.frf_requests import FrfRequest
 from rotorbeam.machine import machine_from_table, machine_table
 from rotorbeam.model import (
@@ -155,7 +157,9 @@ from rotorbeam.model import (
     Segment,
     implausible,
 )
+from rotorbeam.pedestal import PEDESTAL_KEYS
 from rotorbeam.units import Written, to_si
+from rotorbeam.whirl_table import WHIRL_TABLE_KEYS
 
 __all__ = ["load_model", "parse_model", "dump_model", "read_model", "ModelFile", "Derived"]
 
@@ -184,6 +188,7 @@ _BEARING_TORSIONAL_AXIAL = {key for key, *_ in TORSIONAL_AXIAL_KEYS}
 _BEARING = _BEARING_REQUIRED | _BEARING_COEFFICIENTS | {"speeds", "allow_negative", "name"}
 _BEARING |= _BEARING_TORSIONAL_AXIAL
 _BEARING |= {"offset"}  # alignment, m (rotorbeam.analysis.static_line)
+_BEARING |= {"pedestal", "amb", "foundation", "whirl_table"}  # their own modules
 _ANALYSIS = {"speed_range", "speed_points", "modes", "operating_range", "allowable_stress"}
 _ANALYSIS |= {"units"}  # output units for people (rotorbeam.display)
 
@@ -631,7 +636,10 @@ def _disk_unbalance(
 def _bearing(entry: dict[str, Any], path: str, base: str | Path | None) -> Bearing:
     """One ``[[bearings]]`` table: ``k``/``c``, matrix entries, or a CSV ``table``."""
     _check_keys(entry, path, _BEARING, _BEARING_REQUIRED)
-    if not (_BEARING_COEFFICIENTS | _BEARING_TORSIONAL_AXIAL) & entry.keys():
+    if (
+        not (_BEARING_COEFFICIENTS | _BEARING_TORSIONAL_AXIAL | {"amb", "whirl_table"})
+        & entry.keys()
+    ):
         raise field_error(
             path,
             "a bearing needs coefficients: k (and c), matrix entries (kyy, kyz, kzy, kzz, "
@@ -728,7 +736,37 @@ def _bearing_lines(bearing: Bearing) -> list[str]:
             values[key] = getattr(bearing, key)
     if bearing.offset != (0.0, 0.0):
         values["offset"] = list(bearing.offset)
-    return [f"{key} = {_toml_value(value)}" for key, value in values.items()]
+    if bearing.amb is not None or bearing.whirl_table is not None:
+        coefficients = {"k", "c", "speeds", *COEFFICIENT_KEYS}
+        values = {key: value for key, value in values.items() if key not in coefficients}
+    lines = [f"{key} = {_toml_value(value)}" for key, value in values.items()]
+    if bearing.amb is not None:
+        inline = ", ".join(f"{key} = {_toml_value(getattr(bearing.amb, key))}" for key in AMB_KEYS)
+        lines.append(f"amb = {{ {inline} }}")
+    if bearing.whirl_table is not None:
+        table = bearing.whirl_table
+        entries = {"frequencies": table.frequencies}
+        if table.speeds is not None:
+            entries["speeds"] = table.speeds
+        for key in WHIRL_TABLE_KEYS:
+            rows = getattr(table, key)
+            entries[key] = list(rows[0]) if table.speeds is None else [list(r) for r in rows]
+        inline = ", ".join(f"{key} = {_toml_value(value)}" for key, value in entries.items())
+        lines.append(f"whirl_table = {{ {inline} }}")
+    if bearing.foundation is not None:
+        found = bearing.foundation
+        entries = {"frequencies": found.frequencies} | {
+            key: [[v.real, v.imag] for v in getattr(found, key)] for key in RECEPTANCE_KEYS
+        }
+        inline = ", ".join(f"{key} = {_toml_value(value)}" for key, value in entries.items())
+        lines.append(f"foundation = {{ {inline} }}")
+    if bearing.pedestal is not None:
+        entries = {"mass": bearing.pedestal.mass} | {
+            key: getattr(bearing.pedestal, key) for key in PEDESTAL_KEYS
+        }
+        inline = ", ".join(f"{key} = {_toml_value(value)}" for key, value in entries.items())
+        lines.append(f"pedestal = {{ {inline} }}")
+    return lines
 
 
 def dump_model(rotor: Rotor) -> str:

@@ -23,14 +23,34 @@ table the end rows are held, with one warning naming the bearing and the range.
 from __future__ import annotations
 
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
+from rotorbeam.amb import MagneticBearing
 from rotorbeam.errors import RotorbeamWarning
-from rotorbeam.model import Bearing
+from rotorbeam.foundation import Foundation
+from rotorbeam.model import MAX_STIFFNESS, Bearing
+from rotorbeam.pedestal import impedance, series, whirl_parts
+from rotorbeam.whirl_table import WhirlTable
 
-__all__ = ["TABLE_RANGE_WARNING", "SupportTerms", "bearing_matrices", "split", "support_terms"]
+__all__ = [
+    "TABLE_RANGE_WARNING",
+    "TERM_NAMES",
+    "FoundationTerm",
+    "MagneticTerm",
+    "PedestalTerm",
+    "SupportTerms",
+    "WhirlTableTerm",
+    "bearing_matrices",
+    "split",
+    "static_stiffness",
+    "support_terms",
+]
+
+#: The coefficient arrays of :class:`SupportTerms` (its other fields are the supports
+#: that move and the mirror flag).
+TERM_NAMES = ("kd", "kc", "cd", "cc", "md", "mc")
 
 #: The start of the warning given where spin speeds leave a bearing's table (a
 #: regular expression for :func:`warnings.filterwarnings`).
@@ -83,6 +103,39 @@ def bearing_matrices(bearing: Bearing, spin: np.ndarray, *, label: str = "") -> 
     return out
 
 
+def static_stiffness(bearing: Bearing, speed: float, *, label: str = "") -> np.ndarray:
+    """A support's static stiffness matrix (2, 2), N/m, at the spin speed ``speed``
+    (rad/s): its ``Z(0)``, the supports that move included (docs/theory.md section 13):
+    a bearing on a pedestal in series with the pedestal's springs, ``K_b (K_b +
+    K_p)^-1 K_p`` (0 for a pedestal of mass alone); a magnetic bearing's
+    ``-k_s + k_i k_p``, or, with integral action (which holds the shaft at its set
+    point), the largest stiffness a bearing may have, 1e15 N/m; a whirl table at
+    ``f = 0``; a receptance foundation in series as ``H(0)^-1`` (its lowest row)."""
+    speeds = np.array([float(speed)])
+    if bearing.amb is not None:
+        amb = bearing.amb
+        value = MAX_STATIC if amb.ki_ctrl else amb.static_stiffness
+        return value * np.eye(2)
+    if bearing.whirl_table is not None:
+        return bearing.whirl_table.at(speeds, np.zeros(1))[0, 0]
+    K = bearing_matrices(bearing, speeds, label=label)[0, 0]
+    if bearing.pedestal is not None:
+        K_p = bearing.pedestal.matrices()[0]
+        total = K + K_p
+        if np.linalg.det(total) == 0.0:
+            return np.zeros((2, 2))
+        return K @ np.linalg.solve(total, K_p)
+    if bearing.foundation is not None:
+        H = bearing.foundation.receptance(np.zeros(1), label=label or "a bearing")[0]
+        return (K @ np.linalg.inv(np.eye(2) + H @ K)).real
+    return K
+
+
+#: The static stiffness of a magnetic bearing with integral action, N/m (the largest
+#: stiffness a bearing may have).
+MAX_STATIC = MAX_STIFFNESS
+
+
 def split(matrix: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Direct and conjugate parts ``(X_d, X_c)`` of real 2x2 matrices (..., 2, 2)."""
     yy, yz = matrix[..., 0, 0], matrix[..., 0, 1]
@@ -90,6 +143,102 @@ def split(matrix: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     direct = 0.5 * (yy + zz) + 0.5j * (zy - yz)
     conjugate = 0.5 * (yy - zz) + 0.5j * (yz + zy)
     return direct, conjugate
+
+
+@dataclass(frozen=True)
+class PedestalTerm:
+    """A bearing on a pedestal at one station (docs/theory.md section 13).
+
+    Attributes
+    ----------
+    station : int
+        The station.
+    bearing : ndarray, shape (P, 3, 2, 2)
+        The bearing's stiffness, damping and added mass matrices at the spin speeds
+        (``P = 1`` when they do not depend on it).
+    pedestal : ndarray, shape (3, 2, 2)
+        The pedestal's stiffness, damping and mass matrices to ground.
+    """
+
+    station: int
+    bearing: np.ndarray
+    pedestal: np.ndarray
+
+    def impedances(self, omega: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``Z_b`` and ``Z_p`` at whirl frequencies ``omega`` (N,): (N, 2, 2) each, N/m."""
+        s = 1j * np.asarray(omega, dtype=complex).reshape(-1)
+        return impedance(self.bearing, s), impedance(self.pedestal, s)
+
+    def effective(self, omega: np.ndarray) -> np.ndarray:
+        """``Z_eff = Z_b (Z_b + Z_p)^-1 Z_p``, (N, 2, 2), N/m."""
+        return series(*self.impedances(omega))
+
+    def denominator(self, omega: np.ndarray) -> np.ndarray:
+        """``Z_b + Z_p`` (N, 2, 2): its determinant clears ``Z_eff``'s poles."""
+        bearing, pedestal = self.impedances(omega)
+        return bearing + pedestal
+
+
+@dataclass(frozen=True)
+class FoundationTerm:
+    """A bearing on a foundation given by measured receptances
+    (:mod:`rotorbeam.foundation`): ``Z_eff = Z_b (I + H Z_b)^-1`` at real frequencies."""
+
+    station: int
+    bearing: np.ndarray
+    foundation: Foundation
+    label: str
+
+    def effective(self, omega: np.ndarray) -> np.ndarray:
+        """``Z_eff``, (N, 2, 2), N/m; refused at complex frequencies."""
+        omega = np.asarray(omega).reshape(-1)
+        h = self.foundation.receptance(omega, label=self.label)
+        z_b = impedance(self.bearing, 1j * omega)
+        return z_b @ np.linalg.inv(np.eye(2) + h @ z_b)
+
+    def denominator(self, omega: np.ndarray) -> np.ndarray:
+        """The identity: no ``Delta`` is asked of a receptance table (roots refused)."""
+        size = np.asarray(omega).reshape(-1).size
+        return np.broadcast_to(np.eye(2, dtype=complex), (size, 2, 2))
+
+
+@dataclass(frozen=True)
+class WhirlTableTerm:
+    """A bearing whose coefficients depend on the whirl frequency
+    (:mod:`rotorbeam.whirl_table`), at the spin speeds of the points."""
+
+    station: int
+    table: WhirlTable
+    spin: np.ndarray
+
+    def effective(self, omega: np.ndarray) -> np.ndarray:
+        """``K(f) + s C(f) + s^2 M(f)``, ``f = |Re omega|``, ``s = j omega``: (N, 2, 2)."""
+        omega = np.asarray(omega, dtype=complex).reshape(-1)
+        return impedance(self.table.at(self.spin, omega.real), 1j * omega)
+
+    def denominator(self, omega: np.ndarray) -> np.ndarray:
+        """The identity: a table's impedance has no poles."""
+        size = np.asarray(omega).reshape(-1).size
+        return np.broadcast_to(np.eye(2, dtype=complex), (size, 2, 2))
+
+
+@dataclass(frozen=True)
+class MagneticTerm:
+    """A magnetic bearing at one station (:mod:`rotorbeam.amb`): ``Z(s) I`` with the
+    controller's denominator ``D(s) I``."""
+
+    station: int
+    amb: MagneticBearing
+
+    def effective(self, omega: np.ndarray) -> np.ndarray:
+        """``Z(j omega) I``, (N, 2, 2), N/m."""
+        s = 1j * np.asarray(omega, dtype=complex).reshape(-1)
+        return self.amb.impedance(s)[:, None, None] * np.eye(2)
+
+    def denominator(self, omega: np.ndarray) -> np.ndarray:
+        """``D(j omega) I``, (N, 2, 2)."""
+        s = 1j * np.asarray(omega, dtype=complex).reshape(-1)
+        return self.amb.denominator(s)[:, None, None] * np.eye(2)
 
 
 @dataclass(frozen=True)
@@ -107,6 +256,16 @@ class SupportTerms:
         Damping, N s/m.
     md, mc : ndarray of complex
         Added mass, kg.
+    moving : tuple
+        The supports whose impedance depends on the whirl frequency, kept apart from
+        the sums (docs/theory.md section 13): bearings on pedestals
+        (:class:`PedestalTerm`), magnetic bearings (:class:`MagneticTerm`), whirl
+        tables (:class:`WhirlTableTerm`) and receptance foundations
+        (:class:`FoundationTerm`); each gives its ``effective`` impedance and the
+        ``denominator`` whose determinant clears its poles.
+    mirrored : bool
+        True for the terms as the backward half ``B`` of the doubled state sees them
+        (:meth:`mirror`).
     """
 
     kd: np.ndarray
@@ -115,34 +274,115 @@ class SupportTerms:
     cc: np.ndarray
     md: np.ndarray
     mc: np.ndarray
+    moving: tuple[PedestalTerm | MagneticTerm | FoundationTerm | WhirlTableTerm, ...] = ()
+    mirrored: bool = False
 
     def direct(self, omega: np.ndarray) -> np.ndarray:
-        """``K_d + j omega C_d - omega^2 M_d`` for whirl frequencies (N, 1), N/m."""
-        return self.kd + 1j * omega * self.cd - omega**2 * self.md
+        """``K_d + j omega C_d - omega^2 M_d`` for whirl frequencies (N, 1), N/m; with
+        the direct part of every bearing-on-pedestal's ``Z_eff`` added at its station."""
+        out = self.kd + 1j * omega * self.cd - omega**2 * self.md
+        return self._with_moving(out, omega, 0)
 
     def conjugate(self, omega: np.ndarray) -> np.ndarray:
-        """``K_c + j omega C_c - omega^2 M_c`` for whirl frequencies (N, 1), N/m."""
-        return self.kc + 1j * omega * self.cc - omega**2 * self.mc
+        """``K_c + j omega C_c - omega^2 M_c`` for whirl frequencies (N, 1), N/m (and the
+        pedestals' conjugate parts)."""
+        out = self.kc + 1j * omega * self.cc - omega**2 * self.mc
+        return self._with_moving(out, omega, 1)
+
+    def _with_moving(self, out: np.ndarray, omega: np.ndarray, part: int) -> np.ndarray:
+        if not self.moving:
+            return out
+        omega = np.asarray(omega).reshape(-1, 1)
+        out = np.array(np.broadcast_to(out, np.broadcast_shapes(out.shape, omega.shape)))
+        out = out.astype(complex)
+        for term in self.moving:
+            parts = whirl_parts(term.effective(omega))
+            # (d, c) for the forward half A; its mirror (the B half) takes (d_m, c_m).
+            out[:, term.station] += parts[part + 2 * self.mirrored]
+        return out
+
+    def mirror(self) -> SupportTerms:
+        """The supports as the backward half ``B`` of the doubled state sees them: every
+        coefficient conjugated (docs/theory.md section 8)."""
+        conjugated = {name: np.conj(getattr(self, name)) for name in TERM_NAMES}
+        return replace(self, **conjugated, mirrored=not self.mirrored)
+
+    def clearing(self, omega: np.ndarray, *, doubled: bool) -> tuple[np.ndarray, int]:
+        """The factor that clears ``Delta`` of the pedestals' and magnetic bearings' poles,
+        as ``ln`` (N,).
+
+        ``Z_eff`` has poles where ``det(Z_b + Z_p) = 0``; ``Delta`` times
+        ``det(Z_b + Z_p)`` of every pedestal is the determinant of the equations with
+        the pedestals' coordinates as unknowns (docs/theory.md section 13): entire,
+        its zeros the whirl roots, the pedestals' own modes among them. For the
+        doubled state the factor is ``det(Z_b + Z_p)`` (N^2/m^2); for the single
+        (isotropic) form the direct part of ``Z_b + Z_p`` (N/m) of the half solved.
+
+        Returns
+        -------
+        log : ndarray of complex, shape (N,)
+            ``ln`` of the product of the factors, SI.
+        count : int
+            How many N/m factors it holds (for the solvers' dimensionless scaling).
+        """
+        omega = np.asarray(omega, dtype=complex).reshape(-1)
+        log = np.zeros(omega.shape, dtype=complex)
+        count = 0
+        for term in self.moving:
+            total = term.denominator(omega)
+            if doubled:
+                factor = np.linalg.det(total)
+                count += 2
+            else:
+                factor = whirl_parts(total)[2 if self.mirrored else 0]
+                count += 1
+            with np.errstate(divide="ignore"):
+                log = log + np.log(factor)
+        return log, count
 
 
 def support_terms(
-    bearings: tuple[tuple[int, int, Bearing], ...], n_stations: int, spin: np.ndarray
+    bearings: tuple[tuple[int, int, Bearing], ...],
+    n_stations: int,
+    spin: np.ndarray,
+    *,
+    synchronous: bool = False,
 ) -> SupportTerms:
     """Sum the supports at each station, at the spin speeds ``spin`` (rad/s).
 
     ``bearings`` holds ``(station, index in the model, bearing)`` for every bearing.
+    ``synchronous``: a whirl table is taken at the whirl frequency ``Omega`` and summed
+    with the rest (the finite-element model's use), instead of kept apart to be
+    evaluated at each whirl frequency.
     """
     spin = np.atleast_1d(np.asarray(spin, dtype=float))
     tabulated = any(b.tabulated for _, _, b in bearings)
     points = spin.size if tabulated else 1
     total = np.zeros((points, n_stations, 3, 2, 2))
+    moving: list[PedestalTerm | MagneticTerm | FoundationTerm | WhirlTableTerm] = []
     for station, index, bearing in bearings:
         if bearing.rigid:
             continue
-        total[:, station] += bearing_matrices(
-            bearing, spin if tabulated else spin[:1], label=f"B{index + 1}"
-        )
+        if bearing.amb is not None:
+            moving.append(MagneticTerm(station, bearing.amb))
+            continue
+        if bearing.whirl_table is not None:
+            at = spin if tabulated else spin[:1]
+            if synchronous:
+                total[:, station] += bearing.whirl_table.at(at, at)
+            else:
+                moving.append(WhirlTableTerm(station, bearing.whirl_table, at))
+            continue
+        matrices = bearing_matrices(bearing, spin if tabulated else spin[:1], label=f"B{index + 1}")
+        if bearing.pedestal is not None:
+            moving.append(PedestalTerm(station, matrices, bearing.pedestal.matrices()))
+            continue
+        if bearing.foundation is not None:
+            name = bearing.name or f"B{index + 1}"
+            moving.append(FoundationTerm(station, matrices, bearing.foundation, name))
+            continue
+        total[:, station] += matrices
     kd, kc = split(total[:, :, 0])
     cd, cc = split(total[:, :, 1])
     md, mc = split(total[:, :, 2])
-    return SupportTerms(kd=kd, kc=kc, cd=cd, cc=cc, md=md, mc=mc)
+    return SupportTerms(kd=kd, kc=kc, cd=cd, cc=cc, md=md, mc=mc, moving=tuple(moving))

@@ -139,6 +139,23 @@ FIELDS: dict[str, dict[str, Kind]] = {
         "frequencies": SPEED,
         "frequency_range": SPEED,
     },
+    # A bearing's pedestal table (rotorbeam.pedestal), bearings[i].pedestal.
+    "bearings.pedestal": {
+        "mass": MASS,
+        **dict.fromkeys(("kyy", "kyz", "kzy", "kzz"), STIFFNESS),
+        **dict.fromkeys(("cyy", "cyz", "czy", "czz"), DAMPING),
+    },
+    # A bearing's whirl table (rotorbeam.whirl_table), bearings[i].whirl_table; its
+    # entries may be lists of lists (one a speed).
+    "bearings.whirl_table": {
+        "frequencies": SPEED,
+        "speeds": SPEED,
+        **dict.fromkeys(STIFFNESS_KEYS, STIFFNESS),
+        **dict.fromkeys(DAMPING_KEYS, DAMPING),
+        **dict.fromkeys(MASS_KEYS, MASS),
+    },
+    # A foundation's receptance table (rotorbeam.foundation): its frequencies.
+    "bearings.foundation": {"frequencies": SPEED},
     "analysis": {"speed_range": SPEED, "operating_range": SPEED, "allowable_stress": PRESSURE},
     # API 684 / 617 data (rotorbeam.analysis.api684.machine_from_table), with its arrays
     # of tables machine.stages and machine.clearances.
@@ -344,6 +361,12 @@ def to_si(document: dict[str, Any]) -> tuple[dict[str, Any], tuple[Written, ...]
                 _convert_table(item, FIELDS["segments"], f"segments[{number}].layers[{i}]", written)
                 for i, item in enumerate(layers, start=1)
             ]
+    for number, item in enumerate(out.get("bearings") or [], start=1):
+        for name in ("pedestal", "whirl_table", "foundation"):
+            if isinstance(item, dict) and isinstance(item.get(name), dict):
+                path = f"bearings[{number}].{name}"
+                fields = FIELDS[f"bearings.{name}"]
+                item[name] = _convert_table(item[name], fields, path, written)
     if "analysis" in document:
         out["analysis"] = _convert_table(
             document["analysis"], FIELDS["analysis"], "analysis", written

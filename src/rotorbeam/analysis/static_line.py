@@ -34,7 +34,7 @@ from rotorbeam.analysis.static import STANDARD_GRAVITY, field_matrix
 from rotorbeam.errors import RotorbeamError, plain
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
-from rotorbeam.supports import bearing_matrices
+from rotorbeam.supports import static_stiffness
 from rotorbeam.tabular import DataSpec, Tabular, Variable
 
 __all__ = ["StaticLine", "gravity_vector", "static_line"]
@@ -276,7 +276,7 @@ def static_line(
                 )
             rigid[j] = offset
         else:
-            K = bearing_matrices(bearing, np.array([float(speed)]), label=f"B{index + 1}")[0, 0]
+            K = static_stiffness(bearing, float(speed), label=f"B{index + 1}")
             stiffness[j] += K
             preload[j] += K @ offset
     rigid_stations = sorted(rigid)
@@ -357,7 +357,7 @@ def static_line(
             sharing = sum(1 for k, _, b in lay.supports if k == j and b.rigid)
             reaction[index] = unknowns[r : r + 2] / sharing
         else:
-            K = bearing_matrices(bearing, np.array([float(speed)]), label=f"B{index + 1}")[0, 0]
+            K = static_stiffness(bearing, float(speed), label=f"B{index + 1}")
             reaction[index] = -K @ (journal[j] - np.array(bearing.offset))
     total = point.sum(axis=0) + (lay.rho * lay.area * lay.length).sum() * g
     return StaticLine(

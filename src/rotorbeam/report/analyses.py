@@ -32,6 +32,7 @@ from rotorbeam.analysis.forced import ForcedResponse, forced_response
 from rotorbeam.analysis.frf import FrequencyResponse, frf
 from rotorbeam.analysis.modes import shapes_at
 from rotorbeam.analysis.peaks import peak_maximum
+from rotorbeam.analysis.pedestals import PedestalResponse, pedestal_response
 
 # Without the public function's "no unbalance" warning: a report says so in its own words.
 from rotorbeam.analysis.response import response_to_unbalance as unbalance_response
@@ -257,6 +258,10 @@ class ReportData:
     frfs : tuple of FrequencyResponse
         The frequency responses the model's ``[[frf]]`` entries ask for
         (:func:`frf_frequencies`), in their order.
+    pedestals : PedestalResponse or None
+        The pedestals' unbalance response over the sweep grid
+        (:func:`rotorbeam.analysis.pedestals.pedestal_response`) when a bearing stands on
+        a pedestal, else None.
     """
 
     rotor: Rotor
@@ -280,6 +285,7 @@ class ReportData:
     static: StaticLine | None = None
     forced: ForcedResponse | None = None
     frfs: tuple[FrequencyResponse, ...] = ()
+    pedestals: PedestalResponse | None = None
 
     @property
     def damped(self) -> bool:
@@ -675,6 +681,9 @@ def collect(
             )
 
         forward, backward = steps.run("unbalance response", sweeps)
+        pedestals = None
+        if any(b.pedestal is not None for b in rotor.bearings):
+            pedestals = pedestal_response(rotor, speeds)  # (with the response's step)
         peaks: list[Peak] = []
         for direction, response in (("forward", forward), ("backward", backward)):
             keep = in_range[direction]
@@ -757,6 +766,7 @@ def collect(
         static=static,
         forced=forced,
         frfs=frfs,
+        pedestals=pedestals,
     )
 
 
