@@ -47,6 +47,7 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 from scipy.optimize import brentq
@@ -70,6 +71,21 @@ VISCOSITY = 0.020  # Pa s
 SPEEDS_RPM = tuple(range(2000, 14001, 1000))
 
 
+@dataclass(frozen=True)
+class Journal:
+    """A plain journal bearing's geometry and oil: radius, length, radial clearance (m),
+    viscosity (Pa s)."""
+
+    radius: float
+    length: float
+    clearance: float
+    viscosity: float
+
+
+#: The compressor's bearing (the constants above).
+COMPRESSOR = Journal(RADIUS, LENGTH, CLEARANCE, VISCOSITY)
+
+
 def bearing_loads(rotor: rb.Rotor) -> tuple[float, float]:
     """Static reactions (N) of a rotor on two bearings under gravity."""
     left, right = (b.x for b in rotor.bearings)
@@ -81,9 +97,10 @@ def bearing_loads(rotor: rb.Rotor) -> tuple[float, float]:
     return weight - right_load, right_load
 
 
-def eccentricity(load: float, omega: float) -> float:
+def eccentricity(load: float, omega: float, journal: Journal = COMPRESSOR) -> float:
     """The eccentricity ratio that carries ``load`` (N) at ``omega`` (rad/s)."""
-    scale = VISCOSITY * omega * RADIUS * LENGTH**3 / (4.0 * CLEARANCE**2)
+    j = journal
+    scale = j.viscosity * omega * j.radius * j.length**3 / (4.0 * j.clearance**2)
 
     def excess(e: float) -> float:
         capacity = e * math.sqrt(math.pi**2 * (1 - e * e) + 16 * e * e) / (1 - e * e) ** 2
@@ -92,13 +109,13 @@ def eccentricity(load: float, omega: float) -> float:
     return brentq(excess, 1e-9, 1 - 1e-9, xtol=1e-15, rtol=1e-15)
 
 
-def coefficients(load: float, omega: float) -> dict[str, float]:
+def coefficients(load: float, omega: float, journal: Journal = COMPRESSOR) -> dict[str, float]:
     """kyy ... kzz (N/m) and cyy ... czz (N s/m) at one speed (module docstring)."""
-    e = eccentricity(load, omega)
+    e = eccentricity(load, omega, journal)
     pi2, e2 = math.pi**2, e * e
     h0 = 1.0 / (pi2 * (1 - e2) + 16 * e2) ** 1.5
     root = math.sqrt(1 - e2)
-    k, c = load / CLEARANCE, load / (CLEARANCE * omega)
+    k, c = load / journal.clearance, load / (journal.clearance * omega)
     b_hv = -8 * h0 * (pi2 * (1 + 2 * e2) - 16 * e2)
     return {
         "kyy": k * 4 * h0 * (pi2 * (2 - e2) + 16 * e2),
