@@ -28,12 +28,12 @@ import warnings
 
 import numpy as np
 import pytest
+import steam_turbine_tables as tool
 
 import rotorbeam as rb
 from rotorbeam.fem import fe_model
 from rotorbeam.fem.eigen import classified_critical_speeds, whirl_eigenvalues
 
-import steam_turbine_tables as tool
 from conftest import EXAMPLES
 
 RPM = math.pi / 30.0
