@@ -47,8 +47,8 @@ from __future__ import annotations
 import argparse
 import math
 import sys
-from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 from scipy.optimize import brentq
 
@@ -71,8 +71,7 @@ VISCOSITY = 0.020  # Pa s
 SPEEDS_RPM = tuple(range(2000, 14001, 1000))
 
 
-@dataclass(frozen=True)
-class Journal:
+class Journal(NamedTuple):
     """A plain journal bearing's geometry and oil: radius, length, radial clearance (m),
     viscosity (Pa s)."""
 

@@ -30,14 +30,55 @@ import numpy as np
 from rotorbeam.errors import RotorbeamWarning
 from rotorbeam.model import Bearing
 
-__all__ = ["TABLE_RANGE_WARNING", "SupportTerms", "bearing_matrices", "split", "support_terms"]
+__all__ = [
+    "TABLE_RANGE_WARNING",
+    "SupportTerms",
+    "TableInterpolant",
+    "bearing_matrices",
+    "split",
+    "support_terms",
+    "table_interpolant",
+]
 
 #: The start of the warning given where spin speeds leave a bearing's table (a
 #: regular expression for :func:`warnings.filterwarnings`).
 TABLE_RANGE_WARNING = ".*spin speeds outside its coefficient table"
 
 
-def bearing_matrices(bearing: Bearing, spin: np.ndarray, *, label: str = "") -> np.ndarray:
+@dataclass(frozen=True)
+class TableInterpolant:
+    """A tabulated bearing's table and its PCHIP interpolant, built once
+    (:func:`table_interpolant`) for whatever evaluates the bearing many times.
+
+    Attributes
+    ----------
+    speeds : ndarray, shape (P,)
+        The table's spin speeds, rad/s.
+    table : ndarray, shape (P, 3, 2, 2)
+        Its rows (:meth:`rotorbeam.model.Bearing.table`).
+    pchip : scipy.interpolate.PchipInterpolator
+        Over the speeds, values (P, 12).
+    """
+
+    speeds: np.ndarray
+    table: np.ndarray
+    pchip: object
+
+
+def table_interpolant(bearing: Bearing) -> TableInterpolant:
+    """The table of a tabulated bearing and the PCHIP interpolant of its 12
+    coefficients over its speeds, passed to :func:`bearing_matrices`."""
+    speeds, table = bearing.table()
+    # (imported here: scipy.interpolate costs 0.6 s to import, and only tables need it)
+    from scipy.interpolate import PchipInterpolator
+
+    pchip = PchipInterpolator(speeds, table.reshape(len(speeds), -1), axis=0)
+    return TableInterpolant(speeds=speeds, table=table, pchip=pchip)
+
+
+def bearing_matrices(
+    bearing: Bearing, spin: np.ndarray, *, label: str = "", interpolant=None
+) -> np.ndarray:
     """The coefficient matrices of one bearing at each spin speed.
 
     Parameters
@@ -47,6 +88,8 @@ def bearing_matrices(bearing: Bearing, spin: np.ndarray, *, label: str = "") -> 
         Spin speeds, rad/s.
     label : str
         How the warnings name the bearing (``B2``).
+    interpolant : TableInterpolant, optional
+        The bearing's :func:`table_interpolant`, if the caller built it (else built here).
 
     Returns
     -------
@@ -54,7 +97,10 @@ def bearing_matrices(bearing: Bearing, spin: np.ndarray, *, label: str = "") -> 
         Stiffness (N/m), damping (N s/m) and added mass (kg) matrices; for a rigid
         support the stiffness is 0 (the solvers impose ``W = 0`` instead).
     """
-    speeds, table = bearing.table()
+    if interpolant is None:
+        speeds, table = bearing.table()
+    else:
+        speeds, table = interpolant.speeds, interpolant.table
     spin = np.abs(np.asarray(spin, dtype=float))
     if speeds.size == 1:
         return np.broadcast_to(table, (spin.size, 3, 2, 2))
@@ -71,10 +117,9 @@ def bearing_matrices(bearing: Bearing, spin: np.ndarray, *, label: str = "") -> 
             stacklevel=4,
         )
     held = np.clip(spin, low, high)
-    # (imported here: scipy.interpolate costs 0.6 s to import, and only tables need it)
-    from scipy.interpolate import PchipInterpolator
-
-    out = PchipInterpolator(speeds, table.reshape(len(speeds), -1), axis=0)(held)
+    if interpolant is None:
+        interpolant = table_interpolant(bearing)
+    out = interpolant.pchip(held)
     # PCHIP reproduces the rows to round-off; at a table speed use the row exactly.
     index = np.searchsorted(speeds, held)
     exact = (index < speeds.size) & (speeds[np.minimum(index, speeds.size - 1)] == held)
@@ -126,21 +171,32 @@ class SupportTerms:
 
 
 def support_terms(
-    bearings: tuple[tuple[int, int, Bearing], ...], n_stations: int, spin: np.ndarray
+    bearings: tuple[tuple[int, int, Bearing], ...],
+    n_stations: int,
+    spin: np.ndarray,
+    *,
+    interpolants: tuple | None = None,
 ) -> SupportTerms:
     """Sum the supports at each station, at the spin speeds ``spin`` (rad/s).
 
-    ``bearings`` holds ``(station, index in the model, bearing)`` for every bearing.
+    ``bearings`` holds ``(station, index in the model, bearing)`` for every bearing;
+    ``interpolants``, if given, each one's :func:`table_interpolant` (None for a
+    constant bearing), built once by the caller.
     """
     spin = np.atleast_1d(np.asarray(spin, dtype=float))
     tabulated = any(b.tabulated for _, _, b in bearings)
     points = spin.size if tabulated else 1
     total = np.zeros((points, n_stations, 3, 2, 2))
-    for station, index, bearing in bearings:
+    if interpolants is None:
+        interpolants = (None,) * len(bearings)
+    for (station, index, bearing), interpolant in zip(bearings, interpolants, strict=True):
         if bearing.rigid:
             continue
         total[:, station] += bearing_matrices(
-            bearing, spin if tabulated else spin[:1], label=f"B{index + 1}"
+            bearing,
+            spin if tabulated else spin[:1],
+            label=f"B{index + 1}",
+            interpolant=interpolant,
         )
     kd, kc = split(total[:, :, 0])
     cd, cc = split(total[:, :, 1])

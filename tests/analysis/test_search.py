@@ -85,7 +85,7 @@ def test_damping_steps_interpolate_the_support_terms_exactly():
     rotor = _circulatory_rotor()
     scaled = _scaled_supports(layout(rotor), "assembled")
     for t in (0.0, 0.25, 0.5, 0.875, 1.0):
-        kernel = scaled(t)
+        kernel = scaled(t).kernel
         assert isinstance(kernel, DeltaKernel)
         direct = layout(rotor.scaled_nonconservative(t)).support_terms(np.zeros(1))
         for field in dataclasses.fields(SupportTerms):

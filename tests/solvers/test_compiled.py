@@ -23,7 +23,8 @@ import pytest
 
 import rotorbeam as rb
 from rotorbeam.solvers import compiled, solve
-from rotorbeam.solvers.kernel import delta_kernel, kernel_applies, kernel_delta, numpy_delta
+from rotorbeam.solvers.delta import kernel_applies, kernel_delta
+from rotorbeam.solvers.kernel import delta_kernel, numpy_delta
 
 from conftest import EXAMPLES
 

@@ -21,7 +21,8 @@ import pytest
 import rotorbeam as rb
 from rotorbeam.analysis.characteristic import characteristic, prepared
 from rotorbeam.solvers import solve
-from rotorbeam.solvers.kernel import DeltaKernel, delta_kernel, kernel_applies, kernel_delta
+from rotorbeam.solvers.delta import Delta, kernel_applies, kernel_delta
+from rotorbeam.solvers.kernel import DeltaKernel, delta_kernel
 
 from conftest import EXAMPLES, compiled_or_numpy, steel, uniform_shaft
 
@@ -139,7 +140,7 @@ def test_characteristic_takes_the_kernel_and_fills_series_points():
     lay = rb.layout(_rotors()["paper"])
     omega, spin = _points(8000.0, np.random.default_rng(3))
     target = prepared(lay)
-    assert isinstance(target, DeltaKernel)
+    assert isinstance(target, Delta) and isinstance(target.kernel, DeltaKernel)
     fused = characteristic(target, omega, spin)
     general = solve(lay, omega, spin, coefficients=False)
     assert np.all(np.isfinite(fused.log_abs))
@@ -166,11 +167,13 @@ def test_general_path_where_the_kernel_does_not_apply(kernel_path):
     rotor = rb.load_model(EXAMPLES / "journal_bearing_compressor.toml")
     lay = rb.layout(rotor)
     if kernel_path == "compiled":
-        assert kernel_applies(lay) and isinstance(prepared(lay), DeltaKernel)
+        assert kernel_applies(lay) and prepared(lay).backend == "compiled"
+        assert prepared(lay).fused
         return
     assert not kernel_applies(lay)
-    assert prepared(lay) is lay
-    assert prepared(rb.layout(_rotors()["paper"]), "chain").__class__ is rb.Layout
+    assert prepared(lay).backend == "general" and prepared(lay).kernel is None
+    chain = prepared(rb.layout(_rotors()["paper"]), "chain")
+    assert chain.backend == "general" and chain.solver == "chain"
 
 
 def test_kernel_rejects_non_finite_points():
@@ -183,7 +186,9 @@ def test_supports_per_point_need_the_kernel():
     terms = lay.support_terms(np.zeros(1))
     with pytest.raises(rb.RotorbeamError, match="supports per point"):
         characteristic(lay, [100.0], [100.0], solver="chain", supports=terms)
-    # Prepared constants pass through prepared() unchanged (or back to the layout for
-    # the chain solver).
-    kernel = prepared(lay)
-    assert prepared(kernel) is kernel and prepared(kernel, "chain") is lay
+    # A prepared Delta passes through prepared() unchanged (or is rebuilt from its
+    # layout for the chain solver).
+    delta = prepared(lay)
+    assert prepared(delta) is delta
+    chain = prepared(delta, "chain")
+    assert chain.layout is lay and chain.solver == "chain" and chain.kernel is None

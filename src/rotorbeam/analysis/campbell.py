@@ -31,6 +31,7 @@ from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName
+from rotorbeam.solvers.delta import Delta
 from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 
 __all__ = ["Campbell", "Crossing", "campbell"]
@@ -268,8 +269,9 @@ def _correct(lay, solver, speeds: np.ndarray, guess: np.ndarray, alive: np.ndarr
 
 
 def _mirrored(lay) -> bool:
-    """Whether every root has a mirror ``-conj(omega)`` (anisotropic supports)."""
-    return not getattr(lay, "layout", lay).isotropic
+    """Whether every root has a mirror ``-conj(omega)`` (anisotropic supports; ``lay``
+    a layout or a prepared ``Delta``)."""
+    return not lay.isotropic
 
 
 def _highest(roots: np.ndarray, mirrored: bool) -> np.ndarray:
@@ -349,6 +351,7 @@ def campbell(
     count: int = 4,
     solver: SolverName = "assembled",
     progress: Callable[[str, float], None] | None = None,
+    delta: Delta | None = None,
 ) -> Campbell:
     """Campbell diagram data: the lowest ``count`` forward and backward branches.
 
@@ -365,6 +368,9 @@ def campbell(
     progress : callable, optional
         Called as ``progress(label, fraction)`` as the work goes on (fraction from
         0 to 1), e.g. to draw a progress line; it never changes the result.
+    delta : Delta, optional
+        ``rotor``'s prepared characteristic function, if the caller has it (else built
+        here): one for the start, every speed and the crossings.
 
     Returns
     -------
@@ -372,14 +378,15 @@ def campbell(
     """
     speeds = _speeds(speeds)
     notes: list[str] = []
-    lay = layout(rotor)
-    prepared_lay = prepared(lay, solver)  # Delta's constants, once for every speed
+    # Delta prepared once, for the start, every speed and the crossings.
+    prepared_lay = prepared(layout(rotor) if delta is None else delta, solver)
+    lay = prepared_lay.layout
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", RotorbeamWarning)
         # (Anisotropic supports: each mode once, planar ones counting for both
         # directions; 2 count modes give the branches of count of each.)
         wanted = count if lay.isotropic else 2 * count
-        start = whirl_frequencies(rotor, speeds[0], count=wanted, solver=solver)
+        start = whirl_frequencies(rotor, speeds[0], count=wanted, solver=solver, delta=prepared_lay)
     notes += [str(w.message) for w in caught]
     sets = [(name, getattr(start, name)) for name in ("forward", "backward", "mixed", "planar")]
     roots = np.concatenate([ws.eigenvalue for _, ws in sets])
@@ -432,7 +439,7 @@ def campbell(
         # orbits, e.g. at zero spin, do not vote): at zero spin every mode on
         # anisotropic supports is planar, which says nothing of its branch.
         direction = tuple(_prevailing(whirl[:, b], direction[b]) for b in range(table.shape[1]))
-    crossings = _crossings(rotor, speeds, table, direction, solver, notes)
+    crossings = _crossings(prepared_lay, speeds, table, direction, solver, notes)
     with np.errstate(invalid="ignore"):
         unstable = table.imag < -1e-9 * np.abs(table)
     for b in np.flatnonzero(unstable.any(axis=0)):
@@ -482,9 +489,10 @@ def _directions(lay, speeds: np.ndarray, table: np.ndarray):
     return whirl, share
 
 
-def _crossings(rotor, speeds, table, direction, solver, notes) -> tuple[Crossing, ...]:
-    """Refine every sign change of ``|Re omega| - Omega`` along each branch."""
-    lay = layout(rotor)
+def _crossings(target, speeds, table, direction, solver, notes) -> tuple[Crossing, ...]:
+    """Refine every sign change of ``|Re omega| - Omega`` along each branch (``target``:
+    the rotor's prepared ``Delta``)."""
+    lay = target.layout
     if not lay.isotropic:
         # The doubled Delta holds every mode on the line omega = +Omega (its mirror on
         # -Omega): follow each branch's representative with Re omega > 0 there.
@@ -511,7 +519,7 @@ def _crossings(rotor, speeds, table, direction, solver, notes) -> tuple[Crossing
     speed = np.array([i[2] for i in items])
     eta = np.array([i[3] for i in items])
     signs = np.array([SIGN[name] for name in names])
-    speed, eta, ok = synchronous_newton(lay, signs, speed, eta, solver=solver, tolerance=1e-12)
+    speed, eta, ok = synchronous_newton(target, signs, speed, eta, solver=solver, tolerance=1e-12)
     labels = list(names)
     if not lay.isotropic:
         from rotorbeam.analysis.anisotropic import mode_directions

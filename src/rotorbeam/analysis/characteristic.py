@@ -22,30 +22,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rotorbeam._parallel import CACHE_FIELD_POINTS, over_points
 from rotorbeam._threads import single_blas_thread
-from rotorbeam.errors import RotorbeamError
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
-from rotorbeam.solvers import SolverName, compiled, solve
-from rotorbeam.solvers.kernel import (
-    KERNEL_FIELDS,
-    DeltaKernel,
-    delta_kernel,
-    kernel_applies,
-    kernel_delta,
-)
+from rotorbeam.solvers import SolverName
+from rotorbeam.solvers.delta import Delta, prepare_delta
 from rotorbeam.supports import SupportTerms
 from rotorbeam.tabular import DataSpec, Tabular, Variable
 
-#: Most (point x field) work of one chunk of the compiled loop (a thread's unit):
-#: about 4 ms, where the threads of a call pay for themselves (a chunk of the paper
-#: rotor, 256 points of 10 fields, does not: it stays whole).
-COMPILED_CHUNK_WORK = 4096
-
-__all__ = ["Characteristic", "characteristic", "prepared"]
-
-_TERMS = ("kd", "kc", "cd", "cc", "md", "mc")
+__all__ = ["Characteristic", "Delta", "characteristic", "prepared"]
 
 
 @dataclass(frozen=True, repr=False)
@@ -100,23 +85,16 @@ class Characteristic(Tabular):
         )
 
 
-def prepared(lay: Layout | DeltaKernel, solver: SolverName = "assembled") -> Layout | DeltaKernel:
-    """What a search passes to :func:`characteristic` for many calls on one rotor.
-
-    The rotor's constants prepared once (:func:`rotorbeam.solvers.kernel.delta_kernel`)
-    where the fused kernel solves it (isotropic supports, few fields, the assembled
-    solver), else the layout itself; constants already prepared are passed through.
-    """
-    if isinstance(lay, DeltaKernel):
-        return lay if solver == "assembled" else lay.layout
-    if solver == "assembled" and kernel_applies(lay):
-        return delta_kernel(lay)
-    return lay
+def prepared(lay: Layout | Delta, solver: SolverName = "assembled") -> Delta:
+    """What a search passes to :func:`characteristic` for many calls on one rotor: its
+    :class:`~rotorbeam.solvers.delta.Delta`, built once (one already built for this
+    solver is passed through)."""
+    return prepare_delta(lay, solver)
 
 
 @single_blas_thread
 def characteristic(
-    rotor: Rotor | Layout | DeltaKernel,
+    rotor: Rotor | Layout | Delta,
     omega: object,
     spin: object,
     *,
@@ -127,16 +105,17 @@ def characteristic(
 
     Parameters
     ----------
-    rotor : Rotor, Layout or DeltaKernel
-        The rotor, its layout, or its layout's constants prepared by
-        :func:`rotorbeam.solvers.kernel.delta_kernel` (a search that calls ``Delta``
-        many times prepares them once).
+    rotor : Rotor, Layout or Delta
+        The rotor, its layout, or its prepared ``Delta``
+        (:func:`rotorbeam.solvers.delta.prepare_delta`: a search that calls it many
+        times prepares it once).
     omega : array_like of complex, shape (N,)
         Signed whirl frequencies, rad/s (``> 0`` forward, ``< 0`` backward).
     spin : array_like, shape (N,)
         Spin speeds, rad/s.
     solver : {"assembled", "chain"}
-        Which solver's determinant.
+        Which solver's determinant (a prepared ``Delta`` of another solver is rebuilt
+        for this one).
     supports : SupportTerms, optional
         Isotropic support terms per point (arrays (N, n + 1)) in place of the rotor's,
         e.g. a different support stiffness at each point (the critical speed map);
@@ -146,67 +125,10 @@ def characteristic(
     -------
     Characteristic
     """
-    kernel = rotor if isinstance(rotor, DeltaKernel) else None
-    if kernel is not None:
-        lay = kernel.layout
-    else:
-        lay = rotor if isinstance(rotor, Layout) else layout(rotor)
-    omega = np.atleast_1d(np.asarray(omega, dtype=complex))
-    spin = np.asarray(spin, dtype=float)
-    if spin.shape != omega.shape:
-        spin = np.broadcast_to(spin, omega.shape)
-    # (Asked once a call: a root search makes hundreds of small calls.)
-    with_compiled = compiled.available()
-    fused = solver == "assembled" and (
-        with_compiled or (lay.isotropic and lay.n_fields <= KERNEL_FIELDS)
-    )
-    if fused and kernel is None:
-        kernel = delta_kernel(lay)
-    if supports is not None and not fused:
-        raise RotorbeamError(
-            "supports per point: only for isotropic rotors with the assembled solver, of at "
-            f"most {KERNEL_FIELDS} fields without the compiled kernel (rotorbeam[fast])"
-        )
-    if omega.size and not (np.isfinite(omega).all() and np.isfinite(spin).all()):
-        raise RotorbeamError("whirl frequencies and spin speeds must be finite numbers")
-
-    def general(w: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        solution = solve(lay, w, s, solver=solver, coefficients=False)
-        return solution.log_abs_delta, solution.delta_phase, solution.log_delta_scale
-
-    def chunk(part: slice) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        if not fused:
-            return general(omega[part], spin[part])
-        # The fused kernel: the same Delta in fewer operations.
-        terms = supports
-        if terms is not None:
-            # The arrays per point are cut to the chunk; those of one row broadcast.
-            values = {name: getattr(terms, name) for name in _TERMS}
-            terms = SupportTerms(
-                **{n: v if v.shape[0] == 1 else v[part] for n, v in values.items()}
-            )
-        if with_compiled:
-            return compiled.compiled_delta(kernel, omega[part], spin[part], terms)
-        return kernel_delta(kernel, omega[part], spin[part], supports=terms)
-
-    # The points split over the cores, in chunks small enough for the cache.
-    # (The compiled loop solves a point in about 1 us a field, 4 for the doubled state,
-    # whatever the batch: its chunks are cut by work, so that a root search's calls of
-    # a few dozen points on a long rotor run on every core too.)
-    if fused and with_compiled:
-        work = lay.n_fields * (1 if lay.isotropic else 4)
-        max_chunk = max(1, COMPILED_CHUNK_WORK // work)
-    else:
-        max_chunk = CACHE_FIELD_POINTS // lay.n_fields
-    parts = over_points(chunk, omega.size, max_chunk=max_chunk)
-    if len(parts) == 1:
-        log_abs, phase, log_scale = parts[0]
-    else:
-        log_abs, phase, log_scale = (np.concatenate(v) for v in zip(*parts, strict=True))
+    if isinstance(rotor, Rotor):
+        rotor = layout(rotor)
+    delta = prepare_delta(rotor, solver)
+    omega, spin, log_abs, phase, log_scale = delta(omega, spin, supports=supports)
     return Characteristic(
-        omega=omega,
-        speed=np.array(spin),
-        log_abs=log_abs,
-        phase=phase,
-        log_scale=log_scale,
+        omega=omega, speed=spin, log_abs=log_abs, phase=phase, log_scale=log_scale
     )

@@ -48,7 +48,7 @@ from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.results import RootCount
 from rotorbeam.solvers import SolverName
-from rotorbeam.solvers.kernel import DeltaKernel
+from rotorbeam.solvers.delta import Delta
 from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 
 __all__ = ["CriticalSpeeds", "Method", "critical_speeds", "damped_synchronous_roots"]
@@ -292,14 +292,14 @@ def _undamped_roots(
     count: int | None,
     max_speed: float | None,
     solver: SolverName,
-    lay: Layout | DeltaKernel | None = None,
+    lay: Layout | Delta | None = None,
 ) -> tuple[dict[str, np.ndarray], dict[str, tuple[int, int]], list[str]]:
     """Undamped critical speeds of both directions, checked against the FE count
     (``lay``: the rotor's layout or its prepared ``Delta``, if the caller has it)."""
     notes: list[str] = []
-    undamped = (layout(rotor) if lay is None else lay).with_nonconservative(0.0)
+    undamped = prepared(layout(rotor) if lay is None else lay, solver).with_nonconservative(0.0)
     f = synchronous_values(undamped, solver)
-    stations = undamped.layout if isinstance(undamped, DeltaKernel) else undamped
+    stations = undamped.layout
     tops, seeds = _seeds(rotor, stations, count, max_speed, notes)
     inside = {d: seeds[d][seeds[d] <= tops[d]] for d in DIRECTIONS}
     grids = {d: seed_grid(tops[d], inside[d]) for d in DIRECTIONS}
@@ -328,7 +328,7 @@ def damped_synchronous_roots(
     *,
     solver: SolverName = "assembled",
     tolerance: float = 1e-12,
-    lay: Layout | DeltaKernel | None = None,
+    lay: Layout | Delta | None = None,
 ) -> dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """Damped critical speeds: ``(Omega, eta)`` with ``Delta(+-Omega + j eta, Omega) = 0``.
 
@@ -343,7 +343,7 @@ def damped_synchronous_roots(
         The damped rotor.
     undamped_roots : dict
         ``{"forward": speeds, "backward": speeds}``, rad/s, of the undamped rotor.
-    lay : Layout or DeltaKernel, optional
+    lay : Layout or Delta, optional
         ``rotor``'s layout or its prepared ``Delta``, if the caller has it (else it is
         built here).
 
@@ -586,14 +586,15 @@ def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> Cri
         )
     speed, log_dec = roots, None
     if method == "damped" and rotor.nonconservative:
-        damped = damped_synchronous_roots(rotor, {"forward": roots}, solver=solver)
+        full = prepared(layout(rotor), solver)  # for the homotopy and the crossings
+        damped = damped_synchronous_roots(rotor, {"forward": roots}, solver=solver, lay=full)
         speed, eta, ok = damped["forward"]
         speed, eta = speed[ok], eta[ok]
         if not ok.all():
             # Strongly damped modes leave the homotopy's path (fluid-film bearings):
             # follow the whirl branches over speed instead (a Campbell diagram) and
             # take their crossings with the synchronous line.
-            extra_speed, extra_eta = _crossing_roots(rotor, top, count, solver)
+            extra_speed, extra_eta = _crossing_roots(rotor, top, count, solver, full)
             new = np.array(
                 [i for i, v in enumerate(extra_speed) if np.all(np.abs(speed - v) > 1e-6 * v)],
                 dtype=int,
@@ -668,15 +669,18 @@ def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> Cri
     )
 
 
-def _crossing_roots(rotor, top: float, count: int | None, solver):
+def _crossing_roots(rotor, top: float, count: int | None, solver, delta):
     """Damped critical speeds as the crossings of the whirl branches with the 1X line
-    (a Campbell diagram from 0 to ``top``): ``(speed, eta)`` arrays, rad/s."""
+    (a Campbell diagram from 0 to ``top``): ``(speed, eta)`` arrays, rad/s (``delta``:
+    the rotor's prepared ``Delta``, the homotopy's)."""
     from rotorbeam.analysis.campbell import campbell
 
     branches = 2 * (count or 4)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RotorbeamWarning)  # reported by the caller
-        diagram = campbell(rotor, np.linspace(0.0, top, 33), count=branches, solver=solver)
+        diagram = campbell(
+            rotor, np.linspace(0.0, top, 33), count=branches, solver=solver, delta=delta
+        )
     speed = np.array([c.speed for c in diagram.crossings])
     eta = np.array([c.log_dec * c.speed / (2 * np.pi) for c in diagram.crossings])
     return speed, eta

@@ -15,7 +15,7 @@ with a few dozen points. Only the support terms depend on ``k``, so here
   grows, so every forward critical speed rises with ``k``, and a model fine enough
   at the highest ``k`` is fine enough at every ``k``;
 * the exact ``Delta`` of every stiffness is evaluated in one call, the stiffness
-  varying along the point axis (:func:`rotorbeam.solvers.kernel.kernel_delta` with
+  varying along the point axis (:func:`rotorbeam.solvers.delta.kernel_delta` with
   support terms per point), and the sign-change search, its dips, its refinement and
   its densification until the count closes run on all stiffnesses' lines together
   (:func:`rotorbeam.analysis.search.roots_until_counted`, the same search as
@@ -43,7 +43,6 @@ from rotorbeam.errors import RotorbeamWarning
 from rotorbeam.fem.eigen import NU_TOLERANCE
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
-from rotorbeam.solvers.kernel import DeltaKernel
 from rotorbeam.supports import SupportTerms
 
 __all__ = ["forward_map"]
@@ -89,7 +88,7 @@ def forward_map(
     lowest = float(stiffness[0])
     lay = layout(on_stiffness(rotor, lowest))
     target = prepared(lay)
-    if not isinstance(target, DeltaKernel):
+    if not target.fused:
         return None
     top_lay = layout(on_stiffness(rotor, float(stiffness[-1])))
     rough = fe_model(

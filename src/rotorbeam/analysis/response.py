@@ -25,7 +25,7 @@ from rotorbeam.layout import Layout, layout
 from rotorbeam.model import MAX_SPEED, POSITION_TOLERANCE, Rotor
 from rotorbeam.results import ShaftResponse
 from rotorbeam.solvers import Solution, SolverName, compiled, solve
-from rotorbeam.solvers.kernel import delta_kernel
+from rotorbeam.solvers.delta import prepare_delta
 
 __all__ = [
     "Direction",
@@ -353,9 +353,10 @@ def _forced_states(lay, speeds: np.ndarray, x: np.ndarray, side: np.ndarray, dir
     its condition number per speed and the limit it is warned past: by the compiled
     loop where it runs (the whole system's condition number), else by the solver's
     coefficients (the sweep's). The speeds are split over the cores."""
-    if _compiled_path(solver):
+    delta = prepare_delta(lay, solver)  # the back-end chosen there
+    if delta.backend == "compiled":
         sign = _whirl_sign(lay, direction)
-        kernel = delta_kernel(lay)
+        kernel = delta.kernel
         fields, xi = _locate(lay, x, side)
         limit = SYSTEM_CONDITION_LIMIT
 
@@ -375,12 +376,6 @@ def _forced_states(lay, speeds: np.ndarray, x: np.ndarray, side: np.ndarray, dir
     parts = over_points(chunk, speeds.size, max_chunk=max(size, 1))
     states, backward, condition = (np.concatenate(p) for p in zip(*parts, strict=True))
     return states, backward, condition, limit
-
-
-def _compiled_path(solver: SolverName) -> bool:
-    """Whether a forced response takes the compiled loop: the assembled solver where
-    numba runs (:func:`rotorbeam.solvers.compiled.available`)."""
-    return solver == "assembled" and compiled.available()
 
 
 def _compiled_states(

@@ -29,7 +29,7 @@ from rotorbeam.field import field_wavenumbers as _wavenumbers
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName
-from rotorbeam.solvers.kernel import DeltaKernel
+from rotorbeam.solvers.delta import Delta
 from rotorbeam.supports import SupportTerms
 
 __all__ = [
@@ -207,7 +207,7 @@ def roots_until_counted(
 
 
 def damping_homotopy(
-    lay: Layout | DeltaKernel,
+    lay: Layout | Delta,
     signs: np.ndarray,
     start: np.ndarray,
     *,
@@ -357,27 +357,28 @@ def _solve_real(d_speed, d_eta, rhs):
         return (a22 * rhs.real - a12 * rhs.imag) / det, (a11 * rhs.imag - a21 * rhs.real) / det
 
 
-def _scaled_supports(lay: Layout | DeltaKernel, solver: SolverName):
-    """``t -> `` what :func:`synchronous_newton` takes for the rotor ``lay`` (its layout,
-    or its prepared ``Delta``) with its nonconservative support terms scaled by ``t``
-    (:meth:`Layout.with_nonconservative`).
+def _scaled_supports(lay: Layout | Delta, solver: SolverName):
+    """``t -> `` the prepared ``Delta`` of the rotor ``lay`` (its layout, or its
+    prepared ``Delta``) with its nonconservative support terms scaled by ``t``
+    (:meth:`Delta.with_nonconservative <rotorbeam.solvers.delta.Delta.with_nonconservative>`),
+    what :func:`synchronous_newton` takes.
 
     The support terms are linear in ``t`` (damping times ``t``, the skew-symmetric
-    stiffness and added mass times ``t``), so where ``Delta``'s constants are prepared
-    once (:class:`~rotorbeam.solvers.kernel.DeltaKernel`, supports that do not depend
-    on the spin speed) only the terms are interpolated between ``t = 0`` and ``t = 1``;
-    otherwise each ``t`` gets its own layout.
+    stiffness and added mass times ``t``), so where they do not depend on the spin
+    speed only the terms are interpolated between ``t = 0`` and ``t = 1``, the rotor's
+    constants kept; tabulated supports get the PCHIP of the scaled table at each ``t``
+    (PCHIP is not linear in its data), the fields' constants kept.
     """
     full = prepared(lay, solver)
-    stations = full.layout if isinstance(full, DeltaKernel) else full
-    if not isinstance(full, DeltaKernel) or full.supports is None:
-        return stations.with_nonconservative
-    conservative = stations.with_nonconservative(0.0).support_terms(np.zeros(1))
+    fixed = full.fixed_supports
+    if not full.fused or fixed is None:
+        return full.with_nonconservative
+    conservative = full.layout.with_nonconservative(0.0).support_terms(np.zeros(1))
     names = [f.name for f in dataclasses.fields(SupportTerms)]
 
-    def at(t: float) -> DeltaKernel:
+    def at(t: float) -> Delta:
         terms = {
-            name: (1.0 - t) * getattr(conservative, name) + t * getattr(full.supports, name)
+            name: (1.0 - t) * getattr(conservative, name) + t * getattr(fixed, name)
             for name in names
         }
         return full.with_supports(SupportTerms(**terms))
@@ -386,7 +387,7 @@ def _scaled_supports(lay: Layout | DeltaKernel, solver: SolverName):
 
 
 def synchronous_newton(
-    lay: Layout | DeltaKernel,
+    lay: Layout | Delta,
     sign: np.ndarray | float,
     speed: np.ndarray,
     eta: np.ndarray,

@@ -32,7 +32,7 @@ from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.results import RootCount
 from rotorbeam.solvers import SolverName
-from rotorbeam.solvers.kernel import DeltaKernel
+from rotorbeam.solvers.delta import Delta
 from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 
 __all__ = ["WhirlSet", "Whirl", "whirl_frequencies", "refine_whirl", "split_whirl"]
@@ -245,7 +245,7 @@ class Whirl(Tabular):
         )
 
 
-def _log_delta(lay: Layout | DeltaKernel, spin: float, solver: SolverName):
+def _log_delta(lay: Layout | Delta, spin: float, solver: SolverName):
     """``ln Delta_SI`` at one spin speed, as ``f(z)`` (``lay``: the layout, or its
     prepared ``Delta``)."""
     target = prepared(lay, solver)
@@ -278,7 +278,7 @@ def _both_mirrors(roots: np.ndarray) -> np.ndarray:
 
 
 def refine_whirl(
-    lay: Layout | DeltaKernel,
+    lay: Layout | Delta,
     spin: float | np.ndarray,
     seeds: np.ndarray,
     *,
@@ -288,7 +288,7 @@ def refine_whirl(
 
     Parameters
     ----------
-    lay : Layout or DeltaKernel
+    lay : Layout or Delta
         The rotor's layout, or its prepared ``Delta``
         (:func:`rotorbeam.analysis.characteristic.prepared`).
     spin : float or ndarray
@@ -344,6 +344,7 @@ def whirl_frequencies(
     count: int = 4,
     solver: SolverName = "assembled",
     check: bool = True,
+    delta: Delta | None = None,
 ) -> Whirl:
     """The lowest free whirl roots at one spin speed, forward and backward.
 
@@ -359,6 +360,10 @@ def whirl_frequencies(
         Which solver evaluates ``Delta``.
     check : bool
         Count the roots by the argument principle (a few hundred more evaluations).
+    delta : Delta, optional
+        ``rotor``'s prepared characteristic function
+        (:func:`rotorbeam.solvers.delta.prepare_delta`), if the caller has it (a
+        Campbell diagram builds one for all its speeds).
 
     Returns
     -------
@@ -370,8 +375,9 @@ def whirl_frequencies(
     if not np.isfinite(spin) or spin < 0:
         raise RotorbeamError(f"spin = {spin!r}: must be a finite spin speed >= 0 rad/s")
     notes: list[str] = []
-    lay = layout(rotor)
-    target = prepared(lay, solver)  # Delta's constants, once for the search and the count
+    # Delta prepared once for the search and the count (or the caller's).
+    target = prepared(layout(rotor) if delta is None else delta, solver)
+    lay = target.layout
     from rotorbeam.fem import fe_model, whirl_eigenvalues
 
     # A rough finite-element model tells how high the count-th root of each

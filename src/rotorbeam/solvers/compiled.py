@@ -596,13 +596,13 @@ def stacked_supports(supports) -> np.ndarray:
 def compiled_delta(kernel, omega: np.ndarray, spin: np.ndarray, supports=None):
     """``Delta`` at a batch of points with the compiled loop (see the module docstring).
 
-    Parameters are those of :func:`rotorbeam.solvers.kernel.kernel_delta`; an
+    Parameters are those of :func:`rotorbeam.solvers.delta.kernel_delta`; an
     anisotropic rotor's ``Delta`` is that of its doubled state.
 
     Returns
     -------
     log_abs, phase, log_scale : ndarray, shape (N,)
-        As :func:`rotorbeam.solvers.kernel.kernel_delta`.
+        As :func:`rotorbeam.solvers.delta.kernel_delta`.
     """
     n_points = omega.shape[0]
     log_abs = np.empty(n_points)

@@ -44,7 +44,7 @@ from rotorbeam.layout import Layout
 from rotorbeam.solvers import compiled
 from rotorbeam.supports import SupportTerms
 
-__all__ = ["DeltaKernel", "delta_kernel", "kernel_applies", "kernel_delta", "numpy_delta"]
+__all__ = ["DeltaKernel", "delta_kernel", "numpy_delta"]
 
 #: Most fields solved by the fused dense path (as the general path's dense limit).
 KERNEL_FIELDS = 10
@@ -56,10 +56,10 @@ KERNEL_CHUNK = 64
 class DeltaKernel:
     """The constants of one rotor that every evaluation of ``Delta`` uses.
 
-    Built by :func:`delta_kernel` once per search and passed to
-    :func:`kernel_delta` (or to :func:`~rotorbeam.analysis.characteristic.characteristic`
-    in place of the layout). Arrays are per field (shape ``(n,)``) or per station
-    (``(n + 1,)``).
+    Built by :func:`delta_kernel` once per search, held by its
+    :class:`rotorbeam.solvers.delta.Delta` (or passed to
+    :func:`rotorbeam.solvers.delta.kernel_delta`). Arrays are per field (shape
+    ``(n,)``) or per station (``(n + 1,)``).
 
     Attributes
     ----------
@@ -155,14 +155,8 @@ class DeltaKernel:
         return out
 
 
-def kernel_applies(lay: Layout) -> bool:
-    """Whether :func:`kernel_delta` solves ``lay``: every rotor where the compiled loop
-    (:mod:`rotorbeam.solvers.compiled`) runs, else isotropic supports and few fields."""
-    return compiled.available() or (lay.isotropic and lay.n_fields <= KERNEL_FIELDS)
-
-
 def delta_kernel(lay: Layout) -> DeltaKernel:
-    """Prepare the constants of ``lay`` for :func:`kernel_delta` (see :class:`DeltaKernel`)."""
+    """Prepare the constants of ``lay`` for the fused back-ends (see :class:`DeltaKernel`)."""
     n = lay.n_fields
     L = lay.length
     ei = lay.bending_stiffness
@@ -234,26 +228,6 @@ def _scatter(n: int) -> tuple[np.ndarray, np.ndarray]:
     return np.concatenate(dst), np.concatenate(src)
 
 
-def kernel_delta(
-    kernel: DeltaKernel,
-    omega: np.ndarray,
-    spin: np.ndarray,
-    *,
-    supports: SupportTerms | None = None,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """``Delta`` at a batch of points, as the general assembled solver gives it.
-
-    The compiled loop (:func:`rotorbeam.solvers.compiled.compiled_delta`, any rotor)
-    where it runs (numba installed), else the fused numpy operations (:func:`numpy_delta`,
-    isotropic rotors of at most :data:`KERNEL_FIELDS` fields); the parameters and the
-    returned arrays are :func:`numpy_delta`'s (on anisotropic supports every support
-    term enters).
-    """
-    if not compiled.available():
-        return numpy_delta(kernel, omega, spin, supports=supports)
-    return compiled.compiled_delta(kernel, omega, spin, supports)
-
-
 def numpy_delta(
     kernel: DeltaKernel,
     omega: np.ndarray,
@@ -262,7 +236,8 @@ def numpy_delta(
     supports: SupportTerms | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``Delta`` at a batch of points by fused numpy operations (a rotor of at most
-    :data:`KERNEL_FIELDS` fields), as :func:`kernel_delta` returns it.
+    :data:`KERNEL_FIELDS` fields), as :func:`rotorbeam.solvers.delta.kernel_delta`
+    returns it.
 
     Every array is laid out with the points last, so that each operation runs over
     contiguous memory.
