@@ -663,3 +663,30 @@ def test_the_page_links_only_the_figure_files_written(reports, tmp_path):
     with pytest.raises(rb.RotorbeamError, match=r"formats = \['svg'\].*give 'png'"):
         write_report(png_only.data, tmp_path / "svg_only", formats=("svg",))
     assert not (tmp_path / "svg_only").exists()
+
+
+def test_collect_computes_the_rotors_critical_speeds_once(monkeypatch):
+    # The report's critical speeds feed the peaks, the mode shapes, the responses near
+    # them and the API 684 checks: the rotor's own are computed once (the other call is
+    # the rotor with the shaft's gyroscopic moment neglected, a different rotor).
+    import rotorbeam.analysis.critical as critical_module
+    from rotorbeam.machine import Machine
+    from rotorbeam.report import analyses
+
+    rotor = with_analysis(rb.load_model(EXAMPLES / "kandouci2024.toml"), speed_points=20, modes=2)
+    mcs = 0.8 * rb.critical_speeds(rotor, count=2).forward[1]
+    rotor = replace(rotor, machine=Machine(min_speed=0.7 * mcs, mcs=mcs, trip=1.05 * mcs))
+    calls = []
+    real = critical_module.critical_speeds
+
+    def counted(rotor_, **kwargs):
+        calls.append(rotor_.shaft_gyroscopic)
+        return real(rotor_, **kwargs)
+
+    monkeypatch.setattr(critical_module, "critical_speeds", counted)
+    monkeypatch.setattr(analyses, "critical_speeds", counted)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rb.RotorbeamWarning)
+        data = collect(rotor, campbell_points=5)
+    assert data.assessment is not None and data.assessment.modes
+    assert calls.count(True) == 1 and calls.count(False) == 1

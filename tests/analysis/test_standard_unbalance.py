@@ -202,3 +202,29 @@ def test_api684_checks_run_each_mode_and_list_what_is_missing(case):
     # The map's rigid row gives N_c1 and the critical speed ratio MCS / N_c1.
     ratio = names["critical speed ratio MCS / N_c1 (rigid supports)"]
     assert ratio.value == pytest.approx(machine.mcs / assessment.rigid_first_critical)
+
+
+def test_api684_checks_take_the_callers_critical_speeds(case, monkeypatch):
+    # Given the damped critical speeds the checks would compute, the assessment is the
+    # same (the same numbers: nothing else differs), and none are computed again.
+    import rotorbeam.analysis.critical as critical_module
+    from rotorbeam.analysis.api684 import api684_checks
+
+    rotor, critical, machine = case
+    own = api684_checks(rotor, machine, count=2, map_stiffness=[1e6, 1e8])
+    given = critical_speeds(rotor, count=2, method="damped")
+    calls = []
+    real = critical_module.critical_speeds
+
+    def counted(*args, **kwargs):
+        calls.append(kwargs)
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(critical_module, "critical_speeds", counted)
+    passed = api684_checks(rotor, machine, count=2, map_stiffness=[1e6, 1e8], critical=given)
+    assert all(kwargs.get("method") != "damped" for kwargs in calls)
+    assert passed.modes == own.modes and passed.notes == own.notes
+    with pytest.raises(rb.RotorbeamError, match="damped critical speeds"):
+        api684_checks(
+            rotor, machine, count=2, critical=critical_speeds(rotor, count=2, method="undamped")
+        )

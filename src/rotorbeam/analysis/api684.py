@@ -605,6 +605,7 @@ def api684_checks(
     top: float | None = None,
     stability_points: int = 21,
     map_stiffness: object = None,
+    critical=None,
 ) -> Assessment:
     """The API 684 / 617 lateral checks that the data allow, one table per mode.
 
@@ -632,6 +633,9 @@ def api684_checks(
         ``Q`` values of the Level I sweep.
     map_stiffness : array_like, optional
         Stiffnesses of the critical speed map, N/m (default 1e5 to 1e10, 11 log-spaced).
+    critical : CriticalSpeeds, optional
+        ``critical_speeds(rotor, count=count, method="damped")`` if the caller has
+        already computed it (the report does): not computed again.
 
     Returns
     -------
@@ -660,7 +664,12 @@ def api684_checks(
         notes.append(f"machine.probes: none given; the resonance peaks are read at x = {first:g} m")
     top = 1.25 * (machine.trip or machine.mcs) if top is None else float(top)
     speeds = np.linspace(0.0, top, 2001)
-    critical = critical_speeds(rotor, count=count, method="damped")
+    if critical is None:
+        critical = critical_speeds(rotor, count=count, method="damped")
+    elif critical.method != "damped":
+        raise RotorbeamError(
+            f"critical: the API checks read damped critical speeds, not {critical.method!r} ones"
+        )
     notes += [w for w in critical.warnings if w not in notes]
     decs = critical.log_dec("forward")
     decs = np.zeros(critical.forward.size) if decs is None else decs

@@ -692,7 +692,11 @@ def collect(
             assessment = steps.run(
                 "API 684 / 617 assessment",
                 lambda: api684_checks(
-                    rotor, count=modes, stability_points=ASSESSMENT_STABILITY_POINTS
+                    rotor,
+                    count=modes,
+                    stability_points=ASSESSMENT_STABILITY_POINTS,
+                    # The report's own critical speeds (damped: the rotor is), once.
+                    critical=critical if critical.method == "damped" else None,
                 ),
             )
 
