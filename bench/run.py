@@ -5,6 +5,8 @@
     python bench/run.py --quick      # fewer repeats, smaller scaling sweep
     python bench/run.py --only anisotropic   # the anisotropic workloads alone, merged
                                              # into the existing results.json
+    python bench/run.py --machines   # then the real machines' rows (bench/machines.py:
+                                     # the steam turbine, long rotors to 2000 segments)
 
 Each tool runs in one process on this machine: rotorbeam in this one (its import
 time measured apart in a fresh interpreter), ROSS in its own Python 3.13 virtual
@@ -505,6 +507,11 @@ def main(argv: list[str] | None = None) -> int:
         "(the other models' rows and the scaling study are kept from it)",
     )
     parser.add_argument("--output", default=str(ROOT / "bench" / "results.json"))
+    parser.add_argument(
+        "--machines",
+        action="store_true",
+        help="also the real machines' rows (bench/machines.py, rotorbeam only)",
+    )
     args = parser.parse_args(argv)
     repeat = 3 if args.quick else 7
     models_ = anisotropic_models() if args.only else models()
@@ -543,6 +550,9 @@ def main(argv: list[str] | None = None) -> int:
     results["table"] = rows
     Path(args.output).write_text(json.dumps(compact(results), indent=1, default=float))
     print(render(rows, results))
+    if args.machines:
+        # Its own process (it imports this module for the long rotors).
+        subprocess.run([sys.executable, str(ROOT / "bench" / "machines.py")], check=True)
     return 0
 
 
