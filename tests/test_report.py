@@ -127,7 +127,7 @@ def _build(name: str, folder: Path):
 def reports(tmp_path_factory) -> dict[str, Built]:
     """Every example's report, rendered two at a time (the slowest first)."""
     folders = {name: tmp_path_factory.mktemp(name) for name in NAMES}
-    order = sorted(NAMES, key=lambda n: n != "compressor_6stage")
+    order = sorted(NAMES, key=lambda n: n not in ("compressor_6stage", "steam_turbine"))
     context = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(2, mp_context=context) as pool:
         futures = {name: pool.submit(_build, name, folders[name]) for name in order}

@@ -323,7 +323,9 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
                 "mode at the MCS against the cross-coupled stiffness Q at the stages "
                 "(k_yz = +Q, k_zy = -Q, shared as the stages' q_A), from 0 to 10 Q_A; Q_0 "
                 "(where it crosses 0) is root-found on the exact log decrement.",
-                ("api684_mode_1.csv",),
+                # (Its table is mode 1's; a machine with no mode below the top speed,
+                # e.g. overdamped rigid-body modes, has only the machine's.)
+                ("api684_mode_1.csv",) if assessment.modes else ("api684_machine.csv",),
                 0.3,
             )
         )
