@@ -116,6 +116,9 @@ class Built:
 def _build(name: str, folder: Path):
     """Render one example's report (in a worker process); returns its data and warnings."""
     rotor = with_analysis(rb.load_model(EXAMPLES / f"{name}.toml"), speed_points=SPEED_POINTS)
+    # The tables in SI (rad/s), which these tests read against the API: a model's own
+    # display units (the turbine's rpm, um pk-pk) are tests/test_report_units.py's.
+    rotor = with_analysis(rotor, units=rb.Analysis().units)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         formats = ("png", "svg") if name == SVG_EXAMPLE else ("png",)

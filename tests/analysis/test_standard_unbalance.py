@@ -223,7 +223,11 @@ def test_api684_checks_take_the_callers_critical_speeds(case, monkeypatch):
     monkeypatch.setattr(critical_module, "critical_speeds", counted)
     passed = api684_checks(rotor, machine, count=2, map_stiffness=[1e6, 1e8], critical=given)
     assert all(kwargs.get("method") != "damped" for kwargs in calls)
-    assert passed.modes == own.modes and passed.notes == own.notes
+
+    def summary(assessment):
+        return [(m.mode, m.speed, m.checks) for m in assessment.modes], assessment.notes
+
+    assert passed.modes and summary(passed) == summary(own)
     with pytest.raises(rb.RotorbeamError, match="damped critical speeds"):
         api684_checks(
             rotor, machine, count=2, critical=critical_speeds(rotor, count=2, method="undamped")
