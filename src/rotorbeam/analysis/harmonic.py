@@ -55,8 +55,9 @@ from rotorbeam.layout import Layout
 from rotorbeam.model import LENGTH_RANGE, POSITION_TOLERANCE, Rotor, Segment
 from rotorbeam.solvers import compiled
 from rotorbeam.solvers.assembled import doubled_field_solution
-from rotorbeam.solvers.kernel import delta_kernel, kernel_applies
+from rotorbeam.solvers.delta import backend_for, prepare_delta
 from rotorbeam.station import END_ROWS, StationRule, doubled_station_rule
+from rotorbeam.supports import TERM_NAMES
 
 __all__ = [
     "HarmonicStates",
@@ -263,10 +264,10 @@ def _compiled_halves(lay, omega, spin, forward, backward, positions) -> Harmonic
     (:func:`rotorbeam.solvers.compiled.compiled_response`, the unbalance response's),
     ``A`` at ``(omega, +Omega)`` on the supports, ``B`` at ``(omega, -Omega)`` on their
     mirror (conjugate) terms, one call a half and load case."""
-    kernel = delta_kernel(lay)
+    kernel = prepare_delta(lay).kernel
     fields, xi = _locate(lay, positions)
     terms = lay.support_terms(spin)
-    names = ("kd", "kc", "cd", "cc", "md", "mc")
+    names = TERM_NAMES
     mirrored = dataclasses.replace(terms, **{n: np.conj(getattr(terms, n)) for n in names})
     shape = (omega.size, positions.size, 4, forward.shape[-1])
     states = [np.empty(shape, dtype=complex), np.empty(shape, dtype=complex)]
@@ -349,8 +350,7 @@ def harmonic_states(
     omega = np.asarray(omega, dtype=complex)
     spin = np.broadcast_to(np.asarray(spin, dtype=float), omega.shape)
     if (
-        compiled.available()
-        and kernel_applies(lay)  # (no supports that move: docs/theory.md section 13)
+        backend_for(lay) == "compiled"  # (no supports that move: docs/theory.md section 13)
         and lay.isotropic
         and not np.any(forward[:, :, 1])
         and not np.any(backward[:, :, 1])
