@@ -378,3 +378,10 @@ def test_the_tree_solution_is_the_system_matrix_solution():
     dense = np.linalg.solve(matrix, rhs[..., None])[..., 0]
     scale = np.max(np.abs(dense), axis=1, keepdims=True)
     np.testing.assert_allclose(state / scale, dense / scale, rtol=0, atol=1e-10)
+
+
+def test_a_gear_without_any_teeth_is_refused_by_name():
+    # teeth = (None, None) gave no mesh order: mesh_order raised a bare TypeError (found by mypy).
+    with pytest.raises(RotorbeamError, match=r"teeth = \(None, None\): must give the teeth"):
+        Gear((1, 2), (1.0, 0.0), 3.0, teeth=(None, None))
+    assert Gear((1, 2), (1.0, 0.0), 3.0, teeth=(None, 29)).mesh_order == pytest.approx(87.0)

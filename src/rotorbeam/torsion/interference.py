@@ -129,11 +129,11 @@ class InterferenceDiagram(Tabular):
             ),
         )
 
-    def plot(self, **options: object):
+    def plot(self, *, units: DisplayUnits | None = None):
         """The diagram (:func:`rotorbeam.torsion.plotting.interference_figure`)."""
         from rotorbeam.torsion.plotting import interference_figure
 
-        return interference_figure(self, **options)
+        return interference_figure(self, units=units)
 
 
 def margins(
@@ -230,5 +230,5 @@ def interference_diagram(
         operating_range=operating,
         margin=None if operating is None else margins(result.frequency, factor_, operating),
         names=names,
-        units=train.units,
+        units=train.display_units,
     )

@@ -20,6 +20,7 @@ mesh the sign flips.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -143,11 +144,11 @@ class NaturalFrequencies(Tabular):
             headline=(f"{listing(self.frequency, 'rad/s')}; {self.rigid_modes} rigid-body mode(s)"),
         )
 
-    def plot(self, **options: object):
+    def plot(self, *, modes: Any = None, units: DisplayUnits | None = None):
         """The mode shapes (:func:`rotorbeam.torsion.plotting.mode_shapes_figure`)."""
         from rotorbeam.torsion.plotting import mode_shapes_figure
 
-        return mode_shapes_figure(self, **options)
+        return mode_shapes_figure(self, modes=modes, units=units)
 
 
 def _bracket(net: Network, target: int) -> float:

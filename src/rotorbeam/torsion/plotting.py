@@ -80,7 +80,7 @@ def mode_shapes_figure(
     shape_name, load_name = result.quantity
     load_unit = "N m/rad" if result.kind == "torsional" else "N/m"
     x, spans = train_axis(result.x, result.shaft)
-    with matplotlib.rc_context(STYLE):
+    with matplotlib.rc_context(STYLE):  # type: ignore[arg-type]  # rcParams keys as str
         figure = Figure(figsize=(WIDTH, 4.6), layout="constrained")
         top, bottom = figure.subplots(2, 1, sharex=True)
         for i, number in enumerate(chosen):
@@ -120,7 +120,7 @@ def interference_figure(diagram: Any, *, units: DisplayUnits | None = None) -> F
 
     units = units or diagram.units
     speed = units.speed_value(diagram.speed)
-    with matplotlib.rc_context(STYLE):
+    with matplotlib.rc_context(STYLE):  # type: ignore[arg-type]  # rcParams keys as str
         figure = Figure(figsize=(WIDTH, 4.2), layout="constrained")
         ax = figure.subplots()
         for value in diagram.frequency:
@@ -165,7 +165,7 @@ def response_figure(response: Any, *, units: DisplayUnits | None = None) -> Figu
 
     units = units or response.units
     x, spans = train_axis(response.x, response.shaft)
-    with matplotlib.rc_context(STYLE):
+    with matplotlib.rc_context(STYLE):  # type: ignore[arg-type]  # rcParams keys as str
         figure = Figure(figsize=(WIDTH, 6.0), layout="constrained")
         axes = figure.subplots(3, 1, sharex=True)
         values = (np.abs(response.angle), np.abs(response.torque), np.abs(response.stress))

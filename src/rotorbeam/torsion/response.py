@@ -137,11 +137,11 @@ class ForcedResponse(Tabular):
             headline=f"largest {stress} {float(np.max(self.max_stress, initial=0.0)):.6g} Pa",
         )
 
-    def plot(self, **options: object):
+    def plot(self, *, units: DisplayUnits | None = None):
         """Amplitudes along the shafts (:func:`rotorbeam.torsion.plotting.response_figure`)."""
         from rotorbeam.torsion.plotting import response_figure
 
-        return response_figure(self, **options)
+        return response_figure(self, units=units)
 
 
 def _station(net: Network, excitation: Excitation, number: int) -> int:
@@ -245,5 +245,5 @@ def forced_response(
         links=tuple(link.name for link in train.links()),
         names=tuple(s.name or f"shaft {i}" for i, s in enumerate(train.shafts, start=1)),
         damping_ratio=float(damping_ratio),
-        units=train.units,
+        units=train.display_units,
     )

@@ -115,7 +115,7 @@ def system_matrix(
     rows, cols, values = triplets(net, omega, damped=damped, loss=loss)
     size = net.n_nodes + net.n_members
     matrix = np.zeros((values.shape[0], size, size), dtype=values.dtype)
-    np.add.at(matrix, (slice(None), rows, cols), values)
+    np.add.at(matrix, (slice(None), rows, cols), values)  # type: ignore[arg-type]  # numpy stubs: int indices only
     return matrix
 
 

@@ -105,8 +105,10 @@ class Coupling:
         c = _number("damping", self.damping, "N m s/rad", 0.0, MAX_DAMPING, False)
         object.__setattr__(self, "damping", c)
         if self.at is not None:
-            at = _pair("at", self.at, "positions in m, one on each shaft")
-            at = tuple(_number(f"at[{i + 1}]", v, "m", -1e4, 1e4, False) for i, v in enumerate(at))
+            pair = _pair("at", self.at, "positions in m, one on each shaft")
+            at = tuple(
+                _number(f"at[{i + 1}]", v, "m", -1e4, 1e4, False) for i, v in enumerate(pair)
+            )
             object.__setattr__(self, "at", at)
 
 
@@ -141,8 +143,8 @@ class Gear:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "shafts", _shafts(self.shafts))
-        at = _pair("at", self.at, "positions in m, one on each shaft")
-        at = tuple(_number(f"at[{i + 1}]", v, "m", -1e4, 1e4, False) for i, v in enumerate(at))
+        pair = _pair("at", self.at, "positions in m, one on each shaft")
+        at = tuple(_number(f"at[{i + 1}]", v, "m", -1e4, 1e4, False) for i, v in enumerate(pair))
         object.__setattr__(self, "at", at)
         ratio = _number("ratio", self.ratio, "1", *RATIO_RANGE, False)
         object.__setattr__(self, "ratio", ratio)
@@ -158,6 +160,10 @@ class Gear:
             for i, z in enumerate((first, second)):
                 if z is not None and (isinstance(z, bool) or not isinstance(z, int) or z < 1):
                     raise field_error(f"teeth[{i + 1}]", "must be a whole number >= 1", value=z)
+            if first is None and second is None:
+                raise field_error(
+                    "teeth", "must give the teeth of one wheel at least", value=self.teeth
+                )
             if first is not None and second is not None:
                 if abs(first / second - ratio) > 1e-9 * ratio:
                     raise field_error(
@@ -176,6 +182,8 @@ class Gear:
         first, second = self.teeth
         if first is not None:
             return float(first)
+        if second is None:  # refused in __post_init__
+            raise AssertionError("a gear's teeth hold one number at least")
         return float(second) * self.ratio
 
 
@@ -185,7 +193,7 @@ def _shafts(value: object) -> tuple[int, int]:
         if isinstance(v, bool) or not isinstance(v, int) or v < 1:
             raise field_error(f"shafts[{i + 1}]", "must be a shaft number from 1", value=v)
     if first == second:
-        raise field_error("shafts", "must be two different shafts", value=list(value))
+        raise field_error("shafts", "must be two different shafts", value=[first, second])
     return int(first), int(second)
 
 
@@ -236,6 +244,13 @@ class Train:
         object.__setattr__(self, "units", units)
         if self.operating_range is None:
             object.__setattr__(self, "operating_range", self.shafts[0].operating_range)
+
+    @property
+    def display_units(self) -> DisplayUnits:
+        """The display units: ``units`` as given, else the first shaft's."""
+        if not isinstance(self.units, DisplayUnits):  # __post_init__ resolves them
+            raise AssertionError("a train's display units are resolved in __post_init__")
+        return self.units
 
     def links(self) -> list[Link]:
         """The couplings and meshes as :class:`~rotorbeam.torsion.network.Link` s."""
