@@ -54,7 +54,7 @@ from typing import Any
 
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_path
 from rotorbeam.io import dump_model
-from rotorbeam.model import Bearing, Disk, Layer, Material, Rotor, Segment
+from rotorbeam.model import BeamModel, Bearing, Disk, Layer, Material, Rotor, Segment
 
 __all__ = [
     "ROSS_FORMAT",
@@ -327,12 +327,15 @@ def _material(key: str, table: object, cache: dict[tuple, Material]) -> Material
     given = {k: _number(where, table, k) for k in ("E", "G_s", "Poisson") if k in table}
     if len(given) < 2:
         raise _refuse(where, None, "needs two of E, G_s and Poisson (and rho)")
-    E, G = given.get("E"), given.get("G_s")
-    nu = given.get("Poisson")
-    if E is None:
-        E = G * 2 * (1 + nu)
-    elif G is None:
+    E, G, nu = given.get("E"), given.get("G_s"), given.get("Poisson")
+    if E is not None and G is not None:
+        pass
+    elif E is not None and nu is not None:
         G = E / (2 * (1 + nu))
+    elif G is not None and nu is not None:
+        E = G * 2 * (1 + nu)
+    else:  # two of the three were given
+        raise AssertionError(f"{where}: two of E, G_s and Poisson, got {sorted(given)}")
     signature = (name, E, G, rho)
     if signature not in cache:
         with field_path(_element_path(key, "material")):
@@ -405,7 +408,7 @@ def _shaft(key: str, table: dict[str, Any], materials: dict[tuple, Material]) ->
     )
 
 
-def _beam(shafts: list[_Shaft]) -> tuple[str, bool]:
+def _beam(shafts: list[_Shaft]) -> tuple[BeamModel, bool]:
     first = shafts[0]
     for shaft in shafts[1:]:
         for flag in ("shear_effects", "rotary_inertia", "gyroscopic"):
@@ -417,7 +420,7 @@ def _beam(shafts: list[_Shaft]) -> tuple[str, bool]:
                     "beam theory and one shaft gyroscopic switch for the whole rotor",
                     getattr(shaft, flag),
                 )
-    beams = {
+    beams: dict[tuple[bool, bool], BeamModel] = {
         (True, True): "timoshenko",
         (False, True): "rayleigh",
         (False, False): "euler-bernoulli",
@@ -598,9 +601,9 @@ def _bearing(
             f"{_element_path(key, 'interpolation')} = 'linear': rotorbeam interpolates its "
             "tables by PCHIP (the two agree at the table's speeds)"
         )
-    values = _coefficients(key, table, speeds)
+    coefficients = _coefficients(key, table, speeds)
     direct = ("kyy", "kzz", "cyy", "czz", "myy", "mzz")
-    negative = any(v < 0 for name in direct for v in _entries(values.get(name, 0.0)))
+    negative = any(v < 0 for name in direct for v in _entries(coefficients.get(name, 0.0)))
     x = _position(key, _node(key, table), nodes, positions)
     tag = table.get("tag", "")
     with field_path(_element_path(key)):
@@ -609,7 +612,18 @@ def _bearing(
             speeds=None if speeds is None else tuple(float(v) for v in speeds),
             allow_negative=negative,
             name=str(tag) if tag is not None else "",
-            **values,
+            kyy=coefficients.get("kyy", 0.0),
+            kyz=coefficients.get("kyz", 0.0),
+            kzy=coefficients.get("kzy", 0.0),
+            kzz=coefficients.get("kzz", 0.0),
+            cyy=coefficients.get("cyy", 0.0),
+            cyz=coefficients.get("cyz", 0.0),
+            czy=coefficients.get("czy", 0.0),
+            czz=coefficients.get("czz", 0.0),
+            myy=coefficients.get("myy", 0.0),
+            myz=coefficients.get("myz", 0.0),
+            mzy=coefficients.get("mzy", 0.0),
+            mzz=coefficients.get("mzz", 0.0),
             **axial,
         )
 
@@ -710,9 +724,9 @@ def parse_ross(
     )
     name = parameters.get("tag") or (Path(source).stem if source else "ross")
     rotor = Rotor(
-        segments=segments,
-        disks=disks,
-        bearings=bearings,
+        segments=tuple(segments),
+        disks=tuple(disks),
+        bearings=tuple(bearings),
         beam=beam,
         shaft_gyroscopic=gyroscopic,
         name=str(name),

@@ -44,7 +44,7 @@ from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.fem import fe_model, whirl_eigenvalues
 from rotorbeam.layout import layout
-from rotorbeam.model import Bearing, Layer, Material, Rotor, Segment, cowper_shear_coefficient
+from rotorbeam.model import Bearing, Material, Rotor, Segment, cowper_shear_coefficient
 from rotorbeam.readers.ross import AXES, ROSS_FORMAT, ross_shear_coefficient
 
 __all__ = ["RossExport", "MASS_ONLY_MODULUS", "check_speed", "ross_text", "write_ross"]
@@ -230,14 +230,14 @@ def _bearing_lines(bearing: Bearing, number: int, node: int, tag: str) -> list[s
             path=f"bearings[{number}].k",
         )
     speeds, matrices = bearing.table()  # (P,), (P, 3, 2, 2)
-    ours = {
+    entry = {
         "kyy": (0, 0, 0), "kyz": (0, 0, 1), "kzy": (0, 1, 0), "kzz": (0, 1, 1),
         "cyy": (1, 0, 0), "cyz": (1, 0, 1), "czy": (1, 1, 0), "czz": (1, 1, 1),
         "myy": (2, 0, 0), "myz": (2, 0, 1), "mzy": (2, 1, 0), "mzz": (2, 1, 1),
     }  # fmt: skip
     lines = [f"n = {node}"]
     for ross, key in AXES.items():
-        column = [float(v) for v in matrices[(slice(None), *ours[key])]]
+        column = [float(v) for v in matrices[(slice(None), *entry[key])]]
         lines.append(f"{ross} = {_value(column if bearing.tabulated else column[0])}")
     for ours, ross in (("kx", "kzz"), ("cx", "czz")):  # the thrust terms: ROSS's axial z
         value = float(getattr(bearing, ours, 0.0))
@@ -327,7 +327,6 @@ def ross_text(
             (segment.diameter, segment.inner_diameter, segment.material, False, methods[key])
         )
         for i, layer in enumerate(segment.layers):
-            layer: Layer
             key = (number, i)
             if key not in methods:
                 methods[key] = _shear_method(
@@ -404,10 +403,10 @@ def ross_text(
             tag = f"{tag} ({number})"
         tags.add(tag)
         node = int(station_node[int(np.argmin(np.abs(lay.x - bearing.x)))])
-        for key in ("kt", "ct"):
-            if getattr(bearing, key, 0.0) != 0.0:
+        for term in ("kt", "ct"):
+            if getattr(bearing, term, 0.0) != 0.0:
                 warned.append(
-                    f"bearings[{number}].{key} (torsional support) is not carried: ROSS's "
+                    f"bearings[{number}].{term} (torsional support) is not carried: ROSS's "
                     "bearings have no torsional coefficient"
                 )
         bearings.append(
