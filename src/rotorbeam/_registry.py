@@ -29,7 +29,9 @@ def _registry() -> pint.UnitRegistry:
     # Load pint's definitions into an empty registry, then the two redefinitions,
     # before any unit is looked up (pint resolves units on first use; a registry built
     # from its default file would already hold the old meaning of ``mil``).
-    registry = pint.UnitRegistry(None, non_int_type=Fraction, on_redefinition="ignore")
+    registry: pint.UnitRegistry = pint.UnitRegistry(
+        None, non_int_type=Fraction, on_redefinition="ignore"
+    )
     registry.load_definitions(Path(pint.__file__).parent / "default_en.txt")
     registry.define("hertz = revolution / second = Hz")
     registry.define("mil = 1e-3 * inch")

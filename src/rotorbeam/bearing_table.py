@@ -135,7 +135,7 @@ def _header(path: Path, number: int, line: str) -> tuple[list[str], list[float],
         where = f"{path}, line {number}, column {column} ({cell!r})"
         match = _HEADER_CELL.match(cell)
         key = match.group("name").lower() if match else ""
-        if key not in _COLUMNS:
+        if match is None or key not in _COLUMNS:
             raise RotorbeamError(
                 f"{where}: unknown column; allowed: {', '.join(_COLUMNS)}, each with its "
                 "unit, e.g. 'speed [rpm]', 'kyy [N/m]'"

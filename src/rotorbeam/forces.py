@@ -109,7 +109,7 @@ class Force:
 
     def omega(self, spin: float) -> float:
         """The excitation frequency at the spin speed ``spin``, rad/s."""
-        return self.harmonic * spin if self.harmonic is not None else self.frequency
+        return self.harmonic * spin if self.harmonic is not None else self._fixed_frequency()
 
     @property
     def key(self) -> tuple[str, float]:
@@ -117,4 +117,9 @@ class Force:
         the same frequency and their responses add as phasors."""
         if self.harmonic is not None:
             return ("harmonic", self.harmonic)
-        return ("frequency", self.frequency)
+        return ("frequency", self._fixed_frequency())
+
+    def _fixed_frequency(self) -> float:
+        if self.frequency is None:  # __post_init__ refuses neither harmonic nor frequency
+            raise AssertionError("a force has a harmonic or a frequency")
+        return self.frequency

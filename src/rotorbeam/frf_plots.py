@@ -77,7 +77,7 @@ def bode(
     from matplotlib import rc_context
     from matplotlib.figure import Figure
 
-    with rc_context(STYLE):
+    with rc_context(STYLE):  # type: ignore[arg-type]  # rcParams keys as str
         figure = Figure(figsize=(7.0, 5.0), layout="constrained")
         ax, bx = figure.subplots(2, 1, sharex=True, height_ratios=[1.6, 1])
         for n, (p, d, k, label) in enumerate(_entries(result, outputs, inputs)):
@@ -111,7 +111,7 @@ def nyquist(
     from matplotlib import rc_context
     from matplotlib.figure import Figure
 
-    with rc_context(STYLE):
+    with rc_context(STYLE):  # type: ignore[arg-type]  # rcParams keys as str
         figure = Figure(figsize=(5.5, 5.0), layout="constrained")
         ax = figure.subplots()
         for n, (p, d, k, label) in enumerate(_entries(result, outputs, inputs)):

@@ -147,7 +147,7 @@ def rotor_svg(rotor: Rotor) -> str:
     stations = layout(rotor).n_stations <= MAX_STATION_LABELS
     figure = rotor_figure(rotor, stations=stations)
     buffer = io.StringIO()
-    with matplotlib.rc_context({**STYLE, "svg.fonttype": "none"}):
+    with matplotlib.rc_context({**STYLE, "svg.fonttype": "none"}):  # type: ignore[dict-item]
         figure.savefig(buffer, format="svg", metadata={"Date": None})
     svg = buffer.getvalue()
     svg = svg[svg.index("<svg") :]
@@ -236,7 +236,7 @@ def _support(bearing: Bearing) -> str:
     kind = "isotropic" if bearing.isotropic else "anisotropic"
     if bearing.circulatory:
         kind += ", cross-coupled"
-    if bearing.tabulated:
+    if bearing.speeds is not None:  # tabulated
         count = len(bearing.speeds)
         shown = "first and last shown" if count > 2 else "both shown"
         kind += f", table of {count} speeds ({shown})"

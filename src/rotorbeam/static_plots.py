@@ -35,7 +35,7 @@ def static_line_figure(line: StaticLine, *, title: str = "") -> Figure:
     from matplotlib import rc_context
     from matplotlib.figure import Figure
 
-    with rc_context(STYLE):
+    with rc_context(STYLE):  # type: ignore[arg-type]  # rcParams keys as str
         figure = Figure(figsize=(7.0, 6.0), layout="constrained")
         axes = figure.subplots(3, 1, sharex=True)
         for i, (axis, color) in enumerate((("y", "#1f77b4"), ("z", "#d62728"))):

@@ -181,6 +181,13 @@ class Written:
     unit: str
 
 
+def _power(value: object) -> int:
+    """A dimension's exponent from pint (a Fraction, an int or a float) as an int."""
+    if isinstance(value, bool) or not isinstance(value, int | float | Fraction):
+        raise TypeError(f"a dimension's exponent is a rational number, got {value!r}")
+    return int(value)
+
+
 def _wrong(path: str, text: str, kind: Kind, what: str) -> RotorbeamError:
     return field_error(
         path,
@@ -245,7 +252,7 @@ def si_factor(unit: str, kind: Kind, *, path: str, text: str | None = None) -> F
     try:
         units = UREG.parse_units(unit.replace("·", "*").replace("^", "**"))
         quantity = UREG.Quantity(Fraction(1), units)
-        dimension = tuple(sorted((d, int(p)) for d, p in quantity.dimensionality.items()))
+        dimension = tuple(sorted((d, _power(p)) for d, p in quantity.dimensionality.items()))
     except Exception:  # pint's parser raises several types; each means "not a unit"
         raise _wrong(path, shown, kind, f"unknown unit {unit!r}{hint}") from None
     if dimension != kind.dimension:
