@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
 from scipy import special
 from studies import write_study
 
+from rotorbeam.errors import RotorbeamError
 from rotorbeam.study.sampling import quantile, sample_count, samples, unit_cube
 from rotorbeam.study.spec import Distribution, load_study
 
@@ -100,3 +102,16 @@ def test_truncated_normal_is_the_normal_renormalised_in_its_bounds():
 
     cdf = (phi(x) - phi(-0.5)) / (phi(2.0) - phi(-0.5))
     np.testing.assert_allclose(cdf, u, rtol=1e-10)  # the inversion's own accuracy
+
+
+def test_a_parameter_without_its_values_or_distribution_is_refused_by_name(tmp_path):
+    # A Study built in Python (not parsed) with a grid parameter lacking values gave a bare
+    # TypeError from itertools.product; a random one lacking its distribution, an
+    # AttributeError in quantile (both found by mypy).
+    study = study_file(tmp_path, "random", 4, 1)
+    bare = replace(study.parameters[0], values=None, distribution=None)
+    with pytest.raises(RotorbeamError, match=r"parameters\.k\.distribution: missing"):
+        samples(replace(study, parameters=(bare, *study.parameters[1:])))
+    grid = replace(study, parameters=(bare,), sampling=replace(study.sampling, method="grid"))
+    with pytest.raises(RotorbeamError, match=r"parameters\.k\.values: missing"):
+        samples(grid)

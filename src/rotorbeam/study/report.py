@@ -20,6 +20,7 @@ What it shows, from the stored results (no analysis is run here):
 from __future__ import annotations
 
 import json
+from collections.abc import Sequence
 from html import escape
 from pathlib import Path
 
@@ -57,7 +58,7 @@ def _fmt(value: float) -> str:
     return "-" if not np.isfinite(value) else f"{value:.5g}"
 
 
-def _table(headers: list[str], rows: list[list[object]]) -> str:
+def _table(headers: Sequence[str], rows: Sequence[Sequence[object]]) -> str:
     head = "".join(f"<th>{escape(h)}</th>" for h in headers)
     body = []
     for row in rows:
@@ -137,9 +138,10 @@ def _curves(study: Study, results: StudyResults, columns, folder: Path) -> str:
 def _maps(study: Study, results: StudyResults, columns, folder: Path) -> str:
     """A grid over two parameters: a map of each output over the two."""
     p, q = study.parameters
-    nx, ny = len(p.values), len(q.values)
-    ix, iy = np.argsort(p.values), np.argsort(q.values)
-    x, y = np.array(p.values)[ix], np.array(q.values)[iy]
+    p_values, q_values = p.grid_values(), q.grid_values()
+    nx, ny = len(p_values), len(q_values)
+    ix, iy = np.argsort(p_values), np.argsort(q_values)
+    x, y = np.array(p_values)[ix], np.array(q_values)[iy]
     figure, axes = _panels(len(columns), 2.8)
     from matplotlib.colors import LogNorm
 
@@ -227,7 +229,7 @@ def _sensitivity(study: Study, results: StudyResults, document: dict) -> str:
             return ""
         return f"{value:.3f} \u00b1 {spread:.3f}" if spread is not None else f"{value:.3f}"
 
-    rows = [[f"{label} [{unit}]"] + [cell(k, n) for n in names] for k, label, unit in keyed]
+    sobol_rows = [[f"{label} [{unit}]"] + [cell(k, n) for n in names] for k, label, unit in keyed]
     corrected = study.sampling.method != "sobol"
     parts += [
         '<p class="note">First-order Sobol\' indices S<sub>i</sub> = Var(E[Y | X<sub>i</sub>]) '
@@ -242,7 +244,7 @@ def _sensitivity(study: Study, results: StudyResults, document: dict) -> str:
         + ". \u00b1: about one standard error for independent draws"
         + ("" if corrected else ", a generous bound for Sobol' points")
         + "; a value slightly below 0 is such error. See docs/studies.md.</p>",
-        _table(["output"] + names, rows),
+        _table(["output"] + names, sobol_rows),
     ]
     return "\n".join(parts)
 
@@ -287,7 +289,7 @@ def _parameters(study: Study) -> str:
         if p.values is not None:
             what = ", ".join(f"{v:g}" for v in p.values)
         else:
-            d = p.distribution
+            d = p.sampled()
             what = f"{d.kind}: " + ", ".join(f"{k} = {v:g}" for k, v in d.values)
         rows.append([p.name, ", ".join(p.paths), p.unit, what])
     return _table(["name", "sets", "unit", "values / distribution"], rows)
@@ -346,7 +348,7 @@ def write_study_report(study: Study, run, folder: str | Path) -> Path:
         "[outputs] at is given), the largest reduced stress amplitude along the shaft at those "
         "peaks, and API 684 checks where the model has a [machine] table. SI units.</p>",
     ]
-    with matplotlib.rc_context(STYLE):
+    with matplotlib.rc_context(STYLE):  # type: ignore[arg-type]  # rcParams keys as str
         if columns and counts["ok"]:
             sections.append("<h2>Outputs against the parameters</h2>")
             d = len(study.parameters)

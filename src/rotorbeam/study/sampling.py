@@ -90,10 +90,10 @@ def samples(study: Study) -> np.ndarray:
         )
     d = len(study.parameters)
     if study.sampling.method == "grid":
-        grid = itertools.product(*(p.values for p in study.parameters))
+        grid = itertools.product(*(p.grid_values() for p in study.parameters))
         return np.array(list(grid), dtype=float).reshape(n, d)
     u = unit_cube(study.sampling.method, n, d, study.sampling.seed)
-    columns = [quantile(p.distribution, u[:, j]) for j, p in enumerate(study.parameters)]
+    columns = [quantile(p.sampled(), u[:, j]) for j, p in enumerate(study.parameters)]
     values = np.column_stack(columns)
     if not np.all(np.isfinite(values)):
         raise RotorbeamError("sampling: a draw is not finite (a probability of 0 or 1)")

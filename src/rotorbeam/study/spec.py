@@ -200,6 +200,20 @@ class Parameter:
     distribution: Distribution | None
     unit: str
 
+    def grid_values(self) -> tuple[float, ...]:
+        """The grid values; a parameter of a random study has none (an error)."""
+        if self.values is None:
+            raise RotorbeamError(f"parameters.{self.name}.values: missing (a grid needs them)")
+        return self.values
+
+    def sampled(self) -> Distribution:
+        """The distribution drawn from; a grid parameter has none (an error)."""
+        if self.distribution is None:
+            raise RotorbeamError(
+                f"parameters.{self.name}.distribution: missing (random sampling needs one)"
+            )
+        return self.distribution
+
 
 @dataclass(frozen=True)
 class Sampling:
