@@ -16,9 +16,11 @@ the speeds), the unbalance's by :func:`rotorbeam.analysis.response.unbalance_res
 from __future__ import annotations
 
 import warnings
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.harmonic import (
@@ -133,10 +135,10 @@ def _label(key: tuple[str, float]) -> str:
 @single_blas_thread
 def forced_response(
     rotor: Rotor,
-    speeds: object,
+    speeds: ArrayLike,
     *,
-    at: object = None,
-    forces: object = None,
+    at: ArrayLike | None = None,
+    forces: Iterable[Force] | None = None,
     unbalance: bool = True,
 ) -> ForcedResponse:
     """Response to the disks' unbalance and harmonic forces over spin speeds.
@@ -168,8 +170,9 @@ def forced_response(
             f"speeds: spin speeds must be finite, >= 0 and <= {MAX_SPEED:g} rad/s; got "
             f"{float(speeds[bad][0])!r}"
         )
-    forces = tuple(rotor.forces if forces is None else forces)
-    for number, force in enumerate(forces, start=1):
+    applied: list[Force] = []
+    given: Iterable[object] = rotor.forces if forces is None else forces
+    for number, force in enumerate(given, start=1):
         if not isinstance(force, Force):
             raise RotorbeamError(f"forces[{number}]: must be a rotorbeam.forces.Force")
         if not 0 <= force.x <= rotor.length * (1 + 1e-9):
@@ -177,6 +180,7 @@ def forced_response(
                 f"forces[{number}].x = {force.x!r}: is off the shaft, which runs from 0 to "
                 f"{rotor.length:g} m"
             )
+        applied.append(force)
     if at is None:
         x = station_positions(layout(rotor))[0]
         x = np.unique(x)
@@ -188,14 +192,14 @@ def forced_response(
     has_unbalance = unbalance and any(d.unbalance != 0 for d in rotor.disks)
     if has_unbalance:
         groups[("harmonic", 1.0)] = []
-    for force in forces:
+    for force in applied:
         groups.setdefault(force.key, []).append(force)
     if not groups:
         raise RotorbeamError(
             "forced response: nothing drives the rotor (no disk has an eccentricity and "
             "the model has no [[forces]])"
         )
-    lay = layout(split_at(rotor, [f.x for f in forces])) if forces else None
+    lay = layout(split_at(rotor, [f.x for f in applied])) if applied else None
     keys = list(groups)
     y = np.zeros((speeds.size, len(keys), x.size), dtype=complex)
     z = np.zeros_like(y)
@@ -214,6 +218,8 @@ def forced_response(
             z[:, g] += response.z
         if not groups[key]:
             continue
+        if lay is None:  # a group of forces: the layout was split at them
+            raise AssertionError("forced response: forces without their layout")
         forward = np.zeros((1, lay.n_stations, 2, 1), dtype=complex)
         backward = np.zeros_like(forward)
         for force in groups[key]:

@@ -96,7 +96,8 @@ def _parse_inputs(rotor: Rotor, value: object) -> list[Point]:
     points = []
     for number, item in enumerate(_items(value, "inputs"), start=1):
         name = f"inputs[{number}]"
-        kind, directions = "force", _DIRECTIONS
+        kind = "force"
+        directions: tuple[str, ...] = _DIRECTIONS
         if isinstance(item, dict):
             unknown = set(item) - {"x", "direction", "kind"}
             if unknown or "x" not in item:
@@ -332,7 +333,7 @@ class FrequencyResponse(Tabular):
             "condition": Variable(("frequency",), self.condition, "1", "condition number"),
         }
         magnitude = np.abs(self.values)
-        f, p, d, k = np.unravel_index(int(np.argmax(magnitude)), magnitude.shape)
+        f, p, d, k = (int(i) for i in np.unravel_index(int(np.argmax(magnitude)), magnitude.shape))
         headline = (
             f"largest |{self.quantity}| {magnitude[f, p, d, k]:.4g} {self.unit(p + 1, k + 1)} at "
             f"{self.frequency[f]:.6g} rad/s (output {p + 1} {_DIRECTIONS[d]}, input {k + 1})"
@@ -347,11 +348,17 @@ class FrequencyResponse(Tabular):
             headline=headline,
         )
 
-    def plot(self, **options: object):
+    def plot(
+        self,
+        *,
+        outputs: list[int] | None = None,
+        inputs: list[int] | None = None,
+        title: str = "",
+    ):
         """Bode plot (:func:`rotorbeam.frf_plots.bode`)."""
         from rotorbeam.frf_plots import bode
 
-        return bode(self, **options)
+        return bode(self, outputs=outputs, inputs=inputs, title=title)
 
 
 def _loads(lay, inputs: list[Point]) -> tuple[np.ndarray, np.ndarray]:

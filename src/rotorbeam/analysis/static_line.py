@@ -27,6 +27,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from rotorbeam.analysis.harmonic import check_position, split_at
 from rotorbeam.analysis.response import shaft_positions
@@ -142,11 +143,11 @@ class StaticLine(Tabular):
         """Largest bending stress, Pa."""
         return float(self.stress.max())
 
-    def plot(self, **options: object):
+    def plot(self, *, title: str = ""):
         """The line drawn (:func:`rotorbeam.static_plots.static_line_figure`)."""
         from rotorbeam.static_plots import static_line_figure
 
-        return static_line_figure(self, **options)
+        return static_line_figure(self, title=title)
 
     def _data(self) -> DataSpec:
         along = ("position",)
@@ -216,7 +217,7 @@ def static_line(
     gravity_direction: object = "-z",
     forces: object = None,
     speed: float = 0.0,
-    at: object = None,
+    at: ArrayLike | None = None,
     resolution: int = 400,
 ) -> StaticLine:
     """The static deflection of the rotor on its supports.
@@ -259,8 +260,8 @@ def static_line(
     n_stations = lay.n_stations
     # Point forces per station, N: disk weights and the given forces.
     point = lay.mass[:, None] * g[None, :]
-    for x, fy, fz in loads:
-        point[int(np.argmin(np.abs(lay.x - x)))] += (fy, fz)
+    for x_load, fy, fz in loads:
+        point[int(np.argmin(np.abs(lay.x - x_load)))] += (fy, fz)
     # Supports per station: rigid positions (one unknown reaction pair each) and the
     # summed stiffness K and K e of the flexible ones.
     stiffness = np.zeros((n_stations, 2, 2))
@@ -271,8 +272,8 @@ def static_line(
         if bearing.rigid:
             if j in rigid and not np.allclose(rigid[j], offset, rtol=0, atol=1e-12):
                 raise RotorbeamError(
-                    f"bearings[{index + 1}].offset = {list(bearing.offset)!r}: rigid bearings "
-                    "at one position must have the same offset"
+                    f"bearings[{index + 1}].offset = {[float(v) for v in offset]!r}: rigid "
+                    "bearings at one position must have the same offset"
                 )
             rigid[j] = offset
         else:
