@@ -6,6 +6,7 @@ import argparse
 from typing import Any
 
 from rotorbeam.analysis.api684 import api684_checks
+from rotorbeam.analysis.static import JournalLoads
 from rotorbeam.cli.common import RPM, emit, float_or_none, floats, load_machine, render_table
 from rotorbeam.cli.options import Subcommands, add_command, add_gyro, add_outputs
 from rotorbeam.errors import RotorbeamError
@@ -57,6 +58,8 @@ def _cmd_api684(args: argparse.Namespace) -> None:
     )
     modes, notes = assessment.modes, assessment.notes
     loads = assessment.loads
+    if loads is not None and not isinstance(loads, JournalLoads):
+        raise TypeError(f"api684_checks: loads must be JournalLoads or None, got {loads!r}")
     document = {
         "machine": {
             "min_speed": machine.min_speed,

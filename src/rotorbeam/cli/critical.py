@@ -4,7 +4,7 @@ resonance peaks of the unbalance response, and the undamped critical speed map."
 from __future__ import annotations
 
 import argparse
-from typing import Any
+from typing import Any, TypedDict
 
 import numpy as np
 
@@ -75,11 +75,18 @@ def _cmd_critical_speeds(args: argparse.Namespace) -> None:
     emit(args, document, table)
 
 
+class _Peak(TypedDict):
+    speed: float
+    amplitude: float
+    half_power: list[float | None]
+    amplification_factor: float | None
+
+
 def _cmd_peaks(args: argparse.Namespace) -> None:
     rotor, _ = load_machine(args)
     speeds = None if args.speeds is None else parse_speeds(args.speeds, args.rpm)
     result = resonance_peaks(rotor, at=args.at, speeds=speeds, count=args.count, solver=args.solver)
-    rows = [
+    rows: list[_Peak] = [
         {
             "speed": float(s),
             "amplitude": float(a),

@@ -86,9 +86,9 @@ def _cmd_frf(args: argparse.Namespace) -> None:
         rows = []
         for f, omega in enumerate(result.frequency):
             row = [float(units.speed_value(omega))]
-            for p in range(len(result.outputs)):
-                row += [float(abs(values[f, p, d])) for d in range(2)]
-                row += [float(units.phase_value(np.angle(values[f, p, d]))) for d in range(2)]
+            for j in range(len(result.outputs)):
+                row += [float(abs(values[f, j, d])) for d in range(2)]
+                row += [float(units.phase_value(np.angle(values[f, j, d]))) for d in range(2)]
             rows.append(row)
         return head + render_table(headers, rows)
 

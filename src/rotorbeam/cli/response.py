@@ -88,7 +88,7 @@ def _cmd_response(args: argparse.Namespace) -> None:
             ]
             return head + render_table(headers, rows)
         # Anisotropic supports: the orbit is an ellipse (semi-axes; pk-pk: the axes).
-        rows = [
+        ellipse_rows = [
             [*units.speed_cells(s), *(float(a_(v)) for v in (a, b, f, k)), whirl[int(w)]]
             for s, a, b, f, k, w in zip(
                 result.speed,
@@ -104,7 +104,7 @@ def _cmd_response(args: argparse.Namespace) -> None:
             units.amplitude_label(name) for name in ("major", "minor", "|A|", "|B|")
         ]
         head += "orbit axes; |A|, |B|: forward and backward circular components\n"
-        return head + render_table(headers + ["whirl"], rows)
+        return head + render_table(headers + ["whirl"], ellipse_rows)
 
     emit(args, document, table)
 

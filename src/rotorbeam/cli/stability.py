@@ -30,27 +30,35 @@ from rotorbeam.cli.options import (
 from rotorbeam.errors import RotorbeamError
 
 
+def _positions(text: str) -> list[float]:
+    try:
+        return [float(v) for v in text.split(",")]
+    except ValueError:
+        raise RotorbeamError(f"--at {text!r}: give positions in m, a or a,b,c") from None
+
+
 def _cmd_stability(args: argparse.Namespace) -> None:
     rotor, machine = load_machine(args)
-    staged = machine is not None and bool(machine.stages)
-    if (args.speed is None or args.at is None) and not staged:
+    staged = machine if machine is not None and machine.stages else None
+    if (args.speed is None or args.at is None) and staged is None:
         raise RotorbeamError(
             "stability: give --speed and --at, or a [machine] table with mcs and "
             "[[machine.stages]] (whose MCS and stage positions are then used)"
         )
-    speed = machine.mcs if args.speed is None else parse_speed(args.speed, args.rpm)
-    q_a = weights = None
-    if staged:
-        q = anticipated_cross_coupling(machine.stages, speed, kind=machine.kind)
-        q_a = float(q.sum())
-    if args.at is None:
-        at = [s.x for s in machine.stages]
-        weights = q / q.sum()
+    q_a: float | None = None
+    weights: list[float] | None = None
+    if staged is None:
+        speed = parse_speed(args.speed, args.rpm)
+        at = _positions(args.at)
     else:
-        try:
-            at = [float(v) for v in args.at.split(",")]
-        except ValueError:
-            raise RotorbeamError(f"--at {args.at!r}: give positions in m, a or a,b,c") from None
+        speed = staged.mcs if args.speed is None else parse_speed(args.speed, args.rpm)
+        q = anticipated_cross_coupling(staged.stages, speed, kind=staged.kind)
+        q_a = float(q.sum())
+        if args.at is None:
+            at = [s.x for s in staged.stages]
+            weights = [float(w) for w in q / q.sum()]
+        else:
+            at = _positions(args.at)
     with ProgressLine(args, "Level I stability") as line:
         result = level1_stability(
             rotor,

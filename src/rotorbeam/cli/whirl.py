@@ -37,7 +37,7 @@ from rotorbeam.display import DisplayUnits
 
 
 def _whirl_document(whirl) -> dict[str, Any]:
-    names = ("forward", "backward")
+    names: tuple[str, ...] = ("forward", "backward")
     names += tuple(n for n in ("mixed", "planar") if getattr(whirl, n).eigenvalue.size)
     document: dict[str, Any] = {}
     for name in names:
