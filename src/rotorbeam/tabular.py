@@ -27,12 +27,17 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import ModuleType
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.files import atomic_write
 from rotorbeam.html_display import html_of
+
+if TYPE_CHECKING:  # optional dependencies ([data] extra)
+    import pandas as pd
+    import xarray as xr
 
 __all__ = ["DataSpec", "Tabular", "Variable", "grid_parts", "listing"]
 
@@ -201,7 +206,7 @@ class Tabular:
 
     # --- pandas ----------------------------------------------------------------
 
-    def to_dataframe(self):
+    def to_dataframe(self) -> pd.DataFrame:
         """The result as a :class:`pandas.DataFrame`, one row per point of its grid.
 
         Returns
@@ -245,7 +250,7 @@ class Tabular:
 
     # --- xarray ----------------------------------------------------------------
 
-    def to_xarray(self):
+    def to_xarray(self) -> xr.Dataset:
         """The result as an :class:`xarray.Dataset` with named dimensions.
 
         Returns

@@ -15,12 +15,15 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from rotorbeam.files import atomic_write
 from rotorbeam.study.spec import Study
+
+if TYPE_CHECKING:  # optional dependency ([data] extra)
+    import xarray as xr
 
 __all__ = ["SCALARS", "UNITS", "StudyResults", "collect_records"]
 
@@ -159,7 +162,7 @@ class StudyResults:
 
         _atomic_write(Path(path), write)
 
-    def to_xarray(self):
+    def to_xarray(self) -> xr.Dataset:
         """An ``xarray.Dataset``: dimensions ``sample`` (from 1), ``direction``
         (forward, backward) and ``mode`` (from 1); parameters as coordinates along
         ``sample``; units as attributes. Needs the extra ``rotorbeam[data]``."""
