@@ -624,7 +624,8 @@ def _bearing(
             myz=coefficients.get("myz", 0.0),
             mzy=coefficients.get("mzy", 0.0),
             mzz=coefficients.get("mzz", 0.0),
-            **axial,
+            kx=axial.get("kx", 0.0),
+            cx=axial.get("cx", 0.0),
         )
 
 
