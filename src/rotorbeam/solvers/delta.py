@@ -172,8 +172,9 @@ class Delta:
         if self.kernel is None:
             raise RotorbeamError("fixed support terms: only for the fused Delta kernel")
         out = copy.copy(self)
-        object.__setattr__(out, "kernel", self.kernel.with_supports(supports, lay))
-        object.__setattr__(out, "layout", out.kernel.layout)
+        kernel = self.kernel.with_supports(supports, lay)
+        object.__setattr__(out, "kernel", kernel)
+        object.__setattr__(out, "layout", kernel.layout)
         if lay is not None:
             object.__setattr__(out, "interpolants", _interpolants(lay))
         return out
@@ -234,7 +235,11 @@ class Delta:
                 solution = solve(
                     lay, omega[part], spin[part], solver=self.solver, coefficients=False
                 )
-                return solution.log_abs_delta, solution.delta_phase, solution.log_delta_scale
+                log_abs = solution.log_abs_delta
+                phase, scale = solution.delta_phase, solution.log_delta_scale
+                if log_abs is None or phase is None or scale is None:  # (a guard: never)
+                    raise RotorbeamError(f"the {self.solver} solver gave no Delta")
+                return log_abs, phase, scale
             terms = supports
             if terms is not None:
                 # The arrays per point are cut to the chunk; those of one row broadcast.
