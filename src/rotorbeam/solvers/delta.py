@@ -271,11 +271,13 @@ class Delta:
 
 
 def _interpolants(lay: Layout) -> tuple | None:
-    """Each bearing's table interpolant (None for a constant one), or None for no table."""
+    """Each bearing's speed-table interpolant (None for a constant bearing and for a
+    whirl-frequency table, which is evaluated per whirl frequency), or None for no table."""
     if not lay.tabulated:
         return None
     return tuple(
-        table_interpolant(b) if b.tabulated and not b.rigid else None for _, _, b in lay.supports
+        table_interpolant(b) if b.speeds is not None and not b.rigid else None
+        for _, _, b in lay.supports
     )
 
 
