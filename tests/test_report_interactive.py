@@ -323,9 +323,10 @@ def test_interactive_figures_follow_the_display_units(in_units):
     diagram = data.campbell
     labels = plotting.branch_labels(diagram.direction)
     campbell = plots["campbell"]
-    (panel,) = campbell["panels"]
+    panel, below = campbell["panels"]  # whirl frequency; log decrement (a damped rotor)
     assert panel["ylabel"] == f"whirl frequency ω [{speed_unit}]"
-    assert panel["xlabel"] == f"spin speed Ω [{speed_unit}]"
+    assert panel["xlabel"] == below["xlabel"] == f"spin speed Ω [{speed_unit}]"
+    assert below["ylabel"] == "log decrement [-]"
     arrays = campbell["arrays"]
     np.testing.assert_allclose(arrays["speed"], diagram.speed * factor["speed"], rtol=CONVERTED)
     for b, label in enumerate(labels):
@@ -368,3 +369,97 @@ def test_interactive_figures_follow_the_display_units(in_units):
     # What has no display unit stays as it was: stresses in MPa, positions in m.
     assert plots["stresses"]["panels"][0]["yunit"] == "MPa"
     assert plots["mode_shapes"]["panels"][0]["xunit"] == "m"
+
+
+#: The static figures' line style of each whirl direction (plotting.WHIRL_STYLES: solid,
+#: dashed, dotted), as the canvas dash pattern the page draws it with.
+DASHES = {"forward": [], "backward": [6, 3], "mixed": [1.5, 2.5]}
+
+
+@pytest.fixture(scope="module")
+def unstable(report):
+    """The paper rotor's diagram made unstable and changing direction where the test
+    says: branch 1 grows (Im omega < 0) at speeds 10-29, branch 2 (forward) whirls
+    backward at speeds 20-29 and is mixed at speed 35. The figures must show exactly
+    that."""
+    data = report[0]
+    diagram = data.campbell
+    eigenvalue = diagram.eigenvalue.copy()
+    eigenvalue[10:30, 0] = eigenvalue[10:30, 0].real - 0.01j * np.abs(eigenvalue[10:30, 0])
+    whirl = (
+        np.array(diagram.whirl, dtype=object)
+        if diagram.whirl is not None
+        else np.array([list(diagram.direction)] * diagram.speed.size, dtype=object)
+    )
+    assert diagram.direction[1] == "forward" and set(whirl[:, 1]) == {"forward"}
+    whirl[20:30, 1] = "backward"
+    whirl[35, 1] = "mixed"
+    changed = replace(diagram, eigenvalue=eigenvalue, whirl=whirl.astype(str))
+    shown = replace(data, campbell=changed)
+    return changed, {key: plot_data(shown, key) for key in ("campbell", "stability")}
+
+
+def _named(panel, name):
+    return [s for s in panel["series"] if s["name"] == name]
+
+
+def test_unstable_points_are_their_own_red_series_in_both_figures(unstable):
+    diagram, plots = unstable
+    labels = plotting.branch_labels(diagram.direction)
+    grows = diagram.eigenvalue.imag < 0  # the test's own criterion: Im omega < 0 grows
+    rows, columns = np.nonzero(grows)
+    assert set(columns) == {0} and len(rows) == 20
+    campbell, below = plots["campbell"]["panels"]
+    (stability,) = plots["stability"]["panels"]
+    for plot, panel, y in (
+        (plots["campbell"], campbell, diagram.frequency[rows, columns]),
+        (plots["campbell"], below, diagram.log_dec[rows, columns]),
+        (plots["stability"], stability, diagram.log_dec[rows, columns]),
+    ):
+        (series,) = _named(panel, "unstable")
+        assert series["legend"] and not series["line"] and series["marker"] == "o"
+        assert series["color"] == series["face"] == "#d62728"
+        arrays = plot["arrays"]
+        np.testing.assert_array_equal(arrays[series["x"]], diagram.speed[rows])
+        np.testing.assert_array_equal(arrays[series["y"]], y)
+        extras = {e["name"]: arrays[e["values"]] for e in series["extra"]}
+        assert extras["branch"] == [labels[0]] * 20  # the hover names the branch
+        assert extras["whirl"] == [str(w) for w in diagram.whirl[rows, 0]]
+    assert "(1 branch(es) unstable)" in plots["stability"]["title"]
+
+
+def test_the_stability_figure_has_the_red_band_below_zero_and_both_lines(unstable):
+    diagram, plots = unstable
+    (panel,) = plots["stability"]["panels"]
+    (band,) = panel["ybands"]
+    assert band["lo"] is None and band["hi"] == 0.0  # from the bottom of the plot to 0
+    assert [line["y"] for line in panel["hlines"]] == [0.0, 0.1]
+    low, high = panel["ylim"]
+    finite = diagram.log_dec[np.isfinite(diagram.log_dec)]
+    assert low < min(finite.min(), 0.0) and high > max(finite.max(), 0.1)
+
+
+def test_each_branch_is_drawn_in_the_style_of_its_whirl_at_each_speed(unstable):
+    diagram, plots = unstable
+    labels = plotting.branch_labels(diagram.direction)
+    for plot in plots.values():
+        for panel in plot["panels"]:
+            for b, label in enumerate(labels):
+                runs = [s for s in _named(panel, label) if s["line"]]
+                assert runs, label
+                # Each step k -> k+1 of the branch is drawn by one run (a run ends on
+                # the first speed of the next, as in the static figure), in the style
+                # of the direction at k.
+                for k in range(diagram.speed.size - 1):
+                    (run,) = [s for s in runs if s["span"][0] <= k and k + 1 < s["span"][1]]
+                    assert run["dash"] == DASHES[str(diagram.whirl[k, b])], (label, k)
+            second = [s for s in _named(panel, labels[1]) if s["line"]]
+            assert [s["dash"] for s in second][:4] == [[], [6, 3], [], [1.5, 2.5]]
+            (mixed,) = _named(panel, f"{labels[1]} mixed")
+            assert mixed["marker"] == "D" and mixed["face"] == "#ffffff"
+            assert plot["arrays"][mixed["x"]] == [diagram.speed[35]]
+            # Black legend entries of the line styles drawn, each hiding its runs.
+            for name in ("forward", "backward", "mixed"):
+                (entry,) = _named(panel, f"{name} whirl")
+                assert entry["legend"] and entry["dash"] == DASHES[name]
+            assert [s["groups"] for s in second][:2] == [["forward whirl"], ["backward whirl"]]

@@ -485,7 +485,7 @@ UNSTABLE = dict(
 )
 
 
-def _branch_runs(whirl: np.ndarray, directions: Sequence[str]):
+def branch_runs(whirl: np.ndarray, directions: Sequence[str]):
     """Runs of equal direction along each branch: ``(branch, direction, slice)``.
 
     A run ends on the first speed of the next one, so the line stays unbroken.
@@ -506,7 +506,7 @@ def _branch_runs(whirl: np.ndarray, directions: Sequence[str]):
 BRANCH_COLORS = tuple(c for c in COLORS if c != UNSTABLE["color"])
 
 
-def _branch_colors(directions: Sequence[str]) -> list[str]:
+def branch_colors(directions: Sequence[str]) -> list[str]:
     """One colour per branch, by its order within its direction."""
     labels = branch_labels(directions)
     return [BRANCH_COLORS[(int(label[1:]) - 1) % len(BRANCH_COLORS)] for label in labels]
@@ -594,10 +594,10 @@ def campbell_figure(
     else:
         ax, bx = figure.subplots(), None
     labels = branch_labels(diagram.direction)
-    colors = _branch_colors(diagram.direction)
+    colors = branch_colors(diagram.direction)
     present: set[str] = set()
     labelled: set[int] = set()
-    for b, name, part in _branch_runs(diagram.whirl, diagram.direction):
+    for b, name, part in branch_runs(diagram.whirl, diagram.direction):
         present.add(name)
         style = WHIRL_STYLES.get(name, "-")
         label = labels[b] if b not in labelled else None
@@ -699,10 +699,10 @@ def stability_figure(
     figure = _figure(3.6)
     ax = figure.subplots()
     labels = branch_labels(diagram.direction)
-    colors = _branch_colors(diagram.direction)
+    colors = branch_colors(diagram.direction)
     present: set[str] = set()
     labelled: set[int] = set()
-    for b, name, part in _branch_runs(diagram.whirl, diagram.direction):
+    for b, name, part in branch_runs(diagram.whirl, diagram.direction):
         present.add(name)
         label = labels[b] if b not in labelled else None
         labelled.add(b)

@@ -162,14 +162,22 @@
     this.x = sharedX || new Axis(spec.xscale);
     this.y = new Axis(spec.yscale);
     this.series = spec.series.map(function (s) {
+      var x = arrays[s.x];
+      var span = s.span || [0, x.length];
       return {
         name: s.name,
-        x: arrays[s.x],
+        x: x,
         y: arrays[s.y],
+        start: Math.max(0, span[0]),
+        stop: Math.min(x.length, span[1]),
+        groups: s.groups || [],
         color: s.color,
         dash: s.dash || [],
         width: s.width || 1.2,
         marker: s.marker,
+        face: s.face || null,
+        edge: s.edge || null,
+        size: s.size || 4.5,
         line: s.line !== false,
         legend: s.legend !== false,
         extra: (s.extra || []).map(function (e) {
@@ -244,7 +252,9 @@
   }
 
   Panel.prototype.visible = function (s) {
-    return !this.figure.isHidden(s.name);
+    if (this.figure.isHidden(s.name)) return false;
+    for (var g = 0; g < s.groups.length; g++) if (this.figure.isHidden(s.groups[g])) return false;
+    return true;
   };
 
   /* The smallest and largest value of the visible points, along `axis` ("x" or "y"),
@@ -256,7 +266,7 @@
     for (var i = 0; i < this.series.length; i++) {
       var s = this.series[i];
       if (!this.visible(s)) continue;
-      for (var k = 0; k < s.x.length; k++) {
+      for (var k = s.start; k < s.stop; k++) {
         var vx = s.x[k];
         var vy = s.y[k];
         if (!this.x.valid(vx) || !this.y.valid(vy)) continue;
@@ -323,7 +333,7 @@
     for (var i = 0; i < this.series.length; i++) {
       var s = this.series[i];
       if (!this.visible(s)) continue;
-      for (var k = 0; k < s.x.length; k++) {
+      for (var k = s.start; k < s.stop; k++) {
         if (!this.x.valid(s.x[k]) || !this.y.valid(s.y[k])) continue;
         var dx = this.x.px(s.x[k]) - px;
         var dy = this.y.px(s.y[k]) - py;
@@ -449,6 +459,15 @@
         ctx.fillRect(a, top, b - a, bottom - top);
       }
     });
+    (spec.ybands || []).forEach(function (band) {
+      // null: the edge of the plot (the red band below a log decrement of 0)
+      var a = band.hi === null ? top : Math.max(top, y.px(band.hi));
+      var b = band.lo === null ? bottom : Math.min(bottom, y.px(band.lo));
+      if (b > a) {
+        ctx.fillStyle = band.color || "rgba(214, 39, 40, 0.08)";
+        ctx.fillRect(left, a, right - left, b - a);
+      }
+    });
     var xt = ticks(x, right - left, 80);
     var yt = ticks(y, bottom - top, 40, spec.ystep);
     ctx.strokeStyle = "rgba(0, 0, 0, 0.1)";
@@ -495,7 +514,7 @@
       ctx.setLineDash(s.dash);
       var pen = false;
       if (s.line) ctx.beginPath();
-      for (k = 0; k < s.x.length; k++) {
+      for (k = s.start; k < s.stop; k++) {
         var vx = s.x[k];
         var vy = s.y[k];
         if (!x.valid(vx) || !y.valid(vy)) {
@@ -513,14 +532,14 @@
       if (s.line) ctx.stroke();
       if (s.marker) {
         ctx.setLineDash([]);
-        ctx.lineWidth = 0.6;
-        ctx.strokeStyle = "#000000";
-        for (k = 0; k < s.x.length; k++) {
+        ctx.lineWidth = s.edge ? 0.9 : 0.6;
+        ctx.strokeStyle = s.edge || "#000000";
+        for (k = s.start; k < s.stop; k++) {
           if (!x.valid(s.x[k]) || !y.valid(s.y[k])) continue;
-          marker(ctx, s.marker, x.px(s.x[k]), y.px(s.y[k]), 4.5);
+          marker(ctx, s.marker, x.px(s.x[k]), y.px(s.y[k]), s.size);
           // Black circles and squares are open (the critical speeds), as in the PNG.
           var open = s.color === "#000000" && (s.marker === "o" || s.marker === "s");
-          ctx.fillStyle = open ? "#ffffff" : s.color;
+          ctx.fillStyle = s.face || (open ? "#ffffff" : s.color);
           ctx.fill();
           ctx.stroke();
         }
@@ -621,6 +640,42 @@
     return false;
   };
 
+  /* A legend entry's sample, drawn as its series is (the same canvas calls): the
+   * line in its colour, width and dash pattern, the marker with its face and edge. */
+  function swatch(s) {
+    var canvas = element("canvas", "rb-swatch");
+    var ratio = window.devicePixelRatio || 1;
+    var width = 26;
+    var height = 10;
+    canvas.width = Math.round(width * ratio);
+    canvas.height = Math.round(height * ratio);
+    canvas.style.width = width + "px";
+    canvas.style.height = height + "px";
+    canvas.setAttribute("data-dash", s.line ? s.dash.join(" ") : "none");
+    var ctx = canvas.getContext("2d");
+    ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
+    if (s.line) {
+      ctx.strokeStyle = s.color;
+      ctx.lineWidth = Math.max(1, s.width);
+      ctx.setLineDash(s.dash);
+      ctx.beginPath();
+      ctx.moveTo(1, height / 2);
+      ctx.lineTo(width - 1, height / 2);
+      ctx.stroke();
+    }
+    if (s.marker) {
+      var open = s.color === "#000000" && (s.marker === "o" || s.marker === "s");
+      ctx.setLineDash([]);
+      ctx.lineWidth = s.edge ? 0.9 : 0.6;
+      ctx.strokeStyle = s.edge || "#000000";
+      ctx.fillStyle = s.face || (open ? "#ffffff" : s.color);
+      marker(ctx, s.marker, width / 2, height / 2, Math.min(s.size, 4));
+      ctx.fill();
+      ctx.stroke();
+    }
+    return canvas;
+  }
+
   Figure.prototype.makeLegend = function () {
     var self = this;
     var seen = {};
@@ -629,17 +684,8 @@
         if (!s.legend || seen[s.name]) return;
         seen[s.name] = true;
         var item = element("span");
-        var swatch = element("i");
-        swatch.style.borderTopColor = s.color;
-        if (s.dash.length) swatch.style.borderTopStyle = s.dash[0] > 3 ? "dashed" : "dotted";
-        if (!s.line) {
-          swatch.style.width = "8px";
-          swatch.style.height = "8px";
-          swatch.style.border = "1px solid #000";
-          swatch.style.background = s.color;
-          swatch.style.borderRadius = s.marker === "o" ? "50%" : "0";
-        }
-        item.appendChild(swatch);
+        item.setAttribute("data-series", s.name);
+        item.appendChild(swatch(s));
         item.appendChild(document.createTextNode(s.name));
         item.addEventListener("click", function () {
           self.hidden[s.name] = !self.hidden[s.name];

@@ -43,10 +43,17 @@ The JSON of one figure::
                  "vlines": [{"x": 440.3, "color": "#8c8c8c", "dash": [2, 2],
                              "label": "critical speed F1"}],
                  "hlines": [...], "bands": [{"lo": 942.0, "hi": 1204.0,
-                                             "label": "operating range"}]}]}
+                                             "label": "operating range"}],
+                 "ybands": [{"lo": null, "hi": 0.0, "color": "rgba(...)",
+                             "label": "unstable"}]}]}
 
 Series name their arrays (``x``, ``y``, extras' ``values``) in ``arrays``, so an array
-shared by several series (the speeds) is written once.
+shared by several series (the speeds) is written once. Optional keys of a series:
+``span`` ``[start, stop]`` draws only those points of its arrays (a run of one whirl
+direction along a Campbell branch), ``groups`` names legend entries that also hide it
+(``"backward whirl"``), ``face``/``edge``/``size`` style its markers. ``ybands`` shade
+a range of y (``null``: the edge of the plot), as the stability figure's red band below
+a log decrement of 0.
 """
 
 from __future__ import annotations
@@ -87,8 +94,9 @@ CSS = """
                       margin: 2px 0; }
 .rb-plot .rb-legend span { cursor: pointer; user-select: none; }
 .rb-plot .rb-legend span.rb-off { opacity: .35; text-decoration: line-through; }
-.rb-plot .rb-legend i { display: inline-block; width: 22px; margin: 0 5px 3px 0;
-                        vertical-align: middle; border-top: 2px solid; }
+.rb-plot .rb-legend canvas.rb-swatch { display: inline-block; width: 26px; height: 10px;
+                                       margin: 0 5px 1px 0; vertical-align: middle;
+                                       border: none; cursor: pointer; }
 .rb-plot .rb-help { font-size: 12px; color: #5b6570; margin: 2px 0; }
 @media screen { figure.rb-live > img.rb-static { display: none; } }
 @media print { .rb-plot { display: none !important; }
@@ -135,6 +143,11 @@ class _Figure:
         arrays[name] = [_number(v) for v in flat]
         return name
 
+    def shared(self, name: str, values: object) -> str:
+        """:meth:`array`, or the array of that name already added (the same numbers
+        drawn in two panels are written once)."""
+        return name if name in self.document["arrays"] else self.array(name, values)
+
     def text(self, name: str, values: Sequence[str]) -> str:
         """Add an array of words (shown by the readout); returns its name."""
         self.document["arrays"][name] = [str(v) for v in values]
@@ -157,6 +170,7 @@ class _Figure:
             "vlines": [],
             "hlines": [],
             "bands": [],
+            "ybands": [],
         }
         panel.update(options)
         self.document["panels"].append(panel)
@@ -339,34 +353,134 @@ def _bode(data: ReportData, kind: str) -> dict[str, object]:
 def _branches(data: ReportData):
     diagram = data.campbell
     labels = plotting.branch_labels(diagram.direction)
-    colors = plotting._branch_colors(diagram.direction)  # the static figure's colours
+    colors = plotting.branch_colors(diagram.direction)  # the static figure's colours
     return diagram, labels, colors
 
 
+#: The static figures' red band below a log decrement of 0 (``axhspan``, alpha 0.08).
+UNSTABLE_BAND = "rgba(214, 39, 40, 0.08)"
+
+
 def _branch_series(figure, panel, speed, data: ReportData, *, y: str) -> None:
-    """One series per Campbell branch: its frequency or its log decrement over spin
-    speed, the other and the whirl direction in the readout."""
+    """The Campbell branches as the static figures draw them: each branch in its
+    colour, in the line style of its whirl direction at each speed (one series per
+    run of one direction, :func:`rotorbeam.plotting.branch_runs`), open diamonds where
+    it is mixed, black legend entries of the line styles when more than one direction
+    is drawn, and the unstable points (negative log decrement) as one red series named
+    ``"unstable"``. The readout gives the other quantity and the whirl direction."""
     diagram, labels, colors = _branches(data)
     units = _units(data)
     whirl = diagram.whirl
+    values, others, words = {}, {}, {}
     for b, label in enumerate(labels):
-        f = figure.array(f"frequency {label}", units.speed_value(diagram.frequency[:, b]))
-        d = figure.array(f"log dec {label}", diagram.log_dec[:, b])
+        f = figure.shared(f"frequency {label}", units.speed_value(diagram.frequency[:, b]))
+        d = figure.shared(f"log dec {label}", diagram.log_dec[:, b])
         names = [diagram.direction[b]] * diagram.speed.size if whirl is None else whirl[:, b]
-        w = figure.text(f"whirl {label}", names)
-        style = _STYLES[plotting.WHIRL_STYLES.get(diagram.direction[b], "-")]
+        words[b] = figure.text(f"whirl {label}", names)
         frequency = ("ω", units.speed, f)
-        shown, other = (f, ("log dec", "-", d)) if y == "frequency" else (d, frequency)
-        panel["series"].append(
-            _series(label, speed, shown, colors[b], dash=style, extra=[other, ("whirl", "", w)])
+        values[b], others[b] = (f, ("log dec", "-", d)) if y == "frequency" else (d, frequency)
+    present: set[str] = set()
+    for b, name, part in plotting.branch_runs(whirl, diagram.direction):
+        present.add(name)
+        series = _series(
+            labels[b],
+            speed,
+            values[b],
+            colors[b],
+            dash=_STYLES[plotting.WHIRL_STYLES.get(name, "-")],
+            extra=[others[b], ("whirl", "", words[b])],
         )
+        series["span"] = [part.start or 0, diagram.speed.size if part.stop is None else part.stop]
+        series["groups"] = [f"{name} whirl"]
+        panel["series"].append(series)
+    shown = {"frequency": units.speed_value(diagram.frequency), "log_dec": diagram.log_dec}[y]
+    if whirl is not None:
+        for b, label in enumerate(labels):
+            mixed = np.flatnonzero(whirl[:, b] == "mixed")
+            if mixed.size:
+                at = units.speed_value(diagram.speed[mixed])
+                series = _series(
+                    f"{label} mixed",
+                    figure.array(f"mixed speed {label} {y}", at),
+                    figure.array(f"mixed {label} {y}", shown[mixed, b]),
+                    colors[b],
+                    marker="D",
+                    line=False,
+                    legend=False,
+                )
+                series["face"] = "#ffffff"
+                series["edge"] = colors[b]
+                series["groups"] = ["mixed whirl"]
+                panel["series"].append(series)
+    if len(present) > 1 or "forward" not in present:
+        empty = figure.array(f"empty {y}", [])
+        for name in ("forward", "backward", "mixed", "planar"):
+            if name in present:  # a legend entry of the line style (hides those runs)
+                entry = _series(
+                    f"{name} whirl",
+                    empty,
+                    empty,
+                    "#000000",
+                    dash=_STYLES[plotting.WHIRL_STYLES[name]],
+                    width=0.9,
+                )
+                if name == "mixed":
+                    entry["marker"] = "D"
+                    entry["face"] = "#ffffff"
+                    entry["edge"] = "#000000"
+                panel["series"].append(entry)
+    unstable = diagram.unstable
+    if unstable.any():
+        rows, columns = np.nonzero(unstable)
+        other = diagram.log_dec if y == "frequency" else units.speed_value(diagram.frequency)
+        name, unit = ("log dec", "-") if y == "frequency" else ("ω", units.speed)
+        series = _series(
+            "unstable",
+            figure.array(f"unstable speed {y}", units.speed_value(diagram.speed[rows])),
+            figure.array(f"unstable {y}", shown[rows, columns]),
+            plotting.UNSTABLE["color"],
+            marker="o",
+            line=False,
+            extra=[
+                ("branch", "", figure.text(f"unstable branch {y}", [labels[c] for c in columns])),
+                (name, unit, figure.array(f"unstable other {y}", other[rows, columns])),
+                (
+                    "whirl",
+                    "",
+                    figure.text(
+                        f"unstable whirl {y}",
+                        [
+                            diagram.direction[c] if whirl is None else whirl[r, c]
+                            for r, c in zip(rows, columns, strict=True)
+                        ],
+                    ),
+                ),
+            ],
+        )
+        series["face"] = plotting.UNSTABLE["color"]
+        series["edge"] = plotting.UNSTABLE["markeredgecolor"]
+        series["size"] = 3.0
+        panel["series"].append(series)
+
+
+def _log_dec_range(diagram, minimum: float = 0.0) -> tuple[float, float]:
+    """The static stability figure's log decrement range: 0 and ``minimum`` included,
+    8 % of the span beyond the extremes."""
+    decrement = diagram.log_dec
+    finite = decrement[np.isfinite(decrement)]
+    low = min(0.0, float(finite.min())) if finite.size else 0.0
+    high = max(minimum, float(finite.max())) if finite.size else minimum
+    pad = 0.08 * (high - low) if high > low else 0.1
+    return low - pad, high + pad
 
 
 def _campbell(data: ReportData) -> dict[str, object]:
-    """Whirl frequency of each branch over spin speed, the 1X line, the crossings."""
+    """Whirl frequency of each branch over spin speed, the 1X line, the crossings; below
+    it (when a branch is damped, as in the static figure) the log decrements."""
     diagram, labels, colors = _branches(data)
     units = _units(data)
-    figure = _Figure("campbell", "Campbell diagram", units)
+    damped = bool(np.nanmax(np.abs(diagram.log_dec), initial=0.0) > 1e-9)
+    figure = _Figure("campbell", "Campbell diagram", units, linkx=damped)
     speed = figure.array("speed", units.speed_value(diagram.speed))
     top = float(np.nanmax(diagram.frequency, initial=diagram.speed[-1]))
     top = min(top, 1.6 * diagram.speed[-1]) * 1.05
@@ -403,14 +517,31 @@ def _campbell(data: ReportData) -> dict[str, object]:
                     extra=[("log dec", "-", d)],
                 )
             )
+    if damped:
+        below = figure.panel(
+            **_speed_axis(data),
+            ylabel="log decrement [-]",
+            yname="δ",
+            yunit="-",
+            zoom="xy",
+            xlim=[first, last],
+            ylim=list(_log_dec_range(diagram)),
+            height=200,
+            bands=_band(data),
+            hlines=[{"y": 0.0, "color": "#000000", "dash": [], "label": "0: unstable below"}],
+        )
+        _branch_series(figure, below, speed, data, y="log_dec")
     return figure.document
 
 
 def _stability(data: ReportData) -> dict[str, object]:
-    """Log decrement of each branch over spin speed, 0 and API 684's minimum."""
+    """Log decrement of each branch over spin speed, 0 (a red band below it: unstable)
+    and API 684's minimum, the unstable points red."""
     diagram, labels, colors = _branches(data)
     units = _units(data)
-    figure = _Figure("stability", "stability: log decrement of each branch", units)
+    count = int(diagram.unstable.any(axis=0).sum())
+    verdict = f"{count} branch(es) unstable" if count else "no branch unstable"
+    figure = _Figure("stability", f"stability: log decrement of each branch ({verdict})", units)
     speed = figure.array("speed", units.speed_value(diagram.speed))
     panel = figure.panel(
         **_speed_axis(data),
@@ -419,8 +550,10 @@ def _stability(data: ReportData) -> dict[str, object]:
         yunit="-",
         zoom="xy",
         xlim=[_speed(data, diagram.speed[0]), _speed(data, diagram.speed[-1])],
+        ylim=list(_log_dec_range(diagram, plotting.API_MINIMUM_LOG_DEC)),
         height=300,
         bands=_band(data),
+        ybands=[{"lo": None, "hi": 0.0, "color": UNSTABLE_BAND, "label": "unstable"}],
         hlines=[
             {"y": 0.0, "color": "#000000", "dash": [], "label": "0: unstable below"},
             {
