@@ -406,11 +406,16 @@ kzz = [2e7, 3e7, 4e7]
 cyy = 1e4
 czz = [2e4, 1.5e4, 1e4]
 myy = 0.5
+mzz = 0.0
 """
 
 
 def test_matrix_bearing_loads():
-    rotor = load(with_bearing("kyy = 2e7\nkyz = 1e6\nkzy = -1e6\nkzz = 3e7\ncyy = 100\nmyy = 2"))
+    rotor = load(
+        with_bearing(
+            "kyy = 2e7\nkyz = 1e6\nkzy = -1e6\nkzz = 3e7\ncyy = 100\nczz = 0\nmyy = 2\nmzz = 0"
+        )
+    )
     bearing = rotor.bearings[1]
     assert (bearing.kyy, bearing.kyz, bearing.kzy, bearing.kzz) == (2e7, 1e6, -1e6, 3e7)
     assert (bearing.cyy, bearing.czz, bearing.myy) == (100.0, 0.0, 2.0)
@@ -429,7 +434,7 @@ def test_inline_speed_table_loads():
 
 
 def test_allow_negative_loads():
-    rotor = load(with_bearing("kyy = 2e7\nkzz = 3e7\ncyy = -100\nallow_negative = true"))
+    rotor = load(with_bearing("kyy = 2e7\nkzz = 3e7\ncyy = -100\nczz = 0\nallow_negative = true"))
     assert rotor.bearings[1].cyy == -100.0 and rotor.bearings[1].allow_negative
 
 
@@ -543,12 +548,26 @@ def test_csv_table_with_parse_model_base(tmp_path):
         ("cyy [lbf s/in]", "1", 175.12683524647638),
         ("myy [kg]", "1.5", 1.5),
         ("myy [lb]", "1", 0.45359237),  # 1 lb = 0.45359237 kg exactly
+        # Beyond the short list, any unit pint knows of the column's dimension (exact:
+        # decimal prefixes, 1 kN/mm = 1e6 N/m, 1 kN s/mm = 1e6 N s/m, 1 g = 1e-3 kg).
+        ("kyy [kN/mm]", "2", 2e6),
+        ("kyy [kN/m]", "2.5", 2500.0),
+        ("cyy [kN s/mm]", "1.5", 1.5e6),
+        ("cyy [kN*s/m]", "3", 3000.0),
+        ("myy [g]", "500", 0.5),
     ],
 )
 def test_csv_units_are_converted_to_si(tmp_path, header, cell, si):
-    csv = f"speed [rad/s], kzz [N/m], {header}\n10, 1e7, {cell}\n20, 1e7, {cell}\n"
-    bearing = csv_model(tmp_path, csv).bearings[1]
     key = header.split()[0]
+    # The other direct columns the table needs (a missing one is refused, not 0).
+    others = {
+        "kyy": "kzz [N/m]",
+        "cyy": "kyy [N/m], kzz [N/m], czz [N s/m]",
+        "myy": "kyy [N/m], kzz [N/m], mzz [kg]",
+    }[key]
+    zeros = ", 1e7" * others.count("[")
+    csv = f"speed [rad/s], {others}, {header}\n10{zeros}, {cell}\n20{zeros}, {cell}\n"
+    bearing = csv_model(tmp_path, csv).bearings[1]
     assert getattr(bearing, key) == pytest.approx((si, si), rel=1e-15, abs=0)
 
 
@@ -557,17 +576,18 @@ def test_csv_units_are_converted_to_si(tmp_path, header, cell, si):
     [("rad/s", 1.0), ("rpm", math.pi / 30), ("Hz", 2 * math.pi)],
 )
 def test_csv_speed_units(tmp_path, unit, factor):
-    csv = f"speed ({unit}), kyy [N/m]\n 1 , 1e7\n\n# a comment\n 2 , 2e7 \n"
+    csv = f"speed ({unit}), kyy [N/m], kzz [N/m]\n 1 , 1e7, 1e7\n\n# a comment\n 2 , 2e7, 2e7 \n"
     bearing = csv_model(tmp_path, csv).bearings[1]
     assert bearing.speeds == pytest.approx((factor, 2 * factor), rel=1e-15)
 
 
 def test_csv_bad_unit(tmp_path):
-    message = csv_error(tmp_path, "speed [rpm], kyy [lbf/ft]\n1, 1\n2, 2\n")
+    message = csv_error(tmp_path, "speed [rpm], kyy [lbf/s]\n1, 1\n2, 2\n")
     path = tmp_path / "journal.csv"
     assert message == (
-        f"bearings[2].table = 'journal.csv': {path}, line 1, column 2 ('kyy [lbf/ft]'): unit "
-        "'lbf/ft' is not accepted for stiffness; allowed: N/m, N/mm, MN/m, lbf/in"
+        f"bearings[2].table = 'journal.csv': {path}, line 1, column 2 ('kyy [lbf/s]'): unit "
+        "'lbf/s' is not accepted for stiffness (the unit 'lbf/s' is [length] [mass] / "
+        "[time]^3); allowed: any stiffness unit, e.g. N/m, N/mm, MN/m, lbf/in, kN/mm"
     )
 
 
@@ -580,24 +600,26 @@ def test_csv_bad_unit(tmp_path):
         (
             "speed [rpm], cyy [N/m]\n1, 1\n2, 2\n",
             "line 1, column 2 ('cyy [N/m]')",
-            "unit 'N/m' is not accepted for damping; allowed: N s/m (also N*s/m, Ns/m), "
-            "N s/mm, lbf s/in",
+            "unit 'N/m' is not accepted for damping (the unit 'N/m' is a stiffness); allowed: "
+            "any damping unit, e.g. N s/m (also N*s/m, Ns/m), N s/mm, lbf s/in, kN s/mm",
         ),
         (
             "speed [rpm/s], kyy [N/m]\n1, 1\n2, 2\n",
             "line 1, column 1 ('speed [rpm/s]')",
-            "unit 'rpm/s' is not accepted for speed; allowed: rad/s, rpm, Hz",
+            "unit 'rpm/s' is not accepted for speed (the unit 'rpm/s' is 1 / [time]^2); "
+            "allowed: any speed unit, e.g. rad/s, rpm, Hz, rev/min",
         ),
         (
-            "speed [rpm], myy [g]\n1, 1\n2, 2\n",
-            "line 1, column 2 ('myy [g]')",
-            "unit 'g' is not accepted for mass; allowed: kg, lb",
+            "speed [rpm], myy [gal]\n1, 1\n2, 2\n",
+            "line 1, column 2 ('myy [gal]')",
+            "unit 'gal' is not accepted for mass (the unit 'gal' is [length]^3)",
         ),
         (
             "speed [rpm], kxx [N/m]\n1, 1\n2, 2\n",
             "line 1, column 2 ('kxx [N/m]')",
-            "unknown column; allowed: speed, kyy, kyz, kzy, kzz, cyy, cyz, czy, czz, myy, myz, "
-            "mzy, mzz",
+            "unknown column; kxx is ROSS's naming (x horizontal, y vertical). rotorbeam's axes "
+            "are y horizontal, z vertical, spin from y to z: rename the columns kxx -> kyy, "
+            "kxy -> kyz, kyx -> kzy, kyy -> kzz (ROSS's kyy is rotorbeam's kzz",
         ),
         (
             "speed [rpm], kyy [N/m], kyy [N/mm]\n1, 1, 1\n2, 2, 2\n",
@@ -653,7 +675,8 @@ def test_csv_bad_unit(tmp_path):
             "speed [rad/s], kyy [N/mm]\n1, 1\n2, -1\n",
             "line 3, column 2 (kyy [N/mm])",
             "a direct coefficient must be zero or positive (in N/m); set allow_negative = true "
-            "for a support that really has negative ones (the value is -1000.0 in SI)",
+            "for a support that really has negative ones (the value is written '-1', -1000.0 "
+            "in SI)",
         ),
     ],
 )
@@ -666,9 +689,83 @@ def test_csv_errors_name_file_line_and_column(tmp_path, csv, where, what):
 
 
 def test_csv_negative_direct_coefficient_with_allow_negative(tmp_path):
-    csv = "speed [rad/s], kyy [N/m], cyy [N s/m]\n1, 1e7, -1\n2, 1e7, -2\n"
+    csv = (
+        "speed [rad/s], kyy [N/m], kzz [N/m], cyy [N s/m], czz [N s/m]\n"
+        "1, 1e7, 1e7, -1, 0\n2, 1e7, 1e7, -2, 0\n"
+    )
     bearing = csv_model(tmp_path, csv, "allow_negative = true\n").bearings[1]
     assert bearing.cyy == (-1.0, -2.0)
+
+
+# --- incomplete data is refused, never read as zero ------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("header", "missing"),
+    [
+        ("kyy [N/m], kyz [N/m], kzy [N/m], cyy [N s/m], czz [N s/m]", "kzz"),
+        ("kyy [N/m], kzz [N/m], cyy [N s/m], cyz [N s/m], czy [N s/m]", "czz"),
+        ("kyy [N/m], kzz [N/m], czz [N s/m]", "cyy"),
+        ("kzz [N/m], cyy [N s/m], czz [N s/m]", "kyy"),
+        ("kyy [N/m], kzz [N/m], myy [kg]", "mzz"),
+        ("cyy [N s/m], czz [N s/m]", "kyy and no kzz"),
+    ],
+)
+def test_a_csv_table_without_a_direct_column_is_refused(tmp_path, header, missing):
+    cells = ", ".join(["1e7"] * (header.count(",") + 1))
+    csv = f"speed [rpm], {header}\n1000, {cells}\n2000, {cells}\n"
+    (tmp_path / "journal.csv").write_text(csv)
+    path = tmp_path / "model.toml"
+    path.write_text(with_bearing('table = "journal.csv"\nname = "NDE journal"\n'))
+    with pytest.raises(rb.RotorbeamError) as caught:
+        rb.load_model(path)
+    message = str(caught.value)
+    # The bearing (number and name) and the missing column are named.
+    assert message.startswith("bearings[2].table = 'journal.csv': "), message
+    assert f"bearings[2] ('NDE journal')'s table has no {missing} column" in message
+    assert "not read as zero" in message
+
+
+def test_a_csv_column_of_zeros_written_out_is_zero(tmp_path):
+    csv = (
+        "speed [rpm], kyy [N/m], kzz [N/m], cyy [N s/m], czz [N s/m]\n"
+        "1000, 1e7, 1e7, 1e3, 0\n2000, 1e7, 1e7, 1e3, 0\n"
+    )
+    bearing = csv_model(tmp_path, csv).bearings[1]
+    assert bearing.czz == (0.0, 0.0) and bearing.cyy == (1e3, 1e3)
+
+
+@pytest.mark.parametrize(
+    ("text", "field", "what"),
+    [
+        ("c = 1e3\n", "bearings[2].k", "gives the damping c but no stiffness k"),
+        ('c = 1e3\nname = "damper"\n', "bearings[2].k", "bearings[2] ('damper') gives the"),
+        ("kyy = 1e7\n", "bearings[2].kzz", "gives kyy but not kzz"),
+        ("kyy = 1e7\nkzz = 1e7\ncyy = 1e3\n", "bearings[2].czz", "not czz"),
+        ("cyy = 1e3\nczz = 1e3\n", "bearings[2].kyy", "not kyy, kzz"),
+        ("kyy = 1e7\nkzz = 1e7\nmzz = 1.0\n", "bearings[2].myy", "not myy"),
+    ],
+)
+def test_a_bearing_without_its_stiffness_or_a_direct_entry_is_refused(text, field, what):
+    with pytest.raises(rb.RotorbeamError) as caught:
+        load(with_bearing(text))
+    assert caught.value.path == field
+    assert what in str(caught.value) and "not read as zero" in str(caught.value)
+
+
+@pytest.mark.parametrize(
+    ("text", "k", "c"),
+    [
+        ("k = 0\nc = 1e3\n", 0.0, 1e3),  # a damper only, k = 0 written out
+        ("kyy = 0\nkzz = 0\ncyy = 1e3\nczz = 1e3\n", 0.0, 1e3),
+        ("k = 1e7\n", 1e7, 0.0),  # a spring: damping is not required
+    ],
+)
+def test_a_zero_written_out_is_zero(text, k, c):
+    held = "\n[[bearings]]\nx = 0.5\nk = 1e8\n"  # two springs hold the rotor
+    _, matrices = load(with_bearing(text + held)).bearings[1].table()
+    assert matrices[0, 0].tolist() == [[k, 0.0], [0.0, k]]
+    assert matrices[0, 1].tolist() == [[c, 0.0], [0.0, c]]
 
 
 def test_csv_option_error_names_the_bearing(tmp_path):
@@ -709,11 +806,11 @@ def round_trip(rotor: rb.Rotor) -> rb.Rotor:
     [
         "k = 2e7\nc = 50\n",  # isotropic
         "kyy = 2e7\nkzz = 3e7\ncyy = 10\nczz = 20\n",  # anisotropic
-        "kyy = 2e7\nkyz = 1e6\nkzy = -1e6\nkzz = 2e7\ncyz = 5.0\nczy = -5.0\n",  # cross-coupled
+        "kyy = 2e7\nkyz = 1e6\nkzy = -1e6\nkzz = 2e7\ncyy = 0\nczz = 0\ncyz = 5.0\nczy = -5.0\n",
         "kyy = 2e7\nkzz = 2e7\nmyy = 1.5\nmzz = 1.5\nmyz = 0.1\nmzy = 0.1\n",  # added mass
         INLINE_TABLE,  # tabulated
         "speeds = [1.0, 2.0]\nkyy = [0.0, 0.0]\nkzz = 1e7\n",  # a given list of zeros
-        'kyy = 2e7\ncyy = -3.0\nallow_negative = true\nname = "magnetic"\n',
+        'kyy = 2e7\nkzz = 0\ncyy = -3.0\nczz = 0\nallow_negative = true\nname = "magnetic"\n',
     ],
 )
 def test_bearing_round_trip(text):

@@ -187,7 +187,9 @@ speeds = ["3000 rpm", "100 Hz"]
 kyy = ["1e5 lbf/in", 2e7]
 kzz = "20 MN/m"
 cyy = "1 lbf s/in"
+czz = 0                   # written out: a missing direct entry is refused
 myy = "1 lb"
+mzz = 0
 
 [analysis]
 speed_range = ["0 rpm", "6000 rpm"]
@@ -227,6 +229,37 @@ def test_errors_in_a_file_name_the_path_from_1():
         "materials.steel.E = '210 GHz': the unit 'GHz' is a speed, but a modulus or stress "
         "is expected (in Pa"
     )
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "start"),
+    [
+        # Rules checked after the conversion echo what was written, not the SI number.
+        ('length = "500 mm"', 'length = "-50 mm"', "segments[1].length = '-50 mm': must lie"),
+        ('mass = "5000 g"', 'mass = "-5 kg"', "disks[1].mass = '-5 kg': "),
+        (
+            'speed_range = ["0 rpm", "6000 rpm"]',
+            'speed_range = ["6000 rpm", "0 rpm"]',
+            "analysis.speed_range = ['6000 rpm', '0 rpm']: ",
+        ),
+        (
+            'kyy = ["1e5 lbf/in", 2e7]',
+            'kyy = ["-1e5 lbf/in", 2e7]',
+            "bearings[2].kyy[1] = '-1e5 lbf/in': a direct coefficient must be zero or positive",
+        ),
+        (
+            'speeds = ["3000 rpm", "100 Hz"]',
+            'speeds = ["3000 rpm", "10 Hz"]',
+            "bearings[2].speeds = ['3000 rpm', '10 Hz']: must be strictly increasing",
+        ),
+    ],
+)
+def test_errors_echo_the_value_as_written(old, new, start):
+    assert old in MODEL
+    with pytest.raises(rb.RotorbeamError) as caught:
+        rb.parse_model(tomllib.loads(MODEL.replace(old, new)))
+    assert str(caught.value).startswith(start), str(caught.value)
+    assert "-0.05" not in str(caught.value)
 
 
 def test_the_input_document_is_not_modified():

@@ -10,24 +10,31 @@ spin speed::
 
 The ``speed`` column and any of the 12 coefficient columns ``kyy kyz kzy kzz``
 (stiffness), ``cyy cyz czy czz`` (damping), ``myy myz mzy mzz`` (added mass) may
-appear, in any order; a missing coefficient column is 0. Units go in ``[...]`` or
-``(...)`` and are converted to SI exactly (1 lbf = 4.4482216152605 N, 1 in =
-0.0254 m, 1 lb = 0.45359237 kg). This short list is a subset of what a model file
-accepts (:mod:`rotorbeam.units`, through pint), with the same meaning: each of its units
-converts in a model file to the same factor (tests/test_units.py); the tables keep
-their own list so that reading one needs no pint registry, and ``Ns/m``, which pint
-does not read as N s/m. Lines starting with ``#`` and blank lines are
-skipped; spaces around cells are ignored. Every error names the file, the line,
-the column and what is allowed.
+appear, in any order. Incomplete data is refused, never read as zero: the direct
+stiffness columns ``kyy`` and ``kzz`` are required, and a table with any damping (added
+mass) column needs both direct ones, ``cyy`` and ``czz`` (``myy`` and ``mzz``); a column
+of zeros written out is zero. A missing cross-coupled column (``kyz``, ...) is 0.
+The axes are rotorbeam's: ``y`` horizontal, ``z`` vertical, spin from ``y`` to ``z``;
+ROSS's ``kxx, kxy, kyx, kyy`` are ``kyy, kyz, kzy, kzz`` here, and a header in ROSS's
+names is refused with that mapping (its ``kyy`` is rotorbeam's ``kzz``).
+
+Units go in ``[...]`` or ``(...)`` and are converted to SI exactly (1 lbf =
+4.4482216152605 N, 1 in = 0.0254 m, 1 lb = 0.45359237 kg). The short list
+:data:`UNITS` is read without pint (and ``Ns/m``, which pint does not read as N s/m);
+any other unit pint knows of the column's dimension (``kN/mm``, ``kN s/mm``,
+``klbf/in``, ``g``) is converted by :func:`rotorbeam.units.si_factor`, as in a model
+file. Lines starting with ``#`` and blank lines are skipped; spaces around cells are
+ignored. Every error names the file, the line, the column and what is allowed.
 """
 
 from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
+from rotorbeam import units as quantities
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.model import COEFFICIENT_KEYS, DAMPING_KEYS, MASS_KEYS, STIFFNESS_KEYS
 
@@ -50,6 +57,20 @@ UNITS: dict[str, dict[str, float]] = {
 _KIND = {"speed": "speed"} | dict.fromkeys(STIFFNESS_KEYS, "stiffness")
 _KIND |= dict.fromkeys(DAMPING_KEYS, "damping") | dict.fromkeys(MASS_KEYS, "mass")
 _COLUMNS = ("speed",) + COEFFICIENT_KEYS
+#: The dimension of each kind, for units beyond :data:`UNITS` (read by pint).
+_KINDS = {
+    "speed": quantities.SPEED,
+    "stiffness": quantities.STIFFNESS,
+    "damping": quantities.DAMPING,
+    "mass": quantities.MASS,
+}
+#: Examples of units read by pint, for messages.
+_MORE = {"speed": "rev/min", "stiffness": "kN/mm", "damping": "kN s/mm", "mass": "g"}
+#: ROSS's axis names (x horizontal, y vertical) and rotorbeam's (y horizontal, z vertical).
+ROSS_AXES = {"xx": "yy", "xy": "yz", "yx": "zy", "yy": "zz"}
+#: The direct columns of each family: required (stiffness), or both once one of the
+#: family's columns is given (damping, added mass).
+DIRECT_COLUMNS = {"k": ("kyy", "kzz"), "c": ("cyy", "czz"), "m": ("myy", "mzz")}
 _HEADER_CELL = re.compile(r"^(?P<name>[A-Za-z_]\w*)\s*(?:\[(?P<b>[^\]]*)\]|\((?P<p>[^)]*)\))?$")
 
 
@@ -66,7 +87,8 @@ def _allowed_units(kind: str) -> str:
 
 
 def unit_factor(kind: str, unit: str) -> float | None:
-    """The factor from ``unit`` to SI for a quantity of ``kind``, or None if not accepted.
+    """The factor from ``unit`` to SI for a quantity of ``kind`` from the short list
+    :data:`UNITS`, or None if it is not on it.
 
     Parameters
     ----------
@@ -102,6 +124,8 @@ class BearingTable:
         Each column's number in the file (1-based) and its header cell.
     lines : tuple of int
         The file's line number (1-based) of each row.
+    texts : dict of str to tuple of str
+        Each column's cells as written in the file (for messages).
     """
 
     path: Path
@@ -109,6 +133,18 @@ class BearingTable:
     columns: dict[str, tuple[float, ...]]
     headers: dict[str, tuple[int, str]]
     lines: tuple[int, ...]
+    texts: dict[str, tuple[str, ...]] = field(default_factory=dict)
+
+    def missing(self) -> list[str]:
+        """The direct columns the table lacks (:data:`DIRECT_COLUMNS`): ``kyy`` and
+        ``kzz`` always, ``cyy``/``czz`` and ``myy``/``mzz`` once their family has a
+        column."""
+        out = []
+        for family, direct in DIRECT_COLUMNS.items():
+            given = any(key.startswith(family) for key in self.columns)
+            if family == "k" or given:
+                out += [key for key in direct if key not in self.columns]
+        return out
 
     def where(self, key: str, row: int) -> str:
         """``file, line L, column C (header)`` of a cell; ``row`` counts from 0."""
@@ -135,6 +171,14 @@ def _header(path: Path, number: int, line: str) -> tuple[list[str], list[float],
         where = f"{path}, line {number}, column {column} ({cell!r})"
         match = _HEADER_CELL.match(cell)
         key = match.group("name").lower() if match else ""
+        if key[1:] in ("xx", "xy", "yx") and key[0] in "kcm":
+            mapping = ", ".join(f"{key[0]}{a} -> {key[0]}{b}" for a, b in ROSS_AXES.items())
+            raise RotorbeamError(
+                f"{where}: unknown column; {key} is ROSS's naming (x horizontal, y "
+                "vertical). rotorbeam's axes are y horizontal, z vertical, spin from y to z: "
+                f"rename the columns {mapping} (ROSS's {key[0]}yy is rotorbeam's {key[0]}zz; a "
+                "sign or axis slip flips cross-coupling and a stability verdict)"
+            )
         if key not in _COLUMNS:
             raise RotorbeamError(
                 f"{where}: unknown column; allowed: {', '.join(_COLUMNS)}, each with its "
@@ -151,10 +195,15 @@ def _header(path: Path, number: int, line: str) -> tuple[list[str], list[float],
             )
         factor = unit_factor(kind, unit)
         if factor is None:
-            raise RotorbeamError(
-                f"{where}: unit {unit.strip()!r} is not accepted for {kind}; allowed: "
-                f"{_allowed_units(kind)}"
-            )
+            try:
+                factor = float(quantities.si_factor(unit.strip(), _KINDS[kind], path=where))
+            except RotorbeamError as error:
+                reason = (error.allowed or "").split("; give")[0].split(", but")[0]
+                raise RotorbeamError(
+                    f"{where}: unit {unit.strip()!r} is not accepted for {kind} ({reason}); "
+                    f"allowed: any {kind} unit, e.g. {_allowed_units(kind)}, "
+                    f"{_MORE[kind]}"
+                ) from None
         keys.append(key)
         factors.append(factor)
     if "speed" not in keys:
@@ -255,6 +304,7 @@ def read_bearing_table(path: str | Path) -> BearingTable:
     (header_line, header), body = content[0], content[1:]
     keys, factors, cells = _header(path, header_line, header)
     rows = _rows(path, body, keys, factors, cells)
+    written = [[cell.strip() for cell in line.split(",")] for _, line in body]
     headers = {key: (c + 1, cells[c]) for c, key in enumerate(keys)}
     lines = tuple(number for number, _ in body)
     speed_column = keys.index("speed")
@@ -266,6 +316,7 @@ def read_bearing_table(path: str | Path) -> BearingTable:
     _check_speeds(path, body, speeds, where)
     columns = {key: tuple(row[c] for row in rows) for c, key in enumerate(keys) if key != "speed"}
     ordered = {key: columns[key] for key in COEFFICIENT_KEYS if key in columns}
+    texts = {key: tuple(row[c] for row in written) for c, key in enumerate(keys)}
     return BearingTable(
-        path=path, speeds=tuple(speeds), columns=ordered, headers=headers, lines=lines
+        path=path, speeds=tuple(speeds), columns=ordered, headers=headers, lines=lines, texts=texts
     )

@@ -45,7 +45,7 @@ field's dimension. The schema (a contract: extend it, don't change it)::
     k = 1e8                       # N/m (inf: rigid)
     c = 2000                      # optional, N s/m
 
-    [[bearings]]                  # or 2x2 matrices (a missing entry is 0)
+    [[bearings]]                  # or 2x2 matrices (both direct entries of each family)
     x = 1.0                       # m
     name = "NDE journal"          # optional label
     kyy = 2e8                     # N/m: kyy, kyz, kzy, kzz
@@ -55,6 +55,7 @@ field's dimension. The schema (a contract: extend it, don't change it)::
     cyy = 2e4                     # N s/m: cyy, cyz, czy, czz
     czz = 3e4
     myy = 1.5                     # kg, added mass: myy, myz, mzy, mzz
+    mzz = 1.5
     allow_negative = false        # optional: accept negative direct coefficients
 
     [[bearings]]                  # speed-dependent: one value per speed
@@ -63,6 +64,7 @@ field's dimension. The schema (a contract: extend it, don't change it)::
     kyy = [1.0e8, 1.2e8, 1.3e8]       # a single number is constant over the table
     kzz = [1.5e8, 1.6e8, 1.7e8]
     cyy = 2e4
+    czz = 2e4
 
     [[bearings]]                  # or the table from a CSV file (module bearing_table)
     x = 1.0
@@ -75,7 +77,11 @@ needs ``grade_speed``); the loader turns each form into the disk's mass, ``Jd``,
 and eccentricity (:func:`read_model` keeps what it derived).
 
 A bearing needs ``x`` and coefficients: ``k``/``c``, matrix entries or a ``table``
-(one of these forms only). Between the speeds of a table the coefficients are
+(one of these forms only). Incomplete data is refused, never read as zero: ``c``
+without ``k`` (``k = 0`` for a damper only); matrix entries or CSV columns without both
+direct entries of their family (``kyy``, ``kzz`` always; ``cyy``, ``czz`` with any
+damping; ``myy``, ``mzz`` with any added mass). A missing cross-coupled entry is 0.
+Between the speeds of a table the coefficients are
 interpolated by PCHIP; outside they are held at the end rows, with a warning.
 
     [analysis]                    # optional: what the report analyses
@@ -114,6 +120,7 @@ counts them: ``segments[1]`` is the first ``[[segments]]`` table.
 from __future__ import annotations
 
 import codecs
+import json
 import math
 import re
 import tomllib
@@ -122,7 +129,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from rotorbeam.bearing_table import BearingTable, read_bearing_table
+from rotorbeam.bearing_table import DIRECT_COLUMNS, BearingTable, read_bearing_table
 from rotorbeam.disks import (
     grade_eccentricity,
     hollow_cylinder,
@@ -332,9 +339,65 @@ def parse_model(data: dict[str, Any], *, base: str | Path | None = None) -> Roto
     return _parse(data, base=base).rotor
 
 
+#: One step of a field path: a key (bare or quoted) or a 1-based index.
+_PATH_STEP = re.compile(r'\.?(?:"((?:[^"\\]|\\.)*)"|([^.\[\]"]+))|\[(\d+)\]')
+
+
+def _written_value(document: Any, path: str) -> Any:
+    """The value at field ``path`` (``segments[7].length``) of the document as written,
+    or ``_MISSING``."""
+    value = document
+    position = 0
+    while position < len(path):
+        step = _PATH_STEP.match(path, position)
+        if step is None:
+            return _MISSING
+        position = step.end()
+        quoted, bare, index = step.groups()
+        if index is not None:
+            if not isinstance(value, list) or not 1 <= int(index) <= len(value):
+                return _MISSING
+            value = value[int(index) - 1]
+        else:
+            key = json.loads(f'"{quoted}"') if quoted is not None else bare
+            if not isinstance(value, dict) or key not in value:
+                return _MISSING
+            value = value[key]
+    return value
+
+
+_MISSING = object()
+
+
+def _as_written(error: RotorbeamError, document: dict[str, Any]) -> RotorbeamError:
+    """The error with the value as the user wrote it (``'-50 mm'``, not ``-0.05``)."""
+    if error.path is None or error.allowed is None:
+        return error
+    written = _written_value(document, error.path)
+    if written is _MISSING or not _has_text(written) or written == error.value:
+        return error
+    return field_error(error.path, error.allowed, value=written)
+
+
+def _has_text(value: Any) -> bool:
+    """Whether a value holds a string (a number written with its unit)."""
+    if isinstance(value, list):
+        return any(_has_text(v) for v in value)
+    return isinstance(value, str)
+
+
 def _parse(data: dict[str, Any], *, base: str | Path | None) -> ModelFile:
-    """:func:`parse_model`, keeping what was written with units and what was derived."""
+    """:func:`parse_model`, keeping what was written with units and what was derived.
+
+    An error about a field written with a unit shows the value as written."""
     data = _table(data, "model file")
+    try:
+        return _parse_si(data, base=base)
+    except RotorbeamError as error:
+        raise _as_written(error, data) from None
+
+
+def _parse_si(data: dict[str, Any], *, base: str | Path | None) -> ModelFile:
     data, written = to_si(data)
     _check_keys(data, "", _TOP, {"materials", "segments"})
 
@@ -586,7 +649,44 @@ def _bearing(entry: dict[str, Any], path: str, base: str | Path | None) -> Beari
     if "table" in entry:
         return _table_bearing(entry, path, base)
     with field_path(path):
-        return Bearing(**entry)
+        bearing = Bearing(**entry)
+    _complete(path, entry)  # after the values' own checks, which name a cell
+    return bearing
+
+
+def _named(path: str, entry: dict[str, Any]) -> str:
+    """``bearings[2]`` and its name, if it has one: ``bearings[2] ('NDE journal')``."""
+    name = entry.get("name")
+    return f"{path} ({name!r})" if isinstance(name, str) and name else path
+
+
+def _complete(path: str, entry: dict[str, Any]) -> None:
+    """Refuse a bearing whose data are incomplete (never read as zero): damping ``c``
+    without the stiffness ``k``; matrix entries without both direct entries of their
+    family (``kyy`` and ``kzz``, required with any damping or mass entry too; ``cyy``
+    and ``czz`` with any damping entry; ``myy`` and ``mzz`` with any mass entry). What
+    is written as 0 is 0; a missing cross-coupled entry is 0."""
+    where = _named(path, entry)
+    if "c" in entry and "k" not in entry:
+        raise field_error(
+            f"{path}.k",
+            f"missing: {where} gives the damping c but no stiffness k; write k (k = 0 for "
+            "a damper only): a forgotten line is not read as zero",
+        )
+    given = [key for key in COEFFICIENT_KEYS if key in entry]
+    if not given:
+        return
+    missing = []
+    for family, direct in DIRECT_COLUMNS.items():
+        if family == "k" or any(key.startswith(family) for key in given):
+            missing += [key for key in direct if key not in entry]
+    if missing:
+        raise field_error(
+            f"{path}.{missing[0]}",
+            f"missing: {where} gives {', '.join(given)} but not {', '.join(missing)}; write "
+            "every direct coefficient of what the bearing has (0 where it is zero): a "
+            "missing one is not read as zero",
+        )
 
 
 def _table_bearing(entry: dict[str, Any], path: str, base: str | Path | None) -> Bearing:
@@ -613,9 +713,20 @@ def _table_bearing(entry: dict[str, Any], path: str, base: str | Path | None) ->
         raise field_error(f"{path}.table", str(error), value=name) from None
     options = {key: value for key, value in entry.items() if key != "table"}
     try:
-        return Bearing(speeds=table.speeds, **table.columns, **options)
+        bearing = Bearing(speeds=table.speeds, **table.columns, **options)
     except RotorbeamError as error:
         raise _cell_error(error, table, f"{path}.table", name) from None
+    missing = table.missing()
+    if missing:
+        present = ", ".join(table.columns)
+        raise field_error(
+            f"{path}.table",
+            f"{table.path}: {_named(path, entry)}'s table has no {' and no '.join(missing)} "
+            f"column (it has {present}); add the column ({missing[0]} [unit], a column of 0 "
+            "where it is zero): a missing column is not read as zero",
+            value=name,
+        )
+    return bearing
 
 
 def _cell_error(error: RotorbeamError, table: BearingTable, path: str, name: str) -> RotorbeamError:
@@ -624,9 +735,11 @@ def _cell_error(error: RotorbeamError, table: BearingTable, path: str, name: str
     if match is None or match.group(1) not in table.columns:
         return error.with_prefix(path.removesuffix(".table"))
     key, row = match.group(1), int(match.group(2)) - 1
+    texts = table.texts.get(key)
+    shown = f"written {texts[row]!r}" if texts else "as written"
     return field_error(
         path,
-        f"{table.where(key, row)}: {error.allowed} (the value is {error.value!r} in SI)",
+        f"{table.where(key, row)}: {error.allowed} (the value is {shown}, {error.value!r} in SI)",
         value=name,
     )
 
@@ -647,8 +760,13 @@ def _toml_value(value: Any) -> str:
     raise TypeError(f"cannot write {value!r} to TOML")
 
 
+def _nonzero(value: object) -> bool:
+    return isinstance(value, tuple) or value != 0.0
+
+
 def _bearing_lines(bearing: Bearing) -> list[str]:
-    """The keys of one ``[[bearings]]`` table: matrix entries only where given and non-zero.
+    """The keys of one ``[[bearings]]`` table: matrix entries where given and non-zero,
+    and the direct entries of each family the bearing has (``kyy``, ``kzz`` always).
 
     A list (a table entry, from the model file or a CSV table) is always written, so
     the bearing reads back equal; a CSV table is written inline with its ``speeds``.
@@ -661,12 +779,15 @@ def _bearing_lines(bearing: Bearing) -> list[str]:
     else:
         if bearing.speeds is not None:
             values["speeds"] = bearing.speeds
+        given = {key for key in COEFFICIENT_KEYS if _nonzero(getattr(bearing, key))}
+        # The direct entries of each family it has are written, 0 too (a model file
+        # refuses a missing one): kyy and kzz always.
+        for family, direct in DIRECT_COLUMNS.items():
+            if family == "k" or any(key.startswith(family) for key in given):
+                given |= set(direct)
         for key in COEFFICIENT_KEYS:
-            value = getattr(bearing, key)
-            if isinstance(value, tuple) or value != 0.0:
-                values[key] = value
-        if len(values) == 1 + bool(bearing.name):
-            values["kyy"] = 0.0  # a support with no coefficients at all
+            if key in given:
+                values[key] = getattr(bearing, key)
     if bearing.allow_negative:
         values["allow_negative"] = True
     return [f"{key} = {_toml_value(value)}" for key, value in values.items()]
