@@ -122,7 +122,10 @@ def test_show_prints_matrices_and_added_mass(capsys, tmp_path):
     text = (EXAMPLES / "kandouci2024.toml").read_text()
     head, first, *rest = text.split("[[bearings]]")
     assert "k = " in first
-    anisotropic = "\nx = 0.0\nkyy = 2e7\nkyz = 1e6\nkzy = -3e6\nkzz = 3e7\ncyy = 10\nczz = 0\nmyy = 0\nmzz = 0.5\n\n"
+    anisotropic = (
+        "\nx = 0.0\nkyy = 2e7\nkyz = 1e6\nkzy = -3e6\nkzz = 3e7\ncyy = 10\nczz = 0\n"
+        "myy = 0\nmzz = 0.5\n\n"
+    )
     path = tmp_path / "anisotropic.toml"
     path.write_text("[[bearings]]".join([head, anisotropic, *rest]))
     status, out, err = run(capsys, "show", str(path))

@@ -227,7 +227,7 @@ def test_unbalance_forms():
     [
         (
             'eccentricity = 1e-6\nunbalance = "12 g mm"\n',
-            "disks[1].unbalance = 1.2e-05: give one unbalance form: eccentricity (m), unbalance "
+            "disks[1].unbalance = '12 g mm': give one unbalance form: eccentricity (m), unbalance "
             "(kg m, e.g. '12 g mm') or grade (e.g. 'G2.5', with grade_speed), not eccentricity "
             "and unbalance",
         ),
@@ -249,7 +249,7 @@ def test_unbalance_forms_are_refused_naming_the_fields(text, message):
 
 def test_unbalance_needs_a_mass():
     text = 'x = 0.2\nmass = 0\nJd = 0\nJp = 0\nunbalance = "1 g mm"\n'
-    assert error(text).startswith("disks[1].unbalance = 1e-06: needs a disk mass > 0")
+    assert error(text).startswith("disks[1].unbalance = '1 g mm': needs a disk mass > 0")
     text = 'x = 0.2\nmass = -1\nJd = 0\nJp = 0\nunbalance = "1 g mm"\n'
     assert error(text).startswith("disks[1].mass = -1: must lie in [0, 1e+09] (in kg)")
 
