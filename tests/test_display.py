@@ -98,3 +98,23 @@ def test_analysis_units_error_names_the_field(paper_rotor):
         parse_model(data)
     with pytest.raises(RotorbeamError, match=r"units = 3: must be a string"):
         Analysis(units=3)
+
+
+@pytest.mark.parametrize(
+    ("text", "spec", "expected"),
+    [
+        # 1 rpm = 2 pi / 60 rad/s: 830.096 rad/s = 7926.83 rpm, 1361.36 = 13000 (by hand)
+        ("UNSTABLE from 830.096 to 1361.36 rad/s", "rpm", "UNSTABLE from 7926.83 to 13000 rpm"),
+        ("speeds 315.871, 512.405 rad/s could", "rpm", "speeds 3016.35, 4893.11 rpm could"),
+        ("the speed range 0-1361.36 rad/s: they", "rpm", "the speed range 0-13000 rpm: they"),
+        # rpm beside rad/s is dropped once the speed itself is in rpm
+        ("at 2574.91 rad/s (24589 rpm), log dec", "rpm", "at 24588.6 rpm, log dec"),
+        # 1 Hz = 2 pi rad/s
+        ("near 628.319 rad/s", "Hz", "near 100 Hz"),
+        # not speeds: unchanged
+        ("q_A = 5e6 N/m at x = 0.5 m", "rpm", "q_A = 5e6 N/m at x = 0.5 m"),
+        ("from 830.096 to 1361.36 rad/s", "rad/s", "from 830.096 to 1361.36 rad/s"),
+    ],
+)
+def test_speeds_in_a_sentence_in_the_chosen_unit(text, spec, expected):
+    assert parse_units(spec).in_text(text) == expected

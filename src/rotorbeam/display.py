@@ -23,6 +23,7 @@ command line, ``--units rpm,um,pk-pk``, and in a model's ``[analysis]`` table,
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 from typing import Literal
 
@@ -70,6 +71,13 @@ _SPELLINGS: dict[str, tuple[str, str]] = {
     "degrees": ("phase", "deg"),
     "rad": ("phase", "rad"),
 }
+#: A number in a sentence, and a run of them before "rad/s" (joined by ", ", " to ",
+#: " and ", "-"): :meth:`DisplayUnits.in_text`.
+_NUMBER = re.compile(r"(?<![\w.])[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?(?![\w.])")
+_RUN = r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
+_SPEEDS = re.compile(
+    rf"(?<![\w.])(?P<numbers>{_RUN}(?:(?:, | to | and |-| - |–){_RUN})*) ?rad/s(?![\w/])"
+)
 _ALLOWED = "rad/s, rpm or Hz; m, mm, um or mil; 0-pk or pk-pk; deg or rad"
 
 
@@ -160,6 +168,30 @@ class DisplayUnits:
         shown = f"{float(self.speed_value(value)):.6g} {self.speed}"
         rpm = float(value) / SPEED_UNITS["rpm"]
         return shown + (f" ({rpm:.6g} rpm)" if self.speed == "rad/s" else "")
+
+    def amplitude_text(self, value: float, digits: int = 4) -> str:
+        """A 0-peak amplitude (m) in a sentence: ``18.17 um pk-pk``."""
+        return f"{float(self.amplitude_value(value)):.{digits}g} {self.amplitude_unit}"
+
+    def in_text(self, text: str) -> str:
+        """A sentence written in rad/s (a warning, a note) with its speeds in
+        :attr:`speed` units: every number or run of numbers (``830.096 to 1361.36``,
+        ``315.871, 512.405``, ``0-1361.36``) before ``rad/s`` is converted, and a
+        ``(... rpm)`` after it is dropped when the unit is rpm. Unchanged in rad/s."""
+        if self.speed == "rad/s":
+            return text
+        factor = SPEED_UNITS[self.speed]
+
+        def convert(match: re.Match[str]) -> str:
+            numbers = _NUMBER.sub(
+                lambda m: f"{float(m.group(0)) / factor:.6g}", match.group("numbers")
+            )
+            return f"{numbers} {self.speed}"
+
+        text = _SPEEDS.sub(convert, text)
+        if self.speed == "rpm":
+            text = re.sub(r"(\d rpm) \([^()]*? rpm\)", r"\1", text)
+        return text
 
     @property
     def spec(self) -> str:

@@ -20,6 +20,7 @@ from rotorbeam.errors import RotorbeamError, field_error, positive
 
 __all__ = [
     "KINDS",
+    "STANDARDS",
     "STAGE_FACTOR",
     "Clearance",
     "Machine",
@@ -33,6 +34,17 @@ __all__ = [
 STAGE_FACTOR = {"centrifugal-compressor": 3.0, "axial-compressor": 1.5, "turbine": 1.5}
 #: Kinds of machine: the stage kinds, a pump (API 610) and any other machine (no q_A).
 KINDS = ("centrifugal-compressor", "axial-compressor", "turbine", "pump", "other")
+#: The purchase standard that applies to each kind of machine. rotorbeam's lateral
+#: checks are API 684's methods with the API 617 8th ed. criteria restated in the
+#: project's spec (shared/spec/API684.md) as defaults; for a steam turbine API 612
+#: applies, for a pump API 610: where their criteria differ, the user's standard wins.
+STANDARDS = {
+    "centrifugal-compressor": "API 617",
+    "axial-compressor": "API 617",
+    "turbine": "API 612 (special-purpose steam turbines)",
+    "pump": "API 610",
+    "other": "none given (API 617's criteria used)",
+}
 
 
 @dataclass(frozen=True)
@@ -198,6 +210,11 @@ class Machine:
                 "stages, or the kind of the machine the stages belong to",
                 value=len(self.stages),
             )
+
+    @property
+    def standard(self) -> str:
+        """The purchase standard of this kind of machine (:data:`STANDARDS`)."""
+        return STANDARDS[self.kind]
 
     def stage_kind(self, stage: Stage) -> str:
         """The kind of a stage: its own, else the machine's."""

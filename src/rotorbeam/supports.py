@@ -30,11 +30,70 @@ import numpy as np
 from rotorbeam.errors import RotorbeamWarning
 from rotorbeam.model import Bearing
 
-__all__ = ["TABLE_RANGE_WARNING", "SupportTerms", "bearing_matrices", "split", "support_terms"]
+__all__ = [
+    "TABLE_RANGE_WARNING",
+    "TableRangeWarning",
+    "SupportTerms",
+    "bearing_matrices",
+    "split",
+    "support_terms",
+]
 
 #: The start of the warning given where spin speeds leave a bearing's table (a
 #: regular expression for :func:`warnings.filterwarnings`).
 TABLE_RANGE_WARNING = ".*spin speeds outside its coefficient table"
+
+
+class TableRangeWarning(RotorbeamWarning):
+    """Spin speeds left a bearing's coefficient table: which bearing, its table's
+    range and the speeds used below and above it (rad/s; ``None``: none there).
+
+    The warnings of one analysis call are merged per bearing and table
+    (:attr:`merge_key`, :meth:`merged`): one message says every speed that left it."""
+
+    def __init__(
+        self,
+        name: str,
+        table: tuple[float, float],
+        below: tuple[float, float] | None,
+        above: tuple[float, float] | None,
+    ) -> None:
+        self.name, self.table, self.below, self.above = name, table, below, above
+        where = []
+        if below is not None:
+            where.append(f"{_span(below)} rad/s below it")
+        if above is not None:
+            where.append(f"{_span(above)} rad/s above it")
+        super().__init__(
+            f"{name}: spin speeds outside its coefficient table ({table[0]:.6g} to "
+            f"{table[1]:.6g} rad/s) were used ({' and '.join(where)}); the end rows are "
+            "held there"
+        )
+
+    @property
+    def merge_key(self) -> tuple[str, tuple[float, float]]:
+        return self.name, self.table
+
+    @classmethod
+    def merged(cls, warnings_: list[TableRangeWarning]) -> TableRangeWarning:
+        """One warning for all of ``warnings_`` (one bearing's table): the widest spans."""
+
+        def widest(spans):
+            spans = [s for s in spans if s is not None]
+            return (min(s[0] for s in spans), max(s[1] for s in spans)) if spans else None
+
+        first = warnings_[0]
+        return cls(
+            first.name,
+            first.table,
+            widest(w.below for w in warnings_),
+            widest(w.above for w in warnings_),
+        )
+
+
+def _span(span: tuple[float, float]) -> str:
+    low, high = span
+    return f"{low:.6g}" if low == high else f"{low:.6g} to {high:.6g}"
 
 
 def bearing_matrices(bearing: Bearing, spin: np.ndarray, *, label: str = "") -> np.ndarray:
@@ -62,12 +121,15 @@ def bearing_matrices(bearing: Bearing, spin: np.ndarray, *, label: str = "") -> 
     outside = (spin < low) | (spin > high)
     if np.any(outside):
         name = bearing.name or label or "a bearing"
-        # One message per bearing and table (Python shows it once): the speeds that
-        # left the table vary from call to call, so they are not in it.
+        below, above = spin[spin < low], spin[spin > high]
+        # The analysis' call merges these into one per bearing (TableRangeWarning).
         warnings.warn(
-            f"{name}: spin speeds outside its coefficient table ({low:.6g} to {high:.6g} "
-            "rad/s) were used; the end rows are held there",
-            RotorbeamWarning,
+            TableRangeWarning(
+                name,
+                (float(low), float(high)),
+                (float(below.min()), float(below.max())) if below.size else None,
+                (float(above.min()), float(above.max())) if above.size else None,
+            ),
             stacklevel=4,
         )
     held = np.clip(spin, low, high)

@@ -201,7 +201,7 @@ def test_critical_speeds_json_contract(capsys, paper_rotor):
     status, out, _ = run(capsys, "critical-speeds", MODEL, "--count", "3", "--json")
     assert status == 0
     document = json.loads(out)
-    assert document["units"] == "rad/s"
+    assert document["units"]["forward"] == document["units"]["backward"] == "rad/s"
     expected = rb.critical_speeds(paper_rotor, count=3)
     np.testing.assert_allclose(document["forward"], expected.forward, rtol=1e-12)
     np.testing.assert_allclose(document["backward"], expected.backward, rtol=1e-12)

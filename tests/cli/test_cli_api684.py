@@ -170,3 +170,35 @@ def test_stability_defaults_from_the_machine_table(capsys, tmp_path):
     )
     status, _, err = run(capsys, "stability", MODEL)
     assert status == 2 and "--speed and --at" in err
+
+
+def test_api684_says_the_standard_the_verdict_and_each_note_once(capsys, tmp_path):
+    path = machine_model(tmp_path)
+    options = ("--count", "2", "--stability-points", "4")
+    status, out, err = run(capsys, "api684", path, *options, "--json")
+    document = json.loads(out)
+    checks = [c for m in document["modes"] for c in m["checks"]]
+    judged = [c for c in checks if c["status"] in ("pass", "fail")]
+    failed = sum(c["status"] == "fail" for c in judged)
+    expected = (
+        f"{failed} of {len(judged)} checks fail" if failed else f"all {len(judged)} checks pass"
+    )
+    assert document["verdict"].startswith(expected)
+    assert document["machine"]["standard"] == "API 617"
+    assert not any("3.x" in c["clause"] for c in checks)  # exact clauses or section names
+    status, out, err = run(capsys, "api684", path, *options)
+    assert status == 0
+    assert f"verdict: {document['verdict']}" in out
+    assert "the standard that applies is API 617" in out
+    # A note that is also a warning is said once (on stderr), not twice.
+    warned = {line.removeprefix("warning: ") for line in err.splitlines()}
+    notes = {line.removeprefix("note: ") for line in out.splitlines() if line.startswith("note: ")}
+    assert not warned & notes
+    # A steam turbine: API 612 applies.
+    turbine = tmp_path / "turbine.toml"
+    turbine.write_text(
+        (EXAMPLES / "kandouci2024_c2000.toml").read_text()
+        + MACHINE.replace('"centrifugal-compressor"', '"turbine"')
+    )
+    status, out, _ = run(capsys, "api684", str(turbine), *options, "--json")
+    assert json.loads(out)["machine"]["standard"].startswith("API 612")

@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import html as markup
 import json
 import math
+import re
 from dataclasses import replace
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -13,6 +16,8 @@ import rotorbeam as rb
 from rotorbeam.report import collect, tables
 from rotorbeam.report.analyses import with_analysis
 from rotorbeam.report.data import write_data
+from rotorbeam.report.html import highlights, render_html
+from rotorbeam.report.tables import bearings_table
 
 from conftest import EXAMPLES
 
@@ -116,3 +121,55 @@ def test_static_figures_in_the_chosen_units(data):
     default = _build("bode_disks")(data).axes
     assert default[0].get_ylabel() == "amplitude |W| [m 0-pk]"
     assert default[1].get_xlabel() == "spin speed Ω [rad/s]"
+
+
+def _page_text(data) -> str:
+    """What a person reads on the page: the text without scripts, styles and tags."""
+    page = render_html(data, [])
+    text = re.sub(r"<script.*?</script>|<style.*?</style>", "", page, flags=re.S)
+    return markup.unescape(re.sub(r"<[^>]+>", " ", text))
+
+
+def test_no_si_leaks_on_the_page_in_rpm_um_peak_to_peak(data):
+    rpm = 2 * math.pi / 60  # rad/s per rpm, by hand
+    shown = replace(
+        data,
+        rotor=with_analysis(data.rotor, units="rpm,um,pk-pk"),
+        # a warning and a note as the analyses write them, in rad/s
+        warnings=("campbell: branch 2 is UNSTABLE from 830.096 to 1361.36 rad/s",),
+        notes=("forward critical speed(s) 2574.91, 4802.39 rad/s lie outside 0-1361.36 rad/s",),
+    )
+    text = _page_text(shown)
+    assert "rad/s" not in text and "m 0-pk" not in text
+    # the warning and the note in rpm: 830.096 rad/s = 7926.83 rpm (830.096 / rpm by hand)
+    assert f"from {830.096 / rpm:.6g} to {1361.36 / rpm:.6g} rpm" in text
+    assert (
+        f"{2574.91 / rpm:.6g}, {4802.39 / rpm:.6g} rpm lie outside 0-{1361.36 / rpm:.6g} rpm"
+        in (text)
+    )
+    # the cards: the first critical speed and the largest peak in rpm and um pk-pk
+    cards = dict((what, value) for what, value, _ in highlights(shown))
+    first = float(data.critical.forward[0])
+    assert cards["first forward critical speed"].startswith(f"{first / rpm:.6g} rpm,")
+    peak = max(
+        (p for p in data.peaks if p.found and p.direction == "forward"), key=lambda p: p.amplitude
+    )
+    assert cards["largest resonance peak"].startswith(f"{2e6 * peak.amplitude:.4g} um pk-pk at")
+    assert f"{peak.speed / rpm:.6g} rpm" in cards["largest resonance peak"]
+    # the analysis options and the footer say the model's units
+    options = {row[0]: (row[1], row[2]) for row in tables(shown)["options"].rows}
+    low, high = data.options.speed_range
+    assert options["speed range"] == (f"{low / rpm:.6g} to {high / rpm:.6g}", "rpm")
+    assert "Speeds and frequencies are in rpm, vibration amplitudes in um pk-pk" in text
+
+
+def test_the_bearings_table_speeds_in_the_model_unit():
+    rotor = with_analysis(rb.load_model(EXAMPLES / "journal_bearing_compressor.toml"), units="rpm")
+    # The table reads only the rotor and its stations (no analysis needed).
+    table = bearings_table(SimpleNamespace(rotor=rotor, layout=rb.layout(rotor)))
+    rpm = 2 * math.pi / 60  # rad/s per rpm, by hand
+    speeds = np.array(rotor.bearings[0].speeds)
+    column = _column(table, "speed [rpm]")
+    np.testing.assert_allclose(column[: speeds.size], speeds / rpm, rtol=RTOL)
+    assert not any("rad/s" in header for header in table.columns)
+    assert f"from {speeds[0] / rpm:.6g} to {speeds[-1] / rpm:.6g} rpm" in table.rows[0][3]

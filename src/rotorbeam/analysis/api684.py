@@ -70,7 +70,7 @@ CLAUSES = {
     "unbalance": "API 617 6.8.2.7",
     "vibration limit": "API 617 6.8.2.8, 6.8.2.9",
     "clearance": "API 617 6.8.2.11",
-    "level I stability": "API 617 6.8.5, API 684 3.x",
+    "level I stability": "API 617 6.8.5 (Level I stability)",
     "undamped critical speed map": "API 684 2.2",
 }
 
@@ -491,6 +491,23 @@ class Assessment:
     critical_map: object = None
     rigid_first_critical: float | None = None
     defaults: tuple[tuple[str, str], ...] = ()
+
+    @property
+    def verdict(self) -> str:
+        """The overall result in words: ``"2 of 16 checks fail"``, ``"all 16 checks
+        pass"`` (the checks with a pass or fail; information and what was not checked
+        aside, counted after it)."""
+        checks = [c for m in self.modes for c in m.checks]
+        judged = [c for c in checks if c.status in ("pass", "fail")]
+        failed = sum(c.status == "fail" for c in judged)
+        unchecked = sum(c.status == "not checked" for c in checks)
+        if not judged:
+            text = "no check could be made"
+        elif failed:
+            text = f"{failed} of {len(judged)} checks fail"
+        else:
+            text = f"all {len(judged)} checks pass"
+        return text + (f"; {unchecked} not checked" if unchecked else "")
 
 
 #: The limits of the checks, as the report states them (API 617 8th ed. defaults).

@@ -6,9 +6,18 @@ import argparse
 from typing import Any
 
 from rotorbeam.analysis.api684 import api684_checks
-from rotorbeam.cli.common import RPM, emit, float_or_none, floats, load_machine, render_table
+from rotorbeam.cli.common import (
+    display_units,
+    emit,
+    float_or_none,
+    floats,
+    load_machine,
+    render_table,
+    warning_texts,
+)
 from rotorbeam.cli.options import Subcommands, add_command, add_gyro, add_outputs
 from rotorbeam.errors import RotorbeamError
+from rotorbeam.report.tables import check_cells
 
 
 def _unbalance_document(run) -> dict[str, Any] | None:
@@ -63,7 +72,9 @@ def _cmd_api684(args: argparse.Namespace) -> None:
             "mcs": machine.mcs,
             "trip": machine.trip,
             "kind": machine.kind,
+            "standard": machine.standard,
         },
+        "verdict": assessment.verdict,
         "journal_loads": None
         if loads is None
         else {"x": floats(loads.x), "load": floats(loads.load), "source": loads.source},
@@ -116,31 +127,39 @@ def _cmd_api684(args: argparse.Namespace) -> None:
         },
     }
 
+    units = display_units(args, rotor)
+
     def table() -> str:
-        parts = []
+        parts = [
+            f"{machine.kind}: the standard that applies is {machine.standard}; checked "
+            "against API 684's methods with API 617 8th ed.'s criteria (the project's spec; "
+            "the user's edition wins where it differs)"
+        ]
         for m in modes:
-            head = (
-                f"mode {m.mode}: peak at {m.speed:.6g} rad/s ({m.speed / RPM:.6g} rpm), "
-                f"read at x = {m.probe:g} m"
-            )
-            body = [
-                [
-                    c.number,
-                    c.name,
-                    "-" if c.value is None else float(c.value),
-                    "-" if c.limit is None else float(c.limit),
-                    c.unit,
-                    c.clause,
-                    c.status,
-                ]
-                for c in m.checks
-            ]
+            head = f"mode {m.mode}: peak at {units.speed_text(m.speed)}, read at x = {m.probe:g} m"
+            body = []
+            for c in m.checks:
+                value, limit, unit, _ = check_cells(c, units)
+                body.append(
+                    [
+                        c.number,
+                        c.name,
+                        "-" if value is None else value,
+                        "-" if limit is None else limit,
+                        unit,
+                        c.clause,
+                        c.status,
+                    ]
+                )
             parts.append(
                 head
                 + "\n"
                 + render_table(["#", "check", "value", "limit", "unit", "clause", "result"], body)
             )
-        parts += [f"note: {n}" for n in notes]
+        # A note that is also a warning is on stderr already (once, in these units).
+        warned = set(warning_texts(args))
+        parts += [f"note: {units.in_text(n)}" for n in notes if " ".join(n.split()) not in warned]
+        parts.append(f"verdict: {assessment.verdict}")
         return "\n\n".join(parts)
 
     emit(args, document, table)

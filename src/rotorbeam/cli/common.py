@@ -61,6 +61,8 @@ def load(args: argparse.Namespace) -> Rotor:
     rotor = load_model(args.model)
     if getattr(args, "no_shaft_gyroscopic", False):
         rotor = rotor.with_options(shaft_gyroscopic=False)
+    # The entry point shows the warnings (stderr) in the units of the tables.
+    args.shown_units = display_units(args, rotor)
     return rotor
 
 
@@ -80,9 +82,28 @@ def render_table(headers: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:
     return "\n".join(lines)
 
 
+def warning_texts(args: argparse.Namespace) -> list[str]:
+    """The warnings the command has raised so far, each once, on one line (SI: as the
+    library wrote them). The entry point records them in ``args.caught_warnings``."""
+    out: list[str] = []
+    for warning in getattr(args, "caught_warnings", None) or ():
+        text = " ".join(str(warning.message).split())
+        if text not in out:
+            out.append(text)
+    return out
+
+
 def emit(args: argparse.Namespace, document: dict[str, Any], table: Callable[[], str]) -> None:
-    """Print ``document`` as JSON with ``--json``, else the text ``table()``."""
+    """Print ``document`` as JSON with ``--json``, else the text ``table()``.
+
+    Every JSON document carries a ``"units"`` object (the SI unit of its quantities)
+    and a ``"warnings"`` list (what the command warned about, each once; also on
+    stderr, there in the model's units)."""
     if args.json:
+        units = document.get("units")
+        if not isinstance(units, dict):
+            raise TypeError(f"{args.command}: the JSON document needs a units object")
+        document = {**document, "warnings": warning_texts(args)}
         json.dump(document, sys.stdout, indent=None if args.compact else 1, allow_nan=False)
         sys.stdout.write("\n")
     else:

@@ -44,7 +44,7 @@ def _cmd_critical_speeds(args: argparse.Namespace) -> None:
         rotor, count=count, max_speed=limit, method=args.method, at=args.at, solver=args.solver
     )
     document: dict[str, Any] = {
-        "units": "rad/s",
+        "units": {"forward": "rad/s", "backward": "rad/s"},
         "forward": finite_or_none(result.forward),
         "backward": finite_or_none(result.backward),
         "method": result.method,
@@ -53,6 +53,7 @@ def _cmd_critical_speeds(args: argparse.Namespace) -> None:
     if result.forward_log_dec is not None:
         document["forward_log_dec"] = finite_or_none(result.forward_log_dec)
         document["backward_log_dec"] = finite_or_none(result.backward_log_dec)
+        document["units"] |= {"forward_log_dec": "1", "backward_log_dec": "1"}
     units = display_units(args, rotor)
 
     def table() -> str:
@@ -102,7 +103,7 @@ def _cmd_peaks(args: argparse.Namespace) -> None:
             "speed": "rad/s",
             "amplitude": "m (semi-major axis of the orbit, 0-peak)",
             "half_power": "rad/s",
-            "amplification_factor": "-",
+            "amplification_factor": "1",
             "x": "m",
         },
     }

@@ -80,10 +80,14 @@ def _quiet_stdout() -> None:
         pass
 
 
-def _print_warnings(caught: list[warnings.WarningMessage]) -> None:
+def _print_warnings(caught: list[warnings.WarningMessage], shown=None) -> None:
+    """Each warning once, its speeds in the tables' units (``shown``: the model's
+    :class:`~rotorbeam.display.DisplayUnits`, once the command has read it)."""
     seen: set[str] = set()
     for warning in caught:
         text = one_line(str(warning.message))
+        if shown is not None:
+            text = shown.in_text(text)
         if text not in seen:
             seen.add(text)
             print(f"warning: {text}", file=sys.stderr)
@@ -102,12 +106,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", RotorbeamWarning)
+            args.caught_warnings = caught  # read by --json documents (common.emit)
             try:
                 with _time_limit(args.timeout):
                     args.run(args)
                 sys.stdout.flush()
             finally:
-                _print_warnings(caught)
+                _print_warnings(caught, getattr(args, "shown_units", None))
     except _Timeout:
         print(
             f"error: {args.command} did not finish within {args.timeout:g} s (--timeout): "

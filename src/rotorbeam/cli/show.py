@@ -11,18 +11,20 @@ import numpy as np
 
 from rotorbeam.cli.common import RPM, render_table
 from rotorbeam.cli.options import Subcommands, add_command
+from rotorbeam.display import DisplayUnits
 from rotorbeam.io import read_model
 from rotorbeam.layout import layout
 from rotorbeam.model import Bearing, Rotor
 
 
-def _machine_section(machine) -> list[str]:
-    """The ``[machine]`` table as read: speeds, probes, clearances, stages, loads."""
+def _machine_section(machine, units: DisplayUnits) -> list[str]:
+    """The ``[machine]`` table as read: speeds (in the model's unit, SI beside),
+    probes, clearances, stages, loads."""
     speeds = [("minimum operating speed", machine.min_speed), ("MCS", machine.mcs)]
     if machine.trip is not None:
         speeds.append(("trip speed", machine.trip))
     lines = [f"  kind: {machine.kind}"]
-    lines += [f"  {name}: {value:.6g} rad/s ({value / RPM:.6g} rpm)" for name, value in speeds]
+    lines += [f"  {name}: {_speed(value, units)}" for name, value in speeds]
     if machine.probes:
         lines.append("  probes [m]: " + ", ".join(f"{x:g}" for x in machine.probes))
     if machine.journal_loads:
@@ -115,7 +117,7 @@ def _cmd_show(args: argparse.Namespace) -> None:
     if rotor.machine is not None:
         print()
         print("machine (for the API 684 / 617 checks)")
-        for line in _machine_section(rotor.machine):
+        for line in _machine_section(rotor.machine, rotor.analysis.units):
             print(line)
     print()
     print("stations (as the solver sees them)")
@@ -185,7 +187,8 @@ def _disks_section(rotor: Rotor, derived: Sequence[Any]) -> list[str]:
     for (disk, source), items in groups.items():
         values = ", ".join(f"{i.path.split('.')[1]} = {i.value:.6g} {i.unit}" for i in items)
         formulas = "; ".join(i.formula for i in items)
-        lines.append(f"{disk}: {values}, from {source} ({formulas})")
+        line = f"{disk}: {values}, from {source} ({formulas})"
+        lines.append(rotor.analysis.units.in_text(line))  # its speeds as the model has them
     return lines
 
 
@@ -239,11 +242,14 @@ def _matrices_lines(bearing: Bearing, matrices: np.ndarray, indent: str) -> list
     return lines
 
 
-def _speed(value: float) -> str:
-    return f"{value:.6g} rad/s ({value / RPM:.6g} rpm)"
+def _speed(value: float, units: DisplayUnits) -> str:
+    """A speed in the model's unit for people, with the SI value the solver uses."""
+    if units.speed == "rad/s":
+        return f"{value:.6g} rad/s ({value / RPM:.6g} rpm)"
+    return f"{float(units.speed_value(value)):.6g} {units.speed} ({value:.6g} rad/s)"
 
 
-def _bearing_lines(number: int, bearing: Bearing) -> list[str]:
+def _bearing_lines(number: int, bearing: Bearing, units: DisplayUnits) -> list[str]:
     """One bearing of ``show`` (numbered from 1): where, what kind, its matrices (a
     table: first and last row)."""
     name = f' "{bearing.name}"' if bearing.name else ""
@@ -255,11 +261,11 @@ def _bearing_lines(number: int, bearing: Bearing) -> list[str]:
     if not bearing.tabulated:
         return [f"{head}: {kind}"] + _matrices_lines(bearing, matrices[0], "    ")
     lines = [
-        f"{head}: {kind}; speed table of {speeds.size} rows, {_speed(speeds[0])} to "
-        f"{_speed(speeds[-1])} (PCHIP between rows, end rows held outside)",
+        f"{head}: {kind}; speed table of {speeds.size} rows, {_speed(speeds[0], units)} to "
+        f"{_speed(speeds[-1], units)} (PCHIP between rows, end rows held outside)",
     ]
     for row in (0, speeds.size - 1):
-        lines.append(f"  at {_speed(speeds[row])}:")
+        lines.append(f"  at {_speed(speeds[row], units)}:")
         lines += _matrices_lines(bearing, matrices[row], "    ")
     return lines
 
@@ -268,7 +274,7 @@ def _bearings_section(rotor: Rotor) -> list[str]:
     """Every bearing's matrices, then which supports are anisotropic and cross-coupled."""
     lines: list[str] = []
     for number, bearing in enumerate(rotor.bearings, start=1):
-        lines += _bearing_lines(number, bearing)
+        lines += _bearing_lines(number, bearing, rotor.analysis.units)
     numbered = list(enumerate(rotor.bearings, start=1))
     anisotropic = [f"bearing {i}" for i, b in numbered if not b.isotropic]
     coupled = [f"bearing {i}" for i, b in numbered if _cross_coupled(b)]

@@ -85,7 +85,7 @@ def _cmd_stability(args: argparse.Namespace) -> None:
             "frequency": "rad/s",
             "frequency_at_q_0": "rad/s",
             "x": "m",
-            "log_dec": "-",
+            "log_dec": "1",
         },
     }
 

@@ -15,9 +15,11 @@ import time
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from typing import TypeVar
 
 import numpy as np
 
+from rotorbeam._threads import once_each
 from rotorbeam.analysis import (
     Campbell,
     CriticalSpeeds,
@@ -52,6 +54,7 @@ __all__ = [
 
 #: ``progress(label, fraction)``: what is being done and how much of the work is done.
 Progress = Callable[[str, float], None]
+T = TypeVar("T")
 
 #: Default top of the speed range: this much above the highest critical speed found.
 RANGE_MARGIN = 1.25
@@ -623,7 +626,10 @@ def collect(
         options = _options(rotor, critical)
         no_gyro = steps.run(
             "critical speeds, shaft gyroscopic moment neglected",
-            lambda: critical_speeds(rotor.with_options(shaft_gyroscopic=False), count=modes),
+            lambda: _labelled(
+                "shaft gyroscopic moment neglected",
+                lambda: critical_speeds(rotor.with_options(shaft_gyroscopic=False), count=modes),
+            ),
         )
         low, high = options.speed_range
         diagram = steps.run(
@@ -698,14 +704,13 @@ def collect(
 
     numerical: list[str] = []
     for warning in caught:
-        if issubclass(warning.category, RotorbeamWarning):
-            message = str(warning.message)
-            if message not in numerical:
-                numerical.append(message)
-        else:
+        if not issubclass(warning.category, RotorbeamWarning):
             warnings.warn_explicit(
                 warning.message, warning.category, warning.filename, warning.lineno
             )
+    # One per message (a bearing's table-range warnings of every analysis merged).
+    for warning in once_each([w for w in caught if issubclass(w.category, RotorbeamWarning)]):
+        numerical.append(str(warning.message))
     for message in numerical:
         warnings.warn(message, RotorbeamWarning, stacklevel=2)
     return ReportData(
@@ -728,6 +733,21 @@ def collect(
         operating=operating,
         assessment=assessment,
     )
+
+
+def _labelled(label: str, run: Callable[[], T]) -> T:
+    """``run()``, its numerical warnings said to come from ``label`` (the rotor without
+    the shaft's gyroscopic moment: the same trouble, told apart from the main run's)."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        result = run()
+    for warning in caught:
+        message = warning.message
+        mergeable = getattr(message, "merge_key", None) is not None  # a table's range: as is
+        if issubclass(warning.category, RotorbeamWarning) and not mergeable:
+            message = RotorbeamWarning(f"{label}: {message}")
+        warnings.warn_explicit(message, warning.category, warning.filename, warning.lineno)
+    return result
 
 
 def with_analysis(rotor: Rotor, **changes: object) -> Rotor:

@@ -23,7 +23,7 @@ from rotorbeam.report import interactive
 from rotorbeam.report.analyses import ReportData, unstable_branches
 from rotorbeam.report.data import DATA_FILES, cell_text
 from rotorbeam.report.figures import FigureSpec
-from rotorbeam.report.tables import RPM, Table, tables
+from rotorbeam.report.tables import Table, tables
 
 __all__ = ["SECTIONS", "highlights", "render_html", "format_value"]
 
@@ -64,9 +64,9 @@ $nav
 $body
 </main>
 <footer>
-<p>Made by rotorbeam $version, an exact (mesh-free) rotordynamics library. All speeds are in
-rad/s (rpm where it says so), lengths in m. The numbers behind every table and figure are in
-<a href="data/report.json">data/</a>.$interactive</p>
+<p>Made by rotorbeam $version, an exact (mesh-free) rotordynamics library. $units The
+numbers behind every table and figure are in <a href="data/report.json">data/</a>, in SI
+units (each file says them).$interactive</p>
 </footer>
 $script
 </body>
@@ -195,10 +195,11 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
     ``state`` is ``"bad"``, ``"good"`` or ``""``; used on the page and the terminal.
     """
     items: list[tuple[str, str, str]] = []
+    units = data.rotor.analysis.units
     forward = data.critical.forward
     if forward.size:
         first = float(forward[0])
-        text = f"{first:.6g} rad/s ({first / RPM:.5g} rpm)"
+        text = units.speed_text(first)
         if data.damped:
             text += f", log dec {float(data.critical.forward_log_dec[0]):.3g}"
         items.append(("first forward critical speed", text, ""))
@@ -207,7 +208,8 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
         speeds = np.concatenate([data.critical.forward, data.critical.backward])
         inside = speeds[(speeds >= operating[0]) & (speeds <= operating[1])]
         if inside.size:
-            text = f"critical speed(s) {', '.join(f'{s:.5g}' for s in inside)} rad/s inside"
+            shown = ", ".join(f"{v:.5g}" for v in units.speed_value(inside))
+            text = f"critical speed(s) {shown} {units.speed} inside"
             items.append(("operating range", text, "bad"))
         else:
             margins = [abs(s - operating[0]) / operating[0] for s in speeds if s < operating[0]]
@@ -221,13 +223,14 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
         if math.isinf(top.amplitude):
             text = "unbounded at the critical speeds (undamped bearings)"
         else:
-            text = f"{top.amplitude:.4g} m at {where}, {top.speed:.6g} rad/s"
+            amplitude = units.amplitude_text(top.amplitude)
+            text = f"{amplitude} at {where}, {units.speed_text(top.speed)}"
         items.append(("largest resonance peak", text, ""))
     if data.has_unbalance and data.near:
         worst = max(data.near, key=lambda n: n.stress.max_reduced)
         stress = worst.stress
         if data.damped:
-            where = f"near F{worst.mode}, {worst.speed:.6g} rad/s"
+            where = f"near F{worst.mode}, {units.speed_text(worst.speed)}"
         else:
             where = (
                 f"at {worst.speed / worst.critical_speed:g} x F{worst.mode}: undamped, "
@@ -249,7 +252,7 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
         items.append(
             (
                 "stability",
-                f"UNSTABLE: {names} (negative log decrement from {start:.6g} rad/s)",
+                f"UNSTABLE: {names} (negative log decrement from {units.speed_text(start)})",
                 "bad",
             )
         )
@@ -258,7 +261,8 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
         k, b = np.unravel_index(int(np.argmin(decrement)), decrement.shape)
         least = float(decrement[k, b])
         label = branch_labels(diagram.direction)[b]
-        text = f"stable; least log decrement {least:.3g} ({label} at {diagram.speed[k]:.6g} rad/s)"
+        at = units.speed_text(diagram.speed[k])
+        text = f"stable; least log decrement {least:.3g} ({label} at {at})"
         ok = least >= API_MINIMUM_LOG_DEC
         text += "" if ok else f", below API 684's {API_MINIMUM_LOG_DEC:g}"
         items.append(("stability", text, "good" if ok else ""))
@@ -267,6 +271,15 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
     parts += [f"{notes} note{'s' * (notes != 1)} on the results"] if notes else []
     items.append(("warnings", "; ".join(parts) or "none", "bad" if count else ""))
     return items
+
+
+def _units_note(units) -> str:
+    """What the page's numbers are in (the model's units for people)."""
+    speed = "rad/s (rpm where it says so)" if units.speed == "rad/s" else units.speed
+    return (
+        f"Speeds and frequencies are in {speed}, vibration amplitudes in "
+        f"{units.amplitude_unit}, phases in {units.phase}; positions along the shaft in m."
+    )
 
 
 def _glance(data: ReportData) -> str:
@@ -287,8 +300,9 @@ def _p(text: str) -> str:
 
 def _warnings(data: ReportData) -> list[str]:
     parts = []
+    shown = data.rotor.analysis.units.in_text  # the speeds in the report's unit
     if data.warnings:
-        items = "".join(f'<li class="numerical">{escape(w)}</li>' for w in data.warnings)
+        items = "".join(f'<li class="numerical">{escape(shown(w))}</li>' for w in data.warnings)
         parts += [
             _p(
                 "Numerical trouble the analyses met (near-singular points, roots close "
@@ -302,7 +316,7 @@ def _warnings(data: ReportData) -> list[str]:
             '<p class="lead" id="numerical-warnings">The analyses raised no numerical warning.</p>'
         )
     if data.notes:
-        items = "".join(f"<li>{escape(n)}</li>" for n in data.notes)
+        items = "".join(f"<li>{escape(shown(n))}</li>" for n in data.notes)
         parts += [
             "<h3>Notes on the results</h3>",
             f'<ul class="warnings" id="notes">{items}</ul>',
@@ -327,7 +341,9 @@ def _assessment(data: ReportData, all_tables, by_section) -> list[str]:
     parts = [
         _p(
             f"The lateral checks of API 684 / API 617 for {len(assessment.modes)} mode(s) up "
-            f"to 1.25 times the trip speed: {passed} pass, {failed} fail. Each mode is "
+            f"to 1.25 times the trip speed: {passed} pass, {failed} fail (verdict: "
+            f"{assessment.verdict}). The standard that applies to this machine "
+            f"({data.rotor.machine.kind}): {data.rotor.machine.standard}. Each mode is "
             "excited by its own standard unbalance (U = 6350 W / N g mm, placed on the "
             "disk(s) nearest its antinode(s)); its response at the probes gives the peak, "
             "the amplification factor and the separation margin; A_max is checked against "
@@ -343,7 +359,8 @@ def _assessment(data: ReportData, all_tables, by_section) -> list[str]:
     parts += by_section.get("api684", [])
     not_checked = [n for n in assessment.notes if "not checked" in n or "none given" in n]
     if not_checked:
-        items = "".join(f"<li>{escape(n)}</li>" for n in not_checked)
+        shown = data.rotor.analysis.units.in_text
+        items = "".join(f"<li>{escape(shown(n))}</li>" for n in not_checked)
         parts += [
             "<h3>Not checked</h3>",
             f'<ul class="warnings" id="api684-not-checked">{items}</ul>',
@@ -364,8 +381,9 @@ def render_html(
             by_section.setdefault(spec.section, []).append(_figure(spec, plot, formats))
     coefficients = [_figure(s, "", formats) for s in specs if s.key == "bearing_coefficients"]
     rotor = data.rotor
+    units = rotor.analysis.units
     name = rotor.name or data.source or "rotor"
-    low, high = data.options.speed_range
+    low, high = (float(v) for v in units.speed_value(data.options.speed_range))
     sections = []
     sections.append(
         _section(
@@ -417,7 +435,7 @@ def render_html(
             "Campbell diagram",
             [
                 _p(
-                    f"Whirl frequencies from {low:.6g} to {high:.6g} rad/s; a critical "
+                    f"Whirl frequencies from {low:.6g} to {high:.6g} {units.speed}; a critical "
                     "speed is where a branch crosses the 1X line. Below, the stability of "
                     "each branch: its logarithmic decrement."
                     + (
@@ -433,7 +451,7 @@ def render_html(
     response = [
         _p(
             f"Synchronous response to the disks' unbalance at every disk and bearing, "
-            f"{data.forward.speed.size} speeds from {low:.6g} to {high:.6g} rad/s, dense "
+            f"{data.forward.speed.size} speeds from {low:.6g} to {high:.6g} {units.speed}, dense "
             "around each critical speed so that the sharp resonances are resolved."
         )
         if data.has_unbalance
@@ -497,5 +515,6 @@ def render_html(
         css=CSS + "\n" + interactive.CSS,
         body="\n".join(sections),
         interactive=escape(INTERACTIVE_NOTE),
+        units=escape(_units_note(units)),
         script=interactive.script_html(),
     )

@@ -12,9 +12,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotorbeam.display import DisplayUnits
 from rotorbeam.report.analyses import RANGE_MARGIN, ReportData
 
-__all__ = ["Table", "tables", "critical_rows", "peak_table", "stress_table"]
+__all__ = ["Table", "tables", "check_cells", "critical_rows", "peak_table", "stress_table"]
 
 RPM = 2.0 * math.pi / 60.0  # rad/s per rpm
 
@@ -119,14 +120,16 @@ def disks_table(data: ReportData) -> Table:
 ENTRIES = ("yy", "yz", "zy", "zz")
 
 
-def _support_kind(bearing) -> str:
-    """``"isotropic"``, ``"anisotropic"``, ``"rigid"``; speed-dependent ones say so."""
+def _support_kind(bearing, units) -> str:
+    """``"isotropic"``, ``"anisotropic"``, ``"rigid"``; speed-dependent ones say so (their
+    speeds in the report's unit)."""
     if bearing.rigid:
         return "rigid"
     kind = "isotropic" if bearing.isotropic else "anisotropic"
     if bearing.tabulated:
-        speeds = bearing.speeds
-        kind += f", table: {len(speeds)} speeds from {speeds[0]:.6g} to {speeds[-1]:.6g} rad/s"
+        low, high = units.speed_value([bearing.speeds[0], bearing.speeds[-1]])
+        count = len(bearing.speeds)
+        kind += f", table: {count} speeds from {low:.6g} to {high:.6g} {units.speed}"
     return kind
 
 
@@ -141,7 +144,8 @@ def bearings_table(data: ReportData) -> Table:
         return Table("bearings", "Bearings (isotropic)", columns, tuple(rows), rigid)
     masses = any(np.any(b.table()[1][:, 2] != 0) for b in bearings)
     groups = [("k", "N/m", 0), ("c", "N s/m", 1)] + ([("m", "kg", 2)] if masses else [])
-    columns = ["#", "x [m]", "station", "support", "speed [rad/s]"]
+    units = data.rotor.analysis.units
+    columns = ["#", "x [m]", "station", "support", units.speed_label("speed")]
     columns += [f"{letter}{e} [{unit}]" for letter, unit, _ in groups for e in ENTRIES]
     rows = []
     for i, b in enumerate(bearings):
@@ -152,8 +156,8 @@ def bearings_table(data: ReportData) -> Table:
                 i + 1,
                 b.x,
                 _station_of(data, b.x),
-                _support_kind(b) if first else "",
-                float(speeds[r]) if b.tabulated else None,
+                _support_kind(b, units) if first else "",
+                float(units.speed_value(speeds[r])) if b.tabulated else None,
             ]
             for _, _, g in groups:
                 values = [float(v) for v in table[r, g].ravel()]
@@ -206,13 +210,14 @@ def model_table(data: ReportData) -> Table:
 
 def options_table(data: ReportData) -> Table:
     o = data.options
-    low, high = o.speed_range
+    units = data.rotor.analysis.units
+    low, high = units.speed_value(o.speed_range)
     clusters = data.forward.speed.size - o.speed_points
     rows = [
         (
             "speed range",
             f"{low:.6g} to {high:.6g}",
-            "rad/s",
+            units.speed,
             "model file"
             if o.speed_range_given
             else f"default: 0 to {RANGE_MARGIN:g} x the highest critical speed found",
@@ -229,8 +234,8 @@ def options_table(data: ReportData) -> Table:
             "operating range",
             "none"
             if o.operating_range is None
-            else f"{o.operating_range[0]:.6g} to {o.operating_range[1]:.6g}",
-            "rad/s" if o.operating_range is not None else "",
+            else "{:.6g} to {:.6g}".format(*units.speed_value(o.operating_range)),
+            units.speed if o.operating_range is not None else "",
             "",
         ),
         (
@@ -468,9 +473,23 @@ def stress_table(data: ReportData) -> Table:
 _DISPLAY = {"m p-p": (1e6, "µm p-p"), "kg m": (1e6, "g mm")}
 
 
-def _in_standard_units(value: float | None, unit: str) -> tuple[float | None, str]:
+def _in_standard_units(
+    value: float | None, unit: str, units: DisplayUnits | None = None
+) -> tuple[float | None, str]:
+    """A check's value in the standard's units (µm p-p, g mm), a speed in the report's."""
+    if unit == "rad/s" and units is not None:
+        return (None if value is None else float(units.speed_value(value))), units.speed
     factor, shown = _DISPLAY.get(unit, (1.0, unit))
     return (None if value is None else float(value) * factor), shown
+
+
+def check_cells(check, units: DisplayUnits) -> tuple[float | None, float | None, str, str]:
+    """``(value, limit, unit, note)`` of an API check for people: amplitudes in µm p-p
+    and unbalances in g mm (as the standard writes them), speeds and the note's
+    speeds in the report's unit."""
+    value, unit = _in_standard_units(check.value, check.unit, units)
+    limit, _ = _in_standard_units(check.limit, check.unit, units)
+    return value, limit, unit, units.in_text(check.note)
 
 
 def assessment_tables(data: ReportData) -> list[Table]:
@@ -479,21 +498,26 @@ def assessment_tables(data: ReportData) -> list[Table]:
     machine = data.rotor.machine
     if assessment is None or machine is None:
         return []
+    units = data.rotor.analysis.units
     rows = [
-        ("minimum operating speed", machine.min_speed, machine.min_speed / RPM),
-        ("maximum continuous speed (MCS)", machine.mcs, machine.mcs / RPM),
-        ("trip speed", machine.trip, None if machine.trip is None else machine.trip / RPM),
+        ("minimum operating speed", *units.speed_cells(machine.min_speed)),
+        ("maximum continuous speed (MCS)", *units.speed_cells(machine.mcs)),
+        ("trip speed", *units.speed_cells(machine.trip)),
     ]
     if assessment.rigid_first_critical is not None:
         rows.append(
             (
                 "first critical speed, rigid supports",
-                assessment.rigid_first_critical,
-                assessment.rigid_first_critical / RPM,
+                *units.speed_cells(assessment.rigid_first_critical),
             )
         )
     loads = assessment.loads
-    note = f"Machine kind: {machine.kind}."
+    note = (
+        f"Machine kind: {machine.kind}; the standard that applies: {machine.standard}. The "
+        "criteria checked are API 617 8th ed.'s, as restated in the project's spec (where "
+        "the user's edition of the applicable standard differs, it wins). Verdict: "
+        f"{assessment.verdict}."
+    )
     if loads is not None:
         source = (
             "given by the model file"
@@ -511,7 +535,7 @@ def assessment_tables(data: ReportData) -> list[Table]:
         Table(
             "api684_machine",
             "The machine's speeds",
-            ("speed", "[rad/s]", "[rpm]"),
+            ("speed", *(f"[{h.split('[')[1]}" for h in units.speed_columns("speed"))),
             tuple(rows),
             note,
         )
@@ -519,14 +543,13 @@ def assessment_tables(data: ReportData) -> list[Table]:
     for mode in assessment.modes:
         body = []
         for c in mode.checks:
-            value, unit = _in_standard_units(c.value, c.unit)
-            limit, _ = _in_standard_units(c.limit, c.unit)
-            body.append((c.number, c.name, value, limit, unit, c.clause, c.status, c.note))
+            value, limit, unit, text = check_cells(c, units)
+            body.append((c.number, c.name, value, limit, unit, c.clause, c.status, text))
         out.append(
             Table(
                 f"api684_mode_{mode.mode}",
-                f"Mode {mode.mode}: peak at {mode.speed:.6g} rad/s ({mode.speed / RPM:.6g} rpm),"
-                f" read at x = {mode.probe:g} m",
+                f"Mode {mode.mode}: peak at "
+                f"{data.rotor.analysis.units.speed_text(mode.speed)}, read at x = {mode.probe:g} m",
                 ("#", "check", "value", "limit", "unit", "clause", "result", "note"),
                 tuple(body),
             )
