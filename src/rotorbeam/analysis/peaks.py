@@ -210,6 +210,13 @@ def _sweep(speeds: object, rotor: Rotor, count: int, critical=None) -> tuple[np.
 
     if critical is None:
         critical = critical_speeds(rotor, count=count, method="damped")
+    if speeds is None and rotor.analysis.speed_range is not None:
+        low, high = rotor.analysis.speed_range  # the model's range, never beyond it
+        return np.linspace(low, high, DEFAULT_POINTS), critical
+    if speeds is None and rotor.machine is not None:
+        machine = rotor.machine
+        top = machine.trip if machine.trip is not None else machine.mcs
+        return np.linspace(0.0, DEFAULT_REACH * top, DEFAULT_POINTS), critical
     if speeds is None:
         found = np.concatenate([critical.forward, critical.backward])
         found = found[np.isfinite(found)]
@@ -292,8 +299,10 @@ def resonance_peaks(
         Axial position of the response, m.
     speeds : array_like, optional
         The sampled sweep, rad/s (at least 3 speeds; its range is the range
-        searched). By default 2001 speeds from 0 to 1.25 times the highest of the
-        ``count`` damped critical speeds.
+        searched). By default 2001 speeds over the model's ``[analysis] speed_range``,
+        else from 0 to 1.25 times the trip speed of its ``[machine]`` (the MCS without
+        a trip), else from 0 to 1.25 times the highest of the ``count`` damped
+        critical speeds.
     count : int
         How many damped critical speeds of each direction seed the search.
     direction : {"forward", "backward"}

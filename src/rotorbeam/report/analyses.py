@@ -457,6 +457,11 @@ def _options(rotor: Rotor, critical: CriticalSpeeds) -> Options:
     given = analysis.speed_range is not None
     if given:
         speed_range = analysis.speed_range
+    elif rotor.machine is not None:
+        # A machine's speeds: to 1.25 x its trip speed (its MCS without one), as API 684's
+        # checks; not chased up to modes far beyond what the machine ever runs at.
+        top = rotor.machine.trip if rotor.machine.trip is not None else rotor.machine.mcs
+        speed_range = (0.0, RANGE_MARGIN * top)
     else:
         speeds = np.concatenate([critical.forward, critical.backward])
         top = float(np.nanmax(speeds)) if speeds.size else 0.0
@@ -530,7 +535,9 @@ def _notes(
             listed = ", ".join(f"{s:.6g}" for s in outside)
             notes.append(
                 f"{direction} critical speed(s) {listed} rad/s lie outside the speed range "
-                f"{low:.6g}-{high:.6g} rad/s: they are in the tables but not in the sweeps."
+                f"{low:.6g}-{high:.6g} rad/s: they are listed in the critical speeds table "
+                "only (marked there), not in the headlines, sweeps, orbits, mode shapes or "
+                "stresses."
             )
         ordered = np.sort(speeds)
         for a, b in zip(ordered[:-1], ordered[1:], strict=True):
@@ -672,8 +679,8 @@ def collect(
         def along():
             items = []
             for k, speed in enumerate(critical.forward, start=1):
-                if not np.isfinite(speed):
-                    continue
+                if not (np.isfinite(speed) and low <= speed <= high):
+                    continue  # beyond the speed range: in the tables only
                 at_speed = float(speed if damped else UNDAMPED_NEAR * speed)
                 items.append(
                     NearCritical(
@@ -692,7 +699,7 @@ def collect(
             ends = sorted({s for s in options.operating_range if s > 0})
             if ends:
                 operating = unbalance_response(rotor, ends, at=at)
-        shapes = steps.run("mode shapes", lambda: shapes_at(rotor, critical))
+        shapes = steps.run("mode shapes", lambda: shapes_at(rotor, within(critical, low, high)))
         assessment = None
         if rotor.machine is not None and rotor.damped:
             assessment = steps.run(
@@ -748,6 +755,25 @@ def _labelled(label: str, run: Callable[[], T]) -> T:
             message = RotorbeamWarning(f"{label}: {message}")
         warnings.warn_explicit(message, warning.category, warning.filename, warning.lineno)
     return result
+
+
+def within(critical: CriticalSpeeds, low: float, high: float) -> CriticalSpeeds:
+    """The critical speeds in ``[low, high]`` (rad/s); those beyond are NaN (skipped by
+    the mode shapes): a report draws nothing beyond its speed range."""
+
+    def keep(values, speeds):
+        if values is None:
+            return None
+        inside = (speeds >= low) & (speeds <= high)
+        return np.where(inside, values, np.nan)
+
+    return replace(
+        critical,
+        forward=keep(critical.forward, critical.forward),
+        backward=keep(critical.backward, critical.backward),
+        forward_log_dec=keep(critical.forward_log_dec, critical.forward),
+        backward_log_dec=keep(critical.backward_log_dec, critical.backward),
+    )
 
 
 def with_analysis(rotor: Rotor, **changes: object) -> Rotor:

@@ -197,15 +197,27 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
     items: list[tuple[str, str, str]] = []
     units = data.rotor.analysis.units
     forward = data.critical.forward
-    if forward.size:
-        first = float(forward[0])
+    low, high = data.options.speed_range
+    inside = np.flatnonzero((forward >= low) & (forward <= high))
+    if inside.size:
+        first = float(forward[inside[0]])
         text = units.speed_text(first)
         if data.damped:
-            text += f", log dec {float(data.critical.forward_log_dec[0]):.3g}"
+            text += f", log dec {float(data.critical.forward_log_dec[inside[0]]):.3g}"
         items.append(("first forward critical speed", text, ""))
+    elif forward.size:  # every one beyond the speed range: said, never a headline number
+        items.append(
+            (
+                "first forward critical speed",
+                f"none up to {units.speed_text(high)}, the top of the speed range (the "
+                f"first, {units.speed_text(float(forward[0]))}, lies beyond it)",
+                "good",
+            )
+        )
     operating = data.options.operating_range
     if operating is not None:
         speeds = np.concatenate([data.critical.forward, data.critical.backward])
+        speeds = speeds[(speeds >= low) & (speeds <= high)]  # the tables list the others
         inside = speeds[(speeds >= operating[0]) & (speeds <= operating[1])]
         if inside.size:
             shown = ", ".join(f"{v:.5g}" for v in units.speed_value(inside))
@@ -214,7 +226,11 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
         else:
             margins = [abs(s - operating[0]) / operating[0] for s in speeds if s < operating[0]]
             margins += [abs(s - operating[1]) / operating[1] for s in speeds if s > operating[1]]
-            text = f"no critical speed inside; nearest {100 * min(margins):.3g} % away"
+            text = (
+                f"no critical speed inside; nearest {100 * min(margins):.3g} % away"
+                if margins
+                else "no critical speed inside, none in the speed range"
+            )
             items.append(("operating range", text, "good"))
     found = [p for p in data.peaks if p.found and p.direction == "forward"]
     if data.has_unbalance and found:

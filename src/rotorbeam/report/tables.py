@@ -293,6 +293,11 @@ def critical_rows(data: ReportData) -> Table:
     columns.append("shaft GM effect [%]")
     if operating is not None:
         columns.append("separation margin [%]")
+    low, high = data.options.speed_range
+    speeds_all = np.concatenate([main.forward, main.backward])
+    beyond = bool(np.any((speeds_all < low) | (speeds_all > high)))
+    if beyond:
+        columns.append("speed range")
     rows = []
     for direction in ("forward", "backward"):
         speeds = main.direction(direction)
@@ -311,6 +316,8 @@ def critical_rows(data: ReportData) -> Table:
             row.append(None if other is None else 100.0 * (float(speed) - other) / other)
             if operating is not None:
                 row.append(_margin(float(speed), operating))
+            if beyond:
+                row.append("" if low <= speed <= high else "beyond: in this table only")
             rows.append(tuple(row))
     reading = "damped (roots of the characteristic function)" if damped else "undamped"
     note = (
@@ -325,6 +332,13 @@ def critical_rows(data: ReportData) -> Table:
         )
     if operating is not None:
         note += " Separation margin: distance to the nearest edge of the operating range."
+    if beyond:
+        shown = units.speed_value([low, high])
+        note += (
+            f" Critical speeds beyond the speed range ({shown[0]:.6g}-{shown[1]:.6g} "
+            f"{units.speed}) are marked: they are listed here only, not in the headlines, "
+            "sweeps, orbits, mode shapes or stresses."
+        )
     return Table("critical_speeds", "Critical speeds", tuple(columns), tuple(rows), note)
 
 

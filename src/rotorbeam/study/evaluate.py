@@ -9,8 +9,9 @@ numbers are those of the single-model analysis of the same variant, to the bit:
 * **peak response**: :func:`rotorbeam.resonance_peaks` (the library's one peak
   reader: the sampled sweep, then the exact maximum near each damped critical speed)
   at ``outputs.at`` (default: the variant's first disk), on a sweep of
-  ``outputs.peak_points`` speeds from 0 to 1.25 times the highest forward critical
-  speed; the peak response is the largest of those peaks' amplitudes (semi-major
+  ``outputs.peak_points`` speeds over the model's ``[analysis] speed_range``, else
+  from 0 to 1.25 times the machine's trip speed, else to 1.25 times the highest
+  forward critical speed; the peak response is the largest of those peaks' amplitudes (semi-major
   axis of the orbit, 0-peak, m) and the peak speed its speed;
 * **max stress**: the largest reduced (von Mises) stress amplitude along the shaft,
   :attr:`rotorbeam.results.StressDistribution.max_reduced`, over the speeds of the
@@ -40,7 +41,7 @@ from rotorbeam.errors import RotorbeamError
 from rotorbeam.io import parse_model
 from rotorbeam.study.spec import Study, apply_values
 
-__all__ = ["REACH", "evaluate_sample", "variant"]
+__all__ = ["REACH", "evaluate_sample", "peak_reach", "variant"]
 
 #: The peak sweep runs from 0 to this multiple of the highest forward critical speed.
 REACH = 1.25
@@ -125,7 +126,7 @@ def _analyse(study: Study, values, notes: list[str]) -> dict[str, Any]:
             notes.append("no forward critical speed found to set the peak search's sweep")
         else:
             at = out.at if out.at is not None else (rotor.disks[0].x if rotor.disks else 0.0)
-            top = REACH * float(found.max())
+            top = peak_reach(rotor, machine, found)
             peaks = resonance_peaks(
                 rotor,
                 at=at,
@@ -152,6 +153,17 @@ def _analyse(study: Study, values, notes: list[str]) -> dict[str, Any]:
     if out.api684:
         record.update(_api684(rotor, machine, n, notes))
     return record
+
+
+def peak_reach(rotor, machine, found: np.ndarray) -> float:
+    """Top of the peak search's sweep, rad/s: the model's speed range, else 1.25 x the
+    machine's trip (MCS), else 1.25 x the highest forward critical speed found (never
+    far beyond the speeds the machine runs at)."""
+    if rotor.analysis.speed_range is not None:
+        return float(rotor.analysis.speed_range[1])
+    if machine is not None:
+        return REACH * float(machine.trip if machine.trip is not None else machine.mcs)
+    return REACH * float(found.max())
 
 
 def evaluate_sample(study: Study, index: int, values: np.ndarray | list[float]) -> dict[str, Any]:

@@ -1,0 +1,72 @@
+"""Nothing beyond the speed range drives the report: modes beyond it are listed in the
+critical speeds table only, marked; headlines, orbits, mode shapes and stresses stay in it."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+import rotorbeam as rb
+from rotorbeam.machine import Machine
+from rotorbeam.report import collect, tables
+from rotorbeam.report.analyses import with_analysis
+from rotorbeam.report.html import highlights
+
+from conftest import EXAMPLES
+
+TOP = 1000.0  # rad/s: the paper rotor's first forward critical (~440) is below, others not
+
+
+@pytest.fixture(scope="module")
+def data():
+    rotor = rb.load_model(EXAMPLES / "kandouci2024.toml")
+    rotor = with_analysis(rotor, speed_points=40, modes=3, speed_range=(0.0, TOP))
+    return collect(rotor, campbell_points=5)
+
+
+def test_modes_beyond_the_range_are_in_the_table_only_and_marked(data):
+    forward = data.critical.forward
+    assert np.sum(forward > TOP) >= 1 and np.sum(forward <= TOP) >= 1  # the case at hand
+    assert all(item.speed <= TOP for item in data.near)  # shaft response and stresses
+    assert len(data.near) == int(np.sum(forward <= TOP))
+    assert all(mode.speed <= TOP for mode in data.modes)  # mode shapes
+    table = tables(data)["critical_speeds"]
+    where = table.columns.index("speed range")
+    speed = table.columns.index("critical speed [rad/s]")
+    for row in table.rows:
+        beyond = row[speed] > TOP
+        assert (row[where] == "beyond: in this table only") is beyond
+    assert "listed here only" in table.note
+    cards = {what: value for what, value, _ in highlights(data)}
+    first = float(forward[forward <= TOP][0])
+    assert cards["first forward critical speed"].startswith(f"{first:.6g} rad/s")
+    assert any("critical speeds table only" in note for note in data.notes)
+
+
+def test_no_headline_when_every_mode_lies_beyond(data):
+    low = replace(data, options=replace(data.options, speed_range=(0.0, 100.0)))
+    cards = {what: value for what, value, _ in highlights(low)}
+    text = cards["first forward critical speed"]
+    assert text.startswith("none up to 100 rad/s") and "lies beyond it" in text
+
+
+def test_a_machine_sets_the_default_range_to_1_25_trip():
+    rotor = rb.load_model(EXAMPLES / "kandouci2024_c2000.toml")
+    machine = Machine(min_speed=300.0, mcs=400.0, trip=440.0)
+    rotor = with_analysis(
+        rb.Rotor(
+            segments=rotor.segments,
+            disks=rotor.disks,
+            bearings=rotor.bearings,
+            name=rotor.name,
+            analysis=replace(rotor.analysis, speed_range=None),  # the default range
+            machine=machine,
+        ),
+        speed_points=30,
+        modes=2,
+    )
+    data = collect(rotor, campbell_points=4)
+    assert data.options.speed_range == (0.0, 1.25 * 440.0)  # not 1.25 x the highest mode
+    assert all(item.speed <= 550.0 for item in data.near)
