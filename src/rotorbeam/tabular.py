@@ -31,6 +31,7 @@ from types import ModuleType
 
 import numpy as np
 
+from rotorbeam._files import as_plain_file
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.html_display import html_of
 
@@ -315,6 +316,7 @@ class Tabular:
         os.close(handle)
         try:
             write(temporary)
+            as_plain_file(temporary)
             os.replace(temporary, path)
         finally:
             if os.path.exists(temporary):

@@ -24,7 +24,7 @@ from rotorbeam.plotting import branch_labels
 from rotorbeam.report.analyses import ReportData, with_analysis
 from rotorbeam.report.tables import Table, tables
 
-__all__ = ["DATA_FILES", "cell_text", "write_csv", "write_data"]
+__all__ = ["DATA_FILES", "cell_text", "data_files", "write_csv", "write_data"]
 
 
 def cell_text(value: object) -> str:
@@ -231,7 +231,8 @@ DATA_FILES = {
     "stability of each branch at each speed",
     "campbell_crossings.csv": "crossings of the branches with the 1X line",
     "response_forward.csv": "unbalance response sweep (forward whirl) at every disk and bearing",
-    "response_backward.csv": "backward-whirl response sweep (the paper's Figs. 5-6 a)",
+    "response_backward.csv": "backward-whirl response sweep (the paper's Figs. 5-6 a; "
+    "isotropic supports only)",
     "shaft_response.csv": "response along the shaft near each forward critical speed",
     "orbits.csv": "orbits at every disk and bearing (w_y = Re(Y exp(j Omega t)), w_z alike)",
     "stresses.csv": "stress amplitudes along the shaft near each forward critical speed",
@@ -246,6 +247,13 @@ def _si_tables(data: ReportData) -> dict[str, Table]:
     if data.rotor.analysis.units.is_default:
         return tables(data)
     return tables(replace(data, rotor=with_analysis(data.rotor, units=DisplayUnits())))
+
+
+def data_files(data: ReportData) -> dict[str, str]:
+    """:data:`DATA_FILES` that this report writes (no backward sweep on anisotropic
+    supports)."""
+    skip = set() if data.rotor.isotropic else {"response_backward.csv"}
+    return {name: what for name, what in DATA_FILES.items() if name not in skip}
 
 
 def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
@@ -268,7 +276,9 @@ def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
         ("whirl", "branch", "critical speed [rad/s]", "log decrement [-]"),
         crossings,
     )
-    for direction in ("forward", "backward"):
+    # On anisotropic supports there is one response (its |A|, |B| columns carry both
+    # whirl components): no backward file that would be a copy of the forward one.
+    for direction in ("forward", "backward") if data.rotor.isotropic else ("forward",):
         name = f"response_{direction}.csv"
         written[name] = write_csv(folder / name, _sweep_columns(data), _sweep_rows(data, direction))
     written["shaft_response.csv"] = write_csv(
@@ -343,7 +353,7 @@ def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
         "warnings": list(data.warnings),
         "notes": list(data.notes),
         "timings": {label: seconds for label, seconds in data.timings},
-        "files": {**{f"{k}.csv": t.title for k, t in all_tables.items()}, **DATA_FILES},
+        "files": {**{f"{k}.csv": t.title for k, t in all_tables.items()}, **data_files(data)},
         "units": {
             "speed": "rad/s",
             "x": "m",

@@ -134,7 +134,7 @@ def _build(key: str) -> Callable[[ReportData], object]:
         "bode_bearings": lambda d: _bode(d, "bearing"),
         "response_db": lambda d: plotting.response_db_figure(
             d.forward,
-            d.backward,
+            d.backward if d.rotor.isotropic else None,  # else a copy of the forward one
             labels(d),
             peaks=[
                 {"forward": _peaks(d, i), "backward": _peaks(d, i, "backward")}
@@ -245,6 +245,18 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
                 "and bearing: forward whirl (the unbalance response) and backward whirl under "
                 "the same loads (the paper's Figs. 5-6).",
                 ("response_forward.csv", "response_backward.csv", "peaks.csv"),
+                0.7,
+            )
+            if data.rotor.isotropic
+            else FigureSpec(
+                "response_db",
+                "response",
+                "The unbalance response in the paper's decibels, 20 log10(|W| / max |W|), at "
+                "every disk and bearing. On anisotropic supports there is one response, whose "
+                "orbits carry both whirl components: its forward and backward circular "
+                "components |A| and |B| are in the Bode plots and response_forward.csv; no "
+                "separate backward-whirl response is drawn.",
+                ("response_forward.csv", "peaks.csv"),
                 0.7,
             ),
             FigureSpec(

@@ -21,7 +21,7 @@ from rotorbeam import __version__
 from rotorbeam.plotting import API_MINIMUM_LOG_DEC, branch_labels
 from rotorbeam.report import interactive
 from rotorbeam.report.analyses import ReportData, unstable_branches
-from rotorbeam.report.data import DATA_FILES, cell_text
+from rotorbeam.report.data import cell_text, data_files
 from rotorbeam.report.figures import FigureSpec
 from rotorbeam.report.tables import Table, tables
 
@@ -513,7 +513,7 @@ def render_html(
     sections.append(_section("warnings", "Warnings and notes", _warnings(data)))
     files = "".join(
         f'<li><a href="data/{escape(n)}">{escape(n)}</a>: {escape(d)}</li>'
-        for n, d in DATA_FILES.items()
+        for n, d in data_files(data).items()
     )
     sections.append(
         '<section id="files"><h3>Data files</h3><ul>'

@@ -21,6 +21,7 @@ from typing import Any
 
 import numpy as np
 
+from rotorbeam._files import as_plain_file
 from rotorbeam.study.spec import Study
 
 __all__ = ["SCALARS", "UNITS", "StudyResults", "collect_records"]
@@ -55,6 +56,7 @@ def _atomic_write(path: Path, write) -> None:
     try:
         with os.fdopen(handle, "w", newline="", encoding="utf-8") as stream:
             write(stream)
+        as_plain_file(temp)
         os.replace(temp, path)
     except BaseException:
         Path(temp).unlink(missing_ok=True)
@@ -199,6 +201,7 @@ class StudyResults:
         os.close(handle)
         try:
             self.to_xarray().to_netcdf(temp)
+            as_plain_file(temp)
             os.replace(temp, path)
         except BaseException:
             Path(temp).unlink(missing_ok=True)

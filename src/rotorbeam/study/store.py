@@ -29,6 +29,7 @@ from typing import Any
 
 import numpy as np
 
+from rotorbeam._files import as_plain_file
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.study.results import StudyResults, collect_records
 from rotorbeam.study.spec import Study
@@ -55,6 +56,7 @@ def _write_json(path: Path, document: Any) -> None:
             json.dump(document, stream)
             stream.flush()
             os.fsync(stream.fileno())
+        as_plain_file(temp)
         os.replace(temp, path)
     except BaseException:
         Path(temp).unlink(missing_ok=True)
