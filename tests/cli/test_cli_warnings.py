@@ -66,3 +66,22 @@ def test_every_document_has_a_units_object_and_a_warnings_list(capsys):
     units = json.loads(out)["units"]
     assert units["forward"] == units["backward"] == "rad/s"
     assert units.get("forward_log_dec", "1") == "1"  # dimensionless: "1" everywhere
+
+
+def test_campbell_json_numbers_branches_from_1_and_says_why_not_n_of_each(capsys, in_rpm):
+    status, out, _ = run(
+        capsys, "campbell", in_rpm, "--speeds", "0:1400:6", "--count", "3", "--json"
+    )
+    assert status == 0
+    document = json.loads(out)
+    branches = document["branches"]
+    assert [b["branch"] for b in branches] == list(range(1, len(branches) + 1))
+    labels = {b["branch"]: b["label"] for b in branches}
+    for crossing in document["crossings"]:
+        assert 1 <= crossing["branch"] <= len(branches)
+        assert labels[crossing["branch"]][0] == crossing["direction"][0].upper()
+    counts = {d: sum(b["direction"] == d for b in branches) for d in ("forward", "backward")}
+    told = [w for w in document["warnings"] if "not 3 of each direction" in w]
+    # This anisotropic rotor's lowest 6 modes are 4 forward and 2 backward: said so.
+    assert counts == {"forward": 4, "backward": 2}
+    assert len(told) == 1 and "4 forward, 2 backward branches" in told[0]

@@ -441,6 +441,16 @@ def campbell(
             f"campbell: branch {b + 1} ({direction[b]}) is UNSTABLE (negative log decrement) "
             f"from {where.min():.6g} to {where.max():.6g} rad/s"
         )
+    if not lay.isotropic:
+        named = {d: direction.count(d) for d in dict.fromkeys(direction)}
+        if any(n != count for n in named.values()):
+            # Say why not count of each: the branches are the lowest 2 count modes.
+            told = ", ".join(f"{n} {d}" for d, n in named.items())
+            notes.append(
+                f"campbell: {told} branches, not {count} of each direction: on anisotropic "
+                f"supports the branches are the lowest {2 * count} modes at the first speed, "
+                "each named by the direction it whirls in at most speeds"
+            )
     # Once each (a note of the supports comes from every evaluation that raised it).
     notes = list(dict.fromkeys(notes))
     for note in notes:

@@ -105,6 +105,14 @@ def _cmd_whirl(args: argparse.Namespace) -> None:
     emit(args, document, table)
 
 
+def _labels(directions) -> list[str]:
+    """Branch names F1, F2, ..., B1, ... by direction and order (as the report's)."""
+    return [
+        f"{d[0].upper()}{sum(1 for x in directions[: b + 1] if x == d)}"
+        for b, d in enumerate(directions)
+    ]
+
+
 def _cmd_campbell(args: argparse.Namespace) -> None:
     rotor = load(args)
     speeds = parse_speeds(args.speeds, args.rpm)
@@ -115,24 +123,28 @@ def _cmd_campbell(args: argparse.Namespace) -> None:
         "speed": floats(result.speed),
         "branches": [
             {
+                "branch": b + 1,  # numbered from 1, as everywhere
+                "label": label,
                 "direction": result.direction[b],
                 "frequency": finite_or_none(result.frequency[:, b]),
                 "log_dec": finite_or_none(result.log_dec[:, b]),
             }
-            for b in range(len(result.direction))
+            for b, label in enumerate(_labels(result.direction))
         ],
         "crossings": [
-            {"direction": c.direction, "branch": c.branch, "speed": c.speed, "log_dec": c.log_dec}
+            {
+                "direction": c.direction,
+                "branch": c.branch + 1,  # the branches' number, from 1
+                "speed": c.speed,
+                "log_dec": c.log_dec,
+            }
             for c in result.crossings
         ],
         "units": {"speed": "rad/s", "frequency": "rad/s", "log_dec": "1"},
     }
 
     def table() -> str:
-        labels = [
-            f"{d[0].upper()}{sum(1 for x in result.direction[: b + 1] if x == d)}"
-            for b, d in enumerate(result.direction)
-        ]
+        labels = _labels(result.direction)
         headers = [units.speed_label("speed")] + [units.speed_label(label) for label in labels]
         rows = [
             [float(units.speed_value(result.speed[k]))]
