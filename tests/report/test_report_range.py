@@ -33,11 +33,11 @@ def test_modes_beyond_the_range_are_in_the_table_only_and_marked(data):
     assert len(data.near) == int(np.sum(forward <= TOP))
     assert all(mode.speed <= TOP for mode in data.modes)  # mode shapes
     table = tables(data)["critical_speeds"]
-    where = table.columns.index("speed range")
+    where = table.columns.index("note")
     speed = table.columns.index("critical speed [rad/s]")
     for row in table.rows:
         beyond = row[speed] > TOP
-        assert (row[where] == "beyond: in this table only") is beyond
+        assert row[where].startswith("beyond the speed range: here only") is beyond
     assert "listed here only" in table.note
     cards = {what: value for what, value, _ in highlights(data)}
     first = float(forward[forward <= TOP][0])
@@ -70,3 +70,22 @@ def test_a_machine_sets_the_default_range_to_1_25_trip():
     data = collect(rotor, campbell_points=4)
     assert data.options.speed_range == (0.0, 1.25 * 440.0)  # not 1.25 x the highest mode
     assert all(item.speed <= 550.0 for item in data.near)
+
+
+def test_an_overdamped_critical_speed_is_marked_critically_damped(data):
+    from rotorbeam.analysis.campbell import Crossing
+
+    # API 684: AF < 2.5 is critically damped; AF ~ pi / log dec, so log dec > pi / 2.5.
+    assert Crossing(0, "forward", 500.0, 7.4).critically_damped  # AF ~ 0.42
+    assert not Crossing(0, "forward", 500.0, 1.2).critically_damped  # AF ~ 2.6
+    decs = data.critical.forward_log_dec.copy()
+    decs[0] = 7.4
+    heavy = replace(data, critical=replace(data.critical, forward_log_dec=decs))
+    table = tables(heavy)["critical_speeds"]
+    note = table.columns.index("note")
+    first = next(row for row in table.rows if row[0] == "forward" and row[1] == 1)
+    assert first[note] == (
+        "API 684: critically damped (AF ~ pi / log dec = 0.42 < 2.5): no separation margin "
+        "required"
+    )
+    assert all("critically damped" not in row[note] for row in table.rows if row is not first)

@@ -16,6 +16,7 @@ crossings of each branch with the synchronous line (``Re omega = +Omega`` forwar
 
 from __future__ import annotations
 
+import math
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -33,7 +34,14 @@ from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName
 from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 
-__all__ = ["Campbell", "Crossing", "campbell"]
+__all__ = [
+    "CRITICALLY_DAMPED_AF",
+    "CRITICALLY_DAMPED_LOG_DEC",
+    "Campbell",
+    "Crossing",
+    "campbell",
+    "critically_damped_text",
+]
 
 #: Deepest halving of a speed step before a branch is given up.
 MAX_HALVINGS = 8
@@ -45,6 +53,20 @@ MAX_BLOCK = 64
 SMALL_MOVE = 2e-3
 #: Accepted speeds the prediction goes through (a quadratic at most).
 HISTORY = 3
+#: API 684's amplification factor below which a mode is critically damped (no
+#: separation margin is required), and the log decrement it means when no peak is
+#: read: ``AF ~ pi / delta`` for light damping (shared/spec/API684.md), so
+#: ``delta > pi / 2.5 = 1.257``.
+CRITICALLY_DAMPED_AF = 2.5
+CRITICALLY_DAMPED_LOG_DEC = math.pi / CRITICALLY_DAMPED_AF
+
+
+def critically_damped_text(log_dec: float) -> str:
+    """What a critical speed of log decrement ``log_dec`` is, for API 684, in words."""
+    return (
+        f"critically damped (AF ~ pi / log dec = {math.pi / log_dec:.2g} < "
+        f"{CRITICALLY_DAMPED_AF:g}): no separation margin required"
+    )
 
 
 @dataclass(frozen=True)
@@ -67,6 +89,12 @@ class Crossing:
     direction: str
     speed: float
     log_dec: float
+
+    @property
+    def critically_damped(self) -> bool:
+        """API 684's reading: amplification factor (``~ pi / log_dec``) below 2.5, so
+        no separation margin is required."""
+        return bool(self.log_dec > CRITICALLY_DAMPED_LOG_DEC)
 
 
 @dataclass(frozen=True, repr=False)
@@ -534,6 +562,12 @@ def _crossings(rotor, speeds, table, direction, solver, notes) -> tuple[Crossing
     for name, b, s, e, good, label in zip(names, branch, speed, eta, ok, labels, strict=True):
         if good:
             found.append(Crossing(int(b), str(label), float(s), float(2 * np.pi * e / s)))
+        elif 2 * np.pi * e / s > CRITICALLY_DAMPED_LOG_DEC:
+            # So damped that the 1X line only grazes the branch: no resonance to refine.
+            notes.append(
+                f"campbell: the {name} crossing near {s:.6g} rad/s is "
+                f"{critically_damped_text(float(2 * np.pi * e / s))}; not refined"
+            )
         else:
             notes.append(f"campbell: the {name} crossing near {s:.6g} rad/s did not converge")
     return tuple(sorted(found, key=lambda c: (c.direction != "forward", c.speed)))

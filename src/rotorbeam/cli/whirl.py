@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from rotorbeam.analysis.campbell import campbell
+from rotorbeam.analysis.campbell import campbell, critically_damped_text
 from rotorbeam.analysis.modes import critical_mode_shapes
 from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.cli.common import (
@@ -137,6 +137,7 @@ def _cmd_campbell(args: argparse.Namespace) -> None:
                 "branch": c.branch + 1,  # the branches' number, from 1
                 "speed": c.speed,
                 "log_dec": c.log_dec,
+                "critically_damped": c.critically_damped,  # API 684: AF ~ pi/log_dec < 2.5
             }
             for c in result.crossings
         ],
@@ -154,6 +155,7 @@ def _cmd_campbell(args: argparse.Namespace) -> None:
         crossings = "\n".join(
             f"  branch {labels[c.branch]}: critical speed {units.speed_text(c.speed)}, "
             f"log dec {c.log_dec:.4g}"
+            + (f"; {critically_damped_text(c.log_dec)}" if c.critically_damped else "")
             for c in result.crossings
         )
         return (

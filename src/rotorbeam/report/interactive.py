@@ -67,6 +67,7 @@ from importlib import resources
 import numpy as np
 
 from rotorbeam import plotting
+from rotorbeam.analysis.campbell import critically_damped_text
 from rotorbeam.display import DisplayUnits
 from rotorbeam.report.analyses import ReportData
 from rotorbeam.report.figures import titles
@@ -506,6 +507,13 @@ def _campbell(data: ReportData) -> dict[str, object]:
                 f"critical {direction}", units.speed_value([c.speed for c in crossings])
             )
             d = figure.array(f"critical {direction} log dec", [c.log_dec for c in crossings])
+            api = figure.text(
+                f"critical {direction} API 684",
+                [
+                    critically_damped_text(c.log_dec) if c.critically_damped else "-"
+                    for c in crossings
+                ],
+            )
             panel["series"].append(
                 _series(
                     f"critical speed, {direction}",
@@ -514,7 +522,7 @@ def _campbell(data: ReportData) -> dict[str, object]:
                     "#000000",
                     marker=marker,
                     line=False,
-                    extra=[("log dec", "-", d)],
+                    extra=[("log dec", "-", d), ("API 684", "", api)],
                 )
             )
     if damped:

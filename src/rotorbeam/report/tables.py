@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotorbeam.analysis.campbell import CRITICALLY_DAMPED_LOG_DEC, critically_damped_text
 from rotorbeam.display import DisplayUnits
 from rotorbeam.report.analyses import RANGE_MARGIN, ReportData
 
@@ -296,8 +297,12 @@ def critical_rows(data: ReportData) -> Table:
     low, high = data.options.speed_range
     speeds_all = np.concatenate([main.forward, main.backward])
     beyond = bool(np.any((speeds_all < low) | (speeds_all > high)))
-    if beyond:
-        columns.append("speed range")
+    decs_all = (
+        np.concatenate([main.forward_log_dec, main.backward_log_dec]) if damped else np.zeros(0)
+    )
+    overdamped = bool(np.any(decs_all > CRITICALLY_DAMPED_LOG_DEC))
+    if beyond or overdamped:
+        columns.append("note")
     rows = []
     for direction in ("forward", "backward"):
         speeds = main.direction(direction)
@@ -316,8 +321,12 @@ def critical_rows(data: ReportData) -> Table:
             row.append(None if other is None else 100.0 * (float(speed) - other) / other)
             if operating is not None:
                 row.append(_margin(float(speed), operating))
-            if beyond:
-                row.append("" if low <= speed <= high else "beyond: in this table only")
+            if beyond or overdamped:
+                said = [] if low <= speed <= high else ["beyond the speed range: here only"]
+                decrement = float(main.log_dec(direction)[k]) if damped else 0.0
+                if decrement > CRITICALLY_DAMPED_LOG_DEC:
+                    said.append(f"API 684: {critically_damped_text(decrement)}")
+                row.append("; ".join(said))
             rows.append(tuple(row))
     reading = "damped (roots of the characteristic function)" if damped else "undamped"
     note = (
@@ -332,6 +341,12 @@ def critical_rows(data: ReportData) -> Table:
         )
     if operating is not None:
         note += " Separation margin: distance to the nearest edge of the operating range."
+    if overdamped:
+        note += (
+            " A critical speed whose log decrement exceeds pi / 2.5 = 1.26 is critically "
+            "damped for API 684 (amplification factor ~ pi / log dec below 2.5, estimated "
+            "from the log decrement): no separation margin is required from it."
+        )
     if beyond:
         shown = units.speed_value([low, high])
         note += (
