@@ -268,8 +268,9 @@ def test_critical_speeds_equal_the_api(report):
         np.testing.assert_allclose(
             sorted(crossings), speeds[(speeds > low) & (speeds < high)], rtol=1e-8
         )
-    # The mode shapes are taken at them.
-    assert len(data.modes) == expected.size
+    # The mode shapes are taken at them, those in the speed range (nothing is drawn
+    # beyond it: the table lists those, marked).
+    assert len(data.modes) == np.sum((expected >= low) & (expected <= high))
     for mode in data.modes:
         assert np.min(np.abs(api.direction(mode.direction) - mode.speed)) < 1e-8 * mode.speed
 
@@ -301,6 +302,8 @@ def test_resonance_peaks_equal_the_api_peak_reading(report):
         low, high = data.options.speed_range
         inside = (critical >= low) & (critical <= high)
         api = reading.direction(direction)[inside]
+        # A peak beyond the top of the speed range is not read (the sweep ends there).
+        api = np.where(api <= high, api, np.nan)
         # Both are the maximum of the exact response (one maximiser). A peak is flat:
         # |W| changes by about (d Omega / width)^2 of itself, so round-off in |W|
         # (1e-13 relative) leaves the speed free to about 1e-6 of the half-power width
@@ -362,11 +365,16 @@ def test_stress_table_equals_the_api(report):
     at = page.column("max_stress", "evaluated at [rad/s]")
     stress = page.column("max_stress", "max reduced stress [MPa]")
     where = page.column("max_stress", "at x [m]")
-    assert len(at) == data.critical.forward.size
+    # Near each forward critical speed in the speed range (none drawn beyond it).
+    low, high = data.options.speed_range
+    forward = data.critical.forward[
+        (data.critical.forward >= low) & (data.critical.forward <= high)
+    ]
+    assert len(at) == forward.size
     for speed, value, x in zip(at, stress, where, strict=True):
         exact = rb.shaft_stresses(rotor, speed)
         assert value == exact.max_reduced / 1e6 and x == exact.x_max
-    expected = data.critical.forward if rotor.damped else 0.99 * data.critical.forward
+    expected = forward if rotor.damped else 0.99 * forward
     np.testing.assert_allclose(at, expected, rtol=1e-15)
     allowable = rotor.analysis.allowable_stress
     headers, rows = page.table("max_stress")

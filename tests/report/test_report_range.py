@@ -85,7 +85,6 @@ def test_an_overdamped_critical_speed_is_marked_critically_damped(data):
     note = table.columns.index("note")
     first = next(row for row in table.rows if row[0] == "forward" and row[1] == 1)
     assert first[note] == (
-        "API 684: critically damped (AF ~ pi / log dec = 0.42 < 2.5): no separation margin "
-        "required"
+        "API 684: critically damped (AF ~ pi / log dec = 0.42 < 2.5): no separation margin required"
     )
     assert all("critically damped" not in row[note] for row in table.rows if row is not first)
