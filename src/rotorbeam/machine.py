@@ -20,6 +20,7 @@ from rotorbeam.errors import RotorbeamError, field_error, positive
 
 __all__ = [
     "KINDS",
+    "anticipated_cross_coupling",
     "STANDARDS",
     "STAGE_FACTOR",
     "Clearance",
@@ -361,3 +362,54 @@ def positions(machine: Machine) -> list[tuple[str, float]]:
     out += [(f"clearances[{i + 1}].x", c.x) for i, c in enumerate(machine.clearances)]
     out += [(f"stages[{i + 1}].x", s.x) for i, s in enumerate(machine.stages)]
     return out
+
+
+def anticipated_cross_coupling(
+    stages: Sequence[Stage],
+    speed: float,
+    *,
+    kind: str = "centrifugal-compressor",
+    constant: float = 9.55,
+    factors: Mapping[str, float] | None = None,
+) -> np.ndarray:
+    """Anticipated cross-coupled stiffness ``q_A`` of each stage, N/m (API 617 6.8.5).
+
+    ``q_A = P B_c C (rho_d / rho_s) / (D_c H_c N)`` with ``P`` in W, ``D_c`` and ``H_c``
+    in m, ``N`` in rpm and ``C = 9.55`` (``C P / N`` is the stage torque, N m), so that
+    ``q_A`` is in N/m; ``B_c = 3`` for centrifugal stages, 1.5 for axial compressors
+    and turbines, which drop the density ratio. ``Q_A`` is the sum.
+
+    Parameters
+    ----------
+    stages : sequence of Stage
+    speed : float
+        Operating speed (the MCS), rad/s.
+    kind : str
+        The machine's kind, for stages that give none.
+    constant : float
+        ``C`` (9.55 for this SI form).
+    factors : mapping, optional
+        ``B_c`` by kind (default :data:`rotorbeam.machine.STAGE_FACTOR`: 3 for
+        ``"centrifugal-compressor"``, 1.5 for ``"axial-compressor"`` and ``"turbine"``).
+
+    Returns
+    -------
+    ndarray
+        ``q_A`` of each stage, N/m.
+    """
+    factors = dict(STAGE_FACTOR if factors is None else factors)
+    n = positive("speed", speed, "rad/s") / (2.0 * math.pi / 60.0)  # rpm
+    out = []
+    for i, stage in enumerate(stages):
+        name = stage.kind or kind
+        if name not in factors:
+            raise field_error(
+                f"stages[{i + 1}].kind",
+                f"must be one of {', '.join(map(repr, factors))}",
+                value=name,
+            )
+        ratio = stage.density_ratio if name == "centrifugal-compressor" else 1.0
+        out.append(
+            stage.power * factors[name] * constant * ratio / (stage.diameter * stage.height * n)
+        )
+    return np.array(out, dtype=float)

@@ -26,7 +26,7 @@ from rotorbeam.analysis.stability import level1_stability, with_cross_coupling
 from rotorbeam.analysis.ucs import critical_speed_map
 from rotorbeam.fem import fe_model, whirl_eigenvalues
 
-from conftest import uniform_shaft
+from conftest import EXAMPLES, uniform_shaft
 
 # --- separation margins, unbalance, q_A: hand-worked cases ----------------------------
 
@@ -284,7 +284,28 @@ def test_level1_criteria_with_q_a():
     assert result.ratio == pytest.approx(3.0, rel=1e-6)
     assert result.status["Q_0/Q_A"] == "pass"
     assert result.status["delta_A"] == ("pass" if result.log_dec_at_q_a >= 0.1 else "fail")
-    with pytest.raises(rb.RotorbeamError, match="q_max"):
-        level1_stability(rotor, speed=800.0, at=0.5)
+    # Q_0 needs neither q_a nor q_max: the sweep's end is found by stepping out.
+    alone = level1_stability(rotor, speed=800.0, at=0.5, points=6)
+    assert alone.q_0 == pytest.approx(first.q_0, rel=1e-6)  # the same two Brent searches
+    assert alone.status == {"Q_0/Q_A": "not checked", "delta_A": "not checked"}
+    with pytest.raises(rb.RotorbeamError, match="speed: give the spin speed"):
+        level1_stability(rotor, at=0.5)  # no [machine] to take the MCS from
     with pytest.raises(rb.RotorbeamError, match="at ="):
         level1_stability(rotor, speed=800.0, at=2.0, q_max=1e5)
+
+
+def test_level1_stability_reads_the_machine_table():
+    # Without speed and at: the [machine]'s MCS and its stages, q_A their sum. One
+    # stage: q_A = 2000 W * 3 * 9.55 * 1.3 / (0.2 m * 0.01 m * N), N = 900 rad/s in rpm
+    # = 8594.37 -> 4333.65 N/m (hand-worked, as the command line's test).
+    from dataclasses import replace
+
+    from rotorbeam.machine import Machine, Stage
+
+    rotor = rb.load_model(EXAMPLES / "kandouci2024_c2000.toml")
+    stage = Stage(x=0.6, power=2000.0, diameter=0.2, height=0.01, density_ratio=1.3)
+    machine = Machine(min_speed=600.0, mcs=900.0, trip=945.0, stages=(stage,))
+    result = rb.level1_stability(replace(rotor, machine=machine), points=4)
+    assert result.speed == 900.0 and list(result.x) == [0.6]
+    assert abs(result.q_a - 4333.65) < 0.01
+    assert result.status["Q_0/Q_A"] in ("pass", "fail")

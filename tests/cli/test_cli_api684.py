@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 
 import numpy as np
+import pytest
 
 import rotorbeam as rb
 from rotorbeam.analysis.peaks import resonance_peaks
@@ -169,7 +170,12 @@ def test_stability_defaults_from_the_machine_table(capsys, tmp_path):
         "pass" if set(document["status"].values()) == {"pass"} else "fail"
     )
     status, _, err = run(capsys, "stability", MODEL)
-    assert status == 2 and "--speed and --at" in err
+    assert status == 2 and "[machine] table whose mcs is used" in err
+    # Q_0 needs no --q-max (nor q_A): the sweep steps out until the log dec is <= 0.
+    status, out, _ = run(capsys, "stability", MODEL, "--speed", "900", "--at", "0.6", "--json")
+    assert status == 0
+    alone = json.loads(out)
+    assert alone["q_a"] is None and alone["q_0"] == pytest.approx(document["q_0"], rel=1e-6)
 
 
 def test_api684_says_the_standard_the_verdict_and_each_note_once(capsys, tmp_path):

@@ -26,17 +26,16 @@ from __future__ import annotations
 
 import math
 import warnings
-from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error, positive
-from rotorbeam.machine import (
-    STAGE_FACTOR,
+from rotorbeam.machine import (  # anticipated_cross_coupling: re-exported here
     Clearance,
     Machine,
     Stage,
+    anticipated_cross_coupling,
     machine_from_table,
 )
 from rotorbeam.tabular import DataSpec, Tabular, Variable
@@ -321,57 +320,6 @@ def unbalance_scale_factor(
 
 
 # --- anticipated cross-coupling -----------------------------------------------------
-
-
-def anticipated_cross_coupling(
-    stages: Sequence[Stage],
-    speed: float,
-    *,
-    kind: str = "centrifugal-compressor",
-    constant: float = 9.55,
-    factors: Mapping[str, float] | None = None,
-) -> np.ndarray:
-    """Anticipated cross-coupled stiffness ``q_A`` of each stage, N/m (API 617 6.8.5).
-
-    ``q_A = P B_c C (rho_d / rho_s) / (D_c H_c N)`` with ``P`` in W, ``D_c`` and ``H_c``
-    in m, ``N`` in rpm and ``C = 9.55`` (``C P / N`` is the stage torque, N m), so that
-    ``q_A`` is in N/m; ``B_c = 3`` for centrifugal stages, 1.5 for axial compressors
-    and turbines, which drop the density ratio. ``Q_A`` is the sum.
-
-    Parameters
-    ----------
-    stages : sequence of Stage
-    speed : float
-        Operating speed (the MCS), rad/s.
-    kind : str
-        The machine's kind, for stages that give none.
-    constant : float
-        ``C`` (9.55 for this SI form).
-    factors : mapping, optional
-        ``B_c`` by kind (default :data:`rotorbeam.machine.STAGE_FACTOR`: 3 for
-        ``"centrifugal-compressor"``, 1.5 for ``"axial-compressor"`` and ``"turbine"``).
-
-    Returns
-    -------
-    ndarray
-        ``q_A`` of each stage, N/m.
-    """
-    factors = dict(STAGE_FACTOR if factors is None else factors)
-    n = positive("speed", speed, "rad/s") / RPM
-    out = []
-    for i, stage in enumerate(stages):
-        name = stage.kind or kind
-        if name not in factors:
-            raise field_error(
-                f"stages[{i + 1}].kind",
-                f"must be one of {', '.join(map(repr, factors))}",
-                value=name,
-            )
-        ratio = stage.density_ratio if name == "centrifugal-compressor" else 1.0
-        out.append(
-            stage.power * factors[name] * constant * ratio / (stage.diameter * stage.height * n)
-        )
-    return np.array(out, dtype=float)
 
 
 # --- the checks, per mode ---------------------------------------------------------

@@ -23,6 +23,7 @@ import numpy as np
 from rotorbeam.analysis.roots import brentq
 from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
+from rotorbeam.machine import anticipated_cross_coupling
 from rotorbeam.model import Bearing, Rotor
 from rotorbeam.solvers import SolverName
 from rotorbeam.tabular import DataSpec, Tabular, Variable
@@ -140,11 +141,35 @@ def with_cross_coupling(rotor: Rotor, q: float, x: Sequence[float], weights: Seq
     return dataclasses.replace(rotor, bearings=tuple(rotor.bearings) + added)
 
 
+#: Steps of the search for the end of a sweep given neither q_a nor q_max.
+REACH_START, REACH_STEP, REACH_STEPS = 1.0 / 64.0, 4.0, 12
+
+
+def _reach(rotor: Rotor, speed: float, first_forward) -> float:
+    """The first ``Q`` (N/m) of ``s/64, s/16, ...`` (``s`` the bearings' mean direct
+    stiffness at ``speed``) at which the first forward mode's log decrement is <= 0;
+    the last one tried if it never is (the sweep then says Q_0 lies beyond)."""
+    direct = []
+    for bearing in rotor.bearings:
+        if bearing.rigid:
+            continue
+        speeds, table = bearing.table()
+        row = int(np.argmin(np.abs(speeds - speed))) if speeds.size > 1 else 0
+        direct += [abs(table[row, 0, 0, 0]), abs(table[row, 0, 1, 1])]
+    scale = float(np.mean([d for d in direct if d > 0])) if any(d > 0 for d in direct) else 1e7
+    q = scale * REACH_START
+    for _ in range(REACH_STEPS):
+        if first_forward(q)[0] <= 0:
+            return q
+        q *= REACH_STEP
+    return q / REACH_STEP
+
+
 def level1_stability(
     rotor: Rotor,
     *,
-    speed: float,
-    at: float | Sequence[float],
+    speed: float | None = None,
+    at: float | Sequence[float] | None = None,
     q_a: float | None = None,
     q_max: float | None = None,
     weights: Sequence[float] | None = None,
@@ -161,17 +186,22 @@ def level1_stability(
     ----------
     rotor : Rotor
         The rotor on its bearings (their damping at ``speed`` is what stabilises it).
-    speed : float
-        Spin speed, rad/s (the MCS).
-    at : float or sequence of float
-        Position(s) of the cross-coupling, m (stages, or midspan).
+    speed : float, optional
+        Spin speed, rad/s; default: the MCS of the rotor's ``[machine]`` table.
+    at : float or sequence of float, optional
+        Position(s) of the cross-coupling, m (stages, or midspan); default: the
+        ``[[machine.stages]]`` positions, each with the share of its own ``q_A``.
     q_a : float, optional
-        Anticipated cross-coupling ``Q_A``, N/m (e.g. the sum of
-        :func:`~rotorbeam.analysis.api684.anticipated_cross_coupling`).
+        Anticipated cross-coupling ``Q_A``, N/m; default with ``[[machine.stages]]``:
+        the sum of their :func:`~rotorbeam.machine.anticipated_cross_coupling` at
+        ``speed``.
     q_max : float, optional
-        End of the sweep, N/m (default ``10 q_a``; one of them is required).
+        End of the sweep, N/m; default ``10 q_a``, and without ``q_a`` the first
+        ``Q`` at which the log decrement has fallen to 0 (found by steps of 4x from a
+        64th of the bearings' direct stiffness): ``Q_0`` needs neither.
     weights : sequence of float, optional
-        Share of ``Q`` at each position (normalised to sum 1; default equal shares).
+        Share of ``Q`` at each position (normalised to sum 1; default equal shares,
+        or the stages' ``q_A`` shares).
     points : int
         Values of ``Q`` in the sweep, equally spaced from 0 (>= 2).
     count : int
@@ -188,6 +218,26 @@ def level1_stability(
     -------
     Level1Stability
     """
+    machine = rotor.machine
+    staged = machine is not None and bool(machine.stages)
+    if speed is None:
+        if machine is None:
+            raise RotorbeamError(
+                "speed: give the spin speed (rad/s), or a [machine] table whose mcs is used"
+            )
+        speed = machine.mcs
+    if staged and (q_a is None or (at is None and weights is None)):
+        stage_q = anticipated_cross_coupling(machine.stages, float(speed), kind=machine.kind)
+        q_a = float(stage_q.sum()) if q_a is None else q_a
+        if at is None and weights is None:
+            weights = stage_q / stage_q.sum()
+    if at is None:
+        if not staged:
+            raise RotorbeamError(
+                "at: give the position(s) of the cross-coupling (m), or [[machine.stages]] "
+                "in the model's [machine] table (their positions are then used)"
+            )
+        at = [stage.x for stage in machine.stages]
     x = np.atleast_1d(np.asarray(at, dtype=float))
     if x.ndim != 1 or x.size == 0 or not np.all(np.isfinite(x)):
         raise RotorbeamError(f"at = {at!r}: give one or more axial positions in m")
@@ -203,13 +253,9 @@ def level1_stability(
     w = w / w.sum()
     if q_a is not None and not (np.isfinite(q_a) and q_a > 0):
         raise RotorbeamError(f"q_a = {q_a!r}: must be a cross-coupled stiffness > 0 N/m")
-    if q_max is None:
-        if q_a is None:
-            raise RotorbeamError(
-                "q_max: give the end of the sweep (N/m) or q_a (the sweep is 0 to 10 q_a)"
-            )
+    if q_max is None and q_a is not None:
         q_max = 10.0 * float(q_a)
-    if not (np.isfinite(q_max) and q_max > 0):
+    if q_max is not None and not (np.isfinite(q_max) and q_max > 0):
         raise RotorbeamError(f"q_max = {q_max!r}: must be a cross-coupled stiffness > 0 N/m")
     if isinstance(points, bool) or not isinstance(points, int | np.integer) or points < 2:
         raise RotorbeamError(f"points = {points!r}: must be an integer >= 2")
@@ -240,6 +286,8 @@ def level1_stability(
                     notes.append(text)
         return log_dec, float(root.frequency[0])
 
+    if q_max is None:  # Q_0 needs neither q_a nor q_max: step out until delta <= 0
+        q_max = _reach(rotor, speed, first_forward)
     q = np.linspace(0.0, float(q_max), points)
     rows = []
     for i, v in enumerate(q):  # one whole whirl search per value of Q

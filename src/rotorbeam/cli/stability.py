@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import argparse
 
-from rotorbeam.analysis.api684 import anticipated_cross_coupling
 from rotorbeam.analysis.stability import level1_stability
 from rotorbeam.cli.common import (
     ProgressLine,
@@ -31,22 +30,12 @@ from rotorbeam.errors import RotorbeamError
 
 
 def _cmd_stability(args: argparse.Namespace) -> None:
-    rotor, machine = load_machine(args)
-    staged = machine is not None and bool(machine.stages)
-    if (args.speed is None or args.at is None) and not staged:
-        raise RotorbeamError(
-            "stability: give --speed and --at, or a [machine] table with mcs and "
-            "[[machine.stages]] (whose MCS and stage positions are then used)"
-        )
-    speed = machine.mcs if args.speed is None else parse_speed(args.speed, args.rpm)
-    q_a = weights = None
-    if staged:
-        q = anticipated_cross_coupling(machine.stages, speed, kind=machine.kind)
-        q_a = float(q.sum())
-    if args.at is None:
-        at = [s.x for s in machine.stages]
-        weights = q / q.sum()
-    else:
+    rotor, _ = load_machine(args)
+    # Without --speed and --at: the [machine] table's MCS and stages (the library's
+    # defaults, as rb.level1_stability(rotor) reads them); Q_0 needs no --q-max.
+    speed = None if args.speed is None else parse_speed(args.speed, args.rpm)
+    at = None
+    if args.at is not None:
         try:
             at = [float(v) for v in args.at.split(",")]
         except ValueError:
@@ -56,9 +45,7 @@ def _cmd_stability(args: argparse.Namespace) -> None:
             rotor,
             speed=speed,
             at=at,
-            q_a=q_a,
             q_max=args.q_max,
-            weights=weights,
             points=args.points,
             solver=args.solver,
             progress=line,
