@@ -169,6 +169,12 @@ class DisplayUnits:
         rpm = float(value) / SPEED_UNITS["rpm"]
         return shown + (f" ({rpm:.6g} rpm)" if self.speed == "rad/s" else "")
 
+    @property
+    def major_name(self) -> str:
+        """What an orbit's amplitude along its major axis is called in this measure:
+        ``"semi-major axis"`` (0-pk) or ``"major axis"`` (pk-pk: the whole axis)."""
+        return "semi-major axis" if self.measure == "0-pk" else "major axis"
+
     def amplitude_text(self, value: float, digits: int = 4) -> str:
         """A 0-peak amplitude (m) in a sentence: ``18.17 um pk-pk``."""
         return f"{float(self.amplitude_value(value)):.{digits}g} {self.amplitude_unit}"

@@ -41,7 +41,10 @@ __all__ = [
     "level1_figure",
     "STYLE",
     "FORMATS",
+    "aligned_shape",
     "branch_labels",
+    "plain_number",
+    "curve_colors",
     "rotor_figure",
     "campbell_figure",
     "bode_figure",
@@ -73,6 +76,37 @@ COLORS = (
     "#7f7f7f",
     "#bcbd22",
 )
+#: Lighter companions of :data:`COLORS` (matplotlib's tab20), for more curves than 10.
+LIGHT_COLORS = (
+    "#aec7e8",
+    "#ff9896",
+    "#98df8a",
+    "#c5b0d5",
+    "#ffbb78",
+    "#c49c94",
+    "#f7b6d2",
+    "#9edae5",
+    "#c7c7c7",
+    "#dbdb8d",
+)
+
+
+def curve_colors(count: int) -> list[str]:
+    """``count`` distinct colours for the curves of one plot: :data:`COLORS`, then
+    their lighter companions, then hues spaced evenly around the colour wheel."""
+    palette = list(COLORS) + list(LIGHT_COLORS)
+    if count <= len(palette):
+        return palette[:count]
+    import colorsys
+
+    return [
+        "#{:02x}{:02x}{:02x}".format(
+            *(round(255 * c) for c in colorsys.hsv_to_rgb(k / count, 0.75, 0.8))
+        )
+        for k in range(count)
+    ]
+
+
 FORWARD = dict(color="#1f77b4", linestyle="-")
 BACKWARD = dict(color="#d62728", linestyle="--")
 MIXED_MODE = dict(color="#9467bd", linestyle=":")
@@ -437,7 +471,7 @@ def rotor_figure(rotor: Rotor, *, stations: bool = True) -> Figure:
             last = x
             ax.plot([x, x], [line, line + 0.012 * length], color="0.35", linewidth=0.6)
             ax.annotate(
-                str(j),
+                str(j + 1),  # stations numbered from 1, as in the tables
                 (x, line),
                 xytext=(0, -1 - 7 * row),
                 textcoords="offset points",
@@ -552,6 +586,14 @@ def _unstable_points(ax: Axes, speed: np.ndarray, values: np.ndarray, unstable: 
     return True
 
 
+def plain_number(value: float, digits: int = 4) -> str:
+    """A label's number without an exponent where people write none: ``10690`` (not
+    ``1.069e+04``), ``440.3``, ``0.0123``."""
+    if 1e-3 <= abs(value) < 1e7:
+        return f"{value:.0f}" if abs(value) >= 10 ** (digits - 1) else f"{value:.{digits}g}"
+    return f"{value:.{digits}g}"
+
+
 @_styled
 def campbell_figure(
     diagram: Campbell,
@@ -618,7 +660,7 @@ def campbell_figure(
         ax.plot(at, at, marker, markerfacecolor="white", markeredgecolor="k", zorder=5)
         forward = crossing.direction == "forward"
         ax.annotate(
-            f"{at:.4g}",
+            plain_number(at),
             (at, at),
             xytext=(-6, 3) if forward else (6, -3),
             textcoords="offset points",
@@ -879,8 +921,9 @@ def bode_figure(
     degrees = unwrapped_phase(response.phase, response.major)[:, columns]
     phase = shown.phase(degrees)
     major = shown.amplitude(response.major)
+    colors = curve_colors(len(columns))  # distinct, however many curves
     for n, column in enumerate(columns):
-        color = COLORS[n % len(COLORS)]
+        color = colors[n]
         ax.plot(speed, major[:, column], color=color, label=labels[n])
         if split:
             forward = shown.amplitude(response.forward_amplitude[:, column])
@@ -901,7 +944,8 @@ def bode_figure(
             label="resonance peak",
         )
     if split:
-        ax.plot([], [], color="0.3", label="semi-major axis |A| + |B|")
+        both = "|A| + |B|" if shown.chosen.measure == "0-pk" else "2 (|A| + |B|)"
+        ax.plot([], [], color="0.3", label=f"{shown.chosen.major_name} {both}")
         ax.plot([], [], color="0.3", label="forward component |A|", **SPLIT["forward"])
         ax.plot([], [], color="0.3", label="backward component |B|", **SPLIT["backward"])
     for axes in (ax, bx):
@@ -912,7 +956,7 @@ def bode_figure(
     positive = positive[positive > 0]
     if positive.size:
         ax.set_ylim(max(positive.min(), positive.max() * 1e-6) / 2, positive.max() * 3)
-    ax.set_ylabel(shown.amplitude_label("semi-major axis" if split else "amplitude |W|"))
+    ax.set_ylabel(shown.amplitude_label(shown.chosen.major_name if split else "amplitude |W|"))
     default = (
         "unbalance response (semi-major axis of the orbits)"
         if split
@@ -1025,9 +1069,10 @@ def polar_figure(
     rows, _ = _grid(count, 3)
     figure = _figure(2.5 * rows + 0.4)
     axes = _subplots(figure, count, 3, subplot_kw={"projection": "polar"})
+    colors = curve_colors(count)
     for p, ax in enumerate(axes):
         scale, unit = shown.peak_scale(response.amplitude[:, p])
-        color = COLORS[p % len(COLORS)]
+        color = colors[p]
         ax.plot(response.phase[:, p], response.amplitude[:, p] * scale, color=color, linewidth=0.9)
         if peaks is not None:
             for speed, _ in peaks[p]:
@@ -1332,13 +1377,27 @@ def shaft_response_figure(
     return figure
 
 
+def aligned_shape(W: np.ndarray) -> np.ndarray:
+    """A mode shape turned so that its largest point is real and positive:
+    ``W exp(-j phase(W_max))``. Its real part then draws the shape (a backward mode's
+    ``Re W`` may be near 0 everywhere without the turn, and look flat)."""
+    W = np.asarray(W, dtype=complex)
+    if W.size == 0:
+        return W
+    k = int(np.argmax(np.abs(W)))
+    top = W[k]
+    return W if top == 0 else W * (abs(top) / top)
+
+
 @_styled
 def mode_shapes_figure(
     modes: Sequence[ModeShape], rotor: Rotor, *, units: DisplayUnits | None = None
 ) -> Figure:
     """Whirling mode shapes (the paper's Figs. 14-15): forward and backward mode ``k``
-    in one panel, ``Re W`` with the largest ``|W|`` = 1; each mode's speed in the
-    legend, in rad/s or the speed unit of ``units`` (a
+    in one panel, each turned so that its largest point is real
+    (:func:`aligned_shape`), largest ``|W|`` = 1: the real part as the line, ``|W|``
+    (the orbit's size along the shaft) as a thin line of the same colour; each mode's
+    speed in the legend, in rad/s or the speed unit of ``units`` (a
     :class:`~rotorbeam.display.DisplayUnits`)."""
     shown = _Shown(units)
     orders: dict[int, dict[str, ModeShape]] = {}
@@ -1359,18 +1418,27 @@ def mode_shapes_figure(
             if mode is None:
                 continue
             label = f"{name} {shown.speed_text(mode.speed, 5)}"
-            ax.plot(mode.x, mode.W.real, label=label, **style)
+            turned = aligned_shape(mode.W)
+            ax.plot(mode.x, turned.real, label=label, **style)
+            ax.plot(mode.x, np.abs(turned), color=style["color"], linewidth=0.6, alpha=0.6)
             parts.append(f"{name[0].upper()}{k}")
         ax.axhline(0.0, color="k", linewidth=0.5)
         _mark_items(ax, rotor)
         ax.set_ylim(-1.1, 1.1)
         ax.set_xlim(0, rotor.length)
         ax.set_title(f"mode {k} ({', '.join(parts)})", loc="left")
-        ax.set_ylabel("Re W / max |W| [-]")
+        ax.set_ylabel("W / max |W| [-]")
+        ax.plot([], [], color="0.4", linewidth=0.6, alpha=0.6, label="|W| (thin)")
         ax.legend(loc="lower left", fontsize=7)
     for ax in axes[-2:]:
         ax.set_xlabel("axial position x [m]")
-    figure.suptitle("whirling mode shapes at the critical speeds", x=0.01, ha="left", fontsize=9.5)
+    figure.suptitle(
+        "whirling mode shapes at the critical speeds (real part, turned so that the "
+        "largest point is real; thin: |W|)",
+        x=0.01,
+        ha="left",
+        fontsize=9.5,
+    )
     return figure
 
 

@@ -103,7 +103,7 @@ def test_bode_in_rpm_um_peak_to_peak(results):
         [300.0 * PER_RPM, 500.0 * PER_RPM],
         rtol=RTOL,
     )
-    assert ax.get_ylabel() == "semi-major axis [um pk-pk]"
+    assert ax.get_ylabel() == "major axis [um pk-pk]"  # the whole axis: pk-pk
     assert bx.get_ylabel() == "phase of A [deg]"
     assert bx.get_xlabel() == "spin speed Ω [rpm]"
     assert not ax.child_axes  # no second rpm axis over an rpm axis

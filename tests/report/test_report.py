@@ -22,7 +22,7 @@ import rotorbeam as rb
 from rotorbeam.cli import main
 from rotorbeam.report import build_report, collect, sweep_speeds, write_report
 from rotorbeam.report.analyses import UNDAMPED_CLOSEST, with_analysis
-from rotorbeam.report.data import DATA_FILES
+from rotorbeam.report.data import data_files
 from rotorbeam.report.html import SECTIONS, format_value
 
 from conftest import EXAMPLES
@@ -195,7 +195,7 @@ def test_every_data_file_is_written_and_linked(report):
     data = report.folder / "data"
     names = {p.name for p in data.iterdir()}
     tables = {f"{k}.csv" for k in json.loads((data / "report.json").read_text())["tables"]}
-    assert names == set(DATA_FILES) | tables
+    assert names == set(data_files(report.data)) | tables  # no backward copy if anisotropic
     for name in names:
         assert (data / name).stat().st_size > 0
         assert f"data/{name}" in report.page.links, name

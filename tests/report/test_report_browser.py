@@ -406,3 +406,90 @@ def test_print_shows_the_static_figures_not_the_canvases(page, tmp_path):
     assert result.returncode == 0, result.stderr[-2000:]
     images = len(re.findall(rb"/Subtype\s*/Image", pdf.read_bytes()))
     assert images == html.count('<img class="rb-static"') >= 9
+
+
+#: Appended to a copy of an unstable rotor's page: the unstable series in the Campbell
+#: and stability figures (legend, hover), the red band's pixels, and whether every
+#: table fits its place without scrolling.
+UNSTABLE_CHECK = """
+<script>
+window.addEventListener("load", function () {
+  var out = { failed: [] };
+  try {
+    var figures = window.rotorbeamFigures;
+    ["campbell", "stability"].forEach(function (key) {
+      var figure = figures[key];
+      var legend = Array.prototype.map.call(
+        figure.legend.querySelectorAll("span"), function (s) { return s.textContent; });
+      var panel = figure.panels[figure.panels.length - 1];
+      var series = panel.series.filter(function (s) { return s.name === "unstable"; })[0];
+      var at = panel.toClient(series.x[0], series.y[0]);
+      panel.canvas.dispatchEvent(new MouseEvent("mousemove", {
+        clientX: at.x, clientY: at.y, bubbles: true }));
+      out[key] = { legend: legend, readout: panel.readout.textContent,
+                   points: series.x.length };
+    });
+    // The stability panel's band: reddish pixels below the 0 line, none drawn above it.
+    var panel = figures.stability.panels[0];
+    panel.hover = null;
+    figures.stability.hidden = {};
+    panel.series.forEach(function (s) { figures.stability.hidden[s.name] = true; });
+    panel.draw();
+    var ratio = window.devicePixelRatio || 1, c = panel.canvas.getContext("2d");
+    var zero = Math.round(panel.y.px(0) * ratio);
+    var x = Math.round(0.5 * (panel.x.a + panel.x.b) * ratio);
+    var below = c.getImageData(x, zero + 6, 1, 1).data;
+    var above = c.getImageData(x, zero - 6, 1, 1).data;
+    out.band = { below: Array.prototype.slice.call(below, 0, 3),
+                 above: Array.prototype.slice.call(above, 0, 3) };
+    out.tables = Array.prototype.map.call(document.querySelectorAll(".tablewrap"),
+      function (w) { return { id: w.firstChild.id, table: w.firstChild.scrollWidth,
+                              room: w.clientWidth }; });
+  } catch (error) {
+    out.failed.push(error.message);
+  }
+  var node = document.createElement("pre");
+  node.id = "unstable-check";
+  node.textContent = JSON.stringify(out);
+  document.body.appendChild(node);
+});
+</script>
+"""
+
+
+def test_unstable_points_and_band_on_screen_and_tables_that_fit(tmp_path_factory, tmp_path):
+    from rotors import anisotropic_rotor
+
+    rotor = with_analysis(anisotropic_rotor(), speed_points=60, modes=2)
+    folder = tmp_path_factory.mktemp("unstable")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        data, index = build_report(rotor, folder / "report", source="anisotropic")
+    assert data.campbell.unstable.any()
+    check = index.with_name("_unstable_check.html")
+    html = index.read_text(encoding="utf-8")
+    check.write_text(html.replace("</body>", UNSTABLE_CHECK + "</body>"), encoding="utf-8")
+    result = _browser(
+        tmp_path,
+        "--window-size=1280,2000",
+        "--virtual-time-budget=10000",
+        "--dump-dom",
+        check.as_uri(),
+    )
+    assert result.returncode == 0, result.stderr[-2000:]
+    found = re.search(r'<pre id="unstable-check">(.*?)</pre>', result.stdout, re.S)
+    assert found, result.stdout[-2000:]
+    out = json.loads(markup.unescape(found.group(1)))
+    assert out["failed"] == []
+    expected = int(data.campbell.unstable.sum())
+    for key in ("campbell", "stability"):
+        assert "unstable" in out[key]["legend"]
+        assert out[key]["points"] == expected  # every unstable point, none other
+        assert out[key]["readout"].startswith("unstable: "), out[key]["readout"]
+        assert "branch: F" in out[key]["readout"]
+    red, green, blue = out["band"]["below"]
+    assert red > green and red > blue, out["band"]  # the red band below 0
+    red, green, blue = out["band"]["above"]
+    assert red == green == blue, out["band"]  # white (or a grey grid line): no red above 0
+    for table in out["tables"]:
+        assert table["table"] <= table["room"] + 1, table  # fits: no scrolling

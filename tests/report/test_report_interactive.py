@@ -192,7 +192,16 @@ def test_mode_shapes_stresses_and_shaft_response_draw_the_csv_numbers(report):
                 if w == whirl and int(m) == k
             ]
             assert arrays[f"x {whirl} {k}"] == [float(modes["x [m]"][i]) for i in rows]
-            assert arrays[f"Re W {whirl} {k}"] == [float(modes["Re W [-]"][i]) for i in rows]
+            # The shape turned so that its largest point is real (one complex product
+            # per point: round-off, 1e-15 of max |W| = 1).
+            W = np.array(
+                [complex(float(modes["Re W [-]"][i]), float(modes["Im W [-]"][i])) for i in rows]
+            )
+            top = W[np.argmax(np.abs(W))]
+            turned = W * abs(top) / top
+            np.testing.assert_allclose(arrays[f"Re W {whirl} {k}"], turned.real, atol=1e-15)
+            np.testing.assert_allclose(arrays[f"|W| {whirl} {k}"], np.abs(W), atol=1e-15)
+            assert max(arrays[f"Re W {whirl} {k}"]) == pytest.approx(1.0, abs=1e-12)
     stresses = _csv(folder / "stresses.csv")
     arrays = _arrays(plots["stresses"])
     for k, item in enumerate(data.near):

@@ -49,3 +49,83 @@ def test_results_files_are_written_with_the_mode_of_the_others(anisotropic, tmp_
     assert os.stat(saved).st_mode & 0o777 == expected  # not mkstemp's 0600
     written = write_data(anisotropic, tmp_path / "data")
     assert {os.stat(p).st_mode & 0o777 for p in written.values()} == {expected}
+
+
+def test_one_orbit_per_axial_position():
+    from types import SimpleNamespace
+
+    from rotorbeam.report.analyses import Position
+    from rotorbeam.report.figures import orbit_places
+
+    positions = (
+        Position("disk", 0, 0.1),
+        Position("disk", 1, 0.5),
+        Position("bearing", 0, 0.0),
+        Position("bearing", 1, 0.5),  # at disk 2's x: one orbit for both
+        Position("bearing", 2, 1.0),
+    )
+    data = SimpleNamespace(positions=positions, rotor=SimpleNamespace(length=1.0))
+    assert orbit_places(data) == [
+        ("disk 1", 0.1),
+        ("disk 2, bearing 2", 0.5),
+        ("bearing 1", 0.0),
+        ("bearing 3", 1.0),
+    ]
+
+
+def test_interactive_orbits_one_panel_per_place_and_speed(anisotropic):
+    from rotorbeam.report.figures import orbit_places
+    from rotorbeam.report.interactive import plot_data
+
+    plot = plot_data(anisotropic, "orbits")
+    speeds = len(anisotropic.near) + (
+        0 if anisotropic.operating is None else anisotropic.operating.speed.size
+    )
+    assert len(plot["panels"]) == len(orbit_places(anisotropic)) * speeds
+
+
+def test_stations_are_numbered_from_1_everywhere(anisotropic, tmp_path):
+    import csv
+
+    from rotorbeam.report import tables
+
+    write_data(anisotropic, tmp_path)
+    with (tmp_path / "stations.csv").open() as handle:
+        rows = list(csv.DictReader(handle))
+    assert [int(r["station"]) for r in rows] == list(range(1, len(rows) + 1))
+    # The bearings table's station is the stations.csv row at the bearing's x.
+    table = tables(anisotropic)["bearings"]
+    k, s = table.columns.index("x [m]"), table.columns.index("station")
+    for row in table.rows:
+        if row[k] is not None:
+            assert float(rows[row[s] - 1]["x [m]"]) == row[k]
+
+
+def test_the_summary_says_no_peak_in_range(anisotropic):
+    from rotorbeam.cli.report import report_summary
+
+    # Every peak of the first position taken away: the summary still lists it.
+    first = [p for p in anisotropic.peaks if p.position != 0]
+    text = report_summary(replace(anisotropic, peaks=tuple(first)), "report/index.html")
+    line = next(line for line in text.splitlines() if line.lstrip().startswith("disk 1 "))
+    assert "no peak in range" in line
+
+
+def test_labels_for_people():
+    from rotorbeam import plotting
+    from rotorbeam.display import parse_units
+
+    # A crossing's label without an exponent; colours distinct however many curves.
+    assert plotting.plain_number(10690.2) == "10690" and plotting.plain_number(440.31) == "440.3"
+    colors = plotting.curve_colors(12)
+    assert len(set(colors)) == 12
+    assert len(set(plotting.curve_colors(31))) == 31
+    # "semi-major axis [um pk-pk]" contradicted itself: the whole axis is pk-pk.
+    assert parse_units("um,pk-pk").major_name == "major axis"
+    assert parse_units("um").major_name == "semi-major axis"
+    # A backward mode whose Re W is 0 everywhere is drawn turned, not flat.
+    import numpy as np
+
+    W = 1j * np.linspace(0.0, 1.0, 5)  # Re W = 0 at every point
+    turned = plotting.aligned_shape(W)
+    np.testing.assert_allclose(turned.real, np.linspace(0.0, 1.0, 5), atol=1e-15)

@@ -57,6 +57,8 @@ def report_summary(data, index) -> str:
                         float(units.speed_value(top.speed)),
                     ]
                 )
+            else:  # said, not left out
+                rows.append([position.label, float(position.x), "no peak in range", "-"])
         if rows:
             lines += [
                 "largest resonance peak at each disk and bearing (forward whirl)",

@@ -224,7 +224,7 @@ def _stations(data: ReportData):
         items += [f"bearing {i + 1}" for i in lay.bearings[j]]
         if lay.segment_ends[j]:
             items.append("segment end")
-        yield (j, float(x), "; ".join(items))
+        yield (j + 1, float(x), "; ".join(items))  # numbered from 1
 
 
 #: Files written besides the tables' CSVs: name -> what it holds.

@@ -94,6 +94,21 @@ def titles(data: ReportData) -> list[str]:
     ]
 
 
+def orbit_places(data: ReportData) -> list[tuple[str, float]]:
+    """Where the orbits are drawn: one place per axial position (a disk and a bearing
+    at one x share one orbit: ``"disk 2, bearing 1"``), in the order of the positions."""
+    places: list[tuple[list[str], float]] = []
+    tolerance = 1e-9 * max(data.rotor.length, 1.0)
+    for position in data.positions:
+        for labels, x in places:
+            if abs(x - position.x) <= tolerance:
+                labels.append(position.label)
+                break
+        else:
+            places.append(([position.label], position.x))
+    return [(", ".join(labels), x) for labels, x in places]
+
+
 def _orbits(data: ReportData):
     """Orbits at every disk and bearing near each forward critical speed and at the ends
     of the operating range."""
@@ -108,9 +123,7 @@ def _orbits(data: ReportData):
             responses.append(data.operating)
             shown.append(f"operating range: {float(units.speed_value(speed)):.6g} {units.speed}")
             rows.append(k)
-    return plotting.orbit_figure(
-        responses, shown, [(p.label, p.x) for p in data.positions], rows=rows, units=units
-    )
+    return plotting.orbit_figure(responses, shown, orbit_places(data), rows=rows, units=units)
 
 
 def _build(key: str) -> Callable[[ReportData], object]:

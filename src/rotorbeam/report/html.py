@@ -107,6 +107,10 @@ th, td { padding: 3px 9px; border-bottom: 1px solid var(--rule); white-space: no
 th { background: var(--band); text-align: right; font-weight: 600; white-space: normal;
      vertical-align: bottom; min-width: 4em; max-width: 10em; }
 th:first-child, td.text { text-align: left; }
+td.text { white-space: normal; min-width: 6em; max-width: 26em; }
+table.wide { font-size: 11.5px; }
+table.wide th, table.wide td { padding: 2px 5px; }
+table.wide th { min-width: 3em; max-width: 7em; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; }
 td.bad { color: var(--bad); font-weight: bold; }
 td.good { color: var(--good); }
@@ -140,6 +144,10 @@ def format_value(value: object) -> str:
     return str(value)
 
 
+#: A table of more columns than this is set smaller (class "wide") to fit the page.
+WIDE_COLUMNS = 9
+
+
 def _table(table: Table) -> str:
     head = "".join(f"<th>{escape(c)}</th>" for c in table.columns)
     body = []
@@ -159,8 +167,10 @@ def _table(table: Table) -> str:
                 cells.append(f'<td class="{css}">{escape(str(value))}</td>')
         body.append("<tr>" + "".join(cells) + "</tr>")
     note = f'<p class="note">{escape(table.note)}</p>' if table.note else ""
+    # Many columns (a bearing's matrices, the API checks): smaller, so that it fits.
+    wide = ' class="wide"' if len(table.columns) > WIDE_COLUMNS else ""
     return (
-        f'<div class="tablewrap"><table id="table-{table.key}">'
+        f'<div class="tablewrap"><table id="table-{table.key}"{wide}>'
         f"<caption>{escape(table.title)} "
         f'<a class="csv" href="data/{table.key}.csv">CSV</a></caption>'
         f"<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table></div>{note}"

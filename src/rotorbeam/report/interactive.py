@@ -70,7 +70,7 @@ from rotorbeam import plotting
 from rotorbeam.analysis.campbell import critically_damped_text
 from rotorbeam.display import DisplayUnits
 from rotorbeam.report.analyses import ReportData
-from rotorbeam.report.figures import titles
+from rotorbeam.report.figures import orbit_places, titles
 
 __all__ = ["CSS", "KEYS", "figure_html", "plot_data", "script_html"]
 
@@ -286,13 +286,13 @@ def _bode(data: ReportData, kind: str) -> dict[str, object]:
     )
     sweep = units.speed_value(response.speed)
     speed = figure.array("speed", sweep)
-    what = "semi-major axis" if split else "|W|"
+    what = units.major_name if split else "|W|"  # "major axis" when pk-pk
     low = 0.0 if sweep[0] < 0.05 * sweep[-1] else float(sweep[0])
     xlim = [low, float(sweep[-1])]
     shown = units.amplitude_value(major)
     amplitude = figure.panel(
         **_speed_axis(data),
-        ylabel=units.amplitude_label("semi-major axis" if split else "amplitude |W|"),
+        ylabel=units.amplitude_label(what if split else "amplitude |W|"),
         yname=what,
         yunit=units.amplitude_unit,
         yscale="log",
@@ -317,9 +317,10 @@ def _bode(data: ReportData, kind: str) -> dict[str, object]:
         bands=_band(data),
     )
     unit = units.amplitude_unit
+    colors = plotting.curve_colors(len(columns))  # the static figure's, distinct
     for n, column in enumerate(columns):
         label = data.positions[column].label
-        color = plotting.COLORS[n % len(plotting.COLORS)]
+        color = colors[n]
         a = figure.array(f"amplitude {label}", shown[:, column])
         p = figure.array(f"phase {label}", angles[:, column])
         extra = [("phase", units.phase, p)]
@@ -585,7 +586,8 @@ def _orbits(data: ReportData) -> dict[str, object]:
         for k, speed in enumerate(data.operating.speed):
             shown = f"{_speed(data, speed):.6g} {units.speed}"
             responses.append((data.operating, k, f"operating range: {shown}"))
-    count = len(data.positions)
+    places = orbit_places(data)  # one per axial position, as the static figure
+    count = len(places)
     columns = count if count <= 6 else math.ceil(count / math.ceil(count / 6))  # as the PNG
     figure = _Figure("orbits", "orbits of the shaft's centre", units, columns=columns)
     turns = np.arange(plotting.ORBIT_POINTS + 1) / plotting.ORBIT_POINTS
@@ -593,15 +595,15 @@ def _orbits(data: ReportData) -> dict[str, object]:
     angle = figure.array("angle", turn * turns)
     scale, unit = _length(data, 1e-6)
     for r, (response, row, title) in enumerate(responses):
-        for position in data.positions:
-            p = response.index(position.x)
+        for label, x in places:
+            p = response.index(x)
             Y, Z = response.y[row, p] * scale, response.z[row, p] * scale
             major = float(response.major[row, p]) * scale
             minor = float(response.minor[row, p]) * scale
             whirl = int(response.whirl[row, p])
             color = plotting.WHIRL_COLORS[whirl]
             wy, wz = plotting._orbit_points(Y, Z, turns)  # the static figure's points
-            name = f"{r} {position.label}"
+            name = f"{r} {label}"
             y = figure.array(f"w_y {name}", wy)
             z = figure.array(f"w_z {name}", wz)
             y0 = figure.array(f"w_y(0) {name}", wy[:1])
@@ -642,7 +644,7 @@ def _orbits(data: ReportData) -> dict[str, object]:
                     )
                 )
             figure.panel(
-                title=f"{title}: {position.label}, "
+                title=f"{title}: {label}, "
                 + plotting._axes_text(major, minor, unit, chosen=units.amplitude != "m")
                 + f", {plotting.WHIRL_NAMES[whirl]} whirl",
                 xlabel=f"w_y [{unit}]",
@@ -705,7 +707,8 @@ def _items(data: ReportData) -> list[dict[str, object]]:
 
 
 def _modes(data: ReportData) -> dict[str, object]:
-    """Forward and backward mode of each order in one panel, Re W (largest |W| = 1)."""
+    """Forward and backward mode of each order in one panel: the shape turned so that
+    its largest point is real (its real part, and |W| thin), largest |W| = 1."""
     orders: dict[int, dict[str, object]] = {}
     counts: dict[str, int] = {}
     for mode in data.modes:  # as plotting.mode_shapes_figure pairs them
@@ -722,22 +725,27 @@ def _modes(data: ReportData) -> dict[str, object]:
             if mode is None:
                 continue
             x = figure.array(f"x {name} {k}", mode.x)
-            y = figure.array(f"Re W {name} {k}", mode.W.real)
+            turned = plotting.aligned_shape(mode.W)  # as the static figure
+            y = figure.array(f"Re W {name} {k}", turned.real)
+            size = figure.array(f"|W| {name} {k}", np.abs(turned))
             style = styles[name]
+            label = f"{name} {_speed(data, mode.speed):.5g} {units.speed}"
             series.append(
                 _series(
-                    f"{name} {_speed(data, mode.speed):.5g} {units.speed}",
+                    label,
                     x,
                     y,
                     style["color"],
                     dash=_STYLES[style["linestyle"]],
+                    extra=[("|W|", "-", size)],
                 )
             )
+            series.append(_series(f"{label} |W|", x, size, style["color"], width=0.6, legend=False))
         figure.panel(
             **ALONG_AXIS,
             title=f"mode {k}",
-            ylabel="Re W / max |W| [-]",
-            yname="Re W / max |W|",
+            ylabel="W turned real at its largest, thin |W|: W / max |W| [-]",
+            yname="W / max |W|",
             yunit="-",
             xlim=[0.0, data.rotor.length],
             ylim=[-1.1, 1.1],

@@ -85,7 +85,8 @@ def segments_table(data: ReportData) -> Table:
 
 
 def _station_of(data: ReportData, x: float) -> int:
-    return int(np.argmin(np.abs(data.layout.x - x)))
+    """The station at ``x``, numbered from 1 (as the rotor drawing and stations.csv)."""
+    return int(np.argmin(np.abs(data.layout.x - x))) + 1
 
 
 def disks_table(data: ReportData) -> Table:
@@ -377,7 +378,9 @@ def peak_table(data: ReportData) -> Table:
         if amplitude is not None and math.isinf(amplitude):
             db = None
         elif amplitude is not None and top > 0:
-            db = 20 * math.log10(amplitude / top)
+            # To 0.01 dB: the highest peak is the sweep's maximum, 0 dB (not -3.5e-06,
+            # the round-off of the exact maximum against the sampled one).
+            db = round(20 * math.log10(amplitude / top), 2) + 0.0
         else:
             db = None
         rows.append(
@@ -400,7 +403,7 @@ def peak_table(data: ReportData) -> Table:
         units.speed_label("critical speed"),
         units.speed_label("peak speed"),
         units.amplitude_label("peak amplitude"),
-        "peak [dB]",
+        "peak [dB re the sweep's largest]",
     )
     note = (
         "Peaks are read off dense clusters of the sweep around each critical speed "
