@@ -156,3 +156,55 @@ def test_long_commands_take_quiet(command, capsys):
     with pytest.raises(SystemExit):
         main([command, "--help"])
     assert "--quiet" in capsys.readouterr().out
+
+
+# --- quantity options with unit strings ---------------------------------------------
+
+
+def test_speed_options_take_unit_strings():
+    from rotorbeam.cli.common import parse_speed, parse_speeds
+
+    rpm = 2 * math.pi / 60  # rad/s per rpm, by hand
+    assert parse_speed("9000 rpm", False) == pytest.approx(9000 * rpm, rel=1e-15)
+    assert parse_speed("150 Hz", False) == pytest.approx(300 * math.pi, rel=1e-15)
+    assert parse_speed("9000", True) == pytest.approx(9000 * rpm, rel=1e-15)  # --rpm: bare
+    assert parse_speed("9000 rpm", True) == pytest.approx(9000 * rpm, rel=1e-15)  # unit wins
+    np.testing.assert_allclose(
+        parse_speeds("0:13000:14 rpm", False), np.linspace(0, 13000, 14) * rpm, rtol=1e-15
+    )
+    np.testing.assert_allclose(
+        parse_speeds("100,200,300 rpm", False), np.array([100, 200, 300]) * rpm, rtol=1e-15
+    )
+    np.testing.assert_allclose(
+        parse_speeds("9000 rpm, 150 Hz", False), [9000 * rpm, 300 * math.pi], rtol=1e-15
+    )
+    np.testing.assert_array_equal(parse_speeds("0:1000:3", False), [0.0, 500.0, 1000.0])
+
+
+def test_a_position_takes_a_unit_string_and_errors_echo_what_was_written():
+    from rotorbeam.cli.common import parse_lengths, parse_speeds
+
+    assert parse_lengths("505 mm") == [pytest.approx(0.505, rel=1e-15)]
+    assert parse_lengths("100, 250 mm") == [pytest.approx(0.1), pytest.approx(0.25)]
+    with pytest.raises(rb.RotorbeamError, match=r"^--at '5 kg': the unit 'kg' is a mass"):
+        parse_lengths("5 kg")
+    with pytest.raises(rb.RotorbeamError, match=r"^--speeds '0:9000:x4 rpm': give START"):
+        parse_speeds("0:9000:x4 rpm", False)
+
+
+def test_a_bare_speed_far_beyond_the_range_warns(capsys, tmp_path):
+    # The model's speed range ends at 4000 rad/s: a bare 9000 (rad/s) is more than 3x
+    # that; "9000 rpm" (942 rad/s) and a bare 3000 are not.
+    status, out, err = run(capsys, "whirl", MODEL, "--speed", "90000", "--count", "1")
+    assert status == 0
+    assert "--speed '90000': a bare number is rad/s" in err
+    assert "write the unit if another was meant, e.g. '90000 rpm'" in err
+    for speed in ("9000 rpm", "3000"):
+        status, out, err = run(capsys, "whirl", MODEL, "--speed", speed, "--count", "1")
+        assert status == 0 and "a bare number is rad/s" not in err
+    status, out, err = run(
+        capsys, "response", MODEL, "--speeds", "0:3000:4 rpm", "--at", "100 mm", "--json"
+    )
+    document = json.loads(out)
+    np.testing.assert_allclose(document["speed"], np.linspace(0, 3000, 4) * RPM, rtol=1e-15)
+    assert document["x"] == pytest.approx(0.1, rel=1e-15)

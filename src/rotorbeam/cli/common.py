@@ -9,50 +9,182 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
+import warnings
 from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
 
-from rotorbeam.display import DisplayUnits, parse_units
-from rotorbeam.errors import RotorbeamError
+from rotorbeam.display import SPEED_UNITS, DisplayUnits, parse_units
+from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.io import load_model
 from rotorbeam.machine import Machine
 from rotorbeam.model import Rotor
 from rotorbeam.progress import Progress
+from rotorbeam.units import LENGTH, SPEED, Kind, si_factor
 
 RPM = 2.0 * math.pi / 60.0  # rad/s per rpm
 
 
-def parse_speeds(text: str, rpm: bool) -> np.ndarray:
-    """``START:STOP:N`` (N equally spaced, both ends included) or ``a,b,c``."""
+#: A number and what follows it (a unit, or nothing): one piece of an option's value.
+_PIECE = re.compile(
+    r"\s*(?P<number>[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?)\s*(?P<unit>.*?)\s*"
+)
+#: A bare speed beyond this many times the top of the model's speed range is
+#: probably a speed in the model's unit written without it: a warning says so.
+FAR_BEYOND = 3.0
+
+
+def _piece(text: str, option: str, whole: str) -> tuple[float, str]:
+    """``(number, unit)`` of ``"9000 rpm"`` or ``"9000"`` (unit ``""``)."""
+    match = _PIECE.fullmatch(text)
+    if match is None:
+        raise ValueError(text)
+    return float(match.group("number")), match.group("unit")
+
+
+def _with_unit(
+    number: float, unit: str, kind: Kind, option: str, whole: str, rpm: bool
+) -> tuple[float, bool]:
+    """The SI value of one piece and whether it was bare (no unit, no ``--rpm``)."""
+    if not unit:
+        return (number * RPM, False) if rpm else (number, True)
+    try:
+        return float(number * si_factor(unit, kind, path=option, text=whole)), False
+    except RotorbeamError as error:
+        raise RotorbeamError(f"{option} {whole!r}: {error.allowed}") from None
+
+
+def _far_beyond(values: np.ndarray, option: str, whole: str, rotor: Rotor | None) -> None:
+    """Warn when bare speeds (SI, rad/s) lie far beyond the model's speed range."""
+    if rotor is None or not values.size:
+        return
+    top = None
+    if rotor.analysis.speed_range is not None:
+        top = rotor.analysis.speed_range[1]
+    elif rotor.machine is not None:
+        top = rotor.machine.trip if rotor.machine.trip is not None else rotor.machine.mcs
+    if top is None or not top > 0 or not float(np.max(np.abs(values))) > FAR_BEYOND * top:
+        return
+    shown = rotor.analysis.units
+    unit = shown.speed if shown.speed != "rad/s" else "rpm"
+    warnings.warn(
+        f"{option} {whole!r}: a bare number is rad/s ({float(np.max(values)):.6g} rad/s = "
+        f"{float(np.max(values)) / SPEED_UNITS[unit]:.6g} {unit}), far beyond the model's "
+        f"speed range (to {top:.6g} rad/s = {top / SPEED_UNITS[unit]:.6g} {unit}); write the "
+        f"unit if another was meant, e.g. '{whole.strip()} {unit}' (or --rpm)",
+        RotorbeamWarning,
+        stacklevel=3,
+    )
+
+
+def parse_speeds(
+    text: str, rpm: bool, rotor: Rotor | None = None, *, option: str = "--speeds"
+) -> np.ndarray:
+    """Spin speeds, rad/s: ``START:STOP:N`` (N equally spaced, both ends included) or
+    ``a,b,c``, each number bare (rad/s, or rpm with ``--rpm``) or with its unit
+    (``"9000 rpm"``, ``"150 Hz"``); a unit at the end applies to the bare numbers before
+    it (``0:13000:14 rpm``, ``100,200,300 rpm``). With ``rotor``, bare speeds far beyond
+    its speed range give a warning (a unit forgotten, probably)."""
     try:
         if ":" in text:
             parts = text.split(":")
             if len(parts) != 3:
-                raise ValueError
-            start, stop, count = float(parts[0]), float(parts[1]), int(parts[2])
+                raise ValueError(text)
+            count_text, _, tail = parts[2].strip().partition(" ")
+            count = int(count_text)
             if count < 1:
-                raise ValueError
-            values = np.linspace(start, stop, count)
+                raise ValueError(text)
+            pieces = [_piece(parts[0], option, text), _piece(parts[1], option, text)]
+            tail = tail.strip()
         else:
-            values = np.array([float(v) for v in text.split(",") if v.strip()])
+            pieces = [_piece(v, option, text) for v in text.split(",") if v.strip()]
+            if not pieces:
+                raise ValueError(text)
+            tail = pieces[-1][1] if all(not u for _, u in pieces[:-1]) else ""
+        pieces = [(n, u or tail) for n, u in pieces]
     except ValueError:
         raise RotorbeamError(
-            f"--speeds {text!r}: give START:STOP:N (N >= 1 equally spaced speeds) or a "
-            "comma-separated list"
+            f"{option} {text!r}: give START:STOP:N (N >= 1 equally spaced speeds) or a "
+            "comma-separated list, bare (rad/s) or with a unit: '0:13000:14 rpm', "
+            "'9000 rpm, 150 Hz'"
         ) from None
-    return values * RPM if rpm else values
+    converted = [_with_unit(n, u, SPEED, option, text, rpm) for n, u in pieces]
+    bare = np.array([v for v, b in converted if b])
+    values = np.array([v for v, _ in converted])
+    if ":" in text:
+        values = np.linspace(values[0], values[1], count)
+    _far_beyond(bare, option, text, rotor)
+    return values
 
 
-def parse_speed(text: str, rpm: bool) -> float:
-    """One spin speed, rad/s (rpm with ``--rpm``)."""
+def parse_speed(
+    text: str, rpm: bool, rotor: Rotor | None = None, *, option: str = "--speed"
+) -> float:
+    """One spin speed, rad/s: bare (rad/s, rpm with ``--rpm``) or with its unit
+    (``"9000 rpm"``); with ``rotor``, a bare one far beyond its speed range warns."""
     try:
-        value = float(text)
+        number, unit = _piece(text, option, text)
     except ValueError:
-        raise RotorbeamError(f"--speed {text!r}: give one spin speed") from None
-    return value * RPM if rpm else value
+        raise RotorbeamError(
+            f"{option} {text!r}: give one spin speed, bare (rad/s) or with a unit: '9000 rpm'"
+        ) from None
+    value, bare = _with_unit(number, unit, SPEED, option, text, rpm)
+    if bare:
+        _far_beyond(np.array([value]), option, text, rotor)
+    return value
+
+
+def parse_lengths(text: str, option: str = "--at") -> list[float]:
+    """Positions along the shaft, m: ``a`` or ``a,b,c``, bare (m) or with a unit
+    (``"505 mm"``; a unit at the end applies to the bare numbers before it)."""
+    try:
+        pieces = [_piece(v, option, text) for v in str(text).split(",") if v.strip()]
+        if not pieces:
+            raise ValueError(text)
+    except ValueError:
+        raise RotorbeamError(
+            f"{option} {text!r}: give positions along the shaft, bare (m) or with a unit: "
+            "'0.505', '505 mm', '100, 250 mm'"
+        ) from None
+    tail = pieces[-1][1] if all(not u for _, u in pieces[:-1]) else ""
+    return [_with_unit(n, u or tail, LENGTH, option, text, False)[0] for n, u in pieces]
+
+
+def length_option(option: str) -> Callable[[str], float]:
+    """An argparse ``type`` for one position (m, or with a unit: ``"505 mm"``)."""
+
+    def parse(text: str) -> float:
+        try:
+            values = parse_lengths(text, option)
+            if len(values) != 1:
+                raise RotorbeamError(f"{option} {text!r}: give one position")
+        except RotorbeamError as error:
+            raise argparse.ArgumentTypeError(str(error)) from None
+        return values[0]
+
+    return parse
+
+
+def quantity_option(option: str, kind: Kind) -> Callable[[str], float]:
+    """An argparse ``type`` for one number of ``kind``: bare (SI) or with a unit."""
+
+    def parse(text: str) -> float:
+        try:
+            number, unit = _piece(text, option, text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(
+                f"{option} {text!r}: give {kind.name} in {kind.si}, or with a unit: "
+                f"'{kind.example}'"
+            ) from None
+        try:
+            return _with_unit(number, unit, kind, option, text, False)[0]
+        except RotorbeamError as error:
+            raise argparse.ArgumentTypeError(str(error)) from None
+
+    return parse
 
 
 def load(args: argparse.Namespace) -> Rotor:

@@ -12,14 +12,15 @@ from rotorbeam.analysis.critical import critical_speeds
 from rotorbeam.analysis.peaks import resonance_peaks
 from rotorbeam.analysis.ucs import critical_speed_map
 from rotorbeam.cli.common import (
-    RPM,
     ProgressLine,
     display_units,
     emit,
     finite_or_none,
     float_or_none,
+    length_option,
     load,
     load_machine,
+    parse_speed,
     parse_speeds,
     render_table,
 )
@@ -38,7 +39,7 @@ from rotorbeam.errors import RotorbeamError
 
 def _cmd_critical_speeds(args: argparse.Namespace) -> None:
     rotor = load(args)
-    limit = None if args.max is None else args.max * (RPM if args.rpm else 1.0)
+    limit = None if args.max is None else parse_speed(args.max, args.rpm, rotor, option="--max")
     count = None if limit is not None else args.count
     result = critical_speeds(
         rotor, count=count, max_speed=limit, method=args.method, at=args.at, solver=args.solver
@@ -78,7 +79,7 @@ def _cmd_critical_speeds(args: argparse.Namespace) -> None:
 
 def _cmd_peaks(args: argparse.Namespace) -> None:
     rotor, _ = load_machine(args)
-    speeds = None if args.speeds is None else parse_speeds(args.speeds, args.rpm)
+    speeds = None if args.speeds is None else parse_speeds(args.speeds, args.rpm, rotor)
     result = resonance_peaks(rotor, at=args.at, speeds=speeds, count=args.count, solver=args.solver)
     rows = [
         {
@@ -209,14 +210,18 @@ def register(sub: Subcommands) -> None:
         sub, "critical-speeds", _cmd_critical_speeds, "forward and backward critical speeds"
     )
     p.add_argument("--count", type=int, default=4, help="how many of each direction")
-    p.add_argument("--max", type=float, default=None, help="all up to this speed instead")
+    p.add_argument(
+        "--max", default=None, help="all up to this speed instead ('12000 rpm', or rad/s)"
+    )
     p.add_argument(
         "--method",
         choices=["auto", "undamped", "damped", "peak", "min-delta"],
         default="auto",
         help="damped rotors: rigorous (damped), response peak, or min |Delta|",
     )
-    p.add_argument("--at", type=float, default=None, help="position of the peak reading, m")
+    p.add_argument(
+        "--at", type=length_option("--at"), default=None, help="position of the peak reading, m"
+    )
     add_gyro(p)
     add_rpm(p)
     add_solver(p)
@@ -226,8 +231,14 @@ def register(sub: Subcommands) -> None:
     p = add_command(
         sub, "peaks", _cmd_peaks, "resonance peaks, half-power speeds and amplification factors"
     )
-    p.add_argument("--at", required=True, type=float, help="axial position, m")
-    p.add_argument("--speeds", default=None, help="sweep START:STOP:N or a,b,c (rad/s)")
+    p.add_argument(
+        "--at", required=True, type=length_option("--at"), help="axial position, m ('505 mm')"
+    )
+    p.add_argument(
+        "--speeds",
+        default=None,
+        help="sweep START:STOP:N or a,b,c: rad/s, or with a unit: '0:13000:14 rpm'",
+    )
     p.add_argument("--count", type=int, default=4, help="damped critical speeds seeding it")
     add_gyro(p)
     add_rpm(p)

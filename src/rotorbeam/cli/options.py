@@ -87,7 +87,7 @@ def add_solver(p: argparse.ArgumentParser) -> None:
 
 def add_rpm(p: argparse.ArgumentParser) -> None:
     """``--rpm``: input speeds in rpm."""
-    p.add_argument("--rpm", action="store_true", help="input speeds are in rpm")
+    p.add_argument("--rpm", action="store_true", help="bare input speeds are in rpm")
 
 
 def add_units(p: argparse.ArgumentParser) -> None:

@@ -13,6 +13,7 @@ from rotorbeam.cli.common import (
     display_units,
     emit,
     floats,
+    length_option,
     load,
     parse_speed,
     parse_speeds,
@@ -30,7 +31,7 @@ from rotorbeam.cli.options import (
 
 def _cmd_response(args: argparse.Namespace) -> None:
     rotor = load(args)
-    speeds = parse_speeds(args.speeds, args.rpm)
+    speeds = parse_speeds(args.speeds, args.rpm, rotor)
     result = unbalance_response(
         rotor, speeds, at=[args.at], direction=args.direction, solver=args.solver
     )
@@ -111,7 +112,7 @@ def _cmd_response(args: argparse.Namespace) -> None:
 
 def _cmd_stress(args: argparse.Namespace) -> None:
     rotor = load(args)
-    speed = parse_speed(args.speed, args.rpm)
+    speed = parse_speed(args.speed, args.rpm, rotor)
     result = shaft_stresses(rotor, speed, direction=args.direction, solver=args.solver)
     document = {
         "speed": result.speed,
@@ -177,8 +178,14 @@ def register(sub: Subcommands) -> None:
     p = add_command(
         sub, "response", _cmd_response, "synchronous unbalance response at one position"
     )
-    p.add_argument("--speeds", required=True, help="START:STOP:N or a,b,c (rad/s)")
-    p.add_argument("--at", required=True, type=float, help="axial position, m")
+    p.add_argument(
+        "--speeds",
+        required=True,
+        help="START:STOP:N or a,b,c: rad/s, or with a unit: '0:13000:14 rpm'",
+    )
+    p.add_argument(
+        "--at", required=True, type=length_option("--at"), help="axial position, m ('505 mm')"
+    )
     p.add_argument("--direction", choices=["forward", "backward"], default="forward")
     add_rpm(p)
     add_solver(p)
@@ -186,7 +193,7 @@ def register(sub: Subcommands) -> None:
     add_outputs(p)
 
     p = add_command(sub, "stress", _cmd_stress, "stress amplitudes along the shaft at one speed")
-    p.add_argument("--speed", required=True, help="spin speed (rad/s)")
+    p.add_argument("--speed", required=True, help="spin speed: rad/s, or with a unit: '9000 rpm'")
     p.add_argument("--direction", choices=["forward", "backward"], default="forward")
     add_rpm(p)
     add_solver(p)

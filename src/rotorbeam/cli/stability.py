@@ -13,7 +13,9 @@ from rotorbeam.cli.common import (
     float_or_none,
     floats,
     load_machine,
+    parse_lengths,
     parse_speed,
+    quantity_option,
     render_table,
 )
 from rotorbeam.cli.options import (
@@ -26,20 +28,15 @@ from rotorbeam.cli.options import (
     add_solver,
     add_units,
 )
-from rotorbeam.errors import RotorbeamError
+from rotorbeam.units import STIFFNESS
 
 
 def _cmd_stability(args: argparse.Namespace) -> None:
     rotor, _ = load_machine(args)
     # Without --speed and --at: the [machine] table's MCS and stages (the library's
     # defaults, as rb.level1_stability(rotor) reads them); Q_0 needs no --q-max.
-    speed = None if args.speed is None else parse_speed(args.speed, args.rpm)
-    at = None
-    if args.at is not None:
-        try:
-            at = [float(v) for v in args.at.split(",")]
-        except ValueError:
-            raise RotorbeamError(f"--at {args.at!r}: give positions in m, a or a,b,c") from None
+    speed = None if args.speed is None else parse_speed(args.speed, args.rpm, rotor)
+    at = None if args.at is None else parse_lengths(args.at, "--at")
     with ProgressLine(args, "Level I stability") as line:
         result = level1_stability(
             rotor,
@@ -111,14 +108,21 @@ def register(sub: Subcommands) -> None:
         sub, "stability", _cmd_stability, "API 617 Level I stability: log dec against Q"
     )
     p.add_argument(
-        "--speed", default=None, help="spin speed (rad/s); default: the [machine] table's mcs"
+        "--speed",
+        default=None,
+        help="spin speed (rad/s, or '9000 rpm'); default: the [machine] mcs",
     )
     p.add_argument(
         "--at",
         default=None,
         help="position(s) of the cross-coupling, m (a,b,..); default: the [machine] stages",
     )
-    p.add_argument("--q-max", type=float, default=None, help="end of the sweep, N/m")
+    p.add_argument(
+        "--q-max",
+        type=quantity_option("--q-max", STIFFNESS),
+        default=None,
+        help="end of the sweep, N/m ('50 kN/mm'); default 10 Q_A, or where Q_0 is found",
+    )
     p.add_argument("--points", type=int, default=21, help="values of Q in the sweep")
     add_gyro(p)
     add_rpm(p)

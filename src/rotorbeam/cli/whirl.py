@@ -65,7 +65,7 @@ def _frequency_cells(units: DisplayUnits, value: float) -> list[float]:
 
 def _cmd_whirl(args: argparse.Namespace) -> None:
     rotor = load(args)
-    speed = parse_speed(args.speed, args.rpm)
+    speed = parse_speed(args.speed, args.rpm, rotor)
     whirl = whirl_frequencies(rotor, speed, count=args.count, solver=args.solver)
     document = {"speed": speed, **_whirl_document(whirl)}
     document["overdamped_decay_rate"] = floats(whirl.overdamped_decay_rate)
@@ -115,7 +115,7 @@ def _labels(directions) -> list[str]:
 
 def _cmd_campbell(args: argparse.Namespace) -> None:
     rotor = load(args)
-    speeds = parse_speeds(args.speeds, args.rpm)
+    speeds = parse_speeds(args.speeds, args.rpm, rotor)
     with ProgressLine(args, "Campbell diagram") as line:
         result = campbell(rotor, speeds, count=args.count, solver=args.solver, progress=line)
     units = display_units(args, rotor)
@@ -216,7 +216,7 @@ def register(sub: Subcommands) -> None:
     p = add_command(
         sub, "whirl", _cmd_whirl, "whirl frequencies and log decrements at one spin speed"
     )
-    p.add_argument("--speed", required=True, help="spin speed (rad/s)")
+    p.add_argument("--speed", required=True, help="spin speed: rad/s, or with a unit: '9000 rpm'")
     p.add_argument("--count", type=int, default=4, help="how many of each direction")
     add_gyro(p)
     add_rpm(p)
@@ -225,7 +225,11 @@ def register(sub: Subcommands) -> None:
     add_outputs(p)
 
     p = add_command(sub, "campbell", _cmd_campbell, "Campbell diagram data over a speed range")
-    p.add_argument("--speeds", required=True, help="START:STOP:N or a,b,c (rad/s)")
+    p.add_argument(
+        "--speeds",
+        required=True,
+        help="START:STOP:N or a,b,c: rad/s, or with a unit: '0:13000:14 rpm'",
+    )
     p.add_argument("--count", type=int, default=4, help="branches of each direction")
     add_gyro(p)
     add_rpm(p)
