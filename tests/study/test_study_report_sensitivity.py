@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 from studies import write_study
 
@@ -57,3 +58,28 @@ def test_sobol_study_indices_in_the_document_and_the_report(tmp_path):
     page = write_study_report(study, run, out).read_text()
     assert json.loads((out / "sensitivity.json").read_text()) == document
     assert "First-order Sobol" in page and f"{first['k']:.3f} \u00b1" in page
+
+
+def test_the_study_report_shows_the_models_units():
+    from types import SimpleNamespace
+
+    from rotorbeam.study.report import shown_columns, study_units
+
+    study = SimpleNamespace(model_data={"analysis": {"units": "rpm,um,pk-pk"}})
+    units = study_units(study)
+    rpm = 2 * np.pi / 60  # rad/s per rpm, by hand
+    columns = [
+        ("peak speed", "rad/s", np.array([1000.0])),
+        ("peak response", "m", np.array([1e-6])),  # 0-peak: 2 um pk-pk
+        ("max stress", "Pa", np.array([8e7])),
+        ("separation margin surplus", "%", np.array([3.0])),
+    ]
+    shown = shown_columns(columns, units)
+    assert [(label, unit) for label, unit, _ in shown] == [
+        ("peak speed", "rpm"),
+        ("peak response", "um pk-pk"),
+        ("max stress", "MPa"),
+        ("separation margin surplus", "%"),
+    ]
+    np.testing.assert_allclose([v[0] for *_, v in shown], [1000 / rpm, 2.0, 80.0, 3.0])
+    assert study_units(SimpleNamespace(model_data={})).speed == "rad/s"

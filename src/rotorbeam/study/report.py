@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.plotting import STYLE
 from rotorbeam.study.results import StudyResults
 from rotorbeam.study.sensitivity import (
@@ -127,7 +128,7 @@ def _curves(study: Study, results: StudyResults, columns, folder: Path) -> str:
             ax.set_ylabel(f"{label} [{unit}]")
             if _log_axis(x):
                 ax.set_xscale("log")
-            if _log_axis(y) and unit in ("m", "Pa"):
+            if _log_axis(y) and _spans_decades(unit):
                 ax.set_yscale("log")
         figure.suptitle(f"outputs against {parameter.name}")
         parts.append(_figure_file(figure, folder, f"against_{parameter.name}"))
@@ -145,7 +146,7 @@ def _maps(study: Study, results: StudyResults, columns, folder: Path) -> str:
 
     for ax, (label, unit, values) in zip(axes, columns, strict=True):
         z = np.where(results.ok, values, np.nan).reshape(nx, ny).T[np.ix_(iy, ix)]
-        norm = LogNorm() if unit in ("m", "Pa") and _log_axis(z.ravel()) else None
+        norm = LogNorm() if _spans_decades(unit) and _log_axis(z.ravel()) else None
         mesh = ax.pcolormesh(
             _edges(x), _edges(y), np.ma.masked_invalid(z), shading="flat", norm=norm
         )
@@ -183,6 +184,40 @@ def _spread(results: StudyResults, columns, folder: Path) -> tuple[str, str]:
     return _figure_file(figure, folder, "spread"), _table(headers, rows)
 
 
+def study_units(study: Study) -> DisplayUnits:
+    """The model's units for people (``[analysis] units``; default rad/s, m, 0-pk)."""
+    analysis = study.model_data.get("analysis", {})
+    text = analysis.get("units") if isinstance(analysis, dict) else None
+    return DisplayUnits() if text is None else parse_units(text, field="analysis.units")
+
+
+def shown_columns(columns, units: DisplayUnits):
+    """Output columns ``(label, unit, values)`` in the model's units for people: speeds
+    in its speed unit, the peak response (0-peak, m) in its amplitude unit and measure,
+    stresses in MPa; the rest (log decrements, %) as they are."""
+    out = []
+    for label, unit, values in columns:
+        values = np.asarray(values, dtype=float)
+        if unit == "rad/s":
+            out.append((label, units.speed, units.speed_value(values)))
+        elif unit == "m":
+            out.append((label, units.amplitude_unit, units.amplitude_value(values)))
+        elif unit == "Pa":
+            out.append((label, "MPa", values / 1e6))
+        else:
+            out.append((label, unit, values))
+    return out
+
+
+def _spans_decades(unit: str) -> bool:
+    """An amplitude or a stress (shown by :func:`shown_columns`): may span decades."""
+    return unit == "MPa" or unit.endswith(("0-pk", "pk-pk"))
+
+
+def _shown_unit(unit: str, units: DisplayUnits) -> str:
+    return {"rad/s": units.speed, "m": units.amplitude_unit, "Pa": "MPa"}.get(unit, unit)
+
+
 def _number(value: float | None) -> float:
     return float("nan") if value is None else float(value)
 
@@ -196,6 +231,8 @@ def _sensitivity(study: Study, results: StudyResults, document: dict) -> str:
         if "log dec" not in label
     ]
     rank = document["rank_correlation"]
+    units = study_units(study)
+    keyed = [(k, label, _shown_unit(unit, units)) for k, label, unit in keyed]
     rows = [
         [f"{label} [{unit}]"] + [_number(rank[k][n]) for n in names] for k, label, unit in keyed
     ]
@@ -314,7 +351,9 @@ def write_study_report(study: Study, run, folder: str | Path) -> Path:
     folder = Path(folder)
     (folder / "figures").mkdir(parents=True, exist_ok=True)
     results: StudyResults = run.results
-    columns = [c for c in output_columns(results) if "log dec" not in c[0]]
+    units = study_units(study)
+    # For people: the model's units (results.csv and results.nc stay SI).
+    columns = shown_columns([c for c in output_columns(results) if "log dec" not in c[0]], units)
     status = results.text["status"]
     counts = {s: status.count(s) for s in ("ok", "failed", "pending")}
     engine = run.engine
@@ -344,7 +383,10 @@ def write_study_report(study: Study, run, folder: str | Path) -> Path:
         "(damped, with log decrements, for damped bearings), the largest resonance peak of the "
         "unbalance response and its speed (rotorbeam.resonance_peaks at the first disk unless "
         "[outputs] at is given), the largest reduced stress amplitude along the shaft at those "
-        "peaks, and API 684 checks where the model has a [machine] table. SI units.</p>",
+        "peaks, and API 684 checks where the model has a [machine] table. Shown in the "
+        f"model's units ({escape(units.spec)}: speeds in {escape(units.speed)}, amplitudes "
+        f"in {escape(units.amplitude_unit)}, stresses in MPa); results.csv and results.nc "
+        "stay SI.</p>",
     ]
     with matplotlib.rc_context(STYLE):
         if columns and counts["ok"]:
