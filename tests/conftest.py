@@ -72,3 +72,28 @@ def compiled_or_numpy(request, monkeypatch) -> str:
     else:
         monkeypatch.setenv("ROTORBEAM_COMPILED", "0")
     return request.param
+
+
+#: The tests that take most of the suite's time (measured with --durations, two busy
+#: cores: the report of every example, the browser, the random rotors against the
+#: finite-element reference, the thread-count invariance, the study runs): marked
+#: ``slow``, so that ``python -m pytest -m "not slow"`` is a quick subset.
+SLOW = (
+    "tests/report/test_report.py",
+    "tests/report/test_report_browser.py",
+    "tests/report/test_report_build.py",
+    "tests/validation/",
+    "tests/test_parallel.py",
+    "tests/study/test_study_run.py",
+    "tests/study/test_study_cli.py",
+    "tests/study/test_study_kill.py",
+    "tests/study/test_study_dask.py",
+    "tests/cli/test_cli_warnings.py::test_campbell_json",
+)
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        # The ROSS cross-checks too: -m "not slow" replaces the default -m "not ross".
+        if item.nodeid.startswith(SLOW) or item.get_closest_marker("ross") is not None:
+            item.add_marker(pytest.mark.slow)

@@ -341,7 +341,8 @@ def test_every_kind_of_result_displays(paper_rotor):
         ), name
     peaks = others[0]
     cells = headline_cells(Page(peaks._repr_html_()))
-    assert cells[:2] == ["peaks at", f"{shown(peaks.speed[0])}, {shown(peaks.speed[1])} rad/s"]
+    listed = ", ".join(shown(v) for v in peaks.speed)  # every peak of the sweep
+    assert peaks.speed.size >= 2 and cells[:2] == ["peaks at", f"{listed} rad/s"]
 
 
 def test_result_html_does_not_grow_with_the_grid(paper_rotor, results):

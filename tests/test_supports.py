@@ -53,7 +53,7 @@ def test_table_rows_are_used_exactly_and_the_interpolation_is_monotone():
     assert kyz.max() <= 3e6 * (1 + 1e-12) and kyz.min() >= 1e6 * (1 - 1e-12)
 
 
-def test_outside_the_table_the_end_rows_are_held_with_one_warning():
+def test_outside_the_table_the_end_rows_are_held_with_a_warning_naming_the_speeds():
     bearing = _table_bearing(name="NDE")
     _, table = bearing.table()
     with pytest.warns(rb.RotorbeamWarning, match=r"NDE: .*\(100 to 400 rad/s\)") as caught:
@@ -61,7 +61,16 @@ def test_outside_the_table_the_end_rows_are_held_with_one_warning():
         bearing_matrices(bearing, np.array([2000.0]))
     np.testing.assert_array_equal(held[:2], table[[0, 0]])
     np.testing.assert_array_equal(held[2], table[-1])
-    assert len({str(w.message) for w in caught}) == 1
+    # Each says which speeds left the table; one analysis call merges its own into one
+    # per bearing (tests/test_threads.py).
+    assert [str(w.message) for w in caught] == [
+        "NDE: spin speeds outside its coefficient table (100 to 400 rad/s) were used (0 to 50 "
+        "rad/s below it and 1000 rad/s above it); the end rows are held there",
+        "NDE: spin speeds outside its coefficient table (100 to 400 rad/s) were used (2000 "
+        "rad/s above it); the end rows are held there",
+    ]
+    merged = type(caught[0].message).merged([w.message for w in caught])
+    assert "(0 to 50 rad/s below it and 1000 to 2000 rad/s above it)" in str(merged)
 
 
 def test_a_table_with_one_value_everywhere_equals_the_constant_bearing():

@@ -81,7 +81,7 @@ def test_campbell_json_numbers_branches_from_1_and_says_why_not_n_of_each(capsys
         assert 1 <= crossing["branch"] <= len(branches)
         assert labels[crossing["branch"]][0] == crossing["direction"][0].upper()
     counts = {d: sum(b["direction"] == d for b in branches) for d in ("forward", "backward")}
-    told = [w for w in document["warnings"] if "not 3 of each direction" in w]
+    told = [w for w in document["notes"] if "not 3 of each direction" in w]
     # This anisotropic rotor's lowest 6 modes are 4 forward and 2 backward: said so.
     assert counts == {"forward": 4, "backward": 2}
     assert len(told) == 1 and "4 forward, 2 backward branches" in told[0]

@@ -39,6 +39,7 @@ __all__ = [
     "CRITICALLY_DAMPED_LOG_DEC",
     "Campbell",
     "Crossing",
+    "branch_counts_note",
     "campbell",
     "critically_damped_text",
 ]
@@ -387,7 +388,10 @@ def campbell(
     speeds : array_like, shape (S,)
         Increasing spin speeds, rad/s.
     count : int
-        Branches of each direction, the lowest at the first speed.
+        Branches of each direction, the lowest at the first speed. On anisotropic
+        supports the branches are the lowest ``2 count`` modes at the first speed, each
+        named by the direction it whirls in at most speeds, so not always ``count`` of
+        each (:func:`branch_counts_note` says so in words).
     solver : {"assembled", "chain"}
         Which solver evaluates ``Delta``.
     progress : callable, optional
@@ -469,16 +473,6 @@ def campbell(
             f"campbell: branch {b + 1} ({direction[b]}) is UNSTABLE (negative log decrement) "
             f"from {where.min():.6g} to {where.max():.6g} rad/s"
         )
-    if not lay.isotropic:
-        named = {d: direction.count(d) for d in dict.fromkeys(direction)}
-        if any(n != count for n in named.values()):
-            # Say why not count of each: the branches are the lowest 2 count modes.
-            told = ", ".join(f"{n} {d}" for d, n in named.items())
-            notes.append(
-                f"campbell: {told} branches, not {count} of each direction: on anisotropic "
-                f"supports the branches are the lowest {2 * count} modes at the first speed, "
-                "each named by the direction it whirls in at most speeds"
-            )
     # Once each (a note of the supports comes from every evaluation that raised it).
     notes = list(dict.fromkeys(notes))
     for note in notes:
@@ -491,6 +485,20 @@ def campbell(
         warnings=tuple(notes),
         whirl=whirl,
         forward_share=share,
+    )
+
+
+def branch_counts_note(diagram: Campbell, count: int) -> str | None:
+    """Why a diagram asked for ``count`` branches of each direction has not that many
+    of each (anisotropic supports), in words; None when it has."""
+    named = {d: diagram.direction.count(d) for d in dict.fromkeys(diagram.direction)}
+    if all(n == count for n in named.values()):
+        return None
+    told = ", ".join(f"{n} {d}" for d, n in named.items())
+    return (
+        f"campbell: {told} branches, not {count} of each direction: on anisotropic "
+        f"supports the branches are the lowest {2 * count} modes at the first speed, each "
+        "named by the direction it whirls in at most speeds"
     )
 
 

@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from rotorbeam.analysis.campbell import campbell, critically_damped_text
+from rotorbeam.analysis.campbell import branch_counts_note, campbell, critically_damped_text
 from rotorbeam.analysis.modes import critical_mode_shapes
 from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.cli.common import (
@@ -143,6 +143,8 @@ def _cmd_campbell(args: argparse.Namespace) -> None:
         ],
         "units": {"speed": "rad/s", "frequency": "rad/s", "log_dec": "1"},
     }
+    note = branch_counts_note(result, args.count)
+    document["notes"] = [] if note is None else [note]
 
     def table() -> str:
         labels = _labels(result.direction)
@@ -163,6 +165,7 @@ def _cmd_campbell(args: argparse.Namespace) -> None:
             + render_table(headers, rows)
             + "\ncrossings with the 1X line:\n"
             + (crossings or "  none in this speed range")
+            + ("" if note is None else f"\nnote: {note}")
         )
 
     emit(args, document, table)
