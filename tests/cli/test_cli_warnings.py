@@ -84,4 +84,6 @@ def test_campbell_json_numbers_branches_from_1_and_says_why_not_n_of_each(capsys
     told = [w for w in document["notes"] if "not 3 of each direction" in w]
     # This anisotropic rotor's lowest 6 modes are 4 forward and 2 backward: said so.
     assert counts == {"forward": 4, "backward": 2}
+    # The tables' range: one warning per bearing for the whole call (merged).
+    assert len([w for w in document["warnings"] if "coefficient table" in w]) == 2
     assert len(told) == 1 and "4 forward, 2 backward branches" in told[0]

@@ -412,7 +412,10 @@ def campbell(
         # directions; 2 count modes give the branches of count of each.)
         wanted = count if lay.isotropic else 2 * count
         start = whirl_frequencies(rotor, speeds[0], count=wanted, solver=solver)
-    notes += [str(w.message) for w in caught]
+    # A warning that merges with its kind (a bearing table's range) is passed on as
+    # itself, so that the call's warnings merge it with the others of its bearing.
+    mergeable = [w.message for w in caught if getattr(w.message, "merge_key", None) is not None]
+    notes += [str(w.message) for w in caught if getattr(w.message, "merge_key", None) is None]
     sets = [(name, getattr(start, name)) for name in ("forward", "backward", "mixed", "planar")]
     roots = np.concatenate([ws.eigenvalue for _, ws in sets])
     direction = tuple(name for name, ws in sets for _ in range(ws.eigenvalue.size))
@@ -477,12 +480,14 @@ def campbell(
     notes = list(dict.fromkeys(notes))
     for note in notes:
         warnings.warn(note, RotorbeamWarning, stacklevel=2)
+    for message in mergeable:
+        warnings.warn(message, stacklevel=2)
     return Campbell(
         speed=speeds,
         eigenvalue=table,
         direction=direction,
         crossings=crossings,
-        warnings=tuple(notes),
+        warnings=tuple(notes + [str(m) for m in mergeable]),
         whirl=whirl,
         forward_share=share,
     )
