@@ -414,7 +414,11 @@ def campbell(
         start = whirl_frequencies(rotor, speeds[0], count=wanted, solver=solver)
     # A warning that merges with its kind (a bearing table's range) is passed on as
     # itself, so that the call's warnings merge it with the others of its bearing.
-    mergeable = [w.message for w in caught if getattr(w.message, "merge_key", None) is not None]
+    groups: dict[object, list] = {}
+    for w in caught:
+        if getattr(w.message, "merge_key", None) is not None:
+            groups.setdefault(w.message.merge_key, []).append(w.message)
+    mergeable = [type(g[0]).merged(g) if len(g) > 1 else g[0] for g in groups.values()]
     notes += [str(w.message) for w in caught if getattr(w.message, "merge_key", None) is None]
     sets = [(name, getattr(start, name)) for name in ("forward", "backward", "mixed", "planar")]
     roots = np.concatenate([ws.eigenvalue for _, ws in sets])
