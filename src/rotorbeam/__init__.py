@@ -49,12 +49,17 @@ from rotorbeam.analysis import (
 )
 from rotorbeam.analysis.api684 import Check, ModeChecks
 from rotorbeam.analysis.campbell import Crossing
+from rotorbeam.analysis.forced import ForcedResponse, forced_response
+from rotorbeam.analysis.frf import FrequencyResponse, frf
+from rotorbeam.analysis.static_line import StaticLine, static_line
 from rotorbeam.analysis.ucs import MapIntersection
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
+from rotorbeam.forces import Force
 from rotorbeam.io import dump_model, load_model, parse_model, read_model
 from rotorbeam.layout import Layout, layout
-from rotorbeam.model import Analysis, Bearing, Disk, Material, Rotor, Segment
+from rotorbeam.model import Analysis, Bearing, Disk, Layer, Material, Rotor, Segment
+from rotorbeam.readers.ross import from_ross, read_ross
 from rotorbeam.results import RootCount, ShaftResponse, StressDistribution
 from rotorbeam.torsion import NaturalFrequencies, Shaft, Train, axial, load_train, torsional
 
@@ -68,6 +73,8 @@ __all__ = [
     "CriticalSpeedMap",
     "CriticalSpeeds",
     "Crossing",
+    "ForcedResponse",
+    "FrequencyResponse",
     "Level1Stability",
     "MapIntersection",
     "ModeChecks",
@@ -97,6 +104,8 @@ __all__ = [
     "whirl_frequencies",
     "Bearing",
     "Disk",
+    "Force",
+    "Layer",
     "Layout",
     "Material",
     "Rotor",
@@ -104,14 +113,20 @@ __all__ = [
     "RotorbeamWarning",
     "Segment",
     "ShaftResponse",
+    "StaticLine",
     "StressDistribution",
     "dump_model",
+    "forced_response",
+    "frf",
+    "from_ross",
     "layout",
     "load_model",
     "parse_model",
     "read_model",
+    "read_ross",
     "shaft_response",
     "shaft_stresses",
+    "static_line",
     "unbalance_response",
     # torsional and axial vibration (rotorbeam.torsion)
     "NaturalFrequencies",

@@ -21,6 +21,9 @@ field's dimension. The schema (a contract: extend it, don't change it)::
     inner_diameter = 0.0          # optional, m
     material = "steel"
     shear_coefficient = 0.75      # optional; default: Cowper's formula
+    layers = [                    # optional: concentric layers moving with it, e.g. a
+      { diameter = 0.03, inner_diameter = 0.02, material = "lead", mass_only = true },
+    ]                             # sleeve (mass_only: no stiffness; shear_coefficient too)
 
     [[disks]]                     # rigid disks, any number
     x = 0.1                       # m, anywhere on the shaft
@@ -143,6 +146,8 @@ from rotorbeam.disks import (
 )
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error, field_path
 from rotorbeam.errors import toml_key as _key
+from rotorbeam.forces import Force
+from rotorbeam.frf_requests import FrfRequest
 from rotorbeam.machine import machine_from_table, machine_table
 from rotorbeam.model import (
     COEFFICIENT_KEYS,
@@ -151,6 +156,7 @@ from rotorbeam.model import (
     Analysis,
     Bearing,
     Disk,
+    Layer,
     Material,
     Rotor,
     Segment,
@@ -161,10 +167,16 @@ from rotorbeam.units import Written, to_si
 __all__ = ["load_model", "parse_model", "dump_model", "read_model", "ModelFile", "Derived"]
 
 _TOP = {"model", "materials", "segments", "disks", "bearings", "analysis", "machine"}
+_TOP |= {"forces", "frf"}  # harmonic forces (rotorbeam.forces), the report's FRFs
+_FORCE = {"x", "amplitude", "direction", "phase", "harmonic", "frequency", "name"}
+_FRF = {"input", "outputs", "speed", "input_direction", "input_kind", "output_kind"}
+_FRF |= {"frequencies", "frequency_range", "frequency_points", "quantity", "name"}
 _MODEL = {"name", "beam", "shaft_gyroscopic"}
 _MATERIAL = {"E", "G", "nu", "rho"}
 _SEGMENT_REQUIRED = {"length", "diameter", "material"}
-_SEGMENT = _SEGMENT_REQUIRED | {"inner_diameter", "shear_coefficient"}
+_SEGMENT = _SEGMENT_REQUIRED | {"inner_diameter", "shear_coefficient", "layers"}
+_LAYER_REQUIRED = {"diameter", "material"}
+_LAYER = _LAYER_REQUIRED | {"inner_diameter", "mass_only", "shear_coefficient"}
 #: A disk: its position, then mass and inertias or the geometry (module disks), then
 #: at most one unbalance form and its phase.
 _DISK_INERTIA = {"mass", "Jd", "Jp"}
@@ -178,6 +190,7 @@ _BEARING_COEFFICIENTS = {"k", "c", "table", *COEFFICIENT_KEYS}
 _BEARING_TORSIONAL_AXIAL = {key for key, *_ in TORSIONAL_AXIAL_KEYS}
 _BEARING = _BEARING_REQUIRED | _BEARING_COEFFICIENTS | {"speeds", "allow_negative", "name"}
 _BEARING |= _BEARING_TORSIONAL_AXIAL
+_BEARING |= {"offset"}  # alignment, m (rotorbeam.analysis.static_line)
 _ANALYSIS = {"speed_range", "speed_points", "modes", "operating_range", "allowable_stress"}
 _ANALYSIS |= {"units"}  # output units for people (rotorbeam.display)
 
@@ -433,20 +446,17 @@ def _parse_si(data: dict[str, Any], *, base: str | Path | None) -> ModelFile:
     for number, entry in enumerate(_array_of_tables(data, "segments"), start=1):
         path = f"segments[{number}]"
         _check_keys(entry, path, _SEGMENT, _SEGMENT_REQUIRED)
-        material = entry["material"]
-        if not isinstance(material, str) or material not in materials:
-            defined = ", ".join(repr(m) for m in materials)
-            raise field_error(
-                f"{path}.material", f"unknown material; defined: {defined}", value=material
-            )
+        material = _material(entry["material"], f"{path}.material", materials)
+        layers = _layers(entry.get("layers", []), f"{path}.layers", materials)
         with field_path(path):
             segments.append(
                 Segment(
                     length=entry["length"],
                     diameter=entry["diameter"],
-                    material=materials[material],
+                    material=material,
                     inner_diameter=entry.get("inner_diameter", 0.0),
                     shear_coefficient=entry.get("shear_coefficient"),
+                    layers=layers,
                 )
             )
     if not segments:
@@ -464,10 +474,22 @@ def _parse_si(data: dict[str, Any], *, base: str | Path | None) -> ModelFile:
         for number, entry in enumerate(_array_of_tables(data, "bearings"), start=1)
     ]
 
+    forces = []
+    for number, entry in enumerate(_array_of_tables(data, "forces"), start=1):
+        _check_keys(entry, f"forces[{number}]", _FORCE, {"x", "amplitude"})
+        with field_path(f"forces[{number}]"):
+            forces.append(Force(**entry))
+
+    requests = []
+    for number, entry in enumerate(_array_of_tables(data, "frf"), start=1):
+        _check_keys(entry, f"frf[{number}]", _FRF, {"input", "outputs"})
+        with field_path(f"frf[{number}]"):
+            requests.append(FrfRequest(**entry))
+
     analysis_table = _table(data.get("analysis", {}), "analysis")
     _check_keys(analysis_table, "analysis", _ANALYSIS, set())
     with field_path("analysis"):
-        analysis = Analysis(**analysis_table)
+        analysis = Analysis(**analysis_table, frf=tuple(requests))
 
     machine = machine_from_table(data["machine"]) if "machine" in data else None
 
@@ -484,6 +506,7 @@ def _parse_si(data: dict[str, Any], *, base: str | Path | None) -> ModelFile:
             name=name,
             analysis=analysis,
             machine=machine,
+            forces=forces,
             **options,
         )
     except RotorbeamError as error:
@@ -495,6 +518,28 @@ def _parse_si(data: dict[str, Any], *, base: str | Path | None) -> ModelFile:
     for note in implausible(rotor):
         warnings.warn(note, RotorbeamWarning, stacklevel=3)
     return ModelFile(rotor=rotor, written=written, derived=tuple(derived))
+
+
+def _material(name: object, path: str, materials: dict[str, Material]) -> Material:
+    if not isinstance(name, str) or name not in materials:
+        defined = ", ".join(repr(m) for m in materials)
+        raise field_error(path, f"unknown material; defined: {defined}", value=name)
+    return materials[name]
+
+
+def _layers(items: object, path: str, materials: dict[str, Material]) -> tuple[Layer, ...]:
+    """A segment's ``layers``: an array of inline tables (:class:`~rotorbeam.model.Layer`)."""
+    if not isinstance(items, list):
+        raise field_error(path, "must be an array of tables ({ diameter, material, ... })")
+    layers = []
+    for number, item in enumerate(items, start=1):
+        where = f"{path}[{number}]"
+        item = _table(item, where)
+        _check_keys(item, where, _LAYER, _LAYER_REQUIRED)
+        material = _material(item["material"], f"{where}.material", materials)
+        with field_path(where):
+            layers.append(Layer(**(item | {"material": material})))
+    return tuple(layers)
 
 
 def _disk(
@@ -802,6 +847,8 @@ def _bearing_lines(bearing: Bearing) -> list[str]:
     for key, *_ in TORSIONAL_AXIAL_KEYS:
         if getattr(bearing, key) != 0.0:
             values[key] = getattr(bearing, key)
+    if bearing.offset != (0.0, 0.0):
+        values["offset"] = list(bearing.offset)
     return [f"{key} = {_toml_value(value)}" for key, value in values.items()]
 
 
@@ -813,8 +860,8 @@ def dump_model(rotor: Rotor) -> str:
     lines.append(f"beam = {_toml_value(rotor.beam)}")
     lines.append(f"shaft_gyroscopic = {_toml_value(rotor.shaft_gyroscopic)}")
     names: dict[Material, str] = {}
-    for segment in rotor.segments:
-        material = segment.material
+    used = [m for s in rotor.segments for m in (s.material, *(a.material for a in s.layers))]
+    for material in used:
         if material not in names:
             base = material.name or "material"
             label = base if base not in names.values() else f"{base}_{len(names)}"
@@ -837,12 +884,31 @@ def dump_model(rotor: Rotor) -> str:
         ]
         if segment.shear_coefficient is not None:
             lines.append(f"shear_coefficient = {segment.shear_coefficient!r}")
+        if segment.layers:
+            lines.append("layers = [")
+            for layer in segment.layers:
+                keys = [
+                    f"diameter = {layer.diameter!r}",
+                    f"inner_diameter = {layer.inner_diameter!r}",
+                    f"material = {_toml_value(names[layer.material])}",
+                ]
+                if layer.mass_only:
+                    keys.append("mass_only = true")
+                if layer.shear_coefficient is not None:
+                    keys.append(f"shear_coefficient = {layer.shear_coefficient!r}")
+                lines.append(f"  {{ {', '.join(keys)} }},")
+            lines.append("]")
     for disk in rotor.disks:
         lines += ["", "[[disks]]"]
         for key in ("x", "mass", "Jd", "Jp", "eccentricity", "phase"):
             lines.append(f"{key} = {_toml_value(getattr(disk, key))}")
     for bearing in rotor.bearings:
         lines += ["", "[[bearings]]"] + _bearing_lines(bearing)
+    for force in rotor.forces:
+        lines += ["", "[[forces]]"]
+        for key in ("x", "amplitude", "direction", "phase", "harmonic", "frequency", "name"):
+            if getattr(force, key) not in (None, ""):
+                lines.append(f"{key} = {_toml_value(getattr(force, key))}")
     analysis = rotor.analysis
     defaults = Analysis()
     extra = [
@@ -854,6 +920,12 @@ def dump_model(rotor: Rotor) -> str:
         extra.append(f"units = {_toml_value(analysis.units.spec)}")
     if extra:
         lines += ["", "[analysis]"] + extra
+    for request in analysis.frf:
+        lines += ["", "[[frf]]"]
+        for key in sorted(_FRF):
+            value = getattr(request, key)
+            if value is not None and value != "":
+                lines.append(f"{key} = {_toml_value(value)}")
     if rotor.machine is not None:
         lines += _machine_lines(machine_table(rotor.machine))
     return "\n".join(lines) + "\n"

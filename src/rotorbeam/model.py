@@ -20,6 +20,8 @@ import numpy as np
 
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, field_error
+from rotorbeam.forces import Force
+from rotorbeam.frf_requests import FrfRequest
 from rotorbeam.html_display import html_of
 from rotorbeam.machine import Machine, positions
 
@@ -27,6 +29,7 @@ __all__ = [
     "implausible",
     "BeamModel",
     "Material",
+    "Layer",
     "Segment",
     "Disk",
     "Bearing",
@@ -239,6 +242,86 @@ def _derived(name: str, value: float, formula: str) -> float:
     return value
 
 
+def _annulus(diameter: object, inner_diameter: object) -> tuple[float, float]:
+    """The outer and inner diameter of a section, checked: ``0 <= inner < outer``."""
+    diameter = bounded("diameter", diameter, "m", *LENGTH_RANGE)
+    inner = bounded("inner_diameter", inner_diameter, "m", 0.0, LENGTH_RANGE[1])
+    if inner >= diameter:
+        raise field_error(
+            "inner_diameter",
+            f"must be smaller than the outer diameter {diameter:g} m",
+            value=inner_diameter,
+        )
+    if inner > 0.0 and (diameter - inner) / 2.0 < LENGTH_RANGE[0]:
+        raise field_error(
+            "inner_diameter",
+            f"leaves a wall thinner than {LENGTH_RANGE[0]:g} m in the outer diameter "
+            f"{diameter:g} m",
+            value=inner_diameter,
+        )
+    return diameter, inner
+
+
+@dataclass(frozen=True)
+class Layer:
+    """A further concentric layer of a segment: a sleeve, a shrunk-on hub, a lamination
+    stack (XLTRC2's and ROSS's "mass-only" elements).
+
+    The segment and its layers move as one beam: their bending stiffnesses ``E I``,
+    shear stiffnesses ``k G S``, masses ``rho S`` and rotary and polar inertias
+    ``rho I``, ``rho I_p`` per length add up (docs/theory.md, "Layers").
+
+    Parameters
+    ----------
+    diameter : float
+        Outer diameter, m.
+    material : Material
+        The layer's material.
+    inner_diameter : float
+        Inner diameter, m; 0 for a full section.
+    mass_only : bool
+        True: the layer adds mass and inertia and no stiffness (a sleeve that does
+        not carry load).
+    shear_coefficient : float or None
+        Its shear coefficient; ``None``: Cowper's for its own section.
+    """
+
+    diameter: float
+    material: Material
+    inner_diameter: float = 0.0
+    mass_only: bool = False
+    shear_coefficient: float | None = None
+
+    def __post_init__(self) -> None:
+        diameter, inner = _annulus(self.diameter, self.inner_diameter)
+        object.__setattr__(self, "diameter", diameter)
+        object.__setattr__(self, "inner_diameter", inner)
+        if not isinstance(self.material, Material):
+            raise field_error("material", "must be a Material", value=self.material)
+        if not isinstance(self.mass_only, bool):
+            raise field_error("mass_only", "must be true or false", value=self.mass_only)
+        if self.shear_coefficient is not None:
+            k = bounded("shear_coefficient", self.shear_coefficient, "", *SHEAR_COEFFICIENT_RANGE)
+            object.__setattr__(self, "shear_coefficient", k)
+
+    @property
+    def area(self) -> float:
+        """Section area, m^2."""
+        return math.pi * (self.diameter**2 - self.inner_diameter**2) / 4.0
+
+    @property
+    def inertia(self) -> float:
+        """Second moment of area about a diameter, m^4."""
+        return math.pi * (self.diameter**4 - self.inner_diameter**4) / 64.0
+
+    @property
+    def kappa(self) -> float:
+        """The shear coefficient used: the given one or Cowper's for the section."""
+        if self.shear_coefficient is not None:
+            return self.shear_coefficient
+        return cowper_shear_coefficient(self.material.nu, self.inner_diameter / self.diameter)
+
+
 @dataclass(frozen=True)
 class Segment:
     """A uniform length of shaft, solid or hollow.
@@ -256,6 +339,10 @@ class Segment:
     shear_coefficient : float or None
         Timoshenko shear coefficient in (0, 1]; ``None`` uses Cowper's formula
         for the section (:func:`cowper_shear_coefficient`).
+    layers : sequence of Layer
+        Further concentric layers moving with the section (sleeves, mass-only or
+        not); their stiffnesses and inertias add to the section's
+        (:attr:`bending_stiffness`, :attr:`mass_per_length`, ...).
     """
 
     length: float
@@ -263,31 +350,55 @@ class Segment:
     material: Material
     inner_diameter: float = 0.0
     shear_coefficient: float | None = None
+    layers: tuple[Layer, ...] = ()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "length", bounded("length", self.length, "m", *LENGTH_RANGE))
-        diameter = bounded("diameter", self.diameter, "m", *LENGTH_RANGE)
+        diameter, inner = _annulus(self.diameter, self.inner_diameter)
         object.__setattr__(self, "diameter", diameter)
-        inner = bounded("inner_diameter", self.inner_diameter, "m", 0.0, LENGTH_RANGE[1])
-        if inner >= diameter:
-            raise field_error(
-                "inner_diameter",
-                f"must be smaller than the outer diameter {diameter:g} m",
-                value=self.inner_diameter,
-            )
-        if inner > 0.0 and (diameter - inner) / 2.0 < LENGTH_RANGE[0]:
-            raise field_error(
-                "inner_diameter",
-                f"leaves a wall thinner than {LENGTH_RANGE[0]:g} m in the outer diameter "
-                f"{diameter:g} m",
-                value=self.inner_diameter,
-            )
         object.__setattr__(self, "inner_diameter", inner)
         if not isinstance(self.material, Material):
             raise field_error("material", "must be a Material", value=self.material)
         if self.shear_coefficient is not None:
             k = bounded("shear_coefficient", self.shear_coefficient, "", *SHEAR_COEFFICIENT_RANGE)
             object.__setattr__(self, "shear_coefficient", k)
+        layers = self.layers
+        if isinstance(layers, str) or not hasattr(layers, "__iter__"):
+            raise field_error("layers", "must be a sequence of Layer", value=layers)
+        object.__setattr__(self, "layers", tuple(layers))
+        for number, layer in enumerate(self.layers, start=1):
+            if not isinstance(layer, Layer):
+                raise field_error(f"layers[{number}]", "must be a Layer", value=layer)
+
+    @property
+    def bending_stiffness(self) -> float:
+        """``E I`` of the section and its stiff layers, N m^2."""
+        own = self.material.E * self.inertia
+        return own + math.fsum(
+            layer.material.E * layer.inertia for layer in self.layers if not layer.mass_only
+        )
+
+    @property
+    def shear_stiffness(self) -> float:
+        """``k G S`` of the section and its stiff layers, N."""
+        own = self.kappa * self.material.G * self.area
+        return own + math.fsum(
+            layer.kappa * layer.material.G * layer.area
+            for layer in self.layers
+            if not layer.mass_only
+        )
+
+    @property
+    def mass_per_length(self) -> float:
+        """``rho S`` of the section and all its layers, kg/m."""
+        own = self.material.rho * self.area
+        return own + math.fsum(layer.material.rho * layer.area for layer in self.layers)
+
+    @property
+    def rotary_per_length(self) -> float:
+        """``rho I`` of the section and all its layers, kg m (``rho I_p`` is twice it)."""
+        own = self.material.rho * self.inertia
+        return own + math.fsum(layer.material.rho * layer.inertia for layer in self.layers)
 
     @property
     def area(self) -> float:
@@ -318,7 +429,9 @@ class Segment:
 
     @property
     def mass(self) -> float:
-        """Mass of the segment, kg."""
+        """Mass of the segment with its layers, kg."""
+        if self.layers:
+            return self.mass_per_length * self.length
         return self.material.rho * self.area * self.length
 
 
@@ -430,6 +543,10 @@ class Bearing:
     kx, cx : float
         Thrust bearing: axial stiffness, N/m (``math.inf``: fixed), and damping,
         N s/m. Only the axial analyses read them.
+    offset : float or (float, float)
+        Static position of the support's centre from the line of the others, m (the
+        alignment): one number is vertical (``z``), a pair is ``(y, z)``. Only the
+        static line (:mod:`rotorbeam.analysis.static_line`) uses it.
     """
 
     x: float
@@ -454,11 +571,13 @@ class Bearing:
     ct: float = 0.0
     kx: float = 0.0
     cx: float = 0.0
+    offset: float | tuple[float, float] = 0.0
     #: The coefficients as a table, (12, P): COEFFICIENT_KEYS by table row.
     _values: tuple[tuple[float, ...], ...] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "x", _finite("x", self.x, "m"))
+        object.__setattr__(self, "offset", _offset(self.offset))
         if not isinstance(self.allow_negative, bool):
             raise field_error("allow_negative", "must be true or false", value=self.allow_negative)
         if not isinstance(self.name, str):
@@ -661,6 +780,17 @@ class Bearing:
         return replace(self, **changes)
 
 
+def _offset(value: object) -> tuple[float, float]:
+    """A bearing's ``offset``: one number (vertical, ``z``) or a pair ``(y, z)``, m."""
+    if isinstance(value, list | tuple):
+        if len(value) != 2:
+            allowed = "must be one number (z, m) or a pair [y, z] in m"
+            raise field_error("offset", allowed, value=value)
+        y = bounded("offset[1]", value[0], "m", -1.0, 1.0)
+        return (y, bounded("offset[2]", value[1], "m", -1.0, 1.0))
+    return (0.0, bounded("offset", value, "m", -1.0, 1.0))
+
+
 def _given(value: object) -> bool:
     """Whether a matrix entry was given (a default 0 counts as not given)."""
     if isinstance(value, list | tuple):
@@ -689,6 +819,8 @@ class Analysis:
         Units of the report's tables for people (speeds, amplitudes, 0-peak or
         peak-to-peak, phases), e.g. ``"rpm,um,pk-pk"``: see
         :mod:`rotorbeam.display`. The numbers stay SI everywhere else.
+    frf : sequence of FrfRequest
+        Frequency responses for the report (a model file's ``[[frf]]``).
     """
 
     speed_range: tuple[float, float] | None = None
@@ -697,9 +829,14 @@ class Analysis:
     operating_range: tuple[float, float] | None = None
     allowable_stress: float | None = None
     units: DisplayUnits = field(default_factory=DisplayUnits)
+    frf: tuple[FrfRequest, ...] = ()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "units", parse_units(self.units, field="units"))
+        object.__setattr__(self, "frf", tuple(self.frf))
+        for number, request in enumerate(self.frf, start=1):
+            if not isinstance(request, FrfRequest):
+                raise field_error(f"frf[{number}]", "must be an FrfRequest", value=request)
         for name in ("speed_range", "operating_range"):
             value = getattr(self, name)
             if value is None:
@@ -750,6 +887,9 @@ class Rotor:
         (:mod:`rotorbeam.machine`); ``None`` if the file has none. Its positions
         must lie on the shaft and its ``journal_loads``, if given, number one per
         bearing.
+    forces : sequence of Force
+        Harmonic forces on the shaft (:mod:`rotorbeam.forces`): a model file's
+        ``[[forces]]``, for :func:`rotorbeam.analysis.forced.forced_response`.
     """
 
     segments: tuple[Segment, ...]
@@ -760,16 +900,18 @@ class Rotor:
     name: str = ""
     analysis: Analysis = field(default_factory=Analysis)
     machine: Machine | None = None
+    forces: tuple[Force, ...] = ()
 
     def __post_init__(self) -> None:
-        for name in ("segments", "disks", "bearings"):
+        for name in ("segments", "disks", "bearings", "forces"):
             value = getattr(self, name)
             if isinstance(value, str) or not hasattr(value, "__iter__"):
                 raise field_error(name, "must be a sequence", value=value)
             object.__setattr__(self, name, tuple(value))
         if not self.segments:
             raise field_error("segments", "the shaft needs at least one segment")
-        for name, kind in (("segments", Segment), ("disks", Disk), ("bearings", Bearing)):
+        kinds = (("segments", Segment), ("disks", Disk), ("bearings", Bearing), ("forces", Force))
+        for name, kind in kinds:
             for number, item in enumerate(getattr(self, name), start=1):
                 if not isinstance(item, kind):
                     raise field_error(f"{name}[{number}]", f"must be a {kind.__name__}", value=item)
@@ -784,7 +926,7 @@ class Rotor:
             raise field_error("analysis", "must be an Analysis", value=self.analysis)
         length = self.length
         tolerance = POSITION_TOLERANCE * length
-        for name in ("disks", "bearings"):
+        for name in ("disks", "bearings", "forces"):
             for number, item in enumerate(getattr(self, name), start=1):
                 if not -tolerance <= item.x <= length + tolerance:
                     raise field_error(
@@ -793,6 +935,16 @@ class Rotor:
                         value=item.x,
                     )
         self._check_machine(length, tolerance)
+        for number, request in enumerate(self.analysis.frf, start=1):
+            for name, x in [("input", request.input)] + [
+                (f"outputs[{i}]", v) for i, v in enumerate(request.outputs, start=1)
+            ]:
+                if not -tolerance <= x <= length + tolerance:
+                    raise field_error(
+                        f"frf[{number}].{name}",
+                        f"is off the shaft, which runs from 0 to {length:g} m",
+                        value=x,
+                    )
         supports = sorted(b.x for b in self.bearings if b.holds)
         positions = sum(
             1 for i, x in enumerate(supports) if i == 0 or x - supports[i - 1] > tolerance

@@ -77,6 +77,7 @@ TORQUE_DAMPING = Kind(
     "torsional damping", "N m s/rad", "20 N m s/rad", {"[mass]": 1, "[length]": 2, "[time]": -1}
 )
 UNBALANCE = Kind("unbalance (mass times radius)", "kg m", "12 g mm", {"[mass]": 1, "[length]": 1})
+FORCE = Kind("force", "N", "120 N", {"[mass]": 1, "[length]": 1, "[time]": -2})
 
 #: Every kind, for naming the dimension of a unit given where another was expected.
 KINDS = (
@@ -93,6 +94,7 @@ KINDS = (
     UNBALANCE,
     TORQUE_STIFFNESS,
     TORQUE_DAMPING,
+    FORCE,
 )
 
 #: The dimension of every field that may carry a unit, by table of the model file. A
@@ -120,6 +122,7 @@ FIELDS: dict[str, dict[str, Kind]] = {
         "k": STIFFNESS,
         "c": DAMPING,
         "speeds": SPEED,
+        "offset": LENGTH,
         **dict.fromkeys(STIFFNESS_KEYS, STIFFNESS),
         **dict.fromkeys(DAMPING_KEYS, DAMPING),
         **dict.fromkeys(MASS_KEYS, MASS),
@@ -127,6 +130,14 @@ FIELDS: dict[str, dict[str, Kind]] = {
         "ct": TORQUE_DAMPING,
         "kx": STIFFNESS,
         "cx": DAMPING,
+    },
+    "forces": {"x": LENGTH, "amplitude": FORCE, "phase": ANGLE, "frequency": SPEED},
+    "frf": {
+        "input": LENGTH,
+        "outputs": LENGTH,
+        "speed": SPEED,
+        "frequencies": SPEED,
+        "frequency_range": SPEED,
     },
     "analysis": {"speed_range": SPEED, "operating_range": SPEED, "allowable_stress": PRESSURE},
     # API 684 / 617 data (rotorbeam.analysis.api684.machine_from_table), with its arrays
@@ -319,12 +330,19 @@ def to_si(document: dict[str, Any]) -> tuple[dict[str, Any], tuple[Written, ...]
             name: _convert_table(entry, FIELDS["materials"], f"materials.{toml_key(name)}", written)
             for name, entry in materials.items()
         }
-    for name in ("segments", "disks", "bearings"):
+    for name in ("segments", "disks", "bearings", "forces", "frf"):
         items = document.get(name)
         if isinstance(items, list):
             out[name] = [
                 _convert_table(item, FIELDS[name], f"{name}[{number}]", written)
                 for number, item in enumerate(items, start=1)
+            ]
+    for number, segment in enumerate(out.get("segments", []), start=1):
+        layers = segment.get("layers") if isinstance(segment, dict) else None
+        if isinstance(layers, list):  # a segment's layers (rotorbeam.model.Layer)
+            segment["layers"] = [
+                _convert_table(item, FIELDS["segments"], f"segments[{number}].layers[{i}]", written)
+                for i, item in enumerate(layers, start=1)
             ]
     if "analysis" in document:
         out["analysis"] = _convert_table(

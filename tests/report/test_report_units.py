@@ -166,7 +166,7 @@ def test_no_si_leaks_on_the_page_in_rpm_um_peak_to_peak(data):
 def test_the_bearings_table_speeds_in_the_model_unit():
     rotor = with_analysis(rb.load_model(EXAMPLES / "journal_bearing_compressor.toml"), units="rpm")
     # The table reads only the rotor and its stations (no analysis needed).
-    table = bearings_table(SimpleNamespace(rotor=rotor, layout=rb.layout(rotor)))
+    table = bearings_table(SimpleNamespace(rotor=rotor, layout=rb.layout(rotor), static=None))
     rpm = 2 * math.pi / 60  # rad/s per rpm, by hand
     speeds = np.array(rotor.bearings[0].speeds)
     column = _column(table, "speed [rpm]")

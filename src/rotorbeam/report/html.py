@@ -36,6 +36,8 @@ SECTIONS = (
     ("response", "Unbalance response"),
     ("shaft", "Response along the shaft and mode shapes"),
     ("stresses", "Stresses"),
+    ("static", "Static line and bearing loads"),
+    ("frf", "Frequency responses"),
     ("api684", "API 684 / 617 assessment"),
     ("warnings", "Warnings and notes"),
 )
@@ -488,6 +490,8 @@ def render_html(
         response.append(_table(all_tables["peaks"]))
         if "operating_response" in all_tables:
             response.append(_table(all_tables["operating_response"]))
+    if "forced_response" in all_tables:
+        response.append(_table(all_tables["forced_response"]))
     sections.append(_section("response", "Unbalance response", response))
     sections.append(
         _section(
@@ -517,6 +521,14 @@ def render_html(
     if data.has_unbalance and data.near:
         stresses.append(_table(all_tables["max_stress"]))
     sections.append(_section("stresses", "Stresses", stresses))
+    static = [_p("The supports cannot hold the rotor statically: no static line.")]
+    if "static_reactions" in all_tables:
+        static = [*by_section.get("static", []), _table(all_tables["static_reactions"])]
+    sections.append(_section("static", "Static line and bearing loads", static))
+    frfs = [_p("The model asks for no frequency response ([[frf]] entries).")]
+    if "frf_peaks" in all_tables:
+        frfs = [*by_section.get("frf", []), _table(all_tables["frf_peaks"])]
+    sections.append(_section("frf", "Frequency responses", frfs))
     sections.append(
         _section("api684", "API 684 / 617 assessment", _assessment(data, all_tables, by_section))
     )
