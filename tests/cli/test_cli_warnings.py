@@ -87,3 +87,11 @@ def test_campbell_json_numbers_branches_from_1_and_says_why_not_n_of_each(capsys
     # The tables' range: one warning per bearing for the whole call (merged).
     assert len([w for w in document["warnings"] if "coefficient table" in w]) == 2
     assert len(told) == 1 and "4 forward, 2 backward branches" in told[0]
+
+
+def test_show_gives_speeds_in_the_models_unit(capsys, in_rpm):
+    status, out, _ = run(capsys, "show", in_rpm)
+    assert status == 0
+    # The DE journal's table: 2000 to 14000 rpm, with the SI value the solver uses.
+    line = next(line for line in out.splitlines() if line.startswith('bearing 1 "DE journal"'))
+    assert f"2000 rpm ({2000 * RPM:.6g} rad/s) to 14000 rpm ({14000 * RPM:.6g} rad/s)" in line

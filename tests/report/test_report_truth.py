@@ -129,3 +129,63 @@ def test_labels_for_people():
     W = 1j * np.linspace(0.0, 1.0, 5)  # Re W = 0 at every point
     turned = plotting.aligned_shape(W)
     np.testing.assert_allclose(turned.real, np.linspace(0.0, 1.0, 5), atol=1e-15)
+
+
+def test_api_checks_for_people_in_the_models_units():
+    from rotorbeam.analysis.api684 import Check
+    from rotorbeam.display import parse_units
+    from rotorbeam.report.tables import check_cells
+
+    units = parse_units("rpm,um,pk-pk")
+    rpm = 2 * 3.141592653589793 / 60  # rad/s per rpm, by hand
+    # A map intersection (rad/s in SI) in rpm, its note's speed too.
+    speed = Check(
+        5,
+        "map intersection: B1 kyy",
+        1000.0,
+        None,
+        "rad/s",
+        "API 684 2.2",
+        "info",
+        "largest at 1000 rad/s",
+    )
+    value, limit, unit, note = check_cells(speed, units)
+    assert unit == "rpm" and value == pytest.approx(1000 / rpm, rel=1e-15) and limit is None
+    assert note == f"largest at {1000 / rpm:.6g} rpm"
+    # An amplitude as the standard writes it, um peak-to-peak.
+    amplitude = Check(4, "A_max", 2.5e-5, 5e-5, "m p-p", "API 617 6.8.2.8", "pass")
+    value, limit, unit, _ = check_cells(amplitude, units)
+    assert (value, limit, unit) == (pytest.approx(25.0), pytest.approx(50.0), "µm p-p")
+
+
+def test_the_gyroscopic_moment_neglected_runs_warnings_say_so():
+    import warnings
+
+    from rotorbeam.report.analyses import labelled
+
+    def run():
+        warnings.warn("forward critical speeds: found 2", rb.RotorbeamWarning, stacklevel=1)
+        return 7
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        assert labelled("shaft gyroscopic moment neglected", run) == 7
+    assert [str(w.message) for w in caught] == [
+        "shaft gyroscopic moment neglected: forward critical speeds: found 2"
+    ]
+
+
+def test_a_peak_at_the_sweeps_maximum_reads_0_db(anisotropic):
+    from rotorbeam.report.tables import peak_table
+
+    data = anisotropic
+    found = [p for p in data.peaks if p.found]
+    assert found
+    peak = found[0]
+    top = float(data.response(peak.direction).amplitude[:, peak.position].max())
+    # The exact maximum a hair above the sampled one: 0 dB, not a stray 1e-07 (which read
+    # like an amplitude in m); to 0.01 dB.
+    shifted = replace(data, peaks=(replace(peak, amplitude=top * (1 + 1e-8)),))
+    table = peak_table(shifted)
+    column = table.columns.index("peak [dB re the sweep's largest]")
+    assert table.rows[0][column] == 0.0

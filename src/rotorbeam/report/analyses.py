@@ -50,6 +50,8 @@ __all__ = [
     "NearCritical",
     "ReportData",
     "collect",
+    "labelled",
+    "within",
     "sweep_speeds",
     "unstable_branches",
     "Progress",
@@ -652,7 +654,7 @@ def collect(
         options = _options(rotor, critical)
         no_gyro = steps.run(
             "critical speeds, shaft gyroscopic moment neglected",
-            lambda: _labelled(
+            lambda: labelled(
                 "shaft gyroscopic moment neglected",
                 lambda: critical_speeds(rotor.with_options(shaft_gyroscopic=False), count=modes),
             ),
@@ -772,7 +774,7 @@ def collect(
     )
 
 
-def _labelled(label: str, run: Callable[[], T]) -> T:
+def labelled(label: str, run: Callable[[], T]) -> T:
     """``run()``, its numerical warnings said to come from ``label`` (the rotor without
     the shaft's gyroscopic moment: the same trouble, told apart from the main run's)."""
     with warnings.catch_warnings(record=True) as caught:
