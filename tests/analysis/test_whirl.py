@@ -384,3 +384,40 @@ def test_campbell_notes_each_warning_once():
         diagram = campbell(rotor, np.linspace(0.0, 3000.0, 12), count=2)
     assert any("coefficient table" in note for note in diagram.warnings)
     assert len(diagram.warnings) == len(set(diagram.warnings))
+
+
+def test_a_double_root_is_listed_once_with_its_multiplicity():
+    # At zero spin, supports K = [[k, 0.1 k], [0, k]] (cross-coupling that makes the two
+    # stiffness eigenvalues coincide, with one eigenvector) give each natural frequency
+    # of the rotor in y and in z: a double root of Delta, an exceptional point. Its
+    # frequencies are those of the same rotor on isotropic k (the z equations do not
+    # see the coupling): the independent reference. At a double root Newton converges
+    # only linearly and stops where Delta's round-off hides the root: about the square
+    # root of its 1e-11 tolerance at worst (3e-6); measured 1.9e-9. Tolerance 1e-6.
+    rotor = rb.load_model(EXAMPLES / "kandouci2024_c2000.toml")
+
+    def on(factor):
+        bearings = tuple(
+            rb.Bearing(b.x, kyy=b.k, kzz=b.k, kyz=factor * b.k, kzy=0.0, cyy=0.0, czz=0.0)
+            for b in rotor.bearings
+        )
+        return dataclasses.replace(rotor, bearings=bearings)
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        coupled = whirl_frequencies(on(0.1), 0.0, count=2)
+    texts = [str(w.message) for w in caught]
+    assert not any("a root may be missing" in t for t in texts), texts
+    (note,) = [t for t in texts if "double root" in t]
+    assert note.count("(multiplicity 2)") == 2
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        plain = whirl_frequencies(on(0.0), 0.0, count=2)
+
+    def frequencies(result):
+        sets = (result.forward, result.backward, result.mixed, result.planar)
+        return np.unique(np.round(np.concatenate([s.frequency for s in sets]), 6))
+
+    # The isotropic rotor lists each frequency forward and backward; the coupled one
+    # once (planar, a double root): the same frequencies.
+    np.testing.assert_allclose(frequencies(coupled), frequencies(plain), rtol=1e-6)

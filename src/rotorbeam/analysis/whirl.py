@@ -440,6 +440,26 @@ def whirl_frequencies(
                 )
                 sets, shares = _lowest(found, shares, count)
                 counted, missing, region = _count(target, spin, roots, sets, solver)
+        if missing > 0:
+            # An exceptional point (two modes coincide: a double root, as where a
+            # support's cross-coupling makes its stiffness eigenvalues equal) counts
+            # twice but is one root: count each root alone, and say so.
+            low, high = region
+            inside = roots[_inside(roots, low, high)]
+            multiplicity = _multiplicities(target, spin, inside, solver)
+            repeated = multiplicity > 1
+            if repeated.any():
+                missing -= int((multiplicity[repeated] - 1).sum())
+                listed = ", ".join(
+                    f"{w.real:.6g}{w.imag:+.4g}j rad/s (multiplicity {m})"
+                    for w, m in zip(inside[repeated], multiplicity[repeated], strict=True)
+                    if w.real >= 0
+                )
+                notes.append(
+                    f"whirl at {spin:.6g} rad/s: double root(s) {listed}: two modes coincide "
+                    "there (an exceptional point); each is listed once and counts "
+                    "with its multiplicity"
+                )
         if missing != 0:
             low, high = region
             notes.append(
@@ -551,6 +571,23 @@ def _count(target, spin: float, roots: np.ndarray, sets: dict, solver: SolverNam
     found = int(inside.sum())
     missing = number - found if resolved else max(1, number - found)
     return (found, number), missing, (low, high)
+
+
+def _multiplicities(target, spin, roots: np.ndarray, solver) -> np.ndarray:
+    """How many zeros of ``Delta`` each root is (the argument principle on a small
+    square around it, a tenth of the distance to its nearest neighbour at most)."""
+    out = np.ones(roots.size, dtype=int)
+    for k, w in enumerate(roots):
+        others = np.delete(roots, k)
+        near = np.abs(others - w).min(initial=np.inf)
+        half = min(1e-4 * max(abs(w), 1.0), 0.1 * near)
+        corner = complex(half, half)
+        number, resolved = winding_number(
+            _log_delta(target, spin, solver), (w - corner, w + corner), known=roots[k : k + 1]
+        )
+        if resolved and number > 1:
+            out[k] = number
+    return out
 
 
 def _inside(roots: np.ndarray, low: complex, high: complex) -> np.ndarray:
