@@ -18,12 +18,16 @@ from typing import Literal, get_args
 
 import numpy as np
 
+from rotorbeam.amb import MagneticBearing
 from rotorbeam.display import DisplayUnits, parse_units
-from rotorbeam.errors import RotorbeamError, field_error
+from rotorbeam.errors import RotorbeamError, field_error, field_path
 from rotorbeam.forces import Force
+from rotorbeam.foundation import Foundation
 from rotorbeam.frf_requests import FrfRequest
 from rotorbeam.html_display import html_of
 from rotorbeam.machine import Machine, positions
+from rotorbeam.pedestal import Pedestal
+from rotorbeam.whirl_table import WhirlTable
 
 __all__ = [
     "implausible",
@@ -547,6 +551,20 @@ class Bearing:
         Static position of the support's centre from the line of the others, m (the
         alignment): one number is vertical (``z``), a pair is ``(y, z)``. Only the
         static line (:mod:`rotorbeam.analysis.static_line`) uses it.
+    pedestal : Pedestal, dict or None
+        The pedestal the bearing stands on (:class:`~rotorbeam.pedestal.Pedestal`, in
+        series with it; docs/theory.md section 13); None for a bearing on ground.
+    amb : MagneticBearing, dict or None
+        An active magnetic bearing (:class:`~rotorbeam.amb.MagneticBearing`: its
+        negative stiffness, current gain and PID controller) in place of the
+        coefficients; None for a passive bearing.
+    foundation : Foundation, dict or None
+        Measured receptances of the foundation under the bearing
+        (:class:`~rotorbeam.foundation.Foundation`, in series with it): for the
+        unbalance response only (roots need a modal fit, a ``pedestal``).
+    whirl_table : WhirlTable, dict or None
+        Coefficients against the whirl frequency, and optionally the spin speed
+        (:class:`~rotorbeam.whirl_table.WhirlTable`), in place of the coefficients.
     """
 
     x: float
@@ -572,6 +590,10 @@ class Bearing:
     kx: float = 0.0
     cx: float = 0.0
     offset: float | tuple[float, float] = 0.0
+    pedestal: Pedestal | None = None
+    amb: MagneticBearing | None = None
+    foundation: Foundation | None = None
+    whirl_table: WhirlTable | None = None
     #: The coefficients as a table, (12, P): COEFFICIENT_KEYS by table row.
     _values: tuple[tuple[float, ...], ...] = field(init=False, repr=False, compare=False)
 
@@ -585,7 +607,11 @@ class Bearing:
         for key, unit, high, rigid in TORSIONAL_AXIAL_KEYS:
             value = bounded(key, getattr(self, key), unit, 0.0, high, allow_inf=rigid)
             object.__setattr__(self, key, value)
+        self._check_pedestal()
         given = [key for key in COEFFICIENT_KEYS if _given(getattr(self, key))]
+        self._check_amb(given)
+        self._check_foundation()
+        self._check_whirl_table(given)
         if self.k is not None or self.c is not None:
             self._isotropic_shorthand(given)
             return
@@ -598,6 +624,106 @@ class Bearing:
             object.__setattr__(self, key, column if isinstance(value, list | tuple) else column[0])
             values.append(column)
         object.__setattr__(self, "_values", tuple(values))
+
+    def _check_pedestal(self) -> None:
+        pedestal = self.pedestal
+        if isinstance(pedestal, dict):
+            with field_path("pedestal"):
+                pedestal = Pedestal(**pedestal)
+            object.__setattr__(self, "pedestal", pedestal)
+        if pedestal is None:
+            return
+        if not isinstance(pedestal, Pedestal):
+            raise field_error(
+                "pedestal", "must be a table of mass, kyy, ..., czz (or None)", value=pedestal
+            )
+        if self.k == math.inf:
+            raise field_error(
+                "k",
+                "a rigid bearing on a pedestal is the pedestal itself: give the pedestal's "
+                "mass, stiffness and damping as this bearing's (k = finite)",
+                value=self.k,
+            )
+        if pedestal.massless:
+            dynamic = [self.c] + [getattr(self, key) for key in DAMPING_KEYS + MASS_KEYS]
+            values = [
+                v for item in dynamic for v in (item if isinstance(item, tuple | list) else [item])
+            ]
+            if any(v is not None and v != 0 for v in values):
+                raise field_error(
+                    "pedestal.mass",
+                    "a massless pedestal under a bearing with damping or added mass is not "
+                    "supported (the series impedance has a mode of its own without a "
+                    "finite-element seed): give the pedestal's mass",
+                    value=pedestal.mass,
+                )
+
+    def _check_whirl_table(self, given: list[str]) -> None:
+        table = self.whirl_table
+        if isinstance(table, dict):
+            with field_path("whirl_table"):
+                table = WhirlTable(**table)
+            object.__setattr__(self, "whirl_table", table)
+        if table is None:
+            return
+        if not isinstance(table, WhirlTable):
+            raise field_error(
+                "whirl_table", "must be a table of frequencies and coefficients", value=table
+            )
+        others = given + [n for n in ("k", "c", "speeds") if getattr(self, n) is not None]
+        others += [n for n in ("pedestal", "amb", "foundation") if getattr(self, n) is not None]
+        if others:
+            raise field_error(
+                "whirl_table",
+                f"cannot be combined with {', '.join(others)}: give the bearing's "
+                "coefficients in the table alone",
+                value=others,
+            )
+
+    def _check_foundation(self) -> None:
+        foundation = self.foundation
+        if isinstance(foundation, dict):
+            with field_path("foundation"):
+                foundation = Foundation(**foundation)
+            object.__setattr__(self, "foundation", foundation)
+        if foundation is None:
+            return
+        if not isinstance(foundation, Foundation):
+            raise field_error(
+                "foundation", "must be a table of frequencies and hyy, ..., hzz", value=foundation
+            )
+        clash = [n for n in ("pedestal", "amb") if getattr(self, n) is not None]
+        if self.k == math.inf:
+            clash.append("k = inf")
+        if clash:
+            raise field_error(
+                "foundation",
+                f"cannot be combined with {', '.join(clash)}: a bearing stands on one support",
+                value=clash,
+            )
+
+    def _check_amb(self, given: list[str]) -> None:
+        amb = self.amb
+        if isinstance(amb, dict):
+            with field_path("amb"):
+                amb = MagneticBearing(**amb)
+            object.__setattr__(self, "amb", amb)
+        if amb is None:
+            return
+        if not isinstance(amb, MagneticBearing):
+            raise field_error(
+                "amb", "must be a table of ks, ki, kp, ki_ctrl, kd, tau, lag (or None)", value=amb
+            )
+        others = given + [name for name in ("k", "c", "speeds") if getattr(self, name) is not None]
+        if self.pedestal is not None:
+            others.append("pedestal")
+        if others:
+            raise field_error(
+                "amb",
+                f"a magnetic bearing cannot be combined with {', '.join(others)}: give its "
+                "ks, ki and controller gains alone",
+                value=others,
+            )
 
     def _isotropic_shorthand(self, given: list[str]) -> None:
         shorthand = [name for name in ("k", "c") if getattr(self, name) is not None]
@@ -692,8 +818,9 @@ class Bearing:
 
     @property
     def tabulated(self) -> bool:
-        """True if the coefficients depend on the spin speed."""
-        return self.speeds is not None
+        """True if the coefficients depend on the spin speed (a whirl table too: the
+        finite-element model takes it at the whirl frequency ``Omega``)."""
+        return self.speeds is not None or self.whirl_table is not None
 
     @property
     def isotropic(self) -> bool:
@@ -707,17 +834,32 @@ class Bearing:
             for a, b, c, d in zip(yy, yz, zy, zz, strict=True):
                 if a != d or b != -c:
                     return False
-        return True
+        if self.foundation is not None and not self.foundation.isotropic:
+            return False
+        if self.whirl_table is not None and not self.whirl_table.isotropic:
+            return False
+        return self.pedestal is None or self.pedestal.isotropic
 
     @property
     def damped(self) -> bool:
-        """True if any damping coefficient is non-zero."""
-        return any(v != 0.0 for column in self._values[4:8] for v in column)
+        """True if any damping coefficient (of the pedestal too) is non-zero."""
+        own = any(v != 0.0 for column in self._values[4:8] for v in column)
+        if self.amb is not None:
+            own = self.amb.kd != 0.0 or self.amb.ki_ctrl != 0.0
+        if self.whirl_table is not None:
+            own = self.whirl_table.damped
+        return own or (self.pedestal is not None and self.pedestal.damped)
 
     @property
     def holds(self) -> bool:
         """True if the support has stiffness (it can hold the shaft)."""
-        return self.rigid or any(v != 0.0 for i in (0, 3) for v in self._values[i])
+        if self.amb is not None:
+            return True  # (its controller holds the rotor: docs/theory.md section 13)
+        if self.whirl_table is not None:
+            return self.whirl_table.holds
+        own = self.rigid or any(v != 0.0 for i in (0, 3) for v in self._values[i])
+        pedestal = self.pedestal
+        return own and (pedestal is None or pedestal.kyy != 0.0 or pedestal.kzz != 0.0)
 
     def table(self) -> tuple[np.ndarray, np.ndarray]:
         """The coefficient table: speeds (P,) (``[0]`` if constant), rad/s, and
@@ -744,7 +886,11 @@ class Bearing:
         damping), whose synchronous roots are real: the start of the damped
         critical-speed search (:mod:`rotorbeam.analysis.critical`).
         """
+        if self.whirl_table is not None:
+            return replace(self, whirl_table=self.whirl_table.scaled(factor, factor))
         damped = self.with_damping(factor)
+        if damped.pedestal is not None:
+            damped = damped.with_pedestal(damped.pedestal.with_circulatory(factor))
         if not self.circulatory:
             return damped
         changes: dict[str, object] = {}
@@ -767,7 +913,17 @@ class Bearing:
         return replace(damped, **changes)
 
     def with_damping(self, factor: float) -> Bearing:
-        """A copy with every damping coefficient multiplied by ``factor``."""
+        """A copy with every damping coefficient (of the pedestal too) multiplied by
+        ``factor``. A magnetic bearing's controller is left as it is."""
+        if self.amb is not None:
+            return self
+        if self.whirl_table is not None:
+            return replace(self, whirl_table=self.whirl_table.scaled(factor, 1.0))
+        if self.pedestal is not None and self.pedestal.damped:
+            scaled = replace(self, pedestal=self.pedestal.with_damping(factor))
+            return (
+                replace(scaled, pedestal=None).with_damping(factor).with_pedestal(scaled.pedestal)
+            )
         if self.k is not None:
             return replace(self, c=self.c * factor)
         changes: dict[str, object] = {}
@@ -778,6 +934,10 @@ class Bearing:
             )
             changes[key] = scaled
         return replace(self, **changes)
+
+    def with_pedestal(self, pedestal: Pedestal | None) -> Bearing:
+        """A copy on ``pedestal`` (None: on ground)."""
+        return replace(self, pedestal=pedestal)
 
 
 def _offset(value: object) -> tuple[float, float]:

@@ -55,7 +55,7 @@ from rotorbeam.layout import Layout
 from rotorbeam.model import LENGTH_RANGE, POSITION_TOLERANCE, Rotor, Segment
 from rotorbeam.solvers import compiled
 from rotorbeam.solvers.assembled import doubled_field_solution
-from rotorbeam.solvers.kernel import delta_kernel
+from rotorbeam.solvers.kernel import delta_kernel, kernel_applies
 from rotorbeam.station import END_ROWS, StationRule, doubled_station_rule
 
 __all__ = [
@@ -350,6 +350,7 @@ def harmonic_states(
     spin = np.broadcast_to(np.asarray(spin, dtype=float), omega.shape)
     if (
         compiled.available()
+        and kernel_applies(lay)  # (no supports that move: docs/theory.md section 13)
         and lay.isotropic
         and not np.any(forward[:, :, 1])
         and not np.any(backward[:, :, 1])

@@ -17,6 +17,7 @@ from rotorbeam.cli import (
     show,
     stability,
     study,
+    supports,
     torsion,
     whirl,
 )
@@ -35,6 +36,7 @@ COMMANDS = (
     torsion,
     frf,
     interchange,
+    supports,
 )
 
 

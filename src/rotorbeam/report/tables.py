@@ -14,6 +14,7 @@ import numpy as np
 
 from rotorbeam.analysis.campbell import CRITICALLY_DAMPED_LOG_DEC, critically_damped_text
 from rotorbeam.display import DisplayUnits
+from rotorbeam.pedestal import PEDESTAL_KEYS
 from rotorbeam.report.analyses import RANGE_MARGIN, ReportData, static_speed
 
 __all__ = ["Table", "tables", "check_cells", "critical_rows", "peak_table", "stress_table"]
@@ -128,7 +129,10 @@ def _support_kind(bearing, units) -> str:
     if bearing.rigid:
         return "rigid"
     kind = "isotropic" if bearing.isotropic else "anisotropic"
-    if bearing.tabulated:
+    for name in ("pedestal", "amb", "whirl_table", "foundation"):
+        if getattr(bearing, name) is not None:
+            kind += f", {name.replace('_', ' ')} (docs/supports.md)"
+    if bearing.speeds is not None:
         low, high = units.speed_value([bearing.speeds[0], bearing.speeds[-1]])
         count = len(bearing.speeds)
         kind += f", table: {count} speeds from {low:.6g} to {high:.6g} {units.speed}"
@@ -203,6 +207,38 @@ def bearings_table(data: ReportData) -> Table:
     note += load_note
     title = "Bearings" + (" (anisotropic: " + ", ".join(anisotropic) + ")" if anisotropic else "")
     return Table("bearings", title, tuple(columns), tuple(rows), note)
+
+
+def pedestals_table(data: ReportData) -> Table | None:
+    """Each bearing's pedestal (mass, stiffness, damping to ground) and the largest
+    semi-major axis of its orbit over the sweep, with its speed."""
+    response = data.pedestals
+    if response is None:
+        return None
+    columns = ["bearing", "x [m]", "m_y [kg]", "m_z [kg]"]
+    columns += [f"{key} [{'N/m' if key[0] == 'k' else 'N s/m'}]" for key in PEDESTAL_KEYS]
+    columns += ["largest orbit [m]", "at speed [rad/s]"]
+    rows = []
+    for column, number in enumerate(response.bearing):
+        pedestal = data.rotor.bearings[number - 1].pedestal
+        major = response.major[:, column]
+        k = int(np.argmax(major))
+        rows.append(
+            (
+                int(number),
+                float(response.x[column]),
+                *pedestal.masses,
+                *(float(getattr(pedestal, key)) for key in PEDESTAL_KEYS),
+                float(major[k]),
+                float(response.speed[k]),
+            )
+        )
+    note = (
+        "Each pedestal is a mass on its own stiffness and damping to ground, in series "
+        "with its bearing (docs/theory.md section 13); its orbit under the unbalance is "
+        "an ellipse, its semi-major axis (0-peak) given at its largest over the sweep."
+    )
+    return Table("pedestals", "Pedestals", tuple(columns), tuple(rows), note)
 
 
 def model_table(data: ReportData) -> Table:
@@ -622,6 +658,7 @@ def tables(data: ReportData) -> dict[str, Table]:
         segments_table(data),
         disks_table(data),
         bearings_table(data),
+        pedestals_table(data),
         critical_rows(data),
         peak_table(data),
         operating_table(data),
