@@ -20,6 +20,8 @@ from rotorbeam.errors import RotorbeamError, field_error, positive
 
 __all__ = [
     "KINDS",
+    "anticipated_cross_coupling",
+    "STANDARDS",
     "STAGE_FACTOR",
     "Clearance",
     "Machine",
@@ -33,6 +35,17 @@ __all__ = [
 STAGE_FACTOR = {"centrifugal-compressor": 3.0, "axial-compressor": 1.5, "turbine": 1.5}
 #: Kinds of machine: the stage kinds, a pump (API 610) and any other machine (no q_A).
 KINDS = ("centrifugal-compressor", "axial-compressor", "turbine", "pump", "other")
+#: The purchase standard that applies to each kind of machine. rotorbeam's lateral
+#: checks are API 684's methods with the API 617 8th ed. criteria restated in the
+#: project's spec (shared/spec/API684.md) as defaults; for a steam turbine API 612
+#: applies, for a pump API 610: where their criteria differ, the user's standard wins.
+STANDARDS = {
+    "centrifugal-compressor": "API 617",
+    "axial-compressor": "API 617",
+    "turbine": "API 612 (special-purpose steam turbines)",
+    "pump": "API 610",
+    "other": "none given (API 617's criteria used)",
+}
 
 
 @dataclass(frozen=True)
@@ -199,6 +212,11 @@ class Machine:
                 value=len(self.stages),
             )
 
+    @property
+    def standard(self) -> str:
+        """The purchase standard of this kind of machine (:data:`STANDARDS`)."""
+        return STANDARDS[self.kind]
+
     def stage_kind(self, stage: Stage) -> str:
         """The kind of a stage: its own, else the machine's."""
         return stage.kind or self.kind
@@ -344,3 +362,54 @@ def positions(machine: Machine) -> list[tuple[str, float]]:
     out += [(f"clearances[{i + 1}].x", c.x) for i, c in enumerate(machine.clearances)]
     out += [(f"stages[{i + 1}].x", s.x) for i, s in enumerate(machine.stages)]
     return out
+
+
+def anticipated_cross_coupling(
+    stages: Sequence[Stage],
+    speed: float,
+    *,
+    kind: str = "centrifugal-compressor",
+    constant: float = 9.55,
+    factors: Mapping[str, float] | None = None,
+) -> np.ndarray:
+    """Anticipated cross-coupled stiffness ``q_A`` of each stage, N/m (API 617 6.8.5).
+
+    ``q_A = P B_c C (rho_d / rho_s) / (D_c H_c N)`` with ``P`` in W, ``D_c`` and ``H_c``
+    in m, ``N`` in rpm and ``C = 9.55`` (``C P / N`` is the stage torque, N m), so that
+    ``q_A`` is in N/m; ``B_c = 3`` for centrifugal stages, 1.5 for axial compressors
+    and turbines, which drop the density ratio. ``Q_A`` is the sum.
+
+    Parameters
+    ----------
+    stages : sequence of Stage
+    speed : float
+        Operating speed (the MCS), rad/s.
+    kind : str
+        The machine's kind, for stages that give none.
+    constant : float
+        ``C`` (9.55 for this SI form).
+    factors : mapping, optional
+        ``B_c`` by kind (default :data:`rotorbeam.machine.STAGE_FACTOR`: 3 for
+        ``"centrifugal-compressor"``, 1.5 for ``"axial-compressor"`` and ``"turbine"``).
+
+    Returns
+    -------
+    ndarray
+        ``q_A`` of each stage, N/m.
+    """
+    factors = dict(STAGE_FACTOR if factors is None else factors)
+    n = positive("speed", speed, "rad/s") / (2.0 * math.pi / 60.0)  # rpm
+    out = []
+    for i, stage in enumerate(stages):
+        name = stage.kind or kind
+        if name not in factors:
+            raise field_error(
+                f"stages[{i + 1}].kind",
+                f"must be one of {', '.join(map(repr, factors))}",
+                value=name,
+            )
+        ratio = stage.density_ratio if name == "centrifugal-compressor" else 1.0
+        out.append(
+            stage.power * factors[name] * constant * ratio / (stage.diameter * stage.height * n)
+        )
+    return np.array(out, dtype=float)

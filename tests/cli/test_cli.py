@@ -122,7 +122,10 @@ def test_show_prints_matrices_and_added_mass(capsys, tmp_path):
     text = (EXAMPLES / "kandouci2024.toml").read_text()
     head, first, *rest = text.split("[[bearings]]")
     assert "k = " in first
-    anisotropic = "\nx = 0.0\nkyy = 2e7\nkyz = 1e6\nkzy = -3e6\nkzz = 3e7\ncyy = 10\nmzz = 0.5\n\n"
+    anisotropic = (
+        "\nx = 0.0\nkyy = 2e7\nkyz = 1e6\nkzy = -3e6\nkzz = 3e7\ncyy = 10\nczz = 0\n"
+        "myy = 0\nmzz = 0.5\n\n"
+    )
     path = tmp_path / "anisotropic.toml"
     path.write_text("[[bearings]]".join([head, anisotropic, *rest]))
     status, out, err = run(capsys, "show", str(path))
@@ -198,7 +201,7 @@ def test_critical_speeds_json_contract(capsys, paper_rotor):
     status, out, _ = run(capsys, "critical-speeds", MODEL, "--count", "3", "--json")
     assert status == 0
     document = json.loads(out)
-    assert document["units"] == "rad/s"
+    assert document["units"]["forward"] == document["units"]["backward"] == "rad/s"
     expected = rb.critical_speeds(paper_rotor, count=3)
     np.testing.assert_allclose(document["forward"], expected.forward, rtol=1e-12)
     np.testing.assert_allclose(document["backward"], expected.backward, rtol=1e-12)

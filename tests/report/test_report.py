@@ -22,7 +22,7 @@ import rotorbeam as rb
 from rotorbeam.cli import main
 from rotorbeam.report import build_report, collect, sweep_speeds, write_report
 from rotorbeam.report.analyses import UNDAMPED_CLOSEST, with_analysis
-from rotorbeam.report.data import DATA_FILES
+from rotorbeam.report.data import data_files
 from rotorbeam.report.html import SECTIONS, format_value
 
 from conftest import EXAMPLES
@@ -200,7 +200,7 @@ def test_every_data_file_is_written_and_linked(report):
     data = report.folder / "data"
     names = {p.name for p in data.iterdir()}
     tables = {f"{k}.csv" for k in json.loads((data / "report.json").read_text())["tables"]}
-    assert names == set(DATA_FILES) | tables
+    assert names == set(data_files(report.data)) | tables  # no backward copy if anisotropic
     for name in names:
         assert (data / name).stat().st_size > 0
         assert f"data/{name}" in report.page.links, name
@@ -273,8 +273,9 @@ def test_critical_speeds_equal_the_api(report):
         np.testing.assert_allclose(
             sorted(crossings), speeds[(speeds > low) & (speeds < high)], rtol=1e-8
         )
-    # The mode shapes are taken at them.
-    assert len(data.modes) == expected.size
+    # The mode shapes are taken at them, those in the speed range (nothing is drawn
+    # beyond it: the table lists those, marked).
+    assert len(data.modes) == np.sum((expected >= low) & (expected <= high))
     for mode in data.modes:
         # (A planar or mixed mode is listed under the direction that dominates.)
         listed = (
@@ -312,6 +313,8 @@ def test_resonance_peaks_equal_the_api_peak_reading(report):
         low, high = data.options.speed_range
         inside = (critical >= low) & (critical <= high)
         api = reading.direction(direction)[inside]
+        # A peak beyond the top of the speed range is not read (the sweep ends there).
+        api = np.where(api <= high, api, np.nan)
         # Both are the maximum of the exact response (one maximiser). A peak is flat:
         # |W| changes by about (d Omega / width)^2 of itself, so round-off in |W|
         # (1e-13 relative) leaves the speed free to about 1e-6 of the half-power width
@@ -373,11 +376,16 @@ def test_stress_table_equals_the_api(report):
     at = page.column("max_stress", "evaluated at [rad/s]")
     stress = page.column("max_stress", "max reduced stress [MPa]")
     where = page.column("max_stress", "at x [m]")
-    assert len(at) == data.critical.forward.size
+    # Near each forward critical speed in the speed range (none drawn beyond it).
+    low, high = data.options.speed_range
+    forward = data.critical.forward[
+        (data.critical.forward >= low) & (data.critical.forward <= high)
+    ]
+    assert len(at) == forward.size
     for speed, value, x in zip(at, stress, where, strict=True):
         exact = rb.shaft_stresses(rotor, speed)
         assert value == exact.max_reduced / 1e6 and x == exact.x_max
-    expected = data.critical.forward if rotor.damped else 0.99 * data.critical.forward
+    expected = forward if rotor.damped else 0.99 * forward
     np.testing.assert_allclose(at, expected, rtol=1e-15)
     allowable = rotor.analysis.allowable_stress
     headers, rows = page.table("max_stress")

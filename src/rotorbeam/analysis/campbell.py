@@ -16,6 +16,7 @@ crossings of each branch with the synchronous line (``Re omega = +Omega`` forwar
 
 from __future__ import annotations
 
+import math
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -34,7 +35,15 @@ from rotorbeam.solvers import SolverName
 from rotorbeam.solvers.delta import Delta
 from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 
-__all__ = ["Campbell", "Crossing", "campbell"]
+__all__ = [
+    "CRITICALLY_DAMPED_AF",
+    "CRITICALLY_DAMPED_LOG_DEC",
+    "Campbell",
+    "Crossing",
+    "branch_counts_note",
+    "campbell",
+    "critically_damped_text",
+]
 
 #: Deepest halving of a speed step before a branch is given up.
 MAX_HALVINGS = 8
@@ -46,6 +55,20 @@ MAX_BLOCK = 64
 SMALL_MOVE = 2e-3
 #: Accepted speeds the prediction goes through (a quadratic at most).
 HISTORY = 3
+#: API 684's amplification factor below which a mode is critically damped (no
+#: separation margin is required), and the log decrement it means when no peak is
+#: read: ``AF ~ pi / delta`` for light damping (shared/spec/API684.md), so
+#: ``delta > pi / 2.5 = 1.257``.
+CRITICALLY_DAMPED_AF = 2.5
+CRITICALLY_DAMPED_LOG_DEC = math.pi / CRITICALLY_DAMPED_AF
+
+
+def critically_damped_text(log_dec: float) -> str:
+    """What a critical speed of log decrement ``log_dec`` is, for API 684, in words."""
+    return (
+        f"critically damped (AF ~ pi / log dec = {math.pi / log_dec:.2g} < "
+        f"{CRITICALLY_DAMPED_AF:g}): no separation margin required"
+    )
 
 
 @dataclass(frozen=True)
@@ -68,6 +91,12 @@ class Crossing:
     direction: str
     speed: float
     log_dec: float
+
+    @property
+    def critically_damped(self) -> bool:
+        """API 684's reading: amplification factor (``~ pi / log_dec``) below 2.5, so
+        no separation margin is required."""
+        return bool(self.log_dec > CRITICALLY_DAMPED_LOG_DEC)
 
 
 @dataclass(frozen=True, repr=False)
@@ -362,7 +391,10 @@ def campbell(
     speeds : array_like, shape (S,)
         Increasing spin speeds, rad/s.
     count : int
-        Branches of each direction, the lowest at the first speed.
+        Branches of each direction, the lowest at the first speed. On anisotropic
+        supports the branches are the lowest ``2 count`` modes at the first speed, each
+        named by the direction it whirls in at most speeds, so not always ``count`` of
+        each (:func:`branch_counts_note` says so in words).
     solver : {"assembled", "chain"}
         Which solver evaluates ``Delta``.
     progress : callable, optional
@@ -387,7 +419,14 @@ def campbell(
         # directions; 2 count modes give the branches of count of each.)
         wanted = count if lay.isotropic else 2 * count
         start = whirl_frequencies(rotor, speeds[0], count=wanted, solver=solver, delta=prepared_lay)
-    notes += [str(w.message) for w in caught]
+    # A warning that merges with its kind (a bearing table's range) is passed on as
+    # itself, so that the call's warnings merge it with the others of its bearing.
+    groups: dict[object, list] = {}
+    for w in caught:
+        if getattr(w.message, "merge_key", None) is not None:
+            groups.setdefault(w.message.merge_key, []).append(w.message)
+    mergeable = [type(g[0]).merged(g) if len(g) > 1 else g[0] for g in groups.values()]
+    notes += [str(w.message) for w in caught if getattr(w.message, "merge_key", None) is None]
     sets = [(name, getattr(start, name)) for name in ("forward", "backward", "mixed", "planar")]
     roots = np.concatenate([ws.eigenvalue for _, ws in sets])
     direction = tuple(name for name, ws in sets for _ in range(ws.eigenvalue.size))
@@ -452,14 +491,30 @@ def campbell(
     notes = list(dict.fromkeys(notes))
     for note in notes:
         warnings.warn(note, RotorbeamWarning, stacklevel=2)
+    for message in mergeable:
+        warnings.warn(message, stacklevel=2)
     return Campbell(
         speed=speeds,
         eigenvalue=table,
         direction=direction,
         crossings=crossings,
-        warnings=tuple(notes),
+        warnings=tuple(notes + [str(m) for m in mergeable]),
         whirl=whirl,
         forward_share=share,
+    )
+
+
+def branch_counts_note(diagram: Campbell, count: int) -> str | None:
+    """Why a diagram asked for ``count`` branches of each direction has not that many
+    of each (anisotropic supports), in words; None when it has."""
+    named = {d: diagram.direction.count(d) for d in dict.fromkeys(diagram.direction)}
+    if all(n == count for n in named.values()):
+        return None
+    told = ", ".join(f"{n} {d}" for d, n in named.items())
+    return (
+        f"campbell: {told} branches, not {count} of each direction: on anisotropic "
+        f"supports the branches are the lowest {2 * count} modes at the first speed, each "
+        "named by the direction it whirls in at most speeds"
     )
 
 
@@ -532,6 +587,12 @@ def _crossings(target, speeds, table, direction, solver, notes) -> tuple[Crossin
     for name, b, s, e, good, label in zip(names, branch, speed, eta, ok, labels, strict=True):
         if good:
             found.append(Crossing(int(b), str(label), float(s), float(2 * np.pi * e / s)))
+        elif 2 * np.pi * e / s > CRITICALLY_DAMPED_LOG_DEC:
+            # So damped that the 1X line only grazes the branch: no resonance to refine.
+            notes.append(
+                f"campbell: the {name} crossing near {s:.6g} rad/s is "
+                f"{critically_damped_text(float(2 * np.pi * e / s))}; not refined"
+            )
         else:
             notes.append(f"campbell: the {name} crossing near {s:.6g} rad/s did not converge")
     return tuple(sorted(found, key=lambda c: (c.direction != "forward", c.speed)))

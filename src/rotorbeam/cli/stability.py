@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import argparse
 
-from rotorbeam.analysis.api684 import anticipated_cross_coupling
 from rotorbeam.analysis.stability import level1_stability
 from rotorbeam.cli.common import (
     ProgressLine,
@@ -14,7 +13,9 @@ from rotorbeam.cli.common import (
     float_or_none,
     floats,
     load_machine,
+    parse_lengths,
     parse_speed,
+    quantity_option,
     render_table,
 )
 from rotorbeam.cli.options import (
@@ -27,46 +28,21 @@ from rotorbeam.cli.options import (
     add_solver,
     add_units,
 )
-from rotorbeam.errors import RotorbeamError
-
-
-def _positions(text: str) -> list[float]:
-    try:
-        return [float(v) for v in text.split(",")]
-    except ValueError:
-        raise RotorbeamError(f"--at {text!r}: give positions in m, a or a,b,c") from None
+from rotorbeam.units import STIFFNESS
 
 
 def _cmd_stability(args: argparse.Namespace) -> None:
-    rotor, machine = load_machine(args)
-    staged = machine if machine is not None and machine.stages else None
-    if (args.speed is None or args.at is None) and staged is None:
-        raise RotorbeamError(
-            "stability: give --speed and --at, or a [machine] table with mcs and "
-            "[[machine.stages]] (whose MCS and stage positions are then used)"
-        )
-    q_a: float | None = None
-    weights: list[float] | None = None
-    if staged is None:
-        speed = parse_speed(args.speed, args.rpm)
-        at = _positions(args.at)
-    else:
-        speed = staged.mcs if args.speed is None else parse_speed(args.speed, args.rpm)
-        q = anticipated_cross_coupling(staged.stages, speed, kind=staged.kind)
-        q_a = float(q.sum())
-        if args.at is None:
-            at = [s.x for s in staged.stages]
-            weights = [float(w) for w in q / q.sum()]
-        else:
-            at = _positions(args.at)
+    rotor, _ = load_machine(args)
+    # Without --speed and --at: the [machine] table's MCS and stages (the library's
+    # defaults, as rb.level1_stability(rotor) reads them); Q_0 needs no --q-max.
+    speed = None if args.speed is None else parse_speed(args.speed, args.rpm, rotor)
+    at = None if args.at is None else parse_lengths(args.at, "--at")
     with ProgressLine(args, "Level I stability") as line:
         result = level1_stability(
             rotor,
             speed=speed,
             at=at,
-            q_a=q_a,
             q_max=args.q_max,
-            weights=weights,
             points=args.points,
             solver=args.solver,
             progress=line,
@@ -93,7 +69,7 @@ def _cmd_stability(args: argparse.Namespace) -> None:
             "frequency": "rad/s",
             "frequency_at_q_0": "rad/s",
             "x": "m",
-            "log_dec": "-",
+            "log_dec": "1",
         },
     }
 
@@ -132,14 +108,21 @@ def register(sub: Subcommands) -> None:
         sub, "stability", _cmd_stability, "API 617 Level I stability: log dec against Q"
     )
     p.add_argument(
-        "--speed", default=None, help="spin speed (rad/s); default: the [machine] table's mcs"
+        "--speed",
+        default=None,
+        help="spin speed (rad/s, or '9000 rpm'); default: the [machine] mcs",
     )
     p.add_argument(
         "--at",
         default=None,
         help="position(s) of the cross-coupling, m (a,b,..); default: the [machine] stages",
     )
-    p.add_argument("--q-max", type=float, default=None, help="end of the sweep, N/m")
+    p.add_argument(
+        "--q-max",
+        type=quantity_option("--q-max", STIFFNESS),
+        default=None,
+        help="end of the sweep, N/m ('50 kN/mm'); default 10 Q_A, or where Q_0 is found",
+    )
     p.add_argument("--points", type=int, default=21, help="values of Q in the sweep")
     add_gyro(p)
     add_rpm(p)

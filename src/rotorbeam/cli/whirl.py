@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from rotorbeam.analysis.campbell import campbell
+from rotorbeam.analysis.campbell import branch_counts_note, campbell, critically_damped_text
 from rotorbeam.analysis.modes import critical_mode_shapes
 from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.cli.common import (
@@ -65,7 +65,7 @@ def _frequency_cells(units: DisplayUnits, value: float) -> list[float]:
 
 def _cmd_whirl(args: argparse.Namespace) -> None:
     rotor = load(args)
-    speed = parse_speed(args.speed, args.rpm)
+    speed = parse_speed(args.speed, args.rpm, rotor)
     whirl = whirl_frequencies(rotor, speed, count=args.count, solver=args.solver)
     document = {"speed": speed, **_whirl_document(whirl)}
     document["overdamped_decay_rate"] = floats(whirl.overdamped_decay_rate)
@@ -105,9 +105,17 @@ def _cmd_whirl(args: argparse.Namespace) -> None:
     emit(args, document, table)
 
 
+def _labels(directions) -> list[str]:
+    """Branch names F1, F2, ..., B1, ... by direction and order (as the report's)."""
+    return [
+        f"{d[0].upper()}{sum(1 for x in directions[: b + 1] if x == d)}"
+        for b, d in enumerate(directions)
+    ]
+
+
 def _cmd_campbell(args: argparse.Namespace) -> None:
     rotor = load(args)
-    speeds = parse_speeds(args.speeds, args.rpm)
+    speeds = parse_speeds(args.speeds, args.rpm, rotor)
     with ProgressLine(args, "Campbell diagram") as line:
         result = campbell(rotor, speeds, count=args.count, solver=args.solver, progress=line)
     units = display_units(args, rotor)
@@ -115,24 +123,31 @@ def _cmd_campbell(args: argparse.Namespace) -> None:
         "speed": floats(result.speed),
         "branches": [
             {
+                "branch": b + 1,  # numbered from 1, as everywhere
+                "label": label,
                 "direction": result.direction[b],
                 "frequency": finite_or_none(result.frequency[:, b]),
                 "log_dec": finite_or_none(result.log_dec[:, b]),
             }
-            for b in range(len(result.direction))
+            for b, label in enumerate(_labels(result.direction))
         ],
         "crossings": [
-            {"direction": c.direction, "branch": c.branch, "speed": c.speed, "log_dec": c.log_dec}
+            {
+                "direction": c.direction,
+                "branch": c.branch + 1,  # the branches' number, from 1
+                "speed": c.speed,
+                "log_dec": c.log_dec,
+                "critically_damped": c.critically_damped,  # API 684: AF ~ pi/log_dec < 2.5
+            }
             for c in result.crossings
         ],
         "units": {"speed": "rad/s", "frequency": "rad/s", "log_dec": "1"},
     }
+    note = branch_counts_note(result, args.count)
+    document["notes"] = [] if note is None else [note]
 
     def table() -> str:
-        labels = [
-            f"{d[0].upper()}{sum(1 for x in result.direction[: b + 1] if x == d)}"
-            for b, d in enumerate(result.direction)
-        ]
+        labels = _labels(result.direction)
         headers = [units.speed_label("speed")] + [units.speed_label(label) for label in labels]
         rows = [
             [float(units.speed_value(result.speed[k]))]
@@ -142,6 +157,7 @@ def _cmd_campbell(args: argparse.Namespace) -> None:
         crossings = "\n".join(
             f"  branch {labels[c.branch]}: critical speed {units.speed_text(c.speed)}, "
             f"log dec {c.log_dec:.4g}"
+            + (f"; {critically_damped_text(c.log_dec)}" if c.critically_damped else "")
             for c in result.crossings
         )
         return (
@@ -149,6 +165,7 @@ def _cmd_campbell(args: argparse.Namespace) -> None:
             + render_table(headers, rows)
             + "\ncrossings with the 1X line:\n"
             + (crossings or "  none in this speed range")
+            + ("" if note is None else f"\nnote: {note}")
         )
 
     emit(args, document, table)
@@ -202,7 +219,7 @@ def register(sub: Subcommands) -> None:
     p = add_command(
         sub, "whirl", _cmd_whirl, "whirl frequencies and log decrements at one spin speed"
     )
-    p.add_argument("--speed", required=True, help="spin speed (rad/s)")
+    p.add_argument("--speed", required=True, help="spin speed: rad/s, or with a unit: '9000 rpm'")
     p.add_argument("--count", type=int, default=4, help="how many of each direction")
     add_gyro(p)
     add_rpm(p)
@@ -211,7 +228,11 @@ def register(sub: Subcommands) -> None:
     add_outputs(p)
 
     p = add_command(sub, "campbell", _cmd_campbell, "Campbell diagram data over a speed range")
-    p.add_argument("--speeds", required=True, help="START:STOP:N or a,b,c (rad/s)")
+    p.add_argument(
+        "--speeds",
+        required=True,
+        help="START:STOP:N or a,b,c: rad/s, or with a unit: '0:13000:14 rpm'",
+    )
     p.add_argument("--count", type=int, default=4, help="branches of each direction")
     add_gyro(p)
     add_rpm(p)

@@ -15,9 +15,11 @@ import time
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from typing import TypeVar
 
 import numpy as np
 
+from rotorbeam._threads import once_each
 from rotorbeam.analysis import (
     Campbell,
     CriticalSpeeds,
@@ -49,6 +51,8 @@ __all__ = [
     "NearCritical",
     "ReportData",
     "collect",
+    "labelled",
+    "within",
     "sweep_speeds",
     "unstable_branches",
     "Progress",
@@ -56,6 +60,7 @@ __all__ = [
 
 #: ``progress(label, fraction)``: what is being done and how much of the work is done.
 Progress = Callable[[str, float], None]
+T = TypeVar("T")
 
 #: Default top of the speed range: this much above the highest critical speed found.
 RANGE_MARGIN = 1.25
@@ -479,6 +484,11 @@ def _options(rotor: Rotor, critical: CriticalSpeeds) -> Options:
     given = analysis.speed_range is not None
     if given:
         speed_range = analysis.speed_range
+    elif rotor.machine is not None:
+        # A machine's speeds: to 1.25 x its trip speed (its MCS without one), as API 684's
+        # checks; not chased up to modes far beyond what the machine ever runs at.
+        top = rotor.machine.trip if rotor.machine.trip is not None else rotor.machine.mcs
+        speed_range = (0.0, RANGE_MARGIN * top)
     else:
         speeds = np.concatenate([critical.forward, critical.backward])
         top = float(np.nanmax(speeds)) if speeds.size else 0.0
@@ -552,7 +562,9 @@ def _notes(
             listed = ", ".join(f"{s:.6g}" for s in outside)
             notes.append(
                 f"{direction} critical speed(s) {listed} rad/s lie outside the speed range "
-                f"{low:.6g}-{high:.6g} rad/s: they are in the tables but not in the sweeps."
+                f"{low:.6g}-{high:.6g} rad/s: they are listed in the critical speeds table "
+                "only (marked there), not in the headlines, sweeps, orbits, mode shapes or "
+                "stresses."
             )
         ordered = np.sort(speeds)
         for a, b in zip(ordered[:-1], ordered[1:], strict=True):
@@ -648,7 +660,10 @@ def collect(
         options = _options(rotor, critical)
         no_gyro = steps.run(
             "critical speeds, shaft gyroscopic moment neglected",
-            lambda: critical_speeds(rotor.with_options(shaft_gyroscopic=False), count=modes),
+            lambda: labelled(
+                "shaft gyroscopic moment neglected",
+                lambda: critical_speeds(rotor.with_options(shaft_gyroscopic=False), count=modes),
+            ),
         )
         low, high = options.speed_range
         diagram = steps.run(
@@ -694,8 +709,8 @@ def collect(
         def along():
             items = []
             for k, speed in enumerate(critical.forward, start=1):
-                if not np.isfinite(speed):
-                    continue
+                if not (np.isfinite(speed) and low <= speed <= high):
+                    continue  # beyond the speed range: in the tables only
                 at_speed = float(speed if damped else UNDAMPED_NEAR * speed)
                 items.append(
                     NearCritical(
@@ -714,7 +729,7 @@ def collect(
             ends = sorted({s for s in options.operating_range if s > 0})
             if ends:
                 operating = unbalance_response(rotor, ends, at=at)
-        shapes = steps.run("mode shapes", lambda: shapes_at(rotor, critical))
+        shapes = steps.run("mode shapes", lambda: shapes_at(rotor, within(critical, low, high)))
         static = steps.run("static line", lambda: _static(rotor, options))
         forced = None
         if rotor.forces:
@@ -738,14 +753,13 @@ def collect(
 
     numerical: list[str] = []
     for warning in caught:
-        if issubclass(warning.category, RotorbeamWarning):
-            message = str(warning.message)
-            if message not in numerical:
-                numerical.append(message)
-        else:
+        if not issubclass(warning.category, RotorbeamWarning):
             warnings.warn_explicit(
                 warning.message, warning.category, warning.filename, warning.lineno
             )
+    # One per message (a bearing's table-range warnings of every analysis merged).
+    for warning in once_each([w for w in caught if issubclass(w.category, RotorbeamWarning)]):
+        numerical.append(str(warning.message))
     for message in numerical:
         warnings.warn(message, RotorbeamWarning, stacklevel=2)
     return ReportData(
@@ -771,6 +785,40 @@ def collect(
         forced=forced,
         frfs=frfs,
         pedestals=pedestals,
+    )
+
+
+def labelled(label: str, run: Callable[[], T]) -> T:
+    """``run()``, its numerical warnings said to come from ``label`` (the rotor without
+    the shaft's gyroscopic moment: the same trouble, told apart from the main run's)."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        result = run()
+    for warning in caught:
+        message = warning.message
+        mergeable = getattr(message, "merge_key", None) is not None  # a table's range: as is
+        if issubclass(warning.category, RotorbeamWarning) and not mergeable:
+            message = RotorbeamWarning(f"{label}: {message}")
+        warnings.warn_explicit(message, warning.category, warning.filename, warning.lineno)
+    return result
+
+
+def within(critical: CriticalSpeeds, low: float, high: float) -> CriticalSpeeds:
+    """The critical speeds in ``[low, high]`` (rad/s); those beyond are NaN (skipped by
+    the mode shapes): a report draws nothing beyond its speed range."""
+
+    def keep(values, speeds):
+        if values is None:
+            return None
+        inside = (speeds >= low) & (speeds <= high)
+        return np.where(inside, values, np.nan)
+
+    return replace(
+        critical,
+        forward=keep(critical.forward, critical.forward),
+        backward=keep(critical.backward, critical.backward),
+        forward_log_dec=keep(critical.forward_log_dec, critical.forward),
+        backward_log_dec=keep(critical.backward_log_dec, critical.backward),
     )
 
 

@@ -21,9 +21,9 @@ from rotorbeam import __version__
 from rotorbeam.plotting import API_MINIMUM_LOG_DEC, branch_labels
 from rotorbeam.report import interactive
 from rotorbeam.report.analyses import ReportData, unstable_branches
-from rotorbeam.report.data import DATA_FILES, cell_text
+from rotorbeam.report.data import cell_text, data_files
 from rotorbeam.report.figures import FigureSpec
-from rotorbeam.report.tables import RPM, Table, tables
+from rotorbeam.report.tables import Table, tables
 
 __all__ = ["SECTIONS", "highlights", "render_html", "format_value"]
 
@@ -66,9 +66,9 @@ $nav
 $body
 </main>
 <footer>
-<p>Made by rotorbeam $version, an exact (mesh-free) rotordynamics library. All speeds are in
-rad/s (rpm where it says so), lengths in m. The numbers behind every table and figure are in
-<a href="data/report.json">data/</a>.$interactive</p>
+<p>Made by rotorbeam $version, an exact (mesh-free) rotordynamics library. $units The
+numbers behind every table and figure are in <a href="data/report.json">data/</a>, in SI
+units (each file says them).$interactive</p>
 </footer>
 $script
 </body>
@@ -109,6 +109,10 @@ th, td { padding: 3px 9px; border-bottom: 1px solid var(--rule); white-space: no
 th { background: var(--band); text-align: right; font-weight: 600; white-space: normal;
      vertical-align: bottom; min-width: 4em; max-width: 10em; }
 th:first-child, td.text { text-align: left; }
+td.text { white-space: normal; min-width: 6em; max-width: 26em; }
+table.wide { font-size: 11.5px; }
+table.wide th, table.wide td { padding: 2px 5px; }
+table.wide th { min-width: 3em; max-width: 7em; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; }
 td.bad { color: var(--bad); font-weight: bold; }
 td.good { color: var(--good); }
@@ -142,6 +146,10 @@ def format_value(value: object) -> str:
     return str(value)
 
 
+#: A table of more columns than this is set smaller (class "wide") to fit the page.
+WIDE_COLUMNS = 9
+
+
 def _table(table: Table) -> str:
     head = "".join(f"<th>{escape(c)}</th>" for c in table.columns)
     body = []
@@ -161,8 +169,10 @@ def _table(table: Table) -> str:
                 cells.append(f'<td class="{css}">{escape(str(value))}</td>')
         body.append("<tr>" + "".join(cells) + "</tr>")
     note = f'<p class="note">{escape(table.note)}</p>' if table.note else ""
+    # Many columns (a bearing's matrices, the API checks): smaller, so that it fits.
+    wide = ' class="wide"' if len(table.columns) > WIDE_COLUMNS else ""
     return (
-        f'<div class="tablewrap"><table id="table-{table.key}">'
+        f'<div class="tablewrap"><table id="table-{table.key}"{wide}>'
         f"<caption>{escape(table.title)} "
         f'<a class="csv" href="data/{table.key}.csv">CSV</a></caption>'
         f"<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table></div>{note}"
@@ -197,24 +207,42 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
     ``state`` is ``"bad"``, ``"good"`` or ``""``; used on the page and the terminal.
     """
     items: list[tuple[str, str, str]] = []
+    units = data.rotor.analysis.units
     forward = data.critical.forward
-    if forward.size:
-        first = float(forward[0])
-        text = f"{first:.6g} rad/s ({first / RPM:.5g} rpm)"
+    low, high = data.options.speed_range
+    inside = np.flatnonzero((forward >= low) & (forward <= high))
+    if inside.size:
+        first = float(forward[inside[0]])
+        text = units.speed_text(first)
         if data.damped:
-            text += f", log dec {float(data.critical.forward_log_dec[0]):.3g}"
+            text += f", log dec {float(data.critical.forward_log_dec[inside[0]]):.3g}"
         items.append(("first forward critical speed", text, ""))
+    elif forward.size:  # every one beyond the speed range: said, never a headline number
+        items.append(
+            (
+                "first forward critical speed",
+                f"none up to {units.speed_text(high)}, the top of the speed range (the "
+                f"first, {units.speed_text(float(forward[0]))}, lies beyond it)",
+                "good",
+            )
+        )
     operating = data.options.operating_range
     if operating is not None:
         speeds = np.concatenate([data.critical.forward, data.critical.backward])
+        speeds = speeds[(speeds >= low) & (speeds <= high)]  # the tables list the others
         inside = speeds[(speeds >= operating[0]) & (speeds <= operating[1])]
         if inside.size:
-            text = f"critical speed(s) {', '.join(f'{s:.5g}' for s in inside)} rad/s inside"
+            shown = ", ".join(f"{v:.5g}" for v in units.speed_value(inside))
+            text = f"critical speed(s) {shown} {units.speed} inside"
             items.append(("operating range", text, "bad"))
         else:
             margins = [abs(s - operating[0]) / operating[0] for s in speeds if s < operating[0]]
             margins += [abs(s - operating[1]) / operating[1] for s in speeds if s > operating[1]]
-            text = f"no critical speed inside; nearest {100 * min(margins):.3g} % away"
+            text = (
+                f"no critical speed inside; nearest {100 * min(margins):.3g} % away"
+                if margins
+                else "no critical speed inside, none in the speed range"
+            )
             items.append(("operating range", text, "good"))
     found = [p for p in data.peaks if p.found and p.direction == "forward"]
     if data.has_unbalance and found:
@@ -223,13 +251,14 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
         if math.isinf(top.amplitude):
             text = "unbounded at the critical speeds (undamped bearings)"
         else:
-            text = f"{top.amplitude:.4g} m at {where}, {top.speed:.6g} rad/s"
+            amplitude = units.amplitude_text(top.amplitude)
+            text = f"{amplitude} at {where}, {units.speed_text(top.speed)}"
         items.append(("largest resonance peak", text, ""))
     if data.has_unbalance and data.near:
         worst = max(data.near, key=lambda n: n.stress.max_reduced)
         stress = worst.stress
         if data.damped:
-            where = f"near F{worst.mode}, {worst.speed:.6g} rad/s"
+            where = f"near F{worst.mode}, {units.speed_text(worst.speed)}"
         else:
             where = (
                 f"at {worst.speed / worst.critical_speed:g} x F{worst.mode}: undamped, "
@@ -251,7 +280,7 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
         items.append(
             (
                 "stability",
-                f"UNSTABLE: {names} (negative log decrement from {start:.6g} rad/s)",
+                f"UNSTABLE: {names} (negative log decrement from {units.speed_text(start)})",
                 "bad",
             )
         )
@@ -260,7 +289,8 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
         k, b = np.unravel_index(int(np.argmin(decrement)), decrement.shape)
         least = float(decrement[k, b])
         label = branch_labels(diagram.direction)[b]
-        text = f"stable; least log decrement {least:.3g} ({label} at {diagram.speed[k]:.6g} rad/s)"
+        at = units.speed_text(diagram.speed[k])
+        text = f"stable; least log decrement {least:.3g} ({label} at {at})"
         ok = least >= API_MINIMUM_LOG_DEC
         text += "" if ok else f", below API 684's {API_MINIMUM_LOG_DEC:g}"
         items.append(("stability", text, "good" if ok else ""))
@@ -269,6 +299,15 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
     parts += [f"{notes} note{'s' * (notes != 1)} on the results"] if notes else []
     items.append(("warnings", "; ".join(parts) or "none", "bad" if count else ""))
     return items
+
+
+def _units_note(units) -> str:
+    """What the page's numbers are in (the model's units for people)."""
+    speed = "rad/s (rpm where it says so)" if units.speed == "rad/s" else units.speed
+    return (
+        f"Speeds and frequencies are in {speed}, vibration amplitudes in "
+        f"{units.amplitude_unit}, phases in {units.phase}; positions along the shaft in m."
+    )
 
 
 def _glance(data: ReportData) -> str:
@@ -289,8 +328,9 @@ def _p(text: str) -> str:
 
 def _warnings(data: ReportData) -> list[str]:
     parts = []
+    shown = data.rotor.analysis.units.in_text  # the speeds in the report's unit
     if data.warnings:
-        items = "".join(f'<li class="numerical">{escape(w)}</li>' for w in data.warnings)
+        items = "".join(f'<li class="numerical">{escape(shown(w))}</li>' for w in data.warnings)
         parts += [
             _p(
                 "Numerical trouble the analyses met (near-singular points, roots close "
@@ -304,7 +344,7 @@ def _warnings(data: ReportData) -> list[str]:
             '<p class="lead" id="numerical-warnings">The analyses raised no numerical warning.</p>'
         )
     if data.notes:
-        items = "".join(f"<li>{escape(n)}</li>" for n in data.notes)
+        items = "".join(f"<li>{escape(shown(n))}</li>" for n in data.notes)
         parts += [
             "<h3>Notes on the results</h3>",
             f'<ul class="warnings" id="notes">{items}</ul>',
@@ -329,7 +369,9 @@ def _assessment(data: ReportData, all_tables, by_section) -> list[str]:
     parts = [
         _p(
             f"The lateral checks of API 684 / API 617 for {len(assessment.modes)} mode(s) up "
-            f"to 1.25 times the trip speed: {passed} pass, {failed} fail. Each mode is "
+            f"to 1.25 times the trip speed: {passed} pass, {failed} fail (verdict: "
+            f"{assessment.verdict}). The standard that applies to this machine "
+            f"({data.rotor.machine.kind}): {data.rotor.machine.standard}. Each mode is "
             "excited by its own standard unbalance (U = 6350 W / N g mm, placed on the "
             "disk(s) nearest its antinode(s)); its response at the probes gives the peak, "
             "the amplification factor and the separation margin; A_max is checked against "
@@ -345,7 +387,8 @@ def _assessment(data: ReportData, all_tables, by_section) -> list[str]:
     parts += by_section.get("api684", [])
     not_checked = [n for n in assessment.notes if "not checked" in n or "none given" in n]
     if not_checked:
-        items = "".join(f"<li>{escape(n)}</li>" for n in not_checked)
+        shown = data.rotor.analysis.units.in_text
+        items = "".join(f"<li>{escape(shown(n))}</li>" for n in not_checked)
         parts += [
             "<h3>Not checked</h3>",
             f'<ul class="warnings" id="api684-not-checked">{items}</ul>',
@@ -366,8 +409,9 @@ def render_html(
             by_section.setdefault(spec.section, []).append(_figure(spec, plot, formats))
     coefficients = [_figure(s, "", formats) for s in specs if s.key == "bearing_coefficients"]
     rotor = data.rotor
+    units = rotor.analysis.units
     name = rotor.name or data.source or "rotor"
-    low, high = data.options.speed_range
+    low, high = (float(v) for v in units.speed_value(data.options.speed_range))
     sections = []
     sections.append(
         _section(
@@ -422,7 +466,7 @@ def render_html(
             "Campbell diagram",
             [
                 _p(
-                    f"Whirl frequencies from {low:.6g} to {high:.6g} rad/s; a critical "
+                    f"Whirl frequencies from {low:.6g} to {high:.6g} {units.speed}; a critical "
                     "speed is where a branch crosses the 1X line. Below, the stability of "
                     "each branch: its logarithmic decrement."
                     + (
@@ -438,7 +482,7 @@ def render_html(
     response = [
         _p(
             f"Synchronous response to the disks' unbalance at every disk and bearing, "
-            f"{data.forward.speed.size} speeds from {low:.6g} to {high:.6g} rad/s, dense "
+            f"{data.forward.speed.size} speeds from {low:.6g} to {high:.6g} {units.speed}, dense "
             "around each critical speed so that the sharp resonances are resolved."
         )
         if data.has_unbalance
@@ -494,7 +538,7 @@ def render_html(
     sections.append(_section("warnings", "Warnings and notes", _warnings(data)))
     files = "".join(
         f'<li><a href="data/{escape(n)}">{escape(n)}</a>: {escape(d)}</li>'
-        for n, d in DATA_FILES.items()
+        for n, d in data_files(data).items()
     )
     sections.append(
         '<section id="files"><h3>Data files</h3><ul>'
@@ -512,5 +556,6 @@ def render_html(
         css=CSS + "\n" + interactive.CSS,
         body="\n".join(sections),
         interactive=escape(INTERACTIVE_NOTE),
+        units=escape(_units_note(units)),
         script=interactive.script_html(),
     )

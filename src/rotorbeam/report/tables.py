@@ -12,10 +12,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotorbeam.analysis.campbell import CRITICALLY_DAMPED_LOG_DEC, critically_damped_text
+from rotorbeam.display import DisplayUnits
 from rotorbeam.pedestal import PEDESTAL_KEYS
 from rotorbeam.report.analyses import RANGE_MARGIN, ReportData, static_speed
 
-__all__ = ["Table", "tables", "critical_rows", "peak_table", "stress_table"]
+__all__ = ["Table", "tables", "check_cells", "critical_rows", "peak_table", "stress_table"]
 
 RPM = 2.0 * math.pi / 60.0  # rad/s per rpm
 
@@ -84,7 +86,8 @@ def segments_table(data: ReportData) -> Table:
 
 
 def _station_of(data: ReportData, x: float) -> int:
-    return int(np.argmin(np.abs(data.layout.x - x)))
+    """The station at ``x``, numbered from 1 (as the rotor drawing and stations.csv)."""
+    return int(np.argmin(np.abs(data.layout.x - x))) + 1
 
 
 def disks_table(data: ReportData) -> Table:
@@ -120,8 +123,9 @@ def disks_table(data: ReportData) -> Table:
 ENTRIES = ("yy", "yz", "zy", "zz")
 
 
-def _support_kind(bearing) -> str:
-    """``"isotropic"``, ``"anisotropic"``, ``"rigid"``; speed-dependent ones say so."""
+def _support_kind(bearing, units) -> str:
+    """``"isotropic"``, ``"anisotropic"``, ``"rigid"``; speed-dependent ones say so (their
+    speeds in the report's unit)."""
     if bearing.rigid:
         return "rigid"
     kind = "isotropic" if bearing.isotropic else "anisotropic"
@@ -129,8 +133,9 @@ def _support_kind(bearing) -> str:
         if getattr(bearing, name) is not None:
             kind += f", {name.replace('_', ' ')} (docs/supports.md)"
     if bearing.speeds is not None:
-        speeds = bearing.speeds
-        kind += f", table: {len(speeds)} speeds from {speeds[0]:.6g} to {speeds[-1]:.6g} rad/s"
+        low, high = units.speed_value([bearing.speeds[0], bearing.speeds[-1]])
+        count = len(bearing.speeds)
+        kind += f", table: {count} speeds from {low:.6g} to {high:.6g} {units.speed}"
     return kind
 
 
@@ -157,7 +162,8 @@ def bearings_table(data: ReportData) -> Table:
         return Table("bearings", "Bearings (isotropic)", columns, tuple(rows), note)
     masses = any(np.any(b.table()[1][:, 2] != 0) for b in bearings)
     groups = [("k", "N/m", 0), ("c", "N s/m", 1)] + ([("m", "kg", 2)] if masses else [])
-    columns = ["#", "x [m]", "station", "support", "speed [rad/s]"]
+    units = data.rotor.analysis.units
+    columns = ["#", "x [m]", "station", "support", units.speed_label("speed")]
     columns += [f"{letter}{e} [{unit}]" for letter, unit, _ in groups for e in ENTRIES]
     columns.append("static load [N]")
     rows = []
@@ -169,8 +175,8 @@ def bearings_table(data: ReportData) -> Table:
                 i + 1,
                 b.x,
                 _station_of(data, b.x),
-                _support_kind(b) if first else "",
-                float(speeds[r]) if b.tabulated else None,
+                _support_kind(b, units) if first else "",
+                float(units.speed_value(speeds[r])) if b.tabulated else None,
             ]
             for _, _, g in groups:
                 values = [float(v) for v in table[r, g].ravel()]
@@ -257,13 +263,14 @@ def model_table(data: ReportData) -> Table:
 
 def options_table(data: ReportData) -> Table:
     o = data.options
-    low, high = o.speed_range
+    units = data.rotor.analysis.units
+    low, high = units.speed_value(o.speed_range)
     clusters = data.forward.speed.size - o.speed_points
     rows = [
         (
             "speed range",
             f"{low:.6g} to {high:.6g}",
-            "rad/s",
+            units.speed,
             "model file"
             if o.speed_range_given
             else f"default: 0 to {RANGE_MARGIN:g} x the highest critical speed found",
@@ -280,8 +287,8 @@ def options_table(data: ReportData) -> Table:
             "operating range",
             "none"
             if o.operating_range is None
-            else f"{o.operating_range[0]:.6g} to {o.operating_range[1]:.6g}",
-            "rad/s" if o.operating_range is not None else "",
+            else "{:.6g} to {:.6g}".format(*units.speed_value(o.operating_range)),
+            units.speed if o.operating_range is not None else "",
             "",
         ),
         (
@@ -339,6 +346,15 @@ def critical_rows(data: ReportData) -> Table:
     columns.append("shaft GM effect [%]")
     if operating is not None:
         columns.append("separation margin [%]")
+    low, high = data.options.speed_range
+    speeds_all = np.concatenate([main.forward, main.backward])
+    beyond = bool(np.any((speeds_all < low) | (speeds_all > high)))
+    decs_all = (
+        np.concatenate([main.forward_log_dec, main.backward_log_dec]) if damped else np.zeros(0)
+    )
+    overdamped = bool(np.any(decs_all > CRITICALLY_DAMPED_LOG_DEC))
+    if beyond or overdamped:
+        columns.append("note")
     rows = []
     for direction in ("forward", "backward"):
         speeds = main.direction(direction)
@@ -357,6 +373,12 @@ def critical_rows(data: ReportData) -> Table:
             row.append(None if other is None else 100.0 * (float(speed) - other) / other)
             if operating is not None:
                 row.append(_margin(float(speed), operating))
+            if beyond or overdamped:
+                said = [] if low <= speed <= high else ["beyond the speed range: here only"]
+                decrement = float(main.log_dec(direction)[k]) if damped else 0.0
+                if decrement > CRITICALLY_DAMPED_LOG_DEC:
+                    said.append(f"API 684: {critically_damped_text(decrement)}")
+                row.append("; ".join(said))
             rows.append(tuple(row))
     reading = "damped (roots of the characteristic function)" if damped else "undamped"
     note = (
@@ -371,6 +393,19 @@ def critical_rows(data: ReportData) -> Table:
         )
     if operating is not None:
         note += " Separation margin: distance to the nearest edge of the operating range."
+    if overdamped:
+        note += (
+            " A critical speed whose log decrement exceeds pi / 2.5 = 1.26 is critically "
+            "damped for API 684 (amplification factor ~ pi / log dec below 2.5, estimated "
+            "from the log decrement): no separation margin is required from it."
+        )
+    if beyond:
+        shown = units.speed_value([low, high])
+        note += (
+            f" Critical speeds beyond the speed range ({shown[0]:.6g}-{shown[1]:.6g} "
+            f"{units.speed}) are marked: they are listed here only, not in the headlines, "
+            "sweeps, orbits, mode shapes or stresses."
+        )
     return Table("critical_speeds", "Critical speeds", tuple(columns), tuple(rows), note)
 
 
@@ -394,7 +429,9 @@ def peak_table(data: ReportData) -> Table:
         if amplitude is not None and math.isinf(amplitude):
             db = None
         elif amplitude is not None and top > 0:
-            db = 20 * math.log10(amplitude / top)
+            # To 0.01 dB: the highest peak is the sweep's maximum, 0 dB (not -3.5e-06,
+            # the round-off of the exact maximum against the sampled one).
+            db = round(20 * math.log10(amplitude / top), 2) + 0.0
         else:
             db = None
         rows.append(
@@ -417,7 +454,7 @@ def peak_table(data: ReportData) -> Table:
         units.speed_label("critical speed"),
         units.speed_label("peak speed"),
         units.amplitude_label("peak amplitude"),
-        "peak [dB]",
+        "peak [dB re the sweep's largest]",
     )
     note = (
         "Peaks are read off dense clusters of the sweep around each critical speed "
@@ -519,9 +556,23 @@ def stress_table(data: ReportData) -> Table:
 _DISPLAY = {"m p-p": (1e6, "µm p-p"), "kg m": (1e6, "g mm")}
 
 
-def _in_standard_units(value: float | None, unit: str) -> tuple[float | None, str]:
+def _in_standard_units(
+    value: float | None, unit: str, units: DisplayUnits | None = None
+) -> tuple[float | None, str]:
+    """A check's value in the standard's units (µm p-p, g mm), a speed in the report's."""
+    if unit == "rad/s" and units is not None:
+        return (None if value is None else float(units.speed_value(value))), units.speed
     factor, shown = _DISPLAY.get(unit, (1.0, unit))
     return (None if value is None else float(value) * factor), shown
+
+
+def check_cells(check, units: DisplayUnits) -> tuple[float | None, float | None, str, str]:
+    """``(value, limit, unit, note)`` of an API check for people: amplitudes in µm p-p
+    and unbalances in g mm (as the standard writes them), speeds and the note's
+    speeds in the report's unit."""
+    value, unit = _in_standard_units(check.value, check.unit, units)
+    limit, _ = _in_standard_units(check.limit, check.unit, units)
+    return value, limit, unit, units.in_text(check.note)
 
 
 def assessment_tables(data: ReportData) -> list[Table]:
@@ -530,21 +581,26 @@ def assessment_tables(data: ReportData) -> list[Table]:
     machine = data.rotor.machine
     if assessment is None or machine is None:
         return []
+    units = data.rotor.analysis.units
     rows = [
-        ("minimum operating speed", machine.min_speed, machine.min_speed / RPM),
-        ("maximum continuous speed (MCS)", machine.mcs, machine.mcs / RPM),
-        ("trip speed", machine.trip, None if machine.trip is None else machine.trip / RPM),
+        ("minimum operating speed", *units.speed_cells(machine.min_speed)),
+        ("maximum continuous speed (MCS)", *units.speed_cells(machine.mcs)),
+        ("trip speed", *units.speed_cells(machine.trip)),
     ]
     if assessment.rigid_first_critical is not None:
         rows.append(
             (
                 "first critical speed, rigid supports",
-                assessment.rigid_first_critical,
-                assessment.rigid_first_critical / RPM,
+                *units.speed_cells(assessment.rigid_first_critical),
             )
         )
     loads = assessment.loads
-    note = f"Machine kind: {machine.kind}."
+    note = (
+        f"Machine kind: {machine.kind}; the standard that applies: {machine.standard}. The "
+        "criteria checked are API 617 8th ed.'s, as restated in the project's spec (where "
+        "the user's edition of the applicable standard differs, it wins). Verdict: "
+        f"{assessment.verdict}."
+    )
     if loads is not None:
         source = (
             "given by the model file"
@@ -562,7 +618,7 @@ def assessment_tables(data: ReportData) -> list[Table]:
         Table(
             "api684_machine",
             "The machine's speeds",
-            ("speed", "[rad/s]", "[rpm]"),
+            ("speed", *(f"[{h.split('[')[1]}" for h in units.speed_columns("speed"))),
             tuple(rows),
             note,
         )
@@ -570,14 +626,13 @@ def assessment_tables(data: ReportData) -> list[Table]:
     for mode in assessment.modes:
         body = []
         for c in mode.checks:
-            value, unit = _in_standard_units(c.value, c.unit)
-            limit, _ = _in_standard_units(c.limit, c.unit)
-            body.append((c.number, c.name, value, limit, unit, c.clause, c.status, c.note))
+            value, limit, unit, text = check_cells(c, units)
+            body.append((c.number, c.name, value, limit, unit, c.clause, c.status, text))
         out.append(
             Table(
                 f"api684_mode_{mode.mode}",
-                f"Mode {mode.mode}: peak at {mode.speed:.6g} rad/s ({mode.speed / RPM:.6g} rpm),"
-                f" read at x = {mode.probe:g} m",
+                f"Mode {mode.mode}: peak at "
+                f"{data.rotor.analysis.units.speed_text(mode.speed)}, read at x = {mode.probe:g} m",
                 ("#", "check", "value", "limit", "unit", "clause", "result", "note"),
                 tuple(body),
             )
