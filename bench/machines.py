@@ -45,7 +45,7 @@ sys.path.insert(0, str(ROOT / "bench"))
 from run import long_rotor  # noqa: E402
 
 import rotorbeam as rb  # noqa: E402
-from rotorbeam.analysis.api684 import api684_checks  # noqa: E402
+from rotorbeam.api684 import api684_checks  # noqa: E402
 from rotorbeam.report.analyses import collect  # noqa: E402
 
 OUTPUT = ROOT / "bench" / "results_machines.json"

@@ -438,7 +438,7 @@ diametral = "0.5 mm"
 
 
 def test_machine_table_with_units():
-    from rotorbeam.analysis.api684 import machine_from_table
+    from rotorbeam.machine import machine_from_table
 
     converted, written = units.to_si(tomllib.loads(MACHINE_UNITS))
     machine = machine_from_table(converted["machine"])

@@ -24,40 +24,35 @@ from rotorbeam.analysis import (
     CriticalSpeedMap,
     CriticalSpeeds,
     Level1Stability,
-    Machine,
     ModeShape,
     ResonancePeaks,
-    SeparationMargins,
-    Stage,
     Whirl,
     WhirlSet,
-    anticipated_cross_coupling,
     campbell,
     characteristic,
     critical_mode_shapes,
     critical_speed_map,
     critical_speeds,
     level1_stability,
-    machine_from_table,
     mode_shape,
     resonance_peaks,
-    separation_margins,
     shaft_response,
     shaft_stresses,
     unbalance_response,
     whirl_frequencies,
 )
-from rotorbeam.analysis.api684 import Check, ModeChecks
 from rotorbeam.analysis.campbell import Crossing
 from rotorbeam.analysis.forced import ForcedResponse, forced_response
 from rotorbeam.analysis.frf import FrequencyResponse, frf
 from rotorbeam.analysis.static_line import StaticLine, static_line
 from rotorbeam.analysis.ucs import MapIntersection
+from rotorbeam.api684 import Check, ModeChecks, SeparationMargins, separation_margins
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.forces import Force
 from rotorbeam.io import dump_model, load_model, parse_model, read_model
 from rotorbeam.layout import Layout, layout
+from rotorbeam.machine import Machine, Stage, anticipated_cross_coupling, machine_from_table
 from rotorbeam.model import Analysis, Bearing, Disk, Layer, Material, Rotor, Segment
 from rotorbeam.readers.ross import from_ross, read_ross
 from rotorbeam.results import RootCount, ShaftResponse, StressDistribution

@@ -1,6 +1,6 @@
 """What the machine is: operating speeds, probes, close clearances, stages (a ``[machine]`` table).
 
-The data the API 684 / 617 checks (:mod:`rotorbeam.analysis.api684`) need beyond the
+The data the API 684 / 617 checks (:mod:`rotorbeam.api684`) need beyond the
 rotor itself, read from a model file's optional ``[machine]`` table by
 :func:`rotorbeam.io.load_model` and carried by the rotor as :attr:`Rotor.machine
 <rotorbeam.model.Rotor.machine>`. Speeds in rad/s, positions and clearances in m,

@@ -15,6 +15,7 @@ from typing import NamedTuple
 import numpy as np
 
 from rotorbeam.errors import plain
+from rotorbeam.plotting import bode_figure, stress_figure
 from rotorbeam.tabular import DataSpec, Tabular, Variable
 
 __all__ = ["RootCount", "ShaftResponse", "StressDistribution"]
@@ -202,7 +203,6 @@ class ShaftResponse(Tabular):
 
     def plot(self, labels: object = None, **options: object):
         """Bode plot of every position (:func:`rotorbeam.plotting.bode_figure`)."""
-        from rotorbeam.plotting import bode_figure
 
         if labels is None:
             labels = [f"x = {x:.4g} m" for x in self.x]
@@ -298,6 +298,5 @@ class StressDistribution(Tabular):
 
     def plot(self, rotor, *, title: str = "", **options: object):
         """Stresses along the shaft (:func:`rotorbeam.plotting.stress_figure`)."""
-        from rotorbeam.plotting import stress_figure
 
         return stress_figure([self], [title or f"{self.speed:.6g} rad/s"], rotor, **options)

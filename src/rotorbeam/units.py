@@ -157,7 +157,7 @@ FIELDS: dict[str, dict[str, Kind]] = {
     # A foundation's receptance table (rotorbeam.foundation): its frequencies.
     "bearings.foundation": {"frequencies": SPEED},
     "analysis": {"speed_range": SPEED, "operating_range": SPEED, "allowable_stress": PRESSURE},
-    # API 684 / 617 data (rotorbeam.analysis.api684.machine_from_table), with its arrays
+    # API 684 / 617 data (rotorbeam.api684.machine_from_table), with its arrays
     # of tables machine.stages and machine.clearances.
     "machine": {"min_speed": SPEED, "mcs": SPEED, "trip": SPEED, "probes": LENGTH},
     "machine.stages": {"x": LENGTH, "power": POWER, "diameter": LENGTH, "height": LENGTH},

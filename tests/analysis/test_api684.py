@@ -11,20 +11,18 @@ import scipy.linalg
 import scipy.optimize
 
 import rotorbeam as rb
-from rotorbeam.analysis.api684 import (
+from rotorbeam.analysis.stability import level1_stability, with_cross_coupling
+from rotorbeam.analysis.ucs import critical_speed_map
+from rotorbeam.api684.criteria import (
     RPM,
-    Stage,
-    anticipated_cross_coupling,
-    machine_from_table,
     required_separation_margin,
     separation_margins,
     unbalance_amount,
     unbalance_scale_factor,
     vibration_limit,
 )
-from rotorbeam.analysis.stability import level1_stability, with_cross_coupling
-from rotorbeam.analysis.ucs import critical_speed_map
 from rotorbeam.fem import fe_model, whirl_eigenvalues
+from rotorbeam.machine import Stage, anticipated_cross_coupling, machine_from_table
 
 from conftest import EXAMPLES, uniform_shaft
 

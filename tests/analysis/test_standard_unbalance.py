@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 import rotorbeam as rb
-from rotorbeam.analysis.api684 import RPM
 from rotorbeam.analysis.critical import critical_speeds
-from rotorbeam.analysis.standard_unbalance import (
+from rotorbeam.api684.criteria import RPM
+from rotorbeam.api684.standard_unbalance import (
     largest_amplitudes,
     standard_unbalance_response,
     with_placement,
@@ -178,7 +178,7 @@ def test_without_probes_and_trip_things_are_listed_not_checked(case):
 
 
 def test_api684_checks_run_each_mode_and_list_what_is_missing(case):
-    from rotorbeam.analysis.api684 import api684_checks
+    from rotorbeam.api684 import api684_checks
 
     rotor, critical, machine = case
     # No stages: Level I is listed as not checked, never guessed.
@@ -208,7 +208,7 @@ def test_api684_checks_take_the_callers_critical_speeds(case, monkeypatch):
     # Given the damped critical speeds the checks would compute, the assessment is the
     # same (the same numbers: nothing else differs), and none are computed again.
     import rotorbeam.analysis.critical as critical_module
-    from rotorbeam.analysis.api684 import api684_checks
+    from rotorbeam.api684 import api684_checks
 
     rotor, critical, machine = case
     own = api684_checks(rotor, machine, count=2, map_stiffness=[1e6, 1e8])

@@ -132,7 +132,7 @@ def test_labels_for_people():
 
 
 def test_api_checks_for_people_in_the_models_units():
-    from rotorbeam.analysis.api684 import Check
+    from rotorbeam.api684 import Check
     from rotorbeam.display import parse_units
     from rotorbeam.report.tables import check_cells
 

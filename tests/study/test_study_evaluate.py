@@ -9,7 +9,7 @@ import pytest
 from studies import ROOT, write_study
 
 import rotorbeam as rb
-from rotorbeam.analysis.api684 import api684_checks
+from rotorbeam.api684 import api684_checks
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.study import evaluate_sample, load_study
 

@@ -1,13 +1,5 @@
 """Analyses built on the exact solvers: response, stresses, critical speeds, whirl, modes."""
 
-from rotorbeam.analysis.api684 import (
-    Machine,
-    SeparationMargins,
-    Stage,
-    anticipated_cross_coupling,
-    machine_from_table,
-    separation_margins,
-)
 from rotorbeam.analysis.campbell import Campbell, campbell
 from rotorbeam.analysis.characteristic import Characteristic, characteristic
 from rotorbeam.analysis.critical import CriticalSpeeds, critical_speeds
@@ -22,16 +14,10 @@ from rotorbeam.analysis.whirl import Whirl, WhirlSet, whirl_frequencies
 __all__ = [
     "CriticalSpeedMap",
     "Level1Stability",
-    "Machine",
     "ResonancePeaks",
-    "SeparationMargins",
-    "Stage",
-    "anticipated_cross_coupling",
     "critical_speed_map",
     "level1_stability",
-    "machine_from_table",
     "resonance_peaks",
-    "separation_margins",
     "Campbell",
     "Characteristic",
     "CriticalSpeeds",

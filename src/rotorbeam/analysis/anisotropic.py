@@ -29,6 +29,7 @@ from rotorbeam.analysis.direction import shaft_weights, whirl_direction
 from rotorbeam.analysis.response import backward_states_at, shaft_positions, states_at
 from rotorbeam.analysis.search import roots_until_counted, seed_grid, synchronous_values
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
+from rotorbeam.fem import all_critical_speeds, fe_model
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import solve
@@ -73,7 +74,6 @@ def seed_speeds(rotor: Rotor, top: float | None, *, count: int | None = None) ->
     """Finite-element synchronous critical speeds of the undamped rotor, every
     direction (the doubled form, :func:`rotorbeam.fem.all_critical_speeds`): those up
     to ``top`` (rad/s), or the lowest ``count``."""
-    from rotorbeam.fem import all_critical_speeds, fe_model
 
     lay = layout(rotor)
     # (As for the isotropic seeds: one element per field is enough on long rotors.)

@@ -24,13 +24,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from rotorbeam._threads import single_blas_thread
+from rotorbeam.analysis.anisotropic import mode_directions
 from rotorbeam.analysis.characteristic import characteristic, prepared
+from rotorbeam.analysis.direction import listed_backward
 from rotorbeam.analysis.roots import newton_log
 from rotorbeam.analysis.search import SIGN, synchronous_newton
 from rotorbeam.analysis.whirl import NEWTON_TOLERANCE, whirl_frequencies
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
+from rotorbeam.plotting import campbell_figure
 from rotorbeam.solvers import SolverName
 from rotorbeam.solvers.delta import Delta
 from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
@@ -208,7 +211,6 @@ class Campbell(Tabular):
 
     def plot(self, **options: object):
         """The Campbell diagram (:func:`rotorbeam.plotting.campbell_figure`)."""
-        from rotorbeam.plotting import campbell_figure
 
         return campbell_figure(self, **options)
 
@@ -533,7 +535,6 @@ def _directions(lay, speeds: np.ndarray, table: np.ndarray):
         whirl[found] = np.where(table[found].real > 0, "forward", "backward")
         share[found] = (table[found].real > 0).astype(float)
         return whirl, share
-    from rotorbeam.analysis.anisotropic import mode_directions
 
     # Classify the representative with Re omega > 0 of each mirror pair.
     spins = np.broadcast_to(speeds[:, None], table.shape)[found]
@@ -577,9 +578,6 @@ def _crossings(target, speeds, table, direction, solver, notes) -> tuple[Crossin
     speed, eta, ok = synchronous_newton(target, signs, speed, eta, solver=solver, tolerance=1e-12)
     labels = list(names)
     if not lay.isotropic:
-        from rotorbeam.analysis.anisotropic import mode_directions
-        from rotorbeam.analysis.direction import listed_backward
-
         # Named as the critical speeds name them (planar ones forward, mixed ones by
         # where most of their kinetic energy whirls).
         kinds, shares = mode_directions(lay, speed + 1j * eta, speed)

@@ -31,7 +31,11 @@ from typing import Literal
 import numpy as np
 
 from rotorbeam._threads import single_blas_thread
+from rotorbeam.analysis.anisotropic import mode_directions, seed_speeds, synchronous_roots
+from rotorbeam.analysis.campbell import campbell
 from rotorbeam.analysis.characteristic import characteristic, prepared
+from rotorbeam.analysis.direction import listed_backward
+from rotorbeam.analysis.peak_reading import peak_speeds
 from rotorbeam.analysis.roots import zoom_maximum
 from rotorbeam.analysis.search import (
     DIRECTIONS,
@@ -44,6 +48,8 @@ from rotorbeam.analysis.search import (
     synchronous_values,
 )
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, plain
+from rotorbeam.fem import fe_model, synchronous_critical_speeds
+from rotorbeam.fem.eigen import SPARSE_SYMMETRIC_DOF
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.results import RootCount
@@ -172,8 +178,6 @@ def _seeds(rotor: Rotor, lay: Layout, count: int | None, max_speed: float | None
     roots below the end cannot be upset by a root that sits on the end. ``lay`` is
     ``rotor``'s layout (built once by the caller, shared by every model built here).
     """
-    from rotorbeam.fem import fe_model, synchronous_critical_speeds
-    from rotorbeam.fem.eigen import SPARSE_SYMMETRIC_DOF
 
     tops: dict[str, float] = {}
     rough = None
@@ -390,8 +394,7 @@ def damped_synchronous_roots(
 
 
 def _peaks(rotor, direction, centres, widths, at, solver):
-    # The one peak reader of rotorbeam (rotorbeam.analysis.peaks).
-    from rotorbeam.analysis.peaks import peak_speeds
+    # The one peak reader of rotorbeam (rotorbeam.analysis.peak_reading).
 
     return peak_speeds(rotor, centres, widths, at=at, direction=direction, solver=solver)
 
@@ -543,8 +546,6 @@ def critical_speeds(
 
 def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> CriticalSpeeds:
     """Critical speeds on anisotropic supports (see :mod:`rotorbeam.analysis.anisotropic`)."""
-    from rotorbeam.analysis.anisotropic import mode_directions, seed_speeds, synchronous_roots
-    from rotorbeam.analysis.direction import listed_backward
 
     if method in ("peak", "min-delta"):
         raise RotorbeamError(
@@ -673,7 +674,6 @@ def _crossing_roots(rotor, top: float, count: int | None, solver, delta):
     """Damped critical speeds as the crossings of the whirl branches with the 1X line
     (a Campbell diagram from 0 to ``top``): ``(speed, eta)`` arrays, rad/s (``delta``:
     the rotor's prepared ``Delta``, the homotopy's)."""
-    from rotorbeam.analysis.campbell import campbell
 
     branches = 2 * (count or 4)
     with warnings.catch_warnings():

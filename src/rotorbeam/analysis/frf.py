@@ -27,6 +27,7 @@ from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.harmonic import check_position, harmonic_states, split_at, station_index
 from rotorbeam.analysis.response import SYSTEM_CONDITION_LIMIT
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, plain
+from rotorbeam.frf_plots import bode
 from rotorbeam.layout import layout
 from rotorbeam.model import MAX_SPEED, Rotor
 from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
@@ -356,7 +357,6 @@ class FrequencyResponse(Tabular):
         title: str = "",
     ):
         """Bode plot (:func:`rotorbeam.frf_plots.bode`)."""
-        from rotorbeam.frf_plots import bode
 
         return bode(self, outputs=outputs, inputs=inputs, title=title)
 

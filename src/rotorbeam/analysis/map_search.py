@@ -40,6 +40,7 @@ from rotorbeam.analysis.characteristic import characteristic, prepared
 from rotorbeam.analysis.critical import MAX_SEED_ELEMENTS, gap_top, seed_element_length
 from rotorbeam.analysis.search import roots_until_counted, seed_grid
 from rotorbeam.errors import RotorbeamWarning
+from rotorbeam.fem import fe_model, synchronous_critical_speeds
 from rotorbeam.fem.eigen import NU_TOLERANCE
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
@@ -80,8 +81,6 @@ def forward_map(
         critical speeds at the highest stiffness): search stiffness by stiffness.
     """
     import scipy.linalg  # (imported on use: it is half of importing rotorbeam)
-
-    from rotorbeam.fem import fe_model, synchronous_critical_speeds
 
     # The rotor at the lowest stiffness (its finite-element model must be held: as the
     # stiffness-by-stiffness search would check it there); the others differ in kd only.

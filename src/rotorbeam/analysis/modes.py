@@ -29,6 +29,7 @@ from rotorbeam.analysis.search import DIRECTIONS, SIGN
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
+from rotorbeam.plotting import mode_shapes_figure
 from rotorbeam.results import position_coords
 from rotorbeam.solvers import solve
 from rotorbeam.tabular import DataSpec, Tabular, Variable
@@ -146,7 +147,6 @@ class ModeShape(Tabular):
 
     def plot(self, rotor, **options: object):
         """The shape along the shaft (:func:`rotorbeam.plotting.mode_shapes_figure`)."""
-        from rotorbeam.plotting import mode_shapes_figure
 
         return mode_shapes_figure([self], rotor, **options)
 

@@ -35,6 +35,7 @@ from rotorbeam.analysis.static import STANDARD_GRAVITY, field_matrix
 from rotorbeam.errors import RotorbeamError, plain
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
+from rotorbeam.static_plots import static_line_figure
 from rotorbeam.supports import static_stiffness
 from rotorbeam.tabular import DataSpec, Tabular, Variable
 
@@ -145,7 +146,6 @@ class StaticLine(Tabular):
 
     def plot(self, *, title: str = ""):
         """The line drawn (:func:`rotorbeam.static_plots.static_line_figure`)."""
-        from rotorbeam.static_plots import static_line_figure
 
         return static_line_figure(self, title=title)
 

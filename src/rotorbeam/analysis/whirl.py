@@ -24,10 +24,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from rotorbeam._threads import single_blas_thread
+from rotorbeam.analysis.anisotropic import mode_directions
 from rotorbeam.analysis.characteristic import characteristic, prepared
 from rotorbeam.analysis.roots import newton_log, winding_number
 from rotorbeam.analysis.search import wavenumber
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, plain
+from rotorbeam.fem import fe_model, whirl_eigenvalues
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.results import RootCount
@@ -260,7 +262,6 @@ def _log_delta(lay: Layout | Delta, spin: float, solver: SolverName):
 def _fe_seeds(lay: Layout, spin: float, top: float, coarse, coarse_roots) -> np.ndarray:
     """Finite-element whirl roots ``omega`` up to ``|Re omega| <= top``: those of the
     coarse model when its elements are already short enough, else a finer model's."""
-    from rotorbeam.fem import fe_model, whirl_eigenvalues
 
     longest = WHIRL_ELEMENT_WAVENUMBER / max(wavenumber(lay, top), 1e-12)
     covered = np.abs(coarse_roots).max(initial=0.0) >= 2.3 * top
@@ -379,7 +380,6 @@ def whirl_frequencies(
     # Delta prepared once for the search and the count (or the caller's).
     target = prepared(layout(rotor) if delta is None else delta, solver)
     lay = target.layout
-    from rotorbeam.fem import fe_model, whirl_eigenvalues
 
     # A rough finite-element model tells how high the count-th root of each
     # direction lies (to within the 30 % margin below: one element a field does);
@@ -678,7 +678,6 @@ def _classify(lay: Layout, spin: float, roots: np.ndarray):
     the roots of each direction (:data:`_DIRECTIONS`), the overdamped ones, and the
     forward energy shares.
     """
-    from rotorbeam.analysis.anisotropic import mode_directions
 
     over = roots.imag >= OVERDAMPED * np.abs(roots)
     positive = roots[(roots.real > 0) & ~over]

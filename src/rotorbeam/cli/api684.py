@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from rotorbeam.analysis.api684 import api684_checks
 from rotorbeam.analysis.static import JournalLoads
+from rotorbeam.api684 import api684_checks
 from rotorbeam.cli.common import (
     display_units,
     emit,

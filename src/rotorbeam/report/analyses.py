@@ -29,16 +29,16 @@ from rotorbeam.analysis import (
     shaft_response,
     shaft_stresses,
 )
-from rotorbeam.analysis.api684 import Assessment, api684_checks
 from rotorbeam.analysis.forced import ForcedResponse, forced_response
 from rotorbeam.analysis.frf import FrequencyResponse, frf
 from rotorbeam.analysis.modes import shapes_at
-from rotorbeam.analysis.peaks import peak_maximum
+from rotorbeam.analysis.peak_reading import peak_maximum
 from rotorbeam.analysis.pedestals import PedestalResponse, pedestal_response
 
 # Without the public function's "no unbalance" warning: a report says so in its own words.
 from rotorbeam.analysis.response import response_to_unbalance as unbalance_response
 from rotorbeam.analysis.static_line import StaticLine, static_line
+from rotorbeam.api684 import Assessment, api684_checks
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
@@ -251,7 +251,7 @@ class ReportData:
         The unbalance response at the positions at the two ends of the operating
         range (the orbits there), None without an operating range.
     assessment : Assessment or None
-        The API 684 / 617 checks (:func:`rotorbeam.analysis.api684.api684_checks`) when
+        The API 684 / 617 checks (:func:`rotorbeam.api684.api684_checks`) when
         the model has a ``[machine]`` table, else None.
     static : StaticLine or None
         The static line under gravity on the supports (:func:`rotorbeam.static_line`,
@@ -393,7 +393,7 @@ def _peaks(
 
     The sweep's best sample in each window brackets the peak (no peak where it is on
     the window's edge); the peak is then the maximum of the exact response in that
-    bracket (:func:`rotorbeam.analysis.peaks.peak_maximum`, the maximiser of
+    bracket (:func:`rotorbeam.analysis.peak_reading.peak_maximum`, the maximiser of
     :func:`rotorbeam.resonance_peaks` and of the critical speeds' peak reading), all
     windows of all positions at once.
     """

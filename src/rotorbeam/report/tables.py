@@ -643,7 +643,7 @@ def assessment_tables(data: ReportData) -> list[Table]:
             "The limits used (API 617 8th ed. defaults, as restated in the project's spec)",
             ("check", "default"),
             tuple(assessment.defaults),
-            "Every limit is a parameter of rotorbeam.analysis.api684; where a user's own "
+            "Every limit is a parameter of rotorbeam.api684; where a user's own "
             "edition of the standard differs, it wins.",
         )
     )

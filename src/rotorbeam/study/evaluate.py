@@ -16,7 +16,7 @@ numbers are those of the single-model analysis of the same variant, to the bit:
 * **max stress**: the largest reduced (von Mises) stress amplitude along the shaft,
   :attr:`rotorbeam.results.StressDistribution.max_reduced`, over the speeds of the
   resonance peaks above and ``outputs.stress_speeds``;
-* **API 684**: :func:`rotorbeam.analysis.api684.api684_checks` where the model file
+* **API 684**: :func:`rotorbeam.api684.api684_checks` where the model file
   has a ``[machine]`` table: pass or fail, the failing checks, and the smallest
   surplus of a separation margin over its requirement (percentage points).
 
@@ -33,10 +33,10 @@ from typing import Any
 
 import numpy as np
 
-from rotorbeam.analysis.api684 import api684_checks
 from rotorbeam.analysis.critical import critical_speeds
 from rotorbeam.analysis.peaks import resonance_peaks
 from rotorbeam.analysis.stress import largest_reduced_stress
+from rotorbeam.api684 import api684_checks
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.io import parse_model
 from rotorbeam.study.spec import Study, apply_values

@@ -28,6 +28,7 @@ from rotorbeam.errors import RotorbeamError
 from rotorbeam.tabular import DataSpec, Tabular, Variable
 from rotorbeam.torsion.api import Model, as_network, as_train
 from rotorbeam.torsion.natural import natural_frequencies
+from rotorbeam.torsion.plotting import interference_figure
 
 __all__ = ["InterferenceDiagram", "interference_diagram", "REQUIRED_MARGIN"]
 
@@ -131,7 +132,6 @@ class InterferenceDiagram(Tabular):
 
     def plot(self, *, units: DisplayUnits | None = None):
         """The diagram (:func:`rotorbeam.torsion.plotting.interference_figure`)."""
-        from rotorbeam.torsion.plotting import interference_figure
 
         return interference_figure(self, units=units)
 

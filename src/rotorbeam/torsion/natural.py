@@ -30,6 +30,7 @@ from rotorbeam.results import RootCount
 from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 from rotorbeam.torsion.count import sturm_count
 from rotorbeam.torsion.network import Network
+from rotorbeam.torsion.plotting import mode_shapes_figure
 from rotorbeam.torsion.system import along, null_vectors
 
 __all__ = ["NaturalFrequencies", "natural_frequencies", "find_roots", "MAX_COUNT"]
@@ -146,7 +147,6 @@ class NaturalFrequencies(Tabular):
 
     def plot(self, *, modes: Any = None, units: DisplayUnits | None = None):
         """The mode shapes (:func:`rotorbeam.torsion.plotting.mode_shapes_figure`)."""
-        from rotorbeam.torsion.plotting import mode_shapes_figure
 
         return mode_shapes_figure(self, modes=modes, units=units)
 

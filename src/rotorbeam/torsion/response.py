@@ -28,6 +28,7 @@ from rotorbeam.model import POSITION_TOLERANCE
 from rotorbeam.tabular import DataSpec, Tabular, Variable
 from rotorbeam.torsion.api import Model, as_network
 from rotorbeam.torsion.network import Network
+from rotorbeam.torsion.plotting import response_figure
 from rotorbeam.torsion.solve import tree_solve
 from rotorbeam.torsion.system import along, reference_stiffness
 
@@ -139,7 +140,6 @@ class ForcedResponse(Tabular):
 
     def plot(self, *, units: DisplayUnits | None = None):
         """Amplitudes along the shafts (:func:`rotorbeam.torsion.plotting.response_figure`)."""
-        from rotorbeam.torsion.plotting import response_figure
 
         return response_figure(self, units=units)
 

@@ -1,7 +1,7 @@
 """The API 617 standard unbalance response of one mode: amplitudes, A_vl, S_cc, clearances.
 
 For each resonance (docs/theory.md section 10; the formulas in
-:mod:`rotorbeam.analysis.api684`):
+:mod:`rotorbeam.api684`):
 
 1. The mode shape at the damped critical speed (:func:`rotorbeam.analysis.modes.mode_shape`)
    is turned so that its largest displacement is real and positive; its real part
@@ -19,7 +19,7 @@ For each resonance (docs/theory.md section 10; the formulas in
    largest value over the operating range ``[min_speed, MCS]``, and at each close
    clearance its largest value from 0 to the trip speed, are found exactly: the
    interior maxima of a sampled sweep refined on the exact response
-   (:func:`rotorbeam.analysis.peaks.peak_maximum`), beside the range's ends.
+   (:func:`rotorbeam.analysis.peak_reading.peak_maximum`), beside the range's ends.
 4. ``A_max`` is the largest probe amplitude; ``A_vl = min(25.4, 25.4 sqrt(12000/N))``
    um; the check ``A_max <= A_vl``; ``S_cc = A_vl / A_max`` in ``[0.5, 6]``; at each
    clearance ``S_cc A <= 0.75`` times its minimum diametral clearance.
@@ -32,14 +32,16 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from rotorbeam.analysis.api684 import (
+from rotorbeam.analysis.modes import mode_shape
+from rotorbeam.analysis.peak_reading import peak_maximum
+from rotorbeam.analysis.response import response_to_unbalance
+from rotorbeam.analysis.static import STANDARD_GRAVITY, JournalLoads, journal_loads
+from rotorbeam.api684.criteria import (
     CLAUSES,
     unbalance_amount,
     unbalance_scale_factor,
     vibration_limit,
 )
-from rotorbeam.analysis.peaks import peak_maximum
-from rotorbeam.analysis.static import STANDARD_GRAVITY, JournalLoads, journal_loads
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.machine import Clearance, Machine
 from rotorbeam.model import Rotor
@@ -278,7 +280,6 @@ def largest_amplitudes(
     speed : ndarray
         Where, rad/s.
     """
-    from rotorbeam.analysis.response import response_to_unbalance
 
     at = np.atleast_1d(np.asarray(at, dtype=float))
     if at.size == 0:
@@ -349,7 +350,6 @@ def standard_unbalance_response(
     -------
     StandardUnbalanceResponse
     """
-    from rotorbeam.analysis.modes import mode_shape
 
     machine = rotor.machine if machine is None else machine
     if machine is None:
