@@ -11,7 +11,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from rotorbeam.analysis.response import response_to_unbalance
+from rotorbeam.analysis.response import Direction, response_to_unbalance
 from rotorbeam.analysis.roots import zoom_maximum
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName
@@ -57,7 +57,9 @@ def peak_maximum(
     return zoom_maximum(amplitude, lower, upper, method="brent", flatness=PEAK_FLATNESS)
 
 
-def amplitude_function(rotor: Rotor, at: float, direction: str, solver: SolverName):
+def amplitude_function(
+    rotor: Rotor, at: float, direction: Direction, solver: SolverName
+) -> Callable[[np.ndarray], np.ndarray]:
     """The response amplitude at ``at`` as a function of the speeds, m (the variant
     without the "no unbalance" warning: the caller's sweep gave it)."""
 
@@ -76,7 +78,7 @@ def peak_speeds(
     widths: np.ndarray,
     *,
     at: float,
-    direction: str = "forward",
+    direction: Direction = "forward",
     solver: SolverName = "assembled",
 ) -> tuple[np.ndarray, np.ndarray]:
     """Speeds of the largest exact response in windows ``centre +- width``, all at once.
