@@ -336,7 +336,7 @@ def _end_states(solution: FieldSolution) -> tuple[np.ndarray, np.ndarray]:
         rows, cols = np.nonzero(series)
         scale = solution.to_global[rows, cols]
         start[(slice(None), slice(None), rows, cols)] = np.eye(4)[..., None]
-        states = _series_states(
+        states = series_states(
             gamma[rows, cols], phi[rows, cols], solution.delta[rows, cols], np.ones(rows.size)
         )
         states = states * scale[:, :, None] / scale[:, None, :]
@@ -388,7 +388,7 @@ def _pair_columns(
     return np.stack([first, second], axis=-1)
 
 
-def _series_states(
+def series_states(
     gamma: np.ndarray, phi: np.ndarray, delta: np.ndarray, xi: np.ndarray
 ) -> np.ndarray:
     """``expm(xi L A)`` in local variables from the series of its 2x2 blocks: (..., 4, 4).
@@ -476,7 +476,7 @@ def _local_states(solution: FieldSolution, xi: np.ndarray, fields: np.ndarray) -
     if series.any():
         rows, cols = np.nonzero(series)
         states = states.copy()
-        states[rows, cols] = _series_states(
+        states[rows, cols] = series_states(
             gamma[rows, cols], phi[rows, cols], delta[rows, cols], xi_b[rows, cols]
         )
     return states

@@ -19,7 +19,7 @@ The pivoting is the dense LU's (partial, over the rows that can be nonzero), so
 ``Delta`` is the same to rounding; ``tests/solvers/test_compiled.py`` checks it
 against the numpy kernel and the general solver. Points where a field needs the
 power series (the static limit or a double root, :data:`rotorbeam.field.SEPARATION`)
-take it as the numpy path does (:func:`_series_states`).
+take it as the numpy path does (:func:`rotorbeam.field.series_states`).
 
 Forced solutions (:func:`compiled_response`, the unbalance response) run the same
 per-point helpers in their own loop: the bases with unit columns (as
@@ -126,7 +126,7 @@ def _cosh_shc(z: complex) -> tuple[complex, complex]:
 def _series_states(gamma: complex, phi: float, delta: complex, xi: float, out) -> None:
     """``expm(xi L A)`` of a field in local variables by its power series, into ``out`` (4x4).
 
-    As :func:`rotorbeam.field._series_states`: ``(xi L A)^2`` is block diagonal,
+    As :func:`rotorbeam.field.series_states`: ``(xi L A)^2`` is block diagonal,
     ``xi^2 [[-gamma phi, 1], [gamma, -delta]]`` on ``(W, M)`` and
     ``xi^2 [[-delta, -1], [-gamma, -gamma phi]]`` on ``(Psi, Q)``, and
     ``expm(xi L A) = cosh_series(Z) + xi L A sinh_series(Z)``.

@@ -39,7 +39,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rotorbeam.errors import RotorbeamError
-from rotorbeam.field import SEPARATION, SMALL_ROOT, _series_states
+from rotorbeam.field import SEPARATION, SMALL_ROOT, series_states
 from rotorbeam.layout import Layout
 from rotorbeam.solvers import compiled
 from rotorbeam.supports import SupportTerms
@@ -346,7 +346,7 @@ def numpy_delta(
         # expm(L A) D^-1 (the rows are scaled by D below).
         f, i = np.nonzero(series)
         inverse = 1.0 / d[:, f, i].T  # (m, 4)
-        states = _series_states(gamma[f, i], kernel.phi[f], delta[f, i], np.ones(f.size))
+        states = series_states(gamma[f, i], kernel.phi[f], delta[f, i], np.ones(f.size))
         diagonal = np.zeros_like(states)
         diagonal[:, _FOUR, _FOUR] = inverse
         start.reshape(4, 4, n, n_points)[:, :, f, i] = np.moveaxis(diagonal, 0, -1)
