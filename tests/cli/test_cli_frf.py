@@ -63,11 +63,11 @@ def test_frf_refuses_bad_input_by_name(capsys):
     status, _, err = run(
         capsys, "frf", MODEL, "--input", "2", "--output", "0.6", "--frequencies", "10"
     )
-    assert status != 0 and "inputs[1].x = 2.0: is off the shaft" in err
+    assert status != 0 and "--input '2': is off the shaft" in err
     status, _, err = run(
         capsys, "frf", MODEL, "--input", "0.1", "--output", "0.6", "--frequencies", "10,-5"
     )
-    assert status != 0 and "--frequencies: excitation frequencies must be finite and >= 0" in err
+    assert status != 0 and "--frequencies '10,-5': excitation frequencies must be finite" in err
 
 
 def test_static_json_contract(capsys, paper_rotor):

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from rotorbeam.display import SPEED_UNITS, DisplayUnits, parse_units
+from rotorbeam.display import AMPLITUDE_UNITS, SPEED_UNITS, DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.io import load_model
 from rotorbeam.machine import Machine
@@ -57,37 +57,57 @@ def _with_unit(
         raise RotorbeamError(f"{option} {whole!r}: {error.allowed}") from None
 
 
-def _far_beyond(values: np.ndarray, option: str, whole: str, rotor: Rotor | None) -> None:
+def _speed_top(model: Any) -> tuple[float | None, DisplayUnits]:
+    """The top of a model's speed range (rad/s; None: none) and its display units: a
+    rotor's ``[analysis] speed_range``, else its ``[machine]`` trip (or MCS); a
+    torsional train's operating range (:class:`rotorbeam.torsion.train.Train`)."""
+    if isinstance(model, Rotor):
+        if model.analysis.speed_range is not None:
+            return model.analysis.speed_range[1], model.analysis.units
+        machine = model.machine
+        if machine is not None:
+            top = machine.trip if machine.trip is not None else machine.mcs
+            return top, model.analysis.units
+        return None, model.analysis.units
+    span = getattr(model, "operating_range", None)
+    units = getattr(model, "units", None) or DisplayUnits()
+    return (None if span is None else float(span[1])), units
+
+
+def _far_beyond(values: np.ndarray, option: str, whole: str, rotor: Any) -> None:
     """Warn when bare speeds (SI, rad/s) lie far beyond the model's speed range."""
     if rotor is None or not values.size:
         return
-    top = None
-    if rotor.analysis.speed_range is not None:
-        top = rotor.analysis.speed_range[1]
-    elif rotor.machine is not None:
-        top = rotor.machine.trip if rotor.machine.trip is not None else rotor.machine.mcs
+    top, shown = _speed_top(rotor)
     if top is None or not top > 0 or not float(np.max(np.abs(values))) > FAR_BEYOND * top:
         return
-    shown = rotor.analysis.units
     unit = shown.speed if shown.speed != "rad/s" else "rpm"
+    factor = SPEED_UNITS[unit]
+    largest = float(np.max(np.abs(values)))
+    # No number right before "rad/s": the entry point converts those to the tables' unit.
     warnings.warn(
-        f"{option} {whole!r}: a bare number is rad/s ({float(np.max(values)):.6g} rad/s = "
-        f"{float(np.max(values)) / SPEED_UNITS[unit]:.6g} {unit}), far beyond the model's "
-        f"speed range (to {top:.6g} rad/s = {top / SPEED_UNITS[unit]:.6g} {unit}); write the "
-        f"unit if another was meant, e.g. '{whole.strip()} {unit}' (or --rpm)",
+        f"{option} {whole!r}: a bare number is rad/s; {largest:.6g} of them is "
+        f"{largest / factor:.6g} {unit}, far beyond the model's speed range (to "
+        f"{top / factor:.6g} {unit}); write the unit if another was meant, e.g. "
+        f"'{whole.strip()} {unit}' (or --rpm)",
         RotorbeamWarning,
         stacklevel=3,
     )
 
 
 def parse_speeds(
-    text: str, rpm: bool, rotor: Rotor | None = None, *, option: str = "--speeds"
+    text: str,
+    rpm: bool,
+    rotor: Any = None,
+    *,
+    option: str = "--speeds",
+    hz: bool = False,
 ) -> np.ndarray:
     """Spin speeds, rad/s: ``START:STOP:N`` (N equally spaced, both ends included) or
-    ``a,b,c``, each number bare (rad/s, or rpm with ``--rpm``) or with its unit
-    (``"9000 rpm"``, ``"150 Hz"``); a unit at the end applies to the bare numbers before
-    it (``0:13000:14 rpm``, ``100,200,300 rpm``). With ``rotor``, bare speeds far beyond
-    its speed range give a warning (a unit forgotten, probably)."""
+    ``a,b,c``, each number bare (rad/s, or rpm with ``--rpm``, Hz with ``hz``) or with
+    its unit (``"9000 rpm"``, ``"150 Hz"``); a unit at the end applies to the bare
+    numbers before it (``0:13000:14 rpm``, ``100,200,300 rpm``). With ``rotor``, bare
+    speeds far beyond its speed range give a warning (a unit forgotten, probably)."""
     try:
         if ":" in text:
             parts = text.split(":")
@@ -111,6 +131,8 @@ def parse_speeds(
             "comma-separated list, bare (rad/s) or with a unit: '0:13000:14 rpm', "
             "'9000 rpm, 150 Hz'"
         ) from None
+    if hz:  # bare numbers in Hz (``--hz``)
+        pieces = [(n, u or "Hz") for n, u in pieces]
     converted = [_with_unit(n, u, SPEED, option, text, rpm) for n, u in pieces]
     bare = np.array([v for v, b in converted if b])
     values = np.array([v for v, _ in converted])
@@ -151,6 +173,96 @@ def parse_lengths(text: str, option: str = "--at") -> list[float]:
         ) from None
     tail = pieces[-1][1] if all(not u for _, u in pieces[:-1]) else ""
     return [_with_unit(n, u or tail, LENGTH, option, text, False)[0] for n, u in pieces]
+
+
+def parse_length(text: str, option: str, rotor: Rotor | None = None) -> float:
+    """One position along the shaft, m (bare, or with a unit: ``"505 mm"``); with
+    ``rotor``, one off the shaft is refused, echoing ``text``."""
+    values = parse_lengths(text, option)
+    if len(values) != 1:
+        raise RotorbeamError(f"{option} {text!r}: give one position")
+    value = values[0]
+    if rotor is not None and not 0.0 <= value <= rotor.length:
+        raise RotorbeamError(
+            f"{option} {text!r}: is off the shaft (x = {value:.6g} m; the shaft runs from 0 "
+            f"to {rotor.length:.6g} m)"
+        )
+    return value
+
+
+def parse_quantity(text: str, option: str, kind: Kind, *, minimum: float | None = None) -> float:
+    """One number of ``kind``, SI: bare (SI) or with a unit; errors echo ``text``."""
+    try:
+        number, unit = _piece(str(text), option, str(text))
+    except ValueError:
+        raise RotorbeamError(
+            f"{option} {text!r}: give {_a(kind.name)} in {kind.si}, or with a unit: "
+            f"'{kind.example}'"
+        ) from None
+    value = _with_unit(number, unit, kind, option, str(text), False)[0]
+    if not math.isfinite(value) or (minimum is not None and value < minimum):
+        bound = "" if minimum is None else f" and >= {minimum:g} {kind.si}"
+        raise RotorbeamError(f"{option} {text!r}: must be finite{bound}")
+    return value
+
+
+def _a(name: str) -> str:
+    return ("an " if name[:1] in "aeiou" else "a ") + name
+
+
+def parse_log_range(text: str, option: str, kind: Kind) -> np.ndarray:
+    """``START:STOP:N`` (N log-spaced, ends included, 0 < START < STOP) or ``a,b,c``,
+    each bare (SI) or with a unit; a unit at the end applies to the bare numbers
+    (``1e5:1e10:11 N/m``, ``0.1:1e4:11 kN/mm``). SI values; errors echo ``text``."""
+    try:
+        if ":" in text:
+            parts = text.split(":")
+            if len(parts) != 3:
+                raise ValueError(text)
+            count_text, _, tail = parts[2].strip().partition(" ")
+            count = int(count_text)
+            pieces = [_piece(parts[0], option, text), _piece(parts[1], option, text)]
+            tail = tail.strip()
+        else:
+            count = 0
+            pieces = [_piece(v, option, text) for v in text.split(",") if v.strip()]
+            if not pieces:
+                raise ValueError(text)
+            tail = pieces[-1][1] if all(not u for _, u in pieces[:-1]) else ""
+    except ValueError:
+        raise RotorbeamError(
+            f"{option} {text!r}: give START:STOP:N (N log-spaced values, 0 < START < STOP) "
+            f"or a comma-separated list, bare ({kind.si}) or with a unit: "
+            f"'1e5:1e10:11 {kind.si}'"
+        ) from None
+    values = [_with_unit(n, u or tail, kind, option, text, False)[0] for n, u in pieces]
+    if ":" in text:
+        start, stop = values
+        if not (0 < start < stop and count >= 1 and math.isfinite(stop)):
+            raise RotorbeamError(
+                f"{option} {text!r}: give 0 < START < STOP and N >= 1 (N log-spaced values)"
+            )
+        return np.logspace(np.log10(start), np.log10(stop), count)
+    array = np.array(values)
+    if not (np.all(np.isfinite(array)) and np.all(array > 0)):
+        raise RotorbeamError(f"{option} {text!r}: every value must be finite and > 0")
+    return array
+
+
+#: Accelerations (``--gravity``) and torques (``--torque``) on the command line.
+ACCELERATION = Kind("acceleration", "m/s^2", "9.81 m/s^2", {"[length]": 1, "[time]": -2})
+TORQUE = Kind("torque", "N m", "1.5 kN m", {"[mass]": 1, "[length]": 2, "[time]": -2})
+
+
+def length_text(units: DisplayUnits, value: float) -> str:
+    """A static length or deflection (m) in the display length unit, no measure:
+    ``-7.46817 um`` (a static deflection is not an amplitude: no 0-pk/pk-pk)."""
+    return f"{value / AMPLITUDE_UNITS[units.amplitude]:.6g} {units.amplitude}"
+
+
+def length_value(units: DisplayUnits, values: object) -> np.ndarray:
+    """Static lengths or deflections, m, in the display length unit (no measure)."""
+    return np.asarray(values, dtype=float) / AMPLITUDE_UNITS[units.amplitude]
 
 
 def length_option(option: str) -> Callable[[str], float]:
@@ -235,7 +347,9 @@ def emit(args: argparse.Namespace, document: dict[str, Any], table: Callable[[],
         units = document.get("units")
         if not isinstance(units, dict):
             raise TypeError(f"{args.command}: the JSON document needs a units object")
-        document = {**document, "warnings": warning_texts(args)}
+        own = [" ".join(str(w).split()) for w in document.get("warnings", ())]
+        caught = [w for w in warning_texts(args) if w not in own]
+        document = {**document, "warnings": own + caught}
         json.dump(document, sys.stdout, indent=None if args.compact else 1, allow_nan=False)
         sys.stdout.write("\n")
     else:

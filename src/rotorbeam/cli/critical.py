@@ -6,8 +6,6 @@ from __future__ import annotations
 import argparse
 from typing import Any, TypedDict
 
-import numpy as np
-
 from rotorbeam.analysis.critical import critical_speeds
 from rotorbeam.analysis.peaks import resonance_peaks
 from rotorbeam.analysis.ucs import critical_speed_map
@@ -20,6 +18,7 @@ from rotorbeam.cli.common import (
     length_option,
     load,
     load_machine,
+    parse_log_range,
     parse_speed,
     parse_speeds,
     render_table,
@@ -34,7 +33,7 @@ from rotorbeam.cli.options import (
     add_solver,
     add_units,
 )
-from rotorbeam.errors import RotorbeamError
+from rotorbeam.units import STIFFNESS
 
 
 def _cmd_critical_speeds(args: argparse.Namespace) -> None:
@@ -149,26 +148,9 @@ def _cmd_peaks(args: argparse.Namespace) -> None:
     emit(args, document, table)
 
 
-def _parse_stiffness(text: str) -> np.ndarray:
-    """``START:STOP:N`` (N log-spaced, both ends included) or ``a,b,c``, N/m."""
-    try:
-        if ":" in text:
-            start, stop, count = text.split(":")
-            start_, stop_, n = float(start), float(stop), int(count)
-            if not (0 < start_ < stop_ and n >= 1):
-                raise ValueError
-            return np.logspace(np.log10(start_), np.log10(stop_), n)
-        return np.array([float(v) for v in text.split(",") if v.strip()])
-    except ValueError:
-        raise RotorbeamError(
-            f"--stiffness {text!r}: give START:STOP:N (N log-spaced stiffnesses, 0 < START "
-            "< STOP, N/m) or a comma-separated list"
-        ) from None
-
-
 def _cmd_ucs(args: argparse.Namespace) -> None:
     rotor, _ = load_machine(args)
-    stiffness = _parse_stiffness(args.stiffness)
+    stiffness = parse_log_range(args.stiffness, "--stiffness", STIFFNESS)
     with ProgressLine(args, "critical speed map") as line:
         result = critical_speed_map(
             rotor, stiffness, count=args.count, solver=args.solver, progress=line
@@ -254,7 +236,12 @@ def register(sub: Subcommands) -> None:
     add_outputs(p)
 
     p = add_command(sub, "ucs", _cmd_ucs, "undamped critical speed map against support stiffness")
-    p.add_argument("--stiffness", default="1e5:1e10:11", help="START:STOP:N log-spaced, N/m")
+    p.add_argument(
+        "--stiffness",
+        default="1e5:1e10:11",
+        help="START:STOP:N log-spaced or a,b,c: N/m, or with a unit: '1e5:1e10:11 N/m', "
+        "'0.1:1e4:11 kN/mm'",
+    )
     p.add_argument("--count", type=int, default=4, help="forward critical speeds per stiffness")
     add_gyro(p)
     add_solver(p)

@@ -5,37 +5,84 @@ model's ``[[forces]]`` over speed, and the static line on the supports."""
 from __future__ import annotations
 
 import argparse
-import math
+import re
 
 import numpy as np
 
 from rotorbeam.analysis.forced import forced_response
-from rotorbeam.analysis.frf import frequencies_from_text, frf
+from rotorbeam.analysis.frf import check_frequencies, frf
 from rotorbeam.analysis.static import STANDARD_GRAVITY
 from rotorbeam.analysis.static_line import static_line
 from rotorbeam.cli.common import (
+    ACCELERATION,
     display_units,
     emit,
     floats,
+    length_text,
+    length_value,
     load,
+    parse_length,
+    parse_quantity,
     parse_speed,
     parse_speeds,
     render_table,
 )
 from rotorbeam.cli.options import Subcommands, add_command, add_outputs, add_rpm, add_units
+from rotorbeam.display import AMPLITUDE_UNITS, DisplayUnits
+from rotorbeam.errors import RotorbeamError
+
+
+def _shown_unit(units: DisplayUnits, si_unit: str) -> tuple[str, float]:
+    """An FRF entry's unit for people and the factor from SI to it: a displacement
+    output in the display length unit (``um/N``; a transfer ratio, no 0-pk/pk-pk),
+    a slope output in rad as SI."""
+    if re.match(r"m(?![a-z])", si_unit) and units.amplitude != "m":
+        return units.amplitude + si_unit[1:], 1.0 / AMPLITUDE_UNITS[units.amplitude]
+    return si_unit, 1.0
+
+
+def _frequencies(args: argparse.Namespace, rotor) -> np.ndarray:
+    """``--frequencies`` (rad/s; bare numbers in Hz with ``--hz``; unit strings)."""
+    values = parse_speeds(args.frequencies, False, rotor, option="--frequencies", hz=args.hz)
+    try:
+        return check_frequencies(values, "--frequencies")
+    except RotorbeamError:
+        raise RotorbeamError(
+            f"--frequencies {args.frequencies!r}: excitation frequencies must be finite and "
+            ">= 0 (START:STOP:N or a,b,c; bare rad/s, Hz with --hz, or with a unit: "
+            "'0:200:101 Hz')"
+        ) from None
+
+
+def _frequency_headers(units: DisplayUnits) -> list[str]:
+    """Excitation frequency columns: the chosen unit, and Hz beside rad/s."""
+    headers = [units.speed_label("frequency")]
+    return headers + ["frequency [Hz]"] if units.speed == "rad/s" else headers
+
+
+def _frequency_cells(units: DisplayUnits, value: float) -> list[float]:
+    cells = [float(units.speed_value(value))]
+    return cells + [float(value / (2 * np.pi))] if units.speed == "rad/s" else cells
+
+
+def _phase(units: DisplayUnits, value: complex) -> float:
+    """The phase of a phasor in the display unit; 0 for a real one (no round-off
+    noise such as 3.9e-14 deg on a static receptance)."""
+    if abs(value.imag) <= 1e-12 * abs(value):
+        return 0.0 if value.real >= 0 else float(units.phase_value(np.pi))
+    return float(units.phase_value(np.angle(value)))
 
 
 def _cmd_frf(args: argparse.Namespace) -> None:
     rotor = load(args)
-    speed = parse_speed(args.speed, args.rpm)
-    frequencies = frequencies_from_text(args.frequencies)
-    if args.hz:
-        frequencies = frequencies * 2.0 * math.pi
-    outputs = [(x, args.output_kind) for x in args.output]
+    speed = parse_speed(args.speed, args.rpm, rotor)
+    frequencies = _frequencies(args, rotor)
+    x_in = parse_length(args.input, "--input", rotor)
+    outputs = [(parse_length(x, "--output", rotor), args.output_kind) for x in args.output]
     result = frf(
         rotor,
         speed=speed,
-        inputs=[(args.input, args.input_direction, args.input_kind)],
+        inputs=[(x_in, args.input_direction, args.input_kind)],
         outputs=outputs,
         frequencies=frequencies,
         quantity=args.quantity,
@@ -52,7 +99,7 @@ def _cmd_frf(args: argparse.Namespace) -> None:
     document = {
         "frequency": floats(result.frequency),
         "speed": speed,
-        "input": {"x": args.input, "direction": args.input_direction, "kind": args.input_kind},
+        "input": {"x": x_in, "direction": args.input_direction, "kind": args.input_kind},
         args.quantity: parts(0),
         "outputs": [
             {"x": p.x, "kind": p.kind, args.quantity: parts(i)}
@@ -75,20 +122,20 @@ def _cmd_frf(args: argparse.Namespace) -> None:
     def table() -> str:
         head = (
             f"{args.quantity} for a unit {args.input_kind} in {args.input_direction} at x = "
-            f"{args.input:g} m, spin {units.speed_text(speed)}\n"
+            f"{x_in:g} m, spin {units.speed_text(speed)}\n"
         )
-        headers = [units.speed_label("frequency")]
+        headers = _frequency_headers(units)
+        shown = [_shown_unit(units, result.unit(i + 1, 1)) for i in range(len(result.outputs))]
         for i, p in enumerate(result.outputs):
             label = f"x={p.x:g}" + (" slope" if p.kind == "slope" else "")
-            u = result.unit(i + 1, 1)
-            headers += [f"|{axis}| {label} [{u}]" for axis in "yz"]
+            headers += [f"|{axis}| {label} [{shown[i][0]}]" for axis in "yz"]
             headers += [units.phase_label(f"{axis} {label}") for axis in "yz"]
         rows = []
         for f, omega in enumerate(result.frequency):
-            row = [float(units.speed_value(omega))]
+            row = _frequency_cells(units, omega)
             for j in range(len(result.outputs)):
-                row += [float(abs(values[f, j, d])) for d in range(2)]
-                row += [float(units.phase_value(np.angle(values[f, j, d]))) for d in range(2)]
+                row += [float(abs(values[f, j, d]) * shown[j][1]) for d in range(2)]
+                row += [_phase(units, values[f, j, d]) for d in range(2)]
             rows.append(row)
         return head + render_table(headers, rows)
 
@@ -97,11 +144,12 @@ def _cmd_frf(args: argparse.Namespace) -> None:
 
 def _cmd_forced(args: argparse.Namespace) -> None:
     rotor = load(args)
-    speeds = parse_speeds(args.speeds, args.rpm)
-    result = forced_response(rotor, speeds, at=[args.at], unbalance=not args.no_unbalance)
+    speeds = parse_speeds(args.speeds, args.rpm, rotor)
+    at = parse_length(args.at, "--at", rotor)
+    result = forced_response(rotor, speeds, at=[at], unbalance=not args.no_unbalance)
     document = {
         "speed": floats(result.speed),
-        "x": float(args.at),
+        "x": at,
         "components": [
             {
                 "label": label,
@@ -133,7 +181,10 @@ def _cmd_forced(args: argparse.Namespace) -> None:
     units = display_units(args, rotor)
 
     def table() -> str:
-        head = f"response to the unbalance and [[forces]] at x = {args.at:g} m\n"
+        head = (
+            f"response to the unbalance and [[forces]] at x = {at:g} m (each component's "
+            f"orbit: its {units.major_name}; sum: their sum)\n"
+        )
         headers = units.speed_columns("speed")
         headers += [units.amplitude_label(f"{label} axis") for label in result.components]
         headers.append(units.amplitude_label("sum"))
@@ -150,11 +201,22 @@ def _cmd_forced(args: argparse.Namespace) -> None:
     emit(args, document, table)
 
 
+def _bearing_name(rotor, index: int) -> str:
+    """The name of bearing ``index + 1`` (the static line's are the model's, in order)."""
+    return rotor.bearings[index].name or "-"
+
+
+def _clean(value: float, scale: float) -> float:
+    """A reaction, with round-off (below 1e-12 of the bearing's load) shown as 0."""
+    return 0.0 if abs(value) <= 1e-12 * abs(scale) else float(value)
+
+
 def _cmd_static(args: argparse.Namespace) -> None:
     rotor = load(args)
-    speed = parse_speed(args.speed, args.rpm)
+    speed = parse_speed(args.speed, args.rpm, rotor)
+    gravity = parse_quantity(args.gravity, "--gravity", ACCELERATION, minimum=0.0)
     result = static_line(
-        rotor, gravity=args.gravity, gravity_direction=args.gravity_direction, speed=speed
+        rotor, gravity=gravity, gravity_direction=args.gravity_direction, speed=speed
     )
     document = {
         "x": floats(result.x),
@@ -179,6 +241,7 @@ def _cmd_static(args: argparse.Namespace) -> None:
         "max_deflection": result.max_deflection,
         "max_stress": result.max_stress,
         "gravity": {a: float(result.gravity[i]) for i, a in enumerate("yz")},
+        "speed": speed,
         "units": {
             "x": "m",
             "deflection": "m",
@@ -191,32 +254,38 @@ def _cmd_static(args: argparse.Namespace) -> None:
             "max_deflection": "m",
             "max_stress": "Pa",
             "gravity": "m/s^2",
+            "speed": "rad/s",
         },
-        "warnings": [],
     }
+
+    units = display_units(args, rotor)
 
     def table() -> str:
         g = result.gravity
         head = (
             f"static line under gravity ({g[0]:.6g}, {g[1]:.6g}) m/s^2 (y, z); bearings at "
-            f"spin {speed:.6g} rad/s\n"
+            f"spin {units.speed_text(speed)}\n"
         )
-        headers = ["bearing", "x [m]", "R_y [N]", "R_z [N]", "load [N]", "w_y [m]", "w_z [m]"]
+        # A static deflection is a displacement, not a vibration amplitude: no 0-pk/pk-pk.
+        length = units.amplitude
+        headers = ["bearing", "name", "x [m]", "R_y [N]", "R_z [N]", "load [N]"]
+        headers += [f"w_y [{length}]", f"w_z [{length}]"]
         rows = [
             [
                 i + 1,
+                _bearing_name(rotor, i),
                 float(result.bearing_x[i]),
-                float(result.reaction[i, 0]),
-                float(result.reaction[i, 1]),
+                _clean(result.reaction[i, 0], result.bearing_load[i]),
+                _clean(result.reaction[i, 1], result.bearing_load[i]),
                 float(result.bearing_load[i]),
-                float(result.bearing_deflection[i, 0]),
-                float(result.bearing_deflection[i, 1]),
+                *(float(v) for v in length_value(units, result.bearing_deflection[i])),
             ]
             for i in range(result.bearing_x.size)
         ]
         tail = (
-            f"\nlargest deflection {result.max_deflection:.6g} m, largest bending stress "
-            f"{result.max_stress / 1e6:.6g} MPa; load resultant {result.load[2]:.6g} N"
+            f"\nlargest deflection {length_text(units, result.max_deflection)}, largest "
+            f"bending stress {result.max_stress / 1e6:.6g} MPa; load resultant "
+            f"{result.load[2]:.6g} N"
         )
         return head + render_table(headers, rows) + tail
 
@@ -226,24 +295,26 @@ def _cmd_static(args: argparse.Namespace) -> None:
 def register(sub: Subcommands) -> None:
     """``frf``, ``forced`` and ``static``."""
     p = add_command(sub, "frf", _cmd_frf, "frequency response between two points at one spin speed")
-    p.add_argument("--speed", default="0", help="spin speed (rad/s; default 0)")
-    p.add_argument("--input", required=True, type=float, help="input position, m")
+    p.add_argument(
+        "--speed", default="0", help="spin speed: rad/s, or with a unit: '9000 rpm' (default 0)"
+    )
+    p.add_argument("--input", required=True, help="input position: m, or with a unit: '505 mm'")
     p.add_argument("--input-direction", choices=["y", "z"], default="y")
     p.add_argument("--input-kind", choices=["force", "moment"], default="force")
     p.add_argument(
         "--output",
         required=True,
-        type=float,
         action="append",
-        help="output position, m (repeat for several)",
+        help="output position: m, or with a unit: '200 mm' (repeat for several)",
     )
     p.add_argument("--output-kind", choices=["displacement", "slope"], default="displacement")
     p.add_argument(
         "--frequencies",
         required=True,
-        help="excitation frequencies: F1,F2,... or START:STOP:N (rad/s; --hz for Hz)",
+        help="excitation frequencies: F1,F2,... or START:STOP:N, rad/s (--hz: Hz), or with "
+        "a unit: '0:200:101 Hz', '0:12000:61 rpm'",
     )
-    p.add_argument("--hz", action="store_true", help="--frequencies are in Hz")
+    p.add_argument("--hz", action="store_true", help="bare --frequencies are in Hz")
     p.add_argument(
         "--quantity", choices=["receptance", "mobility", "accelerance"], default="receptance"
     )
@@ -254,8 +325,12 @@ def register(sub: Subcommands) -> None:
     p = add_command(
         sub, "forced", _cmd_forced, "response to the unbalance and the [[forces]] over speed"
     )
-    p.add_argument("--speeds", required=True, help="START:STOP:N or a,b,c (rad/s)")
-    p.add_argument("--at", required=True, type=float, help="axial position, m")
+    p.add_argument(
+        "--speeds",
+        required=True,
+        help="START:STOP:N or a,b,c: rad/s, or with a unit: '0:13000:14 rpm'",
+    )
+    p.add_argument("--at", required=True, help="axial position: m, or with a unit: '505 mm'")
     p.add_argument("--no-unbalance", action="store_true", help="the [[forces]] alone")
     add_rpm(p)
     add_units(p)
@@ -263,7 +338,9 @@ def register(sub: Subcommands) -> None:
 
     p = add_command(sub, "static", _cmd_static, "static line and bearing reactions under gravity")
     p.add_argument(
-        "--gravity", type=float, default=STANDARD_GRAVITY, help="m/s^2 (default 9.80665)"
+        "--gravity",
+        default=repr(STANDARD_GRAVITY),
+        help="m/s^2, or with a unit: '9.81 m/s^2', '1 g0' (default 9.80665)",
     )
     p.add_argument(
         "--gravity-direction",
@@ -271,6 +348,11 @@ def register(sub: Subcommands) -> None:
         choices=["-z", "+z", "-y", "+y"],
         help="default -z (write --gravity-direction=-y for a minus sign)",
     )
-    p.add_argument("--speed", default="0", help="spin speed for tabulated bearings (rad/s)")
+    p.add_argument(
+        "--speed",
+        default="0",
+        help="spin speed for tabulated bearings: rad/s, or with a unit: '9000 rpm' (default 0)",
+    )
     add_rpm(p)
+    add_units(p)
     add_outputs(p)

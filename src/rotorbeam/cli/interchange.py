@@ -43,7 +43,7 @@ def _cmd_import(args: argparse.Namespace) -> None:
         "length": rotor.length,
         "mass": rotor.mass,
         "notes": list(imported.notes),
-        "warnings": list(imported.warnings),
+        # "warnings": the ones read_ross warned of (file name first), added by emit
         "units": {"length": "m", "mass": "kg"},
     }
 

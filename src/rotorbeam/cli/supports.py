@@ -24,7 +24,7 @@ from rotorbeam.cli.options import Subcommands, add_command, add_outputs, add_rpm
 
 def _cmd_pedestals(args: argparse.Namespace) -> None:
     rotor = load(args)
-    speeds = parse_speeds(args.speeds, args.rpm)
+    speeds = parse_speeds(args.speeds, args.rpm, rotor)
     result = pedestal_response(rotor, speeds)
     document = {
         "speed": floats(result.speed),
@@ -77,9 +77,16 @@ def _cmd_pedestals(args: argparse.Namespace) -> None:
                 units.amplitude_label(name)
                 for name in ("major", "minor", "|Y|", "|Z|", "shaft major")
             ]
+            axes = (
+                "semi-major and semi-minor axes"
+                if units.measure == "0-pk"
+                else "major and minor axes"
+            )
+            name = rotor.bearings[int(number) - 1].name
+            named = f" ({name})" if name else ""
             head = (
-                f"pedestal of bearing {number} at x = {result.x[column]:g} m: unbalance "
-                "response (orbit axes; Y horizontal, Z vertical)\n"
+                f"pedestal of bearing {number}{named} at x = {result.x[column]:g} m: unbalance "
+                f"response (orbit {axes}; Y horizontal, Z vertical)\n"
             )
             parts.append(head + render_table(headers, rows))
         return "\n\n".join(parts)
@@ -89,8 +96,10 @@ def _cmd_pedestals(args: argparse.Namespace) -> None:
 
 def _cmd_sensitivity(args: argparse.Namespace) -> None:
     rotor = load(args)
-    frequencies = parse_speeds(args.frequencies, args.rpm)
-    speed = parse_speed(args.speed, args.rpm) if args.speed is not None else 0.0
+    frequencies = parse_speeds(
+        args.frequencies, args.rpm, rotor, option="--frequencies", hz=args.hz
+    )
+    speed = parse_speed(args.speed, args.rpm, rotor) if args.speed is not None else 0.0
     result = sensitivity(rotor, args.bearing, frequencies, speed=speed)
     document = {
         "bearing": result.bearing,
@@ -114,14 +123,18 @@ def _cmd_sensitivity(args: argparse.Namespace) -> None:
         },
     }
 
+    units = display_units(args, rotor)
+
     def table() -> str:
         step = max(1, result.frequency.size // 30)
         keep = sorted(
             set(range(0, result.frequency.size, step)) | {int(np.argmax(np.abs(result.S)))}
         )
+        hz = units.speed == "rad/s"  # Hz beside rad/s, as the whirl frequencies
         rows = [
             [
-                float(result.frequency[i]),
+                float(units.speed_value(result.frequency[i])),
+                *([float(result.frequency[i] / (2 * np.pi))] if hz else []),
                 float(abs(result.S[i])),
                 float(20 * np.log10(abs(result.S[i]))),
             ]
@@ -129,13 +142,15 @@ def _cmd_sensitivity(args: argparse.Namespace) -> None:
         ]
         head = (
             f"sensitivity function of magnetic bearing {result.bearing} at spin "
-            f"{result.speed:.6g} rad/s\n"
+            f"{units.speed_text(result.speed)}\n"
         )
+        peak = f"{float(units.speed_value(result.peak_frequency)):.6g} {units.speed}"
         tail = (
-            f"\npeak |S| = {result.peak:.4g} ({result.peak_db:.3g} dB) at "
-            f"{result.peak_frequency:.6g} rad/s: ISO 14839-3 zone {result.zone}"
+            f"\npeak |S| = {result.peak:.4g} ({result.peak_db:.3g} dB) at {peak}: "
+            f"ISO 14839-3 zone {result.zone}"
         )
-        return head + render_table(["frequency [rad/s]", "|S|", "|S| [dB]"], rows) + tail
+        headers = [units.speed_label("frequency"), *(["frequency [Hz]"] if hz else [])]
+        return head + render_table([*headers, "|S| [-]", "|S| [dB]"], rows) + tail
 
     emit(args, document, table)
 
@@ -145,7 +160,11 @@ def register(sub: Subcommands) -> None:
     p = add_command(
         sub, "pedestals", _cmd_pedestals, "unbalance response of the pedestals under the bearings"
     )
-    p.add_argument("--speeds", required=True, help="START:STOP:N or a,b,c (rad/s)")
+    p.add_argument(
+        "--speeds",
+        required=True,
+        help="START:STOP:N or a,b,c: rad/s, or with a unit: '0:13000:14 rpm'",
+    )
     add_rpm(p)
     add_units(p)
     add_outputs(p)
@@ -157,7 +176,15 @@ def register(sub: Subcommands) -> None:
         "a magnetic bearing's sensitivity function and its ISO 14839-3 zone",
     )
     p.add_argument("--bearing", required=True, type=int, help="the magnetic bearing's number")
-    p.add_argument("--frequencies", required=True, help="START:STOP:N or a,b,c (rad/s)")
-    p.add_argument("--speed", default=None, help="spin speed (rad/s; default 0)")
+    p.add_argument(
+        "--frequencies",
+        required=True,
+        help="START:STOP:N or a,b,c: rad/s (--hz: Hz), or with a unit: '10:2000:50 Hz'",
+    )
+    p.add_argument("--hz", action="store_true", help="bare --frequencies are in Hz")
+    p.add_argument(
+        "--speed", default=None, help="spin speed: rad/s, or with a unit: '9000 rpm' (default 0)"
+    )
     add_rpm(p)
+    add_units(p)
     add_outputs(p)

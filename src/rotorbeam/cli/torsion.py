@@ -5,11 +5,20 @@ from __future__ import annotations
 
 import argparse
 import math
+import re
 from typing import Any
 
 import numpy as np
 
-from rotorbeam.cli.common import emit, floats, parse_speeds, render_table
+from rotorbeam.cli.common import (
+    TORQUE,
+    emit,
+    floats,
+    parse_lengths,
+    parse_quantity,
+    parse_speeds,
+    render_table,
+)
 from rotorbeam.cli.options import Subcommands, add_command, add_outputs, add_rpm, add_units
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError
@@ -22,6 +31,7 @@ from rotorbeam.torsion.interference import (
 from rotorbeam.torsion.natural import QUANTITIES, NaturalFrequencies
 from rotorbeam.torsion.response import Excitation, ForcedResponse, forced_response
 from rotorbeam.torsion.train import Train
+from rotorbeam.units import FORCE
 
 
 def _units(args: argparse.Namespace, result: NaturalFrequencies) -> DisplayUnits:
@@ -104,24 +114,41 @@ def _orders(text: str | None) -> list[float | tuple[int, float]]:
     return out
 
 
-def _torques(texts: list[str] | None) -> list[Excitation]:
-    """``--torque X[:AMPLITUDE[:SHAFT]]`` (m, N m, shaft number from 1)."""
+def _torques(texts: list[str] | None, kind: str) -> list[Excitation]:
+    """``--torque X[:AMPLITUDE[:SHAFT]]``: x bare (m) or with a unit (``505 mm``), the
+    amplitude bare (N m; N for ``axial``) or with a unit (``1.5 kN m``), the shaft
+    number from 1."""
+    load = TORQUE if kind == "torsional" else FORCE
     out = []
     for text in texts or []:
         parts = text.split(":")
         try:
             if not 1 <= len(parts) <= 3:
                 raise ValueError
-            x = float(parts[0])
-            amplitude = float(parts[1]) if len(parts) > 1 else 1.0
+            xs = parse_lengths(parts[0], "--torque")
+            if len(xs) != 1:
+                raise ValueError
+            amplitude = parse_quantity(parts[1], "--torque", load) if len(parts) > 1 else 1.0
             shaft = int(parts[2]) if len(parts) > 2 else 1
+        except RotorbeamError as error:  # a unit of the wrong dimension, say
+            detail = str(error).split(": ", 1)[-1]  # without the part's own "--torque '...'"
+            raise RotorbeamError(f"--torque {text!r}: {detail}") from None
         except ValueError:
             raise RotorbeamError(
-                f"--torque {text!r}: give X[:AMPLITUDE[:SHAFT]] (m, N m, shaft from 1), "
-                "e.g. 0.0:1000:1"
+                f"--torque {text!r}: give X[:AMPLITUDE[:SHAFT]] (x in m, amplitude in "
+                f"{load.si}, shaft from 1), each bare or with a unit, e.g. "
+                f"'505 mm:{load.example}:1' or 0.5:1000:1"
             ) from None
-        out.append(Excitation(x=x, amplitude=amplitude, shaft=shaft))
+        out.append(Excitation(x=xs[0], amplitude=amplitude, shaft=shaft))
     return out
+
+
+def _echo_torque(error: RotorbeamError, texts: list[str]) -> RotorbeamError:
+    """The library's ``torques[i]...`` error with the ``--torque`` as written."""
+    match = re.match(r"torques\[(\d+)\][^:]*: (.*)", str(error), re.DOTALL)
+    if match is None or not 1 <= int(match.group(1)) <= len(texts):
+        return error
+    return RotorbeamError(f"--torque {texts[int(match.group(1)) - 1]!r}: {match.group(2)}")
 
 
 def _interference_document(diagram: InterferenceDiagram) -> dict[str, Any]:
@@ -209,10 +236,13 @@ def _response_document(response: ForcedResponse) -> dict[str, Any]:
 
 
 def _response_table(response: ForcedResponse, units: DisplayUnits) -> str:
-    motion, motion_unit, load, load_unit = (
-        ("angle", "rad", "torque", "N m")
-        if response.kind == "torsional"
-        else ("displacement", "m", "force", "N")
+    torsional_ = response.kind == "torsional"
+    motion, load, load_unit = (
+        ("angle", "torque", "N m") if torsional_ else ("displacement", "force", "N")
+    )
+    # The axial displacement is a vibration amplitude: the display unit and measure.
+    motion_header = (
+        f"max |{motion}| [rad 0-pk]" if torsional_ else units.amplitude_label(f"max |{motion}|")
     )
     rows = []
     for i, w in enumerate(response.frequency):
@@ -220,23 +250,24 @@ def _response_table(response: ForcedResponse, units: DisplayUnits) -> str:
         where = f"{response.x[peak]:.4g}"
         if len(response.names) > 1:
             where = f"shaft {response.shaft[peak]}, {where}"
+        motion_value = float(np.max(np.abs(response.angle[i])))
         rows.append(
             [
-                float(units.speed_value(w)),
-                float(np.max(np.abs(response.angle[i]))),
+                *_frequency_cells(units, w),
+                motion_value if torsional_ else float(units.amplitude_value(motion_value)),
                 float(np.max(np.abs(response.torque[i]))),
-                float(np.abs(response.stress[i, peak])),
+                float(np.abs(response.stress[i, peak])) / 1e6,
                 where,
             ]
             + [float(abs(response.link_torque[i, k])) for k in range(len(response.links))]
         )
     headers = [
-        units.speed_label("frequency"),
-        f"max |{motion}| [{motion_unit}]",
-        f"max |{load}| [{load_unit}]",
-        "max |stress| [Pa]",
+        *_frequency_headers(units),
+        motion_header,
+        f"max |{load}| [{load_unit} 0-pk]",
+        "max |stress| [MPa 0-pk]",
         "at x [m]",
-    ] + [f"|{name}| [{load_unit}]" for name in response.links]
+    ] + [f"|{name}| [{load_unit} 0-pk]" for name in response.links]
     head = f"forced {response.kind} response (amplitudes; damping ratio {response.damping_ratio:g})"
     return head + "\n" + render_table(headers, rows)
 
@@ -246,12 +277,13 @@ def _run(args: argparse.Namespace, kind: str) -> None:
     analyse = torsional if kind == "torsional" else axial
     result = analyse(model, count=args.count)
     units = _units(args, result)
+    args.shown_units = units  # the entry point's warnings in the tables' speed unit
     out = document(result)
     extra: list[str] = []
     if getattr(args, "interference", False):
         span = None
         if args.speeds:
-            values = parse_speeds(args.speeds, args.rpm)
+            values = parse_speeds(args.speeds, args.rpm, model, option="--speeds")
             span = (float(values.min()), float(values.max()))
         diagram = interference_diagram(
             model, count=args.count, speeds=span, orders=_orders(args.orders)
@@ -259,13 +291,16 @@ def _run(args: argparse.Namespace, kind: str) -> None:
         out["interference"] = _interference_document(diagram)
         extra.append(_interference_table(diagram, units))
     if args.response:
-        frequencies = parse_speeds(args.response, args.rpm)
-        torques = _torques(args.torque)
+        frequencies = parse_speeds(args.response, args.rpm, model, option="--response")
+        torques = _torques(args.torque, kind)
         if not torques:
             raise RotorbeamError("--response needs at least one --torque X[:AMPLITUDE[:SHAFT]]")
-        response = forced_response(
-            model, frequencies, torques, damping_ratio=args.damping_ratio, kind=kind
-        )
+        try:
+            response = forced_response(
+                model, frequencies, torques, damping_ratio=args.damping_ratio, kind=kind
+            )
+        except RotorbeamError as error:
+            raise _echo_torque(error, args.torque) from None
         out["response"] = _response_document(response)
         extra.append(_response_table(response, units))
     shape, load, load_unit, *_ = QUANTITIES[kind]
@@ -334,7 +369,8 @@ def register(sub: Subcommands) -> None:
         p.add_argument(
             "--response",
             metavar="FREQUENCIES",
-            help="forced response at START:STOP:N or a,b,c (rad/s; rpm with --rpm) to the "
+            help="forced response at START:STOP:N or a,b,c excitation frequencies: rad/s "
+            "(rpm with --rpm), or with a unit: '0:3000:31 rpm', '10:200:20 Hz'; to the "
             "--torque loads",
         )
         p.add_argument(
@@ -342,7 +378,7 @@ def register(sub: Subcommands) -> None:
             action="append",
             metavar="X[:AMPLITUDE[:SHAFT]]",
             help="a harmonic torque (force) at a station: x in m, amplitude in N m (N), "
-            "shaft from 1; repeat for several",
+            "each bare or with a unit ('505 mm:1.5 kN m:1'), shaft from 1; repeat for several",
         )
         p.add_argument(
             "--damping-ratio",
@@ -357,7 +393,11 @@ def register(sub: Subcommands) -> None:
                 help="the interference diagram: intersections and API 10 %% margins",
             )
             p.add_argument("--orders", help="more excitation orders: 3,6 or SHAFT:ORDER")
-            p.add_argument("--speeds", help="speed span of shaft 1, MIN:MAX:N (rad/s; --rpm)")
+            p.add_argument(
+                "--speeds",
+                help="speed span of shaft 1, MIN:MAX:N: rad/s (--rpm: rpm), or with a unit: "
+                "'0:1800:10 rpm'",
+            )
         add_rpm(p)
         add_units(p)
         add_outputs(p)
