@@ -225,6 +225,15 @@ def test_torsion_errors_echo_the_torque_and_bare_speeds_warn(capsys):
     assert status == 0 and "a bare number" not in err
 
 
+# The library's solve at 0 multiplies an inf before it refuses (a numpy RuntimeWarning,
+# left to the torsion package): ignored here, where only the error's text is tested.
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")
+def test_a_torsion_error_gives_its_speeds_in_the_trains_unit(capsys):
+    # An undamped free train at 0 (its rigid-body mode): singular, said in rpm.
+    status, _, err = run(capsys, "torsional", TRAIN, "--response", "0", "--torque", "0.5")
+    assert status == 2 and "singular at 0 rpm" in err and "rad/s" not in err
+
+
 def test_axial_displacement_is_an_amplitude_in_um_peak_to_peak(capsys):
     args = ["axial", TURBINE, "--count", "1", "--response", "100,2000 rpm"]
     args += ["--torque", "440 mm:1 kN", "--damping-ratio", "0.05"]

@@ -299,8 +299,8 @@ def _run(args: argparse.Namespace, kind: str) -> None:
             response = forced_response(
                 model, frequencies, torques, damping_ratio=args.damping_ratio, kind=kind
             )
-        except RotorbeamError as error:
-            raise _echo_torque(error, args.torque) from None
+        except RotorbeamError as error:  # its speeds in the tables' unit, as the warnings
+            raise RotorbeamError(units.in_text(str(_echo_torque(error, args.torque)))) from None
         out["response"] = _response_document(response)
         extra.append(_response_table(response, units))
     shape, load, load_unit, *_ = QUANTITIES[kind]
