@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import html
 import io
 import json
 import math
@@ -185,8 +186,11 @@ def test_every_figure_is_a_non_empty_file_referenced_from_the_page(report):
     if any(b.tabulated for b in report.rotor.bearings):
         expected.add("bearing_coefficients")
     if report.data.has_unbalance:
-        expected |= {"bode_disks", "bode_bearings", "response_db", "polar", "orbits"}
-        expected |= {"shaft_response", "stresses"}
+        expected |= {"bode_disks", "bode_bearings", "response_db", "polar"}
+        if report.data.near or report.data.operating:
+            expected.add("orbits")
+        if report.data.near:  # a forward critical speed in the speed range
+            expected |= {"shaft_response", "stresses"}
     if report.data.assessment is not None:
         expected.add("api684_map")
         if report.data.assessment.stability is not None:
@@ -373,6 +377,10 @@ def test_stress_table_equals_the_api(report):
     rotor, data, page = report.rotor, report.data, report.page
     if not data.has_unbalance:
         return
+    if not data.near:  # no forward critical speed in the speed range (the turbine)
+        assert "max_stress" not in page.tables
+        assert "No forward critical speed lies in the speed range" in report.html
+        return
     at = page.column("max_stress", "evaluated at [rad/s]")
     stress = page.column("max_stress", "max reduced stress [MPa]")
     where = page.column("max_stress", "at x [m]")
@@ -401,8 +409,9 @@ def test_warnings_are_on_the_page_and_issued_once(report):
     assert list(report.warned) == [f"RotorbeamWarning: {w}" for w in data.warnings], (
         "each numerical warning is issued once, and no other warning"
     )
+    shown = data.rotor.analysis.units.in_text  # the page's speeds are in the model's unit
     for text in data.warnings + data.notes:
-        assert text.replace("'", "&#x27;").replace('"', "&quot;") in report.html
+        assert html.escape(shown(text)) in report.html
     if not data.warnings:
         assert "The analyses raised no numerical" in report.html
 

@@ -257,6 +257,8 @@ def data_files(data: ReportData) -> dict[str, str]:
     """:data:`DATA_FILES` that this report writes (no backward sweep on anisotropic
     supports)."""
     skip = set() if data.rotor.isotropic else {"response_backward.csv"}
+    if not data.near:  # no forward critical speed in the speed range: nothing near one
+        skip |= {"shaft_response.csv", "stresses.csv"}
     return {name: what for name, what in DATA_FILES.items() if name not in skip}
 
 
@@ -266,6 +268,8 @@ def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
     written: dict[str, Path] = {}
     all_tables = tables(data)
     for key, table in all_tables.items():
+        if key == "max_stress" and not data.near:
+            continue  # no forward critical speed in the range: nothing near one to write
         written[f"{key}.csv"] = write_csv(folder / f"{key}.csv", table.columns, table.rows)
     model = dump_model(data.rotor)
     written["model.toml"] = atomic_write(
@@ -286,11 +290,12 @@ def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
     for direction in ("forward", "backward") if data.rotor.isotropic else ("forward",):
         name = f"response_{direction}.csv"
         written[name] = write_csv(folder / name, _sweep_columns(data), _sweep_rows(data, direction))
-    written["shaft_response.csv"] = write_csv(
-        folder / "shaft_response.csv",
-        ("mode", "speed [rad/s]", "x [m]", "side", "|W| [m]", "Re W [m]", "Im W [m]"),
-        _along_rows(data),
-    )
+    if data.near:  # (no forward critical speed in the range: nothing near one)
+        written["shaft_response.csv"] = write_csv(
+            folder / "shaft_response.csv",
+            ("mode", "speed [rad/s]", "x [m]", "side", "|W| [m]", "Re W [m]", "Im W [m]"),
+            _along_rows(data),
+        )
     orbits = list(_orbits(data))
     if orbits:
         written["orbits.csv"] = write_csv(
@@ -311,22 +316,23 @@ def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
             ),
             orbits,
         )
-    written["stresses.csv"] = write_csv(
-        folder / "stresses.csv",
-        (
-            "mode",
-            "speed [rad/s]",
-            "x [m]",
-            "side",
-            "deflection [m]",
-            "moment [N m]",
-            "shear [N]",
-            "sigma [Pa]",
-            "tau [Pa]",
-            "reduced [Pa]",
-        ),
-        _stress_rows(data),
-    )
+    if data.near:
+        written["stresses.csv"] = write_csv(
+            folder / "stresses.csv",
+            (
+                "mode",
+                "speed [rad/s]",
+                "x [m]",
+                "side",
+                "deflection [m]",
+                "moment [N m]",
+                "shear [N]",
+                "sigma [Pa]",
+                "tau [Pa]",
+                "reduced [Pa]",
+            ),
+            _stress_rows(data),
+        )
     written["mode_shapes.csv"] = write_csv(
         folder / "mode_shapes.csv",
         (
@@ -354,7 +360,11 @@ def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
             else list(data.options.operating_range),
             "allowable_stress": data.options.allowable_stress,
         },
-        "tables": {key: _table_json(table) for key, table in _si_tables(data).items()},
+        "tables": {
+            key: _table_json(table)
+            for key, table in _si_tables(data).items()
+            if data.near or key != "max_stress"
+        },
         "warnings": list(data.warnings),
         "notes": list(data.notes),
         "timings": {label: seconds for label, seconds in data.timings},

@@ -240,7 +240,9 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
             0.35,
         ),
     ]
-    if data.has_unbalance and data.near:
+    # The response over speed whenever the rotor is unbalanced; along the shaft (and its
+    # stresses) near a forward critical speed only where one lies in the speed range.
+    if data.has_unbalance:
         if _columns(data, "disk"):
             specs.append(
                 FigureSpec(
@@ -289,19 +291,25 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
                 ("response_forward.csv", "peaks.csv"),
                 0.65,
             ),
-            FigureSpec(
-                "orbits",
-                "response",
-                "Orbits of the shaft's centre at every disk and bearing near each forward "
-                "critical speed"
-                + (" and at the ends of the operating range" if data.operating else "")
-                + ": the ellipse traced over one revolution, on equal axes (each panel "
-                "its own scale). The dot is the position at t = 0, the arrow the direction of "
-                "motion (blue forward whirl, red backward), the dashed line the major axis. "
-                "Isotropic supports give circles.",
-                ("orbits.csv",),
-                1.2,
-            ),
+        ]
+        if data.near or data.operating:
+            specs.append(
+                FigureSpec(
+                    "orbits",
+                    "response",
+                    "Orbits of the shaft's centre at every disk and bearing near each forward "
+                    "critical speed"
+                    + (" and at the ends of the operating range" if data.operating else "")
+                    + ": the ellipse traced over one revolution, on equal axes (each panel "
+                    "its own scale). The dot is the position at t = 0, the arrow the direction of "
+                    "motion (blue forward whirl, red backward), the dashed line the major axis. "
+                    "Isotropic supports give circles.",
+                    ("orbits.csv",),
+                    1.2,
+                )
+            )
+    if data.has_unbalance and data.near:
+        specs.append(
             FigureSpec(
                 "shaft_response",
                 "shaft",
@@ -309,8 +317,8 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
                 "Figs. 8-11): the orbit radius |W| and its two components.",
                 ("shaft_response.csv",),
                 0.55,
-            ),
-        ]
+            )
+        )
     specs.append(
         FigureSpec(
             "mode_shapes",

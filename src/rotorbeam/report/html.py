@@ -523,6 +523,14 @@ def render_html(
     ]
     if data.has_unbalance and data.near:
         stresses.append(_table(all_tables["max_stress"]))
+    elif data.has_unbalance:
+        stresses.append(
+            _p(
+                "No forward critical speed lies in the speed range (every forward mode "
+                "there is too damped to cross the 1X line, or lies above the range): no "
+                "response or stresses along the shaft near one are shown."
+            )
+        )
     sections.append(_section("stresses", "Stresses", stresses))
     static = [_p("The supports cannot hold the rotor statically: no static line.")]
     if "static_reactions" in all_tables:
