@@ -15,11 +15,12 @@ import functools
 import math
 import warnings
 from dataclasses import dataclass, field
-from typing import Literal, get_args
+from typing import Any, Literal, get_args
 
 import numpy as np
 
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error
+from rotorbeam.fem.banded import is_positive_definite
 from rotorbeam.fem.elements import element_matrices
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
@@ -53,7 +54,8 @@ class FEModel:
         Node positions, m, ascending from the left end.
     K : ndarray, shape (ndof, ndof)
         Stiffness matrix of the shaft alone (real symmetric), N/m on ``W``,
-        N m/rad on ``Psi``; the supports come from :meth:`matrices`.
+        N m/rad on ``Psi``; the supports come from :meth:`matrices`. (``K``,
+        ``M``, ``Gp`` are properties: dense copies of :attr:`K_sparse`...)
     M : ndarray, shape (ndof, ndof)
         Mass matrix: shaft translational and rotary inertia, disk mass on ``W``
         (kg) and diametral inertia ``J_d`` on ``Psi`` (kg m^2); no support added mass.
@@ -88,12 +90,16 @@ class FEModel:
         integral ``q`` (``s q = W``), the filtered derivative ``v`` (``(1 + tau s) v =
         k_d s W``) and the lagged current ``i`` (``(1 + lag s) i = k_p W + k_ic q +
         v``); ``-1`` for a state the controller does not have.
+    K_sparse, M_sparse, Gp_sparse : scipy.sparse.csr_matrix, shape (ndof, ndof)
+        ``K``, ``M``, ``Gp`` in sparse (CSR) storage (the model's matrices are
+        banded: ``O(ndof)`` entries), what the solvers of large models use; the
+        dense :attr:`K`, :attr:`M`, :attr:`Gp` are made from them on first use.
     """
 
     x: np.ndarray
-    K: np.ndarray
-    M: np.ndarray
-    Gp: np.ndarray
+    K_sparse: Any
+    M_sparse: Any
+    Gp_sparse: Any
     dof_node: np.ndarray
     dof_kind: np.ndarray
     station_node: np.ndarray
@@ -105,6 +111,25 @@ class FEModel:
     pedestal_shaft_dof: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
     pedestal_dof: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
     amb_dofs: tuple[tuple[int, int, int, int], ...] = ()
+
+    @functools.cached_property
+    def K(self) -> np.ndarray:
+        """:attr:`K_sparse` as a dense read-only array (made on first use and kept)."""
+        return _dense(self.K_sparse)
+
+    @functools.cached_property
+    def M(self) -> np.ndarray:
+        """:attr:`M_sparse` as a dense read-only array (made on first use and kept)."""
+        return _dense(self.M_sparse)
+
+    @functools.cached_property
+    def Gp(self) -> np.ndarray:
+        """:attr:`Gp_sparse` as a dense read-only array (made on first use and kept)."""
+        return _dense(self.Gp_sparse)
+
+    def sparse(self) -> tuple[Any, Any, Any]:
+        """``K``, ``M``, ``Gp`` as scipy.sparse CSR matrices (:attr:`K_sparse`...)."""
+        return self.K_sparse, self.M_sparse, self.Gp_sparse
 
     @property
     def n_nodes(self) -> int:
@@ -403,6 +428,8 @@ def fe_model(
         with the symmetric part of every support's stiffness matrix at zero spin
         (the first row of a table) is not positive definite.
     """
+    from scipy.sparse import coo_matrix, diags  # (imported on use, as scipy.linalg)
+
     _check_options(elements_per_field, max_element_length)
     if isinstance(rotor, Rotor):
         lay = layout(rotor)
@@ -455,35 +482,40 @@ def fe_model(
     n_nodes = len(x)
     n_full = 2 * n_nodes
     index = 2 * np.arange(len(field))[:, None] + np.arange(4)[None, :]
-    # Entry (i, j) of every element matrix summed into (i, j) of the global one.
-    flat = (index[:, :, None] * n_full + index[:, None, :]).reshape(-1)
-
-    def assembled(blocks: np.ndarray) -> np.ndarray:
-        total = np.bincount(flat, weights=blocks.reshape(-1), minlength=n_full * n_full)
-        return total.reshape(n_full, n_full)
-
-    K, M, Gp = assembled(Ke), assembled(Mt + Mr), assembled(Gr)
-
+    # Entry (i, j) of every element matrix summed into (i, j) of the global one (a
+    # sparse matrix: the shaft's is banded, ``O(n)`` entries; an entry gets at most
+    # two elements' terms, whose sum does not depend on their order).
+    rows = np.broadcast_to(index[:, :, None], (len(field), 4, 4)).reshape(-1)
+    columns = np.broadcast_to(index[:, None, :], (len(field), 4, 4)).reshape(-1)
     w = 2 * station_node
     psi = w + 1
     rigid = lay.rigid
-    M[w, w] += lay.mass
-    M[psi, psi] += lay.Jd
-    Gp[psi, psi] += lay.Jp
-
     free = np.ones(n_full, dtype=bool)
     free[w[rigid]] = False
     dofs = np.flatnonzero(free)
     new_index = np.full(n_full, -1)
     new_index[dofs] = np.arange(len(dofs))
 
-    def reduce(matrix: np.ndarray) -> np.ndarray:
-        out = matrix if dofs.size == n_full else matrix[np.ix_(dofs, dofs)]
-        out = 0.5 * (out + out.T)  # the shaft and disk matrices only: real symmetric
-        out.setflags(write=False)
+    def assembled(blocks: np.ndarray, diagonal: list[tuple[np.ndarray, np.ndarray]]):
+        total = coo_matrix(
+            (blocks.reshape(-1), (rows, columns)), shape=(n_full, n_full)
+        ).tocsr()  # (duplicates summed)
+        total.sum_duplicates()
+        if diagonal:
+            # The disks' terms after the shaft's, as the dense assembly adds them.
+            extra = np.zeros(n_full)
+            for where, value in diagonal:
+                np.add.at(extra, where, value)
+            total = (total + diags(extra, format="csr")).tocsr()
+        out = total if dofs.size == n_full else total[dofs][:, dofs]
+        out = (0.5 * (out + out.T)).tocsr()  # the shaft and disks only: real symmetric
+        out.sort_indices()
         return out
 
-    K, M, Gp = (reduce(m) for m in (K, M, Gp))
+    K_s = assembled(Ke, [])
+    M_s = assembled(Mt + Mr, [(w, lay.mass), (psi, lay.Jd)])
+    G_s = assembled(Gr, [(psi, lay.Jp)])
+
     finite = sorted({station for station, _, b in lay.supports if not b.rigid})
     support_station = np.array([s for s in finite if not rigid[s]], dtype=int)
     support_dof = new_index[2 * station_node[support_station]]
@@ -498,7 +530,7 @@ def fe_model(
     pedestal_dof[massive] = len(dofs) + np.arange(int(massive.sum()))
     extra = int(massive.sum())
     if extra:
-        K, M, Gp = (_padded(m, extra) for m in (K, M, Gp))
+        K_s, M_s, G_s = (_padded(m, extra) for m in (K_s, M_s, G_s))
     dof_node = np.concatenate([dofs // 2, station_node[[j for j, _ in on_pedestal]][massive]])
     dof_kind = np.concatenate(
         [np.where(dofs % 2 == 0, W_DOF, PSI_DOF), np.full(extra, PEDESTAL_DOF)]
@@ -517,7 +549,7 @@ def fe_model(
         amb_dofs.append((int(new_index[2 * station_node[j]]), *index))
     added = size - len(dof_node)
     if added:
-        K, M, Gp = (_padded(m, added) for m in (K, M, Gp))
+        K_s, M_s, G_s = (_padded(m, added) for m in (K_s, M_s, G_s))
         dof_node = np.concatenate(
             [dof_node]
             + [
@@ -544,19 +576,37 @@ def fe_model(
     )
     for array in arrays.values():
         array.setflags(write=False)
-    model = FEModel(K=K, M=M, Gp=Gp, layout=lay, amb_dofs=tuple(amb_dofs), **arrays)
+    model = FEModel(
+        layout=lay,
+        amb_dofs=tuple(amb_dofs),
+        K_sparse=K_s,
+        M_sparse=M_s,
+        Gp_sparse=G_s,
+        **arrays,
+    )
     if not amb_dofs:  # (magnetic bearings hold the rotor by their controllers' action)
         _check_held(model)
     return model
 
 
-def _padded(matrix: np.ndarray, extra: int) -> np.ndarray:
-    """``matrix`` with ``extra`` zero rows and columns appended (read-only)."""
-    n = matrix.shape[0]
-    out = np.zeros((n + extra, n + extra))
-    out[:n, :n] = matrix
+def _padded(matrix, extra: int):
+    """``matrix`` (sparse) with ``extra`` zero rows and columns appended."""
+    out = matrix.copy()
+    out.resize((matrix.shape[0] + extra, matrix.shape[1] + extra))
+    return out.tocsr()
+
+
+def _dense(matrix) -> np.ndarray:
+    """The dense (read-only) copy of a sparse matrix of the model."""
+    out = matrix.toarray()
     out.setflags(write=False)
     return out
+
+
+#: Models with more free unknowns than this are checked by a banded (sparse)
+#: Cholesky factorisation, whose cost is linear in their size (dense: cubic, 12 s
+#: at 8000 unknowns).
+SPARSE_HELD_DOF = 400
 
 
 def _check_held(model: FEModel) -> None:
@@ -571,6 +621,9 @@ def _check_held(model: FEModel) -> None:
             _cholesky_or_raise(0.5 * (K + K.conj().T))
             return
     n, d = model.n_dof, model.support_dof
+    if model.n_unknowns > SPARSE_HELD_DOF:
+        _sparse_check_held(model, terms)
+        return
     if model.isotropic:
         K = model.K.copy()
         K[d, d] += terms.kd[0].real
@@ -587,8 +640,33 @@ def _check_held(model: FEModel) -> None:
     _cholesky_or_raise(K)
 
 
-def _cholesky_or_raise(K: np.ndarray) -> None:
+def _sparse_check_held(model: FEModel, terms: SupportTerms) -> None:
+    """:func:`_check_held` on the sparse matrices (no pedestals): the same matrix, by
+    a banded Cholesky factorisation."""
+    from scipy.sparse import block_diag, coo_matrix  # (imported on use)
+
+    n, d = model.n_dof, model.support_dof
+    K = model.sparse()[0]
+    kd = terms.kd[0].real
+    if model.isotropic:
+        K = K + coo_matrix((kd, (d, d)), shape=(n, n))
+    else:
+        kc = terms.kc[0]
+        rows = np.concatenate([d, n + d, d, n + d])
+        columns = np.concatenate([d, n + d, n + d, d])
+        values = np.concatenate([kd, kd, kc, kc.conj()]).astype(complex)
+        K = block_diag([K, K]).astype(complex) + coo_matrix(
+            (values, (rows, columns)), shape=(2 * n, 2 * n)
+        )
+    if not is_positive_definite(K):
+        _cholesky_or_raise(None)
+
+
+def _cholesky_or_raise(K: np.ndarray | None) -> None:
+    """Raise the "not held" error unless ``K`` is positive definite (``None``: raise)."""
     try:
+        if K is None:
+            raise np.linalg.LinAlgError
         np.linalg.cholesky(K)
     except np.linalg.LinAlgError:
         raise RotorbeamError(

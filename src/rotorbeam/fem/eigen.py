@@ -245,10 +245,10 @@ class CriticalSpeeds:
         return self.speed[self.direction == direction]
 
 
-def _sparse(matrix: np.ndarray):
-    from scipy.sparse import csc_matrix
+def _sparse(matrix):
+    from scipy.sparse import csc_matrix, issparse
 
-    return csc_matrix(matrix)
+    return matrix.tocsc() if issparse(matrix) else csc_matrix(matrix)
 
 
 def _is_hermitian(matrix: np.ndarray) -> bool:
@@ -307,6 +307,27 @@ def _synchronous_pencil(
     K, m_eff = K[0], M[0] + sign * G[0]
     if not K.imag.any() and not m_eff.imag.any():
         return m_eff.real, K.real
+    return m_eff, K
+
+
+def _sparse_synchronous_pencil(model: FEModel, direction: str, support_spin: float):
+    """``(M_eff, K)`` of :func:`_synchronous_pencil` (single form) as sparse CSC
+    matrices built from the model's sparse ones, without a dense copy; None unless
+    the supports are real and act on the shaft alone (no pedestals, no magnetic
+    bearings: those take the dense path)."""
+    from scipy.sparse import coo_matrix  # (imported on use, as scipy.linalg)
+
+    if model.amb_dofs or model.pedestal_shaft_dof.size:
+        return None
+    terms = model.support_terms(support_spin)
+    kd, md = terms.kd[0], terms.md[0]
+    if kd.imag.any() or md.imag.any():
+        return None
+    sign = -1.0 if direction == "forward" else 1.0
+    n, d = model.n_dof, model.support_dof
+    K_s, M_s, G_s = model.sparse()
+    K = (K_s + coo_matrix((kd.real, (d, d)), shape=(n, n))).tocsc()
+    m_eff = (M_s + sign * G_s + coo_matrix((md.real, (d, d)), shape=(n, n))).tocsc()
     return m_eff, K
 
 
@@ -450,9 +471,16 @@ def synchronous_critical_speeds(
     spin = _support_spin(support_spin)
     if not model.isotropic:
         return classified_critical_speeds(model, support_spin=spin).of(direction)
+    wanted = up_to is not None or count is not None
+    if wanted and model.n_dof > SPARSE_SYMMETRIC_DOF:
+        pencil = _sparse_synchronous_pencil(model, direction, spin)
+        if pencil is not None:
+            speeds = _sparse_critical_speeds(model, *pencil, up_to, count)
+            if speeds is not None:
+                return speeds
     m_eff, K = _synchronous_pencil(model, direction, spin)
     real = not np.iscomplexobj(K)
-    if real and (up_to is not None or count is not None) and model.n_dof > SPARSE_SYMMETRIC_DOF:
+    if real and wanted and model.n_dof > SPARSE_SYMMETRIC_DOF:
         speeds = _sparse_critical_speeds(model, m_eff, K, up_to, count)
         if speeds is not None:
             return speeds
