@@ -20,6 +20,7 @@ import numpy as np
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.errors import RotorbeamError, field_error
 from rotorbeam.fem.assembly import DIRECTIONS, Direction, FEModel, checked_direction
+from rotorbeam.fem.banded import negative_eigenvalues
 
 __all__ = [
     "CriticalSpeeds",
@@ -57,6 +58,10 @@ SPARSE_DOF = 80
 #: solution is cheap up to here; ARPACK on the indefinite pencil can fail to converge
 #: and is then replaced by the dense solution).
 SPARSE_SYMMETRIC_DOF = 1500
+#: Counts of critical speeds below a speed of models with more unknowns than this
+#: come from the banded ``L D L^H`` of :func:`rotorbeam.fem.banded.negative_eigenvalues`
+#: (linear in the size; the dense ``ldl`` is cubic), the dense one where that refuses.
+SPARSE_COUNT_DOF = 400
 
 
 def classify(model: FEModel, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -555,6 +560,13 @@ def count_critical_speeds_below(
             count_critical_speeds_below(model, speed, direction=d, support_spin=spin)
             for d in DIRECTIONS
         )
+    if model.isotropic and model.n_dof > SPARSE_COUNT_DOF:
+        pencil = _sparse_synchronous_pencil(model, direction, spin)
+        if pencil is not None:
+            m_eff, K = pencil
+            counted = negative_eigenvalues(K - speed**2 * m_eff)
+            if counted is not None:
+                return counted
     m_eff, K = _synchronous_pencil(model, None if direction == "all" else direction, spin)
     matrix = K - speed**2 * m_eff
     if not _is_hermitian(matrix):
@@ -562,6 +574,10 @@ def count_critical_speeds_below(
             "the synchronous matrix is not Hermitian (skew-symmetric cross-coupled "
             "stiffness or added mass): Sylvester's count does not apply"
         )
+    if matrix.shape[0] > SPARSE_COUNT_DOF:
+        counted = negative_eigenvalues(_sparse(matrix))
+        if counted is not None:
+            return counted
     _, d, _ = scipy.linalg.ldl(matrix, lower=True, hermitian=True)
     return int(np.sum(np.linalg.eigvalsh(d) < 0.0))
 
