@@ -428,7 +428,7 @@ def fe_model(
         with the symmetric part of every support's stiffness matrix at zero spin
         (the first row of a table) is not positive definite.
     """
-    from scipy.sparse import coo_matrix, diags  # (imported on use, as scipy.linalg)
+    from scipy.sparse import coo_matrix, csr_matrix, diags  # (imported on use)
 
     _check_options(elements_per_field, max_element_length)
     if isinstance(rotor, Rotor):
@@ -497,6 +497,15 @@ def fe_model(
     new_index[dofs] = np.arange(len(dofs))
 
     def assembled(blocks: np.ndarray, diagonal: list[tuple[np.ndarray, np.ndarray]]):
+        if n_full <= DENSE_ASSEMBLY_DOF:
+            # Small: the dense scatter is cheaper than scipy.sparse's overheads.
+            flat = rows * n_full + columns
+            dense = np.bincount(flat, weights=blocks.reshape(-1), minlength=n_full * n_full)
+            dense = dense.reshape(n_full, n_full)
+            for where, value in diagonal:
+                dense[where, where] += value
+            dense = dense if dofs.size == n_full else dense[np.ix_(dofs, dofs)]
+            return csr_matrix(0.5 * (dense + dense.T))
         total = coo_matrix(
             (blocks.reshape(-1), (rows, columns)), shape=(n_full, n_full)
         ).tocsr()  # (duplicates summed)
@@ -603,6 +612,10 @@ def _dense(matrix) -> np.ndarray:
     return out
 
 
+#: Models of at most this many nodal DOFs (two a node) are assembled dense, then
+#: stored sparse (measured: 0.6 against 2.7 ms for the 50 unknowns of the paper
+#: rotor; 49 against 8 ms at 810).
+DENSE_ASSEMBLY_DOF = 400
 #: Models with more free unknowns than this are checked by a banded (sparse)
 #: Cholesky factorisation, whose cost is linear in their size (dense: cubic, 12 s
 #: at 8000 unknowns).

@@ -18,6 +18,8 @@ __all__ = ["banded_upper", "is_positive_definite", "negative_eigenvalues"]
 #: ``1 / PIVOT_TOLERANCE`` times the largest entry, makes the count unsafe: it is then
 #: refused (the caller takes the dense Bunch-Kaufman factorisation).
 PIVOT_TOLERANCE = 1e-10
+#: A matrix whose band in its own order is at most this wide is not reordered.
+NATURAL_BAND = 8
 
 
 def banded_upper(matrix) -> np.ndarray:
@@ -38,13 +40,18 @@ def banded_upper(matrix) -> np.ndarray:
     from scipy.sparse.csgraph import reverse_cuthill_mckee
 
     A = csr_matrix(matrix)
-    order = reverse_cuthill_mckee(A, symmetric_mode=True)
-    B = A[order][:, order].tocoo()
+    A.sum_duplicates()
+    B = A.tocoo()
+    if B.nnz and np.max(np.abs(B.col - B.row)) > NATURAL_BAND:
+        # (The shaft's own order has a band of 3; a pedestal or the doubled form's
+        # coupling are far off it: reordered.)
+        order = reverse_cuthill_mckee(A, symmetric_mode=True)
+        B = A[order][:, order].tocoo()
     upper = B.row <= B.col
     i, j, v = B.row[upper], B.col[upper], B.data[upper]
     u = int(np.max(j - i)) if j.size else 0
     ab = np.zeros((u + 1, A.shape[0]), dtype=B.dtype)
-    np.add.at(ab, (u + i - j, j), v)
+    ab[u + i - j, j] = v  # (each entry once: duplicates summed above)
     return ab
 
 

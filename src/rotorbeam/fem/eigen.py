@@ -333,6 +333,12 @@ def _sparse_synchronous_pencil(model: FEModel, direction: str, support_spin: flo
     K_s, M_s, G_s = model.sparse()
     K = (K_s + coo_matrix((kd.real, (d, d)), shape=(n, n))).tocsc()
     m_eff = (M_s + sign * G_s + coo_matrix((md.real, (d, d)), shape=(n, n))).tocsc()
+    for matrix in (K, m_eff):
+        # The structure of the dense matrix's CSC copy (no stored zeros, sorted): the
+        # sparse LU inside ARPACK orders its pivots by the structure, and so rounds
+        # exactly as it does on the dense path's matrices.
+        matrix.eliminate_zeros()
+        matrix.sort_indices()
     return m_eff, K
 
 
@@ -477,6 +483,7 @@ def synchronous_critical_speeds(
     if not model.isotropic:
         return classified_critical_speeds(model, support_spin=spin).of(direction)
     wanted = up_to is not None or count is not None
+    pencil = None
     if wanted and model.n_dof > SPARSE_SYMMETRIC_DOF:
         pencil = _sparse_synchronous_pencil(model, direction, spin)
         if pencil is not None:
@@ -485,7 +492,8 @@ def synchronous_critical_speeds(
                 return speeds
     m_eff, K = _synchronous_pencil(model, direction, spin)
     real = not np.iscomplexobj(K)
-    if real and wanted and model.n_dof > SPARSE_SYMMETRIC_DOF:
+    # (ARPACK once: on the same matrices a second call would fail the same way.)
+    if real and wanted and model.n_dof > SPARSE_SYMMETRIC_DOF and pencil is None:
         speeds = _sparse_critical_speeds(model, m_eff, K, up_to, count)
         if speeds is not None:
             return speeds
