@@ -20,6 +20,7 @@ import numpy as np
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.errors import RotorbeamError, field_error
 from rotorbeam.fem.assembly import DIRECTIONS, Direction, FEModel, checked_direction
+from rotorbeam.fem.banded import negative_eigenvalues
 
 __all__ = [
     "CriticalSpeeds",
@@ -57,6 +58,10 @@ SPARSE_DOF = 80
 #: solution is cheap up to here; ARPACK on the indefinite pencil can fail to converge
 #: and is then replaced by the dense solution).
 SPARSE_SYMMETRIC_DOF = 1500
+#: Counts of critical speeds below a speed of models with more unknowns than this
+#: come from the banded ``L D L^H`` of :func:`rotorbeam.fem.banded.negative_eigenvalues`
+#: (linear in the size; the dense ``ldl`` is cubic), the dense one where that refuses.
+SPARSE_COUNT_DOF = 400
 
 
 def classify(model: FEModel, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -245,10 +250,10 @@ class CriticalSpeeds:
         return self.speed[self.direction == direction]
 
 
-def _sparse(matrix: np.ndarray):
-    from scipy.sparse import csc_matrix
+def _sparse(matrix):
+    from scipy.sparse import csc_matrix, issparse
 
-    return csc_matrix(matrix)
+    return matrix.tocsc() if issparse(matrix) else csc_matrix(matrix)
 
 
 def _is_hermitian(matrix: np.ndarray) -> bool:
@@ -307,6 +312,33 @@ def _synchronous_pencil(
     K, m_eff = K[0], M[0] + sign * G[0]
     if not K.imag.any() and not m_eff.imag.any():
         return m_eff.real, K.real
+    return m_eff, K
+
+
+def _sparse_synchronous_pencil(model: FEModel, direction: str, support_spin: float):
+    """``(M_eff, K)`` of :func:`_synchronous_pencil` (single form) as sparse CSC
+    matrices built from the model's sparse ones, without a dense copy; None unless
+    the supports are real and act on the shaft alone (no pedestals, no magnetic
+    bearings: those take the dense path)."""
+    from scipy.sparse import coo_matrix  # (imported on use, as scipy.linalg)
+
+    if model.amb_dofs or model.pedestal_shaft_dof.size:
+        return None
+    terms = model.support_terms(support_spin)
+    kd, md = terms.kd[0], terms.md[0]
+    if kd.imag.any() or md.imag.any():
+        return None
+    sign = -1.0 if direction == "forward" else 1.0
+    n, d = model.n_dof, model.support_dof
+    K_s, M_s, G_s = model.sparse()
+    K = (K_s + coo_matrix((kd.real, (d, d)), shape=(n, n))).tocsc()
+    m_eff = (M_s + sign * G_s + coo_matrix((md.real, (d, d)), shape=(n, n))).tocsc()
+    for matrix in (K, m_eff):
+        # The structure of the dense matrix's CSC copy (no stored zeros, sorted): the
+        # sparse LU inside ARPACK orders its pivots by the structure, and so rounds
+        # exactly as it does on the dense path's matrices.
+        matrix.eliminate_zeros()
+        matrix.sort_indices()
     return m_eff, K
 
 
@@ -450,9 +482,18 @@ def synchronous_critical_speeds(
     spin = _support_spin(support_spin)
     if not model.isotropic:
         return classified_critical_speeds(model, support_spin=spin).of(direction)
+    wanted = up_to is not None or count is not None
+    pencil = None
+    if wanted and model.n_dof > SPARSE_SYMMETRIC_DOF:
+        pencil = _sparse_synchronous_pencil(model, direction, spin)
+        if pencil is not None:
+            speeds = _sparse_critical_speeds(model, *pencil, up_to, count)
+            if speeds is not None:
+                return speeds
     m_eff, K = _synchronous_pencil(model, direction, spin)
     real = not np.iscomplexobj(K)
-    if real and (up_to is not None or count is not None) and model.n_dof > SPARSE_SYMMETRIC_DOF:
+    # (ARPACK once: on the same matrices a second call would fail the same way.)
+    if real and wanted and model.n_dof > SPARSE_SYMMETRIC_DOF and pencil is None:
         speeds = _sparse_critical_speeds(model, m_eff, K, up_to, count)
         if speeds is not None:
             return speeds
@@ -527,6 +568,13 @@ def count_critical_speeds_below(
             count_critical_speeds_below(model, speed, direction=d, support_spin=spin)
             for d in DIRECTIONS
         )
+    if model.isotropic and model.n_dof > SPARSE_COUNT_DOF:
+        pencil = _sparse_synchronous_pencil(model, direction, spin)
+        if pencil is not None:
+            m_eff, K = pencil
+            counted = negative_eigenvalues(K - speed**2 * m_eff)
+            if counted is not None:
+                return counted
     m_eff, K = _synchronous_pencil(model, None if direction == "all" else direction, spin)
     matrix = K - speed**2 * m_eff
     if not _is_hermitian(matrix):
@@ -534,6 +582,10 @@ def count_critical_speeds_below(
             "the synchronous matrix is not Hermitian (skew-symmetric cross-coupled "
             "stiffness or added mass): Sylvester's count does not apply"
         )
+    if matrix.shape[0] > SPARSE_COUNT_DOF:
+        counted = negative_eigenvalues(_sparse(matrix))
+        if counted is not None:
+            return counted
     _, d, _ = scipy.linalg.ldl(matrix, lower=True, hermitian=True)
     return int(np.sum(np.linalg.eigvalsh(d) < 0.0))
 
