@@ -424,6 +424,7 @@ def rotor_figure(rotor: Rotor, *, stations: bool = True) -> Figure:
             fontsize=7.5,
         )
     bearing_apex = []
+    bearing_foot = []  # the lowest point of each support's drawing (its pedestal's)
     for n, bearing in enumerate(rotor.bearings, start=1):
         r = max(seg.diameter for seg in _segments_at(rotor, bearing.x)) / 2
         size = support
@@ -450,16 +451,53 @@ def rotor_figure(rotor: Rotor, *, stations: bool = True) -> Figure:
             linewidth=1.0,
             zorder=6,
         )
+        foot = apex - size
+        if bearing.pedestal is not None:
+            # The pedestal: a mass (block) under the bearing on a spring to ground.
+            block = 0.45 * size
+            ax.add_patch(
+                Rectangle(
+                    (bearing.x - 0.45 * size, foot - block),
+                    0.9 * size,
+                    block,
+                    facecolor="0.75",
+                    edgecolor="0.15",
+                    linewidth=0.6,
+                    zorder=6,
+                )
+            )
+            top, spring = foot - block, 0.8 * size
+            zig = np.linspace(top, top - spring, 9)
+            offsets = 0.18 * size * np.array([0, 1, -1, 1, -1, 1, -1, 1, 0])
+            ax.plot(bearing.x + offsets, zig, color="0.15", linewidth=0.7, zorder=6)
+            foot = top - spring
+            ax.plot(
+                [bearing.x - 0.45 * size, bearing.x + 0.45 * size],
+                [foot] * 2,
+                color="0.15",
+                linewidth=1.0,
+                zorder=6,
+            )
+            for h in np.linspace(-0.4, 0.4, 5) * size:  # hatching of the ground
+                ax.plot(
+                    [bearing.x + h, bearing.x + h - 0.12 * size],
+                    [foot, foot - 0.12 * size],
+                    color="0.15",
+                    linewidth=0.5,
+                    zorder=6,
+                )
+            foot -= 0.12 * size
+        bearing_foot.append(foot)
         ax.annotate(
             f"B{n}",
-            (bearing.x, apex - size),
+            (bearing.x, foot),
             xytext=(0, -2),
             textcoords="offset points",
             ha="center",
             va="top",
             fontsize=7.5,
         )
-    bottom = min([-radius] + [b - support for b in bearing_apex])
+    bottom = min([-radius] + [b - support for b in bearing_apex] + bearing_foot)
     low = bottom - (0.09 if stations else 0.05) * length
     if stations:
         line = bottom - 0.035 * length

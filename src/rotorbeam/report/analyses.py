@@ -32,6 +32,7 @@ from rotorbeam.analysis import (
 from rotorbeam.analysis.api684 import Assessment, api684_checks
 from rotorbeam.analysis.forced import ForcedResponse, forced_response
 from rotorbeam.analysis.frf import FrequencyResponse, frf
+from rotorbeam.analysis.magnetic import Sensitivity, sensitivity
 from rotorbeam.analysis.modes import shapes_at
 from rotorbeam.analysis.peaks import peak_maximum
 from rotorbeam.analysis.pedestals import PedestalResponse, pedestal_response
@@ -39,10 +40,18 @@ from rotorbeam.analysis.pedestals import PedestalResponse, pedestal_response
 # Without the public function's "no unbalance" warning: a report says so in its own words.
 from rotorbeam.analysis.response import response_to_unbalance as unbalance_response
 from rotorbeam.analysis.static_line import StaticLine, static_line
+from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.results import ShaftResponse, StressDistribution
+from rotorbeam.torsion import (
+    InterferenceDiagram,
+    NaturalFrequencies,
+    axial,
+    interference_diagram,
+    torsional,
+)
 
 __all__ = [
     "Options",
@@ -90,6 +99,16 @@ CAMPBELL_POINTS = 42
 ASSESSMENT_STABILITY_POINTS = 11
 #: Two critical speeds of one direction closer than this (relative) are "close".
 CLOSE_MODES = 0.01
+#: Magnetic bearings: frequencies of the sensitivity function, geometric from
+#: SENSITIVITY_LOW rad/s to SENSITIVITY_SPAN times the top speed (and past the
+#: controller's filters' corners 1 / tau, 1 / lag), then refined around the peak.
+SENSITIVITY_LOW = 1.0
+SENSITIVITY_SPAN = 20.0
+SENSITIVITY_POINTS = 600
+SENSITIVITY_REFINE = 201
+#: Torsional and axial natural frequencies listed (elastic ones; the rigid-body mode
+#: apart).
+TORSION_MODES = 4
 
 
 @dataclass(frozen=True)
@@ -267,6 +286,17 @@ class ReportData:
         The pedestals' unbalance response over the sweep grid
         (:func:`rotorbeam.analysis.pedestals.pedestal_response`) when a bearing stands on
         a pedestal, else None.
+    magnetic : tuple of Sensitivity
+        The sensitivity function of every magnetic bearing's loop
+        (:func:`rotorbeam.analysis.magnetic.sensitivity`), at rest and at the top of the
+        operating range, bearing by bearing; empty without magnetic bearings.
+    torsional, axial : NaturalFrequencies or None
+        The lowest elastic torsional and axial natural frequencies of the rotor as one
+        shaft (:func:`rotorbeam.torsional`, :func:`rotorbeam.axial`); None if they
+        could not be computed (the notes say why).
+    interference : InterferenceDiagram or None
+        The torsional interference diagram over the speed range with the 1x and 2x
+        orders (:func:`rotorbeam.torsion.interference_diagram`).
     """
 
     rotor: Rotor
@@ -291,6 +321,16 @@ class ReportData:
     forced: ForcedResponse | None = None
     frfs: tuple[FrequencyResponse, ...] = ()
     pedestals: PedestalResponse | None = None
+    magnetic: tuple[Sensitivity, ...] = ()
+    torsional: NaturalFrequencies | None = None
+    axial: NaturalFrequencies | None = None
+    interference: InterferenceDiagram | None = None
+
+    @property
+    def on_magnetic_bearings(self) -> bool:
+        """Whether a bearing is magnetic (its critical speeds are the Campbell crossings:
+        a controller has no undamped limit)."""
+        return is_magnetic(self.rotor)
 
     @property
     def damped(self) -> bool:
@@ -459,6 +499,8 @@ class _Steps:
         "static line": 0.2,
         "harmonic forces": 1.0,
         "frequency responses": 0.5,
+        "magnetic bearings": 0.5,
+        "torsional and axial vibration": 0.5,
     }
 
     def __init__(self, progress: Progress | None, end: float) -> None:
@@ -656,20 +698,42 @@ def collect(
     positions = _positions(rotor)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        critical = steps.run("critical speeds", lambda: critical_speeds(rotor, count=modes))
-        options = _options(rotor, critical)
-        no_gyro = steps.run(
-            "critical speeds, shaft gyroscopic moment neglected",
-            lambda: labelled(
-                "shaft gyroscopic moment neglected",
-                lambda: critical_speeds(rotor.with_options(shaft_gyroscopic=False), count=modes),
-            ),
-        )
-        low, high = options.speed_range
-        diagram = steps.run(
-            "Campbell diagram",
-            lambda: campbell(rotor, np.linspace(low, high, campbell_points), count=modes),
-        )
+        if is_magnetic(rotor):
+            # A controller has no undamped limit (critical_speeds refuses it): the
+            # critical speeds are the Campbell diagram's crossings of the 1X line,
+            # closed-loop roots with their log decrements.
+            options = _magnetic_options(rotor)
+            low, high = options.speed_range
+            grid = np.linspace(low, high, campbell_points)
+            diagram = steps.run("Campbell diagram", lambda: campbell(rotor, grid, count=modes))
+            critical = crossing_speeds(diagram, rotor.shaft_gyroscopic)
+            no_gyro = steps.run(
+                "critical speeds, shaft gyroscopic moment neglected",
+                lambda: labelled(
+                    "shaft gyroscopic moment neglected",
+                    lambda: crossing_speeds(
+                        campbell(rotor.with_options(shaft_gyroscopic=False), grid, count=modes),
+                        False,
+                    ),
+                ),
+            )
+        else:
+            critical = steps.run("critical speeds", lambda: critical_speeds(rotor, count=modes))
+            options = _options(rotor, critical)
+            no_gyro = steps.run(
+                "critical speeds, shaft gyroscopic moment neglected",
+                lambda: labelled(
+                    "shaft gyroscopic moment neglected",
+                    lambda: critical_speeds(
+                        rotor.with_options(shaft_gyroscopic=False), count=modes
+                    ),
+                ),
+            )
+            low, high = options.speed_range
+            diagram = steps.run(
+                "Campbell diagram",
+                lambda: campbell(rotor, np.linspace(low, high, campbell_points), count=modes),
+            )
 
         damped = critical.forward_log_dec is not None
         centres = {d: critical.direction(d) for d in ("forward", "backward")}
@@ -739,7 +803,8 @@ def collect(
             lambda: tuple(_frf(rotor, r, options) for r in rotor.analysis.frf),
         )
         assessment = None
-        if rotor.machine is not None and rotor.damped:
+        # (Not on magnetic bearings: API 684's undamped map has no controller in it.)
+        if rotor.machine is not None and rotor.damped and not is_magnetic(rotor):
             assessment = steps.run(
                 "API 684 / 617 assessment",
                 lambda: api684_checks(
@@ -750,6 +815,12 @@ def collect(
                     critical=critical if critical.method == "damped" else None,
                 ),
             )
+
+        magnetic = steps.run("magnetic bearings", lambda: _sensitivities(rotor, options))
+        torsion_notes: list[str] = []
+        twisting, stretching, interference = steps.run(
+            "torsional and axial vibration", lambda: _torsion(rotor, options, torsion_notes)
+        )
 
     numerical: list[str] = []
     for warning in caught:
@@ -777,7 +848,7 @@ def collect(
         near=near,
         modes=shapes,
         warnings=tuple(numerical),
-        notes=tuple(_notes(rotor, options, critical, near, diagram)),
+        notes=tuple(_notes(rotor, options, critical, near, diagram) + torsion_notes),
         timings=tuple(steps.timings),
         operating=operating,
         assessment=assessment,
@@ -785,6 +856,10 @@ def collect(
         forced=forced,
         frfs=frfs,
         pedestals=pedestals,
+        magnetic=magnetic,
+        torsional=twisting,
+        axial=stretching,
+        interference=interference,
     )
 
 
@@ -864,3 +939,118 @@ def with_analysis(rotor: Rotor, **changes: object) -> Rotor:
     if not changes:
         return rotor
     return replace(rotor, analysis=replace(rotor.analysis, **changes))
+
+
+def is_magnetic(rotor: Rotor) -> bool:
+    """Whether any bearing of ``rotor`` is a magnetic bearing."""
+    return any(b.amb is not None for b in rotor.bearings)
+
+
+def crossing_speeds(diagram: Campbell, shaft_gyroscopic: bool) -> CriticalSpeeds:
+    """The critical speeds of a Campbell diagram: its crossings of the 1X line (damped,
+    with their log decrements), ascending in each direction; ``method="damped"``."""
+    found: dict[str, list[tuple[float, float]]] = {"forward": [], "backward": []}
+    for crossing in diagram.crossings:
+        found[crossing.direction].append((crossing.speed, crossing.log_dec))
+    arrays = {}
+    for direction, pairs in found.items():
+        pairs.sort()
+        arrays[direction] = np.array([p[0] for p in pairs], dtype=float)
+        arrays[direction + "_log_dec"] = np.array([p[1] for p in pairs], dtype=float)
+    return CriticalSpeeds(
+        forward=arrays["forward"],
+        backward=arrays["backward"],
+        forward_log_dec=arrays["forward_log_dec"],
+        backward_log_dec=arrays["backward_log_dec"],
+        method="damped",
+        shaft_gyroscopic=shaft_gyroscopic,
+        root_count={},
+    )
+
+
+def _magnetic_options(rotor: Rotor) -> Options:
+    """The options of a rotor on magnetic bearings: without a speed range in the model
+    (or a machine's), up to :data:`RANGE_MARGIN` times its highest whirl frequency at
+    rest (the crossings of the 1X line are near them)."""
+    if rotor.analysis.speed_range is not None or rotor.machine is not None:
+        return _options(rotor, crossing_speeds_empty())
+    rest = whirl_frequencies(rotor, 0.0, count=rotor.analysis.modes)
+    values = np.abs(np.concatenate([rest.forward.eigenvalue.real, rest.backward.eigenvalue.real]))
+    top = float(values.max()) if values.size else 0.0
+    return _options(rotor, replace(crossing_speeds_empty(), forward=np.array([top])))
+
+
+def crossing_speeds_empty() -> CriticalSpeeds:
+    """No critical speeds (damped): where a range is chosen without them."""
+    none = np.zeros(0)
+    return CriticalSpeeds(none, none, none, none, "damped", True, {})
+
+
+def sensitivity_frequencies(rotor: Rotor, bearing: int, options: Options) -> np.ndarray:
+    """The frequencies (rad/s) the report evaluates the sensitivity function of magnetic
+    bearing ``bearing`` (from 1) on: geometric from :data:`SENSITIVITY_LOW` to
+    :data:`SENSITIVITY_SPAN` times the top speed and past the controller's corners."""
+    amb = rotor.bearings[bearing - 1].amb
+    assert amb is not None
+    top = SENSITIVITY_SPAN * max(options.speed_range[1], SENSITIVITY_LOW * 10)
+    for constant in (amb.tau, amb.lag):
+        if constant > 0:
+            top = max(top, 2.0 / constant)
+    return np.geomspace(SENSITIVITY_LOW, top, SENSITIVITY_POINTS)
+
+
+def sensitivity_speeds(options: Options) -> tuple[float, ...]:
+    """The spin speeds of the sensitivity functions: at rest, and at the top of the
+    operating range when there is one (rad/s)."""
+    if options.operating_range is None or options.operating_range[1] <= 0:
+        return (0.0,)
+    return (0.0, float(options.operating_range[1]))
+
+
+def _sensitivities(rotor: Rotor, options: Options) -> tuple[Sensitivity, ...]:
+    """Every magnetic bearing's sensitivity function at :func:`sensitivity_speeds`, the
+    grid refined around its peak (the peak is then read off the refined grid)."""
+    if not is_magnetic(rotor) or not rotor.isotropic:
+        return ()
+    found = []
+    for number, bearing in enumerate(rotor.bearings, start=1):
+        if bearing.amb is None:
+            continue
+        grid = sensitivity_frequencies(rotor, number, options)
+        for speed in sensitivity_speeds(options):
+            rough = sensitivity(rotor, number, grid, speed=speed)
+            k = int(np.argmin(np.abs(grid - rough.peak_frequency)))
+            fine = np.linspace(
+                grid[max(k - 1, 0)], grid[min(k + 1, grid.size - 1)], SENSITIVITY_REFINE
+            )
+            found.append(sensitivity(rotor, number, np.union1d(grid, fine), speed=speed))
+    return tuple(found)
+
+
+def _torsion(
+    rotor: Rotor, options: Options, notes: list[str]
+) -> tuple[NaturalFrequencies | None, NaturalFrequencies | None, InterferenceDiagram | None]:
+    """Torsional and axial natural frequencies of the rotor as one shaft and its
+    torsional interference diagram over the speed range (1x and 2x, the operating
+    range's API margins); what cannot be computed is None, with a note."""
+    results: list[object] = []
+    for name, run in (
+        ("torsional", lambda: torsional(rotor, count=TORSION_MODES)),
+        ("axial", lambda: axial(rotor, count=TORSION_MODES)),
+        (
+            "torsional interference diagram",
+            lambda: interference_diagram(
+                rotor,
+                count=TORSION_MODES,
+                speeds=(0.0, options.speed_range[1]),
+                operating_range=options.operating_range,
+            ),
+        ),
+    ):
+        try:
+            results.append(run())
+        except RotorbeamError as error:
+            notes.append(f"{name} vibration: not computed ({error}).")
+            results.append(None)
+    twisting, stretching, diagram = results
+    return twisting, stretching, diagram  # type: ignore[return-value]

@@ -46,8 +46,21 @@ _ALL_FIGURES = (
     "stresses",
     "api684_map",
     "api684_level1",
+    "pedestal_response",
+    "sensitivity",
+    "interference",
 )
-_OPTIONAL_DATA = ("operating_response.csv", "disks.csv", "orbits.csv")
+_OPTIONAL_DATA = (
+    "operating_response.csv",
+    "disks.csv",
+    "orbits.csv",
+    "interference.csv",
+    "torsion.csv",
+    "magnetic_bearings.csv",
+    "torsional.csv",
+    "torsional_interference.csv",
+    "pedestals.csv",
+)
 
 
 #: Most drawing processes started (each is sent the data: megabytes).

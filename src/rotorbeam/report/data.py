@@ -241,8 +241,33 @@ DATA_FILES = {
     "orbits.csv": "orbits at every disk and bearing (w_y = Re(Y exp(j Omega t)), w_z alike)",
     "stresses.csv": "stress amplitudes along the shaft near each forward critical speed",
     "mode_shapes.csv": "mode shapes at the critical speeds",
+    "interference.csv": "torsional interference diagram in SI: every order and mode, the "
+    "intersection speed and the API separation margin",
+    "torsion.csv": "torsional and axial natural frequencies in SI",
     "report.json": "every table, the options, warnings and notes",
 }
+
+
+def _interference_rows(data: ReportData):
+    """The interference diagram in SI: every (excitation, mode), its intersection speed
+    inside the diagram's span (None beyond it) and its separation margin (None without
+    an operating range)."""
+    diagram = data.interference
+    assert diagram is not None
+    for e, label in enumerate(diagram.labels):
+        for n, value in enumerate(diagram.frequency):
+            hit = float(value / diagram.factor[e])
+            inside = diagram.speed[0] <= hit <= diagram.speed[-1]
+            margin = None if diagram.margin is None else float(diagram.margin[e, n])
+            yield (
+                e + 1,
+                label,
+                float(diagram.factor[e]),
+                n + 1,
+                float(value),
+                hit if inside else None,
+                margin,
+            )
 
 
 def _si_tables(data: ReportData) -> dict[str, Table]:
@@ -257,6 +282,10 @@ def data_files(data: ReportData) -> dict[str, str]:
     """:data:`DATA_FILES` that this report writes (no backward sweep on anisotropic
     supports)."""
     skip = set() if data.rotor.isotropic else {"response_backward.csv"}
+    if data.interference is None:
+        skip.add("interference.csv")
+    if data.torsional is None and data.axial is None:
+        skip.add("torsion.csv")
     return {name: what for name, what in DATA_FILES.items() if name not in skip}
 
 
@@ -341,6 +370,31 @@ def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
         ),
         _mode_rows(data),
     )
+    if data.interference is not None:
+        written["interference.csv"] = write_csv(
+            folder / "interference.csv",
+            (
+                "excitation",
+                "label",
+                "order [-]",
+                "mode",
+                "natural frequency [rad/s]",
+                "intersection speed [rad/s]",
+                "separation margin [-]",
+            ),
+            _interference_rows(data),
+        )
+    found = [r for r in (data.torsional, data.axial) if r is not None]
+    if found:
+        written["torsion.csv"] = write_csv(
+            folder / "torsion.csv",
+            ("vibration", "mode", "natural frequency [rad/s]", "natural frequency [Hz]"),
+            [
+                (r.kind, k, float(w), float(w) / (2 * np.pi))
+                for r in found
+                for k, w in enumerate(r.frequency, start=1)
+            ],
+        )
     document = {
         "model": data.rotor.name,
         "source": data.source,

@@ -138,6 +138,17 @@ def _build(key: str) -> Callable[[ReportData], object]:
 
         return lambda d: bode(d.frfs[int(key[4:]) - 1])
 
+    if key in ("sensitivity", "pedestal_response"):
+        from rotorbeam.report.machine_figures import pedestal_figure, sensitivity_figure
+
+        if key == "sensitivity":
+            return lambda d: sensitivity_figure(d.magnetic, units=_units(d))
+        return lambda d: pedestal_figure(d.pedestals, units=_units(d))
+    if key == "interference":
+        from rotorbeam.torsion.plotting import interference_figure
+
+        return lambda d: interference_figure(d.interference, units=_units(d))
+
     labels = lambda d: [p.label for p in d.positions]  # noqa: E731
     builders: dict[str, Callable[[ReportData], object]] = {
         "rotor": lambda d: plotting.rotor_figure(d.rotor),
@@ -216,6 +227,17 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
                 "end rows are held.",
                 ("bearings.csv",),
                 0.7,
+            )
+        )
+    if data.pedestals is not None:
+        specs.append(
+            FigureSpec(
+                "pedestal_response",
+                "pedestals",
+                "The pedestals' response to the unbalance: the semi-major axis of each "
+                "pedestal's orbit over spin speed (log scale).",
+                ("pedestals.csv",),
+                0.3,
             )
         )
     specs += [
@@ -330,6 +352,32 @@ def figure_specs(data: ReportData) -> list[FigureSpec]:
                 "paper's Figs. 12-13): reduced (von Mises), bending and shear.",
                 ("stresses.csv", "max_stress.csv"),
                 0.5,
+            )
+        )
+    if data.magnetic:
+        specs.append(
+            FigureSpec(
+                "sensitivity",
+                "magnetic",
+                "Sensitivity functions |S| = |1 / (1 + L)| of the magnetic bearings' control "
+                "loops over frequency, at rest and at the top of the operating range, each "
+                "peak marked; the dotted lines are ISO 14839-3's zone limits (A below 3, B "
+                "below 4, C below 5, D beyond).",
+                ("magnetic_bearings.csv",),
+                0.3,
+            )
+        )
+    if data.interference is not None:
+        specs.append(
+            FigureSpec(
+                "interference",
+                "torsion",
+                "Torsional interference diagram: the torsional natural frequencies "
+                "(horizontal lines) against the spin speed, the 1x and 2x orders (dashed), "
+                "their intersections (dots), the operating range (green band) and API's "
+                "10 % margins around it (pale band).",
+                ("interference.csv", "torsional_interference.csv"),
+                0.3,
             )
         )
     assessment = data.assessment

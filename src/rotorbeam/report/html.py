@@ -33,11 +33,13 @@ SECTIONS = (
     ("model", "Model"),
     ("critical-speeds", "Critical speeds"),
     ("campbell", "Campbell diagram"),
+    ("magnetic", "Magnetic bearings"),
     ("response", "Unbalance response"),
     ("shaft", "Response along the shaft and mode shapes"),
     ("stresses", "Stresses"),
     ("static", "Static line and bearing loads"),
     ("frf", "Frequency responses"),
+    ("torsion", "Torsional vibration"),
     ("api684", "API 684 / 617 assessment"),
     ("warnings", "Warnings and notes"),
 )
@@ -397,6 +399,57 @@ def _assessment(data: ReportData, all_tables, by_section) -> list[str]:
     return parts
 
 
+def _magnetic(data: ReportData, all_tables, by_section) -> list[str]:
+    """The magnetic bearings' section: their sensitivity peaks and zones."""
+    if not data.on_magnetic_bearings:
+        return [_p("No bearing is a magnetic bearing (amb table): nothing to show here.")]
+    if "magnetic_bearings" not in all_tables:
+        return [
+            _p(
+                "The sensitivity functions are computed for isotropic supports only (an "
+                "anisotropic support couples the two axes' loops): not shown."
+            )
+        ]
+    units = data.rotor.analysis.units
+    worst = max(data.magnetic, key=lambda s: s.peak)
+    return [
+        _p(
+            "Each magnetic bearing's control loop: the peak of its sensitivity function "
+            "rates its robustness (ISO 14839-3). The largest peak is "
+            f"{worst.peak:.3g} ({worst.peak_db:.3g} dB) at bearing {worst.bearing}, at "
+            f"{units.speed_text(worst.peak_frequency)}, spinning at "
+            f"{units.speed_text(worst.speed)}: zone {worst.zone}."
+        ),
+        *by_section.get("magnetic", []),
+        _table(all_tables["magnetic_bearings"]),
+    ]
+
+
+def _torsion(data: ReportData, all_tables, by_section) -> list[str]:
+    """The torsional and axial natural frequencies and the interference diagram."""
+    if "torsional" not in all_tables:
+        return [
+            _p("The torsional and axial natural frequencies could not be computed: see the notes.")
+        ]
+    parts = [
+        _p(
+            "The rotor's torsional and axial vibration, uncoupled from its bending: the "
+            "lowest natural frequencies of the rotor as one shaft, and the torsional "
+            "interference diagram against the speed range with the 1x and 2x orders"
+            + (
+                " and the API 10 % separation margins around the operating range."
+                if data.options.operating_range is not None
+                else " (the model gives no operating range: no margins)."
+            )
+        ),
+        _table(all_tables["torsional"]),
+        *by_section.get("torsion", []),
+    ]
+    if "torsional_interference" in all_tables:
+        parts.append(_table(all_tables["torsional_interference"]))
+    return parts
+
+
 def render_html(
     data: ReportData, specs: Sequence[FigureSpec], formats: Sequence[str] = ("png", "svg")
 ) -> str:
@@ -436,6 +489,7 @@ def render_html(
     model += [_table(all_tables["bearings"]), *coefficients]
     if "pedestals" in all_tables:
         model.append(_table(all_tables["pedestals"]))
+        model += by_section.get("pedestals", [])
     model.append("<h3>Analysis options</h3>")
     model.append(_table(all_tables["options"]))
     sections.append(_section("model", "Model", model))
@@ -455,6 +509,20 @@ def render_html(
                     f"The lowest {data.options.modes} forward and backward {reading}, with "
                     "and without the shaft's own gyroscopic moment (GM), as in the paper's "
                     "Tables 2-3."
+                ),
+                *(
+                    [
+                        _p(
+                            "The rotor stands on magnetic bearings: its supports are "
+                            "controllers, with no undamped limit, so undamped critical speeds "
+                            "are not defined and are not shown. The critical speeds here are "
+                            "the closed-loop whirl roots' crossings of the 1X line in the "
+                            "Campbell diagram (the controller's states included), with their "
+                            "log decrements."
+                        )
+                    ]
+                    if data.on_magnetic_bearings
+                    else []
                 ),
                 _table(all_tables["critical_speeds"]),
             ],
@@ -478,6 +546,9 @@ def render_html(
                 *by_section.get("campbell", []),
             ],
         )
+    )
+    sections.append(
+        _section("magnetic", "Magnetic bearings", _magnetic(data, all_tables, by_section))
     )
     response = [
         _p(
@@ -532,6 +603,9 @@ def render_html(
     if "frf_peaks" in all_tables:
         frfs = [*by_section.get("frf", []), _table(all_tables["frf_peaks"])]
     sections.append(_section("frf", "Frequency responses", frfs))
+    sections.append(
+        _section("torsion", "Torsional vibration", _torsion(data, all_tables, by_section))
+    )
     sections.append(
         _section("api684", "API 684 / 617 assessment", _assessment(data, all_tables, by_section))
     )

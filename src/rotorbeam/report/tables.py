@@ -13,9 +13,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from rotorbeam.analysis.campbell import CRITICALLY_DAMPED_LOG_DEC, critically_damped_text
+from rotorbeam.analysis.magnetic import ISO_14839_ZONES
 from rotorbeam.display import DisplayUnits
 from rotorbeam.pedestal import PEDESTAL_KEYS
 from rotorbeam.report.analyses import RANGE_MARGIN, ReportData, static_speed
+from rotorbeam.torsion.interference import REQUIRED_MARGIN
 
 __all__ = ["Table", "tables", "check_cells", "critical_rows", "peak_table", "stress_table"]
 
@@ -217,7 +219,8 @@ def pedestals_table(data: ReportData) -> Table | None:
         return None
     columns = ["bearing", "x [m]", "m_y [kg]", "m_z [kg]"]
     columns += [f"{key} [{'N/m' if key[0] == 'k' else 'N s/m'}]" for key in PEDESTAL_KEYS]
-    columns += ["largest orbit [m]", "at speed [rad/s]"]
+    units = data.rotor.analysis.units
+    columns += [units.amplitude_label("largest orbit"), units.speed_label("at speed")]
     rows = []
     for column, number in enumerate(response.bearing):
         pedestal = data.rotor.bearings[number - 1].pedestal
@@ -229,8 +232,8 @@ def pedestals_table(data: ReportData) -> Table | None:
                 float(response.x[column]),
                 *pedestal.masses,
                 *(float(getattr(pedestal, key)) for key in PEDESTAL_KEYS),
-                float(major[k]),
-                float(response.speed[k]),
+                float(units.amplitude_value(major[k])),
+                float(units.speed_value(response.speed[k])),
             )
         )
     note = (
@@ -667,8 +670,117 @@ def tables(data: ReportData) -> dict[str, Table]:
         static_table(data),
         forced_table(data),
         frf_table(data),
+        magnetic_table(data),
+        torsion_table(data),
+        interference_table(data),
     ]
     return {t.key: t for t in items if t is not None}
+
+
+def magnetic_table(data: ReportData) -> Table | None:
+    """Each magnetic bearing's sensitivity peak and its ISO 14839-3 zone, at rest and at
+    the top of the operating range."""
+    if not data.magnetic:
+        return None
+    units = data.rotor.analysis.units
+    columns = (
+        "bearing",
+        "x [m]",
+        units.speed_label("spin speed"),
+        "peak |S| [-]",
+        "peak [dB]",
+        units.speed_label("at frequency"),
+        "ISO 14839-3 zone",
+    )
+    rows = tuple(
+        (
+            s.bearing,
+            float(data.rotor.bearings[s.bearing - 1].x),
+            float(units.speed_value(s.speed)),
+            s.peak,
+            s.peak_db,
+            float(units.speed_value(s.peak_frequency)),
+            s.zone,
+        )
+        for s in data.magnetic
+    )
+    a, b, c = ISO_14839_ZONES
+    note = (
+        "The sensitivity function S = 1 / (1 + L) of each bearing's control loop, L = k_i G P "
+        "the open loop opened at the controller (P the shaft's receptance there with that "
+        "bearing reduced to its negative stiffness, every other support in place), over "
+        f"{data.magnetic[0].frequency.size} frequencies, refined around the peak. ISO 14839-3 "
+        f"zones of the peak: A below {a:g} (newly commissioned machines), B below {b:g} "
+        f"(unrestricted long-term operation), C below {c:g} (restricted operation), D "
+        "beyond (damage can occur)."
+    )
+    return Table("magnetic_bearings", "Magnetic bearings: sensitivity peaks", columns, rows, note)
+
+
+def torsion_table(data: ReportData) -> Table | None:
+    """The lowest elastic torsional and axial natural frequencies of the rotor as one
+    shaft (the rigid-body mode noted)."""
+    found = [r for r in (data.torsional, data.axial) if r is not None]
+    if not found:
+        return None
+    units = data.rotor.analysis.units
+    columns = ("vibration", "mode", *units.speed_columns("natural frequency"))
+    rows = []
+    for result in found:
+        for k, value in enumerate(result.frequency, start=1):
+            rows.append((result.kind, k, *units.speed_cells(value)))
+    rigid = [f"{r.kind}: {r.rigid_modes}" for r in found if r.rigid_modes]
+    note = (
+        "The rotor as a single shaft: G J and rho J of the segments (E A and rho A axially), "
+        "the disks' Jp (masses axially), the supports' kt (kx, cx axially); lateral "
+        "bearings do not restrain these motions. Elastic modes only"
+        + (
+            f"; the free rotor also has a rigid-body mode at 0 ({', '.join(rigid)})."
+            if rigid
+            else "."
+        )
+    )
+    return Table("torsional", "Torsional and axial natural frequencies", columns, tuple(rows), note)
+
+
+def interference_table(data: ReportData) -> Table | None:
+    """The torsional interference diagram's intersections and, with an operating range,
+    the separation margin of every mode from every order."""
+    diagram = data.interference
+    if diagram is None:
+        return None
+    units = data.rotor.analysis.units
+    columns = ["excitation", "mode", units.speed_label("natural frequency")]
+    columns.append(units.speed_label("intersection at speed"))
+    margin = diagram.margin
+    if margin is not None:
+        columns += ["separation margin [%]", "API 10 %"]
+    rows = []
+    for e, label in enumerate(diagram.labels):
+        for n, value in enumerate(diagram.frequency):
+            hit = value / diagram.factor[e]
+            inside = diagram.speed[0] <= hit <= diagram.speed[-1]
+            row: list[object] = [label, n + 1, float(units.speed_value(value))]
+            row.append(float(units.speed_value(hit)) if inside else None)
+            if margin is not None:
+                row.append(100.0 * float(margin[e, n]))
+                row.append("passes" if margin[e, n] >= REQUIRED_MARGIN else "FAILS")
+            rows.append(tuple(row))
+    note = (
+        "Where each excitation order (1x and 2x the spin speed) meets each torsional natural "
+        "frequency inside the speed range (empty: beyond it)."
+    )
+    if margin is not None:
+        note += (
+            " Separation margin (API 617 / 684): the natural frequency's distance from the "
+            "order's band over the operating range, over the band's nearer end (negative "
+            f"inside the band); it passes at {100 * REQUIRED_MARGIN:g} % or more."
+        )
+    else:
+        note += " The model gives no operating range: no separation margins."
+    return Table(
+        "torsional_interference", "Torsional interference", tuple(columns), tuple(rows), note
+    )
 
 
 def static_table(data: ReportData) -> Table | None:

@@ -147,7 +147,24 @@ def interference_figure(diagram: Any, *, units: DisplayUnits | None = None) -> F
             low, high = (float(units.speed_value(v)) for v in diagram.operating_range)
             ax.axvspan(low, high, color="#2ca02c", alpha=0.15, label="operating range")
             ax.axvspan(low * 0.9, high * 1.1, color="#2ca02c", alpha=0.07, label="API 10 % margin")
-        top = float(units.speed_value(max(diagram.frequency.max(), 1e-300))) * 1.15
+        # Up to the highest order at the end of the span (at least the lowest natural
+        # frequency): the modes far above every order are listed, not drawn.
+        reach = float(np.max(diagram.factor)) * float(diagram.speed[-1])
+        shown = max(reach, float(diagram.frequency.min(initial=1e-300)))
+        top = float(units.speed_value(min(diagram.frequency.max(initial=shown), shown)))
+        top = max(top, float(units.speed_value(reach))) * 1.15
+        above = diagram.frequency[units.speed_value(diagram.frequency) > top]
+        if above.size:
+            listed = ", ".join(f"{float(units.speed_value(v)):.5g}" for v in above)
+            ax.text(
+                0.99,
+                0.98,
+                f"above: {listed} {units.speed}",
+                transform=ax.transAxes,
+                ha="right",
+                va="top",
+                fontsize=7,
+            )
         ax.set_ylim(0, top)
         ax.set_xlim(float(speed[0]), float(speed[-1]))
         ax.set_xlabel(units.speed_label(f"speed of {diagram.names[0]}"))
