@@ -465,3 +465,31 @@ def test_api684_figures_draw_the_numbers_given():
     labels = [item.get_label() for item in figure.axes[0].lines]
     assert any(label.startswith("Q_A = ") for label in labels)
     assert any(label.startswith("Q_0 = ") for label in labels)
+
+
+def test_rotor_figure_draws_each_pedestal_under_its_bearing():
+    """A pedestal is a block (its mass) under the bearing on a zigzag spring to ground;
+    a bearing without one has none."""
+    from matplotlib.colors import to_rgba
+    from matplotlib.patches import Rectangle
+
+    rotor = rb.load_model(EXAMPLES / "friswell_pedestals.toml")
+    on = [b.x for b in rotor.bearings if b.pedestal is not None]
+    assert on
+    figure = plotting.rotor_figure(rotor)
+    ax = figure.axes[0]
+    blocks = [
+        p for p in ax.patches if isinstance(p, Rectangle) and p.get_facecolor() == to_rgba("0.75")
+    ]
+    assert len(blocks) == len(on)
+    for block, x in zip(sorted(blocks, key=lambda p: p.get_x()), sorted(on), strict=True):
+        assert block.get_x() + 0.5 * block.get_width() == pytest.approx(x)
+        # Below the shaft.
+        assert block.get_y() + block.get_height() < 0
+    springs = [line for line in ax.lines if len(line.get_xdata()) == 9]
+    # Each spring starts and ends on its bearing's axis.
+    assert sorted(float(s.get_xdata()[0]) for s in springs) == pytest.approx(sorted(on))
+    assert all(s.get_xdata()[-1] == s.get_xdata()[0] for s in springs)
+    plain = rb.load_model(EXAMPLES / "friswell_5_9_1.toml")
+    ax = plotting.rotor_figure(plain).axes[0]
+    assert not [p for p in ax.patches if p.get_facecolor() == to_rgba("0.75")]
