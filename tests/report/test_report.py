@@ -193,6 +193,12 @@ def test_every_figure_is_a_non_empty_file_referenced_from_the_page(report):
             expected.add("api684_level1")
     if report.data.static is not None:
         expected.add("static_line")
+    if report.data.interference is not None:
+        expected.add("interference")
+    if report.data.magnetic:
+        expected.add("sensitivity")
+    if report.data.pedestals is not None:
+        expected.add("pedestal_response")
     assert keys == expected
 
 

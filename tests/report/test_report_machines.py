@@ -32,7 +32,7 @@ RPM = 2 * math.pi / 60  # rad/s per rpm, by hand
 
 @pytest.fixture(scope="module")
 def amb():
-    rotor = rb.load_model(EXAMPLES / "amb_rotor.toml")
+    rotor = rb.load_model(EXAMPLES / "magnetic" / "amb_rotor.toml")
     rotor = with_analysis(rotor, speed_points=60)
     return collect(rotor, source="amb_rotor.toml", campbell_points=22)
 
@@ -50,7 +50,7 @@ def _column(table, name):
 
 
 def test_the_amb_rotor_has_no_undamped_critical_speeds():
-    rotor = rb.load_model(EXAMPLES / "amb_rotor.toml")
+    rotor = rb.load_model(EXAMPLES / "magnetic" / "amb_rotor.toml")
     with pytest.raises(rb.errors.RotorbeamError, match="magnetic bearings"):
         rb.critical_speeds(rotor, count=2)
 
