@@ -467,6 +467,7 @@ def test_a_rotor_without_unbalance(tmp_path):
     assert "No disk is unbalanced" in html and "no disk has an eccentricity" in html
     assert sorted(p.name for p in (tmp_path / "figures").iterdir()) == [
         "campbell.png",
+        "interference.png",  # the torsional interference diagram: unbalance or not
         "mode_shapes.png",
         "rotor.png",
         "stability.png",
@@ -586,6 +587,7 @@ def test_anisotropic_report_has_every_figure(supported):
     keys = {Path(src).stem for src in page.images}
     expected = {"rotor", "campbell", "stability", "mode_shapes", "orbits", "shaft_response"}
     expected |= {"bode_disks", "bode_bearings", "response_db", "polar", "stresses"}
+    expected.add("interference")  # the torsional section's
     if kind == "tabulated":
         expected.add("bearing_coefficients")
     if data.static is not None:
