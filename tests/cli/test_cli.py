@@ -494,3 +494,17 @@ def test_show_prints_the_machine_table(capsys):
     assert [line.split()[0] for line in section.splitlines() if "centrifugal-compressor" in line][
         1:
     ] == [str(i) for i in range(1, len(machine.stages) + 1)]
+
+
+def test_overdamped_roots_are_given_as_re_s_that_says_they_decay(capsys):
+    # The turbine's film damping makes two roots non-oscillating at the MCS.
+    model = str(EXAMPLES / "steam_turbine.toml")
+    status, out, _ = run(capsys, "whirl", model, "--speed", "9450 rpm", "--count", "2")
+    assert status == 0
+    status, text, _ = run(capsys, "whirl", model, "--speed", "9450 rpm", "--count", "2", "--json")
+    rates = json.loads(text)["overdamped_decay_rate"]
+    assert rates and all(r < 0 for r in rates)  # Re s < 0: decaying, as the line says
+    line = next(x for x in out.splitlines() if x.startswith("overdamped"))
+    assert "Re s [1/s] (< 0: they decay)" in line
+    shown = [float(v) for v in line.rsplit("decay): ", 1)[1].split(", ")]
+    np.testing.assert_allclose(shown, rates, rtol=5e-6)  # six digits printed

@@ -97,9 +97,8 @@ def _cmd_whirl(args: argparse.Namespace) -> None:
         headers = ["direction", "mode", *_frequency_headers(units), "log dec [-]"]
         body = render_table(headers + ["damping ratio [-]"], rows)
         if whirl.overdamped_decay_rate.size:
-            body += "\noverdamped (non-oscillating) roots, decay rate [1/s]: " + ", ".join(
-                f"{v:.6g}" for v in whirl.overdamped_decay_rate
-            )
+            rates = ", ".join(f"{v:.6g}" for v in whirl.overdamped_decay_rate)
+            body += f"\noverdamped (non-oscillating) roots, Re s [1/s] (< 0: they decay): {rates}"
         return head + body
 
     emit(args, document, table)
