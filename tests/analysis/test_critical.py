@@ -245,10 +245,9 @@ def test_one_finite_element_model_seeds_the_paper_rotor(paper_rotor, monkeypatch
     # the elements of each field are no longer than that field's seeding bound
     # (seed_element_length) at the interval's reach.
     import rotorbeam.analysis.critical as module
-    import rotorbeam.fem as fem
 
     built, bounds = [], []
-    original_model, original_bound = fem.fe_model, module.seed_element_length
+    original_model, original_bound = module.fe_model, module.seed_element_length
 
     def counted(*args, **kwargs):
         built.append(original_model(*args, **kwargs))
@@ -258,7 +257,7 @@ def test_one_finite_element_model_seeds_the_paper_rotor(paper_rotor, monkeypatch
         bounds.append(original_bound(*args)[0])
         return original_bound(*args)
 
-    monkeypatch.setattr(fem, "fe_model", counted)
+    monkeypatch.setattr(module, "fe_model", counted)  # the name critical_speeds calls
     monkeypatch.setattr(module, "seed_element_length", bound)
     critical = module.critical_speeds(paper_rotor, count=count)
     assert len(built) == 1
