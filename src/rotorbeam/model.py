@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
-from typing import Literal, get_args
+from typing import Any, Literal, get_args
 
 import numpy as np
 
@@ -625,18 +625,24 @@ class Bearing:
             values.append(column)
         object.__setattr__(self, "_values", tuple(values))
 
+    def _table_of(self, name: str, kind: type, what: str) -> Any:
+        """The field ``name`` as a ``kind`` (a table given as a dict is read into one, in
+        place), or None; anything else is refused naming the field and ``what``."""
+        value = getattr(self, name)
+        if isinstance(value, dict):
+            with field_path(name):
+                value = kind(**value)
+            object.__setattr__(self, name, value)
+        if value is not None and not isinstance(value, kind):
+            raise field_error(name, what, value=value)
+        return value
+
     def _check_pedestal(self) -> None:
-        pedestal = self.pedestal
-        if isinstance(pedestal, dict):
-            with field_path("pedestal"):
-                pedestal = Pedestal(**pedestal)
-            object.__setattr__(self, "pedestal", pedestal)
+        pedestal = self._table_of(
+            "pedestal", Pedestal, "must be a table of mass, kyy, ..., czz (or None)"
+        )
         if pedestal is None:
             return
-        if not isinstance(pedestal, Pedestal):
-            raise field_error(
-                "pedestal", "must be a table of mass, kyy, ..., czz (or None)", value=pedestal
-            )
         if self.k == math.inf:
             raise field_error(
                 "k",
@@ -659,17 +665,11 @@ class Bearing:
                 )
 
     def _check_whirl_table(self, given: list[str]) -> None:
-        table = self.whirl_table
-        if isinstance(table, dict):
-            with field_path("whirl_table"):
-                table = WhirlTable(**table)
-            object.__setattr__(self, "whirl_table", table)
+        table = self._table_of(
+            "whirl_table", WhirlTable, "must be a table of frequencies and coefficients"
+        )
         if table is None:
             return
-        if not isinstance(table, WhirlTable):
-            raise field_error(
-                "whirl_table", "must be a table of frequencies and coefficients", value=table
-            )
         others = given + [n for n in ("k", "c", "speeds") if getattr(self, n) is not None]
         others += [n for n in ("pedestal", "amb", "foundation") if getattr(self, n) is not None]
         if others:
@@ -681,17 +681,11 @@ class Bearing:
             )
 
     def _check_foundation(self) -> None:
-        foundation = self.foundation
-        if isinstance(foundation, dict):
-            with field_path("foundation"):
-                foundation = Foundation(**foundation)
-            object.__setattr__(self, "foundation", foundation)
+        foundation = self._table_of(
+            "foundation", Foundation, "must be a table of frequencies and hyy, ..., hzz"
+        )
         if foundation is None:
             return
-        if not isinstance(foundation, Foundation):
-            raise field_error(
-                "foundation", "must be a table of frequencies and hyy, ..., hzz", value=foundation
-            )
         clash = [n for n in ("pedestal", "amb") if getattr(self, n) is not None]
         if self.k == math.inf:
             clash.append("k = inf")
@@ -703,17 +697,11 @@ class Bearing:
             )
 
     def _check_amb(self, given: list[str]) -> None:
-        amb = self.amb
-        if isinstance(amb, dict):
-            with field_path("amb"):
-                amb = MagneticBearing(**amb)
-            object.__setattr__(self, "amb", amb)
+        amb = self._table_of(
+            "amb", MagneticBearing, "must be a table of ks, ki, kp, ki_ctrl, kd, tau, lag (or None)"
+        )
         if amb is None:
             return
-        if not isinstance(amb, MagneticBearing):
-            raise field_error(
-                "amb", "must be a table of ks, ki, kp, ki_ctrl, kd, tau, lag (or None)", value=amb
-            )
         others = given + [name for name in ("k", "c", "speeds") if getattr(self, name) is not None]
         if self.pedestal is not None:
             others.append("pedestal")
