@@ -273,6 +273,294 @@ def _unbalance_checks(first: int, run) -> list[Check]:
     return out
 
 
+def _add_new(notes: list[str], more) -> None:
+    """Append to ``notes`` those of ``more`` it does not hold yet (in order)."""
+    notes += [w for w in more if w not in notes]
+
+
+def _probe_positions(rotor, machine: Machine, notes: list[str]) -> tuple[float, ...]:
+    """Where the resonance peaks are read: the machine's probes, else the first disk."""
+    if machine.probes:
+        return machine.probes
+    first = rotor.disks[0].x if rotor.disks else rotor.length / 2
+    notes.append(f"machine.probes: none given; the resonance peaks are read at x = {first:g} m")
+    return (first,)
+
+
+def _damped_modes(rotor, critical, count: int, top: float, notes: list[str]):
+    """The damped critical speeds, and the forward ones in ``(0, top]`` with their log dec."""
+    if critical is None:
+        critical = critical_speeds(rotor, count=count, method="damped")
+    elif critical.method != "damped":
+        raise RotorbeamError(
+            f"critical: the API checks read damped critical speeds, not {critical.method!r} ones"
+        )
+    _add_new(notes, critical.warnings)
+    decs = critical.log_dec("forward")
+    decs = np.zeros(critical.forward.size) if decs is None else decs
+    found = [
+        (float(c), float(d))
+        for c, d in zip(critical.forward, decs, strict=True)
+        if np.isfinite(c) and 0 < c <= top
+    ]
+    return critical, found
+
+
+def _unbalance_loads(rotor, found: list, notes: list[str]):
+    """The journal loads the standard unbalance is sized from (``None`` if it cannot be)."""
+    if found and rotor.disks:
+        try:
+            return loads_of(rotor)
+        except RotorbeamError as error:
+            notes.append(f"not checked: the standard unbalance response: {error}")
+    elif found:
+        notes.append(
+            f"not checked: the standard unbalance response ({CLAUSES['unbalance']}): the "
+            "rotor has no disk to carry the unbalance; the peaks are read on the model's "
+            "own unbalance"
+        )
+    return None
+
+
+def _mode_unbalance_run(rotor, mode: int, crit: float, dec: float, machine, loads, notes):
+    """The standard unbalance run of one mode (``None`` without loads or if it fails)."""
+    if loads is None:
+        return None
+    try:
+        return standard_unbalance_response(rotor, crit, log_dec=dec, machine=machine, loads=loads)
+    except RotorbeamError as error:
+        notes.append(f"mode {mode}: the standard unbalance response not run: {error}")
+        return None
+
+
+def _mode_peak(driven, crit: float, probes, speeds, count: int, critical):
+    """The largest response peak of the mode at ``crit`` over the probes.
+
+    Returns ``(speed, amplitude, amplification factor, probe)``, or ``None`` if no
+    probe shows a peak of that mode.
+    """
+    best = None
+    for probe in probes:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RotorbeamWarning)
+            r = resonance_peaks(driven, at=probe, speeds=speeds, count=count, critical=critical)
+        mine = np.flatnonzero(np.isclose(r.critical_speed, crit, rtol=1e-9))
+        for k in mine:
+            if best is None or r.amplitude[k] > best[1]:
+                best = (
+                    float(r.speed[k]),
+                    float(r.amplitude[k]),
+                    float(r.amplification_factor[k]),
+                    float(probe),
+                )
+    return best
+
+
+def _mode_peaks(rotor, machine, found, loads, probes, top, count, critical, notes):
+    """Each mode's standard unbalance run and its response peak at the probes.
+
+    The peak (the probe with the largest one) gives ``N_c`` and ``AF``. Returns the
+    runs and, per mode, ``(speed, amplitude, AF, probe, critical speed, log dec)``.
+    """
+    speeds = np.linspace(0.0, top, 2001)
+    runs, peaks = [], []
+    for i, (crit, dec) in enumerate(found):
+        run = _mode_unbalance_run(rotor, i + 1, crit, dec, machine, loads, notes)
+        driven = rotor if run is None else with_placement(rotor, run.placement)
+        best = _mode_peak(driven, crit, probes, speeds, count, critical)
+        if best is None:
+            notes.append(
+                f"mode {i + 1} (damped critical speed {crit:.6g} rad/s): no peak of its "
+                "response at the probes (a node there, or too damped): AF not checked"
+            )
+            best = (crit, float("nan"), float("nan"), float(probes[0]))
+        elif not np.isfinite(best[2]):
+            notes.append(
+                f"mode {i + 1}: the response does not fall to peak/sqrt(2) on both sides of "
+                f"its peak at {best[0]:.6g} rad/s: AF not checked"
+            )
+        runs.append(run)
+        peaks.append((*best, crit, dec))
+    return runs, peaks
+
+
+def _machine_stability(rotor, machine: Machine, points: int, notes: list[str]):
+    """Level I stability with ``Q_A`` from the machine's stages at the MCS (or ``None``)."""
+    if machine.stages:
+        q = anticipated_cross_coupling(machine.stages, machine.mcs, kind=machine.kind)
+        stability = level1_stability(
+            rotor,
+            speed=machine.mcs,
+            at=[s.x for s in machine.stages],
+            weights=q / q.sum(),
+            q_a=float(q.sum()),
+            points=points,
+        )
+        _add_new(notes, stability.warnings)
+        return stability
+    if machine.kind == "pump":
+        notes.append("Level I stability: a pump (API 610) has no anticipated cross-coupling")
+    elif machine.kind == "other":
+        notes.append(
+            "not checked: Level I stability: API 617's anticipated cross-coupling is for "
+            "compressors and turbines, not a machine of kind 'other'"
+        )
+    else:
+        notes.append(
+            f"not checked: Level I stability ({CLAUSES['level I stability']}): no "
+            "machine.stages to give Q_A"
+        )
+    return None
+
+
+def _undamped_map(rotor, map_stiffness, count: int, notes: list[str]):
+    """The undamped critical speed map and ``N_c1`` on rigid supports (rad/s or ``None``)."""
+    stiffness = np.logspace(5, 10, 11) if map_stiffness is None else map_stiffness
+    stiffness = np.append(np.asarray(stiffness, dtype=float), np.inf)
+    critical_map = critical_speed_map(rotor, stiffness, count=count)
+    _add_new(notes, critical_map.warnings)
+    rigid = critical_map.forward[-1, 0]
+    rigid_first = float(rigid) if np.isfinite(rigid) else None
+    if not any(b.tabulated for b in rotor.bearings):
+        notes.append(
+            f"undamped critical speed map ({CLAUSES['undamped critical speed map']}): the "
+            "bearings' stiffness does not vary with speed, so there are no intersections to "
+            "list (the map itself is in the report and `rotorbeam ucs`)"
+        )
+    return critical_map, rigid_first
+
+
+def _margin_checks(i: int, af: float, margins) -> list[Check]:
+    """Checks 1 and 2 of mode ``i + 1``: its amplification factor and separation margin."""
+    return [
+        Check(
+            1,
+            "amplification factor",
+            None if np.isnan(af) else af,
+            2.5,
+            "-",
+            CLAUSES["amplification factor"],
+            "not checked" if np.isnan(af) else "info",
+            "a separation margin is required for AF >= 2.5",
+        ),
+        Check(
+            2,
+            f"separation margin ({margins.location[i]} the operating range)",
+            float(margins.actual[i]),
+            None if np.isnan(margins.required[i]) else float(margins.required[i]),
+            "%",
+            CLAUSES["separation margin"],
+            margins.status[i],
+            "actual >= required" if margins.status[i] != "not checked" else "no AF",
+        ),
+    ]
+
+
+def _map_checks(first: int, mode: int, critical_map) -> list[Check]:
+    """The undamped critical speed map's intersections of one mode, numbered from ``first``."""
+    out: list[Check] = []
+    for c in critical_map.intersections:
+        if c.mode == mode:
+            out.append(
+                _check(
+                    first + len(out),
+                    f"map intersection: {c.bearing} {c.axis}",
+                    c.speed,
+                    None,
+                    "rad/s",
+                    CLAUSES["undamped critical speed map"],
+                    "info",
+                    f"k = {c.stiffness:.4g} N/m"
+                    + (" (beyond the bearing's table)" if c.extrapolated else ""),
+                )
+            )
+    return out
+
+
+def _stability_checks(first: int, stability) -> list[Check]:
+    """Level I stability (mode 1): ``Q_0 / Q_A`` and the log decrement at ``Q_A``."""
+    if stability is None:
+        return [
+            Check(
+                first,
+                "Level I stability",
+                None,
+                None,
+                "-",
+                CLAUSES["level I stability"],
+                "not checked",
+                "no machine.stages to give Q_A",
+            )
+        ]
+    return [
+        Check(
+            first,
+            "Q_0 / Q_A",
+            stability.ratio,
+            stability.min_ratio,
+            "-",
+            CLAUSES["level I stability"],
+            stability.status["Q_0/Q_A"],
+            f"Q_A = {stability.q_a:.6g} N/m, Q_0 = {stability.q_0:.6g} N/m",
+        ),
+        Check(
+            first + 1,
+            "log decrement at Q_A",
+            stability.log_dec_at_q_a,
+            stability.min_log_dec,
+            "-",
+            CLAUSES["level I stability"],
+            stability.status["delta_A"],
+            "first forward mode at the MCS",
+        ),
+    ]
+
+
+def _critical_ratio_check(first: int, mcs: float, rigid_first: float) -> Check:
+    """The critical speed ratio ``MCS / N_c1`` on rigid supports (mode 1, information)."""
+    return _check(
+        first,
+        "critical speed ratio MCS / N_c1 (rigid supports)",
+        mcs / rigid_first,
+        None,
+        "-",
+        CLAUSES["level I stability"],
+        "info",
+        f"N_c1 = {rigid_first:.6g} rad/s; with the average gas density a point "
+        "of API 617's figure (the region is left to the user)",
+    )
+
+
+def _mode_checks(
+    i: int, peak, run, margins, critical_map, stability, mcs, rigid_first, notes
+) -> ModeChecks:
+    """The table of mode ``i + 1``: margins, unbalance, map and (mode 1) stability."""
+    speed, _, af, probe, crit, _dec = peak
+    checks = _margin_checks(i, af, margins)
+    if run is not None:
+        checks += _unbalance_checks(len(checks) + 1, run)
+        _add_new(notes, run.warnings)
+    else:
+        checks.append(
+            _check(
+                len(checks) + 1,
+                "standard unbalance response",
+                None,
+                None,
+                "-",
+                CLAUSES["unbalance"],
+                "not checked",
+                "see the notes",
+            )
+        )
+    checks += _map_checks(len(checks) + 1, i + 1, critical_map)
+    if i == 0:
+        checks += _stability_checks(len(checks) + 1, stability)
+        if rigid_first is not None:
+            checks.append(_critical_ratio_check(len(checks) + 1, mcs, rigid_first))
+    return ModeChecks(i + 1, speed, probe, tuple(checks), unbalance=run, critical_speed=crit)
+
+
 def api684_checks(
     rotor,
     machine: Machine | None = None,
@@ -323,79 +611,11 @@ def api684_checks(
             "machine", "the API checks need a [machine] table (min_speed, mcs in rad/s, ...)"
         )
     notes: list[str] = []
-    probes = machine.probes
-    if not probes:
-        first = rotor.disks[0].x if rotor.disks else rotor.length / 2
-        probes = (first,)
-        notes.append(f"machine.probes: none given; the resonance peaks are read at x = {first:g} m")
+    probes = _probe_positions(rotor, machine, notes)
     top = 1.25 * (machine.trip or machine.mcs) if top is None else float(top)
-    speeds = np.linspace(0.0, top, 2001)
-    if critical is None:
-        critical = critical_speeds(rotor, count=count, method="damped")
-    elif critical.method != "damped":
-        raise RotorbeamError(
-            f"critical: the API checks read damped critical speeds, not {critical.method!r} ones"
-        )
-    notes += [w for w in critical.warnings if w not in notes]
-    decs = critical.log_dec("forward")
-    decs = np.zeros(critical.forward.size) if decs is None else decs
-    found = [
-        (float(c), float(d))
-        for c, d in zip(critical.forward, decs, strict=True)
-        if np.isfinite(c) and 0 < c <= top
-    ]
-    loads = None
-    if found and rotor.disks:
-        try:
-            loads = loads_of(rotor)
-        except RotorbeamError as error:
-            notes.append(f"not checked: the standard unbalance response: {error}")
-    elif found:
-        notes.append(
-            f"not checked: the standard unbalance response ({CLAUSES['unbalance']}): the "
-            "rotor has no disk to carry the unbalance; the peaks are read on the model's "
-            "own unbalance"
-        )
-    # Each mode: its own standard unbalance run, whose response peak at the probes
-    # (the probe with the largest one) gives N_c and AF.
-    runs, peaks = [], []
-    for i, (crit, dec) in enumerate(found):
-        run = None
-        if loads is not None:
-            try:
-                run = standard_unbalance_response(
-                    rotor, crit, log_dec=dec, machine=machine, loads=loads
-                )
-            except RotorbeamError as error:
-                notes.append(f"mode {i + 1}: the standard unbalance response not run: {error}")
-        driven = rotor if run is None else with_placement(rotor, run.placement)
-        best = None
-        for probe in probes:
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", RotorbeamWarning)
-                r = resonance_peaks(driven, at=probe, speeds=speeds, count=count, critical=critical)
-            mine = np.flatnonzero(np.isclose(r.critical_speed, crit, rtol=1e-9))
-            for k in mine:
-                if best is None or r.amplitude[k] > best[1]:
-                    best = (
-                        float(r.speed[k]),
-                        float(r.amplitude[k]),
-                        float(r.amplification_factor[k]),
-                        float(probe),
-                    )
-        if best is None:
-            notes.append(
-                f"mode {i + 1} (damped critical speed {crit:.6g} rad/s): no peak of its "
-                "response at the probes (a node there, or too damped): AF not checked"
-            )
-            best = (crit, float("nan"), float("nan"), float(probes[0]))
-        elif not np.isfinite(best[2]):
-            notes.append(
-                f"mode {i + 1}: the response does not fall to peak/sqrt(2) on both sides of "
-                f"its peak at {best[0]:.6g} rad/s: AF not checked"
-            )
-        runs.append(run)
-        peaks.append((*best, crit, dec))
+    critical, found = _damped_modes(rotor, critical, count, top, notes)
+    loads = _unbalance_loads(rotor, found, notes)
+    runs, peaks = _mode_peaks(rotor, machine, found, loads, probes, top, count, critical, notes)
     margins = (
         separation_margins(
             [p[0] for p in peaks],
@@ -406,159 +626,18 @@ def api684_checks(
         if peaks
         else None
     )
-    stability = None
-    if machine.stages:
-        q = anticipated_cross_coupling(machine.stages, machine.mcs, kind=machine.kind)
-        stability = level1_stability(
-            rotor,
-            speed=machine.mcs,
-            at=[s.x for s in machine.stages],
-            weights=q / q.sum(),
-            q_a=float(q.sum()),
-            points=stability_points,
-        )
-        notes += [w for w in stability.warnings if w not in notes]
-    elif machine.kind == "pump":
-        notes.append("Level I stability: a pump (API 610) has no anticipated cross-coupling")
-    elif machine.kind == "other":
-        notes.append(
-            "not checked: Level I stability: API 617's anticipated cross-coupling is for "
-            "compressors and turbines, not a machine of kind 'other'"
-        )
-    else:
-        notes.append(
-            f"not checked: Level I stability ({CLAUSES['level I stability']}): no "
-            "machine.stages to give Q_A"
-        )
-    # The undamped critical speed map, its intersections, and N_c1 on rigid supports.
-    stiffness = np.logspace(5, 10, 11) if map_stiffness is None else map_stiffness
-    stiffness = np.append(np.asarray(stiffness, dtype=float), np.inf)
-    critical_map = critical_speed_map(rotor, stiffness, count=count)
-    notes += [w for w in critical_map.warnings if w not in notes]
-    rigid = critical_map.forward[-1, 0]
-    rigid_first = float(rigid) if np.isfinite(rigid) else None
-    if not any(b.tabulated for b in rotor.bearings):
-        notes.append(
-            f"undamped critical speed map ({CLAUSES['undamped critical speed map']}): the "
-            "bearings' stiffness does not vary with speed, so there are no intersections to "
-            "list (the map itself is in the report and `rotorbeam ucs`)"
-        )
+    stability = _machine_stability(rotor, machine, stability_points, notes)
+    critical_map, rigid_first = _undamped_map(rotor, map_stiffness, count, notes)
     if not machine.clearances:
         notes.append(
             f"not checked: the clearance check ({CLAUSES['clearance']}): no [[machine.clearances]]"
         )
-    out = []
-    for i, (speed, _, af, probe, crit, _dec) in enumerate(peaks):
-        checks = [
-            Check(
-                1,
-                "amplification factor",
-                None if np.isnan(af) else af,
-                2.5,
-                "-",
-                CLAUSES["amplification factor"],
-                "not checked" if np.isnan(af) else "info",
-                "a separation margin is required for AF >= 2.5",
-            ),
-            Check(
-                2,
-                f"separation margin ({margins.location[i]} the operating range)",
-                float(margins.actual[i]),
-                None if np.isnan(margins.required[i]) else float(margins.required[i]),
-                "%",
-                CLAUSES["separation margin"],
-                margins.status[i],
-                "actual >= required" if margins.status[i] != "not checked" else "no AF",
-            ),
-        ]
-        run = runs[i]
-        if run is not None:
-            checks += _unbalance_checks(len(checks) + 1, run)
-            notes += [w for w in run.warnings if w not in notes]
-        else:
-            checks.append(
-                _check(
-                    len(checks) + 1,
-                    "standard unbalance response",
-                    None,
-                    None,
-                    "-",
-                    CLAUSES["unbalance"],
-                    "not checked",
-                    "see the notes",
-                )
-            )
-        for c in critical_map.intersections:
-            if c.mode == i + 1:
-                checks.append(
-                    _check(
-                        len(checks) + 1,
-                        f"map intersection: {c.bearing} {c.axis}",
-                        c.speed,
-                        None,
-                        "rad/s",
-                        CLAUSES["undamped critical speed map"],
-                        "info",
-                        f"k = {c.stiffness:.4g} N/m"
-                        + (" (beyond the bearing's table)" if c.extrapolated else ""),
-                    )
-                )
-        if i == 0:
-            if stability is None:
-                checks.append(
-                    Check(
-                        len(checks) + 1,
-                        "Level I stability",
-                        None,
-                        None,
-                        "-",
-                        CLAUSES["level I stability"],
-                        "not checked",
-                        "no machine.stages to give Q_A",
-                    )
-                )
-            else:
-                checks.append(
-                    Check(
-                        len(checks) + 1,
-                        "Q_0 / Q_A",
-                        stability.ratio,
-                        stability.min_ratio,
-                        "-",
-                        CLAUSES["level I stability"],
-                        stability.status["Q_0/Q_A"],
-                        f"Q_A = {stability.q_a:.6g} N/m, Q_0 = {stability.q_0:.6g} N/m",
-                    )
-                )
-                checks.append(
-                    Check(
-                        len(checks) + 1,
-                        "log decrement at Q_A",
-                        stability.log_dec_at_q_a,
-                        stability.min_log_dec,
-                        "-",
-                        CLAUSES["level I stability"],
-                        stability.status["delta_A"],
-                        "first forward mode at the MCS",
-                    )
-                )
-            if rigid_first is not None:
-                checks.append(
-                    _check(
-                        len(checks) + 1,
-                        "critical speed ratio MCS / N_c1 (rigid supports)",
-                        machine.mcs / rigid_first,
-                        None,
-                        "-",
-                        CLAUSES["level I stability"],
-                        "info",
-                        f"N_c1 = {rigid_first:.6g} rad/s; with the average gas density a point "
-                        "of API 617's figure (the region is left to the user)",
-                    )
-                )
-        out.append(
-            ModeChecks(i + 1, speed, probe, tuple(checks), unbalance=run, critical_speed=crit)
+    out = [
+        _mode_checks(
+            i, peak, runs[i], margins, critical_map, stability, machine.mcs, rigid_first, notes
         )
+        for i, peak in enumerate(peaks)
+    ]
     return Assessment(
         modes=tuple(out),
         notes=tuple(notes),
