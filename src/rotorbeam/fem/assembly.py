@@ -259,6 +259,7 @@ class FEModel:
             if direct is not None:
                 A[:, d, d] += direct
                 if doubled:
+                    assert conjugate is not None  # (given with every direct term)
                     A[:, n + d, n + d] += direct.conj()
                     A[:, d, n + d] += conjugate
                     A[:, n + d, d] += conjugate.conj()
@@ -267,7 +268,8 @@ class FEModel:
             out = self._with_pedestals(out, spin, doubled)
         if self.amb_dofs:
             out = self._with_ambs(out, doubled)
-        return tuple(out)
+        K, C, M, G = out
+        return K, C, M, G
 
     def _with_ambs(self, out: list, doubled: bool) -> list:
         """Add the magnetic bearings and their controllers' states (:attr:`amb_dofs`) to
@@ -371,7 +373,7 @@ def _check_options(elements_per_field: object, max_element_length: object) -> No
     ):
         raise field_error("elements_per_field", "must be an integer >= 1", value=elements_per_field)
     if max_element_length is not None:
-        lengths = (
+        lengths: Any = (
             max_element_length
             if isinstance(max_element_length, np.ndarray)
             else [max_element_length]
@@ -391,6 +393,180 @@ def _check_options(elements_per_field: object, max_element_length: object) -> No
                     "must be positive and finite (in m)",
                     value=max_element_length,
                 )
+
+
+def _fe_layout(rotor: Rotor | Layout) -> Layout:
+    """The layout a model is built on; a foundation given by receptances is refused."""
+    if isinstance(rotor, Rotor):
+        lay = layout(rotor)
+    elif isinstance(rotor, Layout):
+        lay = rotor
+    else:
+        raise RotorbeamError(f"fe_model needs a Rotor or a Layout, not {type(rotor).__name__}")
+    for _, i, b in lay.supports:
+        if b.foundation is not None:
+            raise field_error(
+                f"bearings[{i + 1}].foundation",
+                "a foundation given by measured receptances has values at real frequencies "
+                "only: the finite-element model (the seeds and counts of every root search) "
+                "needs a modal fit of it (give it as the bearing's pedestal: mass, stiffness "
+                "and damping); the unbalance response uses the table",
+            )
+    return lay
+
+
+def _element_counts(
+    lay: Layout, elements_per_field: int, max_element_length: float | np.ndarray | None
+) -> np.ndarray:
+    """Elements in each field: at least ``elements_per_field``, none longer than allowed."""
+    counts = np.full(lay.n_fields, int(elements_per_field))
+    if max_element_length is not None:
+        longest = np.asarray(max_element_length, dtype=float)
+        if longest.ndim and longest.shape != (lay.n_fields,):
+            raise field_error(
+                "max_element_length",
+                f"must be one length or one a field ({lay.n_fields}), not {longest.size}",
+                value=max_element_length,
+            )
+        needed = np.ceil(lay.length / longest * (1.0 - 1e-12)).astype(int)
+        counts = np.maximum(counts, needed)
+    return counts
+
+
+def _mesh(lay: Layout, counts: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Nodes: the stations, and equally spaced points inside each field.
+
+    Returns the node positions (m), the node of each station and the field of each
+    element.
+    """
+    pieces = [
+        lay.x[i] + lay.length[i] * np.arange(counts[i]) / counts[i] for i in range(lay.n_fields)
+    ]
+    x = np.concatenate(pieces + [lay.x[-1:]])
+    station_node = np.concatenate([[0], np.cumsum(counts)]).astype(int)
+    x[station_node] = lay.x  # exact station positions
+    field = np.repeat(np.arange(lay.n_fields), counts)
+    return x, station_node, field
+
+
+def _assembled(
+    blocks: np.ndarray,
+    diagonal: list[tuple[np.ndarray, np.ndarray]],
+    rows: np.ndarray,
+    columns: np.ndarray,
+    dofs: np.ndarray,
+):
+    """The global matrix over the free ``dofs`` of the element ``blocks`` and ``diagonal``.
+
+    Entry (i, j) of every element matrix is summed into (i, j) of the global one (a
+    sparse matrix: the shaft's is banded, ``O(n)`` entries; an entry gets at most two
+    elements' terms, whose sum does not depend on their order); ``diagonal`` holds the
+    disks' terms, ``(indices, values)`` on the full nodal unknowns.
+    """
+    from scipy.sparse import coo_matrix, csr_matrix, diags  # (imported on use)
+
+    n_full = 2 * (blocks.shape[0] + 1)  # two unknowns a node, one more node than elements
+    if n_full <= DENSE_ASSEMBLY_DOF:
+        # Small: the dense scatter is cheaper than scipy.sparse's overheads.
+        flat = rows * n_full + columns
+        dense = np.bincount(flat, weights=blocks.reshape(-1), minlength=n_full * n_full)
+        dense = dense.reshape(n_full, n_full)
+        for where, value in diagonal:
+            dense[where, where] += value
+        dense = dense if dofs.size == n_full else dense[np.ix_(dofs, dofs)]
+        return csr_matrix(0.5 * (dense + dense.T))
+    total = coo_matrix(
+        (blocks.reshape(-1), (rows, columns)), shape=(n_full, n_full)
+    ).tocsr()  # (duplicates summed)
+    total.sum_duplicates()
+    if diagonal:
+        # The disks' terms after the shaft's, as the dense assembly adds them.
+        extra = np.zeros(n_full)
+        for where, value in diagonal:
+            np.add.at(extra, where, value)
+        total = (total + diags(extra, format="csr")).tocsr()
+    out = total if dofs.size == n_full else total[dofs][:, dofs]
+    out = (0.5 * (out + out.T)).tocsr()  # the shaft and disks only: real symmetric
+    out.sort_indices()
+    return out
+
+
+def _shaft_and_disks(lay: Layout, x: np.ndarray, station_node: np.ndarray, field: np.ndarray):
+    """Stiffness, mass and gyroscopic matrices of the shaft and disks (sparse).
+
+    Returns ``K``, ``M``, ``G`` over the free unknowns, the free nodal unknowns
+    (``dofs``) and the index of each nodal unknown among them (-1 if held rigidly).
+    """
+    element_length = np.diff(x)
+    # The rotary-inertia matrix is linear in rho I: the one of unit density gives both
+    # the rotary inertia (rho I) and the gyroscopic matrix (rho I_p).
+    Ke, Mt, unit = element_matrices(
+        element_length,
+        lay.bending_stiffness[field],
+        lay.shear_stiffness[field],
+        (lay.rho * lay.area)[field],
+        np.ones(len(field)),
+    )
+    Mr = (lay.rho * lay.rotary)[field][:, None, None] * unit
+    Gr = (lay.rho * lay.polar)[field][:, None, None] * unit
+    n_full = 2 * len(x)
+    index = 2 * np.arange(len(field))[:, None] + np.arange(4)[None, :]
+    rows = np.broadcast_to(index[:, :, None], (len(field), 4, 4)).reshape(-1)
+    columns = np.broadcast_to(index[:, None, :], (len(field), 4, 4)).reshape(-1)
+    w = 2 * station_node
+    psi = w + 1
+    free = np.ones(n_full, dtype=bool)
+    free[w[lay.rigid]] = False
+    dofs = np.flatnonzero(free)
+    new_index = np.full(n_full, -1)
+    new_index[dofs] = np.arange(len(dofs))
+    K_s = _assembled(Ke, [], rows, columns, dofs)
+    M_s = _assembled(Mt + Mr, [(w, lay.mass), (psi, lay.Jd)], rows, columns, dofs)
+    G_s = _assembled(Gr, [(psi, lay.Jp)], rows, columns, dofs)
+    return K_s, M_s, G_s, dofs, new_index
+
+
+def _pedestal_dofs(lay: Layout, station_node: np.ndarray, new_index: np.ndarray, size: int):
+    """The bearings on pedestals (docs/theory.md section 13).
+
+    One more unknown per pedestal with mass, numbered from ``size`` (after the
+    shaft's; its matrices come with the supports). Returns the shaft unknown under
+    each pedestal, each pedestal's own unknown (-1 if massless) and the node of each
+    added unknown.
+    """
+    on_pedestal = [(j, b) for j, _, b in lay.supports if b.pedestal is not None and not b.rigid]
+    pedestal_shaft_dof = np.array(
+        [new_index[2 * station_node[j]] for j, _ in on_pedestal], dtype=int
+    )
+    massive = np.array(
+        [b.pedestal is not None and not b.pedestal.massless for _, b in on_pedestal],
+        dtype=np.bool_,
+    )
+    pedestal_dof = np.full(len(on_pedestal), -1, dtype=int)
+    pedestal_dof[massive] = size + np.arange(int(massive.sum()))
+    nodes = station_node[[j for j, _ in on_pedestal]][massive]
+    return pedestal_shaft_dof, pedestal_dof, nodes
+
+
+def _controller_dofs(lay: Layout, station_node: np.ndarray, new_index: np.ndarray, size: int):
+    """The magnetic bearings' controller states, numbered from ``size``.
+
+    Returns, per magnetic bearing, ``(shaft unknown, integral, derivative filter,
+    lag)`` (-1 for a state it has not) and the node of each added unknown.
+    """
+    amb_dofs = []
+    nodes = []
+    for j, _, b in lay.supports:
+        if b.amb is None:
+            continue
+        states = [b.amb.ki_ctrl != 0, b.amb.kd != 0 and b.amb.tau != 0, b.amb.lag != 0]
+        index = []
+        for present in states:
+            index.append(size if present else -1)
+            size += int(present)
+        amb_dofs.append((int(new_index[2 * station_node[j]]), *index))
+        nodes.append(np.full(sum(i >= 0 for i in index), station_node[j]))
+    return amb_dofs, nodes
 
 
 def fe_model(
@@ -428,148 +604,30 @@ def fe_model(
         with the symmetric part of every support's stiffness matrix at zero spin
         (the first row of a table) is not positive definite.
     """
-    from scipy.sparse import coo_matrix, csr_matrix, diags  # (imported on use)
-
     _check_options(elements_per_field, max_element_length)
-    if isinstance(rotor, Rotor):
-        lay = layout(rotor)
-    elif isinstance(rotor, Layout):
-        lay = rotor
-    else:
-        raise RotorbeamError(f"fe_model needs a Rotor or a Layout, not {type(rotor).__name__}")
-
-    for _, i, b in lay.supports:
-        if b.foundation is not None:
-            raise field_error(
-                f"bearings[{i + 1}].foundation",
-                "a foundation given by measured receptances has values at real frequencies "
-                "only: the finite-element model (the seeds and counts of every root search) "
-                "needs a modal fit of it (give it as the bearing's pedestal: mass, stiffness "
-                "and damping); the unbalance response uses the table",
-            )
-    counts = np.full(lay.n_fields, int(elements_per_field))
-    if max_element_length is not None:
-        longest = np.asarray(max_element_length, dtype=float)
-        if longest.ndim and longest.shape != (lay.n_fields,):
-            raise field_error(
-                "max_element_length",
-                f"must be one length or one a field ({lay.n_fields}), not {longest.size}",
-                value=max_element_length,
-            )
-        needed = np.ceil(lay.length / longest * (1.0 - 1e-12)).astype(int)
-        counts = np.maximum(counts, needed)
-    # Nodes: the stations, and equally spaced points inside each field.
-    pieces = [
-        lay.x[i] + lay.length[i] * np.arange(counts[i]) / counts[i] for i in range(lay.n_fields)
-    ]
-    x = np.concatenate(pieces + [lay.x[-1:]])
-    station_node = np.concatenate([[0], np.cumsum(counts)]).astype(int)
-    x[station_node] = lay.x  # exact station positions
-    field = np.repeat(np.arange(lay.n_fields), counts)
-
-    element_length = np.diff(x)
-    # The rotary-inertia matrix is linear in rho I: the one of unit density gives both
-    # the rotary inertia (rho I) and the gyroscopic matrix (rho I_p).
-    Ke, Mt, unit = element_matrices(
-        element_length,
-        lay.bending_stiffness[field],
-        lay.shear_stiffness[field],
-        (lay.rho * lay.area)[field],
-        np.ones(len(field)),
-    )
-    Mr = (lay.rho * lay.rotary)[field][:, None, None] * unit
-    Gr = (lay.rho * lay.polar)[field][:, None, None] * unit
-    n_nodes = len(x)
-    n_full = 2 * n_nodes
-    index = 2 * np.arange(len(field))[:, None] + np.arange(4)[None, :]
-    # Entry (i, j) of every element matrix summed into (i, j) of the global one (a
-    # sparse matrix: the shaft's is banded, ``O(n)`` entries; an entry gets at most
-    # two elements' terms, whose sum does not depend on their order).
-    rows = np.broadcast_to(index[:, :, None], (len(field), 4, 4)).reshape(-1)
-    columns = np.broadcast_to(index[:, None, :], (len(field), 4, 4)).reshape(-1)
-    w = 2 * station_node
-    psi = w + 1
-    rigid = lay.rigid
-    free = np.ones(n_full, dtype=bool)
-    free[w[rigid]] = False
-    dofs = np.flatnonzero(free)
-    new_index = np.full(n_full, -1)
-    new_index[dofs] = np.arange(len(dofs))
-
-    def assembled(blocks: np.ndarray, diagonal: list[tuple[np.ndarray, np.ndarray]]):
-        if n_full <= DENSE_ASSEMBLY_DOF:
-            # Small: the dense scatter is cheaper than scipy.sparse's overheads.
-            flat = rows * n_full + columns
-            dense = np.bincount(flat, weights=blocks.reshape(-1), minlength=n_full * n_full)
-            dense = dense.reshape(n_full, n_full)
-            for where, value in diagonal:
-                dense[where, where] += value
-            dense = dense if dofs.size == n_full else dense[np.ix_(dofs, dofs)]
-            return csr_matrix(0.5 * (dense + dense.T))
-        total = coo_matrix(
-            (blocks.reshape(-1), (rows, columns)), shape=(n_full, n_full)
-        ).tocsr()  # (duplicates summed)
-        total.sum_duplicates()
-        if diagonal:
-            # The disks' terms after the shaft's, as the dense assembly adds them.
-            extra = np.zeros(n_full)
-            for where, value in diagonal:
-                np.add.at(extra, where, value)
-            total = (total + diags(extra, format="csr")).tocsr()
-        out = total if dofs.size == n_full else total[dofs][:, dofs]
-        out = (0.5 * (out + out.T)).tocsr()  # the shaft and disks only: real symmetric
-        out.sort_indices()
-        return out
-
-    K_s = assembled(Ke, [])
-    M_s = assembled(Mt + Mr, [(w, lay.mass), (psi, lay.Jd)])
-    G_s = assembled(Gr, [(psi, lay.Jp)])
-
+    lay = _fe_layout(rotor)
+    counts = _element_counts(lay, elements_per_field, max_element_length)
+    x, station_node, field = _mesh(lay, counts)
+    K_s, M_s, G_s, dofs, new_index = _shaft_and_disks(lay, x, station_node, field)
     finite = sorted({station for station, _, b in lay.supports if not b.rigid})
-    support_station = np.array([s for s in finite if not rigid[s]], dtype=int)
+    support_station = np.array([s for s in finite if not lay.rigid[s]], dtype=int)
     support_dof = new_index[2 * station_node[support_station]]
-    # Bearings on pedestals (docs/theory.md section 13): one more unknown per pedestal
-    # with mass, after the shaft's (its matrices come with the supports).
-    on_pedestal = [(j, b) for j, _, b in lay.supports if b.pedestal is not None and not b.rigid]
-    pedestal_shaft_dof = np.array(
-        [new_index[2 * station_node[j]] for j, _ in on_pedestal], dtype=int
+    pedestal_shaft_dof, pedestal_dof, pedestal_nodes = _pedestal_dofs(
+        lay, station_node, new_index, len(dofs)
     )
-    massive = np.array([not b.pedestal.massless for _, b in on_pedestal], dtype=bool)
-    pedestal_dof = np.full(len(on_pedestal), -1, dtype=int)
-    pedestal_dof[massive] = len(dofs) + np.arange(int(massive.sum()))
-    extra = int(massive.sum())
+    extra = len(pedestal_nodes)
     if extra:
         K_s, M_s, G_s = (_padded(m, extra) for m in (K_s, M_s, G_s))
-    dof_node = np.concatenate([dofs // 2, station_node[[j for j, _ in on_pedestal]][massive]])
+    dof_node = np.concatenate([dofs // 2, pedestal_nodes])
     dof_kind = np.concatenate(
         [np.where(dofs % 2 == 0, W_DOF, PSI_DOF), np.full(extra, PEDESTAL_DOF)]
     )
     # Magnetic bearings: their controllers' states after the pedestals'.
-    amb_dofs = []
-    size = len(dof_node)
-    for j, _, b in lay.supports:
-        if b.amb is None:
-            continue
-        states = [b.amb.ki_ctrl != 0, b.amb.kd != 0 and b.amb.tau != 0, b.amb.lag != 0]
-        index = []
-        for present in states:
-            index.append(size if present else -1)
-            size += int(present)
-        amb_dofs.append((int(new_index[2 * station_node[j]]), *index))
-    added = size - len(dof_node)
+    amb_dofs, controller_nodes = _controller_dofs(lay, station_node, new_index, len(dof_node))
+    added = sum(len(n) for n in controller_nodes)
     if added:
         K_s, M_s, G_s = (_padded(m, added) for m in (K_s, M_s, G_s))
-        dof_node = np.concatenate(
-            [dof_node]
-            + [
-                np.full(sum(i >= 0 for i in d[1:]), model_node)
-                for d, model_node in zip(
-                    amb_dofs,
-                    [station_node[j] for j, _, b in lay.supports if b.amb is not None],
-                    strict=True,
-                )
-            ]
-        )
+        dof_node = np.concatenate([dof_node] + controller_nodes)
         dof_kind = np.concatenate([dof_kind, np.full(added, CONTROLLER_DOF)])
     arrays = dict(
         x=x,
