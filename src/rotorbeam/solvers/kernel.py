@@ -228,6 +228,222 @@ def _scatter(n: int) -> tuple[np.ndarray, np.ndarray]:
     return np.concatenate(dst), np.concatenate(src)
 
 
+@dataclass(frozen=True)
+class _Roots:
+    """The characteristic roots of every field at every point, arrays ``(n, N)``."""
+
+    gamma: np.ndarray
+    delta: np.ndarray
+    shear: np.ndarray
+    #: ``P`` and ``lambda = sqrt(P)``, shape ``(pair, n, N)``; ``size = |lambda|``.
+    P: np.ndarray
+    lam: np.ndarray
+    size: np.ndarray
+    #: Pairs written as cosh/sinh (``|lambda| <= SMALL_ROOT``); the rest bounded exponentials.
+    trig: np.ndarray
+    #: ``P_2 - P_1`` and the fields that take the power series.
+    dP: np.ndarray
+    series: np.ndarray
+
+
+def _field_roots(kernel: DeltaKernel, w2: np.ndarray, spin_w: np.ndarray) -> _Roots:
+    """``P^2 + (gamma phi + delta) P + gamma (phi delta - 1) = 0``, stably (field._roots)."""
+    gamma = kernel.mass_term[:, None] * w2  # (n, N)
+    delta = kernel.rotary_term[:, None] * w2 - kernel.polar_term[:, None] * spin_w
+    shear = gamma * kernel.phi[:, None]
+    b = shear + delta
+    root = np.sqrt((shear - delta) ** 2 + 4.0 * gamma)
+    root = np.where((np.conj(b) * root).real < 0.0, -root, root)
+    P = np.empty((2,) + gamma.shape, dtype=complex)  # (pair, n, N)
+    q = P[0]
+    np.multiply(b + root, -0.5, out=q)
+    zero_q = q == 0.0
+    c = shear * delta - gamma  # gamma (phi delta - 1)
+    P[1] = np.where(zero_q, 0.0, c / np.where(zero_q, 1.0, q))
+    lam = np.sqrt(P)
+    size = np.abs(lam)
+    trig = size <= SMALL_ROOT  # cosh/sinh pairs; the rest bounded exponentials
+    dP = P[1] - P[0]
+    series = trig.all(axis=0) & (np.abs(dP) < SEPARATION)  # (n, N)
+    return _Roots(gamma, delta, shear, P, lam, size, trig, dP, series)
+
+
+def _basis_columns(roots: _Roots) -> tuple[np.ndarray, np.ndarray]:
+    """The bounded basis at both ends of every field, in local variables.
+
+    Returns the columns at ``xi = 0`` and ``xi = 1``, each of shape (row, pair,
+    column of the pair, field, point), the cosh/sinh forms laid over the
+    exponential ones where ``|lambda| <= SMALL_ROOT``.
+    """
+    P, lam, trig, gamma = roots.P, roots.lam, roots.trig, roots.gamma
+    g = P + roots.shear
+    vp = np.empty((4,) + P.shape, dtype=complex)  # v(lambda) = [lam, g, -gamma, lam g]
+    vp[0] = lam
+    vp[1] = g
+    vp[2] = -gamma
+    np.multiply(lam, g, out=vp[3])
+    with np.errstate(under="ignore"):
+        decay = np.exp(-np.where(trig, 0.0, lam))  # exp(-lambda)
+    start = np.empty((4, 2, 2) + gamma.shape, dtype=complex)
+    end = np.empty_like(start)
+    np.multiply(vp, _MINUS, out=start[:, :, 0])
+    np.multiply(vp, decay, out=start[:, :, 1])
+    np.multiply(start[:, :, 0], decay, out=end[:, :, 0])
+    end[:, :, 1] = vp
+    if trig.any():
+        small = np.where(trig, lam, 0.0)
+        cosh = np.cosh(small)
+        shc = _shc(small)
+        t_start = np.zeros_like(start)
+        t_start[0, :, 0] = 1.0
+        t_start[3, :, 0] = g
+        t_start[1, :, 1] = g
+        t_start[2, :, 1] = vp[2]
+        # end: (1, g, -gamma, g) (cosh, shc, shc, cosh) and (P, g, -gamma, g P) (shc,
+        # cosh, cosh, shc): cosh(lam xi) and lam sinh(lam xi) at xi = 1.
+        t_end = np.empty_like(start)
+        t_end[:, :, 0] = vp
+        t_end[0, :, 0] = 1.0
+        t_end[3, :, 0] = g
+        t_end[:, :, 1] = vp
+        t_end[0, :, 1] = P
+        t_end[3, :, 1] *= lam
+        t_end[_CH_ROWS, :, 0] *= cosh
+        t_end[_SH_ROWS, :, 0] *= shc
+        t_end[_CH_ROWS, :, 1] *= shc
+        t_end[_SH_ROWS, :, 1] *= cosh
+        mask = trig[:, None]
+        np.copyto(start, t_start, where=mask)
+        np.copyto(end, t_end, where=mask)
+    return start, end
+
+
+def _row_scale(kernel: DeltaKernel, ell: np.ndarray, n: int) -> np.ndarray:
+    """Local-to-global row scale ``D = [L / l, 1, EI l^2 / (L^2 EI0), EI l / (L EI0)]``."""
+    d = np.empty((4, n, ell.shape[0]))
+    np.divide(kernel.w_scale[:, None], ell, out=d[0])
+    d[1] = 1.0
+    np.multiply(kernel.q_scale[:, None], ell * ell, out=d[2])
+    np.multiply(kernel.m_scale[:, None], ell, out=d[3])
+    return d
+
+
+def _lay_series(
+    kernel: DeltaKernel, roots: _Roots, d: np.ndarray, start: np.ndarray, end: np.ndarray
+) -> None:
+    """Write the power-series fields' columns into ``start`` and ``end`` (in place).
+
+    Global identity at ``xi = 0`` and ``D expm(L A) D^-1`` at ``xi = 1``: locally
+    ``D^-1`` and ``expm(L A) D^-1`` (the rows are scaled by ``D`` afterwards).
+    """
+    n, n_points = roots.series.shape
+    f, i = np.nonzero(roots.series)
+    inverse = 1.0 / d[:, f, i].T  # (m, 4)
+    states = series_states(roots.gamma[f, i], kernel.phi[f], roots.delta[f, i], np.ones(f.size))
+    diagonal = np.zeros_like(states)
+    diagonal[:, _FOUR, _FOUR] = inverse
+    start.reshape(4, 4, n, n_points)[:, :, f, i] = np.moveaxis(diagonal, 0, -1)
+    end.reshape(4, 4, n, n_points)[:, :, f, i] = np.moveaxis(states * inverse[:, None, :], 0, -1)
+
+
+def _station_terms(
+    kernel: DeltaKernel,
+    supports: SupportTerms,
+    w: np.ndarray,
+    w2: np.ndarray,
+    spin_w: np.ndarray,
+    ell: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Station rule (station.station_rule): ``alpha``, ``alpha kd`` and ``jd``, ``(n + 1, N)``."""
+    lay = kernel.layout
+    ei0 = lay.stiffness_scale
+    ell3 = ell**3 / ei0
+    kd = supports.kd.T  # (n + 1, 1 or N)
+    free = kernel.free[:, None]
+    alpha = np.where(free, 1.0 / (1.0 + np.abs(kd * ell3)), 0.0)  # (n + 1, N)
+    load = kd + 1j * w * supports.cd.T - w2 * (supports.md.T + kernel.station_mass[:, None])
+    alpha_kd = np.where(free, alpha * (load * ell3), 1.0)
+    jd = (kernel.station_jd[:, None] * w2 - kernel.station_jp[:, None] * spin_w) * (ell / ei0)
+    return alpha, alpha_kd, jd
+
+
+def _blocks(
+    start: np.ndarray,
+    end: np.ndarray,
+    d: np.ndarray,
+    alpha: np.ndarray,
+    alpha_kd: np.ndarray,
+    jd: np.ndarray,
+) -> np.ndarray:
+    """Blocks (row, column, block, point): ``R X_f(0)`` for ``f < n``, then ``-J X_f(1)``."""
+    n, n_points = d.shape[1:]
+    blocks = np.empty((4, 4, 2 * n, n_points), dtype=complex)
+    row_start = d.copy()
+    row_start[2] *= alpha[:n]
+    np.multiply(start.reshape(4, 4, n, n_points), row_start[:, None], out=blocks[:, :, :n])
+    row_end = -d
+    row_end[2] *= alpha[1:]
+    after = blocks[:, :, n:]
+    np.multiply(end.reshape(4, 4, n, n_points), row_end[:, None], out=after)
+    after[2] += alpha_kd[1:] * after[0]
+    after[3] -= jd[1:] * after[1]
+    # The left end's rows (R - J E) X_0(0): -alpha kd W + alpha Q and jd Psi + M.
+    first = blocks[:, :, 0]
+    first[2] -= alpha_kd[0] * first[0]
+    first[3] += jd[0] * first[1]
+    return blocks
+
+
+def _dense_log_det(kernel: DeltaKernel, blocks: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Sign and ``ln |det|`` of the dense ``4n x 4n`` matrix the blocks scatter into."""
+    n, n_points = blocks.shape[2] // 2, blocks.shape[3]
+    size4 = 4 * n
+    matrix = np.zeros((size4 * size4, n_points), dtype=complex)
+    destination, source = kernel.destination, kernel.source
+    if destination.size == 0:  # prepared where the compiled loop ran
+        destination, source = _scatter(n)
+    matrix[destination] = blocks.reshape(-1, n_points)[source]
+    matrices = matrix.reshape(size4, size4, n_points).transpose(2, 0, 1)
+    log_det = np.empty(n_points)
+    sign = np.empty(n_points, dtype=complex)
+    for begin in range(0, n_points, KERNEL_CHUNK):
+        part = slice(begin, min(begin + KERNEL_CHUNK, n_points))
+        # (A contiguous copy first: LAPACK's own copy of a strided matrix is slower.)
+        sign[part], log_det[part] = np.linalg.slogdet(np.ascontiguousarray(matrices[part]))
+    return sign, log_det
+
+
+def _log_basis(
+    kernel: DeltaKernel, roots: _Roots, log_ell: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Basis determinants ``det X_f(0)`` in closed form (module docstring), summed.
+
+    Returns their log of modulus and their angle per point.
+    """
+    gamma, lam, dP, series = roots.gamma, roots.lam, roots.dP, roots.series
+    n = gamma.shape[0]
+    expo = ~roots.trig
+    with np.errstate(divide="ignore", invalid="ignore"):
+        field_log = np.log(np.abs(gamma)) + 2.0 * np.log(np.abs(dP))  # (n, N)
+        field_angle = np.angle(-gamma) + 2.0 * np.angle(dP)
+        if series.any():
+            # det X_f(0) = 1 for a series field: cancel its ln det D too.
+            field_log = np.where(
+                series, -(kernel.log_basis_scale[:, None] + 2.0 * log_ell), field_log
+            )
+            field_angle = np.where(series, 0.0, field_angle)
+        log_basis = (
+            kernel.log_basis_constant
+            + 2.0 * n * log_ell
+            + field_log.sum(axis=0)
+            + np.where(expo, np.log(2.0 * roots.size) - lam.real, 0.0).sum(axis=(0, 1))
+        )
+        angle = field_angle.sum(axis=0) + np.where(expo, np.angle(-lam) - lam.imag, 0.0).sum(
+            axis=(0, 1)
+        )
+    return log_basis, angle
+
+
 def numpy_delta(
     kernel: DeltaKernel,
     omega: np.ndarray,
@@ -267,165 +483,32 @@ def numpy_delta(
         )
     lay = kernel.layout
     n = lay.n_fields
-    n_points = omega.shape[0]
     w = omega
     w2 = w * w
     spin_w = spin * w
-    gamma = kernel.mass_term[:, None] * w2  # (n, N)
-    delta = kernel.rotary_term[:, None] * w2 - kernel.polar_term[:, None] * spin_w
-    shear = gamma * kernel.phi[:, None]
-    # P^2 + (gamma phi + delta) P + gamma (phi delta - 1) = 0, stably (field._roots).
-    b = shear + delta
-    root = np.sqrt((shear - delta) ** 2 + 4.0 * gamma)
-    root = np.where((np.conj(b) * root).real < 0.0, -root, root)
-    P = np.empty((2,) + gamma.shape, dtype=complex)  # (pair, n, N)
-    q = P[0]
-    np.multiply(b + root, -0.5, out=q)
-    zero_q = q == 0.0
-    c = shear * delta - gamma  # gamma (phi delta - 1)
-    P[1] = np.where(zero_q, 0.0, c / np.where(zero_q, 1.0, q))
-    lam = np.sqrt(P)
-    size = np.abs(lam)
-    trig = size <= SMALL_ROOT  # cosh/sinh pairs; the rest bounded exponentials
-    dP = P[1] - P[0]
-    series = trig.all(axis=0) & (np.abs(dP) < SEPARATION)  # (n, N)
-    any_series = bool(series.any())
-
-    wavenumber = (size * kernel.inverse_length[:, None]).max(axis=(0, 1))
+    roots = _field_roots(kernel, w2, spin_w)
+    wavenumber = (roots.size * kernel.inverse_length[:, None]).max(axis=(0, 1))
     ell = lay.length_scale / np.maximum(1.0, lay.length_scale * wavenumber)  # (N,)
-
-    # Basis columns (row, pair, column of the pair, field, point), local variables.
-    g = P + shear
-    vp = np.empty((4,) + P.shape, dtype=complex)  # v(lambda) = [lam, g, -gamma, lam g]
-    vp[0] = lam
-    vp[1] = g
-    vp[2] = -gamma
-    np.multiply(lam, g, out=vp[3])
-    with np.errstate(under="ignore"):
-        decay = np.exp(-np.where(trig, 0.0, lam))  # exp(-lambda)
-    start = np.empty((4, 2, 2) + gamma.shape, dtype=complex)
-    end = np.empty_like(start)
-    np.multiply(vp, _MINUS, out=start[:, :, 0])
-    np.multiply(vp, decay, out=start[:, :, 1])
-    np.multiply(start[:, :, 0], decay, out=end[:, :, 0])
-    end[:, :, 1] = vp
-    if trig.any():
-        small = np.where(trig, lam, 0.0)
-        cosh = np.cosh(small)
-        shc = _shc(small)
-        t_start = np.zeros_like(start)
-        t_start[0, :, 0] = 1.0
-        t_start[3, :, 0] = g
-        t_start[1, :, 1] = g
-        t_start[2, :, 1] = vp[2]
-        # end: (1, g, -gamma, g) (cosh, shc, shc, cosh) and (P, g, -gamma, g P) (shc,
-        # cosh, cosh, shc): cosh(lam xi) and lam sinh(lam xi) at xi = 1.
-        t_end = np.empty_like(start)
-        t_end[:, :, 0] = vp
-        t_end[0, :, 0] = 1.0
-        t_end[3, :, 0] = g
-        t_end[:, :, 1] = vp
-        t_end[0, :, 1] = P
-        t_end[3, :, 1] *= lam
-        t_end[_CH_ROWS, :, 0] *= cosh
-        t_end[_SH_ROWS, :, 0] *= shc
-        t_end[_CH_ROWS, :, 1] *= shc
-        t_end[_SH_ROWS, :, 1] *= cosh
-        mask = trig[:, None]
-        np.copyto(start, t_start, where=mask)
-        np.copyto(end, t_end, where=mask)
-
-    # Local-to-global row scale D = [L / l, 1, EI l^2 / (L^2 EI0), EI l / (L EI0)].
-    d = np.empty((4, n, n_points))
-    np.divide(kernel.w_scale[:, None], ell, out=d[0])
-    d[1] = 1.0
-    np.multiply(kernel.q_scale[:, None], ell * ell, out=d[2])
-    np.multiply(kernel.m_scale[:, None], ell, out=d[3])
-    if any_series:
-        # Global identity at xi = 0 and D expm(L A) D^-1 at xi = 1: locally D^-1 and
-        # expm(L A) D^-1 (the rows are scaled by D below).
-        f, i = np.nonzero(series)
-        inverse = 1.0 / d[:, f, i].T  # (m, 4)
-        states = series_states(gamma[f, i], kernel.phi[f], delta[f, i], np.ones(f.size))
-        diagonal = np.zeros_like(states)
-        diagonal[:, _FOUR, _FOUR] = inverse
-        start.reshape(4, 4, n, n_points)[:, :, f, i] = np.moveaxis(diagonal, 0, -1)
-        end.reshape(4, 4, n, n_points)[:, :, f, i] = np.moveaxis(
-            states * inverse[:, None, :], 0, -1
-        )
-
-    # Station rule (station.station_rule): alpha, alpha kd and jd at every station.
+    start, end = _basis_columns(roots)
+    d = _row_scale(kernel, ell, n)
+    if roots.series.any():
+        _lay_series(kernel, roots, d, start, end)
     if supports is None:
         supports = kernel.supports
     if supports is None:
         supports = lay.support_terms(spin)
-    ei0 = lay.stiffness_scale
-    ell3 = ell**3 / ei0
-    kd = supports.kd.T  # (n + 1, 1 or N)
-    free = kernel.free[:, None]
-    alpha = np.where(free, 1.0 / (1.0 + np.abs(kd * ell3)), 0.0)  # (n + 1, N)
-    load = kd + 1j * w * supports.cd.T - w2 * (supports.md.T + kernel.station_mass[:, None])
-    alpha_kd = np.where(free, alpha * (load * ell3), 1.0)
-    jd = (kernel.station_jd[:, None] * w2 - kernel.station_jp[:, None] * spin_w) * (ell / ei0)
-
-    # Blocks (row, column, block, point): R X_f(0) for f < n, then -J X_f(1).
-    blocks = np.empty((4, 4, 2 * n, n_points), dtype=complex)
-    row_start = d.copy()
-    row_start[2] *= alpha[:n]
-    np.multiply(start.reshape(4, 4, n, n_points), row_start[:, None], out=blocks[:, :, :n])
-    row_end = -d
-    row_end[2] *= alpha[1:]
-    after = blocks[:, :, n:]
-    np.multiply(end.reshape(4, 4, n, n_points), row_end[:, None], out=after)
-    after[2] += alpha_kd[1:] * after[0]
-    after[3] -= jd[1:] * after[1]
-    # The left end's rows (R - J E) X_0(0): -alpha kd W + alpha Q and jd Psi + M.
-    first = blocks[:, :, 0]
-    first[2] -= alpha_kd[0] * first[0]
-    first[3] += jd[0] * first[1]
-
-    size4 = 4 * n
-    matrix = np.zeros((size4 * size4, n_points), dtype=complex)
-    destination, source = kernel.destination, kernel.source
-    if destination.size == 0:  # prepared where the compiled loop ran
-        destination, source = _scatter(n)
-    matrix[destination] = blocks.reshape(-1, n_points)[source]
-    matrices = matrix.reshape(size4, size4, n_points).transpose(2, 0, 1)
-    log_det = np.empty(n_points)
-    sign = np.empty(n_points, dtype=complex)
-    for begin in range(0, n_points, KERNEL_CHUNK):
-        part = slice(begin, min(begin + KERNEL_CHUNK, n_points))
-        # (A contiguous copy first: LAPACK's own copy of a strided matrix is slower.)
-        sign[part], log_det[part] = np.linalg.slogdet(np.ascontiguousarray(matrices[part]))
-
-    # Basis determinants det X_f(0) in closed form (module docstring), as logs and angles.
-    growth = np.abs(lam.real).sum(axis=(0, 1))
-    expo = ~trig
+    alpha, alpha_kd, jd = _station_terms(kernel, supports, w, w2, spin_w, ell)
+    sign, log_det = _dense_log_det(kernel, _blocks(start, end, d, alpha, alpha_kd, jd))
     log_ell = np.log(ell)
+    log_basis, angle = _log_basis(kernel, roots, log_ell)
+    growth = np.abs(roots.lam.real).sum(axis=(0, 1))
+    log_abs = log_det - log_basis - growth
+    # ln |Delta_SI| - ln |Delta| (solvers.common.delta_scale) with the rows summed.
     with np.errstate(divide="ignore", invalid="ignore"):
-        field_log = np.log(np.abs(gamma)) + 2.0 * np.log(np.abs(dP))  # (n, N)
-        field_angle = np.angle(-gamma) + 2.0 * np.angle(dP)
-        if any_series:
-            # det X_f(0) = 1 for a series field: cancel its ln det D too.
-            field_log = np.where(
-                series, -(kernel.log_basis_scale[:, None] + 2.0 * log_ell), field_log
-            )
-            field_angle = np.where(series, 0.0, field_angle)
-        log_basis = (
-            kernel.log_basis_constant
-            + 2.0 * n * log_ell
-            + field_log.sum(axis=0)
-            + np.where(expo, np.log(2.0 * size) - lam.real, 0.0).sum(axis=(0, 1))
-        )
-        angle = field_angle.sum(axis=0) + np.where(expo, np.angle(-lam) - lam.imag, 0.0).sum(
-            axis=(0, 1)
-        )
-        log_abs = log_det - log_basis - growth
-        # ln |Delta_SI| - ln |Delta| (solvers.common.delta_scale) with the rows summed.
-        log_alpha = np.where(free, np.log(alpha), 0.0).sum(axis=0)
+        log_alpha = np.where(kernel.free[:, None], np.log(alpha), 0.0).sum(axis=0)
     phase = sign * np.exp(-1j * angle)
     rows = log_alpha + kernel.row_log_ell * log_ell + kernel.row_log_constant
-    log_scale = growth - rows - n * (2.0 * np.log(ei0) - 2.0 * log_ell)
+    log_scale = growth - rows - n * (2.0 * np.log(lay.stiffness_scale) - 2.0 * log_ell)
     return log_abs, phase, log_scale
 
 
