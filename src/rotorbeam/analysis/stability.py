@@ -121,7 +121,12 @@ class Level1Stability(Tabular):
         )
 
 
-def with_cross_coupling(rotor: Rotor, q: float, x: Sequence[float], weights: Sequence[float]):
+def with_cross_coupling(
+    rotor: Rotor,
+    q: float,
+    x: Sequence[float] | np.ndarray,
+    weights: Sequence[float] | np.ndarray,
+):
     """The rotor with ``k_yz = +w Q``, ``k_zy = -w Q`` supports added at positions ``x``.
 
     Parameters
@@ -163,6 +168,182 @@ def _reach(rotor: Rotor, speed: float, first_forward) -> float:
             return q
         q *= REACH_STEP
     return q / REACH_STEP
+
+
+def _stage_defaults(rotor: Rotor, speed, at, q_a, weights):
+    """The spin speed, ``Q_A`` and the shares the ``[machine]`` table gives by default.
+
+    Returns ``(speed, q_a, weights, positions)``, each as given when given.
+    """
+    machine = rotor.machine
+    stages = () if machine is None else machine.stages
+    if speed is None:
+        if machine is None:
+            raise RotorbeamError(
+                "speed: give the spin speed (rad/s), or a [machine] table whose mcs is used"
+            )
+        speed = machine.mcs
+    if machine is not None and stages and (q_a is None or (at is None and weights is None)):
+        stage_q = anticipated_cross_coupling(stages, float(speed), kind=machine.kind)
+        q_a = float(stage_q.sum()) if q_a is None else q_a
+        if at is None and weights is None:
+            weights = stage_q / stage_q.sum()
+    if at is None:
+        if not stages:
+            raise RotorbeamError(
+                "at: give the position(s) of the cross-coupling (m), or [[machine.stages]] "
+                "in the model's [machine] table (their positions are then used)"
+            )
+        at = [stage.x for stage in stages]
+    return speed, q_a, weights, at
+
+
+def _positions_and_shares(rotor: Rotor, at, weights) -> tuple[np.ndarray, np.ndarray]:
+    """The positions of the cross-coupling, m, and their shares of ``Q`` (sum 1), checked."""
+    x = np.atleast_1d(np.asarray(at, dtype=float))
+    if x.ndim != 1 or x.size == 0 or not np.all(np.isfinite(x)):
+        raise RotorbeamError(f"at = {at!r}: give one or more axial positions in m")
+    if not (x.min() >= 0.0 and x.max() <= rotor.length * (1 + 1e-12)):
+        raise RotorbeamError(
+            f"at = {at!r}: positions must lie on the shaft (0 to {rotor.length:g} m)"
+        )
+    w = np.full(x.size, 1.0 / x.size) if weights is None else np.asarray(weights, dtype=float)
+    if w.shape != x.shape or np.any(~np.isfinite(w)) or np.any(w < 0) or w.sum() <= 0:
+        raise RotorbeamError(
+            f"weights = {weights!r}: give one share >= 0 per position of at ({x.size}), not all 0"
+        )
+    return x, w / w.sum()
+
+
+def _checked_sweep(q_a, q_max, points, speed) -> tuple[float | None, float, float | None]:
+    """``q_a``, ``speed`` and the end of the sweep (default ``10 q_a``), checked."""
+    if q_a is not None and not (np.isfinite(q_a) and q_a > 0):
+        raise RotorbeamError(f"q_a = {q_a!r}: must be a cross-coupled stiffness > 0 N/m")
+    if q_max is None and q_a is not None:
+        q_max = 10.0 * float(q_a)
+    if q_max is not None and not (np.isfinite(q_max) and q_max > 0):
+        raise RotorbeamError(f"q_max = {q_max!r}: must be a cross-coupled stiffness > 0 N/m")
+    if isinstance(points, bool) or not isinstance(points, int | np.integer) or points < 2:
+        raise RotorbeamError(f"points = {points!r}: must be an integer >= 2")
+    speed = float(speed)
+    if not (np.isfinite(speed) and speed >= 0):
+        raise RotorbeamError(f"speed = {speed!r}: must be a spin speed >= 0 rad/s")
+    return q_a, speed, q_max
+
+
+def _first_forward_of(
+    rotor: Rotor,
+    speed: float,
+    x: np.ndarray,
+    w: np.ndarray,
+    count: int,
+    solver: SolverName,
+    notes: list[str],
+) -> Callable[[float], tuple[float, float]]:
+    """``q -> (log decrement, frequency)`` of the first forward mode with ``Q = q`` added.
+
+    The whirl finder's warnings, while the mode is stable, are added to ``notes``.
+    """
+
+    def first_forward(q: float) -> tuple[float, float]:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", RotorbeamWarning)
+            whirl = whirl_frequencies(
+                with_cross_coupling(rotor, q, x, w), speed, count=count, solver=solver
+            )
+        root = whirl.forward
+        if root.eigenvalue.size == 0:
+            raise RotorbeamError(
+                f"Level I stability: no forward whirl root found at Q = {q:.6g} N/m"
+            )
+        log_dec = float(root.log_dec[0])
+        if log_dec >= 0:
+            # Unstable roots lie outside the whirl finder's counting rectangle, and its
+            # UNSTABLE notes are the point of the sweep: keep the others, while stable.
+            for item in caught:
+                text = str(item.message)
+                if "UNSTABLE" not in text and text not in notes:
+                    notes.append(text)
+        return log_dec, float(root.frequency[0])
+
+    return first_forward
+
+
+def _threshold(
+    q: np.ndarray,
+    log_dec: np.ndarray,
+    frequency: np.ndarray,
+    speed: float,
+    q_max: float,
+    first_forward: Callable[[float], tuple[float, float]],
+    notes: list[str],
+) -> tuple[float, float]:
+    """``Q_0``, where the log decrement reaches 0, N/m, and the frequency there, rad/s.
+
+    Brent's method on the exact log decrement in the sweep's first bracket; ``NaN``
+    if the sweep stays stable, 0 if unstable already at ``Q = 0`` (with a note).
+    """
+    crossing = np.flatnonzero((log_dec[:-1] > 0) & (log_dec[1:] <= 0))
+    if log_dec[0] <= 0:
+        notes.append(
+            f"Level I stability: the first forward mode is unstable already at Q = 0 "
+            f"(log decrement {log_dec[0]:.4g} at {speed:.6g} rad/s)"
+        )
+        return 0.0, float(frequency[0])
+    if crossing.size == 0:
+        notes.append(
+            f"Level I stability: the log decrement stays above 0 up to Q = {q_max:.6g} N/m "
+            f"(Q_0 is larger; {log_dec[-1]:.4g} there)"
+        )
+        return float("nan"), float("nan")
+    k = int(crossing[0])
+    if log_dec[k + 1] == 0:
+        q_0 = float(q[k + 1])
+    else:
+        q_0 = float(
+            brentq(
+                lambda v: first_forward(v)[0],
+                q[k],
+                q[k + 1],
+                xtol=Q0_TOLERANCE * q[k + 1],
+                rtol=Q0_TOLERANCE,
+            )
+        )
+    return q_0, first_forward(q_0)[1]
+
+
+def _acceptance(
+    q_a: float | None,
+    q_0: float,
+    q_max: float,
+    min_ratio: float,
+    min_log_dec: float,
+    first_forward: Callable[[float], tuple[float, float]],
+    notes: list[str],
+) -> tuple[dict[str, str], float | None, float | None]:
+    """API 617 6.8.5: ``Q_0 / Q_A >= min_ratio`` and ``delta(Q_A) >= min_log_dec``.
+
+    Returns the status of each, the log decrement at ``Q_A`` and the ratio
+    (``None`` without ``Q_A``).
+    """
+    status = {"Q_0/Q_A": "not checked", "delta_A": "not checked"}
+    if q_a is None:
+        return status, None, None
+    log_dec_a = first_forward(float(q_a))[0]
+    if np.isnan(q_0):
+        ratio = float("inf")
+        bound = q_max / q_a
+        status["Q_0/Q_A"] = "pass" if bound >= min_ratio else "not checked"
+        if bound < min_ratio:
+            notes.append(
+                f"Level I stability: Q_0 lies beyond the sweep's end {q_max:.6g} N/m, which "
+                f"is only {bound:.3g} Q_A: sweep further to check Q_0/Q_A >= {min_ratio:g}"
+            )
+    else:
+        ratio = q_0 / float(q_a)
+        status["Q_0/Q_A"] = "pass" if ratio >= min_ratio else "fail"
+    status["delta_A"] = "pass" if log_dec_a >= min_log_dec else "fail"
+    return status, log_dec_a, ratio
 
 
 def level1_stability(
@@ -218,74 +399,11 @@ def level1_stability(
     -------
     Level1Stability
     """
-    machine = rotor.machine
-    staged = machine is not None and bool(machine.stages)
-    if speed is None:
-        if machine is None:
-            raise RotorbeamError(
-                "speed: give the spin speed (rad/s), or a [machine] table whose mcs is used"
-            )
-        speed = machine.mcs
-    if staged and (q_a is None or (at is None and weights is None)):
-        stage_q = anticipated_cross_coupling(machine.stages, float(speed), kind=machine.kind)
-        q_a = float(stage_q.sum()) if q_a is None else q_a
-        if at is None and weights is None:
-            weights = stage_q / stage_q.sum()
-    if at is None:
-        if not staged:
-            raise RotorbeamError(
-                "at: give the position(s) of the cross-coupling (m), or [[machine.stages]] "
-                "in the model's [machine] table (their positions are then used)"
-            )
-        at = [stage.x for stage in machine.stages]
-    x = np.atleast_1d(np.asarray(at, dtype=float))
-    if x.ndim != 1 or x.size == 0 or not np.all(np.isfinite(x)):
-        raise RotorbeamError(f"at = {at!r}: give one or more axial positions in m")
-    if not (x.min() >= 0.0 and x.max() <= rotor.length * (1 + 1e-12)):
-        raise RotorbeamError(
-            f"at = {at!r}: positions must lie on the shaft (0 to {rotor.length:g} m)"
-        )
-    w = np.full(x.size, 1.0 / x.size) if weights is None else np.asarray(weights, dtype=float)
-    if w.shape != x.shape or np.any(~np.isfinite(w)) or np.any(w < 0) or w.sum() <= 0:
-        raise RotorbeamError(
-            f"weights = {weights!r}: give one share >= 0 per position of at ({x.size}), not all 0"
-        )
-    w = w / w.sum()
-    if q_a is not None and not (np.isfinite(q_a) and q_a > 0):
-        raise RotorbeamError(f"q_a = {q_a!r}: must be a cross-coupled stiffness > 0 N/m")
-    if q_max is None and q_a is not None:
-        q_max = 10.0 * float(q_a)
-    if q_max is not None and not (np.isfinite(q_max) and q_max > 0):
-        raise RotorbeamError(f"q_max = {q_max!r}: must be a cross-coupled stiffness > 0 N/m")
-    if isinstance(points, bool) or not isinstance(points, int | np.integer) or points < 2:
-        raise RotorbeamError(f"points = {points!r}: must be an integer >= 2")
-    speed = float(speed)
-    if not (np.isfinite(speed) and speed >= 0):
-        raise RotorbeamError(f"speed = {speed!r}: must be a spin speed >= 0 rad/s")
-
+    speed, q_a, weights, at = _stage_defaults(rotor, speed, at, q_a, weights)
+    x, w = _positions_and_shares(rotor, at, weights)
+    q_a, speed, q_max = _checked_sweep(q_a, q_max, points, speed)
     notes: list[str] = []
-
-    def first_forward(q: float) -> tuple[float, float]:
-        with warnings.catch_warnings(record=True) as caught:
-            warnings.simplefilter("always", RotorbeamWarning)
-            whirl = whirl_frequencies(
-                with_cross_coupling(rotor, q, x, w), speed, count=count, solver=solver
-            )
-        root = whirl.forward
-        if root.eigenvalue.size == 0:
-            raise RotorbeamError(
-                f"Level I stability: no forward whirl root found at Q = {q:.6g} N/m"
-            )
-        log_dec = float(root.log_dec[0])
-        if log_dec >= 0:
-            # Unstable roots lie outside the whirl finder's counting rectangle, and its
-            # UNSTABLE notes are the point of the sweep: keep the others, while stable.
-            for item in caught:
-                text = str(item.message)
-                if "UNSTABLE" not in text and text not in notes:
-                    notes.append(text)
-        return log_dec, float(root.frequency[0])
-
+    first_forward = _first_forward_of(rotor, speed, x, w, count, solver, notes)
     if q_max is None:  # Q_0 needs neither q_a nor q_max: step out until delta <= 0
         q_max = _reach(rotor, speed, first_forward)
     q = np.linspace(0.0, float(q_max), points)
@@ -296,51 +414,10 @@ def level1_stability(
             progress("Level I stability", (i + 1) / q.size)
     sweep = np.array(rows)
     log_dec, frequency = sweep[:, 0], sweep[:, 1]
-    crossing = np.flatnonzero((log_dec[:-1] > 0) & (log_dec[1:] <= 0))
-    if log_dec[0] <= 0:
-        q_0, f_0 = 0.0, float(frequency[0])
-        notes.append(
-            f"Level I stability: the first forward mode is unstable already at Q = 0 "
-            f"(log decrement {log_dec[0]:.4g} at {speed:.6g} rad/s)"
-        )
-    elif crossing.size == 0:
-        q_0, f_0 = float("nan"), float("nan")
-        notes.append(
-            f"Level I stability: the log decrement stays above 0 up to Q = {q_max:.6g} N/m "
-            f"(Q_0 is larger; {log_dec[-1]:.4g} there)"
-        )
-    else:
-        k = int(crossing[0])
-        if log_dec[k + 1] == 0:
-            q_0 = float(q[k + 1])
-        else:
-            q_0 = float(
-                brentq(
-                    lambda v: first_forward(v)[0],
-                    q[k],
-                    q[k + 1],
-                    xtol=Q0_TOLERANCE * q[k + 1],
-                    rtol=Q0_TOLERANCE,
-                )
-            )
-        f_0 = first_forward(q_0)[1]
-    status = {"Q_0/Q_A": "not checked", "delta_A": "not checked"}
-    log_dec_a = ratio = None
-    if q_a is not None:
-        log_dec_a = first_forward(float(q_a))[0]
-        if np.isnan(q_0):
-            ratio = float("inf")
-            bound = q_max / q_a
-            status["Q_0/Q_A"] = "pass" if bound >= min_ratio else "not checked"
-            if bound < min_ratio:
-                notes.append(
-                    f"Level I stability: Q_0 lies beyond the sweep's end {q_max:.6g} N/m, which "
-                    f"is only {bound:.3g} Q_A: sweep further to check Q_0/Q_A >= {min_ratio:g}"
-                )
-        else:
-            ratio = q_0 / float(q_a)
-            status["Q_0/Q_A"] = "pass" if ratio >= min_ratio else "fail"
-        status["delta_A"] = "pass" if log_dec_a >= min_log_dec else "fail"
+    q_0, f_0 = _threshold(q, log_dec, frequency, speed, q_max, first_forward, notes)
+    status, log_dec_a, ratio = _acceptance(
+        q_a, q_0, q_max, min_ratio, min_log_dec, first_forward, notes
+    )
     for note in notes:
         warnings.warn(note, RotorbeamWarning, stacklevel=2)
     return Level1Stability(
