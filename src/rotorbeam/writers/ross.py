@@ -43,7 +43,7 @@ from rotorbeam.analysis.search import field_wavenumbers
 from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.fem import fe_model, whirl_eigenvalues
-from rotorbeam.layout import layout
+from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Bearing, Material, Rotor, Segment, cowper_shear_coefficient
 from rotorbeam.readers.ross import AXES, ROSS_FORMAT, ross_shear_coefficient
 
@@ -255,6 +255,205 @@ def _bearing_lines(bearing: Bearing, number: int, node: int, tag: str) -> list[s
     return lines
 
 
+def _mesh_nodes(lay: Layout, counts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The nodes of the mesh, m, and the node of each station."""
+    nodes = np.concatenate(
+        [lay.x[i] + lay.length[i] * np.arange(c) / c for i, c in enumerate(counts)] + [lay.x[-1:]]
+    )
+    station_node = np.concatenate([[0], np.cumsum(counts)]).astype(int)
+    nodes[station_node] = lay.x
+    return nodes, station_node
+
+
+def _material_name(
+    names: dict[tuple[Material, bool], str], material: Material, mass_only: bool
+) -> str:
+    """The file's name of a material (added to ``names``, unique, on first use)."""
+    if (material, mass_only) not in names:
+        base = (material.name or "material") + ("_mass_only" if mass_only else "")
+        taken = set(names.values())
+        names[(material, mass_only)] = base if base not in taken else f"{base}_{len(names)}"
+    return names[(material, mass_only)]
+
+
+def _segment_sections(
+    segment: Segment,
+    number: int,
+    shear: bool,
+    methods: dict[tuple[int, int], str],
+    warned: list[str],
+) -> list[tuple[float, float, Material, bool, str]]:
+    """The sections of segment ``number`` (the shaft, then its layers) as ROSS elements.
+
+    Each is ``(diameter, inner diameter, material, mass only, shear method)``; the
+    shear method of each is chosen once (``methods``), with its warnings.
+    """
+    sections: list[tuple[float, float, Material, bool, str]] = []
+    key = (number, -1)
+    if key not in methods:
+        methods[key] = _shear_method(
+            f"segments[{number}]", segment.material, segment.diameter,
+            segment.inner_diameter, segment.shear_coefficient if shear else None, warned,
+        )  # fmt: skip
+    sections.append(
+        (segment.diameter, segment.inner_diameter, segment.material, False, methods[key])
+    )
+    for i, layer in enumerate(segment.layers):
+        key = (number, i)
+        if key not in methods:
+            methods[key] = _shear_method(
+                f"segments[{number}].layers[{i + 1}]", layer.material, layer.diameter,
+                layer.inner_diameter, layer.shear_coefficient if shear else None, warned,
+            )  # fmt: skip
+            if layer.mass_only:
+                warned.append(
+                    f"segments[{number}].layers[{i + 1}] is mass-only: written as an element "
+                    f"of E = G = {MASS_ONLY_MODULUS:g} Pa (ROSS has no mass-only element)"
+                )
+        sections.append(
+            (
+                layer.diameter,
+                layer.inner_diameter,
+                layer.material,
+                layer.mass_only,
+                methods[key],
+            )
+        )
+    return sections
+
+
+def _shaft_elements(
+    rotor: Rotor,
+    lay: Layout,
+    counts: np.ndarray,
+    nodes: np.ndarray,
+    station_node: np.ndarray,
+    warned: list[str],
+) -> tuple[list[list[str]], list[list[str]]]:
+    """The ``ShaftElement`` tables of the mesh and their material tables."""
+    shear = rotor.beam == "timoshenko"
+    flags = [
+        f"shear_effects = {_value(shear)}",
+        f"rotary_inertia = {_value(rotor.beam != 'euler-bernoulli')}",
+        f"gyroscopic = {_value(rotor.shaft_gyroscopic)}",
+    ]
+    names: dict[tuple[Material, bool], str] = {}
+    shafts: list[list[str]] = []
+    materials: list[list[str]] = []
+    methods: dict[tuple[int, int], str] = {}
+    for field, count in enumerate(counts):
+        number = int(lay.segment[field]) + 1
+        sections = _segment_sections(rotor.segments[number - 1], number, shear, methods, warned)
+        for k in range(count):
+            node = int(station_node[field]) + k
+            length = float(nodes[node + 1] - nodes[node])
+            for diameter, inner, material, mass_only, method in sections:
+                tag = f"ShaftElement {len(shafts)}"
+                name = _material_name(names, material, mass_only)
+                shafts.append(
+                    [
+                        f"[{_quoted('ShaftElement_' + tag)}]",
+                        f"L = {_value(length)}",
+                        f"idl = {_value(inner)}",
+                        f"odl = {_value(diameter)}",
+                        f"idr = {_value(inner)}",
+                        f"odr = {_value(diameter)}",
+                        f"n = {node}",
+                        "axial_force = 0",
+                        "torque = 0",
+                        *flags,
+                        f"shear_method_calc = {_value(method)}",
+                        f"tag = {_value(tag)}",
+                    ]
+                )
+                materials.append(
+                    [f"[{_quoted('ShaftElement_' + tag)}.material]"]
+                    + _material_table(material, name, mass_only)
+                )
+    return shafts, materials
+
+
+def _disk_elements(
+    rotor: Rotor, lay: Layout, station_node: np.ndarray, warned: list[str]
+) -> list[list[str]]:
+    """The ``DiskElement`` tables, at the disks' stations (their unbalance warned)."""
+    disks: list[list[str]] = []
+    for number, disk in enumerate(rotor.disks, start=1):
+        if disk.eccentricity != 0.0:
+            warned.append(
+                f"disks[{number}].eccentricity = {disk.eccentricity:g} m is not carried: ROSS "
+                "takes the unbalance when an unbalance response is run"
+            )
+        node = int(station_node[int(np.argmin(np.abs(lay.x - disk.x)))])
+        tag = f"Disk {number - 1}"
+        disks.append(
+            [
+                f"[{_quoted('DiskElement_' + tag)}]",
+                f"n = {node}",
+                f"m = {_value(disk.mass)}",
+                f"Id = {_value(disk.Jd)}",
+                f"Ip = {_value(disk.Jp)}",
+                f"tag = {_value(tag)}",
+                "scale_factor = 1",
+            ]
+        )
+    return disks
+
+
+def _bearing_elements(
+    rotor: Rotor, lay: Layout, station_node: np.ndarray, warned: list[str]
+) -> list[list[str]]:
+    """The ``BearingElement`` (``SealElement``) tables, with unique tags."""
+    bearings: list[list[str]] = []
+    tags = {f"Disk {number}" for number in range(len(rotor.disks))}  # ROSS: all tags unique
+    for number, bearing in enumerate(rotor.bearings, start=1):
+        seal = bearing.name.lower().startswith("seal")
+        kind = "SealElement" if seal else "BearingElement"
+        tag = bearing.name or f"Bearing {number - 1}"
+        while tag in tags:
+            tag = f"{tag} ({number})"
+        tags.add(tag)
+        node = int(station_node[int(np.argmin(np.abs(lay.x - bearing.x)))])
+        for term in ("kt", "ct"):
+            if getattr(bearing, term, 0.0) != 0.0:
+                warned.append(
+                    f"bearings[{number}].{term} (torsional support) is not carried: ROSS's "
+                    "bearings have no torsional coefficient"
+                )
+        bearings.append(
+            [f"[{_quoted(kind + '_' + tag)}]"] + _bearing_lines(bearing, number, node, tag)
+        )
+    return bearings
+
+
+def _header(
+    rotor: Rotor,
+    source: str,
+    elements: int,
+    intervals: int,
+    elements_per_segment: int | None,
+    error: float | None,
+    mesh_check: str,
+    warned: list[str],
+) -> list[str]:
+    """The file's comment lines: where it comes from, the axes, the mesh, the warnings."""
+    return [
+        f"Written by rotorbeam for ROSS {ROSS_FORMAT}'s Rotor.load"
+        + (f", from the model {source}" if source else "")
+        + f" ({rotor.name!r})." * bool(rotor.name),
+        "SI units. rotorbeam's y, z, x are ROSS's x (horizontal), y (vertical), z (axial): "
+        "kyy, kyz, kzy, kzz -> kxx, kxy, kyx, kyy.",
+        f"Mesh: {elements} shaft elements on {intervals} node intervals"
+        + (
+            f" (elements_per_segment = {elements_per_segment})."
+            if error is None
+            else f", refined until rotorbeam's FE model of this mesh is within {error:.2g} "
+            + mesh_check
+        ),
+        *(f"Warning: {w}" for w in warned),
+    ]
+
+
 def ross_text(
     rotor: Rotor,
     *,
@@ -290,144 +489,17 @@ def ross_text(
     spin = check_speed(rotor) if spin is None else float(spin)
     counts, error = _counts(rotor, elements_per_segment, tolerance, modes, spin, warned)
     lay = layout(rotor)
-    nodes = np.concatenate(
-        [lay.x[i] + lay.length[i] * np.arange(c) / c for i, c in enumerate(counts)] + [lay.x[-1:]]
+    nodes, station_node = _mesh_nodes(lay, counts)
+    shafts, materials = _shaft_elements(rotor, lay, counts, nodes, station_node, warned)
+    disks = _disk_elements(rotor, lay, station_node, warned)
+    bearings = _bearing_elements(rotor, lay, station_node, warned)
+    mesh_check = (
+        f"(relative) of the exact lowest {modes} forward and backward roots at "
+        f"{spin:g} rad/s (tolerance {tolerance:g})."
     )
-    station_node = np.concatenate([[0], np.cumsum(counts)]).astype(int)
-    nodes[station_node] = lay.x
-    shear = rotor.beam == "timoshenko"
-    flags = [
-        f"shear_effects = {_value(shear)}",
-        f"rotary_inertia = {_value(rotor.beam != 'euler-bernoulli')}",
-        f"gyroscopic = {_value(rotor.shaft_gyroscopic)}",
-    ]
-    names: dict[tuple[Material, bool], str] = {}
-
-    def material_name(material: Material, mass_only: bool) -> str:
-        if (material, mass_only) not in names:
-            base = (material.name or "material") + ("_mass_only" if mass_only else "")
-            taken = set(names.values())
-            names[(material, mass_only)] = base if base not in taken else f"{base}_{len(names)}"
-        return names[(material, mass_only)]
-
-    shafts: list[list[str]] = []
-    materials: list[list[str]] = []
-    methods: dict[tuple[int, int], str] = {}
-    for field, count in enumerate(counts):
-        number = int(lay.segment[field]) + 1
-        segment: Segment = rotor.segments[number - 1]
-        sections: list[tuple[float, float, Material, bool, str]] = []
-        key = (number, -1)
-        if key not in methods:
-            methods[key] = _shear_method(
-                f"segments[{number}]", segment.material, segment.diameter,
-                segment.inner_diameter, segment.shear_coefficient if shear else None, warned,
-            )  # fmt: skip
-        sections.append(
-            (segment.diameter, segment.inner_diameter, segment.material, False, methods[key])
-        )
-        for i, layer in enumerate(segment.layers):
-            key = (number, i)
-            if key not in methods:
-                methods[key] = _shear_method(
-                    f"segments[{number}].layers[{i + 1}]", layer.material, layer.diameter,
-                    layer.inner_diameter, layer.shear_coefficient if shear else None, warned,
-                )  # fmt: skip
-                if layer.mass_only:
-                    warned.append(
-                        f"segments[{number}].layers[{i + 1}] is mass-only: written as an element "
-                        f"of E = G = {MASS_ONLY_MODULUS:g} Pa (ROSS has no mass-only element)"
-                    )
-            sections.append(
-                (
-                    layer.diameter,
-                    layer.inner_diameter,
-                    layer.material,
-                    layer.mass_only,
-                    methods[key],
-                )
-            )
-        for k in range(count):
-            node = int(station_node[field]) + k
-            length = float(nodes[node + 1] - nodes[node])
-            for diameter, inner, material, mass_only, method in sections:
-                tag = f"ShaftElement {len(shafts)}"
-                name = material_name(material, mass_only)
-                shafts.append(
-                    [
-                        f"[{_quoted('ShaftElement_' + tag)}]",
-                        f"L = {_value(length)}",
-                        f"idl = {_value(inner)}",
-                        f"odl = {_value(diameter)}",
-                        f"idr = {_value(inner)}",
-                        f"odr = {_value(diameter)}",
-                        f"n = {node}",
-                        "axial_force = 0",
-                        "torque = 0",
-                        *flags,
-                        f"shear_method_calc = {_value(method)}",
-                        f"tag = {_value(tag)}",
-                    ]
-                )
-                materials.append(
-                    [f"[{_quoted('ShaftElement_' + tag)}.material]"]
-                    + _material_table(material, name, mass_only)
-                )
-    disks: list[list[str]] = []
-    for number, disk in enumerate(rotor.disks, start=1):
-        if disk.eccentricity != 0.0:
-            warned.append(
-                f"disks[{number}].eccentricity = {disk.eccentricity:g} m is not carried: ROSS "
-                "takes the unbalance when an unbalance response is run"
-            )
-        node = int(station_node[int(np.argmin(np.abs(lay.x - disk.x)))])
-        tag = f"Disk {number - 1}"
-        disks.append(
-            [
-                f"[{_quoted('DiskElement_' + tag)}]",
-                f"n = {node}",
-                f"m = {_value(disk.mass)}",
-                f"Id = {_value(disk.Jd)}",
-                f"Ip = {_value(disk.Jp)}",
-                f"tag = {_value(tag)}",
-                "scale_factor = 1",
-            ]
-        )
-    bearings: list[list[str]] = []
-    tags = {f"Disk {number}" for number in range(len(rotor.disks))}  # ROSS: all tags unique
-    for number, bearing in enumerate(rotor.bearings, start=1):
-        seal = bearing.name.lower().startswith("seal")
-        kind = "SealElement" if seal else "BearingElement"
-        tag = bearing.name or f"Bearing {number - 1}"
-        while tag in tags:
-            tag = f"{tag} ({number})"
-        tags.add(tag)
-        node = int(station_node[int(np.argmin(np.abs(lay.x - bearing.x)))])
-        for term in ("kt", "ct"):
-            if getattr(bearing, term, 0.0) != 0.0:
-                warned.append(
-                    f"bearings[{number}].{term} (torsional support) is not carried: ROSS's "
-                    "bearings have no torsional coefficient"
-                )
-        bearings.append(
-            [f"[{_quoted(kind + '_' + tag)}]"] + _bearing_lines(bearing, number, node, tag)
-        )
-    header = [
-        f"Written by rotorbeam for ROSS {ROSS_FORMAT}'s Rotor.load"
-        + (f", from the model {source}" if source else "")
-        + f" ({rotor.name!r})." * bool(rotor.name),
-        "SI units. rotorbeam's y, z, x are ROSS's x (horizontal), y (vertical), z (axial): "
-        "kyy, kyz, kzy, kzz -> kxx, kxy, kyx, kyy.",
-        f"Mesh: {len(shafts)} shaft elements on {len(nodes) - 1} node intervals"
-        + (
-            f" (elements_per_segment = {elements_per_segment})."
-            if error is None
-            else f", refined until rotorbeam's FE model of this mesh is within {error:.2g} "
-            f"(relative) of the exact lowest {modes} forward and backward roots at "
-            f"{spin:g} rad/s (tolerance {tolerance:g})."
-        ),
-        *(f"Warning: {w}" for w in warned),
-    ]
+    header = _header(
+        rotor, source, len(shafts), len(nodes) - 1, elements_per_segment, error, mesh_check, warned
+    )
     blocks = [[f"ross_version = {_value(ROSS_FORMAT)}"], ["[parameters]"]]
     blocks += shafts + disks + bearings + materials
     text = "\n".join(f"# {line}" for line in header) + "\n\n"
