@@ -331,11 +331,164 @@ def split_whirl(roots: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 def _distinct(roots: np.ndarray) -> np.ndarray:
-    keep = []
+    keep: list[int] = []
     for i, root in enumerate(roots):
         if all(abs(root - roots[j]) > SAME_ROOT * max(abs(root), 1.0) for j in keep):
             keep.append(i)
     return roots[keep]
+
+
+def _rough_roots(lay: Layout, length: float, spin: float, count: int):
+    """A rough finite-element model and its roots, and how high the search must reach.
+
+    The coarse model tells how high the ``count``-th root of each direction lies (to
+    within the 30 % margin: one element a field does). Returns the model, its finite
+    roots (rad/s) and that height ``top``, rad/s.
+    """
+    coarse = fe_model(lay, elements_per_field=1, max_element_length=length / COARSE_ELEMENTS)
+    # (Anisotropic supports: each mode once, so the count-th of each direction lies
+    # below the 2 count-th mode.)
+    wanted = count if lay.isotropic else 2 * count
+    # (The doubled form is solved dense: all its roots come at once. The single form
+    # on the model's ROUGH_MODES_PER_ROOT * count lowest undamped modes.)
+    rough = whirl_eigenvalues(
+        coarse,
+        spin,
+        count=count if lay.isotropic else None,
+        modes=ROUGH_MODES_PER_ROOT * count if lay.isotropic else None,
+    ).omega
+    if not lay.isotropic:
+        rough = _both_mirrors(rough)
+    tops = []
+    sides = split_whirl(rough[np.isfinite(rough)])[:2]
+    for name, side in zip(("forward", "backward"), sides, strict=True):
+        if side.size < wanted:
+            raise RotorbeamError(
+                f"the finite-element model resolves only {side.size} {name} whirl "
+                f"roots; asked for {count}"
+            )
+        tops.append(abs(side[wanted - 1].real))
+    return coarse, rough[np.isfinite(rough)], 1.3 * max(tops)
+
+
+def _seeded_roots(target, lay: Layout, spin, top, coarse, rough, count, solver, notes):
+    """The roots Newton's method reaches from a refined finite-element model's seeds.
+
+    With anisotropic supports the modes split between the directions only once they
+    are classified, so the region grows until it holds ``count`` of each (or 4
+    tries). Returns the roots and ``_directions_of``'s classification of them.
+    """
+    for _ in range(1 if lay.isotropic else 4):
+        seeds = _fe_seeds(lay, spin, 1.5 * top, coarse, rough)
+        # The region of interest: whirl up to 1.6 top and damping up to Im omega = 1.6 top.
+        seeds = seeds[np.isfinite(seeds) & (np.abs(seeds.real) <= 1.6 * top)]
+        seeds = seeds[seeds.imag <= 1.6 * top]
+        roots, converged = refine_whirl(target, spin, seeds, solver=solver)
+        roots, found, over, shares = _directions_of(lay, spin, _distinct(roots[converged]))
+        if lay.isotropic or _enough(found, count):
+            break
+        top *= 1.5
+    if not converged.all():
+        failed = ", ".join(f"{w.real:.6g}{w.imag:+.4g}j" for w in seeds[~converged])
+        notes.append(
+            f"whirl at {spin:.6g} rad/s: Newton's method did not converge from "
+            f"{int((~converged).sum())} finite-element seed(s) omega = {failed} rad/s "
+            f"(searched: |Re omega| <= {1.6 * top:.6g} rad/s); their neighbourhoods are "
+            "searched if the root count says a root is missing"
+        )
+    return roots, found, over, shares
+
+
+def _double_roots(target, spin, roots, region, solver, notes) -> int:
+    """How many of the roots the count misses are the multiplicity of double roots.
+
+    An exceptional point (two modes coincide: a double root, as where a support's
+    cross-coupling makes its stiffness eigenvalues equal) counts twice but is one
+    root: count each root alone, and say so.
+    """
+    low, high = region
+    inside = roots[_inside(roots, low, high)]
+    multiplicity = _multiplicities(target, spin, inside, solver)
+    repeated = multiplicity > 1
+    if not repeated.any():
+        return 0
+    listed = ", ".join(
+        f"{w.real:.6g}{w.imag:+.4g}j rad/s (multiplicity {m})"
+        for w, m in zip(inside[repeated], multiplicity[repeated], strict=True)
+        if w.real >= 0
+    )
+    notes.append(
+        f"whirl at {spin:.6g} rad/s: double root(s) {listed}: two modes coincide "
+        "there (an exceptional point); each is listed once and counts "
+        "with its multiplicity"
+    )
+    return int((multiplicity[repeated] - 1).sum())
+
+
+def _checked_roots(lay, target, spin, roots, found, over, shares, count, solver, notes):
+    """Count the roots by the argument principle; search for those the seeds missed.
+
+    Returns the (completed) roots' classification, the lowest ``count`` of each
+    direction and their shares, and the count ``(found, counted)``.
+    """
+    sets, shares = _lowest(found, shares, count)
+    counted, missing, region = _count(target, spin, roots, sets, solver)
+    if missing > 0:
+        # A root the seeds missed: search the rectangle's parts whose count exceeds
+        # the roots known there, until the count closes.
+        extra = _recover(lay, target, spin, roots, region, solver)
+        if extra.size:
+            notes.append(
+                f"whirl at {spin:.6g} rad/s: {extra.size} root(s) that no finite-element "
+                "seed led to were found by searching where the argument principle counted "
+                "them"
+            )
+            roots, found, over, shares = _directions_of(
+                lay, spin, _distinct(np.concatenate([roots, extra]))
+            )
+            sets, shares = _lowest(found, shares, count)
+            counted, missing, region = _count(target, spin, roots, sets, solver)
+    if missing > 0:
+        missing -= _double_roots(target, spin, roots, region, solver, notes)
+    if missing != 0:
+        low, high = region
+        notes.append(
+            f"whirl at {spin:.6g} rad/s: {counted[0]} roots found where the argument "
+            f"principle counts {counted[1]} in |Re omega| < {high.real:.6g}, "
+            f"0 <= Im omega < {high.imag:.6g} rad/s: a root may be missing"
+        )
+    return over, sets, shares, counted
+
+
+def _result_notes(rotor: Rotor, spin: float, sets: dict, count: int) -> list[str]:
+    """Notes on the roots reported: the bearings' tables they leave, too few, unstable."""
+    forward, backward = sets["forward"], sets["backward"]
+    mixed, planar = sets["mixed"], sets["planar"]
+    reported = np.concatenate([forward, backward, mixed, planar])
+    notes = list(uncovered_notes(rotor.bearings, spin, reported, f"whirl at {spin:.6g} rad/s"))
+    if forward.size + planar.size < count or backward.size + planar.size < count:
+        notes.append(
+            f"whirl at {spin:.6g} rad/s: found {forward.size} forward and {backward.size} "
+            f"backward roots, fewer than the {count} asked for"
+        )
+    unstable = [
+        (name, w)
+        for name, ws in (
+            ("forward", forward),
+            ("backward", backward),
+            ("mixed", mixed),
+            ("planar", planar),
+        )
+        for w in ws
+        if w.imag < -UNSTABLE * abs(w)
+    ]
+    for name, w in unstable:
+        notes.append(
+            f"whirl at {spin:.6g} rad/s: the {name} mode at {abs(w.real):.6g} rad/s is "
+            f"UNSTABLE (log decrement {2 * np.pi * w.imag / abs(w.real):.4g} < 0): its "
+            "vibration grows"
+        )
+    return notes
 
 
 @single_blas_thread
@@ -381,125 +534,20 @@ def whirl_frequencies(
     target = prepared(layout(rotor) if delta is None else delta, solver)
     lay = target.layout
 
-    # A rough finite-element model tells how high the count-th root of each
-    # direction lies (to within the 30 % margin below: one element a field does);
-    # a model refined for the frequencies up there gives the seeds.
-    coarse = fe_model(lay, elements_per_field=1, max_element_length=rotor.length / COARSE_ELEMENTS)
-    # (Anisotropic supports: each mode once, so the count-th of each direction lies
-    # below the 2 count-th mode.)
-    wanted = count if lay.isotropic else 2 * count
-    # (The doubled form is solved dense: all its roots come at once. The single form
-    # on the model's ROUGH_MODES_PER_ROOT * count lowest undamped modes.)
-    rough = whirl_eigenvalues(
-        coarse,
-        spin,
-        count=count if lay.isotropic else None,
-        modes=ROUGH_MODES_PER_ROOT * count if lay.isotropic else None,
-    ).omega
-    if not lay.isotropic:
-        rough = _both_mirrors(rough)
-    tops = []
-    sides = split_whirl(rough[np.isfinite(rough)])[:2]
-    for name, side in zip(("forward", "backward"), sides, strict=True):
-        if side.size < wanted:
-            raise RotorbeamError(
-                f"the finite-element model resolves only {side.size} {name} whirl "
-                f"roots; asked for {count}"
-            )
-        tops.append(abs(side[wanted - 1].real))
-    top = 1.3 * max(tops)
-    # Anisotropic supports: the modes split between the directions only once they are
-    # classified, so the region grows until it holds count of each (or 4 tries).
-    for _ in range(1 if lay.isotropic else 4):
-        seeds = _fe_seeds(lay, spin, 1.5 * top, coarse, rough[np.isfinite(rough)])
-        # The region of interest: whirl up to 1.6 top and damping up to Im omega = 1.6 top.
-        seeds = seeds[np.isfinite(seeds) & (np.abs(seeds.real) <= 1.6 * top)]
-        seeds = seeds[seeds.imag <= 1.6 * top]
-        roots, converged = refine_whirl(target, spin, seeds, solver=solver)
-        roots, found, over, shares = _directions_of(lay, spin, _distinct(roots[converged]))
-        if lay.isotropic or _enough(found, count):
-            break
-        top *= 1.5
-    if not converged.all():
-        failed = ", ".join(f"{w.real:.6g}{w.imag:+.4g}j" for w in seeds[~converged])
-        notes.append(
-            f"whirl at {spin:.6g} rad/s: Newton's method did not converge from "
-            f"{int((~converged).sum())} finite-element seed(s) omega = {failed} rad/s "
-            f"(searched: |Re omega| <= {1.6 * top:.6g} rad/s); their neighbourhoods are "
-            "searched if the root count says a root is missing"
-        )
-    sets, shares = _lowest(found, shares, count)
+    coarse, rough, top = _rough_roots(lay, rotor.length, spin, count)
+    roots, found, over, shares = _seeded_roots(
+        target, lay, spin, top, coarse, rough, count, solver, notes
+    )
     counted = (-1, -1)
     if check and roots.size:
-        counted, missing, region = _count(target, spin, roots, sets, solver)
-        if missing > 0:
-            # A root the seeds missed: search the rectangle's parts whose count exceeds
-            # the roots known there, until the count closes.
-            extra = _recover(lay, target, spin, roots, region, solver)
-            if extra.size:
-                notes.append(
-                    f"whirl at {spin:.6g} rad/s: {extra.size} root(s) that no finite-element "
-                    "seed led to were found by searching where the argument principle counted "
-                    "them"
-                )
-                roots, found, over, shares = _directions_of(
-                    lay, spin, _distinct(np.concatenate([roots, extra]))
-                )
-                sets, shares = _lowest(found, shares, count)
-                counted, missing, region = _count(target, spin, roots, sets, solver)
-        if missing > 0:
-            # An exceptional point (two modes coincide: a double root, as where a
-            # support's cross-coupling makes its stiffness eigenvalues equal) counts
-            # twice but is one root: count each root alone, and say so.
-            low, high = region
-            inside = roots[_inside(roots, low, high)]
-            multiplicity = _multiplicities(target, spin, inside, solver)
-            repeated = multiplicity > 1
-            if repeated.any():
-                missing -= int((multiplicity[repeated] - 1).sum())
-                listed = ", ".join(
-                    f"{w.real:.6g}{w.imag:+.4g}j rad/s (multiplicity {m})"
-                    for w, m in zip(inside[repeated], multiplicity[repeated], strict=True)
-                    if w.real >= 0
-                )
-                notes.append(
-                    f"whirl at {spin:.6g} rad/s: double root(s) {listed}: two modes coincide "
-                    "there (an exceptional point); each is listed once and counts "
-                    "with its multiplicity"
-                )
-        if missing != 0:
-            low, high = region
-            notes.append(
-                f"whirl at {spin:.6g} rad/s: {counted[0]} roots found where the argument "
-                f"principle counts {counted[1]} in |Re omega| < {high.real:.6g}, "
-                f"0 <= Im omega < {high.imag:.6g} rad/s: a root may be missing"
-            )
+        over, sets, shares, counted = _checked_roots(
+            lay, target, spin, roots, found, over, shares, count, solver, notes
+        )
+    else:
+        sets, shares = _lowest(found, shares, count)
+    notes += _result_notes(rotor, spin, sets, count)
     forward, backward = sets["forward"], sets["backward"]
     mixed, planar = sets["mixed"], sets["planar"]
-    reported = np.concatenate([forward, backward, mixed, planar])
-    notes += uncovered_notes(rotor.bearings, spin, reported, f"whirl at {spin:.6g} rad/s")
-    if forward.size + planar.size < count or backward.size + planar.size < count:
-        notes.append(
-            f"whirl at {spin:.6g} rad/s: found {forward.size} forward and {backward.size} "
-            f"backward roots, fewer than the {count} asked for"
-        )
-    unstable = [
-        (name, w)
-        for name, ws in (
-            ("forward", forward),
-            ("backward", backward),
-            ("mixed", mixed),
-            ("planar", planar),
-        )
-        for w in ws
-        if w.imag < -UNSTABLE * abs(w)
-    ]
-    for name, w in unstable:
-        notes.append(
-            f"whirl at {spin:.6g} rad/s: the {name} mode at {abs(w.real):.6g} rad/s is "
-            f"UNSTABLE (log decrement {2 * np.pi * w.imag / abs(w.real):.4g} < 0): its "
-            "vibration grows"
-        )
     for note in notes:
         warnings.warn(note, RotorbeamWarning, stacklevel=2)
     return Whirl(
@@ -646,17 +694,17 @@ def _recover(lay, target, spin, roots, region, solver) -> np.ndarray:
                 + 1j * (low.imag + height * np.linspace(0.05, 0.6, 4)[None, :])
             ).ravel()
             new, ok = refine_whirl(target, spin, starts, solver=solver)
-            new = new[ok & _inside(new, low, high)]
-            new = [
+            inside = new[ok & _inside(new, low, high)]
+            new_roots = [
                 w
-                for w in _distinct(new)
+                for w in _distinct(inside)
                 if np.all(np.abs(known - w) > SAME_ROOT * max(abs(w), 1.0))
             ]
-            if new:
-                found += new
+            if new_roots:
+                found += new_roots
                 # (A mirror root belongs to the same motion: the exact Delta has it.)
                 if not lay.isotropic:
-                    found += [-np.conj(w) for w in new if abs(w.real) > 0]
+                    found += [-np.conj(w) for w in new_roots if abs(w.real) > 0]
                 continue
             # Halve along the longer side.
             if width >= height:
