@@ -33,7 +33,7 @@ from rotorbeam.analysis.harmonic import check_position, split_at
 from rotorbeam.analysis.response import shaft_positions
 from rotorbeam.analysis.static import STANDARD_GRAVITY, field_matrix
 from rotorbeam.errors import RotorbeamError, plain
-from rotorbeam.layout import layout
+from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.static_plots import static_line_figure
 from rotorbeam.supports import static_stiffness
@@ -210,6 +210,140 @@ def _forces(rotor: Rotor, forces: object) -> list[tuple[float, float, float]]:
     return out
 
 
+def _checked_speed(speed: object) -> float:
+    """The spin speed the tabulated bearings are read at, rad/s, checked."""
+    if isinstance(speed, bool) or not isinstance(speed, int | float | np.integer | np.floating):
+        raise RotorbeamError(f"speed = {plain(speed)!r}: must be a spin speed in rad/s")
+    if not (np.isfinite(speed) and speed >= 0):
+        raise RotorbeamError(f"speed = {plain(speed)!r}: must be a finite spin speed >= 0 rad/s")
+    return float(speed)
+
+
+def _point_loads(lay: Layout, g: np.ndarray, loads) -> np.ndarray:
+    """Point forces per station, N, shape (n_stations, 2): disk weights and given forces."""
+    point = lay.mass[:, None] * g[None, :]
+    for x_load, fy, fz in loads:
+        point[int(np.argmin(np.abs(lay.x - x_load)))] += (fy, fz)
+    return point
+
+
+def _station_supports(lay: Layout, speed: float):
+    """Supports per station: the summed stiffness ``K`` and ``K e`` of the flexible ones,
+    and the rigid positions (station: offset; one unknown reaction pair each)."""
+    stiffness = np.zeros((lay.n_stations, 2, 2))
+    preload = np.zeros((lay.n_stations, 2))  # K e
+    rigid: dict[int, np.ndarray] = {}
+    for j, index, bearing in lay.supports:
+        offset = np.array(bearing.offset)
+        if bearing.rigid:
+            if j in rigid and not np.allclose(rigid[j], offset, rtol=0, atol=1e-12):
+                raise RotorbeamError(
+                    f"bearings[{index + 1}].offset = {[float(v) for v in offset]!r}: rigid "
+                    "bearings at one position must have the same offset"
+                )
+            rigid[j] = offset
+        else:
+            K = static_stiffness(bearing, speed, label=f"B{index + 1}")
+            stiffness[j] += K
+            preload[j] += K @ offset
+    return stiffness, preload, rigid
+
+
+def _transfer(lay: Layout, g, point, stiffness, preload, rigid: dict[int, np.ndarray]):
+    """Carry the state along the shaft as an affine map of the unknowns.
+
+    The state ``[w, theta, V, M]`` of each plane is an affine map of the unknowns
+    ``[w_y0, theta_y0, w_z0, theta_z0, R_1y, R_1z, ...]``: an array (2, 4,
+    n_unknowns + 1). Returns the conditions on the unknowns (rows and right-hand
+    sides: the rigid supports' positions, ``V = M = 0`` past the right end), the
+    state at each field's start (after the station's loads) and at the right end.
+    """
+    rigid_stations = sorted(rigid)
+    n_unknowns = 4 + 2 * len(rigid_stations)
+    state = np.zeros((2, 4, n_unknowns + 1))
+    state[0, 0, 0] = state[0, 1, 1] = state[1, 0, 2] = state[1, 1, 3] = 1.0
+    rows, rhs_rows = [], []
+    starts = []
+    for j in range(lay.n_stations):
+        state[:, 2, -1] += point[j]
+        # Flexible supports: V += -K w + K e (w continuous across the station).
+        w = state[:, 0, :].copy()
+        state[:, 2, :] -= np.einsum("pq,qu->pu", stiffness[j], w)
+        state[:, 2, -1] += preload[j]
+        if j in rigid:
+            r = 4 + 2 * rigid_stations.index(j)
+            for p in range(2):
+                rows.append(state[p, 0, :-1].copy())
+                rhs_rows.append(rigid[j][p] - state[p, 0, -1])
+                state[p, 2, r + p] += 1.0
+        if j == lay.n_stations - 1:
+            break
+        starts.append(state.copy())
+        f = j  # field j runs from station j to j + 1
+        q = -lay.rho[f] * lay.area[f] * g  # field_matrix's q is the load against +w
+        new = np.empty_like(state)
+        for p in range(2):
+            t = field_matrix(lay.length[f], lay.E[f] * lay.inertia[f], lay.shear_stiffness[f], q[p])
+            new[p] = t[:4, :4] @ state[p]
+            new[p, :, -1] += t[:4, 4]
+        state = new
+    for p in range(2):
+        for quantity in (2, 3):  # V = M = 0 past the right end
+            rows.append(state[p, quantity, :-1].copy())
+            rhs_rows.append(-state[p, quantity, -1])
+    return np.array(rows), np.array(rhs_rows), starts, state
+
+
+def _solve_unknowns(matrix: np.ndarray, vector: np.ndarray) -> np.ndarray:
+    """The unknowns from the conditions (columns scaled), or an error if singular."""
+    scale = np.maximum(np.abs(matrix).max(axis=0), np.finfo(float).tiny)
+    scaled = matrix / scale
+    condition = np.linalg.cond(scaled)
+    if not np.isfinite(condition) or condition > 1e13:
+        raise RotorbeamError(
+            "static line: the supports cannot hold the rotor (the static system is "
+            f"singular, condition {condition:.2g}): every lateral direction needs "
+            "stiffness at two positions or more"
+        )
+    return np.linalg.solve(scaled, vector) / scale
+
+
+def _line_positions(rotor: Rotor, lay: Layout, at, resolution: int):
+    """Axial positions of the line, m, and their side of a station (-1, 0, 1)."""
+    if at is None:
+        return shaft_positions(lay, resolution=resolution)
+    x = np.array([check_position(rotor, v, f"at[{i}]") for i, v in enumerate(np.atleast_1d(at), 1)])
+    return x, np.zeros(x.size, dtype=int)
+
+
+def _line_values(lay: Layout, g, x, fields, start_states) -> np.ndarray:
+    """``[w, theta, V, M]`` of each plane at ``x`` from each field's start state (exact
+    polynomials), shape (x.size, 2, 4)."""
+    values = np.empty((x.size, 2, 4))
+    for i, (position, f) in enumerate(zip(x, fields, strict=True)):
+        span = min(max(position - lay.x[f], 0.0), lay.length[f])
+        q = -lay.rho[f] * lay.area[f] * g
+        for p in range(2):
+            t = field_matrix(span, lay.E[f] * lay.inertia[f], lay.shear_stiffness[f], q[p])
+            values[i, p] = t[:4, :4] @ start_states[f, p] + t[:4, 4]
+    return values
+
+
+def _reactions(rotor: Rotor, lay: Layout, speed: float, rigid, unknowns, journal) -> np.ndarray:
+    """Reactions of each bearing, N: rigid ones from the unknowns, flexible ``-K (w - e)``."""
+    rigid_stations = sorted(rigid)
+    reaction = np.zeros((len(rotor.bearings), 2))
+    for j, index, bearing in lay.supports:
+        if bearing.rigid:
+            r = 4 + 2 * rigid_stations.index(j)
+            sharing = sum(1 for k, _, b in lay.supports if k == j and b.rigid)
+            reaction[index] = unknowns[r : r + 2] / sharing
+        else:
+            K = static_stiffness(bearing, speed, label=f"B{index + 1}")
+            reaction[index] = -K @ (journal[j] - np.array(bearing.offset))
+    return reaction
+
+
 def static_line(
     rotor: Rotor,
     *,
@@ -252,114 +386,21 @@ def static_line(
     """
     g = gravity_vector(gravity, gravity_direction)
     loads = _forces(rotor, forces)
-    if isinstance(speed, bool) or not isinstance(speed, int | float | np.integer | np.floating):
-        raise RotorbeamError(f"speed = {plain(speed)!r}: must be a spin speed in rad/s")
-    if not (np.isfinite(speed) and speed >= 0):
-        raise RotorbeamError(f"speed = {plain(speed)!r}: must be a finite spin speed >= 0 rad/s")
+    spin = _checked_speed(speed)
     lay = layout(split_at(rotor, [x for x, _, _ in loads]) if loads else rotor)
-    n_stations = lay.n_stations
-    # Point forces per station, N: disk weights and the given forces.
-    point = lay.mass[:, None] * g[None, :]
-    for x_load, fy, fz in loads:
-        point[int(np.argmin(np.abs(lay.x - x_load)))] += (fy, fz)
-    # Supports per station: rigid positions (one unknown reaction pair each) and the
-    # summed stiffness K and K e of the flexible ones.
-    stiffness = np.zeros((n_stations, 2, 2))
-    preload = np.zeros((n_stations, 2))  # K e
-    rigid: dict[int, np.ndarray] = {}
-    for j, index, bearing in lay.supports:
-        offset = np.array(bearing.offset)
-        if bearing.rigid:
-            if j in rigid and not np.allclose(rigid[j], offset, rtol=0, atol=1e-12):
-                raise RotorbeamError(
-                    f"bearings[{index + 1}].offset = {[float(v) for v in offset]!r}: rigid "
-                    "bearings at one position must have the same offset"
-                )
-            rigid[j] = offset
-        else:
-            K = static_stiffness(bearing, float(speed), label=f"B{index + 1}")
-            stiffness[j] += K
-            preload[j] += K @ offset
-    rigid_stations = sorted(rigid)
-    n_unknowns = 4 + 2 * len(rigid_stations)
-    # State [w, theta, V, M] of each plane as an affine map of the unknowns
-    # [w_y0, theta_y0, w_z0, theta_z0, R_1y, R_1z, ...]: (2, 4, n_unknowns + 1).
-    state = np.zeros((2, 4, n_unknowns + 1))
-    state[0, 0, 0] = state[0, 1, 1] = state[1, 0, 2] = state[1, 1, 3] = 1.0
-    rows, rhs_rows = [], []
-    starts = []  # the state at each field's start (after the station's loads)
-    for j in range(n_stations):
-        state[:, 2, -1] += point[j]
-        # Flexible supports: V += -K w + K e (w continuous across the station).
-        w = state[:, 0, :].copy()
-        state[:, 2, :] -= np.einsum("pq,qu->pu", stiffness[j], w)
-        state[:, 2, -1] += preload[j]
-        if j in rigid:
-            r = 4 + 2 * rigid_stations.index(j)
-            for p in range(2):
-                rows.append(state[p, 0, :-1].copy())
-                rhs_rows.append(rigid[j][p] - state[p, 0, -1])
-                state[p, 2, r + p] += 1.0
-        if j == n_stations - 1:
-            break
-        starts.append(state.copy())
-        f = j  # field j runs from station j to j + 1
-        q = -lay.rho[f] * lay.area[f] * g  # field_matrix's q is the load against +w
-        new = np.empty_like(state)
-        for p in range(2):
-            t = field_matrix(lay.length[f], lay.E[f] * lay.inertia[f], lay.shear_stiffness[f], q[p])
-            new[p] = t[:4, :4] @ state[p]
-            new[p, :, -1] += t[:4, 4]
-        state = new
-    for p in range(2):
-        for quantity in (2, 3):  # V = M = 0 past the right end
-            rows.append(state[p, quantity, :-1].copy())
-            rhs_rows.append(-state[p, quantity, -1])
-    matrix = np.array(rows)
-    vector = np.array(rhs_rows)
-    scale = np.maximum(np.abs(matrix).max(axis=0), np.finfo(float).tiny)
-    scaled = matrix / scale
-    condition = np.linalg.cond(scaled)
-    if not np.isfinite(condition) or condition > 1e13:
-        raise RotorbeamError(
-            "static line: the supports cannot hold the rotor (the static system is "
-            f"singular, condition {condition:.2g}): every lateral direction needs "
-            "stiffness at two positions or more"
-        )
-    unknowns = np.linalg.solve(scaled, vector) / scale
+    point = _point_loads(lay, g, loads)
+    stiffness, preload, rigid = _station_supports(lay, spin)
+    matrix, vector, starts, state = _transfer(lay, g, point, stiffness, preload, rigid)
+    unknowns = _solve_unknowns(matrix, vector)
     u = np.append(unknowns, 1.0)
-
-    # Along the shaft, from each field's start state (exact polynomials).
-    if at is None:
-        x, side = shaft_positions(lay, resolution=resolution)
-    else:
-        x = np.array(
-            [check_position(rotor, v, f"at[{i}]") for i, v in enumerate(np.atleast_1d(at), 1)]
-        )
-        side = np.zeros(x.size, dtype=int)
+    x, side = _line_positions(rotor, lay, at, resolution)
     fields = lay.field_at(x, side=np.where(side < 0, -1, 1))
-    values = np.empty((x.size, 2, 4))
     start_states = np.array([s @ u for s in starts])  # (n, 2, 4)
-    for i, (position, f) in enumerate(zip(x, fields, strict=True)):
-        span = min(max(position - lay.x[f], 0.0), lay.length[f])
-        q = -lay.rho[f] * lay.area[f] * g
-        for p in range(2):
-            t = field_matrix(span, lay.E[f] * lay.inertia[f], lay.shear_stiffness[f], q[p])
-            values[i, p] = t[:4, :4] @ start_states[f, p] + t[:4, 4]
+    values = _line_values(lay, g, x, fields, start_states)
     moment = values[:, :, 3]
     stress = np.hypot(moment[:, 0], moment[:, 1]) / lay.section_modulus[fields]
-
-    # Reactions of each bearing: rigid ones from the unknowns, flexible -K (w - e).
     journal = np.concatenate([start_states[:, :, 0], [state[:, 0] @ u]])  # (n + 1, 2)
-    reaction = np.zeros((len(rotor.bearings), 2))
-    for j, index, bearing in lay.supports:
-        if bearing.rigid:
-            r = 4 + 2 * rigid_stations.index(j)
-            sharing = sum(1 for k, _, b in lay.supports if k == j and b.rigid)
-            reaction[index] = unknowns[r : r + 2] / sharing
-        else:
-            K = static_stiffness(bearing, float(speed), label=f"B{index + 1}")
-            reaction[index] = -K @ (journal[j] - np.array(bearing.offset))
+    reaction = _reactions(rotor, lay, spin, rigid, unknowns, journal)
     total = point.sum(axis=0) + (lay.rho * lay.area * lay.length).sum() * g
     return StaticLine(
         x=x,
