@@ -309,7 +309,7 @@ def test_pseudo_modal_whirl_roots_keep_the_lowest_roots(spin):
 
 def test_pseudo_modal_reduction_on_every_mode_is_exact():
     # On all n modes the projection is a congruence: the same 2 n roots.
-    from rotorbeam.fem.eigen import _companion_roots, _pseudo_modal_roots
+    from rotorbeam.fem.whirl import _companion_roots, _pseudo_modal_roots
 
     model = fe_model(paper_rotor(), elements_per_field=1, max_element_length=0.06)
     K, C, M, G = (a[0].real for a in model.matrices(4000.0, doubled=False))

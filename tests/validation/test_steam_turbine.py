@@ -32,7 +32,8 @@ import steam_turbine_tables as tool
 
 import rotorbeam as rb
 from rotorbeam.fem import fe_model
-from rotorbeam.fem.eigen import classified_critical_speeds, whirl_eigenvalues
+from rotorbeam.fem.eigen import classified_critical_speeds
+from rotorbeam.fem.whirl import whirl_eigenvalues
 
 from conftest import EXAMPLES
 

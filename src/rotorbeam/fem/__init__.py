@@ -97,10 +97,10 @@ from rotorbeam.fem.eigen import (
     classify,
     count_critical_speeds_below,
     synchronous_critical_speeds,
-    whirl_eigenvalues,
 )
 from rotorbeam.fem.elements import element_matrices
 from rotorbeam.fem.response import NodalResponse, unbalance_response
+from rotorbeam.fem.whirl import whirl_eigenvalues
 
 __all__ = [
     "all_critical_speeds",

@@ -15,7 +15,7 @@ import functools
 import math
 import warnings
 from dataclasses import dataclass, field
-from typing import Any, Literal, get_args
+from typing import Any, Literal, cast, get_args
 
 import numpy as np
 
@@ -836,9 +836,9 @@ def dynamic_matrix(
     return D
 
 
-def checked_direction(direction: object) -> str:
+def checked_direction(direction: object) -> Direction:
     """``direction`` if it is one of :data:`DIRECTIONS`, else an error naming it."""
     if direction not in DIRECTIONS:
         allowed = ", ".join(repr(d) for d in DIRECTIONS)
         raise field_error("direction", f"must be one of {allowed}", value=direction)
-    return str(direction)
+    return cast(Direction, str(direction))
