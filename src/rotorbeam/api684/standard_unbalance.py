@@ -311,6 +311,46 @@ def largest_amplitudes(
     return height, speed
 
 
+def _mode_placement(rotor, critical_speed, log_dec, loads, mcs, opposite_share, coefficient):
+    """The API unbalance placed on the damped mode shape ``omega = Omega + j eta``."""
+    eta = log_dec * critical_speed / (2 * np.pi) if np.isfinite(log_dec) else 0.0
+    shape = mode_shape(rotor, complex(critical_speed, eta), critical_speed)
+    return place_unbalance(
+        rotor,
+        shape.x,
+        shape.W,
+        loads,
+        mcs,
+        opposite_share=opposite_share,
+        coefficient=coefficient,
+    )
+
+
+def _vibration_check(probes: np.ndarray, probe_amp: np.ndarray, a_vl: float, notes: list[str]):
+    """``A_max`` at the probes against ``A_vl``: ``(A_max, status, S_cc)`` (``None`` if
+    not checked: no probes, with a note)."""
+    if probes.size:
+        a_max = float(probe_amp.max())
+        status = "pass" if a_max <= a_vl else "fail"
+        scale = unbalance_scale_factor(a_vl, a_max) if a_max > 0 else None
+        return a_max, status, scale
+    notes.append(
+        f"machine.probes: none given; the vibration limit ({CLAUSES['vibration limit']}) "
+        "and the scale factor S_cc are not checked"
+    )
+    return None, "not checked", None
+
+
+def _clearance_check(clear_amp: np.ndarray, limit: np.ndarray, scale: float | None):
+    """The scaled amplitude ``S_cc A`` at each clearance and its status against the limit."""
+    scaled = clear_amp * (scale if scale is not None else np.nan)
+    status = tuple(
+        "not checked" if scale is None else "pass" if s < lim else "fail"
+        for s, lim in zip(scaled, limit, strict=True)
+    )
+    return scaled, status
+
+
 def standard_unbalance_response(
     rotor: Rotor,
     critical_speed: float,
@@ -359,19 +399,11 @@ def standard_unbalance_response(
             f"critical_speed = {critical_speed!r}: must be a finite speed > 0 rad/s"
         )
     loads = loads_of(rotor) if loads is None else loads
-    eta = log_dec * critical_speed / (2 * np.pi) if np.isfinite(log_dec) else 0.0
-    shape = mode_shape(rotor, complex(critical_speed, eta), critical_speed)
-    placement = place_unbalance(
-        rotor,
-        shape.x,
-        shape.W,
-        loads,
-        machine.mcs,
-        opposite_share=opposite_share,
-        coefficient=coefficient,
+    placement = _mode_placement(
+        rotor, critical_speed, log_dec, loads, machine.mcs, opposite_share, coefficient
     )
     unbalanced = with_placement(rotor, placement)
-    notes = []
+    notes: list[str] = []
     top = machine.trip if machine.trip is not None else machine.mcs
     if machine.trip is None and machine.clearances:
         notes.append("machine.trip not given: the clearance check runs from 0 to the MCS")
@@ -380,24 +412,11 @@ def standard_unbalance_response(
         unbalanced, probes, machine.min_speed, machine.mcs, points=points
     )
     a_vl = vibration_limit(machine.mcs)
-    if probes.size:
-        a_max = float(probe_amp.max())
-        status = "pass" if a_max <= a_vl else "fail"
-        scale = unbalance_scale_factor(a_vl, a_max) if a_max > 0 else None
-    else:
-        a_max, status, scale = None, "not checked", None
-        notes.append(
-            f"machine.probes: none given; the vibration limit ({CLAUSES['vibration limit']}) "
-            "and the scale factor S_cc are not checked"
-        )
+    a_max, status, scale = _vibration_check(probes, probe_amp, a_vl, notes)
     clear_x = np.array([c.x for c in machine.clearances], dtype=float)
     clear_amp, clear_speed = largest_amplitudes(unbalanced, clear_x, 0.0, top, points=points)
     limit = clearance_fraction * np.array([c.diametral for c in machine.clearances])
-    scaled = clear_amp * (scale if scale is not None else np.nan)
-    clear_status = tuple(
-        "not checked" if scale is None else "pass" if s < lim else "fail"
-        for s, lim in zip(scaled, limit, strict=True)
-    )
+    scaled, clear_status = _clearance_check(clear_amp, limit, scale)
     return StandardUnbalanceResponse(
         critical_speed=float(critical_speed),
         placement=placement,
