@@ -183,18 +183,25 @@ def _nearest(stations: np.ndarray, x: float) -> int:
     return int(np.argmin(np.abs(stations - x)))
 
 
-def network(shafts: Sequence[Shaft], links: Sequence[Link] = (), *, kind: str) -> Network:
-    """The stations and members of ``shafts`` joined by ``links`` (module doc).
+@dataclass(frozen=True)
+class _Member:
+    """One member of the network between stations ``a`` and ``b`` (see :class:`Network`)."""
 
-    Raises
-    ------
-    RotorbeamError
-        For an unknown ``kind``, a position off a shaft, or connections that leave a
-        shaft unconnected or close a loop.
-    """
-    if kind not in KINDS:
-        raise RotorbeamError(f"kind = {kind!r}: must be 'torsional' or 'axial'")
-    torsional = kind == "torsional"
+    a: int
+    b: int
+    member: int
+    rigidity: float
+    line_inertia: float
+    length: float
+    radius: float
+    section: float
+    stiffness: float
+    damping: float
+    ratio: float
+
+
+def _link_positions(shafts: Sequence[Shaft], links: Sequence[Link]) -> list[list[float]]:
+    """The positions on each shaft where a link attaches, m (checked on the shaft)."""
     extra: list[list[float]] = [[] for _ in shafts]
     for link in links:
         for side in range(2):
@@ -207,97 +214,136 @@ def network(shafts: Sequence[Shaft], links: Sequence[Link] = (), *, kind: str) -
                     f"which runs from 0 to {shaft.length:g} m"
                 )
             extra[link.shafts[side]].append(x)
+    return extra
+
+
+def _station_terms(
+    shaft: Shaft, stations: np.ndarray, torsional: bool
+) -> list[tuple[float, float, float]]:
+    """Each station's inertia (``J_p`` or mass) and its ground stiffness and damping."""
+    tolerance = POSITION_TOLERANCE * shaft.length
+    out = []
+    for x in stations:
+        near = [d for d in shaft.disks if abs(d.x - x) <= tolerance]
+        supports = [bb for bb in shaft.bearings if abs(bb.x - x) <= tolerance]
+        ks = [bb.kt if torsional else bb.kx for bb in supports]
+        cs = [bb.ct if torsional else bb.cx for bb in supports]
+        out.append(
+            (
+                math.fsum(d.Jp if torsional else d.mass for d in near),
+                math.inf if math.inf in ks else math.fsum(ks),
+                math.fsum(cs),
+            )
+        )
+    return out
+
+
+def _segment_members(
+    shaft: Shaft, stations: np.ndarray, offset: int, torsional: bool
+) -> list[_Member]:
+    """The shaft's pieces between neighbouring stations, as members (numbered from
+    station ``offset``)."""
+    ends = np.asarray(shaft.segment_ends)
+    out = []
+    for i in range(stations.size - 1):
+        middle = 0.5 * (stations[i] + stations[i + 1])
+        index = min(int(np.searchsorted(ends, middle)) - 1, len(shaft.segments) - 1)
+        segment = shaft.segments[max(index, 0)]
+        material = segment.material
+        prop = segment.polar_inertia if torsional else segment.area
+        modulus = material.G if torsional else material.E
+        out.append(
+            _Member(
+                a=offset + i,
+                b=offset + i + 1,
+                member=SEGMENT,
+                rigidity=modulus * prop,
+                line_inertia=material.rho * prop,
+                length=float(stations[i + 1] - stations[i]),
+                radius=segment.diameter / 2.0,
+                section=prop,
+                stiffness=math.inf,
+                damping=0.0,
+                ratio=1.0,
+            )
+        )
+    return out
+
+
+def _link_member(link: Link, offsets: list[int], station_sets: list[np.ndarray]) -> _Member:
+    """A link as a member between the stations nearest its two positions."""
+    ends = [
+        offsets[link.shafts[s]] + _nearest(station_sets[link.shafts[s]], link.at[s])
+        for s in range(2)
+    ]
+    return _Member(
+        a=ends[0],
+        b=ends[1],
+        member=link.kind,
+        rigidity=1.0,
+        line_inertia=0.0,
+        length=0.0,
+        radius=0.0,
+        section=0.0,
+        stiffness=float(link.stiffness),
+        damping=float(link.damping),
+        ratio=float(link.ratio),
+    )
+
+
+def network(shafts: Sequence[Shaft], links: Sequence[Link] = (), *, kind: str) -> Network:
+    """The stations and members of ``shafts`` joined by ``links`` (module doc).
+
+    Raises
+    ------
+    RotorbeamError
+        For an unknown ``kind``, a position off a shaft, or connections that leave a
+        shaft unconnected or close a loop.
+    """
+    if kind not in KINDS:
+        raise RotorbeamError(f"kind = {kind!r}: must be 'torsional' or 'axial'")
+    torsional = kind == "torsional"
+    extra = _link_positions(shafts, links)
     node_shaft: list[int] = []
     node_x: list[float] = []
-    inertia: list[float] = []
-    kg: list[float] = []
-    cg: list[float] = []
-    a: list[int] = []
-    b: list[int] = []
-    member: list[int] = []
-    rigidity: list[float] = []
-    line: list[float] = []
-    length: list[float] = []
-    radius: list[float] = []
-    section: list[float] = []
-    stiffness: list[float] = []
-    damping: list[float] = []
-    ratio: list[float] = []
+    terms: list[tuple[float, float, float]] = []
+    members: list[_Member] = []
     offsets, station_sets = [], []
     for number, shaft in enumerate(shafts):
         stations = _stations(shaft, kind, extra[number])
         offset = len(node_x)
         offsets.append(offset)
         station_sets.append(stations)
-        tolerance = POSITION_TOLERANCE * shaft.length
-        for x in stations:
-            near = [d for d in shaft.disks if abs(d.x - x) <= tolerance]
-            inertia.append(math.fsum(d.Jp if torsional else d.mass for d in near))
-            supports = [bb for bb in shaft.bearings if abs(bb.x - x) <= tolerance]
-            ks = [bb.kt if torsional else bb.kx for bb in supports]
-            cs = [bb.ct if torsional else bb.cx for bb in supports]
-            kg.append(math.inf if math.inf in ks else math.fsum(ks))
-            cg.append(math.fsum(cs))
-            node_shaft.append(number)
-            node_x.append(float(x))
-        ends = np.asarray(shaft.segment_ends)
-        for i in range(stations.size - 1):
-            middle = 0.5 * (stations[i] + stations[i + 1])
-            index = min(int(np.searchsorted(ends, middle)) - 1, len(shaft.segments) - 1)
-            segment = shaft.segments[max(index, 0)]
-            material = segment.material
-            prop = segment.polar_inertia if torsional else segment.area
-            modulus = material.G if torsional else material.E
-            a.append(offset + i)
-            b.append(offset + i + 1)
-            member.append(SEGMENT)
-            rigidity.append(modulus * prop)
-            line.append(material.rho * prop)
-            length.append(float(stations[i + 1] - stations[i]))
-            radius.append(segment.diameter / 2.0)
-            section.append(prop)
-            stiffness.append(math.inf)
-            damping.append(0.0)
-            ratio.append(1.0)
+        terms += _station_terms(shaft, stations, torsional)
+        node_shaft += [number] * stations.size
+        node_x += [float(x) for x in stations]
+        members += _segment_members(shaft, stations, offset, torsional)
     link_members = []
     for link in links:
-        ends_ = [
-            offsets[link.shafts[s]] + _nearest(station_sets[link.shafts[s]], link.at[s])
-            for s in range(2)
-        ]
-        link_members.append(len(a))
-        a.append(ends_[0])
-        b.append(ends_[1])
-        member.append(link.kind)
-        rigidity.append(1.0)
-        line.append(0.0)
-        length.append(0.0)
-        radius.append(0.0)
-        section.append(0.0)
-        stiffness.append(float(link.stiffness))
-        damping.append(float(link.damping))
-        ratio.append(float(link.ratio))
+        link_members.append(len(members))
+        members.append(_link_member(link, offsets, station_sets))
     n = len(node_x)
-    a_, b_ = np.asarray(a, dtype=np.int64), np.asarray(b, dtype=np.int64)
+    a_ = np.asarray([m.a for m in members], dtype=np.int64)
+    b_ = np.asarray([m.b for m in members], dtype=np.int64)
     parent, parent_member, order = _tree(n, a_, b_, np.asarray(node_shaft), links)
     return Network(
         kind=kind,
         node_shaft=np.asarray(node_shaft, dtype=np.int64),
         node_x=np.asarray(node_x),
-        inertia=np.asarray(inertia),
-        ground_stiffness=np.asarray(kg),
-        ground_damping=np.asarray(cg),
+        inertia=np.asarray([t[0] for t in terms]),
+        ground_stiffness=np.asarray([t[1] for t in terms]),
+        ground_damping=np.asarray([t[2] for t in terms]),
         a=a_,
         b=b_,
-        member=np.asarray(member, dtype=np.int64),
-        rigidity=np.asarray(rigidity),
-        line_inertia=np.asarray(line),
-        length=np.asarray(length),
-        radius=np.asarray(radius),
-        section=np.asarray(section),
-        stiffness=np.asarray(stiffness),
-        damping=np.asarray(damping),
-        ratio=np.asarray(ratio),
+        member=np.asarray([m.member for m in members], dtype=np.int64),
+        rigidity=np.asarray([m.rigidity for m in members]),
+        line_inertia=np.asarray([m.line_inertia for m in members]),
+        length=np.asarray([m.length for m in members]),
+        radius=np.asarray([m.radius for m in members]),
+        section=np.asarray([m.section for m in members]),
+        stiffness=np.asarray([m.stiffness for m in members]),
+        damping=np.asarray([m.damping for m in members]),
+        ratio=np.asarray([m.ratio for m in members]),
         parent=parent,
         parent_member=parent_member,
         order=order,
