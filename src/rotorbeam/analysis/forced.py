@@ -132,6 +132,84 @@ def _label(key: tuple[str, float]) -> str:
     return f"{value:g}x" if kind == "harmonic" else f"{value:.6g} rad/s"
 
 
+def _checked_speeds(speeds: ArrayLike) -> np.ndarray:
+    """The spin speeds as a 1-D array, rad/s, finite, >= 0 and at most ``MAX_SPEED``."""
+    speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
+    if speeds.ndim != 1 or speeds.size == 0:
+        raise RotorbeamError("speeds: give a non-empty 1-D array of spin speeds in rad/s")
+    bad = ~np.isfinite(speeds) | (speeds < 0) | (speeds > MAX_SPEED)
+    if bad.any():
+        raise RotorbeamError(
+            f"speeds: spin speeds must be finite, >= 0 and <= {MAX_SPEED:g} rad/s; got "
+            f"{float(speeds[bad][0])!r}"
+        )
+    return speeds
+
+
+def _applied_forces(rotor: Rotor, forces: Iterable[Force] | None) -> list[Force]:
+    """The harmonic forces that act (default ``rotor.forces``), each checked on the shaft."""
+    applied: list[Force] = []
+    given: Iterable[object] = rotor.forces if forces is None else forces
+    for number, force in enumerate(given, start=1):
+        if not isinstance(force, Force):
+            raise RotorbeamError(f"forces[{number}]: must be a rotorbeam.forces.Force")
+        if not 0 <= force.x <= rotor.length * (1 + 1e-9):
+            raise RotorbeamError(
+                f"forces[{number}].x = {force.x!r}: is off the shaft, which runs from 0 to "
+                f"{rotor.length:g} m"
+            )
+        applied.append(force)
+    return applied
+
+
+def _response_positions(rotor: Rotor, at: ArrayLike | None) -> np.ndarray:
+    """Where the response is given, m (default: every station)."""
+    if at is None:
+        return np.unique(station_positions(layout(rotor))[0])
+    return np.array(
+        [check_position(rotor, v, f"at[{i}]") for i, v in enumerate(np.atleast_1d(at), 1)]
+    )
+
+
+def _force_groups(
+    rotor: Rotor, applied: list[Force], unbalance: bool
+) -> tuple[dict[tuple[str, float], list[Force]], bool]:
+    """The forces grouped by frequency (harmonic of the spin, or fixed), the disks'
+    unbalance at harmonic 1; and whether the unbalance acts."""
+    groups: dict[tuple[str, float], list[Force]] = {}
+    has_unbalance = unbalance and any(d.unbalance != 0 for d in rotor.disks)
+    if has_unbalance:
+        groups[("harmonic", 1.0)] = []
+    for force in applied:
+        groups.setdefault(force.key, []).append(force)
+    if not groups:
+        raise RotorbeamError(
+            "forced response: nothing drives the rotor (no disk has an eccentricity and "
+            "the model has no [[forces]])"
+        )
+    return groups, has_unbalance
+
+
+def _group_response(lay, key, group: list[Force], omega, speeds, x, notes: list[str]):
+    """The response ``(y, z)`` at ``x`` to one group of forces, shape (N, x.size)."""
+    forward = np.zeros((1, lay.n_stations, 2, 1), dtype=complex)
+    backward = np.zeros_like(forward)
+    for force in group:
+        j = station_index(lay, force.x)
+        fa, fb = force_loads(force)
+        forward[0, j, 0, 0] += fa
+        backward[0, j, 0, 0] += fb
+    states = harmonic_states(lay, omega, speeds, forward, backward, x)
+    near = states.condition > SYSTEM_CONDITION_LIMIT
+    if near.any():
+        worst = int(np.argmax(states.condition))
+        notes.append(
+            f"forced response ({_label(key)}): {int(near.sum())} speed(s) lie within "
+            f"round-off of an undamped resonance (worst at {speeds[worst]:.9g} rad/s)"
+        )
+    return states.y[:, :, 0, 0], states.z[:, :, 0, 0]
+
+
 @single_blas_thread
 def forced_response(
     rotor: Rotor,
@@ -161,44 +239,10 @@ def forced_response(
     -------
     ForcedResponse
     """
-    speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
-    if speeds.ndim != 1 or speeds.size == 0:
-        raise RotorbeamError("speeds: give a non-empty 1-D array of spin speeds in rad/s")
-    bad = ~np.isfinite(speeds) | (speeds < 0) | (speeds > MAX_SPEED)
-    if bad.any():
-        raise RotorbeamError(
-            f"speeds: spin speeds must be finite, >= 0 and <= {MAX_SPEED:g} rad/s; got "
-            f"{float(speeds[bad][0])!r}"
-        )
-    applied: list[Force] = []
-    given: Iterable[object] = rotor.forces if forces is None else forces
-    for number, force in enumerate(given, start=1):
-        if not isinstance(force, Force):
-            raise RotorbeamError(f"forces[{number}]: must be a rotorbeam.forces.Force")
-        if not 0 <= force.x <= rotor.length * (1 + 1e-9):
-            raise RotorbeamError(
-                f"forces[{number}].x = {force.x!r}: is off the shaft, which runs from 0 to "
-                f"{rotor.length:g} m"
-            )
-        applied.append(force)
-    if at is None:
-        x = station_positions(layout(rotor))[0]
-        x = np.unique(x)
-    else:
-        x = np.array(
-            [check_position(rotor, v, f"at[{i}]") for i, v in enumerate(np.atleast_1d(at), 1)]
-        )
-    groups: dict[tuple[str, float], list[Force]] = {}
-    has_unbalance = unbalance and any(d.unbalance != 0 for d in rotor.disks)
-    if has_unbalance:
-        groups[("harmonic", 1.0)] = []
-    for force in applied:
-        groups.setdefault(force.key, []).append(force)
-    if not groups:
-        raise RotorbeamError(
-            "forced response: nothing drives the rotor (no disk has an eccentricity and "
-            "the model has no [[forces]])"
-        )
+    speeds = _checked_speeds(speeds)
+    applied = _applied_forces(rotor, forces)
+    x = _response_positions(rotor, at)
+    groups, has_unbalance = _force_groups(rotor, applied, unbalance)
     lay = layout(split_at(rotor, [f.x for f in applied])) if applied else None
     keys = list(groups)
     y = np.zeros((speeds.size, len(keys), x.size), dtype=complex)
@@ -220,23 +264,9 @@ def forced_response(
             continue
         if lay is None:  # a group of forces: the layout was split at them
             raise AssertionError("forced response: forces without their layout")
-        forward = np.zeros((1, lay.n_stations, 2, 1), dtype=complex)
-        backward = np.zeros_like(forward)
-        for force in groups[key]:
-            j = station_index(lay, force.x)
-            fa, fb = force_loads(force)
-            forward[0, j, 0, 0] += fa
-            backward[0, j, 0, 0] += fb
-        states = harmonic_states(lay, omega, speeds, forward, backward, x)
-        y[:, g] += states.y[:, :, 0, 0]
-        z[:, g] += states.z[:, :, 0, 0]
-        near = states.condition > SYSTEM_CONDITION_LIMIT
-        if near.any():
-            worst = int(np.argmax(states.condition))
-            notes.append(
-                f"forced response ({_label(key)}): {int(near.sum())} speed(s) lie within "
-                f"round-off of an undamped resonance (worst at {speeds[worst]:.9g} rad/s)"
-            )
+        group_y, group_z = _group_response(lay, key, groups[key], omega, speeds, x, notes)
+        y[:, g] += group_y
+        z[:, g] += group_z
     for note in notes:
         warnings.warn(note, RotorbeamWarning, stacklevel=3)
     return ForcedResponse(
