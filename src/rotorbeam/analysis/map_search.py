@@ -55,6 +55,75 @@ TOP_FACTOR = 1.3
 REACH_FACTOR = 1.5
 
 
+def _rough_reach(on_stiffness, rotor: Rotor, stiffness: np.ndarray, count: int):
+    """How high the search must reach (rad/s), from a rough finite-element model at
+    the highest stiffness, and the longest seeding element there (m, capped?).
+
+    None if that model finds fewer than ``count`` forward critical speeds.
+    """
+    top_lay = layout(on_stiffness(rotor, float(stiffness[-1])))
+    rough = fe_model(
+        top_lay,
+        elements_per_field=4 if len(rotor.segments) < 30 else 1,
+        max_element_length=rotor.length / 60,
+    )
+    highest = synchronous_critical_speeds(rough, direction="forward", count=count)
+    if highest.size < count:
+        return None
+    reach = REACH_FACTOR * TOP_FACTOR * highest[count - 1]
+    longest, capped = seed_element_length(top_lay, rotor.length, reach)
+    return reach, longest, capped
+
+
+def _stiffness_seeds(model, unit: np.ndarray, stiffness: np.ndarray, count: int):
+    """The seeding model's forward critical speeds at every stiffness, and the top of
+    each search (NaN where the model finds fewer than ``count``).
+
+    ``K(k) = K_shaft + k B`` (``B`` on the supported ``W``), ``M_eff = M - Gp``
+    (forward whirl).
+    """
+    import scipy.linalg  # (imported on use: it is half of importing rotorbeam)
+
+    incidence = unit[model.support_station]
+    m_eff = model.M - model.Gp
+    diagonal = model.support_dof
+    tops = np.empty(stiffness.size)
+    seeds = []
+    for i, k in enumerate(stiffness):
+        K = model.K.copy()
+        K[diagonal, diagonal] += k * incidence
+        nu = scipy.linalg.eigh(m_eff, K, eigvals_only=True)
+        keep = nu > NU_TOLERANCE * np.max(np.abs(nu))
+        found = np.sort(1.0 / np.sqrt(nu[keep]))
+        if found.size < count:
+            tops[i] = np.nan
+            seeds.append(found)
+            continue
+        top = gap_top(found, TOP_FACTOR * found[count - 1], count)
+        tops[i] = top
+        seeds.append(found[found <= top])
+    return tops, seeds
+
+
+def _on_stiffness_delta(target, unit: np.ndarray, n_stations: int):
+    """``f(speeds, k)``: the synchronous ``Re Delta`` of the rotor on supports ``k`` N/m."""
+    zero = np.zeros((1, n_stations), dtype=complex)
+
+    def f(speeds: np.ndarray, k: np.ndarray) -> np.ndarray:
+        speeds = np.asarray(speeds, dtype=float)
+        terms = SupportTerms(
+            kd=(np.asarray(k)[:, None] * unit).astype(complex),
+            kc=zero,
+            cd=zero,
+            cc=zero,
+            md=zero,
+            mc=zero,
+        )
+        return characteristic(target, speeds, speeds, supports=terms).value.real
+
+    return f
+
+
 @single_blas_thread
 def forward_map(
     on_stiffness, rotor: Rotor, stiffness: np.ndarray, count: int
@@ -80,8 +149,6 @@ def forward_map(
         solve the rotor, or the finite-element model finds fewer than ``count``
         critical speeds at the highest stiffness): search stiffness by stiffness.
     """
-    import scipy.linalg  # (imported on use: it is half of importing rotorbeam)
-
     # The rotor at the lowest stiffness (its finite-element model must be held: as the
     # stiffness-by-stiffness search would check it there); the others differ in kd only.
     lowest = float(stiffness[0])
@@ -89,17 +156,10 @@ def forward_map(
     target = prepared(lay)
     if not target.fused:
         return None
-    top_lay = layout(on_stiffness(rotor, float(stiffness[-1])))
-    rough = fe_model(
-        top_lay,
-        elements_per_field=4 if len(rotor.segments) < 30 else 1,
-        max_element_length=rotor.length / 60,
-    )
-    highest = synchronous_critical_speeds(rough, direction="forward", count=count)
-    if highest.size < count:
+    rough = _rough_reach(on_stiffness, rotor, stiffness, count)
+    if rough is None:
         return None
-    reach = REACH_FACTOR * TOP_FACTOR * highest[count - 1]
-    longest, capped = seed_element_length(top_lay, rotor.length, reach)
+    reach, longest, capped = rough
     if capped:
         warnings.warn(
             f"critical speeds: the finite-element check is limited to {MAX_SEED_ELEMENTS} "
@@ -111,47 +171,15 @@ def forward_map(
     # The seeding model of critical_speeds (elements of at most 1 / wavenumber at the
     # reach), at the highest stiffness' reach: as fine as every stiffness needs.
     model = fe_model(lay, elements_per_field=2, max_element_length=longest)
-
-    # K(k) = K_shaft + k B (B on the supported W), M_eff = M - Gp (forward whirl).
     unit = lay.support_terms(np.zeros(1)).kd.real[0] / lowest  # bearings per station
-    incidence = unit[model.support_station]
-    m_eff = model.M - model.Gp
-    diagonal = model.support_dof
-    tops = np.empty(stiffness.size)
-    seeds = []
-    for i, k in enumerate(stiffness):
-        K = model.K.copy()
-        K[diagonal, diagonal] += k * incidence
-        nu = scipy.linalg.eigh(m_eff, K, eigvals_only=True)
-        keep = nu > NU_TOLERANCE * np.max(np.abs(nu))
-        found = np.sort(1.0 / np.sqrt(nu[keep]))
-        if found.size < count:
-            tops[i] = np.nan
-            seeds.append(found)
-            continue
-        top = gap_top(found, TOP_FACTOR * found[count - 1], count)
-        tops[i] = top
-        seeds.append(found[found <= top])
+    tops, seeds = _stiffness_seeds(model, unit, stiffness, count)
     names = [int(i) for i in np.flatnonzero(np.isfinite(tops))]
     forward = np.full((stiffness.size, count), np.nan)
     certified = np.zeros(stiffness.size, dtype=bool)
     if not names:
         return forward, certified
     lines = {i: float(stiffness[i]) for i in names}
-    zero = np.zeros((1, lay.n_stations), dtype=complex)
-
-    def f(speeds: np.ndarray, k: np.ndarray) -> np.ndarray:
-        speeds = np.asarray(speeds, dtype=float)
-        terms = SupportTerms(
-            kd=(np.asarray(k)[:, None] * unit).astype(complex),
-            kc=zero,
-            cd=zero,
-            cc=zero,
-            md=zero,
-            mc=zero,
-        )
-        return characteristic(target, speeds, speeds, supports=terms).value.real
-
+    f = _on_stiffness_delta(target, unit, lay.n_stations)
     grids = {i: seed_grid(tops[i], seeds[i]) for i in names}
     roots = roots_until_counted(
         f, grids, lines, {i: seeds[i] for i in names}, {i: tops[i] for i in names}
