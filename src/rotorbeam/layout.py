@@ -175,8 +175,16 @@ class Layout:
         supported[[station for station, _, _ in self.supports]] = True
         items = supported | (self.mass != 0) | (self.Jd != 0) | (self.Jp != 0)
         same = np.zeros(self.n_stations, dtype=bool)
-        names = ("E", "G", "rho", "diameter", "inner_diameter", "shear_stiffness", "inertia")
-        names += ("rotary",)
+        names = (
+            "E",
+            "G",
+            "rho",
+            "diameter",
+            "inner_diameter",
+            "shear_stiffness",
+            "inertia",
+            "rotary",
+        )
         same[1:-1] = np.all([getattr(self, a)[:-1] == getattr(self, a)[1:] for a in names], axis=0)
         return same & ~items & (self.unbalance == 0)
 
@@ -214,31 +222,32 @@ def _cluster(positions: list[float], tolerance: float) -> list[float]:
     return merged
 
 
-def layout(rotor: Rotor) -> Layout:
-    """Place the stations of ``rotor`` and describe its fields as arrays."""
+def _station_positions(rotor: Rotor, tolerance: float) -> np.ndarray:
+    """The stations, m: segment ends, disks and bearings, merged within ``tolerance``.
+
+    Segment ends win over items within the tolerance, so that x = 0.6 and a
+    cumulative sum of 0.6000000000000001 are one station.
+    """
     total = rotor.length
-    tolerance = POSITION_TOLERANCE * total
     ends = list(rotor.segment_ends)
     items = [d.x for d in rotor.disks] + [b.x for b in rotor.bearings]
-    # Segment ends win over items within the tolerance, so that x = 0.6 and a
-    # cumulative sum of 0.6000000000000001 are one station.
     stations = _cluster(ends + [min(max(x, 0.0), total) for x in items], tolerance)
     end_array = np.array(ends)
     for i, x in enumerate(stations):
         k = int(np.argmin(np.abs(end_array - x)))
         if abs(end_array[k] - x) <= tolerance:
             stations[i] = ends[k]
-    x = np.array(stations)
+    return np.array(stations)
 
-    def station_of(position: float) -> int:
-        return int(np.argmin(np.abs(x - position)))
 
-    n = len(x) - 1
-    seg_index = np.searchsorted(np.array(ends), 0.5 * (x[:-1] + x[1:])) - 1
-    seg_index = np.clip(seg_index, 0, len(rotor.segments) - 1)
-    segments = [rotor.segments[i] for i in seg_index]
-    length = np.diff(x)
+def _field_sections(rotor: Rotor, segments: list) -> tuple[np.ndarray, ...]:
+    """Each field's ``I``, ``k G S``, ``rho``, rotary and polar second moments.
 
+    Layers (docs/theory.md, "Layers"): the solvers form E I, k G S, rho S, rho I and
+    rho I_p from these arrays; the sums are carried by an equivalent second moment
+    E I / E of the section, density rho S / S and rotary moment rho I / rho.
+    """
+    n = len(segments)
     inertia = np.array([s.inertia for s in segments])
     timoshenko = rotor.beam == "timoshenko"
     shear = np.array(
@@ -248,9 +257,6 @@ def layout(rotor: Rotor) -> Layout:
     rotary_inertia = inertia
     layered = [i for i, s in enumerate(segments) if s.layers]
     if layered:
-        # Layers (docs/theory.md, "Layers"): the solvers form E I, k G S, rho S, rho I and
-        # rho I_p from these arrays; the sums are carried by an equivalent second moment
-        # E I / E of the section, density rho S / S and rotary moment rho I / rho.
         inertia, shear, rho, rotary_inertia = (
             inertia.copy(),
             shear.copy(),
@@ -265,13 +271,24 @@ def layout(rotor: Rotor) -> Layout:
             rotary_inertia[i] = s.rotary_per_length / rho[i]
     rotary = rotary_inertia if rotor.beam != "euler-bernoulli" else np.zeros(n)
     polar = 2.0 * rotary_inertia if rotor.shaft_gyroscopic else np.zeros(n)
+    return inertia, shear, rho, rotary, polar
 
-    mass, Jd, Jp = (np.zeros(n + 1) for _ in range(3))
-    rigid = np.zeros(n + 1, dtype=bool)
+
+def _station_items(rotor: Rotor, x: np.ndarray):
+    """The disks and bearings at each station: summed mass, ``J_d``, ``J_p`` and
+    unbalance, rigid support, the supports ``(station, bearing, Bearing)`` and the
+    disk and bearing numbers of each station."""
+    n_stations = len(x)
+
+    def station_of(position: float) -> int:
+        return int(np.argmin(np.abs(x - position)))
+
+    mass, Jd, Jp = (np.zeros(n_stations) for _ in range(3))
+    rigid = np.zeros(n_stations, dtype=bool)
     supports = []
-    unbalance = np.zeros(n + 1, dtype=complex)
-    disks: list[list[int]] = [[] for _ in range(n + 1)]
-    bearings: list[list[int]] = [[] for _ in range(n + 1)]
+    unbalance = np.zeros(n_stations, dtype=complex)
+    disks: list[list[int]] = [[] for _ in range(n_stations)]
+    bearings: list[list[int]] = [[] for _ in range(n_stations)]
     for i, disk in enumerate(rotor.disks):
         j = station_of(disk.x)
         mass[j] += disk.mass
@@ -284,7 +301,22 @@ def layout(rotor: Rotor) -> Layout:
         rigid[j] |= bearing.rigid
         supports.append((j, i, bearing))
         bearings[j].append(i)
+    return mass, Jd, Jp, unbalance, rigid, supports, disks, bearings
 
+
+def layout(rotor: Rotor) -> Layout:
+    """Place the stations of ``rotor`` and describe its fields as arrays."""
+    total = rotor.length
+    tolerance = POSITION_TOLERANCE * total
+    ends = list(rotor.segment_ends)
+    x = _station_positions(rotor, tolerance)
+    n = len(x) - 1
+    seg_index = np.searchsorted(np.array(ends), 0.5 * (x[:-1] + x[1:])) - 1
+    seg_index = np.clip(seg_index, 0, len(rotor.segments) - 1)
+    segments = [rotor.segments[i] for i in seg_index]
+    length = np.diff(x)
+    inertia, shear, rho, rotary, polar = _field_sections(rotor, segments)
+    mass, Jd, Jp, unbalance, rigid, supports, disks, bearings = _station_items(rotor, x)
     E = np.array([s.material.E for s in segments])
     stiffness = E * inertia
     arrays = dict(
