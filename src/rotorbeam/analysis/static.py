@@ -90,6 +90,51 @@ def field_matrix(length: float, ei: float, shear: float, q: float) -> np.ndarray
     return t
 
 
+def _merged(positions: list[float], tolerance: float) -> list[float]:
+    """Sorted ``positions`` with those closer than ``tolerance`` merged (the first kept)."""
+    merged: list[float] = []
+    for x in positions:
+        if not merged or x - merged[-1] > tolerance:
+            merged.append(x)
+    return merged
+
+
+def _solve_static(rows: list[np.ndarray]) -> np.ndarray:
+    """The unknowns of the static conditions ``rows`` (columns scaled), or an error."""
+    system = np.array(rows)
+    matrix, rhs = system[:, :-1], -system[:, -1]
+    # Scale the columns (displacements, slopes and forces differ by many decades).
+    scale = np.maximum(np.abs(matrix).max(axis=0), np.finfo(float).tiny)
+    try:
+        solution = np.linalg.solve(matrix / scale, rhs) / scale
+    except np.linalg.LinAlgError:
+        raise RotorbeamError(
+            "journal loads: the supports cannot carry the rotor's weight (the static "
+            "system is singular); give machine.journal_loads"
+        ) from None
+    if np.linalg.cond(matrix / scale) > 1e12:
+        raise RotorbeamError(
+            "journal loads: the static system is ill-conditioned (condition "
+            f"{np.linalg.cond(matrix / scale):.2g}); give machine.journal_loads"
+        )
+    return solution
+
+
+def _bearing_loads(
+    rotor: Rotor, supports: list[float], reactions: np.ndarray, tolerance: float
+) -> np.ndarray:
+    """Each bearing's load, N: a support's reaction shared by the bearings that hold there."""
+    loads = np.zeros(len(rotor.bearings))
+    for i, s in enumerate(supports):
+        sharing = [
+            b
+            for b, bearing in enumerate(rotor.bearings)
+            if bearing.holds and abs(bearing.x - s) <= tolerance
+        ]
+        loads[sharing] = reactions[i] / len(sharing)
+    return loads
+
+
 def journal_loads(rotor: Rotor, *, gravity: float = STANDARD_GRAVITY) -> JournalLoads:
     """Static bearing loads under gravity on the shaft and disks (rigid supports), N.
 
@@ -113,21 +158,14 @@ def journal_loads(rotor: Rotor, *, gravity: float = STANDARD_GRAVITY) -> Journal
         raise RotorbeamError(f"gravity = {gravity!r}: must be a finite number > 0 m/s^2")
     length = rotor.length
     tolerance = POSITION_TOLERANCE * length
-    holding = [b.x for b in rotor.bearings if b.holds]
-    supports: list[float] = []
-    for x in sorted(holding):
-        if not supports or x - supports[-1] > tolerance:
-            supports.append(x)
+    supports = _merged(sorted(b.x for b in rotor.bearings if b.holds), tolerance)
     n = len(supports)
     # Points where the state is updated: segment ends, disks and supports.
     ends = np.array(rotor.segment_ends)
     points = sorted(
         {float(e) for e in ends} | {d.x for d in rotor.disks} | set(supports),
     )
-    merged: list[float] = []
-    for x in points:
-        if not merged or x - merged[-1] > tolerance:
-            merged.append(x)
+    merged = _merged(points, tolerance)
     # The state as an affine function of the unknowns u = [w0, theta0, R_1..R_n]:
     # rows [w, theta, V, M], columns [u..., 1].
     state = np.zeros((4, n + 3))
@@ -160,31 +198,8 @@ def journal_loads(rotor: Rotor, *, gravity: float = STANDARD_GRAVITY) -> Journal
         extended = np.vstack([state, np.eye(n + 3)[-1]])
         state = (t @ extended)[:4]
     rows += [state[2], state[3]]  # V = M = 0 past the right end
-    system = np.array(rows)
-    matrix, rhs = system[:, :-1], -system[:, -1]
-    # Scale the columns (displacements, slopes and forces differ by many decades).
-    scale = np.maximum(np.abs(matrix).max(axis=0), np.finfo(float).tiny)
-    try:
-        solution = np.linalg.solve(matrix / scale, rhs) / scale
-    except np.linalg.LinAlgError:
-        raise RotorbeamError(
-            "journal loads: the supports cannot carry the rotor's weight (the static "
-            "system is singular); give machine.journal_loads"
-        ) from None
-    if np.linalg.cond(matrix / scale) > 1e12:
-        raise RotorbeamError(
-            "journal loads: the static system is ill-conditioned (condition "
-            f"{np.linalg.cond(matrix / scale):.2g}); give machine.journal_loads"
-        )
-    reactions = solution[2:]
-    loads = np.zeros(len(rotor.bearings))
-    for i, s in enumerate(supports):
-        sharing = [
-            b
-            for b, bearing in enumerate(rotor.bearings)
-            if bearing.holds and abs(bearing.x - s) <= tolerance
-        ]
-        loads[sharing] = reactions[i] / len(sharing)
+    reactions = _solve_static(rows)[2:]
+    loads = _bearing_loads(rotor, supports, reactions, tolerance)
     return JournalLoads(
         x=np.array([b.x for b in rotor.bearings]),
         load=loads,
