@@ -55,7 +55,7 @@ def element_matrices(
     rho_i = np.asarray(rotary_per_length, dtype=float)
     p, p2 = phi, phi * phi
 
-    def matrix(rows: list[list[np.ndarray]]) -> np.ndarray:
+    def matrix(rows: list[list[np.ndarray | float]]) -> np.ndarray:
         out = np.empty((L.size, 4, 4))
         for i, row in enumerate(rows):
             for j, entry in enumerate(row):

@@ -158,7 +158,10 @@ def solve(
     basis, backward, rule, blocks = system_parts(layout, omega, spin, doubled=doubled)
     forced = force is not None and not null
     rhs = rule.rhs(
-        dimensionless_force(layout, force, basis.length_scale) if forced else None, n_points
+        dimensionless_force(layout, force, basis.length_scale)
+        if forced and force is not None
+        else None,
+        n_points,
     )
     run = _dense if n <= DENSE_FIELDS and not forced else _sweep
     if n > DENSE_FIELDS and forced and not determinant and compiled.available():
