@@ -2,7 +2,7 @@
 
 A notebook shows an object with its ``_repr_html_`` when the object is the last
 expression of a cell. :meth:`rotorbeam.model.Rotor._repr_html_` and
-:meth:`rotorbeam.tabular.Tabular._repr_html_` ask :func:`rotorbeam.html_display.html_of`,
+:meth:`rotorbeam.results.tabular.Tabular._repr_html_` ask :func:`rotorbeam.html_display.html_of`,
 with which this module registers its two renderers (at the end of the module):
 
 - :func:`rotor_html`: the rotor drawn to scale as inline SVG (the report's drawing,
@@ -37,7 +37,7 @@ from rotorbeam.html_display import html_of
 from rotorbeam.layout import layout
 from rotorbeam.model import Bearing, Rotor
 from rotorbeam.plotting import STYLE, rotor_figure
-from rotorbeam.tabular import Tabular, grid_parts
+from rotorbeam.results.tabular import Tabular, grid_parts
 
 __all__ = [
     "MAX_ROWS",
@@ -336,7 +336,7 @@ def rotor_html(rotor: Rotor) -> str:
 # --- results ---------------------------------------------------------------------
 
 #: A number where a headline's value starts: ``440.3``, ``-1e-05``, ``.5``, ``inf``,
-#: or ``none`` (:func:`rotorbeam.tabular.listing` of no values).
+#: or ``none`` (:func:`rotorbeam.results.tabular.listing` of no values).
 _NUMBER = re.compile(r"^[-+]?(\d|\.\d|inf\b|nan\b|none\b)")
 
 

@@ -34,9 +34,9 @@ from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
 from rotorbeam.plotting import campbell_figure
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable, listing
 from rotorbeam.solvers import SolverName
 from rotorbeam.solvers.delta import Delta
-from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 
 __all__ = [
     "CRITICALLY_DAMPED_AF",

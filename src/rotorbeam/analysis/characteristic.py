@@ -25,10 +25,10 @@ import numpy as np
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 from rotorbeam.solvers import SolverName
 from rotorbeam.solvers.delta import Delta, prepare_delta
 from rotorbeam.supports import SupportTerms
-from rotorbeam.tabular import DataSpec, Tabular, Variable
 
 __all__ = ["Characteristic", "Delta", "characteristic", "prepared"]
 

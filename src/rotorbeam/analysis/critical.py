@@ -53,9 +53,9 @@ from rotorbeam.fem.eigen import SPARSE_SYMMETRIC_DOF
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.results import RootCount
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable, listing
 from rotorbeam.solvers import SolverName
 from rotorbeam.solvers.delta import Delta
-from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 
 __all__ = ["CriticalSpeeds", "Method", "critical_speeds", "damped_synchronous_roots"]
 
@@ -81,6 +81,15 @@ ROUGH_ELEMENTS = (1, 4, 16)
 #: 4 to 8 roots on the paper rotor), so that no second model is built.
 ROUGH_DIVISIONS = 20
 ROUGH_GROWTH = 1.25
+
+
+def _direction_name(name: str) -> str:
+    """``name`` if it is ``"forward"`` or ``"backward"``, else a clear error."""
+    if name not in ("forward", "backward"):
+        raise RotorbeamError(
+            f"critical speeds: direction {plain(name)!r} is not one of 'forward', 'backward'"
+        )
+    return name
 
 
 @dataclass(frozen=True, repr=False)
@@ -116,12 +125,21 @@ class CriticalSpeeds(Tabular):
     warnings: tuple[str, ...] = ()
 
     def direction(self, name: str) -> np.ndarray:
-        """The critical speeds of one direction, ``"forward"`` or ``"backward"``."""
-        return self.forward if name == "forward" else self.backward
+        """The critical speeds of one direction, ``"forward"`` or ``"backward"``.
+
+        Raises
+        ------
+        RotorbeamError
+            For another name.
+        """
+        return self.forward if _direction_name(name) == "forward" else self.backward
 
     def log_dec(self, name: str) -> np.ndarray | None:
-        """The log decrements of one direction (None unless damped)."""
-        return self.forward_log_dec if name == "forward" else self.backward_log_dec
+        """The log decrements of one direction (None unless damped); another name
+        than ``"forward"`` or ``"backward"`` raises :class:`RotorbeamError`."""
+        if _direction_name(name) == "forward":
+            return self.forward_log_dec
+        return self.backward_log_dec
 
     def _data(self) -> DataSpec:
         names = ("forward", "backward")

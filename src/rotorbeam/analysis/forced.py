@@ -38,7 +38,7 @@ from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.forces import Force
 from rotorbeam.layout import layout
 from rotorbeam.model import MAX_SPEED, Rotor
-from rotorbeam.tabular import DataSpec, Tabular, Variable
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 
 __all__ = ["ForcedResponse", "forced_response", "force_loads"]
 

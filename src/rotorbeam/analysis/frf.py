@@ -30,7 +30,7 @@ from rotorbeam.errors import RotorbeamError, RotorbeamWarning, plain
 from rotorbeam.frf_plots import bode
 from rotorbeam.layout import layout
 from rotorbeam.model import MAX_SPEED, Rotor
-from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable, listing
 
 __all__ = ["FrequencyResponse", "Point", "Quantity", "frf", "frequencies_from_text"]
 

@@ -31,8 +31,8 @@ from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
 from rotorbeam.plotting import mode_shapes_figure
 from rotorbeam.results import position_coords
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 from rotorbeam.solvers import solve
-from rotorbeam.tabular import DataSpec, Tabular, Variable
 
 __all__ = ["ModeShape", "mode_shape", "shapes_at", "critical_mode_shapes"]
 

@@ -27,8 +27,8 @@ from rotorbeam.analysis.peak_reading import amplitude_function, peak_maximum
 from rotorbeam.analysis.roots import refine_brackets
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.model import Rotor
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable, listing
 from rotorbeam.solvers import SolverName
-from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 
 __all__ = ["ResonancePeaks", "resonance_peaks"]
 

@@ -25,8 +25,8 @@ from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.machine import anticipated_cross_coupling
 from rotorbeam.model import Bearing, Rotor
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 from rotorbeam.solvers import SolverName
-from rotorbeam.tabular import DataSpec, Tabular, Variable
 
 __all__ = ["Level1Stability", "level1_stability", "with_cross_coupling"]
 

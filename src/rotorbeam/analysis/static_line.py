@@ -35,9 +35,9 @@ from rotorbeam.analysis.static import STANDARD_GRAVITY, field_matrix
 from rotorbeam.errors import RotorbeamError, plain
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 from rotorbeam.static_plots import static_line_figure
 from rotorbeam.supports import static_stiffness
-from rotorbeam.tabular import DataSpec, Tabular, Variable
 
 __all__ = ["StaticLine", "gravity_vector", "static_line"]
 

@@ -30,9 +30,9 @@ from rotorbeam.analysis.map_search import forward_map
 from rotorbeam.analysis.roots import brentq
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.model import Bearing, Rotor
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 from rotorbeam.solvers import SolverName
 from rotorbeam.supports import bearing_matrices
-from rotorbeam.tabular import DataSpec, Tabular, Variable
 
 __all__ = ["CriticalSpeedMap", "MapIntersection", "critical_speed_map", "on_stiffness"]
 

@@ -33,9 +33,9 @@ from rotorbeam.fem import fe_model, whirl_eigenvalues
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.results import RootCount
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable, listing
 from rotorbeam.solvers import SolverName
 from rotorbeam.solvers.delta import Delta
-from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 from rotorbeam.whirl_table import uncovered_notes
 
 __all__ = ["WhirlSet", "Whirl", "whirl_frequencies", "refine_whirl", "split_whirl"]
@@ -64,6 +64,10 @@ ROUGH_MODES_PER_ROOT = 4
 #: ``tests/analysis/test_whirl.py``: 1.2e-14; 3.4e-12 with 1e-11, which forward
 #: differences alone had kept at round-off too).
 NEWTON_TOLERANCE = 1e-13
+
+#: The directions a :class:`Whirl` holds, for :meth:`Whirl.direction`.
+WHIRL_DIRECTIONS = ("forward", "backward", "mixed", "planar")
+
 #: A root with ``Im omega < -UNSTABLE |omega|`` grows: an unstable mode (smaller
 #: negative parts are the round-off of an undamped root, whose Im omega is 0).
 UNSTABLE = 1e-9
@@ -183,7 +187,7 @@ class Whirl(Tabular):
         Decay rates ``Re s = -Im omega`` (1/s, negative) of the overdamped roots found.
     root_count : RootCount
         ``(found, expected)``: roots found inside the checked rectangle and the
-        argument principle's count there (``(-1, -1)`` when not checked; for
+        argument principle's count there (``(None, None)`` when not checked; for
         anisotropic supports both roots of every mirror pair ``omega``,
         ``-conj(omega)`` count).
     mixed : WhirlSet
@@ -207,8 +211,20 @@ class Whirl(Tabular):
     planar: WhirlSet = WhirlSet(np.zeros(0, dtype=complex))
 
     def direction(self, name: str) -> WhirlSet:
-        """The roots of one direction, ``"forward"`` or ``"backward"``."""
-        return self.forward if name == "forward" else self.backward
+        """The roots of one direction: ``"forward"``, ``"backward"``, ``"mixed"`` or
+        ``"planar"``.
+
+        Raises
+        ------
+        RotorbeamError
+            For another name.
+        """
+        if name not in WHIRL_DIRECTIONS:
+            raise RotorbeamError(
+                f"whirl: direction {plain(name)!r} is not one of "
+                + ", ".join(repr(n) for n in WHIRL_DIRECTIONS)
+            )
+        return getattr(self, name)
 
     def _data(self) -> DataSpec:
         names = ["forward", "backward"] + [
@@ -429,7 +445,7 @@ def whirl_frequencies(
             "searched if the root count says a root is missing"
         )
     sets, shares = _lowest(found, shares, count)
-    counted = (-1, -1)
+    counted: tuple[int | None, int | None] = (None, None)
     if check and roots.size:
         counted, missing, region = _count(target, spin, roots, sets, solver)
         if missing > 0:

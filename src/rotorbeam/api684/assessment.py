@@ -28,7 +28,7 @@ from rotorbeam.api684.standard_unbalance import (
 )
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_error
 from rotorbeam.machine import Machine, anticipated_cross_coupling
-from rotorbeam.tabular import DataSpec, Tabular, Variable
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 
 __all__ = ["DEFAULTS", "Assessment", "Check", "ModeChecks", "api684_checks"]
 

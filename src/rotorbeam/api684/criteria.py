@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rotorbeam.errors import field_error, positive
-from rotorbeam.tabular import DataSpec, Tabular, Variable
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 
 __all__ = [
     "CLAUSES",

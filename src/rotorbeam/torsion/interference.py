@@ -25,7 +25,7 @@ import numpy as np
 
 from rotorbeam.display import DisplayUnits
 from rotorbeam.errors import RotorbeamError
-from rotorbeam.tabular import DataSpec, Tabular, Variable
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 from rotorbeam.torsion.api import Model, as_network, as_train
 from rotorbeam.torsion.natural import natural_frequencies
 from rotorbeam.torsion.plotting import interference_figure

@@ -27,7 +27,7 @@ import numpy as np
 from rotorbeam.display import DisplayUnits
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.results import RootCount
-from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable, listing
 from rotorbeam.torsion.count import sturm_count
 from rotorbeam.torsion.network import Network
 from rotorbeam.torsion.plotting import mode_shapes_figure

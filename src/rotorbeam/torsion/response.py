@@ -25,7 +25,7 @@ import numpy as np
 from rotorbeam.display import DisplayUnits
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.model import POSITION_TOLERANCE
-from rotorbeam.tabular import DataSpec, Tabular, Variable
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 from rotorbeam.torsion.api import Model, as_network
 from rotorbeam.torsion.network import Network
 from rotorbeam.torsion.plotting import response_figure

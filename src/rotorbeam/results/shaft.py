@@ -1,50 +1,23 @@
-"""Results: plain immutable objects holding numpy arrays and their grid.
+"""Results along the shaft: the harmonic response and the stress amplitudes.
 
 Every array is in SI units (m, rad, N, N m, Pa, rad/s); the attribute docs say
 which. Results compute nothing but simple derived quantities (magnitudes,
 phases, decibels); the physics lives in :mod:`rotorbeam.analysis`. Each is
-also data (:mod:`rotorbeam.tabular`): ``to_dataframe()``, ``to_xarray()``,
-``save(path)`` and a short ``repr``.
+also data (:mod:`rotorbeam.results.tabular`): ``to_dataframe()``, ``to_xarray()``,
+``save(path)``, :func:`rotorbeam.results.document` and a short ``repr``.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import NamedTuple
 
 import numpy as np
 
 from rotorbeam.errors import plain
 from rotorbeam.plotting import bode_figure, stress_figure
-from rotorbeam.tabular import DataSpec, Tabular, Variable
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable, position_coords
 
-__all__ = ["RootCount", "ShaftResponse", "StressDistribution"]
-
-
-class RootCount(NamedTuple):
-    """How complete a root search is: roots ``found`` against the ``expected`` count.
-
-    ``expected`` comes from an independent count over the same region (the argument
-    principle, or the finite-element model's count); ``(-1, -1)`` when not checked.
-    A tuple, so ``found, expected = result.root_count`` works.
-    """
-
-    found: int
-    expected: int
-
-    @property
-    def complete(self) -> bool:
-        """True if every root expected was found."""
-        return self.found == self.expected
-
-
-def position_coords(x: np.ndarray, side: np.ndarray) -> dict[str, Variable]:
-    """The ``position`` dimension (numbered from 1) with its ``x`` and ``side``."""
-    return {
-        "position": Variable(("position",), np.arange(1, x.size + 1), "1", "position number"),
-        "x": Variable(("position",), x, "m", "axial position"),
-        "side": Variable(("position",), side, "1", "-1 left of a station, +1 right, 0 inside"),
-    }
+__all__ = ["ShaftResponse", "StressDistribution"]
 
 
 @dataclass(frozen=True, repr=False)
@@ -291,6 +264,7 @@ class StressDistribution(Tabular):
             coords=position_coords(self.x, self.side),
             data=data,
             attrs={"speed": self.speed, "direction": self.direction, "solver": self.solver},
+            attr_units={"speed": "rad/s"},
             headline=(
                 f"largest reduced stress {self.max_reduced / 1e6:.4g} MPa at x = {self.x_max:.4g} m"
             ),

@@ -17,7 +17,7 @@ import pytest
 import xarray as xr
 
 import rotorbeam as rb
-from rotorbeam.tabular import Tabular
+from rotorbeam.results.tabular import Tabular
 
 #: A repr is one line a person reads at a prompt: well under two terminal lines of
 #: 132 characters each (the longest measured is about 215, critical speeds).

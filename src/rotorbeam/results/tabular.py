@@ -12,7 +12,9 @@ them, each with its SI unit. From that one description come
 - :meth:`Tabular.to_xarray`: an :mod:`xarray` dataset with the named dimensions and
   ``units`` attributes;
 - :meth:`Tabular.save`: a CSV file (the frame, each header ``name [unit]``) or a
-  netCDF file (the dataset, through SciPy's netCDF3 writer), chosen by the suffix.
+  netCDF file (the dataset, through SciPy's netCDF3 writer), chosen by the suffix;
+- :func:`rotorbeam.results.serialise.document`: a JSON-ready document, SI with its
+  units (the command line's ``--json``).
 
 pandas and xarray are optional (``pip install rotorbeam[data]``) and imported only
 inside these methods. Neither format stores complex numbers: a complex variable
@@ -39,7 +41,7 @@ if TYPE_CHECKING:  # optional dependencies ([data] extra)
     import pandas as pd
     import xarray as xr
 
-__all__ = ["DataSpec", "Tabular", "Variable", "grid_parts", "listing"]
+__all__ = ["DataSpec", "Tabular", "Variable", "grid_parts", "listing", "position_coords"]
 
 #: Suffixes :meth:`Tabular.save` writes.
 SAVE_SUFFIXES = (".csv", ".nc")
@@ -84,6 +86,9 @@ class DataSpec:
         The variables. Those on dimensions outside ``dims`` go to the dataset only.
     attrs : dict
         Scalars: the speed of a single-speed result, the solver, ...
+    attr_units : dict of str to str
+        The SI unit of each attribute that is a quantity (``{"speed": "rad/s"}``);
+        text, flags and counts have none.
     headline : str
         The headline numbers, for ``repr``.
     keep : ndarray of bool or None
@@ -96,8 +101,18 @@ class DataSpec:
     coords: dict[str, Variable]
     data: dict[str, Variable]
     attrs: dict[str, object] = field(default_factory=dict)
+    attr_units: dict[str, str] = field(default_factory=dict)
     headline: str = ""
     keep: np.ndarray | None = None
+
+
+def position_coords(x: np.ndarray, side: np.ndarray) -> dict[str, Variable]:
+    """The ``position`` dimension (numbered from 1) with its ``x`` and ``side``."""
+    return {
+        "position": Variable(("position",), np.arange(1, x.size + 1), "1", "position number"),
+        "x": Variable(("position",), x, "m", "axial position"),
+        "side": Variable(("position",), side, "1", "-1 left of a station, +1 right, 0 inside"),
+    }
 
 
 def listing(values: object, unit: str, limit: int = 4) -> str:
@@ -186,6 +201,12 @@ class Tabular:
 
     def _data(self) -> DataSpec:  # pragma: no cover - every result defines it
         raise NotImplementedError
+
+    def data_spec(self) -> DataSpec:
+        """What the result holds (:class:`DataSpec`): its grid, variables and units,
+        from which its ``repr``, frame, dataset, files and JSON document
+        (:func:`rotorbeam.results.document`) all come."""
+        return self._data()
 
     # --- repr ------------------------------------------------------------------
 
