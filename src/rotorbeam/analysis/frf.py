@@ -346,6 +346,7 @@ class FrequencyResponse(Tabular):
             coords=coords,
             data=data,
             attrs={"speed": self.speed, "quantity": self.quantity},
+            attr_units={"speed": "rad/s"},
             headline=headline,
         )
 

@@ -53,6 +53,7 @@ from rotorbeam.errors import RotorbeamError, plain
 from rotorbeam.field import basis_states, state_scale
 from rotorbeam.layout import Layout
 from rotorbeam.model import LENGTH_RANGE, POSITION_TOLERANCE, Rotor, Segment
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 from rotorbeam.solvers import compiled
 from rotorbeam.solvers.assembled import doubled_field_solution
 from rotorbeam.solvers.delta import backend_for, prepare_delta
@@ -115,8 +116,8 @@ def station_index(lay: Layout, x: float) -> int:
     return j
 
 
-@dataclass(frozen=True)
-class HarmonicStates:
+@dataclass(frozen=True, repr=False)
+class HarmonicStates(Tabular):
     """States at the output positions for each load case, both whirl components.
 
     Attributes
@@ -142,6 +143,27 @@ class HarmonicStates:
     def z(self) -> np.ndarray:
         """Phasors of the ``z`` components ``-j (A - B)`` (N, P, 4, K)."""
         return -1j * (self.forward - self.backward)
+
+    def _data(self) -> DataSpec:
+        grid = ("point", "position", "state", "case")
+        n, p, _, k = self.forward.shape
+        return DataSpec(
+            title="harmonic states (forward and backward whirl components)",
+            dims=grid,
+            coords={
+                "point": Variable(("point",), np.arange(1, n + 1), "1", "point number"),
+                "position": Variable(("position",), np.arange(1, p + 1), "1", "output number"),
+                "state": Variable(("state",), np.array(["W", "Psi", "Q", "M"]), "", "state"),
+                "case": Variable(("case",), np.arange(1, k + 1), "1", "load case number"),
+            },
+            data={
+                # One unit a state (m, rad, N, N m): the state coordinate names it.
+                "forward": Variable(grid, self.forward, "SI", "A: W m, Psi rad, Q N, M N m"),
+                "backward": Variable(grid, self.backward, "SI", "B: W m, Psi rad, Q N, M N m"),
+                "condition": Variable(("point",), self.condition, "1", "condition number"),
+            },
+            headline=f"largest condition number {np.max(self.condition, initial=0.0):.3g}",
+        )
 
 
 def _locate(lay: Layout, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

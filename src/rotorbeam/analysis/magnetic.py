@@ -30,6 +30,7 @@ from rotorbeam.analysis.response import states_at
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.layout import layout
 from rotorbeam.model import Bearing, Rotor
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 from rotorbeam.solvers import solve
 
 __all__ = ["ISO_14839_ZONES", "Sensitivity", "sensitivity", "zone"]
@@ -47,8 +48,8 @@ def zone(peak: float, limits: tuple[float, float, float] = ISO_14839_ZONES) -> s
     return "D"
 
 
-@dataclass(frozen=True)
-class Sensitivity:
+@dataclass(frozen=True, repr=False)
+class Sensitivity(Tabular):
     """The sensitivity function of one magnetic bearing's loop.
 
     Attributes
@@ -87,6 +88,33 @@ class Sensitivity:
     def peak_db(self) -> float:
         """The peak in dB, ``20 log10 max |S|``."""
         return float(20.0 * np.log10(self.peak))
+
+    def _data(self) -> DataSpec:
+        along = ("frequency",)
+        return DataSpec(
+            title=f"sensitivity function of magnetic bearing {self.bearing}",
+            dims=along,
+            coords={"frequency": Variable(along, self.frequency, "rad/s", "frequency")},
+            data={
+                "sensitivity": Variable(along, np.abs(self.S), "1", "|S|"),
+                "sensitivity_phase": Variable(along, np.angle(self.S), "rad", "arg S"),
+                "S": Variable(along, self.S, "1", "S = 1 / (1 + L)"),
+                "open_loop": Variable(along, self.open_loop, "1", "L = k_i G P"),
+                "plant": Variable(along, self.plant, "m/N", "P, the loop open"),
+            },
+            attrs={
+                "bearing": self.bearing,
+                "speed": self.speed,
+                "peak": self.peak,
+                "peak_db": self.peak_db,
+                "peak_frequency": self.peak_frequency,
+                "zone": self.zone,
+            },
+            attr_units={"speed": "rad/s", "peak": "1", "peak_db": "dB", "peak_frequency": "rad/s"},
+            headline=(
+                f"peak |S| {self.peak:.4g} at {self.peak_frequency:.6g} rad/s: zone {self.zone}"
+            ),
+        )
 
 
 def sensitivity(

@@ -139,6 +139,15 @@ class ModeShape(Tabular):
                 "residual": self.residual,
                 "forward_share": self.forward_share,
             },
+            attr_units={
+                "speed": "rad/s",
+                "eigenvalue_real": "rad/s",
+                "eigenvalue_imag": "rad/s",
+                "frequency": "rad/s",
+                "log_dec": "1",
+                "residual": "1",
+                "forward_share": "1",
+            },
             headline=(
                 f"whirl {self.frequency:.6g} rad/s, log dec {self.log_dec:.4g}, "
                 f"residual {self.residual:.2g}"

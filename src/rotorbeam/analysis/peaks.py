@@ -114,6 +114,7 @@ class ResonancePeaks(Tabular):
                 "speed_range": np.asarray(self.speed_range, dtype=float),
                 "direction": self.direction,
             },
+            attr_units={"x": "m", "speed_range": "rad/s"},
             headline=(
                 f"peaks at {listing(self.speed, 'rad/s')}; "
                 f"AF {listing(self.amplification_factor, '')}"

@@ -22,14 +22,15 @@ from rotorbeam.analysis.response import response_to_unbalance
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.model import Rotor
 from rotorbeam.pedestal import impedance, pedestal_motion, whirl_parts
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 from rotorbeam.solvers import SolverName
 from rotorbeam.supports import bearing_matrices
 
 __all__ = ["PedestalResponse", "pedestal_response"]
 
 
-@dataclass(frozen=True)
-class PedestalResponse:
+@dataclass(frozen=True, repr=False)
+class PedestalResponse(Tabular):
     """The pedestals' unbalance response over spin speeds.
 
     Attributes
@@ -73,6 +74,41 @@ class PedestalResponse:
     def minor(self) -> np.ndarray:
         """Semi-minor axis, ``||U_A| - |U_B||``, m."""
         return np.abs(np.abs(self.forward) - np.abs(self.backward))
+
+    def _data(self) -> DataSpec:
+        grid = ("speed", "bearing")
+        shaft_major = np.abs(self.shaft_forward) + np.abs(self.shaft_backward)
+        data = {
+            "major": Variable(grid, self.major, "m", "semi-major axis of the pedestal's orbit"),
+            "minor": Variable(grid, self.minor, "m", "semi-minor axis"),
+            "y_amplitude": Variable(grid, np.abs(self.y), "m", "|Y|, horizontal"),
+            "y_phase": Variable(grid, np.angle(self.y), "rad", "arg Y"),
+            "z_amplitude": Variable(grid, np.abs(self.z), "m", "|Z|, vertical"),
+            "z_phase": Variable(grid, np.angle(self.z), "rad", "arg Z"),
+            "shaft_major": Variable(grid, shaft_major, "m", "the shaft's orbit at the bearing"),
+            "forward": Variable(grid, self.forward, "m", "pedestal's forward component U_A"),
+            "backward": Variable(grid, self.backward, "m", "pedestal's backward component U_B"),
+            "shaft_forward": Variable(grid, self.shaft_forward, "m", "shaft's W_A"),
+            "shaft_backward": Variable(grid, self.shaft_backward, "m", "shaft's W_B"),
+        }
+        headline = ""
+        if self.major.size:
+            k, b = np.unravel_index(int(np.argmax(self.major)), self.major.shape)
+            headline = (
+                f"largest pedestal orbit {self.major[k, b]:.4g} m (bearing "
+                f"{int(self.bearing[b])}) at {self.speed[k]:.6g} rad/s"
+            )
+        return DataSpec(
+            title="pedestal unbalance response",
+            dims=grid,
+            coords={
+                "speed": Variable(("speed",), self.speed, "rad/s", "spin speed"),
+                "bearing": Variable(("bearing",), self.bearing, "1", "bearing number"),
+                "x": Variable(("bearing",), self.x, "m", "bearing position"),
+            },
+            data=data,
+            headline=headline,
+        )
 
 
 def pedestal_response(

@@ -117,6 +117,16 @@ class Level1Stability(Tabular):
                 "weights": Variable(where, self.weights, "1", "share of Q at each position"),
             },
             attrs=attrs,
+            attr_units={
+                "speed": "rad/s",
+                "q_0": "N/m",
+                "frequency_at_q_0": "rad/s",
+                "q_a": "N/m",
+                "log_dec_at_q_a": "1",
+                "ratio": "1",
+                "min_ratio": "1",
+                "min_log_dec": "1",
+            },
             headline=headline,
         )
 

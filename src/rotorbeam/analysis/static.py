@@ -27,6 +27,7 @@ import numpy as np
 
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.model import POSITION_TOLERANCE, Rotor
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 
 __all__ = ["STANDARD_GRAVITY", "JournalLoads", "field_matrix", "journal_loads"]
 
@@ -34,8 +35,8 @@ __all__ = ["STANDARD_GRAVITY", "JournalLoads", "field_matrix", "journal_loads"]
 STANDARD_GRAVITY = 9.80665
 
 
-@dataclass(frozen=True)
-class JournalLoads:
+@dataclass(frozen=True, repr=False)
+class JournalLoads(Tabular):
     """The static load of each bearing under the rotor's weight.
 
     Attributes
@@ -63,6 +64,24 @@ class JournalLoads:
     def mass(self) -> np.ndarray:
         """The loads as masses, ``load / gravity``, kg (the ``W`` of API 617's ``6350 W / N``)."""
         return self.load / self.gravity
+
+    def _data(self) -> DataSpec:
+        along = ("bearing",)
+        return DataSpec(
+            title=f"journal static loads ({self.source})",
+            dims=along,
+            coords={
+                "bearing": Variable(along, np.arange(1, self.x.size + 1), "1", "bearing number"),
+                "x": Variable(along, self.x, "m", "bearing position"),
+            },
+            data={
+                "load": Variable(along, self.load, "N", "static load (upward reaction)"),
+                "mass": Variable(along, self.mass, "kg", "the load as a mass"),
+            },
+            attrs={"weight": self.weight, "gravity": self.gravity, "source": self.source},
+            attr_units={"weight": "N", "gravity": "m/s^2"},
+            headline=f"weight {self.weight:.6g} N on {self.x.size} bearing(s)",
+        )
 
 
 def field_matrix(length: float, ei: float, shear: float, q: float) -> np.ndarray:

@@ -181,6 +181,7 @@ class StaticLine(Tabular):
             coords=coords,
             data=data,
             attrs={"speed": self.speed, "gravity_y": self.gravity[0], "gravity_z": self.gravity[1]},
+            attr_units={"speed": "rad/s", "gravity_y": "m/s^2", "gravity_z": "m/s^2"},
             headline=(
                 f"largest deflection {self.max_deflection:.4g} m, largest bending stress "
                 f"{self.max_stress / 1e6:.4g} MPa, bearing loads "

@@ -256,6 +256,7 @@ class Whirl(Tabular):
                 "roots_found": self.root_count.found,
                 "roots_expected": self.root_count.expected,
             },
+            attr_units={"speed": "rad/s"},
             headline=(
                 f"forward {listing(self.forward.frequency, 'rad/s')}, "
                 f"backward {listing(self.backward.frequency, 'rad/s')}"

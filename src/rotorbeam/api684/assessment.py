@@ -119,12 +119,14 @@ class ModeChecks(Tabular):
                 "note": Variable(along, column("note", str), "", "note"),
             },
             attrs={"mode": self.mode, "speed": self.speed, "probe": self.probe},
+            attr_units={"speed": "rad/s", "probe": "m"},
+            parts={"unbalance": self.unbalance},
             headline=f"{len(checks)} checks, {fails} failing",
         )
 
 
-@dataclass(frozen=True)
-class Assessment:
+@dataclass(frozen=True, repr=False)
+class Assessment(Tabular):
     """The API 684 / 617 assessment of a machine: one table per mode, and the rest.
 
     Attributes
@@ -167,6 +169,41 @@ class Assessment:
         else:
             text = f"all {len(judged)} checks pass"
         return text + (f"; {unchecked} not checked" if unchecked else "")
+
+    def _data(self) -> DataSpec:
+        along = ("check",)
+        checks = [(m.mode, c) for m in self.modes for c in m.checks]
+
+        def column(name: str, dtype) -> np.ndarray:
+            values = [getattr(c, name) for _, c in checks]
+            if dtype is float:
+                values = [np.nan if v is None else v for v in values]
+            return np.array(values, dtype=dtype)
+
+        return DataSpec(
+            title="API 684 / 617 assessment",
+            dims=along,
+            coords={
+                "check": Variable(along, np.arange(1, len(checks) + 1), "1", "check number"),
+                "mode": Variable(along, np.array([m for m, _ in checks], int), "1", "mode"),
+            },
+            data={
+                "name": Variable(along, column("name", str), "", "check"),
+                "value": Variable(along, column("value", float), "", "value (unit column)"),
+                "limit": Variable(along, column("limit", float), "", "limit (unit column)"),
+                "unit": Variable(along, column("unit", str), "", "unit of value and limit"),
+                "status": Variable(along, column("status", str), "", "result"),
+            },
+            attrs={
+                "verdict": self.verdict,
+                "rigid_first_critical": self.rigid_first_critical,
+                "not_checked": list(self.notes),
+                "defaults": dict(self.defaults),
+            },
+            attr_units={"rigid_first_critical": "rad/s"},
+            parts={"journal_loads": self.loads, "modes": list(self.modes)},
+            headline=self.verdict,
+        )
 
 
 #: The limits of the checks, as the report states them (API 617 8th ed. defaults).

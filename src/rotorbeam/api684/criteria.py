@@ -150,6 +150,7 @@ class SeparationMargins(Tabular):
                 "status": Variable(along, np.array(self.status, dtype=str), "", "result"),
             },
             attrs={"min_speed": self.min_speed, "mcs": self.mcs, "clause": self.clause},
+            attr_units={"min_speed": "rad/s", "mcs": "rad/s"},
             headline=f"{self.speed.size} peak(s), {fails} failing",
         )
 

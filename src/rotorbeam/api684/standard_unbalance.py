@@ -45,6 +45,7 @@ from rotorbeam.api684.criteria import (
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.machine import Clearance, Machine
 from rotorbeam.model import Rotor
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 
 __all__ = [
     "Placement",
@@ -94,8 +95,8 @@ class Placement:
     weight: tuple[float, ...]
 
 
-@dataclass(frozen=True)
-class StandardUnbalanceResponse:
+@dataclass(frozen=True, repr=False)
+class StandardUnbalanceResponse(Tabular):
     """The standard unbalance response of one mode and its checks.
 
     Attributes
@@ -159,6 +160,67 @@ class StandardUnbalanceResponse:
         """``U`` of the first placement, kg m (half the single ``2 U``)."""
         p = self.placement
         return p.amount[0] / 2 if p.kind == "one antinode" else p.amount[0]
+
+    def _data(self) -> DataSpec:
+        along = ("clearance",)
+        p = self.placement
+        return DataSpec(
+            title=f"standard unbalance response ({p.kind}, {self.critical_speed:.6g} rad/s)",
+            dims=along,
+            coords={
+                "clearance": Variable(
+                    along, np.arange(1, len(self.clearances) + 1), "1", "clearance number"
+                ),
+                "name": Variable(along, np.array([c.name for c in self.clearances], str), ""),
+                "clearance_x": Variable(
+                    along, np.array([c.x for c in self.clearances], float), "m", "position"
+                ),
+            },
+            data={
+                "clearance_amplitude": Variable(
+                    along, self.clearance_amplitude, "m", "largest pk-pk major axis, unscaled"
+                ),
+                "clearance_speed": Variable(along, self.clearance_speed, "rad/s", "its speed"),
+                "scaled_amplitude": Variable(along, self.scaled_amplitude, "m", "S_cc times it"),
+                "clearance_limit": Variable(along, self.clearance_limit, "m", "75 % of it"),
+                "status": Variable(along, np.array(self.clearance_status, str), "", "result"),
+                "probes": Variable(("probe",), self.probes, "m", "probe positions"),
+                "probe_amplitude": Variable(
+                    ("probe",), self.probe_amplitude, "m", "largest pk-pk major axis"
+                ),
+                "probe_speed": Variable(("probe",), self.probe_speed, "rad/s", "its speed"),
+            },
+            attrs={
+                "critical_speed": self.critical_speed,
+                "placement": p.kind,
+                "antinodes": list(p.antinodes),
+                "disks": list(p.disks),
+                "x": list(p.x),
+                "amount": list(p.amount),
+                "phase": list(p.phase),
+                "weight": list(p.weight),
+                "a_max": self.a_max,
+                "a_vl": self.a_vl,
+                "vibration_status": self.vibration_status,
+                "scale_factor": self.scale_factor,
+                "operating_range": list(self.operating_range),
+                "top": self.top,
+            },
+            attr_units={
+                "critical_speed": "rad/s",
+                "antinodes": "m",
+                "x": "m",
+                "amount": "kg m",
+                "phase": "rad",
+                "weight": "kg",
+                "a_max": "m peak-to-peak",
+                "a_vl": "m peak-to-peak",
+                "scale_factor": "1",
+                "operating_range": "rad/s",
+                "top": "rad/s",
+            },
+            headline=f"A_max {self.a_max} m pk-pk against A_vl {self.a_vl:.4g} m",
+        )
 
 
 def loads_of(rotor: Rotor, *, gravity: float = STANDARD_GRAVITY) -> JournalLoads:

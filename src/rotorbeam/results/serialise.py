@@ -13,6 +13,8 @@ The document, key by key, in this order:
   nested lists, one level per dimension, in the order its ``"dims"`` entry says
   (``"speed": [...]``, ``"amplitude": [[...], ...]`` over speed then position);
 - every scalar attribute (the method, the solver, a single speed, ...);
+- the results it is made of (:attr:`DataSpec.parts`: an assessment's modes), each a
+  document of its own (its own ``"units"``), a list of them, or ``null``;
 - ``"dims"``: the dimensions of each array, ``{"amplitude": ["speed", "position"]}``;
 - ``"units"``: the SI unit of every quantity in the document (``"1"`` for a pure
   number; text and flags have none);
@@ -103,17 +105,23 @@ def _parts(name: str, var: Variable):
         yield name, values
 
 
-def document(result: Tabular, **context: object) -> dict[str, Any]:
+def document(
+    result: Tabular,
+    context: Mapping[str, object] | None = None,
+    context_units: Mapping[str, str] | None = None,
+) -> dict[str, Any]:
     """``result`` as a JSON-ready document, SI, with its units and warnings.
 
     Parameters
     ----------
     result : Tabular
         Any result of the package.
-    **context
-        What the caller adds about the run (the model's name, the position asked
-        for): a :class:`Variable` brings its unit, anything else is written as it is.
-        Placed after the title.
+    context : mapping, optional
+        What the caller adds about the run (the model's name, the machine's speeds):
+        written as :func:`json_value` writes it, after the title.
+    context_units : mapping of str to str, optional
+        The units of the context's quantities (``{"x": "m"}``); of the quantities in a
+        context object, under their own names (``{"mcs": "rad/s"}``).
 
     Returns
     -------
@@ -139,11 +147,9 @@ def document(result: Tabular, **context: object) -> dict[str, Any]:
         if unit:
             units[key] = unit
 
-    for key, value in context.items():
-        if isinstance(value, Variable):
-            put(key, json_value(np.asarray(value.values)), value.unit)
-        else:
-            put(key, json_value(value), None)
+    for key, value in (context or {}).items():
+        put(key, json_value(value), None)
+    units.update(context_units or {})
     for name, var in [*spec.coords.items(), *spec.data.items()]:
         for key, values in _parts(name, var):
             put(key, json_array(values), var.unit or None)
@@ -151,6 +157,13 @@ def document(result: Tabular, **context: object) -> dict[str, Any]:
                 dims[key] = list(var.dims)
     for name, value in spec.attrs.items():
         put(name, json_value(value), spec.attr_units.get(name))
+    for name, part in spec.parts.items():
+        if part is None:
+            put(name, None, None)
+        elif isinstance(part, Tabular):
+            put(name, document(part), None)
+        else:
+            put(name, [document(p) for p in part], None)  # type: ignore[attr-defined]
     out["dims"] = dims
     out["units"] = units
     out["warnings"] = [" ".join(str(w).split()) for w in getattr(result, "warnings", ())]

@@ -89,6 +89,10 @@ class DataSpec:
     attr_units : dict of str to str
         The SI unit of each attribute that is a quantity (``{"speed": "rad/s"}``);
         text, flags and counts have none.
+    parts : dict of str to Tabular, sequence of Tabular or None
+        The results this one is made of (an assessment's modes, its journal loads):
+        nested documents in :func:`rotorbeam.results.document`, left out of the frame
+        and the dataset (each is data of its own).
     headline : str
         The headline numbers, for ``repr``.
     keep : ndarray of bool or None
@@ -102,6 +106,7 @@ class DataSpec:
     data: dict[str, Variable]
     attrs: dict[str, object] = field(default_factory=dict)
     attr_units: dict[str, str] = field(default_factory=dict)
+    parts: dict[str, object] = field(default_factory=dict)
     headline: str = ""
     keep: np.ndarray | None = None
 

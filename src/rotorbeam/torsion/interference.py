@@ -124,6 +124,7 @@ class InterferenceDiagram(Tabular):
             coords=coords,
             data=data,
             attrs=attrs,
+            attr_units={"required_margin": "1", "operating_min": "rad/s", "operating_max": "rad/s"},
             headline=(
                 f"{self.intersection_speed.size} intersections; "
                 + ("no operating range" if self.margin is None else f"{failing} margins < 10 %")

@@ -135,6 +135,7 @@ class ForcedResponse(Tabular):
             coords=coords,
             data=data,
             attrs={"kind": self.kind, "damping_ratio": self.damping_ratio},
+            attr_units={"damping_ratio": "1"},
             headline=f"largest {stress} {float(np.max(self.max_stress, initial=0.0)):.6g} Pa",
         )
 
