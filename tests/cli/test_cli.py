@@ -201,13 +201,22 @@ def test_critical_speeds_json_contract(capsys, paper_rotor):
     status, out, _ = run(capsys, "critical-speeds", MODEL, "--count", "3", "--json")
     assert status == 0
     document = json.loads(out)
-    assert document["units"]["forward"] == document["units"]["backward"] == "rad/s"
+    # The result's document (rotorbeam.results.document): critical_speed over
+    # (direction, mode), one row a direction, null where a direction has fewer modes.
+    assert document["direction"] == ["forward", "backward"]
+    assert document["dims"]["critical_speed"] == ["direction", "mode"]
+    assert document["units"]["critical_speed"] == "rad/s"
+    assert document["units"]["log_dec"] == "1"
+    forward, backward = document["critical_speed"]
     expected = rb.critical_speeds(paper_rotor, count=3)
-    np.testing.assert_allclose(document["forward"], expected.forward, rtol=1e-12)
-    np.testing.assert_allclose(document["backward"], expected.backward, rtol=1e-12)
-    np.testing.assert_allclose(document["forward_log_dec"], expected.forward_log_dec, rtol=1e-9)
-    assert len(document["backward_log_dec"]) == 3
-    assert document["forward"] == sorted(document["forward"])
+    np.testing.assert_allclose(forward, expected.forward, rtol=1e-12)
+    np.testing.assert_allclose(backward, expected.backward, rtol=1e-12)
+    np.testing.assert_allclose(document["log_dec"][0], expected.forward_log_dec, rtol=1e-9)
+    assert len(document["log_dec"][1]) == 3
+    assert forward == sorted(forward)
+    assert document["roots_found_forward"] == document["roots_expected_forward"] or (
+        document["roots_expected_forward"] is None
+    )
 
 
 def test_critical_speeds_max_and_no_gyroscopic(capsys, paper_rotor):
@@ -223,13 +232,15 @@ def test_critical_speeds_max_and_no_gyroscopic(capsys, paper_rotor):
     assert status == 0
     document = json.loads(out)
     assert document["shaft_gyroscopic"] is False
-    assert "forward_log_dec" not in document  # undamped
-    assert all(v <= 1100 for v in document["forward"] + document["backward"])
+    assert "log_dec" not in document  # undamped
+    forward, backward = document["critical_speed"]
+    assert all(v <= 1100 for v in forward + backward if v is not None)
     undamped = rb.load_model(EXAMPLES / "kandouci2024_k1e7.toml").with_options(
         shaft_gyroscopic=False
     )
     expected = rb.critical_speeds(undamped, max_speed=1100.0)
-    np.testing.assert_allclose(document["forward"], expected.forward, rtol=1e-12)
+    found = [v for v in forward if v is not None]  # null: padding past the last mode
+    np.testing.assert_allclose(found, expected.forward, rtol=1e-12)
 
 
 def test_whirl_json_contract(capsys):

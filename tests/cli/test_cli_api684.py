@@ -48,20 +48,17 @@ def test_peaks_json_contract(capsys):
     status, out, _ = run(capsys, "peaks", MODEL, "--at", "0.6", "--speeds", "0:2000:401", "--json")
     assert status == 0
     document = json.loads(out)
-    assert document["units"]["speed"] == "rad/s" and document["units"]["amplitude"].startswith("m")
+    assert document["units"]["speed"] == "rad/s" and document["units"]["amplitude"] == "m"
     expected = resonance_peaks(rb.load_model(MODEL), at=0.6, speeds=np.linspace(0, 2000, 401))
-    assert len(document["peaks"]) == len(expected) == 3
-    for row, s, h, af in zip(
-        document["peaks"],
-        expected.speed,
-        expected.half_power,
-        expected.amplification_factor,
-        strict=True,
-    ):
-        assert set(row) == {"speed", "amplitude", "half_power", "amplification_factor"}
-        assert (
-            row["speed"] == s and row["half_power"] == list(h) and row["amplification_factor"] == af
-        )
+    # One array a quantity over the peaks (numbered from 1), the result's own numbers.
+    assert document["peak"] == [1, 2, 3] and len(expected) == 3
+    assert document["speed"] == list(expected.speed)
+    assert document["amplitude"] == list(expected.amplitude)
+    half = np.asarray(expected.half_power, dtype=float)
+    assert document["half_power_low"] == list(half[:, 0])
+    assert document["half_power_high"] == list(half[:, 1])
+    assert document["amplification_factor"] == list(expected.amplification_factor)
+    assert document["x"] == 0.6 and document["units"]["x"] == "m"
     status, out, _ = run(capsys, "peaks", MODEL, "--at", "0.6", "--speeds", "0:2000:401")
     assert status == 0 and "AF [-]" in out and "speed [rpm]" in out
 
@@ -101,7 +98,8 @@ def test_ucs_json_contract(capsys):
     document = json.loads(out)
     np.testing.assert_allclose(document["stiffness"], [1e5, 10**7.5, 1e10])
     assert len(document["forward"]) == 3 and all(len(row) == 2 for row in document["forward"])
-    assert document["intersections"] == []  # constant bearings: nothing to intersect
+    assert document["intersection"] == []  # constant bearings: nothing to intersect
+    assert document["dims"]["forward"] == ["stiffness", "mode"]
     assert document["units"]["forward"] == "rad/s"
 
 

@@ -31,8 +31,9 @@ def test_pedestals_json_and_table(capsys):
     assert code == 0
     data = json.loads(out)
     wanted = pedestal_response(load_model(model), [100.0, 400.0])
-    assert np.allclose(data["major"], wanted.major.T, rtol=1e-12)
-    assert np.allclose(data["y_amplitude"], np.abs(wanted.y).T, rtol=1e-12)
+    assert data["dims"]["major"] == ["speed", "bearing"]
+    assert np.allclose(data["major"], wanted.major, rtol=1e-12)
+    assert np.allclose(data["y_amplitude"], np.abs(wanted.y), rtol=1e-12)
     assert data["bearing"] == [1, 2]
     code, out, _ = run(capsys, "pedestals", str(model), "--speeds", "100,400")
     assert code == 0 and "pedestal of bearing 2" in out

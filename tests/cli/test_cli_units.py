@@ -80,7 +80,7 @@ def test_critical_speeds_in_hz(capsys):
     table = columns(out)
     assert "speed [Hz]" in table and "speed [rad/s]" not in table
     shown = np.array([float(v) for v in table["speed [Hz]"]])
-    si = np.array(document["forward"] + document["backward"])
+    si = np.array(document["critical_speed"][0] + document["critical_speed"][1])
     np.testing.assert_allclose(shown, si / (2 * math.pi), rtol=PRINTED)
 
 
@@ -92,7 +92,7 @@ def test_peaks_amplitude_in_mil(capsys):
     table = columns(out)
     assert "amplitude [mil 0-pk]" in table and "N1 [rpm]" in table
     shown = np.array([float(v) for v in table["amplitude [mil 0-pk]"]])
-    si = np.array([p["amplitude"] for p in document["peaks"]])
+    si = np.array(document["amplitude"])
     np.testing.assert_allclose(shown, si / 25.4e-6, rtol=PRINTED)
 
 

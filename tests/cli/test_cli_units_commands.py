@@ -261,7 +261,7 @@ def test_pedestals_in_the_chosen_units_and_a_bare_speed_far_beyond(capsys):
     table = columns(out)
     np.testing.assert_allclose(table["speed [rpm]"], [1000, 2000, 3000], rtol=PRINTED)
     np.testing.assert_allclose(
-        table["major [um pk-pk]"], 2 * np.array(document["major"][0]) / 1e-6, rtol=PRINTED
+        table["major [um pk-pk]"], 2 * np.array(document["major"])[:, 0] / 1e-6, rtol=PRINTED
     )
     # 3000 bare is rad/s: more than 3x the model's 400 rad/s.
     status, _, err = run(capsys, "pedestals", PEDESTALS, "--speeds", "0:3000:3")

@@ -64,8 +64,8 @@ def test_every_document_has_a_units_object_and_a_warnings_list(capsys):
         assert document["warnings"] == [], args
     status, out, _ = run(capsys, "critical-speeds", model, "--count", "2", "--json")
     units = json.loads(out)["units"]
-    assert units["forward"] == units["backward"] == "rad/s"
-    assert units.get("forward_log_dec", "1") == "1"  # dimensionless: "1" everywhere
+    assert units["critical_speed"] == "rad/s"
+    assert units.get("log_dec", "1") == "1"  # dimensionless: "1" everywhere
 
 
 def test_campbell_json_numbers_branches_from_1_and_says_why_not_n_of_each(capsys, in_rpm):

@@ -4,7 +4,8 @@ resonance peaks of the unbalance response, and the undamped critical speed map."
 from __future__ import annotations
 
 import argparse
-from typing import Any, TypedDict
+
+import numpy as np
 
 from rotorbeam.analysis.critical import critical_speeds
 from rotorbeam.analysis.peaks import resonance_peaks
@@ -13,8 +14,6 @@ from rotorbeam.cli.common import (
     ProgressLine,
     display_units,
     emit,
-    finite_or_none,
-    float_or_none,
     length_option,
     load,
     load_machine,
@@ -33,6 +32,7 @@ from rotorbeam.cli.options import (
     add_solver,
     add_units,
 )
+from rotorbeam.results import document
 from rotorbeam.units import STIFFNESS
 
 
@@ -43,17 +43,6 @@ def _cmd_critical_speeds(args: argparse.Namespace) -> None:
     result = critical_speeds(
         rotor, count=count, max_speed=limit, method=args.method, at=args.at, solver=args.solver
     )
-    document: dict[str, Any] = {
-        "units": {"forward": "rad/s", "backward": "rad/s"},
-        "forward": finite_or_none(result.forward),
-        "backward": finite_or_none(result.backward),
-        "method": result.method,
-        "shaft_gyroscopic": result.shaft_gyroscopic,
-    }
-    if result.forward_log_dec is not None:
-        document["forward_log_dec"] = finite_or_none(result.forward_log_dec)
-        document["backward_log_dec"] = finite_or_none(result.backward_log_dec)
-        document["units"] |= {"forward_log_dec": "1", "backward_log_dec": "1"}
     units = display_units(args, rotor)
 
     def table() -> str:
@@ -73,64 +62,37 @@ def _cmd_critical_speeds(args: argparse.Namespace) -> None:
         head = f"critical speeds ({result.method}; shaft gyroscopic moment {gyro})\n"
         return head + render_table(headers, rows)
 
-    emit(args, document, table)
-
-
-class _Peak(TypedDict):
-    speed: float
-    amplitude: float
-    half_power: list[float | None]
-    amplification_factor: float | None
+    emit(args, document(result), table)
 
 
 def _cmd_peaks(args: argparse.Namespace) -> None:
     rotor, _ = load_machine(args)
     speeds = None if args.speeds is None else parse_speeds(args.speeds, args.rpm, rotor)
     result = resonance_peaks(rotor, at=args.at, speeds=speeds, count=args.count, solver=args.solver)
-    rows: list[_Peak] = [
-        {
-            "speed": float(s),
-            "amplitude": float(a),
-            "half_power": [float_or_none(h[0]), float_or_none(h[1])],
-            "amplification_factor": float_or_none(af),
-        }
-        for s, a, h, af in zip(
-            result.speed,
-            result.amplitude,
-            result.half_power,
-            result.amplification_factor,
-            strict=True,
-        )
-    ]
-    document = {
-        "x": result.x,
-        "speed_range": list(result.speed_range),
-        "peaks": rows,
-        "units": {
-            "speed": "rad/s",
-            "amplitude": "m (semi-major axis of the orbit, 0-peak)",
-            "half_power": "rad/s",
-            "amplification_factor": "1",
-            "x": "m",
-        },
-    }
-
     units = display_units(args, rotor)
 
     def table() -> str:
         body = [
             [
                 k + 1,
-                *units.speed_cells(r["speed"]),
-                float(units.amplitude_value(r["amplitude"])),
+                *units.speed_cells(float(speed)),
+                float(units.amplitude_value(float(amplitude))),
                 *(
                     ["-", "-"]
-                    if None in r["half_power"]
-                    else [float(units.speed_value(h)) for h in r["half_power"]]
+                    if not np.all(np.isfinite(half))
+                    else [float(units.speed_value(float(h))) for h in half]
                 ),
-                "-" if r["amplification_factor"] is None else r["amplification_factor"],
+                "-" if not np.isfinite(af) else float(af),
             ]
-            for k, r in enumerate(rows)
+            for k, (speed, amplitude, half, af) in enumerate(
+                zip(
+                    result.speed,
+                    result.amplitude,
+                    np.asarray(result.half_power, dtype=float).reshape(-1, 2),
+                    result.amplification_factor,
+                    strict=True,
+                )
+            )
         ]
         head = f"resonance peaks of the unbalance response at x = {result.x:g} m\n"
         return head + render_table(
@@ -145,7 +107,7 @@ def _cmd_peaks(args: argparse.Namespace) -> None:
             body,
         )
 
-    emit(args, document, table)
+    emit(args, document(result), table)
 
 
 def _cmd_ucs(args: argparse.Namespace) -> None:
@@ -156,22 +118,6 @@ def _cmd_ucs(args: argparse.Namespace) -> None:
             rotor, stiffness, count=args.count, solver=args.solver, progress=line
         )
     units = display_units(args, rotor)
-    document = {
-        "stiffness": finite_or_none(result.stiffness),
-        "forward": [finite_or_none(row) for row in result.forward],
-        "intersections": [
-            {
-                "mode": c.mode,
-                "bearing": c.bearing,
-                "axis": c.axis,
-                "speed": c.speed,
-                "stiffness": c.stiffness,
-                "extrapolated": c.extrapolated,
-            }
-            for c in result.intersections
-        ],
-        "units": {"stiffness": "N/m (null: rigid)", "forward": "rad/s", "speed": "rad/s"},
-    }
 
     def table() -> str:
         headers = ["k [N/m]"] + [units.speed_label(f"mode {i + 1}") for i in range(args.count)]
@@ -190,7 +136,7 @@ def _cmd_ucs(args: argparse.Namespace) -> None:
             )
         return text
 
-    emit(args, document, table)
+    emit(args, document(result), table)
 
 
 def register(sub: Subcommands) -> None:

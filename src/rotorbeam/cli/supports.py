@@ -13,44 +13,19 @@ from rotorbeam.analysis.pedestals import pedestal_response
 from rotorbeam.cli.common import (
     display_units,
     emit,
-    floats,
     load,
     parse_speed,
     parse_speeds,
     render_table,
 )
 from rotorbeam.cli.options import Subcommands, add_command, add_outputs, add_rpm, add_units
+from rotorbeam.results import document
 
 
 def _cmd_pedestals(args: argparse.Namespace) -> None:
     rotor = load(args)
     speeds = parse_speeds(args.speeds, args.rpm, rotor)
     result = pedestal_response(rotor, speeds)
-    document = {
-        "speed": floats(result.speed),
-        "bearing": [int(b) for b in result.bearing],
-        "x": floats(result.x),
-        "major": [floats(row) for row in result.major.T],
-        "minor": [floats(row) for row in result.minor.T],
-        "y_amplitude": [floats(row) for row in np.abs(result.y).T],
-        "y_phase": [floats(row) for row in np.angle(result.y).T],
-        "z_amplitude": [floats(row) for row in np.abs(result.z).T],
-        "z_phase": [floats(row) for row in np.angle(result.z).T],
-        "shaft_major": [
-            floats(row) for row in (np.abs(result.shaft_forward) + np.abs(result.shaft_backward)).T
-        ],
-        "units": {
-            "speed": "rad/s",
-            "x": "m",
-            "major": "m (semi-major axis of the pedestal's orbit, 0-peak; one list a bearing)",
-            "minor": "m",
-            "y_amplitude": "m",
-            "y_phase": "rad",
-            "z_amplitude": "m",
-            "z_phase": "rad",
-            "shaft_major": "m (the shaft's orbit at the bearing)",
-        },
-    }
     units = display_units(args, rotor)
 
     def table() -> str:
@@ -91,7 +66,7 @@ def _cmd_pedestals(args: argparse.Namespace) -> None:
             parts.append(head + render_table(headers, rows))
         return "\n\n".join(parts)
 
-    emit(args, document, table)
+    emit(args, document(result), table)
 
 
 def _cmd_sensitivity(args: argparse.Namespace) -> None:
@@ -101,28 +76,6 @@ def _cmd_sensitivity(args: argparse.Namespace) -> None:
     )
     speed = parse_speed(args.speed, args.rpm, rotor) if args.speed is not None else 0.0
     result = sensitivity(rotor, args.bearing, frequencies, speed=speed)
-    document = {
-        "bearing": result.bearing,
-        "speed": result.speed,
-        "frequency": floats(result.frequency),
-        "sensitivity": floats(np.abs(result.S)),
-        "sensitivity_phase": floats(np.angle(result.S)),
-        "peak": result.peak,
-        "peak_db": result.peak_db,
-        "peak_frequency": result.peak_frequency,
-        "zone": result.zone,
-        "units": {
-            "speed": "rad/s",
-            "frequency": "rad/s",
-            "sensitivity": "1 (|S|)",
-            "sensitivity_phase": "rad",
-            "peak": "1",
-            "peak_db": "dB",
-            "peak_frequency": "rad/s",
-            "zone": "ISO 14839-3 (A < 3, B < 4, C < 5, D beyond)",
-        },
-    }
-
     units = display_units(args, rotor)
 
     def table() -> str:
@@ -152,7 +105,7 @@ def _cmd_sensitivity(args: argparse.Namespace) -> None:
         headers = [units.speed_label("frequency"), *(["frequency [Hz]"] if hz else [])]
         return head + render_table([*headers, "|S| [-]", "|S| [dB]"], rows) + tail
 
-    emit(args, document, table)
+    emit(args, document(result), table)
 
 
 def register(sub: Subcommands) -> None:
