@@ -110,8 +110,10 @@ def test_api684_tables_and_json(capsys, tmp_path):
     assert status == 0
     document = json.loads(out)
     assert document["machine"]["mcs"] == 900.0
+    assert document["units"]["mcs"] == "rad/s"
+    # Each mode is its ModeChecks' own document: one array a column of its checks.
     first = document["modes"][0]
-    names = [c["name"] for c in first["checks"]]
+    names = first["name"]
     assert names[:5] == [
         "amplification factor",
         "separation margin (below the operating range)",
@@ -128,9 +130,12 @@ def test_api684_tables_and_json(capsys, tmp_path):
     assert unbalance["placement"] == "one antinode"
     assert abs(unbalance["amount"][0] / (2 * 6350 * rotor.mass / n * 1e-6) - 1) < 1e-12
     assert abs(sum(document["journal_loads"]["load"]) / (rotor.mass * 9.80665) - 1) < 1e-12
-    assert document["units"]["a_vl"].startswith("m peak-to-peak")
-    assert all(c["clause"].startswith("API") for c in first["checks"])
-    assert all(c["status"] in ("pass", "fail", "info", "not checked") for c in first["checks"])
+    assert unbalance["units"]["a_vl"].startswith("m peak-to-peak")
+    assert document["journal_loads"]["units"]["load"] == "N"
+    assert all(clause.startswith("API") for clause in first["clause"])
+    assert all(s in ("pass", "fail", "info", "not checked") for s in first["status"])
+    # ... and the assessment's own arrays run over every check of every mode.
+    assert document["status"] == [s for m in document["modes"] for s in m["status"]]
     assert any("clearance" in note for note in document["not_checked"])
     status, out, _ = run(capsys, "api684", path, *options)
     assert status == 0 and "mode 1" in out and "API 684 2.8.2" in out
@@ -181,15 +186,16 @@ def test_api684_says_the_standard_the_verdict_and_each_note_once(capsys, tmp_pat
     options = ("--count", "2", "--stability-points", "4")
     status, out, err = run(capsys, "api684", path, *options, "--json")
     document = json.loads(out)
-    checks = [c for m in document["modes"] for c in m["checks"]]
-    judged = [c for c in checks if c["status"] in ("pass", "fail")]
-    failed = sum(c["status"] == "fail" for c in judged)
+    statuses = [s for m in document["modes"] for s in m["status"]]
+    judged = [s for s in statuses if s in ("pass", "fail")]
+    failed = sum(s == "fail" for s in judged)
     expected = (
         f"{failed} of {len(judged)} checks fail" if failed else f"all {len(judged)} checks pass"
     )
     assert document["verdict"].startswith(expected)
     assert document["machine"]["standard"] == "API 617"
-    assert not any("3.x" in c["clause"] for c in checks)  # exact clauses or section names
+    clauses = [c for m in document["modes"] for c in m["clause"]]
+    assert not any("3.x" in c for c in clauses)  # exact clauses or section names
     status, out, err = run(capsys, "api684", path, *options)
     assert status == 0
     assert f"verdict: {document['verdict']}" in out
