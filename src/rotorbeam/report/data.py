@@ -24,6 +24,7 @@ from rotorbeam.io import dump_model
 from rotorbeam.plotting import branch_labels
 from rotorbeam.report.analyses import ReportData, with_analysis
 from rotorbeam.report.tables import Table, tables
+from rotorbeam.results import json_value
 
 __all__ = ["DATA_FILES", "cell_text", "data_files", "write_csv", "write_data"]
 
@@ -66,24 +67,11 @@ def write_csv(
     return atomic_write(path, write)
 
 
-def _json_value(value: object) -> object:
-    if isinstance(value, float | np.floating):
-        value = float(value)
-        if math.isnan(value):
-            return None
-        if math.isinf(value):
-            return "inf" if value > 0 else "-inf"
-        return value
-    if isinstance(value, np.integer):
-        return int(value)
-    return value
-
-
 def _table_json(table: Table) -> dict[str, object]:
     return {
         "title": table.title,
         "columns": list(table.columns),
-        "rows": [[_json_value(v) for v in row] for row in table.rows],
+        "rows": [[json_value(v) for v in row] for row in table.rows],
         "note": table.note,
     }
 
@@ -432,7 +420,7 @@ def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
             "side": "-1 left of a station, +1 right of it, 0 inside a field",
         },
     }
-    text = json.dumps(document, indent=1, allow_nan=False) + "\n"
+    text = json.dumps(json_value(document), indent=1, allow_nan=False) + "\n"
     written["report.json"] = atomic_write(
         folder / "report.json", lambda p: p.write_text(text, encoding="utf-8")
     )
