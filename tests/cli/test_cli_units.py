@@ -70,7 +70,7 @@ def test_units_change_no_json(capsys):
     _, plain, _ = run(capsys, *base)
     _, chosen, _ = run(capsys, *base, "--units", "Hz,mil,pk-pk,rad")
     assert chosen == plain
-    assert json.loads(chosen)["units"]["amplitude"].startswith("m (")
+    assert json.loads(chosen)["units"]["amplitude"] == "m"  # SI, 0-pk (docs/results.md)
 
 
 def test_critical_speeds_in_hz(capsys):

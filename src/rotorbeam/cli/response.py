@@ -12,7 +12,6 @@ from rotorbeam.analysis.stress import shaft_stresses
 from rotorbeam.cli.common import (
     display_units,
     emit,
-    floats,
     length_option,
     load,
     parse_speed,
@@ -27,6 +26,8 @@ from rotorbeam.cli.options import (
     add_solver,
     add_units,
 )
+from rotorbeam.results import document
+from rotorbeam.results.shaft import WHIRL_NAMES
 
 
 def _cmd_response(args: argparse.Namespace) -> None:
@@ -35,44 +36,7 @@ def _cmd_response(args: argparse.Namespace) -> None:
     result = unbalance_response(
         rotor, speeds, at=[args.at], direction=args.direction, solver=args.solver
     )
-    amplitude = result.amplitude[:, 0]
-    phase = result.phase[:, 0]
-    y, z = result.y[:, 0], result.z[:, 0]
-    whirl = {1: "forward", -1: "backward", 0: "straight"}
-    document = {
-        "speed": floats(result.speed),
-        "x": float(args.at),
-        "amplitude": floats(amplitude),
-        "phase": floats(phase),
-        "forward_amplitude": floats(result.forward_amplitude[:, 0]),
-        "backward_amplitude": floats(result.backward_amplitude[:, 0]),
-        "major": floats(result.major[:, 0]),
-        "minor": floats(result.minor[:, 0]),
-        "major_angle": floats(result.major_angle[:, 0]),
-        "whirl": [whirl[int(v)] for v in result.whirl[:, 0]],
-        "y_amplitude": floats(np.abs(y)),
-        "y_phase": floats(np.angle(y)),
-        "z_amplitude": floats(np.abs(z)),
-        "z_phase": floats(np.angle(z)),
-        "direction": args.direction,
-        "solver": args.solver,
-        "units": {
-            "speed": "rad/s",
-            "x": "m",
-            "amplitude": "m (semi-major axis of the orbit, 0-peak)",
-            "phase": "rad (of the forward component)",
-            "forward_amplitude": "m",
-            "backward_amplitude": "m",
-            "major": "m",
-            "minor": "m",
-            "major_angle": "rad (from y towards z)",
-            "y_amplitude": "m",
-            "y_phase": "rad",
-            "z_amplitude": "m",
-            "z_phase": "rad",
-        },
-    }
-
+    amplitude, phase = result.amplitude[:, 0], result.phase[:, 0]
     units = display_units(args, rotor)
 
     def table() -> str:
@@ -90,14 +54,14 @@ def _cmd_response(args: argparse.Namespace) -> None:
             return head + render_table(headers, rows)
         # Anisotropic supports: the orbit is an ellipse (semi-axes; pk-pk: the axes).
         ellipse_rows = [
-            [*units.speed_cells(s), *(float(a_(v)) for v in (a, b, f, k)), whirl[int(w)]]
+            [*units.speed_cells(s), *(float(a_(v)) for v in (a, b, f, k)), str(w)]
             for s, a, b, f, k, w in zip(
                 result.speed,
                 result.major[:, 0],
                 result.minor[:, 0],
                 result.forward_amplitude[:, 0],
                 result.backward_amplitude[:, 0],
-                result.whirl[:, 0],
+                WHIRL_NAMES[result.whirl[:, 0]],
                 strict=True,
             )
         ]
@@ -107,40 +71,13 @@ def _cmd_response(args: argparse.Namespace) -> None:
         head += "orbit axes; |A|, |B|: forward and backward circular components\n"
         return head + render_table(headers + ["whirl"], ellipse_rows)
 
-    emit(args, document, table)
+    emit(args, document(result, select={"position": 0}), table)
 
 
 def _cmd_stress(args: argparse.Namespace) -> None:
     rotor = load(args)
     speed = parse_speed(args.speed, args.rpm, rotor)
     result = shaft_stresses(rotor, speed, direction=args.direction, solver=args.solver)
-    document = {
-        "speed": result.speed,
-        "x": floats(result.x),
-        "deflection": floats(result.deflection),
-        "moment": floats(result.moment),
-        "shear": floats(result.shear),
-        "sigma": floats(result.sigma),
-        "tau": floats(result.tau),
-        "reduced": floats(result.reduced),
-        "max_reduced": result.max_reduced,
-        "x_max": result.x_max,
-        "direction": args.direction,
-        "solver": args.solver,
-        "units": {
-            "speed": "rad/s",
-            "x": "m",
-            "deflection": "m",
-            "moment": "N m",
-            "shear": "N",
-            "sigma": "Pa",
-            "tau": "Pa",
-            "reduced": "Pa",
-            "max_reduced": "Pa",
-            "x_max": "m",
-        },
-    }
-
     units = display_units(args, rotor)
 
     def table() -> str:
@@ -170,7 +107,7 @@ def _cmd_stress(args: argparse.Namespace) -> None:
         headers += ["sigma [MPa]", "tau [MPa]"]
         return head + render_table(headers + ["reduced [MPa]"], rows) + tail
 
-    emit(args, document, table)
+    emit(args, document(result), table)
 
 
 def register(sub: Subcommands) -> None:

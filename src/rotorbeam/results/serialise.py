@@ -15,7 +15,9 @@ The document, key by key, in this order:
 - every scalar attribute (the method, the solver, a single speed, ...);
 - the results it is made of (:attr:`DataSpec.parts`: an assessment's modes), each a
   document of its own (its own ``"units"``), a list of them, or ``null``;
-- ``"dims"``: the dimensions of each array, ``{"amplitude": ["speed", "position"]}``;
+- ``"dims"``: the dimensions of each array, ``{"amplitude": ["speed", "position"]}``
+  (``select`` takes one index along a dimension: ``{"position": 0}`` leaves
+  ``"amplitude": ["speed"]`` and a scalar ``"x"``);
 - ``"units"``: the SI unit of every quantity in the document (``"1"`` for a pure
   number; text and flags have none);
 - ``"warnings"``: what the analysis warned about, each once, in plain words.
@@ -105,10 +107,22 @@ def _parts(name: str, var: Variable):
         yield name, values
 
 
+def _selected(var: Variable, select: Mapping[str, int]) -> Variable:
+    """``var`` at the chosen index of each dimension in ``select`` it runs along."""
+    values, dims = np.asarray(var.values), var.dims
+    for dim, index in select.items():
+        if dim in dims:
+            values = np.take(values, index, axis=dims.index(dim))
+            dims = tuple(d for d in dims if d != dim)
+    return Variable(dims, values, var.unit, var.description)
+
+
 def document(
     result: Tabular,
     context: Mapping[str, object] | None = None,
     context_units: Mapping[str, str] | None = None,
+    *,
+    select: Mapping[str, int] | None = None,
 ) -> dict[str, Any]:
     """``result`` as a JSON-ready document, SI, with its units and warnings.
 
@@ -122,6 +136,10 @@ def document(
     context_units : mapping of str to str, optional
         The units of the context's quantities (``{"x": "m"}``); of the quantities in a
         context object, under their own names (``{"mcs": "rad/s"}``).
+    select : mapping of str to int, optional
+        One index along a dimension (``{"position": 0}``: the response at its first
+        position): every array along it is taken there and loses that dimension (the
+        coordinates along it become scalars).
 
     Returns
     -------
@@ -151,6 +169,7 @@ def document(
         put(key, json_value(value), None)
     units.update(context_units or {})
     for name, var in [*spec.coords.items(), *spec.data.items()]:
+        var = _selected(var, select or {})
         for key, values in _parts(name, var):
             put(key, json_array(values), var.unit or None)
             if values.ndim:

@@ -17,7 +17,10 @@ from rotorbeam.errors import plain
 from rotorbeam.plotting import bode_figure, stress_figure
 from rotorbeam.results.tabular import DataSpec, Tabular, Variable, position_coords
 
-__all__ = ["ShaftResponse", "StressDistribution"]
+__all__ = ["WHIRL_NAMES", "ShaftResponse", "StressDistribution"]
+
+#: The orbit's direction in words, indexed by :attr:`ShaftResponse.whirl` (+1, -1, 0).
+WHIRL_NAMES = np.array(["straight", "forward", "backward"])
 
 
 @dataclass(frozen=True, repr=False)
@@ -156,6 +159,20 @@ class ShaftResponse(Tabular):
             data[f"{name}_backward"] = Variable(
                 both, getattr(self, f"{name}_backward"), unit, f"{what}, backward component"
             )
+        y, z = self.y, self.z
+        for name, values, unit, what in (
+            ("forward_amplitude", self.forward_amplitude, "m", "|A|, forward component"),
+            ("backward_amplitude", self.backward_amplitude, "m", "|B|, backward component"),
+            ("major", self.major, "m", "semi-major axis of the orbit"),
+            ("minor", self.minor, "m", "semi-minor axis of the orbit"),
+            ("major_angle", self.major_angle, "rad", "major axis from y towards z"),
+            ("y_amplitude", np.abs(y), "m", "|Y|, w_y = Re(Y exp(j Omega t))"),
+            ("y_phase", np.angle(y), "rad", "arg Y"),
+            ("z_amplitude", np.abs(z), "m", "|Z|"),
+            ("z_phase", np.angle(z), "rad", "arg Z"),
+        ):
+            data[name] = Variable(both, values, unit, what)
+        data["whirl"] = Variable(both, WHIRL_NAMES[self.whirl], "", "orbit's direction")
         data["condition"] = Variable(("speed",), self.condition, "1", "condition number")
         headline = ""
         if self.amplitude.size:
@@ -263,8 +280,14 @@ class StressDistribution(Tabular):
             dims=along,
             coords=position_coords(self.x, self.side),
             data=data,
-            attrs={"speed": self.speed, "direction": self.direction, "solver": self.solver},
-            attr_units={"speed": "rad/s"},
+            attrs={
+                "speed": self.speed,
+                "direction": self.direction,
+                "solver": self.solver,
+                "max_reduced": self.max_reduced if self.reduced.size else None,
+                "x_max": self.x_max if self.reduced.size else None,
+            },
+            attr_units={"speed": "rad/s", "max_reduced": "Pa", "x_max": "m"},
             headline=(
                 f"largest reduced stress {self.max_reduced / 1e6:.4g} MPa at x = {self.x_max:.4g} m"
             ),
