@@ -251,13 +251,16 @@ def test_whirl_json_contract(capsys):
     assert status == 0
     document = json.loads(out)
     assert document["speed"] == pytest.approx(4000 * math.pi / 30)
-    for name in ("forward", "backward"):
-        assert set(document[name]) == {"frequency", "log_dec", "damping_ratio"}
-        assert len(document[name]["frequency"]) == 2
-        assert all(f > 0 for f in document[name]["frequency"])
+    # The Whirl's document: each quantity over (direction, mode), one row a direction.
+    assert document["direction"][:2] == ["forward", "backward"]
+    assert document["dims"]["frequency"] == ["direction", "mode"]
+    assert document["units"]["frequency"] == "rad/s" and document["units"]["log_dec"] == "1"
+    for row in document["frequency"][:2]:
+        assert len(row) == 2 and all(f > 0 for f in row)
     expected = rb.whirl_frequencies(rb.load_model(model), 4000 * math.pi / 30, count=2)
-    np.testing.assert_allclose(document["forward"]["frequency"], expected.forward.frequency)
-    np.testing.assert_allclose(document["backward"]["log_dec"], expected.backward.log_dec)
+    np.testing.assert_allclose(document["frequency"][0], expected.forward.frequency)
+    np.testing.assert_allclose(document["log_dec"][1], expected.backward.log_dec)
+    assert document["roots_found"] == document["roots_expected"]
 
 
 def test_campbell_and_modes_json(capsys):
@@ -265,12 +268,15 @@ def test_campbell_and_modes_json(capsys):
     status, out, _ = run(capsys, "campbell", model, "--speeds", "0:600:7", "--count", "2", "--json")
     assert status == 0
     document = json.loads(out)
-    assert len(document["speed"]) == 7 and len(document["branches"]) == 4
-    assert {b["direction"] for b in document["branches"]} == {"forward", "backward"}
-    assert document["crossings"]
+    assert len(document["speed"]) == 7 and document["branch"] == [1, 2, 3, 4]
+    assert document["dims"]["frequency"] == ["speed", "branch"]
+    assert set(document["direction"]) == {"forward", "backward"}
+    assert document["crossing_speed"] and document["units"]["crossing_speed"] == "rad/s"
     status, out, _ = run(capsys, "modes", model, "--count", "2", "--json")
     assert status == 0
-    modes = json.loads(out)["modes"]
+    document = json.loads(out)
+    assert document["method"] == "svd"
+    modes = document["modes"]  # each a ModeShape's own document
     assert [m["direction"] for m in modes] == ["forward", "forward", "backward", "backward"]
     for mode in modes:
         amplitude = np.hypot(mode["W_real"], mode["W_imag"])

@@ -104,8 +104,9 @@ def test_campbell_in_rpm_and_the_model_default(capsys, tmp_path):
     table = columns(out)
     assert list(table)[:2] == ["speed [rpm]", "F1 [rpm]"]
     shown = np.array([float(v) for v in table["F1 [rpm]"]])
-    forward = next(b for b in document["branches"] if b["direction"] == "forward")
-    np.testing.assert_allclose(shown, np.array(forward["frequency"]) / RPM, rtol=PRINTED)
+    first = document["direction"].index("forward")
+    forward = np.array(document["frequency"])[:, first]
+    np.testing.assert_allclose(shown, forward / RPM, rtol=PRINTED)
     # The model's [analysis] units are the default of the tables.
     rotor = rb.load_model(SMALL)
     rotor = replace(rotor, analysis=replace(rotor.analysis, units="rpm"))

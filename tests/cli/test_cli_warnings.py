@@ -74,13 +74,15 @@ def test_campbell_json_numbers_branches_from_1_and_says_why_not_n_of_each(capsys
     )
     assert status == 0
     document = json.loads(out)
-    branches = document["branches"]
-    assert [b["branch"] for b in branches] == list(range(1, len(branches) + 1))
-    labels = {b["branch"]: b["label"] for b in branches}
-    for crossing in document["crossings"]:
-        assert 1 <= crossing["branch"] <= len(branches)
-        assert labels[crossing["branch"]][0] == crossing["direction"][0].upper()
-    counts = {d: sum(b["direction"] == d for b in branches) for d in ("forward", "backward")}
+    branches = document["branch"]
+    assert branches == list(range(1, len(branches) + 1))
+    labels = dict(zip(branches, document["label"], strict=True))
+    for branch, direction in zip(
+        document["crossing_branch"], document["crossing_direction"], strict=True
+    ):
+        assert 1 <= branch <= len(branches)
+        assert labels[branch][0] == direction[0].upper()
+    counts = {d: document["direction"].count(d) for d in ("forward", "backward")}
     told = [w for w in document["notes"] if "not 3 of each direction" in w]
     # This anisotropic rotor's lowest 6 modes are 4 forward and 2 backward: said so.
     assert counts == {"forward": 4, "backward": 2}

@@ -190,6 +190,17 @@ class Campbell(Tabular):
         data["crossing_log_dec"] = Variable(
             along, np.array([x.log_dec for x in c], dtype=float), "1", "log decrement there"
         )
+        data["crossing_critically_damped"] = Variable(
+            along,
+            np.array([x.critically_damped for x in c], dtype=bool),
+            "1",
+            "critically damped (API 684: AF ~ pi / log dec < 2.5)",
+        )
+        # F1, F2, ..., B1, ...: by direction and order, numbered from 1
+        labels = [
+            f"{d[0].upper()}{list(self.direction[: b + 1]).count(d)}"
+            for b, d in enumerate(self.direction)
+        ]
         unstable = int(np.count_nonzero(self.unstable))
         return DataSpec(
             title="Campbell diagram",
@@ -200,6 +211,7 @@ class Campbell(Tabular):
                 "direction": Variable(
                     ("branch",), np.array(self.direction, dtype=str), "", "branch direction"
                 ),
+                "label": Variable(("branch",), np.array(labels, dtype=str), "", "branch name"),
                 "crossing": Variable(along, np.arange(1, len(c) + 1), "1", "crossing number"),
             },
             data=data,

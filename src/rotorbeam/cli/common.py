@@ -337,6 +337,12 @@ def warning_texts(args: argparse.Namespace) -> list[str]:
     return out
 
 
+def _gist(warning: str) -> str:
+    """A warning's words before its first number in parentheses: the same warning with
+    other numbers (the library merges them over a call) has the same gist."""
+    return warning.split("(", 1)[0]
+
+
 def emit(args: argparse.Namespace, document: dict[str, Any], table: Callable[[], str]) -> None:
     """Print ``document`` as JSON with ``--json``, else the text ``table()``.
 
@@ -347,8 +353,12 @@ def emit(args: argparse.Namespace, document: dict[str, Any], table: Callable[[],
         units = document.get("units")
         if not isinstance(units, dict):
             raise TypeError(f"{args.command}: the JSON document needs a units object")
+        caught = warning_texts(args)
+        # The result's own warnings that the command did not warn about; one the library
+        # merged over a call (a table's range, said once a bearing) is there already.
+        said = {_gist(w) for w in caught}
         own = [" ".join(str(w).split()) for w in document.get("warnings", ())]
-        caught = [w for w in warning_texts(args) if w not in own]
+        own = [w for w in dict.fromkeys(own) if _gist(w) not in said]
         document = {**document, "warnings": own + caught}
         json.dump(document, sys.stdout, indent=None if args.compact else 1, allow_nan=False)
         sys.stdout.write("\n")

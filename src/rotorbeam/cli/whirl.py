@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import argparse
 import math
-from typing import Any
 
 import numpy as np
 
@@ -16,8 +15,6 @@ from rotorbeam.cli.common import (
     ProgressLine,
     display_units,
     emit,
-    finite_or_none,
-    floats,
     load,
     parse_speed,
     parse_speeds,
@@ -34,22 +31,7 @@ from rotorbeam.cli.options import (
     add_units,
 )
 from rotorbeam.display import DisplayUnits
-
-
-def _whirl_document(whirl) -> dict[str, Any]:
-    names: tuple[str, ...] = ("forward", "backward")
-    names += tuple(n for n in ("mixed", "planar") if getattr(whirl, n).eigenvalue.size)
-    document: dict[str, Any] = {}
-    for name in names:
-        roots = getattr(whirl, name)
-        document[name] = {
-            "frequency": floats(roots.frequency),
-            "log_dec": floats(roots.log_dec),
-            "damping_ratio": floats(roots.damping_ratio),
-        }
-        if roots.forward_share is not None:
-            document[name]["forward_energy_share"] = floats(roots.forward_share)
-    return document
+from rotorbeam.results import document, documents
 
 
 def _frequency_headers(units: DisplayUnits) -> list[str]:
@@ -67,16 +49,6 @@ def _cmd_whirl(args: argparse.Namespace) -> None:
     rotor = load(args)
     speed = parse_speed(args.speed, args.rpm, rotor)
     whirl = whirl_frequencies(rotor, speed, count=args.count, solver=args.solver)
-    document = {"speed": speed, **_whirl_document(whirl)}
-    document["overdamped_decay_rate"] = floats(whirl.overdamped_decay_rate)
-    document["units"] = {
-        "speed": "rad/s",
-        "frequency": "rad/s",
-        "log_dec": "1",
-        "damping_ratio": "1",
-        "overdamped_decay_rate": "1/s",
-        "forward_energy_share": "1 (forward share of the shaft's kinetic energy)",
-    }
     units = display_units(args, rotor)
 
     def table() -> str:
@@ -101,15 +73,7 @@ def _cmd_whirl(args: argparse.Namespace) -> None:
             body += f"\noverdamped (non-oscillating) roots, Re s [1/s] (< 0: they decay): {rates}"
         return head + body
 
-    emit(args, document, table)
-
-
-def _labels(directions) -> list[str]:
-    """Branch names F1, F2, ..., B1, ... by direction and order (as the report's)."""
-    return [
-        f"{d[0].upper()}{sum(1 for x in directions[: b + 1] if x == d)}"
-        for b, d in enumerate(directions)
-    ]
+    emit(args, document(whirl), table)
 
 
 def _cmd_campbell(args: argparse.Namespace) -> None:
@@ -118,35 +82,10 @@ def _cmd_campbell(args: argparse.Namespace) -> None:
     with ProgressLine(args, "Campbell diagram") as line:
         result = campbell(rotor, speeds, count=args.count, solver=args.solver, progress=line)
     units = display_units(args, rotor)
-    document = {
-        "speed": floats(result.speed),
-        "branches": [
-            {
-                "branch": b + 1,  # numbered from 1, as everywhere
-                "label": label,
-                "direction": result.direction[b],
-                "frequency": finite_or_none(result.frequency[:, b]),
-                "log_dec": finite_or_none(result.log_dec[:, b]),
-            }
-            for b, label in enumerate(_labels(result.direction))
-        ],
-        "crossings": [
-            {
-                "direction": c.direction,
-                "branch": c.branch + 1,  # the branches' number, from 1
-                "speed": c.speed,
-                "log_dec": c.log_dec,
-                "critically_damped": c.critically_damped,  # API 684: AF ~ pi/log_dec < 2.5
-            }
-            for c in result.crossings
-        ],
-        "units": {"speed": "rad/s", "frequency": "rad/s", "log_dec": "1"},
-    }
     note = branch_counts_note(result, args.count)
-    document["notes"] = [] if note is None else [note]
 
     def table() -> str:
-        labels = _labels(result.direction)
+        labels = list(result.data_spec().coords["label"].values)
         headers = [units.speed_label("speed")] + [units.speed_label(label) for label in labels]
         rows = [
             [float(units.speed_value(result.speed[k]))]
@@ -167,29 +106,12 @@ def _cmd_campbell(args: argparse.Namespace) -> None:
             + ("" if note is None else f"\nnote: {note}")
         )
 
-    emit(args, document, table)
+    emit(args, document(result, {"notes": [] if note is None else [note]}), table)
 
 
 def _cmd_modes(args: argparse.Namespace) -> None:
     rotor = load(args)
     shapes = critical_mode_shapes(rotor, count=args.count, method=args.method)
-    document = {
-        "modes": [
-            {
-                "direction": m.direction,
-                "speed": m.speed,
-                "whirl_frequency": float(abs(m.eigenvalue.real)),
-                "log_dec": m.log_dec,
-                "x": floats(m.x),
-                "W_real": floats(m.W.real),
-                "W_imag": floats(m.W.imag),
-            }
-            for m in shapes
-        ],
-        "method": args.method,
-        "units": {"speed": "rad/s", "whirl_frequency": "rad/s", "x": "m", "W": "1 (max |W| = 1)"},
-    }
-
     units = display_units(args, rotor)
 
     def table() -> str:
@@ -210,7 +132,7 @@ def _cmd_modes(args: argparse.Namespace) -> None:
             headers + ["max |W| at [m]"], rows
         )
 
-    emit(args, document, table)
+    emit(args, documents("modes", shapes, {"method": args.method}), table)
 
 
 def register(sub: Subcommands) -> None:

@@ -15,7 +15,7 @@ is). The result types of the analyses live beside them in :mod:`rotorbeam.analys
 """
 
 from rotorbeam.results.roots import NOT_CHECKED, RootCount
-from rotorbeam.results.serialise import document, json_array, json_value
+from rotorbeam.results.serialise import document, documents, json_array, json_value
 from rotorbeam.results.shaft import ShaftResponse, StressDistribution
 from rotorbeam.results.tabular import (
     DataSpec,
@@ -35,6 +35,7 @@ __all__ = [
     "Tabular",
     "Variable",
     "document",
+    "documents",
     "grid_parts",
     "json_array",
     "json_value",

@@ -36,14 +36,14 @@ they read back as the same doubles. What JSON cannot hold is written so:
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
 
 from rotorbeam.results.tabular import Tabular, Variable
 
-__all__ = ["document", "json_array", "json_value"]
+__all__ = ["document", "documents", "json_array", "json_value"]
 
 
 def json_value(value: object) -> Any:
@@ -187,3 +187,23 @@ def document(
     out["units"] = units
     out["warnings"] = [" ".join(str(w).split()) for w in getattr(result, "warnings", ())]
     return out
+
+
+def documents(
+    key: str,
+    results: Sequence[Tabular],
+    context: Mapping[str, object] | None = None,
+    context_units: Mapping[str, str] | None = None,
+) -> dict[str, Any]:
+    """Several results of one kind (the mode shapes at the critical speeds) as one
+    document: ``"title"``, the context, ``key``: the list of their documents (each with
+    its own units), ``"units"`` (the context's) and ``"warnings"`` (all of them, each
+    once)."""
+    parts = [document(r) for r in results]
+    said = list(dict.fromkeys(w for part in parts for w in part["warnings"]))
+    out: dict[str, Any] = {"title": f"{len(parts)} {key}"}
+    out |= {k: json_value(v) for k, v in (context or {}).items()}
+    if key in out:
+        raise ValueError(f"documents: key {key!r} twice")
+    out[key] = parts
+    return out | {"units": dict(context_units or {}), "warnings": said}
