@@ -28,20 +28,20 @@ def test_frf_json_contract(capsys, paper_rotor):
     )  # fmt: skip
     assert status == 0
     document = json.loads(out)
-    assert {"frequency", "receptance", "units", "warnings"} <= document.keys()
+    assert {"frequency", "receptance_real", "receptance_imag", "units", "warnings"} <= set(document)
+    assert document["dims"]["receptance_real"] == ["frequency", "output", "direction"]
     np.testing.assert_allclose(document["frequency"], np.linspace(0, 3000, 31))
     expected = rb.frf(
         paper_rotor, speed=500.0, inputs=(0.6, "z"), outputs=[0.1, 1.0],
         frequencies=np.linspace(0, 3000, 31),
     )  # fmt: skip
-    for p, entry in enumerate(document["outputs"]):
-        for d, axis in enumerate("yz"):
-            value = np.array(entry["receptance"][axis]["real"]) + 1j * np.array(
-                entry["receptance"][axis]["imag"]
-            )
-            np.testing.assert_array_equal(value, expected.receptance[:, p, d, 0])
-    assert document["receptance"] == document["outputs"][0]["receptance"]
-    assert document["units"]["receptance"] == "m/N" and document["units"]["frequency"] == "rad/s"
+    value = np.array(document["receptance_real"]) + 1j * np.array(document["receptance_imag"])
+    np.testing.assert_array_equal(value, expected.receptance[..., 0])  # exact: the same doubles
+    assert document["output_x"] == [0.1, 1.0] and document["direction"] == ["y", "z"]
+    assert document["input_x"] == 0.6 and document["input_direction"] == "z"
+    assert document["unit"] == ["m/N", "m/N"]
+    assert document["units"]["receptance_real"] == "m/N"
+    assert document["units"]["frequency"] == "rad/s"
 
 
 def test_frf_hz_mobility_and_table(capsys, paper_rotor):
@@ -52,7 +52,7 @@ def test_frf_hz_mobility_and_table(capsys, paper_rotor):
     assert status == 0
     document = json.loads(out)
     np.testing.assert_allclose(document["frequency"], [20 * math.pi, 40 * math.pi])
-    assert document["units"]["mobility"] == "rad/s/N"
+    assert document["units"]["mobility_real"] == "rad/s/N"
     status, out, _ = run(
         capsys, "frf", MODEL, "--input", "0.1", "--output", "0.6", "--frequencies", "0:100:3"
     )
@@ -75,8 +75,8 @@ def test_static_json_contract(capsys, paper_rotor):
     assert status == 0
     document = json.loads(out)
     expected = rb.static_line(paper_rotor)
-    np.testing.assert_array_equal(document["deflection"]["z"], expected.deflection[:, 1])
-    reactions = [b["reaction"]["z"] for b in document["bearings"]]
+    np.testing.assert_array_equal(document["deflection_z"], expected.deflection[:, 1])
+    reactions = document["reaction_z"]
     np.testing.assert_array_equal(reactions, expected.reaction[:, 1])
     # The reactions carry the weight (statics), to the round-off of the static solve
     # (three supports, condition ~1e8 after column scaling: 1e-10).
@@ -101,10 +101,11 @@ def test_forced_json_contract(capsys, tmp_path):
     assert status == 0
     document = json.loads(out)
     expected = rb.forced_response(rb.load_model(path), np.linspace(0, 1000, 5), at=[0.5])
-    assert [c["label"] for c in document["components"]] == ["1x", "2x"]
-    for c, component in enumerate(document["components"]):
-        np.testing.assert_array_equal(component["y"]["real"], expected.y[:, c, 0].real)
-        np.testing.assert_array_equal(component["major"], expected.major[:, c, 0])
+    # At the one position asked for: y, z and major over (speed, component).
+    assert document["component"] == ["1x", "2x"] and document["x"] == 0.5
+    assert document["dims"]["y_real"] == ["speed", "component"]
+    np.testing.assert_array_equal(document["y_real"], expected.y[:, :, 0].real)
+    np.testing.assert_array_equal(document["major"], expected.major[:, :, 0])
     np.testing.assert_array_equal(document["amplitude"], expected.amplitude[:, 0])
     status, out, _ = run(
         capsys, "forced", str(path), "--speeds", "100", "--at", "0.5", "--no-unbalance"

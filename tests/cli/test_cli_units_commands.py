@@ -86,10 +86,12 @@ def test_frf_table_in_rpm_and_um_per_newton_against_the_json(capsys):
     np.testing.assert_allclose(
         table["frequency [rpm]"], np.array(document["frequency"]) / RPM, rtol=PRINTED
     )
-    y = document["receptance"]["y"]
-    si = np.hypot(y["real"], y["imag"])
+    # receptance over (frequency, output, direction): output 1, direction y
+    real = np.array(document["receptance_real"])[:, 0, 0]
+    imag = np.array(document["receptance_imag"])[:, 0, 0]
+    si = np.hypot(real, imag)
     np.testing.assert_allclose(table["|y| x=0.2 [um/N]"], si / 1e-6, rtol=PRINTED)
-    assert document["units"]["receptance"] == "m/N"  # the JSON stays SI
+    assert document["units"]["receptance_real"] == "m/N"  # the JSON stays SI
 
 
 def test_frf_unit_strings_equal_their_si_numbers(capsys):
@@ -102,9 +104,11 @@ def test_frf_unit_strings_equal_their_si_numbers(capsys):
     for other in (hz, bare):
         np.testing.assert_allclose(other["frequency"], written["frequency"], rtol=CONVERTED)
         assert other["speed"] == pytest.approx(written["speed"], rel=CONVERTED)
-        assert other["input"]["x"] == pytest.approx(written["input"]["x"], rel=CONVERTED)
+        assert other["input_x"] == pytest.approx(written["input_x"], rel=CONVERTED)
         np.testing.assert_allclose(
-            other["receptance"]["z"]["real"], written["receptance"]["z"]["real"], rtol=1e-9
+            np.array(other["receptance_real"])[:, 0, 1],
+            np.array(written["receptance_real"])[:, 0, 1],
+            rtol=1e-9,
         )  # the same speeds to 1e-15: the receptances agree to the solve's round-off
 
 
@@ -132,15 +136,15 @@ def test_static_deflections_in_um_not_peak_to_peak(capsys):
     assert "bearings at spin 9000 rpm" in out.splitlines()[0]
     table = columns(out)
     assert "w_z [um]" in table and "w_z [um pk-pk]" not in table and "w_z [m]" not in table
-    si = np.array([b["deflection"]["z"] for b in document["bearings"]])
+    si = np.array(document["bearing_deflection_z"])
     np.testing.assert_allclose(table["w_z [um]"], si / 1e-6, rtol=PRINTED)
     largest = document["max_deflection"] / 1e-6
     assert f"largest deflection {largest:.6g} um" in out
     assert table["bearing"].tolist() == [1, 2]  # numbered from 1
     assert "DE journal" in out and "NDE journal" in out
     bare = json_of(capsys, "static", TURBINE, "--speed", repr(9000 * RPM), "--gravity", "9.81")
-    assert bare["gravity"] == document["gravity"]
-    np.testing.assert_allclose(bare["deflection"]["z"], document["deflection"]["z"], rtol=1e-12)
+    assert bare["gravity_z"] == document["gravity_z"] and bare["gravity_y"] == 0.0
+    np.testing.assert_allclose(bare["deflection_z"], document["deflection_z"], rtol=1e-12)
 
 
 def test_static_gravity_errors_echo_what_was_written(capsys):

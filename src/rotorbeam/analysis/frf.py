@@ -332,6 +332,18 @@ class FrequencyResponse(Tabular):
         data = {
             self.quantity: Variable(dims, self.values, self.units, f"{self.quantity} (SI)"),
             "condition": Variable(("frequency",), self.condition, "1", "condition number"),
+            "unit": Variable(
+                ("output", "input"),
+                np.array(
+                    [
+                        [self.unit(p, k) for k in range(1, len(self.inputs) + 1)]
+                        for p in range(1, len(self.outputs) + 1)
+                    ],
+                    dtype=str,
+                ).reshape(len(self.outputs), len(self.inputs)),
+                "",
+                "SI unit of the values of an output and an input",
+            ),
         }
         magnitude = np.abs(self.values)
         f, p, d, k = (int(i) for i in np.unravel_index(int(np.argmax(magnitude)), magnitude.shape))

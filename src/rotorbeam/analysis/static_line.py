@@ -175,13 +175,30 @@ class StaticLine(Tabular):
             data[f"reaction_{axis}"] = Variable(
                 bearings, self.reaction[:, i], "N", "force of the bearing on the shaft"
             )
+        data["bearing_load"] = Variable(bearings, self.bearing_load, "N", "static load")
+        for i, axis in enumerate("yz"):
+            data[f"bearing_deflection_{axis}"] = Variable(
+                bearings, self.bearing_deflection[:, i], "m", "journal's static displacement"
+            )
         return DataSpec(
             title="static line",
             dims=along,
             coords=coords,
             data=data,
-            attrs={"speed": self.speed, "gravity_y": self.gravity[0], "gravity_z": self.gravity[1]},
-            attr_units={"speed": "rad/s", "gravity_y": "m/s^2", "gravity_z": "m/s^2"},
+            attrs={
+                "speed": self.speed,
+                "gravity_y": self.gravity[0],
+                "gravity_z": self.gravity[1],
+                "max_deflection": self.max_deflection,
+                "max_stress": self.max_stress,
+            },
+            attr_units={
+                "speed": "rad/s",
+                "gravity_y": "m/s^2",
+                "gravity_z": "m/s^2",
+                "max_deflection": "m",
+                "max_stress": "Pa",
+            },
             headline=(
                 f"largest deflection {self.max_deflection:.4g} m, largest bending stress "
                 f"{self.max_stress / 1e6:.4g} MPa, bearing loads "

@@ -17,7 +17,6 @@ from rotorbeam.cli.common import (
     ACCELERATION,
     display_units,
     emit,
-    floats,
     length_text,
     length_value,
     load,
@@ -30,6 +29,7 @@ from rotorbeam.cli.common import (
 from rotorbeam.cli.options import Subcommands, add_command, add_outputs, add_rpm, add_units
 from rotorbeam.display import AMPLITUDE_UNITS, DisplayUnits
 from rotorbeam.errors import RotorbeamError
+from rotorbeam.results import document
 
 
 def _shown_unit(units: DisplayUnits, si_unit: str) -> tuple[str, float]:
@@ -88,35 +88,6 @@ def _cmd_frf(args: argparse.Namespace) -> None:
         quantity=args.quantity,
     )
     values = result.values[..., 0]  # (F, P, 2): the one input
-    unit = result.unit(1, 1)
-
-    def parts(p: int) -> dict[str, dict[str, list[float]]]:
-        return {
-            axis: {"real": floats(values[:, p, d].real), "imag": floats(values[:, p, d].imag)}
-            for d, axis in enumerate("yz")
-        }
-
-    document = {
-        "frequency": floats(result.frequency),
-        "speed": speed,
-        "input": {"x": x_in, "direction": args.input_direction, "kind": args.input_kind},
-        args.quantity: parts(0),
-        "outputs": [
-            {"x": p.x, "kind": p.kind, args.quantity: parts(i)}
-            for i, p in enumerate(result.outputs)
-        ],
-        "quantity": args.quantity,
-        "units": {
-            "frequency": "rad/s",
-            "speed": "rad/s",
-            "x": "m",
-            args.quantity: unit,
-        },
-        "warnings": list(result.warnings),
-    }
-    for i, entry in enumerate(document["outputs"]):
-        entry["unit"] = result.unit(i + 1, 1)
-
     units = display_units(args, rotor)
 
     def table() -> str:
@@ -139,7 +110,7 @@ def _cmd_frf(args: argparse.Namespace) -> None:
             rows.append(row)
         return head + render_table(headers, rows)
 
-    emit(args, document, table)
+    emit(args, document(result, select={"input": 0}), table)
 
 
 def _cmd_forced(args: argparse.Namespace) -> None:
@@ -147,37 +118,6 @@ def _cmd_forced(args: argparse.Namespace) -> None:
     speeds = parse_speeds(args.speeds, args.rpm, rotor)
     at = parse_length(args.at, "--at", rotor)
     result = forced_response(rotor, speeds, at=[at], unbalance=not args.no_unbalance)
-    document = {
-        "speed": floats(result.speed),
-        "x": at,
-        "components": [
-            {
-                "label": label,
-                "frequency": floats(result.frequency[:, c]),
-                "y": {
-                    "real": floats(result.y[:, c, 0].real),
-                    "imag": floats(result.y[:, c, 0].imag),
-                },
-                "z": {
-                    "real": floats(result.z[:, c, 0].real),
-                    "imag": floats(result.z[:, c, 0].imag),
-                },
-                "major": floats(result.major[:, c, 0]),
-            }
-            for c, label in enumerate(result.components)
-        ],
-        "amplitude": floats(result.amplitude[:, 0]),
-        "units": {
-            "speed": "rad/s",
-            "x": "m",
-            "frequency": "rad/s",
-            "y": "m (phasor: w_y = Re(Y exp(j omega t)))",
-            "z": "m",
-            "major": "m (semi-major axis of the component's orbit, 0-peak)",
-            "amplitude": "m (sum of the components' semi-major axes)",
-        },
-        "warnings": list(result.warnings),
-    }
     units = display_units(args, rotor)
 
     def table() -> str:
@@ -198,7 +138,7 @@ def _cmd_forced(args: argparse.Namespace) -> None:
         ]
         return head + render_table(headers, rows)
 
-    emit(args, document, table)
+    emit(args, document(result, select={"position": 0}), table)
 
 
 def _bearing_name(rotor, index: int) -> str:
@@ -218,46 +158,6 @@ def _cmd_static(args: argparse.Namespace) -> None:
     result = static_line(
         rotor, gravity=gravity, gravity_direction=args.gravity_direction, speed=speed
     )
-    document = {
-        "x": floats(result.x),
-        "side": [int(v) for v in result.side],
-        "deflection": {a: floats(result.deflection[:, i]) for i, a in enumerate("yz")},
-        "slope": {a: floats(result.slope[:, i]) for i, a in enumerate("yz")},
-        "shear": {a: floats(result.shear[:, i]) for i, a in enumerate("yz")},
-        "moment": {a: floats(result.moment[:, i]) for i, a in enumerate("yz")},
-        "stress": floats(result.stress),
-        "bearings": [
-            {
-                "number": i + 1,
-                "x": float(result.bearing_x[i]),
-                "reaction": {a: float(result.reaction[i, k]) for k, a in enumerate("yz")},
-                "load": float(result.bearing_load[i]),
-                "deflection": {
-                    a: float(result.bearing_deflection[i, k]) for k, a in enumerate("yz")
-                },
-            }
-            for i in range(result.bearing_x.size)
-        ],
-        "max_deflection": result.max_deflection,
-        "max_stress": result.max_stress,
-        "gravity": {a: float(result.gravity[i]) for i, a in enumerate("yz")},
-        "speed": speed,
-        "units": {
-            "x": "m",
-            "deflection": "m",
-            "slope": "rad",
-            "shear": "N",
-            "moment": "N m",
-            "stress": "Pa",
-            "reaction": "N (force of the bearing on the shaft)",
-            "load": "N",
-            "max_deflection": "m",
-            "max_stress": "Pa",
-            "gravity": "m/s^2",
-            "speed": "rad/s",
-        },
-    }
-
     units = display_units(args, rotor)
 
     def table() -> str:
@@ -289,7 +189,7 @@ def _cmd_static(args: argparse.Namespace) -> None:
         )
         return head + render_table(headers, rows) + tail
 
-    emit(args, document, table)
+    emit(args, document(result), table)
 
 
 def register(sub: Subcommands) -> None:
