@@ -169,9 +169,8 @@ def test_stability_defaults_from_the_machine_table(capsys, tmp_path):
     assert abs(document["q_a"] - 4333.65) < 0.01
     np.testing.assert_allclose(document["q"][-1], 10 * document["q_a"])
     assert document["verdict"] in ("pass", "fail")
-    assert document["verdict"] == (
-        "pass" if set(document["status"].values()) == {"pass"} else "fail"
-    )
+    statuses = {document["status_ratio"], document["status_log_dec_at_q_a"]}
+    assert document["verdict"] == ("pass" if statuses == {"pass"} else "fail")
     status, _, err = run(capsys, "stability", MODEL)
     assert status == 2 and "[machine] table whose mcs is used" in err
     # Q_0 needs no --q-max (nor q_A): the sweep steps out until the log dec is <= 0.

@@ -34,10 +34,11 @@ def test_torsional_json_is_si_with_units_and_warnings(capsys):
     np.testing.assert_array_equal(document["frequency"], api.frequency)
     assert document["units"]["frequency"] == "rad/s"
     assert document["warnings"] == []
-    assert document["rigid_body_modes"] == 1
-    assert [m["number"] for m in document["modes"]] == [1, 2, 3]
-    assert len(document["modes"][0]["angle"]) == len(document["x"])
-    assert document["root_count"] == {"found": 3, "expected": 3}
+    assert document["rigid_modes"] == 1
+    assert document["mode"] == [1, 2, 3]
+    assert document["dims"]["angle"] == ["mode", "position"]
+    assert len(document["angle"][0]) == len(document["x"])
+    assert document["roots_found"] == document["roots_expected"] == 3
 
 
 def test_a_model_without_bearings_in_its_units(tmp_path, capsys):
@@ -80,8 +81,10 @@ def test_interference_and_response_options(tmp_path, capsys):
     assert main([*argv, "--json"]) == 0
     document = json.loads(capsys.readouterr().out)
     diagram = rb.torsion.interference_diagram(train, count=2, orders=[6.0])
-    assert [e["label"] for e in document["interference"]["excitations"]] == list(diagram.labels)
-    np.testing.assert_array_equal(document["interference"]["margins"], diagram.margin)
+    interference = document["interference"]  # the diagram's own document
+    assert interference["label"] == list(diagram.labels)
+    np.testing.assert_array_equal(interference["margin"], diagram.margin)
+    assert interference["units"]["margin"] == "1"
     response = rb.torsion.forced_response(
         train, [100.0, 200.0], [rb.torsion.Excitation(0.5, 100.0, 1)], damping_ratio=0.02
     )

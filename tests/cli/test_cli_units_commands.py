@@ -208,7 +208,8 @@ def test_torsional_response_with_unit_strings(capsys):
     part = out[out.index("forced torsional response") :]
     table = columns(part)
     assert "max |stress| [MPa 0-pk]" in table and "max |torque| [N m 0-pk]" in table
-    stress = np.array(one["response"]["stress_amplitude"])  # Pa, (F, stations)
+    response = one["response"]  # the forced response's own document
+    stress = np.hypot(response["shear_stress_real"], response["shear_stress_imag"])  # Pa
     np.testing.assert_allclose(
         table["max |stress| [MPa 0-pk]"], stress.max(axis=1) / 1e6, rtol=PRINTED
     )

@@ -86,6 +86,15 @@ class Level1Stability(Tabular):
     min_log_dec: float = 0.1
     warnings: tuple[str, ...] = ()
 
+    @property
+    def verdict(self) -> str | None:
+        """``"pass"`` if every Level I criterion passes, ``"fail"`` if one fails, else
+        ``"not checked"``; None without ``q_A`` (nothing to judge against)."""
+        if self.q_a is None:
+            return None
+        values = set(self.status.values())
+        return "fail" if "fail" in values else "pass" if values == {"pass"} else "not checked"
+
     def _data(self) -> DataSpec:
         sweep, where = ("q",), ("position",)
         attrs: dict[str, object] = {
@@ -100,6 +109,7 @@ class Level1Stability(Tabular):
         }
         names = {"Q_0/Q_A": "status_ratio", "delta_A": "status_log_dec_at_q_a"}
         attrs.update({names.get(k, f"status_{k}"): v for k, v in self.status.items()})
+        attrs["verdict"] = self.verdict
         headline = f"Q_0 = {self.q_0:.6g} N/m"
         if self.q_a is not None:
             headline += f", Q_A = {self.q_a:.6g} N/m, Q_0/Q_A = {self.ratio:.4g}"

@@ -10,8 +10,6 @@ from rotorbeam.cli.common import (
     ProgressLine,
     display_units,
     emit,
-    float_or_none,
-    floats,
     load_machine,
     parse_lengths,
     parse_speed,
@@ -28,6 +26,7 @@ from rotorbeam.cli.options import (
     add_solver,
     add_units,
 )
+from rotorbeam.results import document
 from rotorbeam.units import STIFFNESS
 
 
@@ -48,30 +47,6 @@ def _cmd_stability(args: argparse.Namespace) -> None:
             progress=line,
         )
     units = display_units(args, rotor)
-    document = {
-        "speed": result.speed,
-        "x": floats(result.x),
-        "q": floats(result.q),
-        "log_dec": floats(result.log_dec),
-        "frequency": floats(result.frequency),
-        "q_0": float_or_none(result.q_0),
-        "frequency_at_q_0": float_or_none(result.frequency_at_q_0),
-        "q_a": result.q_a,
-        "log_dec_at_q_a": result.log_dec_at_q_a,
-        "ratio": float_or_none(result.ratio),
-        "verdict": _verdict(result.status) if result.q_a is not None else None,
-        "status": result.status,
-        "units": {
-            "q": "N/m",
-            "q_0": "N/m",
-            "q_a": "N/m",
-            "speed": "rad/s",
-            "frequency": "rad/s",
-            "frequency_at_q_0": "rad/s",
-            "x": "m",
-            "log_dec": "1",
-        },
-    }
 
     def table() -> str:
         body = [
@@ -93,13 +68,7 @@ def _cmd_stability(args: argparse.Namespace) -> None:
         headers = ["Q [N/m]", "log dec [-]", units.speed_label("frequency")]
         return head + render_table(headers, body) + tail
 
-    emit(args, document, table)
-
-
-def _verdict(status: dict[str, str]) -> str:
-    """``"pass"`` if every Level I criterion passes, else ``"fail"`` (or ``"not checked"``)."""
-    values = set(status.values())
-    return "fail" if "fail" in values else "pass" if values == {"pass"} else "not checked"
+    emit(args, document(result), table)
 
 
 def register(sub: Subcommands) -> None:

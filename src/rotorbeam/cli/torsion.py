@@ -6,14 +6,12 @@ from __future__ import annotations
 import argparse
 import math
 import re
-from typing import Any
 
 import numpy as np
 
 from rotorbeam.cli.common import (
     TORQUE,
     emit,
-    floats,
     parse_lengths,
     parse_quantity,
     parse_speeds,
@@ -22,6 +20,7 @@ from rotorbeam.cli.common import (
 from rotorbeam.cli.options import Subcommands, add_command, add_outputs, add_rpm, add_units
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError
+from rotorbeam.results import document
 from rotorbeam.torsion.api import as_train, axial, torsional
 from rotorbeam.torsion.interference import (
     REQUIRED_MARGIN,
@@ -57,41 +56,6 @@ def _nodes(shape: np.ndarray, shaft: np.ndarray) -> int:
         values = values[np.abs(values) > 1e-9]
         total += int(np.sum(np.diff(np.sign(values)) != 0))
     return total
-
-
-def document(result: NaturalFrequencies) -> dict[str, Any]:
-    """The JSON document of a natural-frequency result (SI, with its units)."""
-    shape, load, load_unit, *_ = QUANTITIES[result.kind]
-    modes = [
-        {
-            "number": i + 1,
-            "frequency": float(result.frequency[i]),
-            shape: floats(result.shape[i]),
-            load: floats(result.load[i]),
-        }
-        for i in range(result.frequency.size)
-    ]
-    out: dict[str, Any] = {
-        "kind": result.kind,
-        "frequency": floats(result.frequency),
-        "rigid_body_modes": result.rigid_modes,
-        "shafts": list(result.names),
-        "x": floats(result.x),
-        "shaft": [int(s) for s in result.shaft],
-        "modes": modes,
-        "root_count": {"found": result.root_count.found, "expected": result.root_count.expected},
-    }
-    if result.rigid_shape is not None:
-        out["rigid_body_mode"] = {"frequency": 0.0, shape: floats(result.rigid_shape)}
-    out["units"] = {
-        "frequency": "rad/s",
-        "x": "m (on each shaft, from its own x = 0)",
-        "shaft": "1 (numbered from 1)",
-        shape: "1 (largest |value| = 1 per mode)",
-        load: f"{load_unit} (internal {load} per unit of the shape's largest value)",
-    }
-    out["warnings"] = list(result.warnings)
-    return out
 
 
 def _orders(text: str | None) -> list[float | tuple[int, float]]:
@@ -151,37 +115,6 @@ def _echo_torque(error: RotorbeamError, texts: list[str]) -> RotorbeamError:
     return RotorbeamError(f"--torque {texts[int(match.group(1)) - 1]!r}: {match.group(2)}")
 
 
-def _interference_document(diagram: InterferenceDiagram) -> dict[str, Any]:
-    return {
-        "excitations": [
-            {"number": i + 1, "label": label, "factor": float(f)}
-            for i, (label, f) in enumerate(zip(diagram.labels, diagram.factor, strict=True))
-        ],
-        "intersections": [
-            {
-                "mode": int(m),
-                "excitation": int(e),
-                "speed": float(s),
-                "frequency": float(w),
-            }
-            for m, e, s, w in zip(
-                diagram.intersection_mode,
-                diagram.intersection_excitation,
-                diagram.intersection_speed,
-                diagram.intersection_frequency,
-                strict=True,
-            )
-        ],
-        "operating_range": None
-        if diagram.operating_range is None
-        else [float(v) for v in diagram.operating_range],
-        "margins": None
-        if diagram.margin is None
-        else [[float(v) for v in row] for row in diagram.margin],
-        "required_margin": REQUIRED_MARGIN,
-    }
-
-
 def _interference_table(diagram: InterferenceDiagram, units: DisplayUnits) -> str:
     lines = ["interference diagram (speeds of shaft 1)"]
     rows = [
@@ -210,29 +143,6 @@ def _interference_table(diagram: InterferenceDiagram, units: DisplayUnits) -> st
             rows.append([label, m + 1, f"{100 * margin:.1f}", verdict])
     lines.append(render_table(["excitation", "mode", "margin [%]", "API"], rows))
     return "\n".join(lines)
-
-
-def _response_document(response: ForcedResponse) -> dict[str, Any]:
-    motion, load = (
-        ("angle", "torque") if response.kind == "torsional" else ("displacement", "force")
-    )
-    return {
-        "frequency": floats(response.frequency),
-        "damping_ratio": response.damping_ratio,
-        f"{motion}_real": [floats(row.real) for row in response.angle],
-        f"{motion}_imag": [floats(row.imag) for row in response.angle],
-        f"{load}_real": [floats(row.real) for row in response.torque],
-        f"{load}_imag": [floats(row.imag) for row in response.torque],
-        "stress_amplitude": [floats(np.abs(row)) for row in response.stress],
-        "links": [
-            {
-                "name": name,
-                f"{load}_real": floats(response.link_torque[:, k].real),
-                f"{load}_imag": floats(response.link_torque[:, k].imag),
-            }
-            for k, name in enumerate(response.links)
-        ],
-    }
 
 
 def _response_table(response: ForcedResponse, units: DisplayUnits) -> str:
@@ -278,7 +188,7 @@ def _run(args: argparse.Namespace, kind: str) -> None:
     result = analyse(model, count=args.count)
     units = _units(args, result)
     args.shown_units = units  # the entry point's warnings in the tables' speed unit
-    out = document(result)
+    parts: dict[str, object] = {}  # the runs asked for besides, each its own document
     extra: list[str] = []
     if getattr(args, "interference", False):
         span = None
@@ -288,7 +198,7 @@ def _run(args: argparse.Namespace, kind: str) -> None:
         diagram = interference_diagram(
             model, count=args.count, speeds=span, orders=_orders(args.orders)
         )
-        out["interference"] = _interference_document(diagram)
+        parts["interference"] = diagram
         extra.append(_interference_table(diagram, units))
     if args.response:
         frequencies = parse_speeds(args.response, args.rpm, model, option="--response")
@@ -301,23 +211,13 @@ def _run(args: argparse.Namespace, kind: str) -> None:
             )
         except RotorbeamError as error:  # its speeds in the tables' unit, as the warnings
             raise RotorbeamError(units.in_text(str(_echo_torque(error, args.torque)))) from None
-        out["response"] = _response_document(response)
+        parts["response"] = response
         extra.append(_response_table(response, units))
-    shape, load, load_unit, *_ = QUANTITIES[kind]
-    out["units"] |= {
-        "speed": "rad/s (of shaft 1)",
-        "stress_amplitude": "Pa",
-        "margins": "1 (fraction; API asks >= 0.10)",
-    }
-    if args.response:
-        motion_unit = "rad" if kind == "torsional" else "m"
-        out["units"][f"{shape}_real"] = motion_unit
-        out["units"][f"{load}_real"] = "N m" if kind == "torsional" else "N"
 
     def table() -> str:
         return "\n\n".join([_natural_table(result, model, units, kind), *extra])
 
-    emit(args, out, table)
+    emit(args, document(result, parts), table)
 
 
 def _natural_table(result: NaturalFrequencies, model: Train, units: DisplayUnits, kind: str) -> str:

@@ -49,8 +49,8 @@ __all__ = ["document", "documents", "json_array", "json_value"]
 def json_value(value: object) -> Any:
     """One value as JSON holds it: NaN ``None``, ``+-inf`` ``"inf"``/``"-inf"``,
     numpy scalars as Python numbers, arrays and tuples as lists, mappings (and named
-    tuples) as objects. A complex scalar is ``[real, imag]``: arrays of them are split
-    by :func:`document` instead."""
+    tuples) as objects, a result (:class:`Tabular`) as its :func:`document`. A complex
+    scalar is ``[real, imag]``: arrays of them are split by :func:`document` instead."""
     if value is None or isinstance(value, str | bool):
         return value
     if isinstance(value, np.bool_):
@@ -68,6 +68,8 @@ def json_value(value: object) -> Any:
         return [json_value(value.real), json_value(value.imag)]
     if isinstance(value, np.ndarray):
         return json_array(value)
+    if isinstance(value, Tabular):  # a result inside: its own document
+        return document(value)
     as_dict = getattr(value, "_asdict", None)  # a named tuple: an object
     if callable(as_dict):
         return {str(k): json_value(v) for k, v in as_dict().items()}

@@ -141,6 +141,7 @@ class NaturalFrequencies(Tabular):
                 "rigid_modes": self.rigid_modes,
                 "roots_found": self.root_count.found,
                 "roots_expected": self.root_count.expected,
+                "shafts": list(self.names),
             },
             headline=(f"{listing(self.frequency, 'rad/s')}; {self.rigid_modes} rigid-body mode(s)"),
         )
