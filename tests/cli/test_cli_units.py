@@ -70,7 +70,7 @@ def test_units_change_no_json(capsys):
     _, plain, _ = run(capsys, *base)
     _, chosen, _ = run(capsys, *base, "--units", "Hz,mil,pk-pk,rad")
     assert chosen == plain
-    assert json.loads(chosen)["units"]["amplitude"].startswith("m (")
+    assert json.loads(chosen)["units"]["amplitude"] == "m"  # SI, 0-pk (docs/results.md)
 
 
 def test_critical_speeds_in_hz(capsys):
@@ -80,7 +80,7 @@ def test_critical_speeds_in_hz(capsys):
     table = columns(out)
     assert "speed [Hz]" in table and "speed [rad/s]" not in table
     shown = np.array([float(v) for v in table["speed [Hz]"]])
-    si = np.array(document["forward"] + document["backward"])
+    si = np.array(document["critical_speed"][0] + document["critical_speed"][1])
     np.testing.assert_allclose(shown, si / (2 * math.pi), rtol=PRINTED)
 
 
@@ -92,7 +92,7 @@ def test_peaks_amplitude_in_mil(capsys):
     table = columns(out)
     assert "amplitude [mil 0-pk]" in table and "N1 [rpm]" in table
     shown = np.array([float(v) for v in table["amplitude [mil 0-pk]"]])
-    si = np.array([p["amplitude"] for p in document["peaks"]])
+    si = np.array(document["amplitude"])
     np.testing.assert_allclose(shown, si / 25.4e-6, rtol=PRINTED)
 
 
@@ -104,8 +104,9 @@ def test_campbell_in_rpm_and_the_model_default(capsys, tmp_path):
     table = columns(out)
     assert list(table)[:2] == ["speed [rpm]", "F1 [rpm]"]
     shown = np.array([float(v) for v in table["F1 [rpm]"]])
-    forward = next(b for b in document["branches"] if b["direction"] == "forward")
-    np.testing.assert_allclose(shown, np.array(forward["frequency"]) / RPM, rtol=PRINTED)
+    first = document["direction"].index("forward")
+    forward = np.array(document["frequency"])[:, first]
+    np.testing.assert_allclose(shown, forward / RPM, rtol=PRINTED)
     # The model's [analysis] units are the default of the tables.
     rotor = rb.load_model(SMALL)
     rotor = replace(rotor, analysis=replace(rotor.analysis, units="rpm"))

@@ -31,8 +31,8 @@ from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
 from rotorbeam.plotting import mode_shapes_figure
 from rotorbeam.results import position_coords
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 from rotorbeam.solvers import solve
-from rotorbeam.tabular import DataSpec, Tabular, Variable
 
 __all__ = ["ModeShape", "mode_shape", "shapes_at", "critical_mode_shapes"]
 
@@ -138,6 +138,15 @@ class ModeShape(Tabular):
                 "method": self.method,
                 "residual": self.residual,
                 "forward_share": self.forward_share,
+            },
+            attr_units={
+                "speed": "rad/s",
+                "eigenvalue_real": "rad/s",
+                "eigenvalue_imag": "rad/s",
+                "frequency": "rad/s",
+                "log_dec": "1",
+                "residual": "1",
+                "forward_share": "1",
             },
             headline=(
                 f"whirl {self.frequency:.6g} rad/s, log dec {self.log_dec:.4g}, "

@@ -27,8 +27,8 @@ from rotorbeam.analysis.peak_reading import amplitude_function, peak_maximum
 from rotorbeam.analysis.roots import refine_brackets
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.model import Rotor
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable, listing
 from rotorbeam.solvers import SolverName
-from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
 
 __all__ = ["ResonancePeaks", "resonance_peaks"]
 
@@ -114,6 +114,7 @@ class ResonancePeaks(Tabular):
                 "speed_range": np.asarray(self.speed_range, dtype=float),
                 "direction": self.direction,
             },
+            attr_units={"x": "m", "speed_range": "rad/s"},
             headline=(
                 f"peaks at {listing(self.speed, 'rad/s')}; "
                 f"AF {listing(self.amplification_factor, '')}"

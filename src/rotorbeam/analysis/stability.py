@@ -25,8 +25,8 @@ from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.machine import anticipated_cross_coupling
 from rotorbeam.model import Bearing, Rotor
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 from rotorbeam.solvers import SolverName
-from rotorbeam.tabular import DataSpec, Tabular, Variable
 
 __all__ = ["Level1Stability", "level1_stability", "with_cross_coupling"]
 
@@ -86,6 +86,15 @@ class Level1Stability(Tabular):
     min_log_dec: float = 0.1
     warnings: tuple[str, ...] = ()
 
+    @property
+    def verdict(self) -> str | None:
+        """``"pass"`` if every Level I criterion passes, ``"fail"`` if one fails, else
+        ``"not checked"``; None without ``q_A`` (nothing to judge against)."""
+        if self.q_a is None:
+            return None
+        values = set(self.status.values())
+        return "fail" if "fail" in values else "pass" if values == {"pass"} else "not checked"
+
     def _data(self) -> DataSpec:
         sweep, where = ("q",), ("position",)
         attrs: dict[str, object] = {
@@ -100,6 +109,7 @@ class Level1Stability(Tabular):
         }
         names = {"Q_0/Q_A": "status_ratio", "delta_A": "status_log_dec_at_q_a"}
         attrs.update({names.get(k, f"status_{k}"): v for k, v in self.status.items()})
+        attrs["verdict"] = self.verdict
         headline = f"Q_0 = {self.q_0:.6g} N/m"
         if self.q_a is not None:
             headline += f", Q_A = {self.q_a:.6g} N/m, Q_0/Q_A = {self.ratio:.4g}"
@@ -117,6 +127,16 @@ class Level1Stability(Tabular):
                 "weights": Variable(where, self.weights, "1", "share of Q at each position"),
             },
             attrs=attrs,
+            attr_units={
+                "speed": "rad/s",
+                "q_0": "N/m",
+                "frequency_at_q_0": "rad/s",
+                "q_a": "N/m",
+                "log_dec_at_q_a": "1",
+                "ratio": "1",
+                "min_ratio": "1",
+                "min_log_dec": "1",
+            },
             headline=headline,
         )
 

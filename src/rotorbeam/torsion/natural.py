@@ -27,7 +27,7 @@ import numpy as np
 from rotorbeam.display import DisplayUnits
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.results import RootCount
-from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable, listing
 from rotorbeam.torsion.count import sturm_count
 from rotorbeam.torsion.network import Network
 from rotorbeam.torsion.plotting import mode_shapes_figure
@@ -141,6 +141,7 @@ class NaturalFrequencies(Tabular):
                 "rigid_modes": self.rigid_modes,
                 "roots_found": self.root_count.found,
                 "roots_expected": self.root_count.expected,
+                "shafts": list(self.names),
             },
             headline=(f"{listing(self.frequency, 'rad/s')}; {self.rigid_modes} rigid-body mode(s)"),
         )
