@@ -35,6 +35,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from rotorbeam import units as quantities
+from rotorbeam.display import RPM
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.model import COEFFICIENT_KEYS, DAMPING_KEYS, MASS_KEYS, STIFFNESS_KEYS
 
@@ -49,7 +50,7 @@ POUND = 0.45359237
 
 #: Accepted units of each kind: spelling shown in messages -> factor to SI.
 UNITS: dict[str, dict[str, float]] = {
-    "speed": {"rad/s": 1.0, "rpm": 2.0 * math.pi / 60.0, "Hz": 2.0 * math.pi},
+    "speed": {"rad/s": 1.0, "rpm": RPM, "Hz": 2.0 * math.pi},
     "stiffness": {"N/m": 1.0, "N/mm": 1e3, "MN/m": 1e6, "lbf/in": LBF / INCH},
     "damping": {"N s/m": 1.0, "N s/mm": 1e3, "lbf s/in": LBF / INCH},
     "mass": {"kg": 1.0, "lb": POUND},

@@ -36,6 +36,7 @@ __all__ = [
     "DisplayUnits",
     "MEASURES",
     "PHASE_UNITS",
+    "RPM",
     "SPEED_UNITS",
     "parse_units",
 ]
@@ -45,8 +46,10 @@ AmplitudeUnit = Literal["m", "mm", "um", "mil"]
 Measure = Literal["0-pk", "pk-pk"]
 PhaseUnit = Literal["deg", "rad"]
 
+#: One revolution per minute, rad/s: the package's one rpm factor.
+RPM = 2.0 * math.pi / 60.0
 #: SI value of one unit of speed or frequency, rad/s.
-SPEED_UNITS: dict[str, float] = {"rad/s": 1.0, "rpm": 2.0 * math.pi / 60.0, "Hz": 2.0 * math.pi}
+SPEED_UNITS: dict[str, float] = {"rad/s": 1.0, "rpm": RPM, "Hz": 2.0 * math.pi}
 #: SI value of one unit of amplitude, m (1 mil = 0.001 in = 25.4 um, exactly).
 AMPLITUDE_UNITS: dict[str, float] = {"m": 1.0, "mm": 1e-3, "um": 1e-6, "mil": 25.4e-6}
 #: Reading of a 0-peak amplitude: 0-peak itself, or peak-to-peak (twice it).

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotorbeam.display import RPM
 from rotorbeam.errors import RotorbeamError, field_error, positive
 
 __all__ = [
@@ -398,7 +399,7 @@ def anticipated_cross_coupling(
         ``q_A`` of each stage, N/m.
     """
     factors = dict(STAGE_FACTOR if factors is None else factors)
-    n = positive("speed", speed, "rad/s") / (2.0 * math.pi / 60.0)  # rpm
+    n = positive("speed", speed, "rad/s") / RPM  # rpm
     out = []
     for i, stage in enumerate(stages):
         name = stage.kind or kind

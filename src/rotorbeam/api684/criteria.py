@@ -29,6 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotorbeam.display import RPM
 from rotorbeam.errors import field_error, positive
 from rotorbeam.tabular import DataSpec, Tabular, Variable
 
@@ -42,7 +43,6 @@ __all__ = [
     "vibration_limit",
 ]
 
-RPM = 2.0 * math.pi / 60.0  # rad/s per rpm
 
 #: Where each check comes from (the clauses of API 684 2nd ed. and API 617 8th ed.).
 CLAUSES = {

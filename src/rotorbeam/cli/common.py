@@ -17,16 +17,13 @@ from typing import Any
 
 import numpy as np
 
-from rotorbeam.display import AMPLITUDE_UNITS, SPEED_UNITS, DisplayUnits, parse_units
+from rotorbeam.display import AMPLITUDE_UNITS, RPM, SPEED_UNITS, DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.io import load_model
 from rotorbeam.machine import Machine
 from rotorbeam.model import Rotor
 from rotorbeam.progress import Progress
 from rotorbeam.units import LENGTH, SPEED, Kind, si_factor
-
-RPM = 2.0 * math.pi / 60.0  # rad/s per rpm
-
 
 #: A number and what follows it (a unit, or nothing): one piece of an option's value.
 _PIECE = re.compile(

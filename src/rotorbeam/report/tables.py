@@ -21,8 +21,6 @@ from rotorbeam.torsion.interference import REQUIRED_MARGIN
 
 __all__ = ["Table", "tables", "check_cells", "critical_rows", "peak_table", "stress_table"]
 
-RPM = 2.0 * math.pi / 60.0  # rad/s per rpm
-
 
 @dataclass(frozen=True)
 class Table:
