@@ -18,7 +18,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from rotorbeam.plotting import STYLE, unwrapped_phase
+from rotorbeam.curves import unwrapped_phase
+from rotorbeam.plotting import STYLE
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.figure import Figure

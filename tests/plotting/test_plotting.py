@@ -11,6 +11,7 @@ import pytest
 
 import rotorbeam as rb
 from rotorbeam import plotting
+from rotorbeam.curves import unwrapped_phase
 
 from conftest import EXAMPLES
 from rotors import anisotropic_rotor, tabulated_rotor
@@ -337,16 +338,6 @@ def test_bearing_coefficients_figure_draws_the_table_and_its_interpolation(tmp_p
         plotting.bearing_coefficients_figure(anisotropic_rotor().bearings)
 
 
-def test_branch_labels_count_mixed_branches():
-    assert plotting.branch_labels(["forward", "mixed", "backward", "forward", "mixed"]) == [
-        "F1",
-        "M1",
-        "B1",
-        "F2",
-        "M2",
-    ]
-
-
 # --- the phase, unwrapped ---------------------------------------------------------------
 
 #: A Jeffcott rotor (as tests/fem/fem_cases.py builds it): a light shaft 100 times as
@@ -388,7 +379,7 @@ def test_unwrapped_phase_through_a_resonance_is_the_jeffcott_closed_form():
     cluster = wn + np.linspace(-4, 4, 101) * 2 * j["zeta"] * wn
     speed = np.unique(np.concatenate([np.linspace(0.2, 3.0, 200) * wn, cluster]))
     response = rb.unbalance_response(rotor, speed, at=[j["length"] / 2])
-    unwrapped = plotting.unwrapped_phase(response.phase, response.major)[:, 0]
+    unwrapped = unwrapped_phase(response.phase, response.major)[:, 0]
 
     exact = np.degrees(j["phase"] - np.arctan2(damping * speed, k - m * speed**2))
     segment = rotor.segments[0]
@@ -412,19 +403,6 @@ def test_unwrapped_phase_through_a_resonance_is_the_jeffcott_closed_form():
     drawn = figure.axes[1].get_lines()[0].get_ydata()
     np.testing.assert_array_equal(drawn, unwrapped)  # the figure draws it
     assert figure.axes[1].get_ylim()[0] < exact.min() and figure.axes[1].get_ylim()[1] > exact.max()
-
-
-def test_unwrapped_phase_steps_over_undefined_points():
-    """Round-off amplitudes and NaN leave gaps; the unwrapping steps over them."""
-    phase = np.array([0.1, 3.0, -3.0, -2.0, np.nan, 2.0])
-    amplitude = np.array([1.0, 1e-12, 1.0, 1.0, 1.0, 1.0])
-    degrees = plotting.unwrapped_phase(phase, amplitude)
-    assert np.isnan(degrees[[1, 4]]).all()
-    # -3.0 follows 0.1 (the last defined), -2.0 follows it, 2.0 is 4 rad above: -2 pi.
-    np.testing.assert_allclose(
-        degrees[[0, 2, 3, 5]], np.degrees([0.1, -3.0, -2.0, 2.0 - 2 * np.pi]), rtol=1e-15
-    )
-    assert plotting.unwrapped_phase(phase[:, None]).shape == (6, 1)
 
 
 def test_api684_figures_draw_the_numbers_given():

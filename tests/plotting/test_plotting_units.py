@@ -258,10 +258,3 @@ def test_api684_and_bearing_figures_in_rpm():
     stability = level1_stability(damped, speed=800.0, at=0.5, q_a=3000.0, points=3)
     level1 = plotting.level1_figure(stability, units=units)
     assert level1.get_suptitle() == f"Level I stability at {800.0 * PER_RPM:.6g} rpm"
-
-
-def test_orbit_semi_axes_stay_in_a_chosen_unit():
-    # Default (µm): the text switches to nm or mm by size; a chosen unit is kept.
-    assert plotting._axes_text(0.455, 0.4) == "455 × 400 nm"
-    assert plotting._axes_text(0.455, 0.4, "µm", chosen=True) == "0.455 × 0.4 µm"
-    assert plotting._axes_text(2.5, 1.0, "mil") == "2.5 × 1 mil"

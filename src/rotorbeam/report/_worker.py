@@ -45,7 +45,7 @@ def warm_up() -> None:
     import matplotlib
 
     with matplotlib.rc_context(rotorbeam.plotting.STYLE):
-        figure = rotorbeam.plotting._figure(1.0, 2.0)
+        figure = rotorbeam.plotting.new_figure(1.0, 2.0)
         ax = figure.subplots()
         ax.plot([1.0, 10.0], [1e-6, 1e-3], label="Ω [rad/s]")
         ax.set_yscale("log")

@@ -556,7 +556,7 @@ def _positions(rotor: Rotor) -> tuple[Position, ...]:
 def unstable_branches(diagram: Campbell) -> list[tuple[str, float, float, float, float]]:
     """The Campbell branches that are unstable somewhere: ``(label, from, to, least log
     decrement, at speed)``, speeds in rad/s, in branch order."""
-    from rotorbeam.plotting import branch_labels  # names only: no matplotlib
+    from rotorbeam.labels import branch_labels
 
     labels = branch_labels(diagram.direction)
     unstable = diagram.unstable

@@ -21,7 +21,7 @@ import numpy as np
 from rotorbeam.display import DisplayUnits
 from rotorbeam.files import atomic_write
 from rotorbeam.io import dump_model
-from rotorbeam.plotting import branch_labels
+from rotorbeam.labels import branch_labels
 from rotorbeam.report.analyses import ReportData, with_analysis
 from rotorbeam.report.tables import Table, tables
 

@@ -18,7 +18,8 @@ from string import Template
 import numpy as np
 
 from rotorbeam import __version__
-from rotorbeam.plotting import API_MINIMUM_LOG_DEC, branch_labels
+from rotorbeam.labels import branch_labels
+from rotorbeam.plotting import API_MINIMUM_LOG_DEC
 from rotorbeam.report import interactive
 from rotorbeam.report.analyses import ReportData, unstable_branches
 from rotorbeam.report.data import cell_text, data_files

@@ -16,7 +16,7 @@ tables; :mod:`rotorbeam.display`), said in each axis label and readout: spin spe
 and whirl frequencies in its speed unit (rad/s by default, with rpm beside it in the
 readout), amplitudes (``|W|``, the semi-major axis, ``|A|``, ``|B|``) in its amplitude
 unit as 0-peak or peak-to-peak (m 0-pk by default), the phase in its phase unit (deg
-by default) unwrapped along speed (:func:`rotorbeam.plotting.unwrapped_phase`).
+by default) unwrapped along speed (:func:`rotorbeam.curves.unwrapped_phase`).
 Orbit coordinates and deflections along the shaft are lengths, not amplitudes: in
 the amplitude unit without the 0-peak/peak-to-peak factor, or, with the default m,
 in the static figure's µm/mm/nm. Stresses are in MPa and positions along the shaft
@@ -68,7 +68,9 @@ import numpy as np
 
 from rotorbeam import plotting
 from rotorbeam.analysis.campbell import critically_damped_text
+from rotorbeam.curves import aligned_shape, branch_runs, orbit_points, unwrapped_phase
 from rotorbeam.display import DisplayUnits
+from rotorbeam.labels import axes_text, branch_labels
 from rotorbeam.report.analyses import ReportData
 from rotorbeam.report.figures import orbit_places, titles
 
@@ -250,8 +252,8 @@ def _speed_axis(data: ReportData) -> dict[str, object]:
 
 def _length(data: ReportData, values: object) -> tuple[float, str]:
     """Scale (per m) and unit of lengths of the size of ``values``, m (orbit
-    coordinates, deflections), as the static figure's (:class:`plotting._Shown`)."""
-    return plotting._Shown(_units(data)).length(values)
+    coordinates, deflections), as the static figure's (:class:`rotorbeam.plotting.Shown`)."""
+    return plotting.Shown(_units(data)).length(values)
 
 
 ALONG_AXIS = dict(xlabel="axial position x [m]", xname="x", xunit="m", zoom="xy")
@@ -275,7 +277,7 @@ def _bode(data: ReportData, kind: str) -> dict[str, object]:
     columns = [i for i, p in enumerate(data.positions) if p.kind == kind]
     split = bool(np.any(response.W_backward[:, columns] != 0))
     major = response.major
-    degrees = plotting.unwrapped_phase(response.phase, major)
+    degrees = unwrapped_phase(response.phase, major)
     # Unwrapped in degrees (as the static figure); radians on request.
     angles = degrees if units.phase == "deg" else np.radians(degrees)
     figure = _Figure(
@@ -354,7 +356,7 @@ def _bode(data: ReportData, kind: str) -> dict[str, object]:
 
 def _branches(data: ReportData):
     diagram = data.campbell
-    labels = plotting.branch_labels(diagram.direction)
+    labels = branch_labels(diagram.direction)
     colors = plotting.branch_colors(diagram.direction)  # the static figure's colours
     return diagram, labels, colors
 
@@ -366,7 +368,7 @@ UNSTABLE_BAND = "rgba(214, 39, 40, 0.08)"
 def _branch_series(figure, panel, speed, data: ReportData, *, y: str) -> None:
     """The Campbell branches as the static figures draw them: each branch in its
     colour, in the line style of its whirl direction at each speed (one series per
-    run of one direction, :func:`rotorbeam.plotting.branch_runs`), open diamonds where
+    run of one direction, :func:`rotorbeam.curves.branch_runs`), open diamonds where
     it is mixed, black legend entries of the line styles when more than one direction
     is drawn, and the unstable points (negative log decrement) as one red series named
     ``"unstable"``. The readout gives the other quantity and the whirl direction."""
@@ -382,7 +384,7 @@ def _branch_series(figure, panel, speed, data: ReportData, *, y: str) -> None:
         frequency = ("ω", units.speed, f)
         values[b], others[b] = (f, ("log dec", "-", d)) if y == "frequency" else (d, frequency)
     present: set[str] = set()
-    for b, name, part in plotting.branch_runs(whirl, diagram.direction):
+    for b, name, part in branch_runs(whirl, diagram.direction):
         present.add(name)
         series = _series(
             labels[b],
@@ -602,7 +604,7 @@ def _orbits(data: ReportData) -> dict[str, object]:
             minor = float(response.minor[row, p]) * scale
             whirl = int(response.whirl[row, p])
             color = plotting.WHIRL_COLORS[whirl]
-            wy, wz = plotting._orbit_points(Y, Z, turns)  # the static figure's points
+            wy, wz = orbit_points(Y, Z, turns)  # the static figure's points
             name = f"{r} {label}"
             y = figure.array(f"w_y {name}", wy)
             z = figure.array(f"w_z {name}", wz)
@@ -620,7 +622,7 @@ def _orbits(data: ReportData) -> dict[str, object]:
                 _series("t = 0", y0, z0, color, marker="o", line=False),
             ]
             if major > 0:  # a thick stroke just after t = 0: the direction of motion
-                ay, az = plotting._orbit_points(Y, Z, np.array(plotting.ORBIT_ARROW))
+                ay, az = orbit_points(Y, Z, np.array(plotting.ORBIT_ARROW))
                 series.append(
                     _series(
                         "direction of motion",
@@ -645,7 +647,7 @@ def _orbits(data: ReportData) -> dict[str, object]:
                 )
             figure.panel(
                 title=f"{title}: {label}, "
-                + plotting._axes_text(major, minor, unit, chosen=units.amplitude != "m")
+                + axes_text(major, minor, unit, chosen=units.amplitude != "m")
                 + f", {plotting.WHIRL_NAMES[whirl]} whirl",
                 xlabel=f"w_y [{unit}]",
                 ylabel=f"w_z [{unit}]",
@@ -725,7 +727,7 @@ def _modes(data: ReportData) -> dict[str, object]:
             if mode is None:
                 continue
             x = figure.array(f"x {name} {k}", mode.x)
-            turned = plotting.aligned_shape(mode.W)  # as the static figure
+            turned = aligned_shape(mode.W)  # as the static figure
             y = figure.array(f"Re W {name} {k}", turned.real)
             size = figure.array(f"|W| {name} {k}", np.abs(turned))
             style = styles[name]
