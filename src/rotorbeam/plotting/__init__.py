@@ -24,12 +24,20 @@ they share, the axis helpers and :func:`save_figure` are
 >>> plotting.save_figure(figure, "rotor")  # rotor.png, rotor.svg  # doctest: +SKIP
 """
 
-from rotorbeam.curves import aligned_shape, branch_runs, unwrapped_phase
+from rotorbeam.curves import PHASE_FLOOR, aligned_shape, branch_runs, unwrapped_phase
+from rotorbeam.display import RPM
 from rotorbeam.labels import branch_labels, plain_number
 from rotorbeam.plotting.api684 import critical_speed_map_figure, level1_figure
-from rotorbeam.plotting.bearings import bearing_coefficients_figure
+from rotorbeam.plotting.bearings import (
+    COEFFICIENT_GROUPS,
+    ENTRY_COLORS,
+    ENTRY_STYLES,
+    bearing_coefficients_figure,
+)
 from rotorbeam.plotting.campbell import (
     API_MINIMUM_LOG_DEC,
+    BRANCH_COLORS,
+    MIXED,
     UNSTABLE,
     WHIRL_STYLES,
     branch_colors,
@@ -49,11 +57,17 @@ from rotorbeam.plotting.rotor import rotor_figure
 from rotorbeam.plotting.shaft import mode_shapes_figure, shaft_response_figure, stress_figure
 from rotorbeam.plotting.style import (
     BACKWARD,
+    BAND,
     BEARING,
     COLORS,
     DISK,
     FORMATS,
     FORWARD,
+    LENGTH_LABELS,
+    LIGHT_COLORS,
+    MIXED_MODE,
+    SHAFT,
+    SPLIT,
     STYLE,
     WIDTH,
     Shown,
@@ -81,14 +95,25 @@ __all__ = [
     # the style the report's interactive figures and other figures share
     "API_MINIMUM_LOG_DEC",
     "BACKWARD",
+    "BAND",
     "BEARING",
+    "BRANCH_COLORS",
     "CIRCLE",
+    "COEFFICIENT_GROUPS",
     "COLORS",
     "DISK",
+    "ENTRY_COLORS",
+    "ENTRY_STYLES",
     "FORMATS",
     "FORWARD",
+    "LENGTH_LABELS",
+    "LIGHT_COLORS",
+    "MIXED",
+    "MIXED_MODE",
     "ORBIT_ARROW",
     "ORBIT_POINTS",
+    "SHAFT",
+    "SPLIT",
     "STYLE",
     "UNSTABLE",
     "WHIRL_COLORS",
@@ -99,7 +124,10 @@ __all__ = [
     "branch_colors",
     "curve_colors",
     "new_figure",
-    # computed outside plotting (rotorbeam.curves, rotorbeam.labels), kept here
+    # defined outside plotting (rotorbeam.curves, rotorbeam.labels, rotorbeam.display),
+    # importable from here as before
+    "PHASE_FLOOR",
+    "RPM",
     "aligned_shape",
     "branch_labels",
     "branch_runs",
