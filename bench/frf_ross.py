@@ -31,7 +31,7 @@ ROSS_FREQUENCIES = 100
 
 def main() -> int:
     rotor = bench.models()["kandouci2024"]
-    spec = bench.frf_workload(rotor, bench.top_speed(rotor))
+    spec = bench.frf_workload(rotor, bench.top_speed(rotor, "kandouci2024"))
     frequencies = np.asarray(spec["frequencies"])
 
     def ours():

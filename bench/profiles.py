@@ -35,10 +35,10 @@ ROOT = HERE.parent
 def workloads() -> dict:
     paper = rb.load_model(ROOT / "examples" / "kandouci2024.toml")
     long100 = bench.long_rotor()
-    top, top_long = bench.top_speed(paper), bench.top_speed(long100)
+    top, top_long = bench.top_speed(paper, "kandouci2024"), bench.top_speed(long100)
     pair = bench.anisotropic_models()
     iso, aniso = pair["c2000_isotropic"], pair["c2000_anisotropic"]
-    top_a = bench.top_speed(aniso)
+    top_a = bench.top_speed(aniso, "c2000_anisotropic")
     disks = [d.x for d in paper.disks]
     return {
         "critical_4": lambda: rb.critical_speeds(paper, count=4),

@@ -155,9 +155,21 @@ def stability(rotor: rb.Rotor, top: float) -> dict:
     }
 
 
-def top_speed(rotor: rb.Rotor) -> float:
-    if rotor.analysis.speed_range is not None:
-        return rotor.analysis.speed_range[1]
+#: The model file each benchmark model comes from (its [analysis] speed range).
+FILES = {
+    "kandouci2024": "kandouci2024",
+    "friswell_5_9_1": "friswell_5_9_1",
+    "c2000_isotropic": "kandouci2024_c2000",
+    "c2000_anisotropic": "kandouci2024_c2000",
+}
+
+
+def top_speed(rotor: rb.Rotor, label: str = "") -> float:
+    """The top of the model file's speed range, else 1.2 x its 4th undamped critical speed."""
+    if label in FILES:
+        speed_range = rb.read_model(ROOT / "examples" / f"{FILES[label]}.toml").options.speed_range
+        if speed_range is not None:
+            return speed_range[1]
     return 1.2 * float(rb.critical_speeds(rotor.without_damping(), count=4).forward[-1])
 
 
@@ -552,7 +564,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     repeat = 3 if args.quick else 7
     models_ = anisotropic_models() if args.only else models()
-    tops = {label: top_speed(rotor) for label, rotor in models_.items()}
+    tops = {label: top_speed(rotor, label) for label, rotor in models_.items()}
     results: dict = {
         "machine": {
             "python": platform.python_version(),

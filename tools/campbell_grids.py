@@ -48,7 +48,8 @@ def main() -> int:
             if name == "long_100" and count == 6:
                 continue
             if name in ranged:
-                top = bench.top_speed(rotor)
+                label = {"anisotropic": "c2000_anisotropic"}.get(name, name)
+                top = bench.top_speed(rotor, label)
             else:
                 top = 1.2 * rb.critical_speeds(rotor, count=4).forward.max()
             for factor in (1.0, 2.0):

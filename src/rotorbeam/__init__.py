@@ -50,11 +50,13 @@ from rotorbeam.api684 import Check, ModeChecks, SeparationMargins, separation_ma
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.forces import Force
-from rotorbeam.io import dump_model, load_model, parse_model, read_model
+from rotorbeam.io import dump_model, load_model, parse_model, parse_model_file, read_model
 from rotorbeam.layout import Layout, layout
 from rotorbeam.machine import Machine, Stage, anticipated_cross_coupling, machine_from_table
-from rotorbeam.model import Analysis, Bearing, Disk, Layer, Material, Rotor, Segment
+from rotorbeam.model import Bearing, Disk, Layer, Material, Rotor, Segment
+from rotorbeam.model_file import ModelFile
 from rotorbeam.readers.ross import from_ross, read_ross
+from rotorbeam.report_options import ReportOptions
 from rotorbeam.results import RootCount, ShaftResponse, StressDistribution
 from rotorbeam.torsion import NaturalFrequencies, Shaft, Train, axial, load_train, torsional
 
@@ -90,7 +92,6 @@ __all__ = [
     "machine_from_table",
     "resonance_peaks",
     "separation_margins",
-    "Analysis",
     "campbell",
     "characteristic",
     "critical_mode_shapes",
@@ -103,6 +104,8 @@ __all__ = [
     "Layer",
     "Layout",
     "Material",
+    "ModelFile",
+    "ReportOptions",
     "Rotor",
     "RotorbeamError",
     "RotorbeamWarning",
@@ -117,6 +120,7 @@ __all__ = [
     "layout",
     "load_model",
     "parse_model",
+    "parse_model_file",
     "read_model",
     "read_ross",
     "shaft_response",

@@ -133,7 +133,6 @@ import math
 import re
 import tomllib
 import warnings
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -155,7 +154,6 @@ from rotorbeam.model import (
     COEFFICIENT_KEYS,
     POSITION_TOLERANCE,
     TORSIONAL_AXIAL_KEYS,
-    Analysis,
     Bearing,
     Disk,
     Layer,
@@ -164,11 +162,21 @@ from rotorbeam.model import (
     Segment,
     implausible,
 )
+from rotorbeam.model_file import Derived, ModelFile
 from rotorbeam.pedestal import PEDESTAL_KEYS
-from rotorbeam.units import Written, to_si
+from rotorbeam.report_options import ReportOptions
+from rotorbeam.units import to_si
 from rotorbeam.whirl_table import WHIRL_TABLE_KEYS
 
-__all__ = ["load_model", "parse_model", "dump_model", "read_model", "ModelFile", "Derived"]
+__all__ = [
+    "load_model",
+    "parse_model",
+    "parse_model_file",
+    "dump_model",
+    "read_model",
+    "ModelFile",
+    "Derived",
+]
 
 _TOP = {"model", "materials", "segments", "disks", "bearings", "analysis", "machine"}
 _TOP |= {"forces", "frf"}  # harmonic forces (rotorbeam.forces), the report's FRFs
@@ -200,51 +208,6 @@ _ANALYSIS = {"speed_range", "speed_points", "modes", "operating_range", "allowab
 _ANALYSIS |= {"units"}  # output units for people (rotorbeam.display)
 
 
-@dataclass(frozen=True)
-class Derived:
-    """A disk value the loader worked out from another input form.
-
-    Attributes
-    ----------
-    path : str
-        The disk's field it fills: ``disks[2].Jd``, ``disks[1].eccentricity``.
-    value : float
-        In SI.
-    unit : str
-        The SI unit of ``value``.
-    formula : str
-        How: ``"Jd = Jp / 2 + m w^2 / 12"``.
-    source : str
-        From what, in words: ``"hollow cylinder Do = 0.2 m, ..."``.
-    """
-
-    path: str
-    value: float
-    unit: str
-    formula: str
-    source: str
-
-
-@dataclass(frozen=True)
-class ModelFile:
-    """A model file as read: the rotor, and how its numbers were written.
-
-    Attributes
-    ----------
-    rotor : Rotor
-        The model, SI units.
-    written : tuple of Written
-        Every field written with a unit, as written and in SI (:mod:`rotorbeam.units`).
-    derived : tuple of Derived
-        Disk masses and inertias from a geometry, eccentricities from an unbalance or a
-        balance grade (:mod:`rotorbeam.disks`).
-    """
-
-    rotor: Rotor
-    written: tuple[Written, ...] = ()
-    derived: tuple[Derived, ...] = ()
-
-
 def load_model(path: str | Path) -> Rotor:
     """Read a model file.
 
@@ -267,7 +230,7 @@ def load_model(path: str | Path) -> Rotor:
 
 
 def read_model(path: str | Path) -> ModelFile:
-    """Read a model file, keeping how its numbers were written (``rotorbeam show``).
+    """Read a model file: the rotor, the report's options, how its numbers were written.
 
     Parameters
     ----------
@@ -277,7 +240,8 @@ def read_model(path: str | Path) -> ModelFile:
     Returns
     -------
     ModelFile
-        The rotor, the fields written with units and the disk values derived.
+        The rotor, the report options (``[analysis]``, ``[[frf]]``), the fields
+        written with units and the disk values derived.
 
     Raises
     ------
@@ -364,6 +328,17 @@ def parse_model(data: dict[str, Any], *, base: str | Path | None = None) -> Roto
         (:func:`rotorbeam.model.implausible`).
     """
     return _parse(data, base=base).rotor
+
+
+def parse_model_file(data: dict[str, Any], *, base: str | Path | None = None) -> ModelFile:
+    """:func:`parse_model`, with the report's options and how the numbers were written.
+
+    Returns
+    -------
+    ModelFile
+        As :func:`read_model` returns it.
+    """
+    return _parse(data, base=base)
 
 
 #: One step of a field path: a key (bare or quoted) or a 1-based index.
@@ -494,25 +469,24 @@ def _parse_si(data: dict[str, Any], *, base: str | Path | None) -> ModelFile:
     analysis_table = _table(data.get("analysis", {}), "analysis")
     _check_keys(analysis_table, "analysis", _ANALYSIS, set())
     with field_path("analysis"):
-        analysis = Analysis(**analysis_table, frf=tuple(requests))
+        options = ReportOptions(**analysis_table, frf=tuple(requests))
 
     machine = machine_from_table(data["machine"]) if "machine" in data else None
 
-    options: dict[str, Any] = {}
+    theory: dict[str, Any] = {}
     if "beam" in model:
-        options["beam"] = model["beam"]
+        theory["beam"] = model["beam"]
     if "shaft_gyroscopic" in model:
-        options["shaft_gyroscopic"] = model["shaft_gyroscopic"]
+        theory["shaft_gyroscopic"] = model["shaft_gyroscopic"]
     try:
         rotor = Rotor(
             segments=segments,
             disks=disks,
             bearings=bearings,
             name=name,
-            analysis=analysis,
             machine=machine,
             forces=forces,
-            **options,
+            **theory,
         )
     except RotorbeamError as error:
         # beam and shaft_gyroscopic live in [model]; the other rules (positions,
@@ -522,7 +496,7 @@ def _parse_si(data: dict[str, Any], *, base: str | Path | None) -> ModelFile:
         raise
     for note in implausible(rotor):
         warnings.warn(note, RotorbeamWarning, stacklevel=3)
-    return ModelFile(rotor=rotor, written=written, derived=tuple(derived))
+    return ModelFile(rotor=rotor, options=options, written=written, derived=tuple(derived))
 
 
 def _material(name: object, path: str, materials: dict[str, Material]) -> Material:
@@ -890,8 +864,23 @@ def _bearing_lines(bearing: Bearing) -> list[str]:
     return lines
 
 
-def dump_model(rotor: Rotor) -> str:
-    """Write ``rotor`` as a model file (TOML text) that :func:`load_model` reads back."""
+def dump_model(model: Rotor | ModelFile, options: ReportOptions | None = None) -> str:
+    """Write a model file (TOML text) that :func:`read_model` reads back.
+
+    Parameters
+    ----------
+    model : Rotor or ModelFile
+        The rotor, or a model file's rotor and options.
+    options : ReportOptions, optional
+        The ``[analysis]`` table and ``[[frf]]`` entries to write (those that differ
+        from the defaults); by default a ModelFile's, else none.
+    """
+    if isinstance(model, ModelFile):
+        rotor = model.rotor
+        analysis = model.options if options is None else options
+    else:
+        rotor = model
+        analysis = ReportOptions() if options is None else options
     lines = ["[model]"]
     if rotor.name:
         lines.append(f"name = {_toml_value(rotor.name)}")
@@ -947,8 +936,7 @@ def dump_model(rotor: Rotor) -> str:
         for key in ("x", "amplitude", "direction", "phase", "harmonic", "frequency", "name"):
             if getattr(force, key) not in (None, ""):
                 lines.append(f"{key} = {_toml_value(getattr(force, key))}")
-    analysis = rotor.analysis
-    defaults = Analysis()
+    defaults = ReportOptions()
     extra = [
         f"{key} = {_toml_value(getattr(analysis, key))}"
         for key in ("speed_range", "speed_points", "modes", "operating_range", "allowable_stress")

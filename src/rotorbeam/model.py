@@ -19,11 +19,9 @@ from typing import Any, Literal, get_args
 import numpy as np
 
 from rotorbeam.amb import MagneticBearing
-from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, field_error, field_path
 from rotorbeam.forces import Force
 from rotorbeam.foundation import Foundation
-from rotorbeam.frf_requests import FrfRequest
 from rotorbeam.html_display import html_of
 from rotorbeam.machine import Machine, positions
 from rotorbeam.pedestal import Pedestal
@@ -37,7 +35,6 @@ __all__ = [
     "Segment",
     "Disk",
     "Bearing",
-    "Analysis",
     "Rotor",
     "cowper_shear_coefficient",
 ]
@@ -71,13 +68,10 @@ MAX_ECCENTRICITY = 1e12
 MAX_STIFFNESS = 1e15
 #: Bearing damping, N s/m.
 MAX_DAMPING = 1e12
-#: Spin speeds of the analysis options, rad/s.
+#: Spin speeds, rad/s (the analyses' and the report options').
 MAX_SPEED = 1e7
 #: Allowable stresses, Pa.
 STRESS_RANGE = (1e3, 1e15)
-#: Report options: uniform speeds of a sweep, and critical speeds of each direction.
-MAX_SPEED_POINTS = 1_000_000
-MAX_MODES = 100
 
 # Legal, but almost certainly a unit slip (mm for m, g/cm^3 for kg/m^3): warned about.
 
@@ -946,65 +940,6 @@ def _given(value: object) -> bool:
     return not (isinstance(value, int | float) and not isinstance(value, bool) and value == 0.0)
 
 
-@dataclass(frozen=True)
-class Analysis:
-    """What the report analyses, when the model file does not say otherwise.
-
-    Parameters
-    ----------
-    speed_range : (float, float) or None
-        Spin-speed range of the sweeps, rad/s; ``None`` chooses one from the
-        critical speeds found.
-    speed_points : int
-        Number of speeds in the unbalance-response sweep.
-    modes : int
-        Number of forward and of backward critical speeds and modes reported.
-    operating_range : (float, float) or None
-        Operating spin-speed range, rad/s, for the separation margins.
-    allowable_stress : float or None
-        Allowable reduced (von Mises) stress amplitude, Pa.
-    units : DisplayUnits or str
-        Units of the report's tables for people (speeds, amplitudes, 0-peak or
-        peak-to-peak, phases), e.g. ``"rpm,um,pk-pk"``: see
-        :mod:`rotorbeam.display`. The numbers stay SI everywhere else.
-    frf : sequence of FrfRequest
-        Frequency responses for the report (a model file's ``[[frf]]``).
-    """
-
-    speed_range: tuple[float, float] | None = None
-    speed_points: int = 2000
-    modes: int = 4
-    operating_range: tuple[float, float] | None = None
-    allowable_stress: float | None = None
-    units: DisplayUnits = field(default_factory=DisplayUnits)
-    frf: tuple[FrfRequest, ...] = ()
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "units", parse_units(self.units, field="units"))
-        object.__setattr__(self, "frf", tuple(self.frf))
-        for number, request in enumerate(self.frf, start=1):
-            if not isinstance(request, FrfRequest):
-                raise field_error(f"frf[{number}]", "must be an FrfRequest", value=request)
-        for name in ("speed_range", "operating_range"):
-            value = getattr(self, name)
-            if value is None:
-                continue
-            if isinstance(value, str) or not hasattr(value, "__len__") or len(value) != 2:
-                raise field_error(name, "must be [min, max] in rad/s", value=value)
-            low = bounded(f"{name}[1]", value[0], "rad/s", 0.0, MAX_SPEED)
-            high = bounded(f"{name}[2]", value[1], "rad/s", 0.0, MAX_SPEED)
-            if not low < high:
-                raise field_error(name, "needs min < max (rad/s)", value=list(value))
-            object.__setattr__(self, name, (low, high))
-        for name, low, high in (("speed_points", 10, MAX_SPEED_POINTS), ("modes", 1, MAX_MODES)):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
-                raise field_error(name, f"must be an integer from {low} to {high}", value=value)
-        if self.allowable_stress is not None:
-            stress = bounded("allowable_stress", self.allowable_stress, "Pa", *STRESS_RANGE)
-            object.__setattr__(self, "allowable_stress", stress)
-
-
 @dataclass(frozen=True, repr=False)
 class Rotor:
     """A rotor-bearing system.
@@ -1027,8 +962,6 @@ class Rotor:
         false for the classical non-gyroscopic Euler-Bernoulli shaft).
     name : str
         Label used in reports.
-    analysis : Analysis
-        Options of the report.
     machine : Machine or None
         What the machine is (operating speeds, probes, close clearances, stages) for
         the API 684 / 617 checks: a model file's ``[machine]`` table
@@ -1046,7 +979,6 @@ class Rotor:
     beam: BeamModel = "timoshenko"
     shaft_gyroscopic: bool = True
     name: str = ""
-    analysis: Analysis = field(default_factory=Analysis)
     machine: Machine | None = None
     forces: tuple[Force, ...] = ()
 
@@ -1070,8 +1002,6 @@ class Rotor:
             raise field_error(
                 "shaft_gyroscopic", "must be true or false", value=self.shaft_gyroscopic
             )
-        if not isinstance(self.analysis, Analysis):
-            raise field_error("analysis", "must be an Analysis", value=self.analysis)
         length = self.length
         tolerance = POSITION_TOLERANCE * length
         for name in ("disks", "bearings", "forces"):
@@ -1083,16 +1013,6 @@ class Rotor:
                         value=item.x,
                     )
         self._check_machine(length, tolerance)
-        for number, request in enumerate(self.analysis.frf, start=1):
-            for name, x in [("input", request.input)] + [
-                (f"outputs[{i}]", v) for i, v in enumerate(request.outputs, start=1)
-            ]:
-                if not -tolerance <= x <= length + tolerance:
-                    raise field_error(
-                        f"frf[{number}].{name}",
-                        f"is off the shaft, which runs from 0 to {length:g} m",
-                        value=x,
-                    )
         supports = sorted(b.x for b in self.bearings if b.holds)
         positions = sum(
             1 for i, x in enumerate(supports) if i == 0 or x - supports[i - 1] > tolerance

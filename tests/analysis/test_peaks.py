@@ -114,24 +114,18 @@ def test_errors_name_the_option():
 
 
 def test_the_default_sweep_stays_in_the_models_speed_range():
-    import dataclasses
-
     from rotorbeam.machine import Machine
     from rotorbeam.study.evaluate import peak_reach
 
     rotor = rb.load_model(EXAMPLES / "kandouci2024_c2000.toml")
-    narrow = dataclasses.replace(
-        rotor, analysis=dataclasses.replace(rotor.analysis, speed_range=(0.0, 600.0))
-    )
-    peaks = rb.resonance_peaks(narrow, at=0.6, count=2)
+    narrow = rb.ReportOptions(speed_range=(0.0, 600.0))
+    peaks = rb.resonance_peaks(rotor, at=0.6, count=2, speed_range=narrow.speed_range)
     assert peaks.speed_range == (0.0, 600.0)  # not 1.25 x the highest critical speed
     assert np.all(peaks.speed <= 600.0)
     # The study's peak search: the same range, else 1.25 x the trip, else the modes'.
     found = np.array([440.0, 1500.0])
     assert peak_reach(narrow, None, found) == 600.0
-    free = dataclasses.replace(
-        rotor, analysis=dataclasses.replace(rotor.analysis, speed_range=None)
-    )
+    free = rb.ReportOptions(speed_range=None)
     machine = Machine(min_speed=300.0, mcs=400.0, trip=440.0)
     assert peak_reach(free, machine, found) == 1.25 * 440.0
     assert peak_reach(free, None, found) == 1.25 * 1500.0

@@ -121,11 +121,17 @@ class ResonancePeaks(Tabular):
         )
 
 
-def _sweep(speeds: object, rotor: Rotor, count: int, critical=None) -> tuple[np.ndarray, object]:
+def _sweep(
+    speeds: object,
+    rotor: Rotor,
+    count: int,
+    critical=None,
+    speed_range: tuple[float, float] | None = None,
+) -> tuple[np.ndarray, object]:
     if critical is None:
         critical = critical_speeds(rotor, count=count, method="damped")
-    if speeds is None and rotor.analysis.speed_range is not None:
-        low, high = rotor.analysis.speed_range  # the model's range, never beyond it
+    if speeds is None and speed_range is not None:
+        low, high = speed_range  # the range asked for, never beyond it
         return np.linspace(low, high, DEFAULT_POINTS), critical
     if speeds is None and rotor.machine is not None:
         machine = rotor.machine
@@ -201,6 +207,7 @@ def resonance_peaks(
     direction: str = "forward",
     solver: SolverName = "assembled",
     critical=None,
+    speed_range: tuple[float, float] | None = None,
 ) -> ResonancePeaks:
     """Every resonance peak of the unbalance response at one position in a speed range.
 
@@ -213,10 +220,9 @@ def resonance_peaks(
         Axial position of the response, m.
     speeds : array_like, optional
         The sampled sweep, rad/s (at least 3 speeds; its range is the range
-        searched). By default 2001 speeds over the model's ``[analysis] speed_range``,
-        else from 0 to 1.25 times the trip speed of its ``[machine]`` (the MCS without
-        a trip), else from 0 to 1.25 times the highest of the ``count`` damped
-        critical speeds.
+        searched). By default 2001 speeds over ``speed_range``, else from 0 to 1.25
+        times the trip speed of the rotor's ``[machine]`` (the MCS without a trip),
+        else from 0 to 1.25 times the highest of the ``count`` damped critical speeds.
     count : int
         How many damped critical speeds of each direction seed the search.
     direction : {"forward", "backward"}
@@ -225,6 +231,9 @@ def resonance_peaks(
     critical : CriticalSpeeds, optional
         The rotor's damped critical speeds, if already at hand (they do not depend
         on the unbalance: the API checks reuse them for every mode's own run).
+    speed_range : (float, float), optional
+        The default sweep's range, rad/s, when ``speeds`` is not given (``rotorbeam
+        peaks`` passes the model file's ``[analysis] speed_range``).
 
     Returns
     -------
@@ -245,7 +254,7 @@ def resonance_peaks(
     if direction not in ("forward", "backward"):
         raise RotorbeamError(f"direction = {direction!r}: must be 'forward' or 'backward'")
     at = float(at)
-    grid, critical = _sweep(speeds, rotor, count, critical)
+    grid, critical = _sweep(speeds, rotor, count, critical, speed_range)
     notes: list[str] = list(critical.warnings)
     amplitude = amplitude_function(rotor, at, direction, solver)
     values = amplitude(grid)

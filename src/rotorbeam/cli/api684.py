@@ -56,7 +56,8 @@ def _unbalance_document(run) -> dict[str, Any] | None:
 
 
 def _cmd_api684(args: argparse.Namespace) -> None:
-    rotor, machine = load_machine(args)
+    model, machine = load_machine(args)
+    rotor = model.rotor
     if machine is None:
         raise RotorbeamError(
             "machine: the model file has no [machine] table (min_speed, mcs in rad/s, ...): "
@@ -130,7 +131,7 @@ def _cmd_api684(args: argparse.Namespace) -> None:
         },
     }
 
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         parts = [

@@ -13,16 +13,19 @@ import re
 import sys
 import warnings
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
 
 from rotorbeam.display import AMPLITUDE_UNITS, SPEED_UNITS, DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
-from rotorbeam.io import load_model
+from rotorbeam.io import read_model
 from rotorbeam.machine import Machine
 from rotorbeam.model import Rotor
+from rotorbeam.model_file import ModelFile
 from rotorbeam.progress import Progress
+from rotorbeam.report_options import ReportOptions
 from rotorbeam.units import LENGTH, SPEED, Kind, si_factor
 
 RPM = 2.0 * math.pi / 60.0  # rad/s per rpm
@@ -59,16 +62,16 @@ def _with_unit(
 
 def _speed_top(model: Any) -> tuple[float | None, DisplayUnits]:
     """The top of a model's speed range (rad/s; None: none) and its display units: a
-    rotor's ``[analysis] speed_range``, else its ``[machine]`` trip (or MCS); a
+    model file's ``[analysis] speed_range``, else its ``[machine]`` trip (or MCS); a
     torsional train's operating range (:class:`rotorbeam.torsion.train.Train`)."""
-    if isinstance(model, Rotor):
-        if model.analysis.speed_range is not None:
-            return model.analysis.speed_range[1], model.analysis.units
-        machine = model.machine
+    if isinstance(model, ModelFile):
+        options, machine = model.options, model.rotor.machine
+        if options.speed_range is not None:
+            return options.speed_range[1], options.units
         if machine is not None:
             top = machine.trip if machine.trip is not None else machine.mcs
-            return top, model.analysis.units
-        return None, model.analysis.units
+            return top, options.units
+        return None, options.units
     span = getattr(model, "operating_range", None)
     units = getattr(model, "units", None) or DisplayUnits()
     return (None if span is None else float(span[1])), units
@@ -106,8 +109,9 @@ def parse_speeds(
     """Spin speeds, rad/s: ``START:STOP:N`` (N equally spaced, both ends included) or
     ``a,b,c``, each number bare (rad/s, or rpm with ``--rpm``, Hz with ``hz``) or with
     its unit (``"9000 rpm"``, ``"150 Hz"``); a unit at the end applies to the bare
-    numbers before it (``0:13000:14 rpm``, ``100,200,300 rpm``). With ``rotor``, bare
-    speeds far beyond its speed range give a warning (a unit forgotten, probably)."""
+    numbers before it (``0:13000:14 rpm``, ``100,200,300 rpm``). With ``rotor`` (a model
+    file or a train), bare speeds far beyond its speed range give a warning (a unit
+    forgotten, probably)."""
     try:
         if ":" in text:
             parts = text.split(":")
@@ -142,11 +146,10 @@ def parse_speeds(
     return values
 
 
-def parse_speed(
-    text: str, rpm: bool, rotor: Rotor | None = None, *, option: str = "--speed"
-) -> float:
+def parse_speed(text: str, rpm: bool, rotor: Any = None, *, option: str = "--speed") -> float:
     """One spin speed, rad/s: bare (rad/s, rpm with ``--rpm``) or with its unit
-    (``"9000 rpm"``); with ``rotor``, a bare one far beyond its speed range warns."""
+    (``"9000 rpm"``); with ``rotor`` (a model file or a train), a bare one far beyond
+    its speed range warns."""
     try:
         number, unit = _piece(text, option, text)
     except ValueError:
@@ -299,15 +302,16 @@ def quantity_option(option: str, kind: Kind) -> Callable[[str], float]:
     return parse
 
 
-def load(args: argparse.Namespace) -> Rotor:
-    """The model file of ``args.model``, without the shaft's gyroscopic moment if asked."""
+def load(args: argparse.Namespace) -> ModelFile:
+    """The model file of ``args.model`` (its rotor and report options), the rotor
+    without the shaft's gyroscopic moment if asked."""
 
-    rotor = load_model(args.model)
+    model = read_model(args.model)
     if getattr(args, "no_shaft_gyroscopic", False):
-        rotor = rotor.with_options(shaft_gyroscopic=False)
+        model = replace(model, rotor=model.rotor.with_options(shaft_gyroscopic=False))
     # The entry point shows the warnings (stderr) in the units of the tables.
-    args.shown_units = display_units(args, rotor)
-    return rotor
+    args.shown_units = display_units(args, model.options)
+    return model
 
 
 def render_table(headers: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:
@@ -361,11 +365,11 @@ def floats(values: np.ndarray) -> list[float]:
     return [float(v) for v in np.asarray(values).ravel()]
 
 
-def display_units(args: argparse.Namespace, rotor: Rotor) -> DisplayUnits:
-    """The tables' units: ``--units``, else the model's ``[analysis] units``."""
+def display_units(args: argparse.Namespace, options: ReportOptions) -> DisplayUnits:
+    """The tables' units: ``--units``, else the model file's ``[analysis] units``."""
 
     text = getattr(args, "units", None)
-    return rotor.analysis.units if text is None else parse_units(text, field="--units")
+    return options.units if text is None else parse_units(text, field="--units")
 
 
 class ProgressLine:
@@ -399,7 +403,8 @@ def float_or_none(value: Any) -> float | None:
     return None if value is None or not np.isfinite(value) else float(value)
 
 
-def load_machine(args: argparse.Namespace) -> tuple[Rotor, Machine | None]:
-    """The rotor and its ``[machine]`` table's Machine (``rotor.machine``, None if absent)."""
-    rotor = load(args)
-    return rotor, rotor.machine
+def load_machine(args: argparse.Namespace) -> tuple[ModelFile, Machine | None]:
+    """The model file and its ``[machine]`` table's Machine (``rotor.machine``, None if
+    absent)."""
+    model = load(args)
+    return model, model.rotor.machine

@@ -37,8 +37,9 @@ from rotorbeam.units import STIFFNESS
 
 
 def _cmd_critical_speeds(args: argparse.Namespace) -> None:
-    rotor = load(args)
-    limit = None if args.max is None else parse_speed(args.max, args.rpm, rotor, option="--max")
+    model = load(args)
+    rotor = model.rotor
+    limit = None if args.max is None else parse_speed(args.max, args.rpm, model, option="--max")
     count = None if limit is not None else args.count
     result = critical_speeds(
         rotor, count=count, max_speed=limit, method=args.method, at=args.at, solver=args.solver
@@ -54,7 +55,7 @@ def _cmd_critical_speeds(args: argparse.Namespace) -> None:
         document["forward_log_dec"] = finite_or_none(result.forward_log_dec)
         document["backward_log_dec"] = finite_or_none(result.backward_log_dec)
         document["units"] |= {"forward_log_dec": "1", "backward_log_dec": "1"}
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         rows = []
@@ -84,9 +85,17 @@ class _Peak(TypedDict):
 
 
 def _cmd_peaks(args: argparse.Namespace) -> None:
-    rotor, _ = load_machine(args)
-    speeds = None if args.speeds is None else parse_speeds(args.speeds, args.rpm, rotor)
-    result = resonance_peaks(rotor, at=args.at, speeds=speeds, count=args.count, solver=args.solver)
+    model, _ = load_machine(args)
+    rotor = model.rotor
+    speeds = None if args.speeds is None else parse_speeds(args.speeds, args.rpm, model)
+    result = resonance_peaks(
+        rotor,
+        at=args.at,
+        speeds=speeds,
+        count=args.count,
+        solver=args.solver,
+        speed_range=model.options.speed_range,
+    )
     rows: list[_Peak] = [
         {
             "speed": float(s),
@@ -115,7 +124,7 @@ def _cmd_peaks(args: argparse.Namespace) -> None:
         },
     }
 
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         body = [
@@ -149,13 +158,14 @@ def _cmd_peaks(args: argparse.Namespace) -> None:
 
 
 def _cmd_ucs(args: argparse.Namespace) -> None:
-    rotor, _ = load_machine(args)
+    model, _ = load_machine(args)
+    rotor = model.rotor
     stiffness = parse_log_range(args.stiffness, "--stiffness", STIFFNESS)
     with ProgressLine(args, "critical speed map") as line:
         result = critical_speed_map(
             rotor, stiffness, count=args.count, solver=args.solver, progress=line
         )
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
     document = {
         "stiffness": finite_or_none(result.stiffness),
         "forward": [finite_or_none(row) for row in result.forward],

@@ -41,9 +41,9 @@ def _shown_unit(units: DisplayUnits, si_unit: str) -> tuple[str, float]:
     return si_unit, 1.0
 
 
-def _frequencies(args: argparse.Namespace, rotor) -> np.ndarray:
+def _frequencies(args: argparse.Namespace, model) -> np.ndarray:
     """``--frequencies`` (rad/s; bare numbers in Hz with ``--hz``; unit strings)."""
-    values = parse_speeds(args.frequencies, False, rotor, option="--frequencies", hz=args.hz)
+    values = parse_speeds(args.frequencies, False, model, option="--frequencies", hz=args.hz)
     try:
         return check_frequencies(values, "--frequencies")
     except RotorbeamError:
@@ -74,9 +74,10 @@ def _phase(units: DisplayUnits, value: complex) -> float:
 
 
 def _cmd_frf(args: argparse.Namespace) -> None:
-    rotor = load(args)
-    speed = parse_speed(args.speed, args.rpm, rotor)
-    frequencies = _frequencies(args, rotor)
+    model = load(args)
+    rotor = model.rotor
+    speed = parse_speed(args.speed, args.rpm, model)
+    frequencies = _frequencies(args, model)
     x_in = parse_length(args.input, "--input", rotor)
     outputs = [(parse_length(x, "--output", rotor), args.output_kind) for x in args.output]
     result = frf(
@@ -117,7 +118,7 @@ def _cmd_frf(args: argparse.Namespace) -> None:
     for i, entry in enumerate(document["outputs"]):
         entry["unit"] = result.unit(i + 1, 1)
 
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         head = (
@@ -143,8 +144,9 @@ def _cmd_frf(args: argparse.Namespace) -> None:
 
 
 def _cmd_forced(args: argparse.Namespace) -> None:
-    rotor = load(args)
-    speeds = parse_speeds(args.speeds, args.rpm, rotor)
+    model = load(args)
+    rotor = model.rotor
+    speeds = parse_speeds(args.speeds, args.rpm, model)
     at = parse_length(args.at, "--at", rotor)
     result = forced_response(rotor, speeds, at=[at], unbalance=not args.no_unbalance)
     document = {
@@ -178,7 +180,7 @@ def _cmd_forced(args: argparse.Namespace) -> None:
         },
         "warnings": list(result.warnings),
     }
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         head = (
@@ -212,8 +214,9 @@ def _clean(value: float, scale: float) -> float:
 
 
 def _cmd_static(args: argparse.Namespace) -> None:
-    rotor = load(args)
-    speed = parse_speed(args.speed, args.rpm, rotor)
+    model = load(args)
+    rotor = model.rotor
+    speed = parse_speed(args.speed, args.rpm, model)
     gravity = parse_quantity(args.gravity, "--gravity", ACCELERATION, minimum=0.0)
     result = static_line(
         rotor, gravity=gravity, gravity_direction=args.gravity_direction, speed=speed
@@ -258,7 +261,7 @@ def _cmd_static(args: argparse.Namespace) -> None:
         },
     }
 
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         g = result.gravity

@@ -60,7 +60,7 @@ def _cmd_import(args: argparse.Namespace) -> None:
 
 
 def _cmd_export(args: argparse.Namespace) -> None:
-    rotor = load(args)
+    rotor = load(args).rotor
     export = write_ross(
         rotor,
         args.output,

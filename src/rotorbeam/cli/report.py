@@ -11,14 +11,13 @@ from rotorbeam.cli.common import ProgressLine, display_units, load, render_table
 from rotorbeam.cli.options import Subcommands, add_command, add_quiet, add_units
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.report import build_report, highlights
-from rotorbeam.report.analyses import with_analysis
 
 
 def report_summary(data, index) -> str:
     """One screen: critical speeds, peak responses, largest stress, where the report is."""
 
     rotor = data.rotor
-    units = rotor.analysis.units
+    units = data.options.units
     lines = [
         f"{rotor.name or data.source}: {len(rotor.segments)} segments, {len(rotor.disks)} "
         f"disks, {len(rotor.bearings)} bearings, {rotor.mass:.4g} kg, {rotor.length:.4g} m",
@@ -94,14 +93,20 @@ def _check_folder(output: str) -> None:
 
 def _cmd_report(args: argparse.Namespace) -> None:
     _check_folder(args.output)
-    rotor = with_analysis(load(args), speed_points=args.speed_points, modes=args.modes)
-    if getattr(args, "units", None) is not None:
-        rotor = with_analysis(rotor, units=display_units(args, rotor))
+    model = load(args)
+    options = model.options.updated(
+        speed_points=args.speed_points, modes=args.modes, units=display_units(args, model.options)
+    )
     # While the report runs, fewer garbage collections (rotorbeam._gc: with the default
     # thresholds the collector took a tenth of the analyses' time). Restored after.
     with few_collections(), ProgressLine(args, "report") as line:
         data, index = build_report(
-            rotor, args.output, source=args.model, progress=line, parallel=True
+            model.rotor,
+            args.output,
+            options=options,
+            source=args.model,
+            progress=line,
+            parallel=True,
         )
     print(report_summary(data, index))
 

@@ -30,8 +30,9 @@ from rotorbeam.cli.options import (
 
 
 def _cmd_response(args: argparse.Namespace) -> None:
-    rotor = load(args)
-    speeds = parse_speeds(args.speeds, args.rpm, rotor)
+    model = load(args)
+    rotor = model.rotor
+    speeds = parse_speeds(args.speeds, args.rpm, model)
     result = unbalance_response(
         rotor, speeds, at=[args.at], direction=args.direction, solver=args.solver
     )
@@ -73,7 +74,7 @@ def _cmd_response(args: argparse.Namespace) -> None:
         },
     }
 
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         head = f"unbalance response ({args.direction} whirl) at x = {args.at:g} m\n"
@@ -111,8 +112,9 @@ def _cmd_response(args: argparse.Namespace) -> None:
 
 
 def _cmd_stress(args: argparse.Namespace) -> None:
-    rotor = load(args)
-    speed = parse_speed(args.speed, args.rpm, rotor)
+    model = load(args)
+    rotor = model.rotor
+    speed = parse_speed(args.speed, args.rpm, model)
     result = shaft_stresses(rotor, speed, direction=args.direction, solver=args.solver)
     document = {
         "speed": result.speed,
@@ -141,7 +143,7 @@ def _cmd_stress(args: argparse.Namespace) -> None:
         },
     }
 
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         step = max(1, len(result.x) // 40)

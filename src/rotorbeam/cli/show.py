@@ -5,7 +5,6 @@ from __future__ import annotations
 import argparse
 import math
 from collections.abc import Sequence
-from typing import Any
 
 import numpy as np
 
@@ -13,8 +12,10 @@ from rotorbeam.cli.common import RPM, render_table
 from rotorbeam.cli.options import Subcommands, add_command
 from rotorbeam.display import DisplayUnits
 from rotorbeam.io import read_model
-from rotorbeam.layout import layout
+from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Bearing, Rotor
+from rotorbeam.model_file import Derived, ModelFile
+from rotorbeam.report.tables import Table, disks_table, segments_table
 
 
 def _machine_section(machine, units: DisplayUnits) -> list[str]:
@@ -58,71 +59,45 @@ def _machine_section(machine, units: DisplayUnits) -> list[str]:
 
 def _cmd_show(args: argparse.Namespace) -> None:
     model = read_model(args.model)
-    rotor = model.rotor
+    rotor, units = model.rotor, model.options.units
     lay = layout(rotor)
-    print(f"model: {rotor.name or args.model}")
-    print(f"beam: {rotor.beam}; shaft gyroscopic moment: {rotor.shaft_gyroscopic}")
-    print(
-        f"length: {rotor.length:.6g} m; mass: {rotor.mass:.6g} kg "
-        f"(shaft {rotor.shaft_mass:.6g} kg, disks {rotor.mass - rotor.shaft_mass:.6g} kg)"
-    )
-    print()
-    print("segments")
-    rows = []
-    for i, s in enumerate(rotor.segments, start=1):
-        rows.append(
-            [
-                i,
-                s.length,
-                s.diameter * 1e3,
-                s.inner_diameter * 1e3,
-                s.material.name,
-                s.material.E / 1e9,
-                s.material.G / 1e9,
-                s.material.rho,
-                s.kappa,
-                s.area,
-                s.inertia,
-                s.mass,
-            ]
-        )
-    print(
-        render_table(
-            [
-                "#",
-                "length [m]",
-                "d [mm]",
-                "d_in [mm]",
-                "material",
-                "E [GPa]",
-                "G [GPa]",
-                "rho [kg/m3]",
-                "shear coef [-]",
-                "S [m2]",
-                "I [m4]",
-                "mass [kg]",
-            ],
-            rows,
-        )
-    )
-    for line in _layers_section(rotor):
-        print(line)
+    sections = [_head(rotor, args.model), ["segments", table_text(segments_table(rotor))]]
+    sections[-1] += _layers_section(rotor)
     if rotor.disks:
-        print()
-        print("disks")
-        for line in _disks_section(rotor, model.derived):
-            print(line)
-    print()
-    print("bearings")
-    for line in _bearings_section(rotor):
-        print(line)
+        disks = table_text(disks_table(rotor, lay))
+        sections.append(["disks", disks, *_derived_lines(model.derived, units)])
+    sections.append(["bearings", *_bearings_section(rotor, units)])
     if rotor.machine is not None:
-        print()
-        print("machine (for the API 684 / 617 checks)")
-        for line in _machine_section(rotor.machine, rotor.analysis.units):
-            print(line)
-    print()
-    print("stations (as the solver sees them)")
+        machine = _machine_section(rotor.machine, units)
+        sections.append(["machine (for the API 684 / 617 checks)", *machine])
+    sections.append(["stations (as the solver sees them)", *_stations_section(rotor, lay)])
+    sections.append(
+        [f"fields: {lay.n_fields} (uniform pieces between stations, each solved exactly)"]
+    )
+    if model.written:
+        sections.append(["written with units (converted to SI on load)", *_written(model)])
+    print("\n\n".join("\n".join(lines) for lines in sections))
+
+
+def table_text(table: Table) -> str:
+    """A report table (:mod:`rotorbeam.report.tables`) as text: the one renderer,
+    :func:`rotorbeam.cli.common.render_table` (None: an empty cell)."""
+    rows = [["" if v is None else v for v in row] for row in table.rows]
+    return render_table(table.columns, rows)
+
+
+def _head(rotor: Rotor, source: str) -> list[str]:
+    """The model's name, theory and totals."""
+    return [
+        f"model: {rotor.name or source}",
+        f"beam: {rotor.beam}; shaft gyroscopic moment: {rotor.shaft_gyroscopic}",
+        f"length: {rotor.length:.6g} m; mass: {rotor.mass:.6g} kg "
+        f"(shaft {rotor.shaft_mass:.6g} kg, disks {rotor.mass - rotor.shaft_mass:.6g} kg)",
+    ]
+
+
+def _stations_section(rotor: Rotor, lay: Layout) -> list[str]:
+    """The stations as the solver sees them: supports, masses, unbalance, what is there."""
     rows = []
     for j, x in enumerate(lay.x):
         what = []
@@ -144,35 +119,20 @@ def _cmd_show(args: argparse.Namespace) -> None:
                 ", ".join(what) or "-",
             ]
         )
-    print(
-        render_table(
-            [
-                "#",
-                "x [m]",
-                "k [N/m]",
-                "c [N s/m]",
-                "mass [kg]",
-                "Jd [kg m2]",
-                "Jp [kg m2]",
-                "m e [kg m]",
-                "what",
-            ],
-            rows,
-        )
-    )
+    headers = ["#", "x [m]", "k [N/m]", "c [N s/m]", "mass [kg]", "Jd [kg m2]", "Jp [kg m2]"]
+    lines = [render_table(headers + ["m e [kg m]", "what"], rows)]
     if any(_SEE_BEARINGS in row for row in rows):
-        print(
+        lines.append(
             f"{_SEE_BEARINGS}: an anisotropic, cross-coupled, added-mass or speed-dependent "
             "support; its matrices are listed under bearings"
         )
-    print()
-    print(f"fields: {lay.n_fields} (uniform pieces between stations, each solved exactly)")
-    if model.written:
-        print()
-        print("written with units (converted to SI on load)")
-        width = max(len(w.path) for w in model.written)
-        for w in model.written:
-            print(f"  {w.path:<{width}}  {w.text!r} = {w.value:.10g} {w.unit}")
+    return lines
+
+
+def _written(model: ModelFile) -> list[str]:
+    """Every field written with a unit: as written, and its SI value."""
+    width = max(len(w.path) for w in model.written)
+    return [f"  {w.path:<{width}}  {w.text!r} = {w.value:.10g} {w.unit}" for w in model.written]
 
 
 def _layers_section(rotor: Rotor) -> list[str]:
@@ -195,22 +155,17 @@ def _layers_section(rotor: Rotor) -> list[str]:
     return lines
 
 
-def _disks_section(rotor: Rotor, derived: Sequence[Any]) -> list[str]:
-    """The disks as read (SI), then the values derived from a geometry or a grade."""
-    rows = [
-        [i, d.x, d.mass, d.Jd, d.Jp, d.eccentricity, d.phase, abs(d.unbalance)]
-        for i, d in enumerate(rotor.disks, start=1)
-    ]
-    headers = ["#", "x [m]", "mass [kg]", "Jd [kg m2]", "Jp [kg m2]", "e [m]", "phase [rad]"]
-    lines = render_table(headers + ["m e [kg m]"], rows).splitlines()
-    groups: dict[tuple[str, str], list[Any]] = {}
-    for item in derived:  # one line per disk and input form: mass, Jd, Jp share theirs
+def _derived_lines(derived: Sequence[Derived], units: DisplayUnits) -> list[str]:
+    """The disk values derived from a geometry or a grade, one line per disk and input
+    form (mass, Jd, Jp share theirs), its speeds in the model's unit."""
+    groups: dict[tuple[str, str], list[Derived]] = {}
+    for item in derived:
         groups.setdefault((item.path.split(".")[0], item.source), []).append(item)
+    lines = []
     for (disk, source), items in groups.items():
         values = ", ".join(f"{i.path.split('.')[1]} = {i.value:.6g} {i.unit}" for i in items)
         formulas = "; ".join(i.formula for i in items)
-        line = f"{disk}: {values}, from {source} ({formulas})"
-        lines.append(rotor.analysis.units.in_text(line))  # its speeds as the model has them
+        lines.append(units.in_text(f"{disk}: {values}, from {source} ({formulas})"))
     return lines
 
 
@@ -326,11 +281,11 @@ def _moving_lines(bearing: Bearing) -> list[str]:
     return []
 
 
-def _bearings_section(rotor: Rotor) -> list[str]:
+def _bearings_section(rotor: Rotor, units: DisplayUnits) -> list[str]:
     """Every bearing's matrices, then which supports are anisotropic and cross-coupled."""
     lines: list[str] = []
     for number, bearing in enumerate(rotor.bearings, start=1):
-        lines += _bearing_lines(number, bearing, rotor.analysis.units)
+        lines += _bearing_lines(number, bearing, units)
     numbered = list(enumerate(rotor.bearings, start=1))
     anisotropic = [f"bearing {i}" for i, b in numbered if not b.isotropic]
     coupled = [f"bearing {i}" for i, b in numbered if _cross_coupled(b)]

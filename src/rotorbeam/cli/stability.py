@@ -32,10 +32,11 @@ from rotorbeam.units import STIFFNESS
 
 
 def _cmd_stability(args: argparse.Namespace) -> None:
-    rotor, _ = load_machine(args)
+    model, _ = load_machine(args)
+    rotor = model.rotor
     # Without --speed and --at: the [machine] table's MCS and stages (the library's
     # defaults, as rb.level1_stability(rotor) reads them); Q_0 needs no --q-max.
-    speed = None if args.speed is None else parse_speed(args.speed, args.rpm, rotor)
+    speed = None if args.speed is None else parse_speed(args.speed, args.rpm, model)
     at = None if args.at is None else parse_lengths(args.at, "--at")
     with ProgressLine(args, "Level I stability") as line:
         result = level1_stability(
@@ -47,7 +48,7 @@ def _cmd_stability(args: argparse.Namespace) -> None:
             solver=args.solver,
             progress=line,
         )
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
     document = {
         "speed": result.speed,
         "x": floats(result.x),

@@ -23,8 +23,9 @@ from rotorbeam.cli.options import Subcommands, add_command, add_outputs, add_rpm
 
 
 def _cmd_pedestals(args: argparse.Namespace) -> None:
-    rotor = load(args)
-    speeds = parse_speeds(args.speeds, args.rpm, rotor)
+    model = load(args)
+    rotor = model.rotor
+    speeds = parse_speeds(args.speeds, args.rpm, model)
     result = pedestal_response(rotor, speeds)
     document = {
         "speed": floats(result.speed),
@@ -51,7 +52,7 @@ def _cmd_pedestals(args: argparse.Namespace) -> None:
             "shaft_major": "m (the shaft's orbit at the bearing)",
         },
     }
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         a_ = units.amplitude_value
@@ -95,11 +96,12 @@ def _cmd_pedestals(args: argparse.Namespace) -> None:
 
 
 def _cmd_sensitivity(args: argparse.Namespace) -> None:
-    rotor = load(args)
+    model = load(args)
+    rotor = model.rotor
     frequencies = parse_speeds(
-        args.frequencies, args.rpm, rotor, option="--frequencies", hz=args.hz
+        args.frequencies, args.rpm, model, option="--frequencies", hz=args.hz
     )
-    speed = parse_speed(args.speed, args.rpm, rotor) if args.speed is not None else 0.0
+    speed = parse_speed(args.speed, args.rpm, model) if args.speed is not None else 0.0
     result = sensitivity(rotor, args.bearing, frequencies, speed=speed)
     document = {
         "bearing": result.bearing,
@@ -123,7 +125,7 @@ def _cmd_sensitivity(args: argparse.Namespace) -> None:
         },
     }
 
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         step = max(1, result.frequency.size // 30)

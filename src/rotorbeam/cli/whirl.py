@@ -64,8 +64,9 @@ def _frequency_cells(units: DisplayUnits, value: float) -> list[float]:
 
 
 def _cmd_whirl(args: argparse.Namespace) -> None:
-    rotor = load(args)
-    speed = parse_speed(args.speed, args.rpm, rotor)
+    model = load(args)
+    rotor = model.rotor
+    speed = parse_speed(args.speed, args.rpm, model)
     whirl = whirl_frequencies(rotor, speed, count=args.count, solver=args.solver)
     document = {"speed": speed, **_whirl_document(whirl)}
     document["overdamped_decay_rate"] = floats(whirl.overdamped_decay_rate)
@@ -77,7 +78,7 @@ def _cmd_whirl(args: argparse.Namespace) -> None:
         "overdamped_decay_rate": "1/s",
         "forward_energy_share": "1 (forward share of the shaft's kinetic energy)",
     }
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         rows = []
@@ -113,11 +114,12 @@ def _labels(directions) -> list[str]:
 
 
 def _cmd_campbell(args: argparse.Namespace) -> None:
-    rotor = load(args)
-    speeds = parse_speeds(args.speeds, args.rpm, rotor)
+    model = load(args)
+    rotor = model.rotor
+    speeds = parse_speeds(args.speeds, args.rpm, model)
     with ProgressLine(args, "Campbell diagram") as line:
         result = campbell(rotor, speeds, count=args.count, solver=args.solver, progress=line)
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
     document = {
         "speed": floats(result.speed),
         "branches": [
@@ -171,7 +173,8 @@ def _cmd_campbell(args: argparse.Namespace) -> None:
 
 
 def _cmd_modes(args: argparse.Namespace) -> None:
-    rotor = load(args)
+    model = load(args)
+    rotor = model.rotor
     shapes = critical_mode_shapes(rotor, count=args.count, method=args.method)
     document = {
         "modes": [
@@ -190,7 +193,7 @@ def _cmd_modes(args: argparse.Namespace) -> None:
         "units": {"speed": "rad/s", "whirl_frequency": "rad/s", "x": "m", "W": "1 (max |W| = 1)"},
     }
 
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         rows = []

@@ -24,10 +24,12 @@ from rotorbeam.errors import RotorbeamError
 from rotorbeam.files import atomic_write
 from rotorbeam.model import Rotor
 from rotorbeam.plotting import FORMATS
-from rotorbeam.report.analyses import Progress, ReportData, collect
+from rotorbeam.report.analyses import DEFAULT_OPTIONS, collect
 from rotorbeam.report.data import write_data
 from rotorbeam.report.figures import figure_specs, render
 from rotorbeam.report.html import render_html
+from rotorbeam.report.records import Progress, ReportData
+from rotorbeam.report_options import ReportOptions
 
 __all__ = ["build_report", "write_report"]
 #: Every figure key the report can have (stale files of these are removed).
@@ -79,6 +81,8 @@ def _draw(payload: bytes, key: str, folder: Path, formats: Sequence[str]):
 
 def _warm() -> None:
     """Import (and warm up) what drawing needs, while the parent runs the analyses."""
+    # Inside on purpose: importing the module draws a warm-up figure and freezes the
+    # garbage collector (rotorbeam.report._worker), which only drawing processes may do.
     import rotorbeam.report._worker  # noqa: F401
 
 
@@ -213,6 +217,7 @@ def build_report(
     rotor: Rotor,
     folder: str | Path,
     *,
+    options: ReportOptions = DEFAULT_OPTIONS,
     source: str = "",
     formats: Sequence[str] = FORMATS,
     progress: Progress | None = None,
@@ -223,9 +228,13 @@ def build_report(
     Parameters
     ----------
     rotor : Rotor
-        The rotor; ``rotor.analysis`` holds the report's options.
+        The rotor.
     folder : str or Path
         Where to write ``index.html``, ``figures/`` and ``data/``.
+    options : ReportOptions
+        What to analyse and the units to show (a model file's ``[analysis]`` table and
+        ``[[frf]]`` entries: ``rotorbeam.read_model(path).options``); the defaults if
+        not given.
     source : str
         The model file, for the title.
     formats : sequence of str
@@ -249,7 +258,7 @@ def build_report(
     """
     executor = _pool() if parallel else None
     try:
-        data = collect(rotor, source=source, progress=progress, progress_end=0.55)
+        data = collect(rotor, options, source=source, progress=progress, progress_end=0.55)
         index = write_report(
             data,
             folder,

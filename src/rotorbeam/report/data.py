@@ -22,7 +22,7 @@ from rotorbeam.display import DisplayUnits
 from rotorbeam.files import atomic_write
 from rotorbeam.io import dump_model
 from rotorbeam.plotting import branch_labels
-from rotorbeam.report.analyses import ReportData, with_analysis
+from rotorbeam.report.records import ReportData
 from rotorbeam.report.tables import Table, tables
 
 __all__ = ["DATA_FILES", "cell_text", "data_files", "write_csv", "write_data"]
@@ -273,9 +273,9 @@ def _interference_rows(data: ReportData):
 def _si_tables(data: ReportData) -> dict[str, Table]:
     """The tables in SI units (rad/s, m 0-pk) for report.json, whatever the model's
     ``[analysis] units`` chose for people."""
-    if data.rotor.analysis.units.is_default:
+    if data.options.units.is_default:
         return tables(data)
-    return tables(replace(data, rotor=with_analysis(data.rotor, units=DisplayUnits())))
+    return tables(replace(data, options=replace(data.options, units=DisplayUnits())))
 
 
 def data_files(data: ReportData) -> dict[str, str]:
@@ -300,7 +300,7 @@ def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
         if key == "max_stress" and not data.near:
             continue  # no forward critical speed in the range: nothing near one to write
         written[f"{key}.csv"] = write_csv(folder / f"{key}.csv", table.columns, table.rows)
-    model = dump_model(data.rotor)
+    model = dump_model(data.rotor, data.options.as_given())
     written["model.toml"] = atomic_write(
         folder / "model.toml", lambda p: p.write_text(model, encoding="utf-8")
     )

@@ -3,7 +3,7 @@
 Each figure is drawn by :mod:`rotorbeam.plotting` from the :class:`ReportData`
 and written as PNG and SVG into ``figures/``. :func:`render` draws one figure by
 key, so figures can be drawn in another process. Every figure shows the report's
-display units (``rotor.analysis.units``: ``--units`` or ``[analysis] units``, those of
+display units (``data.options.units``: ``--units`` or ``[analysis] units``, those of
 its tables and interactive figures; :mod:`rotorbeam.display`).
 """
 
@@ -13,7 +13,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from rotorbeam.report.analyses import ReportData
+from rotorbeam.report.records import ReportData
 
 __all__ = ["FigureSpec", "figure_specs", "render", "titles"]
 
@@ -50,7 +50,7 @@ def _peaks(data: ReportData, position: int, direction: str = "forward"):
 
 def _units(data: ReportData):
     """The report's display units (those of its tables)."""
-    return data.rotor.analysis.units
+    return data.options.units
 
 
 def _columns(data: ReportData, kind: str) -> list[int]:

@@ -20,9 +20,10 @@ import numpy as np
 from rotorbeam import __version__
 from rotorbeam.plotting import API_MINIMUM_LOG_DEC, branch_labels
 from rotorbeam.report import interactive
-from rotorbeam.report.analyses import ReportData, unstable_branches
 from rotorbeam.report.data import cell_text, data_files
 from rotorbeam.report.figures import FigureSpec
+from rotorbeam.report.notes import unstable_branches
+from rotorbeam.report.records import ReportData
 from rotorbeam.report.tables import Table, tables
 
 __all__ = ["SECTIONS", "highlights", "render_html", "format_value"]
@@ -209,7 +210,7 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
     ``state`` is ``"bad"``, ``"good"`` or ``""``; used on the page and the terminal.
     """
     items: list[tuple[str, str, str]] = []
-    units = data.rotor.analysis.units
+    units = data.options.units
     forward = data.critical.forward
     low, high = data.options.speed_range
     inside = np.flatnonzero((forward >= low) & (forward <= high))
@@ -330,7 +331,7 @@ def _p(text: str) -> str:
 
 def _warnings(data: ReportData) -> list[str]:
     parts = []
-    shown = data.rotor.analysis.units.in_text  # the speeds in the report's unit
+    shown = data.options.units.in_text  # the speeds in the report's unit
     if data.warnings:
         items = "".join(f'<li class="numerical">{escape(shown(w))}</li>' for w in data.warnings)
         parts += [
@@ -389,7 +390,7 @@ def _assessment(data: ReportData, all_tables, by_section) -> list[str]:
     parts += by_section.get("api684", [])
     not_checked = [n for n in assessment.notes if "not checked" in n or "none given" in n]
     if not_checked:
-        shown = data.rotor.analysis.units.in_text
+        shown = data.options.units.in_text
         items = "".join(f"<li>{escape(shown(n))}</li>" for n in not_checked)
         parts += [
             "<h3>Not checked</h3>",
@@ -410,7 +411,7 @@ def _magnetic(data: ReportData, all_tables, by_section) -> list[str]:
                 "anisotropic support couples the two axes' loops): not shown."
             )
         ]
-    units = data.rotor.analysis.units
+    units = data.options.units
     worst = max(data.magnetic, key=lambda s: s.peak)
     return [
         _p(
@@ -462,7 +463,7 @@ def render_html(
             by_section.setdefault(spec.section, []).append(_figure(spec, plot, formats))
     coefficients = [_figure(s, "", formats) for s in specs if s.key == "bearing_coefficients"]
     rotor = data.rotor
-    units = rotor.analysis.units
+    units = data.options.units
     name = rotor.name or data.source or "rotor"
     low, high = (float(v) for v in units.speed_value(data.options.speed_range))
     sections = []

@@ -11,7 +11,7 @@ script shows and what is printed. Why a script of our own and not plotly.js:
 
 Every array drawn is taken from the same :class:`ReportData` arrays as the static
 figure and the CSV files in ``data/``, in the report's display units
-(``rotor.analysis.units``: ``--units`` or ``[analysis] units``, the units of the
+(``data.options.units``: ``--units`` or ``[analysis] units``, the units of the
 tables; :mod:`rotorbeam.display`), said in each axis label and readout: spin speeds
 and whirl frequencies in its speed unit (rad/s by default, with rpm beside it in the
 readout), amplitudes (``|W|``, the semi-major axis, ``|A|``, ``|B|``) in its amplitude
@@ -69,8 +69,8 @@ import numpy as np
 from rotorbeam import plotting
 from rotorbeam.analysis.campbell import critically_damped_text
 from rotorbeam.display import DisplayUnits
-from rotorbeam.report.analyses import ReportData
 from rotorbeam.report.figures import orbit_places, titles
+from rotorbeam.report.records import ReportData
 
 __all__ = ["CSS", "KEYS", "figure_html", "plot_data", "script_html"]
 
@@ -208,7 +208,7 @@ def _series(
 
 def _units(data: ReportData) -> DisplayUnits:
     """The report's display units (those of its tables)."""
-    return data.rotor.analysis.units
+    return data.options.units
 
 
 def _speed(data: ReportData, value: float) -> float:

@@ -15,8 +15,11 @@ import numpy as np
 from rotorbeam.analysis.campbell import CRITICALLY_DAMPED_LOG_DEC, critically_damped_text
 from rotorbeam.analysis.magnetic import ISO_14839_ZONES
 from rotorbeam.display import DisplayUnits
+from rotorbeam.layout import Layout
+from rotorbeam.model import Rotor
 from rotorbeam.pedestal import PEDESTAL_KEYS
-from rotorbeam.report.analyses import RANGE_MARGIN, ReportData, static_speed
+from rotorbeam.report.records import ReportData
+from rotorbeam.report.steps import RANGE_MARGIN, static_speed
 from rotorbeam.torsion.interference import REQUIRED_MARGIN
 
 __all__ = ["Table", "tables", "check_cells", "critical_rows", "peak_table", "stress_table"]
@@ -49,8 +52,8 @@ class Table:
     note: str = ""
 
 
-def segments_table(data: ReportData) -> Table:
-    rotor = data.rotor
+def segments_table(rotor: Rotor) -> Table:
+    """The shaft's segments (the report's and ``rotorbeam show``'s)."""
     ends = rotor.segment_ends
     rows = []
     for i, s in enumerate(rotor.segments):
@@ -67,6 +70,8 @@ def segments_table(data: ReportData) -> Table:
                 s.material.G / 1e9,
                 s.material.rho,
                 s.kappa,
+                s.area,
+                s.inertia,
                 s.mass,
             )
         )
@@ -82,24 +87,27 @@ def segments_table(data: ReportData) -> Table:
         "G [GPa]",
         "rho [kg/m^3]",
         "shear coefficient [-]",
+        "S [m^2]",
+        "I [m^4]",
         "mass [kg]",
     )
     return Table("segments", "Shaft segments", columns, tuple(rows))
 
 
-def _station_of(data: ReportData, x: float) -> int:
+def _station_of(lay: Layout, x: float) -> int:
     """The station at ``x``, numbered from 1 (as the rotor drawing and stations.csv)."""
-    return int(np.argmin(np.abs(data.layout.x - x))) + 1
+    return int(np.argmin(np.abs(lay.x - x))) + 1
 
 
-def disks_table(data: ReportData) -> Table:
+def disks_table(rotor: Rotor, lay: Layout) -> Table:
+    """The disks and the stations they are at (the report's and ``rotorbeam show``'s)."""
     rows = []
-    for i, d in enumerate(data.rotor.disks):
+    for i, d in enumerate(rotor.disks):
         rows.append(
             (
                 i + 1,
                 d.x,
-                _station_of(data, d.x),
+                _station_of(lay, d.x),
                 d.mass,
                 d.Jd,
                 d.Jp,
@@ -156,7 +164,7 @@ def bearings_table(data: ReportData) -> Table:
     load_note = " Static load: under gravity, from the static line." if data.static else ""
     if all(b.k is not None for b in bearings):
         rows = [
-            (i + 1, b.x, _station_of(data, b.x), b.k, b.c, _load(loads[i]))
+            (i + 1, b.x, _station_of(data.layout, b.x), b.k, b.c, _load(loads[i]))
             for i, b in enumerate(bearings)
         ]
         columns = ("#", "x [m]", "station", "k [N/m]", "c [N s/m]", "static load [N]")
@@ -164,7 +172,7 @@ def bearings_table(data: ReportData) -> Table:
         return Table("bearings", "Bearings (isotropic)", columns, tuple(rows), note)
     masses = any(np.any(b.table()[1][:, 2] != 0) for b in bearings)
     groups = [("k", "N/m", 0), ("c", "N s/m", 1)] + ([("m", "kg", 2)] if masses else [])
-    units = data.rotor.analysis.units
+    units = data.options.units
     columns = ["#", "x [m]", "station", "support", units.speed_label("speed")]
     columns += [f"{letter}{e} [{unit}]" for letter, unit, _ in groups for e in ENTRIES]
     columns.append("static load [N]")
@@ -176,7 +184,7 @@ def bearings_table(data: ReportData) -> Table:
             row: list[object] = [
                 i + 1,
                 b.x,
-                _station_of(data, b.x),
+                _station_of(data.layout, b.x),
                 _support_kind(b, units) if first else "",
                 float(units.speed_value(speeds[r])) if b.tabulated else None,
             ]
@@ -219,7 +227,7 @@ def pedestals_table(data: ReportData) -> Table | None:
         return None
     columns = ["bearing", "x [m]", "m_y [kg]", "m_z [kg]"]
     columns += [f"{key} [{'N/m' if key[0] == 'k' else 'N s/m'}]" for key in PEDESTAL_KEYS]
-    units = data.rotor.analysis.units
+    units = data.options.units
     columns += [units.amplitude_label("largest orbit"), units.speed_label("at speed")]
     rows = []
     for column, number in enumerate(response.bearing):
@@ -266,7 +274,7 @@ def model_table(data: ReportData) -> Table:
 
 def options_table(data: ReportData) -> Table:
     o = data.options
-    units = data.rotor.analysis.units
+    units = data.options.units
     low, high = units.speed_value(o.speed_range)
     clusters = data.forward.speed.size - o.speed_points
     rows = [
@@ -302,7 +310,7 @@ def options_table(data: ReportData) -> Table:
         ),
         (
             "units of the tables",
-            data.rotor.analysis.units.spec,
+            data.options.units.spec,
             "",
             "speed, amplitude, 0-pk or pk-pk, phase; data/report.json stays SI",
         ),
@@ -333,7 +341,7 @@ def critical_rows(data: ReportData) -> Table:
     disk = data.positions[0] if data.positions and data.positions[0].kind == "disk" else None
     peak = disk is not None and damped
     operating = data.options.operating_range
-    units = data.rotor.analysis.units
+    units = data.options.units
     columns = ["whirl", "mode", *units.speed_columns("critical speed")]
     if damped:
         columns.append("log decrement [-]")
@@ -419,7 +427,7 @@ def _shown(convert, value: float | None) -> float | None:
 
 def peak_table(data: ReportData) -> Table:
     """Resonance peaks at every disk and bearing, both whirl directions."""
-    units = data.rotor.analysis.units
+    units = data.options.units
     rows = []
     tops = {
         d: data.response(d).amplitude.max(axis=0) if data.response(d).speed.size else None
@@ -480,7 +488,7 @@ def operating_table(data: ReportData) -> Table | None:
     inside = (speed >= low) & (speed <= high)
     if not inside.any():
         return None
-    units = data.rotor.analysis.units
+    units = data.options.units
     rows = []
     for p, position in enumerate(data.positions):
         amplitude = data.forward.amplitude[inside, p]
@@ -511,7 +519,7 @@ def operating_table(data: ReportData) -> Table | None:
 def stress_table(data: ReportData) -> Table:
     """Largest reduced stress along the shaft near each forward critical speed (Table 4)."""
     allowable = data.options.allowable_stress
-    units = data.rotor.analysis.units
+    units = data.options.units
     columns = [
         "mode",
         units.speed_label("critical speed"),
@@ -584,7 +592,7 @@ def assessment_tables(data: ReportData) -> list[Table]:
     machine = data.rotor.machine
     if assessment is None or machine is None:
         return []
-    units = data.rotor.analysis.units
+    units = data.options.units
     rows = [
         ("minimum operating speed", *units.speed_cells(machine.min_speed)),
         ("maximum continuous speed (MCS)", *units.speed_cells(machine.mcs)),
@@ -635,7 +643,7 @@ def assessment_tables(data: ReportData) -> list[Table]:
             Table(
                 f"api684_mode_{mode.mode}",
                 f"Mode {mode.mode}: peak at "
-                f"{data.rotor.analysis.units.speed_text(mode.speed)}, read at x = {mode.probe:g} m",
+                f"{data.options.units.speed_text(mode.speed)}, read at x = {mode.probe:g} m",
                 ("#", "check", "value", "limit", "unit", "clause", "result", "note"),
                 tuple(body),
             )
@@ -658,8 +666,8 @@ def tables(data: ReportData) -> dict[str, Table]:
     items = [
         model_table(data),
         options_table(data),
-        segments_table(data),
-        disks_table(data),
+        segments_table(data.rotor),
+        disks_table(data.rotor, data.layout),
         bearings_table(data),
         pedestals_table(data),
         critical_rows(data),
@@ -682,7 +690,7 @@ def magnetic_table(data: ReportData) -> Table | None:
     the top of the operating range."""
     if not data.magnetic:
         return None
-    units = data.rotor.analysis.units
+    units = data.options.units
     columns = (
         "bearing",
         "x [m]",
@@ -723,7 +731,7 @@ def torsion_table(data: ReportData) -> Table | None:
     found = [r for r in (data.torsional, data.axial) if r is not None]
     if not found:
         return None
-    units = data.rotor.analysis.units
+    units = data.options.units
     columns = ("vibration", "mode", *units.speed_columns("natural frequency"))
     rows = []
     for result in found:
@@ -749,7 +757,7 @@ def interference_table(data: ReportData) -> Table | None:
     diagram = data.interference
     if diagram is None:
         return None
-    units = data.rotor.analysis.units
+    units = data.options.units
     columns = ["excitation", "mode", units.speed_label("natural frequency")]
     columns.append(units.speed_label("intersection at speed"))
     margin = diagram.margin
@@ -820,7 +828,7 @@ def forced_table(data: ReportData) -> Table | None:
     forced = data.forced
     if forced is None:
         return None
-    units = data.rotor.analysis.units
+    units = data.options.units
     rows = []
     for c, label in enumerate(forced.components):
         major = forced.major[:, c]
@@ -851,7 +859,7 @@ def frf_table(data: ReportData) -> Table | None:
     """The largest ``|H|`` of every ``[[frf]]`` entry's outputs, and its frequency."""
     if not data.frfs:
         return None
-    units = data.rotor.analysis.units
+    units = data.options.units
     rows = []
     for number, result in enumerate(data.frfs, start=1):
         source = result.inputs[0]

@@ -38,7 +38,9 @@ from rotorbeam.analysis.peaks import resonance_peaks
 from rotorbeam.analysis.stress import largest_reduced_stress
 from rotorbeam.api684 import api684_checks
 from rotorbeam.errors import RotorbeamError
-from rotorbeam.io import parse_model
+from rotorbeam.io import parse_model_file
+from rotorbeam.model_file import ModelFile
+from rotorbeam.report_options import ReportOptions
 from rotorbeam.study.spec import Study, apply_values
 
 __all__ = ["REACH", "evaluate_sample", "peak_reach", "variant"]
@@ -47,8 +49,9 @@ __all__ = ["REACH", "evaluate_sample", "peak_reach", "variant"]
 REACH = 1.25
 
 
-def variant(study: Study, values: np.ndarray | list[float]):
-    """The rotor (and its ``[machine]`` table's Machine, or None) of one sample.
+def variant(study: Study, values: np.ndarray | list[float]) -> ModelFile:
+    """The model file of one sample: its rotor (with its ``[machine]``, if any) and its
+    report options (``[analysis]``: the peak search's speed range).
 
     Raises
     ------
@@ -61,8 +64,7 @@ def variant(study: Study, values: np.ndarray | list[float]):
         for path in parameter.paths:
             settings[path] = float(value)
     data = apply_values(study.model_data, settings)
-    rotor = parse_model(data, base=study.model_path.parent)
-    return rotor, rotor.machine
+    return parse_model_file(data, base=study.model_path.parent)
 
 
 def _floats(values: Any, count: int) -> list[float | None]:
@@ -105,7 +107,8 @@ def _api684(rotor, machine, count: int, notes: list[str]) -> dict[str, Any]:
 def _analyse(study: Study, values, notes: list[str]) -> dict[str, Any]:
     out = study.outputs
     n = out.critical_speeds
-    rotor, machine = variant(study, values)
+    model = variant(study, values)
+    rotor, machine = model.rotor, model.rotor.machine
     critical = critical_speeds(rotor, count=n)
     record: dict[str, Any] = {
         "method": critical.method,
@@ -126,7 +129,7 @@ def _analyse(study: Study, values, notes: list[str]) -> dict[str, Any]:
             notes.append("no forward critical speed found to set the peak search's sweep")
         else:
             at = out.at if out.at is not None else (rotor.disks[0].x if rotor.disks else 0.0)
-            top = peak_reach(rotor, machine, found)
+            top = peak_reach(model.options, machine, found)
             peaks = resonance_peaks(
                 rotor,
                 at=at,
@@ -155,12 +158,12 @@ def _analyse(study: Study, values, notes: list[str]) -> dict[str, Any]:
     return record
 
 
-def peak_reach(rotor, machine, found: np.ndarray) -> float:
-    """Top of the peak search's sweep, rad/s: the model's speed range, else 1.25 x the
-    machine's trip (MCS), else 1.25 x the highest forward critical speed found (never
-    far beyond the speeds the machine runs at)."""
-    if rotor.analysis.speed_range is not None:
-        return float(rotor.analysis.speed_range[1])
+def peak_reach(options: ReportOptions, machine, found: np.ndarray) -> float:
+    """Top of the peak search's sweep, rad/s: the model file's ``[analysis]`` speed range,
+    else 1.25 x the machine's trip (MCS), else 1.25 x the highest forward critical speed
+    found (never far beyond the speeds the machine runs at)."""
+    if options.speed_range is not None:
+        return float(options.speed_range[1])
     if machine is not None:
         return REACH * float(machine.trip if machine.trip is not None else machine.mcs)
     return REACH * float(found.max())

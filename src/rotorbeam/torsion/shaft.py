@@ -19,7 +19,7 @@ from typing import Any
 
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, field_error
-from rotorbeam.io import parse_model
+from rotorbeam.io import parse_model_file
 from rotorbeam.machine import machine_from_table
 from rotorbeam.model import POSITION_TOLERANCE, Bearing, Disk, Rotor, Segment
 from rotorbeam.units import to_si
@@ -89,8 +89,18 @@ class Shaft:
             object.__setattr__(self, "operating_range", (low, high))
 
     @classmethod
-    def from_rotor(cls, rotor: Rotor) -> Shaft:
-        """The shaft of ``rotor``: its segments, disks and bearings, units and operating range."""
+    def from_rotor(
+        cls,
+        rotor: Rotor,
+        *,
+        units: DisplayUnits | str | None = None,
+        operating_range: tuple[float, float] | None = None,
+    ) -> Shaft:
+        """The shaft of ``rotor``: its segments, disks and bearings.
+
+        ``units`` are the tables' units (default rad/s, m); the operating range is the
+        rotor's ``[machine]`` min_speed to mcs when it has one, else ``operating_range``
+        (rad/s; a model file's ``[analysis] operating_range``)."""
         if not isinstance(rotor, Rotor):
             raise RotorbeamError(f"expected a Rotor, got {type(rotor).__name__}")
         return cls(
@@ -98,8 +108,8 @@ class Shaft:
             disks=rotor.disks,
             bearings=rotor.bearings,
             name=rotor.name,
-            units=rotor.analysis.units,
-            operating_range=_operating_range(rotor.machine, rotor.analysis.operating_range),
+            units=DisplayUnits() if units is None else units,
+            operating_range=_operating_range(rotor.machine, operating_range),
         )
 
     @property
@@ -200,14 +210,15 @@ def parse_shaft(data: dict[str, Any], *, base: str | Path | None = None) -> Shaf
     if length is not None and isinstance(bearings, list):
         ends = [{"x": 0.0, "k": math.inf}, {"x": length, "k": math.inf}]
         reading["bearings"] = [*bearings, *ends]
-    rotor = parse_model(reading, base=base)
+    model = parse_model_file(reading, base=base)
+    rotor, options = model.rotor, model.options  # the file's [analysis] table
     return Shaft(
         segments=rotor.segments,
         disks=rotor.disks,
         bearings=rotor.bearings[:given],
         name=rotor.name,
-        units=rotor.analysis.units,
-        operating_range=_operating_range(machine, rotor.analysis.operating_range),
+        units=options.units,
+        operating_range=_operating_range(machine, options.operating_range),
     )
 
 
