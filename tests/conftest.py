@@ -97,3 +97,9 @@ def pytest_collection_modifyitems(config, items):
         # The ROSS cross-checks too: -m "not slow" replaces the default -m "not ross".
         if item.nodeid.startswith(SLOW) or item.get_closest_marker("ross") is not None:
             item.add_marker(pytest.mark.slow)
+
+
+def read_with(path, **changes) -> tuple[rb.Rotor, rb.ReportOptions]:
+    """A model file's rotor and its report options, some changed (``None``: kept)."""
+    model = rb.read_model(path)
+    return model.rotor, model.options.updated(**changes)

@@ -4,14 +4,13 @@ from __future__ import annotations
 
 import math
 import tomllib
-from dataclasses import replace
 
 import numpy as np
 import pytest
 
-from rotorbeam import RotorbeamError, dump_model, parse_model
+from rotorbeam import RotorbeamError, dump_model, parse_model, parse_model_file
 from rotorbeam.display import DisplayUnits, parse_units
-from rotorbeam.model import Analysis
+from rotorbeam.report_options import ReportOptions
 
 # Hand values are exact decimal definitions (1 in = 25.4 mm, 1 rev = 2 pi rad); the
 # conversion is one multiplication or division in double precision, so the only error
@@ -82,11 +81,12 @@ def test_dataclass_refuses_a_wrong_unit():
 
 
 def test_analysis_units_round_trip_through_the_model_file(paper_rotor):
-    rotor = replace(paper_rotor, analysis=replace(paper_rotor.analysis, units="rpm,mil,pk-pk"))
-    assert rotor.analysis.units == DisplayUnits("rpm", "mil", "pk-pk", "deg")
-    text = dump_model(rotor)
+    options = ReportOptions(units="rpm,mil,pk-pk")
+    assert options.units == DisplayUnits("rpm", "mil", "pk-pk", "deg")
+    text = dump_model(paper_rotor, options)
     assert 'units = "rpm,mil,pk-pk,deg"' in text
-    assert parse_model(tomllib.loads(text)).analysis == rotor.analysis
+    model = parse_model_file(tomllib.loads(text))
+    assert model.options == options and model.rotor == paper_rotor
     # The default is not written: existing files dump unchanged.
     assert "units" not in dump_model(paper_rotor)
 
@@ -97,7 +97,7 @@ def test_analysis_units_error_names_the_field(paper_rotor):
     with pytest.raises(RotorbeamError, match=r"analysis\.units = 'rpm,furlong': unknown unit"):
         parse_model(data)
     with pytest.raises(RotorbeamError, match=r"units = 3: must be a string"):
-        Analysis(units=3)
+        ReportOptions(units=3)
 
 
 @pytest.mark.parametrize(

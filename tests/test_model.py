@@ -72,16 +72,19 @@ def segment(**changes) -> rb.Segment:
             "[1000, 1e+18] (in Pa)",
         ),
         (
-            lambda: rb.Analysis(speed_range=(0.0, 1e308)),
+            lambda: rb.ReportOptions(speed_range=(0.0, 1e308)),
             "speed_range[2] = 1e+308: must lie in [0, 1e+07] (in rad/s)",
         ),
-        (lambda: rb.Analysis(modes=10**9), "modes = 1000000000: must be an integer from 1 to 100"),
         (
-            lambda: rb.Analysis(speed_points=10**12),
+            lambda: rb.ReportOptions(modes=10**9),
+            "modes = 1000000000: must be an integer from 1 to 100",
+        ),
+        (
+            lambda: rb.ReportOptions(speed_points=10**12),
             "speed_points = 1000000000000: must be an integer from 10 to 1000000",
         ),
         (
-            lambda: rb.Analysis(allowable_stress=1e308),
+            lambda: rb.ReportOptions(allowable_stress=1e308),
             "allowable_stress = 1e+308: must lie in [1000, 1e+15] (in Pa)",
         ),
     ],
@@ -108,6 +111,8 @@ def test_section_properties_finite_at_the_bounds(diameter, length, rho):
 
 
 def test_bounds_are_documented_in_the_model_page():
+    from rotorbeam import report_options  # the report options' bounds (MAX_MODES, ...)
+
     from conftest import ROOT
 
     page = (ROOT / "docs" / "model.md").read_text(encoding="utf-8")
@@ -130,7 +135,7 @@ def test_bounds_are_documented_in_the_model_page():
         "PLAUSIBLE_DIAMETER",
         "PLAUSIBLE_MASS",
     ):
-        value = getattr(model, name)
+        value = getattr(model if hasattr(model, name) else report_options, name)
         shown = [f"{v:g}" for v in value] if isinstance(value, tuple) else [f"{value:g}"]
         for text in shown:
             assert text in section, (name, text)
@@ -172,7 +177,8 @@ def test_the_readme_model_loads_and_says_what_it_shows():
 
     readme = (ROOT / "README.md").read_text(encoding="utf-8")
     block = readme.split("## The model file", 1)[1].split("```toml\n", 1)[1].split("```", 1)[0]
-    rotor = rb.parse_model(tomllib.loads(block))
+    model = rb.parse_model_file(tomllib.loads(block))
+    rotor = model.rotor
     assert rotor.length == pytest.approx(1.0, rel=1e-15)  # "1000 mm"
     assert rotor.bearings[1].tabulated and not rotor.bearings[1].isotropic
-    assert rotor.machine is not None and rotor.analysis.units.speed == "rpm"
+    assert rotor.machine is not None and model.options.units.speed == "rpm"

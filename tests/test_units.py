@@ -199,7 +199,8 @@ allowable_stress = "120 MPa"
 
 
 def test_every_table_of_a_model_file_converts():
-    rotor = rb.parse_model(tomllib.loads(MODEL))
+    model = rb.parse_model_file(tomllib.loads(MODEL))
+    rotor, options = model.rotor, model.options
     steel = rotor.segments[0].material
     assert (steel.E, steel.rho) == (210e9, 7900.0)
     assert [s.length for s in rotor.segments] == [0.5, 0.5]
@@ -213,9 +214,9 @@ def test_every_table_of_a_model_file_converts():
     assert second.kyy == pytest.approx((1e5 * LBF / INCH, 2e7), rel=1e-15)
     assert (second.kzz, second.myy) == (2e7, POUND)
     assert second.cyy == pytest.approx(LBF / INCH, rel=1e-15)
-    assert rotor.analysis.speed_range == pytest.approx((0.0, 200 * math.pi), rel=1e-15)
-    assert rotor.analysis.operating_range == pytest.approx((100 * math.pi, 120 * math.pi))
-    assert rotor.analysis.allowable_stress == 120e6
+    assert options.speed_range == pytest.approx((0.0, 200 * math.pi), rel=1e-15)
+    assert options.operating_range == pytest.approx((100 * math.pi, 120 * math.pi))
+    assert options.allowable_stress == 120e6
 
 
 def test_errors_in_a_file_name_the_path_from_1():
@@ -324,8 +325,8 @@ def list_of(value):
 
 
 def test_dump_of_a_model_with_units_writes_si():
-    rotor = rb.parse_model(tomllib.loads(MODEL))
-    text = rb.dump_model(rotor)
+    model = rb.parse_model_file(tomllib.loads(MODEL))
+    text = rb.dump_model(model)  # the rotor and its [analysis] options
     data = tomllib.loads(text)
     strings = [
         (table, key, value)
@@ -337,7 +338,8 @@ def test_dump_of_a_model_with_units_writes_si():
     assert strings == []  # only numbers: SI
     assert data["segments"][1]["inner_diameter"] == 0.01
     assert data["analysis"]["allowable_stress"] == 120e6
-    assert rb.parse_model(data) == rotor
+    again = rb.parse_model_file(data)
+    assert again.rotor == model.rotor and again.options == model.options
 
 
 def test_a_file_without_units_does_not_load_pint():

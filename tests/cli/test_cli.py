@@ -288,7 +288,7 @@ def test_unexpected_failure_is_one_line_and_debug_shows_traceback(capsys, monkey
     def broken(path):
         raise ZeroDivisionError("float division by zero")
 
-    monkeypatch.setattr(rotorbeam.cli.common, "load_model", broken)
+    monkeypatch.setattr(rotorbeam.cli.common, "read_model", broken)
     monkeypatch.setattr(rotorbeam.cli.show, "read_model", broken)  # what show reads with
     status, out, err = run(capsys, "show", MODEL)
     assert status == 1 and out == ""
@@ -320,7 +320,7 @@ def test_os_error_is_one_line(capsys, monkeypatch):
     def denied(path):
         raise PermissionError(13, "Permission denied", str(path))
 
-    monkeypatch.setattr(rotorbeam.cli.common, "load_model", denied)
+    monkeypatch.setattr(rotorbeam.cli.common, "read_model", denied)
     monkeypatch.setattr(rotorbeam.cli.show, "read_model", denied)  # what show reads with
     status, _, err = run(capsys, "show", MODEL)
     assert status == 1
@@ -456,7 +456,7 @@ def test_timeout_stops_a_command_with_one_error_line(capsys, monkeypatch):
         time.sleep(5.0)
         raise AssertionError("the time limit did not stop the command")
 
-    monkeypatch.setattr(rotorbeam.cli.common, "load_model", slow)
+    monkeypatch.setattr(rotorbeam.cli.common, "read_model", slow)
     monkeypatch.setattr(rotorbeam.cli.show, "read_model", slow)
     started = time.perf_counter()
     for args in (["--timeout", "0.2", "show", MODEL], ["show", MODEL, "--timeout", "0.2"]):

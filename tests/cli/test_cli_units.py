@@ -107,10 +107,9 @@ def test_campbell_in_rpm_and_the_model_default(capsys, tmp_path):
     forward = next(b for b in document["branches"] if b["direction"] == "forward")
     np.testing.assert_allclose(shown, np.array(forward["frequency"]) / RPM, rtol=PRINTED)
     # The model's [analysis] units are the default of the tables.
-    rotor = rb.load_model(SMALL)
-    rotor = replace(rotor, analysis=replace(rotor.analysis, units="rpm"))
+    small = rb.read_model(SMALL)
     model = tmp_path / "model.toml"
-    model.write_text(rb.dump_model(rotor))
+    model.write_text(rb.dump_model(small.rotor, replace(small.options, units="rpm")))
     status, out, _ = run(capsys, "campbell", str(model), "--speeds", "0:800:3", "--count", "1")
     assert status == 0
     assert out == run(capsys, *base, "--units", "rpm")[1]

@@ -22,11 +22,11 @@ import pytest
 import rotorbeam as rb
 from rotorbeam.cli import main
 from rotorbeam.report import build_report, collect, sweep_speeds, write_report
-from rotorbeam.report.analyses import UNDAMPED_CLOSEST, with_analysis
 from rotorbeam.report.data import data_files
 from rotorbeam.report.html import SECTIONS, format_value
+from rotorbeam.report.sweep import UNDAMPED_CLOSEST
 
-from conftest import EXAMPLES
+from conftest import EXAMPLES, read_with
 
 #: Examples whose whole report (every figure drawn) is built here: one of each kind.
 #: The others are the same rotors with other bearing constants (kandouci2024_k1e6,
@@ -116,14 +116,17 @@ class Built:
 
 def _build(name: str, folder: Path):
     """Render one example's report (in a worker process); returns its data and warnings."""
-    rotor = with_analysis(rb.load_model(EXAMPLES / f"{name}.toml"), speed_points=SPEED_POINTS)
     # The tables in SI (rad/s), which these tests read against the API: a model's own
     # display units (the turbine's rpm, um pk-pk) are tests/test_report_units.py's.
-    rotor = with_analysis(rotor, units=rb.Analysis().units)
+    rotor, options = read_with(
+        EXAMPLES / f"{name}.toml", speed_points=SPEED_POINTS, units=rb.ReportOptions().units
+    )
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         formats = ("png", "svg") if name == SVG_EXAMPLE else ("png",)
-        data, _ = build_report(rotor, folder, source=f"examples/{name}.toml", formats=formats)
+        data, _ = build_report(
+            rotor, folder, options=options, source=f"examples/{name}.toml", formats=formats
+        )
     return data, tuple(f"{w.category.__name__}: {w.message}" for w in caught)
 
 
@@ -150,10 +153,11 @@ def report(request, reports) -> Built:
 
 
 def test_the_realistic_machine_is_not_a_toy():
-    rotor = rb.load_model(EXAMPLES / "compressor_6stage.toml")
+    model = rb.read_model(EXAMPLES / "compressor_6stage.toml")
+    rotor = model.rotor
     assert len(rotor.segments) >= 20 and len(rotor.disks) >= 6
     assert any(s.inner_diameter > 0 for s in rotor.segments)
-    assert rotor.analysis.operating_range is not None
+    assert model.options.operating_range is not None
 
 
 def test_every_section_in_reading_order(report):
@@ -248,7 +252,7 @@ def test_table_text_shows_the_exact_values_rounded(report):
 
 def test_critical_speeds_equal_the_api(report):
     rotor, page, data = report.rotor, report.page, report.data
-    modes = rotor.analysis.modes
+    modes = data.options.modes
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", rb.RotorbeamWarning)
         api = rb.critical_speeds(rotor, count=modes)
@@ -315,7 +319,7 @@ def test_resonance_peaks_equal_the_api_peak_reading(report):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", rb.RotorbeamWarning)  # a mode without a peak there
         reading = rb.critical_speeds(
-            rotor, count=rotor.analysis.modes, method="peak", at=rotor.disks[0].x
+            rotor, count=data.options.modes, method="peak", at=rotor.disks[0].x
         )
     for direction in ("forward", "backward"):
         mine = np.array([p.speed for p in data.peaks_at(0, direction)])
@@ -401,7 +405,7 @@ def test_stress_table_equals_the_api(report):
         assert value == exact.max_reduced / 1e6 and x == exact.x_max
     expected = forward if rotor.damped else 0.99 * forward
     np.testing.assert_allclose(at, expected, rtol=1e-15)
-    allowable = rotor.analysis.allowable_stress
+    allowable = data.options.allowable_stress
     headers, rows = page.table("max_stress")
     if allowable is None:
         assert "verdict" not in headers
@@ -415,7 +419,7 @@ def test_warnings_are_on_the_page_and_issued_once(report):
     assert list(report.warned) == [f"RotorbeamWarning: {w}" for w in data.warnings], (
         "each numerical warning is issued once, and no other warning"
     )
-    shown = data.rotor.analysis.units.in_text  # the page's speeds are in the model's unit
+    shown = data.options.units.in_text  # the page's speeds are in the model's unit
     for text in data.warnings + data.notes:
         assert html.escape(shown(text)) in report.html
     if not data.warnings:
@@ -426,12 +430,10 @@ def test_design_notes():
     """Examples whose results an engineer must be told about."""
     # c = 2000 N s/m: the paper's rotor goes past its allowable stress at its first two
     # critical speeds; undamped rotors get the "unbounded" note.
-    rotor = with_analysis(
-        rb.load_model(EXAMPLES / "kandouci2024_c2000.toml"),
-        speed_points=50,
-        operating_range=(1000.0, 1100.0),
+    rotor, options = read_with(
+        EXAMPLES / "kandouci2024_c2000.toml", speed_points=50, operating_range=(1000.0, 1100.0)
     )
-    data = collect(rotor)
+    data = collect(rotor, options)
     notes = " ".join(data.notes)
     assert "above the allowable" in notes
     assert "inside the operating range" in notes
@@ -439,9 +441,8 @@ def test_design_notes():
 
 
 def test_default_speed_range_covers_the_critical_speeds():
-    rotor = rb.load_model(EXAMPLES / "friswell_5_9_9.toml")
-    rotor = replace(rotor, analysis=replace(rotor.analysis, speed_range=None, speed_points=30))
-    data = collect(rotor)
+    rotor, options = read_with(EXAMPLES / "friswell_5_9_9.toml", speed_points=30)
+    data = collect(rotor, replace(options, speed_range=None))
     top = max(data.critical.forward.max(), data.critical.backward.max())
     assert len(data.campbell.crossings) == 6, "the highest critical speed is crossed too"
     assert data.options.speed_range == (0.0, 1.25 * top)
@@ -464,13 +465,9 @@ def test_sweep_grid_clusters():
 
 
 def test_a_rotor_without_unbalance(tmp_path):
-    rotor = rb.load_model(EXAMPLES / "friswell_5_9_1.toml")
-    rotor = replace(
-        rotor,
-        disks=tuple(replace(d, eccentricity=0.0) for d in rotor.disks),
-        analysis=replace(rotor.analysis, speed_points=20, modes=1),
-    )
-    data = collect(rotor, campbell_points=5)
+    rotor, options = read_with(EXAMPLES / "friswell_5_9_1.toml", speed_points=20, modes=1)
+    rotor = replace(rotor, disks=tuple(replace(d, eccentricity=0.0) for d in rotor.disks))
+    data = collect(rotor, options, campbell_points=5)
     index = write_report(data, tmp_path, formats=("png",))
     html = index.read_text()
     assert "No disk is unbalanced" in html and "no disk has an eccentricity" in html
@@ -508,26 +505,25 @@ def test_command_line_errors(tmp_path, capsys):
 
 
 def test_numerical_warnings_are_collected_once_and_shown(monkeypatch, tmp_path):
-    import rotorbeam.report.analyses as analyses
+    import rotorbeam.report.steps as steps  # where the report's steps look it up
 
-    real = analyses.shaft_stresses
+    real = steps.shaft_stresses
 
     def troubled(rotor, speed, **kwargs):
         warnings.warn("chain method ill-conditioned (a test)", rb.RotorbeamWarning, stacklevel=2)
         warnings.warn("something else", UserWarning, stacklevel=2)
         return real(rotor, speed, **kwargs)
 
-    monkeypatch.setattr(analyses, "shaft_stresses", troubled)
-    rotor = rb.load_model(EXAMPLES / "friswell_5_9_9.toml")
-    rotor = with_analysis(rotor, speed_points=20, modes=2)
+    monkeypatch.setattr(steps, "shaft_stresses", troubled)
+    rotor, options = read_with(EXAMPLES / "friswell_5_9_9.toml", speed_points=20, modes=2)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        data = collect(rotor)
+        data = collect(rotor, options)
     messages = [(w.category, str(w.message)) for w in caught]
     assert messages.count((rb.RotorbeamWarning, "chain method ill-conditioned (a test)")) == 1
     assert messages.count((UserWarning, "something else")) == 2, "other warnings pass through"
     assert data.warnings == ("chain method ill-conditioned (a test)",)
-    monkeypatch.setattr(analyses, "shaft_stresses", real)
+    monkeypatch.setattr(steps, "shaft_stresses", real)
     html = write_report(data, tmp_path, formats=("png",)).read_text()
     assert '<li class="numerical">chain method ill-conditioned (a test)</li>' in html
     assert "1 numerical warning" in html
@@ -546,7 +542,7 @@ def test_orbit_file_equals_the_api(report):
     if not data.has_unbalance:
         return
     rows = _csv_rows(path)
-    ends = data.rotor.analysis.operating_range
+    ends = data.options.operating_range
     speeds = len(data.near) + (0 if ends is None else sum(s > 0 for s in ends))
     assert len(rows) == speeds * len(data.positions)
     at = [p.x for p in data.positions]
@@ -566,8 +562,11 @@ def test_orbit_file_equals_the_api(report):
 def _supported(kind: str) -> rb.Rotor:
     from rotors import anisotropic_rotor, tabulated_rotor
 
-    rotor = (anisotropic_rotor if kind == "anisotropic" else tabulated_rotor)()
-    return with_analysis(rotor, speed_points=60, modes=2, operating_range=(1000.0, 1100.0))
+    return (anisotropic_rotor if kind == "anisotropic" else tabulated_rotor)()
+
+
+#: The report options of the supported rotors' reports.
+SUPPORTED = rb.ReportOptions(speed_points=60, modes=2, operating_range=(1000.0, 1100.0))
 
 
 @pytest.fixture(scope="module", params=["anisotropic", "tabulated"])
@@ -580,9 +579,9 @@ def supported(request, tmp_path_factory):
     folder = tmp_path_factory.mktemp(request.param)
     with warnings.catch_warnings(record=True):
         warnings.simplefilter("always")
-        data = collect(rotor, campbell_points=21)
+        data = collect(rotor, SUPPORTED, campbell_points=21)
     real = report_data.dump_model
-    report_data.dump_model = lambda rotor: "# not written yet\n"
+    report_data.dump_model = lambda rotor, options=None: "# not written yet\n"
     try:
         index = write_report(data, folder, formats=("png", "svg"))
     finally:
@@ -711,9 +710,9 @@ def test_collect_computes_the_rotors_critical_speeds_once(monkeypatch):
     # the rotor with the shaft's gyroscopic moment neglected, a different rotor).
     import rotorbeam.analysis.critical as critical_module
     from rotorbeam.machine import Machine
-    from rotorbeam.report import analyses
+    from rotorbeam.report import steps  # where the report's steps look it up
 
-    rotor = with_analysis(rb.load_model(EXAMPLES / "kandouci2024.toml"), speed_points=20, modes=2)
+    rotor, options = read_with(EXAMPLES / "kandouci2024.toml", speed_points=20, modes=2)
     mcs = 0.8 * rb.critical_speeds(rotor, count=2).forward[1]
     rotor = replace(rotor, machine=Machine(min_speed=0.7 * mcs, mcs=mcs, trip=1.05 * mcs))
     calls = []
@@ -724,9 +723,9 @@ def test_collect_computes_the_rotors_critical_speeds_once(monkeypatch):
         return real(rotor_, **kwargs)
 
     monkeypatch.setattr(critical_module, "critical_speeds", counted)
-    monkeypatch.setattr(analyses, "critical_speeds", counted)
+    monkeypatch.setattr(steps, "critical_speeds", counted)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", rb.RotorbeamWarning)
-        data = collect(rotor, campbell_points=5)
+        data = collect(rotor, options, campbell_points=5)
     assert data.assessment is not None and data.assessment.modes
     assert calls.count(True) == 1 and calls.count(False) == 1

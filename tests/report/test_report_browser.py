@@ -22,9 +22,8 @@ import pytest
 import rotorbeam as rb
 from rotorbeam import plotting
 from rotorbeam.report import build_report
-from rotorbeam.report.analyses import with_analysis
 
-from conftest import EXAMPLES
+from conftest import EXAMPLES, read_with
 
 
 def _chromium() -> str | None:
@@ -89,11 +88,13 @@ def _browser(tmp: Path, *args: str) -> subprocess.CompletedProcess:
 
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
-    rotor = with_analysis(rb.load_model(EXAMPLES / "kandouci2024.toml"), speed_points=300)
+    rotor, options = read_with(EXAMPLES / "kandouci2024.toml", speed_points=300)
     folder = tmp_path_factory.mktemp("browser")
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        return build_report(rotor, folder / "report", source="examples/kandouci2024.toml")
+        return build_report(
+            rotor, folder / "report", options=options, source="examples/kandouci2024.toml"
+        )
 
 
 @pytest.fixture(scope="module")
@@ -460,11 +461,11 @@ window.addEventListener("load", function () {
 def test_unstable_points_and_band_on_screen_and_tables_that_fit(tmp_path_factory, tmp_path):
     from rotors import anisotropic_rotor
 
-    rotor = with_analysis(anisotropic_rotor(), speed_points=60, modes=2)
+    rotor, options = anisotropic_rotor(), rb.ReportOptions(speed_points=60, modes=2)
     folder = tmp_path_factory.mktemp("unstable")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        data, index = build_report(rotor, folder / "report", source="anisotropic")
+        data, index = build_report(rotor, folder / "report", options=options, source="anisotropic")
     assert data.campbell.unstable.any()
     check = index.with_name("_unstable_check.html")
     html = index.read_text(encoding="utf-8")

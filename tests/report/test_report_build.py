@@ -11,14 +11,12 @@ import warnings
 
 import pytest
 
-import rotorbeam as rb
 from rotorbeam.plotting import FORMATS
 from rotorbeam.report import collect, write_report
-from rotorbeam.report.analyses import with_analysis
 from rotorbeam.report.build import _cores, _pool
 from rotorbeam.report.figures import figure_specs, render
 
-from conftest import EXAMPLES
+from conftest import EXAMPLES, read_with
 
 
 def _files(folder):
@@ -38,8 +36,8 @@ COMPARED = ("rotor", "campbell", "bode_disks", "orbits")
 
 @pytest.mark.skipif(_cores() < 2, reason="one core: the report is drawn in this process")
 def test_the_pool_draws_the_same_files_as_one_process(tmp_path):
-    rotor = with_analysis(rb.load_model(EXAMPLES / "kandouci2024.toml"), speed_points=120)
-    data = collect(rotor, source="kandouci2024.toml")
+    rotor, options = read_with(EXAMPLES / "kandouci2024.toml", speed_points=120)
+    data = collect(rotor, options, source="kandouci2024.toml")
     pool = _pool()  # the one rotorbeam report starts
     assert pool is not None
     try:

@@ -21,17 +21,16 @@ from importlib import resources
 import numpy as np
 import pytest
 
-import rotorbeam as rb
 from rotorbeam import plotting
 from rotorbeam.display import parse_units
 from rotorbeam.report import collect
-from rotorbeam.report.analyses import CLUSTER_POINTS, CLUSTER_SPAN, with_analysis
 from rotorbeam.report.data import write_data
 from rotorbeam.report.figures import figure_specs
 from rotorbeam.report.html import INTERACTIVE_NOTE, render_html
 from rotorbeam.report.interactive import KEYS, plot_data
+from rotorbeam.report.sweep import CLUSTER_POINTS, CLUSTER_SPAN
 
-from conftest import EXAMPLES, ROOT
+from conftest import EXAMPLES, ROOT, read_with
 
 EMBEDDED = re.compile(
     r'<script type="application/json" class="rb-plot-data" data-key="(\w+)">(.*?)</script>',
@@ -41,8 +40,8 @@ EMBEDDED = re.compile(
 
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
-    rotor = with_analysis(rb.load_model(EXAMPLES / "kandouci2024.toml"), speed_points=120)
-    data = collect(rotor, source="examples/kandouci2024.toml")
+    rotor, options = read_with(EXAMPLES / "kandouci2024.toml", speed_points=120)
+    data = collect(rotor, options, source="examples/kandouci2024.toml")
     specs = figure_specs(data)
     html = render_html(data, specs)
     folder = tmp_path_factory.mktemp("interactive")
@@ -268,7 +267,7 @@ CONVERTED = 1e-15
 def in_units(request, report):
     """The paper rotor's figures in other display units (the same analyses)."""
     data = report[0]
-    shown = replace(data, rotor=with_analysis(data.rotor, units=parse_units(request.param)))
+    shown = replace(data, options=replace(data.options, units=parse_units(request.param)))
     plots = {key: plot_data(shown, key) for key in KEYS}
     return request.param, UNITS[request.param], data, plots
 

@@ -21,20 +21,18 @@ import rotorbeam as rb
 from rotorbeam.analysis.magnetic import sensitivity
 from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.report import collect, tables
-from rotorbeam.report.analyses import with_analysis
 from rotorbeam.report.build import write_report
 from rotorbeam.report.figures import _build, figure_specs
 
-from conftest import EXAMPLES
+from conftest import EXAMPLES, read_with
 
 RPM = 2 * math.pi / 60  # rad/s per rpm, by hand
 
 
 @pytest.fixture(scope="module")
 def amb():
-    rotor = rb.load_model(EXAMPLES / "magnetic" / "amb_rotor.toml")
-    rotor = with_analysis(rotor, speed_points=60)
-    return collect(rotor, source="amb_rotor.toml", campbell_points=22)
+    rotor, options = read_with(EXAMPLES / "magnetic" / "amb_rotor.toml", speed_points=60)
+    return collect(rotor, options, source="amb_rotor.toml", campbell_points=22)
 
 
 @pytest.fixture(scope="module")
@@ -170,11 +168,12 @@ def test_sensitivity_figure_series(amb):
 
 @pytest.fixture(scope="module")
 def pedestals():
-    rotor = rb.load_model(EXAMPLES / "friswell_pedestals.toml")
-    rotor = with_analysis(rotor, speed_points=40, modes=2, units="rpm,um,pk-pk")
+    rotor, options = read_with(
+        EXAMPLES / "friswell_pedestals.toml", speed_points=40, modes=2, units="rpm,um,pk-pk"
+    )
     # Its mixed and planar modes are warned about (tests/report/test_report_truth.py).
     with pytest.warns(rb.errors.RotorbeamWarning):
-        return collect(rotor, campbell_points=8)
+        return collect(rotor, options, campbell_points=8)
 
 
 def test_pedestal_figure_and_table_in_the_models_units(pedestals):

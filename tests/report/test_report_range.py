@@ -8,22 +8,21 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-import rotorbeam as rb
 from rotorbeam.machine import Machine
 from rotorbeam.report import collect, tables
-from rotorbeam.report.analyses import with_analysis
 from rotorbeam.report.html import highlights
 
-from conftest import EXAMPLES
+from conftest import EXAMPLES, read_with
 
 TOP = 1000.0  # rad/s: the paper rotor's first forward critical (~440) is below, others not
 
 
 @pytest.fixture(scope="module")
 def data():
-    rotor = rb.load_model(EXAMPLES / "kandouci2024.toml")
-    rotor = with_analysis(rotor, speed_points=40, modes=3, speed_range=(0.0, TOP))
-    return collect(rotor, campbell_points=5)
+    rotor, options = read_with(
+        EXAMPLES / "kandouci2024.toml", speed_points=40, modes=3, speed_range=(0.0, TOP)
+    )
+    return collect(rotor, options, campbell_points=5)
 
 
 def test_modes_beyond_the_range_are_in_the_table_only_and_marked(data):
@@ -53,21 +52,11 @@ def test_no_headline_when_every_mode_lies_beyond(data):
 
 
 def test_a_machine_sets_the_default_range_to_1_25_trip():
-    rotor = rb.load_model(EXAMPLES / "kandouci2024_c2000.toml")
+    rotor, options = read_with(EXAMPLES / "kandouci2024_c2000.toml", speed_points=30, modes=2)
     machine = Machine(min_speed=300.0, mcs=400.0, trip=440.0)
-    rotor = with_analysis(
-        rb.Rotor(
-            segments=rotor.segments,
-            disks=rotor.disks,
-            bearings=rotor.bearings,
-            name=rotor.name,
-            analysis=replace(rotor.analysis, speed_range=None),  # the default range
-            machine=machine,
-        ),
-        speed_points=30,
-        modes=2,
-    )
-    data = collect(rotor, campbell_points=4)
+    rotor = replace(rotor, machine=machine)
+    options = replace(options, speed_range=None)  # the default range
+    data = collect(rotor, options, campbell_points=4)
     assert data.options.speed_range == (0.0, 1.25 * 440.0)  # not 1.25 x the highest mode
     assert all(item.speed <= 550.0 for item in data.near)
 

@@ -11,7 +11,6 @@ import pytest
 import rotorbeam as rb
 from rotorbeam.frf_requests import FrfRequest
 from rotorbeam.report import build_report, collect, tables
-from rotorbeam.report.analyses import with_analysis
 from rotorbeam.report.html import render_html
 
 
@@ -26,10 +25,10 @@ def data() -> rb.report.ReportData:
         name="static and forces",
     )
     request = FrfRequest(0.5, (0.2, 0.9), speed=300.0, frequency_range=(0.0, 2000.0))
-    rotor = with_analysis(rotor, speed_points=60, modes=2, frf=(request,))
+    options = rb.ReportOptions(speed_points=60, modes=2, frf=(request,))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", rb.RotorbeamWarning)
-        return collect(rotor)
+        return collect(rotor, options)
 
 
 def test_static_reactions_table_is_the_static_line(data):
@@ -47,7 +46,7 @@ def test_forced_table_has_one_row_a_frequency(data):
     table = tables(data)["forced_response"]
     assert [row[0] for row in table.rows] == ["1x", "2x"]
     forced = rb.forced_response(data.rotor, data.forward.speed, at=[p.x for p in data.positions])
-    units = data.rotor.analysis.units
+    units = data.options.units
     expected = [float(units.amplitude_value(forced.major[:, c].max())) for c in range(2)]
     np.testing.assert_allclose([row[1] for row in table.rows], expected, rtol=1e-12)
     assert "Response to the harmonic forces" in render_html(data, [])
@@ -68,7 +67,9 @@ def test_frf_entries_in_the_report(data, tmp_path):
     np.testing.assert_allclose([row[4] for row in table.rows], expected, rtol=1e-12)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", rb.RotorbeamWarning)
-        built, index = build_report(data.rotor, tmp_path, formats=("png",))
+        built, index = build_report(
+            data.rotor, tmp_path, options=data.options.as_given(), formats=("png",)
+        )
     assert (tmp_path / "figures" / "frf_1.png").exists()
     assert (tmp_path / "figures" / "static_line.png").exists()
     html = index.read_text(encoding="utf-8")
@@ -86,13 +87,13 @@ def test_frf_entries_from_a_model_file(tmp_path):
     )
     path = tmp_path / "frf.toml"
     path.write_text(text)
-    rotor = rb.load_model(path)
-    (request,) = rotor.analysis.frf
+    model = rb.read_model(path)
+    (request,) = model.options.frf
     assert (request.input, request.outputs, request.input_direction) == (0.6, (0.1, 1.0), "z")
     assert request.speed == pytest.approx(100 * np.pi)
     assert request.frequency_range == pytest.approx((0.0, 200 * np.pi))
-    path.write_text(rb.dump_model(rotor))
-    assert rb.load_model(path).analysis.frf == rotor.analysis.frf
+    path.write_text(rb.dump_model(model))  # the rotor and its options, written back
+    assert rb.read_model(path).options.frf == model.options.frf
     for bad, replacement, message in [
         ('input = "600 mm"', "input = 2.0", "frf[1].input = 2.0: is off the shaft"),
         ("frequency_points = 50", "frequency_points = 1", "frf[1].frequency_points = 1"),

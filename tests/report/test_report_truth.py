@@ -9,22 +9,20 @@ import pytest
 
 import rotorbeam as rb
 from rotorbeam.report import collect
-from rotorbeam.report.analyses import with_analysis
 from rotorbeam.report.data import write_data
 from rotorbeam.report.figures import figure_specs
 
-from conftest import EXAMPLES
+from conftest import EXAMPLES, read_with
 
 
 @pytest.fixture(scope="module")
 def anisotropic():
     """The paper rotor on anisotropic bearings (kzz = 0.6 kyy, czz = 1.3 cyy)."""
-    rotor = rb.load_model(EXAMPLES / "kandouci2024.toml")
+    rotor, options = read_with(EXAMPLES / "kandouci2024.toml", speed_points=30, modes=1)
     bearings = [
         rb.Bearing(x=b.x, kyy=b.k, kzz=0.6 * b.k, cyy=b.c, czz=1.3 * b.c) for b in rotor.bearings
     ]
-    rotor = with_analysis(replace(rotor, bearings=bearings), speed_points=30, modes=1)
-    return collect(rotor, campbell_points=4)
+    return collect(replace(rotor, bearings=bearings), options, campbell_points=4)
 
 
 def test_no_backward_response_copy_on_anisotropic_supports(anisotropic, tmp_path):

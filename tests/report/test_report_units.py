@@ -14,12 +14,11 @@ import pytest
 
 import rotorbeam as rb
 from rotorbeam.report import collect, tables
-from rotorbeam.report.analyses import with_analysis
 from rotorbeam.report.data import write_data
 from rotorbeam.report.html import highlights, render_html
 from rotorbeam.report.tables import bearings_table
 
-from conftest import EXAMPLES
+from conftest import EXAMPLES, read_with
 
 # Table values are the SI values times one factor each: round-off of one product.
 RTOL = 1e-14
@@ -27,9 +26,15 @@ RTOL = 1e-14
 
 @pytest.fixture(scope="module")
 def data():
-    rotor = rb.load_model(EXAMPLES / "kandouci2024.toml")
-    rotor = with_analysis(rotor, speed_points=40, modes=1, speed_range=(0.0, 1500.0))
-    return collect(rotor, campbell_points=5)
+    rotor, options = read_with(
+        EXAMPLES / "kandouci2024.toml", speed_points=40, modes=1, speed_range=(0.0, 1500.0)
+    )
+    return collect(rotor, options, campbell_points=5)
+
+
+def in_units(data, units: str):
+    """The same results shown in other units (the report's options changed only)."""
+    return replace(data, options=replace(data.options, units=units))
 
 
 def _column(table, name):
@@ -39,9 +44,7 @@ def _column(table, name):
 
 def test_tables_in_rpm_um_peak_to_peak(data):
     si = tables(data)
-    chosen = tables(
-        type(data)(**{**data.__dict__, "rotor": with_analysis(data.rotor, units="rpm,um,pk-pk")})
-    )
+    chosen = tables(in_units(data, "rpm,um,pk-pk"))
     rpm = 2 * math.pi / 60  # rad/s per rpm, by hand
     pairs = [
         ("critical_speeds", "critical speed [rad/s]", "critical speed [rpm]", 1 / rpm),
@@ -63,8 +66,7 @@ def test_tables_in_rpm_um_peak_to_peak(data):
 
 
 def test_report_json_stays_si(data, tmp_path):
-    rotor = with_analysis(data.rotor, units="Hz,mil,pk-pk")
-    written = write_data(replace(data, rotor=rotor), tmp_path)
+    written = write_data(in_units(data, "Hz,mil,pk-pk"), tmp_path)
     document = json.loads(written["report.json"].read_text())
     table = document["tables"]["critical_speeds"]
     assert "critical speed [rad/s]" in table["columns"]
@@ -76,8 +78,7 @@ def test_report_json_stays_si(data, tmp_path):
 def test_command_line_summary_in_the_chosen_units(data):
     from rotorbeam.cli.report import report_summary
 
-    rotor = with_analysis(data.rotor, units="rpm,um")
-    text = report_summary(replace(data, rotor=rotor), "report/index.html")
+    text = report_summary(in_units(data, "rpm,um"), "report/index.html")
     assert "forward [rpm]" in text and "backward [rpm]" in text
     assert "|W| [um 0-pk]" in text and "at [rpm]" in text
     first = f"{data.critical.forward[0] / (2 * math.pi / 60):.6g}"
@@ -90,7 +91,7 @@ def test_static_figures_in_the_chosen_units(data):
     # product), each axis label names the unit.
     from rotorbeam.report.figures import _build
 
-    chosen = replace(data, rotor=with_analysis(data.rotor, units="rpm,um,pk-pk"))
+    chosen = in_units(data, "rpm,um,pk-pk")
     rpm = 2 * math.pi / 60  # rad/s per rpm, by hand
     bode = _build("bode_disks")(chosen)
     ax, bx = bode.axes[:2]
@@ -133,8 +134,7 @@ def _page_text(data) -> str:
 def test_no_si_leaks_on_the_page_in_rpm_um_peak_to_peak(data):
     rpm = 2 * math.pi / 60  # rad/s per rpm, by hand
     shown = replace(
-        data,
-        rotor=with_analysis(data.rotor, units="rpm,um,pk-pk"),
+        in_units(data, "rpm,um,pk-pk"),
         # a warning and a note as the analyses write them, in rad/s
         warnings=("campbell: branch 2 is UNSTABLE from 830.096 to 1361.36 rad/s",),
         notes=("forward critical speed(s) 2574.91, 4802.39 rad/s lie outside 0-1361.36 rad/s",),
@@ -164,9 +164,12 @@ def test_no_si_leaks_on_the_page_in_rpm_um_peak_to_peak(data):
 
 
 def test_the_bearings_table_speeds_in_the_model_unit():
-    rotor = with_analysis(rb.load_model(EXAMPLES / "journal_bearing_compressor.toml"), units="rpm")
-    # The table reads only the rotor and its stations (no analysis needed).
-    table = bearings_table(SimpleNamespace(rotor=rotor, layout=rb.layout(rotor), static=None))
+    rotor = rb.load_model(EXAMPLES / "journal_bearing_compressor.toml")
+    # The table reads only the rotor, its stations and the units (no analysis needed).
+    shown = SimpleNamespace(units=rb.parse_units("rpm"))
+    table = bearings_table(
+        SimpleNamespace(rotor=rotor, layout=rb.layout(rotor), static=None, options=shown)
+    )
     rpm = 2 * math.pi / 60  # rad/s per rpm, by hand
     speeds = np.array(rotor.bearings[0].speeds)
     column = _column(table, "speed [rpm]")

@@ -20,7 +20,7 @@ from rotorbeam.analysis.magnetic import Sensitivity
 from rotorbeam.analysis.pedestals import PedestalResponse
 from rotorbeam.analysis.static_line import StaticLine
 from rotorbeam.api684 import Assessment
-from rotorbeam.display import DisplayUnits
+from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.frf_requests import FrfRequest
 from rotorbeam.layout import Layout
 from rotorbeam.model import Rotor
@@ -88,6 +88,9 @@ class Options:
             units=self.units,
             frf=self.frf,
         )
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "units", parse_units(self.units, field="units"))
 
 
 @dataclass(frozen=True)
