@@ -451,29 +451,23 @@ def _torsion(data: ReportData, all_tables, by_section) -> list[str]:
     return parts
 
 
-def render_html(
-    data: ReportData, specs: Sequence[FigureSpec], formats: Sequence[str] = ("png", "svg")
-) -> str:
-    """The page, as text; ``formats`` are the figure files written (PNG among them)."""
-    all_tables = tables(data)
+def _figures(
+    data: ReportData, specs: Sequence[FigureSpec], formats: Sequence[str]
+) -> dict[str, list[str]]:
+    """Each section's figures (with their interactive plots), by section id; the speed
+    tables' coefficients under ``"bearing_coefficients"`` (shown under the bearing table)."""
     by_section: dict[str, list[str]] = {}
     for spec in specs:
-        if spec.key != "bearing_coefficients":  # shown under the bearing table
+        if spec.key == "bearing_coefficients":
+            by_section.setdefault(spec.key, []).append(_figure(spec, "", formats))
+        else:
             plot = interactive.figure_html(data, spec.key)
             by_section.setdefault(spec.section, []).append(_figure(spec, plot, formats))
-    coefficients = [_figure(s, "", formats) for s in specs if s.key == "bearing_coefficients"]
+    return by_section
+
+
+def _model(data: ReportData, all_tables, by_section) -> list[str]:
     rotor = data.rotor
-    units = data.options.units
-    name = rotor.name or data.source or "rotor"
-    low, high = (float(v) for v in units.speed_value(data.options.speed_range))
-    sections = []
-    sections.append(
-        _section(
-            "summary",
-            "At a glance",
-            [_glance(data)],
-        )
-    )
     model = [
         _p(
             f"{len(rotor.segments)} shaft segments, {len(rotor.disks)} disks and "
@@ -487,13 +481,23 @@ def render_html(
     ]
     if rotor.disks:
         model.append(_table(all_tables["disks"]))
-    model += [_table(all_tables["bearings"]), *coefficients]
+    model += [_table(all_tables["bearings"]), *by_section.get("bearing_coefficients", [])]
     if "pedestals" in all_tables:
         model.append(_table(all_tables["pedestals"]))
         model += by_section.get("pedestals", [])
-    model.append("<h3>Analysis options</h3>")
-    model.append(_table(all_tables["options"]))
-    sections.append(_section("model", "Model", model))
+    return model + ["<h3>Analysis options</h3>", _table(all_tables["options"])]
+
+
+#: Why a rotor on magnetic bearings has no undamped critical speeds in its report.
+MAGNETIC_CRITICAL = (
+    "The rotor stands on magnetic bearings: its supports are controllers, with no undamped "
+    "limit, so undamped critical speeds are not defined and are not shown. The critical "
+    "speeds here are the closed-loop whirl roots' crossings of the 1X line in the Campbell "
+    "diagram (the controller's states included), with their log decrements."
+)
+
+
+def _critical(data: ReportData, all_tables, by_section) -> list[str]:
     reading = (
         "damped critical speeds: the spin speeds at which a damped whirl frequency equals "
         "the spin speed, with the logarithmic decrement of that whirl"
@@ -501,95 +505,80 @@ def render_html(
         else "undamped critical speeds: the spin speeds at which a natural whirl frequency "
         "equals the spin speed"
     )
-    sections.append(
-        _section(
-            "critical-speeds",
-            "Critical speeds",
-            [
-                _p(
-                    f"The lowest {data.options.modes} forward and backward {reading}, with "
-                    "and without the shaft's own gyroscopic moment (GM), as in the paper's "
-                    "Tables 2-3."
-                ),
-                *(
-                    [
-                        _p(
-                            "The rotor stands on magnetic bearings: its supports are "
-                            "controllers, with no undamped limit, so undamped critical speeds "
-                            "are not defined and are not shown. The critical speeds here are "
-                            "the closed-loop whirl roots' crossings of the 1X line in the "
-                            "Campbell diagram (the controller's states included), with their "
-                            "log decrements."
-                        )
-                    ]
-                    if data.on_magnetic_bearings
-                    else []
-                ),
-                _table(all_tables["critical_speeds"]),
-            ],
+    parts = [
+        _p(
+            f"The lowest {data.options.modes} forward and backward {reading}, with "
+            "and without the shaft's own gyroscopic moment (GM), as in the paper's "
+            "Tables 2-3."
         )
+    ]
+    if data.on_magnetic_bearings:
+        parts.append(_p(MAGNETIC_CRITICAL))
+    return parts + [_table(all_tables["critical_speeds"])]
+
+
+def _speeds_shown(data: ReportData) -> str:
+    """``from 0 to 4000 rad/s``: the speed range in the report's speed unit."""
+    units = data.options.units
+    low, high = (float(v) for v in units.speed_value(data.options.speed_range))
+    return f"from {low:.6g} to {high:.6g} {units.speed}"
+
+
+def _campbell(data: ReportData, all_tables, by_section) -> list[str]:
+    unstable = (
+        " Some branches are UNSTABLE (negative log decrement): see the notes."
+        if data.campbell.unstable.any()
+        else ""
     )
-    sections.append(
-        _section(
-            "campbell",
-            "Campbell diagram",
-            [
-                _p(
-                    f"Whirl frequencies from {low:.6g} to {high:.6g} {units.speed}; a critical "
-                    "speed is where a branch crosses the 1X line. Below, the stability of "
-                    "each branch: its logarithmic decrement."
-                    + (
-                        " Some branches are UNSTABLE (negative log decrement): see the notes."
-                        if data.campbell.unstable.any()
-                        else ""
-                    )
-                ),
-                *by_section.get("campbell", []),
-            ],
-        )
+    lead = (
+        f"Whirl frequencies {_speeds_shown(data)}; a critical speed is where a branch "
+        "crosses the 1X line. Below, the stability of each branch: its logarithmic "
+        "decrement." + unstable
     )
-    sections.append(
-        _section("magnetic", "Magnetic bearings", _magnetic(data, all_tables, by_section))
-    )
+    return [_p(lead), *by_section.get("campbell", [])]
+
+
+def _response(data: ReportData, all_tables, by_section) -> list[str]:
+    if not data.has_unbalance:
+        return [
+            _p("No disk is unbalanced: the unbalance response is zero."),
+            *by_section.get("response", []),
+            *([_table(all_tables["forced_response"])] if "forced_response" in all_tables else []),
+        ]
     response = [
         _p(
             f"Synchronous response to the disks' unbalance at every disk and bearing, "
-            f"{data.forward.speed.size} speeds from {low:.6g} to {high:.6g} {units.speed}, dense "
+            f"{data.forward.speed.size} speeds {_speeds_shown(data)}, dense "
             "around each critical speed so that the sharp resonances are resolved."
-        )
-        if data.has_unbalance
-        else _p("No disk is unbalanced: the unbalance response is zero.")
+        ),
+        *by_section.get("response", []),
+        _table(all_tables["peaks"]),
     ]
-    response += by_section.get("response", [])
-    if data.has_unbalance:
-        response.append(_table(all_tables["peaks"]))
-        if "operating_response" in all_tables:
-            response.append(_table(all_tables["operating_response"]))
-    if "forced_response" in all_tables:
-        response.append(_table(all_tables["forced_response"]))
-    sections.append(_section("response", "Unbalance response", response))
-    sections.append(
-        _section(
-            "shaft",
-            "Response along the shaft and mode shapes",
-            [
-                _p(
-                    "The deflected shaft near each forward critical speed, and the whirling "
-                    "mode shapes at the critical speeds (largest |W| = 1)."
-                ),
-                *by_section.get("shaft", []),
-            ],
-        )
+    for key in ("operating_response", "forced_response"):
+        if key in all_tables:
+            response.append(_table(all_tables[key]))
+    return response
+
+
+def _shaft(data: ReportData, all_tables, by_section) -> list[str]:
+    lead = (
+        "The deflected shaft near each forward critical speed, and the whirling "
+        "mode shapes at the critical speeds (largest |W| = 1)."
+    )
+    return [_p(lead), *by_section.get("shaft", [])]
+
+
+def _stresses(data: ReportData, all_tables, by_section) -> list[str]:
+    allowable = data.options.allowable_stress
+    compared = (
+        f", compared with the allowable {allowable / 1e6:.4g} MPa."
+        if allowable is not None
+        else "; the model gives no allowable stress ([analysis] allowable_stress)."
     )
     stresses = [
         _p(
             "Stress amplitudes along the shaft near each forward critical speed and their "
-            "maxima (the paper's Table 4)"
-            + (
-                f", compared with the allowable {data.options.allowable_stress / 1e6:.4g} MPa."
-                if data.options.allowable_stress is not None
-                else "; the model gives no allowable stress ([analysis] allowable_stress)."
-            )
+            "maxima (the paper's Table 4)" + compared
         ),
         *by_section.get("stresses", []),
     ]
@@ -603,33 +592,66 @@ def render_html(
                 "response or stresses along the shaft near one are shown."
             )
         )
-    sections.append(_section("stresses", "Stresses", stresses))
-    static = [_p("The supports cannot hold the rotor statically: no static line.")]
-    if "static_reactions" in all_tables:
-        static = [*by_section.get("static", []), _table(all_tables["static_reactions"])]
-    sections.append(_section("static", "Static line and bearing loads", static))
-    frfs = [_p("The model asks for no frequency response ([[frf]] entries).")]
-    if "frf_peaks" in all_tables:
-        frfs = [*by_section.get("frf", []), _table(all_tables["frf_peaks"])]
-    sections.append(_section("frf", "Frequency responses", frfs))
-    sections.append(
-        _section("torsion", "Torsional vibration", _torsion(data, all_tables, by_section))
-    )
-    sections.append(
-        _section("api684", "API 684 / 617 assessment", _assessment(data, all_tables, by_section))
-    )
-    sections.append(_section("warnings", "Warnings and notes", _warnings(data)))
+    return stresses
+
+
+def _static(data: ReportData, all_tables, by_section) -> list[str]:
+    if "static_reactions" not in all_tables:
+        return [_p("The supports cannot hold the rotor statically: no static line.")]
+    return [*by_section.get("static", []), _table(all_tables["static_reactions"])]
+
+
+def _frf(data: ReportData, all_tables, by_section) -> list[str]:
+    if "frf_peaks" not in all_tables:
+        return [_p("The model asks for no frequency response ([[frf]] entries).")]
+    return [*by_section.get("frf", []), _table(all_tables["frf_peaks"])]
+
+
+def _files(data: ReportData) -> str:
+    """The list of data files, each with what it holds."""
     files = "".join(
         f'<li><a href="data/{escape(n)}">{escape(n)}</a>: {escape(d)}</li>'
         for n, d in data_files(data).items()
     )
-    sections.append(
+    return (
         '<section id="files"><h3>Data files</h3><ul>'
         + files
         + "<li>one CSV per table, linked from its caption</li></ul></section>"
     )
+
+
+#: What each section of :data:`SECTIONS` holds: ``(data, tables, figures) -> parts``.
+CONTENTS = {
+    "summary": lambda data, all_tables, by_section: [_glance(data)],
+    "model": _model,
+    "critical-speeds": _critical,
+    "campbell": _campbell,
+    "magnetic": _magnetic,
+    "response": _response,
+    "shaft": _shaft,
+    "stresses": _stresses,
+    "static": _static,
+    "frf": _frf,
+    "torsion": _torsion,
+    "api684": _assessment,
+    "warnings": lambda data, all_tables, by_section: _warnings(data),
+}
+
+
+def render_html(
+    data: ReportData, specs: Sequence[FigureSpec], formats: Sequence[str] = ("png", "svg")
+) -> str:
+    """The page, as text; ``formats`` are the figure files written (PNG among them)."""
+    all_tables = tables(data)
+    by_section = _figures(data, specs, formats)
+    sections = [
+        _section(key, heading, CONTENTS[key](data, all_tables, by_section))
+        for key, heading in SECTIONS
+    ]
+    sections.append(_files(data))
     nav = "\n".join(f'<li><a href="#{key}">{escape(title)}</a></li>' for key, title in SECTIONS)
     source = f"model file {data.source}" if data.source else "model built in Python"
+    name = data.rotor.name or data.source or "rotor"
     return PAGE.substitute(
         version=escape(__version__),
         title=escape(f"rotorbeam report: {name}"),
@@ -639,6 +661,6 @@ def render_html(
         css=CSS + "\n" + interactive.CSS,
         body="\n".join(sections),
         interactive=escape(INTERACTIVE_NOTE),
-        units=escape(_units_note(units)),
+        units=escape(_units_note(data.options.units)),
         script=interactive.script_html(),
     )
