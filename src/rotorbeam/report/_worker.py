@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import gc
 import io
+from typing import Any
 
 # No collection while matplotlib is imported and warmed up (a tenth of that time); its
 # objects are frozen below, the collector enabled again after.
@@ -44,7 +45,8 @@ def warm_up() -> None:
     """Draw a small figure (a log axis, a legend, mathtext) as PNG and SVG in memory."""
     import matplotlib
 
-    with matplotlib.rc_context(rotorbeam.plotting.STYLE):
+    style: dict[Any, Any] = rotorbeam.plotting.STYLE  # matplotlib's keys are Literals
+    with matplotlib.rc_context(style):
         figure = rotorbeam.plotting._figure(1.0, 2.0)
         ax = figure.subplots()
         ax.plot([1.0, 10.0], [1e-6, 1e-3], label="Ω [rad/s]")

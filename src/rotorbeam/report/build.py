@@ -25,7 +25,7 @@ from rotorbeam.files import atomic_write
 from rotorbeam.model import Rotor
 from rotorbeam.plotting import FORMATS
 from rotorbeam.report.analyses import DEFAULT_OPTIONS, collect
-from rotorbeam.report.data import write_data
+from rotorbeam.report.data import text_writer, write_data
 from rotorbeam.report.figures import figure_specs, render
 from rotorbeam.report.html import render_html
 from rotorbeam.report.records import Progress, ReportData
@@ -157,7 +157,7 @@ def write_report(
             for category, message in caught:  # the drawing process's warnings, here
                 warnings.warn(message, category, stacklevel=2)
         advance(f"figure {spec.key}")
-    index = atomic_write(folder / "index.html", lambda p: p.write_text(page, encoding="utf-8"))
+    index = atomic_write(folder / "index.html", text_writer(page))
     drawn = {s.key for s in specs}
     for key in _ALL_FIGURES:  # what an earlier report left that this one did not draw
         for fmt in ("png", "svg", "pdf"):
@@ -191,8 +191,9 @@ def _pool() -> Executor | None:
             # The fork server imports and warms up the drawing code once; every worker
             # is forked from it ready to draw. (It does not fork this process, whose
             # analyses run threads.)
-            context = multiprocessing.get_context("forkserver")
-            context.set_forkserver_preload(["rotorbeam.report._worker"])
+            server = multiprocessing.get_context("forkserver")
+            server.set_forkserver_preload(["rotorbeam.report._worker"])
+            context: multiprocessing.context.BaseContext = server
         else:  # pragma: no cover - Windows
             context = multiprocessing.get_context("spawn")
         executor = ProcessPoolExecutor(workers, mp_context=context)

@@ -12,7 +12,7 @@ from __future__ import annotations
 import csv
 import json
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import replace
 from pathlib import Path
 
@@ -26,6 +26,15 @@ from rotorbeam.report.records import ReportData
 from rotorbeam.report.tables import Table, tables
 
 __all__ = ["DATA_FILES", "cell_text", "data_files", "write_csv", "write_data"]
+
+
+def text_writer(text: str) -> Callable[[Path], None]:
+    """What :func:`rotorbeam.files.atomic_write` calls to write ``text`` (UTF-8)."""
+
+    def write(path: Path) -> None:
+        path.write_text(text, encoding="utf-8")
+
+    return write
 
 
 def cell_text(value: object) -> str:
@@ -301,9 +310,7 @@ def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
             continue  # no forward critical speed in the range: nothing near one to write
         written[f"{key}.csv"] = write_csv(folder / f"{key}.csv", table.columns, table.rows)
     model = dump_model(data.rotor, data.options.as_given())
-    written["model.toml"] = atomic_write(
-        folder / "model.toml", lambda p: p.write_text(model, encoding="utf-8")
-    )
+    written["model.toml"] = atomic_write(folder / "model.toml", text_writer(model))
     written["stations.csv"] = write_csv(
         folder / "stations.csv", ("station", "x [m]", "what"), _stations(data)
     )
@@ -433,7 +440,5 @@ def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
         },
     }
     text = json.dumps(document, indent=1, allow_nan=False) + "\n"
-    written["report.json"] = atomic_write(
-        folder / "report.json", lambda p: p.write_text(text, encoding="utf-8")
-    )
+    written["report.json"] = atomic_write(folder / "report.json", text_writer(text))
     return written

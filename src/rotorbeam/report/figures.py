@@ -12,14 +12,21 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import TYPE_CHECKING, TypeVar
 
 from rotorbeam import plotting
 from rotorbeam.analysis.frf import FrequencyResponse
+from rotorbeam.errors import RotorbeamError
 from rotorbeam.frf_plots import bode
 from rotorbeam.report.machine_figures import pedestal_figure, sensitivity_figure
 from rotorbeam.report.records import ReportData
 from rotorbeam.static_plots import static_line_figure
 from rotorbeam.torsion.plotting import interference_figure
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+T = TypeVar("T")
 
 __all__ = ["FigureSpec", "figure_specs", "render", "titles"]
 
@@ -128,21 +135,28 @@ def _orbits(data: ReportData):
     return plotting.orbit_figure(responses, shown, orbit_places(data), rows=rows, units=units)
 
 
-def _build(key: str) -> Callable[[ReportData], object]:
+def given(value: T | None) -> T:
+    """A result a figure draws: :func:`figure_specs` lists the figure only when it is there."""
+    if value is None:
+        raise RotorbeamError("this report has no such result to draw")
+    return value
+
+
+def _build(key: str) -> Callable[[ReportData], Figure]:
     if key == "static_line":
-        return lambda d: static_line_figure(d.static)
+        return lambda d: static_line_figure(given(d.static))
     if key.startswith("frf_"):  # the [[frf]] entries' Bode plots
         return lambda d: bode(d.frfs[int(key[4:]) - 1])
 
     if key in ("sensitivity", "pedestal_response"):
         if key == "sensitivity":
             return lambda d: sensitivity_figure(d.magnetic, units=_units(d))
-        return lambda d: pedestal_figure(d.pedestals, units=_units(d))
+        return lambda d: pedestal_figure(given(d.pedestals), units=_units(d))
     if key == "interference":
-        return lambda d: interference_figure(d.interference, units=_units(d))
+        return lambda d: interference_figure(given(d.interference), units=_units(d))
 
     labels = lambda d: [p.label for p in d.positions]  # noqa: E731
-    builders: dict[str, Callable[[ReportData], object]] = {
+    builders: dict[str, Callable[[ReportData], Figure]] = {
         "rotor": lambda d: plotting.rotor_figure(d.rotor),
         # The log decrements are in the stability plot.
         "campbell": lambda d: plotting.campbell_figure(
@@ -179,12 +193,14 @@ def _build(key: str) -> Callable[[ReportData], object]:
         ),
         "mode_shapes": lambda d: plotting.mode_shapes_figure(d.modes, d.rotor, units=_units(d)),
         "api684_map": lambda d: plotting.critical_speed_map_figure(
-            d.assessment.critical_map,
+            given(given(d.assessment).critical_map),
             d.rotor.bearings,
-            operating_range=(d.rotor.machine.min_speed, d.rotor.machine.mcs),
+            operating_range=(given(d.rotor.machine).min_speed, given(d.rotor.machine).mcs),
             units=_units(d),
         ),
-        "api684_level1": lambda d: plotting.level1_figure(d.assessment.stability, units=_units(d)),
+        "api684_level1": lambda d: plotting.level1_figure(
+            given(given(d.assessment).stability), units=_units(d)
+        ),
         "stresses": lambda d: plotting.stress_figure(
             [n.stress for n in d.near],
             titles(d),

@@ -217,8 +217,9 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
     if inside.size:
         first = float(forward[inside[0]])
         text = units.speed_text(first)
-        if data.damped:
-            text += f", log dec {float(data.critical.forward_log_dec[inside[0]]):.3g}"
+        log_dec = data.critical.forward_log_dec
+        if log_dec is not None:  # damped
+            text += f", log dec {float(log_dec[inside[0]]):.3g}"
         items.append(("first forward critical speed", text, ""))
     elif forward.size:  # every one beyond the speed range: said, never a headline number
         items.append(
@@ -366,6 +367,8 @@ def _assessment(data: ReportData, all_tables, by_section) -> list[str]:
             else "the bearings have no damping (the resonance peaks would be infinite)"
         )
         return [_p(f"Not assessed: {why}. See `rotorbeam api684`.")]
+    machine = data.rotor.machine
+    assert machine is not None  # an assessment needs a [machine] table
     checks = [c for m in assessment.modes for c in m.checks]
     failed = sum(c.status == "fail" for c in checks)
     passed = sum(c.status == "pass" for c in checks)
@@ -374,7 +377,7 @@ def _assessment(data: ReportData, all_tables, by_section) -> list[str]:
             f"The lateral checks of API 684 / API 617 for {len(assessment.modes)} mode(s) up "
             f"to 1.25 times the trip speed: {passed} pass, {failed} fail (verdict: "
             f"{assessment.verdict}). The standard that applies to this machine "
-            f"({data.rotor.machine.kind}): {data.rotor.machine.standard}. Each mode is "
+            f"({machine.kind}): {machine.standard}. Each mode is "
             "excited by its own standard unbalance (U = 6350 W / N g mm, placed on the "
             "disk(s) nearest its antinode(s)); its response at the probes gives the peak, "
             "the amplification factor and the separation margin; A_max is checked against "

@@ -14,7 +14,7 @@ from __future__ import annotations
 import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
-from typing import Any, TypeVar
+from typing import Any, TypeVar, cast
 
 import numpy as np
 
@@ -26,11 +26,12 @@ from rotorbeam.analysis import (
     shaft_response,
     shaft_stresses,
 )
-from rotorbeam.analysis.frf import FrequencyResponse, frf
+from rotorbeam.analysis.frf import FrequencyResponse, Quantity, frf
 from rotorbeam.analysis.magnetic import Sensitivity, sensitivity
 from rotorbeam.analysis.pedestals import PedestalResponse, pedestal_response
 
 # Without the public function's "no unbalance" warning: a report says so in its own words.
+from rotorbeam.analysis.response import Direction
 from rotorbeam.analysis.response import response_to_unbalance as unbalance_response
 from rotorbeam.analysis.static_line import StaticLine, static_line
 from rotorbeam.analysis.whirl import whirl_frequencies
@@ -76,6 +77,7 @@ __all__ = [
 ]
 
 T = TypeVar("T")
+DIRECTIONS: tuple[Direction, Direction] = ("forward", "backward")
 #: ``run(label, function)``: one timed step of the collection (its progress reported).
 Run = Callable[[str, Callable[[], Any]], Any]
 
@@ -228,7 +230,9 @@ def sweep_step(rotor: Rotor, found: Criticals, at: Sequence[float], run: Run) ->
             # unbalance excites the backward modes too (docs/theory.md section 8).
             response = unbalance_response(rotor, speeds, at=at)
             return response, response
-        forward, backward = (unbalance_response(rotor, speeds, at=at, direction=d) for d in centres)
+        forward, backward = (
+            unbalance_response(rotor, speeds, at=at, direction=d) for d in DIRECTIONS
+        )
         return forward, backward
 
     forward, backward = run("unbalance response", sweeps)
@@ -353,7 +357,7 @@ def _frf(rotor: Rotor, request: FrfRequest, options: Options) -> FrequencyRespon
         inputs=(request.input, request.input_direction, request.input_kind),
         outputs=[(x, request.output_kind) for x in request.outputs],
         frequencies=frf_frequencies(request, options),
-        quantity=request.quantity,
+        quantity=cast(Quantity, request.quantity),  # one of them: FrfRequest checks it
     )
 
 

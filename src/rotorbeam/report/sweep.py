@@ -10,6 +10,7 @@ response (:func:`rotorbeam.analysis.peak_reading.peak_maximum`).
 from __future__ import annotations
 
 import math
+from typing import cast
 
 import numpy as np
 
@@ -17,6 +18,7 @@ from rotorbeam.analysis import CriticalSpeeds
 from rotorbeam.analysis.peak_reading import peak_maximum
 
 # Without the public function's "no unbalance" warning: a report says so in its own words.
+from rotorbeam.analysis.response import Direction
 from rotorbeam.analysis.response import response_to_unbalance as unbalance_response
 from rotorbeam.model import Rotor
 from rotorbeam.report.records import Peak
@@ -130,7 +132,7 @@ def sweep_peaks(
     :func:`rotorbeam.resonance_peaks` and of the critical speeds' peak reading), all
     windows of all positions at once.
     """
-    direction = response.direction
+    direction = cast(Direction, response.direction)  # "forward" or "backward"
     positions = response.x.size
     if not damped:
         return [

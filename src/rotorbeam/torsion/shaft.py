@@ -93,7 +93,7 @@ class Shaft:
         cls,
         rotor: Rotor,
         *,
-        units: DisplayUnits | str | None = None,
+        units: DisplayUnits | None = None,
         operating_range: tuple[float, float] | None = None,
     ) -> Shaft:
         """The shaft of ``rotor``: its segments, disks and bearings.
