@@ -507,14 +507,14 @@ def test_command_line_errors(tmp_path, capsys):
 def test_numerical_warnings_are_collected_once_and_shown(monkeypatch, tmp_path):
     import rotorbeam.report.steps as steps  # where the report's steps look it up
 
-    real = steps.shaft_stresses
+    real = steps.shaft_response
 
     def troubled(rotor, speed, **kwargs):
         warnings.warn("chain method ill-conditioned (a test)", rb.RotorbeamWarning, stacklevel=2)
         warnings.warn("something else", UserWarning, stacklevel=2)
         return real(rotor, speed, **kwargs)
 
-    monkeypatch.setattr(steps, "shaft_stresses", troubled)
+    monkeypatch.setattr(steps, "shaft_response", troubled)
     rotor, options = read_with(EXAMPLES / "friswell_5_9_9.toml", speed_points=20, modes=2)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -523,7 +523,7 @@ def test_numerical_warnings_are_collected_once_and_shown(monkeypatch, tmp_path):
     assert messages.count((rb.RotorbeamWarning, "chain method ill-conditioned (a test)")) == 1
     assert messages.count((UserWarning, "something else")) == 2, "other warnings pass through"
     assert data.warnings == ("chain method ill-conditioned (a test)",)
-    monkeypatch.setattr(steps, "shaft_stresses", real)
+    monkeypatch.setattr(steps, "shaft_response", real)
     html = write_report(data, tmp_path, formats=("png",)).read_text()
     assert '<li class="numerical">chain method ill-conditioned (a test)</li>' in html
     assert "1 numerical warning" in html

@@ -29,10 +29,10 @@ from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.response import Direction, locate, shaft_response, shaft_responses
 from rotorbeam.layout import layout
 from rotorbeam.model import Rotor
-from rotorbeam.results import StressDistribution
+from rotorbeam.results import ShaftResponse, StressDistribution
 from rotorbeam.solvers import SolverName
 
-__all__ = ["largest_reduced_stress", "shaft_stresses"]
+__all__ = ["largest_reduced_stress", "shaft_stresses", "stresses_along"]
 
 
 @single_blas_thread
@@ -65,6 +65,13 @@ def shaft_stresses(
     response = shaft_response(
         rotor, speed, resolution=resolution, direction=direction, solver=solver
     )
+    return stresses_along(rotor, response)
+
+
+def stresses_along(rotor: Rotor, response: ShaftResponse) -> StressDistribution:
+    """The stress amplitudes of a :func:`~rotorbeam.analysis.response.shaft_response` of
+    ``rotor`` (one speed): what :func:`shaft_stresses` returns at that speed, without
+    solving the response again (the report has it already)."""
     moment, shear, sigma, tau, reduced = _stresses(rotor, response)
     return StressDistribution(
         speed=float(response.speed[0]),
@@ -76,8 +83,8 @@ def shaft_stresses(
         sigma=sigma[0],
         tau=tau[0],
         reduced=reduced[0],
-        direction=direction,
-        solver=solver,
+        direction=response.direction,
+        solver=response.solver,
         warnings=response.warnings,
     )
 

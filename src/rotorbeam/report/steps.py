@@ -24,7 +24,6 @@ from rotorbeam.analysis import (
     campbell,
     critical_speeds,
     shaft_response,
-    shaft_stresses,
 )
 from rotorbeam.analysis.frf import FrequencyResponse, Quantity, frf
 from rotorbeam.analysis.magnetic import Sensitivity, sensitivity
@@ -34,6 +33,7 @@ from rotorbeam.analysis.pedestals import PedestalResponse, pedestal_response
 from rotorbeam.analysis.response import Direction
 from rotorbeam.analysis.response import response_to_unbalance as unbalance_response
 from rotorbeam.analysis.static_line import StaticLine, static_line
+from rotorbeam.analysis.stress import stresses_along
 from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.api684 import Assessment, api684_checks
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
@@ -260,15 +260,11 @@ def near_critical(
         if not (np.isfinite(speed) and low <= speed <= high):
             continue  # beyond the speed range: in the tables only
         at_speed = float(speed if damped else UNDAMPED_NEAR * speed)
-        items.append(
-            NearCritical(
-                mode=k,
-                critical_speed=float(speed),
-                speed=at_speed,
-                response=shaft_response(rotor, at_speed),
-                stress=shaft_stresses(rotor, at_speed),
-            )
-        )
+        response = shaft_response(rotor, at_speed)
+        # Its stresses from that response: rotorbeam.shaft_stresses(rotor, at_speed) to
+        # the bit, without solving the same response a second time.
+        stress = stresses_along(rotor, response)
+        items.append(NearCritical(k, float(speed), at_speed, response, stress))
     return tuple(items)
 
 
