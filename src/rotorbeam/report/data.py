@@ -300,134 +300,6 @@ def data_files(data: ReportData) -> dict[str, str]:
     return {name: what for name, what in DATA_FILES.items() if name not in skip}
 
 
-#: The columns of the data files of the results (the tables' CSV files aside).
-ORBIT_COLUMNS = (
-    "at",
-    "speed [rad/s]",
-    "position",
-    "x [m]",
-    "Re Y [m]",
-    "Im Y [m]",
-    "Re Z [m]",
-    "Im Z [m]",
-    "semi-major axis [m]",
-    "semi-minor axis [m]",
-    "major axis angle [rad]",
-    "whirl",
-)
-STRESS_COLUMNS = (
-    "mode",
-    "speed [rad/s]",
-    "x [m]",
-    "side",
-    "deflection [m]",
-    "moment [N m]",
-    "shear [N]",
-    "sigma [Pa]",
-    "tau [Pa]",
-    "reduced [Pa]",
-)
-MODE_COLUMNS = (
-    "whirl",
-    "mode",
-    "speed [rad/s]",
-    "log decrement [-]",
-    "x [m]",
-    "side",
-    "Re W [-]",
-    "Im W [-]",
-)
-INTERFERENCE_COLUMNS = (
-    "excitation",
-    "label",
-    "order [-]",
-    "mode",
-    "natural frequency [rad/s]",
-    "intersection speed [rad/s]",
-    "separation margin [-]",
-)
-ALONG_COLUMNS = ("mode", "speed [rad/s]", "x [m]", "side", "|W| [m]", "Re W [m]", "Im W [m]")
-CROSSING_COLUMNS = ("whirl", "branch", "critical speed [rad/s]", "log decrement [-]")
-TORSION_COLUMNS = ("vibration", "mode", "natural frequency [rad/s]", "natural frequency [Hz]")
-
-#: What report.json says of its units.
-JSON_UNITS = {
-    "speed": "rad/s",
-    "x": "m",
-    "amplitude": "m",
-    "phase": "rad",
-    "stress": "Pa in stresses.csv, MPa in tables (see each header)",
-    "side": "-1 left of a station, +1 right of it, 0 inside a field",
-}
-
-#: One data file: its name, its columns and its rows.
-DataFile = tuple[str, Sequence[str], Iterable[Sequence[object]]]
-
-
-def result_files(data: ReportData) -> list[DataFile]:
-    """The data files of the results, in order (those with nothing to hold left out)."""
-    columns, rows, crossings = _campbell(data)
-    files: list[DataFile] = [
-        ("stations.csv", ("station", "x [m]", "what"), _stations(data)),
-        ("campbell.csv", columns, rows),
-        ("campbell_crossings.csv", CROSSING_COLUMNS, crossings),
-    ]
-    # On anisotropic supports there is one response (its |A|, |B| columns carry both
-    # whirl components): no backward file that would be a copy of the forward one.
-    for direction in ("forward", "backward") if data.rotor.isotropic else ("forward",):
-        files.append(
-            (f"response_{direction}.csv", _sweep_columns(data), _sweep_rows(data, direction))
-        )
-    if data.near:  # (no forward critical speed in the range: nothing near one)
-        files.append(("shaft_response.csv", ALONG_COLUMNS, _along_rows(data)))
-    orbits = list(_orbits(data))
-    if orbits:
-        files.append(("orbits.csv", ORBIT_COLUMNS, orbits))
-    if data.near:
-        files.append(("stresses.csv", STRESS_COLUMNS, _stress_rows(data)))
-    files.append(("mode_shapes.csv", MODE_COLUMNS, _mode_rows(data)))
-    if data.interference is not None:
-        files.append(("interference.csv", INTERFERENCE_COLUMNS, _interference_rows(data)))
-    found = [r for r in (data.torsional, data.axial) if r is not None]
-    if found:
-        rows = [
-            (r.kind, k, float(w), float(w) / (2 * np.pi))
-            for r in found
-            for k, w in enumerate(r.frequency, start=1)
-        ]
-        files.append(("torsion.csv", TORSION_COLUMNS, rows))
-    return files
-
-
-def report_document(data: ReportData, all_tables: dict[str, Table]) -> dict[str, object]:
-    """``report.json``: the options, every table in SI, the warnings, notes and timings."""
-    options = data.options
-    return {
-        "model": data.rotor.name,
-        "source": data.source,
-        "options": {
-            "speed_range": list(options.speed_range),
-            "speed_range_given": options.speed_range_given,
-            "speed_points": options.speed_points,
-            "modes": options.modes,
-            "operating_range": None
-            if options.operating_range is None
-            else list(options.operating_range),
-            "allowable_stress": options.allowable_stress,
-        },
-        "tables": {
-            key: _table_json(table)
-            for key, table in _si_tables(data).items()
-            if data.near or key != "max_stress"
-        },
-        "warnings": list(data.warnings),
-        "notes": list(data.notes),
-        "timings": {label: seconds for label, seconds in data.timings},
-        "files": {**{f"{k}.csv": t.title for k, t in all_tables.items()}, **data_files(data)},
-        "units": JSON_UNITS,
-    }
-
-
 def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
     """Write every data file into ``folder``; returns them by file name."""
     folder.mkdir(parents=True, exist_ok=True)
@@ -439,9 +311,134 @@ def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
         written[f"{key}.csv"] = write_csv(folder / f"{key}.csv", table.columns, table.rows)
     model = dump_model(data.rotor, data.options.as_given())
     written["model.toml"] = atomic_write(folder / "model.toml", text_writer(model))
-    for name, columns, rows in result_files(data):
-        written[name] = write_csv(folder / name, columns, rows)
-    document = report_document(data, all_tables)
+    written["stations.csv"] = write_csv(
+        folder / "stations.csv", ("station", "x [m]", "what"), _stations(data)
+    )
+    columns, rows, crossings = _campbell(data)
+    written["campbell.csv"] = write_csv(folder / "campbell.csv", columns, rows)
+    written["campbell_crossings.csv"] = write_csv(
+        folder / "campbell_crossings.csv",
+        ("whirl", "branch", "critical speed [rad/s]", "log decrement [-]"),
+        crossings,
+    )
+    # On anisotropic supports there is one response (its |A|, |B| columns carry both
+    # whirl components): no backward file that would be a copy of the forward one.
+    for direction in ("forward", "backward") if data.rotor.isotropic else ("forward",):
+        name = f"response_{direction}.csv"
+        written[name] = write_csv(folder / name, _sweep_columns(data), _sweep_rows(data, direction))
+    if data.near:  # (no forward critical speed in the range: nothing near one)
+        written["shaft_response.csv"] = write_csv(
+            folder / "shaft_response.csv",
+            ("mode", "speed [rad/s]", "x [m]", "side", "|W| [m]", "Re W [m]", "Im W [m]"),
+            _along_rows(data),
+        )
+    orbits = list(_orbits(data))
+    if orbits:
+        written["orbits.csv"] = write_csv(
+            folder / "orbits.csv",
+            (
+                "at",
+                "speed [rad/s]",
+                "position",
+                "x [m]",
+                "Re Y [m]",
+                "Im Y [m]",
+                "Re Z [m]",
+                "Im Z [m]",
+                "semi-major axis [m]",
+                "semi-minor axis [m]",
+                "major axis angle [rad]",
+                "whirl",
+            ),
+            orbits,
+        )
+    if data.near:
+        written["stresses.csv"] = write_csv(
+            folder / "stresses.csv",
+            (
+                "mode",
+                "speed [rad/s]",
+                "x [m]",
+                "side",
+                "deflection [m]",
+                "moment [N m]",
+                "shear [N]",
+                "sigma [Pa]",
+                "tau [Pa]",
+                "reduced [Pa]",
+            ),
+            _stress_rows(data),
+        )
+    written["mode_shapes.csv"] = write_csv(
+        folder / "mode_shapes.csv",
+        (
+            "whirl",
+            "mode",
+            "speed [rad/s]",
+            "log decrement [-]",
+            "x [m]",
+            "side",
+            "Re W [-]",
+            "Im W [-]",
+        ),
+        _mode_rows(data),
+    )
+    if data.interference is not None:
+        written["interference.csv"] = write_csv(
+            folder / "interference.csv",
+            (
+                "excitation",
+                "label",
+                "order [-]",
+                "mode",
+                "natural frequency [rad/s]",
+                "intersection speed [rad/s]",
+                "separation margin [-]",
+            ),
+            _interference_rows(data),
+        )
+    found = [r for r in (data.torsional, data.axial) if r is not None]
+    if found:
+        written["torsion.csv"] = write_csv(
+            folder / "torsion.csv",
+            ("vibration", "mode", "natural frequency [rad/s]", "natural frequency [Hz]"),
+            [
+                (r.kind, k, float(w), float(w) / (2 * np.pi))
+                for r in found
+                for k, w in enumerate(r.frequency, start=1)
+            ],
+        )
+    document = {
+        "model": data.rotor.name,
+        "source": data.source,
+        "options": {
+            "speed_range": list(data.options.speed_range),
+            "speed_range_given": data.options.speed_range_given,
+            "speed_points": data.options.speed_points,
+            "modes": data.options.modes,
+            "operating_range": None
+            if data.options.operating_range is None
+            else list(data.options.operating_range),
+            "allowable_stress": data.options.allowable_stress,
+        },
+        "tables": {
+            key: _table_json(table)
+            for key, table in _si_tables(data).items()
+            if data.near or key != "max_stress"
+        },
+        "warnings": list(data.warnings),
+        "notes": list(data.notes),
+        "timings": {label: seconds for label, seconds in data.timings},
+        "files": {**{f"{k}.csv": t.title for k, t in all_tables.items()}, **data_files(data)},
+        "units": {
+            "speed": "rad/s",
+            "x": "m",
+            "amplitude": "m",
+            "phase": "rad",
+            "stress": "Pa in stresses.csv, MPa in tables (see each header)",
+            "side": "-1 left of a station, +1 right of it, 0 inside a field",
+        },
+    }
     text = json.dumps(document, indent=1, allow_nan=False) + "\n"
     written["report.json"] = atomic_write(folder / "report.json", text_writer(text))
     return written
