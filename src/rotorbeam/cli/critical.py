@@ -37,13 +37,14 @@ from rotorbeam.units import STIFFNESS
 
 
 def _cmd_critical_speeds(args: argparse.Namespace) -> None:
-    rotor = load(args)
-    limit = None if args.max is None else parse_speed(args.max, args.rpm, rotor, option="--max")
+    model = load(args)
+    rotor = model.rotor
+    limit = None if args.max is None else parse_speed(args.max, args.rpm, model, option="--max")
     count = None if limit is not None else args.count
     result = critical_speeds(
         rotor, count=count, max_speed=limit, method=args.method, at=args.at, solver=args.solver
     )
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         rows = []
@@ -66,10 +67,18 @@ def _cmd_critical_speeds(args: argparse.Namespace) -> None:
 
 
 def _cmd_peaks(args: argparse.Namespace) -> None:
-    rotor, _ = load_machine(args)
-    speeds = None if args.speeds is None else parse_speeds(args.speeds, args.rpm, rotor)
-    result = resonance_peaks(rotor, at=args.at, speeds=speeds, count=args.count, solver=args.solver)
-    units = display_units(args, rotor)
+    model, _ = load_machine(args)
+    rotor = model.rotor
+    speeds = None if args.speeds is None else parse_speeds(args.speeds, args.rpm, model)
+    result = resonance_peaks(
+        rotor,
+        at=args.at,
+        speeds=speeds,
+        count=args.count,
+        solver=args.solver,
+        speed_range=model.options.speed_range,
+    )
+    units = display_units(args, model.options)
 
     def table() -> str:
         body = [
@@ -111,13 +120,14 @@ def _cmd_peaks(args: argparse.Namespace) -> None:
 
 
 def _cmd_ucs(args: argparse.Namespace) -> None:
-    rotor, _ = load_machine(args)
+    model, _ = load_machine(args)
+    rotor = model.rotor
     stiffness = parse_log_range(args.stiffness, "--stiffness", STIFFNESS)
     with ProgressLine(args, "critical speed map") as line:
         result = critical_speed_map(
             rotor, stiffness, count=args.count, solver=args.solver, progress=line
         )
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         headers = ["k [N/m]"] + [units.speed_label(f"mode {i + 1}") for i in range(args.count)]

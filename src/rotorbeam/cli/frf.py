@@ -41,9 +41,9 @@ def _shown_unit(units: DisplayUnits, si_unit: str) -> tuple[str, float]:
     return si_unit, 1.0
 
 
-def _frequencies(args: argparse.Namespace, rotor) -> np.ndarray:
+def _frequencies(args: argparse.Namespace, model) -> np.ndarray:
     """``--frequencies`` (rad/s; bare numbers in Hz with ``--hz``; unit strings)."""
-    values = parse_speeds(args.frequencies, False, rotor, option="--frequencies", hz=args.hz)
+    values = parse_speeds(args.frequencies, False, model, option="--frequencies", hz=args.hz)
     try:
         return check_frequencies(values, "--frequencies")
     except RotorbeamError:
@@ -74,9 +74,10 @@ def _phase(units: DisplayUnits, value: complex) -> float:
 
 
 def _cmd_frf(args: argparse.Namespace) -> None:
-    rotor = load(args)
-    speed = parse_speed(args.speed, args.rpm, rotor)
-    frequencies = _frequencies(args, rotor)
+    model = load(args)
+    rotor = model.rotor
+    speed = parse_speed(args.speed, args.rpm, model)
+    frequencies = _frequencies(args, model)
     x_in = parse_length(args.input, "--input", rotor)
     outputs = [(parse_length(x, "--output", rotor), args.output_kind) for x in args.output]
     result = frf(
@@ -88,7 +89,7 @@ def _cmd_frf(args: argparse.Namespace) -> None:
         quantity=args.quantity,
     )
     values = result.values[..., 0]  # (F, P, 2): the one input
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         head = (
@@ -114,11 +115,12 @@ def _cmd_frf(args: argparse.Namespace) -> None:
 
 
 def _cmd_forced(args: argparse.Namespace) -> None:
-    rotor = load(args)
-    speeds = parse_speeds(args.speeds, args.rpm, rotor)
+    model = load(args)
+    rotor = model.rotor
+    speeds = parse_speeds(args.speeds, args.rpm, model)
     at = parse_length(args.at, "--at", rotor)
     result = forced_response(rotor, speeds, at=[at], unbalance=not args.no_unbalance)
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         head = (
@@ -152,13 +154,14 @@ def _clean(value: float, scale: float) -> float:
 
 
 def _cmd_static(args: argparse.Namespace) -> None:
-    rotor = load(args)
-    speed = parse_speed(args.speed, args.rpm, rotor)
+    model = load(args)
+    rotor = model.rotor
+    speed = parse_speed(args.speed, args.rpm, model)
     gravity = parse_quantity(args.gravity, "--gravity", ACCELERATION, minimum=0.0)
     result = static_line(
         rotor, gravity=gravity, gravity_direction=args.gravity_direction, speed=speed
     )
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         g = result.gravity

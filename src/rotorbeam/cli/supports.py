@@ -23,10 +23,11 @@ from rotorbeam.results import document
 
 
 def _cmd_pedestals(args: argparse.Namespace) -> None:
-    rotor = load(args)
-    speeds = parse_speeds(args.speeds, args.rpm, rotor)
+    model = load(args)
+    rotor = model.rotor
+    speeds = parse_speeds(args.speeds, args.rpm, model)
     result = pedestal_response(rotor, speeds)
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         a_ = units.amplitude_value
@@ -70,13 +71,14 @@ def _cmd_pedestals(args: argparse.Namespace) -> None:
 
 
 def _cmd_sensitivity(args: argparse.Namespace) -> None:
-    rotor = load(args)
+    model = load(args)
+    rotor = model.rotor
     frequencies = parse_speeds(
-        args.frequencies, args.rpm, rotor, option="--frequencies", hz=args.hz
+        args.frequencies, args.rpm, model, option="--frequencies", hz=args.hz
     )
-    speed = parse_speed(args.speed, args.rpm, rotor) if args.speed is not None else 0.0
+    speed = parse_speed(args.speed, args.rpm, model) if args.speed is not None else 0.0
     result = sensitivity(rotor, args.bearing, frequencies, speed=speed)
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         step = max(1, result.frequency.size // 30)
