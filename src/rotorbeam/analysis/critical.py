@@ -341,6 +341,16 @@ def _undamped_roots(
             roots[d] = roots[d][roots[d] <= max_speed]
         else:
             roots[d] = roots[d][:count]
+            said = any(
+                note.startswith(f"{d} critical speeds: the rotor has only") for note in notes
+            )
+            if roots[d].size < count and not said:
+                # (The rough model's count says so first, when it sees the end of the
+                # spectrum; the search's own result always does.)
+                notes.append(
+                    f"{d} critical speeds: the rotor has only {roots[d].size} below "
+                    f"{tops[d]:.6g} rad/s, the end of the search; {count} were asked for"
+                )
     return roots, checked, notes
 
 
