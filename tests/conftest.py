@@ -89,6 +89,8 @@ SLOW = (
     "tests/study/test_study_kill.py",
     "tests/study/test_study_dask.py",
     "tests/cli/test_cli_warnings.py::test_campbell_json",
+    "tests/analysis/test_critical_damped_anisotropic.py::test_the_turbine_on_its_tables",
+    "tests/analysis/test_critical_damped_anisotropic.py::test_each_damped_critical_speed",
 )
 
 

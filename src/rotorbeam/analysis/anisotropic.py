@@ -27,15 +27,28 @@ import numpy as np
 from rotorbeam._parallel import over_points
 from rotorbeam.analysis.direction import shaft_weights, whirl_direction
 from rotorbeam.analysis.response import backward_states_at, shaft_positions, states_at
-from rotorbeam.analysis.search import roots_until_counted, seed_grid, synchronous_values
+from rotorbeam.analysis.search import (
+    roots_until_counted,
+    seed_grid,
+    synchronous_newton,
+    synchronous_values,
+)
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.fem import all_critical_speeds, fe_model
+from rotorbeam.fem.crossings import synchronous_crossings
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
-from rotorbeam.solvers import solve
+from rotorbeam.solvers import SolverName, solve
+from rotorbeam.solvers.delta import Delta
 from rotorbeam.supports import TABLE_RANGE_WARNING
 
-__all__ = ["mode_directions", "seed_speeds", "synchronous_roots"]
+__all__ = [
+    "crossing_roots",
+    "crossing_seeds",
+    "mode_directions",
+    "seed_speeds",
+    "synchronous_roots",
+]
 
 #: Uniform samples of the search interval besides the seeds.
 GRID_POINTS = 64
@@ -70,15 +83,73 @@ def mode_directions(
     return whirl_direction(forward, backward, shaft_weights(lay, x))
 
 
+def _seed_model(rotor: Rotor):
+    """The finite-element model that seeds the searches of ``rotor``."""
+    lay = layout(rotor)
+    # (As for the isotropic seeds: one element per field is enough on long rotors.)
+    per_field = 4 if lay.n_fields < 12 else 2 if lay.n_fields < 30 else 1
+    return fe_model(lay, elements_per_field=per_field, max_element_length=rotor.length / 60)
+
+
+def crossing_seeds(rotor: Rotor, top: float) -> tuple[np.ndarray, np.ndarray] | None:
+    """Where the damped whirl branches of ``rotor``'s finite-element model (the seeding
+    mesh) cross the 1X line from 0 to ``top`` (rad/s): ``(Omega, eta)`` arrays, rad/s,
+    for the exact search to refine; ``None`` for a model with pedestals or magnetic
+    bearings (:func:`rotorbeam.fem.crossings.synchronous_crossings`)."""
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", TABLE_RANGE_WARNING, RotorbeamWarning)
+        return synchronous_crossings(_seed_model(rotor), top)
+
+
+def crossing_roots(
+    rotor: Rotor, full: Delta, top: float, solver: SolverName = "assembled"
+) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """Damped critical speeds of ``rotor`` from 0 to ``top`` (rad/s) as the crossings
+    of its finite-element whirl branches with the 1X line (:func:`crossing_seeds`),
+    each refined by Newton's method on the exact ``full`` (the rotor's prepared
+    ``Delta``): ``(speed, eta, converged)``, rad/s, sorted by speed; ``None`` for a
+    model with pedestals or magnetic bearings."""
+    seeds = crossing_seeds(rotor, top)
+    if seeds is None:
+        return None
+    return _refined(full, *seeds, solver)
+
+
+def _refined(full: Delta, speed: np.ndarray, eta: np.ndarray, solver: SolverName):
+    """The finite-element crossings ``(speed, eta)`` refined on the exact ``full``:
+    Newton's method kept within a third of the distance to the nearest other crossing
+    (in the ``Omega, eta`` plane); a crossing that needs to go further (two nearly
+    double roots, the finite-element error larger than their distance) is tried again
+    with a step of up to 5 % of ``|omega|``. Returns ``(speed, eta, converged)``."""
+    size = np.hypot(speed, eta)
+    apart = np.hypot(speed[:, None] - speed[None, :], eta[:, None] - eta[None, :])
+    np.fill_diagonal(apart, np.inf)
+    wide = 0.05 * size
+    reach = np.minimum(np.maximum(apart.min(axis=1, initial=np.inf) / 3, 1e-9 * size), wide)
+    signs = np.ones(speed.size)
+    out_speed, out_eta, ok = synchronous_newton(
+        full, signs, speed, eta, solver=solver, tolerance=1e-12, reach=reach
+    )
+    again = ~ok & (reach < wide)
+    if again.any():
+        out_speed[again], out_eta[again], ok[again] = synchronous_newton(
+            full,
+            signs[again],
+            speed[again],
+            eta[again],
+            solver=solver,
+            tolerance=1e-12,
+            reach=wide[again],
+        )
+    return out_speed, out_eta, ok
+
+
 def seed_speeds(rotor: Rotor, top: float | None, *, count: int | None = None) -> np.ndarray:
     """Finite-element synchronous critical speeds of the undamped rotor, every
     direction (the doubled form, :func:`rotorbeam.fem.all_critical_speeds`): those up
     to ``top`` (rad/s), or the lowest ``count``."""
 
-    lay = layout(rotor)
-    # (As for the isotropic seeds: one element per field is enough on long rotors.)
-    per_field = 4 if lay.n_fields < 12 else 2 if lay.n_fields < 30 else 1
-    model = fe_model(lay, elements_per_field=per_field, max_element_length=rotor.length / 60)
+    model = _seed_model(rotor)
     with warnings.catch_warnings():
         # Seeds only: the supports are probed beyond their tables on purpose; the exact
         # analysis warns where the user's speeds leave a table.

@@ -31,7 +31,12 @@ from typing import Literal
 import numpy as np
 
 from rotorbeam._threads import single_blas_thread
-from rotorbeam.analysis.anisotropic import mode_directions, seed_speeds, synchronous_roots
+from rotorbeam.analysis.anisotropic import (
+    crossing_roots,
+    mode_directions,
+    seed_speeds,
+    synchronous_roots,
+)
 from rotorbeam.analysis.campbell import campbell
 from rotorbeam.analysis.characteristic import characteristic, prepared
 from rotorbeam.analysis.direction import listed_backward
@@ -587,39 +592,7 @@ def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> Cri
         )
     speed, log_dec = roots, None
     if method == "damped" and rotor.nonconservative:
-        full = prepared(layout(rotor), solver)  # for the homotopy and the crossings
-        damped = damped_synchronous_roots(rotor, {"forward": roots}, solver=solver, lay=full)
-        speed, eta, ok = damped["forward"]
-        speed, eta = speed[ok], eta[ok]
-        if not ok.all():
-            # Strongly damped modes leave the homotopy's path (fluid-film bearings):
-            # follow the whirl branches over speed instead (a Campbell diagram) and
-            # take their crossings with the synchronous line.
-            extra_speed, extra_eta = _crossing_roots(rotor, top, count, solver, full)
-            new = np.array(
-                [i for i, v in enumerate(extra_speed) if np.all(np.abs(speed - v) > 1e-6 * v)],
-                dtype=int,
-            )
-            speed = np.concatenate([speed, extra_speed[new]])
-            eta = np.concatenate([eta, extra_eta[new]])
-            notes.append(
-                "damped critical speeds: the roots that start from the undamped critical "
-                f"speeds {', '.join(f'{v:.6g}' for v in roots[~ok])} rad/s could not be "
-                "followed as the damping and cross-coupling are switched on; the whirl "
-                f"branches' crossings with the 1X line add {new.size} "
-                f"(of {extra_speed.size} crossings)"
-            )
-        # Two undamped roots may lead to one damped root: keep it once.
-        order = np.argsort(speed)
-        speed, eta = speed[order], eta[order]
-        same = np.concatenate([[False], np.diff(speed) <= 1e-8 * speed[1:]])
-        if same.any():
-            notes.append(
-                "damped critical speeds: "
-                + ", ".join(f"{v:.6g}" for v in speed[same])
-                + " rad/s were reached from two undamped critical speeds each: listed once"
-            )
-        speed, eta = speed[~same], eta[~same]
+        speed, eta = _damped_anisotropic(rotor, roots, top, solver, notes)
         log_dec = 2 * np.pi * eta / speed
         directions, share = mode_directions(layout(rotor), speed + 1j * eta, speed)
         backward = listed_backward(directions, share)
@@ -668,6 +641,73 @@ def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> Cri
         root_count={d: RootCount(*pair) for d, pair in checked.items()},
         warnings=tuple(notes),
     )
+
+
+def _damped_anisotropic(
+    rotor: Rotor, roots: np.ndarray, top: float, solver: SolverName, notes: list[str]
+) -> tuple[np.ndarray, np.ndarray]:
+    """Damped critical speeds on anisotropic supports: ``(Omega, eta)``, rad/s, sorted.
+
+    Two independent sources, merged: Newton's method from each undamped critical
+    speed ``roots`` with the full damping (lightly damped modes move little), and the
+    crossings of the finite-element model's damped whirl branches with the 1X line
+    (:func:`rotorbeam.analysis.anisotropic.crossing_seeds`), each refined on the
+    exact ``Delta``. Only where the second is not available (pedestals, magnetic
+    bearings) or one of its crossings cannot be refined are the undamped roots that
+    Newton's method could not reach followed as the damping is switched on
+    (:func:`damping_homotopy`) and the exact whirl branches' crossings taken from a
+    Campbell diagram. ``notes`` gets what the reader should know.
+    """
+    full = prepared(layout(rotor), solver)
+    signs = np.ones(roots.size)
+    speed, eta, ok = synchronous_newton(
+        full, signs, roots, np.zeros_like(roots), solver=solver, tolerance=1e-12
+    )
+    light = ok & (np.abs(speed - roots) < 0.05 * roots) & (np.abs(eta) < 0.3 * speed)
+    same = np.abs(speed[:, None] - speed[None, :]) < 1e-8 * speed[:, None]
+    light &= same.sum(axis=1) == 1
+    found_speed, found_eta = speed[light], eta[light]
+    crossings = None if light.all() else crossing_roots(rotor, full, top, solver)
+    if crossings is not None and crossings[0].size:
+        s_speed, s_eta, s_ok = crossings
+        s_speed, s_eta = s_speed[s_ok], s_eta[s_ok]
+        known = np.array([np.any(np.abs(found_speed - v) <= 1e-6 * v) for v in s_speed], dtype=bool)
+        notes.append(
+            "damped critical speeds: Newton's method from the undamped critical speeds "
+            + ", ".join(f"{v:.6g}" for v in roots[~light])
+            + " rad/s did not reach a nearby damped root (strong damping and cross-coupling); "
+            f"the crossings of the finite-element whirl branches with the 1X line, refined on "
+            f"the exact characteristic function, add {int(np.sum(~known))} (of {s_speed.size})"
+        )
+        found_speed = np.concatenate([found_speed, s_speed[~known]])
+        found_eta = np.concatenate([found_eta, s_eta[~known]])
+        if s_ok.all():
+            return _sorted_once(found_speed, found_eta, notes)
+    if light.all():
+        return _sorted_once(found_speed, found_eta, notes)
+    # The older path: follow the roots as the damping is switched on, and take the
+    # exact whirl branches' crossings with the 1X line from a Campbell diagram.
+    damped = damped_synchronous_roots(rotor, {"forward": roots}, solver=solver, lay=full)
+    speed, eta, ok = damped["forward"]
+    extra_speed, extra_eta = _crossing_roots(rotor, top, None, solver, full)
+    speed = np.concatenate([found_speed, speed[ok], extra_speed])
+    eta = np.concatenate([found_eta, eta[ok], extra_eta])
+    notes.append(
+        "damped critical speeds: the roots that start from the undamped critical "
+        f"speeds {', '.join(f'{v:.6g}' for v in roots[~ok])} rad/s could not be "
+        "followed as the damping and cross-coupling are switched on; the whirl "
+        "branches' crossings with the 1X line were added"
+    )
+    return _sorted_once(speed, eta, notes)
+
+
+def _sorted_once(speed: np.ndarray, eta: np.ndarray, notes: list[str]):
+    """The roots sorted by speed, each once (two sources or two undamped roots may
+    reach the same damped root: kept once)."""
+    order = np.argsort(speed)
+    speed, eta = speed[order], eta[order]
+    same = np.concatenate([[False], np.diff(speed) <= 1e-6 * speed[1:]])
+    return speed[~same], eta[~same]
 
 
 def _crossing_roots(rotor, top: float, count: int | None, solver, delta):

@@ -395,6 +395,7 @@ def synchronous_newton(
     max_iterations: int = 50,
     neighbours: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None,
     jacobian: bool = False,
+    reach: np.ndarray | None = None,
 ) -> tuple:
     """Newton's method on (Omega, eta) for G = Delta(sign Omega + j eta, Omega) = 0.
 
@@ -420,6 +421,9 @@ def synchronous_newton(
         Also return, for each start, the last point where the Jacobian was evaluated
         (the one the last step was taken from) with ``ln G`` and the relative Jacobian
         there (:func:`_relative_jacobian`).
+    reach : ndarray, optional
+        Each start's largest step, rad/s, in place of the one from ``neighbours``
+        (a start that wanders three times as far is not converged).
 
     Returns
     -------
@@ -440,12 +444,13 @@ def synchronous_newton(
     if neighbours is None:
         neighbours = (sign, speed, np.arange(speed.size))
     other_sign, other, own = neighbours
-    apart = np.abs(speed[:, None] - other[None, :]) + np.where(
-        sign[:, None] == other_sign[None, :], 0.0, np.inf
-    )
-    apart[np.arange(speed.size), own] = np.inf
-    reach = np.maximum(apart.min(axis=1, initial=np.inf) / 3, 1e-9 * speed)
-    reach = np.minimum(reach, 0.05 * speed)
+    if reach is None:
+        apart = np.abs(speed[:, None] - other[None, :]) + np.where(
+            sign[:, None] == other_sign[None, :], 0.0, np.inf
+        )
+        apart[np.arange(speed.size), own] = np.inf
+        reach = np.maximum(apart.min(axis=1, initial=np.inf) / 3, 1e-9 * speed)
+        reach = np.minimum(reach, 0.05 * speed)
     origin, origin_eta = speed.copy(), eta.copy()
     failed = np.zeros(speed.shape, dtype=bool)
     done = np.zeros(speed.shape, dtype=bool)
