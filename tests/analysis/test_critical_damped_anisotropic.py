@@ -60,7 +60,7 @@ def older_path(rotor: rb.Rotor, monkeypatch, **options) -> rb.CriticalSpeeds:
     """``critical_speeds`` without the finite-element crossings (the homotopy and the
     exact Campbell diagram's crossings instead)."""
     with monkeypatch.context() as patched:
-        patched.setattr(critical, "crossing_seeds", lambda rotor, top: None)
+        patched.setattr(critical, "crossing_roots", lambda *args, **kwargs: None)
         return rb.critical_speeds(rotor, **options)
 
 

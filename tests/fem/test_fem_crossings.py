@@ -12,8 +12,8 @@ import pytest
 import rotorbeam as rb
 from rotorbeam.fem import fe_model
 from rotorbeam.fem.crossings import (
-    reduced_basis,
     real_form,
+    reduced_basis,
     synchronous_crossings,
     whirl_roots,
 )

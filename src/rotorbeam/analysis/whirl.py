@@ -30,6 +30,7 @@ from rotorbeam.analysis.roots import newton_log, winding_number
 from rotorbeam.analysis.search import wavenumber
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, plain
 from rotorbeam.fem import fe_model, whirl_eigenvalues
+from rotorbeam.fem.crossings import reduced_whirl_roots
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.results import RootCount
@@ -268,6 +269,12 @@ def _fe_seeds(lay: Layout, spin: float, top: float, coarse, coarse_roots) -> np.
     if np.diff(coarse.x).max() <= longest and covered:
         return coarse_roots
     model = fe_model(lay, elements_per_field=2, max_element_length=longest)
+    if not lay.isotropic:
+        # The doubled form reduced on the lowest modes and the supports' deflections
+        # (both mirrors come out): far cheaper than its dense eigen-solve.
+        reduced = reduced_whirl_roots(model, spin, 2.3 * top)
+        if reduced is not None:
+            return reduced
     return _both_mirrors(whirl_eigenvalues(model, spin, up_to=2.3 * top).omega)
 
 

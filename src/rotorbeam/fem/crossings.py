@@ -36,7 +36,14 @@ from scipy.optimize import linear_sum_assignment
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.fem.assembly import FEModel
 
-__all__ = ["CROSSING_GRID", "real_form", "reduced_basis", "synchronous_crossings", "whirl_roots"]
+__all__ = [
+    "CROSSING_GRID",
+    "real_form",
+    "reduced_basis",
+    "reduced_whirl_roots",
+    "synchronous_crossings",
+    "whirl_roots",
+]
 
 #: Spin speeds of the grid on which the branches are followed (0 to the top).
 CROSSING_GRID = 49
@@ -161,6 +168,21 @@ def whirl_roots(model: FEModel, basis: np.ndarray, spins: np.ndarray) -> np.ndar
     companion[:, size:, size:] = -(inverse_m @ damping) / s0
     s = s0 * np.linalg.eigvals(companion)
     return -1j * s
+
+
+@single_blas_thread
+def reduced_whirl_roots(model: FEModel, spin: float, top: float) -> np.ndarray | None:
+    """Whirl roots ``omega`` of ``model`` at one spin speed (rad/s) from the reduced
+    doubled model (:func:`reduced_basis` with its supports at ``spin``, the modes up to
+    twice ``top``): both mirrors ``omega`` and ``-conj(omega)``, the overdamped ones
+    too; ``None`` for a model with pedestals or magnetic bearings. Seeds for the exact
+    search, far cheaper than the dense doubled eigen-solve (accurate to about 1e-4
+    relative below ``top``: tests/fem/test_fem_crossings.py)."""
+    if model.pedestal_shaft_dof.size or model.amb_dofs:
+        return None
+    basis = reduced_basis(model, top, float(spin))
+    roots = whirl_roots(model, basis, np.array([float(spin)]))[0]
+    return roots[np.isfinite(roots)]
 
 
 @single_blas_thread
