@@ -179,7 +179,12 @@ def _fixed_points(model, solve_at) -> np.ndarray:
     tables = [b.speeds for _, _, b in model.layout.supports if b.tabulated]
     low, high = min(t[0] for t in tables), max(t[-1] for t in tables)
     grid = np.linspace(low, high, TABLE_SPEEDS)
-    curves = [solve_at(model, support_spin=float(s)) for s in grid]
+
+    def solved(part: slice) -> list[np.ndarray]:
+        return [solve_at(model, support_spin=float(s)) for s in grid[part]]
+
+    # (Each frozen model on its own, in threads: LAPACK releases the GIL.)
+    curves = [c for part in over_points(solved, grid.size, max_chunk=1) for c in part]
     size = min(c.size for c in curves)
     table = np.array([c[:size] for c in curves])  # (speeds, branch)
     gap = table - grid[:, None]
