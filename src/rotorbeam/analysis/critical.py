@@ -15,7 +15,9 @@ Damped rotors have no real roots. Three readings are offered:
 * ``"damped"`` (the rigorous one): the spin speed ``Omega`` at which a damped whirl
   frequency has ``Re omega = +-Omega``: a root ``(Omega, eta)`` of
   ``Delta(+-Omega + j eta, Omega) = 0``, followed from the undamped root as the
-  damping is switched on; the log decrement there is ``2 pi eta / Omega``;
+  damping is switched on (on anisotropic supports also the crossings of the
+  finite-element whirl branches with the 1X line, refined on ``Delta``:
+  docs/theory.md section 9); the log decrement there is ``2 pi eta / Omega``;
 * ``"peak"``: the resonance peaks of the unbalance response at a station (the
   paper's "RP" column);
 * ``"min-delta"``: the minima of ``|Delta(+-Omega, Omega)|`` on the real speed axis
