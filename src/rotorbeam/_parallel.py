@@ -9,12 +9,17 @@ threads, so the results do not depend on how many threads ran, nor on the order
 in which they finish (tests/test_parallel.py checks it to the last bit).
 
 The number of threads is the cores this process may use, or the environment
-variable ``ROTORBEAM_THREADS`` (``1`` turns threading off).
+variable ``ROTORBEAM_THREADS`` (``1`` turns threading off). The threads are started
+once per process and kept (starting them for every call cost more than the work of a
+root search's small calls: 1.4 s of a 42-speed Campbell diagram's 7 s); a call made
+from one of them runs its chunks in that thread (no pool waits on itself), and a
+forked child process starts its own.
 """
 
 from __future__ import annotations
 
 import os
+import threading
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from typing import TypeVar
@@ -53,6 +58,39 @@ def thread_count() -> int:
         return max(1, os.cpu_count() or 1)
 
 
+_pools: dict[int, ThreadPoolExecutor] = {}
+_pools_lock = threading.Lock()
+_worker = threading.local()
+
+
+def _forget_pools() -> None:
+    """In a forked child: the parent's threads are not there, start afresh."""
+    global _pools_lock
+    _pools.clear()
+    _pools_lock = threading.Lock()
+
+
+os.register_at_fork(after_in_child=_forget_pools)
+
+
+def _pool(workers: int) -> ThreadPoolExecutor:
+    """The process's pool of ``workers`` threads (started on first use)."""
+    with _pools_lock:
+        pool = _pools.get(workers)
+        if pool is None:
+            pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="rotorbeam")
+            _pools[workers] = pool
+        return pool
+
+
+def _in_worker(function: Callable[[slice], T], part: slice) -> T:
+    _worker.active = True
+    try:
+        return function(part)
+    finally:
+        _worker.active = False
+
+
 def over_points(
     function: Callable[[slice], T], n_points: int, *, max_chunk: int | None = None
 ) -> list[T]:
@@ -84,7 +122,7 @@ def over_points(
     if len(parts) == 1:  # (most calls of a root search: no threads to ask for)
         return [function(parts[0])]
     workers = min(thread_count(), len(parts))
-    if workers <= 1:
+    if workers <= 1 or getattr(_worker, "active", False):
         return [function(part) for part in parts]
-    with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="rotorbeam") as pool:
-        return list(pool.map(function, parts))
+    pool = _pool(thread_count())
+    return list(pool.map(_in_worker, [function] * len(parts), parts))
