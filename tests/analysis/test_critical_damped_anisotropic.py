@@ -17,8 +17,7 @@ import rotorbeam as rb
 import rotorbeam.analysis.critical as critical
 from rotorbeam.analysis.anisotropic import crossing_roots
 from rotorbeam.analysis.characteristic import prepared
-from rotorbeam.fem import fe_model
-from rotorbeam.fem.eigen import whirl_eigenvalues
+from rotorbeam.fem import fe_model, whirl_eigenvalues
 from rotorbeam.layout import layout
 
 from conftest import EXAMPLES

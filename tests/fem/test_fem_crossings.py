@@ -10,14 +10,13 @@ import numpy as np
 import pytest
 
 import rotorbeam as rb
-from rotorbeam.fem import fe_model
+from rotorbeam.fem import fe_model, whirl_eigenvalues
 from rotorbeam.fem.crossings import (
     real_form,
     reduced_basis,
     synchronous_crossings,
     whirl_roots,
 )
-from rotorbeam.fem.eigen import whirl_eigenvalues
 from rotorbeam.layout import layout
 
 from conftest import EXAMPLES
