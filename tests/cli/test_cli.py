@@ -201,13 +201,22 @@ def test_critical_speeds_json_contract(capsys, paper_rotor):
     status, out, _ = run(capsys, "critical-speeds", MODEL, "--count", "3", "--json")
     assert status == 0
     document = json.loads(out)
-    assert document["units"]["forward"] == document["units"]["backward"] == "rad/s"
+    # The result's document (rotorbeam.results.document): critical_speed over
+    # (direction, mode), one row a direction, null where a direction has fewer modes.
+    assert document["direction"] == ["forward", "backward"]
+    assert document["dims"]["critical_speed"] == ["direction", "mode"]
+    assert document["units"]["critical_speed"] == "rad/s"
+    assert document["units"]["log_dec"] == "1"
+    forward, backward = document["critical_speed"]
     expected = rb.critical_speeds(paper_rotor, count=3)
-    np.testing.assert_allclose(document["forward"], expected.forward, rtol=1e-12)
-    np.testing.assert_allclose(document["backward"], expected.backward, rtol=1e-12)
-    np.testing.assert_allclose(document["forward_log_dec"], expected.forward_log_dec, rtol=1e-9)
-    assert len(document["backward_log_dec"]) == 3
-    assert document["forward"] == sorted(document["forward"])
+    np.testing.assert_allclose(forward, expected.forward, rtol=1e-12)
+    np.testing.assert_allclose(backward, expected.backward, rtol=1e-12)
+    np.testing.assert_allclose(document["log_dec"][0], expected.forward_log_dec, rtol=1e-9)
+    assert len(document["log_dec"][1]) == 3
+    assert forward == sorted(forward)
+    assert document["roots_found_forward"] == document["roots_expected_forward"] or (
+        document["roots_expected_forward"] is None
+    )
 
 
 def test_critical_speeds_max_and_no_gyroscopic(capsys, paper_rotor):
@@ -223,13 +232,15 @@ def test_critical_speeds_max_and_no_gyroscopic(capsys, paper_rotor):
     assert status == 0
     document = json.loads(out)
     assert document["shaft_gyroscopic"] is False
-    assert "forward_log_dec" not in document  # undamped
-    assert all(v <= 1100 for v in document["forward"] + document["backward"])
+    assert "log_dec" not in document  # undamped
+    forward, backward = document["critical_speed"]
+    assert all(v <= 1100 for v in forward + backward if v is not None)
     undamped = rb.load_model(EXAMPLES / "kandouci2024_k1e7.toml").with_options(
         shaft_gyroscopic=False
     )
     expected = rb.critical_speeds(undamped, max_speed=1100.0)
-    np.testing.assert_allclose(document["forward"], expected.forward, rtol=1e-12)
+    found = [v for v in forward if v is not None]  # null: padding past the last mode
+    np.testing.assert_allclose(found, expected.forward, rtol=1e-12)
 
 
 def test_whirl_json_contract(capsys):
@@ -240,13 +251,16 @@ def test_whirl_json_contract(capsys):
     assert status == 0
     document = json.loads(out)
     assert document["speed"] == pytest.approx(4000 * math.pi / 30)
-    for name in ("forward", "backward"):
-        assert set(document[name]) == {"frequency", "log_dec", "damping_ratio"}
-        assert len(document[name]["frequency"]) == 2
-        assert all(f > 0 for f in document[name]["frequency"])
+    # The Whirl's document: each quantity over (direction, mode), one row a direction.
+    assert document["direction"][:2] == ["forward", "backward"]
+    assert document["dims"]["frequency"] == ["direction", "mode"]
+    assert document["units"]["frequency"] == "rad/s" and document["units"]["log_dec"] == "1"
+    for row in document["frequency"][:2]:
+        assert len(row) == 2 and all(f > 0 for f in row)
     expected = rb.whirl_frequencies(rb.load_model(model), 4000 * math.pi / 30, count=2)
-    np.testing.assert_allclose(document["forward"]["frequency"], expected.forward.frequency)
-    np.testing.assert_allclose(document["backward"]["log_dec"], expected.backward.log_dec)
+    np.testing.assert_allclose(document["frequency"][0], expected.forward.frequency)
+    np.testing.assert_allclose(document["log_dec"][1], expected.backward.log_dec)
+    assert document["roots_found"] == document["roots_expected"]
 
 
 def test_campbell_and_modes_json(capsys):
@@ -254,12 +268,15 @@ def test_campbell_and_modes_json(capsys):
     status, out, _ = run(capsys, "campbell", model, "--speeds", "0:600:7", "--count", "2", "--json")
     assert status == 0
     document = json.loads(out)
-    assert len(document["speed"]) == 7 and len(document["branches"]) == 4
-    assert {b["direction"] for b in document["branches"]} == {"forward", "backward"}
-    assert document["crossings"]
+    assert len(document["speed"]) == 7 and document["branch"] == [1, 2, 3, 4]
+    assert document["dims"]["frequency"] == ["speed", "branch"]
+    assert set(document["direction"]) == {"forward", "backward"}
+    assert document["crossing_speed"] and document["units"]["crossing_speed"] == "rad/s"
     status, out, _ = run(capsys, "modes", model, "--count", "2", "--json")
     assert status == 0
-    modes = json.loads(out)["modes"]
+    document = json.loads(out)
+    assert document["method"] == "svd"
+    modes = document["modes"]  # each a ModeShape's own document
     assert [m["direction"] for m in modes] == ["forward", "forward", "backward", "backward"]
     for mode in modes:
         amplitude = np.hypot(mode["W_real"], mode["W_imag"])

@@ -48,20 +48,17 @@ def test_peaks_json_contract(capsys):
     status, out, _ = run(capsys, "peaks", MODEL, "--at", "0.6", "--speeds", "0:2000:401", "--json")
     assert status == 0
     document = json.loads(out)
-    assert document["units"]["speed"] == "rad/s" and document["units"]["amplitude"].startswith("m")
+    assert document["units"]["speed"] == "rad/s" and document["units"]["amplitude"] == "m"
     expected = resonance_peaks(rb.load_model(MODEL), at=0.6, speeds=np.linspace(0, 2000, 401))
-    assert len(document["peaks"]) == len(expected) == 3
-    for row, s, h, af in zip(
-        document["peaks"],
-        expected.speed,
-        expected.half_power,
-        expected.amplification_factor,
-        strict=True,
-    ):
-        assert set(row) == {"speed", "amplitude", "half_power", "amplification_factor"}
-        assert (
-            row["speed"] == s and row["half_power"] == list(h) and row["amplification_factor"] == af
-        )
+    # One array a quantity over the peaks (numbered from 1), the result's own numbers.
+    assert document["peak"] == [1, 2, 3] and len(expected) == 3
+    assert document["speed"] == list(expected.speed)
+    assert document["amplitude"] == list(expected.amplitude)
+    half = np.asarray(expected.half_power, dtype=float)
+    assert document["half_power_low"] == list(half[:, 0])
+    assert document["half_power_high"] == list(half[:, 1])
+    assert document["amplification_factor"] == list(expected.amplification_factor)
+    assert document["x"] == 0.6 and document["units"]["x"] == "m"
     status, out, _ = run(capsys, "peaks", MODEL, "--at", "0.6", "--speeds", "0:2000:401")
     assert status == 0 and "AF [-]" in out and "speed [rpm]" in out
 
@@ -101,7 +98,8 @@ def test_ucs_json_contract(capsys):
     document = json.loads(out)
     np.testing.assert_allclose(document["stiffness"], [1e5, 10**7.5, 1e10])
     assert len(document["forward"]) == 3 and all(len(row) == 2 for row in document["forward"])
-    assert document["intersections"] == []  # constant bearings: nothing to intersect
+    assert document["intersection"] == []  # constant bearings: nothing to intersect
+    assert document["dims"]["forward"] == ["stiffness", "mode"]
     assert document["units"]["forward"] == "rad/s"
 
 
@@ -112,8 +110,10 @@ def test_api684_tables_and_json(capsys, tmp_path):
     assert status == 0
     document = json.loads(out)
     assert document["machine"]["mcs"] == 900.0
+    assert document["units"]["mcs"] == "rad/s"
+    # Each mode is its ModeChecks' own document: one array a column of its checks.
     first = document["modes"][0]
-    names = [c["name"] for c in first["checks"]]
+    names = first["name"]
     assert names[:5] == [
         "amplification factor",
         "separation margin (below the operating range)",
@@ -130,9 +130,12 @@ def test_api684_tables_and_json(capsys, tmp_path):
     assert unbalance["placement"] == "one antinode"
     assert abs(unbalance["amount"][0] / (2 * 6350 * rotor.mass / n * 1e-6) - 1) < 1e-12
     assert abs(sum(document["journal_loads"]["load"]) / (rotor.mass * 9.80665) - 1) < 1e-12
-    assert document["units"]["a_vl"].startswith("m peak-to-peak")
-    assert all(c["clause"].startswith("API") for c in first["checks"])
-    assert all(c["status"] in ("pass", "fail", "info", "not checked") for c in first["checks"])
+    assert unbalance["units"]["a_vl"].startswith("m peak-to-peak")
+    assert document["journal_loads"]["units"]["load"] == "N"
+    assert all(clause.startswith("API") for clause in first["clause"])
+    assert all(s in ("pass", "fail", "info", "not checked") for s in first["status"])
+    # ... and the assessment's own arrays run over every check of every mode.
+    assert document["status"] == [s for m in document["modes"] for s in m["status"]]
     assert any("clearance" in note for note in document["not_checked"])
     status, out, _ = run(capsys, "api684", path, *options)
     assert status == 0 and "mode 1" in out and "API 684 2.8.2" in out
@@ -166,9 +169,8 @@ def test_stability_defaults_from_the_machine_table(capsys, tmp_path):
     assert abs(document["q_a"] - 4333.65) < 0.01
     np.testing.assert_allclose(document["q"][-1], 10 * document["q_a"])
     assert document["verdict"] in ("pass", "fail")
-    assert document["verdict"] == (
-        "pass" if set(document["status"].values()) == {"pass"} else "fail"
-    )
+    statuses = {document["status_ratio"], document["status_log_dec_at_q_a"]}
+    assert document["verdict"] == ("pass" if statuses == {"pass"} else "fail")
     status, _, err = run(capsys, "stability", MODEL)
     assert status == 2 and "[machine] table whose mcs is used" in err
     # Q_0 needs no --q-max (nor q_A): the sweep steps out until the log dec is <= 0.
@@ -183,15 +185,16 @@ def test_api684_says_the_standard_the_verdict_and_each_note_once(capsys, tmp_pat
     options = ("--count", "2", "--stability-points", "4")
     status, out, err = run(capsys, "api684", path, *options, "--json")
     document = json.loads(out)
-    checks = [c for m in document["modes"] for c in m["checks"]]
-    judged = [c for c in checks if c["status"] in ("pass", "fail")]
-    failed = sum(c["status"] == "fail" for c in judged)
+    statuses = [s for m in document["modes"] for s in m["status"]]
+    judged = [s for s in statuses if s in ("pass", "fail")]
+    failed = sum(s == "fail" for s in judged)
     expected = (
         f"{failed} of {len(judged)} checks fail" if failed else f"all {len(judged)} checks pass"
     )
     assert document["verdict"].startswith(expected)
     assert document["machine"]["standard"] == "API 617"
-    assert not any("3.x" in c["clause"] for c in checks)  # exact clauses or section names
+    clauses = [c for m in document["modes"] for c in m["clause"]]
+    assert not any("3.x" in c for c in clauses)  # exact clauses or section names
     status, out, err = run(capsys, "api684", path, *options)
     assert status == 0
     assert f"verdict: {document['verdict']}" in out

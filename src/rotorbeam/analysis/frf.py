@@ -30,7 +30,7 @@ from rotorbeam.errors import RotorbeamError, RotorbeamWarning, plain
 from rotorbeam.frf_plots import bode
 from rotorbeam.layout import layout
 from rotorbeam.model import MAX_SPEED, Rotor
-from rotorbeam.tabular import DataSpec, Tabular, Variable, listing
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable, listing
 
 __all__ = ["FrequencyResponse", "Point", "Quantity", "frf", "frequencies_from_text"]
 
@@ -332,6 +332,18 @@ class FrequencyResponse(Tabular):
         data = {
             self.quantity: Variable(dims, self.values, self.units, f"{self.quantity} (SI)"),
             "condition": Variable(("frequency",), self.condition, "1", "condition number"),
+            "unit": Variable(
+                ("output", "input"),
+                np.array(
+                    [
+                        [self.unit(p, k) for k in range(1, len(self.inputs) + 1)]
+                        for p in range(1, len(self.outputs) + 1)
+                    ],
+                    dtype=str,
+                ).reshape(len(self.outputs), len(self.inputs)),
+                "",
+                "SI unit of the values of an output and an input",
+            ),
         }
         magnitude = np.abs(self.values)
         f, p, d, k = (int(i) for i in np.unravel_index(int(np.argmax(magnitude)), magnitude.shape))
@@ -346,6 +358,7 @@ class FrequencyResponse(Tabular):
             coords=coords,
             data=data,
             attrs={"speed": self.speed, "quantity": self.quantity},
+            attr_units={"speed": "rad/s"},
             headline=headline,
         )
 

@@ -25,7 +25,7 @@ import numpy as np
 
 from rotorbeam.display import DisplayUnits
 from rotorbeam.errors import RotorbeamError
-from rotorbeam.tabular import DataSpec, Tabular, Variable
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 from rotorbeam.torsion.api import Model, as_network, as_train
 from rotorbeam.torsion.natural import natural_frequencies
 from rotorbeam.torsion.plotting import interference_figure
@@ -124,6 +124,7 @@ class InterferenceDiagram(Tabular):
             coords=coords,
             data=data,
             attrs=attrs,
+            attr_units={"required_margin": "1", "operating_min": "rad/s", "operating_max": "rad/s"},
             headline=(
                 f"{self.intersection_speed.size} intersections; "
                 + ("no operating range" if self.margin is None else f"{failing} margins < 10 %")

@@ -25,7 +25,7 @@ import numpy as np
 from rotorbeam.display import DisplayUnits
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.model import POSITION_TOLERANCE
-from rotorbeam.tabular import DataSpec, Tabular, Variable
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 from rotorbeam.torsion.api import Model, as_network
 from rotorbeam.torsion.network import Network
 from rotorbeam.torsion.plotting import response_figure
@@ -135,6 +135,7 @@ class ForcedResponse(Tabular):
             coords=coords,
             data=data,
             attrs={"kind": self.kind, "damping_ratio": self.damping_ratio},
+            attr_units={"damping_ratio": "1"},
             headline=f"largest {stress} {float(np.max(self.max_stress, initial=0.0)):.6g} Pa",
         )
 

@@ -1,50 +1,26 @@
-"""Results: plain immutable objects holding numpy arrays and their grid.
+"""Results along the shaft: the harmonic response and the stress amplitudes.
 
 Every array is in SI units (m, rad, N, N m, Pa, rad/s); the attribute docs say
 which. Results compute nothing but simple derived quantities (magnitudes,
 phases, decibels); the physics lives in :mod:`rotorbeam.analysis`. Each is
-also data (:mod:`rotorbeam.tabular`): ``to_dataframe()``, ``to_xarray()``,
-``save(path)`` and a short ``repr``.
+also data (:mod:`rotorbeam.results.tabular`): ``to_dataframe()``, ``to_xarray()``,
+``save(path)``, :func:`rotorbeam.results.document` and a short ``repr``.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import NamedTuple
 
 import numpy as np
 
 from rotorbeam.errors import plain
 from rotorbeam.plotting import bode_figure, stress_figure
-from rotorbeam.tabular import DataSpec, Tabular, Variable
+from rotorbeam.results.tabular import DataSpec, Tabular, Variable, position_coords
 
-__all__ = ["RootCount", "ShaftResponse", "StressDistribution"]
+__all__ = ["WHIRL_NAMES", "ShaftResponse", "StressDistribution"]
 
-
-class RootCount(NamedTuple):
-    """How complete a root search is: roots ``found`` against the ``expected`` count.
-
-    ``expected`` comes from an independent count over the same region (the argument
-    principle, or the finite-element model's count); ``(-1, -1)`` when not checked.
-    A tuple, so ``found, expected = result.root_count`` works.
-    """
-
-    found: int
-    expected: int
-
-    @property
-    def complete(self) -> bool:
-        """True if every root expected was found."""
-        return self.found == self.expected
-
-
-def position_coords(x: np.ndarray, side: np.ndarray) -> dict[str, Variable]:
-    """The ``position`` dimension (numbered from 1) with its ``x`` and ``side``."""
-    return {
-        "position": Variable(("position",), np.arange(1, x.size + 1), "1", "position number"),
-        "x": Variable(("position",), x, "m", "axial position"),
-        "side": Variable(("position",), side, "1", "-1 left of a station, +1 right, 0 inside"),
-    }
+#: The orbit's direction in words, indexed by :attr:`ShaftResponse.whirl` (+1, -1, 0).
+WHIRL_NAMES = np.array(["straight", "forward", "backward"])
 
 
 @dataclass(frozen=True, repr=False)
@@ -183,6 +159,20 @@ class ShaftResponse(Tabular):
             data[f"{name}_backward"] = Variable(
                 both, getattr(self, f"{name}_backward"), unit, f"{what}, backward component"
             )
+        y, z = self.y, self.z
+        for name, values, unit, what in (
+            ("forward_amplitude", self.forward_amplitude, "m", "|A|, forward component"),
+            ("backward_amplitude", self.backward_amplitude, "m", "|B|, backward component"),
+            ("major", self.major, "m", "semi-major axis of the orbit"),
+            ("minor", self.minor, "m", "semi-minor axis of the orbit"),
+            ("major_angle", self.major_angle, "rad", "major axis from y towards z"),
+            ("y_amplitude", np.abs(y), "m", "|Y|, w_y = Re(Y exp(j Omega t))"),
+            ("y_phase", np.angle(y), "rad", "arg Y"),
+            ("z_amplitude", np.abs(z), "m", "|Z|"),
+            ("z_phase", np.angle(z), "rad", "arg Z"),
+        ):
+            data[name] = Variable(both, values, unit, what)
+        data["whirl"] = Variable(both, WHIRL_NAMES[self.whirl], "", "orbit's direction")
         data["condition"] = Variable(("speed",), self.condition, "1", "condition number")
         headline = ""
         if self.amplitude.size:
@@ -290,7 +280,14 @@ class StressDistribution(Tabular):
             dims=along,
             coords=position_coords(self.x, self.side),
             data=data,
-            attrs={"speed": self.speed, "direction": self.direction, "solver": self.solver},
+            attrs={
+                "speed": self.speed,
+                "direction": self.direction,
+                "solver": self.solver,
+                "max_reduced": self.max_reduced if self.reduced.size else None,
+                "x_max": self.x_max if self.reduced.size else None,
+            },
+            attr_units={"speed": "rad/s", "max_reduced": "Pa", "x_max": "m"},
             headline=(
                 f"largest reduced stress {self.max_reduced / 1e6:.4g} MPa at x = {self.x_max:.4g} m"
             ),
