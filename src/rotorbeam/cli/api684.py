@@ -19,7 +19,8 @@ from rotorbeam.results import document
 
 
 def _cmd_api684(args: argparse.Namespace) -> None:
-    rotor, machine = load_machine(args)
+    model, machine = load_machine(args)
+    rotor = model.rotor
     if machine is None:
         raise RotorbeamError(
             "machine: the model file has no [machine] table (min_speed, mcs in rad/s, ...): "
@@ -31,7 +32,7 @@ def _cmd_api684(args: argparse.Namespace) -> None:
     modes, notes = assessment.modes, assessment.notes
     machine_speeds = {"min_speed": machine.min_speed, "mcs": machine.mcs, "trip": machine.trip}
     context = {"machine": {**machine_speeds, "kind": machine.kind, "standard": machine.standard}}
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         parts = [

@@ -46,10 +46,11 @@ def _frequency_cells(units: DisplayUnits, value: float) -> list[float]:
 
 
 def _cmd_whirl(args: argparse.Namespace) -> None:
-    rotor = load(args)
-    speed = parse_speed(args.speed, args.rpm, rotor)
+    model = load(args)
+    rotor = model.rotor
+    speed = parse_speed(args.speed, args.rpm, model)
     whirl = whirl_frequencies(rotor, speed, count=args.count, solver=args.solver)
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         rows = []
@@ -77,11 +78,12 @@ def _cmd_whirl(args: argparse.Namespace) -> None:
 
 
 def _cmd_campbell(args: argparse.Namespace) -> None:
-    rotor = load(args)
-    speeds = parse_speeds(args.speeds, args.rpm, rotor)
+    model = load(args)
+    rotor = model.rotor
+    speeds = parse_speeds(args.speeds, args.rpm, model)
     with ProgressLine(args, "Campbell diagram") as line:
         result = campbell(rotor, speeds, count=args.count, solver=args.solver, progress=line)
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
     note = branch_counts_note(result, args.count)
 
     def table() -> str:
@@ -110,9 +112,10 @@ def _cmd_campbell(args: argparse.Namespace) -> None:
 
 
 def _cmd_modes(args: argparse.Namespace) -> None:
-    rotor = load(args)
+    model = load(args)
+    rotor = model.rotor
     shapes = critical_mode_shapes(rotor, count=args.count, method=args.method)
-    units = display_units(args, rotor)
+    units = display_units(args, model.options)
 
     def table() -> str:
         rows = []

@@ -24,10 +24,12 @@ from rotorbeam.errors import RotorbeamError
 from rotorbeam.files import atomic_write
 from rotorbeam.model import Rotor
 from rotorbeam.plotting import FORMATS
-from rotorbeam.report.analyses import Progress, ReportData, collect
-from rotorbeam.report.data import write_data
+from rotorbeam.report.analyses import DEFAULT_OPTIONS, collect
+from rotorbeam.report.data import text_writer, write_data
 from rotorbeam.report.figures import figure_specs, render
 from rotorbeam.report.html import render_html
+from rotorbeam.report.records import Progress, ReportData
+from rotorbeam.report_options import ReportOptions
 
 __all__ = ["build_report", "write_report"]
 #: Every figure key the report can have (stale files of these are removed).
@@ -79,6 +81,8 @@ def _draw(payload: bytes, key: str, folder: Path, formats: Sequence[str]):
 
 def _warm() -> None:
     """Import (and warm up) what drawing needs, while the parent runs the analyses."""
+    # Inside on purpose: importing the module draws a warm-up figure and freezes the
+    # garbage collector (rotorbeam.report._worker), which only drawing processes may do.
     import rotorbeam.report._worker  # noqa: F401
 
 
@@ -153,7 +157,7 @@ def write_report(
             for category, message in caught:  # the drawing process's warnings, here
                 warnings.warn(message, category, stacklevel=2)
         advance(f"figure {spec.key}")
-    index = atomic_write(folder / "index.html", lambda p: p.write_text(page, encoding="utf-8"))
+    index = atomic_write(folder / "index.html", text_writer(page))
     drawn = {s.key for s in specs}
     for key in _ALL_FIGURES:  # what an earlier report left that this one did not draw
         for fmt in ("png", "svg", "pdf"):
@@ -187,8 +191,9 @@ def _pool() -> Executor | None:
             # The fork server imports and warms up the drawing code once; every worker
             # is forked from it ready to draw. (It does not fork this process, whose
             # analyses run threads.)
-            context = multiprocessing.get_context("forkserver")
-            context.set_forkserver_preload(["rotorbeam.report._worker"])
+            server = multiprocessing.get_context("forkserver")
+            server.set_forkserver_preload(["rotorbeam.report._worker"])
+            context: multiprocessing.context.BaseContext = server
         else:  # pragma: no cover - Windows
             context = multiprocessing.get_context("spawn")
         executor = ProcessPoolExecutor(workers, mp_context=context)
@@ -213,6 +218,7 @@ def build_report(
     rotor: Rotor,
     folder: str | Path,
     *,
+    options: ReportOptions = DEFAULT_OPTIONS,
     source: str = "",
     formats: Sequence[str] = FORMATS,
     progress: Progress | None = None,
@@ -223,9 +229,13 @@ def build_report(
     Parameters
     ----------
     rotor : Rotor
-        The rotor; ``rotor.analysis`` holds the report's options.
+        The rotor.
     folder : str or Path
         Where to write ``index.html``, ``figures/`` and ``data/``.
+    options : ReportOptions
+        What to analyse and the units to show (a model file's ``[analysis]`` table and
+        ``[[frf]]`` entries: ``rotorbeam.read_model(path).options``); the defaults if
+        not given.
     source : str
         The model file, for the title.
     formats : sequence of str
@@ -249,7 +259,7 @@ def build_report(
     """
     executor = _pool() if parallel else None
     try:
-        data = collect(rotor, source=source, progress=progress, progress_end=0.55)
+        data = collect(rotor, options, source=source, progress=progress, progress_end=0.55)
         index = write_report(
             data,
             folder,

@@ -12,7 +12,7 @@ from __future__ import annotations
 import csv
 import json
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import replace
 from pathlib import Path
 
@@ -21,12 +21,21 @@ import numpy as np
 from rotorbeam.display import DisplayUnits
 from rotorbeam.files import atomic_write
 from rotorbeam.io import dump_model
-from rotorbeam.plotting import branch_labels
-from rotorbeam.report.analyses import ReportData, with_analysis
+from rotorbeam.labels import branch_labels
+from rotorbeam.report.records import ReportData
 from rotorbeam.report.tables import Table, tables
 from rotorbeam.results import json_value
 
 __all__ = ["DATA_FILES", "cell_text", "data_files", "write_csv", "write_data"]
+
+
+def text_writer(text: str) -> Callable[[Path], None]:
+    """What :func:`rotorbeam.files.atomic_write` calls to write ``text`` (UTF-8)."""
+
+    def write(path: Path) -> None:
+        path.write_text(text, encoding="utf-8")
+
+    return write
 
 
 def cell_text(value: object) -> str:
@@ -261,9 +270,9 @@ def _interference_rows(data: ReportData):
 def _si_tables(data: ReportData) -> dict[str, Table]:
     """The tables in SI units (rad/s, m 0-pk) for report.json, whatever the model's
     ``[analysis] units`` chose for people."""
-    if data.rotor.analysis.units.is_default:
+    if data.options.units.is_default:
         return tables(data)
-    return tables(replace(data, rotor=with_analysis(data.rotor, units=DisplayUnits())))
+    return tables(replace(data, options=replace(data.options, units=DisplayUnits())))
 
 
 def data_files(data: ReportData) -> dict[str, str]:
@@ -288,10 +297,8 @@ def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
         if key == "max_stress" and not data.near:
             continue  # no forward critical speed in the range: nothing near one to write
         written[f"{key}.csv"] = write_csv(folder / f"{key}.csv", table.columns, table.rows)
-    model = dump_model(data.rotor)
-    written["model.toml"] = atomic_write(
-        folder / "model.toml", lambda p: p.write_text(model, encoding="utf-8")
-    )
+    model = dump_model(data.rotor, data.options.as_given())
+    written["model.toml"] = atomic_write(folder / "model.toml", text_writer(model))
     written["stations.csv"] = write_csv(
         folder / "stations.csv", ("station", "x [m]", "what"), _stations(data)
     )
@@ -421,7 +428,5 @@ def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
         },
     }
     text = json.dumps(json_value(document), indent=1, allow_nan=False) + "\n"
-    written["report.json"] = atomic_write(
-        folder / "report.json", lambda p: p.write_text(text, encoding="utf-8")
-    )
+    written["report.json"] = atomic_write(folder / "report.json", text_writer(text))
     return written
