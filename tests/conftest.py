@@ -91,6 +91,7 @@ SLOW = (
     "tests/cli/test_cli_warnings.py::test_campbell_json",
     "tests/analysis/test_critical_damped_anisotropic.py::test_the_turbine_on_its_tables",
     "tests/analysis/test_critical_damped_anisotropic.py::test_each_damped_critical_speed",
+    "tests/analysis/test_api684.py::test_a_critically_damped_mode_without",
 )
 
 

@@ -4,6 +4,7 @@ limits against closed forms; Q_0 of the Level I stability against a finite-eleme
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 import pytest
@@ -13,6 +14,7 @@ import scipy.optimize
 import rotorbeam as rb
 from rotorbeam.analysis.stability import level1_stability, with_cross_coupling
 from rotorbeam.analysis.ucs import critical_speed_map
+from rotorbeam.api684 import api684_checks
 from rotorbeam.api684.criteria import (
     RPM,
     required_separation_margin,
@@ -307,3 +309,24 @@ def test_level1_stability_reads_the_machine_table():
     assert result.speed == 900.0 and list(result.x) == [0.6]
     assert abs(result.q_a - 4333.65) < 0.01
     assert result.status["Q_0/Q_A"] in ("pass", "fail")
+
+
+def test_a_critically_damped_mode_without_a_response_peak_needs_no_margin():
+    # The steam turbine's two journal modes near 390 rpm (log decrement 7.8) have no
+    # peak in the response at the probes. API 684 2.8.1: AF < 2.5 is critically damped
+    # and needs no separation margin; with no peak to read, AF ~ pi / log dec (the
+    # light-damping relation, an upper estimate here) stands for it.
+    turbine = rb.load_model(EXAMPLES / "steam_turbine.toml")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rb.RotorbeamWarning)
+        assessment = api684_checks(turbine)
+        critical = rb.critical_speeds(turbine, count=4)
+    damped = [m for m in assessment.modes if not m.peaked]
+    assert len(damped) == 2
+    for mode in damped:
+        af, margin = mode.checks[0], mode.checks[1]
+        assert af.name == "amplification factor" and margin.name.startswith("separation margin")
+        k = int(np.argmin(np.abs(critical.forward - mode.critical_speed)))
+        assert af.value == pytest.approx(math.pi / critical.forward_log_dec[k], rel=1e-12)
+        assert af.value < 2.5 and margin.limit == 0.0 and margin.status == "pass"
+        assert "no response peak" in mode.heading

@@ -8,11 +8,13 @@ undamped critical speed map, and judges each against the criteria of
 
 from __future__ import annotations
 
+import math
 import warnings
 from dataclasses import dataclass
 
 import numpy as np
 
+from rotorbeam.analysis.campbell import CRITICALLY_DAMPED_LOG_DEC, critically_damped_text
 from rotorbeam.analysis.critical import critical_speeds
 from rotorbeam.analysis.peaks import resonance_peaks
 from rotorbeam.analysis.stability import level1_stability
@@ -85,6 +87,9 @@ class ModeChecks(Tabular):
         The mode's standard unbalance run (``None`` if it could not be made).
     critical_speed : float
         The damped critical speed the peak belongs to, rad/s (``NaN`` if none).
+    peaked : bool
+        False for a mode whose response has no peak at the probes (``speed`` is then
+        the damped critical speed; critically damped when its log decrement says so).
     """
 
     mode: int
@@ -93,6 +98,14 @@ class ModeChecks(Tabular):
     checks: tuple[Check, ...]
     unbalance: object = None
     critical_speed: float = float("nan")
+    peaked: bool = True
+
+    @property
+    def heading(self) -> str:
+        """What the mode's table is of, in words (speeds left to the caller: ``{}``)."""
+        if self.peaked:
+            return f"mode {self.mode}: peak at {{}}, read at x = {self.probe:g} m"
+        return f"mode {self.mode}: damped critical speed {{}} (no response peak at the probes)"
 
     def _data(self) -> DataSpec:
         along = ("check",)
@@ -118,7 +131,12 @@ class ModeChecks(Tabular):
                 "status": Variable(along, column("status", str), "", "result"),
                 "note": Variable(along, column("note", str), "", "note"),
             },
-            attrs={"mode": self.mode, "speed": self.speed, "probe": self.probe},
+            attrs={
+                "mode": self.mode,
+                "speed": self.speed,
+                "probe": self.probe,
+                "peaked": self.peaked,
+            },
             attr_units={"speed": "rad/s", "probe": "m"},
             parts={"unbalance": self.unbalance},
             headline=f"{len(checks)} checks, {fails} failing",
@@ -405,7 +423,15 @@ def _mode_peaks(rotor, machine, found, loads, probes, top, count, critical, note
         run = _mode_unbalance_run(rotor, i + 1, crit, dec, machine, loads, notes)
         driven = rotor if run is None else with_placement(rotor, run.placement)
         best = _mode_peak(driven, crit, probes, speeds, count, critical)
-        if best is None:
+        if best is None and dec > CRITICALLY_DAMPED_LOG_DEC:
+            # No resonance to read: so damped that the response does not peak. API 684
+            # reads such a mode by its damping: AF ~ pi / log dec < 2.5.
+            notes.append(
+                f"mode {i + 1} (damped critical speed {crit:.6g} rad/s, log decrement "
+                f"{dec:.3g}): no peak of its response at the probes; " + critically_damped_text(dec)
+            )
+            best = (crit, float("nan"), math.pi / dec, float(probes[0]))
+        elif best is None:
             notes.append(
                 f"mode {i + 1} (damped critical speed {crit:.6g} rad/s): no peak of its "
                 "response at the probes (a node there, or too damped): AF not checked"
@@ -467,8 +493,9 @@ def _undamped_map(rotor, map_stiffness, count: int, notes: list[str]):
     return critical_map, rigid_first
 
 
-def _margin_checks(i: int, af: float, margins) -> list[Check]:
-    """Checks 1 and 2 of mode ``i + 1``: its amplification factor and separation margin."""
+def _margin_checks(i: int, af: float, margins, *, estimated: bool = False) -> list[Check]:
+    """Checks 1 and 2 of mode ``i + 1``: its amplification factor and separation margin
+    (``estimated``: ``AF ~ pi / log dec`` of a mode whose response has no peak)."""
     return [
         Check(
             1,
@@ -478,7 +505,9 @@ def _margin_checks(i: int, af: float, margins) -> list[Check]:
             "-",
             CLAUSES["amplification factor"],
             "not checked" if np.isnan(af) else "info",
-            "a separation margin is required for AF >= 2.5",
+            "pi / log dec (no response peak: critically damped)"
+            if estimated
+            else "a separation margin is required for AF >= 2.5",
         ),
         Check(
             2,
@@ -572,8 +601,8 @@ def _mode_checks(
     i: int, peak, run, margins, critical_map, stability, mcs, rigid_first, notes
 ) -> ModeChecks:
     """The table of mode ``i + 1``: margins, unbalance, map and (mode 1) stability."""
-    speed, _, af, probe, crit, _dec = peak
-    checks = _margin_checks(i, af, margins)
+    speed, amplitude, af, probe, crit, _dec = peak
+    checks = _margin_checks(i, af, margins, estimated=bool(np.isnan(amplitude) and np.isfinite(af)))
     if run is not None:
         checks += _unbalance_checks(len(checks) + 1, run)
         _add_new(notes, run.warnings)
@@ -595,7 +624,15 @@ def _mode_checks(
         checks += _stability_checks(len(checks) + 1, stability)
         if rigid_first is not None:
             checks.append(_critical_ratio_check(len(checks) + 1, mcs, rigid_first))
-    return ModeChecks(i + 1, speed, probe, tuple(checks), unbalance=run, critical_speed=crit)
+    return ModeChecks(
+        i + 1,
+        speed,
+        probe,
+        tuple(checks),
+        unbalance=run,
+        critical_speed=crit,
+        peaked=not np.isnan(amplitude),
+    )
 
 
 def api684_checks(

@@ -41,7 +41,7 @@ def _cmd_api684(args: argparse.Namespace) -> None:
             "the user's edition wins where it differs)"
         ]
         for m in modes:
-            head = f"mode {m.mode}: peak at {units.speed_text(m.speed)}, read at x = {m.probe:g} m"
+            head = m.heading.format(units.speed_text(m.speed))
             body = []
             for c in m.checks:
                 value, limit, unit, _ = check_cells(c, units)

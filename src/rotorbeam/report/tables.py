@@ -640,8 +640,7 @@ def assessment_tables(data: ReportData) -> list[Table]:
         out.append(
             Table(
                 f"api684_mode_{mode.mode}",
-                f"Mode {mode.mode}: peak at "
-                f"{data.options.units.speed_text(mode.speed)}, read at x = {mode.probe:g} m",
+                "M" + mode.heading.format(data.options.units.speed_text(mode.speed))[1:],
                 ("#", "check", "value", "limit", "unit", "clause", "result", "note"),
                 tuple(body),
             )
