@@ -525,3 +525,21 @@ def test_overdamped_roots_are_given_as_re_s_that_says_they_decay(capsys):
     assert "Re s [1/s] (< 0: they decay)" in line
     shown = [float(v) for v in line.rsplit("decay): ", 1)[1].split(", ")]
     np.testing.assert_allclose(shown, rates, rtol=5e-6)  # six digits printed
+
+
+def test_critical_speeds_marks_the_critically_damped(capsys):
+    # API 684 2.8.1: AF < 2.5 needs no separation margin; with AF ~ pi / log dec that is
+    # a log decrement above pi / 2.5. The steam turbine to 15000 rpm has the journals'
+    # two heavily damped modes (log dec 7.8) and lightly damped ones; each row is marked
+    # exactly when the JSON of the same command gives a log decrement above pi / 2.5.
+    model = str(EXAMPLES / "steam_turbine.toml")
+    options = ("critical-speeds", model, "--max", "15000 rpm")
+    status, out, _ = run(capsys, *options)
+    assert status == 0
+    rows = [line.split() for line in out.splitlines()[3:] if line.strip()]
+    status, text, _ = run(capsys, *options, "--json")
+    doc = json.loads(text)
+    decs = [d for part in doc["log_dec"] for d in part if d is not None]
+    assert len(rows) == len(decs) and any(d > math.pi / 2.5 for d in decs)
+    for row, dec in zip(rows, decs, strict=True):
+        assert (row[-2:] == ["critically", "damped"]) == (dec > math.pi / 2.5), row

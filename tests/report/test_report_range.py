@@ -77,3 +77,20 @@ def test_an_overdamped_critical_speed_is_marked_critically_damped(data):
         "API 684: critically damped (AF ~ pi / log dec = 0.42 < 2.5): no separation margin required"
     )
     assert all("critically damped" not in row[note] for row in table.rows if row is not first)
+
+
+def test_the_headline_passes_over_critically_damped_modes(data):
+    # API 684 2.8.1: a mode with AF < 2.5 (log dec > pi / 2.5) needs no separation
+    # margin: the headline is the first forward critical speed that does, the critically
+    # damped ones below it said beside it; with none that does, none is the headline.
+    forward = data.critical.forward
+    decs = data.critical.forward_log_dec.copy()
+    decs[0] = 7.4  # the first in range made critically damped
+    heavy = replace(data, critical=replace(data.critical, forward_log_dec=decs))
+    text = {what: value for what, value, _ in highlights(heavy)}["first forward critical speed"]
+    second = float(forward[1])
+    if second <= TOP:
+        assert text.startswith(f"{second:.6g} rad/s")
+    else:
+        assert text.startswith(f"none that needs a separation margin up to {TOP:g} rad/s")
+    assert "1 critically damped" in text and f"{float(forward[0]):.6g} rad/s" in text

@@ -7,6 +7,7 @@ import argparse
 
 import numpy as np
 
+from rotorbeam.analysis.campbell import CRITICALLY_DAMPED_LOG_DEC
 from rotorbeam.analysis.critical import critical_speeds
 from rotorbeam.analysis.peaks import resonance_peaks
 from rotorbeam.analysis.ucs import critical_speed_map
@@ -54,11 +55,13 @@ def _cmd_critical_speeds(args: argparse.Namespace) -> None:
             for k, speed in enumerate(speeds):
                 row = [name, k + 1, *units.speed_cells(speed)]
                 if decs is not None:
-                    row.append(float(decs[k]))
+                    # API 684: AF ~ pi / log dec < 2.5 needs no separation margin.
+                    damped = decs[k] > CRITICALLY_DAMPED_LOG_DEC
+                    row += [float(decs[k]), "critically damped" if damped else ""]
                 rows.append(row)
         headers = ["direction", "mode", *units.speed_columns("speed")]
         if result.forward_log_dec is not None:
-            headers.append("log dec [-]")
+            headers += ["log dec [-]", "API 684"]
         gyro = "included" if result.shaft_gyroscopic else "neglected"
         head = f"critical speeds ({result.method}; shaft gyroscopic moment {gyro})\n"
         return head + render_table(headers, rows)

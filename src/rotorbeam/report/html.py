@@ -18,6 +18,7 @@ from string import Template
 import numpy as np
 
 from rotorbeam import __version__
+from rotorbeam.analysis.campbell import CRITICALLY_DAMPED_LOG_DEC
 from rotorbeam.labels import branch_labels
 from rotorbeam.plotting import API_MINIMUM_LOG_DEC
 from rotorbeam.report import interactive
@@ -214,14 +215,36 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
     units = data.options.units
     forward = data.critical.forward
     low, high = data.options.speed_range
-    inside = np.flatnonzero((forward >= low) & (forward <= high))
+    log_dec = data.critical.forward_log_dec
+    # API 684 needs no separation margin for a critically damped mode (AF ~ pi / log dec
+    # < 2.5): the headline is the first one that is not, the others said beside it.
+    damped = np.zeros(forward.size, dtype=bool)
+    if log_dec is not None:
+        damped = np.asarray(log_dec) > CRITICALLY_DAMPED_LOG_DEC
+    in_range = (forward >= low) & (forward <= high)
+    inside = np.flatnonzero(in_range & ~damped)
+    grazed = forward[in_range & damped]
+    aside = (
+        f" ({len(grazed)} critically damped below it, from "
+        f"{units.speed_text(float(grazed[0]))}: no separation margin required)"
+        if grazed.size and (not inside.size or grazed[0] < forward[inside[0]])
+        else ""
+    )
     if inside.size:
         first = float(forward[inside[0]])
         text = units.speed_text(first)
-        log_dec = data.critical.forward_log_dec
         if log_dec is not None:  # damped
             text += f", log dec {float(log_dec[inside[0]]):.3g}"
-        items.append(("first forward critical speed", text, ""))
+        items.append(("first forward critical speed", text + aside, ""))
+    elif grazed.size:
+        items.append(
+            (
+                "first forward critical speed",
+                f"none that needs a separation margin up to {units.speed_text(high)}"
+                + aside.replace(" below it", ""),
+                "good",
+            )
+        )
     elif forward.size:  # every one beyond the speed range: said, never a headline number
         items.append(
             (
