@@ -49,6 +49,8 @@ from rotorbeam.analysis.search import (
     SIGN,
     damping_homotopy,
     field_wavenumbers,
+    gap_top,
+    peak_windows,
     roots_until_counted,
     seed_grid,
     synchronous_newton,
@@ -300,21 +302,6 @@ def _fine_enough(model, longest: np.ndarray) -> bool:
     return bool(np.all(model.field_element_length <= longest * (1.0 + 1e-12)))
 
 
-def gap_top(found: np.ndarray, top: float, count: int | None) -> float:
-    """The end of the counted interval, moved into a gap of the seeds' spectrum.
-
-    At least half-way past the ``count``-th seed, and never within 3 % of a seed (an
-    end next to a root would make the count hang on the last digits of either).
-    """
-    if count is not None and found.size > count:
-        top = max(top, 0.5 * (found[count - 1] + found[count]))
-    near = found[np.abs(found - top) < 0.03 * top]
-    if near.size:
-        above = found[found > near.max()]
-        top = 0.5 * (near.max() + above[0]) if above.size else 1.05 * near.max()
-    return top
-
-
 def _undamped_roots(
     rotor: Rotor,
     *,
@@ -478,24 +465,11 @@ def critical_speeds(
     -------
     CriticalSpeeds
     """
-    if count is not None and max_speed is not None:
-        raise RotorbeamError("give either count or max_speed, not both")
-    if max_speed is None:
-        count = 4 if count is None else count
-        if isinstance(count, bool) or not isinstance(count, int | np.integer) or count < 1:
-            raise RotorbeamError(f"count = {plain(count)!r}: must be an integer >= 1")
-    elif not (np.isfinite(max_speed) and max_speed > 0):
-        raise RotorbeamError(f"max_speed = {plain(max_speed)!r}: must be a positive speed in rad/s")
-    allowed = ("auto", "undamped", "damped", "peak", "min-delta")
-    if method not in allowed:
-        raise RotorbeamError(f"method = {method!r}: must be one of {', '.join(map(repr, allowed))}")
-    if method == "auto":
-        method = "damped" if rotor.nonconservative else "undamped"
+    count, method = _checked(rotor, count, max_speed, method)
     if not rotor.isotropic:
         return _anisotropic_critical_speeds(rotor, count, max_speed, method, solver)
     if at is None:
         at = rotor.disks[0].x if rotor.disks else rotor.bearings[0].x
-
     # For a damped rotor searched up to max_speed, search the undamped rotor a little
     # higher: damping moves critical speeds.
     top = None if max_speed is None else max_speed * (1.2 if rotor.nonconservative else 1.0)
@@ -504,67 +478,23 @@ def critical_speeds(
     undamped, checked, notes = _undamped_roots(
         rotor, count=count, max_speed=top, solver=solver, lay=lay
     )
-    speeds: dict[str, np.ndarray] = {}
-    log_decs: dict[str, np.ndarray | None] = {}
     undamped_only = method == "undamped" or not rotor.nonconservative
     damped = (
         {} if undamped_only else damped_synchronous_roots(rotor, undamped, solver=solver, lay=lay)
     )
+    speeds: dict[str, np.ndarray] = {}
+    log_decs: dict[str, np.ndarray | None] = {}
     for direction in DIRECTIONS:
-        roots = undamped[direction]
-        log_decs[direction] = None
         if undamped_only:
-            result = roots
+            result, log_dec = undamped[direction], None
         else:
-            speed, eta, ok = damped[direction]
-            if not ok.all():
-                notes.append(
-                    f"{direction} damped critical speeds: the roots that start from the "
-                    f"undamped critical speeds {', '.join(f'{v:.6g}' for v in roots[~ok])} "
-                    "rad/s could not be "
-                    "followed as the damping is switched on (they meet another root and "
-                    "leave the synchronous line, or are overdamped): left out"
-                )
-            speed, eta = speed[ok], eta[ok]
-            log_dec = 2 * np.pi * eta / speed
-            if method == "damped":
-                result = speed
-                log_decs[direction] = log_dec
-            else:
-                # Search each peak within a few half-power widths (2 zeta Omega) of its
-                # damped critical speed, and never past half-way to a neighbour.
-                zeta = log_dec / (2 * np.pi)
-                widths = np.maximum(4 * zeta, 1e-4) * speed
-                order_ = np.argsort(speed)
-                gaps = np.full(speed.size, np.inf)
-                if speed.size > 1:
-                    spacing = np.diff(speed[order_])
-                    gaps[order_] = np.minimum(
-                        np.concatenate([[np.inf], spacing]), np.concatenate([spacing, [np.inf]])
-                    )
-                widths = np.minimum(widths, 0.45 * gaps)
-                if method == "peak":
-                    result, interior = _peaks(rotor, direction, speed, widths, at, solver)
-                    if not interior.all():
-                        near = ", ".join(f"{s:.6g}" for s in speed[~interior])
-                        notes.append(
-                            f"{direction} resonance peaks: no peak of the response at x = "
-                            f"{at:g} m near {near} rad/s (the mode has a node there, or is "
-                            "too damped): reported as NaN"
-                        )
-                        result = np.where(interior, result, np.nan)
-                else:
-                    result, interior = _min_delta(rotor, direction, speed, widths, solver)
-            order = np.argsort(speed)
-            result = result[order]
-            if log_decs[direction] is not None:
-                log_decs[direction] = log_decs[direction][order]
+            speed, eta = _followed(direction, undamped[direction], damped[direction], notes)
+            result, log_dec = _read(rotor, direction, speed, eta, method, at, solver, notes)
         if max_speed is not None:
             keep = ~(result > max_speed)
             result = result[keep]
-            if log_decs[direction] is not None:
-                log_decs[direction] = log_decs[direction][keep]
-        speeds[direction] = result
+            log_dec = None if log_dec is None else log_dec[keep]
+        speeds[direction], log_decs[direction] = result, log_dec
     for note in notes:
         warnings.warn(note, RotorbeamWarning, stacklevel=2)
     return CriticalSpeeds(
@@ -577,6 +507,62 @@ def critical_speeds(
         root_count={d: RootCount(*pair) for d, pair in checked.items()},
         warnings=tuple(notes),
     )
+
+
+METHODS = ("auto", "undamped", "damped", "peak", "min-delta")
+
+
+def _checked(rotor: Rotor, count, max_speed, method) -> tuple[int | None, str]:
+    """``count`` (4 by default without ``max_speed``) and the reading (``"auto"``
+    resolved), or a clear error on a bad option."""
+    if count is not None and max_speed is not None:
+        raise RotorbeamError("give either count or max_speed, not both")
+    if max_speed is None:
+        count = 4 if count is None else count
+        if isinstance(count, bool) or not isinstance(count, int | np.integer) or count < 1:
+            raise RotorbeamError(f"count = {plain(count)!r}: must be an integer >= 1")
+    elif not (np.isfinite(max_speed) and max_speed > 0):
+        raise RotorbeamError(f"max_speed = {plain(max_speed)!r}: must be a positive speed in rad/s")
+    if method not in METHODS:
+        raise RotorbeamError(f"method = {method!r}: must be one of {', '.join(map(repr, METHODS))}")
+    if method == "auto":
+        method = "damped" if rotor.nonconservative else "undamped"
+    return count, method
+
+
+def _followed(direction: str, roots: np.ndarray, damped, notes: list[str]):
+    """The damped roots ``(speed, eta)`` of one direction that could be followed from
+    the undamped ``roots`` (the others said in ``notes``)."""
+    speed, eta, ok = damped
+    if not ok.all():
+        notes.append(
+            f"{direction} damped critical speeds: the roots that start from the "
+            f"undamped critical speeds {', '.join(f'{v:.6g}' for v in roots[~ok])} "
+            "rad/s could not be followed as the damping is switched on (they meet another "
+            "root and leave the synchronous line, or are overdamped): left out"
+        )
+    return speed[ok], eta[ok]
+
+
+def _read(rotor, direction, speed, eta, method, at, solver, notes):
+    """One direction's critical speeds in the reading ``method`` from its damped roots
+    ``(speed, eta)``: ``(speeds, log decrements or None)``, sorted by damped root."""
+    order = np.argsort(speed)
+    log_dec = 2 * np.pi * eta / speed
+    if method == "damped":
+        return speed[order], log_dec[order]
+    widths = peak_windows(speed, log_dec)
+    if method == "min-delta":
+        return _min_delta(rotor, direction, speed, widths, solver)[0][order], None
+    result, interior = _peaks(rotor, direction, speed, widths, at, solver)
+    if not interior.all():
+        near = ", ".join(f"{s:.6g}" for s in speed[~interior])
+        notes.append(
+            f"{direction} resonance peaks: no peak of the response at x = {at:g} m near "
+            f"{near} rad/s (the mode has a node there, or is too damped): reported as NaN"
+        )
+        result = np.where(interior, result, np.nan)
+    return result[order], None
 
 
 def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> CriticalSpeeds:
@@ -602,10 +588,7 @@ def _anisotropic_critical_speeds(rotor, count, max_speed, method, solver) -> Cri
     for _ in range(2):
         seeds = every[every <= 1.5 * top]
         # End the search in a gap of the seeds, so that the count is unambiguous.
-        near = seeds[np.abs(seeds - top) < 0.03 * top]
-        if near.size:
-            above = seeds[seeds > near.max()]
-            top = 0.5 * (near.max() + above[0]) if above.size else 1.05 * near.max()
+        top = gap_top(seeds, top)
         roots = synchronous_roots(undamped, top, seeds, solver=solver)
         directions, share = mode_directions(lay_undamped, roots, roots)
         backward = listed_backward(directions, share)

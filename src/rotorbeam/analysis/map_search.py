@@ -37,8 +37,8 @@ import numpy as np
 
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.analysis.characteristic import characteristic, prepared
-from rotorbeam.analysis.critical import MAX_SEED_ELEMENTS, gap_top, seed_element_length
-from rotorbeam.analysis.search import roots_until_counted, seed_grid
+from rotorbeam.analysis.critical import MAX_SEED_ELEMENTS, seed_element_length
+from rotorbeam.analysis.search import gap_top, roots_until_counted, seed_grid
 from rotorbeam.errors import RotorbeamWarning
 from rotorbeam.fem import fe_model, synchronous_critical_speeds
 from rotorbeam.fem.eigen import NU_TOLERANCE

@@ -34,6 +34,8 @@ __all__ = [
     "DIRECTIONS",
     "SIGN",
     "damping_homotopy",
+    "gap_top",
+    "peak_windows",
     "seed_grid",
     "sign_roots",
     "roots_until_counted",
@@ -44,6 +46,55 @@ __all__ = [
 ]
 
 DIRECTIONS = ("forward", "backward")
+
+#: A counted interval never ends within this share of a seed (an end next to a root
+#: would make the count hang on the last digits of either) ...
+GAP_CLEARANCE = 0.03
+#: ... and ends this far past the highest seed when no seed lies above it.
+GAP_BEYOND = 1.05
+
+#: A resonance peak is searched within this many times ``zeta Omega`` of its damped
+#: critical speed (two half-power widths: the peak lies well inside) ...
+PEAK_WINDOW_ZETAS = 4.0
+#: ... at least this share of the speed (a nearly undamped mode) ...
+PEAK_WINDOW_FLOOR = 1e-4
+#: ... and never past this share of the way to the neighbouring critical speed.
+PEAK_WINDOW_NEIGHBOUR = 0.45
+
+
+def gap_top(found: np.ndarray, top: float, count: int | None = None) -> float:
+    """The end of a counted interval near ``top`` (rad/s), moved into a gap of the seeds
+    ``found`` (ascending): at least half-way past the ``count``-th seed (if given),
+    and never within :data:`GAP_CLEARANCE` of a seed."""
+    if count is not None and found.size > count:
+        top = max(top, 0.5 * (found[count - 1] + found[count]))
+    near = found[np.abs(found - top) < GAP_CLEARANCE * top]
+    if near.size:
+        above = found[found > near.max()]
+        top = 0.5 * (near.max() + above[0]) if above.size else GAP_BEYOND * near.max()
+    return top
+
+
+def peak_windows(speed: np.ndarray, log_dec: np.ndarray) -> np.ndarray:
+    """Half-widths, rad/s, of the windows in which the resonance peak of each damped
+    critical speed ``speed`` (rad/s, any order) of log decrement ``log_dec`` is
+    searched: :data:`PEAK_WINDOW_ZETAS` times ``|zeta| Omega`` (``zeta = delta / 2
+    pi``), at least :data:`PEAK_WINDOW_FLOOR` ``Omega``, at most
+    :data:`PEAK_WINDOW_NEIGHBOUR` of the distance to the nearest other one."""
+    speed = np.asarray(speed, dtype=float)
+    zeta = np.abs(np.asarray(log_dec, dtype=float)) / (2 * np.pi)
+    widths = np.maximum(PEAK_WINDOW_ZETAS * zeta, PEAK_WINDOW_FLOOR) * speed
+    if speed.size > 1:
+        order = np.argsort(speed)
+        spacing = np.diff(speed[order])
+        gaps = np.empty(speed.size)
+        gaps[order] = np.minimum(
+            np.concatenate([[np.inf], spacing]), np.concatenate([spacing, [np.inf]])
+        )
+        widths = np.minimum(widths, PEAK_WINDOW_NEIGHBOUR * gaps)
+    return widths
+
+
 #: The synchronous line of each direction: ``omega = SIGN[d] Omega``.
 SIGN = {"forward": 1.0, "backward": -1.0}
 #: Relative offsets around each finite-element seed where Delta is sampled: they
