@@ -427,65 +427,8 @@ def campbell(
     # Delta prepared once, for the start, every speed and the crossings.
     prepared_lay = prepared(layout(rotor) if delta is None else delta, solver)
     lay = prepared_lay.layout
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always", RotorbeamWarning)
-        # (Anisotropic supports: each mode once, planar ones counting for both
-        # directions; 2 count modes give the branches of count of each.)
-        wanted = count if lay.isotropic else 2 * count
-        start = whirl_frequencies(rotor, speeds[0], count=wanted, solver=solver, delta=prepared_lay)
-    # A warning that merges with its kind (a bearing table's range) is passed on as
-    # itself, so that the call's warnings merge it with the others of its bearing.
-    groups: dict[object, list] = {}
-    for w in caught:
-        if getattr(w.message, "merge_key", None) is not None:
-            groups.setdefault(w.message.merge_key, []).append(w.message)
-    mergeable = [type(g[0]).merged(g) if len(g) > 1 else g[0] for g in groups.values()]
-    notes += [str(w.message) for w in caught if getattr(w.message, "merge_key", None) is None]
-    sets = [(name, getattr(start, name)) for name in ("forward", "backward", "mixed", "planar")]
-    roots = np.concatenate([ws.eigenvalue for _, ws in sets])
-    direction = tuple(name for name, ws in sets for _ in range(ws.eigenvalue.size))
-    if not lay.isotropic:
-        lowest = np.argsort(np.abs(roots.real), kind="stable")[: 2 * count]
-        roots = roots[lowest]
-        direction = tuple(direction[i] for i in lowest)
-    table = np.full((speeds.size, roots.size), np.nan + 0j)
-    alive = np.ones(roots.size, dtype=bool)
-    table[0] = roots
-    history = [(speeds[0], roots.copy())]
-    k, block = 0, 4
-    while k < speeds.size - 1:
-        # Predict a block of speeds ahead and correct them all in one go; on a failure
-        # keep the speeds before it and retry with a smaller block.
-        stop = min(speeds.size - 1, k + block)
-        targets = speeds[k + 1 : stop + 1]
-        guess = _predict(history, targets)
-        guess[:, ~alive] = history[-1][1][~alive]
-        new, ok = _correct(prepared_lay, solver, targets, guess, alive, history)
-        good = ok.all(axis=1)
-        accepted = targets.size if good.all() else int(np.argmin(good))
-        for i in range(accepted):
-            entry = (targets[i], np.where(alive, new[i], history[-1][1]))
-            table[k + 1 + i] = np.where(alive, new[i], np.nan)
-            history = (history + [entry])[-HISTORY:]
-        k += accepted
-        if progress is not None:
-            progress("Campbell diagram", k / (speeds.size - 1))
-        if accepted == targets.size:
-            block = min(2 * block, MAX_BLOCK)
-        elif accepted > 0:
-            block = max(1, block // 2)
-        else:
-            # One speed step is too long for some branch: cross it in smaller steps.
-            # (A smaller block would retry the same first speed from the same
-            # prediction, and fail the same way.)
-            block = max(1, block // 2)
-            local = _substeps(prepared_lay, solver, history, speeds[k + 1], alive, notes)
-            k += 1
-            table[k] = np.where(alive, local[-1][1], np.nan)
-            # Keep the history on the grid's spacing, for the next block's prediction.
-            history = (history + [local[-1]])[-HISTORY:]
-            if progress is not None:
-                progress("Campbell diagram", k / (speeds.size - 1))
+    roots, direction, mergeable = _start(rotor, speeds[0], count, solver, prepared_lay, notes)
+    table = _followed_branches(prepared_lay, solver, speeds, roots, progress, notes)
     whirl, share = _directions(lay, speeds, table)
     if not lay.isotropic:
         # A branch is named by the direction it whirls in at most speeds (planar
@@ -516,6 +459,77 @@ def campbell(
         whirl=whirl,
         forward_share=share,
     )
+
+
+def _start(rotor, spin: float, count: int, solver, target, notes: list[str]):
+    """The branches' roots at the first speed (a whole whirl search) and their
+    directions; ``notes`` gets its warnings but those that merge with their kind (a
+    bearing table's range), returned as warnings to pass on as themselves."""
+    lay = target.layout
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", RotorbeamWarning)
+        # (Anisotropic supports: each mode once, planar ones counting for both
+        # directions; 2 count modes give the branches of count of each.)
+        wanted = count if lay.isotropic else 2 * count
+        start = whirl_frequencies(rotor, spin, count=wanted, solver=solver, delta=target)
+    groups: dict[object, list] = {}
+    for w in caught:
+        if getattr(w.message, "merge_key", None) is not None:
+            groups.setdefault(w.message.merge_key, []).append(w.message)
+    mergeable = [type(g[0]).merged(g) if len(g) > 1 else g[0] for g in groups.values()]
+    notes += [str(w.message) for w in caught if getattr(w.message, "merge_key", None) is None]
+    sets = [(name, getattr(start, name)) for name in ("forward", "backward", "mixed", "planar")]
+    roots = np.concatenate([ws.eigenvalue for _, ws in sets])
+    direction = tuple(name for name, ws in sets for _ in range(ws.eigenvalue.size))
+    if not lay.isotropic:
+        lowest = np.argsort(np.abs(roots.real), kind="stable")[: 2 * count]
+        roots = roots[lowest]
+        direction = tuple(direction[i] for i in lowest)
+    return roots, direction, mergeable
+
+
+def _followed_branches(target, solver, speeds, roots, progress, notes) -> np.ndarray:
+    """Every branch followed from ``roots`` (at ``speeds[0]``) over ``speeds``: the
+    roots, shape ``(S, B)``, NaN where a branch was lost.
+
+    Blocks of speeds are predicted ahead and corrected in one go; on a failure the
+    speeds before it are kept and the block shrinks; a single step too long for some
+    branch is crossed in sub-steps (:func:`_substeps`).
+    """
+    table = np.full((speeds.size, roots.size), np.nan + 0j)
+    alive = np.ones(roots.size, dtype=bool)
+    table[0] = roots
+    history = [(speeds[0], roots.copy())]
+    k, block = 0, 4
+    while k < speeds.size - 1:
+        stop = min(speeds.size - 1, k + block)
+        targets = speeds[k + 1 : stop + 1]
+        guess = _predict(history, targets)
+        guess[:, ~alive] = history[-1][1][~alive]
+        new, ok = _correct(target, solver, targets, guess, alive, history)
+        good = ok.all(axis=1)
+        accepted = targets.size if good.all() else int(np.argmin(good))
+        for i in range(accepted):
+            entry = (targets[i], np.where(alive, new[i], history[-1][1]))
+            table[k + 1 + i] = np.where(alive, new[i], np.nan)
+            history = (history + [entry])[-HISTORY:]
+        k += accepted
+        if accepted == targets.size:
+            block = min(2 * block, MAX_BLOCK)
+        else:
+            block = max(1, block // 2)
+        if accepted == 0:
+            # One speed step is too long for some branch: cross it in smaller steps.
+            # (A smaller block would retry the same first speed from the same
+            # prediction, and fail the same way.)
+            local = _substeps(target, solver, history, speeds[k + 1], alive, notes)
+            k += 1
+            table[k] = np.where(alive, local[-1][1], np.nan)
+            # Keep the history on the grid's spacing, for the next block's prediction.
+            history = (history + [local[-1]])[-HISTORY:]
+        if progress is not None:
+            progress("Campbell diagram", k / (speeds.size - 1))
+    return table
 
 
 def branch_counts_note(diagram: Campbell, count: int) -> str | None:
