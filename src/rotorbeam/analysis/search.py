@@ -435,6 +435,35 @@ def _scaled_supports(lay: Layout | Delta, solver: SolverName):
     return at
 
 
+def _newton_step(base, d_speed, d_eta):
+    """Newton's step ``(dOmega, deta)`` from ``ln G`` and the relative Jacobian:
+    ``G + J d = 0`` divided by ``G``, ``[dG/dOmega, dG/deta] / G . d = -1`` (two real
+    equations); zero where it is not finite (``bad``) or ``Delta`` is exactly 0 there
+    (``exact``: a zero pivot, the point is a root)."""
+    step_speed, step_eta = _solve_real(d_speed, d_eta, -1.0)
+    bad = ~np.isfinite(step_speed) | ~np.isfinite(step_eta)
+    exact = np.isneginf(base.real)
+    bad &= ~exact
+    step_speed = np.where(bad | exact, 0.0, step_speed)
+    step_eta = np.where(bad | exact, 0.0, step_eta)
+    return step_speed, step_eta, bad, exact
+
+
+def _reach(sign: np.ndarray, speed: np.ndarray, neighbours) -> np.ndarray:
+    """Each start's largest Newton step, rad/s: a third of the distance to the nearest
+    other root of its direction among ``neighbours`` (signs, speeds, own place; by
+    default the other starts), at most 5 % of its speed."""
+    if neighbours is None:
+        neighbours = (sign, speed, np.arange(speed.size))
+    other_sign, other, own = neighbours
+    apart = np.abs(speed[:, None] - other[None, :]) + np.where(
+        sign[:, None] == other_sign[None, :], 0.0, np.inf
+    )
+    apart[np.arange(speed.size), own] = np.inf
+    reach = np.maximum(apart.min(axis=1, initial=np.inf) / 3, 1e-9 * speed)
+    return np.minimum(reach, 0.05 * speed)
+
+
 def synchronous_newton(
     lay: Layout | Delta,
     sign: np.ndarray | float,
@@ -492,16 +521,8 @@ def synchronous_newton(
     sign = np.broadcast_to(np.asarray(sign, dtype=float), speed.shape)
     # Keep each start in its basin: steps below a third of the distance to the
     # nearest other root of the same direction.
-    if neighbours is None:
-        neighbours = (sign, speed, np.arange(speed.size))
-    other_sign, other, own = neighbours
     if reach is None:
-        apart = np.abs(speed[:, None] - other[None, :]) + np.where(
-            sign[:, None] == other_sign[None, :], 0.0, np.inf
-        )
-        apart[np.arange(speed.size), own] = np.inf
-        reach = np.maximum(apart.min(axis=1, initial=np.inf) / 3, 1e-9 * speed)
-        reach = np.minimum(reach, 0.05 * speed)
+        reach = _reach(sign, speed, neighbours)
     origin, origin_eta = speed.copy(), eta.copy()
     failed = np.zeros(speed.shape, dtype=bool)
     done = np.zeros(speed.shape, dtype=bool)
@@ -521,14 +542,7 @@ def synchronous_newton(
         if last is not None:
             for kept, value in zip(last, (om, et, base, d_speed, d_eta), strict=True):
                 kept[active] = value
-        # G + J d = 0, divided by G: [dG/dOmega, dG/deta] / G . d = -1 (2 real equations).
-        step_speed, step_eta = _solve_real(d_speed, d_eta, -1.0)
-        bad = ~np.isfinite(step_speed) | ~np.isfinite(step_eta)
-        # Delta exactly 0 (a zero pivot): the point is a root.
-        exact = np.isneginf(base.real)
-        bad &= ~exact
-        step_speed = np.where(bad | exact, 0.0, step_speed)
-        step_eta = np.where(bad | exact, 0.0, step_eta)
+        step_speed, step_eta, bad, exact = _newton_step(base, d_speed, d_eta)
         limit = reach[active]
         size = np.hypot(step_speed, step_eta)
         shrink = np.where(size > limit, limit / np.maximum(size, 1e-300), 1.0)

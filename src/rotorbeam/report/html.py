@@ -211,6 +211,17 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
 
     ``state`` is ``"bad"``, ``"good"`` or ``""``; used on the page and the terminal.
     """
+    return [
+        *_first_critical(data),
+        *_operating_range(data),
+        *_largest_response_and_stress(data),
+        *_stability(data),
+        *_warning_counts(data),
+    ]
+
+
+def _first_critical(data: ReportData) -> list[tuple[str, str, str]]:
+    """The first forward critical speed that needs a separation margin."""
     items: list[tuple[str, str, str]] = []
     units = data.options.units
     forward = data.critical.forward
@@ -254,6 +265,14 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
                 "good",
             )
         )
+    return items
+
+
+def _operating_range(data: ReportData) -> list[tuple[str, str, str]]:
+    """Critical speeds inside the operating range, or the nearest margin."""
+    items: list[tuple[str, str, str]] = []
+    units = data.options.units
+    low, high = data.options.speed_range
     operating = data.options.operating_range
     if operating is not None:
         speeds = np.concatenate([data.critical.forward, data.critical.backward])
@@ -272,6 +291,13 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
                 else "no critical speed inside, none in the speed range"
             )
             items.append(("operating range", text, "good"))
+    return items
+
+
+def _largest_response_and_stress(data: ReportData) -> list[tuple[str, str, str]]:
+    """The largest resonance peak and reduced stress."""
+    items: list[tuple[str, str, str]] = []
+    units = data.options.units
     found = [p for p in data.peaks if p.found and p.direction == "forward"]
     if data.has_unbalance and found:
         top = max(found, key=lambda p: p.amplitude)
@@ -300,6 +326,13 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
             text += f"; {100 * ratio:.3g} % of the allowable"
             state = "bad" if ratio > 1 else "good"
         items.append(("largest reduced stress", text, state))
+    return items
+
+
+def _stability(data: ReportData) -> list[tuple[str, str, str]]:
+    """Unstable branches, or the least log decrement."""
+    items: list[tuple[str, str, str]] = []
+    units = data.options.units
     diagram = data.campbell
     unstable = unstable_branches(diagram)
     if unstable:
@@ -322,6 +355,12 @@ def highlights(data: ReportData) -> list[tuple[str, str, str]]:
         ok = least >= API_MINIMUM_LOG_DEC
         text += "" if ok else f", below API 684's {API_MINIMUM_LOG_DEC:g}"
         items.append(("stability", text, "good" if ok else ""))
+    return items
+
+
+def _warning_counts(data: ReportData) -> list[tuple[str, str, str]]:
+    """How many numerical warnings and notes."""
+    items: list[tuple[str, str, str]] = []
     count, notes = len(data.warnings), len(data.notes)
     parts = [f"{count} numerical warning{'s' * (count != 1)}"] if count else []
     parts += [f"{notes} note{'s' * (notes != 1)} on the results"] if notes else []
