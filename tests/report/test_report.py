@@ -275,18 +275,28 @@ def test_critical_speeds_equal_the_api(report):
         )
     else:
         assert "log decrement [-]" not in headers
-    # The Campbell diagram's crossings are the same critical speeds, all of them.
+    # The Campbell diagram's crossings are the same critical speeds, all of them, but
+    # the critically damped (API 684: log dec > pi / 2.5, no resonance), where the 1X
+    # line only grazes a branch: the diagram names those in its notes, unrefined.
     low, high = data.options.speed_range
     for direction in ("forward", "backward"):
         speeds = api.direction(direction)
+        decs = api.log_dec(direction)
+        grazing = np.zeros(speeds.size, dtype=bool) if decs is None else decs > np.pi / 2.5
         # (Up to the highest of the count asked for: the range may hold more.)
         top = speeds.max(initial=0.0) * (1 + 1e-9)
         crossings = [
-            c.speed for c in data.campbell.crossings if c.direction == direction and c.speed <= top
+            c.speed
+            for c in data.campbell.crossings
+            if c.direction == direction and c.speed <= top and not c.critically_damped
         ]
-        np.testing.assert_allclose(
-            sorted(crossings), speeds[(speeds > low) & (speeds < high)], rtol=1e-8
-        )
+        inside = (speeds > low) & (speeds < high)
+        np.testing.assert_allclose(sorted(crossings), speeds[inside & ~grazing], rtol=1e-8)
+        refined = np.array([c.speed for c in data.campbell.crossings if c.critically_damped])
+        for speed in speeds[inside & grazing]:
+            found = refined.size and np.min(np.abs(refined - speed)) <= 1e-8 * speed
+            named = any("critically damped" in note for note in data.campbell.warnings)
+            assert found or named, speed
     # The mode shapes are taken at them, those in the speed range (nothing is drawn
     # beyond it: the table lists those, marked).
     assert len(data.modes) == np.sum((expected >= low) & (expected <= high))
