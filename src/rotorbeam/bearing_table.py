@@ -35,9 +35,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from rotorbeam import units as quantities
+from rotorbeam.bearing import COEFFICIENT_KEYS, DAMPING_KEYS, MASS_KEYS, STIFFNESS_KEYS
 from rotorbeam.display import RPM
 from rotorbeam.errors import RotorbeamError
-from rotorbeam.model import COEFFICIENT_KEYS, DAMPING_KEYS, MASS_KEYS, STIFFNESS_KEYS
 
 __all__ = ["BearingTable", "read_bearing_table", "unit_factor", "LBF", "INCH", "POUND"]
 

@@ -24,7 +24,7 @@ import re
 from dataclasses import dataclass
 
 from rotorbeam.errors import field_error
-from rotorbeam.model import (
+from rotorbeam.limits import (
     DENSITY_RANGE,
     LENGTH_RANGE,
     MAX_ECCENTRICITY,

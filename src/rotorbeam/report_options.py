@@ -19,7 +19,7 @@ from dataclasses import dataclass, field, replace
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import field_error
 from rotorbeam.frf_requests import FrfRequest
-from rotorbeam.model import MAX_SPEED, STRESS_RANGE, bounded
+from rotorbeam.limits import MAX_SPEED, STRESS_RANGE, bounded
 
 __all__ = ["ReportOptions", "MAX_SPEED_POINTS", "MAX_MODES"]
 

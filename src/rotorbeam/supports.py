@@ -28,9 +28,10 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from rotorbeam.amb import MagneticBearing
+from rotorbeam.bearing import Bearing
 from rotorbeam.errors import RotorbeamWarning
 from rotorbeam.foundation import Foundation
-from rotorbeam.model import MAX_STIFFNESS, Bearing
+from rotorbeam.limits import MAX_STIFFNESS
 from rotorbeam.pedestal import impedance, series, whirl_parts
 from rotorbeam.whirl_table import WhirlTable
 

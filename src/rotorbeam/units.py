@@ -28,8 +28,8 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
+from rotorbeam.bearing import COEFFICIENT_KEYS, DAMPING_KEYS, MASS_KEYS, STIFFNESS_KEYS
 from rotorbeam.errors import RotorbeamError, field_error, toml_key
-from rotorbeam.model import COEFFICIENT_KEYS, DAMPING_KEYS, MASS_KEYS, STIFFNESS_KEYS
 
 __all__ = ["Kind", "Written", "FIELDS", "KINDS", "convert", "si_factor", "to_si"]
 

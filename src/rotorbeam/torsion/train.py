@@ -38,7 +38,7 @@ from typing import Any
 
 from rotorbeam.display import DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, field_error
-from rotorbeam.model import MAX_DAMPING, MAX_STIFFNESS
+from rotorbeam.limits import MAX_DAMPING, MAX_STIFFNESS
 from rotorbeam.torsion.network import MESH, SPRING, Link
 from rotorbeam.torsion.shaft import Shaft, load_shaft, read_toml
 from rotorbeam.units import LENGTH, SPEED, TORQUE_DAMPING, TORQUE_STIFFNESS, Written, convert
