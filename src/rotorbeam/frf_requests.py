@@ -13,7 +13,22 @@ from dataclasses import dataclass
 
 from rotorbeam.errors import field_error
 
-__all__ = ["FrfRequest"]
+__all__ = ["FrfRequest", "FRF_KEYS"]
+
+#: The keys of an ``[[frf]]`` entry of a model file: the fields of :class:`FrfRequest`.
+FRF_KEYS = (
+    "input",
+    "outputs",
+    "speed",
+    "input_direction",
+    "input_kind",
+    "output_kind",
+    "frequencies",
+    "frequency_range",
+    "frequency_points",
+    "quantity",
+    "name",
+)
 
 #: The most frequency points of one entry.
 MAX_POINTS = 100_000

@@ -53,8 +53,8 @@ from pathlib import Path
 from typing import Any
 
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning, field_path
-from rotorbeam.io import dump_model
 from rotorbeam.model import BeamModel, Bearing, Disk, Layer, Material, Rotor, Segment
+from rotorbeam.model_writer import dump_model
 
 __all__ = [
     "ROSS_FORMAT",
