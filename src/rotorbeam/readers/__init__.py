@@ -1,4 +1,4 @@
-"""Readers of other programs' rotor files: each returns rotorbeam model values.
+"""Readers of rotor files (rotorbeam's own and other programs'): each returns model values.
 
 :mod:`rotorbeam.readers.ross` reads ROSS 3.1 rotor files (``Rotor.save`` TOML). rotorbeam's
 own model files are read by :mod:`rotorbeam.readers.toml_model` (by section:
