@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -434,14 +434,15 @@ class Bearing:
             damped = damped.with_pedestal(damped.pedestal.with_circulatory(factor))
         if not self.circulatory:
             return damped
-        changes: dict[str, object] = {}
+        changes: dict[str, Any] = {}
         for yz, zy in (("kyz", "kzy"), ("myz", "mzy")):
             a, b = getattr(self, yz), getattr(self, zy)
             pair = []
+            rows = 1 if self.speeds is None else len(self.speeds)
             for u, v in ((a, b), (b, a)):
                 if isinstance(u, tuple) or isinstance(v, tuple):
-                    us = u if isinstance(u, tuple) else (u,) * len(self.speeds)
-                    vs = v if isinstance(v, tuple) else (v,) * len(self.speeds)
+                    us = u if isinstance(u, tuple) else (u,) * rows
+                    vs = v if isinstance(v, tuple) else (v,) * rows
                     pair.append(
                         tuple(
                             0.5 * (p + q) + 0.5 * factor * (p - q)
@@ -466,14 +467,13 @@ class Bearing:
                 replace(scaled, pedestal=None).with_damping(factor).with_pedestal(scaled.pedestal)
             )
         if self.k is not None:
-            return replace(self, c=self.c * factor)
-        changes: dict[str, object] = {}
+            return replace(self, c=cast(float, self.c) * factor)  # set with k
+        changes: dict[str, Any] = {}
         for key in DAMPING_KEYS:
             value = getattr(self, key)
-            scaled = (
+            changes[key] = (
                 tuple(v * factor for v in value) if isinstance(value, tuple) else value * factor
             )
-            changes[key] = scaled
         return replace(self, **changes)
 
     def with_pedestal(self, pedestal: Pedestal | None) -> Bearing:

@@ -25,7 +25,7 @@ from __future__ import annotations
 import math
 import re
 from dataclasses import dataclass
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 
@@ -162,7 +162,7 @@ class DisplayUnits:
         """The cells under :meth:`speed_columns` of one speed, rad/s (None: none)."""
         if value is None:
             return [None] * (2 if self.speed == "rad/s" else 1)
-        cells = [float(self.speed_value(value))]
+        cells: list[float | None] = [float(self.speed_value(value))]
         rpm = float(value) / SPEED_UNITS["rpm"]
         return cells + [rpm] if self.speed == "rad/s" else cells
 
@@ -223,7 +223,7 @@ def parse_units(text: object, *, field: str = "units") -> DisplayUnits:
         return text
     if not isinstance(text, str):
         raise field_error(field, f"must be a string of units ({_ALLOWED})", value=text)
-    chosen: dict[str, str] = {}
+    chosen: dict[str, Any] = {}  # quantity: unit, each one of its Literal's
     for word in (w.strip() for w in text.split(",")):
         if not word:
             continue

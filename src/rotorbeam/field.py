@@ -333,14 +333,14 @@ def _end_states(solution: FieldSolution) -> tuple[np.ndarray, np.ndarray]:
     if series.any():
         # Series columns are the local state at xi = 0 made global: the identity at
         # xi = 0, D S D^-1 at xi = 1 with D the local-to-global diagonal.
-        rows, cols = np.nonzero(series)
-        scale = solution.to_global[rows, cols]
-        start[(slice(None), slice(None), rows, cols)] = np.eye(4)[..., None]
+        srow, scol = np.nonzero(series)  # the entries in series form
+        scale = solution.to_global[srow, scol]
+        start[(slice(None), slice(None), srow, scol)] = np.eye(4)[..., None]
         states = series_states(
-            gamma[rows, cols], phi[rows, cols], solution.delta[rows, cols], np.ones(rows.size)
+            gamma[srow, scol], phi[srow, scol], solution.delta[srow, scol], np.ones(srow.size)
         )
         states = states * scale[:, :, None] / scale[:, None, :]
-        end[(slice(None), slice(None), rows, cols)] = np.moveaxis(states, 0, -1)
+        end[(slice(None), slice(None), srow, scol)] = np.moveaxis(states, 0, -1)
     return start, end
 
 

@@ -25,6 +25,7 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import dataclass
+from typing import cast
 
 import numpy as np
 
@@ -125,9 +126,9 @@ class Foundation:
     def isotropic(self) -> bool:
         """True if ``H`` does not couple ``w`` to its conjugate (docs/theory.md section 8):
         ``hyy = hzz`` and ``hyz = -hzy`` at every frequency."""
+        hyz, hzy = (cast(tuple[complex, ...], h) for h in (self.hyz, self.hzy))  # set when built
         return all(
-            a == d and b == -c
-            for a, b, c, d in zip(self.hyy, self.hyz, self.hzy, self.hzz, strict=True)
+            a == d and b == -c for a, b, c, d in zip(self.hyy, hyz, hzy, self.hzz, strict=True)
         )
 
     def table(self) -> np.ndarray:

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from typing import Literal, get_args
+from typing import Any, Literal, get_args
 
 from rotorbeam.bearing import (
     COEFFICIENT_BOUNDS,
@@ -307,7 +307,7 @@ class Rotor:
         shaft_gyroscopic: bool | None = None,
     ) -> Rotor:
         """A copy with another beam theory or shaft gyroscopic switch."""
-        changes: dict[str, object] = {}
+        changes: dict[str, Any] = {}
         if beam is not None:
             changes["beam"] = beam
         if shaft_gyroscopic is not None:

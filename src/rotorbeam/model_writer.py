@@ -11,7 +11,7 @@ ROSS writer, which imports the ROSS reader, which writes its model file with thi
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, cast
 
 from rotorbeam.amb import AMB_KEYS
 from rotorbeam.bearing import COEFFICIENT_KEYS, TORSIONAL_AXIAL_KEYS, Bearing
@@ -79,7 +79,7 @@ def _bearing_lines(bearing: Bearing) -> list[str]:
         if getattr(bearing, key) != 0.0:
             values[key] = getattr(bearing, key)
     if bearing.offset != (0.0, 0.0):
-        values["offset"] = list(bearing.offset)
+        values["offset"] = list(cast(tuple[float, float], bearing.offset))  # a pair once built
     if bearing.amb is not None or bearing.whirl_table is not None:
         coefficients = {"k", "c", "speeds", *COEFFICIENT_KEYS}
         values = {key: value for key, value in values.items() if key not in coefficients}
@@ -89,7 +89,7 @@ def _bearing_lines(bearing: Bearing) -> list[str]:
         lines.append(f"amb = {{ {inline} }}")
     if bearing.whirl_table is not None:
         table = bearing.whirl_table
-        entries = {"frequencies": table.frequencies}
+        entries: dict[str, Any] = {"frequencies": table.frequencies}
         if table.speeds is not None:
             entries["speeds"] = table.speeds
         for key in WHIRL_TABLE_KEYS:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import cast
 
 from rotorbeam.errors import RotorbeamError, field_error
 from rotorbeam.limits import (
@@ -106,12 +107,12 @@ class Material:
             nu = as_number("nu", nu)
             if not -1.0 < nu < 0.5:
                 raise field_error("nu", "Poisson's ratio must lie in (-1, 0.5)", value=nu)
-        if E is None:
+        if E is None:  # (then G and nu are given)
             G = bounded("G", G, "Pa", *MODULUS_RANGE)
-            E = _derived("E", 2.0 * G * (1.0 + nu), "2 G (1 + nu)")
+            E = _derived("E", 2.0 * G * (1.0 + cast(float, nu)), "2 G (1 + nu)")
         elif G is None:
             E = bounded("E", E, "Pa", *MODULUS_RANGE)
-            G = _derived("G", E / (2.0 * (1.0 + nu)), "E / (2 (1 + nu))")
+            G = _derived("G", E / (2.0 * (1.0 + cast(float, nu))), "E / (2 (1 + nu))")
         return cls(E=E, G=G, rho=rho, name=name)
 
 

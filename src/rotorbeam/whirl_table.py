@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -49,7 +50,7 @@ WHIRL_TABLE_KEYS = (
 _UNIT = {"k": "N/m", "c": "N s/m", "m": "kg"}
 
 
-def _axis(name: str, value: object) -> tuple[float, ...]:
+def _axis(name: str, value: Any) -> tuple[float, ...]:
     if isinstance(value, str | bytes) or not hasattr(value, "__len__") or len(value) < 2:
         raise field_error(name, "must be a list of at least 2 values in rad/s", value=value)
     out = []

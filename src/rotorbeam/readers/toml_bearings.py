@@ -100,8 +100,9 @@ def _table_bearing(entry: dict[str, Any], path: str, base: str | Path | None) ->
     except RotorbeamError as error:
         raise field_error(f"{path}.table", str(error), value=name) from None
     options = {key: value for key, value in entry.items() if key != "table"}
+    columns: dict[str, Any] = table.columns
     try:
-        bearing = Bearing(speeds=table.speeds, **table.columns, **options)
+        bearing = Bearing(speeds=table.speeds, **columns, **options)
     except RotorbeamError as error:
         raise _cell_error(error, table, f"{path}.table", name) from None
     missing = table.missing()

@@ -42,7 +42,7 @@ def read_disk(
             f"give either mass, Jd, Jp or the geometry outer_diameter, width, material "
             f"(or rho), not both (got {', '.join(inertia + geometry)})",
         )
-    values = {key: entry[key] for key in ("x", "phase") if key in entry}
+    values: dict[str, Any] = {key: entry[key] for key in ("x", "phase") if key in entry}
     derived: list[Derived] = []
     if geometry:
         with field_path(path):
@@ -141,7 +141,7 @@ def _shaft_diameter(segments: list[Segment], x: object) -> float:
 
 
 def _disk_unbalance(
-    entry: dict[str, Any], path: str, mass: object, derived: list[Derived]
+    entry: dict[str, Any], path: str, mass: Any, derived: list[Derived]
 ) -> dict[str, Any]:
     """The eccentricity of at most one of ``eccentricity``, ``unbalance`` or ``grade``."""
     forms = [key for key in ("eccentricity", "unbalance", "grade") if key in entry]

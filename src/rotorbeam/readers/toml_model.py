@@ -295,12 +295,12 @@ def _parse_si(data: dict[str, Any], *, base: str | Path | None) -> ModelFile:
         theory["shaft_gyroscopic"] = model["shaft_gyroscopic"]
     try:
         rotor = Rotor(
-            segments=segments,
-            disks=disks,
-            bearings=bearings,
+            segments=tuple(segments),
+            disks=tuple(disks),
+            bearings=tuple(bearings),
             name=name,
             machine=machine,
-            forces=forces,
+            forces=tuple(forces),
             **theory,
         )
     except RotorbeamError as error:
@@ -331,6 +331,7 @@ def _layers(items: object, path: str, materials: dict[str, Material]) -> tuple[L
         item = table(item, where)
         check_keys(item, where, LAYER_KEYS, LAYER_REQUIRED)
         material = _material(item["material"], f"{where}.material", materials)
+        fields: dict[str, Any] = item | {"material": material}
         with field_path(where):
-            layers.append(Layer(**(item | {"material": material})))
+            layers.append(Layer(**fields))
     return tuple(layers)
