@@ -367,11 +367,6 @@ def emit(args: argparse.Namespace, document: dict[str, Any], table: Callable[[],
         print(table())
 
 
-def floats(values: np.ndarray) -> list[float]:
-    """An array as a flat list of floats (JSON)."""
-    return [float(v) for v in np.asarray(values).ravel()]
-
-
 def display_units(args: argparse.Namespace, options: ReportOptions) -> DisplayUnits:
     """The tables' units: ``--units``, else the model file's ``[analysis] units``."""
 
@@ -398,16 +393,6 @@ class ProgressLine:
     def __call__(self, label: str, fraction: float) -> None:
         done = round(100 * min(max(fraction, 0.0), 1.0))
         self.line.advance(max(0, done - self.line.done), label=f"{self.label}: {label}")
-
-
-def finite_or_none(values: Any) -> list[float | None]:
-    """A list of floats for JSON, ``None`` where a value is not finite."""
-    return [None if not np.isfinite(v) else float(v) for v in np.asarray(values, float)]
-
-
-def float_or_none(value: Any) -> float | None:
-    """A float for JSON, ``None`` for ``None`` or a value that is not finite."""
-    return None if value is None or not np.isfinite(value) else float(value)
 
 
 def load_machine(args: argparse.Namespace) -> tuple[ModelFile, Machine | None]:

@@ -27,7 +27,9 @@ from pathlib import Path
 import numpy as np
 
 from rotorbeam.display import DisplayUnits, parse_units
+from rotorbeam.files import atomic_write
 from rotorbeam.plotting import STYLE
+from rotorbeam.results import json_value
 from rotorbeam.study.results import StudyResults
 from rotorbeam.study.sensitivity import (
     MIN_SOBOL_SAMPLES,
@@ -40,6 +42,11 @@ from rotorbeam.study.sensitivity import (
 from rotorbeam.study.spec import Study
 
 __all__ = ["write_study_report"]
+
+
+def _write_text(path: Path, text: str) -> None:
+    path.write_text(text, encoding="utf-8")
+
 
 #: Most rows in the table of failing samples.
 MAX_ROWS = 100
@@ -409,7 +416,8 @@ def write_study_report(study: Study, run, folder: str | Path) -> Path:
             "column of results.csv. A missing number counts as no sample in the tables.</p>"
         )
     document = sensitivity(results, study.sampling.method)
-    (folder / "sensitivity.json").write_text(json.dumps(document, indent=1) + "\n")
+    text = json.dumps(json_value(document), indent=1, allow_nan=False) + "\n"
+    atomic_write(folder / "sensitivity.json", lambda target: _write_text(target, text))
     if columns and counts["ok"]:
         sections += ["<h2>Sensitivity</h2>", _sensitivity(study, results, document)]
     files = ["results.csv", "results.nc", "sensitivity.json", "study.json", "parts/"]
@@ -421,5 +429,4 @@ def write_study_report(study: Study, run, folder: str | Path) -> Path:
         f"<style>{_CSS}</style></head><body>\n" + "\n".join(sections) + "\n</body></html>\n"
     )
     path = folder / "index.html"
-    path.write_text(page, encoding="utf-8")
-    return path
+    return atomic_write(path, lambda target: _write_text(target, page))

@@ -3,9 +3,11 @@
 One :class:`StudyResults` holds every sample's parameter values and outputs, SI
 units: speeds rad/s, amplitudes m, stresses Pa, log decrements and margins as
 numbers. A missing number is ``NaN`` in the arrays, empty in the CSV and ``null``
-in JSON, and each sample's ``status`` / ``message`` / ``notes`` say why
-(``"failed"`` with the error, ``"pending"`` not run yet, or a note such as an
-undamped variant having no response peak).
+in JSON (an unbounded one ``inf`` in the arrays and the CSV, ``"inf"`` in JSON: the
+one serialiser's rules, :mod:`rotorbeam.results.serialise`), and each sample's
+``status`` / ``message`` / ``notes`` say why (``"failed"`` with the error,
+``"pending"`` not run yet, or a note such as an undamped variant having no response
+peak).
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from rotorbeam.files import atomic_write
+from rotorbeam.results import json_array
 from rotorbeam.study.spec import Study
 
 if TYPE_CHECKING:  # optional dependency ([data] extra)
@@ -106,22 +109,17 @@ class StudyResults:
         return np.array([s == "ok" for s in self.text["status"]], dtype=bool)
 
     def document(self) -> dict[str, Any]:
-        """The ``--json`` document's ``parameters``, ``results`` and ``units``."""
-
-        def plain(array: np.ndarray) -> list:
-            return [
-                plain(row) if np.ndim(row) else (float(row) if math.isfinite(row) else None)
-                for row in array
-            ]
-
-        results: dict[str, Any] = {k: plain(v) for k, v in self.arrays.items()}
+        """The ``--json`` document's ``parameters``, ``results`` and ``units``, its
+        numbers as :func:`rotorbeam.results.json_array` writes them (NaN ``null``, an
+        unbounded value ``"inf"``)."""
+        results: dict[str, Any] = {k: json_array(v) for k, v in self.arrays.items()}
         results.update({k: list(v) for k, v in self.text.items()})
         units = dict(UNITS)
         units.update(
             {f"parameters.{n}": u for n, u in zip(self.names, self.parameter_units, strict=True)}
         )
         return {
-            "parameters": {n: plain(self.values[:, j]) for j, n in enumerate(self.names)},
+            "parameters": {n: json_array(self.values[:, j]) for j, n in enumerate(self.names)},
             "results": results,
             "units": units,
         }
@@ -151,7 +149,7 @@ class StudyResults:
 
         def cell(value: Any) -> Any:
             if isinstance(value, float | np.floating):
-                return repr(float(value)) if math.isfinite(value) else ""
+                return "" if math.isnan(value) else repr(float(value))  # inf: "inf"
             return value
 
         def write(stream) -> None:

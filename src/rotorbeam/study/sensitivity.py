@@ -24,6 +24,7 @@ from __future__ import annotations
 import numpy as np
 from scipy import stats
 
+from rotorbeam.results import json_value
 from rotorbeam.study.results import StudyResults
 
 __all__ = [
@@ -210,14 +211,11 @@ def sensitivity(results: StudyResults, method: str) -> dict:
     likewise (``None`` for a grid, or a number that cannot be estimated); ``samples``:
     how many samples ran; ``sobol_bins``: the bins of the Sobol' estimator. Outputs are
     named as in results.csv's headers (``forward_critical_speed_1``, ``peak_response``),
-    all dimensionless.
+    all dimensionless; the numbers as :func:`rotorbeam.results.json_value` writes them.
     """
     ok = results.ok
     n = int(ok.sum())
     random = method in RANDOM_METHODS
-
-    def plain(value: float) -> float | None:
-        return float(value) if np.isfinite(value) else None
 
     rank: dict[str, dict[str, float | None]] = {}
     sobol: dict[str, dict[str, float | None]] = {}
@@ -225,16 +223,16 @@ def sensitivity(results: StudyResults, method: str) -> dict:
     for key, _, _, values in named_output_columns(results):
         y = np.where(ok, values, np.nan)
         rank[key] = {
-            name: plain(rank_correlation(results.values[:, j], y))
+            name: json_value(rank_correlation(results.values[:, j], y))
             for j, name in enumerate(results.names)
         }
         if random:
             indices = first_order_sobol(results.values, y, correction=method != "sobol")
             used = int(np.sum(np.isfinite(y) & np.all(np.isfinite(results.values), axis=1)))
             spread = sobol_standard_error(indices, max(used, 1))
-            sobol[key] = {n_: plain(v) for n_, v in zip(results.names, indices, strict=True)}
+            sobol[key] = {n_: json_value(v) for n_, v in zip(results.names, indices, strict=True)}
             error[key] = {
-                n_: plain(v) if np.isfinite(i) else None
+                n_: json_value(v) if np.isfinite(i) else None
                 for n_, v, i in zip(results.names, spread, indices, strict=True)
             }
     return {
