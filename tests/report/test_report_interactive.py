@@ -219,8 +219,8 @@ def test_mode_shapes_stresses_and_shaft_response_draw_the_csv_numbers(report):
         unit = plots["shaft_response"]["panels"][k]["yunit"]
         scale = {"mm": 1e3, "µm": 1e6, "nm": 1e9}[unit]
         radius = np.array([float(along["|W| [m]"][i]) for i in rows]) * scale
-        # |W| is taken by numpy's vectorised hypot for the figure and its scalar one for
-        # the file: they may differ in the last bit, and the scaling rounds once more.
+        # |W| is taken by numpy's vectorised hypot for the figure and the file alike
+        # (the file's from the result's DataSpec); the scaling rounds once more.
         np.testing.assert_allclose(arrays[f"|W| {k}"], radius, rtol=5e-16, atol=0)
 
 

@@ -9,9 +9,7 @@ speed). Every CSV header carries its unit.
 
 from __future__ import annotations
 
-import csv
 import json
-import math
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import replace
 from pathlib import Path
@@ -21,12 +19,19 @@ import numpy as np
 from rotorbeam.display import DisplayUnits
 from rotorbeam.files import atomic_write
 from rotorbeam.io import dump_model
-from rotorbeam.labels import branch_labels
 from rotorbeam.report.records import ReportData
 from rotorbeam.report.tables import Table, tables
 from rotorbeam.results import json_value
+from rotorbeam.results.columns import (
+    Column,
+    cell_text,
+    spec_values,
+    stacked,
+    write_columns,
+    write_rows,
+)
 
-__all__ = ["DATA_FILES", "cell_text", "data_files", "write_csv", "write_data"]
+__all__ = ["DATA_FILES", "WRITERS", "cell_text", "data_files", "write_csv", "write_data"]
 
 
 def text_writer(text: str) -> Callable[[Path], None]:
@@ -38,42 +43,14 @@ def text_writer(text: str) -> Callable[[Path], None]:
     return write
 
 
-def cell_text(value: object) -> str:
-    """A value as a CSV cell: floats exactly (``repr``), None as an empty cell."""
-    if value is None:
-        return ""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, float | np.floating):
-        value = float(value)
-        if math.isnan(value):
-            return ""
-        return repr(value)
-    return str(value)
-
-
 def write_csv(
     path: Path, columns: Sequence[str], rows: Iterable[Sequence[object]] | np.ndarray
 ) -> Path:
-    """Write one CSV file with a header row.
-
-    ``rows`` is rows of cells (:func:`cell_text`) or a 2-d float array, written the
-    same way, faster: the csv module writes a float as ``repr`` writes it, and NaN
-    (no value) as an empty cell.
-    """
-
-    def write(temporary: Path) -> None:
-        with temporary.open("w", newline="", encoding="utf-8") as handle:
-            writer = csv.writer(handle, lineterminator="\n")
-            writer.writerow(columns)
-            if isinstance(rows, np.ndarray):
-                cells = rows.astype(float).astype(object)
-                cells[np.isnan(rows)] = None  # written as an empty cell
-                writer.writerows(cells.tolist())
-            else:
-                writer.writerows([cell_text(v) for v in row] for row in rows)
-
-    return atomic_write(path, write)
+    """Write one CSV file with a header row: rows of cells (:func:`cell_text`) or a
+    2-d float array, written the same way (:func:`rotorbeam.results.columns.write_rows`)."""
+    if isinstance(rows, np.ndarray):
+        return write_columns(path, list(zip(columns, np.asarray(rows, float).T, strict=True)))
+    return write_rows(path, columns, rows)
 
 
 def _table_json(table: Table) -> dict[str, object]:
@@ -85,143 +62,235 @@ def _table_json(table: Table) -> dict[str, object]:
     }
 
 
-def _sweep_rows(data: ReportData, direction: str):
-    response = data.response(direction)
-    amplitude, phase, db = response.amplitude, response.phase, response.amplitude_db
-    split = not data.rotor.isotropic
-    # Columns: speed, then |W|, phase, dB of each position, then (split) |A|, |B| of each.
-    blocks = [np.stack([amplitude, phase, db], axis=2).reshape(response.speed.size, -1)]
-    if split:
-        forward, backward = response.forward_amplitude, response.backward_amplitude
-        blocks.append(np.stack([forward, backward], axis=2).reshape(response.speed.size, -1))
-    return np.column_stack([response.speed, *blocks]).astype(float)
+# --- the data files: each a writer of its columns (None: not written) -----------------
 
 
-def _sweep_columns(data: ReportData) -> list[str]:
-    """``|W|`` is the orbit's semi-major axis; anisotropic supports add the circular
-    components ``|A|``, ``|B|`` of every position at the end."""
-    columns = ["speed [rad/s]"]
-    for position in data.positions:
-        name = position.label
-        columns += [f"{name} |W| [m]", f"{name} phase [rad]", f"{name} amplitude [dB]"]
-    if not data.rotor.isotropic:
-        for position in data.positions:
-            name = position.label
-            columns += [f"{name} |A| forward [m]", f"{name} |B| backward [m]"]
-    return columns
-
-
-def _orbits(data: ReportData):
-    """The orbits drawn: phasors ``Y``, ``Z`` and the ellipse at every position."""
-    items = [(f"F{n.mode}", n.response, 0) for n in data.near]
-    if data.operating is not None:
-        items += [("operating", data.operating, k) for k in range(data.operating.speed.size)]
-    for what, response, row in items:
-        for position in data.positions:
-            p = response.index(position.x)
-            Y, Z = response.y[row, p], response.z[row, p]
-            yield (
-                what,
-                float(response.speed[row]),
-                position.label,
-                position.x,
-                float(Y.real),
-                float(Y.imag),
-                float(Z.real),
-                float(Z.imag),
-                float(response.major[row, p]),
-                float(response.minor[row, p]),
-                float(response.major_angle[row, p]),
-                {1: "forward", -1: "backward", 0: "line"}[int(response.whirl[row, p])],
-            )
-
-
-def _campbell(data: ReportData):
-    diagram = data.campbell
-    labels = branch_labels(diagram.direction)
-    columns = ["spin speed [rad/s]"]
-    for label in labels:
-        columns += [
-            f"{label} frequency [rad/s]",
-            f"{label} log decrement [-]",
-            f"{label} whirl",
-            f"{label} unstable",
-        ]
-    whirl = diagram.whirl
-    unstable = diagram.unstable
-    rows = []
-    for k, speed in enumerate(diagram.speed):
-        row: list[object] = [float(speed)]
-        for b in range(len(labels)):
-            row += [
-                float(diagram.frequency[k, b]),
-                float(diagram.log_dec[k, b]),
-                diagram.direction[b] if whirl is None else str(whirl[k, b]),
-                bool(unstable[k, b]),
-            ]
-        rows.append(row)
-    crossings = [(c.direction, labels[c.branch], c.speed, c.log_dec) for c in diagram.crossings]
-    return columns, rows, crossings
-
-
-def _along_rows(data: ReportData):
-    for item in data.near:
-        W = item.response.W[0]
-        for i, x in enumerate(item.response.x):
-            yield (
-                item.mode,
-                item.speed,
-                float(x),
-                int(item.response.side[i]),
-                float(abs(W[i])),
-                float(W[i].real),
-                float(W[i].imag),
-            )
-
-
-def _stress_rows(data: ReportData):
-    for item in data.near:
-        s = item.stress
-        for i, x in enumerate(s.x):
-            yield (
-                item.mode,
-                s.speed,
-                float(x),
-                int(s.side[i]),
-                float(s.deflection[i]),
-                float(s.moment[i]),
-                float(s.shear[i]),
-                float(s.sigma[i]),
-                float(s.tau[i]),
-                float(s.reduced[i]),
-            )
-
-
-def _mode_rows(data: ReportData):
-    counts: dict[str, int] = {}
-    for mode in data.modes:
-        counts[mode.direction] = counts.get(mode.direction, 0) + 1
-        for i, x in enumerate(mode.x):
-            yield (
-                mode.direction,
-                counts[mode.direction],
-                mode.speed,
-                mode.log_dec,
-                float(x),
-                int(mode.side[i]),
-                float(mode.W[i].real),
-                float(mode.W[i].imag),
-            )
-
-
-def _stations(data: ReportData):
+def _stations(data: ReportData) -> list[Column]:
     lay = data.layout
-    for j, x in enumerate(lay.x):
+    what = []
+    for j in range(lay.x.size):
         items = [f"disk {i + 1}" for i in lay.disks[j]]
         items += [f"bearing {i + 1}" for i in lay.bearings[j]]
         if lay.segment_ends[j]:
             items.append("segment end")
-        yield (j + 1, float(x), "; ".join(items))  # numbered from 1
+        what.append("; ".join(items))
+    station = np.arange(1, lay.x.size + 1)  # numbered from 1
+    return [("station", station), ("x [m]", np.asarray(lay.x, float)), ("what", what)]
+
+
+def _campbell(data: ReportData) -> list[Column]:
+    """One row per spin speed; each branch's frequency, log decrement, whirl and
+    stability side by side."""
+    spec = data.campbell.data_spec()
+    columns: list[Column] = [("spin speed [rad/s]", spec_values(spec, "speed"))]
+    whirl = "whirl" if "whirl" in spec.data else None
+    for b, label in enumerate(spec_values(spec, "label").tolist()):
+        columns += [
+            (f"{label} frequency [rad/s]", spec_values(spec, "frequency", branch=b)),
+            (f"{label} log decrement [-]", spec_values(spec, "log_dec", branch=b)),
+            (
+                f"{label} whirl",
+                spec_values(spec, "direction", branch=b)
+                if whirl is None
+                else spec_values(spec, whirl, branch=b),
+            ),
+            (f"{label} unstable", spec_values(spec, "unstable", branch=b)),
+        ]
+    return columns
+
+
+def _crossings(data: ReportData) -> list[Column]:
+    spec = data.campbell.data_spec()
+    labels = spec_values(spec, "label")
+    return [
+        ("whirl", spec_values(spec, "crossing_direction")),
+        ("branch", labels[spec_values(spec, "crossing_branch") - 1]),
+        ("critical speed [rad/s]", spec_values(spec, "crossing_speed")),
+        ("log decrement [-]", spec_values(spec, "crossing_log_dec")),
+    ]
+
+
+def _sweep(direction: str) -> Callable[[ReportData], list[Column] | None]:
+    """The response sweep of one direction: one row per speed; ``|W|`` (the orbit's
+    semi-major axis), phase and dB of each position, then on anisotropic supports the
+    circular components ``|A|``, ``|B|`` of every position (both whirls in one file:
+    no backward file that would be a copy of the forward one)."""
+
+    def columns(data: ReportData) -> list[Column] | None:
+        if direction == "backward" and not data.rotor.isotropic:
+            return None
+        spec = data.response(direction).data_spec()
+        out: list[Column] = [("speed [rad/s]", spec_values(spec, "speed"))]
+        labels = [position.label for position in data.positions]
+        for p, name in enumerate(labels):
+            out += [
+                (f"{name} |W| [m]", spec_values(spec, "amplitude", position=p)),
+                (f"{name} phase [rad]", spec_values(spec, "phase", position=p)),
+                (f"{name} amplitude [dB]", spec_values(spec, "amplitude_db", position=p)),
+            ]
+        if not data.rotor.isotropic:
+            for p, name in enumerate(labels):
+                out += [
+                    (f"{name} |A| forward [m]", spec_values(spec, "forward_amplitude", position=p)),
+                    (
+                        f"{name} |B| backward [m]",
+                        spec_values(spec, "backward_amplitude", position=p),
+                    ),
+                ]
+        return out
+
+    return columns
+
+
+def _along(data: ReportData) -> list[Column] | None:
+    """The response along the shaft near each forward critical speed."""
+    if not data.near:
+        return None
+    blocks = []
+    for item in data.near:
+        spec = item.response.data_spec()
+        W = spec_values(spec, "W", speed=0)
+        blocks.append(
+            [
+                ("mode", np.asarray(item.mode)),
+                ("speed [rad/s]", spec_values(spec, "speed")[0]),
+                ("x [m]", spec_values(spec, "x")),
+                ("side", spec_values(spec, "side").astype(int)),
+                ("|W| [m]", np.abs(W)),
+                ("Re W [m]", W.real),
+                ("Im W [m]", W.imag),
+            ]
+        )
+    return stacked(blocks)
+
+
+def _orbits(data: ReportData) -> list[Column] | None:
+    """The orbits drawn: phasors ``Y``, ``Z`` and the ellipse at every position, near
+    each forward critical speed and at the operating speeds."""
+    items = [(f"F{n.mode}", n.response, 0) for n in data.near]
+    if data.operating is not None:
+        items += [("operating", data.operating, k) for k in range(data.operating.speed.size)]
+    blocks = []
+    for what, response, row in items:
+        spec = response.data_spec()
+        for position in data.positions:
+            at = {"speed": row, "position": response.index(position.x)}
+            Y, Z = spec_values(spec, "y", **at), spec_values(spec, "z", **at)
+            blocks.append(
+                [
+                    ("at", np.asarray(what)),
+                    ("speed [rad/s]", spec_values(spec, "speed")[row]),
+                    ("position", np.asarray(position.label)),
+                    ("x [m]", np.asarray(float(position.x))),
+                    ("Re Y [m]", Y.real),
+                    ("Im Y [m]", Y.imag),
+                    ("Re Z [m]", Z.real),
+                    ("Im Z [m]", Z.imag),
+                    ("semi-major axis [m]", spec_values(spec, "major", **at)),
+                    ("semi-minor axis [m]", spec_values(spec, "minor", **at)),
+                    ("major axis angle [rad]", spec_values(spec, "major_angle", **at)),
+                    ("whirl", spec_values(spec, "whirl", **at)),
+                ]
+            )
+    return stacked(blocks) or None
+
+
+def _stresses(data: ReportData) -> list[Column] | None:
+    """Stress amplitudes along the shaft near each forward critical speed."""
+    if not data.near:
+        return None
+    blocks = []
+    for item in data.near:
+        spec = item.stress.data_spec()
+        block: list[Column] = [
+            ("mode", np.asarray(item.mode)),
+            ("speed [rad/s]", spec_values(spec, "speed")),
+            ("x [m]", spec_values(spec, "x")),
+            ("side", spec_values(spec, "side").astype(int)),
+        ]
+        for name, header in STRESS_COLUMNS:
+            block.append((header, spec_values(spec, name)))
+        blocks.append(block)
+    return stacked(blocks)
+
+
+#: The stress distribution's variables in stresses.csv, with their headers.
+STRESS_COLUMNS = (
+    ("deflection", "deflection [m]"),
+    ("moment", "moment [N m]"),
+    ("shear", "shear [N]"),
+    ("sigma", "sigma [Pa]"),
+    ("tau", "tau [Pa]"),
+    ("reduced", "reduced [Pa]"),
+)
+
+
+def _mode_shapes(data: ReportData) -> list[Column]:
+    """The mode shapes at the critical speeds, numbered from 1 in each direction."""
+    counts: dict[str, int] = {}
+    blocks = []
+    for mode in data.modes:
+        spec = mode.data_spec()
+        direction = str(spec_values(spec, "direction"))
+        counts[direction] = counts.get(direction, 0) + 1
+        W = spec_values(spec, "W")
+        blocks.append(
+            [
+                ("whirl", np.asarray(direction)),
+                ("mode", np.asarray(counts[direction])),
+                ("speed [rad/s]", spec_values(spec, "speed").astype(float)),
+                ("log decrement [-]", spec_values(spec, "log_dec").astype(float)),
+                ("x [m]", spec_values(spec, "x")),
+                ("side", spec_values(spec, "side").astype(int)),
+                ("Re W [-]", W.real),
+                ("Im W [-]", W.imag),
+            ]
+        )
+    return stacked(blocks)
+
+
+def _interference(data: ReportData) -> list[Column] | None:
+    """The interference diagram in SI: every (excitation, mode), its intersection speed
+    inside the diagram's span (empty beyond it) and its separation margin (empty
+    without an operating range)."""
+    if data.interference is None:
+        return None
+    spec = data.interference.data_spec()
+    factor, frequency = spec_values(spec, "factor"), spec_values(spec, "frequency")
+    speed = data.interference.speed
+    hit = frequency[None, :] / factor[:, None]
+    inside = (speed[0] <= hit) & (hit <= speed[-1])
+    margin = spec_values(spec, "margin") if "margin" in spec.data else np.full(hit.shape, np.nan)
+    shape = hit.shape
+    return [
+        ("excitation", np.repeat(spec_values(spec, "excitation"), shape[1])),
+        ("label", np.repeat(spec_values(spec, "label").astype(str), shape[1])),
+        ("order [-]", np.repeat(factor.astype(float), shape[1])),
+        ("mode", np.tile(spec_values(spec, "mode"), shape[0])),
+        ("natural frequency [rad/s]", np.tile(frequency.astype(float), shape[0])),
+        ("intersection speed [rad/s]", np.where(inside, hit, np.nan).reshape(-1)),
+        ("separation margin [-]", np.asarray(margin, float).reshape(-1)),
+    ]
+
+
+def _torsion(data: ReportData) -> list[Column] | None:
+    """Torsional and axial natural frequencies in SI."""
+    found = [r for r in (data.torsional, data.axial) if r is not None]
+    if not found:
+        return None
+    blocks = []
+    for result in found:
+        spec = result.data_spec()
+        frequency = spec_values(spec, "frequency").astype(float)
+        blocks.append(
+            [
+                ("vibration", spec_values(spec, "kind")),
+                ("mode", spec_values(spec, "mode")),
+                ("natural frequency [rad/s]", frequency),
+                ("natural frequency [Hz]", frequency / (2 * np.pi)),
+            ]
+        )
+    return stacked(blocks)
 
 
 #: Files written besides the tables' CSVs: name -> what it holds.
@@ -245,28 +314,6 @@ DATA_FILES = {
 }
 
 
-def _interference_rows(data: ReportData):
-    """The interference diagram in SI: every (excitation, mode), its intersection speed
-    inside the diagram's span (None beyond it) and its separation margin (None without
-    an operating range)."""
-    diagram = data.interference
-    assert diagram is not None
-    for e, label in enumerate(diagram.labels):
-        for n, value in enumerate(diagram.frequency):
-            hit = float(value / diagram.factor[e])
-            inside = diagram.speed[0] <= hit <= diagram.speed[-1]
-            margin = None if diagram.margin is None else float(diagram.margin[e, n])
-            yield (
-                e + 1,
-                label,
-                float(diagram.factor[e]),
-                n + 1,
-                float(value),
-                hit if inside else None,
-                margin,
-            )
-
-
 def _si_tables(data: ReportData) -> dict[str, Table]:
     """The tables in SI units (rad/s, m 0-pk) for report.json, whatever the model's
     ``[analysis] units`` chose for people."""
@@ -288,126 +335,38 @@ def data_files(data: ReportData) -> dict[str, str]:
     return {name: what for name, what in DATA_FILES.items() if name not in skip}
 
 
-def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
-    """Write every data file into ``folder``; returns them by file name."""
-    folder.mkdir(parents=True, exist_ok=True)
-    written: dict[str, Path] = {}
-    all_tables = tables(data)
-    for key, table in all_tables.items():
-        if key == "max_stress" and not data.near:
-            continue  # no forward critical speed in the range: nothing near one to write
-        written[f"{key}.csv"] = write_csv(folder / f"{key}.csv", table.columns, table.rows)
-    model = dump_model(data.rotor, data.options.as_given())
-    written["model.toml"] = atomic_write(folder / "model.toml", text_writer(model))
-    written["stations.csv"] = write_csv(
-        folder / "stations.csv", ("station", "x [m]", "what"), _stations(data)
-    )
-    columns, rows, crossings = _campbell(data)
-    written["campbell.csv"] = write_csv(folder / "campbell.csv", columns, rows)
-    written["campbell_crossings.csv"] = write_csv(
-        folder / "campbell_crossings.csv",
-        ("whirl", "branch", "critical speed [rad/s]", "log decrement [-]"),
-        crossings,
-    )
-    # On anisotropic supports there is one response (its |A|, |B| columns carry both
-    # whirl components): no backward file that would be a copy of the forward one.
-    for direction in ("forward", "backward") if data.rotor.isotropic else ("forward",):
-        name = f"response_{direction}.csv"
-        written[name] = write_csv(folder / name, _sweep_columns(data), _sweep_rows(data, direction))
-    if data.near:  # (no forward critical speed in the range: nothing near one)
-        written["shaft_response.csv"] = write_csv(
-            folder / "shaft_response.csv",
-            ("mode", "speed [rad/s]", "x [m]", "side", "|W| [m]", "Re W [m]", "Im W [m]"),
-            _along_rows(data),
-        )
-    orbits = list(_orbits(data))
-    if orbits:
-        written["orbits.csv"] = write_csv(
-            folder / "orbits.csv",
-            (
-                "at",
-                "speed [rad/s]",
-                "position",
-                "x [m]",
-                "Re Y [m]",
-                "Im Y [m]",
-                "Re Z [m]",
-                "Im Z [m]",
-                "semi-major axis [m]",
-                "semi-minor axis [m]",
-                "major axis angle [rad]",
-                "whirl",
-            ),
-            orbits,
-        )
-    if data.near:
-        written["stresses.csv"] = write_csv(
-            folder / "stresses.csv",
-            (
-                "mode",
-                "speed [rad/s]",
-                "x [m]",
-                "side",
-                "deflection [m]",
-                "moment [N m]",
-                "shear [N]",
-                "sigma [Pa]",
-                "tau [Pa]",
-                "reduced [Pa]",
-            ),
-            _stress_rows(data),
-        )
-    written["mode_shapes.csv"] = write_csv(
-        folder / "mode_shapes.csv",
-        (
-            "whirl",
-            "mode",
-            "speed [rad/s]",
-            "log decrement [-]",
-            "x [m]",
-            "side",
-            "Re W [-]",
-            "Im W [-]",
-        ),
-        _mode_rows(data),
-    )
-    if data.interference is not None:
-        written["interference.csv"] = write_csv(
-            folder / "interference.csv",
-            (
-                "excitation",
-                "label",
-                "order [-]",
-                "mode",
-                "natural frequency [rad/s]",
-                "intersection speed [rad/s]",
-                "separation margin [-]",
-            ),
-            _interference_rows(data),
-        )
-    found = [r for r in (data.torsional, data.axial) if r is not None]
-    if found:
-        written["torsion.csv"] = write_csv(
-            folder / "torsion.csv",
-            ("vibration", "mode", "natural frequency [rad/s]", "natural frequency [Hz]"),
-            [
-                (r.kind, k, float(w), float(w) / (2 * np.pi))
-                for r in found
-                for k, w in enumerate(r.frequency, start=1)
-            ],
-        )
+#: The writer of each data file besides the tables' CSVs and model.toml, in the
+#: order they are written: its columns, or None where the report has none.
+WRITERS: dict[str, Callable[[ReportData], list[Column] | None]] = {
+    "stations.csv": _stations,
+    "campbell.csv": _campbell,
+    "campbell_crossings.csv": _crossings,
+    "response_forward.csv": _sweep("forward"),
+    "response_backward.csv": _sweep("backward"),
+    "shaft_response.csv": _along,
+    "orbits.csv": _orbits,
+    "stresses.csv": _stresses,
+    "mode_shapes.csv": _mode_shapes,
+    "interference.csv": _interference,
+    "torsion.csv": _torsion,
+}
+
+
+def _report_json(data: ReportData, all_tables: dict[str, Table]) -> str:
+    """report.json: every table in SI, the options, warnings, notes and files."""
+    options = data.options
     document = {
         "model": data.rotor.name,
         "source": data.source,
         "options": {
-            "speed_range": list(data.options.speed_range),
-            "speed_range_given": data.options.speed_range_given,
-            "speed_points": data.options.speed_points,
-            "modes": data.options.modes,
+            "speed_range": list(options.speed_range),
+            "speed_range_given": options.speed_range_given,
+            "speed_points": options.speed_points,
+            "modes": options.modes,
             "operating_range": None
-            if data.options.operating_range is None
-            else list(data.options.operating_range),
-            "allowable_stress": data.options.allowable_stress,
+            if options.operating_range is None
+            else list(options.operating_range),
+            "allowable_stress": options.allowable_stress,
         },
         "tables": {
             key: _table_json(table)
@@ -427,6 +386,26 @@ def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
             "side": "-1 left of a station, +1 right of it, 0 inside a field",
         },
     }
-    text = json.dumps(json_value(document), indent=1, allow_nan=False) + "\n"
+    return json.dumps(json_value(document), indent=1, allow_nan=False) + "\n"
+
+
+def write_data(data: ReportData, folder: Path) -> dict[str, Path]:
+    """Write every data file into ``folder`` (each whole or not at all); returns them by
+    file name: the tables' CSVs, model.toml, the files of :data:`WRITERS` that the
+    report has, report.json."""
+    folder.mkdir(parents=True, exist_ok=True)
+    written: dict[str, Path] = {}
+    all_tables = tables(data)
+    for key, table in all_tables.items():
+        if key == "max_stress" and not data.near:
+            continue  # no forward critical speed in the range: nothing near one to write
+        written[f"{key}.csv"] = write_csv(folder / f"{key}.csv", table.columns, table.rows)
+    model = dump_model(data.rotor, data.options.as_given())
+    written["model.toml"] = atomic_write(folder / "model.toml", text_writer(model))
+    for name, writer in WRITERS.items():
+        columns = writer(data)
+        if columns is not None:
+            written[name] = write_columns(folder / name, columns)
+    text = _report_json(data, all_tables)
     written["report.json"] = atomic_write(folder / "report.json", text_writer(text))
     return written

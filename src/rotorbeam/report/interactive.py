@@ -63,11 +63,13 @@ import math
 from collections.abc import Callable, Sequence
 from html import escape
 from importlib import resources
+from typing import Any
 
 import numpy as np
 
 from rotorbeam import plotting
 from rotorbeam.analysis.campbell import critically_damped_text
+from rotorbeam.analysis.modes import ModeShape
 from rotorbeam.curves import aligned_shape, branch_runs, orbit_points, unwrapped_phase
 from rotorbeam.display import DisplayUnits
 from rotorbeam.labels import axes_text, branch_labels
@@ -78,10 +80,10 @@ __all__ = ["CSS", "KEYS", "figure_html", "plot_data", "script_html"]
 
 #: Grey of reference lines (critical speeds), as in the static figures.
 _REFERENCE = "#8c8c8c"
-_DASHED = [6, 3]
-_DOTTED = [1.5, 2.5]
-_DASH_DOT = [6, 2, 1.5, 2]
-_STYLES = {"-": [], "--": _DASHED, ":": _DOTTED, "-.": _DASH_DOT}
+_DASHED: list[float] = [6, 3]
+_DOTTED: list[float] = [1.5, 2.5]
+_DASH_DOT: list[float] = [6, 2, 1.5, 2]
+_STYLES: dict[str, list[float]] = {"-": [], "--": _DASHED, ":": _DOTTED, "-.": _DASH_DOT}
 
 CSS = """
 .rb-plot { margin: 0 0 4px; }
@@ -124,6 +126,8 @@ class _Figure:
         linkx: bool = False,
         columns: int = 1,
     ):
+        self.arrays: dict[str, list[Any]] = {}
+        self.panels: list[dict[str, Any]] = []
         self.document: dict[str, object] = {
             "key": key,
             "title": title,
@@ -134,30 +138,29 @@ class _Figure:
                 "amplitude": units.amplitude_unit,
                 "phase": units.phase,
             },
-            "arrays": {},
-            "panels": [],
+            "arrays": self.arrays,
+            "panels": self.panels,
         }
 
     def array(self, name: str, values: object) -> str:
         """Add an array of numbers (not finite: null); returns its name."""
-        arrays = self.document["arrays"]
-        assert name not in arrays, name
+        assert name not in self.arrays, name
         flat = np.asarray(values, dtype=float).ravel()
-        arrays[name] = [_number(v) for v in flat]
+        self.arrays[name] = [_number(v) for v in flat]
         return name
 
     def shared(self, name: str, values: object) -> str:
         """:meth:`array`, or the array of that name already added (the same numbers
         drawn in two panels are written once)."""
-        return name if name in self.document["arrays"] else self.array(name, values)
+        return name if name in self.arrays else self.array(name, values)
 
     def text(self, name: str, values: Sequence[str]) -> str:
         """Add an array of words (shown by the readout); returns its name."""
-        self.document["arrays"][name] = [str(v) for v in values]
+        self.arrays[name] = [str(v) for v in values]
         return name
 
-    def panel(self, **options: object) -> dict[str, object]:
-        panel: dict[str, object] = {
+    def panel(self, **options: object) -> dict[str, Any]:
+        panel: dict[str, Any] = {
             "title": "",
             "xscale": "linear",
             "yscale": "linear",
@@ -176,7 +179,7 @@ class _Figure:
             "ybands": [],
         }
         panel.update(options)
-        self.document["panels"].append(panel)
+        self.panels.append(panel)
         return panel
 
 
@@ -325,7 +328,7 @@ def _bode(data: ReportData, kind: str) -> dict[str, object]:
         color = colors[n]
         a = figure.array(f"amplitude {label}", shown[:, column])
         p = figure.array(f"phase {label}", angles[:, column])
-        extra = [("phase", units.phase, p)]
+        extra: list[tuple[str, str, str]] = [("phase", units.phase, p)]
         if split:
             fa = figure.array(
                 f"|A| {label}", units.amplitude_value(response.forward_amplitude[:, column])
@@ -711,7 +714,7 @@ def _items(data: ReportData) -> list[dict[str, object]]:
 def _modes(data: ReportData) -> dict[str, object]:
     """Forward and backward mode of each order in one panel: the shape turned so that
     its largest point is real (its real part, and |W| thin), largest |W| = 1."""
-    orders: dict[int, dict[str, object]] = {}
+    orders: dict[int, dict[str, ModeShape]] = {}
     counts: dict[str, int] = {}
     for mode in data.modes:  # as plotting.mode_shapes_figure pairs them
         name = mode.direction if mode.direction == "backward" else "forward"
@@ -723,9 +726,9 @@ def _modes(data: ReportData) -> dict[str, object]:
     for k, pair in sorted(orders.items()):
         series = []
         for name in ("forward", "backward"):
-            mode = pair.get(name)
-            if mode is None:
+            if name not in pair:
                 continue
+            mode = pair[name]
             x = figure.array(f"x {name} {k}", mode.x)
             turned = aligned_shape(mode.W)  # as the static figure
             y = figure.array(f"Re W {name} {k}", turned.real)

@@ -9,11 +9,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import SupportsFloat
 
 import numpy as np
 
 from rotorbeam.analysis.campbell import CRITICALLY_DAMPED_LOG_DEC, critically_damped_text
+from rotorbeam.analysis.critical import CriticalSpeeds
 from rotorbeam.analysis.magnetic import ISO_14839_ZONES
+from rotorbeam.analysis.static import JournalLoads
 from rotorbeam.display import DisplayUnits
 from rotorbeam.layout import Layout
 from rotorbeam.model import Rotor
@@ -147,7 +150,7 @@ def _support_kind(bearing, units) -> str:
     return kind
 
 
-def _load(value: object) -> float | None:
+def _load(value: SupportsFloat | None) -> float | None:
     return None if value is None else float(value)
 
 
@@ -161,13 +164,13 @@ def bearings_table(data: ReportData) -> Table:
     loads = [None] * len(bearings) if data.static is None else data.static.bearing_load
     load_note = " Static load: under gravity, from the static line." if data.static else ""
     if all(b.k is not None for b in bearings):
-        rows = [
+        rows: list[tuple[object, ...]] = [
             (i + 1, b.x, _station_of(data.layout, b.x), b.k, b.c, _load(loads[i]))
             for i, b in enumerate(bearings)
         ]
-        columns = ("#", "x [m]", "station", "k [N/m]", "c [N s/m]", "static load [N]")
+        header = ("#", "x [m]", "station", "k [N/m]", "c [N s/m]", "static load [N]")
         note = (rigid + load_note).strip()
-        return Table("bearings", "Bearings (isotropic)", columns, tuple(rows), note)
+        return Table("bearings", "Bearings (isotropic)", header, tuple(rows), note)
     masses = any(np.any(b.table()[1][:, 2] != 0) for b in bearings)
     groups = [("k", "N/m", 0), ("c", "N s/m", 1)] + ([("m", "kg", 2)] if masses else [])
     units = data.options.units
@@ -330,6 +333,12 @@ def _margin(speed: float, operating_range: tuple[float, float] | None) -> float 
     return 0.0
 
 
+def _log_decs(critical: CriticalSpeeds, direction: str) -> np.ndarray:
+    """The log decrements of one direction (empty: undamped)."""
+    decs = critical.log_dec(direction)
+    return np.zeros(0) if decs is None else decs
+
+
 def critical_rows(data: ReportData) -> Table:
     """Critical speeds, forward and backward, with and without the shaft's gyroscopic
     moment (the paper's Tables 2-3), log decrements where damped."""
@@ -371,7 +380,7 @@ def critical_rows(data: ReportData) -> Table:
         for k, speed in enumerate(speeds):
             row: list[object] = [direction, k + 1, *units.speed_cells(speed)]
             if damped:
-                row.append(float(main.log_dec(direction)[k]))
+                row.append(float(_log_decs(main, direction)[k]))
             if peak:
                 row.append(_shown(units.speed_value, readings[direction].get(k + 1)))
             other = float(others[k]) if k < others.size else None
@@ -384,7 +393,7 @@ def critical_rows(data: ReportData) -> Table:
                 row.append(_margin(float(speed), operating))
             if beyond or overdamped:
                 said = [] if low <= speed <= high else ["beyond the speed range: here only"]
-                decrement = float(main.log_dec(direction)[k]) if damped else 0.0
+                decrement = float(_log_decs(main, direction)[k]) if damped else 0.0
                 if decrement > CRITICALLY_DAMPED_LOG_DEC:
                     said.append(f"API 684: {critically_damped_text(decrement)}")
                 row.append("; ".join(said))
@@ -433,7 +442,8 @@ def peak_table(data: ReportData) -> Table:
     }
     for peak in data.peaks:
         position = data.positions[peak.position]
-        top = tops[peak.direction][peak.position]
+        sweep_top = tops[peak.direction]
+        top = 0.0 if sweep_top is None else float(sweep_top[peak.position])
         amplitude = peak.amplitude if peak.found else None
         if amplitude is not None and math.isinf(amplitude):
             db = None
@@ -610,7 +620,7 @@ def assessment_tables(data: ReportData) -> list[Table]:
         "the user's edition of the applicable standard differs, it wins). Verdict: "
         f"{assessment.verdict}."
     )
-    if loads is not None:
+    if isinstance(loads, JournalLoads):
         source = (
             "given by the model file"
             if loads.source == "machine"

@@ -148,6 +148,9 @@ class ShaftResponse(Tabular):
         data = {
             "amplitude": Variable(both, self.amplitude, "m", "semi-major axis of the orbit, 0-pk"),
             "phase": Variable(both, self.phase, "rad", "arg W of the forward component"),
+            "amplitude_db": Variable(
+                both, self.amplitude_db, "dB", "20 log10(amplitude / its largest over the speeds)"
+            ),
         }
         for name, unit, what in (
             ("W", "m", "displacement"),
@@ -166,6 +169,8 @@ class ShaftResponse(Tabular):
             ("major", self.major, "m", "semi-major axis of the orbit"),
             ("minor", self.minor, "m", "semi-minor axis of the orbit"),
             ("major_angle", self.major_angle, "rad", "major axis from y towards z"),
+            ("y", y, "m", "phasor Y, w_y = Re(Y exp(j Omega t))"),
+            ("z", z, "m", "phasor Z, w_z = Re(Z exp(j Omega t))"),
             ("y_amplitude", np.abs(y), "m", "|Y|, w_y = Re(Y exp(j Omega t))"),
             ("y_phase", np.angle(y), "rad", "arg Y"),
             ("z_amplitude", np.abs(z), "m", "|Z|"),
