@@ -12,7 +12,6 @@ peak).
 
 from __future__ import annotations
 
-import csv
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -23,6 +22,7 @@ import numpy as np
 
 from rotorbeam.files import atomic_write
 from rotorbeam.results import json_array
+from rotorbeam.results.columns import write_columns
 from rotorbeam.study.spec import Study
 
 if TYPE_CHECKING:  # optional dependency ([data] extra)
@@ -52,16 +52,6 @@ _MODES = {
     "forward_log_decs": "forward_log_dec",
     "backward_log_decs": "backward_log_dec",
 }
-
-
-def _atomic_write(path: Path, write) -> None:
-    """Write ``path`` (text, UTF-8) through :func:`rotorbeam.files.atomic_write`."""
-
-    def text(temporary: Path) -> None:
-        with temporary.open("w", newline="", encoding="utf-8") as stream:
-            write(stream)
-
-    atomic_write(path, text)
 
 
 def _nan(value: Any) -> float:
@@ -144,21 +134,11 @@ class StudyResults:
         return cols
 
     def write_csv(self, path: Path) -> None:
-        """``results.csv``: one row per sample (numbered from 1), units in the headers."""
-        cols = self.columns()
-
-        def cell(value: Any) -> Any:
-            if isinstance(value, float | np.floating):
-                return "" if math.isnan(value) else repr(float(value))  # inf: "inf"
-            return value
-
-        def write(stream) -> None:
-            writer = csv.writer(stream)
-            writer.writerow([h for h, _ in cols])
-            for i in range(self.n_samples):
-                writer.writerow([cell(c[i]) for _, c in cols])
-
-        _atomic_write(Path(path), write)
+        """``results.csv``: one row per sample (numbered from 1), units in the headers;
+        written by :func:`rotorbeam.results.columns.write_columns` (a float exactly, NaN
+        an empty cell, an unbounded value ``inf``), whole or not at all."""
+        columns = [(header, np.asarray(cells)) for header, cells in self.columns()]
+        write_columns(Path(path), columns)
 
     def to_xarray(self) -> xr.Dataset:
         """An ``xarray.Dataset``: dimensions ``sample`` (from 1), ``direction``
