@@ -3,14 +3,15 @@
 One :class:`StudyResults` holds every sample's parameter values and outputs, SI
 units: speeds rad/s, amplitudes m, stresses Pa, log decrements and margins as
 numbers. A missing number is ``NaN`` in the arrays, empty in the CSV and ``null``
-in JSON, and each sample's ``status`` / ``message`` / ``notes`` say why
-(``"failed"`` with the error, ``"pending"`` not run yet, or a note such as an
-undamped variant having no response peak).
+in JSON (an unbounded one ``inf`` in the arrays and the CSV, ``"inf"`` in JSON: the
+one serialiser's rules, :mod:`rotorbeam.results.serialise`), and each sample's
+``status`` / ``message`` / ``notes`` say why (``"failed"`` with the error,
+``"pending"`` not run yet, or a note such as an undamped variant having no response
+peak).
 """
 
 from __future__ import annotations
 
-import csv
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -20,6 +21,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from rotorbeam.files import atomic_write
+from rotorbeam.results import json_array
+from rotorbeam.results.columns import write_columns
 from rotorbeam.study.spec import Study
 
 if TYPE_CHECKING:  # optional dependency ([data] extra)
@@ -49,16 +52,6 @@ _MODES = {
     "forward_log_decs": "forward_log_dec",
     "backward_log_decs": "backward_log_dec",
 }
-
-
-def _atomic_write(path: Path, write) -> None:
-    """Write ``path`` (text, UTF-8) through :func:`rotorbeam.files.atomic_write`."""
-
-    def text(temporary: Path) -> None:
-        with temporary.open("w", newline="", encoding="utf-8") as stream:
-            write(stream)
-
-    atomic_write(path, text)
 
 
 def _nan(value: Any) -> float:
@@ -106,22 +99,17 @@ class StudyResults:
         return np.array([s == "ok" for s in self.text["status"]], dtype=bool)
 
     def document(self) -> dict[str, Any]:
-        """The ``--json`` document's ``parameters``, ``results`` and ``units``."""
-
-        def plain(array: np.ndarray) -> list:
-            return [
-                plain(row) if np.ndim(row) else (float(row) if math.isfinite(row) else None)
-                for row in array
-            ]
-
-        results: dict[str, Any] = {k: plain(v) for k, v in self.arrays.items()}
+        """The ``--json`` document's ``parameters``, ``results`` and ``units``, its
+        numbers as :func:`rotorbeam.results.json_array` writes them (NaN ``null``, an
+        unbounded value ``"inf"``)."""
+        results: dict[str, Any] = {k: json_array(v) for k, v in self.arrays.items()}
         results.update({k: list(v) for k, v in self.text.items()})
         units = dict(UNITS)
         units.update(
             {f"parameters.{n}": u for n, u in zip(self.names, self.parameter_units, strict=True)}
         )
         return {
-            "parameters": {n: plain(self.values[:, j]) for j, n in enumerate(self.names)},
+            "parameters": {n: json_array(self.values[:, j]) for j, n in enumerate(self.names)},
             "results": results,
             "units": units,
         }
@@ -146,21 +134,11 @@ class StudyResults:
         return cols
 
     def write_csv(self, path: Path) -> None:
-        """``results.csv``: one row per sample (numbered from 1), units in the headers."""
-        cols = self.columns()
-
-        def cell(value: Any) -> Any:
-            if isinstance(value, float | np.floating):
-                return repr(float(value)) if math.isfinite(value) else ""
-            return value
-
-        def write(stream) -> None:
-            writer = csv.writer(stream)
-            writer.writerow([h for h, _ in cols])
-            for i in range(self.n_samples):
-                writer.writerow([cell(c[i]) for _, c in cols])
-
-        _atomic_write(Path(path), write)
+        """``results.csv``: one row per sample (numbered from 1), units in the headers;
+        written by :func:`rotorbeam.results.columns.write_columns` (a float exactly, NaN
+        an empty cell, an unbounded value ``inf``), whole or not at all."""
+        columns = [(header, np.asarray(cells)) for header, cells in self.columns()]
+        write_columns(Path(path), columns)
 
     def to_xarray(self) -> xr.Dataset:
         """An ``xarray.Dataset``: dimensions ``sample`` (from 1), ``direction``
