@@ -20,9 +20,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotorbeam.analysis.level1_path import (
+    FirstForwardPath,
+    follow_first_forward,
+    same_root,
+    trusted_step,
+)
 from rotorbeam.analysis.roots import brentq
-from rotorbeam.analysis.whirl import whirl_frequencies
+from rotorbeam.analysis.whirl import Whirl, refine_whirl, whirl_frequencies
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
+from rotorbeam.layout import layout
 from rotorbeam.machine import anticipated_cross_coupling
 from rotorbeam.model import Bearing, Rotor
 from rotorbeam.results.tabular import DataSpec, Tabular, Variable
@@ -251,7 +258,7 @@ def _checked_sweep(q_a, q_max, points, speed) -> tuple[float | None, float, floa
     return q_a, speed, q_max
 
 
-def _first_forward_of(
+def _whirl_search_of(
     rotor: Rotor,
     speed: float,
     x: np.ndarray,
@@ -259,13 +266,22 @@ def _first_forward_of(
     count: int,
     solver: SolverName,
     notes: list[str],
-) -> Callable[[float], tuple[float, float]]:
-    """``q -> (log decrement, frequency)`` of the first forward mode with ``Q = q`` added.
+) -> Callable[[float], Whirl]:
+    """``q -> Whirl``: a whole whirl search with ``Q = q`` added, its first forward root
+    checked to be there.
 
-    The whirl finder's warnings, while the mode is stable, are added to ``notes``.
+    The whirl finder's warnings, while the first forward mode is stable, are added to
+    ``notes``. Each ``q`` is searched once (the sweep's end and ``Q_A`` are searched to
+    verify the followed root, and again if the sweep falls back to whole searches).
     """
+    searched: dict[float, Whirl] = {}
 
-    def first_forward(q: float) -> tuple[float, float]:
+    def search(q: float) -> Whirl:
+        if q not in searched:
+            searched[q] = _whole_search(q)
+        return searched[q]
+
+    def _whole_search(q: float) -> Whirl:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", RotorbeamWarning)
             whirl = whirl_frequencies(
@@ -276,17 +292,122 @@ def _first_forward_of(
             raise RotorbeamError(
                 f"Level I stability: no forward whirl root found at Q = {q:.6g} N/m"
             )
-        log_dec = float(root.log_dec[0])
-        if log_dec >= 0:
+        if root.log_dec[0] >= 0:
             # Unstable roots lie outside the whirl finder's counting rectangle, and its
             # UNSTABLE notes are the point of the sweep: keep the others, while stable.
             for item in caught:
                 text = str(item.message)
                 if "UNSTABLE" not in text and text not in notes:
                     notes.append(text)
-        return log_dec, float(root.frequency[0])
+        return whirl
+
+    return search
+
+
+def _first_forward_of(
+    search: Callable[[float], Whirl],
+) -> Callable[[float], tuple[float, float]]:
+    """``q -> (log decrement, frequency)`` of the first forward mode, each from a whole
+    whirl search (``search``, from :func:`_whirl_search_of`)."""
+
+    def first_forward(q: float) -> tuple[float, float]:
+        root = search(q).forward
+        return float(root.log_dec[0]), float(root.frequency[0])
 
     return first_forward
+
+
+def _refine_of(
+    rotor: Rotor, speed: float, x: np.ndarray, w: np.ndarray, solver: SolverName
+) -> Callable[[float, np.ndarray, np.ndarray], np.ndarray | None]:
+    """``(q, seeds, forward) -> roots``: the followed whirl roots refined by Newton's
+    method on the exact ``Delta`` of the rotor with ``Q = q``; None where a root did
+    not converge or the step is not trusted
+    (:func:`rotorbeam.analysis.level1_path.trusted_step`)."""
+
+    def refine(q: float, seeds: np.ndarray, forward: np.ndarray) -> np.ndarray | None:
+        lay = layout(with_cross_coupling(rotor, q, x, w))
+        roots, converged = refine_whirl(lay, speed, seeds, solver=solver)
+        if not converged.all() or not trusted_step(seeds, roots, forward):
+            return None
+        return roots
+
+    return refine
+
+
+def _along_path(
+    path: FirstForwardPath,
+    refine: Callable[[float, np.ndarray, np.ndarray], np.ndarray | None],
+    first_forward: Callable[[float], tuple[float, float]],
+) -> Callable[[float], tuple[float, float]]:
+    """``q -> (log decrement, frequency)`` of the followed root, refined from the path's
+    nearest roots (a whole search where that step is not trusted)."""
+
+    def along(q: float) -> tuple[float, float]:
+        seeds, forward = path.seeds(q)
+        roots = refine(q, seeds, forward)
+        if roots is None:
+            return first_forward(q)
+        root = roots[0]
+        return float(2 * np.pi * root.imag / abs(root.real)), float(abs(root.real))
+
+    return along
+
+
+def _sweep_by_path(
+    q: np.ndarray,
+    q_a: float | None,
+    search: Callable[[float], Whirl],
+    refine: Callable[[float, np.ndarray, np.ndarray], np.ndarray | None],
+    isotropic: bool,
+    report: Callable[[float], None],
+) -> FirstForwardPath | None:
+    """The first forward root followed over the sweep, verified by whole searches at its
+    end and at ``Q_A`` (within the sweep); None on a mode switch."""
+    path = follow_first_forward(q, search, refine, isotropic, report)
+    if path is not None and q_a is not None and q_a <= q[-1]:
+        seeds, forward = path.seeds(q_a)
+        roots = refine(q_a, seeds, forward)
+        whole = search(q_a).forward.eigenvalue[0]
+        if roots is None or not same_root(roots[0], whole):
+            return None
+    return path
+
+
+def _sweep(
+    q: np.ndarray,
+    q_a: float | None,
+    search: Callable[[float], Whirl],
+    first_forward: Callable[[float], tuple[float, float]],
+    refine: Callable[[float, np.ndarray, np.ndarray], np.ndarray | None] | None,
+    progress: Callable[[str, float], None] | None,
+) -> tuple[np.ndarray, np.ndarray, Callable[[float], tuple[float, float]]]:
+    """The log decrement and frequency of the first forward mode at each ``q``, and
+    ``q -> (log decrement, frequency)`` for the search of ``Q_0``.
+
+    The root followed from ``q`` to ``q`` (``refine`` given, no mode switch), else a
+    whole whirl search at each ``q``.
+    """
+    reached = [0.0]  # the fraction drawn: a fallback's sweep does not draw it again
+
+    def report(fraction: float) -> None:
+        if progress is not None and fraction > reached[0]:
+            reached[0] = fraction
+            progress("Level I stability", fraction)
+
+    if refine is not None:
+        isotropic = search(float(q[0])).forward.forward_share is None
+        path = _sweep_by_path(q, q_a, search, refine, isotropic, report)
+        if path is not None:
+            roots = path.first
+            log_dec = 2 * np.pi * roots.imag / np.abs(roots.real)
+            return log_dec, np.abs(roots.real), _along_path(path, refine, first_forward)
+    rows = []
+    for i, v in enumerate(q):  # a whole whirl search per value of Q
+        rows.append(first_forward(float(v)))
+        report((i + 1) / q.size)
+    sweep = np.array(rows)
+    return sweep[:, 0], sweep[:, 1], first_forward
 
 
 def _threshold(
@@ -380,6 +501,7 @@ def level1_stability(
     min_log_dec: float = 0.1,
     solver: SolverName = "assembled",
     progress: Callable[[str, float], None] | None = None,
+    track: bool = True,
 ) -> Level1Stability:
     """API 617 Level I stability sweep of the cross-coupled stiffness ``Q``.
 
@@ -414,6 +536,13 @@ def level1_stability(
     progress : callable, optional
         Called as ``progress(label, fraction)`` as the work goes on (fraction from
         0 to 1), e.g. to draw a progress line; it never changes the result.
+    track : bool
+        Follow the first forward root from ``Q`` to ``Q`` by Newton's method
+        (:mod:`rotorbeam.analysis.level1_path`: whole whirl searches at the sweep's
+        start and end and at ``Q_A`` verify it; on a mode switch a whole search at
+        every ``Q`` replaces it), ``Q_0`` from the followed root too; False: a whole
+        whirl search at every ``Q`` (and in every step of the search for ``Q_0``).
+        Both give the same roots, to Newton's tolerance.
 
     Returns
     -------
@@ -423,18 +552,14 @@ def level1_stability(
     x, w = _positions_and_shares(rotor, at, weights)
     q_a, speed, q_max = _checked_sweep(q_a, q_max, points, speed)
     notes: list[str] = []
-    first_forward = _first_forward_of(rotor, speed, x, w, count, solver, notes)
+    search = _whirl_search_of(rotor, speed, x, w, count, solver, notes)
+    first_forward = _first_forward_of(search)
     if q_max is None:  # Q_0 needs neither q_a nor q_max: step out until delta <= 0
         q_max = _reach(rotor, speed, first_forward)
     q = np.linspace(0.0, float(q_max), points)
-    rows = []
-    for i, v in enumerate(q):  # one whole whirl search per value of Q
-        rows.append(first_forward(float(v)))
-        if progress is not None:
-            progress("Level I stability", (i + 1) / q.size)
-    sweep = np.array(rows)
-    log_dec, frequency = sweep[:, 0], sweep[:, 1]
-    q_0, f_0 = _threshold(q, log_dec, frequency, speed, q_max, first_forward, notes)
+    refine = _refine_of(rotor, speed, x, w, solver) if track else None
+    log_dec, frequency, crossing = _sweep(q, q_a, search, first_forward, refine, progress)
+    q_0, f_0 = _threshold(q, log_dec, frequency, speed, q_max, crossing, notes)
     status, log_dec_a, ratio = _acceptance(
         q_a, q_0, q_max, min_ratio, min_log_dec, first_forward, notes
     )
