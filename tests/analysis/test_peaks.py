@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import warnings
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
 import rotorbeam as rb
 from rotorbeam.analysis.critical import critical_speeds
-from rotorbeam.analysis.peaks import resonance_peaks
+from rotorbeam.analysis.peaks import resonance_peaks, resonance_peaks_at
 
 from conftest import EXAMPLES, uniform_shaft
 
@@ -129,3 +130,37 @@ def test_the_default_sweep_stays_in_the_models_speed_range():
     machine = Machine(min_speed=300.0, mcs=400.0, trip=440.0)
     assert peak_reach(free, machine, found) == 1.25 * 440.0
     assert peak_reach(free, None, found) == 1.25 * 1500.0
+
+
+_PEAK_FIELDS = ("speed", "amplitude", "half_power", "amplification_factor")
+
+
+@pytest.mark.parametrize("anisotropic", [False, True])
+def test_peaks_at_several_positions_equal_one_call_per_position(paper_rotor, anisotropic):
+    # resonance_peaks_at reads every position from one sweep, one search for the peaks
+    # and one for the half-power speeds; each position's numbers must be those of its
+    # own resonance_peaks call. The response at a speed and position is the same
+    # arithmetic either way (measured: bitwise equal on these rotors and the steam
+    # turbine's standard unbalance runs); 1e-13 allows only round-off. Anisotropic: the
+    # paper's rotor (c = 2000) on cross-coupled bearings, forward and backward modes.
+    rotor = paper_rotor
+    if anisotropic:
+        c2000 = rb.load_model(EXAMPLES / "kandouci2024_c2000.toml")
+        bearing = dict(kyy=1e8, kzz=5e7, kyz=5e6, kzy=5e6, cyy=2000.0, czz=3000.0)
+        rotor = replace(c2000, bearings=tuple(rb.Bearing(b.x, **bearing) for b in c2000.bearings))
+    positions = [0.2, 0.6, 1.0]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", rb.RotorbeamWarning)
+        together = resonance_peaks_at(rotor, at=positions, count=3)
+        alone = [resonance_peaks(rotor, at=x, count=3) for x in positions]
+    assert len(together) == len(positions)
+    for x, mine, own in zip(positions, together, alone, strict=True):
+        assert mine.x == own.x == x and len(own) > 0
+        for name in _PEAK_FIELDS:
+            np.testing.assert_allclose(getattr(mine, name), getattr(own, name), rtol=1e-13)
+        np.testing.assert_array_equal(mine.critical_speed, own.critical_speed)
+        assert mine.speed_range == own.speed_range and mine.warnings == own.warnings
+    # Positions differ: a mix-up of positions would show (the peak heights differ).
+    assert not np.allclose(together[0].amplitude, together[1].amplitude)
+    with pytest.raises(rb.RotorbeamError, match="at ="):
+        resonance_peaks_at(rotor, at=[], count=3)

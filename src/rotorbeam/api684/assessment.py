@@ -16,7 +16,7 @@ import numpy as np
 
 from rotorbeam.analysis.campbell import CRITICALLY_DAMPED_LOG_DEC, critically_damped_text
 from rotorbeam.analysis.critical import critical_speeds
-from rotorbeam.analysis.peaks import resonance_peaks
+from rotorbeam.analysis.peaks import resonance_peaks_at
 from rotorbeam.analysis.stability import level1_stability
 from rotorbeam.analysis.ucs import critical_speed_map
 from rotorbeam.api684.criteria import (
@@ -389,16 +389,19 @@ def _mode_unbalance_run(rotor, mode: int, crit: float, dec: float, machine, load
 
 
 def _mode_peak(driven, crit: float, probes, speeds, count: int, critical):
-    """The largest response peak of the mode at ``crit`` over the probes.
+    """The largest response peak of the mode at ``crit`` over the probes (all read from
+    one sweep).
 
     Returns ``(speed, amplitude, amplification factor, probe)``, or ``None`` if no
     probe shows a peak of that mode.
     """
     best = None
-    for probe in probes:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", RotorbeamWarning)
-            r = resonance_peaks(driven, at=probe, speeds=speeds, count=count, critical=critical)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RotorbeamWarning)
+        every = resonance_peaks_at(
+            driven, at=list(probes), speeds=speeds, count=count, critical=critical
+        )
+    for probe, r in zip(probes, every, strict=True):
         mine = np.flatnonzero(np.isclose(r.critical_speed, crit, rtol=1e-9))
         for k in mine:
             if best is None or r.amplitude[k] > best[1]:
