@@ -191,6 +191,40 @@ def test_critical_speed_map_intersections_with_tabulated_bearings():
         assert not crossing.extrapolated
 
 
+@pytest.mark.parametrize("model", ["shaft", "journal_bearing_compressor.toml"])
+def test_intersections_on_the_exact_determinant_equal_those_on_the_map(model, monkeypatch):
+    # The crossings are found on the exact synchronous Delta of the rotor on supports
+    # k_b(N) (EXACT_CROSSINGS, one critical-speed search each to check the mode) and,
+    # as before, by Brent's method in log k on the map's curve N_c(k), whole searches at
+    # every step. The same crossings, to the latter's tolerance INTERSECTION_TOLERANCE
+    # in stiffness (the former's is far smaller, 1e-13 in speed) and half of it in speed
+    # (N_c(k) rises at most as sqrt(k)); measured at most 1.5e-11 on the steam turbine,
+    # 1.3e-12 on the compressor, 1.1e-13 on the shaft.
+    import rotorbeam.analysis.ucs as ucs
+
+    if model == "shaft":  # Timoshenko, gyroscopic: 3 modes over the speed-rising tables
+        table = dict(kyy=[1e6, 1e7, 1e8], kzz=[1e6, 3e7, 2e8], speeds=[0.0, 1000.0, 3000.0])
+        rotor = uniform_shaft(bearings=(rb.Bearing(0.0, **table), rb.Bearing(1.0, **table)))
+    else:
+        rotor = rb.load_model(EXAMPLES / model)
+    stiffness = np.append(np.logspace(5, 10, 11), np.inf)
+    exact = critical_speed_map(rotor, stiffness, count=3)
+    monkeypatch.setattr(ucs, "EXACT_CROSSINGS", False)
+    on_map = critical_speed_map(rotor, stiffness, count=3)
+    assert len(exact.intersections) == len(on_map.intersections) >= 8
+    for ours, theirs in zip(exact.intersections, on_map.intersections, strict=True):
+        assert (ours.mode, ours.bearing, ours.axis, ours.extrapolated) == (
+            theirs.mode,
+            theirs.bearing,
+            theirs.axis,
+            theirs.extrapolated,
+        )
+        tolerance = ucs.INTERSECTION_TOLERANCE
+        assert ours.stiffness == pytest.approx(theirs.stiffness, rel=tolerance)
+        assert ours.speed == pytest.approx(theirs.speed, rel=tolerance / 2)
+    np.testing.assert_array_equal(exact.forward, on_map.forward)
+
+
 # --- Level I stability: Q_0 against a finite-element model --------------------------
 
 

@@ -25,19 +25,25 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotorbeam.analysis.characteristic import characteristic, prepared
 from rotorbeam.analysis.critical import critical_speeds
 from rotorbeam.analysis.map_search import forward_map
 from rotorbeam.analysis.roots import brentq
 from rotorbeam.errors import RotorbeamError
+from rotorbeam.layout import layout
 from rotorbeam.model import Bearing, Rotor
 from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 from rotorbeam.solvers import SolverName
-from rotorbeam.supports import bearing_matrices
+from rotorbeam.supports import SupportTerms, bearing_matrices
 
 __all__ = ["CriticalSpeedMap", "MapIntersection", "critical_speed_map", "on_stiffness"]
 
 #: Relative tolerance of an intersection's stiffness (Brent's method in log k).
 INTERSECTION_TOLERANCE = 1e-10
+#: Find the intersections on the exact synchronous determinant of the rotor on the
+#: bearing's stiffness (False: Brent's method on the map's curves only, whole
+#: critical-speed searches at every step; the tests compare the two).
+EXACT_CROSSINGS = True
 
 
 @dataclass(frozen=True)
@@ -248,47 +254,165 @@ def _bearing_stiffness(bearing: Bearing, axis: int, speed) -> np.ndarray:
         return bearing_matrices(bearing, np.atleast_1d(speed))[:, 0, axis, axis]
 
 
+#: The intersection's speed from the exact determinant and the critical speed of the
+#: rotor on supports of the bearing's stiffness there agree to this (relative), or the
+#: crossing is searched on the map's curve instead: both are roots of the same exact
+#: ``Delta`` to about 1e-13, and another mode's critical speed is far further off.
+SAME_CROSSING = 1e-8
+#: Relative tolerance of an intersection's speed on the exact determinant (Brent's
+#: method): the stiffness there then follows to this times the bearing curve's slope in
+#: log-log (below 3 for oil films), far inside INTERSECTION_TOLERANCE.
+CROSSING_SPEED_TOLERANCE = 1e-13
+
+
+def _synchronous_on_supports(
+    rotor: Rotor, solver: SolverName
+) -> Callable[[np.ndarray, np.ndarray], np.ndarray] | None:
+    """``f(speeds, k)``: the synchronous forward ``Re Delta(N, N)`` of the rotor on
+    isotropic undamped supports of stiffness ``k`` per point, from one prepared
+    ``Delta`` (the support terms varying along the point axis); None where that does
+    not apply (another solver, a pedestal, or a rotor the fused kernel does not solve):
+    the crossings are then searched on the map's curves."""
+    if solver != "assembled" or any(b.pedestal is not None for b in rotor.bearings):
+        return None
+    unit_rotor = on_stiffness(rotor, 1.0)
+    lay = layout(unit_rotor)
+    target = prepared(lay)
+    if not target.fused:
+        return None
+    unit = lay.support_terms(np.zeros(1)).kd.real[0]  # the bearings at each station
+    zero = np.zeros((1, lay.n_stations), dtype=complex)
+
+    def f(speeds: np.ndarray, k: np.ndarray) -> np.ndarray:
+        speeds = np.asarray(speeds, dtype=float)
+        kd = (np.asarray(k, dtype=float)[:, None] * unit).astype(complex)
+        terms = SupportTerms(kd=kd, kc=zero, cd=zero, cc=zero, md=zero, mc=zero)
+        return characteristic(target, speeds, speeds, supports=terms).value.real
+
+    return f
+
+
+def _crossing_on_determinant(
+    sync: Callable[[np.ndarray, np.ndarray], np.ndarray],
+    rotor: Rotor,
+    bearing: Bearing,
+    axis: int,
+    mode: int,
+    low: float,
+    high: float,
+    solver: SolverName,
+    notes: list[str],
+) -> tuple[float, float] | None:
+    """The crossing of mode ``mode`` (from 0) with a bearing's curve between the map's
+    critical speeds ``low < high`` of that mode: the root of the exact synchronous
+    ``Delta`` of the rotor on supports ``k_b(N)``, checked to be the mode's critical
+    speed on those supports. ``(speed, stiffness)``, or None (the check fails or the
+    determinant does not change sign)."""
+
+    def g(n: float) -> float:
+        k = _bearing_stiffness(bearing, axis, n)
+        return float(sync(np.array([n]), k)[0])
+
+    g_low, g_high = g(low), g(high)
+    if not (np.isfinite(g_low) and np.isfinite(g_high)) or np.sign(g_low) == np.sign(g_high):
+        return None
+    n = float(
+        brentq(g, low, high, xtol=CROSSING_SPEED_TOLERANCE * low, rtol=CROSSING_SPEED_TOLERANCE)
+    )
+    stiff = float(_bearing_stiffness(bearing, axis, n)[0])
+    speed = float(_forward(rotor, stiff, mode + 1, solver, notes)[mode])
+    if not abs(speed - n) <= SAME_CROSSING * n:
+        return None  # another mode's root, or no root: search on the map's curve
+    return speed, stiff
+
+
+def _crossing_on_map(
+    rotor: Rotor,
+    bearing: Bearing,
+    axis: int,
+    mode: int,
+    low_k: float,
+    high_k: float,
+    solver: SolverName,
+    notes: list[str],
+) -> tuple[float, float]:
+    """The crossing by Brent's method in ``log k`` on the map's exact curve ``N_c(k)``
+    (each value a whole critical-speed search), between the map's stiffnesses
+    ``low_k < high_k``. ``(speed, stiffness)``."""
+
+    def h(t: float) -> float:
+        n = _forward(rotor, float(np.exp(t)), mode + 1, solver, notes)[mode]
+        return float(t - np.log(_bearing_stiffness(bearing, axis, n)[0]))
+
+    t = brentq(h, np.log(low_k), np.log(high_k), xtol=INTERSECTION_TOLERANCE)
+    stiff = float(np.exp(t))
+    return float(_forward(rotor, stiff, mode + 1, solver, notes)[mode]), stiff
+
+
+def _crossings_of(
+    rotor: Rotor,
+    bearing: Bearing,
+    axis: int,
+    k: np.ndarray,
+    forward: np.ndarray,
+    count: int,
+    sync: Callable[[np.ndarray, np.ndarray], np.ndarray] | None,
+    solver: SolverName,
+    notes: list[str],
+) -> list[tuple[int, float, float]]:
+    """Every crossing of one bearing axis' stiffness curve with the map's curves:
+    ``(mode, speed, stiffness)``, mode from 1."""
+    found: list[tuple[int, float, float]] = []
+    log_k = np.log(k)
+    for mode in range(count):
+        n_c = forward[:, mode]
+        good = np.isfinite(n_c)
+        kb = np.full(k.size, np.nan)
+        kb[good] = _bearing_stiffness(bearing, axis, n_c[good])
+        with np.errstate(invalid="ignore", divide="ignore"):
+            gap = log_k - np.log(kb)
+        change = np.flatnonzero(np.isfinite(gap[:-1]) & np.isfinite(gap[1:]))
+        change = change[np.sign(gap[change]) != np.sign(gap[change + 1])]
+        for j in change:
+            crossing = None
+            if sync is not None and n_c[j] < n_c[j + 1]:
+                crossing = _crossing_on_determinant(
+                    sync, rotor, bearing, axis, mode, n_c[j], n_c[j + 1], solver, notes
+                )
+            if crossing is None:
+                crossing = _crossing_on_map(
+                    rotor, bearing, axis, mode, k[j], k[j + 1], solver, notes
+                )
+            speed, stiff = crossing
+            if any(m == mode + 1 and abs(v - stiff) <= 1e-8 * stiff for m, _, v in found):
+                continue  # the same crossing, found from both sides of a grid point
+            found.append((mode + 1, speed, stiff))
+    return found
+
+
 def _intersections(rotor, k, forward, count, solver, notes) -> list[MapIntersection]:
+    """The crossings of the tabulated bearings' ``kyy`` and ``kzz`` curves with the
+    map's curves (each found once for bearings of the same table)."""
     finite = np.isfinite(k)
     k, forward = k[finite], forward[finite]
     if k.size < 2:
         return []
     out: list[MapIntersection] = []
     done: dict[tuple, list[tuple[int, float, float]]] = {}
-    log_k = np.log(k)
+    sync = None
     for i, bearing in enumerate(rotor.bearings):
         if bearing.speeds is None:
             continue
+        if sync is None:
+            sync = _synchronous_on_supports(rotor, solver) if EXACT_CROSSINGS else None
         name = bearing.name or f"B{i + 1}"
         for axis, label in ((0, "kyy"), (1, "kzz")):
             speeds, table = bearing.table()
             key = (speeds.tobytes(), table[:, 0, axis, axis].tobytes())
             if key not in done:
-                done[key] = []
-                for mode in range(count):
-                    n_c = forward[:, mode]
-                    good = np.isfinite(n_c)
-                    kb = np.full(k.size, np.nan)
-                    kb[good] = _bearing_stiffness(bearing, axis, n_c[good])
-                    with np.errstate(invalid="ignore", divide="ignore"):
-                        gap = log_k - np.log(kb)
-                    change = np.flatnonzero(np.isfinite(gap[:-1]) & np.isfinite(gap[1:]))
-                    change = change[np.sign(gap[change]) != np.sign(gap[change + 1])]
-                    for j in change:
-
-                        def h(t, mode=mode, bearing=bearing, axis=axis):
-                            n = _forward(rotor, float(np.exp(t)), mode + 1, solver, notes)[mode]
-                            return t - np.log(_bearing_stiffness(bearing, axis, n)[0])
-
-                        t = brentq(h, log_k[j], log_k[j + 1], xtol=INTERSECTION_TOLERANCE)
-                        stiff = float(np.exp(t))
-                        if any(
-                            m == mode + 1 and abs(v - stiff) <= 1e-8 * stiff
-                            for m, _, v in done[key]
-                        ):
-                            continue  # the same crossing, found from both sides of a grid point
-                        speed = float(_forward(rotor, stiff, mode + 1, solver, notes)[mode])
-                        done[key].append((mode + 1, speed, stiff))
+                done[key] = _crossings_of(
+                    rotor, bearing, axis, k, forward, count, sync, solver, notes
+                )
             for mode, speed, stiff in done[key]:
                 outside = not (speeds[0] <= speed <= speeds[-1])
                 out.append(MapIntersection(mode, name, label, speed, stiff, outside))
