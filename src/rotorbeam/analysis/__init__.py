@@ -4,7 +4,7 @@ from rotorbeam.analysis.campbell import Campbell, campbell
 from rotorbeam.analysis.characteristic import Characteristic, characteristic
 from rotorbeam.analysis.critical import CriticalSpeeds, critical_speeds
 from rotorbeam.analysis.modes import ModeShape, critical_mode_shapes, mode_shape
-from rotorbeam.analysis.peaks import ResonancePeaks, resonance_peaks
+from rotorbeam.analysis.peaks import ResonancePeaks, resonance_peaks, resonance_peaks_at
 from rotorbeam.analysis.response import shaft_response, unbalance_response
 from rotorbeam.analysis.stability import Level1Stability, level1_stability
 from rotorbeam.analysis.stress import shaft_stresses
@@ -18,6 +18,7 @@ __all__ = [
     "critical_speed_map",
     "level1_stability",
     "resonance_peaks",
+    "resonance_peaks_at",
     "Campbell",
     "Characteristic",
     "CriticalSpeeds",
