@@ -245,11 +245,10 @@ def test_plot_is_a_thin_call_into_plotting(results, paper_rotor):
 
 def test_importing_rotorbeam_does_not_import_matplotlib_or_pandas():
     # rotorbeam.plotting is imported (rotorbeam.notebook registers its HTML renderers),
-    # but it imports matplotlib only inside the functions that draw.
-    code = (
-        "import sys, rotorbeam; "
-        "print(any(m in sys.modules for m in ('matplotlib', 'pandas', 'xarray')))"
-    )
+    # but it imports matplotlib only inside the functions that draw; scipy's linalg and
+    # optimize (0.6 s of a command's start) only where they solve.
+    heavy = ("matplotlib", "pandas", "xarray", "scipy.linalg", "scipy.optimize")
+    code = f"import sys, rotorbeam; print(any(m in sys.modules for m in {heavy!r}))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
 

@@ -30,8 +30,6 @@ unknowns) are not reduced here: :func:`synchronous_crossings` returns ``None``.
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg
-from scipy.optimize import linear_sum_assignment
 
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.fem.assembly import FEModel
@@ -76,6 +74,8 @@ def reduced_basis(
     deflection under a unit force at every supported degree of freedom, together
     orthonormalised with respect to the mass (``Phi^T M Phi = I``).
     """
+    import scipy.linalg  # (imported on use, as in fem.eigen: half of importing rotorbeam)
+
     terms = model.support_terms(np.array([reference_spin]))
     d = model.support_dof
     K = np.array(model.K, dtype=float)
@@ -244,6 +244,8 @@ def _scan(model, basis, grids: list[np.ndarray], top: float) -> list:
     after)`` for a branch whose ``Re omega - Omega`` changes sign between ``grid[k]``
     and ``grid[k + 1]`` (its roots there), the branches followed from speed to speed
     by the pairing of least total distance. All grids' speeds are solved at once."""
+    from scipy.optimize import linear_sum_assignment  # (imported on use, as scipy.linalg)
+
     if not grids:
         return []
     omega = whirl_roots(model, basis, np.concatenate(grids))
