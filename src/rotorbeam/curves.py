@@ -14,6 +14,7 @@ from collections.abc import Iterator, Sequence
 import numpy as np
 
 __all__ = [
+    "yz_phasors",
     "PHASE_FLOOR",
     "aligned_shape",
     "branch_runs",
@@ -110,3 +111,10 @@ def branch_runs(
             if k == len(names) or names[k] != names[start]:
                 yield b, names[start], slice(start, min(k + 1, len(names)))
                 start = k
+
+
+def yz_phasors(forward: np.ndarray, backward: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The phasors ``Y = A + B`` and ``Z = -j (A - B)`` of the two lateral directions
+    from the forward and backward circular components ``A``, ``B`` (docs/theory.md
+    section 8: ``w = y + j z``, ``u_y(t) = Re(Y exp(j Omega t))``)."""
+    return forward + backward, -1j * (forward - backward)

@@ -49,6 +49,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rotorbeam._parallel import CACHE_FIELD_POINTS, over_points
+from rotorbeam.curves import yz_phasors
 from rotorbeam.errors import RotorbeamError, plain
 from rotorbeam.field import basis_states, state_scale
 from rotorbeam.layout import Layout
@@ -137,12 +138,12 @@ class HarmonicStates(Tabular):
     @property
     def y(self) -> np.ndarray:
         """Phasors of the ``y`` components ``A + B`` (N, P, 4, K)."""
-        return self.forward + self.backward
+        return yz_phasors(self.forward, self.backward)[0]
 
     @property
     def z(self) -> np.ndarray:
         """Phasors of the ``z`` components ``-j (A - B)`` (N, P, 4, K)."""
-        return -1j * (self.forward - self.backward)
+        return yz_phasors(self.forward, self.backward)[1]
 
     def _data(self) -> DataSpec:
         grid = ("point", "position", "state", "case")

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rotorbeam.analysis.response import response_to_unbalance
+from rotorbeam.curves import yz_phasors
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.model import Rotor
 from rotorbeam.pedestal import impedance, pedestal_motion, whirl_parts
@@ -58,12 +59,12 @@ class PedestalResponse(Tabular):
     @property
     def y(self) -> np.ndarray:
         """Phasor of the horizontal motion, ``u_y(t) = Re(Y exp(j Omega t))``, m."""
-        return self.forward + self.backward
+        return yz_phasors(self.forward, self.backward)[0]
 
     @property
     def z(self) -> np.ndarray:
         """Phasor of the vertical motion, ``u_z(t) = Re(Z exp(j Omega t))``, m."""
-        return -1j * (self.forward - self.backward)
+        return yz_phasors(self.forward, self.backward)[1]
 
     @property
     def major(self) -> np.ndarray:
