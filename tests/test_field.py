@@ -8,7 +8,7 @@ import pytest
 import scipy.linalg
 
 import rotorbeam as rb
-from rotorbeam.field import basis_states, field_solution, state_scale
+from rotorbeam.field import basis_displacements, basis_states, field_solution, state_scale
 
 from conftest import steel
 
@@ -140,3 +140,20 @@ def test_largest_wavenumber_of_euler_bernoulli_fields_is_the_closed_form():
         largest_wavenumber(lay, omega, spin),
         (np.abs(solution.lam) / lay.length[None, :, None]).max(axis=(1, 2)),
     )
+
+
+@pytest.mark.parametrize("beam", ["timoshenko", "euler-bernoulli"])
+def test_basis_displacements_are_the_displacement_row_of_the_basis_states(beam):
+    # basis_displacements writes the W row alone (lam sinh(lam xi) for P xi shc(lam
+    # xi), each form only where it is taken); it must give basis_states' row to a few
+    # roundings: 1e-13 of each column's largest state, at every regime of OMEGAS (the
+    # static limit and the power series included) and at field ends and inside.
+    lay = rb.layout(stepped_rotor(beam))
+    solution = field_solution(lay, np.array(OMEGAS), np.array(SPINS))
+    assert solution.series.any() and solution.exponential.any() and (~solution.exponential).any()
+    xi = np.tile([0.0, 0.013, 0.37, 0.5, 0.98, 1.0], lay.n_fields)
+    fields = np.repeat(np.arange(lay.n_fields), 6)
+    full = basis_states(solution, xi, fields)
+    row = basis_displacements(solution, xi, fields)
+    size = np.abs(full).max(axis=-2)
+    assert np.all(np.abs(row - full[..., 0, :]) <= 1e-13 * size)

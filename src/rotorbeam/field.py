@@ -59,7 +59,14 @@ import numpy as np
 
 from rotorbeam.layout import Layout
 
-__all__ = ["BasisKind", "FieldSolution", "field_solution", "basis_states", "state_scale"]
+__all__ = [
+    "BasisKind",
+    "FieldSolution",
+    "basis_displacements",
+    "basis_states",
+    "field_solution",
+    "state_scale",
+]
 
 BasisKind = Literal["bounded", "paper"]
 
@@ -491,6 +498,46 @@ def _global_states(solution: FieldSolution, xi: np.ndarray, fields: np.ndarray) 
     series = solution.series[:, fields]
     back = np.where(series[..., None], 1.0 / to_global, 1.0)
     return scaled * back[..., None, :]
+
+
+def basis_displacements(solution: FieldSolution, xi: np.ndarray, fields: np.ndarray) -> np.ndarray:
+    """The displacement row ``W`` of :func:`basis_states`: shape (N, K, 4).
+
+    The same numbers as ``basis_states(solution, xi, fields)[..., 0, :]`` for a
+    quarter of the work (the mode directions need the orbits alone).
+    """
+    fields = np.asarray(fields, dtype=int)
+    xi = np.asarray(xi, dtype=float)[:, None]  # (K, 1): against the root pairs
+    lam = solution.lam[:, fields]
+    z = lam * xi
+    use = solution.exponential[:, fields]
+    cosh_form = ~use
+    # W of the two columns of each root pair (:func:`_pair_columns`), each form
+    # computed only where it is taken: cosh(lam xi) and P xi shc(lam xi) = lam
+    # sinh(lam xi); the bounded exponentials -lam exp(-lam xi), lam exp(lam (xi - 1)).
+    first = np.empty(z.shape, dtype=complex)
+    second = np.empty(z.shape, dtype=complex)
+    with np.errstate(over="ignore", invalid="ignore"):
+        np.cosh(z, out=first, where=cosh_form)
+        np.sinh(z, out=second, where=cosh_form)
+        np.exp(-z, out=first, where=use)
+        np.exp(lam * (xi - 1.0), out=second, where=use)
+    np.multiply(first, -lam, out=first, where=use)
+    np.multiply(second, lam, out=second)
+    local = np.stack([first, second], axis=-1).reshape(z.shape[:-1] + (4,))
+    series = solution.series[:, fields]
+    if series.any():
+        rows, cols = np.nonzero(series)
+        gamma = solution.gamma[:, fields]
+        phi = np.broadcast_to(solution.phi[fields], gamma.shape)
+        xi_b = np.broadcast_to(xi[:, 0], gamma.shape)
+        delta = solution.delta[:, fields]
+        local[rows, cols] = series_states(
+            gamma[rows, cols], phi[rows, cols], delta[rows, cols], xi_b[rows, cols]
+        )[..., 0, :]
+    to_global = solution.to_global[:, fields]
+    back = np.where(series[..., None], 1.0 / to_global, 1.0)
+    return local * to_global[..., :1] * back * solution.column_scale[:, fields]
 
 
 def basis_states(solution: FieldSolution, xi: np.ndarray, fields: np.ndarray) -> np.ndarray:

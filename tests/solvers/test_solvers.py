@@ -11,6 +11,7 @@ import pytest
 import rotorbeam as rb
 from rotorbeam.analysis.response import states_at, station_positions
 from rotorbeam.solvers import solve
+from rotorbeam.solvers.common import inverse_and_condition, null_vector
 
 from conftest import steel, uniform_shaft
 from reference import shooting_states
@@ -188,3 +189,24 @@ def test_station_positions_cover_both_sides(paper_rotor):
     assert len(x) == 2 * lay.n_stations - 2
     assert side[0] == 0 and side[-1] == 0
     assert math.isclose(x[1], 0.1) and side[1] == -1 and side[2] == 1
+
+
+def test_null_vector_by_inverse_iteration_is_the_smallest_singular_vector():
+    # Reference: numpy's SVD. A random complex matrix made singular to rounding
+    # (its smallest singular value set to 1e-14 of the largest) gets the SVD's null
+    # vector from two steps of inverse iteration to 1e-12 (the iteration's error
+    # shrinks as (sigma_min / sigma_2)^2; what is left is the rounding of a 48 x 48
+    # inverse of condition 1e14, about 1e-16 x 48 per unit of the vector); a matrix
+    # far from singular is no root, and gets the SVD's vector itself (the fallback).
+    rng = np.random.default_rng(7)
+    a = rng.standard_normal((3, 48, 48)) + 1j * rng.standard_normal((3, 48, 48))
+    u, s, vh = np.linalg.svd(a)
+    s[:2, -1] = 1e-14 * s[:2, 0]  # two singular to rounding, the third far from it
+    m = (u * s[:, None, :]) @ vh
+    inverse, condition = inverse_and_condition(m)
+    x = null_vector(m, inverse)
+    reference = null_vector(m)
+    phase = np.sum(np.conj(reference) * x, axis=-1)
+    np.testing.assert_allclose(np.abs(phase), 1.0, atol=1e-12)
+    np.testing.assert_allclose(x, reference * phase[:, None], atol=1e-12)
+    assert np.all(condition[:2] > 1e13) and condition[2] < 1e6

@@ -71,9 +71,9 @@ def mode_directions(
     side = side[inside]
 
     def chunk(part: slice) -> tuple[np.ndarray, np.ndarray]:
-        solution = solve(lay, omega[part], spin[part], null=True)
-        forward = states_at(solution, x, side)[..., 0]
-        return forward, backward_states_at(solution, x, side)[..., 0]
+        solution = solve(lay, omega[part], spin[part], null=True, determinant=False)
+        forward = states_at(solution, x, side, displacement=True)[..., 0]
+        return forward, backward_states_at(solution, x, side, displacement=True)[..., 0]
 
     # The modes in chunks whose states at every position stay in cache (all 400 roots
     # of a Campbell diagram at once spilled to memory: 3.7x slower).

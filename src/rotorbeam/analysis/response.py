@@ -20,7 +20,7 @@ import numpy as np
 from rotorbeam._parallel import CACHE_FIELD_POINTS, over_points
 from rotorbeam._threads import single_blas_thread
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
-from rotorbeam.field import basis_states, state_scale
+from rotorbeam.field import basis_displacements, basis_states, state_scale
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import MAX_SPEED, POSITION_TOLERANCE, Rotor
 from rotorbeam.results import ShaftResponse
@@ -154,38 +154,48 @@ def locate(layout: Layout, x: np.ndarray, side: np.ndarray) -> tuple[np.ndarray,
     return fields, np.clip(xi, 0.0, 1.0)
 
 
-def states_at(solution: Solution, x: np.ndarray, side: np.ndarray) -> np.ndarray:
-    """Physical states ``[W, Psi, Q, M]`` of a solution at positions: (N, P, 4).
+def states_at(
+    solution: Solution, x: np.ndarray, side: np.ndarray, *, displacement: bool = False
+) -> np.ndarray:
+    """Physical states ``[W, Psi, Q, M]`` of a solution at positions: (N, P, 4);
+    with ``displacement``, ``W`` alone: (N, P, 1), a quarter of the work.
 
     For the doubled state (anisotropic supports) the states of the forward
     component ``A``; :func:`backward_states_at` gives those of ``B``.
     """
-    return _states(solution, solution.field, slice(0, 4), x, side)
+    return _states(solution, solution.field, slice(0, 4), x, side, displacement)
 
 
-def backward_states_at(solution: Solution, x: np.ndarray, side: np.ndarray) -> np.ndarray:
-    """States ``[W, Psi, Q, M]`` of the backward component ``B``: (N, P, 4); zero
-    for isotropic supports (docs/theory.md section 8)."""
+def backward_states_at(
+    solution: Solution, x: np.ndarray, side: np.ndarray, *, displacement: bool = False
+) -> np.ndarray:
+    """States ``[W, Psi, Q, M]`` of the backward component ``B``: (N, P, 4) (with
+    ``displacement``, (N, P, 1)); zero for isotropic supports (docs/theory.md
+    section 8)."""
     if not solution.doubled:
         n_points = solution.coefficients.shape[0]
-        return np.zeros((n_points, np.size(x), 4), dtype=complex)
-    return _states(solution, solution.backward_field, slice(4, 8), x, side)
+        return np.zeros((n_points, np.size(x), 1 if displacement else 4), dtype=complex)
+    return _states(solution, solution.backward_field, slice(4, 8), x, side, displacement)
 
 
-def _states(solution, field, part, x, side) -> np.ndarray:
+def _states(solution, field, part, x, side, displacement: bool) -> np.ndarray:
     fields, xi = locate(solution.layout, np.asarray(x, float), np.asarray(side))
     # Station positions are field ends, where the solver's basis states are at hand.
     at_start, at_end = xi == 0.0, xi == 1.0
     inside = ~(at_start | at_end)
-    X = np.empty((field.omega.size, xi.size, 4, 4), dtype=complex)
-    X[:, at_start] = field.start[:, fields[at_start]]
-    X[:, at_end] = field.end[:, fields[at_end]]
-    if inside.any():
+    rows = slice(0, 1) if displacement else slice(0, 4)
+    X = np.empty((field.omega.size, xi.size, rows.stop, 4), dtype=complex)
+    X[:, at_start] = field.start[:, fields[at_start], rows]
+    X[:, at_end] = field.end[:, fields[at_end], rows]
+    if inside.any() and displacement:
+        X[:, inside, 0] = basis_displacements(field, xi[inside], fields[inside])
+    elif inside.any():
         X[:, inside] = basis_states(field, xi[inside], fields[inside])
     a = solution.coefficients[:, fields, part]
     with np.errstate(all="ignore"):
         dimensionless = np.einsum("npij,npj->npi", X, a)
-        states = dimensionless * state_scale(solution.layout, field.length_scale)[:, None, :]
+        scale = state_scale(solution.layout, field.length_scale)[:, None, rows]
+        states = dimensionless * scale
     if not np.all(np.isfinite(states)):
         bad = np.flatnonzero(~np.all(np.isfinite(states), axis=(1, 2)))
         raise RotorbeamError(

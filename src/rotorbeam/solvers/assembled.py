@@ -35,8 +35,8 @@ from rotorbeam.layout import Layout
 from rotorbeam.solvers import compiled
 from rotorbeam.solvers.common import (
     Solution,
-    condition_number,
     delta_scale,
+    inverse_and_condition,
     null_vector,
     slog_product,
 )
@@ -111,9 +111,9 @@ def _dense(layout, basis, rule, rhs, *, coefficients, determinant, null):
         if determinant:
             sign[part], log_abs[part] = np.linalg.slogdet(matrix)
         if coefficients:
-            condition[part] = condition_number(matrix)
+            inverse, condition[part] = inverse_and_condition(matrix)
             if null:
-                solution = null_vector(matrix)
+                solution = null_vector(matrix, inverse)
             else:
                 solution = np.linalg.solve(matrix, vector[..., None])[..., 0]
             coeffs[part] = solution.reshape(m, n, width)
@@ -345,13 +345,13 @@ def _sweep(layout, basis, rule, rhs, *, coefficients, determinant, null):
         phase *= final_sign / np.prod(basis_sign, axis=1)
     else:
         log_abs = phase = None
-    condition = condition_number(final) if coefficients else None
+    inverse, condition = inverse_and_condition(final) if coefficients else (None, None)
 
     coeffs = None
     if coefficients:
         coeffs = np.empty((n_points, n, w), dtype=complex)
         if null:
-            coeffs[:, n - 1] = null_vector(final)
+            coeffs[:, n - 1] = null_vector(final, inverse)
         else:
             coeffs[:, n - 1] = np.linalg.solve(final, final_rhs[..., None])[..., 0]
         for j in range(n - 1, 0, -1):

@@ -80,10 +80,39 @@ def slog_product(values: np.ndarray, axis: int = -1) -> tuple[np.ndarray, np.nda
     return log_abs, np.prod(phase, axis=axis)
 
 
-def null_vector(matrix: np.ndarray) -> np.ndarray:
-    """Right singular vector of the smallest singular value, for each matrix (..., m, m)."""
-    _, _, vh = np.linalg.svd(matrix)
-    return np.conj(vh[..., -1, :])
+#: A null vector from inverse iteration is kept when ``|M x| <= NULL_RESIDUAL |M|_F``
+#: for the unit ``x`` (else the SVD gives it): at a root converged to round-off the
+#: residual is near 1e-15, and a point that is no root (say a Newton step short of
+#: one) gets the exact smallest singular vector, as before.
+NULL_RESIDUAL = 1e-9
+
+
+def null_vector(matrix: np.ndarray, inverse: np.ndarray | None = None) -> np.ndarray:
+    """Right singular vector of the smallest singular value, for each matrix (..., m, m).
+
+    With ``inverse`` (the matrices' inverses, NaN where a matrix is singular) the
+    vector comes from two steps of inverse iteration on ``M^H M`` (``x = M^-1 M^-H b``,
+    matrix-vector products only: its error shrinks as ``(sigma_min / sigma_2)^2``),
+    kept where its residual is below :data:`NULL_RESIDUAL`; the SVD gives the rest
+    (and all of them without ``inverse``). The SVD costs about 7x an inverse.
+    """
+    if inverse is None:
+        _, _, vh = np.linalg.svd(matrix)
+        return np.conj(vh[..., -1, :])
+    m = matrix.shape[-1]
+    # A fixed start with no special direction (every component nonzero, unequal).
+    start = np.exp(1j * np.arange(1, m + 1)) * (1.0 + np.arange(m) / m)
+    with np.errstate(all="ignore"):
+        step = np.einsum("...ji,j->...i", np.conj(inverse), start)  # M^-H b
+        x = np.einsum("...ij,...j->...i", inverse, step)
+        x = x / np.linalg.norm(x, axis=-1, keepdims=True)
+        residual = np.linalg.norm(np.einsum("...ij,...j->...i", matrix, x), axis=-1)
+        size = np.linalg.norm(matrix, axis=(-2, -1))
+        good = np.isfinite(residual) & (residual <= NULL_RESIDUAL * size)
+    if not good.all():
+        _, _, vh = np.linalg.svd(matrix[~good])
+        x[~good] = np.conj(vh[..., -1, :])
+    return x
 
 
 def algebraic_complements(matrix: np.ndarray) -> np.ndarray:
@@ -102,25 +131,33 @@ def algebraic_complements(matrix: np.ndarray) -> np.ndarray:
 
 def condition_number(matrix: np.ndarray) -> np.ndarray:
     """1-norm condition number of each matrix (..., m, m); ``inf`` where singular."""
+    return inverse_and_condition(matrix)[1]
+
+
+def inverse_and_condition(matrix: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The inverse (NaN where singular or not finite) and the 1-norm condition number
+    (``inf`` there) of each matrix (..., m, m)."""
     out = np.full(matrix.shape[:-2], np.inf)
+    inverse = np.full(matrix.shape, np.nan, dtype=np.result_type(matrix.dtype, float))
     finite = np.all(np.isfinite(matrix), axis=(-2, -1))
     good = matrix if finite.all() else matrix[finite]
     if good.size == 0:
-        return out
+        return inverse, out
     norm = np.abs(good).sum(axis=-2).max(axis=-1)
     try:
-        inverse = np.linalg.inv(good)
+        inverses = np.linalg.inv(good)
     except np.linalg.LinAlgError:  # some exactly singular: one by one
-        values = np.full(good.shape[:-2], np.inf)
+        inverses = np.full(good.shape, np.nan, dtype=inverse.dtype)
         for index in np.ndindex(good.shape[:-2]):
             try:
-                values[index] = norm[index] * np.abs(np.linalg.inv(good[index])).sum(0).max()
+                inverses[index] = np.linalg.inv(good[index])
             except np.linalg.LinAlgError:
                 pass
-    else:
-        values = norm * np.abs(inverse).sum(axis=-2).max(axis=-1)
-    out[finite] = values
-    return out
+    with np.errstate(invalid="ignore"):
+        values = norm * np.abs(inverses).sum(axis=-2).max(axis=-1)
+    out[finite] = np.where(np.isnan(values), np.inf, values)
+    inverse[finite] = inverses
+    return inverse, out
 
 
 def delta_scale(field, rule, layout) -> np.ndarray:
