@@ -31,9 +31,10 @@ are not run (one modal analysis of its 4806 unknowns takes about 110 s here, and
 ``run_critical_speed`` needs many). A ROSS run longer than ``ROSS_TIMEOUT`` is cut
 short and keeps the workloads it finished.
 
-Anisotropic workloads (``c2000_*``): the paper's rotor with c = 2000 N s/m
-(examples/kandouci2024_c2000.toml) on its isotropic bearings and on anisotropic
-cross-coupled ones (:data:`ANISOTROPIC`), unbalance response at 1000 speeds (the
+Anisotropic workloads (``c2000_*`` and ``friswell_anisotropic``): the paper's rotor
+with c = 2000 N s/m (examples/kandouci2024_c2000.toml) on its isotropic bearings and
+on anisotropic cross-coupled ones (:data:`ANISOTROPIC`), and Friswell 5.9.1 on such
+bearings (the speed issue's row), unbalance response at 1000 speeds (the
 orbit's major semi-axis |A| + |B| at every disk, compared with ROSS's from its x, y
 phasors) and Campbell 50 speeds x 8 roots, both tools; ``results["anisotropic"]``
 has the doubled (8-unknown) path's cost per speed point against the isotropic one
@@ -134,9 +135,23 @@ def models() -> dict[str, rb.Rotor]:
 
 def anisotropic_models() -> dict[str, rb.Rotor]:
     """The paper's rotor (c = 2000 N s/m) on its isotropic bearings and on
-    :data:`ANISOTROPIC` ones: the doubled (8-unknown) path against the isotropic one."""
+    :data:`ANISOTROPIC` ones: the doubled (8-unknown) path against the isotropic one;
+    and the speed issue's own anisotropic row, Friswell's example 5.9.1 on
+    cross-coupled bearings (:data:`ANISOTROPIC` times its k = 1 MN/m and the
+    c = 3000 N s/m of its damped variant, example 5.9.5)."""
     base = rb.load_model(ROOT / "examples" / "kandouci2024_c2000.toml")
-    return {"c2000_isotropic": base, "c2000_anisotropic": anisotropic(base)}
+    friswell = rb.load_model(ROOT / "examples" / "friswell_5_9_5.toml")
+    return {
+        "c2000_isotropic": base,
+        "c2000_anisotropic": anisotropic(base),
+        "friswell_anisotropic": anisotropic(friswell),
+    }
+
+
+def anisotropic_label(label: str) -> bool:
+    """Whether ``label`` is one of the anisotropic workloads' models (unbalance and
+    Campbell only, both tools)."""
+    return label.startswith("c2000") or label == "friswell_anisotropic"
 
 
 def stability(rotor: rb.Rotor, top: float) -> dict:
@@ -161,6 +176,7 @@ FILES = {
     "friswell_5_9_1": "friswell_5_9_1",
     "c2000_isotropic": "kandouci2024_c2000",
     "c2000_anisotropic": "kandouci2024_c2000",
+    "friswell_anisotropic": "friswell_5_9_5",
 }
 
 
@@ -218,16 +234,21 @@ def ours(rotor: rb.Rotor, top: float, repeat: int, *, critical: bool = True) -> 
             "major": result.major.tolist(),
             "speeds": speeds.tolist(),
         }
-        # 8 branches: 4 forward + 4 backward on isotropic supports; on anisotropic
-        # ones count is per root set and the low roots are one set: count = 8.
-        count = 4 if isotropic(rotor) else 8
-        timing, result = _timed(lambda: rb.campbell(rotor, campbell_speeds, count=count), repeat)
+        # 8 branches, as ROSS's 8 frequencies: 4 forward + 4 backward on isotropic
+        # supports, the lowest 2 x 4 modes at the first speed on anisotropic ones.
+        timing, result = _timed(lambda: rb.campbell(rotor, campbell_speeds, count=4), repeat)
         out["campbell"] = {
             **timing,
             "result": result.frequency.tolist(),
             "direction": list(result.direction),
             "speeds": campbell_speeds.tolist(),
         }
+        if not isotropic(rotor):
+            # The same diagram on 100 speeds: its cost per speed beyond the first
+            # speed's whole search ((t_100 - t_50) / 50; ROSS's is its time / speeds).
+            longer = np.linspace(0.0, top, 100)
+            timing, _ = _timed(lambda: rb.campbell(rotor, longer, count=4), repeat)
+            out["campbell_100"] = timing
         if critical:
             # Issue 15's rows: 8 whirl roots (4 + 4) with log decs at the top speed, and
             # the undamped critical speed map, 100 stiffnesses x 4 modes.
@@ -326,8 +347,8 @@ def ross(models_: dict[str, rb.Rotor], tops: dict[str, float], repeat: int, quic
                 },
             }
         )
-        if not long and not label.startswith("c2000"):
-            # The anisotropic workloads (c2000_*) are unbalance and Campbell only.
+        if not long and not anisotropic_label(label):
+            # The anisotropic workloads are unbalance and Campbell only.
             # On the long rotor (4806 unknowns in ROSS) one ROSS modal analysis takes
             # about 110 s here, and run_critical_speed needs many: not run.
             specs[-1]["workloads"]["critical"] = {"count": 8, "rtol": 1e-6, "repeat": 1}
@@ -576,7 +597,7 @@ def main(argv: list[str] | None = None) -> int:
     }
     for label, rotor in models_.items():
         results["rotorbeam"]["models"][label] = ours(
-            rotor, tops[label], repeat, critical=not label.startswith("c2000")
+            rotor, tops[label], repeat, critical=not anisotropic_label(label)
         )
         results["rotorbeam"]["models"][label]["top_speed"] = tops[label]
     if not args.no_ross:
@@ -606,8 +627,9 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def anisotropic_summary(results: dict, models_: dict[str, rb.Rotor], tops: dict) -> dict | None:
-    """The doubled path against the isotropic one on the same rotor, per speed point,
-    and the anisotropic rotor's stability at the top speed."""
+    """The doubled path against the isotropic one on the same rotor, per speed point;
+    the anisotropic rotor's stability at the top speed; and each anisotropic Campbell
+    diagram against ROSS's, whole and per speed (the speed issue's targets)."""
     mine = results["rotorbeam"]["models"]
     if "c2000_anisotropic" not in mine or "c2000_isotropic" not in mine:
         return None
@@ -615,6 +637,7 @@ def anisotropic_summary(results: dict, models_: dict[str, rb.Rotor], tops: dict)
         "bearings": {"multiples_of_k_c": ANISOTROPIC},
         "stability_at_top": stability(models_["c2000_anisotropic"], tops["c2000_anisotropic"]),
         "per_point": {},
+        "campbell_vs_ross": {},
     }
     for work, points in (("unbalance", 1000), ("campbell", 50)):
         iso = mine["c2000_isotropic"][work]["median_s"] / points
@@ -625,6 +648,26 @@ def anisotropic_summary(results: dict, models_: dict[str, rb.Rotor], tops: dict)
             "ratio": aniso / iso,
             "target_ratio": 3.0,
         }
+    ross_models = {m["label"]: m for m in results.get("ross", {}).get("models", [])}
+    for label, entry in mine.items():
+        if "campbell_100" not in entry:
+            continue
+        whole = entry["campbell"]["median_s"]
+        per_speed = (entry["campbell_100"]["median_s"] - whole) / 50
+        row = {"whole_s": whole, "per_speed_s": per_speed}
+        theirs = ross_models.get(label, {}).get("workloads", {}).get("campbell")
+        if theirs and "error" not in theirs:
+            ross_per_speed = (
+                statistics.median(theirs["times_s"] or [theirs["first_s"]]) / (theirs["points"])
+            )
+            row.update(
+                ross_whole_s=50 * ross_per_speed,
+                ross_per_speed_s=ross_per_speed,
+                whole_speedup=50 * ross_per_speed / whole,
+                per_speed_speedup=ross_per_speed / per_speed,
+                targets={"whole_speedup": 50, "per_speed_speedup": 100},
+            )
+        out["campbell_vs_ross"][label] = row
     return out
 
 
@@ -795,6 +838,18 @@ def render(rows: list[dict], results: dict) -> str:
                 f"{entry['anisotropic_s'] * 1e6:.0f} us vs {entry['isotropic_s'] * 1e6:.0f} us "
                 f"= {entry['ratio']:.2f}x (target <= 3x)"
             )
+        for label, entry in aniso.get("campbell_vs_ross", {}).items():
+            line = (
+                f"{label} Campbell 50 x 8: {entry['whole_s'] * 1e3:.0f} ms, per speed beyond "
+                f"the first {entry['per_speed_s'] * 1e3:.2f} ms"
+            )
+            if "ross_whole_s" in entry:
+                line += (
+                    f"; ROSS {entry['ross_whole_s']:.2f} s, {entry['ross_per_speed_s'] * 1e3:.0f}"
+                    f" ms per speed: {entry['whole_speedup']:.0f}x whole (target >= 50x), "
+                    f"{entry['per_speed_speedup']:.0f}x per speed (target >= 100x)"
+                )
+            lines.append(line)
         st = aniso["stability_at_top"]
         lines.append(
             f"anisotropic rotor at {st['speed']:g} rad/s: least log decrement "
