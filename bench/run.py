@@ -703,7 +703,7 @@ def compact(results: dict) -> dict:
 
     def strip(node):
         if isinstance(node, dict):
-            return {k: strip(v) for k, v in node.items() if k not in ("result", "speeds")}
+            return {k: strip(v) for k, v in node.items() if k not in ("result", "speeds", "major")}
         if isinstance(node, list):
             return [strip(v) for v in node]
         return node

@@ -52,8 +52,12 @@ __all__ = [
 MAX_HALVINGS = 8
 #: Most sub-steps of a halved speed step corrected together.
 SUBSTEPS = 4
-#: Most speeds predicted and corrected together.
-MAX_BLOCK = 64
+#: Most speeds predicted and corrected together. A block that fails at its k-th speed
+#: has paid Newton's method on all the speeds after it, from guesses extrapolated
+#: furthest: with 64, Friswell 5.9.1 on cross-coupled bearings over 100 speeds took
+#: 13 856 evaluations of ``Delta``, with 8 it takes 4 233 (and 2 959 against 3 615
+#: over 50 speeds; the c2000 rotor's 4 150 against 4 684).
+MAX_BLOCK = 8
 #: A corrected root that moved less than this (relative) is on its branch.
 SMALL_MOVE = 2e-3
 #: Accepted speeds the prediction goes through (a quadratic at most).
