@@ -543,3 +543,24 @@ def test_critical_speeds_marks_the_critically_damped(capsys):
     assert len(rows) == len(decs) and any(d > math.pi / 2.5 for d in decs)
     for row, dec in zip(rows, decs, strict=True):
         assert (row[-2:] == ["critically", "damped"]) == (dec > math.pi / 2.5), row
+
+
+def test_speeds_default_to_the_models_speed_range(capsys, tmp_path):
+    # Without --speeds: campbell takes 50 speeds over [analysis] speed_range (the
+    # file's 0 to 1000 rad/s), response its speed_points; a model without a speed
+    # range is refused naming --speeds and what to give.
+    model = str(EXAMPLES / "friswell_5_9_1.toml")
+    status, out, _ = run(capsys, "campbell", model, "--count", "2", "--json")
+    assert status == 0
+    np.testing.assert_allclose(json.loads(out)["speed"], np.linspace(0.0, 1000.0, 50))
+    options = rb.read_model(model).options
+    status, out, _ = run(capsys, "response", model, "--at", "0.5", "--json")
+    assert status == 0
+    speeds = json.loads(out)["speed"]
+    np.testing.assert_allclose(speeds, np.linspace(0.0, 1000.0, options.speed_points))
+    text = (EXAMPLES / "friswell_5_9_1.toml").read_text()
+    bare = tmp_path / "no_range.toml"
+    bare.write_text(text.replace("speed_range = [0.0, 1000.0]\n", ""))
+    status, _, err = run(capsys, "campbell", str(bare))
+    assert status != 0
+    assert "--speeds: not given" in err and "speed_range" in err

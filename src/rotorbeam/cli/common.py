@@ -143,6 +143,32 @@ def parse_speeds(
     return values
 
 
+#: Speeds of a Campbell diagram (or a whirl table) over the model's speed range when
+#: ``--speeds`` is not given: each speed is a whole set of exact roots, and 50 show
+#: every branch's course and crossing (they are refined exactly, not read off the grid).
+DIAGRAM_SPEEDS = 50
+
+
+def model_speeds(
+    text: str | None, rpm: bool, model: ModelFile, *, points: int | None = None
+) -> np.ndarray:
+    """``--speeds`` as :func:`parse_speeds` reads it; when not given, ``points``
+    equally spaced speeds over the model file's ``[analysis] speed_range`` (rad/s;
+    ``points`` None: its ``speed_points``). A model without a speed range needs
+    ``--speeds``: a clear error says so."""
+    if text is not None:
+        return parse_speeds(text, rpm, model)
+    options = model.options
+    if options.speed_range is None:
+        raise RotorbeamError(
+            "--speeds: not given, and the model file has no [analysis] speed_range to "
+            "take them from; give --speeds START:STOP:N (e.g. '0:13000:50 rpm') or a "
+            "speed_range in [analysis]"
+        )
+    low, high = options.speed_range
+    return np.linspace(low, high, options.speed_points if points is None else points)
+
+
 def parse_speed(text: str, rpm: bool, rotor: Any = None, *, option: str = "--speed") -> float:
     """One spin speed, rad/s: bare (rad/s, rpm with ``--rpm``) or with its unit
     (``"9000 rpm"``); with ``rotor`` (a model file or a train), a bare one far beyond

@@ -20,6 +20,7 @@ from rotorbeam.cli.common import (
     length_text,
     length_value,
     load,
+    model_speeds,
     parse_length,
     parse_quantity,
     parse_speed,
@@ -117,7 +118,7 @@ def _cmd_frf(args: argparse.Namespace) -> None:
 def _cmd_forced(args: argparse.Namespace) -> None:
     model = load(args)
     rotor = model.rotor
-    speeds = parse_speeds(args.speeds, args.rpm, model)
+    speeds = model_speeds(args.speeds, args.rpm, model)
     at = parse_length(args.at, "--at", rotor)
     result = forced_response(rotor, speeds, at=[at], unbalance=not args.no_unbalance)
     units = display_units(args, model.options)
@@ -230,8 +231,9 @@ def register(sub: Subcommands) -> None:
     )
     p.add_argument(
         "--speeds",
-        required=True,
-        help="START:STOP:N or a,b,c: rad/s, or with a unit: '0:13000:14 rpm'",
+        default=None,
+        help="START:STOP:N or a,b,c: rad/s, or with a unit: '0:13000:14 rpm' (default: "
+        "the model's [analysis] speed_range, its speed_points speeds)",
     )
     p.add_argument("--at", required=True, help="axial position: m, or with a unit: '505 mm'")
     p.add_argument("--no-unbalance", action="store_true", help="the [[forces]] alone")

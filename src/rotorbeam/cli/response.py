@@ -14,8 +14,8 @@ from rotorbeam.cli.common import (
     emit,
     length_option,
     load,
+    model_speeds,
     parse_speed,
-    parse_speeds,
     render_table,
 )
 from rotorbeam.cli.options import (
@@ -33,7 +33,7 @@ from rotorbeam.results.shaft import WHIRL_NAMES
 def _cmd_response(args: argparse.Namespace) -> None:
     model = load(args)
     rotor = model.rotor
-    speeds = parse_speeds(args.speeds, args.rpm, model)
+    speeds = model_speeds(args.speeds, args.rpm, model)
     result = unbalance_response(
         rotor, speeds, at=[args.at], direction=args.direction, solver=args.solver
     )
@@ -119,8 +119,9 @@ def register(sub: Subcommands) -> None:
     )
     p.add_argument(
         "--speeds",
-        required=True,
-        help="START:STOP:N or a,b,c: rad/s, or with a unit: '0:13000:14 rpm'",
+        default=None,
+        help="START:STOP:N or a,b,c: rad/s, or with a unit: '0:13000:14 rpm' (default: "
+        "the model's [analysis] speed_range, its speed_points speeds)",
     )
     p.add_argument(
         "--at", required=True, type=length_option("--at"), help="axial position, m ('505 mm')"

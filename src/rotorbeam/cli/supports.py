@@ -14,6 +14,7 @@ from rotorbeam.cli.common import (
     display_units,
     emit,
     load,
+    model_speeds,
     parse_speed,
     parse_speeds,
     render_table,
@@ -25,7 +26,7 @@ from rotorbeam.results import document
 def _cmd_pedestals(args: argparse.Namespace) -> None:
     model = load(args)
     rotor = model.rotor
-    speeds = parse_speeds(args.speeds, args.rpm, model)
+    speeds = model_speeds(args.speeds, args.rpm, model)
     result = pedestal_response(rotor, speeds)
     units = display_units(args, model.options)
 
@@ -117,8 +118,9 @@ def register(sub: Subcommands) -> None:
     )
     p.add_argument(
         "--speeds",
-        required=True,
-        help="START:STOP:N or a,b,c: rad/s, or with a unit: '0:13000:14 rpm'",
+        default=None,
+        help="START:STOP:N or a,b,c: rad/s, or with a unit: '0:13000:14 rpm' (default: "
+        "the model's [analysis] speed_range, its speed_points speeds)",
     )
     add_rpm(p)
     add_units(p)

@@ -12,12 +12,13 @@ from rotorbeam.analysis.campbell import branch_counts_note, campbell, critically
 from rotorbeam.analysis.modes import critical_mode_shapes
 from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.cli.common import (
+    DIAGRAM_SPEEDS,
     ProgressLine,
     display_units,
     emit,
     load,
+    model_speeds,
     parse_speed,
-    parse_speeds,
     render_table,
 )
 from rotorbeam.cli.options import (
@@ -80,7 +81,7 @@ def _cmd_whirl(args: argparse.Namespace) -> None:
 def _cmd_campbell(args: argparse.Namespace) -> None:
     model = load(args)
     rotor = model.rotor
-    speeds = parse_speeds(args.speeds, args.rpm, model)
+    speeds = model_speeds(args.speeds, args.rpm, model, points=DIAGRAM_SPEEDS)
     with ProgressLine(args, "Campbell diagram") as line:
         result = campbell(rotor, speeds, count=args.count, solver=args.solver, progress=line)
     units = display_units(args, model.options)
@@ -154,8 +155,9 @@ def register(sub: Subcommands) -> None:
     p = add_command(sub, "campbell", _cmd_campbell, "Campbell diagram data over a speed range")
     p.add_argument(
         "--speeds",
-        required=True,
-        help="START:STOP:N or a,b,c: rad/s, or with a unit: '0:13000:14 rpm'",
+        default=None,
+        help="START:STOP:N or a,b,c: rad/s, or with a unit: '0:13000:14 rpm' (default: "
+        "the model's [analysis] speed_range, 50 speeds)",
     )
     p.add_argument("--count", type=int, default=4, help="branches of each direction")
     add_gyro(p)
