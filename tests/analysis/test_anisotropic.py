@@ -17,7 +17,9 @@ import numpy as np
 import pytest
 
 import rotorbeam as rb
-from rotorbeam.solvers import solve
+from rotorbeam.analysis.anisotropic import mode_directions
+from rotorbeam.analysis.characteristic import prepared
+from rotorbeam.solvers import compiled, solve
 
 #: The example models (examples/study_*.toml are design-study files).
 EXAMPLES = sorted(
@@ -253,3 +255,31 @@ def test_whirl_modes_are_each_found_once_and_counted():
         for w in ws.eigenvalue:
             near = rb.characteristic(lay, [w, w * 1.01], 300.0).log_si.real
             assert near[0] < near[1] - math.log(1e6)
+
+
+@pytest.mark.skipif(not compiled.available(), reason="numba not installed")
+def test_mode_directions_from_the_compiled_response_are_the_null_vectors():
+    # Reference: the numpy path (the assembled system's null vector by inverse iteration
+    # or the SVD, and its orbits). The compiled path takes each mode as its response to
+    # forces at every station, solved at the root: one step of inverse iteration, exact
+    # to about 1 / condition (1e-11 and less at roots converged to Newton's tolerance),
+    # so the directions are the same and the shares agree to 1e-9. A point that is no
+    # root (a whirl frequency 1 % off) is not singular: it takes the numpy path, and
+    # gives exactly the numpy path's numbers.
+    rotor = _friswell(kyy=1e6, kzz=0.6e6, kyz=0.15e6, kzy=0.14e6, cyy=3000.0, czz=3900.0)
+    lay = rb.layout(rotor)
+    target = prepared(lay, "assembled")
+    diagram = rb.campbell(rotor, np.linspace(0.0, 1000.0, 12), count=4)
+    roots = diagram.eigenvalue.ravel()
+    roots = np.where(roots.real < 0, -np.conj(roots), roots)
+    spins = np.repeat(diagram.speed, diagram.eigenvalue.shape[1])
+    reference = mode_directions(lay, roots, spins)
+    compiled = mode_directions(lay, roots, spins, delta=target)
+    assert set(reference[0]) >= {"forward", "backward"}
+    assert np.array_equal(compiled[0], reference[0])
+    np.testing.assert_allclose(compiled[1], reference[1], rtol=0, atol=1e-9)
+    off = 1.01 * roots[:5]
+    np.testing.assert_array_equal(
+        mode_directions(lay, off, spins[:5], delta=target)[1],
+        mode_directions(lay, off, spins[:5])[1],
+    )

@@ -26,7 +26,12 @@ import numpy as np
 
 from rotorbeam._parallel import over_points
 from rotorbeam.analysis.direction import shaft_weights, whirl_direction
-from rotorbeam.analysis.response import backward_states_at, shaft_positions, states_at
+from rotorbeam.analysis.response import (
+    backward_states_at,
+    locate,
+    shaft_positions,
+    states_at,
+)
 from rotorbeam.analysis.search import (
     roots_until_counted,
     seed_grid,
@@ -39,6 +44,7 @@ from rotorbeam.fem.crossings import synchronous_crossings
 from rotorbeam.layout import Layout, layout
 from rotorbeam.model import Rotor
 from rotorbeam.solvers import SolverName, solve
+from rotorbeam.solvers.compiled import compiled_response
 from rotorbeam.solvers.delta import Delta
 from rotorbeam.supports import TABLE_RANGE_WARNING
 
@@ -56,11 +62,33 @@ GRID_POINTS = 64
 MODE_CHUNK = 32
 
 
+#: A root whose whole system's condition number (the compiled loop's 1-norm estimate)
+#: is below this is not singular enough for its response to a force to be its mode
+#: shape to 1e-8: its null vector comes from the numpy path. (At a root converged to
+#: Newton's tolerance, 1e-12 relative, the estimate is 1e11 and more.)
+ROOT_CONDITION = 1e8
+
+
 def mode_directions(
-    lay: Layout, omega: np.ndarray, spin: np.ndarray, *, resolution: int = 200
+    lay: Layout,
+    omega: np.ndarray,
+    spin: np.ndarray,
+    *,
+    resolution: int = 200,
+    delta: Delta | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Direction (``"forward"``, ``"backward"``, ``"mixed"``) and forward kinetic-energy
-    share of the modes at whirl roots ``omega`` (rad/s) and spins ``spin`` (rad/s)."""
+    share of the modes at whirl roots ``omega`` (rad/s) and spins ``spin`` (rad/s).
+
+    With ``delta`` (the rotor's prepared characteristic function) on the compiled
+    back-end, each mode's orbits are its response to forces at every station, solved
+    at the root by the compiled loop of the unbalance response
+    (:func:`rotorbeam.solvers.compiled.compiled_response`): at a root of ``Delta`` the
+    system is singular to round-off, so that one solve is a step of inverse iteration
+    and the response is the null vector to about ``1 / condition``; roots whose system
+    is not that singular (:data:`ROOT_CONDITION`), and every root without ``delta``,
+    take the numpy path (the null vector and the orbits of
+    :mod:`rotorbeam.solvers.assembled`)."""
     omega = np.atleast_1d(np.asarray(omega, dtype=complex))
     if omega.size == 0:
         return np.zeros(0, dtype="<U8"), np.zeros(0)
@@ -69,6 +97,21 @@ def mode_directions(
     inside = side == 0  # one sample per position for the weights
     x = x[inside]
     side = side[inside]
+    if delta is not None and delta.backend == "compiled":
+        forward, backward, trusted = _compiled_orbits(delta, omega, spin, x, side)
+    else:
+        forward = np.empty((omega.size, x.size), dtype=complex)
+        backward = np.empty_like(forward)
+        trusted = np.zeros(omega.size, dtype=bool)
+    if not trusted.all():
+        rest = np.flatnonzero(~trusted)
+        forward[rest], backward[rest] = _numpy_orbits(lay, omega[rest], spin[rest], x, side)
+    return whirl_direction(forward, backward, shaft_weights(lay, x))
+
+
+def _numpy_orbits(lay: Layout, omega, spin, x, side) -> tuple[np.ndarray, np.ndarray]:
+    """``W`` of the forward and backward components (K, P) of the modes at the roots,
+    from the assembled solver's null vectors."""
 
     def chunk(part: slice) -> tuple[np.ndarray, np.ndarray]:
         solution = solve(lay, omega[part], spin[part], null=True, determinant=False)
@@ -78,9 +121,34 @@ def mode_directions(
     # The modes in chunks whose states at every position stay in cache (all 400 roots
     # of a Campbell diagram at once spilled to memory: 3.7x slower).
     parts = over_points(chunk, omega.size, max_chunk=MODE_CHUNK)
-    forward = np.concatenate([p[0] for p in parts])
-    backward = np.concatenate([p[1] for p in parts])
-    return whirl_direction(forward, backward, shaft_weights(lay, x))
+    return np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
+
+
+def _compiled_orbits(delta: Delta, omega, spin, x, side):
+    """``W`` of the forward and backward components (K, P) of the modes at the roots as
+    their responses to forces at every station (the compiled loop), and which roots
+    are singular enough for that response to be the mode (:data:`ROOT_CONDITION`)."""
+    lay = delta.layout
+    fields, xi = locate(lay, x, side)
+    # A force at every station, of unequal phases and sizes (no station and no mode
+    # shape is special to it), N.
+    stations = np.arange(lay.n_fields + 1)
+    force = np.exp(1j * (stations + 1.0)) * (1.0 + stations / stations.size)
+
+    def chunk(part: slice) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        supports = delta.support_terms(spin[part]) if delta.kernel.supports is None else None
+        loads = np.broadcast_to(force, (part.stop - part.start, force.size))
+        forward, backward, condition = compiled_response(
+            delta.kernel, omega[part], spin[part], loads, fields, xi, supports
+        )
+        return forward[..., 0], backward[..., 0], condition
+
+    parts = over_points(chunk, omega.size, max_chunk=MODE_CHUNK)
+    forward, backward, condition = (np.concatenate(p) for p in zip(*parts, strict=True))
+    with np.errstate(invalid="ignore"):
+        trusted = (condition > ROOT_CONDITION) & np.isfinite(condition)
+    trusted &= np.all(np.isfinite(forward), axis=1) & np.all(np.isfinite(backward), axis=1)
+    return forward, backward, trusted
 
 
 def _seed_model(rotor: Rotor):

@@ -433,7 +433,7 @@ def campbell(
     lay = prepared_lay.layout
     roots, direction, mergeable = _start(rotor, speeds[0], count, solver, prepared_lay, notes)
     table = _followed_branches(prepared_lay, solver, speeds, roots, progress, notes)
-    whirl, share = _directions(lay, speeds, table)
+    whirl, share = _directions(prepared_lay, speeds, table)
     if not lay.isotropic:
         # A branch is named by the direction it whirls in at most speeds (planar
         # orbits, e.g. at zero spin, do not vote): at zero spin every mode on
@@ -556,8 +556,10 @@ def _prevailing(whirl: np.ndarray, start: str) -> str:
     return str(names[np.argmax(counts)]) if names.size else start
 
 
-def _directions(lay, speeds: np.ndarray, table: np.ndarray):
-    """Direction and forward energy share of every branch at every speed."""
+def _directions(target, speeds: np.ndarray, table: np.ndarray):
+    """Direction and forward energy share of every branch at every speed (``target``:
+    the rotor's prepared ``Delta``)."""
+    lay = target.layout
     found = np.isfinite(table)
     whirl = np.full(table.shape, "", dtype="<U8")
     share = np.full(table.shape, np.nan)
@@ -570,7 +572,7 @@ def _directions(lay, speeds: np.ndarray, table: np.ndarray):
     spins = np.broadcast_to(speeds[:, None], table.shape)[found]
     roots = table[found]
     positive = np.where(roots.real < 0, -np.conj(roots), roots)
-    names, parts = mode_directions(lay, positive, spins)
+    names, parts = mode_directions(lay, positive, spins, delta=target)
     whirl[found], share[found] = names, parts
     return whirl, share
 
@@ -610,7 +612,7 @@ def _crossings(target, speeds, table, direction, solver, notes) -> tuple[Crossin
     if not lay.isotropic:
         # Named as the critical speeds name them (planar ones forward, mixed ones by
         # where most of their kinetic energy whirls).
-        kinds, shares = mode_directions(lay, speed + 1j * eta, speed)
+        kinds, shares = mode_directions(lay, speed + 1j * eta, speed, delta=target)
         labels = list(np.where(listed_backward(kinds, shares), "backward", "forward"))
     for name, b, s, e, good, label in zip(names, branch, speed, eta, ok, labels, strict=True):
         if good:

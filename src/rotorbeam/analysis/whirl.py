@@ -408,7 +408,7 @@ def _seeded_roots(target, lay: Layout, spin, top, coarse, rough, count, solver, 
         seeds = seeds[np.isfinite(seeds) & (np.abs(seeds.real) <= 1.6 * top)]
         seeds = seeds[seeds.imag <= 1.6 * top]
         roots, converged = refine_whirl(target, spin, seeds, solver=solver)
-        roots, found, over, shares = _directions_of(lay, spin, _distinct(roots[converged]))
+        roots, found, over, shares = _directions_of(lay, spin, _distinct(roots[converged]), target)
         if lay.isotropic or _enough(found, count):
             break
         top *= 1.5
@@ -468,7 +468,7 @@ def _checked_roots(lay, target, spin, roots, found, over, shares, count, solver,
                 "them"
             )
             roots, found, over, shares = _directions_of(
-                lay, spin, _distinct(np.concatenate([roots, extra]))
+                lay, spin, _distinct(np.concatenate([roots, extra])), target
             )
             sets, shares = _lowest(found, shares, count)
             counted, missing, region = _count(target, spin, roots, sets, solver)
@@ -589,15 +589,16 @@ def whirl_frequencies(
 _DIRECTIONS = ("forward", "backward", "mixed", "planar")
 
 
-def _directions_of(lay: Layout, spin: float, roots: np.ndarray):
+def _directions_of(lay: Layout, spin: float, roots: np.ndarray, delta: Delta | None = None):
     """All roots (for the count), the roots of each direction, the overdamped ones and
-    the forward energy shares (None for isotropic supports)."""
+    the forward energy shares (None for isotropic supports); ``delta``: the rotor's
+    prepared characteristic function, for the mode shapes' compiled path."""
     if lay.isotropic:
         forward, backward, over = split_whirl(roots)
         empty = np.zeros(0, dtype=complex)
         found = {"forward": forward, "backward": backward, "mixed": empty, "planar": empty}
         return roots, found, over, dict.fromkeys(_DIRECTIONS)
-    return _classify(lay, spin, roots)
+    return _classify(lay, spin, roots, delta)
 
 
 def _enough(found: dict, count: int) -> bool:
@@ -741,7 +742,7 @@ def _recover(lay, target, spin, roots, region, solver) -> np.ndarray:
     return _distinct(np.array(found, dtype=complex))
 
 
-def _classify(lay: Layout, spin: float, roots: np.ndarray):
+def _classify(lay: Layout, spin: float, roots: np.ndarray, delta: Delta | None = None):
     """Anisotropic supports: each mode once, classified by its orbits.
 
     The roots come in mirror pairs ``omega``, ``-conj(omega)`` (one motion); the one
@@ -759,7 +760,7 @@ def _classify(lay: Layout, spin: float, roots: np.ndarray):
     missed = [w for w in mirrored if np.all(np.abs(positive - w) > SAME_ROOT * abs(w))]
     modes = np.concatenate([positive, np.array(missed, dtype=complex)])
     modes = modes[np.argsort(modes.real)]
-    direction, share = mode_directions(lay, modes, np.full(modes.size, spin))
+    direction, share = mode_directions(lay, modes, np.full(modes.size, spin), delta=delta)
     every = np.concatenate([modes, -np.conj(modes), roots[over]])
     found, shares = {}, {}
     for name in _DIRECTIONS:
