@@ -8,9 +8,11 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+import rotorbeam as rb
 from rotorbeam.machine import Machine
 from rotorbeam.report import collect, tables
 from rotorbeam.report.html import highlights
+from rotorbeam.report.steps import operating_stress
 
 from conftest import EXAMPLES, read_with
 
@@ -94,3 +96,34 @@ def test_the_headline_passes_over_critically_damped_modes(data):
     else:
         assert text.startswith(f"none that needs a separation margin up to {TOP:g} rad/s")
     assert "1 critically damped" in text and f"{float(forward[0]):.6g} rad/s" in text
+
+
+def test_the_stress_headline_is_where_the_shaft_is_loaded(data):
+    # A critically damped mode is no resonance: the stresses near it are not where the
+    # machine is loaded (the steam turbine's journal modes near 390 rpm gave 1e-4 MPa).
+    # The headline takes the largest of the stresses near the critical speeds that are
+    # not critically damped and at the top of the operating range; near critically
+    # damped ones only when there is nothing else, and then says so. The operating
+    # stress is checked against rb.shaft_stresses at that speed (the public analysis).
+    rotor = data.rotor
+    options = replace(data.options, operating_range=(300.0, 800.0))
+    top = operating_stress(rotor, options)
+    assert top is not None and top.speed == 800.0
+    assert top.stress.max_reduced == pytest.approx(
+        rb.shaft_stresses(rotor, 800.0).max_reduced, rel=1e-12
+    )
+
+    def card(d) -> str:
+        return {what: value for what, value, _ in highlights(d)}["largest reduced stress"]
+
+    decs = data.critical.forward_log_dec.copy()
+    decs[0] = 7.4  # F1, the only forward critical speed in range, critically damped
+    heavy = replace(data, critical=replace(data.critical, forward_log_dec=decs))
+    assert "critically damped" in card(heavy) and "near F1" in card(heavy)
+    served = replace(heavy, operating_stress=top)
+    assert card(served).startswith(f"{top.stress.max_reduced / 1e6:.4g} MPa")
+    assert "at the top of the operating range, 800 rad/s" in card(served)
+    # Not critically damped: F1's resonance loads the shaft more than 800 rad/s does.
+    near = data.near[0].stress.max_reduced
+    assert near > top.stress.max_reduced
+    assert card(replace(data, operating_stress=top)).startswith(f"{near / 1e6:.4g} MPa")

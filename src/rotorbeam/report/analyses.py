@@ -38,6 +38,7 @@ from rotorbeam.report.steps import (
     labelled,
     near_critical,
     operating_response,
+    operating_stress,
     positions_of,
     sensitivities,
     static_of,
@@ -77,6 +78,7 @@ class _Steps:
         "Campbell diagram": 8.0,
         "unbalance response": 2.0,
         "response along the shaft": 1.0,
+        "stresses at the operating speed": 0.2,
         "mode shapes": 2.0,
         "API 684 / 617 assessment": 6.0,
         "static line": 0.2,
@@ -160,6 +162,7 @@ def collect(
         sweep = sweep_step(rotor, found, at, run)
         near = run("response along the shaft", lambda: near_critical(rotor, chosen, critical))
         operating = operating_response(rotor, chosen, at)
+        in_service = run("stresses at the operating speed", lambda: operating_stress(rotor, chosen))
         in_range = within(critical, *chosen.speed_range)
         shapes = run("mode shapes", lambda: shapes_at(rotor, in_range))
         static = run("static line", lambda: static_of(rotor, chosen))
@@ -191,6 +194,7 @@ def collect(
         notes=tuple(found_notes),
         timings=tuple(steps.timings),
         operating=operating,
+        operating_stress=in_service,
         assessment=assessment,
         static=static,
         forced=forced,

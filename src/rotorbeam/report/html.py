@@ -27,6 +27,7 @@ from rotorbeam.report.figures import FigureSpec
 from rotorbeam.report.notes import unstable_branches
 from rotorbeam.report.records import ReportData
 from rotorbeam.report.tables import Table, tables
+from rotorbeam.results.shaft import StressDistribution
 
 __all__ = ["SECTIONS", "highlights", "render_html", "format_value"]
 
@@ -308,16 +309,9 @@ def _largest_response_and_stress(data: ReportData) -> list[tuple[str, str, str]]
             amplitude = units.amplitude_text(top.amplitude)
             text = f"{amplitude} at {where}, {units.speed_text(top.speed)}"
         items.append(("largest resonance peak", text, ""))
-    if data.has_unbalance and data.near:
-        worst = max(data.near, key=lambda n: n.stress.max_reduced)
-        stress = worst.stress
-        if data.damped:
-            where = f"near F{worst.mode}, {units.speed_text(worst.speed)}"
-        else:
-            where = (
-                f"at {worst.speed / worst.critical_speed:g} x F{worst.mode}: undamped, "
-                "it depends on that choice"
-            )
+    candidates = _stress_candidates(data)
+    if data.has_unbalance and candidates:
+        stress, where = max(candidates, key=lambda c: c[0].max_reduced)
         text = f"{stress.max_reduced / 1e6:.4g} MPa at x = {stress.x_max:.4g} m ({where})"
         state = ""
         allowable = data.options.allowable_stress
@@ -327,6 +321,32 @@ def _largest_response_and_stress(data: ReportData) -> list[tuple[str, str, str]]
             state = "bad" if ratio > 1 else "good"
         items.append(("largest reduced stress", text, state))
     return items
+
+
+def _stress_candidates(data: ReportData) -> list[tuple[StressDistribution, str]]:
+    """The stresses the headline chooses the largest of, each with where it was
+    evaluated, in words: near each forward critical speed in the range that is not
+    critically damped (a critically damped one is no resonance: the shaft is not
+    loaded there), and at the top of the operating range; near the critically damped
+    ones only when there is nothing else."""
+    units = data.options.units
+    log_dec = data.critical.forward_log_dec
+    near, grazed = [], []
+    for item in data.near:
+        if data.damped:
+            where = f"near F{item.mode}, {units.speed_text(item.speed)}"
+        else:
+            where = (
+                f"at {item.speed / item.critical_speed:g} x F{item.mode}: undamped, "
+                "it depends on that choice"
+            )
+        critically = log_dec is not None and log_dec[item.mode - 1] > CRITICALLY_DAMPED_LOG_DEC
+        (grazed if critically else near).append((item.stress, where))
+    if data.operating_stress is not None:
+        top = data.operating_stress
+        where = f"at the top of the operating range, {units.speed_text(top.speed)}"
+        near.append((top.stress, where))
+    return near or [(s, w + ", critically damped") for s, w in grazed]
 
 
 def _stability(data: ReportData) -> list[tuple[str, str, str]]:

@@ -33,6 +33,7 @@ __all__ = [
     "Position",
     "Peak",
     "NearCritical",
+    "OperatingStress",
     "ReportData",
     "Progress",
     "is_magnetic",
@@ -179,6 +180,28 @@ class NearCritical:
 
 
 @dataclass(frozen=True)
+class OperatingStress:
+    """The response and stresses along the shaft at the top of the operating range
+    (the maximum continuous speed, where the unbalance force of the operating range is
+    largest): what a machine sees in service, beside the stresses near its critical
+    speeds (which, when those are critically damped, are not where it is loaded).
+
+    Attributes
+    ----------
+    speed : float
+        The top of the operating range, rad/s.
+    response : ShaftResponse
+        :func:`rotorbeam.shaft_response` at ``speed``.
+    stress : StressDistribution
+        Its stresses, :func:`rotorbeam.shaft_stresses` at ``speed``.
+    """
+
+    speed: float
+    response: ShaftResponse
+    stress: StressDistribution
+
+
+@dataclass(frozen=True)
 class ReportData:
     """Everything the report shows, as the analyses returned it.
 
@@ -224,6 +247,9 @@ class ReportData:
     operating : ShaftResponse or None
         The unbalance response at the positions at the two ends of the operating
         range (the orbits there), None without an operating range.
+    operating_stress : OperatingStress or None
+        The stresses along the shaft at the top of the operating range, None without
+        an operating range or an unbalance.
     assessment : Assessment or None
         The API 684 / 617 checks (:func:`rotorbeam.api684.api684_checks`) when
         the model has a ``[machine]`` table, else None.
@@ -271,6 +297,7 @@ class ReportData:
     notes: tuple[str, ...]
     timings: tuple[tuple[str, float], ...]
     operating: ShaftResponse | None = None
+    operating_stress: OperatingStress | None = None
     assessment: Assessment | None = None
     static: StaticLine | None = None
     forced: ForcedResponse | None = None

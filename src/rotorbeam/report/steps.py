@@ -39,7 +39,14 @@ from rotorbeam.api684 import Assessment, api684_checks
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.frf_requests import FrfRequest
 from rotorbeam.model import Rotor
-from rotorbeam.report.records import NearCritical, Options, Peak, Position, is_magnetic
+from rotorbeam.report.records import (
+    NearCritical,
+    OperatingStress,
+    Options,
+    Peak,
+    Position,
+    is_magnetic,
+)
 from rotorbeam.report.sweep import UNDAMPED_NEAR, half_power_widths, sweep_peaks, sweep_speeds
 from rotorbeam.report_options import ReportOptions
 from rotorbeam.results import ShaftResponse
@@ -60,6 +67,7 @@ __all__ = [
     "sweep_step",
     "near_critical",
     "operating_response",
+    "operating_stress",
     "frequency_responses",
     "frf_frequencies",
     "static_speed",
@@ -275,6 +283,18 @@ def operating_response(rotor: Rotor, options: Options, at: Sequence[float]) -> S
         return None
     ends = sorted({s for s in options.operating_range if s > 0})
     return unbalance_response(rotor, ends, at=at) if ends else None
+
+
+def operating_stress(rotor: Rotor, options: Options) -> OperatingStress | None:
+    """The response and stresses along the shaft at the top of the operating range
+    (None without one, or without an unbalance: the stresses would be zero)."""
+    if options.operating_range is None or not any(d.unbalance != 0 for d in rotor.disks):
+        return None
+    top = float(max(options.operating_range))
+    if not top > 0:
+        return None
+    response = shaft_response(rotor, top)
+    return OperatingStress(top, response, stresses_along(rotor, response))
 
 
 def assessment_of(

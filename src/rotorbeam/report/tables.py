@@ -543,6 +543,16 @@ def stress_table(data: ReportData) -> Table:
     )
     if not data.damped:
         note += " Undamped rotor: evaluated just below each critical speed, where they are finite."
+    top = data.operating_stress
+    if top is not None:
+        s = top.stress
+        note += (
+            f" At the top of the operating range, {units.speed_text(top.speed)}: max reduced "
+            f"stress {s.max_reduced / 1e6:.4g} MPa at x = {s.x_max:.4g} m"
+        )
+        if allowable is not None:
+            note += f" ({100 * s.max_reduced / allowable:.3g} % of the allowable)"
+        note += "."
     return Table(
         "max_stress",
         "Maximum reduced stress near each forward critical speed",
