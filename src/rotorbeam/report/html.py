@@ -331,7 +331,8 @@ def _stress_candidates(data: ReportData) -> list[tuple[StressDistribution, str]]
     ones only when there is nothing else."""
     units = data.options.units
     log_dec = data.critical.forward_log_dec
-    near, grazed = [], []
+    near: list[tuple[StressDistribution, str]] = []
+    grazed: list[tuple[StressDistribution, str]] = []
     for item in data.near:
         if data.damped:
             where = f"near F{item.mode}, {units.speed_text(item.speed)}"
