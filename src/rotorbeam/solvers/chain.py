@@ -55,22 +55,26 @@ def merged(layout: Layout) -> tuple[Layout, np.ndarray]:
     x = layout.x[keep_stations]
     station_map = np.full(layout.n_stations, -1)
     station_map[keep_stations] = np.arange(len(keep_stations))
-    field_arrays = ("E", "G", "rho", "diameter", "inner_diameter", "area", "inertia")
-    field_arrays += ("rotary", "polar", "shear_stiffness", "segment")
+    field_arrays: tuple[str, ...] = ("E", "G", "rho", "diameter", "inner_diameter", "area")
+    field_arrays += ("inertia", "rotary", "polar", "shear_stiffness", "segment")
     station_arrays = ("rigid", "mass", "Jd", "Jp", "unbalance")
-    changes: dict[str, object] = {
+    arrays: dict[str, np.ndarray] = {
         name: getattr(layout, name)[first_fields] for name in field_arrays
     }
-    changes.update({name: getattr(layout, name)[keep_stations] for name in station_arrays})
-    changes.update(
+    arrays.update({name: getattr(layout, name)[keep_stations] for name in station_arrays})
+    merged_layout = replace(
+        layout,
         x=x,
         length=np.diff(x),
         disks=tuple(layout.disks[j] for j in keep_stations),
         bearings=tuple(layout.bearings[j] for j in keep_stations),
         supports=tuple((int(station_map[j]), i, b) for j, i, b in layout.supports),
         segment_ends=tuple(layout.segment_ends[j] for j in keep_stations),
+        length_scale=layout.length_scale,
+        stiffness_scale=layout.stiffness_scale,
+        **arrays,
     )
-    return replace(layout, **changes), station_map
+    return merged_layout, station_map
 
 
 def _solve_each(matrices: np.ndarray, rhs: np.ndarray) -> np.ndarray:
