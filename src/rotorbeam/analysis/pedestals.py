@@ -135,27 +135,27 @@ def pedestal_response(
     RotorbeamError
         If no bearing stands on a pedestal.
     """
-    chosen = [(i, b) for i, b in enumerate(rotor.bearings) if b.pedestal is not None]
+    chosen = [(i, b, b.pedestal) for i, b in enumerate(rotor.bearings) if b.pedestal is not None]
     if not chosen:
         raise RotorbeamError(
             "pedestal response: no bearing stands on a pedestal (bearings[i].pedestal)"
         )
-    x = np.array([b.x for _, b in chosen])
+    x = np.array([b.x for _, b, _ in chosen])
     shaft = response_to_unbalance(rotor, speeds, at=x, solver=solver)
     speed = shaft.speed
     s = 1j * speed
     forward = np.empty((speed.size, len(chosen)), dtype=complex)
     backward = np.empty_like(forward)
-    for column, (i, b) in enumerate(chosen):
+    for column, (i, b, pedestal) in enumerate(chosen):
         z_b = impedance(bearing_matrices(b, speed, label=f"B{i + 1}"), s)
-        z_p = impedance(b.pedestal.matrices(), s)
+        z_p = impedance(pedestal.matrices(), s)
         d, c, d_m, c_m = whirl_parts(pedestal_motion(z_b, z_p))
         w_a, w_b = shaft.W[:, column], shaft.W_backward[:, column]
         forward[:, column] = d * w_a + c * w_b
         backward[:, column] = c_m * w_a + d_m * w_b
     return PedestalResponse(
         speed=speed,
-        bearing=np.array([i + 1 for i, _ in chosen]),
+        bearing=np.array([i + 1 for i, _, _ in chosen]),
         x=x,
         forward=forward,
         backward=backward,

@@ -26,6 +26,7 @@ from rotorbeam.model import MAX_SPEED, POSITION_TOLERANCE, Rotor
 from rotorbeam.results import ShaftResponse
 from rotorbeam.solvers import Solution, SolverName, compiled, solve
 from rotorbeam.solvers.delta import prepare_delta
+from rotorbeam.solvers.kernel import DeltaKernel
 
 __all__ = [
     "Direction",
@@ -173,9 +174,19 @@ def backward_states_at(
     ``displacement``, (N, P, 1)); zero for isotropic supports (docs/theory.md
     section 8)."""
     if not solution.doubled:
-        n_points = solution.coefficients.shape[0]
+        n_points = _coefficients(solution).shape[0]
         return np.zeros((n_points, np.size(x), 1 if displacement else 4), dtype=complex)
     return _states(solution, solution.backward_field, slice(4, 8), x, side, displacement)
+
+
+def _coefficients(solution: Solution) -> np.ndarray:
+    """The solution's coefficient vectors, or a clear error for one solved for ``Delta``
+    alone (``coefficients=False``)."""
+    if solution.coefficients is None:
+        raise RotorbeamError(
+            "states: the solution has no coefficient vectors (it was solved for Delta only)"
+        )
+    return solution.coefficients
 
 
 def _states(solution, field, part, x, side, displacement: bool) -> np.ndarray:
@@ -191,7 +202,7 @@ def _states(solution, field, part, x, side, displacement: bool) -> np.ndarray:
         X[:, inside, 0] = basis_displacements(field, xi[inside], fields[inside])
     elif inside.any():
         X[:, inside] = basis_states(field, xi[inside], fields[inside])
-    a = solution.coefficients[:, fields, part]
+    a = _coefficients(solution)[:, fields, part]
     with np.errstate(all="ignore"):
         dimensionless = np.einsum("npij,npj->npi", X, a)
         scale = state_scale(solution.layout, field.length_scale)[:, None, rows]
@@ -266,8 +277,9 @@ def _forced(lay: Layout, speeds: np.ndarray, direction: str, solver: SolverName)
     sign = _whirl_sign(lay, direction)
     force = lay.unbalance[None, :] * speeds[:, None] ** 2
     solution = solve(lay, sign * speeds, speeds, force, solver=solver, determinant=False)
-    if not np.all(np.isfinite(solution.coefficients)):
-        bad = speeds[~np.all(np.isfinite(solution.coefficients), axis=(1, 2))]
+    coefficients = _coefficients(solution)
+    if not np.all(np.isfinite(coefficients)):
+        bad = speeds[~np.all(np.isfinite(coefficients), axis=(1, 2))]
         raise RotorbeamError(
             f"the {solver} solver overflowed at {bad.size} speed(s), first {bad[0]:.6g} rad/s "
             "(the chain method's exponentials exceed floating point there); use the "
@@ -358,7 +370,14 @@ def response_to_unbalance(
     )
 
 
-def _forced_states(lay, speeds: np.ndarray, x: np.ndarray, side: np.ndarray, direction, solver):
+def _forced_states(
+    lay: Layout,
+    speeds: np.ndarray,
+    x: np.ndarray,
+    side: np.ndarray,
+    direction: Direction,
+    solver: SolverName,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
     """The forced response's states at the positions, forward and backward (N, P, 4),
     its condition number per speed and the limit it is warned past: by the compiled
     loop where it runs (the whole system's condition number), else by the solver's
@@ -367,6 +386,8 @@ def _forced_states(lay, speeds: np.ndarray, x: np.ndarray, side: np.ndarray, dir
     if delta.backend == "compiled":
         sign = _whirl_sign(lay, direction)
         kernel = delta.kernel
+        if kernel is None:  # (a guard: the compiled back-end always has its kernel)
+            raise RotorbeamError("unbalance response: the compiled back-end has no kernel")
         fields, xi = locate(lay, x, side)
         limit = SYSTEM_CONDITION_LIMIT
 
@@ -379,6 +400,8 @@ def _forced_states(lay, speeds: np.ndarray, x: np.ndarray, side: np.ndarray, dir
         def chunk(part: slice) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             solution = _forced(lay, speeds[part], direction, solver)
             forward = states_at(solution, x, side)
+            if solution.condition is None:  # (a guard: a forced solve gives it)
+                raise RotorbeamError(f"the {solver} solver gave no condition number")
             return forward, backward_states_at(solution, x, side), solution.condition
 
     # In chunks small enough for the cache.
@@ -389,7 +412,7 @@ def _forced_states(lay, speeds: np.ndarray, x: np.ndarray, side: np.ndarray, dir
 
 
 def _compiled_states(
-    kernel, speeds: np.ndarray, sign: float, fields: np.ndarray, xi: np.ndarray
+    kernel: DeltaKernel, speeds: np.ndarray, sign: float, fields: np.ndarray, xi: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The unbalance response at the positions (``fields``, ``xi``) by the compiled loop
     (:func:`rotorbeam.solvers.compiled.compiled_response`): the states of ``A`` and
@@ -416,7 +439,20 @@ def _compiled_states(
     return forward, backward, condition
 
 
-def _result(speeds, x, side, direction, solver, states, backward, condition, limit, what):
+def _result(
+    speeds: np.ndarray,
+    x: np.ndarray,
+    side: np.ndarray,
+    direction: Direction,
+    solver: SolverName,
+    states: np.ndarray,
+    backward: np.ndarray,
+    condition: np.ndarray,
+    limit: float,
+    what: str,
+) -> ShaftResponse:
+    """The :class:`ShaftResponse` of the states (N, P, 4) of ``A`` and ``B`` at the
+    positions, with the warnings on its condition numbers past ``limit``."""
     return ShaftResponse(
         speed=speeds,
         x=x,
@@ -471,7 +507,7 @@ def shaft_response(
 
 def shaft_responses(
     rotor: Rotor,
-    speeds: np.ndarray,
+    speeds: object,
     *,
     resolution: int = 400,
     direction: Direction = "forward",
