@@ -211,6 +211,8 @@ def _seeds(rotor: Rotor, lay: Layout, count: int | None, max_speed: float | None
     if max_speed is not None:
         tops = dict.fromkeys(DIRECTIONS, float(max_speed))
     else:
+        if count is None:  # (a guard: _checked gives a count when max_speed is None)
+            raise RotorbeamError("critical speeds: give count or max_speed")
         # Only where the count-th critical speed lies is needed here, to within the
         # 30 % margin below: a coarse model places it well enough (one element a field
         # puts the paper rotor's 8th 0.8 % high). The seeds and the count come from
@@ -317,12 +319,12 @@ def _undamped_roots(
     f = synchronous_values(undamped, solver)
     stations = undamped.layout
     tops, seeds = _seeds(rotor, stations, count, max_speed, notes)
-    inside = {d: seeds[d][seeds[d] <= tops[d]] for d in DIRECTIONS}
-    grids = {d: seed_grid(tops[d], inside[d]) for d in DIRECTIONS}
+    inside: dict[str, np.ndarray] = {d: seeds[d][seeds[d] <= tops[d]] for d in DIRECTIONS}
+    grids: dict[str, np.ndarray] = {d: seed_grid(tops[d], inside[d]) for d in DIRECTIONS}
     # Roots missing against the finite-element count: searched densely near the
     # seeds that no root is close to.
     roots = roots_until_counted(f, grids, SIGN, inside, tops)
-    checked = {}
+    checked: dict[str, tuple[int, int]] = {}
     for d in DIRECTIONS:
         if roots[d].size != inside[d].size:
             notes.append(
@@ -333,6 +335,8 @@ def _undamped_roots(
         checked[d] = (int(roots[d].size), int(inside[d].size))
         if max_speed is not None:
             roots[d] = roots[d][roots[d] <= max_speed]
+        elif count is None:  # (a guard: _checked gives a count when max_speed is None)
+            raise RotorbeamError("critical speeds: give count or max_speed")
         else:
             roots[d] = roots[d][:count]
             said = any(
@@ -406,7 +410,8 @@ def damped_synchronous_roots(
                 # The others where they are: damped if found, else undamped.
                 neighbours=(signs, np.where(light, speed, start), np.flatnonzero(redo)),
             )
-    out, offset = {}, 0
+    out: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+    offset = 0
     for d in names:
         size = len(undamped_roots[d])
         part = slice(offset, offset + size)
@@ -512,7 +517,7 @@ def critical_speeds(
 METHODS = ("auto", "undamped", "damped", "peak", "min-delta")
 
 
-def _checked(rotor: Rotor, count, max_speed, method) -> tuple[int | None, str]:
+def _checked(rotor: Rotor, count, max_speed, method) -> tuple[int | None, Method]:
     """``count`` (4 by default without ``max_speed``) and the reading (``"auto"``
     resolved), or a clear error on a bad option."""
     if count is not None and max_speed is not None:

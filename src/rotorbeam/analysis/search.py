@@ -14,6 +14,8 @@ none another analysis' internals.
 
 from __future__ import annotations
 
+from typing import Literal, TypeVar
+
 import numpy as np
 
 from rotorbeam.analysis.characteristic import characteristic, prepared
@@ -45,7 +47,7 @@ __all__ = [
     "wavenumber",
 ]
 
-DIRECTIONS = ("forward", "backward")
+DIRECTIONS: tuple[Literal["forward"], Literal["backward"]] = ("forward", "backward")
 
 #: A counted interval never ends within this share of a seed (an end next to a root
 #: would make the count hang on the last digits of either) ...
@@ -95,6 +97,10 @@ def peak_windows(speed: np.ndarray, log_dec: np.ndarray) -> np.ndarray:
     return widths
 
 
+#: The key of a line of roots searched together: a whirl direction's name, or the index
+#: of a support stiffness (:mod:`rotorbeam.analysis.map_search`).
+Line = TypeVar("Line")
+
 #: The synchronous line of each direction: ``omega = SIGN[d] Omega``.
 SIGN = {"forward": 1.0, "backward": -1.0}
 #: Relative offsets around each finite-element seed where Delta is sampled: they
@@ -115,7 +121,7 @@ SMALLEST_DAMPING_STEP = 1 / 1024
 PREDICTOR_TRUST = 0.25
 
 
-def synchronous_values(lay: Layout, solver: SolverName):
+def synchronous_values(lay: Layout | Delta, solver: SolverName):
     """``f(speeds, signs)``: the real ``Delta(sign Omega, Omega)`` of an undamped rotor."""
 
     target = prepared(lay, solver)
@@ -149,7 +155,9 @@ def seed_grid(top: float, seeds: np.ndarray, *, points: int = 32) -> np.ndarray:
     return np.unique(np.clip(np.concatenate(samples), top * 1e-6, top))
 
 
-def sign_roots(f, grids: dict[str, np.ndarray], signs: dict[str, float]) -> dict[str, np.ndarray]:
+def sign_roots(
+    f, grids: dict[Line, np.ndarray], signs: dict[Line, float]
+) -> dict[Line, np.ndarray]:
     """Real roots of ``f(speeds, sign)`` on several lines at once, rad/s, ascending.
 
     One evaluation of ``f`` on every line's grid, then every sign change refined at
@@ -224,13 +232,13 @@ def sign_roots(f, grids: dict[str, np.ndarray], signs: dict[str, float]) -> dict
 
 def roots_until_counted(
     f,
-    grids: dict[str, np.ndarray],
-    signs: dict[str, float],
-    seeds: dict[str, np.ndarray],
-    tops: dict[str, float],
+    grids: dict[Line, np.ndarray],
+    signs: dict[Line, float],
+    seeds: dict[Line, np.ndarray],
+    tops: dict[Line, float],
     *,
     rounds: int = 3,
-) -> dict[str, np.ndarray]:
+) -> dict[Line, np.ndarray]:
     """:func:`sign_roots`, searched densely near the seeds no root is close to while a
     line has fewer roots than seeds (two close roots can hide between samples).
 
