@@ -478,8 +478,9 @@ def _start(rotor, spin: float, count: int, solver, target, notes: list[str]):
         start = whirl_frequencies(rotor, spin, count=wanted, solver=solver, delta=target)
     groups: dict[object, list] = {}
     for w in caught:
-        if getattr(w.message, "merge_key", None) is not None:
-            groups.setdefault(w.message.merge_key, []).append(w.message)
+        key = getattr(w.message, "merge_key", None)
+        if key is not None:
+            groups.setdefault(key, []).append(w.message)
     mergeable = [type(g[0]).merged(g) if len(g) > 1 else g[0] for g in groups.values()]
     notes += [str(w.message) for w in caught if getattr(w.message, "merge_key", None) is None]
     sets = [(name, getattr(start, name)) for name in ("forward", "backward", "mixed", "planar")]
@@ -586,7 +587,7 @@ def _crossings(target, speeds, table, direction, solver, notes) -> tuple[Crossin
         # -Omega): follow each branch's representative with Re omega > 0 there.
         table = np.where(table.real < 0, -np.conj(table), table)
         direction = ("forward",) * len(direction)
-    seeds = {"forward": [], "backward": []}
+    seeds: dict[str, list[tuple[int, float, float]]] = {"forward": [], "backward": []}
     for b, name in enumerate(direction):
         gap = np.abs(table[:, b].real) - speeds
         for k in np.flatnonzero(np.sign(gap[:-1]) * np.sign(gap[1:]) < 0):

@@ -32,7 +32,7 @@ from rotorbeam.model import Rotor
 from rotorbeam.plotting import mode_shapes_figure
 from rotorbeam.results import position_coords
 from rotorbeam.results.tabular import DataSpec, Tabular, Variable
-from rotorbeam.solvers import solve
+from rotorbeam.solvers import SolverName, solve
 
 __all__ = ["ModeShape", "mode_shape", "shapes_at", "critical_mode_shapes"]
 
@@ -171,12 +171,15 @@ def _shapes(
     if method not in ("svd", "natanson"):
         raise RotorbeamError(f"method = {method!r}: must be 'svd' or 'natanson'")
     lay = layout(rotor)
-    solver = "assembled" if method == "svd" else "chain"
+    solver: SolverName = "assembled" if method == "svd" else "chain"
     omega = np.asarray(omega, dtype=complex)
     spin = np.asarray(spin, dtype=float)
     if omega.size == 0:
         return ()
     solution = solve(lay, omega, spin, solver=solver, null=method)
+    condition = solution.condition
+    if condition is None:  # (a guard: a solve with coefficients gives it)
+        raise RotorbeamError(f"mode shapes: the {solver} solver gave no condition number")
     x, side = shaft_positions(lay, resolution=resolution)
     states = states_at(solution, x, side)  # (modes, positions, 4)
     backward = backward_states_at(solution, x, side)
@@ -212,7 +215,7 @@ def _shapes(
             Q=states[k, :, 2],
             M=states[k, :, 3],
             method=method,
-            residual=float(1.0 / solution.condition[k]),
+            residual=float(1.0 / condition[k]),
             W_backward=backward[k, :, 0],
             Psi_backward=backward[k, :, 1],
             Q_backward=backward[k, :, 2],
