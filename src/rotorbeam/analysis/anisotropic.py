@@ -129,6 +129,9 @@ def _compiled_orbits(delta: Delta, omega, spin, x, side):
     their responses to forces at every station (the compiled loop), and which roots
     are singular enough for that response to be the mode (:data:`ROOT_CONDITION`)."""
     lay = delta.layout
+    kernel = delta.kernel
+    if kernel is None:  # (a guard: the compiled back-end always has its kernel)
+        raise RotorbeamError("mode directions: the compiled back-end has no kernel")
     fields, xi = locate(lay, x, side)
     # A force at every station, of unequal phases and sizes (no station and no mode
     # shape is special to it), N.
@@ -136,10 +139,10 @@ def _compiled_orbits(delta: Delta, omega, spin, x, side):
     force = np.exp(1j * (stations + 1.0)) * (1.0 + stations / stations.size)
 
     def chunk(part: slice) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        supports = delta.support_terms(spin[part]) if delta.kernel.supports is None else None
+        supports = delta.support_terms(spin[part]) if kernel.supports is None else None
         loads = np.broadcast_to(force, (part.stop - part.start, force.size))
         forward, backward, condition = compiled_response(
-            delta.kernel, omega[part], spin[part], loads, fields, xi, supports
+            kernel, omega[part], spin[part], loads, fields, xi, supports
         )
         return forward[..., 0], backward[..., 0], condition
 
