@@ -262,7 +262,7 @@ def test_mode_directions_from_the_compiled_response_are_the_null_vectors():
     # Reference: the numpy path (the assembled system's null vector by inverse iteration
     # or the SVD, and its orbits). The compiled path takes each mode as its response to
     # forces at every station, solved at the root: one step of inverse iteration, exact
-    # to about 1 / condition (1e-11 and less at roots converged to Newton's tolerance),
+    # to about 1 / condition (2e14 and more at these roots: 5e-15 and less),
     # so the directions are the same and the shares agree to 1e-9. A point that is no
     # root (a whirl frequency 1 % off) is not singular: it takes the numpy path, and
     # gives exactly the numpy path's numbers.

@@ -64,9 +64,10 @@ MODE_CHUNK = 32
 
 #: A root whose whole system's condition number (the compiled loop's 1-norm estimate)
 #: is below this is not singular enough for its response to a force to be its mode
-#: shape to 1e-8: its null vector comes from the numpy path. (At a root converged to
-#: Newton's tolerance, 1e-12 relative, the estimate is 1e11 and more.)
-ROOT_CONDITION = 1e8
+#: shape: its null vector comes from the numpy path. Measured on the Campbell roots of
+#: the c2000 and Friswell cross-coupled rotors, the turbine and the journal-bearing
+#: compressor: 2e14 and more at the roots, at most 5e8 a tenth of a percent off them.
+ROOT_CONDITION = 1e12
 
 
 def mode_directions(
