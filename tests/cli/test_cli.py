@@ -564,3 +564,18 @@ def test_speeds_default_to_the_models_speed_range(capsys, tmp_path):
     status, _, err = run(capsys, "campbell", str(bare))
     assert status != 0
     assert "--speeds: not given" in err and "speed_range" in err
+
+
+def test_a_bearing_tables_range_is_one_warning_over_the_whole_command(capsys):
+    # api684 on the turbine runs several analyses, each of which leaves the journals'
+    # tables (500 to 14000 rpm) at other speeds; the command says so once per bearing,
+    # with every speed that left it (the widest spans), on stderr and in the JSON.
+    model = str(EXAMPLES / "steam_turbine.toml")
+    status, _, err = run(capsys, "api684", model)
+    assert status == 0
+    lines = [line for line in err.splitlines() if "outside its coefficient table" in line]
+    assert [line.split(":")[1].strip() for line in lines] == ["DE journal", "NDE journal"]
+    assert all("(0 to " in line and "rpm above it" in line for line in lines)
+    status, out, _ = run(capsys, "api684", model, "--json")
+    texts = [w for w in json.loads(out)["warnings"] if "outside its coefficient table" in w]
+    assert len(texts) == 2

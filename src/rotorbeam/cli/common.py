@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 
+from rotorbeam._threads import once_each
 from rotorbeam.display import AMPLITUDE_UNITS, RPM, SPEED_UNITS, DisplayUnits, parse_units
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 from rotorbeam.io import read_model
@@ -355,9 +356,10 @@ def render_table(headers: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:
 
 def warning_texts(args: argparse.Namespace) -> list[str]:
     """The warnings the command has raised so far, each once, on one line (SI: as the
-    library wrote them). The entry point records them in ``args.caught_warnings``."""
+    library wrote them; a bearing table's range ones merged, as on stderr). The entry
+    point records them in ``args.caught_warnings``."""
     out: list[str] = []
-    for warning in getattr(args, "caught_warnings", None) or ():
+    for warning in once_each(list(getattr(args, "caught_warnings", None) or ())):
         text = " ".join(str(warning.message).split())
         if text not in out:
             out.append(text)

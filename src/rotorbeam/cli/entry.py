@@ -18,6 +18,7 @@ import warnings
 from collections.abc import Iterator, Sequence
 from typing import NoReturn
 
+from rotorbeam._threads import once_each
 from rotorbeam.cli.parser import build_parser, one_line
 from rotorbeam.errors import RotorbeamError, RotorbeamWarning
 
@@ -82,9 +83,11 @@ def _quiet_stdout() -> None:
 
 def _print_warnings(caught: list[warnings.WarningMessage], shown=None) -> None:
     """Each warning once, its speeds in the tables' units (``shown``: the model's
-    :class:`~rotorbeam.display.DisplayUnits`, once the command has read it)."""
+    :class:`~rotorbeam.display.DisplayUnits`, once the command has read it); the
+    warnings of one kind and place (a bearing table's range) merged over the whole
+    command, as each analysis merges its own."""
     seen: set[str] = set()
-    for warning in caught:
+    for warning in once_each(list(caught)):
         text = one_line(str(warning.message))
         if shown is not None:
             text = shown.in_text(text)
