@@ -536,11 +536,17 @@ def test_critical_speeds_marks_the_critically_damped(capsys):
     options = ("critical-speeds", model, "--max", "15000 rpm")
     status, out, _ = run(capsys, *options)
     assert status == 0
-    rows = [line.split() for line in out.splitlines()[3:] if line.strip()]
+    lines = [line for line in out.splitlines()[3:] if line.strip()]
+    rows = [line.split() for line in lines if not line.startswith("beyond:")]
+    # The speed range column (the file's 0-13000 rpm): "beyond" on the rows above it.
+    beyond = [row[-1] == "beyond" for row in rows]
+    rows = [row[:-1] if far else row for row, far in zip(rows, beyond, strict=True)]
     status, text, _ = run(capsys, *options, "--json")
     doc = json.loads(text)
     decs = [d for part in doc["log_dec"] for d in part if d is not None]
+    speeds = [v for part in doc["critical_speed"] for v in part if v is not None]
     assert len(rows) == len(decs) and any(d > math.pi / 2.5 for d in decs)
+    assert beyond == [v > 13000 * math.pi / 30 for v in speeds]
     for row, dec in zip(rows, decs, strict=True):
         assert (row[-2:] == ["critically", "damped"]) == (dec > math.pi / 2.5), row
 
@@ -579,3 +585,19 @@ def test_a_bearing_tables_range_is_one_warning_over_the_whole_command(capsys):
     status, out, _ = run(capsys, "api684", model, "--json")
     texts = [w for w in json.loads(out)["warnings"] if "outside its coefficient table" in w]
     assert len(texts) == 2
+
+
+def test_critical_speeds_beyond_the_speed_range_are_marked(capsys):
+    # The turbine's lowest 4 + 4 reach 45 859 rpm, beyond its [analysis] speed range (to
+    # 13 000 rpm, 1.25 x trip), where the journals' tables hold their end rows: those
+    # rows say "beyond" (as the report's table does), exactly where the JSON of the same
+    # command is above 13 000 rpm, and a line says what the column means.
+    model = str(EXAMPLES / "steam_turbine.toml")
+    status, out, _ = run(capsys, "critical-speeds", model)
+    assert status == 0
+    lines = [line for line in out.splitlines()[3:] if line.strip()]
+    assert lines[-1] == "beyond: above the model's [analysis] speed range (to 13000 rpm)"
+    marked = [line.split()[-1] == "beyond" for line in lines[:-1]]
+    status, text, _ = run(capsys, "critical-speeds", model, "--json")
+    speeds = [v for part in json.loads(text)["critical_speed"] for v in part if v is not None]
+    assert marked == [v > 13000 * math.pi / 30 for v in speeds] and any(marked) and not all(marked)

@@ -47,8 +47,13 @@ def _cmd_critical_speeds(args: argparse.Namespace) -> None:
     )
     units = display_units(args, model.options)
 
+    # Beyond the model's speed range a critical speed is listed, marked (as in the
+    # report's table): its supports there may be a table's held end row.
+    top = None if model.options.speed_range is None else model.options.speed_range[1]
+
     def table() -> str:
         rows = []
+        beyond = False
         for name in ("forward", "backward"):
             speeds = result.direction(name)
             decs = result.log_dec(name)
@@ -58,13 +63,21 @@ def _cmd_critical_speeds(args: argparse.Namespace) -> None:
                     # API 684: AF ~ pi / log dec < 2.5 needs no separation margin.
                     damped = decs[k] > CRITICALLY_DAMPED_LOG_DEC
                     row += [float(decs[k]), "critically damped" if damped else ""]
-                rows.append(row)
+                outside = top is not None and speed > top
+                beyond |= outside
+                rows.append(row + ["beyond" if outside else ""])
         headers = ["direction", "mode", *units.speed_columns("speed")]
         if result.forward_log_dec is not None:
             headers += ["log dec [-]", "API 684"]
         gyro = "included" if result.shaft_gyroscopic else "neglected"
         head = f"critical speeds ({result.method}; shaft gyroscopic moment {gyro})\n"
-        return head + render_table(headers, rows)
+        if not beyond:
+            return head + render_table(headers, [row[:-1] for row in rows])
+        foot = (
+            f"\nbeyond: above the model's [analysis] speed range (to "
+            f"{units.speed_text(float(top))})"
+        )
+        return head + render_table([*headers, "speed range"], rows) + foot
 
     emit(args, document(result), table)
 
