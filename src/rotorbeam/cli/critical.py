@@ -71,12 +71,9 @@ def _cmd_critical_speeds(args: argparse.Namespace) -> None:
             headers += ["log dec [-]", "API 684"]
         gyro = "included" if result.shaft_gyroscopic else "neglected"
         head = f"critical speeds ({result.method}; shaft gyroscopic moment {gyro})\n"
-        if not beyond:
+        if top is None or not beyond:
             return head + render_table(headers, [row[:-1] for row in rows])
-        foot = (
-            f"\nbeyond: above the model's [analysis] speed range (to "
-            f"{units.speed_text(float(top))})"
-        )
+        foot = f"\nbeyond: above the model's [analysis] speed range (to {units.speed_text(top)})"
         return head + render_table([*headers, "speed range"], rows) + foot
 
     emit(args, document(result), table)
