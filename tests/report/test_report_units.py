@@ -13,8 +13,10 @@ import numpy as np
 import pytest
 
 import rotorbeam as rb
+from rotorbeam.frf_requests import FrfRequest
 from rotorbeam.report import collect, tables
 from rotorbeam.report.data import write_data
+from rotorbeam.report.figures import figure_specs
 from rotorbeam.report.html import highlights, render_html
 from rotorbeam.report.tables import bearings_table
 
@@ -176,3 +178,24 @@ def test_the_bearings_table_speeds_in_the_model_unit():
     np.testing.assert_allclose(column[: speeds.size], speeds / rpm, rtol=RTOL)
     assert not any("rad/s" in header for header in table.columns)
     assert f"from {speeds[0] / rpm:.6g} to {speeds[-1] / rpm:.6g} rpm" in table.rows[0][3]
+
+
+def test_no_si_leaks_in_the_static_table_or_the_frf_caption_of_a_tabulated_machine():
+    # The journal-bearing compressor (tables, gravity) with an [[frf]] at 1000 rad/s,
+    # shown in rpm: the static reactions' note says at which speed the tables are read,
+    # and the FRF's caption the spin, both in rpm (1000 rad/s = 9549.3 rpm by hand);
+    # nothing on the page says rad/s.
+    rotor, options = read_with(
+        EXAMPLES / "journal_bearing_compressor.toml",
+        speed_points=40,
+        modes=1,
+        units="rpm,um,pk-pk",
+        frf=(FrfRequest(input=0.5, outputs=0.5, speed=1000.0, frequency_points=20),),
+    )
+    with pytest.warns(rb.RotorbeamWarning):
+        data = collect(rotor, options, campbell_points=4)
+    assert data.static is not None and data.frfs
+    text = _page_text(data)
+    assert "Tabulated bearings read at" in text and "rad/s" not in text
+    (caption,) = [s.caption for s in figure_specs(data) if s.key.startswith("frf")]
+    assert f"spinning at {1000.0 * 30 / math.pi:.6g} rpm" in caption and "rad/s" not in caption

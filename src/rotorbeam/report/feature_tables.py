@@ -156,7 +156,7 @@ def static_table(data: ReportData) -> Table | None:
         f"bending stress {line.max_stress / 1e6:.6g} MPa."
     )
     if tabulated:
-        note += f" Tabulated bearings read at {speed:.6g} rad/s."
+        note += f" Tabulated bearings read at {data.options.units.speed_text(speed)}."
     return Table("static_reactions", "Static bearing reactions", columns, rows, note)
 
 

@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, TypeVar
 
 from rotorbeam import plotting
 from rotorbeam.analysis.frf import FrequencyResponse
+from rotorbeam.display import DisplayUnits
 from rotorbeam.errors import RotorbeamError
 from rotorbeam.frf_plots import bode
 from rotorbeam.report.machine_figures import pedestal_figure, sensitivity_figure
@@ -437,15 +438,16 @@ def _spec(data: ReportData, key: str) -> FigureSpec:
     return spec
 
 
-def _frf_spec(number: int, result: FrequencyResponse) -> FigureSpec:
-    """The Bode plot of the report's ``[[frf]]`` entry ``number`` (from 1)."""
+def _frf_spec(number: int, result: FrequencyResponse, units: DisplayUnits) -> FigureSpec:
+    """The Bode plot of the report's ``[[frf]]`` entry ``number`` (from 1), its spin
+    speed in the report's ``units``."""
     source = result.inputs[0]
     return FigureSpec(
         f"frf_{number}",
         "frf",
         f"Frequency response {number}: {result.quantity} for a unit {source.kind} in "
         f"{source.direction} at x = {source.x:g} m, the rotor spinning at "
-        f"{result.speed:.6g} rad/s; magnitude (log scale) and phase over the "
+        f"{units.speed_text(result.speed)}; magnitude (log scale) and phase over the "
         "excitation frequency.",
         ("frf_peaks.csv",),
         0.4,
@@ -455,7 +457,8 @@ def _frf_spec(number: int, result: FrequencyResponse) -> FigureSpec:
 def figure_specs(data: ReportData) -> list[FigureSpec]:
     """The figures this report has, in reading order."""
     specs = [_spec(data, key) for key, shown in _shown(data).items() if shown]
-    return specs + [_frf_spec(n, result) for n, result in enumerate(data.frfs, start=1)]
+    units = data.options.units
+    return specs + [_frf_spec(n, result, units) for n, result in enumerate(data.frfs, start=1)]
 
 
 def render(data: ReportData, key: str, folder: Path, formats: Sequence[str]) -> list[Path]:
