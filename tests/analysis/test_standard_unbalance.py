@@ -195,7 +195,10 @@ def test_api684_checks_run_each_mode_and_list_what_is_missing(case):
     assert first.speed == pytest.approx(critical.forward[0], rel=2 * zeta)
     names = {c.name: c for c in first.checks}
     assert names["A_max at the probes"].value == run.a_max
-    assert names["clearance: middle seal (x = 0.6 m)"].limit == pytest.approx(0.225e-3)
+    seal = names["clearance: middle seal (x = 0.6 m)"]
+    assert seal.limit == pytest.approx(0.225e-3)
+    # 0.225 mm is 75 % of the 0.3 mm diametral clearance, said in um as the row's values.
+    assert seal.note.endswith("< 75 % of 300 µm diametral")
     assert names["Level I stability"].status == "not checked"
     assert any("Level I stability" in n and "not checked" in n for n in assessment.notes)
     assert any("no intersections" in n for n in assessment.notes)  # constant bearings

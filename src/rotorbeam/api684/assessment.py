@@ -322,7 +322,8 @@ def _unbalance_checks(first: int, run) -> list[Check]:
                 CLAUSES["clearance"],
                 run.clearance_status[j],
                 f"S_cc A, largest at {run.clearance_speed[j]:.6g} rad/s (0 to "
-                f"{run.top:.6g} rad/s) < 75 % of {c.diametral:g} m diametral",
+                # The clearance in the standard's unit, as the row's values (µm).
+                f"{run.top:.6g} rad/s) < 75 % of {c.diametral * 1e6:.6g} µm diametral",
             )
         )
     return out
