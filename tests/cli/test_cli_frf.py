@@ -85,6 +85,21 @@ def test_static_json_contract(capsys, paper_rotor):
     assert status == 0 and "R_y [N]" in out and "largest deflection" in out
 
 
+def test_static_reads_tabulated_bearings_where_the_report_does(capsys):
+    # The turbine's journals are speed tables: without --speed, `static` reads them at
+    # the middle of the operating range (6615-9450 rpm: 8032.5 rpm), as the report's
+    # static line does (it said 0 rpm: the table's held first row, another answer).
+    path = EXAMPLES / "steam_turbine.toml"
+    model = rb.read_model(path)
+    status, out, _ = run(capsys, "static", str(path), "--json")
+    assert status == 0
+    middle = 0.5 * (6615 + 9450) * math.pi / 30
+    expected = rb.static_line(model.rotor, speed=middle)
+    np.testing.assert_array_equal(json.loads(out)["deflection_z"], expected.deflection[:, 1])
+    status, out, _ = run(capsys, "static", str(path))
+    assert "bearings at spin 8032.5 rpm" in out.splitlines()[0]
+
+
 def test_forced_json_contract(capsys, tmp_path):
     text = (
         "[materials.steel]\nE = 210e9\nnu = 0.3\nrho = 7800\n"

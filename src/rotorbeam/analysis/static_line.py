@@ -39,9 +39,18 @@ from rotorbeam.results.tabular import DataSpec, Tabular, Variable
 from rotorbeam.static_plots import static_line_figure
 from rotorbeam.supports import static_stiffness
 
-__all__ = ["StaticLine", "gravity_vector", "static_line"]
+__all__ = ["StaticLine", "gravity_vector", "reading_speed", "static_line"]
 
 _AXES = {"y": 0, "z": 1}
+
+
+def reading_speed(operating_range: tuple[float, float] | None) -> float:
+    """The spin speed, rad/s, at which the static line reads tabulated bearings unless
+    told otherwise: the middle of the operating range (where the machine runs), else 0.
+    The report and ``rotorbeam static`` both use it, so that they agree."""
+    if operating_range is None:
+        return 0.0
+    return 0.5 * (operating_range[0] + operating_range[1])
 
 
 def gravity_vector(gravity: float, direction: object) -> np.ndarray:

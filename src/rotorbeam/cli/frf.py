@@ -12,7 +12,7 @@ import numpy as np
 from rotorbeam.analysis.forced import forced_response
 from rotorbeam.analysis.frf import check_frequencies, frf
 from rotorbeam.analysis.static import STANDARD_GRAVITY
-from rotorbeam.analysis.static_line import static_line
+from rotorbeam.analysis.static_line import reading_speed, static_line
 from rotorbeam.cli.common import (
     ACCELERATION,
     display_units,
@@ -157,7 +157,11 @@ def _clean(value: float, scale: float) -> float:
 def _cmd_static(args: argparse.Namespace) -> None:
     model = load(args)
     rotor = model.rotor
-    speed = parse_speed(args.speed, args.rpm, model)
+    speed = (
+        reading_speed(model.options.operating_range)
+        if args.speed is None
+        else parse_speed(args.speed, args.rpm, model)
+    )
     gravity = parse_quantity(args.gravity, "--gravity", ACCELERATION, minimum=0.0)
     result = static_line(
         rotor, gravity=gravity, gravity_direction=args.gravity_direction, speed=speed
@@ -255,8 +259,9 @@ def register(sub: Subcommands) -> None:
     )
     p.add_argument(
         "--speed",
-        default="0",
-        help="spin speed for tabulated bearings: rad/s, or with a unit: '9000 rpm' (default 0)",
+        default=None,
+        help="spin speed for tabulated bearings: rad/s, or with a unit: '9000 rpm' (default: "
+        "the middle of the model's operating range, as the report; without one, 0)",
     )
     add_rpm(p)
     add_units(p)

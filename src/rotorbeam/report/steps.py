@@ -32,7 +32,7 @@ from rotorbeam.analysis.pedestals import PedestalResponse, pedestal_response
 # Without the public function's "no unbalance" warning: a report says so in its own words.
 from rotorbeam.analysis.response import Direction
 from rotorbeam.analysis.response import response_to_unbalance as unbalance_response
-from rotorbeam.analysis.static_line import StaticLine, static_line
+from rotorbeam.analysis.static_line import StaticLine, reading_speed, static_line
 from rotorbeam.analysis.stress import stresses_along
 from rotorbeam.analysis.whirl import whirl_frequencies
 from rotorbeam.api684 import Assessment, api684_checks
@@ -383,11 +383,10 @@ def frequency_responses(rotor: Rotor, options: Options) -> tuple[FrequencyRespon
 
 
 def static_speed(options: Options) -> float:
-    """The spin speed at which the report reads tabulated bearings for the static line:
-    the middle of the operating range, else 0 rad/s."""
-    if options.operating_range is None:
-        return 0.0
-    return 0.5 * (options.operating_range[0] + options.operating_range[1])
+    """The spin speed at which the report reads tabulated bearings for the static line
+    (:func:`rotorbeam.analysis.static_line.reading_speed`: the middle of the operating
+    range, else 0 rad/s)."""
+    return reading_speed(options.operating_range)
 
 
 def static_of(rotor: Rotor, options: Options) -> StaticLine | None:
