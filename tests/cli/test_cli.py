@@ -601,3 +601,16 @@ def test_critical_speeds_beyond_the_speed_range_are_marked(capsys):
     status, text, _ = run(capsys, "critical-speeds", model, "--json")
     speeds = [v for part in json.loads(text)["critical_speed"] for v in part if v is not None]
     assert marked == [v > 13000 * math.pi / 30 for v in speeds] and any(marked) and not all(marked)
+
+
+def test_peaks_with_none_says_so(capsys):
+    # The turbine's journal modes in its speed range are critically damped: at the DE
+    # journal's side no resonance peak rises. The table is not left empty: a line says
+    # there is none, and the warning (on stderr) why; the JSON has no peak.
+    model = str(EXAMPLES / "steam_turbine.toml")
+    status, out, err = run(capsys, "peaks", model, "--at", "140 mm")
+    assert status == 0
+    assert out.splitlines()[-1].startswith("none: the response has no resonance peak there")
+    assert "no peak of the response near the damped critical speed(s)" in err
+    status, out, _ = run(capsys, "peaks", model, "--at", "140 mm", "--json")
+    assert json.loads(out)["speed"] == []

@@ -117,6 +117,9 @@ def _cmd_peaks(args: argparse.Namespace) -> None:
             )
         ]
         head = f"resonance peaks of the unbalance response at x = {result.x:g} m\n"
+        if not body:
+            # (The warnings say why: too damped, a node there, the sweep's edge.)
+            return head + "none: the response has no resonance peak there (see the warnings)"
         return head + render_table(
             [
                 "peak",
