@@ -21,7 +21,14 @@ from rotorbeam.limits import (
     bounded,
 )
 
-__all__ = ["Material", "Layer", "Segment", "cowper_shear_coefficient"]
+__all__ = [
+    "Material",
+    "Layer",
+    "Segment",
+    "annulus_area",
+    "annulus_inertia",
+    "cowper_shear_coefficient",
+]
 
 
 def cowper_shear_coefficient(nu: float, inner_ratio: float = 0.0) -> float:
@@ -128,6 +135,17 @@ def _derived(name: str, value: float, formula: str) -> float:
     return value
 
 
+def annulus_area(diameter: float, inner_diameter: float) -> float:
+    """Area of an annular section ``pi (d^2 - d_in^2) / 4``, m^2 (diameters in m)."""
+    return math.pi * (diameter**2 - inner_diameter**2) / 4.0
+
+
+def annulus_inertia(diameter: float, inner_diameter: float) -> float:
+    """Second moment of area of an annular section about a diameter,
+    ``pi (d^4 - d_in^4) / 64``, m^4 (diameters in m)."""
+    return math.pi * (diameter**4 - inner_diameter**4) / 64.0
+
+
 def _annulus(diameter: object, inner_diameter: object) -> tuple[float, float]:
     """The outer and inner diameter of a section, checked: ``0 <= inner < outer``."""
     diameter = bounded("diameter", diameter, "m", *LENGTH_RANGE)
@@ -193,12 +211,12 @@ class Layer:
     @property
     def area(self) -> float:
         """Section area, m^2."""
-        return math.pi * (self.diameter**2 - self.inner_diameter**2) / 4.0
+        return annulus_area(self.diameter, self.inner_diameter)
 
     @property
     def inertia(self) -> float:
         """Second moment of area about a diameter, m^4."""
-        return math.pi * (self.diameter**4 - self.inner_diameter**4) / 64.0
+        return annulus_inertia(self.diameter, self.inner_diameter)
 
     @property
     def kappa(self) -> float:
@@ -289,12 +307,12 @@ class Segment:
     @property
     def area(self) -> float:
         """Cross-section area ``S``, m^2."""
-        return math.pi * (self.diameter**2 - self.inner_diameter**2) / 4.0
+        return annulus_area(self.diameter, self.inner_diameter)
 
     @property
     def inertia(self) -> float:
         """Second moment of area ``I`` about a diameter, m^4."""
-        return math.pi * (self.diameter**4 - self.inner_diameter**4) / 64.0
+        return annulus_inertia(self.diameter, self.inner_diameter)
 
     @property
     def polar_inertia(self) -> float:
